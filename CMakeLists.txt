@@ -1,0 +1,56 @@
+cmake_minimum_required(VERSION 3.20)
+project(traction VERSION 0.1.0
+        DESCRIPTION "Top-down vehicle dynamics on painted ground surfaces, on Box2D"
+        LANGUAGES CXX)
+
+# Everything comes from Debian 12's packages: no FetchContent, no downloads.
+option(TRACTION_BUILD_TOOLS "Build the traction command-line tool" ON)
+option(TRACTION_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
+include(CTest)  # BUILD_TESTING, default ON
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
+include(GNUInstallDirs)
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(TractionWarnings)
+
+find_package(box2d 2.4 REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+
+# Bundled data (vehicles, engines, levels): found in the source tree when run
+# from a build, in share/traction when installed (src/defs/data_paths.cpp).
+set(TRACTION_SOURCE_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/levels")
+set(TRACTION_INSTALL_DATA_DIR "${CMAKE_INSTALL_FULL_DATADIR}/traction")
+
+add_subdirectory(src)
+if(TRACTION_BUILD_TOOLS)
+  add_subdirectory(tools)
+endif()
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()
+if(TRACTION_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
+
+# ---- install and package config ------------------------------------------
+install(DIRECTORY include/traction DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY levels/ DESTINATION ${CMAKE_INSTALL_DATADIR}/traction)
+install(EXPORT tractionTargets
+        NAMESPACE traction::
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/traction)
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/tractionConfig.cmake.in
+  "${CMAKE_CURRENT_BINARY_DIR}/tractionConfig.cmake"
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/traction)
+write_basic_package_version_file("${CMAKE_CURRENT_BINARY_DIR}/tractionConfigVersion.cmake"
+  COMPATIBILITY SameMinorVersion)
+install(FILES "${CMAKE_CURRENT_BINARY_DIR}/tractionConfig.cmake"
+              "${CMAKE_CURRENT_BINARY_DIR}/tractionConfigVersion.cmake"
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/traction)

@@ -1,0 +1,18 @@
+#pragma once
+// Where bundled data (vehicles, engines, levels) is found: $TRACTION_DATA_DIR
+// if set, then the source tree the library was built from, then the installed
+// share/traction. So a bundled name works from the build tree, from an
+// installed prefix and from any working directory.
+#include <string>
+#include <vector>
+
+namespace traction {
+
+/// The folders searched for bundled data, first match wins.
+std::vector<std::string> dataDirs();
+
+/// Path of a bundled file, e.g. bundledPath("vehicles/buggy.json"); throws
+/// traction::LoadError naming `what` when no data folder has it.
+std::string bundledPath(const std::string& relative, const std::string& what);
+
+}  // namespace traction

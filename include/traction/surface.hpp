@@ -1,0 +1,34 @@
+#pragma once
+// Ground surfaces: what a wheel rolls on. Plain data; the built-in table is
+// the thesis's table 3 (average peak adhesion, Ming 1997 after Wong) plus mud
+// and grass (docs/physics.md, "Surfaces").
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace traction {
+
+struct Rgb {
+    std::uint8_t r = 128, g = 128, b = 128;
+    bool operator==(const Rgb& o) const { return r == o.r && g == o.g && b == o.b; }
+};
+
+struct SurfaceDef {
+    std::string name = "asphalt";
+    double adhesion = 0.85;             ///< μ_road, peak road adhesion (dimensionless)
+    double rolling_resistance = 0.015;  ///< μ_rr of a car tyre on this ground (dimensionless)
+    /// Extra resistance of soft ground where tyres sink in (mud, sand), as a
+    /// force per unit load and speed: F = sink_drag·F_load·|v|, N per N per m/s.
+    /// 0 on hard ground.
+    double sink_drag_per_mps = 0.0;
+    Rgb color;                          ///< for renderers
+};
+
+/// The built-in surfaces, in a fixed order: asphalt, concrete, wet_asphalt,
+/// wet_concrete, dirt, wet_dirt, gravel, snow, ice, mud, grass.
+const std::vector<SurfaceDef>& builtinSurfaces();
+
+/// A built-in surface by name, or nullptr.
+const SurfaceDef* findBuiltinSurface(const std::string& name);
+
+}  // namespace traction

@@ -1,0 +1,31 @@
+#pragma once
+// Loading and saving vehicle and engine definitions (docs/vehicle-format.md).
+// Every loader throws traction::LoadError naming the file and JSON path.
+#include <string>
+
+#include "traction/load_error.hpp"
+#include "traction/vehicle_def.hpp"
+
+namespace traction {
+
+/// Loads a vehicle file. Its "engine" is a bundled engine name, a path
+/// relative to the vehicle file, or an inline object.
+VehicleDef loadVehicleFile(const std::string& path);
+
+/// Loads a vehicle from JSON text; file_label names it in errors and is the
+/// base for a relative engine path.
+VehicleDef loadVehicleText(const std::string& text, const std::string& file_label);
+
+/// A bundled vehicle name ("buggy") or a path to a file ("cars/my.json",
+/// relative to base_dir unless absolute).
+VehicleDef loadVehicle(const std::string& name_or_path, const std::string& base_dir = "");
+
+EngineDef loadEngineFile(const std::string& path);
+EngineDef loadEngineText(const std::string& text, const std::string& file_label);
+
+/// The definition as JSON text that loadVehicleText reads back equal (the
+/// engine is written inline, so the text stands alone).
+std::string saveVehicle(const VehicleDef& def);
+std::string saveEngine(const EngineDef& def);
+
+}  // namespace traction

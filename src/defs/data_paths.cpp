@@ -1,0 +1,37 @@
+#include "traction/data_paths.hpp"
+
+#include <cstdlib>
+#include <filesystem>
+#include <system_error>
+
+#include "traction/load_error.hpp"
+
+namespace fs = std::filesystem;
+
+namespace traction {
+
+std::vector<std::string> dataDirs() {
+    std::vector<std::string> dirs;
+    if (const char* env = std::getenv("TRACTION_DATA_DIR"); env && *env) dirs.emplace_back(env);
+    // Both are absolute paths fixed at configure time (CMakeLists.txt).
+    dirs.emplace_back(TRACTION_SOURCE_DATA_DIR);
+    dirs.emplace_back(TRACTION_INSTALL_DATA_DIR);
+    // A relocated install: <prefix>/bin/traction → <prefix>/share/traction.
+    std::error_code ec;
+    const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+    if (!ec) dirs.push_back((exe.parent_path().parent_path() / "share" / "traction").string());
+    return dirs;
+}
+
+std::string bundledPath(const std::string& relative, const std::string& what) {
+    std::error_code ec;
+    for (const auto& dir : dataDirs()) {
+        const fs::path p = fs::path(dir) / relative;
+        if (fs::is_regular_file(p, ec)) return p.string();
+    }
+    throw LoadError(relative, "", "no bundled " + what + " of that name (searched " +
+                                      TRACTION_SOURCE_DATA_DIR + " and " +
+                                      TRACTION_INSTALL_DATA_DIR + ")");
+}
+
+}  // namespace traction

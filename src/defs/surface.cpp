@@ -1,0 +1,31 @@
+#include "traction/surface.hpp"
+
+namespace traction {
+
+const std::vector<SurfaceDef>& builtinSurfaces() {
+    // adhesion: thesis table 3 (mid-range where it gives a range); rolling
+    // resistance: Wong, Theory of Ground Vehicles, table 1.2 (passenger car
+    // tyres); mud and grass: see docs/physics.md.
+    static const std::vector<SurfaceDef> table = {
+        {"asphalt", 0.85, 0.015, 0.0, {64, 64, 68}},
+        {"concrete", 0.85, 0.015, 0.0, {150, 150, 145}},
+        {"wet_asphalt", 0.55, 0.015, 0.0, {40, 48, 66}},
+        {"wet_concrete", 0.80, 0.015, 0.0, {110, 118, 135}},
+        {"dirt", 0.68, 0.05, 0.0, {150, 110, 70}},
+        {"wet_dirt", 0.55, 0.08, 0.0, {110, 80, 50}},
+        {"gravel", 0.60, 0.02, 0.0, {170, 160, 140}},
+        {"snow", 0.20, 0.03, 0.0, {235, 240, 248}},
+        {"ice", 0.10, 0.01, 0.0, {175, 215, 240}},
+        {"mud", 0.35, 0.15, 0.03, {95, 70, 40}},
+        {"grass", 0.45, 0.08, 0.0, {80, 150, 60}},
+    };
+    return table;
+}
+
+const SurfaceDef* findBuiltinSurface(const std::string& name) {
+    for (const auto& s : builtinSurfaces())
+        if (s.name == name) return &s;
+    return nullptr;
+}
+
+}  // namespace traction

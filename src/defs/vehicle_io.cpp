@@ -1,0 +1,305 @@
+#include "traction/vehicle_io.hpp"
+
+#include <filesystem>
+
+#include "json/json_reader.hpp"
+#include "traction/data_paths.hpp"
+
+namespace fs = std::filesystem;
+
+namespace traction {
+
+using jsonio::JsonObject;
+using jsonio::Range;
+using nlohmann::json;
+
+namespace {
+
+constexpr const char* kVehicleFormat = "traction-vehicle";
+constexpr const char* kEngineFormat = "traction-engine";
+constexpr int kVersion = 1;
+
+std::string dirOf(const std::string& path) {
+    return fs::path(path).parent_path().string();
+}
+
+// ---- engine ---------------------------------------------------------------
+
+EngineDef readEngineBody(JsonObject& o) {
+    EngineDef e;
+    o.string("name", e.name);
+    if (o.has("torque_curve")) {
+        const json& curve = o.array("torque_curve");
+        const std::string at = o.pointerOf("torque_curve");
+        if (curve.empty()) o.fail("torque_curve", "needs at least one [rpm, N·m] point");
+        e.torque_curve.clear();
+        for (std::size_t i = 0; i < curve.size(); ++i) {
+            const std::string p = at + "/" + std::to_string(i);
+            const jsonio::XY xy = jsonio::checkedXY(curve[i], o.file(), p);
+            if (xy.x <= 0.0)
+                throw LoadError(o.file(), p + "/0", "rpm must be > 0, got " + jsonio::formatNumber(xy.x));
+            if (xy.y < 0.0)
+                throw LoadError(o.file(), p + "/1",
+                                "torque must be >= 0, got " + jsonio::formatNumber(xy.y));
+            if (i > 0 && xy.x <= e.torque_curve.back().rpm)
+                throw LoadError(o.file(), p + "/0",
+                                "rpm must increase along the curve: " + jsonio::formatNumber(xy.x) +
+                                    " follows " + jsonio::formatNumber(e.torque_curve.back().rpm));
+            e.torque_curve.push_back({xy.x, xy.y});
+        }
+    }
+    o.number("idle_rpm", e.idle_rpm, Range::positive());
+    o.number("redline_rpm", e.redline_rpm, Range::positive());
+    o.number("inertia_kgm2", e.inertia_kgm2, Range::positive());
+    o.number("engine_brake_nm", e.engine_brake_nm, Range::nonNegative());
+    if (e.redline_rpm <= e.idle_rpm)
+        o.fail("redline_rpm", "must be above idle_rpm (" + jsonio::formatNumber(e.idle_rpm) +
+                                  "), got " + jsonio::formatNumber(e.redline_rpm));
+    o.finish();
+    return e;
+}
+
+EngineDef readEngineDocument(const json& doc, const std::string& file) {
+    JsonObject o(doc, file, "");
+    jsonio::requireFormat(o, kEngineFormat, kVersion);
+    return readEngineBody(o);
+}
+
+// ---- vehicle sections -----------------------------------------------------
+
+void readBody(JsonObject o, BodyDef& b) {
+    o.number("mass_kg", b.mass_kg, Range::positive());
+    o.number("length_m", b.length_m, Range::positive());
+    o.number("width_m", b.width_m, Range::positive());
+    o.number("height_m", b.height_m, Range::positive());
+    o.number("cg_to_front_axle_m", b.cg_to_front_axle_m, Range::positive());
+    o.number("cg_to_rear_axle_m", b.cg_to_rear_axle_m, Range::positive());
+    o.number("cg_height_m", b.cg_height_m, Range::nonNegative());
+    o.number("track_width_m", b.track_width_m, Range::positive());
+    o.number("yaw_inertia_kgm2", b.yaw_inertia_kgm2, Range::nonNegative());
+    o.number("frontal_area_m2", b.frontal_area_m2, Range::nonNegative());
+    o.number("side_area_m2", b.side_area_m2, Range::nonNegative());
+    o.number("drag_coefficient_front", b.drag_coefficient_front, Range::nonNegative());
+    o.number("drag_coefficient_side", b.drag_coefficient_side, Range::nonNegative());
+    o.number("air_density_kg_m3", b.air_density_kg_m3, Range::nonNegative());
+    if (b.wheelbase() >= b.length_m)
+        o.fail("cg_to_rear_axle_m", "the wheelbase (" + jsonio::formatNumber(b.wheelbase()) +
+                                        " m) must be shorter than length_m (" +
+                                        jsonio::formatNumber(b.length_m) + " m)");
+    if (b.track_width_m > b.width_m)
+        o.fail("track_width_m", "must not exceed width_m (" + jsonio::formatNumber(b.width_m) +
+                                    " m), got " + jsonio::formatNumber(b.track_width_m));
+    o.finish();
+}
+
+void readTransmission(JsonObject o, TransmissionDef& t) {
+    if (o.has("gears")) {
+        const json& gears = o.array("gears");
+        const std::string at = o.pointerOf("gears");
+        if (gears.empty()) o.fail("gears", "needs at least one forward gear");
+        t.gears.clear();
+        for (std::size_t i = 0; i < gears.size(); ++i) {
+            const std::string p = at + "/" + std::to_string(i);
+            const double g = jsonio::checkedNumber(gears[i], Range::positive(), o.file(), p);
+            if (i > 0 && g >= t.gears.back())
+                throw LoadError(o.file(), p,
+                                "gear ratios must fall from first to top gear: " +
+                                    jsonio::formatNumber(g) + " follows " +
+                                    jsonio::formatNumber(t.gears.back()));
+            t.gears.push_back(g);
+        }
+    }
+    o.number("reverse_ratio", t.reverse_ratio, Range::positive());
+    o.number("final_drive", t.final_drive, Range::positive());
+    o.number("shift_up_rpm", t.shift_up_rpm, Range::positive());
+    o.number("shift_down_rpm", t.shift_down_rpm, Range::positive());
+    const int mode = o.choice("mode", {"automatic", "manual"});
+    if (mode >= 0) t.automatic = mode == 0;
+    if (t.shift_down_rpm >= t.shift_up_rpm)
+        o.fail("shift_down_rpm", "must be below shift_up_rpm (" +
+                                     jsonio::formatNumber(t.shift_up_rpm) + "), got " +
+                                     jsonio::formatNumber(t.shift_down_rpm));
+    o.finish();
+}
+
+void readTyres(JsonObject o, TyreDef& t) {
+    o.number("radius_m", t.radius_m, Range::positive());
+    o.number("width_m", t.width_m, Range::positive());
+    o.number("mass_kg", t.mass_kg, Range::positive());
+    o.number("inertia_kgm2", t.inertia_kgm2, Range::positive());
+    o.number("peak_mu", t.peak_mu, Range::positive());
+    o.number("peak_slip_deg", t.peak_slip_deg, {0.0, 45.0, true, false});
+    o.number("rolling_resistance", t.rolling_resistance, {0.0, 1.0, false, true});
+    o.finish();
+}
+
+void readBrakes(JsonObject o, BrakeDef& b) {
+    o.number("stopping_distance_m", b.stopping_distance_m, Range::positive());
+    o.number("stopping_speed_mps", b.stopping_speed_mps, Range::positive());
+    o.number("deceleration_mps2", b.deceleration_mps2, Range::nonNegative());
+    o.number("handbrake_scale", b.handbrake_scale, Range::closed(0.0, 2.0));
+    o.finish();
+}
+
+void readSteering(JsonObject o, SteeringDef& s) {
+    o.number("max_angle_deg", s.max_angle_deg, {0.0, 60.0, true, false});
+    o.number("rate_deg_per_s", s.rate_deg_per_s, Range::positive());
+    o.finish();
+}
+
+void readAssists(JsonObject o, AssistsDef& a) {
+    o.boolean("abs", a.abs);
+    o.boolean("traction_control", a.traction_control);
+    o.finish();
+}
+
+VehicleDef readVehicleDocument(const json& doc, const std::string& file) {
+    JsonObject o(doc, file, "");
+    jsonio::requireFormat(o, kVehicleFormat, kVersion);
+    VehicleDef v;
+    o.string("name", v.name);
+    if (o.has("engine")) {
+        const json& e = o.raw("engine");
+        if (e.is_string()) {
+            v.engine_ref = e.get<std::string>();
+            try {
+                v.engine = loadEngineFile(
+                    v.engine_ref.size() > 5 && v.engine_ref.rfind(".json") == v.engine_ref.size() - 5
+                        ? (fs::path(dirOf(file)) / v.engine_ref).string()
+                        : bundledPath("vehicles/engines/" + v.engine_ref + ".json", "engine"));
+            } catch (const LoadError& err) {
+                // Say which vehicle key pulled the engine in, and keep its own message.
+                o.fail("engine", std::string("cannot load engine \"") + v.engine_ref +
+                                     "\": " + err.what());
+            }
+        } else if (e.is_object()) {
+            JsonObject eo(e, file, o.pointerOf("engine"));
+            v.engine = readEngineBody(eo);
+        } else {
+            o.fail("engine", std::string("expected an engine name, a path or an object, got ") +
+                                 jsonio::typeName(e));
+        }
+    }
+    if (o.has("body")) readBody(o.object("body"), v.body);
+    if (o.has("transmission")) readTransmission(o.object("transmission"), v.transmission);
+    if (o.has("tyres")) readTyres(o.object("tyres"), v.tyres);
+    if (o.has("brakes")) readBrakes(o.object("brakes"), v.brakes);
+    if (o.has("steering")) readSteering(o.object("steering"), v.steering);
+    const int drive = o.choice("drive", {"rear", "front", "all"});
+    if (drive >= 0) v.drive = static_cast<DriveLayout>(drive);
+    if (o.has("assists")) readAssists(o.object("assists"), v.assists);
+    o.finish();
+
+    // Checks across sections, reported where a designer would fix them.
+    if (v.transmission.shift_up_rpm > v.engine.redline_rpm)
+        throw LoadError(file, "/transmission/shift_up_rpm",
+                        "must not exceed the engine's redline_rpm (" +
+                            jsonio::formatNumber(v.engine.redline_rpm) + "), got " +
+                            jsonio::formatNumber(v.transmission.shift_up_rpm));
+    if (4.0 * v.tyres.mass_kg >= v.body.mass_kg)
+        throw LoadError(file, "/tyres/mass_kg",
+                        "four tyres (" + jsonio::formatNumber(4.0 * v.tyres.mass_kg) +
+                            " kg) must weigh less than body/mass_kg (" +
+                            jsonio::formatNumber(v.body.mass_kg) + " kg)");
+    return v;
+}
+
+json engineJson(const EngineDef& e) {
+    json curve = json::array();
+    for (const auto& p : e.torque_curve) curve.push_back({p.rpm, p.torque_nm});
+    return {{"name", e.name},
+            {"torque_curve", curve},
+            {"idle_rpm", e.idle_rpm},
+            {"redline_rpm", e.redline_rpm},
+            {"inertia_kgm2", e.inertia_kgm2},
+            {"engine_brake_nm", e.engine_brake_nm}};
+}
+
+}  // namespace
+
+EngineDef loadEngineText(const std::string& text, const std::string& file_label) {
+    return readEngineDocument(jsonio::parse(text, file_label), file_label);
+}
+
+EngineDef loadEngineFile(const std::string& path) {
+    return loadEngineText(jsonio::readFile(path), path);
+}
+
+VehicleDef loadVehicleText(const std::string& text, const std::string& file_label) {
+    return readVehicleDocument(jsonio::parse(text, file_label), file_label);
+}
+
+VehicleDef loadVehicleFile(const std::string& path) {
+    return loadVehicleText(jsonio::readFile(path), path);
+}
+
+VehicleDef loadVehicle(const std::string& name_or_path, const std::string& base_dir) {
+    const bool is_path = name_or_path.find('/') != std::string::npos ||
+                         (name_or_path.size() > 5 &&
+                          name_or_path.compare(name_or_path.size() - 5, 5, ".json") == 0);
+    if (!is_path) return loadVehicleFile(bundledPath("vehicles/" + name_or_path + ".json", "vehicle"));
+    const fs::path p(name_or_path);
+    return loadVehicleFile(p.is_absolute() || base_dir.empty() ? p.string()
+                                                               : (fs::path(base_dir) / p).string());
+}
+
+std::string saveEngine(const EngineDef& def) {
+    json j = {{"format", kEngineFormat}, {"version", kVersion}};
+    j.update(engineJson(def));
+    return j.dump(2) + "\n";
+}
+
+std::string saveVehicle(const VehicleDef& v) {
+    const auto& b = v.body;
+    const auto& t = v.transmission;
+    const auto& y = v.tyres;
+    json j = {
+        {"format", kVehicleFormat},
+        {"version", kVersion},
+        {"name", v.name},
+        {"engine", engineJson(v.engine)},
+        {"body",
+         {{"mass_kg", b.mass_kg},
+          {"length_m", b.length_m},
+          {"width_m", b.width_m},
+          {"height_m", b.height_m},
+          {"cg_to_front_axle_m", b.cg_to_front_axle_m},
+          {"cg_to_rear_axle_m", b.cg_to_rear_axle_m},
+          {"cg_height_m", b.cg_height_m},
+          {"track_width_m", b.track_width_m},
+          {"yaw_inertia_kgm2", b.yaw_inertia_kgm2},
+          {"frontal_area_m2", b.frontal_area_m2},
+          {"side_area_m2", b.side_area_m2},
+          {"drag_coefficient_front", b.drag_coefficient_front},
+          {"drag_coefficient_side", b.drag_coefficient_side},
+          {"air_density_kg_m3", b.air_density_kg_m3}}},
+        {"transmission",
+         {{"gears", t.gears},
+          {"reverse_ratio", t.reverse_ratio},
+          {"final_drive", t.final_drive},
+          {"shift_up_rpm", t.shift_up_rpm},
+          {"shift_down_rpm", t.shift_down_rpm},
+          {"mode", t.automatic ? "automatic" : "manual"}}},
+        {"tyres",
+         {{"radius_m", y.radius_m},
+          {"width_m", y.width_m},
+          {"mass_kg", y.mass_kg},
+          {"inertia_kgm2", y.inertia_kgm2},
+          {"peak_mu", y.peak_mu},
+          {"peak_slip_deg", y.peak_slip_deg},
+          {"rolling_resistance", y.rolling_resistance}}},
+        {"brakes",
+         {{"stopping_distance_m", v.brakes.stopping_distance_m},
+          {"stopping_speed_mps", v.brakes.stopping_speed_mps},
+          {"deceleration_mps2", v.brakes.deceleration_mps2},
+          {"handbrake_scale", v.brakes.handbrake_scale}}},
+        {"steering",
+         {{"max_angle_deg", v.steering.max_angle_deg},
+          {"rate_deg_per_s", v.steering.rate_deg_per_s}}},
+        {"drive", toString(v.drive)},
+        {"assists", {{"abs", v.assists.abs}, {"traction_control", v.assists.traction_control}}},
+    };
+    return j.dump(2) + "\n";
+}
+
+}  // namespace traction

@@ -1,0 +1,24 @@
+#include "traction/physics/traction_budget.hpp"
+
+#include <cmath>
+
+#include "traction/physics/constants.hpp"
+
+namespace traction::physics {
+
+double adhesion(double mu_tyre, double mu_road) { return mu_tyre * mu_road; }
+
+double maxTyreForce(double mu_adhesion, double load_n) { return mu_adhesion * load_n; }
+
+double maxTyreAcceleration(double mu_adhesion, double grade_rad) {
+    return mu_adhesion * kGravity * std::cos(grade_rad);
+}
+
+BudgetResult applyFrictionCircle(Vec2 demand_n, double budget_n) {
+    const double total = demand_n.length();
+    if (total <= budget_n) return {demand_n, false};
+    const double budget = budget_n > 0.0 ? budget_n : 0.0;
+    return {demand_n * (budget / total), true};
+}
+
+}  // namespace traction::physics

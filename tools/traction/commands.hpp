@@ -1,0 +1,14 @@
+#pragma once
+// One function per subcommand of the `traction` tool. Each returns the process
+// exit code: 0 success, 1 a failed expectation, 2 bad input or usage.
+#include <string>
+#include <vector>
+
+namespace traction::cli {
+
+using Args = std::vector<std::string>;
+
+/// `traction demo [VEHICLE…]`: gear table, top speeds and stopping distances.
+int demoCommand(const Args& args);
+
+}  // namespace traction::cli
