@@ -1,1 +1,42 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+# Pure-model tests: link only traction::physics, proving it needs no Box2D.
+add_executable(physics_tests
+  physics/braking_test.cpp
+  physics/drag_and_resistance_test.cpp
+  physics/gearbox_test.cpp
+  physics/rpm_model_test.cpp
+  physics/straight_line_test.cpp
+  physics/torque_curve_test.cpp
+  physics/traction_budget_test.cpp
+  physics/turning_test.cpp
+  physics/tyre_curve_test.cpp
+  physics/weight_transfer_test.cpp)
+target_link_libraries(physics_tests PRIVATE traction::physics GTest::gtest_main
+  $<BUILD_INTERFACE:traction_build_flags>)
+gtest_discover_tests(physics_tests DISCOVERY_TIMEOUT 60)
+
+add_executable(defs_tests
+  defs/vehicle_io_test.cpp
+  defs/vehicle_errors_test.cpp)
+target_link_libraries(defs_tests PRIVATE traction::traction GTest::gtest_main
+  $<BUILD_INTERFACE:traction_build_flags>)
+target_compile_definitions(defs_tests PRIVATE TRACTION_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+gtest_discover_tests(defs_tests DISCOVERY_TIMEOUT 60)
+
+# The tool's main job runs and prints its tables.
+add_test(NAME cli.demo COMMAND traction_cli demo)
+set_tests_properties(cli.demo PROPERTIES PASS_REGULAR_EXPRESSION "299\\.3 km/h")
+add_test(NAME cli.unknown_command COMMAND traction_cli frobnicate)
+set_tests_properties(cli.unknown_command PROPERTIES WILL_FAIL TRUE)
+
+# A separate CMake project finds the installed package and links traction::traction.
+add_test(NAME install.consumer
+  COMMAND ${CMAKE_COMMAND}
+    -DTRACTION_BINARY_DIR=${PROJECT_BINARY_DIR}
+    -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/install/consumer
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_consumer
+    -DCMAKE_GENERATOR=${CMAKE_GENERATOR}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run_consumer.cmake)
+set_tests_properties(install.consumer PROPERTIES TIMEOUT 300 LABELS slow)

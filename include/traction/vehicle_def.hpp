@@ -102,6 +102,7 @@ struct VehicleDef {
 };
 
 bool operator==(const EngineDef& a, const EngineDef& b);
+inline bool operator!=(const EngineDef& a, const EngineDef& b) { return !(a == b); }
 bool operator==(const VehicleDef& a, const VehicleDef& b);
 inline bool operator!=(const VehicleDef& a, const VehicleDef& b) { return !(a == b); }
 

@@ -74,6 +74,10 @@ const char* typeName(const json& v) {
 
 std::string formatNumber(double v) {
     char buf[64];
+    if (std::floor(v) == v && std::fabs(v) < 1e15) {
+        std::snprintf(buf, sizeof buf, "%.0f", v);
+        return buf;
+    }
     for (int prec = 1; prec <= 17; ++prec) {
         std::snprintf(buf, sizeof buf, "%.*g", prec, v);
         if (std::strtod(buf, nullptr) == v) break;
