@@ -4,8 +4,9 @@ namespace traction {
 
 const std::vector<SurfaceDef>& builtinSurfaces() {
     // adhesion: thesis table 3 (mid-range where it gives a range); rolling
-    // resistance: Wong, Theory of Ground Vehicles, table 1.2 (passenger car
-    // tyres); mud and grass: see docs/physics.md.
+    // resistance: Bosch Automotive Handbook's table for car tyres (asphalt
+    // 0.011–0.015, rolled gravel 0.02, unpaved road 0.05, field 0.1–0.35);
+    // mud and grass: see docs/physics.md, "Surfaces".
     static const std::vector<SurfaceDef> table = {
         {"asphalt", 0.85, 0.015, 0.0, {64, 64, 68}},
         {"concrete", 0.85, 0.015, 0.0, {150, 150, 145}},
@@ -16,8 +17,8 @@ const std::vector<SurfaceDef>& builtinSurfaces() {
         {"gravel", 0.60, 0.02, 0.0, {170, 160, 140}},
         {"snow", 0.20, 0.03, 0.0, {235, 240, 248}},
         {"ice", 0.10, 0.01, 0.0, {175, 215, 240}},
-        {"mud", 0.35, 0.15, 0.03, {95, 70, 40}},
-        {"grass", 0.45, 0.08, 0.0, {80, 150, 60}},
+        {"mud", 0.30, 0.20, 0.01, {95, 70, 40}},
+        {"grass", 0.40, 0.10, 0.0, {80, 150, 60}},
     };
     return table;
 }

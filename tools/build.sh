@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# One entry point for people and CI, on a fresh Debian 12 machine as root:
+#   bash tools/build.sh main   install what is missing, build, run the main job
+#   bash tools/build.sh test   install what is missing, build, run every test
+# BUILD_DIR (default: build) and JOBS (default: nproc) may be set.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+mode=${1:-main}
+build_dir=${BUILD_DIR:-build}
+jobs=${JOBS:-$(nproc)}
+
+packages=(build-essential cmake pkg-config libbox2d-dev libsdl2-dev libsdl2-image-dev
+          nlohmann-json3-dev googletest libgtest-dev libbenchmark-dev)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "installing: ${missing[*]}"
+  SUDO=""; [ "$(id -u)" -eq 0 ] || SUDO=sudo
+  export DEBIAN_FRONTEND=noninteractive
+  $SUDO apt-get update -q
+  $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
+fi
+
+cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release
+cmake --build "$build_dir" -j "$jobs"
+
+case "$mode" in
+  main)
+    "$build_dir/tools/traction" demo
+    ;;
+  test)
+    ctest --test-dir "$build_dir" --output-on-failure -j "$jobs"
+    ;;
+  *)
+    echo "usage: bash tools/build.sh [main|test]" >&2
+    exit 2
+    ;;
+esac
