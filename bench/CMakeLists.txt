@@ -6,3 +6,5 @@ add_executable(traction_bench
   physics_bench.cpp)
 target_link_libraries(traction_bench PRIVATE traction::traction benchmark::benchmark
   $<BUILD_INTERFACE:traction_build_flags>)
+
+include(${CMAKE_CURRENT_SOURCE_DIR}/level_bench.cmake)

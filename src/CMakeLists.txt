@@ -26,7 +26,8 @@ add_library(traction_core STATIC
   defs/surface.cpp
   defs/vehicle_def.cpp
   defs/vehicle_io.cpp
-  json/json_reader.cpp)
+  json/json_reader.cpp
+  world/ground.cpp)
 add_library(traction::traction ALIAS traction_core)
 set_target_properties(traction_core PROPERTIES EXPORT_NAME traction OUTPUT_NAME traction)
 target_include_directories(traction_core
@@ -39,6 +40,9 @@ target_compile_definitions(traction_core PRIVATE
 target_link_libraries(traction_core
   PUBLIC traction_physics
   PRIVATE box2d::box2d nlohmann_json::nlohmann_json $<BUILD_INTERFACE:traction_build_flags>)
+
+# Levels: the painted map, its loader and its spatial index (src/level/).
+include(${CMAKE_CURRENT_SOURCE_DIR}/level/sources.cmake)
 
 install(TARGETS traction_physics traction_core
         EXPORT tractionTargets

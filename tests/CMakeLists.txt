@@ -40,3 +40,6 @@ add_test(NAME install.consumer
     -DCMAKE_GENERATOR=${CMAKE_GENERATOR}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run_consumer.cmake)
 set_tests_properties(install.consumer PROPERTIES TIMEOUT 300 LABELS slow)
+
+# Level loading, painting and surface queries.
+include(${CMAKE_CURRENT_SOURCE_DIR}/level/tests.cmake)

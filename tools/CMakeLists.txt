@@ -2,7 +2,8 @@
 # render, play.
 add_executable(traction_cli
   traction/main.cpp
-  traction/demo_command.cpp)
+  traction/demo_command.cpp
+  traction/check_command.cpp)
 set_target_properties(traction_cli PROPERTIES OUTPUT_NAME traction)
 target_link_libraries(traction_cli PRIVATE traction::traction $<BUILD_INTERFACE:traction_build_flags>)
 install(TARGETS traction_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -11,4 +11,7 @@ using Args = std::vector<std::string>;
 /// `traction demo [VEHICLE…]`: gear table, top speeds and stopping distances.
 int demoCommand(const Args& args);
 
+/// `traction check LEVEL.json…`: a level's summary, or its errors (exit 2).
+int checkCommand(const Args& args);
+
 }  // namespace traction::cli

@@ -13,6 +13,7 @@ void usage(std::FILE* out) {
         "commands:\n"
         "  demo [VEHICLE...]   print gear table, top speeds and stopping distances\n"
         "                      (default: the bundled buggy, buggy_v8 and boxster_s)\n"
+        "  check LEVEL.json... summarise a level or print its errors (exit 2)\n"
         "  help                this text\n",
         out);
 }
@@ -28,6 +29,7 @@ int main(int argc, char** argv) {
     const traction::cli::Args args(argv + 2, argv + argc);
     try {
         if (cmd == "demo") return traction::cli::demoCommand(args);
+        if (cmd == "check") return traction::cli::checkCommand(args);
         if (cmd == "help" || cmd == "--help" || cmd == "-h") {
             usage(stdout);
             return 0;

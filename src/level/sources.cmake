@@ -1,0 +1,1 @@
+# Level sources, added to traction_core (owned by the levels work).
