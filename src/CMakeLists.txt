@@ -8,6 +8,8 @@ add_library(traction_physics STATIC
   physics/straight_line.cpp
   physics/torque_curve.cpp
   physics/traction_budget.cpp
+  physics/tyre_force.cpp
+  physics/drivetrain.cpp
   physics/turning.cpp
   physics/tyre_curve.cpp
   physics/weight_transfer.cpp)
@@ -27,7 +29,9 @@ add_library(traction_core STATIC
   defs/vehicle_def.cpp
   defs/vehicle_io.cpp
   json/json_reader.cpp
-  world/ground.cpp)
+  world/ground.cpp
+  world/vehicle_runtime.cpp
+  world/world.cpp)
 add_library(traction::traction ALIAS traction_core)
 set_target_properties(traction_core PROPERTIES EXPORT_NAME traction OUTPUT_NAME traction)
 target_include_directories(traction_core

@@ -43,3 +43,6 @@ set_tests_properties(install.consumer PROPERTIES TIMEOUT 300 LABELS slow)
 
 # Level loading, painting and surface queries.
 include(${CMAKE_CURRENT_SOURCE_DIR}/level/tests.cmake)
+
+# The Box2D world: scripted drives.
+include(${CMAKE_CURRENT_SOURCE_DIR}/world/tests.cmake)

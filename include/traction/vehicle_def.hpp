@@ -50,6 +50,8 @@ struct TransmissionDef {
     double final_drive = 4.06;     ///< G
     double shift_up_rpm = 6000.0;  ///< automatic: shift up above this, rev/min
     double shift_down_rpm = 1650.0;  ///< automatic: shift down below this, rev/min
+    /// Engine speed while the clutch slips pulling away at full throttle, rev/min.
+    double launch_rpm = 2000.0;
     bool automatic = true;         ///< false: the driver shifts (DriverInput::shift)
 };
 

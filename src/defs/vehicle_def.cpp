@@ -41,7 +41,8 @@ bool operator==(const VehicleDef& a, const VehicleDef& b) {
     const auto& u = b.transmission;
     const bool trans = t.gears == u.gears && t.reverse_ratio == u.reverse_ratio &&
                        t.final_drive == u.final_drive && t.shift_up_rpm == u.shift_up_rpm &&
-                       t.shift_down_rpm == u.shift_down_rpm && t.automatic == u.automatic;
+                       t.shift_down_rpm == u.shift_down_rpm && t.launch_rpm == u.launch_rpm &&
+                       t.automatic == u.automatic;
     const auto& p = a.tyres;
     const auto& q = b.tyres;
     const bool tyres = p.radius_m == q.radius_m && p.width_m == q.width_m &&

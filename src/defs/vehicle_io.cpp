@@ -113,6 +113,7 @@ void readTransmission(JsonObject o, TransmissionDef& t) {
     o.number("final_drive", t.final_drive, Range::positive());
     o.number("shift_up_rpm", t.shift_up_rpm, Range::positive());
     o.number("shift_down_rpm", t.shift_down_rpm, Range::positive());
+    o.number("launch_rpm", t.launch_rpm, Range::positive());
     const int mode = o.choice("mode", {"automatic", "manual"});
     if (mode >= 0) t.automatic = mode == 0;
     if (t.shift_down_rpm >= t.shift_up_rpm)
@@ -279,6 +280,7 @@ std::string saveVehicle(const VehicleDef& v) {
           {"final_drive", t.final_drive},
           {"shift_up_rpm", t.shift_up_rpm},
           {"shift_down_rpm", t.shift_down_rpm},
+          {"launch_rpm", t.launch_rpm},
           {"mode", t.automatic ? "automatic" : "manual"}}},
         {"tyres",
          {{"radius_m", y.radius_m},

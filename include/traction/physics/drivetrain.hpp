@@ -1,0 +1,64 @@
+#pragma once
+// Engine, clutch and gearbox for one tick (decision 3 in docs/physics.md):
+// with the clutch closed the engine turns with the driven wheels through the
+// gearbox; below idle the clutch slips, holding the engine at a launch speed
+// and passing its torque, so a car pulls away from standstill. Pure: no Box2D.
+#include <vector>
+
+#include "traction/physics/torque_curve.hpp"
+
+namespace traction::physics {
+
+struct DrivetrainParams {
+    const std::vector<TorquePoint>* torque_curve = nullptr;
+    double idle_rpm = 800.0;
+    double redline_rpm = 6500.0;
+    double launch_rpm = 2000.0;       ///< engine speed while the clutch slips at full throttle
+    double engine_inertia_kgm2 = 0.2;
+    double engine_brake_nm = 40.0;    ///< closed-throttle drag at redline, N·m
+    const std::vector<double>* gears = nullptr;  ///< forward ratios, falling
+    double reverse_ratio = 3.2;       ///< magnitude
+    double final_drive = 4.06;
+    double shift_up_rpm = 6000.0;
+    double shift_down_rpm = 1650.0;
+    bool automatic = true;
+    double shift_lockout_s = 0.3;     ///< no new shift this soon after one, s
+    double wheel_radius_m = 0.38;     ///< for the road speed the automatic shifts on
+};
+
+struct DrivetrainState {
+    int gear = 1;                ///< −1 reverse, 0 neutral, 1..n forward
+    double rpm = 800.0;          ///< engine speed, rev/min
+    double lockout_s = 0.0;      ///< time until the next shift is allowed, s
+    bool clutch_slipping = true;
+    int shifts = 0;              ///< shifts so far (for tests and telemetry)
+};
+
+struct DrivetrainInput {
+    double throttle = 0.0;          ///< 0..1
+    bool reverse = false;           ///< driver wants reverse (engaged below kSelectSpeed)
+    int shift_request = 0;          ///< manual: +1 up, −1 down, 0 none
+    double driven_spin_rad_s = 0.0;  ///< mean spin of the driven wheels, rad/s (signed)
+    double forward_speed_mps = 0.0;  ///< the car's speed along its heading, m/s
+    double dt_s = 1.0 / 60.0;
+};
+
+struct DrivetrainOutput {
+    /// Torque at the driven wheels together, N·m (signed: + drives forward).
+    double wheel_torque_nm = 0.0;
+    /// Engine inertia seen at the driven wheels together, kg·m² (0 while the clutch slips).
+    double reflected_inertia_kgm2 = 0.0;
+};
+
+/// Below this speed the selector may switch between forward and reverse, m/s.
+inline constexpr double kSelectSpeed = 1.0;
+
+/// Signed overall ratio of a gear: g_k·G forward, −g_R·G reverse, 0 neutral.
+double overallRatio(const DrivetrainParams& p, int gear);
+
+/// Advances shifting, clutch and engine speed by one tick and returns the
+/// torque for the driven wheels.
+DrivetrainOutput stepDrivetrain(const DrivetrainParams& p, DrivetrainState& s,
+                                const DrivetrainInput& in);
+
+}  // namespace traction::physics

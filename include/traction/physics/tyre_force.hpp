@@ -1,0 +1,82 @@
+#pragma once
+// One tyre's force for one tick: the thesis's longitudinal and lateral
+// forces, limited by its traction budget, with the decisions of
+// docs/physics.md that make it well-behaved at low speed (1: no division by
+// the forward speed, no overshoot) and that let a wheel lock or spin (3).
+// Pure: no Box2D. The Box2D layer gathers TyreInput, calls solveTyre and
+// applies TyreOutput::force at the tyre.
+#include "traction/vec2.hpp"
+
+namespace traction::physics {
+
+struct TyreInput {
+    // Kinematics, in the tyre's frame (x along its heading, y to its left).
+    double v_long_mps = 0.0;  ///< contact-patch velocity along the tyre, m/s
+    double v_lat_mps = 0.0;   ///< contact-patch velocity across the tyre, m/s
+    double load_n = 0.0;      ///< normal load, N (weight transfer included)
+    double mass_share_kg = 0.0;  ///< the car's mass this tyre carries, kg
+    /// Lateral force that would stop the patch's sideways motion this tick,
+    /// slope gravity included, N: −m·(v_lat/dt + g_lat).
+    double lateral_stick_n = 0.0;
+    /// Brakes and rolling resistance as one longitudinal force, N, already
+    /// shared out among the wheels by shareResistance (it never pushes a
+    /// car, only holds or slows it).
+    double resistive_n = 0.0;
+    // Ground.
+    double mu_road = 0.85;            ///< μ_road of the surface under the tyre
+    double rolling_resistance = 0.015;  ///< μ_rr of the surface
+    double sink_drag_per_mps = 0.0;   ///< soft-ground drag, N per N of load per m/s
+    // Tyre.
+    double peak_mu = 1.2;             ///< μ_max of the slip curve
+    double peak_slip_rad = 0.0872665;  ///< α_max, rad
+    double radius_m = 0.38;           ///< m
+    /// Spin inertia seen at this wheel, kg·m²: tyre, plus the engine's
+    /// reflected through the gearbox when the clutch is closed.
+    double spin_inertia_kgm2 = 1.8;
+    // Torques, as forces at the contact patch.
+    double drive_force_n = 0.0;       ///< drive torque / r, N (signed, + forward)
+    double brake_capacity_n = 0.0;    ///< brake + handbrake torque / r, N (≥ 0), for a sliding wheel
+    // Assists.
+    bool abs = false;                 ///< keep braking inside the budget
+    bool traction_control = false;    ///< keep driving inside the budget
+    // State.
+    double spin_rad_s = 0.0;          ///< wheel spin ω at the start of the tick, rad/s
+    bool sliding = false;             ///< the wheel was spinning or locked
+    double dt_s = 1.0 / 60.0;         ///< tick length, s
+};
+
+struct TyreOutput {
+    Vec2 force_n;             ///< force on the car in the tyre frame, N
+    double budget_n = 0.0;    ///< radius of the friction circle, N
+    double slip_angle_rad = 0.0;
+    /// (ω·r − v_long) / max(|v_long|, 1 m/s): > 0 spinning, < 0 locking.
+    double slip_ratio = 0.0;
+    bool saturated = false;   ///< past the traction budget this tick
+    bool sliding = false;     ///< spinning or locked: the next tick slides
+    double spin_rad_s = 0.0;  ///< wheel spin ω at the end of the tick, rad/s
+    /// Drive force the traction control let through, N (= drive_force_n without it).
+    double drive_used_n = 0.0;
+};
+
+/// Below this contact-patch speed a tyre holds like static friction rather
+/// than following the slip curve (decision 1), m/s.
+inline constexpr double kStaticGripSpeed = 1.0;
+/// A wheel whose patch slips less than this is rolling again, m/s.
+inline constexpr double kRegripSlip = 0.25;
+
+TyreOutput solveTyre(const TyreInput& in);
+
+/// Resistive capacity of one rolling tyre, N: brakes plus rolling resistance
+/// μ_rr·load plus soft-ground sinking drag.
+double resistiveCapacity(double brake_capacity_n, double rolling_resistance,
+                         double sink_drag_per_mps, double load_n, double v_long_mps);
+
+/// Shares the car's brakes and rolling resistance among its wheels (decision
+/// 1: no creep). hold_n[i] is the longitudinal force wheel i would need to
+/// stop its patch this tick against slope gravity and its own drive; each
+/// wheel first holds its own up to capacity_n[i], then wheels with capacity
+/// to spare take what the others could not (a handbrake holds a parked car
+/// on a slope with the rear wheels alone). out_n[i] gets each wheel's force.
+void shareResistance(const double* hold_n, const double* capacity_n, double* out_n, int count);
+
+}  // namespace traction::physics

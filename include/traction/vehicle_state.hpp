@@ -1,0 +1,46 @@
+#pragma once
+// What a game reads of a vehicle after a tick. Plain data, SI units.
+#include <array>
+#include <cstdint>
+
+#include "traction/vec2.hpp"
+
+namespace traction {
+
+struct SurfaceDef;
+
+enum TyreIndex : int { kFrontLeft = 0, kFrontRight = 1, kRearLeft = 2, kRearRight = 3 };
+
+struct TyreState {
+    const SurfaceDef* surface = nullptr;  ///< under the tyre this tick (owned by the ground)
+    int region = -1;                      ///< the ground's region index there
+    Vec2 position;                        ///< tyre centre, world, m
+    double angle_rad = 0.0;               ///< tyre heading, world, rad
+    double steer_rad = 0.0;               ///< relative to the chassis, rad (+ left)
+    double load_n = 0.0;                  ///< normal load, N
+    double slip_angle_rad = 0.0;          ///< rad (+ when the patch slides left)
+    double slip_ratio = 0.0;              ///< (ω·r − v)/max(|v|, 1): + spinning, − locking
+    double spin_rad_s = 0.0;              ///< wheel spin ω, rad/s
+    Vec2 force_n;                         ///< applied force, tyre frame (x along, y left), N
+    double budget_n = 0.0;                ///< friction-circle radius, N
+    bool saturated = false;               ///< past its traction budget this tick
+    bool sliding = false;                 ///< wheel spinning or locked
+};
+
+struct VehicleState {
+    Vec2 position;            ///< centre of mass, world, m
+    double heading_rad = 0.0; ///< 0 faces +x, counter-clockwise
+    Vec2 velocity;            ///< of the centre of mass, world, m/s
+    Vec2 local_velocity;      ///< vehicle frame (x forward, y left), m/s
+    double yaw_rate = 0.0;    ///< rad/s, + counter-clockwise
+    double speed_mps = 0.0;   ///< |velocity|
+    Vec2 local_accel;         ///< filtered acceleration, vehicle frame, m/s² (for loads)
+    double engine_rpm = 0.0;
+    int gear = 1;             ///< −1 reverse, 0 neutral, 1..n
+    int shifts = 0;           ///< gear changes so far
+    bool clutch_slipping = false;
+    double steer_rad = 0.0;   ///< front wheels' steering angle, rad (+ left)
+    std::array<TyreState, 4> tyres{};  ///< indexed by TyreIndex
+};
+
+}  // namespace traction

@@ -1,0 +1,83 @@
+#pragma once
+// The simulation a game embeds: a top-down world stepped at a fixed tick,
+// holding vehicles, walls and obstacles on a Ground. No Box2D type appears
+// here (pimpl): the game includes only traction's own types.
+//
+// One tick (World::step) runs named stages in order, like MuJoCo's mj_step:
+//   inputs → surfaces → loads → drivetrain → tyre forces → Box2D step → events
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "traction/driver_input.hpp"
+#include "traction/ground.hpp"
+#include "traction/vec2.hpp"
+#include "traction/vehicle_def.hpp"
+#include "traction/vehicle_state.hpp"
+
+namespace traction {
+
+struct WorldConfig {
+    double tick_hz = 60.0;          ///< fixed ticks per second
+    int velocity_iterations = 8;    ///< Box2D solver
+    int position_iterations = 3;    ///< Box2D solver
+};
+
+struct Pose {
+    Vec2 position;             ///< of the vehicle's centre of mass, m
+    double heading_rad = 0.0;  ///< 0 faces +x, counter-clockwise
+};
+
+/// Handle of a vehicle in a World; never reused within one World.
+using VehicleId = std::uint32_t;
+
+class World {
+public:
+    /// The ground is shared: several worlds (or replays) may use one level.
+    explicit World(std::shared_ptr<const Ground> ground, WorldConfig config = {});
+    ~World();
+    World(const World&) = delete;
+    World& operator=(const World&) = delete;
+
+    /// Adds a vehicle at rest. The definition is kept (shared, const).
+    VehicleId addVehicle(std::shared_ptr<const VehicleDef> def, Pose spawn);
+    /// Removes a vehicle; false when there is none with that id.
+    bool removeVehicle(VehicleId id);
+    /// Ids of the vehicles present, in the order they were added.
+    std::vector<VehicleId> vehicles() const;
+
+    /// A static wall: a chain of segments (closed when loop). Needs ≥ 2 points.
+    void addWall(const std::vector<Vec2>& points, bool loop);
+    /// A static box (centre, size, angle) as an obstacle.
+    void addStaticBox(Vec2 center, Vec2 size, double angle_rad);
+    /// A static circle obstacle.
+    void addStaticCircle(Vec2 center, double radius);
+
+    /// The input from the next tick on. Values are clamped to their ranges
+    /// (throttle, brake, handbrake 0..1, steer −1..1); NaN counts as 0.
+    void setInput(VehicleId id, const DriverInput& input);
+    const DriverInput& input(VehicleId id) const;
+
+    /// The state after the last tick. Throws std::out_of_range for a bad id.
+    const VehicleState& state(VehicleId id) const;
+    const VehicleDef& definition(VehicleId id) const;
+
+    /// Advances one fixed tick.
+    void step();
+    /// Ticks done so far.
+    std::uint64_t tick() const;
+    /// Length of one tick, s.
+    double dt() const;
+    const WorldConfig& config() const;
+    const Ground& ground() const;
+
+    /// Teleports a vehicle (e.g. a game's reset), at rest.
+    void resetVehicle(VehicleId id, Pose pose);
+
+    struct Impl;
+
+private:
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace traction

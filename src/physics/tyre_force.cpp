@@ -1,0 +1,132 @@
+#include "traction/physics/tyre_force.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "traction/physics/constants.hpp"
+#include "traction/physics/traction_budget.hpp"
+#include "traction/physics/turning.hpp"
+#include "traction/physics/tyre_curve.hpp"
+
+namespace traction::physics {
+
+namespace {
+
+double sign(double v) { return v > 0.0 ? 1.0 : (v < 0.0 ? -1.0 : 0.0); }
+
+// Scales f so that it is no larger than the force that would bring the patch
+// to rest (against slope gravity) within this tick: never overshoot.
+Vec2 capByStick(Vec2 f, Vec2 stick) {
+    const double mag = f.length(), cap = stick.length();
+    return mag > cap && mag > 0.0 ? f * (cap / mag) : f;
+}
+
+}  // namespace
+
+TyreOutput solveTyre(const TyreInput& in) {
+    TyreOutput out;
+    const double load = std::max(in.load_n, 0.0);
+    const double mass = in.mass_share_kg;
+    const double r = in.radius_m;
+    const double budget = maxTyreForce(adhesion(in.peak_mu, in.mu_road), load);  // decision 2
+    out.budget_n = budget;
+    out.slip_angle_rad = tyreSlipAngle(in.v_long_mps, in.v_lat_mps);
+    // The force that would stop the patch this tick: never apply more.
+    const Vec2 stick{-mass * in.v_long_mps / in.dt_s, in.lateral_stick_n};
+    const double speed = std::hypot(in.v_long_mps, in.v_lat_mps);
+    double drive = in.drive_force_n;
+
+    bool sliding = in.sliding;
+    double slip = in.spin_rad_s * r - in.v_long_mps;  // + spinning, − locking
+    if (sliding && std::fabs(slip) < kRegripSlip) sliding = false;
+
+    if (!sliding) {
+        // Rolling: the wheel turns with the road; the thesis's demands.
+        // Lateral: the slip curve, times μ_road and load (decision 6); near
+        // rest it fades into static grip, and never past the stick force.
+        const double curve = std::fabs(corneringForce(out.slip_angle_rad, in.peak_mu,
+                                                      in.peak_slip_rad, in.mu_road, load));
+        const double limit = std::max(curve, budget * std::max(0.0, 1.0 - speed / kStaticGripSpeed));
+        const double fy = sign(stick.y) * std::min(std::fabs(stick.y), limit);
+        const double room = std::sqrt(std::max(0.0, budget * budget - fy * fy));
+        if (in.traction_control && std::fabs(drive) > room) drive = sign(drive) * room * 0.95;
+        // Brakes and rolling resistance only resist: up to their capacity, as
+        // much as keeps the patch from moving, never pushing it backwards.
+        double resistive = in.resistive_n;
+        if (in.abs && in.brake_capacity_n > 0.0) {
+            // ABS: release the brakes just enough to stay inside the circle,
+            // so the wheel keeps rolling and the tyre keeps its lateral grip.
+            const double lim = room * 0.95;
+            const double wanted = std::clamp(drive + resistive, -lim, lim) - drive;
+            resistive = sign(wanted) == sign(resistive) && std::fabs(wanted) < std::fabs(resistive)
+                            ? wanted
+                            : (sign(wanted) == sign(resistive) ? resistive : 0.0);
+        }
+        const double fx = drive + resistive;
+        const BudgetResult b = applyFrictionCircle({fx, fy}, budget);
+        out.force_n = b.force;
+        out.saturated = b.saturated;
+        double spin = in.v_long_mps / r;
+        if (b.saturated) {
+            // What the road could not take goes into the wheel's spin: it
+            // speeds up (drive) or slows down (brakes) relative to the road.
+            const double excess = fx - b.force.x;
+            spin += excess * r * in.dt_s / in.spin_inertia_kgm2;
+            slip = spin * r - in.v_long_mps;
+            out.sliding = std::fabs(slip) >= kRegripSlip;
+        }
+        out.spin_rad_s = spin;
+    } else {
+        // Sliding: the patch slips over the ground at (v_long − ω·r, v_lat);
+        // the whole budget acts against that slip. A locked wheel therefore
+        // has no steering, a spinning one little lateral grip.
+        const Vec2 s{in.v_long_mps - in.spin_rad_s * r, in.v_lat_mps};
+        const double s_len = s.length();
+        out.force_n = capByStick(s_len > 0.0 ? s * (-budget / s_len) : Vec2{}, stick);
+        out.saturated = true;
+        if (in.traction_control) drive = 0.0;  // cut the engine until the wheel grips
+        // Wheel spin: drive torque against the road's reaction, then brakes,
+        // which stop the wheel but never turn it backwards. ABS lets go.
+        const double brake = in.abs ? 0.0 : in.brake_capacity_n;
+        const double free_spin =
+            in.spin_rad_s + (drive - out.force_n.x) * r * in.dt_s / in.spin_inertia_kgm2;
+        const double brake_step = brake * r * in.dt_s / in.spin_inertia_kgm2;
+        double spin = std::fabs(free_spin) <= brake_step
+                          ? 0.0
+                          : free_spin - sign(free_spin) * brake_step;
+        const double slip_after = spin * r - in.v_long_mps;
+        const bool regrip = sign(slip_after) != sign(slip) || std::fabs(slip_after) < kRegripSlip;
+        if (regrip) spin = in.v_long_mps / r;
+        out.sliding = !regrip;
+        out.spin_rad_s = spin;
+    }
+    out.drive_used_n = drive;
+    out.slip_ratio = (out.spin_rad_s * r - in.v_long_mps) / std::max(std::fabs(in.v_long_mps), 1.0);
+    return out;
+}
+
+double resistiveCapacity(double brake_capacity_n, double rolling_resistance,
+                         double sink_drag_per_mps, double load_n, double v_long_mps) {
+    const double load = std::max(load_n, 0.0);
+    return brake_capacity_n + rolling_resistance * load +
+           sink_drag_per_mps * load * std::fabs(v_long_mps);
+}
+
+void shareResistance(const double* hold_n, const double* capacity_n, double* out_n, int count) {
+    double leftover = 0.0;
+    for (int i = 0; i < count; ++i) {
+        out_n[i] = std::clamp(hold_n[i], -capacity_n[i], capacity_n[i]);
+        leftover += hold_n[i] - out_n[i];
+    }
+    if (leftover == 0.0) return;
+    // Spare capacity in the leftover's direction.
+    double spare_total = 0.0;
+    for (int i = 0; i < count; ++i)
+        spare_total += std::max(0.0, capacity_n[i] - sign(leftover) * out_n[i]);
+    if (spare_total <= 0.0) return;
+    const double take = std::min(std::fabs(leftover), spare_total) / spare_total;
+    for (int i = 0; i < count; ++i)
+        out_n[i] += sign(leftover) * take * std::max(0.0, capacity_n[i] - sign(leftover) * out_n[i]);
+}
+
+}  // namespace traction::physics

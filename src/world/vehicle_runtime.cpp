@@ -1,0 +1,338 @@
+#include "vehicle_runtime.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "traction/physics/constants.hpp"
+#include "traction/physics/resistance.hpp"
+#include "traction/physics/tyre_force.hpp"
+#include "traction/physics/weight_transfer.hpp"
+#include "traction/surface.hpp"
+
+namespace traction::detail {
+
+using namespace physics;
+
+namespace {
+
+b2Vec2 toB2(Vec2 v) { return {static_cast<float>(v.x), static_cast<float>(v.y)}; }
+Vec2 fromB2(b2Vec2 v) { return {v.x, v.y}; }
+Vec2 rotate(Vec2 v, double angle) {
+    const double c = std::cos(angle), s = std::sin(angle);
+    return {c * v.x - s * v.y, s * v.x + c * v.y};
+}
+
+// Time constant of the acceleration filter behind the weight transfer
+// (decision 7), s: long enough to ignore a tick's noise, short next to a
+// braking or cornering manoeuvre.
+constexpr double kAccelFilterTau = 0.05;
+
+}  // namespace
+
+VehicleModel::VehicleModel(const VehicleDef& d) {
+    const auto& b = d.body;
+    drivetrain.torque_curve = &d.engine.torque_curve;
+    drivetrain.idle_rpm = d.engine.idle_rpm;
+    drivetrain.redline_rpm = d.engine.redline_rpm;
+    drivetrain.launch_rpm = d.transmission.launch_rpm;
+    drivetrain.engine_inertia_kgm2 = d.engine.inertia_kgm2;
+    drivetrain.engine_brake_nm = d.engine.engine_brake_nm;
+    drivetrain.gears = &d.transmission.gears;
+    drivetrain.reverse_ratio = d.transmission.reverse_ratio;
+    drivetrain.final_drive = d.transmission.final_drive;
+    drivetrain.shift_up_rpm = d.transmission.shift_up_rpm;
+    drivetrain.shift_down_rpm = d.transmission.shift_down_rpm;
+    drivetrain.automatic = d.transmission.automatic;
+    drivetrain.wheel_radius_m = d.tyres.radius_m;
+
+    drag_constant = {dragConstant(b.frontal_area_m2, b.drag_coefficient_front, b.air_density_kg_m3),
+                     dragConstant(b.side_area_m2, b.drag_coefficient_side, b.air_density_kg_m3)};
+    mass_kg = b.mass_kg;
+    brake_decel = d.brakes.deceleration();
+    handbrake_decel = brake_decel * d.brakes.handbrake_scale;
+    max_steer_rad = degToRad(d.steering.max_angle_deg);
+    steer_rate_rad_s = degToRad(d.steering.rate_deg_per_s);
+    peak_slip_rad = degToRad(d.tyres.peak_slip_deg);
+
+    const double half_track = 0.5 * b.track_width_m;
+    tyre_offset = {Vec2{b.cg_to_front_axle_m, half_track}, Vec2{b.cg_to_front_axle_m, -half_track},
+                   Vec2{-b.cg_to_rear_axle_m, half_track}, Vec2{-b.cg_to_rear_axle_m, -half_track}};
+    for (int i = 0; i < 4; ++i) {
+        const bool front = i < 2;
+        driven[static_cast<std::size_t>(i)] = d.drive == DriveLayout::All ||
+                                              (front ? d.drive == DriveLayout::Front
+                                                     : d.drive == DriveLayout::Rear);
+        driven_count += driven[static_cast<std::size_t>(i)] ? 1 : 0;
+    }
+
+    // Mass: the tyres are bodies of their own; the chassis carries the rest,
+    // its centre placed so the whole car's centre of mass is the body origin.
+    const double m_t = d.tyres.mass_kg;
+    chassis_mass_kg = b.mass_kg - 4.0 * m_t;
+    Vec2 tyre_moment;
+    double tyre_inertia_sum = 0.0;
+    tyre_yaw_inertia = m_t * (4.0 * d.tyres.radius_m * d.tyres.radius_m +
+                              d.tyres.width_m * d.tyres.width_m) / 12.0;
+    for (const Vec2& o : tyre_offset) {
+        tyre_moment = tyre_moment + o * m_t;
+        tyre_inertia_sum += m_t * dot(o, o) + tyre_yaw_inertia;
+    }
+    chassis_center = tyre_moment * (-1.0 / chassis_mass_kg);
+    const double total_inertia = b.yaw_inertia_kgm2 > 0.0
+                                     ? b.yaw_inertia_kgm2
+                                     : b.mass_kg * (b.length_m * b.length_m + b.width_m * b.width_m) / 12.0;
+    const double about_own_center = std::max(
+        total_inertia - tyre_inertia_sum - chassis_mass_kg * dot(chassis_center, chassis_center),
+        0.05 * total_inertia);
+    chassis_inertia = about_own_center + chassis_mass_kg * dot(chassis_center, chassis_center);
+    // Equal overhangs front and rear.
+    box_center = {0.5 * (b.cg_to_front_axle_m - b.cg_to_rear_axle_m), 0.0};
+}
+
+VehicleRuntime::VehicleRuntime(VehicleId id_, b2World& world, std::shared_ptr<const VehicleDef> d,
+                               Pose pose)
+    : id(id_), def(std::move(d)), model(*def), world_(world) {
+    const auto& b = def->body;
+    b2BodyDef bd;
+    bd.type = b2_dynamicBody;
+    bd.position = toB2(pose.position);
+    bd.angle = static_cast<float>(pose.heading_rad);
+    chassis = world_.CreateBody(&bd);
+    b2PolygonShape box;
+    box.SetAsBox(static_cast<float>(0.5 * b.length_m), static_cast<float>(0.5 * b.width_m),
+                 toB2(model.box_center), 0.0f);
+    b2FixtureDef fd;
+    fd.shape = &box;
+    fd.density = 1.0f;  // replaced by SetMassData below
+    fd.friction = 0.4f;
+    fd.restitution = 0.1f;
+    chassis->CreateFixture(&fd);
+    b2MassData md;
+    md.mass = static_cast<float>(model.chassis_mass_kg);
+    md.center = toB2(model.chassis_center);
+    md.I = static_cast<float>(model.chassis_inertia);
+    chassis->SetMassData(&md);
+
+    // Tyres: bodies without fixtures, so they never collide (and cost the
+    // broad-phase nothing); joined to the chassis by revolute joints whose
+    // limits hold the steering angle (front) or 0 (rear).
+    for (std::size_t i = 0; i < 4; ++i) {
+        b2BodyDef td;
+        td.type = b2_dynamicBody;
+        td.position = toB2(pose.position + rotate(model.tyre_offset[i], pose.heading_rad));
+        td.angle = bd.angle;
+        tyres[i] = world_.CreateBody(&td);
+        b2MassData tm;
+        tm.mass = static_cast<float>(def->tyres.mass_kg);
+        tm.center = {0.0f, 0.0f};
+        tm.I = static_cast<float>(model.tyre_yaw_inertia);
+        tyres[i]->SetMassData(&tm);
+        b2RevoluteJointDef jd;
+        jd.Initialize(chassis, tyres[i], tyres[i]->GetPosition());
+        jd.enableLimit = true;
+        jd.lowerAngle = 0.0f;
+        jd.upperAngle = 0.0f;
+        joints[i] = static_cast<b2RevoluteJoint*>(world_.CreateJoint(&jd));
+    }
+    drivetrain.rpm = def->engine.idle_rpm;
+    readState();
+    last_velocity_ = state.velocity;
+}
+
+VehicleRuntime::~VehicleRuntime() {
+    for (b2RevoluteJoint* j : joints) world_.DestroyJoint(j);
+    for (b2Body* t : tyres) world_.DestroyBody(t);
+    world_.DestroyBody(chassis);
+}
+
+void VehicleRuntime::reset(Pose pose) {
+    chassis->SetTransform(toB2(pose.position), static_cast<float>(pose.heading_rad));
+    chassis->SetLinearVelocity({0, 0});
+    chassis->SetAngularVelocity(0);
+    for (std::size_t i = 0; i < 4; ++i) {
+        tyres[i]->SetTransform(toB2(pose.position + rotate(model.tyre_offset[i], pose.heading_rad)),
+                               static_cast<float>(pose.heading_rad));
+        tyres[i]->SetLinearVelocity({0, 0});
+        tyres[i]->SetAngularVelocity(0);
+        joints[i]->SetLimits(0.0f, 0.0f);
+    }
+    drivetrain = {};
+    drivetrain.rpm = def->engine.idle_rpm;
+    sliding_ = {};
+    state = {};
+    readState();
+    last_velocity_ = state.velocity;
+}
+
+// ---- stage: inputs ---------------------------------------------------------
+void VehicleRuntime::stageInputs(double dt) {
+    // Steering ramps toward the input at the definition's rate (thesis §4.8);
+    // steer +1 is full right, i.e. a negative (clockwise) angle.
+    const double target = -input.steer * model.max_steer_rad;
+    const double step = model.steer_rate_rad_s * dt;
+    state.steer_rad += std::clamp(target - state.steer_rad, -step, step);
+    const float a = static_cast<float>(state.steer_rad);
+    joints[kFrontLeft]->SetLimits(a, a);
+    joints[kFrontRight]->SetLimits(a, a);
+}
+
+// ---- stage: surfaces -------------------------------------------------------
+void VehicleRuntime::stageSurfaces(const Ground& ground) {
+    for (std::size_t i = 0; i < 4; ++i) {
+        ground_[i] = ground.sample(fromB2(tyres[i]->GetPosition()));
+        state.tyres[i].surface = ground_[i].surface;
+        state.tyres[i].region = ground_[i].region;
+    }
+    ground_com_ = ground.sample(state.position);
+}
+
+// ---- stage: loads ----------------------------------------------------------
+void VehicleRuntime::stageLoads() {
+    const auto& b = def->body;
+    const WheelLoads w = wheelLoads(b.mass_kg, b.cg_to_front_axle_m, b.cg_to_rear_axle_m,
+                                    b.cg_height_m, b.track_width_m, state.local_accel.x,
+                                    state.local_accel.y, ground_com_.grade_rad);
+    state.tyres[kFrontLeft].load_n = w.front_left_n;
+    state.tyres[kFrontRight].load_n = w.front_right_n;
+    state.tyres[kRearLeft].load_n = w.rear_left_n;
+    state.tyres[kRearRight].load_n = w.rear_right_n;
+}
+
+// ---- stage: drivetrain -----------------------------------------------------
+void VehicleRuntime::stageDrivetrain(double dt) {
+    double spin = 0.0;
+    for (std::size_t i = 0; i < 4; ++i)
+        if (model.driven[i]) spin += state.tyres[i].spin_rad_s;
+    DrivetrainInput in;
+    in.throttle = input.throttle;
+    in.reverse = input.reverse;
+    in.shift_request = input.shift;
+    in.driven_spin_rad_s = spin / model.driven_count;
+    in.forward_speed_mps = state.local_velocity.x;
+    in.dt_s = dt;
+    const DrivetrainOutput out = stepDrivetrain(model.drivetrain, drivetrain, in);
+    input.shift = 0;  // a request is acted on once
+    wheel_torque_nm_ = out.wheel_torque_nm;
+    reflected_inertia_ = out.reflected_inertia_kgm2;
+}
+
+// ---- stage: tyre forces ----------------------------------------------------
+void VehicleRuntime::stageTyreForces(double dt) {
+    const auto& d = *def;
+    const double r = d.tyres.radius_m;
+    double load_sum = 0.0;
+    for (const auto& t : state.tyres) load_sum += t.load_n;
+    const double inv_load = load_sum > 0.0 ? 1.0 / load_sum : 0.0;
+
+    std::array<TyreInput, 4> in{};
+    std::array<double, 4> hold{}, capacity{}, resistive{};
+    for (std::size_t i = 0; i < 4; ++i) {
+        const b2Body* body = tyres[i];
+        const double angle = body->GetAngle();
+        const Vec2 fwd{std::cos(angle), std::sin(angle)}, left{-fwd.y, fwd.x};
+        const Vec2 v = fromB2(body->GetLinearVelocity());
+        const GroundSample& g = ground_[i];
+        const SurfaceDef& s = *g.surface;
+        const Vec2 slope = g.downhill * (kGravity * std::sin(g.grade_rad));  // m/s², world
+        TyreInput& t = in[i];
+        t.v_long_mps = dot(v, fwd);
+        t.v_lat_mps = dot(v, left);
+        t.load_n = state.tyres[i].load_n;
+        t.mass_share_kg = d.body.mass_kg * t.load_n * inv_load;
+        t.lateral_stick_n = -t.mass_share_kg * (t.v_lat_mps / dt + dot(slope, left));
+        t.mu_road = s.adhesion;
+        t.rolling_resistance = s.rolling_resistance;
+        t.sink_drag_per_mps = s.sink_drag_per_mps;
+        t.peak_mu = d.tyres.peak_mu;
+        t.peak_slip_rad = model.peak_slip_rad;
+        t.radius_m = r;
+        t.spin_inertia_kgm2 = d.tyres.inertia_kgm2;
+        if (model.driven[i]) {
+            t.drive_force_n = wheel_torque_nm_ / model.driven_count / r;
+            t.spin_inertia_kgm2 += reflected_inertia_ / model.driven_count;
+        }
+        // The thesis's braking force a·m_wheel (§2.1.5); the handbrake on the rear only.
+        const double m_wheel = t.load_n / kGravity;
+        double brake = input.brake * model.brake_decel * m_wheel;
+        if (i >= 2) brake = std::max(brake, input.handbrake * model.handbrake_decel * m_wheel);
+        t.brake_capacity_n = brake;
+        t.abs = d.assists.abs;
+        t.traction_control = d.assists.traction_control;
+        t.spin_rad_s = state.tyres[i].spin_rad_s;
+        t.sliding = sliding_[i];
+        t.dt_s = dt;
+        hold[i] = -t.mass_share_kg * (t.v_long_mps / dt + dot(slope, fwd)) - t.drive_force_n;
+        capacity[i] = sliding_[i] ? 0.0
+                                  : resistiveCapacity(brake, s.rolling_resistance,
+                                                      s.sink_drag_per_mps, t.load_n, t.v_long_mps);
+    }
+    shareResistance(hold.data(), capacity.data(), resistive.data(), 4);
+
+    for (std::size_t i = 0; i < 4; ++i) {
+        in[i].resistive_n = resistive[i];
+        const TyreOutput o = solveTyre(in[i]);
+        TyreState& ts = state.tyres[i];
+        ts.force_n = o.force_n;
+        ts.budget_n = o.budget_n;
+        ts.slip_angle_rad = o.slip_angle_rad;
+        ts.slip_ratio = o.slip_ratio;
+        ts.spin_rad_s = o.spin_rad_s;
+        ts.saturated = o.saturated;
+        ts.sliding = o.sliding;
+        sliding_[i] = o.sliding;
+        const double angle = tyres[i]->GetAngle();
+        const Vec2 world_force = rotate(o.force_n, angle);
+        tyres[i]->ApplyForceToCenter(toB2(world_force), true);
+    }
+
+    // Drag on the chassis per axis of the vehicle frame (thesis §4.2), and
+    // gravity along the slope under the centre of mass (decision 8).
+    const Vec2 drag = dragForce(state.local_velocity, model.drag_constant);
+    Vec2 total = rotate(drag, state.heading_rad);
+    if (ground_com_.grade_rad != 0.0)
+        total = total + ground_com_.downhill * slopeGravityForce(d.body.mass_kg, ground_com_.grade_rad);
+    chassis->ApplyForceToCenter(toB2(total), true);
+}
+
+// ---- stage: after the Box2D step ------------------------------------------
+void VehicleRuntime::stageAfterStep(double dt) {
+    readState();
+    // Measured acceleration of the centre of mass, into the vehicle frame,
+    // low-pass filtered (decision 7).
+    const Vec2 a_world = (state.velocity - last_velocity_) * (1.0 / dt);
+    last_velocity_ = state.velocity;
+    const Vec2 a_local = rotate(a_world, -state.heading_rad);
+    const double k = dt / (kAccelFilterTau + dt);
+    state.local_accel = state.local_accel + (a_local - state.local_accel) * k;
+    state.engine_rpm = drivetrain.rpm;
+    state.gear = drivetrain.gear;
+    state.shifts = drivetrain.shifts;
+    state.clutch_slipping = drivetrain.clutch_slipping;
+}
+
+void VehicleRuntime::readState() {
+    // The car's centre of mass is the chassis body's origin by construction,
+    // but the tyres move it a little with the steering: use Box2D's own.
+    Vec2 weighted;
+    double mass = chassis->GetMass();
+    weighted = fromB2(chassis->GetWorldCenter()) * mass;
+    Vec2 momentum = fromB2(chassis->GetLinearVelocity()) * mass;
+    for (const b2Body* t : tyres) {
+        weighted = weighted + fromB2(t->GetWorldCenter()) * t->GetMass();
+        momentum = momentum + fromB2(t->GetLinearVelocity()) * t->GetMass();
+        mass += t->GetMass();
+    }
+    state.position = weighted * (1.0 / mass);
+    state.velocity = momentum * (1.0 / mass);
+    state.heading_rad = chassis->GetAngle();
+    state.yaw_rate = chassis->GetAngularVelocity();
+    state.local_velocity = rotate(state.velocity, -state.heading_rad);
+    state.speed_mps = state.velocity.length();
+    for (std::size_t i = 0; i < 4; ++i) {
+        state.tyres[i].position = fromB2(tyres[i]->GetPosition());
+        state.tyres[i].angle_rad = tyres[i]->GetAngle();
+        state.tyres[i].steer_rad = i < 2 ? state.steer_rad : 0.0;
+    }
+}
+
+}  // namespace traction::detail

@@ -1,0 +1,80 @@
+#pragma once
+// The runtime side of one vehicle: its Box2D bodies and joints, and the
+// mutable state the stages of World::step update. Internal (Box2D types).
+#include <box2d/box2d.h>
+
+#include <array>
+#include <memory>
+
+#include "traction/driver_input.hpp"
+#include "traction/ground.hpp"
+#include "traction/physics/drivetrain.hpp"
+#include "traction/vehicle_def.hpp"
+#include "traction/vehicle_state.hpp"
+#include "traction/world.hpp"
+
+namespace traction::detail {
+
+/// Constants derived once from a VehicleDef (SI units, radians).
+struct VehicleModel {
+    explicit VehicleModel(const VehicleDef& def);
+
+    physics::DrivetrainParams drivetrain;
+    Vec2 drag_constant;           ///< N·s²/m², vehicle frame
+    double mass_kg = 0.0;
+    double brake_decel = 0.0;     ///< m/s² (positive)
+    double handbrake_decel = 0.0; ///< m/s² (positive), rear wheels
+    double max_steer_rad = 0.0;
+    double steer_rate_rad_s = 0.0;
+    double peak_slip_rad = 0.0;
+    std::array<Vec2, 4> tyre_offset;  ///< from the centre of mass, vehicle frame, m
+    std::array<bool, 4> driven{};
+    int driven_count = 0;
+    double chassis_mass_kg = 0.0;
+    Vec2 chassis_center;          ///< chassis's own centre of mass, vehicle frame, m
+    double chassis_inertia = 0.0; ///< about the body origin (the car's centre of mass), kg·m²
+    double tyre_yaw_inertia = 0.0;
+    Vec2 box_center;              ///< chassis collision box centre, vehicle frame, m
+};
+
+class VehicleRuntime {
+public:
+    VehicleRuntime(VehicleId id, b2World& world, std::shared_ptr<const VehicleDef> def, Pose pose);
+    ~VehicleRuntime();
+    VehicleRuntime(const VehicleRuntime&) = delete;
+    VehicleRuntime& operator=(const VehicleRuntime&) = delete;
+
+    // The stages of one tick, in World::step's order.
+    void stageInputs(double dt);
+    void stageSurfaces(const Ground& ground);
+    void stageLoads();
+    void stageDrivetrain(double dt);
+    void stageTyreForces(double dt);
+    void stageAfterStep(double dt);
+
+    void reset(Pose pose);
+
+    VehicleId id;
+    std::shared_ptr<const VehicleDef> def;
+    VehicleModel model;
+    DriverInput input;
+    VehicleState state;
+    physics::DrivetrainState drivetrain;
+
+    b2Body* chassis = nullptr;
+    std::array<b2Body*, 4> tyres{};
+    std::array<b2RevoluteJoint*, 4> joints{};
+
+private:
+    b2World& world_;
+    // Per-tick scratch between stages (no allocation in the tick).
+    std::array<GroundSample, 4> ground_{};
+    GroundSample ground_com_{};
+    double wheel_torque_nm_ = 0.0;        ///< drivetrain → driven wheels, together
+    double reflected_inertia_ = 0.0;      ///< engine inertia at the driven wheels, together
+    Vec2 last_velocity_;                  ///< for the measured acceleration
+    std::array<bool, 4> sliding_{};
+    void readState();
+};
+
+}  // namespace traction::detail

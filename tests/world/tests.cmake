@@ -1,0 +1,10 @@
+# Box2D world tests: scripted drives that check outcomes.
+add_executable(world_tests
+  world/assists_test.cpp
+  world/low_speed_test.cpp
+  world/robustness_test.cpp
+  world/straight_line_test.cpp
+  world/turning_test.cpp)
+target_link_libraries(world_tests PRIVATE traction::traction GTest::gtest_main
+  $<BUILD_INTERFACE:traction_build_flags>)
+gtest_discover_tests(world_tests DISCOVERY_TIMEOUT 60)
