@@ -3,8 +3,12 @@
 find_package(benchmark REQUIRED)
 
 add_executable(traction_bench
-  physics_bench.cpp)
-target_link_libraries(traction_bench PRIVATE traction::traction benchmark::benchmark
+  physics_bench.cpp
+  world_bench.cpp)
+# world_bench builds the bare-Box2D baseline from the library's own internal
+# VehicleRuntime, so both sides have exactly the same bodies and joints.
+target_include_directories(traction_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(traction_bench PRIVATE traction::traction box2d::box2d benchmark::benchmark
   $<BUILD_INTERFACE:traction_build_flags>)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/level_bench.cmake)

@@ -35,4 +35,4 @@ static void BM_TorqueLookup(benchmark::State& state) {
 }
 BENCHMARK(BM_TorqueLookup);
 
-BENCHMARK_MAIN();
+

@@ -5,6 +5,7 @@ include(GoogleTest)
 add_executable(physics_tests
   physics/braking_test.cpp
   physics/drag_and_resistance_test.cpp
+  physics/drivetrain_test.cpp
   physics/gearbox_test.cpp
   physics/rpm_model_test.cpp
   physics/straight_line_test.cpp
@@ -12,6 +13,7 @@ add_executable(physics_tests
   physics/traction_budget_test.cpp
   physics/turning_test.cpp
   physics/tyre_curve_test.cpp
+  physics/tyre_force_test.cpp
   physics/weight_transfer_test.cpp)
 target_link_libraries(physics_tests PRIVATE traction::physics GTest::gtest_main
   $<BUILD_INTERFACE:traction_build_flags>)

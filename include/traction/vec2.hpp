@@ -15,7 +15,9 @@ struct Vec2 {
     constexpr Vec2 operator-() const { return {-x, -y}; }
     constexpr bool operator==(Vec2 o) const { return x == o.x && y == o.y; }
     constexpr bool operator!=(Vec2 o) const { return !(*this == o); }
-    double length() const { return std::hypot(x, y); }
+    /// sqrt rather than std::hypot: correctly rounded and several times
+    /// faster (hypot's overflow care is not needed at these magnitudes).
+    double length() const { return std::sqrt(x * x + y * y); }
 };
 
 constexpr double dot(Vec2 a, Vec2 b) { return a.x * b.x + a.y * b.y; }

@@ -33,9 +33,31 @@ double thesisSlipAngleRear(double vx_mps, double vy_mps, double yaw_rate, double
     return (vy_mps - yaw_rate * b_rear_m) / std::fabs(vx_mps);
 }
 
+namespace {
+
+// atan(w) for |w| <= tan(π/8) by its Taylor series to w^15: error < 3e-8 rad.
+double atanSmall(double w) {
+    const double w2 = w * w;
+    return w * (1.0 - w2 * (1.0 / 3 - w2 * (1.0 / 5 - w2 * (1.0 / 7 - w2 * (1.0 / 9 -
+               w2 * (1.0 / 11 - w2 * (1.0 / 13 - w2 * (1.0 / 15))))))));
+}
+
+// atan(z) for z in [0, 1].
+double atanUnit(double z) {
+    constexpr double kTanPi8 = 0.41421356237309503;
+    return z <= kTanPi8 ? atanSmall(z) : kPi / 4.0 + atanSmall((z - 1.0) / (z + 1.0));
+}
+
+}  // namespace
+
 double tyreSlipAngle(double v_long_mps, double v_lat_mps) {
-    if (v_long_mps == 0.0 && v_lat_mps == 0.0) return 0.0;
-    return std::atan2(v_lat_mps, std::fabs(v_long_mps));
+    // atan2(v_lat, |v_long|), computed with plain arithmetic: the tyre loop
+    // calls it four times per car per tick, and libm's atan2 costs about as
+    // much as the rest of the tyre model (docs/performance.md).
+    const double a = std::fabs(v_lat_mps), b = std::fabs(v_long_mps);
+    if (a == 0.0) return 0.0;
+    const double angle = a <= b ? atanUnit(a / b) : kPi / 2.0 - atanUnit(b / a);
+    return std::copysign(angle, v_lat_mps);
 }
 
 }  // namespace traction::physics

@@ -33,7 +33,7 @@ TyreOutput solveTyre(const TyreInput& in) {
     out.slip_angle_rad = tyreSlipAngle(in.v_long_mps, in.v_lat_mps);
     // The force that would stop the patch this tick: never apply more.
     const Vec2 stick{-mass * in.v_long_mps / in.dt_s, in.lateral_stick_n};
-    const double speed = std::hypot(in.v_long_mps, in.v_lat_mps);
+    const double speed = std::sqrt(in.v_long_mps * in.v_long_mps + in.v_lat_mps * in.v_lat_mps);
     double drive = in.drive_force_n;
 
     bool sliding = in.sliding;

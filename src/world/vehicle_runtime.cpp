@@ -21,6 +21,9 @@ Vec2 rotate(Vec2 v, double angle) {
     const double c = std::cos(angle), s = std::sin(angle);
     return {c * v.x - s * v.y, s * v.x + c * v.y};
 }
+// Body frame ↔ world with the cosine and sine Box2D already keeps.
+Vec2 toWorld(const b2Rot& q, Vec2 v) { return {q.c * v.x - q.s * v.y, q.s * v.x + q.c * v.y}; }
+Vec2 toLocal(const b2Rot& q, Vec2 v) { return {q.c * v.x + q.s * v.y, -q.s * v.x + q.c * v.y}; }
 
 // Time constant of the acceleration filter behind the weight transfer
 // (decision 7), s: long enough to ignore a tick's noise, short next to a
@@ -183,7 +186,9 @@ void VehicleRuntime::stageSurfaces(const Ground& ground) {
         state.tyres[i].surface = ground_[i].surface;
         state.tyres[i].region = ground_[i].region;
     }
-    ground_com_ = ground.sample(state.position);
+    // The slope the body sits on: the mean of the four tyres' grades.
+    grade_rad_ = 0.25 * (ground_[0].grade_rad + ground_[1].grade_rad + ground_[2].grade_rad +
+                         ground_[3].grade_rad);
 }
 
 // ---- stage: loads ----------------------------------------------------------
@@ -191,7 +196,7 @@ void VehicleRuntime::stageLoads() {
     const auto& b = def->body;
     const WheelLoads w = wheelLoads(b.mass_kg, b.cg_to_front_axle_m, b.cg_to_rear_axle_m,
                                     b.cg_height_m, b.track_width_m, state.local_accel.x,
-                                    state.local_accel.y, ground_com_.grade_rad);
+                                    state.local_accel.y, grade_rad_);
     state.tyres[kFrontLeft].load_n = w.front_left_n;
     state.tyres[kFrontRight].load_n = w.front_right_n;
     state.tyres[kRearLeft].load_n = w.rear_left_n;
@@ -226,20 +231,24 @@ void VehicleRuntime::stageTyreForces(double dt) {
 
     std::array<TyreInput, 4> in{};
     std::array<double, 4> hold{}, capacity{}, resistive{};
+    std::array<Vec2, 4> slope_accel{};
+    const double inv_dt = 1.0 / dt;
     for (std::size_t i = 0; i < 4; ++i) {
         const b2Body* body = tyres[i];
-        const double angle = body->GetAngle();
-        const Vec2 fwd{std::cos(angle), std::sin(angle)}, left{-fwd.y, fwd.x};
+        const b2Rot& q = body->GetTransform().q;  // cos and sin of the tyre's angle
+        const Vec2 fwd{q.c, q.s}, left{-fwd.y, fwd.x};
         const Vec2 v = fromB2(body->GetLinearVelocity());
         const GroundSample& g = ground_[i];
         const SurfaceDef& s = *g.surface;
-        const Vec2 slope = g.downhill * (kGravity * std::sin(g.grade_rad));  // m/s², world
+        const Vec2 slope = g.grade_rad == 0.0 ? Vec2{}
+                                              : g.downhill * (kGravity * std::sin(g.grade_rad));  // m/s², world
+        slope_accel[i] = slope;
         TyreInput& t = in[i];
         t.v_long_mps = dot(v, fwd);
         t.v_lat_mps = dot(v, left);
         t.load_n = state.tyres[i].load_n;
         t.mass_share_kg = d.body.mass_kg * t.load_n * inv_load;
-        t.lateral_stick_n = -t.mass_share_kg * (t.v_lat_mps / dt + dot(slope, left));
+        t.lateral_stick_n = -t.mass_share_kg * (t.v_lat_mps * inv_dt + dot(slope, left));
         t.mu_road = s.adhesion;
         t.rolling_resistance = s.rolling_resistance;
         t.sink_drag_per_mps = s.sink_drag_per_mps;
@@ -261,7 +270,7 @@ void VehicleRuntime::stageTyreForces(double dt) {
         t.spin_rad_s = state.tyres[i].spin_rad_s;
         t.sliding = sliding_[i];
         t.dt_s = dt;
-        hold[i] = -t.mass_share_kg * (t.v_long_mps / dt + dot(slope, fwd)) - t.drive_force_n;
+        hold[i] = -t.mass_share_kg * (t.v_long_mps * inv_dt + dot(slope, fwd)) - t.drive_force_n;
         capacity[i] = sliding_[i] ? 0.0
                                   : resistiveCapacity(brake, s.rolling_resistance,
                                                       s.sink_drag_per_mps, t.load_n, t.v_long_mps);
@@ -280,18 +289,18 @@ void VehicleRuntime::stageTyreForces(double dt) {
         ts.saturated = o.saturated;
         ts.sliding = o.sliding;
         sliding_[i] = o.sliding;
-        const double angle = tyres[i]->GetAngle();
-        const Vec2 world_force = rotate(o.force_n, angle);
-        tyres[i]->ApplyForceToCenter(toB2(world_force), true);
+        // Gravity along the slope under this tyre, on the mass it carries
+        // (decision 8): a car straddling a slope's edge feels only part of it.
+        const Vec2 world_force = toWorld(tyres[i]->GetTransform().q, o.force_n) +
+                                 slope_accel[i] * in[i].mass_share_kg;
+        // A zero force must not wake a sleeping (parked) car.
+        const bool wake = world_force.x != 0.0 || world_force.y != 0.0;
+        tyres[i]->ApplyForceToCenter(toB2(world_force), wake);
     }
 
-    // Drag on the chassis per axis of the vehicle frame (thesis §4.2), and
-    // gravity along the slope under the centre of mass (decision 8).
-    const Vec2 drag = dragForce(state.local_velocity, model.drag_constant);
-    Vec2 total = rotate(drag, state.heading_rad);
-    if (ground_com_.grade_rad != 0.0)
-        total = total + ground_com_.downhill * slopeGravityForce(d.body.mass_kg, ground_com_.grade_rad);
-    chassis->ApplyForceToCenter(toB2(total), true);
+    // Drag on the chassis per axis of the vehicle frame (thesis §4.2).
+    const Vec2 drag = toWorld(chassis->GetTransform().q, dragForce(state.local_velocity, model.drag_constant));
+    chassis->ApplyForceToCenter(toB2(drag), drag.x != 0.0 || drag.y != 0.0);
 }
 
 // ---- stage: after the Box2D step ------------------------------------------
@@ -301,7 +310,7 @@ void VehicleRuntime::stageAfterStep(double dt) {
     // low-pass filtered (decision 7).
     const Vec2 a_world = (state.velocity - last_velocity_) * (1.0 / dt);
     last_velocity_ = state.velocity;
-    const Vec2 a_local = rotate(a_world, -state.heading_rad);
+    const Vec2 a_local = toLocal(chassis->GetTransform().q, a_world);
     const double k = dt / (kAccelFilterTau + dt);
     state.local_accel = state.local_accel + (a_local - state.local_accel) * k;
     state.engine_rpm = drivetrain.rpm;
@@ -311,22 +320,13 @@ void VehicleRuntime::stageAfterStep(double dt) {
 }
 
 void VehicleRuntime::readState() {
-    // The car's centre of mass is the chassis body's origin by construction,
-    // but the tyres move it a little with the steering: use Box2D's own.
-    Vec2 weighted;
-    double mass = chassis->GetMass();
-    weighted = fromB2(chassis->GetWorldCenter()) * mass;
-    Vec2 momentum = fromB2(chassis->GetLinearVelocity()) * mass;
-    for (const b2Body* t : tyres) {
-        weighted = weighted + fromB2(t->GetWorldCenter()) * t->GetMass();
-        momentum = momentum + fromB2(t->GetLinearVelocity()) * t->GetMass();
-        mass += t->GetMass();
-    }
-    state.position = weighted * (1.0 / mass);
-    state.velocity = momentum * (1.0 / mass);
+    // The car's centre of mass is the chassis body's origin by construction
+    // (VehicleModel places the chassis's own centre so): read it there.
+    state.position = fromB2(chassis->GetPosition());
+    state.velocity = fromB2(chassis->GetLinearVelocityFromLocalPoint(b2Vec2(0.0f, 0.0f)));
     state.heading_rad = chassis->GetAngle();
     state.yaw_rate = chassis->GetAngularVelocity();
-    state.local_velocity = rotate(state.velocity, -state.heading_rad);
+    state.local_velocity = toLocal(chassis->GetTransform().q, state.velocity);
     state.speed_mps = state.velocity.length();
     for (std::size_t i = 0; i < 4; ++i) {
         state.tyres[i].position = fromB2(tyres[i]->GetPosition());

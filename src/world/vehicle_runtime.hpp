@@ -69,7 +69,7 @@ private:
     b2World& world_;
     // Per-tick scratch between stages (no allocation in the tick).
     std::array<GroundSample, 4> ground_{};
-    GroundSample ground_com_{};
+    double grade_rad_ = 0.0;              ///< mean slope under the tyres, rad
     double wheel_torque_nm_ = 0.0;        ///< drivetrain → driven wheels, together
     double reflected_inertia_ = 0.0;      ///< engine inertia at the driven wheels, together
     Vec2 last_velocity_;                  ///< for the measured acceleration

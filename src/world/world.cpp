@@ -146,16 +146,19 @@ void World::resetVehicle(VehicleId id, Pose pose) { impl_->find(id).reset(pose);
 void World::step() {
     Impl& w = *impl_;
     const double dt = w.dt;
-    // The named stages of one tick. Each loops over the vehicles so that
-    // every vehicle sees the same world state in each stage.
-    for (auto& v : w.vehicles) v->stageInputs(dt);               // inputs
-    for (auto& v : w.vehicles) v->stageSurfaces(*w.ground);      // surfaces
-    for (auto& v : w.vehicles) v->stageLoads();                  // loads
-    for (auto& v : w.vehicles) v->stageDrivetrain(dt);           // drivetrain
-    for (auto& v : w.vehicles) v->stageTyreForces(dt);           // tyre forces
+    // The named stages of one tick. Before the Box2D step a vehicle reads
+    // only its own bodies and the ground, so its stages run back to back
+    // (one pass over memory) and every vehicle still sees the same world.
+    for (auto& v : w.vehicles) {
+        v->stageInputs(dt);           // inputs: steering ramp
+        v->stageSurfaces(*w.ground);  // surfaces under the tyres
+        v->stageLoads();              // loads: weight transfer
+        v->stageDrivetrain(dt);       // drivetrain: gear, clutch, engine
+        v->stageTyreForces(dt);       // tyre forces: applied to the bodies
+    }
     w.world.Step(static_cast<float>(dt), w.config.velocity_iterations,
-                 w.config.position_iterations);                 // Box2D step
-    for (auto& v : w.vehicles) v->stageAfterStep(dt);            // state and events
+                 w.config.position_iterations);  // Box2D step
+    for (auto& v : w.vehicles) v->stageAfterStep(dt);  // state and events
     ++w.tick;
 }
 

@@ -39,6 +39,13 @@ TEST(Turning, ThesisSlipAnglesFrontAndRear) {
     EXPECT_EQ(thesisSlipAngleRear(15.0, 0.0, 0.0, br), 0.0);
 }
 
+TEST(Turning, TyreSlipAngleIsAtan2OfThePatchVelocity) {
+    for (double vl : {-30.0, -2.0, -0.1, 0.0, 0.05, 1.0, 7.0, 40.0})
+        for (double vt : {-25.0, -3.0, -0.2, -1e-6, 1e-6, 0.3, 4.0, 30.0})
+            EXPECT_NEAR(tyreSlipAngle(vl, vt), std::atan2(vt, std::fabs(vl)), 5e-8) << vl << " " << vt;
+    EXPECT_EQ(tyreSlipAngle(5.0, 0.0), 0.0);
+}
+
 TEST(Turning, ExactTyreSlipAngleAgreesForSmallAnglesAndIsDefinedEverywhere) {
     EXPECT_NEAR(tyreSlipAngle(20.0, 0.5), 0.5 / 20.0, 1e-4);
     EXPECT_EQ(tyreSlipAngle(0.0, 0.0), 0.0);

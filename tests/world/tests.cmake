@@ -4,7 +4,10 @@ add_executable(world_tests
   world/low_speed_test.cpp
   world/robustness_test.cpp
   world/straight_line_test.cpp
-  world/turning_test.cpp)
-target_link_libraries(world_tests PRIVATE traction::traction GTest::gtest_main
+  world/turning_test.cpp
+  world/vehicle_bodies_test.cpp)
+# vehicle_bodies_test looks inside (src/world/vehicle_runtime.hpp, Box2D).
+target_include_directories(world_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(world_tests PRIVATE traction::traction box2d::box2d GTest::gtest_main
   $<BUILD_INTERFACE:traction_build_flags>)
 gtest_discover_tests(world_tests DISCOVERY_TIMEOUT 60)

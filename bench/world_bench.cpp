@@ -1,0 +1,71 @@
+// World step cost for N buggies, beside a bare Box2D world holding the same
+// bodies, joints and fixtures (built by the same VehicleRuntime constructor)
+// with the same step settings, whose step does nothing else. The ratio is
+// what traction's stages cost on top of Box2D (issue target: ≤ 1.25 at N = 100).
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <memory>
+#include <vector>
+
+#include "traction/vehicle_io.hpp"
+#include "traction/world.hpp"
+#include "world/vehicle_runtime.hpp"
+
+using namespace traction;
+
+namespace {
+
+std::shared_ptr<const VehicleDef> buggy() {
+    static auto def = std::make_shared<const VehicleDef>(loadVehicle("buggy"));
+    return def;
+}
+
+// Spawn poses on a grid 12 m apart, far enough that circling cars never touch.
+Pose gridPose(int i) {
+    const int side = static_cast<int>(std::ceil(std::sqrt(1000.0)));
+    return Pose{{40.0 * (i % side), 40.0 * (i / side)}, 0.3 * i};
+}
+
+void BM_WorldStep(benchmark::State& state) {
+    const int n = static_cast<int>(state.range(0));
+    World world(std::make_shared<UniformGround>(builtinSurface("asphalt")));
+    std::vector<VehicleId> ids;
+    for (int i = 0; i < n; ++i) ids.push_back(world.addVehicle(buggy(), gridPose(i)));
+    DriverInput in;
+    in.throttle = 0.4;
+    in.steer = 0.5;
+    for (VehicleId id : ids) world.setInput(id, in);
+    for (int i = 0; i < 120; ++i) world.step();  // get them moving
+    for (auto _ : state) world.step();
+    state.counters["vehicles"] = n;
+}
+BENCHMARK(BM_WorldStep)->Arg(1)->Arg(100)->Arg(1000)->Unit(benchmark::kMicrosecond);
+
+void BM_BareBox2DStep(benchmark::State& state) {
+    const int n = static_cast<int>(state.range(0));
+    b2World world(b2Vec2(0.0f, 0.0f));
+    std::vector<std::unique_ptr<detail::VehicleRuntime>> cars;
+    for (int i = 0; i < n; ++i)
+        cars.push_back(std::make_unique<detail::VehicleRuntime>(static_cast<VehicleId>(i + 1), world,
+                                                                buggy(), gridPose(i)));
+    // Moving like the full world's cars, so the solver does the same work.
+    for (auto& c : cars) {
+        const float a = c->chassis->GetAngle();
+        const b2Vec2 v(8.0f * std::cos(a), 8.0f * std::sin(a));
+        c->chassis->SetLinearVelocity(v);
+        c->chassis->SetAngularVelocity(0.5f);
+        for (b2Body* t : c->tyres) {
+            t->SetLinearVelocity(v);
+            t->SetAngularVelocity(0.5f);
+        }
+    }
+    const float dt = 1.0f / 60.0f;
+    for (auto _ : state) world.Step(dt, 8, 3);
+    state.counters["vehicles"] = n;
+    cars.clear();
+}
+BENCHMARK(BM_BareBox2DStep)->Arg(1)->Arg(100)->Arg(1000)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+BENCHMARK_MAIN();
