@@ -1,1 +1,6 @@
-# Level benchmarks.
+# Level benchmarks (owned by the levels work): the surface query behind the
+# grid with 10 and 10,000 random regions. Figures in docs/performance.md, "Levels".
+add_executable(level_bench
+  ${CMAKE_CURRENT_LIST_DIR}/level_bench.cpp)
+target_link_libraries(level_bench PRIVATE traction::traction benchmark::benchmark
+  $<BUILD_INTERFACE:traction_build_flags>)

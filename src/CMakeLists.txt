@@ -29,7 +29,12 @@ add_library(traction_core STATIC
   defs/vehicle_def.cpp
   defs/vehicle_io.cpp
   json/json_reader.cpp
+  replay/autopilot.cpp
+  replay/replay_io.cpp
+  replay/replay_runner.cpp
   world/ground.cpp
+  world/input_tape.cpp
+  world/state_hash.cpp
   world/vehicle_runtime.cpp
   world/world.cpp)
 add_library(traction::traction ALIAS traction_core)

@@ -48,3 +48,6 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/level/tests.cmake)
 
 # The Box2D world: scripted drives.
 include(${CMAKE_CURRENT_SOURCE_DIR}/world/tests.cmake)
+
+# Replays and headless runs.
+include(${CMAKE_CURRENT_SOURCE_DIR}/replay/tests.cmake)

@@ -11,6 +11,8 @@
 
 #include "traction/driver_input.hpp"
 #include "traction/ground.hpp"
+#include "traction/input_tape.hpp"
+#include "traction/level.hpp"
 #include "traction/vec2.hpp"
 #include "traction/vehicle_def.hpp"
 #include "traction/vehicle_state.hpp"
@@ -31,16 +33,40 @@ struct Pose {
 /// Handle of a vehicle in a World; never reused within one World.
 using VehicleId = std::uint32_t;
 
+/// Something that happened during a tick, reported by World::events().
+struct WorldEvent {
+    enum class Kind { Checkpoint, Lap };
+    Kind kind = Kind::Checkpoint;
+    std::uint64_t tick = 0;  ///< the tick it happened in (World::tick() after that step)
+    VehicleId vehicle = 0;
+    int checkpoint = -1;     ///< the checkpoint crossed (the last one for a lap)
+    int laps = 0;            ///< laps completed so far by this vehicle
+};
+
+/// A vehicle's progress round a level's checkpoint loop.
+struct RaceProgress {
+    int next_checkpoint = 0;     ///< the checkpoint to cross next
+    int laps = 0;                ///< laps completed
+    std::uint64_t lap_start_tick = 0;  ///< when the current lap began (0: at the start)
+};
+
 class World {
 public:
     /// The ground is shared: several worlds (or replays) may use one level.
     explicit World(std::shared_ptr<const Ground> ground, WorldConfig config = {});
+    /// A world built from a level: its painted ground, walls, obstacles and
+    /// props, and its checkpoints for every vehicle added.
+    explicit World(std::shared_ptr<const LevelDef> level, WorldConfig config = {});
     ~World();
     World(const World&) = delete;
     World& operator=(const World&) = delete;
 
     /// Adds a vehicle at rest. The definition is kept (shared, const).
     VehicleId addVehicle(std::shared_ptr<const VehicleDef> def, Pose spawn);
+    /// The pose of the level's spawn `index` (throws std::out_of_range).
+    Pose spawnPose(int index) const;
+    /// The level this world was built from, or nullptr.
+    const LevelDef* level() const;
     /// Removes a vehicle; false when there is none with that id.
     bool removeVehicle(VehicleId id);
     /// Ids of the vehicles present, in the order they were added.
@@ -64,6 +90,30 @@ public:
 
     /// Advances one fixed tick.
     void step();
+    /// The events of the last step (checkpoints crossed, laps completed).
+    const std::vector<WorldEvent>& events() const;
+    const RaceProgress& progress(VehicleId id) const;
+
+    /// A dynamic prop's pose (for renderers); props in the level's obstacle order.
+    struct PropState {
+        Vec2 position;
+        double angle_rad = 0.0;
+        Vec2 velocity;
+        double angular_velocity = 0.0;
+    };
+    std::vector<PropState> props() const;
+
+    /// A 64-bit hash (FNV-1a) over everything that moves: every body's
+    /// transform and velocity, engine and gearbox state, tyre states, race
+    /// progress and the tick. Equal runs give equal hashes, in any process of
+    /// the same build.
+    std::uint64_t stateHash() const;
+
+    /// Records the inputs each vehicle is stepped with, from now on, as a tape
+    /// (ticks are this world's; traction/replay.hpp turns tapes into a replay).
+    void setRecording(bool on);
+    /// The recorded tape of a vehicle (empty when not recording).
+    const InputTape& recordedInputs(VehicleId id) const;
     /// Ticks done so far.
     std::uint64_t tick() const;
     /// Length of one tick, s.

@@ -205,8 +205,9 @@ VehicleDef readVehicleDocument(const json& doc, const std::string& file) {
     return v;
 }
 
-json engineJson(const EngineDef& e) {
-    json curve = json::array();
+nlohmann::ordered_json engineJson(const EngineDef& e) {
+    using ojson = nlohmann::ordered_json;
+    ojson curve = ojson::array();
     for (const auto& p : e.torque_curve) curve.push_back({p.rpm, p.torque_nm});
     return {{"name", e.name},
             {"torque_curve", curve},
@@ -245,16 +246,18 @@ VehicleDef loadVehicle(const std::string& name_or_path, const std::string& base_
 }
 
 std::string saveEngine(const EngineDef& def) {
-    json j = {{"format", kEngineFormat}, {"version", kVersion}};
+    using ojson = nlohmann::ordered_json;
+    ojson j = {{"format", kEngineFormat}, {"version", kVersion}};
     j.update(engineJson(def));
     return j.dump(2) + "\n";
 }
 
 std::string saveVehicle(const VehicleDef& v) {
+    using ojson = nlohmann::ordered_json;
     const auto& b = v.body;
     const auto& t = v.transmission;
     const auto& y = v.tyres;
-    json j = {
+    ojson j = {
         {"format", kVehicleFormat},
         {"version", kVersion},
         {"name", v.name},

@@ -6,43 +6,148 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "traction/level_checkpoints.hpp"
+#include "traction/level_ground.hpp"
+#include "traction/physics/constants.hpp"
 #include "vehicle_runtime.hpp"
+#include "world_impl.hpp"
 
 namespace traction {
 
 using detail::VehicleRuntime;
 
-struct World::Impl {
-    Impl(std::shared_ptr<const Ground> g, WorldConfig c)
-        : ground(std::move(g)), config(c), world(b2Vec2(0.0f, 0.0f)) {
-        if (!ground) throw std::invalid_argument("World: ground must not be null");
-        if (!(config.tick_hz > 0.0) || !std::isfinite(config.tick_hz))
-            throw std::invalid_argument("World: tick_hz must be > 0");
-        if (config.velocity_iterations < 1 || config.position_iterations < 1)
-            throw std::invalid_argument("World: solver iterations must be >= 1");
-        dt = 1.0 / config.tick_hz;
-        statics = world.CreateBody(&static_def);
-    }
 
-    VehicleRuntime& find(VehicleId id) {
-        for (auto& v : vehicles)
-            if (v->id == id) return *v;
-        throw std::out_of_range("World: no vehicle with id " + std::to_string(id));
-    }
 
-    std::shared_ptr<const Ground> ground;
-    WorldConfig config;
-    double dt = 1.0 / 60.0;
-    b2World world;
-    b2BodyDef static_def;
-    b2Body* statics = nullptr;  ///< one static body holds every wall and static obstacle
-    std::vector<std::unique_ptr<VehicleRuntime>> vehicles;
-    VehicleId next_id = 1;
-    std::uint64_t tick = 0;
-};
+namespace {
+b2Vec2 toB2(Vec2 v) { return {static_cast<float>(v.x), static_cast<float>(v.y)}; }
+}  // namespace
+
+void World::Impl::stepProps() {
+    // Props slide on the ground: Coulomb friction μ·m·g against their
+    // velocity, never more than stops them this tick (decision 1's rule).
+    for (const Prop& p : props) {
+        b2Body* b = p.body;
+        if (!b->IsAwake()) continue;
+        const double m = b->GetMass();
+        const b2Vec2 v = b->GetLinearVelocity();
+        const double speed = std::sqrt(double(v.x) * v.x + double(v.y) * v.y);
+        if (speed > 0.0) {
+            const double f = std::min(p.ground_friction * m * physics::kGravity, m * speed / dt);
+            b->ApplyForceToCenter(toB2(Vec2{-v.x / speed * f, -v.y / speed * f}), false);
+        }
+        // Spin slows the same way, as if the friction acted at the radius of gyration.
+        const double w = b->GetAngularVelocity();
+        if (w != 0.0) {
+            const double inertia = b->GetInertia();
+            const double k = std::sqrt(inertia / m);
+            const double t = std::min(p.ground_friction * m * physics::kGravity * k,
+                                      inertia * std::fabs(w) / dt);
+            b->ApplyTorque(static_cast<float>(-std::copysign(t, w)), false);
+        }
+    }
+}
+
+void World::Impl::stepRaces() {
+    events.clear();
+    if (!level) return;
+    for (std::size_t i = 0; i < vehicles.size(); ++i) {
+        Race& r = races[i];
+        const Vec2 now = vehicles[i]->state.position;
+        if (auto e = r.tracker.update(r.last_position, now)) {
+            WorldEvent ev;
+            ev.kind = e->lap_completed ? WorldEvent::Kind::Lap : WorldEvent::Kind::Checkpoint;
+            ev.tick = tick;
+            ev.vehicle = vehicles[i]->id;
+            ev.checkpoint = e->checkpoint;
+            ev.laps = e->laps;
+            events.push_back(ev);
+            r.progress.laps = e->laps;
+            if (e->lap_completed) r.progress.lap_start_tick = tick;
+        }
+        r.progress.next_checkpoint = r.tracker.nextCheckpoint();
+        r.last_position = now;
+    }
+}
 
 World::World(std::shared_ptr<const Ground> ground, WorldConfig config)
     : impl_(std::make_unique<Impl>(std::move(ground), config)) {}
+
+World::World(std::shared_ptr<const LevelDef> level, WorldConfig config)
+    : impl_(std::make_unique<Impl>(
+          level ? std::make_shared<const LevelGround>(*level) : nullptr, config)) {
+    impl_->level = std::move(level);
+    const LevelDef& lv = *impl_->level;
+    for (const LevelWall& w : lv.walls) addWall(w.points, w.loop);
+    for (const LevelObstacle& o : lv.obstacles) {
+        b2FixtureDef fd;
+        fd.friction = static_cast<float>(o.friction);
+        fd.restitution = static_cast<float>(o.restitution);
+        b2PolygonShape box;
+        b2CircleShape circle;
+        const double angle = physics::degToRad(o.shape.angle_deg);
+        const bool dynamic = o.mass_kg > 0.0;
+        // A dynamic prop is its own body centred on the shape; a static one
+        // joins the shared static body at its world position.
+        const Vec2 at = dynamic ? Vec2{} : o.shape.center;
+        if (o.shape.kind == ShapeKind::Rect) {
+            box.SetAsBox(static_cast<float>(0.5 * o.shape.size.x), static_cast<float>(0.5 * o.shape.size.y),
+                         toB2(at), dynamic ? 0.0f : static_cast<float>(angle));
+            fd.shape = &box;
+        } else {
+            circle.m_p = toB2(at);
+            circle.m_radius = static_cast<float>(o.shape.radius);
+            fd.shape = &circle;
+        }
+        if (!dynamic) {
+            impl_->statics->CreateFixture(&fd);
+            continue;
+        }
+        b2BodyDef bd;
+        bd.type = b2_dynamicBody;
+        bd.position = toB2(o.shape.center);
+        bd.angle = static_cast<float>(angle);
+        b2Body* body = impl_->world.CreateBody(&bd);
+        fd.density = 1.0f;
+        body->CreateFixture(&fd);
+        // Scale the density so the prop weighs what the level says.
+        b2MassData md;
+        body->GetMassData(&md);
+        const float scale = static_cast<float>(o.mass_kg) / md.mass;
+        md.mass *= scale;
+        md.I *= scale;
+        body->SetMassData(&md);
+        impl_->props.push_back({body, o.ground_friction});
+    }
+}
+
+Pose World::spawnPose(int index) const {
+    const LevelDef* lv = level();
+    if (!lv || index < 0 || index >= static_cast<int>(lv->spawns.size()))
+        throw std::out_of_range("World: no spawn " + std::to_string(index));
+    const LevelSpawn& s = lv->spawns[static_cast<std::size_t>(index)];
+    return Pose{s.position, physics::degToRad(s.heading_deg)};
+}
+
+const LevelDef* World::level() const { return impl_->level.get(); }
+
+const std::vector<WorldEvent>& World::events() const { return impl_->events; }
+
+const RaceProgress& World::progress(VehicleId id) const {
+    for (std::size_t i = 0; i < impl_->vehicles.size(); ++i)
+        if (impl_->vehicles[i]->id == id) return impl_->races[i].progress;
+    throw std::out_of_range("World: no vehicle with id " + std::to_string(id));
+}
+
+std::vector<World::PropState> World::props() const {
+    std::vector<PropState> out;
+    out.reserve(impl_->props.size());
+    for (const auto& p : impl_->props) {
+        const b2Body* b = p.body;
+        out.push_back({{b->GetPosition().x, b->GetPosition().y}, b->GetAngle(),
+                       {b->GetLinearVelocity().x, b->GetLinearVelocity().y}, b->GetAngularVelocity()});
+    }
+    return out;
+}
 
 World::~World() {
     impl_->vehicles.clear();  // destroy their bodies before the b2World goes
@@ -53,6 +158,9 @@ VehicleId World::addVehicle(std::shared_ptr<const VehicleDef> def, Pose spawn) {
     const VehicleId id = impl_->next_id++;
     impl_->vehicles.push_back(
         std::make_unique<VehicleRuntime>(id, impl_->world, std::move(def), spawn));
+    impl_->races.push_back({CheckpointTracker(impl_->level ? impl_->level->checkpoints
+                                                           : std::vector<LevelCheckpoint>{}),
+                            RaceProgress{}, impl_->vehicles.back()->state.position, TapeRecorder{}});
     return id;
 }
 
@@ -60,6 +168,7 @@ bool World::removeVehicle(VehicleId id) {
     auto& v = impl_->vehicles;
     auto it = std::find_if(v.begin(), v.end(), [&](const auto& p) { return p->id == id; });
     if (it == v.end()) return false;
+    impl_->races.erase(impl_->races.begin() + (it - v.begin()));
     v.erase(it);
     return true;
 }
@@ -70,10 +179,6 @@ std::vector<VehicleId> World::vehicles() const {
     for (const auto& v : impl_->vehicles) ids.push_back(v->id);
     return ids;
 }
-
-namespace {
-b2Vec2 toB2(Vec2 v) { return {static_cast<float>(v.x), static_cast<float>(v.y)}; }
-}  // namespace
 
 void World::addWall(const std::vector<Vec2>& points, bool loop) {
     if (points.size() < (loop ? 3u : 2u))
@@ -141,7 +246,16 @@ const DriverInput& World::input(VehicleId id) const { return impl_->find(id).inp
 const VehicleState& World::state(VehicleId id) const { return impl_->find(id).state; }
 const VehicleDef& World::definition(VehicleId id) const { return *impl_->find(id).def; }
 
-void World::resetVehicle(VehicleId id, Pose pose) { impl_->find(id).reset(pose); }
+void World::resetVehicle(VehicleId id, Pose pose) {
+    VehicleRuntime& v = impl_->find(id);
+    v.reset(pose);
+    for (std::size_t i = 0; i < impl_->vehicles.size(); ++i)
+        if (impl_->vehicles[i]->id == id) {
+            impl_->races[i].tracker.reset();
+            impl_->races[i].progress = RaceProgress{impl_->races[i].tracker.nextCheckpoint(), 0, impl_->tick};
+            impl_->races[i].last_position = v.state.position;
+        }
+}
 
 void World::step() {
     Impl& w = *impl_;
@@ -149,6 +263,9 @@ void World::step() {
     // The named stages of one tick. Before the Box2D step a vehicle reads
     // only its own bodies and the ground, so its stages run back to back
     // (one pass over memory) and every vehicle still sees the same world.
+    if (w.recording)
+        for (std::size_t i = 0; i < w.vehicles.size(); ++i)
+            w.races[i].recorder.record(w.tick, w.vehicles[i]->input);
     for (auto& v : w.vehicles) {
         v->stageInputs(dt);           // inputs: steering ramp
         v->stageSurfaces(*w.ground);  // surfaces under the tyres
@@ -156,15 +273,25 @@ void World::step() {
         v->stageDrivetrain(dt);       // drivetrain: gear, clutch, engine
         v->stageTyreForces(dt);       // tyre forces: applied to the bodies
     }
+    w.stepProps();                    // props slide on the ground
     w.world.Step(static_cast<float>(dt), w.config.velocity_iterations,
                  w.config.position_iterations);  // Box2D step
-    for (auto& v : w.vehicles) v->stageAfterStep(dt);  // state and events
+    for (auto& v : w.vehicles) v->stageAfterStep(dt);  // state
     ++w.tick;
+    w.stepRaces();  // events: checkpoints and laps, stamped with this tick
 }
 
 std::uint64_t World::tick() const { return impl_->tick; }
 double World::dt() const { return impl_->dt; }
 const WorldConfig& World::config() const { return impl_->config; }
 const Ground& World::ground() const { return *impl_->ground; }
+
+void World::setRecording(bool on) { impl_->recording = on; }
+
+const InputTape& World::recordedInputs(VehicleId id) const {
+    for (std::size_t i = 0; i < impl_->vehicles.size(); ++i)
+        if (impl_->vehicles[i]->id == id) return impl_->races[i].recorder.tape();
+    throw std::out_of_range("World: no vehicle with id " + std::to_string(id));
+}
 
 }  // namespace traction

@@ -149,5 +149,6 @@ TEST(World, AddAndRemoveVehicles) {
 
 TEST(World, BadConfigIsRejected) {
     EXPECT_THROW(World(uniform("asphalt"), WorldConfig{0.0}), std::invalid_argument);
-    EXPECT_THROW(World(nullptr), std::invalid_argument);
+    EXPECT_THROW(World(std::shared_ptr<const Ground>()), std::invalid_argument);
+    EXPECT_THROW(World(std::shared_ptr<const LevelDef>()), std::invalid_argument);
 }

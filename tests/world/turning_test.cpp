@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "drive_helpers.hpp"
 #include "traction/physics/turning.hpp"
@@ -81,6 +82,8 @@ TEST_P(SkidPad, LateralAccelerationTopsOutNearTheBudget) {
         }
     }
     const double limit = 1.2 * builtinSurface(surface).adhesion * 9.81;
+    RecordProperty("peak_lateral_mps2", std::to_string(best));
+    std::printf("skid pad %s: peak %.2f m/s², budget %.2f\n", surface, best, limit);
     EXPECT_GT(best, 0.8 * limit) << surface;
     EXPECT_LT(best, 1.05 * limit) << surface;
 }

@@ -1,6 +1,7 @@
 #pragma once
 // One function per subcommand of the `traction` tool. Each returns the process
 // exit code: 0 success, 1 a failed expectation, 2 bad input or usage.
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -8,10 +9,23 @@ namespace traction::cli {
 
 using Args = std::vector<std::string>;
 
+/// A command line the command cannot make sense of (exit 2, with usage).
+struct UsageError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
 /// `traction demo [VEHICLE…]`: gear table, top speeds and stopping distances.
 int demoCommand(const Args& args);
 
 /// `traction check LEVEL.json…`: a level's summary, or its errors (exit 2).
 int checkCommand(const Args& args);
+
+/// `traction run REPLAY.json… [--summary OUT.json] [--telemetry OUT.csv]`:
+/// plays replays headless; exit 1 when an expectation fails, 2 on bad input.
+int runCommand(const Args& args);
+
+/// `traction autodrive LEVEL --out REPLAY.json …`: the autopilot laps the
+/// level's driving line and the drive is written as a replay.
+int autodriveCommand(const Args& args);
 
 }  // namespace traction::cli

@@ -14,6 +14,10 @@ void usage(std::FILE* out) {
         "  demo [VEHICLE...]   print gear table, top speeds and stopping distances\n"
         "                      (default: the bundled buggy, buggy_v8 and boxster_s)\n"
         "  check LEVEL.json... summarise a level or print its errors (exit 2)\n"
+        "  run REPLAY.json... [--summary OUT.json] [--telemetry OUT.csv] [--jobs N] [--quiet]\n"
+        "                      play replays headless; exit 1 if an expect fails, 2 on bad input\n"
+        "  autodrive LEVEL --out REPLAY.json [--vehicle V] [--spawn N] [--laps N]\n"
+        "                      lap the level's driving line with the autopilot, write the replay\n"
         "  help                this text\n",
         out);
 }
@@ -30,10 +34,16 @@ int main(int argc, char** argv) {
     try {
         if (cmd == "demo") return traction::cli::demoCommand(args);
         if (cmd == "check") return traction::cli::checkCommand(args);
+        if (cmd == "run") return traction::cli::runCommand(args);
+        if (cmd == "autodrive") return traction::cli::autodriveCommand(args);
         if (cmd == "help" || cmd == "--help" || cmd == "-h") {
             usage(stdout);
             return 0;
         }
+    } catch (const traction::cli::UsageError& e) {
+        std::fprintf(stderr, "traction %s: %s\n", cmd.c_str(), e.what());
+        usage(stderr);
+        return 2;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "traction %s: %s\n", cmd.c_str(), e.what());
         return 2;

@@ -1,0 +1,56 @@
+#pragma once
+// A scripted driver that follows a level's driving line (pure pursuit for the
+// steering, a speed plan from the line's curvature for throttle and brake).
+// It makes replays for tests and lets a designer check that a level can be
+// driven: `traction autodrive`. Deterministic: same inputs, same outputs.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "traction/driver_input.hpp"
+#include "traction/level.hpp"
+#include "traction/replay.hpp"
+#include "traction/vehicle_def.hpp"
+#include "traction/vehicle_state.hpp"
+
+namespace traction {
+
+struct AutopilotConfig {
+    /// Fraction of the road's adhesion budget used for cornering (μ_max·μ_road·g).
+    double corner_grip = 0.55;
+    /// Braking deceleration planned ahead of a corner, as a fraction of that budget.
+    double brake_grip = 0.5;
+    double max_speed_mps = 60.0;  ///< never faster than this, m/s
+};
+
+class Autopilot {
+public:
+    /// The level must have a driving line of at least 3 points.
+    Autopilot(const LevelDef& level, const VehicleDef& vehicle, AutopilotConfig config = {});
+
+    /// The controls for the coming tick, given the car's state.
+    DriverInput drive(const VehicleState& s);
+
+    /// Index of the path point the car is nearest to (for tests).
+    std::size_t pathIndex() const { return index_; }
+
+private:
+    std::vector<Vec2> path_;        ///< the rounded line, ~1 m apart
+    std::vector<double> v_limit_;   ///< corner speed limit at each point on its surface, m/s
+    std::vector<double> mu_road_;   ///< the level's μ_road at each point
+    const VehicleDef* vehicle_;
+    AutopilotConfig config_;
+    std::size_t index_ = 0;
+    bool located_ = false;
+};
+
+/// Drives `laps` laps from spawn `spawn` with the autopilot (stopping after the
+/// last lap, or at max_ticks) and returns the replay of that drive: the level
+/// and vehicle as named, the recorded tapes, and an expect block with the laps
+/// done and the final state hash.
+ReplayDef autodrive(const std::string& level_ref, std::shared_ptr<const LevelDef> level,
+                    const std::string& vehicle_ref, std::shared_ptr<const VehicleDef> vehicle,
+                    int spawn, int laps, double tick_hz, std::uint64_t max_ticks,
+                    AutopilotConfig config = {});
+
+}  // namespace traction

@@ -1,0 +1,100 @@
+#pragma once
+// A level: where the asphalt, the mud and the ice are, plus walls, obstacles,
+// spawns and checkpoints. Plain data, produced validated by the loader
+// (traction/level_io.hpp, format in docs/level-format.md) and never changed
+// afterwards; LevelGround (traction/level_ground.hpp) answers "which surface
+// is at this point" from it, and the World builds its walls and props from it.
+//
+// Units: metres and degrees, as in the file. World x east, y north, angles
+// counter-clockwise from +x (heading_deg 0 faces +x, 90 faces +y).
+#include <string>
+#include <vector>
+
+#include "traction/surface.hpp"
+#include "traction/vec2.hpp"
+
+namespace traction {
+
+/// The three shapes a region or an obstacle may have. Only the members of its
+/// kind are meaningful.
+enum class ShapeKind { Polygon, Circle, Rect };
+
+struct LevelShape {
+    ShapeKind kind = ShapeKind::Circle;
+    /// Polygon corners in file order, m, either winding; concave allowed, never
+    /// self-intersecting, at least 3, non-zero area (checked by the loader).
+    std::vector<Vec2> points;
+    Vec2 center;             ///< circle or rect centre, m
+    double radius = 0.0;     ///< circle radius, m, > 0
+    Vec2 size;               ///< rect full extent along its own x and y, m, both > 0
+    double angle_deg = 0.0;  ///< rect rotation, degrees counter-clockwise
+};
+
+/// A sloped region: gravity pulls along `downhill_deg` with m·g·sin(grade).
+struct LevelSlope {
+    double grade_deg = 0.0;     ///< slope angle θ, degrees, [0, 45]
+    double downhill_deg = 0.0;  ///< direction the ground falls towards, degrees
+};
+
+/// One painted region. Regions paint in order: a later one covers an earlier
+/// one where they overlap.
+struct LevelRegion {
+    std::string name;     ///< optional label for tools and designers ("" if none)
+    int surface = 0;      ///< index into LevelDef::surfaces
+    LevelShape shape;
+    bool has_slope = false;
+    LevelSlope slope;     ///< meaningful only when has_slope
+};
+
+/// A static chain of wall segments (Box2D chain shape in the World).
+struct LevelWall {
+    std::vector<Vec2> points;  ///< m, at least 2 (3 for a loop), no repeated neighbour
+    bool loop = false;         ///< closes the last point back to the first
+};
+
+/// A circle or rect in the way. Static when mass_kg is 0, else a dynamic prop
+/// (cone, barrel) that the World slides on the ground with ground_friction.
+struct LevelObstacle {
+    LevelShape shape;              ///< ShapeKind::Circle or ShapeKind::Rect
+    double mass_kg = 0.0;          ///< kg; 0 = static
+    double friction = 0.5;         ///< contact friction against cars and walls (Box2D), —
+    double ground_friction = 0.5;  ///< sliding friction μ of a prop on the ground: F = μ·m·g, —
+    double restitution = 0.1;      ///< bounciness of contacts, [0, 1]
+};
+
+struct LevelSpawn {
+    Vec2 position;             ///< m, the car's centre
+    double heading_deg = 0.0;  ///< degrees; 0 faces +x, 90 faces +y
+};
+
+/// A line crossed in order; crossing the last completes a lap.
+struct LevelCheckpoint {
+    Vec2 a, b;  ///< ends of the segment, m, not the same point
+};
+
+/// The intended route round the checkpoint loop, for scripted drivers,
+/// replays and tests: corners in driving order, joined by straight legs and
+/// rounded with arcs of `corner_radius` tangent to both legs. Optional.
+struct LevelDrivingLine {
+    std::vector<Vec2> points;    ///< corner points, m; closed (last joins first)
+    double corner_radius = 0.0;  ///< m, > 0
+};
+
+struct LevelDef {
+    std::string name;
+    /// The built-in surfaces in their fixed order (a file's override replaces
+    /// one in place), then the file's added surfaces, sorted by name.
+    std::vector<SurfaceDef> surfaces;
+    int default_surface = 0;  ///< index into surfaces: the ground outside every region
+    std::vector<LevelRegion> regions;  ///< in paint order, first painted first
+    std::vector<LevelWall> walls;
+    std::vector<LevelObstacle> obstacles;
+    std::vector<LevelSpawn> spawns;            ///< ordered: player 1 takes spawns[0]
+    std::vector<LevelCheckpoint> checkpoints;  ///< in crossing order
+    LevelDrivingLine driving_line;             ///< empty points when the file has none
+
+    /// A surface's index by name, or -1.
+    int findSurface(const std::string& surface_name) const;
+};
+
+}  // namespace traction

@@ -1,0 +1,44 @@
+#pragma once
+// Reading and checking level files ("format": "traction-level", docs/level-format.md).
+// Every problem throws traction::LoadError naming the file and the JSON path
+// (or line:column for text that is not JSON).
+#include <string>
+#include <vector>
+
+#include "traction/level.hpp"
+#include "traction/load_error.hpp"
+
+namespace traction {
+
+/// The newest level format version this build reads (and the only one so far).
+constexpr int kLevelFormatVersion = 1;
+
+/// Clearance a spawn needs from every wall segment and obstacle, m: a little
+/// more than half the buggy's 4.8 m length, so a car fits whichever way it faces.
+constexpr double kSpawnClearance = 2.5;
+
+/// Shortest checkpoint, m; anything shorter is treated as zero length.
+constexpr double kMinCheckpointLength = 0.01;
+
+/// Parses and validates a level; `file_label` names it in errors.
+LevelDef loadLevelText(const std::string& text, const std::string& file_label);
+
+/// Reads, parses and validates a level file.
+LevelDef loadLevelFile(const std::string& path);
+
+/// A bundled level by name ("city" is levels/city.json, found as
+/// traction/data_paths.hpp says), or a path (contains '/' or ends in ".json").
+LevelDef loadLevel(const std::string& name_or_path);
+
+/// The bundled levels' names: city, offroad, snow.
+std::vector<std::string> bundledLevelNames();
+
+/// The checks the loader runs after parsing, for levels built in code too:
+/// value ranges, polygons (at least 3 points, no repeated neighbours, not
+/// crossing themselves), surface indices, walls, spawns clear of walls and
+/// obstacles and inside the walls, checkpoints of non-zero length that do not
+/// cross each other, a driving line whose corners fit their legs. Throws
+/// LoadError(file_label, JSON pointer, detail) for the first problem.
+void validateLevel(const LevelDef& level, const std::string& file_label);
+
+}  // namespace traction

@@ -1,0 +1,68 @@
+#pragma once
+// Plays a replay headless: a fresh World from its level, the cars at their
+// spawns, the tapes fed tick by tick. Returns the run's summary and checks
+// its `expect` block; optionally streams telemetry rows.
+#include <cstdint>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "traction/replay.hpp"
+#include "traction/world.hpp"
+
+namespace traction {
+
+struct CarSummary {
+    std::string vehicle;
+    Vec2 final_position;          ///< centre of mass, m
+    double final_heading_deg = 0.0;
+    double final_speed_kmh = 0.0;
+    double max_speed_kmh = 0.0;
+    double distance_m = 0.0;      ///< path length of the centre of mass, m
+    double max_body_slip_deg = 0.0;  ///< largest |β| above 3 m/s, degrees
+    int checkpoints = 0;          ///< crossed in order, all laps together
+    std::vector<double> lap_times_s;
+    std::string final_surface;    ///< under the centre of mass at the end
+};
+
+struct ExpectResult {
+    std::string name;    ///< e.g. "state_hash", "cars/0/laps"
+    bool passed = false;
+    std::string detail;  ///< "expected 2, got 1"
+};
+
+struct RunSummary {
+    std::string replay;  ///< the replay's file
+    std::uint64_t ticks = 0;
+    double tick_hz = 60.0;
+    double time_s = 0.0;
+    std::uint64_t state_hash = 0;
+    std::vector<CarSummary> cars;
+    std::vector<ExpectResult> expects;  ///< empty without an expect block
+    bool passed() const;
+};
+
+/// Telemetry: a CSV row per tick per car (header first). The row for tick t
+/// holds the inputs of tick t and the state after it.
+class TelemetryWriter {
+public:
+    explicit TelemetryWriter(std::ostream& out);
+    void header();
+    void row(std::uint64_t tick, int car, const VehicleState& s, const DriverInput& in);
+
+private:
+    std::ostream& out_;
+    std::string line_;  ///< reused between rows
+};
+
+/// Runs the replay. Deterministic: the same replay gives the same summary
+/// (and state hash) in every run of the same build.
+RunSummary runReplay(const ReplayDef& replay, TelemetryWriter* telemetry = nullptr);
+
+/// The summary as JSON (docs/replay-format.md, "Summary").
+std::string summaryJson(const RunSummary& s);
+
+/// A few lines for people.
+std::string summaryText(const RunSummary& s);
+
+}  // namespace traction

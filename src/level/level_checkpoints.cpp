@@ -1,0 +1,41 @@
+#include "traction/level_checkpoints.hpp"
+
+#include <utility>
+
+namespace traction {
+
+bool crossesSegment(Vec2 p0, Vec2 p1, Vec2 a, Vec2 b) {
+    const Vec2 ab = b - a;
+    const double s0 = cross(ab, p0 - a);
+    const double s1 = cross(ab, p1 - a);
+    // Start strictly off the line, end on the other side or on it.
+    if (s0 == 0.0 || (s0 > 0.0 && s1 > 0.0) || (s0 < 0.0 && s1 < 0.0)) return false;
+    // The move's line must separate a and b (or touch one of them).
+    const Vec2 move = p1 - p0;
+    const double ta = cross(move, a - p0);
+    const double tb = cross(move, b - p0);
+    return !((ta > 0.0 && tb > 0.0) || (ta < 0.0 && tb < 0.0));
+}
+
+CheckpointTracker::CheckpointTracker(std::vector<LevelCheckpoint> checkpoints)
+    : checkpoints_(std::move(checkpoints)) {}
+
+std::optional<CheckpointEvent> CheckpointTracker::update(Vec2 previous, Vec2 current) {
+    if (checkpoints_.empty()) return std::nullopt;
+    const LevelCheckpoint& cp = checkpoints_[static_cast<std::size_t>(next_)];
+    if (!crossesSegment(previous, current, cp.a, cp.b)) return std::nullopt;
+    CheckpointEvent e;
+    e.checkpoint = next_;
+    e.lap_completed = next_ + 1 == static_cast<int>(checkpoints_.size());
+    if (e.lap_completed) ++laps_;
+    e.laps = laps_;
+    next_ = e.lap_completed ? 0 : next_ + 1;
+    return e;
+}
+
+void CheckpointTracker::reset() {
+    next_ = 0;
+    laps_ = 0;
+}
+
+}  // namespace traction

@@ -1,0 +1,264 @@
+// Parsing a level file into a LevelDef: types, structure and names here;
+// every value and geometry check is validateLevel's (level_validate.cpp), so
+// levels built in code get the same checks and the same messages.
+#include "traction/level_io.hpp"
+
+#include <cctype>
+
+#include "json/json_reader.hpp"
+#include "traction/data_paths.hpp"
+
+namespace traction {
+
+using jsonio::JsonObject;
+using nlohmann::json;
+
+namespace {
+
+constexpr const char* kLevelFormat = "traction-level";
+
+Vec2 readXY(JsonObject& o, const std::string& key) {
+    const jsonio::XY xy = jsonio::checkedXY(o.raw(key), o.file(), o.pointerOf(key));
+    return {xy.x, xy.y};
+}
+
+std::vector<Vec2> readPoints(JsonObject& o, const std::string& key) {
+    const json& a = o.array(key);
+    const std::string at = o.pointerOf(key);
+    std::vector<Vec2> points;
+    points.reserve(a.size());
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        const jsonio::XY xy = jsonio::checkedXY(a[i], o.file(), at + "/" + std::to_string(i));
+        points.push_back({xy.x, xy.y});
+    }
+    return points;
+}
+
+std::string unknownSurface(const std::string& name) {
+    return "unknown surface \"" + name + "\" (not built in and not under \"surfaces\")";
+}
+
+bool isSurfaceName(const std::string& s) {
+    if (s.empty()) return false;
+    for (char c : s)
+        if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_')) return false;
+    return true;
+}
+
+// ---- surfaces -------------------------------------------------------------
+
+SurfaceDef readSurface(JsonObject e, const std::string& name) {
+    SurfaceDef s;
+    std::string base;
+    e.string("base", base);
+    const SurfaceDef* builtin = findBuiltinSurface(name);
+    if (!base.empty()) {
+        const SurfaceDef* b = findBuiltinSurface(base);
+        if (!b) e.fail("base", "unknown built-in surface \"" + base + "\"");
+        s = *b;
+    } else if (builtin) {
+        s = *builtin;  // an override: only the keys given change
+    } else {
+        s = SurfaceDef{};
+        s.adhesion = e.requireNumber("adhesion");  // a new surface must say how it grips
+    }
+    s.name = name;
+    e.number("adhesion", s.adhesion);
+    e.number("rolling_resistance", s.rolling_resistance);
+    e.number("sink_drag_per_mps", s.sink_drag_per_mps);
+    if (e.has("color")) {
+        const json& c = e.raw("color");
+        const std::string at = e.pointerOf("color");
+        if (!c.is_array() || c.size() != 3)
+            throw LoadError(e.file(), at, std::string("expected a colour [r, g, b], got ") +
+                                              (c.is_array() ? "an array of " + std::to_string(c.size())
+                                                            : std::string(jsonio::typeName(c))));
+        std::uint8_t rgb[3];
+        for (std::size_t k = 0; k < 3; ++k) {
+            const std::string p = at + "/" + std::to_string(k);
+            if (!c[k].is_number_integer() && !c[k].is_number_unsigned())
+                throw LoadError(e.file(), p, std::string("expected an integer 0..255, got ") +
+                                                 (c[k].is_number() ? jsonio::formatNumber(c[k].get<double>())
+                                                                   : jsonio::typeName(c[k])));
+            const long long v = c[k].get<long long>();
+            if (v < 0 || v > 255)
+                throw LoadError(e.file(), p, "must be within [0, 255], got " + std::to_string(v));
+            rgb[k] = static_cast<std::uint8_t>(v);
+        }
+        s.color = {rgb[0], rgb[1], rgb[2]};
+    }
+    e.finish();
+    return s;
+}
+
+void readSurfaces(JsonObject& o, LevelDef& level) {
+    JsonObject table = o.object("surfaces");
+    const json& raw = o.raw("surfaces");
+    std::vector<SurfaceDef> added;
+    for (auto it = raw.begin(); it != raw.end(); ++it) {
+        const std::string& name = it.key();
+        if (name.rfind('_', 0) == 0) continue;  // a comment
+        if (!isSurfaceName(name))
+            table.fail(name, "a surface name uses letters, digits and _, got \"" + name + "\"");
+        SurfaceDef s = readSurface(JsonObject(table.raw(name), o.file(), table.pointerOf(name)), name);
+        const int at = level.findSurface(name);
+        if (at >= 0) level.surfaces[static_cast<std::size_t>(at)] = s;
+        else added.push_back(s);
+    }
+    // nlohmann::json keeps object keys sorted, so additions come by name.
+    level.surfaces.insert(level.surfaces.end(), added.begin(), added.end());
+}
+
+int surfaceIndex(JsonObject& o, const std::string& key, const std::string& name,
+                 const LevelDef& level) {
+    const int i = level.findSurface(name);
+    if (i < 0) o.fail(key, unknownSurface(name));
+    return i;
+}
+
+// ---- shapes ---------------------------------------------------------------
+
+LevelShape readShape(JsonObject& o, bool allow_polygon) {
+    static const char* const kinds[] = {"polygon", "circle", "rect"};
+    const char* found = nullptr;
+    for (const char* k : kinds) {
+        if (!o.has(k)) continue;
+        if (!allow_polygon && std::string(k) == "polygon")
+            o.fail(k, "an obstacle is a \"circle\" or a \"rect\", not a polygon");
+        if (found)
+            o.fail(k, std::string("has both \"") + found + "\" and \"" + k + "\"; give one shape");
+        found = k;
+    }
+    if (!found) {
+        o.finish();  // a misspelt shape key is the likelier mistake: report it first
+        o.failHere(allow_polygon ? "needs a shape: \"polygon\", \"circle\" or \"rect\""
+                                 : "needs a shape: \"circle\" or \"rect\"");
+    }
+    LevelShape s;
+    const std::string kind = found;
+    if (kind == "polygon") {
+        s.kind = ShapeKind::Polygon;
+        s.points = readPoints(o, "polygon");
+    } else if (kind == "circle") {
+        s.kind = ShapeKind::Circle;
+        JsonObject c = o.object("circle");
+        s.center = readXY(c, "center");
+        s.radius = c.requireNumber("radius");
+        c.finish();
+    } else {
+        s.kind = ShapeKind::Rect;
+        JsonObject r = o.object("rect");
+        s.center = readXY(r, "center");
+        s.size = readXY(r, "size");
+        r.number("angle_deg", s.angle_deg);
+        r.finish();
+    }
+    return s;
+}
+
+// ---- sections -------------------------------------------------------------
+
+template <typename ReadOne>
+void readArray(JsonObject& o, const std::string& key, ReadOne read_one) {
+    const json& a = o.array(key);
+    const std::string at = o.pointerOf(key);
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        JsonObject e(a[i], o.file(), at + "/" + std::to_string(i));
+        read_one(e);
+        e.finish();
+    }
+}
+
+LevelDef readLevelDocument(const json& doc, const std::string& file) {
+    JsonObject o(doc, file, "");
+    jsonio::requireFormat(o, kLevelFormat, kLevelFormatVersion);
+    LevelDef level;
+    o.string("name", level.name);
+    level.surfaces = builtinSurfaces();
+    if (o.has("surfaces")) readSurfaces(o, level);
+    std::string default_name = "asphalt";
+    o.string("default_surface", default_name);
+    level.default_surface = surfaceIndex(o, "default_surface", default_name, level);
+
+    if (o.has("regions"))
+        readArray(o, "regions", [&](JsonObject& r) {
+            LevelRegion region;
+            r.string("name", region.name);
+            region.surface = surfaceIndex(r, "surface", r.requireString("surface"), level);
+            if (r.has("slope")) {
+                JsonObject s = r.object("slope");
+                region.has_slope = true;
+                region.slope.grade_deg = s.requireNumber("grade_deg");
+                region.slope.downhill_deg = s.requireNumber("downhill_deg");
+                s.finish();
+            }
+            region.shape = readShape(r, true);
+            level.regions.push_back(std::move(region));
+        });
+
+    if (o.has("walls"))
+        readArray(o, "walls", [&](JsonObject& w) {
+            LevelWall wall;
+            wall.points = readPoints(w, "points");
+            w.boolean("loop", wall.loop);
+            level.walls.push_back(std::move(wall));
+        });
+
+    if (o.has("obstacles"))
+        readArray(o, "obstacles", [&](JsonObject& b) {
+            LevelObstacle ob;
+            b.number("mass", ob.mass_kg);
+            b.number("friction", ob.friction);
+            b.number("ground_friction", ob.ground_friction);
+            b.number("restitution", ob.restitution);
+            ob.shape = readShape(b, false);
+            level.obstacles.push_back(std::move(ob));
+        });
+
+    readArray(o, "spawns", [&](JsonObject& s) {
+        LevelSpawn spawn;
+        spawn.position = readXY(s, "position");
+        s.number("heading_deg", spawn.heading_deg);
+        level.spawns.push_back(spawn);
+    });
+
+    if (o.has("checkpoints"))
+        readArray(o, "checkpoints", [&](JsonObject& c) {
+            LevelCheckpoint cp;
+            cp.a = readXY(c, "a");
+            cp.b = readXY(c, "b");
+            level.checkpoints.push_back(cp);
+        });
+
+    if (o.has("driving_line")) {
+        JsonObject d = o.object("driving_line");
+        level.driving_line.points = readPoints(d, "points");
+        level.driving_line.corner_radius = d.requireNumber("corner_radius");
+        d.finish();
+    }
+    o.finish();
+    return level;
+}
+
+}  // namespace
+
+LevelDef loadLevelText(const std::string& text, const std::string& file_label) {
+    LevelDef level = readLevelDocument(jsonio::parse(text, file_label), file_label);
+    validateLevel(level, file_label);
+    return level;
+}
+
+LevelDef loadLevelFile(const std::string& path) {
+    return loadLevelText(jsonio::readFile(path), path);
+}
+
+std::vector<std::string> bundledLevelNames() { return {"city", "offroad", "snow"}; }
+
+LevelDef loadLevel(const std::string& name_or_path) {
+    const bool is_path = name_or_path.find('/') != std::string::npos ||
+                         (name_or_path.size() > 5 &&
+                          name_or_path.compare(name_or_path.size() - 5, 5, ".json") == 0);
+    return loadLevelFile(is_path ? name_or_path : bundledPath(name_or_path + ".json", "level"));
+}
+
+}  // namespace traction

@@ -1,0 +1,243 @@
+// validateLevel: every value and geometry check on a parsed (or coded) level,
+// each reported at the JSON pointer a designer would edit.
+#include <algorithm>
+#include <cmath>
+
+#include "json/json_reader.hpp"
+#include "traction/level_driving_line.hpp"
+#include "traction/level_geometry.hpp"
+#include "traction/level_io.hpp"
+
+namespace traction {
+
+using jsonio::Range;
+
+namespace {
+
+class Validator {
+public:
+    Validator(const LevelDef& level, const std::string& file) : level_(level), file_(file) {}
+
+    void run() {
+        surfaces();
+        regions();
+        walls();
+        obstacles();
+        spawns();
+        checkpoints();
+        drivingLine();
+    }
+
+private:
+    const LevelDef& level_;
+    const std::string& file_;
+
+    [[noreturn]] void fail(const std::string& pointer, const std::string& detail) const {
+        throw LoadError(file_, pointer, detail);
+    }
+    // The reader's own range check, so messages read exactly like a vehicle file's.
+    void number(double v, Range r, const std::string& pointer) const {
+        jsonio::checkedNumber(nlohmann::json(v), r, file_, pointer);
+    }
+    static std::string at(const std::string& section, std::size_t i) {
+        return "/" + section + "/" + std::to_string(i);
+    }
+    static std::string point(Vec2 p) {
+        return "[" + jsonio::formatNumber(p.x) + ", " + jsonio::formatNumber(p.y) + "]";
+    }
+    // Distances in messages to the centimetre.
+    static std::string metres(double d) { return jsonio::formatNumber(std::round(d * 100.0) / 100.0); }
+
+    void surfaces() const {
+        for (const SurfaceDef& s : level_.surfaces) {
+            const std::string p = "/surfaces/" + s.name;
+            if (s.name.empty()) fail("/surfaces", "a surface has an empty name");
+            number(s.adhesion, {0.0, 2.0, true, false}, p + "/adhesion");
+            number(s.rolling_resistance, {0.0, 1.0, false, true}, p + "/rolling_resistance");
+            number(s.sink_drag_per_mps, Range::closed(0.0, 1.0), p + "/sink_drag_per_mps");
+        }
+        const int n = static_cast<int>(level_.surfaces.size());
+        if (level_.default_surface < 0 || level_.default_surface >= n)
+            fail("/default_surface", "surface index " + std::to_string(level_.default_surface) +
+                                         " is out of range (" + std::to_string(n) + " surfaces)");
+    }
+
+    // Checks shared by regions and obstacles; `p` is the owner's pointer.
+    void shape(const LevelShape& s, const std::string& p) const {
+        switch (s.kind) {
+            case ShapeKind::Polygon: polygon(s.points, p + "/polygon"); break;
+            case ShapeKind::Circle: number(s.radius, Range::positive(), p + "/circle/radius"); break;
+            case ShapeKind::Rect:
+                number(s.size.x, Range::positive(), p + "/rect/size/0");
+                number(s.size.y, Range::positive(), p + "/rect/size/1");
+                break;
+        }
+    }
+
+    void polygon(const std::vector<Vec2>& pts, const std::string& p) const {
+        if (pts.size() < 3)
+            fail(p, "needs at least 3 points, got " + std::to_string(pts.size()));
+        for (std::size_t i = 1; i < pts.size(); ++i)
+            if (pts[i] == pts[i - 1])
+                fail(p + "/" + std::to_string(i),
+                     "is the same point as the one before it " + point(pts[i]));
+        if (pts.back() == pts.front())
+            fail(p + "/" + std::to_string(pts.size() - 1),
+                 "repeats the first point; a polygon closes itself, leave it out");
+        const EdgePair e = findSelfIntersection(pts);
+        if (e.found()) {
+            auto edge = [&](int k) {
+                return "edge " + std::to_string(k) + " (points " + std::to_string(k) + " to " +
+                       std::to_string((k + 1) % static_cast<int>(pts.size())) + ")";
+            };
+            fail(p, "crosses itself: " + edge(e.first) + " meets " + edge(e.second));
+        }
+        if (polygonSignedArea(pts) == 0.0) fail(p, "has zero area");
+    }
+
+    void regions() const {
+        const int n = static_cast<int>(level_.surfaces.size());
+        for (std::size_t i = 0; i < level_.regions.size(); ++i) {
+            const LevelRegion& r = level_.regions[i];
+            const std::string p = at("regions", i);
+            if (r.surface < 0 || r.surface >= n)
+                fail(p + "/surface", "surface index " + std::to_string(r.surface) + " is out of range");
+            shape(r.shape, p);
+            if (r.has_slope) {
+                number(r.slope.grade_deg, Range::closed(0.0, 45.0), p + "/slope/grade_deg");
+                number(r.slope.downhill_deg, Range::any(), p + "/slope/downhill_deg");
+            }
+        }
+    }
+
+    void walls() const {
+        for (std::size_t i = 0; i < level_.walls.size(); ++i) {
+            const LevelWall& w = level_.walls[i];
+            const std::string p = at("walls", i) + "/points";
+            const std::size_t need = w.loop ? 3 : 2;
+            if (w.points.size() < need)
+                fail(p, std::string(w.loop ? "a loop" : "a wall") + " needs at least " +
+                            std::to_string(need) + " points, got " + std::to_string(w.points.size()));
+            // Box2D's chains need neighbours further apart than its linear slop (5 mm).
+            for (std::size_t k = 1; k < w.points.size(); ++k)
+                if ((w.points[k] - w.points[k - 1]).length() < 0.01)
+                    fail(p + "/" + std::to_string(k),
+                         "is within 0.01 m of the point before it " + point(w.points[k - 1]));
+            if (w.loop && (w.points.back() - w.points.front()).length() < 0.01)
+                fail(p + "/" + std::to_string(w.points.size() - 1),
+                     "repeats the first point; a loop closes itself, leave it out");
+        }
+    }
+
+    void obstacles() const {
+        for (std::size_t i = 0; i < level_.obstacles.size(); ++i) {
+            const LevelObstacle& o = level_.obstacles[i];
+            const std::string p = at("obstacles", i);
+            if (o.shape.kind == ShapeKind::Polygon)
+                fail(p + "/polygon", "an obstacle is a \"circle\" or a \"rect\", not a polygon");
+            shape(o.shape, p);
+            number(o.mass_kg, Range::nonNegative(), p + "/mass");
+            number(o.friction, Range::nonNegative(), p + "/friction");
+            number(o.ground_friction, Range::nonNegative(), p + "/ground_friction");
+            number(o.restitution, Range::closed(0.0, 1.0), p + "/restitution");
+        }
+    }
+
+    void spawns() const {
+        if (level_.spawns.empty()) fail("/spawns", "a level needs at least one spawn");
+        bool any_loop = false;
+        for (const LevelWall& w : level_.walls) any_loop = any_loop || w.loop;
+        for (std::size_t i = 0; i < level_.spawns.size(); ++i) {
+            const LevelSpawn& s = level_.spawns[i];
+            const std::string p = at("spawns", i) + "/position";
+            number(s.heading_deg, Range::any(), at("spawns", i) + "/heading_deg");
+            // Loop walls nest: inside an odd number of them is in play (inside
+            // the outer wall, outside every block in it); even is not.
+            int around = 0;
+            int innermost = -1;
+            double innermost_area = 1e300;
+            for (std::size_t k = 0; k < level_.walls.size(); ++k) {
+                const LevelWall& w = level_.walls[k];
+                if (!w.loop || !pointInPolygon(w.points, s.position)) continue;
+                ++around;
+                const double area = std::fabs(polygonSignedArea(w.points));
+                if (area < innermost_area) {
+                    innermost_area = area;
+                    innermost = static_cast<int>(k);
+                }
+            }
+            if (any_loop && around == 0) fail(p, "is outside the walls: no loop wall encloses it");
+            if (around > 0 && around % 2 == 0)
+                fail(p, "is inside the closed wall /walls/" + std::to_string(innermost));
+            for (std::size_t k = 0; k < level_.walls.size(); ++k) {
+                const LevelWall& w = level_.walls[k];
+                const std::size_t segments = w.loop ? w.points.size() : w.points.size() - 1;
+                for (std::size_t j = 0; j < segments; ++j) {
+                    const double d = distanceToSegment(s.position, w.points[j],
+                                                       w.points[(j + 1) % w.points.size()]);
+                    if (d < kSpawnClearance)
+                        fail(p, "is " + metres(d) + " m from wall /walls/" + std::to_string(k) +
+                                    "; a spawn needs " + metres(kSpawnClearance) + " m of clearance");
+                }
+            }
+            for (std::size_t k = 0; k < level_.obstacles.size(); ++k) {
+                const double d = distanceToShape(level_.obstacles[k].shape, s.position);
+                if (d == 0.0) fail(p, "is inside obstacle /obstacles/" + std::to_string(k));
+                if (d < kSpawnClearance)
+                    fail(p, "is " + metres(d) + " m from obstacle /obstacles/" + std::to_string(k) +
+                                "; a spawn needs " + metres(kSpawnClearance) + " m of clearance");
+            }
+        }
+    }
+
+    void checkpoints() const {
+        const auto& cps = level_.checkpoints;
+        for (std::size_t i = 0; i < cps.size(); ++i) {
+            const std::string p = at("checkpoints", i);
+            const double len = (cps[i].b - cps[i].a).length();
+            if (len == 0.0)
+                fail(p, "has zero length: a and b are the same point " + point(cps[i].a));
+            if (len < kMinCheckpointLength)
+                fail(p, "is " + jsonio::formatNumber(std::round(len * 1e4) / 1e4) + " m long; a checkpoint needs at least " +
+                            jsonio::formatNumber(kMinCheckpointLength) + " m");
+            for (std::size_t k = 0; k < i; ++k)
+                if (segmentsIntersect(cps[i].a, cps[i].b, cps[k].a, cps[k].b))
+                    fail(p, "crosses checkpoint " + std::to_string(k) +
+                                "; a car could cross both in one move");
+        }
+    }
+
+    void drivingLine() const {
+        const LevelDrivingLine& d = level_.driving_line;
+        if (d.points.empty()) return;
+        const std::string p = "/driving_line/points";
+        if (d.points.size() < 3)
+            fail(p, "needs at least 3 points, got " + std::to_string(d.points.size()));
+        number(d.corner_radius, Range::positive(), "/driving_line/corner_radius");
+        const std::size_t n = d.points.size();
+        for (std::size_t i = 0; i < n; ++i)
+            if (d.points[i] == d.points[(i + n - 1) % n])
+                fail(p + "/" + std::to_string(i),
+                     i == 0 ? "is the same point as the last (the line closes itself)"
+                            : "is the same point as the one before it " + point(d.points[i]));
+        const auto corners = drivingLineCorners(d);
+        for (std::size_t i = 0; i < n; ++i) {
+            const std::size_t j = (i + 1) % n;
+            const double leg = (d.points[j] - d.points[i]).length();
+            const double need = corners[i].tangent_length + corners[j].tangent_length;
+            if (need > leg * (1.0 + 1e-9))
+                fail(p + "/" + std::to_string(i),
+                     "the leg to corner " + std::to_string(j) + " is " + metres(leg) +
+                         " m, too short for the arcs at both ends (" + metres(need) +
+                         " m at corner_radius " + metres(d.corner_radius) + " m)");
+        }
+    }
+};
+
+}  // namespace
+
+void validateLevel(const LevelDef& level, const std::string& file_label) {
+    Validator(level, file_label).run();
+}
+
+}  // namespace traction

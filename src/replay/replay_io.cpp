@@ -1,0 +1,279 @@
+#include "traction/replay.hpp"
+
+#include <cinttypes>
+#include <cstdio>
+#include <filesystem>
+
+#include "json/json_reader.hpp"
+#include "traction/level_io.hpp"
+#include "traction/vehicle_io.hpp"
+
+namespace fs = std::filesystem;
+
+namespace traction {
+
+using jsonio::JsonObject;
+using jsonio::Range;
+using nlohmann::json;
+
+namespace {
+
+constexpr const char* kFormat = "traction-replay";
+
+bool looksLikePath(const std::string& s) {
+    return s.find('/') != std::string::npos ||
+           (s.size() > 5 && s.compare(s.size() - 5, 5, ".json") == 0);
+}
+
+std::string resolve(const std::string& base_dir, const std::string& p) {
+    const fs::path path(p);
+    return path.is_absolute() || base_dir.empty() ? p : (fs::path(base_dir) / path).string();
+}
+
+ExpectRange readRange(JsonObject& o, const std::string& key) {
+    const json& v = o.raw(key);
+    const std::string at = o.pointerOf(key);
+    if (!v.is_array() || v.size() != 2)
+        throw LoadError(o.file(), at, "expected a range [low, high]");
+    ExpectRange r{jsonio::checkedNumber(v[0], Range::any(), o.file(), at + "/0"),
+                  jsonio::checkedNumber(v[1], Range::any(), o.file(), at + "/1")};
+    if (r.lo > r.hi)
+        throw LoadError(o.file(), at, "low end " + jsonio::formatNumber(r.lo) +
+                                          " is above high end " + jsonio::formatNumber(r.hi));
+    return r;
+}
+
+ReplayCarExpect readCarExpect(JsonObject o, const LevelDef& level) {
+    ReplayCarExpect e;
+    auto count = [&o](const char* key, std::optional<int>& out) {
+        if (!o.has(key)) return;
+        int n = 0;
+        o.integer(key, n, 0, 100000000);
+        out = n;
+    };
+    count("laps", e.laps);
+    count("min_laps", e.min_laps);
+    count("min_checkpoints", e.min_checkpoints);
+    if (o.has("lap_time_s")) e.lap_time_s = readRange(o, "lap_time_s");
+    if (o.has("max_speed_kmh")) e.max_speed_kmh = readRange(o, "max_speed_kmh");
+    if (o.has("final_speed_kmh")) e.final_speed_kmh = readRange(o, "final_speed_kmh");
+    if (o.has("distance_m")) e.distance_m = readRange(o, "distance_m");
+    if (o.has("max_body_slip_deg")) e.max_body_slip_deg = readRange(o, "max_body_slip_deg");
+    if (o.has("final_surface")) {
+        std::string s;
+        o.string("final_surface", s);
+        if (level.findSurface(s) < 0)
+            o.fail("final_surface", "unknown surface \"" + s + "\" (not in the level)");
+        e.final_surface = s;
+    }
+    if (o.has("final_near")) {
+        JsonObject near = o.object("final_near");
+        const jsonio::XY c = jsonio::checkedXY(near.raw("center"), o.file(), near.pointerOf("center"));
+        const double r = near.requireNumber("radius", Range::positive());
+        near.finish();
+        e.final_near = std::make_pair(Vec2{c.x, c.y}, r);
+    }
+    o.finish();
+    return e;
+}
+
+TapeEntry readInput(JsonObject o, std::uint64_t ticks, bool manual) {
+    TapeEntry e;
+    const json& t = o.raw("tick");
+    if (!t.is_number_integer() && !t.is_number_unsigned())
+        o.fail("tick", std::string("expected an integer tick, got ") + jsonio::typeName(t));
+    const long long tick = t.get<long long>();
+    if (tick < 0) o.fail("tick", "must be >= 0, got " + std::to_string(tick));
+    if (static_cast<std::uint64_t>(tick) >= ticks)
+        o.fail("tick", "tick " + std::to_string(tick) + " is past the replay's end (ticks " +
+                           std::to_string(ticks) + ")");
+    e.tick = static_cast<std::uint64_t>(tick);
+    auto control = [&o](const char* key, std::optional<double>& out, double lo) {
+        if (!o.has(key)) return;
+        double v = 0.0;
+        o.number(key, v, Range::closed(lo, 1.0));
+        out = v;
+    };
+    control("throttle", e.throttle, 0.0);
+    control("brake", e.brake, 0.0);
+    control("steer", e.steer, -1.0);
+    control("handbrake", e.handbrake, 0.0);
+    if (o.has("reverse")) {
+        bool b = false;
+        o.boolean("reverse", b);
+        e.reverse = b;
+    }
+    if (o.has("shift")) {
+        if (!manual) o.fail("shift", "a shift request needs a manual gearbox (this vehicle is automatic)");
+        int s = 0;
+        o.integer("shift", s, -1, 1);
+        if (s == 0) o.fail("shift", "must be 1 (up) or -1 (down), got 0");
+        e.shift = s;
+    }
+    o.finish();
+    return e;
+}
+
+ReplayCar readCar(JsonObject o, const ReplayDef& r, const std::string& base_dir) {
+    ReplayCar c;
+    c.vehicle = o.requireString("vehicle");
+    try {
+        c.def = std::make_shared<const VehicleDef>(loadVehicle(c.vehicle, base_dir));
+    } catch (const LoadError& e) {
+        o.fail("vehicle", "cannot load vehicle \"" + c.vehicle + "\": " + e.what());
+    }
+    const int spawns = static_cast<int>(r.level_def->spawns.size());
+    o.integer("spawn", c.spawn, -1000000, 1000000);
+    if (c.spawn < 0 || c.spawn >= spawns)
+        o.fail("spawn", "spawn " + std::to_string(c.spawn) + " is out of range: the level has " +
+                            std::to_string(spawns) + " spawns (0.." + std::to_string(spawns - 1) + ")");
+    if (o.has("inputs")) {
+        const json& inputs = o.array("inputs");
+        const std::string at = o.pointerOf("inputs");
+        const bool manual = !c.def->transmission.automatic;
+        for (std::size_t i = 0; i < inputs.size(); ++i) {
+            const std::string p = at + "/" + std::to_string(i);
+            TapeEntry e = readInput(JsonObject(inputs[i], o.file(), p), r.ticks, manual);
+            if (!c.inputs.empty() && e.tick <= c.inputs.back().tick)
+                throw LoadError(o.file(), p + "/tick",
+                                "ticks must strictly increase: " + std::to_string(e.tick) +
+                                    " follows " + std::to_string(c.inputs.back().tick));
+            c.inputs.push_back(e);
+        }
+    }
+    o.finish();
+    return c;
+}
+
+std::uint64_t parseHash(JsonObject& o, const std::string& key) {
+    std::string s;
+    o.string(key, s);
+    const bool ok = s.size() == 16 && s.find_first_not_of("0123456789abcdef") == std::string::npos;
+    if (!ok) o.fail(key, "expected 16 lower-case hex digits, got \"" + s + "\"");
+    return std::stoull(s, nullptr, 16);
+}
+
+}  // namespace
+
+std::string hashToHex(std::uint64_t hash) {
+    char buf[17];
+    std::snprintf(buf, sizeof buf, "%016" PRIx64, hash);
+    return buf;
+}
+
+ReplayDef loadReplayText(const std::string& text, const std::string& file_label,
+                         const std::string& base_dir) {
+    const json doc = jsonio::parse(text, file_label);
+    JsonObject o(doc, file_label, "");
+    jsonio::requireFormat(o, kFormat, kReplayFormatVersion);
+    ReplayDef r;
+    r.file = file_label;
+    std::string name;
+    o.string("name", name);  // optional label, kept for people
+    r.level = o.requireString("level");
+    try {
+        r.level_def = std::make_shared<const LevelDef>(
+            looksLikePath(r.level) ? loadLevelFile(resolve(base_dir, r.level)) : loadLevel(r.level));
+    } catch (const LoadError& e) {
+        o.fail("level", "cannot load level \"" + r.level + "\": " + e.what());
+    }
+    o.number("tick_hz", r.tick_hz, {0.0, 10000.0, true, false});
+    {
+        const json& t = o.raw("ticks");
+        if (!t.is_number_integer() && !t.is_number_unsigned())
+            o.fail("ticks", std::string("expected an integer, got ") + jsonio::typeName(t));
+        const long long n = t.get<long long>();
+        // At most a day of simulated time at the tick rate: a typo, not a run.
+        const double max_ticks = 86400.0 * r.tick_hz;
+        if (n < 1 || static_cast<double>(n) > max_ticks)
+            o.fail("ticks", "must be within [1, " + jsonio::formatNumber(max_ticks) + "], got " +
+                                std::to_string(n));
+        r.ticks = static_cast<std::uint64_t>(n);
+    }
+    const json& cars = o.array("cars");
+    if (cars.empty()) o.fail("cars", "needs at least one car");
+    for (std::size_t i = 0; i < cars.size(); ++i)
+        r.cars.push_back(readCar(JsonObject(cars[i], file_label, "/cars/" + std::to_string(i)), r, base_dir));
+    if (o.has("expect")) {
+        JsonObject e = o.object("expect");
+        ReplayExpect ex;
+        if (e.has("state_hash")) ex.state_hash = parseHash(e, "state_hash");
+        if (e.has("cars")) {
+            const json& ec = e.array("cars");
+            if (ec.size() > r.cars.size())
+                e.fail("cars", "expects " + std::to_string(ec.size()) + " cars, the replay has " +
+                                   std::to_string(r.cars.size()));
+            for (std::size_t i = 0; i < ec.size(); ++i)
+                ex.cars.push_back(readCarExpect(
+                    JsonObject(ec[i], file_label, e.pointerOf("cars") + "/" + std::to_string(i)),
+                    *r.level_def));
+        }
+        e.finish();
+        r.expect = ex;
+    }
+    o.finish();
+    return r;
+}
+
+ReplayDef loadReplayFile(const std::string& path) {
+    return loadReplayText(jsonio::readFile(path), path, fs::path(path).parent_path().string());
+}
+
+std::string saveReplay(const ReplayDef& r) {
+    using ojson = nlohmann::ordered_json;  // keep the keys in the order written
+    // Written by hand around nlohmann's dump so that a tape reads one input
+    // change per line (a long replay stays readable and diffs well).
+    std::string cars_text = "[";
+    for (std::size_t ci = 0; ci < r.cars.size(); ++ci) {
+        const ReplayCar& c = r.cars[ci];
+        cars_text += ci ? ",\n  " : "\n  ";
+        cars_text += "{\"vehicle\": " + ojson(c.vehicle).dump() + ", \"spawn\": " +
+                     std::to_string(c.spawn) + ", \"inputs\": [";
+        for (std::size_t k = 0; k < c.inputs.size(); ++k) {
+            const TapeEntry& e = c.inputs[k];
+            ojson in = {{"tick", e.tick}};
+            if (e.throttle) in["throttle"] = *e.throttle;
+            if (e.brake) in["brake"] = *e.brake;
+            if (e.steer) in["steer"] = *e.steer;
+            if (e.handbrake) in["handbrake"] = *e.handbrake;
+            if (e.reverse) in["reverse"] = *e.reverse;
+            if (e.shift != 0) in["shift"] = e.shift;
+            cars_text += (k ? ",\n    " : "\n    ") + in.dump();
+        }
+        cars_text += c.inputs.empty() ? "]}" : "\n  ]}";
+    }
+    cars_text += "\n]";
+    ojson j = {{"format", kFormat}, {"version", kReplayFormatVersion}, {"level", r.level},
+              {"tick_hz", r.tick_hz}, {"ticks", r.ticks}};
+    if (r.expect) {
+        ojson e = ojson::object();
+        if (r.expect->state_hash) e["state_hash"] = hashToHex(*r.expect->state_hash);
+        ojson ec = ojson::array();
+        for (const ReplayCarExpect& c : r.expect->cars) {
+            ojson x = ojson::object();
+            auto range = [](const ExpectRange& g) { return ojson::array({g.lo, g.hi}); };
+            if (c.laps) x["laps"] = *c.laps;
+            if (c.min_laps) x["min_laps"] = *c.min_laps;
+            if (c.lap_time_s) x["lap_time_s"] = range(*c.lap_time_s);
+            if (c.min_checkpoints) x["min_checkpoints"] = *c.min_checkpoints;
+            if (c.max_speed_kmh) x["max_speed_kmh"] = range(*c.max_speed_kmh);
+            if (c.final_speed_kmh) x["final_speed_kmh"] = range(*c.final_speed_kmh);
+            if (c.distance_m) x["distance_m"] = range(*c.distance_m);
+            if (c.max_body_slip_deg) x["max_body_slip_deg"] = range(*c.max_body_slip_deg);
+            if (c.final_surface) x["final_surface"] = *c.final_surface;
+            if (c.final_near)
+                x["final_near"] = {{"center", {c.final_near->first.x, c.final_near->first.y}},
+                                   {"radius", c.final_near->second}};
+            ec.push_back(x);
+        }
+        if (!ec.empty()) e["cars"] = ec;
+        j["expect"] = e;
+    }
+    // Splice the cars in last, after "expect".
+    std::string head = j.dump(1);
+    head.pop_back();  // the closing brace
+    while (!head.empty() && (head.back() == '\n' || head.back() == ' ')) head.pop_back();
+    return head + ",\n \"cars\": " + cars_text + "\n}\n";
+}
+
+}  // namespace traction

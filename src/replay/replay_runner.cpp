@@ -1,0 +1,236 @@
+#include "traction/replay_runner.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+#include "traction/physics/constants.hpp"
+#include "traction/physics/turning.hpp"
+#include "traction/surface.hpp"
+
+#include <nlohmann/json.hpp>
+
+namespace traction {
+
+using physics::mpsToKmh;
+using physics::radToDeg;
+
+bool RunSummary::passed() const {
+    for (const auto& e : expects)
+        if (!e.passed) return false;
+    return true;
+}
+
+// ---- telemetry -------------------------------------------------------------
+
+TelemetryWriter::TelemetryWriter(std::ostream& out) : out_(out) { line_.reserve(512); }
+
+void TelemetryWriter::header() {
+    out_ << "tick,car,x,y,heading_deg,speed_kmh,rpm,gear,throttle,brake,steer,handbrake";
+    for (const char* t : {"fl_", "fr_", "rl_", "rr_"})
+        for (const char* c : {"surface", "load_n", "slip_deg", "saturated", "force_long_n",
+                              "force_lat_n", "budget_n", "spin_rad_s"})
+            out_ << ',' << t << c;
+    out_ << '\n';
+}
+
+void TelemetryWriter::row(std::uint64_t tick, int car, const VehicleState& s, const DriverInput& in) {
+    char buf[160];
+    line_.clear();
+    std::snprintf(buf, sizeof buf, "%llu,%d,%.4f,%.4f,%.3f,%.3f,%.1f,%d,%.3f,%.3f,%.3f,%.3f",
+                  static_cast<unsigned long long>(tick), car, s.position.x, s.position.y,
+                  radToDeg(s.heading_rad), mpsToKmh(s.speed_mps), s.engine_rpm, s.gear,
+                  in.throttle, in.brake, in.steer, in.handbrake);
+    line_ += buf;
+    for (const TyreState& t : s.tyres) {
+        line_ += ',';
+        line_ += t.surface ? t.surface->name : std::string();
+        std::snprintf(buf, sizeof buf, ",%.1f,%.3f,%d,%.1f,%.1f,%.1f,%.3f", t.load_n,
+                      radToDeg(t.slip_angle_rad), t.saturated ? 1 : 0, t.force_n.x, t.force_n.y,
+                      t.budget_n, t.spin_rad_s);
+        line_ += buf;
+    }
+    line_ += '\n';
+    out_.write(line_.data(), static_cast<std::streamsize>(line_.size()));
+}
+
+// ---- the run -----------------------------------------------------------------
+
+namespace {
+
+void check(RunSummary& s, const std::string& name, bool ok, const std::string& detail) {
+    s.expects.push_back({name, ok, detail});
+}
+
+std::string fmt(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.3f", v);
+    return buf;
+}
+
+void checkRange(RunSummary& s, const std::string& name, const std::optional<ExpectRange>& r, double v) {
+    if (!r) return;
+    check(s, name, v >= r->lo && v <= r->hi,
+          "expected within [" + fmt(r->lo) + ", " + fmt(r->hi) + "], got " + fmt(v));
+}
+
+void checkExpectations(RunSummary& s, const ReplayDef& r) {
+    if (!r.expect) return;
+    const ReplayExpect& e = *r.expect;
+    if (e.state_hash)
+        check(s, "state_hash", *e.state_hash == s.state_hash,
+              "expected " + hashToHex(*e.state_hash) + ", got " + hashToHex(s.state_hash));
+    for (std::size_t i = 0; i < e.cars.size(); ++i) {
+        const ReplayCarExpect& x = e.cars[i];
+        const CarSummary& c = s.cars[i];
+        const std::string at = "cars/" + std::to_string(i) + "/";
+        const int laps = static_cast<int>(c.lap_times_s.size());
+        if (x.laps)
+            check(s, at + "laps", laps == *x.laps,
+                  "expected " + std::to_string(*x.laps) + ", got " + std::to_string(laps));
+        if (x.min_laps)
+            check(s, at + "min_laps", laps >= *x.min_laps,
+                  "expected at least " + std::to_string(*x.min_laps) + ", got " + std::to_string(laps));
+        if (x.lap_time_s)
+            for (std::size_t l = 0; l < c.lap_times_s.size(); ++l)
+                checkRange(s, at + "lap_time_s/" + std::to_string(l), x.lap_time_s, c.lap_times_s[l]);
+        if (x.min_checkpoints)
+            check(s, at + "min_checkpoints", c.checkpoints >= *x.min_checkpoints,
+                  "expected at least " + std::to_string(*x.min_checkpoints) + ", got " +
+                      std::to_string(c.checkpoints));
+        checkRange(s, at + "max_speed_kmh", x.max_speed_kmh, c.max_speed_kmh);
+        checkRange(s, at + "final_speed_kmh", x.final_speed_kmh, c.final_speed_kmh);
+        checkRange(s, at + "distance_m", x.distance_m, c.distance_m);
+        checkRange(s, at + "max_body_slip_deg", x.max_body_slip_deg, c.max_body_slip_deg);
+        if (x.final_surface)
+            check(s, at + "final_surface", c.final_surface == *x.final_surface,
+                  "expected " + *x.final_surface + ", got " + c.final_surface);
+        if (x.final_near) {
+            const double d = (c.final_position - x.final_near->first).length();
+            check(s, at + "final_near", d <= x.final_near->second,
+                  "expected within " + fmt(x.final_near->second) + " m of (" +
+                      fmt(x.final_near->first.x) + ", " + fmt(x.final_near->first.y) + "), got " +
+                      fmt(d) + " m away");
+        }
+    }
+}
+
+}  // namespace
+
+RunSummary runReplay(const ReplayDef& r, TelemetryWriter* telemetry) {
+    World world(r.level_def, WorldConfig{r.tick_hz});
+    const std::size_t n = r.cars.size();
+    std::vector<VehicleId> ids;
+    std::vector<TapePlayer> players;
+    RunSummary s;
+    s.replay = r.file;
+    s.tick_hz = r.tick_hz;
+    s.cars.resize(n);
+    std::vector<Vec2> last(n);
+    std::vector<std::uint64_t> lap_start(n, 0);
+    for (std::size_t i = 0; i < n; ++i) {
+        ids.push_back(world.addVehicle(r.cars[i].def, world.spawnPose(r.cars[i].spawn)));
+        players.emplace_back(r.cars[i].inputs);
+        s.cars[i].vehicle = r.cars[i].vehicle;
+        last[i] = world.state(ids[i]).position;
+    }
+    if (telemetry) telemetry->header();
+    for (std::uint64_t t = 0; t < r.ticks; ++t) {
+        for (std::size_t i = 0; i < n; ++i) world.setInput(ids[i], players[i].inputAt(t));
+        world.step();
+        for (const WorldEvent& e : world.events()) {
+            for (std::size_t i = 0; i < n; ++i) {
+                if (ids[i] != e.vehicle) continue;
+                ++s.cars[i].checkpoints;
+                if (e.kind == WorldEvent::Kind::Lap) {
+                    s.cars[i].lap_times_s.push_back(static_cast<double>(e.tick - lap_start[i]) / r.tick_hz);
+                    lap_start[i] = e.tick;
+                }
+            }
+        }
+        for (std::size_t i = 0; i < n; ++i) {
+            const VehicleState& st = world.state(ids[i]);
+            CarSummary& c = s.cars[i];
+            c.distance_m += (st.position - last[i]).length();
+            last[i] = st.position;
+            c.max_speed_kmh = std::max(c.max_speed_kmh, mpsToKmh(st.speed_mps));
+            if (st.speed_mps > 3.0)
+                c.max_body_slip_deg = std::max(
+                    c.max_body_slip_deg,
+                    std::fabs(radToDeg(physics::bodySideSlip(st.local_velocity.x, st.local_velocity.y))));
+            if (telemetry) telemetry->row(t, static_cast<int>(i), st, world.input(ids[i]));
+        }
+    }
+    s.ticks = r.ticks;
+    s.time_s = static_cast<double>(r.ticks) / r.tick_hz;
+    s.state_hash = world.stateHash();
+    for (std::size_t i = 0; i < n; ++i) {
+        const VehicleState& st = world.state(ids[i]);
+        CarSummary& c = s.cars[i];
+        c.final_position = st.position;
+        c.final_heading_deg = radToDeg(st.heading_rad);
+        c.final_speed_kmh = mpsToKmh(st.speed_mps);
+        c.final_surface = world.ground().sample(st.position).surface->name;
+    }
+    checkExpectations(s, r);
+    return s;
+}
+
+std::string summaryJson(const RunSummary& s) {
+    using nlohmann::json;
+    json cars = json::array();
+    for (const CarSummary& c : s.cars)
+        cars.push_back({{"vehicle", c.vehicle},
+                        {"final",
+                         {{"x", c.final_position.x},
+                          {"y", c.final_position.y},
+                          {"heading_deg", c.final_heading_deg},
+                          {"speed_kmh", c.final_speed_kmh}}},
+                        {"max_speed_kmh", c.max_speed_kmh},
+                        {"distance_m", c.distance_m},
+                        {"max_body_slip_deg", c.max_body_slip_deg},
+                        {"checkpoints", c.checkpoints},
+                        {"laps", c.lap_times_s},
+                        {"final_surface", c.final_surface}});
+    json j = {{"replay", s.replay},   {"ticks", s.ticks},
+              {"tick_hz", s.tick_hz}, {"time_s", s.time_s},
+              {"state_hash", hashToHex(s.state_hash)}, {"cars", cars}};
+    if (!s.expects.empty()) {
+        json e = json::array();
+        for (const ExpectResult& x : s.expects)
+            e.push_back({{"name", x.name}, {"passed", x.passed}, {"detail", x.detail}});
+        j["expect"] = {{"passed", s.passed()}, {"results", e}};
+    }
+    return j.dump(2) + "\n";
+}
+
+std::string summaryText(const RunSummary& s) {
+    char buf[256];
+    std::string out;
+    std::snprintf(buf, sizeof buf, "%s: %llu ticks at %g Hz (%.1f s), state hash %s\n",
+                  s.replay.c_str(), static_cast<unsigned long long>(s.ticks), s.tick_hz, s.time_s,
+                  hashToHex(s.state_hash).c_str());
+    out += buf;
+    for (std::size_t i = 0; i < s.cars.size(); ++i) {
+        const CarSummary& c = s.cars[i];
+        std::snprintf(buf, sizeof buf,
+                      "  car %zu %s: ends at (%.1f, %.1f) heading %.0f° at %.1f km/h on %s; "
+                      "max %.1f km/h, %.0f m, %d checkpoints, %zu laps",
+                      i, c.vehicle.c_str(), c.final_position.x, c.final_position.y,
+                      c.final_heading_deg, c.final_speed_kmh, c.final_surface.c_str(),
+                      c.max_speed_kmh, c.distance_m, c.checkpoints, c.lap_times_s.size());
+        out += buf;
+        for (double t : c.lap_times_s) {
+            std::snprintf(buf, sizeof buf, " %.2fs", t);
+            out += buf;
+        }
+        out += '\n';
+    }
+    for (const ExpectResult& e : s.expects) {
+        out += e.passed ? "  ok   " : "  FAIL ";
+        out += e.name + ": " + e.detail + "\n";
+    }
+    return out;
+}
+
+}  // namespace traction

@@ -1,0 +1,70 @@
+#pragma once
+// World's private state (pimpl), shared by the files that implement World:
+// world.cpp (stages, levels, events) and state_hash.cpp. Internal: Box2D types.
+#include <box2d/box2d.h>
+
+#include <cmath>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "traction/input_tape.hpp"
+#include "traction/level_checkpoints.hpp"
+#include "traction/world.hpp"
+#include "vehicle_runtime.hpp"
+
+namespace traction {
+
+using detail::VehicleRuntime;
+
+struct World::Impl {
+    Impl(std::shared_ptr<const Ground> g, WorldConfig c)
+        : ground(std::move(g)), config(c), world(b2Vec2(0.0f, 0.0f)) {
+        if (!ground) throw std::invalid_argument("World: ground must not be null");
+        if (!(config.tick_hz > 0.0) || !std::isfinite(config.tick_hz))
+            throw std::invalid_argument("World: tick_hz must be > 0");
+        if (config.velocity_iterations < 1 || config.position_iterations < 1)
+            throw std::invalid_argument("World: solver iterations must be >= 1");
+        dt = 1.0 / config.tick_hz;
+        statics = world.CreateBody(&static_def);
+    }
+
+    VehicleRuntime& find(VehicleId id) {
+        for (auto& v : vehicles)
+            if (v->id == id) return *v;
+        throw std::out_of_range("World: no vehicle with id " + std::to_string(id));
+    }
+
+    std::shared_ptr<const Ground> ground;
+    WorldConfig config;
+    double dt = 1.0 / 60.0;
+    b2World world;
+    b2BodyDef static_def;
+    b2Body* statics = nullptr;  ///< one static body holds every wall and static obstacle
+    std::vector<std::unique_ptr<VehicleRuntime>> vehicles;
+    VehicleId next_id = 1;
+    std::uint64_t tick = 0;
+
+    // Level: checkpoints per vehicle (same order as `vehicles`), events, props.
+    std::shared_ptr<const LevelDef> level;
+    struct Race {
+        CheckpointTracker tracker;
+        RaceProgress progress;
+        Vec2 last_position;
+        TapeRecorder recorder;
+    };
+    std::vector<Race> races;
+    std::vector<WorldEvent> events;
+    struct Prop {
+        b2Body* body;
+        double ground_friction;
+    };
+    std::vector<Prop> props;
+    bool recording = false;
+
+    void stepProps();
+    void stepRaces();
+};
+
+}  // namespace traction

@@ -1,0 +1,84 @@
+// The replay file and summary formats (docs/replay-format.md).
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "traction/replay.hpp"
+#include "traction/replay_runner.hpp"
+
+using namespace traction;
+
+namespace {
+std::string data(const char* name) { return std::string(TRACTION_REPLAY_DATA_DIR) + "/" + name; }
+}  // namespace
+
+TEST(ReplayFormat, LoadsLevelVehiclesAndTapes) {
+    const ReplayDef r = loadReplayFile(data("short_drive.json"));
+    EXPECT_EQ(r.ticks, 240u);
+    EXPECT_EQ(r.tick_hz, 60.0);
+    ASSERT_EQ(r.cars.size(), 2u);
+    EXPECT_EQ(r.cars[0].def->name, "buggy");
+    EXPECT_EQ(r.cars[1].def->name, "boxster_s");  // a path relative to the replay
+    EXPECT_EQ(r.cars[1].spawn, 1);
+    ASSERT_EQ(r.cars[0].inputs.size(), 2u);
+    EXPECT_EQ(r.cars[0].inputs[1].tick, 120u);
+    EXPECT_EQ(*r.cars[0].inputs[1].steer, -0.5);
+    EXPECT_EQ(r.level_def->name, "Off-road");
+}
+
+TEST(ReplayFormat, SaveLoadsBackToTheSameRun) {
+    const ReplayDef r = loadReplayFile(data("short_drive.json"));
+    const std::string text = saveReplay(r);
+    const ReplayDef again = loadReplayText(text, "again.json", std::string(TRACTION_REPLAY_DATA_DIR));
+    EXPECT_EQ(saveReplay(again), text);
+    EXPECT_EQ(runReplay(again).state_hash, runReplay(r).state_hash);
+}
+
+TEST(ReplayFormat, SummaryJsonHasTheDocumentedFields) {
+    const RunSummary s = runReplay(loadReplayFile(data("short_drive.json")));
+    const auto j = nlohmann::json::parse(summaryJson(s));
+    for (const char* k : {"ticks", "tick_hz", "time_s", "state_hash", "cars"}) EXPECT_TRUE(j.contains(k)) << k;
+    EXPECT_EQ(j["ticks"], 240);
+    EXPECT_EQ(j["state_hash"].get<std::string>().size(), 16u);
+    EXPECT_DOUBLE_EQ(j["time_s"].get<double>(), 4.0);
+    const auto& car = j["cars"][0];
+    for (const char* k : {"vehicle", "final", "max_speed_kmh", "distance_m", "checkpoints", "laps"})
+        EXPECT_TRUE(car.contains(k)) << k;
+    for (const char* k : {"x", "y", "heading_deg", "speed_kmh"}) EXPECT_TRUE(car["final"].contains(k)) << k;
+    EXPECT_GT(car["max_speed_kmh"].get<double>(), 20.0);
+    EXPECT_TRUE(car["laps"].is_array());
+}
+
+TEST(ReplayFormat, TelemetryHeaderHasTheDocumentedColumns) {
+    std::ostringstream csv;
+    TelemetryWriter tw(csv);
+    tw.header();
+    const std::string h = csv.str();
+    for (const char* c : {"tick,car,x,y,heading_deg,speed_kmh,rpm,gear,throttle,brake,steer",
+                          "fl_surface", "fr_load_n", "rl_slip_deg", "rr_saturated"})
+        EXPECT_NE(h.find(c), std::string::npos) << c;
+}
+
+TEST(ReplayFormat, ExpectationsPassAndFail) {
+    ReplayDef r = loadReplayFile(data("short_drive.json"));
+    ReplayExpect e;
+    ReplayCarExpect c;
+    c.max_speed_kmh = ExpectRange{20.0, 200.0};
+    c.laps = 0;
+    e.cars.push_back(c);
+    e.state_hash = 0x1234;  // surely wrong
+    r.expect = e;
+    const RunSummary s = runReplay(r);
+    ASSERT_EQ(s.expects.size(), 3u);
+    EXPECT_FALSE(s.passed());
+    EXPECT_EQ(s.expects[0].name, "state_hash");
+    EXPECT_FALSE(s.expects[0].passed);
+    EXPECT_TRUE(s.expects[1].passed) << s.expects[1].detail;
+    EXPECT_TRUE(s.expects[2].passed) << s.expects[2].detail;
+}
+
+TEST(ReplayFormat, HashHex) {
+    EXPECT_EQ(hashToHex(0x0123456789abcdefull), "0123456789abcdef");
+    EXPECT_EQ(hashToHex(1), "0000000000000001");
+}

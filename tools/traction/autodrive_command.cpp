@@ -1,0 +1,87 @@
+// `traction autodrive LEVEL --out REPLAY.json [--vehicle V] [--spawn N] [--laps N]
+// [--tick-hz H] [--max-seconds S]`: drives a level's driving line with the
+// autopilot and writes the drive as a replay, with an expect block of what
+// happened (laps, final hash). A designer's check that a level can be lapped;
+// how tests/replays/ were made.
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "commands.hpp"
+#include "traction/autopilot.hpp"
+#include "traction/level_io.hpp"
+#include "traction/replay_runner.hpp"
+#include "traction/vehicle_io.hpp"
+
+namespace fs = std::filesystem;
+
+namespace traction::cli {
+
+namespace {
+double number(const std::string& flag, const std::string& v, double lo, double hi) {
+    char* end = nullptr;
+    const double d = std::strtod(v.c_str(), &end);
+    if (v.empty() || *end || !(d >= lo && d <= hi))
+        throw UsageError(flag + " must be a number in [" + std::to_string(lo) + ", " +
+                         std::to_string(hi) + "], got \"" + v + "\"");
+    return d;
+}
+}  // namespace
+
+int autodriveCommand(const Args& args) {
+    std::string level_arg, out, vehicle = "buggy";
+    int spawn = 0, laps = 1;
+    double tick_hz = 60.0, max_seconds = 600.0;
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        const std::string& a = args[i];
+        auto value = [&]() -> std::string {
+            if (i + 1 >= args.size()) throw UsageError(a + " needs a value");
+            return args[++i];
+        };
+        if (a == "--out") out = value();
+        else if (a == "--vehicle") vehicle = value();
+        else if (a == "--spawn") spawn = static_cast<int>(number(a, value(), 0, 1000));
+        else if (a == "--laps") laps = static_cast<int>(number(a, value(), 1, 100));
+        else if (a == "--tick-hz") tick_hz = number(a, value(), 1, 10000);
+        else if (a == "--max-seconds") max_seconds = number(a, value(), 1, 86400);
+        else if (!a.empty() && a[0] == '-') throw UsageError("unknown option \"" + a + "\"");
+        else if (level_arg.empty()) level_arg = a;
+        else throw UsageError("autodrive takes one LEVEL");
+    }
+    if (level_arg.empty() || out.empty()) throw UsageError("autodrive needs LEVEL and --out REPLAY.json");
+    auto level = std::make_shared<const LevelDef>(loadLevel(level_arg));
+    if (spawn >= static_cast<int>(level->spawns.size()))
+        throw UsageError("--spawn " + std::to_string(spawn) + ": the level has " +
+                         std::to_string(level->spawns.size()) + " spawns");
+    if (level->driving_line.points.size() < 3) {
+        std::fprintf(stderr, "traction autodrive: %s: the level has no driving_line to follow\n",
+                     level_arg.c_str());
+        return 2;
+    }
+    // Paths in the replay are relative to the replay file.
+    const fs::path out_dir = fs::absolute(out).parent_path();
+    const bool level_is_path = level_arg.find('/') != std::string::npos ||
+                               fs::path(level_arg).extension() == ".json";
+    const std::string level_ref =
+        level_is_path ? fs::relative(fs::absolute(level_arg), out_dir).generic_string() : level_arg;
+    const bool vehicle_is_path = vehicle.find('/') != std::string::npos ||
+                                 fs::path(vehicle).extension() == ".json";
+    const std::string vehicle_ref =
+        vehicle_is_path ? fs::relative(fs::absolute(vehicle), out_dir).generic_string() : vehicle;
+    auto def = std::make_shared<const VehicleDef>(loadVehicle(vehicle));
+    const ReplayDef r = autodrive(level_ref, level, vehicle_ref, def, spawn, laps, tick_hz,
+                                  static_cast<std::uint64_t>(max_seconds * tick_hz));
+    std::ofstream f(out, std::ios::binary);
+    f << saveReplay(r);
+    if (!f) {
+        std::fprintf(stderr, "traction autodrive: %s: cannot write\n", out.c_str());
+        return 2;
+    }
+    const int done = r.expect->cars[0].laps.value_or(0);
+    std::printf("%s: %d of %d laps in %.1f s, %zu input changes, state hash %s\n", out.c_str(),
+                done, laps, static_cast<double>(r.ticks) / tick_hz, r.cars[0].inputs.size(),
+                hashToHex(*r.expect->state_hash).c_str());
+    return done >= laps ? 0 : 1;
+}
+
+}  // namespace traction::cli

@@ -1,0 +1,140 @@
+// `traction run REPLAY.json… [--summary OUT.json] [--telemetry OUT.csv] [--jobs N]`:
+// plays replays headless and prints their summaries. With several replays the
+// work is spread over the cores; --summary then writes a JSON array and
+// --telemetry names a folder that gets one CSV per replay.
+#include <algorithm>
+#include <atomic>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
+#include <thread>
+
+#include "commands.hpp"
+#include "traction/replay.hpp"
+#include "traction/replay_runner.hpp"
+
+namespace fs = std::filesystem;
+
+namespace traction::cli {
+
+namespace {
+
+struct Job {
+    std::string path;
+    std::string error;  ///< bad input: the message (exit 2)
+    RunSummary summary;
+    bool ran = false;
+};
+
+bool writeFile(const std::string& path, const std::string& text, std::string& error) {
+    std::ofstream out(path, std::ios::binary);
+    if (out) out << text;
+    if (!out) {
+        error = path + ": cannot write";
+        return false;
+    }
+    return true;
+}
+
+}  // namespace
+
+int runCommand(const Args& args) {
+    std::vector<std::string> replays;
+    std::string summary_path, telemetry_path;
+    unsigned jobs = std::max(1u, std::thread::hardware_concurrency());
+    bool quiet = false;
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        const std::string& a = args[i];
+        auto value = [&](const char* flag) -> std::string {
+            if (i + 1 >= args.size()) throw UsageError(std::string(flag) + " needs a value");
+            return args[++i];
+        };
+        if (a == "--summary") summary_path = value("--summary");
+        else if (a == "--telemetry") telemetry_path = value("--telemetry");
+        else if (a == "--jobs") {
+            const std::string v = value("--jobs");
+            char* end = nullptr;
+            const long n = std::strtol(v.c_str(), &end, 10);
+            if (*end || n < 1 || n > 256) throw UsageError("--jobs must be 1..256, got \"" + v + "\"");
+            jobs = static_cast<unsigned>(n);
+        } else if (a == "--quiet") quiet = true;
+        else if (!a.empty() && a[0] == '-') throw UsageError("unknown option \"" + a + "\"");
+        else replays.push_back(a);
+    }
+    if (replays.empty()) throw UsageError("run needs at least one REPLAY.json");
+    const bool many = replays.size() > 1;
+    if (many && !telemetry_path.empty()) {
+        std::error_code ec;
+        fs::create_directories(telemetry_path, ec);
+        if (ec) {
+            std::fprintf(stderr, "traction run: %s: cannot create folder: %s\n",
+                         telemetry_path.c_str(), ec.message().c_str());
+            return 2;
+        }
+    }
+
+    std::vector<Job> work(replays.size());
+    for (std::size_t i = 0; i < replays.size(); ++i) work[i].path = replays[i];
+    std::atomic<std::size_t> next{0};
+    auto worker = [&] {
+        for (std::size_t i; (i = next++) < work.size();) {
+            Job& j = work[i];
+            try {
+                const ReplayDef r = loadReplayFile(j.path);
+                if (telemetry_path.empty()) {
+                    j.summary = runReplay(r);
+                } else {
+                    const std::string csv =
+                        many ? (fs::path(telemetry_path) / (fs::path(j.path).stem().string() + ".csv")).string()
+                             : telemetry_path;
+                    std::ofstream out(csv, std::ios::binary);
+                    if (!out) {
+                        j.error = csv + ": cannot write telemetry";
+                        continue;
+                    }
+                    TelemetryWriter tw(out);
+                    j.summary = runReplay(r, &tw);
+                    out.flush();
+                    if (!out) j.error = csv + ": error writing telemetry";
+                }
+                j.ran = j.error.empty();
+            } catch (const std::exception& e) {
+                j.error = e.what();
+            }
+        }
+    };
+    std::vector<std::thread> threads;
+    const unsigned n_threads = std::min<unsigned>(jobs, static_cast<unsigned>(work.size()));
+    for (unsigned t = 1; t < n_threads; ++t) threads.emplace_back(worker);
+    worker();
+    for (auto& t : threads) t.join();
+
+    int code = 0;
+    std::string json = many ? "[\n" : "";
+    bool first = true;
+    for (const Job& j : work) {
+        if (!j.ran) {
+            std::fprintf(stderr, "traction run: %s\n", j.error.c_str());
+            code = 2;
+            continue;
+        }
+        if (!quiet) std::fputs(summaryText(j.summary).c_str(), stdout);
+        if (!j.summary.passed() && code == 0) code = 1;
+        if (!first) json += ",\n";
+        json += summaryJson(j.summary);
+        first = false;
+    }
+    if (many) json += "]\n";
+    if (!summary_path.empty()) {
+        std::string error;
+        if (!writeFile(summary_path, json, error)) {
+            std::fprintf(stderr, "traction run: %s\n", error.c_str());
+            return 2;
+        }
+    }
+    return code;
+}
+
+}  // namespace traction::cli
