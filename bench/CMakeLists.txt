@@ -12,3 +12,4 @@ target_link_libraries(traction_bench PRIVATE traction::traction box2d::box2d ben
   $<BUILD_INTERFACE:traction_build_flags>)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/level_bench.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/render_bench.cmake)

@@ -53,6 +53,10 @@ target_link_libraries(traction_core
 # Levels: the painted map, its loader and its spatial index (src/level/).
 include(${CMAKE_CURRENT_SOURCE_DIR}/level/sources.cmake)
 
+# traction::render — the SDL2 offscreen renderer, its own library so the core
+# stays free of SDL (src/render/, owned by the renderer work).
+add_subdirectory(render)
+
 install(TARGETS traction_physics traction_core
         EXPORT tractionTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

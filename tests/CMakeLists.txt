@@ -51,3 +51,6 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/world/tests.cmake)
 
 # Replays and headless runs.
 include(${CMAKE_CURRENT_SOURCE_DIR}/replay/tests.cmake)
+
+# The SDL2 renderer, render and play commands.
+include(${CMAKE_CURRENT_SOURCE_DIR}/render/tests.cmake)

@@ -4,6 +4,7 @@
 #include "traction/level_io.hpp"
 
 #include <cctype>
+#include <cstdint>
 
 #include "json/json_reader.hpp"
 #include "traction/data_paths.hpp"

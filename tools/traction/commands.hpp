@@ -28,4 +28,12 @@ int runCommand(const Args& args);
 /// level's driving line and the drive is written as a replay.
 int autodriveCommand(const Args& args);
 
+/// `traction render REPLAY.json|LEVEL.json --out DIR …`: frames, overview and
+/// plots of a run, or a level with its legend (SDL2 offscreen, PNG).
+int renderCommand(const Args& args);
+
+/// `traction play LEVEL.json [--vehicle NAME] [--record OUT.json]`: drive by
+/// hand in a window; exit 2 without a display.
+int playCommand(const Args& args);
+
 }  // namespace traction::cli

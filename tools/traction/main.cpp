@@ -18,6 +18,10 @@ void usage(std::FILE* out) {
         "                      play replays headless; exit 1 if an expect fails, 2 on bad input\n"
         "  autodrive LEVEL --out REPLAY.json [--vehicle V] [--spawn N] [--laps N]\n"
         "                      lap the level's driving line with the autopilot, write the replay\n"
+        "  render REPLAY.json|LEVEL.json --out DIR [options]\n"
+        "                      PNG frames, overview and plots (see traction render --help)\n"
+        "  play LEVEL.json [--vehicle NAME] [--record OUT.json]\n"
+        "                      drive by hand in a window (keyboard or gamepad)\n"
         "  help                this text\n",
         out);
 }
@@ -36,6 +40,8 @@ int main(int argc, char** argv) {
         if (cmd == "check") return traction::cli::checkCommand(args);
         if (cmd == "run") return traction::cli::runCommand(args);
         if (cmd == "autodrive") return traction::cli::autodriveCommand(args);
+        if (cmd == "render") return traction::cli::renderCommand(args);
+        if (cmd == "play") return traction::cli::playCommand(args);
         if (cmd == "help" || cmd == "--help" || cmd == "-h") {
             usage(stdout);
             return 0;
