@@ -4,7 +4,8 @@ find_package(benchmark REQUIRED)
 
 add_executable(traction_bench
   physics_bench.cpp
-  world_bench.cpp)
+  world_bench.cpp
+  replay_bench.cpp)
 # world_bench builds the bare-Box2D baseline from the library's own internal
 # VehicleRuntime, so both sides have exactly the same bodies and joints.
 target_include_directories(traction_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)

@@ -34,6 +34,7 @@ add_library(traction_core STATIC
   replay/replay_runner.cpp
   world/ground.cpp
   world/input_tape.cpp
+  world/level_bodies.cpp
   world/state_hash.cpp
   world/vehicle_runtime.cpp
   world/world.cpp)

@@ -29,7 +29,10 @@ cmake --build "$build_dir" -j "$jobs"
 
 case "$mode" in
   main)
+    # What the data predicts, then the bundled levels' replays played headless.
     "$build_dir/tools/traction" demo
+    "$build_dir/tools/traction" run levels/replays/*.json --summary "$build_dir/replay_summaries.json"
+    echo "replay summaries: $build_dir/replay_summaries.json"
     ;;
   test)
     ctest --test-dir "$build_dir" --output-on-failure -j "$jobs"

@@ -1,3 +1,4 @@
+#include "b2_convert.hpp"
 #include "vehicle_runtime.hpp"
 
 #include <algorithm>
@@ -15,8 +16,6 @@ using namespace physics;
 
 namespace {
 
-b2Vec2 toB2(Vec2 v) { return {static_cast<float>(v.x), static_cast<float>(v.y)}; }
-Vec2 fromB2(b2Vec2 v) { return {v.x, v.y}; }
 Vec2 rotate(Vec2 v, double angle) {
     const double c = std::cos(angle), s = std::sin(angle);
     return {c * v.x - s * v.y, s * v.x + c * v.y};

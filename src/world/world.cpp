@@ -1,3 +1,4 @@
+#include "b2_convert.hpp"
 #include "traction/world.hpp"
 
 #include <box2d/box2d.h>
@@ -9,23 +10,21 @@
 #include "traction/level_checkpoints.hpp"
 #include "traction/level_ground.hpp"
 #include "traction/physics/constants.hpp"
+#include "level_bodies.hpp"
 #include "vehicle_runtime.hpp"
 #include "world_impl.hpp"
 
 namespace traction {
 
 using detail::VehicleRuntime;
+using detail::toB2;
 
 
-
-namespace {
-b2Vec2 toB2(Vec2 v) { return {static_cast<float>(v.x), static_cast<float>(v.y)}; }
-}  // namespace
 
 void World::Impl::stepProps() {
     // Props slide on the ground: Coulomb friction μ·m·g against their
     // velocity, never more than stops them this tick (decision 1's rule).
-    for (const Prop& p : props) {
+    for (const detail::PropBody& p : props) {
         b2Body* b = p.body;
         if (!b->IsAwake()) continue;
         const double m = b->GetMass();
@@ -77,47 +76,7 @@ World::World(std::shared_ptr<const LevelDef> level, WorldConfig config)
           level ? std::make_shared<const LevelGround>(*level) : nullptr, config)) {
     impl_->level = std::move(level);
     const LevelDef& lv = *impl_->level;
-    for (const LevelWall& w : lv.walls) addWall(w.points, w.loop);
-    for (const LevelObstacle& o : lv.obstacles) {
-        b2FixtureDef fd;
-        fd.friction = static_cast<float>(o.friction);
-        fd.restitution = static_cast<float>(o.restitution);
-        b2PolygonShape box;
-        b2CircleShape circle;
-        const double angle = physics::degToRad(o.shape.angle_deg);
-        const bool dynamic = o.mass_kg > 0.0;
-        // A dynamic prop is its own body centred on the shape; a static one
-        // joins the shared static body at its world position.
-        const Vec2 at = dynamic ? Vec2{} : o.shape.center;
-        if (o.shape.kind == ShapeKind::Rect) {
-            box.SetAsBox(static_cast<float>(0.5 * o.shape.size.x), static_cast<float>(0.5 * o.shape.size.y),
-                         toB2(at), dynamic ? 0.0f : static_cast<float>(angle));
-            fd.shape = &box;
-        } else {
-            circle.m_p = toB2(at);
-            circle.m_radius = static_cast<float>(o.shape.radius);
-            fd.shape = &circle;
-        }
-        if (!dynamic) {
-            impl_->statics->CreateFixture(&fd);
-            continue;
-        }
-        b2BodyDef bd;
-        bd.type = b2_dynamicBody;
-        bd.position = toB2(o.shape.center);
-        bd.angle = static_cast<float>(angle);
-        b2Body* body = impl_->world.CreateBody(&bd);
-        fd.density = 1.0f;
-        body->CreateFixture(&fd);
-        // Scale the density so the prop weighs what the level says.
-        b2MassData md;
-        body->GetMassData(&md);
-        const float scale = static_cast<float>(o.mass_kg) / md.mass;
-        md.mass *= scale;
-        md.I *= scale;
-        body->SetMassData(&md);
-        impl_->props.push_back({body, o.ground_friction});
-    }
+    impl_->props = detail::addLevelBodies(impl_->world, impl_->statics, lv);
 }
 
 Pose World::spawnPose(int index) const {
@@ -181,31 +140,7 @@ std::vector<VehicleId> World::vehicles() const {
 }
 
 void World::addWall(const std::vector<Vec2>& points, bool loop) {
-    if (points.size() < (loop ? 3u : 2u))
-        throw std::invalid_argument("World::addWall: too few points");
-    std::vector<b2Vec2> pts;
-    pts.reserve(points.size());
-    for (Vec2 p : points) pts.push_back(toB2(p));
-    // Box2D 2.4's chains collide on one side only (the right of their
-    // direction). A wall is solid from both sides, so it is two chains, one
-    // each way; each keeps the chain's smooth sliding across its vertices.
-    for (int pass = 0; pass < 2; ++pass) {
-        b2ChainShape chain;
-        if (loop) {
-            chain.CreateLoop(pts.data(), static_cast<int32>(pts.size()));
-        } else {
-            // Ghost vertices extend the end segments so a car sliding along
-            // the wall does not catch on its ends.
-            const b2Vec2 prev = pts.front() + (pts.front() - pts[1]);
-            const b2Vec2 next = pts.back() + (pts.back() - pts[pts.size() - 2]);
-            chain.CreateChain(pts.data(), static_cast<int32>(pts.size()), prev, next);
-        }
-        b2FixtureDef fd;
-        fd.shape = &chain;
-        fd.friction = 0.3f;
-        impl_->statics->CreateFixture(&fd);
-        std::reverse(pts.begin(), pts.end());
-    }
+    detail::addWallChains(impl_->statics, points, loop);
 }
 
 void World::addStaticBox(Vec2 center, Vec2 size, double angle_rad) {

@@ -12,6 +12,7 @@
 #include "traction/input_tape.hpp"
 #include "traction/level_checkpoints.hpp"
 #include "traction/world.hpp"
+#include "level_bodies.hpp"
 #include "vehicle_runtime.hpp"
 
 namespace traction {
@@ -56,11 +57,7 @@ struct World::Impl {
     };
     std::vector<Race> races;
     std::vector<WorldEvent> events;
-    struct Prop {
-        b2Body* body;
-        double ground_friction;
-    };
-    std::vector<Prop> props;
+    std::vector<detail::PropBody> props;
     bool recording = false;
 
     void stepProps();

@@ -8,10 +8,14 @@ target_link_libraries(replay_tests PRIVATE traction::traction GTest::gtest_main
   $<BUILD_INTERFACE:traction_build_flags>)
 target_compile_definitions(replay_tests PRIVATE
   TRACTION_REPLAYS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/replays"
+  TRACTION_BUNDLED_REPLAYS_DIR="${PROJECT_SOURCE_DIR}/levels/replays"
   TRACTION_REPLAY_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/replay/data")
 gtest_discover_tests(replay_tests DISCOVERY_TIMEOUT 60)
 
-file(GLOB replay_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/replays/*.json)
+# The bundled replays (a lap of each level, in levels/replays/) and the test
+# replays (braking and drifting runs, in tests/replays/).
+file(GLOB replay_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/levels/replays/*.json
+                                         ${CMAKE_CURRENT_SOURCE_DIR}/replays/*.json)
 foreach(replay ${replay_files})
   get_filename_component(name ${replay} NAME_WE)
   add_test(NAME replay.${name} COMMAND traction_cli run ${replay})
@@ -20,7 +24,7 @@ endforeach()
 # Two processes, with and without telemetry, give the same state hash.
 add_test(NAME replay.determinism_across_processes
   COMMAND ${CMAKE_COMMAND} -DTRACTION=$<TARGET_FILE:traction_cli>
-    -DREPLAY=${CMAKE_CURRENT_SOURCE_DIR}/replays/offroad_lap.json
+    -DREPLAY=${PROJECT_SOURCE_DIR}/levels/replays/offroad_lap.json
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/determinism
     -P ${CMAKE_CURRENT_SOURCE_DIR}/replay/determinism.cmake)
 

@@ -1,0 +1,69 @@
+// Replay throughput: one buggy lapping a bundled level (levels/replays/
+// offroad_lap.json) played headless, without and with telemetry, beside a
+// bare Box2D world holding the same bodies (the level's walls and props, the
+// car's chassis, tyres and joints, built by the same internal functions)
+// stepped the same number of ticks with the same settings.
+#include <benchmark/benchmark.h>
+
+#include <fstream>
+#include <memory>
+#include <sstream>
+
+#include "traction/data_paths.hpp"
+#include "traction/replay.hpp"
+#include "traction/replay_runner.hpp"
+#include "world/level_bodies.hpp"
+#include "world/vehicle_runtime.hpp"
+
+using namespace traction;
+
+namespace {
+
+const ReplayDef& lapReplay() {
+    static const ReplayDef r = loadReplayFile(bundledPath("replays/offroad_lap.json", "replay"));
+    return r;
+}
+
+void BM_ReplayNoTelemetry(benchmark::State& state) {
+    const ReplayDef& r = lapReplay();
+    for (auto _ : state) benchmark::DoNotOptimize(runReplay(r).state_hash);
+    state.counters["ticks_per_s"] = benchmark::Counter(
+        static_cast<double>(r.ticks), benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_ReplayNoTelemetry)->Unit(benchmark::kMillisecond);
+
+void BM_ReplayTelemetryToFile(benchmark::State& state) {
+    const ReplayDef& r = lapReplay();
+    for (auto _ : state) {
+        std::ofstream out("/tmp/traction_bench_telemetry.csv", std::ios::binary | std::ios::trunc);
+        TelemetryWriter tw(out);
+        benchmark::DoNotOptimize(runReplay(r, &tw).state_hash);
+    }
+    state.counters["ticks_per_s"] = benchmark::Counter(
+        static_cast<double>(r.ticks), benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_ReplayTelemetryToFile)->Unit(benchmark::kMillisecond);
+
+void BM_BareBox2DSameBodies(benchmark::State& state) {
+    const ReplayDef& r = lapReplay();
+    for (auto _ : state) {
+        b2World world(b2Vec2(0.0f, 0.0f));
+        b2BodyDef sd;
+        b2Body* statics = world.CreateBody(&sd);
+        detail::addLevelBodies(world, statics, *r.level_def);
+        const LevelSpawn& s = r.level_def->spawns[static_cast<std::size_t>(r.cars[0].spawn)];
+        detail::VehicleRuntime car(1, world, r.cars[0].def,
+                                   Pose{s.position, s.heading_deg * 3.14159265358979 / 180.0});
+        // Moving, so the solver has the same work as a driven car.
+        for (b2Body* b : {car.chassis, car.tyres[0], car.tyres[1], car.tyres[2], car.tyres[3]})
+            b->SetLinearVelocity(b2Vec2(15.0f, 0.0f));
+        const float dt = static_cast<float>(1.0 / r.tick_hz);
+        for (std::uint64_t t = 0; t < r.ticks; ++t) world.Step(dt, 8, 3);
+        benchmark::DoNotOptimize(car.chassis->GetPosition());
+    }
+    state.counters["ticks_per_s"] = benchmark::Counter(
+        static_cast<double>(r.ticks), benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_BareBox2DSameBodies)->Unit(benchmark::kMillisecond);
+
+}  // namespace

@@ -1,0 +1,85 @@
+#include "b2_convert.hpp"
+#include "level_bodies.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "traction/physics/constants.hpp"
+
+namespace traction::detail {
+
+void addWallChains(b2Body* statics, const std::vector<Vec2>& points, bool loop) {
+    if (points.size() < (loop ? 3u : 2u))
+        throw std::invalid_argument("a wall needs at least 2 points (3 for a loop)");
+    std::vector<b2Vec2> pts;
+    pts.reserve(points.size());
+    for (Vec2 p : points) pts.push_back(toB2(p));
+    // Box2D 2.4's chains collide on one side only (the right of their
+    // direction). A wall is solid from both sides, so it is two chains, one
+    // each way; each keeps the chain's smooth sliding across its vertices.
+    for (int pass = 0; pass < 2; ++pass) {
+        b2ChainShape chain;
+        if (loop) {
+            chain.CreateLoop(pts.data(), static_cast<int32>(pts.size()));
+        } else {
+            // Ghost vertices extend the end segments so a car sliding along
+            // the wall does not catch on its ends.
+            const b2Vec2 prev = pts.front() + (pts.front() - pts[1]);
+            const b2Vec2 next = pts.back() + (pts.back() - pts[pts.size() - 2]);
+            chain.CreateChain(pts.data(), static_cast<int32>(pts.size()), prev, next);
+        }
+        b2FixtureDef fd;
+        fd.shape = &chain;
+        fd.friction = 0.3f;
+        statics->CreateFixture(&fd);
+        std::reverse(pts.begin(), pts.end());
+    }
+}
+
+std::vector<PropBody> addLevelBodies(b2World& world, b2Body* statics, const LevelDef& level) {
+    std::vector<PropBody> props;
+    for (const LevelWall& w : level.walls) addWallChains(statics, w.points, w.loop);
+    for (const LevelObstacle& o : level.obstacles) {
+        b2FixtureDef fd;
+        fd.friction = static_cast<float>(o.friction);
+        fd.restitution = static_cast<float>(o.restitution);
+        b2PolygonShape box;
+        b2CircleShape circle;
+        const double angle = physics::degToRad(o.shape.angle_deg);
+        const bool dynamic = o.mass_kg > 0.0;
+        // A dynamic prop is its own body centred on the shape; a static one
+        // joins the shared static body at its world position.
+        const Vec2 at = dynamic ? Vec2{} : o.shape.center;
+        if (o.shape.kind == ShapeKind::Rect) {
+            box.SetAsBox(static_cast<float>(0.5 * o.shape.size.x), static_cast<float>(0.5 * o.shape.size.y),
+                         toB2(at), dynamic ? 0.0f : static_cast<float>(angle));
+            fd.shape = &box;
+        } else {
+            circle.m_p = toB2(at);
+            circle.m_radius = static_cast<float>(o.shape.radius);
+            fd.shape = &circle;
+        }
+        if (!dynamic) {
+            statics->CreateFixture(&fd);
+            continue;
+        }
+        b2BodyDef bd;
+        bd.type = b2_dynamicBody;
+        bd.position = toB2(o.shape.center);
+        bd.angle = static_cast<float>(angle);
+        b2Body* body = world.CreateBody(&bd);
+        fd.density = 1.0f;
+        body->CreateFixture(&fd);
+        // Scale the density so the prop weighs what the level says.
+        b2MassData md;
+        body->GetMassData(&md);
+        const float scale = static_cast<float>(o.mass_kg) / md.mass;
+        md.mass *= scale;
+        md.I *= scale;
+        body->SetMassData(&md);
+        props.push_back({body, o.ground_friction});
+    }
+    return props;
+}
+
+}  // namespace traction::detail

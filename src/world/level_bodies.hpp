@@ -1,0 +1,26 @@
+#pragma once
+// The Box2D bodies a level's walls and obstacles become. Internal; shared by
+// World and the benchmarks' bare-Box2D baselines, so both have the same bodies.
+#include <box2d/box2d.h>
+
+#include <vector>
+
+#include "traction/level.hpp"
+
+namespace traction::detail {
+
+/// A wall: two chains, one each way (Box2D 2.4 chains are one-sided), on the
+/// static body. Throws std::invalid_argument for too few points.
+void addWallChains(b2Body* statics, const std::vector<Vec2>& points, bool loop);
+
+/// A dynamic prop and the friction it slides on the ground with.
+struct PropBody {
+    b2Body* body = nullptr;
+    double ground_friction = 0.5;  ///< μ, F = μ·m·g
+};
+
+/// The level's walls and static obstacles on `statics`, its props as bodies
+/// of their own; returns the props in the level's obstacle order.
+std::vector<PropBody> addLevelBodies(b2World& world, b2Body* statics, const LevelDef& level);
+
+}  // namespace traction::detail
