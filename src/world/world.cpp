@@ -92,9 +92,7 @@ const LevelDef* World::level() const { return impl_->level.get(); }
 const std::vector<WorldEvent>& World::events() const { return impl_->events; }
 
 const RaceProgress& World::progress(VehicleId id) const {
-    for (std::size_t i = 0; i < impl_->vehicles.size(); ++i)
-        if (impl_->vehicles[i]->id == id) return impl_->races[i].progress;
-    throw std::out_of_range("World: no vehicle with id " + std::to_string(id));
+    return impl_->races[impl_->indexOf(id)].progress;
 }
 
 std::vector<World::PropState> World::props() const {
@@ -124,11 +122,10 @@ VehicleId World::addVehicle(std::shared_ptr<const VehicleDef> def, Pose spawn) {
 }
 
 bool World::removeVehicle(VehicleId id) {
-    auto& v = impl_->vehicles;
-    auto it = std::find_if(v.begin(), v.end(), [&](const auto& p) { return p->id == id; });
-    if (it == v.end()) return false;
-    impl_->races.erase(impl_->races.begin() + (it - v.begin()));
-    v.erase(it);
+    const auto i = impl_->tryIndexOf(id);
+    if (!i) return false;
+    impl_->races.erase(impl_->races.begin() + static_cast<std::ptrdiff_t>(*i));
+    impl_->vehicles.erase(impl_->vehicles.begin() + static_cast<std::ptrdiff_t>(*i));
     return true;
 }
 
@@ -182,14 +179,13 @@ const VehicleState& World::state(VehicleId id) const { return impl_->find(id).st
 const VehicleDef& World::definition(VehicleId id) const { return *impl_->find(id).def; }
 
 void World::resetVehicle(VehicleId id, Pose pose) {
-    VehicleRuntime& v = impl_->find(id);
+    const std::size_t i = impl_->indexOf(id);
+    VehicleRuntime& v = *impl_->vehicles[i];
     v.reset(pose);
-    for (std::size_t i = 0; i < impl_->vehicles.size(); ++i)
-        if (impl_->vehicles[i]->id == id) {
-            impl_->races[i].tracker.reset();
-            impl_->races[i].progress = RaceProgress{impl_->races[i].tracker.nextCheckpoint(), 0, impl_->tick};
-            impl_->races[i].last_position = v.state.position;
-        }
+    Impl::Race& race = impl_->races[i];
+    race.tracker.reset();
+    race.progress = RaceProgress{race.tracker.nextCheckpoint(), 0, impl_->tick};
+    race.last_position = v.state.position;
 }
 
 void World::step() {
@@ -224,9 +220,7 @@ const Ground& World::ground() const { return *impl_->ground; }
 void World::setRecording(bool on) { impl_->recording = on; }
 
 const InputTape& World::recordedInputs(VehicleId id) const {
-    for (std::size_t i = 0; i < impl_->vehicles.size(); ++i)
-        if (impl_->vehicles[i]->id == id) return impl_->races[i].recorder.tape();
-    throw std::out_of_range("World: no vehicle with id " + std::to_string(id));
+    return impl_->races[impl_->indexOf(id)].recorder.tape();
 }
 
 }  // namespace traction

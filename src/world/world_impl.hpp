@@ -3,8 +3,10 @@
 // world.cpp (stages, levels, events) and state_hash.cpp. Internal: Box2D types.
 #include <box2d/box2d.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -31,11 +33,20 @@ struct World::Impl {
         statics = world.CreateBody(&static_def);
     }
 
-    VehicleRuntime& find(VehicleId id) {
-        for (auto& v : vehicles)
-            if (v->id == id) return *v;
+    /// Position of a vehicle in `vehicles` (and `races`). Ids only grow and
+    /// removal keeps the order, so the list is sorted by id: a binary search
+    /// keeps state(id) and setInput(id) cheap with a thousand cars.
+    std::optional<std::size_t> tryIndexOf(VehicleId id) const {
+        auto it = std::lower_bound(vehicles.begin(), vehicles.end(), id,
+                                   [](const auto& v, VehicleId x) { return v->id < x; });
+        if (it == vehicles.end() || (*it)->id != id) return std::nullopt;
+        return static_cast<std::size_t>(it - vehicles.begin());
+    }
+    std::size_t indexOf(VehicleId id) const {
+        if (auto i = tryIndexOf(id)) return *i;
         throw std::out_of_range("World: no vehicle with id " + std::to_string(id));
     }
+    VehicleRuntime& find(VehicleId id) const { return *vehicles[indexOf(id)]; }
 
     std::shared_ptr<const Ground> ground;
     WorldConfig config;
