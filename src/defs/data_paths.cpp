@@ -23,6 +23,16 @@ std::vector<std::string> dataDirs() {
     return dirs;
 }
 
+bool isPathReference(const std::string& s) {
+    return s.find('/') != std::string::npos ||
+           (s.size() > 5 && s.compare(s.size() - 5, 5, ".json") == 0);
+}
+
+std::string resolveRelative(const std::string& base_dir, const std::string& path) {
+    const fs::path p(path);
+    return p.is_absolute() || base_dir.empty() ? path : (fs::path(base_dir) / p).string();
+}
+
 std::string bundledPath(const std::string& relative, const std::string& what) {
     std::error_code ec;
     for (const auto& dir : dataDirs()) {

@@ -19,10 +19,6 @@ constexpr const char* kVehicleFormat = "traction-vehicle";
 constexpr const char* kEngineFormat = "traction-engine";
 constexpr int kVersion = 1;
 
-std::string dirOf(const std::string& path) {
-    return fs::path(path).parent_path().string();
-}
-
 // ---- engine ---------------------------------------------------------------
 
 EngineDef readEngineBody(JsonObject& o) {
@@ -165,8 +161,8 @@ VehicleDef readVehicleDocument(const json& doc, const std::string& file) {
             v.engine_ref = e.get<std::string>();
             try {
                 v.engine = loadEngineFile(
-                    v.engine_ref.size() > 5 && v.engine_ref.rfind(".json") == v.engine_ref.size() - 5
-                        ? (fs::path(dirOf(file)) / v.engine_ref).string()
+                    isPathReference(v.engine_ref)
+                        ? resolveRelative(fs::path(file).parent_path().string(), v.engine_ref)
                         : bundledPath("vehicles/engines/" + v.engine_ref + ".json", "engine"));
             } catch (const LoadError& err) {
                 // Say which vehicle key pulled the engine in, and keep its own message.
@@ -236,13 +232,9 @@ VehicleDef loadVehicleFile(const std::string& path) {
 }
 
 VehicleDef loadVehicle(const std::string& name_or_path, const std::string& base_dir) {
-    const bool is_path = name_or_path.find('/') != std::string::npos ||
-                         (name_or_path.size() > 5 &&
-                          name_or_path.compare(name_or_path.size() - 5, 5, ".json") == 0);
-    if (!is_path) return loadVehicleFile(bundledPath("vehicles/" + name_or_path + ".json", "vehicle"));
-    const fs::path p(name_or_path);
-    return loadVehicleFile(p.is_absolute() || base_dir.empty() ? p.string()
-                                                               : (fs::path(base_dir) / p).string());
+    if (!isPathReference(name_or_path))
+        return loadVehicleFile(bundledPath("vehicles/" + name_or_path + ".json", "vehicle"));
+    return loadVehicleFile(resolveRelative(base_dir, name_or_path));
 }
 
 std::string saveEngine(const EngineDef& def) {

@@ -256,10 +256,7 @@ LevelDef loadLevelFile(const std::string& path) {
 std::vector<std::string> bundledLevelNames() { return {"city", "offroad", "snow"}; }
 
 LevelDef loadLevel(const std::string& name_or_path) {
-    const bool is_path = name_or_path.find('/') != std::string::npos ||
-                         (name_or_path.size() > 5 &&
-                          name_or_path.compare(name_or_path.size() - 5, 5, ".json") == 0);
-    return loadLevelFile(is_path ? name_or_path : bundledPath(name_or_path + ".json", "level"));
+    return loadLevelFile(isPathReference(name_or_path) ? name_or_path : bundledPath(name_or_path + ".json", "level"));
 }
 
 }  // namespace traction

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "json/json_reader.hpp"
+#include "traction/data_paths.hpp"
 #include "traction/level_io.hpp"
 #include "traction/vehicle_io.hpp"
 
@@ -19,16 +20,6 @@ using nlohmann::json;
 namespace {
 
 constexpr const char* kFormat = "traction-replay";
-
-bool looksLikePath(const std::string& s) {
-    return s.find('/') != std::string::npos ||
-           (s.size() > 5 && s.compare(s.size() - 5, 5, ".json") == 0);
-}
-
-std::string resolve(const std::string& base_dir, const std::string& p) {
-    const fs::path path(p);
-    return path.is_absolute() || base_dir.empty() ? p : (fs::path(base_dir) / path).string();
-}
 
 ExpectRange readRange(JsonObject& o, const std::string& key) {
     const json& v = o.raw(key);
@@ -173,7 +164,7 @@ ReplayDef loadReplayText(const std::string& text, const std::string& file_label,
     r.level = o.requireString("level");
     try {
         r.level_def = std::make_shared<const LevelDef>(
-            looksLikePath(r.level) ? loadLevelFile(resolve(base_dir, r.level)) : loadLevel(r.level));
+            isPathReference(r.level) ? loadLevelFile(resolveRelative(base_dir, r.level)) : loadLevel(r.level));
     } catch (const LoadError& e) {
         o.fail("level", "cannot load level \"" + r.level + "\": " + e.what());
     }

@@ -9,6 +9,7 @@
 
 #include "commands.hpp"
 #include "traction/autopilot.hpp"
+#include "traction/data_paths.hpp"
 #include "traction/level_io.hpp"
 #include "traction/replay_runner.hpp"
 #include "traction/vehicle_io.hpp"
@@ -60,14 +61,10 @@ int autodriveCommand(const Args& args) {
     }
     // Paths in the replay are relative to the replay file.
     const fs::path out_dir = fs::absolute(out).parent_path();
-    const bool level_is_path = level_arg.find('/') != std::string::npos ||
-                               fs::path(level_arg).extension() == ".json";
     const std::string level_ref =
-        level_is_path ? fs::relative(fs::absolute(level_arg), out_dir).generic_string() : level_arg;
-    const bool vehicle_is_path = vehicle.find('/') != std::string::npos ||
-                                 fs::path(vehicle).extension() == ".json";
+        isPathReference(level_arg) ? fs::relative(fs::absolute(level_arg), out_dir).generic_string() : level_arg;
     const std::string vehicle_ref =
-        vehicle_is_path ? fs::relative(fs::absolute(vehicle), out_dir).generic_string() : vehicle;
+        isPathReference(vehicle) ? fs::relative(fs::absolute(vehicle), out_dir).generic_string() : vehicle;
     auto def = std::make_shared<const VehicleDef>(loadVehicle(vehicle));
     const ReplayDef r = autodrive(level_ref, level, vehicle_ref, def, spawn, laps, tick_hz,
                                   static_cast<std::uint64_t>(max_seconds * tick_hz));
