@@ -57,10 +57,12 @@ TyreOutput solveTyre(const TyreInput& in) {
             // ABS: release the brakes just enough to stay inside the circle,
             // so the wheel keeps rolling and the tyre keeps its lateral grip.
             const double lim = room * 0.95;
+            // The brake force that would put the demand on the circle; ABS
+            // only ever lets the brakes off (same direction, never more).
             const double wanted = std::clamp(drive + resistive, -lim, lim) - drive;
-            resistive = sign(wanted) == sign(resistive) && std::fabs(wanted) < std::fabs(resistive)
-                            ? wanted
-                            : (sign(wanted) == sign(resistive) ? resistive : 0.0);
+            resistive = sign(wanted) == sign(resistive)
+                            ? sign(resistive) * std::min(std::fabs(wanted), std::fabs(resistive))
+                            : 0.0;
         }
         const double fx = drive + resistive;
         const BudgetResult b = applyFrictionCircle({fx, fy}, budget);
