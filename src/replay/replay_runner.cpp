@@ -1,5 +1,6 @@
 #include "traction/replay_runner.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -34,23 +35,56 @@ void TelemetryWriter::header() {
     out_ << '\n';
 }
 
+namespace {
+
+// Appends a number with `decimals` fixed decimals. std::to_chars, not
+// snprintf: no locale, and several times faster (telemetry is a row per tick).
+void appendFixed(std::string& out, double v, int decimals) {
+    char buf[48];
+    const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, decimals);
+    out.push_back(',');
+    out.append(buf, r.ptr);
+}
+
+void appendInt(std::string& out, long long v) {
+    char buf[24];
+    const auto r = std::to_chars(buf, buf + sizeof buf, v);
+    out.push_back(',');
+    out.append(buf, r.ptr);
+}
+
+}  // namespace
+
 void TelemetryWriter::row(std::uint64_t tick, int car, const VehicleState& s, const DriverInput& in) {
-    char buf[160];
     line_.clear();
-    std::snprintf(buf, sizeof buf, "%llu,%d,%.4f,%.4f,%.3f,%.3f,%.1f,%d,%.3f,%.3f,%.3f,%.3f",
-                  static_cast<unsigned long long>(tick), car, s.position.x, s.position.y,
-                  radToDeg(s.heading_rad), mpsToKmh(s.speed_mps), s.engine_rpm, s.gear,
-                  in.throttle, in.brake, in.steer, in.handbrake);
-    line_ += buf;
-    for (const TyreState& t : s.tyres) {
-        line_ += ',';
-        line_ += t.surface ? t.surface->name : std::string();
-        std::snprintf(buf, sizeof buf, ",%.1f,%.3f,%d,%.1f,%.1f,%.1f,%.3f", t.load_n,
-                      radToDeg(t.slip_angle_rad), t.saturated ? 1 : 0, t.force_n.x, t.force_n.y,
-                      t.budget_n, t.spin_rad_s);
-        line_ += buf;
+    {
+        char buf[24];
+        const auto r = std::to_chars(buf, buf + sizeof buf, tick);
+        line_.append(buf, r.ptr);
     }
-    line_ += '\n';
+    appendInt(line_, car);
+    appendFixed(line_, s.position.x, 4);
+    appendFixed(line_, s.position.y, 4);
+    appendFixed(line_, radToDeg(s.heading_rad), 3);
+    appendFixed(line_, mpsToKmh(s.speed_mps), 3);
+    appendFixed(line_, s.engine_rpm, 1);
+    appendInt(line_, s.gear);
+    appendFixed(line_, in.throttle, 3);
+    appendFixed(line_, in.brake, 3);
+    appendFixed(line_, in.steer, 3);
+    appendFixed(line_, in.handbrake, 3);
+    for (const TyreState& t : s.tyres) {
+        line_.push_back(',');
+        if (t.surface) line_ += t.surface->name;
+        appendFixed(line_, t.load_n, 1);
+        appendFixed(line_, radToDeg(t.slip_angle_rad), 3);
+        appendInt(line_, t.saturated ? 1 : 0);
+        appendFixed(line_, t.force_n.x, 1);
+        appendFixed(line_, t.force_n.y, 1);
+        appendFixed(line_, t.budget_n, 1);
+        appendFixed(line_, t.spin_rad_s, 3);
+    }
+    line_.push_back('\n');
     out_.write(line_.data(), static_cast<std::streamsize>(line_.size()));
 }
 
