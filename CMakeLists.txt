@@ -5,6 +5,7 @@ project(traction VERSION 0.1.0
 
 # Everything comes from Debian 12's packages: no FetchContent, no downloads.
 option(TRACTION_BUILD_TOOLS "Build the traction command-line tool" ON)
+option(TRACTION_BUILD_RENDER "Build the SDL2 renderer (traction::render) and the render/play commands" ON)
 option(TRACTION_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
 include(CTest)  # BUILD_TESTING, default ON
 

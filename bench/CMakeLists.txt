@@ -13,4 +13,6 @@ target_link_libraries(traction_bench PRIVATE traction::traction box2d::box2d ben
   $<BUILD_INTERFACE:traction_build_flags>)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/level_bench.cmake)
-include(${CMAKE_CURRENT_SOURCE_DIR}/render_bench.cmake)
+if(TRACTION_BUILD_RENDER)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/render_bench.cmake)
+endif()

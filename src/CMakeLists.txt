@@ -56,7 +56,9 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/level/sources.cmake)
 
 # traction::render — the SDL2 offscreen renderer, its own library so the core
 # stays free of SDL (src/render/, owned by the renderer work).
-add_subdirectory(render)
+if(TRACTION_BUILD_RENDER)
+  add_subdirectory(render)
+endif()
 
 install(TARGETS traction_physics traction_core
         EXPORT tractionTargets

@@ -53,4 +53,6 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/world/tests.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/replay/tests.cmake)
 
 # The SDL2 renderer, render and play commands.
-include(${CMAKE_CURRENT_SOURCE_DIR}/render/tests.cmake)
+if(TRACTION_BUILD_RENDER)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/render/tests.cmake)
+endif()

@@ -42,6 +42,8 @@ private:
     AutopilotConfig config_;
     std::size_t index_ = 0;
     bool located_ = false;
+    double throttle_limit_ = 1.0;  ///< lowered by wheelspin, recovers slowly
+    double last_throttle_ = 0.0;
 };
 
 /// Drives `laps` laps from spawn `spawn` with the autopilot (stopping after the

@@ -23,6 +23,13 @@ VehicleDef loadVehicle(const std::string& name_or_path, const std::string& base_
 EngineDef loadEngineFile(const std::string& path);
 EngineDef loadEngineText(const std::string& text, const std::string& file_label);
 
+/// Checks a definition built in code (the loader checks files as it reads
+/// them): what the simulation relies on — positive masses, sizes, ratios and
+/// inertias, falling gears, a rising torque curve, idle < redline, the shift
+/// thresholds, four tyres lighter than the car. Throws LoadError(label, JSON
+/// pointer of the field, detail). World::addVehicle calls it.
+void validateVehicle(const VehicleDef& def, const std::string& label);
+
 /// The definition as JSON text that loadVehicleText reads back equal (the
 /// engine is written inline, so the text stands alone).
 std::string saveVehicle(const VehicleDef& def);

@@ -19,8 +19,14 @@
 
 namespace traction {
 
+/// Tick rates a World accepts, Hz. Box2D moves a body at most 2 m per step
+/// (b2_maxTranslation), so below 30 Hz a car would be capped at 216 km/h; at
+/// 60 Hz the cap is 432 km/h.
+inline constexpr double kMinTickHz = 30.0;
+inline constexpr double kMaxTickHz = 2000.0;
+
 struct WorldConfig {
-    double tick_hz = 60.0;          ///< fixed ticks per second
+    double tick_hz = 60.0;          ///< fixed ticks per second, [kMinTickHz, kMaxTickHz]
     int velocity_iterations = 8;    ///< Box2D solver
     int position_iterations = 3;    ///< Box2D solver
 };

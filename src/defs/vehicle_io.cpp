@@ -215,6 +215,47 @@ nlohmann::ordered_json engineJson(const EngineDef& e) {
 
 }  // namespace
 
+void validateVehicle(const VehicleDef& v, const std::string& label) {
+    auto need = [&](bool ok, const char* where, const std::string& what) {
+        if (!ok) throw LoadError(label, where, what);
+    };
+    const auto& b = v.body;
+    need(b.mass_kg > 0.0, "/body/mass_kg", "must be > 0");
+    need(b.length_m > 0.0 && b.width_m > 0.0, "/body/length_m", "length and width must be > 0");
+    need(b.cg_to_front_axle_m > 0.0 && b.cg_to_rear_axle_m > 0.0, "/body/cg_to_front_axle_m",
+         "both axle distances must be > 0");
+    need(b.cg_height_m >= 0.0, "/body/cg_height_m", "must be >= 0");
+    need(b.track_width_m > 0.0, "/body/track_width_m", "must be > 0");
+    need(b.yaw_inertia_kgm2 >= 0.0, "/body/yaw_inertia_kgm2", "must be >= 0");
+    const auto& e = v.engine;
+    need(!e.torque_curve.empty(), "/engine/torque_curve", "needs at least one point");
+    for (std::size_t i = 1; i < e.torque_curve.size(); ++i)
+        need(e.torque_curve[i].rpm > e.torque_curve[i - 1].rpm, "/engine/torque_curve",
+             "rpm must increase along the curve");
+    need(e.idle_rpm > 0.0 && e.redline_rpm > e.idle_rpm, "/engine/redline_rpm",
+         "needs 0 < idle_rpm < redline_rpm");
+    need(e.inertia_kgm2 > 0.0, "/engine/inertia_kgm2", "must be > 0");
+    const auto& t = v.transmission;
+    need(!t.gears.empty(), "/transmission/gears", "needs at least one forward gear");
+    for (std::size_t i = 0; i < t.gears.size(); ++i)
+        need(t.gears[i] > 0.0 && (i == 0 || t.gears[i] < t.gears[i - 1]), "/transmission/gears",
+             "gear ratios must be > 0 and fall from first to top gear");
+    need(t.final_drive > 0.0 && t.reverse_ratio > 0.0, "/transmission/final_drive",
+         "final_drive and reverse_ratio must be > 0");
+    need(t.shift_down_rpm > 0.0 && t.shift_down_rpm < t.shift_up_rpm, "/transmission/shift_down_rpm",
+         "must be > 0 and below shift_up_rpm");
+    need(t.shift_up_rpm <= e.redline_rpm, "/transmission/shift_up_rpm",
+         "must not exceed the engine's redline_rpm");
+    const auto& y = v.tyres;
+    need(y.radius_m > 0.0 && y.mass_kg > 0.0 && y.inertia_kgm2 > 0.0, "/tyres/radius_m",
+         "radius, mass and inertia must be > 0");
+    need(y.peak_mu > 0.0 && y.peak_slip_deg > 0.0, "/tyres/peak_mu", "peak_mu and peak_slip_deg must be > 0");
+    need(4.0 * y.mass_kg < b.mass_kg, "/tyres/mass_kg", "four tyres must weigh less than body/mass_kg");
+    need(v.brakes.deceleration() > 0.0, "/brakes", "needs a stopping distance or a deceleration > 0");
+    need(v.steering.max_angle_deg > 0.0 && v.steering.rate_deg_per_s > 0.0, "/steering/max_angle_deg",
+         "max_angle_deg and rate_deg_per_s must be > 0");
+}
+
 EngineDef loadEngineText(const std::string& text, const std::string& file_label) {
     return readEngineDocument(jsonio::parse(text, file_label), file_label);
 }

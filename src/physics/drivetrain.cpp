@@ -32,9 +32,12 @@ void selectGear(const DrivetrainParams& p, DrivetrainState& s, const DrivetrainI
     };
     const bool slow = std::fabs(in.forward_speed_mps) < kSelectSpeed;
     if (!p.automatic) {
-        if (s.lockout_s > 0.0 || in.shift_request == 0) return;
-        int g = s.gear + (in.shift_request > 0 ? 1 : -1);
-        if (g == 0) g = in.shift_request > 0 ? 1 : -1;  // no neutral between R and 1
+        if (in.shift_request != 0) s.pending_shift = in.shift_request > 0 ? 1 : -1;
+        if (s.lockout_s > 0.0 || s.pending_shift == 0) return;
+        const int request = s.pending_shift;
+        s.pending_shift = 0;
+        int g = s.gear + request;
+        if (g == 0) g = request > 0 ? 1 : -1;  // no neutral between R and 1
         if (g < 0 && !slow) return;                     // reverse only near standstill
         if (s.gear < 0 && g > 0 && !slow) return;
         shiftTo(std::clamp(g, -1, top));

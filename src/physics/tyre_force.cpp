@@ -14,85 +14,110 @@ namespace {
 
 double sign(double v) { return v > 0.0 ? 1.0 : (v < 0.0 ? -1.0 : 0.0); }
 
-// Scales f so that it is no larger than the force that would bring the patch
-// to rest (against slope gravity) within this tick: never overshoot.
-Vec2 capByStick(Vec2 f, Vec2 stick) {
-    const double mag = f.length(), cap = stick.length();
-    return mag > cap && mag > 0.0 ? f * (cap / mag) : f;
+// The budget, the lateral force and the room the circle leaves for the
+// longitudinal one, for a rolling tyre.
+struct Lateral {
+    double budget, fy, room;
+};
+
+Lateral lateralDemand(const TyreInput& in) {
+    const double load = std::max(in.load_n, 0.0);
+    const double budget = maxTyreForce(adhesion(in.peak_mu, in.mu_road), load);  // decision 2
+    const double speed = std::sqrt(in.v_long_mps * in.v_long_mps + in.v_lat_mps * in.v_lat_mps);
+    // The slip curve, times μ_road and load (decision 6); near rest it fades
+    // into static grip, and never past the stick force.
+    const double alpha = tyreSlipAngle(in.v_long_mps, in.v_lat_mps);
+    const double curve =
+        std::fabs(corneringForce(alpha, in.peak_mu, in.peak_slip_rad, in.mu_road, load));
+    const double limit = std::max(curve, budget * std::max(0.0, 1.0 - speed / kStaticGripSpeed));
+    const double fy = sign(in.stick_n.y) * std::min(std::fabs(in.stick_n.y), limit);
+    return {budget, fy, std::sqrt(std::max(0.0, budget * budget - fy * fy))};
+}
+
+// Caps a component of a sliding tyre's force that resists the patch's motion
+// at the force that stops the patch: a locked wheel must not push a car
+// backwards at the end of a slide. A component that drives (a spinning
+// wheel's traction) is not capped.
+double capResisting(double f, double stick, double v) {
+    const bool resists = (v > 0.0 && f < 0.0) || (v < 0.0 && f > 0.0);
+    return resists && std::fabs(f) > std::fabs(stick) ? sign(f) * std::fabs(stick) : f;
 }
 
 }  // namespace
 
+double tractionControlDrive(const TyreInput& in) {
+    const double room = lateralDemand(in).room * 0.95;
+    return std::clamp(in.drive_force_n, -room, room);
+}
+
 TyreOutput solveTyre(const TyreInput& in) {
     TyreOutput out;
-    const double load = std::max(in.load_n, 0.0);
-    const double mass = in.mass_share_kg;
     const double r = in.radius_m;
-    const double budget = maxTyreForce(adhesion(in.peak_mu, in.mu_road), load);  // decision 2
-    out.budget_n = budget;
+    const double step = r * in.dt_s / in.spin_inertia_kgm2;  // spin change per N of torque force, rad/s
     out.slip_angle_rad = tyreSlipAngle(in.v_long_mps, in.v_lat_mps);
-    // The force that would stop the patch this tick: never apply more.
-    const Vec2 stick{-mass * in.v_long_mps / in.dt_s, in.lateral_stick_n};
-    const double speed = std::sqrt(in.v_long_mps * in.v_long_mps + in.v_lat_mps * in.v_lat_mps);
     double drive = in.drive_force_n;
 
     bool sliding = in.sliding;
-    double slip = in.spin_rad_s * r - in.v_long_mps;  // + spinning, − locking
+    const double slip = in.spin_rad_s * r - in.v_long_mps;  // + spinning, − locking
     if (sliding && std::fabs(slip) < kRegripSlip) sliding = false;
 
     if (!sliding) {
         // Rolling: the wheel turns with the road; the thesis's demands.
-        // Lateral: the slip curve, times μ_road and load (decision 6); near
-        // rest it fades into static grip, and never past the stick force.
-        const double curve = std::fabs(corneringForce(out.slip_angle_rad, in.peak_mu,
-                                                      in.peak_slip_rad, in.mu_road, load));
-        const double limit = std::max(curve, budget * std::max(0.0, 1.0 - speed / kStaticGripSpeed));
-        const double fy = sign(stick.y) * std::min(std::fabs(stick.y), limit);
-        const double room = std::sqrt(std::max(0.0, budget * budget - fy * fy));
-        if (in.traction_control && std::fabs(drive) > room) drive = sign(drive) * room * 0.95;
-        // Brakes and rolling resistance only resist: up to their capacity, as
-        // much as keeps the patch from moving, never pushing it backwards.
+        const Lateral lat = lateralDemand(in);
+        out.budget_n = lat.budget;
+        if (in.traction_control) drive = std::clamp(drive, -lat.room * 0.95, lat.room * 0.95);
+        // Brakes and rolling resistance (shared out by shareResistance) only
+        // resist, as much as keeps the patch from moving.
         double resistive = in.resistive_n;
         if (in.abs && in.brake_capacity_n > 0.0) {
             // ABS: release the brakes just enough to stay inside the circle,
             // so the wheel keeps rolling and the tyre keeps its lateral grip.
-            const double lim = room * 0.95;
             // The brake force that would put the demand on the circle; ABS
             // only ever lets the brakes off (same direction, never more).
+            const double lim = lat.room * 0.95;
             const double wanted = std::clamp(drive + resistive, -lim, lim) - drive;
             resistive = sign(wanted) == sign(resistive)
                             ? sign(resistive) * std::min(std::fabs(wanted), std::fabs(resistive))
                             : 0.0;
         }
         const double fx = drive + resistive;
-        const BudgetResult b = applyFrictionCircle({fx, fy}, budget);
+        const BudgetResult b = applyFrictionCircle({fx, lat.fy}, lat.budget);
         out.force_n = b.force;
         out.saturated = b.saturated;
         double spin = in.v_long_mps / r;
         if (b.saturated) {
             // What the road could not take goes into the wheel's spin: it
-            // speeds up (drive) or slows down (brakes) relative to the road.
+            // speeds up (drive) or slows down (brakes) relative to the road,
+            // building up over the saturated ticks.
             const double excess = fx - b.force.x;
-            spin += excess * r * in.dt_s / in.spin_inertia_kgm2;
-            slip = spin * r - in.v_long_mps;
-            out.sliding = std::fabs(slip) >= kRegripSlip;
+            const double kept = sign(in.rolling_slip_mps) == sign(excess) ? in.rolling_slip_mps : 0.0;
+            double built = kept + excess * r * step;
+            // Brakes stop a wheel; they never turn it backwards.
+            if (sign(excess) == -sign(in.v_long_mps) && std::fabs(built) > std::fabs(in.v_long_mps))
+                built = -in.v_long_mps;
+            spin = (in.v_long_mps + built) / r;
+            out.sliding = std::fabs(built) >= kRegripSlip;
+            out.rolling_slip_mps = out.sliding ? 0.0 : built;
         }
         out.spin_rad_s = spin;
     } else {
         // Sliding: the patch slips over the ground at (v_long − ω·r, v_lat);
         // the whole budget acts against that slip. A locked wheel therefore
         // has no steering, a spinning one little lateral grip.
+        const double budget = maxTyreForce(adhesion(in.peak_mu, in.mu_road), std::max(in.load_n, 0.0));
+        out.budget_n = budget;
         const Vec2 s{in.v_long_mps - in.spin_rad_s * r, in.v_lat_mps};
         const double s_len = s.length();
-        out.force_n = capByStick(s_len > 0.0 ? s * (-budget / s_len) : Vec2{}, stick);
+        const Vec2 f = s_len > 0.0 ? s * (-budget / s_len) : Vec2{};
+        out.force_n = {capResisting(f.x, in.stick_n.x, in.v_long_mps),
+                       capResisting(f.y, in.stick_n.y, in.v_lat_mps)};
         out.saturated = true;
         if (in.traction_control) drive = 0.0;  // cut the engine until the wheel grips
         // Wheel spin: drive torque against the road's reaction, then brakes,
         // which stop the wheel but never turn it backwards. ABS lets go.
         const double brake = in.abs ? 0.0 : in.brake_capacity_n;
-        const double free_spin =
-            in.spin_rad_s + (drive - out.force_n.x) * r * in.dt_s / in.spin_inertia_kgm2;
-        const double brake_step = brake * r * in.dt_s / in.spin_inertia_kgm2;
+        const double free_spin = in.spin_rad_s + (drive - out.force_n.x) * step;
+        const double brake_step = brake * step;
         double spin = std::fabs(free_spin) <= brake_step
                           ? 0.0
                           : free_spin - sign(free_spin) * brake_step;

@@ -89,13 +89,21 @@ DriverInput Autopilot::drive(const VehicleState& s) {
     const double max_throttle = std::min(1.0, 0.15 + mu_road);
     const double max_brake = std::min(1.0, vehicle_->tyres.peak_mu * mu_road * physics::kGravity *
                                                0.8 / vehicle_->brakes.deceleration());
-    in.throttle = std::clamp(0.4 * err, 0.0, max_throttle);
+    // Feel for wheelspin, as a driver without traction control does: a rear
+    // tyre past its budget halves the throttle allowed, which comes back
+    // slowly once the tyres grip again.
+    const bool spinning = s.tyres[kRearLeft].saturated || s.tyres[kRearRight].saturated ||
+                          s.tyres[kRearLeft].sliding || s.tyres[kRearRight].sliding;
+    throttle_limit_ = spinning && last_throttle_ > 0.0 ? 0.5 * throttle_limit_
+                                                       : std::min(1.0, throttle_limit_ + 0.02);
+    in.throttle = std::clamp(0.4 * err, 0.0, std::min(max_throttle, throttle_limit_));
     in.brake = std::clamp(-0.25 * err, 0.0, max_brake);
     if (in.brake > 0.0) in.throttle = 0.0;
     // Small quantisation keeps recorded tapes short (changes only when it matters).
     in.steer = std::round(in.steer * 100.0) / 100.0;
     in.throttle = std::round(in.throttle * 20.0) / 20.0;
     in.brake = std::round(in.brake * 20.0) / 20.0;
+    last_throttle_ = in.throttle;
     return in;
 }
 

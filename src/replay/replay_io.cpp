@@ -1,6 +1,7 @@
 #include "traction/replay.hpp"
 
 #include <cinttypes>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 
@@ -8,6 +9,7 @@
 #include "traction/data_paths.hpp"
 #include "traction/level_io.hpp"
 #include "traction/vehicle_io.hpp"
+#include "traction/world.hpp"
 
 namespace fs = std::filesystem;
 
@@ -70,13 +72,12 @@ ReplayCarExpect readCarExpect(JsonObject o, const LevelDef& level) {
 
 TapeEntry readInput(JsonObject o, std::uint64_t ticks, bool manual) {
     TapeEntry e;
-    const json& t = o.raw("tick");
-    if (!t.is_number_integer() && !t.is_number_unsigned())
-        o.fail("tick", std::string("expected an integer tick, got ") + jsonio::typeName(t));
-    const long long tick = t.get<long long>();
-    if (tick < 0) o.fail("tick", "must be >= 0, got " + std::to_string(tick));
-    if (static_cast<std::uint64_t>(tick) >= ticks)
-        o.fail("tick", "tick " + std::to_string(tick) + " is past the replay's end (ticks " +
+    // Read as a double (exact below 2^53, far past any replay) so that a
+    // huge or negative tick is reported as written, not wrapped.
+    const double tick = o.requireNumber("tick", Range::nonNegative());
+    if (std::floor(tick) != tick) o.fail("tick", "expected a whole tick, got " + jsonio::formatNumber(tick));
+    if (tick >= static_cast<double>(ticks))
+        o.fail("tick", "tick " + jsonio::formatNumber(tick) + " is past the replay's end (ticks " +
                            std::to_string(ticks) + ")");
     e.tick = static_cast<std::uint64_t>(tick);
     auto control = [&o](const char* key, std::optional<double>& out, double lo) {
@@ -168,17 +169,12 @@ ReplayDef loadReplayText(const std::string& text, const std::string& file_label,
     } catch (const LoadError& e) {
         o.fail("level", "cannot load level \"" + r.level + "\": " + e.what());
     }
-    o.number("tick_hz", r.tick_hz, {0.0, 10000.0, true, false});
+    o.number("tick_hz", r.tick_hz, Range::closed(kMinTickHz, kMaxTickHz));
     {
-        const json& t = o.raw("ticks");
-        if (!t.is_number_integer() && !t.is_number_unsigned())
-            o.fail("ticks", std::string("expected an integer, got ") + jsonio::typeName(t));
-        const long long n = t.get<long long>();
         // At most a day of simulated time at the tick rate: a typo, not a run.
         const double max_ticks = 86400.0 * r.tick_hz;
-        if (n < 1 || static_cast<double>(n) > max_ticks)
-            o.fail("ticks", "must be within [1, " + jsonio::formatNumber(max_ticks) + "], got " +
-                                std::to_string(n));
+        const double n = o.requireNumber("ticks", Range::closed(1.0, max_ticks));
+        if (std::floor(n) != n) o.fail("ticks", "expected a whole number of ticks, got " + jsonio::formatNumber(n));
         r.ticks = static_cast<std::uint64_t>(n);
     }
     const json& cars = o.array("cars");

@@ -52,14 +52,15 @@ std::uint64_t World::stateHash() const {
         for (const b2Body* t : v.tyres) h.body(t);
         const auto& d = v.drivetrain;
         h.value(d.gear), h.value(d.rpm), h.value(d.lockout_s), h.value(d.clutch_slipping),
-            h.value(d.shifts);
+            h.value(d.shifts), h.value(d.pending_shift);
         const VehicleState& s = v.state;
         h.value(s.steer_rad), h.value(s.local_accel.x), h.value(s.local_accel.y);
+        for (double slip : v.rollingSlip()) h.value(slip);
         for (const TyreState& t : s.tyres) {
             h.value(t.spin_rad_s), h.value(t.sliding), h.value(t.load_n);
             h.value(t.force_n.x), h.value(t.force_n.y), h.value(t.region);
         }
-        const RaceProgress& r = w.races[i].progress;
+        const RaceProgress& r = w.races[i]->progress;
         h.value(r.next_checkpoint), h.value(r.laps), h.value(r.lap_start_tick);
     }
     for (const auto& p : w.props) h.body(p.body);

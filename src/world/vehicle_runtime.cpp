@@ -87,6 +87,14 @@ VehicleModel::VehicleModel(const VehicleDef& d) {
         total_inertia - tyre_inertia_sum - chassis_mass_kg * dot(chassis_center, chassis_center),
         0.05 * total_inertia);
     chassis_inertia = about_own_center + chassis_mass_kg * dot(chassis_center, chassis_center);
+    // Static loads are the mass shares near rest: m_front per front tyre etc.
+    const double front_share = 0.5 * b.mass_kg * b.cg_to_rear_axle_m / b.wheelbase();
+    const double rear_share = 0.5 * b.mass_kg * b.cg_to_front_axle_m / b.wheelbase();
+    double lever_sum = 0.0;
+    for (std::size_t i = 0; i < 4; ++i)
+        lever_sum += (i < 2 ? front_share : rear_share) * dot(tyre_offset[i], tyre_offset[i]);
+    yaw_overcorrection = lever_sum / (about_own_center + chassis_mass_kg * dot(chassis_center, chassis_center) +
+                                      tyre_inertia_sum);
     // Equal overhangs front and rear.
     box_center = {0.5 * (b.cg_to_front_axle_m - b.cg_to_rear_axle_m), 0.0};
 }
@@ -161,6 +169,7 @@ void VehicleRuntime::reset(Pose pose) {
     drivetrain = {};
     drivetrain.rpm = def->engine.idle_rpm;
     sliding_ = {};
+    rolling_slip_ = {};
     state = {};
     readState();
     last_velocity_ = state.velocity;
@@ -232,6 +241,13 @@ void VehicleRuntime::stageTyreForces(double dt) {
     std::array<double, 4> hold{}, capacity{}, resistive{};
     std::array<Vec2, 4> slope_accel{};
     const double inv_dt = 1.0 / dt;
+    // The stop-this-tick forces use each tyre's translational mass share. A
+    // force at a tyre also turns the car, so together they correct a yaw
+    // error q = Σ m_i·|r_i|² / I_z times over (decision 1); past q = 2 a slow
+    // car's yaw would ring. A car with a small yaw inertia for its wheelbase
+    // gets its stop forces scaled down to an over-correction of at most 1.5
+    // (the bundled cars have q ≈ 1.2 and are not scaled).
+    const double stop_scale = std::min(1.0, 1.5 / model.yaw_overcorrection);
     for (std::size_t i = 0; i < 4; ++i) {
         const b2Body* body = tyres[i];
         const b2Rot& q = body->GetTransform().q;  // cos and sin of the tyre's angle
@@ -247,7 +263,8 @@ void VehicleRuntime::stageTyreForces(double dt) {
         t.v_lat_mps = dot(v, left);
         t.load_n = state.tyres[i].load_n;
         t.mass_share_kg = d.body.mass_kg * t.load_n * inv_load;
-        t.lateral_stick_n = -t.mass_share_kg * (t.v_lat_mps * inv_dt + dot(slope, left));
+        t.stick_n = {-t.mass_share_kg * (stop_scale * t.v_long_mps * inv_dt + dot(slope, fwd)),
+                     -t.mass_share_kg * (stop_scale * t.v_lat_mps * inv_dt + dot(slope, left))};
         t.mu_road = s.adhesion;
         t.rolling_resistance = s.rolling_resistance;
         t.sink_drag_per_mps = s.sink_drag_per_mps;
@@ -268,8 +285,13 @@ void VehicleRuntime::stageTyreForces(double dt) {
         t.traction_control = d.assists.traction_control;
         t.spin_rad_s = state.tyres[i].spin_rad_s;
         t.sliding = sliding_[i];
+        t.rolling_slip_mps = rolling_slip_[i];
         t.dt_s = dt;
-        hold[i] = -t.mass_share_kg * (t.v_long_mps * inv_dt + dot(slope, fwd)) - t.drive_force_n;
+        // Traction control first, so the brakes are shared out against the
+        // drive the wheels will really get (throttle and brake together must
+        // hold the car, not creep it backwards).
+        if (t.traction_control) t.drive_force_n = sliding_[i] ? 0.0 : tractionControlDrive(t);
+        hold[i] = t.stick_n.x - t.drive_force_n;
         capacity[i] = sliding_[i] ? 0.0
                                   : resistiveCapacity(brake, s.rolling_resistance,
                                                       s.sink_drag_per_mps, t.load_n, t.v_long_mps);
@@ -288,6 +310,7 @@ void VehicleRuntime::stageTyreForces(double dt) {
         ts.saturated = o.saturated;
         ts.sliding = o.sliding;
         sliding_[i] = o.sliding;
+        rolling_slip_[i] = o.rolling_slip_mps;
         // Gravity along the slope under this tyre, on the mass it carries
         // (decision 8): a car straddling a slope's edge feels only part of it.
         const Vec2 world_force = toWorld(tyres[i]->GetTransform().q, o.force_n) +

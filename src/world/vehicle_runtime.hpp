@@ -33,6 +33,9 @@ struct VehicleModel {
     double chassis_mass_kg = 0.0;
     Vec2 chassis_center;          ///< chassis's own centre of mass, vehicle frame, m
     double chassis_inertia = 0.0; ///< about the body origin (the car's centre of mass), kg·m²
+    /// Σ m_i·|r_i|² / I_z with static mass shares: how many times over the
+    /// tyres' stop-this-tick forces correct a yaw error (decision 1).
+    double yaw_overcorrection = 1.0;
     double tyre_yaw_inertia = 0.0;
     Vec2 box_center;              ///< chassis collision box centre, vehicle frame, m
 };
@@ -74,6 +77,13 @@ private:
     double reflected_inertia_ = 0.0;      ///< engine inertia at the driven wheels, together
     Vec2 last_velocity_;                  ///< for the measured acceleration
     std::array<bool, 4> sliding_{};
+    std::array<double, 4> rolling_slip_{};  ///< TyreOutput::rolling_slip_mps, fed back
+
+public:
+    /// For the state hash: the per-tyre state the next tick starts from.
+    const std::array<double, 4>& rollingSlip() const { return rolling_slip_; }
+
+private:
     void readState();
 };
 

@@ -10,6 +10,7 @@
 #include "traction/level_checkpoints.hpp"
 #include "traction/level_ground.hpp"
 #include "traction/physics/constants.hpp"
+#include "traction/vehicle_io.hpp"
 #include "level_bodies.hpp"
 #include "vehicle_runtime.hpp"
 #include "world_impl.hpp"
@@ -50,7 +51,7 @@ void World::Impl::stepRaces() {
     events.clear();
     if (!level) return;
     for (std::size_t i = 0; i < vehicles.size(); ++i) {
-        Race& r = races[i];
+        Race& r = *races[i];
         const Vec2 now = vehicles[i]->state.position;
         if (auto e = r.tracker.update(r.last_position, now)) {
             WorldEvent ev;
@@ -92,7 +93,7 @@ const LevelDef* World::level() const { return impl_->level.get(); }
 const std::vector<WorldEvent>& World::events() const { return impl_->events; }
 
 const RaceProgress& World::progress(VehicleId id) const {
-    return impl_->races[impl_->indexOf(id)].progress;
+    return impl_->races[impl_->indexOf(id)]->progress;
 }
 
 std::vector<World::PropState> World::props() const {
@@ -112,12 +113,13 @@ World::~World() {
 
 VehicleId World::addVehicle(std::shared_ptr<const VehicleDef> def, Pose spawn) {
     if (!def) throw std::invalid_argument("World::addVehicle: definition must not be null");
+    validateVehicle(*def, "vehicle \"" + def->name + "\"");
     const VehicleId id = impl_->next_id++;
     impl_->vehicles.push_back(
         std::make_unique<VehicleRuntime>(id, impl_->world, std::move(def), spawn));
-    impl_->races.push_back({CheckpointTracker(impl_->level ? impl_->level->checkpoints
-                                                           : std::vector<LevelCheckpoint>{}),
-                            RaceProgress{}, impl_->vehicles.back()->state.position, TapeRecorder{}});
+    impl_->races.push_back(std::make_unique<Impl::Race>(Impl::Race{
+        CheckpointTracker(impl_->level ? impl_->level->checkpoints : std::vector<LevelCheckpoint>{}),
+        RaceProgress{}, impl_->vehicles.back()->state.position, TapeRecorder{}}));
     return id;
 }
 
@@ -171,7 +173,10 @@ void World::setInput(VehicleId id, const DriverInput& in) {
     d.steer = sane(in.steer, -1.0, 1.0);
     d.handbrake = sane(in.handbrake, 0.0, 1.0);
     d.reverse = in.reverse;
-    d.shift = in.shift > 0 ? 1 : (in.shift < 0 ? -1 : 0);
+    // A shift request means something to a manual gearbox only; an automatic
+    // ignores it (and so it never reaches a recorded tape).
+    const bool manual = !impl_->find(id).def->transmission.automatic;
+    d.shift = manual ? (in.shift > 0 ? 1 : (in.shift < 0 ? -1 : 0)) : 0;
 }
 
 const DriverInput& World::input(VehicleId id) const { return impl_->find(id).input; }
@@ -182,7 +187,7 @@ void World::resetVehicle(VehicleId id, Pose pose) {
     const std::size_t i = impl_->indexOf(id);
     VehicleRuntime& v = *impl_->vehicles[i];
     v.reset(pose);
-    Impl::Race& race = impl_->races[i];
+    Impl::Race& race = *impl_->races[i];
     race.tracker.reset();
     race.progress = RaceProgress{race.tracker.nextCheckpoint(), 0, impl_->tick};
     race.last_position = v.state.position;
@@ -196,7 +201,7 @@ void World::step() {
     // (one pass over memory) and every vehicle still sees the same world.
     if (w.recording)
         for (std::size_t i = 0; i < w.vehicles.size(); ++i)
-            w.races[i].recorder.record(w.tick, w.vehicles[i]->input);
+            w.races[i]->recorder.record(w.tick, w.vehicles[i]->input);
     for (auto& v : w.vehicles) {
         v->stageInputs(dt);           // inputs: steering ramp
         v->stageSurfaces(*w.ground);  // surfaces under the tyres
@@ -220,7 +225,7 @@ const Ground& World::ground() const { return *impl_->ground; }
 void World::setRecording(bool on) { impl_->recording = on; }
 
 const InputTape& World::recordedInputs(VehicleId id) const {
-    return impl_->races[impl_->indexOf(id)].recorder.tape();
+    return impl_->races[impl_->indexOf(id)]->recorder.tape();
 }
 
 }  // namespace traction

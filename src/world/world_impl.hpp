@@ -25,8 +25,8 @@ struct World::Impl {
     Impl(std::shared_ptr<const Ground> g, WorldConfig c)
         : ground(std::move(g)), config(c), world(b2Vec2(0.0f, 0.0f)) {
         if (!ground) throw std::invalid_argument("World: ground must not be null");
-        if (!(config.tick_hz > 0.0) || !std::isfinite(config.tick_hz))
-            throw std::invalid_argument("World: tick_hz must be > 0");
+        if (!(config.tick_hz >= kMinTickHz && config.tick_hz <= kMaxTickHz))
+            throw std::invalid_argument("World: tick_hz must be within [30, 2000]");
         if (config.velocity_iterations < 1 || config.position_iterations < 1)
             throw std::invalid_argument("World: solver iterations must be >= 1");
         dt = 1.0 / config.tick_hz;
@@ -66,7 +66,9 @@ struct World::Impl {
         Vec2 last_position;
         TapeRecorder recorder;
     };
-    std::vector<Race> races;
+    /// By vehicle, like `vehicles`; behind pointers so that progress() and
+    /// recordedInputs() references survive adding and removing vehicles.
+    std::vector<std::unique_ptr<Race>> races;
     std::vector<WorldEvent> events;
     std::vector<detail::PropBody> props;
     bool recording = false;

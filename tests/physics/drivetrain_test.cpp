@@ -128,4 +128,11 @@ TEST(Drivetrain, ManualShiftsOnlyOnRequest) {
     stepDrivetrain(p, s, in);
     EXPECT_EQ(s.gear, 2);
     EXPECT_EQ(s.shifts, 1);
+    // A request during the lockout waits for it to end instead of vanishing.
+    stepDrivetrain(p, s, in);  // +1 again, 1/60 s after the last shift
+    EXPECT_EQ(s.gear, 2);
+    in.shift_request = 0;
+    for (int i = 0; i < 30; ++i) stepDrivetrain(p, s, in);
+    EXPECT_EQ(s.gear, 3);
+    EXPECT_EQ(s.shifts, 2);
 }

@@ -17,7 +17,7 @@ TyreInput rolling(double v_long, double v_lat) {
     t.v_lat_mps = v_lat;
     t.load_n = 5000.0;
     t.mass_share_kg = 5000.0 / kGravity;
-    t.lateral_stick_n = -t.mass_share_kg * v_lat / t.dt_s;
+    t.stick_n = {-t.mass_share_kg * v_long / t.dt_s, -t.mass_share_kg * v_lat / t.dt_s};
     t.spin_rad_s = v_long / t.radius_m;
     return t;
 }
@@ -48,7 +48,7 @@ TEST(TyreForce, NeverOvershootsAtLowSpeed) {
     // force that stops the patch this tick; the tyre applies only the latter.
     const TyreInput t = rolling(0.0, 0.02);
     const TyreOutput o = solveTyre(t);
-    EXPECT_NEAR(o.force_n.y, t.lateral_stick_n, 1e-9);
+    EXPECT_NEAR(o.force_n.y, t.stick_n.y, 1e-9);
     EXPECT_LT(std::fabs(o.force_n.y * t.dt_s / t.mass_share_kg), 0.02 + 1e-12);
     // At rest nothing at all.
     const TyreOutput rest = solveTyre(rolling(0.0, 0.0));
@@ -127,4 +127,45 @@ TEST(TyreForce, ShareResistanceHoldsWithTheBrakedWheels) {
 TEST(TyreForce, ResistiveCapacityAddsBrakesRollingAndSinking) {
     EXPECT_NEAR(resistiveCapacity(100.0, 0.015, 0.0, 5000.0, 10.0), 175.0, 1e-9);
     EXPECT_NEAR(resistiveCapacity(0.0, 0.2, 0.01, 5000.0, 10.0), 1000.0 + 500.0, 1e-9);
+}
+
+TEST(TyreForce, ASpinningWheelPushesEvenWithThePatchAtRest) {
+    TyreInput t = rolling(0.0, 0.0);
+    t.spin_rad_s = 30.0;
+    t.sliding = true;
+    const TyreOutput o = solveTyre(t);
+    EXPECT_NEAR(o.force_n.x, o.budget_n, 1e-9);  // full traction forward, not capped to 0
+}
+
+TEST(TyreForce, BrakesNeverTurnAWheelBackwards) {
+    TyreInput t = rolling(3.0, 0.0);
+    t.mu_road = 0.1;
+    t.resistive_n = -9000.0;
+    t.brake_capacity_n = 9000.0;
+    const TyreOutput o = solveTyre(t);
+    EXPECT_TRUE(o.sliding);
+    EXPECT_EQ(o.spin_rad_s, 0.0);  // locked, not reversed
+}
+
+TEST(TyreForce, SlipBuildsUpOverSaturatedTicks) {
+    // Slightly past the budget at 2 kHz: one tick is not enough to lock, a
+    // run of them is — the same time as at 60 Hz.
+    TyreInput t = rolling(10.0, 0.0);
+    t.mu_road = 0.1;
+    t.dt_s = 1.0 / 2000.0;
+    t.stick_n = {-t.mass_share_kg * 10.0 / t.dt_s, 0.0};
+    t.resistive_n = -1200.0;  // budget 600 N
+    t.brake_capacity_n = 1200.0;
+    int ticks = 0;
+    TyreOutput o;
+    do {
+        o = solveTyre(t);
+        t.rolling_slip_mps = o.rolling_slip_mps;
+        t.sliding = o.sliding;
+        t.spin_rad_s = o.spin_rad_s;
+        ++ticks;
+    } while (!o.sliding && ticks < 1000);
+    EXPECT_TRUE(o.sliding);
+    EXPECT_GT(ticks, 1);
+    EXPECT_LT(ticks, 200);
 }

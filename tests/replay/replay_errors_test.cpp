@@ -96,6 +96,16 @@ TEST(ReplayErrors, NotJsonAndMissingFile) {
     }
 }
 
+TEST(ReplayErrors, TickRateAndTicksAreChecked) {
+    EXPECT_EQ(errorOf(R"({"format": "traction-replay", "version": 1, "level": "../../../levels/city.json",
+        "tick_hz": 10, "ticks": 600, "cars": [{"vehicle": "buggy"}]})"),
+              "bad.json: /tick_hz: must be within [30, 2000], got 10");
+    EXPECT_EQ(errorOf(replay(R"({"vehicle": "buggy", "inputs": [{"tick": 18446744073709551615, "throttle": 1}]})")),
+              "bad.json: /cars/0/inputs/0/tick: tick 1.8446744073709552e+19 is past the replay's end (ticks 600)");
+    EXPECT_EQ(errorOf(replay(R"({"vehicle": "buggy", "inputs": [{"tick": -3, "throttle": 1}]})")),
+              "bad.json: /cars/0/inputs/0/tick: must be >= 0, got -3");
+}
+
 TEST(ReplayErrors, ExpectBlockIsChecked) {
     EXPECT_EQ(errorOf(replay(kCar, R"("expect": {"state_hash": "xyz"}, )")),
               "bad.json: /expect/state_hash: expected 16 lower-case hex digits, got \"xyz\"");

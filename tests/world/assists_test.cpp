@@ -78,3 +78,44 @@ TEST(Assists, LaunchFromStandstillOnAsphaltGrips) {
     EXPECT_GT(d.s().speed_mps, 3.0);
     EXPECT_LT(d.s().tyres[kRearLeft].spin_rad_s * 0.38 - d.s().speed_mps, 1.0);
 }
+
+TEST(Assists, TractionControlWithThrottleAndBrakeHoldsTheCar) {
+    // Throttle and brake together from rest: the brakes must hold against
+    // the drive the traction control lets through, not push the car back.
+    for (const char* surface : {"ice", "asphalt"}) {
+        Drive d(uniform(surface), buggyWith(true, true));
+        DriverInput in;
+        in.throttle = 1.0;
+        in.brake = 1.0;
+        d.hold(in, 9.0);
+        EXPECT_LT(d.s().position.length(), 0.05) << surface;
+    }
+}
+
+class TickRate : public ::testing::TestWithParam<double> {};
+
+TEST_P(TickRate, WheelsSpinAndLockAtAnyTickRate) {
+    const double hz = GetParam();
+    {
+        Drive d(uniform("ice"), buggyWith(false, false), hz);
+        DriverInput in;
+        in.throttle = 1.0;
+        d.hold(in, 1.5);
+        EXPECT_TRUE(d.s().tyres[kRearLeft].sliding) << hz;  // burnout
+    }
+    {
+        Drive d(uniform("ice"), buggyWith(false, false), hz);
+        d.world.resetVehicle(d.id, Pose{{0.0, 0.0}, 0.0});
+        ASSERT_TRUE(d.reach(30.0, 100.0));
+        DriverInput in;
+        in.brake = 1.0;
+        in.steer = -1.0;
+        d.hold(in, 1.0);
+        const TyreState& fl = d.s().tyres[kFrontLeft];
+        EXPECT_TRUE(fl.sliding) << hz;        // locked …
+        EXPECT_GE(fl.spin_rad_s, 0.0) << hz;  // … but never turning backwards
+        EXPECT_LT(std::fabs(d.s().yaw_rate), 0.02) << hz;  // so the steering does nothing
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Hz, TickRate, ::testing::Values(60.0, 240.0, 2000.0));

@@ -147,8 +147,26 @@ TEST(World, AddAndRemoveVehicles) {
     EXPECT_EQ(w.vehicles(), std::vector<VehicleId>{b});
 }
 
+TEST(World, ADefinitionBuiltInCodeIsChecked) {
+    World w(uniform("asphalt"));
+    auto def = std::make_shared<VehicleDef>(loadVehicle("buggy"));
+    def->transmission.gears.clear();
+    try {
+        w.addVehicle(def, Pose{});
+        FAIL();
+    } catch (const LoadError& e) {
+        EXPECT_EQ(std::string(e.what()), "vehicle \"buggy\": /transmission/gears: needs at least one forward gear");
+    }
+    def->transmission.gears = {3.0};
+    def->tyres.mass_kg = 600.0;
+    EXPECT_THROW(w.addVehicle(def, Pose{}), LoadError);
+    EXPECT_TRUE(w.vehicles().empty());
+}
+
 TEST(World, BadConfigIsRejected) {
     EXPECT_THROW(World(uniform("asphalt"), WorldConfig{0.0}), std::invalid_argument);
+    EXPECT_THROW(World(uniform("asphalt"), WorldConfig{20.0}), std::invalid_argument);  // Box2D's 2 m/step cap
+    EXPECT_THROW(World(uniform("asphalt"), WorldConfig{5000.0}), std::invalid_argument);
     EXPECT_THROW(World(std::shared_ptr<const Ground>()), std::invalid_argument);
     EXPECT_THROW(World(std::shared_ptr<const LevelDef>()), std::invalid_argument);
 }

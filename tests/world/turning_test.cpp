@@ -137,3 +137,23 @@ TEST(Turning, SplitMuBrakingYawsTowardTheGrip) {
     // More braking force on the right pulls the nose right (clockwise).
     EXPECT_LT(physics::radToDeg(d.s().heading_rad - h0), -5.0);
 }
+
+TEST(Turning, ACompactCarDoesNotRingAtLowSpeed) {
+    // A yaw inertia well below the box's (the stop-this-tick forces would
+    // correct its yaw three times over): the yaw rate on a slow circle must
+    // settle, not alternate tick by tick.
+    auto def = std::make_shared<VehicleDef>(loadVehicle("buggy"));
+    def->body.yaw_inertia_kgm2 = 1500.0;
+    Drive d(uniform("asphalt"), def);
+    double lo = 1e9, hi = -1e9;
+    for (int i = 0; i < 60 * 20; ++i) {
+        d.input(cruise(d, 1.8, -1.0));
+        d.world.step();
+        if (d.time() > 15.0) {
+            lo = std::min(lo, d.s().yaw_rate);
+            hi = std::max(hi, d.s().yaw_rate);
+        }
+    }
+    EXPECT_GT(lo, 0.0);
+    EXPECT_LT(hi - lo, 0.05 * hi);
+}

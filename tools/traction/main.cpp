@@ -40,8 +40,16 @@ int main(int argc, char** argv) {
         if (cmd == "check") return traction::cli::checkCommand(args);
         if (cmd == "run") return traction::cli::runCommand(args);
         if (cmd == "autodrive") return traction::cli::autodriveCommand(args);
+#ifndef TRACTION_NO_RENDER
         if (cmd == "render") return traction::cli::renderCommand(args);
         if (cmd == "play") return traction::cli::playCommand(args);
+#else
+        if (cmd == "render" || cmd == "play") {
+            std::fprintf(stderr, "traction %s: this build has no renderer (TRACTION_BUILD_RENDER=OFF)\n",
+                         cmd.c_str());
+            return 2;
+        }
+#endif
         if (cmd == "help" || cmd == "--help" || cmd == "-h") {
             usage(stdout);
             return 0;

@@ -66,6 +66,14 @@ int runCommand(const Args& args) {
     if (replays.empty()) throw UsageError("run needs at least one REPLAY.json");
     const bool many = replays.size() > 1;
     if (many && !telemetry_path.empty()) {
+        // One CSV per replay, named by its file name: two with the same name
+        // would write one file from two threads.
+        for (std::size_t i = 0; i < replays.size(); ++i)
+            for (std::size_t j = 0; j < i; ++j)
+                if (fs::path(replays[i]).stem() == fs::path(replays[j]).stem())
+                    throw UsageError("--telemetry with several replays names each CSV after its replay, but " +
+                                     replays[j] + " and " + replays[i] + " would both write " +
+                                     fs::path(replays[i]).stem().string() + ".csv");
         std::error_code ec;
         fs::create_directories(telemetry_path, ec);
         if (ec) {

@@ -32,6 +32,8 @@ struct DrivetrainState {
     double lockout_s = 0.0;      ///< time until the next shift is allowed, s
     bool clutch_slipping = true;
     int shifts = 0;              ///< shifts so far (for tests and telemetry)
+    /// Manual: a request made during the lockout, carried out when it ends.
+    int pending_shift = 0;
 };
 
 struct DrivetrainInput {

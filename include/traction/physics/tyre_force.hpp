@@ -15,9 +15,11 @@ struct TyreInput {
     double v_lat_mps = 0.0;   ///< contact-patch velocity across the tyre, m/s
     double load_n = 0.0;      ///< normal load, N (weight transfer included)
     double mass_share_kg = 0.0;  ///< the car's mass this tyre carries, kg
-    /// Lateral force that would stop the patch's sideways motion this tick,
-    /// slope gravity included, N: −m·(v_lat/dt + g_lat).
-    double lateral_stick_n = 0.0;
+    /// The force that would stop the patch this tick, slope gravity included,
+    /// tyre frame, N: about −m·(v/dt + g) (the caller corrects it for the
+    /// car's yaw response, see VehicleRuntime). No force ever exceeds it in
+    /// the direction that resists the patch's motion.
+    Vec2 stick_n;
     /// Brakes and rolling resistance as one longitudinal force, N, already
     /// shared out among the wheels by shareResistance (it never pushes a
     /// car, only holds or slows it).
@@ -42,6 +44,10 @@ struct TyreInput {
     // State.
     double spin_rad_s = 0.0;          ///< wheel spin ω at the start of the tick, rad/s
     bool sliding = false;             ///< the wheel was spinning or locked
+    /// Slip built up over saturated ticks while still rolling, m/s (from the
+    /// last TyreOutput): so a wheel locks or spins after the same time at
+    /// any tick rate.
+    double rolling_slip_mps = 0.0;
     double dt_s = 1.0 / 60.0;         ///< tick length, s
 };
 
@@ -56,6 +62,7 @@ struct TyreOutput {
     double spin_rad_s = 0.0;  ///< wheel spin ω at the end of the tick, rad/s
     /// Drive force the traction control let through, N (= drive_force_n without it).
     double drive_used_n = 0.0;
+    double rolling_slip_mps = 0.0;  ///< feed back as TyreInput::rolling_slip_mps
 };
 
 /// Below this contact-patch speed a tyre holds like static friction rather
@@ -65,6 +72,12 @@ inline constexpr double kStaticGripSpeed = 1.0;
 inline constexpr double kRegripSlip = 0.25;
 
 TyreOutput solveTyre(const TyreInput& in);
+
+/// The drive force traction control lets a rolling tyre have, N: what the
+/// friction circle leaves after the lateral demand, with a 5 % margin. The
+/// caller applies it before sharing out the brakes (so a car held on the
+/// brakes with the throttle open does not creep).
+double tractionControlDrive(const TyreInput& in);
 
 /// Resistive capacity of one rolling tyre, N: brakes plus rolling resistance
 /// μ_rr·load plus soft-ground sinking drag.
