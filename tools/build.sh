@@ -33,6 +33,16 @@ case "$mode" in
     "$build_dir/tools/traction" demo
     "$build_dir/tools/traction" run levels/replays/*.json --summary "$build_dir/replay_summaries.json"
     echo "replay summaries: $build_dir/replay_summaries.json"
+    # Pictures: each level with its legend, each replay's overview and plots.
+    for level in city offroad snow; do
+      "$build_dir/tools/traction" render "levels/$level.json" --out "$build_dir/pictures/$level"
+    done
+    for replay in levels/replays/*_lap.json tests/replays/*.json; do
+      "$build_dir/tools/traction" render "$replay" --no-frames \
+        --out "$build_dir/pictures/$(basename "$replay" .json)"
+    done
+    echo "pictures: $build_dir/pictures/<level>/level.png and" \
+         "$build_dir/pictures/<replay>/{overview,plot_speed,plot_friction_circle,plot_tyre_curve}.png"
     ;;
   test)
     ctest --test-dir "$build_dir" --output-on-failure -j "$jobs"

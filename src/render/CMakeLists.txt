@@ -1,4 +1,38 @@
-# traction::render (placeholder until the renderer lands).
-add_library(traction_render STATIC render_placeholder.cpp)
+# traction::render — the SDL2 offscreen renderer, its own library so the core
+# stays free of SDL. SDL2 and SDL2_image are private: no public header names
+# them (include/traction/render/). Debian 12: libsdl2-dev, libsdl2-image-dev.
+find_package(SDL2 REQUIRED)
+find_package(SDL2_image REQUIRED)
+
+add_library(traction_render STATIC
+  canvas.cpp
+  font5x7.cpp
+  hud.cpp
+  image.cpp
+  legend.cpp
+  level_art.cpp
+  level_picture.cpp
+  overview.cpp
+  palette.cpp
+  play_session.cpp
+  play_window.cpp
+  plot_frame.cpp
+  plots.cpp
+  render_job.cpp
+  run_trace.cpp
+  scene.cpp
+  scene_renderer.cpp
+  triangulate.cpp
+  view.cpp)
 add_library(traction::render ALIAS traction_render)
-target_link_libraries(traction_render PUBLIC traction::traction)
+set_target_properties(traction_render PROPERTIES EXPORT_NAME render OUTPUT_NAME traction_render)
+target_include_directories(traction_render PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(traction_render
+  PUBLIC traction::traction
+  PRIVATE SDL2::SDL2 SDL2_image::SDL2_image $<BUILD_INTERFACE:traction_build_flags>)
+
+install(TARGETS traction_render
+        EXPORT tractionTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

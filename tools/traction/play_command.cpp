@@ -1,13 +1,146 @@
-// `traction play` (placeholder until the renderer lands).
+// `traction play LEVEL.json [--vehicle NAME] [--record OUT.json] [--spawn N]
+// [--size WxH] [--ticks N] [--script EVENTS]`: drive a level by hand in a
+// window (keyboard or gamepad, traction/render/play_window.hpp); on exit it
+// prints the final state hash and writes the drive as a replay. Without a
+// display it says so and exits 2. --ticks and --script make a repeatable run
+// for tests (SDL_VIDEODRIVER=dummy or offscreen): one tick per frame, key
+// events injected at the ticks given.
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
 
 #include "commands.hpp"
+#include "traction/level_io.hpp"
+#include "traction/render/canvas.hpp"
+#include "traction/render/play_session.hpp"
+#include "traction/render/play_window.hpp"
+#include "traction/replay.hpp"
+#include "traction/vehicle_io.hpp"
+
+namespace fs = std::filesystem;
 
 namespace traction::cli {
 
-int playCommand(const Args&) {
-    std::fprintf(stderr, "traction play: not implemented yet\n");
-    return 2;
+namespace {
+
+const char* const kUsage =
+    "usage: traction play LEVEL.json [options]\n"
+    "  --vehicle NAME      a bundled vehicle or a vehicle file (default buggy)\n"
+    "  --record OUT.json   write the drive (since the last restart) as a replay on exit\n"
+    "  --spawn N           the level's spawn to start from (default 0)\n"
+    "  --size WxH          window size (default 1280x720)\n"
+    "  --ticks N           quit after N ticks, one tick per frame (repeatable runs)\n"
+    "  --script EVENTS     inject keys: TICK:down|up:KEY,... e.g. 0:down:Up,120:up:Up\n"
+    "keys: arrows/WASD drive, Space handbrake, Q reverse (or shift down), E drive\n"
+    "      (or shift up), R restart, Esc quit; a game controller works too\n";
+
+bool isPath(const std::string& ref) {
+    return ref.find('/') != std::string::npos || fs::path(ref).extension() == ".json";
+}
+
+long integer(const std::string& flag, const std::string& v, long lo, long hi) {
+    char* end = nullptr;
+    const long n = std::strtol(v.c_str(), &end, 10);
+    if (v.empty() || *end || n < lo || n > hi)
+        throw UsageError(flag + " must be an integer in " + std::to_string(lo) + ".." + std::to_string(hi) +
+                         ", got \"" + v + "\"");
+    return n;
+}
+
+}  // namespace
+
+int playCommand(const Args& args) {
+    std::string level_arg, vehicle = "buggy", record;
+    int spawn = 0;
+    render::PlayWindowOptions win;
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        const std::string& a = args[i];
+        auto value = [&]() -> std::string {
+            if (i + 1 >= args.size()) throw UsageError(a + " needs a value");
+            return args[++i];
+        };
+        if (a == "--help" || a == "-h") {
+            std::fputs(kUsage, stdout);
+            return 0;
+        }
+        if (a == "--vehicle") vehicle = value();
+        else if (a == "--record") record = value();
+        else if (a == "--spawn") spawn = static_cast<int>(integer(a, value(), 0, 1000));
+        else if (a == "--ticks") win.max_ticks = static_cast<std::uint64_t>(integer(a, value(), 1, 100000000));
+        else if (a == "--script") {
+            try {
+                win.script = render::parseKeyScript(value());
+            } catch (const std::invalid_argument& e) {
+                throw UsageError(std::string("--script: ") + e.what());
+            }
+        } else if (a == "--size") {
+            const std::string v = value();
+            const std::size_t x = v.find('x');
+            const long w = x == std::string::npos ? 0 : std::strtol(v.substr(0, x).c_str(), nullptr, 10);
+            const long h = x == std::string::npos ? 0 : std::strtol(v.substr(x + 1).c_str(), nullptr, 10);
+            if (w < 1 || h < 1 || w > render::kMaxCanvasSide || h > render::kMaxCanvasSide)
+                throw UsageError("--size " + v + ": expected WIDTHxHEIGHT, each side 1.." +
+                                 std::to_string(render::kMaxCanvasSide) + " pixels");
+            win.width = static_cast<int>(w);
+            win.height = static_cast<int>(h);
+        } else if (!a.empty() && a[0] == '-') throw UsageError("unknown option \"" + a + "\"");
+        else if (level_arg.empty()) level_arg = a;
+        else throw UsageError("play takes one LEVEL");
+    }
+    if (level_arg.empty()) throw UsageError("play needs a LEVEL");
+
+    std::shared_ptr<const LevelDef> level;
+    std::shared_ptr<const VehicleDef> def;
+    try {
+        level = std::make_shared<const LevelDef>(loadLevel(level_arg));
+        def = std::make_shared<const VehicleDef>(loadVehicle(vehicle));
+    } catch (const LoadError& e) {
+        std::fprintf(stderr, "traction play: %s\n", e.what());
+        return 2;
+    }
+    if (spawn >= static_cast<int>(level->spawns.size()))
+        throw UsageError("--spawn " + std::to_string(spawn) + ": the level has " +
+                         std::to_string(level->spawns.size()) + " spawns");
+    if (!record.empty()) {
+        const fs::path dir = fs::absolute(record).parent_path();
+        if (!fs::is_directory(dir)) {
+            std::fprintf(stderr, "traction play: %s: no such folder for the recording\n", dir.string().c_str());
+            return 2;
+        }
+    }
+
+    render::PlayConfig cfg;
+    cfg.spawn = spawn;
+    render::PlaySession session(level, def, cfg);
+    win.title = "traction: " + (level->name.empty() ? level_arg : level->name);
+    std::string error;
+    if (render::runPlayWindow(session, win, error) != 0) {
+        std::fprintf(stderr, "traction play: %s\n", error.c_str());
+        return 2;
+    }
+    std::printf("played %llu ticks (%.1f s), state hash %s\n", static_cast<unsigned long long>(session.ticks()),
+                static_cast<double>(session.ticks()) / cfg.tick_hz, hashToHex(session.stateHash()).c_str());
+    if (record.empty()) return 0;
+    if (session.ticks() == 0) {
+        std::fprintf(stderr, "traction play: %s: nothing to record (no ticks played)\n", record.c_str());
+        return 0;
+    }
+    // Paths in the replay are relative to the replay file.
+    const fs::path out_dir = fs::absolute(record).parent_path();
+    auto ref = [&](const std::string& r) {
+        return isPath(r) ? fs::relative(fs::absolute(r), out_dir).generic_string() : r;
+    };
+    const ReplayDef replay = session.recordedReplay(ref(level_arg), ref(vehicle));
+    std::ofstream f(record, std::ios::binary);
+    f << saveReplay(replay);
+    f.flush();
+    if (!f) {
+        std::fprintf(stderr, "traction play: %s: cannot write\n", record.c_str());
+        return 2;
+    }
+    std::printf("recorded to %s (traction run %s plays it back)\n", record.c_str(), record.c_str());
+    return 0;
 }
 
 }  // namespace traction::cli

@@ -1,13 +1,172 @@
-// `traction render` (placeholder until the renderer lands).
+// `traction render REPLAY.json|LEVEL.json --out DIR [--size WxH] [--every N]
+// [--camera follow|overview] [--car N] [--no-frames] [--plot-size WxH]
+// [--view-height M]`: pictures of a run (frames, the overview, telemetry
+// plots) or of a level with its legend, as PNG files (SDL2 offscreen, no
+// display needed). The work is traction::render::renderReplay/renderLevel.
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
 
 #include "commands.hpp"
+#include "traction/level_io.hpp"
+#include "traction/render/canvas.hpp"
+#include "traction/render/render_job.hpp"
+#include "traction/replay.hpp"
+
+namespace fs = std::filesystem;
 
 namespace traction::cli {
 
-int renderCommand(const Args&) {
-    std::fprintf(stderr, "traction render: not implemented yet\n");
-    return 2;
+namespace {
+
+const char* const kUsage =
+    "usage: traction render REPLAY.json|LEVEL.json|LEVEL --out DIR [options]\n"
+    "  a replay: frame_NNNNNN.png (NNNNNN = tick), overview.png, plot_speed.png,\n"
+    "            plot_friction_circle.png, plot_tyre_curve.png\n"
+    "  a level:  level.png (the map with a legend of its surfaces)\n"
+    "options:\n"
+    "  --size WxH             frames, overview and level picture (default 1280x720; 1..8192 a side)\n"
+    "  --every N              a frame every N ticks (default 30)\n"
+    "  --camera follow|overview  frames follow a car or show the whole level (default follow)\n"
+    "  --car N                the car to follow and plot, from 0 (default 0)\n"
+    "  --no-frames            only the overview and the plots\n"
+    "  --plot-size WxH        plots (default 960x600)\n"
+    "  --view-height M        follow camera: metres of world top to bottom (default 90)\n";
+
+void parseSize(const std::string& flag, const std::string& v, int& w, int& h) {
+    const std::size_t x = v.find('x');
+    auto side = [&](const std::string& s, const char* what) {
+        char* end = nullptr;
+        const long n = std::strtol(s.c_str(), &end, 10);
+        if (s.empty() || *end) throw UsageError(flag + " " + v + ": expected WIDTHxHEIGHT in pixels, e.g. 1280x720");
+        if (n < 1 || n > render::kMaxCanvasSide)
+            throw UsageError(flag + " " + v + ": " + what + " " + s + " is out of range; each side must be 1.." +
+                             std::to_string(render::kMaxCanvasSide) + " pixels");
+        return static_cast<int>(n);
+    };
+    if (x == std::string::npos) throw UsageError(flag + " " + v + ": expected WIDTHxHEIGHT in pixels, e.g. 1280x720");
+    w = side(v.substr(0, x), "width");
+    h = side(v.substr(x + 1), "height");
+}
+
+long integer(const std::string& flag, const std::string& v, long lo, long hi) {
+    char* end = nullptr;
+    const long n = std::strtol(v.c_str(), &end, 10);
+    if (v.empty() || *end || n < lo || n > hi)
+        throw UsageError(flag + " must be an integer in " + std::to_string(lo) + ".." + std::to_string(hi) +
+                         ", got \"" + v + "\"");
+    return n;
+}
+
+// The file's "format" field, found without a full parse (the loader checks
+// everything properly); "" when there is none to see.
+std::string formatOf(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    static const std::regex format_re("\"format\"\\s*:\\s*\"([^\"]*)\"");
+    std::smatch m;
+    const std::string text = ss.str();
+    return std::regex_search(text, m, format_re) ? m[1].str() : std::string();
+}
+
+// Makes the folder and checks a file can be written into it.
+bool prepareFolder(const std::string& dir, std::string& error) {
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (ec || !fs::is_directory(dir)) {
+        error = dir + ": cannot create the output folder" + (ec ? ": " + ec.message() : std::string());
+        return false;
+    }
+    const fs::path probe = fs::path(dir) / ".traction_render_probe";
+    {
+        std::ofstream f(probe, std::ios::binary);
+        f << "probe";
+        if (!f) {
+            error = dir + ": the output folder is not writable";
+            return false;
+        }
+    }
+    fs::remove(probe, ec);
+    return true;
+}
+
+}  // namespace
+
+int renderCommand(const Args& args) {
+    std::string input, out;
+    render::RenderJobOptions opt;
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        const std::string& a = args[i];
+        auto value = [&]() -> std::string {
+            if (i + 1 >= args.size()) throw UsageError(a + " needs a value");
+            return args[++i];
+        };
+        if (a == "--help" || a == "-h") {
+            std::fputs(kUsage, stdout);
+            return 0;
+        }
+        if (a == "--out") out = value();
+        else if (a == "--size") parseSize(a, value(), opt.width, opt.height);
+        else if (a == "--plot-size") parseSize(a, value(), opt.plot_width, opt.plot_height);
+        else if (a == "--every") opt.every = static_cast<std::uint64_t>(integer(a, value(), 1, 1000000000));
+        else if (a == "--car") opt.car = static_cast<std::size_t>(integer(a, value(), 0, 1000000));
+        else if (a == "--no-frames") opt.frames = false;
+        else if (a == "--view-height") {
+            const std::string v = value();
+            char* end = nullptr;
+            const double m = std::strtod(v.c_str(), &end);
+            if (v.empty() || *end || !(m >= 1.0 && m <= 100000.0))
+                throw UsageError("--view-height must be a number of metres in [1, 100000], got \"" + v + "\"");
+            opt.follow_view_height_m = m;
+        } else if (a == "--camera") {
+            const std::string v = value();
+            if (!render::parseCameraMode(v, opt.camera))
+                throw UsageError("--camera must be follow or overview, got \"" + v + "\"");
+        } else if (!a.empty() && a[0] == '-') throw UsageError("unknown option \"" + a + "\"");
+        else if (input.empty()) input = a;
+        else throw UsageError("render takes one REPLAY.json or LEVEL.json");
+    }
+    if (input.empty() || out.empty()) throw UsageError("render needs REPLAY.json or LEVEL.json, and --out DIR");
+
+    try {
+        // Load first: a bad file is reported before any folder is made. A
+        // bundled level may be named ("city") as well as given as a file.
+        const bool bundled = !fs::exists(input) && input.find('/') == std::string::npos &&
+                             fs::path(input).extension() != ".json";
+        const bool is_level = bundled || formatOf(input) == "traction-level";
+        LevelDef level;
+        ReplayDef replay;
+        if (bundled) level = loadLevel(input);
+        else if (is_level) level = loadLevelFile(input);
+        else replay = loadReplayFile(input);
+
+        std::string error;
+        if (!prepareFolder(out, error)) {
+            std::fprintf(stderr, "traction render: %s\n", error.c_str());
+            return 2;
+        }
+        const render::RenderJobResult r =
+            is_level ? render::renderLevel(level, out, opt) : render::renderReplay(replay, out, opt);
+        if (!r.frames.empty())
+            std::printf("%zu frames (every %llu ticks): %s .. %s\n", r.frames.size(),
+                        static_cast<unsigned long long>(opt.every), r.frames.front().c_str(),
+                        r.frames.back().c_str());
+        for (const std::string& p : r.pictures) std::printf("%s\n", p.c_str());
+        if (!is_level)
+            std::printf("%llu ticks played, state hash %s\n", static_cast<unsigned long long>(r.ticks),
+                        hashToHex(r.state_hash).c_str());
+    } catch (const LoadError& e) {
+        std::fprintf(stderr, "traction render: %s\n", e.what());
+        return 2;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "traction render: %s\n", e.what());
+        return 2;
+    }
+    return 0;
 }
 
 }  // namespace traction::cli

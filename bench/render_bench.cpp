@@ -1,0 +1,139 @@
+// Renderer benchmarks (docs/performance.md, "Rendering"): frames drawn per
+// second at 1280×720 for each bundled level, follow camera and overview, with
+// PNG encoding timed apart; the one-off cost of rasterising a level's cached
+// background; and, for comparison, a frame that redraws the whole level
+// instead of blitting the cache. One thread: the figures are for one core.
+#include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "traction/autopilot.hpp"
+#include "traction/level_io.hpp"
+#include "traction/render/canvas.hpp"
+#include "traction/render/level_art.hpp"
+#include "traction/render/scene_renderer.hpp"
+#include "traction/render/view.hpp"
+#include "traction/vehicle_io.hpp"
+#include "traction/world.hpp"
+
+using namespace traction;
+using namespace traction::render;
+
+namespace {
+
+constexpr int kWidth = 1280, kHeight = 720;
+constexpr int kTicks = 900;  // 15 s of the autopilot's lap: frames to cycle through
+
+struct Drive {
+    std::shared_ptr<const LevelDef> level;
+    std::vector<SceneSnapshot> scenes;  // one per tick
+};
+
+// The autopilot drives the level's line from spawn 0; every tick's scene is kept.
+const Drive& drive(const std::string& name) {
+    static std::map<std::string, Drive> cache;  // nodes stay put: references last
+    if (const auto it = cache.find(name); it != cache.end()) return it->second;
+    Drive d;
+    d.level = std::make_shared<const LevelDef>(loadLevel(name));
+    const auto buggy = std::make_shared<const VehicleDef>(loadVehicle("buggy"));
+    World world(d.level);
+    const VehicleId id = world.addVehicle(buggy, world.spawnPose(0));
+    Autopilot pilot(*d.level, *buggy);
+    for (int t = 0; t < kTicks; ++t) {
+        world.setInput(id, pilot.drive(world.state(id)));
+        world.step();
+        d.scenes.push_back(captureScene(world));
+    }
+    return cache.emplace(name, std::move(d)).first->second;
+}
+
+std::unique_ptr<SceneRenderer> renderer(const Drive& d) {
+    SceneOptions o;
+    o.width = kWidth;
+    o.height = kHeight;
+    auto r = std::make_unique<SceneRenderer>(d.level, o);
+    for (const SceneSnapshot& s : d.scenes) r->addSkidMarks(s);
+    return r;
+}
+
+// A frame: the cached background's visible part, props, cars, HUD.
+void frame(benchmark::State& state, const std::string& level, CameraMode camera) {
+    const Drive& d = drive(level);
+    auto r = renderer(d);
+    r->draw(d.scenes.front(), camera, 0);  // builds the cache, outside the timing
+    std::size_t i = 0;
+    for (auto _ : state) {
+        r->draw(d.scenes[i++ % d.scenes.size()], camera, 0);
+        benchmark::DoNotOptimize(r->frame().pixel(0, 0));  // waits for the queued drawing
+    }
+    state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
+    state.counters["frames_per_s"] =
+        benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
+// The same frame written as a PNG (SDL2_image, libpng's default compression).
+void encodePng(benchmark::State& state, const std::string& level, CameraMode camera) {
+    const Drive& d = drive(level);
+    auto r = renderer(d);
+    r->draw(d.scenes[d.scenes.size() / 2], camera, 0);
+    const std::string path = (std::filesystem::temp_directory_path() / "traction_render_bench.png").string();
+    for (auto _ : state) r->frame().savePng(path);
+    std::filesystem::remove(path);
+    state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
+}
+
+// Building the cached background (the level rasterised once, at the camera's scale).
+void rasterise(benchmark::State& state, const std::string& level, CameraMode camera) {
+    const Drive& d = drive(level);
+    for (auto _ : state) {
+        auto r = renderer(d);
+        r->draw(d.scenes.front(), camera, 0);
+        benchmark::DoNotOptimize(r->frame().pixel(0, 0));
+    }
+}
+
+// Without the cache: every region, wall and checkpoint drawn for each frame
+// (the level alone, no cars: the part the cache saves).
+void redrawLevel(benchmark::State& state, const std::string& level, CameraMode camera) {
+    const Drive& d = drive(level);
+    auto r = renderer(d);
+    Canvas canvas(kWidth, kHeight);
+    std::size_t i = 0;
+    for (auto _ : state) {
+        const View view = r->cameraView(d.scenes[i++ % d.scenes.size()], camera, 0);
+        drawLevel(canvas, *d.level, view);
+        benchmark::DoNotOptimize(canvas.pixel(0, 0));
+    }
+    state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    const std::pair<const char*, CameraMode> cameras[] = {{"follow", CameraMode::Follow},
+                                                          {"overview", CameraMode::Overview}};
+    for (const std::string level : {"city", "offroad", "snow"})
+        for (const auto& [cam_name, cam] : cameras) {
+            const std::string suffix = "/" + level + "/" + cam_name;
+            const CameraMode c = cam;
+            benchmark::RegisterBenchmark(("BM_Frame" + suffix).c_str(),
+                                         [level, c](benchmark::State& s) { frame(s, level, c); });
+            benchmark::RegisterBenchmark(("BM_EncodePng" + suffix).c_str(),
+                                         [level, c](benchmark::State& s) { encodePng(s, level, c); });
+            benchmark::RegisterBenchmark(("BM_RasteriseBackground" + suffix).c_str(),
+                                         [level, c](benchmark::State& s) { rasterise(s, level, c); })
+                ->Unit(benchmark::kMillisecond);
+            benchmark::RegisterBenchmark(("BM_FrameRedrawingLevel" + suffix).c_str(),
+                                         [level, c](benchmark::State& s) { redrawLevel(s, level, c); });
+        }
+    benchmark::Initialize(&argc, argv);
+    if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}

@@ -1,0 +1,36 @@
+#pragma once
+// A level's still parts drawn onto a canvas: the painted surfaces in paint
+// order, walls, obstacles, checkpoints and the finish, optionally spawns and
+// the driving line. What the frame renderer caches once, and what the level
+// and overview pictures start from.
+#include "traction/level.hpp"
+#include "traction/level_geometry.hpp"
+#include "traction/render/canvas.hpp"
+#include "traction/render/view.hpp"
+
+namespace traction::render {
+
+/// Everything a level places: regions, walls, obstacles, spawns, checkpoints
+/// and the driving line (spawns ± 50 m for a level with nothing else), m.
+Aabb levelBounds(const LevelDef& level);
+
+struct LevelArtOptions {
+    bool checkpoints = true;        ///< checkpoint lines, the finish checkered
+    bool dynamic_props = false;     ///< props where they start (frames draw them moving)
+    bool spawns = false;            ///< numbered arrows
+    bool driving_line = false;      ///< a thin line along the route
+    bool labels = false;            ///< checkpoint numbers
+    float min_line_px = 1.5f;       ///< walls and lines at least this wide, px
+    int text_scale = 1;             ///< font scale for labels
+};
+
+/// Fills the whole canvas with the default surface, then draws the level
+/// through `view`.
+void drawLevel(Canvas& canvas, const LevelDef& level, const View& view,
+               const LevelArtOptions& options = {});
+
+/// A dynamic prop (or any obstacle) drawn at a pose; `color` fills it.
+void drawObstacle(Canvas& canvas, const LevelShape& shape, Vec2 center, double angle_rad,
+                  const View& view, Rgb color, float min_line_px);
+
+}  // namespace traction::render

@@ -1,0 +1,96 @@
+#pragma once
+// Driving a level by hand, without any window: controls held and released,
+// gamepad axes, the fixed-tick World stepped from real time with an
+// accumulator, the two last states kept for interpolated drawing, a restart,
+// and the drive recorded as a replay. The window (play_window.hpp) feeds it
+// SDL's events; tests feed it directly.
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "traction/driver_input.hpp"
+#include "traction/level.hpp"
+#include "traction/render/scene.hpp"
+#include "traction/replay.hpp"
+#include "traction/vehicle_def.hpp"
+#include "traction/world.hpp"
+
+namespace traction::render {
+
+/// What a key or button does while held.
+enum class Control { Throttle, Brake, SteerLeft, SteerRight, Handbrake };
+
+/// A gamepad's analogue controls, already in the input ranges.
+struct AnalogInput {
+    double throttle = 0.0;   ///< 0..1 (right trigger)
+    double brake = 0.0;      ///< 0..1 (left trigger)
+    double steer = 0.0;      ///< −1 left .. +1 right (left stick)
+    double handbrake = 0.0;  ///< 0..1
+};
+
+struct PlayConfig {
+    int spawn = 0;           ///< the level's spawn to start from
+    double tick_hz = 60.0;   ///< fixed ticks per second
+    /// Most ticks one advance() runs (a stall does not make the game race to catch up).
+    int max_ticks_per_advance = 10;
+};
+
+class PlaySession {
+public:
+    /// Throws std::out_of_range for a spawn the level does not have.
+    PlaySession(std::shared_ptr<const LevelDef> level, std::shared_ptr<const VehicleDef> vehicle,
+                PlayConfig config = {});
+    ~PlaySession();
+
+    /// Keyboard: a control pressed (true) or released (false).
+    void setHeld(Control control, bool held);
+    /// Gamepad: its analogue controls (combined with the keys: the larger
+    /// pedal wins, the keys' steering when they steer).
+    void setAnalog(const AnalogInput& analog);
+    /// Automatic gearbox: the selector (reverse engages below 1 m/s).
+    /// Manual gearbox: a shift down (reverse = true) or up for the next tick.
+    void selectReverse(bool reverse);
+
+    /// A fresh world at the spawn; the recording starts again with it.
+    void restart();
+
+    /// Runs as many fixed ticks as `seconds` of real time hold (with what was
+    /// left over last time, at most max_ticks_per_advance); returns how many.
+    int advance(double seconds);
+    /// Runs exactly one tick (scripted and test drives).
+    void step();
+
+    /// Left-over fraction of a tick in the accumulator, [0, 1): how far to
+    /// draw between the previous and the current state.
+    double alpha() const;
+    /// The scene to draw now: the last two ticks interpolated by alpha().
+    SceneSnapshot drawScene() const;
+    /// The scene after the last tick.
+    const SceneSnapshot& currentScene() const;
+
+    const World& world() const;
+    const std::shared_ptr<const LevelDef>& level() const;
+    VehicleId vehicle() const;
+    /// The input the next tick will be stepped with.
+    DriverInput input() const;
+    std::uint64_t ticks() const;  ///< since the last restart
+    std::uint64_t stateHash() const;
+    int restarts() const;
+
+    /// Called after every tick (e.g. to lay skid marks), and after a restart.
+    void onTick(std::function<void(const SceneSnapshot&)> f);
+    void onRestart(std::function<void()> f);
+
+    /// The drive since the last restart as a replay: `level_ref` and
+    /// `vehicle_ref` as the file should name them, the recorded tape, and an
+    /// expect block with the final state hash.
+    ReplayDef recordedReplay(const std::string& level_ref, const std::string& vehicle_ref) const;
+
+    struct Impl;
+
+private:
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace traction::render

@@ -1,0 +1,48 @@
+#pragma once
+// The window around a PlaySession: SDL video, keyboard and game controllers,
+// real-time fixed ticks with interpolated drawing and the HUD.
+//
+// Keys: Up/W throttle, Down/S brake, Left/A and Right/D steer, Space
+// handbrake, Q reverse (automatic) or shift down, E drive or shift up,
+// R restart, Esc quit. Gamepad: right trigger throttle, left trigger brake,
+// left stick steer, B handbrake, left/right shoulder reverse/drive (shift),
+// Start restart, Back quit.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "traction/render/play_session.hpp"
+
+namespace traction::render {
+
+/// A key event a test injects into SDL's queue (SDL_PushEvent) before a tick.
+struct ScriptedKey {
+    std::uint64_t tick = 0;  ///< pushed just before this tick runs
+    bool down = true;        ///< pressed, or released
+    std::string key;         ///< an SDL key name: "Up", "W", "Space", "Escape", …
+};
+
+/// "TICK:down:KEY,TICK:up:KEY,…", e.g. "0:down:Up,90:up:Up". Throws
+/// std::invalid_argument naming the bad item (an unknown key name too).
+std::vector<ScriptedKey> parseKeyScript(const std::string& text);
+
+struct PlayWindowOptions {
+    int width = 1280, height = 720;   ///< window, px
+    /// Quit after this many ticks. When set, or with a script, every loop runs
+    /// exactly one tick (independent of the clock), so a run is repeatable.
+    std::optional<std::uint64_t> max_ticks;
+    std::vector<ScriptedKey> script;
+    std::string title = "traction";
+};
+
+/// Whether a display can be expected: $DISPLAY or $WAYLAND_DISPLAY set, or a
+/// video driver named in $SDL_VIDEODRIVER (dummy, offscreen, kmsdrm, …).
+bool displayAvailable();
+
+/// Opens the window and plays until Esc, the window closing or max_ticks.
+/// Returns 0, or 2 with `error` set when there is no display (SDL video or
+/// the window cannot start).
+int runPlayWindow(PlaySession& session, const PlayWindowOptions& options, std::string& error);
+
+}  // namespace traction::render

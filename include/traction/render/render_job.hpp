@@ -1,0 +1,44 @@
+#pragma once
+// `traction render` as library calls: a replay played and drawn into a
+// folder (frames, the overview, the plots), or a level drawn alone.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "traction/level.hpp"
+#include "traction/render/view.hpp"
+#include "traction/replay.hpp"
+
+namespace traction::render {
+
+struct RenderJobOptions {
+    int width = 1280, height = 720;       ///< frames, overview and level picture, px
+    int plot_width = 960, plot_height = 600;  ///< plots, px
+    std::uint64_t every = 30;             ///< a frame every this many ticks (≥ 1)
+    CameraMode camera = CameraMode::Follow;
+    std::size_t car = 0;                  ///< followed, and plotted
+    bool frames = true;                   ///< false: only the overview and plots
+    double follow_view_height_m = 90.0;   ///< follow camera, m
+};
+
+struct RenderJobResult {
+    std::vector<std::string> frames;  ///< paths written, in tick order
+    std::vector<std::string> pictures;  ///< overview, plots or level.png
+    std::uint64_t ticks = 0;          ///< ticks played
+    std::uint64_t state_hash = 0;     ///< World::stateHash() at the end
+};
+
+/// Plays the replay (as traction::runReplay does) and writes into `dir`
+/// (which must exist): frame_NNNNNN.png for every `every`-th tick (the number
+/// is the tick; tick 0 is the start), overview.png, plot_speed.png,
+/// plot_friction_circle.png and plot_tyre_curve.png. Throws
+/// std::invalid_argument for bad options (a car that is not in the replay)
+/// and std::runtime_error when a file cannot be written.
+RenderJobResult renderReplay(const ReplayDef& replay, const std::string& dir,
+                             const RenderJobOptions& options = {});
+
+/// Writes `dir`/level.png: the level with its legend (level_picture.hpp).
+RenderJobResult renderLevel(const LevelDef& level, const std::string& dir,
+                            const RenderJobOptions& options = {});
+
+}  // namespace traction::render

@@ -1,0 +1,60 @@
+#pragma once
+// Frames of a running level: the level's still parts are rasterised once into
+// a cached background at the camera's scale; each frame blits the part in
+// view, then draws props, cars, tyres and the HUD on top. Skid marks build up
+// in the cached background as they are added, so a frame costs about a screen
+// copy plus the cars, whatever the level (docs/rendering.md).
+#include <cstddef>
+#include <memory>
+
+#include "traction/level.hpp"
+#include "traction/render/canvas.hpp"
+#include "traction/render/scene.hpp"
+#include "traction/render/view.hpp"
+
+namespace traction::render {
+
+struct SceneOptions {
+    int width = 1280, height = 720;     ///< frame size, px (1..kMaxCanvasSide)
+    double follow_view_height_m = 90.0; ///< follow camera: world shown top to bottom, m
+    bool hud = true;                    ///< speed, rpm, gear and surfaces of the focus car
+    bool skid_marks = true;
+};
+
+class SceneRenderer {
+public:
+    /// Throws std::invalid_argument for a bad frame size or a null level.
+    SceneRenderer(std::shared_ptr<const LevelDef> level, SceneOptions options = {});
+    ~SceneRenderer();
+    SceneRenderer(const SceneRenderer&) = delete;
+    SceneRenderer& operator=(const SceneRenderer&) = delete;
+
+    /// Lays down a skid mark for every skidding tyre from where it was at the
+    /// previous call to where it is now. Call once per tick, after the step.
+    void addSkidMarks(const SceneSnapshot& now);
+    /// Forgets the marks (a restart).
+    void clearSkidMarks();
+    std::size_t skidMarkCount() const;
+
+    /// Draws a frame of `scene` into frame(): the follow camera centres on car
+    /// `focus` (clamped to the cars there are), whose HUD is shown.
+    void draw(const SceneSnapshot& scene, CameraMode camera, std::size_t focus = 0);
+
+    const Canvas& frame() const;
+    /// The frame, to draw more on top (a window's help line).
+    Canvas& frame();
+    /// The view of the last frame drawn (world to frame pixels).
+    const View& view() const;
+    /// The view the camera would use for `scene` (without drawing).
+    View cameraView(const SceneSnapshot& scene, CameraMode camera, std::size_t focus) const;
+
+    struct Impl;
+
+private:
+    std::unique_ptr<Impl> impl_;
+};
+
+/// Draws one car (body, windscreen towards the front, tyres at their angles).
+void drawCar(Canvas& canvas, const CarSnapshot& car, const View& view, Rgb body);
+
+}  // namespace traction::render

@@ -1,0 +1,189 @@
+#include "traction/render/level_art.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "traction/level_driving_line.hpp"
+#include "traction/physics/constants.hpp"
+#include "traction/render/palette.hpp"
+
+namespace traction::render {
+
+namespace {
+
+// Drawn widths, m (walls and checkpoints have none in the model).
+constexpr double kWallWidth = 0.6;
+constexpr double kCheckpointWidth = 0.5;
+constexpr double kFinishSquare = 1.0;  // checkered squares, m
+
+Rgb darker(Rgb c, double k) {
+    return {static_cast<std::uint8_t>(c.r * k), static_cast<std::uint8_t>(c.g * k),
+            static_cast<std::uint8_t>(c.b * k)};
+}
+
+std::vector<PointF> toScreen(const View& view, const std::vector<Vec2>& pts) {
+    std::vector<PointF> out;
+    out.reserve(pts.size());
+    for (const Vec2& p : pts) out.push_back(view.toScreen(p));
+    return out;
+}
+
+void fillShape(Canvas& canvas, const LevelShape& shape, const View& view, Rgba color) {
+    switch (shape.kind) {
+        case ShapeKind::Polygon:
+            canvas.fillPolygon(toScreen(view, shape.points), color);
+            break;
+        case ShapeKind::Circle:
+            canvas.fillCircle(view.toScreen(shape.center), view.toPixels(shape.radius), color);
+            break;
+        case ShapeKind::Rect: {
+            const auto c = rectCorners(shape.center, shape.size, shape.angle_deg);
+            const PointF q[4] = {view.toScreen(c[0]), view.toScreen(c[1]), view.toScreen(c[2]),
+                                 view.toScreen(c[3])};
+            canvas.fillConvex(q, 4, color);
+            break;
+        }
+    }
+}
+
+void drawFinish(Canvas& canvas, const LevelCheckpoint& cp, const View& view, float min_px) {
+    const Vec2 d = cp.b - cp.a;
+    const double len = d.length();
+    const double side = std::max(kFinishSquare, min_px / view.pixels_per_metre);
+    const Vec2 u = d * (1.0 / len);
+    const Vec2 n{-u.y, u.x};
+    const int count = std::max(1, static_cast<int>(std::ceil(len / side)));
+    const double step = len / count;
+    for (int k = 0; k < count; ++k)
+        for (int row = 0; row < 2; ++row) {
+            const Vec2 o = cp.a + u * (k * step) + n * ((row - 1) * side);
+            const Vec2 q[4] = {o, o + u * step, o + u * step + n * side, o + n * side};
+            const PointF s[4] = {view.toScreen(q[0]), view.toScreen(q[1]), view.toScreen(q[2]),
+                                 view.toScreen(q[3])};
+            const bool white = (k + row) % 2 == 0;
+            canvas.fillConvex(s, 4, white ? Rgba{245, 245, 245} : Rgba{15, 15, 15});
+        }
+}
+
+// White with dark dashes 1 m long (or 4 px when zoomed far out).
+void drawCheckpoint(Canvas& canvas, const LevelCheckpoint& cp, const View& view, float width) {
+    canvas.line(view.toScreen(cp.a), view.toScreen(cp.b), width, kCheckpointColor);
+    const double len = (cp.b - cp.a).length();
+    const double dash = std::max(1.0, 4.0 / view.pixels_per_metre);
+    const Vec2 u = (cp.b - cp.a) * (1.0 / len);
+    for (double d = dash; d < len; d += 2.0 * dash)
+        canvas.line(view.toScreen(cp.a + u * d), view.toScreen(cp.a + u * std::min(d + dash, len)), width,
+                    kCheckpointDash);
+}
+
+void drawSpawn(Canvas& canvas, const LevelSpawn& s, int index, const View& view, int scale) {
+    // An arrow the size of a car (4.8 × 2.1 m), pointing the way it faces.
+    const Vec2 f = directionFromDegrees(s.heading_deg);
+    const Vec2 l{-f.y, f.x};
+    const Vec2 tip = s.position + f * 2.4, back = s.position - f * 2.4;
+    // White on a dark rim, so it shows on snow as well as on asphalt.
+    const PointF rim[3] = {view.toScreen(tip + f * 0.6), view.toScreen(back + l * 1.5 - f * 0.4),
+                           view.toScreen(back - l * 1.5 - f * 0.4)};
+    canvas.fillConvex(rim, 3, Rgba{20, 20, 20});
+    const PointF tri[3] = {view.toScreen(tip), view.toScreen(back + l * 1.05), view.toScreen(back - l * 1.05)};
+    canvas.fillConvex(tri, 3, Rgba{255, 255, 255});
+    const PointF at = view.toScreen(s.position + l * 2.5);
+    canvas.text(static_cast<int>(at.x), static_cast<int>(at.y), std::to_string(index + 1),
+                Rgba{255, 255, 255}, scale);
+}
+
+}  // namespace
+
+Aabb levelBounds(const LevelDef& level) {
+    Aabb box;
+    for (const LevelRegion& r : level.regions) box.add(shapeBounds(r.shape));
+    for (const LevelObstacle& o : level.obstacles) box.add(shapeBounds(o.shape));
+    for (const LevelWall& w : level.walls)
+        for (const Vec2& p : w.points) box.add(p);
+    for (const LevelCheckpoint& c : level.checkpoints) {
+        box.add(c.a);
+        box.add(c.b);
+    }
+    for (const Vec2& p : level.driving_line.points) box.add(p);
+    for (const LevelSpawn& s : level.spawns) box.add(s.position);
+    if (box.empty()) box.add(Vec2{0.0, 0.0});
+    // A level of spawns alone still gets some ground to show.
+    if (box.max.x - box.min.x < 1.0 || box.max.y - box.min.y < 1.0) {
+        box.add(box.min - Vec2{50.0, 50.0});
+        box.add(box.max + Vec2{50.0, 50.0});
+    }
+    return box;
+}
+
+void drawObstacle(Canvas& canvas, const LevelShape& shape, Vec2 center, double angle_rad,
+                  const View& view, Rgb color, float min_line_px) {
+    const float outline = std::max(min_line_px, view.toPixels(0.15));
+    const Rgba edge = darker(color, 0.6);
+    if (shape.kind == ShapeKind::Circle) {
+        const PointF c = view.toScreen(center);
+        const float r = view.toPixels(shape.radius);
+        canvas.fillCircle(c, r, color);
+        if (r > 3.0f * outline) canvas.ring(c, r - 0.5f * outline, outline, edge);
+        return;
+    }
+    // A rect (obstacles are circles or rects).
+    LevelShape s = shape;
+    s.center = center;
+    s.angle_deg = physics::radToDeg(angle_rad);
+    const auto c = rectCorners(s.center, s.size, s.angle_deg);
+    const std::vector<PointF> q = {view.toScreen(c[0]), view.toScreen(c[1]), view.toScreen(c[2]),
+                                   view.toScreen(c[3])};
+    canvas.fillConvex(q.data(), 4, color);
+    if (std::min(view.toPixels(s.size.x), view.toPixels(s.size.y)) > 3.0f * outline)
+        canvas.polyline(q, outline, edge, true);
+}
+
+void drawLevel(Canvas& canvas, const LevelDef& level, const View& view, const LevelArtOptions& options) {
+    const auto surface = [&](int i) {
+        return level.surfaces.at(static_cast<std::size_t>(i)).color;
+    };
+    canvas.clear(surface(level.default_surface));
+    for (const LevelRegion& r : level.regions) fillShape(canvas, r.shape, view, surface(r.surface));
+
+    if (options.driving_line && level.driving_line.points.size() >= 3)
+        canvas.polyline(toScreen(view, drivingLinePath(level.driving_line, 2.0)),
+                        std::max(1.0f, view.toPixels(0.3)), Rgba{kDrivingLineColor, 200}, true);
+
+    if (options.checkpoints) {
+        const float w = std::max(options.min_line_px, view.toPixels(kCheckpointWidth));
+        for (std::size_t i = 0; i < level.checkpoints.size(); ++i) {
+            const LevelCheckpoint& cp = level.checkpoints[i];
+            if (i + 1 == level.checkpoints.size()) drawFinish(canvas, cp, view, 2.0f * options.min_line_px);
+            else drawCheckpoint(canvas, cp, view, w);
+            if (options.labels) {
+                // A fifth of the way along: clear of the spawns in mid-track.
+                const Vec2 mid = cp.a + (cp.b - cp.a) * 0.2;
+                const std::string label = i + 1 == level.checkpoints.size() ? "FINISH" : std::to_string(i + 1);
+                const PointF at = view.toScreen(mid);
+                const int tw = Canvas::textWidth(label, options.text_scale);
+                const int th = Canvas::textHeight(options.text_scale);
+                const int x = static_cast<int>(at.x) - tw / 2, y = static_cast<int>(at.y) - th / 2;
+                canvas.fillRect({x - 2, y - 2, tw + 4, th + 4}, Rgba{0, 0, 0, 170});
+                canvas.text(x, y, label, Rgba{255, 255, 255}, options.text_scale);
+            }
+        }
+    }
+
+    const float wall_w = std::max(options.min_line_px, view.toPixels(kWallWidth));
+    for (const LevelWall& wall : level.walls)
+        canvas.polyline(toScreen(view, wall.points), wall_w, kWallColor, wall.loop);
+
+    for (const LevelObstacle& o : level.obstacles) {
+        const bool dynamic = o.mass_kg > 0.0;
+        if (dynamic && !options.dynamic_props) continue;
+        drawObstacle(canvas, o.shape, o.shape.center, physics::degToRad(o.shape.angle_deg), view,
+                     dynamic ? kPropColor : kObstacleColor, options.min_line_px);
+    }
+
+    if (options.spawns)
+        for (std::size_t i = 0; i < level.spawns.size(); ++i)
+            drawSpawn(canvas, level.spawns[i], static_cast<int>(i), view, options.text_scale);
+}
+
+}  // namespace traction::render

@@ -1,0 +1,90 @@
+#include "traction/render/level_picture.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <set>
+#include <string>
+
+#include "legend.hpp"
+#include "traction/physics/constants.hpp"
+#include "traction/render/level_art.hpp"
+#include "traction/render/palette.hpp"
+
+namespace traction::render {
+
+namespace {
+
+constexpr double kMargin = 6.0;  // ground shown round the level, m
+
+// An arrow downhill with the grade, at the middle of each sloped region.
+void drawSlopes(Canvas& canvas, const LevelDef& level, const View& view, int s) {
+    for (const LevelRegion& r : level.regions) {
+        if (!r.has_slope || r.slope.grade_deg <= 0.0) continue;
+        const Aabb b = shapeBounds(r.shape);
+        const Vec2 c = (b.min + b.max) * 0.5;
+        const Vec2 d = directionFromDegrees(r.slope.downhill_deg);
+        const double len = std::min(8.0, 0.3 * std::min(b.max.x - b.min.x, b.max.y - b.min.y));
+        const Vec2 tip = c + d * (0.5 * len), tail = c - d * (0.5 * len);
+        const Vec2 l{-d.y, d.x};
+        const Rgba ink{255, 255, 255, 230};
+        canvas.line(view.toScreen(tail), view.toScreen(tip), static_cast<float>(2 * s), ink);
+        const PointF head[3] = {view.toScreen(tip + d * (0.25 * len)), view.toScreen(tip + l * (0.2 * len)),
+                                view.toScreen(tip - l * (0.2 * len))};
+        canvas.fillConvex(head, 3, ink);
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%.0f°", r.slope.grade_deg);
+        const PointF at = view.toScreen(c + l * (0.3 * len));
+        canvas.text(static_cast<int>(at.x), static_cast<int>(at.y), buf, Rgba{255, 255, 255}, s);
+    }
+}
+
+}  // namespace
+
+View drawLevelPicture(Canvas& canvas, const LevelDef& level) {
+    const int w = canvas.width(), h = canvas.height();
+    const int s = std::max(1, std::min(w / 640, h / 360));
+
+    // The surfaces the level shows: the default and every painted one, in
+    // the level's table order.
+    std::set<int> used{level.default_surface};
+    for (const LevelRegion& r : level.regions) used.insert(r.surface);
+    std::vector<LegendEntry> entries;
+    entries.push_back({LegendEntry::Kind::Title, {}, level.name.empty() ? "LEVEL" : level.name});
+    entries.push_back({LegendEntry::Kind::Text, {}, "SURFACES (MU ROAD)"});
+    char buf[128];
+    for (int i : used) {
+        const SurfaceDef& sd = level.surfaces.at(static_cast<std::size_t>(i));
+        std::snprintf(buf, sizeof buf, "%s %.2f%s", sd.name.c_str(), sd.adhesion,
+                      i == level.default_surface ? " (DEFAULT)" : "");
+        entries.push_back({LegendEntry::Kind::Swatch, sd.color, buf});
+    }
+    entries.push_back({LegendEntry::Kind::Gap, {}, ""});
+    entries.push_back({LegendEntry::Kind::Line, kWallColor, "WALL"});
+    entries.push_back({LegendEntry::Kind::Swatch, kObstacleColor, "OBSTACLE"});
+    entries.push_back({LegendEntry::Kind::Swatch, kPropColor, "PROP (MOVES)"});
+    entries.push_back({LegendEntry::Kind::Line, kCheckpointColor, "CHECKPOINT (NUMBERED)"});
+    entries.push_back({LegendEntry::Kind::Swatch, Rgb{15, 15, 15}, "FINISH (CHECKERED)"});
+    entries.push_back({LegendEntry::Kind::Line, kDrivingLineColor, "DRIVING LINE"});
+    entries.push_back({LegendEntry::Kind::Text, {}, "ARROWS: SPAWNS, SLOPES"});
+    const int legend_w = std::min(legendWidth(entries, s), w / 2);
+
+    Aabb box = levelBounds(level);
+    box.min = box.min - Vec2{kMargin, kMargin};
+    box.max = box.max + Vec2{kMargin, kMargin};
+    const View view = fitView(box, RectI{0, 0, w - legend_w, h});
+    LevelArtOptions art;
+    art.dynamic_props = true;
+    art.spawns = true;
+    art.driving_line = true;
+    art.labels = true;
+    art.min_line_px = 1.0f;
+    art.text_scale = s;
+    drawLevel(canvas, level, view, art);
+    drawSlopes(canvas, level, view, s);
+    drawScaleBar(canvas, view, 12 * s, h - 10 * s, w - legend_w, s);
+    drawLegend(canvas, RectI{w - legend_w, 0, legend_w, h}, entries, s);
+    return view;
+}
+
+}  // namespace traction::render

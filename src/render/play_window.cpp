@@ -1,0 +1,245 @@
+#include "traction/render/play_window.hpp"
+
+#include <SDL.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <stdexcept>
+#include <vector>
+
+#include "canvas_impl.hpp"
+#include "traction/render/scene_renderer.hpp"
+
+namespace traction::render {
+
+namespace {
+
+// Stick travel ignored round the centre, as a fraction of full travel.
+constexpr double kStickDeadzone = 0.12;
+// The window's loop sleeps this long a frame when not tied to the clock, ms.
+constexpr Uint32 kFrameSleepMs = 1;
+
+std::string trim(const std::string& s) {
+    const auto b = s.find_first_not_of(" \t");
+    const auto e = s.find_last_not_of(" \t");
+    return b == std::string::npos ? std::string() : s.substr(b, e - b + 1);
+}
+
+bool envSet(const char* name) {
+    const char* v = std::getenv(name);
+    return v && *v;
+}
+
+// Keyboard: what a key does while held, by physical position (scancode), so
+// WASD works on any layout.
+bool heldControl(SDL_Scancode sc, Control& c) {
+    switch (sc) {
+        case SDL_SCANCODE_UP: case SDL_SCANCODE_W: c = Control::Throttle; return true;
+        case SDL_SCANCODE_DOWN: case SDL_SCANCODE_S: c = Control::Brake; return true;
+        case SDL_SCANCODE_LEFT: case SDL_SCANCODE_A: c = Control::SteerLeft; return true;
+        case SDL_SCANCODE_RIGHT: case SDL_SCANCODE_D: c = Control::SteerRight; return true;
+        case SDL_SCANCODE_SPACE: c = Control::Handbrake; return true;
+        default: return false;
+    }
+}
+
+double axis(SDL_GameController* pad, SDL_GameControllerAxis a) {
+    return SDL_GameControllerGetAxis(pad, a) / 32767.0;
+}
+
+struct Window {
+    SDL_Window* window = nullptr;
+    std::vector<SDL_GameController*> pads;
+    ~Window() {
+        for (SDL_GameController* p : pads) SDL_GameControllerClose(p);
+        if (window) SDL_DestroyWindow(window);
+        SDL_Quit();
+    }
+    void openPad(int index) {
+        if (!SDL_IsGameController(index)) return;
+        if (SDL_GameController* p = SDL_GameControllerOpen(index)) pads.push_back(p);
+    }
+    void closePad(SDL_JoystickID id) {
+        for (auto it = pads.begin(); it != pads.end(); ++it)
+            if (SDL_JoystickInstanceID(SDL_GameControllerGetJoystick(*it)) == id) {
+                SDL_GameControllerClose(*it);
+                pads.erase(it);
+                return;
+            }
+    }
+};
+
+}  // namespace
+
+std::vector<ScriptedKey> parseKeyScript(const std::string& text) {
+    std::vector<ScriptedKey> out;
+    std::size_t start = 0;
+    while (start <= text.size()) {
+        const std::size_t comma = std::min(text.find(',', start), text.size());
+        const std::string item = trim(text.substr(start, comma - start));
+        start = comma + 1;
+        if (item.empty()) continue;
+        const std::size_t c1 = item.find(':');
+        const std::size_t c2 = c1 == std::string::npos ? c1 : item.find(':', c1 + 1);
+        if (c2 == std::string::npos)
+            throw std::invalid_argument("key script item \"" + item + "\": expected TICK:down|up:KEY");
+        ScriptedKey k;
+        const std::string tick = item.substr(0, c1), action = item.substr(c1 + 1, c2 - c1 - 1);
+        k.key = item.substr(c2 + 1);
+        char* end = nullptr;
+        const unsigned long long t = std::strtoull(tick.c_str(), &end, 10);
+        if (tick.empty() || *end || tick[0] == '-')
+            throw std::invalid_argument("key script item \"" + item + "\": \"" + tick + "\" is not a tick");
+        k.tick = t;
+        if (action == "down") k.down = true;
+        else if (action == "up") k.down = false;
+        else throw std::invalid_argument("key script item \"" + item + "\": \"" + action + "\" is neither down nor up");
+        if (SDL_GetKeyFromName(k.key.c_str()) == SDLK_UNKNOWN)
+            throw std::invalid_argument("key script item \"" + item + "\": unknown key \"" + k.key + "\"");
+        out.push_back(k);
+    }
+    std::stable_sort(out.begin(), out.end(), [](const ScriptedKey& a, const ScriptedKey& b) { return a.tick < b.tick; });
+    return out;
+}
+
+bool displayAvailable() {
+    return envSet("DISPLAY") || envSet("WAYLAND_DISPLAY") || envSet("SDL_VIDEODRIVER");
+}
+
+int runPlayWindow(PlaySession& session, const PlayWindowOptions& options, std::string& error) {
+    if (!displayAvailable()) {
+        error = "no display: neither DISPLAY nor WAYLAND_DISPLAY is set (for a run without one, "
+                "set SDL_VIDEODRIVER=dummy or offscreen)";
+        return 2;
+    }
+    if (SDL_Init(SDL_INIT_VIDEO) != 0) {
+        error = std::string("no display: SDL video does not start: ") + SDL_GetError();
+        SDL_Quit();
+        return 2;
+    }
+    Window w;
+    // A game controller is welcome, not needed.
+    if (SDL_InitSubSystem(SDL_INIT_GAMECONTROLLER) == 0)
+        for (int i = 0; i < SDL_NumJoysticks(); ++i) w.openPad(i);
+    w.window = SDL_CreateWindow(options.title.c_str(), SDL_WINDOWPOS_CENTERED, SDL_WINDOWPOS_CENTERED,
+                                options.width, options.height, 0);
+    if (!w.window) {
+        error = std::string("no display: cannot open a window: ") + SDL_GetError();
+        return 2;
+    }
+
+    SceneOptions so;
+    so.width = options.width;
+    so.height = options.height;
+    SceneRenderer renderer(session.level(), so);
+    session.onTick([&](const SceneSnapshot& s) { renderer.addSkidMarks(s); });
+    session.onRestart([&] { renderer.clearSkidMarks(); });
+    // The renderer goes when this returns; the session must not call it after.
+    struct Unhook {
+        PlaySession& s;
+        ~Unhook() {
+            s.onTick(nullptr);
+            s.onRestart(nullptr);
+        }
+    } unhook{session};
+    renderer.addSkidMarks(session.currentScene());
+
+    // Scripted or tick-limited: one tick per loop, so the run does not depend
+    // on the clock (tests). Otherwise real time drives the ticks.
+    const bool fixed = options.max_ticks.has_value() || !options.script.empty();
+    std::size_t next_key = 0;
+    std::uint64_t steps = 0;  // ticks since the window opened (restarts included)
+    const double freq = static_cast<double>(SDL_GetPerformanceFrequency());
+    Uint64 last = SDL_GetPerformanceCounter();
+    bool quit = false;
+    while (!quit) {
+        while (fixed && next_key < options.script.size() && options.script[next_key].tick <= steps) {
+            const ScriptedKey& k = options.script[next_key++];
+            SDL_Event e{};
+            e.type = k.down ? SDL_KEYDOWN : SDL_KEYUP;
+            e.key.state = k.down ? SDL_PRESSED : SDL_RELEASED;
+            e.key.windowID = SDL_GetWindowID(w.window);
+            e.key.keysym.sym = SDL_GetKeyFromName(k.key.c_str());
+            e.key.keysym.scancode = SDL_GetScancodeFromKey(e.key.keysym.sym);
+            SDL_PushEvent(&e);
+        }
+        SDL_Event e;
+        while (SDL_PollEvent(&e)) {
+            switch (e.type) {
+                case SDL_QUIT: quit = true; break;
+                case SDL_WINDOWEVENT:
+                    // Keys let go while the window was away would stay held.
+                    if (e.window.event == SDL_WINDOWEVENT_FOCUS_LOST)
+                        for (Control c : {Control::Throttle, Control::Brake, Control::SteerLeft,
+                                          Control::SteerRight, Control::Handbrake})
+                            session.setHeld(c, false);
+                    break;
+                case SDL_KEYDOWN:
+                case SDL_KEYUP: {
+                    const bool down = e.type == SDL_KEYDOWN;
+                    const SDL_Scancode sc = e.key.keysym.scancode;
+                    Control c{};
+                    if (heldControl(sc, c)) {
+                        session.setHeld(c, down);
+                    } else if (down && !e.key.repeat) {
+                        if (sc == SDL_SCANCODE_ESCAPE) quit = true;
+                        else if (sc == SDL_SCANCODE_R) session.restart();
+                        else if (sc == SDL_SCANCODE_Q) session.selectReverse(true);
+                        else if (sc == SDL_SCANCODE_E) session.selectReverse(false);
+                    }
+                    break;
+                }
+                case SDL_CONTROLLERDEVICEADDED: w.openPad(e.cdevice.which); break;
+                case SDL_CONTROLLERDEVICEREMOVED: w.closePad(e.cdevice.which); break;
+                case SDL_CONTROLLERBUTTONDOWN:
+                    switch (e.cbutton.button) {
+                        case SDL_CONTROLLER_BUTTON_START: session.restart(); break;
+                        case SDL_CONTROLLER_BUTTON_BACK: quit = true; break;
+                        case SDL_CONTROLLER_BUTTON_LEFTSHOULDER: session.selectReverse(true); break;
+                        case SDL_CONTROLLER_BUTTON_RIGHTSHOULDER: session.selectReverse(false); break;
+                        default: break;
+                    }
+                    break;
+                default: break;
+            }
+        }
+        if (!w.pads.empty()) {
+            SDL_GameController* p = w.pads.front();
+            AnalogInput a;
+            a.throttle = axis(p, SDL_CONTROLLER_AXIS_TRIGGERRIGHT);
+            a.brake = axis(p, SDL_CONTROLLER_AXIS_TRIGGERLEFT);
+            const double x = axis(p, SDL_CONTROLLER_AXIS_LEFTX);
+            a.steer = std::fabs(x) < kStickDeadzone ? 0.0
+                                                     : std::copysign((std::fabs(x) - kStickDeadzone) / (1.0 - kStickDeadzone), x);
+            a.handbrake = SDL_GameControllerGetButton(p, SDL_CONTROLLER_BUTTON_B) ? 1.0 : 0.0;
+            session.setAnalog(a);
+        }
+        if (quit) break;
+
+        if (fixed) {
+            session.step();
+            ++steps;
+            if (options.max_ticks && steps >= *options.max_ticks) quit = true;
+        } else {
+            const Uint64 now = SDL_GetPerformanceCounter();
+            steps += static_cast<std::uint64_t>(session.advance(static_cast<double>(now - last) / freq));
+            last = now;
+        }
+
+        renderer.draw(session.drawScene(), CameraMode::Follow, 0);
+        Canvas& frame = renderer.frame();
+        const int s = std::max(1, options.height / 360);
+        const std::string help = "ARROWS/WASD DRIVE  SPACE HANDBRAKE  Q/E REVERSE/DRIVE  R RESTART  ESC QUIT";
+        frame.text(6 * s, options.height - 10 * s, help, Rgba{255, 255, 255, 200}, s);
+        frame.impl().flush();
+        if (SDL_Surface* target = SDL_GetWindowSurface(w.window)) {
+            SDL_BlitSurface(frame.impl().surface, nullptr, target, nullptr);
+            SDL_UpdateWindowSurface(w.window);
+        }
+        if (!fixed) SDL_Delay(kFrameSleepMs);
+    }
+    return 0;
+}
+
+}  // namespace traction::render

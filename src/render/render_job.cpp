@@ -1,0 +1,111 @@
+#include "traction/render/render_job.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <stdexcept>
+
+#include "traction/render/canvas.hpp"
+#include "traction/render/level_picture.hpp"
+#include "traction/render/overview.hpp"
+#include "traction/render/plots.hpp"
+#include "traction/render/run_trace.hpp"
+#include "traction/render/scene_renderer.hpp"
+#include "traction/world.hpp"
+
+namespace fs = std::filesystem;
+
+namespace traction::render {
+
+namespace {
+
+std::string inDir(const std::string& dir, const std::string& name) { return (fs::path(dir) / name).string(); }
+
+std::string frameName(std::uint64_t tick) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "frame_%06llu.png", static_cast<unsigned long long>(tick));
+    return buf;
+}
+
+}  // namespace
+
+RenderJobResult renderReplay(const ReplayDef& replay, const std::string& dir, const RenderJobOptions& options) {
+    if (options.every < 1) throw std::invalid_argument("a frame every 0 ticks");
+    if (replay.cars.empty()) throw std::invalid_argument("the replay has no cars");
+    if (options.car >= replay.cars.size())
+        throw std::invalid_argument("car " + std::to_string(options.car) + ": the replay has " +
+                                    std::to_string(replay.cars.size()) + " cars (0.." +
+                                    std::to_string(replay.cars.size() - 1) + ")");
+    RenderJobResult result;
+
+    // The run exactly as traction::runReplay plays it: a fresh world, the cars
+    // at their spawns, each tape fed tick by tick.
+    World world(replay.level_def, WorldConfig{replay.tick_hz});
+    std::vector<VehicleId> ids;
+    std::vector<TapePlayer> players;
+    for (const ReplayCar& car : replay.cars) {
+        ids.push_back(world.addVehicle(car.def, world.spawnPose(car.spawn)));
+        players.emplace_back(car.inputs);
+    }
+
+    SceneOptions so;
+    so.width = options.width;
+    so.height = options.height;
+    so.follow_view_height_m = options.follow_view_height_m;
+    SceneRenderer renderer(replay.level_def, so);
+    RunTrace trace;
+    auto frame = [&](const SceneSnapshot& scene) {
+        if (!options.frames || scene.tick % options.every != 0) return;
+        renderer.draw(scene, options.camera, options.car);
+        const std::string path = inDir(dir, frameName(scene.tick));
+        renderer.frame().savePng(path);
+        result.frames.push_back(path);
+    };
+
+    trace.record(world);
+    SceneSnapshot scene = captureScene(world);
+    renderer.addSkidMarks(scene);
+    frame(scene);
+    for (std::uint64_t t = 0; t < replay.ticks; ++t) {
+        for (std::size_t i = 0; i < ids.size(); ++i) world.setInput(ids[i], players[i].inputAt(t));
+        world.step();
+        trace.record(world);
+        // Skid marks need every tick; the snapshot is cheap next to a step.
+        if (options.frames) {
+            scene = captureScene(world);
+            renderer.addSkidMarks(scene);
+            frame(scene);
+        }
+    }
+    result.ticks = replay.ticks;
+    result.state_hash = world.stateHash();
+
+    Canvas overview(options.width, options.height);
+    drawOverview(overview, *replay.level_def, trace);
+    result.pictures.push_back(inDir(dir, "overview.png"));
+    overview.savePng(result.pictures.back());
+
+    Canvas plot(options.plot_width, options.plot_height);
+    const struct {
+        void (*draw)(Canvas&, const RunTrace&, std::size_t);
+        const char* name;
+    } plots[] = {{plotSpeed, "plot_speed.png"},
+                 {plotFrictionCircle, "plot_friction_circle.png"},
+                 {plotTyreCurve, "plot_tyre_curve.png"}};
+    for (const auto& p : plots) {
+        p.draw(plot, trace, options.car);
+        result.pictures.push_back(inDir(dir, p.name));
+        plot.savePng(result.pictures.back());
+    }
+    return result;
+}
+
+RenderJobResult renderLevel(const LevelDef& level, const std::string& dir, const RenderJobOptions& options) {
+    RenderJobResult result;
+    Canvas canvas(options.width, options.height);
+    drawLevelPicture(canvas, level);
+    result.pictures.push_back(inDir(dir, "level.png"));
+    canvas.savePng(result.pictures.back());
+    return result;
+}
+
+}  // namespace traction::render

@@ -1,0 +1,76 @@
+#include "traction/render/run_trace.hpp"
+
+#include <algorithm>
+
+#include "traction/physics/constants.hpp"
+
+namespace traction::render {
+
+Vec2 RunTrace::crossingPoint(const World& world, std::size_t car, int checkpoint) const {
+    // Where this tick's move met the checkpoint's line (the car is a little
+    // past it by now); the car's position when that cannot be worked out.
+    const auto& samples = cars_[car].samples;
+    const Vec2 p1 = samples.back().position;
+    const LevelDef* level = world.level();
+    if (samples.size() < 2 || !level || checkpoint < 0 ||
+        checkpoint >= static_cast<int>(level->checkpoints.size()))
+        return p1;
+    const Vec2 p0 = samples[samples.size() - 2].position;
+    const LevelCheckpoint& cp = level->checkpoints[static_cast<std::size_t>(checkpoint)];
+    const double den = cross(p1 - p0, cp.b - cp.a);
+    if (den == 0.0) return p1;
+    const double t = std::clamp(cross(cp.a - p0, cp.b - cp.a) / den, 0.0, 1.0);
+    return p0 + (p1 - p0) * t;
+}
+
+void RunTrace::record(const World& world) {
+    tick_hz_ = world.config().tick_hz;
+    const std::vector<VehicleId> ids = world.vehicles();
+    if (cars_.size() < ids.size()) {
+        const std::size_t first_new = cars_.size();
+        cars_.resize(ids.size());
+        for (std::size_t i = first_new; i < ids.size(); ++i) {
+            const VehicleDef& def = world.definition(ids[i]);
+            cars_[i].vehicle = def.name;
+            cars_[i].peak_mu = def.tyres.peak_mu;
+            cars_[i].peak_slip_rad = physics::degToRad(def.tyres.peak_slip_deg);
+            cars_[i].redline_rpm = def.engine.redline_rpm;
+        }
+    }
+    for (std::size_t i = 0; i < ids.size(); ++i) {
+        const VehicleState& s = world.state(ids[i]);
+        const DriverInput& in = world.input(ids[i]);
+        CarSample c;
+        c.tick = world.tick();
+        c.position = s.position;
+        c.speed_mps = s.speed_mps;
+        c.rpm = s.engine_rpm;
+        c.gear = s.gear;
+        c.throttle = in.throttle;
+        c.brake = in.brake;
+        c.handbrake = in.handbrake;
+        for (std::size_t k = 0; k < 4; ++k) {
+            const TyreState& t = s.tyres[k];
+            TyreSample& ts = c.tyres[k];
+            // A tyre in the air (or unloaded) has no budget: no ratio either.
+            if (t.budget_n > 0.0) {
+                ts.long_ratio = t.force_n.x / t.budget_n;
+                ts.lat_ratio = t.force_n.y / t.budget_n;
+            }
+            ts.slip_angle_rad = t.slip_angle_rad;
+            ts.saturated = t.saturated;
+            c.skidding = c.skidding || t.saturated || t.sliding;
+        }
+        max_speed_ = std::max(max_speed_, s.speed_mps);
+        cars_[i].samples.push_back(c);
+    }
+    for (const WorldEvent& e : world.events()) {
+        const auto it = std::find(ids.begin(), ids.end(), e.vehicle);
+        if (it == ids.end()) continue;
+        const std::size_t car = static_cast<std::size_t>(it - ids.begin());
+        crossings_.push_back({e.tick, car, e.checkpoint, e.kind == WorldEvent::Kind::Lap,
+                              crossingPoint(world, car, e.checkpoint)});
+    }
+}
+
+}  // namespace traction::render

@@ -1,0 +1,82 @@
+#include "traction/render/scene.hpp"
+
+#include <cmath>
+
+#include "traction/surface.hpp"
+
+namespace traction::render {
+
+namespace {
+
+constexpr double kTwoPi = 6.283185307179586;
+
+Vec2 lerp(Vec2 a, Vec2 b, double t) { return a + (b - a) * t; }
+
+// Angles the short way round, rad.
+double lerpAngle(double a, double b, double t) {
+    double d = std::fmod(b - a, kTwoPi);
+    if (d > 0.5 * kTwoPi) d -= kTwoPi;
+    if (d < -0.5 * kTwoPi) d += kTwoPi;
+    return a + d * t;
+}
+
+}  // namespace
+
+SceneSnapshot captureScene(const World& world) {
+    SceneSnapshot s;
+    s.tick = world.tick();
+    s.time_s = static_cast<double>(world.tick()) * world.dt();
+    for (const VehicleId id : world.vehicles()) {
+        const VehicleState& st = world.state(id);
+        const VehicleDef& def = world.definition(id);
+        CarSnapshot c;
+        c.position = st.position;
+        c.heading_rad = st.heading_rad;
+        c.speed_mps = st.speed_mps;
+        c.engine_rpm = st.engine_rpm;
+        c.redline_rpm = def.engine.redline_rpm;
+        c.gear = st.gear;
+        c.length_m = def.body.length_m;
+        c.width_m = def.body.width_m;
+        // The World's body box has equal overhangs (src/world/vehicle_runtime.cpp).
+        c.body_offset_m = 0.5 * (def.body.cg_to_front_axle_m - def.body.cg_to_rear_axle_m);
+        c.tyre_length_m = 2.0 * def.tyres.radius_m;
+        c.tyre_width_m = def.tyres.width_m;
+        for (std::size_t i = 0; i < 4; ++i) {
+            const TyreState& t = st.tyres[i];
+            TyreSnapshot& ts = c.tyres[i];
+            ts.position = t.position;
+            ts.angle_rad = t.angle_rad;
+            ts.skidding = t.saturated || t.sliding;
+            ts.surface = t.surface ? t.surface->name : std::string();
+        }
+        s.cars.push_back(std::move(c));
+    }
+    for (const World::PropState& p : world.props()) s.props.push_back({p.position, p.angle_rad});
+    return s;
+}
+
+SceneSnapshot interpolateScene(const SceneSnapshot& a, const SceneSnapshot& b, double t) {
+    if (a.cars.size() != b.cars.size() || a.props.size() != b.props.size()) return b;
+    SceneSnapshot s = b;
+    s.time_s = a.time_s + (b.time_s - a.time_s) * t;
+    for (std::size_t i = 0; i < s.cars.size(); ++i) {
+        CarSnapshot& c = s.cars[i];
+        const CarSnapshot& ca = a.cars[i];
+        c.position = lerp(ca.position, c.position, t);
+        c.heading_rad = lerpAngle(ca.heading_rad, c.heading_rad, t);
+        c.speed_mps = ca.speed_mps + (c.speed_mps - ca.speed_mps) * t;
+        c.engine_rpm = ca.engine_rpm + (c.engine_rpm - ca.engine_rpm) * t;
+        for (std::size_t k = 0; k < 4; ++k) {
+            c.tyres[k].position = lerp(ca.tyres[k].position, c.tyres[k].position, t);
+            c.tyres[k].angle_rad = lerpAngle(ca.tyres[k].angle_rad, c.tyres[k].angle_rad, t);
+        }
+    }
+    for (std::size_t i = 0; i < s.props.size(); ++i) {
+        s.props[i].position = lerp(a.props[i].position, b.props[i].position, t);
+        s.props[i].angle_rad = lerpAngle(a.props[i].angle_rad, b.props[i].angle_rad, t);
+    }
+    return s;
+}
+
+}  // namespace traction::render

@@ -1,0 +1,220 @@
+#include "traction/render/scene_renderer.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <optional>
+#include <stdexcept>
+
+#include "hud.hpp"
+#include "traction/render/level_art.hpp"
+#include "traction/render/palette.hpp"
+
+namespace traction::render {
+
+namespace {
+
+// Ground shown round the level's outermost parts, m.
+constexpr double kMargin = 10.0;
+// The cached background's size limits: a side, and all its pixels (128 MiB).
+constexpr double kCacheMaxSide = kMaxCanvasSide;
+constexpr double kCacheMaxPixels = 32.0 * 1024 * 1024;
+// A tyre that jumps further than this in a tick was teleported (a reset), m.
+constexpr double kMarkJump = 5.0;
+// A skidding tyre that moved less than this leaves its mark with the next move, m.
+constexpr double kMarkMinStep = 0.02;
+
+Aabb grown(Aabb b, double m) {
+    b.min = b.min - Vec2{m, m};
+    b.max = b.max + Vec2{m, m};
+    return b;
+}
+
+}  // namespace
+
+struct SceneRenderer::Impl {
+    struct Mark {
+        Vec2 a, b;
+        double width_m = 0.28;
+    };
+
+    std::shared_ptr<const LevelDef> level;
+    SceneOptions options;
+    Canvas frame;
+    Aabb box;  // the level and its margin, m
+    Rgb ground;
+    std::vector<std::size_t> props;  // obstacle index of each World prop
+
+    std::optional<Canvas> cache;
+    View cache_view;
+
+    std::vector<Mark> marks;
+    std::vector<std::optional<std::array<Vec2, 4>>> last_tyres;  // per car, where each tyre was last
+    View view;
+
+    Impl(std::shared_ptr<const LevelDef> lv, SceneOptions opt)
+        : level(std::move(lv)), options(opt), frame(opt.width, opt.height) {}
+
+    // The background at `ppm` px/m (or as near as the size limits allow).
+    void ensureCache(double ppm) {
+        const double ew = box.max.x - box.min.x, eh = box.max.y - box.min.y;
+        const double limit = std::min({kCacheMaxSide / ew, kCacheMaxSide / eh,
+                                       std::sqrt(kCacheMaxPixels / (ew * eh))});
+        const double want = std::min(ppm, limit);
+        if (cache && cache_view.pixels_per_metre == want) return;
+        const int w = std::clamp(static_cast<int>(std::ceil(ew * want)), 1, kMaxCanvasSide);
+        const int h = std::clamp(static_cast<int>(std::ceil(eh * want)), 1, kMaxCanvasSide);
+        cache.reset();  // free the old one first: they can be large
+        cache.emplace(w, h, ground);
+        cache_view.top_left = {box.min.x, box.max.y};
+        cache_view.pixels_per_metre = want;
+        drawLevel(*cache, *level, cache_view, LevelArtOptions{});
+        for (const Mark& m : marks) drawMark(m);
+    }
+
+    void drawMark(const Mark& m) {
+        const float w = std::max(1.5f, cache_view.toPixels(m.width_m));
+        cache->line(cache_view.toScreen(m.a), cache_view.toScreen(m.b), w, kSkidColor);
+    }
+
+    // Copies the part of the background in `view` onto the frame.
+    void blitBackground() {
+        const double k = cache_view.pixels_per_metre / view.pixels_per_metre;  // cache px per frame px
+        const double sx = (view.top_left.x - cache_view.top_left.x) * cache_view.pixels_per_metre;
+        const double sy = (cache_view.top_left.y - view.top_left.y) * cache_view.pixels_per_metre;
+        const double sw = frame.width() * k, sh = frame.height() * k;
+        const double x0 = std::max(sx, 0.0), y0 = std::max(sy, 0.0);
+        const double x1 = std::min(sx + sw, static_cast<double>(cache->width()));
+        const double y1 = std::min(sy + sh, static_cast<double>(cache->height()));
+        RectI from{static_cast<int>(std::lround(x0)), static_cast<int>(std::lround(y0)), 0, 0};
+        from.w = static_cast<int>(std::lround(x1)) - from.x;
+        from.h = static_cast<int>(std::lround(y1)) - from.y;
+        RectI to{static_cast<int>(std::lround((from.x - sx) / k)), static_cast<int>(std::lround((from.y - sy) / k)), 0, 0};
+        to.w = static_cast<int>(std::lround((from.x + from.w - sx) / k)) - to.x;
+        to.h = static_cast<int>(std::lround((from.y + from.h - sy) / k)) - to.y;
+        const bool covers = to.x <= 0 && to.y <= 0 && to.x + to.w >= frame.width() && to.y + to.h >= frame.height();
+        if (!covers) frame.clear(ground);
+        if (from.w > 0 && from.h > 0) frame.blit(*cache, from, to);
+    }
+};
+
+SceneRenderer::SceneRenderer(std::shared_ptr<const LevelDef> level, SceneOptions options) {
+    if (!level) throw std::invalid_argument("SceneRenderer: no level");
+    impl_ = std::make_unique<Impl>(std::move(level), options);
+    Impl& m = *impl_;
+    m.box = grown(levelBounds(*m.level), kMargin);
+    m.ground = m.level->surfaces.at(static_cast<std::size_t>(m.level->default_surface)).color;
+    for (std::size_t i = 0; i < m.level->obstacles.size(); ++i)
+        if (m.level->obstacles[i].mass_kg > 0.0) m.props.push_back(i);
+}
+
+SceneRenderer::~SceneRenderer() = default;
+
+void SceneRenderer::addSkidMarks(const SceneSnapshot& now) {
+    Impl& m = *impl_;
+    if (!m.options.skid_marks) return;
+    m.last_tyres.resize(now.cars.size());
+    for (std::size_t i = 0; i < now.cars.size(); ++i) {
+        const CarSnapshot& car = now.cars[i];
+        if (!m.last_tyres[i]) {
+            m.last_tyres[i].emplace();
+            for (std::size_t k = 0; k < 4; ++k) (*m.last_tyres[i])[k] = car.tyres[k].position;
+            continue;
+        }
+        auto& last = *m.last_tyres[i];
+        for (std::size_t k = 0; k < 4; ++k) {
+            const TyreSnapshot& t = car.tyres[k];
+            const double step = (t.position - last[k]).length();
+            if (!t.skidding || step > kMarkJump) {
+                last[k] = t.position;
+                continue;
+            }
+            if (step < kMarkMinStep) continue;
+            const Impl::Mark mark{last[k], t.position, car.tyre_width_m};
+            m.marks.push_back(mark);
+            if (m.cache) m.drawMark(mark);
+            last[k] = t.position;
+        }
+    }
+}
+
+void SceneRenderer::clearSkidMarks() {
+    Impl& m = *impl_;
+    m.marks.clear();
+    m.last_tyres.clear();
+    m.cache.reset();  // rebuilt without them at the next frame
+}
+
+std::size_t SceneRenderer::skidMarkCount() const { return impl_->marks.size(); }
+
+View SceneRenderer::cameraView(const SceneSnapshot& scene, CameraMode camera, std::size_t focus) const {
+    const Impl& m = *impl_;
+    const int w = m.frame.width(), h = m.frame.height();
+    if (camera == CameraMode::Overview || scene.cars.empty())
+        return fitView(m.box, RectI{0, 0, w, h});
+    focus = std::min(focus, scene.cars.size() - 1);
+    const double ppm = h / std::max(m.options.follow_view_height_m, 1.0);
+    return centeredView(scene.cars[focus].position, ppm, w, h);
+}
+
+void SceneRenderer::draw(const SceneSnapshot& scene, CameraMode camera, std::size_t focus) {
+    Impl& m = *impl_;
+    m.view = cameraView(scene, camera, focus);
+    m.ensureCache(m.view.pixels_per_metre);
+    if (m.cache_view.pixels_per_metre == m.view.pixels_per_metre) {
+        // Whole background pixels: the blit is a plain copy and cars sit
+        // exactly where the background says they are.
+        const double ppm = m.view.pixels_per_metre;
+        m.view.top_left.x = m.cache_view.top_left.x +
+                            std::round((m.view.top_left.x - m.cache_view.top_left.x) * ppm) / ppm;
+        m.view.top_left.y = m.cache_view.top_left.y -
+                            std::round((m.cache_view.top_left.y - m.view.top_left.y) * ppm) / ppm;
+    }
+    m.blitBackground();
+
+    for (std::size_t i = 0; i < scene.props.size() && i < m.props.size(); ++i) {
+        const LevelObstacle& o = m.level->obstacles[m.props[i]];
+        drawObstacle(m.frame, o.shape, scene.props[i].position, scene.props[i].angle_rad, m.view,
+                     kPropColor, 1.0f);
+    }
+    for (std::size_t i = 0; i < scene.cars.size(); ++i) drawCar(m.frame, scene.cars[i], m.view, carColor(i));
+    if (m.options.hud && !scene.cars.empty()) {
+        focus = std::min(focus, scene.cars.size() - 1);
+        const int scale = std::max(1, m.frame.height() / 360);
+        drawHud(m.frame, scene.cars[focus], focus, scene.time_s, scale);
+    }
+}
+
+const Canvas& SceneRenderer::frame() const { return impl_->frame; }
+Canvas& SceneRenderer::frame() { return impl_->frame; }
+const View& SceneRenderer::view() const { return impl_->view; }
+
+void drawCar(Canvas& canvas, const CarSnapshot& car, const View& view, Rgb body) {
+    const Vec2 f{std::cos(car.heading_rad), std::sin(car.heading_rad)};
+    const Vec2 l{-f.y, f.x};
+    const Vec2 c = car.position + f * car.body_offset_m;
+    auto quad = [&](Vec2 center, Vec2 fwd, Vec2 left, double along0, double along1, double half_w, Rgba color) {
+        const PointF q[4] = {view.toScreen(center + fwd * along0 + left * half_w),
+                             view.toScreen(center + fwd * along1 + left * half_w),
+                             view.toScreen(center + fwd * along1 - left * half_w),
+                             view.toScreen(center + fwd * along0 - left * half_w)};
+        canvas.fillConvex(q, 4, color);
+    };
+    const double hl = 0.5 * car.length_m, hw = 0.5 * car.width_m;
+    quad(c, f, l, -hl, hl, hw, body);
+    // Windscreen and rear window, so the heading reads at a glance; clear of
+    // the centre of mass, which shows the body colour.
+    const Rgb glass{static_cast<std::uint8_t>(body.r / 3), static_cast<std::uint8_t>(body.g / 3),
+                    static_cast<std::uint8_t>(body.b / 3 + 30)};
+    quad(c, f, l, 0.18 * car.length_m, 0.32 * car.length_m, 0.4 * car.width_m, glass);
+    quad(c, f, l, -0.42 * car.length_m, -0.34 * car.length_m, 0.38 * car.width_m, glass);
+    // Tyres on top (they sit under the body, but their angles are the point).
+    for (const TyreSnapshot& t : car.tyres) {
+        const Vec2 tf{std::cos(t.angle_rad), std::sin(t.angle_rad)};
+        const Vec2 tl{-tf.y, tf.x};
+        const double half_w = std::max(0.5 * car.tyre_width_m, 0.5 / view.pixels_per_metre);
+        quad(t.position, tf, tl, -0.5 * car.tyre_length_m, 0.5 * car.tyre_length_m, half_w, kTyreColor);
+    }
+}
+
+}  // namespace traction::render

@@ -1,0 +1,32 @@
+#include "traction/render/view.hpp"
+
+#include <algorithm>
+
+namespace traction::render {
+
+View centeredView(Vec2 center, double pixels_per_metre, int width, int height) {
+    View v;
+    v.pixels_per_metre = pixels_per_metre;
+    v.top_left = {center.x - 0.5 * width / pixels_per_metre, center.y + 0.5 * height / pixels_per_metre};
+    return v;
+}
+
+View fitView(const Aabb& box, RectI area) {
+    const double bw = std::max(box.max.x - box.min.x, 1e-6);
+    const double bh = std::max(box.max.y - box.min.y, 1e-6);
+    View v;
+    v.pixels_per_metre = std::min(area.w / bw, area.h / bh);
+    const Vec2 c{0.5 * (box.min.x + box.max.x), 0.5 * (box.min.y + box.max.y)};
+    v.top_left = {c.x - (area.x + 0.5 * area.w) / v.pixels_per_metre,
+                  c.y + (area.y + 0.5 * area.h) / v.pixels_per_metre};
+    return v;
+}
+
+bool parseCameraMode(const std::string& name, CameraMode& mode) {
+    if (name == "follow") mode = CameraMode::Follow;
+    else if (name == "overview") mode = CameraMode::Overview;
+    else return false;
+    return true;
+}
+
+}  // namespace traction::render

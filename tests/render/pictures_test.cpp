@@ -1,0 +1,185 @@
+// The overview, level picture and plots, read back as pictures: the path
+// passes through every checkpoint it crossed, braking and sliding are marked,
+// the legend shows each surface, plots have their axes. And the render job
+// writes every file it names.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "render_test_util.hpp"
+#include "traction/autopilot.hpp"
+#include "traction/render/level_picture.hpp"
+#include "traction/render/overview.hpp"
+#include "traction/render/palette.hpp"
+#include "traction/render/plots.hpp"
+#include "traction/render/render_job.hpp"
+#include "traction/render/run_trace.hpp"
+#include "traction/replay_runner.hpp"
+#include "traction/vehicle_io.hpp"
+#include "traction/world.hpp"
+
+namespace traction::render {
+namespace {
+
+RunTrace play(const ReplayDef& r) {
+    World world(r.level_def, WorldConfig{r.tick_hz});
+    std::vector<VehicleId> ids;
+    std::vector<TapePlayer> tapes;
+    for (const ReplayCar& c : r.cars) {
+        ids.push_back(world.addVehicle(c.def, world.spawnPose(c.spawn)));
+        tapes.emplace_back(c.inputs);
+    }
+    RunTrace trace;
+    trace.record(world);
+    for (std::uint64_t t = 0; t < r.ticks; ++t) {
+        for (std::size_t i = 0; i < ids.size(); ++i) world.setInput(ids[i], tapes[i].inputAt(t));
+        world.step();
+        trace.record(world);
+    }
+    return trace;
+}
+
+// Some pixel along the checkpoint's line has a path colour.
+bool pathCrosses(const Image& img, const View& view, const LevelCheckpoint& cp) {
+    const double len = (cp.b - cp.a).length();
+    for (double d = 0.0; d <= len; d += 0.05) {
+        const PointF s = view.toScreen(cp.a + (cp.b - cp.a) * (d / len));
+        const int x = static_cast<int>(s.x), y = static_cast<int>(s.y);
+        if (x >= 0 && y >= 0 && x < img.width && y < img.height && test::isRampColor(img.at(x, y))) return true;
+    }
+    return false;
+}
+
+int count(const Image& img, Rgb c) {
+    int n = 0;
+    for (const Rgb& p : img.pixels) n += p == c ? 1 : 0;
+    return n;
+}
+
+TEST(Overview, PathPassesThroughEveryCheckpointCrossed) {
+    const ReplayDef r = test::iceBrake();
+    const RunTrace trace = play(r);
+    ASSERT_EQ(trace.crossings().size(), 3u);  // checkpoints 0 and 1, then the finish (a lap)
+    EXPECT_TRUE(trace.crossings().back().lap);
+    Canvas c(480, 270);
+    const View view = drawOverview(c, *r.level_def, trace);
+    const std::string path = test::scratchDir("overview") + "/overview.png";
+    c.savePng(path);
+    const Image img = loadPng(path);
+    for (std::size_t i = 0; i < r.level_def->checkpoints.size(); ++i)
+        EXPECT_TRUE(pathCrosses(img, view, r.level_def->checkpoints[i])) << "checkpoint " << i;
+    // It braked (a black band) and its locked wheels slid (magenta).
+    EXPECT_GT(count(img, kBrakeMarkColor), 20);
+    EXPECT_GT(count(img, kSlideMarkColor), 20);
+}
+
+TEST(Overview, ALapOfTheOffroadLevelCrossesAllNineCheckpoints) {
+    const auto level = std::make_shared<const LevelDef>(loadLevel("offroad"));
+    const auto buggy = std::make_shared<const VehicleDef>(loadVehicle("buggy"));
+    const ReplayDef r = autodrive("offroad", level, "buggy", buggy, 0, 1, 60.0, 60 * 150);
+    const RunTrace trace = play(r);
+    Canvas c(640, 360);
+    const View view = drawOverview(c, *level, trace);
+    const Image img = c.image();
+    ASSERT_EQ(level->checkpoints.size(), 9u);
+    for (std::size_t i = 0; i < level->checkpoints.size(); ++i)
+        EXPECT_TRUE(pathCrosses(img, view, level->checkpoints[i])) << "checkpoint " << i;
+}
+
+// The longest run of `c` along any row and down any column.
+std::pair<int, int> longestRuns(const Image& img, Rgb c) {
+    int row = 0, col = 0;
+    for (int y = 0; y < img.height; ++y)
+        for (int x = 0, run = 0; x < img.width; ++x) {
+            run = img.at(x, y) == c ? run + 1 : 0;
+            row = std::max(row, run);
+        }
+    for (int x = 0; x < img.width; ++x)
+        for (int y = 0, run = 0; y < img.height; ++y) {
+            run = img.at(x, y) == c ? run + 1 : 0;
+            col = std::max(col, run);
+        }
+    return {row, col};
+}
+
+TEST(Plots, EachHasItsAxesAndSomeData) {
+    const RunTrace trace = play(test::iceBrake());
+    const std::string dir = test::scratchDir("plots");
+    const struct {
+        void (*draw)(Canvas&, const RunTrace&, std::size_t);
+        const char* name;
+        double min_row, min_column;  // the axes' shares of the width and the height
+    } plots[] = {{plotSpeed, "speed", 0.6, 0.25},
+                 {plotFrictionCircle, "friction", 0.45, 0.6},  // square, legend beside it
+                 {plotTyreCurve, "curve", 0.6, 0.6}};
+    for (const auto& p : plots) {
+        SCOPED_TRACE(p.name);
+        Canvas c(480, 300);
+        p.draw(c, trace, 0);
+        const std::string path = dir + "/" + p.name + ".png";
+        c.savePng(path);
+        const Image img = loadPng(path);
+        const auto [row, col] = longestRuns(img, kAxisColor);
+        EXPECT_GT(row, static_cast<int>(img.width * p.min_row));
+        EXPECT_GT(col, static_cast<int>(img.height * p.min_column));
+        int data = 0;  // coloured pixels: neither paper, grid, nor ink
+        for (const Rgb& q : img.pixels)
+            data += std::max({q.r, q.g, q.b}) - std::min({q.r, q.g, q.b}) > 60 ? 1 : 0;
+        EXPECT_GT(data, 50);
+    }
+    // A car the run does not have: a picture without axes, not a crash.
+    Canvas c(200, 100);
+    plotSpeed(c, trace, 5);
+    EXPECT_LT(longestRuns(c.image(), kAxisColor).first, 100);
+}
+
+TEST(LevelPicture, LegendShowsEverySurfaceTheLevelUses) {
+    const auto level = test::icePad();
+    Canvas c(640, 360);
+    const View view = drawLevelPicture(c, *level);
+    const Image img = c.image();
+    // The map is left of the legend; find where the legend starts.
+    const PointF right = view.toScreen({300.0 + 6.0, 0.0});
+    const int legend_x = static_cast<int>(right.x) + 1;
+    ASSERT_LT(legend_x, img.width - 40);
+    for (const char* name : {"asphalt", "ice", "grass", "mud", "gravel"}) {
+        const Rgb col = level->surfaces.at(static_cast<std::size_t>(level->findSurface(name))).color;
+        int in_legend = 0;
+        for (int y = 0; y < img.height; ++y)
+            for (int x = legend_x; x < img.width; ++x) in_legend += img.at(x, y) == col ? 1 : 0;
+        EXPECT_GT(in_legend, 9) << name << " has no swatch";
+    }
+    const PointF ice = view.toScreen({200, 15});
+    EXPECT_EQ(img.at(static_cast<int>(ice.x), static_cast<int>(ice.y)),
+              level->surfaces.at(static_cast<std::size_t>(level->findSurface("ice"))).color);
+}
+
+TEST(RenderJob, WritesTheFramesOverviewAndPlotsItNames) {
+    const std::string dir = test::scratchDir("job");
+    RenderJobOptions o;
+    o.width = 160;
+    o.height = 90;
+    o.plot_width = 320;
+    o.plot_height = 200;
+    o.every = 240;
+    const RenderJobResult r = renderReplay(test::iceBrake(), dir, o);
+    ASSERT_EQ(r.frames.size(), 5u);  // ticks 0, 240, 480, 720, 960
+    EXPECT_EQ(std::filesystem::path(r.frames[1]).filename(), "frame_000240.png");
+    ASSERT_EQ(r.pictures.size(), 4u);
+    for (const auto& f : r.frames) EXPECT_EQ(loadPng(f).width, 160);
+    for (const char* name : {"overview.png", "plot_speed.png", "plot_friction_circle.png", "plot_tyre_curve.png"})
+        EXPECT_TRUE(std::filesystem::exists(dir + "/" + name)) << name;
+    EXPECT_EQ(loadPng(dir + "/plot_speed.png").width, 320);
+    // The run is the replay's: the same final state as traction run.
+    EXPECT_EQ(r.ticks, 960u);
+    EXPECT_EQ(r.state_hash, runReplay(test::iceBrake()).state_hash);
+
+    o.car = 1;
+    EXPECT_THROW(renderReplay(test::iceBrake(), dir, o), std::invalid_argument);
+    const RenderJobResult lv = renderLevel(*test::icePad(), dir, o);
+    ASSERT_EQ(lv.pictures.size(), 1u);
+    EXPECT_EQ(loadPng(lv.pictures[0]).height, 90);
+}
+
+}  // namespace
+}  // namespace traction::render

@@ -1,0 +1,192 @@
+// Frames of a running world, read back as pictures: each car's centre shows
+// its colour, painted regions show their surface's colour in paint order, and
+// braking hard on ice leaves skid marks.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "render_test_util.hpp"
+#include "traction/level_geometry.hpp"
+#include "traction/level_ground.hpp"
+#include "traction/render/palette.hpp"
+#include "traction/render/scene_renderer.hpp"
+#include "traction/vehicle_io.hpp"
+#include "traction/world.hpp"
+
+namespace traction::render {
+namespace {
+
+// The pixel holding world point p.
+Rgb pixelAt(const Image& img, const View& view, Vec2 p) {
+    const PointF s = view.toScreen(p);
+    return img.at(static_cast<int>(std::floor(s.x)), static_cast<int>(std::floor(s.y)));
+}
+
+TEST(SceneRenderer, PixelUnderEachCarsCentreHasTheCarsColour) {
+    const auto level = test::icePad();
+    World world(level);
+    const auto buggy = std::make_shared<const VehicleDef>(loadVehicle("buggy"));
+    const VehicleId a = world.addVehicle(buggy, world.spawnPose(0));
+    const VehicleId b = world.addVehicle(buggy, Pose{{15.0, 10.0}, 0.3});
+    DriverInput in;
+    in.throttle = 1.0;
+    in.steer = 0.4;  // turn, so the body is not axis-aligned
+    world.setInput(a, in);
+    world.setInput(b, in);
+    for (int i = 0; i < 45; ++i) world.step();
+
+    const std::string dir = test::scratchDir("car_colour");
+    for (const CameraMode camera : {CameraMode::Follow, CameraMode::Overview}) {
+        SceneOptions o;
+        o.width = 320;
+        o.height = 180;
+        o.hud = false;  // it could cover a car in the corner
+        SceneRenderer r(level, o);
+        const SceneSnapshot scene = captureScene(world);
+        r.draw(scene, camera, 1);
+        const std::string path = dir + (camera == CameraMode::Follow ? "/follow.png" : "/overview.png");
+        r.frame().savePng(path);
+        const Image img = loadPng(path);
+        EXPECT_EQ(pixelAt(img, r.view(), world.state(a).position), carColor(0));
+        EXPECT_EQ(pixelAt(img, r.view(), world.state(b).position), carColor(1));
+        if (camera == CameraMode::Follow) {
+            // The followed car is in the middle of the frame.
+            const PointF s = r.view().toScreen(world.state(b).position);
+            EXPECT_NEAR(s.x, 160.0, 1.0);
+            EXPECT_NEAR(s.y, 90.0, 1.0);
+        }
+    }
+}
+
+TEST(SceneRenderer, PaintedRegionsShowTheirSurfaceInPaintOrder) {
+    const auto level = test::icePad();
+    SceneOptions o;
+    o.width = 1280;
+    o.height = 720;
+    SceneRenderer r(level, o);
+    r.draw(SceneSnapshot{}, CameraMode::Overview, 0);  // no cars: the level alone
+    const Image img = r.frame().image();
+    const auto color = [&](const char* name) { return level->surfaces.at(static_cast<std::size_t>(level->findSurface(name))).color; };
+    EXPECT_EQ(pixelAt(img, r.view(), {200, 15}), color("ice"));
+    EXPECT_EQ(pixelAt(img, r.view(), {16, 32}), color("grass"));
+    EXPECT_EQ(pixelAt(img, r.view(), {25, 32}), color("mud"));       // painted over the grass
+    EXPECT_EQ(pixelAt(img, r.view(), {41, 4}), color("gravel"));     // an arm of the concave wedge
+    EXPECT_EQ(pixelAt(img, r.view(), {44, 6.5}), color("ice"));      // its notch
+    EXPECT_EQ(pixelAt(img, r.view(), {20, 12}), color("asphalt"));   // the default
+}
+
+TEST(SceneRenderer, EveryBundledLevelAgreesWithItsGroundAlmostEverywhere) {
+    // Sample a grid over the picture: where the level's ground says surface S,
+    // the pixel is S's colour, except on walls, obstacles and checkpoints.
+    for (const std::string& name : bundledLevelNames()) {
+        SCOPED_TRACE(name);
+        const auto level = std::make_shared<const LevelDef>(loadLevel(name));
+        const LevelGround ground(*level);
+        SceneOptions o;
+        o.width = 640;
+        o.height = 360;
+        SceneRenderer r(level, o);
+        r.draw(SceneSnapshot{}, CameraMode::Overview, 0);
+        const Image img = r.frame().image();
+        int match = 0, total = 0;
+        for (int gy = 0; gy < 45; ++gy)
+            for (int gx = 0; gx < 80; ++gx) {
+                const int x = 4 + gx * 8, y = 4 + gy * 8;
+                const Vec2 p = r.view().toWorld(x + 0.5, y + 0.5);
+                ++total;
+                match += img.at(x, y) == ground.sample(p).surface->color ? 1 : 0;
+            }
+        EXPECT_GT(match, total * 95 / 100) << match << " of " << total;
+    }
+}
+
+// Pixels on ice, away from the car and the checkpoints, much darker than ice.
+int darkIcePixels(const Image& img, const View& view, const LevelDef& level, Vec2 car) {
+    const LevelGround ground(level);
+    const int ice = level.findSurface("ice");
+    const Rgb ice_color = level.surfaces.at(static_cast<std::size_t>(ice)).color;
+    int n = 0;
+    for (int y = 0; y < img.height; ++y)
+        for (int x = 0; x < img.width; ++x) {
+            const Vec2 p = view.toWorld(x + 0.5, y + 0.5);
+            if (ground.sample(p).surface->name != "ice" || (p - car).length() < 4.0) continue;
+            bool near_checkpoint = false;
+            for (const LevelCheckpoint& c : level.checkpoints)
+                near_checkpoint = near_checkpoint || distanceToSegment(p, c.a, c.b) < 1.5;
+            if (near_checkpoint) continue;
+            n += test::luminance(img.at(x, y)) < test::luminance(ice_color) - 60.0 ? 1 : 0;
+        }
+    return n;
+}
+
+TEST(SceneRenderer, BrakingOnIceLeavesSkidMarks) {
+    const ReplayDef replay = test::iceBrake();
+    World world(replay.level_def, WorldConfig{replay.tick_hz});
+    const VehicleId id = world.addVehicle(replay.cars[0].def, world.spawnPose(0));
+    TapePlayer tape(replay.cars[0].inputs);
+    SceneOptions o;
+    o.width = 320;
+    o.height = 180;
+    o.hud = false;  // its dark panel is not a skid mark
+    SceneRenderer marked(replay.level_def, o);
+    o.skid_marks = false;
+    SceneRenderer clean(replay.level_def, o);
+    marked.addSkidMarks(captureScene(world));
+    bool saturated = false;
+    for (std::uint64_t t = 0; t < 720; ++t) {
+        world.setInput(id, tape.inputAt(t));
+        world.step();
+        marked.addSkidMarks(captureScene(world));
+        for (const TyreState& ts : world.state(id).tyres)
+            saturated = saturated || (ts.saturated && ts.surface && ts.surface->name == "ice");
+    }
+    ASSERT_TRUE(saturated) << "the replay should lock the wheels on ice";
+    EXPECT_GT(marked.skidMarkCount(), 100u);
+
+    const SceneSnapshot scene = captureScene(world);
+    const Vec2 car = world.state(id).position;
+    marked.draw(scene, CameraMode::Follow, 0);
+    clean.draw(scene, CameraMode::Follow, 0);
+    const std::string path = test::scratchDir("skid") + "/frame.png";
+    marked.frame().savePng(path);
+    const Image with = loadPng(path);
+    const Image without = clean.frame().image();
+    EXPECT_GT(darkIcePixels(with, marked.view(), *replay.level_def, car), 100);
+    EXPECT_EQ(darkIcePixels(without, clean.view(), *replay.level_def, car), 0);
+    // The marks lie behind the car along its track (y = 20 m, braking began near x = 43 m).
+    int behind = 0;
+    for (double x = 62.0; x < car.x - 5.0; x += 0.25) {
+        if (std::fabs(x - 90.0) < 1.5) continue;  // the finish line's dark squares
+        for (double y = 18.5; y <= 21.5; y += 0.25)
+            behind += test::luminance(pixelAt(with, marked.view(), {x, y})) < 120.0 ? 1 : 0;
+    }
+    EXPECT_GT(behind, 20);
+
+    // A restart forgets them.
+    marked.clearSkidMarks();
+    EXPECT_EQ(marked.skidMarkCount(), 0u);
+    marked.draw(scene, CameraMode::Follow, 0);
+    EXPECT_EQ(darkIcePixels(marked.frame().image(), marked.view(), *replay.level_def, car), 0);
+}
+
+TEST(Scene, InterpolationBlendsPositionsAndAnglesTheShortWay) {
+    SceneSnapshot a, b;
+    a.cars.resize(1);
+    b.cars.resize(1);
+    a.cars[0].position = {0, 0};
+    b.cars[0].position = {2, 4};
+    a.cars[0].heading_rad = 3.0;
+    b.cars[0].heading_rad = -3.0;  // 0.28 rad the short way, across ±π
+    a.time_s = 1.0;
+    b.time_s = 2.0;
+    const SceneSnapshot m = interpolateScene(a, b, 0.5);
+    EXPECT_DOUBLE_EQ(m.cars[0].position.x, 1.0);
+    EXPECT_DOUBLE_EQ(m.cars[0].position.y, 2.0);
+    EXPECT_NEAR(std::fabs(m.cars[0].heading_rad), 3.14159, 1e-3);
+    EXPECT_DOUBLE_EQ(m.time_s, 1.5);
+    b.cars.resize(2);
+    EXPECT_EQ(interpolateScene(a, b, 0.5).cars.size(), 2u);  // different cars: the later
+}
+
+}  // namespace
+}  // namespace traction::render
