@@ -55,6 +55,33 @@ private:
     std::string line_;  ///< reused between rows
 };
 
+/// A replay being played: a fresh World from its level, the cars at their
+/// spawns in replay order, each tape fed tick by tick. runReplay and the
+/// renderer both play replays through it, so they play the same run.
+class ReplayPlayback {
+public:
+    explicit ReplayPlayback(const ReplayDef& replay);
+
+    /// Feeds tick tick()'s inputs and steps the world once.
+    void step();
+    /// All of the replay's ticks are played.
+    bool done() const { return tick_ >= replay_->ticks; }
+    /// Ticks played so far.
+    std::uint64_t tick() const { return tick_; }
+
+    World& world() { return world_; }
+    const World& world() const { return world_; }
+    /// The World's id of the replay's car i.
+    const std::vector<VehicleId>& vehicles() const { return ids_; }
+
+private:
+    const ReplayDef* replay_;
+    World world_;
+    std::vector<VehicleId> ids_;
+    std::vector<TapePlayer> players_;
+    std::uint64_t tick_ = 0;
+};
+
 /// Runs the replay. Deterministic: the same replay gives the same summary
 /// (and state hash) in every run of the same build.
 RunSummary runReplay(const ReplayDef& replay, TelemetryWriter* telemetry = nullptr);

@@ -10,6 +10,7 @@
 #include "traction/render/plots.hpp"
 #include "traction/render/run_trace.hpp"
 #include "traction/render/scene_renderer.hpp"
+#include "traction/replay_runner.hpp"
 #include "traction/world.hpp"
 
 namespace fs = std::filesystem;
@@ -37,15 +38,9 @@ RenderJobResult renderReplay(const ReplayDef& replay, const std::string& dir, co
                                     std::to_string(replay.cars.size() - 1) + ")");
     RenderJobResult result;
 
-    // The run exactly as traction::runReplay plays it: a fresh world, the cars
-    // at their spawns, each tape fed tick by tick.
-    World world(replay.level_def, WorldConfig{replay.tick_hz});
-    std::vector<VehicleId> ids;
-    std::vector<TapePlayer> players;
-    for (const ReplayCar& car : replay.cars) {
-        ids.push_back(world.addVehicle(car.def, world.spawnPose(car.spawn)));
-        players.emplace_back(car.inputs);
-    }
+    // The run exactly as traction::runReplay plays it.
+    ReplayPlayback playback(replay);
+    World& world = playback.world();
 
     SceneOptions so;
     so.width = options.width;
@@ -65,9 +60,8 @@ RenderJobResult renderReplay(const ReplayDef& replay, const std::string& dir, co
     SceneSnapshot scene = captureScene(world);
     renderer.addSkidMarks(scene);
     frame(scene);
-    for (std::uint64_t t = 0; t < replay.ticks; ++t) {
-        for (std::size_t i = 0; i < ids.size(); ++i) world.setInput(ids[i], players[i].inputAt(t));
-        world.step();
+    while (!playback.done()) {
+        playback.step();
         trace.record(world);
         // Skid marks need every tick; the snapshot is cheap next to a step.
         if (options.frames) {

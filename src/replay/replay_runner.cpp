@@ -151,11 +151,25 @@ void checkExpectations(RunSummary& s, const ReplayDef& r) {
 
 }  // namespace
 
+ReplayPlayback::ReplayPlayback(const ReplayDef& replay)
+    : replay_(&replay), world_(replay.level_def, WorldConfig{replay.tick_hz}) {
+    for (const ReplayCar& car : replay.cars) {
+        ids_.push_back(world_.addVehicle(car.def, world_.spawnPose(car.spawn)));
+        players_.emplace_back(car.inputs);
+    }
+}
+
+void ReplayPlayback::step() {
+    for (std::size_t i = 0; i < ids_.size(); ++i) world_.setInput(ids_[i], players_[i].inputAt(tick_));
+    world_.step();
+    ++tick_;
+}
+
 RunSummary runReplay(const ReplayDef& r, TelemetryWriter* telemetry) {
-    World world(r.level_def, WorldConfig{r.tick_hz});
+    ReplayPlayback playback(r);
+    World& world = playback.world();
+    const std::vector<VehicleId>& ids = playback.vehicles();
     const std::size_t n = r.cars.size();
-    std::vector<VehicleId> ids;
-    std::vector<TapePlayer> players;
     RunSummary s;
     s.replay = r.file;
     s.tick_hz = r.tick_hz;
@@ -163,15 +177,13 @@ RunSummary runReplay(const ReplayDef& r, TelemetryWriter* telemetry) {
     std::vector<Vec2> last(n);
     std::vector<std::uint64_t> lap_start(n, 0);
     for (std::size_t i = 0; i < n; ++i) {
-        ids.push_back(world.addVehicle(r.cars[i].def, world.spawnPose(r.cars[i].spawn)));
-        players.emplace_back(r.cars[i].inputs);
         s.cars[i].vehicle = r.cars[i].vehicle;
         last[i] = world.state(ids[i]).position;
     }
     if (telemetry) telemetry->header();
-    for (std::uint64_t t = 0; t < r.ticks; ++t) {
-        for (std::size_t i = 0; i < n; ++i) world.setInput(ids[i], players[i].inputAt(t));
-        world.step();
+    while (!playback.done()) {
+        const std::uint64_t t = playback.tick();
+        playback.step();
         for (const WorldEvent& e : world.events()) {
             for (std::size_t i = 0; i < n; ++i) {
                 if (ids[i] != e.vehicle) continue;
