@@ -25,8 +25,8 @@ add_test(NAME cli.check.bad_level
     "-DARGS=check|${CMAKE_CURRENT_LIST_DIR}/data/bad_spawn.json"
     -DEXPECT_EXIT=2
     "-DEXPECT_OUTPUT=bad_spawn.json: /spawns/0/position: is 1 m from wall /walls/0; a spawn needs 2.5 m of clearance"
-    -P ${CMAKE_CURRENT_LIST_DIR}/expect_exit.cmake)
+    -P ${PROJECT_SOURCE_DIR}/tests/expect_exit.cmake)
 add_test(NAME cli.check.no_arguments
   COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:traction_cli> -DARGS=check -DEXPECT_EXIT=2
     "-DEXPECT_OUTPUT=usage: traction check LEVEL.json"
-    -P ${CMAKE_CURRENT_LIST_DIR}/expect_exit.cmake)
+    -P ${PROJECT_SOURCE_DIR}/tests/expect_exit.cmake)

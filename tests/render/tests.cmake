@@ -38,7 +38,7 @@ add_test(NAME render.cli.level
     -P ${CMAKE_CURRENT_LIST_DIR}/render_files.cmake)
 
 # Bad input: a clear message and exit 2.
-set(expect ${CMAKE_CURRENT_LIST_DIR}/expect_exit.cmake)
+set(expect ${PROJECT_SOURCE_DIR}/tests/expect_exit.cmake)
 add_test(NAME render.cli.size_zero
   COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:traction_cli>
     "-DARGS=render|${render_data}/ice_brake.json|--out|${render_out}/never|--size|0x720" -DEXPECT_EXIT=2

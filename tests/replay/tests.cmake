@@ -31,12 +31,14 @@ add_test(NAME replay.determinism_across_processes
 # A failed expectation exits 1, bad input 2.
 add_test(NAME replay.failed_expect_exits_1
   COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:traction_cli>
-    "-DARGS=run;${CMAKE_CURRENT_SOURCE_DIR}/replay/data/wrong_expect.json" -DEXPECTED=1
-    -P ${CMAKE_CURRENT_SOURCE_DIR}/replay/expect_exit.cmake)
+    "-DARGS=run|${CMAKE_CURRENT_SOURCE_DIR}/replay/data/wrong_expect.json" -DEXPECT_EXIT=1
+    "-DEXPECT_OUTPUT=FAIL cars/0/laps: expected 2, got 0"
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
 add_test(NAME replay.bad_input_exits_2
   COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:traction_cli>
-    "-DARGS=run;${CMAKE_CURRENT_SOURCE_DIR}/replay/data/throttle_out_of_range.json" -DEXPECTED=2
-    -P ${CMAKE_CURRENT_SOURCE_DIR}/replay/expect_exit.cmake)
+    "-DARGS=run|${CMAKE_CURRENT_SOURCE_DIR}/replay/data/throttle_out_of_range.json" -DEXPECT_EXIT=2
+    "-DEXPECT_OUTPUT=throttle_out_of_range.json: /cars/0/inputs/0/throttle: must be within [0, 1], got 1.5"
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
 add_test(NAME replay.batch_of_replays
   COMMAND traction_cli run --jobs 2 --quiet
     ${CMAKE_CURRENT_SOURCE_DIR}/replays/city_brake.json

@@ -1,3 +1,4 @@
+# Shared by the level, replay and render tests.
 # Runs COMMAND with ARGS (separated by "|", as a ";" would split the -D
 # argument itself) and fails unless it exits with EXPECT_EXIT and its output
 # (stdout and stderr) contains EXPECT_OUTPUT literally. ENV ("|"-separated
