@@ -5,7 +5,8 @@ add_executable(traction_cli
   traction/demo_command.cpp
   traction/check_command.cpp
   traction/run_command.cpp
-  traction/autodrive_command.cpp)
+  traction/autodrive_command.cpp
+  traction/cli_args.cpp)
 find_package(Threads REQUIRED)
 set_target_properties(traction_cli PROPERTIES OUTPUT_NAME traction)
 target_link_libraries(traction_cli PRIVATE traction::traction Threads::Threads $<BUILD_INTERFACE:traction_build_flags>)

@@ -7,45 +7,35 @@
 #include <filesystem>
 #include <fstream>
 
+#include "cli_args.hpp"
 #include "commands.hpp"
 #include "traction/autopilot.hpp"
 #include "traction/data_paths.hpp"
 #include "traction/level_io.hpp"
 #include "traction/replay_runner.hpp"
 #include "traction/vehicle_io.hpp"
+#include "traction/world.hpp"
 
 namespace fs = std::filesystem;
 
 namespace traction::cli {
 
-namespace {
-double number(const std::string& flag, const std::string& v, double lo, double hi) {
-    char* end = nullptr;
-    const double d = std::strtod(v.c_str(), &end);
-    if (v.empty() || *end || !(d >= lo && d <= hi))
-        throw UsageError(flag + " must be a number in [" + std::to_string(lo) + ", " +
-                         std::to_string(hi) + "], got \"" + v + "\"");
-    return d;
-}
-}  // namespace
 
 int autodriveCommand(const Args& args) {
     std::string level_arg, out, vehicle = "buggy";
     int spawn = 0, laps = 1;
     double tick_hz = 60.0, max_seconds = 600.0;
-    for (std::size_t i = 0; i < args.size(); ++i) {
-        const std::string& a = args[i];
-        auto value = [&]() -> std::string {
-            if (i + 1 >= args.size()) throw UsageError(a + " needs a value");
-            return args[++i];
-        };
+    ArgCursor arg(args);
+    while (arg.next()) {
+        const std::string& a = arg.current();
+        auto value = [&] { return arg.value(); };
         if (a == "--out") out = value();
         else if (a == "--vehicle") vehicle = value();
-        else if (a == "--spawn") spawn = static_cast<int>(number(a, value(), 0, 1000));
-        else if (a == "--laps") laps = static_cast<int>(number(a, value(), 1, 100));
-        else if (a == "--tick-hz") tick_hz = number(a, value(), 1, 10000);
-        else if (a == "--max-seconds") max_seconds = number(a, value(), 1, 86400);
-        else if (!a.empty() && a[0] == '-') throw UsageError("unknown option \"" + a + "\"");
+        else if (a == "--spawn") spawn = static_cast<int>(parseInteger(a, value(), 0, 1000));
+        else if (a == "--laps") laps = static_cast<int>(parseInteger(a, value(), 1, 100));
+        else if (a == "--tick-hz") tick_hz = parseNumber(a, value(), kMinTickHz, kMaxTickHz);
+        else if (a == "--max-seconds") max_seconds = parseNumber(a, value(), 1, 86400);
+        else if (arg.isOption()) throw UsageError("unknown option \"" + a + "\"");
         else if (level_arg.empty()) level_arg = a;
         else throw UsageError("autodrive takes one LEVEL");
     }

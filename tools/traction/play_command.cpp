@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "cli_args.hpp"
 #include "commands.hpp"
 #include "traction/level_io.hpp"
 #include "traction/render/canvas.hpp"
@@ -39,14 +40,6 @@ bool isPath(const std::string& ref) {
     return ref.find('/') != std::string::npos || fs::path(ref).extension() == ".json";
 }
 
-long integer(const std::string& flag, const std::string& v, long lo, long hi) {
-    char* end = nullptr;
-    const long n = std::strtol(v.c_str(), &end, 10);
-    if (v.empty() || *end || n < lo || n > hi)
-        throw UsageError(flag + " must be an integer in " + std::to_string(lo) + ".." + std::to_string(hi) +
-                         ", got \"" + v + "\"");
-    return n;
-}
 
 }  // namespace
 
@@ -54,20 +47,18 @@ int playCommand(const Args& args) {
     std::string level_arg, vehicle = "buggy", record;
     int spawn = 0;
     render::PlayWindowOptions win;
-    for (std::size_t i = 0; i < args.size(); ++i) {
-        const std::string& a = args[i];
-        auto value = [&]() -> std::string {
-            if (i + 1 >= args.size()) throw UsageError(a + " needs a value");
-            return args[++i];
-        };
+    ArgCursor arg(args);
+    while (arg.next()) {
+        const std::string& a = arg.current();
+        auto value = [&] { return arg.value(); };
         if (a == "--help" || a == "-h") {
             std::fputs(kUsage, stdout);
             return 0;
         }
         if (a == "--vehicle") vehicle = value();
         else if (a == "--record") record = value();
-        else if (a == "--spawn") spawn = static_cast<int>(integer(a, value(), 0, 1000));
-        else if (a == "--ticks") win.max_ticks = static_cast<std::uint64_t>(integer(a, value(), 1, 100000000));
+        else if (a == "--spawn") spawn = static_cast<int>(parseInteger(a, value(), 0, 1000));
+        else if (a == "--ticks") win.max_ticks = static_cast<std::uint64_t>(parseInteger(a, value(), 1, 100000000));
         else if (a == "--script") {
             try {
                 win.script = render::parseKeyScript(value());
@@ -75,16 +66,8 @@ int playCommand(const Args& args) {
                 throw UsageError(std::string("--script: ") + e.what());
             }
         } else if (a == "--size") {
-            const std::string v = value();
-            const std::size_t x = v.find('x');
-            const long w = x == std::string::npos ? 0 : std::strtol(v.substr(0, x).c_str(), nullptr, 10);
-            const long h = x == std::string::npos ? 0 : std::strtol(v.substr(x + 1).c_str(), nullptr, 10);
-            if (w < 1 || h < 1 || w > render::kMaxCanvasSide || h > render::kMaxCanvasSide)
-                throw UsageError("--size " + v + ": expected WIDTHxHEIGHT, each side 1.." +
-                                 std::to_string(render::kMaxCanvasSide) + " pixels");
-            win.width = static_cast<int>(w);
-            win.height = static_cast<int>(h);
-        } else if (!a.empty() && a[0] == '-') throw UsageError("unknown option \"" + a + "\"");
+            parseSize(a, value(), render::kMaxCanvasSide, win.width, win.height);
+        } else if (arg.isOption()) throw UsageError("unknown option \"" + a + "\"");
         else if (level_arg.empty()) level_arg = a;
         else throw UsageError("play takes one LEVEL");
     }

@@ -10,6 +10,7 @@
 #include <regex>
 #include <sstream>
 
+#include "cli_args.hpp"
 #include "commands.hpp"
 #include "traction/level_io.hpp"
 #include "traction/render/canvas.hpp"
@@ -36,30 +37,6 @@ const char* const kUsage =
     "  --plot-size WxH        plots (default 960x600)\n"
     "  --view-height M        follow camera: metres of world top to bottom (default 90)\n";
 
-void parseSize(const std::string& flag, const std::string& v, int& w, int& h) {
-    const std::size_t x = v.find('x');
-    auto side = [&](const std::string& s, const char* what) {
-        char* end = nullptr;
-        const long n = std::strtol(s.c_str(), &end, 10);
-        if (s.empty() || *end) throw UsageError(flag + " " + v + ": expected WIDTHxHEIGHT in pixels, e.g. 1280x720");
-        if (n < 1 || n > render::kMaxCanvasSide)
-            throw UsageError(flag + " " + v + ": " + what + " " + s + " is out of range; each side must be 1.." +
-                             std::to_string(render::kMaxCanvasSide) + " pixels");
-        return static_cast<int>(n);
-    };
-    if (x == std::string::npos) throw UsageError(flag + " " + v + ": expected WIDTHxHEIGHT in pixels, e.g. 1280x720");
-    w = side(v.substr(0, x), "width");
-    h = side(v.substr(x + 1), "height");
-}
-
-long integer(const std::string& flag, const std::string& v, long lo, long hi) {
-    char* end = nullptr;
-    const long n = std::strtol(v.c_str(), &end, 10);
-    if (v.empty() || *end || n < lo || n > hi)
-        throw UsageError(flag + " must be an integer in " + std::to_string(lo) + ".." + std::to_string(hi) +
-                         ", got \"" + v + "\"");
-    return n;
-}
 
 // The file's "format" field, found without a full parse (the loader checks
 // everything properly); "" when there is none to see.
@@ -99,34 +76,26 @@ bool prepareFolder(const std::string& dir, std::string& error) {
 int renderCommand(const Args& args) {
     std::string input, out;
     render::RenderJobOptions opt;
-    for (std::size_t i = 0; i < args.size(); ++i) {
-        const std::string& a = args[i];
-        auto value = [&]() -> std::string {
-            if (i + 1 >= args.size()) throw UsageError(a + " needs a value");
-            return args[++i];
-        };
+    ArgCursor arg(args);
+    while (arg.next()) {
+        const std::string& a = arg.current();
+        auto value = [&] { return arg.value(); };
         if (a == "--help" || a == "-h") {
             std::fputs(kUsage, stdout);
             return 0;
         }
         if (a == "--out") out = value();
-        else if (a == "--size") parseSize(a, value(), opt.width, opt.height);
-        else if (a == "--plot-size") parseSize(a, value(), opt.plot_width, opt.plot_height);
-        else if (a == "--every") opt.every = static_cast<std::uint64_t>(integer(a, value(), 1, 1000000000));
-        else if (a == "--car") opt.car = static_cast<std::size_t>(integer(a, value(), 0, 1000000));
+        else if (a == "--size") parseSize(a, value(), render::kMaxCanvasSide, opt.width, opt.height);
+        else if (a == "--plot-size") parseSize(a, value(), render::kMaxCanvasSide, opt.plot_width, opt.plot_height);
+        else if (a == "--every") opt.every = static_cast<std::uint64_t>(parseInteger(a, value(), 1, 1000000000));
+        else if (a == "--car") opt.car = static_cast<std::size_t>(parseInteger(a, value(), 0, 1000000));
         else if (a == "--no-frames") opt.frames = false;
-        else if (a == "--view-height") {
-            const std::string v = value();
-            char* end = nullptr;
-            const double m = std::strtod(v.c_str(), &end);
-            if (v.empty() || *end || !(m >= 1.0 && m <= 100000.0))
-                throw UsageError("--view-height must be a number of metres in [1, 100000], got \"" + v + "\"");
-            opt.follow_view_height_m = m;
-        } else if (a == "--camera") {
+        else if (a == "--view-height") opt.follow_view_height_m = parseNumber(a, value(), 1.0, 100000.0);
+        else if (a == "--camera") {
             const std::string v = value();
             if (!render::parseCameraMode(v, opt.camera))
                 throw UsageError("--camera must be follow or overview, got \"" + v + "\"");
-        } else if (!a.empty() && a[0] == '-') throw UsageError("unknown option \"" + a + "\"");
+        } else if (arg.isOption()) throw UsageError("unknown option \"" + a + "\"");
         else if (input.empty()) input = a;
         else throw UsageError("render takes one REPLAY.json or LEVEL.json");
     }

@@ -11,6 +11,7 @@
 #include <sstream>
 #include <thread>
 
+#include "cli_args.hpp"
 #include "commands.hpp"
 #include "traction/replay.hpp"
 #include "traction/replay_runner.hpp"
@@ -45,22 +46,14 @@ int runCommand(const Args& args) {
     std::string summary_path, telemetry_path;
     unsigned jobs = std::max(1u, std::thread::hardware_concurrency());
     bool quiet = false;
-    for (std::size_t i = 0; i < args.size(); ++i) {
-        const std::string& a = args[i];
-        auto value = [&](const char* flag) -> std::string {
-            if (i + 1 >= args.size()) throw UsageError(std::string(flag) + " needs a value");
-            return args[++i];
-        };
-        if (a == "--summary") summary_path = value("--summary");
-        else if (a == "--telemetry") telemetry_path = value("--telemetry");
-        else if (a == "--jobs") {
-            const std::string v = value("--jobs");
-            char* end = nullptr;
-            const long n = std::strtol(v.c_str(), &end, 10);
-            if (*end || n < 1 || n > 256) throw UsageError("--jobs must be 1..256, got \"" + v + "\"");
-            jobs = static_cast<unsigned>(n);
-        } else if (a == "--quiet") quiet = true;
-        else if (!a.empty() && a[0] == '-') throw UsageError("unknown option \"" + a + "\"");
+    ArgCursor arg(args);
+    while (arg.next()) {
+        const std::string& a = arg.current();
+        if (a == "--summary") summary_path = arg.value();
+        else if (a == "--telemetry") telemetry_path = arg.value();
+        else if (a == "--jobs") jobs = static_cast<unsigned>(parseInteger(a, arg.value(), 1, 256));
+        else if (a == "--quiet") quiet = true;
+        else if (arg.isOption()) throw UsageError("unknown option \"" + a + "\"");
         else replays.push_back(a);
     }
     if (replays.empty()) throw UsageError("run needs at least one REPLAY.json");
