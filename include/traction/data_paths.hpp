@@ -18,6 +18,11 @@ bool isPathReference(const std::string& name_or_path);
 /// `path` relative to `base_dir`, unless it is absolute or base_dir is empty.
 std::string resolveRelative(const std::string& base_dir, const std::string& path);
 
+/// The "format" member of a JSON file ("traction-level", "traction-replay",
+/// …), or "" when it has none; throws LoadError when the file cannot be read
+/// or is not JSON. For tools that take either kind of file.
+std::string fileFormat(const std::string& path);
+
 /// Path of a bundled file, e.g. bundledPath("vehicles/buggy.json"); throws
 /// traction::LoadError naming `what` when no data folder has it.
 std::string bundledPath(const std::string& relative, const std::string& what);

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <system_error>
 
+#include "json/json_reader.hpp"
 #include "traction/load_error.hpp"
 
 namespace fs = std::filesystem;
@@ -31,6 +32,13 @@ bool isPathReference(const std::string& s) {
 std::string resolveRelative(const std::string& base_dir, const std::string& path) {
     const fs::path p(path);
     return p.is_absolute() || base_dir.empty() ? path : (fs::path(base_dir) / p).string();
+}
+
+std::string fileFormat(const std::string& path) {
+    const nlohmann::json doc = jsonio::parse(jsonio::readFile(path), path);
+    if (!doc.is_object()) return "";
+    const auto it = doc.find("format");
+    return it != doc.end() && it->is_string() ? it->get<std::string>() : "";
 }
 
 std::string bundledPath(const std::string& relative, const std::string& what) {

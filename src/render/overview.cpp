@@ -93,13 +93,18 @@ View drawOverview(Canvas& canvas, const LevelDef& level, const RunTrace& trace) 
     const float ring_r = 3.0f * path_w + 2.0f * static_cast<float>(s);
     for (const TraceCrossing& x : trace.crossings()) {
         const PointF p = view.toScreen(x.position);
+        // A dark rim under the light ring keeps it visible on snow and ice.
+        canvas.ring(p, ring_r, 3.0f * static_cast<float>(s), Rgba{30, 30, 34});
         canvas.ring(p, ring_r, static_cast<float>(s), kCheckpointColor);
         int lap = 0;
         for (const TraceCrossing& y : trace.crossings())
             if (y.car == x.car && y.lap && y.tick <= x.tick) ++lap;
         const std::string label = x.lap ? "L" + std::to_string(lap) : std::to_string(x.checkpoint + 1);
-        canvas.text(static_cast<int>(p.x + ring_r + 2.0f), static_cast<int>(p.y - ring_r) - 7 * s, label,
-                    Rgba{255, 255, 255}, s);
+        // White text on a dark box: readable on every surface's colour.
+        const int tx = static_cast<int>(p.x + ring_r + 2.0f), ty = static_cast<int>(p.y - ring_r) - 7 * s;
+        canvas.fillRect(RectI{tx - s, ty - s, (6 * static_cast<int>(label.size()) + 1) * s, 9 * s},
+                        Rgba{30, 30, 34, 200});
+        canvas.text(tx, ty, label, Rgba{255, 255, 255}, s);
     }
     drawScaleBar(canvas, view, 12 * s, h - 10 * s, w - legend_w, s);
     drawLegend(canvas, RectI{w - legend_w, 0, legend_w, h}, entries, s);

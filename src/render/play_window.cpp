@@ -56,8 +56,13 @@ struct Window {
         if (window) SDL_DestroyWindow(window);
         SDL_Quit();
     }
+    // SDL sends CONTROLLERDEVICEADDED for the controllers already plugged in
+    // too, so a controller must only be opened once (by its instance id).
     void openPad(int index) {
         if (!SDL_IsGameController(index)) return;
+        const SDL_JoystickID id = SDL_JoystickGetDeviceInstanceID(index);
+        for (SDL_GameController* p : pads)
+            if (SDL_JoystickInstanceID(SDL_GameControllerGetJoystick(p)) == id) return;
         if (SDL_GameController* p = SDL_GameControllerOpen(index)) pads.push_back(p);
     }
     void closePad(SDL_JoystickID id) {
@@ -204,7 +209,7 @@ int runPlayWindow(PlaySession& session, const PlayWindowOptions& options, std::s
                 default: break;
             }
         }
-        if (!w.pads.empty()) {
+        if (!w.pads.empty() && SDL_GameControllerGetAttached(w.pads.front())) {
             SDL_GameController* p = w.pads.front();
             AnalogInput a;
             a.throttle = axis(p, SDL_CONTROLLER_AXIS_TRIGGERRIGHT);

@@ -22,19 +22,12 @@ namespace traction::render {
 namespace {
 
 RunTrace play(const ReplayDef& r) {
-    World world(r.level_def, WorldConfig{r.tick_hz});
-    std::vector<VehicleId> ids;
-    std::vector<TapePlayer> tapes;
-    for (const ReplayCar& c : r.cars) {
-        ids.push_back(world.addVehicle(c.def, world.spawnPose(c.spawn)));
-        tapes.emplace_back(c.inputs);
-    }
+    ReplayPlayback playback(r);
     RunTrace trace;
-    trace.record(world);
-    for (std::uint64_t t = 0; t < r.ticks; ++t) {
-        for (std::size_t i = 0; i < ids.size(); ++i) world.setInput(ids[i], tapes[i].inputAt(t));
-        world.step();
-        trace.record(world);
+    trace.record(playback.world());
+    while (!playback.done()) {
+        playback.step();
+        trace.record(playback.world());
     }
     return trace;
 }

@@ -188,5 +188,35 @@ TEST(Scene, InterpolationBlendsPositionsAndAnglesTheShortWay) {
     EXPECT_EQ(interpolateScene(a, b, 0.5).cars.size(), 2u);  // different cars: the later
 }
 
+TEST(SceneRenderer, NorthIsUpAndEastIsRightOnTheScreen) {
+    // Four quadrants of different surfaces, checked at fixed pixels of the
+    // picture (not through the renderer's own View): a mirrored or rotated
+    // picture fails here.
+    const auto level = std::make_shared<const LevelDef>(loadLevelText(R"({
+      "format": "traction-level", "version": 1, "name": "quadrants", "default_surface": "asphalt",
+      "regions": [
+        {"surface": "ice",   "rect": {"center": [-25,  25], "size": [50, 50]}},
+        {"surface": "snow",  "rect": {"center": [ 25,  25], "size": [50, 50]}},
+        {"surface": "mud",   "rect": {"center": [-25, -25], "size": [50, 50]}},
+        {"surface": "grass", "rect": {"center": [ 25, -25], "size": [50, 50]}}
+      ],
+      "spawns": [{"position": [0, 0], "heading_deg": 0}]
+    })", "quadrants.json"));
+    SceneOptions o;
+    o.width = 400;
+    o.height = 400;
+    SceneRenderer r(level, o);
+    r.draw(SceneSnapshot{}, CameraMode::Overview, 0);
+    const Image img = r.frame().image();
+    const auto color = [&](const char* name) {
+        return level->surfaces.at(static_cast<std::size_t>(level->findSurface(name))).color;
+    };
+    const auto at = [&](int x, int y) { return img.at(x, y); };
+    EXPECT_EQ(at(120, 120), color("ice"));    // top left: north-west
+    EXPECT_EQ(at(280, 120), color("snow"));   // top right: north-east
+    EXPECT_EQ(at(120, 280), color("mud"));    // bottom left: south-west
+    EXPECT_EQ(at(280, 280), color("grass"));  // bottom right: south-east
+}
+
 }  // namespace
 }  // namespace traction::render

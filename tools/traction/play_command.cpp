@@ -91,6 +91,13 @@ int playCommand(const Args& args) {
             std::fprintf(stderr, "traction play: %s: no such folder for the recording\n", dir.string().c_str());
             return 2;
         }
+        // Find out now, not after a whole drive, that the file cannot be written.
+        const bool existed = fs::exists(record);
+        if (fs::is_directory(record) || !std::ofstream(record, std::ios::binary | std::ios::app)) {
+            std::fprintf(stderr, "traction play: %s: cannot write the recording there\n", record.c_str());
+            return 2;
+        }
+        if (!existed) fs::remove(record);
     }
 
     render::PlayConfig cfg;

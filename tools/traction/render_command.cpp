@@ -7,11 +7,10 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <regex>
-#include <sstream>
 
 #include "cli_args.hpp"
 #include "commands.hpp"
+#include "traction/data_paths.hpp"
 #include "traction/level_io.hpp"
 #include "traction/render/canvas.hpp"
 #include "traction/render/render_job.hpp"
@@ -37,18 +36,6 @@ const char* const kUsage =
     "  --plot-size WxH        plots (default 960x600)\n"
     "  --view-height M        follow camera: metres of world top to bottom (default 90)\n";
 
-
-// The file's "format" field, found without a full parse (the loader checks
-// everything properly); "" when there is none to see.
-std::string formatOf(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    static const std::regex format_re("\"format\"\\s*:\\s*\"([^\"]*)\"");
-    std::smatch m;
-    const std::string text = ss.str();
-    return std::regex_search(text, m, format_re) ? m[1].str() : std::string();
-}
 
 // Makes the folder and checks a file can be written into it.
 bool prepareFolder(const std::string& dir, std::string& error) {
@@ -104,9 +91,8 @@ int renderCommand(const Args& args) {
     try {
         // Load first: a bad file is reported before any folder is made. A
         // bundled level may be named ("city") as well as given as a file.
-        const bool bundled = !fs::exists(input) && input.find('/') == std::string::npos &&
-                             fs::path(input).extension() != ".json";
-        const bool is_level = bundled || formatOf(input) == "traction-level";
+        const bool bundled = !fs::is_regular_file(input) && !isPathReference(input);
+        const bool is_level = bundled || fileFormat(input) == "traction-level";
         LevelDef level;
         ReplayDef replay;
         if (bundled) level = loadLevel(input);
