@@ -46,7 +46,8 @@ double PlotFrame::yStep() const { return y_.step > 0.0 ? y_.step : niceStep(y_.l
 std::vector<double> PlotFrame::xTicks() const { return ticksWithStep(x_.lo, x_.hi, xStep()); }
 std::vector<double> PlotFrame::yTicks() const { return ticksWithStep(y_.lo, y_.hi, yStep()); }
 
-PlotFrame::PlotFrame(RectI area, PlotAxis x, PlotAxis y, int scale, std::string title, bool x_numbers)
+PlotFrame::PlotFrame(RectI area, PlotAxis x, PlotAxis y, int scale, std::string title,
+                     bool x_numbers, int min_left)
     : area_(area), x_(std::move(x)), y_(std::move(y)), scale_(std::max(scale, 1)),
       title_(std::move(title)), x_numbers_(x_numbers) {
     if (!(x_.hi > x_.lo)) x_.hi = x_.lo + 1.0;
@@ -56,7 +57,7 @@ PlotFrame::PlotFrame(RectI area, PlotAxis x, PlotAxis y, int scale, std::string 
     // above, the numbers and the x label below.
     int widest = 0;
     for (double v : yTicks()) widest = std::max(widest, Canvas::textWidth(tickLabel(v, yStep()), s));
-    const int left = widest + 8 * s;
+    const int left = std::max(widest + 8 * s, min_left);
     const int top = (title_.empty() ? 0 : line + 4 * s) + line + 2 * s;
     const int bottom = (x_numbers_ ? line + 3 * s : 2 * s) + (x_.label.empty() ? 0 : line + 2 * s);
     const int right = 10 * s;

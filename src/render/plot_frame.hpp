@@ -25,8 +25,13 @@ std::string tickLabel(double value, double step);
 class PlotFrame {
 public:
     /// `area` is the whole panel, margins for numbers and labels included.
+    /// `min_left`: at least this left margin, px (stacked panels share one, so
+    /// their time axes line up).
     PlotFrame(RectI area, PlotAxis x, PlotAxis y, int scale, std::string title = "",
-              bool x_numbers = true);
+              bool x_numbers = true, int min_left = 0);
+
+    /// The left margin this panel needs for its numbers, px.
+    int leftMargin() const { return inner_.x - area_.x; }
 
     /// The rectangle the data is drawn in.
     RectI inner() const { return inner_; }

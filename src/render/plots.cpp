@@ -73,9 +73,15 @@ void plotSpeed(Canvas& canvas, const RunTrace& trace, std::size_t car) {
     const RectI a_speed{0, title_h, w, usable * 44 / 100};
     const RectI a_rpm{0, a_speed.y + a_speed.h, w, usable * 30 / 100};
     const RectI a_gear{0, a_rpm.y + a_rpm.h, w, h - (a_rpm.y + a_rpm.h)};
-    const PlotFrame fs(a_speed, {0, t_end, ""}, {0, vmax, "SPEED (KM/H)  - SHADED: BRAKING"}, s, "", false);
-    const PlotFrame fr(a_rpm, {0, t_end, ""}, {0, rmax, "ENGINE (RPM)"}, s, "", false);
-    const PlotFrame fg(a_gear, {0, t_end, "TIME (S)"}, {gmin - 0.5, gmax + 0.5, "GEAR (-1 = R)", 1.0}, s);
+    // The three panels share one time axis: the widest left margin for all.
+    const PlotAxis y_speed{0, vmax, "SPEED (KM/H)  - SHADED: BRAKING"}, y_rpm{0, rmax, "ENGINE (RPM)"},
+        y_gear{gmin - 0.5, gmax + 0.5, "GEAR (-1 = R)", 1.0};
+    const int left = std::max({PlotFrame(a_speed, {0, t_end, ""}, y_speed, s, "", false).leftMargin(),
+                               PlotFrame(a_rpm, {0, t_end, ""}, y_rpm, s, "", false).leftMargin(),
+                               PlotFrame(a_gear, {0, t_end, "TIME (S)"}, y_gear, s).leftMargin()});
+    const PlotFrame fs(a_speed, {0, t_end, ""}, y_speed, s, "", false, left);
+    const PlotFrame fr(a_rpm, {0, t_end, ""}, y_rpm, s, "", false, left);
+    const PlotFrame fg(a_gear, {0, t_end, "TIME (S)"}, y_gear, s, "", true, left);
 
     const std::size_t stride = strideFor(ss.size(), 4000);
     fs.drawBack(canvas);
