@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <stdexcept>
 
 #include "traction/render/canvas.hpp"
@@ -46,30 +47,30 @@ RenderJobResult renderReplay(const ReplayDef& replay, const std::string& dir, co
     so.width = options.width;
     so.height = options.height;
     so.follow_view_height_m = options.follow_view_height_m;
-    SceneRenderer renderer(replay.level_def, so);
+    // Frames only when asked for: the renderer holds a frame-sized canvas
+    // and a cached level raster, released before the overview is drawn.
+    auto renderer = options.frames ? std::make_unique<SceneRenderer>(replay.level_def, so) : nullptr;
     RunTrace trace;
-    auto frame = [&](const SceneSnapshot& scene) {
-        if (!options.frames || scene.tick % options.every != 0) return;
-        renderer.draw(scene, options.camera, options.car);
+    auto frame = [&] {
+        // Skid marks need every tick; the snapshot is cheap next to a step.
+        if (!renderer) return;
+        const SceneSnapshot scene = captureScene(world);
+        renderer->addSkidMarks(scene);
+        if (scene.tick % options.every != 0) return;
+        renderer->draw(scene, options.camera, options.car);
         const std::string path = inDir(dir, frameName(scene.tick));
-        renderer.frame().savePng(path);
+        renderer->frame().savePng(path);
         result.frames.push_back(path);
     };
 
     trace.record(world);
-    SceneSnapshot scene = captureScene(world);
-    renderer.addSkidMarks(scene);
-    frame(scene);
+    frame();
     while (!playback.done()) {
         playback.step();
         trace.record(world);
-        // Skid marks need every tick; the snapshot is cheap next to a step.
-        if (options.frames) {
-            scene = captureScene(world);
-            renderer.addSkidMarks(scene);
-            frame(scene);
-        }
+        frame();
     }
+    renderer.reset();
     result.ticks = replay.ticks;
     result.state_hash = world.stateHash();
 
