@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <utility>
+#include <vector>
 #include <set>
 #include <string>
 
@@ -17,12 +19,21 @@ namespace {
 
 constexpr double kMargin = 6.0;  // ground shown round the level, m
 
-// An arrow downhill with the grade, at the middle of each sloped region.
+// An arrow downhill with the grade, at the middle of each sloped region;
+// one arrow for regions that share a centre and a slope (a road and its
+// verges painted as one hill), so their labels do not pile up.
 void drawSlopes(Canvas& canvas, const LevelDef& level, const View& view, int s) {
+    std::vector<std::pair<Vec2, LevelSlope>> drawn;
     for (const LevelRegion& r : level.regions) {
         if (!r.has_slope || r.slope.grade_deg <= 0.0) continue;
         const Aabb b = shapeBounds(r.shape);
         const Vec2 c = (b.min + b.max) * 0.5;
+        bool seen = false;
+        for (const auto& [at, slope] : drawn)
+            seen = seen || ((at - c).length() < 1.0 && slope.grade_deg == r.slope.grade_deg &&
+                            slope.downhill_deg == r.slope.downhill_deg);
+        if (seen) continue;
+        drawn.emplace_back(c, r.slope);
         const Vec2 d = directionFromDegrees(r.slope.downhill_deg);
         const double len = std::min(8.0, 0.3 * std::min(b.max.x - b.min.x, b.max.y - b.min.y));
         const Vec2 tip = c + d * (0.5 * len), tail = c - d * (0.5 * len);
