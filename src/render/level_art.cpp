@@ -139,6 +139,18 @@ void drawObstacle(Canvas& canvas, const LevelShape& shape, Vec2 center, double a
         canvas.polyline(q, outline, edge, true);
 }
 
+std::vector<std::size_t> blockWalls(const LevelDef& level) {
+    std::vector<std::size_t> blocks;
+    for (std::size_t i = 0; i < level.walls.size(); ++i) {
+        const LevelWall& w = level.walls[i];
+        if (!w.loop || w.points.size() < 3) continue;
+        bool holds_spawn = false;
+        for (const LevelSpawn& s : level.spawns) holds_spawn = holds_spawn || pointInPolygon(w.points, s.position);
+        if (!holds_spawn) blocks.push_back(i);
+    }
+    return blocks;
+}
+
 void drawLevel(Canvas& canvas, const LevelDef& level, const View& view, const LevelArtOptions& options) {
     const auto surface = [&](int i) {
         return level.surfaces.at(static_cast<std::size_t>(i)).color;
@@ -170,6 +182,8 @@ void drawLevel(Canvas& canvas, const LevelDef& level, const View& view, const Le
         }
     }
 
+    // Blocks filled, so a city's houses read as buildings, not as roads.
+    for (std::size_t i : blockWalls(level)) canvas.fillPolygon(toScreen(view, level.walls[i].points), kBlockColor);
     const float wall_w = std::max(options.min_line_px, view.toPixels(kWallWidth));
     for (const LevelWall& wall : level.walls)
         canvas.polyline(toScreen(view, wall.points), wall_w, kWallColor, wall.loop);

@@ -72,6 +72,7 @@ View drawLevelPicture(Canvas& canvas, const LevelDef& level) {
     }
     entries.push_back({LegendEntry::Kind::Gap, {}, ""});
     entries.push_back({LegendEntry::Kind::Line, kWallColor, "WALL"});
+    if (!blockWalls(level).empty()) entries.push_back({LegendEntry::Kind::Swatch, kBlockColor, "BLOCK (OUT OF PLAY)"});
     entries.push_back({LegendEntry::Kind::Swatch, kObstacleColor, "OBSTACLE"});
     entries.push_back({LegendEntry::Kind::Swatch, kPropColor, "PROP (MOVES)"});
     entries.push_back({LegendEntry::Kind::Line, kCheckpointColor, "CHECKPOINT (NUMBERED)"});

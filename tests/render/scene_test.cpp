@@ -8,6 +8,7 @@
 #include "render_test_util.hpp"
 #include "traction/level_geometry.hpp"
 #include "traction/level_ground.hpp"
+#include "traction/render/level_art.hpp"
 #include "traction/render/palette.hpp"
 #include "traction/render/scene_renderer.hpp"
 #include "traction/vehicle_io.hpp"
@@ -77,7 +78,8 @@ TEST(SceneRenderer, PaintedRegionsShowTheirSurfaceInPaintOrder) {
 
 TEST(SceneRenderer, EveryBundledLevelAgreesWithItsGroundAlmostEverywhere) {
     // Sample a grid over the picture: where the level's ground says surface S,
-    // the pixel is S's colour, except on walls, obstacles and checkpoints.
+    // the pixel is S's colour, except on walls, obstacles and checkpoints;
+    // inside a block (a closed wall without a spawn) it is the block colour.
     for (const std::string& name : bundledLevelNames()) {
         SCOPED_TRACE(name);
         const auto level = std::make_shared<const LevelDef>(loadLevel(name));
@@ -94,7 +96,11 @@ TEST(SceneRenderer, EveryBundledLevelAgreesWithItsGroundAlmostEverywhere) {
                 const int x = 4 + gx * 8, y = 4 + gy * 8;
                 const Vec2 p = r.view().toWorld(x + 0.5, y + 0.5);
                 ++total;
-                match += img.at(x, y) == ground.sample(p).surface->color ? 1 : 0;
+                bool in_block = false;
+                for (std::size_t b : blockWalls(*level))
+                    in_block = in_block || pointInPolygon(level->walls[b].points, p);
+                const Rgb want = in_block ? kBlockColor : ground.sample(p).surface->color;
+                match += img.at(x, y) == want ? 1 : 0;
             }
         EXPECT_GT(match, total * 95 / 100) << match << " of " << total;
     }

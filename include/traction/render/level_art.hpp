@@ -3,6 +3,9 @@
 // order, walls, obstacles, checkpoints and the finish, optionally spawns and
 // the driving line. What the frame renderer caches once, and what the level
 // and overview pictures start from.
+#include <cstddef>
+#include <vector>
+
 #include "traction/level.hpp"
 #include "traction/level_geometry.hpp"
 #include "traction/render/canvas.hpp"
@@ -23,6 +26,11 @@ struct LevelArtOptions {
     float min_line_px = 1.5f;       ///< walls and lines at least this wide, px
     int text_scale = 1;             ///< font scale for labels
 };
+
+/// The closed walls that enclose blocks out of play (houses, a forest, an
+/// island): loops with no spawn inside. The loop round the track holds the
+/// spawns, so it is not one. Indices into level.walls.
+std::vector<std::size_t> blockWalls(const LevelDef& level);
 
 /// Fills the whole canvas with the default surface, then draws the level
 /// through `view`.

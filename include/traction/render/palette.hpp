@@ -18,6 +18,8 @@ Rgb speedColor(double fraction);
 
 inline constexpr Rgb kTyreColor{18, 18, 18};
 inline constexpr Rgb kWallColor{185, 55, 45};
+/// Inside a block: a closed wall with no spawn in it (houses, a forest).
+inline constexpr Rgb kBlockColor{92, 78, 72};
 inline constexpr Rgb kObstacleColor{120, 96, 78};
 inline constexpr Rgb kPropColor{240, 130, 20};
 /// Checkpoint lines: dashes of these two, so they show on dark and light ground.
