@@ -139,6 +139,14 @@ void drawObstacle(Canvas& canvas, const LevelShape& shape, Vec2 center, double a
         canvas.polyline(q, outline, edge, true);
 }
 
+View pictureView(const LevelDef& level, RectI area) {
+    constexpr double kMargin = 6.0;  // ground shown round the level, m
+    Aabb box = levelBounds(level);
+    box.min = box.min - Vec2{kMargin, kMargin};
+    box.max = box.max + Vec2{kMargin, kMargin};
+    return fitView(box, area);
+}
+
 std::vector<std::size_t> blockWalls(const LevelDef& level) {
     std::vector<std::size_t> blocks;
     for (std::size_t i = 0; i < level.walls.size(); ++i) {

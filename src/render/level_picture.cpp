@@ -17,7 +17,6 @@ namespace traction::render {
 
 namespace {
 
-constexpr double kMargin = 6.0;  // ground shown round the level, m
 
 // An arrow downhill with the grade, at the middle of each sloped region;
 // one arrow for regions that share a centre and a slope (a road and its
@@ -81,10 +80,7 @@ View drawLevelPicture(Canvas& canvas, const LevelDef& level) {
     entries.push_back({LegendEntry::Kind::Text, {}, "ARROWS: SPAWNS, SLOPES"});
     const int legend_w = std::min(legendWidth(entries, s), w / 2);
 
-    Aabb box = levelBounds(level);
-    box.min = box.min - Vec2{kMargin, kMargin};
-    box.max = box.max + Vec2{kMargin, kMargin};
-    const View view = fitView(box, RectI{0, 0, w - legend_w, h});
+    const View view = pictureView(level, RectI{0, 0, w - legend_w, h});
     LevelArtOptions art;
     art.dynamic_props = true;
     art.spawns = true;

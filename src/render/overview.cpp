@@ -15,7 +15,6 @@ namespace traction::render {
 namespace {
 
 // Ground shown round the level, m.
-constexpr double kMargin = 6.0;
 // Below this the driver is not braking (pedal fraction).
 constexpr double kBrakeThreshold = 0.05;
 
@@ -48,10 +47,7 @@ View drawOverview(Canvas& canvas, const LevelDef& level, const RunTrace& trace) 
     }
     const int legend_w = std::min(legendWidth(entries, s), w / 2);
 
-    Aabb box = levelBounds(level);
-    box.min = box.min - Vec2{kMargin, kMargin};
-    box.max = box.max + Vec2{kMargin, kMargin};
-    const View view = fitView(box, RectI{0, 0, w - legend_w, h});
+    const View view = pictureView(level, RectI{0, 0, w - legend_w, h});
     LevelArtOptions art;
     art.min_line_px = 1.0f;
     drawLevel(canvas, level, view, art);

@@ -27,6 +27,10 @@ struct LevelArtOptions {
     int text_scale = 1;             ///< font scale for labels
 };
 
+/// A view showing the whole level (levelBounds plus a 6 m margin of ground)
+/// fitted into `area`: the level and overview pictures, beside their legend.
+View pictureView(const LevelDef& level, RectI area);
+
 /// The closed walls that enclose blocks out of play (houses, a forest, an
 /// island): loops with no spawn inside. The loop round the track holds the
 /// spawns, so it is not one. Indices into level.walls.
