@@ -17,7 +17,6 @@ namespace traction::render {
 
 namespace {
 
-
 // An arrow downhill with the grade, at the middle of each sloped region;
 // one arrow for regions that share a centre and a slope (a road and its
 // verges painted as one hill), so their labels do not pile up.

@@ -14,7 +14,6 @@ namespace traction::render {
 
 namespace {
 
-// Ground shown round the level, m.
 // Below this the driver is not braking (pedal fraction).
 constexpr double kBrakeThreshold = 0.05;
 
