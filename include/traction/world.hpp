@@ -15,12 +15,15 @@
 // a bad state instead of simulating it).
 #include <cstdint>
 #include <memory>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "traction/driver_input.hpp"
 #include "traction/ground.hpp"
 #include "traction/input_tape.hpp"
 #include "traction/level.hpp"
+#include "traction/level_geometry.hpp"
 #include "traction/limits.hpp"
 #include "traction/vec2.hpp"
 #include "traction/vehicle_def.hpp"
@@ -37,6 +40,13 @@ inline constexpr double kMaxTickHz = 2000.0;
 /// Most Box2D solver iterations a World takes per step (each costs the whole
 /// solver again; Box2D's own examples use 8 and 3).
 inline constexpr int kMaxSolverIterations = 100;
+
+/// What the game-side calls take (std::invalid_argument beyond): a reset's
+/// speed, m/s, and yaw rate, rad/s; an impulse's component, N·s; a force's, N.
+inline constexpr double kMaxResetSpeed = 500.0;
+inline constexpr double kMaxResetYawRate = 100.0;
+inline constexpr double kMaxGameImpulse = 1e7;
+inline constexpr double kMaxGameForce = 1e8;
 
 /// A value outside its range makes the World constructor throw
 /// std::invalid_argument.
@@ -66,6 +76,53 @@ struct WorldEvent {
     int checkpoint = -1;     ///< the checkpoint crossed (the last one for a lap)
     int laps = 0;            ///< laps completed so far by this vehicle
     int prop = -1;           ///< PropHeld: the prop, in World::props() order
+};
+
+/// What a body in the world is, for contacts and queries.
+enum class BodyKind : std::uint8_t {
+    Vehicle,   ///< id: the VehicleId
+    Wall,      ///< id: the level's wall index (walls added in code follow the level's)
+    Obstacle,  ///< a static obstacle; id: the level's obstacle index (code-added ones follow)
+    Prop,      ///< a dynamic prop; id: its index in World::props()
+};
+
+struct BodyRef {
+    BodyKind kind = BodyKind::Wall;
+    std::uint32_t id = 0;
+    bool operator==(const BodyRef& o) const { return kind == o.kind && id == o.id; }
+};
+
+/// An impact that began in a tick (World::contacts()): two bodies came into
+/// touch. `a` is the vehicle when one of them is (or the prop, prop against
+/// wall); `normal` points from a to b.
+struct ContactEvent {
+    std::uint64_t tick = 0;   ///< the tick it began in (World::tick() after that step)
+    BodyRef a, b;
+    Vec2 point;               ///< where they touched, m (the mean of the contact points)
+    Vec2 normal;              ///< unit, from a towards b
+    /// How fast they closed along the normal when they met, m/s (≥ 0): what a
+    /// crash sound or a damage model scales with.
+    double approach_speed_mps = 0.0;
+    /// The normal impulse the solver applied in that tick, N·s.
+    double impulse_ns = 0.0;
+};
+
+/// A tyre that came onto another surface in a tick (World::surfaceChanges()).
+struct SurfaceEvent {
+    std::uint64_t tick = 0;
+    VehicleId vehicle = 0;
+    int tyre = 0;                          ///< traction::TyreIndex
+    const SurfaceDef* from = nullptr;      ///< owned by the World's ground
+    const SurfaceDef* to = nullptr;
+    int region_from = -1, region_to = -1;  ///< GroundSample::region
+};
+
+/// The first thing a ray met (World::rayCast).
+struct RayHit {
+    BodyRef body;
+    Vec2 point;             ///< m
+    Vec2 normal;            ///< unit, facing the ray
+    double fraction = 0.0;  ///< along the ray, 0 at its start, 1 at its end
 };
 
 /// A vehicle's progress round a level's checkpoint loop.
@@ -159,14 +216,57 @@ public:
     const WorldConfig& config() const;
     const Ground& ground() const;
 
+    // ---- events of the last step (cleared at the start of each; no
+    //      allocation once they have held their most) ----
+    /// Impacts that began: vehicle against wall, obstacle, prop or vehicle,
+    /// prop against wall, obstacle or prop.
+    const std::vector<ContactEvent>& contacts() const;
+    /// Tyres that came onto another surface (not the first sample of a car).
+    const std::vector<SurfaceEvent>& surfaceChanges() const;
+
+    // ---- queries (between steps; they do not change the world) ----
+    /// The first wall, obstacle, prop or vehicle the segment from → to meets.
+    std::optional<RayHit> rayCast(Vec2 from, Vec2 to) const;
+    /// Vehicles and props whose centre lies in the box or the circle.
+    std::vector<BodyRef> bodiesIn(const Aabb& box) const;
+    std::vector<BodyRef> bodiesNear(Vec2 center, double radius_m) const;
+    /// The surface and slope at any point (the World's ground, with setSurface's changes).
+    GroundSample surfaceAt(Vec2 point) const;
+
+    // ---- game-side forces (throw std::invalid_argument for non-finite values) ----
+    /// An impulse on the car's body now (an explosion, a boost), N·s, at a
+    /// world point (default: its centre of mass).
+    void applyImpulse(VehicleId id, Vec2 impulse_ns, std::optional<Vec2> at = std::nullopt);
+    /// A force on the car's body for the next tick only, N (a tow, wind).
+    void applyForce(VehicleId id, Vec2 force_n, std::optional<Vec2> at = std::nullopt);
+
+    // ---- runtime tuning ----
+    /// Changes a surface of the World's level from the next tick (rain makes
+    /// asphalt wet): every point painted `name` grips as `values` says (its
+    /// name stays). Throws std::invalid_argument for a world without a level,
+    /// a name the level has not, or values validateLevel would refuse.
+    void setSurface(const std::string& name, const SurfaceDef& values);
+    /// The surface as the level has it again.
+    void resetSurface(const std::string& name);
+
+    // ---- interpolation for drawing between ticks ----
+    /// The car's pose before the last step (its pose now for a car added or
+    /// reset since).
+    Pose previousPose(VehicleId id) const;
+    /// Between previousPose (alpha 0) and the pose now (alpha 1), angles the
+    /// short way round: what a game draws at a frame that falls between ticks.
+    Pose interpolatedPose(VehicleId id, double alpha) const;
+
     /// Teleports a vehicle (e.g. a game's reset), at rest; a held vehicle
     /// takes part again. The pose is checked as addVehicle's (a bad one
     /// throws std::invalid_argument and changes nothing).
     void resetVehicle(VehicleId id, Pose pose);
-
-    struct Impl;
+    /// The same, moving: the body at `velocity` (m/s, world frame) turning at
+    /// `yaw_rate` (rad/s), the wheels rolling with it.
+    void resetVehicle(VehicleId id, Pose pose, Vec2 velocity, double yaw_rate = 0.0);
 
 private:
+    struct Impl;
     std::unique_ptr<Impl> impl_;
 };
 

@@ -5,11 +5,12 @@
 #include <stdexcept>
 
 #include "traction/physics/constants.hpp"
+#include "body_tags.hpp"
 #include "world_checks.hpp"
 
 namespace traction::detail {
 
-void addWallChains(b2Body* statics, const std::vector<Vec2>& points, bool loop) {
+void addWallChains(b2Body* statics, const std::vector<Vec2>& points, bool loop, std::uintptr_t tag) {
     checkWall("World::addWall", points, loop);
     std::vector<b2Vec2> pts;
     pts.reserve(points.size());
@@ -31,6 +32,7 @@ void addWallChains(b2Body* statics, const std::vector<Vec2>& points, bool loop) 
         b2FixtureDef fd;
         fd.shape = &chain;
         fd.friction = 0.3f;
+        fd.userData.pointer = tag;
         statics->CreateFixture(&fd);
         std::reverse(pts.begin(), pts.end());
     }
@@ -38,7 +40,9 @@ void addWallChains(b2Body* statics, const std::vector<Vec2>& points, bool loop) 
 
 std::vector<PropBody> addLevelBodies(b2World& world, b2Body* statics, const LevelDef& level) {
     std::vector<PropBody> props;
-    for (const LevelWall& w : level.walls) addWallChains(statics, w.points, w.loop);
+    for (std::size_t i = 0; i < level.walls.size(); ++i)
+        addWallChains(statics, level.walls[i].points, level.walls[i].loop,
+                      tagOf(BodyKind::Wall, static_cast<std::uint32_t>(i)));
     for (std::size_t i = 0; i < level.obstacles.size(); ++i) {
         const LevelObstacle& o = level.obstacles[i];
         // validateLevel has said all this of a loaded level; a level built in
@@ -81,6 +85,7 @@ std::vector<PropBody> addLevelBodies(b2World& world, b2Body* statics, const Leve
             fd.shape = &circle;
         }
         if (!dynamic) {
+            fd.userData.pointer = tagOf(BodyKind::Obstacle, static_cast<std::uint32_t>(i));
             statics->CreateFixture(&fd);
             continue;
         }
@@ -90,6 +95,7 @@ std::vector<PropBody> addLevelBodies(b2World& world, b2Body* statics, const Leve
         bd.angle = static_cast<float>(angle);
         b2Body* body = world.CreateBody(&bd);
         fd.density = 1.0f;
+        fd.userData.pointer = tagOf(BodyKind::Prop, static_cast<std::uint32_t>(props.size()));
         body->CreateFixture(&fd);
         // Scale the density so the prop weighs what the level says.
         b2MassData md;

@@ -3,6 +3,7 @@
 // World and the benchmarks' bare-Box2D baselines, so both have the same bodies.
 #include <box2d/box2d.h>
 
+#include <cstdint>
 #include <vector>
 
 #include "traction/level.hpp"
@@ -13,7 +14,9 @@ namespace traction::detail {
 /// static body. Throws std::invalid_argument for points Box2D cannot chain
 /// (too few or too many, outside the world extent, closer than
 /// limits::kMinWallPointGap as floats), naming the first bad one.
-void addWallChains(b2Body* statics, const std::vector<Vec2>& points, bool loop);
+/// `tag` goes to the fixtures' user data (body_tags.hpp): what a contact or
+/// a ray cast reports it hit.
+void addWallChains(b2Body* statics, const std::vector<Vec2>& points, bool loop, std::uintptr_t tag = 0);
 
 /// A dynamic prop and the friction it slides on the ground with.
 struct PropBody {
@@ -24,7 +27,9 @@ struct PropBody {
 };
 
 /// The level's walls and static obstacles on `statics`, its props as bodies
-/// of their own; returns the props in the level's obstacle order.
+/// of their own; returns the props in the level's obstacle order. Fixtures
+/// are tagged (body_tags.hpp): walls and static obstacles by their index in
+/// the level, props by their index among the props.
 std::vector<PropBody> addLevelBodies(b2World& world, b2Body* statics, const LevelDef& level);
 
 }  // namespace traction::detail

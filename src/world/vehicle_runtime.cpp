@@ -235,6 +235,22 @@ void VehicleRuntime::hold() {
     }
 }
 
+void VehicleRuntime::setMotion(Vec2 velocity, double yaw_rate) {
+    const b2Vec2 c = chassis->GetPosition();
+    auto at = [&](const b2Body* b) {
+        const b2Vec2 r = b->GetPosition() - c;  // ω × r, ω about z
+        return toB2(velocity + Vec2{-yaw_rate * r.y, yaw_rate * r.x});
+    };
+    chassis->SetLinearVelocity(toB2(velocity));
+    chassis->SetAngularVelocity(static_cast<float>(yaw_rate));
+    for (b2Body* t : tyres) {
+        t->SetLinearVelocity(at(t));
+        t->SetAngularVelocity(static_cast<float>(yaw_rate));
+    }
+    readState();
+    last_velocity_ = state.velocity;
+}
+
 // ---- stage: inputs ---------------------------------------------------------
 void VehicleRuntime::stageInputs(double dt) {
     // Steering ramps toward the input at the definition's rate (thesis §4.8);

@@ -56,6 +56,10 @@ public:
     void stageAfterStep(double dt);
 
     void reset(Pose pose);
+    /// After reset(): the car moving at `velocity` (world frame, m/s) and
+    /// turning at `yaw_rate` (rad/s), every body with the velocity of its
+    /// point of the rigid car.
+    void setMotion(Vec2 velocity, double yaw_rate);
 
     /// Whether every body's transform and velocity is finite.
     bool bodiesFinite() const;

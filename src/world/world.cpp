@@ -4,6 +4,7 @@
 #include <box2d/box2d.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 
@@ -11,7 +12,9 @@
 #include "traction/level_ground.hpp"
 #include "traction/physics/constants.hpp"
 #include "traction/vehicle_io.hpp"
+#include "body_tags.hpp"
 #include "level_bodies.hpp"
+#include "traction/level_io.hpp"
 #include "vehicle_runtime.hpp"
 #include "world_checks.hpp"
 #include "world_impl.hpp"
@@ -21,7 +24,59 @@ namespace traction {
 using detail::VehicleRuntime;
 using detail::toB2;
 
+namespace {
 
+Vec2 fromB2v(b2Vec2 v) { return {v.x, v.y}; }
+
+// Contacts the game hears of: a vehicle or a prop on one side. The vehicle
+// (else the prop) is put first.
+bool order(BodyRef& a, BodyRef& b) {
+    auto rank = [](BodyKind k) { return k == BodyKind::Vehicle ? 0 : k == BodyKind::Prop ? 1 : 2; };
+    if (rank(b.kind) < rank(a.kind)) std::swap(a, b);
+    return rank(a.kind) < 2;
+}
+
+}  // namespace
+
+void World::Impl::BeginContact(b2Contact* contact) {
+    auto a = detail::untag(contact->GetFixtureA()->GetUserData().pointer);
+    auto b = detail::untag(contact->GetFixtureB()->GetUserData().pointer);
+    if (!a || !b) return;
+    BodyRef ra = *a, rb = *b;
+    if (!order(ra, rb)) return;
+    const bool flipped = !(ra == *a && rb == *b);  // b came first in Box2D's pair
+    b2WorldManifold wm;
+    contact->GetWorldManifold(&wm);
+    const int n = contact->GetManifold()->pointCount;
+    if (n <= 0) return;
+    b2Vec2 p = wm.points[0];
+    if (n == 2) p = 0.5f * (wm.points[0] + wm.points[1]);
+    // Box2D's normal points from fixture A to B; ours from a to b.
+    const b2Vec2 normal = flipped ? -wm.normal : wm.normal;
+    const b2Body* body_a = (flipped ? contact->GetFixtureB() : contact->GetFixtureA())->GetBody();
+    const b2Body* body_b = (flipped ? contact->GetFixtureA() : contact->GetFixtureB())->GetBody();
+    const b2Vec2 rel = body_b->GetLinearVelocityFromWorldPoint(p) - body_a->GetLinearVelocityFromWorldPoint(p);
+    ContactEvent e;
+    e.tick = tick + 1;
+    e.a = ra;
+    e.b = rb;
+    e.point = fromB2v(p);
+    e.normal = fromB2v(normal);
+    e.approach_speed_mps = std::max(0.0, -static_cast<double>(b2Dot(rel, normal)));
+    contacts.push_back(e);
+    contact_of.push_back(contact);
+}
+
+void World::Impl::PostSolve(b2Contact* contact, const b2ContactImpulse* impulse) {
+    // Only the contacts that began in this step (a few): a short search.
+    for (std::size_t i = contact_of.size(); i-- > 0;)
+        if (contact_of[i] == contact) {
+            double sum = 0.0;
+            for (int k = 0; k < impulse->count; ++k) sum += impulse->normalImpulses[k];
+            contacts[i].impulse_ns = std::max(contacts[i].impulse_ns, sum);
+            return;
+        }
+}
 
 void World::Impl::stepProps() {
     // Props slide on the ground: Coulomb friction μ·m·g against their
@@ -125,12 +180,16 @@ VehicleId World::addVehicle(std::shared_ptr<const VehicleDef> def, Pose spawn) {
     const VehicleId id = impl_->next_id++;
     impl_->vehicles.push_back(
         std::make_unique<VehicleRuntime>(id, impl_->world, std::move(def), spawn));
+    VehicleRuntime& v = *impl_->vehicles.back();
+    // What contacts and ray casts report it as.
+    for (b2Fixture* f = v.chassis->GetFixtureList(); f; f = f->GetNext())
+        f->GetUserData().pointer = detail::tagOf(BodyKind::Vehicle, id);
     // The surfaces under the tyres are known before the first tick (a HUD's
     // first frame); each step samples them again first.
-    impl_->vehicles.back()->stageSurfaces(*impl_->ground);
+    v.stageSurfaces(impl_->sampling());
     impl_->races.push_back(std::make_unique<Impl::Race>(Impl::Race{
         CheckpointTracker(impl_->level ? impl_->level->checkpoints : std::vector<LevelCheckpoint>{}),
-        RaceProgress{}, impl_->vehicles.back()->state.position, TapeRecorder{}}));
+        RaceProgress{}, v.state.position, TapeRecorder{}, Pose{v.state.position, v.state.heading_rad}}));
     return id;
 }
 
@@ -150,8 +209,16 @@ std::vector<VehicleId> World::vehicles() const {
 }
 
 void World::addWall(const std::vector<Vec2>& points, bool loop) {
-    detail::addWallChains(impl_->statics, points, loop);
+    const std::uint32_t index = (impl_->level ? static_cast<std::uint32_t>(impl_->level->walls.size()) : 0u) + impl_->walls_added;
+    detail::addWallChains(impl_->statics, points, loop, detail::tagOf(BodyKind::Wall, index));
+    ++impl_->walls_added;
 }
+
+namespace {
+std::uint32_t nextObstacle(const LevelDef* level, std::uint32_t& added) {
+    return (level ? static_cast<std::uint32_t>(level->obstacles.size()) : 0u) + added++;
+}
+}  // namespace
 
 void World::addStaticBox(Vec2 center, Vec2 size, double angle_rad) {
     const std::string call = "World::addStaticBox";
@@ -165,6 +232,7 @@ void World::addStaticBox(Vec2 center, Vec2 size, double angle_rad) {
     b2FixtureDef fd;
     fd.shape = &box;
     fd.friction = 0.3f;
+    fd.userData.pointer = detail::tagOf(BodyKind::Obstacle, nextObstacle(impl_->level.get(), impl_->obstacles_added));
     impl_->statics->CreateFixture(&fd);
 }
 
@@ -177,6 +245,7 @@ void World::addStaticCircle(Vec2 center, double radius) {
     b2FixtureDef fd;
     fd.shape = &c;
     fd.friction = 0.3f;
+    fd.userData.pointer = detail::tagOf(BodyKind::Obstacle, nextObstacle(impl_->level.get(), impl_->obstacles_added));
     impl_->statics->CreateFixture(&fd);
 }
 
@@ -201,16 +270,22 @@ const DriverInput& World::input(VehicleId id) const { return impl_->find(id).inp
 const VehicleState& World::state(VehicleId id) const { return impl_->find(id).state; }
 const VehicleDef& World::definition(VehicleId id) const { return *impl_->find(id).def; }
 
-void World::resetVehicle(VehicleId id, Pose pose) {
+void World::resetVehicle(VehicleId id, Pose pose) { resetVehicle(id, pose, Vec2{}, 0.0); }
+
+void World::resetVehicle(VehicleId id, Pose pose, Vec2 velocity, double yaw_rate) {
     const std::size_t i = impl_->indexOf(id);
     checkPose("World::resetVehicle", pose);
+    detail::checkBounded("World::resetVehicle", "velocity (m/s)", velocity, kMaxResetSpeed);
+    detail::checkBounded("World::resetVehicle", "yaw_rate (rad/s)", yaw_rate, kMaxResetYawRate);
     VehicleRuntime& v = *impl_->vehicles[i];
     v.reset(pose);
-    v.stageSurfaces(*impl_->ground);
+    if (velocity.x != 0.0 || velocity.y != 0.0 || yaw_rate != 0.0) v.setMotion(velocity, yaw_rate);
+    v.stageSurfaces(impl_->sampling());
     Impl::Race& race = *impl_->races[i];
     race.tracker.reset();
     race.progress = RaceProgress{race.tracker.nextCheckpoint(), 0, impl_->tick};
     race.last_position = v.state.position;
+    race.previous = Pose{v.state.position, v.state.heading_rad};
 }
 
 void World::Impl::holdVehicle(VehicleRuntime& v) {
@@ -251,16 +326,27 @@ void World::step() {
     Impl& w = *impl_;
     const double dt = w.dt;
     w.events.clear();
+    w.contacts.clear();
+    w.contact_of.clear();
+    w.surface_changes.clear();
+    const Ground& ground = w.sampling();
     // The named stages of one tick. Before the Box2D step a vehicle reads
     // only its own bodies and the ground, so its stages run back to back
     // (one pass over memory) and every vehicle still sees the same world.
     if (w.recording)
         for (std::size_t i = 0; i < w.vehicles.size(); ++i)
             w.races[i]->recorder.record(w.tick, w.vehicles[i]->input);
-    for (auto& v : w.vehicles) {
+    for (std::size_t i = 0; i < w.vehicles.size(); ++i) {
+        VehicleRuntime* v = w.vehicles[i].get();
+        w.races[i]->previous = Pose{v->state.position, v->state.heading_rad};
         if (v->held) continue;
         v->stageInputs(dt);           // inputs: steering ramp
-        v->stageSurfaces(*w.ground);  // surfaces under the tyres
+        const std::array<TyreState, 4> before = v->state.tyres;
+        v->stageSurfaces(ground);     // surfaces under the tyres
+        for (std::size_t k = 0; k < 4; ++k)
+            if (v->state.tyres[k].surface != before[k].surface && before[k].surface)
+                w.surface_changes.push_back({w.tick + 1, v->id, static_cast<int>(k), before[k].surface,
+                                             v->state.tyres[k].surface, before[k].region, v->state.tyres[k].region});
         v->stageLoads();              // loads: weight transfer
         v->stageDrivetrain(dt);       // drivetrain: gear, clutch, engine
         v->stageTyreForces(dt);       // tyre forces: applied to the bodies (when finite)
@@ -295,6 +381,108 @@ void World::setRecording(bool on) { impl_->recording = on; }
 
 const InputTape& World::recordedInputs(VehicleId id) const {
     return impl_->races[impl_->indexOf(id)]->recorder.tape();
+}
+
+const std::vector<ContactEvent>& World::contacts() const { return impl_->contacts; }
+const std::vector<SurfaceEvent>& World::surfaceChanges() const { return impl_->surface_changes; }
+
+std::optional<RayHit> World::rayCast(Vec2 from, Vec2 to) const {
+    detail::checkPoint("World::rayCast", "from", from);
+    detail::checkPoint("World::rayCast", "to", to);
+    if (from == to) return std::nullopt;
+    struct Closest : b2RayCastCallback {
+        std::optional<RayHit> hit;
+        float ReportFixture(b2Fixture* f, const b2Vec2& p, const b2Vec2& n, float fraction) override {
+            const auto ref = detail::untag(f->GetUserData().pointer);
+            if (!ref) return -1.0f;  // not ours: go on as if it were not there
+            hit = RayHit{*ref, fromB2v(p), fromB2v(n), fraction};
+            return fraction;  // only nearer ones from now on
+        }
+    } cb;
+    impl_->world.RayCast(&cb, toB2(from), toB2(to));
+    return cb.hit;
+}
+
+std::vector<BodyRef> World::bodiesIn(const Aabb& box) const {
+    std::vector<BodyRef> out;
+    for (const auto& v : impl_->vehicles)
+        if (box.contains(v->state.position)) out.push_back({BodyKind::Vehicle, v->id});
+    for (std::size_t i = 0; i < impl_->props.size(); ++i)
+        if (box.contains(fromB2v(impl_->props[i].body->GetPosition())))
+            out.push_back({BodyKind::Prop, static_cast<std::uint32_t>(i)});
+    return out;
+}
+
+std::vector<BodyRef> World::bodiesNear(Vec2 center, double radius_m) const {
+    std::vector<BodyRef> out;
+    for (const auto& v : impl_->vehicles)
+        if ((v->state.position - center).length() <= radius_m) out.push_back({BodyKind::Vehicle, v->id});
+    for (std::size_t i = 0; i < impl_->props.size(); ++i)
+        if ((fromB2v(impl_->props[i].body->GetPosition()) - center).length() <= radius_m)
+            out.push_back({BodyKind::Prop, static_cast<std::uint32_t>(i)});
+    return out;
+}
+
+GroundSample World::surfaceAt(Vec2 point) const { return impl_->sampling().sample(point); }
+
+void World::applyImpulse(VehicleId id, Vec2 impulse_ns, std::optional<Vec2> at) {
+    detail::checkBounded("World::applyImpulse", "impulse (N·s)", impulse_ns, kMaxGameImpulse);
+    if (at) detail::checkPoint("World::applyImpulse", "at", *at);
+    VehicleRuntime& v = impl_->find(id);
+    if (v.held) return;
+    if (at) v.chassis->ApplyLinearImpulse(toB2(impulse_ns), toB2(*at), true);
+    else v.chassis->ApplyLinearImpulseToCenter(toB2(impulse_ns), true);
+}
+
+void World::applyForce(VehicleId id, Vec2 force_n, std::optional<Vec2> at) {
+    detail::checkBounded("World::applyForce", "force (N)", force_n, kMaxGameForce);
+    if (at) detail::checkPoint("World::applyForce", "at", *at);
+    VehicleRuntime& v = impl_->find(id);
+    if (v.held) return;
+    // Box2D keeps a body's forces until its next step, then clears them.
+    if (at) v.chassis->ApplyForce(toB2(force_n), toB2(*at), true);
+    else v.chassis->ApplyForceToCenter(toB2(force_n), true);
+}
+
+namespace {
+const SurfaceDef* levelSurface(const World& w, const std::string& name, const char* call) {
+    const auto* lg = dynamic_cast<const LevelGround*>(&w.ground());
+    if (!w.level() || !lg) throw std::invalid_argument(std::string(call) + ": the world has no level");
+    for (const SurfaceDef& s : lg->surfaces())
+        if (s.name == name) return &s;
+    throw std::invalid_argument(std::string(call) + ": the level has no surface " + jsonio::quote(name));
+}
+}  // namespace
+
+void World::setSurface(const std::string& name, const SurfaceDef& values) {
+    const SurfaceDef* s = levelSurface(*this, name, "World::setSurface");
+    SurfaceDef v = values;
+    v.name = name;
+    // The level's own checks on the values: a level of just its surfaces.
+    LevelDef probe;
+    probe.surfaces = impl_->level->surfaces;
+    for (SurfaceDef& p : probe.surfaces)
+        if (p.name == name) p = v;
+    probe.default_surface = impl_->level->default_surface;
+    probe.spawns.push_back({});
+    const std::vector<LoadError> problems = levelProblems(probe, "World::setSurface");
+    if (!problems.empty()) throw std::invalid_argument(problems.front().what());
+    impl_->tuned.set(s, v);
+}
+
+void World::resetSurface(const std::string& name) {
+    impl_->tuned.reset(levelSurface(*this, name, "World::resetSurface"));
+}
+
+Pose World::previousPose(VehicleId id) const { return impl_->races[impl_->indexOf(id)]->previous; }
+
+Pose World::interpolatedPose(VehicleId id, double alpha) const {
+    const std::size_t i = impl_->indexOf(id);
+    const Pose a = impl_->races[i]->previous;
+    const VehicleState& s = impl_->vehicles[i]->state;
+    const double t = std::clamp(std::isnan(alpha) ? 1.0 : alpha, 0.0, 1.0);
+    const double turn = std::remainder(s.heading_rad - a.heading_rad, 2.0 * physics::kPi);
+    return Pose{a.position + (s.position - a.position) * t, a.heading_rad + turn * t};
 }
 
 }  // namespace traction

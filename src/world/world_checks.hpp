@@ -34,6 +34,20 @@ inline void checkAngle(const std::string& call, const std::string& what, double 
                                     " must be finite and within ±" + jsonio::formatNumber(kMaxAngleRad) + " rad");
 }
 
+/// A number within ±bound (finite).
+inline void checkBounded(const std::string& call, const std::string& what, double v, double bound) {
+    if (!(std::fabs(v) <= bound))
+        throw std::invalid_argument(call + ": " + what + " " + jsonio::formatNumber(v) + " must be finite and within ±" +
+                                    jsonio::formatNumber(bound));
+}
+
+/// A vector whose components are within ±bound (finite).
+inline void checkBounded(const std::string& call, const std::string& what, Vec2 v, double bound) {
+    if (!(std::fabs(v.x) <= bound && std::fabs(v.y) <= bound))
+        throw std::invalid_argument(call + ": " + what + " " + describe(v) + " must be finite and within ±" +
+                                    jsonio::formatNumber(bound));
+}
+
 inline void checkSize(const std::string& call, const std::string& what, double v) {
     const double lo = limits::kMinShapeSize, hi = 2.0 * limits::kWorldExtent;
     if (!(v >= lo && v <= hi))
