@@ -13,7 +13,9 @@
 // non-finite during a step is held where it last was finite, reported by a
 // Held event, and no longer touches anything (as MuJoCo's mj_checkPos resets
 // a bad state instead of simulating it).
+#include <array>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -123,6 +125,42 @@ struct RayHit {
     Vec2 point;             ///< m
     Vec2 normal;            ///< unit, facing the ray
     double fraction = 0.0;  ///< along the ray, 0 at its start, 1 at its end
+};
+
+/// What a stage hook (World::setStageHook) may change in a car's tick, after
+/// the drivetrain and before the tyre forces. It starts as the model has it.
+struct StageControl {
+    /// The torque the drivetrain sends to the driven wheels together, N·m
+    /// (a damaged engine sends less, a boost more). Finite.
+    double drive_torque_nm = 0.0;
+    /// Per tyre (TyreIndex order), multiplies the brake force the driver's
+    /// pedal and handbrake ask for: 1 as asked, 0 none (a game-side ABS, brake
+    /// fade). Within [0, kMaxStageScale].
+    std::array<double, 4> brake_scale{1.0, 1.0, 1.0, 1.0};
+    /// Per tyre, multiplies the road's adhesion under it: a puncture, a
+    /// damaged wheel. Within [0, kMaxStageScale].
+    std::array<double, 4> grip_scale{1.0, 1.0, 1.0, 1.0};
+};
+/// The largest StageControl scale: a value beyond, or a non-finite one,
+/// holds the car (a Held event), as a non-finite state does.
+inline constexpr double kMaxStageScale = 4.0;
+
+/// A World's whole simulation state at one tick (World::saveState): every
+/// body's motion, every car's state, input and definition, race progress,
+/// props, the walls added in code, the surfaces setSurface changed, the last
+/// step's events. Opaque; copies share it (cheap); only the World that made
+/// it can restore it.
+class WorldSnapshot {
+public:
+    WorldSnapshot() = default;
+    bool empty() const { return !data_; }
+    /// The tick it was taken at (0 for an empty one).
+    std::uint64_t tick() const;
+
+private:
+    friend class World;
+    struct Data;
+    std::shared_ptr<const Data> data_;
 };
 
 /// A vehicle's progress round a level's checkpoint loop.
@@ -248,6 +286,41 @@ public:
     void setSurface(const std::string& name, const SurfaceDef& values);
     /// The surface as the level has it again.
     void resetSurface(const std::string& name);
+
+    /// A car's definition from the next tick on, the car going on as it is
+    /// (Jolt's runtime-writable settings): engine, gears, tyres, brakes,
+    /// assists, and also its mass and dimensions (the tyres then move to
+    /// their new places, keeping the car's motion). A forward gear beyond
+    /// the new gearbox's becomes its top gear. Checked as addVehicle's
+    /// (std::invalid_argument, the car unchanged).
+    void setVehicleDefinition(VehicleId id, std::shared_ptr<const VehicleDef> def);
+
+    /// Game code run in each car's tick between the drivetrain and the tyre
+    /// forces (for assists, damage, a puncture): it sees the car's id, its
+    /// state before the tick's tyre forces and its input, and may change the
+    /// StageControl. Determinism contract: it is called once per car and
+    /// tick, in the order of vehicles(), from World::step's thread; a
+    /// replay gives the same result when the hook is a function of what it
+    /// is given (and of game state that itself replays). Other cars' states
+    /// are mid-tick: read only this one's. It must not call the World. An
+    /// empty function removes it. Not part of a snapshot.
+    using StageHook = std::function<void(VehicleId, const VehicleState&, const DriverInput&, StageControl&)>;
+    void setStageHook(StageHook hook);
+
+    // ---- rollback ----
+    /// The state now, for restoreState. It also rebuilds Box2D's world from
+    /// that state (its contacts and warm-starting caches are history that a
+    /// snapshot cannot hold in Box2D 2.4), so that this world and one
+    /// restored from the snapshot go on bit for bit alike: a run that saves
+    /// can differ in the last bits from one that does not, and runs that
+    /// save at the same ticks are equal. See docs/embedding.md.
+    WorldSnapshot saveState();
+    /// Back to a snapshot of this World: stepping on gives the same states,
+    /// hashes and events as the run that saved it. Vehicles added since are
+    /// gone, removed ones back; references from state(), progress(),
+    /// definition() and recordedInputs() taken before are invalid. Throws
+    /// std::invalid_argument for an empty snapshot or another World's.
+    void restoreState(const WorldSnapshot& snapshot);
 
     // ---- interpolation for drawing between ticks ----
     /// The car's pose before the last step (its pose now for a car added or

@@ -1,4 +1,5 @@
 #include "b2_convert.hpp"
+#include "body_tags.hpp"
 #include "vehicle_runtime.hpp"
 
 #include <algorithm>
@@ -102,11 +103,26 @@ VehicleModel::VehicleModel(const VehicleDef& d) {
 VehicleRuntime::VehicleRuntime(VehicleId id_, b2World& world, std::shared_ptr<const VehicleDef> d,
                                Pose pose)
     : id(id_), def(std::move(d)), model(*def), world_(world) {
+    createBodies(nullptr, pose);
+    drivetrain.rpm = def->engine.idle_rpm;
+    readState();
+    state.engine_rpm = drivetrain.rpm;  // idling, before the first tick too
+    last_velocity_ = state.velocity;
+}
+
+VehicleRuntime::VehicleRuntime(b2World& world, const VehicleSnapshot& s)
+    : held(s.held), id(s.id), game_load(s.game_load), def(s.def), model(*def), input(s.input), state(s.state),
+      drivetrain(s.drivetrain), world_(world), last_velocity_(s.last_velocity), sliding_(s.sliding),
+      rolling_slip_(s.rolling_slip), forces_finite_(s.forces_finite) {
+    createBodies(&s, Pose{});
+}
+
+void VehicleRuntime::createBodies(const VehicleSnapshot* from, Pose pose) {
     const auto& b = def->body;
     b2BodyDef bd;
     bd.type = b2_dynamicBody;
-    bd.position = toB2(pose.position);
-    bd.angle = static_cast<float>(pose.heading_rad);
+    bd.position = from ? from->chassis.position : toB2(pose.position);
+    bd.angle = from ? from->chassis.angle : static_cast<float>(pose.heading_rad);
     chassis = world_.CreateBody(&bd);
     b2PolygonShape box;
     box.SetAsBox(static_cast<float>(0.5 * b.length_m), static_cast<float>(0.5 * b.width_m),
@@ -122,6 +138,7 @@ VehicleRuntime::VehicleRuntime(VehicleId id_, b2World& world, std::shared_ptr<co
     md.center = toB2(model.chassis_center);
     md.I = static_cast<float>(model.chassis_inertia);
     chassis->SetMassData(&md);
+    if (from) applyMotion(chassis, from->chassis);
 
     // Tyres: bodies without fixtures, so they never collide (and cost the
     // broad-phase nothing); joined to the chassis by revolute joints whose
@@ -129,28 +146,87 @@ VehicleRuntime::VehicleRuntime(VehicleId id_, b2World& world, std::shared_ptr<co
     for (std::size_t i = 0; i < 4; ++i) {
         b2BodyDef td;
         td.type = b2_dynamicBody;
-        td.position = toB2(pose.position + rotate(model.tyre_offset[i], pose.heading_rad));
-        td.angle = bd.angle;
+        td.position = from ? from->tyres[i].position
+                           : toB2(pose.position + rotate(model.tyre_offset[i], pose.heading_rad));
+        td.angle = from ? from->tyres[i].angle : bd.angle;
         tyres[i] = world_.CreateBody(&td);
         b2MassData tm;
         tm.mass = static_cast<float>(def->tyres.mass_kg);
         tm.center = {0.0f, 0.0f};
         tm.I = static_cast<float>(model.tyre_yaw_inertia);
         tyres[i]->SetMassData(&tm);
+        if (from) applyMotion(tyres[i], from->tyres[i]);
         b2RevoluteJointDef jd;
-        jd.Initialize(chassis, tyres[i], tyres[i]->GetPosition());
+        if (from) {
+            jd.bodyA = chassis;
+            jd.bodyB = tyres[i];
+            jd.localAnchorA = from->anchor_chassis[i];
+            jd.localAnchorB = from->anchor_tyre[i];
+            jd.referenceAngle = from->reference_angle[i];
+        } else {
+            jd.Initialize(chassis, tyres[i], tyres[i]->GetPosition());
+        }
         jd.enableLimit = true;
-        jd.lowerAngle = 0.0f;
-        jd.upperAngle = 0.0f;
+        jd.lowerAngle = from ? from->lower[i] : 0.0f;
+        jd.upperAngle = from ? from->upper[i] : 0.0f;
         joints[i] = static_cast<b2RevoluteJoint*>(world_.CreateJoint(&jd));
     }
-    drivetrain.rpm = def->engine.idle_rpm;
-    readState();
-    state.engine_rpm = drivetrain.rpm;  // idling, before the first tick too
-    last_velocity_ = state.velocity;
+    // What contacts and ray casts report it as (body_tags.hpp).
+    for (b2Fixture* f = chassis->GetFixtureList(); f; f = f->GetNext())
+        f->GetUserData().pointer = tagOf(BodyKind::Vehicle, id);
+}
+
+BodyMotion motionOf(const b2Body* body) {
+    return {body->GetPosition(), body->GetAngle(), body->GetLinearVelocity(), body->GetAngularVelocity(),
+            body->IsAwake(), body->IsEnabled()};
+}
+
+void applyMotion(b2Body* body, const BodyMotion& m) {
+    body->SetLinearVelocity(m.velocity);
+    body->SetAngularVelocity(m.angular_velocity);
+    if (!m.awake) body->SetAwake(false);
+    if (!m.enabled) body->SetEnabled(false);
+}
+
+bool VehicleRuntime::takeControl(const StageControl& c) {
+    auto scale = [](double v) { return v >= 0.0 && v <= kMaxStageScale; };  // false for NaN
+    if (!std::isfinite(c.drive_torque_nm)) return false;
+    for (std::size_t i = 0; i < 4; ++i)
+        if (!scale(c.brake_scale[i]) || !scale(c.grip_scale[i])) return false;
+    wheel_torque_nm_ = c.drive_torque_nm;
+    brake_scale_ = c.brake_scale;
+    grip_scale_ = c.grip_scale;
+    controlled_ = true;
+    return true;
+}
+
+VehicleSnapshot VehicleRuntime::save() const {
+    VehicleSnapshot s;
+    s.id = id;
+    s.def = def;
+    s.input = input;
+    s.state = state;
+    s.drivetrain = drivetrain;
+    s.held = held;
+    s.forces_finite = forces_finite_;
+    s.game_load = game_load;
+    s.last_velocity = last_velocity_;
+    s.sliding = sliding_;
+    s.rolling_slip = rolling_slip_;
+    s.chassis = motionOf(chassis);
+    for (std::size_t i = 0; i < 4; ++i) {
+        s.tyres[i] = motionOf(tyres[i]);
+        s.anchor_chassis[i] = joints[i]->GetLocalAnchorA();
+        s.anchor_tyre[i] = joints[i]->GetLocalAnchorB();
+        s.reference_angle[i] = joints[i]->GetReferenceAngle();
+        s.lower[i] = joints[i]->GetLowerLimit();
+        s.upper[i] = joints[i]->GetUpperLimit();
+    }
+    return s;
 }
 
 VehicleRuntime::~VehicleRuntime() {
+    if (detached_) return;
     for (b2RevoluteJoint* j : joints) world_.DestroyJoint(j);
     for (b2Body* t : tyres) world_.DestroyBody(t);
     world_.DestroyBody(chassis);
@@ -163,6 +239,7 @@ void VehicleRuntime::reset(Pose pose) {
         held = false;
     }
     forces_finite_ = true;
+    game_load = {};
     chassis->SetTransform(toB2(pose.position), static_cast<float>(pose.heading_rad));
     chassis->SetLinearVelocity({0, 0});
     chassis->SetAngularVelocity(0);
@@ -202,6 +279,7 @@ bool VehicleRuntime::bodiesFinite() const {
 
 void VehicleRuntime::hold() {
     held = true;
+    game_load = {};
     // Pose and velocities in `state` are the last finite tick's (readState
     // has not run since); what this tick's stages computed may not be.
     const auto clean = [](double& v) {
@@ -341,7 +419,7 @@ void VehicleRuntime::stageTyreForces(double dt) {
         t.mass_share_kg = d.body.mass_kg * t.load_n * inv_load;
         t.stick_n = {-t.mass_share_kg * (stop_scale * t.v_long_mps * inv_dt + dot(slope, fwd)),
                      -t.mass_share_kg * (stop_scale * t.v_lat_mps * inv_dt + dot(slope, left))};
-        t.mu_road = s.adhesion;
+        t.mu_road = s.adhesion * grip_scale_[i];
         t.rolling_resistance = s.rolling_resistance;
         t.sink_drag_per_mps = s.sink_drag_per_mps;
         t.peak_mu = d.tyres.peak_mu;
@@ -356,6 +434,7 @@ void VehicleRuntime::stageTyreForces(double dt) {
         const double m_wheel = t.load_n / kGravity;
         double brake = input.brake * model.brake_decel * m_wheel;
         if (i >= 2) brake = std::max(brake, input.handbrake * model.handbrake_decel * m_wheel);
+        brake *= brake_scale_[i];
         t.brake_capacity_n = brake;
         t.abs = d.assists.abs;
         t.traction_control = d.assists.traction_control;
@@ -373,6 +452,11 @@ void VehicleRuntime::stageTyreForces(double dt) {
                                                       s.sink_drag_per_mps, t.load_n, t.v_long_mps);
     }
     shareResistance(hold.data(), capacity.data(), resistive.data(), 4);
+    if (controlled_) {
+        brake_scale_.fill(1.0);
+        grip_scale_.fill(1.0);
+        controlled_ = false;
+    }
 
     // Forces are applied only when all are finite: a NaN from here on would
     // reach Box2D and, through contacts, the other bodies.

@@ -40,9 +40,56 @@ struct VehicleModel {
     Vec2 box_center;              ///< chassis collision box centre, vehicle frame, m
 };
 
+/// A Box2D body's motion, bit for bit: what a snapshot gives back. The
+/// transform is (position, angle): Box2D keeps its rotation as the sine and
+/// cosine of that angle, so the pair is the whole transform.
+struct BodyMotion {
+    b2Vec2 position;
+    float angle = 0.0f;
+    b2Vec2 velocity;
+    float angular_velocity = 0.0f;
+    bool awake = true;
+    bool enabled = true;
+};
+BodyMotion motionOf(const b2Body* body);
+/// Sets a body to `m` after its mass data is final (SetMassData moves the
+/// velocity with the centre of mass; SetAwake(false) zeroes it).
+void applyMotion(b2Body* body, const BodyMotion& m);
+
+/// What the game asked of a car for the next tick (World::applyForce),
+/// about the chassis's centre of mass: N and N·m.
+struct GameLoad {
+    Vec2 force_n;
+    double torque_nm = 0.0;
+};
+
+/// Everything a World snapshot keeps of one car: its definition, input and
+/// state, the stages' carried values, and the exact motion of its bodies and
+/// the geometry of its joints.
+struct VehicleSnapshot {
+    VehicleId id = 0;
+    std::shared_ptr<const VehicleDef> def;
+    DriverInput input;
+    VehicleState state;
+    physics::DrivetrainState drivetrain;
+    bool held = false;
+    bool forces_finite = true;
+    GameLoad game_load;
+    Vec2 last_velocity;
+    std::array<bool, 4> sliding{};
+    std::array<double, 4> rolling_slip{};
+    BodyMotion chassis;
+    std::array<BodyMotion, 4> tyres{};
+    std::array<b2Vec2, 4> anchor_chassis{}, anchor_tyre{};  ///< joints' local anchors, m
+    std::array<float, 4> reference_angle{}, lower{}, upper{};
+};
+
 class VehicleRuntime {
 public:
     VehicleRuntime(VehicleId id, b2World& world, std::shared_ptr<const VehicleDef> def, Pose pose);
+    /// The car of a snapshot, in `world`: every body at its snapshot motion
+    /// and every joint with its anchors, bit for bit.
+    VehicleRuntime(b2World& world, const VehicleSnapshot& snapshot);
     ~VehicleRuntime();
     VehicleRuntime(const VehicleRuntime&) = delete;
     VehicleRuntime& operator=(const VehicleRuntime&) = delete;
@@ -61,6 +108,15 @@ public:
     /// point of the rigid car.
     void setMotion(Vec2 velocity, double yaw_rate);
 
+    VehicleSnapshot save() const;
+    /// The drivetrain's torque at the driven wheels this tick, N·m.
+    double wheelTorque() const { return wheel_torque_nm_; }
+    /// A stage hook's changes for this tick's tyre forces; false (nothing
+    /// taken) for a value out of its range or not finite.
+    bool takeControl(const StageControl& c);
+    /// The world is going away with its bodies: the destructor leaves them.
+    void detach() { detached_ = true; }
+
     /// Whether every body's transform and velocity is finite.
     bool bodiesFinite() const;
     /// Whether the last stageTyreForces computed finite forces (it applies
@@ -75,6 +131,7 @@ public:
     bool held = false;
 
     VehicleId id;
+    GameLoad game_load;  ///< applied at the next tyre-force stage, then cleared
     std::shared_ptr<const VehicleDef> def;
     VehicleModel model;
     DriverInput input;
@@ -96,6 +153,11 @@ private:
     std::array<bool, 4> sliding_{};
     std::array<double, 4> rolling_slip_{};  ///< TyreOutput::rolling_slip_mps, fed back
     bool forces_finite_ = true;
+    bool detached_ = false;
+    // A stage hook's scales for this tick (1 without one; back to 1 after use).
+    std::array<double, 4> brake_scale_{1.0, 1.0, 1.0, 1.0};
+    std::array<double, 4> grip_scale_{1.0, 1.0, 1.0, 1.0};
+    bool controlled_ = false;
 
 public:
     /// For the state hash: the per-tyre state the next tick starts from.
@@ -103,6 +165,7 @@ public:
 
 private:
     void readState();
+    void createBodies(const VehicleSnapshot* from, Pose pose);
 };
 
 }  // namespace traction::detail

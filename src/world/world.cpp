@@ -44,6 +44,9 @@ void World::Impl::BeginContact(b2Contact* contact) {
     if (!a || !b) return;
     BodyRef ra = *a, rb = *b;
     if (!order(ra, rb)) return;
+    if (!still_touching.empty() &&
+        std::find(still_touching.begin(), still_touching.end(), detail::TouchingPair{ra, rb}) != still_touching.end())
+        return;
     const bool flipped = !(ra == *a && rb == *b);  // b came first in Box2D's pair
     b2WorldManifold wm;
     contact->GetWorldManifold(&wm);
@@ -132,7 +135,7 @@ World::World(std::shared_ptr<const LevelDef> level, WorldConfig config)
           level ? std::make_shared<const LevelGround>(*level) : nullptr, config)) {
     impl_->level = std::move(level);
     const LevelDef& lv = *impl_->level;
-    impl_->props = detail::addLevelBodies(impl_->world, impl_->statics, lv);
+    impl_->props = detail::addLevelBodies(*impl_->box2d, impl_->statics, lv);
 }
 
 Pose World::spawnPose(int index) const {
@@ -179,11 +182,8 @@ VehicleId World::addVehicle(std::shared_ptr<const VehicleDef> def, Pose spawn) {
     checkPose("World::addVehicle", spawn);
     const VehicleId id = impl_->next_id++;
     impl_->vehicles.push_back(
-        std::make_unique<VehicleRuntime>(id, impl_->world, std::move(def), spawn));
+        std::make_unique<VehicleRuntime>(id, *impl_->box2d, std::move(def), spawn));
     VehicleRuntime& v = *impl_->vehicles.back();
-    // What contacts and ray casts report it as.
-    for (b2Fixture* f = v.chassis->GetFixtureList(); f; f = f->GetNext())
-        f->GetUserData().pointer = detail::tagOf(BodyKind::Vehicle, id);
     // The surfaces under the tyres are known before the first tick (a HUD's
     // first frame); each step samples them again first.
     v.stageSurfaces(impl_->sampling());
@@ -208,11 +208,29 @@ std::vector<VehicleId> World::vehicles() const {
     return ids;
 }
 
-void World::addWall(const std::vector<Vec2>& points, bool loop) {
-    const std::uint32_t index = (impl_->level ? static_cast<std::uint32_t>(impl_->level->walls.size()) : 0u) + impl_->walls_added;
-    detail::addWallChains(impl_->statics, points, loop, detail::tagOf(BodyKind::Wall, index));
-    ++impl_->walls_added;
+namespace detail {
+void addStatic(b2Body* statics, const StaticAddition& a) {
+    if (a.kind == StaticAddition::Kind::Wall) {
+        addWallChains(statics, a.points, a.loop, a.tag);
+        return;
+    }
+    b2PolygonShape box;
+    b2CircleShape circle;
+    b2FixtureDef fd;
+    if (a.kind == StaticAddition::Kind::Box) {
+        box.SetAsBox(static_cast<float>(0.5 * a.size.x), static_cast<float>(0.5 * a.size.y), toB2(a.center),
+                     static_cast<float>(a.angle_rad));
+        fd.shape = &box;
+    } else {
+        circle.m_p = toB2(a.center);
+        circle.m_radius = static_cast<float>(a.radius);
+        fd.shape = &circle;
+    }
+    fd.friction = 0.3f;
+    fd.userData.pointer = a.tag;
+    statics->CreateFixture(&fd);
 }
+}  // namespace detail
 
 namespace {
 std::uint32_t nextObstacle(const LevelDef* level, std::uint32_t& added) {
@@ -220,33 +238,43 @@ std::uint32_t nextObstacle(const LevelDef* level, std::uint32_t& added) {
 }
 }  // namespace
 
+void World::addWall(const std::vector<Vec2>& points, bool loop) {
+    const std::uint32_t index = (impl_->level ? static_cast<std::uint32_t>(impl_->level->walls.size()) : 0u) + impl_->walls_added;
+    detail::StaticAddition a;
+    a.points = points;
+    a.loop = loop;
+    a.tag = detail::tagOf(BodyKind::Wall, index);
+    detail::addStatic(impl_->statics, a);  // throws for a bad wall, before anything is kept
+    impl_->static_additions.push_back(std::move(a));
+    ++impl_->walls_added;
+}
+
 void World::addStaticBox(Vec2 center, Vec2 size, double angle_rad) {
     const std::string call = "World::addStaticBox";
     detail::checkPoint(call, "center", center);
     detail::checkSize(call, "size.x", size.x);
     detail::checkSize(call, "size.y", size.y);
     detail::checkAngle(call, "angle_rad", angle_rad);
-    b2PolygonShape box;
-    box.SetAsBox(static_cast<float>(0.5 * size.x), static_cast<float>(0.5 * size.y), toB2(center),
-                 static_cast<float>(angle_rad));
-    b2FixtureDef fd;
-    fd.shape = &box;
-    fd.friction = 0.3f;
-    fd.userData.pointer = detail::tagOf(BodyKind::Obstacle, nextObstacle(impl_->level.get(), impl_->obstacles_added));
-    impl_->statics->CreateFixture(&fd);
+    detail::StaticAddition a;
+    a.kind = detail::StaticAddition::Kind::Box;
+    a.center = center;
+    a.size = size;
+    a.angle_rad = angle_rad;
+    a.tag = detail::tagOf(BodyKind::Obstacle, nextObstacle(impl_->level.get(), impl_->obstacles_added));
+    detail::addStatic(impl_->statics, a);
+    impl_->static_additions.push_back(std::move(a));
 }
 
 void World::addStaticCircle(Vec2 center, double radius) {
     detail::checkPoint("World::addStaticCircle", "center", center);
     detail::checkSize("World::addStaticCircle", "radius", radius);
-    b2CircleShape c;
-    c.m_p = toB2(center);
-    c.m_radius = static_cast<float>(radius);
-    b2FixtureDef fd;
-    fd.shape = &c;
-    fd.friction = 0.3f;
-    fd.userData.pointer = detail::tagOf(BodyKind::Obstacle, nextObstacle(impl_->level.get(), impl_->obstacles_added));
-    impl_->statics->CreateFixture(&fd);
+    detail::StaticAddition a;
+    a.kind = detail::StaticAddition::Kind::Circle;
+    a.center = center;
+    a.radius = radius;
+    a.tag = detail::tagOf(BodyKind::Obstacle, nextObstacle(impl_->level.get(), impl_->obstacles_added));
+    detail::addStatic(impl_->statics, a);
+    impl_->static_additions.push_back(std::move(a));
 }
 
 namespace {
@@ -349,13 +377,31 @@ void World::step() {
                                              v->state.tyres[k].surface, before[k].region, v->state.tyres[k].region});
         v->stageLoads();              // loads: weight transfer
         v->stageDrivetrain(dt);       // drivetrain: gear, clutch, engine
+        if (w.stage_hook) {           // the game's hook (setStageHook)
+            StageControl c;
+            c.drive_torque_nm = v->wheelTorque();
+            w.stage_hook(v->id, v->state, v->input, c);
+            if (!v->takeControl(c)) {
+                w.holdVehicle(*v);
+                continue;
+            }
+        }
         v->stageTyreForces(dt);       // tyre forces: applied to the bodies (when finite)
         // Non-finite forces were not applied: the car is held before Box2D
         // could spread them to anything it touches.
-        if (!v->forcesFinite()) w.holdVehicle(*v);
+        if (!v->forcesFinite()) {
+            w.holdVehicle(*v);
+            continue;
+        }
+        detail::GameLoad& load = v->game_load;  // the game's applyForce, for this tick
+        if (load.force_n.x != 0.0 || load.force_n.y != 0.0 || load.torque_nm != 0.0) {
+            v->chassis->ApplyForceToCenter(toB2(load.force_n), true);
+            v->chassis->ApplyTorque(static_cast<float>(load.torque_nm), true);
+            load = {};
+        }
     }
     w.stepProps();                    // props slide on the ground
-    w.world.Step(static_cast<float>(dt), w.config.velocity_iterations,
+    w.box2d->Step(static_cast<float>(dt), w.config.velocity_iterations,
                  w.config.position_iterations);  // Box2D step
     for (auto& v : w.vehicles) {      // state
         if (v->held) continue;
@@ -366,6 +412,7 @@ void World::step() {
         v->stageAfterStep(dt);
     }
     w.checkProps();
+    w.still_touching.clear();  // found again in this step, or parted
     ++w.tick;
     w.stepRaces();  // events: checkpoints and laps, stamped with this tick
 }
@@ -399,7 +446,7 @@ std::optional<RayHit> World::rayCast(Vec2 from, Vec2 to) const {
             return fraction;  // only nearer ones from now on
         }
     } cb;
-    impl_->world.RayCast(&cb, toB2(from), toB2(to));
+    impl_->box2d->RayCast(&cb, toB2(from), toB2(to));
     return cb.hit;
 }
 
@@ -439,9 +486,13 @@ void World::applyForce(VehicleId id, Vec2 force_n, std::optional<Vec2> at) {
     if (at) detail::checkPoint("World::applyForce", "at", *at);
     VehicleRuntime& v = impl_->find(id);
     if (v.held) return;
-    // Box2D keeps a body's forces until its next step, then clears them.
-    if (at) v.chassis->ApplyForce(toB2(force_n), toB2(*at), true);
-    else v.chassis->ApplyForceToCenter(toB2(force_n), true);
+    // Kept with the car (a snapshot holds it) and applied in its next tick.
+    v.game_load.force_n = v.game_load.force_n + force_n;
+    if (at) {
+        const b2Vec2 c = v.chassis->GetWorldCenter();
+        const Vec2 r{at->x - c.x, at->y - c.y};
+        v.game_load.torque_nm += r.x * force_n.y - r.y * force_n.x;
+    }
 }
 
 namespace {
@@ -483,6 +534,158 @@ Pose World::interpolatedPose(VehicleId id, double alpha) const {
     const double t = std::clamp(std::isnan(alpha) ? 1.0 : alpha, 0.0, 1.0);
     const double turn = std::remainder(s.heading_rad - a.heading_rad, 2.0 * physics::kPi);
     return Pose{a.position + (s.position - a.position) * t, a.heading_rad + turn * t};
+}
+
+void World::setStageHook(StageHook hook) { impl_->stage_hook = std::move(hook); }
+
+std::uint64_t WorldSnapshot::tick() const { return data_ ? data_->tick : 0; }
+
+std::vector<detail::TouchingPair> World::Impl::touchingPairs() const {
+    std::vector<detail::TouchingPair> out = still_touching;
+    for (b2Contact* c = box2d->GetContactList(); c; c = c->GetNext()) {
+        if (!c->IsTouching()) continue;
+        auto a = detail::untag(c->GetFixtureA()->GetUserData().pointer);
+        auto b = detail::untag(c->GetFixtureB()->GetUserData().pointer);
+        if (!a || !b) continue;
+        BodyRef ra = *a, rb = *b;
+        if (!order(ra, rb)) continue;
+        const detail::TouchingPair p{ra, rb};
+        if (std::find(out.begin(), out.end(), p) == out.end()) out.push_back(p);
+    }
+    return out;
+}
+
+std::shared_ptr<WorldSnapshot::Data> World::Impl::snapshot() const {
+    auto s = std::make_shared<WorldSnapshot::Data>();
+    s->world_serial = serial;
+    s->tick = tick;
+    s->next_id = next_id;
+    s->vehicles.reserve(vehicles.size());
+    for (const auto& v : vehicles) s->vehicles.push_back(v->save());
+    s->races.reserve(races.size());
+    for (const auto& r : races) s->races.push_back(*r);
+    s->props.reserve(props.size());
+    for (const auto& p : props) {
+        s->props.push_back(detail::motionOf(p.body));
+        s->props_held.emplace_back(p.held, p.good);
+    }
+    s->static_additions = static_additions.size();
+    s->walls_added = walls_added;
+    s->obstacles_added = obstacles_added;
+    s->surfaces = tuned.save();
+    s->touching = touchingPairs();
+    s->events = events;
+    s->contacts = contacts;
+    s->surface_changes = surface_changes;
+    s->recording = recording;
+    return s;
+}
+
+void World::Impl::rebuild(const WorldSnapshot::Data& s) {
+    // A fresh Box2D world, filled in one fixed order: the static body with
+    // the level's walls and obstacles and the added ones, the props, then
+    // the cars. Its contacts are found anew in the next step, its solver
+    // starts cold: the same for every world rebuilt from `s`.
+    auto fresh = std::make_unique<b2World>(b2Vec2(0.0f, 0.0f));
+    fresh->SetContactListener(this);
+    b2Body* fresh_statics = fresh->CreateBody(&static_def);
+    std::vector<detail::PropBody> fresh_props;
+    if (level) fresh_props = detail::addLevelBodies(*fresh, fresh_statics, *level);
+    static_additions.resize(s.static_additions);
+    for (const detail::StaticAddition& a : static_additions) detail::addStatic(fresh_statics, a);
+    for (std::size_t i = 0; i < fresh_props.size() && i < s.props.size(); ++i) {
+        detail::PropBody& p = fresh_props[i];
+        const detail::BodyMotion& m = s.props[i];
+        p.body->SetTransform(m.position, m.angle);
+        detail::applyMotion(p.body, m);
+        p.held = s.props_held[i].first;
+        p.good = s.props_held[i].second;
+    }
+    std::vector<std::unique_ptr<VehicleRuntime>> fresh_vehicles;
+    fresh_vehicles.reserve(s.vehicles.size());
+    for (const detail::VehicleSnapshot& v : s.vehicles)
+        fresh_vehicles.push_back(std::make_unique<VehicleRuntime>(*fresh, v));
+    // The old bodies go with the old world, not one by one.
+    for (auto& v : vehicles) v->detach();
+    vehicles = std::move(fresh_vehicles);
+    props = std::move(fresh_props);
+    statics = fresh_statics;
+    box2d = std::move(fresh);
+
+    tick = s.tick;
+    next_id = s.next_id;
+    races.clear();
+    for (const Race& r : s.races) races.push_back(std::make_unique<Race>(r));
+    walls_added = s.walls_added;
+    obstacles_added = s.obstacles_added;
+    tuned.restore(s.surfaces);
+    still_touching = s.touching;
+    events = s.events;
+    contacts = s.contacts;
+    contact_of.assign(contacts.size(), nullptr);
+    surface_changes = s.surface_changes;
+    recording = s.recording;
+}
+
+WorldSnapshot World::saveState() {
+    WorldSnapshot out;
+    auto data = impl_->snapshot();
+    impl_->rebuild(*data);
+    out.data_ = std::move(data);
+    return out;
+}
+
+void World::restoreState(const WorldSnapshot& snapshot) {
+    if (!snapshot.data_) throw std::invalid_argument("World::restoreState: the snapshot is empty");
+    if (snapshot.data_->world_serial != impl_->serial)
+        throw std::invalid_argument("World::restoreState: the snapshot is of another World");
+    impl_->rebuild(*snapshot.data_);
+}
+
+void World::setVehicleDefinition(VehicleId id, std::shared_ptr<const VehicleDef> def) {
+    if (!def) throw std::invalid_argument("World::setVehicleDefinition: definition must not be null");
+    validateVehicle(*def, "vehicle " + jsonio::quote(def->name));
+    const std::size_t i = impl_->indexOf(id);
+    VehicleRuntime& v = *impl_->vehicles[i];
+    detail::VehicleSnapshot s = v.save();
+    s.def = def;
+    // A shorter gearbox: its top gear.
+    const int top = static_cast<int>(def->transmission.gears.size());
+    if (s.drivetrain.gear > top) s.drivetrain.gear = top;
+    if (!def->transmission.automatic && s.input.shift != 0) s.input.shift = 0;
+    const detail::VehicleModel now(*v.def), next(*def);
+    const bool same_bodies = now.chassis_mass_kg == next.chassis_mass_kg && now.chassis_center == next.chassis_center &&
+                             now.chassis_inertia == next.chassis_inertia && now.tyre_offset == next.tyre_offset &&
+                             now.tyre_yaw_inertia == next.tyre_yaw_inertia && now.box_center == next.box_center &&
+                             v.def->tyres.mass_kg == def->tyres.mass_kg && v.def->body.length_m == def->body.length_m &&
+                             v.def->body.width_m == def->body.width_m;
+    if (same_bodies) {
+        // Engine, gears, tyres, brakes, assists: only what the stages read.
+        v.def = def;
+        v.model = next;
+        v.drivetrain.gear = s.drivetrain.gear;
+        v.input.shift = s.input.shift;
+        return;
+    }
+    // New bodies: the tyres at their new places on the chassis, each moving
+    // as that point of the rigid car does.
+    const b2Vec2 c = s.chassis.position;
+    const b2Rot q(s.chassis.angle);
+    for (std::size_t k = 0; k < 4; ++k) {
+        const b2Vec2 at = c + b2Mul(q, detail::toB2(next.tyre_offset[k]));
+        const b2Vec2 r = at - c;
+        s.tyres[k].position = at;
+        s.tyres[k].velocity = s.chassis.velocity + b2Cross(s.chassis.angular_velocity, r);
+        s.anchor_chassis[k] = detail::toB2(next.tyre_offset[k]);
+        s.anchor_tyre[k] = b2Vec2(0.0f, 0.0f);
+    }
+    impl_->still_touching = impl_->touchingPairs();
+    v.detach();  // its bodies are destroyed here, the world staying
+    for (b2RevoluteJoint* j : v.joints) impl_->box2d->DestroyJoint(j);
+    for (b2Body* t : v.tyres) impl_->box2d->DestroyBody(t);
+    impl_->box2d->DestroyBody(v.chassis);
+    impl_->vehicles[i] = std::make_unique<VehicleRuntime>(*impl_->box2d, s);
+    impl_->vehicles[i]->stageSurfaces(impl_->sampling());
 }
 
 }  // namespace traction

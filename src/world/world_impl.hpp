@@ -4,6 +4,7 @@
 #include <box2d/box2d.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <memory>
 #include <optional>
@@ -25,47 +26,99 @@ namespace detail {
 
 /// The World's ground with the surfaces setSurface changed: a sample of a
 /// changed surface points at its changed values. Empty, it is the ground.
+/// An entry, once made, stays where it is for the World's life (reset only
+/// turns it off): samples and snapshots may still point at it.
 class TunedGround final : public Ground {
 public:
     explicit TunedGround(std::shared_ptr<const Ground> base) : base_(std::move(base)) {}
     GroundSample sample(Vec2 p) const override {
         GroundSample g = base_->sample(p);
-        for (const auto& [from, to] : changed_)
-            if (g.surface == from) {
-                g.surface = to.get();
+        if (active_ == 0) return g;
+        for (const Entry& e : entries_)
+            if (e.on && g.surface == e.from) {
+                g.surface = e.to.get();
                 break;
             }
         return g;
     }
-    bool empty() const { return changed_.empty(); }
+    bool empty() const { return active_ == 0; }
     void set(const SurfaceDef* from, const SurfaceDef& to) {
-        for (auto& c : changed_)
-            if (c.first == from) {
-                *c.second = to;
+        for (Entry& e : entries_)
+            if (e.from == from) {
+                *e.to = to;
+                if (!e.on) ++active_;
+                e.on = true;
                 return;
             }
-        changed_.emplace_back(from, std::make_unique<SurfaceDef>(to));
+        entries_.push_back({from, std::make_unique<SurfaceDef>(to), true});
+        ++active_;
     }
     void reset(const SurfaceDef* from) {
-        for (auto it = changed_.begin(); it != changed_.end(); ++it)
-            if (it->first == from) {
-                changed_.erase(it);
-                return;
+        for (Entry& e : entries_)
+            if (e.from == from && e.on) {
+                e.on = false;
+                --active_;
             }
+    }
+    /// What a snapshot keeps: each entry's values, or none when off.
+    std::vector<std::optional<SurfaceDef>> save() const {
+        std::vector<std::optional<SurfaceDef>> out;
+        for (const Entry& e : entries_) out.push_back(e.on ? std::optional<SurfaceDef>(*e.to) : std::nullopt);
+        return out;
+    }
+    /// Back to a save: entries made since are turned off.
+    void restore(const std::vector<std::optional<SurfaceDef>>& saved) {
+        active_ = 0;
+        for (std::size_t i = 0; i < entries_.size(); ++i) {
+            Entry& e = entries_[i];
+            e.on = i < saved.size() && saved[i].has_value();
+            if (e.on) {
+                *e.to = *saved[i];
+                ++active_;
+            }
+        }
     }
 
 private:
+    struct Entry {
+        const SurfaceDef* from;
+        std::unique_ptr<SurfaceDef> to;
+        bool on;
+    };
     std::shared_ptr<const Ground> base_;
-    // Few: a surface is changed now and then. The changed values stay where
-    // they are (behind pointers) while a sample may still point at them.
-    std::vector<std::pair<const SurfaceDef*, std::unique_ptr<SurfaceDef>>> changed_;
+    std::vector<Entry> entries_;  // few: a surface is changed now and then
+    int active_ = 0;
 };
+
+/// A wall or static obstacle added in code (World::addWall, addStaticBox,
+/// addStaticCircle), kept so a rebuilt Box2D world has it again.
+struct StaticAddition {
+    enum class Kind { Wall, Box, Circle } kind = Kind::Wall;
+    std::vector<Vec2> points;
+    bool loop = false;
+    Vec2 center, size;
+    double angle_rad = 0.0, radius = 0.0;
+    std::uintptr_t tag = 0;
+};
+void addStatic(b2Body* statics, const StaticAddition& a);
+
+/// A vehicle's race and what the World keeps of it between ticks.
+struct RaceRuntime {
+    CheckpointTracker tracker;
+    RaceProgress progress;
+    Vec2 last_position;
+    TapeRecorder recorder;
+    Pose previous;  ///< the pose before the last step (interpolation)
+};
+
+/// Two bodies that touch, the vehicle (else the prop) first.
+using TouchingPair = std::pair<BodyRef, BodyRef>;
 
 }  // namespace detail
 
 struct World::Impl : b2ContactListener {
     Impl(std::shared_ptr<const Ground> g, WorldConfig c)
-        : ground(std::move(g)), tuned(ground), config(c), world(b2Vec2(0.0f, 0.0f)) {
+        : ground(std::move(g)), tuned(ground), config(c), box2d(std::make_unique<b2World>(b2Vec2(0.0f, 0.0f))) {
         if (!ground) throw std::invalid_argument("World: ground must not be null");
         if (!(config.tick_hz >= kMinTickHz && config.tick_hz <= kMaxTickHz))
             throw std::invalid_argument("World: tick_hz must be within [30, 2000]");
@@ -75,8 +128,10 @@ struct World::Impl : b2ContactListener {
             throw std::invalid_argument("World: solver iterations must be within [1, " +
                                         std::to_string(kMaxSolverIterations) + "]");
         dt = 1.0 / config.tick_hz;
-        statics = world.CreateBody(&static_def);
-        world.SetContactListener(this);
+        statics = box2d->CreateBody(&static_def);
+        box2d->SetContactListener(this);
+        static std::atomic<std::uint64_t> serials{0};
+        serial = ++serials;
     }
     Impl(const Impl&) = delete;
     Impl& operator=(const Impl&) = delete;
@@ -107,7 +162,9 @@ struct World::Impl : b2ContactListener {
     detail::TunedGround tuned;
     WorldConfig config;
     double dt = 1.0 / 60.0;
-    b2World world;
+    /// Behind a pointer: saveState and restoreState build it anew.
+    std::unique_ptr<b2World> box2d;
+    std::uint64_t serial = 0;  ///< which World a snapshot belongs to
     b2BodyDef static_def;
     b2Body* statics = nullptr;  ///< one static body holds every wall and static obstacle
     std::vector<std::unique_ptr<VehicleRuntime>> vehicles;
@@ -116,13 +173,7 @@ struct World::Impl : b2ContactListener {
 
     // Level: checkpoints per vehicle (same order as `vehicles`), events, props.
     std::shared_ptr<const LevelDef> level;
-    struct Race {
-        CheckpointTracker tracker;
-        RaceProgress progress;
-        Vec2 last_position;
-        TapeRecorder recorder;
-        Pose previous;  ///< the pose before the last step (interpolation)
-    };
+    using Race = detail::RaceRuntime;
     /// By vehicle, like `vehicles`; behind pointers so that progress() and
     /// recordedInputs() references survive adding and removing vehicles.
     std::vector<std::unique_ptr<Race>> races;
@@ -133,7 +184,18 @@ struct World::Impl : b2ContactListener {
     std::uint32_t walls_added = 0, obstacles_added = 0;  ///< code-added, numbered after the level's
     std::vector<detail::PropBody> props;
     bool recording = false;
+    std::vector<detail::StaticAddition> static_additions;
+    /// Pairs that touched when the Box2D world was last rebuilt: their
+    /// contacts begin again in the next step, and are not news.
+    std::vector<detail::TouchingPair> still_touching;
+    World::StageHook stage_hook;
 
+    /// The touching pairs now (with those still to be found again).
+    std::vector<detail::TouchingPair> touchingPairs() const;
+    std::shared_ptr<WorldSnapshot::Data> snapshot() const;
+    /// A fresh Box2D world holding exactly the snapshot's bodies, in a fixed
+    /// order, and the rest of the snapshot's state.
+    void rebuild(const WorldSnapshot::Data& s);
     void stepProps();
     void stepRaces();
     /// Holds a vehicle gone non-finite and reports it (a Held event).
@@ -141,6 +203,26 @@ struct World::Impl : b2ContactListener {
     /// Holds every prop gone non-finite (PropHeld events); keeps the others'
     /// last finite transforms.
     void checkProps();
+};
+
+/// What WorldSnapshot holds: the whole simulation state of a World at a
+/// tick (not its settings: the stage hook stays as it is).
+struct WorldSnapshot::Data {
+    std::uint64_t world_serial = 0;
+    std::uint64_t tick = 0;
+    VehicleId next_id = 1;
+    std::vector<detail::VehicleSnapshot> vehicles;
+    std::vector<detail::RaceRuntime> races;
+    std::vector<detail::BodyMotion> props;
+    std::vector<std::pair<bool, b2Transform>> props_held;  ///< held, last finite transform
+    std::size_t static_additions = 0;
+    std::uint32_t walls_added = 0, obstacles_added = 0;
+    std::vector<std::optional<SurfaceDef>> surfaces;
+    std::vector<detail::TouchingPair> touching;
+    std::vector<WorldEvent> events;
+    std::vector<ContactEvent> contacts;
+    std::vector<SurfaceEvent> surface_changes;
+    bool recording = false;
 };
 
 }  // namespace traction
