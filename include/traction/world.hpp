@@ -292,7 +292,7 @@ public:
     /// assists, and also its mass and dimensions (the tyres then move to
     /// their new places, keeping the car's motion). A forward gear beyond
     /// the new gearbox's becomes its top gear. Checked as addVehicle's
-    /// (std::invalid_argument, the car unchanged).
+    /// (LoadError naming the field, the car unchanged).
     void setVehicleDefinition(VehicleId id, std::shared_ptr<const VehicleDef> def);
 
     /// Game code run in each car's tick between the drivetrain and the tyre

@@ -327,6 +327,12 @@ void VehicleRuntime::setMotion(Vec2 velocity, double yaw_rate) {
     }
     readState();
     last_velocity_ = state.velocity;
+    // Rolling with the car, not skidding: each wheel spins at its speed along itself.
+    for (std::size_t i = 0; i < 4; ++i) {
+        const b2Rot& q = tyres[i]->GetTransform().q;
+        const b2Vec2 v = tyres[i]->GetLinearVelocity();
+        state.tyres[i].spin_rad_s = (q.c * v.x + q.s * v.y) / def->tyres.radius_m;
+    }
 }
 
 // ---- stage: inputs ---------------------------------------------------------
