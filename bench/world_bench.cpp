@@ -8,6 +8,7 @@
 #include <memory>
 #include <vector>
 
+#include "traction/level_io.hpp"
 #include "traction/vehicle_io.hpp"
 #include "traction/world.hpp"
 #include "world/vehicle_runtime.hpp"
@@ -66,6 +67,40 @@ void BM_BareBox2DStep(benchmark::State& state) {
     cars.clear();
 }
 BENCHMARK(BM_BareBox2DStep)->Arg(1)->Arg(100)->Arg(1000)->Unit(benchmark::kMicrosecond);
+
+// Rollback: saveState (snapshot, then the Box2D world rebuilt from it) and
+// restoreState for N moving cars (issue 11 goal: both under 50 µs at 100).
+void snapshotWorld(benchmark::State& state, bool restore) {
+    const int n = static_cast<int>(state.range(0));
+    World world(std::make_shared<UniformGround>(builtinSurface("asphalt")));
+    DriverInput in;
+    in.throttle = 0.4;
+    in.steer = 0.5;
+    for (int i = 0; i < n; ++i) world.setInput(world.addVehicle(buggy(), gridPose(i)), in);
+    for (int i = 0; i < 120; ++i) world.step();
+    const WorldSnapshot snap = world.saveState();
+    for (auto _ : state) {
+        if (restore) world.restoreState(snap);
+        else benchmark::DoNotOptimize(world.saveState());
+    }
+    state.counters["vehicles"] = n;
+}
+void BM_SaveState(benchmark::State& state) { snapshotWorld(state, false); }
+void BM_RestoreState(benchmark::State& state) { snapshotWorld(state, true); }
+BENCHMARK(BM_SaveState)->Arg(1)->Arg(100)->Unit(benchmark::kMicrosecond);
+
+// The same on the city (its walls, bollards and a car on every spawn): the
+// rebuild makes every static fixture again.
+void BM_SaveStateCity(benchmark::State& state) {
+    World world(std::make_shared<const LevelDef>(loadLevel("city")));
+    for (std::size_t i = 0; i < world.level()->spawns.size(); ++i)
+        world.addVehicle(buggy(), world.spawnPose(static_cast<int>(i)));
+    for (int i = 0; i < 60; ++i) world.step();
+    for (auto _ : state) benchmark::DoNotOptimize(world.saveState());
+    state.counters["vehicles"] = static_cast<double>(world.vehicles().size());
+}
+BENCHMARK(BM_SaveStateCity)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_RestoreState)->Arg(1)->Arg(100)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 BENCHMARK_MAIN();

@@ -581,12 +581,12 @@ std::shared_ptr<WorldSnapshot::Data> World::Impl::snapshot() const {
     return s;
 }
 
-void World::Impl::rebuild(const WorldSnapshot::Data& s) {
+void World::Impl::rebuild(const WorldSnapshot::Data& s, bool bodies_only) {
     // A fresh Box2D world, filled in one fixed order: the static body with
     // the level's walls and obstacles and the added ones, the props, then
     // the cars. Its contacts are found anew in the next step, its solver
     // starts cold: the same for every world rebuilt from `s`.
-    auto fresh = std::make_unique<b2World>(b2Vec2(0.0f, 0.0f));
+    std::unique_ptr<b2World, InPlace> fresh(newBox2D());
     fresh->SetContactListener(this);
     b2Body* fresh_statics = fresh->CreateBody(&static_def);
     std::vector<detail::PropBody> fresh_props;
@@ -611,6 +611,9 @@ void World::Impl::rebuild(const WorldSnapshot::Data& s) {
     props = std::move(fresh_props);
     statics = fresh_statics;
     box2d = std::move(fresh);
+    place = 1 - place;
+    still_touching = s.touching;
+    if (bodies_only) return;  // the rest is as the snapshot has it already
 
     tick = s.tick;
     next_id = s.next_id;
@@ -619,7 +622,6 @@ void World::Impl::rebuild(const WorldSnapshot::Data& s) {
     walls_added = s.walls_added;
     obstacles_added = s.obstacles_added;
     tuned.restore(s.surfaces);
-    still_touching = s.touching;
     events = s.events;
     contacts = s.contacts;
     contact_of.assign(contacts.size(), nullptr);
@@ -630,7 +632,7 @@ void World::Impl::rebuild(const WorldSnapshot::Data& s) {
 WorldSnapshot World::saveState() {
     WorldSnapshot out;
     auto data = impl_->snapshot();
-    impl_->rebuild(*data);
+    impl_->rebuild(*data, true);
     out.data_ = std::move(data);
     return out;
 }
@@ -639,7 +641,7 @@ void World::restoreState(const WorldSnapshot& snapshot) {
     if (!snapshot.data_) throw std::invalid_argument("World::restoreState: the snapshot is empty");
     if (snapshot.data_->world_serial != impl_->serial)
         throw std::invalid_argument("World::restoreState: the snapshot is of another World");
-    impl_->rebuild(*snapshot.data_);
+    impl_->rebuild(*snapshot.data_, false);
 }
 
 void World::setVehicleDefinition(VehicleId id, std::shared_ptr<const VehicleDef> def) {

@@ -7,6 +7,7 @@
 #include <atomic>
 #include <cmath>
 #include <memory>
+#include <new>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -118,7 +119,7 @@ using TouchingPair = std::pair<BodyRef, BodyRef>;
 
 struct World::Impl : b2ContactListener {
     Impl(std::shared_ptr<const Ground> g, WorldConfig c)
-        : ground(std::move(g)), tuned(ground), config(c), box2d(std::make_unique<b2World>(b2Vec2(0.0f, 0.0f))) {
+        : ground(std::move(g)), tuned(ground), config(c), box2d(new (places[0]->bytes) b2World(b2Vec2(0.0f, 0.0f))) {
         if (!ground) throw std::invalid_argument("World: ground must not be null");
         if (!(config.tick_hz >= kMinTickHz && config.tick_hz <= kMaxTickHz))
             throw std::invalid_argument("World: tick_hz must be within [30, 2000]");
@@ -162,8 +163,25 @@ struct World::Impl : b2ContactListener {
     detail::TunedGround tuned;
     WorldConfig config;
     double dt = 1.0 / 60.0;
-    /// Behind a pointer: saveState and restoreState build it anew.
-    std::unique_ptr<b2World> box2d;
+    /// Behind a pointer: saveState and restoreState build it anew, in the
+    /// other of two places by turns (a b2World is ~100 KB: allocating one
+    /// anew each time costs more than filling it).
+    struct Box2DPlace {
+        alignas(b2World) unsigned char bytes[sizeof(b2World)];
+    };
+    struct InPlace {
+        void operator()(b2World* w) const { w->~b2World(); }
+    };
+    std::unique_ptr<Box2DPlace> places[2] = {std::make_unique<Box2DPlace>(), nullptr};
+    int place = 0;  ///< where box2d is
+    std::unique_ptr<b2World, InPlace> box2d;
+    /// A new empty Box2D world in the place box2d is not in; whoever makes
+    /// it box2d flips `place`.
+    b2World* newBox2D() {
+        const int next = 1 - place;
+        if (!places[next]) places[next] = std::make_unique<Box2DPlace>();
+        return new (places[next]->bytes) b2World(b2Vec2(0.0f, 0.0f));
+    }
     std::uint64_t serial = 0;  ///< which World a snapshot belongs to
     b2BodyDef static_def;
     b2Body* statics = nullptr;  ///< one static body holds every wall and static obstacle
@@ -194,8 +212,9 @@ struct World::Impl : b2ContactListener {
     std::vector<detail::TouchingPair> touchingPairs() const;
     std::shared_ptr<WorldSnapshot::Data> snapshot() const;
     /// A fresh Box2D world holding exactly the snapshot's bodies, in a fixed
-    /// order, and the rest of the snapshot's state.
-    void rebuild(const WorldSnapshot::Data& s);
+    /// order, and (unless bodies_only: saveState's case, the rest being as
+    /// the snapshot has it) the rest of the snapshot's state.
+    void rebuild(const WorldSnapshot::Data& s, bool bodies_only);
     void stepProps();
     void stepRaces();
     /// Holds a vehicle gone non-finite and reports it (a Held event).
