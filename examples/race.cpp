@@ -1,0 +1,69 @@
+// Example 2: a race. The player against three Autopilot opponents on the
+// city, two laps; every impact is printed as a game would play a crash sound,
+// scaled by how hard it was. The player's input would come from the keyboard
+// or a pad (traction::render's PlaySession does that); here a bolder
+// autopilot stands in for the player so the example runs on its own.
+#include <cstdio>
+#include <memory>
+#include <vector>
+
+#include "traction/autopilot.hpp"
+#include "traction/level_io.hpp"
+#include "traction/vehicle_io.hpp"
+#include "traction/world.hpp"
+
+using namespace traction;
+
+namespace {
+
+const char* kindName(BodyKind k) {
+    switch (k) {
+        case BodyKind::Vehicle: return "car";
+        case BodyKind::Wall: return "wall";
+        case BodyKind::Obstacle: return "obstacle";
+        case BodyKind::Prop: return "prop";
+    }
+    return "?";
+}
+
+}  // namespace
+
+int main() {
+    auto level = std::make_shared<const LevelDef>(loadLevel("city"));
+    auto buggy = std::make_shared<const VehicleDef>(loadVehicle("buggy"));
+    World world(level);
+    const VehicleId me = world.addVehicle(buggy, world.spawnPose(0));
+    AutopilotConfig bold;
+    bold.brake_grip = 0.7;  // brakes later into corners than the rivals
+    Autopilot player(*level, *buggy, bold);
+    std::vector<VehicleId> rivals;
+    std::vector<Autopilot> pilots;
+    for (int i = 1; i <= 3; ++i) {
+        rivals.push_back(world.addVehicle(buggy, world.spawnPose(i)));
+        pilots.emplace_back(*level, *buggy);
+    }
+
+    const int laps = 2;
+    std::vector<VehicleId> finished;
+    while (finished.size() < 4 && world.tick() < 60 * 60 * 6) {
+        world.setInput(me, player.drive(world.state(me)));
+        for (std::size_t i = 0; i < rivals.size(); ++i)
+            world.setInput(rivals[i], pilots[i].drive(world.state(rivals[i])));
+        world.step();
+
+        for (const ContactEvent& e : world.contacts())
+            if (e.approach_speed_mps > 2.0)  // a bump, not a scrape
+                std::printf("t=%6.2f s  crash: %s %u hit %s %u at %.1f m/s (%.0f N*s) at (%.1f, %.1f)\n",
+                            static_cast<double>(e.tick) * world.dt(), kindName(e.a.kind), e.a.id, kindName(e.b.kind), e.b.id,
+                            e.approach_speed_mps, e.impulse_ns, e.point.x, e.point.y);
+        for (const WorldEvent& e : world.events())
+            if (e.kind == WorldEvent::Kind::Lap) {
+                std::printf("t=%6.2f s  car %u completes lap %d\n", static_cast<double>(e.tick) * world.dt(), e.vehicle, e.laps);
+                if (e.laps == laps) finished.push_back(e.vehicle);  // then it drives on, as after a finish line
+            }
+    }
+    std::printf("finishing order:");
+    for (VehicleId id : finished) std::printf(" %u%s", id, id == me ? " (you)" : "");
+    std::printf("\n");
+    return finished.size() == 4 ? 0 : 1;  // everyone finishes (ctest checks it)
+}
