@@ -51,11 +51,14 @@ inline constexpr double kMaxGameImpulse = 1e7;
 inline constexpr double kMaxGameForce = 1e8;
 
 /// A value outside its range makes the World constructor throw
-/// std::invalid_argument.
+/// std::invalid_argument. What a game tunes is tick_hz; the iterations are
+/// Box2D 2.4's solver's (its own defaults), for stiffer pile-ups at a cost in
+/// step time (docs/embedding.md).
 struct WorldConfig {
     double tick_hz = 60.0;          ///< fixed ticks per second, [kMinTickHz, kMaxTickHz]
-    int velocity_iterations = 8;    ///< Box2D solver, [1, kMaxSolverIterations]
-    int position_iterations = 3;    ///< Box2D solver, [1, kMaxSolverIterations]
+    // Advanced: Box2D's solver.
+    int velocity_iterations = 8;    ///< Box2D velocity iterations, [1, kMaxSolverIterations]
+    int position_iterations = 3;    ///< Box2D position iterations, [1, kMaxSolverIterations]
 };
 
 struct Pose {
