@@ -172,20 +172,43 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         const int n_cars = 1 + in.byte() % 3;
         for (int i = 0; i < n_cars; ++i)
             cars.push_back(world.addVehicle(def, world.spawnPose(i % static_cast<int>(lv->spawns.size()))));
-        for (int t = 0; t < 240; ++t) {
-            if (t % 30 == 0)
-                for (traction::VehicleId id : cars) {
-                    traction::DriverInput d;
-                    d.throttle = in.byte() / 255.0;
-                    d.brake = (in.byte() % 4 == 0) ? 1.0 : 0.0;
-                    d.steer = (in.byte() - 128) / 128.0;
-                    d.handbrake = (in.byte() % 8 == 0) ? 1.0 : 0.0;
-                    d.reverse = in.byte() % 16 == 0;
-                    world.setInput(id, d);
+        // Inputs by tick (every 30th), kept so the run after a restore can
+        // be given them again.
+        std::vector<std::vector<traction::DriverInput>> inputs;
+        traction::WorldSnapshot snap;
+        std::uint64_t hash_at_end = 0;
+        auto drive = [&](int from) {
+            for (int t = from; t < 240; ++t) {
+                if (t % 30 == 0) {
+                    if (static_cast<std::size_t>(t / 30) >= inputs.size()) {
+                        std::vector<traction::DriverInput> each;
+                        for (std::size_t k = 0; k < cars.size(); ++k) {
+                            traction::DriverInput d;
+                            d.throttle = in.byte() / 255.0;
+                            d.brake = (in.byte() % 4 == 0) ? 1.0 : 0.0;
+                            d.steer = (in.byte() - 128) / 128.0;
+                            d.handbrake = (in.byte() % 8 == 0) ? 1.0 : 0.0;
+                            d.reverse = in.byte() % 16 == 0;
+                            each.push_back(d);
+                        }
+                        inputs.push_back(each);
+                    }
+                    for (std::size_t k = 0; k < cars.size(); ++k)
+                        world.setInput(cars[k], inputs[static_cast<std::size_t>(t / 30)][k]);
                 }
-            world.step();
-            for (traction::VehicleId id : cars) traction::fuzz::require(world.held(id) || finite(world.state(id)));
-        }
+                if (t == 100 && snap.empty()) snap = world.saveState();
+                world.step();
+                for (traction::VehicleId id : cars) traction::fuzz::require(world.held(id) || finite(world.state(id)));
+            }
+        };
+        drive(0);
+        hash_at_end = world.stateHash();
+        (void)world.rayCast(world.state(cars[0]).position, world.state(cars[0]).position + traction::Vec2{30.0, 5.0});
+        // Rollback: back to tick 100 and on with the same inputs, the same end.
+        world.restoreState(snap);
+        traction::fuzz::require(world.tick() == 100);
+        drive(100);
+        traction::fuzz::require(world.stateHash() == hash_at_end);
         for (traction::VehicleId id : cars)
             if (world.held(id)) ++reach.held;
         (void)world.stateHash();
