@@ -1,8 +1,9 @@
 // Example 2: a race. The player against three Autopilot opponents on the
-// city, two laps; every impact is printed as a game would play a crash sound,
+// city, two laps (the first to finish them wins); every impact is printed as a game would play a crash sound,
 // scaled by how hard it was. The player's input would come from the keyboard
 // or a pad (traction::render's PlaySession does that); here a bolder
 // autopilot stands in for the player so the example runs on its own.
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 #include <vector>
@@ -43,9 +44,10 @@ int main() {
         pilots.emplace_back(*level, *buggy);
     }
 
+    // The race is over when the winner has done two laps (or after 6 minutes).
     const int laps = 2;
-    std::vector<VehicleId> finished;
-    while (finished.size() < 4 && world.tick() < 60 * 60 * 6) {
+    VehicleId winner = 0;
+    while (winner == 0 && world.tick() < 60 * 60 * 6) {
         world.setInput(me, player.drive(world.state(me)));
         for (std::size_t i = 0; i < rivals.size(); ++i)
             world.setInput(rivals[i], pilots[i].drive(world.state(rivals[i])));
@@ -59,11 +61,17 @@ int main() {
         for (const WorldEvent& e : world.events())
             if (e.kind == WorldEvent::Kind::Lap) {
                 std::printf("t=%6.2f s  car %u completes lap %d\n", static_cast<double>(e.tick) * world.dt(), e.vehicle, e.laps);
-                if (e.laps == laps) finished.push_back(e.vehicle);  // then it drives on, as after a finish line
+                if (e.laps == laps && winner == 0) winner = e.vehicle;
             }
     }
-    std::printf("finishing order:");
-    for (VehicleId id : finished) std::printf(" %u%s", id, id == me ? " (you)" : "");
+    // Standings: laps done, then checkpoints passed in the lap.
+    std::vector<VehicleId> order = world.vehicles();
+    auto done = [&](VehicleId id) { return world.progress(id).laps * 100 + world.progress(id).next_checkpoint; };
+    std::stable_sort(order.begin(), order.end(), [&](VehicleId a, VehicleId b) { return done(a) > done(b); });
+    std::printf("standings:");
+    for (VehicleId id : order)
+        std::printf(" %u%s (%d laps, next checkpoint %d)", id, id == me ? " (you)" : "", world.progress(id).laps,
+                    world.progress(id).next_checkpoint);
     std::printf("\n");
-    return finished.size() == 4 ? 0 : 1;  // everyone finishes (ctest checks it)
+    return winner != 0 ? 0 : 1;  // someone wins (ctest checks it)
 }

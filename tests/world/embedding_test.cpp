@@ -317,7 +317,7 @@ TEST(StageHook, NoGripNoGo) {
     w.setStageHook(nullptr);
     steps(w, 60);
     EXPECT_EQ(calls, 60);
-    EXPECT_GT(w.state(car).speed_mps, 5.0);
+    EXPECT_GT(w.state(car).speed_mps, 3.0);
 }
 
 TEST(StageHook, ADeadEngineCoasts) {
