@@ -25,7 +25,10 @@ struct AutopilotConfig {
 
 class Autopilot {
 public:
-    /// The level must have a driving line of at least 3 points.
+    /// The level must have a driving line of at least 3 points. The autopilot
+    /// keeps what it needs of both (its path from the level's line, its own
+    /// copy of the vehicle), never a reference: either may be a temporary,
+    /// e.g. Autopilot(level, loadVehicle("buggy")).
     Autopilot(const LevelDef& level, const VehicleDef& vehicle, AutopilotConfig config = {});
 
     /// The controls for the coming tick, given the car's state.
@@ -38,7 +41,7 @@ private:
     std::vector<Vec2> path_;        ///< the rounded line, ~1 m apart
     std::vector<double> v_limit_;   ///< corner speed limit at each point on its surface, m/s
     std::vector<double> mu_road_;   ///< the level's μ_road at each point
-    const VehicleDef* vehicle_;
+    VehicleDef vehicle_;            ///< a copy: plain data, a few hundred bytes
     AutopilotConfig config_;
     std::size_t index_ = 0;
     bool located_ = false;

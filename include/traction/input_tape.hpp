@@ -5,6 +5,7 @@
 // the same run, bit for bit.
 #include <cstdint>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "traction/driver_input.hpp"
@@ -27,14 +28,18 @@ struct TapeEntry {
 using InputTape = std::vector<TapeEntry>;
 
 /// Walks a tape tick by tick. The tape's ticks must strictly increase.
+/// The player keeps its own copy of the tape (a tape is changes only, small),
+/// so it may be made from a temporary and outlive the caller's tape.
 class TapePlayer {
 public:
-    explicit TapePlayer(const InputTape& tape) : tape_(&tape) {}
+    explicit TapePlayer(InputTape tape) : tape_(std::move(tape)) {}
     /// The input for `tick`; call with tick 0, 1, 2, … in order.
     const DriverInput& inputAt(std::uint64_t tick);
+    /// The tape being played (the player's copy).
+    const InputTape& tape() const { return tape_; }
 
 private:
-    const InputTape* tape_;
+    InputTape tape_;
     std::size_t next_ = 0;
     DriverInput current_;
 };

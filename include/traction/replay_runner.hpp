@@ -66,6 +66,9 @@ private:
 /// A replay being played: a fresh World from its level, the cars at their
 /// spawns in replay order, each tape fed tick by tick. runReplay and the
 /// renderer both play replays through it, so they play the same run.
+/// It keeps nothing of the caller's: the World shares the replay's level and
+/// vehicle definitions, and each car's tape is copied into its player, so a
+/// playback may be made from a temporary ReplayDef and outlive it.
 class ReplayPlayback {
 public:
     explicit ReplayPlayback(const ReplayDef& replay);
@@ -73,7 +76,7 @@ public:
     /// Feeds tick tick()'s inputs and steps the world once.
     void step();
     /// All of the replay's ticks are played.
-    bool done() const { return tick_ >= replay_->ticks; }
+    bool done() const { return tick_ >= ticks_; }
     /// Ticks played so far.
     std::uint64_t tick() const { return tick_; }
 
@@ -83,7 +86,7 @@ public:
     const std::vector<VehicleId>& vehicles() const { return ids_; }
 
 private:
-    const ReplayDef* replay_;
+    std::uint64_t ticks_;  ///< the replay's length
     World world_;
     std::vector<VehicleId> ids_;
     std::vector<TapePlayer> players_;

@@ -35,7 +35,7 @@ struct PlaySession::Impl {
     struct Opponent {
         VehicleId id = 0;
         int spawn = 0;
-        std::unique_ptr<Autopilot> pilot;  // holds references to level and opponent_vehicle (kept here)
+        std::unique_ptr<Autopilot> pilot;  // keeps its own path and copy of opponent_vehicle
     };
     std::vector<Opponent> opponents;
     std::vector<RaceStanding> standings;

@@ -25,7 +25,7 @@ double circumradius(Vec2 a, Vec2 b, Vec2 c) {
 }  // namespace
 
 Autopilot::Autopilot(const LevelDef& level, const VehicleDef& vehicle, AutopilotConfig config)
-    : path_(drivingLinePath(level.driving_line, 1.0)), vehicle_(&vehicle), config_(config) {
+    : path_(drivingLinePath(level.driving_line, 1.0)), vehicle_(vehicle), config_(config) {
     if (path_.size() < 3) throw std::invalid_argument("Autopilot: the level has no driving line");
     const std::size_t n = path_.size();
     v_limit_.resize(n);
@@ -67,9 +67,9 @@ DriverInput Autopilot::drive(const VehicleState& s) {
     const double c = std::cos(s.heading_rad), sn = std::sin(s.heading_rad);
     const Vec2 local{c * d.x + sn * d.y, -sn * d.x + c * d.y};
     const double alpha = std::atan2(local.y, local.x);
-    const double wheelbase = vehicle_->body.wheelbase();
+    const double wheelbase = vehicle_.body.wheelbase();
     const double delta = std::atan(2.0 * wheelbase * std::sin(alpha) / std::max(local.length(), 1.0));
-    const double max_steer = physics::degToRad(vehicle_->steering.max_angle_deg);
+    const double max_steer = physics::degToRad(vehicle_.steering.max_angle_deg);
     DriverInput in;
     in.steer = std::clamp(-delta / max_steer, -1.0, 1.0);
 
@@ -80,7 +80,7 @@ DriverInput Autopilot::drive(const VehicleState& s) {
     for (std::size_t k = 0; k < 300; ++k) {
         const std::size_t i = (index_ + k) % n;
         mu_min = std::min(mu_min, mu_road_[i]);
-        const double brake_a = vehicle_->tyres.peak_mu * mu_min * physics::kGravity * config_.brake_grip;
+        const double brake_a = vehicle_.tyres.peak_mu * mu_min * physics::kGravity * config_.brake_grip;
         target_v = std::min(target_v, std::sqrt(v_limit_[i] * v_limit_[i] +
                                                 2.0 * brake_a * static_cast<double>(k)));
     }
@@ -88,8 +88,8 @@ DriverInput Autopilot::drive(const VehicleState& s) {
     // Gentle on slippery ground, as a driver without ABS or traction control
     // would be: throttle and brake pedal scaled to what the road can take.
     const double max_throttle = std::min(1.0, 0.15 + mu_road);
-    const double max_brake = std::min(1.0, vehicle_->tyres.peak_mu * mu_road * physics::kGravity *
-                                               0.8 / vehicle_->brakes.deceleration());
+    const double max_brake = std::min(1.0, vehicle_.tyres.peak_mu * mu_road * physics::kGravity *
+                                               0.8 / vehicle_.brakes.deceleration());
     // Feel for wheelspin, as a driver without traction control does: a rear
     // tyre past its budget halves the throttle allowed, which comes back
     // slowly once the tyres grip again.

@@ -170,7 +170,7 @@ void checkExpectations(RunSummary& s, const ReplayDef& r) {
 }  // namespace
 
 ReplayPlayback::ReplayPlayback(const ReplayDef& replay)
-    : replay_(&replay), world_(replay.level_def, WorldConfig{replay.tick_hz}) {
+    : ticks_(replay.ticks), world_(replay.level_def, WorldConfig{replay.tick_hz}) {
     for (const ReplayCar& car : replay.cars) {
         ids_.push_back(world_.addVehicle(car.def, world_.spawnPose(car.spawn)));
         players_.emplace_back(car.inputs);

@@ -13,8 +13,8 @@ void TapeEntry::applyTo(DriverInput& in) const {
 
 const DriverInput& TapePlayer::inputAt(std::uint64_t tick) {
     current_.shift = 0;  // a shift request lasts one tick
-    while (next_ < tape_->size() && (*tape_)[next_].tick <= tick) {
-        (*tape_)[next_].applyTo(current_);
+    while (next_ < tape_.size() && tape_[next_].tick <= tick) {
+        tape_[next_].applyTo(current_);
         ++next_;
     }
     return current_;
