@@ -76,17 +76,44 @@ traction_check_layer_links(${CMAKE_CURRENT_SOURCE_DIR}/cmake/layers.txt)
 traction_add_layer_check(${CMAKE_CURRENT_SOURCE_DIR}/cmake/layers.txt)
 
 # ---- install and package config ------------------------------------------
-install(DIRECTORY include/traction DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# The core (traction::traction and its layers) is one export set; each
+# component is another, installed only when built: find_package(traction)
+# gives the core and needs only Box2D and nlohmann-json, find_package(traction
+# COMPONENTS render) also finds SDL2 and what the renderer links
+# (cmake/tractionConfig.cmake.in; the install.* tests build consumers of both).
+set(TRACTION_INSTALLED_COMPONENTS tiled)
+set(header_excludes "")
+if(TRACTION_BUILD_RENDER)
+  list(APPEND TRACTION_INSTALLED_COMPONENTS render)
+else()
+  list(APPEND header_excludes PATTERN render EXCLUDE)
+endif()
+if(TRACTION_BUILD_EDITOR)
+  list(APPEND TRACTION_INSTALLED_COMPONENTS editor)
+else()
+  list(APPEND header_excludes PATTERN editor EXCLUDE)
+endif()
+set(TRACTION_CONFIG_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/traction)
+install(DIRECTORY include/traction DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} ${header_excludes})
 install(DIRECTORY levels/ DESTINATION ${CMAKE_INSTALL_DATADIR}/traction)
 install(EXPORT tractionTargets
         NAMESPACE traction::
-        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/traction)
+        DESTINATION ${TRACTION_CONFIG_INSTALL_DIR})
+foreach(component ${TRACTION_INSTALLED_COMPONENTS})
+  install(EXPORT traction-${component}Targets
+          NAMESPACE traction::
+          DESTINATION ${TRACTION_CONFIG_INSTALL_DIR})
+endforeach()
 include(CMakePackageConfigHelpers)
+# The data folder relative to the prefix: the config makes it absolute from
+# where it finds itself, so a moved prefix still finds its data.
+set(TRACTION_DATA_INSTALL_DIR ${CMAKE_INSTALL_DATADIR}/traction)
 configure_package_config_file(cmake/tractionConfig.cmake.in
   "${CMAKE_CURRENT_BINARY_DIR}/tractionConfig.cmake"
-  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/traction)
+  INSTALL_DESTINATION ${TRACTION_CONFIG_INSTALL_DIR}
+  PATH_VARS TRACTION_DATA_INSTALL_DIR)
 write_basic_package_version_file("${CMAKE_CURRENT_BINARY_DIR}/tractionConfigVersion.cmake"
   COMPATIBILITY SameMinorVersion)
 install(FILES "${CMAKE_CURRENT_BINARY_DIR}/tractionConfig.cmake"
               "${CMAKE_CURRENT_BINARY_DIR}/tractionConfigVersion.cmake"
-        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/traction)
+        DESTINATION ${TRACTION_CONFIG_INSTALL_DIR})

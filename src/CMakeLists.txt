@@ -10,6 +10,9 @@ function(traction_layer_library layer)
   add_library(traction::${layer} ALIAS traction_${layer})
   set_target_properties(traction_${layer} PROPERTIES EXPORT_NAME ${layer} OUTPUT_NAME traction_${layer})
   target_link_libraries(traction_${layer} PRIVATE $<BUILD_INTERFACE:traction_build_flags>)
+  # A library never registers a package data folder itself (data_paths.hpp):
+  # the program that links it does, with the folder of the package it found.
+  target_compile_definitions(traction_${layer} PRIVATE TRACTION_BUILDING_LIBRARY)
 endfunction()
 
 # traction::physics — the thesis's formulas as small pure functions.
@@ -44,9 +47,14 @@ traction_layer_library(defs
   defs/vehicle_io.cpp
   json/json_reader.cpp)
 target_include_directories(traction_defs PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(traction_defs PRIVATE
-  TRACTION_SOURCE_DATA_DIR="${TRACTION_SOURCE_DATA_DIR}"
-  TRACTION_INSTALL_DATA_DIR="${TRACTION_INSTALL_DATA_DIR}")
+# Where bundled data is found (include/traction/data_paths.hpp): the library
+# knows only the prefix it was configured for; each program that links the
+# build tree's targets registers the source tree's levels/, and the installed
+# package's config gives its programs <prefix>/share/traction instead
+# (cmake/tractionConfig.cmake.in), so an installed package never reads the tree.
+target_compile_definitions(traction_defs
+  PRIVATE TRACTION_CONFIGURED_DATA_DIR="${TRACTION_INSTALL_DATA_DIR}"
+  INTERFACE $<BUILD_INTERFACE:TRACTION_PACKAGE_DATA_DIR="${TRACTION_SOURCE_DATA_DIR}">)
 target_link_libraries(traction_defs
   PUBLIC traction_physics
   PRIVATE nlohmann_json::nlohmann_json)
@@ -106,6 +114,9 @@ if(TRACTION_BUILD_EDITOR)
   add_subdirectory(editor)
 endif()
 
+# The core of the package: what plain find_package(traction) gives (Box2D and
+# nlohmann-json are all it needs). tiled, render and editor are components,
+# each its own export set (CMakeLists.txt, cmake/tractionConfig.cmake.in).
 install(TARGETS traction_physics traction_defs traction_level traction_world traction_replay
                 traction_core
         EXPORT tractionTargets

@@ -22,7 +22,8 @@ gtest_discover_tests(physics_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(defs_tests
   defs/vehicle_io_test.cpp
-  defs/vehicle_errors_test.cpp)
+  defs/vehicle_errors_test.cpp
+  defs/data_paths_test.cpp)
 target_link_libraries(defs_tests PRIVATE traction::defs GTest::gtest_main
   $<BUILD_INTERFACE:traction_build_flags>)
 target_compile_definitions(defs_tests PRIVATE TRACTION_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
@@ -57,20 +58,41 @@ add_test(NAME cli.usage_error_prints_the_commands_usage
   COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:traction_cli> "-DARGS=run|--frobnicate" -DEXPECT_EXIT=2
     "-DEXPECT_OUTPUT=traction run: unknown option \"--frobnicate\"" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
 
-# A separate CMake project finds the installed package and links traction::traction.
+# Separate CMake projects find the installed package (tests/install/,
+# run_consumer.cmake): the core alone with SDL2 and the other components'
+# packages disabled, its data found from the install prefix (and a moved one)
+# with the source levels/ out of reach; the components; and the config's
+# answers for a missing dependency, an optional component and an unknown one.
+# Each installs into its own scratch folder, so they run in parallel.
 list(JOIN TRACTION_SANITIZER_FLAGS "|" consumer_flags)
-add_test(NAME install.consumer
-  COMMAND ${CMAKE_COMMAND}
-    -DTRACTION_BINARY_DIR=${PROJECT_BINARY_DIR}
-    -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/install/consumer
-    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_consumer
-    -DCMAKE_GENERATOR=${CMAKE_GENERATOR}
-    # The consumer builds with this build's compiler and sanitizer flags, so
-    # it links the sanitized library (and runs in the sanitizer stage too).
-    -DCONSUMER_CXX_COMPILER=${CMAKE_CXX_COMPILER}
-    "-DCONSUMER_FLAGS=${consumer_flags}"
-    -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run_consumer.cmake)
-set_tests_properties(install.consumer PROPERTIES TIMEOUT 300 LABELS slow)
+set(install_tests core consumer)
+if(TRACTION_BUILD_RENDER)
+  list(APPEND install_tests render render_consumer components -)  # components: no project of its own
+endif()
+while(install_tests)
+  list(POP_FRONT install_tests mode consumer_dir)
+  set(name install.${mode})
+  if(mode STREQUAL "core")
+    set(name install.consumer)
+  elseif(mode STREQUAL "render")
+    set(name install.consumer_render)
+  endif()
+  add_test(NAME ${name}
+    COMMAND ${CMAKE_COMMAND}
+      -DMODE=${mode}
+      -DTRACTION_BINARY_DIR=${PROJECT_BINARY_DIR}
+      -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/install/${consumer_dir}
+      -DSOURCE_LEVELS_DIR=${PROJECT_SOURCE_DIR}/levels
+      -DWITH_EDITOR=${TRACTION_BUILD_EDITOR}
+      -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_${mode}
+      -DCMAKE_GENERATOR=${CMAKE_GENERATOR}
+      # The consumer builds with this build's compiler and sanitizer flags, so
+      # it links the sanitized library (and runs in the sanitizer stage too).
+      -DCONSUMER_CXX_COMPILER=${CMAKE_CXX_COMPILER}
+      "-DCONSUMER_FLAGS=${consumer_flags}"
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run_consumer.cmake)
+  set_tests_properties(${name} PROPERTIES TIMEOUT 300 LABELS slow)
+endwhile()
 
 # Level loading, painting and surface queries.
 include(${CMAKE_CURRENT_SOURCE_DIR}/level/tests.cmake)

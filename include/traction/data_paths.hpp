@@ -1,14 +1,26 @@
 #pragma once
-// Where bundled data (vehicles, engines, levels) is found: $TRACTION_DATA_DIR
-// if set, then the source tree the library was built from, then the installed
-// share/traction. So a bundled name works from the build tree, from an
-// installed prefix and from any working directory.
+// Where bundled data (vehicles, engines, levels) is found, first match wins:
+//
+//   1. $TRACTION_DATA_DIR, when set;
+//   2. <exe>/../share/traction: the running program's own prefix (the installed
+//      `traction` tool, or a game that ships the data beside its binary);
+//   3. the data folder of the traction package the program was built against:
+//      the source tree's levels/ for the build tree's targets, or
+//      <prefix>/share/traction for the installed package, wherever it was
+//      installed or moved to (its CMake config computes it from its own
+//      location). It reaches the library through TRACTION_PACKAGE_DATA_DIR,
+//      a compile definition the linked target carries (below);
+//   4. the share/traction of the prefix the library was configured for
+//      (CMAKE_INSTALL_PREFIX at configure time).
+//
+// The library itself compiles in no source-tree path: an installed package
+// never reads the tree it was built from.
 #include <string>
 #include <vector>
 
 namespace traction {
 
-/// The folders searched for bundled data, first match wins.
+/// The folders searched for bundled data, in order, first match wins.
 std::vector<std::string> dataDirs();
 
 /// Whether a reference in a file or on a command line names a path (it has a
@@ -24,7 +36,27 @@ std::string resolveRelative(const std::string& base_dir, const std::string& path
 std::string fileFormat(const std::string& path);
 
 /// Path of a bundled file, e.g. bundledPath("vehicles/buggy.json"); throws
-/// traction::LoadError naming `what` when no data folder has it.
+/// traction::LoadError naming `what` and every folder searched when no data
+/// folder has it.
 std::string bundledPath(const std::string& relative, const std::string& what);
+
+namespace detail {
+/// Adds the data folder of the package the program was built against (step 3
+/// above; a folder added twice is kept once). Called at start-up by the
+/// variable below; returns true.
+bool addPackageDataDir(const char* dir);
+}  // namespace detail
+
+// The linked target's data folder (docs: README "Using it from a game"). The
+// CMake targets define TRACTION_PACKAGE_DATA_DIR for the programs that link
+// them, never for traction's own libraries (TRACTION_BUILDING_LIBRARY), so the
+// folder is the one of the package the program was built against. An inline
+// variable is initialised once a program, before main and before any global
+// defined after this header in the same file.
+#if defined(TRACTION_PACKAGE_DATA_DIR) && !defined(TRACTION_BUILDING_LIBRARY)
+namespace detail {
+inline const bool package_data_dir_added = addPackageDataDir(TRACTION_PACKAGE_DATA_DIR);
+}  // namespace detail
+#endif
 
 }  // namespace traction

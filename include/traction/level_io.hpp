@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "traction/data_paths.hpp"  // the package's data folder, for bundled names
 #include "traction/level.hpp"
 #include "traction/load_error.hpp"
 

@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "traction/data_paths.hpp"  // the package's data folder, for bundled names
 #include "traction/input_tape.hpp"
 #include "traction/level.hpp"
 #include "traction/limits.hpp"

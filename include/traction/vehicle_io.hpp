@@ -3,6 +3,7 @@
 // Every loader throws traction::LoadError naming the file and JSON path.
 #include <string>
 
+#include "traction/data_paths.hpp"  // the package's data folder, for bundled names
 #include "traction/load_error.hpp"
 #include "traction/vehicle_def.hpp"
 

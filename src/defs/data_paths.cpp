@@ -1,7 +1,9 @@
 #include "traction/data_paths.hpp"
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
+#include <mutex>
 #include <system_error>
 
 #include "json/json_reader.hpp"
@@ -11,16 +13,51 @@ namespace fs = std::filesystem;
 
 namespace traction {
 
+namespace {
+
+// The package data folders the program registered (data_paths.hpp, step 3).
+struct PackageDirs {
+    std::mutex mutex;
+    std::vector<std::string> dirs;
+};
+
+PackageDirs& packageDirs() {
+    static PackageDirs p;  // built on first use: safe from any static initialiser
+    return p;
+}
+
+void addUnique(std::vector<std::string>& dirs, std::string dir) {
+    if (!dir.empty() && std::find(dirs.begin(), dirs.end(), dir) == dirs.end())
+        dirs.push_back(std::move(dir));
+}
+
+}  // namespace
+
+namespace detail {
+
+bool addPackageDataDir(const char* dir) {
+    PackageDirs& p = packageDirs();
+    const std::lock_guard<std::mutex> lock(p.mutex);
+    if (dir) addUnique(p.dirs, dir);
+    return true;
+}
+
+}  // namespace detail
+
 std::vector<std::string> dataDirs() {
     std::vector<std::string> dirs;
-    if (const char* env = std::getenv("TRACTION_DATA_DIR"); env && *env) dirs.emplace_back(env);
-    // Both are absolute paths fixed at configure time (CMakeLists.txt).
-    dirs.emplace_back(TRACTION_SOURCE_DATA_DIR);
-    dirs.emplace_back(TRACTION_INSTALL_DATA_DIR);
-    // A relocated install: <prefix>/bin/traction → <prefix>/share/traction.
+    if (const char* env = std::getenv("TRACTION_DATA_DIR"); env && *env) addUnique(dirs, env);
+    // The program's own prefix: <prefix>/bin/traction → <prefix>/share/traction.
     std::error_code ec;
     const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-    if (!ec) dirs.push_back((exe.parent_path().parent_path() / "share" / "traction").string());
+    if (!ec) addUnique(dirs, (exe.parent_path().parent_path() / "share" / "traction").string());
+    {
+        PackageDirs& p = packageDirs();
+        const std::lock_guard<std::mutex> lock(p.mutex);
+        for (const auto& d : p.dirs) addUnique(dirs, d);
+    }
+    // The prefix configured at build time (CMAKE_INSTALL_PREFIX, CMakeLists.txt).
+    addUnique(dirs, TRACTION_CONFIGURED_DATA_DIR);
     return dirs;
 }
 
@@ -44,13 +81,15 @@ std::string fileFormat(const std::string& path) {
 
 std::string bundledPath(const std::string& relative, const std::string& what) {
     std::error_code ec;
-    for (const auto& dir : dataDirs()) {
+    const std::vector<std::string> dirs = dataDirs();
+    std::string searched;
+    for (const auto& dir : dirs) {
         const fs::path p = fs::path(dir) / relative;
         if (fs::is_regular_file(p, ec)) return p.string();
+        searched += (searched.empty() ? "" : ", ") + dir;
     }
-    throw LoadError(relative, "", "no bundled " + what + " of that name (searched " +
-                                      TRACTION_SOURCE_DATA_DIR + " and " +
-                                      TRACTION_INSTALL_DATA_DIR + ")");
+    throw LoadError(relative, "", "no bundled " + what + " of that name (searched " + searched +
+                                      "; set TRACTION_DATA_DIR to add a folder)");
 }
 
 }  // namespace traction

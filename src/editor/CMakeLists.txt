@@ -33,6 +33,7 @@ add_library(traction_editor STATIC
   test_drive.cpp
   $<TARGET_OBJECTS:traction_imgui_sdlrenderer>)
 add_library(traction::editor ALIAS traction_editor)
+target_compile_definitions(traction_editor PRIVATE TRACTION_BUILDING_LIBRARY)  # data_paths.hpp
 set_target_properties(traction_editor PROPERTIES EXPORT_NAME editor OUTPUT_NAME traction_editor)
 target_include_directories(traction_editor PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}
@@ -42,3 +43,11 @@ target_include_directories(traction_editor PRIVATE
 target_link_libraries(traction_editor
   PUBLIC traction::render
   PRIVATE PkgConfig::IMGUI ${IMGUI_STATIC_LIBRARIES} SDL2::SDL2 $<BUILD_INTERFACE:traction_build_flags>)
+
+# Installed as the package's component "editor" (find_package(traction
+# COMPONENTS editor)): its consumers find Dear ImGui through pkg-config, as here.
+install(TARGETS traction_editor
+        EXPORT traction-editorTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -30,6 +30,7 @@ add_library(traction_render STATIC
   triangulate.cpp
   view.cpp)
 add_library(traction::render ALIAS traction_render)
+target_compile_definitions(traction_render PRIVATE TRACTION_BUILDING_LIBRARY)  # data_paths.hpp
 set_target_properties(traction_render PROPERTIES EXPORT_NAME render OUTPUT_NAME traction_render)
 target_include_directories(traction_render PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(traction_render
@@ -37,7 +38,7 @@ target_link_libraries(traction_render
   PRIVATE SDL2::SDL2 SDL2_image::SDL2_image PNG::PNG Threads::Threads $<BUILD_INTERFACE:traction_build_flags>)
 
 install(TARGETS traction_render
-        EXPORT tractionTargets
+        EXPORT traction-renderTargets  # the package's component "render"
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

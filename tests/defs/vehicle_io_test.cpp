@@ -83,9 +83,3 @@ TEST(VehicleFile, CommentKeysAreAllowed) {
     EXPECT_NO_THROW(loadVehicleText(
         R"({"format":"traction-vehicle","version":1,"_comment":"why","body":{"_source":"x"}})", "c.json"));
 }
-
-TEST(DataPaths, SourceTreeIsSearched) {
-    const auto dirs = dataDirs();
-    ASSERT_FALSE(dirs.empty());
-    EXPECT_NO_THROW(bundledPath("vehicles/buggy.json", "vehicle"));
-}

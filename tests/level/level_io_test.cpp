@@ -141,6 +141,8 @@ TEST(LevelIo, BundledNamesAndPaths) {
     } catch (const LoadError& e) {
         EXPECT_EQ(e.file(), "atlantis.json");
         EXPECT_NE(std::string(e.what()).find("no bundled level of that name"), std::string::npos);
+        // It names every folder it looked in (data_paths.hpp).
+        for (const auto& dir : dataDirs()) EXPECT_NE(std::string(e.what()).find(dir), std::string::npos) << dir;
     }
 }
 
