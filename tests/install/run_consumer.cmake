@@ -171,6 +171,10 @@ elseif(MODE STREQUAL "components")
   case(optional_render_without_sdl "find_package(traction REQUIRED OPTIONAL_COMPONENTS render)" 0
        "render found: FALSE" -DCMAKE_DISABLE_FIND_PACKAGE_SDL2=ON)
   unset(case_unexpected)
+  # Found twice, the second time with a component (a game and a library of it):
+  # the core is not defined again, the component is added.
+  case(core_then_render "find_package(traction REQUIRED)\nfind_package(traction REQUIRED COMPONENTS render)" 0
+       "traction::render is defined")
   # A component traction does not have.
   case(unknown_component "find_package(traction REQUIRED COMPONENTS warp_drive)" 1
        "traction has no component \"warp_drive\"")
