@@ -65,9 +65,9 @@ add_test(NAME cli.usage_error_prints_the_commands_usage
 # answers for a missing dependency, an optional component and an unknown one.
 # Each installs into its own scratch folder, so they run in parallel.
 list(JOIN TRACTION_SANITIZER_FLAGS "|" consumer_flags)
-set(install_tests core consumer)
+set(install_tests core consumer components -)  # components: no project of its own
 if(TRACTION_BUILD_RENDER)
-  list(APPEND install_tests render render_consumer components -)  # components: no project of its own
+  list(APPEND install_tests render render_consumer)
 endif()
 while(install_tests)
   list(POP_FRONT install_tests mode consumer_dir)
@@ -83,6 +83,7 @@ while(install_tests)
       -DTRACTION_BINARY_DIR=${PROJECT_BINARY_DIR}
       -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/install/${consumer_dir}
       -DSOURCE_LEVELS_DIR=${PROJECT_SOURCE_DIR}/levels
+      -DWITH_RENDER=${TRACTION_BUILD_RENDER}
       -DWITH_EDITOR=${TRACTION_BUILD_EDITOR}
       -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_${mode}
       -DCMAKE_GENERATOR=${CMAKE_GENERATOR}

@@ -9,8 +9,9 @@
 #                    a moved prefix still finds its data.
 #   MODE=render      tests/install/render_consumer: COMPONENTS render tiled (and
 #                    editor with WITH_EDITOR=ON), drawing a level picture.
-#   MODE=components  configure-only: a component whose dependency is missing, an
-#                    optional one, and one that does not exist.
+#   MODE=components  configure-only: a component whose dependency is missing (or,
+#                    with WITH_RENDER=OFF, that was not built), an optional one,
+#                    the package found twice, and a component that does not exist.
 #
 # Nothing outside WORK_DIR is touched: the source tree stays as it is, so this
 # runs beside every other test (ctest -j).
@@ -163,18 +164,28 @@ elseif(MODE STREQUAL "components")
       endif()
     endif()
   endfunction()
-  # Render asked for, SDL2 missing: a clear failure naming what is missing.
-  case(render_without_sdl "find_package(traction REQUIRED COMPONENTS render)" 1
-       "The component \"render\" needs SDL2, not found." -DCMAKE_DISABLE_FIND_PACKAGE_SDL2=ON)
-  # Optional: the core is found, render is not, and its target is not defined.
-  set(case_unexpected "traction::render is defined")
-  case(optional_render_without_sdl "find_package(traction REQUIRED OPTIONAL_COMPONENTS render)" 0
-       "render found: FALSE" -DCMAKE_DISABLE_FIND_PACKAGE_SDL2=ON)
-  unset(case_unexpected)
-  # Found twice, the second time with a component (a game and a library of it):
-  # the core is not defined again, the component is added.
-  case(core_then_render "find_package(traction REQUIRED)\nfind_package(traction REQUIRED COMPONENTS render)" 0
-       "traction::render is defined")
+  if(WITH_RENDER)
+    # Render asked for, SDL2 missing: a clear failure naming what is missing.
+    case(render_without_sdl "find_package(traction REQUIRED COMPONENTS render)" 1
+         "The component \"render\" needs SDL2, not found." -DCMAKE_DISABLE_FIND_PACKAGE_SDL2=ON)
+    # Optional: the core is found, render is not, and its target is not defined.
+    set(case_unexpected "traction::render is defined")
+    case(optional_render_without_sdl "find_package(traction REQUIRED OPTIONAL_COMPONENTS render)" 0
+         "render found: FALSE" -DCMAKE_DISABLE_FIND_PACKAGE_SDL2=ON)
+    unset(case_unexpected)
+    # Found twice, the second time with a component (a game and a library of
+    # it): the core is not defined again, the component is added.
+    case(core_then_render "find_package(traction REQUIRED)\nfind_package(traction REQUIRED COMPONENTS render)" 0
+         "traction::render is defined")
+  else()
+    # Built with -DTRACTION_BUILD_RENDER=OFF: render is not in the package.
+    case(render_not_built "find_package(traction REQUIRED COMPONENTS render)" 1
+         "The component \"render\" was not built into this package (installed: tiled).")
+    set(case_unexpected "traction::render is defined")
+    case(optional_render_not_built "find_package(traction REQUIRED OPTIONAL_COMPONENTS render)" 0
+         "render found: FALSE")
+    unset(case_unexpected)
+  endif()
   # A component traction does not have.
   case(unknown_component "find_package(traction REQUIRED COMPONENTS warp_drive)" 1
        "traction has no component \"warp_drive\"")
