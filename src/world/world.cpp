@@ -369,12 +369,14 @@ void World::step() {
         w.races[i]->previous = Pose{v->state.position, v->state.heading_rad};
         if (v->held) continue;
         v->stageInputs(dt);           // inputs: steering ramp
-        const std::array<TyreState, 4> before = v->state.tyres;
+        std::array<const SurfaceDef*, 4> was;  // for the surface-change events
+        std::array<int, 4> was_region;
+        for (std::size_t k = 0; k < 4; ++k) was[k] = v->state.tyres[k].surface, was_region[k] = v->state.tyres[k].region;
         v->stageSurfaces(ground);     // surfaces under the tyres
         for (std::size_t k = 0; k < 4; ++k)
-            if (v->state.tyres[k].surface != before[k].surface && before[k].surface)
-                w.surface_changes.push_back({w.tick + 1, v->id, static_cast<int>(k), before[k].surface,
-                                             v->state.tyres[k].surface, before[k].region, v->state.tyres[k].region});
+            if (v->state.tyres[k].surface != was[k] && was[k])
+                w.surface_changes.push_back({w.tick + 1, v->id, static_cast<int>(k), was[k],
+                                             v->state.tyres[k].surface, was_region[k], v->state.tyres[k].region});
         v->stageLoads();              // loads: weight transfer
         v->stageDrivetrain(dt);       // drivetrain: gear, clutch, engine
         if (w.stage_hook) {           // the game's hook (setStageHook)
