@@ -66,7 +66,9 @@ struct Pose {
     double heading_rad = 0.0;  ///< 0 faces +x, counter-clockwise
 };
 
-/// Handle of a vehicle in a World; never reused within one World.
+/// Handle of a vehicle in a World; never reused within one World, except
+/// that restoreState brings back the ids of its snapshot (ids handed out
+/// after it come back: the state hash includes them).
 using VehicleId = std::uint32_t;
 
 /// Something that happened during a tick, reported by World::events().
@@ -295,7 +297,9 @@ public:
     /// assists, and also its mass and dimensions (the tyres then move to
     /// their new places, keeping the car's motion). A forward gear beyond
     /// the new gearbox's becomes its top gear. Checked as addVehicle's
-    /// (LoadError naming the field, the car unchanged).
+    /// (LoadError naming the field, the car unchanged). state() and input()
+    /// references stay good; a definition() reference to the old one does not
+    /// (the World may have held its last owner).
     void setVehicleDefinition(VehicleId id, std::shared_ptr<const VehicleDef> def);
 
     /// Game code run in each car's tick between the drivetrain and the tyre
@@ -320,8 +324,9 @@ public:
     WorldSnapshot saveState();
     /// Back to a snapshot of this World: stepping on gives the same states,
     /// hashes and events as the run that saved it. Vehicles added since are
-    /// gone, removed ones back; references from state(), progress(),
-    /// definition() and recordedInputs() taken before are invalid. Throws
+    /// gone, removed ones back, and the next id is the snapshot's; references
+    /// from state(), input(), progress(), definition() and recordedInputs()
+    /// taken before are invalid (saveState keeps them good). Throws
     /// std::invalid_argument for an empty snapshot or another World's.
     void restoreState(const WorldSnapshot& snapshot);
 

@@ -102,7 +102,7 @@ VehicleModel::VehicleModel(const VehicleDef& d) {
 
 VehicleRuntime::VehicleRuntime(VehicleId id_, b2World& world, std::shared_ptr<const VehicleDef> d,
                                Pose pose)
-    : id(id_), def(std::move(d)), model(*def), world_(world) {
+    : id(id_), def(std::move(d)), model(*def), world_(&world) {
     createBodies(nullptr, pose);
     drivetrain.rpm = def->engine.idle_rpm;
     readState();
@@ -112,7 +112,7 @@ VehicleRuntime::VehicleRuntime(VehicleId id_, b2World& world, std::shared_ptr<co
 
 VehicleRuntime::VehicleRuntime(b2World& world, const VehicleSnapshot& s)
     : held(s.held), id(s.id), game_load(s.game_load), def(s.def), model(*def), input(s.input), state(s.state),
-      drivetrain(s.drivetrain), world_(world), last_velocity_(s.last_velocity), sliding_(s.sliding),
+      drivetrain(s.drivetrain), world_(&world), last_velocity_(s.last_velocity), sliding_(s.sliding),
       rolling_slip_(s.rolling_slip), forces_finite_(s.forces_finite) {
     createBodies(&s, Pose{});
 }
@@ -123,7 +123,7 @@ void VehicleRuntime::createBodies(const VehicleSnapshot* from, Pose pose) {
     bd.type = b2_dynamicBody;
     bd.position = from ? from->chassis.position : toB2(pose.position);
     bd.angle = from ? from->chassis.angle : static_cast<float>(pose.heading_rad);
-    chassis = world_.CreateBody(&bd);
+    chassis = world_->CreateBody(&bd);
     b2PolygonShape box;
     box.SetAsBox(static_cast<float>(0.5 * b.length_m), static_cast<float>(0.5 * b.width_m),
                  toB2(model.box_center), 0.0f);
@@ -149,7 +149,7 @@ void VehicleRuntime::createBodies(const VehicleSnapshot* from, Pose pose) {
         td.position = from ? from->tyres[i].position
                            : toB2(pose.position + rotate(model.tyre_offset[i], pose.heading_rad));
         td.angle = from ? from->tyres[i].angle : bd.angle;
-        tyres[i] = world_.CreateBody(&td);
+        tyres[i] = world_->CreateBody(&td);
         b2MassData tm;
         tm.mass = static_cast<float>(def->tyres.mass_kg);
         tm.center = {0.0f, 0.0f};
@@ -169,7 +169,7 @@ void VehicleRuntime::createBodies(const VehicleSnapshot* from, Pose pose) {
         jd.enableLimit = true;
         jd.lowerAngle = from ? from->lower[i] : 0.0f;
         jd.upperAngle = from ? from->upper[i] : 0.0f;
-        joints[i] = static_cast<b2RevoluteJoint*>(world_.CreateJoint(&jd));
+        joints[i] = static_cast<b2RevoluteJoint*>(world_->CreateJoint(&jd));
     }
     // What contacts and ray casts report it as (body_tags.hpp).
     for (b2Fixture* f = chassis->GetFixtureList(); f; f = f->GetNext())
@@ -200,6 +200,12 @@ bool VehicleRuntime::takeControl(const StageControl& c) {
     return true;
 }
 
+void VehicleRuntime::rebuildBodies(b2World& world, const VehicleSnapshot& s, bool destroy_old) {
+    if (destroy_old) destroyBodies();
+    world_ = &world;
+    createBodies(&s, Pose{});
+}
+
 VehicleSnapshot VehicleRuntime::save() const {
     VehicleSnapshot s;
     s.id = id;
@@ -227,9 +233,13 @@ VehicleSnapshot VehicleRuntime::save() const {
 
 VehicleRuntime::~VehicleRuntime() {
     if (detached_) return;
-    for (b2RevoluteJoint* j : joints) world_.DestroyJoint(j);
-    for (b2Body* t : tyres) world_.DestroyBody(t);
-    world_.DestroyBody(chassis);
+    destroyBodies();
+}
+
+void VehicleRuntime::destroyBodies() {
+    for (b2RevoluteJoint* j : joints) world_->DestroyJoint(j);
+    for (b2Body* t : tyres) world_->DestroyBody(t);
+    world_->DestroyBody(chassis);
 }
 
 void VehicleRuntime::reset(Pose pose) {
@@ -510,6 +520,14 @@ void VehicleRuntime::stageAfterStep(double dt) {
     const Vec2 a_local = toLocal(chassis->GetTransform().q, a_world);
     const double k = dt / (kAccelFilterTau + dt);
     state.local_accel = state.local_accel + (a_local - state.local_accel) * k;
+    state.engine_rpm = drivetrain.rpm;
+    state.gear = drivetrain.gear;
+    state.shifts = drivetrain.shifts;
+    state.clutch_slipping = drivetrain.clutch_slipping;
+}
+
+void VehicleRuntime::refreshState() {
+    readState();
     state.engine_rpm = drivetrain.rpm;
     state.gear = drivetrain.gear;
     state.shifts = drivetrain.shifts;

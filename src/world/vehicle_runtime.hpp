@@ -116,6 +116,14 @@ public:
     bool takeControl(const StageControl& c);
     /// The world is going away with its bodies: the destructor leaves them.
     void detach() { detached_ = true; }
+    /// New bodies in `world` (the same or another) at the snapshot's motion
+    /// and joint geometry, this object and its state staying (references to
+    /// it stay good); the old bodies destroyed first when `destroy_old`
+    /// (else they go with their world). The definition and model must be
+    /// the ones the bodies are for.
+    void rebuildBodies(b2World& world, const VehicleSnapshot& s, bool destroy_old);
+    /// Reads the pose, velocities and gearbox into `state` from the bodies.
+    void refreshState();
 
     /// Whether every body's transform and velocity is finite.
     bool bodiesFinite() const;
@@ -143,7 +151,7 @@ public:
     std::array<b2RevoluteJoint*, 4> joints{};
 
 private:
-    b2World& world_;
+    b2World* world_;
     // Per-tick scratch between stages (no allocation in the tick).
     std::array<GroundSample, 4> ground_{};
     double grade_rad_ = 0.0;              ///< mean slope under the tyres, rad
@@ -166,6 +174,7 @@ public:
 private:
     void readState();
     void createBodies(const VehicleSnapshot* from, Pose pose);
+    void destroyBodies();
 };
 
 }  // namespace traction::detail

@@ -38,20 +38,51 @@ bool order(BodyRef& a, BodyRef& b) {
 
 }  // namespace
 
-void World::Impl::BeginContact(b2Contact* contact) {
+namespace {
+/// Our pair for a Box2D contact (vehicle, else prop, first), if we report it.
+std::optional<detail::TouchingPair> pairOf(b2Contact* contact, bool* flipped = nullptr) {
     auto a = detail::untag(contact->GetFixtureA()->GetUserData().pointer);
     auto b = detail::untag(contact->GetFixtureB()->GetUserData().pointer);
-    if (!a || !b) return;
+    if (!a || !b) return std::nullopt;
     BodyRef ra = *a, rb = *b;
-    if (!order(ra, rb)) return;
-    if (!still_touching.empty() &&
-        std::find(still_touching.begin(), still_touching.end(), detail::TouchingPair{ra, rb}) != still_touching.end())
+    if (!order(ra, rb)) return std::nullopt;
+    if (flipped) *flipped = !(ra == *a && rb == *b);  // b came first in Box2D's pair
+    return detail::TouchingPair{ra, rb};
+}
+
+template <class V, class K>
+auto findPair(V& v, const K& key) {
+    return std::find_if(v.begin(), v.end(), [&](const auto& e) { return e.first == key; });
+}
+}  // namespace
+
+void World::Impl::BeginContact(b2Contact* contact) {
+    bool flipped = false;
+    const auto pair = pairOf(contact, &flipped);
+    if (!pair) return;
+    // A pair touches through one Box2D contact per fixture pair (a chain
+    // has one fixture an edge): only the first makes it an impact; the
+    // others add their impulse to this tick's event if there is one.
+    auto t = findPair(touching, *pair);
+    if (t != touching.end()) {
+        ++t->second;
+        for (std::size_t i = 0; i < contacts.size(); ++i)
+            if (contacts[i].a == pair->first && contacts[i].b == pair->second) {
+                contact_of.emplace_back(contact, i);
+                break;
+            }
         return;
-    const bool flipped = !(ra == *a && rb == *b);  // b came first in Box2D's pair
+    }
+    touching.emplace_back(*pair, 1);
+    // Touching when the Box2D world was rebuilt: not news.
+    auto st = std::find(still_touching.begin(), still_touching.end(), *pair);
+    if (st != still_touching.end()) {
+        still_touching.erase(st);
+        return;
+    }
     b2WorldManifold wm;
     contact->GetWorldManifold(&wm);
     const int n = contact->GetManifold()->pointCount;
-    if (n <= 0) return;
     b2Vec2 p = wm.points[0];
     if (n == 2) p = 0.5f * (wm.points[0] + wm.points[1]);
     // Box2D's normal points from fixture A to B; ours from a to b.
@@ -61,24 +92,44 @@ void World::Impl::BeginContact(b2Contact* contact) {
     const b2Vec2 rel = body_b->GetLinearVelocityFromWorldPoint(p) - body_a->GetLinearVelocityFromWorldPoint(p);
     ContactEvent e;
     e.tick = tick + 1;
-    e.a = ra;
-    e.b = rb;
+    e.a = pair->first;
+    e.b = pair->second;
     e.point = fromB2v(p);
     e.normal = fromB2v(normal);
     e.approach_speed_mps = std::max(0.0, -static_cast<double>(b2Dot(rel, normal)));
     contacts.push_back(e);
-    contact_of.push_back(contact);
+    contact_of.emplace_back(contact, contacts.size() - 1);
+}
+
+void World::Impl::EndContact(b2Contact* contact) {
+    const auto pair = pairOf(contact);
+    if (!pair) return;
+    auto t = findPair(touching, *pair);
+    if (t != touching.end() && --t->second <= 0) touching.erase(t);
 }
 
 void World::Impl::PostSolve(b2Contact* contact, const b2ContactImpulse* impulse) {
     // Only the contacts that began in this step (a few): a short search.
-    for (std::size_t i = contact_of.size(); i-- > 0;)
-        if (contact_of[i] == contact) {
+    // Every solve of the tick adds (a continuous-collision sub-step too).
+    for (const auto& [c, i] : contact_of)
+        if (c == contact) {
             double sum = 0.0;
             for (int k = 0; k < impulse->count; ++k) sum += impulse->normalImpulses[k];
-            contacts[i].impulse_ns = std::max(contacts[i].impulse_ns, sum);
+            contacts[i].impulse_ns += sum;
             return;
         }
+}
+
+bool World::Impl::mayTouch(const BodyRef& r) const {
+    // Whether Box2D could leave a contact of this body unexamined in a step:
+    // only while it sleeps (a static body never moves into anything).
+    if (r.kind == BodyKind::Vehicle) {
+        const auto i = tryIndexOf(r.id);
+        return i && vehicles[*i]->chassis->IsEnabled() && !vehicles[*i]->chassis->IsAwake();
+    }
+    if (r.kind == BodyKind::Prop)
+        return r.id < props.size() && props[r.id].body->IsEnabled() && !props[r.id].body->IsAwake();
+    return true;
 }
 
 void World::Impl::stepProps() {
@@ -374,7 +425,10 @@ void World::step() {
         for (std::size_t k = 0; k < 4; ++k) was[k] = v->state.tyres[k].surface, was_region[k] = v->state.tyres[k].region;
         v->stageSurfaces(ground);     // surfaces under the tyres
         for (std::size_t k = 0; k < 4; ++k)
-            if (v->state.tyres[k].surface != was[k] && was[k])
+            if (v->state.tyres[k].surface != was[k] && was[k] &&
+                // setSurface changes what a surface grips, not where it is
+                (!w.tuned.everChanged() || w.tuned.base(v->state.tyres[k].surface) != w.tuned.base(was[k]) ||
+                 v->state.tyres[k].region != was_region[k]))
                 w.surface_changes.push_back({w.tick + 1, v->id, static_cast<int>(k), was[k],
                                              v->state.tyres[k].surface, was_region[k], v->state.tyres[k].region});
         v->stageLoads();              // loads: weight transfer
@@ -414,7 +468,15 @@ void World::step() {
         v->stageAfterStep(dt);
     }
     w.checkProps();
-    w.still_touching.clear();  // found again in this step, or parted
+    // Pairs from the last rebuild that Box2D has looked at in this step
+    // (one of the bodies awake) were found again or have parted; a pair
+    // asleep waits until it wakes.
+    if (!w.still_touching.empty())
+        w.still_touching.erase(std::remove_if(w.still_touching.begin(), w.still_touching.end(),
+                                              [&](const detail::TouchingPair& p) {
+                                                  return !(w.mayTouch(p.first) && w.mayTouch(p.second));
+                                              }),
+                               w.still_touching.end());
     ++w.tick;
     w.stepRaces();  // events: checkpoints and laps, stamped with this tick
 }
@@ -438,7 +500,9 @@ const std::vector<SurfaceEvent>& World::surfaceChanges() const { return impl_->s
 std::optional<RayHit> World::rayCast(Vec2 from, Vec2 to) const {
     detail::checkPoint("World::rayCast", "from", from);
     detail::checkPoint("World::rayCast", "to", to);
-    if (from == to) return std::nullopt;
+    // Box2D asserts on a ray of no length as floats (and near the origin
+    // its squared length can underflow): no ray, no hit.
+    if (!((toB2(to) - toB2(from)).LengthSquared() > 0.0f)) return std::nullopt;
     struct Closest : b2RayCastCallback {
         std::optional<RayHit> hit;
         float ReportFixture(b2Fixture* f, const b2Vec2& p, const b2Vec2& n, float fraction) override {
@@ -544,16 +608,8 @@ std::uint64_t WorldSnapshot::tick() const { return data_ ? data_->tick : 0; }
 
 std::vector<detail::TouchingPair> World::Impl::touchingPairs() const {
     std::vector<detail::TouchingPair> out = still_touching;
-    for (b2Contact* c = box2d->GetContactList(); c; c = c->GetNext()) {
-        if (!c->IsTouching()) continue;
-        auto a = detail::untag(c->GetFixtureA()->GetUserData().pointer);
-        auto b = detail::untag(c->GetFixtureB()->GetUserData().pointer);
-        if (!a || !b) continue;
-        BodyRef ra = *a, rb = *b;
-        if (!order(ra, rb)) continue;
-        const detail::TouchingPair p{ra, rb};
-        if (std::find(out.begin(), out.end(), p) == out.end()) out.push_back(p);
-    }
+    for (const auto& t : touching)
+        if (std::find(out.begin(), out.end(), t.first) == out.end()) out.push_back(t.first);
     return out;
 }
 
@@ -593,8 +649,8 @@ void World::Impl::rebuild(const WorldSnapshot::Data& s, bool bodies_only) {
     b2Body* fresh_statics = fresh->CreateBody(&static_def);
     std::vector<detail::PropBody> fresh_props;
     if (level) fresh_props = detail::addLevelBodies(*fresh, fresh_statics, *level);
-    static_additions.resize(s.static_additions);
-    for (const detail::StaticAddition& a : static_additions) detail::addStatic(fresh_statics, a);
+    for (std::size_t i = 0; i < s.static_additions && i < static_additions.size(); ++i)
+        detail::addStatic(fresh_statics, static_additions[i]);
     for (std::size_t i = 0; i < fresh_props.size() && i < s.props.size(); ++i) {
         detail::PropBody& p = fresh_props[i];
         const detail::BodyMotion& m = s.props[i];
@@ -604,29 +660,38 @@ void World::Impl::rebuild(const WorldSnapshot::Data& s, bool bodies_only) {
         p.good = s.props_held[i].second;
     }
     std::vector<std::unique_ptr<VehicleRuntime>> fresh_vehicles;
-    fresh_vehicles.reserve(s.vehicles.size());
-    for (const detail::VehicleSnapshot& v : s.vehicles)
-        fresh_vehicles.push_back(std::make_unique<VehicleRuntime>(*fresh, v));
-    // The old bodies go with the old world, not one by one.
-    for (auto& v : vehicles) v->detach();
-    vehicles = std::move(fresh_vehicles);
+    std::vector<std::unique_ptr<Race>> fresh_races;
+    if (bodies_only) {
+        // Saving: the same cars, new bodies; the objects (and references to
+        // their state) stay. Their old bodies go with the old world.
+        for (std::size_t i = 0; i < vehicles.size(); ++i) vehicles[i]->rebuildBodies(*fresh, s.vehicles[i], false);
+    } else {
+        fresh_vehicles.reserve(s.vehicles.size());
+        for (const detail::VehicleSnapshot& v : s.vehicles)
+            fresh_vehicles.push_back(std::make_unique<VehicleRuntime>(*fresh, v));
+        fresh_races.reserve(s.races.size());
+        for (const Race& r : s.races) fresh_races.push_back(std::make_unique<Race>(r));
+        for (auto& v : vehicles) v->detach();  // their bodies go with the old world, not one by one
+        vehicles = std::move(fresh_vehicles);
+        races = std::move(fresh_races);
+    }
+    static_additions.resize(std::min(static_additions.size(), s.static_additions));
     props = std::move(fresh_props);
     statics = fresh_statics;
     box2d = std::move(fresh);
     place = 1 - place;
+    touching.clear();  // the old world went without EndContact calls
     still_touching = s.touching;
     if (bodies_only) return;  // the rest is as the snapshot has it already
 
     tick = s.tick;
     next_id = s.next_id;
-    races.clear();
-    for (const Race& r : s.races) races.push_back(std::make_unique<Race>(r));
     walls_added = s.walls_added;
     obstacles_added = s.obstacles_added;
     tuned.restore(s.surfaces);
     events = s.events;
     contacts = s.contacts;
-    contact_of.assign(contacts.size(), nullptr);
+    contact_of.clear();
     surface_changes = s.surface_changes;
     recording = s.recording;
 }
@@ -649,47 +714,43 @@ void World::restoreState(const WorldSnapshot& snapshot) {
 void World::setVehicleDefinition(VehicleId id, std::shared_ptr<const VehicleDef> def) {
     if (!def) throw std::invalid_argument("World::setVehicleDefinition: definition must not be null");
     validateVehicle(*def, "vehicle " + jsonio::quote(def->name));
-    const std::size_t i = impl_->indexOf(id);
-    VehicleRuntime& v = *impl_->vehicles[i];
-    detail::VehicleSnapshot s = v.save();
-    s.def = def;
-    // A shorter gearbox: its top gear.
-    const int top = static_cast<int>(def->transmission.gears.size());
-    if (s.drivetrain.gear > top) s.drivetrain.gear = top;
-    if (!def->transmission.automatic && s.input.shift != 0) s.input.shift = 0;
+    VehicleRuntime& v = impl_->find(id);
     const detail::VehicleModel now(*v.def), next(*def);
     const bool same_bodies = now.chassis_mass_kg == next.chassis_mass_kg && now.chassis_center == next.chassis_center &&
                              now.chassis_inertia == next.chassis_inertia && now.tyre_offset == next.tyre_offset &&
                              now.tyre_yaw_inertia == next.tyre_yaw_inertia && now.box_center == next.box_center &&
                              v.def->tyres.mass_kg == def->tyres.mass_kg && v.def->body.length_m == def->body.length_m &&
                              v.def->body.width_m == def->body.width_m;
-    if (same_bodies) {
-        // Engine, gears, tyres, brakes, assists: only what the stages read.
-        v.def = def;
-        v.model = next;
-        v.drivetrain.gear = s.drivetrain.gear;
-        v.input.shift = s.input.shift;
-        return;
+    detail::VehicleSnapshot s = v.save();  // the bodies' motion, before they change
+    v.def = std::move(def);
+    v.model = next;
+    // A shorter gearbox: its top gear. An automatic takes no shift requests.
+    const int top = static_cast<int>(v.def->transmission.gears.size());
+    if (v.drivetrain.gear > top) v.drivetrain.gear = top;
+    if (v.def->transmission.automatic) v.input.shift = 0;
+    if (!same_bodies) {
+        // New bodies: the tyres at their new places on the chassis, each
+        // moving as that point of the rigid car does (about the chassis's
+        // centre of mass, whose velocity Box2D keeps).
+        const b2Rot q(s.chassis.angle);
+        const b2Vec2 com = s.chassis.position + b2Mul(q, detail::toB2(now.chassis_center));
+        for (std::size_t k = 0; k < 4; ++k) {
+            const b2Vec2 at = s.chassis.position + b2Mul(q, detail::toB2(next.tyre_offset[k]));
+            s.tyres[k].position = at;
+            s.tyres[k].velocity = s.chassis.velocity + b2Cross(s.chassis.angular_velocity, at - com);
+            s.anchor_chassis[k] = detail::toB2(next.tyre_offset[k]);
+            s.anchor_tyre[k] = b2Vec2(0.0f, 0.0f);
+        }
+        // Its contacts end with its old bodies and begin again with the new:
+        // not news.
+        for (const detail::TouchingPair& p : impl_->touchingPairs())
+            if ((p.first == BodyRef{BodyKind::Vehicle, id} || p.second == BodyRef{BodyKind::Vehicle, id}) &&
+                std::find(impl_->still_touching.begin(), impl_->still_touching.end(), p) == impl_->still_touching.end())
+                impl_->still_touching.push_back(p);
+        v.rebuildBodies(*impl_->box2d, s, true);
     }
-    // New bodies: the tyres at their new places on the chassis, each moving
-    // as that point of the rigid car does.
-    const b2Vec2 c = s.chassis.position;
-    const b2Rot q(s.chassis.angle);
-    for (std::size_t k = 0; k < 4; ++k) {
-        const b2Vec2 at = c + b2Mul(q, detail::toB2(next.tyre_offset[k]));
-        const b2Vec2 r = at - c;
-        s.tyres[k].position = at;
-        s.tyres[k].velocity = s.chassis.velocity + b2Cross(s.chassis.angular_velocity, r);
-        s.anchor_chassis[k] = detail::toB2(next.tyre_offset[k]);
-        s.anchor_tyre[k] = b2Vec2(0.0f, 0.0f);
-    }
-    impl_->still_touching = impl_->touchingPairs();
-    v.detach();  // its bodies are destroyed here, the world staying
-    for (b2RevoluteJoint* j : v.joints) impl_->box2d->DestroyJoint(j);
-    for (b2Body* t : v.tyres) impl_->box2d->DestroyBody(t);
-    impl_->box2d->DestroyBody(v.chassis);
-    impl_->vehicles[i] = std::make_unique<VehicleRuntime>(*impl_->box2d, s);
-    impl_->vehicles[i]->stageSurfaces(impl_->sampling());
+    v.refreshState();
+    v.stageSurfaces(impl_->sampling());
 }
 
 }  // namespace traction

@@ -43,6 +43,13 @@ public:
         return g;
     }
     bool empty() const { return active_ == 0; }
+    /// The ground's own surface behind a sample's (a changed one maps back).
+    const SurfaceDef* base(const SurfaceDef* s) const {
+        for (const Entry& e : entries_)
+            if (e.to.get() == s) return e.from;
+        return s;
+    }
+    bool everChanged() const { return !entries_.empty(); }
     void set(const SurfaceDef* from, const SurfaceDef& to) {
         for (Entry& e : entries_)
             if (e.from == from) {
@@ -140,6 +147,7 @@ struct World::Impl : b2ContactListener {
     // b2ContactListener: impacts as they begin, and the impulse the solver
     // gives them in the same step.
     void BeginContact(b2Contact* contact) override;
+    void EndContact(b2Contact* contact) override;
     void PostSolve(b2Contact* contact, const b2ContactImpulse* impulse) override;
     /// The ground the stages sample: tuned when setSurface changed something.
     const Ground& sampling() const { return tuned.empty() ? *ground : static_cast<const Ground&>(tuned); }
@@ -197,7 +205,12 @@ struct World::Impl : b2ContactListener {
     std::vector<std::unique_ptr<Race>> races;
     std::vector<WorldEvent> events;
     std::vector<ContactEvent> contacts;
-    std::vector<b2Contact*> contact_of;  ///< parallel to contacts: for PostSolve to find them
+    /// The Box2D contacts that began in this step and the event each adds
+    /// its impulse to (PostSolve).
+    std::vector<std::pair<b2Contact*, std::size_t>> contact_of;
+    /// Our pairs that touch now, with how many Box2D contacts they touch
+    /// through (a wall's chain is a fixture an edge).
+    std::vector<std::pair<detail::TouchingPair, int>> touching;
     std::vector<SurfaceEvent> surface_changes;
     std::uint32_t walls_added = 0, obstacles_added = 0;  ///< code-added, numbered after the level's
     std::vector<detail::PropBody> props;
@@ -208,6 +221,9 @@ struct World::Impl : b2ContactListener {
     std::vector<detail::TouchingPair> still_touching;
     World::StageHook stage_hook;
 
+    /// Whether a body's contacts could go unexamined by Box2D's step (it
+    /// sleeps, or is static); false for a body that is gone or disabled.
+    bool mayTouch(const BodyRef& r) const;
     /// The touching pairs now (with those still to be found again).
     std::vector<detail::TouchingPair> touchingPairs() const;
     std::shared_ptr<WorldSnapshot::Data> snapshot() const;

@@ -436,7 +436,7 @@ TEST(Rollback, VehiclesWallsAndSurfacesGoBackToTheSave) {
     EXPECT_EQ(w.surfaceAt({0.0, 0.0}).surface->adhesion, builtinSurface("asphalt").adhesion);
     EXPECT_EQ(w.input(a).throttle, 1.0);
     EXPECT_EQ(w.recordedInputs(a).size(), tape);
-    // Ids are not reused after a restore either: the next is the next after b.
+    // The snapshot's next id comes back with it: c's id is handed out again.
     EXPECT_EQ(w.addVehicle(bundled("buggy"), Pose{{0.0, -20.0}, 0.0}), c);
 }
 
