@@ -2,8 +2,10 @@
 // city, two laps (the first to finish them wins); every impact is printed as a game would play a crash sound,
 // scaled by how hard it was. The player's input would come from the keyboard
 // or a pad (traction::render's PlaySession does that); here a bolder
-// autopilot stands in for the player so the example runs on its own.
+// autopilot stands in for the player so the example runs on its own. A car
+// stuck in a pile-up is respawned, keeping its laps (World::respawnVehicle).
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <vector>
@@ -27,6 +29,23 @@ const char* kindName(BodyKind k) {
     return "?";
 }
 
+// A car stuck for 3 s (a pile-up, nosed into a wall) goes back to the middle
+// of the last checkpoint it crossed, facing the next: the race goes on.
+void respawnIfStuck(World& w, VehicleId id, int& stuck_ticks) {
+    stuck_ticks = w.state(id).speed_mps < 1.0 ? stuck_ticks + 1 : 0;
+    if (stuck_ticks < 3 * 60) return;
+    stuck_ticks = 0;
+    const auto& cps = w.level()->checkpoints;
+    const int n = static_cast<int>(cps.size());
+    const int next = w.progress(id).next_checkpoint;
+    const LevelCheckpoint& from = cps[static_cast<std::size_t>((next + n - 1) % n)];
+    const LevelCheckpoint& to = cps[static_cast<std::size_t>(next)];
+    const Vec2 a = (from.a + from.b) * 0.5, b = (to.a + to.b) * 0.5;
+    w.respawnVehicle(id, Pose{a, std::atan2(b.y - a.y, b.x - a.x)});
+    std::printf("t=%6.2f s  car %u stuck: respawned at checkpoint %d\n", static_cast<double>(w.tick()) * w.dt(), id,
+                (next + n - 1) % n);
+}
+
 }  // namespace
 
 int main() {
@@ -47,11 +66,13 @@ int main() {
     // The race is over when the winner has done two laps (or after 6 minutes).
     const int laps = 2;
     VehicleId winner = 0;
+    std::vector<int> stuck(5, 0);  // by vehicle id
     while (winner == 0 && world.tick() < 60 * 60 * 6) {
         world.setInput(me, player.drive(world.state(me)));
         for (std::size_t i = 0; i < rivals.size(); ++i)
             world.setInput(rivals[i], pilots[i].drive(world.state(rivals[i])));
         world.step();
+        for (VehicleId id : world.vehicles()) respawnIfStuck(world, id, stuck[id]);
 
         for (const ContactEvent& e : world.contacts())
             if (e.approach_speed_mps > 2.0)  // a bump, not a scrape

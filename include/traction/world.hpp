@@ -345,6 +345,11 @@ public:
     /// The same, moving: the body at `velocity` (m/s, world frame) turning at
     /// `yaw_rate` (rad/s), the wheels rolling with it.
     void resetVehicle(VehicleId id, Pose pose, Vec2 velocity, double yaw_rate = 0.0);
+    /// A game's respawn (a car stuck or off the track put back): as
+    /// resetVehicle, but the race goes on (laps, the next checkpoint and the
+    /// lap's start stay; resetVehicle starts the race again). The move
+    /// crosses no checkpoint.
+    void respawnVehicle(VehicleId id, Pose pose, Vec2 velocity = {}, double yaw_rate = 0.0);
 
 private:
     struct Impl;

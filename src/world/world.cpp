@@ -351,20 +351,30 @@ const VehicleDef& World::definition(VehicleId id) const { return *impl_->find(id
 
 void World::resetVehicle(VehicleId id, Pose pose) { resetVehicle(id, pose, Vec2{}, 0.0); }
 
-void World::resetVehicle(VehicleId id, Pose pose, Vec2 velocity, double yaw_rate) {
-    const std::size_t i = impl_->indexOf(id);
-    checkPose("World::resetVehicle", pose);
-    detail::checkBounded("World::resetVehicle", "velocity (m/s)", velocity, kMaxResetSpeed);
-    detail::checkBounded("World::resetVehicle", "yaw_rate (rad/s)", yaw_rate, kMaxResetYawRate);
-    VehicleRuntime& v = *impl_->vehicles[i];
+void World::Impl::placeVehicle(std::size_t i, const char* call, Pose pose, Vec2 velocity, double yaw_rate) {
+    checkPose(call, pose);
+    detail::checkBounded(call, "velocity (m/s)", velocity, kMaxResetSpeed);
+    detail::checkBounded(call, "yaw_rate (rad/s)", yaw_rate, kMaxResetYawRate);
+    VehicleRuntime& v = *vehicles[i];
     v.reset(pose);
     if (velocity.x != 0.0 || velocity.y != 0.0 || yaw_rate != 0.0) v.setMotion(velocity, yaw_rate);
-    v.stageSurfaces(impl_->sampling());
+    v.stageSurfaces(sampling());
+    Race& race = *races[i];
+    race.last_position = v.state.position;  // the move itself crosses no checkpoint
+    race.previous = Pose{v.state.position, v.state.heading_rad};
+}
+
+void World::resetVehicle(VehicleId id, Pose pose, Vec2 velocity, double yaw_rate) {
+    const std::size_t i = impl_->indexOf(id);
+    impl_->placeVehicle(i, "World::resetVehicle", pose, velocity, yaw_rate);
     Impl::Race& race = *impl_->races[i];
     race.tracker.reset();
     race.progress = RaceProgress{race.tracker.nextCheckpoint(), 0, impl_->tick};
-    race.last_position = v.state.position;
-    race.previous = Pose{v.state.position, v.state.heading_rad};
+}
+
+void World::respawnVehicle(VehicleId id, Pose pose, Vec2 velocity, double yaw_rate) {
+    // The race goes on: laps, the next checkpoint and the lap's start stay.
+    impl_->placeVehicle(impl_->indexOf(id), "World::respawnVehicle", pose, velocity, yaw_rate);
 }
 
 void World::Impl::holdVehicle(VehicleRuntime& v) {

@@ -233,6 +233,9 @@ struct World::Impl : b2ContactListener {
     void rebuild(const WorldSnapshot::Data& s, bool bodies_only);
     void stepProps();
     void stepRaces();
+    /// Puts vehicle i down at a pose, moving (reset and respawn), the call's
+    /// name in errors; its race progress as it was.
+    void placeVehicle(std::size_t i, const char* call, Pose pose, Vec2 velocity, double yaw_rate);
     /// Holds a vehicle gone non-finite and reports it (a Held event).
     void holdVehicle(VehicleRuntime& v);
     /// Holds every prop gone non-finite (PropHeld events); keeps the others'

@@ -171,3 +171,33 @@ TEST(Queries, ARayTooShortForFloatsMeetsNothing) {
 
 }  // namespace
 }  // namespace traction
+
+namespace traction {
+namespace {
+
+TEST(Resets, ARespawnKeepsTheRaceAResetStartsItAgain) {
+    const char* text = R"({
+      "format": "traction-level", "version": 1, "name": "Line", "default_surface": "asphalt",
+      "walls": [{"points": [[-50, -50], [50, -50], [50, 50], [-50, 50]], "loop": true}],
+      "checkpoints": [{"a": [0, -50], "b": [0, 50]}, {"a": [30, -50], "b": [30, 50]}],
+      "spawns": [{"position": [-30, 0], "heading_deg": 0}]
+    })";
+    World w(std::make_shared<const LevelDef>(parseLevelText(text, "line.json")));
+    const VehicleId car = w.addVehicle(test::bundled("buggy"), w.spawnPose(0));
+    w.resetVehicle(car, w.spawnPose(0), Vec2{15.0, 0.0});
+    for (int i = 0; i < 150 && w.progress(car).next_checkpoint == 0; ++i) w.step();
+    ASSERT_EQ(w.progress(car).next_checkpoint, 1);
+    // Back behind the first line: moving there crosses nothing.
+    w.respawnVehicle(car, Pose{{-10.0, 0.0}, 0.0}, Vec2{5.0, 0.0});
+    EXPECT_EQ(w.progress(car).next_checkpoint, 1);
+    EXPECT_NEAR(w.state(car).velocity.x, 5.0, 1e-5);
+    w.step();
+    EXPECT_TRUE(w.events().empty());
+    EXPECT_EQ(w.progress(car).next_checkpoint, 1);
+    w.resetVehicle(car, Pose{{-10.0, 0.0}, 0.0});
+    EXPECT_EQ(w.progress(car).next_checkpoint, 0);
+    EXPECT_THROW(w.respawnVehicle(car, Pose{{NAN, 0.0}, 0.0}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace traction
