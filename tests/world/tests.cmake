@@ -14,3 +14,9 @@ target_include_directories(world_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(world_tests PRIVATE traction::world box2d::box2d GTest::gtest_main
   $<BUILD_INTERFACE:traction_build_flags>)
 gtest_discover_tests(world_tests DISCOVERY_TIMEOUT 60)
+
+# Its own binary: it replaces the global operator new to count allocations.
+add_executable(world_alloc_tests ${CMAKE_CURRENT_LIST_DIR}/world_alloc_test.cpp)
+target_link_libraries(world_alloc_tests PRIVATE traction::world GTest::gtest_main
+  $<BUILD_INTERFACE:traction_build_flags>)
+gtest_discover_tests(world_alloc_tests DISCOVERY_TIMEOUT 60)
