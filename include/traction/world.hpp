@@ -66,6 +66,10 @@ struct Pose {
     double heading_rad = 0.0;  ///< 0 faces +x, counter-clockwise
 };
 
+/// Between pose a (alpha 0) and b (alpha 1): positions along the line,
+/// headings the short way round; alpha is clamped to [0, 1], NaN counts as 1.
+Pose interpolate(const Pose& a, const Pose& b, double alpha);
+
 /// Handle of a vehicle in a World; never reused within one World, except
 /// that restoreState brings back the ids of its snapshot (ids handed out
 /// after it come back: the state hash includes them).
@@ -238,6 +242,9 @@ public:
         double angle_rad = 0.0;
         Vec2 velocity;
         double angular_velocity = 0.0;
+        /// Its pose before the last step: interpolate(previous, {position,
+        /// angle_rad}, alpha) draws it between ticks as interpolatedPose does a car.
+        Pose previous;
     };
     std::vector<PropState> props() const;
 

@@ -104,7 +104,7 @@ std::vector<PropBody> addLevelBodies(b2World& world, b2Body* statics, const Leve
         md.mass *= scale;
         md.I *= scale;
         body->SetMassData(&md);
-        props.push_back({body, o.ground_friction, body->GetTransform(), false});
+        props.push_back({body, o.ground_friction, body->GetTransform(), false, body->GetTransform()});
     }
     return props;
 }

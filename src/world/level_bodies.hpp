@@ -24,6 +24,7 @@ struct PropBody {
     double ground_friction = 0.5;  ///< μ, F = μ·m·g
     b2Transform good;              ///< the last finite transform (World::step)
     bool held = false;             ///< went non-finite: disabled at `good`
+    b2Transform previous;          ///< before the last step (World::props, for drawing)
 };
 
 /// The level's walls and static obstacles on `statics`, its props as bodies

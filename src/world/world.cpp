@@ -211,7 +211,8 @@ std::vector<World::PropState> World::props() const {
     for (const auto& p : impl_->props) {
         const b2Body* b = p.body;
         out.push_back({{b->GetPosition().x, b->GetPosition().y}, b->GetAngle(),
-                       {b->GetLinearVelocity().x, b->GetLinearVelocity().y}, b->GetAngularVelocity()});
+                       {b->GetLinearVelocity().x, b->GetLinearVelocity().y}, b->GetAngularVelocity(),
+                       Pose{{p.previous.p.x, p.previous.p.y}, p.previous.q.GetAngle()}});
     }
     return out;
 }
@@ -466,6 +467,7 @@ void World::step() {
             load = {};
         }
     }
+    for (detail::PropBody& p : w.props) p.previous = p.body->GetTransform();  // for drawing between ticks
     w.stepProps();                    // props slide on the ground
     w.box2d->Step(static_cast<float>(dt), w.config.velocity_iterations,
                  w.config.position_iterations);  // Box2D step
@@ -603,13 +605,16 @@ void World::resetSurface(const std::string& name) {
 
 Pose World::previousPose(VehicleId id) const { return impl_->races[impl_->indexOf(id)]->previous; }
 
+Pose interpolate(const Pose& a, const Pose& b, double alpha) {
+    const double t = std::clamp(std::isnan(alpha) ? 1.0 : alpha, 0.0, 1.0);
+    const double turn = std::remainder(b.heading_rad - a.heading_rad, 2.0 * physics::kPi);
+    return Pose{a.position + (b.position - a.position) * t, a.heading_rad + turn * t};
+}
+
 Pose World::interpolatedPose(VehicleId id, double alpha) const {
     const std::size_t i = impl_->indexOf(id);
-    const Pose a = impl_->races[i]->previous;
     const VehicleState& s = impl_->vehicles[i]->state;
-    const double t = std::clamp(std::isnan(alpha) ? 1.0 : alpha, 0.0, 1.0);
-    const double turn = std::remainder(s.heading_rad - a.heading_rad, 2.0 * physics::kPi);
-    return Pose{a.position + (s.position - a.position) * t, a.heading_rad + turn * t};
+    return interpolate(impl_->races[i]->previous, Pose{s.position, s.heading_rad}, alpha);
 }
 
 void World::setStageHook(StageHook hook) { impl_->stage_hook = std::move(hook); }
@@ -636,6 +641,7 @@ std::shared_ptr<WorldSnapshot::Data> World::Impl::snapshot() const {
     for (const auto& p : props) {
         s->props.push_back(detail::motionOf(p.body));
         s->props_held.emplace_back(p.held, p.good);
+        s->props_previous.push_back(p.previous);
     }
     s->static_additions = static_additions.size();
     s->walls_added = walls_added;
@@ -668,6 +674,7 @@ void World::Impl::rebuild(const WorldSnapshot::Data& s, bool bodies_only) {
         detail::applyMotion(p.body, m);
         p.held = s.props_held[i].first;
         p.good = s.props_held[i].second;
+        p.previous = s.props_previous[i];
     }
     std::vector<std::unique_ptr<VehicleRuntime>> fresh_vehicles;
     std::vector<std::unique_ptr<Race>> fresh_races;

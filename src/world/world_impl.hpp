@@ -253,6 +253,7 @@ struct WorldSnapshot::Data {
     std::vector<detail::RaceRuntime> races;
     std::vector<detail::BodyMotion> props;
     std::vector<std::pair<bool, b2Transform>> props_held;  ///< held, last finite transform
+    std::vector<b2Transform> props_previous;              ///< before the last step
     std::size_t static_additions = 0;
     std::uint32_t walls_added = 0, obstacles_added = 0;
     std::vector<std::optional<SurfaceDef>> surfaces;

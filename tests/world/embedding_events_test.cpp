@@ -201,3 +201,34 @@ TEST(Resets, ARespawnKeepsTheRaceAResetStartsItAgain) {
 
 }  // namespace
 }  // namespace traction
+
+namespace traction {
+namespace {
+
+TEST(Interpolation, PropsToo) {
+    const char* text = R"({
+      "format": "traction-level", "version": 1, "name": "Barrel", "default_surface": "asphalt",
+      "obstacles": [{"circle": {"center": [0, 0], "radius": 0.4}, "mass": 20}],
+      "spawns": [{"position": [-10, 0], "heading_deg": 0}]
+    })";
+    World w(std::make_shared<const LevelDef>(parseLevelText(text, "barrel.json")));
+    const VehicleId car = w.addVehicle(test::bundled("buggy"), w.spawnPose(0));
+    w.resetVehicle(car, w.spawnPose(0), Vec2{12.0, 0.0});
+    EXPECT_EQ(w.props()[0].previous.position, (Vec2{0.0, 0.0}));
+    World::PropState p;
+    for (int i = 0; i < 120; ++i) {
+        w.step();
+        p = w.props()[0];
+        if (p.velocity.x > 1.0) break;
+    }
+    ASSERT_GT(p.velocity.x, 1.0) << "the barrel was hit";
+    for (int i = 0; i < 5; ++i) w.step();  // sliding now, past the impact's tick
+    p = w.props()[0];
+    EXPECT_NEAR(p.position.x - p.previous.position.x, p.velocity.x * w.dt(), 0.05);
+    const Pose mid = interpolate(p.previous, Pose{p.position, p.angle_rad}, 0.5);
+    EXPECT_NEAR(mid.position.x, 0.5 * (p.previous.position.x + p.position.x), 1e-12);
+    EXPECT_EQ(interpolate(Pose{{0, 0}, 3.1}, Pose{{2, 0}, -3.1}, 0.5).heading_rad, 3.1 + 0.5 * std::remainder(-6.2, 2.0 * physics::kPi));
+}
+
+}  // namespace
+}  // namespace traction
