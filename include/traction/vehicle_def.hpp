@@ -10,77 +10,116 @@
 
 namespace traction {
 
+// ---- the field tables -------------------------------------------------------
+// Every number of every section, one line each: X(name, default, range, doc).
+// The structs below, the file reader, validateVehicle, saveVehicle and
+// operator== all expand these lists (src/defs/vehicle_io.cpp and
+// vehicle_def.cpp), so a new parameter is one line here plus its line in
+// docs/vehicle-format.md. `range` names a Range in vehicle_io.cpp (the same
+// check for a file and for a definition built in code). A field added later
+// must be optional in files: its default keeps older files meaning what they
+// meant (docs/vehicle-format.md). Names carry their unit as in the files.
+
+#define TRACTION_ENGINE_NUMBERS(X)                                                        \
+    X(idle_rpm, 800.0, kRpm, "rev/min; the clutch slips below it")                        \
+    X(redline_rpm, 6500.0, kRpm, "rev/min; the limiter cuts fuel above it")               \
+    X(inertia_kgm2, 0.2, kSpinInertia, "crank + flywheel, kg·m²")                         \
+    X(engine_brake_nm, 40.0, kTorque,                                                     \
+      "drag of a closed throttle, N·m at redline (engine braking), scaled by rpm/redline")
+
+#define TRACTION_BODY_NUMBERS(X)                                                          \
+    X(mass_kg, 2200.0, kMass, "whole vehicle incl. tyres, kg")                            \
+    X(length_m, 4.8, kSize, "bumper to bumper, m")                                        \
+    X(width_m, 2.1, kSize, "m")                                                           \
+    X(height_m, 1.7, kSize, "m")                                                          \
+    X(cg_to_front_axle_m, 1.371, kSize, "b_front, m")                                     \
+    X(cg_to_rear_axle_m, 1.486, kSize, "b_rear, m (b_front + b_rear = wheelbase 2.857)")  \
+    X(cg_height_m, 0.72, kHeight, "centre of mass above ground, m")                      \
+    X(track_width_m, 1.63, kSize, "between left and right tyre centres, m")               \
+    X(yaw_inertia_kgm2, 0.0, kYawInertia, "yaw moment of inertia, kg·m²; 0: a uniform box") \
+    X(frontal_area_m2, 3.57, kArea, "A_x, m² (thesis §4.2)")                              \
+    X(side_area_m2, 8.16, kArea, "A_y, m²")                                               \
+    X(drag_coefficient_front, 0.36, kDrag, "C_x (thesis §4.2)")                           \
+    X(drag_coefficient_side, 0.8, kDrag, "C_y")                                           \
+    X(air_density_kg_m3, 1.29, kAirDensity, "ρ, kg/m³")                                   \
+    X(front_roll_share, 0.5, kShare,                                                      \
+      "the front axle's share of the lateral load transfer (roll stiffness distribution)")
+
+#define TRACTION_TRANSMISSION_NUMBERS(X)                                                  \
+    X(reverse_ratio, 3.20, kRatio, "magnitude; reverse turns the wheels backwards")       \
+    X(final_drive, 4.06, kRatio, "G")                                                     \
+    X(shift_up_rpm, 6000.0, kRpm, "automatic: shift up above this (if the next gear pulls harder), rev/min") \
+    X(shift_down_rpm, 1650.0, kRpm, "automatic: shift down below this, rev/min")          \
+    X(launch_rpm, 2000.0, kRpm, "engine speed while the clutch slips at full throttle, rev/min") \
+    X(efficiency, 0.9, kEfficiency, "driveline efficiency, engine to wheels (0, 1]")      \
+    X(shift_time_s, 0.25, kShiftTime, "drive interrupted while a gear changes, s")
+
+#define TRACTION_TYRE_NUMBERS(X)                                                          \
+    X(radius_m, 0.38, kTyreSize, "rolling radius, m")                                     \
+    X(width_m, 0.28, kTyreSize, "m (drawing only)")                                       \
+    X(mass_kg, 25.0, kTyreMass, "each tyre body, kg (part of body.mass_kg)")              \
+    X(inertia_kgm2, 1.8, kSpinInertia, "spin inertia of tyre + rim + axle, kg·m²")        \
+    X(peak_mu, 1.2, kPeakMu, "μ_max of the slip curve (thesis §4.8)")                     \
+    X(peak_slip_deg, 5.0, kPeakSlip, "α_max, degrees")                                    \
+    X(rolling_resistance, 0.015, kRolling, "μ_rr on a hard road (thesis §4.4)")           \
+    X(peak_slip_ratio, 0.1, kSlipRatio, "κ where the longitudinal slip curve peaks")      \
+    X(load_sensitivity, 0.1, kShare,                                                      \
+      "fraction of μ lost per 100 % of load above the static wheel load")                 \
+    X(front_peak_slip_deg, 0.0, kPeakSlipOrZero, "front tyres' α_max, degrees; 0: peak_slip_deg") \
+    X(rear_peak_slip_deg, 0.0, kPeakSlipOrZero, "rear tyres' α_max, degrees; 0: peak_slip_deg")
+
+#define TRACTION_BRAKE_NUMBERS(X)                                                         \
+    X(stopping_distance_m, 42.06, kStoppingDistance,                                      \
+      "whole car's stopping distance measured from stopping_speed_mps, m (thesis §4.6)")  \
+    X(stopping_speed_mps, 27.72, kStoppingSpeed, "m/s")                                   \
+    X(deceleration_mps2, 0.0, kDeceleration,                                              \
+      "whole car's deceleration, m/s² (positive); 0: from the stopping distance")         \
+    X(handbrake_scale, 1.0, kHandbrake, "handbrake torque, a fraction of handbrake_decel_mps2's") \
+    X(handbrake_decel_mps2, 0.0, kDeceleration,                                           \
+      "handbrake torque as a deceleration of the rear wheels' static mass, m/s²; 0: 1.5·peak_mu·g (locks on any ground)")
+
+#define TRACTION_STEERING_NUMBERS(X)                                                      \
+    X(max_angle_deg, 15.0, kSteerAngle, "thesis §4.8")                                    \
+    X(rate_deg_per_s, 60.0, kSteerRate, "ramp toward the input and back to 0, °/s")       \
+    X(ackermann, 1.0, kShare, "0: both front wheels at one angle, 1: full Ackermann")
+
+#define TRACTION_DECLARE_NUMBER(name, def, range, doc) double name = def;
+
 struct EngineDef {
     std::string name = "xc90_b6324s";
     /// Full-throttle torque curve, (rev/min, N·m), rpm strictly increasing
     /// (thesis §4.5: the Volvo XC90 3.2 reduced to three points).
     std::vector<physics::TorquePoint> torque_curve = {{1650, 220}, {3200, 268}, {6500, 215}};
-    double idle_rpm = 800.0;        ///< rev/min; the clutch slips below it
-    double redline_rpm = 6500.0;    ///< rev/min; the limiter cuts fuel above it
-    double inertia_kgm2 = 0.2;      ///< crank + flywheel, kg·m²
-    /// Drag of a closed throttle, N·m at redline (engine braking), scaled by rpm/redline.
-    double engine_brake_nm = 40.0;
+    TRACTION_ENGINE_NUMBERS(TRACTION_DECLARE_NUMBER)
 };
 
 enum class DriveLayout { Rear, Front, All };
 
 struct BodyDef {
-    double mass_kg = 2200.0;            ///< whole vehicle incl. tyres, kg
-    double length_m = 4.8;              ///< bumper to bumper, m
-    double width_m = 2.1;               ///< m
-    double height_m = 1.7;              ///< m
-    double cg_to_front_axle_m = 1.371;  ///< b_front, m
-    double cg_to_rear_axle_m = 1.486;   ///< b_rear, m (b_front + b_rear = wheelbase 2.857)
-    double cg_height_m = 0.72;          ///< centre of mass above ground, m
-    double track_width_m = 1.63;        ///< between left and right tyre centres, m
-    /// Yaw moment of inertia, kg·m²; 0 → a uniform box of length × width.
-    double yaw_inertia_kgm2 = 0.0;
-    double frontal_area_m2 = 3.57;      ///< A_x, m² (thesis §4.2)
-    double side_area_m2 = 8.16;         ///< A_y, m²
-    double drag_coefficient_front = 0.36;  ///< C_x (thesis §4.2)
-    double drag_coefficient_side = 0.8;    ///< C_y
-    double air_density_kg_m3 = 1.29;       ///< ρ, kg/m³
+    TRACTION_BODY_NUMBERS(TRACTION_DECLARE_NUMBER)
 
     double wheelbase() const { return cg_to_front_axle_m + cg_to_rear_axle_m; }
 };
 
 struct TransmissionDef {
     std::vector<double> gears = {4.15, 2.37, 1.56, 1.16, 0.86, 0.67};  ///< forward, falling
-    double reverse_ratio = 3.20;   ///< magnitude; reverse turns the wheels backwards
-    double final_drive = 4.06;     ///< G
-    double shift_up_rpm = 6000.0;  ///< automatic: shift up above this, rev/min
-    double shift_down_rpm = 1650.0;  ///< automatic: shift down below this, rev/min
-    /// Engine speed while the clutch slips pulling away at full throttle, rev/min.
-    double launch_rpm = 2000.0;
+    TRACTION_TRANSMISSION_NUMBERS(TRACTION_DECLARE_NUMBER)
     bool automatic = true;         ///< false: the driver shifts (DriverInput::shift)
 };
 
 struct TyreDef {
-    double radius_m = 0.38;         ///< rolling radius, m
-    double width_m = 0.28;          ///< m (drawing only)
-    double mass_kg = 25.0;          ///< each tyre body, kg (part of body.mass_kg)
-    double inertia_kgm2 = 1.8;      ///< spin inertia of tyre + rim + axle, kg·m²
-    double peak_mu = 1.2;           ///< μ_max of the slip curve (thesis §4.8)
-    double peak_slip_deg = 5.0;     ///< α_max, degrees
-    double rolling_resistance = 0.015;  ///< μ_rr on a hard road (thesis §4.4)
+    TRACTION_TYRE_NUMBERS(TRACTION_DECLARE_NUMBER)
 };
 
 struct BrakeDef {
-    /// Stopping distance measured from stopping_speed_mps, m (thesis §4.6).
-    double stopping_distance_m = 42.06;
-    double stopping_speed_mps = 27.72;  ///< m/s
-    /// Deceleration, m/s² (positive); 0 → derived from the stopping distance.
-    double deceleration_mps2 = 0.0;
-    /// Handbrake deceleration on the rear wheels, as a fraction of deceleration().
-    double handbrake_scale = 1.0;
+    TRACTION_BRAKE_NUMBERS(TRACTION_DECLARE_NUMBER)
 
-    /// The braking deceleration, m/s² (positive).
+    /// The whole car's braking deceleration, m/s² (positive).
     double deceleration() const;
 };
 
 struct SteeringDef {
-    double max_angle_deg = 15.0;    ///< thesis §4.8
-    double rate_deg_per_s = 60.0;   ///< ramp toward the input and back to 0, °/s
+    TRACTION_STEERING_NUMBERS(TRACTION_DECLARE_NUMBER)
 };
 
 struct AssistsDef {

@@ -50,6 +50,11 @@ constexpr Range kDeceleration = zeroTo(L::kMaxDeceleration);
 constexpr Range kHandbrake = zeroTo(2.0);
 constexpr Range kSteerAngle{0.0, 60.0, true, false};
 constexpr Range kSteerRate = upTo(L::kMaxSteerRate);
+constexpr Range kShare = zeroTo(1.0);
+constexpr Range kEfficiency = upTo(1.0);
+constexpr Range kShiftTime = zeroTo(2.0);
+constexpr Range kSlipRatio = upTo(1.0);
+constexpr Range kPeakSlipOrZero{0.0, 45.0, false, false};
 
 // The chassis is the body less its tyres, centred so the whole car's centre
 // of mass is the body's origin; Box2D subtracts m·|c|² from its inertia in
@@ -70,6 +75,14 @@ std::string yawInertiaProblem(const BodyDef& b) {
     return "must be 0 (from the body's box) or at least a tenth of the box's m·(L²+W²)/12 (" +
            jsonio::formatNumber(least) + " kg·m²), got " + jsonio::formatNumber(b.yaw_inertia_kgm2);
 }
+
+// A section's numbers, read and range-checked from the field tables
+// (vehicle_def.hpp): READ_NUMBER(def) expands to one o.number line a field.
+#define READ_NUMBER(def) READ_NUMBER_OF_##def
+#define READ_NUMBER_OF_e(name, d, range, doc) o.number(#name, e.name, range);
+#define READ_NUMBER_OF_b(name, d, range, doc) o.number(#name, b.name, range);
+#define READ_NUMBER_OF_t(name, d, range, doc) o.number(#name, t.name, range);
+#define READ_NUMBER_OF_s(name, d, range, doc) o.number(#name, s.name, range);
 
 // ---- engine ---------------------------------------------------------------
 
@@ -98,10 +111,7 @@ EngineDef readEngineBody(JsonObject& o) {
             e.torque_curve.push_back({xy.x, xy.y});
         }
     }
-    o.number("idle_rpm", e.idle_rpm, kRpm);
-    o.number("redline_rpm", e.redline_rpm, kRpm);
-    o.number("inertia_kgm2", e.inertia_kgm2, kSpinInertia);
-    o.number("engine_brake_nm", e.engine_brake_nm, kTorque);
+    TRACTION_ENGINE_NUMBERS(READ_NUMBER(e))
     if (e.redline_rpm <= e.idle_rpm)
         o.fail("redline_rpm", "must be above idle_rpm (" + jsonio::formatNumber(e.idle_rpm) +
                                   "), got " + jsonio::formatNumber(e.redline_rpm));
@@ -118,20 +128,7 @@ EngineDef readEngineDocument(const json& doc, const std::string& file) {
 // ---- vehicle sections -----------------------------------------------------
 
 void readBody(JsonObject o, BodyDef& b) {
-    o.number("mass_kg", b.mass_kg, kMass);
-    o.number("length_m", b.length_m, kSize);
-    o.number("width_m", b.width_m, kSize);
-    o.number("height_m", b.height_m, kSize);
-    o.number("cg_to_front_axle_m", b.cg_to_front_axle_m, kSize);
-    o.number("cg_to_rear_axle_m", b.cg_to_rear_axle_m, kSize);
-    o.number("cg_height_m", b.cg_height_m, kHeight);
-    o.number("track_width_m", b.track_width_m, kSize);
-    o.number("yaw_inertia_kgm2", b.yaw_inertia_kgm2, kYawInertia);
-    o.number("frontal_area_m2", b.frontal_area_m2, kArea);
-    o.number("side_area_m2", b.side_area_m2, kArea);
-    o.number("drag_coefficient_front", b.drag_coefficient_front, kDrag);
-    o.number("drag_coefficient_side", b.drag_coefficient_side, kDrag);
-    o.number("air_density_kg_m3", b.air_density_kg_m3, kAirDensity);
+    TRACTION_BODY_NUMBERS(READ_NUMBER(b))
     if (b.wheelbase() >= b.length_m)
         o.fail("cg_to_rear_axle_m", "the wheelbase (" + jsonio::formatNumber(b.wheelbase()) +
                                         " m) must be shorter than length_m (" +
@@ -160,11 +157,7 @@ void readTransmission(JsonObject o, TransmissionDef& t) {
             t.gears.push_back(g);
         }
     }
-    o.number("reverse_ratio", t.reverse_ratio, kRatio);
-    o.number("final_drive", t.final_drive, kRatio);
-    o.number("shift_up_rpm", t.shift_up_rpm, kRpm);
-    o.number("shift_down_rpm", t.shift_down_rpm, kRpm);
-    o.number("launch_rpm", t.launch_rpm, kRpm);
+    TRACTION_TRANSMISSION_NUMBERS(READ_NUMBER(t))
     const int mode = o.choice("mode", {"automatic", "manual"});
     if (mode >= 0) t.automatic = mode == 0;
     if (t.shift_down_rpm >= t.shift_up_rpm)
@@ -175,27 +168,17 @@ void readTransmission(JsonObject o, TransmissionDef& t) {
 }
 
 void readTyres(JsonObject o, TyreDef& t) {
-    o.number("radius_m", t.radius_m, kTyreSize);
-    o.number("width_m", t.width_m, kTyreSize);
-    o.number("mass_kg", t.mass_kg, kTyreMass);
-    o.number("inertia_kgm2", t.inertia_kgm2, kSpinInertia);
-    o.number("peak_mu", t.peak_mu, kPeakMu);
-    o.number("peak_slip_deg", t.peak_slip_deg, kPeakSlip);
-    o.number("rolling_resistance", t.rolling_resistance, kRolling);
+    TRACTION_TYRE_NUMBERS(READ_NUMBER(t))
     o.finish();
 }
 
 void readBrakes(JsonObject o, BrakeDef& b) {
-    o.number("stopping_distance_m", b.stopping_distance_m, kStoppingDistance);
-    o.number("stopping_speed_mps", b.stopping_speed_mps, kStoppingSpeed);
-    o.number("deceleration_mps2", b.deceleration_mps2, kDeceleration);
-    o.number("handbrake_scale", b.handbrake_scale, kHandbrake);
+    TRACTION_BRAKE_NUMBERS(READ_NUMBER(b))
     o.finish();
 }
 
 void readSteering(JsonObject o, SteeringDef& s) {
-    o.number("max_angle_deg", s.max_angle_deg, kSteerAngle);
-    o.number("rate_deg_per_s", s.rate_deg_per_s, kSteerRate);
+    TRACTION_STEERING_NUMBERS(READ_NUMBER(s))
     o.finish();
 }
 
@@ -258,16 +241,17 @@ VehicleDef readVehicleDocument(const json& doc, const std::string& file) {
     return v;
 }
 
+// A section's numbers into a JSON object, in the table's order.
+#define WRITE_NUMBER(j, def) WRITE_NUMBER_##j##_##def
+#define WRITE_NUMBER_j_e(name, d, range, doc) j[#name] = e.name;
+
 nlohmann::ordered_json engineJson(const EngineDef& e) {
     using ojson = nlohmann::ordered_json;
     ojson curve = ojson::array();
     for (const auto& p : e.torque_curve) curve.push_back({p.rpm, p.torque_nm});
-    return {{"name", e.name},
-            {"torque_curve", curve},
-            {"idle_rpm", e.idle_rpm},
-            {"redline_rpm", e.redline_rpm},
-            {"inertia_kgm2", e.inertia_kgm2},
-            {"engine_brake_nm", e.engine_brake_nm}};
+    ojson j = {{"name", e.name}, {"torque_curve", curve}};
+    TRACTION_ENGINE_NUMBERS(WRITE_NUMBER(j, e))
+    return j;
 }
 
 }  // namespace
@@ -281,20 +265,12 @@ void validateVehicle(const VehicleDef& v, const std::string& label) {
         jsonio::checkedNumber(nlohmann::json(x), r, label, where);
     };
     const auto& b = v.body;
-    in(b.mass_kg, kMass, "/body/mass_kg");
-    in(b.length_m, kSize, "/body/length_m");
-    in(b.width_m, kSize, "/body/width_m");
-    in(b.height_m, kSize, "/body/height_m");
-    in(b.cg_to_front_axle_m, kSize, "/body/cg_to_front_axle_m");
-    in(b.cg_to_rear_axle_m, kSize, "/body/cg_to_rear_axle_m");
-    in(b.cg_height_m, kHeight, "/body/cg_height_m");
-    in(b.track_width_m, kSize, "/body/track_width_m");
-    in(b.yaw_inertia_kgm2, kYawInertia, "/body/yaw_inertia_kgm2");
-    in(b.frontal_area_m2, kArea, "/body/frontal_area_m2");
-    in(b.side_area_m2, kArea, "/body/side_area_m2");
-    in(b.drag_coefficient_front, kDrag, "/body/drag_coefficient_front");
-    in(b.drag_coefficient_side, kDrag, "/body/drag_coefficient_side");
-    in(b.air_density_kg_m3, kAirDensity, "/body/air_density_kg_m3");
+#define CHECK_NUMBER_ONE(name, d, range, doc) in(sec.name, range, prefix + #name);
+    {
+        const auto& sec = v.body;
+        const std::string prefix = "/body/";
+        TRACTION_BODY_NUMBERS(CHECK_NUMBER_ONE)
+    }
     need(b.wheelbase() < b.length_m, "/body/cg_to_rear_axle_m", "the wheelbase must be shorter than length_m");
     need(b.track_width_m <= b.width_m, "/body/track_width_m", "must not exceed width_m");
     if (const std::string p = yawInertiaProblem(b); !p.empty()) throw LoadError(label, "/body/yaw_inertia_kgm2", p);
@@ -307,11 +283,12 @@ void validateVehicle(const VehicleDef& v, const std::string& label) {
         need(i == 0 || e.torque_curve[i].rpm > e.torque_curve[i - 1].rpm, "/engine/torque_curve",
              "rpm must increase along the curve");
     }
-    in(e.idle_rpm, kRpm, "/engine/idle_rpm");
-    in(e.redline_rpm, kRpm, "/engine/redline_rpm");
+    {
+        const auto& sec = v.engine;
+        const std::string prefix = "/engine/";
+        TRACTION_ENGINE_NUMBERS(CHECK_NUMBER_ONE)
+    }
     need(e.redline_rpm > e.idle_rpm, "/engine/redline_rpm", "needs 0 < idle_rpm < redline_rpm");
-    in(e.inertia_kgm2, kSpinInertia, "/engine/inertia_kgm2");
-    in(e.engine_brake_nm, kTorque, "/engine/engine_brake_nm");
     const auto& t = v.transmission;
     need(!t.gears.empty(), "/transmission/gears", "needs at least one forward gear");
     for (std::size_t i = 0; i < t.gears.size(); ++i) {
@@ -319,35 +296,38 @@ void validateVehicle(const VehicleDef& v, const std::string& label) {
         need(i == 0 || t.gears[i] < t.gears[i - 1], "/transmission/gears",
              "gear ratios must be > 0 and fall from first to top gear");
     }
-    in(t.final_drive, kRatio, "/transmission/final_drive");
-    in(t.reverse_ratio, kRatio, "/transmission/reverse_ratio");
-    in(t.shift_up_rpm, kRpm, "/transmission/shift_up_rpm");
-    in(t.shift_down_rpm, kRpm, "/transmission/shift_down_rpm");
-    in(t.launch_rpm, kRpm, "/transmission/launch_rpm");
+    {
+        const auto& sec = v.transmission;
+        const std::string prefix = "/transmission/";
+        TRACTION_TRANSMISSION_NUMBERS(CHECK_NUMBER_ONE)
+    }
     need(t.shift_down_rpm < t.shift_up_rpm, "/transmission/shift_down_rpm", "must be > 0 and below shift_up_rpm");
     need(t.shift_up_rpm <= e.redline_rpm, "/transmission/shift_up_rpm",
          "must not exceed the engine's redline_rpm");
     const auto& y = v.tyres;
-    in(y.radius_m, kTyreSize, "/tyres/radius_m");
-    in(y.width_m, kTyreSize, "/tyres/width_m");
-    in(y.mass_kg, kTyreMass, "/tyres/mass_kg");
-    in(y.inertia_kgm2, kSpinInertia, "/tyres/inertia_kgm2");
-    in(y.peak_mu, kPeakMu, "/tyres/peak_mu");
-    in(y.peak_slip_deg, kPeakSlip, "/tyres/peak_slip_deg");
-    in(y.rolling_resistance, kRolling, "/tyres/rolling_resistance");
+    {
+        const auto& sec = v.tyres;
+        const std::string prefix = "/tyres/";
+        TRACTION_TYRE_NUMBERS(CHECK_NUMBER_ONE)
+    }
     need(4.0 * y.mass_kg < kMaxTyreShare * b.mass_kg, "/tyres/mass_kg",
          "four tyres must weigh less than half of body/mass_kg");
-    in(v.brakes.stopping_distance_m, kStoppingDistance, "/brakes/stopping_distance_m");
-    in(v.brakes.stopping_speed_mps, kStoppingSpeed, "/brakes/stopping_speed_mps");
-    in(v.brakes.deceleration_mps2, kDeceleration, "/brakes/deceleration_mps2");
-    in(v.brakes.handbrake_scale, kHandbrake, "/brakes/handbrake_scale");
+    {
+        const auto& sec = v.brakes;
+        const std::string prefix = "/brakes/";
+        TRACTION_BRAKE_NUMBERS(CHECK_NUMBER_ONE)
+    }
     const double decel = v.brakes.deceleration();
     if (!(decel > 0.0 && decel <= L::kMaxDeceleration))
         throw LoadError(label, "/brakes", "the braking deceleration (" + jsonio::formatNumber(decel) +
                                               " m/s²) must be within (0, " +
                                               jsonio::formatNumber(L::kMaxDeceleration) + "]");
-    in(v.steering.max_angle_deg, kSteerAngle, "/steering/max_angle_deg");
-    in(v.steering.rate_deg_per_s, kSteerRate, "/steering/rate_deg_per_s");
+    {
+        const auto& sec = v.steering;
+        const std::string prefix = "/steering/";
+        TRACTION_STEERING_NUMBERS(CHECK_NUMBER_ONE)
+    }
+#undef CHECK_NUMBER_ONE
 }
 
 EngineDef loadEngineText(const std::string& text, const std::string& file_label) {
@@ -381,56 +361,31 @@ std::string saveEngine(const EngineDef& def) {
 
 std::string saveVehicle(const VehicleDef& v) {
     using ojson = nlohmann::ordered_json;
-    const auto& b = v.body;
-    const auto& t = v.transmission;
-    const auto& y = v.tyres;
+#define SAVE_NUMBER(name, d, range, doc) o[#name] = sec.name;
+    const auto section = [](const auto& sec, auto&& numbers, ojson o = ojson::object()) {
+        numbers(o, sec);
+        return o;
+    };
+    ojson transmission = {{"gears", v.transmission.gears}};
+    transmission = section(v.transmission, [](ojson& o, const TransmissionDef& sec) {
+        TRACTION_TRANSMISSION_NUMBERS(SAVE_NUMBER)
+    }, transmission);
+    transmission["mode"] = v.transmission.automatic ? "automatic" : "manual";
     ojson j = {
         {"format", kVehicleFormat},
         {"version", kVersion},
         {"name", v.name},
         {"engine", engineJson(v.engine)},
-        {"body",
-         {{"mass_kg", b.mass_kg},
-          {"length_m", b.length_m},
-          {"width_m", b.width_m},
-          {"height_m", b.height_m},
-          {"cg_to_front_axle_m", b.cg_to_front_axle_m},
-          {"cg_to_rear_axle_m", b.cg_to_rear_axle_m},
-          {"cg_height_m", b.cg_height_m},
-          {"track_width_m", b.track_width_m},
-          {"yaw_inertia_kgm2", b.yaw_inertia_kgm2},
-          {"frontal_area_m2", b.frontal_area_m2},
-          {"side_area_m2", b.side_area_m2},
-          {"drag_coefficient_front", b.drag_coefficient_front},
-          {"drag_coefficient_side", b.drag_coefficient_side},
-          {"air_density_kg_m3", b.air_density_kg_m3}}},
-        {"transmission",
-         {{"gears", t.gears},
-          {"reverse_ratio", t.reverse_ratio},
-          {"final_drive", t.final_drive},
-          {"shift_up_rpm", t.shift_up_rpm},
-          {"shift_down_rpm", t.shift_down_rpm},
-          {"launch_rpm", t.launch_rpm},
-          {"mode", t.automatic ? "automatic" : "manual"}}},
-        {"tyres",
-         {{"radius_m", y.radius_m},
-          {"width_m", y.width_m},
-          {"mass_kg", y.mass_kg},
-          {"inertia_kgm2", y.inertia_kgm2},
-          {"peak_mu", y.peak_mu},
-          {"peak_slip_deg", y.peak_slip_deg},
-          {"rolling_resistance", y.rolling_resistance}}},
-        {"brakes",
-         {{"stopping_distance_m", v.brakes.stopping_distance_m},
-          {"stopping_speed_mps", v.brakes.stopping_speed_mps},
-          {"deceleration_mps2", v.brakes.deceleration_mps2},
-          {"handbrake_scale", v.brakes.handbrake_scale}}},
+        {"body", section(v.body, [](ojson& o, const BodyDef& sec) { TRACTION_BODY_NUMBERS(SAVE_NUMBER) })},
+        {"transmission", transmission},
+        {"tyres", section(v.tyres, [](ojson& o, const TyreDef& sec) { TRACTION_TYRE_NUMBERS(SAVE_NUMBER) })},
+        {"brakes", section(v.brakes, [](ojson& o, const BrakeDef& sec) { TRACTION_BRAKE_NUMBERS(SAVE_NUMBER) })},
         {"steering",
-         {{"max_angle_deg", v.steering.max_angle_deg},
-          {"rate_deg_per_s", v.steering.rate_deg_per_s}}},
+         section(v.steering, [](ojson& o, const SteeringDef& sec) { TRACTION_STEERING_NUMBERS(SAVE_NUMBER) })},
         {"drive", toString(v.drive)},
         {"assists", {{"abs", v.assists.abs}, {"traction_control", v.assists.traction_control}}},
     };
+#undef SAVE_NUMBER
     return j.dump(2) + "\n";
 }
 

@@ -89,3 +89,58 @@ TEST(DataPaths, SourceTreeIsSearched) {
     ASSERT_FALSE(dirs.empty());
     EXPECT_NO_THROW(bundledPath("vehicles/buggy.json", "vehicle"));
 }
+
+// The field tables (vehicle_def.hpp): every number a table lists is read,
+// written and compared; a field the file leaves out keeps its default, so
+// files written before a field existed still load and mean the same.
+TEST(VehicleFields, EveryTableNumberRoundTripsAndCompares) {
+    const VehicleDef base = loadVehicle("buggy");
+    int fields = 0;
+    const auto check = [&](auto member_of) {
+        VehicleDef v = base;
+        double& x = member_of(v);
+        // A slightly different value, within every range and cross-check.
+        x = x == 0.0 ? 0.5 : x * 0.999999;
+        if (&x == &v.body.yaw_inertia_kgm2) x = 2000.0;
+        EXPECT_NE(v, base);
+        const VehicleDef again = loadVehicleText(saveVehicle(v), "saved.json");
+        EXPECT_EQ(member_of(const_cast<VehicleDef&>(again)), member_of(v));
+        ++fields;
+    };
+#define CHECK_FIELD(section, name) check([](VehicleDef& v) -> double& { return v.section.name; });
+#define CHECK_ENGINE(name, d, r, doc) CHECK_FIELD(engine, name)
+#define CHECK_BODY(name, d, r, doc) CHECK_FIELD(body, name)
+#define CHECK_TRANSMISSION(name, d, r, doc) CHECK_FIELD(transmission, name)
+#define CHECK_TYRES(name, d, r, doc) CHECK_FIELD(tyres, name)
+#define CHECK_BRAKES(name, d, r, doc) CHECK_FIELD(brakes, name)
+#define CHECK_STEERING(name, d, r, doc) CHECK_FIELD(steering, name)
+    TRACTION_ENGINE_NUMBERS(CHECK_ENGINE)
+    TRACTION_BODY_NUMBERS(CHECK_BODY)
+    TRACTION_TRANSMISSION_NUMBERS(CHECK_TRANSMISSION)
+    TRACTION_TYRE_NUMBERS(CHECK_TYRES)
+    TRACTION_BRAKE_NUMBERS(CHECK_BRAKES)
+    TRACTION_STEERING_NUMBERS(CHECK_STEERING)
+    EXPECT_GT(fields, 40);
+}
+
+TEST(VehicleFields, AFileWithoutTheNewFieldsGetsTheirDefaults) {
+    const VehicleDef v = loadVehicleText(R"({"format": "traction-vehicle", "version": 1,
+        "tyres": {"radius_m": 0.3}})", "old.json");
+    const VehicleDef d;
+    EXPECT_EQ(v.tyres.peak_slip_ratio, d.tyres.peak_slip_ratio);
+    EXPECT_EQ(v.tyres.load_sensitivity, d.tyres.load_sensitivity);
+    EXPECT_EQ(v.transmission.efficiency, d.transmission.efficiency);
+    EXPECT_EQ(v.brakes.handbrake_decel_mps2, 0.0);
+    EXPECT_EQ(v.steering.ackermann, 1.0);
+    EXPECT_EQ(v.body.front_roll_share, 0.5);
+}
+
+TEST(VehicleFields, NewFieldsAreRangeChecked) {
+    try {
+        loadVehicleText(R"({"format": "traction-vehicle", "version": 1,
+            "transmission": {"efficiency": 1.5}})", "bad.json");
+        ADD_FAILURE();
+    } catch (const LoadError& e) {
+        EXPECT_EQ(std::string(e.what()), "bad.json: /transmission/efficiency: must be within (0, 1], got 1.5");
+    }
+}
