@@ -42,8 +42,8 @@ namespace traction {
     X(drag_coefficient_front, 0.36, kDrag, "C_x (thesis §4.2)")                           \
     X(drag_coefficient_side, 0.8, kDrag, "C_y")                                           \
     X(air_density_kg_m3, 1.29, kAirDensity, "ρ, kg/m³")                                   \
-    X(front_roll_share, 0.5, kShare,                                                      \
-      "the front axle's share of the lateral load transfer (roll stiffness distribution)")
+    X(front_roll_share, 0.0, kShare,                                                      \
+      "the front axle's share of the lateral load transfer (roll stiffness); 0: its share of the load")
 
 #define TRACTION_TRANSMISSION_NUMBERS(X)                                                  \
     X(reverse_ratio, 3.20, kRatio, "magnitude; reverse turns the wheels backwards")       \

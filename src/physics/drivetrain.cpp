@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "traction/physics/constants.hpp"
 #include "traction/physics/gearbox.hpp"
 
 namespace traction::physics {
@@ -13,6 +14,16 @@ double overallRatio(const DrivetrainParams& p, int gear) {
     return (*p.gears)[static_cast<std::size_t>(gear - 1)] * p.final_drive;
 }
 
+double limiterFactor(double rpm, double redline) {
+    return std::clamp((redline * (1.0 + kLimiterBand) - rpm) / (redline * kLimiterBand), 0.0, 1.0);
+}
+
+double gearPull(const DrivetrainParams& p, int gear, double speed) {
+    const double ratio = overallRatio(p, gear);
+    const double rpm = std::max(rpmFromWheelSpeed(speed / p.wheel_radius_m, ratio, 1.0), p.idle_rpm);
+    return torqueAt(*p.torque_curve, rpm) * limiterFactor(rpm, p.redline_rpm) * ratio;
+}
+
 namespace {
 
 // Engine speed the wheels would turn the engine at in `gear`, rev/min
@@ -21,13 +32,22 @@ double tiedRpm(const DrivetrainParams& p, int gear, double spin) {
     return rpmFromWheelSpeed(spin, overallRatio(p, gear), 1.0);
 }
 
+// Whether `gear` would turn the engine past its redline at the road speed
+// or at the driven wheels' spin, whichever is faster.
+bool overRevs(const DrivetrainParams& p, int gear, const DrivetrainInput& in) {
+    const double spin = std::max(std::fabs(in.forward_speed_mps) / p.wheel_radius_m,
+                                 std::fabs(in.driven_spin_rad_s));
+    return gear != 0 && tiedRpm(p, gear, spin) * (gear < 0 ? -1.0 : 1.0) > p.redline_rpm;
+}
+
 void selectGear(const DrivetrainParams& p, DrivetrainState& s, const DrivetrainInput& in) {
     const int top = static_cast<int>(p.gears->size());
     s.lockout_s = std::max(0.0, s.lockout_s - in.dt_s);
     auto shiftTo = [&](int g) {
         if (g == s.gear) return;
         s.gear = g;
-        s.lockout_s = p.shift_lockout_s;
+        s.lockout_s = std::max(p.shift_lockout_s, p.shift_time_s);
+        s.shifting_s = p.shift_time_s;
         ++s.shifts;
     };
     const bool slow = std::fabs(in.forward_speed_mps) < kSelectSpeed;
@@ -36,11 +56,12 @@ void selectGear(const DrivetrainParams& p, DrivetrainState& s, const DrivetrainI
         if (s.lockout_s > 0.0 || s.pending_shift == 0) return;
         const int request = s.pending_shift;
         s.pending_shift = 0;
-        int g = s.gear + request;
-        if (g == 0) g = request > 0 ? 1 : -1;  // no neutral between R and 1
-        if (g < 0 && !slow) return;                     // reverse only near standstill
-        if (s.gear < 0 && g > 0 && !slow) return;
-        shiftTo(std::clamp(g, -1, top));
+        // R, N, 1 … top: neutral sits between reverse and first.
+        const int g = std::clamp(s.gear + request, -1, top);
+        if (g < 0 && !slow) return;  // reverse only near standstill
+        // Never into a gear that would over-rev (the road or the wheels).
+        if (g > 0 && g < s.gear && overRevs(p, g, in)) return;
+        shiftTo(g);
         return;
     }
     // Automatic: the selector (drive or reverse) near standstill, then the
@@ -56,13 +77,22 @@ void selectGear(const DrivetrainParams& p, DrivetrainState& s, const DrivetrainI
     const double road_spin = in.forward_speed_mps / p.wheel_radius_m;
     const double rpm = tiedRpm(p, s.gear, road_spin);
     if (rpm < p.idle_rpm) {
-        // Crawling or stopped: pull away in first.
-        shiftTo(1);
+        // Crawling or stopped: pull away in first, unless the driven wheels
+        // still spin too fast for it (after a crash): then one gear at a time.
+        if (!overRevs(p, 1, in)) shiftTo(1);
+        else if (s.gear > 1 && !overRevs(p, s.gear - 1, in)) shiftTo(s.gear - 1);
         return;
     }
     int d = autoShiftDecision(rpm, s.gear, top, p.shift_up_rpm, p.shift_down_rpm);
+    // Up only when the next gear pulls at least as hard at this speed (the
+    // limiter included), so a car tops out in the gear that gives it most.
+    if (d > 0 && gearPull(p, s.gear + 1, in.forward_speed_mps) < gearPull(p, s.gear, in.forward_speed_mps))
+        d = 0;
+    // Up at the limiter whatever the next gear gives, if it gives anything
+    // (the best gear above the redline is the next one).
+    if (d == 0 && s.gear < top && rpm >= p.redline_rpm) d = 1;
     // Never shift down into a gear that would over-rev.
-    if (d < 0 && tiedRpm(p, s.gear - 1, road_spin) > p.shift_up_rpm) d = 0;
+    if (d < 0 && (tiedRpm(p, s.gear - 1, road_spin) > p.shift_up_rpm || overRevs(p, s.gear - 1, in))) d = 0;
     if (d != 0) shiftTo(s.gear + d);
 }
 
@@ -74,28 +104,52 @@ DrivetrainOutput stepDrivetrain(const DrivetrainParams& p, DrivetrainState& s,
     DrivetrainOutput out;
     const double ratio = overallRatio(p, s.gear);
     const double throttle = std::clamp(in.throttle, 0.0, 1.0);
-    if (ratio == 0.0) {
+    const double dt = in.dt_s;
+    const double tied = ratio == 0.0 ? 0.0 : tiedRpm(p, s.gear, in.driven_spin_rad_s);
+    const bool shifting = s.shifting_s > 0.0;
+    s.shifting_s = std::max(0.0, s.shifting_s - dt);
+    const bool declutched = in.brake > 0.0 && throttle == 0.0;
+    if (ratio == 0.0 || shifting || declutched || (tied < p.idle_rpm && throttle == 0.0)) {
+        // Neutral, a shift under way, or the clutch open: the engine turns
+        // free, toward the speed its throttle holds (idle closed, the
+        // redline open) at the rate its torque over its inertia allows; the
+        // limiter holds it below the redline.
         s.clutch_slipping = true;
-        s.rpm = p.idle_rpm + throttle * (p.redline_rpm - p.idle_rpm);
+        const double target = p.idle_rpm + throttle * (p.redline_rpm - p.idle_rpm);
+        const double torque = throttle > 0.0 ? torqueAt(*p.torque_curve, s.rpm) * throttle
+                                             : p.engine_brake_nm;
+        const double step = torque / p.engine_inertia_kgm2 * dt * 60.0 / (2.0 * kPi);
+        s.rpm += std::clamp(target - s.rpm, -step, step);
+        // A shift is rev-matched: the engine meets the new gear's speed.
+        if (shifting && tied >= p.idle_rpm) s.rpm = tied;
+        s.rpm = std::clamp(s.rpm, p.idle_rpm, p.redline_rpm);
         return out;
     }
-    const double tied = tiedRpm(p, s.gear, in.driven_spin_rad_s);
     double engine_torque = 0.0;
     if (tied >= p.idle_rpm) {
         // Clutch closed: the engine turns with the wheels.
         s.clutch_slipping = false;
         s.rpm = tied;
-        engine_torque = throttle > 0.0 ? torqueAt(*p.torque_curve, s.rpm) * throttle
-                                       : -p.engine_brake_nm * s.rpm / p.redline_rpm;
-        if (s.rpm >= p.redline_rpm) engine_torque = std::min(engine_torque, 0.0);  // limiter
+        engine_torque = throttle > 0.0 ? torqueAt(*p.torque_curve, s.rpm) * throttle *
+                                             limiterFactor(s.rpm, p.redline_rpm)
+                                       : 0.0;
+        // Closed throttle (or past the limiter's band): engine braking.
+        if (engine_torque <= 0.0) engine_torque = -p.engine_brake_nm * s.rpm / p.redline_rpm;
         out.reflected_inertia_kgm2 = p.engine_inertia_kgm2 * ratio * ratio;
     } else {
         // Clutch slipping (launch): the engine runs at its launch speed and
-        // passes its torque; with the throttle closed the clutch is open.
+        // passes its torque until the wheels reach it through the gear.
         s.clutch_slipping = true;
         s.rpm = p.idle_rpm + throttle * (std::max(p.launch_rpm, p.idle_rpm) - p.idle_rpm);
         engine_torque = torqueAt(*p.torque_curve, s.rpm) * throttle;
+        if (s.gear > 0) {
+            out.clutch_spin_rad_s = wheelSpeedFromRpm(s.rpm, ratio, 1.0);
+            out.coupled_inertia_kgm2 = p.engine_inertia_kgm2 * ratio * ratio;
+        }
     }
+    // Driveline losses: the wheels get less of the engine's drive, and the
+    // engine's braking reaches them increased by the friction.
+    engine_torque = engine_torque > 0.0 ? engine_torque * p.efficiency : engine_torque / p.efficiency;
     out.wheel_torque_nm = engine_torque * ratio;
     return out;
 }

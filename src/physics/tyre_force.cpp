@@ -26,7 +26,7 @@ Lateral lateralDemand(const TyreInput& in) {
     // into static grip, and never past the stick force.
     const double alpha = tyreSlipAngle(in.v_long_mps, in.v_lat_mps);
     const double curve =
-        std::fabs(corneringForce(alpha, in.peak_mu, in.peak_slip_rad, in.mu_road, load));
+        std::fabs(lateralCurve(alpha, in.peak_mu, in.peak_slip_rad, in.slide_fraction)) * in.mu_road * load;
     const double limit = std::max(curve, budget * std::max(0.0, 1.0 - speed / kStaticGripSpeed));
     const double fy = sign(in.stick_n.y) * std::min(std::fabs(in.stick_n.y), limit);
     return {budget, fy, std::sqrt(std::max(0.0, budget * budget - fy * fy))};
@@ -43,6 +43,18 @@ double capResisting(double f, double stick, double v) {
 
 }  // namespace
 
+bool slidesThisTick(const TyreInput& in) {
+    return in.sliding && std::fabs(in.spin_rad_s * in.radius_m - in.v_long_mps) >= kRegripSlip;
+}
+
+double integrateSpin(double spin, double force, double r, double dt, double inertia, double lock,
+                     double coupled) {
+    const double dspin = force * r * dt / inertia;
+    if (!(force > 0.0) || !(lock > 0.0) || spin >= lock || spin + dspin <= lock) return spin + dspin;
+    const double used = (lock - spin) / dspin;  // the impulse's share that reaches the lock
+    return lock + (1.0 - used) * force * r * dt / coupled;
+}
+
 double tractionControlDrive(const TyreInput& in) {
     const double room = lateralDemand(in).room * 0.95;
     return std::clamp(in.drive_force_n, -room, room);
@@ -55,9 +67,13 @@ TyreOutput solveTyre(const TyreInput& in) {
     out.slip_angle_rad = tyreSlipAngle(in.v_long_mps, in.v_lat_mps);
     double drive = in.drive_force_n;
 
-    bool sliding = in.sliding;
+    const bool sliding = slidesThisTick(in);
     const double slip = in.spin_rad_s * r - in.v_long_mps;  // + spinning, − locking
-    if (sliding && std::fabs(slip) < kRegripSlip) sliding = false;
+    const double rolling_n = std::max(in.rolling_n, 0.0);
+    const auto spinAfter = [&](double spin0, double force) {
+        return integrateSpin(spin0, force, r, in.dt_s, in.spin_inertia_kgm2, in.clutch_spin_rad_s,
+                             in.coupled_inertia_kgm2);
+    };
 
     if (!sliding) {
         // Rolling: the wheel turns with the road; the thesis's demands.
@@ -65,8 +81,11 @@ TyreOutput solveTyre(const TyreInput& in) {
         out.budget_n = lat.budget;
         if (in.traction_control) drive = std::clamp(drive, -lat.room * 0.95, lat.room * 0.95);
         // Brakes and rolling resistance (shared out by shareResistance) only
-        // resist, as much as keeps the patch from moving.
-        double resistive = in.resistive_n;
+        // resist, as much as keeps the patch from moving. Rolling resistance
+        // (and mud's sinking drag) is not tyre friction: it takes the first
+        // share and acts outside the friction circle; the brakes are the rest.
+        const double rolling = std::clamp(in.resistive_n, -rolling_n, rolling_n);
+        double resistive = in.resistive_n - rolling;
         if (in.abs && in.brake_capacity_n > 0.0) {
             // ABS: release the brakes just enough to stay inside the circle,
             // so the wheel keeps rolling and the tyre keeps its lateral grip.
@@ -80,7 +99,7 @@ TyreOutput solveTyre(const TyreInput& in) {
         }
         const double fx = drive + resistive;
         const BudgetResult b = applyFrictionCircle({fx, lat.fy}, lat.budget);
-        out.force_n = b.force;
+        out.force_n = {b.force.x + rolling, b.force.y};
         out.saturated = b.saturated;
         double spin = in.v_long_mps / r;
         if (b.saturated) {
@@ -89,7 +108,7 @@ TyreOutput solveTyre(const TyreInput& in) {
             // building up over the saturated ticks.
             const double excess = fx - b.force.x;
             const double kept = sign(in.rolling_slip_mps) == sign(excess) ? in.rolling_slip_mps : 0.0;
-            double built = kept + excess * r * step;
+            double built = spinAfter((in.v_long_mps + kept) / r, excess) * r - in.v_long_mps;
             // Brakes stop a wheel; they never turn it backwards.
             if (sign(excess) == -sign(in.v_long_mps) && std::fabs(built) > std::fabs(in.v_long_mps))
                 built = -in.v_long_mps;
@@ -100,13 +119,21 @@ TyreOutput solveTyre(const TyreInput& in) {
         out.spin_rad_s = spin;
     } else {
         // Sliding: the patch slips over the ground at (v_long − ω·r, v_lat);
-        // the whole budget acts against that slip. A locked wheel therefore
-        // has no steering, a spinning one little lateral grip.
-        const double budget = maxTyreForce(adhesion(in.peak_mu, in.mu_road), std::max(in.load_n, 0.0));
-        out.budget_n = budget;
+        // the combined slip curve, past its peak, acts against that slip
+        // (the friction circle of a sliding tyre). A locked wheel therefore
+        // has no steering, a spinning one little lateral grip, and both get
+        // less than the peak: the sliding adhesion.
+        const double load = std::max(in.load_n, 0.0);
+        out.budget_n = maxTyreForce(adhesion(in.peak_mu, in.mu_road), load);
+        const double kappa = slip / std::max(std::fabs(in.v_long_mps), 1.0);
+        const double mu = combinedSlipMu(kappa, std::fabs(out.slip_angle_rad), in.peak_mu,
+                                         in.peak_slip_ratio, in.peak_slip_rad, in.slide_fraction);
+        const double budget = mu * in.mu_road * load;
         const Vec2 s{in.v_long_mps - in.spin_rad_s * r, in.v_lat_mps};
         const double s_len = s.length();
-        const Vec2 f = s_len > 0.0 ? s * (-budget / s_len) : Vec2{};
+        Vec2 f = s_len > 0.0 ? s * (-budget / s_len) : Vec2{};
+        const double road_x = f.x;  // what turns the wheel: friction, not rolling resistance
+        f.x += std::clamp(in.resistive_n, -rolling_n, rolling_n);
         out.force_n = {capResisting(f.x, in.stick_n.x, in.v_long_mps),
                        capResisting(f.y, in.stick_n.y, in.v_lat_mps)};
         out.saturated = true;
@@ -114,7 +141,7 @@ TyreOutput solveTyre(const TyreInput& in) {
         // Wheel spin: drive torque against the road's reaction, then brakes,
         // which stop the wheel but never turn it backwards. ABS lets go.
         const double brake = in.abs ? 0.0 : in.brake_capacity_n;
-        const double free_spin = in.spin_rad_s + (drive - out.force_n.x) * step;
+        const double free_spin = spinAfter(in.spin_rad_s, drive - std::clamp(out.force_n.x, -std::fabs(road_x), std::fabs(road_x)));
         const double brake_step = brake * step;
         double spin = std::fabs(free_spin) <= brake_step
                           ? 0.0

@@ -132,7 +132,7 @@ TEST(VehicleFields, AFileWithoutTheNewFieldsGetsTheirDefaults) {
     EXPECT_EQ(v.transmission.efficiency, d.transmission.efficiency);
     EXPECT_EQ(v.brakes.handbrake_decel_mps2, 0.0);
     EXPECT_EQ(v.steering.ackermann, 1.0);
-    EXPECT_EQ(v.body.front_roll_share, 0.5);
+    EXPECT_EQ(v.body.front_roll_share, 0.0);
 }
 
 TEST(VehicleFields, NewFieldsAreRangeChecked) {

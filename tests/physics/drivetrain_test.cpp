@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "traction/physics/gearbox.hpp"
 
 using namespace traction::physics;
@@ -60,11 +62,17 @@ TEST(Drivetrain, ShiftsUpAboveTheThresholdKeepingSpeed) {
     DrivetrainState s;
     DrivetrainInput in;
     in.throttle = 1.0;
+    // Past shift_up_rpm, first still pulls harder than second would: it stays.
     in.driven_spin_rad_s = spinAt(p, 1, 6100.0);
     in.forward_speed_mps = in.driven_spin_rad_s * p.wheel_radius_m;
     stepDrivetrain(p, s, in);
+    EXPECT_EQ(s.gear, 1);
+    // At the redline it shifts.
+    in.driven_spin_rad_s = spinAt(p, 1, 6500.0);
+    in.forward_speed_mps = in.driven_spin_rad_s * p.wheel_radius_m;
+    stepDrivetrain(p, s, in);
     EXPECT_EQ(s.gear, 2);
-    EXPECT_NEAR(s.rpm, rpmAfterShift(6100.0, 4.15, 2.37), 1e-6);  // same wheels, new ratio
+    EXPECT_NEAR(s.rpm, rpmAfterShift(6500.0, 4.15, 2.37), 1e-6);  // same wheels, new ratio
     // Locked out for a moment: no second shift straight away.
     in.driven_spin_rad_s = spinAt(p, 2, 6100.0);
     in.forward_speed_mps = in.driven_spin_rad_s * p.wheel_radius_m;
@@ -82,9 +90,9 @@ TEST(Drivetrain, ShiftsOnRoadSpeedNotOnWheelSpin) {
     stepDrivetrain(p, s, in);
     EXPECT_EQ(s.gear, 1);
     EXPECT_NEAR(s.rpm, 6400.0, 1e-6);
-    // At the redline the limiter cuts the torque.
+    // Past the limiter's band the engine drives no more (it brakes).
     in.driven_spin_rad_s = spinAt(p, 1, 6600.0);
-    EXPECT_EQ(stepDrivetrain(p, s, in).wheel_torque_nm, 0.0);
+    EXPECT_LE(stepDrivetrain(p, s, in).wheel_torque_nm, 0.0);
 }
 
 TEST(Drivetrain, ShiftsDownBelowTheThresholdButNeverIntoOverRev) {
@@ -135,4 +143,109 @@ TEST(Drivetrain, ManualShiftsOnlyOnRequest) {
     for (int i = 0; i < 30; ++i) stepDrivetrain(p, s, in);
     EXPECT_EQ(s.gear, 3);
     EXPECT_EQ(s.shifts, 2);
+}
+
+// ---- issue 10 ----------------------------------------------------------------
+
+TEST(DrivetrainV2, TheLimiterIsSoft) {
+    EXPECT_EQ(limiterFactor(6400.0, 6500.0), 1.0);
+    EXPECT_EQ(limiterFactor(6500.0, 6500.0), 1.0);
+    EXPECT_NEAR(limiterFactor(6500.0 * (1.0 + 0.5 * kLimiterBand), 6500.0), 0.5, 1e-12);
+    EXPECT_EQ(limiterFactor(6500.0 * (1.0 + kLimiterBand), 6500.0), 0.0);
+}
+
+TEST(DrivetrainV2, TheAutomaticKeepsTheGearThatPullsHarder) {
+    const DrivetrainParams p = buggy();
+    // 192 km/h: 4th (6,320 rpm) pulls harder than 5th (4,690 rpm).
+    const double v = 192.0 / 3.6;
+    EXPECT_GT(gearPull(p, 4, v), gearPull(p, 5, v));
+    DrivetrainState s;
+    s.gear = 4;
+    DrivetrainInput in;
+    in.throttle = 1.0;
+    in.forward_speed_mps = v;
+    in.driven_spin_rad_s = v / p.wheel_radius_m;
+    stepDrivetrain(p, s, in);
+    EXPECT_EQ(s.gear, 4);  // the thesis's 6000 rpm rule would have shifted
+}
+
+TEST(DrivetrainV2, CrawlingWithSpinningWheelsDoesNotDropIntoOverRev) {
+    // After a crash: the car nearly stopped, the driven wheels still spinning
+    // as fast as 4th at 5000 rpm. First would turn the engine at 17,900 rpm.
+    const DrivetrainParams p = buggy();
+    DrivetrainState s;
+    s.gear = 4;
+    DrivetrainInput in;
+    in.throttle = 1.0;
+    in.forward_speed_mps = 0.5;
+    in.driven_spin_rad_s = spinAt(p, 4, 5000.0);
+    for (int i = 0; i < 60; ++i) {
+        stepDrivetrain(p, s, in);
+        EXPECT_LE(s.rpm, p.redline_rpm * 1.02);
+    }
+    EXPECT_GE(s.gear, 3);
+}
+
+TEST(DrivetrainV2, ManualHasNeutralBetweenReverseAndFirst) {
+    DrivetrainParams p = buggy();
+    p.automatic = false;
+    p.shift_lockout_s = 0.0;
+    DrivetrainState s;
+    DrivetrainInput in;
+    in.shift_request = -1;
+    stepDrivetrain(p, s, in);
+    EXPECT_EQ(s.gear, 0);
+    in.throttle = 1.0;
+    in.shift_request = 0;
+    const DrivetrainOutput o = stepDrivetrain(p, s, in);
+    EXPECT_EQ(o.wheel_torque_nm, 0.0);
+    EXPECT_GT(s.rpm, p.idle_rpm);  // revs freely…
+    for (int i = 0; i < 600; ++i) stepDrivetrain(p, s, in);
+    EXPECT_LE(s.rpm, p.redline_rpm);  // …up to the limiter
+    in.shift_request = -1;
+    stepDrivetrain(p, s, in);
+    EXPECT_EQ(s.gear, -1);
+}
+
+TEST(DrivetrainV2, ASlippingClutchSaysWhereItCloses) {
+    const DrivetrainParams p = buggy();
+    DrivetrainState s;
+    DrivetrainInput in;
+    in.throttle = 1.0;
+    const DrivetrainOutput o = stepDrivetrain(p, s, in);
+    EXPECT_NEAR(o.clutch_spin_rad_s, spinAt(p, 1, 2000.0), 1e-9);
+    EXPECT_NEAR(o.coupled_inertia_kgm2, 0.2 * std::pow(4.15 * 4.06, 2), 1e-9);
+}
+
+TEST(DrivetrainV2, EfficiencyAndShiftTime) {
+    DrivetrainParams p = buggy();
+    p.efficiency = 0.9;
+    p.shift_time_s = 0.25;
+    DrivetrainState s;
+    DrivetrainInput in;
+    in.throttle = 1.0;
+    in.driven_spin_rad_s = spinAt(p, 2, 3200.0);
+    in.forward_speed_mps = in.driven_spin_rad_s * p.wheel_radius_m;
+    s.gear = 2;
+    EXPECT_NEAR(stepDrivetrain(p, s, in).wheel_torque_nm, 268.0 * 0.9 * 2.37 * 4.06, 1e-9);
+    // A shift interrupts the drive for shift_time_s.
+    in.driven_spin_rad_s = spinAt(p, 2, 6500.0);
+    in.forward_speed_mps = in.driven_spin_rad_s * p.wheel_radius_m;
+    int without = 0;
+    for (int i = 0; i < 60; ++i) without += stepDrivetrain(p, s, in).wheel_torque_nm == 0.0 ? 1 : 0;
+    EXPECT_EQ(s.gear, 3);
+    EXPECT_NEAR(without, 15, 1);
+}
+
+TEST(DrivetrainV2, BrakingDeclutches) {
+    const DrivetrainParams p = buggy();
+    DrivetrainState s;
+    s.gear = 3;
+    DrivetrainInput in;
+    in.brake = 1.0;
+    in.driven_spin_rad_s = spinAt(p, 3, 3000.0);
+    in.forward_speed_mps = in.driven_spin_rad_s * p.wheel_radius_m;
+    const DrivetrainOutput o = stepDrivetrain(p, s, in);
+    EXPECT_EQ(o.wheel_torque_nm, 0.0);  // no engine braking on top of the brakes
+    EXPECT_EQ(o.reflected_inertia_kgm2, 0.0);
 }

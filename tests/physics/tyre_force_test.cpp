@@ -169,3 +169,88 @@ TEST(TyreForce, SlipBuildsUpOverSaturatedTicks) {
     EXPECT_GT(ticks, 1);
     EXPECT_LT(ticks, 200);
 }
+
+// ---- issue 10: slip curves that fall past the peak, regrip, rolling resistance
+
+TEST(SlipCurveV2, RisesToThePeakThenFallsToTheSlidingValue) {
+    const double r = 0.75 / 0.85;
+    for (double s : {0.0, 0.3, 0.7, 1.0}) EXPECT_NEAR(slipCurveShape(s, r), 2 * s / (1 + s * s), 1e-15);
+    EXPECT_DOUBLE_EQ(slipCurveShape(1.0, r), 1.0);
+    EXPECT_LT(slipCurveShape(2.0, r), 1.0);
+    EXPECT_GT(slipCurveShape(2.0, r), slipCurveShape(5.0, r));
+    EXPECT_NEAR(slipCurveShape(10.0, r), r, 0.04 * (1 - r));  // a locked wheel, κ_max 0.1
+    EXPECT_NEAR(slipCurveShape(1e6, r), r, 1e-9);
+    EXPECT_DOUBLE_EQ(slipCurveShape(-3.0, r), -slipCurveShape(3.0, r));
+    // Up to α_max the lateral curve is the thesis's.
+    const double amax = degToRad(5.0);
+    EXPECT_NEAR(lateralCurve(degToRad(3.0), 1.2, amax, r), tyreCurve(degToRad(3.0), 1.2, amax), 1e-12);
+    // Past it, it does not fall to Ming's 0 but to the sliding value.
+    EXPECT_GT(lateralCurve(degToRad(60.0), 1.2, amax, r), 0.85 * 1.2 * r);
+    EXPECT_NEAR(longitudinalCurve(-1.0, 1.2, 0.1, r), -1.2 * r, 0.04 * 1.2);
+}
+
+TEST(SlipCurveV2, LoadSensitivity) {
+    EXPECT_DOUBLE_EQ(loadSensitiveMu(1.2, 5000, 5000, 0.1), 1.2);
+    EXPECT_NEAR(loadSensitiveMu(1.2, 10000, 5000, 0.1), 1.2 * 0.9, 1e-12);
+    EXPECT_NEAR(loadSensitiveMu(1.2, 2500, 5000, 0.1), 1.2 * 1.05, 1e-12);
+    EXPECT_DOUBLE_EQ(loadSensitiveMu(1.2, 10000, 5000, 0.0), 1.2);
+    // Force still rises with load, only less than in proportion.
+    EXPECT_GT(loadSensitiveMu(1.2, 10000, 5000, 0.1) * 10000, loadSensitiveMu(1.2, 5000, 5000, 0.1) * 5000);
+}
+
+TEST(TyreForceV2, ALockedWheelGetsTheSlidingValueNotThePeak) {
+    TyreInput t = rolling(20.0, 0.0);
+    t.slide_fraction = 0.75 / 0.85;
+    t.sliding = true;
+    t.spin_rad_s = 0.0;  // locked
+    t.brake_capacity_n = 1e5;
+    const TyreOutput o = solveTyre(t);
+    const double peak = 1.2 * 0.85 * 5000.0;
+    EXPECT_LT(-o.force_n.x, 0.92 * peak);  // was the whole peak before
+    EXPECT_GT(-o.force_n.x, 0.85 * peak);
+    EXPECT_TRUE(o.sliding);
+    EXPECT_EQ(o.spin_rad_s, 0.0);
+}
+
+TEST(TyreForceV2, AWheelThatRegripsKeepsItsBrakes) {
+    // Slid last tick, but its patch now slips by less than kRegripSlip.
+    TyreInput t = rolling(20.0, 0.0);
+    t.sliding = true;
+    t.spin_rad_s = (20.0 - 0.1) / t.radius_m;
+    EXPECT_FALSE(slidesThisTick(t));
+    t.spin_rad_s = (20.0 - 1.0) / t.radius_m;
+    EXPECT_TRUE(slidesThisTick(t));
+    t.sliding = false;
+    EXPECT_FALSE(slidesThisTick(t));
+}
+
+TEST(TyreForceV2, RollingResistanceIsOutsideTheFrictionCircle) {
+    // Mud at 100 km/h: rolling resistance and sinking drag exceed μ·load.
+    TyreInput t = rolling(27.8, 0.0);
+    t.mu_road = 0.3;
+    t.rolling_n = (0.2 + 0.01 * 27.8) * 5000.0;
+    t.resistive_n = -t.rolling_n;
+    const TyreOutput o = solveTyre(t);
+    EXPECT_NEAR(o.force_n.x, -t.rolling_n, 1e-9);  // all of it, though > 0.36·5000
+    EXPECT_FALSE(o.saturated);
+    // A spinning wheel gets it too.
+    t.sliding = true;
+    t.spin_rad_s = 40.0 / t.radius_m;
+    t.drive_force_n = 5000.0;
+    const TyreOutput spinning = solveTyre(t);
+    EXPECT_TRUE(spinning.sliding);
+    EXPECT_LT(spinning.force_n.x, 0.3 * 1.2 * 5000.0 - 0.9 * t.rolling_n);
+}
+
+TEST(TyreForceV2, SpinUpThroughAClosingClutchDoesNotDependOnTheTick) {
+    // 5000 N of excess drive on a 1.8 kg·m² wheel; the clutch closes at
+    // 10 rad/s, beyond which the wheel carries 56 kg·m² more.
+    const double r = 0.38, lock = 10.0, I = 1.8, Ic = 57.8;
+    const double one = integrateSpin(0.0, 5000.0, r, 1.0 / 60.0, I, lock, Ic);
+    double many = 0.0;
+    // (past the lock the next tick sees a closed clutch: the coupled inertia)
+    for (int i = 0; i < 8; ++i) many = integrateSpin(many, 5000.0, r, 1.0 / 480.0, many >= lock ? Ic : I, lock, Ic);
+    EXPECT_NEAR(one, many, 1e-9);
+    EXPECT_GT(one, lock);
+    EXPECT_LT(one, lock + 0.3);  // not the 7.6 rad/s past it the free wheel would reach
+}

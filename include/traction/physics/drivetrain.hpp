@@ -24,7 +24,13 @@ struct DrivetrainParams {
     bool automatic = true;
     double shift_lockout_s = 0.3;     ///< no new shift this soon after one, s
     double wheel_radius_m = 0.38;     ///< for the road speed the automatic shifts on
+    double efficiency = 1.0;          ///< driveline efficiency (0, 1]: drive torque × it, engine braking ÷ it
+    double shift_time_s = 0.0;        ///< the clutch is open this long after a shift, s
 };
+
+/// The rev limiter: full torque up to the redline, none at this fraction
+/// above it, engine braking beyond (a soft cut, not bang-bang).
+inline constexpr double kLimiterBand = 0.01;
 
 struct DrivetrainState {
     int gear = 1;                ///< −1 reverse, 0 neutral, 1..n forward
@@ -34,6 +40,7 @@ struct DrivetrainState {
     int shifts = 0;              ///< shifts so far (for tests and telemetry)
     /// Manual: a request made during the lockout, carried out when it ends.
     int pending_shift = 0;
+    double shifting_s = 0.0;     ///< time left of the current shift (clutch open), s
 };
 
 struct DrivetrainInput {
@@ -42,6 +49,10 @@ struct DrivetrainInput {
     int shift_request = 0;          ///< manual: +1 up, −1 down, 0 none
     double driven_spin_rad_s = 0.0;  ///< mean spin of the driven wheels, rad/s (signed)
     double forward_speed_mps = 0.0;  ///< the car's speed along its heading, m/s
+    /// Brake pedal 0..1: with the throttle closed the clutch opens (as a
+    /// driver declutches and an automatic's converter slips in a stop), so
+    /// the brakes alone stop the car, as when its stopping distance was measured.
+    double brake = 0.0;
     double dt_s = 1.0 / 60.0;
 };
 
@@ -50,10 +61,24 @@ struct DrivetrainOutput {
     double wheel_torque_nm = 0.0;
     /// Engine inertia seen at the driven wheels together, kg·m² (0 while the clutch slips).
     double reflected_inertia_kgm2 = 0.0;
+    /// While the clutch slips in gear: the driven wheels' spin at which it
+    /// closes (the engine's speed through the gear), rad/s, and the engine
+    /// inertia they then carry together; infinite when it does not slip.
+    double clutch_spin_rad_s = 1.0 / 0.0;
+    double coupled_inertia_kgm2 = 0.0;
 };
 
 /// Below this speed the selector may switch between forward and reverse, m/s.
 inline constexpr double kSelectSpeed = 1.0;
+
+/// The rev limiter's torque factor at `rpm`: 1 up to the redline, falling
+/// linearly to 0 at (1 + kLimiterBand)·redline, 0 beyond.
+double limiterFactor(double rpm, double redline_rpm);
+
+/// The drive force at the wheels in `gear` at road speed `speed` (m/s) and
+/// full throttle, N·m of wheel torque (the limiter included): what the
+/// automatic compares to choose a gear.
+double gearPull(const DrivetrainParams& p, int gear, double speed_mps);
 
 /// Signed overall ratio of a gear: g_k·G forward, −g_R·G reverse, 0 neutral.
 double overallRatio(const DrivetrainParams& p, int gear);

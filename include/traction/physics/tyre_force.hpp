@@ -28,13 +28,28 @@ struct TyreInput {
     double mu_road = 0.85;            ///< μ_road of the surface under the tyre
     double rolling_resistance = 0.015;  ///< μ_rr of the surface
     double sink_drag_per_mps = 0.0;   ///< soft-ground drag, N per N of load per m/s
+    /// μ_sliding / μ_road of the ground: where the slip curves fall to past
+    /// their peak (1: no fall, the thesis's flat budget).
+    double slide_fraction = 1.0;
+    /// Rolling resistance and sinking drag of this tyre, N (≥ 0): the part of
+    /// resistive_n that is not tyre friction. It acts outside the friction
+    /// circle and on a sliding wheel too.
+    double rolling_n = 0.0;
     // Tyre.
     double peak_mu = 1.2;             ///< μ_max of the slip curve
     double peak_slip_rad = 0.0872665;  ///< α_max, rad
+    double peak_slip_ratio = 0.1;     ///< κ_max of the longitudinal curve
     double radius_m = 0.38;           ///< m
     /// Spin inertia seen at this wheel, kg·m²: tyre, plus the engine's
     /// reflected through the gearbox when the clutch is closed.
     double spin_inertia_kgm2 = 1.8;
+    /// A driven wheel behind a slipping clutch: the spin at which the clutch
+    /// closes (the engine's speed through the gear), rad/s, and the inertia
+    /// the wheel has beyond it (its own plus its share of the engine's). A
+    /// spin-up within a tick changes inertia there, so the launch does not
+    /// depend on the tick length. Infinite: no slipping clutch.
+    double clutch_spin_rad_s = 1.0 / 0.0;
+    double coupled_inertia_kgm2 = 1.8;
     // Torques, as forces at the contact patch.
     double drive_force_n = 0.0;       ///< drive torque / r, N (signed, + forward)
     double brake_capacity_n = 0.0;    ///< brake + handbrake torque / r, N (≥ 0), for a sliding wheel
@@ -72,6 +87,18 @@ inline constexpr double kStaticGripSpeed = 1.0;
 inline constexpr double kRegripSlip = 0.25;
 
 TyreOutput solveTyre(const TyreInput& in);
+
+/// Whether a wheel that was sliding still slides this tick (its patch slips
+/// by kRegripSlip or more). The caller decides the wheel's share of the
+/// brakes with this, and solveTyre uses the same test, so a wheel that grips
+/// again keeps its brakes on that tick.
+bool slidesThisTick(const TyreInput& in);
+
+/// Wheel spin after `force_n` (a torque as a force at the patch, N) for dt:
+/// with inertia `inertia` up to `lock_spin` (where a slipping clutch closes)
+/// and `coupled_inertia` for the rest of the impulse beyond it.
+double integrateSpin(double spin_rad_s, double force_n, double radius_m, double dt_s,
+                     double inertia, double lock_spin, double coupled_inertia);
 
 /// The drive force traction control lets a rolling tyre have, N: what the
 /// friction circle leaves after the lateral demand, with a 5 % margin. The

@@ -30,8 +30,12 @@ struct WheelLoads {
 /// each axle takes its static share of it. lat_accel: leftward acceleration,
 /// m/s² (a left turn has a_y > 0 and loads the right wheels). Loads are never
 /// negative and always sum to m·g·cos θ.
+/// front_roll_share in (0, 1] gives the front axle that share of the lateral
+/// transfer instead (the roll stiffness distribution: a stiffer front
+/// anti-roll bar moves more of it to the front, which costs the front grip
+/// through load sensitivity and makes the car understeer); 0 keeps the load share.
 WheelLoads wheelLoads(double mass_kg, double b_front_m, double b_rear_m, double cg_height_m,
                       double track_m, double long_accel_mps2, double lat_accel_mps2,
-                      double grade_rad = 0.0);
+                      double grade_rad = 0.0, double front_roll_share = 0.0);
 
 }  // namespace traction::physics
