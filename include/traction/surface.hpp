@@ -23,7 +23,18 @@ struct SurfaceDef {
     /// 0 on hard ground.
     double sink_drag_per_mps = 0.0;
     Rgb color;                          ///< for renderers
+    /// μ_road of a sliding (locked or spinning) tyre, the "sliding" column
+    /// beside the thesis's peak (Wong, Theory of Ground Vehicles, tab. 1.3);
+    /// 0: kDefaultSlideFraction of the adhesion.
+    double sliding_adhesion = 0.0;
+
+    /// sliding / peak adhesion, within [0, 1]: where the slip curves fall to.
+    double slideFraction() const;
 };
+
+/// Sliding over peak adhesion for a surface that gives none: the median of
+/// Wong's table 1.3 (dry asphalt 0.75/0.85, wet 0.5/0.6, gravel 0.55/0.6).
+inline constexpr double kDefaultSlideFraction = 0.88;
 
 /// Every field equal (doubles exactly).
 bool operator==(const SurfaceDef& a, const SurfaceDef& b);

@@ -1,5 +1,6 @@
 #include "traction/surface.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace traction {
@@ -8,19 +9,21 @@ const std::vector<SurfaceDef>& builtinSurfaces() {
     // adhesion: thesis table 3 (mid-range where it gives a range); rolling
     // resistance: Bosch Automotive Handbook's table for car tyres (asphalt
     // 0.011–0.015, rolled gravel 0.02, unpaved road 0.05, field 0.1–0.35);
-    // mud and grass: see docs/physics.md, "Surfaces".
+    // mud and grass: see docs/physics.md, "Surfaces". Sliding adhesion:
+    // Wong's table 1.3 (the source of the thesis's table 3), its "sliding"
+    // column; mud and grass from Noon's locked-wheel values.
     static const std::vector<SurfaceDef> table = {
-        {"asphalt", 0.85, 0.015, 0.0, {64, 64, 68}},
-        {"concrete", 0.85, 0.015, 0.0, {150, 150, 145}},
-        {"wet_asphalt", 0.55, 0.015, 0.0, {40, 48, 66}},
-        {"wet_concrete", 0.80, 0.015, 0.0, {110, 118, 135}},
-        {"dirt", 0.68, 0.05, 0.0, {150, 110, 70}},
-        {"wet_dirt", 0.55, 0.08, 0.0, {110, 80, 50}},
-        {"gravel", 0.60, 0.02, 0.0, {170, 160, 140}},
-        {"snow", 0.20, 0.03, 0.0, {235, 240, 248}},
-        {"ice", 0.10, 0.01, 0.0, {175, 215, 240}},
-        {"mud", 0.30, 0.20, 0.01, {95, 70, 40}},
-        {"grass", 0.40, 0.10, 0.0, {80, 150, 60}},
+        {"asphalt", 0.85, 0.015, 0.0, {64, 64, 68}, 0.75},
+        {"concrete", 0.85, 0.015, 0.0, {150, 150, 145}, 0.75},
+        {"wet_asphalt", 0.55, 0.015, 0.0, {40, 48, 66}, 0.45},
+        {"wet_concrete", 0.80, 0.015, 0.0, {110, 118, 135}, 0.70},
+        {"dirt", 0.68, 0.05, 0.0, {150, 110, 70}, 0.65},
+        {"wet_dirt", 0.55, 0.08, 0.0, {110, 80, 50}, 0.45},
+        {"gravel", 0.60, 0.02, 0.0, {170, 160, 140}, 0.55},
+        {"snow", 0.20, 0.03, 0.0, {235, 240, 248}, 0.15},
+        {"ice", 0.10, 0.01, 0.0, {175, 215, 240}, 0.07},
+        {"mud", 0.30, 0.20, 0.01, {95, 70, 40}, 0.20},
+        {"grass", 0.40, 0.10, 0.0, {80, 150, 60}, 0.30},
     };
     return table;
 }
@@ -42,7 +45,13 @@ namespace traction {
 
 bool operator==(const SurfaceDef& a, const SurfaceDef& b) {
     return a.name == b.name && a.adhesion == b.adhesion && a.rolling_resistance == b.rolling_resistance &&
-           a.sink_drag_per_mps == b.sink_drag_per_mps && a.color == b.color;
+           a.sink_drag_per_mps == b.sink_drag_per_mps && a.color == b.color &&
+           a.sliding_adhesion == b.sliding_adhesion;
+}
+
+double SurfaceDef::slideFraction() const {
+    if (!(sliding_adhesion > 0.0) || !(adhesion > 0.0)) return kDefaultSlideFraction;
+    return std::min(1.0, sliding_adhesion / adhesion);
 }
 
 }  // namespace traction

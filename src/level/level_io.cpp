@@ -86,7 +86,10 @@ SurfaceDef readSurface(JsonObject e, const std::string& name) {
         s.adhesion = e.requireNumber("adhesion");  // a new surface must say how it grips
     }
     s.name = name;
+    // A new peak without a sliding value: the sliding value follows it.
+    if (e.has("adhesion") && !e.has("sliding_adhesion")) s.sliding_adhesion = 0.0;
     e.number("adhesion", s.adhesion);
+    e.number("sliding_adhesion", s.sliding_adhesion);
     e.number("rolling_resistance", s.rolling_resistance);
     e.number("sink_drag_per_mps", s.sink_drag_per_mps);
     if (e.has("color")) {

@@ -124,6 +124,9 @@ std::string surfaces(const LevelDef& level) {
                                         " must be the built-in \"" + base->name + "\"");
         if (base && s == *base && !surfaceNotes(level, s.name)) continue;  // unchanged
         if (!base || s.adhesion != base->adhesion) l.number("adhesion", s.adhesion);
+        // The reader derives the sliding value (0) for a new peak given alone.
+        const double implied = !base || s.adhesion != base->adhesion ? 0.0 : base->sliding_adhesion;
+        if (s.sliding_adhesion != implied) l.number("sliding_adhesion", s.sliding_adhesion);
         if (!base || s.rolling_resistance != base->rolling_resistance)
             l.number("rolling_resistance", s.rolling_resistance);
         if (!base || s.sink_drag_per_mps != base->sink_drag_per_mps)

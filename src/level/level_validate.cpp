@@ -111,6 +111,7 @@ private:
                 const std::string p = "/surfaces/" + s.name;
                 if (s.name.empty()) fail("/surfaces", "a surface has an empty name");
                 number(s.adhesion, {0.0, 2.0, true, false}, p + "/adhesion");
+                number(s.sliding_adhesion, Range::closed(0.0, 2.0), p + "/sliding_adhesion");
                 number(s.rolling_resistance, {0.0, 1.0, false, true}, p + "/rolling_resistance");
                 number(s.sink_drag_per_mps, Range::closed(0.0, 1.0), p + "/sink_drag_per_mps");
             });

@@ -1,6 +1,9 @@
 #include "traction/physics/braking.hpp"
 
+#include <algorithm>
 #include <cmath>
+
+#include "traction/physics/constants.hpp"
 
 #include "traction/physics/constants.hpp"
 
@@ -16,6 +19,15 @@ double stoppingDistance(double speed_mps, double deceleration_mps2) {
 
 double wheelBrakingForce(double decel_mps2, double wheel_load_n) {
     return decel_mps2 * wheel_load_n / kGravity;
+}
+
+double calibratedBrakeDeceleration(double v, double x, double m, double c, double mu_rr,
+                                   double m_rot) {
+    const double m_eff = m + m_rot;
+    const double k = c / m_eff;
+    // Constant part d of the deceleration that stops within x.
+    const double d = k > 0.0 ? k * v * v / std::expm1(2.0 * k * x) : v * v / (2.0 * x);
+    return std::max(0.0, (d * m_eff - mu_rr * m * kGravity) / m);
 }
 
 }  // namespace traction::physics

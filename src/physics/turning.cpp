@@ -58,4 +58,12 @@ double tyreSlipAngle(double v_long_mps, double v_lat_mps) {
     return std::copysign(angle, v_lat_mps);
 }
 
+FrontAngles ackermannAngles(double steer, double L, double track, double f) {
+    if (steer == 0.0 || f <= 0.0) return {steer, steer};
+    // Work with the cotangent: continuous through any angle below 90°.
+    const double cot = 1.0 / std::tan(steer);  // R/L, signed (left > 0)
+    const double half = 0.5 * f * track / L;
+    return {std::atan(1.0 / (cot - half)), std::atan(1.0 / (cot + half))};
+}
+
 }  // namespace traction::physics

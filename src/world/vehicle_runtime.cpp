@@ -4,8 +4,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include "traction/physics/braking.hpp"
 #include "traction/physics/constants.hpp"
 #include "traction/physics/resistance.hpp"
+#include "traction/physics/turning.hpp"
+#include "traction/physics/tyre_curve.hpp"
 #include "traction/physics/tyre_force.hpp"
 #include "traction/physics/weight_transfer.hpp"
 #include "traction/surface.hpp"
@@ -46,15 +49,40 @@ VehicleModel::VehicleModel(const VehicleDef& d) {
     drivetrain.shift_down_rpm = d.transmission.shift_down_rpm;
     drivetrain.automatic = d.transmission.automatic;
     drivetrain.wheel_radius_m = d.tyres.radius_m;
+    drivetrain.efficiency = d.transmission.efficiency;
+    drivetrain.shift_time_s = d.transmission.shift_time_s;
 
     drag_constant = {dragConstant(b.frontal_area_m2, b.drag_coefficient_front, b.air_density_kg_m3),
                      dragConstant(b.side_area_m2, b.drag_coefficient_side, b.air_density_kg_m3)};
     mass_kg = b.mass_kg;
-    brake_decel = d.brakes.deceleration();
-    handbrake_decel = brake_decel * d.brakes.handbrake_scale;
+    // The brakes: calibrated so the whole car (drag, rolling resistance on a
+    // hard road and the wheels' inertia included, the clutch open) stops
+    // within the definition's distance from its speed (issue 10, defect 9).
+    wheel_rotating_mass = d.tyres.inertia_kgm2 / (d.tyres.radius_m * d.tyres.radius_m);
+    {
+        const double v0 = d.brakes.stopping_speed_mps;
+        const double x = physics::stoppingDistance(v0, d.brakes.deceleration());
+        brake_decel = calibratedBrakeDeceleration(v0, x, b.mass_kg, -drag_constant.x,
+                                                  d.tyres.rolling_resistance, 4.0 * wheel_rotating_mass);
+    }
+    // The handbrake: a lever torque, sized on the rear wheels' static mass,
+    // by default 1.5·μ_max·g: enough to lock them on any ground (defect 4).
+    const double hb_decel = d.brakes.handbrake_decel_mps2 > 0.0 ? d.brakes.handbrake_decel_mps2
+                                                                 : 1.5 * d.tyres.peak_mu * kGravity;
+    handbrake_decel = hb_decel * d.brakes.handbrake_scale;
+    handbrake_force_n = handbrake_decel * 0.5 * b.mass_kg * b.cg_to_front_axle_m / b.wheelbase();
     max_steer_rad = degToRad(d.steering.max_angle_deg);
     steer_rate_rad_s = degToRad(d.steering.rate_deg_per_s);
     peak_slip_rad = degToRad(d.tyres.peak_slip_deg);
+    axle_peak_slip_rad = {degToRad(d.tyres.front_peak_slip_deg > 0.0 ? d.tyres.front_peak_slip_deg
+                                                                      : d.tyres.peak_slip_deg),
+                          degToRad(d.tyres.rear_peak_slip_deg > 0.0 ? d.tyres.rear_peak_slip_deg
+                                                                     : d.tyres.peak_slip_deg)};
+    {
+        const double front = 0.5 * b.mass_kg * kGravity * b.cg_to_rear_axle_m / b.wheelbase();
+        const double rear = 0.5 * b.mass_kg * kGravity * b.cg_to_front_axle_m / b.wheelbase();
+        static_load_n = {front, front, rear, rear};
+    }
 
     const double half_track = 0.5 * b.track_width_m;
     tyre_offset = {Vec2{b.cg_to_front_axle_m, half_track}, Vec2{b.cg_to_front_axle_m, -half_track},
@@ -177,6 +205,8 @@ void VehicleRuntime::reset(Pose pose) {
     drivetrain.rpm = def->engine.idle_rpm;
     sliding_ = {};
     rolling_slip_ = {};
+    front_angle_ = {};
+    force_accel_ = {};
     state = {};
     readState();
     state.engine_rpm = drivetrain.rpm;
@@ -212,6 +242,7 @@ void VehicleRuntime::hold() {
         clean(t.slip_angle_rad), clean(t.slip_ratio), clean(t.spin_rad_s);
     }
     clean(state.steer_rad), clean(state.local_accel.x), clean(state.local_accel.y);
+    clean(force_accel_.x), clean(force_accel_.y), clean(front_angle_[0]), clean(front_angle_[1]);
     for (double& s : rolling_slip_) clean(s);
     if (!std::isfinite(drivetrain.rpm)) drivetrain.rpm = def->engine.idle_rpm;
     clean(drivetrain.lockout_s);
@@ -258,9 +289,13 @@ void VehicleRuntime::stageInputs(double dt) {
     const double target = -input.steer * model.max_steer_rad;
     const double step = model.steer_rate_rad_s * dt;
     state.steer_rad += std::clamp(target - state.steer_rad, -step, step);
-    const float a = static_cast<float>(state.steer_rad);
-    joints[kFrontLeft]->SetLimits(a, a);
-    joints[kFrontRight]->SetLimits(a, a);
+    // Ackermann: the inner wheel turns more (issue 10, defect 10).
+    const FrontAngles fa = ackermannAngles(state.steer_rad, def->body.wheelbase(), def->body.track_width_m,
+                                           def->steering.ackermann);
+    front_angle_ = {fa.left_rad, fa.right_rad};
+    const float l = static_cast<float>(fa.left_rad), r = static_cast<float>(fa.right_rad);
+    joints[kFrontLeft]->SetLimits(l, l);
+    joints[kFrontRight]->SetLimits(r, r);
 }
 
 // ---- stage: surfaces -------------------------------------------------------
@@ -280,7 +315,7 @@ void VehicleRuntime::stageLoads() {
     const auto& b = def->body;
     const WheelLoads w = wheelLoads(b.mass_kg, b.cg_to_front_axle_m, b.cg_to_rear_axle_m,
                                     b.cg_height_m, b.track_width_m, state.local_accel.x,
-                                    state.local_accel.y, grade_rad_);
+                                    state.local_accel.y, grade_rad_, b.front_roll_share);
     state.tyres[kFrontLeft].load_n = w.front_left_n;
     state.tyres[kFrontRight].load_n = w.front_right_n;
     state.tyres[kRearLeft].load_n = w.rear_left_n;
@@ -298,11 +333,16 @@ void VehicleRuntime::stageDrivetrain(double dt) {
     in.shift_request = input.shift;
     in.driven_spin_rad_s = spin / model.driven_count;
     in.forward_speed_mps = state.local_velocity.x;
+    // The clutch opens for the brakes and for the handbrake (a driver
+    // declutches for a handbrake turn; the rear wheels then lock at once).
+    in.brake = std::max(input.brake, input.handbrake);
     in.dt_s = dt;
     const DrivetrainOutput out = stepDrivetrain(model.drivetrain, drivetrain, in);
     input.shift = 0;  // a request is acted on once
     wheel_torque_nm_ = out.wheel_torque_nm;
     reflected_inertia_ = out.reflected_inertia_kgm2;
+    clutch_spin_ = out.clutch_spin_rad_s;
+    coupled_inertia_ = out.coupled_inertia_kgm2;
 }
 
 // ---- stage: tyre forces ----------------------------------------------------
@@ -342,35 +382,47 @@ void VehicleRuntime::stageTyreForces(double dt) {
         t.stick_n = {-t.mass_share_kg * (stop_scale * t.v_long_mps * inv_dt + dot(slope, fwd)),
                      -t.mass_share_kg * (stop_scale * t.v_lat_mps * inv_dt + dot(slope, left))};
         t.mu_road = s.adhesion;
+        t.slide_fraction = s.slideFraction();
         t.rolling_resistance = s.rolling_resistance;
         t.sink_drag_per_mps = s.sink_drag_per_mps;
-        t.peak_mu = d.tyres.peak_mu;
-        t.peak_slip_rad = model.peak_slip_rad;
+        t.rolling_n = resistiveCapacity(0.0, s.rolling_resistance, s.sink_drag_per_mps, t.load_n, t.v_long_mps);
+        // Load sensitivity: μ_max falls as the load rises past the static one.
+        t.peak_mu = loadSensitiveMu(d.tyres.peak_mu, t.load_n, model.static_load_n[i], d.tyres.load_sensitivity);
+        t.peak_slip_rad = model.axle_peak_slip_rad[i < 2 ? 0 : 1];
+        t.peak_slip_ratio = d.tyres.peak_slip_ratio;
         t.radius_m = r;
         t.spin_inertia_kgm2 = d.tyres.inertia_kgm2;
+        t.coupled_inertia_kgm2 = d.tyres.inertia_kgm2;
         if (model.driven[i]) {
             t.drive_force_n = wheel_torque_nm_ / model.driven_count / r;
             t.spin_inertia_kgm2 += reflected_inertia_ / model.driven_count;
+            t.clutch_spin_rad_s = clutch_spin_;
+            t.coupled_inertia_kgm2 += coupled_inertia_ / model.driven_count;
         }
-        // The thesis's braking force a·m_wheel (§2.1.5); the handbrake on the rear only.
+        // The thesis's braking force a·m_wheel (§2.1.5), calibrated; the
+        // handbrake on the rear only, a torque that locks them, and that ABS
+        // does not release.
         const double m_wheel = t.load_n / kGravity;
-        double brake = input.brake * model.brake_decel * m_wheel;
-        if (i >= 2) brake = std::max(brake, input.handbrake * model.handbrake_decel * m_wheel);
-        t.brake_capacity_n = brake;
-        t.abs = d.assists.abs;
+        const double brake = input.brake * model.brake_decel * m_wheel;
+        const double handbrake = i >= 2 ? std::clamp(input.handbrake, 0.0, 1.0) * model.handbrake_force_n : 0.0;
+        t.brake_capacity_n = brake + handbrake;
+        t.abs = d.assists.abs && handbrake == 0.0;
         t.traction_control = d.assists.traction_control;
         t.spin_rad_s = state.tyres[i].spin_rad_s;
         t.sliding = sliding_[i];
         t.rolling_slip_mps = rolling_slip_[i];
         t.dt_s = dt;
+        // The same test solveTyre makes: a wheel that grips again this tick
+        // keeps its brakes (defect 2).
+        const bool slides = slidesThisTick(t);
         // Traction control first, so the brakes are shared out against the
         // drive the wheels will really get (throttle and brake together must
         // hold the car, not creep it backwards).
-        if (t.traction_control) t.drive_force_n = sliding_[i] ? 0.0 : tractionControlDrive(t);
+        if (t.traction_control) t.drive_force_n = slides ? 0.0 : tractionControlDrive(t);
         hold[i] = t.stick_n.x - t.drive_force_n;
-        capacity[i] = sliding_[i] ? 0.0
-                                  : resistiveCapacity(brake, s.rolling_resistance,
-                                                      s.sink_drag_per_mps, t.load_n, t.v_long_mps);
+        // A sliding wheel's brakes act on its spin; its rolling resistance
+        // still acts on the car (defect 3).
+        capacity[i] = slides ? t.rolling_n : t.brake_capacity_n + t.rolling_n;
     }
     shareResistance(hold.data(), capacity.data(), resistive.data(), 4);
 
@@ -398,7 +450,39 @@ void VehicleRuntime::stageTyreForces(double dt) {
     }
 
     // Drag on the chassis per axis of the vehicle frame (thesis §4.2).
-    const Vec2 drag = toWorld(chassis->GetTransform().q, dragForce(state.local_velocity, model.drag_constant));
+    const b2Rot& cq = chassis->GetTransform().q;
+    const Vec2 drag = toWorld(cq, dragForce(state.local_velocity, model.drag_constant));
+
+    // Rotating inertia (defect 6): a rolling wheel turns with the road, so
+    // the car's acceleration also spins up its wheels and, through a closed
+    // clutch, the engine: each adds I/r² to the mass being accelerated. The
+    // forward acceleration the forces give with that mass, and each rolling
+    // tyre's force less what its rotating parts take of it.
+    {
+        Vec2 total = drag;
+        for (const Vec2& f : world_forces) total = total + f;
+        std::array<double, 4> m_rot{};
+        double m_rot_sum = 0.0;
+        for (std::size_t i = 0; i < 4; ++i) {
+            if (sliding_[i]) continue;  // a sliding wheel's inertia is in its own spin
+            m_rot[i] = in[i].spin_inertia_kgm2 / (r * r);
+            m_rot_sum += m_rot[i];
+        }
+        const double a_fwd = toLocal(cq, total).x / (model.mass_kg + m_rot_sum);
+        for (std::size_t i = 0; i < 4; ++i) {
+            if (m_rot[i] == 0.0) continue;
+            const b2Rot& tq = tyres[i]->GetTransform().q;
+            const double along = tq.c * cq.c + tq.s * cq.s;  // cos of the tyre's angle to the car
+            const double fx = -m_rot[i] * a_fwd * along;
+            state.tyres[i].force_n.x += fx;
+            world_forces[i] = world_forces[i] + toWorld(tq, Vec2{fx, 0.0});
+        }
+        Vec2 applied = drag;
+        for (const Vec2& f : world_forces) applied = applied + f;
+        // The acceleration the weight transfer works from: that of the
+        // forces at the ground, not of a wall's impulse (defect 10).
+        force_accel_ = toLocal(cq, applied) * (1.0 / model.mass_kg);
+    }
     forces_finite_ = floatable(drag) && std::isfinite(drivetrain.rpm);
     for (const Vec2& f : world_forces) forces_finite_ = forces_finite_ && floatable(f);
     if (!forces_finite_) return;
@@ -412,18 +496,66 @@ void VehicleRuntime::stageTyreForces(double dt) {
 
 // ---- stage: after the Box2D step ------------------------------------------
 void VehicleRuntime::stageAfterStep(double dt) {
+    makeRigid();
     readState();
     // Measured acceleration of the centre of mass, into the vehicle frame,
     // low-pass filtered (decision 7).
-    const Vec2 a_world = (state.velocity - last_velocity_) * (1.0 / dt);
+    // From the forces at the ground (defect 10: a wall's impulse would put
+    // the whole weight on one wheel), not from the measured velocity change.
     last_velocity_ = state.velocity;
-    const Vec2 a_local = toLocal(chassis->GetTransform().q, a_world);
+    const Vec2 a_local = force_accel_;
     const double k = dt / (kAccelFilterTau + dt);
     state.local_accel = state.local_accel + (a_local - state.local_accel) * k;
     state.engine_rpm = drivetrain.rpm;
     state.gear = drivetrain.gear;
     state.shifts = drivetrain.shifts;
     state.clutch_slipping = drivetrain.clutch_slipping;
+}
+
+// The tyres are joined to the chassis by joints, which Box2D solves
+// iteratively: in a wall hit the chassis stops, the fixture-less tyres run on
+// past it for a tick and the joints then push it (defect 10). After the step
+// the five bodies are put back into one rigid car with the same momentum and
+// angular momentum; that motion has the least kinetic energy of all with
+// those momenta, so this never adds energy.
+void VehicleRuntime::makeRigid() {
+    if (!chassis->IsAwake() || !chassis->IsEnabled()) return;
+    std::array<b2Body*, 5> bodies{chassis, tyres[0], tyres[1], tyres[2], tyres[3]};
+    double m_sum = 0.0;
+    Vec2 cm, momentum;
+    for (const b2Body* b : bodies) {
+        const double m = b->GetMass();
+        m_sum += m;
+        cm = cm + fromB2(b->GetWorldCenter()) * m;
+        momentum = momentum + fromB2(b->GetLinearVelocity()) * m;
+    }
+    if (!(m_sum > 0.0)) return;
+    cm = cm * (1.0 / m_sum);
+    const Vec2 v_cm = momentum * (1.0 / m_sum);
+    double spin = 0.0, inertia = 0.0;  // about cm
+    for (const b2Body* b : bodies) {
+        const double m = b->GetMass();
+        const b2Vec2 lc = b->GetLocalCenter();
+        const double own = b->GetInertia() - m * (lc.x * lc.x + lc.y * lc.y);
+        const Vec2 r = fromB2(b->GetWorldCenter()) - cm;
+        const Vec2 dv = fromB2(b->GetLinearVelocity()) - v_cm;
+        spin += own * b->GetAngularVelocity() + m * (r.x * dv.y - r.y * dv.x);
+        inertia += own + m * dot(r, r);
+    }
+    if (!(inertia > 0.0)) return;
+    const double w = spin / inertia;
+    const auto at = [&](Vec2 point) { return toB2(v_cm + Vec2{-w * (point.y - cm.y), w * (point.x - cm.x)}); };
+    const b2Transform& xf = chassis->GetTransform();
+    chassis->SetLinearVelocity(at(fromB2(chassis->GetWorldCenter())));
+    chassis->SetAngularVelocity(static_cast<float>(w));
+    const double heading = chassis->GetAngle();
+    for (std::size_t i = 0; i < 4; ++i) {
+        const b2Vec2 pos = b2Mul(xf, toB2(model.tyre_offset[i]));
+        const double angle = heading + (i < 2 ? front_angle_[i] : 0.0);
+        tyres[i]->SetTransform(pos, static_cast<float>(angle));
+        tyres[i]->SetLinearVelocity(at(fromB2(pos)));
+        tyres[i]->SetAngularVelocity(static_cast<float>(w));
+    }
 }
 
 void VehicleRuntime::readState() {
@@ -438,7 +570,7 @@ void VehicleRuntime::readState() {
     for (std::size_t i = 0; i < 4; ++i) {
         state.tyres[i].position = fromB2(tyres[i]->GetPosition());
         state.tyres[i].angle_rad = tyres[i]->GetAngle();
-        state.tyres[i].steer_rad = i < 2 ? state.steer_rad : 0.0;
+        state.tyres[i].steer_rad = i < 2 ? front_angle_[i] : 0.0;
     }
 }
 

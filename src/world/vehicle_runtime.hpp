@@ -27,6 +27,10 @@ struct VehicleModel {
     double max_steer_rad = 0.0;
     double steer_rate_rad_s = 0.0;
     double peak_slip_rad = 0.0;
+    std::array<double, 2> axle_peak_slip_rad{};  ///< front, rear α_max, rad
+    std::array<double, 4> static_load_n{};       ///< each tyre's load at rest on level ground, N
+    double handbrake_force_n = 0.0;   ///< full handbrake at each rear wheel, N
+    double wheel_rotating_mass = 0.0; ///< I_wheel/r², kg: what a rolling wheel adds to the car's mass
     std::array<Vec2, 4> tyre_offset;  ///< from the centre of mass, vehicle frame, m
     std::array<bool, 4> driven{};
     int driven_count = 0;
@@ -92,6 +96,10 @@ private:
     double grade_rad_ = 0.0;              ///< mean slope under the tyres, rad
     double wheel_torque_nm_ = 0.0;        ///< drivetrain → driven wheels, together
     double reflected_inertia_ = 0.0;      ///< engine inertia at the driven wheels, together
+    double clutch_spin_ = 1.0 / 0.0;      ///< where a slipping clutch closes, rad/s (∞: not slipping)
+    double coupled_inertia_ = 0.0;        ///< engine inertia at the driven wheels once it has
+    std::array<double, 2> front_angle_{}; ///< left, right steering angle (Ackermann), rad
+    Vec2 force_accel_;                    ///< this tick's acceleration from the applied forces, vehicle frame
     Vec2 last_velocity_;                  ///< for the measured acceleration
     std::array<bool, 4> sliding_{};
     std::array<double, 4> rolling_slip_{};  ///< TyreOutput::rolling_slip_mps, fed back
@@ -103,6 +111,7 @@ public:
 
 private:
     void readState();
+    void makeRigid();
 };
 
 }  // namespace traction::detail

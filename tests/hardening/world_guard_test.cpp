@@ -169,7 +169,7 @@ TEST(WorldGuard, ANonFiniteCarIsHeldAndTheOthersDriveOn) {
     ASSERT_EQ(w.events().size(), 1u);
     EXPECT_EQ(w.events()[0].kind, WorldEvent::Kind::Held);
     EXPECT_EQ(w.events()[0].vehicle, bad);
-    EXPECT_EQ(w.events()[0].tick, 2u);
+    EXPECT_EQ(w.events()[0].tick, 1u);  // (2 before issue 10: the drive now meets the NaN grip at once)
     EXPECT_TRUE(w.held(bad));
     EXPECT_FALSE(w.held(good));
     // Held where it was last finite, at rest: about its spawn.
@@ -227,10 +227,10 @@ TEST(WorldGuard, ARunThatWentNonFiniteFails) {
     EXPECT_FALSE(s.passed());
     ASSERT_EQ(s.expects.size(), 1u);
     EXPECT_EQ(s.expects[0].name, "cars/0/finite");
-    EXPECT_EQ(s.expects[0].detail, "car 0 (buggy) went non-finite at tick 2; the world held it there");
-    EXPECT_EQ(s.cars[0].held_tick, std::optional<std::uint64_t>(2));
+    EXPECT_EQ(s.expects[0].detail, "car 0 (buggy) went non-finite at tick 1; the world held it there");
+    EXPECT_EQ(s.cars[0].held_tick, std::optional<std::uint64_t>(1));
     EXPECT_TRUE(s.cars[0].lap_times_s.empty());
-    EXPECT_EQ(summaryText(s).find("FAIL cars/0/finite: car 0 (buggy) went non-finite at tick 2") != std::string::npos, true);
+    EXPECT_EQ(summaryText(s).find("FAIL cars/0/finite: car 0 (buggy) went non-finite at tick 1") != std::string::npos, true);
 }
 
 TEST(WorldGuard, ACodeBuiltLevelIsCheckedWhereBox2DNeedsIt) {

@@ -55,7 +55,7 @@ TEST(Assists, AbsKeepsSteeringWhenBrakingOnIce) {
     double turned[2];
     for (int abs = 0; abs < 2; ++abs) {
         Drive d(uniform("ice"), buggyWith(abs == 1, false));
-        ASSERT_TRUE(d.reach(50.0, 100.0));
+        d.launchAt(50.0);
         const double h0 = d.s().heading_rad;
         DriverInput in;
         in.brake = 1.0;

@@ -63,6 +63,11 @@ struct Drive {
         return until(in, [&] { return kmh() >= target_kmh; }, max_seconds);
     }
 
+    /// Puts the car at the origin moving forward at `kmh` (its wheels rolling).
+    void launchAt(double target_kmh) {
+        world.resetVehicle(id, Pose{{0.0, 0.0}, 0.0}, Vec2{physics::kmhToMps(target_kmh), 0.0});
+    }
+
     /// Brakes fully from the current speed to rest; returns the distance, m.
     double stoppingDistance(double max_seconds = 120.0, double brake = 1.0) {
         const Vec2 start = s().position;

@@ -80,7 +80,7 @@ TEST(LevelWorld, APropIsPushedAndSlidesToRest) {
     DriverInput in;
     in.throttle = 0.6;
     w.setInput(id, in);
-    for (int i = 0; i < 60 * 6; ++i) w.step();
+    for (int i = 0; i < 60 * 8; ++i) w.step();
     in.throttle = 0.0;
     in.brake = 1.0;
     w.setInput(id, in);

@@ -11,18 +11,29 @@ using namespace traction::test;
 
 namespace {
 
-// Reaches 100 km/h on `surface`, brakes fully, returns the distance, m.
+// Starts at 100 km/h on `surface` (a burnout on ice would take minutes and
+// spin the car), brakes fully, returns the distance, m.
 double stopFrom100(const char* surface, double tick_hz = 60.0) {
     Drive d(uniform(surface), "buggy", tick_hz);
-    EXPECT_TRUE(d.reach(100.0, 200.0)) << surface;
+    d.launchAt(100.0);
     return d.stoppingDistance();
 }
 
-// What the data and the traction budget predict from 100 km/h, m.
+// What the data and the traction budget predict from 100 km/h, m: the
+// brakes' deceleration where the budget holds it, else (the buggy has no
+// ABS) locked wheels at the ground's sliding adhesion.
 double predictedStop(const char* surface) {
     const VehicleDef v = loadVehicle("buggy");
-    const double a = physics::stoppingDeceleration(v.brakes.deceleration(), v.tyres.peak_mu,
-                                                   builtinSurface(surface).adhesion);
+    const SurfaceDef s = builtinSurface(surface);
+    double a = v.brakes.deceleration();
+    if (a > v.tyres.peak_mu * s.adhesion * physics::kGravity) {
+        // Locked: the sliding adhesion, plus what the brake data held
+        // already and the locked car has on top: the ground's rolling
+        // resistance and drag (its mean over a stop is c·v₀²/2m).
+        const double v0 = physics::kmhToMps(100.0);
+        a = v.tyres.peak_mu * s.adhesion * s.slideFraction() * physics::kGravity +
+            s.rolling_resistance * physics::kGravity + 0.829 * v0 * v0 / (2.0 * v.body.mass_kg);
+    }
     return physics::stoppingDistance(physics::kmhToMps(100.0), a);
 }
 
@@ -32,16 +43,19 @@ TEST(StraightLine, ZeroToHundredAndTopSpeedArePlausible) {
     Drive d(uniform("asphalt"));
     ASSERT_TRUE(d.reach(100.0, 30.0));
     const double t100 = d.time();
-    // The XC90 3.2 does 0–100 in about 9.5 s; the buggy's data gives 9.3 s.
-    EXPECT_GT(t100, 7.5);
-    EXPECT_LT(t100, 11.0);
+    // The XC90 3.2 does 0–100 in about 9.5 s; the buggy, with its rotating
+    // inertia (a mass factor of 1.2 in 1st), 10 % driveline losses and
+    // 0.25 s shifts, about 11.6 s.
+    EXPECT_GT(t100, 9.0);
+    EXPECT_LT(t100, 13.0);
     DriverInput full;
     full.throttle = 1.0;
-    d.hold(full, 60.0);
-    // Shifting up at 6000 rpm (thesis) the buggy settles in 5th at ~178 km/h,
-    // below the 192.6 km/h that the best gear at redline could give.
-    EXPECT_GT(d.kmh(), 165.0);
-    EXPECT_LT(d.kmh(), 195.0);
+    d.hold(full, 100.0);
+    // The automatic keeps the gear that pulls hardest: 4th, against drag
+    // and rolling resistance (192.6 km/h without driveline losses).
+    EXPECT_GT(d.kmh(), 175.0);
+    EXPECT_LT(d.kmh(), 193.0);
+    EXPECT_EQ(d.s().gear, 4);
 }
 
 TEST(StraightLine, ShiftsUpThroughTheGearsKeepingSpeed) {
@@ -124,8 +138,8 @@ TEST(StraightLine, ManualGearboxShiftsOnRequest) {
     Drive d(uniform("asphalt"), def);
     DriverInput in;
     in.throttle = 1.0;
-    d.hold(in, 4.0);
-    EXPECT_EQ(d.s().gear, 1);  // no automatic upshift: bouncing on the limiter
+    d.hold(in, 5.0);
+    EXPECT_EQ(d.s().gear, 1);  // no automatic upshift: on the limiter
     EXPECT_GT(d.s().engine_rpm, 6000.0);
     in.shift = +1;
     d.hold(in, 1.0 / 60.0);

@@ -30,4 +30,14 @@ double thesisSlipAngleRear(double vx_mps, double vy_mps, double yaw_rate, double
 /// (−π/2, π/2], and 0 at rest. Positive when the patch slides to the left.
 double tyreSlipAngle(double v_long_mps, double v_lat_mps);
 
+
+struct FrontAngles {
+    double left_rad = 0.0, right_rad = 0.0;
+};
+/// Ackermann steering: the front wheels' angles for a steering angle δ of
+/// the axle's centre (the low-speed turn's centre on the rear axle's line at
+/// L/tan δ): tan δ_i = L/(L/tan δ ∓ f·track/2), the inner wheel turning
+/// more. f = 1 full Ackermann, 0 both at δ (parallel).
+FrontAngles ackermannAngles(double steer_rad, double wheelbase_m, double track_m, double factor);
+
 }  // namespace traction::physics

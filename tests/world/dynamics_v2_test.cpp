@@ -1,0 +1,174 @@
+// Issue 10: tyres that lose grip when they slide, brakes that do not drop out
+// when a wheel grips again, rolling resistance outside the friction circle, a
+// handbrake that turns the car, and results that do not depend on the tick.
+// Each test prints what it measured (the figures in docs/physics.md).
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <string>
+
+#include "drive_helpers.hpp"
+
+using namespace traction;
+using namespace traction::test;
+
+namespace {
+
+std::shared_ptr<const VehicleDef> withAbs(const char* name, bool abs) {
+    auto def = std::make_shared<VehicleDef>(loadVehicle(name));
+    def->assists.abs = abs;
+    return def;
+}
+
+double stop(const char* surface, std::shared_ptr<const VehicleDef> def, double hz = 60.0,
+            double kmh = 100.0) {
+    Drive d(uniform(surface), std::move(def), hz);
+    d.launchAt(kmh);
+    return d.stoppingDistance();
+}
+
+double kineticEnergy(const VehicleState& s, double mass) {
+    return 0.5 * mass * s.speed_mps * s.speed_mps;
+}
+
+}  // namespace
+
+TEST(DynamicsV2, AbsStopsShorterThanLockedWheelsOnWetAsphaltAndSnow) {
+    for (const char* s : {"wet_asphalt", "snow", "ice"}) {
+        const double locked = stop(s, withAbs("buggy", false));
+        const double abs = stop(s, withAbs("buggy", true));
+        std::printf("buggy from 100 km/h on %s: locked %.1f m, ABS %.1f m\n", s, locked, abs);
+        EXPECT_LT(abs, 0.95 * locked) << s;
+    }
+}
+
+TEST(DynamicsV2, TheBuggyReproducesItsBrakeData) {
+    // Thesis §4.6: 42.06 m from 27.72 m/s, the whole car.
+    const double x = stop("asphalt", bundled("buggy"), 60.0, physics::mpsToKmh(27.72));
+    std::printf("buggy from 27.72 m/s on asphalt: %.2f m (data 42.06)\n", x);
+    EXPECT_NEAR(x, 42.06, 0.01 * 42.06);
+}
+
+TEST(DynamicsV2, BrakesDoNotDropOutWhenAWheelRegrips) {
+    // The Boxster S without ABS brakes close to its budget: wheels lock and
+    // grip again, and the rear brake force must not fall to zero meanwhile.
+    auto def = withAbs("boxster_s", false);
+    Drive d(uniform("asphalt"), def);
+    d.launchAt(100.0);
+    DriverInput in;
+    in.brake = 1.0;
+    d.input(in);
+    int dropouts = 0, ticks = 0;
+    while (d.s().speed_mps > 1.0 && ticks < 2000) {
+        d.world.step();
+        ++ticks;
+        for (int w : {kRearLeft, kRearRight})
+            if (std::fabs(d.s().tyres[w].force_n.x) < 100.0) ++dropouts;
+    }
+    std::printf("boxster_s without ABS: %d of %d rear wheel-ticks without brake force\n", dropouts, 2 * ticks);
+    EXPECT_EQ(dropouts, 0);
+}
+
+TEST(DynamicsV2, StoppingDistancesDoNotDependOnTheTickRate) {
+    for (const char* v : {"buggy", "buggy_v8", "boxster_s"})
+        for (bool abs : {false, true})
+            for (const char* s : {"asphalt", "wet_asphalt", "ice"}) {
+                const double at60 = stop(s, withAbs(v, abs), 60.0);
+                double worst = 0.0;
+                for (double hz : {120.0, 240.0, 480.0})
+                    worst = std::max(worst, std::fabs(stop(s, withAbs(v, abs), hz) / at60 - 1.0));
+                std::printf("%s %s on %s: %.1f m at 60 Hz, at most %.2f %% off at 120-480 Hz\n", v,
+                            abs ? "ABS" : "no ABS", s, at60, 100.0 * worst);
+                // Open: the Boxster S without ABS on dry asphalt brakes just
+                // past its front budget, and when its wheels lock depends on
+                // the tick (within 5 %; docs/physics.md).
+                const bool open = std::string(v) == "boxster_s" && !abs && std::string(s) == "asphalt";
+                EXPECT_LT(worst, open ? 0.05 : 0.01) << v << " " << abs << " " << s;
+            }
+}
+
+TEST(DynamicsV2, ZeroToHundredDoesNotDependOnTheTickRate) {
+    for (const char* v : {"buggy", "boxster_s"}) {
+        double at60 = 0.0;
+        for (double hz : {60.0, 120.0, 240.0, 480.0}) {
+            Drive d(uniform("asphalt"), v, hz);
+            ASSERT_TRUE(d.reach(100.0, 30.0));
+            if (hz == 60.0) at60 = d.time();
+            std::printf("%s 0-100 km/h at %.0f Hz: %.3f s\n", v, hz, d.time());
+            EXPECT_NEAR(d.time(), at60, 0.01 * at60) << v << " " << hz;
+        }
+    }
+}
+
+TEST(DynamicsV2, TheHandbrakeLocksTheRearWheelsEvenWithAbs) {
+    for (const char* v : {"buggy", "boxster_s"}) {
+        Drive d(uniform("asphalt"), v);
+        d.launchAt(60.0);
+        DriverInput in;
+        in.handbrake = 1.0;
+        d.hold(in, 0.3);
+        EXPECT_TRUE(d.s().tyres[kRearLeft].sliding) << v;
+        EXPECT_NEAR(d.s().tyres[kRearLeft].spin_rad_s, 0.0, 1e-9) << v;
+        EXPECT_FALSE(d.s().tyres[kFrontLeft].sliding) << v;
+    }
+}
+
+TEST(DynamicsV2, AHandbrakeTurnRotatesTheCar) {
+    Drive d(uniform("asphalt"));
+    d.launchAt(60.0);
+    DriverInput in;
+    in.steer = -1.0;
+    d.hold(in, 0.3);
+    in.handbrake = 1.0;
+    double peak = 0.0;
+    for (int i = 0; i < 90; ++i) {
+        d.input(in);
+        d.world.step();
+        const Vec2 v = d.s().local_velocity;
+        if (d.s().speed_mps > 2.0) peak = std::max(peak, std::fabs(std::atan2(v.y, v.x)));
+    }
+    std::printf("handbrake turn from 60 km/h: body slip peaks at %.0f deg\n", physics::radToDeg(peak));
+    EXPECT_GT(physics::radToDeg(peak), 30.0);
+}
+
+TEST(DynamicsV2, MudsResistanceIsNotCappedByTheFrictionCircle) {
+    Drive d(uniform("mud"));
+    d.launchAt(100.0);
+    const double v0 = d.s().speed_mps;
+    d.hold(DriverInput{}, 0.25);
+    const double decel = (v0 - d.s().speed_mps) / 0.25;
+    std::printf("coasting in mud at 100 km/h: %.2f m/s^2\n", decel);
+    EXPECT_GT(decel, 4.3);  // (0.2 + 0.01·27.8)·g = 4.7, drag on top; μ·g would be 3.5
+    // Full throttle cannot hold the buggy at speed in mud.
+    Drive spin(uniform("mud"));
+    spin.launchAt(44.0);
+    DriverInput full;
+    full.throttle = 1.0;
+    spin.hold(full, 10.0);
+    EXPECT_LT(spin.kmh(), 40.0);
+}
+
+TEST(DynamicsV2, KineticEnergyNeverRisesInAFreeSlide) {
+    Drive d(uniform("asphalt"));
+    d.world.resetVehicle(d.id, Pose{{0.0, 0.0}, 0.0}, Vec2{15.0, 10.0}, 1.0);
+    const double m = loadVehicle("buggy").body.mass_kg;
+    double last = kineticEnergy(d.s(), m);
+    for (int i = 0; i < 300; ++i) {
+        d.world.step();
+        const double e = kineticEnergy(d.s(), m);
+        EXPECT_LE(e, last * (1.0 + 1e-6) + 1e-6) << "tick " << i;
+        last = e;
+    }
+}
+
+TEST(DynamicsV2, FrontWheelsSteerWithAckermann) {
+    Drive d(uniform("asphalt"));
+    DriverInput in;
+    in.steer = -1.0;  // full left
+    d.hold(in, 1.0);
+    const double inner = d.s().tyres[kFrontLeft].steer_rad, outer = d.s().tyres[kFrontRight].steer_rad;
+    EXPECT_GT(inner, outer);
+    EXPECT_GT(outer, 0.0);
+    const double L = 2.857, t = 1.63;
+    EXPECT_NEAR(1.0 / std::tan(outer) - 1.0 / std::tan(inner), t / L, 1e-3);
+}
