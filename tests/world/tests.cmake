@@ -2,6 +2,7 @@
 add_executable(world_tests
   world/assists_test.cpp
   world/dynamics_v2_test.cpp
+  world/embedding_test.cpp
   world/level_world_test.cpp
   world/low_speed_test.cpp
   world/robustness_test.cpp
