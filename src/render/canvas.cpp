@@ -99,7 +99,14 @@ void Canvas::fillTriangles(const PointF* corners, std::size_t count, Rgba color)
         if (std::max({a.x, b.x, d.x}) < 0.0f || std::min({a.x, b.x, d.x}) > w ||
             std::max({a.y, b.y, d.y}) < 0.0f || std::min({a.y, b.y, d.y}) > h)
             continue;
-        for (const PointF* p : {&a, &b, &d}) v.push_back(SDL_Vertex{{p->x, p->y}, c, {0.0f, 0.0f}});
+        // SDL's software renderer truncates each vertex to a whole pixel and
+        // then fills the pixels whose centres fall inside: truncation moves
+        // every edge up to a pixel up and left (a 1 px tyre 0.99 px ahead of
+        // a car's centre then covers the centre's pixel). Rounding to the
+        // nearest pixel first makes those the pixels whose centres are inside
+        // the triangle as given.
+        for (const PointF* p : {&a, &b, &d})
+            v.push_back(SDL_Vertex{{std::round(p->x), std::round(p->y)}, c, {0.0f, 0.0f}});
     }
     if (v.empty()) return;
     impl_->setBlend(color.a);

@@ -511,14 +511,14 @@ TEST(EditorPicture, KnownWorldPointsShowTheirSurfaceColours) {
     };
     auto surface = [&](const char* name) { return l.surfaces[static_cast<std::size_t>(l.findSurface(name))].color; };
     EXPECT_EQ(colourAt({150, 110}), surface("concrete")) << "the cross street";
-    EXPECT_EQ(colourAt({12, 90}), surface("cobblestone")) << "the cobbled west street";
+    EXPECT_EQ(colourAt({8, 90}), surface("cobblestone")) << "the cobbled west street (x 0..24; the racing line runs along x = 12)";
     EXPECT_EQ(colourAt({200, 5}), surface("asphalt")) << "the default surface";
     EXPECT_EQ(colourAt({200, 60}), render::kBlockColor) << "a house block";
     // Panning moves the cached picture; the colours stay where they belong.
     s.run("drag 150 110 170 120 middle\nframe");
     pic = s.editor().picture().image();
     EXPECT_EQ(colourAt({150, 110}), surface("concrete"));
-    EXPECT_EQ(colourAt({12, 90}), surface("cobblestone"));
+    EXPECT_EQ(colourAt({8, 90}), surface("cobblestone"));
     // Repainting a region shows at once.
     s.run("tool select\nclick 150 110\npress Surfaces\npress paint grass\nframe");
     pic = s.editor().picture().image();

@@ -45,6 +45,20 @@ TEST(Canvas, OpaqueShapesFillWithExactlyTheirColour) {
     EXPECT_EQ(c.pixel(50, 65), kBack);
 }
 
+TEST(Canvas, ShapesCoverThePixelsWhoseCentresAreInside) {
+    // A square from 10.9 to 12.6 holds the centres 11.5 and 12.5 only. SDL's
+    // software renderer truncates vertices to whole pixels, which would give
+    // 10..12 (pixels 10 and 11): every shape half a pixel up and left.
+    Canvas c(20, 20, kBack);
+    const PointF sq[4] = {{10.9f, 10.9f}, {12.6f, 10.9f}, {12.6f, 12.6f}, {10.9f, 12.6f}};
+    c.fillConvex(sq, 4, kInk);
+    for (int y = 9; y <= 13; ++y)
+        for (int x = 9; x <= 13; ++x) {
+            const bool inside = x >= 11 && x <= 12 && y >= 11 && y <= 12;
+            EXPECT_EQ(c.pixel(x, y), inside ? kInk : kBack) << x << "," << y;
+        }
+}
+
 TEST(Canvas, ConcavePolygonLeavesItsNotchEmpty) {
     // A U: two arms joined at the bottom (y down on the canvas).
     Canvas c(60, 60, kBack);
