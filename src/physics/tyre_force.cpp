@@ -13,18 +13,18 @@ namespace traction::physics {
 namespace {
 
 // The budget, the lateral force and the room the circle leaves for the
-// longitudinal one, for a rolling tyre.
+// longitudinal one, for a rolling tyre with slip angle `alpha`
+// (tyreSlipAngle of its patch velocity: the caller has it already).
 struct Lateral {
     double budget, fy, room;
 };
 
-Lateral lateralDemand(const TyreInput& in) {
+Lateral lateralDemand(const TyreInput& in, double alpha) {
     const double load = std::max(in.load_n, 0.0);
     const double budget = maxTyreForce(adhesion(in.peak_mu, in.mu_road), load);  // decision 2
     const double speed = std::sqrt(in.v_long_mps * in.v_long_mps + in.v_lat_mps * in.v_lat_mps);
     // The slip curve, times μ_road and load (decision 6); near rest it fades
     // into static grip, and never past the stick force.
-    const double alpha = tyreSlipAngle(in.v_long_mps, in.v_lat_mps);
     const double curve =
         std::fabs(lateralCurve(alpha, in.peak_mu, in.peak_slip_rad, in.slide_fraction)) * in.mu_road * load;
     const double limit = std::max(curve, budget * std::max(0.0, 1.0 - speed / kStaticGripSpeed));
@@ -56,7 +56,7 @@ double integrateSpin(double spin, double force, double r, double dt, double iner
 }
 
 double tractionControlDrive(const TyreInput& in) {
-    const double room = lateralDemand(in).room * 0.95;
+    const double room = lateralDemand(in, tyreSlipAngle(in.v_long_mps, in.v_lat_mps)).room * 0.95;
     return std::clamp(in.drive_force_n, -room, room);
 }
 
@@ -77,7 +77,7 @@ TyreOutput solveTyre(const TyreInput& in) {
 
     if (!sliding) {
         // Rolling: the wheel turns with the road; the thesis's demands.
-        const Lateral lat = lateralDemand(in);
+        const Lateral lat = lateralDemand(in, out.slip_angle_rad);
         out.budget_n = lat.budget;
         if (in.traction_control) drive = std::clamp(drive, -lat.room * 0.95, lat.room * 0.95);
         // Brakes and rolling resistance (shared out by shareResistance) only

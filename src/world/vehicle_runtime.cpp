@@ -374,10 +374,16 @@ void VehicleRuntime::stageInputs(double dt) {
     const double step = model.steer_rate_rad_s * dt;
     state.steer_rad += std::clamp(target - state.steer_rad, -step, step);
     // Ackermann: the inner wheel turns more (issue 10, defect 10).
-    const FrontAngles fa = ackermannAngles(state.steer_rad, def->body.wheelbase(), def->body.track_width_m,
-                                           def->steering.ackermann);
-    front_angle_ = {fa.left_rad, fa.right_rad};
-    const float l = static_cast<float>(fa.left_rad), r = static_cast<float>(fa.right_rad);
+    // (A tan and two atans: worked out again only when the steering angle or
+    // the geometry changed, which leaves the same values.)
+    const AckermannKey key{state.steer_rad, def->body.wheelbase(), def->body.track_width_m, def->steering.ackermann};
+    if (!(key == ackermann_key_)) {
+        const FrontAngles fa = ackermannAngles(key.steer, key.wheelbase, key.track, key.factor);
+        ackermann_angle_ = {fa.left_rad, fa.right_rad};
+        ackermann_key_ = key;
+    }
+    front_angle_ = ackermann_angle_;
+    const float l = static_cast<float>(front_angle_[0]), r = static_cast<float>(front_angle_[1]);
     joints[kFrontLeft]->SetLimits(l, l);
     joints[kFrontRight]->SetLimits(r, r);
 }
@@ -610,6 +616,10 @@ void VehicleRuntime::stageAfterStep(double dt) {
 // those momenta, so this never adds energy.
 void VehicleRuntime::makeRigid() {
     if (!chassis->IsAwake() || !chassis->IsEnabled()) return;
+    bool touching = false;
+    for (const b2ContactEdge* e = chassis->GetContactList(); e && !touching; e = e->next)
+        touching = e->contact->IsTouching();
+    if (!touching) return;
     std::array<b2Body*, 5> bodies{chassis, tyres[0], tyres[1], tyres[2], tyres[3]};
     double m_sum = 0.0;
     Vec2 cm, momentum;

@@ -156,6 +156,16 @@ private:
     double clutch_spin_ = 1.0 / 0.0;      ///< where a slipping clutch closes, rad/s (∞: not slipping)
     double coupled_inertia_ = 0.0;        ///< engine inertia at the driven wheels once it has
     std::array<double, 2> front_angle_{}; ///< left, right steering angle (Ackermann), rad
+    // The last ackermannAngles call's arguments and result: a cache, not
+    // state (the same arguments give the same angles), so not in snapshots.
+    struct AckermannKey {
+        double steer = 0.0 / 0.0, wheelbase = 0.0, track = 0.0, factor = 0.0;  // NaN: nothing cached
+        bool operator==(const AckermannKey& o) const {
+            return steer == o.steer && wheelbase == o.wheelbase && track == o.track && factor == o.factor;
+        }
+    };
+    AckermannKey ackermann_key_;
+    std::array<double, 2> ackermann_angle_{};
     Vec2 force_accel_;                    ///< this tick's acceleration from the applied forces, vehicle frame
     Vec2 last_velocity_;                  ///< for the measured acceleration
     std::array<bool, 4> sliding_{};

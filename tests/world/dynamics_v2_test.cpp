@@ -161,6 +161,38 @@ TEST(DynamicsV2, KineticEnergyNeverRisesInAFreeSlide) {
     }
 }
 
+// Defect 10: the fixture-less tyres ran on past a chassis stopped by a wall
+// and their joints pushed it (+4 % kinetic energy in the tick after a 45°
+// hit). The car's energy, moving and turning, must fall or stay through the
+// hit and after it.
+TEST(DynamicsV2, KineticEnergyNeverRisesInAWallHit) {
+    for (const double kmh : {30.0, 60.0, 90.0}) {
+        Drive d(uniform("asphalt"));
+        d.world.addWall({{20.0, -100.0}, {20.0, 100.0}}, false);
+        const double v = physics::kmhToMps(kmh);
+        const double a = 0.25 * physics::kPi;  // 45° at the wall (north-east, the wall runs north)
+        d.world.resetVehicle(d.id, Pose{{0.0, 0.0}, a}, Vec2{v * std::cos(a), v * std::sin(a)});
+        const auto& b = loadVehicle("buggy").body;
+        const double m = b.mass_kg, inertia = m * (b.length_m * b.length_m + b.width_m * b.width_m) / 12.0;
+        auto energy = [&] {
+            const VehicleState& s = d.s();
+            return 0.5 * m * s.speed_mps * s.speed_mps + 0.5 * inertia * s.yaw_rate * s.yaw_rate;
+        };
+        double last = energy(), peak_rise = 0.0;
+        bool hit = false;
+        for (int i = 0; i < 240; ++i) {
+            d.world.step();
+            for (const ContactEvent& e : d.world.contacts()) hit = hit || e.b.kind == BodyKind::Wall || e.a.kind == BodyKind::Wall;
+            const double e = energy();
+            peak_rise = std::max(peak_rise, e / last - 1.0);
+            EXPECT_LE(e, last * (1.0 + 1e-6) + 1e-6) << kmh << " km/h, tick " << i;
+            last = e;
+        }
+        EXPECT_TRUE(hit) << kmh << " km/h: the car reaches the wall";
+        std::printf("wall hit at 45 deg, %.0f km/h: largest tick-to-tick energy change %+.2e\n", kmh, peak_rise);
+    }
+}
+
 TEST(DynamicsV2, FrontWheelsSteerWithAckermann) {
     Drive d(uniform("asphalt"));
     DriverInput in;
