@@ -3,6 +3,9 @@
 // scaled by how hard it was. The player's input would come from the keyboard
 // or a pad (traction::render's PlaySession does that); here a bolder
 // autopilot stands in for the player so the example runs on its own.
+// The autopilots do not back out of a pile-up; the game does it for them: a
+// car that has crossed no checkpoint for 15 s reverses out, steering the
+// other way, for 2 s.
 #include <algorithm>
 #include <cstdio>
 #include <memory>
@@ -47,10 +50,25 @@ int main() {
     // The race is over when the winner has done two laps (or after 6 minutes).
     const int laps = 2;
     VehicleId winner = 0;
+    const auto stuck_ticks = static_cast<std::uint64_t>(15.0 / world.dt());
+    const auto back_ticks = static_cast<std::uint64_t>(2.0 / world.dt());
+    const std::vector<VehicleId> cars = world.vehicles();  // me, then the rivals
+    std::vector<std::uint64_t> last_crossing(cars.size(), 0);
+    auto drive = [&](std::size_t k) {
+        const VehicleState& s = world.state(cars[k]);
+        DriverInput in = k == 0 ? player.drive(s) : pilots[k - 1].drive(s);
+        const std::uint64_t since = world.tick() - last_crossing[k];
+        if (since >= stuck_ticks) {
+            if (since >= stuck_ticks + back_ticks) last_crossing[k] = world.tick();  // try again later
+            in.reverse = true;
+            in.throttle = 0.6;
+            in.brake = 0.0;
+            in.steer = -in.steer;
+        }
+        return in;
+    };
     while (winner == 0 && world.tick() < 60 * 60 * 6) {
-        world.setInput(me, player.drive(world.state(me)));
-        for (std::size_t i = 0; i < rivals.size(); ++i)
-            world.setInput(rivals[i], pilots[i].drive(world.state(rivals[i])));
+        for (std::size_t k = 0; k < cars.size(); ++k) world.setInput(cars[k], drive(k));
         world.step();
 
         for (const ContactEvent& e : world.contacts())
@@ -58,6 +76,11 @@ int main() {
                 std::printf("t=%6.2f s  crash: %s %u hit %s %u at %.1f m/s (%.0f N*s) at (%.1f, %.1f)\n",
                             static_cast<double>(e.tick) * world.dt(), kindName(e.a.kind), e.a.id, kindName(e.b.kind), e.b.id,
                             e.approach_speed_mps, e.impulse_ns, e.point.x, e.point.y);
+        for (const WorldEvent& e : world.events())
+            if (e.kind == WorldEvent::Kind::Checkpoint || e.kind == WorldEvent::Kind::Lap) {
+                for (std::size_t k = 0; k < cars.size(); ++k)
+                    if (cars[k] == e.vehicle) last_crossing[k] = world.tick();
+            }
         for (const WorldEvent& e : world.events())
             if (e.kind == WorldEvent::Kind::Lap) {
                 std::printf("t=%6.2f s  car %u completes lap %d\n", static_cast<double>(e.tick) * world.dt(), e.vehicle, e.laps);
