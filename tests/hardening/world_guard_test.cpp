@@ -164,12 +164,13 @@ TEST(WorldGuard, ANonFiniteCarIsHeldAndTheOthersDriveOn) {
     DriverInput in;
     in.throttle = 1.0;
     for (VehicleId id : {bad, good, far}) w.setInput(id, in);
-    // At rest the NaN grip still gives finite forces; once it moves, not.
+    // The first tick's forces already depend on the NaN grip: the car is held
+    // at once (see the test below for why it was the second tick before).
     while (w.events().empty() && w.tick() < 10) w.step();
     ASSERT_EQ(w.events().size(), 1u);
     EXPECT_EQ(w.events()[0].kind, WorldEvent::Kind::Held);
     EXPECT_EQ(w.events()[0].vehicle, bad);
-    EXPECT_EQ(w.events()[0].tick, 1u);  // (2 before issue 10: the drive now meets the NaN grip at once)
+    EXPECT_EQ(w.events()[0].tick, 1u);
     EXPECT_TRUE(w.held(bad));
     EXPECT_FALSE(w.held(good));
     // Held where it was last finite, at rest: about its spawn.
@@ -208,7 +209,14 @@ TEST(WorldGuard, NaNCrossesNoCheckpoint) {
 
 TEST(WorldGuard, ARunThatWentNonFiniteFails) {
     // A level built in code with NaN grip on its ice (a loaded level could
-    // not have it): the car goes non-finite once it moves, in its second tick.
+    // not have it): the car goes non-finite in its first tick. (Before issue
+    // 10 it was the second: a nonzero demand against a NaN budget comes out
+    // of applyFrictionCircle as 0·(0/|demand|) = 0, so every tyre then gave a
+    // finite zero force in the first tick, the NaN grip read as no grip at
+    // all. Rolling resistance now acts outside the friction circle, so the
+    // undriven front tyres at rest put a zero demand into the circle, 0·(0/0)
+    // is NaN, and the car is held in the first tick whose forces depend on
+    // the NaN, which is the guard's purpose.)
     auto level = std::make_shared<LevelDef>(loadLevel("city"));
     for (SurfaceDef& s : level->surfaces) s.adhesion = kNaN;
     ReplayDef r;
