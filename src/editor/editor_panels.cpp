@@ -546,6 +546,8 @@ void Editor::Impl::levelPanel() {
             numberField("Adhesion", s.adhesion, [k](LevelDef& l, double v) { l.surfaces[k].adhesion = v; });
             numberField("Rolling resistance", s.rolling_resistance, [k](LevelDef& l, double v) { l.surfaces[k].rolling_resistance = v; }, "%.4f");
             numberField("Sink drag (1/(m/s))", s.sink_drag_per_mps, [k](LevelDef& l, double v) { l.surfaces[k].sink_drag_per_mps = v; }, "%.4f");
+            // Issue 10: μ_road of a locked or spinning tyre; 0 gives 0.88 × adhesion.
+            numberField("Sliding adhesion (0: 0.88 x)", s.sliding_adhesion, [k](LevelDef& l, double v) { l.surfaces[k].sliding_adhesion = v; });
             float rgb[3] = {s.color.r / 255.0f, s.color.g / 255.0f, s.color.b / 255.0f};
             const bool edited = ImGui::ColorEdit3("Colour", rgb, ImGuiColorEditFlags_Uint8);
             gui->noteItem("Colour");

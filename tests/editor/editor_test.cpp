@@ -257,6 +257,18 @@ field Level name = Test Track)");
     EXPECT_EQ(s.level().spawns[1].position.x, 55.0);
 }
 
+TEST(EditorTools, SurfaceFieldsSetSlidingAdhesion) {
+    Session s(blank());
+    s.run(R"(press Level
+press surface node asphalt
+field Sliding adhesion (0: 0.88 x) = 0.7)");
+    const LevelDef& l = s.level();
+    EXPECT_EQ(l.surfaces[static_cast<std::size_t>(l.findSurface("asphalt"))].sliding_adhesion, 0.7);
+    s.run("key ctrl+z");
+    EXPECT_EQ(s.level().surfaces[static_cast<std::size_t>(s.level().findSurface("asphalt"))].sliding_adhesion,
+              builtinSurface("asphalt").sliding_adhesion);
+}
+
 TEST(EditorTools, ReorderLayers) {
     LevelDef l = blank();
     for (const char* name : {"a", "b", "c"}) {

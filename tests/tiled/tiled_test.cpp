@@ -223,6 +223,26 @@ TEST(TiledRoundTrip, EveryBundledLevelComesBackEqual) {
     }
 }
 
+TEST(TiledRoundTrip, SlidingAdhesionComesBack) {
+    // Issue 10's optional surface key, on a surface of the level's own and on
+    // a built-in one it overrides; the map carries the "surfaces" table as
+    // the level format's JSON text.
+    const char* text = R"({"format": "traction-level", "version": 1, "name": "Slides",
+      "surfaces": {"setts": {"adhesion": 0.7, "sliding_adhesion": 0.52, "color": [120, 110, 100]},
+                   "ice": {"sliding_adhesion": 0.05}},
+      "regions": [{"surface": "setts", "rect": {"center": [10, 10], "size": [8, 8]}},
+                  {"surface": "ice", "circle": {"center": [30, 10], "radius": 4}}],
+      "spawns": [{"position": [0, 0], "heading_deg": 0}]})";
+    const LevelDef original = loadLevelText(text, "slides.json");
+    const LevelDef back = importTiledMap(exportTiledMap(original), "slides.tmj");
+    EXPECT_TRUE(back == original);
+    const auto sliding = [&](const char* name) {
+        return back.surfaces.at(static_cast<std::size_t>(back.findSurface(name))).sliding_adhesion;
+    };
+    EXPECT_EQ(sliding("setts"), 0.52);
+    EXPECT_EQ(sliding("ice"), 0.05);
+}
+
 TEST(TiledRoundTrip, NotesEverywhereComeBack) {
     const LevelDef original = loadLevelText(kNotedLevel, "noted.json");
     const LevelDef back = importTiledMap(exportTiledMap(original), "noted.tmj");
