@@ -134,7 +134,14 @@ TyreOutput solveTyre(const TyreInput& in) {
         Vec2 f = s_len > 0.0 ? s * (-budget / s_len) : Vec2{};
         const double road_x = f.x;  // what turns the wheel: friction, not rolling resistance
         f.x += std::clamp(in.resistive_n, -rolling_n, rolling_n);
-        out.force_n = {capResisting(f.x, in.stick_n.x, in.v_long_mps),
+        // Only a wheel locked or turning with the ground (ω·v ≥ 0) has its
+        // resisting force capped: one spinning against the car's motion drives
+        // it (a burnout while rolling back, or a car against a wall bouncing
+        // back at 10⁻⁵ m/s), and capping that at the tiny stop force took
+        // its traction away every other tick, which let the spinning wheel
+        // run on past the limiter.
+        const bool drives = in.spin_rad_s * in.v_long_mps < 0.0;
+        out.force_n = {drives ? f.x : capResisting(f.x, in.stick_n.x, in.v_long_mps),
                        capResisting(f.y, in.stick_n.y, in.v_lat_mps)};
         out.saturated = true;
         if (in.traction_control) drive = 0.0;  // cut the engine until the wheel grips

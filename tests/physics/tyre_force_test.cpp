@@ -212,6 +212,23 @@ TEST(TyreForceV2, ALockedWheelGetsTheSlidingValueNotThePeak) {
     EXPECT_EQ(o.spin_rad_s, 0.0);
 }
 
+TEST(TyreForceV2, AWheelSpinningAgainstTheMotionDrivesUncapped) {
+    // A car against a wall bounces back at 10^-5 m/s while a driven wheel
+    // spins forward at 40 rad/s: its forward force is traction, not a force
+    // resisting the patch's motion, and must not be capped at the (tiny) stop force.
+    TyreInput t = rolling(-1e-5, 0.0);
+    t.stick_n = {1e-3, 0.0};
+    t.sliding = true;
+    t.spin_rad_s = 40.0;
+    const TyreOutput o = solveTyre(t);
+    EXPECT_GT(o.force_n.x, 0.5 * 1.2 * 0.85 * 5000.0);
+    // A locked wheel on the same car is still capped: it must not push it.
+    t.spin_rad_s = 0.0;
+    t.v_long_mps = 0.5;
+    t.stick_n = {-10.0, 0.0};
+    EXPECT_GE(solveTyre(t).force_n.x, -10.0 - 1e-9);
+}
+
 TEST(TyreForceV2, AWheelThatRegripsKeepsItsBrakes) {
     // Slid last tick, but its patch now slips by less than kRegripSlip.
     TyreInput t = rolling(20.0, 0.0);

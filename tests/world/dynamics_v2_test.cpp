@@ -238,14 +238,12 @@ TEST(DynamicsV2, RpmNeverPassesTheLimiterByMoreThanTwoPercent) {
     expectRpmWithinTwoPercent("boxster_s");
 }
 
-// OPEN (disabled so that it stays in sight): the buggy_v8 pushing against
-// the wall in 1st at 60 Hz holds 6,400-6,475 rpm, up to 2.8 % over its
-// 6,300 redline (1.0 % at 240 Hz). One rear wheel grips, the other spins at
-// a slip ratio of about 30 with a road force that jumps between ~0 and
-// ~4.8 kN from tick to tick, and the engine follows the two wheels' mean
-// (the open differential), so the limiter's cut does not bring the mean
-// down. Not yet understood; see docs/physics.md, v2, what is open.
-TEST(DynamicsV2, DISABLED_RpmOfTheV8AgainstAWallWithinTwoPercent) { expectRpmWithinTwoPercent("buggy_v8"); }
+// The buggy_v8 pushing against the wall in 1st used to hold 6,400-6,475 rpm
+// at 60 Hz (2.8 % over 6,300): a spinning rear wheel on a car bouncing back
+// off the wall at 10^-5 m/s had its forward force capped at the stop force
+// every other tick, so it ran on past the limiter (solveTyre: only a wheel
+// locked or turning with the ground is capped now).
+TEST(DynamicsV2, RpmOfTheV8AgainstAWallWithinTwoPercent) { expectRpmWithinTwoPercent("buggy_v8"); }
 
 // Parked on a slope with the brake or the handbrake, along the car and
 // across it, every bundled car: nothing moves.
