@@ -265,6 +265,63 @@ TEST(DynamicsV2, BrakeOrHandbrakeHoldsEveryCarOnASlope) {
     }
 }
 
+namespace {
+// The understeer gradient by the constant-steer method (SAE J266): a fixed
+// steering angle, the speed held at 6, 8, 10, 12 and 14 m/s on dry asphalt
+// (up to about 0.45 g, the linear range), the path's radius R = v/r from the
+// yaw rate; K is the slope of δ − L/R against a_y/g, degrees per g.
+double understeerGradientDegPerG(std::shared_ptr<const VehicleDef> def) {
+    const double L = def->body.wheelbase();
+    double sx = 0, sy = 0, sxx = 0, sxy = 0;
+    int n = 0;
+    for (const double target : {6.0, 8.0, 10.0, 12.0, 14.0}) {
+        Drive d(uniform("asphalt"), def);
+        d.launchAt(physics::mpsToKmh(target));
+        DriverInput in;
+        in.steer = -0.25;  // left, 3.75° at the wheels
+        double delta = 0, r = 0, v = 0;
+        int k = 0;
+        for (int i = 0; i < 25 * 60; ++i) {
+            const double e = target - d.s().local_velocity.x;
+            in.throttle = std::clamp(0.3 + 0.5 * e, 0.0, 1.0);
+            d.input(in);
+            d.world.step();
+            if (d.time() > 15.0) {  // steady state
+                delta += 0.5 * (d.s().tyres[kFrontLeft].steer_rad + d.s().tyres[kFrontRight].steer_rad);
+                r += d.s().yaw_rate;
+                v += d.s().speed_mps;
+                ++k;
+            }
+        }
+        delta /= k, r /= k, v /= k;
+        const double x = v * r / physics::kGravity, y = physics::radToDeg(delta - L * r / v);
+        sx += x, sy += y, sxx += x * x, sxy += x * y, ++n;
+    }
+    return (n * sxy - sx * sy) / (n * sxx - sx * sx);
+}
+}  // namespace
+
+// Defect 8: the gradient is measured, and the front/rear balance is a
+// parameter. Ming's curve has a cornering stiffness of 2·μ·μ_road/α_max per
+// unit load, so per-axle peak slip angles give K ≈ (α_f − α_r)/(2·μ·μ_road).
+// The bundled cars keep one α_max for both axles (near neutral, as they
+// were: their replays and figures stand); a car tuned 7° front, 3° rear
+// understeers as predicted.
+TEST(DynamicsV2, UndersteerGradientIsMeasuredAndFollowsTheAxleBalance) {
+    const double buggy = understeerGradientDegPerG(bundled("buggy"));
+    const double boxster = understeerGradientDegPerG(bundled("boxster_s"));
+    EXPECT_NEAR(buggy, 0.0, 0.5);
+    EXPECT_NEAR(boxster, 0.0, 0.5);
+    auto tuned = std::make_shared<VehicleDef>(loadVehicle("buggy"));
+    tuned->tyres.front_peak_slip_deg = 7.0;
+    tuned->tyres.rear_peak_slip_deg = 3.0;
+    const double k = understeerGradientDegPerG(tuned);
+    const double predicted = (7.0 - 3.0) / (2.0 * 1.2 * 0.85);
+    EXPECT_NEAR(k - buggy, predicted, 0.2 * predicted);
+    std::printf("understeer gradient: buggy %+.2f, boxster_s %+.2f, buggy with 7/3 deg peak slip %+.2f deg/g "
+                "(predicted %+.2f more)\n", buggy, boxster, k, predicted);
+}
+
 TEST(DynamicsV2, FrontWheelsSteerWithAckermann) {
     Drive d(uniform("asphalt"));
     DriverInput in;
