@@ -31,10 +31,13 @@ gtest_discover_tests(defs_tests DISCOVERY_TIMEOUT 60)
 # The tool's main job runs and prints its tables.
 add_test(NAME cli.demo COMMAND traction_cli demo)
 set_tests_properties(cli.demo PROPERTIES PASS_REGULAR_EXPRESSION "299\\.3 km/h")
+# The validation report (docs/validation.md is its output): it runs and writes the table.
+add_test(NAME cli.validate COMMAND traction_cli validate)
+set_tests_properties(cli.validate PROPERTIES PASS_REGULAR_EXPRESSION "\\| buggy handbrake turn from 60 km/h, full lock \\| > 30° \\|[^\n]*\\| met \\|")
 add_test(NAME cli.unknown_command COMMAND traction_cli frobnicate)
 set_tests_properties(cli.unknown_command PROPERTIES WILL_FAIL TRUE)
 # Every command answers --help with its usage (exit 0), and `traction help` lists them.
-set(cli_commands demo check run autodrive import-tiled export-tiled)
+set(cli_commands demo check run autodrive validate import-tiled export-tiled)
 if(TRACTION_BUILD_RENDER)
   list(APPEND cli_commands render play)
 endif()

@@ -6,6 +6,7 @@ add_executable(traction_cli
   traction/check_command.cpp
   traction/run_command.cpp
   traction/autodrive_command.cpp
+  traction/validate_command.cpp
   traction/tiled_commands.cpp
   traction/cli_args.cpp)
 find_package(Threads REQUIRED)

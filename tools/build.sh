@@ -40,6 +40,8 @@ case "$mode" in
     "$build_dir/tools/traction" demo
     "$build_dir/tools/traction" run levels/replays/*.json --summary "$build_dir/replay_summaries.json"
     echo "replay summaries: $build_dir/replay_summaries.json"
+    # The validation report: scenarios against reference values (docs/validation.md).
+    "$build_dir/tools/traction" validate --out docs/validation.md
     # Pictures: each level with its legend, each replay's overview and plots.
     for level in city offroad snow; do
       "$build_dir/tools/traction" render "levels/$level.json" --out "$build_dir/pictures/$level"

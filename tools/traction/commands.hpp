@@ -32,6 +32,7 @@ extern const char* const kDemoUsage;
 extern const char* const kCheckUsage;
 extern const char* const kRunUsage;
 extern const char* const kAutodriveUsage;
+extern const char* const kValidateUsage;
 extern const char* const kRenderUsage;
 extern const char* const kPlayUsage;
 extern const char* const kEditUsage;
@@ -51,6 +52,10 @@ int runCommand(const Args& args);
 /// `traction autodrive LEVEL --out REPLAY.json …`: the autopilot laps the
 /// level's driving line and the drive is written as a replay.
 int autodriveCommand(const Args& args);
+
+/// `traction validate [--out FILE.md]`: fixed driving scenarios against
+/// reference values with their sources, as Markdown (docs/validation.md).
+int validateCommand(const Args& args);
 
 /// `traction render REPLAY.json|LEVEL.json --out DIR …`: frames, overview and
 /// plots of a run, or a level with its legend (SDL2 offscreen, PNG).

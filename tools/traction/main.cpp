@@ -35,6 +35,8 @@ const std::vector<Command>& commandTable() {
         {"run", "play replays headless, check their expect blocks", kRunUsage, runCommand},
         {"autodrive", "lap a level's driving line with the autopilot, write the replay", kAutodriveUsage,
          autodriveCommand},
+        {"validate", "driving scenarios against reference values, as docs/validation.md", kValidateUsage,
+         validateCommand},
 #ifndef TRACTION_NO_RENDER
         {"render", "PNG frames, overview and plots of a replay, or a level's picture", kRenderUsage, renderCommand},
         {"play", "drive a level by hand in a window, against autopilot opponents", kPlayUsage, playCommand},
