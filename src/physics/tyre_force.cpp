@@ -107,7 +107,13 @@ TyreOutput solveTyre(const TyreInput& in) {
             // speeds up (drive) or slows down (brakes) relative to the road,
             // building up over the saturated ticks.
             const double excess = fx - b.force.x;
-            const double kept = sign(in.rolling_slip_mps) == sign(excess) ? in.rolling_slip_mps : 0.0;
+            // A wheel that slid last tick and regrips (its slip under
+            // kRegripSlip) starts from the slip it really has, not from none:
+            // otherwise a wheel braked just past its budget loses the slip it
+            // built each time the car's own deceleration closes the gap, and
+            // at 60 Hz it flickers between locked and rolling every tick.
+            const double carried = in.sliding ? in.spin_rad_s * r - in.v_long_mps : in.rolling_slip_mps;
+            const double kept = sign(carried) == sign(excess) ? carried : 0.0;
             double built = spinAfter((in.v_long_mps + kept) / r, excess) * r - in.v_long_mps;
             // Brakes stop a wheel; they never turn it backwards.
             if (sign(excess) == -sign(in.v_long_mps) && std::fabs(built) > std::fabs(in.v_long_mps))

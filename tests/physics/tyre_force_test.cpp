@@ -229,6 +229,21 @@ TEST(TyreForceV2, AWheelSpinningAgainstTheMotionDrivesUncapped) {
     EXPECT_GE(solveTyre(t).force_n.x, -10.0 - 1e-9);
 }
 
+TEST(TyreForceV2, AWheelThatRegripsCarriesTheSlipItHas) {
+    // Slid last tick, now 0.15 m/s slower than the road (under kRegripSlip:
+    // it rolls this tick), braked past its budget: the slip it has goes on
+    // building and it locks again at once, as it would from a standing start
+    // of that slip; it used to start from none and flicker every tick.
+    TyreInput t = rolling(20.0, 0.0);
+    t.sliding = true;
+    t.spin_rad_s = (20.0 - 0.15) / t.radius_m;
+    t.resistive_n = -1.2 * 0.85 * 5000.0 * 1.01;  // just past the budget
+    ASSERT_FALSE(slidesThisTick(t));
+    const TyreOutput o = solveTyre(t);
+    EXPECT_TRUE(o.saturated);
+    EXPECT_LT(o.spin_rad_s * t.radius_m - t.v_long_mps, -0.15);
+}
+
 TEST(TyreForceV2, AWheelThatRegripsKeepsItsBrakes) {
     // Slid last tick, but its patch now slips by less than kRegripSlip.
     TyreInput t = rolling(20.0, 0.0);

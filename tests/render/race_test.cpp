@@ -197,6 +197,7 @@ TEST(ChaseCamera, TheCarsForwardPointsUpAndTheLevelTurnsWithIt) {
     so.width = 320;
     so.height = 240;
     so.follow_view_height_m = 50.0;
+    so.hud = false;  // the panel covers a fifth of the samples below, more when its text is wider
     SceneRenderer r(level, so);
     r.draw(s.currentScene(), CameraMode::Chase, 0);
     const View& v = r.view();

@@ -79,11 +79,11 @@ TEST(DynamicsV2, StoppingDistancesDoNotDependOnTheTickRate) {
                     worst = std::max(worst, std::fabs(stop(s, withAbs(v, abs), hz) / at60 - 1.0));
                 std::printf("%s %s on %s: %.1f m at 60 Hz, at most %.2f %% off at 120-480 Hz\n", v,
                             abs ? "ABS" : "no ABS", s, at60, 100.0 * worst);
-                // Open: the Boxster S without ABS on dry asphalt brakes just
-                // past its front budget, and when its wheels lock depends on
-                // the tick (within 5 %; docs/physics.md).
+                // The Boxster S without ABS on dry asphalt brakes just past
+                // its front budget: 1.04 % (it was 4.1 % while a regripping
+                // wheel lost its slip; still just over 1 %, docs/physics.md).
                 const bool open = std::string(v) == "boxster_s" && !abs && std::string(s) == "asphalt";
-                EXPECT_LT(worst, open ? 0.05 : 0.01) << v << " " << abs << " " << s;
+                EXPECT_LT(worst, open ? 0.015 : 0.01) << v << " " << abs << " " << s;
             }
 }
 
