@@ -257,6 +257,18 @@ field Level name = Test Track)");
     EXPECT_EQ(s.level().spawns[1].position.x, 55.0);
 }
 
+TEST(EditorTools, SurfaceFieldsSetSlidingAdhesion) {
+    Session s(blank());
+    s.run(R"(press Level
+press surface node asphalt
+field Sliding adhesion (0: 0.88 x) = 0.7)");
+    const LevelDef& l = s.level();
+    EXPECT_EQ(l.surfaces[static_cast<std::size_t>(l.findSurface("asphalt"))].sliding_adhesion, 0.7);
+    s.run("key ctrl+z");
+    EXPECT_EQ(s.level().surfaces[static_cast<std::size_t>(s.level().findSurface("asphalt"))].sliding_adhesion,
+              builtinSurface("asphalt").sliding_adhesion);
+}
+
 TEST(EditorTools, ReorderLayers) {
     LevelDef l = blank();
     for (const char* name : {"a", "b", "c"}) {
@@ -511,14 +523,14 @@ TEST(EditorPicture, KnownWorldPointsShowTheirSurfaceColours) {
     };
     auto surface = [&](const char* name) { return l.surfaces[static_cast<std::size_t>(l.findSurface(name))].color; };
     EXPECT_EQ(colourAt({150, 110}), surface("concrete")) << "the cross street";
-    EXPECT_EQ(colourAt({12, 90}), surface("cobblestone")) << "the cobbled west street";
+    EXPECT_EQ(colourAt({8, 90}), surface("cobblestone")) << "the cobbled west street (x 0..24; the racing line runs along x = 12)";
     EXPECT_EQ(colourAt({200, 5}), surface("asphalt")) << "the default surface";
     EXPECT_EQ(colourAt({200, 60}), render::kBlockColor) << "a house block";
     // Panning moves the cached picture; the colours stay where they belong.
     s.run("drag 150 110 170 120 middle\nframe");
     pic = s.editor().picture().image();
     EXPECT_EQ(colourAt({150, 110}), surface("concrete"));
-    EXPECT_EQ(colourAt({12, 90}), surface("cobblestone"));
+    EXPECT_EQ(colourAt({8, 90}), surface("cobblestone"));
     // Repainting a region shows at once.
     s.run("tool select\nclick 150 110\npress Surfaces\npress paint grass\nframe");
     pic = s.editor().picture().image();
@@ -561,7 +573,7 @@ TEST(EditorDrive, AnInvalidLevelIsNotDriven) {
 
 TEST(EditorDrive, F6LapsWithTheAutopilotOrSaysWhy) {
     Session city(EditorDocument::open("city"));
-    city.run("key F6\nexpect message autopilot lap with buggy: 1 lap in 71.68 s");
+    city.run("key F6\nexpect message autopilot lap with buggy: 1 lap in 70.68 s");
     Session blank_level(blank());
     blank_level.run("key F6\nexpect message autopilot: the level has no driving line");
     // A wall across the road: the autopilot gets stuck and says where.

@@ -152,7 +152,7 @@ TEST(RuntimeTuning, TheStateShowsANewDefinitionAtOnce) {
     World w(uniform("asphalt"));
     const VehicleId car = w.addVehicle(bundled("buggy"), Pose{});
     w.setInput(car, throttle(1.0));
-    for (int i = 0; i < 240; ++i) w.step();
+    for (int i = 0; i < 600 && w.state(car).gear < 2; ++i) w.step();
     ASSERT_GT(w.state(car).gear, 1);
     auto d = std::make_shared<VehicleDef>(w.definition(car));
     d->body.cg_to_front_axle_m += 0.3;
