@@ -304,14 +304,16 @@ double understeerGradientDegPerG(std::shared_ptr<const VehicleDef> def) {
 // Defect 8: the gradient is measured, and the front/rear balance is a
 // parameter. Ming's curve has a cornering stiffness of 2·μ·μ_road/α_max per
 // unit load, so per-axle peak slip angles give K ≈ (α_f − α_r)/(2·μ·μ_road).
-// The bundled cars keep one α_max for both axles (near neutral, as they
-// were: their replays and figures stand); a car tuned 7° front, 3° rear
-// understeers as predicted.
+// The buggy keeps one α_max for both axles (near neutral, as the thesis's
+// buggy was: its replays and figures stand); the Boxster S, a road car, has
+// 6.6° front and 3.4° rear and understeers mildly, as road cars do (+1 to
+// +4 °/g); a buggy tuned 7° front, 3° rear understeers as predicted.
 TEST(DynamicsV2, UndersteerGradientIsMeasuredAndFollowsTheAxleBalance) {
     const double buggy = understeerGradientDegPerG(bundled("buggy"));
     const double boxster = understeerGradientDegPerG(bundled("boxster_s"));
     EXPECT_NEAR(buggy, 0.0, 0.5);
-    EXPECT_NEAR(boxster, 0.0, 0.5);
+    EXPECT_NEAR(boxster, (6.6 - 3.4) / (2.0 * 1.3 * 0.85), 0.5);
+    EXPECT_GT(boxster, 1.0);
     auto tuned = std::make_shared<VehicleDef>(loadVehicle("buggy"));
     tuned->tyres.front_peak_slip_deg = 7.0;
     tuned->tyres.rear_peak_slip_deg = 3.0;
