@@ -86,6 +86,51 @@ double topSpeed(const char* name) {
     return mpsToKmh(top);
 }
 
+// The speed a manual Boxster S reaches held in `gear` at full throttle: the
+// soft limiter at the redline (the thesis's table 2 is v at 7200 rpm).
+double speedInGear(int gear) {
+    auto def = std::make_shared<VehicleDef>(loadVehicle("boxster_s"));
+    def->transmission.automatic = false;
+    Run r("asphalt", def);
+    DriverInput in;
+    in.throttle = 1.0;
+    double top = 0.0;
+    r.until(in, [&] {
+        // Up a gear at a time near the redline until in `gear`.
+        const VehicleState& s = r.s();
+        in.shift = s.gear < gear && s.engine_rpm > 6800.0 ? 1 : 0;
+        r.world.setInput(r.id, in);
+        if (s.gear == gear) top = std::max(top, s.speed_mps);
+        return false;
+    }, 60.0);
+    return mpsToKmh(top);
+}
+
+// Coasting in neutral from about 100 km/h (from where neutral is in) to 50 (a manual in neutral: nothing but
+// drag, rolling resistance and the wheels' rotating mass). The reference is
+// the closed form of m_e·dv/dt = −(k·v² + c): t = atan(v·√(k/c)) / √(k·c)·m_e
+// between the two speeds, with k the drag constant, c = μ_rr·m·g and
+// m_e = m + 4·I_wheel/r².
+std::pair<double, double> coastDown() {
+    auto def = std::make_shared<VehicleDef>(loadVehicle("buggy"));
+    def->transmission.automatic = false;
+    Run r("asphalt", def);
+    r.launch(100.0);  // in first
+    DriverInput in;
+    in.shift = -1;    // to neutral
+    r.until(in, [&] { return r.s().gear == 0; }, 2.0);
+    in.shift = 0;
+    const double start = r.time(), v0 = r.s().speed_mps;
+    r.until(in, [&] { return mpsToKmh(r.s().speed_mps) <= 50.0; }, 300.0);
+    const VehicleDef& d = *def;
+    const double k = std::fabs(physics::dragConstant(d.body.frontal_area_m2, d.body.drag_coefficient_front, d.body.air_density_kg_m3));
+    const double c = builtinSurface("asphalt").rolling_resistance * d.body.mass_kg * physics::kGravity;
+    const double me = d.body.mass_kg + 4.0 * d.tyres.inertia_kgm2 / (d.tyres.radius_m * d.tyres.radius_m);
+    const double q = std::sqrt(k / c), w = std::sqrt(k * c);
+    const double t = me / w * (std::atan(v0 * q) - std::atan(kmhToMps(50.0) * q));
+    return {r.time() - start, t};
+}
+
 double quarterMile(const char* name) {
     Run r("asphalt", vehicle(name));
     DriverInput in;
@@ -242,6 +287,16 @@ int validateCommand(const Args& args) {
         rows.push_back({"Boxster S quarter mile, standing", "—", "no road-test figure at hand", fmt("%.2f s", q), "—"});
         const double top = topSpeed("boxster_s");
         rows.push_back({"Boxster S top speed", "264 km/h", "Porsche's figure for the 986 S (physics.md)", fmt("%.1f km/h", top), pct(top, 264.0)});
+        static const double kTable2[] = {65.8, 114.3, 165.4, 206.0};  // gears 5 and 6: drag holds the car below
+        for (int gear = 1; gear <= 4; ++gear) {
+            const double v = speedInGear(gear);
+            rows.push_back({fmt("Boxster S in gear %.0f at the redline (manual)", gear), fmt("%.1f km/h", kTable2[gear - 1]),
+                            "thesis tab. 2: r·2π·7200/(60·g_k·G), no slip", fmt("%.1f km/h", v), pct(v, kTable2[gear - 1])});
+        }
+        const auto [coast, coast_ref] = coastDown();
+        rows.push_back({"buggy coast-down 100 to 50 km/h in neutral", fmt("%.2f s", coast_ref),
+                        "closed form of m_e·v' = −(k·v² + μ_rr·m·g), thesis drag and rolling resistance", fmt("%.2f s", coast),
+                        pct(coast, coast_ref)});
         const double topb = topSpeed("buggy");
         rows.push_back({"buggy top speed", "192.6 km/h", "`traction demo`: drag and rolling resistance against the best gear, no driveline losses", fmt("%.1f km/h", topb), pct(topb, 192.6)});
     }
@@ -325,7 +380,7 @@ int validateCommand(const Args& args) {
         "| scenario | reference | source | measured | difference |\n| --- | --- | --- | --- | --- |\n";
     for (const Row& r : rows)
         md += "| " + r.scenario + " | " + r.reference + " | " + r.source + " | " + r.measured + " | " + r.difference + " |\n";
-    md += "\nNot yet included: top speed per gear, coast-down, split-μ's yaw rate figure (only its direction).\n";
+    md += "\nNot yet included: split-μ's yaw rate figure (only its direction).\n";
     if (out_path.empty()) {
         std::fputs(md.c_str(), stdout);
         return 0;
