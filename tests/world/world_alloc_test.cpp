@@ -5,26 +5,13 @@
 // allocations, so it is a test binary of its own (world_alloc_tests).
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
 #include <memory>
-#include <new>
 
+#include "../allocation_counter.hpp"
 #include "traction/level_io.hpp"
 #include "traction/vehicle_io.hpp"
 #include "traction/world.hpp"
 
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-    ++g_allocations;
-    if (void* p = std::malloc(size ? size : 1)) return p;
-    throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 TEST(WorldAllocation, AStepWithImpactsAndSurfaceChangesAllocatesNothing) {
     using namespace traction;
@@ -49,13 +36,13 @@ TEST(WorldAllocation, AStepWithImpactsAndSurfaceChangesAllocatesNothing) {
     for (int i = 0; i < 600; ++i) w.step();
     // The same 600 ticks again: the lists have held this run's most.
     w.restoreState(start);
-    const long before = g_allocations.load();
+    const long before = traction::test::allocations();
     for (int i = 0; i < 600; ++i) {
         w.step();
         contacts += w.contacts().size();
         changes += w.surfaceChanges().size();
     }
-    EXPECT_EQ(g_allocations.load() - before, 0);
+    EXPECT_EQ(traction::test::allocations() - before, 0);
     EXPECT_GT(contacts, 5u) << "cars hit the walls, each other and the barrel";
     EXPECT_GT(changes, 8u) << "and drive in and out of the mud";
 }
