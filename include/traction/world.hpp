@@ -316,8 +316,11 @@ public:
     /// tick, in the order of vehicles(), from World::step's thread; a
     /// replay gives the same result when the hook is a function of what it
     /// is given (and of game state that itself replays). Other cars' states
-    /// are mid-tick: read only this one's. It must not call the World. An
-    /// empty function removes it. Not part of a snapshot.
+    /// are mid-tick: read only this one's. It must not change the World: a
+    /// call that would (adding, removing, resetting or retuning a car, walls,
+    /// surfaces, step, saveState, restoreState, setStageHook) throws
+    /// std::logic_error out of step. An empty function removes it. Not part
+    /// of a snapshot.
     using StageHook = std::function<void(VehicleId, const VehicleState&, const DriverInput&, StageControl&)>;
     void setStageHook(StageHook hook);
 

@@ -229,6 +229,7 @@ void checkPose(const std::string& call, Pose p) {
 }  // namespace
 
 VehicleId World::addVehicle(std::shared_ptr<const VehicleDef> def, Pose spawn) {
+    impl_->notInHook("World::addVehicle");
     if (!def) throw std::invalid_argument("World::addVehicle: definition must not be null");
     validateVehicle(*def, "vehicle " + jsonio::quote(def->name));
     checkPose("World::addVehicle", spawn);
@@ -246,6 +247,7 @@ VehicleId World::addVehicle(std::shared_ptr<const VehicleDef> def, Pose spawn) {
 }
 
 bool World::removeVehicle(VehicleId id) {
+    impl_->notInHook("World::removeVehicle");
     const auto i = impl_->tryIndexOf(id);
     if (!i) return false;
     impl_->races.erase(impl_->races.begin() + static_cast<std::ptrdiff_t>(*i));
@@ -291,6 +293,7 @@ std::uint32_t nextObstacle(const LevelDef* level, std::uint32_t& added) {
 }  // namespace
 
 void World::addWall(const std::vector<Vec2>& points, bool loop) {
+    impl_->notInHook("World::addWall");
     const std::uint32_t index = (impl_->level ? static_cast<std::uint32_t>(impl_->level->walls.size()) : 0u) + impl_->walls_added;
     detail::StaticAddition a;
     a.points = points;
@@ -302,6 +305,7 @@ void World::addWall(const std::vector<Vec2>& points, bool loop) {
 }
 
 void World::addStaticBox(Vec2 center, Vec2 size, double angle_rad) {
+    impl_->notInHook("World::addStaticBox");
     const std::string call = "World::addStaticBox";
     detail::checkPoint(call, "center", center);
     detail::checkSize(call, "size.x", size.x);
@@ -318,6 +322,7 @@ void World::addStaticBox(Vec2 center, Vec2 size, double angle_rad) {
 }
 
 void World::addStaticCircle(Vec2 center, double radius) {
+    impl_->notInHook("World::addStaticCircle");
     detail::checkPoint("World::addStaticCircle", "center", center);
     detail::checkSize("World::addStaticCircle", "radius", radius);
     detail::StaticAddition a;
@@ -366,6 +371,7 @@ void World::Impl::placeVehicle(std::size_t i, const char* call, Pose pose, Vec2 
 }
 
 void World::resetVehicle(VehicleId id, Pose pose, Vec2 velocity, double yaw_rate) {
+    impl_->notInHook("World::resetVehicle");
     const std::size_t i = impl_->indexOf(id);
     impl_->placeVehicle(i, "World::resetVehicle", pose, velocity, yaw_rate);
     Impl::Race& race = *impl_->races[i];
@@ -374,6 +380,7 @@ void World::resetVehicle(VehicleId id, Pose pose, Vec2 velocity, double yaw_rate
 }
 
 void World::respawnVehicle(VehicleId id, Pose pose, Vec2 velocity, double yaw_rate) {
+    impl_->notInHook("World::respawnVehicle");
     // The race goes on: laps, the next checkpoint and the lap's start stay.
     impl_->placeVehicle(impl_->indexOf(id), "World::respawnVehicle", pose, velocity, yaw_rate);
 }
@@ -413,6 +420,7 @@ void World::Impl::checkProps() {
 }
 
 void World::step() {
+    impl_->notInHook("World::step");
     Impl& w = *impl_;
     const double dt = w.dt;
     w.events.clear();
@@ -447,6 +455,11 @@ void World::step() {
         if (w.stage_hook) {           // the game's hook (setStageHook)
             StageControl c;
             c.drive_torque_nm = v->wheelTorque();
+            w.in_hook = true;
+            struct ResetOnExit {  // even when the hook throws
+                bool& flag;
+                ~ResetOnExit() { flag = false; }
+            } reset_on_exit{w.in_hook};
             w.stage_hook(v->id, v->state, v->input, c);
             if (!v->takeControl(c)) {
                 w.holdVehicle(*v);
@@ -584,6 +597,7 @@ const SurfaceDef* levelSurface(const World& w, const std::string& name, const ch
 }  // namespace
 
 void World::setSurface(const std::string& name, const SurfaceDef& values) {
+    impl_->notInHook("World::setSurface");
     const SurfaceDef* s = levelSurface(*this, name, "World::setSurface");
     SurfaceDef v = values;
     v.name = name;
@@ -600,6 +614,7 @@ void World::setSurface(const std::string& name, const SurfaceDef& values) {
 }
 
 void World::resetSurface(const std::string& name) {
+    impl_->notInHook("World::resetSurface");
     impl_->tuned.reset(levelSurface(*this, name, "World::resetSurface"));
 }
 
@@ -617,7 +632,10 @@ Pose World::interpolatedPose(VehicleId id, double alpha) const {
     return interpolate(impl_->races[i]->previous, Pose{s.position, s.heading_rad}, alpha);
 }
 
-void World::setStageHook(StageHook hook) { impl_->stage_hook = std::move(hook); }
+void World::setStageHook(StageHook hook) {
+    impl_->notInHook("World::setStageHook");
+    impl_->stage_hook = std::move(hook);
+}
 
 std::uint64_t WorldSnapshot::tick() const { return data_ ? data_->tick : 0; }
 
@@ -714,6 +732,7 @@ void World::Impl::rebuild(const WorldSnapshot::Data& s, bool bodies_only) {
 }
 
 WorldSnapshot World::saveState() {
+    impl_->notInHook("World::saveState");
     WorldSnapshot out;
     auto data = impl_->snapshot();
     impl_->rebuild(*data, true);
@@ -722,6 +741,7 @@ WorldSnapshot World::saveState() {
 }
 
 void World::restoreState(const WorldSnapshot& snapshot) {
+    impl_->notInHook("World::restoreState");
     if (!snapshot.data_) throw std::invalid_argument("World::restoreState: the snapshot is empty");
     if (snapshot.data_->world_serial != impl_->serial)
         throw std::invalid_argument("World::restoreState: the snapshot is of another World");
@@ -729,6 +749,7 @@ void World::restoreState(const WorldSnapshot& snapshot) {
 }
 
 void World::setVehicleDefinition(VehicleId id, std::shared_ptr<const VehicleDef> def) {
+    impl_->notInHook("World::setVehicleDefinition");
     if (!def) throw std::invalid_argument("World::setVehicleDefinition: definition must not be null");
     validateVehicle(*def, "vehicle " + jsonio::quote(def->name));
     VehicleRuntime& v = impl_->find(id);

@@ -220,6 +220,13 @@ struct World::Impl : b2ContactListener {
     /// contacts begin again in the next step, and are not news.
     std::vector<detail::TouchingPair> still_touching;
     World::StageHook stage_hook;
+    /// True while the stage hook runs: the World must not change under the
+    /// stage that called it (the car it is in could be freed).
+    bool in_hook = false;
+    void notInHook(const char* call) const {
+        if (in_hook)
+            throw std::logic_error(std::string(call) + ": called from the stage hook (it must not change the World)");
+    }
 
     /// Whether a body's contacts could go unexamined by Box2D's step (it
     /// sleeps, or is static); false for a body that is gone or disabled.

@@ -232,3 +232,29 @@ TEST(Interpolation, PropsToo) {
 
 }  // namespace
 }  // namespace traction
+
+namespace traction {
+namespace {
+
+TEST(StageHook, CallingTheWorldFromTheHookIsRefused) {
+    World w(test::uniform("asphalt"));
+    const VehicleId a = w.addVehicle(test::bundled("buggy"), Pose{});
+    const VehicleId b = w.addVehicle(test::bundled("buggy"), Pose{{0.0, 10.0}, 0.0});
+    w.setStageHook([&](VehicleId id, const VehicleState&, const DriverInput&, StageControl&) {
+        if (id == a) w.removeVehicle(b);  // would free a car the step is about to use
+    });
+    try {
+        w.step();
+        FAIL();
+    } catch (const std::logic_error& e) {
+        EXPECT_EQ(std::string(e.what()), "World::removeVehicle: called from the stage hook (it must not change the World)");
+    }
+    EXPECT_EQ(w.vehicles().size(), 2u);
+    w.setStageHook([&](VehicleId, const VehicleState&, const DriverInput&, StageControl&) { w.step(); });
+    EXPECT_THROW(w.step(), std::logic_error);
+    w.setStageHook(nullptr);  // the World is usable again after a refused call
+    EXPECT_NO_THROW(w.step());
+}
+
+}  // namespace
+}  // namespace traction
