@@ -248,7 +248,9 @@ static std::string describeRange(const Range& r) {
                ", " + formatNumber(r.max) + (r.max_exclusive ? ")" : "]");
     if (has_min) return std::string(r.min_exclusive ? "> " : ">= ") + formatNumber(r.min);
     if (has_max) return std::string(r.max_exclusive ? "< " : "<= ") + formatNumber(r.max);
-    return "finite";
+    // Every number the reader takes is bounded so: a finite double beyond it
+    // (1e308) is refused by its size, not for being infinite.
+    return "within ±" + formatNumber(r.max);
 }
 
 double checkedNumber(const json& v, Range r, const std::string& file, const std::string& pointer) {

@@ -47,6 +47,11 @@ TEST(LevelErrors, UnknownSurface) {
               "bad.json: /default_surface: unknown surface \"lava\" (not built in and not under \"surfaces\")");
 }
 
+TEST(LevelErrors, AHugeButFiniteNumberIsRefusedByItsSize) {
+    EXPECT_EQ(errorOf(level(R"("surfaces": {"tarmac": {"adhesion": 1e308}})")),
+              "bad.json: /surfaces/tarmac/adhesion: must be within ±1e+300, got 1e+308");
+}
+
 TEST(LevelErrors, PolygonWithTooFewPoints) {
     EXPECT_EQ(errorOf(region(R"({"surface": "ice", "polygon": [[0, 0], [10, 0]]})")),
               "bad.json: /regions/0/polygon: needs at least 3 points, got 2");
