@@ -34,7 +34,10 @@ struct VehicleState {
     Vec2 local_velocity;      ///< vehicle frame (x forward, y left), m/s
     double yaw_rate = 0.0;    ///< rad/s, + counter-clockwise
     double speed_mps = 0.0;   ///< |velocity|
-    Vec2 local_accel;         ///< filtered acceleration, vehicle frame, m/s² (for loads)
+    /// Filtered acceleration the tyres give, vehicle frame, m/s²: the ground
+    /// forces over the mass, without drag or slope gravity (they make no
+    /// pitch or roll moment), what the weight transfer works from.
+    Vec2 local_accel;
     double engine_rpm = 0.0;
     int gear = 1;             ///< −1 reverse, 0 neutral, 1..n
     int shifts = 0;           ///< gear changes so far

@@ -11,7 +11,13 @@ const std::vector<SurfaceDef>& builtinSurfaces() {
     // 0.011–0.015, rolled gravel 0.02, unpaved road 0.05, field 0.1–0.35);
     // mud and grass: see docs/physics.md, "Surfaces". Sliding adhesion:
     // Wong's table 1.3 (the source of the thesis's table 3), its "sliding"
-    // column; mud and grass from Noon's locked-wheel values.
+    // column; grass from Noon's locked-wheel values. Mud slides at its peak:
+    // soil's shear strength rises with slip to its maximum and stays there
+    // (Janosi and Hanamoto's shear-displacement relation, Wong ch. 2), so a
+    // spinning wheel in mud keeps its traction, and mud's rolling resistance
+    // (0.10: Wong's 0.08 for car tyres on medium-hard soil, Bosch's 0.1 at
+    // the firm end of a field) is less than a driven axle can pull on it
+    // (issue 20: at 0.20 no bundled car could leave mud).
     static const std::vector<SurfaceDef> table = {
         {"asphalt", 0.85, 0.015, 0.0, {64, 64, 68}, 0.75},
         {"concrete", 0.85, 0.015, 0.0, {150, 150, 145}, 0.75},
@@ -22,7 +28,7 @@ const std::vector<SurfaceDef>& builtinSurfaces() {
         {"gravel", 0.60, 0.02, 0.0, {170, 160, 140}, 0.55},
         {"snow", 0.20, 0.03, 0.0, {235, 240, 248}, 0.15},
         {"ice", 0.10, 0.01, 0.0, {175, 215, 240}, 0.07},
-        {"mud", 0.30, 0.20, 0.01, {95, 70, 40}, 0.20},
+        {"mud", 0.30, 0.10, 0.005, {95, 70, 40}, 0.30},
         {"grass", 0.40, 0.10, 0.0, {80, 150, 60}, 0.30},
     };
     return table;

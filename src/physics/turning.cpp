@@ -18,8 +18,8 @@ double lowSpeedYawRate(double speed_mps, double wheelbase_m, double steer_rad) {
 }
 
 double bodySideSlip(double vx_mps, double vy_mps) {
-    if (vx_mps == 0.0) return vy_mps == 0.0 ? 0.0 : std::copysign(kPi / 2.0, vy_mps);
-    return std::atan(vy_mps / vx_mps);
+    if (vx_mps == 0.0 && vy_mps == 0.0) return 0.0;
+    return std::atan2(vy_mps, vx_mps);
 }
 
 double thesisSlipAngleFront(double vx_mps, double vy_mps, double yaw_rate, double b_front_m,

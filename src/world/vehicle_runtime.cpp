@@ -151,6 +151,12 @@ void VehicleRuntime::createBodies(const VehicleSnapshot* from, Pose pose) {
     bd.type = b2_dynamicBody;
     bd.position = from ? from->chassis.position : toB2(pose.position);
     bd.angle = from ? from->chassis.angle : static_cast<float>(pose.heading_rad);
+    // A bullet: Box2D sweeps a bullet's motion against other dynamic bodies
+    // too (time of impact), not only against static ones. Without it two
+    // cars closing faster than their overlap per tick (1.85 m a tick at
+    // 2 × 200 km/h and 60 Hz) were pushed apart sideways and passed through
+    // each other (issue 20). The tyres have no fixtures and need none.
+    bd.bullet = true;
     chassis = world_->CreateBody(&bd);
     b2PolygonShape box;
     box.SetAsBox(static_cast<float>(0.5 * b.length_m), static_cast<float>(0.5 * b.width_m),
@@ -583,11 +589,17 @@ void VehicleRuntime::stageTyreForces(double dt) {
             state.tyres[i].force_n.x += fx;
             world_forces[i] = world_forces[i] + toWorld(tq, Vec2{fx, 0.0});
         }
-        Vec2 applied = drag;
-        for (const Vec2& f : world_forces) applied = applied + f;
         // The acceleration the weight transfer works from: that of the
-        // forces at the ground, not of a wall's impulse (defect 10).
-        force_accel_ = toLocal(cq, applied) * (1.0 / model.mass_kg);
+        // forces at the ground alone (issue 20). The load moves between the
+        // axles by the pitch moment about the centre of mass, and only forces
+        // at the contact patches make one: slope gravity acts at the centre
+        // of mass (so a car held on a 15° slope has m·g·sinθ·h/L more on its
+        // downhill axle, which the sum with gravity cancelled), and drag acts
+        // near its height (its centre of pressure); a wall's impulse is
+        // neither (defect 10).
+        Vec2 ground_forces;
+        for (std::size_t i = 0; i < 4; ++i) ground_forces = ground_forces + (world_forces[i] - slope_accel[i] * in[i].mass_share_kg);
+        force_accel_ = toLocal(cq, ground_forces) * (1.0 / model.mass_kg);
     }
     forces_finite_ = floatable(drag) && std::isfinite(drivetrain.rpm);
     for (const Vec2& f : world_forces) forces_finite_ = forces_finite_ && floatable(f);

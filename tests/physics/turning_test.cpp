@@ -26,6 +26,11 @@ TEST(Turning, BodySideSlip) {
     EXPECT_NEAR(bodySideSlip(10.0, -10.0), -kPi / 4.0, 1e-12);
     EXPECT_EQ(bodySideSlip(0.0, 0.0), 0.0);
     EXPECT_NEAR(bodySideSlip(0.0, 2.0), kPi / 2.0, 1e-12);
+    // Past 90°: a car sliding backwards (a spin) reads as such, not folded
+    // onto forwards as atan(v_y/v_x) would (issue 20).
+    EXPECT_NEAR(bodySideSlip(-10.0, 1.0), kPi - std::atan(0.1), 1e-12);
+    EXPECT_NEAR(bodySideSlip(-10.0, -1.0), -kPi + std::atan(0.1), 1e-12);
+    EXPECT_NEAR(std::fabs(bodySideSlip(-10.0, 0.0)), kPi, 1e-12);
 }
 
 TEST(Turning, ThesisSlipAnglesFrontAndRear) {

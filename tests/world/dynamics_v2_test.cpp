@@ -132,15 +132,22 @@ TEST(DynamicsV2, AHandbrakeTurnRotatesTheCar) {
 }
 
 TEST(DynamicsV2, MudsResistanceIsNotCappedByTheFrictionCircle) {
-    Drive d(uniform("mud"));
+    // A deep mud of a level's own (the built-in mud's 0.10 + 0.005·v is
+    // under μ·g since issue 20): rolling resistance 0.2 and sinking drag
+    // 0.01 per m/s act outside the friction circle.
+    SurfaceDef deep = builtinSurface("mud");
+    deep.rolling_resistance = 0.2;
+    deep.sink_drag_per_mps = 0.01;
+    auto ground = std::make_shared<UniformGround>(deep);
+    Drive d(ground);
     d.launchAt(100.0);
     const double v0 = d.s().speed_mps;
     d.hold(DriverInput{}, 0.25);
     const double decel = (v0 - d.s().speed_mps) / 0.25;
-    std::printf("coasting in mud at 100 km/h: %.2f m/s^2\n", decel);
+    std::printf("coasting in deep mud at 100 km/h: %.2f m/s^2\n", decel);
     EXPECT_GT(decel, 4.3);  // (0.2 + 0.01·27.8)·g = 4.7, drag on top; μ·g would be 3.5
-    // Full throttle cannot hold the buggy at speed in mud.
-    Drive spin(uniform("mud"));
+    // Full throttle cannot hold the buggy at speed in it.
+    Drive spin(ground);
     spin.launchAt(44.0);
     DriverInput full;
     full.throttle = 1.0;

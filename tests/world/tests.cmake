@@ -8,6 +8,7 @@ add_executable(world_tests
   world/low_speed_test.cpp
   world/robustness_test.cpp
   world/straight_line_test.cpp
+  world/race_physics_test.cpp
   world/turning_test.cpp
   world/vehicle_bodies_test.cpp)
 # vehicle_bodies_test looks inside (src/world/vehicle_runtime.hpp, Box2D).

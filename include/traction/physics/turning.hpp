@@ -10,8 +10,10 @@ double turnRadius(double wheelbase_m, double steer_rad);
 /// Yaw rate of a low-speed turn, rad/s: v·sin δ / L (thesis §2.2.1).
 double lowSpeedYawRate(double speed_mps, double wheelbase_m, double steer_rad);
 
-/// Body side-slip angle β, rad: atan(v_y / v_x) (thesis §2.2.2.1). Defined
-/// everywhere: 0 at rest, ±π/2 when moving purely sideways.
+/// Body side-slip angle β, rad: the angle of the velocity to the heading,
+/// atan2(v_y, v_x) in (−π, π] (thesis §2.2.2.1 writes atan(v_y / v_x), which
+/// folds a car sliding backwards onto one going forwards: a 172° spin read
+/// 8°, so a summary could not see it; issue 20). 0 at rest.
 double bodySideSlip(double vx_mps, double vy_mps);
 
 /// The thesis's small-angle slip angle of the front axle, rad (§2.2.2.1):

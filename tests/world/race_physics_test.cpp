@@ -1,0 +1,200 @@
+// Issue 20: physics that holds up in a race. Cars that meet at any closing
+// speed collide (no pass-through at 60 Hz), and the same kind of outcome at
+// 60 and 240 Hz.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "drive_helpers.hpp"
+#include "traction/level_io.hpp"
+
+namespace traction {
+namespace {
+
+using physics::kmhToMps;
+using physics::mpsToKmh;
+using test::bundled;
+using test::uniform;
+
+struct HeadOn {
+    bool collided = false;     ///< a car-car contact event was reported
+    bool swapped = false;      ///< A ended ahead of B along x: they passed through
+    double speed_after_kmh = 0.0;  ///< the faster car's speed 1 s after the meeting point
+    double energy_kept = 0.0;  ///< translational kinetic energy after / before
+};
+
+// Two cars head-on along x, `offset_m` apart sideways, each at `kmh`.
+HeadOn headOn(const char* vehicle, double kmh, double offset_m, double hz) {
+    World world(uniform("asphalt"), WorldConfig{hz});
+    const double v = kmhToMps(kmh);
+    // 1 s apart at the closing speed: they meet at x = 0 after 0.5 s.
+    const auto a = world.addVehicle(bundled(vehicle), Pose{{-v * 0.5, 0.0}, 0.0});
+    const auto b = world.addVehicle(bundled(vehicle), Pose{{v * 0.5, offset_m}, physics::kPi});
+    world.resetVehicle(a, Pose{{-v * 0.5, 0.0}, 0.0}, Vec2{v, 0.0});
+    world.resetVehicle(b, Pose{{v * 0.5, offset_m}, physics::kPi}, Vec2{-v, 0.0});
+    const double mass = world.definition(a).body.mass_kg;
+    const double e0 = 2.0 * 0.5 * mass * v * v;
+    HeadOn out;
+    const auto ticks = static_cast<int>(std::lround(1.5 * hz));
+    for (int i = 0; i < ticks; ++i) {
+        world.step();
+        for (const ContactEvent& c : world.contacts())
+            if (c.a.kind == BodyKind::Vehicle && c.b.kind == BodyKind::Vehicle) out.collided = true;
+    }
+    const VehicleState& sa = world.state(a);
+    const VehicleState& sb = world.state(b);
+    out.swapped = sa.position.x > sb.position.x;
+    out.speed_after_kmh = mpsToKmh(std::max(sa.speed_mps, sb.speed_mps));
+    out.energy_kept = 0.5 * mass * (sa.speed_mps * sa.speed_mps + sb.speed_mps * sb.speed_mps) / e0;
+    return out;
+}
+
+TEST(CarToCar, HeadOnAtAnyClosingSpeedCollidesAt60Hz) {
+    // The issue's case: two Boxster S at 200 km/h each, 1.0 m apart sideways,
+    // passed through each other at 60 Hz and drove on at 113 km/h.
+    for (double kmh : {100.0, 150.0, 200.0, 300.0}) {
+        for (double offset : {0.0, 1.0, 1.4}) {
+            const HeadOn h = headOn("boxster_s", kmh, offset, 60.0);
+            std::printf("boxster_s head-on %3.0f km/h each, offset %.1f m at 60 Hz: collided %d, swapped %d, "
+                        "fastest after %.1f km/h, energy kept %.2f\n",
+                        kmh, offset, h.collided, h.swapped, h.speed_after_kmh, h.energy_kept);
+            EXPECT_TRUE(h.collided) << kmh << " km/h, offset " << offset;
+            EXPECT_FALSE(h.swapped) << kmh << " km/h, offset " << offset;
+            // Equal masses meeting head-on: most of the energy goes (the chassis
+            // restitution is 0.1); a pass-through keeps most of it.
+            EXPECT_LT(h.energy_kept, 0.5) << kmh << " km/h, offset " << offset;
+        }
+    }
+}
+
+TEST(CarToCar, HeadOnGivesTheSameKindOfOutcomeAt60And240Hz) {
+    for (double offset : {0.0, 1.0}) {
+        const HeadOn slow = headOn("boxster_s", 200.0, offset, 60.0);
+        const HeadOn fast = headOn("boxster_s", 200.0, offset, 240.0);
+        std::printf("offset %.1f m: energy kept %.2f at 60 Hz, %.2f at 240 Hz; fastest after %.1f / %.1f km/h\n",
+                    offset, slow.energy_kept, fast.energy_kept, slow.speed_after_kmh, fast.speed_after_kmh);
+        EXPECT_EQ(slow.collided, fast.collided);
+        EXPECT_EQ(slow.swapped, fast.swapped);
+        EXPECT_NEAR(slow.energy_kept, fast.energy_kept, 0.15);
+        EXPECT_NEAR(slow.speed_after_kmh, fast.speed_after_kmh, 25.0);
+    }
+}
+
+TEST(CarToCar, AFastCarDoesNotPassThroughAThinWall) {
+    // A wall 5 cm thick (a chain has no thickness at all) across the road: a
+    // car at 300 km/h moves 1.39 m a tick at 60 Hz.
+    World world(uniform("asphalt"), WorldConfig{60.0});
+    const auto id = world.addVehicle(bundled("boxster_s"), Pose{{-30.0, 0.0}, 0.0});
+    world.resetVehicle(id, Pose{{-30.0, 0.0}, 0.0}, Vec2{kmhToMps(300.0), 0.0});
+    world.addStaticBox({0.0, 0.0}, {0.05, 20.0}, 0.0);
+    for (int i = 0; i < 90; ++i) world.step();
+    EXPECT_LT(world.state(id).position.x, 0.0);
+}
+
+// ---- mud you can drive out of -------------------------------------------------
+
+TEST(Mud, EveryBundledCarLaunchesFromRestInMud) {
+    // Mud's rolling resistance was 0.20 of the weight on all four wheels,
+    // more than a driven axle pulls on it (about 0.17): the buggy crept 0.5 m
+    // in 20 s, the Boxster S none. Now every car gets going at full throttle.
+    for (const char* name : {"buggy", "buggy_v8", "boxster_s"}) {
+        test::Drive d(uniform("mud"), name);
+        DriverInput in;
+        in.throttle = 1.0;
+        d.hold(in, 10.0);
+        const double x = d.s().position.x;
+        std::printf("%s from rest in mud, full throttle: %.1f m in 10 s, %.1f km/h\n", name, x, d.kmh());
+        EXPECT_GT(x, 30.0) << name;
+        EXPECT_GT(d.kmh(), 15.0) << name;
+        // And in reverse.
+        test::Drive r(uniform("mud"), name);
+        in.reverse = true;
+        r.hold(in, 10.0);
+        std::printf("%s from rest in mud, reverse: %.1f m in 10 s\n", name, -r.s().position.x);
+        EXPECT_LT(r.s().position.x, -10.0) << name;
+    }
+}
+
+TEST(Mud, ACarStoppedInOffroadsMudPitDrivesOut) {
+    auto level = std::make_shared<const LevelDef>(loadLevel("offroad"));
+    for (const char* name : {"buggy", "boxster_s"}) {
+        World world(level);
+        // At rest in the middle of "mud pit on the line" (radius 7 m), facing
+        // along the line (west).
+        const Vec2 centre{250.0, 235.0};
+        const auto id = world.addVehicle(bundled(name), Pose{centre, physics::kPi});
+        ASSERT_EQ(world.surfaceAt(centre).surface->name, "mud");
+        DriverInput in;
+        in.throttle = 1.0;
+        world.setInput(id, in);
+        double out_after = -1.0;
+        for (int i = 0; i < 20 * 60 && out_after < 0.0; ++i) {
+            world.step();
+            if ((world.state(id).position - centre).length() > 9.0) out_after = static_cast<double>(world.tick()) / 60.0;
+        }
+        std::printf("%s out of offroad's mud pit after %.2f s\n", name, out_after);
+        EXPECT_GT(out_after, 0.0) << name;
+        EXPECT_LT(out_after, 8.0) << name;
+    }
+}
+
+// ---- slopes: load transfer from the ground forces ------------------------------
+
+TEST(Slopes, LoadsAtRestFacingUpAFifteenDegreeSlope) {
+    // Slope gravity acts at the centre of mass; the tyres hold the car at the
+    // ground, h below it: the downhill (rear) axle carries m·g·sinθ·h/L more.
+    for (double grade : {6.0, 15.0}) {
+        test::Drive d(uniform("asphalt", grade, Vec2{-1.0, 0.0}), "buggy");  // facing +x: uphill
+        DriverInput in;
+        in.brake = 1.0;
+        d.hold(in, 2.0);
+        const auto& b = d.world.definition(d.id).body;
+        const double th = physics::degToRad(grade);
+        const double w = b.mass_kg * physics::kGravity;
+        const double L = b.wheelbase();
+        const double front = w * (b.cg_to_rear_axle_m * std::cos(th) - b.cg_height_m * std::sin(th)) / L;
+        const double rear = w * (b.cg_to_front_axle_m * std::cos(th) + b.cg_height_m * std::sin(th)) / L;
+        const auto& t = d.s().tyres;
+        const double f = t[kFrontLeft].load_n + t[kFrontRight].load_n;
+        const double r = t[kRearLeft].load_n + t[kRearRight].load_n;
+        std::printf("buggy held facing up %.0f deg: front %.0f N (expected %.0f), rear %.0f N (expected %.0f)\n",
+                    grade, f, front, r, rear);
+        EXPECT_LT(d.s().speed_mps, 0.05);
+        EXPECT_NEAR(f, front, 0.03 * front);
+        EXPECT_NEAR(r, rear, 0.03 * rear);
+    }
+}
+
+TEST(Slopes, LoadsWhileBrakingDownASlope) {
+    // Facing and rolling downhill on 6°, braking: the ground's braking force
+    // both decelerates the car and holds it against gravity, so the front
+    // gains h·(m·a + m·g·sinθ)/L.
+    const double grade = 6.0;
+    test::Drive d(uniform("asphalt", grade, Vec2{1.0, 0.0}), "buggy");  // facing +x: downhill
+    d.launchAt(60.0);
+    DriverInput in;
+    in.brake = 0.5;
+    d.hold(in, 0.5);  // the filter settles
+    const double v0 = d.s().speed_mps;
+    d.hold(in, 0.5);
+    const double decel = (v0 - d.s().speed_mps) / 0.5;
+    const auto& b = d.world.definition(d.id).body;
+    const double th = physics::degToRad(grade);
+    const double m = b.mass_kg;
+    const double L = b.wheelbase();
+    const double ground = m * (decel + physics::kGravity * std::sin(th));
+    // Drag decelerates too but is not a ground force (it acts near the
+    // centre of mass's height): take it out, at the mean speed.
+    const double v_mean = 0.5 * (v0 + d.s().speed_mps);
+    const double drag = 0.5 * b.air_density_kg_m3 * b.drag_coefficient_front * b.frontal_area_m2 * v_mean * v_mean;
+    const double front = (m * physics::kGravity * std::cos(th) * b.cg_to_rear_axle_m + b.cg_height_m * (ground - drag)) / L;
+    const auto& t = d.s().tyres;
+    const double f = t[kFrontLeft].load_n + t[kFrontRight].load_n;
+    std::printf("buggy braking down 6 deg at %.1f m/s2: front %.0f N (expected %.0f)\n", decel, f, front);
+    EXPECT_GT(decel, 2.0);
+    EXPECT_NEAR(f, front, 0.03 * front);
+}
+
+}  // namespace
+}  // namespace traction
