@@ -52,7 +52,8 @@ namespace traction {
     X(shift_down_rpm, 1650.0, kRpm, "automatic: shift down below this, rev/min")          \
     X(launch_rpm, 2000.0, kRpm, "engine speed while the clutch slips at full throttle, rev/min") \
     X(efficiency, 0.9, kEfficiency, "driveline efficiency, engine to wheels (0, 1]")      \
-    X(shift_time_s, 0.25, kShiftTime, "drive interrupted while a gear changes, s")
+    X(shift_time_s, 0.25, kShiftTime, "manual and automated_manual: drive interrupted while a gear changes, s (a converter automatic shifts without a cut)") \
+    X(reverse_limit_share, 0.5, kEfficiency, "reverse's rev limit, a share of the redline (0, 1]")
 
 #define TRACTION_TYRE_NUMBERS(X)                                                          \
     X(radius_m, 0.38, kTyreSize, "rolling radius, m")                                     \
@@ -105,6 +106,11 @@ struct TransmissionDef {
     std::vector<double> gears = {4.15, 2.37, 1.56, 1.16, 0.86, 0.67};  ///< forward, falling
     TRACTION_TRANSMISSION_NUMBERS(TRACTION_DECLARE_NUMBER)
     bool automatic = true;         ///< false: the driver shifts (DriverInput::shift)
+    /// An automatic whose clutch opens for shift_time_s at each shift (mode
+    /// "automated_manual": a manual gearbox shifted at the automatic's
+    /// points, as a road test's driver shifts it); false: a torque-converter
+    /// automatic, which shifts without a cut.
+    bool clutch_shifts = false;
 };
 
 struct TyreDef {

@@ -52,6 +52,7 @@ bool operator==(const VehicleDef& a, const VehicleDef& b) {
     return a.name == b.name && a.engine == b.engine && sameNumbers(a.body, b.body) &&
            a.transmission.gears == b.transmission.gears &&
            a.transmission.automatic == b.transmission.automatic &&
+           a.transmission.clutch_shifts == b.transmission.clutch_shifts &&
            sameNumbers(a.transmission, b.transmission) && sameNumbers(a.tyres, b.tyres) &&
            sameNumbers(a.brakes, b.brakes) && sameNumbers(a.steering, b.steering) &&
            a.drive == b.drive && a.assists.abs == b.assists.abs &&

@@ -158,8 +158,11 @@ void readTransmission(JsonObject o, TransmissionDef& t) {
         }
     }
     TRACTION_TRANSMISSION_NUMBERS(READ_NUMBER(t))
-    const int mode = o.choice("mode", {"automatic", "manual"});
-    if (mode >= 0) t.automatic = mode == 0;
+    const int mode = o.choice("mode", {"automatic", "manual", "automated_manual"});
+    if (mode >= 0) {
+        t.automatic = mode != 1;
+        t.clutch_shifts = mode == 2;
+    }
     if (t.shift_down_rpm >= t.shift_up_rpm)
         o.fail("shift_down_rpm", "must be below shift_up_rpm (" +
                                      jsonio::formatNumber(t.shift_up_rpm) + "), got " +
@@ -370,7 +373,9 @@ std::string saveVehicle(const VehicleDef& v) {
     transmission = section(v.transmission, [](ojson& o, const TransmissionDef& sec) {
         TRACTION_TRANSMISSION_NUMBERS(SAVE_NUMBER)
     }, transmission);
-    transmission["mode"] = v.transmission.automatic ? "automatic" : "manual";
+    transmission["mode"] = !v.transmission.automatic       ? "manual"
+                           : v.transmission.clutch_shifts ? "automated_manual"
+                                                          : "automatic";
     ojson j = {
         {"format", kVehicleFormat},
         {"version", kVersion},

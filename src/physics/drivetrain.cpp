@@ -18,6 +18,10 @@ double limiterFactor(double rpm, double redline) {
     return std::clamp((redline * (1.0 + kLimiterBand) - rpm) / (redline * kLimiterBand), 0.0, 1.0);
 }
 
+double revLimit(const DrivetrainParams& p, int gear) {
+    return gear < 0 ? p.redline_rpm * p.reverse_limit_share : p.redline_rpm;
+}
+
 double gearPull(const DrivetrainParams& p, int gear, double speed) {
     const double ratio = overallRatio(p, gear);
     const double rpm = std::max(rpmFromWheelSpeed(speed / p.wheel_radius_m, ratio, 1.0), p.idle_rpm);
@@ -46,8 +50,11 @@ void selectGear(const DrivetrainParams& p, DrivetrainState& s, const DrivetrainI
     auto shiftTo = [&](int g) {
         if (g == s.gear) return;
         s.gear = g;
-        s.lockout_s = std::max(p.shift_lockout_s, p.shift_time_s);
-        s.shifting_s = p.shift_time_s;
+        // A manual's clutch opens for the shift (an automated manual's too);
+        // a converter automatic carries the torque through it (issue 20).
+        const double cut = p.automatic && !p.clutch_shifts ? 0.0 : p.shift_time_s;
+        s.lockout_s = std::max(p.shift_lockout_s, cut);
+        s.shifting_s = cut;
         ++s.shifts;
     };
     const bool slow = std::fabs(in.forward_speed_mps) < kSelectSpeed;
@@ -71,11 +78,18 @@ void selectGear(const DrivetrainParams& p, DrivetrainState& s, const DrivetrainI
         return;
     }
     if (s.gear < 1 || s.lockout_s > 0.0) return;
-    // Shift on the road speed, not on the driven wheels' spin: an automatic
-    // does not change up because its wheels spin on ice (thesis §2.1.2.3:
-    // watch the rpm and the car's velocity).
-    const double road_spin = in.forward_speed_mps / p.wheel_radius_m;
+    // Shift on the engine's speed: that of the driven wheels, or of the road
+    // when it is faster (locked wheels at speed must not shift it down
+    // through the box). It was the road's alone (thesis §2.1.2.3: "watch the
+    // rpm and the car's velocity"), and in a corner the unloaded inner wheel
+    // spun the engine onto its limiter while the road speed never reached
+    // the shift point: 100 % of the ticks on the limiter (issue 20). A
+    // converter automatic's output shaft turns with the driven wheels, so
+    // spinning wheels shift it up as in a road car, which takes torque off
+    // them.
+    const double road_spin = std::max(in.forward_speed_mps / p.wheel_radius_m, in.driven_spin_rad_s);
     const double rpm = tiedRpm(p, s.gear, road_spin);
+    const double speed = road_spin * p.wheel_radius_m;
     if (rpm < p.idle_rpm) {
         // Crawling or stopped: pull away in first, unless the driven wheels
         // still spin too fast for it (after a crash): then one gear at a time.
@@ -83,14 +97,31 @@ void selectGear(const DrivetrainParams& p, DrivetrainState& s, const DrivetrainI
         else if (s.gear > 1 && !overRevs(p, s.gear - 1, in)) shiftTo(s.gear - 1);
         return;
     }
-    int d = autoShiftDecision(rpm, s.gear, top, p.shift_up_rpm, p.shift_down_rpm);
-    // Up only when the next gear pulls at least as hard at this speed (the
-    // limiter included), so a car tops out in the gear that gives it most.
-    if (d > 0 && gearPull(p, s.gear + 1, in.forward_speed_mps) < gearPull(p, s.gear, in.forward_speed_mps))
-        d = 0;
+    // Load: with the throttle part open it shifts up early, as a road car's
+    // automatic does, but never so early that the next gear lands below the
+    // shift-down point (with 15 % to spare: no hunting).
+    const double throttle = std::clamp(in.throttle, 0.0, 1.0);
+    double up_rpm = p.shift_down_rpm + (p.shift_up_rpm - p.shift_down_rpm) * throttle;
+    if (s.gear < top) {
+        const double step = (*p.gears)[static_cast<std::size_t>(s.gear - 1)] /
+                            (*p.gears)[static_cast<std::size_t>(s.gear)];
+        up_rpm = std::min(p.shift_up_rpm, std::max(up_rpm, 1.15 * p.shift_down_rpm * step));
+    }
+    int d = autoShiftDecision(rpm, s.gear, top, up_rpm, p.shift_down_rpm);
+    // Never up while braking: the car is slowing into a corner.
+    if (d > 0 && in.brake > 0.0 && rpm < p.redline_rpm) d = 0;
+    // At full throttle up only when the next gear pulls at least as hard at
+    // this speed (the limiter included), so a car tops out in the gear that
+    // gives it most.
+    if (d > 0 && throttle > 0.9 && gearPull(p, s.gear + 1, speed) < gearPull(p, s.gear, speed)) d = 0;
     // Up at the limiter whatever the next gear gives, if it gives anything
-    // (the best gear above the redline is the next one).
-    if (d == 0 && s.gear < top && rpm >= p.redline_rpm) d = 1;
+    // (the best gear above the redline is the next one), and whenever the
+    // limiter took torque in the last tick.
+    if (d == 0 && s.gear < top && (rpm >= p.redline_rpm || s.limited)) d = 1;
+    // Never up into a gear the road speed would lug below the shift-down
+    // point: wheels spinning on ice must not take it up through the box
+    // (a burnout in 5th at 270 km/h of wheel speed).
+    if (d > 0 && tiedRpm(p, s.gear + 1, in.forward_speed_mps / p.wheel_radius_m) < p.shift_down_rpm) d = 0;
     // Never shift down into a gear that would over-rev.
     if (d < 0 && (tiedRpm(p, s.gear - 1, road_spin) > p.shift_up_rpm || overRevs(p, s.gear - 1, in))) d = 0;
     if (d != 0) shiftTo(s.gear + d);
@@ -123,16 +154,23 @@ DrivetrainOutput stepDrivetrain(const DrivetrainParams& p, DrivetrainState& s,
         // A shift is rev-matched: the engine meets the new gear's speed.
         if (shifting && tied >= p.idle_rpm) s.rpm = tied;
         s.rpm = std::clamp(s.rpm, p.idle_rpm, p.redline_rpm);
+        s.limited = false;
         return out;
     }
     double engine_torque = 0.0;
+    s.limited = false;
     if (tied >= p.idle_rpm) {
         // Clutch closed: the engine turns with the wheels.
         s.clutch_slipping = false;
         s.rpm = tied;
-        engine_torque = throttle > 0.0 ? torqueAt(*p.torque_curve, s.rpm) * throttle *
-                                             limiterFactor(s.rpm, p.redline_rpm)
-                                       : 0.0;
+        if (throttle > 0.0) {
+            const double limit = revLimit(p, s.gear);
+            const double f = limiterFactor(s.rpm, limit);
+            s.limited = f < 1.0;
+            engine_torque = torqueAt(*p.torque_curve, s.rpm) * throttle * f;
+            // Halfway into the band: the soft limiter's torque there is half.
+            out.limit_spin_rad_s = wheelSpeedFromRpm(limit * (1.0 + 0.5 * kLimiterBand), ratio, 1.0);
+        }
         // Closed throttle (or past the limiter's band): engine braking.
         if (engine_torque <= 0.0) engine_torque = -p.engine_brake_nm * s.rpm / p.redline_rpm;
         out.reflected_inertia_kgm2 = p.engine_inertia_kgm2 * ratio * ratio;

@@ -74,6 +74,16 @@ TyreOutput solveTyre(const TyreInput& in) {
         return integrateSpin(spin0, force, r, in.dt_s, in.spin_inertia_kgm2, in.clutch_spin_rad_s,
                              in.coupled_inertia_kgm2);
     };
+    // The rev limiter cuts as the engine reaches its limit, within the tick:
+    // a spin the drive raised in its own direction stops at the limit spin
+    // (or where it started, if it was past it already: the road, not the
+    // engine, turns it there).
+    const auto limited = [&](double spin0, double spin) {
+        const double d = sign(drive);
+        if (d == 0.0 || !(in.drive_spin_limit_rad_s < 1.0 / 0.0) || d * spin <= d * spin0) return spin;
+        const double cap = std::max(in.drive_spin_limit_rad_s, d * spin0);
+        return d * std::min(d * spin, cap);
+    };
 
     if (!sliding) {
         // Rolling: the wheel turns with the road; the thesis's demands.
@@ -119,6 +129,10 @@ TyreOutput solveTyre(const TyreInput& in) {
             if (sign(excess) == -sign(in.v_long_mps) && std::fabs(built) > std::fabs(in.v_long_mps))
                 built = -in.v_long_mps;
             spin = (in.v_long_mps + built) / r;
+            if (excess * drive > 0.0) {
+                spin = limited(in.v_long_mps / r, spin);
+                built = spin * r - in.v_long_mps;
+            }
             out.sliding = std::fabs(built) >= kRegripSlip;
             out.rolling_slip_mps = out.sliding ? 0.0 : built;
         }
@@ -154,7 +168,9 @@ TyreOutput solveTyre(const TyreInput& in) {
         // Wheel spin: drive torque against the road's reaction, then brakes,
         // which stop the wheel but never turn it backwards. ABS lets go.
         const double brake = in.abs ? 0.0 : in.brake_capacity_n;
-        const double free_spin = spinAfter(in.spin_rad_s, drive - std::clamp(out.force_n.x, -std::fabs(road_x), std::fabs(road_x)));
+        const double free_spin = limited(
+            in.spin_rad_s,
+            spinAfter(in.spin_rad_s, drive - std::clamp(out.force_n.x, -std::fabs(road_x), std::fabs(road_x))));
         const double brake_step = brake * step;
         double spin = std::fabs(free_spin) <= brake_step
                           ? 0.0

@@ -52,7 +52,7 @@ std::uint64_t World::stateHash() const {
         for (const b2Body* t : v.tyres) h.body(t);
         const auto& d = v.drivetrain;
         h.value(d.gear), h.value(d.rpm), h.value(d.lockout_s), h.value(d.clutch_slipping),
-            h.value(d.shifts), h.value(d.pending_shift);
+            h.value(d.shifts), h.value(d.pending_shift), h.value(d.shifting_s), h.value(d.limited);
         const VehicleState& s = v.state;
         h.value(s.steer_rad), h.value(s.local_accel.x), h.value(s.local_accel.y);
         for (double slip : v.rollingSlip()) h.value(slip);

@@ -49,9 +49,11 @@ VehicleModel::VehicleModel(const VehicleDef& d) {
     drivetrain.shift_up_rpm = d.transmission.shift_up_rpm;
     drivetrain.shift_down_rpm = d.transmission.shift_down_rpm;
     drivetrain.automatic = d.transmission.automatic;
+    drivetrain.clutch_shifts = d.transmission.clutch_shifts;
     drivetrain.wheel_radius_m = d.tyres.radius_m;
     drivetrain.efficiency = d.transmission.efficiency;
     drivetrain.shift_time_s = d.transmission.shift_time_s;
+    drivetrain.reverse_limit_share = d.transmission.reverse_limit_share;
 
     drag_constant = {dragConstant(b.frontal_area_m2, b.drag_coefficient_front, b.air_density_kg_m3),
                      dragConstant(b.side_area_m2, b.drag_coefficient_side, b.air_density_kg_m3)};
@@ -448,6 +450,7 @@ void VehicleRuntime::stageDrivetrain(double dt) {
     wheel_torque_nm_ = out.wheel_torque_nm;
     reflected_inertia_ = out.reflected_inertia_kgm2;
     clutch_spin_ = out.clutch_spin_rad_s;
+    limit_spin_ = out.limit_spin_rad_s;
     coupled_inertia_ = out.coupled_inertia_kgm2;
 }
 
@@ -503,6 +506,17 @@ void VehicleRuntime::stageTyreForces(double dt) {
             t.drive_force_n = wheel_torque_nm_ / model.driven_count / r;
             t.spin_inertia_kgm2 += reflected_inertia_ / model.driven_count;
             t.clutch_spin_rad_s = clutch_spin_;
+            // The engine turns at the driven wheels' mean spin (through the
+            // differential): each may spin up by its share of what keeps
+            // that mean at the limit (all of them may spin up this tick).
+            if (std::isfinite(limit_spin_)) {
+                const double dir = limit_spin_ > 0.0 ? 1.0 : -1.0;
+                double mean = 0.0;
+                for (std::size_t j = 0; j < 4; ++j)
+                    if (model.driven[j]) mean += dir * state.tyres[j].spin_rad_s;
+                mean /= model.driven_count;
+                t.drive_spin_limit_rad_s = dir * state.tyres[i].spin_rad_s + (std::fabs(limit_spin_) - mean);
+            }
             t.coupled_inertia_kgm2 += coupled_inertia_ / model.driven_count;
         }
         // The thesis's braking force a·m_wheel (§2.1.5), calibrated; the

@@ -162,6 +162,7 @@ private:
     double wheel_torque_nm_ = 0.0;        ///< drivetrain → driven wheels, together
     double reflected_inertia_ = 0.0;      ///< engine inertia at the driven wheels, together
     double clutch_spin_ = 1.0 / 0.0;      ///< where a slipping clutch closes, rad/s (∞: not slipping)
+    double limit_spin_ = 1.0 / 0.0;       ///< driven wheels' mean spin at the limiter's end, rad/s (∞: none)
     double coupled_inertia_ = 0.0;        ///< engine inertia at the driven wheels once it has
     std::array<double, 2> front_angle_{}; ///< left, right steering angle (Ackermann), rad
     // The last ackermannAngles call's arguments and result: a cache, not

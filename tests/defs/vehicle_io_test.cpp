@@ -38,8 +38,12 @@ TEST(BundledVehicle, BuggyHasTheThesisValues) {
     EXPECT_FALSE(v.assists.abs);
     EXPECT_FALSE(v.assists.traction_control);
     EXPECT_EQ(v.engine_ref, "xc90_b6324s");
-    // The defaults of the plain struct are the same buggy.
+    // The defaults of the plain struct are the same buggy, but for the
+    // driveline's efficiency: the buggy's curve was measured at the wheel
+    // hubs (1.0, issue 20), the default 0.9 is for a curve at the crank.
+    EXPECT_EQ(v.transmission.efficiency, 1.0);
     VehicleDef defaults;
+    defaults.transmission.efficiency = 1.0;
     EXPECT_EQ(v, defaults);
 }
 

@@ -80,7 +80,11 @@ TEST(Drivetrain, ShiftsUpAboveTheThresholdKeepingSpeed) {
     EXPECT_EQ(s.gear, 2);
 }
 
-TEST(Drivetrain, ShiftsOnRoadSpeedNotOnWheelSpin) {
+TEST(Drivetrain, ShiftsOnEngineSpeedAndNeverStaysOnTheLimiter) {
+    // Issue 20: the automatic shifts on the engine's speed (the driven
+    // wheels', or the road's when faster). Spinning in 1st at 6400 rpm it
+    // stays (2nd pulls less at that speed); past the redline it shifts up,
+    // and 2nd drives.
     const DrivetrainParams p = buggy();
     DrivetrainState s;
     DrivetrainInput in;
@@ -90,9 +94,79 @@ TEST(Drivetrain, ShiftsOnRoadSpeedNotOnWheelSpin) {
     stepDrivetrain(p, s, in);
     EXPECT_EQ(s.gear, 1);
     EXPECT_NEAR(s.rpm, 6400.0, 1e-6);
-    // Past the limiter's band the engine drives no more (it brakes).
+    // Past the redline at 1 m/s it stays too: 2nd would lug at that road
+    // speed (no burnout up through the box).
     in.driven_spin_rad_s = spinAt(p, 1, 6600.0);
-    EXPECT_LE(stepDrivetrain(p, s, in).wheel_torque_nm, 0.0);
+    stepDrivetrain(p, s, in);
+    EXPECT_EQ(s.gear, 1);
+    // In a corner in 2nd: the road says 5500 rpm, the spinning inner wheel
+    // takes the engine to its limit; it shifts up, and 3rd drives.
+    DrivetrainState corner;
+    corner.gear = 2;
+    in.forward_speed_mps = spinAt(p, 2, 5500.0) * p.wheel_radius_m;
+    in.driven_spin_rad_s = spinAt(p, 2, 6560.0);
+    const DrivetrainOutput o = stepDrivetrain(p, corner, in);
+    EXPECT_EQ(corner.gear, 3);
+    EXPECT_GT(o.wheel_torque_nm, 0.0);
+    EXPECT_FALSE(corner.limited);
+    // Locked wheels at speed (braking) do not shift it down through the box.
+    DrivetrainState locked;
+    locked.gear = 4;
+    DrivetrainInput brake;
+    brake.brake = 1.0;
+    brake.forward_speed_mps = 25.0;
+    brake.driven_spin_rad_s = 0.0;
+    stepDrivetrain(p, locked, brake);
+    EXPECT_EQ(locked.gear, 4);
+}
+
+TEST(Drivetrain, SaysTheSpinWhereTheLimiterEnds) {
+    // The drive may not spin the wheels past the end of the limiter's band
+    // within a tick (issue 20): the spin where 1st turns the engine at
+    // 1.005 × 6500 rpm (halfway into the band), and none while the clutch slips.
+    const DrivetrainParams p = buggy();
+    DrivetrainState s;
+    s.gear = 1;
+    DrivetrainInput in;
+    in.throttle = 1.0;
+    in.driven_spin_rad_s = spinAt(p, 1, 5000.0);
+    in.forward_speed_mps = in.driven_spin_rad_s * p.wheel_radius_m;
+    EXPECT_NEAR(stepDrivetrain(p, s, in).limit_spin_rad_s, spinAt(p, 1, 6500.0 * 1.005), 1e-9);
+    DrivetrainState launch;
+    in.driven_spin_rad_s = 0.0;
+    in.forward_speed_mps = 0.0;
+    EXPECT_TRUE(std::isinf(stepDrivetrain(p, launch, in).limit_spin_rad_s));
+}
+
+TEST(Drivetrain, PartThrottleShiftsUpEarlierWithoutHunting) {
+    const DrivetrainParams p = buggy();
+    DrivetrainState s;
+    s.gear = 2;
+    DrivetrainInput in;
+    in.throttle = 0.3;
+    in.driven_spin_rad_s = spinAt(p, 2, 3500.0);
+    in.forward_speed_mps = in.driven_spin_rad_s * p.wheel_radius_m;
+    stepDrivetrain(p, s, in);
+    EXPECT_EQ(s.gear, 3);  // up at 1650 + 0.3·(6000 − 1650) = 2955 rpm
+    // 3rd turns it at 3500·1.56/2.37 = 2304 rpm: above 1650, no shift back.
+    s.lockout_s = 0.0;
+    stepDrivetrain(p, s, in);
+    EXPECT_EQ(s.gear, 3);
+}
+
+TEST(Drivetrain, ReverseHasItsOwnRevLimit) {
+    DrivetrainParams p = buggy();
+    p.reverse_limit_share = 0.5;
+    EXPECT_DOUBLE_EQ(revLimit(p, -1), 3250.0);
+    EXPECT_DOUBLE_EQ(revLimit(p, 1), 6500.0);
+    DrivetrainState s;
+    s.gear = -1;
+    DrivetrainInput in;
+    in.throttle = 1.0;
+    in.reverse = true;
+    in.driven_spin_rad_s = spinAt(p, -1, 3300.0);  // negative: backwards
+    in.forward_speed_mps = in.driven_spin_rad_s * p.wheel_radius_m;
+    EXPECT_GE(stepDrivetrain(p, s, in).wheel_torque_nm, 0.0);  // past it no drive backwards, only engine braking
 }
 
 TEST(Drivetrain, ShiftsDownBelowTheThresholdButNeverIntoOverRev) {
@@ -228,12 +302,24 @@ TEST(DrivetrainV2, EfficiencyAndShiftTime) {
     in.forward_speed_mps = in.driven_spin_rad_s * p.wheel_radius_m;
     s.gear = 2;
     EXPECT_NEAR(stepDrivetrain(p, s, in).wheel_torque_nm, 268.0 * 0.9 * 2.37 * 4.06, 1e-9);
-    // A shift interrupts the drive for shift_time_s.
+    // A manual's shift interrupts the drive for shift_time_s; an
+    // automatic's converter carries it through (issue 20).
     in.driven_spin_rad_s = spinAt(p, 2, 6500.0);
     in.forward_speed_mps = in.driven_spin_rad_s * p.wheel_radius_m;
     int without = 0;
     for (int i = 0; i < 60; ++i) without += stepDrivetrain(p, s, in).wheel_torque_nm == 0.0 ? 1 : 0;
     EXPECT_EQ(s.gear, 3);
+    EXPECT_EQ(without, 0);
+    p.automatic = false;
+    DrivetrainState m;
+    m.gear = 2;
+    in.shift_request = 1;
+    without = 0;
+    for (int i = 0; i < 60; ++i) {
+        without += stepDrivetrain(p, m, in).wheel_torque_nm == 0.0 ? 1 : 0;
+        in.shift_request = 0;
+    }
+    EXPECT_EQ(m.gear, 3);
     EXPECT_NEAR(without, 15, 1);
 }
 

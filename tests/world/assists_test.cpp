@@ -31,7 +31,10 @@ TEST(Assists, FullThrottleOnIceIsABurnoutWithoutTractionControl) {
     EXPECT_GT(rl.spin_rad_s * 0.38, d.s().speed_mps + 5.0);  // wheels far faster than the car
     EXPECT_GT(rl.slip_ratio, 1.0);
     EXPECT_GT(d.s().engine_rpm, 5000.0);
-    EXPECT_EQ(d.s().gear, 1);  // the automatic shifts on road speed, not on spin
+    // The automatic does not shift up into a gear the road speed would lug
+    // (issue 20: it shifts on the engine's speed, but not through the box
+    // on spinning wheels).
+    EXPECT_EQ(d.s().gear, 1);
     // The undriven front wheels just roll.
     EXPECT_FALSE(d.s().tyres[kFrontLeft].sliding);
 }

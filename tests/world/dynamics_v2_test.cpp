@@ -79,11 +79,10 @@ TEST(DynamicsV2, StoppingDistancesDoNotDependOnTheTickRate) {
                     worst = std::max(worst, std::fabs(stop(s, withAbs(v, abs), hz) / at60 - 1.0));
                 std::printf("%s %s on %s: %.1f m at 60 Hz, at most %.2f %% off at 120-480 Hz\n", v,
                             abs ? "ABS" : "no ABS", s, at60, 100.0 * worst);
-                // The Boxster S without ABS on dry asphalt brakes just past
-                // its front budget: 1.04 % (it was 4.1 % while a regripping
-                // wheel lost its slip; still just over 1 %, docs/physics.md).
-                const bool open = std::string(v) == "boxster_s" && !abs && std::string(s) == "asphalt";
-                EXPECT_LT(worst, open ? 0.015 : 0.01) << v << " " << abs << " " << s;
+                // The Boxster S without ABS on dry asphalt was the one just
+                // over 1 % (1.04 %) until its tyres reached its brake data
+                // (issue 20): now 0.56 %.
+                EXPECT_LT(worst, 0.01) << v << " " << abs << " " << s;
             }
 }
 
@@ -207,7 +206,7 @@ TEST(DynamicsV2, KineticEnergyNeverRisesInAWallHit) {
 namespace {
 void expectRpmWithinTwoPercent(const char* name) {
     {
-        for (const double hz : {60.0, 240.0}) {
+        for (const double hz : {60.0, 120.0, 240.0, 480.0}) {
             Drive d(uniform("asphalt"), name, hz);
             d.world.addWall({{400.0, -100.0}, {400.0, 100.0}}, false);
             const double redline = d.world.definition(d.id).engine.redline_rpm;
@@ -233,7 +232,7 @@ void expectRpmWithinTwoPercent(const char* name) {
                     peak = std::max(peak, d.s().engine_rpm);
                 }
             }
-            EXPECT_LE(peak, 1.02 * redline) << name << " at " << hz << " Hz";
+            EXPECT_LE(peak, 1.01 * redline) << name << " at " << hz << " Hz";  // issue 20: 1 %
             std::printf("%s at %.0f Hz: peak %.0f rpm, redline %.0f\n", name, hz, peak, redline);
         }
     }

@@ -196,5 +196,107 @@ TEST(Slopes, LoadsWhileBrakingDownASlope) {
     EXPECT_NEAR(f, front, 0.03 * front);
 }
 
+// ---- the drivetrain: never on the limiter, never past it ------------------------
+
+namespace {
+// Full throttle at `steer` from `kmh` for `seconds`: the share of ticks the
+// engine spends at the limiter (within 2 % of the redline) and its peak rpm.
+struct LimiterUse {
+    double share = 0.0;
+    double peak_rpm = 0.0;
+    double redline = 0.0;
+    double end_kmh = 0.0;
+};
+LimiterUse cornerAtFullThrottle(const char* name, const char* surface, double kmh, double steer, double seconds,
+                                double hz) {
+    test::Drive d(uniform(surface), name, hz);
+    d.launchAt(kmh);
+    DriverInput in;
+    in.throttle = 1.0;
+    in.steer = steer;
+    d.input(in);
+    LimiterUse u;
+    u.redline = d.world.definition(d.id).engine.redline_rpm;
+    const auto n = static_cast<long>(std::lround(seconds * hz));
+    long at_limit = 0;
+    for (long i = 0; i < n; ++i) {
+        d.world.step();
+        at_limit += d.s().engine_rpm >= 0.98 * u.redline ? 1 : 0;
+        u.peak_rpm = std::max(u.peak_rpm, d.s().engine_rpm);
+    }
+    u.share = static_cast<double>(at_limit) / static_cast<double>(n);
+    u.end_kmh = d.kmh();
+    return u;
+}
+}  // namespace
+
+TEST(Drivetrain, FullThrottleAtHalfLockIsRarelyOnTheLimiter) {
+    // The open differential spins the unloaded inner rear; the automatic
+    // used to wait for the road speed to reach its shift point and sat on
+    // the limiter 100 % of the time, the car slowing from 88 to 76 km/h.
+    for (double hz : {60.0, 240.0}) {
+        const LimiterUse u = cornerAtFullThrottle("buggy", "asphalt", 88.0, 0.5, 8.0, hz);
+        std::printf("buggy, full throttle at half lock from 88 km/h, %.0f Hz: %.1f %% of ticks at the limiter, "
+                    "peak %.0f rpm, %.1f km/h after 8 s\n",
+                    hz, 100.0 * u.share, u.peak_rpm, u.end_kmh);
+        EXPECT_LE(u.share, 0.10) << hz;
+        EXPECT_LE(u.peak_rpm, 1.01 * u.redline) << hz;
+    }
+}
+
+TEST(Drivetrain, RpmStaysWithinOnePercentOfTheRedlineAtEveryTickRate) {
+    // Where it overshot by up to 2.3 % at 60 Hz: the V8's power-on drift
+    // (full throttle at full lock from 60 km/h after a handbrake flick) and
+    // the buggy spinning its wheels in mud; and a launch on ice.
+    struct Case {
+        const char* vehicle;
+        const char* surface;
+        double kmh, steer, handbrake_s;
+    };
+    for (const Case& c : {Case{"buggy_v8", "asphalt", 60.0, -1.0, 0.3}, Case{"buggy", "mud", 0.0, 0.0, 0.0},
+                          Case{"buggy", "ice", 0.0, 0.0, 0.0}, Case{"buggy_v8", "wet_asphalt", 40.0, 1.0, 0.3}}) {
+        for (double hz : {60.0, 120.0, 240.0, 480.0}) {
+            test::Drive d(uniform(c.surface), c.vehicle, hz);
+            if (c.kmh > 0.0) d.launchAt(c.kmh);
+            const double redline = d.world.definition(d.id).engine.redline_rpm;
+            DriverInput in;
+            in.throttle = 1.0;
+            in.steer = c.steer;
+            in.handbrake = c.handbrake_s > 0.0 ? 1.0 : 0.0;
+            double peak = 0.0;
+            const auto flick = static_cast<long>(std::lround(c.handbrake_s * hz));
+            const auto n = static_cast<long>(std::lround(8.0 * hz));
+            for (long i = 0; i < n; ++i) {
+                if (i == flick) in.handbrake = 0.0;
+                d.input(in);
+                d.world.step();
+                peak = std::max(peak, d.s().engine_rpm);
+            }
+            EXPECT_LE(peak, 1.01 * redline) << c.vehicle << " on " << c.surface << " at " << hz << " Hz";
+            if (hz == 60.0 || peak > 1.01 * redline)
+                std::printf("%s on %s at %.0f Hz: peak %.0f rpm (%.2f %% over the redline)\n", c.vehicle,
+                            c.surface, hz, peak, 100.0 * (peak / redline - 1.0));
+        }
+    }
+}
+
+TEST(Drivetrain, ReverseIsLimitedByItsRatioAndItsRevLimit) {
+    // It reached 72 km/h (the redline through 3.2 x 4.06); reverse's rev
+    // limit is half the redline.
+    test::Drive d(uniform("asphalt"), "buggy");
+    DriverInput in;
+    in.throttle = 1.0;
+    in.reverse = true;
+    d.hold(in, 20.0);
+    const auto& t = d.world.definition(d.id).transmission;
+    const double limit = d.world.definition(d.id).engine.redline_rpm * t.reverse_limit_share;
+    const double expected = physics::mpsToKmh(limit * 2.0 * physics::kPi / 60.0 / (t.reverse_ratio * t.final_drive) *
+                                              d.world.definition(d.id).tyres.radius_m);
+    std::printf("buggy in reverse: %.1f km/h (the rev limit gives %.1f)\n", d.kmh(), expected);
+    EXPECT_LT(d.s().local_velocity.x, 0.0);
+    EXPECT_NEAR(d.kmh(), expected, 0.03 * expected);
+    EXPECT_LE(d.s().engine_rpm, 1.01 * limit);
+}
+
 }  // namespace
 }  // namespace traction

@@ -25,7 +25,13 @@ struct DrivetrainParams {
     double shift_lockout_s = 0.3;     ///< no new shift this soon after one, s
     double wheel_radius_m = 0.38;     ///< for the road speed the automatic shifts on
     double efficiency = 1.0;          ///< driveline efficiency (0, 1]: drive torque × it, engine braking ÷ it
-    double shift_time_s = 0.0;        ///< the clutch is open this long after a shift, s
+    /// A manual's clutch is open this long after a shift, s. An automatic
+    /// shifts through its torque converter without a cut (issue 20), unless
+    /// it is an automated manual (clutch_shifts).
+    double shift_time_s = 0.0;
+    bool clutch_shifts = false;
+    /// Reverse's rev limit as a share of the redline (0, 1].
+    double reverse_limit_share = 1.0;
 };
 
 /// The rev limiter: full torque up to the redline, none at this fraction
@@ -41,6 +47,10 @@ struct DrivetrainState {
     /// Manual: a request made during the lockout, carried out when it ends.
     int pending_shift = 0;
     double shifting_s = 0.0;     ///< time left of the current shift (clutch open), s
+    /// The limiter took torque away in the last tick: an automatic shifts up
+    /// (in a corner the unloaded inner wheel spins the engine to its limit
+    /// while the road speed says it is far from it; issue 20).
+    bool limited = false;
 };
 
 struct DrivetrainInput {
@@ -66,6 +76,12 @@ struct DrivetrainOutput {
     /// inertia they then carry together; infinite when it does not slip.
     double clutch_spin_rad_s = 1.0 / 0.0;
     double coupled_inertia_kgm2 = 0.0;
+    /// With the clutch closed and the engine driving: the driven wheels'
+    /// mean spin at which the engine is halfway into its limiter's band,
+    /// rad/s (signed as the gear turns them); the drive cannot spin them past
+    /// it within a tick (the limiter cuts as the engine gets there, not a
+    /// tick later: it overshot by 2.3 % at 60 Hz; issue 20). Infinite: none.
+    double limit_spin_rad_s = 1.0 / 0.0;
 };
 
 /// Below this speed the selector may switch between forward and reverse, m/s.
@@ -74,6 +90,9 @@ inline constexpr double kSelectSpeed = 1.0;
 /// The rev limiter's torque factor at `rpm`: 1 up to the redline, falling
 /// linearly to 0 at (1 + kLimiterBand)·redline, 0 beyond.
 double limiterFactor(double rpm, double redline_rpm);
+
+/// The rev limit in `gear`: the redline, reverse's share of it in reverse.
+double revLimit(const DrivetrainParams& p, int gear);
 
 /// The drive force at the wheels in `gear` at road speed `speed` (m/s) and
 /// full throttle, N·m of wheel torque (the limiter included): what the

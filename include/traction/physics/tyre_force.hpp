@@ -50,6 +50,11 @@ struct TyreInput {
     /// depend on the tick length. Infinite: no slipping clutch.
     double clutch_spin_rad_s = 1.0 / 0.0;
     double coupled_inertia_kgm2 = 1.8;
+    /// A driven wheel's spin past which its drive spins it no further this
+    /// tick, rad/s (its magnitude, in the drive's direction): where the
+    /// engine, through the gear and the differential, reaches the end of its
+    /// limiter (issue 20). Infinite: no limit.
+    double drive_spin_limit_rad_s = 1.0 / 0.0;
     // Torques, as forces at the contact patch.
     double drive_force_n = 0.0;       ///< drive torque / r, N (signed, + forward)
     double brake_capacity_n = 0.0;    ///< brake + handbrake torque / r, N (≥ 0), for a sliding wheel
