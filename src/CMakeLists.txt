@@ -26,6 +26,7 @@ traction_layer_library(physics
   physics/torque_curve.cpp
   physics/traction_budget.cpp
   physics/tyre_force.cpp
+  physics/differential.cpp
   physics/drivetrain.cpp
   physics/turning.cpp
   physics/tyre_curve.cpp

@@ -6,6 +6,7 @@ include(GoogleTest)
 add_executable(physics_tests
   physics/braking_test.cpp
   physics/drag_and_resistance_test.cpp
+  physics/differential_test.cpp
   physics/drivetrain_test.cpp
   physics/gearbox_test.cpp
   physics/rpm_model_test.cpp

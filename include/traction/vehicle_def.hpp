@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "traction/physics/differential.hpp"
 #include "traction/physics/torque_curve.hpp"
 
 namespace traction {
@@ -67,7 +68,8 @@ namespace traction {
     X(load_sensitivity, 0.1, kShare,                                                      \
       "fraction of μ lost per 100 % of load above the static wheel load")                 \
     X(front_peak_slip_deg, 0.0, kPeakSlipOrZero, "front tyres' α_max, degrees; 0: peak_slip_deg") \
-    X(rear_peak_slip_deg, 0.0, kPeakSlipOrZero, "rear tyres' α_max, degrees; 0: peak_slip_deg")
+    X(rear_peak_slip_deg, 0.0, kPeakSlipOrZero, "rear tyres' α_max, degrees; 0: peak_slip_deg") \
+    X(grip_scale, 1.0, kGripScale, "arcade: every surface's μ_road times this for this car (1: as the ground is)")
 
 #define TRACTION_BRAKE_NUMBERS(X)                                                         \
     X(stopping_distance_m, 42.06, kStoppingDistance,                                      \
@@ -77,12 +79,27 @@ namespace traction {
       "whole car's deceleration, m/s² (positive); 0: from the stopping distance")         \
     X(handbrake_scale, 1.0, kHandbrake, "handbrake torque, a fraction of handbrake_decel_mps2's") \
     X(handbrake_decel_mps2, 0.0, kDeceleration,                                           \
-      "handbrake torque as a deceleration of the rear wheels' static mass, m/s²; 0: 1.5·peak_mu·g (locks on any ground)")
+      "handbrake torque as a deceleration of the rear wheels' static mass, m/s²; 0: 1.5·peak_mu·g (locks on any ground)") \
+    X(front_bias, 0.0, kShare,                                                            \
+      "the front axle's fixed share of the brake force; 0: each wheel by its load (the thesis's a·m_wheel)")
 
 #define TRACTION_STEERING_NUMBERS(X)                                                      \
     X(max_angle_deg, 15.0, kSteerAngle, "thesis §4.8")                                    \
     X(rate_deg_per_s, 60.0, kSteerRate, "ramp toward the input and back to 0, °/s")       \
-    X(ackermann, 1.0, kShare, "0: both front wheels at one angle, 1: full Ackermann")
+    X(ackermann, 1.0, kShare, "0: both front wheels at one angle, 1: full Ackermann")     \
+    X(lock_halved_at_kmh, 0.0, kSpeedKmhOrZero,                                           \
+      "speed-sensitive steering: the lock is max_angle_deg/(1 + v/this); 0: the full lock at every speed")
+
+#define TRACTION_DIFFERENTIAL_NUMBERS(X)                                                  \
+    X(locking_ratio, 0.0, kShare, "limited_slip: the share of the torque through it that it can move to the slower wheel") \
+    X(preload_nm, 0.0, kTorque, "limited_slip: the torque it can always move, N·m at the wheels") \
+    X(front_share, 0.5, kShare, "all-wheel drive: the front axle's share of the drive torque")
+
+#define TRACTION_ASSIST_NUMBERS(X)                                                        \
+    X(counter_steer, 0.0, kShare,                                                         \
+      "arcade: steers the front wheels toward the car's motion by this share of the body slip") \
+    X(drift_assist, 0.0, kShare,                                                          \
+      "arcade: holds a drift: damps the yaw rate past the slip the driver's steer asks for, a share of what stops it")
 
 #define TRACTION_DECLARE_NUMBER(name, def, range, doc) double name = def;
 
@@ -131,6 +148,20 @@ struct SteeringDef {
 struct AssistsDef {
     bool abs = false;               ///< off for the buggy (thesis §5)
     bool traction_control = false;  ///< off for the buggy (thesis §5)
+    /// Brakes single wheels against a yaw rate past what the steering asks
+    /// for and the grip allows (oversteer: the outer front; understeer: the
+    /// inner rear), and holds the throttle back meanwhile.
+    bool stability_control = false;
+    TRACTION_ASSIST_NUMBERS(TRACTION_DECLARE_NUMBER)
+};
+
+using physics::DifferentialType;  // open, limited_slip, locked
+
+/// The driven axles' differentials (physics/differential.hpp) and, with all
+/// wheels driven, the split between the axles.
+struct DifferentialDef {
+    DifferentialType type = DifferentialType::Open;
+    TRACTION_DIFFERENTIAL_NUMBERS(TRACTION_DECLARE_NUMBER)
 };
 
 struct VehicleDef {
@@ -145,6 +176,7 @@ struct VehicleDef {
     BrakeDef brakes;
     SteeringDef steering;
     DriveLayout drive = DriveLayout::Rear;
+    DifferentialDef differential;
     AssistsDef assists;
 };
 
@@ -155,5 +187,7 @@ inline bool operator!=(const VehicleDef& a, const VehicleDef& b) { return !(a ==
 
 /// "rear", "front" or "all".
 const char* toString(DriveLayout d);
+/// "open", "limited_slip" or "locked".
+const char* toString(DifferentialType d);
 
 }  // namespace traction

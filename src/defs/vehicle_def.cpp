@@ -18,6 +18,15 @@ const char* toString(DriveLayout d) {
     return "rear";
 }
 
+const char* toString(DifferentialType d) {
+    switch (d) {
+        case DifferentialType::LimitedSlip: return "limited_slip";
+        case DifferentialType::Locked: return "locked";
+        case DifferentialType::Open: break;
+    }
+    return "open";
+}
+
 // Each section's numbers, from the field tables in vehicle_def.hpp.
 #define TRACTION_EQUAL_NUMBER(name, def, range, doc) && x.name == y.name
 
@@ -40,6 +49,13 @@ bool sameNumbers(const BrakeDef& x, const BrakeDef& y) {
 bool sameNumbers(const SteeringDef& x, const SteeringDef& y) {
     return true TRACTION_STEERING_NUMBERS(TRACTION_EQUAL_NUMBER);
 }
+bool sameNumbers(const DifferentialDef& x, const DifferentialDef& y) {
+    return x.type == y.type TRACTION_DIFFERENTIAL_NUMBERS(TRACTION_EQUAL_NUMBER);
+}
+bool sameNumbers(const AssistsDef& x, const AssistsDef& y) {
+    return x.abs == y.abs && x.traction_control == y.traction_control &&
+           x.stability_control == y.stability_control TRACTION_ASSIST_NUMBERS(TRACTION_EQUAL_NUMBER);
+}
 }  // namespace
 
 #undef TRACTION_EQUAL_NUMBER
@@ -55,8 +71,8 @@ bool operator==(const VehicleDef& a, const VehicleDef& b) {
            a.transmission.clutch_shifts == b.transmission.clutch_shifts &&
            sameNumbers(a.transmission, b.transmission) && sameNumbers(a.tyres, b.tyres) &&
            sameNumbers(a.brakes, b.brakes) && sameNumbers(a.steering, b.steering) &&
-           a.drive == b.drive && a.assists.abs == b.assists.abs &&
-           a.assists.traction_control == b.assists.traction_control;
+           a.drive == b.drive && sameNumbers(a.differential, b.differential) &&
+           sameNumbers(a.assists, b.assists);
 }
 
 }  // namespace traction

@@ -55,6 +55,8 @@ constexpr Range kEfficiency = upTo(1.0);
 constexpr Range kShiftTime = zeroTo(2.0);
 constexpr Range kSlipRatio = upTo(1.0);
 constexpr Range kPeakSlipOrZero{0.0, 45.0, false, false};
+constexpr Range kGripScale = upTo(10.0);
+constexpr Range kSpeedKmhOrZero = zeroTo(L::kMaxSpeed * 3.6);
 
 // The chassis is the body less its tyres, centred so the whole car's centre
 // of mass is the body's origin; Box2D subtracts m·|c|² from its inertia in
@@ -83,6 +85,8 @@ std::string yawInertiaProblem(const BodyDef& b) {
 #define READ_NUMBER_OF_b(name, d, range, doc) o.number(#name, b.name, range);
 #define READ_NUMBER_OF_t(name, d, range, doc) o.number(#name, t.name, range);
 #define READ_NUMBER_OF_s(name, d, range, doc) o.number(#name, s.name, range);
+#define READ_NUMBER_OF_a(name, d, range, doc) o.number(#name, a.name, range);
+#define READ_NUMBER_OF_f(name, d, range, doc) o.number(#name, f.name, range);
 
 // ---- engine ---------------------------------------------------------------
 
@@ -188,6 +192,15 @@ void readSteering(JsonObject o, SteeringDef& s) {
 void readAssists(JsonObject o, AssistsDef& a) {
     o.boolean("abs", a.abs);
     o.boolean("traction_control", a.traction_control);
+    o.boolean("stability_control", a.stability_control);
+    TRACTION_ASSIST_NUMBERS(READ_NUMBER(a))
+    o.finish();
+}
+
+void readDifferential(JsonObject o, DifferentialDef& f) {
+    const int type = o.choice("type", {"open", "limited_slip", "locked"});
+    if (type >= 0) f.type = static_cast<DifferentialType>(type);
+    TRACTION_DIFFERENTIAL_NUMBERS(READ_NUMBER(f))
     o.finish();
 }
 
@@ -224,6 +237,7 @@ VehicleDef readVehicleDocument(const json& doc, const std::string& file) {
     if (o.has("steering")) readSteering(o.object("steering"), v.steering);
     const int drive = o.choice("drive", {"rear", "front", "all"});
     if (drive >= 0) v.drive = static_cast<DriveLayout>(drive);
+    if (o.has("differential")) readDifferential(o.object("differential"), v.differential);
     if (o.has("assists")) readAssists(o.object("assists"), v.assists);
     o.finish();
 
@@ -330,6 +344,16 @@ void validateVehicle(const VehicleDef& v, const std::string& label) {
         const std::string prefix = "/steering/";
         TRACTION_STEERING_NUMBERS(CHECK_NUMBER_ONE)
     }
+    {
+        const auto& sec = v.differential;
+        const std::string prefix = "/differential/";
+        TRACTION_DIFFERENTIAL_NUMBERS(CHECK_NUMBER_ONE)
+    }
+    {
+        const auto& sec = v.assists;
+        const std::string prefix = "/assists/";
+        TRACTION_ASSIST_NUMBERS(CHECK_NUMBER_ONE)
+    }
 #undef CHECK_NUMBER_ONE
 }
 
@@ -388,8 +412,16 @@ std::string saveVehicle(const VehicleDef& v) {
         {"steering",
          section(v.steering, [](ojson& o, const SteeringDef& sec) { TRACTION_STEERING_NUMBERS(SAVE_NUMBER) })},
         {"drive", toString(v.drive)},
-        {"assists", {{"abs", v.assists.abs}, {"traction_control", v.assists.traction_control}}},
     };
+    ojson differential = {{"type", toString(v.differential.type)}};
+    j["differential"] = section(v.differential, [](ojson& o, const DifferentialDef& sec) {
+        TRACTION_DIFFERENTIAL_NUMBERS(SAVE_NUMBER)
+    }, differential);
+    ojson assists = {{"abs", v.assists.abs},
+                     {"traction_control", v.assists.traction_control},
+                     {"stability_control", v.assists.stability_control}};
+    j["assists"] = section(v.assists, [](ojson& o, const AssistsDef& sec) { TRACTION_ASSIST_NUMBERS(SAVE_NUMBER) },
+                           assists);
 #undef SAVE_NUMBER
     return j.dump(2) + "\n";
 }

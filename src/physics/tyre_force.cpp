@@ -60,6 +60,15 @@ double tractionControlDrive(const TyreInput& in) {
     return std::clamp(in.drive_force_n, -room, room);
 }
 
+double absBrakeLimit(const TyreInput& in) {
+    if (slidesThisTick(in)) return 0.0;
+    const double room = lateralDemand(in, tyreSlipAngle(in.v_long_mps, in.v_lat_mps)).room * 0.95;
+    // Braking acts against the patch's motion; a drive the same way as that
+    // motion leaves the brakes more room, one against it less.
+    const double along = in.v_long_mps >= 0.0 ? 1.0 : -1.0;
+    return std::max(0.0, room + along * in.drive_force_n);
+}
+
 TyreOutput solveTyre(const TyreInput& in) {
     TyreOutput out;
     const double r = in.radius_m;

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "traction/physics/braking.hpp"
+#include "traction/physics/differential.hpp"
 #include "traction/physics/constants.hpp"
 #include "traction/physics/resistance.hpp"
 #include "traction/physics/turning.hpp"
@@ -388,7 +389,18 @@ void VehicleRuntime::setMotion(Vec2 velocity, double yaw_rate) {
 void VehicleRuntime::stageInputs(double dt) {
     // Steering ramps toward the input at the definition's rate (thesis §4.8);
     // steer +1 is full right, i.e. a negative (clockwise) angle.
-    const double target = -input.steer * model.max_steer_rad;
+    // Speed-sensitive steering: the lock falls with speed (arcade, off by
+    // default), max/(1 + v/v_half).
+    const double half = def->steering.lock_halved_at_kmh;
+    const double lock = half > 0.0 ? model.max_steer_rad / (1.0 + mpsToKmh(state.speed_mps) / half)
+                                   : model.max_steer_rad;
+    double target = -input.steer * lock;
+    // Counter-steer assist (arcade): the front wheels turn toward the car's
+    // motion by a share of the body slip, as a driver catches a slide.
+    if (def->assists.counter_steer > 0.0 && state.local_velocity.x > 2.0)
+        target = std::clamp(target + def->assists.counter_steer *
+                                         std::atan2(state.local_velocity.y, state.local_velocity.x),
+                            -model.max_steer_rad, model.max_steer_rad);
     const double step = model.steer_rate_rad_s * dt;
     state.steer_rad += std::clamp(target - state.steer_rad, -step, step);
     // Ackermann: the inner wheel turns more (issue 10, defect 10).
@@ -455,6 +467,39 @@ void VehicleRuntime::stageDrivetrain(double dt) {
 }
 
 // ---- stage: tyre forces ----------------------------------------------------
+// The drive torque at each wheel: the axles' shares (all-wheel drive: the
+// differential's front_share), each axle's split by its differential
+// (physics/differential.hpp) from the wheels' spins at the start of the tick.
+void VehicleRuntime::splitDriveTorque(double dt) {
+    const auto& d = *def;
+    wheel_torque_.fill(0.0);
+    const bool front = model.driven[kFrontLeft], rear = model.driven[kRearLeft];
+    const double front_t = front && rear ? wheel_torque_nm_ * d.differential.front_share
+                                         : (front ? wheel_torque_nm_ : 0.0);
+    const double rear_t = wheel_torque_nm_ - front_t;
+    physics::DifferentialParams diff;
+    diff.type = d.differential.type;
+    diff.locking_ratio = d.differential.locking_ratio;
+    diff.preload_nm = d.differential.preload_nm;
+    const auto side = [&](std::size_t i) {
+        AxleSide a;
+        a.spin_rad_s = state.tyres[i].spin_rad_s;
+        a.inertia_kgm2 = d.tyres.inertia_kgm2 + reflected_inertia_ / model.driven_count;
+        const double mu = ground_[i].surface->adhesion * grip_scale_[i] * d.tyres.grip_scale;
+        a.stiffness_n = d.tyres.peak_mu * mu * std::max(state.tyres[i].load_n, 0.0) / d.tyres.peak_slip_ratio;
+        a.sliding = sliding_[i];
+        return a;
+    };
+    const auto axle = [&](std::size_t l, std::size_t rgt, double torque) {
+        const AxleTorques t =
+            splitAxleTorque(diff, torque, side(l), side(rgt), state.local_velocity.x, d.tyres.radius_m, dt);
+        wheel_torque_[l] = t.left_nm;
+        wheel_torque_[rgt] = t.right_nm;
+    };
+    if (front) axle(kFrontLeft, kFrontRight, front_t);
+    if (rear) axle(kRearLeft, kRearRight, rear_t);
+}
+
 void VehicleRuntime::stageTyreForces(double dt) {
     const auto& d = *def;
     const double r = d.tyres.radius_m;
@@ -473,6 +518,7 @@ void VehicleRuntime::stageTyreForces(double dt) {
     // gets its stop forces scaled down to an over-correction of at most 1.5
     // (the bundled cars have q ≈ 1.2 and are not scaled).
     const double stop_scale = std::min(1.0, 1.5 / model.yaw_overcorrection);
+    splitDriveTorque(dt);
     for (std::size_t i = 0; i < 4; ++i) {
         const b2Body* body = tyres[i];
         const b2Rot& q = body->GetTransform().q;  // cos and sin of the tyre's angle
@@ -490,7 +536,7 @@ void VehicleRuntime::stageTyreForces(double dt) {
         t.mass_share_kg = d.body.mass_kg * t.load_n * inv_load;
         t.stick_n = {-t.mass_share_kg * (stop_scale * t.v_long_mps * inv_dt + dot(slope, fwd)),
                      -t.mass_share_kg * (stop_scale * t.v_lat_mps * inv_dt + dot(slope, left))};
-        t.mu_road = s.adhesion * grip_scale_[i];
+        t.mu_road = s.adhesion * grip_scale_[i] * d.tyres.grip_scale;
         t.slide_fraction = s.slideFraction();
         t.rolling_resistance = s.rolling_resistance;
         t.sink_drag_per_mps = s.sink_drag_per_mps;
@@ -503,7 +549,7 @@ void VehicleRuntime::stageTyreForces(double dt) {
         t.spin_inertia_kgm2 = d.tyres.inertia_kgm2;
         t.coupled_inertia_kgm2 = d.tyres.inertia_kgm2;
         if (model.driven[i]) {
-            t.drive_force_n = wheel_torque_nm_ / model.driven_count / r;
+            t.drive_force_n = wheel_torque_[i] / r;
             t.spin_inertia_kgm2 += reflected_inertia_ / model.driven_count;
             t.clutch_spin_rad_s = clutch_spin_;
             // The engine turns at the driven wheels' mean spin (through the
@@ -522,7 +568,10 @@ void VehicleRuntime::stageTyreForces(double dt) {
         // The thesis's braking force a·m_wheel (§2.1.5), calibrated; the
         // handbrake on the rear only, a torque that locks them, and that ABS
         // does not release.
-        const double m_wheel = t.load_n / kGravity;
+        // A fixed bias gives each axle its share of the whole car's brake
+        // force; without one each wheel brakes by its load (the thesis).
+        const double bias = d.brakes.front_bias;
+        const double m_wheel = bias > 0.0 ? 0.5 * d.body.mass_kg * (i < 2 ? bias : 1.0 - bias) : t.load_n / kGravity;
         const double brake = input.brake * model.brake_decel * m_wheel * brake_scale_[i];
         const double handbrake =
             i >= 2 ? std::clamp(input.handbrake, 0.0, 1.0) * model.handbrake_force_n * brake_scale_[i] : 0.0;
@@ -544,6 +593,17 @@ void VehicleRuntime::stageTyreForces(double dt) {
         // A sliding wheel's brakes act on its spin; its rolling resistance
         // still acts on the car (defect 3).
         capacity[i] = slides ? t.rolling_n : t.brake_capacity_n + t.rolling_n;
+    }
+    // ABS select-low on the rear axle: both rear wheels get the brake force
+    // the one with less grip can take (split μ: the rear stays in line
+    // instead of yawing the car toward the grip).
+    if (d.assists.abs && in[kRearLeft].abs && in[kRearRight].abs) {
+        const double low = std::min(absBrakeLimit(in[kRearLeft]), absBrakeLimit(in[kRearRight]));
+        for (std::size_t i : {std::size_t{kRearLeft}, std::size_t{kRearRight}}) {
+            if (in[i].brake_capacity_n <= low) continue;
+            in[i].brake_capacity_n = low;
+            if (!slidesThisTick(in[i])) capacity[i] = in[i].brake_capacity_n + in[i].rolling_n;
+        }
     }
     shareResistance(hold.data(), capacity.data(), resistive.data(), 4);
     if (controlled_) {

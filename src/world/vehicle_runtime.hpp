@@ -163,6 +163,7 @@ private:
     double reflected_inertia_ = 0.0;      ///< engine inertia at the driven wheels, together
     double clutch_spin_ = 1.0 / 0.0;      ///< where a slipping clutch closes, rad/s (∞: not slipping)
     double limit_spin_ = 1.0 / 0.0;       ///< driven wheels' mean spin at the limiter's end, rad/s (∞: none)
+    std::array<double, 4> wheel_torque_{};  ///< this tick's drive torque at each wheel, N·m (splitDriveTorque)
     double coupled_inertia_ = 0.0;        ///< engine inertia at the driven wheels once it has
     std::array<double, 2> front_angle_{}; ///< left, right steering angle (Ackermann), rad
     // The last ackermannAngles call's arguments and result: a cache, not
@@ -193,6 +194,7 @@ public:
 private:
     void readState();
     void makeRigid();
+    void splitDriveTorque(double dt);
     void createBodies(const VehicleSnapshot* from, Pose pose);
     void destroyBodies();
 };

@@ -298,5 +298,161 @@ TEST(Drivetrain, ReverseIsLimitedByItsRatioAndItsRevLimit) {
     EXPECT_LE(d.s().engine_rpm, 1.01 * limit);
 }
 
+// ---- differentials, drive split, brakes, arcade data ------------------------------
+
+namespace {
+std::shared_ptr<VehicleDef> buggyWith(DifferentialType type, double locking = 0.0) {
+    auto v = std::make_shared<VehicleDef>(loadVehicle("buggy"));
+    v->differential.type = type;
+    v->differential.locking_ratio = locking;
+    return v;
+}
+// Left wheels on ice, right on asphalt (the car at the origin facing +x).
+std::shared_ptr<const Ground> splitSides() {
+    return std::make_shared<HalfPlaneGround>(Vec2{0.0, 0.0}, Vec2{0.0, 1.0}, builtinSurface("ice"),
+                                             builtinSurface("asphalt"));
+}
+}  // namespace
+
+TEST(Differentials, OnSplitMuALimitedSlipOrLockedAxlePullsAwayWhereAnOpenOneSpins) {
+    // An open differential gives the wheel on ice as much torque as it can
+    // take, and the one on asphalt no more: the car crawls. (After 1.5 s:
+    // later the one-sided thrust of a locked axle yaws the car onto the ice
+    // unless its driver counter-steers, as it would a real one.)
+    double dist[3] = {};
+    const DifferentialType types[3] = {DifferentialType::Open, DifferentialType::LimitedSlip,
+                                       DifferentialType::Locked};
+    for (int k = 0; k < 3; ++k) {
+        test::Drive d(splitSides(), buggyWith(types[k], 0.5));
+        DriverInput in;
+        in.throttle = 1.0;
+        d.hold(in, 1.5);
+        dist[k] = d.kmh();
+        std::printf("split mu launch, %s differential: %.2f m in 1.5 s, %.1f km/h\n", toString(types[k]),
+                    d.s().position.x, d.kmh());
+    }
+    // Speeds after 1.5 s (the open one's asphalt wheel still gets half the
+    // torque in this model: docs/physics.md, what is open).
+    EXPECT_GT(dist[1], 1.25 * dist[0]);
+    EXPECT_GT(dist[2], dist[1] * 0.95);
+}
+
+TEST(Differentials, ALimitedSlipKeepsTheInnerWheelFromSpinningOutOfACorner) {
+    double inner_slip[2] = {};
+    for (int k = 0; k < 2; ++k) {
+        test::Drive d(uniform("asphalt"), buggyWith(k == 0 ? DifferentialType::Open : DifferentialType::LimitedSlip, 0.6));
+        d.launchAt(30.0);
+        DriverInput in;
+        in.throttle = 1.0;
+        in.steer = -1.0;  // full left: the left rear is the inner
+        double worst = 0.0;
+        for (int i = 0; i < 120; ++i) {
+            d.input(in);
+            d.world.step();
+            const TyreState& t = d.s().tyres[kRearLeft];
+            worst = std::max(worst, t.spin_rad_s * 0.38 - d.s().local_velocity.x);
+        }
+        inner_slip[k] = worst;
+    }
+    std::printf("inner rear slip out of a full-lock corner at full throttle: open %.1f m/s, limited slip %.1f m/s\n",
+                inner_slip[0], inner_slip[1]);
+    EXPECT_LT(inner_slip[1], inner_slip[0]);
+}
+
+TEST(Differentials, AllWheelDriveSplitsTheDriveByItsFrontShare) {
+    auto v = std::make_shared<VehicleDef>(loadVehicle("buggy"));
+    v->drive = DriveLayout::All;
+    v->differential.front_share = 0.3;
+    // The drive's share: the forces under throttle less those coasting at the
+    // same speed (rolling resistance and engine braking out).
+    double front[2] = {}, rear[2] = {};
+    for (int k = 0; k < 2; ++k) {
+        test::Drive d(uniform("asphalt"), v);
+        d.launchAt(40.0);
+        DriverInput in;
+        in.throttle = k == 0 ? 0.3 : 0.0;
+        d.hold(in, 0.2);
+        const auto& t = d.s().tyres;
+        front[k] = t[kFrontLeft].force_n.x + t[kFrontRight].force_n.x;
+        rear[k] = t[kRearLeft].force_n.x + t[kRearRight].force_n.x;
+    }
+    const double f = front[0] - front[1], r = rear[0] - rear[1];
+    std::printf("all-wheel drive, front share 0.3: front %.0f N, rear %.0f N of drive\n", f, r);
+    EXPECT_NEAR(f / (f + r), 0.3, 0.03);
+}
+
+TEST(Brakes, AFixedBiasGivesTheFrontItsShare) {
+    auto v = std::make_shared<VehicleDef>(loadVehicle("buggy"));
+    v->brakes.front_bias = 0.7;
+    test::Drive d(uniform("asphalt"), v);
+    d.launchAt(60.0);
+    DriverInput in;
+    in.brake = 0.3;
+    d.hold(in, 0.3);
+    const auto& t = d.s().tyres;
+    const double front = t[kFrontLeft].force_n.x + t[kFrontRight].force_n.x;
+    const double rear = t[kRearLeft].force_n.x + t[kRearRight].force_n.x;
+    std::printf("brake bias 0.7: front %.0f N, rear %.0f N\n", front, rear);
+    EXPECT_NEAR(front / (front + rear), 0.7, 0.03);
+}
+
+TEST(Brakes, AbsSelectLowBrakesTheRearAxleAtItsLowerGrip) {
+    // Left wheels on ice, right on asphalt, from 80 km/h with ABS. Select-low:
+    // both rear wheels get what the one on ice can take, so the rear keeps its
+    // lateral grip and the car can be held straight with the steering (as
+    // UN ECE R13's split-mu test lets the driver do).
+    auto v = std::make_shared<VehicleDef>(loadVehicle("buggy"));
+    v->assists.abs = true;
+    test::Drive d(splitSides(), v);
+    d.launchAt(80.0);
+    DriverInput in;
+    in.brake = 1.0;
+    d.hold(in, 0.25);
+    const auto& t = d.s().tyres;
+    ASSERT_EQ(t[kRearLeft].surface->name, "ice");
+    ASSERT_EQ(t[kRearRight].surface->name, "asphalt");
+    std::printf("split mu with ABS, rear brake forces: ice side %.0f N, asphalt side %.0f N; front %.0f / %.0f N\n",
+                t[kRearLeft].force_n.x, t[kRearRight].force_n.x, t[kFrontLeft].force_n.x, t[kFrontRight].force_n.x);
+    EXPECT_NEAR(t[kRearRight].force_n.x, t[kRearLeft].force_n.x, 0.1 * std::fabs(t[kRearLeft].force_n.x) + 50.0);
+    // A driver counter-steering against the heading stops it straight.
+    double worst = 0.0;
+    while (d.s().speed_mps > 0.3 && d.time() < 30.0) {
+        in.steer = std::clamp(3.0 * d.s().heading_rad, -1.0, 1.0);
+        d.input(in);
+        d.world.step();
+        worst = std::max(worst, std::fabs(physics::radToDeg(d.s().heading_rad)));
+    }
+    std::printf("split mu stop from 80 km/h with ABS, driver holding the heading: at most %.1f deg off, %.1f m\n",
+                worst, d.s().position.x);
+    EXPECT_LT(worst, 10.0);
+}
+
+TEST(ArcadeData, GripScaleScalesWhatTheGroundGives) {
+    auto v = std::make_shared<VehicleDef>(loadVehicle("buggy"));
+    test::Drive plain(uniform("ice"), "buggy");
+    plain.launchAt(50.0);
+    const double x1 = plain.stoppingDistance();
+    v->tyres.grip_scale = 2.0;
+    test::Drive grippy(uniform("ice"), v);
+    grippy.launchAt(50.0);
+    const double x2 = grippy.stoppingDistance();
+    std::printf("stop from 50 km/h on ice: %.1f m, with grip_scale 2: %.1f m\n", x1, x2);
+    EXPECT_NEAR(x2 / x1, 0.5, 0.05);
+}
+
+TEST(ArcadeData, SpeedSensitiveSteeringHalvesTheLockAtItsSpeed) {
+    auto v = std::make_shared<VehicleDef>(loadVehicle("buggy"));
+    v->steering.lock_halved_at_kmh = 100.0;
+    test::Drive d(uniform("asphalt"), v);
+    d.launchAt(100.0);
+    DriverInput in;
+    in.steer = -1.0;
+    d.hold(in, 0.3);  // 15 deg at 60 deg/s: 0.25 s to the (halved) lock
+    const double steer = physics::radToDeg(d.s().steer_rad);
+    std::printf("full left at %.0f km/h with the lock halved at 100 km/h: %.2f deg\n", d.kmh(), steer);
+    const double expected = 15.0 / (1.0 + d.kmh() / 100.0);
+    EXPECT_NEAR(steer, expected, 0.6);
+}
+
 }  // namespace
 }  // namespace traction

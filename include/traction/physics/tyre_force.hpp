@@ -110,6 +110,11 @@ double integrateSpin(double spin_rad_s, double force_n, double radius_m, double 
 /// caller applies it before sharing out the brakes (so a car held on the
 /// brakes with the throttle open does not creep).
 double tractionControlDrive(const TyreInput& in);
+/// The brake force ABS lets a tyre have, N (≥ 0): what keeps its demand,
+/// its drive included, within 0.95 of what the friction circle leaves after
+/// the lateral demand; 0 for a wheel that slides this tick (ABS lets it go).
+/// The caller uses it for select-low on an axle.
+double absBrakeLimit(const TyreInput& in);
 
 /// Resistive capacity of one rolling tyre, N: brakes plus rolling resistance
 /// μ_rr·load plus soft-ground sinking drag.
