@@ -18,6 +18,7 @@ endfunction()
 # traction::physics — the thesis's formulas as small pure functions.
 # No Box2D, no SDL, no JSON: testable on its own (tests/physics).
 traction_layer_library(physics
+  physics/assists.cpp
   physics/braking.cpp
   physics/gearbox.cpp
   physics/resistance.cpp

@@ -4,6 +4,7 @@ include(GoogleTest)
 # Each layer's tests link only that layer (docs/architecture.md): a call into a
 # higher one would not link. Pure-model tests: traction::physics, no Box2D.
 add_executable(physics_tests
+  physics/assists_test.cpp
   physics/braking_test.cpp
   physics/drag_and_resistance_test.cpp
   physics/differential_test.cpp

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "traction/physics/assists.hpp"
 #include "traction/physics/braking.hpp"
 #include "traction/physics/differential.hpp"
 #include "traction/physics/constants.hpp"
@@ -115,6 +116,7 @@ VehicleModel::VehicleModel(const VehicleDef& d) {
     const double total_inertia = b.yaw_inertia_kgm2 > 0.0
                                      ? b.yaw_inertia_kgm2
                                      : b.mass_kg * (b.length_m * b.length_m + b.width_m * b.width_m) / 12.0;
+    yaw_inertia = total_inertia;
     const double about_own_center = std::max(
         total_inertia - tyre_inertia_sum - chassis_mass_kg * dot(chassis_center, chassis_center),
         0.05 * total_inertia);
@@ -518,6 +520,20 @@ void VehicleRuntime::stageTyreForces(double dt) {
     // gets its stop forces scaled down to an over-correction of at most 1.5
     // (the bundled cars have q ≈ 1.2 and are not scaled).
     const double stop_scale = std::min(1.0, 1.5 / model.yaw_overcorrection);
+    // Stability control (issue 20; off for the thesis's cars): single-wheel
+    // brakes against a yaw rate the steering and the grip do not ask for,
+    // and less throttle meanwhile.
+    StabilityAction esc;
+    if (d.assists.stability_control) {
+        double mu = 0.0;
+        for (const GroundSample& g : ground_) mu += 0.25 * g.surface->adhesion;
+        const double grip = 0.85 * d.tyres.peak_mu * mu * d.tyres.grip_scale * kGravity;
+        const double steer = 0.5 * (front_angle_[0] + front_angle_[1]);
+        const double ref = referenceYawRate(state.local_velocity.x, steer, d.body.wheelbase(), grip);
+        const double weight = d.body.mass_kg * kGravity;
+        esc = stabilityControl(state.local_velocity.x, state.yaw_rate, ref, weight, 0.25 * weight);
+        if (wheel_torque_nm_ > 0.0) wheel_torque_nm_ *= esc.throttle_scale;
+    }
     splitDriveTorque(dt);
     for (std::size_t i = 0; i < 4; ++i) {
         const b2Body* body = tyres[i];
@@ -575,7 +591,7 @@ void VehicleRuntime::stageTyreForces(double dt) {
         const double brake = input.brake * model.brake_decel * m_wheel * brake_scale_[i];
         const double handbrake =
             i >= 2 ? std::clamp(input.handbrake, 0.0, 1.0) * model.handbrake_force_n * brake_scale_[i] : 0.0;
-        t.brake_capacity_n = brake + handbrake;
+        t.brake_capacity_n = brake + handbrake + esc.brake_n[i];
         t.abs = d.assists.abs && handbrake == 0.0;
         t.traction_control = d.assists.traction_control;
         t.spin_rad_s = state.tyres[i].spin_rad_s;
@@ -684,6 +700,21 @@ void VehicleRuntime::stageTyreForces(double dt) {
         tyres[i]->ApplyForceToCenter(toB2(world_forces[i]), wake);
     }
     chassis->ApplyForceToCenter(toB2(drag), drag.x != 0.0 || drag.y != 0.0);
+    // The arcade drift assist (off for the thesis's cars): a yaw torque that
+    // holds the body slip near the drift the driver's steer asks for.
+    if (d.assists.drift_assist > 0.0) {
+        const Vec2 v = state.local_velocity;
+        const double v2 = dot(v, v);
+        if (v2 > 1.0) {
+            const Vec2 a = state.local_accel;
+            const double slip = std::atan2(v.y, v.x);
+            const double slip_rate = (v.x * a.y - v.y * a.x) / v2 - state.yaw_rate;
+            const double max_torque = d.tyres.peak_mu * d.body.mass_kg * kGravity * 0.5 * d.body.wheelbase();
+            const double m = driftAssistTorque(d.assists.drift_assist, model.yaw_inertia, slip, slip_rate, input.steer,
+                                               input.throttle, v.x, max_torque);
+            if (m != 0.0 && std::isfinite(m)) chassis->ApplyTorque(static_cast<float>(m), true);
+        }
+    }
 }
 
 // ---- stage: after the Box2D step ------------------------------------------

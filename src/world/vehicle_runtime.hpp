@@ -41,6 +41,7 @@ struct VehicleModel {
     /// tyres' stop-this-tick forces correct a yaw error (decision 1).
     double yaw_overcorrection = 1.0;
     double tyre_yaw_inertia = 0.0;
+    double yaw_inertia = 0.0;     ///< the whole car's, about its centre of mass, kg·m²
     Vec2 box_center;              ///< chassis collision box centre, vehicle frame, m
 };
 

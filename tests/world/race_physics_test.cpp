@@ -454,5 +454,98 @@ TEST(ArcadeData, SpeedSensitiveSteeringHalvesTheLockAtItsSpeed) {
     EXPECT_NEAR(steer, expected, 0.6);
 }
 
+// ---- the drift car: arcade handling as data ----------------------------------
+
+namespace {
+// Into a left-hand drift from `kmh`: a flick (full left and the handbrake
+// for 0.3 s), then full throttle steering `steer` into the corner. Returns
+// the longest time the body slip stays between 20 and 40 degrees, s.
+double driftHold(const std::shared_ptr<const VehicleDef>& car, double kmh, double steer, double seconds,
+                 double hz = 60.0, bool print = false) {
+    test::Drive d(uniform("asphalt"), car, hz);
+    d.launchAt(kmh);
+    DriverInput in;
+    in.steer = -1.0;
+    in.handbrake = 1.0;
+    in.throttle = 1.0;
+    d.hold(in, 0.3);
+    in.handbrake = 0.0;
+    in.steer = steer;
+    d.input(in);
+    double run = 0.0, best = 0.0;
+    const auto n = static_cast<long>(std::lround(seconds * hz));
+    for (long i = 0; i < n; ++i) {
+        d.world.step();
+        const Vec2 v = d.s().local_velocity;
+        const double slip = std::fabs(physics::radToDeg(std::atan2(v.y, v.x)));
+        run = slip >= 20.0 && slip <= 40.0 && d.s().speed_mps > 5.0 ? run + d.world.dt() : 0.0;
+        best = std::max(best, run);
+        if (print && i % static_cast<long>(hz / 2) == 0)
+            std::printf("  t %.1f s: slip %.1f deg, %.1f km/h, yaw %.2f rad/s, gear %d, %.0f rpm, steer %.1f deg\n",
+                        d.time(), slip, d.kmh(), d.s().yaw_rate, d.s().gear, d.s().engine_rpm,
+                        physics::radToDeg(d.s().steer_rad));
+    }
+    return best;
+}
+}  // namespace
+
+TEST(DriftCar, HoldsADriftOnAsphaltUnderThrottle) {
+    auto drift = bundled("drift");
+    const double held = driftHold(drift, 70.0, -0.8, 8.0, 60.0, true);
+    std::printf("drift car: body slip held within 20-40 deg for %.1f s of 8\n", held);
+    EXPECT_GE(held, 5.0);
+    // The same at 240 Hz.
+    const double fast = driftHold(drift, 70.0, -0.8, 8.0, 240.0);
+    std::printf("drift car at 240 Hz: %.1f s\n", fast);
+    EXPECT_GE(fast, 5.0);
+}
+
+TEST(StabilityControl, CatchesAHandbrakeFlickThatSpinsTheCarWithout) {
+    // A lift-off and handbrake flick at 90 km/h, then the wheel straight:
+    // without stability control the V8 buggy spins; with it the body slip
+    // stays far smaller.
+    double peak[2] = {};
+    for (int k = 0; k < 2; ++k) {
+        auto v = std::make_shared<VehicleDef>(loadVehicle("buggy_v8"));
+        v->assists.stability_control = k == 1;
+        test::Drive d(uniform("asphalt"), v);
+        d.launchAt(90.0);
+        DriverInput in;
+        in.steer = -1.0;
+        in.handbrake = 1.0;
+        d.hold(in, 0.4);
+        in.handbrake = 0.0;
+        in.steer = 0.0;
+        in.throttle = 0.5;
+        d.input(in);
+        for (int i = 0; i < 180; ++i) {
+            d.world.step();
+            const Vec2 lv = d.s().local_velocity;
+            if (d.s().speed_mps > 3.0) peak[k] = std::max(peak[k], std::fabs(physics::radToDeg(std::atan2(lv.y, lv.x))));
+        }
+    }
+    std::printf("handbrake flick at 90 km/h: peak body slip %.0f deg without stability control, %.0f deg with\n",
+                peak[0], peak[1]);
+    EXPECT_LT(peak[1], 0.6 * peak[0]);
+}
+
+TEST(DriftCar, TheThesisCarsHaveNoneOfItsAssists) {
+    for (const char* name : {"buggy", "buggy_v8", "boxster_s"}) {
+        const VehicleDef v = loadVehicle(name);
+        EXPECT_EQ(v.assists.counter_steer, 0.0) << name;
+        EXPECT_EQ(v.assists.drift_assist, 0.0) << name;
+        EXPECT_FALSE(v.assists.stability_control) << name;
+        EXPECT_EQ(v.tyres.grip_scale, 1.0) << name;
+        EXPECT_EQ(v.differential.type, DifferentialType::Open) << name;
+    }
+    // Without its assists the drift car does not hold the slide this way.
+    auto bare = std::make_shared<VehicleDef>(loadVehicle("drift"));
+    bare->assists.counter_steer = 0.0;
+    bare->assists.drift_assist = 0.0;
+    const double held = driftHold(bare, 70.0, -0.8, 8.0);
+    std::printf("drift car without its assists: %.1f s within 20-40 deg\n", held);
+    EXPECT_LT(held, 5.0);
+}
+
 }  // namespace
 }  // namespace traction
