@@ -25,6 +25,10 @@ struct TyreState {
     double budget_n = 0.0;                ///< friction-circle radius, N
     bool saturated = false;               ///< past its traction budget this tick
     bool sliding = false;                 ///< wheel spinning or locked
+    /// How fast the contact patch slides over the ground, m/s: |(v_long −
+    /// ω·r, v_lat)| this tick. What a game scales tyre squeal, smoke and
+    /// skid marks with (issue 20).
+    double slip_speed_mps = 0.0;
 };
 
 struct VehicleState {

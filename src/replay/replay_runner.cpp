@@ -35,6 +35,7 @@ void TelemetryWriter::header() {
     // Added after the first columns, so a reader by position keeps working.
     out_ << ",yaw_rate_deg_s,vx_mps,vy_mps,beta_deg,ax_mps2,ay_mps2";
     for (const char* t : {"fl_", "fr_", "rl_", "rr_"}) out_ << ',' << t << "slip_ratio";
+    for (const char* t : {"fl_", "fr_", "rl_", "rr_"}) out_ << ',' << t << "slip_speed_mps";
     out_ << '\n';
 }
 
@@ -96,6 +97,7 @@ void TelemetryWriter::row(std::uint64_t tick, int car, const VehicleState& s, co
     appendFixed(line_, s.local_accel.x, 3);
     appendFixed(line_, s.local_accel.y, 3);
     for (const TyreState& t : s.tyres) appendFixed(line_, t.slip_ratio, 4);
+    for (const TyreState& t : s.tyres) appendFixed(line_, t.slip_speed_mps, 3);
     line_.push_back('\n');
     out_.write(line_.data(), static_cast<std::streamsize>(line_.size()));
 }

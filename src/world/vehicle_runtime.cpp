@@ -338,7 +338,7 @@ void VehicleRuntime::hold() {
     };
     for (TyreState& t : state.tyres) {
         clean(t.load_n), clean(t.force_n.x), clean(t.force_n.y), clean(t.budget_n);
-        clean(t.slip_angle_rad), clean(t.slip_ratio), clean(t.spin_rad_s);
+        clean(t.slip_angle_rad), clean(t.slip_ratio), clean(t.spin_rad_s), clean(t.slip_speed_mps);
     }
     clean(state.steer_rad), clean(state.local_accel.x), clean(state.local_accel.y);
     clean(force_accel_.x), clean(force_accel_.y), clean(front_angle_[0]), clean(front_angle_[1]);
@@ -642,6 +642,10 @@ void VehicleRuntime::stageTyreForces(double dt) {
         ts.spin_rad_s = o.spin_rad_s;
         ts.saturated = o.saturated;
         ts.sliding = o.sliding;
+        {
+            const double along = in[i].v_long_mps - o.spin_rad_s * r;
+            ts.slip_speed_mps = std::sqrt(along * along + in[i].v_lat_mps * in[i].v_lat_mps);
+        }
         sliding_[i] = o.sliding;
         rolling_slip_[i] = o.rolling_slip_mps;
         // Gravity along the slope under this tyre, on the mass it carries

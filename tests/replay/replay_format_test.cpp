@@ -61,7 +61,8 @@ TEST(ReplayFormat, TelemetryHeaderHasTheDocumentedColumns) {
     for (const char* c : {"tick,car,x,y,heading_deg,speed_kmh,rpm,gear,throttle,brake,steer",
                           "fl_surface", "fr_load_n", "rl_slip_deg", "rr_saturated",
                           ",rr_spin_rad_s,yaw_rate_deg_s,vx_mps,vy_mps,beta_deg,ax_mps2,ay_mps2,fl_slip_ratio,"
-                          "fr_slip_ratio,rl_slip_ratio,rr_slip_ratio\n"})
+                          "fr_slip_ratio,rl_slip_ratio,rr_slip_ratio,fl_slip_speed_mps,fr_slip_speed_mps,rl_slip_speed_mps,"
+                          "rr_slip_speed_mps\n"})
         EXPECT_NE(h.find(c), std::string::npos) << c;
 }
 
