@@ -41,7 +41,15 @@ case "$mode" in
     "$build_dir/tools/traction" run levels/replays/*.json --summary "$build_dir/replay_summaries.json"
     echo "replay summaries: $build_dir/replay_summaries.json"
     # The validation report: scenarios against reference values (docs/validation.md).
-    "$build_dir/tools/traction" validate --out docs/validation.md
+    # Exit 1 means verification rows fail: the report says which; the job goes
+    # on (the tests hold each guarantee). Any other failure stops it.
+    rc=0
+    "$build_dir/tools/traction" validate --out docs/validation.md || rc=$?
+    if [ "$rc" -eq 1 ]; then
+      echo "traction validate: verification rows fail, listed in docs/validation.md's summary"
+    elif [ "$rc" -ne 0 ]; then
+      exit "$rc"
+    fi
     # Pictures: each level with its legend, each replay's overview and plots.
     for level in city offroad snow; do
       "$build_dir/tools/traction" render "levels/$level.json" --out "$build_dir/pictures/$level"
