@@ -32,9 +32,15 @@ gtest_discover_tests(defs_tests DISCOVERY_TIMEOUT 60)
 # The tool's main job runs and prints its tables.
 add_test(NAME cli.demo COMMAND traction_cli demo)
 set_tests_properties(cli.demo PROPERTIES PASS_REGULAR_EXPRESSION "299\\.3 km/h")
-# The validation report (docs/validation.md is its output): it runs and writes the table.
-add_test(NAME cli.validate COMMAND traction_cli validate)
-set_tests_properties(cli.validate PROPERTIES PASS_REGULAR_EXPRESSION "\\| buggy handbrake turn from 60 km/h, full lock \\| > 30° \\|[^\n]*\\| met \\|")
+# The validation report (docs/validation.md is its output): it runs, and the
+# report it writes, and the one committed, have both sections, and every row
+# a band, a cited source and a verdict (tests/validation_report.cmake).
+add_test(NAME cli.validate
+  COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:traction_cli> -DREPORT=${CMAKE_CURRENT_BINARY_DIR}/validation.md
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/validation_report.cmake)
+add_test(NAME docs.validation_report_is_a_report
+  COMMAND ${CMAKE_COMMAND} -DREPORT=${PROJECT_SOURCE_DIR}/docs/validation.md
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/validation_report.cmake)
 add_test(NAME cli.unknown_command COMMAND traction_cli frobnicate)
 set_tests_properties(cli.unknown_command PROPERTIES WILL_FAIL TRUE)
 # Every command answers --help with its usage (exit 0), and `traction help` lists them.
