@@ -625,9 +625,10 @@ void verificationRows(Report& rep) {
                       fmt("%.0f rpm (redline)", redline), "≤ +1 %",
                       std::string("the engine file's redline (") +
                           (std::string(name) == "boxster_s" ? "7200 rpm: " + std::string(kPalmer) + ", p. 216"
-                                                            : "the buggy's torque curve ends at 6500 rpm: " +
-                                                                  std::string(kThesis) + ", §4.5") +
-                          "); a soft limiter must hold it",
+                           : std::string(name) == "buggy"
+                               ? "the XC90 3.2's torque curve ends at 6500 rpm: " + std::string(kThesis) + ", §4.5"
+                               : std::string("the XC90 V8 upgrade engine, levels/vehicles/engines/xc90_b8444s.json")) +
+                          "); a soft limiter must hold it within 1 %",
                       fmt("%.0f rpm", peak), fmt("%+.2f %%", over), over <= 1.0 + 1e-9);
         }
     }
@@ -917,7 +918,8 @@ std::string table(const Report& rep, Section s) {
 std::string listOf(const Report& rep, Section s, Verdict v) {
     std::string out;
     for (const Row& r : rep.rows)
-        if (r.section == s && r.verdict == v) out += "  - " + r.scenario + ": " + r.measured + " (" + r.deviation + ")\n";
+        if (r.section == s && r.verdict == v)
+            out += "  - " + r.scenario + ": " + r.measured + (r.deviation == "—" ? "" : " (" + r.deviation + ")") + "\n";
     return out;
 }
 
@@ -991,6 +993,10 @@ int validateCommand(const Args& args) {
           "  reference car); the buggy is not that car, so its band is wide.\n"
           "- Any published body slip for a sustained drift, yaw rate on split μ, or trail-braking path: those rows\n"
           "  check the model's own friction circle or a qualitative behaviour the cited handbooks describe.\n"
+          "- Page-level checks of three handbook statements the rows lean on: the +1 … +4 °/g range of road cars'\n"
+          "  understeer gradient (Gillespie, ch. 6, defines the gradient; the range is this report's reading),\n"
+          "  the yaw toward the high-μ side on split μ (Bosch's ABS chapter) and the 20 % gradient of the parking\n"
+          "  brake (UN ECE R13-H); the editions at hand were not checked page by page.\n"
           "- Mud's and grass's adhesion and rolling resistance (no table gives them for a car tyre; see docs/physics.md,\n"
           "  \"Surfaces\"): their launch and top-speed rows are verification only.\n"
           "\n## Sources\n\n"
