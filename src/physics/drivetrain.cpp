@@ -111,13 +111,17 @@ void selectGear(const DrivetrainParams& p, DrivetrainState& s, const DrivetrainI
     // Never up while braking: the car is slowing into a corner.
     if (d > 0 && in.brake > 0.0 && rpm < p.redline_rpm) d = 0;
     // At full throttle up only when the next gear pulls at least as hard at
-    // this speed (the limiter included), so a car tops out in the gear that
+    // this speed, the limiter's cut included (at the engine's speed: a
+    // spinning inner wheel in a corner has this gear on the limiter, pulling
+    // nothing, so the next one wins), so a car tops out in the gear that
     // gives it most.
     if (d > 0 && throttle > 0.9 && gearPull(p, s.gear + 1, speed) < gearPull(p, s.gear, speed)) d = 0;
-    // Up at the limiter whatever the next gear gives, if it gives anything
-    // (the best gear above the redline is the next one), and whenever the
-    // limiter took torque in the last tick.
-    if (d == 0 && s.gear < top && (rpm >= p.redline_rpm || s.limited)) d = 1;
+    // On the limiter because the driven wheels spin (5 % faster than the
+    // road), not because the car is at its top speed in this gear: up, as a
+    // converter automatic's output shaft tells it (the unloaded inner wheel
+    // in a corner; the lug rule below keeps it from climbing the box on ice).
+    const double road_only = in.forward_speed_mps / p.wheel_radius_m;
+    if (d == 0 && s.gear < top && (s.limited || rpm >= p.redline_rpm) && road_spin > 1.05 * road_only) d = 1;
     // Never up into a gear the road speed would lug below the shift-down
     // point: wheels spinning on ice must not take it up through the box
     // (a burnout in 5th at 270 km/h of wheel speed).

@@ -43,8 +43,12 @@ double capResisting(double f, double stick, double v) {
 
 }  // namespace
 
+double slideSlip(const TyreInput& in) {
+    return std::max(kRegripSlip, in.peak_slip_ratio * std::fabs(in.v_long_mps));
+}
+
 bool slidesThisTick(const TyreInput& in) {
-    return in.sliding && std::fabs(in.spin_rad_s * in.radius_m - in.v_long_mps) >= kRegripSlip;
+    return in.sliding && std::fabs(in.spin_rad_s * in.radius_m - in.v_long_mps) >= slideSlip(in);
 }
 
 double integrateSpin(double spin, double force, double r, double dt, double inertia, double lock,
@@ -142,7 +146,7 @@ TyreOutput solveTyre(const TyreInput& in) {
                 spin = limited(in.v_long_mps / r, spin);
                 built = spin * r - in.v_long_mps;
             }
-            out.sliding = std::fabs(built) >= kRegripSlip;
+            out.sliding = std::fabs(built) >= slideSlip(in);
             out.rolling_slip_mps = out.sliding ? 0.0 : built;
         }
         out.spin_rad_s = spin;
@@ -162,7 +166,8 @@ TyreOutput solveTyre(const TyreInput& in) {
         const double s_len = s.length();
         Vec2 f = s_len > 0.0 ? s * (-budget / s_len) : Vec2{};
         const double road_x = f.x;  // what turns the wheel: friction, not rolling resistance
-        f.x += std::clamp(in.resistive_n, -rolling_n, rolling_n);
+        const double rolling_x = std::clamp(in.resistive_n, -rolling_n, rolling_n);
+        f.x += rolling_x;
         // Only a wheel locked or turning with the ground (ω·v ≥ 0) has its
         // resisting force capped: one spinning against the car's motion drives
         // it (a burnout while rolling back, or a car against a wall bouncing
@@ -176,16 +181,21 @@ TyreOutput solveTyre(const TyreInput& in) {
         if (in.traction_control) drive = 0.0;  // cut the engine until the wheel grips
         // Wheel spin: drive torque against the road's reaction, then brakes,
         // which stop the wheel but never turn it backwards. ABS lets go.
+        // Rolling resistance is a moment against the wheel's own spin (the
+        // tyre's hysteresis): it slows a spinning wheel as its friction
+        // does. (It was taken off the friction instead, which helped a
+        // wheel spin: on grass a spinning wheel found its balance with the
+        // drive at 0.26 μ and never gripped again; issue 20.)
         const double brake = in.abs ? 0.0 : in.brake_capacity_n;
+        const double friction_x = std::clamp(out.force_n.x - rolling_x, -std::fabs(road_x), std::fabs(road_x));
         const double free_spin = limited(
-            in.spin_rad_s,
-            spinAfter(in.spin_rad_s, drive - std::clamp(out.force_n.x, -std::fabs(road_x), std::fabs(road_x))));
+            in.spin_rad_s, spinAfter(in.spin_rad_s, drive - friction_x - sign(in.spin_rad_s) * std::fabs(rolling_x)));
         const double brake_step = brake * step;
         double spin = std::fabs(free_spin) <= brake_step
                           ? 0.0
                           : free_spin - sign(free_spin) * brake_step;
         const double slip_after = spin * r - in.v_long_mps;
-        const bool regrip = sign(slip_after) != sign(slip) || std::fabs(slip_after) < kRegripSlip;
+        const bool regrip = sign(slip_after) != sign(slip) || std::fabs(slip_after) < slideSlip(in);
         if (regrip) spin = in.v_long_mps / r;
         out.sliding = !regrip;
         out.spin_rad_s = spin;

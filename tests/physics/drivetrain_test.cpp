@@ -67,12 +67,12 @@ TEST(Drivetrain, ShiftsUpAboveTheThresholdKeepingSpeed) {
     in.forward_speed_mps = in.driven_spin_rad_s * p.wheel_radius_m;
     stepDrivetrain(p, s, in);
     EXPECT_EQ(s.gear, 1);
-    // At the redline it shifts.
-    in.driven_spin_rad_s = spinAt(p, 1, 6500.0);
+    // Into the limiter's band it shifts: there the cut makes 2nd pull harder.
+    in.driven_spin_rad_s = spinAt(p, 1, 6530.0);
     in.forward_speed_mps = in.driven_spin_rad_s * p.wheel_radius_m;
     stepDrivetrain(p, s, in);
     EXPECT_EQ(s.gear, 2);
-    EXPECT_NEAR(s.rpm, rpmAfterShift(6500.0, 4.15, 2.37), 1e-6);  // same wheels, new ratio
+    EXPECT_NEAR(s.rpm, rpmAfterShift(6530.0, 4.15, 2.37), 1e-6);  // same wheels, new ratio
     // Locked out for a moment: no second shift straight away.
     in.driven_spin_rad_s = spinAt(p, 2, 6100.0);
     in.forward_speed_mps = in.driven_spin_rad_s * p.wheel_radius_m;
@@ -304,7 +304,7 @@ TEST(DrivetrainV2, EfficiencyAndShiftTime) {
     EXPECT_NEAR(stepDrivetrain(p, s, in).wheel_torque_nm, 268.0 * 0.9 * 2.37 * 4.06, 1e-9);
     // A manual's shift interrupts the drive for shift_time_s; an
     // automatic's converter carries it through (issue 20).
-    in.driven_spin_rad_s = spinAt(p, 2, 6500.0);
+    in.driven_spin_rad_s = spinAt(p, 2, 6530.0);
     in.forward_speed_mps = in.driven_spin_rad_s * p.wheel_radius_m;
     int without = 0;
     for (int i = 0; i < 60; ++i) without += stepDrivetrain(p, s, in).wheel_torque_nm == 0.0 ? 1 : 0;

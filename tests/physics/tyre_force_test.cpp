@@ -245,13 +245,20 @@ TEST(TyreForceV2, AWheelThatRegripsCarriesTheSlipItHas) {
 }
 
 TEST(TyreForceV2, AWheelThatRegripsKeepsItsBrakes) {
-    // Slid last tick, but its patch now slips by less than kRegripSlip.
+    // Slid last tick, but its patch now slips by less than slideSlip: at
+    // 20 m/s the longitudinal curve's peak, 0.1·20 = 2 m/s (issue 20; it was
+    // kRegripSlip, 0.25 m/s, at any speed).
     TyreInput t = rolling(20.0, 0.0);
+    EXPECT_DOUBLE_EQ(slideSlip(t), 2.0);
     t.sliding = true;
     t.spin_rad_s = (20.0 - 0.1) / t.radius_m;
     EXPECT_FALSE(slidesThisTick(t));
-    t.spin_rad_s = (20.0 - 1.0) / t.radius_m;
+    t.spin_rad_s = (20.0 - 1.9) / t.radius_m;
+    EXPECT_FALSE(slidesThisTick(t));
+    t.spin_rad_s = (20.0 - 2.1) / t.radius_m;
     EXPECT_TRUE(slidesThisTick(t));
+    // Near rest kRegripSlip holds.
+    EXPECT_DOUBLE_EQ(slideSlip(rolling(1.0, 0.0)), kRegripSlip);
     t.sliding = false;
     EXPECT_FALSE(slidesThisTick(t));
 }

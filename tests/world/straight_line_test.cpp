@@ -74,7 +74,9 @@ TEST(StraightLine, ShiftsUpThroughTheGearsKeepingSpeed) {
             gear = d.s().gear;
         }
         highest = std::max(highest, gear);
-        EXPECT_LE(d.s().engine_rpm, 6500.0 + 1.0);
+        // It shifts where the soft limiter's cut makes the next gear pull
+        // harder: inside the band, never past its middle (issue 20).
+        EXPECT_LE(d.s().engine_rpm, 6500.0 * 1.005 + 1e-9);
     }
     EXPECT_GE(highest, 4);  // 4th by 40 s; 5th comes at 182 km/h
 }

@@ -47,9 +47,10 @@ struct DrivetrainState {
     /// Manual: a request made during the lockout, carried out when it ends.
     int pending_shift = 0;
     double shifting_s = 0.0;     ///< time left of the current shift (clutch open), s
-    /// The limiter took torque away in the last tick: an automatic shifts up
-    /// (in a corner the unloaded inner wheel spins the engine to its limit
-    /// while the road speed says it is far from it; issue 20).
+    /// The limiter took torque away in the last tick: an automatic whose
+    /// driven wheels spin shifts up (in a corner the unloaded inner wheel
+    /// spins the engine to its limit while the road speed is far from it;
+    /// issue 20).
     bool limited = false;
 };
 

@@ -90,6 +90,12 @@ struct TyreOutput {
 inline constexpr double kStaticGripSpeed = 1.0;
 /// A wheel whose patch slips less than this is rolling again, m/s.
 inline constexpr double kRegripSlip = 0.25;
+/// The patch slip past which a wheel slides, and under which a sliding one
+/// rolls again, m/s: kRegripSlip, or the longitudinal curve's peak slip
+/// κ_max·|v| when that is more (issue 20: at speed a wheel spinning at a
+/// slip ratio under the peak is on the curve's rising side, and held in the
+/// sliding regime it found a balance there on grass, never gripping again).
+double slideSlip(const TyreInput& in);
 
 TyreOutput solveTyre(const TyreInput& in);
 
