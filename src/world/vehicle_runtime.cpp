@@ -610,10 +610,17 @@ void VehicleRuntime::stageTyreForces(double dt) {
         // still acts on the car (defect 3).
         capacity[i] = slides ? t.rolling_n : t.brake_capacity_n + t.rolling_n;
     }
-    // ABS select-low on the rear axle: both rear wheels get the brake force
-    // the one with less grip can take (split μ: the rear stays in line
-    // instead of yawing the car toward the grip).
-    if (d.assists.abs && in[kRearLeft].abs && in[kRearRight].abs) {
+    // ABS select-low on the rear axle when its wheels stand on split μ (their
+    // μ_road more than 10 % apart): both get the brake force the one with
+    // less grip can take, so the rear stays in line instead of yawing the car
+    // toward the grip. On one surface each rear wheel is regulated on its
+    // own: in a braked turn the loaded outer wheel's braking holds the car's
+    // yaw (with select-low everywhere a Boxster S trail-braking at half lock
+    // from 100 km/h rotated to 21° of body slip; 6° without).
+    const auto& rl = in[kRearLeft];
+    const auto& rr = in[kRearRight];
+    const bool split = std::fabs(rl.mu_road - rr.mu_road) > 0.1 * std::max(rl.mu_road, rr.mu_road);
+    if (d.assists.abs && rl.abs && rr.abs && split) {
         const double low = std::min(absBrakeLimit(in[kRearLeft]), absBrakeLimit(in[kRearRight]));
         for (std::size_t i : {std::size_t{kRearLeft}, std::size_t{kRearRight}}) {
             if (in[i].brake_capacity_n <= low) continue;
