@@ -108,6 +108,13 @@ void selectGear(const DrivetrainParams& p, DrivetrainState& s, const DrivetrainI
         up_rpm = std::min(p.shift_up_rpm, std::max(up_rpm, 1.15 * p.shift_down_rpm * step));
     }
     int d = autoShiftDecision(rpm, s.gear, top, up_rpm, p.shift_down_rpm);
+    // Kick-down: at full throttle, down a gear that pulls harder at this
+    // speed without taking the engine past 90 % of the shift-up point. It
+    // cannot hunt with the upshift above: that one needs the higher gear to
+    // pull at least as hard at the same speed.
+    if (d == 0 && throttle > 0.9 && s.gear > 1 && tiedRpm(p, s.gear - 1, road_spin) < 0.9 * p.shift_up_rpm &&
+        gearPull(p, s.gear - 1, speed) > gearPull(p, s.gear, speed))
+        d = -1;
     // Never up while braking: the car is slowing into a corner.
     if (d > 0 && in.brake > 0.0 && rpm < p.redline_rpm) d = 0;
     // At full throttle up only when the next gear pulls at least as hard at

@@ -573,7 +573,7 @@ TEST(EditorDrive, AnInvalidLevelIsNotDriven) {
 
 TEST(EditorDrive, F6LapsWithTheAutopilotOrSaysWhy) {
     Session city(EditorDocument::open("city"));
-    city.run("key F6\nexpect message autopilot lap with buggy: 1 lap in 70.68 s");
+    city.run("key F6\nexpect message autopilot lap with buggy: 1 lap in 70.12 s");
     Session blank_level(blank());
     blank_level.run("key F6\nexpect message autopilot: the level has no driving line");
     // A wall across the road: the autopilot gets stuck and says where.

@@ -81,7 +81,7 @@ TEST(Race, ThePlayersLapsAndFinishAreAnnounced) {
     }
     EXPECT_EQ(finished.substr(0, 16), "FINISHED 1ST IN ") << finished;
     EXPECT_TRUE(s.standings()[0].finished);
-    EXPECT_NEAR(s.standings()[0].finish_time_s, 71.7, 1.5) << "about the autopilot's own lap";
+    EXPECT_NEAR(s.standings()[0].finish_time_s, 70.1, 1.5) << "about the autopilot's own lap";
 }
 
 TEST(Race, OpponentsNeedADrivingLineAndSpawns) {
