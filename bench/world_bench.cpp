@@ -68,6 +68,48 @@ void BM_BareBox2DStep(benchmark::State& state) {
 }
 BENCHMARK(BM_BareBox2DStep)->Arg(1)->Arg(100)->Arg(1000)->Unit(benchmark::kMicrosecond);
 
+// What continuous collision between cars costs (issue 20: the chassis are
+// bullets, so Box2D sweeps them against each other). A pack of N buggies
+// side by side 0.1 m apart, all at 30 m/s along x: their fattened boxes
+// overlap, so every neighbour pair is a contact Box2D checks each tick, the
+// worst case of a race's start. Arg 1: bullets (as the World makes them),
+// 0: not.
+void BM_BareBox2DPack(benchmark::State& state) {
+    const int n = static_cast<int>(state.range(0));
+    const bool bullet = state.range(1) != 0;
+    b2World world(b2Vec2(0.0f, 0.0f));
+    std::vector<std::unique_ptr<detail::VehicleRuntime>> cars;
+    for (int i = 0; i < n; ++i)
+        cars.push_back(std::make_unique<detail::VehicleRuntime>(static_cast<VehicleId>(i + 1), world, buggy(),
+                                                                Pose{{0.0, 2.2 * i}, 0.0}));
+    for (auto& c : cars) {
+        c->chassis->SetBullet(bullet);
+        c->chassis->SetLinearVelocity(b2Vec2(30.0f, 0.0f));
+        for (b2Body* t : c->tyres) t->SetLinearVelocity(b2Vec2(30.0f, 0.0f));
+    }
+    const float dt = 1.0f / 60.0f;
+    for (auto _ : state) world.Step(dt, 8, 3);
+    state.counters["vehicles"] = n;
+    cars.clear();
+}
+BENCHMARK(BM_BareBox2DPack)->Args({8, 0})->Args({8, 1})->Args({100, 0})->Args({100, 1})->Unit(benchmark::kMicrosecond);
+
+// The same pack in the World (bullets, every stage).
+void BM_WorldPack(benchmark::State& state) {
+    const int n = static_cast<int>(state.range(0));
+    World world(std::make_shared<UniformGround>(builtinSurface("asphalt")));
+    DriverInput in;
+    in.throttle = 0.3;
+    for (int i = 0; i < n; ++i) {
+        const VehicleId id = world.addVehicle(buggy(), Pose{{0.0, 2.2 * i}, 0.0});
+        world.resetVehicle(id, Pose{{0.0, 2.2 * i}, 0.0}, Vec2{30.0, 0.0});
+        world.setInput(id, in);
+    }
+    for (auto _ : state) world.step();
+    state.counters["vehicles"] = n;
+}
+BENCHMARK(BM_WorldPack)->Arg(8)->Arg(100)->Unit(benchmark::kMicrosecond);
+
 // Rollback: saveState (snapshot, then the Box2D world rebuilt from it) and
 // restoreState for N moving cars (issue 11 goal: both under 50 µs at 100).
 void snapshotWorld(benchmark::State& state, bool restore) {

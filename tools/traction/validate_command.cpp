@@ -424,8 +424,9 @@ Launch launchOn(const char* name, const char* surface) {
         return r.time() >= 10.0 - 1e-9;
     }, 10.0);
     out.distance_10s = r.s().position.length();
+    // On, if 50 km/h took longer than 10 s (the first time it got there).
     r.until(in, [&] {
-        if (mpsToKmh(r.s().speed_mps) >= 50.0) out.to50_s = r.time();
+        if (out.to50_s < 0.0 && mpsToKmh(r.s().speed_mps) >= 50.0) out.to50_s = r.time();
         return out.to50_s >= 0.0;
     }, 20.0);
     return out;
