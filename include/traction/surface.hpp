@@ -14,6 +14,10 @@ struct Rgb {
     bool operator!=(const Rgb& o) const { return !(*this == o); }
 };
 
+/// Sliding over peak adhesion for a surface that gives none: the median of
+/// Wong's table 1.3 (dry asphalt 0.75/0.85, wet 0.5/0.6, gravel 0.55/0.6).
+inline constexpr double kDefaultSlideFraction = 0.88;
+
 struct SurfaceDef {
     std::string name = "asphalt";
     double adhesion = 0.85;             ///< μ_road, peak road adhesion (dimensionless)
@@ -29,12 +33,11 @@ struct SurfaceDef {
     double sliding_adhesion = 0.0;
 
     /// sliding / peak adhesion, within [0, 1]: where the slip curves fall to.
-    double slideFraction() const;
+    double slideFraction() const {
+        if (!(sliding_adhesion > 0.0) || !(adhesion > 0.0)) return kDefaultSlideFraction;
+        return sliding_adhesion / adhesion < 1.0 ? sliding_adhesion / adhesion : 1.0;
+    }
 };
-
-/// Sliding over peak adhesion for a surface that gives none: the median of
-/// Wong's table 1.3 (dry asphalt 0.75/0.85, wet 0.5/0.6, gravel 0.55/0.6).
-inline constexpr double kDefaultSlideFraction = 0.88;
 
 /// Every field equal (doubles exactly).
 bool operator==(const SurfaceDef& a, const SurfaceDef& b);

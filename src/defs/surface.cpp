@@ -55,9 +55,5 @@ bool operator==(const SurfaceDef& a, const SurfaceDef& b) {
            a.sliding_adhesion == b.sliding_adhesion;
 }
 
-double SurfaceDef::slideFraction() const {
-    if (!(sliding_adhesion > 0.0) || !(adhesion > 0.0)) return kDefaultSlideFraction;
-    return std::min(1.0, sliding_adhesion / adhesion);
-}
 
 }  // namespace traction

@@ -8,12 +8,6 @@
 
 namespace traction::physics {
 
-double overallRatio(const DrivetrainParams& p, int gear) {
-    if (gear == 0) return 0.0;
-    if (gear < 0) return -p.reverse_ratio * p.final_drive;
-    return (*p.gears)[static_cast<std::size_t>(gear - 1)] * p.final_drive;
-}
-
 double limiterFactor(double rpm, double redline) {
     return std::clamp((redline * (1.0 + kLimiterBand) - rpm) / (redline * kLimiterBand), 0.0, 1.0);
 }

@@ -6,10 +6,6 @@
 
 namespace traction::physics {
 
-double adhesion(double mu_tyre, double mu_road) { return mu_tyre * mu_road; }
-
-double maxTyreForce(double mu_adhesion, double load_n) { return mu_adhesion * load_n; }
-
 double maxTyreAcceleration(double mu_adhesion, double grade_rad) {
     return mu_adhesion * kGravity * std::cos(grade_rad);
 }

@@ -37,10 +37,4 @@ double combinedSlipMu(double slip_ratio, double alpha_rad, double mu_max, double
     return mu_max * slipCurveShape(std::sqrt(a * a + b * b), slide_fraction);
 }
 
-double loadSensitiveMu(double mu_max, double load_n, double static_load_n, double sensitivity) {
-    if (sensitivity <= 0.0 || static_load_n <= 0.0) return mu_max;
-    const double f = 1.0 - sensitivity * (load_n / static_load_n - 1.0);
-    return mu_max * std::clamp(f, 0.5, 1.5);
-}
-
 }  // namespace traction::physics

@@ -43,13 +43,6 @@ double capResisting(double f, double stick, double v) {
 
 }  // namespace
 
-double slideSlip(const TyreInput& in) {
-    return std::max(kRegripSlip, in.peak_slip_ratio * std::fabs(in.v_long_mps));
-}
-
-bool slidesThisTick(const TyreInput& in) {
-    return in.sliding && std::fabs(in.spin_rad_s * in.radius_m - in.v_long_mps) >= slideSlip(in);
-}
 
 double integrateSpin(double spin, double force, double r, double dt, double inertia, double lock,
                      double coupled) {
@@ -203,13 +196,6 @@ TyreOutput solveTyre(const TyreInput& in) {
     out.drive_used_n = drive;
     out.slip_ratio = (out.spin_rad_s * r - in.v_long_mps) / std::max(std::fabs(in.v_long_mps), 1.0);
     return out;
-}
-
-double resistiveCapacity(double brake_capacity_n, double rolling_resistance,
-                         double sink_drag_per_mps, double load_n, double v_long_mps) {
-    const double load = std::max(load_n, 0.0);
-    return brake_capacity_n + rolling_resistance * load +
-           sink_drag_per_mps * load * std::fabs(v_long_mps);
 }
 
 void shareResistance(const double* hold_n, const double* capacity_n, double* out_n, int count) {

@@ -493,6 +493,10 @@ void VehicleRuntime::splitDriveTorque(double dt) {
         return a;
     };
     const auto axle = [&](std::size_t l, std::size_t rgt, double torque) {
+        if (diff.type == DifferentialType::Open) {  // half each: nothing to gather
+            wheel_torque_[l] = wheel_torque_[rgt] = 0.5 * torque;
+            return;
+        }
         const AxleTorques t =
             splitAxleTorque(diff, torque, side(l), side(rgt), state.local_velocity.x, d.tyres.radius_m, dt);
         wheel_torque_[l] = t.left_nm;
@@ -520,6 +524,16 @@ void VehicleRuntime::stageTyreForces(double dt) {
     // gets its stop forces scaled down to an over-correction of at most 1.5
     // (the bundled cars have q ≈ 1.2 and are not scaled).
     const double stop_scale = std::min(1.0, 1.5 / model.yaw_overcorrection);
+    // How far the driven wheels' mean spin is from the limiter's (each wheel
+    // may spin up by that much more), rad/s; ∞ with no limit this tick.
+    limit_headroom_ = 1.0 / 0.0;
+    if (std::isfinite(limit_spin_)) {
+        const double dir = limit_spin_ > 0.0 ? 1.0 : -1.0;
+        double mean = 0.0;
+        for (std::size_t j = 0; j < 4; ++j)
+            if (model.driven[j]) mean += dir * state.tyres[j].spin_rad_s;
+        limit_headroom_ = std::fabs(limit_spin_) - mean / model.driven_count;
+    }
     // Stability control (issue 20; off for the thesis's cars): single-wheel
     // brakes against a yaw rate the steering and the grip do not ask for,
     // and less throttle meanwhile.
@@ -571,13 +585,9 @@ void VehicleRuntime::stageTyreForces(double dt) {
             // The engine turns at the driven wheels' mean spin (through the
             // differential): each may spin up by its share of what keeps
             // that mean at the limit (all of them may spin up this tick).
-            if (std::isfinite(limit_spin_)) {
+            if (limit_headroom_ < 1.0 / 0.0) {
                 const double dir = limit_spin_ > 0.0 ? 1.0 : -1.0;
-                double mean = 0.0;
-                for (std::size_t j = 0; j < 4; ++j)
-                    if (model.driven[j]) mean += dir * state.tyres[j].spin_rad_s;
-                mean /= model.driven_count;
-                t.drive_spin_limit_rad_s = dir * state.tyres[i].spin_rad_s + (std::fabs(limit_spin_) - mean);
+                t.drive_spin_limit_rad_s = dir * state.tyres[i].spin_rad_s + limit_headroom_;
             }
             t.coupled_inertia_kgm2 += coupled_inertia_ / model.driven_count;
         }

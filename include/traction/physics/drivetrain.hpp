@@ -3,6 +3,7 @@
 // with the clutch closed the engine turns with the driven wheels through the
 // gearbox; below idle the clutch slips, holding the engine at a launch speed
 // and passing its torque, so a car pulls away from standstill. Pure: no Box2D.
+#include <cstddef>
 #include <vector>
 
 #include "traction/physics/torque_curve.hpp"
@@ -101,7 +102,11 @@ double revLimit(const DrivetrainParams& p, int gear);
 double gearPull(const DrivetrainParams& p, int gear, double speed_mps);
 
 /// Signed overall ratio of a gear: g_k·G forward, −g_R·G reverse, 0 neutral.
-double overallRatio(const DrivetrainParams& p, int gear);
+inline double overallRatio(const DrivetrainParams& p, int gear) {
+    if (gear == 0) return 0.0;
+    if (gear < 0) return -p.reverse_ratio * p.final_drive;
+    return (*p.gears)[static_cast<std::size_t>(gear - 1)] * p.final_drive;
+}
 
 /// Advances shifting, clutch and engine speed by one tick and returns the
 /// torque for the driven wheels.

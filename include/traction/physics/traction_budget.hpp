@@ -5,10 +5,10 @@
 namespace traction::physics {
 
 /// Adhesion coefficient (dimensionless): μ_tyre·μ_road (thesis §2.1.7).
-double adhesion(double mu_tyre, double mu_road);
+inline double adhesion(double mu_tyre, double mu_road) { return mu_tyre * mu_road; }
 
 /// Largest force one tyre can transmit, N: μ_adhesion·F_load (thesis §2.1.7).
-double maxTyreForce(double mu_adhesion, double load_n);
+inline double maxTyreForce(double mu_adhesion, double load_n) { return mu_adhesion * load_n; }
 
 /// Largest acceleration of a tyre's share of mass, m/s²: μ·g·cos θ (thesis §4.9).
 double maxTyreAcceleration(double mu_adhesion, double grade_rad = 0.0);

@@ -1,5 +1,6 @@
 #pragma once
 // The slip-angle tyre curve (thesis §2.2.2.1 after Ming 1997).
+#include <algorithm>
 
 namespace traction::physics {
 
@@ -45,6 +46,10 @@ double combinedSlipMu(double slip_ratio, double alpha_rad, double mu_max, double
 /// Tyre load sensitivity: μ_max falls as the load rises past the static wheel
 /// load, μ·(1 − k·(F/F₀ − 1)), held within [0.5, 1.5]·μ (a wheel with half
 /// its static load grips k/2 better per newton). k = 0 turns it off.
-double loadSensitiveMu(double mu_max, double load_n, double static_load_n, double sensitivity);
+inline double loadSensitiveMu(double mu_max, double load_n, double static_load_n, double sensitivity) {
+    if (sensitivity <= 0.0 || static_load_n <= 0.0) return mu_max;
+    const double f = 1.0 - sensitivity * (load_n / static_load_n - 1.0);
+    return mu_max * std::clamp(f, 0.5, 1.5);
+}
 
 }  // namespace traction::physics

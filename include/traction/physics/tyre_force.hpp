@@ -5,6 +5,9 @@
 // the forward speed, no overshoot) and that let a wheel lock or spin (3).
 // Pure: no Box2D. The Box2D layer gathers TyreInput, calls solveTyre and
 // applies TyreOutput::force at the tyre.
+#include <algorithm>
+#include <cmath>
+
 #include "traction/vec2.hpp"
 
 namespace traction::physics {
@@ -95,7 +98,9 @@ inline constexpr double kRegripSlip = 0.25;
 /// κ_max·|v| when that is more (issue 20: at speed a wheel spinning at a
 /// slip ratio under the peak is on the curve's rising side, and held in the
 /// sliding regime it found a balance there on grass, never gripping again).
-double slideSlip(const TyreInput& in);
+inline double slideSlip(const TyreInput& in) {
+    return std::max(kRegripSlip, in.peak_slip_ratio * std::fabs(in.v_long_mps));
+}
 
 TyreOutput solveTyre(const TyreInput& in);
 
@@ -103,7 +108,9 @@ TyreOutput solveTyre(const TyreInput& in);
 /// by kRegripSlip or more). The caller decides the wheel's share of the
 /// brakes with this, and solveTyre uses the same test, so a wheel that grips
 /// again keeps its brakes on that tick.
-bool slidesThisTick(const TyreInput& in);
+inline bool slidesThisTick(const TyreInput& in) {
+    return in.sliding && std::fabs(in.spin_rad_s * in.radius_m - in.v_long_mps) >= slideSlip(in);
+}
 
 /// Wheel spin after `force_n` (a torque as a force at the patch, N) for dt:
 /// with inertia `inertia` up to `lock_spin` (where a slipping clutch closes)
@@ -124,8 +131,11 @@ double absBrakeLimit(const TyreInput& in);
 
 /// Resistive capacity of one rolling tyre, N: brakes plus rolling resistance
 /// μ_rr·load plus soft-ground sinking drag.
-double resistiveCapacity(double brake_capacity_n, double rolling_resistance,
-                         double sink_drag_per_mps, double load_n, double v_long_mps);
+inline double resistiveCapacity(double brake_capacity_n, double rolling_resistance,
+                                double sink_drag_per_mps, double load_n, double v_long_mps) {
+    const double load = std::max(load_n, 0.0);
+    return brake_capacity_n + rolling_resistance * load + sink_drag_per_mps * load * std::fabs(v_long_mps);
+}
 
 /// Shares the car's brakes and rolling resistance among its wheels (decision
 /// 1: no creep). hold_n[i] is the longitudinal force wheel i would need to
