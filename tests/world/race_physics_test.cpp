@@ -139,6 +139,56 @@ TEST(Mud, ACarStoppedInOffroadsMudPitDrivesOut) {
     }
 }
 
+TEST(Mud, ACarStoppedAnywhereOnABundledLevelDrivesOn) {
+    // At rest in the middle of every painted region of every bundled level
+    // (mud, grass, gravel, snow, ice, powder, slush, puddles, slopes), in at
+    // least one of four headings (a wall may stand ahead), full throttle or
+    // a feathered 0.4 or 0.2 (the buggy has no traction control: on the snow
+    // level's powder its wheels spin unless the throttle is barely open)
+    // takes it more than 5 m in 10 s.
+    for (const char* name : {"city", "offroad", "snow"}) {
+        auto level = std::make_shared<const LevelDef>(loadLevel(name));
+        World probe(level);
+        for (std::size_t index = 0; index < level->regions.size(); ++index) {
+            const LevelRegion& region = level->regions[index];
+            const LevelShape& sh = region.shape;
+            // A point of the region as painted (not under a later one), 3 m
+            // clear of walls and obstacles: its centre, or for a polygon (a
+            // ring round an infield has its vertex mean in the hole) a point
+            // a little inside from a corner.
+            std::vector<Vec2> candidates{sh.center};
+            if (sh.kind == ShapeKind::Polygon) {
+                Vec2 mean;
+                for (const Vec2& p : sh.points) mean = mean + p * (1.0 / static_cast<double>(sh.points.size()));
+                candidates = {mean};
+                for (const Vec2& p : sh.points)
+                    for (double t : {0.05, 0.15, 0.3}) candidates.push_back(p + (mean - p) * t);
+            }
+            bool found = false;
+            Vec2 centre;
+            for (const Vec2& c : candidates) {
+                if (probe.surfaceAt(c).region != static_cast<int>(index) || !probe.bodiesNear(c, 3.0).empty()) continue;
+                centre = c;
+                found = true;
+                break;
+            }
+            if (!found) continue;  // covered by later regions or hemmed in: nowhere to stand
+            double best = 0.0;
+            for (int k = 0; k < 12 && best <= 5.0; ++k) {
+                World world(level);
+                const auto id = world.addVehicle(bundled("buggy"), Pose{centre, 0.5 * physics::kPi * (k % 4)});
+                DriverInput in;
+                in.throttle = k < 4 ? 1.0 : (k < 8 ? 0.4 : 0.2);
+                world.setInput(id, in);
+                for (int i = 0; i < 10 * 60; ++i) world.step();
+                best = std::max(best, (world.state(id).position - centre).length());
+            }
+            EXPECT_GT(best, 5.0) << name << ": " << region.name << " on "
+                                 << level->surfaces[static_cast<std::size_t>(region.surface)].name;
+        }
+    }
+}
+
 // ---- slopes: load transfer from the ground forces ------------------------------
 
 TEST(Slopes, LoadsAtRestFacingUpAFifteenDegreeSlope) {
