@@ -15,7 +15,8 @@ jobs=${JOBS:-$(nproc)}
 packages=(build-essential cmake pkg-config libbox2d-dev libsdl2-dev libsdl2-image-dev
           nlohmann-json3-dev googletest libgtest-dev libbenchmark-dev libimgui-dev libstb-dev
           libpng-dev zlib1g-dev
-          clang-14 libfuzzer-14-dev  # the sanitizer and fuzzing stage (tools/sanitize.sh)
+          clang-14 libfuzzer-14-dev libclang-rt-14-dev  # the sanitizer and fuzzing stage (tools/sanitize.sh;
+                                                        # libclang-rt-14-dev has the ASan/UBSan runtimes)
           tiled)  # tiled: the Tiled 1.8 map editor, for the test that round-trips maps through it
 missing=()
 for p in "${packages[@]}"; do
