@@ -78,6 +78,41 @@ std::string yawInertiaProblem(const BodyDef& b) {
            jsonio::formatNumber(least) + " kg·m²), got " + jsonio::formatNumber(b.yaw_inertia_kgm2);
 }
 
+// "" when the torque curve meets the engine's running range, idle to the
+// redline; else what is wrong (issue 24: a curve wholly below idle or above
+// the redline was accepted, and the engine then ran off its ends).
+std::string torqueCurveProblem(const EngineDef& e) {
+    if (e.torque_curve.empty()) return "";
+    const double first = e.torque_curve.front().rpm, last = e.torque_curve.back().rpm;
+    if (last < e.idle_rpm)
+        return "lies wholly below idle_rpm (" + jsonio::formatNumber(e.idle_rpm) + "): its last point is at " +
+               jsonio::formatNumber(last) + " rpm";
+    if (first > e.redline_rpm)
+        return "lies wholly above redline_rpm (" + jsonio::formatNumber(e.redline_rpm) +
+               "): its first point is at " + jsonio::formatNumber(first) + " rpm";
+    return "";
+}
+
+// "" when the transmission's engine speeds lie in the engine's running
+// range: the launch speed and the shift-down point between idle and the
+// redline (the shift-up point is checked against the redline on its own).
+std::string runningRangeProblem(const VehicleDef& v, const char*& key) {
+    const auto& t = v.transmission;
+    const auto& e = v.engine;
+    const auto inside = [&](double rpm) { return rpm >= e.idle_rpm && rpm <= e.redline_rpm; };
+    const std::string range = "within the engine's idle_rpm (" + jsonio::formatNumber(e.idle_rpm) +
+                              ") and redline_rpm (" + jsonio::formatNumber(e.redline_rpm) + "), got ";
+    if (!inside(t.launch_rpm)) {
+        key = "launch_rpm";
+        return "must be " + range + jsonio::formatNumber(t.launch_rpm);
+    }
+    if (!inside(t.shift_down_rpm)) {
+        key = "shift_down_rpm";
+        return "must be " + range + jsonio::formatNumber(t.shift_down_rpm);
+    }
+    return "";
+}
+
 // A section's numbers, read and range-checked from the field tables
 // (vehicle_def.hpp): READ_NUMBER(def) expands to one o.number line a field.
 #define READ_NUMBER(def) READ_NUMBER_OF_##def
@@ -119,6 +154,7 @@ EngineDef readEngineBody(JsonObject& o) {
     if (e.redline_rpm <= e.idle_rpm)
         o.fail("redline_rpm", "must be above idle_rpm (" + jsonio::formatNumber(e.idle_rpm) +
                                   "), got " + jsonio::formatNumber(e.redline_rpm));
+    if (const std::string p = torqueCurveProblem(e); !p.empty()) o.fail("torque_curve", p);
     o.finish();
     return e;
 }
@@ -247,6 +283,11 @@ VehicleDef readVehicleDocument(const json& doc, const std::string& file) {
                         "must not exceed the engine's redline_rpm (" +
                             jsonio::formatNumber(v.engine.redline_rpm) + "), got " +
                             jsonio::formatNumber(v.transmission.shift_up_rpm));
+    {
+        const char* key = "";
+        if (const std::string p = runningRangeProblem(v, key); !p.empty())
+            throw LoadError(file, std::string("/transmission/") + key, p);
+    }
     if (!(4.0 * v.tyres.mass_kg < kMaxTyreShare * v.body.mass_kg))
         throw LoadError(file, "/tyres/mass_kg",
                         "four tyres (" + jsonio::formatNumber(4.0 * v.tyres.mass_kg) +
@@ -306,6 +347,7 @@ void validateVehicle(const VehicleDef& v, const std::string& label) {
         TRACTION_ENGINE_NUMBERS(CHECK_NUMBER_ONE)
     }
     need(e.redline_rpm > e.idle_rpm, "/engine/redline_rpm", "needs 0 < idle_rpm < redline_rpm");
+    if (const std::string p = torqueCurveProblem(e); !p.empty()) throw LoadError(label, "/engine/torque_curve", p);
     const auto& t = v.transmission;
     need(!t.gears.empty(), "/transmission/gears", "needs at least one forward gear");
     for (std::size_t i = 0; i < t.gears.size(); ++i) {
@@ -321,6 +363,11 @@ void validateVehicle(const VehicleDef& v, const std::string& label) {
     need(t.shift_down_rpm < t.shift_up_rpm, "/transmission/shift_down_rpm", "must be > 0 and below shift_up_rpm");
     need(t.shift_up_rpm <= e.redline_rpm, "/transmission/shift_up_rpm",
          "must not exceed the engine's redline_rpm");
+    {
+        const char* key = "";
+        if (const std::string p = runningRangeProblem(v, key); !p.empty())
+            throw LoadError(label, std::string("/transmission/") + key, p);
+    }
     const auto& y = v.tyres;
     {
         const auto& sec = v.tyres;

@@ -262,6 +262,14 @@ double checkedNumber(const json& v, Range r, const std::string& file, const std:
     if (!ok)
         throw LoadError(file, pointer,
                         "must be " + describeRange(r) + ", got " + formatNumber(d));
+    // A positive magnitude (a range (0, x]) means something: below
+    // kMinMagnitude it is a denormal or next to one, and what the model
+    // divides by it turns infinite (peak_slip_deg 1e-320 made a car
+    // non-finite; a final drive of 1e-320 a top speed of "inf km/h").
+    if (r.min == 0.0 && r.min_exclusive && d < kMinMagnitude)
+        throw LoadError(file, pointer,
+                        "must be at least " + formatNumber(kMinMagnitude) + " (smaller means nothing here), got " +
+                            formatNumber(d));
     return d;
 }
 

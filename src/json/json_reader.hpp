@@ -58,6 +58,12 @@ long long checkedInteger(const json& v, long long min, long long max, const std:
 const char* typeName(const json& v);
 
 /// Inclusive or exclusive bound checks for numbers.
+/// The smallest value a number read in a range (0, x] may have: what is
+/// smaller (a subnormal, 1e-320) means nothing as a physical value and turns
+/// infinite where the model divides by it (issue 24). Ranges [0, x] keep 0
+/// for "none" or "derived", and their callers check any minimum of their own.
+inline constexpr double kMinMagnitude = 1e-9;
+
 struct Range {
     double min = -1e300;
     double max = 1e300;

@@ -128,8 +128,10 @@ private:
     // take); 0 means any positive size.
     void shape(const LevelShape& s, const std::string& p, double min_size = 0.0) const {
         const auto size = [&](double v, const std::string& q) {
-            number(v, Range::positive(), q);
+            // With a minimum of its own, that is the one check (and message);
+            // else any positive size, not a denormal (issue 24).
             if (min_size > 0.0) number(v, Range::closed(min_size, 2.0 * limits::kWorldExtent), q);
+            else number(v, Range::positive(), q);
             length(v, q);
         };
         switch (s.kind) {

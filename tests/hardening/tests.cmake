@@ -100,3 +100,85 @@ target_compile_definitions(hardening_tests PRIVATE
   TRACTION_HARDENING_DIR="${hardening_dir}"
   TRACTION_HARDENING_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/hardening_work")
 gtest_discover_tests(hardening_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS hardening)
+
+# The third campaign (issue 24): repros_v2/ holds the files of
+# ../shared/hardening/v2 that a loader now refuses by name (its README says
+# what each did before). Each case runs in its own folder, as the campaign did.
+function(hardening_v2_case name exit_code output dir)
+  list(JOIN ARGN "|" args)
+  add_test(NAME hardening.v2.${name}
+    COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:traction_cli> "-DARGS=${args}"
+      -DEXPECT_EXIT=${exit_code} "-DEXPECT_OUTPUT=${output}" -DRUN_DIR=${CMAKE_CURRENT_LIST_DIR}/repros_v2/${dir}
+      -P ${PROJECT_SOURCE_DIR}/tests/expect_exit.cmake)
+  set_tests_properties(hardening.v2.${name} PROPERTIES TIMEOUT 20 LABELS hardening)
+endfunction()
+
+hardening_v2_case(vehicle-0518 2
+  "vehicle.json: /transmission/final_drive: must be at least 1e-09 (smaller means nothing here), got 1e-320"
+  vehicle_denormals/vehicle-0518 demo vehicle.json)
+hardening_v2_case(vehicle-0518_run 2
+  "vehicle.json: /transmission/final_drive: must be at least 1e-09 (smaller means nothing here), got 1e-320"
+  vehicle_denormals/vehicle-0518 run drive.json)
+hardening_v2_case(vehicle-0541 2
+  "vehicle.json: /transmission/efficiency: must be at least 1e-09 (smaller means nothing here), got 1e-320"
+  vehicle_denormals/vehicle-0541 demo vehicle.json)
+hardening_v2_case(vehicle-0541_run 2
+  "vehicle.json: /transmission/efficiency: must be at least 1e-09 (smaller means nothing here), got 1e-320"
+  vehicle_denormals/vehicle-0541 run drive.json)
+hardening_v2_case(vehicle-0559 2
+  "vehicle.json: /tyres/peak_mu: must be at least 1e-09 (smaller means nothing here), got 1e-320"
+  vehicle_denormals/vehicle-0559 demo vehicle.json)
+hardening_v2_case(vehicle-0559_run 2
+  "vehicle.json: /tyres/peak_mu: must be at least 1e-09 (smaller means nothing here), got 1e-320"
+  vehicle_denormals/vehicle-0559 run drive.json)
+hardening_v2_case(vehicle-0565 2
+  "vehicle.json: /tyres/peak_slip_deg: must be at least 1e-09 (smaller means nothing here), got 1e-320"
+  vehicle_denormals/vehicle-0565 demo vehicle.json)
+hardening_v2_case(vehicle-0565_run 2
+  "vehicle.json: /tyres/peak_slip_deg: must be at least 1e-09 (smaller means nothing here), got 1e-320"
+  vehicle_denormals/vehicle-0565 run drive.json)
+hardening_v2_case(vehicle-0591 2
+  "vehicle.json: /steering/rate_deg_per_s: must be at least 1e-09 (smaller means nothing here), got 1e-320"
+  vehicle_denormals/vehicle-0591 demo vehicle.json)
+hardening_v2_case(vehicle-0591_run 2
+  "vehicle.json: /steering/rate_deg_per_s: must be at least 1e-09 (smaller means nothing here), got 1e-320"
+  vehicle_denormals/vehicle-0591 run drive.json)
+hardening_v2_case(vehicle-0597 2
+  "vehicle.json: /transmission/gears/0: must be at least 1e-09 (smaller means nothing here), got 1e-320"
+  vehicle_denormals/vehicle-0597 demo vehicle.json)
+hardening_v2_case(vehicle-0597_run 2
+  "vehicle.json: /transmission/gears/0: must be at least 1e-09 (smaller means nothing here), got 1e-320"
+  vehicle_denormals/vehicle-0597 run drive.json)
+hardening_v2_case(vehicle-0606 2
+  "vehicle.json: /transmission/launch_rpm: must be within the engine's idle_rpm (800) and redline_rpm (6500), got 100"
+  vehicle_denormals/vehicle-0606 demo vehicle.json)
+hardening_v2_case(vehicle-0606_run 2
+  "vehicle.json: /transmission/launch_rpm: must be within the engine's idle_rpm (800) and redline_rpm (6500), got 100"
+  vehicle_denormals/vehicle-0606 run drive.json)
+hardening_v2_case(engine-0349 2
+  "vehicle.json: /engine: cannot load engine \"eng.json\": eng.json: /torque_curve/0/0: must be at least 1e-09 (smaller means nothing here), got 1e-320"
+  engine_nonsense/engine-0349 demo vehicle.json)
+hardening_v2_case(engine-0349_run 2
+  "vehicle.json: /engine: cannot load engine \"eng.json\": eng.json: /torque_curve/0/0: must be at least 1e-09 (smaller means nothing here), got 1e-320"
+  engine_nonsense/engine-0349 run drive.json)
+hardening_v2_case(engine-0350 2
+  "vehicle.json: /engine: cannot load engine \"eng.json\": eng.json: /torque_curve: lies wholly below idle_rpm (800): its last point is at 300 rpm"
+  engine_nonsense/engine-0350 demo vehicle.json)
+hardening_v2_case(engine-0350_run 2
+  "vehicle.json: /engine: cannot load engine \"eng.json\": eng.json: /torque_curve: lies wholly below idle_rpm (800): its last point is at 300 rpm"
+  engine_nonsense/engine-0350 run drive.json)
+hardening_v2_case(engine-0351 2
+  "vehicle.json: /engine: cannot load engine \"eng.json\": eng.json: /torque_curve: lies wholly above redline_rpm (6500): its first point is at 7000 rpm"
+  engine_nonsense/engine-0351 demo vehicle.json)
+hardening_v2_case(engine-0351_run 2
+  "vehicle.json: /engine: cannot load engine \"eng.json\": eng.json: /torque_curve: lies wholly above redline_rpm (6500): its first point is at 7000 rpm"
+  engine_nonsense/engine-0351 run drive.json)
+hardening_v2_case(engine-0355 2
+  "vehicle.json: /engine: cannot load engine \"eng.json\": eng.json: /idle_rpm: must be at least 1e-09 (smaller means nothing here), got 1e-320"
+  engine_nonsense/engine-0355 demo vehicle.json)
+hardening_v2_case(engine-0355_run 2
+  "vehicle.json: /engine: cannot load engine \"eng.json\": eng.json: /idle_rpm: must be at least 1e-09 (smaller means nothing here), got 1e-320"
+  engine_nonsense/engine-0355 run drive.json)
+hardening_v2_case(region_circle_radius_1e-320 2
+  "region_circle_radius_1e-320.json: /regions/8/circle/radius: must be at least 1e-09 (smaller means nothing here), got 1e-320"
+  level_misc check region_circle_radius_1e-320.json)

@@ -83,8 +83,12 @@ TEST(LevelErrors, NegativeRadiusOrSize) {
               "bad.json: /regions/0/rect/size/0: must be > 0, got -2");
     EXPECT_EQ(errorOf(region(R"({"surface": "ice", "rect": {"center": [5, 5], "size": [2, -0.5]}})")),
               "bad.json: /regions/0/rect/size/1: must be > 0, got -0.5");
+    // An obstacle's size has a minimum of its own: that is the message.
     EXPECT_EQ(errorOf(level(R"("obstacles": [{"circle": {"center": [20, 20], "radius": -0.4}}])")),
-              "bad.json: /obstacles/0/circle/radius: must be > 0, got -0.4");
+              "bad.json: /obstacles/0/circle/radius: must be within [0.05, 20000], got -0.4");
+    // A denormal region radius means nothing (issue 24: 1e-320 was accepted).
+    EXPECT_EQ(errorOf(region(R"({"surface": "ice", "circle": {"center": [5, 5], "radius": 1e-320}})")),
+              "bad.json: /regions/0/circle/radius: must be at least 1e-09 (smaller means nothing here), got 1e-320");
 }
 
 TEST(LevelErrors, SpawnInsideAWall) {
