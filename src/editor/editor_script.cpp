@@ -43,6 +43,20 @@ double number(const std::string& s) {
     return v;
 }
 
+// The most frames one `frame N` runs: 100,000 (28 minutes at 60 frames a
+// second), so a script cannot ask for a run without end.
+constexpr long long kMaxScriptFrames = 100000;
+
+// A whole number within [lo, hi], checked before any cast (issue 24: `frame
+// 1e10` or `expect selection -1` cast out of range, undefined behaviour).
+long long integer(const std::string& s, long long lo, long long hi, const char* what) {
+    const double v = number(s);
+    if (!(v >= static_cast<double>(lo) && v <= static_cast<double>(hi)) || v != std::floor(v))
+        throw ScriptError(std::string(what) + " must be a whole number within [" + std::to_string(lo) + ", " +
+                          std::to_string(hi) + "], got " + s);
+    return static_cast<long long>(v);
+}
+
 Uint8 buttonNamed(const std::string& s) {
     if (s == "left") return SDL_BUTTON_LEFT;
     if (s == "middle") return SDL_BUTTON_MIDDLE;
@@ -83,7 +97,7 @@ public:
         const std::vector<std::string> w = words(line);
         const std::string& cmd = w[0];
         const std::string rest = trim(line.substr(cmd.size()));
-        if (cmd == "frame") frames(w.size() > 1 ? static_cast<int>(number(w[1])) : 1);
+        if (cmd == "frame") frames(w.size() > 1 ? static_cast<int>(integer(w[1], 0, kMaxScriptFrames, "frame's count")) : 1);
         else if (cmd == "tool") tool(need(w, 2, "tool NAME")[1]);
         else if (cmd == "move") motion(px(w, 1));
         else if (cmd == "down" || cmd == "up") {
@@ -99,7 +113,7 @@ public:
             SDL_Event e{};
             e.type = SDL_MOUSEWHEEL;
             e.wheel.windowID = windowId();
-            e.wheel.y = static_cast<Sint32>(number(w[1]));
+            e.wheel.y = static_cast<Sint32>(integer(w[1], -1000, 1000, "wheel's steps"));
             push(e);
         } else if (cmd == "key") key(need(w, 2, "key KEY (e.g. key ctrl+z)")[1]);
         else if (cmd == "hold" || cmd == "release") {
@@ -111,11 +125,17 @@ public:
         else if (cmd == "type") type(rest);
         else if (cmd == "press") press(rest);
         else if (cmd == "field") field(rest);
-        else if (cmd == "pixel-click") click(Px{static_cast<int>(number(need(w, 3, "pixel-click PX PY")[1])), static_cast<int>(number(w[2]))}, {});
+        else if (cmd == "pixel-click")
+            click(Px{static_cast<int>(integer(need(w, 3, "pixel-click PX PY")[1], -100000, 100000, "a pixel")),
+                     static_cast<int>(integer(w[2], -100000, 100000, "a pixel"))},
+                  {});
         else if (cmd == "view") {
             need(w, 4, "view CX CY PX_PER_M");
-            m_.view.pixels_per_metre = number(w[3]);
-            if (!(m_.view.pixels_per_metre > 0.0)) throw ScriptError("the zoom must be > 0 px/m");
+            // Checked before it is used (issue 24: a zoom of -1 was kept after
+            // the error and the grid loop then never ended).
+            const double zoom = number(w[3]);
+            if (!(zoom > 0.0)) throw ScriptError("the zoom must be > 0 px/m");
+            m_.view.pixels_per_metre = zoom;
             m_.view.top_left = {0.0, 0.0};
             m_.centreOn({number(w[1]), number(w[2])});
             m_.runFrame();
@@ -316,7 +336,7 @@ private:
         need(w, 3, "expect problems|warnings|selection N, expect modified|driving yes|no, expect message TEXT");
         const std::string& what = w[1];
         auto count = [&](std::size_t have) {
-            const auto want = static_cast<std::size_t>(number(w[2]));
+            const auto want = static_cast<std::size_t>(integer(w[2], 0, 1000000000, "the count"));
             if (have != want)
                 throw ScriptError("expected " + w[2] + " " + what + ", have " + std::to_string(have));
         };

@@ -129,10 +129,13 @@ void Editor::Impl::drawOverlays() {
     const render::RectI vp = viewport();
     c.setClip(vp);
 
-    if (show_grid) {
+    // Bounded whatever the view holds: a zoom that is not a positive number
+    // draws no grid, and the step grows at most 64 times.
+    if (show_grid && view.pixels_per_metre > 0.0 && std::isfinite(view.pixels_per_metre) && grid > 0.0) {
         double step = grid;
         // Lines closer than this many pixels would hide the level.
-        while (step * view.pixels_per_metre < 14.0) step *= step == grid && grid < 1.0 ? 2.0 : 5.0;
+        for (int k = 0; k < 64 && step * view.pixels_per_metre < 14.0; ++k)
+            step *= step == grid && grid < 1.0 ? 2.0 : 5.0;
         const Vec2 a = view.toWorld(vp.x, vp.y + vp.h), b = view.toWorld(vp.x + vp.w, vp.y);
         const Rgba minor{255, 255, 255, 12}, major{255, 255, 255, 34};
         for (double x = std::ceil(a.x / step) * step; x <= b.x; x += step) {

@@ -182,3 +182,24 @@ hardening_v2_case(engine-0355_run 2
 hardening_v2_case(region_circle_radius_1e-320 2
   "region_circle_radius_1e-320.json: /regions/8/circle/radius: must be at least 1e-09 (smaller means nothing here), got 1e-320"
   level_misc check region_circle_radius_1e-320.json)
+
+# The editor (issue 24): a zoom refused is not kept (the grid loop then spun
+# for ever), and script numbers are range-checked before any cast.
+if(TARGET traction_editor)
+  hardening_v2_case(editor_negative_zoom 2 "script.txt:1: the zoom must be > 0 px/m"
+    editor_view_negative_zoom_hang edit city --script script.txt --out out_never_written.json)
+  hardening_v2_case(editor_zero_zoom 2 "script_zero.txt:1: the zoom must be > 0 px/m"
+    editor_view_negative_zoom_hang edit city --script script_zero.txt --out out_never_written.json)
+  hardening_v2_case(editor_frame_1e10 2
+    "frame_1e10.txt:1: frame's count must be a whole number within [0, 100000], got 1e10"
+    editor_script_casts edit city --script frame_1e10.txt)
+  hardening_v2_case(editor_wheel_1e10 2
+    "wheel_1e10.txt:1: wheel's steps must be a whole number within [-1000, 1000], got 1e10"
+    editor_script_casts edit city --script wheel_1e10.txt)
+  hardening_v2_case(editor_pixel_click_1e10 2
+    "pixel_click_1e10.txt:1: a pixel must be a whole number within [-100000, 100000], got 1e10"
+    editor_script_casts edit city --script pixel_click_1e10.txt)
+  hardening_v2_case(editor_expect_selection_minus_1 2
+    "expect_selection_minus_1.txt:1: the count must be a whole number within [0, 1000000000], got -1"
+    editor_script_casts edit city --script expect_selection_minus_1.txt)
+endif()
