@@ -41,6 +41,7 @@ target_compile_features(traction_physics PUBLIC cxx_std_17)
 # vehicles and engines and their loaders, data paths, limits, LoadError; and
 # the strict JSON reader (src/json/) every loader above uses, privately.
 traction_layer_library(defs
+  defs/atomic_file.cpp
   defs/data_paths.cpp
   defs/ground.cpp
   defs/load_error.cpp

@@ -25,7 +25,8 @@ gtest_discover_tests(physics_tests DISCOVERY_TIMEOUT 60)
 add_executable(defs_tests
   defs/vehicle_io_test.cpp
   defs/vehicle_errors_test.cpp
-  defs/data_paths_test.cpp)
+  defs/data_paths_test.cpp
+  defs/atomic_file_test.cpp)
 target_link_libraries(defs_tests PRIVATE traction::defs GTest::gtest_main
   $<BUILD_INTERFACE:traction_build_flags>)
 target_compile_definitions(defs_tests PRIVATE TRACTION_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")

@@ -9,6 +9,7 @@
 #include <cstring>
 #include <filesystem>
 
+#include "traction/atomic_file.hpp"
 #include "traction/data_paths.hpp"
 #include "traction/level_io.hpp"
 
@@ -154,52 +155,7 @@ const std::vector<LevelWarning>& EditorDocument::warnings() const {
 }
 
 bool writeFileAtomically(const std::string& path, const std::string& text, std::string& error) {
-    const fs::path target(path);
-    std::error_code ec;
-    if (fs::is_directory(target, ec)) {
-        error = path + ": cannot save: it is a folder";
-        return false;
-    }
-    const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
-    std::string tmp = (dir / ("." + target.filename().string() + ".XXXXXX")).string();
-    const int fd = mkstemp(tmp.data());
-    if (fd < 0) {
-        error = path + ": cannot save: cannot create a file in " + dir.string() + ": " + std::strerror(errno) +
-                " (the old file is unchanged)";
-        return false;
-    }
-    const char* p = text.data();
-    std::size_t left = text.size();
-    bool ok = true;
-    while (ok && left > 0) {
-        const ssize_t n = ::write(fd, p, left);
-        if (n < 0 && errno == EINTR) continue;
-        if (n <= 0) ok = false;
-        else {
-            p += n;
-            left -= static_cast<std::size_t>(n);
-        }
-    }
-    int saved_errno = ok ? 0 : errno;
-    if (ok && ::fsync(fd) != 0) {
-        ok = false;
-        saved_errno = errno;
-    }
-    // mkstemp makes the file private (0600); a level is an ordinary document.
-    if (ok) ::fchmod(fd, 0644);
-    if (::close(fd) != 0 && ok) {
-        ok = false;
-        saved_errno = errno;
-    }
-    if (ok && std::rename(tmp.c_str(), path.c_str()) != 0) {
-        ok = false;
-        saved_errno = errno;
-    }
-    if (!ok) {
-        std::remove(tmp.c_str());
-        error = path + ": cannot save: " + std::strerror(saved_errno) + " (the old file is unchanged)";
-    }
-    return ok;
+    return traction::writeFileAtomically(path, text, error);
 }
 
 }  // namespace traction::editor

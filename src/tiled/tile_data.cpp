@@ -55,6 +55,10 @@ std::vector<std::uint32_t> decodeTileData(const nlohmann::json& data, const std:
         for (const nlohmann::json& g : data) {
             if (!g.is_number_unsigned() && !(g.is_number_integer() && g.get<long long>() >= 0))
                 fail("expected tile ids (whole numbers >= 0), got " + g.dump());
+            // A gid is 32 bits, its flip flags included (Tiled's format): a
+            // larger one wrapped onto a real tile (2^32 + 1 painted tile 1).
+            if (g.get<unsigned long long>() > 0xFFFFFFFFull)
+                fail("tile id " + g.dump() + " is past 32 bits (4294967295, the flip flags included)");
             gids.push_back(static_cast<std::uint32_t>(g.get<unsigned long long>()));
         }
     } else if (data.is_string() && encoding == "base64") {

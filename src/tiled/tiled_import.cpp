@@ -493,10 +493,19 @@ private:
                                 "tiled --export-map --embed-tilesets json MAP.tmx MAP.tmj)");
         int surface = -1;
         const std::uint32_t id = gid - first;
+        std::optional<std::size_t> found;  // the entry for this tile, k
         if (auto tiles = set->find("tiles"); tiles != set->end() && tiles->is_array())
             for (std::size_t k = 0; k < tiles->size(); ++k) {
                 const json& tile = (*tiles)[k];
                 if (!tile.is_object() || tile.value("id", -1LL) != static_cast<long long>(id)) continue;
+                // Two entries for one tile: which surface it paints would be
+                // the file's order, not the designer's (it was the last).
+                if (found)
+                    throw LoadError(file_, set_at + "/tiles/" + std::to_string(k) + "/id",
+                                    "tile " + std::to_string(id) + " of tileset " + inQuotes(set->value("name", "")) +
+                                        " is listed twice (also at " + set_at + "/tiles/" + std::to_string(*found) +
+                                        ")");
+                found = k;
                 // Only "surface" is read: a tileset's tiles carry whatever else the game needs.
                 Properties props(tile, file_, set_at + "/tiles/" + std::to_string(k),
                                  "tile " + std::to_string(id) + " of tileset " + inQuotes(set->value("name", "")));

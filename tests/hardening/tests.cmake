@@ -203,3 +203,20 @@ if(TARGET traction_editor)
     "expect_selection_minus_1.txt:1: the count must be a whole number within [0, 1000000000], got -1"
     editor_script_casts edit city --script expect_selection_minus_1.txt)
 endif()
+
+# Tiled maps (issue 24): a gid past 32 bits wrapped onto a real tile, a tile
+# listed twice painted the last entry's surface, a denormal ellipse was a
+# region, and a level import-tiled wrote could not be loaded.
+set(v2_out ${CMAKE_CURRENT_BINARY_DIR}/hardening_v2_never_written.json)
+hardening_v2_case(tmj_gid_past_32_bits 2
+  "gid_2pow32_plus1_wraps.tmj: /layers/0/data: layer \"ground\": tile id 4294967297 is past 32 bits (4294967295, the flip flags included)"
+  tmj_misc import-tiled gid_2pow32_plus1_wraps.tmj --out ${v2_out})
+hardening_v2_case(tmj_duplicate_tile_id 2
+  "duplicate_tile_id.tmj: /tilesets/0/tiles/1/id: tile 0 of tileset \"ground\" is listed twice (also at /tilesets/0/tiles/0)"
+  tmj_misc import-tiled duplicate_tile_id.tmj --out ${v2_out})
+hardening_v2_case(tmj_ellipse_denormal 2
+  "ellipse_1e-320.tmj: /layers/0/objects/2: object 3 in layer \"regions\": must be at least 1e-09 (smaller means nothing here)"
+  tmj_misc import-tiled ellipse_1e-320.tmj --out ${v2_out})
+hardening_v2_case(tmj_note_62_deep 2
+  "object_note_62_deep.tmj: the level it makes would not load, not written"
+  tmj_misc import-tiled object_note_62_deep.tmj --out ${v2_out})

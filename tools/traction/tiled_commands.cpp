@@ -10,6 +10,7 @@
 
 #include "cli_args.hpp"
 #include "commands.hpp"
+#include "traction/atomic_file.hpp"
 #include "traction/level_io.hpp"
 #include "traction/tiled.hpp"
 
@@ -34,10 +35,11 @@ bool endsWith(const std::string& s, const std::string& tail) {
     return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
 }
 
+// Atomically (issue 24: a plain stream left the old file truncated on a full
+// disk, and a kill mid-write truncated it too).
 void writeText(const std::string& path, const std::string& text) {
-    std::ofstream out(path, std::ios::binary);
-    out << text;
-    if (!out.flush()) throw std::runtime_error(path + ": cannot write: " + std::strerror(errno));
+    std::string error;
+    if (!writeFileAtomically(path, text, error)) throw std::runtime_error(error);
 }
 
 double metresPerPixel(const std::string& flag, const std::string& text) {
@@ -78,7 +80,18 @@ int importTiledCommand(const Args& args) {
         std::vector<LoadError> warnings;
         const LevelDef level = importTiledFile(map_path, options, &warnings);
         printWarnings(map_path, warnings);
-        writeText(out, saveLevelText(level));
+        const std::string text = saveLevelText(level);
+        // What it writes, `check` and every loader must read: the same strict
+        // reader goes over it first (issue 24: a note 62 objects deep came out
+        // as a level "nested deeper than 64 levels").
+        try {
+            (void)loadLevelText(text, out);
+        } catch (const LoadError& e) {
+            std::fprintf(stderr, "%s: the level it makes would not load, not written: %s\n", map_path.c_str(),
+                         e.what());
+            return 2;
+        }
+        writeText(out, text);
         std::printf("%s: \"%s\": %zu regions, %zu walls, %zu obstacles, %zu spawns, %zu checkpoints%s -> %s\n",
                     map_path.c_str(), level.name.c_str(), level.regions.size(), level.walls.size(),
                     level.obstacles.size(), level.spawns.size(), level.checkpoints.size(),
