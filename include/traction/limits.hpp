@@ -45,6 +45,9 @@ inline constexpr double kMaxFriction = 10.0;
 // ---- levels ----------------------------------------------------------------
 
 inline constexpr std::size_t kMaxRegions = 100000;
+/// Cells of one Tiled tile layer, checked before they are decoded (4 bytes
+/// each: 16 MB): 2048 × 2048 tiles, a 20 km map at 10 m a tile.
+inline constexpr std::size_t kMaxTileCells = 2048 * 2048;
 inline constexpr std::size_t kMaxWalls = 10000;
 inline constexpr std::size_t kMaxObstacles = 10000;
 inline constexpr std::size_t kMaxSpawns = 256;

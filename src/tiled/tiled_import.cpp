@@ -15,6 +15,7 @@
 #include "tiled/tile_data.hpp"
 #include "tiled/tiled_geometry.hpp"
 #include "traction/level_io.hpp"
+#include "traction/limits.hpp"
 #include "traction/tiled.hpp"
 
 namespace traction {
@@ -419,9 +420,35 @@ private:
         l.string("encoding", encoding);
         l.string("compression", compression);
         const std::string at = l.pointerOf("data");
+        // Budgets before work (issue 24): the cells a layer declares before
+        // they are decoded (a 1.8 KB map declaring 30000 × 30000 tiles took
+        // 3.5 GB), then the regions its runs would make before they are
+        // built (alternating tiles, 4000 × 4000: 101 s and 5 GB before the
+        // region limit said no).
+        const std::size_t cell_count = static_cast<std::size_t>(columns) * static_cast<std::size_t>(rows);
+        if (cell_count > limits::kMaxTileCells)
+            l.fail("width", what + ": " + std::to_string(columns) + " × " + std::to_string(rows) + " tiles (" +
+                                std::to_string(cell_count) + ") are more than a layer may have (" +
+                                std::to_string(limits::kMaxTileCells) + ")");
         const std::vector<std::uint32_t> gids =
-            tiled::decodeTileData(l.raw("data"), encoding, compression,
-                                  static_cast<std::size_t>(columns) * static_cast<std::size_t>(rows), file_, at, what);
+            tiled::decodeTileData(l.raw("data"), encoding, compression, cell_count, file_, at, what);
+        {
+            std::size_t runs = 0;
+            for (int row = 0; row < rows; ++row) {
+                const std::uint32_t* cells_row = gids.data() + static_cast<std::size_t>(row) * static_cast<std::size_t>(columns);
+                int last = -1;
+                for (int col = 0; col < columns; ++col) {
+                    const int surface = tileSurface(cells_row[col], at, what);
+                    if (surface >= 0 && surface != last) ++runs;
+                    last = surface;
+                }
+            }
+            if (level_.regions.size() + runs > limits::kMaxRegions)
+                throw LoadError(file_, at,
+                                what + ": its runs of tiles would make " + std::to_string(runs) +
+                                    " regions, more than a level may have (" + std::to_string(limits::kMaxRegions) +
+                                    (level_.regions.empty() ? "" : ", with the " + std::to_string(level_.regions.size()) + " before it") + ")");
+        }
         std::size_t without = 0, painted = 0;
         for (int row = 0; row < rows; ++row) {
             const std::uint32_t* cells = gids.data() + static_cast<std::size_t>(row) * static_cast<std::size_t>(columns);

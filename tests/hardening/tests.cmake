@@ -220,3 +220,14 @@ hardening_v2_case(tmj_ellipse_denormal 2
 hardening_v2_case(tmj_note_62_deep 2
   "object_note_62_deep.tmj: the level it makes would not load, not written"
   tmj_misc import-tiled object_note_62_deep.tmj --out ${v2_out})
+
+# Budgets before work (issue 24): a tile layer's cells before they are
+# decoded, its regions before they are built (these took 3.5-8.6 GB and up
+# to 101 s; now a fraction of a second).
+foreach(map alt_4000x4000_gzip declared_30000x30000 declared_46341x46341)
+  hardening_v2_case(tmj_${map} 2 "${map}.tmj: /layers/0/width: layer \"ground\": "
+    tmj_tile_runs import-tiled ${map}.tmj --out ${v2_out})
+endforeach()
+hardening_v2_case(tmj_alt_2000x2000_zlib 2
+  "alt_2000x2000_zlib.tmj: /layers/0/data: layer \"ground\": its runs of tiles would make 4000000 regions, more than a level may have (100000)"
+  tmj_tile_runs import-tiled alt_2000x2000_zlib.tmj --out ${v2_out})
