@@ -18,6 +18,11 @@ namespace traction::limits {
 inline constexpr std::uint64_t kMaxFileBytes = std::uint64_t{64} << 20;
 /// Deepest nesting of arrays and objects in a JSON file. The formats need 5.
 inline constexpr int kMaxJsonDepth = 64;
+/// Values (objects, arrays, numbers, strings, true/false/null) one JSON file
+/// may hold, counted before it is parsed: 4 million, twice a day-long
+/// hand-driven replay's. A 64 MiB level of 22 million empty objects took
+/// 19.6 s and 2.3 GB to be accepted (issue 24).
+inline constexpr std::size_t kMaxJsonValues = 4000000;
 /// Longest piece of the file quoted back in a message (a key, a name), in
 /// characters; longer ones are cut and end in "…".
 inline constexpr std::size_t kMaxQuotedChars = 60;

@@ -166,7 +166,36 @@ std::string readFile(const std::string& path) {
     return text;
 }
 
+namespace {
+// An upper bound on the values a JSON text holds, without parsing it: each
+// value but the first of its container follows a comma, and each container
+// opens with a bracket, so values <= commas + opening brackets + 1 (strings'
+// contents skipped). One pass, nothing allocated.
+std::size_t valuesAtMost(const std::string& text) {
+    std::size_t n = 1;
+    bool in_string = false, escaped = false;
+    for (const char c : text) {
+        if (in_string) {
+            if (escaped) escaped = false;
+            else if (c == '\\') escaped = true;
+            else if (c == '"') in_string = false;
+        } else if (c == '"') {
+            in_string = true;
+        } else if (c == ',' || c == '{' || c == '[') {
+            ++n;
+        }
+    }
+    return n;
+}
+}  // namespace
+
 json parse(const std::string& text, const std::string& file_label) {
+    // The budget before the work (issue 24): a document's size in values,
+    // counted before a byte of it is built.
+    if (const std::size_t n = valuesAtMost(text); n > limits::kMaxJsonValues)
+        throw LoadError(file_label, "",
+                        "holds up to " + std::to_string(n) + " values (objects, arrays, numbers, strings); a file may hold " +
+                            std::to_string(limits::kMaxJsonValues));
     json root;
     StrictBuilder builder(root);
     bool ok = false;

@@ -106,3 +106,21 @@ TEST(Json, LongKeysAndNamesAreCut) {
               "bad.json: /default_surface: unknown surface \"" + cut +
                   "\" (not built in and not under \"surfaces\")");
 }
+
+TEST(Json, AFileOfTooManyValuesIsRefusedBeforeItIsParsed) {
+    // Issue 24: 22 million empty objects in 64 MiB were accepted after 19.6 s
+    // and 2.3 GB. The count is an upper bound from commas and brackets,
+    // strings' contents skipped.
+    std::string many = R"({"format": "traction-level", "version": 1, "_": [)";
+    const std::size_t n = limits::kMaxJsonValues;
+    many.reserve(many.size() + 3 * n);
+    for (std::size_t i = 0; i < n; ++i) many += i ? ",{}" : "{}";
+    many += "]}";
+    EXPECT_EQ(errorOf([&] { loadLevelText(many, "many.json"); }),
+              "many.json: holds up to " + std::to_string(2 * n + 4) +
+                  " values (objects, arrays, numbers, strings); a file may hold " + std::to_string(n));
+    // Commas and brackets inside strings are not values.
+    const std::string quoted = R"({"format": "traction-level", "version": 1, "_note": ")" +
+                               std::string(3 * n, ',') + R"(", "spawns": [{"position": [0, 0]}]})";
+    EXPECT_NO_THROW(loadLevelText(quoted, "quoted.json"));
+}
