@@ -81,14 +81,25 @@ target_link_libraries(traction_world
   PUBLIC traction_level
   PRIVATE box2d::box2d nlohmann_json::nlohmann_json)
 
-# traction::replay — replays, their io and runner, and the autopilot.
+# traction::driver — the racing AI: the racing line a level gives, the speed
+# plan a car's data give along it, and the driver that races on them
+# (docs/ai.md). Above the World (it reads it), below the replays (the race
+# runner records it).
+traction_layer_library(driver
+  driver/racing_line.cpp
+  driver/race_driver.cpp
+  driver/speed_plan.cpp)
+target_include_directories(traction_driver PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(traction_driver PUBLIC traction_world)
+
+# traction::replay — replays, their io and runner, the autopilot and races.
 traction_layer_library(replay
   replay/autopilot.cpp
   replay/replay_io.cpp
   replay/replay_runner.cpp)
 target_include_directories(traction_replay PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(traction_replay
-  PUBLIC traction_world
+  PUBLIC traction_driver
   PRIVATE nlohmann_json::nlohmann_json)
 
 # traction::traction — what a game links: every layer above, from the
@@ -98,7 +109,7 @@ add_library(traction_core INTERFACE)
 add_library(traction::traction ALIAS traction_core)
 set_target_properties(traction_core PROPERTIES EXPORT_NAME traction)
 target_link_libraries(traction_core INTERFACE
-  traction_physics traction_defs traction_level traction_world traction_replay)
+  traction_physics traction_defs traction_level traction_world traction_driver traction_replay)
 
 # traction::tiled — Tiled maps in and out (src/tiled/).
 add_subdirectory(tiled)
@@ -117,7 +128,7 @@ endif()
 # The core of the package: what plain find_package(traction) gives (Box2D and
 # nlohmann-json are all it needs). tiled, render and editor are components,
 # each its own export set (CMakeLists.txt, cmake/tractionConfig.cmake.in).
-install(TARGETS traction_physics traction_defs traction_level traction_world traction_replay
+install(TARGETS traction_physics traction_defs traction_level traction_world traction_driver traction_replay
                 traction_core
         EXPORT tractionTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

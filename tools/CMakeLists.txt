@@ -6,6 +6,8 @@ add_executable(traction_cli
   traction/check_command.cpp
   traction/run_command.cpp
   traction/autodrive_command.cpp
+  traction/laptime_command.cpp
+  traction/race_command.cpp
   traction/validate_command.cpp
   traction/tiled_commands.cpp
   traction/cli_args.cpp)

@@ -23,6 +23,7 @@ add_library(traction_render STATIC
   png_file.cpp
   plot_frame.cpp
   plots.cpp
+  racing_line_picture.cpp
   render_job.cpp
   run_trace.cpp
   scene.cpp

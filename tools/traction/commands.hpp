@@ -32,6 +32,8 @@ extern const char* const kDemoUsage;
 extern const char* const kCheckUsage;
 extern const char* const kRunUsage;
 extern const char* const kAutodriveUsage;
+extern const char* const kLaptimeUsage;
+extern const char* const kRaceUsage;
 extern const char* const kValidateUsage;
 extern const char* const kRenderUsage;
 extern const char* const kPlayUsage;
@@ -52,6 +54,14 @@ int runCommand(const Args& args);
 /// `traction autodrive LEVEL --out REPLAY.json …`: the autopilot laps the
 /// level's driving line and the drive is written as a replay.
 int autodriveCommand(const Args& args);
+
+/// `traction laptime LEVEL [--vehicle V]… [--out DIR]`: the racing line and
+/// the speed plan's predicted lap; exit 2 when the level gives no line.
+int laptimeCommand(const Args& args);
+
+/// `traction race LEVEL [--cars N] [--laps N] …`: a headless race of AI cars,
+/// its results table, replay and summary; exit 1 when a car did not finish.
+int raceCommand(const Args& args);
 
 /// `traction validate [--out FILE.md]`: fixed driving scenarios against
 /// reference values with their sources, as Markdown (docs/validation.md).

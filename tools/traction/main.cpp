@@ -35,6 +35,9 @@ const std::vector<Command>& commandTable() {
         {"run", "play replays headless, check their expect blocks", kRunUsage, runCommand},
         {"autodrive", "lap a level's driving line with the autopilot, write the replay", kAutodriveUsage,
          autodriveCommand},
+        {"laptime", "a level's racing line and the lap the speed plan predicts on it", kLaptimeUsage,
+         laptimeCommand},
+        {"race", "a headless race of AI cars: results, replay and summary", kRaceUsage, raceCommand},
         {"validate", "driving scenarios against reference values, as docs/validation.md", kValidateUsage,
          validateCommand},
 #ifndef TRACTION_NO_RENDER

@@ -1,0 +1,110 @@
+#pragma once
+// The speed plan: a quasi-steady-state lap simulation of a car along a line
+// (docs/ai.md, "The speed plan"). At each point the cornering limit from the
+// curvature and the local grip (the tyre's peak μ times the surface's μ_road
+// times g, times the fraction a driver dares use); a forward pass with the
+// engine's full-throttle torque through the best gear (the shift time
+// without drive included), drag, rolling resistance, soft-ground drag and
+// slope, the driven axle's traction; a backward pass with the brakes inside
+// the friction circle. Their lower envelope is the plan, its time the
+// predicted lap. Pure functions of plain data (the car's own VehicleDef);
+// no Box2D, no World.
+#include <cstddef>
+#include <memory>
+#include <vector>
+
+#include "traction/racing_line.hpp"
+#include "traction/vehicle_def.hpp"
+
+namespace traction {
+
+class Ground;
+
+/// What the plan needs of the line at one point, and of the ground there.
+struct PlanPoint {
+    double ds_m = 1.0;                ///< distance to the next point, m (> 0)
+    double curvature = 0.0;           ///< 1/m, signed (its magnitude is used)
+    double mu_road = 0.85;            ///< the surface's peak adhesion
+    double rolling_resistance = 0.015;  ///< the surface's μ_rr
+    double sink_drag_per_mps = 0.0;   ///< the surface's soft-ground drag, per m/s
+    double slope_sin = 0.0;           ///< sin of the grade along the line, + uphill
+};
+
+struct SpeedPlanConfig {
+    /// Fraction of the grip budget (μ_peak·μ_road·g) used for cornering and,
+    /// inside the friction circle, for braking and driving (the skill's).
+    double grip_fraction = 0.92;
+    /// Fraction of the brakes' own deceleration used (they may lock first).
+    double brake_fraction = 0.95;
+    double max_speed_mps = 120.0;  ///< never planned faster, m/s
+    double min_speed_mps = 1.0;    ///< floor for the time sums, m/s
+};
+
+/// Where the plan says the car is held back at a point.
+enum class PlanPhase : unsigned char {
+    Accelerate,  ///< full throttle (the forward pass)
+    Brake,       ///< braking for what comes (the backward pass)
+    Corner,      ///< at the cornering limit
+};
+
+struct SpeedPlan {
+    std::vector<double> v_mps;           ///< the planned speed at each point, m/s
+    std::vector<double> corner_limit_mps;  ///< the cornering limit alone, m/s
+    std::vector<PlanPhase> phase;
+    std::vector<double> t_s;             ///< time from point 0 to each point, s
+    double lap_time_s = 0.0;             ///< a flying lap, s
+    double top_speed_mps = 0.0;
+    std::size_t top_speed_at = 0;
+    double slowest_corner_mps = 0.0;     ///< the lowest planned speed, m/s
+    std::size_t slowest_corner_at = 0;
+};
+
+/// The car's figures the plan uses, from its definition.
+struct PlanCar {
+    double mass_kg = 0.0;
+    double wheel_rotating_mass_kg = 0.0;  ///< Σ I/r² of the four wheels, kg
+    double drag_nspm2 = 0.0;              ///< ½ρAC_x, N·s²/m² (positive)
+    double peak_mu = 1.2;
+    double brake_decel_mps2 = 0.0;        ///< the brakes' own, m/s²
+    /// The driven axle's static share of the weight and how it grows with
+    /// forward acceleration, per m/s²: share(a) = static + gain·a.
+    double driven_share = 1.0, driven_share_gain = 0.0;
+    double shift_time_s = 0.0;
+    const VehicleDef* def = nullptr;      ///< for the engine and gears
+};
+PlanCar planCar(const VehicleDef& vehicle);
+
+/// Full-throttle drive force at the wheels at speed v, N (efficiency
+/// included), in the forward gear that gives the most acceleration, and that
+/// gear (1-based; 1 below its launch speed) in `gear`. The engine's inertia
+/// through the gear counts as mass: the effective mass goes to `mass_kg`.
+double driveForce(const PlanCar& car, double speed_mps, int* gear = nullptr, double* mass_kg = nullptr);
+
+/// The cornering limit, m/s: sqrt(a_lat / |κ|), max_speed on a straight.
+double cornerSpeedLimit(double curvature, double lateral_accel_mps2, double max_speed_mps);
+
+/// The plan along a closed loop of points (at least 3).
+SpeedPlan planSpeeds(const std::vector<PlanPoint>& points, const PlanCar& car, const SpeedPlanConfig& config = {});
+/// The same into `out`, reusing its storage (no allocation once it has held
+/// a plan of this size): what a driver calls when the grip changes.
+void planSpeedsInto(const std::vector<PlanPoint>& points, const PlanCar& car, const SpeedPlanConfig& config,
+                    SpeedPlan& out);
+
+/// The plan's points along a racing line, the ground under each.
+std::vector<PlanPoint> planPoints(const RacingLine& line, const Ground& ground);
+
+/// A line and the plan's points for one level and car: what every driver of
+/// that car on that level shares (computeCourse builds both).
+struct RaceCourse {
+    RacingLine line;
+    std::vector<PlanPoint> points;
+    PlanCar car;
+    VehicleDef vehicle;  ///< a copy, for `car.def`
+};
+/// Builds the course; throws RacingLineError when the level has no line.
+/// The returned course's car points at its own vehicle: keep it where it is
+/// (a shared_ptr), never copy it by value.
+std::shared_ptr<const RaceCourse> computeCourse(const LevelDef& level, const VehicleDef& vehicle,
+                                                const RacingLineConfig& config = {});
+
+}  // namespace traction

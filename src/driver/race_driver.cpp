@@ -1,0 +1,334 @@
+#include "traction/race_driver.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "traction/physics/constants.hpp"
+#include "traction/surface.hpp"
+
+namespace traction {
+
+namespace {
+
+using physics::kGravity;
+using physics::kPi;
+
+// splitmix64: the seed's stream (the only randomness, and it is the seed's).
+std::uint64_t splitmix(std::uint64_t& x) {
+    std::uint64_t z = (x += 0x9e3779b97f4a7c15ull);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+    return z ^ (z >> 31);
+}
+double unitFrom(std::uint64_t& x) { return static_cast<double>(splitmix(x) >> 11) * (1.0 / 9007199254740992.0); }
+
+// Tunings of the driver, each with its unit and why.
+constexpr double kGripAtSkill0 = 0.80;      // grip fraction of a skill-0 driver
+constexpr double kGripPerSkill = 0.12;      // more for each unit of skill
+constexpr double kWanderAtSkill0 = 1.5;     // line wander of a skill-0 driver, m
+constexpr double kReactTime = 0.2;          // s ahead it reads the plan (a driver looks ahead)
+constexpr double kLostDistance = 15.0;      // m off its station: search the whole line again
+constexpr double kOffsetRate = 2.5;         // m/s it moves beside its line (a lane change in ~1.5 s)
+constexpr double kStuckSpeed = 0.8;         // m/s: slower than this while driving on counts as stuck
+constexpr double kStuckBeforeReverse = 0.7; // s stuck before it backs out
+constexpr double kReverseTime = 1.4;        // s of backing out (more on each retry)
+constexpr double kGapTime = 0.35;           // s of gap kept to a car ahead, plus kGapMin
+constexpr double kGapMin = 3.0;             // m, bumper to bumper
+constexpr double kSideRoom = 1.0;           // m kept between cars side by side
+
+}  // namespace
+
+RaceDriver::RaceDriver(std::shared_ptr<const RaceCourse> course, RaceDriverConfig config)
+    : course_(std::move(course)), config_(config) {
+    config_.skill = std::clamp(std::isfinite(config_.skill) ? config_.skill : 1.0, 0.0, 1.0);
+    plan_config_.grip_fraction = kGripAtSkill0 + kGripPerSkill * config_.skill;
+    points_ = course_->points;
+    plan_ = planSpeeds(points_, course_->car, plan_config_);
+    std::uint64_t x = config_.seed;
+    wander_amp_m_ = kWanderAtSkill0 * (1.0 - config_.skill);
+    wander_phase_[0] = 2.0 * kPi * unitFrom(x);
+    wander_phase_[1] = 2.0 * kPi * unitFrom(x);
+    wander_wave_m_[0] = 120.0 + 100.0 * unitFrom(x);
+    wander_wave_m_[1] = 45.0 + 30.0 * unitFrom(x);
+    sense_every_ = 1 + static_cast<int>(std::lround((1.0 - config_.skill) * 5.0));
+    rivals_.reserve(16);
+}
+
+void RaceDriver::setRivals(const std::vector<VehicleId>& rivals) { rivals_ = rivals; }
+
+void RaceDriver::setPace(double factor) {
+    pace_ = std::isfinite(factor) ? std::clamp(factor, 0.85, 1.05) : 1.0;
+}
+
+void RaceDriver::locate(Vec2 p) {
+    const RacingLine& line = course_->line;
+    const std::size_t n = line.size();
+    auto dist2 = [&](std::size_t i) {
+        const Vec2 d = line.points[i] - p;
+        return dot(d, d);
+    };
+    if (located_) {
+        std::size_t best = station_;
+        double bd = dist2(best);
+        for (std::size_t k = 1; k <= 30; ++k) {
+            const std::size_t i = (station_ + k) % n;
+            const double d = dist2(i);
+            if (d < bd) {
+                bd = d;
+                best = i;
+            }
+        }
+        for (std::size_t k = 1; k <= 4; ++k) {
+            const std::size_t i = (station_ + n - k) % n;
+            const double d = dist2(i);
+            if (d < bd) {
+                bd = d;
+                best = i;
+            }
+        }
+        station_ = best;
+        if (bd < kLostDistance * kLostDistance) return;
+    }
+    std::size_t best = 0;
+    for (std::size_t i = 1; i < n; ++i)
+        if (dist2(i) < dist2(best)) best = i;
+    station_ = best;
+    located_ = true;
+}
+
+void RaceDriver::replan(const World& world) {
+    const RacingLine& line = course_->line;
+    for (std::size_t i = 0; i < points_.size(); ++i) {
+        const SurfaceDef& s = *world.surfaceAt(line.points[i]).surface;
+        points_[i].mu_road = s.adhesion;
+        points_[i].rolling_resistance = s.rolling_resistance;
+        points_[i].sink_drag_per_mps = s.sink_drag_per_mps;
+    }
+    planSpeedsInto(points_, course_->car, plan_config_, plan_);
+    ++replans_;
+}
+
+double RaceDriver::planSpeedAt(double ahead_m) const {
+    const RacingLine& line = course_->line;
+    const std::size_t n = line.size();
+    std::size_t i = station_;
+    double d = ahead_m;
+    for (std::size_t k = 0; k < n && d > points_[i].ds_m; ++k) {
+        d -= points_[i].ds_m;
+        i = (i + 1) % n;
+    }
+    const double t = std::clamp(d / points_[i].ds_m, 0.0, 1.0);
+    return plan_.v_mps[i] + (plan_.v_mps[(i + 1) % n] - plan_.v_mps[i]) * t;
+}
+
+DriverInput RaceDriver::drive(const World& world, VehicleId self) {
+    const VehicleState& s = world.state(self);
+    const VehicleDef& def = course_->vehicle;
+    const RacingLine& line = course_->line;
+    const std::size_t n = line.size();
+    const double dt = world.dt();
+    ++ticks_;
+    locate(s.position);
+    const Vec2 fwd{std::cos(s.heading_rad), std::sin(s.heading_rad)};
+    const Vec2 left{-fwd.y, fwd.x};
+    const double v = s.speed_mps, v_fwd = s.local_velocity.x;
+    const double length = def.body.length_m, width = def.body.width_m;
+
+    // Where along its station the car is, m past it (between −ds and ds).
+    const double along = std::clamp(dot(s.position - line.points[station_], line.tangents[station_]),
+                                    -points_[(station_ + n - 1) % n].ds_m, points_[station_].ds_m);
+
+    // ---- the grip as it is now: under the car, where it will brake, and one
+    //      more station each tick round the lap ----
+    {
+        auto changed = [&](std::size_t i) {
+            const SurfaceDef& g = *world.surfaceAt(line.points[i]).surface;
+            return g.adhesion != points_[i].mu_road || g.rolling_resistance != points_[i].rolling_resistance ||
+                   g.sink_drag_per_mps != points_[i].sink_drag_per_mps;
+        };
+        const double brake_dist = v * v / (2.0 * 0.5 * kGravity * def.tyres.peak_mu * points_[station_].mu_road);
+        std::size_t ahead = station_;
+        for (double d = 0.0; d < std::min(brake_dist, 200.0);) {
+            d += points_[ahead].ds_m;
+            ahead = (ahead + 1) % n;
+        }
+        if (changed(station_) || changed(ahead) || changed(check_at_)) replan(world);
+        check_at_ = (check_at_ + 1) % n;
+    }
+
+    // ---- the other cars ----
+    const double line_lateral = dot(s.position - line.points[station_], line.normals[station_]);
+    if ((ticks_ + self) % static_cast<std::uint64_t>(sense_every_) == 0) {
+        double gap = 1e9, closing = 0.0, rival_speed = 0.0, rival_line_lat = 0.0;
+        double push = 0.0;
+        bool ahead_found = false;
+        const double sight2 = config_.sight_m * config_.sight_m;
+        for (VehicleId id : rivals_) {
+            if (id == self) continue;
+            const VehicleState& o = world.state(id);
+            const Vec2 d = o.position - s.position;
+            if (dot(d, d) > sight2) continue;
+            const double ahead = dot(d, fwd), lat = dot(d, left);
+            // Side by side: keep kSideRoom between them.
+            if (std::fabs(ahead) < length + 0.5 && std::fabs(lat) < width + kSideRoom) {
+                const double want = width + kSideRoom - std::fabs(lat);
+                push += lat > 0.0 ? -want : want;
+            }
+            // In its path ahead (its lane: the width of both cars and a margin).
+            if (ahead > 0.5 * length && std::fabs(lat) < width + 0.8) {
+                const double bumper = ahead - length;
+                if (bumper < gap) {
+                    gap = bumper;
+                    const double ov = dot(o.velocity, fwd);
+                    closing = v_fwd - ov;
+                    rival_speed = ov;
+                    rival_line_lat = dot(o.position - line.points[station_], line.normals[station_]);
+                    ahead_found = true;
+                }
+            }
+        }
+        follow_speed_mps_ = 1e9;
+        const double safe = kGapMin + kGapTime * v;
+        const double near = safe + std::max(0.0, closing) * 2.5 + 4.0;
+        if (ahead_found && gap < near) {
+            // Room either side of the rival, beside the line, for this car's centre.
+            const double need = width + kSideRoom + 0.2;
+            const double room_l = line.room_left_m[station_], room_r = line.room_right_m[station_];
+            const double to_left = rival_line_lat + need, to_right = rival_line_lat - need;
+            const bool fits_l = to_left <= room_l, fits_r = -to_right <= room_r;
+            const bool faster = closing > 0.3 || planSpeedAt(20.0) > rival_speed + 1.0;
+            if (faster && (fits_l || fits_r)) {
+                const double pick_l = fits_l && (!fits_r || std::fabs(to_left - offset_m_) <= std::fabs(to_right - offset_m_));
+                offset_goal_m_ = pick_l ? to_left : to_right;
+                mode_ = DriverMode::Overtaking;
+            } else {
+                mode_ = DriverMode::Following;
+            }
+            // Never into it: close only as fast as the gap allows.
+            follow_speed_mps_ = std::max(0.0, rival_speed + 0.8 * (gap - safe));
+            if (mode_ == DriverMode::Overtaking && std::fabs(offset_m_ - offset_goal_m_) < 0.5)
+                follow_speed_mps_ = 1e9;  // beside it now: its own line is clear
+        } else if (mode_ != DriverMode::Reversing) {
+            mode_ = DriverMode::Racing;
+            offset_goal_m_ = 0.0;
+        }
+        if (push != 0.0) offset_goal_m_ = offset_m_ + push;
+    }
+    offset_goal_m_ = std::clamp(offset_goal_m_, -line.room_right_m[station_], line.room_left_m[station_]);
+    offset_m_ += std::clamp(offset_goal_m_ - offset_m_, -kOffsetRate * dt, kOffsetRate * dt);
+
+    // ---- steering: pure pursuit of a point ahead on its line ----
+    const double s_here = line.s_m[station_] + along;
+    const double look = std::clamp(4.0 + 0.4 * v, 5.0, 35.0);
+    std::size_t ti = station_;
+    double d = look + along;
+    for (std::size_t k = 0; k < n && d > points_[ti].ds_m; ++k) {
+        d -= points_[ti].ds_m;
+        ti = (ti + 1) % n;
+    }
+    const std::size_t tj = (ti + 1) % n;
+    const double tf = std::clamp(d / points_[ti].ds_m, 0.0, 1.0);
+    const double s_target = s_here + look;
+    double wander = 0.0;
+    if (wander_amp_m_ > 0.0)
+        wander = wander_amp_m_ * (std::sin(2.0 * kPi * s_target / wander_wave_m_[0] + wander_phase_[0]) +
+                                  0.5 * std::sin(2.0 * kPi * s_target / wander_wave_m_[1] + wander_phase_[1])) /
+                 1.5;
+    const double lateral = std::clamp(offset_m_ + wander, -line.room_right_m[ti], line.room_left_m[ti]);
+    const Vec2 target = line.points[ti] + (line.points[tj] - line.points[ti]) * tf + line.normals[ti] * lateral;
+    const Vec2 dv = target - s.position;
+    const Vec2 local{dot(dv, fwd), dot(dv, left)};
+    const double alpha = std::atan2(local.y, local.x);
+    const double wheelbase = def.body.wheelbase();
+    const double delta = std::atan(2.0 * wheelbase * std::sin(alpha) / std::max(local.length(), 1.0));
+    const double max_steer = physics::degToRad(def.steering.max_angle_deg);
+    const double steer_fwd = std::clamp(-delta / max_steer, -1.0, 1.0);
+
+    // ---- speed: the plan a moment ahead, the traffic, the line's distance ----
+    double v_target = planSpeedAt(along + std::max(1.0, v * kReactTime));
+    if (config_.rubber_banding) v_target *= std::sqrt(pace_);
+    if (std::fabs(lateral) > 0.5) v_target *= 0.97;  // off its line: a little tighter
+    const double off_line = std::fabs(line_lateral - lateral);
+    if (off_line > 4.0) v_target = std::min(v_target, std::max(8.0, 25.0 - 2.0 * off_line));
+    if (std::fabs(alpha) > 1.2) v_target = std::min(v_target, 6.0);  // facing away: turn round slowly
+    v_target = std::min(v_target, follow_speed_mps_);
+
+    // The grip under the car now (its tyres'), for the pedals' limits.
+    double mu_here = 1e9;
+    for (const TyreState& t : s.tyres)
+        if (t.surface) mu_here = std::min(mu_here, t.surface->adhesion);
+    if (mu_here > 1e8) mu_here = points_[station_].mu_road;
+
+    DriverInput in;
+    const double err = v_target - v_fwd;
+    // Braking the plan asks for over the next stretch, as a pedal.
+    const double ahead_d = std::max(5.0, v * 0.5);
+    const double v_next = planSpeedAt(along + ahead_d);
+    const double need_decel = (v_fwd * v_fwd - std::min(v_next, v_target) * std::min(v_next, v_target)) / (2.0 * ahead_d);
+    const double pedal_ff = std::max(0.0, need_decel) / std::max(1.0, course_->car.brake_decel_mps2);
+    const double max_brake = def.assists.abs ? 1.0
+                                             : std::min(1.0, def.tyres.peak_mu * mu_here * kGravity * 0.95 /
+                                                                 std::max(1.0, course_->car.brake_decel_mps2));
+    if (err < -0.4) {
+        in.brake = std::clamp(pedal_ff + 0.3 * (-err - 0.4), 0.0, max_brake);
+    } else {
+        in.throttle = std::clamp(0.3 + 0.6 * err, 0.0, 1.0);
+    }
+    // Wheelspin: a driven tyre past its budget halves the throttle allowed,
+    // which comes back once the tyres grip (as a driver without traction control).
+    const bool spinning = def.drive == DriveLayout::Front
+                              ? (s.tyres[kFrontLeft].sliding || s.tyres[kFrontRight].sliding)
+                              : (s.tyres[kRearLeft].sliding || s.tyres[kRearRight].sliding ||
+                                 (def.drive == DriveLayout::All &&
+                                  (s.tyres[kFrontLeft].sliding || s.tyres[kFrontRight].sliding)));
+    if (!def.assists.traction_control) {
+        throttle_limit_ = spinning && last_throttle_ > 0.0 ? std::max(0.2, 0.6 * throttle_limit_)
+                                                           : std::min(1.0, throttle_limit_ + 0.03);
+        in.throttle = std::min(in.throttle, throttle_limit_);
+    }
+    in.steer = steer_fwd;
+
+    // ---- recovery: backing out when it cannot go on ----
+    if (mode_ == DriverMode::Reversing) {
+        reverse_s_ -= dt;
+        in = DriverInput{};
+        in.reverse = true;
+        in.steer = reverse_steer_;
+        if (s.gear > 0 && v_fwd > 0.3) in.brake = 1.0;
+        else in.throttle = 0.6;
+        if (reverse_s_ <= 0.0 || (v < kStuckSpeed && reverse_s_ < 0.5 * kReverseTime)) {
+            mode_ = DriverMode::Racing;
+            stuck_s_ = 0.0;
+        }
+        stuck_total_s_ += v < kStuckSpeed ? dt : 0.0;
+    } else {
+        const bool trying = in.throttle > 0.2;
+        if (s.gear < 0 && v_fwd < -0.3) {  // still rolling back from a recovery: stop first
+            in.throttle = 0.0;
+            in.brake = 1.0;
+        }
+        if (trying && v < kStuckSpeed) {
+            stuck_s_ += dt;
+            stuck_total_s_ += dt;
+        } else {
+            stuck_s_ = std::max(0.0, stuck_s_ - 2.0 * dt);
+        }
+        if (stuck_s_ > kStuckBeforeReverse) {
+            mode_ = DriverMode::Reversing;
+            reverse_s_ = kReverseTime * (1.0 + 0.5 * (recoveries_ % 3));
+            // Backing out with the wheels the other way turns the nose toward the line.
+            reverse_steer_ = steer_fwd >= 0.0 ? -1.0 : 1.0;
+            if (recoveries_ % 4 == 3) reverse_steer_ = -reverse_steer_;  // a retry the other way
+            ++recoveries_;
+            stuck_s_ = 0.0;
+        }
+    }
+    // Small quantisation keeps recorded tapes short.
+    in.steer = std::round(in.steer * 100.0) / 100.0;
+    in.throttle = std::round(in.throttle * 20.0) / 20.0;
+    in.brake = std::round(in.brake * 20.0) / 20.0;
+    last_throttle_ = in.throttle;
+    return in;
+}
+
+}  // namespace traction

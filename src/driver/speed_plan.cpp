@@ -1,0 +1,231 @@
+#include "traction/speed_plan.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+#include "traction/ground.hpp"
+#include "traction/level_ground.hpp"
+#include "traction/physics/braking.hpp"
+#include "traction/physics/constants.hpp"
+#include "traction/physics/resistance.hpp"
+#include "traction/physics/torque_curve.hpp"
+
+namespace traction {
+
+namespace {
+
+using physics::kGravity;
+
+// Resistance to motion at speed v on a point's ground, as a deceleration,
+// m/s² (positive slows): drag, rolling resistance, soft ground, slope.
+double resistance(const PlanCar& car, const PlanPoint& p, double v, double mass_eff) {
+    const double f = car.drag_nspm2 * v * v + car.mass_kg * kGravity * (p.rolling_resistance + p.sink_drag_per_mps * v);
+    return f / mass_eff + kGravity * p.slope_sin;
+}
+
+// The grip budget left for driving or braking at a point once the turn has
+// taken its share (the friction circle), m/s².
+double longitudinalBudget(const PlanCar& car, const PlanPoint& p, double v, const SpeedPlanConfig& cfg) {
+    const double a = car.peak_mu * p.mu_road * kGravity * cfg.grip_fraction;
+    const double lat = v * v * std::fabs(p.curvature);
+    return std::sqrt(std::max(0.0, a * a - lat * lat));
+}
+
+}  // namespace
+
+PlanCar planCar(const VehicleDef& d) {
+    PlanCar c;
+    c.def = &d;
+    c.mass_kg = d.body.mass_kg;
+    c.wheel_rotating_mass_kg = 4.0 * d.tyres.inertia_kgm2 / (d.tyres.radius_m * d.tyres.radius_m);
+    c.drag_nspm2 = -physics::dragConstant(d.body.frontal_area_m2, d.body.drag_coefficient_front,
+                                          d.body.air_density_kg_m3);
+    c.peak_mu = d.tyres.peak_mu;
+    // As the World calibrates its brakes (vehicle_runtime.cpp): the whole car
+    // stops within the definition's distance, drag and wheels included; the
+    // pedal's force is brake_decel·m, spread over the mass and the wheels.
+    const double v0 = d.brakes.stopping_speed_mps;
+    const double x = physics::stoppingDistance(v0, d.brakes.deceleration());
+    const double b = physics::calibratedBrakeDeceleration(v0, x, c.mass_kg, c.drag_nspm2, d.tyres.rolling_resistance,
+                                                          c.wheel_rotating_mass_kg);
+    c.brake_decel_mps2 = b * c.mass_kg / (c.mass_kg + c.wheel_rotating_mass_kg);
+    const double L = d.body.wheelbase();
+    const double h_over_gl = d.body.cg_height_m / (kGravity * L);
+    switch (d.drive) {
+        case DriveLayout::Rear:
+            c.driven_share = d.body.cg_to_front_axle_m / L;
+            c.driven_share_gain = h_over_gl;
+            break;
+        case DriveLayout::Front:
+            c.driven_share = d.body.cg_to_rear_axle_m / L;
+            c.driven_share_gain = -h_over_gl;
+            break;
+        case DriveLayout::All:
+            c.driven_share = 1.0;
+            c.driven_share_gain = 0.0;
+            break;
+    }
+    c.shift_time_s = d.transmission.shift_time_s;
+    return c;
+}
+
+double driveForce(const PlanCar& car, double v, int* gear_out, double* mass_out) {
+    const VehicleDef& d = *car.def;
+    const auto& gears = d.transmission.gears;
+    const double r = d.tyres.radius_m;
+    double best_a = -1.0, best_f = 0.0, best_m = car.mass_kg + car.wheel_rotating_mass_kg;
+    int best_gear = 1;
+    for (std::size_t k = 0; k < gears.size(); ++k) {
+        const double ratio = gears[k] * d.transmission.final_drive;
+        double rpm = v / r * ratio * 60.0 / (2.0 * physics::kPi);
+        if (rpm > d.engine.redline_rpm) continue;
+        // Below the launch speed the clutch slips, the engine held at launch rpm.
+        rpm = std::max(rpm, std::min(d.transmission.launch_rpm, d.engine.redline_rpm));
+        const double f = physics::torqueAt(d.engine.torque_curve, rpm) * ratio / r * d.transmission.efficiency;
+        const double m = car.mass_kg + car.wheel_rotating_mass_kg + d.engine.inertia_kgm2 * ratio * ratio / (r * r);
+        if (f / m > best_a) {
+            best_a = f / m;
+            best_f = f;
+            best_m = m;
+            best_gear = static_cast<int>(k) + 1;
+        }
+    }
+    if (gear_out) *gear_out = best_gear;
+    if (mass_out) *mass_out = best_m;
+    return best_a < 0.0 ? 0.0 : best_f;
+}
+
+double cornerSpeedLimit(double curvature, double lateral_accel_mps2, double max_speed_mps) {
+    const double k = std::fabs(curvature);
+    if (k < 1e-9) return max_speed_mps;
+    return std::min(max_speed_mps, std::sqrt(std::max(0.0, lateral_accel_mps2) / k));
+}
+
+SpeedPlan planSpeeds(const std::vector<PlanPoint>& points, const PlanCar& car, const SpeedPlanConfig& cfg) {
+    SpeedPlan p;
+    planSpeedsInto(points, car, cfg, p);
+    return p;
+}
+
+void planSpeedsInto(const std::vector<PlanPoint>& pts, const PlanCar& car, const SpeedPlanConfig& cfg,
+                    SpeedPlan& out) {
+    const std::size_t n = pts.size();
+    out.v_mps.resize(n);
+    out.corner_limit_mps.resize(n);
+    out.phase.resize(n);
+    out.t_s.resize(n);
+    if (n < 3) return;
+    std::size_t slowest = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        const double a_lat = car.peak_mu * pts[i].mu_road * kGravity * cfg.grip_fraction;
+        out.corner_limit_mps[i] = cornerSpeedLimit(pts[i].curvature, a_lat, cfg.max_speed_mps);
+        if (out.corner_limit_mps[i] < out.corner_limit_mps[slowest]) slowest = i;
+    }
+    // Forward: full throttle from the slowest point, twice round so the loop closes.
+    std::vector<double>& v = out.v_mps;
+    for (std::size_t i = 0; i < n; ++i) {
+        v[i] = out.corner_limit_mps[i];
+        out.phase[i] = PlanPhase::Corner;
+    }
+    double vi = out.corner_limit_mps[slowest];
+    int gear = 0;
+    double shifting = 0.0;  // s of the current shift left (no drive)
+    for (std::size_t step = 0; step < 2 * n; ++step) {
+        const std::size_t i = (slowest + step) % n, j = (i + 1) % n;
+        const PlanPoint& p = pts[i];
+        double m_eff = 0.0;
+        int g = 0;
+        const double f = driveForce(car, vi, &g, &m_eff);
+        if (gear != 0 && g > gear) shifting = car.shift_time_s;
+        gear = g;
+        const double budget = longitudinalBudget(car, p, vi, cfg);
+        const double share = std::clamp(car.driven_share + car.driven_share_gain * budget, 0.0, 1.0);
+        const double drive = shifting > 0.0 ? 0.0 : std::min(f, share * budget * car.mass_kg);
+        const double a = drive / m_eff - resistance(car, p, vi, m_eff);
+        const double v2 = vi * vi + 2.0 * a * p.ds_m;
+        double vj = std::sqrt(std::max(0.0, v2));
+        const double dt = p.ds_m / std::max(cfg.min_speed_mps, 0.5 * (vi + vj));
+        shifting = std::max(0.0, shifting - dt);
+        if (vj < out.corner_limit_mps[j]) {
+            v[j] = vj;
+            out.phase[j] = PlanPhase::Accelerate;
+        } else {
+            v[j] = out.corner_limit_mps[j];
+            out.phase[j] = PlanPhase::Corner;
+        }
+        vi = v[j];
+    }
+    // Backward: braking from each point into the ones before it.
+    const std::size_t last = slowest;
+    vi = v[last];
+    for (std::size_t step = 0; step < 2 * n; ++step) {
+        const std::size_t j = (last + n - step % n) % n, i = (j + n - 1) % n;
+        const PlanPoint& p = pts[i];
+        const double m_eff = car.mass_kg + car.wheel_rotating_mass_kg;
+        const double budget = longitudinalBudget(car, p, vi, cfg);
+        const double brake = std::min(car.brake_decel_mps2 * cfg.brake_fraction, budget);
+        const double a = brake + resistance(car, p, vi, m_eff);
+        const double vb = std::sqrt(std::max(0.0, vi * vi + 2.0 * std::max(0.0, a) * p.ds_m));
+        if (vb < v[i]) {
+            v[i] = vb;
+            out.phase[i] = PlanPhase::Brake;
+        }
+        vi = v[i];
+    }
+    // Time: each step at its mean speed.
+    double t = 0.0, top = 0.0, low = 1e300;
+    std::size_t top_at = 0, low_at = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        out.t_s[i] = t;
+        const double vm = std::max(cfg.min_speed_mps, 0.5 * (v[i] + v[(i + 1) % n]));
+        t += pts[i].ds_m / vm;
+        if (v[i] > top) {
+            top = v[i];
+            top_at = i;
+        }
+        if (v[i] < low) {
+            low = v[i];
+            low_at = i;
+        }
+    }
+    out.lap_time_s = t;
+    out.top_speed_mps = top;
+    out.top_speed_at = top_at;
+    out.slowest_corner_mps = low;
+    out.slowest_corner_at = low_at;
+}
+
+std::vector<PlanPoint> planPoints(const RacingLine& line, const Ground& ground) {
+    const std::size_t n = line.size();
+    std::vector<PlanPoint> pts(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        PlanPoint& p = pts[i];
+        p.ds_m = std::max(1e-3, (line.points[(i + 1) % n] - line.points[i]).length());
+        p.curvature = line.curvature[i];
+        const GroundSample s = ground.sample(line.points[i]);
+        p.mu_road = s.surface->adhesion;
+        p.rolling_resistance = s.surface->rolling_resistance;
+        p.sink_drag_per_mps = s.surface->sink_drag_per_mps;
+        // Uphill along the line: against the downhill direction.
+        p.slope_sin = s.grade_rad > 0.0 ? -std::sin(s.grade_rad) * dot(s.downhill, line.tangents[i]) : 0.0;
+    }
+    return pts;
+}
+
+std::shared_ptr<const RaceCourse> computeCourse(const LevelDef& level, const VehicleDef& vehicle,
+                                                const RacingLineConfig& config) {
+    auto c = std::make_shared<RaceCourse>();
+    c->vehicle = vehicle;
+    c->car = planCar(c->vehicle);
+    const LevelGround ground(level);
+    // Each candidate line scored by the lap a skill-1 driver's plan predicts on it.
+    const auto scorer = [&](const RacingLine& line) {
+        return planSpeeds(planPoints(line, ground), c->car, SpeedPlanConfig{}).lap_time_s;
+    };
+    c->line = computeRacingLine(level, vehicle.body.width_m, config, scorer);
+    c->points = planPoints(c->line, ground);
+    return c;
+}
+
+}  // namespace traction

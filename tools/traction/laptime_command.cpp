@@ -1,0 +1,96 @@
+// `traction laptime LEVEL [--vehicle V]... [--skill S] [--out DIR]`: the
+// racing line a level gives and the lap the speed plan predicts on it, for
+// each vehicle asked (a designer's question: what lap does this level give,
+// and how do these cars compare on it); with --out the line drawn on the
+// level, coloured by speed with its braking zones (racing_line.png).
+#include <cstdio>
+#include <filesystem>
+
+#include "cli_args.hpp"
+#include "commands.hpp"
+#include "traction/level_io.hpp"
+#include "traction/physics/constants.hpp"
+#include "traction/race_driver.hpp"
+#include "traction/vehicle_io.hpp"
+#ifndef TRACTION_NO_RENDER
+#include "traction/render/racing_line_picture.hpp"
+#endif
+
+namespace fs = std::filesystem;
+
+namespace traction::cli {
+
+const char* const kLaptimeUsage =
+    "usage: traction laptime LEVEL [options]\n"
+    "  the racing line the level gives (from its checkpoints, walls, obstacles and\n"
+    "  surfaces; no driving line needed) and the lap the speed plan predicts on it:\n"
+    "  prints \"predicted lap: 52.31 s\", the top speed and the slowest corner\n"
+    "  --vehicle V    a bundled vehicle or a vehicle file (default buggy); give it\n"
+    "                 several times to compare cars\n"
+    "  --skill S      the AI driver's skill the plan is for, 0..1 (default 1)\n"
+    "  --out DIR      draw racing_line.png there (the line coloured by speed, braking\n"
+    "                 zones in white); with several vehicles racing_line_<vehicle>.png too\n";
+
+int laptimeCommand(const Args& args) {
+    std::string level_arg, out;
+    std::vector<std::string> vehicles;
+    double skill = 1.0;
+    ArgCursor arg(args);
+    while (arg.next()) {
+        const std::string& a = arg.current();
+        if (a == "--vehicle") vehicles.push_back(arg.value());
+        else if (a == "--skill") skill = parseNumber(a, arg.value(), 0.0, 1.0);
+        else if (a == "--out") out = arg.value();
+        else if (arg.isOption()) throw UsageError("unknown option \"" + a + "\"");
+        else if (level_arg.empty()) level_arg = a;
+        else throw UsageError("laptime takes one LEVEL");
+    }
+    if (level_arg.empty()) throw UsageError("laptime needs a LEVEL");
+    if (vehicles.empty()) vehicles.push_back("buggy");
+    const LevelDef level = loadLevel(level_arg);
+    std::vector<VehicleDef> defs;
+    for (const std::string& v : vehicles) defs.push_back(loadVehicle(v));
+    if (!out.empty()) fs::create_directories(out);
+    for (std::size_t k = 0; k < defs.size(); ++k) {
+        std::shared_ptr<const RaceCourse> course;
+        try {
+            course = computeCourse(level, defs[k]);
+        } catch (const RacingLineError& e) {
+            std::fprintf(stderr, "traction laptime: %s: no racing line for %s: %s\n", level_arg.c_str(),
+                         vehicles[k].c_str(), e.what());
+            return 2;
+        }
+        const RaceDriver driver(course, RaceDriverConfig{skill});
+        const SpeedPlan& plan = driver.plan();
+        const RacingLine& line = course->line;
+        std::printf("%s, %s (skill %.2f): racing line %.0f m through %zu checkpoints\n", level.name.c_str(),
+                    defs[k].name.c_str(), skill, line.length_m, level.checkpoints.size());
+        std::printf("predicted lap: %.2f s\n", plan.lap_time_s);
+        const Vec2 top = line.points[plan.top_speed_at], low = line.points[plan.slowest_corner_at];
+        std::printf("top speed: %.1f km/h at %.0f m (%.0f, %.0f)\n", physics::mpsToKmh(plan.top_speed_mps),
+                    line.s_m[plan.top_speed_at], top.x, top.y);
+        std::printf("slowest corner: %.1f km/h at %.0f m (%.0f, %.0f)\n", physics::mpsToKmh(plan.slowest_corner_mps),
+                    line.s_m[plan.slowest_corner_at], low.x, low.y);
+        if (line.gate_misses > 0)
+            std::printf("warning: the line misses %d checkpoint(s)\n", line.gate_misses);
+        if (!out.empty()) {
+#ifndef TRACTION_NO_RENDER
+            render::Canvas canvas(1280, 720);
+            render::drawRacingLinePicture(canvas, level, line, plan, defs[k].name);
+            std::vector<std::string> files;
+            if (k == 0) files.push_back((fs::path(out) / "racing_line.png").string());
+            if (defs.size() > 1) files.push_back((fs::path(out) / ("racing_line_" + defs[k].name + ".png")).string());
+            for (const std::string& f : files) {
+                canvas.savePng(f);
+                std::printf("wrote %s\n", f.c_str());
+            }
+#else
+            std::fprintf(stderr, "traction laptime: this build has no renderer: no racing_line.png\n");
+            return 2;
+#endif
+        }
+    }
+    return 0;
+}
+
+}  // namespace traction::cli

@@ -1,0 +1,5 @@
+#include "commands.hpp"
+namespace traction::cli {
+const char* const kRaceUsage = "usage: traction race LEVEL [options]\n";
+int raceCommand(const Args&) { return 2; }
+}
