@@ -8,6 +8,7 @@
 // (reverses, turns, rejoins). Deterministic: its inputs are a function of
 // the World and of its seed; no clocks, no hidden randomness. drive() does
 // not allocate.
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -78,6 +79,9 @@ private:
     RaceDriverConfig config_;
     SpeedPlanConfig plan_config_;
     std::vector<PlanPoint> points_;  ///< the course's, with the grip as last read
+    /// The surface last read at each station's point (what a change is
+    /// noticed by: adhesion, rolling resistance, sink drag).
+    std::vector<std::array<double, 3>> seen_;
     SpeedPlan plan_;
     std::vector<VehicleId> rivals_;
     double pace_ = 1.0;
@@ -96,6 +100,7 @@ private:
     double stuck_s_ = 0.0, stuck_total_s_ = 0.0;
     double reverse_s_ = 0.0;        ///< time left backing out, s
     double reverse_steer_ = 0.0;
+    Vec2 reverse_from_;             ///< where backing out began
     int recoveries_ = 0;
     double throttle_limit_ = 1.0, last_throttle_ = 0.0;
     int replans_ = 0;

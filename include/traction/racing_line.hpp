@@ -70,6 +70,9 @@ struct RacingLine {
     double length_m = 0.0;
     int sweeps = 0;                  ///< Gauss-Seidel sweeps the optimisation took
     double length_weight = 0.0;      ///< the λ of the line kept
+    /// Whether the line kept is the one of the corridor narrowed to the fast
+    /// surfaces (true) or of the whole road between the walls.
+    bool surface_corridor = true;
 
     std::size_t size() const { return points.size(); }
 };

@@ -47,9 +47,18 @@ struct ReplayExpect {
     std::vector<ReplayCarExpect> cars;        ///< by car index; may be shorter than cars
 };
 
+/// A start pose other than a spawn's (a race's grid behind the spawns).
+struct ReplayStart {
+    Vec2 position;             ///< the car's centre, m
+    double heading_deg = 0.0;  ///< degrees, as a spawn's: 0 faces +x
+};
+
 struct ReplayCar {
     std::string vehicle;  ///< as written: a bundled name or a path relative to the replay
     int spawn = 0;        ///< index into the level's spawns
+    /// When given, the car starts here instead of at its spawn (the file's
+    /// optional `start`, docs/replay-format.md).
+    std::optional<ReplayStart> start;
     InputTape inputs;     ///< ticks strictly increasing
     std::shared_ptr<const VehicleDef> def;  ///< loaded
 };

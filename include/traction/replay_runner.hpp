@@ -63,6 +63,9 @@ private:
     std::string line_;  ///< reused between rows
 };
 
+/// The World pose of a replay car's `start` (degrees to radians as a spawn's).
+Pose startPose(const ReplayStart& start);
+
 /// A replay being played: a fresh World from its level, the cars at their
 /// spawns in replay order, each tape fed tick by tick. runReplay and the
 /// renderer both play replays through it, so they play the same run.

@@ -9,16 +9,17 @@
 // the friction circle. Their lower envelope is the plan, its time the
 // predicted lap. Pure functions of plain data (the car's own VehicleDef);
 // no Box2D, no World.
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <memory>
 #include <vector>
 
+#include "traction/ground.hpp"
 #include "traction/racing_line.hpp"
 #include "traction/vehicle_def.hpp"
 
 namespace traction {
-
-class Ground;
 
 /// What the plan needs of the line at one point, and of the ground there.
 struct PlanPoint {
@@ -90,8 +91,43 @@ SpeedPlan planSpeeds(const std::vector<PlanPoint>& points, const PlanCar& car, c
 void planSpeedsInto(const std::vector<PlanPoint>& points, const PlanCar& car, const SpeedPlanConfig& config,
                     SpeedPlan& out);
 
-/// The plan's points along a racing line, the ground under each.
-std::vector<PlanPoint> planPoints(const RacingLine& line, const Ground& ground);
+/// The plan's points along a racing line, the ground under each: the
+/// slipperiest of what the tyres meet there (the line's point and half the
+/// car's width either side, at it and the stations next to it), so a patch
+/// the line only grazes still counts.
+std::vector<PlanPoint> planPoints(const RacingLine& line, const Ground& ground, double half_width_m);
+
+/// The ground part of planPoints for any sampler (a Ground, a World's
+/// surfaceAt): `sample(Vec2)` returns a GroundSample. Fills `pts` (sized to
+/// the line, its ds and curvature set) in place, without allocating.
+template <class Sample>
+void samplePlanGround(const RacingLine& line, double half_width_m, Sample&& sample, std::vector<PlanPoint>& pts) {
+    const std::size_t n = line.size();
+    for (std::size_t i = 0; i < n; ++i) {
+        PlanPoint& p = pts[i];
+        p.mu_road = 1e9;
+        p.rolling_resistance = 0.0;
+        p.sink_drag_per_mps = 0.0;
+        p.slope_sin = 0.0;
+        for (int k = -1; k <= 1; ++k) {
+            const GroundSample g = sample(line.points[i] + line.normals[i] * (k * half_width_m));
+            p.mu_road = std::min(p.mu_road, g.surface->adhesion);
+            p.rolling_resistance = std::max(p.rolling_resistance, g.surface->rolling_resistance);
+            p.sink_drag_per_mps = std::max(p.sink_drag_per_mps, g.surface->sink_drag_per_mps);
+            // Uphill along the line: against the downhill direction.
+            if (k == 0 && g.grade_rad > 0.0) p.slope_sin = -std::sin(g.grade_rad) * dot(g.downhill, line.tangents[i]);
+        }
+    }
+    // The stations either side too: a car is longer than a station.
+    if (n < 3) return;
+    double first = pts[0].mu_road, prev = pts[n - 1].mu_road;
+    for (std::size_t i = 0; i < n; ++i) {
+        const double here = pts[i].mu_road;
+        const double next = i + 1 < n ? pts[i + 1].mu_road : first;
+        pts[i].mu_road = std::min(here, std::min(prev, next));
+        prev = here;
+    }
+}
 
 /// A line and the plan's points for one level and car: what every driver of
 /// that car on that level shares (computeCourse builds both).

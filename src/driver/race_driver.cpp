@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 
 #include "traction/physics/constants.hpp"
 #include "traction/surface.hpp"
@@ -31,7 +33,8 @@ constexpr double kLostDistance = 15.0;      // m off its station: search the who
 constexpr double kOffsetRate = 2.5;         // m/s it moves beside its line (a lane change in ~1.5 s)
 constexpr double kStuckSpeed = 0.8;         // m/s: slower than this while driving on counts as stuck
 constexpr double kStuckBeforeReverse = 0.7; // s stuck before it backs out
-constexpr double kReverseTime = 1.4;        // s of backing out (more on each retry)
+constexpr double kReverseTime = 2.5;        // s of backing out at most (more on each retry)
+constexpr double kReverseDistance = 3.5;    // m backed out: room to turn
 constexpr double kGapTime = 0.35;           // s of gap kept to a car ahead, plus kGapMin
 constexpr double kGapMin = 3.0;             // m, bumper to bumper
 constexpr double kSideRoom = 1.0;           // m kept between cars side by side
@@ -44,6 +47,8 @@ RaceDriver::RaceDriver(std::shared_ptr<const RaceCourse> course, RaceDriverConfi
     plan_config_.grip_fraction = kGripAtSkill0 + kGripPerSkill * config_.skill;
     points_ = course_->points;
     plan_ = planSpeeds(points_, course_->car, plan_config_);
+    seen_.resize(points_.size());
+    seen_.assign(points_.size(), {-1.0, -1.0, -1.0});  // read on the first tick
     std::uint64_t x = config_.seed;
     wander_amp_m_ = kWanderAtSkill0 * (1.0 - config_.skill);
     wander_phase_[0] = 2.0 * kPi * unitFrom(x);
@@ -100,10 +105,9 @@ void RaceDriver::replan(const World& world) {
     const RacingLine& line = course_->line;
     for (std::size_t i = 0; i < points_.size(); ++i) {
         const SurfaceDef& s = *world.surfaceAt(line.points[i]).surface;
-        points_[i].mu_road = s.adhesion;
-        points_[i].rolling_resistance = s.rolling_resistance;
-        points_[i].sink_drag_per_mps = s.sink_drag_per_mps;
+        seen_[i] = {s.adhesion, s.rolling_resistance, s.sink_drag_per_mps};
     }
+    samplePlanGround(line, 0.5 * course_->vehicle.body.width_m, [&](Vec2 p) { return world.surfaceAt(p); }, points_);
     planSpeedsInto(points_, course_->car, plan_config_, plan_);
     ++replans_;
 }
@@ -143,9 +147,13 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
     {
         auto changed = [&](std::size_t i) {
             const SurfaceDef& g = *world.surfaceAt(line.points[i]).surface;
-            return g.adhesion != points_[i].mu_road || g.rolling_resistance != points_[i].rolling_resistance ||
-                   g.sink_drag_per_mps != points_[i].sink_drag_per_mps;
+            return g.adhesion != seen_[i][0] || g.rolling_resistance != seen_[i][1] ||
+                   g.sink_drag_per_mps != seen_[i][2];
         };
+        if (ticks_ == 1) {  // the first look: the World's ground as it is, not the level's
+            replan(world);
+            replans_ = 0;
+        }
         const double brake_dist = v * v / (2.0 * 0.5 * kGravity * def.tyres.peak_mu * points_[station_].mu_road);
         std::size_t ahead = station_;
         for (double d = 0.0; d < std::min(brake_dist, 200.0);) {
@@ -242,7 +250,16 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
     const double wheelbase = def.body.wheelbase();
     const double delta = std::atan(2.0 * wheelbase * std::sin(alpha) / std::max(local.length(), 1.0));
     const double max_steer = physics::degToRad(def.steering.max_angle_deg);
-    const double steer_fwd = std::clamp(-delta / max_steer, -1.0, 1.0);
+    double steer_fwd = std::clamp(-delta / max_steer, -1.0, 1.0);
+    // No more lock than the grip can use: the turn the road allows at this
+    // speed (L·a/v²) plus the front tyres' peak slip. Beyond it they slide
+    // and the car runs wide (on snow and ice above all).
+    if (v > 3.0) {
+        const double mu_grip = def.tyres.peak_mu * points_[station_].mu_road * kGravity;
+        const double useful = wheelbase * mu_grip / (v * v) + 1.2 * physics::degToRad(def.tyres.peak_slip_deg);
+        const double cap = std::min(1.0, useful / max_steer);
+        steer_fwd = std::clamp(steer_fwd, -cap, cap);
+    }
 
     // ---- speed: the plan a moment ahead, the traffic, the line's distance ----
     double v_target = planSpeedAt(along + std::max(1.0, v * kReactTime));
@@ -260,7 +277,7 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
     if (mu_here > 1e8) mu_here = points_[station_].mu_road;
 
     DriverInput in;
-    const double err = v_target - v_fwd;
+    const double err = v_target - v;
     // Braking the plan asks for over the next stretch, as a pedal.
     const double ahead_d = std::max(5.0, v * 0.5);
     const double v_next = planSpeedAt(along + ahead_d);
@@ -269,8 +286,8 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
     const double max_brake = def.assists.abs ? 1.0
                                              : std::min(1.0, def.tyres.peak_mu * mu_here * kGravity * 0.95 /
                                                                  std::max(1.0, course_->car.brake_decel_mps2));
-    if (err < -0.4) {
-        in.brake = std::clamp(pedal_ff + 0.3 * (-err - 0.4), 0.0, max_brake);
+    if (err < -0.2) {
+        in.brake = std::clamp(pedal_ff + 0.4 * (-err - 0.2), 0.0, max_brake);
     } else {
         in.throttle = std::clamp(0.3 + 0.6 * err, 0.0, 1.0);
     }
@@ -281,10 +298,17 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
                               : (s.tyres[kRearLeft].sliding || s.tyres[kRearRight].sliding ||
                                  (def.drive == DriveLayout::All &&
                                   (s.tyres[kFrontLeft].sliding || s.tyres[kFrontRight].sliding)));
+    // The throttle the driven tyres can take: their share of the grip over
+    // the engine's pull in the gear it would use (as a driver feels for it).
+    double traction_cap = 1.0;
     if (!def.assists.traction_control) {
-        throttle_limit_ = spinning && last_throttle_ > 0.0 ? std::max(0.2, 0.6 * throttle_limit_)
-                                                           : std::min(1.0, throttle_limit_ + 0.03);
-        in.throttle = std::min(in.throttle, throttle_limit_);
+        const PlanCar& car = course_->car;
+        const double pull = driveForce(car, std::max(0.0, v_fwd));
+        const double grip = def.tyres.peak_mu * mu_here * kGravity * car.mass_kg * car.driven_share;
+        if (pull > 0.0) traction_cap = std::clamp(1.15 * grip / pull, 0.15, 1.0);
+        throttle_limit_ = spinning && last_throttle_ > 0.0 ? std::max(0.5 * traction_cap, 0.6 * throttle_limit_)
+                                                           : std::min(traction_cap, throttle_limit_ + 0.03);
+        in.throttle = std::min(in.throttle, std::min(traction_cap, throttle_limit_));
     }
     in.steer = steer_fwd;
 
@@ -295,14 +319,18 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
         in.reverse = true;
         in.steer = reverse_steer_;
         if (s.gear > 0 && v_fwd > 0.3) in.brake = 1.0;
-        else in.throttle = 0.6;
-        if (reverse_s_ <= 0.0 || (v < kStuckSpeed && reverse_s_ < 0.5 * kReverseTime)) {
+        else in.throttle = std::min(0.7, traction_cap);  // gently on snow: a spinning wheel digs in
+        // Out once it has backed far enough to turn, or when backing gets it
+        // nowhere either (then forward again, the other way round next time).
+        const double backed = (s.position - reverse_from_).length();
+        if (backed > kReverseDistance || reverse_s_ <= 0.0 ||
+            (v < kStuckSpeed && reverse_s_ < kReverseTime * (1.0 + 0.5 * ((recoveries_ - 1) % 3)) - 1.0)) {
             mode_ = DriverMode::Racing;
             stuck_s_ = 0.0;
         }
         stuck_total_s_ += v < kStuckSpeed ? dt : 0.0;
     } else {
-        const bool trying = in.throttle > 0.2;
+        const bool trying = v_target > 2.0;
         if (s.gear < 0 && v_fwd < -0.3) {  // still rolling back from a recovery: stop first
             in.throttle = 0.0;
             in.brake = 1.0;
@@ -316,6 +344,7 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
         if (stuck_s_ > kStuckBeforeReverse) {
             mode_ = DriverMode::Reversing;
             reverse_s_ = kReverseTime * (1.0 + 0.5 * (recoveries_ % 3));
+            reverse_from_ = s.position;
             // Backing out with the wheels the other way turns the nose toward the line.
             reverse_steer_ = steer_fwd >= 0.0 ? -1.0 : 1.0;
             if (recoveries_ % 4 == 3) reverse_steer_ = -reverse_steer_;  // a retry the other way
@@ -323,6 +352,10 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
             stuck_s_ = 0.0;
         }
     }
+    if (std::getenv("TRACTION_DRIVER_DEBUG") && ticks_ % 30 == 0)
+        std::fprintf(stderr, "t=%llu st=%zu pos=(%.1f,%.1f) v=%.1f vt=%.1f mode=%d thr=%.2f br=%.2f steer=%.2f rev=%d gear=%d stuck=%.2f off=%.1f alpha=%.2f rl=%.2f/%.0f/%s hdg=%.2f\n",
+                     static_cast<unsigned long long>(ticks_), station_, s.position.x, s.position.y, v, v_target,
+                     static_cast<int>(mode_), in.throttle, in.brake, in.steer, in.reverse, s.gear, stuck_s_, off_line, alpha, s.tyres[2].slip_ratio, s.tyres[2].load_n, s.tyres[2].surface ? s.tyres[2].surface->name.c_str() : "?", s.heading_rad);
     // Small quantisation keeps recorded tapes short.
     in.steer = std::round(in.steer * 100.0) / 100.0;
     in.throttle = std::round(in.throttle * 20.0) / 20.0;

@@ -538,26 +538,43 @@ RacingLine computeRacingLine(const LevelDef& level, double car_width_m, const Ra
         lo[i] = narrowed ? fast_lo : l;
         hi[i] = narrowed ? fast_hi : h;
     }
-    for (std::size_t k = 0; k < gates; ++k) {
-        const std::size_t i = static_cast<std::size_t>(marks[k]);
-        const LevelCheckpoint& cp = level.checkpoints[k];
-        const double ga = dot(cp.a - c[i], nrm[i]), gb = dot(cp.b - c[i], nrm[i]);
-        const double gl = std::max(lo[i], std::min(ga, gb) + 0.5), gh = std::min(hi[i], std::max(ga, gb) - 0.5);
-        if (gl <= gh) {
-            lo[i] = gl;
-            hi[i] = gh;
+    // Two corridors: narrowed to the fast surfaces, and the whole road (a
+    // puddle across a bend may cost less than the kink round it: the
+    // scorer judges). Both held to the gates.
+    const std::vector<double> surf_lo = lo, surf_hi = hi;
+    std::vector<std::vector<double>> los = {surf_lo, wall_lo}, his = {surf_hi, wall_hi};
+    for (std::size_t v = 0; v < los.size(); ++v) {
+        for (std::size_t k = 0; k < gates; ++k) {
+            const std::size_t i = static_cast<std::size_t>(marks[k]);
+            const LevelCheckpoint& cp = level.checkpoints[k];
+            const double ga = dot(cp.a - c[i], nrm[i]), gb = dot(cp.b - c[i], nrm[i]);
+            const double gl = std::max(los[v][i], std::min(ga, gb) + 0.5);
+            const double gh = std::min(his[v][i], std::max(ga, gb) - 0.5);
+            if (gl <= gh) {
+                los[v][i] = gl;
+                his[v][i] = gh;
+            }
         }
+        for (std::size_t i = 0; i < m; ++i)
+            if (los[v][i] > his[v][i]) los[v][i] = his[v][i] = std::clamp(0.0, wall_lo[i], wall_hi[i]);
     }
-    for (std::size_t i = 0; i < m; ++i)
-        if (lo[i] > hi[i]) lo[i] = hi[i] = std::clamp(0.0, wall_lo[i], wall_hi[i]);
+    const bool surfaces_differ = los[0] != los[1] || his[0] != his[1];
+    if (!surfaces_differ || !scorer) {
+        los.resize(1);
+        his.resize(1);
+    }
 
-    // One line for each length weight; the scorer keeps the best.
+    // One line for each corridor and length weight; the scorer keeps the best.
     RacingLine best_line;
     double best_line_score = kInf;
     const std::vector<double> weights = cfg.length_weights.empty() ? std::vector<double>{0.0} : cfg.length_weights;
+    for (std::size_t variant = 0; variant < los.size(); ++variant)
     for (double lambda : weights) {
+    const std::vector<double>& lo = los[variant];
+    const std::vector<double>& hi = his[variant];
     RacingLine line;
     line.length_weight = lambda;
+    line.surface_corridor = variant == 0;
     const std::vector<double> alpha = minimumCurvatureOffsets(c, nrm, lo, hi, cfg.max_sweeps, &line.sweeps, lambda);
     line.centre = c;
     if (std::getenv("TRACTION_LINE_DEBUG"))

@@ -196,20 +196,14 @@ void planSpeedsInto(const std::vector<PlanPoint>& pts, const PlanCar& car, const
     out.slowest_corner_at = low_at;
 }
 
-std::vector<PlanPoint> planPoints(const RacingLine& line, const Ground& ground) {
+std::vector<PlanPoint> planPoints(const RacingLine& line, const Ground& ground, double half_width_m) {
     const std::size_t n = line.size();
     std::vector<PlanPoint> pts(n);
     for (std::size_t i = 0; i < n; ++i) {
-        PlanPoint& p = pts[i];
-        p.ds_m = std::max(1e-3, (line.points[(i + 1) % n] - line.points[i]).length());
-        p.curvature = line.curvature[i];
-        const GroundSample s = ground.sample(line.points[i]);
-        p.mu_road = s.surface->adhesion;
-        p.rolling_resistance = s.surface->rolling_resistance;
-        p.sink_drag_per_mps = s.surface->sink_drag_per_mps;
-        // Uphill along the line: against the downhill direction.
-        p.slope_sin = s.grade_rad > 0.0 ? -std::sin(s.grade_rad) * dot(s.downhill, line.tangents[i]) : 0.0;
+        pts[i].ds_m = std::max(1e-3, (line.points[(i + 1) % n] - line.points[i]).length());
+        pts[i].curvature = line.curvature[i];
     }
+    samplePlanGround(line, half_width_m, [&](Vec2 p) { return ground.sample(p); }, pts);
     return pts;
 }
 
@@ -221,10 +215,10 @@ std::shared_ptr<const RaceCourse> computeCourse(const LevelDef& level, const Veh
     const LevelGround ground(level);
     // Each candidate line scored by the lap a skill-1 driver's plan predicts on it.
     const auto scorer = [&](const RacingLine& line) {
-        return planSpeeds(planPoints(line, ground), c->car, SpeedPlanConfig{}).lap_time_s;
+        return planSpeeds(planPoints(line, ground, 0.5 * vehicle.body.width_m), c->car, SpeedPlanConfig{}).lap_time_s;
     };
     c->line = computeRacingLine(level, vehicle.body.width_m, config, scorer);
-    c->points = planPoints(c->line, ground);
+    c->points = planPoints(c->line, ground, 0.5 * vehicle.body.width_m);
     return c;
 }
 

@@ -119,6 +119,17 @@ ReplayCar readCar(JsonObject o, const ReplayDef& r, const std::string& base_dir)
     if (c.spawn < 0 || c.spawn >= spawns)
         o.fail("spawn", "spawn " + std::to_string(c.spawn) + " is out of range: the level has " +
                             std::to_string(spawns) + " spawns (0.." + std::to_string(spawns - 1) + ")");
+    if (o.has("start")) {
+        JsonObject st = o.object("start");
+        const jsonio::XY p = jsonio::checkedXY(st.raw("position"), o.file(), st.pointerOf("position"));
+        if (std::fabs(p.x) > limits::kWorldExtent || std::fabs(p.y) > limits::kWorldExtent)
+            st.fail("position", "must lie within ±" + jsonio::formatNumber(limits::kWorldExtent) + " m");
+        ReplayStart start;
+        start.position = {p.x, p.y};
+        start.heading_deg = st.requireNumber("heading_deg", Range::closed(-3600.0, 3600.0));
+        st.finish();
+        c.start = start;
+    }
     if (o.has("inputs")) {
         const json& inputs = o.array("inputs");
         const std::string at = o.pointerOf("inputs");
@@ -232,8 +243,13 @@ std::string saveReplay(const ReplayDef& r) {
     for (std::size_t ci = 0; ci < r.cars.size(); ++ci) {
         const ReplayCar& c = r.cars[ci];
         cars_text += ci ? ",\n  " : "\n  ";
-        cars_text += "{\"vehicle\": " + ojson(c.vehicle).dump() + ", \"spawn\": " +
-                     std::to_string(c.spawn) + ", \"inputs\": [";
+        cars_text += "{\"vehicle\": " + ojson(c.vehicle).dump() + ", \"spawn\": " + std::to_string(c.spawn);
+        if (c.start)
+            cars_text += ", \"start\": " +
+                         ojson{{"position", {c.start->position.x, c.start->position.y}},
+                               {"heading_deg", c.start->heading_deg}}
+                             .dump();
+        cars_text += ", \"inputs\": [";
         for (std::size_t k = 0; k < c.inputs.size(); ++k) {
             const TapeEntry& e = c.inputs[k];
             ojson in = {{"tick", e.tick}};

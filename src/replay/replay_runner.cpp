@@ -169,10 +169,14 @@ void checkExpectations(RunSummary& s, const ReplayDef& r) {
 
 }  // namespace
 
+Pose startPose(const ReplayStart& start) {
+    return {start.position, physics::degToRad(start.heading_deg)};
+}
+
 ReplayPlayback::ReplayPlayback(const ReplayDef& replay)
     : ticks_(replay.ticks), world_(replay.level_def, WorldConfig{replay.tick_hz}) {
     for (const ReplayCar& car : replay.cars) {
-        ids_.push_back(world_.addVehicle(car.def, world_.spawnPose(car.spawn)));
+        ids_.push_back(world_.addVehicle(car.def, car.start ? startPose(*car.start) : world_.spawnPose(car.spawn)));
         players_.emplace_back(car.inputs);
     }
 }

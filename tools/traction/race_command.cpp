@@ -1,5 +1,110 @@
+// `traction race LEVEL [--cars N] [--laps N] [--vehicle V] [--skill S]
+// [--seed S] [--tick-hz H] [--out REPLAY.json] [--summary FILE.json]`: a
+// headless race of AI drivers; the results table, the race as a replay
+// (`traction run` plays it back to the same hash) and its summary as
+// `traction run --summary` writes it. Exit 0 when every car finished, 1 when
+// some did not (each named, with why), 2 for bad input.
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "cli_args.hpp"
 #include "commands.hpp"
+#include "traction/data_paths.hpp"
+#include "traction/level_io.hpp"
+#include "traction/race.hpp"
+#include "traction/replay_runner.hpp"
+#include "traction/vehicle_io.hpp"
+
+namespace fs = std::filesystem;
+
 namespace traction::cli {
-const char* const kRaceUsage = "usage: traction race LEVEL [options]\n";
-int raceCommand(const Args&) { return 2; }
+
+const char* const kRaceUsage =
+    "usage: traction race LEVEL [options]\n"
+    "  a headless race of AI drivers on the level's racing line: prints the results\n"
+    "  (position, car, laps, best lap, total, gap, contacts with walls and cars, time\n"
+    "  stuck); exit 1 when a car did not finish (saying which and why)\n"
+    "  --cars N            cars, 1..64 (default 4; beyond the spawns a grid behind them)\n"
+    "  --laps N            laps, 1..100 (default 3)\n"
+    "  --vehicle V         a bundled vehicle or a vehicle file (default buggy)\n"
+    "  --skill S           the drivers' skill, 0..1 (default 1)\n"
+    "  --seed S            seeds the drivers' variation, 0..2^53 (default 1)\n"
+    "  --tick-hz H         ticks a second, 30..2000 (default 60)\n"
+    "  --out REPLAY.json   the race as a replay with an expect block (hash, laps)\n"
+    "  --summary OUT.json  the replay's summary, as traction run --summary writes it\n";
+
+int raceCommand(const Args& args) {
+    std::string level_arg, out, summary, vehicle = "buggy";
+    RaceConfig cfg;
+    ArgCursor arg(args);
+    while (arg.next()) {
+        const std::string& a = arg.current();
+        auto value = [&] { return arg.value(); };
+        if (a == "--cars") cfg.cars = static_cast<int>(parseInteger(a, value(), 1, 64));
+        else if (a == "--laps") cfg.laps = static_cast<int>(parseInteger(a, value(), 1, 100));
+        else if (a == "--vehicle") vehicle = value();
+        else if (a == "--skill") cfg.skill = parseNumber(a, value(), 0.0, 1.0);
+        else if (a == "--seed") cfg.seed = static_cast<std::uint64_t>(parseInteger(a, value(), 0, 9007199254740992LL));
+        else if (a == "--tick-hz") cfg.tick_hz = parseNumber(a, value(), kMinTickHz, kMaxTickHz);
+        else if (a == "--out") out = value();
+        else if (a == "--summary") summary = value();
+        else if (arg.isOption()) throw UsageError("unknown option \"" + a + "\"");
+        else if (level_arg.empty()) level_arg = a;
+        else throw UsageError("race takes one LEVEL");
+    }
+    if (level_arg.empty()) throw UsageError("race needs a LEVEL");
+    auto level = std::make_shared<const LevelDef>(loadLevel(level_arg));
+    auto def = std::make_shared<const VehicleDef>(loadVehicle(vehicle));
+    // Paths in the replay are relative to the replay file.
+    const fs::path out_dir = fs::absolute(out.empty() ? "." : out).parent_path();
+    const std::string level_ref =
+        isPathReference(level_arg) ? fs::relative(fs::absolute(level_arg), out_dir).generic_string() : level_arg;
+    const std::string vehicle_ref =
+        isPathReference(vehicle) ? fs::relative(fs::absolute(vehicle), out_dir).generic_string() : vehicle;
+    std::shared_ptr<const RaceCourse> course;
+    try {
+        course = computeCourse(*level, *def);
+    } catch (const RacingLineError& e) {
+        std::fprintf(stderr, "traction race: %s: no racing line: %s\n", level_arg.c_str(), e.what());
+        return 2;
+    }
+    const RaceResult res = runRace(level_ref, level, vehicle_ref, def, cfg, course);
+    std::printf("%s: %d %s, %d lap%s, skill %.2f, seed %llu; predicted lap: %.2f s\n", level->name.c_str(), cfg.cars,
+                def->name.c_str(), cfg.laps, cfg.laps == 1 ? "" : "s", cfg.skill,
+                static_cast<unsigned long long>(cfg.seed), res.predicted_lap_s);
+    std::fputs(raceTable(res).c_str(), stdout);
+    std::printf("%.2f s simulated, state hash %s\n", static_cast<double>(res.ticks) / cfg.tick_hz,
+                hashToHex(res.state_hash).c_str());
+    if (!out.empty()) {
+        std::ofstream f(out, std::ios::binary);
+        f << saveReplay(res.replay);
+        if (!f) {
+            std::fprintf(stderr, "traction race: %s: cannot write\n", out.c_str());
+            return 2;
+        }
+        std::printf("wrote %s\n", out.c_str());
+    }
+    if (!summary.empty()) {
+        ReplayDef replay = res.replay;
+        replay.file = out;
+        const RunSummary s = runReplay(replay);
+        std::ofstream f(summary, std::ios::binary);
+        f << summaryJson(s) << "\n";
+        if (!f) {
+            std::fprintf(stderr, "traction race: %s: cannot write\n", summary.c_str());
+            return 2;
+        }
+        std::printf("wrote %s (played back: %s)\n", summary.c_str(),
+                    s.state_hash == res.state_hash ? "the same state hash" : "A DIFFERENT STATE HASH");
+        if (s.state_hash != res.state_hash) return 1;
+    }
+    if (!res.all_finished()) {
+        for (const RaceCarResult& c : res.cars)
+            if (!c.finished) std::printf("car %d did not finish: %s\n", c.car, c.why_not.c_str());
+        return 1;
+    }
+    return 0;
 }
+
+}  // namespace traction::cli

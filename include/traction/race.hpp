@@ -1,0 +1,78 @@
+#pragma once
+// A headless race of AI cars (`traction race`, docs/ai.md "Races"): N
+// RaceDrivers from the level's spawns (more cars than spawns: a grid behind
+// them along the racing line, clear of the walls), recorded as a replay that
+// `traction run` plays back to the same state hash, with each car's result:
+// laps, lap times, contacts, time stuck, and why a car did not finish.
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "traction/race_driver.hpp"
+#include "traction/replay.hpp"
+#include "traction/world.hpp"
+
+namespace traction {
+
+struct RaceConfig {
+    int cars = 4;                ///< 1..limits::kDefaultMaxCars
+    int laps = 3;                ///< ≥ 1
+    double tick_hz = 60.0;
+    double skill = 1.0;          ///< every driver's, 0..1
+    std::uint64_t seed = 1;      ///< car i's driver gets seed·1000 + i
+    /// Give up after this many simulated seconds; 0: 2.5 × the predicted
+    /// race (laps × the predicted lap) + 60 s.
+    double max_seconds = 0.0;
+    bool rubber_banding = false;
+    /// Starting poses for the first cars instead of the grid (tests: a car
+    /// facing a wall, a car in a mud pit).
+    std::vector<Pose> starts;
+    /// Called after each tick (tests: rain at a tick, World::setSurface).
+    /// A race with it plays back the same only if what it does is in the
+    /// replay too (setSurface is not).
+    std::function<void(World&)> after_tick;
+};
+
+struct RaceCarResult {
+    int car = 0;                   ///< its index in the replay
+    int position = 0;              ///< 1 = winner
+    int laps = 0;
+    std::vector<double> lap_times_s;
+    double best_lap_s = 0.0;       ///< 0 when it did no lap
+    double total_s = 0.0;          ///< to its finish (or the race's end), s
+    bool finished = false;
+    int wall_contacts = 0;         ///< impacts with walls and obstacles (closing faster than 1 m/s)
+    int car_contacts = 0;          ///< impacts with other cars (the same)
+    double stuck_s = 0.0;          ///< time it spent stuck (RaceDriver::stuckSeconds), s
+    int replans = 0;               ///< times it found the grip changed
+    std::string why_not;           ///< for a car that did not finish
+};
+
+struct RaceResult {
+    ReplayDef replay;                   ///< the race as a replay (expect: hash, laps)
+    std::vector<RaceCarResult> cars;    ///< by car index
+    std::vector<int> order;             ///< car indices, winner first
+    double predicted_lap_s = 0.0;       ///< the speed plan's, at the race's skill
+    std::uint64_t ticks = 0;
+    std::uint64_t state_hash = 0;
+    bool all_finished() const;
+};
+
+/// Where N cars start: the level's spawns in order, then two abreast (one
+/// where the road is narrow) in rows behind the rearmost spawn along the
+/// racing line, facing along it. Throws std::invalid_argument when the
+/// road behind the spawns cannot hold them.
+std::vector<Pose> gridPoses(const LevelDef& level, const RacingLine& line, const VehicleDef& vehicle, int cars);
+
+/// Runs the race. The course may be given (computeCourse of this level and
+/// vehicle) or is computed.
+RaceResult runRace(const std::string& level_ref, std::shared_ptr<const LevelDef> level,
+                   const std::string& vehicle_ref, std::shared_ptr<const VehicleDef> vehicle,
+                   const RaceConfig& config, std::shared_ptr<const RaceCourse> course = nullptr);
+
+/// The results table, one line a car, winner first.
+std::string raceTable(const RaceResult& result);
+
+}  // namespace traction
