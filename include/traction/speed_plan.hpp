@@ -35,6 +35,11 @@ struct SpeedPlanConfig {
     /// Fraction of the grip budget (μ_peak·μ_road·g) used for cornering and,
     /// inside the friction circle, for braking and driving (the skill's).
     double grip_fraction = 0.92;
+    /// How much less of it on slippery ground, at μ_road → 0 (linear from dry
+    /// asphalt's 0.85): a sliding tyre there falls further below its peak
+    /// (snow's sliding μ is 75 % of its peak, asphalt's 88 %) and a car
+    /// caught sliding takes longer to catch.
+    double low_grip_caution = 0.3;
     /// Fraction of the brakes' own deceleration used (they may lock first).
     double brake_fraction = 0.95;
     double max_speed_mps = 120.0;  ///< never planned faster, m/s
@@ -80,6 +85,10 @@ PlanCar planCar(const VehicleDef& vehicle);
 /// gear (1-based; 1 below its launch speed) in `gear`. The engine's inertia
 /// through the gear counts as mass: the effective mass goes to `mass_kg`.
 double driveForce(const PlanCar& car, double speed_mps, int* gear = nullptr, double* mass_kg = nullptr);
+
+/// The acceleration the plan lets the tyres give on ground of μ_road, m/s²:
+/// μ_peak·μ_road·g·grip_fraction, less on slippery ground (low_grip_caution).
+double usableGrip(const PlanCar& car, double mu_road, const SpeedPlanConfig& config);
 
 /// The cornering limit, m/s: sqrt(a_lat / |κ|), max_speed on a straight.
 double cornerSpeedLimit(double curvature, double lateral_accel_mps2, double max_speed_mps);

@@ -225,6 +225,11 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
     offset_goal_m_ = std::clamp(offset_goal_m_, -line.room_right_m[station_], line.room_left_m[station_]);
     offset_m_ += std::clamp(offset_goal_m_ - offset_m_, -kOffsetRate * dt, kOffsetRate * dt);
 
+    double mu_here_est = 1e9;  // the slipperiest ground under its tyres
+    for (const TyreState& t : s.tyres)
+        if (t.surface) mu_here_est = std::min(mu_here_est, t.surface->adhesion);
+    if (mu_here_est > 1e8) mu_here_est = points_[station_].mu_road;
+
     // ---- steering: pure pursuit of a point ahead on its line ----
     const double s_here = line.s_m[station_] + along;
     const double look = std::clamp(4.0 + 0.4 * v, 5.0, 35.0);
@@ -260,6 +265,12 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
         const double cap = std::min(1.0, useful / max_steer);
         steer_fwd = std::clamp(steer_fwd, -cap, cap);
     }
+    // Pulling away on slippery ground with the wheels at full lock, the
+    // front tyres hold the car back more than the rear can push: less lock.
+    if (v < 3.0 && mu_here_est < 0.5) {
+        const double cap = 0.4 + 0.2 * v;
+        steer_fwd = std::clamp(steer_fwd, -cap, cap);
+    }
 
     // ---- speed: the plan a moment ahead, the traffic, the line's distance ----
     double v_target = planSpeedAt(along + std::max(1.0, v * kReactTime));
@@ -271,10 +282,7 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
     v_target = std::min(v_target, follow_speed_mps_);
 
     // The grip under the car now (its tyres'), for the pedals' limits.
-    double mu_here = 1e9;
-    for (const TyreState& t : s.tyres)
-        if (t.surface) mu_here = std::min(mu_here, t.surface->adhesion);
-    if (mu_here > 1e8) mu_here = points_[station_].mu_road;
+    const double mu_here = mu_here_est;
 
     DriverInput in;
     const double err = v_target - v;
@@ -289,15 +297,20 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
     if (err < -0.2) {
         in.brake = std::clamp(pedal_ff + 0.4 * (-err - 0.2), 0.0, max_brake);
     } else {
-        in.throttle = std::clamp(0.3 + 0.6 * err, 0.0, 1.0);
+        // Where the plan accelerates, full throttle; near a steady speed, enough to hold it.
+        const double accelerating = v_next > v_target + 0.2 ? 0.2 : 0.0;
+        in.throttle = std::clamp(0.3 + 0.6 * err + accelerating, 0.0, 1.0);
     }
     // Wheelspin: a driven tyre past its budget halves the throttle allowed,
     // which comes back once the tyres grip (as a driver without traction control).
-    const bool spinning = def.drive == DriveLayout::Front
-                              ? (s.tyres[kFrontLeft].sliding || s.tyres[kFrontRight].sliding)
-                              : (s.tyres[kRearLeft].sliding || s.tyres[kRearRight].sliding ||
-                                 (def.drive == DriveLayout::All &&
-                                  (s.tyres[kFrontLeft].sliding || s.tyres[kFrontRight].sliding)));
+    // (By the slip ratio: a tyre's sliding flag also stays set while it
+    // slides sideways, which is not wheelspin.)
+    const double spin_at = 2.5 * def.tyres.peak_slip_ratio;
+    auto spins = [&](int t) { return s.tyres[static_cast<std::size_t>(t)].slip_ratio > spin_at; };
+    const bool spinning = def.drive == DriveLayout::Front ? (spins(kFrontLeft) || spins(kFrontRight))
+                          : def.drive == DriveLayout::Rear
+                              ? (spins(kRearLeft) || spins(kRearRight))
+                              : (spins(kFrontLeft) || spins(kFrontRight) || spins(kRearLeft) || spins(kRearRight));
     // The throttle the driven tyres can take: their share of the grip over
     // the engine's pull in the gear it would use (as a driver feels for it).
     double traction_cap = 1.0;
@@ -317,7 +330,7 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
         reverse_s_ -= dt;
         in = DriverInput{};
         in.reverse = true;
-        in.steer = reverse_steer_;
+        in.steer = reverse_steer_ * (mu_here < 0.5 ? 0.5 : 1.0);
         if (s.gear > 0 && v_fwd > 0.3) in.brake = 1.0;
         else in.throttle = std::min(0.7, traction_cap);  // gently on snow: a spinning wheel digs in
         // Out once it has backed far enough to turn, or when backing gets it
@@ -352,10 +365,11 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
             stuck_s_ = 0.0;
         }
     }
-    if (std::getenv("TRACTION_DRIVER_DEBUG") && ticks_ % 30 == 0)
-        std::fprintf(stderr, "t=%llu st=%zu pos=(%.1f,%.1f) v=%.1f vt=%.1f mode=%d thr=%.2f br=%.2f steer=%.2f rev=%d gear=%d stuck=%.2f off=%.1f alpha=%.2f rl=%.2f/%.0f/%s hdg=%.2f\n",
+    static const bool debug = std::getenv("TRACTION_DRIVER_DEBUG") != nullptr;  // a trace for tuning
+    if (debug && ticks_ % 30 == 0)
+        std::fprintf(stderr, "t=%llu st=%zu pos=(%.1f,%.1f) v=%.1f vt=%.1f mode=%d thr=%.2f br=%.2f steer=%.2f rev=%d gear=%d stuck=%.2f off=%.1f alpha=%.2f rl=%.2f/%.0f/%s hdg=%.2f sl=%d%d sat=%d%d cap=%.2f lim=%.2f\n",
                      static_cast<unsigned long long>(ticks_), station_, s.position.x, s.position.y, v, v_target,
-                     static_cast<int>(mode_), in.throttle, in.brake, in.steer, in.reverse, s.gear, stuck_s_, off_line, alpha, s.tyres[2].slip_ratio, s.tyres[2].load_n, s.tyres[2].surface ? s.tyres[2].surface->name.c_str() : "?", s.heading_rad);
+                     static_cast<int>(mode_), in.throttle, in.brake, in.steer, in.reverse, s.gear, stuck_s_, off_line, alpha, s.tyres[2].slip_ratio, s.tyres[2].load_n, s.tyres[2].surface ? s.tyres[2].surface->name.c_str() : "?", s.heading_rad, s.tyres[2].sliding, s.tyres[3].sliding, s.tyres[2].saturated, s.tyres[3].saturated, traction_cap, throttle_limit_);
     // Small quantisation keeps recorded tapes short.
     in.steer = std::round(in.steer * 100.0) / 100.0;
     in.throttle = std::round(in.throttle * 20.0) / 20.0;

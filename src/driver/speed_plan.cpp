@@ -27,12 +27,17 @@ double resistance(const PlanCar& car, const PlanPoint& p, double v, double mass_
 // The grip budget left for driving or braking at a point once the turn has
 // taken its share (the friction circle), m/s².
 double longitudinalBudget(const PlanCar& car, const PlanPoint& p, double v, const SpeedPlanConfig& cfg) {
-    const double a = car.peak_mu * p.mu_road * kGravity * cfg.grip_fraction;
+    const double a = usableGrip(car, p.mu_road, cfg);
     const double lat = v * v * std::fabs(p.curvature);
     return std::sqrt(std::max(0.0, a * a - lat * lat));
 }
 
 }  // namespace
+
+double usableGrip(const PlanCar& car, double mu_road, const SpeedPlanConfig& cfg) {
+    const double caution = 1.0 - cfg.low_grip_caution * std::clamp(1.0 - mu_road / 0.85, 0.0, 1.0);
+    return car.peak_mu * mu_road * kGravity * cfg.grip_fraction * caution;
+}
 
 PlanCar planCar(const VehicleDef& d) {
     PlanCar c;
@@ -118,7 +123,7 @@ void planSpeedsInto(const std::vector<PlanPoint>& pts, const PlanCar& car, const
     if (n < 3) return;
     std::size_t slowest = 0;
     for (std::size_t i = 0; i < n; ++i) {
-        const double a_lat = car.peak_mu * pts[i].mu_road * kGravity * cfg.grip_fraction;
+        const double a_lat = usableGrip(car, pts[i].mu_road, cfg);
         out.corner_limit_mps[i] = cornerSpeedLimit(pts[i].curvature, a_lat, cfg.max_speed_mps);
         if (out.corner_limit_mps[i] < out.corner_limit_mps[slowest]) slowest = i;
     }
