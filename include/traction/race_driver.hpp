@@ -101,6 +101,7 @@ private:
     double reverse_s_ = 0.0;        ///< time left backing out, s
     double reverse_steer_ = 0.0;
     Vec2 reverse_from_;             ///< where backing out began
+    double reverse_distance_ = 0.0; ///< how far to back out this time, m
     int recoveries_ = 0;
     double throttle_limit_ = 1.0, last_throttle_ = 0.0;
     int replans_ = 0;

@@ -33,11 +33,13 @@ constexpr double kLostDistance = 15.0;      // m off its station: search the who
 constexpr double kOffsetRate = 2.5;         // m/s it moves beside its line (a lane change in ~1.5 s)
 constexpr double kStuckSpeed = 0.8;         // m/s: slower than this while driving on counts as stuck
 constexpr double kStuckBeforeReverse = 0.7; // s stuck before it backs out
-constexpr double kReverseTime = 2.5;        // s of backing out at most (more on each retry)
+constexpr double kReverseTime = 3.0;        // s of backing out at most (more on each retry)
 constexpr double kReverseDistance = 3.5;    // m backed out: room to turn
 constexpr double kGapTime = 0.35;           // s of gap kept to a car ahead, plus kGapMin
 constexpr double kGapMin = 3.0;             // m, bumper to bumper
 constexpr double kSideRoom = 1.0;           // m kept between cars side by side
+constexpr double kOvertakeCurvature = 0.012; // 1/m: passes start only where the line bends less (R > 83 m)
+constexpr double kOffLineSpeed = 0.93;      // of the plan's speed, beside its line
 
 }  // namespace
 
@@ -183,7 +185,10 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
                 push += lat > 0.0 ? -want : want;
             }
             // In its path ahead (its lane: the width of both cars and a margin).
-            if (ahead > 0.5 * length && std::fabs(lat) < width + 0.8) {
+            const double r_line_lat = dot(o.position - line.points[station_], line.normals[station_]);
+            const bool in_lane = std::fabs(lat) < width + 0.8 ||
+                                 (ahead < 25.0 && std::fabs(r_line_lat - offset_goal_m_) < width + 0.8);
+            if (ahead > 0.5 * length && in_lane) {
                 const double bumper = ahead - length;
                 if (bumper < gap) {
                     gap = bumper;
@@ -205,16 +210,28 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
             const double to_left = rival_line_lat + need, to_right = rival_line_lat - need;
             const bool fits_l = to_left <= room_l, fits_r = -to_right <= room_r;
             const bool faster = closing > 0.3 || planSpeedAt(20.0) > rival_speed + 1.0;
-            if (faster && (fits_l || fits_r)) {
-                const double pick_l = fits_l && (!fits_r || std::fabs(to_left - offset_m_) <= std::fabs(to_right - offset_m_));
-                offset_goal_m_ = pick_l ? to_left : to_right;
+            // Only where the line runs nearly straight for a while: off its
+            // line in a bend the plan's speed is not this line's.
+            double bend = 0.0;
+            for (std::size_t k = 0, i = station_; k < 30; ++k, i = (i + 1) % n)
+                bend = std::max(bend, std::fabs(line.curvature[i]));
+            const bool parked = rival_speed < 1.5;  // a car stopped ahead: go round it, slowly
+            if ((faster && bend < kOvertakeCurvature) || parked) {
+                if (fits_l || fits_r) {
+                    const bool pick_l =
+                        fits_l && (!fits_r || std::fabs(to_left - offset_m_) <= std::fabs(to_right - offset_m_));
+                    offset_goal_m_ = pick_l ? to_left : to_right;
+                } else if (parked) {  // squeeze past on the roomier side
+                    offset_goal_m_ = room_l - rival_line_lat > room_r + rival_line_lat ? room_l : -room_r;
+                }
                 mode_ = DriverMode::Overtaking;
             } else {
                 mode_ = DriverMode::Following;
             }
-            // Never into it: close only as fast as the gap allows.
-            follow_speed_mps_ = std::max(0.0, rival_speed + 0.8 * (gap - safe));
-            if (mode_ == DriverMode::Overtaking && std::fabs(offset_m_ - offset_goal_m_) < 0.5)
+            // Never into it: close only as fast as the gap allows; round a
+            // parked car at a crawl.
+            follow_speed_mps_ = std::max(parked ? 2.5 : 0.0, rival_speed + 0.8 * (gap - safe));
+            if (mode_ == DriverMode::Overtaking && std::fabs(offset_m_ - offset_goal_m_) < 0.5 && !parked)
                 follow_speed_mps_ = 1e9;  // beside it now: its own line is clear
         } else if (mode_ != DriverMode::Reversing) {
             mode_ = DriverMode::Racing;
@@ -232,7 +249,9 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
 
     // ---- steering: pure pursuit of a point ahead on its line ----
     const double s_here = line.s_m[station_] + along;
-    const double look = std::clamp(4.0 + 0.4 * v, 5.0, 35.0);
+    // Further ahead when off its line (from a spawn, after a spin): a merge, not a swerve.
+    const double off_now = std::fabs(line_lateral - offset_m_);
+    const double look = std::clamp(std::max(4.0 + 0.4 * v, 2.5 * off_now), 5.0, 35.0);
     std::size_t ti = station_;
     double d = look + along;
     for (std::size_t k = 0; k < n && d > points_[ti].ds_m; ++k) {
@@ -267,7 +286,7 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
     }
     // Pulling away on slippery ground with the wheels at full lock, the
     // front tyres hold the car back more than the rear can push: less lock.
-    if (v < 3.0 && mu_here_est < 0.5) {
+    if (v < 3.0 && mu_here_est < 0.3) {
         const double cap = 0.4 + 0.2 * v;
         steer_fwd = std::clamp(steer_fwd, -cap, cap);
     }
@@ -275,7 +294,7 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
     // ---- speed: the plan a moment ahead, the traffic, the line's distance ----
     double v_target = planSpeedAt(along + std::max(1.0, v * kReactTime));
     if (config_.rubber_banding) v_target *= std::sqrt(pace_);
-    if (std::fabs(lateral) > 0.5) v_target *= 0.97;  // off its line: a little tighter
+    if (std::fabs(lateral) > 1.0) v_target *= kOffLineSpeed;  // beside its line: a little slower
     const double off_line = std::fabs(line_lateral - lateral);
     if (off_line > 4.0) v_target = std::min(v_target, std::max(8.0, 25.0 - 2.0 * off_line));
     if (std::fabs(alpha) > 1.2) v_target = std::min(v_target, 6.0);  // facing away: turn round slowly
@@ -306,7 +325,7 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
     // (By the slip ratio: a tyre's sliding flag also stays set while it
     // slides sideways, which is not wheelspin.)
     const double spin_at = 2.5 * def.tyres.peak_slip_ratio;
-    auto spins = [&](int t) { return s.tyres[static_cast<std::size_t>(t)].slip_ratio > spin_at; };
+    auto spins = [&](int t) { return std::fabs(s.tyres[static_cast<std::size_t>(t)].slip_ratio) > spin_at; };
     const bool spinning = def.drive == DriveLayout::Front ? (spins(kFrontLeft) || spins(kFrontRight))
                           : def.drive == DriveLayout::Rear
                               ? (spins(kRearLeft) || spins(kRearRight))
@@ -317,11 +336,18 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
     if (!def.assists.traction_control) {
         const PlanCar& car = course_->car;
         const double pull = driveForce(car, std::max(0.0, v_fwd));
-        const double grip = def.tyres.peak_mu * mu_here * kGravity * car.mass_kg * car.driven_share;
+        // Its share of the grip, plus what soft ground takes (rolling and
+        // sinking): in powder or mud less than that does not move the car.
+        double rr = 0.0;
+        for (const TyreState& t : s.tyres)
+            if (t.surface) rr = std::max(rr, t.surface->rolling_resistance + t.surface->sink_drag_per_mps * v);
+        const double grip = (def.tyres.peak_mu * mu_here * car.driven_share + rr) * kGravity * car.mass_kg;
         if (pull > 0.0) traction_cap = std::clamp(1.15 * grip / pull, 0.15, 1.0);
         throttle_limit_ = spinning && last_throttle_ > 0.0 ? std::max(0.5 * traction_cap, 0.6 * throttle_limit_)
                                                            : std::min(traction_cap, throttle_limit_ + 0.03);
         in.throttle = std::min(in.throttle, std::min(traction_cap, throttle_limit_));
+        // Not moving at all: more, as a driver rocks a car out of a drift.
+        if (stuck_s_ > 0.3 && in.throttle > 0.0 && !spinning) in.throttle = std::max(in.throttle, 0.6);
     }
     in.steer = steer_fwd;
 
@@ -330,13 +356,13 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
         reverse_s_ -= dt;
         in = DriverInput{};
         in.reverse = true;
-        in.steer = reverse_steer_ * (mu_here < 0.5 ? 0.5 : 1.0);
+        in.steer = reverse_steer_ * (mu_here < 0.3 ? 0.5 : 1.0);
         if (s.gear > 0 && v_fwd > 0.3) in.brake = 1.0;
-        else in.throttle = std::min(0.7, traction_cap);  // gently on snow: a spinning wheel digs in
+        else in.throttle = std::min({0.8, traction_cap, throttle_limit_});  // gently: a spinning wheel digs in
         // Out once it has backed far enough to turn, or when backing gets it
         // nowhere either (then forward again, the other way round next time).
         const double backed = (s.position - reverse_from_).length();
-        if (backed > kReverseDistance || reverse_s_ <= 0.0 ||
+        if (backed > reverse_distance_ || reverse_s_ <= 0.0 ||
             (v < kStuckSpeed && reverse_s_ < kReverseTime * (1.0 + 0.5 * ((recoveries_ - 1) % 3)) - 1.0)) {
             mode_ = DriverMode::Racing;
             stuck_s_ = 0.0;
@@ -358,6 +384,8 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
             mode_ = DriverMode::Reversing;
             reverse_s_ = kReverseTime * (1.0 + 0.5 * (recoveries_ % 3));
             reverse_from_ = s.position;
+            // Facing away from its way on: back out further, to turn round.
+            reverse_distance_ = kReverseDistance + (std::fabs(alpha) > 1.5 ? 3.0 : 0.0);
             // Backing out with the wheels the other way turns the nose toward the line.
             reverse_steer_ = steer_fwd >= 0.0 ? -1.0 : 1.0;
             if (recoveries_ % 4 == 3) reverse_steer_ = -reverse_steer_;  // a retry the other way
@@ -365,10 +393,10 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
             stuck_s_ = 0.0;
         }
     }
-    static const bool debug = std::getenv("TRACTION_DRIVER_DEBUG") != nullptr;  // a trace for tuning
-    if (debug && ticks_ % 30 == 0)
-        std::fprintf(stderr, "t=%llu st=%zu pos=(%.1f,%.1f) v=%.1f vt=%.1f mode=%d thr=%.2f br=%.2f steer=%.2f rev=%d gear=%d stuck=%.2f off=%.1f alpha=%.2f rl=%.2f/%.0f/%s hdg=%.2f sl=%d%d sat=%d%d cap=%.2f lim=%.2f\n",
-                     static_cast<unsigned long long>(ticks_), station_, s.position.x, s.position.y, v, v_target,
+    static const char* const debug = std::getenv("TRACTION_DRIVER_DEBUG");  // a trace for tuning: the car's id
+    if (debug && std::atoi(debug) == static_cast<int>(self) && ticks_ % 30 == 0)
+        std::fprintf(stderr, "t=%llu gap=%.1f st=%zu pos=(%.1f,%.1f) v=%.1f vt=%.1f mode=%d thr=%.2f br=%.2f steer=%.2f rev=%d gear=%d stuck=%.2f off=%.1f alpha=%.2f rl=%.2f/%.0f/%s hdg=%.2f sl=%d%d sat=%d%d cap=%.2f lim=%.2f\n",
+                     static_cast<unsigned long long>(ticks_), follow_speed_mps_, station_, s.position.x, s.position.y, v, v_target,
                      static_cast<int>(mode_), in.throttle, in.brake, in.steer, in.reverse, s.gear, stuck_s_, off_line, alpha, s.tyres[2].slip_ratio, s.tyres[2].load_n, s.tyres[2].surface ? s.tyres[2].surface->name.c_str() : "?", s.heading_rad, s.tyres[2].sliding, s.tyres[3].sliding, s.tyres[2].saturated, s.tyres[3].saturated, traction_cap, throttle_limit_);
     // Small quantisation keeps recorded tapes short.
     in.steer = std::round(in.steer * 100.0) / 100.0;
