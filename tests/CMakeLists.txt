@@ -107,6 +107,9 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/tiled/tests.cmake)
 # The Box2D world: scripted drives.
 include(${CMAKE_CURRENT_SOURCE_DIR}/world/tests.cmake)
 
+# The racing AI: line, speed plan, driver.
+include(${CMAKE_CURRENT_SOURCE_DIR}/driver/tests.cmake)
+
 # Replays and headless runs.
 include(${CMAKE_CURRENT_SOURCE_DIR}/replay/tests.cmake)
 

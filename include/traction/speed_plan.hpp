@@ -90,6 +90,11 @@ double driveForce(const PlanCar& car, double speed_mps, int* gear = nullptr, dou
 /// μ_peak·μ_road·g·grip_fraction, less on slippery ground (low_grip_caution).
 double usableGrip(const PlanCar& car, double mu_road, const SpeedPlanConfig& config);
 
+/// Full-throttle drive force at the wheels in forward gear `gear` (1-based)
+/// at speed v, N (0 past that gear's redline), and the effective mass with
+/// the engine's inertia through that gear in `mass_kg`.
+double gearForce(const PlanCar& car, double speed_mps, int gear, double* mass_kg = nullptr);
+
 /// The cornering limit, m/s: sqrt(a_lat / |κ|), max_speed on a straight.
 double cornerSpeedLimit(double curvature, double lateral_accel_mps2, double max_speed_mps);
 

@@ -26,7 +26,7 @@ double unitFrom(std::uint64_t& x) { return static_cast<double>(splitmix(x) >> 11
 
 // Tunings of the driver, each with its unit and why.
 constexpr double kGripAtSkill0 = 0.80;      // grip fraction of a skill-0 driver
-constexpr double kGripPerSkill = 0.12;      // more for each unit of skill
+constexpr double kGripPerSkill = 0.08;      // more for each unit of skill
 constexpr double kWanderAtSkill0 = 1.5;     // line wander of a skill-0 driver, m
 constexpr double kReactTime = 0.2;          // s ahead it reads the plan (a driver looks ahead)
 constexpr double kLostDistance = 15.0;      // m off its station: search the whole line again
@@ -38,6 +38,7 @@ constexpr double kReverseDistance = 3.5;    // m backed out: room to turn
 constexpr double kGapTime = 0.35;           // s of gap kept to a car ahead, plus kGapMin
 constexpr double kGapMin = 3.0;             // m, bumper to bumper
 constexpr double kSideRoom = 1.0;           // m kept between cars side by side
+constexpr double kYawDamping = 0.12;        // rad of steering per rad/s of yaw-rate error (s)
 constexpr double kOvertakeCurvature = 0.012; // 1/m: passes start only where the line bends less (R > 83 m)
 constexpr double kOffLineSpeed = 0.93;      // of the plan's speed, beside its line
 
@@ -274,7 +275,11 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
     const double wheelbase = def.body.wheelbase();
     const double delta = std::atan(2.0 * wheelbase * std::sin(alpha) / std::max(local.length(), 1.0));
     const double max_steer = physics::degToRad(def.steering.max_angle_deg);
-    double steer_fwd = std::clamp(-delta / max_steer, -1.0, 1.0);
+    // Yaw damping: turning faster than the line asks (the rear stepping out)
+    // steers against it, slower (the front washing wide) steers into it.
+    const double yaw_wanted = v_fwd * line.curvature[station_];
+    const double delta_damped = delta - kYawDamping * (s.yaw_rate - yaw_wanted);
+    double steer_fwd = std::clamp(-delta_damped / max_steer, -1.0, 1.0);
     // No more lock than the grip can use: the turn the road allows at this
     // speed (L·a/v²) plus the front tyres' peak slip. Beyond it they slide
     // and the car runs wide (on snow and ice above all).
@@ -343,8 +348,8 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
             if (t.surface) rr = std::max(rr, t.surface->rolling_resistance + t.surface->sink_drag_per_mps * v);
         const double grip = (def.tyres.peak_mu * mu_here * car.driven_share + rr) * kGravity * car.mass_kg;
         if (pull > 0.0) traction_cap = std::clamp(1.15 * grip / pull, 0.15, 1.0);
-        throttle_limit_ = spinning && last_throttle_ > 0.0 ? std::max(0.5 * traction_cap, 0.6 * throttle_limit_)
-                                                           : std::min(traction_cap, throttle_limit_ + 0.03);
+        throttle_limit_ = spinning && last_throttle_ > 0.0 ? std::max(0.25 * traction_cap, 0.6 * throttle_limit_)
+                                                           : std::min(traction_cap, throttle_limit_ + 1.2 * dt);
         in.throttle = std::min(in.throttle, std::min(traction_cap, throttle_limit_));
         // Not moving at all: more, as a driver rocks a car out of a drift.
         if (stuck_s_ > 0.3 && in.throttle > 0.0 && !spinning) in.throttle = std::max(in.throttle, 0.6);

@@ -7,6 +7,8 @@
 #include "traction/ground.hpp"
 #include "traction/level_ground.hpp"
 #include "traction/physics/braking.hpp"
+#include "traction/physics/drivetrain.hpp"
+#include "traction/physics/gearbox.hpp"
 #include "traction/physics/constants.hpp"
 #include "traction/physics/resistance.hpp"
 #include "traction/physics/torque_curve.hpp"
@@ -30,6 +32,28 @@ double longitudinalBudget(const PlanCar& car, const PlanPoint& p, double v, cons
     const double a = usableGrip(car, p.mu_road, cfg);
     const double lat = v * v * std::fabs(p.curvature);
     return std::sqrt(std::max(0.0, a * a - lat * lat));
+}
+
+// The drivetrain's parameters of a vehicle, as the World sets them
+// (vehicle_runtime.cpp), for the gearbox's pure functions.
+physics::DrivetrainParams drivetrainParams(const VehicleDef& d) {
+    physics::DrivetrainParams p;
+    p.torque_curve = &d.engine.torque_curve;
+    p.idle_rpm = d.engine.idle_rpm;
+    p.redline_rpm = d.engine.redline_rpm;
+    p.launch_rpm = d.transmission.launch_rpm;
+    p.engine_inertia_kgm2 = d.engine.inertia_kgm2;
+    p.engine_brake_nm = d.engine.engine_brake_nm;
+    p.gears = &d.transmission.gears;
+    p.reverse_ratio = d.transmission.reverse_ratio;
+    p.final_drive = d.transmission.final_drive;
+    p.shift_up_rpm = d.transmission.shift_up_rpm;
+    p.shift_down_rpm = d.transmission.shift_down_rpm;
+    p.automatic = d.transmission.automatic;
+    p.wheel_radius_m = d.tyres.radius_m;
+    p.efficiency = d.transmission.efficiency;
+    p.shift_time_s = d.transmission.shift_time_s;
+    return p;
 }
 
 }  // namespace
@@ -75,25 +99,35 @@ PlanCar planCar(const VehicleDef& d) {
     return c;
 }
 
-double driveForce(const PlanCar& car, double v, int* gear_out, double* mass_out) {
+double gearForce(const PlanCar& car, double v, int gear, double* mass_out) {
     const VehicleDef& d = *car.def;
     const auto& gears = d.transmission.gears;
     const double r = d.tyres.radius_m;
+    if (gear < 1 || gear > static_cast<int>(gears.size())) return 0.0;
+    const double ratio = gears[static_cast<std::size_t>(gear - 1)] * d.transmission.final_drive;
+    const double m = car.mass_kg + car.wheel_rotating_mass_kg + d.engine.inertia_kgm2 * ratio * ratio / (r * r);
+    if (mass_out) *mass_out = m;
+    double rpm = v / r * ratio * 60.0 / (2.0 * physics::kPi);
+    const double limiter = physics::limiterFactor(rpm, d.engine.redline_rpm);  // the soft rev limiter
+    if (limiter <= 0.0) return 0.0;
+    // Below the launch speed the clutch slips, the engine held at launch rpm.
+    rpm = std::max(rpm, std::min(d.transmission.launch_rpm, d.engine.redline_rpm));
+    return physics::torqueAt(d.engine.torque_curve, rpm) * limiter * ratio / r * d.transmission.efficiency;
+}
+
+double driveForce(const PlanCar& car, double v, int* gear_out, double* mass_out) {
+    const int gears = static_cast<int>(car.def->transmission.gears.size());
     double best_a = -1.0, best_f = 0.0, best_m = car.mass_kg + car.wheel_rotating_mass_kg;
     int best_gear = 1;
-    for (std::size_t k = 0; k < gears.size(); ++k) {
-        const double ratio = gears[k] * d.transmission.final_drive;
-        double rpm = v / r * ratio * 60.0 / (2.0 * physics::kPi);
-        if (rpm > d.engine.redline_rpm) continue;
-        // Below the launch speed the clutch slips, the engine held at launch rpm.
-        rpm = std::max(rpm, std::min(d.transmission.launch_rpm, d.engine.redline_rpm));
-        const double f = physics::torqueAt(d.engine.torque_curve, rpm) * ratio / r * d.transmission.efficiency;
-        const double m = car.mass_kg + car.wheel_rotating_mass_kg + d.engine.inertia_kgm2 * ratio * ratio / (r * r);
+    for (int g = 1; g <= gears; ++g) {
+        double m = 0.0;
+        const double f = gearForce(car, v, g, &m);
+        if (f <= 0.0) continue;
         if (f / m > best_a) {
             best_a = f / m;
             best_f = f;
             best_m = m;
-            best_gear = static_cast<int>(k) + 1;
+            best_gear = g;
         }
     }
     if (gear_out) *gear_out = best_gear;
@@ -136,14 +170,33 @@ void planSpeedsInto(const std::vector<PlanPoint>& pts, const PlanCar& car, const
     double vi = out.corner_limit_mps[slowest];
     int gear = 0;
     double shifting = 0.0;  // s of the current shift left (no drive)
+    double lockout = 0.0;   // s until the next shift may come
+    const physics::DrivetrainParams dp = drivetrainParams(*car.def);
+    const double r = car.def->tyres.radius_m;
     for (std::size_t step = 0; step < 2 * n; ++step) {
         const std::size_t i = (slowest + step) % n, j = (i + 1) % n;
         const PlanPoint& p = pts[i];
+        // The gear as the World's automatic picks it (the drivetrain's own
+        // rule: up past shift_up_rpm when the next gear pulls at least as
+        // hard, down below shift_down_rpm, never into an over-rev), the drive
+        // cut while a gear changes. From the first point, the gear that pulls best.
+        if (gear == 0) {
+            driveForce(car, vi, &gear);
+        } else if (lockout <= 0.0) {
+            const int top = static_cast<int>(car.def->transmission.gears.size());
+            const double rpm = vi / r * physics::overallRatio(dp, gear) * 60.0 / (2.0 * physics::kPi);
+            int d = physics::autoShiftDecision(rpm, gear, top, dp.shift_up_rpm, dp.shift_down_rpm);
+            if (d > 0 && physics::gearPull(dp, gear + 1, vi) < physics::gearPull(dp, gear, vi)) d = 0;
+            if (d < 0 && rpm * physics::overallRatio(dp, gear - 1) / physics::overallRatio(dp, gear) > dp.redline_rpm)
+                d = 0;
+            if (d != 0) {
+                gear += d;
+                shifting = car.shift_time_s;
+                lockout = std::max(dp.shift_lockout_s, car.shift_time_s);
+            }
+        }
         double m_eff = 0.0;
-        int g = 0;
-        const double f = driveForce(car, vi, &g, &m_eff);
-        if (gear != 0 && g > gear) shifting = car.shift_time_s;
-        gear = g;
+        const double f = gearForce(car, vi, gear, &m_eff);
         const double budget = longitudinalBudget(car, p, vi, cfg);
         const double share = std::clamp(car.driven_share + car.driven_share_gain * budget, 0.0, 1.0);
         const double drive = shifting > 0.0 ? 0.0 : std::min(f, share * budget * car.mass_kg);
@@ -152,6 +205,7 @@ void planSpeedsInto(const std::vector<PlanPoint>& pts, const PlanCar& car, const
         double vj = std::sqrt(std::max(0.0, v2));
         const double dt = p.ds_m / std::max(cfg.min_speed_mps, 0.5 * (vi + vj));
         shifting = std::max(0.0, shifting - dt);
+        lockout = std::max(0.0, lockout - dt);
         if (vj < out.corner_limit_mps[j]) {
             v[j] = vj;
             out.phase[j] = PlanPhase::Accelerate;

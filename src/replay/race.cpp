@@ -83,7 +83,7 @@ std::vector<Pose> gridPoses(const LevelDef& level, const RacingLine& line, const
             poses.push_back({line.points[k], heading});
             ++placed;
         }
-        if (row > 4 * n) throw std::invalid_argument("gridPoses: no room behind the spawns");
+        if (static_cast<std::size_t>(row) > 4 * n) throw std::invalid_argument("gridPoses: no room behind the spawns");
     }
     return poses;
 }
