@@ -104,6 +104,7 @@ private:
     double reverse_distance_ = 0.0; ///< how far to back out this time, m
     int recoveries_ = 0;
     double throttle_limit_ = 1.0, last_throttle_ = 0.0;
+    double last_speed_ = 0.0;       ///< m/s, the tick before
     int replans_ = 0;
 };
 

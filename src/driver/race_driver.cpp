@@ -291,8 +291,12 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
     }
     // Pulling away on slippery ground with the wheels at full lock, the
     // front tyres hold the car back more than the rear can push: less lock.
-    if (v < 3.0 && mu_here_est < 0.3) {
-        const double cap = 0.4 + 0.2 * v;
+    // The same getting going on soft ground, or when it has not moved for a moment.
+    double soft = 0.0;
+    for (const TyreState& t : s.tyres)
+        if (t.surface) soft = std::max(soft, t.surface->rolling_resistance);
+    if (v < 3.0 && (mu_here_est < 0.35 || soft > 0.05 || stuck_s_ > 0.2)) {
+        const double cap = (soft > 0.05 ? 0.1 : 0.35) + 0.2 * v;  // in mud: straight out first
         steer_fwd = std::clamp(steer_fwd, -cap, cap);
     }
 
@@ -341,18 +345,19 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
     if (!def.assists.traction_control) {
         const PlanCar& car = course_->car;
         const double pull = driveForce(car, std::max(0.0, v_fwd));
-        // Its share of the grip, plus what soft ground takes (rolling and
-        // sinking): in powder or mud less than that does not move the car.
-        double rr = 0.0;
-        for (const TyreState& t : s.tyres)
-            if (t.surface) rr = std::max(rr, t.surface->rolling_resistance + t.surface->sink_drag_per_mps * v);
-        const double grip = (def.tyres.peak_mu * mu_here * car.driven_share + rr) * kGravity * car.mass_kg;
-        if (pull > 0.0) traction_cap = std::clamp(1.15 * grip / pull, 0.15, 1.0);
-        throttle_limit_ = spinning && last_throttle_ > 0.0 ? std::max(0.25 * traction_cap, 0.6 * throttle_limit_)
-                                                           : std::min(traction_cap, throttle_limit_ + 1.2 * dt);
+        // Past its share of the grip a driven wheel spins (soft ground's
+        // resistance does not hold it back: it only holds the car).
+        const double grip = def.tyres.peak_mu * mu_here * car.driven_share * kGravity * car.mass_kg;
+        if (pull > 0.0) traction_cap = std::clamp(1.1 * grip / pull, 0.1, 1.0);
+        // A wheel that spins regrips only well below its grip: back off
+        // hard, then feed the throttle in again.
+        throttle_limit_ = spinning && last_throttle_ > 0.0 ? 0.5 * throttle_limit_
+                                                           : std::min(traction_cap, throttle_limit_ + 0.6 * dt);
         in.throttle = std::min(in.throttle, std::min(traction_cap, throttle_limit_));
+        // Pulling away: below the grip, so the wheels never start to spin.
+        if (v < 2.0) in.throttle = std::min(in.throttle, 0.8 * traction_cap);
         // Not moving at all: more, as a driver rocks a car out of a drift.
-        if (stuck_s_ > 0.3 && in.throttle > 0.0 && !spinning) in.throttle = std::max(in.throttle, 0.6);
+        if (stuck_s_ > 0.3 && in.throttle > 0.0 && !spinning) in.throttle = std::max(in.throttle, std::min(0.6, traction_cap));
     }
     in.steer = steer_fwd;
 
@@ -379,13 +384,15 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
             in.throttle = 0.0;
             in.brake = 1.0;
         }
-        if (trying && v < kStuckSpeed) {
+        // Creeping out (of mud, from a wall) is progress, not stuck.
+        const bool gaining = (v - last_speed_) > 0.25 * dt;
+        if (trying && v < kStuckSpeed && !gaining) {
             stuck_s_ += dt;
             stuck_total_s_ += dt;
         } else {
             stuck_s_ = std::max(0.0, stuck_s_ - 2.0 * dt);
         }
-        if (stuck_s_ > kStuckBeforeReverse) {
+        if (stuck_s_ > kStuckBeforeReverse * (soft > 0.05 ? 2.5 : 1.0)) {  // mud: give it longer
             mode_ = DriverMode::Reversing;
             reverse_s_ = kReverseTime * (1.0 + 0.5 * (recoveries_ % 3));
             reverse_from_ = s.position;
@@ -405,9 +412,12 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
                      static_cast<int>(mode_), in.throttle, in.brake, in.steer, in.reverse, s.gear, stuck_s_, off_line, alpha, s.tyres[2].slip_ratio, s.tyres[2].load_n, s.tyres[2].surface ? s.tyres[2].surface->name.c_str() : "?", s.heading_rad, s.tyres[2].sliding, s.tyres[3].sliding, s.tyres[2].saturated, s.tyres[3].saturated, traction_cap, throttle_limit_);
     // Small quantisation keeps recorded tapes short.
     in.steer = std::round(in.steer * 100.0) / 100.0;
-    in.throttle = std::round(in.throttle * 20.0) / 20.0;
-    in.brake = std::round(in.brake * 20.0) / 20.0;
+    // (On ice a twentieth of the throttle already spins the wheels: finer there.)
+    const double pedal_steps = mu_here < 0.3 ? 100.0 : 20.0;
+    in.throttle = std::round(in.throttle * pedal_steps) / pedal_steps;
+    in.brake = std::round(in.brake * pedal_steps) / pedal_steps;
     last_throttle_ = in.throttle;
+    last_speed_ = v;
     return in;
 }
 
