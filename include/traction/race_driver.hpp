@@ -98,6 +98,7 @@ private:
     double follow_speed_mps_ = 1e9; ///< a car ahead holds it to this
     DriverMode mode_ = DriverMode::Racing;
     double stuck_s_ = 0.0, stuck_total_s_ = 0.0;
+    double blocked_s_ = 0.0;        ///< held up behind a car that does not move, s
     double reverse_s_ = 0.0;        ///< time left backing out, s
     double reverse_steer_ = 0.0;
     Vec2 reverse_from_;             ///< where backing out began

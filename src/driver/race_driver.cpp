@@ -31,6 +31,7 @@ constexpr double kWanderAtSkill0 = 1.5;     // line wander of a skill-0 driver, 
 constexpr double kReactTime = 0.2;          // s ahead it reads the plan (a driver looks ahead)
 constexpr double kLostDistance = 15.0;      // m off its station: search the whole line again
 constexpr double kOffsetRate = 2.5;         // m/s it moves beside its line (a lane change in ~1.5 s)
+constexpr double kMergeRate = 1.0;          // m/s it moves back onto its line
 constexpr double kStuckSpeed = 0.8;         // m/s: slower than this while driving on counts as stuck
 constexpr double kStuckBeforeReverse = 0.7; // s stuck before it backs out
 constexpr double kReverseTime = 3.0;        // s of backing out at most (more on each retry)
@@ -41,6 +42,8 @@ constexpr double kSideRoom = 1.0;           // m kept between cars side by side
 constexpr double kYawDamping = 0.12;        // rad of steering per rad/s of yaw-rate error (s)
 constexpr double kOvertakeCurvature = 0.012; // 1/m: passes start only where the line bends less (R > 83 m)
 constexpr double kOffLineSpeed = 0.93;      // of the plan's speed, beside its line
+constexpr double kBlockedBeforeStuck = 2.0;  // s held up by a car that does not move before it counts as stuck
+constexpr double kStartHold = 6.0;          // s from the start each keeps its line (the grid pulls away)
 
 }  // namespace
 
@@ -169,10 +172,14 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
 
     // ---- the other cars ----
     const double line_lateral = dot(s.position - line.points[station_], line.normals[station_]);
+    if (ticks_ == 1) {  // from the grid: its own lane first, merging once nobody is beside it
+        offset_m_ = offset_goal_m_ =
+            std::clamp(line_lateral, -line.room_right_m[station_], line.room_left_m[station_]);
+    }
     if ((ticks_ + self) % static_cast<std::uint64_t>(sense_every_) == 0) {
         double gap = 1e9, closing = 0.0, rival_speed = 0.0, rival_line_lat = 0.0;
         double push = 0.0;
-        bool ahead_found = false;
+        bool ahead_found = false, alongside = false;
         const double sight2 = config_.sight_m * config_.sight_m;
         for (VehicleId id : rivals_) {
             if (id == self) continue;
@@ -180,7 +187,9 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
             const Vec2 d = o.position - s.position;
             if (dot(d, d) > sight2) continue;
             const double ahead = dot(d, fwd), lat = dot(d, left);
-            // Side by side: keep kSideRoom between them.
+            // Side by side: each keeps its own lane (no merging onto the line
+            // into a car beside it), and kSideRoom between them.
+            if (std::fabs(ahead) < length + 2.0 && std::fabs(lat) < width + 2.5) alongside = true;
             if (std::fabs(ahead) < length + 0.5 && std::fabs(lat) < width + kSideRoom) {
                 const double want = width + kSideRoom - std::fabs(lat);
                 push += lat > 0.0 ? -want : want;
@@ -216,8 +225,10 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
             double bend = 0.0;
             for (std::size_t k = 0, i = station_; k < 30; ++k, i = (i + 1) % n)
                 bend = std::max(bend, std::fabs(line.curvature[i]));
-            const bool parked = rival_speed < 1.5;  // a car stopped ahead: go round it, slowly
-            if ((faster && bend < kOvertakeCurvature) || parked) {
+            // A car stopped ahead (not the grid's pulling away): go round it, slowly.
+            const bool started = static_cast<double>(ticks_) * dt > kStartHold;
+            const bool parked = started && rival_speed < 1.0;
+            if ((started && faster && bend < kOvertakeCurvature) || parked) {
                 if (fits_l || fits_r) {
                     const bool pick_l =
                         fits_l && (!fits_r || std::fabs(to_left - offset_m_) <= std::fabs(to_right - offset_m_));
@@ -236,12 +247,14 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
                 follow_speed_mps_ = 1e9;  // beside it now: its own line is clear
         } else if (mode_ != DriverMode::Reversing) {
             mode_ = DriverMode::Racing;
-            offset_goal_m_ = 0.0;
+            if (!alongside) offset_goal_m_ = 0.0;
         }
         if (push != 0.0) offset_goal_m_ = offset_m_ + push;
     }
     offset_goal_m_ = std::clamp(offset_goal_m_, -line.room_right_m[station_], line.room_left_m[station_]);
-    offset_m_ += std::clamp(offset_goal_m_ - offset_m_, -kOffsetRate * dt, kOffsetRate * dt);
+    // Back onto its line slowly, aside quickly.
+    const double rate = std::fabs(offset_goal_m_) < std::fabs(offset_m_) ? kMergeRate : kOffsetRate;
+    offset_m_ += std::clamp(offset_goal_m_ - offset_m_, -rate * dt, rate * dt);
 
     double mu_here_est = 1e9;  // the slipperiest ground under its tyres
     for (const TyreState& t : s.tyres)
@@ -379,7 +392,11 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
         }
         stuck_total_s_ += v < kStuckSpeed ? dt : 0.0;
     } else {
-        const bool trying = v_target > 2.0;
+        // Held up behind a car that does not move either (a pile-up, two
+        // cars each waiting for the other) counts too, after a while.
+        const bool held = v_target <= 2.0 && follow_speed_mps_ < 2.0 && v < kStuckSpeed;
+        blocked_s_ = held ? blocked_s_ + dt : 0.0;
+        const bool trying = v_target > 2.0 || blocked_s_ > kBlockedBeforeStuck;
         if (s.gear < 0 && v_fwd < -0.3) {  // still rolling back from a recovery: stop first
             in.throttle = 0.0;
             in.brake = 1.0;
@@ -402,6 +419,9 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
             reverse_steer_ = steer_fwd >= 0.0 ? -1.0 : 1.0;
             if (recoveries_ % 4 == 3) reverse_steer_ = -reverse_steer_;  // a retry the other way
             ++recoveries_;
+            blocked_s_ = 0.0;
+            // The way round: the other side of its line for a while.
+            offset_goal_m_ = (recoveries_ % 2 ? 1.0 : -1.0) * (width + kSideRoom);
             stuck_s_ = 0.0;
         }
     }

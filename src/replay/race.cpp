@@ -14,6 +14,8 @@ namespace {
 
 // Impacts closing slower than this are a touch, not an incident, m/s.
 constexpr double kIncidentSpeed = 1.0;
+// Each grid row starts this much after the one ahead of it, s.
+constexpr double kStartStagger = 0.6;
 // Gap between grid rows, bumper to bumper, m.
 constexpr double kRowGap = 3.0;
 
@@ -140,7 +142,17 @@ RaceResult runRace(const std::string& level_ref, std::shared_ptr<const LevelDef>
     std::uint64_t tick = 0;
     std::size_t finished = 0;
     while (tick < max_ticks && finished < ids.size()) {
-        for (std::size_t i = 0; i < ids.size(); ++i) world.setInput(ids[i], drivers[i].drive(world, ids[i]));
+        for (std::size_t i = 0; i < ids.size(); ++i) {
+            DriverInput in = drivers[i].drive(world, ids[i]);
+            // A staggered start: row k of the grid (two cars a row) goes
+            // kStartStagger·k after the first, so the field reaches the first
+            // bend strung out rather than eight abreast.
+            if (static_cast<double>(tick) < kStartStagger * cfg.tick_hz * static_cast<double>(i / 2)) {
+                in = DriverInput{};
+                in.brake = 1.0;
+            }
+            world.setInput(ids[i], in);
+        }
         world.step();
         ++tick;
         for (const ContactEvent& c : world.contacts()) {
