@@ -62,7 +62,8 @@ public:
     DriverMode mode() const { return mode_; }
     /// The station the car is at.
     std::size_t station() const { return station_; }
-    /// Seconds it has been stuck (slow while trying to move) in all.
+    /// Seconds it has been stuck in all: the watchdog's windows (2.5 s each)
+    /// in which it meant to go on but got less than 3 m along the lap.
     double stuckSeconds() const { return stuck_total_s_; }
     /// The plan it drives to now (its skill's, for the grip it last read).
     const SpeedPlan& plan() const { return plan_; }
@@ -99,9 +100,12 @@ private:
     DriverMode mode_ = DriverMode::Racing;
     double stuck_s_ = 0.0, stuck_total_s_ = 0.0;
     double blocked_s_ = 0.0;        ///< held up behind a car that does not move, s
+    double progress_t_ = 0.0;       ///< s since the watchdog last looked
+    double progress_s_ = 0.0;       ///< where along the lap it was then, m
     double reverse_s_ = 0.0;        ///< time left backing out, s
     double reverse_steer_ = 0.0;
     Vec2 reverse_from_;             ///< where backing out began
+    bool creep_forward_ = false;    ///< this recovery goes out forwards (blocked behind)
     double reverse_distance_ = 0.0; ///< how far to back out this time, m
     int recoveries_ = 0;
     double throttle_limit_ = 1.0, last_throttle_ = 0.0;

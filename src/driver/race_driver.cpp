@@ -43,6 +43,8 @@ constexpr double kYawDamping = 0.12;        // rad of steering per rad/s of yaw-
 constexpr double kOvertakeCurvature = 0.012; // 1/m: passes start only where the line bends less (R > 83 m)
 constexpr double kOffLineSpeed = 0.93;      // of the plan's speed, beside its line
 constexpr double kBlockedBeforeStuck = 2.0;  // s held up by a car that does not move before it counts as stuck
+constexpr double kProgressWindow = 2.5;     // s over which it must get somewhere along the lap
+constexpr double kProgressMin = 3.0;        // m it must get in that time, meaning to go
 constexpr double kStartHold = 6.0;          // s from the start each keeps its line (the grid pulls away)
 
 }  // namespace
@@ -375,13 +377,43 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
     in.steer = steer_fwd;
 
     // ---- recovery: backing out when it cannot go on ----
+    // The watchdog: whatever the reason (crawling against a car, the
+    // wrong way round, wheels spinning), no progress along the lap for
+    // kProgressWindow while it means to go is stuck too.
+    if (ticks_ == 1) progress_s_ = s_here;
+    progress_t_ += dt;
+    bool no_progress = false;
+    if (progress_t_ >= kProgressWindow) {
+        double ahead = s_here - progress_s_;
+        if (ahead < -0.5 * line.length_m) ahead += line.length_m;
+        if (ahead > 0.5 * line.length_m) ahead -= line.length_m;
+        // (Not in the first seconds: a staggered grid waits, then pulls away.)
+        const bool meant_to_go = static_cast<double>(ticks_) * dt > kStartHold && planSpeedAt(along) > 3.0 &&
+                                 (follow_speed_mps_ > 1e8 || blocked_s_ > 0.0 || std::fabs(alpha) > 1.6);
+        // (Out of mud a car creeps: a metre is progress there.)
+        no_progress = meant_to_go && ahead < (soft > 0.05 ? 1.0 : kProgressMin);
+        if (no_progress) stuck_total_s_ += kProgressWindow;  // what stuckSeconds() counts
+        static const bool watchdog_debug = std::getenv("TRACTION_WATCHDOG_DEBUG") != nullptr;
+        if (watchdog_debug)
+            std::fprintf(stderr, "watchdog t=%.1f ahead=%.1f meant=%d follow=%.1f blocked=%.1f alpha=%.2f plan=%.1f\n",
+                         static_cast<double>(ticks_) * dt, ahead, meant_to_go, follow_speed_mps_, blocked_s_, alpha,
+                         planSpeedAt(along));
+        progress_t_ = 0.0;
+        progress_s_ = s_here;
+    }
     if (mode_ == DriverMode::Reversing) {
         reverse_s_ -= dt;
         in = DriverInput{};
-        in.reverse = true;
-        in.steer = reverse_steer_ * (mu_here < 0.3 ? 0.5 : 1.0);
-        if (s.gear > 0 && v_fwd > 0.3) in.brake = 1.0;
-        else in.throttle = std::min({0.8, traction_cap, throttle_limit_});  // gently: a spinning wheel digs in
+        if (creep_forward_) {  // blocked behind: out forwards, turning hard
+            in.steer = -reverse_steer_ * (mu_here < 0.3 ? 0.5 : 1.0);
+            if (s.gear < 0 && v_fwd < -0.3) in.brake = 1.0;
+            else in.throttle = std::min({0.6, traction_cap, throttle_limit_});
+        } else {
+            in.reverse = true;
+            in.steer = reverse_steer_ * (mu_here < 0.3 ? 0.5 : 1.0);
+            if (s.gear > 0 && v_fwd > 0.3) in.brake = 1.0;
+            else in.throttle = std::min({0.8, traction_cap, throttle_limit_});  // gently: a spinning wheel digs in
+        }
         // Out once it has backed far enough to turn, or when backing gets it
         // nowhere either (then forward again, the other way round next time).
         const double backed = (s.position - reverse_from_).length();
@@ -389,8 +421,9 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
             (v < kStuckSpeed && reverse_s_ < kReverseTime * (1.0 + 0.5 * ((recoveries_ - 1) % 3)) - 1.0)) {
             mode_ = DriverMode::Racing;
             stuck_s_ = 0.0;
+            progress_t_ = 0.0;  // a fresh window from here: backing out lost ground on purpose
+            progress_s_ = s_here;
         }
-        stuck_total_s_ += v < kStuckSpeed ? dt : 0.0;
     } else {
         // Held up behind a car that does not move either (a pile-up, two
         // cars each waiting for the other) counts too, after a while.
@@ -405,11 +438,10 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
         const bool gaining = (v - last_speed_) > 0.25 * dt;
         if (trying && v < kStuckSpeed && !gaining) {
             stuck_s_ += dt;
-            stuck_total_s_ += dt;
         } else {
             stuck_s_ = std::max(0.0, stuck_s_ - 2.0 * dt);
         }
-        if (stuck_s_ > kStuckBeforeReverse * (soft > 0.05 ? 2.5 : 1.0)) {  // mud: give it longer
+        if (no_progress || stuck_s_ > kStuckBeforeReverse * (soft > 0.05 ? 2.5 : 1.0)) {  // mud: longer
             mode_ = DriverMode::Reversing;
             reverse_s_ = kReverseTime * (1.0 + 0.5 * (recoveries_ % 3));
             reverse_from_ = s.position;
@@ -418,8 +450,18 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
             // Backing out with the wheels the other way turns the nose toward the line.
             reverse_steer_ = steer_fwd >= 0.0 ? -1.0 : 1.0;
             if (recoveries_ % 4 == 3) reverse_steer_ = -reverse_steer_;  // a retry the other way
+            // Which way is open: a ray out of each end (walls, props, cars).
+            // Blocked behind but open ahead (a car nosed into its tail in a
+            // pile-up): out forwards instead, turning away.
+            const Vec2 tail = s.position - fwd * (0.5 * length + 0.2);
+            const Vec2 nose = s.position + fwd * (0.5 * length + 0.2);
+            const bool back_blocked = world.rayCast(tail, tail - fwd * 3.0).has_value();
+            const bool front_blocked = world.rayCast(nose, nose + fwd * 3.0).has_value();
+            creep_forward_ = back_blocked && !front_blocked;
             ++recoveries_;
             blocked_s_ = 0.0;
+            progress_t_ = 0.0;
+            progress_s_ = s_here;
             // The way round: the other side of its line for a while.
             offset_goal_m_ = (recoveries_ % 2 ? 1.0 : -1.0) * (width + kSideRoom);
             stuck_s_ = 0.0;

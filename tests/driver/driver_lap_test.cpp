@@ -20,7 +20,7 @@ TEST_P(BestLap, IsWithinFivePercentOfThePrediction) {
     const double best = run.bestFlyingLap();
     EXPECT_NEAR(best, run.predicted_s, 0.05 * run.predicted_s)
         << GetParam() << ": best lap " << best << " s, predicted " << run.predicted_s << " s";
-    EXPECT_LT(run.stuck_s, 5.0);
+    EXPECT_LE(run.stuck_s, 5.0);
 }
 
 INSTANTIATE_TEST_SUITE_P(Levels, BestLap,

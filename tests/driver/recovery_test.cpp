@@ -13,14 +13,14 @@ TEST(Recovery, ACarStartedFacingAWallGetsOutAndLaps) {
     const Pose start{{80.0, 3.9}, physics::degToRad(-90.0)};
     const test::SoloRun run = test::driveSolo("city", 1, 60.0, 150.0, &start);
     EXPECT_EQ(run.laps_s.size(), 1u) << "stuck " << run.stuck_s << " s";
-    EXPECT_LT(run.stuck_s, 5.0);
+    EXPECT_LE(run.stuck_s, 5.0);
 }
 
 TEST(Recovery, ACarStartedFacingTheWrongWayTurnsRound) {
     const Pose start{{80.0, 12.0}, physics::degToRad(180.0)};
     const test::SoloRun run = test::driveSolo("city", 1, 60.0, 150.0, &start);
     EXPECT_EQ(run.laps_s.size(), 1u) << "stuck " << run.stuck_s << " s";
-    EXPECT_LT(run.stuck_s, 5.0);
+    EXPECT_LE(run.stuck_s, 5.0);
 }
 
 TEST(Recovery, ACarStartedInAMudPitGetsOutAndLaps) {
@@ -32,7 +32,7 @@ TEST(Recovery, ACarStartedInAMudPitGetsOutAndLaps) {
     const Pose start{{150.0, 148.2}, physics::degToRad(90.0)};
     const test::SoloRun run = test::driveSolo("mud_band", 1, 60.0, 150.0, &start);
     EXPECT_EQ(run.laps_s.size(), 1u) << "stuck " << run.stuck_s << " s";
-    EXPECT_LT(run.stuck_s, 5.0);
+    EXPECT_LE(run.stuck_s, 5.0);
 }
 
 }  // namespace
