@@ -38,7 +38,7 @@ set_tests_properties(cli.validate PROPERTIES PASS_REGULAR_EXPRESSION "\\| buggy 
 add_test(NAME cli.unknown_command COMMAND traction_cli frobnicate)
 set_tests_properties(cli.unknown_command PROPERTIES WILL_FAIL TRUE)
 # Every command answers --help with its usage (exit 0), and `traction help` lists them.
-set(cli_commands demo check run autodrive validate import-tiled export-tiled)
+set(cli_commands demo check run autodrive laptime race validate import-tiled export-tiled)
 if(TRACTION_BUILD_RENDER)
   list(APPEND cli_commands render play)
 endif()

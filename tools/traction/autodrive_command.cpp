@@ -12,6 +12,7 @@
 #include "traction/autopilot.hpp"
 #include "traction/data_paths.hpp"
 #include "traction/level_io.hpp"
+#include "traction/race.hpp"
 #include "traction/replay_runner.hpp"
 #include "traction/vehicle_io.hpp"
 #include "traction/world.hpp"
@@ -20,10 +21,52 @@ namespace fs = std::filesystem;
 
 namespace traction::cli {
 
+namespace {
+
+// A level without a driving line: one AI driver (traction/race.hpp) laps the
+// racing line the level gives, from the spawn asked for.
+int raceDrive(const std::string& level_arg, std::shared_ptr<const LevelDef> level, const std::string& level_ref,
+              std::shared_ptr<const VehicleDef> def, const std::string& vehicle_ref, const std::string& out,
+              int spawn, int laps, double tick_hz, double max_seconds) {
+    RaceConfig cfg;
+    cfg.cars = 1;
+    cfg.laps = laps;
+    cfg.tick_hz = tick_hz;
+    cfg.max_seconds = max_seconds;
+    const World probe(level);
+    if (spawn != 0) cfg.starts.push_back(probe.spawnPose(spawn));
+    std::shared_ptr<const RaceCourse> course;
+    try {
+        course = computeCourse(*level, *def);
+    } catch (const RacingLineError& e) {
+        std::fprintf(stderr, "traction autodrive: %s: no driving_line, and no racing line: %s\n", level_arg.c_str(),
+                     e.what());
+        return 2;
+    }
+    const RaceResult r = runRace(level_ref, level, vehicle_ref, def, cfg, course);
+    std::ofstream f(out, std::ios::binary);
+    f << saveReplay(r.replay);
+    if (!f) {
+        std::fprintf(stderr, "traction autodrive: %s: cannot write\n", out.c_str());
+        return 2;
+    }
+    const RaceCarResult& c = r.cars[0];
+    std::printf("%s: %d of %d laps in %.1f s, %zu input changes, state hash %s (AI driver: no driving_line)\n",
+                out.c_str(), c.laps, laps, static_cast<double>(r.ticks) / tick_hz, r.replay.cars[0].inputs.size(),
+                hashToHex(r.state_hash).c_str());
+    if (c.finished && laps == 1) std::printf("%s: 1 lap in %.2f s\n", out.c_str(), c.lap_times_s[0]);
+    else if (c.finished) std::printf("%s: %d laps, best %.2f s (first %.2f s)\n", out.c_str(), laps, c.best_lap_s, c.lap_times_s[0]);
+    else std::printf("%s: %s\n", out.c_str(), c.why_not.c_str());
+    return c.finished ? 0 : 1;
+}
+
+}  // namespace
+
 
 const char* const kAutodriveUsage =
     "usage: traction autodrive LEVEL --out REPLAY.json [options]\n"
-    "  the autopilot laps the level's driving line and the drive is written as a\n"
+    "  the autopilot laps the level's driving line (a level without one: the AI\n"
+    "  driver laps the racing line, as traction race) and the drive is written as a\n"
     "  replay with an expect block of what happened; it says the lap time, or where\n"
     "  it got stuck (exit 1 when it did not finish its laps)\n"
     "  --vehicle V          a bundled vehicle or a vehicle file (default buggy)\n"
@@ -55,11 +98,6 @@ int autodriveCommand(const Args& args) {
     if (spawn >= static_cast<int>(level->spawns.size()))
         throw UsageError("--spawn " + std::to_string(spawn) + ": the level has " +
                          std::to_string(level->spawns.size()) + " spawns");
-    if (level->driving_line.points.size() < 3) {
-        std::fprintf(stderr, "traction autodrive: %s: the level has no driving_line to follow\n",
-                     level_arg.c_str());
-        return 2;
-    }
     // Paths in the replay are relative to the replay file.
     const fs::path out_dir = fs::absolute(out).parent_path();
     const std::string level_ref =
@@ -67,6 +105,8 @@ int autodriveCommand(const Args& args) {
     const std::string vehicle_ref =
         isPathReference(vehicle) ? fs::relative(fs::absolute(vehicle), out_dir).generic_string() : vehicle;
     auto def = std::make_shared<const VehicleDef>(loadVehicle(vehicle));
+    if (level->driving_line.points.size() < 3) return raceDrive(level_arg, level, level_ref, def, vehicle_ref, out,
+                                                                spawn, laps, tick_hz, max_seconds);
     AutodriveReport report;
     const ReplayDef r = autodrive(level_ref, level, vehicle_ref, def, spawn, laps, tick_hz,
                                   static_cast<std::uint64_t>(max_seconds * tick_hz), {}, &report);

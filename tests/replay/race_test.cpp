@@ -1,0 +1,140 @@
+// Races of AI drivers (traction/race.hpp): the grid, every car finishing, the
+// replay playing back to the race's hash, determinism, tick rates, and the
+// replay format's start poses.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "traction/level_geometry.hpp"
+#include "traction/level_io.hpp"
+#include "traction/race.hpp"
+#include "traction/replay_runner.hpp"
+#include "traction/vehicle_io.hpp"
+
+namespace traction {
+namespace {
+
+struct Setup {
+    std::shared_ptr<const LevelDef> level = std::make_shared<const LevelDef>(loadLevel("city"));
+    std::shared_ptr<const VehicleDef> vehicle = std::make_shared<const VehicleDef>(loadVehicle("buggy"));
+    std::shared_ptr<const RaceCourse> course = computeCourse(*level, *vehicle);
+};
+
+const Setup& setup() {
+    static const Setup s;
+    return s;
+}
+
+RaceResult race(int cars, int laps, double tick_hz = 60.0, std::uint64_t seed = 1) {
+    RaceConfig cfg;
+    cfg.cars = cars;
+    cfg.laps = laps;
+    cfg.tick_hz = tick_hz;
+    cfg.seed = seed;
+    return runRace("city", setup().level, "buggy", setup().vehicle, cfg, setup().course);
+}
+
+TEST(RaceGrid, SpawnsFirstThenRowsBehindClearOfWallsAndEachOther) {
+    const std::vector<Pose> grid = gridPoses(*setup().level, setup().course->line, *setup().vehicle, 10);
+    ASSERT_EQ(grid.size(), 10u);
+    for (int i = 0; i < 4; ++i) EXPECT_EQ(grid[static_cast<std::size_t>(i)].position, setup().level->spawns[static_cast<std::size_t>(i)].position);
+    for (std::size_t i = 0; i < grid.size(); ++i) {
+        double wall = 1e300;
+        for (const LevelWall& w : setup().level->walls)
+            for (std::size_t k = 0; k < w.points.size(); ++k)
+                wall = std::min(wall, distanceToSegment(grid[i].position, w.points[k], w.points[(k + 1) % w.points.size()]));
+        EXPECT_GT(wall, 0.5 * setup().vehicle->body.width_m + 0.5) << "car " << i;
+        for (std::size_t j = 0; j < i; ++j)
+            EXPECT_GT((grid[i].position - grid[j].position).length(), setup().vehicle->body.width_m + 0.5)
+                << "cars " << j << " and " << i;
+    }
+}
+
+TEST(Race, SixCarsThreeLapsEveryCarFinishesAndNoneIsStuckLong) {
+    const RaceResult r = race(6, 3);
+    EXPECT_TRUE(r.all_finished()) << raceTable(r);
+    for (const RaceCarResult& c : r.cars) {
+        EXPECT_EQ(c.laps, 3) << "car " << c.car << ": " << c.why_not;
+        EXPECT_LE(c.stuck_s, 5.0) << "car " << c.car;
+    }
+    // The winner's best lap is near the prediction (a pack costs a little).
+    const RaceCarResult& winner = r.cars[static_cast<std::size_t>(r.order[0])];
+    EXPECT_NEAR(winner.best_lap_s, r.predicted_lap_s, 0.08 * r.predicted_lap_s);
+    // Positions 1..6, each once, in the order of the finish.
+    for (std::size_t k = 0; k < r.order.size(); ++k) EXPECT_EQ(r.cars[static_cast<std::size_t>(r.order[k])].position, static_cast<int>(k) + 1);
+    for (std::size_t k = 1; k < r.order.size(); ++k)
+        EXPECT_GE(r.cars[static_cast<std::size_t>(r.order[k])].total_s, r.cars[static_cast<std::size_t>(r.order[k - 1])].total_s);
+}
+
+TEST(Race, TheReplayPlaysBackToTheRacesHashAndPassesItsExpectBlock) {
+    const RaceResult r = race(6, 1);
+    ASSERT_TRUE(r.replay.expect.has_value());
+    // Through the file format, as `traction run` would read it.
+    const ReplayDef back = loadReplayText(saveReplay(r.replay), "race.json", ".");
+    const RunSummary s = runReplay(back);
+    EXPECT_EQ(s.state_hash, r.state_hash);
+    EXPECT_TRUE(s.passed());
+    // Cars 4 and 5 started behind the spawns, at poses the file carries.
+    EXPECT_FALSE(back.cars[3].start.has_value());
+    ASSERT_TRUE(back.cars[4].start.has_value());
+    EXPECT_EQ(back.cars[4].start->position, r.replay.cars[4].start->position);
+    for (std::size_t i = 0; i < s.cars.size(); ++i) EXPECT_EQ(s.cars[i].lap_times_s, r.cars[i].lap_times_s);
+}
+
+TEST(Race, IsDeterministicTheSameHashTwiceAndTheSeedVariesIt) {
+    RaceConfig cfg;
+    cfg.cars = 4;
+    cfg.laps = 1;
+    cfg.skill = 0.6;  // a skill below 1: the seeded wander comes in
+    auto run = [&](std::uint64_t seed) {
+        cfg.seed = seed;
+        return runRace("city", setup().level, "buggy", setup().vehicle, cfg, setup().course).state_hash;
+    };
+    EXPECT_EQ(run(7), run(7));
+    EXPECT_NE(run(7), run(8));
+}
+
+TEST(Race, LapTimesAt60And120HzAgreeWithinTwoPercent) {
+    const RaceResult a = race(6, 2, 60.0), b = race(6, 2, 120.0);
+    ASSERT_TRUE(a.all_finished());
+    ASSERT_TRUE(b.all_finished());
+    double best_a = 1e9, best_b = 1e9;
+    for (const RaceCarResult& c : a.cars) best_a = std::min(best_a, c.best_lap_s);
+    for (const RaceCarResult& c : b.cars) best_b = std::min(best_b, c.best_lap_s);
+    EXPECT_NEAR(best_b, best_a, 0.02 * best_a);
+}
+
+TEST(ReplayStart, ACarsStartPoseRoundTripsAndABadOneIsNamed) {
+    ReplayDef r;
+    r.level = "city";
+    r.level_def = setup().level;
+    r.ticks = 10;
+    ReplayCar c;
+    c.vehicle = "buggy";
+    c.def = setup().vehicle;
+    c.start = ReplayStart{{40.25, 12.125}, -3.5};
+    r.cars.push_back(c);
+    const std::string text = saveReplay(r);
+    EXPECT_NE(text.find("\"start\": {\"position\":[40.25,12.125],\"heading_deg\":-3.5}"), std::string::npos) << text;
+    const ReplayDef back = loadReplayText(text, "r.json", ".");
+    ASSERT_TRUE(back.cars[0].start.has_value());
+    EXPECT_EQ(back.cars[0].start->position, (Vec2{40.25, 12.125}));
+    EXPECT_EQ(back.cars[0].start->heading_deg, -3.5);
+    ReplayPlayback play(back);
+    EXPECT_EQ(play.world().state(play.vehicles()[0]).position.x, 40.25);
+    // Without one the car starts at its spawn, as before.
+    const std::string old_style =
+        R"({"format": "traction-replay", "version": 1, "level": "city", "ticks": 5, "cars": [{"vehicle": "buggy", "spawn": 1}]})";
+    EXPECT_FALSE(loadReplayText(old_style, "old.json", ".").cars[0].start.has_value());
+    const std::string bad =
+        R"({"format": "traction-replay", "version": 1, "level": "city", "ticks": 5, "cars": [{"vehicle": "buggy", "start": {"position": [1, 2], "heading_deg": 9000}}]})";
+    try {
+        loadReplayText(bad, "bad.json", ".");
+        FAIL() << "no error";
+    } catch (const LoadError& e) {
+        EXPECT_NE(std::string(e.what()).find("/cars/0/start/heading_deg"), std::string::npos) << e.what();
+    }
+}
+
+}  // namespace
+}  // namespace traction
