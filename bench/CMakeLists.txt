@@ -5,7 +5,10 @@ find_package(benchmark REQUIRED)
 add_executable(traction_bench
   physics_bench.cpp
   world_bench.cpp
-  replay_bench.cpp)
+  replay_bench.cpp
+  driver_bench.cpp)
+target_compile_definitions(traction_bench PRIVATE
+  TRACTION_BENCH_DRIVER_LEVELS="${PROJECT_SOURCE_DIR}/tests/driver/levels")
 # world_bench builds the bare-Box2D baseline from the library's own internal
 # VehicleRuntime, so both sides have exactly the same bodies and joints.
 target_include_directories(traction_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)

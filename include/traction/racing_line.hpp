@@ -42,7 +42,7 @@ struct RacingLineConfig {
     double min_fast_width_m = 1.0;
     /// Most Gauss-Seidel sweeps of the optimisation (it stops earlier once
     /// no station moves by more than 0.1 mm in a sweep).
-    int max_sweeps = 4000;
+    int max_sweeps = 1500;
     /// Weights of the line's length against its curvature (λ in
     /// Σ|x″|² + λ·Σ|x′|², per station): 0 is the minimum-curvature line, more
     /// pulls it toward the shortest. computeRacingLine tries each and keeps
@@ -106,9 +106,12 @@ double surfaceSpeedScore(double adhesion, double rolling_resistance, double sink
 /// returns the alpha minimising the sum of |x[i-1] − 2x[i] + x[i+1]|² +
 /// length_weight·|x[i+1] − x[i]|² with x = centre + alpha·normal, by
 /// projected Gauss-Seidel with over-relaxation, coarse stations first.
-/// `sweeps`, when given, gets the sweeps it took.
+/// `sweeps`, when given, gets the sweeps it took. `initial`, when given (one
+/// offset a point), is where it starts instead (the coarse levels skipped):
+/// a warm start from a nearby problem's answer.
 std::vector<double> minimumCurvatureOffsets(const std::vector<Vec2>& centre, const std::vector<Vec2>& normals,
                                             const std::vector<double>& lo, const std::vector<double>& hi,
-                                            int max_sweeps, int* sweeps = nullptr, double length_weight = 0.0);
+                                            int max_sweeps, int* sweeps = nullptr, double length_weight = 0.0,
+                                            const std::vector<double>* initial = nullptr);
 
 }  // namespace traction

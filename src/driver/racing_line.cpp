@@ -161,14 +161,17 @@ Grid buildGrid(const LevelDef& level, const LevelGround& ground, const RacingLin
         const SurfaceDef& s = *ground.sample(g.centre(static_cast<int>(i))).surface;
         g.score[i] = static_cast<float>(surfaceSpeedScore(s.adhesion, s.rolling_resistance, s.sink_drag_per_mps));
     }
-    // The gates, as runs of cells with no diagonal gap.
+    // The gates, as runs of cells (sampled at a quarter cell: no diagonal gap).
     g.gate.assign(n, -1);
     for (std::size_t k = 0; k < level.checkpoints.size(); ++k) {
         const LevelCheckpoint& c = level.checkpoints[k];
-        std::vector<char> mark(n, 0);
-        markSegment(g, mark, c.a, c.b);
-        for (std::size_t i = 0; i < n; ++i)
-            if (mark[i] && g.gate[i] < 0) g.gate[i] = static_cast<int>(k);
+        const int steps = std::max(1, static_cast<int>(std::ceil((c.b - c.a).length() / (g.cell * 0.25))));
+        for (int j = 0; j <= steps; ++j) {
+            int x, y;
+            if (!g.locate(c.a + (c.b - c.a) * (static_cast<double>(j) / steps), x, y)) continue;
+            int& cell = g.gate[static_cast<std::size_t>(g.index(x, y))];
+            if (cell < 0) cell = static_cast<int>(k);
+        }
     }
     return g;
 }
@@ -225,21 +228,41 @@ std::vector<int> nearestStation(const Grid& g, const std::vector<Vec2>& c) {
 // belong to no gate but `gate_a`'s and `gate_b`'s (A*, 8-connected, no
 // corner cutting). Cost per metre rises on slow surfaces and near walls, so
 // the path keeps to the middle of the fastest ground: the corridor's centre.
+// Scratch the searches share: costs and parents, reset only where a search wrote.
+struct SearchScratch {
+    std::vector<float> best;
+    std::vector<int> parent;
+    std::vector<int> touched;
+};
+
 std::vector<int> findPath(const Grid& g, const std::vector<char>& free_cell, const std::vector<float>& cost, int from,
-                          int to, int gate_a, int gate_b) {
+                          int to, int gate_a, int gate_b, SearchScratch& scratch) {
     const std::size_t n = g.clearance.size();
+    if (scratch.best.size() != n) {
+        scratch.best.assign(n, std::numeric_limits<float>::infinity());
+        scratch.parent.assign(n, -1);
+    }
+    for (int i : scratch.touched) {
+        scratch.best[static_cast<std::size_t>(i)] = std::numeric_limits<float>::infinity();
+        scratch.parent[static_cast<std::size_t>(i)] = -1;
+    }
+    scratch.touched.clear();
+    std::vector<float>& best = scratch.best;
+    std::vector<int>& parent = scratch.parent;
     auto passable = [&](int i) {
         if (!free_cell[static_cast<std::size_t>(i)]) return false;
         const int gi = g.gate[static_cast<std::size_t>(i)];
         return gi < 0 || gi == gate_a || gi == gate_b;
     };
-    std::vector<float> best(n, std::numeric_limits<float>::infinity());
-    std::vector<int> parent(n, -1);
     using Item = std::pair<float, int>;
     std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
     const Vec2 goal = g.centre(to);
-    auto heuristic = [&](int i) { return static_cast<float>((g.centre(i) - goal).length()); };
+    // Weighted A* (1.2 × the straight-line distance): a little off the
+    // cheapest path at worst, which for a corridor's centre does not matter,
+    // and several times fewer cells opened.
+    auto heuristic = [&](int i) { return 1.2f * static_cast<float>((g.centre(i) - goal).length()); };
     best[static_cast<std::size_t>(from)] = 0.0f;
+    scratch.touched.push_back(from);
     open.push({heuristic(from), from});
     const int dx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
     const int dy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
@@ -248,7 +271,7 @@ std::vector<int> findPath(const Grid& g, const std::vector<char>& free_cell, con
         open.pop();
         if (i == to) break;
         const float gi = best[static_cast<std::size_t>(i)];
-        if (f - heuristic(i) > gi + 1e-3f) continue;  // a stale entry
+        if (f - heuristic(i) > gi + 1e-3f * (1.0f + gi)) continue;  // a stale entry
         const int x = i % g.w, y = i / g.w;
         for (int k = 0; k < 8; ++k) {
             const int nx = x + dx[k], ny = y + dy[k];
@@ -260,6 +283,7 @@ std::vector<int> findPath(const Grid& g, const std::vector<char>& free_cell, con
                                (cost[static_cast<std::size_t>(i)] + cost[static_cast<std::size_t>(j)]);
             const float nb = gi + step;
             if (nb < best[static_cast<std::size_t>(j)]) {
+                if (std::isinf(best[static_cast<std::size_t>(j)])) scratch.touched.push_back(j);
                 best[static_cast<std::size_t>(j)] = nb;
                 parent[static_cast<std::size_t>(j)] = i;
                 open.push({nb + heuristic(j), j});
@@ -300,26 +324,29 @@ std::vector<Vec2> resampleClosed(const std::vector<Vec2>& poly, double step, std
 }
 
 // One Gauss-Seidel solve of the minimum-curvature problem at one resolution.
+// The points x = c + α·n are kept as they change (no modulo, no recomputing
+// a neighbour), so a sweep is a few multiplies a station.
 int solveLevel(const std::vector<Vec2>& c, const std::vector<Vec2>& nrm, const std::vector<double>& lo,
                const std::vector<double>& hi, std::vector<double>& alpha, int max_sweeps, double lambda) {
     const std::size_t n = c.size();
-    const double omega = 1.6;  // over-relaxation: long waves converge in far fewer sweeps
+    const double omega = 1.85;  // over-relaxation: long waves converge in far fewer sweeps
+    const double w1 = 4.0 + lambda, inv = 1.0 / (6.0 + 2.0 * lambda);
+    std::vector<Vec2> x(n);
+    for (std::size_t i = 0; i < n; ++i) x[i] = c[i] + nrm[i] * alpha[i];
     int sweep = 0;
     for (; sweep < max_sweeps; ++sweep) {
         double moved = 0.0;
         for (std::size_t i = 0; i < n; ++i) {
-            auto x = [&](std::size_t k) {
-                const std::size_t j = (i + n + k) % n;  // k is an offset in -2..2, kept unsigned
-                return c[j] + nrm[j] * alpha[j];
-            };
-            const Vec2 xm2 = x(n - 2), xm1 = x(n - 1), xp1 = x(1), xp2 = x(2);
-            const Vec2 target = ((xm1 + xp1) * (4.0 + lambda) - (xm2 + xp2)) * (1.0 / (6.0 + 2.0 * lambda));
+            const std::size_t im1 = i == 0 ? n - 1 : i - 1, im2 = im1 == 0 ? n - 1 : im1 - 1;
+            const std::size_t ip1 = i + 1 == n ? 0 : i + 1, ip2 = ip1 + 1 == n ? 0 : ip1 + 1;
+            const Vec2 target = ((x[im1] + x[ip1]) * w1 - (x[im2] + x[ip2])) * inv;
             const double a_star = dot(target - c[i], nrm[i]);
             const double a_new = std::clamp(alpha[i] + omega * (a_star - alpha[i]), lo[i], hi[i]);
             moved = std::max(moved, std::fabs(a_new - alpha[i]));
             alpha[i] = a_new;
+            x[i] = c[i] + nrm[i] * a_new;
         }
-        if (moved < 1e-4) break;
+        if (moved < 5e-4) break;  // half a millimetre: far below what a car can follow
     }
     return sweep + 1;
 }
@@ -339,11 +366,18 @@ double surfaceSpeedScore(double adhesion, double rolling_resistance, double sink
 
 std::vector<double> minimumCurvatureOffsets(const std::vector<Vec2>& centre, const std::vector<Vec2>& normals,
                                             const std::vector<double>& lo, const std::vector<double>& hi,
-                                            int max_sweeps, int* sweeps, double length_weight) {
+                                            int max_sweeps, int* sweeps, double length_weight,
+                                            const std::vector<double>* initial) {
     const std::size_t n = centre.size();
     std::vector<double> alpha(n, 0.0);
     for (std::size_t i = 0; i < n; ++i) alpha[i] = std::clamp(0.0, lo[i], hi[i]);
     int total = 0;
+    if (initial && initial->size() == n) {  // warm: the fine stations alone, from there
+        for (std::size_t i = 0; i < n; ++i) alpha[i] = std::clamp((*initial)[i], lo[i], hi[i]);
+        total = solveLevel(centre, normals, lo, hi, alpha, max_sweeps, length_weight);
+        if (sweeps) *sweeps = total;
+        return alpha;
+    }
     if (n < 5) {
         if (sweeps) *sweeps = 0;
         return alpha;
@@ -431,10 +465,11 @@ RacingLine computeRacingLine(const LevelDef& level, double car_width_m, const Ra
     // The corridor's centre: gate to gate, closed.
     std::vector<Vec2> raw;
     std::vector<int> marks(gates);
+    SearchScratch scratch;
     for (std::size_t k = 0; k < gates; ++k) {
         const std::size_t next = (k + 1) % gates;
         const std::vector<int> path = findPath(g, free_cell, cost, gate_cell[k], gate_cell[next],
-                                               static_cast<int>(k), static_cast<int>(next));
+                                               static_cast<int>(k), static_cast<int>(next), scratch);
         if (path.empty())
             throw RacingLineError("no way for a car " + std::to_string(car_width_m) + " m wide from checkpoint " +
                                   std::to_string(k) + " to checkpoint " + std::to_string(next));
@@ -568,14 +603,19 @@ RacingLine computeRacingLine(const LevelDef& level, double car_width_m, const Ra
     RacingLine best_line;
     double best_line_score = kInf;
     const std::vector<double> weights = cfg.length_weights.empty() ? std::vector<double>{0.0} : cfg.length_weights;
+    std::vector<double> warm;
     for (std::size_t variant = 0; variant < los.size(); ++variant)
-    for (double lambda : weights) {
+    for (std::size_t wi = 0; wi < weights.size(); ++wi) {
+    const double lambda = weights[wi];
     const std::vector<double>& lo = los[variant];
     const std::vector<double>& hi = his[variant];
     RacingLine line;
     line.length_weight = lambda;
     line.surface_corridor = variant == 0;
-    const std::vector<double> alpha = minimumCurvatureOffsets(c, nrm, lo, hi, cfg.max_sweeps, &line.sweeps, lambda);
+    // Each weight starts from the last one's line in the same corridor.
+    const std::vector<double> alpha =
+        minimumCurvatureOffsets(c, nrm, lo, hi, cfg.max_sweeps, &line.sweeps, lambda, wi > 0 ? &warm : nullptr);
+    warm = alpha;
     line.centre = c;
     if (std::getenv("TRACTION_LINE_DEBUG"))
         for (std::size_t i = 0; i < m; ++i)
