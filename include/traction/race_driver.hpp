@@ -97,6 +97,7 @@ private:
     double offset_m_ = 0.0;         ///< beside the line, + left, m
     double offset_goal_m_ = 0.0;
     double follow_speed_mps_ = 1e9; ///< a car ahead holds it to this
+    double rival_speed_ = 1e9;      ///< that car's speed along its heading, m/s
     DriverMode mode_ = DriverMode::Racing;
     double stuck_s_ = 0.0, stuck_total_s_ = 0.0;
     double blocked_s_ = 0.0;        ///< held up behind a car that does not move, s

@@ -207,6 +207,7 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
                     const double ov = dot(o.velocity, fwd);
                     closing = v_fwd - ov;
                     rival_speed = ov;
+                    rival_speed_ = ov;
                     rival_line_lat = dot(o.position - line.points[station_], line.normals[station_]);
                     ahead_found = true;
                 }
@@ -215,6 +216,9 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
         follow_speed_mps_ = 1e9;
         const double safe = kGapMin + kGapTime * v;
         const double near = safe + std::max(0.0, closing) * 2.5 + 4.0;
+        if (!ahead_found) rival_speed_ = 1e9;
+        // (Backing out is not interrupted: the traffic only sets its speed.)
+        const bool recovering = mode_ == DriverMode::Reversing;
         if (ahead_found && gap < near) {
             // Room either side of the rival, beside the line, for this car's centre.
             const double need = width + kSideRoom + 0.2;
@@ -238,8 +242,8 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
                 } else if (parked) {  // squeeze past on the roomier side
                     offset_goal_m_ = room_l - rival_line_lat > room_r + rival_line_lat ? room_l : -room_r;
                 }
-                mode_ = DriverMode::Overtaking;
-            } else {
+                if (!recovering) mode_ = DriverMode::Overtaking;
+            } else if (!recovering) {
                 mode_ = DriverMode::Following;
             }
             // Never into it: close only as fast as the gap allows; round a
@@ -247,7 +251,7 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
             follow_speed_mps_ = std::max(parked ? 2.5 : 0.0, rival_speed + 0.8 * (gap - safe));
             if (mode_ == DriverMode::Overtaking && std::fabs(offset_m_ - offset_goal_m_) < 0.5 && !parked)
                 follow_speed_mps_ = 1e9;  // beside it now: its own line is clear
-        } else if (mode_ != DriverMode::Reversing) {
+        } else if (!recovering) {
             mode_ = DriverMode::Racing;
             if (!alongside) offset_goal_m_ = 0.0;
         }
@@ -389,14 +393,15 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
         if (ahead > 0.5 * line.length_m) ahead -= line.length_m;
         // (Not in the first seconds: a staggered grid waits, then pulls away.)
         const bool meant_to_go = static_cast<double>(ticks_) * dt > kStartHold && planSpeedAt(along) > 3.0 &&
-                                 (follow_speed_mps_ > 1e8 || blocked_s_ > 0.0 || std::fabs(alpha) > 1.6);
+                                 (follow_speed_mps_ > 1e8 || rival_speed_ < 1.5 || blocked_s_ > 0.0 ||
+                                  std::fabs(alpha) > 1.6);  // (behind a car that moves: it waits)
         // (Out of mud a car creeps: a metre is progress there.)
         no_progress = meant_to_go && ahead < (soft > 0.05 ? 1.0 : kProgressMin);
         if (no_progress) stuck_total_s_ += kProgressWindow;  // what stuckSeconds() counts
         static const bool watchdog_debug = std::getenv("TRACTION_WATCHDOG_DEBUG") != nullptr;
         if (watchdog_debug)
-            std::fprintf(stderr, "watchdog t=%.1f ahead=%.1f meant=%d follow=%.1f blocked=%.1f alpha=%.2f plan=%.1f\n",
-                         static_cast<double>(ticks_) * dt, ahead, meant_to_go, follow_speed_mps_, blocked_s_, alpha,
+            std::fprintf(stderr, "watchdog id=%u t=%.1f ahead=%.1f meant=%d follow=%.1f blocked=%.1f alpha=%.2f plan=%.1f\n",
+                         self, static_cast<double>(ticks_) * dt, ahead, meant_to_go, follow_speed_mps_, blocked_s_, alpha,
                          planSpeedAt(along));
         progress_t_ = 0.0;
         progress_s_ = s_here;
@@ -436,8 +441,8 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
         }
         // Creeping out (of mud, from a wall) is progress, not stuck.
         const bool gaining = (v - last_speed_) > 0.25 * dt;
-        if (trying && v < kStuckSpeed && !gaining) {
-            stuck_s_ += dt;
+        if (trying && v < kStuckSpeed) {
+            if (!gaining) stuck_s_ += dt;  // creeping faster and faster: give it time
         } else {
             stuck_s_ = std::max(0.0, stuck_s_ - 2.0 * dt);
         }

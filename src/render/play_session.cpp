@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "traction/autopilot.hpp"
+#include "traction/race_driver.hpp"
 #include "traction/physics/drivetrain.hpp"
 #include "traction/render/play_overlay.hpp"
 
@@ -35,9 +35,10 @@ struct PlaySession::Impl {
     struct Opponent {
         VehicleId id = 0;
         int spawn = 0;
-        std::unique_ptr<Autopilot> pilot;  // keeps its own path and copy of opponent_vehicle
+        std::unique_ptr<RaceDriver> driver;  // shares the course; its own plan and state
     };
     std::vector<Opponent> opponents;
+    std::shared_ptr<const RaceCourse> course;  // the opponents' line and plan, computed once
     std::vector<RaceStanding> standings;
     std::vector<std::uint64_t> lap_start;  // per car, the tick its lap began
     std::vector<RaceMessage> messages;
@@ -59,9 +60,15 @@ struct PlaySession::Impl {
             Opponent o;
             o.spawn = config.spawn + k;
             o.id = world->addVehicle(opponent_vehicle, world->spawnPose(o.spawn));
-            o.pilot = std::make_unique<Autopilot>(*level, *opponent_vehicle);
+            RaceDriverConfig dc;
+            dc.skill = config.opponent_skill;
+            dc.seed = static_cast<std::uint64_t>(k);
+            o.driver = std::make_unique<RaceDriver>(course, dc);
             opponents.push_back(std::move(o));
         }
+        // Each sees every other car, the player's too.
+        const std::vector<VehicleId> all = world->vehicles();
+        for (Opponent& o : opponents) o.driver->setRivals(all);
         world->setRecording(true);
         standings.assign(1 + opponents.size(), RaceStanding{});
         standings[0].vehicle = id;
@@ -183,7 +190,7 @@ struct PlaySession::Impl {
 
     void tick() {
         world->setInput(id, input());
-        for (Opponent& o : opponents) world->setInput(o.id, o.pilot->drive(world->state(o.id)));
+        for (Opponent& o : opponents) world->setInput(o.id, o.driver->drive(*world, o.id));
         world->step();
         pending_shift = 0;  // a shift request lasts one tick
         race();
@@ -200,13 +207,20 @@ PlaySession::PlaySession(std::shared_ptr<const LevelDef> level, std::shared_ptr<
     if (!(config.tick_hz > 0.0)) throw std::invalid_argument("PlaySession: tick_hz must be > 0");
     if (config.opponents < 0) throw std::invalid_argument("PlaySession: opponents must be >= 0");
     if (config.opponents > 0) {
-        if (level->driving_line.points.size() < 3)
-            throw std::invalid_argument("PlaySession: opponents follow the driving line, and the level has none");
         const int need = config.spawn + 1 + config.opponents;
         if (need > static_cast<int>(level->spawns.size()))
             throw std::invalid_argument("PlaySession: " + std::to_string(config.opponents) + " opponents after spawn " +
                                         std::to_string(config.spawn) + " need " + std::to_string(need) +
                                         " spawns; the level has " + std::to_string(level->spawns.size()));
+    }
+    if (config.opponents > 0) {
+        const VehicleDef& theirs = config.opponent_vehicle ? *config.opponent_vehicle : *vehicle;
+        try {
+            impl_->course = computeCourse(*level, theirs);
+        } catch (const RacingLineError& e) {
+            throw std::invalid_argument(std::string("PlaySession: the opponents race the level's racing line, and it gives none: ") +
+                                        e.what());
+        }
     }
     impl_->level = std::move(level);
     impl_->opponent_vehicle = config.opponent_vehicle ? config.opponent_vehicle : vehicle;

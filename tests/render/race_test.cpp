@@ -1,4 +1,4 @@
-// Playing a race: autopilot opponents, positions and lap times, the finish,
+// Playing a race: AI opponents (RaceDriver), positions and lap times, the finish,
 // the gearbox selector that brakes before it engages the other way, a car
 // that idles on known ground before the first tick, and the overlay a
 // driver sees.
@@ -9,6 +9,7 @@
 
 #include "render_test_util.hpp"
 #include "traction/autopilot.hpp"
+#include "traction/race_driver.hpp"
 #include "traction/render/palette.hpp"
 #include "traction/level_ground.hpp"
 #include "traction/render/play_overlay.hpp"
@@ -32,6 +33,8 @@ PlayConfig race(int opponents, int laps) {
 
 TEST(Race, OpponentsLapFinishAndOvertakeAStandingPlayer) {
     PlaySession s(city(), buggy(), race(3, 1));
+    // The AI drivers' lap as their speed plan predicts it (from a standing start: a little more).
+    const double predicted = RaceDriver(computeCourse(*city(), *buggy())).plan().lap_time_s;
     ASSERT_EQ(s.standings().size(), 4u);
     EXPECT_TRUE(s.standings()[0].player);
     ASSERT_NE(s.message(0), nullptr);
@@ -48,8 +51,8 @@ TEST(Race, OpponentsLapFinishAndOvertakeAStandingPlayer) {
         SCOPED_TRACE(k);
         EXPECT_TRUE(st[k].finished);
         EXPECT_EQ(st[k].laps, 1);
-        EXPECT_GT(st[k].last_lap_s, 60.0);
-        EXPECT_LT(st[k].last_lap_s, 90.0);
+        EXPECT_GT(st[k].last_lap_s, predicted);
+        EXPECT_LT(st[k].last_lap_s, 1.3 * predicted);
         EXPECT_EQ(st[k].best_lap_s, st[k].last_lap_s);
         EXPECT_EQ(st[k].finish_time_s, st[k].last_lap_s) << "one lap from the start";
     }
@@ -84,7 +87,7 @@ TEST(Race, ThePlayersLapsAndFinishAreAnnounced) {
     EXPECT_NEAR(s.standings()[0].finish_time_s, 71.7, 1.5) << "about the autopilot's own lap";
 }
 
-TEST(Race, OpponentsNeedADrivingLineAndSpawns) {
+TEST(Race, OpponentsNeedARacingLineAndSpawns) {
     EXPECT_THROW(PlaySession(test::icePad(), buggy(), race(1, 1)), std::invalid_argument);
     try {
         PlaySession(city(), buggy(), race(4, 1));

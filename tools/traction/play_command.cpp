@@ -35,8 +35,9 @@ const char* const kPlayUsage =
     "  --record OUT.json   write the drive (since the last restart) as a replay on exit\n"
     "  --spawn N           the level's spawn to start from (default 0)\n"
     "  --size WxH          window size (default 1280x720)\n"
-    "  --opponents N       autopilot cars on the spawns after yours (they follow the driving line)\n"
+    "  --opponents N       AI drivers on the spawns after yours (they race the racing line)\n"
     "  --opponent-vehicle V  their car (default: yours)\n"
+    "  --skill S           the opponents' skill, 0..1 (default 1)\n"
     "  --laps N            laps of the race (default 3; 0: free driving)\n"
     "  --view-height M     world shown top to bottom, m (default 50; +/- and the wheel zoom)\n"
     "  --camera follow|look-ahead|chase  the camera (default follow; chase turns with\n"
@@ -56,6 +57,7 @@ namespace {
 int playCommand(const Args& args) {
     std::string level_arg, vehicle = "buggy", opponent_vehicle, record;
     int spawn = 0, opponents = 0, laps = 3;
+    double skill = 1.0;
     render::PlayWindowOptions win;
     ArgCursor arg(args);
     while (arg.next()) {
@@ -65,6 +67,7 @@ int playCommand(const Args& args) {
         else if (a == "--record") record = value();
         else if (a == "--opponents") opponents = static_cast<int>(parseInteger(a, value(), 0, 64));
         else if (a == "--opponent-vehicle") opponent_vehicle = value();
+        else if (a == "--skill") skill = parseNumber(a, value(), 0.0, 1.0);
         else if (a == "--laps") laps = static_cast<int>(parseInteger(a, value(), 0, 1000));
         else if (a == "--view-height") win.view_height_m = parseNumber(a, value(), 15.0, 400.0);
         else if (a == "--fps") win.fps = true;
@@ -118,8 +121,6 @@ int playCommand(const Args& args) {
         if (!existed) fs::remove(record);
     }
 
-    if (opponents > 0 && level->driving_line.points.size() < 3)
-        throw UsageError("--opponents: " + level_arg + " has no driving line for them to follow");
     if (spawn + 1 + opponents > static_cast<int>(level->spawns.size()))
         throw UsageError("--opponents " + std::to_string(opponents) + " after spawn " + std::to_string(spawn) +
                          ": the level has " + std::to_string(level->spawns.size()) + " spawns");
@@ -127,6 +128,7 @@ int playCommand(const Args& args) {
     cfg.spawn = spawn;
     cfg.opponents = opponents;
     cfg.opponent_vehicle = opponent_def;
+    cfg.opponent_skill = skill;
     cfg.laps = laps;
     render::PlaySession session(level, def, cfg);
     win.title = "traction: " + (level->name.empty() ? level_arg : level->name);

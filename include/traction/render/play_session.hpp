@@ -35,11 +35,14 @@ struct PlayConfig {
     double tick_hz = 60.0;   ///< fixed ticks per second
     /// Most ticks one advance() runs (a stall does not make the game race to catch up).
     int max_ticks_per_advance = 10;
-    /// Autopilot cars on the spawns after the player's (needs a driving line
-    /// and that many more spawns; PlaySession throws std::invalid_argument otherwise).
+    /// AI drivers (traction/race_driver.hpp) on the spawns after the player's
+    /// (needs a level that gives a racing line and that many more spawns;
+    /// PlaySession throws std::invalid_argument otherwise).
     int opponents = 0;
     /// The opponents' car; null: the player's.
     std::shared_ptr<const VehicleDef> opponent_vehicle;
+    /// The opponents' skill (RaceDriverConfig::skill), 0..1.
+    double opponent_skill = 1.0;
     /// Laps of a race (each car's finish is marked after them); 0: free driving.
     int laps = 3;
 };
