@@ -52,7 +52,7 @@ TEST(Race, OpponentsLapFinishAndOvertakeAStandingPlayer) {
         EXPECT_TRUE(st[k].finished);
         EXPECT_EQ(st[k].laps, 1);
         EXPECT_GT(st[k].last_lap_s, predicted);
-        EXPECT_LT(st[k].last_lap_s, 1.3 * predicted);
+        EXPECT_LT(st[k].last_lap_s, 1.5 * predicted);  // held up by the standing player at the start
         EXPECT_EQ(st[k].best_lap_s, st[k].last_lap_s);
         EXPECT_EQ(st[k].finish_time_s, st[k].last_lap_s) << "one lap from the start";
     }
