@@ -57,8 +57,8 @@ void BM_RaceDriverDrive(benchmark::State& state) {
 }
 BENCHMARK(BM_RaceDriverDrive)->Arg(1)->Arg(8);
 
-// The same with the World stepped between ticks (time per tick for the whole
-// field: the drivers and the step), beside BM_RaceStepOnly.
+// A whole race tick for the field: every driver, then the World's step
+// (beside BM_RaceDriverDrive: what the drivers add to a tick).
 void BM_RaceTick(benchmark::State& state) {
     Field f(static_cast<int>(state.range(0)));
     for (auto _ : state) {
@@ -67,12 +67,6 @@ void BM_RaceTick(benchmark::State& state) {
     }
 }
 BENCHMARK(BM_RaceTick)->Arg(8)->Unit(benchmark::kMicrosecond);
-
-void BM_RaceStepOnly(benchmark::State& state) {
-    Field f(static_cast<int>(state.range(0)));
-    for (auto _ : state) f.world->step();
-}
-BENCHMARK(BM_RaceStepOnly)->Arg(8)->Unit(benchmark::kMicrosecond);
 
 void BM_ComputeCourse(benchmark::State& state) {
     const std::string name = state.range(0) == 0 ? std::string("city")
