@@ -1,17 +1,19 @@
-// Example 2: a race. The player against three Autopilot opponents on the
-// city, two laps (the first to finish them wins); every impact is printed as a game would play a crash sound,
-// scaled by how hard it was. The player's input would come from the keyboard
-// or a pad (traction::render's PlaySession does that); here a bolder
-// autopilot stands in for the player so the example runs on its own. A car
-// stuck in a pile-up is respawned, keeping its laps (World::respawnVehicle).
+// Example 2: a race. The player against three AI drivers (RaceDriver,
+// docs/ai.md) on the city, two laps (the first to finish them wins); every
+// impact is printed as a game would play a crash sound, scaled by how hard it
+// was. The player's input would come from the keyboard or a pad
+// (traction::render's PlaySession does that); here another AI driver of a
+// lower skill stands in for the player so the example runs on its own. The
+// drivers get themselves out of trouble; a game may still respawn a car stuck
+// for long, keeping its laps (World::respawnVehicle), as shown here.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
 #include <vector>
 
-#include "traction/autopilot.hpp"
 #include "traction/level_io.hpp"
+#include "traction/race_driver.hpp"
 #include "traction/vehicle_io.hpp"
 #include "traction/world.hpp"
 
@@ -29,11 +31,12 @@ const char* kindName(BodyKind k) {
     return "?";
 }
 
-// A car stuck for 3 s (a pile-up, nosed into a wall) goes back to the middle
+// A car stuck for 8 s (its driver backs out of a wall or a pile-up in less
+// when a way out exists) goes back to the middle
 // of the last checkpoint it crossed, facing the next: the race goes on.
 void respawnIfStuck(World& w, VehicleId id, int& stuck_ticks) {
     stuck_ticks = w.state(id).speed_mps < 1.0 ? stuck_ticks + 1 : 0;
-    if (stuck_ticks < 3 * 60) return;
+    if (stuck_ticks < 8 * 60) return;
     stuck_ticks = 0;
     const auto& cps = w.level()->checkpoints;
     const int n = static_cast<int>(cps.size());
@@ -53,24 +56,29 @@ int main() {
     auto buggy = std::make_shared<const VehicleDef>(loadVehicle("buggy"));
     World world(level);
     const VehicleId me = world.addVehicle(buggy, world.spawnPose(0));
-    AutopilotConfig bold;
-    bold.brake_grip = 0.7;  // brakes later into corners than the rivals
-    Autopilot player(*level, *buggy, bold);
     std::vector<VehicleId> rivals;
-    std::vector<Autopilot> pilots;
-    for (int i = 1; i <= 3; ++i) {
-        rivals.push_back(world.addVehicle(buggy, world.spawnPose(i)));
-        pilots.emplace_back(*level, *buggy);
-    }
+    for (int i = 1; i <= 3; ++i) rivals.push_back(world.addVehicle(buggy, world.spawnPose(i)));
+    // One course (racing line and speed plan) for every driver of this car on
+    // this level: computed once, shared.
+    const std::shared_ptr<const RaceCourse> course = computeCourse(*level, *buggy);
+    std::printf("predicted lap: %.2f s\n", RaceDriver(course).plan().lap_time_s);
+    RaceDriverConfig stand_in;
+    stand_in.skill = 0.7;  // the "player": a little slower, wandering off its line
+    stand_in.seed = 42;
+    RaceDriver player(course, stand_in);
+    std::vector<RaceDriver> pilots;
+    for (std::size_t i = 0; i < rivals.size(); ++i) pilots.emplace_back(course, RaceDriverConfig{1.0, i});
+    // Each sees every car (World::vehicles), to keep off them and pass.
+    player.setRivals(world.vehicles());
+    for (RaceDriver& p : pilots) p.setRivals(world.vehicles());
 
     // The race is over when the winner has done two laps (or after 6 minutes).
     const int laps = 2;
     VehicleId winner = 0;
     std::vector<int> stuck(5, 0);  // by vehicle id
     while (winner == 0 && world.tick() < 60 * 60 * 6) {
-        world.setInput(me, player.drive(world.state(me)));
-        for (std::size_t i = 0; i < rivals.size(); ++i)
-            world.setInput(rivals[i], pilots[i].drive(world.state(rivals[i])));
+        world.setInput(me, player.drive(world, me));
+        for (std::size_t i = 0; i < rivals.size(); ++i) world.setInput(rivals[i], pilots[i].drive(world, rivals[i]));
         world.step();
         for (VehicleId id : world.vehicles()) respawnIfStuck(world, id, stuck[id]);
 
