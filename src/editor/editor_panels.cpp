@@ -141,7 +141,7 @@ void Editor::Impl::menuBar() {
     }
     if (ImGui::BeginMenu("Test")) {
         if (ImGui::MenuItem("Test drive", "F5")) startDrive();
-        if (ImGui::MenuItem("Autopilot lap", "F6")) runAutopilot();
+        if (ImGui::MenuItem("AI lap", "F6")) runAutopilot();
         ImGui::EndMenu();
     }
     ImGui::EndMainMenuBar();
@@ -212,7 +212,7 @@ void Editor::Impl::toolPanel() {
     }
     gui->noteItem("vehicle");
     if (button("Test drive (F5)")) startDrive();
-    if (button("Autopilot lap (F6)")) runAutopilot();
+    if (button("AI lap (F6)")) runAutopilot();
     if (last_drive) {
         if (ImGui::Button("Save test drive...")) {
             modal = Modal::SaveReplay;

@@ -8,7 +8,7 @@
 #include <fstream>
 
 #include "editor_impl.hpp"
-#include "traction/autopilot.hpp"
+#include "traction/race.hpp"
 #include "traction/data_paths.hpp"
 #include "traction/level_io.hpp"
 #include "traction/render/play_window.hpp"
@@ -29,7 +29,7 @@ render::SceneOptions sceneOptions(int width, int height) {
     return o;
 }
 
-// The autopilot's time limit for one lap, s of game time.
+// The AI lap's time limit, s of game time.
 constexpr double kAutopilotSeconds = 600.0;
 
 }  // namespace
@@ -125,22 +125,34 @@ void Editor::Impl::stopDrive() {
 
 void Editor::Impl::runAutopilot() {
     if (!doc.problems().empty()) {
-        say("autopilot: the level has " + std::to_string(doc.problems().size()) + " problem(s); see the check list");
-        return;
-    }
-    if (doc.level().driving_line.points.size() < 3) {
-        say("autopilot: the level has no driving line to follow (draw one with the line tool, L)");
+        say("AI lap: the level has " + std::to_string(doc.problems().size()) + " problem(s); see the check list");
         return;
     }
     try {
         auto vehicle = std::make_shared<const VehicleDef>(loadVehicle(opt.vehicle));
-        AutodriveReport report;
-        const double hz = 60.0;
-        autodrive("level.json", doc.shared(), opt.vehicle, vehicle, 0, 1, hz,
-                  static_cast<std::uint64_t>(kAutopilotSeconds * hz), {}, &report);
-        say("autopilot lap with " + opt.vehicle + ": " + report.summary(1));
+        std::shared_ptr<const RaceCourse> course;
+        try {
+            course = computeCourse(*doc.shared(), *vehicle);
+        } catch (const RacingLineError& e) {
+            say(std::string("AI lap: the level gives no racing line: ") + e.what());
+            return;
+        }
+        // One AI driver (docs/ai.md), one lap from spawn 0: as traction race --cars 1 --laps 1.
+        RaceConfig cfg;
+        cfg.cars = 1;
+        cfg.laps = 1;
+        cfg.max_seconds = kAutopilotSeconds;
+        const RaceResult r = runRace("level.json", doc.shared(), opt.vehicle, vehicle, cfg, course);
+        const RaceCarResult& c = r.cars[0];
+        char buf[200];
+        if (c.finished)
+            std::snprintf(buf, sizeof buf, "AI lap with %s: 1 lap in %.2f s (predicted flying lap %.2f s)",
+                          opt.vehicle.c_str(), c.lap_times_s[0], r.predicted_lap_s);
+        else
+            std::snprintf(buf, sizeof buf, "AI lap with %s: %s", opt.vehicle.c_str(), c.why_not.c_str());
+        say(buf);
     } catch (const std::exception& e) {
-        say(std::string("autopilot: ") + e.what());
+        say(std::string("AI lap: ") + e.what());
     }
 }
 

@@ -571,17 +571,25 @@ TEST(EditorDrive, AnInvalidLevelIsNotDriven) {
     s.run("key F5\nexpect driving no\nexpect message cannot drive: the level has 1 problem(s)");
 }
 
-TEST(EditorDrive, F6LapsWithTheAutopilotOrSaysWhy) {
+TEST(EditorDrive, F6LapsWithTheAIOrSaysWhy) {
     Session city(EditorDocument::open("city"));
-    city.run("key F6\nexpect message autopilot lap with buggy: 1 lap in 70.68 s");
+    city.run("key F6\nexpect message AI lap with buggy: 1 lap in ");
+    // The lap (from a standing start) near the speed plan's flying lap, both as it says.
+    const std::string m = city.editor().messages().back();
+    double lap = 0.0, predicted = 0.0;
+    ASSERT_EQ(std::sscanf(m.c_str(), "AI lap with buggy: 1 lap in %lf s (predicted flying lap %lf s)", &lap, &predicted), 2)
+        << m;
+    EXPECT_GT(lap, predicted);
+    EXPECT_LT(lap, 1.15 * predicted);
+    // No checkpoints: no racing line, said so.
     Session blank_level(blank());
-    blank_level.run("key F6\nexpect message autopilot: the level has no driving line");
-    // A wall across the road: the autopilot gets stuck and says where.
+    blank_level.run("key F6\nexpect message AI lap: the level gives no racing line");
+    // A wall across the road: no way round, and which checkpoints it parts.
     LevelDef l = loadLevel("city");
     l.walls.push_back({{{150, 0}, {150, 24}}, false});
     Session blocked(l);
-    blocked.run("key F6\nexpect message stuck at (");
-    EXPECT_TRUE(contains(blocked.editor().messages().back(), "never reached checkpoint 0 of 9"))
+    blocked.run("key F6\nexpect message AI lap: the level gives no racing line");
+    EXPECT_TRUE(contains(blocked.editor().messages().back(), "from checkpoint 8 to checkpoint 0"))
         << blocked.editor().messages().back();
 }
 
