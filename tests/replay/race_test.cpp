@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "traction/level_geometry.hpp"
 #include "traction/level_io.hpp"
@@ -102,6 +103,42 @@ TEST(Race, LapTimesAt60And120HzAgreeWithinTwoPercent) {
     for (const RaceCarResult& c : a.cars) best_a = std::min(best_a, c.best_lap_s);
     for (const RaceCarResult& c : b.cars) best_b = std::min(best_b, c.best_lap_s);
     EXPECT_NEAR(best_b, best_a, 0.02 * best_a);
+}
+
+TEST(Race, RainMidRaceMakesNoCarHitAWallItDidNotHitDryOnceItCouldReact) {
+    RaceConfig cfg;
+    cfg.cars = 6;
+    cfg.laps = 2;
+    const RaceResult dry = runRace("city", setup().level, "buggy", setup().vehicle, cfg, setup().course);
+    SurfaceDef wet = builtinSurface("wet_asphalt");
+    wet.name = "asphalt";
+    std::uint64_t rained = 0;
+    cfg.after_tick = [&](World& w) {
+        // Rain once the leader has done a lap.
+        if (rained != 0) return;
+        for (VehicleId id : w.vehicles())
+            if (w.progress(id).laps >= 1) {
+                w.setSurface("asphalt", wet);
+                rained = w.tick();
+                return;
+            }
+    };
+    const RaceResult rain = runRace("city", setup().level, "buggy", setup().vehicle, cfg, setup().course);
+    ASSERT_GT(rained, 0u);
+    EXPECT_TRUE(rain.all_finished()) << raceTable(rain);
+    for (std::size_t i = 0; i < rain.cars.size(); ++i) {
+        EXPECT_GE(rain.cars[i].replans, 1) << "car " << i << " noticed the rain";
+        for (const auto& [tick, body] : rain.cars[i].wall_impacts) {
+            // A car already inside its wet braking distance of a bend when the
+            // rain falls (79 m from 30 m/s against 50 m dry) cannot stop in
+            // time for it whatever it does: the first 5 s after are not held
+            // against it (measured: three cars touch the east wall 2-5 s after).
+            if (tick < rained + 5 * 60) continue;
+            bool hit_dry = false;
+            for (const auto& d : dry.cars[i].wall_impacts) hit_dry = hit_dry || d.second == body;
+            EXPECT_TRUE(hit_dry) << "car " << i << " hit wall " << body.id << " in the wet at tick " << tick;
+        }
+    }
 }
 
 TEST(ReplayStart, ACarsStartPoseRoundTripsAndABadOneIsNamed) {
