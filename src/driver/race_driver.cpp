@@ -43,6 +43,7 @@ constexpr double kYawDamping = 0.12;        // rad of steering per rad/s of yaw-
 constexpr double kOvertakeCurvature = 0.012; // 1/m: passes start only where the line bends less (R > 83 m)
 constexpr double kOffLineSpeed = 0.93;      // of the plan's speed, beside its line
 constexpr double kBlockedBeforeStuck = 2.0;  // s held up by a car that does not move before it counts as stuck
+constexpr double kSoftGround = 0.12;        // rolling resistance of ground a car creeps out of (mud 0.2; grass 0.1 is not)
 constexpr double kProgressWindow = 2.5;     // s over which it must get somewhere along the lap
 constexpr double kProgressMin = 3.0;        // m it must get in that time, meaning to go
 constexpr double kStartHold = 6.0;          // s from the start each keeps its line (the grid pulls away)
@@ -314,8 +315,8 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
     double soft = 0.0;
     for (const TyreState& t : s.tyres)
         if (t.surface) soft = std::max(soft, t.surface->rolling_resistance);
-    if (v < 3.0 && (mu_here_est < 0.35 || soft > 0.05 || stuck_s_ > 0.2)) {
-        const double cap = (soft > 0.05 ? 0.1 : 0.35) + 0.2 * v;  // in mud: straight out first
+    if (v < 3.0 && (mu_here_est < 0.35 || soft > kSoftGround || stuck_s_ > 0.2)) {
+        const double cap = (soft > kSoftGround ? 0.1 : 0.35) + 0.2 * v;  // in mud: straight out first
         steer_fwd = std::clamp(steer_fwd, -cap, cap);
     }
 
@@ -396,7 +397,7 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
                                  (follow_speed_mps_ > 1e8 || rival_speed_ < 1.5 || blocked_s_ > 0.0 ||
                                   std::fabs(alpha) > 1.6);  // (behind a car that moves: it waits)
         // (Out of mud a car creeps: a metre is progress there.)
-        no_progress = meant_to_go && ahead < (soft > 0.05 ? 1.0 : kProgressMin);
+        no_progress = meant_to_go && ahead < (soft > kSoftGround ? 1.0 : kProgressMin);
         if (no_progress) stuck_total_s_ += kProgressWindow;  // what stuckSeconds() counts
         static const bool watchdog_debug = std::getenv("TRACTION_WATCHDOG_DEBUG") != nullptr;
         if (watchdog_debug)
@@ -446,7 +447,7 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
         } else {
             stuck_s_ = std::max(0.0, stuck_s_ - 2.0 * dt);
         }
-        if (no_progress || stuck_s_ > kStuckBeforeReverse * (soft > 0.05 ? 2.5 : 1.0)) {  // mud: longer
+        if (no_progress || stuck_s_ > kStuckBeforeReverse * (soft > kSoftGround ? 2.5 : 1.0)) {  // mud: longer
             mode_ = DriverMode::Reversing;
             reverse_s_ = kReverseTime * (1.0 + 0.5 * (recoveries_ % 3));
             reverse_from_ = s.position;
