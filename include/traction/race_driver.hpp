@@ -62,8 +62,9 @@ public:
     DriverMode mode() const { return mode_; }
     /// The station the car is at.
     std::size_t station() const { return station_; }
-    /// Seconds it has been stuck in all: the watchdog's windows (2.5 s each)
-    /// in which it meant to go on but got less than 3 m along the lap.
+    /// Seconds it has been stuck in all: the time it spent backing out, and
+    /// the watchdog's windows (2.5 s each) in which it meant to go on but got
+    /// less than 3 m along the lap.
     double stuckSeconds() const { return stuck_total_s_; }
     /// The plan it drives to now (its skill's, for the grip it last read).
     const SpeedPlan& plan() const { return plan_; }

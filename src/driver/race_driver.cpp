@@ -216,7 +216,13 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
         }
         follow_speed_mps_ = 1e9;
         const double safe = kGapMin + kGapTime * v;
-        const double near = safe + std::max(0.0, closing) * 2.5 + 4.0;
+        // Near: within 2.5 s of closing, or within the distance it needs to
+        // brake to the rival's speed (ice).
+        const double a_near = 0.6 * def.tyres.peak_mu * points_[station_].mu_road * kGravity;
+        const double stop_gap = closing > 0.0 ? (v_fwd * v_fwd - std::max(0.0, v_fwd - closing) * std::max(0.0, v_fwd - closing)) /
+                                                    (2.0 * a_near)
+                                              : 0.0;
+        const double near = std::max(safe + std::max(0.0, closing) * 2.5 + 4.0, safe + stop_gap + 4.0);
         if (!ahead_found) rival_speed_ = 1e9;
         // (Backing out is not interrupted: the traffic only sets its speed.)
         const bool recovering = mode_ == DriverMode::Reversing;
@@ -247,9 +253,13 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
             } else if (!recovering) {
                 mode_ = DriverMode::Following;
             }
-            // Never into it: close only as fast as the gap allows; round a
-            // parked car at a crawl.
-            follow_speed_mps_ = std::max(parked ? 2.5 : 0.0, rival_speed + 0.8 * (gap - safe));
+            // Never into it: close only as fast as it could still brake to
+            // the rival's speed by the safe gap, on the ground under it (on
+            // ice that is a long way); round a parked car at a crawl.
+            const double a_stop = 0.6 * def.tyres.peak_mu * points_[station_].mu_road * kGravity;
+            const double rv = std::max(0.0, rival_speed);
+            const double braking = std::sqrt(rv * rv + 2.0 * a_stop * std::max(0.0, gap - safe));
+            follow_speed_mps_ = std::max(parked ? 2.5 : 0.0, std::min(braking, rival_speed + 0.8 * (gap - safe) + 1e9 * (gap > safe)));
             if (mode_ == DriverMode::Overtaking && std::fabs(offset_m_ - offset_goal_m_) < 0.5 && !parked)
                 follow_speed_mps_ = 1e9;  // beside it now: its own line is clear
         } else if (!recovering) {
@@ -393,12 +403,12 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
         if (ahead < -0.5 * line.length_m) ahead += line.length_m;
         if (ahead > 0.5 * line.length_m) ahead -= line.length_m;
         // (Not in the first seconds: a staggered grid waits, then pulls away.)
-        const bool meant_to_go = static_cast<double>(ticks_) * dt > kStartHold && planSpeedAt(along) > 3.0 &&
+        const bool meant_to_go = static_cast<double>(ticks_) * dt > kStartHold && planSpeedAt(along) > 1.5 &&
                                  (follow_speed_mps_ > 1e8 || rival_speed_ < 1.5 || blocked_s_ > 0.0 ||
                                   std::fabs(alpha) > 1.6);  // (behind a car that moves: it waits)
         // (Out of mud a car creeps: a metre is progress there.)
         no_progress = meant_to_go && ahead < (soft > kSoftGround ? 1.0 : kProgressMin);
-        if (no_progress) stuck_total_s_ += kProgressWindow;  // what stuckSeconds() counts
+        if (no_progress) stuck_total_s_ += kProgressWindow;  // with the time backing out: stuckSeconds()
         static const bool watchdog_debug = std::getenv("TRACTION_WATCHDOG_DEBUG") != nullptr;
         if (watchdog_debug)
             std::fprintf(stderr, "watchdog id=%u t=%.1f ahead=%.1f meant=%d follow=%.1f blocked=%.1f alpha=%.2f plan=%.1f\n",
@@ -409,6 +419,7 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
     }
     if (mode_ == DriverMode::Reversing) {
         reverse_s_ -= dt;
+        stuck_total_s_ += dt;  // backing out is time lost stuck too
         in = DriverInput{};
         if (creep_forward_) {  // blocked behind: out forwards, turning hard
             in.steer = -reverse_steer_ * (mu_here < 0.3 ? 0.5 : 1.0);
@@ -423,11 +434,15 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
         // Out once it has backed far enough to turn, or when backing gets it
         // nowhere either (then forward again, the other way round next time).
         const double backed = (s.position - reverse_from_).length();
+        // (Slowly is still backing: out of powder a car creeps back.)
+        const double backing_for = kReverseTime * (1.0 + 0.5 * ((recoveries_ - 1) % 3)) - reverse_s_;
         if (backed > reverse_distance_ || reverse_s_ <= 0.0 ||
-            (v < kStuckSpeed && reverse_s_ < kReverseTime * (1.0 + 0.5 * ((recoveries_ - 1) % 3)) - 1.0)) {
+            (v < kStuckSpeed && backing_for > 1.0 && backed < 0.3 * backing_for)) {
             mode_ = DriverMode::Racing;
             stuck_s_ = 0.0;
-            progress_t_ = 0.0;  // a fresh window from here: backing out lost ground on purpose
+            // A fresh window from here, twice as long: backing out lost ground
+            // on purpose, and pulling away again takes a moment.
+            progress_t_ = -kProgressWindow;
             progress_s_ = s_here;
         }
     } else {
