@@ -112,6 +112,8 @@ private:
     int recoveries_ = 0;
     double throttle_limit_ = 1.0, last_throttle_ = 0.0;
     double last_speed_ = 0.0;       ///< m/s, the tick before
+    double speed_half_s_ago_ = 0.0; ///< m/s, at the last half-second mark
+    bool gaining_ = false;          ///< faster than half a second before
     int replans_ = 0;
 };
 

@@ -456,7 +456,12 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
             in.brake = 1.0;
         }
         // Creeping out (of mud, from a wall) is progress, not stuck.
-        const bool gaining = (v - last_speed_) > 0.25 * dt;
+        // (Over half a second: out of powder a car gains 0.1 m/s in that.)
+        if (ticks_ % static_cast<std::uint64_t>(std::max(1.0, 0.5 / dt)) == 0) {
+            gaining_ = v > speed_half_s_ago_ + 0.05;
+            speed_half_s_ago_ = v;
+        }
+        const bool gaining = gaining_;
         if (trying && v < kStuckSpeed) {
             if (!gaining) stuck_s_ += dt;  // creeping faster and faster: give it time
         } else {
