@@ -67,6 +67,26 @@ TEST(Race, SixCarsThreeLapsEveryCarFinishesAndNoneIsStuckLong) {
         EXPECT_GE(r.cars[static_cast<std::size_t>(r.order[k])].total_s, r.cars[static_cast<std::size_t>(r.order[k - 1])].total_s);
 }
 
+// Eight cars, three laps, on the levels where the field gets home cleanly
+// today (docs/ai.md has every level's figures; on snow and ice it does not
+// yet, see its known limits).
+class EightCarRace : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(EightCarRace, EveryCarFinishesAndNoneIsStuckMoreThanFiveSeconds) {
+    const std::string name = GetParam();
+    const bool bundled = name == "city" || name == "offroad";
+    const std::string ref = bundled ? name : std::string(TRACTION_DRIVER_LEVELS_DIR) + "/" + name + ".json";
+    auto level = std::make_shared<const LevelDef>(loadLevel(ref));
+    RaceConfig cfg;
+    cfg.cars = 8;
+    cfg.laps = 3;
+    const RaceResult r = runRace(ref, level, "buggy", setup().vehicle, cfg);
+    EXPECT_TRUE(r.all_finished()) << raceTable(r);
+    for (const RaceCarResult& c : r.cars) EXPECT_LE(c.stuck_s, 5.0) << name << " car " << c.car << "\n" << raceTable(r);
+}
+
+INSTANTIATE_TEST_SUITE_P(Levels, EightCarRace, ::testing::Values("city", "offroad", "twisty"));
+
 TEST(Race, TheReplayPlaysBackToTheRacesHashAndPassesItsExpectBlock) {
     const RaceResult r = race(6, 1);
     ASSERT_TRUE(r.replay.expect.has_value());

@@ -11,7 +11,8 @@ target_link_libraries(replay_tests PRIVATE traction::replay GTest::gtest_main
 target_compile_definitions(replay_tests PRIVATE
   TRACTION_REPLAYS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/replays"
   TRACTION_BUNDLED_REPLAYS_DIR="${PROJECT_SOURCE_DIR}/levels/replays"
-  TRACTION_REPLAY_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/replay/data")
+  TRACTION_REPLAY_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/replay/data"
+  TRACTION_DRIVER_LEVELS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/driver/levels")
 gtest_discover_tests(replay_tests DISCOVERY_TIMEOUT 60)
 
 # The bundled replays (a lap of each level, in levels/replays/) and the test
