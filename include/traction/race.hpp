@@ -45,8 +45,13 @@ struct RaceCarResult {
     double total_s = 0.0;          ///< to its finish (or the race's end), s
     bool finished = false;
     int wall_contacts = 0;         ///< impacts with walls and obstacles (closing faster than 1 m/s)
-    /// Those impacts: the tick and what it hit (a wall or an obstacle).
-    std::vector<std::pair<std::uint64_t, BodyRef>> wall_impacts;
+    /// Those impacts: when, what it hit (a wall or an obstacle), how hard.
+    struct Impact {
+        std::uint64_t tick = 0;
+        BodyRef body;
+        double approach_mps = 0.0;  ///< closing speed along the normal, m/s
+    };
+    std::vector<Impact> wall_impacts;
     int car_contacts = 0;          ///< impacts with other cars (the same)
     double stuck_s = 0.0;          ///< time it spent stuck (RaceDriver::stuckSeconds), s
     int replans = 0;               ///< times it found the grip changed

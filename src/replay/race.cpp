@@ -166,7 +166,7 @@ RaceResult runRace(const std::string& level_ref, std::shared_ptr<const LevelDef>
                 if (jt != ids.end()) ++result.cars[static_cast<std::size_t>(jt - ids.begin())].car_contacts;
             } else if (c.b.kind == BodyKind::Wall || c.b.kind == BodyKind::Obstacle) {
                 ++rc.wall_contacts;
-                rc.wall_impacts.emplace_back(tick, c.b);
+                rc.wall_impacts.push_back({tick, c.b, c.approach_speed_mps});
             }
         }
         for (std::size_t i = 0; i < ids.size(); ++i) {
