@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 
 #include "traction/physics/constants.hpp"
 #include "traction/surface.hpp"
@@ -409,11 +407,6 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
         // (Out of mud a car creeps: a metre is progress there.)
         no_progress = meant_to_go && ahead < (soft > kSoftGround ? 1.0 : kProgressMin);
         if (no_progress) stuck_total_s_ += kProgressWindow;  // with the time backing out: stuckSeconds()
-        static const bool watchdog_debug = std::getenv("TRACTION_WATCHDOG_DEBUG") != nullptr;
-        if (watchdog_debug)
-            std::fprintf(stderr, "watchdog id=%u t=%.1f ahead=%.1f meant=%d follow=%.1f blocked=%.1f alpha=%.2f plan=%.1f\n",
-                         self, static_cast<double>(ticks_) * dt, ahead, meant_to_go, follow_speed_mps_, blocked_s_, alpha,
-                         planSpeedAt(along));
         progress_t_ = 0.0;
         progress_s_ = s_here;
     }
@@ -493,11 +486,6 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
             stuck_s_ = 0.0;
         }
     }
-    static const char* const debug = std::getenv("TRACTION_DRIVER_DEBUG");  // a trace for tuning: the car's id
-    if (debug && std::atoi(debug) == static_cast<int>(self) && ticks_ % 30 == 0)
-        std::fprintf(stderr, "t=%llu gap=%.1f st=%zu pos=(%.1f,%.1f) v=%.1f vt=%.1f mode=%d thr=%.2f br=%.2f steer=%.2f rev=%d gear=%d stuck=%.2f off=%.1f alpha=%.2f rl=%.2f/%.0f/%s hdg=%.2f sl=%d%d sat=%d%d cap=%.2f lim=%.2f\n",
-                     static_cast<unsigned long long>(ticks_), follow_speed_mps_, station_, s.position.x, s.position.y, v, v_target,
-                     static_cast<int>(mode_), in.throttle, in.brake, in.steer, in.reverse, s.gear, stuck_s_, off_line, alpha, s.tyres[2].slip_ratio, s.tyres[2].load_n, s.tyres[2].surface ? s.tyres[2].surface->name.c_str() : "?", s.heading_rad, s.tyres[2].sliding, s.tyres[3].sliding, s.tyres[2].saturated, s.tyres[3].saturated, traction_cap, throttle_limit_);
     // Small quantisation keeps recorded tapes short.
     in.steer = std::round(in.steer * 100.0) / 100.0;
     // (On ice a twentieth of the throttle already spins the wheels: finer there.)

@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
-#include <cstdlib>
 #include <limits>
 #include <queue>
 #include <string>
@@ -604,69 +602,66 @@ RacingLine computeRacingLine(const LevelDef& level, double car_width_m, const Ra
     double best_line_score = kInf;
     const std::vector<double> weights = cfg.length_weights.empty() ? std::vector<double>{0.0} : cfg.length_weights;
     std::vector<double> warm;
-    for (std::size_t variant = 0; variant < los.size(); ++variant)
-    for (std::size_t wi = 0; wi < weights.size(); ++wi) {
-    const double lambda = weights[wi];
-    const std::vector<double>& lo = los[variant];
-    const std::vector<double>& hi = his[variant];
-    RacingLine line;
-    line.length_weight = lambda;
-    line.surface_corridor = variant == 0;
-    // Each weight starts from the last one's line in the same corridor.
-    const std::vector<double> alpha =
-        minimumCurvatureOffsets(c, nrm, lo, hi, cfg.max_sweeps, &line.sweeps, lambda, wi > 0 ? &warm : nullptr);
-    warm = alpha;
-    line.centre = c;
-    if (std::getenv("TRACTION_LINE_DEBUG"))
-        for (std::size_t i = 0; i < m; ++i)
-            std::fprintf(stderr, "%zu c=(%.1f,%.1f) n=(%.2f,%.2f) wall=[%.1f,%.1f] lo/hi=[%.1f,%.1f] a=%.2f\n", i, c[i].x, c[i].y,
-                         nrm[i].x, nrm[i].y, wall_lo[i], wall_hi[i], lo[i], hi[i], alpha[i]);
-    line.points.resize(m);
-    for (std::size_t i = 0; i < m; ++i) line.points[i] = c[i] + nrm[i] * alpha[i];
-    line.tangents.resize(m);
-    line.normals.resize(m);
-    line.s_m.resize(m);
-    line.curvature.resize(m);
-    line.room_left_m.resize(m);
-    line.room_right_m.resize(m);
-    double s = 0.0;
-    for (std::size_t i = 0; i < m; ++i) {
-        const Vec2 t = unit(line.points[(i + 1) % m] - line.points[(i + m - 1) % m]);
-        line.tangents[i] = t;
-        line.normals[i] = {-t.y, t.x};
-        line.s_m[i] = s;
-        s += (line.points[(i + 1) % m] - line.points[i]).length();
-        line.room_left_m[i] = std::max(0.0, wall_hi[i] - alpha[i]);
-        line.room_right_m[i] = std::max(0.0, alpha[i] - wall_lo[i]);
-    }
-    line.length_m = s;
-    // Curvature over ±2 stations, then averaged with its neighbours: the
-    // stations' small zigzags are not corners.
-    std::vector<double> k(m);
-    for (std::size_t i = 0; i < m; ++i)
-        k[i] = curvatureThrough(line.points[(i + m - 2) % m], line.points[i], line.points[(i + 2) % m]);
-    for (std::size_t i = 0; i < m; ++i) line.curvature[i] = (k[(i + m - 1) % m] + 2.0 * k[i] + k[(i + 1) % m]) * 0.25;
-    // Every gate crossed? Look near where the corridor crossed it, then anywhere.
-    line.gate_station.assign(gates, -1);
-    for (std::size_t gk = 0; gk < gates; ++gk) {
-        const LevelCheckpoint& cp = level.checkpoints[gk];
-        auto crosses = [&](std::size_t i) {
-            return segmentsIntersect(line.points[i], line.points[(i + 1) % m], cp.a, cp.b);
-        };
-        const std::size_t at = static_cast<std::size_t>(marks[gk]);
-        for (std::size_t d = 0; d < m && line.gate_station[gk] < 0; ++d) {
-            if (crosses((at + d) % m)) line.gate_station[gk] = static_cast<int>((at + d) % m);
-            else if (crosses((at + m - d % m) % m)) line.gate_station[gk] = static_cast<int>((at + m - d % m) % m);
+    for (std::size_t variant = 0; variant < los.size(); ++variant) {
+        for (std::size_t wi = 0; wi < weights.size(); ++wi) {
+            const double lambda = weights[wi];
+            const std::vector<double>& lo_v = los[variant];
+            const std::vector<double>& hi_v = his[variant];
+            RacingLine line;
+            line.length_weight = lambda;
+            line.surface_corridor = variant == 0;
+            // Each weight starts from the last one's line in the same corridor.
+            const std::vector<double> alpha =
+                minimumCurvatureOffsets(c, nrm, lo_v, hi_v, cfg.max_sweeps, &line.sweeps, lambda, wi > 0 ? &warm : nullptr);
+            warm = alpha;
+            line.centre = c;
+            line.points.resize(m);
+            for (std::size_t i = 0; i < m; ++i) line.points[i] = c[i] + nrm[i] * alpha[i];
+            line.tangents.resize(m);
+            line.normals.resize(m);
+            line.s_m.resize(m);
+            line.curvature.resize(m);
+            line.room_left_m.resize(m);
+            line.room_right_m.resize(m);
+            double s = 0.0;
+            for (std::size_t i = 0; i < m; ++i) {
+                const Vec2 t = unit(line.points[(i + 1) % m] - line.points[(i + m - 1) % m]);
+                line.tangents[i] = t;
+                line.normals[i] = {-t.y, t.x};
+                line.s_m[i] = s;
+                s += (line.points[(i + 1) % m] - line.points[i]).length();
+                line.room_left_m[i] = std::max(0.0, wall_hi[i] - alpha[i]);
+                line.room_right_m[i] = std::max(0.0, alpha[i] - wall_lo[i]);
+            }
+            line.length_m = s;
+            // Curvature over ±2 stations, then averaged with its neighbours: the
+            // stations' small zigzags are not corners.
+            std::vector<double> k(m);
+            for (std::size_t i = 0; i < m; ++i)
+                k[i] = curvatureThrough(line.points[(i + m - 2) % m], line.points[i], line.points[(i + 2) % m]);
+            for (std::size_t i = 0; i < m; ++i) line.curvature[i] = (k[(i + m - 1) % m] + 2.0 * k[i] + k[(i + 1) % m]) * 0.25;
+            // Every gate crossed? Look near where the corridor crossed it, then anywhere.
+            line.gate_station.assign(gates, -1);
+            for (std::size_t gk = 0; gk < gates; ++gk) {
+                const LevelCheckpoint& cp = level.checkpoints[gk];
+                auto crosses = [&](std::size_t i) {
+                    return segmentsIntersect(line.points[i], line.points[(i + 1) % m], cp.a, cp.b);
+                };
+                const std::size_t at = static_cast<std::size_t>(marks[gk]);
+                for (std::size_t d = 0; d < m && line.gate_station[gk] < 0; ++d) {
+                    if (crosses((at + d) % m)) line.gate_station[gk] = static_cast<int>((at + d) % m);
+                    else if (crosses((at + m - d % m) % m)) line.gate_station[gk] = static_cast<int>((at + m - d % m) % m);
+                }
+                if (line.gate_station[gk] < 0) ++line.gate_misses;
+            }
+            if (!scorer) return line;
+            // A line that misses a gate is never kept over one that does not.
+            const double score = scorer(line) + 1e6 * line.gate_misses;
+            if (score < best_line_score) {
+                best_line_score = score;
+                best_line = std::move(line);
+            }
         }
-        if (line.gate_station[gk] < 0) ++line.gate_misses;
-    }
-    if (!scorer) return line;
-    // A line that misses a gate is never kept over one that does not.
-    const double score = scorer(line) + 1e6 * line.gate_misses;
-    if (score < best_line_score) {
-        best_line_score = score;
-        best_line = std::move(line);
-    }
     }
     return best_line;
 }
