@@ -203,7 +203,7 @@ RaceResult runRace(const std::string& level_ref, std::shared_ptr<const LevelDef>
             std::snprintf(buf, sizeof buf, "%d of %d laps after %.0f s, at (%.0f, %.0f) heading for checkpoint %d%s",
                           rc.laps, cfg.laps, rc.total_s, s.position.x, s.position.y,
                           world.progress(ids[i]).next_checkpoint,
-                          drivers[i].mode() == DriverMode::Reversing || s.speed_mps < 0.5 ? ", stuck" : ", too slow");
+                          drivers[i].mode() == DriverMode::Reversing || s.speed_mps < 0.5 ? ", stuck" : ", still going when the time ran out");
             rc.why_not = buf;
         }
         r.cars[i].inputs = world.recordedInputs(ids[i]);

@@ -35,6 +35,10 @@ set_tests_properties(cli.race_writes_a_replay PROPERTIES FIXTURES_SETUP race_rep
   PASS_REGULAR_EXPRESSION "played back: the same state hash")
 add_test(NAME cli.race_replay_plays_back COMMAND traction_cli run ${CMAKE_CURRENT_BINARY_DIR}/race_city.json)
 set_tests_properties(cli.race_replay_plays_back PROPERTIES FIXTURES_REQUIRED race_replay)
+add_test(NAME cli.race_unfinished_exits_1
+  COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:traction_cli> "-DARGS=race|city|--cars|2|--laps|1|--max-seconds|10"
+    -DEXPECT_EXIT=1 "-DEXPECT_OUTPUT=car 1 did not finish: 0 of 1 laps after 10 s, at ("
+    -P ${PROJECT_SOURCE_DIR}/tests/expect_exit.cmake)
 add_test(NAME cli.race_bad_level_exits_2
   COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:traction_cli> "-DARGS=race|no_such_level" -DEXPECT_EXIT=2
     "-DEXPECT_OUTPUT=no_such_level" -P ${PROJECT_SOURCE_DIR}/tests/expect_exit.cmake)

@@ -31,6 +31,8 @@ const char* const kRaceUsage =
     "  --skill S           the drivers' skill, 0..1 (default 1)\n"
     "  --seed S            seeds the drivers' variation, 0..2^53 (default 1)\n"
     "  --tick-hz H         ticks a second, 30..2000 (default 60)\n"
+    "  --max-seconds S     end the race after S simulated seconds (default: 2.5 times\n"
+    "                      the predicted race and a minute)\n"
     "  --out REPLAY.json   the race as a replay with an expect block (hash, laps)\n"
     "  --summary OUT.json  the replay's summary, as traction run --summary writes it\n";
 
@@ -47,6 +49,7 @@ int raceCommand(const Args& args) {
         else if (a == "--skill") cfg.skill = parseNumber(a, value(), 0.0, 1.0);
         else if (a == "--seed") cfg.seed = static_cast<std::uint64_t>(parseInteger(a, value(), 0, 9007199254740992LL));
         else if (a == "--tick-hz") cfg.tick_hz = parseNumber(a, value(), kMinTickHz, kMaxTickHz);
+        else if (a == "--max-seconds") cfg.max_seconds = parseNumber(a, value(), 1, 86400);
         else if (a == "--out") out = value();
         else if (a == "--summary") summary = value();
         else if (arg.isOption()) throw UsageError("unknown option \"" + a + "\"");
