@@ -213,7 +213,9 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
             }
         }
         follow_speed_mps_ = 1e9;
-        const double safe = kGapMin + kGapTime * v;
+        // More room on slippery ground: a car ahead that slides is harder to miss.
+        const double slippery = std::clamp(0.85 / std::max(0.05, points_[station_].mu_road), 1.0, 3.0);
+        const double safe = kGapMin + kGapTime * v * slippery;
         // Near: within 2.5 s of closing, or within the distance it needs to
         // brake to the rival's speed (ice).
         const double a_near = 0.6 * def.tyres.peak_mu * points_[station_].mu_road * kGravity;
@@ -239,7 +241,9 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
             // A car stopped ahead (not the grid's pulling away): go round it, slowly.
             const bool started = static_cast<double>(ticks_) * dt > kStartHold;
             const bool parked = started && rival_speed < 1.0;
-            if ((started && faster && bend < kOvertakeCurvature) || parked) {
+            // (No passing on ground this slippery: there is no grip to spare.)
+            const bool grippy = points_[station_].mu_road > 0.3;
+            if ((started && faster && grippy && bend < kOvertakeCurvature) || parked) {
                 if (fits_l || fits_r) {
                     const bool pick_l =
                         fits_l && (!fits_r || std::fabs(to_left - offset_m_) <= std::fabs(to_right - offset_m_));
@@ -417,12 +421,12 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
         if (creep_forward_) {  // blocked behind: out forwards, turning hard
             in.steer = -reverse_steer_ * (mu_here < 0.3 ? 0.5 : 1.0);
             if (s.gear < 0 && v_fwd < -0.3) in.brake = 1.0;
-            else in.throttle = std::min({0.6, traction_cap, throttle_limit_});
+            else in.throttle = std::min({0.6, 0.8 * traction_cap, throttle_limit_});
         } else {
             in.reverse = true;
             in.steer = reverse_steer_ * (mu_here < 0.3 ? 0.5 : 1.0);
             if (s.gear > 0 && v_fwd > 0.3) in.brake = 1.0;
-            else in.throttle = std::min({0.8, traction_cap, throttle_limit_});  // gently: a spinning wheel digs in
+            else in.throttle = std::min({0.8, 0.8 * traction_cap, throttle_limit_});  // gently: a spinning wheel digs in
         }
         // Out once it has backed far enough to turn, or when backing gets it
         // nowhere either (then forward again, the other way round next time).
