@@ -434,7 +434,7 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
         // (Slowly is still backing: out of powder a car creeps back.)
         const double backing_for = kReverseTime * (1.0 + 0.5 * ((recoveries_ - 1) % 3)) - reverse_s_;
         if (backed > reverse_distance_ || reverse_s_ <= 0.0 ||
-            (v < kStuckSpeed && backing_for > 1.0 && backed < 0.3 * backing_for)) {
+            (v < kStuckSpeed && backing_for > 2.0 && backed < 0.3 * backing_for)) {
             mode_ = DriverMode::Racing;
             stuck_s_ = 0.0;
             // A fresh window from here, twice as long: backing out lost ground
