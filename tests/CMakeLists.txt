@@ -47,7 +47,7 @@ add_test(NAME docs.validation_report_is_a_report
 add_test(NAME cli.unknown_command COMMAND traction_cli frobnicate)
 set_tests_properties(cli.unknown_command PROPERTIES WILL_FAIL TRUE)
 # Every command answers --help with its usage (exit 0), and `traction help` lists them.
-set(cli_commands demo check run autodrive validate import-tiled export-tiled)
+set(cli_commands demo check run autodrive laptime race validate import-tiled export-tiled)
 if(TRACTION_BUILD_RENDER)
   list(APPEND cli_commands render play)
 endif()
@@ -115,6 +115,9 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/tiled/tests.cmake)
 
 # The Box2D world: scripted drives.
 include(${CMAKE_CURRENT_SOURCE_DIR}/world/tests.cmake)
+
+# The racing AI: line, speed plan, driver.
+include(${CMAKE_CURRENT_SOURCE_DIR}/driver/tests.cmake)
 
 # Replays and headless runs.
 include(${CMAKE_CURRENT_SOURCE_DIR}/replay/tests.cmake)

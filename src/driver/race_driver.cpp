@@ -1,0 +1,504 @@
+#include "traction/race_driver.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "traction/physics/constants.hpp"
+#include "traction/surface.hpp"
+
+namespace traction {
+
+namespace {
+
+using physics::kGravity;
+using physics::kPi;
+
+// splitmix64: the seed's stream (the only randomness, and it is the seed's).
+std::uint64_t splitmix(std::uint64_t& x) {
+    std::uint64_t z = (x += 0x9e3779b97f4a7c15ull);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+    return z ^ (z >> 31);
+}
+double unitFrom(std::uint64_t& x) { return static_cast<double>(splitmix(x) >> 11) * (1.0 / 9007199254740992.0); }
+
+// Tunings of the driver, each with its unit and why.
+constexpr double kGripAtSkill0 = 0.80;      // grip fraction of a skill-0 driver
+constexpr double kGripPerSkill = 0.08;      // more for each unit of skill
+constexpr double kWanderAtSkill0 = 1.5;     // line wander of a skill-0 driver, m
+constexpr double kReactTime = 0.2;          // s ahead it reads the plan (a driver looks ahead)
+constexpr double kLostDistance = 15.0;      // m off its station: search the whole line again
+constexpr double kOffsetRate = 2.5;         // m/s it moves beside its line (a lane change in ~1.5 s)
+constexpr double kMergeRate = 1.0;          // m/s it moves back onto its line
+constexpr double kStuckSpeed = 0.8;         // m/s: slower than this while driving on counts as stuck
+constexpr double kStuckBeforeReverse = 0.7; // s stuck before it backs out
+constexpr double kReverseTime = 3.0;        // s of backing out at most (more on each retry)
+constexpr double kReverseDistance = 3.5;    // m backed out: room to turn
+constexpr double kGapTime = 0.35;           // s of gap kept to a car ahead, plus kGapMin
+constexpr double kGapMin = 3.0;             // m, bumper to bumper
+constexpr double kSideRoom = 1.0;           // m kept between cars side by side
+constexpr double kYawDamping = 0.12;        // rad of steering per rad/s of yaw-rate error (s)
+constexpr double kOvertakeCurvature = 0.012; // 1/m: passes start only where the line bends less (R > 83 m)
+constexpr double kOffLineSpeed = 0.93;      // of the plan's speed, beside its line
+constexpr double kBlockedBeforeStuck = 2.0;  // s held up by a car that does not move before it counts as stuck
+constexpr double kSoftGround = 0.12;        // rolling resistance of ground a car creeps out of (mud 0.2; grass 0.1 is not)
+constexpr double kProgressWindow = 2.5;     // s over which it must get somewhere along the lap
+constexpr double kProgressMin = 3.0;        // m it must get in that time, meaning to go
+constexpr double kStartHold = 6.0;          // s from the start each keeps its line (the grid pulls away)
+
+}  // namespace
+
+RaceDriver::RaceDriver(std::shared_ptr<const RaceCourse> course, RaceDriverConfig config)
+    : course_(std::move(course)), config_(config) {
+    config_.skill = std::clamp(std::isfinite(config_.skill) ? config_.skill : 1.0, 0.0, 1.0);
+    plan_config_.grip_fraction = kGripAtSkill0 + kGripPerSkill * config_.skill;
+    points_ = course_->points;
+    plan_ = planSpeeds(points_, course_->car, plan_config_);
+    seen_.resize(points_.size());
+    seen_.assign(points_.size(), {-1.0, -1.0, -1.0});  // read on the first tick
+    std::uint64_t x = config_.seed;
+    wander_amp_m_ = kWanderAtSkill0 * (1.0 - config_.skill);
+    wander_phase_[0] = 2.0 * kPi * unitFrom(x);
+    wander_phase_[1] = 2.0 * kPi * unitFrom(x);
+    wander_wave_m_[0] = 120.0 + 100.0 * unitFrom(x);
+    wander_wave_m_[1] = 45.0 + 30.0 * unitFrom(x);
+    sense_every_ = 1 + static_cast<int>(std::lround((1.0 - config_.skill) * 5.0));
+    rivals_.reserve(16);
+}
+
+void RaceDriver::setRivals(const std::vector<VehicleId>& rivals) { rivals_ = rivals; }
+
+void RaceDriver::setPace(double factor) {
+    pace_ = std::isfinite(factor) ? std::clamp(factor, 0.85, 1.05) : 1.0;
+}
+
+void RaceDriver::locate(Vec2 p) {
+    const RacingLine& line = course_->line;
+    const std::size_t n = line.size();
+    auto dist2 = [&](std::size_t i) {
+        const Vec2 d = line.points[i] - p;
+        return dot(d, d);
+    };
+    if (located_) {
+        std::size_t best = station_;
+        double bd = dist2(best);
+        for (std::size_t k = 1; k <= 30; ++k) {
+            const std::size_t i = (station_ + k) % n;
+            const double d = dist2(i);
+            if (d < bd) {
+                bd = d;
+                best = i;
+            }
+        }
+        for (std::size_t k = 1; k <= 4; ++k) {
+            const std::size_t i = (station_ + n - k) % n;
+            const double d = dist2(i);
+            if (d < bd) {
+                bd = d;
+                best = i;
+            }
+        }
+        station_ = best;
+        if (bd < kLostDistance * kLostDistance) return;
+    }
+    std::size_t best = 0;
+    for (std::size_t i = 1; i < n; ++i)
+        if (dist2(i) < dist2(best)) best = i;
+    station_ = best;
+    located_ = true;
+}
+
+void RaceDriver::replan(const World& world) {
+    const RacingLine& line = course_->line;
+    for (std::size_t i = 0; i < points_.size(); ++i) {
+        const SurfaceDef& s = *world.surfaceAt(line.points[i]).surface;
+        seen_[i] = {s.adhesion, s.rolling_resistance, s.sink_drag_per_mps};
+    }
+    samplePlanGround(line, 0.5 * course_->vehicle.body.width_m, [&](Vec2 p) { return world.surfaceAt(p); }, points_);
+    planSpeedsInto(points_, course_->car, plan_config_, plan_);
+    ++replans_;
+}
+
+double RaceDriver::planSpeedAt(double ahead_m) const {
+    const RacingLine& line = course_->line;
+    const std::size_t n = line.size();
+    std::size_t i = station_;
+    double d = ahead_m;
+    for (std::size_t k = 0; k < n && d > points_[i].ds_m; ++k) {
+        d -= points_[i].ds_m;
+        i = (i + 1) % n;
+    }
+    const double t = std::clamp(d / points_[i].ds_m, 0.0, 1.0);
+    return plan_.v_mps[i] + (plan_.v_mps[(i + 1) % n] - plan_.v_mps[i]) * t;
+}
+
+DriverInput RaceDriver::drive(const World& world, VehicleId self) {
+    const VehicleState& s = world.state(self);
+    const VehicleDef& def = course_->vehicle;
+    const RacingLine& line = course_->line;
+    const std::size_t n = line.size();
+    const double dt = world.dt();
+    ++ticks_;
+    locate(s.position);
+    const Vec2 fwd{std::cos(s.heading_rad), std::sin(s.heading_rad)};
+    const Vec2 left{-fwd.y, fwd.x};
+    const double v = s.speed_mps, v_fwd = s.local_velocity.x;
+    const double length = def.body.length_m, width = def.body.width_m;
+
+    // Where along its station the car is, m past it (between −ds and ds).
+    const double along = std::clamp(dot(s.position - line.points[station_], line.tangents[station_]),
+                                    -points_[(station_ + n - 1) % n].ds_m, points_[station_].ds_m);
+
+    // ---- the grip as it is now: under the car, where it will brake, and one
+    //      more station each tick round the lap ----
+    {
+        auto changed = [&](std::size_t i) {
+            const SurfaceDef& g = *world.surfaceAt(line.points[i]).surface;
+            return g.adhesion != seen_[i][0] || g.rolling_resistance != seen_[i][1] ||
+                   g.sink_drag_per_mps != seen_[i][2];
+        };
+        if (ticks_ == 1) {  // the first look: the World's ground as it is, not the level's
+            replan(world);
+            replans_ = 0;
+        }
+        const double brake_dist = v * v / (2.0 * 0.5 * kGravity * def.tyres.peak_mu * points_[station_].mu_road);
+        std::size_t ahead = station_;
+        for (double d = 0.0; d < std::min(brake_dist, 200.0);) {
+            d += points_[ahead].ds_m;
+            ahead = (ahead + 1) % n;
+        }
+        if (changed(station_) || changed(ahead) || changed(check_at_)) replan(world);
+        check_at_ = (check_at_ + 1) % n;
+    }
+
+    // ---- the other cars ----
+    const double line_lateral = dot(s.position - line.points[station_], line.normals[station_]);
+    if (ticks_ == 1) {  // from the grid: its own lane first, merging once nobody is beside it
+        offset_m_ = offset_goal_m_ =
+            std::clamp(line_lateral, -line.room_right_m[station_], line.room_left_m[station_]);
+    }
+    if ((ticks_ + self) % static_cast<std::uint64_t>(sense_every_) == 0) {
+        double gap = 1e9, closing = 0.0, rival_speed = 0.0, rival_line_lat = 0.0;
+        double push = 0.0;
+        bool ahead_found = false, alongside = false;
+        const double sight2 = config_.sight_m * config_.sight_m;
+        for (VehicleId id : rivals_) {
+            if (id == self) continue;
+            const VehicleState& o = world.state(id);
+            const Vec2 d = o.position - s.position;
+            if (dot(d, d) > sight2) continue;
+            const double ahead = dot(d, fwd), lat = dot(d, left);
+            // Side by side: each keeps its own lane (no merging onto the line
+            // into a car beside it), and kSideRoom between them.
+            if (std::fabs(ahead) < length + 2.0 && std::fabs(lat) < width + 2.5) alongside = true;
+            if (std::fabs(ahead) < length + 0.5 && std::fabs(lat) < width + kSideRoom) {
+                const double want = width + kSideRoom - std::fabs(lat);
+                push += lat > 0.0 ? -want : want;
+            }
+            // In its path ahead (its lane: the width of both cars and a margin).
+            const double r_line_lat = dot(o.position - line.points[station_], line.normals[station_]);
+            const bool in_lane = std::fabs(lat) < width + 0.8 ||
+                                 (ahead < 25.0 && std::fabs(r_line_lat - offset_goal_m_) < width + 0.8);
+            if (ahead > 0.5 * length && in_lane) {
+                const double bumper = ahead - length;
+                if (bumper < gap) {
+                    gap = bumper;
+                    const double ov = dot(o.velocity, fwd);
+                    closing = v_fwd - ov;
+                    rival_speed = ov;
+                    rival_speed_ = ov;
+                    rival_line_lat = dot(o.position - line.points[station_], line.normals[station_]);
+                    ahead_found = true;
+                }
+            }
+        }
+        follow_speed_mps_ = 1e9;
+        // More room on slippery ground: a car ahead that slides is harder to miss.
+        const double slippery = std::clamp(0.85 / std::max(0.05, points_[station_].mu_road), 1.0, 3.0);
+        const double safe = kGapMin + kGapTime * v * slippery;
+        // Near: within 2.5 s of closing, or within the distance it needs to
+        // brake to the rival's speed (ice).
+        const double a_near = 0.6 * def.tyres.peak_mu * points_[station_].mu_road * kGravity;
+        const double stop_gap = closing > 0.0 ? (v_fwd * v_fwd - std::max(0.0, v_fwd - closing) * std::max(0.0, v_fwd - closing)) /
+                                                    (2.0 * a_near)
+                                              : 0.0;
+        const double near = std::max(safe + std::max(0.0, closing) * 2.5 + 4.0, safe + stop_gap + 4.0);
+        if (!ahead_found) rival_speed_ = 1e9;
+        // (Backing out is not interrupted: the traffic only sets its speed.)
+        const bool recovering = mode_ == DriverMode::Reversing;
+        if (ahead_found && gap < near) {
+            // Room either side of the rival, beside the line, for this car's centre.
+            const double need = width + kSideRoom + 0.2;
+            const double room_l = line.room_left_m[station_], room_r = line.room_right_m[station_];
+            const double to_left = rival_line_lat + need, to_right = rival_line_lat - need;
+            const bool fits_l = to_left <= room_l, fits_r = -to_right <= room_r;
+            const bool faster = closing > 0.3 || planSpeedAt(20.0) > rival_speed + 1.0;
+            // Only where the line runs nearly straight for a while: off its
+            // line in a bend the plan's speed is not this line's.
+            double bend = 0.0;
+            for (std::size_t k = 0, i = station_; k < 30; ++k, i = (i + 1) % n)
+                bend = std::max(bend, std::fabs(line.curvature[i]));
+            // A car stopped ahead (not the grid's pulling away): go round it, slowly.
+            const bool started = static_cast<double>(ticks_) * dt > kStartHold;
+            const bool parked = started && rival_speed < 1.0;
+            // (No passing on ground this slippery: there is no grip to spare.)
+            const bool grippy = points_[station_].mu_road > 0.3;
+            if ((started && faster && grippy && bend < kOvertakeCurvature) || parked) {
+                if (fits_l || fits_r) {
+                    const bool pick_l =
+                        fits_l && (!fits_r || std::fabs(to_left - offset_m_) <= std::fabs(to_right - offset_m_));
+                    offset_goal_m_ = pick_l ? to_left : to_right;
+                } else if (parked) {  // squeeze past on the roomier side
+                    offset_goal_m_ = room_l - rival_line_lat > room_r + rival_line_lat ? room_l : -room_r;
+                }
+                if (!recovering) mode_ = DriverMode::Overtaking;
+            } else if (!recovering) {
+                mode_ = DriverMode::Following;
+            }
+            // Never into it: close only as fast as it could still brake to
+            // the rival's speed by the safe gap, on the ground under it (on
+            // ice that is a long way); round a parked car at a crawl.
+            const double a_stop = 0.6 * def.tyres.peak_mu * points_[station_].mu_road * kGravity;
+            const double rv = std::max(0.0, rival_speed);
+            const double braking = std::sqrt(rv * rv + 2.0 * a_stop * std::max(0.0, gap - safe));
+            follow_speed_mps_ = std::max(parked ? 2.5 : 0.0, std::min(braking, rival_speed + 0.8 * (gap - safe) + 1e9 * (gap > safe)));
+            if (mode_ == DriverMode::Overtaking && std::fabs(offset_m_ - offset_goal_m_) < 0.5 && !parked)
+                follow_speed_mps_ = 1e9;  // beside it now: its own line is clear
+        } else if (!recovering) {
+            mode_ = DriverMode::Racing;
+            if (!alongside) offset_goal_m_ = 0.0;
+        }
+        if (push != 0.0) offset_goal_m_ = offset_m_ + push;
+    }
+    offset_goal_m_ = std::clamp(offset_goal_m_, -line.room_right_m[station_], line.room_left_m[station_]);
+    // Back onto its line slowly, aside quickly.
+    const double rate = std::fabs(offset_goal_m_) < std::fabs(offset_m_) ? kMergeRate : kOffsetRate;
+    offset_m_ += std::clamp(offset_goal_m_ - offset_m_, -rate * dt, rate * dt);
+
+    double mu_here_est = 1e9;  // the slipperiest ground under its tyres
+    for (const TyreState& t : s.tyres)
+        if (t.surface) mu_here_est = std::min(mu_here_est, t.surface->adhesion);
+    if (mu_here_est > 1e8) mu_here_est = points_[station_].mu_road;
+
+    // ---- steering: pure pursuit of a point ahead on its line ----
+    const double s_here = line.s_m[station_] + along;
+    // Further ahead when off its line (from a spawn, after a spin): a merge, not a swerve.
+    const double off_now = std::fabs(line_lateral - offset_m_);
+    const double look = std::clamp(std::max(4.0 + 0.4 * v, 2.5 * off_now), 5.0, 35.0);
+    std::size_t ti = station_;
+    double d = look + along;
+    for (std::size_t k = 0; k < n && d > points_[ti].ds_m; ++k) {
+        d -= points_[ti].ds_m;
+        ti = (ti + 1) % n;
+    }
+    const std::size_t tj = (ti + 1) % n;
+    const double tf = std::clamp(d / points_[ti].ds_m, 0.0, 1.0);
+    const double s_target = s_here + look;
+    double wander = 0.0;
+    if (wander_amp_m_ > 0.0)
+        wander = wander_amp_m_ * (std::sin(2.0 * kPi * s_target / wander_wave_m_[0] + wander_phase_[0]) +
+                                  0.5 * std::sin(2.0 * kPi * s_target / wander_wave_m_[1] + wander_phase_[1])) /
+                 1.5;
+    const double lateral = std::clamp(offset_m_ + wander, -line.room_right_m[ti], line.room_left_m[ti]);
+    const Vec2 target = line.points[ti] + (line.points[tj] - line.points[ti]) * tf + line.normals[ti] * lateral;
+    const Vec2 dv = target - s.position;
+    const Vec2 local{dot(dv, fwd), dot(dv, left)};
+    const double alpha = std::atan2(local.y, local.x);
+    const double wheelbase = def.body.wheelbase();
+    const double delta = std::atan(2.0 * wheelbase * std::sin(alpha) / std::max(local.length(), 1.0));
+    const double max_steer = physics::degToRad(def.steering.max_angle_deg);
+    // Yaw damping: turning faster than the line asks (the rear stepping out)
+    // steers against it, slower (the front washing wide) steers into it.
+    const double yaw_wanted = v_fwd * line.curvature[station_];
+    const double delta_damped = delta - kYawDamping * (s.yaw_rate - yaw_wanted);
+    double steer_fwd = std::clamp(-delta_damped / max_steer, -1.0, 1.0);
+    // No more lock than the grip can use: the turn the road allows at this
+    // speed (L·a/v²) plus the front tyres' peak slip. Beyond it they slide
+    // and the car runs wide (on snow and ice above all).
+    if (v > 3.0) {
+        const double mu_grip = def.tyres.peak_mu * points_[station_].mu_road * kGravity;
+        const double useful = wheelbase * mu_grip / (v * v) + 1.2 * physics::degToRad(def.tyres.peak_slip_deg);
+        const double cap = std::min(1.0, useful / max_steer);
+        steer_fwd = std::clamp(steer_fwd, -cap, cap);
+    }
+    // Pulling away on slippery ground with the wheels at full lock, the
+    // front tyres hold the car back more than the rear can push: less lock.
+    // The same getting going on soft ground, or when it has not moved for a moment.
+    double soft = 0.0;
+    for (const TyreState& t : s.tyres)
+        if (t.surface) soft = std::max(soft, t.surface->rolling_resistance);
+    if (v < 3.0 && (mu_here_est < 0.35 || soft > kSoftGround || stuck_s_ > 0.2)) {
+        const double cap = (soft > kSoftGround ? 0.1 : 0.35) + 0.2 * v;  // in mud: straight out first
+        steer_fwd = std::clamp(steer_fwd, -cap, cap);
+    }
+
+    // ---- speed: the plan a moment ahead, the traffic, the line's distance ----
+    double v_target = planSpeedAt(along + std::max(1.0, v * kReactTime));
+    if (config_.rubber_banding) v_target *= std::sqrt(pace_);
+    if (std::fabs(lateral) > 1.0) v_target *= kOffLineSpeed;  // beside its line: a little slower
+    const double off_line = std::fabs(line_lateral - lateral);
+    if (off_line > 4.0) v_target = std::min(v_target, std::max(8.0, 25.0 - 2.0 * off_line));
+    if (std::fabs(alpha) > 1.2) v_target = std::min(v_target, 6.0);  // facing away: turn round slowly
+    v_target = std::min(v_target, follow_speed_mps_);
+
+    // The grip under the car now (its tyres'), for the pedals' limits.
+    const double mu_here = mu_here_est;
+
+    DriverInput in;
+    const double err = v_target - v;
+    // Braking the plan asks for over the next stretch, as a pedal.
+    const double ahead_d = std::max(5.0, v * 0.5);
+    const double v_next = planSpeedAt(along + ahead_d);
+    const double need_decel = (v_fwd * v_fwd - std::min(v_next, v_target) * std::min(v_next, v_target)) / (2.0 * ahead_d);
+    const double pedal_ff = std::max(0.0, need_decel) / std::max(1.0, course_->car.brake_decel_mps2);
+    const double max_brake = def.assists.abs ? 1.0
+                                             : std::min(1.0, def.tyres.peak_mu * mu_here * kGravity * 0.95 /
+                                                                 std::max(1.0, course_->car.brake_decel_mps2));
+    if (err < -0.2) {
+        in.brake = std::clamp(pedal_ff + 0.4 * (-err - 0.2), 0.0, max_brake);
+    } else {
+        // Where the plan accelerates, full throttle; near a steady speed, enough to hold it.
+        const double accelerating = v_next > v_target + 0.2 ? 0.2 : 0.0;
+        in.throttle = std::clamp(0.3 + 0.6 * err + accelerating, 0.0, 1.0);
+    }
+    // Wheelspin: a driven tyre past its budget halves the throttle allowed,
+    // which comes back once the tyres grip (as a driver without traction control).
+    // (By the slip ratio: a tyre's sliding flag also stays set while it
+    // slides sideways, which is not wheelspin.)
+    const double spin_at = 2.5 * def.tyres.peak_slip_ratio;
+    auto spins = [&](int t) { return std::fabs(s.tyres[static_cast<std::size_t>(t)].slip_ratio) > spin_at; };
+    const bool spinning = def.drive == DriveLayout::Front ? (spins(kFrontLeft) || spins(kFrontRight))
+                          : def.drive == DriveLayout::Rear
+                              ? (spins(kRearLeft) || spins(kRearRight))
+                              : (spins(kFrontLeft) || spins(kFrontRight) || spins(kRearLeft) || spins(kRearRight));
+    // The throttle the driven tyres can take: their share of the grip over
+    // the engine's pull in the gear it would use (as a driver feels for it).
+    double traction_cap = 1.0;
+    if (!def.assists.traction_control) {
+        const PlanCar& car = course_->car;
+        const double pull = driveForce(car, std::max(0.0, v_fwd));
+        // Past its share of the grip a driven wheel spins (soft ground's
+        // resistance does not hold it back: it only holds the car).
+        const double grip = def.tyres.peak_mu * mu_here * car.driven_share * kGravity * car.mass_kg;
+        if (pull > 0.0) traction_cap = std::clamp(1.1 * grip / pull, 0.1, 1.0);
+        // A wheel that spins regrips only well below its grip: back off
+        // hard, then feed the throttle in again.
+        throttle_limit_ = spinning && last_throttle_ > 0.0 ? 0.5 * throttle_limit_
+                                                           : std::min(traction_cap, throttle_limit_ + 0.6 * dt);
+        in.throttle = std::min(in.throttle, std::min(traction_cap, throttle_limit_));
+        // Pulling away: below the grip, so the wheels never start to spin.
+        if (v < 2.0) in.throttle = std::min(in.throttle, 0.8 * traction_cap);
+        // Not moving at all: more, as a driver rocks a car out of a drift.
+        if (stuck_s_ > 0.3 && in.throttle > 0.0 && !spinning) in.throttle = std::max(in.throttle, std::min(0.6, traction_cap));
+    }
+    in.steer = steer_fwd;
+
+    // ---- recovery: backing out when it cannot go on ----
+    // The watchdog: whatever the reason (crawling against a car, the
+    // wrong way round, wheels spinning), no progress along the lap for
+    // kProgressWindow while it means to go is stuck too.
+    if (ticks_ == 1) progress_s_ = s_here;
+    progress_t_ += dt;
+    bool no_progress = false;
+    if (progress_t_ >= kProgressWindow) {
+        double ahead = s_here - progress_s_;
+        if (ahead < -0.5 * line.length_m) ahead += line.length_m;
+        if (ahead > 0.5 * line.length_m) ahead -= line.length_m;
+        // (Not in the first seconds: a staggered grid waits, then pulls away.)
+        const bool meant_to_go = static_cast<double>(ticks_) * dt > kStartHold && planSpeedAt(along) > 1.5 &&
+                                 (follow_speed_mps_ > 1e8 || rival_speed_ < 1.5 || blocked_s_ > 0.0 ||
+                                  std::fabs(alpha) > 1.6);  // (behind a car that moves: it waits)
+        // (Out of mud a car creeps: a metre is progress there.)
+        no_progress = meant_to_go && ahead < (soft > kSoftGround ? 1.0 : kProgressMin);
+        if (no_progress) stuck_total_s_ += kProgressWindow;  // with the time backing out: stuckSeconds()
+        progress_t_ = 0.0;
+        progress_s_ = s_here;
+    }
+    if (mode_ == DriverMode::Reversing) {
+        reverse_s_ -= dt;
+        stuck_total_s_ += dt;  // backing out is time lost stuck too
+        in = DriverInput{};
+        if (creep_forward_) {  // blocked behind: out forwards, turning hard
+            in.steer = -reverse_steer_ * (mu_here < 0.3 ? 0.5 : 1.0);
+            if (s.gear < 0 && v_fwd < -0.3) in.brake = 1.0;
+            else in.throttle = std::min({0.6, 0.8 * traction_cap, throttle_limit_});
+        } else {
+            in.reverse = true;
+            in.steer = reverse_steer_ * (mu_here < 0.3 ? 0.5 : 1.0);
+            if (s.gear > 0 && v_fwd > 0.3) in.brake = 1.0;
+            else in.throttle = std::min({0.8, 0.8 * traction_cap, throttle_limit_});  // gently: a spinning wheel digs in
+        }
+        // Out once it has backed far enough to turn, or when backing gets it
+        // nowhere either (then forward again, the other way round next time).
+        const double backed = (s.position - reverse_from_).length();
+        // (Slowly is still backing: out of powder a car creeps back.)
+        const double backing_for = kReverseTime * (1.0 + 0.5 * ((recoveries_ - 1) % 3)) - reverse_s_;
+        if (backed > reverse_distance_ || reverse_s_ <= 0.0 ||
+            (v < kStuckSpeed && backing_for > 2.0 && backed < 0.3 * backing_for)) {
+            mode_ = DriverMode::Racing;
+            stuck_s_ = 0.0;
+            // A fresh window from here, twice as long: backing out lost ground
+            // on purpose, and pulling away again takes a moment.
+            progress_t_ = -kProgressWindow;
+            progress_s_ = s_here;
+        }
+    } else {
+        // Held up behind a car that does not move either (a pile-up, two
+        // cars each waiting for the other) counts too, after a while.
+        const bool held = v_target <= 2.0 && follow_speed_mps_ < 2.0 && v < kStuckSpeed;
+        blocked_s_ = held ? blocked_s_ + dt : 0.0;
+        const bool trying = v_target > 2.0 || blocked_s_ > kBlockedBeforeStuck;
+        if (s.gear < 0 && v_fwd < -0.3) {  // still rolling back from a recovery: stop first
+            in.throttle = 0.0;
+            in.brake = 1.0;
+        }
+        // Creeping out (of mud, from a wall) is progress, not stuck.
+        // (Over half a second: out of powder a car gains 0.1 m/s in that.)
+        if (ticks_ % static_cast<std::uint64_t>(std::max(1.0, 0.5 / dt)) == 0) {
+            gaining_ = v > speed_half_s_ago_ + 0.05;
+            speed_half_s_ago_ = v;
+        }
+        const bool gaining = gaining_;
+        if (trying && v < kStuckSpeed) {
+            if (!gaining) stuck_s_ += dt;  // creeping faster and faster: give it time
+        } else {
+            stuck_s_ = std::max(0.0, stuck_s_ - 2.0 * dt);
+        }
+        if (no_progress || stuck_s_ > kStuckBeforeReverse * (soft > kSoftGround ? 2.5 : 1.0)) {  // mud: longer
+            mode_ = DriverMode::Reversing;
+            reverse_s_ = kReverseTime * (1.0 + 0.5 * (recoveries_ % 3));
+            reverse_from_ = s.position;
+            // Facing away from its way on: back out further, to turn round.
+            reverse_distance_ = kReverseDistance + (std::fabs(alpha) > 1.5 ? 3.0 : 0.0);
+            // Backing out with the wheels the other way turns the nose toward the line.
+            reverse_steer_ = steer_fwd >= 0.0 ? -1.0 : 1.0;
+            if (recoveries_ % 4 == 3) reverse_steer_ = -reverse_steer_;  // a retry the other way
+            // Which way is open: a ray out of each end (walls, props, cars).
+            // Blocked behind but open ahead (a car nosed into its tail in a
+            // pile-up): out forwards instead, turning away.
+            const Vec2 tail = s.position - fwd * (0.5 * length + 0.2);
+            const Vec2 nose = s.position + fwd * (0.5 * length + 0.2);
+            const bool back_blocked = world.rayCast(tail, tail - fwd * 3.0).has_value();
+            const bool front_blocked = world.rayCast(nose, nose + fwd * 3.0).has_value();
+            creep_forward_ = back_blocked && !front_blocked;
+            ++recoveries_;
+            blocked_s_ = 0.0;
+            progress_t_ = 0.0;
+            progress_s_ = s_here;
+            // The way round: the other side of its line for a while.
+            offset_goal_m_ = (recoveries_ % 2 ? 1.0 : -1.0) * (width + kSideRoom);
+            stuck_s_ = 0.0;
+        }
+    }
+    // Small quantisation keeps recorded tapes short.
+    in.steer = std::round(in.steer * 100.0) / 100.0;
+    // (On ice a twentieth of the throttle already spins the wheels: finer there.)
+    const double pedal_steps = mu_here < 0.3 ? 100.0 : 20.0;
+    in.throttle = std::round(in.throttle * pedal_steps) / pedal_steps;
+    in.brake = std::round(in.brake * pedal_steps) / pedal_steps;
+    last_throttle_ = in.throttle;
+    last_speed_ = v;
+    return in;
+}
+
+}  // namespace traction

@@ -1,0 +1,41 @@
+// Getting out: a car started facing a wall, or in a mud pit, backs out,
+// turns and finishes its lap.
+#include <gtest/gtest.h>
+
+#include "drive_helpers.hpp"
+#include "traction/physics/constants.hpp"
+
+namespace traction {
+namespace {
+
+TEST(Recovery, ACarStartedFacingAWallGetsOutAndLaps) {
+    // City's south street, nose 1.5 m from the south wall.
+    const Pose start{{80.0, 3.9}, physics::degToRad(-90.0)};
+    const test::SoloRun run = test::driveSolo("city", 1, 60.0, 150.0, &start);
+    EXPECT_EQ(run.laps_s.size(), 1u) << "stuck " << run.stuck_s << " s";
+    EXPECT_LE(run.stuck_s, 5.0);
+}
+
+TEST(Recovery, ACarStartedFacingTheWrongWayTurnsRound) {
+    // (Turning round in a 24 m street is a three-point turn: its backing
+    // out counts as time stuck, about 5 s of it.)
+    const Pose start{{80.0, 12.0}, physics::degToRad(180.0)};
+    const test::SoloRun run = test::driveSolo("city", 1, 60.0, 150.0, &start);
+    EXPECT_EQ(run.laps_s.size(), 1u) << "stuck " << run.stuck_s << " s";
+    EXPECT_LE(run.stuck_s, 8.0);
+}
+
+TEST(Recovery, ACarStartedInAMudPitGetsOutAndLaps) {
+    // The mud band level's pit on the north straight (5 m round), the car
+    // across the road with its driven (rear) wheels in the mud. (Wholly in
+    // the built-in mud, rolling resistance 0.2 against a driven axle's
+    // 0.3·1.2·0.52 of grip, a buggy cannot move at all in today's physics:
+    // 0.03 m/s at full throttle either way, so no way out exists there.)
+    const Pose start{{150.0, 148.2}, physics::degToRad(90.0)};
+    const test::SoloRun run = test::driveSolo("mud_band", 1, 60.0, 150.0, &start);
+    EXPECT_EQ(run.laps_s.size(), 1u) << "stuck " << run.stuck_s << " s";
+    EXPECT_LE(run.stuck_s, 5.0);
+}
+
+}  // namespace
+}  // namespace traction
