@@ -71,7 +71,9 @@ private:
 /// playback may be made from a temporary ReplayDef and outlive it.
 class ReplayPlayback {
 public:
-    explicit ReplayPlayback(const ReplayDef& replay);
+    /// The World takes `config` with the replay's tick rate (its solver and
+    /// neutral_saves as given: a replay played with other ones is another run).
+    explicit ReplayPlayback(const ReplayDef& replay, WorldConfig config = {});
 
     /// Feeds tick tick()'s inputs and steps the world once.
     void step();
@@ -95,7 +97,8 @@ private:
 
 /// Runs the replay. Deterministic: the same replay gives the same summary
 /// (and state hash) in every run of the same build.
-RunSummary runReplay(const ReplayDef& replay, TelemetryWriter* telemetry = nullptr);
+/// `config` as ReplayPlayback takes it.
+RunSummary runReplay(const ReplayDef& replay, TelemetryWriter* telemetry = nullptr, WorldConfig config = {});
 
 /// The summary as JSON (docs/replay-format.md, "Summary").
 std::string summaryJson(const RunSummary& s);

@@ -59,6 +59,14 @@ struct WorldConfig {
     // Advanced: Box2D's solver.
     int velocity_iterations = 8;    ///< Box2D velocity iterations, [1, kMaxSolverIterations]
     int position_iterations = 3;    ///< Box2D position iterations, [1, kMaxSolverIterations]
+    /// Saves that never change the run (docs/embedding.md, "Neutral saves"):
+    /// every step starts from a Box2D world rebuilt from the World's own
+    /// state, as restoreState builds it, so the state hash after N ticks is
+    /// the same whether the World saved at no tick, every tick or any, and
+    /// whether it restored and re-simulated. It costs step time (a rebuild
+    /// and a cold solver each tick) and gives other hashes than the default,
+    /// so a run and its playback must agree on it (traction run --neutral).
+    bool neutral_saves = false;
 };
 
 struct Pose {
@@ -325,12 +333,14 @@ public:
     void setStageHook(StageHook hook);
 
     // ---- rollback ----
-    /// The state now, for restoreState. It also rebuilds Box2D's world from
-    /// that state (its contacts and warm-starting caches are history that a
-    /// snapshot cannot hold in Box2D 2.4), so that this world and one
-    /// restored from the snapshot go on bit for bit alike: a run that saves
-    /// can differ in the last bits from one that does not, and runs that
-    /// save at the same ticks are equal. See docs/embedding.md.
+    /// The state now, for restoreState. By default it also rebuilds Box2D's
+    /// world from that state (its contacts and warm-starting caches are
+    /// history that a snapshot cannot hold in Box2D 2.4), so that this world
+    /// and one restored from the snapshot go on bit for bit alike: a run that
+    /// saves can differ in the last bits from one that does not, and runs that
+    /// save at the same ticks are equal. With WorldConfig::neutral_saves it
+    /// changes nothing (every step rebuilds): saving is neutral. See
+    /// docs/embedding.md.
     WorldSnapshot saveState();
     /// Back to a snapshot of this World: stepping on gives the same states,
     /// hashes and events as the run that saved it. Vehicles added since are

@@ -171,8 +171,15 @@ void checkExpectations(RunSummary& s, const ReplayDef& r) {
 
 }  // namespace
 
-ReplayPlayback::ReplayPlayback(const ReplayDef& replay)
-    : ticks_(replay.ticks), world_(replay.level_def, WorldConfig{replay.tick_hz}) {
+namespace {
+WorldConfig withTickRate(WorldConfig c, double tick_hz) {
+    c.tick_hz = tick_hz;
+    return c;
+}
+}  // namespace
+
+ReplayPlayback::ReplayPlayback(const ReplayDef& replay, WorldConfig config)
+    : ticks_(replay.ticks), world_(replay.level_def, withTickRate(config, replay.tick_hz)) {
     for (const ReplayCar& car : replay.cars) {
         ids_.push_back(world_.addVehicle(car.def, world_.spawnPose(car.spawn)));
         players_.emplace_back(car.inputs);
@@ -185,8 +192,8 @@ void ReplayPlayback::step() {
     ++tick_;
 }
 
-RunSummary runReplay(const ReplayDef& r, TelemetryWriter* telemetry) {
-    ReplayPlayback playback(r);
+RunSummary runReplay(const ReplayDef& r, TelemetryWriter* telemetry, WorldConfig config) {
+    ReplayPlayback playback(r, config);
     World& world = playback.world();
     const std::vector<VehicleId>& ids = playback.vehicles();
     const std::size_t n = r.cars.size();

@@ -427,6 +427,11 @@ void World::step() {
     w.contacts.clear();
     w.contact_of.clear();
     w.surface_changes.clear();
+    // Neutral saves: the Box2D world this step runs in is always the one
+    // restoreState would build from the state now, whether or not the game
+    // saved or restored since the last step (the caches Box2D keeps between
+    // steps never carry over, so no save can change them).
+    if (w.config.neutral_saves) w.canonicalise();
     const Ground& ground = w.sampling();
     // The named stages of one tick. Before the Box2D step a vehicle reads
     // only its own bodies and the ground, so its stages run back to back
@@ -646,6 +651,27 @@ std::vector<detail::TouchingPair> World::Impl::touchingPairs() const {
     return out;
 }
 
+void World::Impl::canonicalise() {
+    // What rebuild(bodies_only) reads, and no more: the races (their
+    // recorded tapes), events and settings stay where they are. The buffer
+    // is kept between ticks.
+    if (!canonical) canonical = std::make_shared<WorldSnapshot::Data>();
+    WorldSnapshot::Data& s = *canonical;
+    s.vehicles.clear();
+    for (const auto& v : vehicles) s.vehicles.push_back(v->save());
+    s.props.clear();
+    s.props_held.clear();
+    s.props_previous.clear();
+    for (const auto& p : props) {
+        s.props.push_back(detail::motionOf(p.body));
+        s.props_held.emplace_back(p.held, p.good);
+        s.props_previous.push_back(p.previous);
+    }
+    s.static_additions = static_additions.size();
+    s.touching = touchingPairs();
+    rebuild(s, true);
+}
+
 std::shared_ptr<WorldSnapshot::Data> World::Impl::snapshot() const {
     auto s = std::make_shared<WorldSnapshot::Data>();
     s->world_serial = serial;
@@ -735,7 +761,9 @@ WorldSnapshot World::saveState() {
     impl_->notInHook("World::saveState");
     WorldSnapshot out;
     auto data = impl_->snapshot();
-    impl_->rebuild(*data, true);
+    // Neutral saves: the next step rebuilds anyway, and so must the run
+    // that did not save; rebuilding here too would cost and change nothing.
+    if (!impl_->config.neutral_saves) impl_->rebuild(*data, true);
     out.data_ = std::move(data);
     return out;
 }

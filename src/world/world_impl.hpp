@@ -238,6 +238,12 @@ struct World::Impl : b2ContactListener {
     /// order, and (unless bodies_only: saveState's case, the rest being as
     /// the snapshot has it) the rest of the snapshot's state.
     void rebuild(const WorldSnapshot::Data& s, bool bodies_only);
+    /// WorldConfig::neutral_saves: the Box2D world rebuilt from the state
+    /// now, as saveState rebuilds it by default (the start of every step).
+    void canonicalise();
+    /// canonicalise's buffer, kept between ticks (a shared_ptr: Data is
+    /// defined below).
+    std::shared_ptr<WorldSnapshot::Data> canonical;
     void stepProps();
     void stepRaces();
     /// Puts vehicle i down at a pose, moving (reset and respawn), the call's

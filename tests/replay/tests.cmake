@@ -4,7 +4,8 @@ add_executable(replay_tests
   replay/replay_determinism_test.cpp
   replay/replay_errors_test.cpp
   replay/replay_format_test.cpp
-  replay/lifetime_test.cpp)
+  replay/lifetime_test.cpp
+  replay/state_test.cpp)
 target_link_libraries(replay_tests PRIVATE traction::replay GTest::gtest_main
   $<BUILD_INTERFACE:traction_build_flags>)
 target_compile_definitions(replay_tests PRIVATE
