@@ -146,3 +146,78 @@ BENCHMARK(BM_RestoreState)->Arg(1)->Arg(100)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 BENCHMARK_MAIN();
+
+// Issue 21: what WorldConfig::neutral_saves costs. N cars circling apart
+// (the grid) or a pack 2.2 m apart (contacts), stepped in the default mode
+// (arg 1 = 0) or the neutral one (1).
+namespace {
+WorldConfig mode(bool neutral) {
+    WorldConfig c;
+    c.neutral_saves = neutral;
+    return c;
+}
+void circling(World& world, int n) {
+    DriverInput in;
+    in.throttle = 0.4;
+    in.steer = 0.5;
+    for (int i = 0; i < n; ++i) world.setInput(world.addVehicle(buggy(), gridPose(i)), in);
+    for (int i = 0; i < 120; ++i) world.step();
+}
+}  // namespace
+
+void BM_StepByMode(benchmark::State& state) {
+    const int n = static_cast<int>(state.range(0));
+    World world(std::make_shared<UniformGround>(builtinSurface("asphalt")), mode(state.range(1) != 0));
+    circling(world, n);
+    for (auto _ : state) world.step();
+    state.counters["vehicles"] = n;
+}
+BENCHMARK(BM_StepByMode)->ArgsProduct({{4, 8, 100}, {0, 1}})->Unit(benchmark::kMicrosecond);
+
+void BM_PackByMode(benchmark::State& state) {
+    const int n = static_cast<int>(state.range(0));
+    World world(std::make_shared<UniformGround>(builtinSurface("asphalt")), mode(state.range(1) != 0));
+    DriverInput in;
+    in.throttle = 0.3;
+    for (int i = 0; i < n; ++i) {
+        const VehicleId id = world.addVehicle(buggy(), Pose{{0.0, 2.2 * i}, 0.0});
+        world.resetVehicle(id, Pose{{0.0, 2.2 * i}, 0.0}, Vec2{30.0, 0.0});
+        world.setInput(id, in);
+    }
+    for (auto _ : state) world.step();
+    state.counters["vehicles"] = n;
+}
+BENCHMARK(BM_PackByMode)->ArgsProduct({{8, 100}, {0, 1}})->Unit(benchmark::kMicrosecond);
+
+// A GGPO frame: restore 8 ticks back, then 8 × (step + save).
+void BM_GgpoFrame(benchmark::State& state) {
+    const int n = static_cast<int>(state.range(0));
+    World world(std::make_shared<UniformGround>(builtinSurface("asphalt")), mode(state.range(1) != 0));
+    circling(world, n);
+    const WorldSnapshot snap = world.saveState();
+    for (auto _ : state) {
+        world.restoreState(snap);
+        for (int k = 0; k < 8; ++k) {
+            world.step();
+            benchmark::DoNotOptimize(world.saveState());
+        }
+    }
+    state.counters["vehicles"] = n;
+}
+BENCHMARK(BM_GgpoFrame)->ArgsProduct({{4, 8, 100}, {0, 1}})->Unit(benchmark::kMicrosecond);
+
+// The step right after a restore (the restore itself is paused out).
+void BM_StepAfterRestore(benchmark::State& state) {
+    const int n = static_cast<int>(state.range(0));
+    World world(std::make_shared<UniformGround>(builtinSurface("asphalt")), mode(state.range(1) != 0));
+    circling(world, n);
+    const WorldSnapshot snap = world.saveState();
+    for (auto _ : state) {
+        state.PauseTiming();
+        world.restoreState(snap);
+        state.ResumeTiming();
+        world.step();
+    }
+    state.counters["vehicles"] = n;
+}
+BENCHMARK(BM_StepAfterRestore)->ArgsProduct({{4, 8, 100}, {0, 1}})->Unit(benchmark::kMicrosecond);

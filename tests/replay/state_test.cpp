@@ -177,3 +177,4 @@ TEST(NeutralSaves, AFourCarCrashWithImpulsesAndARespawnGivesOneHashHoweverItSave
     // The crash is one: by default, saving every tick takes it elsewhere.
     EXPECT_GE(firstDifference(crash(Saves::None, {}), crash(Saves::EveryTick, {})), 0);
 }
+
