@@ -75,6 +75,7 @@ target_link_libraries(traction_level
 traction_layer_library(world
   world/input_tape.cpp
   world/level_bodies.cpp
+  world/state_bytes.cpp
   world/state_hash.cpp
   world/vehicle_runtime.cpp
   world/world.cpp)

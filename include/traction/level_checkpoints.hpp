@@ -45,6 +45,10 @@ public:
 
     /// Back to the start: next checkpoint 0, no laps.
     void reset();
+    /// Where a saved state had it (World::restoreStateBytes). Throws
+    /// std::invalid_argument for a checkpoint the loop has not (0 with none)
+    /// or negative laps.
+    void restore(int next_checkpoint, int laps);
 
 private:
     std::vector<LevelCheckpoint> checkpoints_;

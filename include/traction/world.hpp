@@ -350,6 +350,23 @@ public:
     /// std::invalid_argument for an empty snapshot or another World's.
     void restoreState(const WorldSnapshot& snapshot);
 
+    /// The state now as bytes (docs/state-format.md): what a snapshot holds
+    /// but the recorded tapes and the stage hook, little-endian, versioned,
+    /// with a checksum, the level's content hash and every car's definition,
+    /// so that restoreStateBytes brings it back into any World built from
+    /// the same level with the same WorldConfig, in another process too.
+    /// Changes nothing (it does not rebuild). Throws std::logic_error for a
+    /// World built from a Ground alone (its surfaces have no names to write).
+    std::vector<std::uint8_t> saveStateBytes() const;
+    /// Back to saved bytes: as restoreState, from then on the same states
+    /// and hashes as the World that saved them (with neutral_saves, as any
+    /// run of it). Recording goes on as the bytes say, with empty tapes.
+    /// Truncated, corrupted, other-version, other-level or other-config
+    /// bytes, and values a World would refuse, throw std::invalid_argument
+    /// (LoadError for a car's definition) naming what is wrong, the World
+    /// unchanged.
+    void restoreStateBytes(const std::uint8_t* data, std::size_t size);
+
     // ---- interpolation for drawing between ticks ----
     /// The car's pose before the last step (its pose now for a car added or
     /// reset since).

@@ -1,5 +1,9 @@
 #include "traction/level_checkpoints.hpp"
 
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
 #include <utility>
 
 namespace traction {
@@ -39,6 +43,15 @@ std::optional<CheckpointEvent> CheckpointTracker::update(Vec2 previous, Vec2 cur
 void CheckpointTracker::reset() {
     next_ = 0;
     laps_ = 0;
+}
+
+void CheckpointTracker::restore(int next_checkpoint, int laps) {
+    const int n = static_cast<int>(checkpoints_.size());
+    if (next_checkpoint < 0 || next_checkpoint >= std::max(n, 1) || laps < 0)
+        throw std::invalid_argument("CheckpointTracker::restore: next checkpoint " + std::to_string(next_checkpoint) +
+                                    " of " + std::to_string(n) + ", laps " + std::to_string(laps));
+    next_ = next_checkpoint;
+    laps_ = laps;
 }
 
 }  // namespace traction

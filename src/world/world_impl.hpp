@@ -50,6 +50,18 @@ public:
         return s;
     }
     bool everChanged() const { return !entries_.empty(); }
+    /// The changed values that stand for `from` (on or off), or nullptr.
+    const SurfaceDef* changedOf(const SurfaceDef* from) const {
+        for (const Entry& e : entries_)
+            if (e.from == from) return e.to.get();
+        return nullptr;
+    }
+    /// Each entry's ground surface, in entry order (save()'s order).
+    std::vector<const SurfaceDef*> froms() const {
+        std::vector<const SurfaceDef*> out;
+        for (const Entry& e : entries_) out.push_back(e.from);
+        return out;
+    }
     void set(const SurfaceDef* from, const SurfaceDef& to) {
         for (Entry& e : entries_)
             if (e.from == from) {
@@ -244,6 +256,9 @@ struct World::Impl : b2ContactListener {
     /// canonicalise's buffer, kept between ticks (a shared_ptr: Data is
     /// defined below).
     std::shared_ptr<WorldSnapshot::Data> canonical;
+    /// FNV-1a of the level's saveLevelText, for the state bytes (0: not yet
+    /// worked out; the level is const, so racing threads agree).
+    mutable std::atomic<std::uint64_t> level_hash{0};
     void stepProps();
     void stepRaces();
     /// Puts vehicle i down at a pose, moving (reset and respawn), the call's

@@ -178,3 +178,173 @@ TEST(NeutralSaves, AFourCarCrashWithImpulsesAndARespawnGivesOneHashHoweverItSave
     EXPECT_GE(firstDifference(crash(Saves::None, {}), crash(Saves::EveryTick, {})), 0);
 }
 
+
+// ---- state as bytes ----
+
+namespace {
+
+/// The replay's inputs tick by tick (a TapePlayer only goes forward).
+std::vector<std::vector<DriverInput>> inputsOf(const ReplayDef& r) {
+    std::vector<std::vector<DriverInput>> inputs(r.ticks);
+    for (const ReplayCar& c : r.cars) {
+        TapePlayer player(c.inputs);
+        for (std::uint64_t t = 0; t < r.ticks; ++t) inputs[t].push_back(player.inputAt(t));
+    }
+    return inputs;
+}
+
+/// A city race for the bytes: four cars (two definitions) on the spawns,
+/// a wall and a box added in code, rain on the cobbles, an impulse.
+struct CityRace {
+    std::shared_ptr<const LevelDef> level = std::make_shared<const LevelDef>(loadLevel("city"));
+    World w;
+    std::vector<VehicleId> ids;
+    explicit CityRace(WorldConfig c = neutral()) : w(level, c) {
+        auto buggy = std::make_shared<const VehicleDef>(loadVehicle("buggy"));
+        auto boxster = std::make_shared<const VehicleDef>(loadVehicle("boxster_s"));
+        for (int i = 0; i < 4; ++i) ids.push_back(w.addVehicle(i % 2 ? boxster : buggy, w.spawnPose(i)));
+    }
+    void game(std::uint64_t t) {
+        for (std::size_t i = 0; i < ids.size(); ++i) {
+            DriverInput in;
+            in.throttle = 0.8;
+            in.steer = std::sin(0.01 * static_cast<double>(t) + static_cast<double>(i));
+            w.setInput(ids[i], in);
+        }
+        if (t == 20) w.addStaticBox({5, 5}, {2, 1}, 0.3);
+        if (t == 30) {
+            SurfaceDef wet = level->surfaces.front();
+            wet.adhesion = 0.5;
+            w.setSurface(wet.name, wet);
+        }
+        if (t == 40 && ids.size() > 2) w.applyImpulse(ids[2], {500, 800});
+    }
+    std::vector<std::uint64_t> run(std::uint64_t from, std::uint64_t to) {
+        std::vector<std::uint64_t> h;
+        for (std::uint64_t t = from; t < to; ++t) {
+            game(t);
+            w.step();
+            h.push_back(w.stateHash());
+        }
+        return h;
+    }
+};
+
+std::string refusal(World& w, const std::vector<std::uint8_t>& b) {
+    try {
+        w.restoreStateBytes(b.data(), b.size());
+    } catch (const std::invalid_argument& e) {
+        return e.what();
+    }
+    return "(restored)";
+}
+
+}  // namespace
+
+TEST(StateBytes, EveryBundledReplaySavedMidwayResumesInAFreshWorldAtTheStraightRunsHash) {
+    for (const std::string& f : bundledReplays()) {
+        SCOPED_TRACE(f);
+        const ReplayDef r = loadReplayFile(f);
+        const auto inputs = inputsOf(r);
+        const std::uint64_t at = r.ticks / 3;
+        ReplayPlayback straight(r, neutral());
+        std::vector<std::uint8_t> bytes;
+        while (!straight.done()) {
+            if (straight.tick() == at) bytes = straight.world().saveStateBytes();
+            straight.step();
+        }
+        // A fresh World of its own level, loaded again: as another process would.
+        const ReplayDef again = loadReplayFile(f);
+        ReplayPlayback fresh(again, neutral());
+        fresh.world().restoreStateBytes(bytes.data(), bytes.size());
+        EXPECT_EQ(fresh.world().tick(), at);
+        for (std::uint64_t t = at; t < r.ticks; ++t) {
+            for (std::size_t i = 0; i < inputs[t].size(); ++i) fresh.world().setInput(fresh.vehicles()[i], inputs[t][i]);
+            fresh.world().step();
+        }
+        EXPECT_EQ(fresh.world().stateHash(), straight.world().stateHash());
+    }
+}
+
+TEST(StateBytes, AFourCarRaceWithRainAnAddedBoxAndAnImpulseResumesFromBytes) {
+    for (bool neutral_mode : {true, false}) {
+        SCOPED_TRACE(neutral_mode ? "neutral" : "default");
+        WorldConfig c;
+        c.neutral_saves = neutral_mode;
+        CityRace a(c);
+        a.run(0, 120);
+        // By default a save rebuilds Box2D's world and bytes restore into
+        // the rebuilt one; saveState first makes the saving run that one.
+        if (!neutral_mode) a.w.saveState();
+        const std::vector<std::uint8_t> bytes = a.w.saveStateBytes();
+        EXPECT_EQ(a.w.saveStateBytes(), bytes) << "saving bytes changes nothing";
+        CityRace b(c);  // its own cars at the spawns: the bytes replace them
+        b.w.restoreStateBytes(bytes.data(), bytes.size());
+        EXPECT_EQ(b.w.stateHash(), a.w.stateHash());
+        EXPECT_EQ(b.w.saveStateBytes(), bytes) << "restored bytes save as they were";
+        EXPECT_EQ(b.run(120, 400), a.run(120, 400));
+        EXPECT_EQ(b.w.surfaceAt(b.level->spawns[0].position).surface->adhesion,
+                  a.w.surfaceAt(a.level->spawns[0].position).surface->adhesion);
+    }
+}
+
+TEST(StateBytes, BytesPerCar) {
+    CityRace one;
+    for (std::size_t i = 1; i < one.ids.size(); ++i) one.w.removeVehicle(one.ids[i]);
+    one.ids.resize(1);
+    CityRace four;
+    one.run(0, 60);
+    four.run(0, 60);
+    const std::size_t b1 = one.w.saveStateBytes().size(), b4 = four.w.saveStateBytes().size();
+    // Two definitions' text in the four-car race, one in the one-car one:
+    // what a car adds beyond its definition is (b4 - b1 - definition) / 3.
+    std::printf("state bytes: 1 car %zu, 4 cars (2 definitions) %zu\n", b1, b4);
+    EXPECT_GT(b4, b1);
+    EXPECT_LT(b1, 16384u);
+}
+
+TEST(StateBytes, SixKindsOfDamagedBytesAreRefusedByName) {
+    CityRace a;
+    a.run(0, 60);
+    const std::vector<std::uint8_t> good = a.w.saveStateBytes();
+    CityRace b;
+    const std::uint64_t before = b.w.stateHash();
+
+    auto truncated = good;
+    truncated.resize(good.size() / 2);
+    EXPECT_NE(refusal(b.w, truncated).find("truncated"), std::string::npos) << refusal(b.w, truncated);
+    EXPECT_NE(refusal(b.w, {}).find("truncated"), std::string::npos);
+
+    auto corrupted = good;
+    corrupted[corrupted.size() - 100] ^= 0x10;
+    EXPECT_NE(refusal(b.w, corrupted).find("checksum"), std::string::npos) << refusal(b.w, corrupted);
+
+    auto magic = good;
+    magic[0] = 'X';
+    EXPECT_NE(refusal(b.w, magic).find("magic"), std::string::npos) << refusal(b.w, magic);
+
+    auto version = good;
+    version[8] = 99;
+    EXPECT_NE(refusal(b.w, version).find("version 99"), std::string::npos) << refusal(b.w, version);
+
+    auto longer = good;
+    longer.push_back(0);
+    EXPECT_NE(refusal(b.w, longer).find("after the end"), std::string::npos) << refusal(b.w, longer);
+
+    World offroad(std::make_shared<const LevelDef>(loadLevel("offroad")), neutral());
+    EXPECT_NE(refusal(offroad, good).find("another level"), std::string::npos) << refusal(offroad, good);
+
+    WorldConfig fast = neutral();
+    fast.tick_hz = 120.0;
+    World other_rate(a.level, fast);
+    EXPECT_NE(refusal(other_rate, good).find("WorldConfig"), std::string::npos) << refusal(other_rate, good);
+
+    EXPECT_EQ(b.w.stateHash(), before) << "a refusal leaves the World as it was";
+    b.w.restoreStateBytes(good.data(), good.size());
+    EXPECT_EQ(b.w.stateHash(), a.w.stateHash());
+}
+
+TEST(StateBytes, AWorldWithoutALevelSaysSo) {
+    World w(std::make_shared<UniformGround>(builtinSurface("asphalt")));
+    EXPECT_THROW(w.saveStateBytes(), std::logic_error);
+}

@@ -1,0 +1,638 @@
+// World::saveStateBytes and restoreStateBytes: the state of a World as a
+// versioned little-endian byte string (docs/state-format.md). One list of
+// fields per structure (the io() functions), read and written by the same
+// code, so the writer and the reader cannot drift apart. Every count and
+// value read is checked before the World is touched: bad bytes throw
+// std::invalid_argument and leave the World as it was.
+#include <box2d/box2d.h>
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <map>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "traction/level_ground.hpp"
+#include "traction/level_io.hpp"
+#include "traction/vehicle_io.hpp"
+#include "traction/world.hpp"
+#include "body_tags.hpp"
+#include "vehicle_runtime.hpp"
+#include "world_checks.hpp"
+#include "world_impl.hpp"
+
+namespace traction {
+
+namespace {
+
+constexpr char kMagic[8] = {'T', 'R', 'A', 'C', 'S', 'T', 'A', 'T'};
+constexpr std::uint32_t kVersion = 1;
+/// magic, version, flags, payload size, checksum.
+constexpr std::size_t kHeaderSize = 8 + 4 + 4 + 8 + 8;
+constexpr const char* kRestore = "World::restoreStateBytes";
+
+std::uint64_t fnv1a(const std::uint8_t* p, std::size_t n) {
+    std::uint64_t h = 0xcbf29ce484222325ull;
+    for (std::size_t i = 0; i < n; ++i) h = (h ^ p[i]) * 0x100000001b3ull;
+    return h;
+}
+std::uint64_t fnv1a(const std::string& s) { return fnv1a(reinterpret_cast<const std::uint8_t*>(s.data()), s.size()); }
+
+[[noreturn]] void refuse(const std::string& what) { throw std::invalid_argument(std::string(kRestore) + ": " + what); }
+
+/// Little-endian whatever the host (x86-64 is; the shifts make it so elsewhere).
+class Writer {
+public:
+    std::vector<std::uint8_t> bytes;
+    void u64(std::uint64_t v) {
+        for (int i = 0; i < 8; ++i) bytes.push_back(static_cast<std::uint8_t>(v >> (8 * i)));
+    }
+    void u32(std::uint32_t v) {
+        for (int i = 0; i < 4; ++i) bytes.push_back(static_cast<std::uint8_t>(v >> (8 * i)));
+    }
+    // The visitor's calls (io() below): each takes its value by reference.
+    void f(std::uint64_t& v, const char*) { u64(v); }
+    void f(std::uint32_t& v, const char*) { u32(v); }
+    void f(int& v, const char*) { u32(static_cast<std::uint32_t>(v)); }
+    void f(bool& v, const char*) { bytes.push_back(v ? 1 : 0); }
+    void f(std::uint8_t& v, const char*) { bytes.push_back(v); }
+    void f(double& v, const char*) {
+        std::uint64_t b;
+        std::memcpy(&b, &v, 8);
+        u64(b);
+    }
+    void f(float& v, const char*) {
+        std::uint32_t b;
+        std::memcpy(&b, &v, 4);
+        u32(b);
+    }
+    void f(std::string& s, const char*) {
+        u64(s.size());
+        bytes.insert(bytes.end(), s.begin(), s.end());
+    }
+    /// A count before a list: written as it is.
+    std::size_t count(std::size_t n, std::size_t, const char*) {
+        u64(n);
+        return n;
+    }
+    static constexpr bool reading = false;
+};
+
+class Reader {
+public:
+    Reader(const std::uint8_t* p, std::size_t n) : p_(p), n_(n) {}
+    std::uint64_t u64(const char* what) {
+        need(8, what);
+        std::uint64_t v = 0;
+        for (int i = 0; i < 8; ++i) v |= std::uint64_t(p_[at_ + i]) << (8 * i);
+        at_ += 8;
+        return v;
+    }
+    std::uint32_t u32(const char* what) {
+        need(4, what);
+        std::uint32_t v = 0;
+        for (int i = 0; i < 4; ++i) v |= std::uint32_t(p_[at_ + i]) << (8 * i);
+        at_ += 4;
+        return v;
+    }
+    void f(std::uint64_t& v, const char* what) { v = u64(what); }
+    void f(std::uint32_t& v, const char* what) { v = u32(what); }
+    void f(int& v, const char* what) { v = static_cast<int>(u32(what)); }
+    void f(bool& v, const char* what) {
+        need(1, what);
+        const std::uint8_t b = p_[at_++];
+        if (b > 1) refuse(std::string(what) + " is " + std::to_string(b) + ", not 0 or 1 (corrupted)");
+        v = b == 1;
+    }
+    void f(std::uint8_t& v, const char* what) {
+        need(1, what);
+        v = p_[at_++];
+    }
+    void f(double& v, const char* what) {
+        const std::uint64_t b = u64(what);
+        std::memcpy(&v, &b, 8);
+    }
+    void f(float& v, const char* what) {
+        const std::uint32_t b = u32(what);
+        std::memcpy(&v, &b, 4);
+    }
+    void f(std::string& s, const char* what) {
+        const std::uint64_t n = u64(what);
+        if (n > n_ - at_) refuse(std::string("truncated: ") + what + " of " + std::to_string(n) + " bytes, " +
+                                 std::to_string(n_ - at_) + " left");
+        s.assign(reinterpret_cast<const char*>(p_ + at_), static_cast<std::size_t>(n));
+        at_ += static_cast<std::size_t>(n);
+    }
+    /// A count before a list whose items take at least `min_item` bytes:
+    /// one the rest of the bytes cannot hold is refused before anything is
+    /// allocated for it.
+    std::size_t count(std::size_t, std::size_t min_item, const char* what) {
+        const std::uint64_t n = u64(what);
+        if (min_item > 0 && n > (n_ - at_) / min_item)
+            refuse(std::string("truncated: ") + std::to_string(n) + " " + what + " do not fit in the " +
+                   std::to_string(n_ - at_) + " bytes left");
+        return static_cast<std::size_t>(n);
+    }
+    std::size_t left() const { return n_ - at_; }
+    static constexpr bool reading = true;
+
+private:
+    void need(std::size_t k, const char* what) {
+        if (n_ - at_ < k) refuse(std::string("truncated: ") + what + " at byte " + std::to_string(at_));
+    }
+    const std::uint8_t* p_;
+    std::size_t n_, at_ = 0;
+};
+
+// ---- the field lists ----
+
+template <class A> void io(A& a, Vec2& v, const char* w) { a.f(v.x, w), a.f(v.y, w); }
+template <class A> void io(A& a, b2Vec2& v, const char* w) { a.f(v.x, w), a.f(v.y, w); }
+template <class A> void io(A& a, b2Transform& t, const char* w) { io(a, t.p, w), a.f(t.q.s, w), a.f(t.q.c, w); }
+template <class A> void io(A& a, Pose& p, const char* w) { io(a, p.position, w), a.f(p.heading_rad, w); }
+template <class A> void io(A& a, BodyRef& r, const char* w) {
+    std::uint8_t k = static_cast<std::uint8_t>(r.kind);
+    a.f(k, w);
+    if (k > static_cast<std::uint8_t>(BodyKind::Prop)) refuse(std::string(w) + ": no body kind " + std::to_string(k));
+    r.kind = static_cast<BodyKind>(k);
+    a.f(r.id, w);
+}
+template <class A> void io(A& a, DriverInput& in) {
+    a.f(in.throttle, "input"), a.f(in.brake, "input"), a.f(in.steer, "input"), a.f(in.handbrake, "input");
+    a.f(in.reverse, "input"), a.f(in.shift, "input");
+}
+template <class A> void io(A& a, physics::DrivetrainState& d) {
+    const char* w = "drivetrain";
+    a.f(d.gear, w), a.f(d.rpm, w), a.f(d.lockout_s, w), a.f(d.clutch_slipping, w), a.f(d.shifts, w);
+    a.f(d.pending_shift, w), a.f(d.shifting_s, w), a.f(d.limited, w);
+}
+template <class A> void io(A& a, detail::BodyMotion& m) {
+    const char* w = "body motion";
+    io(a, m.position, w), a.f(m.angle, w), io(a, m.velocity, w), a.f(m.angular_velocity, w);
+    a.f(m.awake, w), a.f(m.enabled, w);
+}
+
+/// A pointer to one of the World's surfaces, as an index: 0 none, 1 + i
+/// the level's surface i, 1 + n + i the values setSurface gave surface i.
+struct SurfaceIndex {
+    const std::vector<SurfaceDef>* base;
+    const detail::TunedGround* tuned;
+    std::uint32_t of(const SurfaceDef* s) const {
+        if (!s) return 0;
+        const auto n = static_cast<std::uint32_t>(base->size());
+        for (std::uint32_t i = 0; i < n; ++i) {
+            if (s == &(*base)[i]) return 1 + i;
+            if (s == tuned->changedOf(&(*base)[i])) return 1 + n + i;
+        }
+        throw std::logic_error("World::saveStateBytes: a surface that is not the level's");
+    }
+    /// For the reader: the surface of an index (its changed values: those
+    /// the bytes' setSurface entries make, looked up after they are made).
+    const SurfaceDef* at(std::uint32_t k, const detail::TunedGround& t, const char* w) const {
+        const auto n = static_cast<std::uint32_t>(base->size());
+        if (k == 0) return nullptr;
+        if (k <= n) return &(*base)[k - 1];
+        if (k <= 2 * n)
+            if (const SurfaceDef* c = t.changedOf(&(*base)[k - 1 - n])) return c;
+        refuse(std::string(w) + ": no surface " + std::to_string(k));
+    }
+};
+
+template <class A> void io(A& a, TyreState& t, std::uint32_t& surface) {
+    const char* w = "tyre state";
+    a.f(surface, w), a.f(t.region, w), io(a, t.position, w), a.f(t.angle_rad, w), a.f(t.steer_rad, w);
+    a.f(t.load_n, w), a.f(t.slip_angle_rad, w), a.f(t.slip_ratio, w), a.f(t.spin_rad_s, w);
+    io(a, t.force_n, w), a.f(t.budget_n, w), a.f(t.saturated, w), a.f(t.sliding, w), a.f(t.slip_speed_mps, w);
+}
+template <class A> void io(A& a, VehicleState& s, std::array<std::uint32_t, 4>& surfaces) {
+    const char* w = "vehicle state";
+    io(a, s.position, w), a.f(s.heading_rad, w), io(a, s.velocity, w), io(a, s.local_velocity, w);
+    a.f(s.yaw_rate, w), a.f(s.speed_mps, w), io(a, s.local_accel, w), a.f(s.engine_rpm, w);
+    a.f(s.gear, w), a.f(s.shifts, w), a.f(s.clutch_slipping, w), a.f(s.steer_rad, w);
+    for (std::size_t k = 0; k < 4; ++k) io(a, s.tyres[k], surfaces[k]);
+}
+
+/// A car as the bytes hold it: its snapshot, its definition's index in the
+/// table of definitions and its tyres' surface indices.
+struct CarBytes {
+    detail::VehicleSnapshot v;
+    std::uint32_t def = 0;
+    std::array<std::uint32_t, 4> surfaces{};
+};
+template <class A> void io(A& a, CarBytes& c) {
+    const char* w = "car";
+    a.f(c.v.id, "car id"), a.f(c.def, "car definition index");
+    io(a, c.v.input), io(a, c.v.state, c.surfaces), io(a, c.v.drivetrain);
+    a.f(c.v.held, w), a.f(c.v.forces_finite, w), io(a, c.v.game_load.force_n, w), a.f(c.v.game_load.torque_nm, w);
+    io(a, c.v.last_velocity, w);
+    for (bool& b : c.v.sliding) a.f(b, w);
+    for (double& d : c.v.rolling_slip) a.f(d, w);
+    io(a, c.v.chassis);
+    for (auto& t : c.v.tyres) io(a, t);
+    for (std::size_t k = 0; k < 4; ++k) {
+        io(a, c.v.anchor_chassis[k], "joint"), io(a, c.v.anchor_tyre[k], "joint");
+        a.f(c.v.reference_angle[k], "joint"), a.f(c.v.lower[k], "joint"), a.f(c.v.upper[k], "joint");
+    }
+}
+
+struct RaceBytes {
+    int next_checkpoint = 0, laps = 0;
+    RaceProgress progress;
+    Vec2 last_position;
+    Pose previous;
+};
+template <class A> void io(A& a, RaceBytes& r) {
+    const char* w = "race";
+    a.f(r.next_checkpoint, w), a.f(r.laps, w);
+    a.f(r.progress.next_checkpoint, w), a.f(r.progress.laps, w), a.f(r.progress.lap_start_tick, w);
+    io(a, r.last_position, w), io(a, r.previous, w);
+}
+
+struct PropBytes {
+    detail::BodyMotion motion;
+    bool held = false;
+    b2Transform good, previous;
+};
+template <class A> void io(A& a, PropBytes& p) {
+    io(a, p.motion), a.f(p.held, "prop"), io(a, p.good, "prop"), io(a, p.previous, "prop");
+}
+
+template <class A> void io(A& a, detail::StaticAddition& s) {
+    const char* w = "static addition";
+    std::uint8_t k = static_cast<std::uint8_t>(s.kind);
+    a.f(k, w);
+    if (k > 2) refuse(std::string(w) + ": no kind " + std::to_string(k));
+    s.kind = static_cast<detail::StaticAddition::Kind>(k);
+    std::size_t n = a.count(s.points.size(), 16, "wall points");
+    if (A::reading) s.points.resize(n);
+    for (Vec2& p : s.points) io(a, p, w);
+    a.f(s.loop, w), io(a, s.center, w), io(a, s.size, w), a.f(s.angle_rad, w), a.f(s.radius, w);
+}
+
+struct SurfaceBytes {
+    bool on = false;
+    std::uint32_t base = 0;  ///< the level's surface index
+    SurfaceDef values;
+};
+template <class A> void io(A& a, SurfaceBytes& s) {
+    const char* w = "changed surface";
+    a.f(s.on, w), a.f(s.base, w), a.f(s.values.name, w), a.f(s.values.adhesion, w);
+    a.f(s.values.rolling_resistance, w), a.f(s.values.sink_drag_per_mps, w);
+    a.f(s.values.color.r, w), a.f(s.values.color.g, w), a.f(s.values.color.b, w), a.f(s.values.sliding_adhesion, w);
+}
+
+template <class A> void io(A& a, WorldEvent& e) {
+    const char* w = "event";
+    std::uint8_t k = static_cast<std::uint8_t>(e.kind);
+    a.f(k, w);
+    if (k > static_cast<std::uint8_t>(WorldEvent::Kind::PropHeld)) refuse("event: no kind " + std::to_string(k));
+    e.kind = static_cast<WorldEvent::Kind>(k);
+    a.f(e.tick, w), a.f(e.vehicle, w), a.f(e.checkpoint, w), a.f(e.laps, w), a.f(e.prop, w);
+}
+template <class A> void io(A& a, ContactEvent& e) {
+    const char* w = "contact";
+    a.f(e.tick, w), io(a, e.a, w), io(a, e.b, w), io(a, e.point, w), io(a, e.normal, w);
+    a.f(e.approach_speed_mps, w), a.f(e.impulse_ns, w);
+}
+struct SurfaceEventBytes {
+    SurfaceEvent e;
+    std::uint32_t from = 0, to = 0;
+};
+template <class A> void io(A& a, SurfaceEventBytes& s) {
+    const char* w = "surface change";
+    a.f(s.e.tick, w), a.f(s.e.vehicle, w), a.f(s.e.tyre, w), a.f(s.from, w), a.f(s.to, w);
+    a.f(s.e.region_from, w), a.f(s.e.region_to, w);
+}
+
+/// Everything after the header, in its order.
+struct Payload {
+    std::uint64_t level_hash = 0;
+    double tick_hz = 0.0;
+    int velocity_iterations = 0, position_iterations = 0;
+    bool neutral_saves = false;
+    std::vector<std::string> definitions;  ///< saveVehicle's JSON, each once
+    std::uint64_t tick = 0;
+    std::uint32_t next_id = 1;
+    bool recording = false;
+    std::vector<CarBytes> cars;
+    std::vector<RaceBytes> races;
+    std::vector<PropBytes> props;
+    std::vector<detail::StaticAddition> additions;
+    std::uint32_t walls_added = 0, obstacles_added = 0;
+    std::vector<SurfaceBytes> surfaces;
+    std::vector<detail::TouchingPair> touching;
+    std::vector<WorldEvent> events;
+    std::vector<ContactEvent> contacts;
+    std::vector<SurfaceEventBytes> surface_changes;
+};
+
+template <class A, class T>
+void list(A& a, std::vector<T>& v, std::size_t min_item, const char* what) {
+    const std::size_t n = a.count(v.size(), min_item, what);
+    if (A::reading) v.resize(n);
+    for (T& x : v) io(a, x);
+}
+
+template <class A> void io(A& a, std::string& s) { a.f(s, "car definition"); }
+template <class A> void io(A& a, detail::TouchingPair& p) { io(a, p.first, "touching"), io(a, p.second, "touching"); }
+
+template <class A> void io(A& a, Payload& p) {
+    a.f(p.level_hash, "level hash"), a.f(p.tick_hz, "tick rate");
+    a.f(p.velocity_iterations, "solver"), a.f(p.position_iterations, "solver"), a.f(p.neutral_saves, "mode");
+    list(a, p.definitions, 8, "car definitions");
+    a.f(p.tick, "tick"), a.f(p.next_id, "next id"), a.f(p.recording, "recording");
+    list(a, p.cars, 64, "cars");
+    list(a, p.races, 16, "races");
+    list(a, p.props, 16, "props");
+    list(a, p.additions, 16, "static additions");
+    a.f(p.walls_added, "walls added"), a.f(p.obstacles_added, "obstacles added");
+    list(a, p.surfaces, 16, "changed surfaces");
+    list(a, p.touching, 10, "touching pairs");
+    list(a, p.events, 16, "events");
+    list(a, p.contacts, 16, "contacts");
+    list(a, p.surface_changes, 16, "surface changes");
+}
+
+bool finite(b2Vec2 v) { return std::isfinite(v.x) && std::isfinite(v.y); }
+
+/// A body motion a Box2D world can take: finite, within the world's extent.
+void checkMotion(const detail::BodyMotion& m, const std::string& what) {
+    if (!finite(m.position) || !finite(m.velocity) || !std::isfinite(m.angle) || !std::isfinite(m.angular_velocity))
+        refuse(what + ": not finite");
+    detail::checkPoint(kRestore, what + " position", Vec2{m.position.x, m.position.y});
+    detail::checkAngle(kRestore, what + " angle", m.angle);
+}
+
+}  // namespace
+
+std::vector<std::uint8_t> World::saveStateBytes() const {
+    const Impl& w = *impl_;
+    const auto* lg = dynamic_cast<const LevelGround*>(w.ground.get());
+    if (!w.level || !lg)
+        throw std::logic_error("World::saveStateBytes: the World has no level (a Ground's surfaces have no names)");
+    std::uint64_t level_hash = w.level_hash.load();
+    if (level_hash == 0) {
+        level_hash = fnv1a(saveLevelText(*w.level)) | 1;  // never 0: 0 is "not yet"
+        w.level_hash.store(level_hash);
+    }
+    const SurfaceIndex surfaces{&lg->surfaces(), &w.tuned};
+    const auto data = w.snapshot();
+    Payload p;
+    p.level_hash = level_hash;
+    p.tick_hz = w.config.tick_hz;
+    p.velocity_iterations = w.config.velocity_iterations;
+    p.position_iterations = w.config.position_iterations;
+    p.neutral_saves = w.config.neutral_saves;
+    p.tick = data->tick;
+    p.next_id = data->next_id;
+    p.recording = data->recording;
+    std::map<const VehicleDef*, std::uint32_t> def_index;  // cars sharing a definition share its text
+    for (const detail::VehicleSnapshot& v : data->vehicles) {
+        CarBytes c;
+        c.v = v;
+        auto it = def_index.find(v.def.get());
+        if (it == def_index.end()) {
+            it = def_index.emplace(v.def.get(), static_cast<std::uint32_t>(p.definitions.size())).first;
+            p.definitions.push_back(saveVehicle(*v.def));
+        }
+        c.def = it->second;
+        for (std::size_t k = 0; k < 4; ++k) c.surfaces[k] = surfaces.of(v.state.tyres[k].surface);
+        p.cars.push_back(std::move(c));
+    }
+    for (const detail::RaceRuntime& r : data->races)
+        p.races.push_back({r.tracker.nextCheckpoint(), r.tracker.lapsCompleted(), r.progress, r.last_position, r.previous});
+    for (std::size_t i = 0; i < data->props.size(); ++i)
+        p.props.push_back({data->props[i], data->props_held[i].first, data->props_held[i].second, data->props_previous[i]});
+    p.additions = w.static_additions;
+    p.walls_added = data->walls_added;
+    p.obstacles_added = data->obstacles_added;
+    const std::vector<const SurfaceDef*> froms = w.tuned.froms();
+    for (std::size_t i = 0; i < data->surfaces.size(); ++i) {
+        SurfaceBytes s;
+        s.on = data->surfaces[i].has_value();
+        s.base = surfaces.of(froms[i]) - 1;
+        if (s.on) s.values = *data->surfaces[i];
+        p.surfaces.push_back(s);
+    }
+    p.touching = data->touching;
+    p.events = data->events;
+    p.contacts = data->contacts;
+    for (const SurfaceEvent& e : data->surface_changes)
+        p.surface_changes.push_back({e, surfaces.of(e.from), surfaces.of(e.to)});
+
+    Writer body;
+    io(body, p);
+    Writer out;
+    out.bytes.assign(kMagic, kMagic + 8);
+    out.u32(kVersion);
+    out.u32(0);  // flags: none yet
+    out.u64(body.bytes.size());
+    out.u64(fnv1a(body.bytes.data(), body.bytes.size()));
+    out.bytes.insert(out.bytes.end(), body.bytes.begin(), body.bytes.end());
+    return std::move(out.bytes);
+}
+
+void World::restoreStateBytes(const std::uint8_t* data, std::size_t size) {
+    impl_->notInHook(kRestore);
+    Impl& w = *impl_;
+    if (!data && size > 0) refuse("no data");
+    if (size < kHeaderSize)
+        refuse("truncated: " + std::to_string(size) + " bytes, the header alone is " + std::to_string(kHeaderSize));
+    if (std::memcmp(data, kMagic, 8) != 0) refuse("not traction state bytes (the magic \"TRACSTAT\" is missing)");
+    Reader head(data + 8, kHeaderSize - 8);
+    const std::uint32_t version = head.u32("version");
+    if (version != kVersion)
+        refuse("version " + std::to_string(version) + ", this build reads version " + std::to_string(kVersion));
+    const std::uint32_t flags = head.u32("flags");
+    if (flags != 0) refuse("unknown flags " + std::to_string(flags) + " (corrupted)");
+    const std::uint64_t length = head.u64("payload size");
+    const std::uint64_t checksum = head.u64("checksum");
+    if (length > size - kHeaderSize)
+        refuse("truncated: the header says " + std::to_string(length) + " bytes follow it, " +
+               std::to_string(size - kHeaderSize) + " do");
+    if (length < size - kHeaderSize)
+        refuse(std::to_string(size - kHeaderSize - length) + " bytes after the end (the header says " +
+               std::to_string(length) + " follow it)");
+    const std::uint8_t* body = data + kHeaderSize;
+    if (fnv1a(body, static_cast<std::size_t>(length)) != checksum) refuse("checksum mismatch: the bytes are corrupted");
+
+    Payload p;
+    Reader r(body, static_cast<std::size_t>(length));
+    // The level and the config first: bytes of another level are named as such.
+    r.f(p.level_hash, "level hash");
+    const auto* lg = dynamic_cast<const LevelGround*>(w.ground.get());
+    if (!w.level || !lg) refuse("the World has no level (state bytes are a level's)");
+    std::uint64_t mine = w.level_hash.load();
+    if (mine == 0) {
+        mine = fnv1a(saveLevelText(*w.level)) | 1;
+        w.level_hash.store(mine);
+    }
+    if (p.level_hash != mine) refuse("the bytes are of another level (its content hash differs from this World's)");
+    Reader all(body, static_cast<std::size_t>(length));
+    io(all, p);
+    if (all.left() != 0) refuse(std::to_string(all.left()) + " bytes after the state (corrupted)");
+    if (p.tick_hz != w.config.tick_hz || p.velocity_iterations != w.config.velocity_iterations ||
+        p.position_iterations != w.config.position_iterations || p.neutral_saves != w.config.neutral_saves)
+        refuse("the bytes are of a World with another WorldConfig (tick rate, solver iterations or neutral_saves)");
+
+    // The definitions, each read back and checked as addVehicle does.
+    std::vector<std::shared_ptr<const VehicleDef>> defs;
+    for (std::size_t i = 0; i < p.definitions.size(); ++i) {
+        const std::string label = "state bytes: car definition " + std::to_string(i);
+        auto def = std::make_shared<const VehicleDef>(loadVehicleText(p.definitions[i], label));
+        validateVehicle(*def, label);
+        defs.push_back(std::move(def));
+    }
+    // Statics: the level's and the added ones (checked as the adding calls
+    // do, on a scratch world), their tags from their order as the World gives them.
+    const LevelDef& level = *w.level;
+    std::uint32_t walls = 0, obstacles = 0;
+    if (!p.additions.empty()) {
+        auto scratch = std::make_unique<b2World>(b2Vec2(0.0f, 0.0f));  // ~100 KB: not on the stack
+        b2BodyDef bd;
+        b2Body* statics = scratch->CreateBody(&bd);
+        for (detail::StaticAddition& a : p.additions) {
+            if (a.kind == detail::StaticAddition::Kind::Wall) {
+                if (a.points.size() > limits::kMaxWallPoints) refuse("a static wall of " + std::to_string(a.points.size()) + " points");
+                a.tag = detail::tagOf(BodyKind::Wall, static_cast<std::uint32_t>(level.walls.size()) + walls++);
+            } else {
+                detail::checkPoint(kRestore, "static obstacle centre", a.center);
+                if (a.kind == detail::StaticAddition::Kind::Box) {
+                    detail::checkSize(kRestore, "static box size.x", a.size.x);
+                    detail::checkSize(kRestore, "static box size.y", a.size.y);
+                    detail::checkAngle(kRestore, "static box angle", a.angle_rad);
+                } else {
+                    detail::checkSize(kRestore, "static circle radius", a.radius);
+                }
+                a.tag = detail::tagOf(BodyKind::Obstacle, static_cast<std::uint32_t>(level.obstacles.size()) + obstacles++);
+            }
+            detail::addStatic(statics, a);  // a wall's own checks (std::invalid_argument)
+        }
+    }
+    if (walls != p.walls_added || obstacles != p.obstacles_added) refuse("static additions do not add up (corrupted)");
+    // Surfaces setSurface changed: on the level's surfaces, values it would take.
+    const std::vector<SurfaceDef>& base = lg->surfaces();
+    for (const SurfaceBytes& s : p.surfaces) {
+        if (s.base >= base.size()) refuse("a changed surface of no level surface (" + std::to_string(s.base) + ")");
+        if (!s.on) continue;
+        LevelDef probe;
+        probe.surfaces = level.surfaces;
+        for (SurfaceDef& q : probe.surfaces)
+            if (q.name == base[s.base].name) q = s.values, q.name = base[s.base].name;
+        probe.default_surface = level.default_surface;
+        probe.spawns.push_back({});
+        const std::vector<LoadError> problems = levelProblems(probe, kRestore);
+        if (!problems.empty()) refuse(std::string("a changed surface: ") + problems.front().what());
+    }
+    // Cars: ids rising and below the next one, definitions in the table,
+    // bodies a Box2D world can take, gears the gearbox has.
+    if (p.races.size() != p.cars.size()) refuse("cars and races differ in number (corrupted)");
+    if (p.props.size() != w.props.size())
+        refuse(std::to_string(p.props.size()) + " props, the level has " + std::to_string(w.props.size()));
+    const std::size_t checkpoints = level.checkpoints.size();
+    VehicleId last = 0;
+    for (std::size_t i = 0; i < p.cars.size(); ++i) {
+        CarBytes& c = p.cars[i];
+        const std::string what = "car " + std::to_string(i);
+        if (c.v.id <= last || c.v.id >= p.next_id) refuse(what + ": id " + std::to_string(c.v.id) + " out of order");
+        last = c.v.id;
+        if (c.def >= defs.size()) refuse(what + ": no definition " + std::to_string(c.def));
+        c.v.def = defs[c.def];
+        checkMotion(c.v.chassis, what + " chassis");
+        for (std::size_t k = 0; k < 4; ++k) {
+            checkMotion(c.v.tyres[k], what + " tyre " + std::to_string(k));
+            if (!finite(c.v.anchor_chassis[k]) || !finite(c.v.anchor_tyre[k]) || !std::isfinite(c.v.reference_angle[k]) ||
+                !std::isfinite(c.v.lower[k]) || !std::isfinite(c.v.upper[k]) || !(c.v.lower[k] <= c.v.upper[k]))
+                refuse(what + ": joint " + std::to_string(k) + " not finite or its limits crossed");
+            if (std::fabs(c.v.anchor_chassis[k].x) > 100.0f || std::fabs(c.v.anchor_chassis[k].y) > 100.0f ||
+                std::fabs(c.v.anchor_tyre[k].x) > 100.0f || std::fabs(c.v.anchor_tyre[k].y) > 100.0f)
+                refuse(what + ": joint " + std::to_string(k) + " anchor beyond 100 m");
+        }
+        const int gears = static_cast<int>(c.v.def->transmission.gears.size());
+        if (c.v.drivetrain.gear < -1 || c.v.drivetrain.gear > gears || c.v.state.gear < -1 || c.v.state.gear > gears)
+            refuse(what + ": gear " + std::to_string(c.v.drivetrain.gear) + " of " + std::to_string(gears));
+        for (std::size_t k = 0; k < 4; ++k)
+            if (c.v.state.tyres[k].region < -1 || c.v.state.tyres[k].region >= static_cast<int>(1u << 24))
+                refuse(what + ": tyre region " + std::to_string(c.v.state.tyres[k].region));
+        const RaceBytes& race = p.races[i];
+        if (race.next_checkpoint < 0 || race.next_checkpoint >= static_cast<int>(std::max<std::size_t>(checkpoints, 1)) ||
+            race.laps < 0)
+            refuse(what + ": next checkpoint " + std::to_string(race.next_checkpoint) + " of " + std::to_string(checkpoints));
+    }
+    for (std::size_t i = 0; i < p.props.size(); ++i) {
+        const PropBytes& q = p.props[i];
+        checkMotion(q.motion, "prop " + std::to_string(i));
+        if (!finite(q.good.p) || !std::isfinite(q.good.q.s) || !std::isfinite(q.good.q.c)) refuse("prop " + std::to_string(i) + ": not finite");
+    }
+    // Surface indices: the level's surfaces, or the changed values of one
+    // the bytes list (every entry they list is made, on or off).
+    const auto n_base = static_cast<std::uint32_t>(base.size());
+    auto checkSurface = [&](std::uint32_t k, const char* what) {
+        if (k <= n_base) return;
+        if (k <= 2 * n_base)
+            for (const SurfaceBytes& s : p.surfaces)
+                if (s.base == k - 1 - n_base) return;
+        refuse(std::string(what) + ": no surface " + std::to_string(k));
+    };
+    for (const CarBytes& c : p.cars)
+        for (std::uint32_t k : c.surfaces) checkSurface(k, "tyre surface");
+    for (const SurfaceEventBytes& e : p.surface_changes) {
+        if (e.e.tyre < 0 || e.e.tyre > 3) refuse("a surface change of tyre " + std::to_string(e.e.tyre));
+        checkSurface(e.from, "surface change");
+        checkSurface(e.to, "surface change");
+    }
+
+    // Everything checked: the World changes from here on. Its surfaces as
+    // the bytes have them (entries the bytes lack are turned off), then the
+    // snapshot restoreState would restore.
+    for (const SurfaceDef& s : base) w.tuned.reset(&s);
+    for (const SurfaceBytes& s : p.surfaces) {
+        // An entry off in the bytes is made too (tyres of the last tick may
+        // still point at it), with the level's values, and turned off.
+        SurfaceDef v = s.on ? s.values : base[s.base];
+        v.name = base[s.base].name;
+        w.tuned.set(&base[s.base], v);
+        if (!s.on) w.tuned.reset(&base[s.base]);
+    }
+    const SurfaceIndex index{&base, &w.tuned};
+    WorldSnapshot::Data d;
+    d.world_serial = w.serial;
+    d.tick = p.tick;
+    d.next_id = p.next_id;
+    for (std::size_t i = 0; i < p.cars.size(); ++i) {
+        CarBytes& c = p.cars[i];
+        for (std::size_t k = 0; k < 4; ++k) c.v.state.tyres[k].surface = index.at(c.surfaces[k], w.tuned, "tyre surface");
+        d.vehicles.push_back(c.v);
+        const RaceBytes& rb = p.races[i];
+        detail::RaceRuntime race{CheckpointTracker(level.checkpoints), rb.progress, rb.last_position, TapeRecorder{},
+                                 rb.previous};
+        race.tracker.restore(rb.next_checkpoint, rb.laps);
+        d.races.push_back(std::move(race));
+    }
+    for (const PropBytes& q : p.props) {
+        d.props.push_back(q.motion);
+        d.props_held.emplace_back(q.held, q.good);
+        d.props_previous.push_back(q.previous);
+    }
+    d.static_additions = p.additions.size();
+    d.walls_added = p.walls_added;
+    d.obstacles_added = p.obstacles_added;
+    d.surfaces = w.tuned.save();
+    d.touching = p.touching;
+    d.events = p.events;
+    d.contacts = p.contacts;
+    for (const SurfaceEventBytes& e : p.surface_changes) {
+        SurfaceEvent s = e.e;
+        s.from = index.at(e.from, w.tuned, "surface change");
+        s.to = index.at(e.to, w.tuned, "surface change");
+        d.surface_changes.push_back(s);
+    }
+    d.recording = p.recording;
+    w.static_additions = std::move(p.additions);
+    w.rebuild(d, false);
+}
+
+}  // namespace traction
