@@ -1,10 +1,10 @@
 # libFuzzer targets, one per entry point (level, vehicle, engine, replay and
-# Tiled map text) and a structure-aware one that edits valid levels and vehicles and
+# Tiled map text, World state bytes) and a structure-aware one that edits valid levels and vehicles and
 # steps a World with them (fuzz_world). Built with clang's -fsanitize=fuzzer
 # (Debian: clang-14, libfuzzer-14-dev) in the sanitizer build
 # (tools/sanitize.sh); each runs for TRACTION_FUZZ_SECONDS as a ctest test,
 # from a seed corpus of the bundled files and with fuzz/traction.dict.
-set(fuzz_targets level vehicle engine replay world tiled)
+set(fuzz_targets level vehicle engine replay world tiled state)
 set(seeds_level ${PROJECT_SOURCE_DIR}/levels/city.json ${PROJECT_SOURCE_DIR}/levels/offroad.json
                 ${PROJECT_SOURCE_DIR}/levels/snow.json)
 file(GLOB seeds_vehicle ${PROJECT_SOURCE_DIR}/levels/vehicles/*.json)
@@ -12,6 +12,8 @@ file(GLOB seeds_engine ${PROJECT_SOURCE_DIR}/levels/vehicles/engines/*.json)
 file(GLOB seeds_replay ${PROJECT_SOURCE_DIR}/levels/replays/*.json ${PROJECT_SOURCE_DIR}/tests/replays/*.json)
 file(GLOB seeds_world ${CMAKE_CURRENT_SOURCE_DIR}/seeds/world/*)
 file(GLOB seeds_tiled ${PROJECT_SOURCE_DIR}/tests/tiled/data/*.tmj)
+# State bytes: the target damages a city race's own bytes; the seeds are offsets.
+file(GLOB seeds_state ${CMAKE_CURRENT_SOURCE_DIR}/seeds/state/*)
 
 foreach(t ${fuzz_targets})
   add_executable(fuzz_${t} fuzz_${t}.cpp)
