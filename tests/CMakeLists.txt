@@ -59,6 +59,10 @@ foreach(c ${cli_commands})
       "-DEXPECT_OUTPUT=usage: traction ${c} " -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
 endforeach()
 string(REPLACE ";" "|" cli_command_list "${cli_commands}")
+add_test(NAME cli.run.state_options
+  COMMAND ${CMAKE_COMMAND} -DTRACTION=$<TARGET_FILE:traction_cli>
+    -DREPLAY=${PROJECT_SOURCE_DIR}/levels/replays/city_lap.json -DWORK=${CMAKE_CURRENT_BINARY_DIR}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/state_cli.cmake)
 add_test(NAME cli.readme_lists_every_option
   COMMAND ${CMAKE_COMMAND} -DTRACTION=$<TARGET_FILE:traction_cli> -DREADME=${PROJECT_SOURCE_DIR}/README.md
     "-DCOMMANDS=${cli_command_list}" -P ${CMAKE_CURRENT_SOURCE_DIR}/readme_usage.cmake)

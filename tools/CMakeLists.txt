@@ -5,6 +5,7 @@ add_executable(traction_cli
   traction/demo_command.cpp
   traction/check_command.cpp
   traction/run_command.cpp
+  traction/run_state.cpp
   traction/autodrive_command.cpp
   traction/validate_command.cpp
   traction/tiled_commands.cpp

@@ -1,9 +1,14 @@
 #pragma once
 // One function per subcommand of the `traction` tool. Each returns the process
 // exit code: 0 success, 1 a failed expectation, 2 bad input or usage.
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+namespace traction {
+struct ReplayDef;
+}
 
 namespace traction::cli {
 
@@ -48,6 +53,21 @@ int checkCommand(const Args& args);
 /// `traction run REPLAY.json… [--summary OUT.json] [--telemetry OUT.csv]`:
 /// plays replays headless; exit 1 when an expectation fails, 2 on bad input.
 int runCommand(const Args& args);
+
+/// traction run's options for test writers (run_state.cpp).
+struct StateOptions {
+    int synctest = 0;                  ///< roll back this many ticks after every tick (0: none)
+    std::uint64_t save_state_tick = 0;
+    std::string save_state_file;       ///< empty: no --save-state
+    std::string resume;                ///< state bytes to start from
+    std::string hashes_file;           ///< the hash after every tick
+    bool any() const { return synctest > 0 || !save_state_file.empty() || !resume.empty() || !hashes_file.empty(); }
+};
+/// Plays the replay in WorldConfig::neutral_saves as the options ask;
+/// final_hash is where it ended. 0, or 1 (the sync test diverged, said on
+/// stderr), or 2 with `error` naming the file.
+int runStateOptions(const std::string& path, const ReplayDef& replay, const StateOptions& options,
+                    std::uint64_t& final_hash, std::string& error);
 
 /// `traction autodrive LEVEL --out REPLAY.json …`: the autopilot laps the
 /// level's driving line and the drive is written as a replay.

@@ -1,6 +1,7 @@
 // `traction run REPLAY.json… [--summary OUT.json] [--telemetry OUT.csv] [--jobs N]
-// [--max-cars N] [--max-seconds S]`: plays replays headless and prints their
-// summaries; a car or prop the World had to hold (its state went non-finite)
+// [--max-cars N] [--max-seconds S] [--neutral] [--synctest N] [--save-state TICK FILE]
+// [--resume FILE] [--hashes FILE]`: plays replays headless and prints their
+// summaries (the last five: one replay, in WorldConfig::neutral_saves; run_state.cpp); a car or prop the World had to hold (its state went non-finite)
 // fails the run (exit 1) with the tick and the car, also on stderr. The two
 // limits raise ReplayLimits (docs/limits.md). With several replays the
 // work is spread over the cores; --summary then writes a JSON array and
@@ -11,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -30,6 +32,9 @@ struct Job {
     std::string error;  ///< bad input: the message (exit 2)
     RunSummary summary;
     bool ran = false;
+    int exit_code = 2;          ///< when it did not run: 2 bad input, 1 the sync test diverged
+    std::string resumed;        ///< --resume: what is printed instead of a summary
+    std::optional<std::uint64_t> state_hash;  ///< the state options' run's end
 };
 
 bool writeFile(const std::string& path, const std::string& text, std::string& error) {
@@ -53,13 +58,23 @@ const char* const kRunUsage =
     "  --jobs N             replays played at once (default: one a core)\n"
     "  --quiet              no summaries, only failures\n"
     "  --max-cars N         allow replays of up to N cars (default 256)\n"
-    "  --max-seconds S      allow replays of up to S simulated seconds (default 3600)\n";
+    "  --max-seconds S      allow replays of up to S simulated seconds (default 3600)\n"
+    "  --neutral            play with neutral saves (WorldConfig::neutral_saves), as\n"
+    "                       the options below always do: other hashes than without\n"
+    "  --synctest N         one replay: save every tick, roll back N ticks after each\n"
+    "                       and play them again; exit 1 naming the first tick whose\n"
+    "                       hash differs\n"
+    "  --save-state TICK FILE  one replay: write the state bytes after TICK ticks\n"
+    "  --resume FILE        one replay: start from state bytes, play the rest\n"
+    "  --hashes FILE        one replay: the state hash after every tick, a line each\n";
 
 int runCommand(const Args& args) {
     std::vector<std::string> replays;
     std::string summary_path, telemetry_path;
     unsigned jobs = std::max(1u, std::thread::hardware_concurrency());
     bool quiet = false;
+    bool neutral = false;
+    StateOptions state;
     ReplayLimits limits;
     ArgCursor arg(args);
     while (arg.next()) {
@@ -70,11 +85,24 @@ int runCommand(const Args& args) {
         else if (a == "--quiet") quiet = true;
         else if (a == "--max-cars") limits.max_cars = static_cast<std::size_t>(parseInteger(a, arg.value(), 1, 100000));
         else if (a == "--max-seconds") limits.max_seconds = parseNumber(a, arg.value(), 1.0, 1e7);
+        else if (a == "--neutral") neutral = true;
+        else if (a == "--synctest") state.synctest = static_cast<int>(parseInteger(a, arg.value(), 1, 600));
+        else if (a == "--save-state") {
+            state.save_state_tick = static_cast<std::uint64_t>(parseInteger(a, arg.value(), 0, 1LL << 40));
+            state.save_state_file = arg.value();
+        } else if (a == "--resume") state.resume = arg.value();
+        else if (a == "--hashes") state.hashes_file = arg.value();
         else if (arg.isOption()) throw UsageError("unknown option \"" + a + "\"");
         else replays.push_back(a);
     }
     if (replays.empty()) throw UsageError("run needs at least one REPLAY.json");
     const bool many = replays.size() > 1;
+    if (state.any() && many)
+        throw UsageError("--synctest, --save-state, --resume and --hashes play one replay, not " +
+                         std::to_string(replays.size()));
+    if (state.any()) neutral = true;
+    WorldConfig config;
+    config.neutral_saves = neutral;
     if (many && !telemetry_path.empty()) {
         // One CSV per replay, named by its file name: two with the same name
         // would write one file from two threads.
@@ -101,8 +129,25 @@ int runCommand(const Args& args) {
             Job& j = work[i];
             try {
                 const ReplayDef r = loadReplayFile(j.path, limits);
+                if (state.any()) {
+                    std::uint64_t final_hash = 0;
+                    const int rc = runStateOptions(j.path, r, state, final_hash, j.error);
+                    if (rc != 0) {
+                        j.exit_code = rc;
+                        if (j.error.empty()) j.error = j.path + ": --synctest diverged";
+                        continue;
+                    }
+                    if (!state.resume.empty()) {
+                        // The resumed run's end: the line a plain run's summary begins with.
+                        j.resumed = j.path + ": resumed from " + state.resume + ", " + std::to_string(r.ticks) +
+                                    " ticks, state hash " + hashToHex(final_hash) + "\n";
+                        j.ran = true;
+                        continue;
+                    }
+                    j.state_hash = final_hash;
+                }
                 if (telemetry_path.empty()) {
-                    j.summary = runReplay(r);
+                    j.summary = runReplay(r, nullptr, config);
                 } else {
                     const std::string csv =
                         many ? (fs::path(telemetry_path) / (fs::path(j.path).stem().string() + ".csv")).string()
@@ -113,7 +158,7 @@ int runCommand(const Args& args) {
                         continue;
                     }
                     TelemetryWriter tw(out);
-                    j.summary = runReplay(r, &tw);
+                    j.summary = runReplay(r, &tw, config);
                     out.flush();
                     if (!out) j.error = csv + ": error writing telemetry";
                 }
@@ -134,9 +179,19 @@ int runCommand(const Args& args) {
     bool first = true;
     for (const Job& j : work) {
         if (!j.ran) {
-            std::fprintf(stderr, "traction run: %s\n", j.error.c_str());
-            code = 2;
+            if (j.exit_code == 2) std::fprintf(stderr, "traction run: %s\n", j.error.c_str());
+            code = std::max(code, j.exit_code);
             continue;
+        }
+        if (!j.resumed.empty()) {
+            std::fputs(j.resumed.c_str(), stdout);
+            continue;
+        }
+        // The state options' own run and the plain one must end alike.
+        if (j.state_hash && *j.state_hash != j.summary.state_hash) {
+            std::fprintf(stderr, "traction run: %s: the run with saves ended at %s, a plain run at %s\n",
+                         j.path.c_str(), hashToHex(*j.state_hash).c_str(), hashToHex(j.summary.state_hash).c_str());
+            if (code == 0) code = 1;
         }
         if (!quiet) std::fputs(summaryText(j.summary).c_str(), stdout);
         // A world that went non-finite is said on stderr too, even --quiet.
