@@ -221,3 +221,35 @@ void BM_StepAfterRestore(benchmark::State& state) {
     state.counters["vehicles"] = n;
 }
 BENCHMARK(BM_StepAfterRestore)->ArgsProduct({{4, 8, 100}, {0, 1}})->Unit(benchmark::kMicrosecond);
+
+// State bytes (issue 21): saveStateBytes and restoreStateBytes of N buggies
+// circling on the city (its walls, bollards and props too), neutral saves.
+namespace {
+std::unique_ptr<World> cityCircling(int n) {
+    static const auto city = std::make_shared<const LevelDef>(loadLevel("city"));
+    auto world = std::make_unique<World>(city, mode(true));
+    circling(*world, n);
+    return world;
+}
+}  // namespace
+
+void BM_SaveStateBytes(benchmark::State& state) {
+    auto world = cityCircling(static_cast<int>(state.range(0)));
+    std::size_t size = 0;
+    for (auto _ : state) {
+        auto bytes = world->saveStateBytes();
+        size = bytes.size();
+        benchmark::DoNotOptimize(bytes);
+    }
+    state.counters["vehicles"] = static_cast<double>(state.range(0));
+    state.counters["bytes"] = static_cast<double>(size);
+}
+BENCHMARK(BM_SaveStateBytes)->Arg(4)->Arg(8)->Arg(100)->Unit(benchmark::kMicrosecond);
+
+void BM_RestoreStateBytes(benchmark::State& state) {
+    auto world = cityCircling(static_cast<int>(state.range(0)));
+    const auto bytes = world->saveStateBytes();
+    for (auto _ : state) world->restoreStateBytes(bytes.data(), bytes.size());
+    state.counters["vehicles"] = static_cast<double>(state.range(0));
+}
+BENCHMARK(BM_RestoreStateBytes)->Arg(4)->Arg(8)->Arg(100)->Unit(benchmark::kMicrosecond);

@@ -48,10 +48,14 @@ class Writer {
 public:
     std::vector<std::uint8_t> bytes;
     void u64(std::uint64_t v) {
-        for (int i = 0; i < 8; ++i) bytes.push_back(static_cast<std::uint8_t>(v >> (8 * i)));
+        std::uint8_t b[8];
+        for (int i = 0; i < 8; ++i) b[i] = static_cast<std::uint8_t>(v >> (8 * i));
+        bytes.insert(bytes.end(), b, b + 8);
     }
     void u32(std::uint32_t v) {
-        for (int i = 0; i < 4; ++i) bytes.push_back(static_cast<std::uint8_t>(v >> (8 * i)));
+        std::uint8_t b[4];
+        for (int i = 0; i < 4; ++i) b[i] = static_cast<std::uint8_t>(v >> (8 * i));
+        bytes.insert(bytes.end(), b, b + 4);
     }
     // The visitor's calls (io() below): each takes its value by reference.
     void f(std::uint64_t& v, const char*) { u64(v); }
@@ -368,6 +372,30 @@ void checkMotion(const detail::BodyMotion& m, const std::string& what) {
 
 }  // namespace
 
+/// saveVehicle's text of a car's definition, written once per definition.
+std::string World::Impl::definitionText(const std::shared_ptr<const VehicleDef>& def) const {
+    std::lock_guard<std::mutex> lock(definitions_mutex);
+    for (const auto& [d, text] : definition_text)
+        if (d == def) return text;
+    if (definition_text.size() >= kDefinitionCache) definition_text.clear();
+    definition_text.emplace_back(def, saveVehicle(*def));
+    return definition_text.back().second;
+}
+
+/// The definition a text reads back as (loaded and checked as addVehicle
+/// checks), read once per text.
+std::shared_ptr<const VehicleDef> World::Impl::definitionRead(const std::string& text, std::size_t i) {
+    std::lock_guard<std::mutex> lock(definitions_mutex);
+    for (const auto& [t, d] : definition_read)
+        if (t == text) return d;
+    const std::string label = "state bytes: car definition " + std::to_string(i);
+    auto def = std::make_shared<const VehicleDef>(loadVehicleText(text, label));
+    validateVehicle(*def, label);
+    if (definition_read.size() >= kDefinitionCache) definition_read.clear();
+    definition_read.emplace_back(text, def);
+    return def;
+}
+
 std::vector<std::uint8_t> World::saveStateBytes() const {
     const Impl& w = *impl_;
     const auto* lg = dynamic_cast<const LevelGround*>(w.ground.get());
@@ -396,7 +424,7 @@ std::vector<std::uint8_t> World::saveStateBytes() const {
         auto it = def_index.find(v.def.get());
         if (it == def_index.end()) {
             it = def_index.emplace(v.def.get(), static_cast<std::uint32_t>(p.definitions.size())).first;
-            p.definitions.push_back(saveVehicle(*v.def));
+            p.definitions.push_back(w.definitionText(v.def));
         }
         c.def = it->second;
         for (std::size_t k = 0; k < 4; ++k) c.surfaces[k] = surfaces.of(v.state.tyres[k].surface);
@@ -423,15 +451,22 @@ std::vector<std::uint8_t> World::saveStateBytes() const {
     for (const SurfaceEvent& e : data->surface_changes)
         p.surface_changes.push_back({e, surfaces.of(e.from), surfaces.of(e.to)});
 
-    Writer body;
-    io(body, p);
+    // The header with room for the size and checksum, filled in after the payload.
     Writer out;
+    std::size_t estimate = kHeaderSize + 4096 + 1100 * p.cars.size();
+    for (const std::string& d : p.definitions) estimate += d.size() + 16;
+    out.bytes.reserve(estimate);
     out.bytes.assign(kMagic, kMagic + 8);
     out.u32(kVersion);
     out.u32(0);  // flags: none yet
-    out.u64(body.bytes.size());
-    out.u64(fnv1a(body.bytes.data(), body.bytes.size()));
-    out.bytes.insert(out.bytes.end(), body.bytes.begin(), body.bytes.end());
+    out.u64(0);
+    out.u64(0);
+    io(out, p);
+    const std::size_t length = out.bytes.size() - kHeaderSize;
+    Writer tail;
+    tail.u64(length);
+    tail.u64(fnv1a(out.bytes.data() + kHeaderSize, length));
+    std::memcpy(out.bytes.data() + 16, tail.bytes.data(), 16);
     return std::move(out.bytes);
 }
 
@@ -480,12 +515,7 @@ void World::restoreStateBytes(const std::uint8_t* data, std::size_t size) {
 
     // The definitions, each read back and checked as addVehicle does.
     std::vector<std::shared_ptr<const VehicleDef>> defs;
-    for (std::size_t i = 0; i < p.definitions.size(); ++i) {
-        const std::string label = "state bytes: car definition " + std::to_string(i);
-        auto def = std::make_shared<const VehicleDef>(loadVehicleText(p.definitions[i], label));
-        validateVehicle(*def, label);
-        defs.push_back(std::move(def));
-    }
+    for (std::size_t i = 0; i < p.definitions.size(); ++i) defs.push_back(w.definitionRead(p.definitions[i], i));
     // Statics: the level's and the added ones (checked as the adding calls
     // do, on a scratch world), their tags from their order as the World gives them.
     const LevelDef& level = *w.level;
@@ -633,6 +663,7 @@ void World::restoreStateBytes(const std::uint8_t* data, std::size_t size) {
     d.recording = p.recording;
     w.static_additions = std::move(p.additions);
     w.rebuild(d, false);
+    w.just_rebuilt = true;
 }
 
 }  // namespace traction

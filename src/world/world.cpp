@@ -420,6 +420,7 @@ void World::Impl::checkProps() {
 }
 
 void World::step() {
+    const bool just_rebuilt = impl_->just_rebuilt;  // before notInHook clears it
     impl_->notInHook("World::step");
     Impl& w = *impl_;
     const double dt = w.dt;
@@ -431,7 +432,7 @@ void World::step() {
     // restoreState would build from the state now, whether or not the game
     // saved or restored since the last step (the caches Box2D keeps between
     // steps never carry over, so no save can change them).
-    if (w.config.neutral_saves) w.canonicalise();
+    if (w.config.neutral_saves && !just_rebuilt) w.canonicalise();
     const Ground& ground = w.sampling();
     // The named stages of one tick. Before the Box2D step a vehicle reads
     // only its own bodies and the ground, so its stages run back to back
@@ -572,6 +573,7 @@ void World::applyImpulse(VehicleId id, Vec2 impulse_ns, std::optional<Vec2> at) 
     detail::checkBounded("World::applyImpulse", "impulse (N·s)", impulse_ns, kMaxGameImpulse);
     if (at) detail::checkPoint("World::applyImpulse", "at", *at);
     VehicleRuntime& v = impl_->find(id);
+    impl_->just_rebuilt = false;
     if (v.held) return;
     if (at) v.chassis->ApplyLinearImpulse(toB2(impulse_ns), toB2(*at), true);
     else v.chassis->ApplyLinearImpulseToCenter(toB2(impulse_ns), true);
@@ -581,6 +583,7 @@ void World::applyForce(VehicleId id, Vec2 force_n, std::optional<Vec2> at) {
     detail::checkBounded("World::applyForce", "force (N)", force_n, kMaxGameForce);
     if (at) detail::checkPoint("World::applyForce", "at", *at);
     VehicleRuntime& v = impl_->find(id);
+    impl_->just_rebuilt = false;
     if (v.held) return;
     // Kept with the car (a snapshot holds it) and applied in its next tick.
     v.game_load.force_n = v.game_load.force_n + force_n;
@@ -774,6 +777,7 @@ void World::restoreState(const WorldSnapshot& snapshot) {
     if (snapshot.data_->world_serial != impl_->serial)
         throw std::invalid_argument("World::restoreState: the snapshot is of another World");
     impl_->rebuild(*snapshot.data_, false);
+    impl_->just_rebuilt = true;
 }
 
 void World::setVehicleDefinition(VehicleId id, std::shared_ptr<const VehicleDef> def) {

@@ -7,6 +7,7 @@
 #include <atomic>
 #include <cmath>
 #include <memory>
+#include <mutex>
 #include <new>
 #include <optional>
 #include <stdexcept>
@@ -235,7 +236,13 @@ struct World::Impl : b2ContactListener {
     /// True while the stage hook runs: the World must not change under the
     /// stage that called it (the car it is in could be freed).
     bool in_hook = false;
+    /// Neutral saves: the Box2D world is as rebuild() left it, untouched
+    /// since (a restore just made it): the next step need not rebuild it
+    /// again. Anything that could change it clears this (notInHook, which
+    /// every such call makes, and the game's impulses and forces).
+    mutable bool just_rebuilt = false;
     void notInHook(const char* call) const {
+        just_rebuilt = false;
         if (in_hook)
             throw std::logic_error(std::string(call) + ": called from the stage hook (it must not change the World)");
     }
@@ -259,6 +266,17 @@ struct World::Impl : b2ContactListener {
     /// FNV-1a of the level's saveLevelText, for the state bytes (0: not yet
     /// worked out; the level is const, so racing threads agree).
     mutable std::atomic<std::uint64_t> level_hash{0};
+    /// The state bytes' definitions: saveVehicle's text of a definition
+    /// (holding it, so its address is not reused) and the definition read
+    /// back from a text, so that a save or a restore of the same cars does
+    /// not write or parse JSON again (45 µs a buggy). A few entries: cleared
+    /// when they pass kDefinitionCache. The mutex: saveStateBytes is const.
+    static constexpr std::size_t kDefinitionCache = 32;
+    mutable std::mutex definitions_mutex;
+    mutable std::vector<std::pair<std::shared_ptr<const VehicleDef>, std::string>> definition_text;
+    std::vector<std::pair<std::string, std::shared_ptr<const VehicleDef>>> definition_read;
+    std::string definitionText(const std::shared_ptr<const VehicleDef>& def) const;  // state_bytes.cpp
+    std::shared_ptr<const VehicleDef> definitionRead(const std::string& text, std::size_t index);
     void stepProps();
     void stepRaces();
     /// Puts vehicle i down at a pose, moving (reset and respawn), the call's

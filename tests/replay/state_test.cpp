@@ -298,7 +298,16 @@ TEST(StateBytes, BytesPerCar) {
     const std::size_t b1 = one.w.saveStateBytes().size(), b4 = four.w.saveStateBytes().size();
     // Two definitions' text in the four-car race, one in the one-car one:
     // what a car adds beyond its definition is (b4 - b1 - definition) / 3.
-    std::printf("state bytes: 1 car %zu, 4 cars (2 definitions) %zu\n", b1, b4);
+    std::printf("state bytes: 1 car %zu, 4 cars (2 definitions) %zu; definitions: buggy %zu, boxster_s %zu\n", b1, b4,
+                saveVehicle(loadVehicle("buggy")).size(), saveVehicle(loadVehicle("boxster_s")).size());
+    // Four buggies: three more cars than one, each the same size.
+    CityRace same;
+    auto buggy = std::make_shared<const VehicleDef>(loadVehicle("buggy"));
+    for (std::size_t i = 0; i < same.ids.size(); ++i) same.w.setVehicleDefinition(same.ids[i], buggy);
+    same.run(0, 60);
+    const std::size_t b4same = same.w.saveStateBytes().size();
+    std::printf("state bytes: 4 buggies %zu: %zu a car beyond the first\n", b4same, (b4same - b1) / 3);
+    EXPECT_EQ((b4same - b1) % 3, 0u);
     EXPECT_GT(b4, b1);
     EXPECT_LT(b1, 16384u);
 }
