@@ -46,7 +46,7 @@ add_test(NAME docs.validation_report_is_a_report
 add_test(NAME cli.unknown_command COMMAND traction_cli frobnicate)
 set_tests_properties(cli.unknown_command PROPERTIES WILL_FAIL TRUE)
 # Every command answers --help with its usage (exit 0), and `traction help` lists them.
-set(cli_commands demo check run autodrive validate import-tiled export-tiled)
+set(cli_commands demo check run diff autodrive validate import-tiled export-tiled)
 if(TRACTION_BUILD_RENDER)
   list(APPEND cli_commands render play)
 endif()
@@ -61,7 +61,8 @@ endforeach()
 string(REPLACE ";" "|" cli_command_list "${cli_commands}")
 add_test(NAME cli.run.state_options
   COMMAND ${CMAKE_COMMAND} -DTRACTION=$<TARGET_FILE:traction_cli>
-    -DREPLAY=${PROJECT_SOURCE_DIR}/levels/replays/city_lap.json -DWORK=${CMAKE_CURRENT_BINARY_DIR}
+    -DREPLAY=${PROJECT_SOURCE_DIR}/levels/replays/city_lap.json
+    -DOTHER_REPLAY=${PROJECT_SOURCE_DIR}/levels/replays/offroad_lap.json -DWORK=${CMAKE_CURRENT_BINARY_DIR}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/state_cli.cmake)
 add_test(NAME cli.readme_lists_every_option
   COMMAND ${CMAKE_COMMAND} -DTRACTION=$<TARGET_FILE:traction_cli> -DREADME=${PROJECT_SOURCE_DIR}/README.md

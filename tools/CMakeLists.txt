@@ -6,6 +6,7 @@ add_executable(traction_cli
   traction/check_command.cpp
   traction/run_command.cpp
   traction/run_state.cpp
+  traction/diff_command.cpp
   traction/autodrive_command.cpp
   traction/validate_command.cpp
   traction/tiled_commands.cpp

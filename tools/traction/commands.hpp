@@ -36,6 +36,7 @@ const std::vector<Command>& commandTable();
 extern const char* const kDemoUsage;
 extern const char* const kCheckUsage;
 extern const char* const kRunUsage;
+extern const char* const kDiffUsage;
 extern const char* const kAutodriveUsage;
 extern const char* const kValidateUsage;
 extern const char* const kRenderUsage;
@@ -53,6 +54,9 @@ int checkCommand(const Args& args);
 /// `traction run REPLAY.json… [--summary OUT.json] [--telemetry OUT.csv]`:
 /// plays replays headless; exit 1 when an expectation fails, 2 on bad input.
 int runCommand(const Args& args);
+
+/// `traction diff A B`: the first tick where two runs (replays or hash files) part.
+int diffCommand(const Args& args);
 
 /// traction run's options for test writers (run_state.cpp).
 struct StateOptions {

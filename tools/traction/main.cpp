@@ -33,6 +33,7 @@ const std::vector<Command>& commandTable() {
         {"demo", "gear table, top speeds and stopping distances of vehicles", kDemoUsage, demoCommand},
         {"check", "a level's summary and drivability warnings, or its errors", kCheckUsage, checkCommand},
         {"run", "play replays headless, check their expect blocks", kRunUsage, runCommand},
+        {"diff", "the first tick where two runs (replays or hash files) part", kDiffUsage, diffCommand},
         {"autodrive", "lap a level's driving line with the autopilot, write the replay", kAutodriveUsage,
          autodriveCommand},
         {"validate", "driving scenarios against reference values, as docs/validation.md", kValidateUsage,

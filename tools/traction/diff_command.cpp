@@ -1,0 +1,148 @@
+// `traction diff A B` (issue 21): where two runs part. Each of A and B is a
+// replay (REPLAY.json, played with neutral saves as traction run's state
+// options play it) or a hash file (`traction run --hashes`, a line a tick:
+// "TICK HASH"). Two replays are played side by side, so at the first tick
+// whose hashes differ the car and the field that differ are named.
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cli_args.hpp"
+#include "commands.hpp"
+#include "traction/replay.hpp"
+#include "traction/replay_runner.hpp"
+
+namespace traction::cli {
+
+const char* const kDiffUsage =
+    "usage: traction diff A B\n"
+    "  where two runs part: A and B are replays (played with neutral saves) or\n"
+    "  hash files (traction run --hashes); prints the first tick whose state hash\n"
+    "  differs and, for two replays, the car and the field; exit 0 when they\n"
+    "  agree, 1 when they differ, 2 on bad input\n";
+
+namespace {
+
+bool isReplay(const std::string& path) {
+    return path.size() > 5 && path.compare(path.size() - 5, 5, ".json") == 0;
+}
+
+/// A hash file's hashes by tick (ticks 1, 2, … in order).
+std::vector<std::uint64_t> readHashes(const std::string& path) {
+    std::ifstream in(path);
+    if (!in) throw std::runtime_error(path + ": cannot read");
+    std::vector<std::uint64_t> out;
+    std::string line;
+    while (std::getline(in, line)) {
+        if (line.empty()) continue;
+        std::istringstream l(line);
+        unsigned long long tick = 0;
+        std::string hex;
+        if (!(l >> tick >> hex) || tick != out.size() + 1 || hex.size() != 16 ||
+            hex.find_first_not_of("0123456789abcdef") != std::string::npos)
+            throw std::runtime_error(path + ": line " + std::to_string(out.size() + 1) +
+                                     " is not \"TICK HASH\" for the next tick");
+        out.push_back(std::stoull(hex, nullptr, 16));
+    }
+    return out;
+}
+
+std::vector<std::uint64_t> replayHashes(const ReplayDef& r) {
+    WorldConfig c;
+    c.neutral_saves = true;
+    ReplayPlayback p(r, c);
+    std::vector<std::uint64_t> out;
+    while (!p.done()) {
+        p.step();
+        out.push_back(p.world().stateHash());
+    }
+    return out;
+}
+
+/// The first field of car i's state that differs between two worlds.
+std::optional<std::string> carDifference(const World& a, VehicleId ia, const World& b, VehicleId ib) {
+    const VehicleState &s = a.state(ia), &t = b.state(ib);
+    auto vec = [](Vec2 v) { return "(" + std::to_string(v.x) + ", " + std::to_string(v.y) + ")"; };
+    if (s.position.x != t.position.x || s.position.y != t.position.y)
+        return "position " + vec(s.position) + " against " + vec(t.position) + " m";
+    if (s.heading_rad != t.heading_rad) return "heading_rad " + std::to_string(s.heading_rad) + " against " + std::to_string(t.heading_rad);
+    if (s.velocity.x != t.velocity.x || s.velocity.y != t.velocity.y)
+        return "velocity " + vec(s.velocity) + " against " + vec(t.velocity) + " m/s";
+    if (s.yaw_rate != t.yaw_rate) return "yaw_rate " + std::to_string(s.yaw_rate) + " against " + std::to_string(t.yaw_rate);
+    if (s.gear != t.gear) return "gear " + std::to_string(s.gear) + " against " + std::to_string(t.gear);
+    if (s.engine_rpm != t.engine_rpm) return "engine_rpm " + std::to_string(s.engine_rpm) + " against " + std::to_string(t.engine_rpm);
+    for (int k = 0; k < 4; ++k) {
+        const TyreState &x = s.tyres[k], &y = t.tyres[k];
+        if (x.spin_rad_s != y.spin_rad_s || x.load_n != y.load_n || x.sliding != y.sliding)
+            return "tyre " + std::to_string(k) + " (spin " + std::to_string(x.spin_rad_s) + " against " +
+                   std::to_string(y.spin_rad_s) + " rad/s)";
+    }
+    return std::nullopt;
+}
+
+}  // namespace
+
+int diffCommand(const Args& args) {
+    std::vector<std::string> files;
+    ArgCursor arg(args);
+    while (arg.next()) {
+        if (arg.isOption()) throw UsageError("unknown option \"" + arg.current() + "\"");
+        files.push_back(arg.current());
+    }
+    if (files.size() != 2) throw UsageError("diff needs two files, A and B");
+    try {
+        if (isReplay(files[0]) && isReplay(files[1])) {
+            const ReplayDef ra = loadReplayFile(files[0]), rb = loadReplayFile(files[1]);
+            WorldConfig c;
+            c.neutral_saves = true;
+            ReplayPlayback a(ra, c), b(rb, c);
+            while (!a.done() && !b.done()) {
+                a.step();
+                b.step();
+                if (a.world().stateHash() == b.world().stateHash()) continue;
+                std::printf("tick %llu differs: %s against %s\n", static_cast<unsigned long long>(a.tick()),
+                            hashToHex(a.world().stateHash()).c_str(), hashToHex(b.world().stateHash()).c_str());
+                const std::size_t cars = std::min(a.vehicles().size(), b.vehicles().size());
+                if (a.vehicles().size() != b.vehicles().size())
+                    std::printf("  %zu cars against %zu\n", a.vehicles().size(), b.vehicles().size());
+                for (std::size_t i = 0; i < cars; ++i)
+                    if (auto d = carDifference(a.world(), a.vehicles()[i], b.world(), b.vehicles()[i])) {
+                        std::printf("  car %zu: %s\n", i, d->c_str());
+                        break;
+                    }
+                return 1;
+            }
+            if (a.done() != b.done()) {
+                std::printf("agree for %llu ticks, then one ends (%llu against %llu ticks)\n",
+                            static_cast<unsigned long long>(std::min(a.tick(), b.tick())),
+                            static_cast<unsigned long long>(ra.ticks), static_cast<unsigned long long>(rb.ticks));
+                return 1;
+            }
+            std::printf("agree for all %llu ticks\n", static_cast<unsigned long long>(a.tick()));
+            return 0;
+        }
+        const auto ha = isReplay(files[0]) ? replayHashes(loadReplayFile(files[0])) : readHashes(files[0]);
+        const auto hb = isReplay(files[1]) ? replayHashes(loadReplayFile(files[1])) : readHashes(files[1]);
+        for (std::size_t i = 0; i < std::min(ha.size(), hb.size()); ++i)
+            if (ha[i] != hb[i]) {
+                std::printf("tick %zu differs: %s against %s\n", i + 1, hashToHex(ha[i]).c_str(), hashToHex(hb[i]).c_str());
+                return 1;
+            }
+        if (ha.size() != hb.size()) {
+            std::printf("agree for %zu ticks, then one ends (%zu against %zu ticks)\n", std::min(ha.size(), hb.size()),
+                        ha.size(), hb.size());
+            return 1;
+        }
+        std::printf("agree for all %zu ticks\n", ha.size());
+        return 0;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "traction diff: %s\n", e.what());
+        return 2;
+    }
+}
+
+}  // namespace traction::cli
