@@ -581,6 +581,16 @@ void World::restoreStateBytes(const std::uint8_t* data, std::size_t size) {
                 std::fabs(c.v.anchor_tyre[k].x) > 100.0f || std::fabs(c.v.anchor_tyre[k].y) > 100.0f)
                 refuse(what + ": joint " + std::to_string(k) + " anchor beyond 100 m");
         }
+        // Inputs as setInput leaves them; the drivetrain's carried values finite.
+        const DriverInput& in = c.v.input;
+        const auto within = [](double v, double lo, double hi) { return v >= lo && v <= hi; };  // false for NaN
+        if (!within(in.throttle, 0, 1) || !within(in.brake, 0, 1) || !within(in.handbrake, 0, 1) ||
+            !within(in.steer, -1, 1) || in.shift < -1 || in.shift > 1)
+            refuse(what + ": an input out of its range");
+        const physics::DrivetrainState& dt = c.v.drivetrain;
+        if (!within(dt.rpm, -1e6, 1e6) || !within(dt.lockout_s, -1e6, 1e6) || !within(dt.shifting_s, -1e6, 1e6) ||
+            dt.pending_shift < -1 || dt.pending_shift > 1)
+            refuse(what + ": drivetrain state not finite or out of range");
         const int gears = static_cast<int>(c.v.def->transmission.gears.size());
         if (c.v.drivetrain.gear < -1 || c.v.drivetrain.gear > gears || c.v.state.gear < -1 || c.v.state.gear > gears)
             refuse(what + ": gear " + std::to_string(c.v.drivetrain.gear) + " of " + std::to_string(gears));
