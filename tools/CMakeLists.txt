@@ -5,6 +5,8 @@ add_executable(traction_cli
   traction/demo_command.cpp
   traction/check_command.cpp
   traction/run_command.cpp
+  traction/run_state.cpp
+  traction/diff_command.cpp
   traction/autodrive_command.cpp
   traction/laptime_command.cpp
   traction/race_command.cpp

@@ -175,8 +175,15 @@ Pose startPose(const ReplayStart& start) {
     return {start.position, physics::degToRad(start.heading_deg)};
 }
 
-ReplayPlayback::ReplayPlayback(const ReplayDef& replay)
-    : ticks_(replay.ticks), world_(replay.level_def, WorldConfig{replay.tick_hz}) {
+namespace {
+WorldConfig withTickRate(WorldConfig c, double tick_hz) {
+    c.tick_hz = tick_hz;
+    return c;
+}
+}  // namespace
+
+ReplayPlayback::ReplayPlayback(const ReplayDef& replay, WorldConfig config)
+    : ticks_(replay.ticks), world_(replay.level_def, withTickRate(config, replay.tick_hz)) {
     for (const ReplayCar& car : replay.cars) {
         ids_.push_back(world_.addVehicle(car.def, car.start ? startPose(*car.start) : world_.spawnPose(car.spawn)));
         players_.emplace_back(car.inputs);
@@ -189,8 +196,8 @@ void ReplayPlayback::step() {
     ++tick_;
 }
 
-RunSummary runReplay(const ReplayDef& r, TelemetryWriter* telemetry) {
-    ReplayPlayback playback(r);
+RunSummary runReplay(const ReplayDef& r, TelemetryWriter* telemetry, WorldConfig config) {
+    ReplayPlayback playback(r, config);
     World& world = playback.world();
     const std::vector<VehicleId>& ids = playback.vehicles();
     const std::size_t n = r.cars.size();

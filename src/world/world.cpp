@@ -420,6 +420,7 @@ void World::Impl::checkProps() {
 }
 
 void World::step() {
+    const bool just_rebuilt = impl_->just_rebuilt;  // before notInHook clears it
     impl_->notInHook("World::step");
     Impl& w = *impl_;
     const double dt = w.dt;
@@ -427,6 +428,11 @@ void World::step() {
     w.contacts.clear();
     w.contact_of.clear();
     w.surface_changes.clear();
+    // Neutral saves: the Box2D world this step runs in is always the one
+    // restoreState would build from the state now, whether or not the game
+    // saved or restored since the last step (the caches Box2D keeps between
+    // steps never carry over, so no save can change them).
+    if (w.config.neutral_saves && !just_rebuilt) w.canonicalise();
     const Ground& ground = w.sampling();
     // The named stages of one tick. Before the Box2D step a vehicle reads
     // only its own bodies and the ground, so its stages run back to back
@@ -567,6 +573,7 @@ void World::applyImpulse(VehicleId id, Vec2 impulse_ns, std::optional<Vec2> at) 
     detail::checkBounded("World::applyImpulse", "impulse (N·s)", impulse_ns, kMaxGameImpulse);
     if (at) detail::checkPoint("World::applyImpulse", "at", *at);
     VehicleRuntime& v = impl_->find(id);
+    impl_->just_rebuilt = false;
     if (v.held) return;
     if (at) v.chassis->ApplyLinearImpulse(toB2(impulse_ns), toB2(*at), true);
     else v.chassis->ApplyLinearImpulseToCenter(toB2(impulse_ns), true);
@@ -576,6 +583,7 @@ void World::applyForce(VehicleId id, Vec2 force_n, std::optional<Vec2> at) {
     detail::checkBounded("World::applyForce", "force (N)", force_n, kMaxGameForce);
     if (at) detail::checkPoint("World::applyForce", "at", *at);
     VehicleRuntime& v = impl_->find(id);
+    impl_->just_rebuilt = false;
     if (v.held) return;
     // Kept with the car (a snapshot holds it) and applied in its next tick.
     v.game_load.force_n = v.game_load.force_n + force_n;
@@ -644,6 +652,27 @@ std::vector<detail::TouchingPair> World::Impl::touchingPairs() const {
     for (const auto& t : touching)
         if (std::find(out.begin(), out.end(), t.first) == out.end()) out.push_back(t.first);
     return out;
+}
+
+void World::Impl::canonicalise() {
+    // What rebuild(bodies_only) reads, and no more: the races (their
+    // recorded tapes), events and settings stay where they are. The buffer
+    // is kept between ticks.
+    if (!canonical) canonical = std::make_shared<WorldSnapshot::Data>();
+    WorldSnapshot::Data& s = *canonical;
+    s.vehicles.clear();
+    for (const auto& v : vehicles) s.vehicles.push_back(v->save());
+    s.props.clear();
+    s.props_held.clear();
+    s.props_previous.clear();
+    for (const auto& p : props) {
+        s.props.push_back(detail::motionOf(p.body));
+        s.props_held.emplace_back(p.held, p.good);
+        s.props_previous.push_back(p.previous);
+    }
+    s.static_additions = static_additions.size();
+    s.touching = touchingPairs();
+    rebuild(s, true);
 }
 
 std::shared_ptr<WorldSnapshot::Data> World::Impl::snapshot() const {
@@ -735,7 +764,9 @@ WorldSnapshot World::saveState() {
     impl_->notInHook("World::saveState");
     WorldSnapshot out;
     auto data = impl_->snapshot();
-    impl_->rebuild(*data, true);
+    // Neutral saves: the next step rebuilds anyway, and so must the run
+    // that did not save; rebuilding here too would cost and change nothing.
+    if (!impl_->config.neutral_saves) impl_->rebuild(*data, true);
     out.data_ = std::move(data);
     return out;
 }
@@ -746,6 +777,7 @@ void World::restoreState(const WorldSnapshot& snapshot) {
     if (snapshot.data_->world_serial != impl_->serial)
         throw std::invalid_argument("World::restoreState: the snapshot is of another World");
     impl_->rebuild(*snapshot.data_, false);
+    impl_->just_rebuilt = true;
 }
 
 void World::setVehicleDefinition(VehicleId id, std::shared_ptr<const VehicleDef> def) {

@@ -7,6 +7,7 @@
 #include <atomic>
 #include <cmath>
 #include <memory>
+#include <mutex>
 #include <new>
 #include <optional>
 #include <stdexcept>
@@ -50,6 +51,18 @@ public:
         return s;
     }
     bool everChanged() const { return !entries_.empty(); }
+    /// The changed values that stand for `from` (on or off), or nullptr.
+    const SurfaceDef* changedOf(const SurfaceDef* from) const {
+        for (const Entry& e : entries_)
+            if (e.from == from) return e.to.get();
+        return nullptr;
+    }
+    /// Each entry's ground surface, in entry order (save()'s order).
+    std::vector<const SurfaceDef*> froms() const {
+        std::vector<const SurfaceDef*> out;
+        for (const Entry& e : entries_) out.push_back(e.from);
+        return out;
+    }
     void set(const SurfaceDef* from, const SurfaceDef& to) {
         for (Entry& e : entries_)
             if (e.from == from) {
@@ -223,7 +236,13 @@ struct World::Impl : b2ContactListener {
     /// True while the stage hook runs: the World must not change under the
     /// stage that called it (the car it is in could be freed).
     bool in_hook = false;
+    /// Neutral saves: the Box2D world is as rebuild() left it, untouched
+    /// since (a restore just made it): the next step need not rebuild it
+    /// again. Anything that could change it clears this (notInHook, which
+    /// every such call makes, and the game's impulses and forces).
+    mutable bool just_rebuilt = false;
     void notInHook(const char* call) const {
+        just_rebuilt = false;
         if (in_hook)
             throw std::logic_error(std::string(call) + ": called from the stage hook (it must not change the World)");
     }
@@ -238,6 +257,26 @@ struct World::Impl : b2ContactListener {
     /// order, and (unless bodies_only: saveState's case, the rest being as
     /// the snapshot has it) the rest of the snapshot's state.
     void rebuild(const WorldSnapshot::Data& s, bool bodies_only);
+    /// WorldConfig::neutral_saves: the Box2D world rebuilt from the state
+    /// now, as saveState rebuilds it by default (the start of every step).
+    void canonicalise();
+    /// canonicalise's buffer, kept between ticks (a shared_ptr: Data is
+    /// defined below).
+    std::shared_ptr<WorldSnapshot::Data> canonical;
+    /// FNV-1a of the level's saveLevelText, for the state bytes (0: not yet
+    /// worked out; the level is const, so racing threads agree).
+    mutable std::atomic<std::uint64_t> level_hash{0};
+    /// The state bytes' definitions: saveVehicle's text of a definition
+    /// (holding it, so its address is not reused) and the definition read
+    /// back from a text, so that a save or a restore of the same cars does
+    /// not write or parse JSON again (45 µs a buggy). A few entries: cleared
+    /// when they pass kDefinitionCache. The mutex: saveStateBytes is const.
+    static constexpr std::size_t kDefinitionCache = 32;
+    mutable std::mutex definitions_mutex;
+    mutable std::vector<std::pair<std::shared_ptr<const VehicleDef>, std::string>> definition_text;
+    std::vector<std::pair<std::string, std::shared_ptr<const VehicleDef>>> definition_read;
+    std::string definitionText(const std::shared_ptr<const VehicleDef>& def) const;  // state_bytes.cpp
+    std::shared_ptr<const VehicleDef> definitionRead(const std::string& text, std::size_t index);
     void stepProps();
     void stepRaces();
     /// Puts vehicle i down at a pose, moving (reset and respawn), the call's

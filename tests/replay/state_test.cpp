@@ -1,0 +1,359 @@
+// Saving that never changes the run (WorldConfig::neutral_saves) and the
+// state as bytes (World::saveStateBytes): docs/embedding.md "Neutral saves",
+// docs/state-format.md.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "traction/level_io.hpp"
+#include "traction/physics/constants.hpp"
+#include "traction/replay.hpp"
+#include "traction/replay_runner.hpp"
+#include "traction/vehicle_io.hpp"
+#include "traction/world.hpp"
+
+namespace fs = std::filesystem;
+using namespace traction;
+
+namespace {
+
+std::vector<std::string> bundledReplays() {
+    std::vector<std::string> out;
+    for (const auto& e : fs::directory_iterator(TRACTION_BUNDLED_REPLAYS_DIR))
+        if (e.path().extension() == ".json") out.push_back(e.path().string());
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+WorldConfig neutral() {
+    WorldConfig c;
+    c.neutral_saves = true;
+    return c;
+}
+
+/// How a run saves: never, every tick, at random ticks (about one in 40),
+/// or every tick rolling back `rollback` ticks and simulating them again
+/// (GGPO's sync test).
+enum class Saves { None, EveryTick, Random, Rollback };
+
+/// The state hash after every tick of the replay, played with saves as asked.
+std::vector<std::uint64_t> hashes(const ReplayDef& r, WorldConfig config, Saves saves, int rollback = 8) {
+    ReplayPlayback p(r, config);
+    World& w = p.world();
+    std::vector<std::uint64_t> out;
+    std::mt19937 rng(21);
+    std::vector<WorldSnapshot> ring;  // by tick, for the rollback
+    // The inputs of every tick (a TapePlayer only goes forward).
+    std::vector<std::vector<DriverInput>> inputs(r.ticks);
+    for (const ReplayCar& c : r.cars) {
+        TapePlayer player(c.inputs);
+        for (std::uint64_t t = 0; t < r.ticks; ++t) inputs[t].push_back(player.inputAt(t));
+    }
+    auto stepAt = [&](std::uint64_t t) {
+        for (std::size_t i = 0; i < inputs[t].size(); ++i) w.setInput(p.vehicles()[i], inputs[t][i]);
+        w.step();
+    };
+    for (std::uint64_t t = 0; t < r.ticks; ++t) {
+        if (saves == Saves::EveryTick) w.saveState();
+        if (saves == Saves::Random && rng() % 40 == 0) w.saveState();
+        if (saves == Saves::Rollback) ring.push_back(w.saveState());
+        stepAt(t);
+        if (saves == Saves::Rollback && t + 1 >= static_cast<std::uint64_t>(rollback)) {
+            const std::uint64_t back = t + 1 - static_cast<std::uint64_t>(rollback);
+            const std::uint64_t want = w.stateHash();
+            w.restoreState(ring[back]);
+            for (std::uint64_t k = back; k <= t; ++k) {
+                if (k != back) ring[k] = w.saveState();
+                stepAt(k);
+            }
+            EXPECT_EQ(w.stateHash(), want) << "re-simulated ticks " << back << " to " << t;
+        }
+        out.push_back(w.stateHash());
+    }
+    return out;
+}
+
+/// The first tick where two hash lists differ, or -1.
+long firstDifference(const std::vector<std::uint64_t>& a, const std::vector<std::uint64_t>& b) {
+    for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i)
+        if (a[i] != b[i]) return static_cast<long>(i);
+    return a.size() == b.size() ? -1 : static_cast<long>(std::min(a.size(), b.size()));
+}
+
+}  // namespace
+
+TEST(NeutralSaves, EveryBundledReplayGivesOneHashHoweverItSaves) {
+    const auto files = bundledReplays();
+    ASSERT_GE(files.size(), 3u);
+    for (const std::string& f : files) {
+        SCOPED_TRACE(f);
+        const ReplayDef r = loadReplayFile(f);
+        const auto plain = hashes(r, neutral(), Saves::None);
+        ASSERT_EQ(plain.size(), r.ticks);
+        EXPECT_EQ(firstDifference(plain, hashes(r, neutral(), Saves::EveryTick)), -1) << "saves every tick";
+        EXPECT_EQ(firstDifference(plain, hashes(r, neutral(), Saves::Random)), -1) << "saves at random ticks";
+        // runReplay in the same mode ends where the hand-fed run does.
+        EXPECT_EQ(runReplay(r, nullptr, neutral()).state_hash, plain.back());
+    }
+}
+
+TEST(NeutralSaves, ARollbackOfEightTicksEveryTickGivesTheStraightRun) {
+    const ReplayDef r = loadReplayFile(bundledReplays().front());
+    ReplayDef shorter = r;
+    shorter.ticks = 900;  // 15 s: every tick rolled back costs 9 steps
+    const auto plain = hashes(shorter, neutral(), Saves::None);
+    EXPECT_EQ(firstDifference(plain, hashes(shorter, neutral(), Saves::Rollback, 8)), -1);
+}
+
+TEST(NeutralSaves, TheDefaultModeIsChangedBySavingAndTheNeutralOneIsNot) {
+    // What the mode is for (issue 21): by default a save rebuilds the Box2D
+    // world, which then starts cold, and the run goes elsewhere.
+    const ReplayDef r = loadReplayFile(bundledReplays().front());
+    ReplayDef shorter = r;
+    shorter.ticks = 1200;
+    const long by_default = firstDifference(hashes(shorter, {}, Saves::None), hashes(shorter, {}, Saves::EveryTick));
+    EXPECT_GE(by_default, 0) << "the default mode's saves would be neutral: the mode could go";
+    EXPECT_EQ(firstDifference(hashes(shorter, neutral(), Saves::None), hashes(shorter, neutral(), Saves::EveryTick)), -1);
+}
+
+namespace {
+
+/// Four buggies into one another and a wall, with the game's calls between
+/// ticks (an impulse, a respawn, rain): the hash after every tick.
+std::vector<std::uint64_t> crash(Saves saves, WorldConfig config = neutral()) {
+    World w(std::make_shared<UniformGround>(builtinSurface("asphalt")), config);
+    auto buggy = std::make_shared<const VehicleDef>(loadVehicle("buggy"));
+    const double pi = physics::kPi;
+    const std::vector<Pose> poses{{{-12, 0}, 0}, {{12, 0.4}, pi}, {{0.3, -12}, pi / 2}, {{-0.2, 12}, -pi / 2}};
+    std::vector<VehicleId> ids;
+    for (const Pose& p : poses) ids.push_back(w.addVehicle(buggy, p));
+    w.addStaticBox({0, 6}, {20, 0.5}, 0.1);
+    std::vector<std::uint64_t> out;
+    std::vector<WorldSnapshot> ring;
+    std::mt19937 rng(7);
+    auto game = [&](std::uint64_t t) {  // the game's side of tick t
+        for (std::size_t i = 0; i < ids.size(); ++i) {
+            DriverInput in;
+            in.throttle = 1.0;
+            in.steer = t > 90 ? 0.3 * static_cast<double>(i % 2 ? 1 : -1) : 0.0;
+            w.setInput(ids[i], in);
+        }
+        if (t == 100) w.applyImpulse(ids[0], {0, 4000});
+        if (t == 160) w.respawnVehicle(ids[1], {{15, -5}, pi});
+        if (t >= 200 && t < 230) w.applyForce(ids[2], {3000, 0});
+    };
+    for (std::uint64_t t = 0; t < 420; ++t) {
+        if (saves == Saves::EveryTick) w.saveState();
+        if (saves == Saves::Random && rng() % 13 == 0) w.saveState();
+        if (saves == Saves::Rollback) ring.push_back(w.saveState());
+        game(t);
+        w.step();
+        if (saves == Saves::Rollback && t >= 8) {
+            const std::uint64_t back = t - 7;
+            const std::uint64_t want = w.stateHash();
+            w.restoreState(ring[back]);
+            for (std::uint64_t k = back; k <= t; ++k) {
+                if (k != back) ring[k] = w.saveState();
+                game(k);
+                w.step();
+            }
+            EXPECT_EQ(w.stateHash(), want) << "re-simulated ticks " << back << " to " << t;
+        }
+        out.push_back(w.stateHash());
+    }
+    return out;
+}
+
+}  // namespace
+
+TEST(NeutralSaves, AFourCarCrashWithImpulsesAndARespawnGivesOneHashHoweverItSaves) {
+    const auto plain = crash(Saves::None);
+    EXPECT_EQ(firstDifference(plain, crash(Saves::EveryTick)), -1) << "saves every tick";
+    EXPECT_EQ(firstDifference(plain, crash(Saves::Random)), -1) << "saves at random ticks";
+    EXPECT_EQ(firstDifference(plain, crash(Saves::Rollback)), -1) << "rolls back 8 ticks every tick";
+    // The crash is one: by default, saving every tick takes it elsewhere.
+    EXPECT_GE(firstDifference(crash(Saves::None, {}), crash(Saves::EveryTick, {})), 0);
+}
+
+
+// ---- state as bytes ----
+
+namespace {
+
+/// The replay's inputs tick by tick (a TapePlayer only goes forward).
+std::vector<std::vector<DriverInput>> inputsOf(const ReplayDef& r) {
+    std::vector<std::vector<DriverInput>> inputs(r.ticks);
+    for (const ReplayCar& c : r.cars) {
+        TapePlayer player(c.inputs);
+        for (std::uint64_t t = 0; t < r.ticks; ++t) inputs[t].push_back(player.inputAt(t));
+    }
+    return inputs;
+}
+
+/// A city race for the bytes: four cars (two definitions) on the spawns,
+/// a wall and a box added in code, rain on the cobbles, an impulse.
+struct CityRace {
+    std::shared_ptr<const LevelDef> level = std::make_shared<const LevelDef>(loadLevel("city"));
+    World w;
+    std::vector<VehicleId> ids;
+    explicit CityRace(WorldConfig c = neutral()) : w(level, c) {
+        auto buggy = std::make_shared<const VehicleDef>(loadVehicle("buggy"));
+        auto boxster = std::make_shared<const VehicleDef>(loadVehicle("boxster_s"));
+        for (int i = 0; i < 4; ++i) ids.push_back(w.addVehicle(i % 2 ? boxster : buggy, w.spawnPose(i)));
+    }
+    void game(std::uint64_t t) {
+        for (std::size_t i = 0; i < ids.size(); ++i) {
+            DriverInput in;
+            in.throttle = 0.8;
+            in.steer = std::sin(0.01 * static_cast<double>(t) + static_cast<double>(i));
+            w.setInput(ids[i], in);
+        }
+        if (t == 20) w.addStaticBox({5, 5}, {2, 1}, 0.3);
+        if (t == 30) {
+            SurfaceDef wet = level->surfaces.front();
+            wet.adhesion = 0.5;
+            w.setSurface(wet.name, wet);
+        }
+        if (t == 40 && ids.size() > 2) w.applyImpulse(ids[2], {500, 800});
+    }
+    std::vector<std::uint64_t> run(std::uint64_t from, std::uint64_t to) {
+        std::vector<std::uint64_t> h;
+        for (std::uint64_t t = from; t < to; ++t) {
+            game(t);
+            w.step();
+            h.push_back(w.stateHash());
+        }
+        return h;
+    }
+};
+
+std::string refusal(World& w, const std::vector<std::uint8_t>& b) {
+    try {
+        w.restoreStateBytes(b.data(), b.size());
+    } catch (const std::invalid_argument& e) {
+        return e.what();
+    }
+    return "(restored)";
+}
+
+}  // namespace
+
+TEST(StateBytes, EveryBundledReplaySavedMidwayResumesInAFreshWorldAtTheStraightRunsHash) {
+    for (const std::string& f : bundledReplays()) {
+        SCOPED_TRACE(f);
+        const ReplayDef r = loadReplayFile(f);
+        const auto inputs = inputsOf(r);
+        const std::uint64_t at = r.ticks / 3;
+        ReplayPlayback straight(r, neutral());
+        std::vector<std::uint8_t> bytes;
+        while (!straight.done()) {
+            if (straight.tick() == at) bytes = straight.world().saveStateBytes();
+            straight.step();
+        }
+        // A fresh World of its own level, loaded again: as another process would.
+        const ReplayDef again = loadReplayFile(f);
+        ReplayPlayback fresh(again, neutral());
+        fresh.world().restoreStateBytes(bytes.data(), bytes.size());
+        EXPECT_EQ(fresh.world().tick(), at);
+        for (std::uint64_t t = at; t < r.ticks; ++t) {
+            for (std::size_t i = 0; i < inputs[t].size(); ++i) fresh.world().setInput(fresh.vehicles()[i], inputs[t][i]);
+            fresh.world().step();
+        }
+        EXPECT_EQ(fresh.world().stateHash(), straight.world().stateHash());
+    }
+}
+
+TEST(StateBytes, AFourCarRaceWithRainAnAddedBoxAndAnImpulseResumesFromBytes) {
+    for (bool neutral_mode : {true, false}) {
+        SCOPED_TRACE(neutral_mode ? "neutral" : "default");
+        WorldConfig c;
+        c.neutral_saves = neutral_mode;
+        CityRace a(c);
+        a.run(0, 120);
+        // By default a save rebuilds Box2D's world and bytes restore into
+        // the rebuilt one; saveState first makes the saving run that one.
+        if (!neutral_mode) a.w.saveState();
+        const std::vector<std::uint8_t> bytes = a.w.saveStateBytes();
+        EXPECT_EQ(a.w.saveStateBytes(), bytes) << "saving bytes changes nothing";
+        CityRace b(c);  // its own cars at the spawns: the bytes replace them
+        b.w.restoreStateBytes(bytes.data(), bytes.size());
+        EXPECT_EQ(b.w.stateHash(), a.w.stateHash());
+        EXPECT_EQ(b.w.saveStateBytes(), bytes) << "restored bytes save as they were";
+        EXPECT_EQ(b.run(120, 400), a.run(120, 400));
+        EXPECT_EQ(b.w.surfaceAt(b.level->spawns[0].position).surface->adhesion,
+                  a.w.surfaceAt(a.level->spawns[0].position).surface->adhesion);
+    }
+}
+
+TEST(StateBytes, BytesPerCar) {
+    CityRace one;
+    for (std::size_t i = 1; i < one.ids.size(); ++i) one.w.removeVehicle(one.ids[i]);
+    one.ids.resize(1);
+    CityRace four;
+    one.run(0, 60);
+    four.run(0, 60);
+    const std::size_t b1 = one.w.saveStateBytes().size(), b4 = four.w.saveStateBytes().size();
+    // Two definitions' text in the four-car race, one in the one-car one:
+    // what a car adds beyond its definition is (b4 - b1 - definition) / 3.
+    std::printf("state bytes: 1 car %zu, 4 cars (2 definitions) %zu; definitions: buggy %zu, boxster_s %zu\n", b1, b4,
+                saveVehicle(loadVehicle("buggy")).size(), saveVehicle(loadVehicle("boxster_s")).size());
+    // Four buggies: three more cars than one, each the same size.
+    CityRace same;
+    auto buggy = std::make_shared<const VehicleDef>(loadVehicle("buggy"));
+    for (std::size_t i = 0; i < same.ids.size(); ++i) same.w.setVehicleDefinition(same.ids[i], buggy);
+    same.run(0, 60);
+    const std::size_t b4same = same.w.saveStateBytes().size();
+    std::printf("state bytes: 4 buggies %zu: %zu a car beyond the first\n", b4same, (b4same - b1) / 3);
+    EXPECT_EQ((b4same - b1) % 3, 0u);
+    EXPECT_GT(b4, b1);
+    EXPECT_LT(b1, 16384u);
+}
+
+TEST(StateBytes, SixKindsOfDamagedBytesAreRefusedByName) {
+    CityRace a;
+    a.run(0, 60);
+    const std::vector<std::uint8_t> good = a.w.saveStateBytes();
+    CityRace b;
+    const std::uint64_t before = b.w.stateHash();
+
+    auto truncated = good;
+    truncated.resize(good.size() / 2);
+    EXPECT_NE(refusal(b.w, truncated).find("truncated"), std::string::npos) << refusal(b.w, truncated);
+    EXPECT_NE(refusal(b.w, {}).find("truncated"), std::string::npos);
+
+    auto corrupted = good;
+    corrupted[corrupted.size() - 100] ^= 0x10;
+    EXPECT_NE(refusal(b.w, corrupted).find("checksum"), std::string::npos) << refusal(b.w, corrupted);
+
+    auto magic = good;
+    magic[0] = 'X';
+    EXPECT_NE(refusal(b.w, magic).find("magic"), std::string::npos) << refusal(b.w, magic);
+
+    auto version = good;
+    version[8] = 99;
+    EXPECT_NE(refusal(b.w, version).find("version 99"), std::string::npos) << refusal(b.w, version);
+
+    auto longer = good;
+    longer.push_back(0);
+    EXPECT_NE(refusal(b.w, longer).find("after the end"), std::string::npos) << refusal(b.w, longer);
+
+    World offroad(std::make_shared<const LevelDef>(loadLevel("offroad")), neutral());
+    EXPECT_NE(refusal(offroad, good).find("another level"), std::string::npos) << refusal(offroad, good);
+
+    WorldConfig fast = neutral();
+    fast.tick_hz = 120.0;
+    World other_rate(a.level, fast);
+    EXPECT_NE(refusal(other_rate, good).find("WorldConfig"), std::string::npos) << refusal(other_rate, good);
+
+    EXPECT_EQ(b.w.stateHash(), before) << "a refusal leaves the World as it was";
+    b.w.restoreStateBytes(good.data(), good.size());
+    EXPECT_EQ(b.w.stateHash(), a.w.stateHash());
+}
+
+TEST(StateBytes, AWorldWithoutALevelSaysSo) {
+    World w(std::make_shared<UniformGround>(builtinSurface("asphalt")));
+    EXPECT_THROW(w.saveStateBytes(), std::logic_error);
+}
