@@ -26,16 +26,33 @@ mode_t currentUmask() {
 }
 }  // namespace
 
+// Straight into what is not a regular file (a device such as /dev/null or
+// /dev/stdout, a pipe): there is no old file to keep, and renaming a
+// temporary over it would replace the device itself.
+bool writeStraight(const std::string& path, const std::string& text, std::string& error) {
+    std::FILE* f = std::fopen(path.c_str(), "wb");
+    bool ok = f && std::fwrite(text.data(), 1, text.size(), f) == text.size();
+    const int saved_errno = errno;
+    if (f && std::fclose(f) != 0) ok = false;
+    if (!ok) error = path + ": cannot write: " + std::strerror(saved_errno ? saved_errno : EIO);
+    return ok;
+}
+
 bool writeFileAtomically(const std::string& path, const std::string& text, std::string& error) {
-    const fs::path target(path);
     std::error_code ec;
-    if (fs::is_directory(target, ec)) {
+    if (fs::is_directory(fs::path(path), ec)) {
         error = path + ": cannot write: it is a folder";
         return false;
     }
+    struct stat st {};
+    const bool exists = ::stat(path.c_str(), &st) == 0;  // follows a link to what it names
+    if (exists && !S_ISREG(st.st_mode)) return writeStraight(path, text, error);
+    // Through a link to a regular file: the file it names is replaced, the
+    // link kept.
+    fs::path target(path);
+    if (exists && fs::is_symlink(fs::symlink_status(target, ec))) target = fs::canonical(target, ec);
     const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
-    mode_t mode = 0666 & ~currentUmask();
-    if (struct stat st{}; ::stat(path.c_str(), &st) == 0) mode = st.st_mode & 07777;
+    const mode_t mode = exists ? (st.st_mode & 07777) : (0666 & ~currentUmask());
     std::string tmp = (dir / ("." + target.filename().string() + ".XXXXXX")).string();
     const int fd = mkstemp(tmp.data());
     if (fd < 0) {
@@ -69,7 +86,7 @@ bool writeFileAtomically(const std::string& path, const std::string& text, std::
         ok = false;
         saved_errno = errno;
     }
-    if (ok && std::rename(tmp.c_str(), path.c_str()) != 0) {
+    if (ok && std::rename(tmp.c_str(), target.c_str()) != 0) {
         ok = false;
         saved_errno = errno;
     }

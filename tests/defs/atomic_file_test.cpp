@@ -111,3 +111,21 @@ TEST(AtomicFile, AFullDiskLeavesTheOldFileWhole) {
     EXPECT_EQ(read(f), "the old level, whole");
     EXPECT_EQ(entries(d.path), 1u);  // the temporary was removed
 }
+
+TEST(AtomicFile, ADeviceIsWrittenStraightAndALinkKept) {
+    // /dev/null as an output (`--summary /dev/null`): written into, never
+    // replaced by a renamed file (as root that would remove the device).
+    std::string error;
+    ASSERT_TRUE(writeFileAtomically("/dev/null", "discarded", error)) << error;
+    struct stat st{};
+    ASSERT_EQ(::stat("/dev/null", &st), 0);
+    EXPECT_TRUE(S_ISCHR(st.st_mode));
+    // A link to a regular file: the file it names gets the text, the link stays.
+    TempDir d;
+    const fs::path real = d.path / "real.json", link = d.path / "link.json";
+    std::ofstream(real) << "old";
+    fs::create_symlink(real, link);
+    ASSERT_TRUE(writeFileAtomically(link.string(), "new", error)) << error;
+    EXPECT_TRUE(fs::is_symlink(link));
+    EXPECT_EQ(read(real), "new");
+}

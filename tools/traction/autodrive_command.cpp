@@ -9,6 +9,7 @@
 
 #include "cli_args.hpp"
 #include "commands.hpp"
+#include "traction/atomic_file.hpp"
 #include "traction/autopilot.hpp"
 #include "traction/data_paths.hpp"
 #include "traction/level_io.hpp"
@@ -44,10 +45,8 @@ int raceDrive(const std::string& level_arg, std::shared_ptr<const LevelDef> leve
         return 2;
     }
     const RaceResult r = runRace(level_ref, level, vehicle_ref, def, cfg, course);
-    std::ofstream f(out, std::ios::binary);
-    f << saveReplay(r.replay);
-    if (!f) {
-        std::fprintf(stderr, "traction autodrive: %s: cannot write\n", out.c_str());
+    if (std::string error; !writeFileAtomically(out, saveReplay(r.replay), error)) {
+        std::fprintf(stderr, "traction autodrive: %s\n", error.c_str());
         return 2;
     }
     const RaceCarResult& c = r.cars[0];
@@ -110,10 +109,8 @@ int autodriveCommand(const Args& args) {
     AutodriveReport report;
     const ReplayDef r = autodrive(level_ref, level, vehicle_ref, def, spawn, laps, tick_hz,
                                   static_cast<std::uint64_t>(max_seconds * tick_hz), {}, &report);
-    std::ofstream f(out, std::ios::binary);
-    f << saveReplay(r);
-    if (!f) {
-        std::fprintf(stderr, "traction autodrive: %s: cannot write\n", out.c_str());
+    if (std::string error; !writeFileAtomically(out, saveReplay(r), error)) {
+        std::fprintf(stderr, "traction autodrive: %s\n", error.c_str());
         return 2;
     }
     const int done = r.expect->cars[0].laps.value_or(0);

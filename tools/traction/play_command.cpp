@@ -13,6 +13,7 @@
 
 #include "cli_args.hpp"
 #include "commands.hpp"
+#include "traction/atomic_file.hpp"
 #include "traction/data_paths.hpp"
 #include "traction/level_io.hpp"
 #include "traction/render/canvas.hpp"
@@ -151,11 +152,8 @@ int playCommand(const Args& args) {
     };
     const ReplayDef replay =
         session.recordedReplay(ref(level_arg), ref(vehicle), opponent_vehicle.empty() ? "" : ref(opponent_vehicle));
-    std::ofstream f(record, std::ios::binary);
-    f << saveReplay(replay);
-    f.flush();
-    if (!f) {
-        std::fprintf(stderr, "traction play: %s: cannot write\n", record.c_str());
+    if (std::string write_error; !writeFileAtomically(record, saveReplay(replay), write_error)) {
+        std::fprintf(stderr, "traction play: %s\n", write_error.c_str());
         return 2;
     }
     std::printf("recorded to %s (traction run %s plays it back)\n", record.c_str(), record.c_str());

@@ -10,6 +10,7 @@
 
 #include "cli_args.hpp"
 #include "commands.hpp"
+#include "traction/atomic_file.hpp"
 #include "traction/data_paths.hpp"
 #include "traction/level_io.hpp"
 #include "traction/race.hpp"
@@ -80,10 +81,8 @@ int raceCommand(const Args& args) {
     std::printf("%.2f s simulated, state hash %s\n", static_cast<double>(res.ticks) / cfg.tick_hz,
                 hashToHex(res.state_hash).c_str());
     if (!out.empty()) {
-        std::ofstream f(out, std::ios::binary);
-        f << saveReplay(res.replay);
-        if (!f) {
-            std::fprintf(stderr, "traction race: %s: cannot write\n", out.c_str());
+        if (std::string error; !writeFileAtomically(out, saveReplay(res.replay), error)) {
+            std::fprintf(stderr, "traction race: %s\n", error.c_str());
             return 2;
         }
         std::printf("wrote %s\n", out.c_str());
@@ -92,10 +91,8 @@ int raceCommand(const Args& args) {
         ReplayDef replay = res.replay;
         replay.file = out;
         const RunSummary s = runReplay(replay);
-        std::ofstream f(summary, std::ios::binary);
-        f << summaryJson(s) << "\n";
-        if (!f) {
-            std::fprintf(stderr, "traction race: %s: cannot write\n", summary.c_str());
+        if (std::string error; !writeFileAtomically(summary, summaryJson(s) + "\n", error)) {
+            std::fprintf(stderr, "traction race: %s\n", error.c_str());
             return 2;
         }
         std::printf("wrote %s (played back: %s)\n", summary.c_str(),

@@ -18,6 +18,7 @@
 
 #include "cli_args.hpp"
 #include "commands.hpp"
+#include "traction/atomic_file.hpp"
 #include "traction/replay.hpp"
 #include "traction/replay_runner.hpp"
 
@@ -37,14 +38,9 @@ struct Job {
     std::optional<std::uint64_t> state_hash;  ///< the state options' run's end
 };
 
+// Atomically: a failure leaves the old file whole (issue 24).
 bool writeFile(const std::string& path, const std::string& text, std::string& error) {
-    std::ofstream out(path, std::ios::binary);
-    if (out) out << text;
-    if (!out) {
-        error = path + ": cannot write";
-        return false;
-    }
-    return true;
+    return writeFileAtomically(path, text, error);
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "traction/atomic_file.hpp"
 #include "traction/replay.hpp"
 #include "traction/replay_runner.hpp"
 
@@ -65,12 +66,7 @@ int runStateOptions(const std::string& path, const ReplayDef& r, const StateOpti
     auto saveAt = [&](std::uint64_t tick) {
         if (!o.save_state_file.empty() && tick == o.save_state_tick) {
             const std::vector<std::uint8_t> bytes = w.saveStateBytes();
-            std::ofstream out(o.save_state_file, std::ios::binary);
-            out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
-            if (!out) {
-                error = o.save_state_file + ": cannot write";
-                return false;
-            }
+            if (!writeFileAtomically(o.save_state_file, std::string(bytes.begin(), bytes.end()), error)) return false;
         }
         return true;
     };
@@ -108,12 +104,10 @@ int runStateOptions(const std::string& path, const ReplayDef& r, const StateOpti
         return 2;
     }
     if (!o.hashes_file.empty()) {
-        std::ofstream out(o.hashes_file, std::ios::binary);
-        for (std::size_t i = 0; i < hashes.size(); ++i) out << (first + i + 1) << ' ' << hashToHex(hashes[i]) << '\n';
-        if (!out) {
-            error = o.hashes_file + ": cannot write";
-            return 2;
-        }
+        std::string text;
+        for (std::size_t i = 0; i < hashes.size(); ++i)
+            text += std::to_string(first + i + 1) + ' ' + hashToHex(hashes[i]) + '\n';
+        if (!writeFileAtomically(o.hashes_file, text, error)) return 2;
     }
     final_hash = w.stateHash();
     return 0;

@@ -23,6 +23,7 @@
 
 #include "cli_args.hpp"
 #include "commands.hpp"
+#include "traction/atomic_file.hpp"
 #include "traction/autopilot.hpp"
 #include "traction/level_io.hpp"
 #include "traction/physics/braking.hpp"
@@ -1042,13 +1043,10 @@ int validateCommand(const Args& args) {
     if (out_path.empty()) {
         std::fputs(md.c_str(), stdout);
     } else {
-        std::FILE* f = std::fopen(out_path.c_str(), "wb");
-        if (!f) {
-            std::fprintf(stderr, "traction validate: cannot write %s\n", out_path.c_str());
+        if (std::string error; !writeFileAtomically(out_path, md, error)) {
+            std::fprintf(stderr, "traction validate: %s\n", error.c_str());
             return 2;
         }
-        std::fputs(md.c_str(), f);
-        std::fclose(f);
         std::printf("traction validate: %zu rows written to %s\n", rep.rows.size(), out_path.c_str());
     }
     if (ver_fail > 0) {
