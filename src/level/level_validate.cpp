@@ -1,6 +1,7 @@
 // validateLevel: every value and geometry check on a parsed (or coded) level,
 // each reported at the JSON pointer a designer would edit.
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "json/json_reader.hpp"
@@ -8,10 +9,12 @@
 #include "traction/level_geometry.hpp"
 #include "traction/level_io.hpp"
 #include "traction/limits.hpp"
+#include "traction/physics/constants.hpp"
 
 namespace traction {
 
 using jsonio::Range;
+using physics::kPi;
 
 namespace {
 
@@ -29,6 +32,7 @@ public:
         regions();
         walls();
         obstacles();
+        propsApart();
         spawns();
         checkpoints();
         drivingLine();
@@ -236,6 +240,78 @@ private:
             number(o.ground_friction, friction, p + "/ground_friction");
             number(o.restitution, Range::closed(0.0, 1.0), p + "/restitution");
         });
+    }
+
+    // Dynamic props must start apart (issue 24): props that overlap at the
+    // start pile into one contact island, and 5000 of them took Box2D over
+    // 300 s and 3 GB for 60 ticks though `check` passed them in 0.2 s.
+    // Swept along x by their bounding boxes, so it costs n·log n plus the
+    // pairs that are near.
+    void propsApart() {
+        struct Box {
+            double x0, x1, y0, y1;
+            std::size_t index;
+        };
+        std::vector<Box> boxes;
+        for (std::size_t i = 0; i < level_.obstacles.size(); ++i) {
+            const LevelObstacle& o = level_.obstacles[i];
+            if (!(o.mass_kg > 0.0)) continue;
+            const LevelShape& sh = o.shape;
+            const double r = sh.kind == ShapeKind::Circle ? sh.radius : 0.5 * std::hypot(sh.size.x, sh.size.y);
+            if (!std::isfinite(r) || !std::isfinite(sh.center.x) || !std::isfinite(sh.center.y)) return;
+            boxes.push_back({sh.center.x - r, sh.center.x + r, sh.center.y - r, sh.center.y + r, i});
+        }
+        std::sort(boxes.begin(), boxes.end(), [](const Box& a, const Box& b) { return a.x0 < b.x0 || (a.x0 == b.x0 && a.index < b.index); });
+        for (std::size_t a = 0; a < boxes.size(); ++a)
+            for (std::size_t b = a + 1; b < boxes.size() && boxes[b].x0 < boxes[a].x1; ++b) {
+                if (boxes[b].y0 >= boxes[a].y1 || boxes[a].y0 >= boxes[b].y1) continue;
+                const std::size_t i = std::min(boxes[a].index, boxes[b].index), j = std::max(boxes[a].index, boxes[b].index);
+                if (!shapesOverlap(level_.obstacles[i].shape, level_.obstacles[j].shape)) continue;
+                item([&] {
+                    fail(at("obstacles", j), "a dynamic prop overlaps the one at " + at("obstacles", i) +
+                                                 " at the start; props must start apart");
+                });
+                return;  // one is enough to say
+            }
+    }
+
+    // Whether two obstacle shapes (circles and rotated rects) overlap, m: by
+    // the separating axes of the rects, a circle as its centre's distance.
+    static bool shapesOverlap(const LevelShape& a, const LevelShape& b) {
+        const auto corners = [](const LevelShape& s) {
+            const double c = std::cos(s.angle_deg * kPi / 180.0), n = std::sin(s.angle_deg * kPi / 180.0);
+            const double hx = 0.5 * s.size.x, hy = 0.5 * s.size.y;
+            std::array<Vec2, 4> p{};
+            const double sx[4] = {-1, 1, 1, -1}, sy[4] = {-1, -1, 1, 1};
+            for (int k = 0; k < 4; ++k)
+                p[static_cast<std::size_t>(k)] = {s.center.x + c * sx[k] * hx - n * sy[k] * hy,
+                                                  s.center.y + n * sx[k] * hx + c * sy[k] * hy};
+            return p;
+        };
+        // The gap between a point and a rect, m (0 inside).
+        const auto pointToRect = [](Vec2 p, const LevelShape& r) {
+            const double c = std::cos(r.angle_deg * kPi / 180.0), n = std::sin(r.angle_deg * kPi / 180.0);
+            const Vec2 d{p.x - r.center.x, p.y - r.center.y};
+            const double lx = c * d.x + n * d.y, ly = -n * d.x + c * d.y;
+            const double ex = std::max(0.0, std::fabs(lx) - 0.5 * r.size.x), ey = std::max(0.0, std::fabs(ly) - 0.5 * r.size.y);
+            return std::sqrt(ex * ex + ey * ey);
+        };
+        if (a.kind == ShapeKind::Circle && b.kind == ShapeKind::Circle)
+            return std::hypot(a.center.x - b.center.x, a.center.y - b.center.y) < a.radius + b.radius;
+        if (a.kind == ShapeKind::Circle) return pointToRect(a.center, b) < a.radius;
+        if (b.kind == ShapeKind::Circle) return pointToRect(b.center, a) < b.radius;
+        // Two rects: separated when some edge normal of either parts them.
+        const std::array<Vec2, 4> pa = corners(a), pb = corners(b);
+        for (const LevelShape* s : {&a, &b})
+            for (int k = 0; k < 2; ++k) {
+                const double ang = s->angle_deg * kPi / 180.0 + k * 0.5 * kPi;
+                const Vec2 axis{std::cos(ang), std::sin(ang)};
+                double a0 = 1e300, a1 = -1e300, b0 = 1e300, b1 = -1e300;
+                for (const Vec2& p : pa) a0 = std::min(a0, p.x * axis.x + p.y * axis.y), a1 = std::max(a1, p.x * axis.x + p.y * axis.y);
+                for (const Vec2& p : pb) b0 = std::min(b0, p.x * axis.x + p.y * axis.y), b1 = std::max(b1, p.x * axis.x + p.y * axis.y);
+                if (a1 <= b0 || b1 <= a0) return false;
+            }
+        return true;
     }
 
     void spawns() {

@@ -231,3 +231,14 @@ endforeach()
 hardening_v2_case(tmj_alt_2000x2000_zlib 2
   "alt_2000x2000_zlib.tmj: /layers/0/data: layer \"ground\": its runs of tiles would make 4000000 regions, more than a level may have (100000)"
   tmj_tile_runs import-tiled alt_2000x2000_zlib.tmj --out ${v2_out})
+
+# Accepted means bounded (issue 24): dynamic props that overlap at the start
+# (1000 or 5000 on the city: check passed them, run took minutes and GBs).
+foreach(n 1000 5000)
+  hardening_v2_case(props_overlapping_${n} 2
+    "level_${n}.json: /obstacles/11: a dynamic prop overlaps the one at /obstacles/10 at the start; props must start apart"
+    props_overlapping check level_${n}.json)
+  hardening_v2_case(props_overlapping_${n}_run 2
+    "level_${n}.json: /obstacles/11: a dynamic prop overlaps the one at /obstacles/10 at the start; props must start apart"
+    props_overlapping run drive_${n}_60ticks.json)
+endforeach()

@@ -261,3 +261,26 @@ TEST(LevelErrors, BadSpawnFileUsedByTheCliTest) {
         EXPECT_EQ(e.detail(), "is 1 m from wall /walls/0; a spawn needs 2.5 m of clearance");
     }
 }
+
+TEST(LevelErrors, DynamicPropsMustStartApart) {
+    // Issue 24: props piled on one another made one contact island.
+    EXPECT_EQ(errorOf(level(R"("obstacles": [{"circle": {"center": [20, 20], "radius": 0.5}, "mass": 5},
+                                             {"circle": {"center": [20.9, 20], "radius": 0.5}, "mass": 5}])")),
+              "bad.json: /obstacles/1: a dynamic prop overlaps the one at /obstacles/0 at the start; props must start apart");
+    // A circle in a rotated box's corner.
+    EXPECT_EQ(errorOf(level(R"("obstacles": [{"rect": {"center": [20, 20], "size": [2, 1], "angle_deg": 45}, "mass": 20},
+                                             {"circle": {"center": [20.6, 20.6], "radius": 0.2}, "mass": 5}])")),
+              "bad.json: /obstacles/1: a dynamic prop overlaps the one at /obstacles/0 at the start; props must start apart");
+    // Apart: two rotated boxes whose bounding boxes overlap but which do not
+    // touch, a cone beside a box, and a static post inside a prop (static
+    // obstacles are not props).
+    EXPECT_NO_THROW(loadLevelText(
+        R"({"format": "traction-level", "version": 1, "spawns": [{"position": [0, 0]}], "obstacles": [
+            {"rect": {"center": [20, 20], "size": [4, 0.5], "angle_deg": 45}, "mass": 20},
+            {"rect": {"center": [22, 20], "size": [4, 0.5], "angle_deg": 45}, "mass": 20},
+            {"circle": {"center": [30, 20], "radius": 0.25}, "mass": 4},
+            {"rect": {"center": [31, 20], "size": [1, 1]}, "mass": 10},
+            {"circle": {"center": [40, 40], "radius": 0.3}},
+            {"circle": {"center": [40, 40], "radius": 0.5}, "mass": 5}]})",
+        "apart.json"));
+}
