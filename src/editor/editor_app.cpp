@@ -48,7 +48,14 @@ Editor::Impl::~Impl() {
 }
 
 bool Editor::Impl::start(std::string& error) {
-    if (opt.headless) SDL_SetHint(SDL_HINT_VIDEODRIVER, "dummy");
+    if (opt.headless) {
+        SDL_SetHint(SDL_HINT_VIDEODRIVER, "dummy");
+        // A script run has no one to ask to save: SIGTERM and SIGINT keep
+        // their default and end it (SDL's handlers turned them into a quit
+        // event no script loop reads, so a long run ignored them; issue 24).
+        // A window keeps SDL's handlers: a quit there asks to save first.
+        SDL_SetHint(SDL_HINT_NO_SIGNAL_HANDLERS, "1");
+    }
     else if (!render::displayAvailable()) {
         error = "no display: neither DISPLAY nor WAYLAND_DISPLAY is set (to run a script without one, use --script)";
         return false;

@@ -242,3 +242,10 @@ foreach(n 1000 5000)
     "level_${n}.json: /obstacles/11: a dynamic prop overlaps the one at /obstacles/10 at the start; props must start apart"
     props_overlapping run drive_${n}_60ticks.json)
 endforeach()
+
+if(TARGET traction_editor)
+  add_test(NAME hardening.v2.editor_sigterm
+    COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:traction_cli> -DRUN_DIR=${CMAKE_CURRENT_LIST_DIR}/repros_v2/editor_signals
+      -P ${CMAKE_CURRENT_LIST_DIR}/editor_signal.cmake)
+  set_tests_properties(hardening.v2.editor_sigterm PROPERTIES TIMEOUT 30 LABELS hardening)
+endif()
