@@ -94,4 +94,8 @@ std::string saveReplay(const ReplayDef& replay);
 /// "0123456789abcdef": a hash as the replay and summary files write it.
 std::string hashToHex(std::uint64_t hash);
 
+/// Every car's input at every tick, [tick][car] (a TapePlayer only goes
+/// forward; a rollback or a resume plays ticks again).
+std::vector<std::vector<DriverInput>> inputsByTick(const ReplayDef& replay);
+
 }  // namespace traction

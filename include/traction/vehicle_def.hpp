@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "traction/physics/differential.hpp"
+#include "traction/physics/drivetrain.hpp"
 #include "traction/physics/torque_curve.hpp"
 
 namespace traction {
@@ -189,5 +190,11 @@ inline bool operator!=(const VehicleDef& a, const VehicleDef& b) { return !(a ==
 const char* toString(DriveLayout d);
 /// "open", "limited_slip" or "locked".
 const char* toString(DifferentialType d);
+
+/// The vehicle's engine, clutch and gearbox as the drivetrain's pure
+/// functions take them (physics/drivetrain.hpp): what the World steps and a
+/// speed plan predicts with, from one place. Points into `d` (its torque
+/// curve and gears), which must outlive the result.
+physics::DrivetrainParams drivetrainParams(const VehicleDef& d);
 
 }  // namespace traction

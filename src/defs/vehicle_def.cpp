@@ -27,6 +27,28 @@ const char* toString(DifferentialType d) {
     return "open";
 }
 
+physics::DrivetrainParams drivetrainParams(const VehicleDef& d) {
+    physics::DrivetrainParams p;
+    p.torque_curve = &d.engine.torque_curve;
+    p.idle_rpm = d.engine.idle_rpm;
+    p.redline_rpm = d.engine.redline_rpm;
+    p.launch_rpm = d.transmission.launch_rpm;
+    p.engine_inertia_kgm2 = d.engine.inertia_kgm2;
+    p.engine_brake_nm = d.engine.engine_brake_nm;
+    p.gears = &d.transmission.gears;
+    p.reverse_ratio = d.transmission.reverse_ratio;
+    p.final_drive = d.transmission.final_drive;
+    p.shift_up_rpm = d.transmission.shift_up_rpm;
+    p.shift_down_rpm = d.transmission.shift_down_rpm;
+    p.automatic = d.transmission.automatic;
+    p.clutch_shifts = d.transmission.clutch_shifts;
+    p.wheel_radius_m = d.tyres.radius_m;
+    p.efficiency = d.transmission.efficiency;
+    p.shift_time_s = d.transmission.shift_time_s;
+    p.reverse_limit_share = d.transmission.reverse_limit_share;
+    return p;
+}
+
 // Each section's numbers, from the field tables in vehicle_def.hpp.
 #define TRACTION_EQUAL_NUMBER(name, def, range, doc) && x.name == y.name
 

@@ -164,6 +164,15 @@ std::string hashToHex(std::uint64_t hash) {
     return buf;
 }
 
+std::vector<std::vector<DriverInput>> inputsByTick(const ReplayDef& r) {
+    std::vector<std::vector<DriverInput>> inputs(r.ticks);
+    for (const ReplayCar& c : r.cars) {
+        TapePlayer player(c.inputs);
+        for (std::uint64_t t = 0; t < r.ticks; ++t) inputs[t].push_back(player.inputAt(t));
+    }
+    return inputs;
+}
+
 namespace {
 ReplayDef readReplay(const std::string& text, const std::string& file_label, const std::string& base_dir,
                      const ReplayLimits& limits) {

@@ -39,23 +39,7 @@ constexpr double kAccelFilterTau = 0.05;
 
 VehicleModel::VehicleModel(const VehicleDef& d) {
     const auto& b = d.body;
-    drivetrain.torque_curve = &d.engine.torque_curve;
-    drivetrain.idle_rpm = d.engine.idle_rpm;
-    drivetrain.redline_rpm = d.engine.redline_rpm;
-    drivetrain.launch_rpm = d.transmission.launch_rpm;
-    drivetrain.engine_inertia_kgm2 = d.engine.inertia_kgm2;
-    drivetrain.engine_brake_nm = d.engine.engine_brake_nm;
-    drivetrain.gears = &d.transmission.gears;
-    drivetrain.reverse_ratio = d.transmission.reverse_ratio;
-    drivetrain.final_drive = d.transmission.final_drive;
-    drivetrain.shift_up_rpm = d.transmission.shift_up_rpm;
-    drivetrain.shift_down_rpm = d.transmission.shift_down_rpm;
-    drivetrain.automatic = d.transmission.automatic;
-    drivetrain.clutch_shifts = d.transmission.clutch_shifts;
-    drivetrain.wheel_radius_m = d.tyres.radius_m;
-    drivetrain.efficiency = d.transmission.efficiency;
-    drivetrain.shift_time_s = d.transmission.shift_time_s;
-    drivetrain.reverse_limit_share = d.transmission.reverse_limit_share;
+    drivetrain = drivetrainParams(d);
 
     drag_constant = {dragConstant(b.frontal_area_m2, b.drag_coefficient_front, b.air_density_kg_m3),
                      dragConstant(b.side_area_m2, b.drag_coefficient_side, b.air_density_kg_m3)};

@@ -183,16 +183,6 @@ TEST(NeutralSaves, AFourCarCrashWithImpulsesAndARespawnGivesOneHashHoweverItSave
 
 namespace {
 
-/// The replay's inputs tick by tick (a TapePlayer only goes forward).
-std::vector<std::vector<DriverInput>> inputsOf(const ReplayDef& r) {
-    std::vector<std::vector<DriverInput>> inputs(r.ticks);
-    for (const ReplayCar& c : r.cars) {
-        TapePlayer player(c.inputs);
-        for (std::uint64_t t = 0; t < r.ticks; ++t) inputs[t].push_back(player.inputAt(t));
-    }
-    return inputs;
-}
-
 /// A city race for the bytes: four cars (two definitions) on the spawns,
 /// a wall and a box added in code, rain on the cobbles, an impulse.
 struct CityRace {
@@ -245,7 +235,7 @@ TEST(StateBytes, EveryBundledReplaySavedMidwayResumesInAFreshWorldAtTheStraightR
     for (const std::string& f : bundledReplays()) {
         SCOPED_TRACE(f);
         const ReplayDef r = loadReplayFile(f);
-        const auto inputs = inputsOf(r);
+        const auto inputs = inputsByTick(r);
         const std::uint64_t at = r.ticks / 3;
         ReplayPlayback straight(r, neutral());
         std::vector<std::uint8_t> bytes;

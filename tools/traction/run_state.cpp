@@ -17,17 +17,6 @@ namespace traction::cli {
 
 namespace {
 
-/// The replay's inputs tick by tick (a TapePlayer only goes forward; a
-/// rollback plays ticks again).
-std::vector<std::vector<DriverInput>> inputsOf(const ReplayDef& r) {
-    std::vector<std::vector<DriverInput>> inputs(r.ticks);
-    for (const ReplayCar& c : r.cars) {
-        TapePlayer player(c.inputs);
-        for (std::uint64_t t = 0; t < r.ticks; ++t) inputs[t].push_back(player.inputAt(t));
-    }
-    return inputs;
-}
-
 void stepWith(ReplayPlayback& p, const std::vector<DriverInput>& in) {
     for (std::size_t i = 0; i < in.size(); ++i) p.world().setInput(p.vehicles()[i], in[i]);
     p.world().step();
@@ -39,7 +28,7 @@ int runStateOptions(const std::string& path, const ReplayDef& r, const StateOpti
                     std::string& error) {
     WorldConfig config;
     config.neutral_saves = true;
-    const auto inputs = inputsOf(r);
+    const auto inputs = inputsByTick(r);
     ReplayPlayback p(r, config);
     World& w = p.world();
     if (!o.resume.empty()) {
