@@ -510,13 +510,13 @@ void VehicleRuntime::stageTyreForces(double dt) {
     const double stop_scale = std::min(1.0, 1.5 / model.yaw_overcorrection);
     // How far the driven wheels' mean spin is from the limiter's (each wheel
     // may spin up by that much more), rad/s; ∞ with no limit this tick.
-    limit_headroom_ = 1.0 / 0.0;
+    double limit_headroom = 1.0 / 0.0;
     if (std::isfinite(limit_spin_)) {
         const double dir = limit_spin_ > 0.0 ? 1.0 : -1.0;
         double mean = 0.0;
         for (std::size_t j = 0; j < 4; ++j)
             if (model.driven[j]) mean += dir * state.tyres[j].spin_rad_s;
-        limit_headroom_ = std::fabs(limit_spin_) - mean / model.driven_count;
+        limit_headroom = std::fabs(limit_spin_) - mean / model.driven_count;
     }
     // Stability control (issue 20; off for the thesis's cars): single-wheel
     // brakes against a yaw rate the steering and the grip do not ask for,
@@ -569,9 +569,9 @@ void VehicleRuntime::stageTyreForces(double dt) {
             // The engine turns at the driven wheels' mean spin (through the
             // differential): each may spin up by its share of what keeps
             // that mean at the limit (all of them may spin up this tick).
-            if (limit_headroom_ < 1.0 / 0.0) {
+            if (limit_headroom < 1.0 / 0.0) {
                 const double dir = limit_spin_ > 0.0 ? 1.0 : -1.0;
-                t.drive_spin_limit_rad_s = dir * state.tyres[i].spin_rad_s + limit_headroom_;
+                t.drive_spin_limit_rad_s = dir * state.tyres[i].spin_rad_s + limit_headroom;
             }
             t.coupled_inertia_kgm2 += coupled_inertia_ / model.driven_count;
         }

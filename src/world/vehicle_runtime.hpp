@@ -165,7 +165,6 @@ private:
     double clutch_spin_ = 1.0 / 0.0;      ///< where a slipping clutch closes, rad/s (∞: not slipping)
     double limit_spin_ = 1.0 / 0.0;       ///< driven wheels' mean spin at the limiter's end, rad/s (∞: none)
     std::array<double, 4> wheel_torque_{};  ///< this tick's drive torque at each wheel, N·m (splitDriveTorque)
-    double limit_headroom_ = 1.0 / 0.0;     ///< limit spin less the driven wheels' mean, rad/s (this tick)
     double coupled_inertia_ = 0.0;        ///< engine inertia at the driven wheels once it has
     std::array<double, 2> front_angle_{}; ///< left, right steering angle (Ackermann), rad
     // The last ackermannAngles call's arguments and result: a cache, not
