@@ -104,13 +104,17 @@ private:
     double blocked_s_ = 0.0;        ///< held up behind a car that does not move, s
     double progress_t_ = 0.0;       ///< s since the watchdog last looked
     double progress_s_ = 0.0;       ///< where along the lap it was then, m
+    double progress_alpha_ = 0.0;   ///< rad its way on was off its heading then
+    double mu_ahead_ = 1.0;         ///< the slipperiest μ_road from here to its braking distance ahead (30 m at least)
     double reverse_s_ = 0.0;        ///< time left backing out, s
     double reverse_steer_ = 0.0;
     Vec2 reverse_from_;             ///< where backing out began
     bool creep_forward_ = false;    ///< this recovery goes out forwards (blocked behind)
     double reverse_distance_ = 0.0; ///< how far to back out this time, m
     int recoveries_ = 0;
+    int legs_ = 0;                  ///< legs of this recovery's many-point turn so far
     double throttle_limit_ = 1.0, last_throttle_ = 0.0;
+    bool was_slow_ = false;         ///< below kPullAwaySpeed the tick before
     double last_speed_ = 0.0;       ///< m/s, the tick before
     double speed_half_s_ago_ = 0.0; ///< m/s, at the last half-second mark
     bool gaining_ = false;          ///< faster than half a second before

@@ -45,6 +45,17 @@ constexpr double kSoftGround = 0.12;        // rolling resistance of ground a ca
 constexpr double kProgressWindow = 2.5;     // s over which it must get somewhere along the lap
 constexpr double kProgressMin = 3.0;        // m it must get in that time, meaning to go
 constexpr double kStartHold = 6.0;          // s from the start each keeps its line (the grid pulls away)
+constexpr double kRoomAheadTime = 1.5;      // s ahead it keeps its offset within the road's room
+constexpr double kRoomAheadMin = 12.0;      // m, at least
+constexpr double kSlideRear = 2.0;          // rear axle's slip, in peak slips, past which it catches a slide
+constexpr double kSlideMinSpeed = 2.0;      // m/s forward, at least, to catch a slide
+constexpr double kTurnedRound = 1.0;        // rad off its way on, past which a recovery turns in legs
+constexpr int kMaxLegs = 6;                 // legs of a many-point turn before it tries the race again
+constexpr double kLegClearance = 0.6;       // m free beyond the end it moves toward, or the leg ends
+constexpr double kPullAwaySpeed = 2.0;      // m/s: slower, it feels for the grip with the throttle
+constexpr double kSpinSlipSpeed = 0.5;      // m/s a driven tyre slips at, at least, to count as spinning
+constexpr double kFeelRate = 0.3;           // throttle per s it creeps up past the cap, feeling for grip
+constexpr double kTurnProgress = 0.35;      // rad its heading must come round in a watchdog window to count as progress
 
 }  // namespace
 
@@ -163,9 +174,11 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
         }
         const double brake_dist = v * v / (2.0 * 0.5 * kGravity * def.tyres.peak_mu * points_[station_].mu_road);
         std::size_t ahead = station_;
-        for (double d = 0.0; d < std::min(brake_dist, 200.0);) {
+        mu_ahead_ = points_[station_].mu_road;
+        for (double d = 0.0; d < std::min(std::max(brake_dist, 30.0), 200.0);) {
             d += points_[ahead].ds_m;
             ahead = (ahead + 1) % n;
+            mu_ahead_ = std::min(mu_ahead_, points_[ahead].mu_road);
         }
         if (changed(station_) || changed(ahead) || changed(check_at_)) replan(world);
         check_at_ = (check_at_ + 1) % n;
@@ -214,11 +227,12 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
         }
         follow_speed_mps_ = 1e9;
         // More room on slippery ground: a car ahead that slides is harder to miss.
-        const double slippery = std::clamp(0.85 / std::max(0.05, points_[station_].mu_road), 1.0, 3.0);
+        // (The ground it will brake on: ice ahead means a longer gap now.)
+        const double slippery = std::clamp(0.85 / std::max(0.05, mu_ahead_), 1.0, 3.0);
         const double safe = kGapMin + kGapTime * v * slippery;
         // Near: within 2.5 s of closing, or within the distance it needs to
         // brake to the rival's speed (ice).
-        const double a_near = 0.6 * def.tyres.peak_mu * points_[station_].mu_road * kGravity;
+        const double a_near = 0.6 * def.tyres.peak_mu * mu_ahead_ * kGravity;
         const double stop_gap = closing > 0.0 ? (v_fwd * v_fwd - std::max(0.0, v_fwd - closing) * std::max(0.0, v_fwd - closing)) /
                                                     (2.0 * a_near)
                                               : 0.0;
@@ -242,7 +256,7 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
             const bool started = static_cast<double>(ticks_) * dt > kStartHold;
             const bool parked = started && rival_speed < 1.0;
             // (No passing on ground this slippery: there is no grip to spare.)
-            const bool grippy = points_[station_].mu_road > 0.3;
+            const bool grippy = mu_ahead_ > 0.3;
             if ((started && faster && grippy && bend < kOvertakeCurvature) || parked) {
                 if (fits_l || fits_r) {
                     const bool pick_l =
@@ -258,7 +272,7 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
             // Never into it: close only as fast as it could still brake to
             // the rival's speed by the safe gap, on the ground under it (on
             // ice that is a long way); round a parked car at a crawl.
-            const double a_stop = 0.6 * def.tyres.peak_mu * points_[station_].mu_road * kGravity;
+            const double a_stop = 0.6 * def.tyres.peak_mu * mu_ahead_ * kGravity;
             const double rv = std::max(0.0, rival_speed);
             const double braking = std::sqrt(rv * rv + 2.0 * a_stop * std::max(0.0, gap - safe));
             follow_speed_mps_ = std::max(parked ? 2.5 : 0.0, std::min(braking, rival_speed + 0.8 * (gap - safe) + 1e9 * (gap > safe)));
@@ -270,9 +284,21 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
         }
         if (push != 0.0) offset_goal_m_ = offset_m_ + push;
     }
-    offset_goal_m_ = std::clamp(offset_goal_m_, -line.room_right_m[station_], line.room_left_m[station_]);
-    // Back onto its line slowly, aside quickly.
-    const double rate = std::fabs(offset_goal_m_) < std::fabs(offset_m_) ? kMergeRate : kOffsetRate;
+    // Within the room the road leaves beside its line from here to where it
+    // will be in a moment and a half (a bollard ahead narrows it before the
+    // car gets there: a car in its grid lane must be off that lane by then).
+    double room_l = line.room_left_m[station_], room_r = line.room_right_m[station_];
+    const double room_ahead = std::max(kRoomAheadMin, kRoomAheadTime * v);
+    for (std::size_t k = 0, i = station_; k < n; ++k, i = (i + 1) % n) {
+        room_l = std::min(room_l, line.room_left_m[i]);
+        room_r = std::min(room_r, line.room_right_m[i]);
+        if (line.s_m[i] - line.s_m[station_] + (i < station_ ? line.length_m : 0.0) > room_ahead) break;
+    }
+    offset_goal_m_ = std::clamp(offset_goal_m_, -room_r, room_l);
+    // Back onto its line slowly, aside quickly (and quickly when the road
+    // ahead narrows: that is not a merge).
+    const bool squeezed = offset_m_ > room_l || offset_m_ < -room_r;
+    const double rate = std::fabs(offset_goal_m_) < std::fabs(offset_m_) && !squeezed ? kMergeRate : kOffsetRate;
     offset_m_ += std::clamp(offset_goal_m_ - offset_m_, -rate * dt, rate * dt);
 
     double mu_here_est = 1e9;  // the slipperiest ground under its tyres
@@ -299,7 +325,9 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
         wander = wander_amp_m_ * (std::sin(2.0 * kPi * s_target / wander_wave_m_[0] + wander_phase_[0]) +
                                   0.5 * std::sin(2.0 * kPi * s_target / wander_wave_m_[1] + wander_phase_[1])) /
                  1.5;
-    const double lateral = std::clamp(offset_m_ + wander, -line.room_right_m[ti], line.room_left_m[ti]);
+    // (The wander too stays within the room ahead: a bollard is not wandered into.)
+    const double lateral = std::clamp(offset_m_ + wander, -std::min(room_r, line.room_right_m[ti]),
+                                      std::min(room_l, line.room_left_m[ti]));
     const Vec2 target = line.points[ti] + (line.points[tj] - line.points[ti]) * tf + line.normals[ti] * lateral;
     const Vec2 dv = target - s.position;
     const Vec2 local{dot(dv, fwd), dot(dv, left)};
@@ -327,6 +355,12 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
     double soft = 0.0;
     for (const TyreState& t : s.tyres)
         if (t.surface) soft = std::max(soft, t.surface->rolling_resistance);
+    // What the ground lets it gain from rest, m/s² (the driven tyres' share
+    // of the grip): on ice a car takes seconds to reach a walking pace, and
+    // that is not being stuck. The recovery's times and distances scale with it.
+    const double a_avail = std::max(0.2, def.tyres.peak_mu * mu_here_est * course_->car.driven_share * kGravity);
+    const double stuck_after = kStuckBeforeReverse + kStuckSpeed / a_avail;
+    const double progress_min = std::min(kProgressMin, 0.25 * a_avail * kProgressWindow * kProgressWindow);
     if (v < 3.0 && (mu_here_est < 0.35 || soft > kSoftGround || stuck_s_ > 0.2)) {
         const double cap = (soft > kSoftGround ? 0.1 : 0.35) + 0.2 * v;  // in mud: straight out first
         steer_fwd = std::clamp(steer_fwd, -cap, cap);
@@ -366,7 +400,13 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
     // (By the slip ratio: a tyre's sliding flag also stays set while it
     // slides sideways, which is not wheelspin.)
     const double spin_at = 2.5 * def.tyres.peak_slip_ratio;
-    auto spins = [&](int t) { return std::fabs(s.tyres[static_cast<std::size_t>(t)].slip_ratio) > spin_at; };
+    // (And by the speed it slips at: crawling, a few cm/s of slip is a large
+    // ratio but no spin; taking it for one halved the throttle in powder
+    // until the car could not move.)
+    auto spins = [&](int t) {
+        const TyreState& ty = s.tyres[static_cast<std::size_t>(t)];
+        return std::fabs(ty.slip_ratio) > spin_at && ty.slip_speed_mps > kSpinSlipSpeed;
+    };
     const bool spinning = def.drive == DriveLayout::Front ? (spins(kFrontLeft) || spins(kFrontRight))
                           : def.drive == DriveLayout::Rear
                               ? (spins(kRearLeft) || spins(kRearRight))
@@ -382,22 +422,49 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
         const double grip = def.tyres.peak_mu * mu_here * car.driven_share * kGravity * car.mass_kg;
         if (pull > 0.0) traction_cap = std::clamp(1.1 * grip / pull, 0.1, 1.0);
         // A wheel that spins regrips only well below its grip: back off
-        // hard, then feed the throttle in again.
-        throttle_limit_ = spinning && last_throttle_ > 0.0 ? 0.5 * throttle_limit_
-                                                           : std::min(traction_cap, throttle_limit_ + 0.6 * dt);
-        in.throttle = std::min(in.throttle, std::min(traction_cap, throttle_limit_));
-        // Pulling away: below the grip, so the wheels never start to spin.
-        if (v < 2.0) in.throttle = std::min(in.throttle, 0.8 * traction_cap);
-        // Not moving at all: more, as a driver rocks a car out of a drift.
-        if (stuck_s_ > 0.3 && in.throttle > 0.0 && !spinning) in.throttle = std::max(in.throttle, std::min(0.6, traction_cap));
+        // hard, then feed the throttle in again. Slow (pulling away, stuck
+        // in powder) a driver feels for the grip: each pull-away starts
+        // under the model's cap, then the throttle creeps up past it until
+        // a wheel spins (the cap's model can be short of what the ground
+        // holds against its resistance: powder's rolling drag is most of it).
+        const bool slow = v < kPullAwaySpeed;
+        const double ceiling = slow ? 1.0 : traction_cap;
+        if (spinning && last_throttle_ > 0.0)
+            throttle_limit_ *= 0.5;
+        else
+            throttle_limit_ = std::min(ceiling, throttle_limit_ + (throttle_limit_ < 0.8 * traction_cap ? 0.6 : kFeelRate) * dt);
+        if (slow && !was_slow_) throttle_limit_ = std::min(throttle_limit_, 0.8 * traction_cap);
+        was_slow_ = slow;
+        in.throttle = std::min(in.throttle, throttle_limit_);
     }
     in.steer = steer_fwd;
+
+    // ---- catching a slide: the rear stepping out further than the front ----
+    // (On ice a rear-driven car that the throttle or a bump turns slides
+    // round slowly; yaw damping alone is too little, too late.) Off the
+    // pedals and the front wheels along the way the front axle travels,
+    // as a driver counter-steers, until the rear grips again.
+    if (v_fwd > kSlideMinSpeed) {
+        const double vy = s.local_velocity.y, r = s.yaw_rate;
+        const double rear_travel = std::atan2(vy - def.body.cg_to_rear_axle_m * r, v_fwd);
+        const double front_travel = std::atan2(vy + def.body.cg_to_front_axle_m * r, v_fwd);
+        const double front_slip = s.steer_rad - front_travel;
+        const double slide_at = kSlideRear * physics::degToRad(def.tyres.peak_slip_deg);
+        if (std::fabs(rear_travel) > slide_at && std::fabs(rear_travel) > std::fabs(front_slip)) {
+            in.steer = std::clamp(-front_travel / max_steer, -1.0, 1.0);
+            if (def.drive != DriveLayout::Front) in.throttle = 0.0;
+            in.brake = 0.0;
+        }
+    }
 
     // ---- recovery: backing out when it cannot go on ----
     // The watchdog: whatever the reason (crawling against a car, the
     // wrong way round, wheels spinning), no progress along the lap for
     // kProgressWindow while it means to go is stuck too.
-    if (ticks_ == 1) progress_s_ = s_here;
+    if (ticks_ == 1) {
+        progress_s_ = s_here;
+        progress_alpha_ = alpha;
+    }
     progress_t_ += dt;
     bool no_progress = false;
     if (progress_t_ >= kProgressWindow) {
@@ -409,10 +476,13 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
                                  (follow_speed_mps_ > 1e8 || rival_speed_ < 1.5 || blocked_s_ > 0.0 ||
                                   std::fabs(alpha) > 1.6);  // (behind a car that moves: it waits)
         // (Out of mud a car creeps: a metre is progress there.)
-        no_progress = meant_to_go && ahead < (soft > kSoftGround ? 1.0 : kProgressMin);
-        if (no_progress) stuck_total_s_ += kProgressWindow;  // with the time backing out: stuckSeconds()
+        // Turning round toward its way on is progress too (on ice it is slow).
+        const bool turning_round = std::fabs(progress_alpha_) - std::fabs(alpha) > kTurnProgress;
+        no_progress = meant_to_go && !turning_round && ahead < (soft > kSoftGround ? std::min(1.0, progress_min) : progress_min);
+        if (no_progress) stuck_total_s_ += kProgressWindow;
         progress_t_ = 0.0;
         progress_s_ = s_here;
+        progress_alpha_ = alpha;
     }
     if (mode_ == DriverMode::Reversing) {
         reverse_s_ -= dt;
@@ -421,31 +491,45 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
         if (creep_forward_) {  // blocked behind: out forwards, turning hard
             in.steer = -reverse_steer_ * (mu_here < 0.3 ? 0.5 : 1.0);
             if (s.gear < 0 && v_fwd < -0.3) in.brake = 1.0;
-            else in.throttle = std::min({0.6, 0.8 * traction_cap, throttle_limit_});
+            else in.throttle = std::min(0.6, throttle_limit_);
         } else {
             in.reverse = true;
             in.steer = reverse_steer_ * (mu_here < 0.3 ? 0.5 : 1.0);
             if (s.gear > 0 && v_fwd > 0.3) in.brake = 1.0;
-            else in.throttle = std::min({0.8, 0.8 * traction_cap, throttle_limit_});  // gently: a spinning wheel digs in
+            else in.throttle = std::min(0.8, throttle_limit_);  // gently: a spinning wheel digs in
         }
-        // Out once it has backed far enough to turn, or when backing gets it
-        // nowhere either (then forward again, the other way round next time).
-        const double backed = (s.position - reverse_from_).length();
-        // (Slowly is still backing: out of powder a car creeps back.)
-        const double backing_for = kReverseTime * (1.0 + 0.5 * ((recoveries_ - 1) % 3)) - reverse_s_;
-        if (backed > reverse_distance_ || reverse_s_ <= 0.0 ||
-            (v < kStuckSpeed && backing_for > 2.0 && backed < 0.3 * backing_for)) {
-            mode_ = DriverMode::Racing;
-            stuck_s_ = 0.0;
-            // A fresh window from here, twice as long: backing out lost ground
-            // on purpose, and pulling away again takes a moment.
-            progress_t_ = -kProgressWindow;
-            progress_s_ = s_here;
+        // This leg ends once it has gone far enough to turn, when the end it
+        // moves toward comes up against something, or when it gets it
+        // nowhere (slowly is still going: out of powder a car creeps back).
+        const double moved = (s.position - reverse_from_).length();
+        const double leg_for = kReverseTime * (1.0 + 0.5 * ((recoveries_ - 1) % 3)) - reverse_s_;
+        const Vec2 end = creep_forward_ ? s.position + fwd * (0.5 * length + 0.1) : s.position - fwd * (0.5 * length + 0.1);
+        const bool end_blocked = leg_for > 0.3 && world.rayCast(end, end + (creep_forward_ ? fwd : fwd * -1.0) * kLegClearance).has_value();
+        if (moved > reverse_distance_ || reverse_s_ <= 0.0 || end_blocked ||
+            (v < kStuckSpeed && leg_for > 2.0 && moved < 0.3 * leg_for)) {
+            // Still facing away from its way on (across a narrow road, nosed
+            // into a wall): the next leg the other way, with the other lock, a
+            // three-point turn; else back to the race.
+            if (std::fabs(alpha) > kTurnedRound && legs_ < kMaxLegs) {
+                ++legs_;
+                creep_forward_ = !creep_forward_;
+                reverse_s_ = kReverseTime;
+                reverse_from_ = s.position;
+            } else {
+                mode_ = DriverMode::Racing;
+                stuck_s_ = 0.0;
+                // A fresh window from here, twice as long: backing out lost ground
+                // on purpose, and pulling away again takes a moment.
+                progress_t_ = -kProgressWindow;
+                progress_s_ = s_here;
+                progress_alpha_ = alpha;
+            }
         }
     } else {
         // Held up behind a car that does not move either (a pile-up, two
         // cars each waiting for the other) counts too, after a while.
-        const bool held = v_target <= 2.0 && follow_speed_mps_ < 2.0 && v < kStuckSpeed;
+        // (Behind a car that moves, however slowly, it waits: that is a queue.)
+        const bool held = v_target <= 2.0 && follow_speed_mps_ < 2.0 && v < kStuckSpeed && rival_speed_ < kStuckSpeed;
         blocked_s_ = held ? blocked_s_ + dt : 0.0;
         const bool trying = v_target > 2.0 || blocked_s_ > kBlockedBeforeStuck;
         if (s.gear < 0 && v_fwd < -0.3) {  // still rolling back from a recovery: stop first
@@ -464,7 +548,7 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
         } else {
             stuck_s_ = std::max(0.0, stuck_s_ - 2.0 * dt);
         }
-        if (no_progress || stuck_s_ > kStuckBeforeReverse * (soft > kSoftGround ? 2.5 : 1.0)) {  // mud: longer
+        if (no_progress || stuck_s_ > stuck_after * (soft > kSoftGround ? 2.5 : 1.0)) {  // mud: longer
             mode_ = DriverMode::Reversing;
             reverse_s_ = kReverseTime * (1.0 + 0.5 * (recoveries_ % 3));
             reverse_from_ = s.position;
@@ -481,10 +565,12 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
             const bool back_blocked = world.rayCast(tail, tail - fwd * 3.0).has_value();
             const bool front_blocked = world.rayCast(nose, nose + fwd * 3.0).has_value();
             creep_forward_ = back_blocked && !front_blocked;
+            legs_ = 0;
             ++recoveries_;
             blocked_s_ = 0.0;
             progress_t_ = 0.0;
             progress_s_ = s_here;
+            progress_alpha_ = alpha;
             // The way round: the other side of its line for a while.
             offset_goal_m_ = (recoveries_ % 2 ? 1.0 : -1.0) * (width + kSideRoom);
             stuck_s_ = 0.0;

@@ -143,14 +143,15 @@ RaceResult runRace(const std::string& level_ref, std::shared_ptr<const LevelDef>
     std::size_t finished = 0;
     while (tick < max_ticks && finished < ids.size()) {
         for (std::size_t i = 0; i < ids.size(); ++i) {
-            DriverInput in = drivers[i].drive(world, ids[i]);
             // A staggered start: row k of the grid (two cars a row) goes
             // kStartStagger·k after the first, so the field reaches the first
-            // bend strung out rather than eight abreast.
-            if (static_cast<double>(tick) < kStartStagger * cfg.tick_hz * static_cast<double>(i / 2)) {
-                in = DriverInput{};
+            // bend strung out rather than eight abreast. A held car's driver
+            // is not asked yet (it would count the wait as being stuck).
+            DriverInput in;
+            if (static_cast<double>(tick) < kStartStagger * cfg.tick_hz * static_cast<double>(i / 2))
                 in.brake = 1.0;
-            }
+            else
+                in = drivers[i].drive(world, ids[i]);
             world.setInput(ids[i], in);
         }
         world.step();

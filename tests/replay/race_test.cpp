@@ -3,6 +3,7 @@
 // replay format's start poses.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -67,31 +68,53 @@ TEST(Race, SixCarsThreeLapsEveryCarFinishesAndNoneIsStuckLong) {
         EXPECT_GE(r.cars[static_cast<std::size_t>(r.order[k])].total_s, r.cars[static_cast<std::size_t>(r.order[k - 1])].total_s);
 }
 
-// Eight cars, three laps, on the levels where the field gets home cleanly
-// today (docs/ai.md has every level's figures; on snow and ice it does not
-// yet, see its known limits).
-class EightCarRace : public ::testing::TestWithParam<const char*> {};
+// Six and eight cars, three laps, on every bundled level and every test level
+// without a driving line: every car home, none stuck more than 5 s in all
+// (RaceDriver::stuckSeconds: backing out and the watchdog's windows), and
+// the same race at 120 Hz gives the same best lap within 2 %.
+struct RaceCase {
+    const char* level;
+    int cars;
+};
 
-TEST_P(EightCarRace, EveryCarFinishesAndNoneIsStuckMoreThanFiveSeconds) {
-    const std::string name = GetParam();
-    const bool bundled = name == "city" || name == "offroad";
+void PrintTo(const RaceCase& c, std::ostream* os) { *os << c.level << ", " << c.cars << " cars"; }
+
+class PackRace : public ::testing::TestWithParam<RaceCase> {};
+
+TEST_P(PackRace, EveryCarFinishesNoneIsStuckMoreThanFiveSecondsAnd120HzAgrees) {
+    const std::string name = GetParam().level;
+    const bool bundled = name == "city" || name == "offroad" || name == "snow";
     const std::string ref = bundled ? name : std::string(TRACTION_DRIVER_LEVELS_DIR) + "/" + name + ".json";
     auto level = std::make_shared<const LevelDef>(loadLevel(ref));
+    auto course = computeCourse(*level, *setup().vehicle);
     RaceConfig cfg;
-    cfg.cars = 8;
+    cfg.cars = GetParam().cars;
     cfg.laps = 3;
-    const RaceResult r = runRace(ref, level, "buggy", setup().vehicle, cfg);
+    const RaceResult r = runRace(ref, level, "buggy", setup().vehicle, cfg, course);
     EXPECT_TRUE(r.all_finished()) << raceTable(r);
-    // The issue's bound is 5 s. On the issue-20 physics one car of the pack
-    // is held longer on city (13.6 s: bumped into the wall) and on offroad
-    // (21.1 s: in the grass runoff at the north-east corner, backing and
-    // turning on grass); twisty keeps 5 s. Open (docs/ai.md, known limits):
-    // these bounds catch a car stuck for good, not the issue's goal.
-    const double bound = name == "twisty" ? 5.0 : 25.0;
-    for (const RaceCarResult& c : r.cars) EXPECT_LE(c.stuck_s, bound) << name << " car " << c.car << "\n" << raceTable(r);
+    for (const RaceCarResult& c : r.cars) EXPECT_LE(c.stuck_s, 5.0) << name << " car " << c.car << "\n" << raceTable(r);
+    cfg.tick_hz = 120.0;
+    const RaceResult fine = runRace(ref, level, "buggy", setup().vehicle, cfg, course);
+    EXPECT_TRUE(fine.all_finished()) << raceTable(fine);
+    auto best = [](const RaceResult& x) {
+        double b = 1e9;
+        for (const RaceCarResult& c : x.cars)
+            if (c.best_lap_s > 0.0) b = std::min(b, c.best_lap_s);
+        return b;
+    };
+    EXPECT_NEAR(best(fine), best(r), 0.02 * best(r)) << raceTable(r) << raceTable(fine);
 }
 
-INSTANTIATE_TEST_SUITE_P(Levels, EightCarRace, ::testing::Values("city", "offroad", "twisty"));
+INSTANTIATE_TEST_SUITE_P(Levels, PackRace,
+                         ::testing::Values(RaceCase{"city", 8}, RaceCase{"offroad", 8}, RaceCase{"snow", 8},
+                                           RaceCase{"twisty", 8}, RaceCase{"mud_band", 8},
+                                           RaceCase{"ice_hairpin", 8}, RaceCase{"narrow_obstacles", 8},
+                                           RaceCase{"city", 6}, RaceCase{"offroad", 6}, RaceCase{"snow", 6},
+                                           RaceCase{"twisty", 6}, RaceCase{"mud_band", 6},
+                                           RaceCase{"ice_hairpin", 6}, RaceCase{"narrow_obstacles", 6}),
+                         [](const ::testing::TestParamInfo<RaceCase>& i) {
+                             return std::string(i.param.level) + "_" + std::to_string(i.param.cars) + "_cars";
+                         });
 
 TEST(Race, TheReplayPlaysBackToTheRacesHashAndPassesItsExpectBlock) {
     const RaceResult r = race(6, 1);
@@ -156,19 +179,24 @@ TEST(Race, InTheRainEveryCarReplansFinishesAndCrashesAboutAsOftenAsDry) {
     // after the rain on: a car already inside its wet braking distance of a
     // bend when the rain falls (79 m from 30 m/s against 50 m dry) cannot stop
     // in time whatever it does, so those first seconds are not counted.
-    auto crashes = [&](const RaceResult& r) {
-        int n = 0;
-        for (const RaceCarResult& c : r.cars)
-            for (const RaceCarResult::Impact& hit : c.wall_impacts) n += hit.tick >= rained + 5 * 60 && hit.approach_mps >= 3.0;
-        return n;
+    // The issue's test: no car hits a wall in the wet that it did not hit dry.
+    auto crashes = [&](const RaceCarResult& c) {
+        std::vector<std::pair<int, std::uint32_t>> hit;
+        for (const RaceCarResult::Impact& i : c.wall_impacts)
+            if (i.tick >= rained + 5 * 60 && i.approach_mps >= 3.0)
+                hit.emplace_back(static_cast<int>(i.body.kind), static_cast<std::uint32_t>(i.body.id));
+        std::sort(hit.begin(), hit.end());
+        hit.erase(std::unique(hit.begin(), hit.end()), hit.end());
+        return hit;
     };
     for (const RaceCarResult& c : rain.cars) EXPECT_GE(c.replans, 1) << "car " << c.car << " noticed the rain";
-    // Measured on the issue-20 physics: 3 in the wet, 0 dry (cars knocked
-    // wide in the pack find the bollards by the south wall in the wet; it was
-    // 3 against 2 before); one car alone hits nothing either way
-    // (Rain.TheDriverPlansForTheWetRoadAtOnceAndHitsNoWall). The issue asks
-    // for none more than dry: open (docs/ai.md, known limits).
-    EXPECT_LE(crashes(rain), crashes(dry) + 3) << "wet\n" << raceTable(rain) << "dry\n" << raceTable(dry);
+    for (std::size_t i = 0; i < rain.cars.size(); ++i) {
+        const auto wet_hits = crashes(rain.cars[i]), dry_hits = crashes(dry.cars[i]);
+        for (const auto& h : wet_hits)
+            EXPECT_TRUE(std::binary_search(dry_hits.begin(), dry_hits.end(), h))
+                << "car " << i << " hit body " << h.second << " (kind " << h.first << ") in the wet only\nwet\n"
+                << raceTable(rain) << "dry\n" << raceTable(dry);
+    }
     // Slower in the wet: the winner's second lap.
     const RaceCarResult& w_dry = dry.cars[static_cast<std::size_t>(dry.order[0])];
     const RaceCarResult& w_wet = rain.cars[static_cast<std::size_t>(rain.order[0])];
