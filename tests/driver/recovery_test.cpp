@@ -37,5 +37,25 @@ TEST(Recovery, ACarStartedInAMudPitGetsOutAndLaps) {
     EXPECT_LE(run.stuck_s, 5.0);
 }
 
+TEST(Recovery, ACarStartedWhollyInAMudPitDrivesOutAndLaps) {
+    // Offroad's mud pit on the line (7 m round), the car at its centre, all
+    // four wheels in the mud and facing across the lap: since issue 20 mud
+    // (rolling resistance 0.10, sliding at its peak) lets a car creep out,
+    // and the driver feels for the grip with the throttle.
+    const Pose start{{250.0, 235.0}, physics::degToRad(90.0)};
+    const test::SoloRun run = test::driveSolo("offroad", 1, 60.0, 150.0, &start);
+    EXPECT_EQ(run.laps_s.size(), 1u) << "stuck " << run.stuck_s << " s";
+    EXPECT_LE(run.stuck_s, 5.0);
+}
+
+TEST(Recovery, ACarStartedAcrossTheNarrowRoadTurnsInLegsAndLaps) {
+    // The narrow level's start straight is 12 m wide and the buggy 3.9 m
+    // long: across it, facing the wall, one reverse does not turn it round.
+    const Pose start{{100.0, 30.0}, physics::degToRad(90.0)};
+    const test::SoloRun run = test::driveSolo("narrow_obstacles", 1, 60.0, 150.0, &start);
+    EXPECT_EQ(run.laps_s.size(), 1u) << "stuck " << run.stuck_s << " s";
+    EXPECT_LE(run.stuck_s, 5.0);  // 3.0 s measured
+}
+
 }  // namespace
 }  // namespace traction
