@@ -192,6 +192,7 @@ struct Editor::Impl {
     void startDrive();
     void stopDrive();
     void runAutopilot();
+    void runAIRace();
     void saveDriveReplay(const std::string& path);
 };
 

@@ -11,6 +11,7 @@
 
 #include "editor_impl.hpp"
 #include "traction/level_io.hpp"
+#include "traction/limits.hpp"
 
 namespace traction::editor {
 
@@ -142,6 +143,7 @@ void Editor::Impl::menuBar() {
     if (ImGui::BeginMenu("Test")) {
         if (ImGui::MenuItem("Test drive", "F5")) startDrive();
         if (ImGui::MenuItem("AI lap", "F6")) runAutopilot();
+        if (ImGui::MenuItem("AI race", "F7")) runAIRace();
         ImGui::EndMenu();
     }
     ImGui::EndMainMenuBar();
@@ -213,6 +215,13 @@ void Editor::Impl::toolPanel() {
     gui->noteItem("vehicle");
     if (button("Test drive (F5)")) startDrive();
     if (button("AI lap (F6)")) runAutopilot();
+    ImGui::SetNextItemWidth(90.0f);
+    if (ImGui::InputInt("cars##race", &opt.race_cars)) opt.race_cars = std::clamp(opt.race_cars, 1, static_cast<int>(limits::kDefaultMaxCars));
+    gui->noteItem("cars##race");
+    ImGui::SetNextItemWidth(90.0f);
+    if (ImGui::InputInt("laps##race", &opt.race_laps)) opt.race_laps = std::clamp(opt.race_laps, 1, 100);
+    gui->noteItem("laps##race");
+    if (button("AI race (F7)")) runAIRace();
     if (last_drive) {
         if (ImGui::Button("Save test drive...")) {
             modal = Modal::SaveReplay;

@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "editor_impl.hpp"
+#include "traction/limits.hpp"
 #include "traction/race.hpp"
 #include "traction/data_paths.hpp"
 #include "traction/level_io.hpp"
@@ -153,6 +154,51 @@ void Editor::Impl::runAutopilot() {
         say(buf);
     } catch (const std::exception& e) {
         say(std::string("AI lap: ") + e.what());
+    }
+}
+
+void Editor::Impl::runAIRace() {
+    if (!doc.problems().empty()) {
+        say("AI race: the level has " + std::to_string(doc.problems().size()) + " problem(s); see the check list");
+        return;
+    }
+    try {
+        auto vehicle = std::make_shared<const VehicleDef>(loadVehicle(opt.vehicle));
+        std::shared_ptr<const RaceCourse> course;
+        try {
+            course = computeCourse(*doc.shared(), *vehicle);
+        } catch (const RacingLineError& e) {
+            say(std::string("AI race: the level gives no racing line: ") + e.what());
+            return;
+        }
+        // As traction race LEVEL --cars N --laps L: the spawns, then a grid behind them.
+        RaceConfig cfg;
+        cfg.cars = std::clamp(opt.race_cars, 1, static_cast<int>(limits::kDefaultMaxCars));
+        cfg.laps = std::clamp(opt.race_laps, 1, 100);
+        const RaceResult r = runRace("level.json", doc.shared(), opt.vehicle, vehicle, cfg, course);
+        int finished = 0, walls = 0, cars = 0;
+        double stuck = 0.0;
+        const RaceCarResult* out = nullptr;  // the first car that did not finish
+        for (const RaceCarResult& c : r.cars) {
+            finished += c.finished;
+            walls += c.wall_contacts;
+            cars += c.car_contacts;
+            stuck = std::max(stuck, c.stuck_s);
+            if (!c.finished && !out) out = &c;
+        }
+        const RaceCarResult& first = r.cars[static_cast<std::size_t>(r.order[0])];
+        const RaceCarResult& last = r.cars[static_cast<std::size_t>(r.order.back())];
+        char buf[400];
+        std::snprintf(buf, sizeof buf,
+                      "AI race of %d %s, %d lap(s): %d of %d finished; winner car %d in %.2f s, last +%.2f s; "
+                      "%d wall and %d car contact(s); most stuck %.1f s",
+                      cfg.cars, opt.vehicle.c_str(), cfg.laps, finished, cfg.cars, first.car, first.total_s,
+                      last.total_s - first.total_s, walls, cars / 2, stuck);
+        std::string msg = buf;
+        if (out) msg += "; car " + std::to_string(out->car) + " did not finish: " + out->why_not;
+        say(msg);
+    } catch (const std::exception& e) {
+        say(std::string("AI race: ") + e.what());
     }
 }
 

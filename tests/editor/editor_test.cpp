@@ -593,6 +593,29 @@ TEST(EditorDrive, F6LapsWithTheAIOrSaysWhy) {
         << blocked.editor().messages().back();
 }
 
+TEST(EditorDrive, F7RacesAPackOfAIDriversAndSaysHowItWent) {
+    // The default field: six buggies, one lap, from the spawns and a grid behind.
+    Session city(EditorDocument::open("city"));
+    city.run("key F7\nexpect message AI race of 6 buggy, 1 lap(s): 6 of 6 finished; winner car ");
+    const std::string m = city.editor().messages().back();
+    double winner = 0.0, behind = 0.0, stuck = 0.0;
+    int car = -1, walls = -1, contacts = -1;
+    ASSERT_EQ(std::sscanf(m.c_str(),
+                          "AI race of 6 buggy, 1 lap(s): 6 of 6 finished; winner car %d in %lf s, last +%lf s; "
+                          "%d wall and %d car contact(s); most stuck %lf s",
+                          &car, &winner, &behind, &walls, &contacts, &stuck),
+              6)
+        << m;
+    EXPECT_GE(car, 0);
+    EXPECT_GT(winner, 45.0);  // city's lap from a standing start: about 53 s
+    EXPECT_LT(winner, 65.0);
+    EXPECT_GE(behind, 0.0);
+    EXPECT_LE(stuck, 5.0);
+    // No checkpoints: no racing line, said so, as F6 says it.
+    Session blank_level(blank());
+    blank_level.run("key F7\nexpect message AI race: the level gives no racing line");
+}
+
 // ---- quitting ---------------------------------------------------------------------------
 
 TEST(EditorQuit, UnsavedChangesAreAskedAbout) {

@@ -21,6 +21,8 @@ namespace traction::editor {
 struct EditorOptions {
     int width = 1280, height = 720;  ///< window (or headless frame), px
     std::string vehicle = "buggy";   ///< test drives: a bundled name or a vehicle file
+    int race_cars = 6;               ///< the AI race (F7): cars, 1..limits::kDefaultMaxCars
+    int race_laps = 1;               ///< the AI race (F7): laps, 1..100
     /// SDL's dummy video driver and no visible window (scripts, tests, benchmarks).
     bool headless = false;
 };
