@@ -54,6 +54,8 @@ case "$mode" in
     # Pictures: each level with its legend, each replay's overview and plots.
     for level in city offroad snow; do
       "$build_dir/tools/traction" render "levels/$level.json" --out "$build_dir/pictures/$level"
+      # The racing AI's line and speed plan for the level (docs/ai.md): racing_line.png.
+      "$build_dir/tools/traction" laptime "$level" --out "$build_dir/pictures/$level"
     done
     for replay in levels/replays/*_lap.json tests/replays/*.json; do
       "$build_dir/tools/traction" render "$replay" --no-frames \
@@ -61,7 +63,7 @@ case "$mode" in
     done
     # The level editor's own pictures (headless: a script of events, then --screenshot).
     TRACTION="$build_dir/tools/traction" bash tools/editor_pictures.sh "$build_dir/pictures/editor"
-    echo "pictures: $build_dir/pictures/<level>/level.png," \
+    echo "pictures: $build_dir/pictures/<level>/{level,racing_line}.png," \
          "$build_dir/pictures/<replay>/{overview,plot_speed,plot_friction_circle,plot_tyre_curve,plot_dynamics,plot_gg}.png and" \
          "$build_dir/pictures/editor/editor_*.png"
     ;;
