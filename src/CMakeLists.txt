@@ -100,6 +100,7 @@ target_link_libraries(traction_driver PUBLIC traction_world)
 traction_layer_library(replay
   replay/autopilot.cpp
   replay/race.cpp
+  replay/replay_events.cpp
   replay/replay_io.cpp
   replay/replay_runner.cpp)
 target_include_directories(traction_replay PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

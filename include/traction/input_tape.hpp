@@ -37,6 +37,19 @@ public:
     const DriverInput& inputAt(std::uint64_t tick);
     /// The tape being played (the player's copy).
     const InputTape& tape() const { return tape_; }
+    /// Goes to `tick` (back or on): the next inputAt(tick) gives what
+    /// playing from tick 0 gives there. Walks the tape from its start.
+    void seek(std::uint64_t tick);
+    /// Where it is, to come back to at once (a rollback every tick).
+    struct Place {
+        std::size_t next = 0;
+        DriverInput current;
+    };
+    Place place() const { return {next_, current_}; }
+    void restore(const Place& p) {
+        next_ = p.next;
+        current_ = p.current;
+    }
 
 private:
     InputTape tape_;

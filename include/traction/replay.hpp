@@ -4,6 +4,7 @@
 // every vehicle it names, so a bad reference is reported with the replay's
 // file and JSON path before anything runs.
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -16,10 +17,14 @@
 #include "traction/limits.hpp"
 #include "traction/load_error.hpp"
 #include "traction/vehicle_def.hpp"
+#include "traction/world.hpp"
 
 namespace traction {
 
-constexpr int kReplayFormatVersion = 1;
+/// Version 2 adds what a whole match needs (events, the World's settings,
+/// exact start headings); a replay that uses none of it is still written as
+/// version 1, and version 1 files load and mean what they meant.
+constexpr int kReplayFormatVersion = 2;
 
 /// A closed range [lo, hi] a measured figure must fall in.
 struct ExpectRange {
@@ -51,6 +56,10 @@ struct ReplayExpect {
 struct ReplayStart {
     Vec2 position;             ///< the car's centre, m
     double heading_deg = 0.0;  ///< degrees, as a spawn's: 0 faces +x
+    /// Version 2: the heading exactly as the World had it, rad (a game's
+    /// pose in radians does not survive the trip through degrees bit for
+    /// bit); when given it is used, and heading_deg is for people.
+    std::optional<double> heading_rad;
 };
 
 struct ReplayCar {
@@ -61,6 +70,19 @@ struct ReplayCar {
     std::optional<ReplayStart> start;
     InputTape inputs;     ///< ticks strictly increasing
     std::shared_ptr<const VehicleDef> def;  ///< loaded
+    /// Version 2: the definition is in the file (its "definition"; `vehicle`
+    /// is then a label): a car a game built or changed in code.
+    bool inline_definition = false;
+};
+
+/// A game-side call at a tick (version 2, docs/replay-format.md "Events"):
+/// applied before that tick's step, in file order. `car` is an index into
+/// the replay's cars (−1 for the world's own kinds); the command holds the
+/// rest (its `car` id is the playback's business). A car named by an
+/// AddVehicle event joins then, at its `start`, instead of at the start.
+struct ReplayEvent {
+    int car = -1;
+    WorldCommand command;
 };
 
 struct ReplayDef {
@@ -68,6 +90,11 @@ struct ReplayDef {
     double tick_hz = 60.0;
     std::uint64_t ticks = 0;
     std::vector<ReplayCar> cars;
+    /// Version 2: the World's settings the run was made with (the file's
+    /// "world"); playback uses them. None: WorldConfig's defaults.
+    std::optional<bool> neutral_saves;
+    std::optional<int> velocity_iterations, position_iterations;
+    std::vector<ReplayEvent> events;  ///< version 2, ticks non-decreasing
     std::optional<ReplayExpect> expect;
     std::shared_ptr<const LevelDef> level_def;  ///< loaded
     std::string file;  ///< the replay's own path (for messages), may be empty
@@ -97,5 +124,30 @@ std::string hashToHex(std::uint64_t hash);
 /// Every car's input at every tick, [tick][car] (a TapePlayer only goes
 /// forward; a rollback or a resume plays ticks again).
 std::vector<std::vector<DriverInput>> inputsByTick(const ReplayDef& replay);
+
+/// The World pose of a replay car's `start`: heading_rad when given, else
+/// heading_deg to radians (as a spawn's).
+Pose startPose(const ReplayStart& start);
+
+/// The format version saveReplay writes for it: 2 when it uses events, the
+/// world's settings or exact headings, else 1.
+int replayFormatVersion(const ReplayDef& replay);
+
+/// The World's settings a replay is played with: `base` (a caller's
+/// solver, neutral_saves) with the replay's tick rate and what it recorded.
+WorldConfig replayWorldConfig(const ReplayDef& replay, WorldConfig base = {});
+
+/// A recording World's run as a replay: every car it had (those added
+/// before recording began start the replay; those added while recording
+/// join by an event), each one's tape, and every logged call as an event,
+/// so that runReplay plays it to the World's state hash bit for bit. The
+/// World must have recorded from its first tick (World::setRecording(true)
+/// before the first step; cars may be added before or after). `level` is
+/// the World's level, `level_ref` its name in the file; `vehicle_ref` names
+/// a car's definition in the file (a bundled name or a path; cars retuned
+/// carry their new definitions inline). Throws std::invalid_argument for a
+/// World that did not record from tick 0.
+ReplayDef recordReplay(const World& world, std::shared_ptr<const LevelDef> level, const std::string& level_ref,
+                       const std::function<std::string(VehicleId, const VehicleDef&)>& vehicle_ref);
 
 }  // namespace traction

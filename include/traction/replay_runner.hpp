@@ -3,6 +3,7 @@
 // spawns, the tapes fed tick by tick. Returns the run's summary and checks
 // its `expect` block; optionally streams telemetry rows.
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <ostream>
 #include <string>
@@ -63,39 +64,76 @@ private:
     std::string line_;  ///< reused between rows
 };
 
-/// The World pose of a replay car's `start` (degrees to radians as a spawn's).
-Pose startPose(const ReplayStart& start);
-
 /// A replay being played: a fresh World from its level, the cars at their
-/// spawns in replay order, each tape fed tick by tick. runReplay and the
-/// renderer both play replays through it, so they play the same run.
+/// spawns in replay order, each tape fed tick by tick, each event applied
+/// before its tick's step (a car with an add_car event joins then). runReplay
+/// and the renderer both play replays through it, so they play the same run.
 /// It keeps nothing of the caller's: the World shares the replay's level and
-/// vehicle definitions, and each car's tape is copied into its player, so a
+/// vehicle definitions, and the cars' tapes and the events are copied, so a
 /// playback may be made from a temporary ReplayDef and outlive it.
 class ReplayPlayback {
 public:
-    /// The World takes `config` with the replay's tick rate (its solver and
-    /// neutral_saves as given: a replay played with other ones is another run).
+    /// The World takes `config` with the replay's tick rate and what the
+    /// replay recorded of its settings (replayWorldConfig: a replay played
+    /// with other ones is another run).
     explicit ReplayPlayback(const ReplayDef& replay, WorldConfig config = {});
 
-    /// Feeds tick tick()'s inputs and steps the world once.
+    /// Applies tick tick()'s events, feeds its inputs and steps the world once.
     void step();
     /// All of the replay's ticks are played.
     bool done() const { return tick_ >= ticks_; }
     /// Ticks played so far.
     std::uint64_t tick() const { return tick_; }
+    std::uint64_t ticks() const { return ticks_; }
 
-    World& world() { return world_; }
-    const World& world() const { return world_; }
-    /// The World's id of the replay's car i.
+    World& world() { return *world_; }
+    const World& world() const { return *world_; }
+    /// The World's id of the replay's car i; 0 while it is not in the race
+    /// (before its add_car event, after its remove_car).
     const std::vector<VehicleId>& vehicles() const { return ids_; }
 
+    /// A place in the playback to come back to: the World's snapshot and
+    /// where the tapes and events are. Taking one is World::saveState (so it
+    /// leaves the run as it was only with neutral saves).
+    struct Mark {
+        std::uint64_t tick = 0;
+        WorldSnapshot world;
+        std::vector<TapePlayer::Place> players;
+        std::size_t next_event = 0;
+        std::vector<VehicleId> ids;
+    };
+    Mark mark();
+    /// Back (or on) to a mark of this playback.
+    void rewind(const Mark& m);
+
+    /// Goes to `tick` (0..ticks()): the World as playing from the start to it
+    /// gives it, bit for bit. With neutral saves (the replay's or the
+    /// config's) it starts from the latest keyframe at or before `tick` (one
+    /// every keyframeInterval() ticks, taken as it plays), so a seek costs at
+    /// most an interval of steps once the playback has been there; without
+    /// them a keyframe would change the run, so going back plays from the
+    /// start in a new World (take world() again after it). Throws
+    /// std::out_of_range past the end.
+    void seek(std::uint64_t tick);
+    /// Ticks between keyframes (default 300: 5 s at 60 Hz); 0: none.
+    void setKeyframeInterval(std::uint64_t ticks) { keyframe_every_ = ticks; }
+    std::uint64_t keyframeInterval() const { return keyframe_every_; }
+    /// Keyframes kept so far (each a World snapshot).
+    std::size_t keyframes() const { return keyframes_.size(); }
+
 private:
+    void start();  ///< a fresh World with the cars that start the replay
+
+    std::shared_ptr<const ReplayDef> replay_;  ///< a copy (cars, tapes, events)
+    WorldConfig config_;
     std::uint64_t ticks_;  ///< the replay's length
-    World world_;
+    std::unique_ptr<World> world_;
     std::vector<VehicleId> ids_;
     std::vector<TapePlayer> players_;
+    std::size_t next_event_ = 0;
     std::uint64_t tick_ = 0;
+    std::uint64_t keyframe_every_ = 300;
+    std::vector<Mark> keyframes_;  ///< by tick, ascending
 };
 
 /// Runs the replay. Deterministic: the same replay gives the same summary

@@ -187,6 +187,44 @@ struct RaceProgress {
     std::uint64_t lap_start_tick = 0;  ///< when the current lap began (0: at the start)
 };
 
+/// A game-side call that a recording World logged (World::setRecording):
+/// with the input tapes, everything a replay needs to play a match back bit
+/// for bit (traction/replay.hpp's recordReplay; docs/replay-format.md,
+/// "Events"). Plain data; which fields mean something depends on the kind.
+struct WorldCommand {
+    enum class Kind : std::uint8_t {
+        AddVehicle,     ///< def, pose (the car's id: car)
+        RemoveVehicle,  ///< car, its recorded tape (it goes with the car), def and the pose it was added at
+        Impulse,        ///< car, vector (N·s), at
+        Force,          ///< car, vector (N), at
+        Reset,          ///< car, pose, vector (velocity, m/s), yaw_rate
+        Respawn,        ///< the same, the race going on
+        Retune,         ///< car, def (setVehicleDefinition)
+        SetSurface,     ///< surface, values
+        ResetSurface,   ///< surface
+        Wall,           ///< points, loop
+        Box,            ///< center, size, angle_rad
+        Circle,         ///< center, radius
+    };
+    Kind kind = Kind::Impulse;
+    /// World::tick() when the call was made: it acts before that tick's step.
+    std::uint64_t tick = 0;
+    VehicleId car = 0;
+    Vec2 vector;                 ///< impulse N·s, force N, or a reset's velocity m/s
+    std::optional<Vec2> at;      ///< the world point of an impulse or force, m
+    Pose pose;                   ///< add, reset, respawn
+    double yaw_rate = 0.0;       ///< reset, respawn, rad/s
+    std::shared_ptr<const VehicleDef> def;  ///< add, retune
+    InputTape tape;              ///< remove: the car's recorded inputs
+    std::string surface;         ///< set and reset surface: the level's name for it
+    SurfaceDef values;           ///< set surface
+    std::vector<Vec2> points;    ///< wall
+    bool loop = false;           ///< wall
+    Vec2 center, size;           ///< box (size: full sides, m), circle (center)
+    double angle_rad = 0.0;      ///< box
+    double radius = 0.0;         ///< circle, m
+};
+
 class World {
 public:
     /// The ground is shared: several worlds (or replays) may use one level.
@@ -263,8 +301,19 @@ public:
     std::uint64_t stateHash() const;
 
     /// Records the inputs each vehicle is stepped with, from now on, as a tape
-    /// (ticks are this world's; traction/replay.hpp turns tapes into a replay).
+    /// (ticks are this world's), and every game-side call that changes the
+    /// run as a WorldCommand: cars added and removed, impulses, forces,
+    /// resets, respawns, retunes, setSurface, walls and obstacles added.
+    /// traction/replay.hpp's recordReplay turns both into a replay.
     void setRecording(bool on);
+    bool recording() const;
+    /// The calls logged since recording began, in the order made. A
+    /// restoreState takes the log back to the snapshot's; restoreStateBytes
+    /// starts it empty, as it does the tapes.
+    const std::vector<WorldCommand>& recordedCommands() const;
+    /// Where and when a vehicle was added (what a replay's car starts from).
+    Pose addedPose(VehicleId id) const;
+    std::uint64_t addedTick(VehicleId id) const;
     /// The recorded tape of a vehicle (empty when not recording).
     const InputTape& recordedInputs(VehicleId id) const;
     /// Ticks done so far.

@@ -115,7 +115,7 @@ RaceResult runRace(const std::string& level_ref, std::shared_ptr<const LevelDef>
         Pose pose = poses[static_cast<std::size_t>(i)];
         if (!on_spawn) {
             // Through the replay's own form (degrees), so a playback starts bit for bit here.
-            car.start = ReplayStart{pose.position, physics::radToDeg(pose.heading_rad)};
+            car.start = ReplayStart{pose.position, physics::radToDeg(pose.heading_rad), std::nullopt};
             pose = startPose(*car.start);
         } else {
             pose = world.spawnPose(i);

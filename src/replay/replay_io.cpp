@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "json/json_reader.hpp"
+#include "replay_events.hpp"
 #include "traction/data_paths.hpp"
 #include "traction/level_io.hpp"
 #include "traction/vehicle_io.hpp"
@@ -106,13 +107,30 @@ TapeEntry readInput(JsonObject o, std::uint64_t ticks, bool manual) {
     return e;
 }
 
-ReplayCar readCar(JsonObject o, const ReplayDef& r, const std::string& base_dir) {
+// Keys of format version 2: in a version 1 file they are refused by name.
+void needsVersion2(JsonObject& o, const std::string& key, int version) {
+    if (version < 2 && o.has(key)) o.fail(key, "needs \"version\": 2 (this file says version " + std::to_string(version) + ")");
+}
+
+ReplayCar readCar(JsonObject o, const ReplayDef& r, const std::string& base_dir, int version) {
     ReplayCar c;
     c.vehicle = o.requireString("vehicle");
-    try {
-        c.def = std::make_shared<const VehicleDef>(loadVehicle(c.vehicle, base_dir));
-    } catch (const LoadError& e) {
-        o.fail("vehicle", "cannot load vehicle " + jsonio::quote(c.vehicle) + ": " + e.what());
+    needsVersion2(o, "definition", version);
+    if (o.has("definition")) {
+        const json& d = o.raw("definition");
+        if (!d.is_object()) o.fail("definition", "expected a vehicle definition (an object)");
+        try {
+            c.def = std::make_shared<const VehicleDef>(loadVehicleText(d.dump(), o.file() + " " + o.pointerOf("definition")));
+        } catch (const LoadError& e) {
+            o.fail("definition", e.what());
+        }
+        c.inline_definition = true;
+    } else {
+        try {
+            c.def = std::make_shared<const VehicleDef>(loadVehicle(c.vehicle, base_dir));
+        } catch (const LoadError& e) {
+            o.fail("vehicle", "cannot load vehicle " + jsonio::quote(c.vehicle) + ": " + e.what());
+        }
     }
     const int spawns = static_cast<int>(r.level_def->spawns.size());
     o.integer("spawn", c.spawn, -1000000, 1000000);
@@ -127,6 +145,8 @@ ReplayCar readCar(JsonObject o, const ReplayDef& r, const std::string& base_dir)
         ReplayStart start;
         start.position = {p.x, p.y};
         start.heading_deg = st.requireNumber("heading_deg", Range::closed(-3600.0, 3600.0));
+        needsVersion2(st, "heading_rad", version);
+        if (st.has("heading_rad")) start.heading_rad = st.requireNumber("heading_rad", Range::closed(-1e4, 1e4));
         st.finish();
         c.start = start;
     }
@@ -164,6 +184,22 @@ std::string hashToHex(std::uint64_t hash) {
     return buf;
 }
 
+int replayFormatVersion(const ReplayDef& r) {
+    bool v2 = !r.events.empty() || r.neutral_saves || r.velocity_iterations || r.position_iterations;
+    for (const ReplayCar& c : r.cars) v2 = v2 || c.inline_definition || (c.start && c.start->heading_rad);
+    return v2 ? 2 : 1;
+}
+
+WorldConfig replayWorldConfig(const ReplayDef& r, WorldConfig base) {
+    base.tick_hz = r.tick_hz;
+    // (A replay made with neutral saves is played with them; a caller may
+    // ask for them on any replay: traction run --neutral.)
+    if (r.neutral_saves && *r.neutral_saves) base.neutral_saves = true;
+    if (r.velocity_iterations) base.velocity_iterations = *r.velocity_iterations;
+    if (r.position_iterations) base.position_iterations = *r.position_iterations;
+    return base;
+}
+
 std::vector<std::vector<DriverInput>> inputsByTick(const ReplayDef& r) {
     std::vector<std::vector<DriverInput>> inputs(r.ticks);
     for (const ReplayCar& c : r.cars) {
@@ -178,7 +214,7 @@ ReplayDef readReplay(const std::string& text, const std::string& file_label, con
                      const ReplayLimits& limits) {
     const json doc = jsonio::parse(text, file_label);
     JsonObject o(doc, file_label, "");
-    jsonio::requireFormat(o, kFormat, kReplayFormatVersion);
+    const int version = jsonio::requireFormat(o, kFormat, kReplayFormatVersion);
     ReplayDef r;
     r.file = file_label;
     std::string name;
@@ -211,7 +247,56 @@ ReplayDef readReplay(const std::string& text, const std::string& file_label, con
         o.fail("cars", "has " + std::to_string(cars.size()) + " cars; a replay may have at most " +
                            std::to_string(limits.max_cars) + " (traction run --max-cars raises it)");
     for (std::size_t i = 0; i < cars.size(); ++i)
-        r.cars.push_back(readCar(JsonObject(cars[i], file_label, "/cars/" + std::to_string(i)), r, base_dir));
+        r.cars.push_back(readCar(JsonObject(cars[i], file_label, "/cars/" + std::to_string(i)), r, base_dir, version));
+    needsVersion2(o, "world", version);
+    if (o.has("world")) {
+        JsonObject w = o.object("world");
+        if (w.has("neutral_saves")) {
+            bool b = false;
+            w.boolean("neutral_saves", b);
+            r.neutral_saves = b;
+        }
+        auto iterations = [&w](const char* key, std::optional<int>& out) {
+            if (!w.has(key)) return;
+            int n = 0;
+            w.integer(key, n, 1, kMaxSolverIterations);
+            out = n;
+        };
+        iterations("velocity_iterations", r.velocity_iterations);
+        iterations("position_iterations", r.position_iterations);
+        w.finish();
+    }
+    needsVersion2(o, "events", version);
+    if (o.has("events")) {
+        const json& events = o.array("events");
+        for (std::size_t i = 0; i < events.size(); ++i) {
+            const std::string at = "/events/" + std::to_string(i);
+            ReplayEvent e = detail::readReplayEvent(JsonObject(events[i], file_label, at), r);
+            if (!r.events.empty() && e.command.tick < r.events.back().command.tick)
+                throw LoadError(file_label, at + "/tick",
+                                "ticks must not decrease: " + std::to_string(e.command.tick) + " follows " +
+                                    std::to_string(r.events.back().command.tick));
+            r.events.push_back(std::move(e));
+        }
+        // What the World would refuse (a car not in the race, a wall too
+        // short, a surface the level has not, a pose out of the world), found
+        // now with its path rather than mid-run: the events applied in order
+        // to a World of the level that is never stepped.
+        World scratch(r.level_def, replayWorldConfig(r));
+        const std::vector<bool> joins = detail::joiningCars(r);
+        std::vector<VehicleId> ids(r.cars.size(), 0);
+        for (std::size_t i = 0; i < r.cars.size(); ++i)
+            if (!joins[i])
+                ids[i] = scratch.addVehicle(r.cars[i].def, r.cars[i].start ? startPose(*r.cars[i].start)
+                                                                           : scratch.spawnPose(r.cars[i].spawn));
+        for (std::size_t i = 0; i < r.events.size(); ++i) {
+            try {
+                detail::applyReplayEvent(scratch, r, ids, r.events[i]);
+            } catch (const std::exception& e) {
+                throw LoadError(file_label, "/events/" + std::to_string(i), e.what());
+            }
+        }
+    }
     if (o.has("expect")) {
         JsonObject e = o.object("expect");
         ReplayExpect ex;
@@ -253,11 +338,12 @@ std::string saveReplay(const ReplayDef& r) {
         const ReplayCar& c = r.cars[ci];
         cars_text += ci ? ",\n  " : "\n  ";
         cars_text += "{\"vehicle\": " + ojson(c.vehicle).dump() + ", \"spawn\": " + std::to_string(c.spawn);
-        if (c.start)
-            cars_text += ", \"start\": " +
-                         ojson{{"position", {c.start->position.x, c.start->position.y}},
-                               {"heading_deg", c.start->heading_deg}}
-                             .dump();
+        if (c.inline_definition) cars_text += ", \"definition\": " + ojson::parse(saveVehicle(*c.def)).dump();
+        if (c.start) {
+            ojson st = {{"position", {c.start->position.x, c.start->position.y}}, {"heading_deg", c.start->heading_deg}};
+            if (c.start->heading_rad) st["heading_rad"] = *c.start->heading_rad;
+            cars_text += ", \"start\": " + st.dump();
+        }
         cars_text += ", \"inputs\": [";
         for (std::size_t k = 0; k < c.inputs.size(); ++k) {
             const TapeEntry& e = c.inputs[k];
@@ -273,8 +359,15 @@ std::string saveReplay(const ReplayDef& r) {
         cars_text += c.inputs.empty() ? "]}" : "\n  ]}";
     }
     cars_text += "\n]";
-    ojson j = {{"format", kFormat}, {"version", kReplayFormatVersion}, {"level", r.level},
+    ojson j = {{"format", kFormat}, {"version", replayFormatVersion(r)}, {"level", r.level},
               {"tick_hz", r.tick_hz}, {"ticks", r.ticks}};
+    if (r.neutral_saves || r.velocity_iterations || r.position_iterations) {
+        ojson w = ojson::object();
+        if (r.neutral_saves) w["neutral_saves"] = *r.neutral_saves;
+        if (r.velocity_iterations) w["velocity_iterations"] = *r.velocity_iterations;
+        if (r.position_iterations) w["position_iterations"] = *r.position_iterations;
+        j["world"] = w;
+    }
     if (r.expect) {
         ojson e = ojson::object();
         if (r.expect->state_hash) e["state_hash"] = hashToHex(*r.expect->state_hash);
@@ -299,11 +392,19 @@ std::string saveReplay(const ReplayDef& r) {
         if (!ec.empty()) e["cars"] = ec;
         j["expect"] = e;
     }
-    // Splice the cars in last, after "expect".
+    // Splice the cars in last, after "expect", and the events after them,
+    // one a line.
     std::string head = j.dump(1);
     head.pop_back();  // the closing brace
     while (!head.empty() && (head.back() == '\n' || head.back() == ' ')) head.pop_back();
-    return head + ",\n \"cars\": " + cars_text + "\n}\n";
+    std::string events_text;
+    if (!r.events.empty()) {
+        events_text = ",\n \"events\": [";
+        for (std::size_t i = 0; i < r.events.size(); ++i)
+            events_text += (i ? ",\n  " : "\n  ") + detail::replayEventJson(r.events[i]);
+        events_text += "\n ]";
+    }
+    return head + ",\n \"cars\": " + cars_text + events_text + "\n}\n";
 }
 
 }  // namespace traction

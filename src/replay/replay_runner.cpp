@@ -1,5 +1,7 @@
 #include "traction/replay_runner.hpp"
 
+#include "replay_events.hpp"
+
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -172,28 +174,79 @@ void checkExpectations(RunSummary& s, const ReplayDef& r) {
 }  // namespace
 
 Pose startPose(const ReplayStart& start) {
-    return {start.position, physics::degToRad(start.heading_deg)};
+    return {start.position, start.heading_rad ? *start.heading_rad : physics::degToRad(start.heading_deg)};
 }
-
-namespace {
-WorldConfig withTickRate(WorldConfig c, double tick_hz) {
-    c.tick_hz = tick_hz;
-    return c;
-}
-}  // namespace
 
 ReplayPlayback::ReplayPlayback(const ReplayDef& replay, WorldConfig config)
-    : ticks_(replay.ticks), world_(replay.level_def, withTickRate(config, replay.tick_hz)) {
-    for (const ReplayCar& car : replay.cars) {
-        ids_.push_back(world_.addVehicle(car.def, car.start ? startPose(*car.start) : world_.spawnPose(car.spawn)));
-        players_.emplace_back(car.inputs);
+    : replay_(std::make_shared<const ReplayDef>(replay)),
+      config_(replayWorldConfig(replay, config)),
+      ticks_(replay.ticks) {
+    for (const ReplayCar& car : replay_->cars) players_.emplace_back(car.inputs);
+    start();
+}
+
+void ReplayPlayback::start() {
+    const ReplayDef& r = *replay_;
+    world_ = std::make_unique<World>(r.level_def, config_);
+    const std::vector<bool> joins = detail::joiningCars(r);
+    ids_.assign(r.cars.size(), 0);
+    for (std::size_t i = 0; i < r.cars.size(); ++i) {
+        const ReplayCar& car = r.cars[i];
+        if (!joins[i])
+            ids_[i] = world_->addVehicle(car.def, car.start ? startPose(*car.start) : world_->spawnPose(car.spawn));
+        players_[i].seek(0);
     }
+    next_event_ = 0;
+    tick_ = 0;
 }
 
 void ReplayPlayback::step() {
-    for (std::size_t i = 0; i < ids_.size(); ++i) world_.setInput(ids_[i], players_[i].inputAt(tick_));
-    world_.step();
+    // A keyframe at the start of the tick, before its events (only where
+    // saving is neutral: elsewhere taking one would change the run).
+    if (keyframe_every_ > 0 && tick_ % keyframe_every_ == 0 && world_->config().neutral_saves &&
+        (keyframes_.empty() || keyframes_.back().tick < tick_))
+        keyframes_.push_back(mark());
+    const std::vector<ReplayEvent>& events = replay_->events;
+    while (next_event_ < events.size() && events[next_event_].command.tick <= tick_)
+        detail::applyReplayEvent(*world_, *replay_, ids_, events[next_event_++]);
+    for (std::size_t i = 0; i < ids_.size(); ++i) {
+        const DriverInput& in = players_[i].inputAt(tick_);  // every tape walks every tick
+        if (ids_[i] != 0) world_->setInput(ids_[i], in);
+    }
+    world_->step();
     ++tick_;
+}
+
+ReplayPlayback::Mark ReplayPlayback::mark() {
+    Mark m;
+    m.tick = tick_;
+    m.world = world_->saveState();
+    m.players.reserve(players_.size());
+    for (const TapePlayer& p : players_) m.players.push_back(p.place());
+    m.next_event = next_event_;
+    m.ids = ids_;
+    return m;
+}
+
+void ReplayPlayback::rewind(const Mark& m) {
+    world_->restoreState(m.world);
+    for (std::size_t i = 0; i < players_.size() && i < m.players.size(); ++i) players_[i].restore(m.players[i]);
+    next_event_ = m.next_event;
+    ids_ = m.ids;
+    tick_ = m.tick;
+}
+
+void ReplayPlayback::seek(std::uint64_t tick) {
+    if (tick > ticks_)
+        throw std::out_of_range("ReplayPlayback::seek: tick " + std::to_string(tick) + " is past the replay's " +
+                                std::to_string(ticks_) + " ticks");
+    if (tick == tick_) return;
+    const Mark* from = nullptr;  // the latest keyframe at or before `tick`
+    for (const Mark& k : keyframes_)
+        if (k.tick <= tick) from = &k;
+    if (from && (from->tick > tick_ || tick < tick_)) rewind(*from);
+    else if (tick < tick_) start();  // no keyframe to go back to: from the start again
+    while (tick_ < tick) step();
 }
 
 RunSummary runReplay(const ReplayDef& r, TelemetryWriter* telemetry, WorldConfig config) {
@@ -207,14 +260,28 @@ RunSummary runReplay(const ReplayDef& r, TelemetryWriter* telemetry, WorldConfig
     s.cars.resize(n);
     std::vector<Vec2> last(n);
     std::vector<std::uint64_t> lap_start(n, 0);
+    // A car that joins (an add_car event) counts from then; one that leaves
+    // (remove_car) ends its summary where it left.
+    std::vector<VehicleState> final_state(n);
+    std::vector<bool> seen(n, false);
     for (std::size_t i = 0; i < n; ++i) {
         s.cars[i].vehicle = r.cars[i].vehicle;
-        last[i] = world.state(ids[i]).position;
+        if (ids[i] != 0) {
+            last[i] = world.state(ids[i]).position;
+            seen[i] = true;
+            final_state[i] = world.state(ids[i]);
+        }
     }
     if (telemetry) telemetry->header();
     while (!playback.done()) {
         const std::uint64_t t = playback.tick();
         playback.step();
+        for (std::size_t i = 0; i < n; ++i)
+            if (ids[i] != 0 && !seen[i]) {  // joined in this tick: from where it was put
+                seen[i] = true;
+                last[i] = world.previousPose(ids[i]).position;
+                lap_start[i] = t;
+            }
         for (const WorldEvent& e : world.events()) {
             if (e.kind == WorldEvent::Kind::PropHeld) {
                 s.held_props.emplace_back(e.prop, e.tick);
@@ -234,7 +301,9 @@ RunSummary runReplay(const ReplayDef& r, TelemetryWriter* telemetry, WorldConfig
             }
         }
         for (std::size_t i = 0; i < n; ++i) {
+            if (ids[i] == 0) continue;
             const VehicleState& st = world.state(ids[i]);
+            final_state[i] = st;
             CarSummary& c = s.cars[i];
             c.distance_m += (st.position - last[i]).length();
             last[i] = st.position;
@@ -250,7 +319,7 @@ RunSummary runReplay(const ReplayDef& r, TelemetryWriter* telemetry, WorldConfig
     s.time_s = static_cast<double>(r.ticks) / r.tick_hz;
     s.state_hash = world.stateHash();
     for (std::size_t i = 0; i < n; ++i) {
-        const VehicleState& st = world.state(ids[i]);
+        const VehicleState& st = final_state[i];
         CarSummary& c = s.cars[i];
         c.final_position = st.position;
         // Wrapped to (−180, 180]: after two laps the body's angle is 720° on.

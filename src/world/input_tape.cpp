@@ -20,6 +20,16 @@ const DriverInput& TapePlayer::inputAt(std::uint64_t tick) {
     return current_;
 }
 
+void TapePlayer::seek(std::uint64_t tick) {
+    next_ = 0;
+    current_ = DriverInput{};
+    while (next_ < tape_.size() && tape_[next_].tick < tick) {
+        tape_[next_].applyTo(current_);
+        ++next_;
+    }
+    current_.shift = 0;
+}
+
 void TapeRecorder::record(std::uint64_t tick, const DriverInput& in) {
     TapeEntry e;
     e.tick = tick;

@@ -647,8 +647,10 @@ void World::restoreStateBytes(const std::uint8_t* data, std::size_t size) {
         for (std::size_t k = 0; k < 4; ++k) c.v.state.tyres[k].surface = index.at(c.surfaces[k], w.tuned, "tyre surface");
         d.vehicles.push_back(c.v);
         const RaceBytes& rb = p.races[i];
+        // (Where it was added is not in the bytes: a restored World's cars
+        // start where the bytes put them, as its tapes start empty.)
         detail::RaceRuntime race{CheckpointTracker(level.checkpoints), rb.progress, rb.last_position, TapeRecorder{},
-                                 rb.previous};
+                                 rb.previous, rb.previous, p.tick};
         race.tracker.restore(rb.next_checkpoint, rb.laps);
         d.races.push_back(std::move(race));
     }

@@ -242,7 +242,14 @@ VehicleId World::addVehicle(std::shared_ptr<const VehicleDef> def, Pose spawn) {
     v.stageSurfaces(impl_->sampling());
     impl_->races.push_back(std::make_unique<Impl::Race>(Impl::Race{
         CheckpointTracker(impl_->level ? impl_->level->checkpoints : std::vector<LevelCheckpoint>{}),
-        RaceProgress{}, v.state.position, TapeRecorder{}, Pose{v.state.position, v.state.heading_rad}}));
+        RaceProgress{}, v.state.position, TapeRecorder{}, Pose{v.state.position, v.state.heading_rad}, spawn,
+        impl_->tick}));
+    WorldCommand c;
+    c.kind = WorldCommand::Kind::AddVehicle;
+    c.car = id;
+    c.def = v.def;
+    c.pose = spawn;
+    impl_->log(std::move(c));
     return id;
 }
 
@@ -250,6 +257,15 @@ bool World::removeVehicle(VehicleId id) {
     impl_->notInHook("World::removeVehicle");
     const auto i = impl_->tryIndexOf(id);
     if (!i) return false;
+    if (impl_->recording) {
+        WorldCommand c;
+        c.kind = WorldCommand::Kind::RemoveVehicle;
+        c.car = id;
+        c.tape = impl_->races[*i]->recorder.tape();
+        c.def = impl_->vehicles[*i]->def;          // what it was (a car added before recording began)
+        c.pose = impl_->races[*i]->added_pose;    // and where it was added
+        impl_->log(std::move(c));
+    }
     impl_->races.erase(impl_->races.begin() + static_cast<std::ptrdiff_t>(*i));
     impl_->vehicles.erase(impl_->vehicles.begin() + static_cast<std::ptrdiff_t>(*i));
     return true;
@@ -302,6 +318,11 @@ void World::addWall(const std::vector<Vec2>& points, bool loop) {
     detail::addStatic(impl_->statics, a);  // throws for a bad wall, before anything is kept
     impl_->static_additions.push_back(std::move(a));
     ++impl_->walls_added;
+    WorldCommand c;
+    c.kind = WorldCommand::Kind::Wall;
+    c.points = points;
+    c.loop = loop;
+    impl_->log(std::move(c));
 }
 
 void World::addStaticBox(Vec2 center, Vec2 size, double angle_rad) {
@@ -319,6 +340,12 @@ void World::addStaticBox(Vec2 center, Vec2 size, double angle_rad) {
     a.tag = detail::tagOf(BodyKind::Obstacle, nextObstacle(impl_->level.get(), impl_->obstacles_added));
     detail::addStatic(impl_->statics, a);
     impl_->static_additions.push_back(std::move(a));
+    WorldCommand c;
+    c.kind = WorldCommand::Kind::Box;
+    c.center = center;
+    c.size = size;
+    c.angle_rad = angle_rad;
+    impl_->log(std::move(c));
 }
 
 void World::addStaticCircle(Vec2 center, double radius) {
@@ -332,6 +359,11 @@ void World::addStaticCircle(Vec2 center, double radius) {
     a.tag = detail::tagOf(BodyKind::Obstacle, nextObstacle(impl_->level.get(), impl_->obstacles_added));
     detail::addStatic(impl_->statics, a);
     impl_->static_additions.push_back(std::move(a));
+    WorldCommand c;
+    c.kind = WorldCommand::Kind::Circle;
+    c.center = center;
+    c.radius = radius;
+    impl_->log(std::move(c));
 }
 
 namespace {
@@ -377,12 +409,26 @@ void World::resetVehicle(VehicleId id, Pose pose, Vec2 velocity, double yaw_rate
     Impl::Race& race = *impl_->races[i];
     race.tracker.reset();
     race.progress = RaceProgress{race.tracker.nextCheckpoint(), 0, impl_->tick};
+    WorldCommand c;
+    c.kind = WorldCommand::Kind::Reset;
+    c.car = id;
+    c.pose = pose;
+    c.vector = velocity;
+    c.yaw_rate = yaw_rate;
+    impl_->log(std::move(c));
 }
 
 void World::respawnVehicle(VehicleId id, Pose pose, Vec2 velocity, double yaw_rate) {
     impl_->notInHook("World::respawnVehicle");
     // The race goes on: laps, the next checkpoint and the lap's start stay.
     impl_->placeVehicle(impl_->indexOf(id), "World::respawnVehicle", pose, velocity, yaw_rate);
+    WorldCommand c;
+    c.kind = WorldCommand::Kind::Respawn;
+    c.car = id;
+    c.pose = pose;
+    c.vector = velocity;
+    c.yaw_rate = yaw_rate;
+    impl_->log(std::move(c));
 }
 
 void World::Impl::holdVehicle(VehicleRuntime& v) {
@@ -520,6 +566,10 @@ const WorldConfig& World::config() const { return impl_->config; }
 const Ground& World::ground() const { return *impl_->ground; }
 
 void World::setRecording(bool on) { impl_->recording = on; }
+bool World::recording() const { return impl_->recording; }
+const std::vector<WorldCommand>& World::recordedCommands() const { return impl_->commands; }
+Pose World::addedPose(VehicleId id) const { return impl_->races[impl_->indexOf(id)]->added_pose; }
+std::uint64_t World::addedTick(VehicleId id) const { return impl_->races[impl_->indexOf(id)]->added_tick; }
 
 const InputTape& World::recordedInputs(VehicleId id) const {
     return impl_->races[impl_->indexOf(id)]->recorder.tape();
@@ -574,6 +624,12 @@ void World::applyImpulse(VehicleId id, Vec2 impulse_ns, std::optional<Vec2> at) 
     if (at) detail::checkPoint("World::applyImpulse", "at", *at);
     VehicleRuntime& v = impl_->find(id);
     impl_->just_rebuilt = false;
+    WorldCommand c;
+    c.kind = WorldCommand::Kind::Impulse;
+    c.car = id;
+    c.vector = impulse_ns;
+    c.at = at;
+    impl_->log(std::move(c));
     if (v.held) return;
     if (at) v.chassis->ApplyLinearImpulse(toB2(impulse_ns), toB2(*at), true);
     else v.chassis->ApplyLinearImpulseToCenter(toB2(impulse_ns), true);
@@ -584,6 +640,12 @@ void World::applyForce(VehicleId id, Vec2 force_n, std::optional<Vec2> at) {
     if (at) detail::checkPoint("World::applyForce", "at", *at);
     VehicleRuntime& v = impl_->find(id);
     impl_->just_rebuilt = false;
+    WorldCommand cmd;
+    cmd.kind = WorldCommand::Kind::Force;
+    cmd.car = id;
+    cmd.vector = force_n;
+    cmd.at = at;
+    impl_->log(std::move(cmd));
     if (v.held) return;
     // Kept with the car (a snapshot holds it) and applied in its next tick.
     v.game_load.force_n = v.game_load.force_n + force_n;
@@ -619,11 +681,20 @@ void World::setSurface(const std::string& name, const SurfaceDef& values) {
     const std::vector<LoadError> problems = levelProblems(probe, "World::setSurface");
     if (!problems.empty()) throw std::invalid_argument(problems.front().what());
     impl_->tuned.set(s, v);
+    WorldCommand c;
+    c.kind = WorldCommand::Kind::SetSurface;
+    c.surface = name;
+    c.values = v;
+    impl_->log(std::move(c));
 }
 
 void World::resetSurface(const std::string& name) {
     impl_->notInHook("World::resetSurface");
     impl_->tuned.reset(levelSurface(*this, name, "World::resetSurface"));
+    WorldCommand c;
+    c.kind = WorldCommand::Kind::ResetSurface;
+    c.surface = name;
+    impl_->log(std::move(c));
 }
 
 Pose World::previousPose(VehicleId id) const { return impl_->races[impl_->indexOf(id)]->previous; }
@@ -699,6 +770,7 @@ std::shared_ptr<WorldSnapshot::Data> World::Impl::snapshot() const {
     s->contacts = contacts;
     s->surface_changes = surface_changes;
     s->recording = recording;
+    s->commands = commands.size();
     return s;
 }
 
@@ -758,6 +830,7 @@ void World::Impl::rebuild(const WorldSnapshot::Data& s, bool bodies_only) {
     contact_of.clear();
     surface_changes = s.surface_changes;
     recording = s.recording;
+    if (commands.size() > s.commands) commands.resize(s.commands);
 }
 
 WorldSnapshot World::saveState() {
@@ -821,6 +894,11 @@ void World::setVehicleDefinition(VehicleId id, std::shared_ptr<const VehicleDef>
     }
     v.refreshState();
     v.stageSurfaces(impl_->sampling());
+    WorldCommand c;
+    c.kind = WorldCommand::Kind::Retune;
+    c.car = id;
+    c.def = v.def;
+    impl_->log(std::move(c));
 }
 
 }  // namespace traction

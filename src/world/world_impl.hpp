@@ -130,6 +130,8 @@ struct RaceRuntime {
     Vec2 last_position;
     TapeRecorder recorder;
     Pose previous;  ///< the pose before the last step (interpolation)
+    Pose added_pose;                ///< where addVehicle put it
+    std::uint64_t added_tick = 0;   ///< World::tick() then
 };
 
 /// Two bodies that touch, the vehicle (else the prop) first.
@@ -228,6 +230,15 @@ struct World::Impl : b2ContactListener {
     std::uint32_t walls_added = 0, obstacles_added = 0;  ///< code-added, numbered after the level's
     std::vector<detail::PropBody> props;
     bool recording = false;
+    /// The game-side calls logged while recording (World::recordedCommands).
+    std::vector<WorldCommand> commands;
+    /// Logs a call when recording (the World's own calls, made while it
+    /// restores or rebuilds, are not calls of the game's).
+    void log(WorldCommand c) {
+        if (!recording) return;
+        c.tick = tick;
+        commands.push_back(std::move(c));
+    }
     std::vector<detail::StaticAddition> static_additions;
     /// Pairs that touched when the Box2D world was last rebuilt: their
     /// contacts begin again in the next step, and are not news.
@@ -308,6 +319,7 @@ struct WorldSnapshot::Data {
     std::vector<ContactEvent> contacts;
     std::vector<SurfaceEvent> surface_changes;
     bool recording = false;
+    std::size_t commands = 0;  ///< the command log's length then
 };
 
 }  // namespace traction

@@ -211,7 +211,7 @@ TEST(ReplayStart, ACarsStartPoseRoundTripsAndABadOneIsNamed) {
     ReplayCar c;
     c.vehicle = "buggy";
     c.def = setup().vehicle;
-    c.start = ReplayStart{{40.25, 12.125}, -3.5};
+    c.start = ReplayStart{{40.25, 12.125}, -3.5, std::nullopt};
     r.cars.push_back(c);
     const std::string text = saveReplay(r);
     EXPECT_NE(text.find("\"start\": {\"position\":[40.25,12.125],\"heading_deg\":-3.5}"), std::string::npos) << text;

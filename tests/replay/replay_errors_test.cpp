@@ -81,8 +81,8 @@ TEST(ReplayErrors, UnknownControl) {
 TEST(ReplayErrors, WrongFormatOrVersion) {
     EXPECT_EQ(errorOf(R"({"format": "traction-level", "version": 1})"),
               "bad.json: /format: expected \"traction-replay\", got \"traction-level\"");
-    EXPECT_EQ(errorOf(R"({"format": "traction-replay", "version": 2})"),
-              "bad.json: /version: unsupported version 2 (this build reads 1..1)");
+    EXPECT_EQ(errorOf(R"({"format": "traction-replay", "version": 3})"),
+              "bad.json: /version: unsupported version 3 (this build reads 1..2)");
 }
 
 TEST(ReplayErrors, NotJsonAndMissingFile) {

@@ -34,7 +34,7 @@ const char* const kEditUsage =
     "  --show              with --script: run it in a visible window\n"
     "keys: V select, P polygon, R rect, C circle, W wall, O obstacle, S spawn, K checkpoint,\n"
     "      L driving line; Ctrl+Z/Ctrl+Shift+Z undo/redo, Ctrl+S save, F fit, G snap,\n"
-    "      F5 test drive, F6 AI lap (docs/editor.md has them all)\n";
+    "      F5 test drive, F6 AI lap, F7 AI race (docs/editor.md has them all)\n";
 
 namespace {
 
