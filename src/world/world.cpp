@@ -762,6 +762,7 @@ std::shared_ptr<WorldSnapshot::Data> World::Impl::snapshot() const {
         s->props_previous.push_back(p.previous);
     }
     s->static_additions = static_additions.size();
+    s->additions = static_additions;
     s->walls_added = walls_added;
     s->obstacles_added = obstacles_added;
     s->surfaces = tuned.save();
@@ -849,6 +850,7 @@ void World::restoreState(const WorldSnapshot& snapshot) {
     if (!snapshot.data_) throw std::invalid_argument("World::restoreState: the snapshot is empty");
     if (snapshot.data_->world_serial != impl_->serial)
         throw std::invalid_argument("World::restoreState: the snapshot is of another World");
+    impl_->static_additions = snapshot.data_->additions;
     impl_->rebuild(*snapshot.data_, false);
     impl_->just_rebuilt = true;
 }

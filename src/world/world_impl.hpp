@@ -312,6 +312,10 @@ struct WorldSnapshot::Data {
     std::vector<std::pair<bool, b2Transform>> props_held;  ///< held, last finite transform
     std::vector<b2Transform> props_previous;              ///< before the last step
     std::size_t static_additions = 0;
+    /// The additions themselves (saveState's snapshots, not the step's
+    /// canonical rebuild): a restore forward past an addition that a
+    /// restore back had dropped (a replay's seek) gets it again.
+    std::vector<detail::StaticAddition> additions;
     std::uint32_t walls_added = 0, obstacles_added = 0;
     std::vector<std::optional<SurfaceDef>> surfaces;
     std::vector<detail::TouchingPair> touching;

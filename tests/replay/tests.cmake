@@ -5,6 +5,7 @@ add_executable(replay_tests
   replay/replay_errors_test.cpp
   replay/replay_format_test.cpp
   replay/lifetime_test.cpp
+  replay/match_replay_test.cpp
   replay/race_test.cpp
   replay/state_test.cpp)
 target_link_libraries(replay_tests PRIVATE traction::replay GTest::gtest_main
