@@ -7,6 +7,10 @@ project(traction VERSION 0.1.0
 option(TRACTION_BUILD_TOOLS "Build the traction command-line tool" ON)
 option(TRACTION_BUILD_RENDER "Build the SDL2 renderer (traction::render) and the render/play commands" ON)
 option(TRACTION_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
+# The Python package (python/, docs/python.md): skipped with a message when
+# Python's headers or pybind11 are missing, and in the sanitizer build (an
+# instrumented extension needs the ASan runtime preloaded into Python).
+option(TRACTION_BUILD_PYTHON "Build the Python package traction (pybind11) into build/python" ON)
 include(CMakeDependentOption)
 cmake_dependent_option(TRACTION_BUILD_EDITOR
   "Build the level editor (traction::editor, traction edit; Dear ImGui from libimgui-dev)" ON
@@ -58,6 +62,9 @@ set(TRACTION_INSTALL_DATA_DIR "${CMAKE_INSTALL_FULL_DATADIR}/traction")
 add_subdirectory(src)
 if(TRACTION_BUILD_TOOLS)
   add_subdirectory(tools)
+endif()
+if(TRACTION_BUILD_PYTHON AND TRACTION_BUILD_RENDER AND NOT TRACTION_SANITIZE AND NOT TRACTION_BUILD_FUZZERS)
+  add_subdirectory(python)
 endif()
 if(BUILD_TESTING)
   add_subdirectory(tests)

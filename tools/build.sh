@@ -15,6 +15,8 @@ jobs=${JOBS:-$(nproc)}
 packages=(build-essential cmake pkg-config libbox2d-dev libsdl2-dev libsdl2-image-dev
           nlohmann-json3-dev googletest libgtest-dev libbenchmark-dev libimgui-dev libstb-dev
           libpng-dev zlib1g-dev
+          python3-dev python3-pybind11 python3-numpy  # the Python package (python/, docs/python.md)
+          python3-pytest python3-distributed python3-dask  # its tests; Dask batch runs (traction.sweep)
           clang-14 libfuzzer-14-dev libclang-rt-14-dev  # the sanitizer and fuzzing stage (tools/sanitize.sh;
                                                         # libclang-rt-14-dev has the ASan/UBSan runtimes)
           tiled)  # tiled: the Tiled 1.8 map editor, for the test that round-trips maps through it

@@ -1,0 +1,388 @@
+// The core, Pythonic: levels, vehicles, the World, replays; LoadError as
+// traction.LoadError. Units are SI throughout (m, s, rad, m/s, N), as the
+// C++ API has them (docs/python.md).
+#include <cstdint>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include "bindings.hpp"
+#include "traction/data_paths.hpp"
+#include "traction/level_io.hpp"
+#include "traction/load_error.hpp"
+#include "traction/replay.hpp"
+#include "traction/replay_runner.hpp"
+#include "traction/surface.hpp"
+#include "traction/vehicle_io.hpp"
+#include "traction/world.hpp"
+#include "vec2_caster.hpp"
+
+namespace py = pybind11;
+
+namespace traction::python {
+
+namespace {
+
+const char* bodyKindName(BodyKind k) {
+    switch (k) {
+        case BodyKind::Vehicle: return "vehicle";
+        case BodyKind::Wall: return "wall";
+        case BodyKind::Obstacle: return "obstacle";
+        case BodyKind::Prop: return "prop";
+    }
+    return "?";
+}
+
+const char* eventKindName(WorldEvent::Kind k) {
+    switch (k) {
+        case WorldEvent::Kind::Checkpoint: return "checkpoint";
+        case WorldEvent::Kind::Lap: return "lap";
+        case WorldEvent::Kind::Held: return "held";
+        case WorldEvent::Kind::PropHeld: return "prop_held";
+    }
+    return "?";
+}
+
+py::tuple bodyRef(const BodyRef& r) { return py::make_tuple(bodyKindName(r.kind), r.id); }
+
+std::string surfaceName(const SurfaceDef* s) { return s ? s->name : std::string(); }
+
+// A World and the level that made it (kept for Python's sake: the World
+// shares it too).
+struct PyWorld {
+    Level level;
+    std::unique_ptr<World> world;
+};
+
+Vehicle vehicleOf(const py::object& v) {
+    if (py::isinstance<Vehicle>(v)) return v.cast<Vehicle>();
+    if (py::isinstance<py::str>(v)) {
+        const std::string name = v.cast<std::string>();
+        return Vehicle{std::make_shared<const VehicleDef>(loadVehicle(name)), name};
+    }
+    throw py::type_error("a traction.Vehicle or a vehicle's name or path");
+}
+
+}  // namespace
+
+void bindCore(py::module_& m) {
+    // ---- errors -------------------------------------------------------------
+    // traction.LoadError(ValueError): file, where (a JSON pointer such as
+    // "/body/mass_kg", or "line:column"), detail; str() is the whole message.
+    static py::handle load_error_type =
+        PyErr_NewExceptionWithDoc("traction._traction.LoadError",
+                                  "Bad input in a level, vehicle or replay file: .file names the file, .where "
+                                  "the place in it (a JSON pointer such as '/body/mass_kg', or 'line:column'), "
+                                  ".detail what is wrong.",
+                                  PyExc_ValueError, nullptr);
+    m.add_object("LoadError", load_error_type);
+    py::register_exception_translator([](std::exception_ptr p) {
+        try {
+            if (p) std::rethrow_exception(p);
+        } catch (const LoadError& e) {
+            py::object err = py::reinterpret_borrow<py::object>(load_error_type)(e.what());
+            err.attr("file") = e.file();
+            err.attr("where") = e.where();
+            err.attr("detail") = e.detail();
+            PyErr_SetObject(load_error_type.ptr(), err.ptr());
+        }
+    });
+
+    m.def("_add_data_dir", [](const std::string& dir) { detail::addPackageDataDir(dir.c_str()); },
+          "Adds a folder searched for bundled data (the package's own, at import).");
+    m.def("data_dirs", &dataDirs, "The folders searched for bundled levels and vehicles, first match wins.");
+    m.def("bundled_levels", &bundledLevelNames, "The bundled levels' names: city, offroad, snow.");
+    m.def("hash_to_hex", &hashToHex, py::arg("hash"), "A 64-bit state hash as the CLI writes it: 16 hex digits.");
+
+    // ---- definitions -------------------------------------------------------
+    py::class_<Level>(m, "Level", "A loaded, validated level (traction-level, docs/level-format.md). Immutable.")
+        .def_property_readonly("name", [](const Level& l) { return l.def->name; })
+        .def_property_readonly("source", [](const Level& l) { return l.source; }, "The name or path it was loaded from.")
+        .def_property_readonly("spawns",
+             [](const Level& l) {
+                 py::list out;
+                 for (const LevelSpawn& s : l.def->spawns)
+                     out.append(py::make_tuple(s.position.x, s.position.y, s.heading_deg * 3.14159265358979323846 / 180.0));
+                 return out;
+             },
+             "The spawns as (x m, y m, heading rad), player 1 first.")
+        .def_property_readonly("checkpoints",
+             [](const Level& l) {
+                 py::list out;
+                 for (const LevelCheckpoint& c : l.def->checkpoints) out.append(py::make_tuple(c.a, c.b));
+                 return out;
+             },
+             "The checkpoints as ((ax, ay), (bx, by)) in metres, in crossing order.")
+        .def_property_readonly("surfaces",
+             [](const Level& l) {
+                 py::dict out;
+                 for (const SurfaceDef& s : l.def->surfaces) out[py::str(s.name)] = s.adhesion;
+                 return out;
+             },
+             "Each surface's name and peak adhesion μ_road.")
+        .def("to_json", [](const Level& l) { return saveLevelText(*l.def); }, "The level as traction-level JSON text.")
+        .def("__repr__", [](const Level& l) { return "<traction.Level " + l.def->name + ">"; });
+    m.def("load_level",
+          [](const std::string& name_or_path) {
+              return Level{std::make_shared<const LevelDef>(loadLevel(name_or_path)), name_or_path};
+          },
+          py::arg("name_or_path"),
+          "A bundled level by name ('city', 'offroad', 'snow') or a level file's path. Raises LoadError.");
+    m.def("level_from_json",
+          [](const std::string& text, const std::string& label) {
+              return Level{std::make_shared<const LevelDef>(loadLevelText(text, label)), label};
+          },
+          py::arg("text"), py::arg("label") = "<text>", "A level from traction-level JSON text. Raises LoadError.");
+
+    py::class_<Vehicle>(m, "Vehicle", "A loaded, validated vehicle definition (docs/vehicle-format.md). Immutable.")
+        .def_property_readonly("name", [](const Vehicle& v) { return v.def->name; })
+        .def_property_readonly("source", [](const Vehicle& v) { return v.source; })
+        .def_property_readonly("mass_kg", [](const Vehicle& v) { return v.def->body.mass_kg; }, "Whole car, kg.")
+        .def_property_readonly("length_m", [](const Vehicle& v) { return v.def->body.length_m; })
+        .def_property_readonly("width_m", [](const Vehicle& v) { return v.def->body.width_m; })
+        .def_property_readonly("peak_mu", [](const Vehicle& v) { return v.def->tyres.peak_mu; },
+                               "The tyres' μ_max (thesis §4.8).")
+        .def_property_readonly("tyre_radius_m", [](const Vehicle& v) { return v.def->tyres.radius_m; })
+        .def("to_json", [](const Vehicle& v) { return saveVehicle(*v.def); },
+             "The definition as traction-vehicle JSON text (engine inline): edit it and vehicle_from_json it back.")
+        .def("__repr__", [](const Vehicle& v) { return "<traction.Vehicle " + v.def->name + ">"; });
+    m.def("load_vehicle",
+          [](const std::string& name_or_path) {
+              return Vehicle{std::make_shared<const VehicleDef>(loadVehicle(name_or_path)), name_or_path};
+          },
+          py::arg("name_or_path"),
+          "A bundled vehicle by name ('buggy', 'boxster_s', ...) or a vehicle file's path. Raises LoadError.");
+    m.def("vehicle_from_json",
+          [](const std::string& text, const std::string& label) {
+              return Vehicle{std::make_shared<const VehicleDef>(loadVehicleText(text, label)), label};
+          },
+          py::arg("text"), py::arg("label") = "<text>",
+          "A vehicle from traction-vehicle JSON text (a relative engine path resolves against label). Raises LoadError.");
+
+    // ---- states and events -------------------------------------------------
+    py::class_<TyreState>(m, "TyreState", "One tyre after a tick. SI units.")
+        .def_property_readonly("surface", [](const TyreState& t) { return surfaceName(t.surface); },
+                               "The surface under it.")
+        .def_property_readonly("mu", [](const TyreState& t) { return t.surface ? t.surface->adhesion : 0.0; },
+                               "The surface's peak adhesion μ_road under it.")
+        .def_readonly("region", &TyreState::region)
+        .def_readonly("position", &TyreState::position, "Tyre centre, world, m.")
+        .def_readonly("angle_rad", &TyreState::angle_rad, "Heading, world, rad.")
+        .def_readonly("steer_rad", &TyreState::steer_rad, "Relative to the chassis, rad (+ left).")
+        .def_readonly("load_n", &TyreState::load_n, "Normal load, N.")
+        .def_readonly("slip_angle_rad", &TyreState::slip_angle_rad)
+        .def_readonly("slip_ratio", &TyreState::slip_ratio)
+        .def_readonly("spin_rad_s", &TyreState::spin_rad_s, "Wheel spin ω, rad/s.")
+        .def_readonly("force_n", &TyreState::force_n, "Tyre frame (x along, y left), N.")
+        .def_readonly("budget_n", &TyreState::budget_n, "Friction-circle radius, N.")
+        .def_readonly("saturated", &TyreState::saturated)
+        .def_readonly("sliding", &TyreState::sliding)
+        .def_readonly("slip_speed_mps", &TyreState::slip_speed_mps, "Contact patch sliding speed, m/s.");
+
+    py::class_<VehicleState>(m, "VehicleState", "A vehicle after a tick (a copy). SI units.")
+        .def_readonly("position", &VehicleState::position, "Centre of mass, world, m.")
+        .def_readonly("heading_rad", &VehicleState::heading_rad, "0 faces +x, counter-clockwise.")
+        .def_readonly("velocity", &VehicleState::velocity, "World frame, m/s.")
+        .def_readonly("local_velocity", &VehicleState::local_velocity, "Vehicle frame (x forward, y left), m/s.")
+        .def_readonly("yaw_rate", &VehicleState::yaw_rate, "rad/s, + counter-clockwise.")
+        .def_readonly("speed_mps", &VehicleState::speed_mps, "|velocity|, m/s.")
+        .def_readonly("local_accel", &VehicleState::local_accel, "From the tyres, vehicle frame, m/s².")
+        .def_readonly("engine_rpm", &VehicleState::engine_rpm)
+        .def_readonly("gear", &VehicleState::gear, "-1 reverse, 0 neutral, 1..n.")
+        .def_readonly("shifts", &VehicleState::shifts)
+        .def_readonly("clutch_slipping", &VehicleState::clutch_slipping)
+        .def_readonly("steer_rad", &VehicleState::steer_rad, "Front wheels' angle, rad (+ left).")
+        .def_property_readonly("tyres",
+             [](const VehicleState& s) { return std::vector<TyreState>(s.tyres.begin(), s.tyres.end()); },
+             "Front left, front right, rear left, rear right.")
+        .def("__repr__", [](const VehicleState& s) {
+            return "<traction.VehicleState x=" + std::to_string(s.position.x) + " y=" + std::to_string(s.position.y) +
+                   " speed_mps=" + std::to_string(s.speed_mps) + ">";
+        });
+
+    py::class_<WorldEvent>(m, "Event", "A checkpoint crossed, a lap completed, or a car or prop held.")
+        .def_property_readonly("kind", [](const WorldEvent& e) { return eventKindName(e.kind); },
+                               "'checkpoint', 'lap', 'held' or 'prop_held'.")
+        .def_readonly("tick", &WorldEvent::tick)
+        .def_readonly("vehicle", &WorldEvent::vehicle)
+        .def_readonly("checkpoint", &WorldEvent::checkpoint)
+        .def_readonly("laps", &WorldEvent::laps)
+        .def_readonly("prop", &WorldEvent::prop)
+        .def("__repr__", [](const WorldEvent& e) {
+            return std::string("<traction.Event ") + eventKindName(e.kind) + " tick=" + std::to_string(e.tick) +
+                   " vehicle=" + std::to_string(e.vehicle) + ">";
+        });
+
+    py::class_<ContactEvent>(m, "Contact", "An impact that began in a tick; a and b are (kind, id).")
+        .def_readonly("tick", &ContactEvent::tick)
+        .def_property_readonly("a", [](const ContactEvent& c) { return bodyRef(c.a); })
+        .def_property_readonly("b", [](const ContactEvent& c) { return bodyRef(c.b); })
+        .def_readonly("point", &ContactEvent::point, "m.")
+        .def_readonly("normal", &ContactEvent::normal, "Unit, from a towards b.")
+        .def_readonly("approach_speed_mps", &ContactEvent::approach_speed_mps, "m/s.")
+        .def_readonly("impulse_ns", &ContactEvent::impulse_ns, "N·s.");
+
+    py::class_<SurfaceEvent>(m, "SurfaceChange", "A tyre that came onto another surface in a tick.")
+        .def_readonly("tick", &SurfaceEvent::tick)
+        .def_readonly("vehicle", &SurfaceEvent::vehicle)
+        .def_readonly("tyre", &SurfaceEvent::tyre, "0 front left, 1 front right, 2 rear left, 3 rear right.")
+        .def_property_readonly("from_surface", [](const SurfaceEvent& e) { return surfaceName(e.from); })
+        .def_property_readonly("to_surface", [](const SurfaceEvent& e) { return surfaceName(e.to); });
+
+    py::class_<RayHit>(m, "RayHit", "The first thing a ray met.")
+        .def_property_readonly("body", [](const RayHit& h) { return bodyRef(h.body); }, "(kind, id).")
+        .def_readonly("point", &RayHit::point, "m.")
+        .def_readonly("normal", &RayHit::normal, "Unit, facing the ray.")
+        .def_readonly("fraction", &RayHit::fraction, "Along the ray: 0 at its start, 1 at its end.");
+
+    // ---- the World ---------------------------------------------------------
+    py::class_<PyWorld>(m, "World",
+                        "A level's simulation stepped at a fixed tick (traction::World). Not thread-safe: one "
+                        "Python thread at a time per World.")
+        .def(py::init([](const Level& level, double tick_hz, bool neutral_saves) {
+                 WorldConfig c;
+                 c.tick_hz = tick_hz;
+                 c.neutral_saves = neutral_saves;
+                 return PyWorld{level, std::make_unique<World>(level.def, c)};
+             }),
+             py::arg("level"), py::arg("tick_hz") = 60.0, py::arg("neutral_saves") = false,
+             "A world built from a level (its ground, walls, obstacles, props, checkpoints); tick_hz in Hz (30..2000).")
+        .def_property_readonly("level", [](const PyWorld& w) { return w.level; })
+        .def("add_vehicle",
+             [](PyWorld& w, const py::object& vehicle, int spawn, const py::object& pose) {
+                 const Vehicle v = vehicleOf(vehicle);
+                 Pose p;
+                 if (pose.is_none()) {
+                     p = w.world->spawnPose(spawn);
+                 } else {
+                     const auto t = pose.cast<std::vector<double>>();
+                     if (t.size() != 3) throw py::value_error("pose: (x m, y m, heading rad)");
+                     p = Pose{{t[0], t[1]}, t[2]};
+                 }
+                 return w.world->addVehicle(v.def, p);
+             },
+             py::arg("vehicle"), py::arg("spawn") = 0, py::arg("pose") = py::none(),
+             "Adds a vehicle (a Vehicle, or a name or path) at rest at the level's spawn `spawn`, or at pose "
+             "(x m, y m, heading rad); returns its id.")
+        .def("remove_vehicle", [](PyWorld& w, VehicleId id) { return w.world->removeVehicle(id); }, py::arg("id"))
+        .def("vehicles", [](const PyWorld& w) { return w.world->vehicles(); }, "Ids, in the order added.")
+        .def("spawn_pose",
+             [](const PyWorld& w, int i) {
+                 const Pose p = w.world->spawnPose(i);
+                 return py::make_tuple(p.position.x, p.position.y, p.heading_rad);
+             },
+             py::arg("index"), "(x m, y m, heading rad) of the level's spawn.")
+        .def("set_input",
+             [](PyWorld& w, VehicleId id, double throttle, double brake, double steer, double handbrake, bool reverse,
+                int shift) {
+                 DriverInput in;
+                 in.throttle = throttle;
+                 in.brake = brake;
+                 in.steer = steer;
+                 in.handbrake = handbrake;
+                 in.reverse = reverse;
+                 in.shift = shift;
+                 w.world->setInput(id, in);
+             },
+             py::arg("id"), py::arg("throttle") = 0.0, py::arg("brake") = 0.0, py::arg("steer") = 0.0,
+             py::arg("handbrake") = 0.0, py::arg("reverse") = false, py::arg("shift") = 0,
+             "The input from the next tick on: throttle, brake, handbrake 0..1, steer -1 (full left) .. +1 "
+             "(full right), clamped; reverse selects reverse (automatic); shift +1/-1 (manual).")
+        .def("step",
+             [](PyWorld& w, long long n) {
+                 if (n < 0) throw py::value_error("step: n >= 0");
+                 py::gil_scoped_release release;
+                 for (long long i = 0; i < n; ++i) w.world->step();
+             },
+             py::arg("n") = 1, "Advances n fixed ticks (the GIL released meanwhile).")
+        .def("state", [](const PyWorld& w, VehicleId id) { return w.world->state(id); }, py::arg("id"),
+             "The vehicle's state after the last tick (a copy). Raises IndexError for a bad id.")
+        .def("held", [](const PyWorld& w, VehicleId id) { return w.world->held(id); }, py::arg("id"))
+        .def("progress",
+             [](const PyWorld& w, VehicleId id) {
+                 const RaceProgress& p = w.world->progress(id);
+                 py::dict d;
+                 d["next_checkpoint"] = p.next_checkpoint;
+                 d["laps"] = p.laps;
+                 d["lap_start_tick"] = p.lap_start_tick;
+                 return d;
+             },
+             py::arg("id"), "{'next_checkpoint', 'laps', 'lap_start_tick'}.")
+        .def("state_hash", [](const PyWorld& w) { return hashToHex(w.world->stateHash()); },
+             "The state hash as the CLI prints it: 16 hex digits.")
+        .def("state_hash_int", [](const PyWorld& w) { return w.world->stateHash(); })
+        .def_property_readonly("tick", [](const PyWorld& w) { return w.world->tick(); }, "Ticks done so far.")
+        .def_property_readonly("dt", [](const PyWorld& w) { return w.world->dt(); }, "One tick, s.")
+        .def_property_readonly("time_s", [](const PyWorld& w) { return static_cast<double>(w.world->tick()) * w.world->dt(); })
+        .def("events", [](const PyWorld& w) { return w.world->events(); }, "The last step's events.")
+        .def("contacts", [](const PyWorld& w) { return w.world->contacts(); }, "Impacts that began in the last step.")
+        .def("surface_changes", [](const PyWorld& w) { return w.world->surfaceChanges(); },
+             "Tyres that came onto another surface in the last step.")
+        .def("ray_cast", [](const PyWorld& w, Vec2 from, Vec2 to) { return w.world->rayCast(from, to); },
+             py::arg("start"), py::arg("end"),
+             "The first wall, obstacle, prop or vehicle on the segment start -> end (m), or None.")
+        .def("surface_at",
+             [](const PyWorld& w, Vec2 p) {
+                 const GroundSample g = w.world->surfaceAt(p);
+                 py::dict d;
+                 d["surface"] = surfaceName(g.surface);
+                 d["mu"] = g.surface ? g.surface->adhesion : 0.0;
+                 d["grade_rad"] = g.grade_rad;
+                 d["region"] = g.region;
+                 return d;
+             },
+             py::arg("point"), "{'surface', 'mu', 'grade_rad', 'region'} at a point (m).")
+        .def("apply_impulse", [](PyWorld& w, VehicleId id, Vec2 j) { w.world->applyImpulse(id, j); },
+             py::arg("id"), py::arg("impulse_ns"), "An impulse on the body now, N·s, at its centre of mass.")
+        .def("reset_vehicle",
+             [](PyWorld& w, VehicleId id, Vec2 position, double heading, Vec2 velocity, double yaw_rate) {
+                 w.world->resetVehicle(id, Pose{position, heading}, velocity, yaw_rate);
+             },
+             py::arg("id"), py::arg("position"), py::arg("heading_rad"), py::arg("velocity") = Vec2{},
+             py::arg("yaw_rate") = 0.0, "Teleports a vehicle (its race starts again); velocity m/s, yaw_rate rad/s.")
+        .def("save_state_bytes",
+             [](PyWorld& w, bool rebuild) {
+                 if (rebuild && !w.world->config().neutral_saves) (void)w.world->saveState();
+                 const std::vector<std::uint8_t> b = w.world->saveStateBytes();
+                 return py::bytes(reinterpret_cast<const char*>(b.data()), b.size());
+             },
+             py::arg("rebuild") = true,
+             "The whole state as bytes (docs/state-format.md), for restore_state_bytes in any World of the "
+             "same level, tick rate and neutral_saves, in any process. With rebuild (the default) this World "
+             "first rebuilds its Box2D world as a C++ saveState() does, so that it and the restored one go on "
+             "bit for bit alike (a run that saves then differs in the last bits from one that does not; with "
+             "neutral_saves=True saving changes nothing either way).")
+        .def("restore_state_bytes",
+             [](PyWorld& w, const py::bytes& data) {
+                 const std::string_view s = data;
+                 w.world->restoreStateBytes(reinterpret_cast<const std::uint8_t*>(s.data()), s.size());
+             },
+             py::arg("data"), "Back to saved bytes. Raises ValueError (or LoadError) for bad bytes, the World unchanged.");
+
+    // ---- replays -----------------------------------------------------------
+    m.def("run_replay",
+          [](const std::string& path, bool neutral, std::size_t max_cars, double max_seconds) {
+              ReplayLimits limits;
+              limits.max_cars = max_cars;
+              limits.max_seconds = max_seconds;
+              std::string json;
+              {
+                  py::gil_scoped_release release;
+                  const ReplayDef r = loadReplayFile(path, limits);
+                  WorldConfig c;
+                  c.neutral_saves = neutral;
+                  json = summaryJson(runReplay(r, nullptr, c));
+              }
+              return py::module_::import("json").attr("loads")(json);
+          },
+          py::arg("path"), py::arg("neutral") = false, py::arg("max_cars") = limits::kDefaultMaxCars,
+          py::arg("max_seconds") = limits::kDefaultMaxReplaySeconds,
+          "Plays a replay headless (the GIL released) and returns what `traction run --summary` writes, as a "
+          "dict (incl. 'state_hash', 16 hex digits; 'passed'). Raises LoadError for a bad file.");
+}
+
+}  // namespace traction::python

@@ -1,0 +1,8 @@
+// traction._traction: the C++ side of the Python package (docs/python.md).
+#include "bindings.hpp"
+
+PYBIND11_MODULE(_traction, m) {
+    m.doc() = "traction's C++ core: levels, vehicles, the World, replays and the racing environment";
+    traction::python::bindCore(m);
+    traction::python::bindEnv(m);
+}
