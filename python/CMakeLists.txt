@@ -30,6 +30,7 @@ pybind11_add_module(traction_python MODULE NO_EXTRAS  # no LTO: its serial-compi
   src/module.cpp
   src/core_bindings.cpp
   src/env_bindings.cpp
+  src/picture_bindings.cpp
   src/race_env.cpp)
 set_target_properties(traction_python PROPERTIES
   OUTPUT_NAME _traction

@@ -25,5 +25,6 @@ struct Vehicle {
 
 void bindCore(pybind11::module_& m);
 void bindEnv(pybind11::module_& m);
+void bindPictures(pybind11::module_& m);
 
 }  // namespace traction::python

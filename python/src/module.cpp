@@ -5,4 +5,5 @@ PYBIND11_MODULE(_traction, m) {
     m.doc() = "traction's C++ core: levels, vehicles, the World, replays and the racing environment";
     traction::python::bindCore(m);
     traction::python::bindEnv(m);
+    traction::python::bindPictures(m);
 }

@@ -13,6 +13,7 @@ pybind11; units are SI throughout (m, s, rad, m/s, N). See docs/python.md.
 from . import _paths
 from . import _traction
 from ._traction import (  # noqa: F401  (the public API)
+    Canvas,
     Contact,
     Event,
     Level,
@@ -30,6 +31,7 @@ from ._traction import (  # noqa: F401  (the public API)
     load_level,
     load_vehicle,
     run_replay,
+    save_png,
     vehicle_from_json,
 )
 
@@ -40,8 +42,8 @@ from . import env  # noqa: E402
 from .env import RaceEnv, VectorRaceEnv, make  # noqa: E402,F401
 
 __all__ = [
-    "Contact", "Event", "Level", "LoadError", "RayHit", "SurfaceChange", "TyreState", "Vehicle",
+    "Canvas", "Contact", "Event", "Level", "LoadError", "RayHit", "SurfaceChange", "TyreState", "Vehicle",
     "VehicleState", "World", "bundled_levels", "data_dirs", "hash_to_hex", "level_from_json", "load_level",
-    "load_vehicle", "run_replay", "vehicle_from_json", "env", "RaceEnv", "VectorRaceEnv", "make",
+    "load_vehicle", "run_replay", "save_png", "vehicle_from_json", "env", "RaceEnv", "VectorRaceEnv", "make",
 ]
 __version__ = "0.1.0"
