@@ -2,7 +2,8 @@
 # file, run by Debian's interpreter against build/python. They skip (ctest
 # reports "Not Run", not a failure) only when that Python lacks pytest or
 # numpy; with tools/build.sh's packages installed they run.
-set(python_tests core env vector)
+set(python_tests core env vector sweep)
+
 foreach(t IN LISTS python_tests)
   add_test(NAME python.${t}
     COMMAND ${CMAKE_COMMAND} -E env
@@ -16,3 +17,20 @@ foreach(t IN LISTS python_tests)
   set_tests_properties(python.${t} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS python)
 endforeach()
 
+set_tests_properties(python.sweep PROPERTIES RUN_SERIAL TRUE)  # its cluster wants both cores
+
+# The examples run as they are (examples/python/), when this Python has what they import.
+execute_process(COMMAND ${Python3_EXECUTABLE} -c "import numpy, distributed"
+                RESULT_VARIABLE python_examples_missing OUTPUT_QUIET ERROR_QUIET)
+if(python_examples_missing EQUAL 0)
+  foreach(example race_loop braking_sweep)
+    add_test(NAME python.example.${example}
+      COMMAND ${CMAKE_COMMAND} -E env "PYTHONPATH=${TRACTION_PYTHON_DIR}" "PYTHONDONTWRITEBYTECODE=1"
+              ${Python3_EXECUTABLE} "${PROJECT_SOURCE_DIR}/examples/python/${example}.py"
+      WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+    set_tests_properties(python.example.${example} PROPERTIES TIMEOUT 120 LABELS python)
+  endforeach()
+  set_tests_properties(python.example.braking_sweep PROPERTIES RUN_SERIAL TRUE)
+else()
+  message(STATUS "traction Python package: the examples' tests need numpy and distributed in ${Python3_EXECUTABLE}")
+endif()

@@ -9,4 +9,6 @@ except ImportError as e:  # pragma: no cover
     print(f"skipped: {e} (install python3-pytest and python3-numpy: bash tools/build.sh deps)")
     sys.exit(77)
 
-sys.exit(pytest.main(["-q", "-p", "no:cacheprovider", *sys.argv[1:]]))
+# Debian 12's distributed (2022.12) calls a tornado API tornado deprecates: not ours.
+sys.exit(pytest.main(["-q", "-p", "no:cacheprovider", "-W", "ignore:make_current is deprecated:DeprecationWarning",
+                     *sys.argv[1:]]))

@@ -44,6 +44,14 @@ from .env import RaceEnv, VectorRaceEnv, make  # noqa: E402,F401
 __all__ = [
     "Canvas", "Contact", "Event", "Level", "LoadError", "RayHit", "SurfaceChange", "TyreState", "Vehicle",
     "VehicleState", "World", "bundled_levels", "data_dirs", "hash_to_hex", "level_from_json", "load_level",
-    "load_vehicle", "run_replay", "save_png", "vehicle_from_json", "env", "RaceEnv", "VectorRaceEnv", "make",
+    "load_vehicle", "run_replay", "save_png", "vehicle_from_json", "env", "sweep", "RaceEnv", "VectorRaceEnv", "make",
 ]
 __version__ = "0.1.0"
+
+
+def __getattr__(name):  # traction.sweep on first use (it is also `python3 -m traction.sweep`)
+    if name == "sweep":
+        import importlib
+
+        return importlib.import_module(".sweep", __name__)
+    raise AttributeError(f"module 'traction' has no attribute {name!r}")
