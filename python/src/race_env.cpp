@@ -1,6 +1,7 @@
 #include "race_env.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <map>
@@ -343,6 +344,7 @@ ThreadPool::~ThreadPool() {
     {
         std::lock_guard<std::mutex> lock(mutex_);
         stop_ = true;
+        stop_flag_ = true;
     }
     wake_.notify_all();
     for (auto& t : workers_) t.join();
@@ -359,22 +361,33 @@ void ThreadPool::drain() {
     }
 }
 
+namespace {
+// A step of 64 envs takes a few hundred µs: a thread spins this long for the
+// next before it sleeps, since waking a sleeping thread can cost as much.
+constexpr auto kSpin = std::chrono::microseconds(300);
+}  // namespace
+
 void ThreadPool::work() {
     std::uint64_t seen = 0;
     for (;;) {
+        const auto until = std::chrono::steady_clock::now() + kSpin;
+        while (generation_.load(std::memory_order_acquire) == seen && !stop_flag_.load(std::memory_order_relaxed) &&
+               std::chrono::steady_clock::now() < until) {
+        }
         {
             std::unique_lock<std::mutex> lock(mutex_);
-            wake_.wait(lock, [&] { return stop_ || generation_ != seen; });
+            wake_.wait(lock, [&] { return stop_ || generation_.load() != seen; });
             if (stop_) return;
-            seen = generation_;
+            seen = generation_.load();
             ++busy_;
         }
         drain();
+        bool last;
         {
             std::lock_guard<std::mutex> lock(mutex_);
-            --busy_;
+            last = --busy_ == 0;
         }
-        done_.notify_all();
+        if (last) done_.notify_all();
     }
 }
 
@@ -388,7 +401,7 @@ void ThreadPool::run(std::size_t n, const std::function<void(std::size_t)>& f) {
         job_ = &f;
         n_ = n;
         next_ = 0;
-        ++generation_;
+        generation_.fetch_add(1, std::memory_order_release);
     }
     wake_.notify_all();
     drain();

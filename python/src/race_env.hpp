@@ -144,8 +144,9 @@ private:
     std::size_t n_ = 0;
     std::atomic<std::size_t> next_{0};
     std::size_t busy_ = 0;
-    std::uint64_t generation_ = 0;
+    std::atomic<std::uint64_t> generation_{0};
     bool stop_ = false;
+    std::atomic<bool> stop_flag_{false};  ///< stop_, for the spinning threads
     std::exception_ptr error_;  ///< the first a job threw, rethrown by run
 };
 
