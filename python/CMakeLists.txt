@@ -63,8 +63,6 @@ file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/paths_build.py.in"
   "# Written by CMake: where this build of the package finds the bundled data.\nDATA_DIR = \"@data_dir@\"\n")
 set(data_dir "${TRACTION_SOURCE_DATA_DIR}")
 configure_file("${CMAKE_CURRENT_BINARY_DIR}/paths_build.py.in" "${package_dir}/_paths.py" @ONLY)
-set(data_dir "${TRACTION_INSTALL_DATA_DIR}")
-configure_file("${CMAKE_CURRENT_BINARY_DIR}/paths_build.py.in" "${CMAKE_CURRENT_BINARY_DIR}/install/_paths.py" @ONLY)
 add_custom_target(traction_python_files ALL DEPENDS ${copied})
 add_dependencies(traction_python traction_python_files)
 
@@ -78,6 +76,17 @@ endif()
 set(TRACTION_PYTHON_INSTALL_DIR
   "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/${site}"
   CACHE STRING "Where cmake --install puts the traction Python package (relative to the prefix)")
+# The installed package finds <prefix>/share/traction from where it is, so
+# `cmake --install --prefix P` (or a moved prefix) still finds its data.
+if(IS_ABSOLUTE "${TRACTION_PYTHON_INSTALL_DIR}")
+  set(installed_paths "DATA_DIR = \"${TRACTION_INSTALL_DATA_DIR}\"\n")
+else()
+  file(RELATIVE_PATH data_from_package "/prefix/${TRACTION_PYTHON_INSTALL_DIR}/traction"
+       "/prefix/${CMAKE_INSTALL_DATADIR}/traction")
+  set(installed_paths "import os\n\nDATA_DIR = os.path.normpath(os.path.join(os.path.dirname(__file__), \"${data_from_package}\"))\n")
+endif()
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/install/_paths.py"
+  "# Written by CMake: where the installed package finds the bundled data (<prefix>/share/traction).\n${installed_paths}")
 install(TARGETS traction_python LIBRARY DESTINATION "${TRACTION_PYTHON_INSTALL_DIR}/traction" COMPONENT python)
 foreach(f IN LISTS python_sources)
   install(FILES "${CMAKE_CURRENT_SOURCE_DIR}/${f}" DESTINATION "${TRACTION_PYTHON_INSTALL_DIR}/traction" COMPONENT python)

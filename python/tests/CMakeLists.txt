@@ -34,3 +34,10 @@ if(python_examples_missing EQUAL 0)
 else()
   message(STATUS "traction Python package: the examples' tests need numpy and distributed in ${Python3_EXECUTABLE}")
 endif()
+
+# `cmake --install` puts an importable package under a prefix that finds its
+# data there (not in the source tree).
+add_test(NAME python.install
+  COMMAND sh -c "rm -rf python_install && '${CMAKE_COMMAND}' --install '${PROJECT_BINARY_DIR}' --prefix python_install >/dev/null && cd / && PYTHONPATH='${CMAKE_CURRENT_BINARY_DIR}/python_install/${TRACTION_PYTHON_INSTALL_DIR}' '${Python3_EXECUTABLE}' -c \"import traction; assert '/python_install/' in traction.__file__; assert any(d.endswith('python_install/share/traction') for d in traction.data_dirs()), traction.data_dirs(); assert '${TRACTION_SOURCE_DATA_DIR}' not in traction.data_dirs(); print(traction.load_level('snow').name, traction.run_replay('${TRACTION_SOURCE_DATA_DIR}/replays/snow_lap.json')['state_hash'])\""
+  WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+set_tests_properties(python.install PROPERTIES TIMEOUT 120 LABELS python)
