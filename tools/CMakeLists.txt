@@ -7,6 +7,7 @@ add_executable(traction_cli
   traction/run_command.cpp
   traction/run_state.cpp
   traction/diff_command.cpp
+  traction/state_difference.cpp
   traction/autodrive_command.cpp
   traction/laptime_command.cpp
   traction/race_command.cpp

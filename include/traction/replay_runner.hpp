@@ -115,6 +115,13 @@ public:
     /// start in a new World (take world() again after it). Throws
     /// std::out_of_range past the end.
     void seek(std::uint64_t tick);
+    /// Goes on from state bytes (World::saveStateBytes of a playback of this
+    /// replay, in this process or another): the World restored from them,
+    /// the tapes and events at its tick. Throws what restoreStateBytes
+    /// throws (the playback unchanged), or std::invalid_argument for bytes
+    /// past the replay's end.
+    void resumeFromBytes(const std::uint8_t* data, std::size_t size);
+
     /// Ticks between keyframes (default 300: 5 s at 60 Hz); 0: none.
     void setKeyframeInterval(std::uint64_t ticks) { keyframe_every_ = ticks; }
     std::uint64_t keyframeInterval() const { return keyframe_every_; }

@@ -236,6 +236,31 @@ void ReplayPlayback::rewind(const Mark& m) {
     tick_ = m.tick;
 }
 
+void ReplayPlayback::resumeFromBytes(const std::uint8_t* data, std::size_t size) {
+    world_->restoreStateBytes(data, size);
+    const std::uint64_t t = world_->tick();
+    if (t > ticks_)
+        throw std::invalid_argument("saved at tick " + std::to_string(t) + ", past the replay's " +
+                                    std::to_string(ticks_) + " ticks");
+    // The ids as the run gave them: the cars that start the replay first,
+    // then each added by an event, in order (a World's ids only grow).
+    const ReplayDef& r = *replay_;
+    const std::vector<bool> joins = detail::joiningCars(r);
+    ids_.assign(r.cars.size(), 0);
+    VehicleId next = 1;
+    for (std::size_t i = 0; i < r.cars.size(); ++i)
+        if (!joins[i]) ids_[i] = next++;
+    next_event_ = 0;
+    for (; next_event_ < r.events.size() && r.events[next_event_].command.tick < t; ++next_event_) {
+        const ReplayEvent& e = r.events[next_event_];
+        if (e.command.kind == WorldCommand::Kind::AddVehicle) ids_[static_cast<std::size_t>(e.car)] = next++;
+        if (e.command.kind == WorldCommand::Kind::RemoveVehicle) ids_[static_cast<std::size_t>(e.car)] = 0;
+    }
+    for (TapePlayer& p : players_) p.seek(t);
+    tick_ = t;
+    keyframes_.clear();  // of the run before: not this one's
+}
+
 void ReplayPlayback::seek(std::uint64_t tick) {
     if (tick > ticks_)
         throw std::out_of_range("ReplayPlayback::seek: tick " + std::to_string(tick) + " is past the replay's " +

@@ -13,6 +13,7 @@
 
 #include "cli_args.hpp"
 #include "commands.hpp"
+#include "state_difference.hpp"
 #include "traction/replay.hpp"
 #include "traction/replay_runner.hpp"
 
@@ -63,27 +64,6 @@ std::vector<std::uint64_t> replayHashes(const ReplayDef& r) {
     return out;
 }
 
-/// The first field of car i's state that differs between two worlds.
-std::optional<std::string> carDifference(const World& a, VehicleId ia, const World& b, VehicleId ib) {
-    const VehicleState &s = a.state(ia), &t = b.state(ib);
-    auto vec = [](Vec2 v) { return "(" + std::to_string(v.x) + ", " + std::to_string(v.y) + ")"; };
-    if (s.position.x != t.position.x || s.position.y != t.position.y)
-        return "position " + vec(s.position) + " against " + vec(t.position) + " m";
-    if (s.heading_rad != t.heading_rad) return "heading_rad " + std::to_string(s.heading_rad) + " against " + std::to_string(t.heading_rad);
-    if (s.velocity.x != t.velocity.x || s.velocity.y != t.velocity.y)
-        return "velocity " + vec(s.velocity) + " against " + vec(t.velocity) + " m/s";
-    if (s.yaw_rate != t.yaw_rate) return "yaw_rate " + std::to_string(s.yaw_rate) + " against " + std::to_string(t.yaw_rate);
-    if (s.gear != t.gear) return "gear " + std::to_string(s.gear) + " against " + std::to_string(t.gear);
-    if (s.engine_rpm != t.engine_rpm) return "engine_rpm " + std::to_string(s.engine_rpm) + " against " + std::to_string(t.engine_rpm);
-    for (int k = 0; k < 4; ++k) {
-        const TyreState &x = s.tyres[k], &y = t.tyres[k];
-        if (x.spin_rad_s != y.spin_rad_s || x.load_n != y.load_n || x.sliding != y.sliding)
-            return "tyre " + std::to_string(k) + " (spin " + std::to_string(x.spin_rad_s) + " against " +
-                   std::to_string(y.spin_rad_s) + " rad/s)";
-    }
-    return std::nullopt;
-}
-
 }  // namespace
 
 int diffCommand(const Args& args) {
@@ -110,7 +90,12 @@ int diffCommand(const Args& args) {
                 if (a.vehicles().size() != b.vehicles().size())
                     std::printf("  %zu cars against %zu\n", a.vehicles().size(), b.vehicles().size());
                 for (std::size_t i = 0; i < cars; ++i)
-                    if (auto d = carDifference(a.world(), a.vehicles()[i], b.world(), b.vehicles()[i])) {
+                    if (a.vehicles()[i] == 0 || b.vehicles()[i] == 0) {
+                        if (a.vehicles()[i] != b.vehicles()[i]) {
+                            std::printf("  car %zu: in the race in one run only\n", i);
+                            break;
+                        }
+                    } else if (auto d = stateDifference(a.world().state(a.vehicles()[i]), b.world().state(b.vehicles()[i]))) {
                         std::printf("  car %zu: %s\n", i, d->c_str());
                         break;
                     }

@@ -5,32 +5,26 @@
 #include <cstdio>
 #include <fstream>
 #include <iterator>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "commands.hpp"
+#include "state_difference.hpp"
 #include "traction/atomic_file.hpp"
 #include "traction/replay.hpp"
 #include "traction/replay_runner.hpp"
 
 namespace traction::cli {
 
-namespace {
-
-void stepWith(ReplayPlayback& p, const std::vector<DriverInput>& in) {
-    for (std::size_t i = 0; i < in.size(); ++i) p.world().setInput(p.vehicles()[i], in[i]);
-    p.world().step();
-}
-
-}  // namespace
-
 int runStateOptions(const std::string& path, const ReplayDef& r, const StateOptions& o, std::uint64_t& final_hash,
                     std::string& error) {
     WorldConfig config;
     config.neutral_saves = true;
-    const auto inputs = inputsByTick(r);
+    // Through the playback: the replay's events (cars joining, impulses,
+    // rain) come at their ticks here as in a plain run.
     ReplayPlayback p(r, config);
-    World& w = p.world();
+    p.setKeyframeInterval(0);
     if (!o.resume.empty()) {
         std::ifstream in(o.resume, std::ios::binary);
         const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -39,19 +33,24 @@ int runStateOptions(const std::string& path, const ReplayDef& r, const StateOpti
             return 2;
         }
         try {
-            w.restoreStateBytes(bytes.data(), bytes.size());
+            p.resumeFromBytes(bytes.data(), bytes.size());
         } catch (const std::exception& e) {
             error = o.resume + ": " + e.what();
             return 2;
         }
-        if (w.tick() > r.ticks) {
-            error = o.resume + ": saved at tick " + std::to_string(w.tick()) + ", past the replay's " +
-                    std::to_string(r.ticks) + " ticks";
-            return 2;
-        }
     }
+    World& w = p.world();
     std::vector<std::uint64_t> hashes;  // after each tick, from the first played
-    std::vector<WorldSnapshot> ring(o.synctest > 0 ? static_cast<std::size_t>(o.synctest) + 1 : 0);
+    const std::size_t window = o.synctest > 0 ? static_cast<std::size_t>(o.synctest) + 1 : 0;
+    std::vector<ReplayPlayback::Mark> ring(window);
+    // The straight run's cars after each tick of the window: what names the
+    // field when a re-simulated tick differs.
+    std::vector<std::vector<std::optional<VehicleState>>> straight(window);
+    auto carsNow = [&] {
+        std::vector<std::optional<VehicleState>> out;
+        for (VehicleId id : p.vehicles()) out.push_back(id != 0 ? std::optional<VehicleState>(w.state(id)) : std::nullopt);
+        return out;
+    };
     auto saveAt = [&](std::uint64_t tick) {
         if (!o.save_state_file.empty() && tick == o.save_state_tick) {
             const std::vector<std::uint8_t> bytes = w.saveStateBytes();
@@ -59,28 +58,44 @@ int runStateOptions(const std::string& path, const ReplayDef& r, const StateOpti
         }
         return true;
     };
-    const std::uint64_t first = w.tick();
+    const std::uint64_t first = p.tick();
     for (std::uint64_t t = first; t < r.ticks; ++t) {
         if (!saveAt(t)) return 2;
-        if (o.synctest > 0) ring[t % ring.size()] = w.saveState();
-        stepWith(p, inputs[t]);
+        if (window > 0) ring[t % window] = p.mark();
+        p.step();
         hashes.push_back(w.stateHash());
+        if (window > 0) straight[t % window] = carsNow();
         // GGPO's sync test: back N ticks, the same inputs again, the same hashes.
         const std::uint64_t n = static_cast<std::uint64_t>(o.synctest);
         if (n > 0 && t + 1 >= first + n) {
             const std::uint64_t back = t + 1 - n;
-            w.restoreState(ring[back % ring.size()]);
+            p.rewind(ring[back % window]);
             for (std::uint64_t k = back; k <= t; ++k) {
-                if (k != back) ring[k % ring.size()] = w.saveState();
-                stepWith(p, inputs[k]);
+                if (k != back) ring[k % window] = p.mark();
+                p.step();
                 const std::uint64_t want = hashes[k - first];
                 if (w.stateHash() != want) {
+                    std::string what = "no car's state differs (a prop, a contact or the race progress does)";
+                    const auto now = carsNow();
+                    const auto& then = straight[k % window];
+                    for (std::size_t i = 0; i < now.size() && i < then.size(); ++i) {
+                        if (now[i].has_value() != then[i].has_value()) {
+                            what = "car " + std::to_string(i) + " is in the race in one run only";
+                            break;
+                        }
+                        if (!now[i]) continue;
+                        if (auto d = stateDifference(*now[i], *then[i])) {
+                            what = "car " + std::to_string(i) + ": " + *d;
+                            break;
+                        }
+                    }
                     std::fprintf(stderr,
                                  "traction run: %s: --synctest %d: tick %llu diverged (hash %s, then %s after rolling "
-                                 "back from tick %llu to %llu)\n",
+                                 "back from tick %llu to %llu): %s\n",
                                  path.c_str(), o.synctest, static_cast<unsigned long long>(k + 1),
                                  hashToHex(want).c_str(), hashToHex(w.stateHash()).c_str(),
-                                 static_cast<unsigned long long>(t + 1), static_cast<unsigned long long>(back));
+                                 static_cast<unsigned long long>(t + 1), static_cast<unsigned long long>(back),
+                                 what.c_str());
                     return 1;
                 }
             }
