@@ -68,3 +68,41 @@ void BM_BareBox2DSameBodies(benchmark::State& state) {
 BENCHMARK(BM_BareBox2DSameBodies)->Unit(benchmark::kMillisecond);
 
 }  // namespace
+
+namespace {
+
+// Seeking a replay (issue 21): the offroad lap played with neutral saves,
+// keyframes every 300 ticks taken on a first pass; then seeks back and forth
+// to ticks spread over the lap. Each seek starts from the keyframe at or
+// before its tick: at most 300 steps.
+void BM_ReplaySeekWithKeyframes(benchmark::State& state) {
+    WorldConfig c;
+    c.neutral_saves = true;
+    ReplayPlayback p(lapReplay(), c);
+    p.seek(p.ticks());  // the keyframes
+    const std::uint64_t n = p.ticks();
+    std::uint64_t k = 0;
+    for (auto _ : state) {
+        // A player scrubbing: ticks 37 % of the lap apart, wrapping round.
+        k = (k + n * 37 / 100) % n;
+        p.seek(k);
+        benchmark::DoNotOptimize(p.world().stateHash());
+    }
+    state.counters["keyframes"] = static_cast<double>(p.keyframes());
+}
+BENCHMARK(BM_ReplaySeekWithKeyframes)->Unit(benchmark::kMillisecond);
+
+// The same seeks without neutral saves: back means from the start.
+void BM_ReplaySeekFromTheStart(benchmark::State& state) {
+    ReplayPlayback p(lapReplay());
+    const std::uint64_t n = p.ticks();
+    std::uint64_t k = 0;
+    for (auto _ : state) {
+        k = (k + n * 37 / 100) % n;
+        p.seek(k);
+        benchmark::DoNotOptimize(p.world().stateHash());
+    }
+}
+BENCHMARK(BM_ReplaySeekFromTheStart)->Unit(benchmark::kMillisecond);
+
+}  // namespace
