@@ -5,6 +5,7 @@
 // instead of blitting the cache. One thread: the figures are for one core.
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -19,6 +20,7 @@
 #include "traction/render/level_art.hpp"
 #include "traction/render/render_job.hpp"
 #include "traction/render/scene_renderer.hpp"
+#include "traction/render/triangulate.hpp"
 #include "traction/render/view.hpp"
 #include "traction/vehicle_io.hpp"
 #include "traction/world.hpp"
@@ -132,6 +134,45 @@ void renderJob(benchmark::State& state, unsigned jobs, int compression) {
     std::filesystem::remove_all(dir);
     state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(frames), benchmark::Counter::kIsRate);
 }
+
+// One region of n points (a circle 160 px across on a 320×200 canvas, the
+// campaign's 99,999-point region at n = 99,999) filled by Canvas::fillPolygon's
+// scanline fill; and, up to 25,000 points, by the ear clipping it replaced.
+std::vector<PointF> circle(std::int64_t n) {
+    std::vector<PointF> pts;
+    for (std::int64_t i = 0; i < n; ++i) {
+        const double a = 2.0 * 3.141592653589793 * static_cast<double>(i) / static_cast<double>(n);
+        pts.push_back({static_cast<float>(160 + 80 * std::cos(a)), static_cast<float>(100 + 80 * std::sin(a))});
+    }
+    return pts;
+}
+
+void BM_FillPolygon(benchmark::State& state) {
+    const auto pts = circle(state.range(0));
+    Canvas canvas(320, 200);
+    for (auto _ : state) {
+        canvas.fillPolygon(pts, Rgba{200, 100, 50});
+        benchmark::DoNotOptimize(canvas.pixel(160, 100));
+    }
+    state.SetComplexityN(state.range(0));
+}
+BENCHMARK(BM_FillPolygon)->RangeMultiplier(4)->Range(1 << 8, 1 << 20)->Arg(99999)->Complexity()->Unit(benchmark::kMillisecond);
+
+void BM_FillPolygonEarClipped(benchmark::State& state) {
+    const auto pts = circle(state.range(0));
+    std::vector<Vec2> v;
+    for (const PointF& p : pts) v.push_back({p.x, p.y});
+    Canvas canvas(320, 200);
+    for (auto _ : state) {
+        std::vector<PointF> tris;
+        for (const auto& t : triangulate(v))
+            for (std::size_t i : t) tris.push_back(pts[i]);
+        canvas.fillTriangles(tris.data(), tris.size(), Rgba{200, 100, 50});
+        benchmark::DoNotOptimize(canvas.pixel(160, 100));
+    }
+    state.SetComplexityN(state.range(0));
+}
+BENCHMARK(BM_FillPolygonEarClipped)->RangeMultiplier(4)->Range(1 << 8, 1 << 14)->Arg(25000)->Complexity()->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

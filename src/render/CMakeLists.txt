@@ -21,6 +21,7 @@ add_library(traction_render STATIC
   play_session.cpp
   play_window.cpp
   png_file.cpp
+  polygon_fill.cpp
   plot_frame.cpp
   plots.cpp
   racing_line_picture.cpp

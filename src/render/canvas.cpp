@@ -9,7 +9,7 @@
 #include "font5x7.hpp"
 #include "png_file.hpp"
 #include "traction/physics/constants.hpp"
-#include "traction/render/triangulate.hpp"
+#include "traction/render/polygon_fill.hpp"
 
 namespace traction::render {
 
@@ -126,13 +126,27 @@ void Canvas::fillConvex(const PointF* corners, std::size_t count, Rgba color) {
 }
 
 void Canvas::fillPolygon(const std::vector<PointF>& corners, Rgba color) {
-    std::vector<Vec2> pts;
-    pts.reserve(corners.size());
-    for (const PointF& p : corners) pts.push_back({p.x, p.y});
-    std::vector<PointF> tris;
-    for (const auto& t : triangulate(pts))
-        for (std::size_t i : t) tris.push_back(corners[i]);
-    fillTriangles(tris.data(), tris.size(), color);
+    if (color.a == 0 || corners.size() < 3) return;
+    // Only the rows and columns that can show: the canvas, and the clip a
+    // partial redraw has set.
+    RectI clip{0, 0, width(), height()};
+    if (SDL_RenderIsClipEnabled(impl_->renderer)) {
+        SDL_Rect r;
+        SDL_RenderGetClipRect(impl_->renderer, &r);
+        const int x1 = std::min(clip.w, r.x + r.w), y1 = std::min(clip.h, r.y + r.h);
+        clip = {std::max(0, r.x), std::max(0, r.y), 0, 0};
+        clip.w = x1 - clip.x;
+        clip.h = y1 - clip.y;
+    }
+    auto& spans = impl_->spans;
+    polygonSpans(corners.data(), corners.size(), clip, spans);
+    if (spans.empty()) return;
+    auto& rects = impl_->rects;
+    rects.clear();
+    for (const PixelSpan& s : spans) rects.push_back(SDL_Rect{s.x0, s.y, s.x1 - s.x0, 1});
+    impl_->setBlend(color.a);
+    SDL_SetRenderDrawColor(impl_->renderer, color.r, color.g, color.b, color.a);
+    SDL_RenderFillRects(impl_->renderer, rects.data(), static_cast<int>(rects.size()));
 }
 
 void Canvas::fillCircle(PointF center, float radius, Rgba color) {

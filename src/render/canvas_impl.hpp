@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "traction/render/canvas.hpp"
+#include "traction/render/polygon_fill.hpp"
 
 namespace traction::render {
 
@@ -14,6 +15,7 @@ struct Canvas::Impl {
     SDL_Renderer* renderer = nullptr;
     std::vector<SDL_Vertex> vertices;  // reused between calls
     std::vector<SDL_Rect> rects;       // reused between calls
+    std::vector<PixelSpan> spans;      // reused between calls
     SDL_BlendMode blend = SDL_BLENDMODE_INVALID;
 
     Impl() = default;

@@ -64,7 +64,11 @@ public:
     void fillTriangles(const PointF* corners, std::size_t count, Rgba color);
     /// A convex polygon, corners in order (either winding).
     void fillConvex(const PointF* corners, std::size_t count, Rgba color);
-    /// A simple polygon, concave allowed (ear-clipped, traction/render/triangulate.hpp).
+    /// A polygon, concave allowed: the pixels whose centres are inside it by
+    /// the even-odd rule, corners rounded to whole pixels as fillTriangles does
+    /// (a scanline fill, traction/render/polygon_fill.hpp: O(n log n) in its
+    /// corners, so a 100,000-point region is drawn in about a millisecond).
+    /// A translucent colour blends once a pixel, as fillRect does.
     void fillPolygon(const std::vector<PointF>& corners, Rgba color);
     void fillCircle(PointF center, float radius, Rgba color);
     /// The band between radius − thickness/2 and radius + thickness/2.

@@ -1,7 +1,8 @@
 #pragma once
 // Ear clipping: a simple polygon (either winding, concave allowed) cut into
 // n − 2 triangles, for filling shapes a software rasteriser can only draw as
-// triangles. O(n²), meant for a level's regions once per rasterisation.
+// triangles. O(n²): Canvas::fillPolygon no longer uses it (a 25,000-point
+// region took 2.5 s; it fills by scanline, polygon_fill.hpp).
 #include <array>
 #include <cstddef>
 #include <vector>
