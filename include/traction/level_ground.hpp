@@ -44,6 +44,13 @@ public:
         std::size_t direct_cells = 0;    ///< cells answered without a shape test
         std::size_t listed_entries = 0;  ///< region entries over all listed cells
         std::size_t max_list = 0;        ///< most shapes a query may test
+        /// Most polygon points one query may test (a circle or a rect counts
+        /// 1): the cost of the dearest sample, which limits::kMaxSamplePoints
+        /// bounds; where (the centre of that cell) and which region there has
+        /// the most points (-1 when no cell is listed).
+        std::size_t max_sample_points = 0;
+        Vec2 max_sample_at;
+        int max_sample_region = -1;
     };
     GridStats gridStats() const { return stats_; }
 

@@ -64,6 +64,12 @@ inline constexpr std::size_t kMaxDrivingLinePoints = 10000;
 /// Points of all region polygons and all walls together: bounds the spawn
 /// checks (each spawn against every wall segment) and the ground's grid.
 inline constexpr std::size_t kMaxLevelPoints = 1000000;
+/// The per-tick cost of the ground: polygon points one surface sample (a
+/// wheel, each tick) may have to test, where regions' outlines pass through
+/// the same cell of the ground's grid (a circle or rect counts 1). One
+/// 100,000-point region is 100,000; ten stacked ones were 1,000,000 and cost
+/// about 1 ms a wheel (issue 24). Checked by validateLevel.
+inline constexpr std::size_t kMaxSamplePoints = 200000;
 
 // ---- vehicles ----------------------------------------------------------------
 

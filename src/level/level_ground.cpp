@@ -273,10 +273,27 @@ void LevelGround::buildGrid(const std::vector<std::vector<Vec2>>& outlines, cons
             continue;
         }
         cells_[c] = static_cast<std::uint32_t>(entries_.size());
-        std::size_t length = 0;
+        std::size_t length = 0, points = 0, biggest = 0;
+        int biggest_region = -1;
         for (std::uint32_t id = head[c]; id != kNone; id = pool[id].next) {
-            entries_.push_back(pool[id].value);
+            const std::uint32_t v = pool[id].value;
+            entries_.push_back(v);
             ++length;
+            if (v & kDirect) continue;
+            const Region& r = regions_[v];
+            const std::size_t cost = r.kind == ShapeKind::Polygon ? r.count : 1;
+            points += cost;
+            if (cost > biggest) {
+                biggest = cost;
+                biggest_region = static_cast<int>(v);
+            }
+        }
+        if (points > stats_.max_sample_points) {
+            stats_.max_sample_points = points;
+            stats_.max_sample_region = biggest_region;
+            const std::size_t ix = c % static_cast<std::size_t>(columns_), iy = c / static_cast<std::size_t>(columns_);
+            stats_.max_sample_at = {origin_.x + (static_cast<double>(ix) + 0.5) * cell,
+                                    origin_.y + (static_cast<double>(iy) + 0.5) * cell};
         }
         stats_.listed_entries += length - 1;
         stats_.max_list = std::max(stats_.max_list, length - 1);

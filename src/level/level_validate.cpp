@@ -7,6 +7,7 @@
 #include "json/json_reader.hpp"
 #include "traction/level_driving_line.hpp"
 #include "traction/level_geometry.hpp"
+#include "traction/level_ground.hpp"
 #include "traction/level_io.hpp"
 #include "traction/limits.hpp"
 #include "traction/physics/constants.hpp"
@@ -33,6 +34,7 @@ public:
         walls();
         obstacles();
         propsApart();
+        groundCost();
         spawns();
         checkpoints();
         drivingLine();
@@ -247,6 +249,22 @@ private:
     // 300 s and 3 GB for 60 ticks though `check` passed them in 0.2 s.
     // Swept along x by their bounding boxes, so it costs n·log n plus the
     // pairs that are near.
+    // The per-tick budget of the ground (limits::kMaxSamplePoints): the grid
+    // the World builds, built here once the regions are valid.
+    void groundCost() {
+        if (!problems_.empty() || level_.regions.empty()) return;
+        const LevelGround::GridStats g = LevelGround(level_).gridStats();
+        item([&] {
+            if (g.max_sample_points > limits::kMaxSamplePoints)
+                fail(at("regions", static_cast<std::size_t>(g.max_sample_region)),
+                     "overlaps other regions where one surface sample (a wheel, each tick) would test " +
+                         std::to_string(g.max_sample_points) + " polygon points, near " +
+                         point({std::round(g.max_sample_at.x * 100.0) / 100.0, std::round(g.max_sample_at.y * 100.0) / 100.0}) +
+                         "; a level may make one sample test at most " + std::to_string(limits::kMaxSamplePoints) +
+                         " (simplify or split the regions that overlap there)");
+        });
+    }
+
     void propsApart() {
         struct Box {
             double x0, x1, y0, y1;

@@ -5,10 +5,12 @@
 
 #include <chrono>
 #include <cmath>
+#include <regex>
 #include <string>
 
 #include "../time_budget.hpp"
 #include "load_errors.hpp"
+#include "traction/level_ground.hpp"
 #include "traction/level_io.hpp"
 #include "traction/limits.hpp"
 #include "traction/replay.hpp"
@@ -133,4 +135,41 @@ TEST(Limits, Counts) {
     spawns += "]";
     EXPECT_EQ(levelError(R"({"format": "traction-level", "version": 1, )" + spawns + "}"),
               "bad.json: /spawns: has 257 spawns; a level may have at most 256");
+}
+
+namespace {
+
+// A circle of n points round (50, 50), as a region's JSON.
+std::string circleRegion(int n, double radius) {
+    std::string points;
+    char buf[64];
+    for (int i = 0; i < n; ++i) {
+        const double a = 2.0 * 3.14159265358979323846 * i / n;
+        std::snprintf(buf, sizeof buf, "%s[%.9f, %.9f]", i ? ", " : "", 50.0 + radius * std::cos(a),
+                      50.0 + radius * std::sin(a));
+        points += buf;
+    }
+    return R"({"surface": "ice", "polygon": [)" + points + "]}";
+}
+
+}  // namespace
+
+TEST(Limits, OneSurfaceSampleTestsAtMost200000Points) {
+    // The per-tick budget of the ground (issue 24): where regions' outlines
+    // share a cell of the ground's grid, a wheel there tests them all, every
+    // tick. Two 100,000-point circles on top of each other are the limit.
+    const LevelDef two = loadLevelText(
+        level(R"("regions": [)" + circleRegion(100000, 40.0) + ", " + circleRegion(100000, 40.01) + "]"), "two.json");
+    EXPECT_EQ(LevelGround(two).gridStats().max_sample_points, limits::kMaxSamplePoints);
+    // Three of 70,000 are 210,000 in the cells their outlines share.
+    const std::string three = level(R"("regions": [)" + circleRegion(70000, 40.0) + ", " +
+                                    circleRegion(70000, 40.01) + ", " + circleRegion(70000, 40.02) + "]");
+    const auto t0 = std::chrono::steady_clock::now();
+    const std::string error = levelError(three);
+    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), test::timeBudget(10.0));
+    const std::regex expected(
+        R"(bad\.json: /regions/[0-2]: overlaps other regions where one surface sample \(a wheel, each tick\) )"
+        R"(would test 210000 polygon points, near \[[0-9.]+, [0-9.]+\]; a level may make one sample test at most )"
+        R"(200000 \(simplify or split the regions that overlap there\))");
+    EXPECT_TRUE(std::regex_match(error, expected)) << error;
 }
