@@ -8,9 +8,18 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "traction/atomic_file.hpp"
+
 namespace traction::render {
 
 namespace {
+
+// The atomic writer's "PATH: cannot write: …" as a PNG's.
+std::runtime_error pngError(const std::string& path, const std::string& error) {
+    const std::string head = path + ": cannot write: ";
+    return std::runtime_error(path + ": cannot write PNG: " +
+                              (error.compare(0, head.size(), head) == 0 ? error.substr(head.size()) : error));
+}
 
 // libpng reports errors by longjmp: the part that can fail keeps no C++
 // objects with destructors between the setjmp and libpng's calls.
@@ -69,16 +78,19 @@ void writePngFile(const std::string& path, int width, int height, const std::uin
     if (compression < 0 || compression > 9)
         throw std::invalid_argument("PNG compression must be 0..9, got " + std::to_string(compression));
     if (width <= 0 || height <= 0) throw std::runtime_error(path + ": cannot write PNG: the image has no pixels");
+    // Through the atomic writer (issue 24): a picture is whole or the old
+    // one is kept, never a truncated file under the final name.
+    AtomicFile out;
+    std::string error;
+    if (!out.open(path, error)) throw pngError(path, error);
     Writer w;
-    w.file = std::fopen(path.c_str(), "wb");
+    w.file = std::fopen(out.writePath().c_str(), "wb");
     if (!w.file) throw std::runtime_error(path + ": cannot write PNG: " + std::strerror(errno));
     const int failed = encode(w, width, height, rgb, stride, compression, layout);
     png_destroy_write_struct(w.png ? &w.png : nullptr, w.info ? &w.info : nullptr);
     const bool closed = std::fclose(w.file) == 0;
-    if (failed || !closed) {
-        std::remove(path.c_str());
-        throw std::runtime_error(path + ": cannot write PNG: " + (failed ? w.message : std::strerror(errno)));
-    }
+    const std::string why = failed ? w.message : closed ? "" : std::strerror(errno);
+    if (!out.commit(error, !failed && closed, why)) throw pngError(path, error);
 }
 
 }  // namespace traction::render

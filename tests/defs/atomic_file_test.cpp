@@ -129,3 +129,90 @@ TEST(AtomicFile, ADeviceIsWrittenStraightAndALinkKept) {
     EXPECT_TRUE(fs::is_symlink(link));
     EXPECT_EQ(read(real), "new");
 }
+
+namespace {
+// Temporaries beside a target: ".NAME.*".
+std::size_t temporaries(const fs::path& dir, const std::string& name) {
+    std::size_t n = 0;
+    for (const auto& e : fs::directory_iterator(dir)) n += e.path().filename().string().rfind("." + name + ".", 0) == 0;
+    return n;
+}
+// A process id that is not running: a child that has been reaped.
+pid_t deadPid() {
+    const pid_t child = ::fork();
+    if (child == 0) std::_Exit(0);
+    ::waitpid(child, nullptr, 0);
+    return child;
+}
+}  // namespace
+
+TEST(AtomicFile, AStreamedWriteIsWholeOrNothing) {
+    TempDir d;
+    const fs::path f = d.path / "telemetry.csv";
+    std::ofstream(f) << "old,csv\n";
+    std::string error;
+    {
+        traction::AtomicFile file;
+        ASSERT_TRUE(file.open(f.string(), error)) << error;
+        // The temporary carries this process's id.
+        const std::string tmp = fs::path(file.writePath()).filename().string();
+        EXPECT_EQ(tmp.rfind(".telemetry.csv." + std::to_string(::getpid()) + ".", 0), 0u) << tmp;
+        std::ofstream(file.writePath()) << "half a";
+        EXPECT_EQ(read(f), "old,csv\n");  // nothing under the final name yet
+        // Not committed (an exception, an early return): the old file stays.
+    }
+    EXPECT_EQ(read(f), "old,csv\n");
+    EXPECT_EQ(temporaries(d.path, "telemetry.csv"), 0u);
+    {
+        traction::AtomicFile file;
+        ASSERT_TRUE(file.open(f.string(), error)) << error;
+        std::ofstream(file.writePath()) << "broken";
+        EXPECT_FALSE(file.commit(error, false, "error writing telemetry"));
+        EXPECT_EQ(error, f.string() + ": cannot write: error writing telemetry (the old file is unchanged)");
+    }
+    EXPECT_EQ(read(f), "old,csv\n");
+    EXPECT_EQ(temporaries(d.path, "telemetry.csv"), 0u);
+    traction::AtomicFile file;
+    ASSERT_TRUE(file.open(f.string(), error)) << error;
+    std::ofstream(file.writePath()) << "new,csv\n";
+    ASSERT_TRUE(file.commit(error)) << error;
+    EXPECT_EQ(read(f), "new,csv\n");
+    EXPECT_EQ(entries(d.path), 1u);
+}
+
+TEST(AtomicFile, AKilledWritersTemporaryIsRemovedByTheNextWrite) {
+    // A writer killed before its rename leaves ".NAME.PID.XXXXXX" (the editor
+    // killed mid-save did, issue 24). The next write of the same target
+    // removes those of processes that are gone, and only those.
+    TempDir d;
+    const fs::path f = d.path / "level.json";
+    std::ofstream(f) << "the old level";
+    const pid_t child = ::fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+        traction::AtomicFile file;
+        std::string error;
+        if (!file.open(f.string(), error)) std::_Exit(1);
+        std::ofstream(file.writePath()) << "half a lev";
+        ::kill(::getpid(), SIGKILL);  // before the rename
+        std::_Exit(2);
+    }
+    int status = 0;
+    ASSERT_EQ(::waitpid(child, &status, 0), child);
+    ASSERT_TRUE(WIFSIGNALED(status));
+    EXPECT_EQ(read(f), "the old level");
+    ASSERT_EQ(temporaries(d.path, "level.json"), 1u);
+    // A live process's temporary (pid 1 runs), another target's, and names
+    // that only look alike are kept.
+    const std::string live = ".level.json.1.abcdef", other = ".other.json." + std::to_string(deadPid()) + ".abcdef";
+    const std::string odd = ".level.json.12x.abcdef", short_suffix = ".level.json." + std::to_string(deadPid()) + ".abc";
+    for (const std::string& name : {live, other, odd, short_suffix}) std::ofstream(d.path / name) << "x";
+    std::string error;
+    ASSERT_TRUE(writeFileAtomically(f.string(), "the new level", error)) << error;
+    EXPECT_EQ(read(f), "the new level");
+    EXPECT_EQ(temporaries(d.path, "level.json"), 3u);  // live, odd, short_suffix
+    for (const std::string& name : {live, other, odd, short_suffix}) EXPECT_TRUE(fs::exists(d.path / name)) << name;
+    // A dead process's one made by hand goes the same way.
+    std::ofstream(d.path / (".level.json." + std::to_string(deadPid()) + ".Zz9_-q")) << "x";
+    EXPECT_EQ(traction::removeStaleTemporaries(f.string()), 1);
+}

@@ -249,3 +249,10 @@ if(TARGET traction_editor)
       -P ${CMAKE_CURRENT_LIST_DIR}/editor_signal.cmake)
   set_tests_properties(hardening.v2.editor_sigterm PROPERTIES TIMEOUT 30 LABELS hardening)
 endif()
+
+# Streamed outputs (telemetry CSV, PNG pictures) through the atomic writer,
+# killed mid-write by a file-size limit (issue 24).
+add_test(NAME hardening.v2.streamed_outputs_atomic
+  COMMAND ${CMAKE_COMMAND} -DTRACTION=$<TARGET_FILE:traction_cli> -DREPLAY=${PROJECT_SOURCE_DIR}/levels/replays/city_lap.json
+    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/streamed_outputs -P ${CMAKE_CURRENT_LIST_DIR}/streamed_outputs.cmake)
+set_tests_properties(hardening.v2.streamed_outputs_atomic PROPERTIES TIMEOUT 120 LABELS hardening)

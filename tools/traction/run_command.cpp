@@ -148,15 +148,23 @@ int runCommand(const Args& args) {
                     const std::string csv =
                         many ? (fs::path(telemetry_path) / (fs::path(j.path).stem().string() + ".csv")).string()
                              : telemetry_path;
-                    std::ofstream out(csv, std::ios::binary);
+                    // Through the atomic writer (issue 24): the old CSV stays
+                    // whole until the new one is complete on disk.
+                    AtomicFile file;
+                    if (std::string error; !file.open(csv, error)) {
+                        j.error = error;
+                        continue;
+                    }
+                    std::ofstream out(file.writePath(), std::ios::binary);
                     if (!out) {
-                        j.error = csv + ": cannot write telemetry";
+                        j.error = csv + ": cannot write telemetry (the old file is unchanged)";
                         continue;
                     }
                     TelemetryWriter tw(out);
                     j.summary = runReplay(r, &tw, config);
-                    out.flush();
-                    if (!out) j.error = csv + ": error writing telemetry";
+                    out.close();
+                    if (std::string error; !file.commit(error, !out.fail(), "error writing telemetry"))
+                        j.error = error;
                 }
                 j.ran = j.error.empty();
             } catch (const std::exception& e) {
