@@ -37,8 +37,12 @@ public:
     AtomicFile& operator=(const AtomicFile&) = delete;
 
     /// Creates the temporary (and removes stale ones of `path`). False with
-    /// `error` as writeFileAtomically's when it cannot.
-    bool open(const std::string& path, std::string& error);
+    /// `error` as writeFileAtomically's when it cannot. `flush_to_disk`
+    /// false skips the fsync before the rename: still never a part under the
+    /// final name when the writer fails or is killed, but after a power cut
+    /// the new file may be empty. For outputs made again at will (a render's
+    /// thousands of frames: the fsync tripled the time of writing them).
+    bool open(const std::string& path, std::string& error, bool flush_to_disk = true);
     /// Where to write: the temporary, or the target itself when that is a
     /// device or a pipe.
     const std::string& writePath() const { return write_path_; }
@@ -53,11 +57,14 @@ private:
     int fd_ = -1;
     unsigned mode_ = 0;
     bool straight_ = false;
+    bool sync_ = true;
     void abandon();
 };
 
 /// Removes the temporaries of `path` (".NAME.PID.XXXXXX" beside it) whose
-/// process is gone; how many. AtomicFile::open calls it.
+/// process was gone when this process first looked in that folder (each
+/// folder is read once a process, so a render's thousands of frames do not
+/// read it thousands of times); how many. AtomicFile::open calls it.
 int removeStaleTemporaries(const std::string& path);
 
 }  // namespace traction

@@ -12,6 +12,8 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <map>
+#include <mutex>
 
 namespace fs = std::filesystem;
 
@@ -45,25 +47,61 @@ std::string unchanged(const std::string& path, const std::string& reason) {
 }
 }  // namespace
 
+namespace {
+// ".NAME.PID.XXXXXX": NAME and PID when `file` is named so (mkstemp's six
+// characters after the last dot, the pid's digits before it).
+bool parseTemporary(const std::string& file, std::string& name, long& pid) {
+    if (file.size() < 11 || file[0] != '.' || file[file.size() - 7] != '.') return false;
+    const std::size_t end = file.size() - 7;
+    const std::size_t dot = file.rfind('.', end - 1);
+    if (dot == std::string::npos || dot < 2 || end - dot < 2 || end - dot > 11) return false;
+    if (file.find_first_not_of("0123456789", dot + 1) != end) return false;
+    name = file.substr(1, dot - 1);
+    pid = std::strtol(file.substr(dot + 1, end - dot - 1).c_str(), nullptr, 10);
+    return pid > 0;
+}
+
+// What a folder held when this process first wrote into it: the temporaries
+// of processes that were gone then, by target name. A folder is read once
+// (a render writing thousands of frames into one would otherwise read it
+// for each); a temporary left later, by a writer killed while this one ran,
+// is found by the next process.
+struct Folders {
+    std::mutex mutex;
+    std::map<std::string, std::multimap<std::string, std::string>> stale;  // folder -> name -> file
+};
+Folders& folders() {
+    static Folders f;
+    return f;
+}
+}  // namespace
+
 int removeStaleTemporaries(const std::string& path) {
     struct stat st {};
     const fs::path target = targetOf(path, ::stat(path.c_str(), &st) == 0);
-    const std::string prefix = "." + target.filename().string() + ".";
+    const fs::path dir = folderOf(target);
     std::error_code ec;
-    int removed = 0;
-    for (fs::directory_iterator it(folderOf(target), ec), end; !ec && it != end; it.increment(ec)) {
-        const std::string name = it->path().filename().string();
-        // ".NAME." then the pid's digits, ".", and mkstemp's six characters.
-        if (name.size() < prefix.size() + 9 || name.compare(0, prefix.size(), prefix) != 0) continue;
-        const std::string rest = name.substr(prefix.size());
-        const std::size_t dot = rest.size() - 7;
-        if (rest[dot] != '.' || dot == 0 || dot > 10) continue;
-        if (rest.find_first_not_of("0123456789") != dot) continue;
-        const long pid = std::strtol(rest.substr(0, dot).c_str(), nullptr, 10);
-        if (pid <= 0 || pid == static_cast<long>(::getpid()) || alive(pid)) continue;
-        std::error_code rm;
-        if (fs::is_regular_file(fs::symlink_status(it->path(), rm)) && fs::remove(it->path(), rm)) ++removed;
+    const std::string key = fs::absolute(dir, ec).lexically_normal().string();
+    Folders& f = folders();
+    std::lock_guard<std::mutex> lock(f.mutex);
+    auto it = f.stale.find(key);
+    if (it == f.stale.end()) {
+        it = f.stale.emplace(key, std::multimap<std::string, std::string>{}).first;
+        for (fs::directory_iterator d(dir, ec), end; !ec && d != end; d.increment(ec)) {
+            std::string name;
+            long pid = 0;
+            const std::string file = d->path().filename().string();
+            if (!parseTemporary(file, name, pid) || pid == static_cast<long>(::getpid()) || alive(pid)) continue;
+            it->second.emplace(name, d->path().string());
+        }
     }
+    int removed = 0;
+    const auto range = it->second.equal_range(target.filename().string());
+    for (auto k = range.first; k != range.second; ++k) {
+        std::error_code rm;
+        if (fs::is_regular_file(fs::symlink_status(k->second, rm)) && fs::remove(k->second, rm)) ++removed;
+    }
+    it->second.erase(range.first, range.second);
     return removed;
 }
 
@@ -76,9 +114,10 @@ void AtomicFile::abandon() {
     write_path_.clear();
 }
 
-bool AtomicFile::open(const std::string& path, std::string& error) {
+bool AtomicFile::open(const std::string& path, std::string& error, bool flush_to_disk) {
     abandon();
     path_ = path;
+    sync_ = flush_to_disk;
     std::error_code ec;
     if (fs::is_directory(fs::path(path), ec)) {
         error = path + ": cannot write: it is a folder";
@@ -123,7 +162,7 @@ bool AtomicFile::commit(std::string& error, bool written_ok, const std::string& 
         ok = false;
         reason = std::string(what) + std::strerror(errno);
     };
-    if (ok && ::fsync(fd_) != 0) failed("");
+    if (ok && sync_ && ::fsync(fd_) != 0) failed("");
     // mkstemp makes the file private (0600): the new file gets the old one's
     // mode (a private level stays private; issue 24: it was set to 0644
     // whatever it had), a file that was not there the mode a new file gets

@@ -79,10 +79,12 @@ void writePngFile(const std::string& path, int width, int height, const std::uin
         throw std::invalid_argument("PNG compression must be 0..9, got " + std::to_string(compression));
     if (width <= 0 || height <= 0) throw std::runtime_error(path + ": cannot write PNG: the image has no pixels");
     // Through the atomic writer (issue 24): a picture is whole or the old
-    // one is kept, never a truncated file under the final name.
+    // one is kept, never a truncated file under the final name. Not flushed
+    // to disk first: a picture is made again at will, and a render writes
+    // thousands (the fsync took 2.5 ms each, tripling a render's time).
     AtomicFile out;
     std::string error;
-    if (!out.open(path, error)) throw pngError(path, error);
+    if (!out.open(path, error, false)) throw pngError(path, error);
     Writer w;
     w.file = std::fopen(out.writePath().c_str(), "wb");
     if (!w.file) throw std::runtime_error(path + ": cannot write PNG: " + std::strerror(errno));

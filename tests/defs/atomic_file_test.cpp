@@ -19,7 +19,8 @@ using traction::writeFileAtomically;
 
 namespace {
 struct TempDir {
-    TempDir() : path(fs::temp_directory_path() / ("traction_atomic_" + std::to_string(::getpid()))) {
+    explicit TempDir(const std::string& tag = "")
+        : path(fs::temp_directory_path() / ("traction_atomic_" + std::to_string(::getpid()) + tag)) {
         fs::remove_all(path);
         fs::create_directories(path);
     }
@@ -137,6 +138,15 @@ std::size_t temporaries(const fs::path& dir, const std::string& name) {
     for (const auto& e : fs::directory_iterator(dir)) n += e.path().filename().string().rfind("." + name + ".", 0) == 0;
     return n;
 }
+// `fn` run in a child process: its result (0..255).
+template <typename Fn>
+int inChild(Fn fn) {
+    const pid_t child = ::fork();
+    if (child == 0) std::_Exit(fn());
+    int status = 0;
+    ::waitpid(child, &status, 0);
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
 // A process id that is not running: a child that has been reaped.
 pid_t deadPid() {
     const pid_t child = ::fork();
@@ -183,8 +193,9 @@ TEST(AtomicFile, AStreamedWriteIsWholeOrNothing) {
 TEST(AtomicFile, AKilledWritersTemporaryIsRemovedByTheNextWrite) {
     // A writer killed before its rename leaves ".NAME.PID.XXXXXX" (the editor
     // killed mid-save did, issue 24). The next write of the same target
-    // removes those of processes that are gone, and only those.
-    TempDir d;
+    // removes those of processes that are gone, and only those. (A folder of
+    // its own: this process has not written into it.)
+    TempDir d("_stale");
     const fs::path f = d.path / "level.json";
     std::ofstream(f) << "the old level";
     const pid_t child = ::fork();
@@ -207,12 +218,18 @@ TEST(AtomicFile, AKilledWritersTemporaryIsRemovedByTheNextWrite) {
     const std::string live = ".level.json.1.abcdef", other = ".other.json." + std::to_string(deadPid()) + ".abcdef";
     const std::string odd = ".level.json.12x.abcdef", short_suffix = ".level.json." + std::to_string(deadPid()) + ".abc";
     for (const std::string& name : {live, other, odd, short_suffix}) std::ofstream(d.path / name) << "x";
-    std::string error;
-    ASSERT_TRUE(writeFileAtomically(f.string(), "the new level", error)) << error;
+    // The next write is another process's (a process reads a folder once,
+    // the first time it writes there).
+    EXPECT_EQ(inChild([&] {
+                  std::string error;
+                  return writeFileAtomically(f.string(), "the new level", error) ? 0 : 1;
+              }),
+              0);
     EXPECT_EQ(read(f), "the new level");
     EXPECT_EQ(temporaries(d.path, "level.json"), 3u);  // live, odd, short_suffix
     for (const std::string& name : {live, other, odd, short_suffix}) EXPECT_TRUE(fs::exists(d.path / name)) << name;
     // A dead process's one made by hand goes the same way.
     std::ofstream(d.path / (".level.json." + std::to_string(deadPid()) + ".Zz9_-q")) << "x";
-    EXPECT_EQ(traction::removeStaleTemporaries(f.string()), 1);
+    EXPECT_EQ(inChild([&] { return traction::removeStaleTemporaries(f.string()); }), 1);
+    EXPECT_EQ(temporaries(d.path, "level.json"), 3u);
 }
