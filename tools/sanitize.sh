@@ -33,7 +33,7 @@ set +e
 ctest --test-dir "$build_dir" --output-on-failure -j "$jobs" -L fuzz -V >"$build_dir/fuzz.log" 2>&1
 rc=$?
 set -e
-grep -E "fuzz_[a-z]+: " "$build_dir/fuzz.log" | sed 's/^[0-9]*: //' || true
+grep -E "fuzz_[a-z_]+: " "$build_dir/fuzz.log" | sed 's/^[0-9]*: //' || true
 tail -n 4 "$build_dir/fuzz.log"
 if ((rc)); then
   grep -E -B2 -A40 "found a problem|fails again" "$build_dir/fuzz.log" || tail -n 100 "$build_dir/fuzz.log"

@@ -206,15 +206,40 @@ void shadeOutside(Canvas& canvas, const std::vector<Vec2>& loop, const View& vie
     std::vector<PointF> pts;
     pts.reserve(loop.size());
     for (const Vec2& p : loop) pts.push_back(view.toScreen(p));
-    std::vector<double> xs;
+    // Each edge works only on the rows whose centre line it crosses, found by
+    // an edge table (issue 24: every edge was tested on every row, rows × n
+    // for a 100,000-point loop); the crossings are computed as before.
+    struct Edge {
+        PointF a, b;
+        int last;  // last row crossed
+    };
+    std::vector<Edge> edges;
+    std::vector<std::vector<std::size_t>> starting(static_cast<std::size_t>(std::max(area.h, 0)));
     const std::size_t n = pts.size();
+    const double top = area.y, bottom = static_cast<double>(area.y) + area.h - 1;
+    for (std::size_t i = 0, j = n - 1; i < n; j = i++) {
+        const PointF a = pts[j], b = pts[i];
+        // Rows r with lo <= r + 0.5 < hi: one end above the centre line, one not.
+        const double lo = std::min(a.y, b.y), hi = std::max(a.y, b.y);
+        if (!(lo < hi)) continue;  // flat, or not finite
+        const double first = std::max(std::ceil(lo - 0.5), top), last = std::min(std::ceil(hi - 0.5) - 1.0, bottom);
+        if (!(first <= last)) continue;
+        starting[static_cast<std::size_t>(first - top)].push_back(edges.size());
+        edges.push_back({a, b, static_cast<int>(last)});
+    }
+    std::vector<std::size_t> active;
+    std::vector<double> xs;
     for (int row = area.y; row < area.y + area.h; ++row) {
         const double y = row + 0.5;
+        const auto& now = starting[static_cast<std::size_t>(row - area.y)];
+        active.insert(active.end(), now.begin(), now.end());
         xs.clear();
-        for (std::size_t i = 0, j = n - 1; i < n; j = i++) {
-            const PointF a = pts[j], b = pts[i];
-            if ((a.y > y) != (b.y > y)) xs.push_back(a.x + (y - a.y) * (b.x - a.x) / (b.y - a.y));
+        for (std::size_t e : active) {
+            const PointF a = edges[e].a, b = edges[e].b;
+            xs.push_back(a.x + (y - a.y) * (b.x - a.x) / (b.y - a.y));
         }
+        active.erase(std::remove_if(active.begin(), active.end(), [&](std::size_t e) { return edges[e].last == row; }),
+                     active.end());
         std::sort(xs.begin(), xs.end());
         // Outside: before the first crossing, between pairs, after the last.
         double from = area.x;
