@@ -15,6 +15,8 @@ jobs=${JOBS:-$(nproc)}
 packages=(build-essential cmake pkg-config libbox2d-dev libsdl2-dev libsdl2-image-dev
           nlohmann-json3-dev googletest libgtest-dev libbenchmark-dev libimgui-dev libstb-dev
           libpng-dev zlib1g-dev
+          python3-dev python3-pybind11 python3-numpy  # the Python package (python/, docs/python.md)
+          python3-pytest python3-distributed python3-dask  # its tests; Dask batch runs (traction.sweep)
           clang-14 libfuzzer-14-dev libclang-rt-14-dev  # the sanitizer and fuzzing stage (tools/sanitize.sh;
                                                         # libclang-rt-14-dev has the ASan/UBSan runtimes)
           tiled)  # tiled: the Tiled 1.8 map editor, for the test that round-trips maps through it
@@ -54,6 +56,8 @@ case "$mode" in
     # Pictures: each level with its legend, each replay's overview and plots.
     for level in city offroad snow; do
       "$build_dir/tools/traction" render "levels/$level.json" --out "$build_dir/pictures/$level"
+      # The racing AI's line and speed plan for the level (docs/ai.md): racing_line.png.
+      "$build_dir/tools/traction" laptime "$level" --out "$build_dir/pictures/$level"
     done
     for replay in levels/replays/*_lap.json tests/replays/*.json; do
       "$build_dir/tools/traction" render "$replay" --no-frames \
@@ -61,7 +65,7 @@ case "$mode" in
     done
     # The level editor's own pictures (headless: a script of events, then --screenshot).
     TRACTION="$build_dir/tools/traction" bash tools/editor_pictures.sh "$build_dir/pictures/editor"
-    echo "pictures: $build_dir/pictures/<level>/level.png," \
+    echo "pictures: $build_dir/pictures/<level>/{level,racing_line}.png," \
          "$build_dir/pictures/<replay>/{overview,plot_speed,plot_friction_circle,plot_tyre_curve,plot_dynamics,plot_gg}.png and" \
          "$build_dir/pictures/editor/editor_*.png"
     ;;

@@ -130,6 +130,8 @@ struct RaceRuntime {
     Vec2 last_position;
     TapeRecorder recorder;
     Pose previous;  ///< the pose before the last step (interpolation)
+    Pose added_pose;                ///< where addVehicle put it
+    std::uint64_t added_tick = 0;   ///< World::tick() then
 };
 
 /// Two bodies that touch, the vehicle (else the prop) first.
@@ -228,6 +230,15 @@ struct World::Impl : b2ContactListener {
     std::uint32_t walls_added = 0, obstacles_added = 0;  ///< code-added, numbered after the level's
     std::vector<detail::PropBody> props;
     bool recording = false;
+    /// The game-side calls logged while recording (World::recordedCommands).
+    std::vector<WorldCommand> commands;
+    /// Logs a call when recording (the World's own calls, made while it
+    /// restores or rebuilds, are not calls of the game's).
+    void log(WorldCommand c) {
+        if (!recording) return;
+        c.tick = tick;
+        commands.push_back(std::move(c));
+    }
     std::vector<detail::StaticAddition> static_additions;
     /// Pairs that touched when the Box2D world was last rebuilt: their
     /// contacts begin again in the next step, and are not news.
@@ -301,6 +312,10 @@ struct WorldSnapshot::Data {
     std::vector<std::pair<bool, b2Transform>> props_held;  ///< held, last finite transform
     std::vector<b2Transform> props_previous;              ///< before the last step
     std::size_t static_additions = 0;
+    /// The additions themselves (saveState's snapshots, not the step's
+    /// canonical rebuild): a restore forward past an addition that a
+    /// restore back had dropped (a replay's seek) gets it again.
+    std::vector<detail::StaticAddition> additions;
     std::uint32_t walls_added = 0, obstacles_added = 0;
     std::vector<std::optional<SurfaceDef>> surfaces;
     std::vector<detail::TouchingPair> touching;
@@ -308,6 +323,7 @@ struct WorldSnapshot::Data {
     std::vector<ContactEvent> contacts;
     std::vector<SurfaceEvent> surface_changes;
     bool recording = false;
+    std::size_t commands = 0;  ///< the command log's length then
 };
 
 }  // namespace traction

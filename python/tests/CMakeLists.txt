@@ -1,0 +1,43 @@
+# The Python package's tests (pytest, python3-pytest), one ctest test per
+# file, run by Debian's interpreter against build/python. They skip (ctest
+# reports "Not Run", not a failure) only when that Python lacks pytest or
+# numpy; with tools/build.sh's packages installed they run.
+set(python_tests core env vector sweep)
+
+foreach(t IN LISTS python_tests)
+  add_test(NAME python.${t}
+    COMMAND ${CMAKE_COMMAND} -E env
+            "PYTHONPATH=${TRACTION_PYTHON_DIR}"
+            "TRACTION_CLI=$<TARGET_FILE:traction_cli>"
+            "TRACTION_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+            "PYTHONDONTWRITEBYTECODE=1"
+            ${Python3_EXECUTABLE} "${CMAKE_CURRENT_SOURCE_DIR}/run_pytest.py"
+            "${CMAKE_CURRENT_SOURCE_DIR}/test_${t}.py"
+    WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+  set_tests_properties(python.${t} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS python)
+endforeach()
+
+set_tests_properties(python.sweep PROPERTIES RUN_SERIAL TRUE)  # its cluster wants both cores
+
+# The examples run as they are (examples/python/), when this Python has what they import.
+execute_process(COMMAND ${Python3_EXECUTABLE} -c "import numpy, distributed"
+                RESULT_VARIABLE python_examples_missing OUTPUT_QUIET ERROR_QUIET)
+if(python_examples_missing EQUAL 0)
+  foreach(example race_loop braking_sweep)
+    add_test(NAME python.example.${example}
+      COMMAND ${CMAKE_COMMAND} -E env "PYTHONPATH=${TRACTION_PYTHON_DIR}" "PYTHONDONTWRITEBYTECODE=1"
+              ${Python3_EXECUTABLE} "${PROJECT_SOURCE_DIR}/examples/python/${example}.py"
+      WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+    set_tests_properties(python.example.${example} PROPERTIES TIMEOUT 120 LABELS python)
+  endforeach()
+  set_tests_properties(python.example.braking_sweep PROPERTIES RUN_SERIAL TRUE)
+else()
+  message(STATUS "traction Python package: the examples' tests need numpy and distributed in ${Python3_EXECUTABLE}")
+endif()
+
+# `cmake --install` puts an importable package under a prefix that finds its
+# data there (not in the source tree).
+add_test(NAME python.install
+  COMMAND sh -c "rm -rf python_install && '${CMAKE_COMMAND}' --install '${PROJECT_BINARY_DIR}' --prefix python_install >/dev/null && cd / && PYTHONPATH='${CMAKE_CURRENT_BINARY_DIR}/python_install/${TRACTION_PYTHON_INSTALL_DIR}' '${Python3_EXECUTABLE}' -c \"import traction; assert '/python_install/' in traction.__file__; assert any(d.endswith('python_install/share/traction') for d in traction.data_dirs()), traction.data_dirs(); assert '${TRACTION_SOURCE_DATA_DIR}' not in traction.data_dirs(); print(traction.load_level('snow').name, traction.run_replay('${TRACTION_SOURCE_DATA_DIR}/replays/snow_lap.json')['state_hash'])\""
+  WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+set_tests_properties(python.install PROPERTIES TIMEOUT 120 LABELS python)
