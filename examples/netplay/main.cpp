@@ -263,6 +263,14 @@ int runParent(const Options& o, const char* self) {
         for (const Child& c : children)
             if (c.status != kExitOk) fail(c.name + " exited with " + std::to_string(c.status));
         if (h0 != h1) fail("the peers' confirmed hashes differ");
+        // The link must really have made the peers predict and roll back
+        // (a test that passed in lockstep would prove nothing about rollback).
+        for (const char* peer : {"peer0", "peer1"}) {
+            const Figures& f = figures[peer];
+            const auto get = [&](const char* k) { return f.count(k) ? std::stoull(f.at(k)) : 0ull; };
+            if (get("rollbacks") == 0 || get("max_depth") < 5 || get("packets_lost") == 0)
+                fail(std::string(peer) + " did not roll back at the link's depth or lost no packet");
+        }
         if (with_joiner) {
             const auto hj = readHashes(hashesPath(opt.out, "joiner"));
             if (hj.empty()) fail("the joiner wrote no hashes");
@@ -326,7 +334,10 @@ int main(int argc, char** argv) {
     std::setvbuf(stdout, nullptr, _IOLBF, 0);  // the processes' lines interleave whole
     try {
         const netplay::Options o = netplay::parseOptions(argc, argv);
-        if (o.role.empty()) return netplay::runParent(o, argv[0]);
+        // The children are this program again: /proc/self/exe where there is
+        // one (Linux), else the path it was started by.
+        const char* self = ::access("/proc/self/exe", X_OK) == 0 ? "/proc/self/exe" : argv[0];
+        if (o.role.empty()) return netplay::runParent(o, self);
         netplay::guardChild(o.timeout_s);
         if (o.role == "peer") return netplay::runPeer(o);
         if (o.role == "joiner") return netplay::runJoiner(o);
