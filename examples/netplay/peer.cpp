@@ -82,6 +82,7 @@ int runPeer(const Options& o) {
     const bool serve_joiner = me == 0 && o.join_at > 0;
     std::optional<Mismatch> first_desync;
     std::string dump_path;
+    int idle_frames = 0;  // frames of at least 1 ms each with no word from the joiner, once the game is over
 
     // Physical receive: every datagram goes to where it belongs at once.
     std::vector<std::uint8_t> datagram;
@@ -195,6 +196,9 @@ int runPeer(const Options& o) {
                 joiner.state_tick = session.finalFrames();
                 joiner.state_hash = joiner.state_tick > 0 ? session.hash(joiner.state_tick - 1) : 0;
                 joiner.state = session.stateBytesAt(joiner.state_tick);
+                // One datagram holds it (~2.3 KB a car here); a game with more
+                // would send it in pieces.
+                if (joiner.state.size() > 60000) throw std::runtime_error(name + ": the state is too big for one datagram");
                 joiner.next = joiner.state_tick;
                 std::printf("[%s] late joiner at frame %u: sending the state of tick %u as %zu bytes\n", name.c_str(), frame,
                             joiner.state_tick, joiner.state.size());
@@ -228,7 +232,12 @@ int runPeer(const Options& o) {
         if (fin_sent && (!serve_joiner || joiner.next >= n)) break;
         // Only the joiner is left: no peer paces the clock now, so pace it
         // here (1 ms a frame) rather than flood the joiner with feeds.
-        if (fin_sent) receive(1);
+        if (fin_sent) {
+            const std::uint32_t had = joiner.next;
+            receive(1);
+            idle_frames = joiner.next == had ? idle_frames + 1 : 0;
+            if (idle_frames > kSilenceMs) throw std::runtime_error(name + ": the late joiner never came or went silent");
+        }
     }
 
     std::vector<std::uint64_t> hashes;
