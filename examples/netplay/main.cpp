@@ -138,6 +138,8 @@ void report(const std::string& name, const Figures& f) {
                     get("frames").c_str(), get("mismatches").c_str());
         return;
     }
+    std::printf("  %-7s cars' checkpoints passed: %s and %s (laps %s and %s)\n", name.c_str(), get("car0_checkpoints").c_str(),
+                get("car1_checkpoints").c_str(), get("car0_laps").c_str(), get("car1_laps").c_str());
     std::printf("  %-7s %s frames (%s with the remote input predicted, %s inputs mispredicted), %s rollbacks, max depth %s, "
                 "%s ticks re-simulated, %s stalls, rollback mean %.0f us max %.0f us, %s of %s packets lost, %s desynced frames\n",
                 name.c_str(), get("frames").c_str(), get("predicted").c_str(), get("mispredicted").c_str(), get("rollbacks").c_str(),
@@ -270,6 +272,8 @@ int runParent(const Options& o, const char* self) {
             const auto get = [&](const char* k) { return f.count(k) ? std::stoull(f.at(k)) : 0ull; };
             if (get("rollbacks") == 0 || get("max_depth") < 5 || get("packets_lost") == 0)
                 fail(std::string(peer) + " did not roll back at the link's depth or lost no packet");
+            if (opt.ticks >= 3600 && (get("car0_checkpoints") < 3 || get("car1_checkpoints") < 3))
+                fail(std::string(peer) + ": a car did not race (fewer than 3 checkpoints in 60 s)");
         }
         if (with_joiner) {
             const auto hj = readHashes(hashesPath(opt.out, "joiner"));

@@ -257,6 +257,13 @@ int runPeer(const Options& o) {
                 {"packets_lost", std::to_string(out.lost())},
                 {"desyncs", std::to_string(check.desyncs())},
                 {"final_hash", traction::hashToHex(session.world().stateHash())}};
+    // How far each car got: the AI players really race.
+    for (std::size_t c = 0; c < cars.size(); ++c) {
+        const traction::RaceProgress& pr = session.world().progress(cars[c]);
+        fig["car" + std::to_string(c) + "_laps"] = std::to_string(pr.laps);
+        fig["car" + std::to_string(c) + "_checkpoints"] =
+            std::to_string(pr.laps * static_cast<int>(match.level->checkpoints.size()) + pr.next_checkpoint);
+    }
     if (first_desync) {
         fig["desync_frame"] = std::to_string(first_desync->frame);
         fig["dump"] = dump_path;
