@@ -87,6 +87,7 @@ int runPeer(const Options& o) {
     // Physical receive: every datagram goes to where it belongs at once.
     std::vector<std::uint8_t> datagram;
     sockaddr_in from{};
+    std::uint32_t frame_now = 0;
     auto receive = [&](int timeout_ms) {
         if (!socket.receive(datagram, from, timeout_ms)) return false;
         try {
@@ -94,7 +95,10 @@ int runPeer(const Options& o) {
             const Header h = readHeader(r);
             switch (h.kind) {
                 case Kind::Game:
-                    if (h.sender == them) in.arrived(h, payloadOf(datagram));
+                    // A frame far beyond ours cannot come from an honest peer
+                    // (the coupling keeps us within a few frames): dropped
+                    // before it makes us allocate for it.
+                    if (h.sender == them && h.send_frame < frame_now + 1000) in.arrived(h, payloadOf(datagram));
                     break;
                 case Kind::Fin:
                     if (h.sender == them) in.finish();
@@ -103,7 +107,7 @@ int runPeer(const Options& o) {
                     if (serve_joiner && !joiner.address) joiner.address = from;
                     break;
                 case Kind::FeedAck:
-                    if (serve_joiner && joiner.address) {
+                    if (serve_joiner && joiner.address && joiner.address->sin_port == from.sin_port) {
                         const FeedAckPayload a = readFeedAck(r);
                         joiner.has_state = joiner.has_state || a.have_state != 0;
                         joiner.next = std::max(joiner.next, a.next_frame);
@@ -118,6 +122,7 @@ int runPeer(const Options& o) {
     };
 
     for (std::uint32_t frame = 0;; ++frame) {
+        frame_now = frame;
         // 1. Every datagram that can be due by now has arrived (link.hpp).
         while (receive(0)) {
         }
@@ -126,13 +131,19 @@ int runPeer(const Options& o) {
 
         // 2. What the link delivers in this frame.
         for (const auto& payload : in.due(frame)) {
-            Reader r(payload);
-            const GamePayload g = readGame(r);
-            their_input_ack = std::max(their_input_ack, g.input_ack);
-            their_hash_ack = std::max(their_hash_ack, g.hash_ack);
-            for (std::size_t i = 0; i < g.inputs.size(); ++i)
-                session.addInput(them, g.first_input + static_cast<std::uint32_t>(i), g.inputs[i]);
-            for (std::size_t i = 0; i < g.hashes.size(); ++i) check.addRemote(g.first_hash + static_cast<std::uint32_t>(i), g.hashes[i]);
+            GamePayload g;
+            try {
+                Reader r(payload);
+                g = readGame(r);
+            } catch (const BadPacket&) {
+                continue;
+            }
+            // Acks and frames beyond the match are no one's: ignored.
+            their_input_ack = std::max(their_input_ack, std::min(g.input_ack, session.known(me)));
+            their_hash_ack = std::max(their_hash_ack, std::min(g.hash_ack, session.finalFrames()));
+            for (std::uint32_t i = 0; i < g.inputs.size() && i < o.ticks && g.first_input < o.ticks - i; ++i)
+                session.addInput(them, g.first_input + i, g.inputs[i]);
+            for (std::uint32_t i = 0; i < g.hashes.size() && i < o.ticks && g.first_hash < o.ticks - i; ++i) check.addRemote(g.first_hash + i, g.hashes[i]);
         }
         // A Fin says they have everything of mine.
         if (in.finished()) their_input_ack = their_hash_ack = o.ticks;
