@@ -2,6 +2,7 @@
 // traction.LoadError. Units are SI throughout (m, s, rad, m/s, N), as the
 // C++ API has them (docs/python.md).
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -356,6 +357,29 @@ void bindCore(py::module_& m) {
              "first rebuilds its Box2D world as a C++ saveState() does, so that it and the restored one go on "
              "bit for bit alike (a run that saves then differs in the last bits from one that does not; with "
              "neutral_saves=True saving changes nothing either way).")
+        .def("set_recording", [](PyWorld& w, bool on) { w.world->setRecording(on); }, py::arg("on"),
+             "Record each car's inputs and every call that changes the run (cars added and removed, impulses, "
+             "resets, surfaces...) from now on; recorded_replay() turns them into a replay. Turn it on before "
+             "the first step.")
+        .def("recorded_replay",
+             [](const PyWorld& w, const std::string& level_ref, const py::object& names) {
+                 std::map<VehicleId, std::string> by_id;
+                 if (!names.is_none())
+                     for (auto item : names.cast<py::dict>())
+                         by_id[item.first.cast<VehicleId>()] = item.second.cast<std::string>();
+                 const ReplayDef r = recordReplay(
+                     *w.world, w.level.def, level_ref.empty() ? w.level.source : level_ref,
+                     [&](VehicleId id, const VehicleDef& d) {
+                         const auto it = by_id.find(id);
+                         return it != by_id.end() ? it->second : d.name;
+                     });
+                 return saveReplay(r);
+             },
+             py::arg("level_ref") = "", py::arg("vehicle_names") = py::none(),
+             "The recorded run as replay JSON text (format version 2 when it needs it): run_replay of it gives "
+             "this World's state hash bit for bit. level_ref names the level in the file (default: how it was "
+             "loaded); vehicle_names maps ids to bundled names or paths (default: each definition's name; a car "
+             "changed in code carries its definition inline).")
         .def("restore_state_bytes",
              [](PyWorld& w, const py::bytes& data) {
                  const std::string_view s = data;
@@ -364,6 +388,37 @@ void bindCore(py::module_& m) {
              py::arg("data"), "Back to saved bytes. Raises ValueError (or LoadError) for bad bytes, the World unchanged.");
 
     // ---- replays -----------------------------------------------------------
+    py::class_<ReplayPlayback>(m, "Playback",
+                               "A replay being played tick by tick (traction::ReplayPlayback): step, seek to any "
+                               "tick, read the World's hash. With neutral saves (the replay's or neutral=True) a "
+                               "seek starts from a keyframe at most keyframe_interval ticks back.")
+        .def(py::init([](const std::string& path, bool neutral) {
+                 WorldConfig c;
+                 c.neutral_saves = neutral;
+                 return std::make_unique<ReplayPlayback>(loadReplayFile(path), c);
+             }),
+             py::arg("path"), py::arg("neutral") = false, "Loads the replay (LoadError for a bad file).")
+        .def("step", [](ReplayPlayback& p) {
+                 py::gil_scoped_release release;
+                 if (!p.done()) p.step();
+             },
+             "One tick (nothing once done).")
+        .def("seek", [](ReplayPlayback& p, std::uint64_t tick) {
+                 py::gil_scoped_release release;
+                 p.seek(tick);
+             },
+             py::arg("tick"), "To tick 0..ticks: the World as playing from the start gives it there.")
+        .def_property_readonly("tick", &ReplayPlayback::tick, "Ticks played.")
+        .def_property_readonly("ticks", &ReplayPlayback::ticks, "The replay's length.")
+        .def_property_readonly("done", &ReplayPlayback::done)
+        .def_property("keyframe_interval", &ReplayPlayback::keyframeInterval, &ReplayPlayback::setKeyframeInterval,
+                      "Ticks between keyframes (300); 0: none.")
+        .def("state_hash", [](const ReplayPlayback& p) { return hashToHex(p.world().stateHash()); },
+             "The World's hash now, 16 hex digits.")
+        .def("vehicles", [](const ReplayPlayback& p) { return p.vehicles(); },
+             "The World's id of each replay car (0 while it is not in the race).");
+
+
     m.def("run_replay",
           [](const std::string& path, bool neutral, std::size_t max_cars, double max_seconds) {
               ReplayLimits limits;

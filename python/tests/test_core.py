@@ -131,3 +131,37 @@ def test_step_releases_the_gil():
         t.join()
     assert worlds[0].state_hash() == worlds[1].state_hash()
     assert spins > 0
+
+
+def test_a_recorded_match_plays_back_and_seeks(tmp_path):
+    """A World a script drives (a boost, a car joining later), recorded and
+    played back to its hash; seeking a playback gives the tick's hash."""
+    world = traction.World(traction.load_level("city"), neutral_saves=True)
+    world.set_recording(True)
+    a = world.add_vehicle("buggy", spawn=0)
+    hashes = []
+    for t in range(600):
+        if t == 200:
+            world.apply_impulse(a, (2000.0, 0.0))
+        if t == 300:
+            b = world.add_vehicle("boxster_s", spawn=1)
+            world.set_input(b, throttle=0.8)
+        world.set_input(a, throttle=0.7, steer=0.1 if t > 400 else 0.0)
+        world.step()
+        hashes.append(world.state_hash())
+    path = tmp_path / "match.json"
+    path.write_text(world.recorded_replay())
+    doc = json.loads(path.read_text())
+    assert doc["version"] == 2 and doc["world"] == {"neutral_saves": True}
+    assert [e["kind"] for e in doc["events"]] == ["add_car", "impulse", "add_car"]
+    summary = traction.run_replay(str(path))
+    assert summary["state_hash"] == hashes[-1] and summary["expect"]["passed"]
+    p = traction.Playback(str(path))
+    p.seek(600)
+    assert p.state_hash() == hashes[-1]
+    for t in (450, 17, 599, 301, 300):
+        p.seek(t)
+        assert p.tick == t and p.state_hash() == hashes[t - 1], t
+    assert p.vehicles() == [1, 0]  # at tick 300, before its events: the second car joins in it
+    p.step()
+    assert p.vehicles() == [1, 2] and p.state_hash() == hashes[300]

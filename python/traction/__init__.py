@@ -18,6 +18,7 @@ from ._traction import (  # noqa: F401  (the public API)
     Event,
     Level,
     LoadError,
+    Playback,
     RayHit,
     SurfaceChange,
     TyreState,
@@ -42,7 +43,7 @@ from . import env  # noqa: E402
 from .env import RaceEnv, VectorRaceEnv, make  # noqa: E402,F401
 
 __all__ = [
-    "Canvas", "Contact", "Event", "Level", "LoadError", "RayHit", "SurfaceChange", "TyreState", "Vehicle",
+    "Canvas", "Contact", "Event", "Level", "LoadError", "Playback", "RayHit", "SurfaceChange", "TyreState", "Vehicle",
     "VehicleState", "World", "bundled_levels", "data_dirs", "hash_to_hex", "level_from_json", "load_level",
     "load_vehicle", "run_replay", "save_png", "vehicle_from_json", "env", "sweep", "RaceEnv", "VectorRaceEnv", "make",
 ]
