@@ -39,21 +39,24 @@ std::uint8_t RunTrace::surfaceIndex(const SurfaceDef* s) {
 
 void RunTrace::record(const World& world) {
     tick_hz_ = world.config().tick_hz;
-    const std::vector<VehicleId> ids = world.vehicles();
-    if (cars_.size() < ids.size()) {
-        const std::size_t first_new = cars_.size();
-        cars_.resize(ids.size());
-        for (std::size_t i = first_new; i < ids.size(); ++i) {
-            const VehicleDef& def = world.definition(ids[i]);
-            cars_[i].vehicle = def.name;
-            cars_[i].peak_mu = def.tyres.peak_mu;
-            cars_[i].peak_slip_rad = physics::degToRad(def.tyres.peak_slip_deg);
-            cars_[i].redline_rpm = def.engine.redline_rpm;
-        }
-    }
-    for (std::size_t i = 0; i < ids.size(); ++i) {
-        const VehicleState& s = world.state(ids[i]);
-        const DriverInput& in = world.input(ids[i]);
+    const std::vector<VehicleId> present = world.vehicles();
+    auto traceOf = [&](VehicleId id) {
+        const auto it = std::find(ids_.begin(), ids_.end(), id);
+        if (it != ids_.end()) return static_cast<std::size_t>(it - ids_.begin());
+        const VehicleDef& def = world.definition(id);
+        CarTrace t;
+        t.vehicle = def.name;
+        t.peak_mu = def.tyres.peak_mu;
+        t.peak_slip_rad = physics::degToRad(def.tyres.peak_slip_deg);
+        t.redline_rpm = def.engine.redline_rpm;
+        cars_.push_back(std::move(t));
+        ids_.push_back(id);
+        return cars_.size() - 1;
+    };
+    for (const VehicleId id : present) {
+        const std::size_t i = traceOf(id);
+        const VehicleState& s = world.state(id);
+        const DriverInput& in = world.input(id);
         CarSample c;
         c.tick = world.tick();
         c.position = s.position;
@@ -94,9 +97,9 @@ void RunTrace::record(const World& world) {
         cars_[i].samples.push_back(c);
     }
     for (const WorldEvent& e : world.events()) {
-        const auto it = std::find(ids.begin(), ids.end(), e.vehicle);
-        if (it == ids.end()) continue;
-        const std::size_t car = static_cast<std::size_t>(it - ids.begin());
+        const auto it = std::find(ids_.begin(), ids_.end(), e.vehicle);
+        if (it == ids_.end()) continue;
+        const std::size_t car = static_cast<std::size_t>(it - ids_.begin());
         crossings_.push_back({e.tick, car, e.checkpoint, e.kind == WorldEvent::Kind::Lap,
                               crossingPoint(world, car, e.checkpoint)});
     }

@@ -59,7 +59,9 @@ class RunTrace {
 public:
     /// Records the world's cars after a tick (call after World::step; once
     /// before the first step too, for the start). Cars are matched by their
-    /// order in World::vehicles().
+    /// ids, traced in the order they first appear: a car that joins later
+    /// gets the next trace, one that leaves keeps its trace to where it left
+    /// (a replay's add_car and remove_car events).
     void record(const World& world);
 
     double tickHz() const { return tick_hz_; }
@@ -83,6 +85,7 @@ private:
     std::vector<SurfaceSeen> surfaces_;
     std::vector<const SurfaceDef*> surface_defs_;  // parallel to surfaces_, for lookup while recording
     std::vector<CarTrace> cars_;
+    std::vector<VehicleId> ids_;  // parallel to cars_: whose trace it is
     std::vector<TraceCrossing> crossings_;
     double max_speed_ = 0.0;
 };
