@@ -50,7 +50,8 @@ int raceDrive(const std::string& level_arg, std::shared_ptr<const LevelDef> leve
         return 2;
     }
     const RaceCarResult& c = r.cars[0];
-    std::printf("%s: %d of %d laps in %.1f s, %zu input changes, state hash %s (AI driver: no driving_line)\n",
+    // (The replay's length, not a lap time: the lap time is the next line's.)
+    std::printf("%s: %d of %d laps; the replay runs %.1f s, %zu input changes, state hash %s (AI driver: no driving_line)\n",
                 out.c_str(), c.laps, laps, static_cast<double>(r.ticks) / tick_hz, r.replay.cars[0].inputs.size(),
                 hashToHex(r.state_hash).c_str());
     if (c.finished && laps == 1) std::printf("%s: 1 lap in %.2f s\n", out.c_str(), c.lap_times_s[0]);
@@ -114,7 +115,10 @@ int autodriveCommand(const Args& args) {
         return 2;
     }
     const int done = r.expect->cars[0].laps.value_or(0);
-    std::printf("%s: %d of %d laps in %.1f s, %zu input changes, state hash %s\n", out.c_str(),
+    // (The replay's length — the laps and the car coming to rest after them —
+    // not a lap time: that is the next line's. Issue 23 saw "1 of 1 laps in
+    // 54.7 s" beside "1 lap in 53.00 s".)
+    std::printf("%s: %d of %d laps; the replay runs %.1f s, %zu input changes, state hash %s\n", out.c_str(),
                 done, laps, static_cast<double>(r.ticks) / tick_hz, r.cars[0].inputs.size(),
                 hashToHex(*r.expect->state_hash).c_str());
     std::printf("%s: %s\n", out.c_str(), report.summary(laps).c_str());
