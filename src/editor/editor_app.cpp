@@ -16,7 +16,8 @@ namespace traction::editor {
 namespace {
 
 // Idle windows wait this long for an event before drawing again, ms.
-constexpr int kIdleWaitMs = 30;
+constexpr int kIdleWaitMs = 500;   // ms between frames when nothing happens
+constexpr int kSettleFrames = 3;   // frames drawn after any input before it waits again
 
 render::LevelArtOptions editorArt() {
     render::LevelArtOptions o;
@@ -211,9 +212,15 @@ bool Editor::start(std::string& error) { return impl_->start(error); }
 
 void Editor::run() {
     Impl& m = *impl_;
+    int settle = kSettleFrames;
     while (!m.quit) {
-        // Idle: wait for something to happen rather than spin (a drive runs on).
-        if (!m.drive && !m.doc.inGesture()) SDL_WaitEventTimeout(nullptr, kIdleWaitMs);
+        // Idle: no frame until something happens (issue 23: a redraw every
+        // 30 ms took a fifth of a core on any level). A drive and a drag run
+        // on, and after any input a few frames more (Dear ImGui takes a frame
+        // or two to settle a click); otherwise a frame every kIdleWaitMs.
+        if (m.drive || m.doc.inGesture()) settle = kSettleFrames;
+        else if (settle > 0) --settle;
+        else if (SDL_WaitEventTimeout(nullptr, kIdleWaitMs)) settle = kSettleFrames;
         m.runFrame();
     }
 }
