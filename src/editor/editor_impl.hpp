@@ -20,6 +20,7 @@
 #include "traction/editor/editor.hpp"
 #include "traction/editor/level_edits.hpp"
 #include "traction/editor/level_objects.hpp"
+#include "traction/speed_plan.hpp"
 
 namespace traction::editor {
 
@@ -193,6 +194,10 @@ struct Editor::Impl {
     void stopDrive();
     void runAutopilot();
     void runAIRace();
+    /// The racing AI's course of the level for the chosen vehicle (F6, F7),
+    /// or null after saying why not (`what` begins the message); throws
+    /// LoadError for a vehicle that does not load.
+    std::shared_ptr<const RaceCourse> aiCourse(const std::string& what, std::shared_ptr<const VehicleDef>& vehicle);
     void saveDriveReplay(const std::string& path);
 };
 

@@ -124,20 +124,26 @@ void Editor::Impl::stopDrive() {
     drive.reset();
 }
 
-void Editor::Impl::runAutopilot() {
+std::shared_ptr<const RaceCourse> Editor::Impl::aiCourse(const std::string& what,
+                                                          std::shared_ptr<const VehicleDef>& vehicle) {
     if (!doc.problems().empty()) {
-        say("AI lap: the level has " + std::to_string(doc.problems().size()) + " problem(s); see the check list");
-        return;
+        say(what + ": the level has " + std::to_string(doc.problems().size()) + " problem(s); see the check list");
+        return nullptr;
     }
+    vehicle = std::make_shared<const VehicleDef>(loadVehicle(opt.vehicle));  // LoadError: the caller says it
     try {
-        auto vehicle = std::make_shared<const VehicleDef>(loadVehicle(opt.vehicle));
-        std::shared_ptr<const RaceCourse> course;
-        try {
-            course = computeCourse(*doc.shared(), *vehicle);
-        } catch (const RacingLineError& e) {
-            say(std::string("AI lap: the level gives no racing line: ") + e.what());
-            return;
-        }
+        return computeCourse(*doc.shared(), *vehicle);
+    } catch (const RacingLineError& e) {
+        say(what + ": the level gives no racing line: " + e.what());
+        return nullptr;
+    }
+}
+
+void Editor::Impl::runAutopilot() {
+    try {
+        std::shared_ptr<const VehicleDef> vehicle;
+        const std::shared_ptr<const RaceCourse> course = aiCourse("AI lap", vehicle);
+        if (!course) return;
         // One AI driver (docs/ai.md), one lap from spawn 0: as traction race --cars 1 --laps 1.
         RaceConfig cfg;
         cfg.cars = 1;
@@ -158,19 +164,10 @@ void Editor::Impl::runAutopilot() {
 }
 
 void Editor::Impl::runAIRace() {
-    if (!doc.problems().empty()) {
-        say("AI race: the level has " + std::to_string(doc.problems().size()) + " problem(s); see the check list");
-        return;
-    }
     try {
-        auto vehicle = std::make_shared<const VehicleDef>(loadVehicle(opt.vehicle));
-        std::shared_ptr<const RaceCourse> course;
-        try {
-            course = computeCourse(*doc.shared(), *vehicle);
-        } catch (const RacingLineError& e) {
-            say(std::string("AI race: the level gives no racing line: ") + e.what());
-            return;
-        }
+        std::shared_ptr<const VehicleDef> vehicle;
+        const std::shared_ptr<const RaceCourse> course = aiCourse("AI race", vehicle);
+        if (!course) return;
         // As traction race LEVEL --cars N --laps L: the spawns, then a grid behind them.
         RaceConfig cfg;
         cfg.cars = std::clamp(opt.race_cars, 1, static_cast<int>(limits::kDefaultMaxCars));

@@ -389,7 +389,8 @@ const VehicleDef& World::definition(VehicleId id) const { return *impl_->find(id
 
 void World::resetVehicle(VehicleId id, Pose pose) { resetVehicle(id, pose, Vec2{}, 0.0); }
 
-void World::Impl::placeVehicle(std::size_t i, const char* call, Pose pose, Vec2 velocity, double yaw_rate) {
+void World::Impl::placeVehicle(std::size_t i, const char* call, WorldCommand::Kind kind, Pose pose, Vec2 velocity,
+                               double yaw_rate) {
     checkPose(call, pose);
     detail::checkBounded(call, "velocity (m/s)", velocity, kMaxResetSpeed);
     detail::checkBounded(call, "yaw_rate (rad/s)", yaw_rate, kMaxResetYawRate);
@@ -400,35 +401,29 @@ void World::Impl::placeVehicle(std::size_t i, const char* call, Pose pose, Vec2 
     Race& race = *races[i];
     race.last_position = v.state.position;  // the move itself crosses no checkpoint
     race.previous = Pose{v.state.position, v.state.heading_rad};
+    WorldCommand c;
+    c.kind = kind;
+    c.car = v.id;
+    c.pose = pose;
+    c.vector = velocity;
+    c.yaw_rate = yaw_rate;
+    log(std::move(c));
 }
 
 void World::resetVehicle(VehicleId id, Pose pose, Vec2 velocity, double yaw_rate) {
     impl_->notInHook("World::resetVehicle");
     const std::size_t i = impl_->indexOf(id);
-    impl_->placeVehicle(i, "World::resetVehicle", pose, velocity, yaw_rate);
+    impl_->placeVehicle(i, "World::resetVehicle", WorldCommand::Kind::Reset, pose, velocity, yaw_rate);
     Impl::Race& race = *impl_->races[i];
     race.tracker.reset();
     race.progress = RaceProgress{race.tracker.nextCheckpoint(), 0, impl_->tick};
-    WorldCommand c;
-    c.kind = WorldCommand::Kind::Reset;
-    c.car = id;
-    c.pose = pose;
-    c.vector = velocity;
-    c.yaw_rate = yaw_rate;
-    impl_->log(std::move(c));
 }
 
 void World::respawnVehicle(VehicleId id, Pose pose, Vec2 velocity, double yaw_rate) {
     impl_->notInHook("World::respawnVehicle");
     // The race goes on: laps, the next checkpoint and the lap's start stay.
-    impl_->placeVehicle(impl_->indexOf(id), "World::respawnVehicle", pose, velocity, yaw_rate);
-    WorldCommand c;
-    c.kind = WorldCommand::Kind::Respawn;
-    c.car = id;
-    c.pose = pose;
-    c.vector = velocity;
-    c.yaw_rate = yaw_rate;
-    impl_->log(std::move(c));
+    impl_->placeVehicle(impl_->indexOf(id), "World::respawnVehicle", WorldCommand::Kind::Respawn, pose, velocity,
+                        yaw_rate);
 }
 
 void World::Impl::holdVehicle(VehicleRuntime& v) {

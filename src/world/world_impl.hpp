@@ -291,8 +291,9 @@ struct World::Impl : b2ContactListener {
     void stepProps();
     void stepRaces();
     /// Puts vehicle i down at a pose, moving (reset and respawn), the call's
-    /// name in errors; its race progress as it was.
-    void placeVehicle(std::size_t i, const char* call, Pose pose, Vec2 velocity, double yaw_rate);
+    /// name in errors and `kind` in the recording; its race progress as it was.
+    void placeVehicle(std::size_t i, const char* call, WorldCommand::Kind kind, Pose pose, Vec2 velocity,
+                      double yaw_rate);
     /// Holds a vehicle gone non-finite and reports it (a Held event).
     void holdVehicle(VehicleRuntime& v);
     /// Holds every prop gone non-finite (PropHeld events); keeps the others'
