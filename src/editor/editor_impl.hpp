@@ -53,6 +53,7 @@ struct Drag {
     Handle handle;                 ///< Handle: the one being dragged
     bool additive = false;         ///< Box: shift held, add to the selection
     bool inserting = false;        ///< Handle: a corner inserted on an edge by this drag
+    bool pick_next = false;        ///< Move: a click again on the selection, where the last was
 };
 
 /// Questions that stop the editor until answered.
@@ -90,6 +91,8 @@ struct Editor::Impl {
     bool snap = true;
     bool show_grid = true;
     std::vector<ObjectRef> selection;
+    int last_pick_x = -1000000, last_pick_y = -1000000;  ///< where the select tool last picked, px
+    static constexpr int kPickAgainPx = 3;  ///< a click this near the last picks the next object down
     int selected_vertex = -1;        ///< a corner of selection[0], for Delete
     std::vector<Vec2> draft;         ///< corners of a polygon, wall or line being drawn
     Drag drag;
@@ -194,6 +197,8 @@ struct Editor::Impl {
     void stopDrive();
     void runAutopilot();
     void runAIRace();
+    /// Says which of the objects under the cursor a click picked.
+    void sayPicked(ObjectRef picked, const std::vector<ObjectRef>& under);
     /// The racing AI's course of the level for the chosen vehicle (F6, F7),
     /// or null after saying why not (`what` begins the message); throws
     /// LoadError for a vehicle that does not load.

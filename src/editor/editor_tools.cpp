@@ -187,7 +187,24 @@ void Editor::Impl::mouseDown(Uint8 button, int x, int y, int /*clicks*/) {
                 }
                 return;
             }
-            const auto hit = pickObject(doc.level(), w, pickTolerance());
+            // The top object here. Pressed again where the last press was,
+            // on the one it picked: that one still (a drag from there moves
+            // it, whatever lies over it), and the next object down when the
+            // button comes up without a drag (issue 23: the driving line lay
+            // over a mud patch, which no click reached).
+            const std::vector<ObjectRef> under = objectsAt(doc.level(), w, pickTolerance());
+            std::optional<ObjectRef> hit;
+            if (!under.empty()) hit = under.front();
+            const bool same_place = std::abs(x - last_pick_x) <= kPickAgainPx && std::abs(y - last_pick_y) <= kPickAgainPx;
+            bool again = false;
+            if (same_place && selection.size() == 1 && !shift(mods) &&
+                std::find(under.begin(), under.end(), selection.front()) != under.end()) {
+                hit = selection.front();
+                again = under.size() > 1;
+            }
+            last_pick_x = x;
+            last_pick_y = y;
+            if (hit && !again && under.size() > 1 && !shift(mods)) sayPicked(*hit, under);
             if (!hit) {
                 drag.kind = DragKind::Box;
                 drag.additive = shift(mods);
@@ -204,6 +221,7 @@ void Editor::Impl::mouseDown(Uint8 button, int x, int y, int /*clicks*/) {
             }
             if (!selected) select({*hit});
             drag.kind = DragKind::Move;
+            drag.pick_next = again;
             doc.beginGesture(selection.size() == 1 ? std::string("move ") + kindLabel(hit->kind) : "move");
             return;
         }
@@ -328,6 +346,12 @@ void Editor::Impl::mouseMove(int x, int y) {
     }
 }
 
+void Editor::Impl::sayPicked(ObjectRef picked, const std::vector<ObjectRef>& under) {
+    const auto k = std::find(under.begin(), under.end(), picked) - under.begin();
+    say(std::string(kindLabel(picked.kind)) + " " + std::to_string(picked.index) + " (" + std::to_string(k + 1) + " of " +
+        std::to_string(under.size()) + " here: click again for the next)");
+}
+
 void Editor::Impl::mouseUp(Uint8 button, int x, int y) {
     if (drag.kind == DragKind::None || button != drag.button) return;
     mouseMove(x, y);
@@ -346,6 +370,17 @@ void Editor::Impl::mouseUp(Uint8 button, int x, int y) {
             break;
         }
         case DragKind::Move:
+            doc.endGesture();
+            if (was_click && d.pick_next && selection.size() == 1) {  // the next object down
+                const std::vector<ObjectRef> under = objectsAt(doc.level(), d.world, pickTolerance());
+                const auto at = std::find(under.begin(), under.end(), selection.front());
+                if (at != under.end() && under.size() > 1) {
+                    const ObjectRef next = under[static_cast<std::size_t>(at - under.begin() + 1) % under.size()];
+                    select({next});
+                    sayPicked(next, under);
+                }
+            }
+            break;
         case DragKind::Handle: doc.endGesture(); break;
         case DragKind::Shape:
         case DragKind::Checkpoint:

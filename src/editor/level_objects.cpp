@@ -232,14 +232,35 @@ bool hits(const LevelDef& level, ObjectRef ref, Vec2 p, double tol) {
     return false;
 }
 
-std::optional<ObjectRef> pickObject(const LevelDef& level, Vec2 p, double tol, PickFilter filter) {
+namespace {
+// Calls `f` with each object at `p`, top first, until it returns true.
+template <typename F>
+void eachAt(const LevelDef& level, Vec2 p, double tol, PickFilter filter, F f) {
     for (ObjectKind k : {ObjectKind::Spawn, ObjectKind::Checkpoint, ObjectKind::Obstacle, ObjectKind::Wall,
                          ObjectKind::DrivingLine, ObjectKind::Region})
         for (int i = countOf(level, k) - 1; i >= 0; --i) {
             const ObjectRef ref{k, i};
-            if (pickable(level, ref, filter) && hits(level, ref, p, tol)) return ref;
+            if (pickable(level, ref, filter) && hits(level, ref, p, tol) && f(ref)) return;
         }
-    return std::nullopt;
+}
+}  // namespace
+
+std::optional<ObjectRef> pickObject(const LevelDef& level, Vec2 p, double tol, PickFilter filter) {
+    std::optional<ObjectRef> top;
+    eachAt(level, p, tol, filter, [&](ObjectRef r) {
+        top = r;
+        return true;
+    });
+    return top;
+}
+
+std::vector<ObjectRef> objectsAt(const LevelDef& level, Vec2 p, double tol, PickFilter filter) {
+    std::vector<ObjectRef> out;
+    eachAt(level, p, tol, filter, [&](ObjectRef r) {
+        out.push_back(r);
+        return false;
+    });
+    return out;
 }
 
 std::vector<ObjectRef> objectsInBox(const LevelDef& level, const Aabb& box, PickFilter filter) {

@@ -300,6 +300,41 @@ TEST(EditorTools, ReorderLayers) {
     s.run("expect selection 1");
 }
 
+TEST(EditorTools, ClickingAgainPicksWhatLiesUnderneath) {
+    // Issue 23: a mud patch placed on the driving line (where a designer puts
+    // one) could not be clicked: the line is picked before the regions. A
+    // click where the last one was picks the next object down, round again.
+    LevelDef l = withGrassSquare();
+    LevelRegion mud;
+    mud.surface = l.findSurface("mud");
+    mud.shape.kind = ShapeKind::Circle;
+    mud.shape.center = {40, 40};
+    mud.shape.radius = 4;
+    l.regions.push_back(mud);
+    l.driving_line.points = {{25, 40}, {55, 40}, {55, 55}, {25, 55}};
+    Session s(l);
+    auto last = [&] { return s.editor().messages().back(); };
+    s.run("view 40 40 20\ntool select\nclick 38 40");  // 40 px from the edge's middle handle
+    EXPECT_EQ(last(), "driving line 0 (1 of 3 here: click again for the next)");
+    s.run("click 38 40");
+    EXPECT_EQ(last(), "region 1 (2 of 3 here: click again for the next)");
+    s.run("click 38 40");
+    EXPECT_EQ(last(), "region 0 (3 of 3 here: click again for the next)");
+    s.run("click 38 40\nexpect selection 1");
+    EXPECT_EQ(last(), "driving line 0 (1 of 3 here: click again for the next)");
+    // The mud picked, a drag from there moves it, not the line over it.
+    s.run("click 38 40");
+    EXPECT_EQ(last(), "region 1 (2 of 3 here: click again for the next)");
+    s.run("drag 38 40 42 44");
+    EXPECT_EQ(s.level().regions[1].shape.center, (Vec2{44, 44}));
+    EXPECT_EQ(s.level().driving_line.points[0], (Vec2{25, 40}));
+    // Elsewhere a click picks the top object there, as always.
+    s.run("click 30 30\nexpect selection 1\nkey Delete");  // the grass alone there
+    ASSERT_EQ(s.level().regions.size(), 1u);
+    EXPECT_EQ(s.level().regions[0].surface, s.level().findSurface("mud"));
+    EXPECT_EQ(s.level().driving_line.points.size(), 4u);
+}
+
 TEST(EditorTools, HiddenAndLockedLayersAreNotPickedAndSurviveSaving) {
     LevelDef l = blank();
     LevelRegion r;

@@ -86,6 +86,11 @@ struct PickFilter {
 std::optional<ObjectRef> pickObject(const LevelDef& level, Vec2 p, double tolerance_m,
                                     PickFilter filter = {});
 
+/// Every object at `p`, the top one first (pickObject's order): what a
+/// click there may pick, one after another (a mud patch under the driving
+/// line, the asphalt under it).
+std::vector<ObjectRef> objectsAt(const LevelDef& level, Vec2 p, double tolerance_m, PickFilter filter = {});
+
 /// Every object whose bounds lie wholly inside `box`, in section order.
 std::vector<ObjectRef> objectsInBox(const LevelDef& level, const Aabb& box, PickFilter filter = {});
 
