@@ -105,7 +105,6 @@ private:
     double progress_t_ = 0.0;       ///< s since the watchdog last looked
     double progress_s_ = 0.0;       ///< where along the lap it was then, m
     double progress_alpha_ = 0.0;   ///< rad its way on was off its heading then
-    double mu_ahead_ = 1.0;         ///< the slipperiest μ_road from here to its braking distance ahead (30 m at least)
     double reverse_s_ = 0.0;        ///< time left backing out, s
     double reverse_steer_ = 0.0;
     Vec2 reverse_from_;             ///< where backing out began

@@ -311,9 +311,8 @@ public:
     /// restoreState takes the log back to the snapshot's; restoreStateBytes
     /// starts it empty, as it does the tapes.
     const std::vector<WorldCommand>& recordedCommands() const;
-    /// Where and when a vehicle was added (what a replay's car starts from).
+    /// Where a vehicle was added (what a replay's car starts from).
     Pose addedPose(VehicleId id) const;
-    std::uint64_t addedTick(VehicleId id) const;
     /// The recorded tape of a vehicle (empty when not recording).
     const InputTape& recordedInputs(VehicleId id) const;
     /// Ticks done so far.

@@ -162,6 +162,9 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
 
     // ---- the grip as it is now: under the car, where it will brake, and one
     //      more station each tick round the lap ----
+    // The slipperiest μ_road from here to its braking distance ahead (30 m
+    // at least): what the gap to a car ahead is kept for.
+    double mu_ahead = 1.0;
     {
         auto changed = [&](std::size_t i) {
             const SurfaceDef& g = *world.surfaceAt(line.points[i]).surface;
@@ -174,11 +177,11 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
         }
         const double brake_dist = v * v / (2.0 * 0.5 * kGravity * def.tyres.peak_mu * points_[station_].mu_road);
         std::size_t ahead = station_;
-        mu_ahead_ = points_[station_].mu_road;
+        mu_ahead = points_[station_].mu_road;  // (after a first replan: the World's ground)
         for (double d = 0.0; d < std::min(std::max(brake_dist, 30.0), 200.0);) {
             d += points_[ahead].ds_m;
             ahead = (ahead + 1) % n;
-            mu_ahead_ = std::min(mu_ahead_, points_[ahead].mu_road);
+            mu_ahead = std::min(mu_ahead, points_[ahead].mu_road);
         }
         if (changed(station_) || changed(ahead) || changed(check_at_)) replan(world);
         check_at_ = (check_at_ + 1) % n;
@@ -228,11 +231,11 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
         follow_speed_mps_ = 1e9;
         // More room on slippery ground: a car ahead that slides is harder to miss.
         // (The ground it will brake on: ice ahead means a longer gap now.)
-        const double slippery = std::clamp(0.85 / std::max(0.05, mu_ahead_), 1.0, 3.0);
+        const double slippery = std::clamp(0.85 / std::max(0.05, mu_ahead), 1.0, 3.0);
         const double safe = kGapMin + kGapTime * v * slippery;
         // Near: within 2.5 s of closing, or within the distance it needs to
         // brake to the rival's speed (ice).
-        const double a_near = 0.6 * def.tyres.peak_mu * mu_ahead_ * kGravity;
+        const double a_near = 0.6 * def.tyres.peak_mu * mu_ahead * kGravity;
         const double stop_gap = closing > 0.0 ? (v_fwd * v_fwd - std::max(0.0, v_fwd - closing) * std::max(0.0, v_fwd - closing)) /
                                                     (2.0 * a_near)
                                               : 0.0;
@@ -256,7 +259,7 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
             const bool started = static_cast<double>(ticks_) * dt > kStartHold;
             const bool parked = started && rival_speed < 1.0;
             // (No passing on ground this slippery: there is no grip to spare.)
-            const bool grippy = mu_ahead_ > 0.3;
+            const bool grippy = mu_ahead > 0.3;
             if ((started && faster && grippy && bend < kOvertakeCurvature) || parked) {
                 if (fits_l || fits_r) {
                     const bool pick_l =
@@ -272,7 +275,7 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
             // Never into it: close only as fast as it could still brake to
             // the rival's speed by the safe gap, on the ground under it (on
             // ice that is a long way); round a parked car at a crawl.
-            const double a_stop = 0.6 * def.tyres.peak_mu * mu_ahead_ * kGravity;
+            const double a_stop = 0.6 * def.tyres.peak_mu * mu_ahead * kGravity;
             const double rv = std::max(0.0, rival_speed);
             const double braking = std::sqrt(rv * rv + 2.0 * a_stop * std::max(0.0, gap - safe));
             follow_speed_mps_ = std::max(parked ? 2.5 : 0.0, std::min(braking, rival_speed + 0.8 * (gap - safe) + 1e9 * (gap > safe)));
@@ -461,10 +464,13 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
     // The watchdog: whatever the reason (crawling against a car, the
     // wrong way round, wheels spinning), no progress along the lap for
     // kProgressWindow while it means to go is stuck too.
-    if (ticks_ == 1) {
+    // A watchdog window begins here: where along the lap, and how far its
+    // heading was off its way on.
+    auto restartWatchdog = [&] {
         progress_s_ = s_here;
         progress_alpha_ = alpha;
-    }
+    };
+    if (ticks_ == 1) restartWatchdog();
     progress_t_ += dt;
     bool no_progress = false;
     if (progress_t_ >= kProgressWindow) {
@@ -479,10 +485,9 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
         // Turning round toward its way on is progress too (on ice it is slow).
         const bool turning_round = std::fabs(progress_alpha_) - std::fabs(alpha) > kTurnProgress;
         no_progress = meant_to_go && !turning_round && ahead < (soft > kSoftGround ? std::min(1.0, progress_min) : progress_min);
-        if (no_progress) stuck_total_s_ += kProgressWindow;
+        if (no_progress) stuck_total_s_ += kProgressWindow;  // with the time backing out: stuckSeconds()
         progress_t_ = 0.0;
-        progress_s_ = s_here;
-        progress_alpha_ = alpha;
+        restartWatchdog();
     }
     if (mode_ == DriverMode::Reversing) {
         reverse_s_ -= dt;
@@ -521,8 +526,7 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
                 // A fresh window from here, twice as long: backing out lost ground
                 // on purpose, and pulling away again takes a moment.
                 progress_t_ = -kProgressWindow;
-                progress_s_ = s_here;
-                progress_alpha_ = alpha;
+                restartWatchdog();
             }
         }
     } else {
@@ -569,8 +573,7 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
             ++recoveries_;
             blocked_s_ = 0.0;
             progress_t_ = 0.0;
-            progress_s_ = s_here;
-            progress_alpha_ = alpha;
+            restartWatchdog();
             // The way round: the other side of its line for a while.
             offset_goal_m_ = (recoveries_ % 2 ? 1.0 : -1.0) * (width + kSideRoom);
             stuck_s_ = 0.0;

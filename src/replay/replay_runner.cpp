@@ -286,15 +286,18 @@ RunSummary runReplay(const ReplayDef& r, TelemetryWriter* telemetry, WorldConfig
     std::vector<Vec2> last(n);
     std::vector<std::uint64_t> lap_start(n, 0);
     // A car that joins (an add_car event) counts from then; one that leaves
-    // (remove_car) ends its summary where it left.
-    std::vector<VehicleState> final_state(n);
-    std::vector<bool> seen(n, false);
+    // (remove_car) ends its summary where it left: only those cars' states
+    // are kept, tick by tick, for the end.
+    std::vector<VehicleState> left_state(n);
+    std::vector<bool> seen(n, false), leaves(n, false);
+    for (const ReplayEvent& e : r.events)
+        if (e.command.kind == WorldCommand::Kind::RemoveVehicle) leaves[static_cast<std::size_t>(e.car)] = true;
     for (std::size_t i = 0; i < n; ++i) {
         s.cars[i].vehicle = r.cars[i].vehicle;
         if (ids[i] != 0) {
             last[i] = world.state(ids[i]).position;
             seen[i] = true;
-            final_state[i] = world.state(ids[i]);
+            if (leaves[i]) left_state[i] = world.state(ids[i]);
         }
     }
     if (telemetry) telemetry->header();
@@ -328,7 +331,7 @@ RunSummary runReplay(const ReplayDef& r, TelemetryWriter* telemetry, WorldConfig
         for (std::size_t i = 0; i < n; ++i) {
             if (ids[i] == 0) continue;
             const VehicleState& st = world.state(ids[i]);
-            final_state[i] = st;
+            if (leaves[i]) left_state[i] = st;
             CarSummary& c = s.cars[i];
             c.distance_m += (st.position - last[i]).length();
             last[i] = st.position;
@@ -344,7 +347,7 @@ RunSummary runReplay(const ReplayDef& r, TelemetryWriter* telemetry, WorldConfig
     s.time_s = static_cast<double>(r.ticks) / r.tick_hz;
     s.state_hash = world.stateHash();
     for (std::size_t i = 0; i < n; ++i) {
-        const VehicleState& st = final_state[i];
+        const VehicleState& st = ids[i] != 0 ? world.state(ids[i]) : left_state[i];
         CarSummary& c = s.cars[i];
         c.final_position = st.position;
         // Wrapped to (−180, 180]: after two laps the body's angle is 720° on.

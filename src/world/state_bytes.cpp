@@ -650,7 +650,7 @@ void World::restoreStateBytes(const std::uint8_t* data, std::size_t size) {
         // (Where it was added is not in the bytes: a restored World's cars
         // start where the bytes put them, as its tapes start empty.)
         detail::RaceRuntime race{CheckpointTracker(level.checkpoints), rb.progress, rb.last_position, TapeRecorder{},
-                                 rb.previous, rb.previous, p.tick};
+                                 rb.previous, rb.previous};
         race.tracker.restore(rb.next_checkpoint, rb.laps);
         d.races.push_back(std::move(race));
     }

@@ -242,14 +242,12 @@ VehicleId World::addVehicle(std::shared_ptr<const VehicleDef> def, Pose spawn) {
     v.stageSurfaces(impl_->sampling());
     impl_->races.push_back(std::make_unique<Impl::Race>(Impl::Race{
         CheckpointTracker(impl_->level ? impl_->level->checkpoints : std::vector<LevelCheckpoint>{}),
-        RaceProgress{}, v.state.position, TapeRecorder{}, Pose{v.state.position, v.state.heading_rad}, spawn,
-        impl_->tick}));
-    WorldCommand c;
-    c.kind = WorldCommand::Kind::AddVehicle;
-    c.car = id;
-    c.def = v.def;
-    c.pose = spawn;
-    impl_->log(std::move(c));
+        RaceProgress{}, v.state.position, TapeRecorder{}, Pose{v.state.position, v.state.heading_rad}, spawn}));
+    impl_->log(WorldCommand::Kind::AddVehicle, [&](WorldCommand& c) {
+        c.car = id;
+        c.def = v.def;
+        c.pose = spawn;
+    });
     return id;
 }
 
@@ -257,15 +255,12 @@ bool World::removeVehicle(VehicleId id) {
     impl_->notInHook("World::removeVehicle");
     const auto i = impl_->tryIndexOf(id);
     if (!i) return false;
-    if (impl_->recording) {
-        WorldCommand c;
-        c.kind = WorldCommand::Kind::RemoveVehicle;
+    impl_->log(WorldCommand::Kind::RemoveVehicle, [&](WorldCommand& c) {
         c.car = id;
         c.tape = impl_->races[*i]->recorder.tape();
-        c.def = impl_->vehicles[*i]->def;          // what it was (a car added before recording began)
-        c.pose = impl_->races[*i]->added_pose;    // and where it was added
-        impl_->log(std::move(c));
-    }
+        c.def = impl_->vehicles[*i]->def;        // what it was (a car added before recording began)
+        c.pose = impl_->races[*i]->added_pose;  // and where it was added
+    });
     impl_->races.erase(impl_->races.begin() + static_cast<std::ptrdiff_t>(*i));
     impl_->vehicles.erase(impl_->vehicles.begin() + static_cast<std::ptrdiff_t>(*i));
     return true;
@@ -318,11 +313,10 @@ void World::addWall(const std::vector<Vec2>& points, bool loop) {
     detail::addStatic(impl_->statics, a);  // throws for a bad wall, before anything is kept
     impl_->static_additions.push_back(std::move(a));
     ++impl_->walls_added;
-    WorldCommand c;
-    c.kind = WorldCommand::Kind::Wall;
-    c.points = points;
-    c.loop = loop;
-    impl_->log(std::move(c));
+    impl_->log(WorldCommand::Kind::Wall, [&](WorldCommand& c) {
+        c.points = points;
+        c.loop = loop;
+    });
 }
 
 void World::addStaticBox(Vec2 center, Vec2 size, double angle_rad) {
@@ -340,12 +334,11 @@ void World::addStaticBox(Vec2 center, Vec2 size, double angle_rad) {
     a.tag = detail::tagOf(BodyKind::Obstacle, nextObstacle(impl_->level.get(), impl_->obstacles_added));
     detail::addStatic(impl_->statics, a);
     impl_->static_additions.push_back(std::move(a));
-    WorldCommand c;
-    c.kind = WorldCommand::Kind::Box;
-    c.center = center;
-    c.size = size;
-    c.angle_rad = angle_rad;
-    impl_->log(std::move(c));
+    impl_->log(WorldCommand::Kind::Box, [&](WorldCommand& c) {
+        c.center = center;
+        c.size = size;
+        c.angle_rad = angle_rad;
+    });
 }
 
 void World::addStaticCircle(Vec2 center, double radius) {
@@ -359,11 +352,10 @@ void World::addStaticCircle(Vec2 center, double radius) {
     a.tag = detail::tagOf(BodyKind::Obstacle, nextObstacle(impl_->level.get(), impl_->obstacles_added));
     detail::addStatic(impl_->statics, a);
     impl_->static_additions.push_back(std::move(a));
-    WorldCommand c;
-    c.kind = WorldCommand::Kind::Circle;
-    c.center = center;
-    c.radius = radius;
-    impl_->log(std::move(c));
+    impl_->log(WorldCommand::Kind::Circle, [&](WorldCommand& c) {
+        c.center = center;
+        c.radius = radius;
+    });
 }
 
 namespace {
@@ -401,13 +393,12 @@ void World::Impl::placeVehicle(std::size_t i, const char* call, WorldCommand::Ki
     Race& race = *races[i];
     race.last_position = v.state.position;  // the move itself crosses no checkpoint
     race.previous = Pose{v.state.position, v.state.heading_rad};
-    WorldCommand c;
-    c.kind = kind;
-    c.car = v.id;
-    c.pose = pose;
-    c.vector = velocity;
-    c.yaw_rate = yaw_rate;
-    log(std::move(c));
+    log(kind, [&](WorldCommand& c) {
+        c.car = v.id;
+        c.pose = pose;
+        c.vector = velocity;
+        c.yaw_rate = yaw_rate;
+    });
 }
 
 void World::resetVehicle(VehicleId id, Pose pose, Vec2 velocity, double yaw_rate) {
@@ -564,7 +555,6 @@ void World::setRecording(bool on) { impl_->recording = on; }
 bool World::recording() const { return impl_->recording; }
 const std::vector<WorldCommand>& World::recordedCommands() const { return impl_->commands; }
 Pose World::addedPose(VehicleId id) const { return impl_->races[impl_->indexOf(id)]->added_pose; }
-std::uint64_t World::addedTick(VehicleId id) const { return impl_->races[impl_->indexOf(id)]->added_tick; }
 
 const InputTape& World::recordedInputs(VehicleId id) const {
     return impl_->races[impl_->indexOf(id)]->recorder.tape();
@@ -619,12 +609,11 @@ void World::applyImpulse(VehicleId id, Vec2 impulse_ns, std::optional<Vec2> at) 
     if (at) detail::checkPoint("World::applyImpulse", "at", *at);
     VehicleRuntime& v = impl_->find(id);
     impl_->just_rebuilt = false;
-    WorldCommand c;
-    c.kind = WorldCommand::Kind::Impulse;
-    c.car = id;
-    c.vector = impulse_ns;
-    c.at = at;
-    impl_->log(std::move(c));
+    impl_->log(WorldCommand::Kind::Impulse, [&](WorldCommand& c) {
+        c.car = id;
+        c.vector = impulse_ns;
+        c.at = at;
+    });
     if (v.held) return;
     if (at) v.chassis->ApplyLinearImpulse(toB2(impulse_ns), toB2(*at), true);
     else v.chassis->ApplyLinearImpulseToCenter(toB2(impulse_ns), true);
@@ -635,12 +624,11 @@ void World::applyForce(VehicleId id, Vec2 force_n, std::optional<Vec2> at) {
     if (at) detail::checkPoint("World::applyForce", "at", *at);
     VehicleRuntime& v = impl_->find(id);
     impl_->just_rebuilt = false;
-    WorldCommand cmd;
-    cmd.kind = WorldCommand::Kind::Force;
-    cmd.car = id;
-    cmd.vector = force_n;
-    cmd.at = at;
-    impl_->log(std::move(cmd));
+    impl_->log(WorldCommand::Kind::Force, [&](WorldCommand& c) {
+        c.car = id;
+        c.vector = force_n;
+        c.at = at;
+    });
     if (v.held) return;
     // Kept with the car (a snapshot holds it) and applied in its next tick.
     v.game_load.force_n = v.game_load.force_n + force_n;
@@ -676,20 +664,18 @@ void World::setSurface(const std::string& name, const SurfaceDef& values) {
     const std::vector<LoadError> problems = levelProblems(probe, "World::setSurface");
     if (!problems.empty()) throw std::invalid_argument(problems.front().what());
     impl_->tuned.set(s, v);
-    WorldCommand c;
-    c.kind = WorldCommand::Kind::SetSurface;
-    c.surface = name;
-    c.values = v;
-    impl_->log(std::move(c));
+    impl_->log(WorldCommand::Kind::SetSurface, [&](WorldCommand& c) {
+        c.surface = name;
+        c.values = v;
+    });
 }
 
 void World::resetSurface(const std::string& name) {
     impl_->notInHook("World::resetSurface");
     impl_->tuned.reset(levelSurface(*this, name, "World::resetSurface"));
-    WorldCommand c;
-    c.kind = WorldCommand::Kind::ResetSurface;
-    c.surface = name;
-    impl_->log(std::move(c));
+    impl_->log(WorldCommand::Kind::ResetSurface, [&](WorldCommand& c) {
+        c.surface = name;
+    });
 }
 
 Pose World::previousPose(VehicleId id) const { return impl_->races[impl_->indexOf(id)]->previous; }
@@ -891,11 +877,10 @@ void World::setVehicleDefinition(VehicleId id, std::shared_ptr<const VehicleDef>
     }
     v.refreshState();
     v.stageSurfaces(impl_->sampling());
-    WorldCommand c;
-    c.kind = WorldCommand::Kind::Retune;
-    c.car = id;
-    c.def = v.def;
-    impl_->log(std::move(c));
+    impl_->log(WorldCommand::Kind::Retune, [&](WorldCommand& c) {
+        c.car = id;
+        c.def = v.def;
+    });
 }
 
 }  // namespace traction

@@ -131,7 +131,6 @@ struct RaceRuntime {
     TapeRecorder recorder;
     Pose previous;  ///< the pose before the last step (interpolation)
     Pose added_pose;                ///< where addVehicle put it
-    std::uint64_t added_tick = 0;   ///< World::tick() then
 };
 
 /// Two bodies that touch, the vehicle (else the prop) first.
@@ -232,11 +231,15 @@ struct World::Impl : b2ContactListener {
     bool recording = false;
     /// The game-side calls logged while recording (World::recordedCommands).
     std::vector<WorldCommand> commands;
-    /// Logs a call when recording (the World's own calls, made while it
-    /// restores or rebuilds, are not calls of the game's).
-    void log(WorldCommand c) {
+    /// Logs a call when recording: `fill` sets the command's fields, and is
+    /// not called otherwise (a game's tow every tick builds nothing then).
+    template <typename Fill>
+    void log(WorldCommand::Kind kind, Fill fill) {
         if (!recording) return;
+        WorldCommand c;
+        c.kind = kind;
         c.tick = tick;
+        fill(c);
         commands.push_back(std::move(c));
     }
     std::vector<detail::StaticAddition> static_additions;
