@@ -40,7 +40,7 @@ void addWallChains(b2Body* statics, const std::vector<Vec2>& points, bool loop, 
 
 std::vector<PropBody> addLevelBodies(b2World& world, b2Body* statics, const LevelDef& level) {
     std::vector<PropBody> props;
-    for (std::size_t i = 0; i < level.walls.size(); ++i)
+    for (std::size_t i = 0; statics && i < level.walls.size(); ++i)
         addWallChains(statics, level.walls[i].points, level.walls[i].loop,
                       tagOf(BodyKind::Wall, static_cast<std::uint32_t>(i)));
     for (std::size_t i = 0; i < level.obstacles.size(); ++i) {
@@ -85,6 +85,7 @@ std::vector<PropBody> addLevelBodies(b2World& world, b2Body* statics, const Leve
             fd.shape = &circle;
         }
         if (!dynamic) {
+            if (!statics) continue;
             fd.userData.pointer = tagOf(BodyKind::Obstacle, static_cast<std::uint32_t>(i));
             statics->CreateFixture(&fd);
             continue;

@@ -30,7 +30,8 @@ struct PropBody {
 /// The level's walls and static obstacles on `statics`, its props as bodies
 /// of their own; returns the props in the level's obstacle order. Fixtures
 /// are tagged (body_tags.hpp): walls and static obstacles by their index in
-/// the level, props by their index among the props.
+/// the level, props by their index among the props. A null `statics`: the
+/// props alone (neutral saves' rebuild puts the statics in piece by piece).
 std::vector<PropBody> addLevelBodies(b2World& world, b2Body* statics, const LevelDef& level);
 
 }  // namespace traction::detail

@@ -673,7 +673,7 @@ void World::restoreStateBytes(const std::uint8_t* data, std::size_t size) {
         d.surface_changes.push_back(s);
     }
     d.recording = p.recording;
-    w.static_additions = std::move(p.additions);
+    w.setStaticAdditions(std::move(p.additions));
     w.rebuild(d, false);
     w.just_rebuilt = true;
 }

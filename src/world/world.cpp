@@ -187,6 +187,7 @@ World::World(std::shared_ptr<const LevelDef> level, WorldConfig config)
     impl_->level = std::move(level);
     const LevelDef& lv = *impl_->level;
     impl_->props = detail::addLevelBodies(*impl_->box2d, impl_->statics, lv);
+    impl_->refreshPieces();
 }
 
 Pose World::spawnPose(int index) const {
@@ -274,6 +275,11 @@ std::vector<VehicleId> World::vehicles() const {
 }
 
 namespace detail {
+bool operator==(const StaticAddition& a, const StaticAddition& b) {
+    return a.kind == b.kind && a.points == b.points && a.loop == b.loop && a.center == b.center && a.size == b.size &&
+           a.angle_rad == b.angle_rad && a.radius == b.radius && a.tag == b.tag;
+}
+
 void addStatic(b2Body* statics, const StaticAddition& a) {
     if (a.kind == StaticAddition::Kind::Wall) {
         addWallChains(statics, a.points, a.loop, a.tag);
@@ -312,6 +318,7 @@ void World::addWall(const std::vector<Vec2>& points, bool loop) {
     a.tag = detail::tagOf(BodyKind::Wall, index);
     detail::addStatic(impl_->statics, a);  // throws for a bad wall, before anything is kept
     impl_->static_additions.push_back(std::move(a));
+    impl_->refreshPieces();
     ++impl_->walls_added;
     impl_->log(WorldCommand::Kind::Wall, [&](WorldCommand& c) {
         c.points = points;
@@ -334,6 +341,7 @@ void World::addStaticBox(Vec2 center, Vec2 size, double angle_rad) {
     a.tag = detail::tagOf(BodyKind::Obstacle, nextObstacle(impl_->level.get(), impl_->obstacles_added));
     detail::addStatic(impl_->statics, a);
     impl_->static_additions.push_back(std::move(a));
+    impl_->refreshPieces();
     impl_->log(WorldCommand::Kind::Box, [&](WorldCommand& c) {
         c.center = center;
         c.size = size;
@@ -352,6 +360,7 @@ void World::addStaticCircle(Vec2 center, double radius) {
     a.tag = detail::tagOf(BodyKind::Obstacle, nextObstacle(impl_->level.get(), impl_->obstacles_added));
     detail::addStatic(impl_->statics, a);
     impl_->static_additions.push_back(std::move(a));
+    impl_->refreshPieces();
     impl_->log(WorldCommand::Kind::Circle, [&](WorldCommand& c) {
         c.center = center;
         c.radius = radius;
@@ -571,14 +580,26 @@ std::optional<RayHit> World::rayCast(Vec2 from, Vec2 to) const {
     if (!((toB2(to) - toB2(from)).LengthSquared() > 0.0f)) return std::nullopt;
     struct Closest : b2RayCastCallback {
         std::optional<RayHit> hit;
+        const b2Body* skip = nullptr;
         float ReportFixture(b2Fixture* f, const b2Vec2& p, const b2Vec2& n, float fraction) override {
+            if (f->GetBody() == skip) return -1.0f;
             const auto ref = detail::untag(f->GetUserData().pointer);
             if (!ref) return -1.0f;  // not ours: go on as if it were not there
             hit = RayHit{*ref, fromB2v(p), fromB2v(n), fraction};
             return fraction;  // only nearer ones from now on
         }
     } cb;
+    if (!impl_->config.neutral_saves) {
+        impl_->box2d->RayCast(&cb, toB2(from), toB2(to));
+        return cb.hit;
+    }
+    // Neutral saves: the Box2D world holds only the statics near the moving
+    // bodies; the pieces hold all of them.
+    cb.skip = impl_->statics;
     impl_->box2d->RayCast(&cb, toB2(from), toB2(to));
+    const auto s = impl_->pieces.rayCast(toB2(from), toB2(to));
+    if (s && (!cb.hit || s->fraction < cb.hit->fraction))
+        if (const auto ref = detail::untag(s->tag)) return RayHit{*ref, fromB2v(s->point), fromB2v(s->normal), s->fraction};
     return cb.hit;
 }
 
@@ -699,6 +720,23 @@ void World::setStageHook(StageHook hook) {
 
 std::uint64_t WorldSnapshot::tick() const { return data_ ? data_->tick : 0; }
 
+void World::Impl::refreshPieces() {
+    if (!config.neutral_saves) return;
+    // The whole static body as the default mode has it, on a scratch world
+    // (~100 KB, so not on the stack), taken apart into pieces.
+    auto scratch = std::make_unique<b2World>(b2Vec2(0.0f, 0.0f));
+    b2Body* body = scratch->CreateBody(&static_def);
+    if (level) detail::addLevelBodies(*scratch, body, *level);
+    for (const detail::StaticAddition& a : static_additions) detail::addStatic(body, a);
+    pieces.assign(*body);
+}
+
+void World::Impl::setStaticAdditions(std::vector<detail::StaticAddition> a) {
+    if (a == static_additions) return;  // a rollback's restore: the same, as a rule
+    static_additions = std::move(a);
+    refreshPieces();
+}
+
 std::vector<detail::TouchingPair> World::Impl::touchingPairs() const {
     std::vector<detail::TouchingPair> out = still_touching;
     for (const auto& t : touching)
@@ -761,13 +799,21 @@ void World::Impl::rebuild(const WorldSnapshot::Data& s, bool bodies_only) {
     // the level's walls and obstacles and the added ones, the props, then
     // the cars. Its contacts are found anew in the next step, its solver
     // starts cold: the same for every world rebuilt from `s`.
+    // Neutral saves (a rebuild every step): the static body gets, last,
+    // only the pieces of it that a moving body could reach in the step
+    // (StaticPieces::addNear), not the whole level.
+    if (static_additions.size() > s.static_additions) {
+        static_additions.resize(s.static_additions);
+        refreshPieces();
+    }
+    const bool near_statics = config.neutral_saves;
     std::unique_ptr<b2World, InPlace> fresh(newBox2D());
     fresh->SetContactListener(this);
     b2Body* fresh_statics = fresh->CreateBody(&static_def);
     std::vector<detail::PropBody> fresh_props;
-    if (level) fresh_props = detail::addLevelBodies(*fresh, fresh_statics, *level);
-    for (std::size_t i = 0; i < s.static_additions && i < static_additions.size(); ++i)
-        detail::addStatic(fresh_statics, static_additions[i]);
+    if (level) fresh_props = detail::addLevelBodies(*fresh, near_statics ? nullptr : fresh_statics, *level);
+    if (!near_statics)
+        for (const detail::StaticAddition& a : static_additions) detail::addStatic(fresh_statics, a);
     for (std::size_t i = 0; i < fresh_props.size() && i < s.props.size(); ++i) {
         detail::PropBody& p = fresh_props[i];
         const detail::BodyMotion& m = s.props[i];
@@ -793,7 +839,7 @@ void World::Impl::rebuild(const WorldSnapshot::Data& s, bool bodies_only) {
         vehicles = std::move(fresh_vehicles);
         races = std::move(fresh_races);
     }
-    static_additions.resize(std::min(static_additions.size(), s.static_additions));
+    if (near_statics) pieces.addNear(*fresh, fresh_statics, pieces_scratch);
     props = std::move(fresh_props);
     statics = fresh_statics;
     box2d = std::move(fresh);
@@ -831,7 +877,7 @@ void World::restoreState(const WorldSnapshot& snapshot) {
     if (!snapshot.data_) throw std::invalid_argument("World::restoreState: the snapshot is empty");
     if (snapshot.data_->world_serial != impl_->serial)
         throw std::invalid_argument("World::restoreState: the snapshot is of another World");
-    impl_->static_additions = snapshot.data_->additions;
+    impl_->setStaticAdditions(snapshot.data_->additions);
     impl_->rebuild(*snapshot.data_, false);
     impl_->just_rebuilt = true;
 }

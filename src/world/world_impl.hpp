@@ -18,6 +18,7 @@
 #include "traction/level_checkpoints.hpp"
 #include "traction/world.hpp"
 #include "level_bodies.hpp"
+#include "static_pieces.hpp"
 #include "vehicle_runtime.hpp"
 
 namespace traction {
@@ -121,6 +122,7 @@ struct StaticAddition {
     double angle_rad = 0.0, radius = 0.0;
     std::uintptr_t tag = 0;
 };
+bool operator==(const StaticAddition& a, const StaticAddition& b);
 void addStatic(b2Body* statics, const StaticAddition& a);
 
 /// A vehicle's race and what the World keeps of it between ticks.
@@ -243,6 +245,15 @@ struct World::Impl : b2ContactListener {
         commands.push_back(std::move(c));
     }
     std::vector<detail::StaticAddition> static_additions;
+    /// Neutral saves: the static body's shapes (the level's and the added
+    /// ones) that each rebuild picks the near ones from, and that ray casts
+    /// ask; made again whenever the statics change (refreshPieces), not
+    /// lazily, so that const queries stay free of writes.
+    detail::StaticPieces pieces;
+    std::vector<std::int32_t> pieces_scratch;  ///< addNear's buffer
+    void refreshPieces();
+    /// Sets the added statics (a restore), the pieces again if they differ.
+    void setStaticAdditions(std::vector<detail::StaticAddition> a);
     /// Pairs that touched when the Box2D world was last rebuilt: their
     /// contacts begin again in the next step, and are not news.
     std::vector<detail::TouchingPair> still_touching;

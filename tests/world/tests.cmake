@@ -6,6 +6,7 @@ add_executable(world_tests
   world/embedding_test.cpp
   world/level_world_test.cpp
   world/low_speed_test.cpp
+  world/neutral_statics_test.cpp
   world/robustness_test.cpp
   world/straight_line_test.cpp
   world/race_physics_test.cpp

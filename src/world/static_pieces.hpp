@@ -1,0 +1,66 @@
+#pragma once
+// The static body's collision shapes one by one (a wall chain's edges, the
+// static obstacles), for neutral saves (WorldConfig::neutral_saves): the
+// Box2D world is rebuilt at every step, and putting the whole level into its
+// broad phase each time cost 55-75 µs a tick on the bundled levels, most of
+// the step. So the rebuild puts in only the pieces that something moving
+// could reach in the step, and ray casts ask these pieces for the statics.
+// Internal to src/world/.
+#include <box2d/box2d.h>
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <vector>
+
+namespace traction::detail {
+
+/// One static shape with its fixture's settings. A chain's edge is kept as
+/// Box2D collides it (b2ChainShape::GetChildEdge: one-sided, with its
+/// neighbours as ghost vertices), so it touches exactly as the chain does.
+struct StaticPiece {
+    b2Shape::Type type = b2Shape::e_edge;  ///< e_edge, e_polygon or e_circle
+    std::size_t shape = 0;                 ///< its index in the list of its type
+    std::size_t fixture = 0;               ///< which fixture of the static body it was part of
+};
+
+/// A ray's nearest hit on the static pieces.
+struct StaticHit {
+    b2Vec2 point, normal;
+    float fraction = 1.0f;
+    std::uintptr_t tag = 0;
+};
+
+class StaticPieces {
+public:
+    StaticPieces();
+    ~StaticPieces();
+    StaticPieces(const StaticPieces&) = delete;
+    StaticPieces& operator=(const StaticPieces&) = delete;
+
+    /// Every shape of `statics`' fixtures, in the order they were made.
+    void assign(b2Body& statics);
+    std::size_t size() const { return pieces_.size(); }
+
+    /// Puts on `statics` (of a world whose dynamic bodies are all made)
+    /// every piece that one of the world's enabled dynamic bodies with
+    /// fixtures could touch in one step, in piece order: a function of the
+    /// bodies' poses alone, so two worlds rebuilt from one state get the
+    /// same pieces. `scratch` is a buffer kept between calls.
+    void addNear(b2World& world, b2Body* statics, std::vector<std::int32_t>& scratch) const;
+
+    /// The nearest piece the segment from→to crosses, from either side
+    /// (as b2World::RayCast meets a chain's edge).
+    std::optional<StaticHit> rayCast(b2Vec2 from, b2Vec2 to) const;
+
+private:
+    const b2Shape& shapeOf(const StaticPiece& p) const;
+    std::vector<StaticPiece> pieces_;
+    std::vector<b2EdgeShape> edges_;
+    std::vector<b2PolygonShape> polygons_;
+    std::vector<b2CircleShape> circles_;
+    std::vector<b2FixtureDef> fixtures_;  ///< each fixture's settings (its shape unset)
+    std::unique_ptr<b2DynamicTree> tree_;  ///< the pieces' boxes; proxy user data: the index
+};
+
+}  // namespace traction::detail
