@@ -127,8 +127,9 @@ VehicleRuntime::VehicleRuntime(VehicleId id_, b2World& world, std::shared_ptr<co
     last_velocity_ = state.velocity;
 }
 
-VehicleRuntime::VehicleRuntime(b2World& world, const VehicleSnapshot& s)
-    : held(s.held), id(s.id), game_load(s.game_load), def(s.def), model(*def), input(s.input), state(s.state),
+VehicleRuntime::VehicleRuntime(b2World& world, const VehicleSnapshot& s, const VehicleModel* model_of_def)
+    : held(s.held), id(s.id), game_load(s.game_load), def(s.def), model(model_of_def ? *model_of_def : VehicleModel(*def)),
+      input(s.input), state(s.state),
       drivetrain(s.drivetrain), world_(&world), last_velocity_(s.last_velocity), sliding_(s.sliding),
       rolling_slip_(s.rolling_slip), forces_finite_(s.forces_finite) {
     createBodies(&s, Pose{});
@@ -152,7 +153,10 @@ void VehicleRuntime::createBodies(const VehicleSnapshot* from, Pose pose) {
                  toB2(model.box_center), 0.0f);
     b2FixtureDef fd;
     fd.shape = &box;
-    fd.density = 1.0f;  // replaced by SetMassData below
+    // No density: SetMassData below sets the mass, and Box2D would work out
+    // the box's own for nothing (the body is at rest then, so either way
+    // ends with the same bits).
+    fd.density = 0.0f;
     fd.friction = 0.4f;
     fd.restitution = 0.1f;
     chassis->CreateFixture(&fd);

@@ -94,7 +94,9 @@ public:
     VehicleRuntime(VehicleId id, b2World& world, std::shared_ptr<const VehicleDef> def, Pose pose);
     /// The car of a snapshot, in `world`: every body at its snapshot motion
     /// and every joint with its anchors, bit for bit.
-    VehicleRuntime(b2World& world, const VehicleSnapshot& snapshot);
+    /// `model_of_def`: the snapshot's definition's model, when the caller
+    /// has it (a restore of a hundred cars of one definition works it out once).
+    VehicleRuntime(b2World& world, const VehicleSnapshot& snapshot, const VehicleModel* model_of_def = nullptr);
     ~VehicleRuntime();
     VehicleRuntime(const VehicleRuntime&) = delete;
     VehicleRuntime& operator=(const VehicleRuntime&) = delete;

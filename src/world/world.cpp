@@ -831,8 +831,15 @@ void World::Impl::rebuild(const WorldSnapshot::Data& s, bool bodies_only) {
         for (std::size_t i = 0; i < vehicles.size(); ++i) vehicles[i]->rebuildBodies(*fresh, s.vehicles[i], false);
     } else {
         fresh_vehicles.reserve(s.vehicles.size());
-        for (const detail::VehicleSnapshot& v : s.vehicles)
-            fresh_vehicles.push_back(std::make_unique<VehicleRuntime>(*fresh, v));
+        for (std::size_t i = 0; i < s.vehicles.size(); ++i) {
+            // The model is the definition's alone: taken from the car before
+            // or the one here now when they share it (as a pack does).
+            const detail::VehicleSnapshot& v = s.vehicles[i];
+            const detail::VehicleModel* model = nullptr;
+            if (!fresh_vehicles.empty() && fresh_vehicles.back()->def == v.def) model = &fresh_vehicles.back()->model;
+            else if (i < vehicles.size() && vehicles[i]->def == v.def) model = &vehicles[i]->model;
+            fresh_vehicles.push_back(std::make_unique<VehicleRuntime>(*fresh, v, model));
+        }
         fresh_races.reserve(s.races.size());
         for (const Race& r : s.races) fresh_races.push_back(std::make_unique<Race>(r));
         for (auto& v : vehicles) v->detach();  // their bodies go with the old world, not one by one
