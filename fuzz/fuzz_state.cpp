@@ -56,6 +56,29 @@ void putU64(std::uint8_t* p, std::uint64_t v) {
     for (int i = 0; i < 8; ++i) p[i] = static_cast<std::uint8_t>(v >> (8 * i));
 }
 
+// The payload's checksum as docs/state-format.md gives it (written from the
+// document, not taken from the library: the fuzzer checks the two agree).
+std::uint64_t checksum(const std::uint8_t* p, std::size_t n) {
+    constexpr std::uint64_t kPrime = 0x100000001b3ull;
+    auto word = [&](std::size_t at) {
+        std::uint64_t v = 0;
+        for (int i = 0; i < 8; ++i) v |= std::uint64_t(p[at + i]) << (8 * i);
+        return v;
+    };
+    std::uint64_t lane[4] = {0xcbf29ce484222325ull, 0x84222325cbf29ce4ull, 0xcbf29ce4ull, 0x84222325ull};
+    std::size_t i = 0;
+    for (; i + 32 <= n; i += 32)
+        for (int k = 0; k < 4; ++k) {
+            lane[k] = (lane[k] ^ word(i + 8 * static_cast<std::size_t>(k))) * kPrime;
+            lane[k] ^= lane[k] >> 29;
+        }
+    std::uint64_t h = 0xcbf29ce484222325ull;
+    for (int k = 0; k < 4; ++k)
+        for (int b = 0; b < 8; ++b) h = (h ^ static_cast<std::uint8_t>(lane[k] >> (8 * b))) * kPrime;
+    for (; i < n; ++i) h = (h ^ p[i]) * kPrime;
+    return h;
+}
+
 void tryRestore(const std::uint8_t* data, std::size_t size) {
     auto w = race();
     try {
@@ -85,9 +108,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     std::memcpy(&at, data, 4);
     const std::size_t from = kHeader + at % payload;
     for (std::size_t i = 4; i < size && from + i - 4 < b.size(); ++i) b[from + i - 4] = data[i];
-    std::uint64_t h = 0xcbf29ce484222325ull;
-    for (std::size_t i = kHeader; i < b.size(); ++i) h = (h ^ b[i]) * 0x100000001b3ull;
-    putU64(b.data() + 24, h);
+    putU64(b.data() + 24, checksum(b.data() + kHeader, b.size() - kHeader));
     tryRestore(b.data(), b.size());
     return 0;
 }

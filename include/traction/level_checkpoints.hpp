@@ -7,6 +7,7 @@
 // crossing any other one is ignored (no penalty, no credit). Crossing the last
 // completes a lap and the next expected checkpoint is 0 again. The direction
 // of a crossing does not matter.
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -31,6 +32,10 @@ struct CheckpointEvent {
 class CheckpointTracker {
 public:
     explicit CheckpointTracker(std::vector<LevelCheckpoint> checkpoints);
+    /// The same on checkpoints shared with other trackers (a World's cars
+    /// all race the level's: copying a tracker, as every save does, then
+    /// copies no checkpoints). Null: none.
+    explicit CheckpointTracker(std::shared_ptr<const std::vector<LevelCheckpoint>> checkpoints);
 
     /// One tick's motion of the car's reference point (m, world). At most one
     /// event per call: checkpoints lie further apart than a car moves in a
@@ -41,7 +46,7 @@ public:
     /// The checkpoint the car must cross next.
     int nextCheckpoint() const { return next_; }
     int lapsCompleted() const { return laps_; }
-    const std::vector<LevelCheckpoint>& checkpoints() const { return checkpoints_; }
+    const std::vector<LevelCheckpoint>& checkpoints() const { return *checkpoints_; }
 
     /// Back to the start: next checkpoint 0, no laps.
     void reset();
@@ -51,7 +56,7 @@ public:
     void restore(int next_checkpoint, int laps);
 
 private:
-    std::vector<LevelCheckpoint> checkpoints_;
+    std::shared_ptr<const std::vector<LevelCheckpoint>> checkpoints_;  ///< never null
     int next_ = 0;
     int laps_ = 0;
 };

@@ -25,15 +25,18 @@ bool crossesSegment(Vec2 p0, Vec2 p1, Vec2 a, Vec2 b) {
 }
 
 CheckpointTracker::CheckpointTracker(std::vector<LevelCheckpoint> checkpoints)
-    : checkpoints_(std::move(checkpoints)) {}
+    : checkpoints_(std::make_shared<const std::vector<LevelCheckpoint>>(std::move(checkpoints))) {}
+
+CheckpointTracker::CheckpointTracker(std::shared_ptr<const std::vector<LevelCheckpoint>> checkpoints)
+    : checkpoints_(checkpoints ? std::move(checkpoints) : std::make_shared<const std::vector<LevelCheckpoint>>()) {}
 
 std::optional<CheckpointEvent> CheckpointTracker::update(Vec2 previous, Vec2 current) {
-    if (checkpoints_.empty()) return std::nullopt;
-    const LevelCheckpoint& cp = checkpoints_[static_cast<std::size_t>(next_)];
+    if (checkpoints_->empty()) return std::nullopt;
+    const LevelCheckpoint& cp = (*checkpoints_)[static_cast<std::size_t>(next_)];
     if (!crossesSegment(previous, current, cp.a, cp.b)) return std::nullopt;
     CheckpointEvent e;
     e.checkpoint = next_;
-    e.lap_completed = next_ + 1 == static_cast<int>(checkpoints_.size());
+    e.lap_completed = next_ + 1 == static_cast<int>(checkpoints_->size());
     if (e.lap_completed) ++laps_;
     e.laps = laps_;
     next_ = e.lap_completed ? 0 : next_ + 1;
@@ -46,7 +49,7 @@ void CheckpointTracker::reset() {
 }
 
 void CheckpointTracker::restore(int next_checkpoint, int laps) {
-    const int n = static_cast<int>(checkpoints_.size());
+    const int n = static_cast<int>(checkpoints_->size());
     if (next_checkpoint < 0 || next_checkpoint >= std::max(n, 1) || laps < 0)
         throw std::invalid_argument("CheckpointTracker::restore: next checkpoint " + std::to_string(next_checkpoint) +
                                     " of " + std::to_string(n) + ", laps " + std::to_string(laps));

@@ -6,6 +6,7 @@
 // std::invalid_argument and leave the World as it was.
 #include <box2d/box2d.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -29,7 +30,9 @@ namespace traction {
 namespace {
 
 constexpr char kMagic[8] = {'T', 'R', 'A', 'C', 'S', 'T', 'A', 'T'};
-constexpr std::uint32_t kVersion = 1;
+/// 2: the checksum over 64-bit words in four lanes (1: FNV-1a byte by byte,
+/// which at ~4 cycles a byte was half the cost of saving 100 cars' bytes).
+constexpr std::uint32_t kVersion = 2;
 /// magic, version, flags, payload size, checksum.
 constexpr std::size_t kHeaderSize = 8 + 4 + 4 + 8 + 8;
 constexpr const char* kRestore = "World::restoreStateBytes";
@@ -41,28 +44,90 @@ std::uint64_t fnv1a(const std::uint8_t* p, std::size_t n) {
 }
 std::uint64_t fnv1a(const std::string& s) { return fnv1a(reinterpret_cast<const std::uint8_t*>(s.data()), s.size()); }
 
+std::uint64_t le64(const std::uint8_t* p) {
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+    std::uint64_t v;  // one load (x86-64): the shifts below did not become one
+    std::memcpy(&v, p, 8);
+    return v;
+#else
+    std::uint64_t v = 0;
+    for (int i = 0; i < 8; ++i) v |= std::uint64_t(p[i]) << (8 * i);
+    return v;
+#endif
+}
+
+std::uint32_t le32(const std::uint8_t* p) {
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+    std::uint32_t v;
+    std::memcpy(&v, p, 4);
+    return v;
+#else
+    std::uint32_t v = 0;
+    for (int i = 0; i < 4; ++i) v |= std::uint32_t(p[i]) << (8 * i);
+    return v;
+#endif
+}
+
+/// The payload's checksum (docs/state-format.md): the little-endian 64-bit
+/// words go round four lanes, each h = (h ^ w) · P, h ^= h >> 29 (the shift
+/// carries high bits down, which a multiply never does); the lanes and the
+/// tail's bytes then go through FNV-1a. Four lanes so the multiplies
+/// overlap: a byte-by-byte FNV-1a waits on one multiply a byte.
+std::uint64_t payloadChecksum(const std::uint8_t* p, std::size_t n) {
+    constexpr std::uint64_t kPrime = 0x100000001b3ull;
+    std::uint64_t lane[4] = {0xcbf29ce484222325ull, 0x84222325cbf29ce4ull, 0xcbf29ce4ull, 0x84222325ull};
+    std::size_t i = 0;
+    for (; i + 32 <= n; i += 32)
+        for (int k = 0; k < 4; ++k) {
+            lane[k] = (lane[k] ^ le64(p + i + 8 * k)) * kPrime;
+            lane[k] ^= lane[k] >> 29;
+        }
+    std::uint8_t lanes[32];
+    for (int k = 0; k < 4; ++k)
+        for (int b = 0; b < 8; ++b) lanes[8 * k + b] = static_cast<std::uint8_t>(lane[k] >> (8 * b));
+    std::uint64_t h = fnv1a(lanes, 32);
+    for (; i < n; ++i) h = (h ^ p[i]) * kPrime;  // the last n % 32 bytes
+    return h;
+}
+
 [[noreturn]] void refuse(const std::string& what) { throw std::invalid_argument(std::string(kRestore) + ": " + what); }
 
 /// Little-endian whatever the host (x86-64 is; the shifts make it so elsewhere).
 class Writer {
 public:
+    /// Filled up to used(); grown by doubling (a vector's insert of a few
+    /// bytes at a time cost as much as all the rest of a save).
     std::vector<std::uint8_t> bytes;
+    std::size_t used() const { return used_; }
+    void put(const void* p, std::size_t n) {
+        if (used_ + n > bytes.size()) bytes.resize(std::max(2 * bytes.size(), used_ + n));
+        std::memcpy(bytes.data() + used_, p, n);
+        used_ += n;
+    }
+    /// The bytes written, and no more.
+    std::vector<std::uint8_t> finish() {
+        bytes.resize(used_);
+        return std::move(bytes);
+    }
     void u64(std::uint64_t v) {
         std::uint8_t b[8];
         for (int i = 0; i < 8; ++i) b[i] = static_cast<std::uint8_t>(v >> (8 * i));
-        bytes.insert(bytes.end(), b, b + 8);
+        put(b, 8);
     }
     void u32(std::uint32_t v) {
         std::uint8_t b[4];
         for (int i = 0; i < 4; ++i) b[i] = static_cast<std::uint8_t>(v >> (8 * i));
-        bytes.insert(bytes.end(), b, b + 4);
+        put(b, 4);
     }
     // The visitor's calls (io() below): each takes its value by reference.
     void f(std::uint64_t& v, const char*) { u64(v); }
     void f(std::uint32_t& v, const char*) { u32(v); }
     void f(int& v, const char*) { u32(static_cast<std::uint32_t>(v)); }
-    void f(bool& v, const char*) { bytes.push_back(v ? 1 : 0); }
-    void f(std::uint8_t& v, const char*) { bytes.push_back(v); }
+    void f(bool& v, const char*) {
+        const std::uint8_t b = v ? 1 : 0;
+        put(&b, 1);
+    }
+    void f(std::uint8_t& v, const char*) { put(&v, 1); }
     void f(double& v, const char*) {
         std::uint64_t b;
         std::memcpy(&b, &v, 8);
@@ -75,7 +140,7 @@ public:
     }
     void f(std::string& s, const char*) {
         u64(s.size());
-        bytes.insert(bytes.end(), s.begin(), s.end());
+        put(s.data(), s.size());
     }
     /// A count before a list: written as it is.
     std::size_t count(std::size_t n, std::size_t, const char*) {
@@ -83,6 +148,9 @@ public:
         return n;
     }
     static constexpr bool reading = false;
+
+private:
+    std::size_t used_ = 0;
 };
 
 class Reader {
@@ -90,15 +158,13 @@ public:
     Reader(const std::uint8_t* p, std::size_t n) : p_(p), n_(n) {}
     std::uint64_t u64(const char* what) {
         need(8, what);
-        std::uint64_t v = 0;
-        for (int i = 0; i < 8; ++i) v |= std::uint64_t(p_[at_ + i]) << (8 * i);
+        const std::uint64_t v = le64(p_ + at_);
         at_ += 8;
         return v;
     }
     std::uint32_t u32(const char* what) {
         need(4, what);
-        std::uint32_t v = 0;
-        for (int i = 0; i < 4; ++i) v |= std::uint32_t(p_[at_ + i]) << (8 * i);
+        const std::uint32_t v = le32(p_ + at_);
         at_ += 4;
         return v;
     }
@@ -145,7 +211,11 @@ public:
 
 private:
     void need(std::size_t k, const char* what) {
-        if (n_ - at_ < k) refuse(std::string("truncated: ") + what + " at byte " + std::to_string(at_));
+        if (n_ - at_ < k) truncated(what);
+    }
+    // Out of line, so that need() is a compare where it is called.
+    [[noreturn]] __attribute__((noinline, cold)) void truncated(const char* what) const {
+        refuse(std::string("truncated: ") + what + " at byte " + std::to_string(at_));
     }
     const std::uint8_t* p_;
     std::size_t n_, at_ = 0;
@@ -363,11 +433,15 @@ template <class A> void io(A& a, Payload& p) {
 bool finite(b2Vec2 v) { return std::isfinite(v.x) && std::isfinite(v.y); }
 
 /// A body motion a Box2D world can take: finite, within the world's extent.
-void checkMotion(const detail::BodyMotion& m, const std::string& what) {
+/// `name()` says which, called only to word a refusal (a restore of 100
+/// cars checks 500 motions and words none).
+template <class Name>
+void checkMotion(const detail::BodyMotion& m, Name name) {
     if (!finite(m.position) || !finite(m.velocity) || !std::isfinite(m.angle) || !std::isfinite(m.angular_velocity))
-        refuse(what + ": not finite");
-    detail::checkPoint(kRestore, what + " position", Vec2{m.position.x, m.position.y});
-    detail::checkAngle(kRestore, what + " angle", m.angle);
+        refuse(name() + ": not finite");
+    const Vec2 at{m.position.x, m.position.y};
+    if (!detail::pointOk(at)) detail::checkPoint(kRestore, name() + " position", at);
+    if (!detail::angleOk(m.angle)) detail::checkAngle(kRestore, name() + " angle", m.angle);
 }
 
 }  // namespace
@@ -455,19 +529,19 @@ std::vector<std::uint8_t> World::saveStateBytes() const {
     Writer out;
     std::size_t estimate = kHeaderSize + 4096 + 1100 * p.cars.size();
     for (const std::string& d : p.definitions) estimate += d.size() + 16;
-    out.bytes.reserve(estimate);
-    out.bytes.assign(kMagic, kMagic + 8);
+    out.bytes.resize(estimate);
+    out.put(kMagic, 8);
     out.u32(kVersion);
     out.u32(0);  // flags: none yet
     out.u64(0);
     out.u64(0);
     io(out, p);
-    const std::size_t length = out.bytes.size() - kHeaderSize;
+    const std::size_t length = out.used() - kHeaderSize;
     Writer tail;
     tail.u64(length);
-    tail.u64(fnv1a(out.bytes.data() + kHeaderSize, length));
+    tail.u64(payloadChecksum(out.bytes.data() + kHeaderSize, length));
     std::memcpy(out.bytes.data() + 16, tail.bytes.data(), 16);
-    return std::move(out.bytes);
+    return out.finish();
 }
 
 void World::restoreStateBytes(const std::uint8_t* data, std::size_t size) {
@@ -492,7 +566,7 @@ void World::restoreStateBytes(const std::uint8_t* data, std::size_t size) {
         refuse(std::to_string(size - kHeaderSize - length) + " bytes after the end (the header says " +
                std::to_string(length) + " follow it)");
     const std::uint8_t* body = data + kHeaderSize;
-    if (fnv1a(body, static_cast<std::size_t>(length)) != checksum) refuse("checksum mismatch: the bytes are corrupted");
+    if (payloadChecksum(body, static_cast<std::size_t>(length)) != checksum) refuse("checksum mismatch: the bytes are corrupted");
 
     Payload p;
     Reader r(body, static_cast<std::size_t>(length));
@@ -566,14 +640,14 @@ void World::restoreStateBytes(const std::uint8_t* data, std::size_t size) {
     VehicleId last = 0;
     for (std::size_t i = 0; i < p.cars.size(); ++i) {
         CarBytes& c = p.cars[i];
-        const std::string what = "car " + std::to_string(i);
+        const std::string what = "car " + std::to_string(i);  // short: no allocation
         if (c.v.id <= last || c.v.id >= p.next_id) refuse(what + ": id " + std::to_string(c.v.id) + " out of order");
         last = c.v.id;
         if (c.def >= defs.size()) refuse(what + ": no definition " + std::to_string(c.def));
         c.v.def = defs[c.def];
-        checkMotion(c.v.chassis, what + " chassis");
+        checkMotion(c.v.chassis, [&] { return what + " chassis"; });
         for (std::size_t k = 0; k < 4; ++k) {
-            checkMotion(c.v.tyres[k], what + " tyre " + std::to_string(k));
+            checkMotion(c.v.tyres[k], [&] { return what + " tyre " + std::to_string(k); });
             if (!finite(c.v.anchor_chassis[k]) || !finite(c.v.anchor_tyre[k]) || !std::isfinite(c.v.reference_angle[k]) ||
                 !std::isfinite(c.v.lower[k]) || !std::isfinite(c.v.upper[k]) || !(c.v.lower[k] <= c.v.upper[k]))
                 refuse(what + ": joint " + std::to_string(k) + " not finite or its limits crossed");
@@ -604,7 +678,7 @@ void World::restoreStateBytes(const std::uint8_t* data, std::size_t size) {
     }
     for (std::size_t i = 0; i < p.props.size(); ++i) {
         const PropBytes& q = p.props[i];
-        checkMotion(q.motion, "prop " + std::to_string(i));
+        checkMotion(q.motion, [&] { return "prop " + std::to_string(i); });
         if (!finite(q.good.p) || !std::isfinite(q.good.q.s) || !std::isfinite(q.good.q.c)) refuse("prop " + std::to_string(i) + ": not finite");
     }
     // Surface indices: the level's surfaces, or the changed values of one
@@ -649,7 +723,7 @@ void World::restoreStateBytes(const std::uint8_t* data, std::size_t size) {
         const RaceBytes& rb = p.races[i];
         // (Where it was added is not in the bytes: a restored World's cars
         // start where the bytes put them, as its tapes start empty.)
-        detail::RaceRuntime race{CheckpointTracker(level.checkpoints), rb.progress, rb.last_position, TapeRecorder{},
+        detail::RaceRuntime race{CheckpointTracker(w.checkpoints), rb.progress, rb.last_position, TapeRecorder{},
                                  rb.previous, rb.previous};
         race.tracker.restore(rb.next_checkpoint, rb.laps);
         d.races.push_back(std::move(race));

@@ -186,6 +186,7 @@ World::World(std::shared_ptr<const LevelDef> level, WorldConfig config)
           level ? std::make_shared<const LevelGround>(*level) : nullptr, config)) {
     impl_->level = std::move(level);
     const LevelDef& lv = *impl_->level;
+    impl_->checkpoints = std::make_shared<const std::vector<LevelCheckpoint>>(lv.checkpoints);
     impl_->props = detail::addLevelBodies(*impl_->box2d, impl_->statics, lv);
     impl_->refreshPieces();
 }
@@ -242,7 +243,7 @@ VehicleId World::addVehicle(std::shared_ptr<const VehicleDef> def, Pose spawn) {
     // first frame); each step samples them again first.
     v.stageSurfaces(impl_->sampling());
     impl_->races.push_back(std::make_unique<Impl::Race>(Impl::Race{
-        CheckpointTracker(impl_->level ? impl_->level->checkpoints : std::vector<LevelCheckpoint>{}),
+        CheckpointTracker(impl_->checkpoints),
         RaceProgress{}, v.state.position, TapeRecorder{}, Pose{v.state.position, v.state.heading_rad}, spawn}));
     impl_->log(WorldCommand::Kind::AddVehicle, [&](WorldCommand& c) {
         c.car = id;

@@ -21,15 +21,23 @@ inline std::string describe(Vec2 p) {
     return "(" + jsonio::formatNumber(p.x) + ", " + jsonio::formatNumber(p.y) + ")";
 }
 
+/// What checkPoint and checkAngle pass (false for NaN), for a caller that
+/// names the value only when it fails.
+inline bool pointOk(Vec2 p) {
+    const double e = limits::kWorldExtent;
+    return std::fabs(p.x) <= e && std::fabs(p.y) <= e;
+}
+inline bool angleOk(double rad) { return std::fabs(rad) <= kMaxAngleRad; }
+
 inline void checkPoint(const std::string& call, const std::string& what, Vec2 p) {
     const double e = limits::kWorldExtent;
-    if (!(std::fabs(p.x) <= e && std::fabs(p.y) <= e))
+    if (!pointOk(p))
         throw std::invalid_argument(call + ": " + what + " " + describe(p) + " must be finite and within ±" +
                                     jsonio::formatNumber(e) + " m (limits::kWorldExtent)");
 }
 
 inline void checkAngle(const std::string& call, const std::string& what, double rad) {
-    if (!(std::fabs(rad) <= kMaxAngleRad))
+    if (!angleOk(rad))
         throw std::invalid_argument(call + ": " + what + " " + jsonio::formatNumber(rad) +
                                     " must be finite and within ±" + jsonio::formatNumber(kMaxAngleRad) + " rad");
 }

@@ -215,6 +215,8 @@ struct World::Impl : b2ContactListener {
 
     // Level: checkpoints per vehicle (same order as `vehicles`), events, props.
     std::shared_ptr<const LevelDef> level;
+    /// The level's checkpoints, which every car's tracker shares (null: none).
+    std::shared_ptr<const std::vector<LevelCheckpoint>> checkpoints;
     using Race = detail::RaceRuntime;
     /// By vehicle, like `vehicles`; behind pointers so that progress() and
     /// recordedInputs() references survive adding and removing vehicles.
