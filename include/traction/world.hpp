@@ -136,6 +136,18 @@ struct SurfaceEvent {
     int region_from = -1, region_to = -1;  ///< GroundSample::region
 };
 
+/// A wall or static obstacle a game added (World::addWall, addStaticBox,
+/// addStaticCircle): what a renderer draws beside the level's own.
+struct AddedStatic {
+    enum class Kind { Wall, Box, Circle } kind = Kind::Wall;
+    std::vector<Vec2> points;  ///< a wall's, m
+    bool loop = false;         ///< a wall's
+    Vec2 center, size;         ///< a box's (size: full sides, m) or a circle's centre
+    double angle_rad = 0.0;    ///< a box's
+    double radius = 0.0;       ///< a circle's, m
+    BodyRef body;              ///< what contacts and rays report it as
+};
+
 /// The first thing a ray met (World::rayCast).
 struct RayHit {
     BodyRef body;
@@ -249,6 +261,9 @@ public:
     bool removeVehicle(VehicleId id);
     /// Ids of the vehicles present, in the order they were added.
     std::vector<VehicleId> vehicles() const;
+    /// The walls and static obstacles added so far, in the order added (a
+    /// restore takes back those added after its save).
+    std::vector<AddedStatic> addedStatics() const;
 
     /// A static wall: a chain of segments (closed when loop). Throws
     /// std::invalid_argument unless it has 2 to limits::kMaxWallPoints points

@@ -277,6 +277,26 @@ std::vector<VehicleId> World::vehicles() const {
     return ids;
 }
 
+std::vector<AddedStatic> World::addedStatics() const {
+    std::vector<AddedStatic> out;
+    out.reserve(impl_->static_additions.size());
+    for (const detail::StaticAddition& a : impl_->static_additions) {
+        AddedStatic o;
+        o.kind = a.kind == detail::StaticAddition::Kind::Wall  ? AddedStatic::Kind::Wall
+                 : a.kind == detail::StaticAddition::Kind::Box ? AddedStatic::Kind::Box
+                                                               : AddedStatic::Kind::Circle;
+        o.points = a.points;
+        o.loop = a.loop;
+        o.center = a.center;
+        o.size = a.size;
+        o.angle_rad = a.angle_rad;
+        o.radius = a.radius;
+        if (const auto ref = detail::untag(a.tag)) o.body = *ref;
+        out.push_back(std::move(o));
+    }
+    return out;
+}
+
 namespace detail {
 bool operator==(const StaticAddition& a, const StaticAddition& b) {
     return a.kind == b.kind && a.points == b.points && a.loop == b.loop && a.center == b.center && a.size == b.size &&

@@ -104,12 +104,26 @@ TEST(NeutralStatics, WallsARestoreDropsAreGoneAndOthersOfTheSameCountAreThere) {
     w.step();
     ASSERT_TRUE(w.rayCast(from, to).has_value());
     EXPECT_NEAR(w.rayCast(from, to)->point.x, 120.0, 1e-4);
+    ASSERT_EQ(w.addedStatics().size(), 1u);
     w.restoreState(before);
+    EXPECT_TRUE(w.addedStatics().empty());
     EXPECT_FALSE(w.rayCast(from, to).has_value()) << "the wall added after the save is still there";
     w.addWall({{130, 1}, {130, 23}}, false);  // one addition again, another wall
+    w.addStaticCircle({140, 30}, 1.5);
     w.step();
     ASSERT_TRUE(w.rayCast(from, to).has_value());
     EXPECT_NEAR(w.rayCast(from, to)->point.x, 130.0, 1e-4);
+    // What a renderer draws of them, and what contacts call them.
+    const std::vector<AddedStatic> added = w.addedStatics();
+    ASSERT_EQ(added.size(), 2u);
+    EXPECT_EQ(added[0].kind, AddedStatic::Kind::Wall);
+    EXPECT_EQ(added[0].points, (std::vector<Vec2>{{130, 1}, {130, 23}}));
+    EXPECT_EQ(added[0].body.kind, BodyKind::Wall);
+    EXPECT_EQ(added[0].body.id, w.level()->walls.size());
+    EXPECT_EQ(added[1].kind, AddedStatic::Kind::Circle);
+    EXPECT_EQ(added[1].radius, 1.5);
+    EXPECT_EQ(added[1].body.kind, BodyKind::Obstacle);
+    EXPECT_EQ(added[1].body.id, w.level()->obstacles.size());
 }
 
 }  // namespace
