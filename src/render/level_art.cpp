@@ -117,6 +117,22 @@ Aabb levelBounds(const LevelDef& level) {
     return box;
 }
 
+void drawAddedStatics(Canvas& canvas, const std::vector<AddedStatic>& statics, const View& view,
+                      float min_line_px) {
+    const float wall_w = std::max(min_line_px, view.toPixels(kWallWidth));
+    for (const AddedStatic& a : statics) {
+        if (a.kind == AddedStatic::Kind::Wall) {
+            canvas.polyline(toScreen(view, a.points), wall_w, kWallColor, a.loop);
+            continue;
+        }
+        LevelShape shape;
+        shape.kind = a.kind == AddedStatic::Kind::Box ? ShapeKind::Rect : ShapeKind::Circle;
+        shape.size = a.size;
+        shape.radius = a.radius;
+        drawObstacle(canvas, shape, a.center, a.angle_rad, view, kObstacleColor, min_line_px);
+    }
+}
+
 void drawObstacle(Canvas& canvas, const LevelShape& shape, Vec2 center, double angle_rad,
                   const View& view, Rgb color, float min_line_px) {
     const float outline = std::max(min_line_px, view.toPixels(0.15));

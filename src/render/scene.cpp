@@ -54,6 +54,7 @@ SceneSnapshot captureScene(const World& world) {
         s.cars.push_back(std::move(c));
     }
     for (const World::PropState& p : world.props()) s.props.push_back({p.position, p.angle_rad});
+    s.statics = world.addedStatics();
     return s;
 }
 

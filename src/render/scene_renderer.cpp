@@ -224,6 +224,7 @@ void SceneRenderer::draw(const SceneSnapshot& scene, CameraMode camera, std::siz
 }
 
 void SceneRenderer::drawMoving(Impl& m, const SceneSnapshot& scene, std::size_t focus) {
+    drawAddedStatics(m.frame, scene.statics, m.view, 1.0f);
     for (std::size_t i = 0; i < scene.props.size() && i < m.props.size(); ++i) {
         const LevelObstacle& o = m.level->obstacles[m.props[i]];
         drawObstacle(m.frame, o.shape, scene.props[i].position, scene.props[i].angle_rad, m.view,

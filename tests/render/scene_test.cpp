@@ -61,6 +61,36 @@ TEST(SceneRenderer, PixelUnderEachCarsCentreHasTheCarsColour) {
     }
 }
 
+// A replay's wall, box and circle events (a barrier dropped in mid-match)
+// are not in the level the renderer caches: each frame draws them.
+TEST(SceneRenderer, WallsAndObstaclesTheGameAddedAreDrawn) {
+    const auto level = test::icePad();
+    World world(level);
+    const auto buggy = std::make_shared<const VehicleDef>(loadVehicle("buggy"));
+    const VehicleId car = world.addVehicle(buggy, world.spawnPose(0));
+    const Vec2 at = world.state(car).position;
+    world.addStaticBox(at + Vec2{8, 0}, {2, 2}, 0.3);
+    world.addStaticCircle(at + Vec2{0, 8}, 1.5);
+    world.addWall({at + Vec2{-10, -6}, at + Vec2{10, -6}}, false);
+    world.step();
+    SceneOptions o;
+    o.width = 320;
+    o.height = 180;
+    o.hud = false;
+    SceneRenderer r(level, o);
+    const SceneSnapshot scene = captureScene(world);
+    ASSERT_EQ(scene.statics.size(), 3u);
+    r.draw(scene, CameraMode::Follow, 0);
+    const std::string path = test::scratchDir("added_statics") + "/frame.png";
+    r.frame().savePng(path);
+    const Image img = loadPng(path);
+    EXPECT_EQ(pixelAt(img, r.view(), at + Vec2{8, 0}), kObstacleColor);
+    EXPECT_EQ(pixelAt(img, r.view(), at + Vec2{0, 8}), kObstacleColor);
+    EXPECT_EQ(pixelAt(img, r.view(), at + Vec2{0, -6}), kWallColor);
+    // Not drawn where nothing was added.
+    EXPECT_NE(pixelAt(img, r.view(), at + Vec2{-8, 0}), kObstacleColor);
+}
+
 TEST(SceneRenderer, PaintedRegionsShowTheirSurfaceInPaintOrder) {
     const auto level = test::icePad();
     SceneOptions o;

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "traction/level.hpp"
+#include "traction/world.hpp"
 #include "traction/level_geometry.hpp"
 #include "traction/render/canvas.hpp"
 #include "traction/render/view.hpp"
@@ -67,5 +68,11 @@ void drawSlopeArrows(Canvas& canvas, const LevelDef& level, const View& view, in
 /// A dynamic prop (or any obstacle) drawn at a pose; `color` fills it.
 void drawObstacle(Canvas& canvas, const LevelShape& shape, Vec2 center, double angle_rad,
                   const View& view, Rgb color, float min_line_px);
+
+/// The walls and static obstacles a game added to the World
+/// (World::addedStatics; a replay's wall, box and circle events), drawn as
+/// the level's own are.
+void drawAddedStatics(Canvas& canvas, const std::vector<AddedStatic>& statics, const View& view,
+                      float min_line_px);
 
 }  // namespace traction::render

@@ -44,6 +44,9 @@ struct SceneSnapshot {
     double time_s = 0.0;     ///< tick × dt, s
     std::vector<CarSnapshot> cars;    ///< in World::vehicles() order
     std::vector<PropSnapshot> props;  ///< in World::props() order
+    /// The walls and obstacles the game added (World::addedStatics): they
+    /// are not in the level the renderer caches.
+    std::vector<AddedStatic> statics;
 };
 
 /// The world as it is after its last tick.
