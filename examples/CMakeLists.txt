@@ -20,7 +20,12 @@ add_executable(example_netplay
 target_link_libraries(example_netplay PRIVATE traction::traction $<BUILD_INTERFACE:traction_build_flags>)
 add_test(NAME examples.netplay
   COMMAND example_netplay --ticks 3600 --join-at 600 --timeout 90 --out ${CMAKE_CURRENT_BINARY_DIR}/netplay_run)
+# GGPO's frame delay: inputs played 4 frames after they are chosen hide most
+# of the link's 6 frames, so fewer are predicted and rolled back.
+add_test(NAME examples.netplay_input_delay
+  COMMAND example_netplay --ticks 1800 --join-at 0 --input-delay 4 --timeout 90
+          --out ${CMAKE_CURRENT_BINARY_DIR}/netplay_input_delay)
 add_test(NAME examples.netplay_desync
   COMMAND example_netplay --ticks 900 --join-at 0 --inject-desync-at 300 --timeout 90
           --out ${CMAKE_CURRENT_BINARY_DIR}/netplay_desync)
-set_tests_properties(examples.netplay examples.netplay_desync PROPERTIES LABELS "examples;netplay" TIMEOUT 120)
+set_tests_properties(examples.netplay examples.netplay_desync examples.netplay_input_delay PROPERTIES LABELS "examples;netplay" TIMEOUT 120)

@@ -13,7 +13,7 @@
 //   main.cpp      (this) the parent: ports, children, the watchdog, the checks
 //
 //   example_netplay [--ticks 3600] [--join-at 600] [--seed 21] [--out DIR]
-//                   [--inject-desync-at FRAME] [--timeout 100]
+//                   [--inject-desync-at FRAME] [--input-delay FRAMES] [--timeout 100]
 // plays 60 s of game time (as fast as the processes can) and exits 0 when
 // every process's confirmed hashes agree and there was no desync; with
 // --inject-desync-at, when the desync player 1 makes at that frame is found
@@ -78,12 +78,15 @@ Options parseOptions(int argc, char** argv) {
         else if (a == "--join-at") o.join_at = static_cast<std::uint32_t>(number());
         else if (a == "--inject-desync-at") o.inject_desync_at = number();
         else if (a == "--seed") o.seed = static_cast<std::uint64_t>(number());
+        else if (a == "--input-delay") o.input_delay = static_cast<std::uint32_t>(number());
         else if (a == "--out") o.out = value();
         else if (a == "--timeout") o.timeout_s = static_cast<int>(number());
         else throw std::invalid_argument("unknown option " + a);
     }
     if (o.ticks == 0 || o.ticks > 1000000) throw std::invalid_argument("--ticks: 1 to 1000000");
     if (o.join_at >= o.ticks) o.join_at = 0;
+    if (o.input_delay > kMaxPrediction / 2)
+        throw std::invalid_argument("--input-delay: 0 to " + std::to_string(kMaxPrediction / 2) + " frames");
     return o;
 }
 
@@ -175,7 +178,8 @@ int runParent(const Options& o, const char* self) {
 
     auto common = [&](std::vector<std::string> a) {
         for (const std::string& s : {std::string("--ticks"), std::to_string(opt.ticks), std::string("--join-at"),
-                                     std::to_string(opt.join_at), std::string("--seed"), std::to_string(opt.seed), std::string("--out"),
+                                     std::to_string(opt.join_at), std::string("--seed"), std::to_string(opt.seed),
+                                     std::string("--input-delay"), std::to_string(opt.input_delay), std::string("--out"),
                                      opt.out, std::string("--timeout"), std::to_string(opt.timeout_s)})
             a.push_back(s);
         if (opt.inject_desync_at >= 0) {
@@ -270,8 +274,12 @@ int runParent(const Options& o, const char* self) {
         for (const char* peer : {"peer0", "peer1"}) {
             const Figures& f = figures[peer];
             const auto get = [&](const char* k) { return f.count(k) ? std::stoull(f.at(k)) : 0ull; };
-            if (get("rollbacks") == 0 || get("max_depth") < 5 || get("packets_lost") == 0)
+            // The link's one-way 6 frames and more, less what the input delay hides.
+            const unsigned long long depth = opt.input_delay >= 4 ? 1 : 5 - opt.input_delay;
+            if (get("rollbacks") == 0 || get("max_depth") < depth || get("packets_lost") == 0)
                 fail(std::string(peer) + " did not roll back at the link's depth or lost no packet");
+            std::printf("netplay: %s: input delay %u, %llu of %llu frames predicted, %llu rollbacks (max depth %llu), %llu ticks re-simulated\n",
+                        peer, opt.input_delay, get("predicted"), get("frames"), get("rollbacks"), get("max_depth"), get("resimulated"));
             if (opt.ticks >= 3600 && (get("car0_checkpoints") < 3 || get("car1_checkpoints") < 3))
                 fail(std::string(peer) + ": a car did not race (fewer than 3 checkpoints in 60 s)");
         }

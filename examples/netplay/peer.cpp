@@ -164,11 +164,17 @@ int runPeer(const Options& o) {
         // confirmed, a dump to the tick after the first frame not yet compared.
         session.forgetBefore(std::min(session.finalFrames(), check.checked() + 1));
 
-        // 5. Play a frame, or stall at the prediction barrier.
+        // 5. Play a frame, or stall at the prediction barrier. With an input
+        // delay the input chosen now is for a later frame (the first frames
+        // get none: neutral), and is sent with this frame's datagram.
         if (session.frame() < o.ticks) {
             if (session.canAdvance()) {
                 const std::uint32_t f = session.frame();
-                session.addInput(me, f, quantize(player.drive(session.world(), cars[static_cast<std::size_t>(me)])));
+                if (f == 0)
+                    for (std::uint32_t k = 0; k < o.input_delay && k < o.ticks; ++k) session.addInput(me, k, WireInput{});
+                if (f + o.input_delay < o.ticks)
+                    session.addInput(me, f + o.input_delay,
+                                     quantize(player.drive(session.world(), cars[static_cast<std::size_t>(me)])));
                 session.advance();
             } else {
                 session.stall();
@@ -256,6 +262,7 @@ int runPeer(const Options& o) {
     writeHashes(hashesPath(o.out, name), 0, hashes);
     const RollbackStats& s = session.stats();
     Figures fig{{"frames", std::to_string(s.frames_played)},
+                {"input_delay", std::to_string(o.input_delay)},
                 {"predicted", std::to_string(s.predicted_frames)},
                 {"mispredicted", std::to_string(s.mispredicted)},
                 {"rollbacks", std::to_string(s.rollbacks)},

@@ -18,6 +18,11 @@ struct Options {
     std::uint32_t ticks = 3600;     ///< frames of game time to play (60 s at 60 Hz)
     std::uint32_t join_at = 600;    ///< the frame the late joiner is started at (0: none)
     std::int64_t inject_desync_at = -1;  ///< player 1 perturbs its World before this frame
+    /// GGPO's frame delay: the local input chosen at frame f is played at
+    /// f + input_delay (0..kMaxPrediction / 2), so it reaches the other peer
+    /// that much sooner and fewer frames are predicted; the player feels the
+    /// delay (the AI drives on a state that many frames old).
+    std::uint32_t input_delay = 0;
     std::uint64_t seed = 21;        ///< the simulated link's
     std::string out;                ///< where hashes, figures and dumps go
     int timeout_s = 100;            ///< the parent kills its children after this (and each child alarms)
