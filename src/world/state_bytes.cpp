@@ -44,29 +44,21 @@ std::uint64_t fnv1a(const std::uint8_t* p, std::size_t n) {
 }
 std::uint64_t fnv1a(const std::string& s) { return fnv1a(reinterpret_cast<const std::uint8_t*>(s.data()), s.size()); }
 
-std::uint64_t le64(const std::uint8_t* p) {
+/// A little-endian unsigned integer of sizeof(T) bytes at p.
+template <class T>
+T loadLE(const std::uint8_t* p) {
 #if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
-    std::uint64_t v;  // one load (x86-64): the shifts below did not become one
-    std::memcpy(&v, p, 8);
+    T v;  // one load (x86-64): the shifts below did not become one
+    std::memcpy(&v, p, sizeof(T));
     return v;
 #else
-    std::uint64_t v = 0;
-    for (int i = 0; i < 8; ++i) v |= std::uint64_t(p[i]) << (8 * i);
+    T v = 0;
+    for (std::size_t i = 0; i < sizeof(T); ++i) v |= T(p[i]) << (8 * i);
     return v;
 #endif
 }
-
-std::uint32_t le32(const std::uint8_t* p) {
-#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
-    std::uint32_t v;
-    std::memcpy(&v, p, 4);
-    return v;
-#else
-    std::uint32_t v = 0;
-    for (int i = 0; i < 4; ++i) v |= std::uint32_t(p[i]) << (8 * i);
-    return v;
-#endif
-}
+std::uint64_t le64(const std::uint8_t* p) { return loadLE<std::uint64_t>(p); }
+std::uint32_t le32(const std::uint8_t* p) { return loadLE<std::uint32_t>(p); }
 
 /// The payload's checksum (docs/state-format.md): the little-endian 64-bit
 /// words go round four lanes, each h = (h ^ w) · P, h ^= h >> 29 (the shift
