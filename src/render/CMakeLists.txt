@@ -5,6 +5,10 @@ find_package(SDL2 REQUIRED)
 find_package(SDL2_image REQUIRED)
 find_package(PNG REQUIRED)  # libpng-dev: frames written at a chosen compression
 find_package(Threads REQUIRED)  # frames encoded while the next is drawn
+# Video out (video_encoder.cpp): H.264 in MP4. Debian 12: libavcodec-dev,
+# libavformat-dev, libswscale-dev (libavutil-dev comes with them).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavcodec libavformat libswscale libavutil)
 
 add_library(traction_render STATIC
   canvas.cpp
@@ -30,6 +34,7 @@ add_library(traction_render STATIC
   scene.cpp
   scene_renderer.cpp
   triangulate.cpp
+  video_encoder.cpp
   view.cpp)
 add_library(traction::render ALIAS traction_render)
 target_compile_definitions(traction_render PRIVATE TRACTION_BUILDING_LIBRARY)  # data_paths.hpp
@@ -37,7 +42,7 @@ set_target_properties(traction_render PROPERTIES EXPORT_NAME render OUTPUT_NAME 
 target_include_directories(traction_render PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(traction_render
   PUBLIC traction::replay
-  PRIVATE SDL2::SDL2 SDL2_image::SDL2_image PNG::PNG Threads::Threads $<BUILD_INTERFACE:traction_build_flags>)
+  PRIVATE SDL2::SDL2 SDL2_image::SDL2_image PNG::PNG Threads::Threads PkgConfig::LIBAV $<BUILD_INTERFACE:traction_build_flags>)
 
 install(TARGETS traction_render
         EXPORT traction-renderTargets  # the package's component "render"

@@ -1,13 +1,16 @@
 #include "traction/render/render_job.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <condition_variable>
 #include <cstdio>
 #include <deque>
 #include <exception>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <stdexcept>
 #include <thread>
 #include <utility>
@@ -21,6 +24,7 @@
 #include "traction/render/plots.hpp"
 #include "traction/render/run_trace.hpp"
 #include "traction/render/scene_renderer.hpp"
+#include "traction/render/video_encoder.hpp"
 #include "traction/replay_runner.hpp"
 #include "traction/world.hpp"
 
@@ -38,18 +42,26 @@ std::string frameName(std::uint64_t tick) {
     return buf;
 }
 
-// Encodes and writes frames on worker threads while the next one is drawn
-// (PNG encoding, not drawing, is what a frame costs). At most two frames a
-// thread wait, so memory stays bounded; the first error is thrown by finish().
+// Hands frames to worker threads while the next one is drawn (encoding, not
+// drawing, is what a frame costs): PNG files on as many threads as asked,
+// each frame on its own; a video on one thread, so frames reach the encoder
+// in order (x264 has threads of its own). At most two frames a thread wait,
+// so memory stays bounded; the first error is thrown by write() or finish().
 class FrameWriter {
 public:
-    FrameWriter(unsigned threads, int compression) : compression_(compression) {
-        if (compression < 0 || compression > 9)
-            throw std::invalid_argument("PNG compression must be 0..9, got " + std::to_string(compression));
+    struct Job {
+        std::string path;  // a PNG's; "" for a video's frame
+        int width = 0, height = 0;
+        std::vector<std::uint8_t> pixels;  // Canvas::copyPixels
+    };
+    using Encode = std::function<void(const Job&)>;
+
+    /// `in_order`: one worker whatever `threads` says, taking frames as given.
+    FrameWriter(unsigned threads, Encode encode, bool in_order = false) : encode_(std::move(encode)) {
         if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
-        threads = std::min(threads, 16u);
+        threads = in_order ? 1u : std::min(threads, 16u);
         capacity_ = 2 * threads;
-        if (threads > 1)
+        if (threads > 1 || in_order)
             for (unsigned i = 0; i < threads; ++i) workers_.emplace_back([this] { work(); });
     }
     ~FrameWriter() {
@@ -63,7 +75,7 @@ public:
         Job job{path, frame.width(), frame.height(), {}};
         if (workers_.empty()) {  // one thread: here, now
             frame.copyPixels(job.pixels);
-            encode(job);
+            encode_(job);
             return;
         }
         std::unique_lock<std::mutex> lock(mutex_);
@@ -93,28 +105,19 @@ public:
     }
 
 private:
-    struct Job {
-        std::string path;
-        int width = 0, height = 0;
-        std::vector<std::uint8_t> pixels;  // Canvas::copyPixels
-    };
-    void encode(const Job& j) const {
-        writePngFile(j.path, j.width, j.height, j.pixels.data(), static_cast<std::size_t>(j.width) * 4, compression_,
-                     canvasPngLayout());
-    }
     void work() {
         for (;;) {
             Job job;
             {
                 std::unique_lock<std::mutex> lock(mutex_);
                 ready_.wait(lock, [&] { return !queue_.empty() || closing_; });
-                if (queue_.empty()) return;
+                if (queue_.empty() || error_) return;  // after an error the rest is not wanted
                 job = std::move(queue_.front());
                 queue_.pop_front();
             }
             room_.notify_one();
             try {
-                encode(job);
+                encode_(job);
             } catch (...) {
                 std::lock_guard<std::mutex> lock(mutex_);
                 if (!error_) error_ = std::current_exception();
@@ -125,7 +128,7 @@ private:
         }
     }
 
-    int compression_;
+    Encode encode_;
     std::size_t capacity_ = 2;
     std::vector<std::thread> workers_;
     std::deque<Job> queue_;
@@ -136,7 +139,31 @@ private:
     std::exception_ptr error_;
 };
 
+FrameWriter::Encode pngEncoder(int compression) {
+    if (compression < 0 || compression > 9)
+        throw std::invalid_argument("PNG compression must be 0..9, got " + std::to_string(compression));
+    return [compression](const FrameWriter::Job& j) {
+        writePngFile(j.path, j.width, j.height, j.pixels.data(), static_cast<std::size_t>(j.width) * 4, compression,
+                     canvasPngLayout());
+    };
+}
+
 }  // namespace
+
+VideoRate videoRate(double tick_hz, int fps) {
+    if (fps > 0) return {fps, 1};
+    // The tick rate itself when it is a whole number a player can show.
+    const double whole = std::round(tick_hz);
+    if (std::abs(tick_hz - whole) < 1e-9 && whole >= 1.0 && whole <= kMaxVideoFps) return {static_cast<int>(whole), 1};
+    return {60, 1};
+}
+
+std::uint64_t videoFrameCount(std::uint64_t ticks, double tick_hz, VideoRate rate) {
+    // Frames at k / fps for every k with k / fps ≤ ticks / tick_hz (k = 0 is
+    // the start, as tick 0 is); the slack absorbs rounding of the division.
+    const double last = static_cast<double>(ticks) / tick_hz * rate.num / rate.den;
+    return static_cast<std::uint64_t>(std::floor(last + 1e-9)) + 1;
+}
 
 RenderJobResult renderReplay(const ReplayDef& replay, const std::string& dir, const RenderJobOptions& options) {
     if (options.every < 1) throw std::invalid_argument("a frame every 0 ticks");
@@ -145,7 +172,27 @@ RenderJobResult renderReplay(const ReplayDef& replay, const std::string& dir, co
         throw std::invalid_argument("car " + std::to_string(options.car) + ": the replay has " +
                                     std::to_string(replay.cars.size()) + " cars (0.." +
                                     std::to_string(replay.cars.size() - 1) + ")");
+    if (dir.empty() && options.video.empty()) throw std::invalid_argument("neither a folder nor a video to write");
     RenderJobResult result;
+    const bool pngs = options.frames && !dir.empty();
+
+    // The video's encoder first: a file that cannot be written is found
+    // before the replay is played.
+    const VideoRate rate = videoRate(replay.tick_hz, options.fps);
+    std::unique_ptr<VideoEncoder> video;
+    std::uint64_t video_frames = 0;
+    if (!options.video.empty()) {
+        VideoOptions vo;
+        vo.width = options.width;
+        vo.height = options.height;
+        vo.fps_num = rate.num;
+        vo.fps_den = rate.den;
+        vo.crf = options.video_crf;
+        vo.preset = options.video_preset;
+        vo.threads = options.jobs;
+        video = std::make_unique<VideoEncoder>(options.video, vo);
+        video_frames = videoFrameCount(replay.ticks, replay.tick_hz, rate);
+    }
 
     // The run exactly as traction::runReplay plays it.
     ReplayPlayback playback(replay);
@@ -157,19 +204,41 @@ RenderJobResult renderReplay(const ReplayDef& replay, const std::string& dir, co
     so.follow_view_height_m = options.follow_view_height_m;
     // Frames only when asked for: the renderer holds a frame-sized canvas
     // and a cached level raster, released before the overview is drawn.
-    auto renderer = options.frames ? std::make_unique<SceneRenderer>(replay.level_def, so) : nullptr;
-    FrameWriter writer(options.jobs, options.png_compression);
+    auto renderer = pngs || video ? std::make_unique<SceneRenderer>(replay.level_def, so) : nullptr;
+    FrameWriter writer(options.jobs, pngEncoder(options.png_compression));
+    std::optional<FrameWriter> video_writer;
+    if (video)
+        video_writer.emplace(
+            1, [&](const FrameWriter::Job& j) { video->addFrame(j.pixels.data(), static_cast<std::size_t>(j.width) * 4); },
+            true);
     RunTrace trace;
+    SceneSnapshot previous;
+    std::uint64_t next_video_frame = 0;
     auto frame = [&] {
         // Skid marks need every tick; the snapshot is cheap next to a step.
         if (!renderer) return;
-        const SceneSnapshot scene = captureScene(world);
+        SceneSnapshot scene = captureScene(world);
         renderer->addSkidMarks(scene);
-        if (scene.tick % options.every != 0) return;
-        renderer->draw(scene, options.camera, options.car);
-        const std::string path = inDir(dir, frameName(scene.tick));
-        writer.write(path, renderer->frame());
-        result.frames.push_back(path);
+        if (pngs && scene.tick % options.every == 0) {
+            renderer->draw(scene, options.camera, options.car);
+            const std::string path = inDir(dir, frameName(scene.tick));
+            writer.write(path, renderer->frame());
+            result.frames.push_back(path);
+        }
+        // Video frames due by this tick, each drawn where the cars were at its
+        // time: between the last tick and this one, interpolated (a frame
+        // rate that is not the tick rate samples the motion, not the ticks).
+        const double n = static_cast<double>(scene.tick);
+        while (video && next_video_frame < video_frames) {
+            const double at = static_cast<double>(next_video_frame) * replay.tick_hz * rate.den / rate.num;  // ticks
+            if (at > n + 1e-9) break;
+            const bool on_tick = at >= n - 1e-9 || scene.tick == 0;
+            renderer->draw(on_tick ? scene : interpolateScene(previous, scene, at - (n - 1.0)), options.camera,
+                           options.car);
+            video_writer->write("", renderer->frame());
+            ++next_video_frame;
+        }
+        previous = std::move(scene);
     };
 
     trace.record(world);
@@ -179,10 +248,17 @@ RenderJobResult renderReplay(const ReplayDef& replay, const std::string& dir, co
         trace.record(world);
         frame();
     }
+    if (video) {
+        video_writer->finish();
+        video->finish();  // renamed over the target only now
+        result.video = options.video;
+        result.video_frames = video->frames();
+    }
     writer.finish();  // every frame on disk, or the first error thrown
     renderer.reset();
     result.ticks = replay.ticks;
     result.state_hash = world.stateHash();
+    if (dir.empty()) return result;  // a video alone
 
     Canvas overview(options.width, options.height);
     drawOverview(overview, *replay.level_def, trace);

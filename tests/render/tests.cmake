@@ -9,9 +9,14 @@ add_executable(render_tests
   ${CMAKE_CURRENT_LIST_DIR}/scene_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/pictures_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/play_session_test.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/race_test.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/race_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/video_decode.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/video_test.cpp)
+# The video tests read what was written back through libavformat, as a player would.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavcodec libavformat libswscale libavutil)
 target_link_libraries(render_tests PRIVATE traction::render traction::traction GTest::gtest_main
-  $<BUILD_INTERFACE:traction_build_flags>)
+  PkgConfig::LIBAV $<BUILD_INTERFACE:traction_build_flags>)
 target_compile_definitions(render_tests PRIVATE
   TRACTION_RENDER_TEST_DATA_DIR="${CMAKE_CURRENT_LIST_DIR}/data"
   TRACTION_REPLAY_TEST_DIR="${PROJECT_SOURCE_DIR}/tests/replays")
@@ -97,3 +102,22 @@ add_test(NAME play.cli.bad_script
   COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:traction_cli>
     "-DARGS=play|${render_data}/ice_pad.json|--script|0:down:NoSuchKey" -DEXPECT_EXIT=2
     "-DEXPECT_OUTPUT=unknown key \"NoSuchKey\"" -P ${expect})
+
+# `traction render --video`: the clip, its frames and length said; bad video options refused.
+file(MAKE_DIRECTORY ${render_out})
+add_test(NAME render.cli.video
+  COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:traction_cli>
+    "-DARGS=render|${render_data}/ice_brake.json|--video|${render_out}/ice_brake.mp4|--size|160x90|--fps|30|--preset|ultrafast"
+    -DEXPECT_EXIT=0 "-DEXPECT_OUTPUT=ice_brake.mp4: 481 frames of 160x90 at 30 frames/s, 16.03 s" -P ${expect})
+add_test(NAME render.cli.video_odd_size
+  COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:traction_cli>
+    "-DARGS=render|${render_data}/ice_brake.json|--video|${render_out}/never.mp4|--size|161x90" -DEXPECT_EXIT=2
+    "-DEXPECT_OUTPUT=never.mp4: a video's sides must be even and at least 2 px, got 161x90" -P ${expect})
+add_test(NAME render.cli.video_bad_preset
+  COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:traction_cli>
+    "-DARGS=render|${render_data}/ice_brake.json|--video|${render_out}/never.mp4|--preset|warp" -DEXPECT_EXIT=2
+    "-DEXPECT_OUTPUT=--preset must be an x264 preset" -P ${expect})
+add_test(NAME render.cli.video_unwritable
+  COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:traction_cli>
+    "-DARGS=render|${render_data}/ice_brake.json|--video|${render_data}/ice_pad.json/run.mp4" -DEXPECT_EXIT=2
+    "-DEXPECT_OUTPUT=ice_pad.json/run.mp4: cannot write" -P ${expect})

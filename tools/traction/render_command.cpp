@@ -1,8 +1,9 @@
 // `traction render REPLAY.json|LEVEL.json --out DIR [--size WxH] [--every N]
 // [--camera follow|look-ahead|overview] [--car N] [--no-frames] [--plot-size WxH]
-// [--view-height M]`: pictures of a run (frames, the overview, telemetry
-// plots) or of a level with its legend, as PNG files (SDL2 offscreen, no
-// display needed). The work is traction::render::renderReplay/renderLevel.
+// [--view-height M] [--video FILE.mp4 [--fps N] [--quality CRF] [--preset P]]`:
+// pictures of a run (frames, the overview, telemetry plots) or of a level
+// with its legend, as PNG files, and a run as an H.264 video (SDL2
+// offscreen, no display needed). The work is traction::render::renderReplay/renderLevel.
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -14,6 +15,7 @@
 #include "traction/level_io.hpp"
 #include "traction/render/canvas.hpp"
 #include "traction/render/render_job.hpp"
+#include "traction/render/video_encoder.hpp"
 #include "traction/replay.hpp"
 
 namespace fs = std::filesystem;
@@ -26,8 +28,10 @@ namespace {
 
 const char* const kRenderUsage =
     "usage: traction render REPLAY.json|LEVEL.json|LEVEL --out DIR [options]\n"
+    "       traction render REPLAY.json --video FILE.mp4 [--out DIR] [options]\n"
     "  a replay: frame_NNNNNN.png (NNNNNN = tick), overview.png, plot_speed.png,\n"
-    "            plot_friction_circle.png, plot_tyre_curve.png, plot_dynamics.png, plot_gg.png\n"
+    "            plot_friction_circle.png, plot_tyre_curve.png, plot_dynamics.png, plot_gg.png;\n"
+    "            with --video, the run as an H.264 MP4 video (the frames as drawn, HUD and all)\n"
     "  a level:  level.png (the map with a legend of its surfaces)\n"
     "options:\n"
     "  --size WxH             frames, overview and level picture (default 1280x720; 1..8192 a side)\n"
@@ -41,7 +45,13 @@ const char* const kRenderUsage =
     "  --view-height M        follow camera: metres of world top to bottom (default 90)\n"
     "  --png-compression N    frames' PNG deflate level, 0 (stored, fastest) .. 9 (smallest);\n"
     "                         default 1 (fast); pictures and plots use 6\n"
-    "  --jobs N               threads encoding frames while the next is drawn (default: one a core)\n";
+    "  --jobs N               threads encoding frames while the next is drawn (default: one a core)\n"
+    "  --video FILE.mp4       write the run as a video (yuv420p H.264 in MP4; --size sides even);\n"
+    "                         the old file is kept until the new one is whole\n"
+    "  --fps N                video frames a second, 1..240 (default: the replay's tick rate);\n"
+    "                         frames between ticks show the cars' poses interpolated\n"
+    "  --quality CRF          video quality, x264's CRF: 0 (lossless) .. 51 (smallest); default 20\n"
+    "  --preset P             x264 preset, ultrafast .. veryslow (default veryfast: fast, a little larger)\n";
 
 namespace {
 
@@ -85,6 +95,15 @@ int renderCommand(const Args& args) {
         else if (a == "--view-height") opt.follow_view_height_m = parseNumber(a, value(), 1.0, 100000.0);
         else if (a == "--png-compression") opt.png_compression = static_cast<int>(parseInteger(a, value(), 0, 9));
         else if (a == "--jobs") opt.jobs = static_cast<unsigned>(parseInteger(a, value(), 1, 64));
+        else if (a == "--video") opt.video = value();
+        else if (a == "--fps") opt.fps = static_cast<int>(parseInteger(a, value(), 1, render::kMaxVideoFps));
+        else if (a == "--quality") opt.video_crf = static_cast<int>(parseInteger(a, value(), 0, 51));
+        else if (a == "--preset") {
+            opt.video_preset = value();
+            if (!render::isVideoPreset(opt.video_preset))
+                throw UsageError("--preset must be an x264 preset (ultrafast, superfast, veryfast, faster, fast, "
+                                 "medium, slow, slower, veryslow), got \"" + opt.video_preset + "\"");
+        }
         else if (a == "--camera") {
             const std::string v = value();
             if (!render::parseCameraMode(v, opt.camera))
@@ -93,7 +112,8 @@ int renderCommand(const Args& args) {
         else if (input.empty()) input = a;
         else throw UsageError("render takes one REPLAY.json or LEVEL.json");
     }
-    if (input.empty() || out.empty()) throw UsageError("render needs REPLAY.json or LEVEL.json, and --out DIR");
+    if (input.empty() || (out.empty() && opt.video.empty()))
+        throw UsageError("render needs REPLAY.json or LEVEL.json, and --out DIR");
 
     try {
         // Load first: a bad file is reported before any folder is made. A
@@ -106,8 +126,9 @@ int renderCommand(const Args& args) {
         else if (is_level) level = loadLevelFile(input);
         else replay = loadReplayFile(input);
 
+        if (is_level && !opt.video.empty()) throw UsageError("--video needs a replay: a level alone does not move");
         std::string error;
-        if (!prepareFolder(out, error)) {
+        if (!out.empty() && !prepareFolder(out, error)) {
             std::fprintf(stderr, "traction render: %s\n", error.c_str());
             return 2;
         }
@@ -118,6 +139,13 @@ int renderCommand(const Args& args) {
                         static_cast<unsigned long long>(opt.every), r.frames.front().c_str(),
                         r.frames.back().c_str());
         for (const std::string& p : r.pictures) std::printf("%s\n", p.c_str());
+        if (!r.video.empty()) {
+            const render::VideoRate rate = render::videoRate(replay.tick_hz, opt.fps);
+            std::printf("wrote %s: %llu frames of %dx%d at %g frames/s, %.2f s\n", r.video.c_str(),
+                        static_cast<unsigned long long>(r.video_frames), opt.width, opt.height,
+                        static_cast<double>(rate.num) / rate.den,
+                        static_cast<double>(r.video_frames) * rate.den / rate.num);
+        }
         if (!is_level)
             std::printf("%llu ticks played, state hash %s\n", static_cast<unsigned long long>(r.ticks),
                         hashToHex(r.state_hash).c_str());

@@ -23,12 +23,38 @@ struct RenderJobOptions {
     /// default: frames are many), 9 smallest. Pictures and plots use 6.
     int png_compression = 1;
     /// Threads that encode frames while the next is drawn; 0: one per core.
+    /// A video is fed from one of them, and its encoder (x264) runs this many.
     unsigned jobs = 0;
+
+    /// A video to write (H.264 in MP4, video_encoder.hpp), "" for none: the
+    /// frames drawn as the PNG frames are (camera, HUD), at `fps`.
+    std::string video;
+    /// Video frames a second, 1..kMaxVideoFps; 0: the replay's tick rate
+    /// (when it is a whole number up to kMaxVideoFps, else 60). Frames
+    /// between ticks show the cars' poses interpolated.
+    int fps = 0;
+    int video_crf = 20;                    ///< VideoOptions::crf, 0..51
+    std::string video_preset = "veryfast";  ///< VideoOptions::preset
 };
+
+/// The highest video frame rate asked for, frames a second.
+constexpr int kMaxVideoFps = 240;
+
+/// A video's frame rate, num / den frames a second.
+struct VideoRate {
+    int num = 60, den = 1;
+};
+/// The rate renderReplay uses for a replay at `tick_hz` and a chosen `fps` (0: none chosen).
+VideoRate videoRate(double tick_hz, int fps);
+/// How many frames a video of `ticks` ticks at `tick_hz` has at `rate`:
+/// one at 0 s, then one each period while the time stays within the replay.
+std::uint64_t videoFrameCount(std::uint64_t ticks, double tick_hz, VideoRate rate);
 
 struct RenderJobResult {
     std::vector<std::string> frames;  ///< paths written, in tick order
     std::vector<std::string> pictures;  ///< overview, plots or level.png
+    std::string video;                ///< the video written ("" for none)
+    std::uint64_t video_frames = 0;   ///< its frames
     std::uint64_t ticks = 0;          ///< ticks played
     std::uint64_t state_hash = 0;     ///< World::stateHash() at the end
 };
@@ -36,9 +62,11 @@ struct RenderJobResult {
 /// Plays the replay (as traction::runReplay does) and writes into `dir`
 /// (which must exist): frame_NNNNNN.png for every `every`-th tick (the number
 /// is the tick; tick 0 is the start), overview.png, plot_speed.png,
-/// plot_friction_circle.png and plot_tyre_curve.png. Throws
-/// std::invalid_argument for bad options (a car that is not in the replay)
-/// and std::runtime_error when a file cannot be written.
+/// plot_friction_circle.png and plot_tyre_curve.png; and the video
+/// `options.video` when one is asked for (`dir` may then be "": the video
+/// alone). Throws std::invalid_argument for bad options (a car that is not in
+/// the replay, odd video sides) and std::runtime_error when a file cannot be
+/// written (a video then leaves the old file as it was).
 RenderJobResult renderReplay(const ReplayDef& replay, const std::string& dir,
                              const RenderJobOptions& options = {});
 

@@ -1,0 +1,240 @@
+// Video out (traction/render/video_encoder.hpp, renderReplay's video): what
+// is written decodes through libavformat to the frames, duration and size
+// asked for; a frame matches the renderer's PNG of the same tick; frames
+// between ticks are interpolated; a failed write keeps the old file.
+#include <gtest/gtest.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "render_test_util.hpp"
+#include "traction/render/canvas.hpp"
+#include "traction/render/palette.hpp"
+#include "traction/render/render_job.hpp"
+#include "traction/render/scene_renderer.hpp"
+#include "traction/render/video_encoder.hpp"
+#include "traction/replay_runner.hpp"
+#include "video_decode.hpp"
+
+namespace fs = std::filesystem;
+
+namespace traction::render {
+namespace {
+
+// The ice-brake replay's first `ticks` ticks (2 s at 60 Hz by default): a short clip.
+ReplayDef shortRun(std::uint64_t ticks = 120) {
+    ReplayDef r = test::iceBrake();
+    r.ticks = ticks;
+    r.expect.reset();
+    return r;
+}
+
+std::string slurp(const std::string& path) {
+    std::ifstream f(path, std::ios::binary);
+    std::ostringstream s;
+    s << f.rdbuf();
+    return s.str();
+}
+
+std::size_t entries(const std::string& dir) {
+    return static_cast<std::size_t>(std::distance(fs::directory_iterator(dir), fs::directory_iterator()));
+}
+
+TEST(Video, DecodesToTheFramesDurationAndSizeAskedFor) {
+    const std::string dir = test::scratchDir("video_decodes");
+    RenderJobOptions o;
+    o.width = 160;
+    o.height = 90;
+    o.video = dir + "/run.mp4";
+    const ReplayDef run = shortRun();
+    const RenderJobResult r = renderReplay(run, "", o);
+    EXPECT_EQ(r.video, o.video);
+    EXPECT_EQ(r.video_frames, 121u) << "a frame a tick at the tick rate, tick 0 too";
+    EXPECT_TRUE(r.frames.empty()) << "no PNG without a folder";
+    EXPECT_EQ(entries(dir), 1u) << "the video alone, no temporary left";
+
+    const test::DecodedVideo v = test::decodeVideo(o.video);
+    EXPECT_NE(v.container.find("mp4"), std::string::npos) << v.container;
+    EXPECT_EQ(v.codec, "h264");
+    EXPECT_EQ(v.pixel_format, "yuv420p");
+    EXPECT_EQ(v.width, 160);
+    EXPECT_EQ(v.height, 90);
+    EXPECT_DOUBLE_EQ(v.fps, 60.0);
+    EXPECT_EQ(v.stream_frames, 121);
+    EXPECT_EQ(v.frames.size(), 121u);
+    EXPECT_NEAR(v.duration_s, 121.0 / 60.0, 1e-6);
+}
+
+TEST(Video, AChosenFrameRateSamplesTheRun) {
+    const std::string dir = test::scratchDir("video_fps");
+    RenderJobOptions o;
+    o.width = 96;
+    o.height = 64;
+    o.fps = 25;
+    o.video = dir + "/run.mp4";
+    const RenderJobResult r = renderReplay(shortRun(), "", o);
+    // 2 s at 25 frames/s: frames at 0, 0.04, .., 2.00 s.
+    EXPECT_EQ(r.video_frames, 51u);
+    EXPECT_EQ(videoFrameCount(120, 60.0, VideoRate{25, 1}), 51u);
+    const test::DecodedVideo v = test::decodeVideo(o.video);
+    EXPECT_EQ(v.frames.size(), 51u);
+    EXPECT_DOUBLE_EQ(v.fps, 25.0);
+    EXPECT_NEAR(v.duration_s, 51.0 / 25.0, 1e-6);
+}
+
+TEST(Video, AFrameMatchesTheRenderersPngOfTheSameTick) {
+    // At the default 1280×720 and quality: the HUD's small coloured text
+    // loses most to yuv420p's halved colour planes, which a smaller frame
+    // packs tighter (320×180 gives ≈ 32 dB even lossless).
+    const std::string dir = test::scratchDir("video_psnr");
+    RenderJobOptions o;
+    o.every = 30;
+    o.video = dir + "/run.mp4";
+    const RenderJobResult r = renderReplay(shortRun(60), dir, o);
+    ASSERT_EQ(r.frames.size(), 3u);  // ticks 0, 30, 60
+    const test::DecodedVideo v = test::decodeVideo(o.video);
+    ASSERT_EQ(v.frames.size(), 61u);
+    for (const std::uint64_t tick : {0u, 30u}) {
+        SCOPED_TRACE(tick);
+        const Image png = loadPng(r.frames[tick / 30]);
+        const double db = test::psnr(png, v.frames[tick]);
+        EXPECT_GT(db, 35.0);
+        // And not merely any frame of the run: its neighbours a second off match worse.
+        EXPECT_GT(db, test::psnr(png, v.frames[tick + 30]) + 3.0);
+    }
+}
+
+TEST(Video, FramesBetweenTicksShowTheCarsInterpolated) {
+    // 60 Hz ticks at 120 frames/s: frame 2n − 1 is halfway between ticks
+    // n − 1 and n. It matches the renderer's drawing of the scene
+    // interpolated there better than the drawing of either tick (a dropped
+    // or a repeated tick would match one of those).
+    const std::string dir = test::scratchDir("video_interpolated");
+    RenderJobOptions o;
+    o.width = 320;
+    o.height = 180;
+    o.fps = 120;
+    o.follow_view_height_m = 20.0;  // close: the ground moves some pixels a tick
+    o.video = dir + "/run.mp4";
+    const ReplayDef run = shortRun(60);
+    const RenderJobResult r = renderReplay(run, "", o);
+    ASSERT_EQ(r.video_frames, 121u);
+    const test::DecodedVideo v = test::decodeVideo(o.video);
+    ASSERT_EQ(v.frames.size(), 121u);
+
+    ReplayPlayback playback(run);
+    SceneOptions so;
+    so.width = o.width;
+    so.height = o.height;
+    so.follow_view_height_m = o.follow_view_height_m;
+    SceneRenderer reference(run.level_def, so);
+    SceneSnapshot previous = captureScene(playback.world());
+    reference.addSkidMarks(previous);
+    auto drawn = [&](const SceneSnapshot& s) {
+        reference.draw(s, CameraMode::Follow, 0);
+        return reference.frame().image();
+    };
+    int checked = 0;
+    for (std::uint64_t n = 1; n <= 60; ++n) {
+        playback.step();
+        const SceneSnapshot now = captureScene(playback.world());
+        reference.addSkidMarks(now);
+        if (n >= 40 && n % 10 == 0) {  // by then the car is quick: ≈ 0.25 m a tick
+            SCOPED_TRACE(n);
+            ASSERT_LT(test::psnr(drawn(previous), drawn(now)), 35.0) << "the ticks look alike: the test shows nothing";
+            const Image& halfway = v.frames[2 * n - 1];
+            const double between = test::psnr(drawn(interpolateScene(previous, now, 0.5)), halfway);
+            EXPECT_GT(between, test::psnr(drawn(previous), halfway) + 1.0);
+            EXPECT_GT(between, test::psnr(drawn(now), halfway) + 1.0);
+            ++checked;
+        }
+        previous = now;
+    }
+    EXPECT_EQ(checked, 3);
+}
+
+TEST(Video, BadOptionsAreRefusedBeforeAnythingIsWritten) {
+    const std::string dir = test::scratchDir("video_bad");
+    VideoOptions o;
+    o.width = 161;
+    o.height = 90;
+    EXPECT_THROW(VideoEncoder(dir + "/odd.mp4", o), std::invalid_argument);
+    o.width = 160;
+    o.preset = "warp";
+    EXPECT_THROW(VideoEncoder(dir + "/preset.mp4", o), std::invalid_argument);
+    o.preset = "ultrafast";
+    o.crf = 52;
+    EXPECT_THROW(VideoEncoder(dir + "/crf.mp4", o), std::invalid_argument);
+    EXPECT_EQ(entries(dir), 0u);
+    // A folder below a regular file cannot be made, not even by root.
+    std::ofstream(dir + "/file") << "x";
+    o.crf = 20;
+    try {
+        VideoEncoder(dir + "/file/run.mp4", o);
+        ADD_FAILURE() << "no error";
+    } catch (const std::runtime_error& e) {
+        EXPECT_NE(std::string(e.what()).find(dir + "/file/run.mp4: cannot write"), std::string::npos) << e.what();
+    }
+}
+
+TEST(Video, AnAbandonedVideoKeepsTheOldFile) {
+    const std::string dir = test::scratchDir("video_abandoned");
+    const std::string path = dir + "/run.mp4";
+    std::ofstream(path) << "the old video, whole";
+    {
+        VideoOptions o;
+        o.width = 64;
+        o.height = 32;
+        VideoEncoder enc(path, o);
+        Canvas c(64, 32, Rgb{200, 30, 30});
+        std::vector<std::uint8_t> px;
+        c.copyPixels(px);
+        for (int i = 0; i < 30; ++i) enc.addFrame(px.data(), 64 * 4);
+        EXPECT_TRUE(slurp(path) == "the old video, whole") << "nothing under the final name before finish()";
+    }  // no finish(): an error elsewhere, say
+    EXPECT_TRUE(slurp(path) == "the old video, whole");
+    EXPECT_EQ(entries(dir), 1u) << "the temporary was removed";
+}
+
+TEST(Video, AFullDiskKeepsTheOldFileAndSaysSo) {
+    // A full disk, injected: a child process whose file-size limit is 8 KB
+    // (write then fails with EFBIG, as with ENOSPC) renders over a video.
+    const std::string dir = test::scratchDir("video_full");
+    const std::string path = dir + "/run.mp4";
+    std::ofstream(path) << "the old video, whole";
+    const pid_t child = ::fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+        std::signal(SIGXFSZ, SIG_IGN);
+        const rlimit limit{8 * 1024, 8 * 1024};
+        ::setrlimit(RLIMIT_FSIZE, &limit);
+        RenderJobOptions o;
+        o.width = 320;
+        o.height = 180;
+        o.video = path;
+        o.video_crf = 0;  // lossless: large, past the limit within the clip
+        try {
+            renderReplay(shortRun(), "", o);
+        } catch (const std::runtime_error& e) {
+            const std::string what = e.what();
+            const bool named = what.find(path + ": cannot write the video") == 0 &&
+                               what.find("(the old file is unchanged)") != std::string::npos;
+            std::_Exit(named ? 0 : 2);
+        }
+        std::_Exit(1);
+    }
+    int status = 0;
+    ASSERT_EQ(::waitpid(child, &status, 0), child);
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 0) << "1: no error; 2: an error that does not name the file";
+    EXPECT_TRUE(slurp(path) == "the old video, whole");  // not printed: it might be a video
+    EXPECT_EQ(entries(dir), 1u) << "the temporary was removed";
+}
+
+}  // namespace
+}  // namespace traction::render
