@@ -1,6 +1,7 @@
 // Renderer benchmarks (docs/performance.md, "Rendering"): frames drawn per
 // second at 1280×720 for each bundled level, follow camera and overview, with
-// PNG encoding timed apart; the one-off cost of rasterising a level's cached
+// PNG encoding timed apart; the render job writing PNG files or an H.264
+// video (BM_RenderJob, BM_VideoJob); the one-off cost of rasterising a level's cached
 // background; and, for comparison, a frame that redraws the whole level
 // instead of blitting the cache. One thread: the figures are for one core.
 #include <benchmark/benchmark.h>
@@ -116,23 +117,45 @@ void redrawLevel(benchmark::State& state, const std::string& level, CameraMode c
     state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
 }
 
-// `traction render` as a whole: the city lap replay's first 10 s (600 frames,
-// a frame every tick) played, drawn and written as PNG files by renderReplay,
-// with `jobs` encoding threads at a deflate level. Frames per second of the job.
-void renderJob(benchmark::State& state, unsigned jobs, int compression) {
+// `traction render` as a whole: the city lap replay's first 10 s (600
+// ticks) played, drawn at 1280×720 and written by renderReplay with options
+// `o`; frames written per second of the job (PNG files or video frames).
+void renderJob(benchmark::State& state, RenderJobOptions o) {
     ReplayDef replay = loadReplayFile(std::string(TRACTION_SOURCE_LEVELS_DIR) + "/replays/city_lap.json");
     replay.ticks = 600;
     replay.expect.reset();
     const std::string dir = (std::filesystem::temp_directory_path() / "traction_render_bench_job").string();
     std::filesystem::create_directories(dir);
+    const bool video = !o.video.empty();
+    if (video) o.video = dir + "/" + o.video;
+    std::size_t frames = 0, bytes = 0;
+    for (auto _ : state) {
+        const RenderJobResult r = renderReplay(replay, video ? "" : dir, o);
+        frames += video ? r.video_frames : r.frames.size();
+        if (video) bytes += std::filesystem::file_size(r.video);
+    }
+    std::filesystem::remove_all(dir);
+    state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(frames), benchmark::Counter::kIsRate);
+    if (video) state.counters["kB_per_s_of_video"] = static_cast<double>(bytes) / 1000.0 / (10.0 * state.iterations());
+}
+
+// A frame every tick as PNG files, `jobs` encoding threads at a deflate level.
+void pngJob(benchmark::State& state, unsigned jobs, int compression) {
     RenderJobOptions o;
     o.every = 1;
     o.jobs = jobs;
     o.png_compression = compression;
-    std::size_t frames = 0;
-    for (auto _ : state) frames += renderReplay(replay, dir, o).frames.size();
-    std::filesystem::remove_all(dir);
-    state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(frames), benchmark::Counter::kIsRate);
+    renderJob(state, o);
+}
+
+// The same 600 ticks as a 60 frames/s H.264 video (no PNG), at an x264 preset.
+void videoJob(benchmark::State& state, const std::string& preset, unsigned jobs) {
+    RenderJobOptions o;
+    o.frames = false;
+    o.video = "bench.mp4";
+    o.video_preset = preset;
+    o.jobs = jobs;
+    renderJob(state, o);
 }
 
 // One region of n points (a circle 160 px across on a 320×200 canvas, the
@@ -180,7 +203,16 @@ int main(int argc, char** argv) {
     for (const unsigned jobs : {1u, 2u})
         for (const int compression : {0, 1, 6}) {
             const std::string name = "BM_RenderJob/jobs:" + std::to_string(jobs) + "/png:" + std::to_string(compression);
-            benchmark::RegisterBenchmark(name.c_str(), [jobs, compression](benchmark::State& s) { renderJob(s, jobs, compression); })
+            benchmark::RegisterBenchmark(name.c_str(), [jobs, compression](benchmark::State& s) { pngJob(s, jobs, compression); })
+                ->Unit(benchmark::kMillisecond)
+                ->UseRealTime()
+                ->Iterations(1);
+        }
+    for (const unsigned jobs : {1u, 2u})
+        for (const char* preset : {"ultrafast", "superfast", "veryfast", "faster"}) {
+            const std::string name = "BM_VideoJob/jobs:" + std::to_string(jobs) + "/" + preset;
+            const std::string p = preset;
+            benchmark::RegisterBenchmark(name.c_str(), [p, jobs](benchmark::State& s) { videoJob(s, p, jobs); })
                 ->Unit(benchmark::kMillisecond)
                 ->UseRealTime()
                 ->Iterations(1);

@@ -11,6 +11,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavcodec libavformat libswscale libavutil)
 
 add_library(traction_render STATIC
+  camera_frames.cpp
   canvas.cpp
   font5x7.cpp
   gamepads.cpp

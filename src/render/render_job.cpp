@@ -23,9 +23,12 @@
 #include "traction/render/overview.hpp"
 #include "traction/render/plots.hpp"
 #include "traction/render/run_trace.hpp"
+#include "traction/render/camera_frames.hpp"
 #include "traction/render/scene_renderer.hpp"
 #include "traction/render/video_encoder.hpp"
+#include "traction/racing_line.hpp"
 #include "traction/replay_runner.hpp"
+#include "traction/speed_plan.hpp"
 #include "traction/world.hpp"
 
 namespace fs = std::filesystem;
@@ -150,6 +153,20 @@ FrameWriter::Encode pngEncoder(int compression) {
 
 }  // namespace
 
+namespace {
+
+std::vector<Vec2> racingLineFor(const ReplayDef& replay, const RenderJobOptions& options) {
+    if (!options.racing_line.empty()) return options.racing_line;
+    if (replay.level_def->checkpoints.size() < 2 || !replay.cars.front().def) return {};
+    try {
+        return computeCourse(*replay.level_def, *replay.cars.front().def)->line.points;
+    } catch (const RacingLineError&) {
+        return {};  // a level without a line: the overview without one
+    }
+}
+
+}  // namespace
+
 VideoRate videoRate(double tick_hz, int fps) {
     if (fps > 0) return {fps, 1};
     // The tick rate itself when it is a whole number a player can show.
@@ -198,13 +215,18 @@ RenderJobResult renderReplay(const ReplayDef& replay, const std::string& dir, co
     ReplayPlayback playback(replay);
     World& world = playback.world();
 
-    SceneOptions so;
-    so.width = options.width;
-    so.height = options.height;
-    so.follow_view_height_m = options.follow_view_height_m;
+    // The overview camera shows the racing line the AI drivers race on
+    // (the race's own when given, else the course of car 0's vehicle).
+    CameraFramesOptions co;
+    co.width = options.width;
+    co.height = options.height;
+    co.camera = options.camera;
+    co.car = options.car;
+    co.follow_view_height_m = options.follow_view_height_m;
+    if (options.camera == CameraMode::Overview) co.racing_line = racingLineFor(replay, options);
     // Frames only when asked for: the renderer holds a frame-sized canvas
     // and a cached level raster, released before the overview is drawn.
-    auto renderer = pngs || video ? std::make_unique<SceneRenderer>(replay.level_def, so) : nullptr;
+    auto renderer = pngs || video ? std::make_unique<CameraFrames>(replay.level_def, co) : nullptr;
     FrameWriter writer(options.jobs, pngEncoder(options.png_compression));
     std::optional<FrameWriter> video_writer;
     if (video)
@@ -215,12 +237,12 @@ RenderJobResult renderReplay(const ReplayDef& replay, const std::string& dir, co
     SceneSnapshot previous;
     std::uint64_t next_video_frame = 0;
     auto frame = [&] {
-        // Skid marks need every tick; the snapshot is cheap next to a step.
+        // Skid marks and standings need every tick; the snapshot is cheap next to a step.
         if (!renderer) return;
         SceneSnapshot scene = captureScene(world);
-        renderer->addSkidMarks(scene);
+        renderer->addTick(scene, world);
         if (pngs && scene.tick % options.every == 0) {
-            renderer->draw(scene, options.camera, options.car);
+            renderer->draw(scene);
             const std::string path = inDir(dir, frameName(scene.tick));
             writer.write(path, renderer->frame());
             result.frames.push_back(path);
@@ -233,8 +255,7 @@ RenderJobResult renderReplay(const ReplayDef& replay, const std::string& dir, co
             const double at = static_cast<double>(next_video_frame) * replay.tick_hz * rate.den / rate.num;  // ticks
             if (at > n + 1e-9) break;
             const bool on_tick = at >= n - 1e-9 || scene.tick == 0;
-            renderer->draw(on_tick ? scene : interpolateScene(previous, scene, at - (n - 1.0)), options.camera,
-                           options.car);
+            renderer->draw(on_tick ? scene : interpolateScene(previous, scene, at - (n - 1.0)));
             video_writer->write("", renderer->frame());
             ++next_video_frame;
         }

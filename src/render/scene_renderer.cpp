@@ -76,7 +76,17 @@ struct SceneRenderer::Impl {
         cache_view.top_left = {box.min.x, box.max.y};
         cache_view.pixels_per_metre = want;
         drawLevel(*cache, *level, cache_view, LevelArtOptions{});
+        drawRacingLine(*cache, cache_view);
         for (const Mark& m : marks) drawMark(m);
+    }
+
+    // The racing line, if one was given: 0.5 m wide, at least 2 px.
+    void drawRacingLine(Canvas& canvas, const View& v) const {
+        if (options.racing_line.size() < 2) return;
+        std::vector<PointF> pts;
+        pts.reserve(options.racing_line.size());
+        for (const Vec2 p : options.racing_line) pts.push_back(v.toScreen(p));
+        canvas.polyline(pts, std::max(2.0f, v.toPixels(0.5)), kRacingLineColor, true);
     }
 
     void drawMark(const Mark& m) {
@@ -200,6 +210,7 @@ void SceneRenderer::draw(const SceneSnapshot& scene, CameraMode camera, std::siz
         // A turned view cannot copy the north-up cache: the level is drawn
         // for the frame, and the skid marks over it.
         drawLevel(m.frame, *m.level, m.view, LevelArtOptions{});
+        m.drawRacingLine(m.frame, m.view);
         const Vec2 c = m.view.toWorld(0.5 * m.frame.width(), 0.5 * m.frame.height());
         const double reach = std::hypot(m.frame.width(), m.frame.height()) / m.view.pixels_per_metre;
         for (const Impl::Mark& mark : m.marks)

@@ -30,6 +30,8 @@ bool parseCameraMode(const std::string& name, CameraMode& mode) {
     else if (name == "overview") mode = CameraMode::Overview;
     else if (name == "look-ahead") mode = CameraMode::LookAhead;
     else if (name == "chase") mode = CameraMode::Chase;
+    else if (name == "leader") mode = CameraMode::Leader;
+    else if (name == "split") mode = CameraMode::Split;
     else return false;
     return true;
 }

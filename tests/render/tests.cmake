@@ -10,6 +10,7 @@ add_executable(render_tests
   ${CMAKE_CURRENT_LIST_DIR}/pictures_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/play_session_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/race_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/camera_frames_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/video_decode.cpp
   ${CMAKE_CURRENT_LIST_DIR}/video_test.cpp)
 # The video tests read what was written back through libavformat, as a player would.
@@ -76,7 +77,7 @@ add_test(NAME render.cli.no_out
 add_test(NAME render.cli.bad_camera
   COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:traction_cli>
     "-DARGS=render|${render_data}/ice_brake.json|--out|${render_out}/never|--camera|sideways" -DEXPECT_EXIT=2
-    "-DEXPECT_OUTPUT=--camera must be follow, look-ahead, chase or overview" -P ${expect})
+    "-DEXPECT_OUTPUT=--camera must be follow, look-ahead, chase, leader, overview or split" -P ${expect})
 
 # `traction play`: injected keys drive the car; `traction run` replays the
 # recording to the same state hash. And without a display it says so.

@@ -16,7 +16,7 @@
 #include "traction/render/canvas.hpp"
 #include "traction/render/palette.hpp"
 #include "traction/render/render_job.hpp"
-#include "traction/render/scene_renderer.hpp"
+#include "traction/render/camera_frames.hpp"
 #include "traction/render/video_encoder.hpp"
 #include "traction/replay_runner.hpp"
 #include "video_decode.hpp"
@@ -128,22 +128,22 @@ TEST(Video, FramesBetweenTicksShowTheCarsInterpolated) {
     ASSERT_EQ(v.frames.size(), 121u);
 
     ReplayPlayback playback(run);
-    SceneOptions so;
-    so.width = o.width;
-    so.height = o.height;
-    so.follow_view_height_m = o.follow_view_height_m;
-    SceneRenderer reference(run.level_def, so);
+    CameraFramesOptions co;
+    co.width = o.width;
+    co.height = o.height;
+    co.follow_view_height_m = o.follow_view_height_m;
+    CameraFrames reference(run.level_def, co);
     SceneSnapshot previous = captureScene(playback.world());
-    reference.addSkidMarks(previous);
+    reference.addTick(previous, playback.world());
     auto drawn = [&](const SceneSnapshot& s) {
-        reference.draw(s, CameraMode::Follow, 0);
+        reference.draw(s);
         return reference.frame().image();
     };
     int checked = 0;
     for (std::uint64_t n = 1; n <= 60; ++n) {
         playback.step();
         const SceneSnapshot now = captureScene(playback.world());
-        reference.addSkidMarks(now);
+        reference.addTick(now, playback.world());
         if (n >= 40 && n % 10 == 0) {  // by then the car is quick: ≈ 0.25 m a tick
             SCOPED_TRACE(n);
             ASSERT_LT(test::psnr(drawn(previous), drawn(now)), 35.0) << "the ticks look alike: the test shows nothing";

@@ -75,7 +75,8 @@ int playCommand(const Args& args) {
         else if (a == "--screenshot") win.screenshot = value();
         else if (a == "--camera") {
             const std::string v = value();
-            if (!render::parseCameraMode(v, win.camera) || win.camera == render::CameraMode::Overview)
+            if (!render::parseCameraMode(v, win.camera) || win.camera == render::CameraMode::Overview ||
+                win.camera == render::CameraMode::Leader || win.camera == render::CameraMode::Split)
                 throw UsageError("--camera must be follow, look-ahead or chase, got \"" + v + "\"");
         }
         else if (a == "--spawn") spawn = static_cast<int>(parseInteger(a, value(), 0, 1000));

@@ -36,10 +36,11 @@ const char* const kRenderUsage =
     "options:\n"
     "  --size WxH             frames, overview and level picture (default 1280x720; 1..8192 a side)\n"
     "  --every N              a frame every N ticks (default 30)\n"
-    "  --camera follow|look-ahead|chase|overview  frames follow a car (look-ahead: more\n"
-    "                         road ahead; chase: turned with the car) or show the whole\n"
-    "                         level (default follow)\n"
-    "  --car N                the car to follow and plot, from 0 (default 0)\n"
+    "  --camera follow|look-ahead|chase|leader|overview|split  frames and video follow a car\n"
+    "                         (look-ahead: more road ahead; chase: turned with the car), the\n"
+    "                         race's leader, show the whole level with every car and the\n"
+    "                         racing line, or four cars 2x2 (default follow)\n"
+    "  --car N                the car to follow and plot, from 0 (the split: cars N..N+3; default 0)\n"
     "  --no-frames            only the overview and the plots\n"
     "  --plot-size WxH        plots (default 960x600)\n"
     "  --view-height M        follow camera: metres of world top to bottom (default 90)\n"
@@ -107,7 +108,8 @@ int renderCommand(const Args& args) {
         else if (a == "--camera") {
             const std::string v = value();
             if (!render::parseCameraMode(v, opt.camera))
-                throw UsageError("--camera must be follow, look-ahead, chase or overview, got \"" + v + "\"");
+                throw UsageError("--camera must be follow, look-ahead, chase, leader, overview or split, got \"" + v +
+                                 "\"");
         } else if (arg.isOption()) throw UsageError("unknown option \"" + a + "\"");
         else if (input.empty()) input = a;
         else throw UsageError("render takes one REPLAY.json or LEVEL.json");

@@ -34,6 +34,8 @@ inline constexpr Rgb kPropColor{240, 130, 20};
 /// Checkpoint lines: dashes of these two, so they show on dark and light ground.
 inline constexpr Rgb kCheckpointColor{250, 250, 250};
 inline constexpr Rgb kCheckpointDash{20, 20, 20};
+/// The racing line a race's frames show (SceneOptions::racing_line).
+inline constexpr Rgb kRacingLineColor{255, 240, 110};
 /// The level picture's driving line.
 inline constexpr Rgb kDrivingLineColor{40, 110, 230};
 /// Skid marks: dark rubber, blended so repeated passes darken.

@@ -7,6 +7,7 @@
 
 #include "traction/level.hpp"
 #include "traction/render/view.hpp"
+#include "traction/vec2.hpp"
 #include "traction/replay.hpp"
 
 namespace traction::render {
@@ -15,8 +16,13 @@ struct RenderJobOptions {
     int width = 1280, height = 720;       ///< frames, overview and level picture, px
     int plot_width = 960, plot_height = 600;  ///< plots, px
     std::uint64_t every = 30;             ///< a frame every this many ticks (≥ 1)
+    /// Frames' and video's camera (camera_frames.hpp: follow, look-ahead,
+    /// chase, leader, overview with the racing line, a 2×2 split).
     CameraMode camera = CameraMode::Follow;
-    std::size_t car = 0;                  ///< followed, and plotted
+    std::size_t car = 0;                  ///< followed, and plotted (the split's first)
+    /// The overview camera's racing line (m); empty: the course of car 0's
+    /// vehicle on the level (computeCourse), when the level gives one.
+    std::vector<Vec2> racing_line;
     bool frames = true;                   ///< false: only the overview and plots
     double follow_view_height_m = 90.0;   ///< follow camera, m
     /// Frames' PNG deflate level: 0 stores (largest, fastest), 1 fast (the

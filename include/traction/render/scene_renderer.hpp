@@ -6,11 +6,13 @@
 // copy plus the cars, whatever the level (docs/rendering.md).
 #include <cstddef>
 #include <memory>
+#include <vector>
 
 #include "traction/level.hpp"
 #include "traction/render/canvas.hpp"
 #include "traction/render/scene.hpp"
 #include "traction/render/view.hpp"
+#include "traction/vec2.hpp"
 
 namespace traction::render {
 
@@ -19,6 +21,9 @@ struct SceneOptions {
     double follow_view_height_m = 90.0; ///< follow camera: world shown top to bottom, m
     bool hud = true;                    ///< speed, rpm, gear and surfaces of the focus car
     bool skid_marks = true;
+    /// A racing line to draw on the ground (a closed loop of points, m;
+    /// traction/racing_line.hpp), in kRacingLineColor; empty: none.
+    std::vector<Vec2> racing_line;
 };
 
 class SceneRenderer {

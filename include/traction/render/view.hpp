@@ -55,9 +55,15 @@ enum class CameraMode {
     Overview,   ///< the whole level
     LookAhead,  ///< like Follow, the car kept back so more road ahead shows (0.6 s of travel, at most a third of the view)
     Chase,      ///< look-ahead, turned with the car: its way forward points up the screen
+    /// Follow the car leading the race (camera_frames.hpp ranks them); a
+    /// SceneRenderer alone, which knows no race, follows its focus car.
+    Leader,
+    /// A 2×2 split, each quarter following one of four cars (camera_frames.hpp);
+    /// a SceneRenderer alone follows its focus car.
+    Split,
 };
 
-/// "follow", "overview", "look-ahead" or "chase"; false when it is none.
+/// "follow", "overview", "look-ahead", "chase", "leader" or "split"; false when it is none.
 bool parseCameraMode(const std::string& name, CameraMode& mode);
 
 }  // namespace traction::render

@@ -1,0 +1,66 @@
+#pragma once
+// Frames of a run or a race for the camera asked for (`traction render` and
+// `traction race` --camera, PNG frames and video alike):
+//   follow, look-ahead, chase  one car (SceneRenderer's cameras)
+//   leader                     the car leading the race, tick by tick
+//   overview                   the whole level, every car, the racing line
+//   split                      2×2: four cars, each quarter following one
+// with a race panel (every car's position and lap) over the frame when the
+// level has checkpoints. The standings come from the World after each tick.
+#include <cstddef>
+#include <memory>
+#include <vector>
+
+#include "traction/level.hpp"
+#include "traction/render/canvas.hpp"
+#include "traction/render/scene.hpp"
+#include "traction/render/view.hpp"
+#include "traction/vec2.hpp"
+#include "traction/world.hpp"
+
+namespace traction::render {
+
+struct CameraFramesOptions {
+    int width = 1280, height = 720;      ///< the frame, px
+    CameraMode camera = CameraMode::Follow;
+    /// The car followed (follow, look-ahead, chase) and whose HUD the
+    /// overview shows; the split's first quarter (cars car .. car + 3).
+    std::size_t car = 0;
+    /// Following cameras: world top to bottom, m (a split's quarter shows
+    /// half: its cars at the scale of a full frame).
+    double follow_view_height_m = 90.0;
+    /// Drawn by the overview camera (a closed loop, m); empty: none.
+    std::vector<Vec2> racing_line;
+    bool race_panel = true;              ///< the positions panel, when the level has checkpoints
+};
+
+class CameraFrames {
+public:
+    /// Throws std::invalid_argument for a bad size or a null level.
+    CameraFrames(std::shared_ptr<const LevelDef> level, CameraFramesOptions options);
+    ~CameraFrames();
+    CameraFrames(const CameraFrames&) = delete;
+    CameraFrames& operator=(const CameraFrames&) = delete;
+
+    /// After each tick (and once at the start): skid marks, and the race
+    /// standings from `world` (whose tick `scene` was captured from).
+    void addTick(const SceneSnapshot& scene, const World& world);
+    /// Draws `scene` (a tick's, or one interpolated between two) into frame().
+    void draw(const SceneSnapshot& scene);
+    const Canvas& frame() const;
+
+    /// Car indices (World::vehicles() order) by race position after the last
+    /// addTick, the leader first: laps and checkpoints passed, then the
+    /// distance to the next checkpoint. Without checkpoints: index order.
+    const std::vector<std::size_t>& order() const;
+    /// The split's quarter q: 0 top left, 1 top right, 2 bottom left, 3 bottom right, px.
+    RectI quarter(int q) const;
+    /// The view the last frame (or, in a split, quarter q) was drawn through.
+    const View& view(int quarter = 0) const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace traction::render

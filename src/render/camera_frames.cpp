@@ -1,0 +1,175 @@
+#include "traction/render/camera_frames.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+#include "traction/render/palette.hpp"
+#include "traction/render/scene_renderer.hpp"
+
+namespace traction::render {
+
+namespace {
+
+constexpr Rgb kEmptyQuarter{28, 28, 32};  // a split's quarter with no car for it
+constexpr Rgba kDivider{0, 0, 0};
+constexpr Rgba kPanel{0, 0, 0, 160};
+
+}  // namespace
+
+struct CameraFrames::Impl {
+    std::shared_ptr<const LevelDef> level;
+    CameraFramesOptions options;
+    // The split's frame; otherwise the one renderer's own frame is drawn on
+    // (no copy a frame).
+    std::optional<Canvas> split_frame;
+    // One renderer, or the split's four (each a quarter's size).
+    std::vector<std::unique_ptr<SceneRenderer>> renderers;
+    std::array<RectI, 4> quarters{};
+    std::vector<std::size_t> order;
+    std::vector<int> laps;  // by car, after the last tick
+
+    Impl(std::shared_ptr<const LevelDef> lv, CameraFramesOptions o)
+        : level(std::move(lv)), options(std::move(o)) {}
+
+    bool split() const { return options.camera == CameraMode::Split; }
+
+    void rank(const World& world) {
+        const std::vector<VehicleId>& ids = world.vehicles();
+        order.resize(ids.size());
+        laps.resize(ids.size());
+        for (std::size_t i = 0; i < ids.size(); ++i) {
+            order[i] = i;
+            laps[i] = world.progress(ids[i]).laps;
+        }
+        const auto& cps = level->checkpoints;
+        if (cps.empty()) return;
+        // Checkpoints passed (a lap passes them all), then the nearer the next one the better.
+        std::vector<long> passed(ids.size());
+        std::vector<double> to_next(ids.size());
+        for (std::size_t i = 0; i < ids.size(); ++i) {
+            const RaceProgress& p = world.progress(ids[i]);
+            passed[i] = static_cast<long>(p.laps) * static_cast<long>(cps.size()) + p.next_checkpoint;
+            const LevelCheckpoint& cp = cps[static_cast<std::size_t>(p.next_checkpoint) % cps.size()];
+            to_next[i] = (world.state(ids[i]).position - (cp.a + cp.b) * 0.5).length();
+        }
+        std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+            if (passed[a] != passed[b]) return passed[a] > passed[b];
+            return to_next[a] < to_next[b];
+        });
+    }
+
+    // Top right: each car's position, number and laps, in its colour.
+    Canvas& frame() { return split_frame ? *split_frame : renderers.front()->frame(); }
+
+    void drawPanel(std::size_t cars) {
+        Canvas& frame = this->frame();
+        if (!options.race_panel || level->checkpoints.empty() || order.empty()) return;
+        const int s = std::max(1, frame.height() / 360);
+        const int line = 9 * s, pad = 4 * s;
+        std::vector<std::string> rows;
+        char buf[64];
+        for (std::size_t k = 0; k < order.size() && k < cars; ++k) {
+            std::snprintf(buf, sizeof buf, "%zu  CAR %zu  L%d", k + 1, order[k] + 1, laps[order[k]] + 1);
+            rows.emplace_back(buf);
+        }
+        int w = 0;
+        for (const std::string& r : rows) w = std::max(w, Canvas::textWidth(r, s));
+        const int swatch = 6 * s;
+        const RectI panel{frame.width() - w - swatch - 4 * pad, pad, w + swatch + 3 * pad,
+                          static_cast<int>(rows.size()) * line + 2 * pad - 2 * s};
+        // In a split, under the top-right quarter's HUD would hide it: the middle then.
+        const RectI at = split() ? RectI{(frame.width() - panel.w) / 2, (frame.height() - panel.h) / 2, panel.w, panel.h}
+                                 : panel;
+        frame.fillRect(at, kPanel);
+        for (std::size_t k = 0; k < rows.size(); ++k) {
+            const int y = at.y + pad + static_cast<int>(k) * line;
+            frame.fillRect({at.x + pad, y, swatch, 7 * s}, Rgba{carColor(order[k])});
+            frame.text(at.x + 2 * pad + swatch, y, rows[k], Rgba{255, 255, 255}, s);
+        }
+    }
+};
+
+CameraFrames::CameraFrames(std::shared_ptr<const LevelDef> level, CameraFramesOptions options) {
+    if (!level) throw std::invalid_argument("CameraFrames: no level");
+    impl_ = std::make_unique<Impl>(std::move(level), std::move(options));
+    Impl& m = *impl_;
+    const int w = m.options.width, h = m.options.height;
+    SceneOptions so;
+    so.follow_view_height_m = m.options.follow_view_height_m;
+    if (m.split()) {
+        m.split_frame.emplace(w, h);
+        // Half the height of world in half the height of frame: the cars at
+        // the scale a full frame shows them.
+        so.follow_view_height_m = 0.5 * m.options.follow_view_height_m;
+        // Quarters of whole pixels; an odd side gives the right or lower ones the extra pixel.
+        const int lw = w / 2, th = h / 2;
+        m.quarters = {RectI{0, 0, lw, th}, RectI{lw, 0, w - lw, th}, RectI{0, th, lw, h - th},
+                      RectI{lw, th, w - lw, h - th}};
+        for (const RectI& q : m.quarters) {
+            so.width = std::max(1, q.w);
+            so.height = std::max(1, q.h);
+            m.renderers.push_back(std::make_unique<SceneRenderer>(m.level, so));
+        }
+    } else {
+        m.quarters = {RectI{0, 0, w, h}, RectI{}, RectI{}, RectI{}};
+        so.width = w;
+        so.height = h;
+        if (m.options.camera == CameraMode::Overview) so.racing_line = m.options.racing_line;
+        m.renderers.push_back(std::make_unique<SceneRenderer>(m.level, so));
+    }
+}
+
+CameraFrames::~CameraFrames() = default;
+
+void CameraFrames::addTick(const SceneSnapshot& scene, const World& world) {
+    for (auto& r : impl_->renderers) r->addSkidMarks(scene);
+    impl_->rank(world);
+}
+
+void CameraFrames::draw(const SceneSnapshot& scene) {
+    Impl& m = *impl_;
+    const CameraMode cam = m.options.camera;
+    if (!m.split()) {
+        std::size_t focus = m.options.car;
+        CameraMode mode = cam;
+        if (cam == CameraMode::Leader) {
+            focus = m.order.empty() ? 0 : m.order.front();
+            mode = CameraMode::Follow;
+        }
+        SceneRenderer& r = *m.renderers.front();
+        r.draw(scene, mode, focus);
+        m.drawPanel(scene.cars.size());
+        return;
+    }
+    Canvas& frame = *m.split_frame;
+    for (std::size_t q = 0; q < 4; ++q) {
+        const std::size_t car = m.options.car + q;
+        const RectI& at = m.quarters[q];
+        if (car >= scene.cars.size()) {
+            frame.fillRect(at, Rgba{kEmptyQuarter});
+            continue;
+        }
+        SceneRenderer& r = *m.renderers[q];
+        r.draw(scene, CameraMode::Follow, car);
+        frame.blit(r.frame(), {0, 0, at.w, at.h}, at);
+    }
+    // The dividers, 2 px (at least one a side at small sizes).
+    const int t = std::max(1, frame.height() / 360);
+    frame.fillRect({m.quarters[1].x - t, 0, 2 * t, frame.height()}, kDivider);
+    frame.fillRect({0, m.quarters[2].y - t, frame.width(), 2 * t}, kDivider);
+    m.drawPanel(scene.cars.size());
+}
+
+const Canvas& CameraFrames::frame() const { return impl_->frame(); }
+const std::vector<std::size_t>& CameraFrames::order() const { return impl_->order; }
+RectI CameraFrames::quarter(int q) const { return impl_->quarters.at(static_cast<std::size_t>(q)); }
+const View& CameraFrames::view(int quarter) const {
+    const auto& rs = impl_->renderers;
+    return rs.at(std::min(static_cast<std::size_t>(std::max(quarter, 0)), rs.size() - 1))->view();
+}
+
+}  // namespace traction::render
