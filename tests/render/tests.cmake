@@ -122,3 +122,12 @@ add_test(NAME render.cli.video_unwritable
   COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:traction_cli>
     "-DARGS=render|${render_data}/ice_brake.json|--video|${render_data}/ice_pad.json/run.mp4" -DEXPECT_EXIT=2
     "-DEXPECT_OUTPUT=ice_pad.json/run.mp4: cannot write" -P ${expect})
+# `traction race --video`: the race drawn as it ran (5 s: the cars do not finish, exit 1).
+add_test(NAME render.cli.race_video
+  COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:traction_cli>
+    "-DARGS=race|city|--cars|2|--laps|1|--max-seconds|5|--video|${render_out}/race.mp4|--size|160x90|--camera|split|--preset|ultrafast"
+    -DEXPECT_EXIT=1 "-DEXPECT_OUTPUT=race.mp4: 301 frames of 160x90 at 60 frames/s, 5.02 s" -P ${expect})
+add_test(NAME render.cli.race_video_no_such_car
+  COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:traction_cli>
+    "-DARGS=race|city|--cars|2|--laps|1|--max-seconds|2|--video|${render_out}/never.mp4|--camera|follow|--car|5"
+    -DEXPECT_EXIT=2 "-DEXPECT_OUTPUT=car 5: the replay has 2 cars" -P ${expect})

@@ -1,8 +1,9 @@
 // `traction race LEVEL [--cars N] [--laps N] [--vehicle V] [--skill S]
-// [--seed S] [--tick-hz H] [--out REPLAY.json] [--summary FILE.json]`: a
-// headless race of AI drivers; the results table, the race as a replay
-// (`traction run` plays it back to the same hash) and its summary as
-// `traction run --summary` writes it. Exit 0 when every car finished, 1 when
+// [--seed S] [--tick-hz H] [--out REPLAY.json] [--summary FILE.json]
+// [--video FILE.mp4 [--camera C] ...]`: a headless race of AI drivers; the
+// results table, the race as a replay (`traction run` plays it back to the
+// same hash), its summary as `traction run --summary` writes it, and the
+// race as a video (traction::render::renderReplay, as `traction render` draws it). Exit 0 when every car finished, 1 when
 // some did not (each named, with why), 2 for bad input.
 #include <cstdio>
 #include <filesystem>
@@ -16,6 +17,9 @@
 #include "traction/race.hpp"
 #include "traction/replay_runner.hpp"
 #include "traction/vehicle_io.hpp"
+#ifndef TRACTION_NO_RENDER
+#include "video_options.hpp"
+#endif
 
 namespace fs = std::filesystem;
 
@@ -35,15 +39,33 @@ const char* const kRaceUsage =
     "  --max-seconds S     end the race after S simulated seconds (default: 2.5 times\n"
     "                      the predicted race and a minute)\n"
     "  --out REPLAY.json   the race as a replay with an expect block (hash, laps)\n"
-    "  --summary OUT.json  the replay's summary, as traction run --summary writes it\n";
+    "  --summary OUT.json  the replay's summary, as traction run --summary writes it\n"
+    "  --video FILE.mp4    the race as a video (H.264 in MP4, HUD and positions drawn in)\n"
+    "  --camera C          the video's camera: leader (default: follows whoever leads), follow\n"
+    "                      (--car N), look-ahead, chase, overview (the whole level, every car\n"
+    "                      and the racing line) or split (cars N..N+3, 2x2)\n"
+    "  --car N             the car followed, from 0; the split's first (default 0)\n"
+    "  --size WxH          video size, sides even (default 1280x720)\n"
+    "  --fps N             video frames a second, 1..240 (default: the tick rate)\n"
+    "  --quality CRF       x264's CRF, 0 (lossless) .. 51 (smallest); default 20\n"
+    "  --preset P          x264 preset, ultrafast .. veryslow (default veryfast)\n"
+    "  --view-height M     following cameras: metres of world top to bottom (default 90)\n"
+    "  --jobs N            video encoder threads (default: one a core)\n";
 
 int raceCommand(const Args& args) {
     std::string level_arg, out, summary, vehicle = "buggy";
     RaceConfig cfg;
+#ifndef TRACTION_NO_RENDER
+    render::RenderJobOptions video;
+    video.camera = render::CameraMode::Leader;
+#endif
     ArgCursor arg(args);
     while (arg.next()) {
         const std::string& a = arg.current();
         auto value = [&] { return arg.value(); };
+#ifndef TRACTION_NO_RENDER
+        if (parseFrameOption(a, arg, video)) continue;
+#endif
         if (a == "--cars") cfg.cars = static_cast<int>(parseInteger(a, value(), 1, 64));
         else if (a == "--laps") cfg.laps = static_cast<int>(parseInteger(a, value(), 1, 100));
         else if (a == "--vehicle") vehicle = value();
@@ -99,6 +121,18 @@ int raceCommand(const Args& args) {
                     s.state_hash == res.state_hash ? "the same state hash" : "A DIFFERENT STATE HASH");
         if (s.state_hash != res.state_hash) return 1;
     }
+#ifndef TRACTION_NO_RENDER
+    if (!video.video.empty()) {
+        video.frames = false;
+        video.racing_line = course->line.points;  // the line the drivers raced on
+        try {
+            printVideoWritten(render::renderReplay(res.replay, "", video), video, cfg.tick_hz);
+        } catch (const std::exception& e) {
+            std::fprintf(stderr, "traction race: %s\n", e.what());
+            return 2;
+        }
+    }
+#endif
     if (!res.all_finished()) {
         for (const RaceCarResult& c : res.cars)
             if (!c.finished) std::printf("car %d did not finish: %s\n", c.car, c.why_not.c_str());

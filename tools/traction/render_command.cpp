@@ -15,8 +15,8 @@
 #include "traction/level_io.hpp"
 #include "traction/render/canvas.hpp"
 #include "traction/render/render_job.hpp"
-#include "traction/render/video_encoder.hpp"
 #include "traction/replay.hpp"
+#include "video_options.hpp"
 
 namespace fs = std::filesystem;
 
@@ -87,30 +87,13 @@ int renderCommand(const Args& args) {
     while (arg.next()) {
         const std::string& a = arg.current();
         auto value = [&] { return arg.value(); };
+        if (parseFrameOption(a, arg, opt)) continue;
         if (a == "--out") out = value();
-        else if (a == "--size") parseSize(a, value(), render::kMaxCanvasSide, opt.width, opt.height);
         else if (a == "--plot-size") parseSize(a, value(), render::kMaxCanvasSide, opt.plot_width, opt.plot_height);
         else if (a == "--every") opt.every = static_cast<std::uint64_t>(parseInteger(a, value(), 1, 1000000000));
-        else if (a == "--car") opt.car = static_cast<std::size_t>(parseInteger(a, value(), 0, 1000000));
         else if (a == "--no-frames") opt.frames = false;
-        else if (a == "--view-height") opt.follow_view_height_m = parseNumber(a, value(), 1.0, 100000.0);
         else if (a == "--png-compression") opt.png_compression = static_cast<int>(parseInteger(a, value(), 0, 9));
-        else if (a == "--jobs") opt.jobs = static_cast<unsigned>(parseInteger(a, value(), 1, 64));
-        else if (a == "--video") opt.video = value();
-        else if (a == "--fps") opt.fps = static_cast<int>(parseInteger(a, value(), 1, render::kMaxVideoFps));
-        else if (a == "--quality") opt.video_crf = static_cast<int>(parseInteger(a, value(), 0, 51));
-        else if (a == "--preset") {
-            opt.video_preset = value();
-            if (!render::isVideoPreset(opt.video_preset))
-                throw UsageError("--preset must be an x264 preset (ultrafast, superfast, veryfast, faster, fast, "
-                                 "medium, slow, slower, veryslow), got \"" + opt.video_preset + "\"");
-        }
-        else if (a == "--camera") {
-            const std::string v = value();
-            if (!render::parseCameraMode(v, opt.camera))
-                throw UsageError("--camera must be follow, look-ahead, chase, leader, overview or split, got \"" + v +
-                                 "\"");
-        } else if (arg.isOption()) throw UsageError("unknown option \"" + a + "\"");
+        else if (arg.isOption()) throw UsageError("unknown option \"" + a + "\"");
         else if (input.empty()) input = a;
         else throw UsageError("render takes one REPLAY.json or LEVEL.json");
     }
@@ -141,13 +124,7 @@ int renderCommand(const Args& args) {
                         static_cast<unsigned long long>(opt.every), r.frames.front().c_str(),
                         r.frames.back().c_str());
         for (const std::string& p : r.pictures) std::printf("%s\n", p.c_str());
-        if (!r.video.empty()) {
-            const render::VideoRate rate = render::videoRate(replay.tick_hz, opt.fps);
-            std::printf("wrote %s: %llu frames of %dx%d at %g frames/s, %.2f s\n", r.video.c_str(),
-                        static_cast<unsigned long long>(r.video_frames), opt.width, opt.height,
-                        static_cast<double>(rate.num) / rate.den,
-                        static_cast<double>(r.video_frames) * rate.den / rate.num);
-        }
+        printVideoWritten(r, opt, replay.tick_hz);
         if (!is_level)
             std::printf("%llu ticks played, state hash %s\n", static_cast<unsigned long long>(r.ticks),
                         hashToHex(r.state_hash).c_str());
