@@ -69,6 +69,9 @@ add_test(NAME cli.run.match_replay_state_options
   COMMAND ${CMAKE_COMMAND} -DTRACTION=$<TARGET_FILE:traction_cli>
     -DREPLAY=${CMAKE_CURRENT_SOURCE_DIR}/replays/match_events.json -DWORK=${CMAKE_CURRENT_BINARY_DIR}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/match_cli.cmake)
+add_test(NAME tools.gallery
+  COMMAND ${CMAKE_COMMAND} -DGALLERY=${PROJECT_SOURCE_DIR}/tools/gallery.sh -DWORK=${CMAKE_CURRENT_BINARY_DIR}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/gallery.cmake)
 add_test(NAME cli.readme_lists_every_option
   COMMAND ${CMAKE_COMMAND} -DTRACTION=$<TARGET_FILE:traction_cli> -DREADME=${PROJECT_SOURCE_DIR}/README.md
     "-DCOMMANDS=${cli_command_list}" -P ${CMAKE_CURRENT_SOURCE_DIR}/readme_usage.cmake)

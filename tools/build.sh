@@ -69,6 +69,30 @@ case "$mode" in
     echo "pictures: $build_dir/pictures/<level>/{level,racing_line}.png," \
          "$build_dir/pictures/<replay>/{overview,plot_speed,plot_friction_circle,plot_tyre_curve,plot_dynamics,plot_gg}.png and" \
          "$build_dir/pictures/editor/editor_*.png"
+    # Videos (docs/rendering.md, "Video"): a race of four AI drivers on city,
+    # one lap, as the leader camera sees it (exit 1 would mean a car did not
+    # finish: the table says which, the job goes on), then the same race split
+    # 2x2 and from above, and the bundled city lap, at 30 frames/s.
+    race="$build_dir/pictures/race"
+    mkdir -p "$race"
+    rc=0
+    "$build_dir/tools/traction" race city --cars 4 --laps 1 --out "$race/race.json" \
+      --video "$race/race_leader.mp4" || rc=$?
+    [ "$rc" -le 1 ] || exit "$rc"
+    "$build_dir/tools/traction" render "$race/race.json" --camera split --fps 30 --video "$race/race_split.mp4"
+    # The overview camera's frames every 10 s beside its video, and the race's overview and plots.
+    "$build_dir/tools/traction" render "$race/race.json" --camera overview --every 600 --out "$race" \
+      --fps 30 --video "$race/race_overview.mp4"
+    # Frames of play with the HUD: the leader, closer in.
+    "$build_dir/tools/traction" render "$race/race.json" --camera leader --view-height 60 --every 600 \
+      --no-pictures --out "$race/leader_frames"
+    # The README's three pictures, made again from this build (README, top).
+    cp "$race/frame_001800.png" docs/images/readme_race_overview.png
+    cp "$race/leader_frames/frame_000600.png" docs/images/readme_play.png
+    cp "$build_dir/pictures/editor/editor_overview.png" docs/images/editor_overview.png
+    echo "README pictures: docs/images/readme_race_overview.png, docs/images/readme_play.png, docs/images/editor_overview.png"
+    # One page with everything above.
+    echo "gallery: $(bash tools/gallery.sh "$build_dir/pictures")"
     ;;
   test)
     ctest --test-dir "$build_dir" --output-on-failure -j "$jobs"

@@ -279,7 +279,7 @@ RenderJobResult renderReplay(const ReplayDef& replay, const std::string& dir, co
     renderer.reset();
     result.ticks = replay.ticks;
     result.state_hash = world.stateHash();
-    if (dir.empty()) return result;  // a video alone
+    if (dir.empty() || !options.pictures) return result;  // a video or frames alone
 
     Canvas overview(options.width, options.height);
     drawOverview(overview, *replay.level_def, trace);

@@ -42,6 +42,7 @@ const char* const kRenderUsage =
     "                         racing line, or four cars 2x2 (default follow)\n"
     "  --car N                the car to follow and plot, from 0 (the split: cars N..N+3; default 0)\n"
     "  --no-frames            only the overview and the plots\n"
+    "  --no-pictures          only the frames (and the video): no overview or plots\n"
     "  --plot-size WxH        plots (default 960x600)\n"
     "  --view-height M        follow camera: metres of world top to bottom (default 90)\n"
     "  --png-compression N    frames' PNG deflate level, 0 (stored, fastest) .. 9 (smallest);\n"
@@ -92,6 +93,7 @@ int renderCommand(const Args& args) {
         else if (a == "--plot-size") parseSize(a, value(), render::kMaxCanvasSide, opt.plot_width, opt.plot_height);
         else if (a == "--every") opt.every = static_cast<std::uint64_t>(parseInteger(a, value(), 1, 1000000000));
         else if (a == "--no-frames") opt.frames = false;
+        else if (a == "--no-pictures") opt.pictures = false;
         else if (a == "--png-compression") opt.png_compression = static_cast<int>(parseInteger(a, value(), 0, 9));
         else if (arg.isOption()) throw UsageError("unknown option \"" + a + "\"");
         else if (input.empty()) input = a;

@@ -24,6 +24,7 @@ struct RenderJobOptions {
     /// vehicle on the level (computeCourse), when the level gives one.
     std::vector<Vec2> racing_line;
     bool frames = true;                   ///< false: only the overview and plots
+    bool pictures = true;                 ///< false: no overview or plots (frames, video only)
     double follow_view_height_m = 90.0;   ///< follow camera, m
     /// Frames' PNG deflate level: 0 stores (largest, fastest), 1 fast (the
     /// default: frames are many), 9 smallest. Pictures and plots use 6.
