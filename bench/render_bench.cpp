@@ -136,7 +136,9 @@ void renderJob(benchmark::State& state, RenderJobOptions o) {
     }
     std::filesystem::remove_all(dir);
     state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(frames), benchmark::Counter::kIsRate);
-    if (video) state.counters["kB_per_s_of_video"] = static_cast<double>(bytes) / 1000.0 / (10.0 * state.iterations());
+    if (video)  // the clip is 10 s long
+        state.counters["kB_per_s_of_video"] =
+            static_cast<double>(bytes) / 1000.0 / (10.0 * static_cast<double>(state.iterations()));
 }
 
 // A frame every tick as PNG files, `jobs` encoding threads at a deflate level.

@@ -41,16 +41,22 @@ std::string slurp(const std::string& path) {
     return s.str();
 }
 
+// A video of width × height into dir/run.mp4, the rest as renderReplay's defaults.
+RenderJobOptions clip(const std::string& dir, int width, int height) {
+    RenderJobOptions o;
+    o.width = width;
+    o.height = height;
+    o.video = dir + "/run.mp4";
+    return o;
+}
+
 std::size_t entries(const std::string& dir) {
     return static_cast<std::size_t>(std::distance(fs::directory_iterator(dir), fs::directory_iterator()));
 }
 
 TEST(Video, DecodesToTheFramesDurationAndSizeAskedFor) {
     const std::string dir = test::scratchDir("video_decodes");
-    RenderJobOptions o;
-    o.width = 160;
-    o.height = 90;
-    o.video = dir + "/run.mp4";
+    const RenderJobOptions o = clip(dir, 160, 90);
     const ReplayDef run = shortRun();
     const RenderJobResult r = renderReplay(run, "", o);
     EXPECT_EQ(r.video, o.video);
@@ -72,11 +78,8 @@ TEST(Video, DecodesToTheFramesDurationAndSizeAskedFor) {
 
 TEST(Video, AChosenFrameRateSamplesTheRun) {
     const std::string dir = test::scratchDir("video_fps");
-    RenderJobOptions o;
-    o.width = 96;
-    o.height = 64;
+    RenderJobOptions o = clip(dir, 96, 64);
     o.fps = 25;
-    o.video = dir + "/run.mp4";
     const RenderJobResult r = renderReplay(shortRun(), "", o);
     // 2 s at 25 frames/s: frames at 0, 0.04, .., 2.00 s.
     EXPECT_EQ(r.video_frames, 51u);
@@ -92,9 +95,8 @@ TEST(Video, AFrameMatchesTheRenderersPngOfTheSameTick) {
     // loses most to yuv420p's halved colour planes, which a smaller frame
     // packs tighter (320×180 gives ≈ 32 dB even lossless).
     const std::string dir = test::scratchDir("video_psnr");
-    RenderJobOptions o;
+    RenderJobOptions o = clip(dir, 1280, 720);
     o.every = 30;
-    o.video = dir + "/run.mp4";
     const RenderJobResult r = renderReplay(shortRun(60), dir, o);
     ASSERT_EQ(r.frames.size(), 3u);  // ticks 0, 30, 60
     const test::DecodedVideo v = test::decodeVideo(o.video);
@@ -115,12 +117,9 @@ TEST(Video, FramesBetweenTicksShowTheCarsInterpolated) {
     // interpolated there better than the drawing of either tick (a dropped
     // or a repeated tick would match one of those).
     const std::string dir = test::scratchDir("video_interpolated");
-    RenderJobOptions o;
-    o.width = 320;
-    o.height = 180;
+    RenderJobOptions o = clip(dir, 320, 180);
     o.fps = 120;
     o.follow_view_height_m = 20.0;  // close: the ground moves some pixels a tick
-    o.video = dir + "/run.mp4";
     const ReplayDef run = shortRun(60);
     const RenderJobResult r = renderReplay(run, "", o);
     ASSERT_EQ(r.video_frames, 121u);
@@ -213,10 +212,7 @@ TEST(Video, AFullDiskKeepsTheOldFileAndSaysSo) {
         std::signal(SIGXFSZ, SIG_IGN);
         const rlimit limit{8 * 1024, 8 * 1024};
         ::setrlimit(RLIMIT_FSIZE, &limit);
-        RenderJobOptions o;
-        o.width = 320;
-        o.height = 180;
-        o.video = path;
+        RenderJobOptions o = clip(dir, 320, 180);
         o.video_crf = 0;  // lossless: large, past the limit within the clip
         try {
             renderReplay(shortRun(), "", o);
