@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdint>
 #include <cstdio>
 #include <optional>
 #include <stdexcept>
@@ -31,6 +32,7 @@ struct CameraFrames::Impl {
     std::array<RectI, 4> quarters{};
     std::vector<std::size_t> order;
     std::vector<int> laps;  // by car, after the last tick
+    std::vector<std::uint64_t> finished_at;  // by car: the tick it did the race's laps (0: not yet)
 
     Impl(std::shared_ptr<const LevelDef> lv, CameraFramesOptions o)
         : level(std::move(lv)), options(std::move(o)) {}
@@ -56,7 +58,19 @@ struct CameraFrames::Impl {
             const LevelCheckpoint& cp = cps[static_cast<std::size_t>(p.next_checkpoint) % cps.size()];
             to_next[i] = (world.state(ids[i]).position - (cp.a + cp.b) * 0.5).length();
         }
+        // A finisher stays where it finished: its checkpoints passed stop at
+        // the race's laps (the World goes on counting as it rolls on).
+        if (options.race_laps > 0)
+            for (std::size_t i = 0; i < ids.size(); ++i)
+                if (laps[i] >= options.race_laps) {
+                    if (finished_at.size() < ids.size()) finished_at.assign(ids.size(), 0);
+                    if (finished_at[i] == 0) finished_at[i] = world.tick();
+                    passed[i] = static_cast<long>(options.race_laps) * static_cast<long>(cps.size());
+                }
         std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+            const bool fa = !finished_at.empty() && finished_at[a] > 0, fb = !finished_at.empty() && finished_at[b] > 0;
+            if (fa != fb) return fa;
+            if (fa) return finished_at[a] < finished_at[b];
             if (passed[a] != passed[b]) return passed[a] > passed[b];
             return to_next[a] < to_next[b];
         });
@@ -72,8 +86,12 @@ struct CameraFrames::Impl {
         const int line = 9 * s, pad = 4 * s;
         std::vector<std::string> rows;
         char buf[64];
+        const int of = options.race_laps;
         for (std::size_t k = 0; k < order.size() && k < cars; ++k) {
-            std::snprintf(buf, sizeof buf, "%zu  CAR %zu  L%d", k + 1, order[k] + 1, laps[order[k]] + 1);
+            const int done = laps[order[k]];
+            if (of > 0 && done >= of) std::snprintf(buf, sizeof buf, "%zu  CAR %zu  FIN", k + 1, order[k] + 1);
+            else if (of > 0) std::snprintf(buf, sizeof buf, "%zu  CAR %zu  L%d/%d", k + 1, order[k] + 1, done + 1, of);
+            else std::snprintf(buf, sizeof buf, "%zu  CAR %zu  L%d", k + 1, order[k] + 1, done + 1);
             rows.emplace_back(buf);
         }
         int w = 0;

@@ -165,6 +165,16 @@ std::vector<Vec2> racingLineFor(const ReplayDef& replay, const RenderJobOptions&
     }
 }
 
+// A race's laps as its replay's expect block gives them: the most any car is
+// to complete (traction race writes each car's laps; the winner's are the
+// race's). 0 when the replay says nothing of laps.
+int expectedLaps(const ReplayDef& replay) {
+    int laps = 0;
+    if (replay.expect)
+        for (const ReplayCarExpect& c : replay.expect->cars) laps = std::max(laps, c.laps.value_or(0));
+    return laps;
+}
+
 }  // namespace
 
 VideoRate videoRate(double tick_hz, int fps) {
@@ -223,6 +233,7 @@ RenderJobResult renderReplay(const ReplayDef& replay, const std::string& dir, co
     co.camera = options.camera;
     co.car = options.car;
     co.follow_view_height_m = options.follow_view_height_m;
+    co.race_laps = options.race_laps > 0 ? options.race_laps : expectedLaps(replay);
     if (options.camera == CameraMode::Overview) co.racing_line = racingLineFor(replay, options);
     // Frames only when asked for: the renderer holds a frame-sized canvas
     // and a cached level raster, released before the overview is drawn.

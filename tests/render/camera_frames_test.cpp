@@ -53,9 +53,10 @@ bool colourNear(const Image& img, PointF p, Rgb c, int r = 1) {
     return false;
 }
 
-// Plays the race, calling `check(frames, scene)` after every tick's frame.
+// Plays the race, drawing every `every`-th tick and calling `check(frames,
+// scene)` on it, until check returns false or the race ends.
 template <typename Check>
-void play(CameraFramesOptions o, Check check) {
+void play(CameraFramesOptions o, std::uint64_t every, Check check) {
     if (o.width == CameraFramesOptions{}.width) {  // not chosen: small
         o.width = kW;
         o.height = kH;
@@ -65,8 +66,11 @@ void play(CameraFramesOptions o, Check check) {
     for (;;) {
         const SceneSnapshot scene = captureScene(playback.world());
         frames.addTick(scene, playback.world());
-        frames.draw(scene);
-        if (!check(frames, scene) || playback.done()) return;
+        if (scene.tick % every == 0) {
+            frames.draw(scene);
+            if (!check(frames, scene)) return;
+        }
+        if (playback.done()) return;
         playback.step();
     }
 }
@@ -76,8 +80,7 @@ TEST(Cameras, FollowKeepsTheChosenCarAtTheCentre) {
     o.camera = CameraMode::Follow;
     o.car = 2;
     int checked = 0;
-    play(o, [&](const CameraFrames& f, const SceneSnapshot& s) {
-        if (s.tick % 300 != 0) return true;
+    play(o, 300, [&](const CameraFrames& f, const SceneSnapshot& s) {
         const Image img = f.frame().image();
         EXPECT_TRUE(colourNear(img, {kW / 2.0f, kH / 2.0f}, carColor(2))) << "tick " << s.tick;
         EXPECT_FALSE(colourNear(img, {kW / 2.0f, kH / 2.0f}, carColor(0), 0)) << "tick " << s.tick;
@@ -91,8 +94,7 @@ TEST(Cameras, LeaderFollowsWhoeverLeads) {
     CameraFramesOptions o;
     o.camera = CameraMode::Leader;
     std::set<std::size_t> leaders;
-    play(o, [&](const CameraFrames& f, const SceneSnapshot& s) {
-        if (s.tick % 60 != 0) return true;
+    play(o, 60, [&](const CameraFrames& f, const SceneSnapshot& s) {
         const std::size_t lead = f.order().front();
         leaders.insert(lead);
         const Image img = f.frame().image();
@@ -109,7 +111,7 @@ TEST(Cameras, OverviewShowsTheWholeLevelEveryCarAndTheRacingLine) {
     auto level = race().replay.level_def;
     auto course = computeCourse(*level, *race().replay.cars.front().def);
     o.racing_line = course->line.points;
-    play(o, [&](const CameraFrames& f, const SceneSnapshot& s) {
+    play(o, 900, [&](const CameraFrames& f, const SceneSnapshot& s) {
         if (s.tick != 900) return true;
         const Image img = f.frame().image();
         const View& v = f.view();
@@ -130,7 +132,7 @@ TEST(Cameras, OverviewShowsTheWholeLevelEveryCarAndTheRacingLine) {
     });
     // And without a line given, none is drawn.
     o.racing_line.clear();
-    play(o, [&](const CameraFrames& f, const SceneSnapshot&) {
+    play(o, 1, [&](const CameraFrames& f, const SceneSnapshot&) {
         const Image img = f.frame().image();
         int on = 0;
         for (std::size_t k = 0; k < course->line.points.size(); k += 10)
@@ -148,8 +150,7 @@ TEST(Cameras, SplitShowsFourCarsInFourQuarters) {
     o.width = 2 * kW;
     o.height = 2 * kH;
     int checked = 0;
-    play(o, [&](const CameraFrames& f, const SceneSnapshot& s) {
-        if (s.tick % 500 != 0) return true;
+    play(o, 500, [&](const CameraFrames& f, const SceneSnapshot& s) {
         const Image img = f.frame().image();
         for (int q = 0; q < 4; ++q) {
             const RectI r = f.quarter(q);
@@ -163,7 +164,7 @@ TEST(Cameras, SplitShowsFourCarsInFourQuarters) {
     EXPECT_EQ(checked, 4);  // ticks 0, 500, 1000, 1500
     // From car 2 of four: two quarters, the rest empty.
     o.car = 2;
-    play(o, [&](const CameraFrames& f, const SceneSnapshot&) {
+    play(o, 1, [&](const CameraFrames& f, const SceneSnapshot&) {
         const Image img = f.frame().image();
         const RectI r2 = f.quarter(2), r3 = f.quarter(3);
         EXPECT_TRUE(colourNear(img, centre(f.quarter(0)), carColor(2)));
@@ -171,6 +172,39 @@ TEST(Cameras, SplitShowsFourCarsInFourQuarters) {
         EXPECT_FALSE(colourNear(img, centre(r2), carColor(0), 3));
         return false;
     });
+}
+
+}  // namespace
+}  // namespace traction::render
+
+namespace traction::render {
+namespace {
+
+TEST(Cameras, TheStandingsEndAsTheRaceResultsDo) {
+    // A whole one-lap race: finishers keep the place they finished in (the
+    // World counts on as they roll past the line), the order ends as
+    // traction race's results table.
+    auto level = std::make_shared<const LevelDef>(loadLevel("city"));
+    auto buggy = std::make_shared<const VehicleDef>(loadVehicle("buggy"));
+    RaceConfig cfg;
+    cfg.cars = 3;
+    cfg.laps = 1;
+    const RaceResult result = runRace("city", level, "buggy", buggy, cfg);
+    ASSERT_TRUE(result.all_finished());
+    CameraFramesOptions o;
+    o.width = 64;
+    o.height = 36;
+    o.race_laps = 1;
+    ReplayPlayback playback(result.replay);
+    CameraFrames frames(level, o);
+    frames.addTick(captureScene(playback.world()), playback.world());
+    while (!playback.done()) {
+        playback.step();
+        frames.addTick(captureScene(playback.world()), playback.world());
+    }
+    ASSERT_EQ(frames.order().size(), 3u);
+    for (std::size_t k = 0; k < 3; ++k)
+        EXPECT_EQ(frames.order()[k], static_cast<std::size_t>(result.order[k])) << "position " << k + 1;
 }
 
 }  // namespace

@@ -125,6 +125,7 @@ int raceCommand(const Args& args) {
     if (!video.video.empty()) {
         video.frames = false;
         video.racing_line = course->line.points;  // the line the drivers raced on
+        video.race_laps = cfg.laps;
         try {
             printVideoWritten(render::renderReplay(res.replay, "", video), video, cfg.tick_hz);
         } catch (const std::exception& e) {

@@ -32,6 +32,8 @@ struct CameraFramesOptions {
     /// Drawn by the overview camera (a closed loop, m); empty: none.
     std::vector<Vec2> racing_line;
     bool race_panel = true;              ///< the positions panel, when the level has checkpoints
+    /// The race's laps, for the panel ("L2/3", "FIN" once done); 0: not known ("L2").
+    int race_laps = 0;
 };
 
 class CameraFrames {

@@ -23,6 +23,10 @@ struct RenderJobOptions {
     /// The overview camera's racing line (m); empty: the course of car 0's
     /// vehicle on the level (computeCourse), when the level gives one.
     std::vector<Vec2> racing_line;
+    /// The race's laps, for the positions panel (CameraFramesOptions::race_laps);
+    /// 0: the most laps the replay's expect block gives a car (a race's
+    /// replay: its winner's), or none.
+    int race_laps = 0;
     bool frames = true;                   ///< false: only the overview and plots
     bool pictures = true;                 ///< false: no overview or plots (frames, video only)
     double follow_view_height_m = 90.0;   ///< follow camera, m
