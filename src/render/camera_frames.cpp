@@ -18,6 +18,10 @@ namespace {
 constexpr Rgb kEmptyQuarter{28, 28, 32};  // a split's quarter with no car for it
 constexpr Rgba kDivider{0, 0, 0};
 constexpr Rgba kPanel{0, 0, 0, 160};
+// The leader camera moves to a new leader once it has led this long, s: two
+// cars side by side trade the lead tick by tick, and a cut each time would
+// shake the picture from one to the other.
+constexpr double kLeaderHoldS = 1.0;
 
 }  // namespace
 
@@ -33,6 +37,24 @@ struct CameraFrames::Impl {
     std::vector<std::size_t> order;
     std::vector<int> laps;  // by car, after the last tick
     std::vector<std::uint64_t> finished_at;  // by car: the tick it did the race's laps (0: not yet)
+    std::optional<std::size_t> followed;     // the leader camera's car
+    std::size_t challenger = 0;              // leading, not yet followed ...
+    std::uint64_t challenger_since = 0;      // ... since this tick
+
+    void followLeader(const World& world) {
+        if (order.empty()) return;
+        const std::size_t lead = order.front();
+        if (!followed || lead == *followed || *followed >= order.size()) {
+            followed = lead;
+            challenger = lead;
+            return;
+        }
+        if (lead != challenger) {
+            challenger = lead;
+            challenger_since = world.tick();
+        }
+        if (static_cast<double>(world.tick() - challenger_since) * world.dt() >= kLeaderHoldS) followed = lead;
+    }
 
     Impl(std::shared_ptr<const LevelDef> lv, CameraFramesOptions o)
         : level(std::move(lv)), options(std::move(o)) {}
@@ -146,6 +168,7 @@ CameraFrames::~CameraFrames() = default;
 void CameraFrames::addTick(const SceneSnapshot& scene, const World& world) {
     for (auto& r : impl_->renderers) r->addSkidMarks(scene);
     impl_->rank(world);
+    impl_->followLeader(world);
 }
 
 void CameraFrames::draw(const SceneSnapshot& scene) {
@@ -155,7 +178,7 @@ void CameraFrames::draw(const SceneSnapshot& scene) {
         std::size_t focus = m.options.car;
         CameraMode mode = cam;
         if (cam == CameraMode::Leader) {
-            focus = m.order.empty() ? 0 : m.order.front();
+            focus = m.followed.value_or(0);
             mode = CameraMode::Follow;
         }
         SceneRenderer& r = *m.renderers.front();
@@ -184,6 +207,7 @@ void CameraFrames::draw(const SceneSnapshot& scene) {
 
 const Canvas& CameraFrames::frame() const { return impl_->frame(); }
 const std::vector<std::size_t>& CameraFrames::order() const { return impl_->order; }
+std::size_t CameraFrames::followedLeader() const { return impl_->followed.value_or(0); }
 RectI CameraFrames::quarter(int q) const { return impl_->quarters.at(static_cast<std::size_t>(q)); }
 const View& CameraFrames::view(int quarter) const {
     const auto& rs = impl_->renderers;

@@ -91,17 +91,35 @@ TEST(Cameras, FollowKeepsTheChosenCarAtTheCentre) {
 }
 
 TEST(Cameras, LeaderFollowsWhoeverLeads) {
+    // The camera follows the leader once it has led a second (60 ticks),
+    // and never a car that has not led.
     CameraFramesOptions o;
     o.camera = CameraMode::Leader;
-    std::set<std::size_t> leaders;
-    play(o, 60, [&](const CameraFrames& f, const SceneSnapshot& s) {
-        const std::size_t lead = f.order().front();
+    std::set<std::size_t> followed, leaders;
+    std::size_t lead = 0;
+    std::uint64_t lead_since = 0;
+    int held = 0;
+    play(o, 1, [&](const CameraFrames& f, const SceneSnapshot& s) {
+        if (s.tick == 0 || f.order().front() != lead) {
+            lead = f.order().front();
+            lead_since = s.tick;
+        }
         leaders.insert(lead);
-        const Image img = f.frame().image();
-        EXPECT_TRUE(colourNear(img, {kW / 2.0f, kH / 2.0f}, carColor(lead))) << "tick " << s.tick << " leader " << lead;
+        const std::size_t car = f.followedLeader();
+        followed.insert(car);
+        if (s.tick - lead_since >= 60) {
+            EXPECT_EQ(car, lead) << "tick " << s.tick << ": led since " << lead_since;
+            ++held;
+        }
+        if (s.tick % 60 == 0) {
+            const Image img = f.frame().image();
+            EXPECT_TRUE(colourNear(img, {kW / 2.0f, kH / 2.0f}, carColor(car))) << "tick " << s.tick << " car " << car;
+        }
         return true;
     });
-    EXPECT_GE(leaders.size(), 2u) << "the lead never changed: the test cannot tell leader from car 0";
+    EXPECT_GE(followed.size(), 2u) << "the lead never changed: the test cannot tell leader from car 0";
+    for (const std::size_t car : followed) EXPECT_EQ(leaders.count(car), 1u) << "car " << car << " never led";
+    EXPECT_GT(held, 1000);
 }
 
 TEST(Cameras, OverviewShowsTheWholeLevelEveryCarAndTheRacingLine) {

@@ -2,7 +2,7 @@
 // Frames of a run or a race for the camera asked for (`traction render` and
 // `traction race` --camera, PNG frames and video alike):
 //   follow, look-ahead, chase  one car (SceneRenderer's cameras)
-//   leader                     the car leading the race, tick by tick
+//   leader                     the car leading the race (once it has led 1 s)
 //   overview                   the whole level, every car, the racing line
 //   split                      2×2: four cars, each quarter following one
 // with a race panel (every car's position and lap) over the frame when the
@@ -55,6 +55,10 @@ public:
     /// addTick, the leader first: laps and checkpoints passed, then the
     /// distance to the next checkpoint. Without checkpoints: index order.
     const std::vector<std::size_t>& order() const;
+    /// The car the leader camera follows: the leader, once it has led for a
+    /// second (cars side by side trade the lead tick by tick; the camera
+    /// cuts to a new leader, it does not shake between them).
+    std::size_t followedLeader() const;
     /// The split's quarter q: 0 top left, 1 top right, 2 bottom left, 3 bottom right, px.
     RectI quarter(int q) const;
     /// The view the last frame (or, in a split, quarter q) was drawn through.
