@@ -238,7 +238,8 @@ RenderJobResult renderReplay(const ReplayDef& replay, const std::string& dir, co
     // Frames only when asked for: the renderer holds a frame-sized canvas
     // and a cached level raster, released before the overview is drawn.
     auto renderer = pngs || video ? std::make_unique<CameraFrames>(replay.level_def, co) : nullptr;
-    FrameWriter writer(options.jobs, pngEncoder(options.png_compression));
+    // No PNG frames (a video alone): no threads waiting for them.
+    FrameWriter writer(pngs ? options.jobs : 1, pngEncoder(options.png_compression));
     std::optional<FrameWriter> video_writer;
     if (video)
         video_writer.emplace(
