@@ -1,13 +1,16 @@
 #include "traction/render/render_job.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <condition_variable>
 #include <cstdio>
 #include <deque>
 #include <exception>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <stdexcept>
 #include <thread>
 #include <utility>
@@ -20,8 +23,12 @@
 #include "traction/render/overview.hpp"
 #include "traction/render/plots.hpp"
 #include "traction/render/run_trace.hpp"
+#include "traction/render/camera_frames.hpp"
 #include "traction/render/scene_renderer.hpp"
+#include "traction/render/video_encoder.hpp"
+#include "traction/racing_line.hpp"
 #include "traction/replay_runner.hpp"
+#include "traction/speed_plan.hpp"
 #include "traction/world.hpp"
 
 namespace fs = std::filesystem;
@@ -38,18 +45,26 @@ std::string frameName(std::uint64_t tick) {
     return buf;
 }
 
-// Encodes and writes frames on worker threads while the next one is drawn
-// (PNG encoding, not drawing, is what a frame costs). At most two frames a
-// thread wait, so memory stays bounded; the first error is thrown by finish().
+// Hands frames to worker threads while the next one is drawn (encoding, not
+// drawing, is what a frame costs): PNG files on as many threads as asked,
+// each frame on its own; a video on one thread, so frames reach the encoder
+// in order (x264 has threads of its own). At most two frames a thread wait,
+// so memory stays bounded; the first error is thrown by write() or finish().
 class FrameWriter {
 public:
-    FrameWriter(unsigned threads, int compression) : compression_(compression) {
-        if (compression < 0 || compression > 9)
-            throw std::invalid_argument("PNG compression must be 0..9, got " + std::to_string(compression));
+    struct Job {
+        std::string path;  // a PNG's; "" for a video's frame
+        int width = 0, height = 0;
+        std::vector<std::uint8_t> pixels;  // Canvas::copyPixels
+    };
+    using Encode = std::function<void(const Job&)>;
+
+    /// `in_order`: one worker whatever `threads` says, taking frames as given.
+    FrameWriter(unsigned threads, Encode encode, bool in_order = false) : encode_(std::move(encode)) {
         if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
-        threads = std::min(threads, 16u);
+        threads = in_order ? 1u : std::min(threads, 16u);
         capacity_ = 2 * threads;
-        if (threads > 1)
+        if (threads > 1 || in_order)
             for (unsigned i = 0; i < threads; ++i) workers_.emplace_back([this] { work(); });
     }
     ~FrameWriter() {
@@ -63,7 +78,7 @@ public:
         Job job{path, frame.width(), frame.height(), {}};
         if (workers_.empty()) {  // one thread: here, now
             frame.copyPixels(job.pixels);
-            encode(job);
+            encode_(job);
             return;
         }
         std::unique_lock<std::mutex> lock(mutex_);
@@ -93,28 +108,19 @@ public:
     }
 
 private:
-    struct Job {
-        std::string path;
-        int width = 0, height = 0;
-        std::vector<std::uint8_t> pixels;  // Canvas::copyPixels
-    };
-    void encode(const Job& j) const {
-        writePngFile(j.path, j.width, j.height, j.pixels.data(), static_cast<std::size_t>(j.width) * 4, compression_,
-                     canvasPngLayout());
-    }
     void work() {
         for (;;) {
             Job job;
             {
                 std::unique_lock<std::mutex> lock(mutex_);
                 ready_.wait(lock, [&] { return !queue_.empty() || closing_; });
-                if (queue_.empty()) return;
+                if (queue_.empty() || error_) return;  // after an error the rest is not wanted
                 job = std::move(queue_.front());
                 queue_.pop_front();
             }
             room_.notify_one();
             try {
-                encode(job);
+                encode_(job);
             } catch (...) {
                 std::lock_guard<std::mutex> lock(mutex_);
                 if (!error_) error_ = std::current_exception();
@@ -125,7 +131,7 @@ private:
         }
     }
 
-    int compression_;
+    Encode encode_;
     std::size_t capacity_ = 2;
     std::vector<std::thread> workers_;
     std::deque<Job> queue_;
@@ -136,7 +142,55 @@ private:
     std::exception_ptr error_;
 };
 
+FrameWriter::Encode pngEncoder(int compression) {
+    if (compression < 0 || compression > 9)
+        throw std::invalid_argument("PNG compression must be 0..9, got " + std::to_string(compression));
+    return [compression](const FrameWriter::Job& j) {
+        writePngFile(j.path, j.width, j.height, j.pixels.data(), static_cast<std::size_t>(j.width) * 4, compression,
+                     canvasPngLayout());
+    };
+}
+
 }  // namespace
+
+namespace {
+
+std::vector<Vec2> racingLineFor(const ReplayDef& replay, const RenderJobOptions& options) {
+    if (!options.racing_line.empty()) return options.racing_line;
+    if (replay.level_def->checkpoints.size() < 2 || !replay.cars.front().def) return {};
+    try {
+        return computeCourse(*replay.level_def, *replay.cars.front().def)->line.points;
+    } catch (const RacingLineError&) {
+        return {};  // a level without a line: the overview without one
+    }
+}
+
+// A race's laps as its replay's expect block gives them: the most any car is
+// to complete (traction race writes each car's laps; the winner's are the
+// race's). 0 when the replay says nothing of laps.
+int expectedLaps(const ReplayDef& replay) {
+    int laps = 0;
+    if (replay.expect)
+        for (const ReplayCarExpect& c : replay.expect->cars) laps = std::max(laps, c.laps.value_or(0));
+    return laps;
+}
+
+}  // namespace
+
+VideoRate videoRate(double tick_hz, int fps) {
+    if (fps > 0) return {fps, 1};
+    // The tick rate itself when it is a whole number a player can show.
+    const double whole = std::round(tick_hz);
+    if (std::abs(tick_hz - whole) < 1e-9 && whole >= 1.0 && whole <= kMaxVideoFps) return {static_cast<int>(whole), 1};
+    return {60, 1};
+}
+
+std::uint64_t videoFrameCount(std::uint64_t ticks, double tick_hz, VideoRate rate) {
+    // Frames at k / fps for every k with k / fps ≤ ticks / tick_hz (k = 0 is
+    // the start, as tick 0 is); the slack absorbs rounding of the division.
+    const double last = static_cast<double>(ticks) / tick_hz * rate.num / rate.den;
+    return static_cast<std::uint64_t>(std::floor(last + 1e-9)) + 1;
+}
 
 RenderJobResult renderReplay(const ReplayDef& replay, const std::string& dir, const RenderJobOptions& options) {
     if (options.every < 1) throw std::invalid_argument("a frame every 0 ticks");
@@ -145,31 +199,79 @@ RenderJobResult renderReplay(const ReplayDef& replay, const std::string& dir, co
         throw std::invalid_argument("car " + std::to_string(options.car) + ": the replay has " +
                                     std::to_string(replay.cars.size()) + " cars (0.." +
                                     std::to_string(replay.cars.size() - 1) + ")");
+    if (dir.empty() && options.video.empty()) throw std::invalid_argument("neither a folder nor a video to write");
     RenderJobResult result;
+    const bool pngs = options.frames && !dir.empty();
+
+    // The video's encoder first: a file that cannot be written is found
+    // before the replay is played.
+    const VideoRate rate = videoRate(replay.tick_hz, options.fps);
+    std::unique_ptr<VideoEncoder> video;
+    std::uint64_t video_frames = 0;
+    if (!options.video.empty()) {
+        VideoOptions vo;
+        vo.width = options.width;
+        vo.height = options.height;
+        vo.fps_num = rate.num;
+        vo.fps_den = rate.den;
+        vo.crf = options.video_crf;
+        vo.preset = options.video_preset;
+        vo.threads = options.jobs;
+        video = std::make_unique<VideoEncoder>(options.video, vo);
+        video_frames = videoFrameCount(replay.ticks, replay.tick_hz, rate);
+    }
 
     // The run exactly as traction::runReplay plays it.
     ReplayPlayback playback(replay);
     World& world = playback.world();
 
-    SceneOptions so;
-    so.width = options.width;
-    so.height = options.height;
-    so.follow_view_height_m = options.follow_view_height_m;
+    // The overview camera shows the racing line the AI drivers race on
+    // (the race's own when given, else the course of car 0's vehicle).
+    CameraFramesOptions co;
+    co.width = options.width;
+    co.height = options.height;
+    co.camera = options.camera;
+    co.car = options.car;
+    co.follow_view_height_m = options.follow_view_height_m;
+    co.race_laps = options.race_laps > 0 ? options.race_laps : expectedLaps(replay);
+    if (options.camera == CameraMode::Overview) co.racing_line = racingLineFor(replay, options);
     // Frames only when asked for: the renderer holds a frame-sized canvas
     // and a cached level raster, released before the overview is drawn.
-    auto renderer = options.frames ? std::make_unique<SceneRenderer>(replay.level_def, so) : nullptr;
-    FrameWriter writer(options.jobs, options.png_compression);
+    auto renderer = pngs || video ? std::make_unique<CameraFrames>(replay.level_def, co) : nullptr;
+    // No PNG frames (a video alone): no threads waiting for them.
+    FrameWriter writer(pngs ? options.jobs : 1, pngEncoder(options.png_compression));
+    std::optional<FrameWriter> video_writer;
+    if (video)
+        video_writer.emplace(
+            1, [&](const FrameWriter::Job& j) { video->addFrame(j.pixels.data(), static_cast<std::size_t>(j.width) * 4); },
+            true);
     RunTrace trace;
+    SceneSnapshot previous;
+    std::uint64_t next_video_frame = 0;
     auto frame = [&] {
-        // Skid marks need every tick; the snapshot is cheap next to a step.
+        // Skid marks and standings need every tick; the snapshot is cheap next to a step.
         if (!renderer) return;
-        const SceneSnapshot scene = captureScene(world);
-        renderer->addSkidMarks(scene);
-        if (scene.tick % options.every != 0) return;
-        renderer->draw(scene, options.camera, options.car);
-        const std::string path = inDir(dir, frameName(scene.tick));
-        writer.write(path, renderer->frame());
-        result.frames.push_back(path);
+        SceneSnapshot scene = captureScene(world);
+        renderer->addTick(scene, world);
+        if (pngs && scene.tick % options.every == 0) {
+            renderer->draw(scene);
+            const std::string path = inDir(dir, frameName(scene.tick));
+            writer.write(path, renderer->frame());
+            result.frames.push_back(path);
+        }
+        // Video frames due by this tick, each drawn where the cars were at its
+        // time: between the last tick and this one, interpolated (a frame
+        // rate that is not the tick rate samples the motion, not the ticks).
+        const double n = static_cast<double>(scene.tick);
+        while (video && next_video_frame < video_frames) {
+            const double at = static_cast<double>(next_video_frame) * replay.tick_hz * rate.den / rate.num;  // ticks
+            if (at > n + 1e-9) break;
+            const bool on_tick = at >= n - 1e-9 || scene.tick == 0;
+            renderer->draw(on_tick ? scene : interpolateScene(previous, scene, at - (n - 1.0)));
+            video_writer->write("", renderer->frame());
+            ++next_video_frame;
+        }
+        previous = std::move(scene);
     };
 
     trace.record(world);
@@ -179,10 +281,17 @@ RenderJobResult renderReplay(const ReplayDef& replay, const std::string& dir, co
         trace.record(world);
         frame();
     }
+    if (video) {
+        video_writer->finish();
+        video->finish();  // renamed over the target only now
+        result.video = options.video;
+        result.video_frames = video->frames();
+    }
     writer.finish();  // every frame on disk, or the first error thrown
     renderer.reset();
     result.ticks = replay.ticks;
     result.state_hash = world.stateHash();
+    if (dir.empty() || !options.pictures) return result;  // a video or frames alone
 
     Canvas overview(options.width, options.height);
     drawOverview(overview, *replay.level_def, trace);

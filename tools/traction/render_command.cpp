@@ -1,8 +1,9 @@
 // `traction render REPLAY.json|LEVEL.json --out DIR [--size WxH] [--every N]
 // [--camera follow|look-ahead|overview] [--car N] [--no-frames] [--plot-size WxH]
-// [--view-height M]`: pictures of a run (frames, the overview, telemetry
-// plots) or of a level with its legend, as PNG files (SDL2 offscreen, no
-// display needed). The work is traction::render::renderReplay/renderLevel.
+// [--view-height M] [--video FILE.mp4 [--fps N] [--quality CRF] [--preset P]]`:
+// pictures of a run (frames, the overview, telemetry plots) or of a level
+// with its legend, as PNG files, and a run as an H.264 video (SDL2
+// offscreen, no display needed). The work is traction::render::renderReplay/renderLevel.
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -15,6 +16,7 @@
 #include "traction/render/canvas.hpp"
 #include "traction/render/render_job.hpp"
 #include "traction/replay.hpp"
+#include "video_options.hpp"
 
 namespace fs = std::filesystem;
 
@@ -26,22 +28,32 @@ namespace {
 
 const char* const kRenderUsage =
     "usage: traction render REPLAY.json|LEVEL.json|LEVEL --out DIR [options]\n"
+    "       traction render REPLAY.json --video FILE.mp4 [--out DIR] [options]\n"
     "  a replay: frame_NNNNNN.png (NNNNNN = tick), overview.png, plot_speed.png,\n"
-    "            plot_friction_circle.png, plot_tyre_curve.png, plot_dynamics.png, plot_gg.png\n"
+    "            plot_friction_circle.png, plot_tyre_curve.png, plot_dynamics.png, plot_gg.png;\n"
+    "            with --video, the run as an H.264 MP4 video (the frames as drawn, HUD and all)\n"
     "  a level:  level.png (the map with a legend of its surfaces)\n"
     "options:\n"
     "  --size WxH             frames, overview and level picture (default 1280x720; 1..8192 a side)\n"
     "  --every N              a frame every N ticks (default 30)\n"
-    "  --camera follow|look-ahead|chase|overview  frames follow a car (look-ahead: more\n"
-    "                         road ahead; chase: turned with the car) or show the whole\n"
-    "                         level (default follow)\n"
-    "  --car N                the car to follow and plot, from 0 (default 0)\n"
+    "  --camera follow|look-ahead|chase|leader|overview|split  frames and video follow a car\n"
+    "                         (look-ahead: more road ahead; chase: turned with the car), the\n"
+    "                         race's leader, show the whole level with every car and the\n"
+    "                         racing line, or four cars 2x2 (default follow)\n"
+    "  --car N                the car to follow and plot, from 0 (the split: cars N..N+3; default 0)\n"
     "  --no-frames            only the overview and the plots\n"
+    "  --no-pictures          only the frames (and the video): no overview or plots\n"
     "  --plot-size WxH        plots (default 960x600)\n"
     "  --view-height M        follow camera: metres of world top to bottom (default 90)\n"
     "  --png-compression N    frames' PNG deflate level, 0 (stored, fastest) .. 9 (smallest);\n"
     "                         default 1 (fast); pictures and plots use 6\n"
-    "  --jobs N               threads encoding frames while the next is drawn (default: one a core)\n";
+    "  --jobs N               threads encoding frames while the next is drawn (default: one a core)\n"
+    "  --video FILE.mp4       write the run as a video (yuv420p H.264 in MP4; --size sides even);\n"
+    "                         the old file is kept until the new one is whole\n"
+    "  --fps N                video frames a second, 1..240 (default: the replay's tick rate);\n"
+    "                         frames between ticks show the cars' poses interpolated\n"
+    "  --quality CRF          video quality, x264's CRF: 0 (lossless) .. 51 (smallest); default 20\n"
+    "  --preset P             x264 preset, ultrafast .. veryslow (default veryfast: fast, a little larger)\n";
 
 namespace {
 
@@ -76,24 +88,19 @@ int renderCommand(const Args& args) {
     while (arg.next()) {
         const std::string& a = arg.current();
         auto value = [&] { return arg.value(); };
+        if (parseFrameOption(a, arg, opt)) continue;
         if (a == "--out") out = value();
-        else if (a == "--size") parseSize(a, value(), render::kMaxCanvasSide, opt.width, opt.height);
         else if (a == "--plot-size") parseSize(a, value(), render::kMaxCanvasSide, opt.plot_width, opt.plot_height);
         else if (a == "--every") opt.every = static_cast<std::uint64_t>(parseInteger(a, value(), 1, 1000000000));
-        else if (a == "--car") opt.car = static_cast<std::size_t>(parseInteger(a, value(), 0, 1000000));
         else if (a == "--no-frames") opt.frames = false;
-        else if (a == "--view-height") opt.follow_view_height_m = parseNumber(a, value(), 1.0, 100000.0);
+        else if (a == "--no-pictures") opt.pictures = false;
         else if (a == "--png-compression") opt.png_compression = static_cast<int>(parseInteger(a, value(), 0, 9));
-        else if (a == "--jobs") opt.jobs = static_cast<unsigned>(parseInteger(a, value(), 1, 64));
-        else if (a == "--camera") {
-            const std::string v = value();
-            if (!render::parseCameraMode(v, opt.camera))
-                throw UsageError("--camera must be follow, look-ahead, chase or overview, got \"" + v + "\"");
-        } else if (arg.isOption()) throw UsageError("unknown option \"" + a + "\"");
+        else if (arg.isOption()) throw UsageError("unknown option \"" + a + "\"");
         else if (input.empty()) input = a;
         else throw UsageError("render takes one REPLAY.json or LEVEL.json");
     }
-    if (input.empty() || out.empty()) throw UsageError("render needs REPLAY.json or LEVEL.json, and --out DIR");
+    if (input.empty() || (out.empty() && opt.video.empty()))
+        throw UsageError("render needs REPLAY.json or LEVEL.json, and --out DIR");
 
     try {
         // Load first: a bad file is reported before any folder is made. A
@@ -106,8 +113,9 @@ int renderCommand(const Args& args) {
         else if (is_level) level = loadLevelFile(input);
         else replay = loadReplayFile(input);
 
+        if (is_level && !opt.video.empty()) throw UsageError("--video needs a replay: a level alone does not move");
         std::string error;
-        if (!prepareFolder(out, error)) {
+        if (!out.empty() && !prepareFolder(out, error)) {
             std::fprintf(stderr, "traction render: %s\n", error.c_str());
             return 2;
         }
@@ -118,6 +126,7 @@ int renderCommand(const Args& args) {
                         static_cast<unsigned long long>(opt.every), r.frames.front().c_str(),
                         r.frames.back().c_str());
         for (const std::string& p : r.pictures) std::printf("%s\n", p.c_str());
+        printVideoWritten(r, opt, replay.tick_hz);
         if (!is_level)
             std::printf("%llu ticks played, state hash %s\n", static_cast<unsigned long long>(r.ticks),
                         hashToHex(r.state_hash).c_str());
