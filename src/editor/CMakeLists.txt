@@ -22,6 +22,7 @@ target_link_libraries(traction_imgui_sdlrenderer PRIVATE PkgConfig::IMGUI SDL2::
 add_library(traction_editor STATIC
   editor_app.cpp
   editor_document.cpp
+  editor_note.cpp
   editor_panels.cpp
   editor_script.cpp
   editor_tools.cpp
@@ -30,7 +31,9 @@ add_library(traction_editor STATIC
   level_edits.cpp
   level_objects.cpp
   level_raster.cpp
+  level_tracks.cpp
   test_drive.cpp
+  track_shape.cpp
   $<TARGET_OBJECTS:traction_imgui_sdlrenderer>)
 add_library(traction::editor ALIAS traction_editor)
 target_compile_definitions(traction_editor PRIVATE TRACTION_BUILDING_LIBRARY)  # data_paths.hpp
@@ -42,7 +45,7 @@ target_include_directories(traction_editor PRIVATE
 # libimgui.a needs libstb (stbtt_*) at link time: the static flags of imgui.pc.
 target_link_libraries(traction_editor
   PUBLIC traction::render
-  PRIVATE PkgConfig::IMGUI ${IMGUI_STATIC_LIBRARIES} SDL2::SDL2 $<BUILD_INTERFACE:traction_build_flags>)
+  PRIVATE PkgConfig::IMGUI ${IMGUI_STATIC_LIBRARIES} SDL2::SDL2 $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> $<BUILD_INTERFACE:traction_build_flags>)
 
 # Installed as the package's component "editor" (find_package(traction
 # COMPONENTS editor)): its consumers find Dear ImGui through pkg-config, as here.

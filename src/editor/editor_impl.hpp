@@ -20,6 +20,7 @@
 #include "traction/editor/editor.hpp"
 #include "traction/editor/level_edits.hpp"
 #include "traction/editor/level_objects.hpp"
+#include "traction/editor/level_tracks.hpp"
 #include "traction/speed_plan.hpp"
 
 namespace traction::editor {
@@ -30,7 +31,7 @@ constexpr int kToolPanelWidth = 196;
 constexpr int kSidePanelWidth = 340;
 constexpr int kStatusHeight = 24;
 
-enum class Tool { Select, Polygon, Rect, Circle, Wall, Obstacle, Spawn, Checkpoint, DrivingLine };
+enum class Tool { Select, Polygon, Rect, Circle, Wall, Obstacle, Spawn, Checkpoint, DrivingLine, Track };
 
 struct ToolInfo {
     Tool tool;
@@ -87,6 +88,8 @@ struct Editor::Impl {
     bool obstacle_rect = false;      ///< the obstacle tool draws rects (else circles)
     bool obstacle_dynamic = false;   ///< … of this mass (else static)
     double obstacle_mass = 30.0;     ///< kg
+    double track_width = 14.0;       ///< m: the track tool's width at each new point
+    TrackSpec track_options;         ///< the track tool's margin and counts (its controls unused)
     double grid = 1.0;               ///< m
     bool snap = true;
     bool show_grid = true;
@@ -169,6 +172,7 @@ struct Editor::Impl {
     void toolPanel();
     void sidePanel();
     void objectPanel();
+    void trackFields(int id);  ///< the Object tab's part for an object a track made
     void layersPanel();
     void surfacesPanel();
     void levelPanel();

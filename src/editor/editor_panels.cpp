@@ -186,6 +186,27 @@ void Editor::Impl::toolPanel() {
             obstacle_mass = std::max(obstacle_mass, 0.1);
         }
     }
+    if (tool == Tool::Track) {
+        // The next track's; a track made already changes in the Object tab.
+        ImGui::Separator();
+        ImGui::TextUnformatted("Track (paint: its surface)");
+        auto number = [&](const char* label, double* v, double lo, double hi) {
+            ImGui::SetNextItemWidth(80.0f);
+            ImGui::InputDouble(label, v, 0.0, 0.0, "%.1f");
+            gui->noteItem(label);
+            *v = std::isfinite(*v) ? std::clamp(*v, lo, hi) : lo;
+        };
+        auto count = [&](const char* label, int* v, int lo, int hi) {
+            ImGui::SetNextItemWidth(80.0f);
+            ImGui::InputInt(label, v, 0, 0);
+            gui->noteItem(label);
+            *v = std::clamp(*v, lo, hi);
+        };
+        number("width m##track", &track_width, 1.0, 200.0);
+        number("wall margin m##track", &track_options.margin_m, 0.0, 100.0);
+        count("checkpoints##track", &track_options.checkpoints, 2, 100);
+        count("spawns##track", &track_options.spawns, 1, 32);
+    }
     ImGui::Separator();
     ImGui::TextUnformatted("Grid");
     static const double sizes[] = {0.25, 0.5, 1.0, 2.0, 5.0, 10.0};
@@ -342,6 +363,10 @@ void Editor::Impl::objectPanel() {
         if (smallButton("later")) moveLayer(+1, false);
     };
 
+    if (const int id = madeBy(level, ref)) {
+        trackFields(id);
+        ImGui::Separator();
+    }
     switch (ref.kind) {
         case ObjectKind::Region: {
             const LevelRegion& r = level.regions[i];
@@ -376,6 +401,11 @@ void Editor::Impl::objectPanel() {
             if (checkbox("Hidden", &hidden)) doc.edit(hidden ? "hide layer" : "show layer", [&](LevelDef& l) { setRegionHidden(l.regions[i], hidden); });
             ImGui::SameLine();
             if (checkbox("Locked", &locked)) doc.edit(locked ? "lock layer" : "unlock layer", [&](LevelDef& l) { setRegionLocked(l.regions[i], locked); });
+            if (button("Outline to wall")) {
+                int made = -1;
+                doc.edit("outline to wall", [&](LevelDef& l) { made = regionToWall(l, static_cast<int>(i)); });
+                if (made >= 0) select({{ObjectKind::Wall, made}});
+            }
             break;
         }
         case ObjectKind::Wall: {
@@ -384,6 +414,11 @@ void Editor::Impl::objectPanel() {
             if (checkbox("Loop (closed)", &loop)) doc.edit(loop ? "close wall" : "open wall", [&](LevelDef& l) { l.walls[i].loop = loop; });
             ImGui::Text("%zu points", w.points.size());
             pointsList(w.points, [i](LevelDef& l) -> std::vector<Vec2>& { return l.walls[i].points; });
+            if (w.points.size() >= 3 && button("Wall to region")) {  // in the paint surface
+                int made = -1;
+                doc.edit("wall to region", [&](LevelDef& l) { made = wallToRegion(l, static_cast<int>(i), paint_surface); });
+                if (made >= 0) select({{ObjectKind::Region, made}});
+            }
             break;
         }
         case ObjectKind::Obstacle: {
@@ -439,6 +474,39 @@ void Editor::Impl::objectPanel() {
     if (button("Duplicate")) duplicateSelection();
     ImGui::SameLine();
     if (button("Delete")) deleteSelection();
+}
+
+void Editor::Impl::trackFields(int id) {
+    const auto t = findTrack(doc.level(), id);
+    if (!t) return;
+    ImGui::TextColored(kDimText, "made by track %d: drag its points, width knobs and middles", id);
+    auto apply = [this, id](const std::function<void(LevelTrack&)>& change) {
+        return [id, change](LevelDef& l, double) {
+            if (auto tr = findTrack(l, id)) {
+                change(*tr);
+                setTrack(l, *tr);
+            }
+        };
+    };
+    numberField("Wall margin (m)##track", t->spec.margin_m, [=](LevelDef& l, double v) {
+        apply([v](LevelTrack& tr) { tr.spec.margin_m = std::clamp(v, 0.0, 100.0); })(l, v);
+    }, "%.1f");
+    numberField("Checkpoints##trackcount", t->spec.checkpoints, [=](LevelDef& l, double v) {
+        apply([v](LevelTrack& tr) { tr.spec.checkpoints = static_cast<int>(std::clamp(std::round(v), 2.0, 100.0)); })(l, v);
+    }, "%.0f");
+    numberField("Spawns##trackcount", t->spec.spawns, [=](LevelDef& l, double v) {
+        apply([v](LevelTrack& tr) { tr.spec.spawns = static_cast<int>(std::clamp(std::round(v), 1.0, 32.0)); })(l, v);
+    }, "%.0f");
+    ImGui::Text("%zu control points, %s", t->spec.controls.size(), t->surface.c_str());
+    if (button("Detach track")) {
+        doc.edit("detach track", [&](LevelDef& l) { detachTrack(l, id); });
+        say("track " + std::to_string(id) + " detached: its objects are plain now");
+    }
+    ImGui::SameLine();
+    if (button("Delete track")) {
+        doc.edit("delete track", [&](LevelDef& l) { deleteTrack(l, id); });
+        select({});
+    }
 }
 
 void Editor::Impl::layersPanel() {

@@ -50,6 +50,7 @@ const std::vector<ToolInfo>& toolTable() {
         {Tool::Spawn, "spawn", SDLK_s, "click to place, drag to set the heading"},
         {Tool::Checkpoint, "checkpoint", SDLK_k, "drag across the track from one wall to the other; the last one is the finish"},
         {Tool::DrivingLine, "line", SDLK_l, "click the driving line's corners in driving order; Enter or the first corner closes it"},
+        {Tool::Track, "track", SDLK_t, "click the centreline's points in driving order, the first at the finish; Enter or the first point makes the track"},
     };
     return tools;
 }
@@ -89,7 +90,7 @@ std::optional<Handle> Editor::Impl::handleAt(int x, int y) const {
             const render::PointF p = view.toScreen(h.position);
             const double d = std::hypot(static_cast<double>(p.x) - x, static_cast<double>(p.y) - y);
             // Corners win over edge middles at the same distance.
-            const double bias = h.kind == HandleKind::EdgeMiddle ? 0.5 : 0.0;
+            const double bias = h.kind == HandleKind::EdgeMiddle || h.kind == HandleKind::TrackInsert ? 0.5 : 0.0;
             if (d + bias < best_d) {
                 best_d = d + bias;
                 best = h;
@@ -131,6 +132,23 @@ void Editor::Impl::finishDraft() {
                 select({{ObjectKind::DrivingLine, 0}});
             }
             break;
+        case Tool::Track:
+            if (n >= 3) {
+                LevelTrack t;
+                t.spec = track_options;
+                t.spec.controls.clear();
+                for (Vec2 p : draft) t.spec.controls.push_back({p, track_width});
+                t.surface = doc.level().surfaces[static_cast<std::size_t>(paint_surface)].name;
+                std::string report;
+                int id = 0;
+                doc.edit("add track", [&](LevelDef& l) { id = addTrack(l, t, report); });
+                say(report);
+                if (id) {
+                    const std::vector<ObjectRef> made = trackObjects(doc.level(), id);
+                    if (!made.empty()) select({made.front()});
+                }
+            }
+            break;
         default: break;
     }
     draft.clear();
@@ -150,7 +168,12 @@ void Editor::Impl::mouseDown(Uint8 button, int x, int y, int /*clicks*/) {
     }
     if (button == SDL_BUTTON_RIGHT) {
         // A right click on a corner deletes it; anywhere else ends a draft.
-        if (auto h = handleAt(x, y); h && h->kind == HandleKind::Vertex) {
+        if (auto h = handleAt(x, y); h && h->kind == HandleKind::TrackPoint) {
+            const Handle hv = *h;
+            bool ok = true;
+            doc.edit("delete track point", [&](LevelDef& l) { ok = deleteTrackPoint(l, madeBy(l, hv.object), hv.index); });
+            if (!ok) say("a track needs at least 3 points");
+        } else if (h && h->kind == HandleKind::Vertex) {
             const Handle hv = *h;
             bool ok = true;
             doc.edit("delete corner", [&](LevelDef& l) { ok = deleteVertex(l, hv.object, hv.index); });
@@ -170,7 +193,15 @@ void Editor::Impl::mouseDown(Uint8 button, int x, int y, int /*clicks*/) {
             if (auto h = handleAt(x, y)) {
                 drag.kind = DragKind::Handle;
                 drag.handle = *h;
-                if (h->kind == HandleKind::EdgeMiddle) {
+                if (h->kind == HandleKind::TrackInsert) {
+                    // Dragging a stretch's middle adds a control point there.
+                    drag.handle.kind = HandleKind::TrackPoint;
+                    drag.handle.index = h->index + 1;
+                    drag.inserting = true;
+                    doc.beginGesture("add track point");
+                    const Handle edge = *h;
+                    doc.updateGesture([&](LevelDef& l) { insertTrackPoint(l, madeBy(l, edge.object), edge.index, snapped(edge.position)); });
+                } else if (h->kind == HandleKind::EdgeMiddle) {
                     // Dragging an edge's middle makes a new corner there.
                     drag.handle.kind = HandleKind::Vertex;
                     drag.handle.index = h->index + 1;
@@ -179,7 +210,10 @@ void Editor::Impl::mouseDown(Uint8 button, int x, int y, int /*clicks*/) {
                     const Handle edge = *h;
                     doc.updateGesture([&](LevelDef& l) { insertVertex(l, edge.object, edge.index, snapped(edge.position)); });
                 } else {
-                    doc.beginGesture(h->kind == HandleKind::Vertex ? "move corner" : "reshape");
+                    doc.beginGesture(h->kind == HandleKind::Vertex       ? "move corner"
+                                     : h->kind == HandleKind::TrackPoint ? "move track point"
+                                     : h->kind == HandleKind::TrackWidth ? "set track width"
+                                                                         : "reshape");
                 }
                 if (drag.handle.kind == HandleKind::Vertex) {
                     select({drag.handle.object});
@@ -227,7 +261,8 @@ void Editor::Impl::mouseDown(Uint8 button, int x, int y, int /*clicks*/) {
         }
         case Tool::Polygon:
         case Tool::Wall:
-        case Tool::DrivingLine: {
+        case Tool::DrivingLine:
+        case Tool::Track: {
             const std::size_t need = tool == Tool::Wall ? 2 : 3;
             if (draft.size() >= need) {
                 const render::PointF f = view.toScreen(draft.front());
@@ -289,7 +324,9 @@ void Editor::Impl::mouseMove(int x, int y) {
         case DragKind::Handle: {
             const Handle h = drag.handle;
             // A new corner: the gesture re-applies the insert at the new place.
-            if (drag.inserting)
+            if (drag.inserting && h.kind == HandleKind::TrackPoint)
+                doc.updateGesture([&](LevelDef& l) { insertTrackPoint(l, madeBy(l, h.object), h.index - 1, s); });
+            else if (drag.inserting)
                 doc.updateGesture([&](LevelDef& l) { insertVertex(l, h.object, h.index - 1, s); });
             else
                 doc.updateGesture([&](LevelDef& l) { dragHandle(l, h, s, angle_step); });

@@ -56,12 +56,12 @@ void outline(render::Canvas& c, const render::View& v, const LevelDef& level, Ob
 
 void drawHandle(render::Canvas& c, const render::View& v, const Handle& h, bool active) {
     const PointF p = v.toScreen(h.position);
-    if (h.kind == HandleKind::EdgeMiddle) {
+    if (h.kind == HandleKind::EdgeMiddle || h.kind == HandleKind::TrackInsert) {
         c.fillCircle(p, 3.5f, Rgba{255, 255, 255, 150});
         return;
     }
     if (h.kind == HandleKind::RectRotate || h.kind == HandleKind::SpawnHeading || h.kind == HandleKind::SlopeArrow ||
-        h.kind == HandleKind::CircleRim) {
+        h.kind == HandleKind::CircleRim || h.kind == HandleKind::TrackWidth) {
         // Knobs that turn (orange) apart from the one that points downhill (blue).
         c.fillCircle(p, 5.5f, kHandleEdge);
         c.fillCircle(p, 4.0f, active ? kDraftColor : h.kind == HandleKind::SlopeArrow ? Rgba{90, 170, 255} : Rgba{255, 200, 60});
@@ -171,6 +171,10 @@ void Editor::Impl::drawOverlays() {
                 if (h.kind == HandleKind::RectRotate || h.kind == HandleKind::SpawnHeading || h.kind == HandleKind::SlopeArrow) {
                     c.line(view.toScreen(objectCenter(level, ref)), view.toScreen(h.position), 1.5f, kSelectColor);
                 }
+                if (h.kind == HandleKind::TrackWidth)  // from its control point (the one before it in the list)
+                    for (const Handle& p : hs)
+                        if (p.kind == HandleKind::TrackPoint && p.index == h.index)
+                            c.line(view.toScreen(p.position), view.toScreen(h.position), 1.5f, kSelectColor);
                 const bool active = (drag.kind == DragKind::Handle && drag.handle.object == h.object &&
                                      drag.handle.kind == h.kind && drag.handle.index == h.index) ||
                                     (h.kind == HandleKind::Vertex && ref == selection[0] && h.index == selected_vertex);
@@ -178,6 +182,20 @@ void Editor::Impl::drawOverlays() {
             }
         }
 
+    // A track being drawn: its centreline and edges as they would be, closed.
+    if (tool == Tool::Track && !draft.empty()) {
+        std::vector<TrackControl> controls;
+        for (Vec2 p : draft) controls.push_back({p, track_width});
+        if (mouse_x >= 0) controls.push_back({snapped(toWorld(mouse_x, mouse_y)), track_width});
+        const std::vector<TrackSample> samples = sampleCentreline(controls, 2.0);
+        if (!samples.empty()) {
+            std::vector<Vec2> centre;
+            for (const TrackSample& t : samples) centre.push_back(t.p);
+            c.polyline(screen(view, centre), 1.0f, Rgba{255, 220, 0, 140}, true);
+            c.polyline(screen(view, offsetLoop(samples, 0.0, +1.0)), 2.0f, kDraftColor, true);
+            c.polyline(screen(view, offsetLoop(samples, 0.0, -1.0)), 2.0f, kDraftColor, true);
+        }
+    }
     // The shape being drawn, to the cursor.
     if (!draft.empty()) {
         std::vector<PointF> pts = screen(view, draft);

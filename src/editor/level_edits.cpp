@@ -4,6 +4,8 @@
 #include <cmath>
 #include <map>
 
+#include "editor_note.hpp"
+#include "traction/editor/level_tracks.hpp"
 #include "traction/physics/constants.hpp"
 
 namespace traction::editor {
@@ -40,7 +42,8 @@ void dragShapeHandle(LevelShape& s, const Handle& h, Vec2 to, double step) {
             if (s.kind == ShapeKind::Polygon && h.index >= 0 && h.index < static_cast<int>(s.points.size()))
                 s.points[static_cast<std::size_t>(h.index)] = to;
             break;
-        case HandleKind::CircleRim: s.radius = (to - s.center).length(); break;
+        // To the centimetre, as shown (issue 23: the rim saved 6.430007776045072).
+        case HandleKind::CircleRim: s.radius = std::max(0.01, std::round((to - s.center).length() * 100.0) / 100.0); break;
         case HandleKind::RectCorner: {
             // The opposite corner stays; the rect keeps its angle.
             const auto c = rectCorners(s.center, s.size, s.angle_deg);
@@ -91,7 +94,21 @@ ObjectRef moveItem(std::vector<T>& items, ObjectRef ref, int to) {
 }  // namespace
 
 void translate(LevelDef& level, const std::vector<ObjectRef>& objects, Vec2 d) {
-    for (const ObjectRef& ref : objects) {
+    // What a track made moves with its centreline, once however many of its
+    // objects are in the list.
+    std::vector<int> tracks;
+    for (const ObjectRef& ref : objects)
+        if (const int id = madeBy(level, ref); id && std::find(tracks.begin(), tracks.end(), id) == tracks.end())
+            tracks.push_back(id);
+    std::vector<ObjectRef> plain;
+    for (const ObjectRef& ref : objects)
+        if (!madeBy(level, ref)) plain.push_back(ref);
+    for (int id : tracks) {
+        auto t = findTrack(level, id);
+        for (TrackControl& c : t->spec.controls) c.point = c.point + d;
+        setTrack(level, *t);
+    }
+    for (const ObjectRef& ref : plain) {
         if (!exists(level, ref)) continue;
         const auto i = static_cast<std::size_t>(ref.index);
         switch (ref.kind) {
@@ -131,6 +148,10 @@ bool pointsClosed(const LevelDef& level, ObjectRef ref) {
 
 void dragHandle(LevelDef& level, const Handle& h, Vec2 to, double step) {
     if (!exists(level, h.object)) return;
+    if (h.kind == HandleKind::TrackPoint || h.kind == HandleKind::TrackWidth) {
+        dragTrackHandle(level, h, to);
+        return;
+    }
     const auto i = static_cast<std::size_t>(h.object.index);
     if (LevelShape* s = shapeOf(level, h.object)) {
         if (h.kind == HandleKind::SlopeArrow && h.object.kind == ObjectKind::Region) {
@@ -183,6 +204,22 @@ std::vector<ObjectRef> duplicate(LevelDef& level, const std::vector<ObjectRef>& 
             case ObjectKind::Checkpoint: level.checkpoints.push_back(level.checkpoints[i]); break;
             case ObjectKind::DrivingLine: break;
         }
+        // A copy is plain: the track it came from makes its own objects.
+        nlohmann::json note;
+        auto untag = [&](LevelNotes& notes) {
+            note = editorNote(notes);
+            note.erase("track");
+            setEditorNote(notes, note);
+        };
+        const auto c = static_cast<std::size_t>(copy.index);
+        switch (copy.kind) {
+            case ObjectKind::Region: untag(level.regions[c].notes); break;
+            case ObjectKind::Wall: untag(level.walls[c].notes); break;
+            case ObjectKind::Obstacle: untag(level.obstacles[c].notes); break;
+            case ObjectKind::Spawn: untag(level.spawns[c].notes); break;
+            case ObjectKind::Checkpoint: untag(level.checkpoints[c].notes); break;
+            case ObjectKind::DrivingLine: break;
+        }
         translate(level, {copy}, offset);
         added.push_back(copy);
     }
@@ -190,12 +227,22 @@ std::vector<ObjectRef> duplicate(LevelDef& level, const std::vector<ObjectRef>& 
 }
 
 void erase(LevelDef& level, std::vector<ObjectRef> objects) {
+    // A part of a track goes with the whole track (detach it to delete one part).
+    std::vector<int> tracks;
+    for (const ObjectRef& ref : objects)
+        if (const int id = madeBy(level, ref)) tracks.push_back(id);
+    for (int id : tracks)
+        for (const ObjectRef& ref : trackObjects(level, id)) objects.push_back(ref);
+    std::vector<LevelTrack> gone;
+    for (int id : tracks)
+        if (auto t = findTrack(level, id)) gone.push_back(*t);
     eraseIndices(level.regions, indicesOf(objects, ObjectKind::Region));
     eraseIndices(level.walls, indicesOf(objects, ObjectKind::Wall));
     eraseIndices(level.obstacles, indicesOf(objects, ObjectKind::Obstacle));
     eraseIndices(level.spawns, indicesOf(objects, ObjectKind::Spawn));
     eraseIndices(level.checkpoints, indicesOf(objects, ObjectKind::Checkpoint));
     if (!indicesOf(objects, ObjectKind::DrivingLine).empty()) level.driving_line = LevelDrivingLine{};
+    for (const LevelTrack& t : gone) detachTrack(level, t.id);  // its definition (its objects are gone)
 }
 
 ObjectRef reorder(LevelDef& level, ObjectRef ref, int to) {

@@ -4,6 +4,9 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "editor_note.hpp"
+#include "traction/editor/level_tracks.hpp"
+
 namespace traction::editor {
 
 namespace {
@@ -14,8 +17,6 @@ constexpr ObjectKind kKinds[] = {ObjectKind::Region, ObjectKind::Wall, ObjectKin
 // A spawn is drawn as a car-sized arrow (level_art.cpp): 4.8 m long, 3 m wide
 // with its rim; picked within this radius of its centre, m.
 constexpr double kSpawnPickRadius = 2.6;
-
-constexpr const char* kEditorNote = "_editor";
 
 double distanceToPolyline(const std::vector<Vec2>& pts, bool closed, Vec2 p) {
     double best = 1e300;
@@ -56,26 +57,16 @@ void shapeHandles(std::vector<Handle>& out, ObjectRef ref, const LevelShape& s, 
 }
 
 bool noteHas(const LevelRegion& r, const char* flag) {
-    for (const LevelNote& n : r.notes)
-        if (n.key == kEditorNote) return n.json.find(std::string("\"") + flag + "\":true") != std::string::npos;
-    return false;
+    const nlohmann::json note = editorNote(r.notes);
+    return note.contains(flag) && note[flag].is_boolean() && note[flag].get<bool>();
 }
 
-void setNoteFlags(LevelRegion& r, bool hidden, bool locked) {
-    std::string json;
-    if (hidden) json += "\"hidden\":true";
-    if (locked) json += std::string(json.empty() ? "" : ",") + "\"locked\":true";
-    auto it = std::find_if(r.notes.begin(), r.notes.end(), [](const LevelNote& n) { return n.key == kEditorNote; });
-    if (json.empty()) {
-        if (it != r.notes.end()) r.notes.erase(it);
-        return;
-    }
-    if (it != r.notes.end()) {
-        it->json = "{" + json + "}";
-        return;
-    }
-    r.notes.push_back({kEditorNote, "{" + json + "}"});
-    std::sort(r.notes.begin(), r.notes.end(), [](const LevelNote& a, const LevelNote& b) { return a.key < b.key; });
+// Sets or clears one flag, leaving the note's other keys (a track's tag) as they are.
+void setNoteFlag(LevelRegion& r, const char* flag, bool on) {
+    nlohmann::json note = editorNote(r.notes);
+    if (on) note[flag] = true;
+    else note.erase(flag);
+    setEditorNote(r.notes, note);
 }
 
 bool pickable(const LevelDef& level, ObjectRef ref, const PickFilter& filter) {
@@ -188,6 +179,7 @@ Vec2 objectCenter(const LevelDef& level, ObjectRef ref) {
 std::vector<Handle> handlesOf(const LevelDef& level, ObjectRef ref, double knob_m) {
     std::vector<Handle> out;
     if (!exists(level, ref)) return out;
+    if (const int track = madeBy(level, ref)) return trackHandles(level, ref, track);
     const auto i = static_cast<std::size_t>(ref.index);
     switch (ref.kind) {
         case ObjectKind::Region: {
@@ -276,7 +268,7 @@ std::vector<ObjectRef> objectsInBox(const LevelDef& level, const Aabb& box, Pick
 
 bool regionHidden(const LevelRegion& region) { return noteHas(region, "hidden"); }
 bool regionLocked(const LevelRegion& region) { return noteHas(region, "locked"); }
-void setRegionHidden(LevelRegion& region, bool hidden) { setNoteFlags(region, hidden, regionLocked(region)); }
-void setRegionLocked(LevelRegion& region, bool locked) { setNoteFlags(region, regionHidden(region), locked); }
+void setRegionHidden(LevelRegion& region, bool hidden) { setNoteFlag(region, "hidden", hidden); }
+void setRegionLocked(LevelRegion& region, bool locked) { setNoteFlag(region, "locked", locked); }
 
 }  // namespace traction::editor

@@ -58,6 +58,9 @@ enum class HandleKind {
     SpawnHeading,  ///< turns a spawn
     CheckpointEnd, ///< moves one end of a checkpoint (index 0: a, 1: b)
     SlopeArrow,    ///< sets a region's downhill direction
+    TrackPoint,    ///< moves a track's control point (index: the point; level_tracks.hpp)
+    TrackWidth,    ///< sets the track's width at a control point (index: the point)
+    TrackInsert,   ///< half way along a stretch of a track: dragging adds a control point (index: the stretch)
 };
 
 struct Handle {
@@ -67,7 +70,8 @@ struct Handle {
     Vec2 position;  ///< where it is drawn and grabbed, m
 };
 
-/// The handles of an object; `knob_m` is how far a rotation knob or an arrow
+/// The handles of an object (of an object a track made: the track's, so
+/// its centreline is what is reshaped); `knob_m` is how far a rotation knob or an arrow
 /// tip sits out from its object, m (a few pixels' worth at the current zoom).
 std::vector<Handle> handlesOf(const LevelDef& level, ObjectRef ref, double knob_m);
 
