@@ -15,6 +15,9 @@
 
 #include "traction/editor/editor.hpp"
 #include "traction/editor/level_edits.hpp"
+#include "traction/editor/level_tracks.hpp"
+#include "traction/level_drivability.hpp"
+#include "traction/level_geometry.hpp"
 #include "traction/level_io.hpp"
 #include "traction/render/image.hpp"
 #include "traction/render/palette.hpp"
@@ -670,4 +673,104 @@ TEST(EditorQuit, UnsavedChangesAreAskedAbout) {
     u.run("tool circle\ndrag 50 50 52 50\nkey ctrl+q\nframe 2\npress Discard");
     EXPECT_TRUE(u.editor().finished());
     fs::remove_all(dir);
+}
+
+namespace {
+
+// The eight clicks of tests/editor/data/track_tool.txt: a 430 m lap
+// counter-clockwise from the finish at (100, 20).
+const char* kTrackClicks = R"(tool track
+click 100 20
+click 170 25
+click 180 60
+click 160 100
+click 100 95
+click 40 100
+click 20 60
+click 35 22
+key Return)";
+
+double nearestWall(const LevelWall& w, Vec2 p) {
+    double best = 1e300;
+    for (std::size_t k = 0; k < w.points.size(); ++k)
+        best = std::min(best, distanceToSegment(p, w.points[k], w.points[(k + 1) % w.points.size()]));
+    return best;
+}
+
+}  // namespace
+
+TEST(EditorTrack, TheTrackToolMakesAWholeCircuitAsOneStep) {
+    Session s(blank());
+    s.run(std::string("press Surfaces\npress paint concrete\n") + kTrackClicks);
+    const LevelDef& l = s.level();
+    // The walled square round it went; the track's own two loops stand 9 m
+    // (half the 14 m width and the 2 m margin) either side of its points.
+    ASSERT_EQ(l.regions.size(), 2u);
+    ASSERT_EQ(l.walls.size(), 2u);
+    EXPECT_EQ(l.checkpoints.size(), 8u);
+    EXPECT_EQ(l.spawns.size(), 4u);
+    EXPECT_GT(l.driving_line.points.size(), 30u);
+    for (const LevelRegion& r : l.regions) EXPECT_EQ(r.surface, l.findSurface("concrete"));
+    for (const LevelWall& w : l.walls) {
+        EXPECT_TRUE(w.loop);
+        EXPECT_NEAR(nearestWall(w, {180, 60}), 9.0, 0.3);
+    }
+    // What traction check --strict asks: no problems, no warnings.
+    EXPECT_TRUE(levelProblems(l, "t").empty());
+    EXPECT_TRUE(drivabilityWarnings(l).empty());
+    // The link and the centreline survive saving, as notes the game ignores.
+    const std::string json = s.saved();
+    EXPECT_TRUE(contains(json, R"("_editor": {"tracks":[{"checkpoints":8,"id":1,"lap":true,"margin":2.0,"points":[[100.0,20.0,14.0],[170.0,25.0,14.0])")) << json;
+    EXPECT_TRUE(loadLevelText(json, "t") == l);
+    // One undo takes it all back: the square, its spawn, nothing painted.
+    s.run("key ctrl+z");
+    EXPECT_TRUE(s.level() == blank());
+}
+
+TEST(EditorTrack, EditingTheCentrelineMovesItsWallsUntilDetached) {
+    Session s(blank());
+    s.run(kTrackClicks);
+    ASSERT_EQ(findTrack(s.level(), 1).has_value(), true);
+    const std::vector<LevelWall> before = s.level().walls;
+    // Any part of the track selected shows the track's handles: the point at
+    // (170, 25) dragged to (176, 14), one undo step.
+    const std::size_t undo = s.editor().document().undoDepth();
+    s.run("tool select\nclick 135 24\ndrag 170 25 176 14");
+    EXPECT_EQ(s.editor().document().undoDepth(), undo + 1);
+    EXPECT_EQ(findTrack(s.level(), 1)->spec.controls[1].point, (Vec2{176, 14}));
+    ASSERT_EQ(s.level().walls.size(), 2u);
+    for (const LevelWall& w : s.level().walls) {
+        EXPECT_NEAR(nearestWall(w, {176, 14}), 9.0, 0.5);
+        EXPECT_GT(std::fabs(nearestWall(w, {170, 25}) - 9.0), 2.0);  // the old place: no longer 9 m off either wall
+    }
+    EXPECT_TRUE(levelProblems(s.level(), "t").empty());
+    // The width knob of the first point, 7 m to its left (north, driving
+    // east), out to 10 m: the walls there stand 12 m off.
+    s.run("drag 100 27 100 30");
+    EXPECT_EQ(findTrack(s.level(), 1)->spec.controls[0].width_m, 20.0);
+    for (const LevelWall& w : s.level().walls) EXPECT_NEAR(nearestWall(w, {100, 20}), 12.0, 0.3);
+    s.run("key ctrl+z\nkey ctrl+z");
+    EXPECT_EQ(s.level().walls, before);
+    // Detached, the objects stay as they are and a drag there moves a wall
+    // corner, not the track.
+    s.run("click 135 24\npress Object\npress Detach track");
+    EXPECT_TRUE(levelTracks(s.level()).empty());
+    EXPECT_EQ(s.level().walls, [&] {
+        std::vector<LevelWall> plain = before;
+        for (LevelWall& w : plain) w.notes.clear();
+        return plain;
+    }());
+    EXPECT_FALSE(contains(s.saved(), "\"track\""));
+}
+
+TEST(EditorTrack, OutlineToWallAndWallToRegion) {
+    Session s(withGrassSquare());
+    s.run("tool select\nclick 30 30\npress Object\npress Outline to wall");
+    ASSERT_EQ(s.level().walls.size(), 2u);
+    EXPECT_EQ(s.level().walls[1].points, (std::vector<Vec2>{{20, 20}, {60, 20}, {60, 60}, {20, 60}}));
+    EXPECT_TRUE(s.level().walls[1].loop);
+    s.run("press Surfaces\npress paint ice\nclick 60 40\npress Object\npress Wall to region");
+    ASSERT_EQ(s.level().regions.size(), 2u);
+    EXPECT_EQ(s.level().regions[1].surface, s.level().findSurface("ice"));
+    EXPECT_EQ(s.level().regions[1].shape.points, s.level().walls[1].points);
 }

@@ -1,7 +1,8 @@
 # The level editor: scripted sessions through the real UI (headless).
 add_executable(editor_tests
   ${CMAKE_CURRENT_LIST_DIR}/editor_test.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/level_raster_test.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/level_raster_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/track_shape_test.cpp)
 # White-box: the raster is the editor's own (src/editor/level_raster.hpp).
 target_include_directories(editor_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/editor)
 target_link_libraries(editor_tests PRIVATE traction::editor GTest::gtest_main
@@ -45,3 +46,7 @@ foreach(level city offroad snow)
       -DSCRIPT=${edit_data}/no_edits.txt -DOUT=${CMAKE_CURRENT_BINARY_DIR}/edit_round_trip_${level}.json
       -P ${CMAKE_CURRENT_LIST_DIR}/round_trip.cmake)
 endforeach()
+add_test(NAME edit.cli.track_tool
+  COMMAND ${CMAKE_COMMAND} -DTRACTION=$<TARGET_FILE:traction_cli> -DSCRIPT=${edit_data}/track_tool.txt
+    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/edit_track_tool.json
+    -P ${CMAKE_CURRENT_LIST_DIR}/track_tool.cmake)
