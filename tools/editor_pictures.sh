@@ -17,3 +17,4 @@ shot city drawing
 shot city layers
 shot city check
 shot snow drive
+shot docs/editor/blank.json track

@@ -479,7 +479,10 @@ void Editor::Impl::objectPanel() {
 void Editor::Impl::trackFields(int id) {
     const auto t = findTrack(doc.level(), id);
     if (!t) return;
-    ImGui::TextColored(kDimText, "made by track %d: drag its points, width knobs and middles", id);
+    ImGui::PushStyleColor(ImGuiCol_Text, kDimText);
+    ImGui::TextWrapped("made by track %d: drag its points (squares), width knobs (orange) and middles (dots); "
+                       "Detach to edit its parts one by one", id);
+    ImGui::PopStyleColor();
     auto apply = [this, id](const std::function<void(LevelTrack&)>& change) {
         return [id, change](LevelDef& l, double) {
             if (auto tr = findTrack(l, id)) {
