@@ -28,6 +28,7 @@ add_library(traction_editor STATIC
   editor_tools.cpp
   editor_view.cpp
   imgui_frame.cpp
+  lap_trace.cpp
   level_edits.cpp
   level_objects.cpp
   level_raster.cpp

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "imgui_frame.hpp"
+#include "lap_trace.hpp"
 #include "level_raster.hpp"
 #include "test_drive.hpp"
 #include "traction/editor/editor.hpp"
@@ -22,6 +23,7 @@
 #include "traction/editor/level_objects.hpp"
 #include "traction/editor/level_tracks.hpp"
 #include "traction/speed_plan.hpp"
+#include "traction/world.hpp"
 
 namespace traction::editor {
 
@@ -121,6 +123,7 @@ struct Editor::Impl {
     std::shared_ptr<const LevelDef> last_drive_level;
     std::string last_drive_vehicle;
     std::vector<std::string> vehicle_choices;
+    std::unique_ptr<LapTrace> lap;  ///< the last F6 lap or F7 winner, drawn on the map until X
 
     // ---- editor_app.cpp -----------------------------------------------------
     bool start(std::string& error);
@@ -208,6 +211,10 @@ struct Editor::Impl {
     /// LoadError for a vehicle that does not load.
     std::shared_ptr<const RaceCourse> aiCourse(const std::string& what, std::shared_ptr<const VehicleDef>& vehicle);
     void saveDriveReplay(const std::string& path);
+    /// A race's after_tick that records every car into `traces` (by car index).
+    static std::function<void(World&)> traceCars(std::vector<LapTrace>& traces);
+    void showLap(LapTrace trace, const RaceCourse& course, const std::string& what);
+    void drawLap();  ///< editor_view.cpp: the lap over the level
 };
 
 /// Snapping: to the grid, or else to the centimetre (files stay readable).

@@ -593,6 +593,10 @@ bool Editor::Impl::shortcut(const SDL_Keysym& k) {
         case SDLK_HOME: fitLevel(); return true;
         case SDLK_g: snap = !snap; say(snap ? "snap to the grid: on" : "snap to the grid: off (centimetres)"); return true;
         case SDLK_h: show_grid = !show_grid; return true;
+        case SDLK_x:
+            if (lap) say("the lap cleared from the map");
+            lap.reset();
+            return true;
         case SDLK_EQUALS:
         case SDLK_PLUS:
         case SDLK_KP_PLUS: {

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <set>
 
 #include "editor_impl.hpp"
@@ -150,6 +151,8 @@ void Editor::Impl::drawOverlays() {
         }
     }
 
+    if (lap) drawLap();
+
     // What the check finds wrong, in red.
     std::set<ObjectRef> bad;
     for (const LoadError& p : doc.problems())
@@ -216,6 +219,38 @@ void Editor::Impl::drawOverlays() {
         c.polyline({a, {b.x, a.y}, b, {a.x, b.y}}, 1.0f, kSelectColor, true);
     }
     c.resetClip();
+}
+
+void Editor::Impl::drawLap() {
+    render::Canvas& c = *frame;
+    const std::vector<LapSample>& s = lap->samples;
+    // The racing line the speed plan drove, thin and white, under the route.
+    c.polyline(screen(view, lap->racing_line), 1.0f, Rgba{255, 255, 255, 110}, true);
+    if (s.size() < 2) return;
+    const LapMarks marks = lapMarks(s);
+    const double top = marks.top >= 0 ? s[static_cast<std::size_t>(marks.top)].speed_mps : 0.0;
+    // Each stretch in its speed's colour; a batch of one colour a polyline.
+    for (std::size_t i = 1; i < s.size(); ++i)
+        c.line(view.toScreen(s[i - 1].p), view.toScreen(s[i].p), 3.0f, speedColour(s[i].speed_mps, top));
+    // Braking: a red tick across the route; sliding: a yellow ring.
+    for (std::size_t i = 1; i < s.size(); ++i) {
+        const PointF p = view.toScreen(s[i].p);
+        if (s[i].sliding) c.ring(p, 4.0f, 1.5f, Rgba{255, 240, 60});
+        if (s[i].braking) c.fillRect({static_cast<int>(p.x) - 2, static_cast<int>(p.y) - 2, 5, 5}, Rgba{230, 20, 20});
+    }
+    auto label = [&](int at, const char* what) {
+        if (at < 0) return;
+        const LapSample& m = s[static_cast<std::size_t>(at)];
+        const PointF p = view.toScreen(m.p);
+        c.fillCircle(p, 5.0f, Rgba{255, 255, 255});
+        char buf[64];
+        std::snprintf(buf, sizeof buf, "%s %.0f km/h", what, m.speed_mps * 3.6);
+        c.fillRect({static_cast<int>(p.x) + 7, static_cast<int>(p.y) - 6, static_cast<int>(std::strlen(buf)) * 6 + 4, 12},
+                   Rgba{0, 0, 0, 170});
+        c.text(static_cast<int>(p.x) + 9, static_cast<int>(p.y) - 4, buf, Rgba{255, 255, 255});
+    };
+    label(marks.top, "top");
+    label(marks.slowest, "slowest");
 }
 
 std::string Editor::Impl::cursorReport() const {

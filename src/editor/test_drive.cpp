@@ -139,6 +139,20 @@ std::shared_ptr<const RaceCourse> Editor::Impl::aiCourse(const std::string& what
     }
 }
 
+std::function<void(World&)> Editor::Impl::traceCars(std::vector<LapTrace>& traces) {
+    return [&traces](World& w) {
+        const std::vector<VehicleId> ids = w.vehicles();
+        if (traces.size() < ids.size()) traces.resize(ids.size());
+        for (std::size_t k = 0; k < ids.size(); ++k) addSample(traces[k], lapSample(w.state(ids[k]), w.input(ids[k])));
+    };
+}
+
+void Editor::Impl::showLap(LapTrace trace, const RaceCourse& course, const std::string& what) {
+    trace.racing_line = course.line.points;
+    trace.what = what;
+    lap = std::make_unique<LapTrace>(std::move(trace));
+}
+
 void Editor::Impl::runAutopilot() {
     try {
         std::shared_ptr<const VehicleDef> vehicle;
@@ -149,6 +163,8 @@ void Editor::Impl::runAutopilot() {
         cfg.cars = 1;
         cfg.laps = 1;
         cfg.max_seconds = kAutopilotSeconds;
+        std::vector<LapTrace> traces;
+        cfg.after_tick = traceCars(traces);
         const RaceResult r = runRace("level.json", doc.shared(), opt.vehicle, vehicle, cfg, course);
         const RaceCarResult& c = r.cars[0];
         char buf[200];
@@ -158,6 +174,7 @@ void Editor::Impl::runAutopilot() {
         else
             std::snprintf(buf, sizeof buf, "AI lap with %s: %s", opt.vehicle.c_str(), c.why_not.c_str());
         say(buf);
+        showLap(std::move(traces[0]), *course, std::string(buf) + "; X clears the lap from the map");
     } catch (const std::exception& e) {
         say(std::string("AI lap: ") + e.what());
     }
@@ -172,6 +189,8 @@ void Editor::Impl::runAIRace() {
         RaceConfig cfg;
         cfg.cars = std::clamp(opt.race_cars, 1, static_cast<int>(limits::kDefaultMaxCars));
         cfg.laps = std::clamp(opt.race_laps, 1, 100);
+        std::vector<LapTrace> traces;
+        cfg.after_tick = traceCars(traces);
         const RaceResult r = runRace("level.json", doc.shared(), opt.vehicle, vehicle, cfg, course);
         int finished = 0, walls = 0, cars = 0;
         double stuck = 0.0;
@@ -194,6 +213,8 @@ void Editor::Impl::runAIRace() {
         std::string msg = buf;
         if (out) msg += "; car " + std::to_string(out->car) + " did not finish: " + out->why_not;
         say(msg);
+        showLap(std::move(traces[static_cast<std::size_t>(r.order[0])]), *course,
+                "the winner's race, car " + std::to_string(first.car) + "; X clears it from the map");
     } catch (const std::exception& e) {
         say(std::string("AI race: ") + e.what());
     }

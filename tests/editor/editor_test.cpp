@@ -774,3 +774,43 @@ TEST(EditorTrack, OutlineToWallAndWallToRegion) {
     EXPECT_EQ(s.level().regions[1].surface, s.level().findSurface("ice"));
     EXPECT_EQ(s.level().regions[1].shape.points, s.level().walls[1].points);
 }
+
+namespace {
+// Pixels of the level view strongly coloured (the lap's blue-green-yellow-red
+// speed ramp; the level art of this track is greys and a brown infield).
+int saturatedPixels(const render::Image& pic) {
+    int n = 0;
+    for (int y = 19; y < 720 - 24; ++y)
+        for (int x = 196; x < 1280 - 340; ++x) {
+            const Rgb c = pic.at(x, y);
+            n += std::max({c.r, c.g, c.b}) - std::min({c.r, c.g, c.b}) > 150;
+        }
+    return n;
+}
+}  // namespace
+
+TEST(EditorLap, F6DrawsTheLapOnTheMapAndXClearsIt) {
+    Session s(blank());
+    s.run(std::string(kTrackClicks) + "\ntool select\nkey Escape\nview 100 60 3.6\nframe");
+    const render::Image before = s.editor().picture().image();
+    const int plain = saturatedPixels(before);
+    s.run("key F6\nframe");
+    ASSERT_TRUE(contains(s.editor().messages().back(), "1 lap in")) << s.editor().messages().back();
+    const render::Image lap = s.editor().picture().image();
+    // A 430 m route 3 px wide at 3.6 px/m: thousands of coloured pixels.
+    EXPECT_GT(saturatedPixels(lap) - plain, 3000);
+    // Its fastest stretch is red and the pull away from the grid green:
+    // more of both than the level art has.
+    auto count = [](const render::Image& pic, auto is) {
+        int n = 0;
+        for (int y = 19; y < 696; ++y)
+            for (int x = 196; x < 940; ++x) n += is(pic.at(x, y));
+        return n;
+    };
+    auto red = [](Rgb c) { return c.r > 240 && c.g < 110 && c.b < 60; };
+    auto green = [](Rgb c) { return c.g > 190 && c.r < 120 && c.b < 120; };
+    EXPECT_GT(count(lap, red), count(before, red) + 50);
+    EXPECT_GT(count(lap, green), count(before, green) + 10);
+    s.run("key x\nframe");
+    EXPECT_EQ(saturatedPixels(s.editor().picture().image()), plain);
+}
