@@ -7,8 +7,11 @@
 //   Pan         — a middle-button drag moves the view by 7 px;
 //   DragCorner  — a polygon's corner follows the mouse (an edit every frame:
 //                 the level re-checked, the changed part of the picture redrawn);
-//   FirstFrame  — a zoom step, which redraws the whole level picture.
-// Goal (issue 9): panning and dragging a corner within 16 ms a frame.
+//   FirstFrame  — a zoom step, which redraws the whole level picture;
+//   PanWithLap  — Pan with an F6 lap drawn over the level (a 2.3 km circuit
+//                 made with the track tool across the tiles).
+// Goal (issue 9): panning and dragging a corner within 16 ms a frame; issue
+// 23: still so with the lap overlay on.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -106,6 +109,29 @@ void BM_EditorFramePan(benchmark::State& state) {
     }
 }
 BENCHMARK(BM_EditorFramePan)->Unit(benchmark::kMillisecond);
+
+void BM_EditorFramePanWithLap(benchmark::State& state) {
+    Fixture f;
+    f.run("view 500 300 0.7\ntool track\nclick 150 80\nclick 850 80\nclick 920 300\nclick 850 520\nclick 500 450\n"
+          "click 150 520\nclick 80 300\nkey Return\nkey F6");
+    const std::string said = f.ed.messages().back();
+    if (said.find("1 lap in") == std::string::npos) {
+        std::string why = said;
+        for (const LoadError& e : f.ed.document().problems()) why += "; " + std::string(e.what());
+        state.SkipWithError(why.c_str());
+        return;
+    }
+    f.run("key Escape\nview 500 300 3\ndown 500 300 middle");
+    int x = 0, step = 7;
+    for (auto _ : state) {
+        if (std::abs(x + step) > 350) step = -step;
+        x += step;
+        std::ostringstream s;
+        s << "move " << 500 + x / 3.0 << " 300";
+        f.run(s.str());
+    }
+}
+BENCHMARK(BM_EditorFramePanWithLap)->Unit(benchmark::kMillisecond);
 
 void BM_EditorFrameDragCorner(benchmark::State& state) {
     Fixture f;
