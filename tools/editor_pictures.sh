@@ -18,3 +18,4 @@ shot city layers
 shot city check
 shot snow drive
 shot docs/editor/blank.json track
+shot offroad lap

@@ -232,11 +232,12 @@ void Editor::Impl::drawLap() {
     // Each stretch in its speed's colour; a batch of one colour a polyline.
     for (std::size_t i = 1; i < s.size(); ++i)
         c.line(view.toScreen(s[i - 1].p), view.toScreen(s[i].p), 3.0f, speedColour(s[i].speed_mps, top));
-    // Braking: a red tick across the route; sliding: a yellow ring.
+    // Braking: magenta dots on the route; sliding: white rings round it
+    // (colours the speed ramp does not use).
     for (std::size_t i = 1; i < s.size(); ++i) {
         const PointF p = view.toScreen(s[i].p);
-        if (s[i].sliding) c.ring(p, 4.0f, 1.5f, Rgba{255, 240, 60});
-        if (s[i].braking) c.fillRect({static_cast<int>(p.x) - 2, static_cast<int>(p.y) - 2, 5, 5}, Rgba{230, 20, 20});
+        if (s[i].sliding) c.ring(p, 4.0f, 1.0f, Rgba{255, 255, 255, 200});
+        if (s[i].braking) c.fillRect({static_cast<int>(p.x) - 1, static_cast<int>(p.y) - 1, 3, 3}, Rgba{255, 40, 255});
     }
     auto label = [&](int at, const char* what) {
         if (at < 0) return;

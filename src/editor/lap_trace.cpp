@@ -9,6 +9,7 @@ namespace {
 constexpr double kSlideAngleRad = 0.14;  // 8°: past the buggy's peak-grip slip angle
 constexpr double kSlideRatio = 0.2;      // locking or spinning
 constexpr double kMovingMps = 3.0;       // slower than this nothing counts as a slide
+constexpr double kCornerDrop = 3.0;      // m/s a corner slows the car by, at least, and it gains again
 }  // namespace
 
 LapSample lapSample(const VehicleState& state, const DriverInput& input) {
@@ -35,11 +36,16 @@ LapMarks lapMarks(const std::vector<LapSample>& samples) {
     const double half = 0.5 * samples[static_cast<std::size_t>(m.top)].speed_mps;
     std::size_t from = 0;
     while (from < samples.size() && samples[from].speed_mps < half) ++from;
-    // A corner is where the car slowed and then sped up again: a local
-    // minimum of speed (the end of the lap is none).
-    for (std::size_t i = std::max<std::size_t>(from, 1); i + 1 < samples.size(); ++i) {
+    // A corner is where the car slowed and then sped up again, by at least
+    // kCornerDrop either way (a gear change's dip is not one): the lowest
+    // such speed past `from`.
+    const std::size_t n = samples.size();
+    std::vector<double> before(n, 0.0), after(n, 0.0);  // the fastest up to and from each sample
+    for (std::size_t i = from; i < n; ++i) before[i] = std::max(i > from ? before[i - 1] : 0.0, samples[i].speed_mps);
+    for (std::size_t i = n; i-- > from;) after[i] = std::max(i + 1 < n ? after[i + 1] : 0.0, samples[i].speed_mps);
+    for (std::size_t i = from; i < n; ++i) {
         const double v = samples[i].speed_mps;
-        if (!(v <= samples[i - 1].speed_mps && v < samples[i + 1].speed_mps)) continue;
+        if (before[i] - v < kCornerDrop || after[i] - v < kCornerDrop) continue;
         if (m.slowest < 0 || v < samples[static_cast<std::size_t>(m.slowest)].speed_mps) m.slowest = static_cast<int>(i);
     }
     return m;

@@ -34,9 +34,10 @@ LapSample lapSample(const VehicleState& state, const DriverInput& input);
 /// always, so a short lock-up still shows).
 void addSample(LapTrace& trace, const LapSample& s, double spacing_m = 0.5);
 
-/// Where the top speed was, and the slowest corner: the lowest local minimum
-/// of speed once the car has first reached half its top speed (the standing
-/// start does not count). −1 when there is none.
+/// Where the top speed was, and the slowest corner: the lowest speed the car
+/// slowed to by 3 m/s or more and gained 3 m/s or more from again, once it
+/// had first reached half its top speed (the standing start and a gear
+/// change's dip do not count). −1 when there is none.
 struct LapMarks {
     int top = -1;
     int slowest = -1;
