@@ -159,6 +159,8 @@ struct Editor::Impl {
     void finishDraft();
     void cancelDraft();
     void select(std::vector<ObjectRef> objects);
+    /// Alt+click and N: selects the object under (x, y) after the selected one (top first, round again).
+    void pickNextAt(int x, int y);
     void pruneSelection();
     std::optional<Handle> handleAt(int x, int y) const;
     void deleteSelection();

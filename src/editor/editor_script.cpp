@@ -222,6 +222,9 @@ private:
             } else if (s == "ctrl") {
                 mod |= KMOD_LCTRL;
                 held.push_back(SDLK_LCTRL);
+            } else if (s == "alt") {
+                mod |= KMOD_LALT;
+                held.push_back(SDLK_LALT);
             } else if (s == "space") {
                 held.push_back(SDLK_SPACE);
             } else {
@@ -234,6 +237,7 @@ private:
         for (auto it = held.rbegin(); it != held.rend(); ++it) {
             if (*it == SDLK_LSHIFT) mod &= static_cast<Uint16>(~KMOD_LSHIFT);
             if (*it == SDLK_LCTRL) mod &= static_cast<Uint16>(~KMOD_LCTRL);
+            if (*it == SDLK_LALT) mod &= static_cast<Uint16>(~KMOD_LALT);
             keyEvent(false, *it, mod);
         }
     }
@@ -333,7 +337,7 @@ private:
         key("Return");
     }
     void expect(const std::vector<std::string>& w, const std::string& rest) {
-        need(w, 3, "expect problems|warnings|selection N, expect modified|driving yes|no, expect message TEXT");
+        need(w, 3, "expect problems|warnings|selection N, expect modified|driving yes|no, expect message|cursor TEXT");
         const std::string& what = w[1];
         auto count = [&](std::size_t have) {
             const auto want = static_cast<std::size_t>(integer(w[2], 0, 1000000000, "the count"));
@@ -350,6 +354,11 @@ private:
         else if (what == "modified") {
             const bool want = w[2] == "yes";
             if (m_.doc.modified() != want) throw ScriptError(std::string("expected the level ") + (want ? "" : "not ") + "to be modified");
+        } else if (what == "cursor") {
+            const std::string text = trim(rest.substr(what.size()));
+            const std::string report = m_.cursorReport();
+            if (report.find(text) == std::string::npos)
+                throw ScriptError("expected the status bar's cursor report to have \"" + text + "\", it is \"" + report + "\"");
         } else if (what == "message") {
             const std::string text = trim(rest.substr(what.size()));
             if (m_.status.find(text) == std::string::npos)

@@ -227,6 +227,10 @@ void Editor::Impl::mouseDown(Uint8 button, int x, int y, int /*clicks*/) {
             // button comes up without a drag (issue 23: the driving line lay
             // over a mud patch, which no click reached).
             const std::vector<ObjectRef> under = objectsAt(doc.level(), w, pickTolerance());
+            if ((mods & KMOD_ALT) != 0) {  // Alt+click: the next object down here, wherever the last click was
+                pickNextAt(x, y);
+                return;
+            }
             std::optional<ObjectRef> hit;
             if (!under.empty()) hit = under.front();
             const bool same_place = std::abs(x - last_pick_x) <= kPickAgainPx && std::abs(y - last_pick_y) <= kPickAgainPx;
@@ -387,6 +391,22 @@ void Editor::Impl::sayPicked(ObjectRef picked, const std::vector<ObjectRef>& und
     const auto k = std::find(under.begin(), under.end(), picked) - under.begin();
     say(std::string(kindLabel(picked.kind)) + " " + std::to_string(picked.index) + " (" + std::to_string(k + 1) + " of " +
         std::to_string(under.size()) + " here: click again for the next)");
+}
+
+void Editor::Impl::pickNextAt(int x, int y) {
+    const std::vector<ObjectRef> under = objectsAt(doc.level(), toWorld(x, y), pickTolerance());
+    if (under.empty()) {
+        say("nothing here to pick");
+        return;
+    }
+    std::size_t next = 0;
+    if (selection.size() == 1)
+        if (auto at = std::find(under.begin(), under.end(), selection.front()); at != under.end())
+            next = static_cast<std::size_t>(at - under.begin() + 1) % under.size();
+    select({under[next]});
+    last_pick_x = x;
+    last_pick_y = y;
+    sayPicked(under[next], under);
 }
 
 void Editor::Impl::mouseUp(Uint8 button, int x, int y) {
@@ -593,6 +613,11 @@ bool Editor::Impl::shortcut(const SDL_Keysym& k) {
         case SDLK_HOME: fitLevel(); return true;
         case SDLK_g: snap = !snap; say(snap ? "snap to the grid: on" : "snap to the grid: off (centimetres)"); return true;
         case SDLK_h: show_grid = !show_grid; return true;
+        case SDLK_n:  // as Alt+click: the next object under the mouse
+            if (const render::RectI vp = viewport();
+                mouse_x >= vp.x && mouse_x < vp.x + vp.w && mouse_y >= vp.y && mouse_y < vp.y + vp.h)
+                pickNextAt(mouse_x, mouse_y);
+            return true;
         case SDLK_x:
             if (lap) say("the lap cleared from the map");
             lap.reset();

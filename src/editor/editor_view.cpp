@@ -269,16 +269,26 @@ std::string Editor::Impl::cursorReport() const {
                                  ? level.surfaces[static_cast<std::size_t>(surface)].name
                                  : "?";
     if (region < 0) {
-        std::snprintf(buf + len, sizeof buf - static_cast<std::size_t>(len), "%s (default surface)", name.c_str());
+        len += std::snprintf(buf + len, sizeof buf - static_cast<std::size_t>(len), "%s (default surface)", name.c_str());
     } else {
         const LevelRegion& r = level.regions[static_cast<std::size_t>(region)];
         len += std::snprintf(buf + len, sizeof buf - static_cast<std::size_t>(len), "%s (region %d%s%s%s)", name.c_str(),
                              region, r.name.empty() ? "" : " \"", r.name.c_str(), r.name.empty() ? "" : "\"");
+        len = std::min(len, static_cast<int>(sizeof buf) - 1);  // a long name was cut: what follows goes after it
         if (r.has_slope)
-            std::snprintf(buf + len, sizeof buf - static_cast<std::size_t>(len), "  slope %.1f° falling to %.0f°",
-                          r.slope.grade_deg, r.slope.downhill_deg);
+            len += std::snprintf(buf + len, sizeof buf - static_cast<std::size_t>(len), "  slope %.1f° falling to %.0f°",
+                                 r.slope.grade_deg, r.slope.downhill_deg);
     }
-    return buf;
+    std::string out = buf;
+    // What a click here may pick, top first (Alt+click or N takes the next).
+    const std::vector<ObjectRef> under = objectsAt(level, p, pickTolerance());
+    if (under.size() > 1) {
+        out += "   here:";
+        for (std::size_t k = 0; k < under.size() && k < 4; ++k)
+            out += std::string(k ? ", " : " ") + kindLabel(under[k].kind) + " " + std::to_string(under[k].index);
+        if (under.size() > 4) out += ", +" + std::to_string(under.size() - 4);
+    }
+    return out;
 }
 
 }  // namespace traction::editor

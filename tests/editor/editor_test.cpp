@@ -814,3 +814,29 @@ TEST(EditorLap, F6DrawsTheLapOnTheMapAndXClearsIt) {
     s.run("key x\nframe");
     EXPECT_EQ(saturatedPixels(s.editor().picture().image()), plain);
 }
+
+TEST(EditorTools, AltClickAndNPickTheNextObjectDownAndTheStatusBarListsThem) {
+    // A mud patch under the driving line (issue 23, point 3): Alt+click and
+    // N reach it wherever the last click was.
+    LevelDef l = withGrassSquare();
+    LevelRegion mud;
+    mud.surface = l.findSurface("mud");
+    mud.shape.kind = ShapeKind::Circle;
+    mud.shape.center = {40, 40};
+    mud.shape.radius = 4;
+    l.regions.push_back(mud);
+    l.driving_line.points = {{25, 40}, {55, 40}, {55, 55}, {25, 55}};
+    Session s(l);
+    auto last = [&] { return s.editor().messages().back(); };
+    s.run("view 40 40 20\ntool select\nclick 30 30\nclick 38 40 alt");
+    EXPECT_EQ(last(), "driving line 0 (1 of 3 here: click again for the next)");
+    s.run("click 38 40 alt");
+    EXPECT_EQ(last(), "region 1 (2 of 3 here: click again for the next)");
+    s.run("move 38 40\nkey n\nexpect selection 1");
+    EXPECT_EQ(last(), "region 0 (3 of 3 here: click again for the next)");
+    // An Alt+click moves nothing.
+    EXPECT_EQ(s.level().regions[1].shape.center, (Vec2{40, 40}));
+    // The status bar names what is under the mouse, top first.
+    s.run("move 38 40\nexpect cursor here: driving line 0, region 1, region 0");
+    EXPECT_TRUE(contains(s.fails("move 30 30\nexpect cursor here:"), "expected the status bar's cursor report"));
+}
