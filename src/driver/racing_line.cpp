@@ -18,6 +18,12 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+// "checkpoint 5 (/checkpoints/4)": the 1-based name beside the JSON path,
+// as every message a designer reads numbers things (issue 23).
+std::string checkpointName(std::size_t k) {
+    return "checkpoint " + std::to_string(k + 1) + " (/checkpoints/" + std::to_string(k) + ")";
+}
+
 Vec2 unit(Vec2 v) {
     const double l = v.length();
     return l > 1e-12 ? v * (1.0 / l) : Vec2{1.0, 0.0};
@@ -456,7 +462,7 @@ RacingLine computeRacingLine(const LevelDef& level, double car_width_m, const Ra
             }
         }
         if (gate_cell[k] < 0)
-            throw RacingLineError("checkpoint " + std::to_string(k) + " has no point " + std::to_string(keep) +
+            throw RacingLineError(checkpointName(k) + " has no point " + std::to_string(keep) +
                                   " m clear of walls and obstacles for a car " + std::to_string(car_width_m) +
                                   " m wide");
     }
@@ -469,8 +475,8 @@ RacingLine computeRacingLine(const LevelDef& level, double car_width_m, const Ra
         const std::vector<int> path = findPath(g, free_cell, cost, gate_cell[k], gate_cell[next],
                                                static_cast<int>(k), static_cast<int>(next), scratch);
         if (path.empty())
-            throw RacingLineError("no way for a car " + std::to_string(car_width_m) + " m wide from checkpoint " +
-                                  std::to_string(k) + " to checkpoint " + std::to_string(next));
+            throw RacingLineError("no way for a car " + std::to_string(car_width_m) + " m wide from " +
+                                  checkpointName(k) + " to " + checkpointName(next));
         marks[k] = static_cast<int>(raw.size());
         for (std::size_t i = 0; i + 1 < path.size(); ++i) raw.push_back(g.centre(path[i]));
     }

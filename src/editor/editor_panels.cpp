@@ -313,7 +313,7 @@ void Editor::Impl::objectPanel() {
     }
     const ObjectRef ref = selection[0];
     const auto i = static_cast<std::size_t>(ref.index);
-    ImGui::Text("%s %d   %s", kindLabel(ref.kind), ref.index, objectPointer(ref).c_str());
+    ImGui::Text("%s   %s", objectShortName(ref).c_str(), objectPointer(ref).c_str());
     ImGui::Separator();
 
     auto shapeFields = [&](const LevelShape& s, auto shapeOf) {
@@ -550,7 +550,9 @@ void Editor::Impl::layersPanel() {
                                ImGuiColorEditFlags_NoTooltip, ImVec2(12, 12));
             ImGui::SameLine();
             const bool selected = std::find(selection.begin(), selection.end(), ObjectRef{ObjectKind::Region, k}) != selection.end();
-            const std::string label = std::to_string(k) + "  " + (r.name.empty() ? std::string("(unnamed)") : r.name) +
+            // Shown 1-based, as everywhere a designer reads a number; the
+            // script's label ("layer K") keeps the JSON index.
+            const std::string label = std::to_string(k + 1) + "  " + (r.name.empty() ? std::string("(unnamed)") : r.name) +
                                       "  " + level.surfaces[static_cast<std::size_t>(r.surface)].name;
             if (ImGui::Selectable(label.c_str(), selected)) {
                 if (ImGui::GetIO().KeyShift) {

@@ -389,8 +389,8 @@ void Editor::Impl::mouseMove(int x, int y) {
 
 void Editor::Impl::sayPicked(ObjectRef picked, const std::vector<ObjectRef>& under) {
     const auto k = std::find(under.begin(), under.end(), picked) - under.begin();
-    say(std::string(kindLabel(picked.kind)) + " " + std::to_string(picked.index) + " (" + std::to_string(k + 1) + " of " +
-        std::to_string(under.size()) + " here: click again for the next)");
+    say(objectName(picked) + ", " + std::to_string(k + 1) + " of " + std::to_string(under.size()) +
+        " here: click again for the next");
 }
 
 void Editor::Impl::pickNextAt(int x, int y) {

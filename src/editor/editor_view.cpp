@@ -272,8 +272,8 @@ std::string Editor::Impl::cursorReport() const {
         len += std::snprintf(buf + len, sizeof buf - static_cast<std::size_t>(len), "%s (default surface)", name.c_str());
     } else {
         const LevelRegion& r = level.regions[static_cast<std::size_t>(region)];
-        len += std::snprintf(buf + len, sizeof buf - static_cast<std::size_t>(len), "%s (region %d%s%s%s)", name.c_str(),
-                             region, r.name.empty() ? "" : " \"", r.name.c_str(), r.name.empty() ? "" : "\"");
+        len += std::snprintf(buf + len, sizeof buf - static_cast<std::size_t>(len), "%s (region %d /regions/%d%s%s%s)", name.c_str(),
+                             region + 1, region, r.name.empty() ? "" : " \"", r.name.c_str(), r.name.empty() ? "" : "\"");
         len = std::min(len, static_cast<int>(sizeof buf) - 1);  // a long name was cut: what follows goes after it
         if (r.has_slope)
             len += std::snprintf(buf + len, sizeof buf - static_cast<std::size_t>(len), "  slope %.1f° falling to %.0f°",
@@ -285,7 +285,7 @@ std::string Editor::Impl::cursorReport() const {
     if (under.size() > 1) {
         out += "   here:";
         for (std::size_t k = 0; k < under.size() && k < 4; ++k)
-            out += std::string(k ? ", " : " ") + kindLabel(under[k].kind) + " " + std::to_string(under[k].index);
+            out += std::string(k ? ", " : " ") + objectShortName(under[k]);
         if (under.size() > 4) out += ", +" + std::to_string(under.size() - 4);
     }
     return out;

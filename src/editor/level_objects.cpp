@@ -107,6 +107,13 @@ std::string objectPointer(ObjectRef ref) {
     return std::string("/") + sectionName(ref.kind) + "/" + std::to_string(ref.index);
 }
 
+std::string objectShortName(ObjectRef ref) {
+    if (ref.kind == ObjectKind::DrivingLine) return kindLabel(ref.kind);
+    return std::string(kindLabel(ref.kind)) + " " + std::to_string(ref.index + 1);
+}
+
+std::string objectName(ObjectRef ref) { return objectShortName(ref) + " (" + objectPointer(ref) + ")"; }
+
 std::optional<ObjectRef> objectAtPointer(const std::string& pointer) {
     for (ObjectKind k : kKinds) {
         const std::string section = std::string("/") + sectionName(k);

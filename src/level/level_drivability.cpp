@@ -112,7 +112,7 @@ void lineOrder(const LevelDef& level, std::vector<LevelWarning>& out) {
     bool missed = false;
     for (std::size_t c = 0; c < s.size(); ++c)
         if (s[c] < 0.0) {
-            out.push_back({"/driving_line/points", "does not cross checkpoint " + std::to_string(c) +
+            out.push_back({"/driving_line/points", "does not cross checkpoint " + std::to_string(c + 1) +
                                                        " (/checkpoints/" + std::to_string(c) + ")"});
             missed = true;
         }

@@ -397,8 +397,9 @@ private:
                             jsonio::formatNumber(kMinCheckpointLength) + " m");
             for (std::size_t k = 0; k < i; ++k)
                 if (segmentsIntersect(cps[i].a, cps[i].b, cps[k].a, cps[k].b))
-                    fail(p, "crosses checkpoint " + std::to_string(k) +
-                                "; a car could cross both in one move");
+                    // 1-based name beside the path (issue 23: one numbering convention).
+                    fail(p, "crosses checkpoint " + std::to_string(k + 1) + " (/checkpoints/" + std::to_string(k) +
+                                "); a car could cross both in one move");
         });
     }
 

@@ -201,9 +201,9 @@ RaceResult runRace(const std::string& level_ref, std::shared_ptr<const LevelDef>
         if (!rc.finished) {
             const VehicleState& s = world.state(ids[i]);
             char buf[200];
-            std::snprintf(buf, sizeof buf, "%d of %d laps after %.0f s, at (%.0f, %.0f) heading for checkpoint %d%s",
+            std::snprintf(buf, sizeof buf, "%d of %d laps after %.0f s, at (%.0f, %.0f) heading for checkpoint %d (/checkpoints/%d)%s",
                           rc.laps, cfg.laps, rc.total_s, s.position.x, s.position.y,
-                          world.progress(ids[i]).next_checkpoint,
+                          world.progress(ids[i]).next_checkpoint + 1, world.progress(ids[i]).next_checkpoint,
                           drivers[i].mode() == DriverMode::Reversing || s.speed_mps < 0.5 ? ", stuck" : ", still going when the time ran out");
             rc.why_not = buf;
         }

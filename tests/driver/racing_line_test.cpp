@@ -135,7 +135,7 @@ TEST(RacingLine, ALevelThatGivesNoLineSaysWhy) {
         computeRacingLine(l, kCarWidth);
         FAIL() << "no error";
     } catch (const RacingLineError& e) {
-        EXPECT_NE(std::string(e.what()).find("from checkpoint 0 to checkpoint 1"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("from checkpoint 1 (/checkpoints/0) to checkpoint 2 (/checkpoints/1)"), std::string::npos) << e.what();
     }
     // A car too wide for the road.
     EXPECT_THROW(computeRacingLine(ringRoad(), 19.0), RacingLineError);

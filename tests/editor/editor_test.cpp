@@ -318,16 +318,16 @@ TEST(EditorTools, ClickingAgainPicksWhatLiesUnderneath) {
     Session s(l);
     auto last = [&] { return s.editor().messages().back(); };
     s.run("view 40 40 20\ntool select\nclick 38 40");  // 40 px from the edge's middle handle
-    EXPECT_EQ(last(), "driving line 0 (1 of 3 here: click again for the next)");
+    EXPECT_EQ(last(), "driving line (/driving_line), 1 of 3 here: click again for the next");
     s.run("click 38 40");
-    EXPECT_EQ(last(), "region 1 (2 of 3 here: click again for the next)");
+    EXPECT_EQ(last(), "region 2 (/regions/1), 2 of 3 here: click again for the next");
     s.run("click 38 40");
-    EXPECT_EQ(last(), "region 0 (3 of 3 here: click again for the next)");
+    EXPECT_EQ(last(), "region 1 (/regions/0), 3 of 3 here: click again for the next");
     s.run("click 38 40\nexpect selection 1");
-    EXPECT_EQ(last(), "driving line 0 (1 of 3 here: click again for the next)");
+    EXPECT_EQ(last(), "driving line (/driving_line), 1 of 3 here: click again for the next");
     // The mud picked, a drag from there moves it, not the line over it.
     s.run("click 38 40");
-    EXPECT_EQ(last(), "region 1 (2 of 3 here: click again for the next)");
+    EXPECT_EQ(last(), "region 2 (/regions/1), 2 of 3 here: click again for the next");
     s.run("drag 38 40 42 44");
     EXPECT_EQ(s.level().regions[1].shape.center, (Vec2{44, 44}));
     EXPECT_EQ(s.level().driving_line.points[0], (Vec2{25, 40}));
@@ -627,7 +627,7 @@ TEST(EditorDrive, F6LapsWithTheAIOrSaysWhy) {
     l.walls.push_back({{{150, 0}, {150, 24}}, false});
     Session blocked(l);
     blocked.run("key F6\nexpect message AI lap: the level gives no racing line");
-    EXPECT_TRUE(contains(blocked.editor().messages().back(), "from checkpoint 8 to checkpoint 0"))
+    EXPECT_TRUE(contains(blocked.editor().messages().back(), "from checkpoint 9 (/checkpoints/8) to checkpoint 1 (/checkpoints/0)"))
         << blocked.editor().messages().back();
 }
 
@@ -829,14 +829,14 @@ TEST(EditorTools, AltClickAndNPickTheNextObjectDownAndTheStatusBarListsThem) {
     Session s(l);
     auto last = [&] { return s.editor().messages().back(); };
     s.run("view 40 40 20\ntool select\nclick 30 30\nclick 38 40 alt");
-    EXPECT_EQ(last(), "driving line 0 (1 of 3 here: click again for the next)");
+    EXPECT_EQ(last(), "driving line (/driving_line), 1 of 3 here: click again for the next");
     s.run("click 38 40 alt");
-    EXPECT_EQ(last(), "region 1 (2 of 3 here: click again for the next)");
+    EXPECT_EQ(last(), "region 2 (/regions/1), 2 of 3 here: click again for the next");
     s.run("move 38 40\nkey n\nexpect selection 1");
-    EXPECT_EQ(last(), "region 0 (3 of 3 here: click again for the next)");
+    EXPECT_EQ(last(), "region 1 (/regions/0), 3 of 3 here: click again for the next");
     // An Alt+click moves nothing.
     EXPECT_EQ(s.level().regions[1].shape.center, (Vec2{40, 40}));
     // The status bar names what is under the mouse, top first.
-    s.run("move 38 40\nexpect cursor here: driving line 0, region 1, region 0");
+    s.run("move 38 40\nexpect cursor here: driving line, region 2, region 1");
     EXPECT_TRUE(contains(s.fails("move 30 30\nexpect cursor here:"), "expected the status bar's cursor report"));
 }

@@ -136,7 +136,7 @@ TEST(LevelErrors, CheckpointOfZeroLength) {
 
 TEST(LevelErrors, CheckpointsThatCross) {
     EXPECT_EQ(errorOf(level(R"("checkpoints": [{"a": [10, 0], "b": [10, 20]}, {"a": [0, 10], "b": [20, 10]}])")),
-              "bad.json: /checkpoints/1: crosses checkpoint 0; a car could cross both in one move");
+              "bad.json: /checkpoints/1: crosses checkpoint 1 (/checkpoints/0); a car could cross both in one move");
 }
 
 TEST(LevelErrors, WrongFormatOrVersion) {

@@ -34,6 +34,12 @@ const char* kindLabel(ObjectKind kind);
 
 /// The JSON pointer of an object: "/regions/3", "/driving_line".
 std::string objectPointer(ObjectRef ref);
+/// How a designer reads an object, one convention everywhere (issue 23): its
+/// 1-based name beside its 0-based JSON path, "checkpoint 5 (/checkpoints/4)",
+/// "driving line (/driving_line)".
+std::string objectName(ObjectRef ref);
+/// The 1-based name alone: "checkpoint 5", "driving line".
+std::string objectShortName(ObjectRef ref);
 /// The object a JSON pointer (a problem's path such as
 /// "/regions/3/polygon/2") lies in, if it names one.
 std::optional<ObjectRef> objectAtPointer(const std::string& pointer);
