@@ -88,6 +88,19 @@ struct Fixture {
     }
 };
 
+// With the middle button held at (500, 300) at 3 px/m: 7 px a frame, back
+// and forth, so the view stays over the level.
+void panBackAndForth(Fixture& f, benchmark::State& state) {
+    int x = 0, step = 7;
+    for (auto _ : state) {
+        if (std::abs(x + step) > 350) step = -step;
+        x += step;
+        std::ostringstream s;
+        s << "move " << 500 + x / 3.0 << " 300";
+        f.run(s.str());
+    }
+}
+
 void BM_EditorFrameIdle(benchmark::State& state) {
     Fixture f;
     f.run("view 500 300 3");
@@ -98,15 +111,7 @@ BENCHMARK(BM_EditorFrameIdle)->Unit(benchmark::kMillisecond);
 void BM_EditorFramePan(benchmark::State& state) {
     Fixture f;
     f.run("view 500 300 3\ndown 500 300 middle");
-    int x = 0, step = 7;
-    for (auto _ : state) {
-        // Back and forth, so the view stays over the level.
-        if (std::abs(x + step) > 350) step = -step;
-        x += step;
-        std::ostringstream s;
-        s << "move " << 500 + x / 3.0 << " 300";
-        f.run(s.str());
-    }
+    panBackAndForth(f, state);
 }
 BENCHMARK(BM_EditorFramePan)->Unit(benchmark::kMillisecond);
 
@@ -122,14 +127,7 @@ void BM_EditorFramePanWithLap(benchmark::State& state) {
         return;
     }
     f.run("key Escape\nview 500 300 3\ndown 500 300 middle");
-    int x = 0, step = 7;
-    for (auto _ : state) {
-        if (std::abs(x + step) > 350) step = -step;
-        x += step;
-        std::ostringstream s;
-        s << "move " << 500 + x / 3.0 << " 300";
-        f.run(s.str());
-    }
+    panBackAndForth(f, state);
 }
 BENCHMARK(BM_EditorFramePanWithLap)->Unit(benchmark::kMillisecond);
 

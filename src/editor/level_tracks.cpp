@@ -107,6 +107,13 @@ std::size_t takeOut(std::vector<T>& items, int id) {
     return std::min(first, items.size());
 }
 
+// The items, each tagged as made by track `id`.
+template <typename T>
+std::vector<T> tagged(std::vector<T> items, int id) {
+    for (T& item : items) tag(item.notes, id);
+    return items;
+}
+
 template <typename T>
 void putIn(std::vector<T>& items, std::size_t at, std::vector<T> made) {
     items.insert(items.begin() + static_cast<std::ptrdiff_t>(at), std::make_move_iterator(made.begin()),
@@ -124,20 +131,18 @@ void place(LevelDef& level, const LevelTrack& t, const TrackGeometry& g) {
         r.surface = surface;
         r.shape.kind = ShapeKind::Polygon;
         r.shape.points = piece;
-        tag(r.notes, t.id);
         regions.push_back(std::move(r));
     }
-    putIn(level.regions, takeOut(level.regions, t.id), std::move(regions));
+    putIn(level.regions, takeOut(level.regions, t.id), tagged(std::move(regions), t.id));
 
     std::vector<LevelWall> walls;
     for (const std::vector<Vec2>* side : {&g.left_wall, &g.right_wall}) {
         LevelWall w;
         w.points = *side;
         w.loop = true;
-        tag(w.notes, t.id);
         walls.push_back(std::move(w));
     }
-    putIn(level.walls, takeOut(level.walls, t.id), std::move(walls));
+    putIn(level.walls, takeOut(level.walls, t.id), tagged(std::move(walls), t.id));
 
     const std::size_t cp_at = takeOut(level.checkpoints, t.id);
     const std::size_t sp_at = takeOut(level.spawns, t.id);
@@ -148,23 +153,11 @@ void place(LevelDef& level, const LevelTrack& t, const TrackGeometry& g) {
     if (tagOf(level.driving_line.notes) == t.id) level.driving_line = LevelDrivingLine{};
     if (!t.lap) return;
     std::vector<LevelCheckpoint> cps;
-    for (const auto& [a, b] : g.checkpoints) {
-        LevelCheckpoint c;
-        c.a = a;
-        c.b = b;
-        tag(c.notes, t.id);
-        cps.push_back(std::move(c));
-    }
-    putIn(level.checkpoints, cp_at, std::move(cps));
+    for (const auto& [a, b] : g.checkpoints) cps.push_back({a, b});
+    putIn(level.checkpoints, cp_at, tagged(std::move(cps), t.id));
     std::vector<LevelSpawn> sps;
-    for (const auto& [p, h] : g.spawns) {
-        LevelSpawn s;
-        s.position = p;
-        s.heading_deg = h;
-        tag(s.notes, t.id);
-        sps.push_back(std::move(s));
-    }
-    putIn(level.spawns, sp_at, std::move(sps));
+    for (const auto& [p, h] : g.spawns) sps.push_back({p, h});
+    putIn(level.spawns, sp_at, tagged(std::move(sps), t.id));
     if (!line_ours) return;
     level.driving_line.points = g.line;
     level.driving_line.corner_radius = g.line_radius_m;

@@ -87,6 +87,20 @@ LevelDef withGrassSquare() {
     return l;
 }
 
+// The grass square with a mud patch (a circle of 4 m at (40, 40)) on it and
+// the driving line over both (issue 23: the line hid the mud from clicks).
+LevelDef mudUnderTheLine() {
+    LevelDef l = withGrassSquare();
+    LevelRegion mud;
+    mud.surface = l.findSurface("mud");
+    mud.shape.kind = ShapeKind::Circle;
+    mud.shape.center = {40, 40};
+    mud.shape.radius = 4;
+    l.regions.push_back(mud);
+    l.driving_line.points = {{25, 40}, {55, 40}, {55, 55}, {25, 55}};
+    return l;
+}
+
 bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
 }  // namespace
@@ -307,15 +321,7 @@ TEST(EditorTools, ClickingAgainPicksWhatLiesUnderneath) {
     // Issue 23: a mud patch placed on the driving line (where a designer puts
     // one) could not be clicked: the line is picked before the regions. A
     // click where the last one was picks the next object down, round again.
-    LevelDef l = withGrassSquare();
-    LevelRegion mud;
-    mud.surface = l.findSurface("mud");
-    mud.shape.kind = ShapeKind::Circle;
-    mud.shape.center = {40, 40};
-    mud.shape.radius = 4;
-    l.regions.push_back(mud);
-    l.driving_line.points = {{25, 40}, {55, 40}, {55, 55}, {25, 55}};
-    Session s(l);
+    Session s(mudUnderTheLine());
     auto last = [&] { return s.editor().messages().back(); };
     s.run("view 40 40 20\ntool select\nclick 38 40");  // 40 px from the edge's middle handle
     EXPECT_EQ(last(), "driving line (/driving_line), 1 of 3 here: click again for the next");
@@ -818,15 +824,7 @@ TEST(EditorLap, F6DrawsTheLapOnTheMapAndXClearsIt) {
 TEST(EditorTools, AltClickAndNPickTheNextObjectDownAndTheStatusBarListsThem) {
     // A mud patch under the driving line (issue 23, point 3): Alt+click and
     // N reach it wherever the last click was.
-    LevelDef l = withGrassSquare();
-    LevelRegion mud;
-    mud.surface = l.findSurface("mud");
-    mud.shape.kind = ShapeKind::Circle;
-    mud.shape.center = {40, 40};
-    mud.shape.radius = 4;
-    l.regions.push_back(mud);
-    l.driving_line.points = {{25, 40}, {55, 40}, {55, 55}, {25, 55}};
-    Session s(l);
+    Session s(mudUnderTheLine());
     auto last = [&] { return s.editor().messages().back(); };
     s.run("view 40 40 20\ntool select\nclick 30 30\nclick 38 40 alt");
     EXPECT_EQ(last(), "driving line (/driving_line), 1 of 3 here: click again for the next");
