@@ -191,6 +191,8 @@ void Editor::Impl::runFrame() {
     ++frames;
     present();
     updateTitle();
+    frame_ms = static_cast<double>(SDL_GetPerformanceCounter() - now) * 1000.0 /
+               static_cast<double>(SDL_GetPerformanceFrequency());
 }
 
 void Editor::Impl::present() {

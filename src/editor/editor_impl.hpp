@@ -83,6 +83,8 @@ struct Editor::Impl {
     std::uint64_t display_revision = ~std::uint64_t{0};
     std::uint64_t frames = 0;
     Uint64 last_counter = 0;  ///< SDL performance counter at the last frame
+    double frame_ms = 0.0;    ///< what the last frame took, events to present, ms
+    bool show_frame_time = false;  ///< the status bar shows frame_ms (View menu)
 
     // ---- tools ---------------------------------------------------------------
     Tool tool = Tool::Select;
@@ -147,6 +149,8 @@ struct Editor::Impl {
     double knobDistance() const;   ///< m
     void drawLevelView();
     void drawOverlays();
+    /// Arrows along the driving line and across each checkpoint, the way round.
+    void drawDirections();
     std::string cursorReport() const;
 
     // ---- editor_tools.cpp ---------------------------------------------------

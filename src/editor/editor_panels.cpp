@@ -134,10 +134,14 @@ void Editor::Impl::menuBar() {
         if (ImGui::MenuItem("Delete", "Del", false, !selection.empty())) deleteSelection();
         ImGui::EndMenu();
     }
-    if (ImGui::BeginMenu("View")) {
+    const bool view_menu = ImGui::BeginMenu("View");
+    gui->noteItem("View");  // so a script can open it (press View)
+    if (view_menu) {
         if (ImGui::MenuItem("Fit level", "F")) fitLevel();
         ImGui::MenuItem("Snap to grid", "G", &snap);
         ImGui::MenuItem("Show grid", "H", &show_grid);
+        ImGui::MenuItem("Frame time", nullptr, &show_frame_time);
+        gui->noteItem("Frame time");
         ImGui::EndMenu();
     }
     if (ImGui::BeginMenu("Test")) {
@@ -727,6 +731,10 @@ void Editor::Impl::statusBar() {
     ImGui::Text("%-64s", where.c_str());
     ImGui::SameLine();
     ImGui::TextColored(kDimText, "%.2f px/m  grid %s m%s", view.pixels_per_metre, fmtNumber(grid).c_str(), snap ? " snap" : "");
+    if (show_frame_time) {
+        ImGui::SameLine();
+        ImGui::TextColored(kDimText, "frame %.1f ms", frame_ms);
+    }
     ImGui::SameLine();
     ImGui::TextUnformatted(status.c_str());
     ImGui::End();

@@ -362,7 +362,8 @@ void Editor::Impl::mouseMove(int x, int y) {
             if (turned) {
                 const Vec2 d = w - a;
                 heading = physics::radToDeg(std::atan2(d.y, d.x));
-                heading = std::round(heading / angle_step) * angle_step + 0.0;
+                heading = std::round(heading / angle_step) * angle_step;
+                heading = std::round(heading * 10.0) / 10.0 + 0.0;  // tenths, as shown: no float noise in the file
             }
             doc.updateGesture([&](LevelDef& l) {
                 LevelSpawn sp;

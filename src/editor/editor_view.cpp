@@ -9,6 +9,7 @@
 #include <set>
 
 #include "editor_impl.hpp"
+#include "traction/level_driving_line.hpp"
 #include "traction/render/level_art.hpp"
 
 namespace traction::editor {
@@ -152,6 +153,7 @@ void Editor::Impl::drawOverlays() {
     }
 
     if (lap) drawLap();
+    drawDirections();
 
     // What the check finds wrong, in red.
     std::set<ObjectRef> bad;
@@ -219,6 +221,45 @@ void Editor::Impl::drawOverlays() {
         c.polyline({a, {b.x, a.y}, b, {a.x, b.y}}, 1.0f, kSelectColor, true);
     }
     c.resetClip();
+}
+
+void Editor::Impl::drawDirections() {
+    render::Canvas& c = *frame;
+    const LevelDef& level = doc.level();
+    constexpr Rgba kArrow{150, 200, 255, 230};
+    // A chevron every 80 px along the rounded line, pointing the way round.
+    const std::vector<Vec2> path = drivingLinePath(level.driving_line, 1.0);
+    double run = 40.0;  // px to the next chevron
+    for (std::size_t i = 0; i + 1 < path.size() + 1 && path.size() >= 3; ++i) {
+        const PointF a = view.toScreen(path[i]), b = view.toScreen(path[(i + 1) % path.size()]);
+        const double len = std::hypot(b.x - a.x, b.y - a.y);
+        if (len <= 0.0) continue;
+        run -= len;
+        if (run > 0.0) continue;
+        run += 80.0;
+        const float ux = static_cast<float>((b.x - a.x) / len), uy = static_cast<float>((b.y - a.y) / len);
+        const PointF tip{b.x + ux * 4.0f, b.y + uy * 4.0f};
+        c.line(tip, {tip.x - ux * 7.0f - uy * 5.0f, tip.y - uy * 7.0f + ux * 5.0f}, 1.5f, kArrow);
+        c.line(tip, {tip.x - ux * 7.0f + uy * 5.0f, tip.y - uy * 7.0f - ux * 5.0f}, 1.5f, kArrow);
+    }
+    // Each checkpoint's crossing direction: across it, towards the next one
+    // (the way a lap crosses it; the last, the finish, towards the first).
+    const std::size_t n = level.checkpoints.size();
+    for (std::size_t k = 0; k < n && n >= 2; ++k) {
+        const LevelCheckpoint& cp = level.checkpoints[k];
+        const LevelCheckpoint& next = level.checkpoints[(k + 1) % n];
+        const Vec2 m = (cp.a + cp.b) * 0.5, to = (next.a + next.b) * 0.5 - m;
+        Vec2 across{-(cp.b.y - cp.a.y), cp.b.x - cp.a.x};
+        if (across.length() == 0.0) continue;
+        across = across * (1.0 / across.length());
+        if (dot(across, to) < 0.0) across = across * -1.0;
+        const PointF p = view.toScreen(m);
+        const float ux = static_cast<float>(across.x), uy = static_cast<float>(-across.y);  // screen y grows down
+        const PointF tip{p.x + ux * 16.0f, p.y + uy * 16.0f};
+        c.line(p, tip, 2.0f, kArrow);
+        c.line(tip, {tip.x - ux * 6.0f - uy * 4.0f, tip.y - uy * 6.0f + ux * 4.0f}, 2.0f, kArrow);
+        c.line(tip, {tip.x - ux * 6.0f + uy * 4.0f, tip.y - uy * 6.0f - ux * 4.0f}, 2.0f, kArrow);
+    }
 }
 
 void Editor::Impl::drawLap() {

@@ -24,6 +24,9 @@ double headingDeg(Vec2 from, Vec2 to, double step) {
     if (d.length() == 0.0) return 0.0;
     double deg = physics::radToDeg(std::atan2(d.y, d.x));
     if (step > 0.0) deg = std::round(deg / step) * step;
+    // To the tenth of a degree the panels show (the steps, 5° and 0.1°, are
+    // tenths): 12.3, not 12.300000000000001 in the file (issue 23).
+    deg = std::round(deg * 10.0) / 10.0;
     if (deg <= -180.0) deg += 360.0;
     if (deg > 180.0) deg -= 360.0;
     return deg == 0.0 ? 0.0 : deg;  // no "-0" in files
@@ -50,13 +53,17 @@ void dragShapeHandle(LevelShape& s, const Handle& h, Vec2 to, double step) {
             const Vec2 fixed = c[static_cast<std::size_t>((h.index + 2) % 4)];
             const Vec2 u = directionFromDegrees(s.angle_deg), v{-u.y, u.x};
             const Vec2 d = to - fixed;
-            s.center = (fixed + to) * 0.5;
-            s.size = {std::fabs(dot(d, u)), std::fabs(dot(d, v))};
+            // To the centimetre, as the fields show (a turned rect's
+            // projections are never round).
+            auto cm = [](double x) { return std::round(x * 100.0) / 100.0 + 0.0; };
+            s.center = {cm(0.5 * (fixed.x + to.x)), cm(0.5 * (fixed.y + to.y))};
+            s.size = {std::max(0.01, cm(std::fabs(dot(d, u)))), std::max(0.01, cm(std::fabs(dot(d, v))))};
             break;
         }
         case HandleKind::RectRotate: {
             double a = headingDeg(s.center, to, step) - 90.0;
             if (a <= -180.0) a += 360.0;
+            a = std::round(a * 10.0) / 10.0;  // the subtraction's noise off again
             s.angle_deg = a == 0.0 ? 0.0 : a;
             break;
         }

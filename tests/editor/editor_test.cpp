@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <regex>
 #include <sstream>
 
 #include "traction/editor/editor.hpp"
@@ -837,4 +838,37 @@ TEST(EditorTools, AltClickAndNPickTheNextObjectDownAndTheStatusBarListsThem) {
     // The status bar names what is under the mouse, top first.
     s.run("move 38 40\nexpect cursor here: driving line, region 2, region 1");
     EXPECT_TRUE(contains(s.fails("move 30 30\nexpect cursor here:"), "expected the status bar's cursor report"));
+}
+
+TEST(EditorTools, SnappedValuesAreSavedAsShown) {
+    // Issue 23, point 5: the rim knob saved 6.430007776045072, which
+    // export-tiled then warned about. A turned rect's corner, its knob and a
+    // circle's rim, snap off (centimetres, tenths of a degree): every number
+    // in the file has at most two decimals.
+    LevelDef l = blank();
+    LevelRegion r;
+    r.surface = l.findSurface("dirt");
+    r.shape.kind = ShapeKind::Rect;
+    r.shape.center = {60, 30};
+    r.shape.size = {20, 10};
+    r.shape.angle_deg = 30;
+    l.regions.push_back(r);
+    Session s(l);
+    s.run("key g\ntool circle\ndrag 120 60 125.3 61.7\ntool select\ndrag 125.3 61.7 127.13 62.9");
+    s.run("click 60 30");
+    const auto corner = rectCorners({60, 30}, {20, 10}, 30)[2];
+    std::ostringstream drag;
+    drag << "drag " << corner.x << " " << corner.y << " " << corner.x + 3.37 << " " << corner.y + 1.91;
+    s.run(drag.str());
+    const LevelShape& rect = s.level().regions[0].shape;
+    EXPECT_NE(rect.size, (Vec2{20, 10})) << "the corner was not dragged";
+    const double knob = 0.5 * rect.size.y + 24.0 / 4.0;
+    const Vec2 at = rect.center + directionFromDegrees(rect.angle_deg + 90.0) * knob;
+    std::ostringstream turn;
+    turn << "drag " << at.x << " " << at.y << " " << rect.center.x - 17.3 << " " << rect.center.y + 9.1;
+    s.run(turn.str());
+    EXPECT_NE(s.level().regions[0].shape.angle_deg, 30.0) << "the knob was not turned";
+    const std::string json = s.saved();
+    std::smatch m;
+    EXPECT_FALSE(std::regex_search(json, m, std::regex("[0-9]\\.[0-9]{3,}"))) << m.str() << "\n" << json;
 }
