@@ -169,6 +169,9 @@ struct Editor::Impl {
     std::optional<Handle> handleAt(int x, int y) const;
     void deleteSelection();
     void duplicateSelection();
+    /// Ctrl+C, Ctrl+X, Ctrl+V: the selection through the system clipboard, as level JSON.
+    void copySelection(bool cut);
+    void paste();
     void nudge(Vec2 d);
     void rotateSelection(double deg);
     void moveLayer(int delta, bool to_end);

@@ -130,6 +130,9 @@ void Editor::Impl::menuBar() {
         if (ImGui::MenuItem(u.c_str(), "Ctrl+Z", false, doc.canUndo())) undo();
         if (ImGui::MenuItem(r.c_str(), "Ctrl+Shift+Z", false, doc.canRedo())) redo();
         ImGui::Separator();
+        if (ImGui::MenuItem("Cut", "Ctrl+X", false, !selection.empty())) copySelection(true);
+        if (ImGui::MenuItem("Copy", "Ctrl+C", false, !selection.empty())) copySelection(false);
+        if (ImGui::MenuItem("Paste", "Ctrl+V")) paste();
         if (ImGui::MenuItem("Duplicate", "Ctrl+D", false, !selection.empty())) duplicateSelection();
         if (ImGui::MenuItem("Delete", "Del", false, !selection.empty())) deleteSelection();
         ImGui::EndMenu();

@@ -5,6 +5,8 @@
 #include <cmath>
 
 #include "editor_impl.hpp"
+#include "traction/editor/level_clipboard.hpp"
+#include "traction/level_io.hpp"
 #include "traction/physics/constants.hpp"
 
 namespace traction::editor {
@@ -489,6 +491,43 @@ void Editor::Impl::duplicateSelection() {
     select(copies);
 }
 
+void Editor::Impl::copySelection(bool cut) {
+    if (selection.empty()) {
+        say("nothing selected to copy");
+        return;
+    }
+    const std::string text = clipboardText(copyObjects(doc.level(), selection));
+    if (SDL_SetClipboardText(text.c_str()) != 0) {
+        say(std::string("cannot use the clipboard: ") + SDL_GetError());
+        return;
+    }
+    const std::size_t n = selection.size();
+    if (cut) deleteSelection();
+    say((cut ? "cut " : "copied ") + std::to_string(n) + " object(s) to the clipboard, as level JSON");
+}
+
+void Editor::Impl::paste() {
+    char* raw = SDL_GetClipboardText();
+    const std::string text = raw ? raw : "";
+    SDL_free(raw);
+    if (text.empty()) {
+        say("the clipboard is empty");
+        return;
+    }
+    LevelDef pasted;
+    try {
+        pasted = parseLevelText(text, "the clipboard");
+    } catch (const std::exception& e) {  // LoadError: not JSON, or not a level's structure
+        say(std::string("nothing pasted: ") + e.what());
+        return;
+    }
+    std::vector<ObjectRef> added;
+    std::string note;
+    doc.edit("paste", [&](LevelDef& l) { added = pasteObjects(l, pasted, &note); });
+    select(added);
+    say("pasted " + std::to_string(added.size()) + " object(s)" + (note.empty() ? "" : "; " + note));
+}
+
 void Editor::Impl::nudge(Vec2 d) {
     const std::vector<ObjectRef> objs = selection;
     doc.edit("nudge", [&](LevelDef& l) { translate(l, objs, d); });
@@ -558,6 +597,9 @@ bool Editor::Impl::shortcut(const SDL_Keysym& k) {
             case SDLK_n: askUnsaved(AfterUnsaved::New); return true;
             case SDLK_q: askUnsaved(AfterUnsaved::Quit); return true;
             case SDLK_d: duplicateSelection(); return true;
+            case SDLK_c: copySelection(false); return true;
+            case SDLK_x: copySelection(true); return true;
+            case SDLK_v: paste(); return true;
             case SDLK_a: {
                 std::vector<ObjectRef> all;
                 for (ObjectKind kind : {ObjectKind::Region, ObjectKind::Wall, ObjectKind::Obstacle, ObjectKind::Spawn,

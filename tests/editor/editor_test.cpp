@@ -1,6 +1,7 @@
 // The level editor driven as a designer drives it: scripts of mouse and
 // keyboard events through the real UI (headless, SDL's dummy driver), and
 // the level that results compared with what was meant.
+#include <SDL.h>
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -871,4 +872,47 @@ TEST(EditorTools, SnappedValuesAreSavedAsShown) {
     const std::string json = s.saved();
     std::smatch m;
     EXPECT_FALSE(std::regex_search(json, m, std::regex("[0-9]\\.[0-9]{3,}"))) << m.str() << "\n" << json;
+}
+
+TEST(EditorClipboard, CopyInOneLevelAndPasteIntoAnother) {
+    // Two editors, as two windows would be: the grass square and a cobbled
+    // rect of the city's own surface copied from one, pasted into the other
+    // through the system clipboard (level JSON), where they were.
+    LevelDef from = withGrassSquare();
+    SurfaceDef cobble = from.surfaces[static_cast<std::size_t>(from.findSurface("concrete"))];
+    cobble.name = "cobblestone";
+    cobble.adhesion = 0.7;
+    const int cobble_index = addSurface(from, cobble);
+    LevelRegion rect;
+    rect.surface = cobble_index;
+    rect.shape.kind = ShapeKind::Rect;
+    rect.shape.center = {100, 30};
+    rect.shape.size = {10, 6};
+    from.regions.push_back(rect);
+    Session a(from);
+    Session b(blank());
+    a.run("tool select\nclick 30 30\nclick 100 30 shift\nexpect selection 2\nkey ctrl+c");
+    EXPECT_TRUE(contains(a.editor().messages().back(), "copied 2 object(s)"));
+    const std::size_t undo = b.editor().document().undoDepth();
+    b.run("key ctrl+v");
+    ASSERT_TRUE(contains(b.editor().messages().back(), "pasted 2")) << b.editor().messages().back();
+    EXPECT_EQ(b.editor().document().undoDepth(), undo + 1);
+    const LevelDef& l = b.level();
+    ASSERT_EQ(l.regions.size(), 2u);
+    EXPECT_EQ(l.regions[0].shape.points, from.regions[0].shape.points);
+    EXPECT_EQ(l.regions[0].surface, l.findSurface("grass"));
+    ASSERT_GE(l.findSurface("cobblestone"), 0) << "the pasted region's own surface came with it";
+    EXPECT_EQ(l.surfaces[static_cast<std::size_t>(l.findSurface("cobblestone"))].adhesion, 0.7);
+    EXPECT_EQ(l.regions[1].surface, l.findSurface("cobblestone"));
+    EXPECT_EQ(l.regions[1].shape.center, (Vec2{100, 30}));
+    // Cut takes them away; pasting back puts them on top where they were.
+    a.run("key ctrl+x");
+    EXPECT_EQ(a.level().regions.size(), 0u);
+    a.run("key ctrl+v");
+    EXPECT_EQ(a.level().regions.size(), 2u);
+    // What is not a level is refused with the reason, and nothing changes.
+    SDL_SetClipboardText("{\"format\": \"traction-level\", \"version\": 1, \"regions\": 3}");
+    b.run("key ctrl+v");
+    EXPECT_TRUE(contains(b.editor().messages().back(), "nothing pasted: the clipboard: /regions")) << b.editor().messages().back();
+    EXPECT_EQ(b.level().regions.size(), 2u);
 }

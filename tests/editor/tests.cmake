@@ -6,7 +6,9 @@ add_executable(editor_tests
   ${CMAKE_CURRENT_LIST_DIR}/lap_trace_test.cpp)
 # White-box: the raster is the editor's own (src/editor/level_raster.hpp).
 target_include_directories(editor_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/editor)
-target_link_libraries(editor_tests PRIVATE traction::editor GTest::gtest_main
+# SDL itself for the clipboard test (SDL_SetClipboardText: text that is not a level).
+find_package(SDL2 REQUIRED)
+target_link_libraries(editor_tests PRIVATE traction::editor SDL2::SDL2 GTest::gtest_main
   $<BUILD_INTERFACE:traction_build_flags>)
 gtest_discover_tests(editor_tests DISCOVERY_TIMEOUT 60)
 
