@@ -31,6 +31,7 @@ add_library(traction_editor STATIC
   lap_trace.cpp
   level_clipboard.cpp
   level_edits.cpp
+  level_measure.cpp
   level_objects.cpp
   level_raster.cpp
   level_tracks.cpp

@@ -33,7 +33,7 @@ constexpr int kToolPanelWidth = 196;
 constexpr int kSidePanelWidth = 340;
 constexpr int kStatusHeight = 24;
 
-enum class Tool { Select, Polygon, Rect, Circle, Wall, Obstacle, Spawn, Checkpoint, DrivingLine, Track };
+enum class Tool { Select, Polygon, Rect, Circle, Wall, Obstacle, Spawn, Checkpoint, DrivingLine, Track, Ruler };
 
 struct ToolInfo {
     Tool tool;
@@ -44,7 +44,7 @@ struct ToolInfo {
 const std::vector<ToolInfo>& toolTable();
 const ToolInfo& toolInfo(Tool tool);
 
-enum class DragKind { None, Pan, Move, Handle, Box, Shape, Spawn, Checkpoint };
+enum class DragKind { None, Pan, Move, Handle, Box, Shape, Spawn, Checkpoint, Ruler };
 
 struct Drag {
     DragKind kind = DragKind::None;
@@ -102,6 +102,7 @@ struct Editor::Impl {
     static constexpr int kPickAgainPx = 3;  ///< a click this near the last picks the next object down
     int selected_vertex = -1;        ///< a corner of selection[0], for Delete
     std::vector<Vec2> draft;         ///< corners of a polygon, wall or line being drawn
+    std::optional<std::pair<Vec2, Vec2>> ruler;  ///< the ruler's last measure, m (until another tool)
     Drag drag;
     int mouse_x = -1, mouse_y = -1;  ///< px, −1 outside
     bool space_held = false;
@@ -184,6 +185,7 @@ struct Editor::Impl {
     void toolPanel();
     void sidePanel();
     void objectPanel();
+    void logPanel();  ///< every message, oldest first, wrapped
     void trackFields(int id);  ///< the Object tab's part for an object a track made
     void layersPanel();
     void surfacesPanel();

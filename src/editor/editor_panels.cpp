@@ -276,8 +276,8 @@ void Editor::Impl::sidePanel() {
     ImGui::SetNextWindowSize(ImVec2(static_cast<float>(kSidePanelWidth), top_h));
     ImGui::Begin("Level##side", nullptr, kPanelFlags | ImGuiWindowFlags_NoTitleBar);
     if (ImGui::BeginTabBar("tabs")) {
-        const char* names[] = {"Object", "Layers", "Surfaces", "Level"};
-        for (int i = 0; i < 4; ++i) {
+        const char* names[] = {"Object", "Layers", "Surfaces", "Level", "Log"};
+        for (int i = 0; i < 5; ++i) {
             const ImGuiTabItemFlags f = panel_tab_request == i ? ImGuiTabItemFlags_SetSelected : 0;
             const bool open = ImGui::BeginTabItem(names[i], nullptr, f);
             gui->noteItem(names[i]);
@@ -286,7 +286,8 @@ void Editor::Impl::sidePanel() {
                 case 0: objectPanel(); break;
                 case 1: layersPanel(); break;
                 case 2: surfacesPanel(); break;
-                default: levelPanel(); break;
+                case 3: levelPanel(); break;
+                default: logPanel(); break;
             }
             ImGui::EndTabItem();
         }
@@ -481,6 +482,16 @@ void Editor::Impl::objectPanel() {
     if (button("Duplicate")) duplicateSelection();
     ImGui::SameLine();
     if (button("Delete")) deleteSelection();
+}
+
+void Editor::Impl::logPanel() {
+    // The status line keeps one message and cuts it at the window's edge;
+    // here are all of them (the last 500), wrapped, the newest at the foot.
+    ImGui::BeginChild("log", ImVec2(0, 0), false);
+    const std::size_t from = messages.size() > 500 ? messages.size() - 500 : 0;
+    for (std::size_t k = from; k < messages.size(); ++k) ImGui::TextWrapped("%s", messages[k].c_str());
+    if (ImGui::GetScrollY() >= ImGui::GetScrollMaxY() - 1.0f) ImGui::SetScrollHereY(1.0f);
+    ImGui::EndChild();
 }
 
 void Editor::Impl::trackFields(int id) {

@@ -6,6 +6,7 @@
 
 #include "editor_impl.hpp"
 #include "traction/editor/level_clipboard.hpp"
+#include "traction/editor/level_measure.hpp"
 #include "traction/level_io.hpp"
 #include "traction/physics/constants.hpp"
 
@@ -52,6 +53,7 @@ const std::vector<ToolInfo>& toolTable() {
         {Tool::Spawn, "spawn", SDLK_s, "click to place, drag to set the heading"},
         {Tool::Checkpoint, "checkpoint", SDLK_k, "drag across the track from one wall to the other; the last one is the finish"},
         {Tool::DrivingLine, "line", SDLK_l, "click the driving line's corners in driving order; Enter or the first corner closes it"},
+        {Tool::Ruler, "ruler", SDLK_m, "drag to measure a distance and its heading; the status bar gives the track's width under the mouse"},
         {Tool::Track, "track", SDLK_t, "click the centreline's points in driving order, the first at the finish; Enter or the first point makes the track"},
     };
     return tools;
@@ -64,7 +66,10 @@ const ToolInfo& toolInfo(Tool t) {
 }
 
 void Editor::Impl::setTool(Tool t) {
-    if (t != tool) cancelDraft();
+    if (t != tool) {
+        cancelDraft();
+        ruler.reset();
+    }
     tool = t;
     say(std::string(toolInfo(t).name) + ": " + toolInfo(t).hint);
 }
@@ -304,6 +309,10 @@ void Editor::Impl::mouseDown(Uint8 button, int x, int y, int /*clicks*/) {
             drag.kind = DragKind::Checkpoint;
             doc.beginGesture("add checkpoint");
             return;
+        case Tool::Ruler:  // measures only: no edit
+            drag.kind = DragKind::Ruler;
+            ruler = std::make_pair(s, s);
+            return;
     }
 }
 
@@ -375,6 +384,9 @@ void Editor::Impl::mouseMove(int x, int y) {
             });
             break;
         }
+        case DragKind::Ruler:
+            ruler = std::make_pair(drag.start_world, s);
+            break;
         case DragKind::Checkpoint: {
             const Vec2 a = drag.start_world;
             if ((s - a).length() == 0.0) break;
@@ -442,6 +454,9 @@ void Editor::Impl::mouseUp(Uint8 button, int x, int y) {
             }
             break;
         case DragKind::Handle: doc.endGesture(); break;
+        case DragKind::Ruler:
+            if (ruler) say("ruler: " + rulerText(ruler->first, ruler->second));
+            break;
         case DragKind::Shape:
         case DragKind::Checkpoint:
         case DragKind::Spawn: {

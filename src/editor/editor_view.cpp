@@ -9,6 +9,7 @@
 #include <set>
 
 #include "editor_impl.hpp"
+#include "traction/editor/level_measure.hpp"
 #include "traction/level_driving_line.hpp"
 #include "traction/render/level_art.hpp"
 
@@ -212,6 +213,16 @@ void Editor::Impl::drawOverlays() {
             c.fillRect({static_cast<int>(p.x) - 3, static_cast<int>(p.y) - 3, 7, 7}, first ? Rgba{0, 255, 120} : kDraftColor);
         }
     }
+    if (tool == Tool::Ruler && ruler) {
+        const PointF a = view.toScreen(ruler->first), b = view.toScreen(ruler->second);
+        c.line(a, b, 2.0f, kDraftColor);
+        c.fillCircle(a, 3.0f, kDraftColor);
+        c.fillCircle(b, 3.0f, kDraftColor);
+        const std::string label = rulerText(ruler->first, ruler->second);
+        const int lx = static_cast<int>((a.x + b.x) * 0.5f) + 8, ly = static_cast<int>((a.y + b.y) * 0.5f) - 6;
+        c.fillRect({lx - 2, ly - 2, static_cast<int>(label.size()) * 6 + 4, 12}, Rgba{0, 0, 0, 170});
+        c.text(lx, ly, label, kDraftColor);
+    }
     if (drag.kind == DragKind::Box) {
         const PointF a = {static_cast<float>(drag.start_x), static_cast<float>(drag.start_y)};
         const PointF b = {static_cast<float>(mouse_x), static_cast<float>(mouse_y)};
@@ -321,6 +332,12 @@ std::string Editor::Impl::cursorReport() const {
                                  r.slope.grade_deg, r.slope.downhill_deg);
     }
     std::string out = buf;
+    if (tool == Tool::Ruler)
+        if (const auto w = trackWidthAt(level, p)) {
+            char wbuf[48];
+            std::snprintf(wbuf, sizeof wbuf, "   track %.2f m wide here", *w);
+            out += wbuf;
+        }
     // What a click here may pick, top first (Alt+click or N takes the next).
     const std::vector<ObjectRef> under = objectsAt(level, p, pickTolerance());
     if (under.size() > 1) {

@@ -17,6 +17,7 @@
 
 #include "traction/editor/editor.hpp"
 #include "traction/editor/level_edits.hpp"
+#include "traction/editor/level_measure.hpp"
 #include "traction/editor/level_tracks.hpp"
 #include "traction/level_drivability.hpp"
 #include "traction/level_geometry.hpp"
@@ -915,4 +916,20 @@ TEST(EditorClipboard, CopyInOneLevelAndPasteIntoAnother) {
     b.run("key ctrl+v");
     EXPECT_TRUE(contains(b.editor().messages().back(), "nothing pasted: the clipboard: /regions")) << b.editor().messages().back();
     EXPECT_EQ(b.level().regions.size(), 2u);
+}
+
+TEST(EditorTools, TheRulerMeasuresAndGivesTheTrackWidthUnderTheMouse) {
+    Session s(blank());
+    s.run(kTrackClicks);
+    const std::size_t undo = s.editor().document().undoDepth();
+    s.run("tool ruler\ndrag 40 60 43 64");
+    EXPECT_EQ(s.editor().messages().back(), "ruler: 5.00 m at 53.1°");
+    EXPECT_EQ(s.editor().document().undoDepth(), undo) << "a measure is no edit";
+    // At a control point, wall to wall: the 14 m track and 2 m either side.
+    const auto w = trackWidthAt(s.level(), {100, 20});
+    ASSERT_TRUE(w.has_value());
+    EXPECT_NEAR(*w, 18.0, 0.1);
+    s.run("move 100 20\nexpect cursor wide here");
+    // The messages, long ones whole, are in the Log tab too.
+    s.run("press Log");
 }
