@@ -113,6 +113,8 @@ struct Editor::Impl {
     bool modal_opened = false;
     AfterUnsaved after_unsaved = AfterUnsaved::None;
     std::string path_input;
+    std::string open_next;  ///< the Open dialog's path when a recent file was picked
+    std::vector<std::string> recent;  ///< files opened or saved in this session, the latest first (8 at most)
     std::string modal_text;
     std::vector<std::string> messages;
     std::string status;              ///< the latest message, shown in the status bar
@@ -198,6 +200,7 @@ struct Editor::Impl {
     void askUnsaved(AfterUnsaved then);
     void doAfterUnsaved();
     void openFile(const std::string& path);
+    void remember(const std::string& path);  ///< puts a file at the head of `recent`
     void newDocument();
     bool button(const char* label);
     bool smallButton(const char* label);

@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <system_error>
 
 #include "editor_impl.hpp"
 #include "traction/level_io.hpp"
@@ -29,6 +31,37 @@ std::string surfaceLabel(const SurfaceDef& s) {
     char buf[96];
     std::snprintf(buf, sizeof buf, "%s  (mu %.2f)", s.name.c_str(), s.adhesion);
     return buf;
+}
+
+// What a file dialog lists for the path typed so far: the folder it names
+// (up to its last '/', "." without one), its subfolders (ending '/') and its
+// .json files, folders first, each in name order; at most 500 of them.
+struct FolderListing {
+    std::string folder;               ///< as it is prefixed to a picked name ("" for ".")
+    std::vector<std::string> entries; ///< names; folders end in '/'
+};
+
+FolderListing listFolder(const std::string& typed) {
+    namespace fs = std::filesystem;
+    FolderListing out;
+    const auto slash = typed.rfind('/');
+    out.folder = slash == std::string::npos ? "" : typed.substr(0, slash + 1);
+    std::error_code ec;
+    std::vector<std::string> folders, files;
+    for (fs::directory_iterator it(out.folder.empty() ? "." : out.folder, ec), end; !ec && it != end; it.increment(ec)) {
+        const std::string name = it->path().filename().string();
+        if (name.empty() || name[0] == '.') continue;
+        std::error_code kind_ec;
+        if (it->is_directory(kind_ec)) folders.push_back(name + "/");
+        else if (it->path().extension() == ".json") files.push_back(name);
+        if (folders.size() + files.size() >= 500) break;
+    }
+    std::sort(folders.begin(), folders.end());
+    std::sort(files.begin(), files.end());
+    if (!out.folder.empty() || slash != std::string::npos) out.entries.push_back("../");
+    out.entries.insert(out.entries.end(), folders.begin(), folders.end());
+    out.entries.insert(out.entries.end(), files.begin(), files.end());
+    return out;
 }
 
 std::string fmtNumber(double v) {
@@ -114,6 +147,14 @@ void Editor::Impl::menuBar() {
     if (ImGui::BeginMenu("File")) {
         if (ImGui::MenuItem("New", "Ctrl+N")) askUnsaved(AfterUnsaved::New);
         if (ImGui::MenuItem("Open...", "Ctrl+O")) askUnsaved(AfterUnsaved::Open);
+        if (ImGui::BeginMenu("Open recent", !recent.empty())) {
+            for (const std::string& r : recent)
+                if (ImGui::MenuItem(r.c_str())) {
+                    open_next = r;
+                    askUnsaved(AfterUnsaved::Open);
+                }
+            ImGui::EndMenu();
+        }
         if (ImGui::MenuItem("Save", "Ctrl+S")) saveDocument();
         if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S")) requestSaveAs();
         if (ImGui::MenuItem("Save test drive as replay...", nullptr, false, last_drive != nullptr)) {
@@ -795,7 +836,8 @@ void Editor::Impl::doAfterUnsaved() {
         case AfterUnsaved::New: newDocument(); break;
         case AfterUnsaved::Open:
             modal = Modal::Open;
-            path_input = doc.path();
+            path_input = open_next.empty() ? doc.path() : open_next;
+            open_next.clear();
             break;
         case AfterUnsaved::None: break;
     }
@@ -807,6 +849,12 @@ void Editor::Impl::newDocument() {
     draft.clear();
     fitLevel();
     say("a new level: paint it, then Save As");
+}
+
+void Editor::Impl::remember(const std::string& path) {
+    recent.erase(std::remove(recent.begin(), recent.end(), path), recent.end());
+    recent.insert(recent.begin(), path);
+    if (recent.size() > 8) recent.resize(8);
 }
 
 void Editor::Impl::openFile(const std::string& path) {
@@ -821,6 +869,7 @@ void Editor::Impl::openFile(const std::string& path) {
     select({});
     draft.clear();
     fitLevel();
+    if (!doc.path().empty()) remember(doc.path());
     say("opened " + doc.label() + (doc.problems().empty() ? "" : " with " + std::to_string(doc.problems().size()) + " problem(s)"));
 }
 
@@ -851,6 +900,26 @@ void Editor::Impl::modals() {
             ImGui::SetNextItemWidth(420.0f);
             const bool enter = ImGui::InputText("##path", &path_input, ImGuiInputTextFlags_EnterReturnsTrue);
             gui->noteItem("path");
+            // The folder's files (a click takes one, a folder goes into it)
+            // and, to open, the files opened or saved lately.
+            const FolderListing listing = listFolder(path_input);
+            ImGui::BeginChild("files", ImVec2(420.0f, 160.0f), true);
+            for (const std::string& name : listing.entries) {
+                if (ImGui::Selectable(name.c_str(), false, ImGuiSelectableFlags_DontClosePopups)) {
+                    if (name == "../") path_input = listing.folder + "../";
+                    else path_input = listing.folder + name;
+                }
+                gui->noteItem(("file " + name).c_str());
+            }
+            ImGui::EndChild();
+            if (modal == Modal::Open && !recent.empty()) {
+                ImGui::TextColored(kDimText, "Recent:");
+                for (const std::string& r : recent) {
+                    // (A selectable closes its popup unless told not to.)
+                    if (ImGui::Selectable(r.c_str(), false, ImGuiSelectableFlags_DontClosePopups)) path_input = r;
+                    gui->noteItem(("recent " + r).c_str());
+                }
+            }
             const bool ok = ImGui::Button("OK") || enter;
             gui->noteItem("OK");
             ImGui::SameLine();
@@ -865,6 +934,7 @@ void Editor::Impl::modals() {
                     std::string error;
                     if (doc.saveAs(path_input, error)) {
                         say("saved " + doc.path());
+                        remember(doc.path());
                         if (after_unsaved != AfterUnsaved::None) doAfterUnsaved();
                     } else {
                         say(error);

@@ -933,3 +933,25 @@ TEST(EditorTools, TheRulerMeasuresAndGivesTheTrackWidthUnderTheMouse) {
     // The messages, long ones whole, are in the Log tab too.
     s.run("press Log");
 }
+
+TEST(EditorFiles, TheOpenDialogListsTheFolderAndRemembersRecentFiles) {
+    const std::string dir = tempDir("dialog");
+    fs::create_directories(dir + "/tracks");
+    {
+        std::ofstream(dir + "/tracks/oval.json") << saveLevelText(withGrassSquare());
+        std::ofstream(dir + "/notes.txt") << "not a level";
+    }
+    Session s(blank());
+    // Ctrl+O, the folder typed, its subfolder and then the level clicked in the list.
+    // (Typed, not entered: Enter would open what the field holds.)
+    s.run("key ctrl+o\npress path\nkey ctrl+a\ntype " + dir + "/\nframe 2\npress file tracks/\npress file oval.json\npress OK");
+    EXPECT_TRUE(contains(s.editor().messages().back(), "opened " + dir + "/tracks/oval.json")) << s.editor().messages().back();
+    EXPECT_EQ(s.level().regions.size(), 1u);
+    // A .txt file is not listed; the recent file is, under the list.
+    s.run("key ctrl+o\npress path\nkey ctrl+a\ntype " + dir + "/\nframe 2");
+    EXPECT_TRUE(contains(s.fails("press file notes.txt"), "no widget"));
+    s.run("echo (the last message before the recent file opens)");
+    s.run("press recent " + dir + "/tracks/oval.json\npress OK");
+    EXPECT_TRUE(contains(s.editor().messages().back(), "opened " + dir + "/tracks/oval.json")) << s.editor().messages().back();
+    fs::remove_all(dir);
+}
