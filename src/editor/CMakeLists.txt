@@ -29,6 +29,7 @@ add_library(traction_editor STATIC
   editor_view.cpp
   imgui_frame.cpp
   lap_trace.cpp
+  level_background.cpp
   level_clipboard.cpp
   level_edits.cpp
   level_measure.cpp

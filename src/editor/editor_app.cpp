@@ -41,6 +41,7 @@ Editor::Impl::Impl(EditorDocument d, EditorOptions o) : doc(std::move(d)), opt(s
 Editor::Impl::~Impl() {
     drive.reset();
     gui.reset();
+    dropBackground();  // its texture lives in the frame's renderer
     raster.reset();
     frame.reset();
     if (window) SDL_DestroyWindow(window);

@@ -77,6 +77,15 @@ struct Editor::Impl {
     std::unique_ptr<render::Canvas> frame;  ///< the whole window's picture
     std::unique_ptr<ImguiFrame> gui;
     std::unique_ptr<LevelRaster> raster;
+    /// The background picture as loaded (editor_view.cpp): the file it came
+    /// from (resolved), its texture in the frame's renderer, its size, px;
+    /// or why it could not be read.
+    struct BackgroundPicture {
+        std::string path;
+        SDL_Texture* texture = nullptr;
+        int width = 0, height = 0;
+        std::string error;
+    } background;
     render::View view;
     bool view_set = false;
     LevelDef display;  ///< the level minus hidden regions: what the raster draws
@@ -151,6 +160,8 @@ struct Editor::Impl {
     double pickTolerance() const;  ///< m: a few pixels at this zoom
     double knobDistance() const;   ///< m
     void drawLevelView();
+    void drawBackground();  ///< the level's background picture over the level, at its opacity
+    void dropBackground();  ///< frees its texture
     void drawOverlays();
     /// Arrows along the driving line and across each checkpoint, the way round.
     void drawDirections();
@@ -192,6 +203,7 @@ struct Editor::Impl {
     void layersPanel();
     void surfacesPanel();
     void levelPanel();
+    void backgroundFields();  ///< the Level tab's background image
     void checkPanel();
     void statusBar();
     void modals();

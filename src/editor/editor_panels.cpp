@@ -12,6 +12,7 @@
 #include <system_error>
 
 #include "editor_impl.hpp"
+#include "traction/editor/level_background.hpp"
 #include "traction/level_io.hpp"
 #include "traction/limits.hpp"
 
@@ -122,12 +123,28 @@ void Editor::Impl::pointField(const char* label, Vec2 value, const std::function
     ImGui::SetNextItemWidth(200.0f);
     const bool changed = ImGui::InputScalarN(label, ImGuiDataType_Double, xy, 2, nullptr, nullptr, "%.2f");
     gui->noteItem(label);
+    {
+        // Its y box on its own, "LABEL [1]", for a script to click into (a
+        // Tab from the x box did not reach it: y was never set by `field`).
+        const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+        const float gap = ImGui::GetStyle().ItemInnerSpacing.x, box = (200.0f - gap) * 0.5f;
+        const render::RectI y_box{static_cast<int>(a.x + box + gap), static_cast<int>(a.y), static_cast<int>(box),
+                                  static_cast<int>(b.y - a.y)};
+        std::string name = label;
+        gui->noteRect(name + " [1]", y_box);
+        if (const auto hashes = name.find("##"); hashes != std::string::npos && hashes > 0)
+            gui->noteRect(name.substr(0, hashes) + " [1]", y_box);
+    }
     std::string what = label;
     what = "set " + what.substr(0, what.find("##"));
-    if (ImGui::IsItemActivated()) doc.beginGesture(what);
+    // From the x box to the y box the group reads as deactivated and
+    // activated in one frame: the same step goes on (ending it there lost
+    // the y typed next: the update came with no gesture to go in).
+    const bool activated = ImGui::IsItemActivated(), deactivated = ImGui::IsItemDeactivated();
+    if (activated && !deactivated) doc.beginGesture(what);
     if (changed && std::isfinite(xy[0]) && std::isfinite(xy[1]))
         doc.updateGesture([&](LevelDef& l) { apply(l, {xy[0], xy[1]}); });
-    if (ImGui::IsItemDeactivated()) doc.endGesture();
+    if (deactivated && !activated) doc.endGesture();
 }
 
 // ---- the frame's panels ---------------------------------------------------------
@@ -210,7 +227,10 @@ void Editor::Impl::toolPanel() {
         gui->noteItem((std::string("tool ") + t.name).c_str());
     }
     ImGui::Separator();
-    const LevelDef& level = doc.level();
+    // The level as the frame began, kept alive: a field's edit replaces the
+    // document's level while this panel still reads it.
+    const std::shared_ptr<const LevelDef> frame_level = doc.shared();
+    const LevelDef& level = *frame_level;
     ImGui::TextUnformatted("Paint");
     ImGui::SameLine();
     ImGui::ColorButton("##paint", imColor(level.surfaces[static_cast<std::size_t>(paint_surface)].color),
@@ -339,7 +359,10 @@ void Editor::Impl::sidePanel() {
 }
 
 void Editor::Impl::objectPanel() {
-    const LevelDef& level = doc.level();
+    // The level as the frame began, kept alive: a field's edit replaces the
+    // document's level while this panel still reads it.
+    const std::shared_ptr<const LevelDef> frame_level = doc.shared();
+    const LevelDef& level = *frame_level;
     pruneSelection();
     if (selection.empty()) {
         ImGui::TextWrapped("Nothing selected. Click an object in the level (V selects), or pick a tool on the left.");
@@ -572,7 +595,10 @@ void Editor::Impl::trackFields(int id) {
 }
 
 void Editor::Impl::layersPanel() {
-    const LevelDef& level = doc.level();
+    // The level as the frame began, kept alive: a field's edit replaces the
+    // document's level while this panel still reads it.
+    const std::shared_ptr<const LevelDef> frame_level = doc.shared();
+    const LevelDef& level = *frame_level;
     const bool region_selected = selection.size() == 1 && selection[0].kind == ObjectKind::Region;
     ImGui::BeginDisabled(!region_selected);
     if (button("Up")) moveLayer(+1, false);
@@ -629,7 +655,10 @@ void Editor::Impl::layersPanel() {
 }
 
 void Editor::Impl::surfacesPanel() {
-    const LevelDef& level = doc.level();
+    // The level as the frame began, kept alive: a field's edit replaces the
+    // document's level while this panel still reads it.
+    const std::shared_ptr<const LevelDef> frame_level = doc.shared();
+    const LevelDef& level = *frame_level;
     ImGui::TextWrapped("The paint for new regions; with the select tool, a click also paints the selected regions.");
     const std::size_t builtins = builtinSurfaces().size();
     for (std::size_t k = 0; k < level.surfaces.size(); ++k) {
@@ -658,8 +687,44 @@ void Editor::Impl::surfacesPanel() {
     }
 }
 
+void Editor::Impl::backgroundFields() {
+    // A picture to trace from, kept as the level's editor note.
+    // The level as the frame began, kept alive: a field's edit replaces the
+    // document's level while this panel still reads it.
+    const std::shared_ptr<const LevelDef> frame_level = doc.shared();
+    const LevelDef& level = *frame_level;
+    ImGui::TextUnformatted("Background image (PNG, to trace from)");
+    const std::optional<LevelBackground> bg = levelBackground(level);
+    const LevelBackground b = bg.value_or(LevelBackground{});
+    auto setBg = [](const std::function<void(LevelBackground&)>& change) {
+        return [change](LevelDef& l) {
+            LevelBackground now = levelBackground(l).value_or(LevelBackground{});
+            change(now);
+            setLevelBackground(l, now);
+        };
+    };
+    textField("File##background", b.file, [=](LevelDef& l, const std::string& t) { setBg([&](LevelBackground& x) { x.file = t; })(l); });
+    if (bg) {
+        pointField("Top left (m)##background", b.origin,
+                   [=](LevelDef& l, Vec2 v) { setBg([&](LevelBackground& x) { x.origin = v; })(l); });
+        numberField("m per pixel##background", b.metres_per_pixel,
+                    [=](LevelDef& l, double v) { setBg([&](LevelBackground& x) { x.metres_per_pixel = std::clamp(v, 0.001, 100.0); })(l); });
+        numberField("Opacity##background", b.opacity,
+                    [=](LevelDef& l, double v) { setBg([&](LevelBackground& x) { x.opacity = std::clamp(v, 0.0, 1.0); })(l); }, "%.2f");
+        if (!background.error.empty()) ImGui::TextColored(kProblemText, "%s", background.error.c_str());
+        else if (background.texture)
+            ImGui::TextColored(kDimText, "%d x %d px, %.0f x %.0f m", background.width, background.height,
+                               background.width * b.metres_per_pixel, background.height * b.metres_per_pixel);
+        if (button("Remove background")) doc.edit("remove background", [](LevelDef& l) { setLevelBackground(l, std::nullopt); });
+    }
+    ImGui::Separator();
+}
+
 void Editor::Impl::levelPanel() {
-    const LevelDef& level = doc.level();
+    // The level as the frame began, kept alive: a field's edit replaces the
+    // document's level while this panel still reads it.
+    const std::shared_ptr<const LevelDef> frame_level = doc.shared();
+    const LevelDef& level = *frame_level;
     textField("Level name", level.name, [](LevelDef& l, const std::string& t) { l.name = t; });
     ImGui::SetNextItemWidth(200.0f);
     if (ImGui::BeginCombo("Default surface", level.surfaces[static_cast<std::size_t>(level.default_surface)].name.c_str())) {
@@ -673,6 +738,7 @@ void Editor::Impl::levelPanel() {
     }
     gui->noteItem("Default surface");
     ImGui::Separator();
+    backgroundFields();
     ImGui::TextWrapped("Surfaces (a built-in's values can be changed for this level)");
     const std::size_t builtins = builtinSurfaces().size();
     for (std::size_t k = 0; k < level.surfaces.size(); ++k) {

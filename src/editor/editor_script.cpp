@@ -330,7 +330,13 @@ private:
         const render::RectI r = *m_.gui->itemRect(label);
         click(Px{r.x + std::min(24, r.w / 2), r.y + r.h / 2}, {});
         for (std::size_t i = 0; i < values.size(); ++i) {
-            if (i > 0) key("Tab");
+            if (i > 0) {  // the next box: clicked where the field notes it, else a Tab
+                const std::string next = label + " [" + std::to_string(i) + "]";
+                if (const auto box = m_.gui->itemRect(next))
+                    click(Px{box->x + std::min(24, box->w / 2), box->y + box->h / 2}, {});
+                else
+                    key("Tab");
+            }
             key("ctrl+a");
             type(values[i]);
         }

@@ -6,10 +6,14 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <set>
 
 #include "editor_impl.hpp"
+#include "canvas_impl.hpp"
+#include "traction/editor/level_background.hpp"
 #include "traction/editor/level_measure.hpp"
+#include "traction/render/image.hpp"
 #include "traction/level_driving_line.hpp"
 #include "traction/render/level_art.hpp"
 
@@ -124,6 +128,65 @@ double Editor::Impl::knobDistance() const { return 24.0 / view.pixels_per_metre;
 void Editor::Impl::drawLevelView() {
     const render::Canvas& picture = raster->update(displayLevel(), doc.revision(), view);
     frame->blit(picture, {0, 0, picture.width(), picture.height()}, {0, 0, frame->width(), frame->height()});
+    drawBackground();
+}
+
+void Editor::Impl::dropBackground() {
+    if (background.texture) SDL_DestroyTexture(background.texture);
+    background = BackgroundPicture{};
+}
+
+void Editor::Impl::drawBackground() {
+    const std::optional<LevelBackground> bg = levelBackground(doc.level());
+    if (!bg || bg->file.empty()) {
+        if (!background.path.empty()) dropBackground();
+        return;
+    }
+    // Relative to the level's folder, as the note is kept with the level.
+    namespace fs = std::filesystem;
+    fs::path file(bg->file);
+    if (file.is_relative() && !doc.path().empty()) file = fs::path(doc.path()).parent_path() / file;
+    const std::string path = file.lexically_normal().string();
+    if (path != background.path) {
+        dropBackground();
+        background.path = path;
+        try {
+            const render::Image img = render::loadPng(path);
+            SDL_Surface* s = SDL_CreateRGBSurfaceWithFormat(0, img.width, img.height, 24, SDL_PIXELFORMAT_RGB24);
+            if (!s) throw std::runtime_error(SDL_GetError());
+            for (int y = 0; y < img.height; ++y) {
+                auto* row = static_cast<std::uint8_t*>(s->pixels) + static_cast<std::ptrdiff_t>(y) * s->pitch;
+                for (int x = 0; x < img.width; ++x) {
+                    const Rgb c = img.at(x, y);
+                    row[3 * x] = c.r;
+                    row[3 * x + 1] = c.g;
+                    row[3 * x + 2] = c.b;
+                }
+            }
+            background.texture = SDL_CreateTextureFromSurface(frame->impl().renderer, s);
+            SDL_FreeSurface(s);
+            if (!background.texture) throw std::runtime_error(SDL_GetError());
+            background.width = img.width;
+            background.height = img.height;
+        } catch (const std::exception& e) {
+            background.error = e.what();  // shown in the Level tab (typing a path would flood the messages)
+        }
+    }
+    if (!background.texture) return;
+    // Over the level picture, under everything the editor draws: the
+    // canvas's queued drawing first, then SDL scales the texture.
+    frame->impl().flush();
+    const PointF tl = view.toScreen(bg->origin);
+    const double px = bg->metres_per_pixel * view.pixels_per_metre;
+    const SDL_FRect to{tl.x, tl.y, static_cast<float>(background.width * px), static_cast<float>(background.height * px)};
+    const render::RectI vp = viewport();
+    const SDL_Rect clip{vp.x, vp.y, vp.w, vp.h};
+    SDL_RenderSetClipRect(frame->impl().renderer, &clip);
+    SDL_SetTextureBlendMode(background.texture, SDL_BLENDMODE_BLEND);
+    SDL_SetTextureAlphaMod(background.texture, static_cast<Uint8>(std::lround(bg->opacity * 255.0)));
+    SDL_RenderCopyF(frame->impl().renderer, background.texture, nullptr, &to);
+    SDL_RenderSetClipRect(frame->impl().renderer, nullptr);
+    frame->impl().blend = SDL_BLENDMODE_INVALID;  // the canvas sets its own again
 }
 
 void Editor::Impl::drawOverlays() {

@@ -41,6 +41,9 @@ public:
     /// Notes the last widget under `label` (its text before any "##", and the
     /// whole label) for scripts.
     void noteItem(const char* label);
+    /// Notes a rect of the frame under a label (a part of a widget: the
+    /// second box of a point field).
+    void noteRect(const std::string& label, render::RectI rect) { items_[label] = rect; }
     /// Where a noted widget was in the last frame, px.
     std::optional<render::RectI> itemRect(const std::string& label) const;
 

@@ -17,6 +17,7 @@
 
 #include "traction/editor/editor.hpp"
 #include "traction/editor/level_edits.hpp"
+#include "traction/editor/level_background.hpp"
 #include "traction/editor/level_measure.hpp"
 #include "traction/editor/level_tracks.hpp"
 #include "traction/level_drivability.hpp"
@@ -264,12 +265,12 @@ TEST(EditorTools, FieldsSetValuesAsTyped) {
 click 50 50
 press Object
 field Heading (deg) = 33.5
-field Position = 55 50
+field Position = 55 44
 press Level
 field Level name = Test Track)");
     ASSERT_EQ(s.level().spawns.size(), 2u);
     EXPECT_EQ(s.level().spawns[1].heading_deg, 33.5);
-    EXPECT_EQ(s.level().spawns[1].position.x, 55.0);
+    EXPECT_EQ(s.level().spawns[1].position, (Vec2{55, 44}));  // y too (it was never set)
     EXPECT_EQ(s.level().name, "Test Track");
     // One undo step per field.
     s.run("key ctrl+z");
@@ -953,5 +954,41 @@ TEST(EditorFiles, TheOpenDialogListsTheFolderAndRemembersRecentFiles) {
     s.run("echo (the last message before the recent file opens)");
     s.run("press recent " + dir + "/tracks/oval.json\npress OK");
     EXPECT_TRUE(contains(s.editor().messages().back(), "opened " + dir + "/tracks/oval.json")) << s.editor().messages().back();
+    fs::remove_all(dir);
+}
+
+TEST(EditorBackground, APngLaidInMetresShowsOverTheLevelAndIsKeptAsANote) {
+    const std::string dir = tempDir("background");
+    render::Image img;  // 4 × 2 px: red on the left half, blue on the right
+    img.width = 4;
+    img.height = 2;
+    for (int y = 0; y < 2; ++y)
+        for (int x = 0; x < 4; ++x) img.pixels.push_back(x < 2 ? Rgb{255, 0, 0} : Rgb{0, 0, 255});
+    render::savePng(img, dir + "/trace.png");
+    Session s(blank());
+    // 10 m a pixel from (20, 60): the picture covers x 20..60, y 40..60.
+    s.run("press Level\nfield File##background = " + dir + "/trace.png\nfield Top left (m)##background = 20 60\n"
+          "field m per pixel##background = 10\nfield Opacity##background = 1\nframe");
+    const auto bg = levelBackground(s.level());
+    ASSERT_TRUE(bg.has_value());
+    EXPECT_EQ(bg->origin, (Vec2{20, 60}));
+    EXPECT_EQ(bg->metres_per_pixel, 10.0);
+    auto at = [&](Vec2 p) {
+        const render::PointF q = s.editor().view().toScreen(p);
+        return s.editor().picture().pixel(static_cast<int>(q.x), static_cast<int>(q.y));
+    };
+    // (Off the grid's lines, every 5 m at this zoom.)
+    EXPECT_EQ(at({27.3, 53.6}), (Rgb{255, 0, 0}));
+    EXPECT_EQ(at({52.7, 46.3}), (Rgb{0, 0, 255}));
+    EXPECT_NE(at({62.7, 53.6}), (Rgb{0, 0, 255})) << "beyond the picture: the level";
+    EXPECT_TRUE(contains(s.saved(), R"("background":{"file":")")) << s.saved();
+    // Half seen: the level's asphalt and the red mixed.
+    s.run("field Opacity##background = 0.5\nframe");
+    const Rgb half = at({27.3, 53.6});
+    EXPECT_GT(half.r, 150);
+    EXPECT_GT(half.g, 30);
+    s.run("press Remove background\nframe");
+    EXPECT_FALSE(levelBackground(s.level()).has_value());
+    EXPECT_NE(at({27.3, 53.6}), half);
     fs::remove_all(dir);
 }
