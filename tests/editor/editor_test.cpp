@@ -91,6 +91,19 @@ LevelDef withGrassSquare() {
     return l;
 }
 
+// The blank level with a dirt rect painted on it.
+LevelDef withDirtRect(Vec2 center, Vec2 size, double angle_deg) {
+    LevelDef l = blank();
+    LevelRegion r;
+    r.surface = l.findSurface("dirt");
+    r.shape.kind = ShapeKind::Rect;
+    r.shape.center = center;
+    r.shape.size = size;
+    r.shape.angle_deg = angle_deg;
+    l.regions.push_back(r);
+    return l;
+}
+
 // The grass square with a mud patch (a circle of 4 m at (40, 40)) on it and
 // the driving line over both (issue 23: the line hid the mud from clicks).
 LevelDef mudUnderTheLine() {
@@ -147,14 +160,7 @@ key Return)");
 }
 
 TEST(EditorTools, ChangeSurfaceMoveRotateAndResize) {
-    LevelDef l = blank();
-    LevelRegion r;
-    r.surface = l.findSurface("dirt");
-    r.shape.kind = ShapeKind::Rect;
-    r.shape.center = {60, 25};
-    r.shape.size = {20, 10};
-    l.regions.push_back(r);
-    Session s(l);
+    Session s(withDirtRect({60, 25}, {20, 10}, 0));
     s.run(R"(tool select
 click 60 25
 press Surfaces
@@ -848,15 +854,7 @@ TEST(EditorTools, SnappedValuesAreSavedAsShown) {
     // export-tiled then warned about. A turned rect's corner, its knob and a
     // circle's rim, snap off (centimetres, tenths of a degree): every number
     // in the file has at most two decimals.
-    LevelDef l = blank();
-    LevelRegion r;
-    r.surface = l.findSurface("dirt");
-    r.shape.kind = ShapeKind::Rect;
-    r.shape.center = {60, 30};
-    r.shape.size = {20, 10};
-    r.shape.angle_deg = 30;
-    l.regions.push_back(r);
-    Session s(l);
+    Session s(withDirtRect({60, 30}, {20, 10}, 30));
     s.run("key g\ntool circle\ndrag 120 60 125.3 61.7\ntool select\ndrag 125.3 61.7 127.13 62.9");
     s.run("click 60 30");
     const auto corner = rectCorners({60, 30}, {20, 10}, 30)[2];
