@@ -102,6 +102,14 @@ std::vector<RectI> LevelRaster::changedRects(const LevelDef& before, const Level
         boxes.push_back(pointsBox(before.driving_line.points));
         boxes.push_back(pointsBox(after.driving_line.points));
     }
+    // Where checkpoint labels go depends on the spawns too.
+    if (!(before.spawns == after.spawns))
+        for (std::size_t i = 0; i < std::min(before.checkpoints.size(), after.checkpoints.size()); ++i)
+            if (!(render::checkpointLabelPoint(before, i, view.pixels_per_metre, options_.text_scale) ==
+                  render::checkpointLabelPoint(after, i, view.pixels_per_metre, options_.text_scale))) {
+                boxes.push_back(segmentBox(before.checkpoints[i].a, before.checkpoints[i].b));
+                boxes.push_back(segmentBox(after.checkpoints[i].a, after.checkpoints[i].b));
+            }
     // Which loops are filled as blocks depends on the spawns.
     const auto blocks_before = render::blockWalls(before), blocks_after = render::blockWalls(after);
     if (blocks_before != blocks_after) {

@@ -96,6 +96,48 @@ void drawSpawn(Canvas& canvas, const LevelSpawn& s, int index, const View& view,
 
 }  // namespace
 
+// From the level and the zoom alone (not the pan), so every area of a
+// cached picture puts a label in the same place. Boxes in metres, screen
+// axes (a turned view's labels are placed as if it were not).
+Vec2 checkpointLabelPoint(const LevelDef& level, std::size_t index, double pixels_per_metre, int text_scale) {
+    const LevelCheckpoint& cp = level.checkpoints[index];
+    const Vec2 usual = cp.a + (cp.b - cp.a) * 0.2;
+    if (!(pixels_per_metre > 0.0) || !std::isfinite(pixels_per_metre)) return usual;
+    const double m = 1.0 / pixels_per_metre;
+    const std::string label = index + 1 == level.checkpoints.size() ? "FINISH" : std::to_string(index + 1);
+    const double half_w = (Canvas::textWidth(label, text_scale) / 2 + 2) * m;
+    const double half_h = (Canvas::textHeight(text_scale) / 2 + 2) * m;
+    auto overlaps = [&](Vec2 c) {
+        int n = 0;
+        for (std::size_t k = 0; k < level.spawns.size(); ++k) {
+            const LevelSpawn& s = level.spawns[k];
+            const Vec2 f = directionFromDegrees(s.heading_deg);
+            // Its number: text from its top-left corner, 2.5 m to its left;
+            // its arrow: about 3 m round its centre.
+            const Vec2 at = s.position + Vec2{-f.y, f.x} * 2.5;
+            const double nw = Canvas::textWidth(std::to_string(k + 1), text_scale) * m;
+            const double nh = Canvas::textHeight(text_scale) * m;
+            const bool on_number = c.x + half_w > at.x && c.x - half_w < at.x + nw && c.y + half_h > at.y - nh &&
+                                   c.y - half_h < at.y;
+            const bool on_arrow = std::fabs(c.x - s.position.x) < half_w + 3.0 && std::fabs(c.y - s.position.y) < half_h + 3.0;
+            n += on_number || on_arrow;
+        }
+        return n;
+    };
+    Vec2 best = usual;
+    int fewest = overlaps(usual);
+    for (double t : {0.8, 0.05, 0.95, 0.35, 0.65, 0.5}) {
+        if (fewest == 0) break;
+        const Vec2 p = cp.a + (cp.b - cp.a) * t;
+        const int n = overlaps(p);
+        if (n < fewest) {
+            fewest = n;
+            best = p;
+        }
+    }
+    return best;
+}
+
 Aabb levelBounds(const LevelDef& level) {
     Aabb box;
     for (const LevelRegion& r : level.regions) box.add(shapeBounds(r.shape));
@@ -323,8 +365,7 @@ void drawLevelArea(Canvas& canvas, const LevelDef& level, const View& view, Rect
             if (i + 1 == level.checkpoints.size()) drawFinish(canvas, cp, view, 2.0f * options.min_line_px);
             else drawCheckpoint(canvas, cp, view, w);
             if (options.labels) {
-                // A fifth of the way along: clear of the spawns in mid-track.
-                const Vec2 mid = cp.a + (cp.b - cp.a) * 0.2;
+                const Vec2 mid = checkpointLabelPoint(level, i, view.pixels_per_metre, options.text_scale);
                 const std::string label = i + 1 == level.checkpoints.size() ? "FINISH" : std::to_string(i + 1);
                 const PointF at = view.toScreen(mid);
                 const int tw = Canvas::textWidth(label, options.text_scale);

@@ -96,3 +96,25 @@ TEST(LevelRaster, PansScrollAndDrawOnlyTheUncoveredStrips) {
     EXPECT_EQ(differing(r.update(level, rev, view), level, view), 0u);
     EXPECT_EQ(r.stats().full_redraws, 2u);
 }
+
+TEST(LevelRaster, ACheckpointLabelMovesOffASpawnAndTheCacheFollows) {
+    // Issue 23: the grid's numbers covered FINISH. A checkpoint across x = 100
+    // from y 0 to 40: its label a fifth of the way along, at (100, 8), unless
+    // a spawn (or its number) is under it there.
+    LevelDef level = loadLevel("city");
+    level.checkpoints = {{{60, 0}, {60, 40}}, {{100, 0}, {100, 40}}};
+    const Vec2 usual = render::checkpointLabelPoint(level, 1, 2.5, 1);
+    EXPECT_EQ(usual, (Vec2{100, 8}));
+    const render::View view = cityView();
+    LevelRaster r(kW, kH, art());
+    std::uint64_t rev = 1;
+    EXPECT_EQ(differing(r.update(level, rev, view), level, view), 0u);
+    // A spawn driven onto the label: the label moves along the checkpoint,
+    // clear of it, and the cached picture redraws it there.
+    level.spawns.push_back({{100, 8}, 0.0});
+    const Vec2 moved = render::checkpointLabelPoint(level, 1, 2.5, 1);
+    EXPECT_NE(moved, usual);
+    EXPECT_GT((moved - Vec2{100, 8}).length(), 10.0);
+    EXPECT_EQ(differing(r.update(level, ++rev, view), level, view), 0u);
+    EXPECT_EQ(r.stats().full_redraws, 1u);
+}

@@ -58,6 +58,14 @@ void drawLevelArea(Canvas& canvas, const LevelDef& level, const View& view, Rect
 /// line widths, rims, labels): what an area redraw must add round a change.
 constexpr int kLevelArtReachPx = 48;
 
+/// Where checkpoint `index`'s label ("3", "FINISH") is centred, m: a fifth
+/// of the way from `a` to `b`, or, where at this zoom (px/m) and font scale
+/// it would cover a spawn or its number, the first of a few points along the
+/// checkpoint that covers fewer (issue 23: the grid's numbers covered
+/// FINISH). It depends on the spawns: a cached picture redraws a checkpoint
+/// whose label a spawn's edit moved.
+Vec2 checkpointLabelPoint(const LevelDef& level, std::size_t index, double pixels_per_metre, int text_scale);
+
 /// An arrow downhill with the grade ("5°") at the middle of each sloped
 /// region; one arrow for regions sharing a centre and a slope. `scale`: the
 /// font and line scale (1 at 640×360); `cull`: only regions overlapping it (m).
