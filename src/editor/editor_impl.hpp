@@ -15,12 +15,15 @@
 #include <vector>
 
 #include "imgui_frame.hpp"
+#include "lap_trace.hpp"
 #include "level_raster.hpp"
 #include "test_drive.hpp"
 #include "traction/editor/editor.hpp"
 #include "traction/editor/level_edits.hpp"
 #include "traction/editor/level_objects.hpp"
+#include "traction/editor/level_tracks.hpp"
 #include "traction/speed_plan.hpp"
+#include "traction/world.hpp"
 
 namespace traction::editor {
 
@@ -30,7 +33,7 @@ constexpr int kToolPanelWidth = 196;
 constexpr int kSidePanelWidth = 340;
 constexpr int kStatusHeight = 24;
 
-enum class Tool { Select, Polygon, Rect, Circle, Wall, Obstacle, Spawn, Checkpoint, DrivingLine };
+enum class Tool { Select, Polygon, Rect, Circle, Wall, Obstacle, Spawn, Checkpoint, DrivingLine, Track, Ruler };
 
 struct ToolInfo {
     Tool tool;
@@ -41,7 +44,7 @@ struct ToolInfo {
 const std::vector<ToolInfo>& toolTable();
 const ToolInfo& toolInfo(Tool tool);
 
-enum class DragKind { None, Pan, Move, Handle, Box, Shape, Spawn, Checkpoint };
+enum class DragKind { None, Pan, Move, Handle, Box, Shape, Spawn, Checkpoint, Ruler };
 
 struct Drag {
     DragKind kind = DragKind::None;
@@ -74,12 +77,23 @@ struct Editor::Impl {
     std::unique_ptr<render::Canvas> frame;  ///< the whole window's picture
     std::unique_ptr<ImguiFrame> gui;
     std::unique_ptr<LevelRaster> raster;
+    /// The background picture as loaded (editor_view.cpp): the file it came
+    /// from (resolved), its texture in the frame's renderer, its size, px;
+    /// or why it could not be read.
+    struct BackgroundPicture {
+        std::string path;
+        SDL_Texture* texture = nullptr;
+        int width = 0, height = 0;
+        std::string error;
+    } background;
     render::View view;
     bool view_set = false;
     LevelDef display;  ///< the level minus hidden regions: what the raster draws
     std::uint64_t display_revision = ~std::uint64_t{0};
     std::uint64_t frames = 0;
     Uint64 last_counter = 0;  ///< SDL performance counter at the last frame
+    double frame_ms = 0.0;    ///< what the last frame took, events to present, ms
+    bool show_frame_time = false;  ///< the status bar shows frame_ms (View menu)
 
     // ---- tools ---------------------------------------------------------------
     Tool tool = Tool::Select;
@@ -87,6 +101,8 @@ struct Editor::Impl {
     bool obstacle_rect = false;      ///< the obstacle tool draws rects (else circles)
     bool obstacle_dynamic = false;   ///< … of this mass (else static)
     double obstacle_mass = 30.0;     ///< kg
+    double track_width = 14.0;       ///< m: the track tool's width at each new point
+    TrackSpec track_options;         ///< the track tool's margin and counts (its controls unused)
     double grid = 1.0;               ///< m
     bool snap = true;
     bool show_grid = true;
@@ -95,6 +111,7 @@ struct Editor::Impl {
     static constexpr int kPickAgainPx = 3;  ///< a click this near the last picks the next object down
     int selected_vertex = -1;        ///< a corner of selection[0], for Delete
     std::vector<Vec2> draft;         ///< corners of a polygon, wall or line being drawn
+    std::optional<std::pair<Vec2, Vec2>> ruler;  ///< the ruler's last measure, m (until another tool)
     Drag drag;
     int mouse_x = -1, mouse_y = -1;  ///< px, −1 outside
     bool space_held = false;
@@ -105,6 +122,8 @@ struct Editor::Impl {
     bool modal_opened = false;
     AfterUnsaved after_unsaved = AfterUnsaved::None;
     std::string path_input;
+    std::string open_next;  ///< the Open dialog's path when a recent file was picked
+    std::vector<std::string> recent;  ///< files opened or saved in this session, the latest first (8 at most)
     std::string modal_text;
     std::vector<std::string> messages;
     std::string status;              ///< the latest message, shown in the status bar
@@ -118,6 +137,7 @@ struct Editor::Impl {
     std::shared_ptr<const LevelDef> last_drive_level;
     std::string last_drive_vehicle;
     std::vector<std::string> vehicle_choices;
+    std::unique_ptr<LapTrace> lap;  ///< the last F6 lap or F7 winner, drawn on the map until X
 
     // ---- editor_app.cpp -----------------------------------------------------
     bool start(std::string& error);
@@ -140,7 +160,11 @@ struct Editor::Impl {
     double pickTolerance() const;  ///< m: a few pixels at this zoom
     double knobDistance() const;   ///< m
     void drawLevelView();
+    void drawBackground();  ///< the level's background picture over the level, at its opacity
+    void dropBackground();  ///< frees its texture
     void drawOverlays();
+    /// Arrows along the driving line and across each checkpoint, the way round.
+    void drawDirections();
     std::string cursorReport() const;
 
     // ---- editor_tools.cpp ---------------------------------------------------
@@ -153,10 +177,15 @@ struct Editor::Impl {
     void finishDraft();
     void cancelDraft();
     void select(std::vector<ObjectRef> objects);
+    /// Alt+click and N: selects the object under (x, y) after the selected one (top first, round again).
+    void pickNextAt(int x, int y);
     void pruneSelection();
     std::optional<Handle> handleAt(int x, int y) const;
     void deleteSelection();
     void duplicateSelection();
+    /// Ctrl+C, Ctrl+X, Ctrl+V: the selection through the system clipboard, as level JSON.
+    void copySelection(bool cut);
+    void paste();
     void nudge(Vec2 d);
     void rotateSelection(double deg);
     void moveLayer(int delta, bool to_end);
@@ -169,9 +198,12 @@ struct Editor::Impl {
     void toolPanel();
     void sidePanel();
     void objectPanel();
+    void logPanel();  ///< every message, oldest first, wrapped
+    void trackFields(int id);  ///< the Object tab's part for an object a track made
     void layersPanel();
     void surfacesPanel();
     void levelPanel();
+    void backgroundFields();  ///< the Level tab's background image
     void checkPanel();
     void statusBar();
     void modals();
@@ -180,6 +212,7 @@ struct Editor::Impl {
     void askUnsaved(AfterUnsaved then);
     void doAfterUnsaved();
     void openFile(const std::string& path);
+    void remember(const std::string& path);  ///< puts a file at the head of `recent`
     void newDocument();
     bool button(const char* label);
     bool smallButton(const char* label);
@@ -204,6 +237,10 @@ struct Editor::Impl {
     /// LoadError for a vehicle that does not load.
     std::shared_ptr<const RaceCourse> aiCourse(const std::string& what, std::shared_ptr<const VehicleDef>& vehicle);
     void saveDriveReplay(const std::string& path);
+    /// A race's after_tick that records every car into `traces` (by car index).
+    static std::function<void(World&)> traceCars(std::vector<LapTrace>& traces);
+    void showLap(LapTrace trace, const RaceCourse& course, const std::string& what);
+    void drawLap();  ///< editor_view.cpp: the lap over the level
 };
 
 /// Snapping: to the grid, or else to the centimetre (files stay readable).

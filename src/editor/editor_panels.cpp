@@ -8,8 +8,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <system_error>
 
 #include "editor_impl.hpp"
+#include "traction/editor/level_background.hpp"
 #include "traction/level_io.hpp"
 #include "traction/limits.hpp"
 
@@ -29,6 +32,37 @@ std::string surfaceLabel(const SurfaceDef& s) {
     char buf[96];
     std::snprintf(buf, sizeof buf, "%s  (mu %.2f)", s.name.c_str(), s.adhesion);
     return buf;
+}
+
+// What a file dialog lists for the path typed so far: the folder it names
+// (up to its last '/', "." without one), its subfolders (ending '/') and its
+// .json files, folders first, each in name order; at most 500 of them.
+struct FolderListing {
+    std::string folder;               ///< as it is prefixed to a picked name ("" for ".")
+    std::vector<std::string> entries; ///< names; folders end in '/'
+};
+
+FolderListing listFolder(const std::string& typed) {
+    namespace fs = std::filesystem;
+    FolderListing out;
+    const auto slash = typed.rfind('/');
+    out.folder = slash == std::string::npos ? "" : typed.substr(0, slash + 1);
+    std::error_code ec;
+    std::vector<std::string> folders, files;
+    for (fs::directory_iterator it(out.folder.empty() ? "." : out.folder, ec), end; !ec && it != end; it.increment(ec)) {
+        const std::string name = it->path().filename().string();
+        if (name.empty() || name[0] == '.') continue;
+        std::error_code kind_ec;
+        if (it->is_directory(kind_ec)) folders.push_back(name + "/");
+        else if (it->path().extension() == ".json") files.push_back(name);
+        if (folders.size() + files.size() >= 500) break;
+    }
+    std::sort(folders.begin(), folders.end());
+    std::sort(files.begin(), files.end());
+    if (!out.folder.empty() || slash != std::string::npos) out.entries.push_back("../");
+    out.entries.insert(out.entries.end(), folders.begin(), folders.end());
+    out.entries.insert(out.entries.end(), files.begin(), files.end());
+    return out;
 }
 
 std::string fmtNumber(double v) {
@@ -89,12 +123,28 @@ void Editor::Impl::pointField(const char* label, Vec2 value, const std::function
     ImGui::SetNextItemWidth(200.0f);
     const bool changed = ImGui::InputScalarN(label, ImGuiDataType_Double, xy, 2, nullptr, nullptr, "%.2f");
     gui->noteItem(label);
+    {
+        // Its y box on its own, "LABEL [1]", for a script to click into (a
+        // Tab from the x box did not reach it: y was never set by `field`).
+        const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+        const float gap = ImGui::GetStyle().ItemInnerSpacing.x, box = (200.0f - gap) * 0.5f;
+        const render::RectI y_box{static_cast<int>(a.x + box + gap), static_cast<int>(a.y), static_cast<int>(box),
+                                  static_cast<int>(b.y - a.y)};
+        std::string name = label;
+        gui->noteRect(name + " [1]", y_box);
+        if (const auto hashes = name.find("##"); hashes != std::string::npos && hashes > 0)
+            gui->noteRect(name.substr(0, hashes) + " [1]", y_box);
+    }
     std::string what = label;
     what = "set " + what.substr(0, what.find("##"));
-    if (ImGui::IsItemActivated()) doc.beginGesture(what);
+    // From the x box to the y box the group reads as deactivated and
+    // activated in one frame: the same step goes on (ending it there lost
+    // the y typed next: the update came with no gesture to go in).
+    const bool activated = ImGui::IsItemActivated(), deactivated = ImGui::IsItemDeactivated();
+    if (activated && !deactivated) doc.beginGesture(what);
     if (changed && std::isfinite(xy[0]) && std::isfinite(xy[1]))
         doc.updateGesture([&](LevelDef& l) { apply(l, {xy[0], xy[1]}); });
-    if (ImGui::IsItemDeactivated()) doc.endGesture();
+    if (deactivated && !activated) doc.endGesture();
 }
 
 // ---- the frame's panels ---------------------------------------------------------
@@ -114,6 +164,14 @@ void Editor::Impl::menuBar() {
     if (ImGui::BeginMenu("File")) {
         if (ImGui::MenuItem("New", "Ctrl+N")) askUnsaved(AfterUnsaved::New);
         if (ImGui::MenuItem("Open...", "Ctrl+O")) askUnsaved(AfterUnsaved::Open);
+        if (ImGui::BeginMenu("Open recent", !recent.empty())) {
+            for (const std::string& r : recent)
+                if (ImGui::MenuItem(r.c_str())) {
+                    open_next = r;
+                    askUnsaved(AfterUnsaved::Open);
+                }
+            ImGui::EndMenu();
+        }
         if (ImGui::MenuItem("Save", "Ctrl+S")) saveDocument();
         if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S")) requestSaveAs();
         if (ImGui::MenuItem("Save test drive as replay...", nullptr, false, last_drive != nullptr)) {
@@ -130,14 +188,21 @@ void Editor::Impl::menuBar() {
         if (ImGui::MenuItem(u.c_str(), "Ctrl+Z", false, doc.canUndo())) undo();
         if (ImGui::MenuItem(r.c_str(), "Ctrl+Shift+Z", false, doc.canRedo())) redo();
         ImGui::Separator();
+        if (ImGui::MenuItem("Cut", "Ctrl+X", false, !selection.empty())) copySelection(true);
+        if (ImGui::MenuItem("Copy", "Ctrl+C", false, !selection.empty())) copySelection(false);
+        if (ImGui::MenuItem("Paste", "Ctrl+V")) paste();
         if (ImGui::MenuItem("Duplicate", "Ctrl+D", false, !selection.empty())) duplicateSelection();
         if (ImGui::MenuItem("Delete", "Del", false, !selection.empty())) deleteSelection();
         ImGui::EndMenu();
     }
-    if (ImGui::BeginMenu("View")) {
+    const bool view_menu = ImGui::BeginMenu("View");
+    gui->noteItem("View");  // so a script can open it (press View)
+    if (view_menu) {
         if (ImGui::MenuItem("Fit level", "F")) fitLevel();
         ImGui::MenuItem("Snap to grid", "G", &snap);
         ImGui::MenuItem("Show grid", "H", &show_grid);
+        ImGui::MenuItem("Frame time", nullptr, &show_frame_time);
+        gui->noteItem("Frame time");
         ImGui::EndMenu();
     }
     if (ImGui::BeginMenu("Test")) {
@@ -162,7 +227,10 @@ void Editor::Impl::toolPanel() {
         gui->noteItem((std::string("tool ") + t.name).c_str());
     }
     ImGui::Separator();
-    const LevelDef& level = doc.level();
+    // The level as the frame began, kept alive: a field's edit replaces the
+    // document's level while this panel still reads it.
+    const std::shared_ptr<const LevelDef> frame_level = doc.shared();
+    const LevelDef& level = *frame_level;
     ImGui::TextUnformatted("Paint");
     ImGui::SameLine();
     ImGui::ColorButton("##paint", imColor(level.surfaces[static_cast<std::size_t>(paint_surface)].color),
@@ -185,6 +253,27 @@ void Editor::Impl::toolPanel() {
             gui->noteItem("kg##obstacle");
             obstacle_mass = std::max(obstacle_mass, 0.1);
         }
+    }
+    if (tool == Tool::Track) {
+        // The next track's; a track made already changes in the Object tab.
+        ImGui::Separator();
+        ImGui::TextUnformatted("Track (paint: its surface)");
+        auto number = [&](const char* label, double* v, double lo, double hi) {
+            ImGui::SetNextItemWidth(80.0f);
+            ImGui::InputDouble(label, v, 0.0, 0.0, "%.1f");
+            gui->noteItem(label);
+            *v = std::isfinite(*v) ? std::clamp(*v, lo, hi) : lo;
+        };
+        auto count = [&](const char* label, int* v, int lo, int hi) {
+            ImGui::SetNextItemWidth(80.0f);
+            ImGui::InputInt(label, v, 0, 0);
+            gui->noteItem(label);
+            *v = std::clamp(*v, lo, hi);
+        };
+        number("width m##track", &track_width, 1.0, 200.0);
+        number("wall margin m##track", &track_options.margin_m, 0.0, 100.0);
+        count("checkpoints##track", &track_options.checkpoints, 2, 100);
+        count("spawns##track", &track_options.spawns, 1, 32);
     }
     ImGui::Separator();
     ImGui::TextUnformatted("Grid");
@@ -248,8 +337,8 @@ void Editor::Impl::sidePanel() {
     ImGui::SetNextWindowSize(ImVec2(static_cast<float>(kSidePanelWidth), top_h));
     ImGui::Begin("Level##side", nullptr, kPanelFlags | ImGuiWindowFlags_NoTitleBar);
     if (ImGui::BeginTabBar("tabs")) {
-        const char* names[] = {"Object", "Layers", "Surfaces", "Level"};
-        for (int i = 0; i < 4; ++i) {
+        const char* names[] = {"Object", "Layers", "Surfaces", "Level", "Log"};
+        for (int i = 0; i < 5; ++i) {
             const ImGuiTabItemFlags f = panel_tab_request == i ? ImGuiTabItemFlags_SetSelected : 0;
             const bool open = ImGui::BeginTabItem(names[i], nullptr, f);
             gui->noteItem(names[i]);
@@ -258,7 +347,8 @@ void Editor::Impl::sidePanel() {
                 case 0: objectPanel(); break;
                 case 1: layersPanel(); break;
                 case 2: surfacesPanel(); break;
-                default: levelPanel(); break;
+                case 3: levelPanel(); break;
+                default: logPanel(); break;
             }
             ImGui::EndTabItem();
         }
@@ -269,7 +359,10 @@ void Editor::Impl::sidePanel() {
 }
 
 void Editor::Impl::objectPanel() {
-    const LevelDef& level = doc.level();
+    // The level as the frame began, kept alive: a field's edit replaces the
+    // document's level while this panel still reads it.
+    const std::shared_ptr<const LevelDef> frame_level = doc.shared();
+    const LevelDef& level = *frame_level;
     pruneSelection();
     if (selection.empty()) {
         ImGui::TextWrapped("Nothing selected. Click an object in the level (V selects), or pick a tool on the left.");
@@ -292,7 +385,7 @@ void Editor::Impl::objectPanel() {
     }
     const ObjectRef ref = selection[0];
     const auto i = static_cast<std::size_t>(ref.index);
-    ImGui::Text("%s %d   %s", kindLabel(ref.kind), ref.index, objectPointer(ref).c_str());
+    ImGui::Text("%s   %s", objectShortName(ref).c_str(), objectPointer(ref).c_str());
     ImGui::Separator();
 
     auto shapeFields = [&](const LevelShape& s, auto shapeOf) {
@@ -342,6 +435,10 @@ void Editor::Impl::objectPanel() {
         if (smallButton("later")) moveLayer(+1, false);
     };
 
+    if (const int id = madeBy(level, ref)) {
+        trackFields(id);
+        ImGui::Separator();
+    }
     switch (ref.kind) {
         case ObjectKind::Region: {
             const LevelRegion& r = level.regions[i];
@@ -376,6 +473,11 @@ void Editor::Impl::objectPanel() {
             if (checkbox("Hidden", &hidden)) doc.edit(hidden ? "hide layer" : "show layer", [&](LevelDef& l) { setRegionHidden(l.regions[i], hidden); });
             ImGui::SameLine();
             if (checkbox("Locked", &locked)) doc.edit(locked ? "lock layer" : "unlock layer", [&](LevelDef& l) { setRegionLocked(l.regions[i], locked); });
+            if (button("Outline to wall")) {
+                int made = -1;
+                doc.edit("outline to wall", [&](LevelDef& l) { made = regionToWall(l, static_cast<int>(i)); });
+                if (made >= 0) select({{ObjectKind::Wall, made}});
+            }
             break;
         }
         case ObjectKind::Wall: {
@@ -384,6 +486,11 @@ void Editor::Impl::objectPanel() {
             if (checkbox("Loop (closed)", &loop)) doc.edit(loop ? "close wall" : "open wall", [&](LevelDef& l) { l.walls[i].loop = loop; });
             ImGui::Text("%zu points", w.points.size());
             pointsList(w.points, [i](LevelDef& l) -> std::vector<Vec2>& { return l.walls[i].points; });
+            if (w.points.size() >= 3 && button("Wall to region")) {  // in the paint surface
+                int made = -1;
+                doc.edit("wall to region", [&](LevelDef& l) { made = wallToRegion(l, static_cast<int>(i), paint_surface); });
+                if (made >= 0) select({{ObjectKind::Region, made}});
+            }
             break;
         }
         case ObjectKind::Obstacle: {
@@ -441,8 +548,57 @@ void Editor::Impl::objectPanel() {
     if (button("Delete")) deleteSelection();
 }
 
+void Editor::Impl::logPanel() {
+    // The status line keeps one message and cuts it at the window's edge;
+    // here are all of them (the last 500), wrapped, the newest at the foot.
+    ImGui::BeginChild("log", ImVec2(0, 0), false);
+    const std::size_t from = messages.size() > 500 ? messages.size() - 500 : 0;
+    for (std::size_t k = from; k < messages.size(); ++k) ImGui::TextWrapped("%s", messages[k].c_str());
+    if (ImGui::GetScrollY() >= ImGui::GetScrollMaxY() - 1.0f) ImGui::SetScrollHereY(1.0f);
+    ImGui::EndChild();
+}
+
+void Editor::Impl::trackFields(int id) {
+    const auto t = findTrack(doc.level(), id);
+    if (!t) return;
+    ImGui::PushStyleColor(ImGuiCol_Text, kDimText);
+    ImGui::TextWrapped("made by track %d: drag its points (squares), width knobs (orange) and middles (dots); "
+                       "Detach to edit its parts one by one", id);
+    ImGui::PopStyleColor();
+    auto apply = [this, id](const std::function<void(LevelTrack&)>& change) {
+        return [id, change](LevelDef& l, double) {
+            if (auto tr = findTrack(l, id)) {
+                change(*tr);
+                setTrack(l, *tr);
+            }
+        };
+    };
+    numberField("Wall margin (m)##track", t->spec.margin_m, [=](LevelDef& l, double v) {
+        apply([v](LevelTrack& tr) { tr.spec.margin_m = std::clamp(v, 0.0, 100.0); })(l, v);
+    }, "%.1f");
+    numberField("Checkpoints##trackcount", t->spec.checkpoints, [=](LevelDef& l, double v) {
+        apply([v](LevelTrack& tr) { tr.spec.checkpoints = static_cast<int>(std::clamp(std::round(v), 2.0, 100.0)); })(l, v);
+    }, "%.0f");
+    numberField("Spawns##trackcount", t->spec.spawns, [=](LevelDef& l, double v) {
+        apply([v](LevelTrack& tr) { tr.spec.spawns = static_cast<int>(std::clamp(std::round(v), 1.0, 32.0)); })(l, v);
+    }, "%.0f");
+    ImGui::Text("%zu control points, %s", t->spec.controls.size(), t->surface.c_str());
+    if (button("Detach track")) {
+        doc.edit("detach track", [&](LevelDef& l) { detachTrack(l, id); });
+        say("track " + std::to_string(id) + " detached: its objects are plain now");
+    }
+    ImGui::SameLine();
+    if (button("Delete track")) {
+        doc.edit("delete track", [&](LevelDef& l) { deleteTrack(l, id); });
+        select({});
+    }
+}
+
 void Editor::Impl::layersPanel() {
-    const LevelDef& level = doc.level();
+    // The level as the frame began, kept alive: a field's edit replaces the
+    // document's level while this panel still reads it.
+    const std::shared_ptr<const LevelDef> frame_level = doc.shared();
+    const LevelDef& level = *frame_level;
     const bool region_selected = selection.size() == 1 && selection[0].kind == ObjectKind::Region;
     ImGui::BeginDisabled(!region_selected);
     if (button("Up")) moveLayer(+1, false);
@@ -479,7 +635,9 @@ void Editor::Impl::layersPanel() {
                                ImGuiColorEditFlags_NoTooltip, ImVec2(12, 12));
             ImGui::SameLine();
             const bool selected = std::find(selection.begin(), selection.end(), ObjectRef{ObjectKind::Region, k}) != selection.end();
-            const std::string label = std::to_string(k) + "  " + (r.name.empty() ? std::string("(unnamed)") : r.name) +
+            // Shown 1-based, as everywhere a designer reads a number; the
+            // script's label ("layer K") keeps the JSON index.
+            const std::string label = std::to_string(k + 1) + "  " + (r.name.empty() ? std::string("(unnamed)") : r.name) +
                                       "  " + level.surfaces[static_cast<std::size_t>(r.surface)].name;
             if (ImGui::Selectable(label.c_str(), selected)) {
                 if (ImGui::GetIO().KeyShift) {
@@ -497,7 +655,10 @@ void Editor::Impl::layersPanel() {
 }
 
 void Editor::Impl::surfacesPanel() {
-    const LevelDef& level = doc.level();
+    // The level as the frame began, kept alive: a field's edit replaces the
+    // document's level while this panel still reads it.
+    const std::shared_ptr<const LevelDef> frame_level = doc.shared();
+    const LevelDef& level = *frame_level;
     ImGui::TextWrapped("The paint for new regions; with the select tool, a click also paints the selected regions.");
     const std::size_t builtins = builtinSurfaces().size();
     for (std::size_t k = 0; k < level.surfaces.size(); ++k) {
@@ -526,8 +687,44 @@ void Editor::Impl::surfacesPanel() {
     }
 }
 
+void Editor::Impl::backgroundFields() {
+    // A picture to trace from, kept as the level's editor note.
+    // The level as the frame began, kept alive: a field's edit replaces the
+    // document's level while this panel still reads it.
+    const std::shared_ptr<const LevelDef> frame_level = doc.shared();
+    const LevelDef& level = *frame_level;
+    ImGui::TextUnformatted("Background image (PNG, to trace from)");
+    const std::optional<LevelBackground> bg = levelBackground(level);
+    const LevelBackground b = bg.value_or(LevelBackground{});
+    auto setBg = [](const std::function<void(LevelBackground&)>& change) {
+        return [change](LevelDef& l) {
+            LevelBackground now = levelBackground(l).value_or(LevelBackground{});
+            change(now);
+            setLevelBackground(l, now);
+        };
+    };
+    textField("File##background", b.file, [=](LevelDef& l, const std::string& t) { setBg([&](LevelBackground& x) { x.file = t; })(l); });
+    if (bg) {
+        pointField("Top left (m)##background", b.origin,
+                   [=](LevelDef& l, Vec2 v) { setBg([&](LevelBackground& x) { x.origin = v; })(l); });
+        numberField("m per pixel##background", b.metres_per_pixel,
+                    [=](LevelDef& l, double v) { setBg([&](LevelBackground& x) { x.metres_per_pixel = std::clamp(v, 0.001, 100.0); })(l); });
+        numberField("Opacity##background", b.opacity,
+                    [=](LevelDef& l, double v) { setBg([&](LevelBackground& x) { x.opacity = std::clamp(v, 0.0, 1.0); })(l); }, "%.2f");
+        if (!background.error.empty()) ImGui::TextColored(kProblemText, "%s", background.error.c_str());
+        else if (background.texture)
+            ImGui::TextColored(kDimText, "%d x %d px, %.0f x %.0f m", background.width, background.height,
+                               background.width * b.metres_per_pixel, background.height * b.metres_per_pixel);
+        if (button("Remove background")) doc.edit("remove background", [](LevelDef& l) { setLevelBackground(l, std::nullopt); });
+    }
+    ImGui::Separator();
+}
+
 void Editor::Impl::levelPanel() {
-    const LevelDef& level = doc.level();
+    // The level as the frame began, kept alive: a field's edit replaces the
+    // document's level while this panel still reads it.
+    const std::shared_ptr<const LevelDef> frame_level = doc.shared();
+    const LevelDef& level = *frame_level;
     textField("Level name", level.name, [](LevelDef& l, const std::string& t) { l.name = t; });
     ImGui::SetNextItemWidth(200.0f);
     if (ImGui::BeginCombo("Default surface", level.surfaces[static_cast<std::size_t>(level.default_surface)].name.c_str())) {
@@ -541,6 +738,7 @@ void Editor::Impl::levelPanel() {
     }
     gui->noteItem("Default surface");
     ImGui::Separator();
+    backgroundFields();
     ImGui::TextWrapped("Surfaces (a built-in's values can be changed for this level)");
     const std::size_t builtins = builtinSurfaces().size();
     for (std::size_t k = 0; k < level.surfaces.size(); ++k) {
@@ -654,6 +852,10 @@ void Editor::Impl::statusBar() {
     ImGui::Text("%-64s", where.c_str());
     ImGui::SameLine();
     ImGui::TextColored(kDimText, "%.2f px/m  grid %s m%s", view.pixels_per_metre, fmtNumber(grid).c_str(), snap ? " snap" : "");
+    if (show_frame_time) {
+        ImGui::SameLine();
+        ImGui::TextColored(kDimText, "frame %.1f ms", frame_ms);
+    }
     ImGui::SameLine();
     ImGui::TextUnformatted(status.c_str());
     ImGui::End();
@@ -700,7 +902,8 @@ void Editor::Impl::doAfterUnsaved() {
         case AfterUnsaved::New: newDocument(); break;
         case AfterUnsaved::Open:
             modal = Modal::Open;
-            path_input = doc.path();
+            path_input = open_next.empty() ? doc.path() : open_next;
+            open_next.clear();
             break;
         case AfterUnsaved::None: break;
     }
@@ -712,6 +915,12 @@ void Editor::Impl::newDocument() {
     draft.clear();
     fitLevel();
     say("a new level: paint it, then Save As");
+}
+
+void Editor::Impl::remember(const std::string& path) {
+    recent.erase(std::remove(recent.begin(), recent.end(), path), recent.end());
+    recent.insert(recent.begin(), path);
+    if (recent.size() > 8) recent.resize(8);
 }
 
 void Editor::Impl::openFile(const std::string& path) {
@@ -726,6 +935,7 @@ void Editor::Impl::openFile(const std::string& path) {
     select({});
     draft.clear();
     fitLevel();
+    if (!doc.path().empty()) remember(doc.path());
     say("opened " + doc.label() + (doc.problems().empty() ? "" : " with " + std::to_string(doc.problems().size()) + " problem(s)"));
 }
 
@@ -756,6 +966,26 @@ void Editor::Impl::modals() {
             ImGui::SetNextItemWidth(420.0f);
             const bool enter = ImGui::InputText("##path", &path_input, ImGuiInputTextFlags_EnterReturnsTrue);
             gui->noteItem("path");
+            // The folder's files (a click takes one, a folder goes into it)
+            // and, to open, the files opened or saved lately.
+            const FolderListing listing = listFolder(path_input);
+            ImGui::BeginChild("files", ImVec2(420.0f, 160.0f), true);
+            for (const std::string& name : listing.entries) {
+                if (ImGui::Selectable(name.c_str(), false, ImGuiSelectableFlags_DontClosePopups)) {
+                    if (name == "../") path_input = listing.folder + "../";
+                    else path_input = listing.folder + name;
+                }
+                gui->noteItem(("file " + name).c_str());
+            }
+            ImGui::EndChild();
+            if (modal == Modal::Open && !recent.empty()) {
+                ImGui::TextColored(kDimText, "Recent:");
+                for (const std::string& r : recent) {
+                    // (A selectable closes its popup unless told not to.)
+                    if (ImGui::Selectable(r.c_str(), false, ImGuiSelectableFlags_DontClosePopups)) path_input = r;
+                    gui->noteItem(("recent " + r).c_str());
+                }
+            }
             const bool ok = ImGui::Button("OK") || enter;
             gui->noteItem("OK");
             ImGui::SameLine();
@@ -770,6 +1000,7 @@ void Editor::Impl::modals() {
                     std::string error;
                     if (doc.saveAs(path_input, error)) {
                         say("saved " + doc.path());
+                        remember(doc.path());
                         if (after_unsaved != AfterUnsaved::None) doAfterUnsaved();
                     } else {
                         say(error);

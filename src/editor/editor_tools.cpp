@@ -5,6 +5,9 @@
 #include <cmath>
 
 #include "editor_impl.hpp"
+#include "traction/editor/level_clipboard.hpp"
+#include "traction/editor/level_measure.hpp"
+#include "traction/level_io.hpp"
 #include "traction/physics/constants.hpp"
 
 namespace traction::editor {
@@ -50,6 +53,8 @@ const std::vector<ToolInfo>& toolTable() {
         {Tool::Spawn, "spawn", SDLK_s, "click to place, drag to set the heading"},
         {Tool::Checkpoint, "checkpoint", SDLK_k, "drag across the track from one wall to the other; the last one is the finish"},
         {Tool::DrivingLine, "line", SDLK_l, "click the driving line's corners in driving order; Enter or the first corner closes it"},
+        {Tool::Ruler, "ruler", SDLK_m, "drag to measure a distance and its heading; the status bar gives the track's width under the mouse"},
+        {Tool::Track, "track", SDLK_t, "click the centreline's points in driving order, the first at the finish; Enter or the first point makes the track"},
     };
     return tools;
 }
@@ -61,7 +66,10 @@ const ToolInfo& toolInfo(Tool t) {
 }
 
 void Editor::Impl::setTool(Tool t) {
-    if (t != tool) cancelDraft();
+    if (t != tool) {
+        cancelDraft();
+        ruler.reset();
+    }
     tool = t;
     say(std::string(toolInfo(t).name) + ": " + toolInfo(t).hint);
 }
@@ -89,7 +97,7 @@ std::optional<Handle> Editor::Impl::handleAt(int x, int y) const {
             const render::PointF p = view.toScreen(h.position);
             const double d = std::hypot(static_cast<double>(p.x) - x, static_cast<double>(p.y) - y);
             // Corners win over edge middles at the same distance.
-            const double bias = h.kind == HandleKind::EdgeMiddle ? 0.5 : 0.0;
+            const double bias = h.kind == HandleKind::EdgeMiddle || h.kind == HandleKind::TrackInsert ? 0.5 : 0.0;
             if (d + bias < best_d) {
                 best_d = d + bias;
                 best = h;
@@ -131,6 +139,23 @@ void Editor::Impl::finishDraft() {
                 select({{ObjectKind::DrivingLine, 0}});
             }
             break;
+        case Tool::Track:
+            if (n >= 3) {
+                LevelTrack t;
+                t.spec = track_options;
+                t.spec.controls.clear();
+                for (Vec2 p : draft) t.spec.controls.push_back({p, track_width});
+                t.surface = doc.level().surfaces[static_cast<std::size_t>(paint_surface)].name;
+                std::string report;
+                int id = 0;
+                doc.edit("add track", [&](LevelDef& l) { id = addTrack(l, t, report); });
+                say(report);
+                if (id) {
+                    const std::vector<ObjectRef> made = trackObjects(doc.level(), id);
+                    if (!made.empty()) select({made.front()});
+                }
+            }
+            break;
         default: break;
     }
     draft.clear();
@@ -150,7 +175,12 @@ void Editor::Impl::mouseDown(Uint8 button, int x, int y, int /*clicks*/) {
     }
     if (button == SDL_BUTTON_RIGHT) {
         // A right click on a corner deletes it; anywhere else ends a draft.
-        if (auto h = handleAt(x, y); h && h->kind == HandleKind::Vertex) {
+        if (auto h = handleAt(x, y); h && h->kind == HandleKind::TrackPoint) {
+            const Handle hv = *h;
+            bool ok = true;
+            doc.edit("delete track point", [&](LevelDef& l) { ok = deleteTrackPoint(l, madeBy(l, hv.object), hv.index); });
+            if (!ok) say("a track needs at least 3 points");
+        } else if (h && h->kind == HandleKind::Vertex) {
             const Handle hv = *h;
             bool ok = true;
             doc.edit("delete corner", [&](LevelDef& l) { ok = deleteVertex(l, hv.object, hv.index); });
@@ -170,7 +200,15 @@ void Editor::Impl::mouseDown(Uint8 button, int x, int y, int /*clicks*/) {
             if (auto h = handleAt(x, y)) {
                 drag.kind = DragKind::Handle;
                 drag.handle = *h;
-                if (h->kind == HandleKind::EdgeMiddle) {
+                if (h->kind == HandleKind::TrackInsert) {
+                    // Dragging a stretch's middle adds a control point there.
+                    drag.handle.kind = HandleKind::TrackPoint;
+                    drag.handle.index = h->index + 1;
+                    drag.inserting = true;
+                    doc.beginGesture("add track point");
+                    const Handle edge = *h;
+                    doc.updateGesture([&](LevelDef& l) { insertTrackPoint(l, madeBy(l, edge.object), edge.index, snapped(edge.position)); });
+                } else if (h->kind == HandleKind::EdgeMiddle) {
                     // Dragging an edge's middle makes a new corner there.
                     drag.handle.kind = HandleKind::Vertex;
                     drag.handle.index = h->index + 1;
@@ -179,7 +217,10 @@ void Editor::Impl::mouseDown(Uint8 button, int x, int y, int /*clicks*/) {
                     const Handle edge = *h;
                     doc.updateGesture([&](LevelDef& l) { insertVertex(l, edge.object, edge.index, snapped(edge.position)); });
                 } else {
-                    doc.beginGesture(h->kind == HandleKind::Vertex ? "move corner" : "reshape");
+                    doc.beginGesture(h->kind == HandleKind::Vertex       ? "move corner"
+                                     : h->kind == HandleKind::TrackPoint ? "move track point"
+                                     : h->kind == HandleKind::TrackWidth ? "set track width"
+                                                                         : "reshape");
                 }
                 if (drag.handle.kind == HandleKind::Vertex) {
                     select({drag.handle.object});
@@ -193,6 +234,10 @@ void Editor::Impl::mouseDown(Uint8 button, int x, int y, int /*clicks*/) {
             // button comes up without a drag (issue 23: the driving line lay
             // over a mud patch, which no click reached).
             const std::vector<ObjectRef> under = objectsAt(doc.level(), w, pickTolerance());
+            if ((mods & KMOD_ALT) != 0) {  // Alt+click: the next object down here, wherever the last click was
+                pickNextAt(x, y);
+                return;
+            }
             std::optional<ObjectRef> hit;
             if (!under.empty()) hit = under.front();
             const bool same_place = std::abs(x - last_pick_x) <= kPickAgainPx && std::abs(y - last_pick_y) <= kPickAgainPx;
@@ -227,7 +272,8 @@ void Editor::Impl::mouseDown(Uint8 button, int x, int y, int /*clicks*/) {
         }
         case Tool::Polygon:
         case Tool::Wall:
-        case Tool::DrivingLine: {
+        case Tool::DrivingLine:
+        case Tool::Track: {
             const std::size_t need = tool == Tool::Wall ? 2 : 3;
             if (draft.size() >= need) {
                 const render::PointF f = view.toScreen(draft.front());
@@ -263,6 +309,10 @@ void Editor::Impl::mouseDown(Uint8 button, int x, int y, int /*clicks*/) {
             drag.kind = DragKind::Checkpoint;
             doc.beginGesture("add checkpoint");
             return;
+        case Tool::Ruler:  // measures only: no edit
+            drag.kind = DragKind::Ruler;
+            ruler = std::make_pair(s, s);
+            return;
     }
 }
 
@@ -289,7 +339,9 @@ void Editor::Impl::mouseMove(int x, int y) {
         case DragKind::Handle: {
             const Handle h = drag.handle;
             // A new corner: the gesture re-applies the insert at the new place.
-            if (drag.inserting)
+            if (drag.inserting && h.kind == HandleKind::TrackPoint)
+                doc.updateGesture([&](LevelDef& l) { insertTrackPoint(l, madeBy(l, h.object), h.index - 1, s); });
+            else if (drag.inserting)
                 doc.updateGesture([&](LevelDef& l) { insertVertex(l, h.object, h.index - 1, s); });
             else
                 doc.updateGesture([&](LevelDef& l) { dragHandle(l, h, s, angle_step); });
@@ -321,7 +373,8 @@ void Editor::Impl::mouseMove(int x, int y) {
             if (turned) {
                 const Vec2 d = w - a;
                 heading = physics::radToDeg(std::atan2(d.y, d.x));
-                heading = std::round(heading / angle_step) * angle_step + 0.0;
+                heading = std::round(heading / angle_step) * angle_step;
+                heading = std::round(heading * 10.0) / 10.0 + 0.0;  // tenths, as shown: no float noise in the file
             }
             doc.updateGesture([&](LevelDef& l) {
                 LevelSpawn sp;
@@ -331,6 +384,9 @@ void Editor::Impl::mouseMove(int x, int y) {
             });
             break;
         }
+        case DragKind::Ruler:
+            ruler = std::make_pair(drag.start_world, s);
+            break;
         case DragKind::Checkpoint: {
             const Vec2 a = drag.start_world;
             if ((s - a).length() == 0.0) break;
@@ -348,8 +404,24 @@ void Editor::Impl::mouseMove(int x, int y) {
 
 void Editor::Impl::sayPicked(ObjectRef picked, const std::vector<ObjectRef>& under) {
     const auto k = std::find(under.begin(), under.end(), picked) - under.begin();
-    say(std::string(kindLabel(picked.kind)) + " " + std::to_string(picked.index) + " (" + std::to_string(k + 1) + " of " +
-        std::to_string(under.size()) + " here: click again for the next)");
+    say(objectName(picked) + ", " + std::to_string(k + 1) + " of " + std::to_string(under.size()) +
+        " here: click again for the next");
+}
+
+void Editor::Impl::pickNextAt(int x, int y) {
+    const std::vector<ObjectRef> under = objectsAt(doc.level(), toWorld(x, y), pickTolerance());
+    if (under.empty()) {
+        say("nothing here to pick");
+        return;
+    }
+    std::size_t next = 0;
+    if (selection.size() == 1)
+        if (auto at = std::find(under.begin(), under.end(), selection.front()); at != under.end())
+            next = static_cast<std::size_t>(at - under.begin() + 1) % under.size();
+    select({under[next]});
+    last_pick_x = x;
+    last_pick_y = y;
+    sayPicked(under[next], under);
 }
 
 void Editor::Impl::mouseUp(Uint8 button, int x, int y) {
@@ -382,6 +454,9 @@ void Editor::Impl::mouseUp(Uint8 button, int x, int y) {
             }
             break;
         case DragKind::Handle: doc.endGesture(); break;
+        case DragKind::Ruler:
+            if (ruler) say("ruler: " + rulerText(ruler->first, ruler->second));
+            break;
         case DragKind::Shape:
         case DragKind::Checkpoint:
         case DragKind::Spawn: {
@@ -429,6 +504,43 @@ void Editor::Impl::duplicateSelection() {
     std::vector<ObjectRef> copies;
     doc.edit("duplicate", [&](LevelDef& l) { copies = duplicate(l, objs, {step, -step}); });
     select(copies);
+}
+
+void Editor::Impl::copySelection(bool cut) {
+    if (selection.empty()) {
+        say("nothing selected to copy");
+        return;
+    }
+    const std::string text = clipboardText(copyObjects(doc.level(), selection));
+    if (SDL_SetClipboardText(text.c_str()) != 0) {
+        say(std::string("cannot use the clipboard: ") + SDL_GetError());
+        return;
+    }
+    const std::size_t n = selection.size();
+    if (cut) deleteSelection();
+    say((cut ? "cut " : "copied ") + std::to_string(n) + " object(s) to the clipboard, as level JSON");
+}
+
+void Editor::Impl::paste() {
+    char* raw = SDL_GetClipboardText();
+    const std::string text = raw ? raw : "";
+    SDL_free(raw);
+    if (text.empty()) {
+        say("the clipboard is empty");
+        return;
+    }
+    LevelDef pasted;
+    try {
+        pasted = parseLevelText(text, "the clipboard");
+    } catch (const std::exception& e) {  // LoadError: not JSON, or not a level's structure
+        say(std::string("nothing pasted: ") + e.what());
+        return;
+    }
+    std::vector<ObjectRef> added;
+    std::string note;
+    doc.edit("paste", [&](LevelDef& l) { added = pasteObjects(l, pasted, &note); });
+    select(added);
+    say("pasted " + std::to_string(added.size()) + " object(s)" + (note.empty() ? "" : "; " + note));
 }
 
 void Editor::Impl::nudge(Vec2 d) {
@@ -500,6 +612,9 @@ bool Editor::Impl::shortcut(const SDL_Keysym& k) {
             case SDLK_n: askUnsaved(AfterUnsaved::New); return true;
             case SDLK_q: askUnsaved(AfterUnsaved::Quit); return true;
             case SDLK_d: duplicateSelection(); return true;
+            case SDLK_c: copySelection(false); return true;
+            case SDLK_x: copySelection(true); return true;
+            case SDLK_v: paste(); return true;
             case SDLK_a: {
                 std::vector<ObjectRef> all;
                 for (ObjectKind kind : {ObjectKind::Region, ObjectKind::Wall, ObjectKind::Obstacle, ObjectKind::Spawn,
@@ -556,6 +671,15 @@ bool Editor::Impl::shortcut(const SDL_Keysym& k) {
         case SDLK_HOME: fitLevel(); return true;
         case SDLK_g: snap = !snap; say(snap ? "snap to the grid: on" : "snap to the grid: off (centimetres)"); return true;
         case SDLK_h: show_grid = !show_grid; return true;
+        case SDLK_n:  // as Alt+click: the next object under the mouse
+            if (const render::RectI vp = viewport();
+                mouse_x >= vp.x && mouse_x < vp.x + vp.w && mouse_y >= vp.y && mouse_y < vp.y + vp.h)
+                pickNextAt(mouse_x, mouse_y);
+            return true;
+        case SDLK_x:
+            if (lap) say("the lap cleared from the map");
+            lap.reset();
+            return true;
         case SDLK_EQUALS:
         case SDLK_PLUS:
         case SDLK_KP_PLUS: {

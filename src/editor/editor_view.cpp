@@ -5,9 +5,16 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <filesystem>
 #include <set>
 
 #include "editor_impl.hpp"
+#include "canvas_impl.hpp"
+#include "traction/editor/level_background.hpp"
+#include "traction/editor/level_measure.hpp"
+#include "traction/render/image.hpp"
+#include "traction/level_driving_line.hpp"
 #include "traction/render/level_art.hpp"
 
 namespace traction::editor {
@@ -56,12 +63,12 @@ void outline(render::Canvas& c, const render::View& v, const LevelDef& level, Ob
 
 void drawHandle(render::Canvas& c, const render::View& v, const Handle& h, bool active) {
     const PointF p = v.toScreen(h.position);
-    if (h.kind == HandleKind::EdgeMiddle) {
+    if (h.kind == HandleKind::EdgeMiddle || h.kind == HandleKind::TrackInsert) {
         c.fillCircle(p, 3.5f, Rgba{255, 255, 255, 150});
         return;
     }
     if (h.kind == HandleKind::RectRotate || h.kind == HandleKind::SpawnHeading || h.kind == HandleKind::SlopeArrow ||
-        h.kind == HandleKind::CircleRim) {
+        h.kind == HandleKind::CircleRim || h.kind == HandleKind::TrackWidth) {
         // Knobs that turn (orange) apart from the one that points downhill (blue).
         c.fillCircle(p, 5.5f, kHandleEdge);
         c.fillCircle(p, 4.0f, active ? kDraftColor : h.kind == HandleKind::SlopeArrow ? Rgba{90, 170, 255} : Rgba{255, 200, 60});
@@ -121,6 +128,65 @@ double Editor::Impl::knobDistance() const { return 24.0 / view.pixels_per_metre;
 void Editor::Impl::drawLevelView() {
     const render::Canvas& picture = raster->update(displayLevel(), doc.revision(), view);
     frame->blit(picture, {0, 0, picture.width(), picture.height()}, {0, 0, frame->width(), frame->height()});
+    drawBackground();
+}
+
+void Editor::Impl::dropBackground() {
+    if (background.texture) SDL_DestroyTexture(background.texture);
+    background = BackgroundPicture{};
+}
+
+void Editor::Impl::drawBackground() {
+    const std::optional<LevelBackground> bg = levelBackground(doc.level());
+    if (!bg || bg->file.empty()) {
+        if (!background.path.empty()) dropBackground();
+        return;
+    }
+    // Relative to the level's folder, as the note is kept with the level.
+    namespace fs = std::filesystem;
+    fs::path file(bg->file);
+    if (file.is_relative() && !doc.path().empty()) file = fs::path(doc.path()).parent_path() / file;
+    const std::string path = file.lexically_normal().string();
+    if (path != background.path) {
+        dropBackground();
+        background.path = path;
+        try {
+            const render::Image img = render::loadPng(path);
+            SDL_Surface* s = SDL_CreateRGBSurfaceWithFormat(0, img.width, img.height, 24, SDL_PIXELFORMAT_RGB24);
+            if (!s) throw std::runtime_error(SDL_GetError());
+            for (int y = 0; y < img.height; ++y) {
+                auto* row = static_cast<std::uint8_t*>(s->pixels) + static_cast<std::ptrdiff_t>(y) * s->pitch;
+                for (int x = 0; x < img.width; ++x) {
+                    const Rgb c = img.at(x, y);
+                    row[3 * x] = c.r;
+                    row[3 * x + 1] = c.g;
+                    row[3 * x + 2] = c.b;
+                }
+            }
+            background.texture = SDL_CreateTextureFromSurface(frame->impl().renderer, s);
+            SDL_FreeSurface(s);
+            if (!background.texture) throw std::runtime_error(SDL_GetError());
+            background.width = img.width;
+            background.height = img.height;
+        } catch (const std::exception& e) {
+            background.error = e.what();  // shown in the Level tab (typing a path would flood the messages)
+        }
+    }
+    if (!background.texture) return;
+    // Over the level picture, under everything the editor draws: the
+    // canvas's queued drawing first, then SDL scales the texture.
+    frame->impl().flush();
+    const PointF tl = view.toScreen(bg->origin);
+    const double px = bg->metres_per_pixel * view.pixels_per_metre;
+    const SDL_FRect to{tl.x, tl.y, static_cast<float>(background.width * px), static_cast<float>(background.height * px)};
+    const render::RectI vp = viewport();
+    const SDL_Rect clip{vp.x, vp.y, vp.w, vp.h};
+    SDL_RenderSetClipRect(frame->impl().renderer, &clip);
+    SDL_SetTextureBlendMode(background.texture, SDL_BLENDMODE_BLEND);
+    SDL_SetTextureAlphaMod(background.texture, static_cast<Uint8>(std::lround(bg->opacity * 255.0)));
+    SDL_RenderCopyF(frame->impl().renderer, background.texture, nullptr, &to);
+    SDL_RenderSetClipRect(frame->impl().renderer, nullptr);
+    frame->impl().blend = SDL_BLENDMODE_INVALID;  // the canvas sets its own again
 }
 
 void Editor::Impl::drawOverlays() {
@@ -150,6 +216,9 @@ void Editor::Impl::drawOverlays() {
         }
     }
 
+    if (lap) drawLap();
+    drawDirections();
+
     // What the check finds wrong, in red.
     std::set<ObjectRef> bad;
     for (const LoadError& p : doc.problems())
@@ -171,6 +240,10 @@ void Editor::Impl::drawOverlays() {
                 if (h.kind == HandleKind::RectRotate || h.kind == HandleKind::SpawnHeading || h.kind == HandleKind::SlopeArrow) {
                     c.line(view.toScreen(objectCenter(level, ref)), view.toScreen(h.position), 1.5f, kSelectColor);
                 }
+                if (h.kind == HandleKind::TrackWidth)  // from its control point (the one before it in the list)
+                    for (const Handle& p : hs)
+                        if (p.kind == HandleKind::TrackPoint && p.index == h.index)
+                            c.line(view.toScreen(p.position), view.toScreen(h.position), 1.5f, kSelectColor);
                 const bool active = (drag.kind == DragKind::Handle && drag.handle.object == h.object &&
                                      drag.handle.kind == h.kind && drag.handle.index == h.index) ||
                                     (h.kind == HandleKind::Vertex && ref == selection[0] && h.index == selected_vertex);
@@ -178,6 +251,20 @@ void Editor::Impl::drawOverlays() {
             }
         }
 
+    // A track being drawn: its centreline and edges as they would be, closed.
+    if (tool == Tool::Track && !draft.empty()) {
+        std::vector<TrackControl> controls;
+        for (Vec2 p : draft) controls.push_back({p, track_width});
+        if (mouse_x >= 0) controls.push_back({snapped(toWorld(mouse_x, mouse_y)), track_width});
+        const std::vector<TrackSample> samples = sampleCentreline(controls, 2.0);
+        if (!samples.empty()) {
+            std::vector<Vec2> centre;
+            for (const TrackSample& t : samples) centre.push_back(t.p);
+            c.polyline(screen(view, centre), 1.0f, Rgba{255, 220, 0, 140}, true);
+            c.polyline(screen(view, offsetLoop(samples, 0.0, +1.0)), 2.0f, kDraftColor, true);
+            c.polyline(screen(view, offsetLoop(samples, 0.0, -1.0)), 2.0f, kDraftColor, true);
+        }
+    }
     // The shape being drawn, to the cursor.
     if (!draft.empty()) {
         std::vector<PointF> pts = screen(view, draft);
@@ -189,6 +276,16 @@ void Editor::Impl::drawOverlays() {
             c.fillRect({static_cast<int>(p.x) - 3, static_cast<int>(p.y) - 3, 7, 7}, first ? Rgba{0, 255, 120} : kDraftColor);
         }
     }
+    if (tool == Tool::Ruler && ruler) {
+        const PointF a = view.toScreen(ruler->first), b = view.toScreen(ruler->second);
+        c.line(a, b, 2.0f, kDraftColor);
+        c.fillCircle(a, 3.0f, kDraftColor);
+        c.fillCircle(b, 3.0f, kDraftColor);
+        const std::string label = rulerText(ruler->first, ruler->second);
+        const int lx = static_cast<int>((a.x + b.x) * 0.5f) + 8, ly = static_cast<int>((a.y + b.y) * 0.5f) - 6;
+        c.fillRect({lx - 2, ly - 2, static_cast<int>(label.size()) * 6 + 4, 12}, Rgba{0, 0, 0, 170});
+        c.text(lx, ly, label, kDraftColor);
+    }
     if (drag.kind == DragKind::Box) {
         const PointF a = {static_cast<float>(drag.start_x), static_cast<float>(drag.start_y)};
         const PointF b = {static_cast<float>(mouse_x), static_cast<float>(mouse_y)};
@@ -198,6 +295,78 @@ void Editor::Impl::drawOverlays() {
         c.polyline({a, {b.x, a.y}, b, {a.x, b.y}}, 1.0f, kSelectColor, true);
     }
     c.resetClip();
+}
+
+void Editor::Impl::drawDirections() {
+    render::Canvas& c = *frame;
+    const LevelDef& level = doc.level();
+    constexpr Rgba kArrow{150, 200, 255, 230};
+    // A chevron every 80 px along the rounded line, pointing the way round.
+    const std::vector<Vec2> path = drivingLinePath(level.driving_line, 1.0);
+    double run = 40.0;  // px to the next chevron
+    for (std::size_t i = 0; i + 1 < path.size() + 1 && path.size() >= 3; ++i) {
+        const PointF a = view.toScreen(path[i]), b = view.toScreen(path[(i + 1) % path.size()]);
+        const double len = std::hypot(b.x - a.x, b.y - a.y);
+        if (len <= 0.0) continue;
+        run -= len;
+        if (run > 0.0) continue;
+        run += 80.0;
+        const float ux = static_cast<float>((b.x - a.x) / len), uy = static_cast<float>((b.y - a.y) / len);
+        const PointF tip{b.x + ux * 4.0f, b.y + uy * 4.0f};
+        c.line(tip, {tip.x - ux * 7.0f - uy * 5.0f, tip.y - uy * 7.0f + ux * 5.0f}, 1.5f, kArrow);
+        c.line(tip, {tip.x - ux * 7.0f + uy * 5.0f, tip.y - uy * 7.0f - ux * 5.0f}, 1.5f, kArrow);
+    }
+    // Each checkpoint's crossing direction: across it, towards the next one
+    // (the way a lap crosses it; the last, the finish, towards the first).
+    const std::size_t n = level.checkpoints.size();
+    for (std::size_t k = 0; k < n && n >= 2; ++k) {
+        const LevelCheckpoint& cp = level.checkpoints[k];
+        const LevelCheckpoint& next = level.checkpoints[(k + 1) % n];
+        const Vec2 m = (cp.a + cp.b) * 0.5, to = (next.a + next.b) * 0.5 - m;
+        Vec2 across{-(cp.b.y - cp.a.y), cp.b.x - cp.a.x};
+        if (across.length() == 0.0) continue;
+        across = across * (1.0 / across.length());
+        if (dot(across, to) < 0.0) across = across * -1.0;
+        const PointF p = view.toScreen(m);
+        const float ux = static_cast<float>(across.x), uy = static_cast<float>(-across.y);  // screen y grows down
+        const PointF tip{p.x + ux * 16.0f, p.y + uy * 16.0f};
+        c.line(p, tip, 2.0f, kArrow);
+        c.line(tip, {tip.x - ux * 6.0f - uy * 4.0f, tip.y - uy * 6.0f + ux * 4.0f}, 2.0f, kArrow);
+        c.line(tip, {tip.x - ux * 6.0f + uy * 4.0f, tip.y - uy * 6.0f - ux * 4.0f}, 2.0f, kArrow);
+    }
+}
+
+void Editor::Impl::drawLap() {
+    render::Canvas& c = *frame;
+    const std::vector<LapSample>& s = lap->samples;
+    // The racing line the speed plan drove, thin and white, under the route.
+    c.polyline(screen(view, lap->racing_line), 1.0f, Rgba{255, 255, 255, 110}, true);
+    if (s.size() < 2) return;
+    const LapMarks marks = lapMarks(s);
+    const double top = marks.top >= 0 ? s[static_cast<std::size_t>(marks.top)].speed_mps : 0.0;
+    // Each stretch in its speed's colour; a batch of one colour a polyline.
+    for (std::size_t i = 1; i < s.size(); ++i)
+        c.line(view.toScreen(s[i - 1].p), view.toScreen(s[i].p), 3.0f, speedColour(s[i].speed_mps, top));
+    // Braking: magenta dots on the route; sliding: white rings round it
+    // (colours the speed ramp does not use).
+    for (std::size_t i = 1; i < s.size(); ++i) {
+        const PointF p = view.toScreen(s[i].p);
+        if (s[i].sliding) c.ring(p, 4.0f, 1.0f, Rgba{255, 255, 255, 200});
+        if (s[i].braking) c.fillRect({static_cast<int>(p.x) - 1, static_cast<int>(p.y) - 1, 3, 3}, Rgba{255, 40, 255});
+    }
+    auto label = [&](int at, const char* what) {
+        if (at < 0) return;
+        const LapSample& m = s[static_cast<std::size_t>(at)];
+        const PointF p = view.toScreen(m.p);
+        c.fillCircle(p, 5.0f, Rgba{255, 255, 255});
+        char buf[64];
+        std::snprintf(buf, sizeof buf, "%s %.0f km/h", what, m.speed_mps * 3.6);
+        c.fillRect({static_cast<int>(p.x) + 7, static_cast<int>(p.y) - 6, static_cast<int>(std::strlen(buf)) * 6 + 4, 12},
+                   Rgba{0, 0, 0, 170});
+        c.text(static_cast<int>(p.x) + 9, static_cast<int>(p.y) - 4, buf, Rgba{255, 255, 255});
+    };
+    label(marks.top, "top");
+    label(marks.slowest, "slowest");
 }
 
 std::string Editor::Impl::cursorReport() const {
@@ -215,16 +384,32 @@ std::string Editor::Impl::cursorReport() const {
                                  ? level.surfaces[static_cast<std::size_t>(surface)].name
                                  : "?";
     if (region < 0) {
-        std::snprintf(buf + len, sizeof buf - static_cast<std::size_t>(len), "%s (default surface)", name.c_str());
+        len += std::snprintf(buf + len, sizeof buf - static_cast<std::size_t>(len), "%s (default surface)", name.c_str());
     } else {
         const LevelRegion& r = level.regions[static_cast<std::size_t>(region)];
-        len += std::snprintf(buf + len, sizeof buf - static_cast<std::size_t>(len), "%s (region %d%s%s%s)", name.c_str(),
-                             region, r.name.empty() ? "" : " \"", r.name.c_str(), r.name.empty() ? "" : "\"");
+        len += std::snprintf(buf + len, sizeof buf - static_cast<std::size_t>(len), "%s (region %d /regions/%d%s%s%s)", name.c_str(),
+                             region + 1, region, r.name.empty() ? "" : " \"", r.name.c_str(), r.name.empty() ? "" : "\"");
+        len = std::min(len, static_cast<int>(sizeof buf) - 1);  // a long name was cut: what follows goes after it
         if (r.has_slope)
-            std::snprintf(buf + len, sizeof buf - static_cast<std::size_t>(len), "  slope %.1f° falling to %.0f°",
-                          r.slope.grade_deg, r.slope.downhill_deg);
+            len += std::snprintf(buf + len, sizeof buf - static_cast<std::size_t>(len), "  slope %.1f° falling to %.0f°",
+                                 r.slope.grade_deg, r.slope.downhill_deg);
     }
-    return buf;
+    std::string out = buf;
+    if (tool == Tool::Ruler)
+        if (const auto w = trackWidthAt(level, p)) {
+            char wbuf[48];
+            std::snprintf(wbuf, sizeof wbuf, "   track %.2f m wide here", *w);
+            out += wbuf;
+        }
+    // What a click here may pick, top first (Alt+click or N takes the next).
+    const std::vector<ObjectRef> under = objectsAt(level, p, pickTolerance());
+    if (under.size() > 1) {
+        out += "   here:";
+        for (std::size_t k = 0; k < under.size() && k < 4; ++k)
+            out += std::string(k ? ", " : " ") + objectShortName(under[k]);
+        if (under.size() > 4) out += ", +" + std::to_string(under.size() - 4);
+    }
+    return out;
 }
 
 }  // namespace traction::editor

@@ -1,6 +1,7 @@
 // The level editor driven as a designer drives it: scripts of mouse and
 // keyboard events through the real UI (headless, SDL's dummy driver), and
 // the level that results compared with what was meant.
+#include <SDL.h>
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -11,10 +12,16 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <regex>
 #include <sstream>
 
 #include "traction/editor/editor.hpp"
 #include "traction/editor/level_edits.hpp"
+#include "traction/editor/level_background.hpp"
+#include "traction/editor/level_measure.hpp"
+#include "traction/editor/level_tracks.hpp"
+#include "traction/level_drivability.hpp"
+#include "traction/level_geometry.hpp"
 #include "traction/level_io.hpp"
 #include "traction/render/image.hpp"
 #include "traction/render/palette.hpp"
@@ -84,6 +91,33 @@ LevelDef withGrassSquare() {
     return l;
 }
 
+// The blank level with a dirt rect painted on it.
+LevelDef withDirtRect(Vec2 center, Vec2 size, double angle_deg) {
+    LevelDef l = blank();
+    LevelRegion r;
+    r.surface = l.findSurface("dirt");
+    r.shape.kind = ShapeKind::Rect;
+    r.shape.center = center;
+    r.shape.size = size;
+    r.shape.angle_deg = angle_deg;
+    l.regions.push_back(r);
+    return l;
+}
+
+// The grass square with a mud patch (a circle of 4 m at (40, 40)) on it and
+// the driving line over both (issue 23: the line hid the mud from clicks).
+LevelDef mudUnderTheLine() {
+    LevelDef l = withGrassSquare();
+    LevelRegion mud;
+    mud.surface = l.findSurface("mud");
+    mud.shape.kind = ShapeKind::Circle;
+    mud.shape.center = {40, 40};
+    mud.shape.radius = 4;
+    l.regions.push_back(mud);
+    l.driving_line.points = {{25, 40}, {55, 40}, {55, 55}, {25, 55}};
+    return l;
+}
+
 bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
 }  // namespace
@@ -126,14 +160,7 @@ key Return)");
 }
 
 TEST(EditorTools, ChangeSurfaceMoveRotateAndResize) {
-    LevelDef l = blank();
-    LevelRegion r;
-    r.surface = l.findSurface("dirt");
-    r.shape.kind = ShapeKind::Rect;
-    r.shape.center = {60, 25};
-    r.shape.size = {20, 10};
-    l.regions.push_back(r);
-    Session s(l);
+    Session s(withDirtRect({60, 25}, {20, 10}, 0));
     s.run(R"(tool select
 click 60 25
 press Surfaces
@@ -244,12 +271,12 @@ TEST(EditorTools, FieldsSetValuesAsTyped) {
 click 50 50
 press Object
 field Heading (deg) = 33.5
-field Position = 55 50
+field Position = 55 44
 press Level
 field Level name = Test Track)");
     ASSERT_EQ(s.level().spawns.size(), 2u);
     EXPECT_EQ(s.level().spawns[1].heading_deg, 33.5);
-    EXPECT_EQ(s.level().spawns[1].position.x, 55.0);
+    EXPECT_EQ(s.level().spawns[1].position, (Vec2{55, 44}));  // y too (it was never set)
     EXPECT_EQ(s.level().name, "Test Track");
     // One undo step per field.
     s.run("key ctrl+z");
@@ -304,27 +331,19 @@ TEST(EditorTools, ClickingAgainPicksWhatLiesUnderneath) {
     // Issue 23: a mud patch placed on the driving line (where a designer puts
     // one) could not be clicked: the line is picked before the regions. A
     // click where the last one was picks the next object down, round again.
-    LevelDef l = withGrassSquare();
-    LevelRegion mud;
-    mud.surface = l.findSurface("mud");
-    mud.shape.kind = ShapeKind::Circle;
-    mud.shape.center = {40, 40};
-    mud.shape.radius = 4;
-    l.regions.push_back(mud);
-    l.driving_line.points = {{25, 40}, {55, 40}, {55, 55}, {25, 55}};
-    Session s(l);
+    Session s(mudUnderTheLine());
     auto last = [&] { return s.editor().messages().back(); };
     s.run("view 40 40 20\ntool select\nclick 38 40");  // 40 px from the edge's middle handle
-    EXPECT_EQ(last(), "driving line 0 (1 of 3 here: click again for the next)");
+    EXPECT_EQ(last(), "driving line (/driving_line), 1 of 3 here: click again for the next");
     s.run("click 38 40");
-    EXPECT_EQ(last(), "region 1 (2 of 3 here: click again for the next)");
+    EXPECT_EQ(last(), "region 2 (/regions/1), 2 of 3 here: click again for the next");
     s.run("click 38 40");
-    EXPECT_EQ(last(), "region 0 (3 of 3 here: click again for the next)");
+    EXPECT_EQ(last(), "region 1 (/regions/0), 3 of 3 here: click again for the next");
     s.run("click 38 40\nexpect selection 1");
-    EXPECT_EQ(last(), "driving line 0 (1 of 3 here: click again for the next)");
+    EXPECT_EQ(last(), "driving line (/driving_line), 1 of 3 here: click again for the next");
     // The mud picked, a drag from there moves it, not the line over it.
     s.run("click 38 40");
-    EXPECT_EQ(last(), "region 1 (2 of 3 here: click again for the next)");
+    EXPECT_EQ(last(), "region 2 (/regions/1), 2 of 3 here: click again for the next");
     s.run("drag 38 40 42 44");
     EXPECT_EQ(s.level().regions[1].shape.center, (Vec2{44, 44}));
     EXPECT_EQ(s.level().driving_line.points[0], (Vec2{25, 40}));
@@ -624,7 +643,7 @@ TEST(EditorDrive, F6LapsWithTheAIOrSaysWhy) {
     l.walls.push_back({{{150, 0}, {150, 24}}, false});
     Session blocked(l);
     blocked.run("key F6\nexpect message AI lap: the level gives no racing line");
-    EXPECT_TRUE(contains(blocked.editor().messages().back(), "from checkpoint 8 to checkpoint 0"))
+    EXPECT_TRUE(contains(blocked.editor().messages().back(), "from checkpoint 9 (/checkpoints/8) to checkpoint 1 (/checkpoints/0)"))
         << blocked.editor().messages().back();
 }
 
@@ -669,5 +688,305 @@ TEST(EditorQuit, UnsavedChangesAreAskedAbout) {
     Session u(blank());
     u.run("tool circle\ndrag 50 50 52 50\nkey ctrl+q\nframe 2\npress Discard");
     EXPECT_TRUE(u.editor().finished());
+    fs::remove_all(dir);
+}
+
+namespace {
+
+// The eight clicks of tests/editor/data/track_tool.txt: a 430 m lap
+// counter-clockwise from the finish at (100, 20).
+const char* kTrackClicks = R"(tool track
+click 100 20
+click 170 25
+click 180 60
+click 160 100
+click 100 95
+click 40 100
+click 20 60
+click 35 22
+key Return)";
+
+double nearestWall(const LevelWall& w, Vec2 p) {
+    double best = 1e300;
+    for (std::size_t k = 0; k < w.points.size(); ++k)
+        best = std::min(best, distanceToSegment(p, w.points[k], w.points[(k + 1) % w.points.size()]));
+    return best;
+}
+
+}  // namespace
+
+TEST(EditorTrack, TheTrackToolMakesAWholeCircuitAsOneStep) {
+    Session s(blank());
+    s.run(std::string("press Surfaces\npress paint concrete\n") + kTrackClicks);
+    const LevelDef& l = s.level();
+    // The walled square round it went; the track's own two loops stand 9 m
+    // (half the 14 m width and the 2 m margin) either side of its points.
+    ASSERT_EQ(l.regions.size(), 2u);
+    ASSERT_EQ(l.walls.size(), 2u);
+    EXPECT_EQ(l.checkpoints.size(), 8u);
+    EXPECT_EQ(l.spawns.size(), 4u);
+    EXPECT_GT(l.driving_line.points.size(), 30u);
+    for (const LevelRegion& r : l.regions) EXPECT_EQ(r.surface, l.findSurface("concrete"));
+    for (const LevelWall& w : l.walls) {
+        EXPECT_TRUE(w.loop);
+        EXPECT_NEAR(nearestWall(w, {180, 60}), 9.0, 0.3);
+    }
+    // What traction check --strict asks: no problems, no warnings.
+    EXPECT_TRUE(levelProblems(l, "t").empty());
+    EXPECT_TRUE(drivabilityWarnings(l).empty());
+    // The link and the centreline survive saving, as notes the game ignores.
+    const std::string json = s.saved();
+    EXPECT_TRUE(contains(json, R"("_editor": {"tracks":[{"checkpoints":8,"id":1,"lap":true,"margin":2.0,"points":[[100.0,20.0,14.0],[170.0,25.0,14.0])")) << json;
+    EXPECT_TRUE(loadLevelText(json, "t") == l);
+    // One undo takes it all back: the square, its spawn, nothing painted.
+    s.run("key ctrl+z");
+    EXPECT_TRUE(s.level() == blank());
+}
+
+TEST(EditorTrack, EditingTheCentrelineMovesItsWallsUntilDetached) {
+    Session s(blank());
+    s.run(kTrackClicks);
+    ASSERT_EQ(findTrack(s.level(), 1).has_value(), true);
+    const std::vector<LevelWall> before = s.level().walls;
+    // Any part of the track selected shows the track's handles: the point at
+    // (170, 25) dragged to (176, 14), one undo step.
+    const std::size_t undo = s.editor().document().undoDepth();
+    s.run("tool select\nclick 135 24\ndrag 170 25 176 14");
+    EXPECT_EQ(s.editor().document().undoDepth(), undo + 1);
+    EXPECT_EQ(findTrack(s.level(), 1)->spec.controls[1].point, (Vec2{176, 14}));
+    ASSERT_EQ(s.level().walls.size(), 2u);
+    for (const LevelWall& w : s.level().walls) {
+        EXPECT_NEAR(nearestWall(w, {176, 14}), 9.0, 0.5);
+        EXPECT_GT(std::fabs(nearestWall(w, {170, 25}) - 9.0), 2.0);  // the old place: no longer 9 m off either wall
+    }
+    EXPECT_TRUE(levelProblems(s.level(), "t").empty());
+    // The width knob of the first point, 7 m to its left (north, driving
+    // east), out to 10 m: the walls there stand 12 m off.
+    s.run("drag 100 27 100 30");
+    EXPECT_EQ(findTrack(s.level(), 1)->spec.controls[0].width_m, 20.0);
+    for (const LevelWall& w : s.level().walls) EXPECT_NEAR(nearestWall(w, {100, 20}), 12.0, 0.3);
+    s.run("key ctrl+z\nkey ctrl+z");
+    EXPECT_EQ(s.level().walls, before);
+    // Detached, the objects stay as they are and a drag there moves a wall
+    // corner, not the track.
+    s.run("click 135 24\npress Object\npress Detach track");
+    EXPECT_TRUE(levelTracks(s.level()).empty());
+    EXPECT_EQ(s.level().walls, [&] {
+        std::vector<LevelWall> plain = before;
+        for (LevelWall& w : plain) w.notes.clear();
+        return plain;
+    }());
+    EXPECT_FALSE(contains(s.saved(), "\"track\""));
+}
+
+TEST(EditorTrack, OutlineToWallAndWallToRegion) {
+    Session s(withGrassSquare());
+    s.run("tool select\nclick 30 30\npress Object\npress Outline to wall");
+    ASSERT_EQ(s.level().walls.size(), 2u);
+    EXPECT_EQ(s.level().walls[1].points, (std::vector<Vec2>{{20, 20}, {60, 20}, {60, 60}, {20, 60}}));
+    EXPECT_TRUE(s.level().walls[1].loop);
+    s.run("press Surfaces\npress paint ice\nclick 60 40\npress Object\npress Wall to region");
+    ASSERT_EQ(s.level().regions.size(), 2u);
+    EXPECT_EQ(s.level().regions[1].surface, s.level().findSurface("ice"));
+    EXPECT_EQ(s.level().regions[1].shape.points, s.level().walls[1].points);
+}
+
+namespace {
+// Pixels of the level view strongly coloured (the lap's blue-green-yellow-red
+// speed ramp; the level art of this track is greys and a brown infield).
+int saturatedPixels(const render::Image& pic) {
+    int n = 0;
+    for (int y = 19; y < 720 - 24; ++y)
+        for (int x = 196; x < 1280 - 340; ++x) {
+            const Rgb c = pic.at(x, y);
+            n += std::max({c.r, c.g, c.b}) - std::min({c.r, c.g, c.b}) > 150;
+        }
+    return n;
+}
+}  // namespace
+
+TEST(EditorLap, F6DrawsTheLapOnTheMapAndXClearsIt) {
+    Session s(blank());
+    s.run(std::string(kTrackClicks) + "\ntool select\nkey Escape\nview 100 60 3.6\nframe");
+    const render::Image before = s.editor().picture().image();
+    const int plain = saturatedPixels(before);
+    s.run("key F6\nframe");
+    ASSERT_TRUE(contains(s.editor().messages().back(), "1 lap in")) << s.editor().messages().back();
+    const render::Image lap = s.editor().picture().image();
+    // A 430 m route 3 px wide at 3.6 px/m: thousands of coloured pixels.
+    EXPECT_GT(saturatedPixels(lap) - plain, 3000);
+    // Its fastest stretch is red and the pull away from the grid green:
+    // more of both than the level art has.
+    auto count = [](const render::Image& pic, auto is) {
+        int n = 0;
+        for (int y = 19; y < 696; ++y)
+            for (int x = 196; x < 940; ++x) n += is(pic.at(x, y));
+        return n;
+    };
+    auto red = [](Rgb c) { return c.r > 240 && c.g < 110 && c.b < 60; };
+    auto green = [](Rgb c) { return c.g > 190 && c.r < 120 && c.b < 120; };
+    EXPECT_GT(count(lap, red), count(before, red) + 50);
+    EXPECT_GT(count(lap, green), count(before, green) + 10);
+    s.run("key x\nframe");
+    EXPECT_EQ(saturatedPixels(s.editor().picture().image()), plain);
+}
+
+TEST(EditorTools, AltClickAndNPickTheNextObjectDownAndTheStatusBarListsThem) {
+    // A mud patch under the driving line (issue 23, point 3): Alt+click and
+    // N reach it wherever the last click was.
+    Session s(mudUnderTheLine());
+    auto last = [&] { return s.editor().messages().back(); };
+    s.run("view 40 40 20\ntool select\nclick 30 30\nclick 38 40 alt");
+    EXPECT_EQ(last(), "driving line (/driving_line), 1 of 3 here: click again for the next");
+    s.run("click 38 40 alt");
+    EXPECT_EQ(last(), "region 2 (/regions/1), 2 of 3 here: click again for the next");
+    s.run("move 38 40\nkey n\nexpect selection 1");
+    EXPECT_EQ(last(), "region 1 (/regions/0), 3 of 3 here: click again for the next");
+    // An Alt+click moves nothing.
+    EXPECT_EQ(s.level().regions[1].shape.center, (Vec2{40, 40}));
+    // The status bar names what is under the mouse, top first.
+    s.run("move 38 40\nexpect cursor here: driving line, region 2, region 1");
+    EXPECT_TRUE(contains(s.fails("move 30 30\nexpect cursor here:"), "expected the status bar's cursor report"));
+}
+
+TEST(EditorTools, SnappedValuesAreSavedAsShown) {
+    // Issue 23, point 5: the rim knob saved 6.430007776045072, which
+    // export-tiled then warned about. A turned rect's corner, its knob and a
+    // circle's rim, snap off (centimetres, tenths of a degree): every number
+    // in the file has at most two decimals.
+    Session s(withDirtRect({60, 30}, {20, 10}, 30));
+    s.run("key g\ntool circle\ndrag 120 60 125.3 61.7\ntool select\ndrag 125.3 61.7 127.13 62.9");
+    s.run("click 60 30");
+    const auto corner = rectCorners({60, 30}, {20, 10}, 30)[2];
+    std::ostringstream drag;
+    drag << "drag " << corner.x << " " << corner.y << " " << corner.x + 3.37 << " " << corner.y + 1.91;
+    s.run(drag.str());
+    const LevelShape& rect = s.level().regions[0].shape;
+    EXPECT_NE(rect.size, (Vec2{20, 10})) << "the corner was not dragged";
+    const double knob = 0.5 * rect.size.y + 24.0 / 4.0;
+    const Vec2 at = rect.center + directionFromDegrees(rect.angle_deg + 90.0) * knob;
+    std::ostringstream turn;
+    turn << "drag " << at.x << " " << at.y << " " << rect.center.x - 17.3 << " " << rect.center.y + 9.1;
+    s.run(turn.str());
+    EXPECT_NE(s.level().regions[0].shape.angle_deg, 30.0) << "the knob was not turned";
+    const std::string json = s.saved();
+    std::smatch m;
+    EXPECT_FALSE(std::regex_search(json, m, std::regex("[0-9]\\.[0-9]{3,}"))) << m.str() << "\n" << json;
+}
+
+TEST(EditorClipboard, CopyInOneLevelAndPasteIntoAnother) {
+    // Two editors, as two windows would be: the grass square and a cobbled
+    // rect of the city's own surface copied from one, pasted into the other
+    // through the system clipboard (level JSON), where they were.
+    LevelDef from = withGrassSquare();
+    SurfaceDef cobble = from.surfaces[static_cast<std::size_t>(from.findSurface("concrete"))];
+    cobble.name = "cobblestone";
+    cobble.adhesion = 0.7;
+    const int cobble_index = addSurface(from, cobble);
+    LevelRegion rect;
+    rect.surface = cobble_index;
+    rect.shape.kind = ShapeKind::Rect;
+    rect.shape.center = {100, 30};
+    rect.shape.size = {10, 6};
+    from.regions.push_back(rect);
+    Session a(from);
+    Session b(blank());
+    a.run("tool select\nclick 30 30\nclick 100 30 shift\nexpect selection 2\nkey ctrl+c");
+    EXPECT_TRUE(contains(a.editor().messages().back(), "copied 2 object(s)"));
+    const std::size_t undo = b.editor().document().undoDepth();
+    b.run("key ctrl+v");
+    ASSERT_TRUE(contains(b.editor().messages().back(), "pasted 2")) << b.editor().messages().back();
+    EXPECT_EQ(b.editor().document().undoDepth(), undo + 1);
+    const LevelDef& l = b.level();
+    ASSERT_EQ(l.regions.size(), 2u);
+    EXPECT_EQ(l.regions[0].shape.points, from.regions[0].shape.points);
+    EXPECT_EQ(l.regions[0].surface, l.findSurface("grass"));
+    ASSERT_GE(l.findSurface("cobblestone"), 0) << "the pasted region's own surface came with it";
+    EXPECT_EQ(l.surfaces[static_cast<std::size_t>(l.findSurface("cobblestone"))].adhesion, 0.7);
+    EXPECT_EQ(l.regions[1].surface, l.findSurface("cobblestone"));
+    EXPECT_EQ(l.regions[1].shape.center, (Vec2{100, 30}));
+    // Cut takes them away; pasting back puts them on top where they were.
+    a.run("key ctrl+x");
+    EXPECT_EQ(a.level().regions.size(), 0u);
+    a.run("key ctrl+v");
+    EXPECT_EQ(a.level().regions.size(), 2u);
+    // What is not a level is refused with the reason, and nothing changes.
+    SDL_SetClipboardText("{\"format\": \"traction-level\", \"version\": 1, \"regions\": 3}");
+    b.run("key ctrl+v");
+    EXPECT_TRUE(contains(b.editor().messages().back(), "nothing pasted: the clipboard: /regions")) << b.editor().messages().back();
+    EXPECT_EQ(b.level().regions.size(), 2u);
+}
+
+TEST(EditorTools, TheRulerMeasuresAndGivesTheTrackWidthUnderTheMouse) {
+    Session s(blank());
+    s.run(kTrackClicks);
+    const std::size_t undo = s.editor().document().undoDepth();
+    s.run("tool ruler\ndrag 40 60 43 64");
+    EXPECT_EQ(s.editor().messages().back(), "ruler: 5.00 m at 53.1°");
+    EXPECT_EQ(s.editor().document().undoDepth(), undo) << "a measure is no edit";
+    // At a control point, wall to wall: the 14 m track and 2 m either side.
+    const auto w = trackWidthAt(s.level(), {100, 20});
+    ASSERT_TRUE(w.has_value());
+    EXPECT_NEAR(*w, 18.0, 0.1);
+    s.run("move 100 20\nexpect cursor wide here");
+    // The messages, long ones whole, are in the Log tab too.
+    s.run("press Log");
+}
+
+TEST(EditorFiles, TheOpenDialogListsTheFolderAndRemembersRecentFiles) {
+    const std::string dir = tempDir("dialog");
+    fs::create_directories(dir + "/tracks");
+    {
+        std::ofstream(dir + "/tracks/oval.json") << saveLevelText(withGrassSquare());
+        std::ofstream(dir + "/notes.txt") << "not a level";
+    }
+    Session s(blank());
+    // Ctrl+O, the folder typed, its subfolder and then the level clicked in the list.
+    // (Typed, not entered: Enter would open what the field holds.)
+    s.run("key ctrl+o\npress path\nkey ctrl+a\ntype " + dir + "/\nframe 2\npress file tracks/\npress file oval.json\npress OK");
+    EXPECT_TRUE(contains(s.editor().messages().back(), "opened " + dir + "/tracks/oval.json")) << s.editor().messages().back();
+    EXPECT_EQ(s.level().regions.size(), 1u);
+    // A .txt file is not listed; the recent file is, under the list.
+    s.run("key ctrl+o\npress path\nkey ctrl+a\ntype " + dir + "/\nframe 2");
+    EXPECT_TRUE(contains(s.fails("press file notes.txt"), "no widget"));
+    s.run("echo (the last message before the recent file opens)");
+    s.run("press recent " + dir + "/tracks/oval.json\npress OK");
+    EXPECT_TRUE(contains(s.editor().messages().back(), "opened " + dir + "/tracks/oval.json")) << s.editor().messages().back();
+    fs::remove_all(dir);
+}
+
+TEST(EditorBackground, APngLaidInMetresShowsOverTheLevelAndIsKeptAsANote) {
+    const std::string dir = tempDir("background");
+    render::Image img;  // 4 × 2 px: red on the left half, blue on the right
+    img.width = 4;
+    img.height = 2;
+    for (int y = 0; y < 2; ++y)
+        for (int x = 0; x < 4; ++x) img.pixels.push_back(x < 2 ? Rgb{255, 0, 0} : Rgb{0, 0, 255});
+    render::savePng(img, dir + "/trace.png");
+    Session s(blank());
+    // 10 m a pixel from (20, 60): the picture covers x 20..60, y 40..60.
+    s.run("press Level\nfield File##background = " + dir + "/trace.png\nfield Top left (m)##background = 20 60\n"
+          "field m per pixel##background = 10\nfield Opacity##background = 1\nframe");
+    const auto bg = levelBackground(s.level());
+    ASSERT_TRUE(bg.has_value());
+    EXPECT_EQ(bg->origin, (Vec2{20, 60}));
+    EXPECT_EQ(bg->metres_per_pixel, 10.0);
+    auto at = [&](Vec2 p) {
+        const render::PointF q = s.editor().view().toScreen(p);
+        return s.editor().picture().pixel(static_cast<int>(q.x), static_cast<int>(q.y));
+    };
+    // (Off the grid's lines, every 5 m at this zoom.)
+    EXPECT_EQ(at({27.3, 53.6}), (Rgb{255, 0, 0}));
+    EXPECT_EQ(at({52.7, 46.3}), (Rgb{0, 0, 255}));
+    EXPECT_NE(at({62.7, 53.6}), (Rgb{0, 0, 255})) << "beyond the picture: the level";
+    EXPECT_TRUE(contains(s.saved(), R"("background":{"file":")")) << s.saved();
+    // Half seen: the level's asphalt and the red mixed.
+    s.run("field Opacity##background = 0.5\nframe");
+    const Rgb half = at({27.3, 53.6});
+    EXPECT_GT(half.r, 150);
+    EXPECT_GT(half.g, 30);
+    s.run("press Remove background\nframe");
+    EXPECT_FALSE(levelBackground(s.level()).has_value());
+    EXPECT_NE(at({27.3, 53.6}), half);
     fs::remove_all(dir);
 }

@@ -34,6 +34,12 @@ const char* kindLabel(ObjectKind kind);
 
 /// The JSON pointer of an object: "/regions/3", "/driving_line".
 std::string objectPointer(ObjectRef ref);
+/// How a designer reads an object, one convention everywhere (issue 23): its
+/// 1-based name beside its 0-based JSON path, "checkpoint 5 (/checkpoints/4)",
+/// "driving line (/driving_line)".
+std::string objectName(ObjectRef ref);
+/// The 1-based name alone: "checkpoint 5", "driving line".
+std::string objectShortName(ObjectRef ref);
 /// The object a JSON pointer (a problem's path such as
 /// "/regions/3/polygon/2") lies in, if it names one.
 std::optional<ObjectRef> objectAtPointer(const std::string& pointer);
@@ -58,6 +64,9 @@ enum class HandleKind {
     SpawnHeading,  ///< turns a spawn
     CheckpointEnd, ///< moves one end of a checkpoint (index 0: a, 1: b)
     SlopeArrow,    ///< sets a region's downhill direction
+    TrackPoint,    ///< moves a track's control point (index: the point; level_tracks.hpp)
+    TrackWidth,    ///< sets the track's width at a control point (index: the point)
+    TrackInsert,   ///< half way along a stretch of a track: dragging adds a control point (index: the stretch)
 };
 
 struct Handle {
@@ -67,7 +76,8 @@ struct Handle {
     Vec2 position;  ///< where it is drawn and grabbed, m
 };
 
-/// The handles of an object; `knob_m` is how far a rotation knob or an arrow
+/// The handles of an object (of an object a track made: the track's, so
+/// its centreline is what is reshaped); `knob_m` is how far a rotation knob or an arrow
 /// tip sits out from its object, m (a few pixels' worth at the current zoom).
 std::vector<Handle> handlesOf(const LevelDef& level, ObjectRef ref, double knob_m);
 
