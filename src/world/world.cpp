@@ -6,8 +6,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <new>
-#include <optional>
 #include <stdexcept>
 
 #include "traction/level_checkpoints.hpp"
@@ -853,40 +851,21 @@ void World::Impl::rebuild(const WorldSnapshot::Data& s, bool bodies_only) {
         // their state) stay. Their old bodies go with the old world.
         for (std::size_t i = 0; i < vehicles.size(); ++i) vehicles[i]->rebuildBodies(*fresh, s.vehicles[i], false);
     } else {
-        const bool same_cars = vehicles.size() == s.vehicles.size() && races.size() == s.races.size() &&
-                               std::equal(vehicles.begin(), vehicles.end(), s.vehicles.begin(),
-                                          [](const auto& v, const detail::VehicleSnapshot& x) { return v->id == x.id; });
-        if (same_cars) {
-            // A rollback's restore, as a rule: the same cars, made again
-            // where they are (a hundred allocations fewer). The model is
-            // the definition's alone: kept when the definition is.
-            for (std::size_t i = 0; i < s.vehicles.size(); ++i) {
-                VehicleRuntime& v = *vehicles[i];
-                const detail::VehicleSnapshot& x = s.vehicles[i];
-                std::optional<detail::VehicleModel> model;
-                if (v.def == x.def) model.emplace(v.model);
-                v.detach();  // its bodies go with the old world, not one by one
-                v.~VehicleRuntime();
-                new (&v) VehicleRuntime(*fresh, x, model ? &*model : nullptr);
-                *races[i] = s.races[i];
-            }
-        } else {
-            fresh_vehicles.reserve(s.vehicles.size());
-            for (std::size_t i = 0; i < s.vehicles.size(); ++i) {
-                // The model is taken from the car before or the one here now
-                // when they share its definition (as a pack does).
-                const detail::VehicleSnapshot& v = s.vehicles[i];
-                const detail::VehicleModel* model = nullptr;
-                if (!fresh_vehicles.empty() && fresh_vehicles.back()->def == v.def) model = &fresh_vehicles.back()->model;
-                else if (i < vehicles.size() && vehicles[i]->def == v.def) model = &vehicles[i]->model;
-                fresh_vehicles.push_back(std::make_unique<VehicleRuntime>(*fresh, v, model));
-            }
-            fresh_races.reserve(s.races.size());
-            for (const Race& r : s.races) fresh_races.push_back(std::make_unique<Race>(r));
-            for (auto& v : vehicles) v->detach();  // their bodies go with the old world, not one by one
-            vehicles = std::move(fresh_vehicles);
-            races = std::move(fresh_races);
+        fresh_vehicles.reserve(s.vehicles.size());
+        for (std::size_t i = 0; i < s.vehicles.size(); ++i) {
+            // The model is the definition's alone: taken from the car before
+            // or the one here now when they share it (as a pack does).
+            const detail::VehicleSnapshot& v = s.vehicles[i];
+            const detail::VehicleModel* model = nullptr;
+            if (!fresh_vehicles.empty() && fresh_vehicles.back()->def == v.def) model = &fresh_vehicles.back()->model;
+            else if (i < vehicles.size() && vehicles[i]->def == v.def) model = &vehicles[i]->model;
+            fresh_vehicles.push_back(std::make_unique<VehicleRuntime>(*fresh, v, model));
         }
+        fresh_races.reserve(s.races.size());
+        for (const Race& r : s.races) fresh_races.push_back(std::make_unique<Race>(r));
+        for (auto& v : vehicles) v->detach();  // their bodies go with the old world, not one by one
+        vehicles = std::move(fresh_vehicles);
+        races = std::move(fresh_races);
     }
     if (near_statics) pieces.addNear(*fresh, fresh_statics, pieces_scratch);
     props = std::move(fresh_props);
