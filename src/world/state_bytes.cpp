@@ -96,11 +96,6 @@ public:
         std::memcpy(bytes.data() + used_, p, n);
         used_ += n;
     }
-    /// The bytes written, and no more.
-    std::vector<std::uint8_t> finish() {
-        bytes.resize(used_);
-        return std::move(bytes);
-    }
     void u64(std::uint64_t v) {
         std::uint8_t b[8];
         for (int i = 0; i < 8; ++i) b[i] = static_cast<std::uint8_t>(v >> (8 * i));
@@ -518,10 +513,17 @@ std::vector<std::uint8_t> World::saveStateBytes() const {
         p.surface_changes.push_back({e, surfaces.of(e.from), surfaces.of(e.to)});
 
     // The header with room for the size and checksum, filled in after the payload.
+    // Written into the World's buffer of the last save (a fresh one of
+    // 100 KB, zeroed, then freed by the caller, was page-faulted in anew at
+    // every save: glibc gives a freed top of the heap back to the system).
     Writer out;
+    {
+        std::lock_guard<std::mutex> lock(w.definitions_mutex);
+        out.bytes.swap(w.bytes_scratch);
+    }
     std::size_t estimate = kHeaderSize + 4096 + 1100 * p.cars.size();
     for (const std::string& d : p.definitions) estimate += d.size() + 16;
-    out.bytes.resize(estimate);
+    if (out.bytes.size() < estimate) out.bytes.resize(estimate);
     out.put(kMagic, 8);
     out.u32(kVersion);
     out.u32(0);  // flags: none yet
@@ -533,7 +535,10 @@ std::vector<std::uint8_t> World::saveStateBytes() const {
     tail.u64(length);
     tail.u64(payloadChecksum(out.bytes.data() + kHeaderSize, length));
     std::memcpy(out.bytes.data() + 16, tail.bytes.data(), 16);
-    return out.finish();
+    std::vector<std::uint8_t> result(out.bytes.begin(), out.bytes.begin() + static_cast<std::ptrdiff_t>(out.used()));
+    std::lock_guard<std::mutex> lock(w.definitions_mutex);
+    w.bytes_scratch = std::move(out.bytes);  // kept for the next save
+    return result;
 }
 
 void World::restoreStateBytes(const std::uint8_t* data, std::size_t size) {
@@ -708,10 +713,12 @@ void World::restoreStateBytes(const std::uint8_t* data, std::size_t size) {
     d.world_serial = w.serial;
     d.tick = p.tick;
     d.next_id = p.next_id;
+    d.vehicles.reserve(p.cars.size());
+    d.races.reserve(p.cars.size());
     for (std::size_t i = 0; i < p.cars.size(); ++i) {
         CarBytes& c = p.cars[i];
         for (std::size_t k = 0; k < 4; ++k) c.v.state.tyres[k].surface = index.at(c.surfaces[k], w.tuned, "tyre surface");
-        d.vehicles.push_back(c.v);
+        d.vehicles.push_back(std::move(c.v));
         const RaceBytes& rb = p.races[i];
         // (Where it was added is not in the bytes: a restored World's cars
         // start where the bytes put them, as its tapes start empty.)

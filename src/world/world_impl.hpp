@@ -300,6 +300,8 @@ struct World::Impl : b2ContactListener {
     /// when they pass kDefinitionCache. The mutex: saveStateBytes is const.
     static constexpr std::size_t kDefinitionCache = 32;
     mutable std::mutex definitions_mutex;
+    /// saveStateBytes's buffer, kept between saves (under definitions_mutex).
+    mutable std::vector<std::uint8_t> bytes_scratch;
     mutable std::vector<std::pair<std::shared_ptr<const VehicleDef>, std::string>> definition_text;
     std::vector<std::pair<std::string, std::shared_ptr<const VehicleDef>>> definition_read;
     std::string definitionText(const std::shared_ptr<const VehicleDef>& def) const;  // state_bytes.cpp
