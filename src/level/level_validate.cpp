@@ -253,6 +253,14 @@ private:
     // the World builds, built here once the regions are valid.
     void groundCost() {
         if (!problems_.empty() || level_.regions.empty()) return;
+        // A sample tests each region at most once, so a level whose regions
+        // hold no more points in all than the budget cannot exceed it
+        // anywhere: the grid (4 ms at the editor's 2,000 regions, on every
+        // step of a drag) is built only for a level that might.
+        std::size_t total = 0;
+        for (const LevelRegion& r : level_.regions)
+            total += r.shape.kind == ShapeKind::Polygon ? r.shape.points.size() : 1;
+        if (total <= limits::kMaxSamplePoints) return;
         const LevelGround::GridStats g = LevelGround(level_).gridStats();
         item([&] {
             if (g.max_sample_points > limits::kMaxSamplePoints)
