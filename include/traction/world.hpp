@@ -262,8 +262,9 @@ public:
     /// Ids of the vehicles present, in the order they were added.
     std::vector<VehicleId> vehicles() const;
     /// The walls and static obstacles added so far, in the order added (a
-    /// restore takes back those added after its save).
-    std::vector<AddedStatic> addedStatics() const;
+    /// restore takes back those added after its save). Valid until the next
+    /// call that adds one or restores.
+    const std::vector<AddedStatic>& addedStatics() const;
 
     /// A static wall: a chain of segments (closed when loop). Throws
     /// std::invalid_argument unless it has 2 to limits::kMaxWallPoints points

@@ -598,7 +598,7 @@ void World::restoreStateBytes(const std::uint8_t* data, std::size_t size) {
         for (detail::StaticAddition& a : p.additions) {
             if (a.kind == detail::StaticAddition::Kind::Wall) {
                 if (a.points.size() > limits::kMaxWallPoints) refuse("a static wall of " + std::to_string(a.points.size()) + " points");
-                a.tag = detail::tagOf(BodyKind::Wall, static_cast<std::uint32_t>(level.walls.size()) + walls++);
+                a.body = {BodyKind::Wall, static_cast<std::uint32_t>(level.walls.size()) + walls++};
             } else {
                 detail::checkPoint(kRestore, "static obstacle centre", a.center);
                 if (a.kind == detail::StaticAddition::Kind::Box) {
@@ -608,7 +608,7 @@ void World::restoreStateBytes(const std::uint8_t* data, std::size_t size) {
                 } else {
                     detail::checkSize(kRestore, "static circle radius", a.radius);
                 }
-                a.tag = detail::tagOf(BodyKind::Obstacle, static_cast<std::uint32_t>(level.obstacles.size()) + obstacles++);
+                a.body = {BodyKind::Obstacle, static_cast<std::uint32_t>(level.obstacles.size()) + obstacles++};
             }
             detail::addStatic(statics, a);  // a wall's own checks (std::invalid_argument)
         }

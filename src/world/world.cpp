@@ -275,35 +275,18 @@ std::vector<VehicleId> World::vehicles() const {
     return ids;
 }
 
-std::vector<AddedStatic> World::addedStatics() const {
-    std::vector<AddedStatic> out;
-    out.reserve(impl_->static_additions.size());
-    for (const detail::StaticAddition& a : impl_->static_additions) {
-        AddedStatic o;
-        o.kind = a.kind == detail::StaticAddition::Kind::Wall  ? AddedStatic::Kind::Wall
-                 : a.kind == detail::StaticAddition::Kind::Box ? AddedStatic::Kind::Box
-                                                               : AddedStatic::Kind::Circle;
-        o.points = a.points;
-        o.loop = a.loop;
-        o.center = a.center;
-        o.size = a.size;
-        o.angle_rad = a.angle_rad;
-        o.radius = a.radius;
-        if (const auto ref = detail::untag(a.tag)) o.body = *ref;
-        out.push_back(std::move(o));
-    }
-    return out;
+const std::vector<AddedStatic>& World::addedStatics() const { return impl_->static_additions; }
+
+bool operator==(const AddedStatic& a, const AddedStatic& b) {
+    return a.kind == b.kind && a.points == b.points && a.loop == b.loop && a.center == b.center && a.size == b.size &&
+           a.angle_rad == b.angle_rad && a.radius == b.radius && a.body == b.body;
 }
 
 namespace detail {
-bool operator==(const StaticAddition& a, const StaticAddition& b) {
-    return a.kind == b.kind && a.points == b.points && a.loop == b.loop && a.center == b.center && a.size == b.size &&
-           a.angle_rad == b.angle_rad && a.radius == b.radius && a.tag == b.tag;
-}
-
 void addStatic(b2Body* statics, const StaticAddition& a) {
+    const std::uintptr_t tag = tagOf(a.body.kind, a.body.id);
     if (a.kind == StaticAddition::Kind::Wall) {
-        addWallChains(statics, a.points, a.loop, a.tag);
+        addWallChains(statics, a.points, a.loop, tag);
         return;
     }
     b2PolygonShape box;
@@ -319,7 +302,7 @@ void addStatic(b2Body* statics, const StaticAddition& a) {
         fd.shape = &circle;
     }
     fd.friction = 0.3f;
-    fd.userData.pointer = a.tag;
+    fd.userData.pointer = tag;
     statics->CreateFixture(&fd);
 }
 }  // namespace detail
@@ -336,10 +319,8 @@ void World::addWall(const std::vector<Vec2>& points, bool loop) {
     detail::StaticAddition a;
     a.points = points;
     a.loop = loop;
-    a.tag = detail::tagOf(BodyKind::Wall, index);
-    detail::addStatic(impl_->statics, a);  // throws for a bad wall, before anything is kept
-    impl_->static_additions.push_back(std::move(a));
-    impl_->refreshPieces();
+    a.body = {BodyKind::Wall, index};
+    impl_->keepStatic(std::move(a));  // throws for a bad wall, before anything is kept
     ++impl_->walls_added;
     impl_->log(WorldCommand::Kind::Wall, [&](WorldCommand& c) {
         c.points = points;
@@ -359,10 +340,8 @@ void World::addStaticBox(Vec2 center, Vec2 size, double angle_rad) {
     a.center = center;
     a.size = size;
     a.angle_rad = angle_rad;
-    a.tag = detail::tagOf(BodyKind::Obstacle, nextObstacle(impl_->level.get(), impl_->obstacles_added));
-    detail::addStatic(impl_->statics, a);
-    impl_->static_additions.push_back(std::move(a));
-    impl_->refreshPieces();
+    a.body = {BodyKind::Obstacle, nextObstacle(impl_->level.get(), impl_->obstacles_added)};
+    impl_->keepStatic(std::move(a));
     impl_->log(WorldCommand::Kind::Box, [&](WorldCommand& c) {
         c.center = center;
         c.size = size;
@@ -378,10 +357,8 @@ void World::addStaticCircle(Vec2 center, double radius) {
     a.kind = detail::StaticAddition::Kind::Circle;
     a.center = center;
     a.radius = radius;
-    a.tag = detail::tagOf(BodyKind::Obstacle, nextObstacle(impl_->level.get(), impl_->obstacles_added));
-    detail::addStatic(impl_->statics, a);
-    impl_->static_additions.push_back(std::move(a));
-    impl_->refreshPieces();
+    a.body = {BodyKind::Obstacle, nextObstacle(impl_->level.get(), impl_->obstacles_added)};
+    impl_->keepStatic(std::move(a));
     impl_->log(WorldCommand::Kind::Circle, [&](WorldCommand& c) {
         c.center = center;
         c.radius = radius;
@@ -750,6 +727,12 @@ void World::Impl::refreshPieces() {
     if (level) detail::addLevelBodies(*scratch, body, *level);
     for (const detail::StaticAddition& a : static_additions) detail::addStatic(body, a);
     pieces.assign(*body);
+}
+
+void World::Impl::keepStatic(detail::StaticAddition a) {
+    detail::addStatic(statics, a);
+    static_additions.push_back(std::move(a));
+    refreshPieces();
 }
 
 void World::Impl::setStaticAdditions(std::vector<detail::StaticAddition> a) {

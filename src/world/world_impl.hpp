@@ -25,6 +25,9 @@ namespace traction {
 
 using detail::VehicleRuntime;
 
+/// Field by field (a restore's added statics against the World's).
+bool operator==(const AddedStatic& a, const AddedStatic& b);
+
 namespace detail {
 
 /// The World's ground with the surfaces setSurface changed: a sample of a
@@ -113,16 +116,10 @@ private:
 };
 
 /// A wall or static obstacle added in code (World::addWall, addStaticBox,
-/// addStaticCircle), kept so a rebuilt Box2D world has it again.
-struct StaticAddition {
-    enum class Kind { Wall, Box, Circle } kind = Kind::Wall;
-    std::vector<Vec2> points;
-    bool loop = false;
-    Vec2 center, size;
-    double angle_rad = 0.0, radius = 0.0;
-    std::uintptr_t tag = 0;
-};
-bool operator==(const StaticAddition& a, const StaticAddition& b);
+/// addStaticCircle), kept so a rebuilt Box2D world has it again: the World's
+/// list is what World::addedStatics() hands out.
+using StaticAddition = AddedStatic;
+/// Its fixtures on `statics`, tagged as its `body` (body_tags.hpp).
 void addStatic(b2Body* statics, const StaticAddition& a);
 
 /// A vehicle's race and what the World keeps of it between ticks.
@@ -254,6 +251,9 @@ struct World::Impl : b2ContactListener {
     detail::StaticPieces pieces;
     std::vector<std::int32_t> pieces_scratch;  ///< addNear's buffer
     void refreshPieces();
+    /// A wall or obstacle added in code: on the static body now (Box2D's
+    /// checks throw before anything is kept), kept for every rebuild.
+    void keepStatic(detail::StaticAddition a);
     /// Sets the added statics (a restore), the pieces again if they differ.
     void setStaticAdditions(std::vector<detail::StaticAddition> a);
     /// Pairs that touched when the Box2D world was last rebuilt: their
