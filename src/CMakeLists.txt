@@ -45,6 +45,7 @@ traction_layer_library(defs
   defs/data_paths.cpp
   defs/ground.cpp
   defs/load_error.cpp
+  defs/read_file.cpp
   defs/surface.cpp
   defs/vehicle_def.cpp
   defs/vehicle_io.cpp

@@ -81,6 +81,16 @@ add_test(NAME cli.help.overview
 add_test(NAME cli.usage_error_prints_the_commands_usage
   COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:traction_cli> "-DARGS=run|--frobnicate" -DEXPECT_EXIT=2
     "-DEXPECT_OUTPUT=traction run: unknown option \"--frobnicate\"" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+# A state or hash file that is a device or a folder is refused by name (a
+# device was read without end, or taken for an empty hash file).
+add_test(NAME cli.run.resume_from_a_device
+  COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:traction_cli>
+    "-DARGS=run|${PROJECT_SOURCE_DIR}/levels/replays/city_lap.json|--resume|/dev/zero" -DEXPECT_EXIT=2
+    "-DEXPECT_OUTPUT=/dev/zero: is not a regular file" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+add_test(NAME cli.diff.hash_file_that_is_a_folder
+  COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:traction_cli>
+    "-DARGS=diff|${PROJECT_SOURCE_DIR}/levels|${PROJECT_SOURCE_DIR}/levels" -DEXPECT_EXIT=2
+    "-DEXPECT_OUTPUT=levels: is a folder, not a file" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
 
 # Separate CMake projects find the installed package (tests/install/,
 # run_consumer.cmake): the core alone with SDL2 and the other components'

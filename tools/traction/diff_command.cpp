@@ -5,7 +5,6 @@
 // whose hashes differ the car and the field that differ are named.
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -14,6 +13,7 @@
 #include "cli_args.hpp"
 #include "commands.hpp"
 #include "state_difference.hpp"
+#include "traction/read_file.hpp"
 #include "traction/replay.hpp"
 #include "traction/replay_runner.hpp"
 
@@ -34,8 +34,12 @@ bool isReplay(const std::string& path) {
 
 /// A hash file's hashes by tick (ticks 1, 2, … in order).
 std::vector<std::uint64_t> readHashes(const std::string& path) {
-    std::ifstream in(path);
-    if (!in) throw std::runtime_error(path + ": cannot read");
+    std::istringstream in;
+    try {
+        in.str(readFileBounded(path));  // a folder, a device, a huge file: refused by name
+    } catch (const LoadError& e) {
+        throw std::runtime_error(e.what());
+    }
     std::vector<std::uint64_t> out;
     std::string line;
     while (std::getline(in, line)) {

@@ -3,8 +3,6 @@
 // in WorldConfig::neutral_saves (a save must not change what they check)
 // and print the summary a plain `traction run --neutral` prints.
 #include <cstdio>
-#include <fstream>
-#include <iterator>
 #include <optional>
 #include <string>
 #include <vector>
@@ -12,6 +10,7 @@
 #include "commands.hpp"
 #include "state_difference.hpp"
 #include "traction/atomic_file.hpp"
+#include "traction/read_file.hpp"
 #include "traction/replay.hpp"
 #include "traction/replay_runner.hpp"
 
@@ -26,14 +25,15 @@ int runStateOptions(const std::string& path, const ReplayDef& r, const StateOpti
     ReplayPlayback p(r, config);
     p.setKeyframeInterval(0);
     if (!o.resume.empty()) {
-        std::ifstream in(o.resume, std::ios::binary);
-        const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-        if (!in.good() && !in.eof()) {
-            error = o.resume + ": cannot read";
+        std::string bytes;
+        try {
+            bytes = readFileBounded(o.resume);  // a folder, a device, a huge file: refused by name
+        } catch (const LoadError& e) {
+            error = e.what();
             return 2;
         }
         try {
-            p.resumeFromBytes(bytes.data(), bytes.size());
+            p.resumeFromBytes(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
         } catch (const std::exception& e) {
             error = o.resume + ": " + e.what();
             return 2;
