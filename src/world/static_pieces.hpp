@@ -40,7 +40,6 @@ public:
 
     /// Every shape of `statics`' fixtures, in the order they were made.
     void assign(b2Body& statics);
-    std::size_t size() const { return pieces_.size(); }
 
     /// Puts on `statics` (of a world whose dynamic bodies are all made)
     /// every piece that one of the world's enabled dynamic bodies with
