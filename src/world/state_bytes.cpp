@@ -418,6 +418,24 @@ template <class A> void io(A& a, Payload& p) {
 }
 
 bool finite(b2Vec2 v) { return std::isfinite(v.x) && std::isfinite(v.y); }
+bool finite(Vec2 v) { return std::isfinite(v.x) && std::isfinite(v.y); }
+
+/// Every number a car carries into its next tick is finite: the first
+/// stage steers with them before the NaN guard looks (a NaN speed made a
+/// NaN steering angle, and Box2D asserts on NaN joint limits).
+bool finiteCar(const detail::VehicleSnapshot& v) {
+    const VehicleState& s = v.state;
+    bool ok = finite(s.position) && std::isfinite(s.heading_rad) && finite(s.velocity) && finite(s.local_velocity) &&
+              std::isfinite(s.yaw_rate) && std::isfinite(s.speed_mps) && finite(s.local_accel) &&
+              std::isfinite(s.engine_rpm) && std::isfinite(s.steer_rad) && finite(v.last_velocity);
+    for (const TyreState& t : s.tyres)
+        ok = ok && finite(t.position) && std::isfinite(t.angle_rad) && std::isfinite(t.steer_rad) &&
+             std::isfinite(t.load_n) && std::isfinite(t.slip_angle_rad) && std::isfinite(t.slip_ratio) &&
+             std::isfinite(t.spin_rad_s) && finite(t.force_n) && std::isfinite(t.budget_n) &&
+             std::isfinite(t.slip_speed_mps);
+    for (double r : v.rolling_slip) ok = ok && std::isfinite(r);
+    return ok;
+}
 
 /// A body motion a Box2D world can take: finite, within the world's extent.
 /// `name()` says which, called only to word a refusal (a restore of 100
@@ -662,6 +680,7 @@ void World::restoreStateBytes(const std::uint8_t* data, std::size_t size) {
         if (!within(dt.rpm, -1e6, 1e6) || !within(dt.lockout_s, -1e6, 1e6) || !within(dt.shifting_s, -1e6, 1e6) ||
             dt.pending_shift < -1 || dt.pending_shift > 1)
             refuse(what + ": drivetrain state not finite or out of range");
+        if (!finiteCar(c.v)) refuse(what + ": its state (speed, steering, tyres) not finite");
         const int gears = static_cast<int>(c.v.def->transmission.gears.size());
         if (c.v.drivetrain.gear < -1 || c.v.drivetrain.gear > gears || c.v.state.gear < -1 || c.v.state.gear > gears)
             refuse(what + ": gear " + std::to_string(c.v.drivetrain.gear) + " of " + std::to_string(gears));
