@@ -104,6 +104,9 @@ endif()
 set(TRACTION_CONFIG_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/traction)
 install(DIRECTORY include/traction DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} ${header_excludes})
 install(DIRECTORY levels/ DESTINATION ${CMAKE_INSTALL_DATADIR}/traction)
+# The project's own code is MIT-licensed (LICENSE), as Box2D is: the licence
+# goes with every install, where a packager and a game's credits look for it.
+install(FILES LICENSE DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/traction)
 install(EXPORT tractionTargets
         NAMESPACE traction::
         DESTINATION ${TRACTION_CONFIG_INSTALL_DIR})

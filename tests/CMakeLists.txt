@@ -72,6 +72,8 @@ add_test(NAME cli.run.match_replay_state_options
 add_test(NAME tools.gallery
   COMMAND ${CMAKE_COMMAND} -DGALLERY=${PROJECT_SOURCE_DIR}/tools/gallery.sh -DWORK=${CMAKE_CURRENT_BINARY_DIR}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/gallery.cmake)
+add_test(NAME docs.readme_licence
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/readme_licence.cmake)
 add_test(NAME cli.readme_lists_every_option
   COMMAND ${CMAKE_COMMAND} -DTRACTION=$<TARGET_FILE:traction_cli> -DREADME=${PROJECT_SOURCE_DIR}/README.md
     "-DCOMMANDS=${cli_command_list}" -P ${CMAKE_CURRENT_SOURCE_DIR}/readme_usage.cmake)

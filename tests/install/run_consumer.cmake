@@ -101,6 +101,11 @@ if(MODE STREQUAL "core")
     not_in_file("${f}" "${SOURCE_LEVELS_DIR}")
   endforeach()
 
+  # The licence is installed, and the package says which it is.
+  file(READ "${prefix}/share/doc/traction/LICENSE" licence)
+  expect_in("${licence}" "MIT License")
+  # (the consumer's configure stops unless traction_LICENSE is MIT and its file exists)
+
   run("${consumer}" 0 out)
   expect_in("${out}" "buggy 2200 kg")
   expect_in("${out}" "data: ${prefix}/share/traction/city.json")
