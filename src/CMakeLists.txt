@@ -94,6 +94,8 @@ target_link_libraries(traction_world
 traction_layer_library(driver
   driver/racing_line.cpp
   driver/race_driver.cpp
+  driver/driver_set.cpp
+  driver/driver_state_bytes.cpp
   driver/speed_plan.cpp)
 target_include_directories(traction_driver PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(traction_driver PUBLIC traction_world)

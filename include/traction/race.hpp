@@ -11,18 +11,34 @@
 #include <utility>
 #include <vector>
 
+#include "traction/driver_set.hpp"
 #include "traction/race_driver.hpp"
 #include "traction/replay.hpp"
 #include "traction/world.hpp"
 
 namespace traction {
 
+/// A car of a race that is not the race's own vehicle (RaceConfig::vehicles).
+struct RaceVehicle {
+    std::string ref;  ///< as the replay writes it: a bundled name or a path relative to it
+    std::shared_ptr<const VehicleDef> def;
+};
+
 struct RaceConfig {
     int cars = 4;                ///< 1..limits::kDefaultMaxCars
     int laps = 3;                ///< ≥ 1
     double tick_hz = 60.0;
-    double skill = 1.0;          ///< every driver's, 0..1
+    double skill = 1.0;          ///< every driver's, 0..1, unless `skills` says
+    /// One skill a car, in grid order (so many as the cars); empty: `skill` for all.
+    std::vector<double> skills;
+    /// One vehicle a car, in grid order (so many as the cars); empty: the
+    /// race's vehicle for all. Each gets its own course (its width, its plan).
+    std::vector<RaceVehicle> vehicles;
     std::uint64_t seed = 1;      ///< car i's driver gets seed·1000 + i
+    /// The World's mode (WorldConfig::neutral_saves): a race saved part way
+    /// goes on alike however often it saved; the replay says so, so that
+    /// `traction run` (and --synctest) plays it in the same mode.
+    bool neutral_saves = false;
     /// Give up after this many simulated seconds; 0: 2.5 × the predicted
     /// race (laps × the predicted lap) + 60 s.
     double max_seconds = 0.0;
@@ -37,7 +53,7 @@ struct RaceConfig {
 };
 
 struct RaceCarResult {
-    int car = 0;                   ///< its index in the replay
+    int car = 0;                   ///< its index in the replay, from 0 (tables and files print car + 1)
     int position = 0;              ///< 1 = winner
     int laps = 0;
     std::vector<double> lap_times_s;
@@ -74,13 +90,61 @@ struct RaceResult {
 /// road behind the spawns cannot hold them.
 std::vector<Pose> gridPoses(const LevelDef& level, const RacingLine& line, const VehicleDef& vehicle, int cars);
 
+/// A race stepped a tick at a time: what runRace runs through, and what
+/// saves part way and resumes, in this process or another (docs/ai.md,
+/// "Rollback"): its state bytes are the World's with an extension holding
+/// the AI drivers (DriverSet) and the race so far (config, laps, lap times,
+/// contacts, the recorded inputs), so a resumed race ends at the same state
+/// hash and the same results as the race played through.
+class Race {
+public:
+    /// As runRace's arguments. `level_source` is how to load the level again
+    /// on a resume (a bundled name or a path; default: level_ref).
+    Race(const std::string& level_ref, std::shared_ptr<const LevelDef> level, const std::string& vehicle_ref,
+         std::shared_ptr<const VehicleDef> vehicle, const RaceConfig& config,
+         std::shared_ptr<const RaceCourse> course = nullptr, std::string level_source = {});
+    ~Race();
+    Race(const Race&) = delete;
+    Race& operator=(const Race&) = delete;
+
+    /// A race from its state bytes (saveStateBytes), going on from there: its
+    /// level loaded from the source it was saved with (loadLevel), its cars,
+    /// drivers and laps from the bytes. `config.after_tick` may be given again
+    /// (it is code, not state). Throws std::invalid_argument (or LoadError for
+    /// the level) naming what is wrong.
+    static std::unique_ptr<Race> resume(const std::uint8_t* data, std::size_t size,
+                                        std::function<void(World&)> after_tick = {});
+
+    /// Every car finished, or the time ran out.
+    bool over() const;
+    /// One tick: the drivers drive (a held grid row brakes), the World steps,
+    /// the contacts and laps are counted.
+    void step();
+    std::uint64_t tick() const;
+    const World& world() const;
+    const DriverSet& drivers() const;
+    const RaceConfig& config() const;
+    /// The race now as state bytes (docs/state-format.md, the extension in docs/ai.md).
+    std::vector<std::uint8_t> saveStateBytes() const;
+    /// The results as they stand (every car still out counts as not
+    /// finished), and the race as a replay from its first tick.
+    RaceResult result() const;
+
+    struct Impl;  ///< (opaque)
+
+private:
+    explicit Race(std::unique_ptr<Impl> impl);
+    std::unique_ptr<Impl> impl_;
+};
+
 /// Runs the race. The course may be given (computeCourse of this level and
 /// vehicle) or is computed.
 RaceResult runRace(const std::string& level_ref, std::shared_ptr<const LevelDef> level,
                    const std::string& vehicle_ref, std::shared_ptr<const VehicleDef> vehicle,
                    const RaceConfig& config, std::shared_ptr<const RaceCourse> course = nullptr);
 
-/// The results table, one line a car, winner first.
+/// The results table, one line a car, winner first; cars numbered from 1
+/// (car index + 1), as the video's HUD and the results file number them.
 std::string raceTable(const RaceResult& result);
 
 }  // namespace traction

@@ -6,9 +6,14 @@
 // position, velocity) and keeps off them, overtakes on a line beside its own
 // when it is faster and there is room, and gets itself out when stuck
 // (reverses, turns, rejoins). Deterministic: its inputs are a function of
-// the World and of its seed; no clocks, no hidden randomness. drive() does
+// the World and of its state; no clocks, no hidden randomness. drive() does
 // not allocate.
-#include <array>
+//
+// Its whole state between ticks is plain data that saveState() writes as
+// bytes and restoreState() reads back (docs/ai.md, "Rollback"): a driver
+// restored from them drives on exactly as the one that saved. A set of them
+// travels with the World's state bytes (traction/driver_set.hpp).
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -46,10 +51,17 @@ public:
     /// The course is shared (one per level and car, computeCourse); the
     /// driver keeps its own speed plan of it, for its skill.
     RaceDriver(std::shared_ptr<const RaceCourse> course, RaceDriverConfig config = {});
+    ~RaceDriver();
+    /// Copies drive on alike (they share the course and, until one replans, the plan).
+    RaceDriver(const RaceDriver& other);
+    RaceDriver& operator=(const RaceDriver& other);
+    RaceDriver(RaceDriver&& other) noexcept;
+    RaceDriver& operator=(RaceDriver&& other) noexcept;
 
     /// The other cars it should see (copied; call again when cars are added
     /// or removed). Its own id may be among them: it is skipped.
     void setRivals(const std::vector<VehicleId>& rivals);
+    const std::vector<VehicleId>& rivals() const;
 
     /// The controls for the coming tick of car `self` in `world`.
     DriverInput drive(const World& world, VehicleId self);
@@ -59,65 +71,42 @@ public:
     /// RaceDriverConfig::rubber_banding.
     void setPace(double factor);
 
-    DriverMode mode() const { return mode_; }
+    DriverMode mode() const;
     /// The station the car is at.
-    std::size_t station() const { return station_; }
+    std::size_t station() const;
     /// Seconds it has been stuck in all: the time it spent backing out, and
     /// the watchdog's windows (2.5 s each) in which it meant to go on but got
     /// less than 3 m along the lap.
-    double stuckSeconds() const { return stuck_total_s_; }
+    double stuckSeconds() const;
     /// The plan it drives to now (its skill's, for the grip it last read).
-    const SpeedPlan& plan() const { return plan_; }
+    const SpeedPlan& plan() const;
     /// Times it found the grip changed and planned again.
-    int replans() const { return replans_; }
-    const RaceCourse& course() const { return *course_; }
+    int replans() const;
+    const RaceCourse& course() const;
+    const std::shared_ptr<const RaceCourse>& sharedCourse() const;
+    const RaceDriverConfig& config() const;
+
+    // ---- its state (docs/ai.md, "Rollback") ----
+    /// Everything it carries between ticks, as bytes: its config, mode,
+    /// timers, random stream, offsets, recovery, the rivals it sees and the
+    /// grip it last planned for, with the course's fingerprint. About 0.5 KB.
+    std::vector<std::uint8_t> saveState() const;
+    /// The same, appended to `out` (no allocation once `out` has held them).
+    void saveState(std::vector<std::uint8_t>& out) const;
+    /// Back to saved bytes: from then on it drives as the driver that saved
+    /// them (its config too comes from the bytes). Its plan is made again
+    /// from the grip the bytes say it had seen, unless it already has that
+    /// plan. Bytes of another course, truncated or damaged ones and values a
+    /// driver could not hold throw std::invalid_argument naming what is
+    /// wrong ("RaceDriver::restoreState: ..."), the driver unchanged.
+    void restoreState(const std::uint8_t* data, std::size_t size);
+    /// How many bytes restoreState read of `data` (the saved state's length
+    /// at its start), for reading several one after another; checks as restoreState.
+    static std::size_t stateSize(const std::uint8_t* data, std::size_t size);
 
 private:
-    void locate(Vec2 p);
-    void replan(const World& world);
-    double planSpeedAt(double s) const;
-
-    std::shared_ptr<const RaceCourse> course_;
-    RaceDriverConfig config_;
-    SpeedPlanConfig plan_config_;
-    std::vector<PlanPoint> points_;  ///< the course's, with the grip as last read
-    /// The surface last read at each station's point (what a change is
-    /// noticed by: adhesion, rolling resistance, sink drag).
-    std::vector<std::array<double, 3>> seen_;
-    SpeedPlan plan_;
-    std::vector<VehicleId> rivals_;
-    double pace_ = 1.0;
-    double wander_amp_m_ = 0.0, wander_phase_[2] = {0.0, 0.0}, wander_wave_m_[2] = {170.0, 61.0};
-    int sense_every_ = 1;
-
-    // State between ticks.
-    std::size_t station_ = 0;
-    bool located_ = false;
-    std::uint64_t ticks_ = 0;
-    std::size_t check_at_ = 0;      ///< the station the rolling grip check reads next
-    double offset_m_ = 0.0;         ///< beside the line, + left, m
-    double offset_goal_m_ = 0.0;
-    double follow_speed_mps_ = 1e9; ///< a car ahead holds it to this
-    double rival_speed_ = 1e9;      ///< that car's speed along its heading, m/s
-    DriverMode mode_ = DriverMode::Racing;
-    double stuck_s_ = 0.0, stuck_total_s_ = 0.0;
-    double blocked_s_ = 0.0;        ///< held up behind a car that does not move, s
-    double progress_t_ = 0.0;       ///< s since the watchdog last looked
-    double progress_s_ = 0.0;       ///< where along the lap it was then, m
-    double progress_alpha_ = 0.0;   ///< rad its way on was off its heading then
-    double reverse_s_ = 0.0;        ///< time left backing out, s
-    double reverse_steer_ = 0.0;
-    Vec2 reverse_from_;             ///< where backing out began
-    bool creep_forward_ = false;    ///< this recovery goes out forwards (blocked behind)
-    double reverse_distance_ = 0.0; ///< how far to back out this time, m
-    int recoveries_ = 0;
-    int legs_ = 0;                  ///< legs of this recovery's many-point turn so far
-    double throttle_limit_ = 1.0, last_throttle_ = 0.0;
-    bool was_slow_ = false;         ///< below kPullAwaySpeed the tick before
-    double last_speed_ = 0.0;       ///< m/s, the tick before
-    double speed_half_s_ago_ = 0.0; ///< m/s, at the last half-second mark
-    bool gaining_ = false;          ///< faster than half a second before
-    int replans_ = 0;
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
 };
 
 }  // namespace traction

@@ -10,12 +10,15 @@
 // predicted lap. Pure functions of plain data (the car's own VehicleDef);
 // no Box2D, no World.
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <cstddef>
 #include <memory>
 #include <vector>
 
 #include "traction/ground.hpp"
+#include "traction/level_ground.hpp"
 #include "traction/racing_line.hpp"
 #include "traction/vehicle_def.hpp"
 
@@ -143,6 +146,38 @@ void samplePlanGround(const RacingLine& line, double half_width_m, Sample&& samp
     }
 }
 
+/// The values of a surface the plan reads (SurfaceDef's, the rest unused).
+struct PlanGrip {
+    double adhesion = 0.0;
+    double rolling_resistance = 0.0;
+    double sink_drag_per_mps = 0.0;
+    bool operator==(const PlanGrip& o) const {
+        return adhesion == o.adhesion && rolling_resistance == o.rolling_resistance &&
+               sink_drag_per_mps == o.sink_drag_per_mps;
+    }
+    bool operator!=(const PlanGrip& o) const { return !(*this == o); }
+};
+PlanGrip planGrip(const SurfaceDef& s);
+
+/// What planPoints samples at one station, kept as the level's surface
+/// indices (LevelGround(level).surfaces() order) of the line's point and of
+/// half the car's width either side (0: right, 1: the point, 2: left), and
+/// the slope along the line there: with each surface's values it gives the
+/// plan's ground again without a Ground (planGroundFrom). A driver plans
+/// from the values it has seen, so the same plan comes back from its saved
+/// state in another process.
+struct PlanSample {
+    std::array<std::uint32_t, 3> surface{};
+    double slope_sin = 0.0;
+};
+std::vector<PlanSample> planSamples(const RacingLine& line, const LevelGround& ground, double half_width_m);
+/// The ground part of the plan's points from samples and the values of each
+/// surface (`grip[k]`, k a level surface index): what samplePlanGround gives
+/// for a Ground whose surfaces hold those values, bit for bit. `pts` sized
+/// to the samples. Throws std::out_of_range for an index beyond `grip`.
+void planGroundFrom(const std::vector<PlanSample>& samples, const std::vector<PlanGrip>& grip,
+                    std::vector<PlanPoint>& pts);
+
 /// A line and the plan's points for one level and car: what every driver of
 /// that car on that level shares (computeCourse builds both).
 struct RaceCourse {
@@ -150,6 +185,14 @@ struct RaceCourse {
     std::vector<PlanPoint> points;
     PlanCar car;
     VehicleDef vehicle;  ///< a copy, for `car.def`
+    /// What the plan samples at each station, and the level's own values of
+    /// each of its surfaces (the grip a driver starts out knowing).
+    std::vector<PlanSample> samples;
+    std::vector<PlanGrip> level_grip;
+    /// Names this course among others (a driver's saved state carries it, so
+    /// it is restored only onto the course it drove): FNV-1a over the
+    /// line's points and the plan car's figures.
+    std::uint64_t fingerprint = 0;
 };
 /// Builds the course; throws RacingLineError when the level has no line.
 /// The returned course's car points at its own vehicle: keep it where it is

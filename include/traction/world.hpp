@@ -259,6 +259,8 @@ public:
     const LevelDef* level() const;
     /// Removes a vehicle; false when there is none with that id.
     bool removeVehicle(VehicleId id);
+    /// Whether a vehicle with this id is present (no allocation).
+    bool hasVehicle(VehicleId id) const;
     /// Ids of the vehicles present, in the order they were added.
     std::vector<VehicleId> vehicles() const;
     /// The walls and static obstacles added so far, in the order added (a
@@ -354,6 +356,12 @@ public:
     std::vector<BodyRef> bodiesNear(Vec2 center, double radius_m) const;
     /// The surface and slope at any point (the World's ground, with setSurface's changes).
     GroundSample surfaceAt(Vec2 point) const;
+    /// The values the level's surface `index` grips with now (its index in
+    /// LevelGround(level).surfaces(), the level's order): the level's own, or
+    /// what setSurface gave it. Throws std::logic_error for a World without a
+    /// level, std::out_of_range for an index beyond its surfaces. The
+    /// reference stays good until the next setSurface or restore.
+    const SurfaceDef& surfaceNow(std::size_t index) const;
 
     // ---- game-side forces (throw std::invalid_argument for non-finite values) ----
     /// An impulse on the car's body now (an explosion, a boost), N·s, at a
@@ -422,6 +430,28 @@ public:
     /// Changes nothing (it does not rebuild). Throws std::logic_error for a
     /// World built from a Ground alone (its surfaces have no names to write).
     std::vector<std::uint8_t> saveStateBytes() const;
+    /// The same, carrying `extension` after the World's state under the one
+    /// checksum: the bytes of a layer above the World that must travel with
+    /// it (the AI drivers: traction/driver_set.hpp). The World does not read
+    /// them; stateBytesExtension gives them back. An empty one writes bytes
+    /// that differ from saveStateBytes() only in that field (format version 3).
+    std::vector<std::uint8_t> saveStateBytes(const std::vector<std::uint8_t>& extension) const;
+    std::vector<std::uint8_t> saveStateBytes(const std::uint8_t* extension, std::size_t extension_size) const;
+    /// The extension saveStateBytes carried in these bytes (empty for none,
+    /// and for version 2 bytes), after checking the header and the checksum
+    /// as restoreStateBytes does (std::invalid_argument naming what is
+    /// wrong). Changes no World: a layer above checks its part with it
+    /// before the World restores.
+    static std::vector<std::uint8_t> stateBytesExtension(const std::uint8_t* data, std::size_t size);
+    /// The cars the bytes hold, each with its definition (read and checked
+    /// as restoreStateBytes reads them), in their order; changes nothing. A
+    /// layer above finds what it needs for a car with it before the World
+    /// restores (the drivers their courses).
+    struct StateBytesCar {
+        VehicleId id = 0;
+        std::shared_ptr<const VehicleDef> def;
+    };
+    std::vector<StateBytesCar> stateBytesCars(const std::uint8_t* data, std::size_t size) const;
     /// Back to saved bytes: as restoreState, from then on the same states
     /// and hashes as the World that saved them (with neutral_saves, as any
     /// run of it). Recording goes on as the bytes say, with empty tapes.

@@ -1,5 +1,7 @@
 #include "traction/race_driver.hpp"
 
+#include "race_driver_impl.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -59,42 +61,68 @@ constexpr double kTurnProgress = 0.35;      // rad its heading must come round i
 
 }  // namespace
 
+RaceDriver::Impl::Impl(std::shared_ptr<const RaceCourse> c, RaceDriverConfig cfg) : course(std::move(c)), config(cfg) {
+    if (!course) throw std::invalid_argument("RaceDriver: no course");
+    configure();
+    auto p = std::make_shared<Plan>();
+    p->points = course->points;
+    p->seen = course->level_grip;
+    planSpeedsInto(p->points, course->car, plan_config, p->plan);
+    plan = std::move(p);
+    rivals.reserve(16);
+}
+
+void RaceDriver::Impl::configure() {
+    config.skill = std::clamp(std::isfinite(config.skill) ? config.skill : 1.0, 0.0, 1.0);
+    plan_config = SpeedPlanConfig{};
+    plan_config.grip_fraction = kGripAtSkill0 + kGripPerSkill * config.skill;
+    std::uint64_t x = config.seed;
+    wander_amp_m = kWanderAtSkill0 * (1.0 - config.skill);
+    wander_phase[0] = 2.0 * kPi * unitFrom(x);
+    wander_phase[1] = 2.0 * kPi * unitFrom(x);
+    wander_wave_m[0] = 120.0 + 100.0 * unitFrom(x);
+    wander_wave_m[1] = 45.0 + 30.0 * unitFrom(x);
+    sense_every = 1 + static_cast<int>(std::lround((1.0 - config.skill) * 5.0));
+}
+
 RaceDriver::RaceDriver(std::shared_ptr<const RaceCourse> course, RaceDriverConfig config)
-    : course_(std::move(course)), config_(config) {
-    config_.skill = std::clamp(std::isfinite(config_.skill) ? config_.skill : 1.0, 0.0, 1.0);
-    plan_config_.grip_fraction = kGripAtSkill0 + kGripPerSkill * config_.skill;
-    points_ = course_->points;
-    plan_ = planSpeeds(points_, course_->car, plan_config_);
-    seen_.resize(points_.size());
-    seen_.assign(points_.size(), {-1.0, -1.0, -1.0});  // read on the first tick
-    std::uint64_t x = config_.seed;
-    wander_amp_m_ = kWanderAtSkill0 * (1.0 - config_.skill);
-    wander_phase_[0] = 2.0 * kPi * unitFrom(x);
-    wander_phase_[1] = 2.0 * kPi * unitFrom(x);
-    wander_wave_m_[0] = 120.0 + 100.0 * unitFrom(x);
-    wander_wave_m_[1] = 45.0 + 30.0 * unitFrom(x);
-    sense_every_ = 1 + static_cast<int>(std::lround((1.0 - config_.skill) * 5.0));
-    rivals_.reserve(16);
+    : impl_(std::make_unique<Impl>(std::move(course), config)) {}
+RaceDriver::~RaceDriver() = default;
+RaceDriver::RaceDriver(const RaceDriver& o) : impl_(std::make_unique<Impl>(*o.impl_)) {}
+RaceDriver& RaceDriver::operator=(const RaceDriver& o) {
+    if (this != &o) *impl_ = *o.impl_;
+    return *this;
 }
+RaceDriver::RaceDriver(RaceDriver&& o) noexcept = default;
+RaceDriver& RaceDriver::operator=(RaceDriver&& o) noexcept = default;
 
-void RaceDriver::setRivals(const std::vector<VehicleId>& rivals) { rivals_ = rivals; }
-
+void RaceDriver::setRivals(const std::vector<VehicleId>& rivals) { impl_->rivals = rivals; }
+const std::vector<VehicleId>& RaceDriver::rivals() const { return impl_->rivals; }
+DriverInput RaceDriver::drive(const World& world, VehicleId self) { return impl_->drive(world, self); }
 void RaceDriver::setPace(double factor) {
-    pace_ = std::isfinite(factor) ? std::clamp(factor, 0.85, 1.05) : 1.0;
+    impl_->m.pace = std::isfinite(factor) ? std::clamp(factor, 0.85, 1.05) : 1.0;
 }
+DriverMode RaceDriver::mode() const { return impl_->m.mode; }
+std::size_t RaceDriver::station() const { return static_cast<std::size_t>(impl_->m.station); }
+double RaceDriver::stuckSeconds() const { return impl_->m.stuck_total_s; }
+const SpeedPlan& RaceDriver::plan() const { return impl_->plan->plan; }
+int RaceDriver::replans() const { return impl_->m.replans; }
+const RaceCourse& RaceDriver::course() const { return *impl_->course; }
+const std::shared_ptr<const RaceCourse>& RaceDriver::sharedCourse() const { return impl_->course; }
+const RaceDriverConfig& RaceDriver::config() const { return impl_->config; }
 
-void RaceDriver::locate(Vec2 p) {
-    const RacingLine& line = course_->line;
+void RaceDriver::Impl::locate(Vec2 p) {
+    const RacingLine& line = course->line;
     const std::size_t n = line.size();
     auto dist2 = [&](std::size_t i) {
         const Vec2 d = line.points[i] - p;
         return dot(d, d);
     };
-    if (located_) {
-        std::size_t best = station_;
+    if (m.located) {
+        std::size_t best = m.station;
         double bd = dist2(best);
         for (std::size_t k = 1; k <= 30; ++k) {
-            const std::size_t i = (station_ + k) % n;
+            const std::size_t i = (m.station + k) % n;
             const double d = dist2(i);
             if (d < bd) {
                 bd = d;
@@ -102,54 +130,61 @@ void RaceDriver::locate(Vec2 p) {
             }
         }
         for (std::size_t k = 1; k <= 4; ++k) {
-            const std::size_t i = (station_ + n - k) % n;
+            const std::size_t i = (m.station + n - k) % n;
             const double d = dist2(i);
             if (d < bd) {
                 bd = d;
                 best = i;
             }
         }
-        station_ = best;
+        m.station = best;
         if (bd < kLostDistance * kLostDistance) return;
     }
     std::size_t best = 0;
     for (std::size_t i = 1; i < n; ++i)
         if (dist2(i) < dist2(best)) best = i;
-    station_ = best;
-    located_ = true;
+    m.station = best;
+    m.located = true;
 }
 
-void RaceDriver::replan(const World& world) {
-    const RacingLine& line = course_->line;
-    for (std::size_t i = 0; i < points_.size(); ++i) {
-        const SurfaceDef& s = *world.surfaceAt(line.points[i]).surface;
-        seen_[i] = {s.adhesion, s.rolling_resistance, s.sink_drag_per_mps};
-    }
-    samplePlanGround(line, 0.5 * course_->vehicle.body.width_m, [&](Vec2 p) { return world.surfaceAt(p); }, points_);
-    planSpeedsInto(points_, course_->car, plan_config_, plan_);
-    ++replans_;
+void RaceDriver::Impl::replan(const World& world) {
+    read_grip.resize(plan->seen.size());  // (sized at the first replan: none after allocates)
+    for (std::size_t k = 0; k < read_grip.size(); ++k) read_grip[k] = planGrip(world.surfaceNow(k));
+    planFor(read_grip);
+    ++m.replans;
 }
 
-double RaceDriver::planSpeedAt(double ahead_m) const {
-    const RacingLine& line = course_->line;
+void RaceDriver::Impl::planFor(const std::vector<PlanGrip>& seen) {
+    // Copy on write: a copy of this driver may share the plan.
+    if (plan.use_count() > 1) plan = std::make_shared<Plan>(*plan);
+    Plan& p = *plan;
+    p.seen = seen;
+    planGroundFrom(course->samples, p.seen, p.points);
+    planSpeedsInto(p.points, course->car, plan_config, p.plan);
+}
+
+double RaceDriver::Impl::planSpeedAt(double ahead_m) const {
+    const RacingLine& line = course->line;
+    const std::vector<PlanPoint>& points = plan->points;
+    const std::vector<double>& v = plan->plan.v_mps;
     const std::size_t n = line.size();
-    std::size_t i = station_;
+    std::size_t i = m.station;
     double d = ahead_m;
-    for (std::size_t k = 0; k < n && d > points_[i].ds_m; ++k) {
-        d -= points_[i].ds_m;
+    for (std::size_t k = 0; k < n && d > points[i].ds_m; ++k) {
+        d -= points[i].ds_m;
         i = (i + 1) % n;
     }
-    const double t = std::clamp(d / points_[i].ds_m, 0.0, 1.0);
-    return plan_.v_mps[i] + (plan_.v_mps[(i + 1) % n] - plan_.v_mps[i]) * t;
+    const double t = std::clamp(d / points[i].ds_m, 0.0, 1.0);
+    return v[i] + (v[(i + 1) % n] - v[i]) * t;
 }
 
-DriverInput RaceDriver::drive(const World& world, VehicleId self) {
+DriverInput RaceDriver::Impl::drive(const World& world, VehicleId self) {
     const VehicleState& s = world.state(self);
-    const VehicleDef& def = course_->vehicle;
-    const RacingLine& line = course_->line;
+    const VehicleDef& def = course->vehicle;
+    const RacingLine& line = course->line;
     const std::size_t n = line.size();
     const double dt = world.dt();
-    ++ticks_;
+    ++m.ticks;
     locate(s.position);
     const Vec2 fwd{std::cos(s.heading_rad), std::sin(s.heading_rad)};
     const Vec2 left{-fwd.y, fwd.x};
@@ -157,8 +192,8 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
     const double length = def.body.length_m, width = def.body.width_m;
 
     // Where along its station the car is, m past it (between −ds and ds).
-    const double along = std::clamp(dot(s.position - line.points[station_], line.tangents[station_]),
-                                    -points_[(station_ + n - 1) % n].ds_m, points_[station_].ds_m);
+    const double along = std::clamp(dot(s.position - line.points[m.station], line.tangents[m.station]),
+                                    -plan->points[(m.station + n - 1) % n].ds_m, plan->points[m.station].ds_m);
 
     // ---- the grip as it is now: under the car, where it will brake, and one
     //      more station each tick round the lap ----
@@ -166,39 +201,40 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
     // at least): what the gap to a car ahead is kept for.
     double mu_ahead = 1.0;
     {
+        // (A station's grip changed when the surface under its point grips
+        // otherwise than when it last planned.)
         auto changed = [&](std::size_t i) {
-            const SurfaceDef& g = *world.surfaceAt(line.points[i]).surface;
-            return g.adhesion != seen_[i][0] || g.rolling_resistance != seen_[i][1] ||
-                   g.sink_drag_per_mps != seen_[i][2];
+            const std::uint32_t k = course->samples[i].surface[1];
+            return planGrip(world.surfaceNow(k)) != plan->seen[k];
         };
-        if (ticks_ == 1) {  // the first look: the World's ground as it is, not the level's
+        if (m.ticks == 1) {  // the first look: the World's ground as it is, not the level's
             replan(world);
-            replans_ = 0;
+            m.replans = 0;
         }
-        const double brake_dist = v * v / (2.0 * 0.5 * kGravity * def.tyres.peak_mu * points_[station_].mu_road);
-        std::size_t ahead = station_;
-        mu_ahead = points_[station_].mu_road;  // (after a first replan: the World's ground)
+        const double brake_dist = v * v / (2.0 * 0.5 * kGravity * def.tyres.peak_mu * plan->points[m.station].mu_road);
+        std::size_t ahead = m.station;
+        mu_ahead = plan->points[m.station].mu_road;  // (after a first replan: the World's ground)
         for (double d = 0.0; d < std::min(std::max(brake_dist, 30.0), 200.0);) {
-            d += points_[ahead].ds_m;
+            d += plan->points[ahead].ds_m;
             ahead = (ahead + 1) % n;
-            mu_ahead = std::min(mu_ahead, points_[ahead].mu_road);
+            mu_ahead = std::min(mu_ahead, plan->points[ahead].mu_road);
         }
-        if (changed(station_) || changed(ahead) || changed(check_at_)) replan(world);
-        check_at_ = (check_at_ + 1) % n;
+        if (changed(m.station) || changed(ahead) || changed(m.check_at)) replan(world);
+        m.check_at = (m.check_at + 1) % n;
     }
 
     // ---- the other cars ----
-    const double line_lateral = dot(s.position - line.points[station_], line.normals[station_]);
-    if (ticks_ == 1) {  // from the grid: its own lane first, merging once nobody is beside it
-        offset_m_ = offset_goal_m_ =
-            std::clamp(line_lateral, -line.room_right_m[station_], line.room_left_m[station_]);
+    const double line_lateral = dot(s.position - line.points[m.station], line.normals[m.station]);
+    if (m.ticks == 1) {  // from the grid: its own lane first, merging once nobody is beside it
+        m.offset_m = m.offset_goal_m =
+            std::clamp(line_lateral, -line.room_right_m[m.station], line.room_left_m[m.station]);
     }
-    if ((ticks_ + self) % static_cast<std::uint64_t>(sense_every_) == 0) {
+    if ((m.ticks + self) % static_cast<std::uint64_t>(sense_every) == 0) {
         double gap = 1e9, closing = 0.0, rival_speed = 0.0, rival_line_lat = 0.0;
         double push = 0.0;
         bool ahead_found = false, alongside = false;
-        const double sight2 = config_.sight_m * config_.sight_m;
-        for (VehicleId id : rivals_) {
+        const double sight2 = config.sight_m * config.sight_m;
+        for (VehicleId id : rivals) {
             if (id == self) continue;
             const VehicleState& o = world.state(id);
             const Vec2 d = o.position - s.position;
@@ -212,9 +248,9 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
                 push += lat > 0.0 ? -want : want;
             }
             // In its path ahead (its lane: the width of both cars and a margin).
-            const double r_line_lat = dot(o.position - line.points[station_], line.normals[station_]);
+            const double r_line_lat = dot(o.position - line.points[m.station], line.normals[m.station]);
             const bool in_lane = std::fabs(lat) < width + 0.8 ||
-                                 (ahead < 25.0 && std::fabs(r_line_lat - offset_goal_m_) < width + 0.8);
+                                 (ahead < 25.0 && std::fabs(r_line_lat - m.offset_goal_m) < width + 0.8);
             if (ahead > 0.5 * length && in_lane) {
                 const double bumper = ahead - length;
                 if (bumper < gap) {
@@ -222,13 +258,13 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
                     const double ov = dot(o.velocity, fwd);
                     closing = v_fwd - ov;
                     rival_speed = ov;
-                    rival_speed_ = ov;
-                    rival_line_lat = dot(o.position - line.points[station_], line.normals[station_]);
+                    m.rival_speed_mps = ov;
+                    rival_line_lat = dot(o.position - line.points[m.station], line.normals[m.station]);
                     ahead_found = true;
                 }
             }
         }
-        follow_speed_mps_ = 1e9;
+        m.follow_speed_mps = 1e9;
         // More room on slippery ground: a car ahead that slides is harder to miss.
         // (The ground it will brake on: ice ahead means a longer gap now.)
         const double slippery = std::clamp(0.85 / std::max(0.05, mu_ahead), 1.0, 3.0);
@@ -240,37 +276,37 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
                                                     (2.0 * a_near)
                                               : 0.0;
         const double near = std::max(safe + std::max(0.0, closing) * 2.5 + 4.0, safe + stop_gap + 4.0);
-        if (!ahead_found) rival_speed_ = 1e9;
+        if (!ahead_found) m.rival_speed_mps = 1e9;
         // (Backing out is not interrupted: the traffic only sets its speed.)
-        const bool recovering = mode_ == DriverMode::Reversing;
+        const bool recovering = m.mode == DriverMode::Reversing;
         if (ahead_found && gap < near) {
             // Room either side of the rival, beside the line, for this car's centre.
             const double need = width + kSideRoom + 0.2;
-            const double room_l = line.room_left_m[station_], room_r = line.room_right_m[station_];
+            const double room_l = line.room_left_m[m.station], room_r = line.room_right_m[m.station];
             const double to_left = rival_line_lat + need, to_right = rival_line_lat - need;
             const bool fits_l = to_left <= room_l, fits_r = -to_right <= room_r;
             const bool faster = closing > 0.3 || planSpeedAt(20.0) > rival_speed + 1.0;
             // Only where the line runs nearly straight for a while: off its
             // line in a bend the plan's speed is not this line's.
             double bend = 0.0;
-            for (std::size_t k = 0, i = station_; k < 30; ++k, i = (i + 1) % n)
+            for (std::size_t k = 0, i = m.station; k < 30; ++k, i = (i + 1) % n)
                 bend = std::max(bend, std::fabs(line.curvature[i]));
             // A car stopped ahead (not the grid's pulling away): go round it, slowly.
-            const bool started = static_cast<double>(ticks_) * dt > kStartHold;
+            const bool started = static_cast<double>(m.ticks) * dt > kStartHold;
             const bool parked = started && rival_speed < 1.0;
             // (No passing on ground this slippery: there is no grip to spare.)
             const bool grippy = mu_ahead > 0.3;
             if ((started && faster && grippy && bend < kOvertakeCurvature) || parked) {
                 if (fits_l || fits_r) {
                     const bool pick_l =
-                        fits_l && (!fits_r || std::fabs(to_left - offset_m_) <= std::fabs(to_right - offset_m_));
-                    offset_goal_m_ = pick_l ? to_left : to_right;
+                        fits_l && (!fits_r || std::fabs(to_left - m.offset_m) <= std::fabs(to_right - m.offset_m));
+                    m.offset_goal_m = pick_l ? to_left : to_right;
                 } else if (parked) {  // squeeze past on the roomier side
-                    offset_goal_m_ = room_l - rival_line_lat > room_r + rival_line_lat ? room_l : -room_r;
+                    m.offset_goal_m = room_l - rival_line_lat > room_r + rival_line_lat ? room_l : -room_r;
                 }
-                if (!recovering) mode_ = DriverMode::Overtaking;
+                if (!recovering) m.mode = DriverMode::Overtaking;
             } else if (!recovering) {
-                mode_ = DriverMode::Following;
+                m.mode = DriverMode::Following;
             }
             // Never into it: close only as fast as it could still brake to
             // the rival's speed by the safe gap, on the ground under it (on
@@ -278,58 +314,58 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
             const double a_stop = 0.6 * def.tyres.peak_mu * mu_ahead * kGravity;
             const double rv = std::max(0.0, rival_speed);
             const double braking = std::sqrt(rv * rv + 2.0 * a_stop * std::max(0.0, gap - safe));
-            follow_speed_mps_ = std::max(parked ? 2.5 : 0.0, std::min(braking, rival_speed + 0.8 * (gap - safe) + 1e9 * (gap > safe)));
-            if (mode_ == DriverMode::Overtaking && std::fabs(offset_m_ - offset_goal_m_) < 0.5 && !parked)
-                follow_speed_mps_ = 1e9;  // beside it now: its own line is clear
+            m.follow_speed_mps = std::max(parked ? 2.5 : 0.0, std::min(braking, rival_speed + 0.8 * (gap - safe) + 1e9 * (gap > safe)));
+            if (m.mode == DriverMode::Overtaking && std::fabs(m.offset_m - m.offset_goal_m) < 0.5 && !parked)
+                m.follow_speed_mps = 1e9;  // beside it now: its own line is clear
         } else if (!recovering) {
-            mode_ = DriverMode::Racing;
-            if (!alongside) offset_goal_m_ = 0.0;
+            m.mode = DriverMode::Racing;
+            if (!alongside) m.offset_goal_m = 0.0;
         }
-        if (push != 0.0) offset_goal_m_ = offset_m_ + push;
+        if (push != 0.0) m.offset_goal_m = m.offset_m + push;
     }
     // Within the room the road leaves beside its line from here to where it
     // will be in a moment and a half (a bollard ahead narrows it before the
     // car gets there: a car in its grid lane must be off that lane by then).
-    double room_l = line.room_left_m[station_], room_r = line.room_right_m[station_];
+    double room_l = line.room_left_m[m.station], room_r = line.room_right_m[m.station];
     const double room_ahead = std::max(kRoomAheadMin, kRoomAheadTime * v);
-    for (std::size_t k = 0, i = station_; k < n; ++k, i = (i + 1) % n) {
+    for (std::size_t k = 0, i = m.station; k < n; ++k, i = (i + 1) % n) {
         room_l = std::min(room_l, line.room_left_m[i]);
         room_r = std::min(room_r, line.room_right_m[i]);
-        if (line.s_m[i] - line.s_m[station_] + (i < station_ ? line.length_m : 0.0) > room_ahead) break;
+        if (line.s_m[i] - line.s_m[m.station] + (i < m.station ? line.length_m : 0.0) > room_ahead) break;
     }
-    offset_goal_m_ = std::clamp(offset_goal_m_, -room_r, room_l);
+    m.offset_goal_m = std::clamp(m.offset_goal_m, -room_r, room_l);
     // Back onto its line slowly, aside quickly (and quickly when the road
     // ahead narrows: that is not a merge).
-    const bool squeezed = offset_m_ > room_l || offset_m_ < -room_r;
-    const double rate = std::fabs(offset_goal_m_) < std::fabs(offset_m_) && !squeezed ? kMergeRate : kOffsetRate;
-    offset_m_ += std::clamp(offset_goal_m_ - offset_m_, -rate * dt, rate * dt);
+    const bool squeezed = m.offset_m > room_l || m.offset_m < -room_r;
+    const double rate = std::fabs(m.offset_goal_m) < std::fabs(m.offset_m) && !squeezed ? kMergeRate : kOffsetRate;
+    m.offset_m += std::clamp(m.offset_goal_m - m.offset_m, -rate * dt, rate * dt);
 
     double mu_here_est = 1e9;  // the slipperiest ground under its tyres
     for (const TyreState& t : s.tyres)
         if (t.surface) mu_here_est = std::min(mu_here_est, t.surface->adhesion);
-    if (mu_here_est > 1e8) mu_here_est = points_[station_].mu_road;
+    if (mu_here_est > 1e8) mu_here_est = plan->points[m.station].mu_road;
 
     // ---- steering: pure pursuit of a point ahead on its line ----
-    const double s_here = line.s_m[station_] + along;
+    const double s_here = line.s_m[m.station] + along;
     // Further ahead when off its line (from a spawn, after a spin): a merge, not a swerve.
-    const double off_now = std::fabs(line_lateral - offset_m_);
+    const double off_now = std::fabs(line_lateral - m.offset_m);
     const double look = std::clamp(std::max(4.0 + 0.4 * v, 2.5 * off_now), 5.0, 35.0);
-    std::size_t ti = station_;
+    std::size_t ti = m.station;
     double d = look + along;
-    for (std::size_t k = 0; k < n && d > points_[ti].ds_m; ++k) {
-        d -= points_[ti].ds_m;
+    for (std::size_t k = 0; k < n && d > plan->points[ti].ds_m; ++k) {
+        d -= plan->points[ti].ds_m;
         ti = (ti + 1) % n;
     }
     const std::size_t tj = (ti + 1) % n;
-    const double tf = std::clamp(d / points_[ti].ds_m, 0.0, 1.0);
+    const double tf = std::clamp(d / plan->points[ti].ds_m, 0.0, 1.0);
     const double s_target = s_here + look;
     double wander = 0.0;
-    if (wander_amp_m_ > 0.0)
-        wander = wander_amp_m_ * (std::sin(2.0 * kPi * s_target / wander_wave_m_[0] + wander_phase_[0]) +
-                                  0.5 * std::sin(2.0 * kPi * s_target / wander_wave_m_[1] + wander_phase_[1])) /
+    if (wander_amp_m > 0.0)
+        wander = wander_amp_m * (std::sin(2.0 * kPi * s_target / wander_wave_m[0] + wander_phase[0]) +
+                                  0.5 * std::sin(2.0 * kPi * s_target / wander_wave_m[1] + wander_phase[1])) /
                  1.5;
     // (The wander too stays within the room ahead: a bollard is not wandered into.)
-    const double lateral = std::clamp(offset_m_ + wander, -std::min(room_r, line.room_right_m[ti]),
+    const double lateral = std::clamp(m.offset_m + wander, -std::min(room_r, line.room_right_m[ti]),
                                       std::min(room_l, line.room_left_m[ti]));
     const Vec2 target = line.points[ti] + (line.points[tj] - line.points[ti]) * tf + line.normals[ti] * lateral;
     const Vec2 dv = target - s.position;
@@ -340,14 +376,14 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
     const double max_steer = physics::degToRad(def.steering.max_angle_deg);
     // Yaw damping: turning faster than the line asks (the rear stepping out)
     // steers against it, slower (the front washing wide) steers into it.
-    const double yaw_wanted = v_fwd * line.curvature[station_];
+    const double yaw_wanted = v_fwd * line.curvature[m.station];
     const double delta_damped = delta - kYawDamping * (s.yaw_rate - yaw_wanted);
     double steer_fwd = std::clamp(-delta_damped / max_steer, -1.0, 1.0);
     // No more lock than the grip can use: the turn the road allows at this
     // speed (L·a/v²) plus the front tyres' peak slip. Beyond it they slide
     // and the car runs wide (on snow and ice above all).
     if (v > 3.0) {
-        const double mu_grip = def.tyres.peak_mu * points_[station_].mu_road * kGravity;
+        const double mu_grip = def.tyres.peak_mu * plan->points[m.station].mu_road * kGravity;
         const double useful = wheelbase * mu_grip / (v * v) + 1.2 * physics::degToRad(def.tyres.peak_slip_deg);
         const double cap = std::min(1.0, useful / max_steer);
         steer_fwd = std::clamp(steer_fwd, -cap, cap);
@@ -361,22 +397,22 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
     // What the ground lets it gain from rest, m/s² (the driven tyres' share
     // of the grip): on ice a car takes seconds to reach a walking pace, and
     // that is not being stuck. The recovery's times and distances scale with it.
-    const double a_avail = std::max(0.2, def.tyres.peak_mu * mu_here_est * course_->car.driven_share * kGravity);
+    const double a_avail = std::max(0.2, def.tyres.peak_mu * mu_here_est * course->car.driven_share * kGravity);
     const double stuck_after = kStuckBeforeReverse + kStuckSpeed / a_avail;
     const double progress_min = std::min(kProgressMin, 0.25 * a_avail * kProgressWindow * kProgressWindow);
-    if (v < 3.0 && (mu_here_est < 0.35 || soft > kSoftGround || stuck_s_ > 0.2)) {
+    if (v < 3.0 && (mu_here_est < 0.35 || soft > kSoftGround || m.stuck_s > 0.2)) {
         const double cap = (soft > kSoftGround ? 0.1 : 0.35) + 0.2 * v;  // in mud: straight out first
         steer_fwd = std::clamp(steer_fwd, -cap, cap);
     }
 
     // ---- speed: the plan a moment ahead, the traffic, the line's distance ----
     double v_target = planSpeedAt(along + std::max(1.0, v * kReactTime));
-    if (config_.rubber_banding) v_target *= std::sqrt(pace_);
+    if (config.rubber_banding) v_target *= std::sqrt(m.pace);
     if (std::fabs(lateral) > 1.0) v_target *= kOffLineSpeed;  // beside its line: a little slower
     const double off_line = std::fabs(line_lateral - lateral);
     if (off_line > 4.0) v_target = std::min(v_target, std::max(8.0, 25.0 - 2.0 * off_line));
     if (std::fabs(alpha) > 1.2) v_target = std::min(v_target, 6.0);  // facing away: turn round slowly
-    v_target = std::min(v_target, follow_speed_mps_);
+    v_target = std::min(v_target, m.follow_speed_mps);
 
     // The grip under the car now (its tyres'), for the pedals' limits.
     const double mu_here = mu_here_est;
@@ -387,10 +423,10 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
     const double ahead_d = std::max(5.0, v * 0.5);
     const double v_next = planSpeedAt(along + ahead_d);
     const double need_decel = (v_fwd * v_fwd - std::min(v_next, v_target) * std::min(v_next, v_target)) / (2.0 * ahead_d);
-    const double pedal_ff = std::max(0.0, need_decel) / std::max(1.0, course_->car.brake_decel_mps2);
+    const double pedal_ff = std::max(0.0, need_decel) / std::max(1.0, course->car.brake_decel_mps2);
     const double max_brake = def.assists.abs ? 1.0
                                              : std::min(1.0, def.tyres.peak_mu * mu_here * kGravity * 0.95 /
-                                                                 std::max(1.0, course_->car.brake_decel_mps2));
+                                                                 std::max(1.0, course->car.brake_decel_mps2));
     if (err < -0.2) {
         in.brake = std::clamp(pedal_ff + 0.4 * (-err - 0.2), 0.0, max_brake);
     } else {
@@ -418,7 +454,7 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
     // the engine's pull in the gear it would use (as a driver feels for it).
     double traction_cap = 1.0;
     if (!def.assists.traction_control) {
-        const PlanCar& car = course_->car;
+        const PlanCar& car = course->car;
         const double pull = driveForce(car, std::max(0.0, v_fwd));
         // Past its share of the grip a driven wheel spins (soft ground's
         // resistance does not hold it back: it only holds the car).
@@ -432,13 +468,13 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
         // holds against its resistance: powder's rolling drag is most of it).
         const bool slow = v < kPullAwaySpeed;
         const double ceiling = slow ? 1.0 : traction_cap;
-        if (spinning && last_throttle_ > 0.0)
-            throttle_limit_ *= 0.5;
+        if (spinning && m.last_throttle > 0.0)
+            m.throttle_limit *= 0.5;
         else
-            throttle_limit_ = std::min(ceiling, throttle_limit_ + (throttle_limit_ < 0.8 * traction_cap ? 0.6 : kFeelRate) * dt);
-        if (slow && !was_slow_) throttle_limit_ = std::min(throttle_limit_, 0.8 * traction_cap);
-        was_slow_ = slow;
-        in.throttle = std::min(in.throttle, throttle_limit_);
+            m.throttle_limit = std::min(ceiling, m.throttle_limit + (m.throttle_limit < 0.8 * traction_cap ? 0.6 : kFeelRate) * dt);
+        if (slow && !m.was_slow) m.throttle_limit = std::min(m.throttle_limit, 0.8 * traction_cap);
+        m.was_slow = slow;
+        in.throttle = std::min(in.throttle, m.throttle_limit);
     }
     in.steer = steer_fwd;
 
@@ -467,65 +503,65 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
     // A watchdog window begins here: where along the lap, and how far its
     // heading was off its way on.
     auto restartWatchdog = [&] {
-        progress_s_ = s_here;
-        progress_alpha_ = alpha;
+        m.progress_s_m = s_here;
+        m.progress_alpha_rad = alpha;
     };
-    if (ticks_ == 1) restartWatchdog();
-    progress_t_ += dt;
+    if (m.ticks == 1) restartWatchdog();
+    m.progress_t_s += dt;
     bool no_progress = false;
-    if (progress_t_ >= kProgressWindow) {
-        double ahead = s_here - progress_s_;
+    if (m.progress_t_s >= kProgressWindow) {
+        double ahead = s_here - m.progress_s_m;
         if (ahead < -0.5 * line.length_m) ahead += line.length_m;
         if (ahead > 0.5 * line.length_m) ahead -= line.length_m;
         // (Not in the first seconds: a staggered grid waits, then pulls away.)
-        const bool meant_to_go = static_cast<double>(ticks_) * dt > kStartHold && planSpeedAt(along) > 1.5 &&
-                                 (follow_speed_mps_ > 1e8 || rival_speed_ < 1.5 || blocked_s_ > 0.0 ||
+        const bool meant_to_go = static_cast<double>(m.ticks) * dt > kStartHold && planSpeedAt(along) > 1.5 &&
+                                 (m.follow_speed_mps > 1e8 || m.rival_speed_mps < 1.5 || m.blocked_s > 0.0 ||
                                   std::fabs(alpha) > 1.6);  // (behind a car that moves: it waits)
         // (Out of mud a car creeps: a metre is progress there.)
         // Turning round toward its way on is progress too (on ice it is slow).
-        const bool turning_round = std::fabs(progress_alpha_) - std::fabs(alpha) > kTurnProgress;
+        const bool turning_round = std::fabs(m.progress_alpha_rad) - std::fabs(alpha) > kTurnProgress;
         no_progress = meant_to_go && !turning_round && ahead < (soft > kSoftGround ? std::min(1.0, progress_min) : progress_min);
-        if (no_progress) stuck_total_s_ += kProgressWindow;  // with the time backing out: stuckSeconds()
-        progress_t_ = 0.0;
+        if (no_progress) m.stuck_total_s += kProgressWindow;  // with the time backing out: stuckSeconds()
+        m.progress_t_s = 0.0;
         restartWatchdog();
     }
-    if (mode_ == DriverMode::Reversing) {
-        reverse_s_ -= dt;
-        stuck_total_s_ += dt;  // backing out is time lost stuck too
+    if (m.mode == DriverMode::Reversing) {
+        m.reverse_s -= dt;
+        m.stuck_total_s += dt;  // backing out is time lost stuck too
         in = DriverInput{};
-        if (creep_forward_) {  // blocked behind: out forwards, turning hard
-            in.steer = -reverse_steer_ * (mu_here < 0.3 ? 0.5 : 1.0);
+        if (m.creep_forward) {  // blocked behind: out forwards, turning hard
+            in.steer = -m.reverse_steer * (mu_here < 0.3 ? 0.5 : 1.0);
             if (s.gear < 0 && v_fwd < -0.3) in.brake = 1.0;
-            else in.throttle = std::min(0.6, throttle_limit_);
+            else in.throttle = std::min(0.6, m.throttle_limit);
         } else {
             in.reverse = true;
-            in.steer = reverse_steer_ * (mu_here < 0.3 ? 0.5 : 1.0);
+            in.steer = m.reverse_steer * (mu_here < 0.3 ? 0.5 : 1.0);
             if (s.gear > 0 && v_fwd > 0.3) in.brake = 1.0;
-            else in.throttle = std::min(0.8, throttle_limit_);  // gently: a spinning wheel digs in
+            else in.throttle = std::min(0.8, m.throttle_limit);  // gently: a spinning wheel digs in
         }
         // This leg ends once it has gone far enough to turn, when the end it
         // moves toward comes up against something, or when it gets it
         // nowhere (slowly is still going: out of powder a car creeps back).
-        const double moved = (s.position - reverse_from_).length();
-        const double leg_for = kReverseTime * (1.0 + 0.5 * ((recoveries_ - 1) % 3)) - reverse_s_;
-        const Vec2 end = creep_forward_ ? s.position + fwd * (0.5 * length + 0.1) : s.position - fwd * (0.5 * length + 0.1);
-        const bool end_blocked = leg_for > 0.3 && world.rayCast(end, end + (creep_forward_ ? fwd : fwd * -1.0) * kLegClearance).has_value();
-        if (moved > reverse_distance_ || reverse_s_ <= 0.0 || end_blocked ||
+        const double moved = (s.position - m.reverse_from).length();
+        const double leg_for = kReverseTime * (1.0 + 0.5 * ((m.recoveries - 1) % 3)) - m.reverse_s;
+        const Vec2 end = m.creep_forward ? s.position + fwd * (0.5 * length + 0.1) : s.position - fwd * (0.5 * length + 0.1);
+        const bool end_blocked = leg_for > 0.3 && world.rayCast(end, end + (m.creep_forward ? fwd : fwd * -1.0) * kLegClearance).has_value();
+        if (moved > m.reverse_distance_m || m.reverse_s <= 0.0 || end_blocked ||
             (v < kStuckSpeed && leg_for > 2.0 && moved < 0.3 * leg_for)) {
             // Still facing away from its way on (across a narrow road, nosed
             // into a wall): the next leg the other way, with the other lock, a
             // three-point turn; else back to the race.
-            if (std::fabs(alpha) > kTurnedRound && legs_ < kMaxLegs) {
-                ++legs_;
-                creep_forward_ = !creep_forward_;
-                reverse_s_ = kReverseTime;
-                reverse_from_ = s.position;
+            if (std::fabs(alpha) > kTurnedRound && m.legs < kMaxLegs) {
+                ++m.legs;
+                m.creep_forward = !m.creep_forward;
+                m.reverse_s = kReverseTime;
+                m.reverse_from = s.position;
             } else {
-                mode_ = DriverMode::Racing;
-                stuck_s_ = 0.0;
+                m.mode = DriverMode::Racing;
+                m.stuck_s = 0.0;
                 // A fresh window from here, twice as long: backing out lost ground
                 // on purpose, and pulling away again takes a moment.
-                progress_t_ = -kProgressWindow;
+                m.progress_t_s = -kProgressWindow;
                 restartWatchdog();
             }
         }
@@ -533,34 +569,34 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
         // Held up behind a car that does not move either (a pile-up, two
         // cars each waiting for the other) counts too, after a while.
         // (Behind a car that moves, however slowly, it waits: that is a queue.)
-        const bool held = v_target <= 2.0 && follow_speed_mps_ < 2.0 && v < kStuckSpeed && rival_speed_ < kStuckSpeed;
-        blocked_s_ = held ? blocked_s_ + dt : 0.0;
-        const bool trying = v_target > 2.0 || blocked_s_ > kBlockedBeforeStuck;
+        const bool held = v_target <= 2.0 && m.follow_speed_mps < 2.0 && v < kStuckSpeed && m.rival_speed_mps < kStuckSpeed;
+        m.blocked_s = held ? m.blocked_s + dt : 0.0;
+        const bool trying = v_target > 2.0 || m.blocked_s > kBlockedBeforeStuck;
         if (s.gear < 0 && v_fwd < -0.3) {  // still rolling back from a recovery: stop first
             in.throttle = 0.0;
             in.brake = 1.0;
         }
         // Creeping out (of mud, from a wall) is progress, not stuck.
         // (Over half a second: out of powder a car gains 0.1 m/s in that.)
-        if (ticks_ % static_cast<std::uint64_t>(std::max(1.0, 0.5 / dt)) == 0) {
-            gaining_ = v > speed_half_s_ago_ + 0.05;
-            speed_half_s_ago_ = v;
+        if (m.ticks % static_cast<std::uint64_t>(std::max(1.0, 0.5 / dt)) == 0) {
+            m.gaining = v > m.speed_half_s_ago_mps + 0.05;
+            m.speed_half_s_ago_mps = v;
         }
-        const bool gaining = gaining_;
+        const bool gaining = m.gaining;
         if (trying && v < kStuckSpeed) {
-            if (!gaining) stuck_s_ += dt;  // creeping faster and faster: give it time
+            if (!gaining) m.stuck_s += dt;  // creeping faster and faster: give it time
         } else {
-            stuck_s_ = std::max(0.0, stuck_s_ - 2.0 * dt);
+            m.stuck_s = std::max(0.0, m.stuck_s - 2.0 * dt);
         }
-        if (no_progress || stuck_s_ > stuck_after * (soft > kSoftGround ? 2.5 : 1.0)) {  // mud: longer
-            mode_ = DriverMode::Reversing;
-            reverse_s_ = kReverseTime * (1.0 + 0.5 * (recoveries_ % 3));
-            reverse_from_ = s.position;
+        if (no_progress || m.stuck_s > stuck_after * (soft > kSoftGround ? 2.5 : 1.0)) {  // mud: longer
+            m.mode = DriverMode::Reversing;
+            m.reverse_s = kReverseTime * (1.0 + 0.5 * (m.recoveries % 3));
+            m.reverse_from = s.position;
             // Facing away from its way on: back out further, to turn round.
-            reverse_distance_ = kReverseDistance + (std::fabs(alpha) > 1.5 ? 3.0 : 0.0);
+            m.reverse_distance_m = kReverseDistance + (std::fabs(alpha) > 1.5 ? 3.0 : 0.0);
             // Backing out with the wheels the other way turns the nose toward the line.
-            reverse_steer_ = steer_fwd >= 0.0 ? -1.0 : 1.0;
-            if (recoveries_ % 4 == 3) reverse_steer_ = -reverse_steer_;  // a retry the other way
+            m.reverse_steer = steer_fwd >= 0.0 ? -1.0 : 1.0;
+            if (m.recoveries % 4 == 3) m.reverse_steer = -m.reverse_steer;  // a retry the other way
             // Which way is open: a ray out of each end (walls, props, cars).
             // Blocked behind but open ahead (a car nosed into its tail in a
             // pile-up): out forwards instead, turning away.
@@ -568,15 +604,15 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
             const Vec2 nose = s.position + fwd * (0.5 * length + 0.2);
             const bool back_blocked = world.rayCast(tail, tail - fwd * 3.0).has_value();
             const bool front_blocked = world.rayCast(nose, nose + fwd * 3.0).has_value();
-            creep_forward_ = back_blocked && !front_blocked;
-            legs_ = 0;
-            ++recoveries_;
-            blocked_s_ = 0.0;
-            progress_t_ = 0.0;
+            m.creep_forward = back_blocked && !front_blocked;
+            m.legs = 0;
+            ++m.recoveries;
+            m.blocked_s = 0.0;
+            m.progress_t_s = 0.0;
             restartWatchdog();
             // The way round: the other side of its line for a while.
-            offset_goal_m_ = (recoveries_ % 2 ? 1.0 : -1.0) * (width + kSideRoom);
-            stuck_s_ = 0.0;
+            m.offset_goal_m = (m.recoveries % 2 ? 1.0 : -1.0) * (width + kSideRoom);
+            m.stuck_s = 0.0;
         }
     }
     // Small quantisation keeps recorded tapes short.
@@ -585,8 +621,8 @@ DriverInput RaceDriver::drive(const World& world, VehicleId self) {
     const double pedal_steps = mu_here < 0.3 ? 100.0 : 20.0;
     in.throttle = std::round(in.throttle * pedal_steps) / pedal_steps;
     in.brake = std::round(in.brake * pedal_steps) / pedal_steps;
-    last_throttle_ = in.throttle;
-    last_speed_ = v;
+    m.last_throttle = in.throttle;
+    m.last_speed_mps = v;
     return in;
 }
 

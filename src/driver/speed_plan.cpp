@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <memory>
 
 #include "traction/ground.hpp"
@@ -244,6 +245,67 @@ std::vector<PlanPoint> planPoints(const RacingLine& line, const Ground& ground, 
     return pts;
 }
 
+PlanGrip planGrip(const SurfaceDef& s) { return {s.adhesion, s.rolling_resistance, s.sink_drag_per_mps}; }
+
+std::vector<PlanSample> planSamples(const RacingLine& line, const LevelGround& ground, double half_width_m) {
+    const std::size_t n = line.size();
+    std::vector<PlanSample> out(n);
+    const SurfaceDef* first = ground.surfaces().data();
+    for (std::size_t i = 0; i < n; ++i)
+        for (int k = -1; k <= 1; ++k) {
+            // (As samplePlanGround: the same points, the slope at the middle one.)
+            const GroundSample g = ground.sample(line.points[i] + line.normals[i] * (k * half_width_m));
+            out[i].surface[static_cast<std::size_t>(k + 1)] = static_cast<std::uint32_t>(g.surface - first);
+            if (k == 0 && g.grade_rad > 0.0) out[i].slope_sin = -std::sin(g.grade_rad) * dot(g.downhill, line.tangents[i]);
+        }
+    return out;
+}
+
+void planGroundFrom(const std::vector<PlanSample>& samples, const std::vector<PlanGrip>& grip,
+                    std::vector<PlanPoint>& pts) {
+    const std::size_t n = samples.size();
+    for (std::size_t i = 0; i < n; ++i) {
+        PlanPoint& p = pts[i];
+        p.mu_road = 1e9;
+        p.rolling_resistance = 0.0;
+        p.sink_drag_per_mps = 0.0;
+        for (std::uint32_t k : samples[i].surface) {
+            const PlanGrip& g = grip.at(k);
+            p.mu_road = std::min(p.mu_road, g.adhesion);
+            p.rolling_resistance = std::max(p.rolling_resistance, g.rolling_resistance);
+            p.sink_drag_per_mps = std::max(p.sink_drag_per_mps, g.sink_drag_per_mps);
+        }
+        p.slope_sin = samples[i].slope_sin;
+    }
+    if (n < 3) return;
+    double first = pts[0].mu_road, prev = pts[n - 1].mu_road;
+    for (std::size_t i = 0; i < n; ++i) {
+        const double here = pts[i].mu_road;
+        const double next = i + 1 < n ? pts[i + 1].mu_road : first;
+        pts[i].mu_road = std::min(here, std::min(prev, next));
+        prev = here;
+    }
+}
+
+namespace {
+
+std::uint64_t fingerprintOf(const RaceCourse& c) {
+    std::uint64_t h = 0xcbf29ce484222325ull;
+    auto mix = [&](double v) {
+        std::uint64_t b;
+        std::memcpy(&b, &v, 8);
+        for (int i = 0; i < 8; ++i) h = (h ^ ((b >> (8 * i)) & 0xff)) * 0x100000001b3ull;
+    };
+    mix(static_cast<double>(c.line.size()));
+    for (const Vec2& p : c.line.points) mix(p.x), mix(p.y);
+    for (double v : {c.car.mass_kg, c.car.drag_nspm2, c.car.peak_mu, c.car.brake_decel_mps2, c.car.driven_share,
+                     c.car.shift_time_s, c.vehicle.body.width_m, c.vehicle.body.length_m})
+        mix(v);
+    return h;
+}
+
+}  // namespace
+
 std::shared_ptr<const RaceCourse> computeCourse(const LevelDef& level, const VehicleDef& vehicle,
                                                 const RacingLineConfig& config) {
     auto c = std::make_shared<RaceCourse>();
@@ -256,6 +318,9 @@ std::shared_ptr<const RaceCourse> computeCourse(const LevelDef& level, const Veh
     };
     c->line = computeRacingLine(level, vehicle.body.width_m, config, scorer);
     c->points = planPoints(c->line, ground, 0.5 * vehicle.body.width_m);
+    c->samples = planSamples(c->line, ground, 0.5 * vehicle.body.width_m);
+    for (const SurfaceDef& s : ground.surfaces()) c->level_grip.push_back(planGrip(s));
+    c->fingerprint = fingerprintOf(*c);
     return c;
 }
 

@@ -3,10 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <stdexcept>
 
 #include "traction/physics/constants.hpp"
 #include "traction/replay_runner.hpp"
+#include "traction/level_io.hpp"
+#include "traction/limits.hpp"
+#include "defs/byte_codec.hpp"
 
 namespace traction {
 
@@ -90,26 +94,120 @@ std::vector<Pose> gridPoses(const LevelDef& level, const RacingLine& line, const
     return poses;
 }
 
-RaceResult runRace(const std::string& level_ref, std::shared_ptr<const LevelDef> level,
-                   const std::string& vehicle_ref, std::shared_ptr<const VehicleDef> vehicle,
-                   const RaceConfig& cfg, std::shared_ptr<const RaceCourse> course) {
+// ---- a race, tick by tick ----
+
+struct Race::Impl {
+    std::string level_ref, level_source;
+    std::shared_ptr<const LevelDef> level;
+    RaceConfig config;
+    std::vector<RaceVehicle> vehicles;  ///< a car, in grid order
+    std::vector<ReplayCar> replay_cars; ///< where each starts (inputs at the end)
+    std::unique_ptr<World> world;
+    std::shared_ptr<CourseCache> courses;
+    DriverSet drivers;
+    std::vector<VehicleId> ids;
+    double predicted_lap_s = 0.0;
+    std::uint64_t max_ticks = 0;
+    std::vector<RaceCarResult> cars;
+    std::vector<std::uint64_t> lap_start, finish_tick;
+    std::uint64_t tick = 0;
+    std::size_t finished = 0;
+    /// The inputs recorded before the World's own record began (a resume):
+    /// the World records from resumed_at on.
+    std::vector<InputTape> tapes_before;
+    std::uint64_t resumed_at = 0;
+
+    double skillOf(std::size_t i) const { return config.skills.empty() ? config.skill : config.skills[i]; }
+    InputTape tapeOf(std::size_t i) const;
+    void driverConfigs();
+};
+
+namespace {
+
+void checkConfig(const RaceConfig& cfg) {
     if (cfg.cars < 1) throw std::invalid_argument("runRace: at least one car");
     if (cfg.laps < 1) throw std::invalid_argument("runRace: at least one lap");
-    if (!course) course = computeCourse(*level, *vehicle);
-    RaceResult result;
-    World world(level, WorldConfig{cfg.tick_hz});
-    std::vector<Pose> poses = gridPoses(*level, course->line, *vehicle, cfg.cars);
+    if (!cfg.skills.empty() && cfg.skills.size() != static_cast<std::size_t>(cfg.cars))
+        throw std::invalid_argument("runRace: " + std::to_string(cfg.skills.size()) + " skills for " +
+                                    std::to_string(cfg.cars) + " cars (one a car, or none)");
+    for (double s : cfg.skills)
+        if (!(s >= 0.0 && s <= 1.0)) throw std::invalid_argument("runRace: a skill outside 0..1");
+    if (!cfg.vehicles.empty() && cfg.vehicles.size() != static_cast<std::size_t>(cfg.cars))
+        throw std::invalid_argument("runRace: " + std::to_string(cfg.vehicles.size()) + " vehicles for " +
+                                    std::to_string(cfg.cars) + " cars (one a car, or none)");
+    for (const RaceVehicle& v : cfg.vehicles)
+        if (!v.def) throw std::invalid_argument("runRace: a vehicle without a definition");
+}
+
+/// The tape recorded before a resume at `from`, then the World's from
+/// there: the World's record starts from a zero input, so its first tick is
+/// written out whole (a control it leaves out would keep the old tape's value).
+InputTape joinTapes(const InputTape& before, const InputTape& after, std::uint64_t from) {
+    InputTape out = before;
+    DriverInput first;
+    std::size_t k = 0;
+    for (; k < after.size() && after[k].tick == from; ++k) after[k].applyTo(first);
+    TapeEntry e;
+    e.tick = from;
+    e.throttle = first.throttle;
+    e.brake = first.brake;
+    e.steer = first.steer;
+    e.handbrake = first.handbrake;
+    e.reverse = first.reverse;
+    e.shift = first.shift;
+    out.push_back(e);
+    out.insert(out.end(), after.begin() + static_cast<std::ptrdiff_t>(k), after.end());
+    return out;
+}
+
+}  // namespace
+
+InputTape Race::Impl::tapeOf(std::size_t i) const {
+    const InputTape& now = world->recordedInputs(ids[i]);
+    if (tapes_before.empty()) return now;
+    return joinTapes(tapes_before[i], now, resumed_at);
+}
+
+void Race::Impl::driverConfigs() {
+    for (std::size_t i = 0; i < ids.size(); ++i) {
+        RaceDriverConfig dc;
+        dc.skill = skillOf(i);
+        dc.seed = config.seed * 1000 + i;
+        dc.rubber_banding = config.rubber_banding;
+        drivers.add(ids[i], courses->course(*vehicles[i].def), dc);
+    }
+}
+
+Race::Race(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+Race::~Race() = default;
+
+Race::Race(const std::string& level_ref, std::shared_ptr<const LevelDef> level, const std::string& vehicle_ref,
+           std::shared_ptr<const VehicleDef> vehicle, const RaceConfig& cfg, std::shared_ptr<const RaceCourse> course,
+           std::string level_source)
+    : impl_(std::make_unique<Impl>()) {
+    checkConfig(cfg);
+    Impl& r = *impl_;
+    r.level_ref = level_ref;
+    r.level_source = level_source.empty() ? level_ref : std::move(level_source);
+    r.level = std::move(level);
+    r.config = cfg;
+    r.courses = std::make_shared<CourseCache>(r.level);
+    r.drivers = DriverSet(r.courses);
+    if (!course) course = computeCourse(*r.level, *vehicle);
+    r.courses->add(course);
+    for (int i = 0; i < cfg.cars; ++i)
+        r.vehicles.push_back(cfg.vehicles.empty() ? RaceVehicle{vehicle_ref, vehicle} : cfg.vehicles[static_cast<std::size_t>(i)]);
+    WorldConfig wc{cfg.tick_hz};
+    wc.neutral_saves = cfg.neutral_saves;
+    r.world = std::make_unique<World>(r.level, wc);
+    World& world = *r.world;
+    std::vector<Pose> poses = gridPoses(*r.level, course->line, *vehicle, cfg.cars);
     for (std::size_t i = 0; i < cfg.starts.size() && i < poses.size(); ++i) poses[i] = cfg.starts[i];
-    const int spawns = static_cast<int>(level->spawns.size());
-    std::vector<VehicleId> ids;
-    ReplayDef& r = result.replay;
-    r.level = level_ref;
-    r.level_def = level;
-    r.tick_hz = cfg.tick_hz;
+    const int spawns = static_cast<int>(r.level->spawns.size());
     for (int i = 0; i < cfg.cars; ++i) {
         ReplayCar car;
-        car.vehicle = vehicle_ref;
-        car.def = vehicle;
+        car.vehicle = r.vehicles[static_cast<std::size_t>(i)].ref;
+        car.def = r.vehicles[static_cast<std::size_t>(i)].def;
         const bool on_spawn = i < spawns && i >= static_cast<int>(cfg.starts.size());
         car.spawn = on_spawn ? i : 0;
         Pose pose = poses[static_cast<std::size_t>(i)];
@@ -120,83 +218,103 @@ RaceResult runRace(const std::string& level_ref, std::shared_ptr<const LevelDef>
         } else {
             pose = world.spawnPose(i);
         }
-        ids.push_back(world.addVehicle(vehicle, pose));
-        r.cars.push_back(std::move(car));
+        r.ids.push_back(world.addVehicle(car.def, pose));
+        r.replay_cars.push_back(std::move(car));
     }
     world.setRecording(true);
-    std::vector<RaceDriver> drivers;
-    drivers.reserve(ids.size());
+    r.driverConfigs();
+    r.predicted_lap_s = r.drivers.driver(0).plan().lap_time_s;
+    const double max_s = cfg.max_seconds > 0.0 ? cfg.max_seconds : 2.5 * cfg.laps * r.predicted_lap_s + 60.0;
+    r.max_ticks = static_cast<std::uint64_t>(max_s * cfg.tick_hz);
+    r.cars.resize(r.ids.size());
+    r.lap_start.assign(r.ids.size(), 0);
+    r.finish_tick.assign(r.ids.size(), 0);
+}
+
+bool Race::over() const { return impl_->tick >= impl_->max_ticks || impl_->finished >= impl_->ids.size(); }
+std::uint64_t Race::tick() const { return impl_->tick; }
+const World& Race::world() const { return *impl_->world; }
+const DriverSet& Race::drivers() const { return impl_->drivers; }
+const RaceConfig& Race::config() const { return impl_->config; }
+
+void Race::step() {
+    Impl& r = *impl_;
+    World& world = *r.world;
+    const RaceConfig& cfg = r.config;
+    const std::vector<VehicleId>& ids = r.ids;
     for (std::size_t i = 0; i < ids.size(); ++i) {
-        RaceDriverConfig dc;
-        dc.skill = cfg.skill;
-        dc.seed = cfg.seed * 1000 + i;
-        dc.rubber_banding = cfg.rubber_banding;
-        drivers.emplace_back(course, dc);
-        drivers.back().setRivals(ids);
+        // A staggered start: row k of the grid (two cars a row) goes
+        // kStartStagger·k after the first, so the field reaches the first
+        // bend strung out rather than eight abreast. A held car's driver
+        // is not asked yet (it would count the wait as being stuck).
+        DriverInput in;
+        if (static_cast<double>(r.tick) < kStartStagger * cfg.tick_hz * static_cast<double>(i / 2))
+            in.brake = 1.0;
+        else
+            in = r.drivers.driver(i).drive(world, ids[i]);
+        world.setInput(ids[i], in);
     }
-    result.predicted_lap_s = drivers.front().plan().lap_time_s;
-    const double max_s = cfg.max_seconds > 0.0 ? cfg.max_seconds : 2.5 * cfg.laps * result.predicted_lap_s + 60.0;
-    const auto max_ticks = static_cast<std::uint64_t>(max_s * cfg.tick_hz);
-    result.cars.resize(ids.size());
-    std::vector<std::uint64_t> lap_start(ids.size(), 0), finish_tick(ids.size(), 0);
-    std::uint64_t tick = 0;
-    std::size_t finished = 0;
-    while (tick < max_ticks && finished < ids.size()) {
-        for (std::size_t i = 0; i < ids.size(); ++i) {
-            // A staggered start: row k of the grid (two cars a row) goes
-            // kStartStagger·k after the first, so the field reaches the first
-            // bend strung out rather than eight abreast. A held car's driver
-            // is not asked yet (it would count the wait as being stuck).
-            DriverInput in;
-            if (static_cast<double>(tick) < kStartStagger * cfg.tick_hz * static_cast<double>(i / 2))
-                in.brake = 1.0;
-            else
-                in = drivers[i].drive(world, ids[i]);
-            world.setInput(ids[i], in);
+    world.step();
+    ++r.tick;
+    const std::uint64_t tick = r.tick;
+    for (const ContactEvent& c : world.contacts()) {
+        if (c.a.kind != BodyKind::Vehicle || c.approach_speed_mps < kIncidentSpeed) continue;
+        const auto it = std::find(ids.begin(), ids.end(), c.a.id);
+        if (it == ids.end()) continue;
+        RaceCarResult& rc = r.cars[static_cast<std::size_t>(it - ids.begin())];
+        if (c.b.kind == BodyKind::Vehicle) {
+            ++rc.car_contacts;
+            const auto jt = std::find(ids.begin(), ids.end(), c.b.id);
+            if (jt != ids.end()) ++r.cars[static_cast<std::size_t>(jt - ids.begin())].car_contacts;
+        } else if (c.b.kind == BodyKind::Wall || c.b.kind == BodyKind::Obstacle) {
+            ++rc.wall_contacts;
+            rc.wall_impacts.push_back({tick, c.b, c.approach_speed_mps});
         }
-        world.step();
-        ++tick;
-        for (const ContactEvent& c : world.contacts()) {
-            if (c.a.kind != BodyKind::Vehicle || c.approach_speed_mps < kIncidentSpeed) continue;
-            const auto it = std::find(ids.begin(), ids.end(), c.a.id);
-            if (it == ids.end()) continue;
-            RaceCarResult& rc = result.cars[static_cast<std::size_t>(it - ids.begin())];
-            if (c.b.kind == BodyKind::Vehicle) {
-                ++rc.car_contacts;
-                const auto jt = std::find(ids.begin(), ids.end(), c.b.id);
-                if (jt != ids.end()) ++result.cars[static_cast<std::size_t>(jt - ids.begin())].car_contacts;
-            } else if (c.b.kind == BodyKind::Wall || c.b.kind == BodyKind::Obstacle) {
-                ++rc.wall_contacts;
-                rc.wall_impacts.push_back({tick, c.b, c.approach_speed_mps});
+    }
+    for (std::size_t i = 0; i < ids.size(); ++i) {
+        RaceCarResult& rc = r.cars[i];
+        const RaceProgress& p = world.progress(ids[i]);
+        if (p.laps > rc.laps && !rc.finished) {
+            rc.lap_times_s.push_back(static_cast<double>(tick - r.lap_start[i]) / cfg.tick_hz);
+            r.lap_start[i] = tick;
+            rc.laps = p.laps;
+            if (rc.laps >= cfg.laps) {
+                rc.finished = true;
+                r.finish_tick[i] = tick;
+                ++r.finished;
             }
         }
-        for (std::size_t i = 0; i < ids.size(); ++i) {
-            RaceCarResult& rc = result.cars[i];
-            const RaceProgress& p = world.progress(ids[i]);
-            if (p.laps > rc.laps && !rc.finished) {
-                rc.lap_times_s.push_back(static_cast<double>(tick - lap_start[i]) / cfg.tick_hz);
-                lap_start[i] = tick;
-                rc.laps = p.laps;
-                if (rc.laps >= cfg.laps) {
-                    rc.finished = true;
-                    finish_tick[i] = tick;
-                    ++finished;
-                }
-            }
-        }
-        if (cfg.after_tick) cfg.after_tick(world);
     }
-    r.ticks = tick;
+    if (cfg.after_tick) cfg.after_tick(world);
+}
+
+RaceResult Race::result() const {
+    const Impl& r = *impl_;
+    const World& world = *r.world;
+    const RaceConfig& cfg = r.config;
+    const std::vector<VehicleId>& ids = r.ids;
+    RaceResult result;
+    result.predicted_lap_s = r.predicted_lap_s;
+    result.cars = r.cars;
+    const std::uint64_t tick = r.tick;
+    ReplayDef& rp = result.replay;
+    rp.level = r.level_ref;
+    rp.level_def = r.level;
+    rp.tick_hz = cfg.tick_hz;
+    if (cfg.neutral_saves) rp.neutral_saves = true;
+    rp.cars = r.replay_cars;
+    rp.ticks = tick;
     result.ticks = tick;
     result.state_hash = world.stateHash();
     ReplayExpect e;
     e.state_hash = result.state_hash;
     for (std::size_t i = 0; i < ids.size(); ++i) {
         RaceCarResult& rc = result.cars[i];
+        const RaceDriver& driver = r.drivers.driver(i);
         rc.car = static_cast<int>(i);
-        rc.stuck_s = drivers[i].stuckSeconds();
-        rc.replans = drivers[i].replans();
-        rc.total_s = static_cast<double>(rc.finished ? finish_tick[i] : tick) / cfg.tick_hz;
+        rc.stuck_s = driver.stuckSeconds();
+        rc.replans = driver.replans();
+        rc.total_s = static_cast<double>(rc.finished ? r.finish_tick[i] : tick) / cfg.tick_hz;
         if (!rc.lap_times_s.empty()) rc.best_lap_s = *std::min_element(rc.lap_times_s.begin(), rc.lap_times_s.end());
         if (!rc.finished) {
             const VehicleState& s = world.state(ids[i]);
@@ -204,32 +322,203 @@ RaceResult runRace(const std::string& level_ref, std::shared_ptr<const LevelDef>
             std::snprintf(buf, sizeof buf, "%d of %d laps after %.0f s, at (%.0f, %.0f) heading for checkpoint %d (/checkpoints/%d)%s",
                           rc.laps, cfg.laps, rc.total_s, s.position.x, s.position.y,
                           world.progress(ids[i]).next_checkpoint + 1, world.progress(ids[i]).next_checkpoint,
-                          drivers[i].mode() == DriverMode::Reversing || s.speed_mps < 0.5 ? ", stuck" : ", still going when the time ran out");
+                          driver.mode() == DriverMode::Reversing || s.speed_mps < 0.5 ? ", stuck" : ", still going when the time ran out");
             rc.why_not = buf;
         }
-        r.cars[i].inputs = world.recordedInputs(ids[i]);
+        rp.cars[i].inputs = r.tapeOf(i);
         ReplayCarExpect ce;
         ce.laps = world.progress(ids[i]).laps;
         e.cars.push_back(ce);
     }
-    r.expect = e;
+    rp.expect = e;
     // The order: finishers by their finish, then the rest by laps, then checkpoints.
     result.order.resize(ids.size());
     for (std::size_t i = 0; i < ids.size(); ++i) result.order[i] = static_cast<int>(i);
     std::vector<int> checkpoints(ids.size());
     for (std::size_t i = 0; i < ids.size(); ++i) {
         const RaceProgress& p = world.progress(ids[i]);
-        checkpoints[i] = p.laps * static_cast<int>(level->checkpoints.size()) + p.next_checkpoint;
+        checkpoints[i] = p.laps * static_cast<int>(r.level->checkpoints.size()) + p.next_checkpoint;
     }
     std::stable_sort(result.order.begin(), result.order.end(), [&](int a, int b) {
         const RaceCarResult &x = result.cars[static_cast<std::size_t>(a)], &y = result.cars[static_cast<std::size_t>(b)];
         if (x.finished != y.finished) return x.finished;
-        if (x.finished) return finish_tick[static_cast<std::size_t>(a)] < finish_tick[static_cast<std::size_t>(b)];
+        if (x.finished) return r.finish_tick[static_cast<std::size_t>(a)] < r.finish_tick[static_cast<std::size_t>(b)];
         return checkpoints[static_cast<std::size_t>(a)] > checkpoints[static_cast<std::size_t>(b)];
     });
     for (std::size_t k = 0; k < result.order.size(); ++k)
         result.cars[static_cast<std::size_t>(result.order[k])].position = static_cast<int>(k) + 1;
     return result;
+}
+
+// ---- the race's state: the World's extension (docs/ai.md, "Rollback") ----
+
+namespace {
+
+constexpr const char* kResume = "Race::resume";
+constexpr char kRaceTag[4] = {'T', 'R', 'R', 'C'};
+/// 1: the first.
+constexpr std::uint32_t kRaceVersion = 1;
+
+// The visitor's fields for both directions (the codec's Writer and Reader
+// take each by reference, so one list writes and reads).
+template <class A> void io(A& a, InputTape& tape) {
+    const std::size_t n = a.count(tape.size(), 10, "tape entries");
+    if (A::reading) tape.resize(n);
+    for (TapeEntry& e : tape) {
+        std::uint8_t mask = static_cast<std::uint8_t>((e.throttle ? 1 : 0) | (e.brake ? 2 : 0) | (e.steer ? 4 : 0) |
+                                                      (e.handbrake ? 8 : 0) | (e.reverse ? 16 : 0));
+        a.f(e.tick, "tape tick"), a.f(mask, "tape entry");
+        if (mask > 31) a.refuse("a tape entry's controls " + std::to_string(mask));
+        auto opt = [&](std::optional<double>& v, int bit) {
+            if (!(mask & bit)) return;
+            double x = v.value_or(0.0);
+            a.f(x, "tape control");
+            if (!(x >= -1.0 && x <= 1.0)) a.refuse("a tape control of " + std::to_string(x));
+            v = x;
+        };
+        opt(e.throttle, 1), opt(e.brake, 2), opt(e.steer, 4), opt(e.handbrake, 8);
+        if (mask & 16) {
+            bool r = e.reverse.value_or(false);
+            a.f(r, "tape reverse");
+            e.reverse = r;
+        }
+        a.f(e.shift, "tape shift");
+        if (e.shift < -1 || e.shift > 1) a.refuse("a tape shift of " + std::to_string(e.shift));
+    }
+}
+
+template <class A> void io(A& a, RaceCarResult::Impact& i) {
+    std::uint8_t kind = static_cast<std::uint8_t>(i.body.kind);
+    a.f(i.tick, "impact"), a.f(kind, "impact"), a.f(i.body.id, "impact"), a.f(i.approach_mps, "impact");
+    if (kind > static_cast<std::uint8_t>(BodyKind::Prop)) a.refuse("an impact with body kind " + std::to_string(kind));
+    i.body.kind = static_cast<BodyKind>(kind);
+}
+
+template <class A> void io(A& a, double& d) { a.f(d, "number"); }
+template <class A, class T> void list(A& a, std::vector<T>& v, std::size_t min_item, const char* what) {
+    const std::size_t n = a.count(v.size(), min_item, what);
+    if (A::reading) v.resize(n);
+    for (T& x : v) io(a, x);
+}
+
+/// The race's own part, in order: how it was set up, then each car's race so far.
+template <class A> void io(A& a, Race::Impl& r, std::vector<std::uint32_t>& ids, std::vector<InputTape>& tapes) {
+    RaceConfig& c = r.config;
+    a.f(r.level_ref, "level"), a.f(r.level_source, "level");
+    std::uint32_t cars = static_cast<std::uint32_t>(r.replay_cars.size());
+    a.f(cars, "cars");
+    if (cars < 1 || cars > limits::kDefaultMaxCars) a.refuse(std::to_string(cars) + " cars");
+    c.cars = static_cast<int>(cars);
+    a.f(c.laps, "laps"), a.f(c.tick_hz, "tick rate"), a.f(c.skill, "skill");
+    list(a, c.skills, 8, "skills");
+    a.f(c.seed, "seed"), a.f(c.rubber_banding, "rubber banding"), a.f(c.neutral_saves, "mode");
+    a.f(c.max_seconds, "max seconds"), a.f(r.max_ticks, "max ticks"), a.f(r.predicted_lap_s, "predicted lap");
+    if (A::reading) {
+        if (c.laps < 1 || c.laps > 1000000) a.refuse("laps " + std::to_string(c.laps));
+        if (!(c.tick_hz >= kMinTickHz && c.tick_hz <= kMaxTickHz)) a.refuse("tick rate " + std::to_string(c.tick_hz));
+        if (!(c.skill >= 0.0 && c.skill <= 1.0)) a.refuse("skill " + std::to_string(c.skill));
+        if (!c.skills.empty() && c.skills.size() != cars) a.refuse(std::to_string(c.skills.size()) + " skills");
+        for (double k : c.skills)
+            if (!(k >= 0.0 && k <= 1.0)) a.refuse("a skill of " + std::to_string(k));
+        r.replay_cars.resize(cars), r.vehicles.resize(cars), r.cars.resize(cars);
+        r.lap_start.resize(cars), r.finish_tick.resize(cars), ids.resize(cars), tapes.resize(cars);
+    }
+    for (std::size_t i = 0; i < cars; ++i) {
+        ReplayCar& car = r.replay_cars[i];
+        RaceCarResult& res = r.cars[i];
+        a.f(car.vehicle, "vehicle"), a.f(car.spawn, "spawn");
+        bool start = car.start.has_value();
+        a.f(start, "start");
+        if (start) {
+            ReplayStart st = car.start.value_or(ReplayStart{});
+            a.f(st.position.x, "start"), a.f(st.position.y, "start"), a.f(st.heading_deg, "start");
+            car.start = st;
+        }
+        a.f(ids[i], "car id");
+        a.f(res.laps, "laps done");
+        list(a, res.lap_times_s, 8, "lap times");
+        a.f(res.finished, "finished"), a.f(r.finish_tick[i], "finish"), a.f(r.lap_start[i], "lap start");
+        a.f(res.wall_contacts, "wall contacts");
+        list(a, res.wall_impacts, 21, "impacts");
+        a.f(res.car_contacts, "car contacts");
+        io(a, tapes[i]);
+    }
+    a.f(r.tick, "tick");
+    std::uint64_t finished = r.finished;
+    a.f(finished, "finished cars");
+    if (finished > cars) a.refuse(std::to_string(finished) + " cars finished of " + std::to_string(cars));
+    r.finished = static_cast<std::size_t>(finished);
+}
+
+}  // namespace
+
+std::vector<std::uint8_t> Race::saveStateBytes() const {
+    Impl& r = *impl_;  // (the writer takes fields by reference; nothing changes)
+    std::vector<std::uint32_t> ids(r.ids.begin(), r.ids.end());
+    std::vector<InputTape> tapes;
+    for (std::size_t i = 0; i < r.ids.size(); ++i) tapes.push_back(r.tapeOf(i));
+    bytes::Writer w;
+    w.put(kRaceTag, 4);
+    w.u32(kRaceVersion);
+    w.u64(0);  // the race part's length, below
+    io(w, r, ids, tapes);
+    std::vector<std::uint8_t> ext = w.finish();
+    const std::uint64_t length = ext.size();
+    for (int i = 0; i < 8; ++i) ext[8 + static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(length >> (8 * i));
+    r.drivers.saveBytes(ext);
+    return r.world->saveStateBytes(ext);
+}
+
+std::unique_ptr<Race> Race::resume(const std::uint8_t* data, std::size_t size, std::function<void(World&)> after_tick) {
+    const std::vector<std::uint8_t> ext = World::stateBytesExtension(data, size);
+    bytes::Reader head(ext.data(), ext.size(), kResume);
+    if (ext.size() < 16 || std::memcmp(ext.data(), kRaceTag, 4) != 0)
+        head.refuse("the state bytes hold no race (saved by a World or drivers alone, not by traction race)");
+    head.u32("tag");
+    const std::uint32_t version = head.u32("version");
+    if (version != kRaceVersion)
+        head.refuse("race version " + std::to_string(version) + ", this build reads version " + std::to_string(kRaceVersion));
+    const std::uint64_t length = head.u64("length");
+    if (length < 16 || length > ext.size()) head.refuse("the race's part is truncated");
+    auto impl = std::make_unique<Impl>();
+    Impl& r = *impl;
+    std::vector<std::uint32_t> ids;
+    std::vector<InputTape> tapes;
+    bytes::Reader body(ext.data() + 16, static_cast<std::size_t>(length) - 16, kResume);
+    io(body, r, ids, tapes);
+    if (body.left() != 0) body.refuse(std::to_string(body.left()) + " bytes after the race (corrupted)");
+    r.config.after_tick = std::move(after_tick);
+    r.level = std::make_shared<const LevelDef>(loadLevel(r.level_source));
+    WorldConfig wc{r.config.tick_hz};
+    wc.neutral_saves = r.config.neutral_saves;
+    r.world = std::make_unique<World>(r.level, wc);
+    // The cars' definitions from the World's part: each car's vehicle and course.
+    const std::vector<World::StateBytesCar> in_bytes = r.world->stateBytesCars(data, size);
+    for (std::size_t i = 0; i < ids.size(); ++i) {
+        const auto it = std::find_if(in_bytes.begin(), in_bytes.end(),
+                                     [&](const World::StateBytesCar& c) { return c.id == ids[i]; });
+        if (it == in_bytes.end()) head.refuse("the race's car " + std::to_string(i + 1) + " is not in the World's state");
+        r.vehicles[i] = RaceVehicle{r.replay_cars[i].vehicle, it->def};
+        r.replay_cars[i].def = it->def;
+        r.ids.push_back(ids[i]);
+    }
+    r.courses = std::make_shared<CourseCache>(r.level);
+    r.drivers = DriverSet(r.courses);
+    const std::uint8_t* drivers = ext.data() + length;
+    r.drivers.restoreStateBytes(*r.world, data, size, drivers, ext.size() - static_cast<std::size_t>(length));
+    if (r.drivers.cars() != r.ids) head.refuse("the race's drivers are not its cars (corrupted)");
+    r.tapes_before = std::move(tapes);
+    r.resumed_at = r.tick;
+    if (r.world->tick() != r.tick) head.refuse("the race's tick differs from the World's (corrupted)");
+    return std::unique_ptr<Race>(new Race(std::move(impl)));
+}
+
+RaceResult runRace(const std::string& level_ref, std::shared_ptr<const LevelDef> level,
+                   const std::string& vehicle_ref, std::shared_ptr<const VehicleDef> vehicle,
+                   const RaceConfig& cfg, std::shared_ptr<const RaceCourse> course) {
+    Race race(level_ref, std::move(level), vehicle_ref, std::move(vehicle), cfg, std::move(course));
+    while (!race.over()) race.step();
+    return race.result();
 }
 
 std::string raceTable(const RaceResult& res) {
@@ -248,7 +537,7 @@ std::string raceTable(const RaceResult& res) {
         char total[32];
         if (c.finished) std::snprintf(total, sizeof total, "%.2f s", c.total_s);
         else std::snprintf(total, sizeof total, "DNF");
-        std::snprintf(buf, sizeof buf, "%-4d %-4d %-5d %-10s %-9s %-9s %-6d %-5d %.1f s%s%s\n", c.position, c.car,
+        std::snprintf(buf, sizeof buf, "%-4d %-4d %-5d %-10s %-9s %-9s %-6d %-5d %.1f s%s%s\n", c.position, c.car + 1,
                       c.laps, best, total, gap, c.wall_contacts, c.car_contacts, c.stuck_s, c.finished ? "" : "  ",
                       c.finished ? "" : c.why_not.c_str());
         out += buf;

@@ -21,6 +21,7 @@
 #include "traction/vehicle_io.hpp"
 #include "traction/world.hpp"
 #include "body_tags.hpp"
+#include "defs/byte_codec.hpp"
 #include "vehicle_runtime.hpp"
 #include "world_checks.hpp"
 #include "world_impl.hpp"
@@ -32,7 +33,11 @@ namespace {
 constexpr char kMagic[8] = {'T', 'R', 'A', 'C', 'S', 'T', 'A', 'T'};
 /// 2: the checksum over 64-bit words in four lanes (1: FNV-1a byte by byte,
 /// which at ~4 cycles a byte was half the cost of saving 100 cars' bytes).
-constexpr std::uint32_t kVersion = 2;
+/// 3: an extension after the World's state, bytes of the layers above it
+/// (the AI drivers) that the World carries under its checksum. Version 2
+/// bytes are still read (as having no extension).
+constexpr std::uint32_t kVersion = 3;
+constexpr std::uint32_t kOldestVersion = 2;
 /// magic, version, flags, payload size, checksum.
 constexpr std::size_t kHeaderSize = 8 + 4 + 4 + 8 + 8;
 constexpr const char* kRestore = "World::restoreStateBytes";
@@ -44,21 +49,9 @@ std::uint64_t fnv1a(const std::uint8_t* p, std::size_t n) {
 }
 std::uint64_t fnv1a(const std::string& s) { return fnv1a(reinterpret_cast<const std::uint8_t*>(s.data()), s.size()); }
 
-/// A little-endian unsigned integer of sizeof(T) bytes at p.
-template <class T>
-T loadLE(const std::uint8_t* p) {
-#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
-    T v;  // one load (x86-64): the shifts below did not become one
-    std::memcpy(&v, p, sizeof(T));
-    return v;
-#else
-    T v = 0;
-    for (std::size_t i = 0; i < sizeof(T); ++i) v |= T(p[i]) << (8 * i);
-    return v;
-#endif
-}
-std::uint64_t le64(const std::uint8_t* p) { return loadLE<std::uint64_t>(p); }
-std::uint32_t le32(const std::uint8_t* p) { return loadLE<std::uint32_t>(p); }
+using bytes::le64;
+using bytes::Reader;
+using bytes::Writer;
 
 /// The payload's checksum (docs/state-format.md): the little-endian 64-bit
 /// words go round four lanes, each h = (h ^ w) · P, h ^= h >> 29 (the shift
@@ -83,130 +76,6 @@ std::uint64_t payloadChecksum(const std::uint8_t* p, std::size_t n) {
 }
 
 [[noreturn]] void refuse(const std::string& what) { throw std::invalid_argument(std::string(kRestore) + ": " + what); }
-
-/// Little-endian whatever the host (x86-64 is; the shifts make it so elsewhere).
-class Writer {
-public:
-    /// Filled up to used(); grown by doubling (a vector's insert of a few
-    /// bytes at a time cost as much as all the rest of a save).
-    std::vector<std::uint8_t> bytes;
-    std::size_t used() const { return used_; }
-    void put(const void* p, std::size_t n) {
-        if (used_ + n > bytes.size()) bytes.resize(std::max(2 * bytes.size(), used_ + n));
-        std::memcpy(bytes.data() + used_, p, n);
-        used_ += n;
-    }
-    void u64(std::uint64_t v) {
-        std::uint8_t b[8];
-        for (int i = 0; i < 8; ++i) b[i] = static_cast<std::uint8_t>(v >> (8 * i));
-        put(b, 8);
-    }
-    void u32(std::uint32_t v) {
-        std::uint8_t b[4];
-        for (int i = 0; i < 4; ++i) b[i] = static_cast<std::uint8_t>(v >> (8 * i));
-        put(b, 4);
-    }
-    // The visitor's calls (io() below): each takes its value by reference.
-    void f(std::uint64_t& v, const char*) { u64(v); }
-    void f(std::uint32_t& v, const char*) { u32(v); }
-    void f(int& v, const char*) { u32(static_cast<std::uint32_t>(v)); }
-    void f(bool& v, const char*) {
-        const std::uint8_t b = v ? 1 : 0;
-        put(&b, 1);
-    }
-    void f(std::uint8_t& v, const char*) { put(&v, 1); }
-    void f(double& v, const char*) {
-        std::uint64_t b;
-        std::memcpy(&b, &v, 8);
-        u64(b);
-    }
-    void f(float& v, const char*) {
-        std::uint32_t b;
-        std::memcpy(&b, &v, 4);
-        u32(b);
-    }
-    void f(std::string& s, const char*) {
-        u64(s.size());
-        put(s.data(), s.size());
-    }
-    /// A count before a list: written as it is.
-    std::size_t count(std::size_t n, std::size_t, const char*) {
-        u64(n);
-        return n;
-    }
-    static constexpr bool reading = false;
-
-private:
-    std::size_t used_ = 0;
-};
-
-class Reader {
-public:
-    Reader(const std::uint8_t* p, std::size_t n) : p_(p), n_(n) {}
-    std::uint64_t u64(const char* what) {
-        need(8, what);
-        const std::uint64_t v = le64(p_ + at_);
-        at_ += 8;
-        return v;
-    }
-    std::uint32_t u32(const char* what) {
-        need(4, what);
-        const std::uint32_t v = le32(p_ + at_);
-        at_ += 4;
-        return v;
-    }
-    void f(std::uint64_t& v, const char* what) { v = u64(what); }
-    void f(std::uint32_t& v, const char* what) { v = u32(what); }
-    void f(int& v, const char* what) { v = static_cast<int>(u32(what)); }
-    void f(bool& v, const char* what) {
-        need(1, what);
-        const std::uint8_t b = p_[at_++];
-        if (b > 1) refuse(std::string(what) + " is " + std::to_string(b) + ", not 0 or 1 (corrupted)");
-        v = b == 1;
-    }
-    void f(std::uint8_t& v, const char* what) {
-        need(1, what);
-        v = p_[at_++];
-    }
-    void f(double& v, const char* what) {
-        const std::uint64_t b = u64(what);
-        std::memcpy(&v, &b, 8);
-    }
-    void f(float& v, const char* what) {
-        const std::uint32_t b = u32(what);
-        std::memcpy(&v, &b, 4);
-    }
-    void f(std::string& s, const char* what) {
-        const std::uint64_t n = u64(what);
-        if (n > n_ - at_) refuse(std::string("truncated: ") + what + " of " + std::to_string(n) + " bytes, " +
-                                 std::to_string(n_ - at_) + " left");
-        s.assign(reinterpret_cast<const char*>(p_ + at_), static_cast<std::size_t>(n));
-        at_ += static_cast<std::size_t>(n);
-    }
-    /// A count before a list whose items take at least `min_item` bytes:
-    /// one the rest of the bytes cannot hold is refused before anything is
-    /// allocated for it.
-    std::size_t count(std::size_t, std::size_t min_item, const char* what) {
-        const std::uint64_t n = u64(what);
-        if (min_item > 0 && n > (n_ - at_) / min_item)
-            refuse(std::string("truncated: ") + std::to_string(n) + " " + what + " do not fit in the " +
-                   std::to_string(n_ - at_) + " bytes left");
-        return static_cast<std::size_t>(n);
-    }
-    std::size_t left() const { return n_ - at_; }
-    static constexpr bool reading = true;
-
-private:
-    void need(std::size_t k, const char* what) {
-        if (n_ - at_ < k) truncated(what);
-    }
-    // Out of line, so that need() is a compare where it is called.
-    [[noreturn]] __attribute__((noinline, cold)) void truncated(const char* what) const {
-        refuse(std::string("truncated: ") + what + " at byte " + std::to_string(at_));
-    }
-    const std::uint8_t* p_;
-    std::size_t n_, at_ = 0;
-};
 
 // ---- the field lists ----
 
@@ -388,7 +257,11 @@ struct Payload {
     std::vector<WorldEvent> events;
     std::vector<ContactEvent> contacts;
     std::vector<SurfaceEventBytes> surface_changes;
+    std::string extension;  ///< version 3: the layers above's bytes, opaque here
 };
+
+template <class A> void io(A& a, std::string& s) { a.f(s, "car definition"); }
+template <class A> void io(A& a, detail::TouchingPair& p) { io(a, p.first, "touching"), io(a, p.second, "touching"); }
 
 template <class A, class T>
 void list(A& a, std::vector<T>& v, std::size_t min_item, const char* what) {
@@ -397,10 +270,8 @@ void list(A& a, std::vector<T>& v, std::size_t min_item, const char* what) {
     for (T& x : v) io(a, x);
 }
 
-template <class A> void io(A& a, std::string& s) { a.f(s, "car definition"); }
-template <class A> void io(A& a, detail::TouchingPair& p) { io(a, p.first, "touching"), io(a, p.second, "touching"); }
 
-template <class A> void io(A& a, Payload& p) {
+template <class A> void io(A& a, Payload& p, std::uint32_t version) {
     a.f(p.level_hash, "level hash"), a.f(p.tick_hz, "tick rate");
     a.f(p.velocity_iterations, "solver"), a.f(p.position_iterations, "solver"), a.f(p.neutral_saves, "mode");
     list(a, p.definitions, 8, "car definitions");
@@ -415,6 +286,7 @@ template <class A> void io(A& a, Payload& p) {
     list(a, p.events, 16, "events");
     list(a, p.contacts, 16, "contacts");
     list(a, p.surface_changes, 16, "surface changes");
+    if (version >= 3) a.f(p.extension, "extension");
 }
 
 bool finite(b2Vec2 v) { return std::isfinite(v.x) && std::isfinite(v.y); }
@@ -463,7 +335,7 @@ std::string World::Impl::definitionText(const std::shared_ptr<const VehicleDef>&
 
 /// The definition a text reads back as (loaded and checked as addVehicle
 /// checks), read once per text.
-std::shared_ptr<const VehicleDef> World::Impl::definitionRead(const std::string& text, std::size_t i) {
+std::shared_ptr<const VehicleDef> World::Impl::definitionRead(const std::string& text, std::size_t i) const {
     std::lock_guard<std::mutex> lock(definitions_mutex);
     for (const auto& [t, d] : definition_read)
         if (t == text) return d;
@@ -475,8 +347,17 @@ std::shared_ptr<const VehicleDef> World::Impl::definitionRead(const std::string&
     return def;
 }
 
-std::vector<std::uint8_t> World::saveStateBytes() const {
+std::vector<std::uint8_t> World::saveStateBytes() const { return saveStateBytes(nullptr, 0); }
+
+std::vector<std::uint8_t> World::saveStateBytes(const std::vector<std::uint8_t>& extension) const {
+    return saveStateBytes(extension.data(), extension.size());
+}
+
+std::vector<std::uint8_t> World::saveStateBytes(const std::uint8_t* extension, std::size_t extension_size) const {
     const Impl& w = *impl_;
+    if (!extension && extension_size > 0)
+        throw std::invalid_argument("World::saveStateBytes: an extension of " + std::to_string(extension_size) +
+                                    " bytes at a null pointer");
     const auto* lg = dynamic_cast<const LevelGround*>(w.ground.get());
     if (!w.level || !lg)
         throw std::logic_error("World::saveStateBytes: the World has no level (a Ground's surfaces have no names)");
@@ -529,6 +410,7 @@ std::vector<std::uint8_t> World::saveStateBytes() const {
     p.contacts = data->contacts;
     for (const SurfaceEvent& e : data->surface_changes)
         p.surface_changes.push_back({e, surfaces.of(e.from), surfaces.of(e.to)});
+    if (extension_size > 0) p.extension.assign(reinterpret_cast<const char*>(extension), extension_size);
 
     // The header with room for the size and checksum, filled in after the payload.
     // Written into the World's buffer of the last save (a fresh one of
@@ -539,7 +421,7 @@ std::vector<std::uint8_t> World::saveStateBytes() const {
         std::lock_guard<std::mutex> lock(w.definitions_mutex);
         out.bytes.swap(w.bytes_scratch);
     }
-    std::size_t estimate = kHeaderSize + 4096 + 1100 * p.cars.size();
+    std::size_t estimate = kHeaderSize + 4096 + 1100 * p.cars.size() + extension_size;
     for (const std::string& d : p.definitions) estimate += d.size() + 16;
     if (out.bytes.size() < estimate) out.bytes.resize(estimate);
     out.put(kMagic, 8);
@@ -547,7 +429,7 @@ std::vector<std::uint8_t> World::saveStateBytes() const {
     out.u32(0);  // flags: none yet
     out.u64(0);
     out.u64(0);
-    io(out, p);
+    io(out, p, kVersion);
     const std::size_t length = out.used() - kHeaderSize;
     Writer tail;
     tail.u64(length);
@@ -559,17 +441,26 @@ std::vector<std::uint8_t> World::saveStateBytes() const {
     return result;
 }
 
-void World::restoreStateBytes(const std::uint8_t* data, std::size_t size) {
-    impl_->notInHook(kRestore);
-    Impl& w = *impl_;
+namespace {
+
+/// The header checked and the payload's checksum matched: where the payload
+/// is, how long, and which version wrote it.
+struct CheckedBytes {
+    const std::uint8_t* body = nullptr;
+    std::uint64_t length = 0;
+    std::uint32_t version = 0;
+};
+
+CheckedBytes checkHeader(const std::uint8_t* data, std::size_t size) {
     if (!data && size > 0) refuse("no data");
     if (size < kHeaderSize)
         refuse("truncated: " + std::to_string(size) + " bytes, the header alone is " + std::to_string(kHeaderSize));
     if (std::memcmp(data, kMagic, 8) != 0) refuse("not traction state bytes (the magic \"TRACSTAT\" is missing)");
-    Reader head(data + 8, kHeaderSize - 8);
+    Reader head(data + 8, kHeaderSize - 8, kRestore);
     const std::uint32_t version = head.u32("version");
-    if (version != kVersion)
-        refuse("version " + std::to_string(version) + ", this build reads version " + std::to_string(kVersion));
+    if (version < kOldestVersion || version > kVersion)
+        refuse("version " + std::to_string(version) + ", this build reads versions " + std::to_string(kOldestVersion) +
+               " to " + std::to_string(kVersion));
     const std::uint32_t flags = head.u32("flags");
     if (flags != 0) refuse("unknown flags " + std::to_string(flags) + " (corrupted)");
     const std::uint64_t length = head.u64("payload size");
@@ -582,9 +473,46 @@ void World::restoreStateBytes(const std::uint8_t* data, std::size_t size) {
                std::to_string(length) + " follow it)");
     const std::uint8_t* body = data + kHeaderSize;
     if (payloadChecksum(body, static_cast<std::size_t>(length)) != checksum) refuse("checksum mismatch: the bytes are corrupted");
+    return {body, length, version};
+}
+
+}  // namespace
+
+std::vector<std::uint8_t> World::stateBytesExtension(const std::uint8_t* data, std::size_t size) {
+    const CheckedBytes c = checkHeader(data, size);
+    if (c.version < 3) return {};
+    Payload p;
+    Reader all(c.body, static_cast<std::size_t>(c.length), kRestore);
+    io(all, p, c.version);
+    if (all.left() != 0) refuse(std::to_string(all.left()) + " bytes after the state (corrupted)");
+    return std::vector<std::uint8_t>(p.extension.begin(), p.extension.end());
+}
+
+std::vector<World::StateBytesCar> World::stateBytesCars(const std::uint8_t* data, std::size_t size) const {
+    const CheckedBytes c = checkHeader(data, size);
+    Payload p;
+    Reader all(c.body, static_cast<std::size_t>(c.length), kRestore);
+    io(all, p, c.version);
+    if (all.left() != 0) refuse(std::to_string(all.left()) + " bytes after the state (corrupted)");
+    std::vector<std::shared_ptr<const VehicleDef>> defs;
+    for (std::size_t i = 0; i < p.definitions.size(); ++i) defs.push_back(impl_->definitionRead(p.definitions[i], i));
+    std::vector<StateBytesCar> out;
+    for (const CarBytes& car : p.cars) {
+        if (car.def >= defs.size()) refuse("car id " + std::to_string(car.v.id) + ": no definition " + std::to_string(car.def));
+        out.push_back({car.v.id, defs[car.def]});
+    }
+    return out;
+}
+
+void World::restoreStateBytes(const std::uint8_t* data, std::size_t size) {
+    impl_->notInHook(kRestore);
+    Impl& w = *impl_;
+    const CheckedBytes checked = checkHeader(data, size);
+    const std::uint8_t* body = checked.body;
+    const std::uint64_t length = checked.length;
 
     Payload p;
-    Reader r(body, static_cast<std::size_t>(length));
+    Reader r(body, static_cast<std::size_t>(length), kRestore);
     // The level and the config first: bytes of another level are named as such.
     r.f(p.level_hash, "level hash");
     const auto* lg = dynamic_cast<const LevelGround*>(w.ground.get());
@@ -595,8 +523,8 @@ void World::restoreStateBytes(const std::uint8_t* data, std::size_t size) {
         w.level_hash.store(mine);
     }
     if (p.level_hash != mine) refuse("the bytes are of another level (its content hash differs from this World's)");
-    Reader all(body, static_cast<std::size_t>(length));
-    io(all, p);
+    Reader all(body, static_cast<std::size_t>(length), kRestore);
+    io(all, p, checked.version);
     if (all.left() != 0) refuse(std::to_string(all.left()) + " bytes after the state (corrupted)");
     if (p.tick_hz != w.config.tick_hz || p.velocity_iterations != w.config.velocity_iterations ||
         p.position_iterations != w.config.position_iterations || p.neutral_saves != w.config.neutral_saves)

@@ -552,6 +552,7 @@ void World::step() {
 }
 
 bool World::held(VehicleId id) const { return impl_->find(id).held; }
+bool World::hasVehicle(VehicleId id) const { return impl_->tryIndexOf(id).has_value(); }
 
 std::uint64_t World::tick() const { return impl_->tick; }
 double World::dt() const { return impl_->dt; }
@@ -622,6 +623,15 @@ std::vector<BodyRef> World::bodiesNear(Vec2 center, double radius_m) const {
 }
 
 GroundSample World::surfaceAt(Vec2 point) const { return impl_->sampling().sample(point); }
+
+const SurfaceDef& World::surfaceNow(std::size_t index) const {
+    const auto* lg = dynamic_cast<const LevelGround*>(impl_->ground.get());
+    if (!lg) throw std::logic_error("World::surfaceNow: the World has no level");
+    if (index >= lg->surfaces().size())
+        throw std::out_of_range("World::surfaceNow: surface " + std::to_string(index) + " of " +
+                                std::to_string(lg->surfaces().size()));
+    return impl_->tuned.current(lg->surfaces()[index]);
+}
 
 void World::applyImpulse(VehicleId id, Vec2 impulse_ns, std::optional<Vec2> at) {
     detail::checkBounded("World::applyImpulse", "impulse (N·s)", impulse_ns, kMaxGameImpulse);

@@ -85,6 +85,12 @@ public:
                 --active_;
             }
     }
+    /// The values `from` grips with now: what set() gave it while on, else its own.
+    const SurfaceDef& current(const SurfaceDef& from) const {
+        for (const Entry& e : entries_)
+            if (e.from == &from) return e.on ? *e.to : from;
+        return from;
+    }
     /// What a snapshot keeps: each entry's values, or none when off.
     std::vector<std::optional<SurfaceDef>> save() const {
         std::vector<std::optional<SurfaceDef>> out;
@@ -303,9 +309,9 @@ struct World::Impl : b2ContactListener {
     /// saveStateBytes's buffer, kept between saves (under definitions_mutex).
     mutable std::vector<std::uint8_t> bytes_scratch;
     mutable std::vector<std::pair<std::shared_ptr<const VehicleDef>, std::string>> definition_text;
-    std::vector<std::pair<std::string, std::shared_ptr<const VehicleDef>>> definition_read;
+    mutable std::vector<std::pair<std::string, std::shared_ptr<const VehicleDef>>> definition_read;
     std::string definitionText(const std::shared_ptr<const VehicleDef>& def) const;  // state_bytes.cpp
-    std::shared_ptr<const VehicleDef> definitionRead(const std::string& text, std::size_t index);
+    std::shared_ptr<const VehicleDef> definitionRead(const std::string& text, std::size_t index) const;
     void stepProps();
     void stepRaces();
     /// Puts vehicle i down at a pose, moving (reset and respawn), the call's

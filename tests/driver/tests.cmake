@@ -6,7 +6,8 @@ add_executable(driver_tests
   ${CMAKE_CURRENT_LIST_DIR}/racing_line_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/speed_plan_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/driver_lap_test.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/recovery_test.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/recovery_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/driver_state_test.cpp)
 target_link_libraries(driver_tests PRIVATE traction::driver GTest::gtest_main
   $<BUILD_INTERFACE:traction_build_flags>)
 target_compile_definitions(driver_tests PRIVATE
@@ -51,3 +52,10 @@ if(TRACTION_BUILD_RENDER)
       "-DARGS=laptime|offroad|--out|${CMAKE_CURRENT_BINARY_DIR}/laptime_offroad" -DEXPECT_EXIT=0
       "-DEXPECT_OUTPUT=racing_line.png" -P ${PROJECT_SOURCE_DIR}/tests/expect_exit.cmake)
 endif()
+
+# A race saved by one process and resumed by another (issue 31).
+add_test(NAME cli.race_save_state_and_resume
+  COMMAND ${CMAKE_COMMAND} -DTRACTION=$<TARGET_FILE:traction_cli>
+    -DREPLAY=${PROJECT_SOURCE_DIR}/levels/replays/city_lap.json
+    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/race_state
+    -P ${CMAKE_CURRENT_LIST_DIR}/race_state_cli.cmake)

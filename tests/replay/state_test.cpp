@@ -302,6 +302,80 @@ TEST(StateBytes, BytesPerCar) {
     EXPECT_LT(b1, 16384u);
 }
 
+// The payload's checksum as docs/state-format.md gives it (written from the
+// text, not the library's code), to make bytes of another version by hand.
+std::uint64_t specChecksum(const std::uint8_t* p, std::size_t n) {
+    constexpr std::uint64_t kPrime = 0x100000001b3ull;
+    auto word = [&](std::size_t at) {
+        std::uint64_t w = 0;
+        for (int b = 7; b >= 0; --b) w = (w << 8) | p[at + static_cast<std::size_t>(b)];
+        return w;
+    };
+    std::uint64_t lane[4] = {0xcbf29ce484222325ull, 0x84222325cbf29ce4ull, 0xcbf29ce4ull, 0x84222325ull};
+    std::size_t i = 0;
+    for (; i + 32 <= n; i += 32)
+        for (int k = 0; k < 4; ++k) {
+            lane[k] = (lane[k] ^ word(i + 8 * static_cast<std::size_t>(k))) * kPrime;
+            lane[k] ^= lane[k] >> 29;
+        }
+    std::uint64_t h = 0xcbf29ce484222325ull;
+    for (int k = 0; k < 4; ++k)
+        for (int b = 0; b < 8; ++b) h = (h ^ static_cast<std::uint8_t>(lane[k] >> (8 * b))) * kPrime;
+    for (; i < n; ++i) h = (h ^ p[i]) * kPrime;
+    return h;
+}
+
+void putLE(std::uint8_t* p, std::uint64_t v, int bytes) {
+    for (int i = 0; i < bytes; ++i) p[i] = static_cast<std::uint8_t>(v >> (8 * i));
+}
+
+TEST(StateBytes, AnExtensionTravelsUnderTheChecksumAndComesBack) {
+    CityRace a;
+    a.run(0, 50);
+    const std::vector<std::uint8_t> ext{1, 2, 3, 0, 255, 7};
+    const std::vector<std::uint8_t> with = a.w.saveStateBytes(ext), without = a.w.saveStateBytes();
+    EXPECT_EQ(with[8], 3);  // version 3
+    EXPECT_EQ(with.size(), without.size() + ext.size());
+    EXPECT_EQ(World::stateBytesExtension(with.data(), with.size()), ext);
+    EXPECT_TRUE(World::stateBytesExtension(without.data(), without.size()).empty());
+    // The World restores either to the same run (the extension is not its own).
+    CityRace b, c;
+    b.w.restoreStateBytes(with.data(), with.size());
+    c.w.restoreStateBytes(without.data(), without.size());
+    EXPECT_EQ(c.w.stateHash(), b.w.stateHash());
+    EXPECT_EQ(b.run(50, 80), a.run(50, 80));
+    // The extension is under the checksum: a flipped bit in it is refused.
+    auto damaged = with;
+    damaged[damaged.size() - 2] ^= 0x01;
+    EXPECT_THROW(World::stateBytesExtension(damaged.data(), damaged.size()), std::invalid_argument);
+    EXPECT_NE(refusal(b.w, damaged).find("checksum mismatch"), std::string::npos) << refusal(b.w, damaged);
+    EXPECT_THROW(a.w.saveStateBytes(nullptr, 3), std::invalid_argument);
+}
+
+TEST(StateBytes, VersionTwoBytesAreStillRead) {
+    // Version 2 is version 3 without the extension's field (its u64 length,
+    // the last 8 bytes of bytes with an empty one).
+    CityRace a;
+    a.run(0, 50);
+    std::vector<std::uint8_t> v2 = a.w.saveStateBytes();
+    v2.resize(v2.size() - 8);
+    putLE(v2.data() + 8, 2, 4);
+    putLE(v2.data() + 16, v2.size() - 32, 8);
+    putLE(v2.data() + 24, specChecksum(v2.data() + 32, v2.size() - 32), 8);
+    CityRace b;
+    b.w.restoreStateBytes(v2.data(), v2.size());
+    EXPECT_TRUE(World::stateBytesExtension(v2.data(), v2.size()).empty());
+    EXPECT_EQ(b.run(50, 80), a.run(50, 80));
+    // Version 1 and 4 are refused by name.
+    for (std::uint64_t v : {1u, 4u}) {
+        auto other = v2;
+        putLE(other.data() + 8, v, 4);
+        EXPECT_NE(refusal(b.w, other).find("version " + std::to_string(v) + ", this build reads versions 2 to 3"),
+                  std::string::npos)
+            << refusal(b.w, other);
+    }
+}
+
 TEST(StateBytes, SixKindsOfDamagedBytesAreRefusedByName) {
     CityRace a;
     a.run(0, 60);

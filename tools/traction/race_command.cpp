@@ -15,6 +15,7 @@
 #include "traction/data_paths.hpp"
 #include "traction/level_io.hpp"
 #include "traction/race.hpp"
+#include "traction/read_file.hpp"
 #include "traction/replay_runner.hpp"
 #include "traction/vehicle_io.hpp"
 #ifndef TRACTION_NO_RENDER
@@ -34,10 +35,19 @@ const char* const kRaceUsage =
     "  --laps N            laps, 1..100 (default 3)\n"
     "  --vehicle V         a bundled vehicle or a vehicle file (default buggy)\n"
     "  --skill S           the drivers' skill, 0..1 (default 1)\n"
+    "  --skills S1,S2,...  one skill a car, in grid order (so many as --cars)\n"
+    "  --vehicles V1,V2,...  one vehicle a car, in grid order (so many as --cars)\n"
     "  --seed S            seeds the drivers' variation, 0..2^53 (default 1)\n"
     "  --tick-hz H         ticks a second, 30..2000 (default 60)\n"
     "  --max-seconds S     end the race after S simulated seconds (default: 2.5 times\n"
     "                      the predicted race and a minute)\n"
+    "  --neutral           the World saves without changing its run (WorldConfig::\n"
+    "                      neutral_saves; other hashes); the replay says so, so that\n"
+    "                      traction run and --synctest play it alike\n"
+    "  --save-state TICK FILE  with --neutral: write the race's state bytes (the World,\n"
+    "                      its AI drivers and the race so far) after TICK ticks, and go on\n"
+    "  --resume FILE       go on with a race from its state bytes (no LEVEL: the level,\n"
+    "                      cars, drivers and laps come from the file)\n"
     "  --out REPLAY.json   the race as a replay with an expect block (hash, laps)\n"
     "  --summary OUT.json  the replay's summary, as traction run --summary writes it\n"
     "  --video FILE.mp4    the race as a video (H.264 in MP4, HUD and positions drawn in)\n"
@@ -52,8 +62,33 @@ const char* const kRaceUsage =
     "  --view-height M     following cameras: metres of world top to bottom (default 90)\n"
     "  --jobs N            video encoder threads (default: one a core)\n";
 
+namespace {
+
+/// "a,b,c" as its items (an empty item refused).
+std::vector<std::string> commaList(const std::string& flag, const std::string& text) {
+    std::vector<std::string> out;
+    std::size_t at = 0;
+    for (;;) {
+        const std::size_t comma = text.find(',', at);
+        out.push_back(text.substr(at, comma == std::string::npos ? std::string::npos : comma - at));
+        if (out.back().empty()) throw UsageError(flag + ": an empty item in \"" + text + "\"");
+        if (comma == std::string::npos) break;
+        at = comma + 1;
+    }
+    return out;
+}
+
+/// A path as the replay writes it: relative to the replay's folder; a bundled name as it is.
+std::string replayRef(const std::string& arg, const fs::path& out_dir) {
+    return isPathReference(arg) ? fs::relative(fs::absolute(arg), out_dir).generic_string() : arg;
+}
+
+}  // namespace
+
 int raceCommand(const Args& args) {
-    std::string level_arg, out, summary, vehicle = "buggy";
+    std::string level_arg, out, summary, vehicle = "buggy", resume, save_path;
+    std::vector<std::string> skills, vehicles;
+    long long save_tick = -1;
     RaceConfig cfg;
 #ifndef TRACTION_NO_RENDER
     render::RenderJobOptions video;
@@ -69,36 +104,98 @@ int raceCommand(const Args& args) {
         if (a == "--cars") cfg.cars = static_cast<int>(parseInteger(a, value(), 1, 64));
         else if (a == "--laps") cfg.laps = static_cast<int>(parseInteger(a, value(), 1, 100));
         else if (a == "--vehicle") vehicle = value();
+        else if (a == "--vehicles") vehicles = commaList(a, value());
         else if (a == "--skill") cfg.skill = parseNumber(a, value(), 0.0, 1.0);
+        else if (a == "--skills") skills = commaList(a, value());
         else if (a == "--seed") cfg.seed = static_cast<std::uint64_t>(parseInteger(a, value(), 0, 9007199254740992LL));
         else if (a == "--tick-hz") cfg.tick_hz = parseNumber(a, value(), kMinTickHz, kMaxTickHz);
         else if (a == "--max-seconds") cfg.max_seconds = parseNumber(a, value(), 1, 86400);
+        else if (a == "--neutral") cfg.neutral_saves = true;
+        else if (a == "--save-state") {
+            save_tick = parseInteger(a, value(), 0, 1000000000000LL);
+            save_path = value();
+        } else if (a == "--resume") resume = value();
         else if (a == "--out") out = value();
         else if (a == "--summary") summary = value();
         else if (arg.isOption()) throw UsageError("unknown option \"" + a + "\"");
         else if (level_arg.empty()) level_arg = a;
         else throw UsageError("race takes one LEVEL");
     }
-    if (level_arg.empty()) throw UsageError("race needs a LEVEL");
-    auto level = std::make_shared<const LevelDef>(loadLevel(level_arg));
-    auto def = std::make_shared<const VehicleDef>(loadVehicle(vehicle));
+    if (resume.empty() && level_arg.empty()) throw UsageError("race needs a LEVEL (or --resume FILE)");
+    if (!resume.empty() && !level_arg.empty())
+        throw UsageError("--resume takes the level from the file: no LEVEL with it");
+    if (save_tick >= 0 && resume.empty() && !cfg.neutral_saves)
+        throw UsageError("--save-state needs --neutral (a World in the default mode cannot save without changing its run; docs/embedding.md)");
     // Paths in the replay are relative to the replay file.
     const fs::path out_dir = fs::absolute(out.empty() ? "." : out).parent_path();
-    const std::string level_ref =
-        isPathReference(level_arg) ? fs::relative(fs::absolute(level_arg), out_dir).generic_string() : level_arg;
-    const std::string vehicle_ref =
-        isPathReference(vehicle) ? fs::relative(fs::absolute(vehicle), out_dir).generic_string() : vehicle;
+    std::unique_ptr<Race> race;
     std::shared_ptr<const RaceCourse> course;
-    try {
-        course = computeCourse(*level, *def);
-    } catch (const RacingLineError& e) {
-        std::fprintf(stderr, "traction race: %s: no racing line: %s\n", level_arg.c_str(), e.what());
-        return 2;
+    std::string level_name;
+    if (!resume.empty()) {
+        const std::string bytes = readFileBounded(resume);
+        try {
+            race = Race::resume(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
+        } catch (const std::invalid_argument& e) {
+            throw std::invalid_argument(resume + ": " + e.what());
+        }
+        cfg = race->config();
+        course = race->drivers().driver(0).sharedCourse();
+        level_name = race->world().level()->name;
+    } else {
+        auto level = std::make_shared<const LevelDef>(loadLevel(level_arg));
+        auto def = std::make_shared<const VehicleDef>(loadVehicle(vehicle));
+        level_name = level->name;
+        if (!skills.empty()) {
+            if (skills.size() != static_cast<std::size_t>(cfg.cars))
+                throw UsageError("--skills gives " + std::to_string(skills.size()) + " skills for " +
+                                 std::to_string(cfg.cars) + " cars (--cars): one a car");
+            for (const std::string& k : skills) cfg.skills.push_back(parseNumber("--skills", k, 0.0, 1.0));
+        }
+        if (!vehicles.empty()) {
+            if (vehicles.size() != static_cast<std::size_t>(cfg.cars))
+                throw UsageError("--vehicles gives " + std::to_string(vehicles.size()) + " vehicles for " +
+                                 std::to_string(cfg.cars) + " cars (--cars): one a car");
+            for (const std::string& v : vehicles)
+                cfg.vehicles.push_back({replayRef(v, out_dir), std::make_shared<const VehicleDef>(loadVehicle(v))});
+        }
+        // The level again on a resume: a bundled name as it is, a file by its absolute path.
+        const std::string level_source =
+            isPathReference(level_arg) ? fs::absolute(level_arg).lexically_normal().string() : level_arg;
+        try {  // (each vehicle's line: the race's, and one for each other car)
+            course = computeCourse(*level, *def);
+            race = std::make_unique<Race>(replayRef(level_arg, out_dir), level, replayRef(vehicle, out_dir), def, cfg,
+                                          course, level_source);
+        } catch (const RacingLineError& e) {
+            std::fprintf(stderr, "traction race: %s: no racing line: %s\n", level_arg.c_str(), e.what());
+            return 2;
+        }
     }
-    const RaceResult res = runRace(level_ref, level, vehicle_ref, def, cfg, course);
-    std::printf("%s: %d %s, %d lap%s, skill %.2f, seed %llu; predicted lap: %.2f s\n", level->name.c_str(), cfg.cars,
-                def->name.c_str(), cfg.laps, cfg.laps == 1 ? "" : "s", cfg.skill,
-                static_cast<unsigned long long>(cfg.seed), res.predicted_lap_s);
+    while (!race->over()) {
+        if (static_cast<long long>(race->tick()) == save_tick) {
+            const std::vector<std::uint8_t> b = race->saveStateBytes();
+            if (std::string error;
+                !writeFileAtomically(save_path, std::string(b.begin(), b.end()), error)) {
+                std::fprintf(stderr, "traction race: %s\n", error.c_str());
+                return 2;
+            }
+            std::printf("wrote %s: the race's state after %lld ticks (%zu bytes)\n", save_path.c_str(), save_tick,
+                        b.size());
+        }
+        race->step();
+    }
+    const RaceResult res = race->result();
+    std::string names;
+    for (std::size_t i = 0; i < res.replay.cars.size() && i < 4; ++i)
+        names += (i ? ", " : "") + res.replay.cars[i].def->name;
+    if (res.replay.cars.size() > 4) names += ", ...";
+    if (cfg.vehicles.empty() && cfg.skills.empty())
+        std::printf("%s: %d %s, %d lap%s, skill %.2f, seed %llu; predicted lap: %.2f s\n", level_name.c_str(), cfg.cars,
+                    res.replay.cars[0].def->name.c_str(), cfg.laps, cfg.laps == 1 ? "" : "s", cfg.skill,
+                    static_cast<unsigned long long>(cfg.seed), res.predicted_lap_s);
+    else
+        std::printf("%s: %d cars (%s), %d lap%s, seed %llu; predicted lap of car 1: %.2f s\n", level_name.c_str(),
+                    cfg.cars, names.c_str(), cfg.laps, cfg.laps == 1 ? "" : "s",
+                    static_cast<unsigned long long>(cfg.seed), res.predicted_lap_s);
     std::fputs(raceTable(res).c_str(), stdout);
     std::printf("%.2f s simulated, state hash %s\n", static_cast<double>(res.ticks) / cfg.tick_hz,
                 hashToHex(res.state_hash).c_str());
@@ -136,7 +233,7 @@ int raceCommand(const Args& args) {
 #endif
     if (!res.all_finished()) {
         for (const RaceCarResult& c : res.cars)
-            if (!c.finished) std::printf("car %d did not finish: %s\n", c.car, c.why_not.c_str());
+            if (!c.finished) std::printf("car %d did not finish: %s\n", c.car + 1, c.why_not.c_str());
         return 1;
     }
     return 0;
