@@ -72,6 +72,23 @@ struct RaceCarResult {
     double stuck_s = 0.0;          ///< time it spent stuck (RaceDriver::stuckSeconds), s
     int replans = 0;               ///< times it found the grip changed
     std::string why_not;           ///< for a car that did not finish
+    // What the race was for it (the results file, raceResultsJson):
+    double skill = 1.0;            ///< its driver's
+    std::string vehicle;           ///< its definition's name
+    int mistakes = 0;              ///< corners it got wrong (RaceDriver::mistakes)
+    /// Cars it passed on the road (and stayed ahead of for a second), and
+    /// times it was passed.
+    int overtakes = 0, overtaken = 0;
+    /// Its place as it completed each lap (1 = first across the line on that lap).
+    std::vector<int> positions_by_lap;
+};
+
+/// A pass on the road: `car` went ahead of `passed` at `tick` and stayed
+/// ahead for a second (kOvertakeHold), on lap `lap` (from 1) of the passer.
+struct RaceOvertake {
+    std::uint64_t tick = 0;
+    int car = 0, passed = 0;  ///< car indices (from 0)
+    int lap = 1;
 };
 
 struct RaceResult {
@@ -79,8 +96,12 @@ struct RaceResult {
     std::vector<RaceCarResult> cars;    ///< by car index
     std::vector<int> order;             ///< car indices, winner first
     double predicted_lap_s = 0.0;       ///< the speed plan's, at the race's skill
+    int laps = 0;                       ///< the race's
     std::uint64_t ticks = 0;
     std::uint64_t state_hash = 0;
+    /// For each lap, the cars in the order they completed it (car indices).
+    std::vector<std::vector<int>> lap_chart;
+    std::vector<RaceOvertake> overtakes;  ///< in the order they happened
     bool all_finished() const;
 };
 
@@ -142,6 +163,13 @@ private:
 RaceResult runRace(const std::string& level_ref, std::shared_ptr<const LevelDef> level,
                    const std::string& vehicle_ref, std::shared_ptr<const VehicleDef> vehicle,
                    const RaceConfig& config, std::shared_ptr<const RaceCourse> course = nullptr);
+
+/// The results as JSON (`traction race --results`; docs/ai.md, "Results"):
+/// per car, numbered from 1 as the table and the video's HUD number them,
+/// its grid place, vehicle, skill, place, laps, lap times, contacts, time
+/// stuck, overtakes and place at each lap; the race's lap chart and its
+/// overtakes.
+std::string raceResultsJson(const RaceResult& result);
 
 /// The results table, one line a car, winner first; cars numbered from 1
 /// (car index + 1), as the video's HUD and the results file number them.

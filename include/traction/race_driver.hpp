@@ -36,6 +36,10 @@ struct RaceDriverConfig {
     bool rubber_banding = false;
     /// How far ahead other cars are seen, m.
     double sight_m = 40.0;
+    /// 0..1: how boldly it races others: the room it leaves beside a car it
+    /// passes (less when bolder), how readily it pulls out to pass, how far
+    /// it covers the inside when defending (not at all at 0).
+    double aggression = 0.5;
 };
 
 /// What the driver is doing this tick (for tests, the race runner's counts, HUDs).
@@ -44,6 +48,18 @@ enum class DriverMode : unsigned char {
     Following,   ///< held behind a car ahead with no room to pass
     Overtaking,  ///< on a line beside its own to pass
     Reversing,   ///< backing out of a wall, a pile-up or a mud pit
+    Defending,   ///< covering the inside of the next corner from a faster car behind
+    LettingBy,   ///< off its line for a car a lap up, lifting
+};
+
+/// What the driver decided in its last tick, for HUDs, tools and tests (not state).
+struct DriverTrace {
+    double line_lateral_m = 0.0;   ///< the car beside its line, + left, m
+    double offset_m = 0.0;         ///< where it drives beside the line, + left, m
+    double offset_goal_m = 0.0;    ///< where that is going, m
+    double target_speed_mps = 0.0; ///< the speed it drove to, m/s
+    double plan_speed_mps = 0.0;   ///< the plan's there, m/s
+    double follow_speed_mps = 0.0; ///< a car ahead held it to this (1e9: none), m/s
 };
 
 class RaceDriver {
@@ -82,6 +98,11 @@ public:
     const SpeedPlan& plan() const;
     /// Times it found the grip changed and planned again.
     int replans() const;
+    /// Mistakes it made so far (below skill 1: a corner braked late or
+    /// early, run wide, a slide caught late).
+    int mistakes() const;
+    /// What it decided in its last drive().
+    const DriverTrace& trace() const;
     const RaceCourse& course() const;
     const std::shared_ptr<const RaceCourse>& sharedCourse() const;
     const RaceDriverConfig& config() const;

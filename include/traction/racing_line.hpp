@@ -33,6 +33,10 @@ struct RacingLineConfig {
     /// drag) is within this fraction of the best one across a station counts
     /// as fast (wet concrete beside dry asphalt does, a puddle does not).
     double surface_tolerance = 0.10;
+    /// A surface within this fraction of the best one's speed score across a
+    /// station is fit for a passing line (gravel beside a dirt road is, deep
+    /// mud or powder is not): RacingLine::pass_left_m / pass_right_m.
+    double pass_tolerance = 0.35;
     /// The corridor reaches no further from its centre than the centre's own
     /// clearance (less the car's) plus this, m: a junction's unused arms and
     /// the far side of a wide square do not count as road for this lap.
@@ -61,6 +65,12 @@ struct RacingLine {
     /// How far the car's centre may move off the line to its left (along the
     /// normal) and to its right before it comes within the wall clearance, m.
     std::vector<double> room_left_m, room_right_m;
+    /// The same on ground fit to race on (a surface whose speed score is
+    /// within RacingLineConfig::pass_tolerance of the best across the
+    /// station, the wheels half a width further): how far a passing line may
+    /// go without a wheel in the powder or the mud, m. At most
+    /// room_left_m/room_right_m.
+    std::vector<double> pass_left_m, pass_right_m;
     /// The corridor's centre (the line's reference before optimising), m.
     std::vector<Vec2> centre;
     /// For each checkpoint, the station whose segment to the next crosses it

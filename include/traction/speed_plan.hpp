@@ -189,11 +189,26 @@ struct RaceCourse {
     /// each of its surfaces (the grip a driver starts out knowing).
     std::vector<PlanSample> samples;
     std::vector<PlanGrip> level_grip;
+    /// For each station, the next corner (the first station from it on whose
+    /// |curvature| exceeds kCornerCurvature, within kCornerLookahead): the
+    /// way it turns (+1 left, -1 right, 0 none that near), how far it is, m,
+    /// and in stations. What a driver passes and defends by (its inside).
+    std::vector<std::int8_t> next_corner_side;
+    std::vector<float> next_corner_m;
+    std::vector<std::uint16_t> next_corner_stations;
     /// Names this course among others (a driver's saved state carries it, so
     /// it is restored only onto the course it drove): FNV-1a over the
     /// line's points and the plan car's figures.
     std::uint64_t fingerprint = 0;
 };
+/// A line bends this much or more at a corner, 1/m (a radius of 150 m).
+inline constexpr double kCornerCurvature = 1.0 / 150.0;
+/// How far ahead the next corner is looked for, m.
+inline constexpr double kCornerLookahead = 250.0;
+/// The next corner at each station of a line (RaceCourse::next_corner_*).
+void findCorners(const RacingLine& line, std::vector<std::int8_t>& side, std::vector<float>& distance_m,
+                 std::vector<std::uint16_t>& stations);
+
 /// Builds the course; throws RacingLineError when the level has no line.
 /// The returned course's car points at its own vehicle: keep it where it is
 /// (a shared_ptr), never copy it by value.

@@ -44,6 +44,8 @@ namespace traction {
     X(drag_coefficient_front, 0.36, kDrag, "C_x (thesis §4.2)")                           \
     X(drag_coefficient_side, 0.8, kDrag, "C_y")                                           \
     X(air_density_kg_m3, 1.29, kAirDensity, "ρ, kg/m³")                                   \
+    X(wake_length_m, 30.0, kWakeLength, "how far behind it the air it pushes aside lowers a following car's drag, m (0: no slipstream; docs/physics.md)") \
+    X(wake_drag_reduction, 0.35, kShare, "a following car's frontal drag reduction right behind it, a share (falls linearly to 0 at wake_length_m and at the width either side)") \
     X(front_roll_share, 0.0, kShare,                                                      \
       "the front axle's share of the lateral load transfer (roll stiffness); 0: its share of the load")
 

@@ -35,6 +35,7 @@ constexpr Range kYawInertia = zeroTo(L::kMaxYawInertia);
 constexpr Range kArea = zeroTo(L::kMaxArea);
 constexpr Range kDrag = zeroTo(L::kMaxDragCoefficient);
 constexpr Range kAirDensity = zeroTo(L::kMaxAirDensity);
+constexpr Range kWakeLength = zeroTo(1000.0);
 constexpr Range kRpm = upTo(L::kMaxRpm);
 constexpr Range kTorque = zeroTo(L::kMaxTorque);
 constexpr Range kSpinInertia{L::kMinSpinInertia, L::kMaxSpinInertia, false, false};

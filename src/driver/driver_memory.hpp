@@ -5,6 +5,7 @@
 // fields). Everything else a driver holds is its config, the course it
 // shares, and what those two give (the plan, its wander, how often it looks).
 #include <cstdint>
+#include <limits>
 
 #include "traction/race_driver.hpp"
 #include "traction/vec2.hpp"
@@ -42,7 +43,23 @@ namespace traction::driver_detail {
     X(double, speed_half_s_ago_mps, 0.0, "its speed at the last half-second mark, m/s")              \
     X(bool, gaining, false, "faster than half a second before")                                      \
     X(std::int32_t, replans, 0, "times it found the grip changed and planned again")                 \
-    X(double, pace, 1.0, "rubber banding's factor, 0.85..1.05")
+    X(double, pace, 1.0, "rubber banding's factor, 0.85..1.05")                                      \
+    X(std::int32_t, pass_side, 0, "the side it passes on, +1 left, -1 right")                        \
+    X(std::uint64_t, pass_target, 0, "the car it passes (a VehicleId), 0 none")                      \
+    X(double, pass_s, 0.0, "time into this pass, s")                                                  \
+    X(double, pass_cool_s, 0.0, "time before it tries another pass, s")                              \
+    X(std::uint64_t, defended_corner, ~std::uint64_t{0}, "the corner's station it covered the inside of") \
+    X(std::int32_t, defend_side, 0, "the side it covers, +1 left, -1 right, 0 none")                 \
+    X(std::uint64_t, rng, 0, "its random stream (splitmix64's state): the mistakes")                  \
+    X(std::uint64_t, mistake_zone, ~std::uint64_t{0}, "the braking zone (its first station) decided last") \
+    X(std::int32_t, mistake_kind, 0, "MistakeKind of the mistake in hand")                           \
+    X(std::uint64_t, mistake_from, 0, "its first station")                                            \
+    X(std::uint64_t, mistake_to, 0, "its last station")                                               \
+    X(double, mistake_amount, 0.0, "how far it brakes late or early, runs wide (m), or reacts late (s)") \
+    X(std::int32_t, mistake_side, 0, "the corner's inside then, +1 left, -1 right")                  \
+    X(std::int32_t, mistakes, 0, "mistakes so far")                                                  \
+    X(double, slide_s, 0.0, "how long the rear has been sliding, s")                                 \
+    X(bool, conceding, false, "a car beside it on the inside of the next corner: it gives way")
 
 struct DriverMemory {
 #define TRACTION_MEMORY_FIELD(type, name, init, doc) type name = init;

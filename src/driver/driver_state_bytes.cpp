@@ -5,6 +5,7 @@
 // bytes (DriverSet) the World's covers it, and on its own every value read
 // is checked before the driver changes.
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <string>
 
@@ -39,10 +40,7 @@ void field(bytes::Reader& r, double& v, const char* what) {
     if (!(std::fabs(v) <= 1e12)) r.refuse(std::string(what) + " is " + std::to_string(v) + " (not finite or beyond 1e12)");
 }
 void field(bytes::Reader& r, std::uint64_t& v, const char* what) { r.f(v, what); }
-void field(bytes::Reader& r, std::int32_t& v, const char* what) {
-    r.f(v, what);
-    if (v < 0) r.refuse(std::string(what) + " is " + std::to_string(v) + ", below 0");
-}
+void field(bytes::Reader& r, std::int32_t& v, const char* what) { r.f(v, what); }
 void field(bytes::Reader& r, bool& v, const char* what) { r.f(v, what); }
 void field(bytes::Reader& r, Vec2& v, const char* what) {
     field(r, v.x, what);
@@ -51,15 +49,17 @@ void field(bytes::Reader& r, Vec2& v, const char* what) {
 void field(bytes::Reader& r, DriverMode& v, const char* what) {
     std::uint8_t b = 0;
     r.f(b, what);
-    if (b > static_cast<std::uint8_t>(DriverMode::Reversing)) r.refuse(std::string(what) + ": no mode " + std::to_string(b));
+    if (b > static_cast<std::uint8_t>(DriverMode::LettingBy)) r.refuse(std::string(what) + ": no mode " + std::to_string(b));
     v = static_cast<DriverMode>(b);
 }
 
 void configField(bytes::Writer& w, RaceDriverConfig& c) {
-    w.f(c.skill, ""), w.f(c.seed, ""), w.f(c.rubber_banding, ""), w.f(c.sight_m, "");
+    w.f(c.skill, ""), w.f(c.seed, ""), w.f(c.rubber_banding, ""), w.f(c.sight_m, ""), w.f(c.aggression, "");
 }
 void configField(bytes::Reader& r, RaceDriverConfig& c) {
     r.f(c.skill, "skill"), r.f(c.seed, "seed"), r.f(c.rubber_banding, "rubber_banding"), r.f(c.sight_m, "sight_m");
+    r.f(c.aggression, "aggression");
+    if (!(c.aggression >= 0.0 && c.aggression <= 1.0)) r.refuse("aggression " + std::to_string(c.aggression) + " outside 0..1");
     if (!(c.skill >= 0.0 && c.skill <= 1.0)) r.refuse("skill " + std::to_string(c.skill) + " outside 0..1");
     if (!(c.sight_m >= 0.0 && c.sight_m <= 1e4)) r.refuse("sight_m " + std::to_string(c.sight_m) + " outside 0..1e4");
 }
@@ -130,6 +130,12 @@ void RaceDriver::restoreState(const std::uint8_t* data, std::size_t size) {
     if (!(m.throttle_limit >= 0.0 && m.throttle_limit <= 1.0) || !(m.last_throttle >= 0.0 && m.last_throttle <= 1.0))
         r.refuse("a throttle outside 0..1");
     if (!(std::fabs(m.reverse_steer) <= 1.0)) r.refuse("reverse_steer outside -1..1");
+    if (m.recoveries < 0 || m.legs < 0 || m.replans < 0 || m.mistakes < 0) r.refuse("a count below 0");
+    if (std::abs(m.pass_side) > 1 || std::abs(m.defend_side) > 1 || std::abs(m.mistake_side) > 1)
+        r.refuse("a side other than -1, 0 or 1");
+    if (m.mistake_kind < 0 || m.mistake_kind > static_cast<std::int32_t>(MistakeKind::SlideLate))
+        r.refuse("no mistake of kind " + std::to_string(m.mistake_kind));
+    if (m.mistake_from >= n || m.mistake_to >= n) r.refuse("a mistake's stations beyond the line");
     const std::size_t rivals = r.count(0, 4, "rivals");
     // (The count is held to what the bytes can hold before anything is made.)
     std::vector<VehicleId> ids(rivals);

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 
 #include "traction/physics/constants.hpp"
 #include "traction/surface.hpp"
@@ -37,11 +39,32 @@ constexpr double kStuckBeforeReverse = 0.7; // s stuck before it backs out
 constexpr double kReverseTime = 3.0;        // s of backing out at most (more on each retry)
 constexpr double kReverseDistance = 3.5;    // m backed out: room to turn
 constexpr double kGapTime = 0.35;           // s of gap kept to a car ahead, plus kGapMin
+constexpr double kGapTimeBold = 0.15;       // s less of it at aggression 1
 constexpr double kGapMin = 3.0;             // m, bumper to bumper
 constexpr double kSideRoom = 1.0;           // m kept between cars side by side
 constexpr double kYawDamping = 0.12;        // rad of steering per rad/s of yaw-rate error (s)
-constexpr double kOvertakeCurvature = 0.012; // 1/m: passes start only where the line bends less (R > 83 m)
-constexpr double kOffLineSpeed = 0.93;      // of the plan's speed, beside its line
+constexpr double kPassLookTime = 1.0;       // s of road ahead a pass needs room beside the line for
+constexpr double kPassSqueeze = 0.4;        // m less room between cars beside each other at aggression 1
+constexpr double kPassStartGap = 8.0;
+constexpr double kDiveReach = 40.0;         // m before its braking point a corner counts as the next place to pass
+constexpr double kSlingGap = 3.0;           // m beyond kGapMin behind a car on a straight before it pulls out       // m beyond the gap it keeps within which it pulls out to pass
+constexpr double kPassCoolDown = 1.5;       // s after a pass given up before it tries another
+constexpr double kMinBrakeInTurn = 0.15;    // pedal it may always use, however hard it turns
+constexpr double kPassPush = 0.06;          // of the plan's speed more beside a car it passes, at aggression 1
+constexpr double kMaxWiden = 1.05;          // the most a wider path than the line raises a corner's speed by
+constexpr double kPassClear = 1.5;          // m its tail must be ahead of the car it passed to be done
+constexpr double kPassGiveUp = 10.0;        // s beside a car before a pass is given up
+constexpr double kLetByGap = 15.0;          // m behind: a car a lap up that close is let by
+constexpr double kConcedeReach = 60.0;      // m to a corner within which a car beside on its inside has it
+constexpr double kConcedeLift = 0.95;       // of the plan's speed the car on the outside lifts to
+constexpr double kLetByLift = 0.92;         // of the plan's speed while letting a car a lap up by
+constexpr double kDefendGap = 10.0;         // m behind: a faster car that close is covered before a corner
+constexpr double kDefendReach = 120.0;      // m to the next corner, at most, for covering its inside
+constexpr double kDefendCover = 2.0;        // m toward the inside it covers, at aggression 1
+constexpr double kMistakeRate = 0.25;       // chance of a mistake at a corner, at skill 0 (none at 1)
+constexpr double kLateBrakeAtSkill0 = 14.0; // m it brakes late (or early) by, at skill 0
+constexpr double kWideAtSkill0 = 1.6;       // m it runs wide by at a corner, at skill 0
+constexpr double kSlideLate = 0.35;         // s a slide is caught late by
 constexpr double kBlockedBeforeStuck = 2.0;  // s held up by a car that does not move before it counts as stuck
 constexpr double kSoftGround = 0.12;        // rolling resistance of ground a car creeps out of (mud 0.2; grass 0.1 is not)
 constexpr double kProgressWindow = 2.5;     // s over which it must get somewhere along the lap
@@ -70,6 +93,7 @@ RaceDriver::Impl::Impl(std::shared_ptr<const RaceCourse> c, RaceDriverConfig cfg
     planSpeedsInto(p->points, course->car, plan_config, p->plan);
     plan = std::move(p);
     rivals.reserve(16);
+    m.rng = mistake_seed;
 }
 
 void RaceDriver::Impl::configure() {
@@ -83,6 +107,8 @@ void RaceDriver::Impl::configure() {
     wander_wave_m[0] = 120.0 + 100.0 * unitFrom(x);
     wander_wave_m[1] = 45.0 + 30.0 * unitFrom(x);
     sense_every = 1 + static_cast<int>(std::lround((1.0 - config.skill) * 5.0));
+    config.aggression = std::clamp(std::isfinite(config.aggression) ? config.aggression : 0.5, 0.0, 1.0);
+    mistake_seed = config.seed ^ 0x6d697374616b6573ull;  // ("mistakes": its own stream of the seed)
 }
 
 RaceDriver::RaceDriver(std::shared_ptr<const RaceCourse> course, RaceDriverConfig config)
@@ -107,6 +133,8 @@ std::size_t RaceDriver::station() const { return static_cast<std::size_t>(impl_-
 double RaceDriver::stuckSeconds() const { return impl_->m.stuck_total_s; }
 const SpeedPlan& RaceDriver::plan() const { return impl_->plan->plan; }
 int RaceDriver::replans() const { return impl_->m.replans; }
+int RaceDriver::mistakes() const { return impl_->m.mistakes; }
+const DriverTrace& RaceDriver::trace() const { return impl_->trace; }
 const RaceCourse& RaceDriver::course() const { return *impl_->course; }
 const std::shared_ptr<const RaceCourse>& RaceDriver::sharedCourse() const { return impl_->course; }
 const RaceDriverConfig& RaceDriver::config() const { return impl_->config; }
@@ -170,12 +198,88 @@ double RaceDriver::Impl::planSpeedAt(double ahead_m) const {
     const std::size_t n = line.size();
     std::size_t i = m.station;
     double d = ahead_m;
+    for (std::size_t k = 0; k < n && d < 0.0; ++k) {  // (behind the station: a late braker's misreading)
+        i = (i + n - 1) % n;
+        d += points[i].ds_m;
+    }
     for (std::size_t k = 0; k < n && d > points[i].ds_m; ++k) {
         d -= points[i].ds_m;
         i = (i + 1) % n;
     }
     const double t = std::clamp(d / points[i].ds_m, 0.0, 1.0);
     return v[i] + (v[(i + 1) % n] - v[i]) * t;
+}
+
+double RaceDriver::Impl::offsetSpeedLimit(double offset_m, double along_m, double v_now) const {
+    // Each corner ahead as it is `offset_m` beside the line (+ left): its
+    // curvature κ' = κ / (1 − κ·offset), the cornering speed there
+    // sqrt(a_lat / |κ'|), and the speed it may have here to brake to it in
+    // the distance left at the grip the plan uses. Far enough that a corner
+    // beyond cannot hold it below its speed now.
+    const std::vector<PlanPoint>& pts = plan->points;
+    const std::size_t n = pts.size();
+    const PlanCar& car = course->car;
+    double limit = 1e9, d = -along_m;
+    for (std::size_t k = 0, i = m.station; k < n; ++k, i = (i + 1) % n) {
+        const double kappa = pts[i].curvature;
+        const double a = usableGrip(car, pts[i].mu_road, plan_config);
+        const double a_brake = std::min(a, course->car.brake_decel_mps2 * plan_config.brake_fraction);
+        const double reach2 = 2.0 * a_brake * std::max(0.0, d);
+        if (reach2 > (v_now + 5.0) * (v_now + 5.0) && reach2 > limit * limit) break;
+        const double squeeze = std::max(0.2, 1.0 - kappa * offset_m);
+        const double k_off = std::fabs(kappa) / squeeze;
+        if (k_off > 1e-6) {
+            const double corner = std::sqrt(a / k_off);
+            limit = std::min(limit, std::sqrt(corner * corner + reach2));
+        }
+        d += pts[i].ds_m;
+    }
+    return limit;
+}
+
+void RaceDriver::Impl::chooseMistake() {
+    // At the start of each braking zone (the plan's phase turning to Brake)
+    // a driver below skill 1 may get that corner wrong: brake late, brake
+    // early, run wide or catch a slide late, for the zone and its corner.
+    // Its own random stream, part of its state: the same every run.
+    const std::vector<PlanPhase>& phase = plan->plan.phase;
+    const std::size_t n = phase.size();
+    const std::size_t i = static_cast<std::size_t>(m.station);
+    const bool zone_starts = phase[i] == PlanPhase::Brake && phase[(i + n - 1) % n] != PlanPhase::Brake;
+    if (!zone_starts || m.mistake_zone == i || config.skill >= 1.0) return;
+    m.mistake_zone = i;
+    const double u = unitFrom(m.rng);
+    if (u >= kMistakeRate * (1.0 - config.skill)) return;
+    const double pick = unitFrom(m.rng);
+    const double size = 0.5 + 0.5 * unitFrom(m.rng);  // how badly, of the most
+    m.mistake_kind = static_cast<std::int32_t>(pick < 0.35 ? MistakeKind::LateBrake
+                                               : pick < 0.55 ? MistakeKind::EarlyBrake
+                                               : pick < 0.85 ? MistakeKind::RunWide
+                                                             : MistakeKind::SlideLate);
+    m.mistake_from = i;
+    // To the corner's end: where the plan accelerates again, and a little on.
+    std::size_t e = i;
+    for (std::size_t k = 0; k < n && phase[e] != PlanPhase::Accelerate; ++k) e = (e + 1) % n;
+    m.mistake_to = (e + 10) % n;
+    m.mistake_side = course->next_corner_side.empty() ? 0 : course->next_corner_side[i];
+    const double lack = 1.0 - config.skill;
+    switch (static_cast<MistakeKind>(m.mistake_kind)) {
+        case MistakeKind::LateBrake:
+        case MistakeKind::EarlyBrake: m.mistake_amount = size * kLateBrakeAtSkill0 * lack; break;
+        case MistakeKind::RunWide: m.mistake_amount = size * kWideAtSkill0 * lack; break;
+        case MistakeKind::SlideLate: m.mistake_amount = size * kSlideLate; break;
+        default: m.mistake_amount = 0.0;
+    }
+    ++m.mistakes;
+}
+
+MistakeKind RaceDriver::Impl::activeMistake() const {
+    if (m.mistake_kind == 0) return MistakeKind::None;
+    const std::size_t n = plan->plan.phase.size();
+    // Within [from, to] round the lap.
+    const std::uint64_t len = (m.mistake_to + n - m.mistake_from) % n;
+    const std::uint64_t at = (m.station + n - m.mistake_from) % n;
+    return at <= len ? static_cast<MistakeKind>(m.mistake_kind) : MistakeKind::None;
 }
 
 DriverInput RaceDriver::Impl::drive(const World& world, VehicleId self) {
@@ -223,52 +327,85 @@ DriverInput RaceDriver::Impl::drive(const World& world, VehicleId self) {
         m.check_at = (m.check_at + 1) % n;
     }
 
-    // ---- the other cars ----
+    // ---- the other cars: ahead in its lane, beside it, closing from behind ----
     const double line_lateral = dot(s.position - line.points[m.station], line.normals[m.station]);
     if (m.ticks == 1) {  // from the grid: its own lane first, merging once nobody is beside it
         m.offset_m = m.offset_goal_m =
             std::clamp(line_lateral, -line.room_right_m[m.station], line.room_left_m[m.station]);
     }
+    const bool started = static_cast<double>(m.ticks) * dt > kStartHold;
+    const double aggression = config.aggression;
     if ((m.ticks + self) % static_cast<std::uint64_t>(sense_every) == 0) {
+        const double seen_dt = dt * sense_every;  // time since it last looked, s
+        m.pass_cool_s = std::max(0.0, m.pass_cool_s - seen_dt);
         double gap = 1e9, closing = 0.0, rival_speed = 0.0, rival_line_lat = 0.0;
+        VehicleId ahead_id = 0;
         double push = 0.0;
-        bool ahead_found = false, alongside = false;
+        bool alongside = false;
+        bool target_seen = false;
+        double target_ahead = 0.0, target_line_lat = 0.0;
+        double behind_gap = 1e9, behind_closing = 0.0;
+        bool lapper_behind = false;
+        const int my_laps = world.progress(self).laps;
+        const int inside = course->next_corner_side.empty() ? 0 : course->next_corner_side[m.station];
+        const bool corner_near = inside != 0 && course->next_corner_m[m.station] < kConcedeReach;
+        bool concede = false;
         const double sight2 = config.sight_m * config.sight_m;
         for (VehicleId id : rivals) {
-            if (id == self) continue;
+            if (id == self || !world.hasVehicle(id)) continue;
             const VehicleState& o = world.state(id);
             const Vec2 d = o.position - s.position;
             if (dot(d, d) > sight2) continue;
             const double ahead = dot(d, fwd), lat = dot(d, left);
+            const double ov = dot(o.velocity, fwd);
+            const double r_line_lat = dot(o.position - line.points[m.station], line.normals[m.station]);
+            if (id == m.pass_target) {
+                target_seen = true;
+                target_ahead = ahead;
+                target_line_lat = r_line_lat;
+            }
             // Side by side: each keeps its own lane (no merging onto the line
             // into a car beside it), and kSideRoom between them.
             if (std::fabs(ahead) < length + 2.0 && std::fabs(lat) < width + 2.5) alongside = true;
+            // A car beside it on the inside of the corner coming up has the
+            // corner: the car on the outside gives it room and lifts.
+            if (corner_near && std::fabs(ahead) < length && std::fabs(lat) < width + 2.5 && lat * inside > 0.0)
+                concede = true;
             if (std::fabs(ahead) < length + 0.5 && std::fabs(lat) < width + kSideRoom) {
                 const double want = width + kSideRoom - std::fabs(lat);
                 push += lat > 0.0 ? -want : want;
             }
             // In its path ahead (its lane: the width of both cars and a margin).
-            const double r_line_lat = dot(o.position - line.points[m.station], line.normals[m.station]);
             const bool in_lane = std::fabs(lat) < width + 0.8 ||
                                  (ahead < 25.0 && std::fabs(r_line_lat - m.offset_goal_m) < width + 0.8);
             if (ahead > 0.5 * length && in_lane) {
                 const double bumper = ahead - length;
                 if (bumper < gap) {
                     gap = bumper;
-                    const double ov = dot(o.velocity, fwd);
                     closing = v_fwd - ov;
                     rival_speed = ov;
-                    m.rival_speed_mps = ov;
-                    rival_line_lat = dot(o.position - line.points[m.station], line.normals[m.station]);
-                    ahead_found = true;
+                    rival_line_lat = r_line_lat;
+                    ahead_id = id;
+                }
+            }
+            // Closing from behind, in its wake.
+            if (ahead < -0.5 * length && ahead > -30.0 && std::fabs(lat) < width + 3.0) {
+                const double bumper = -ahead - length;
+                if (bumper < behind_gap) {
+                    behind_gap = bumper;
+                    behind_closing = ov - v_fwd;
+                    lapper_behind = world.progress(id).laps > my_laps;
                 }
             }
         }
+        const bool ahead_found = ahead_id != 0;
+        m.rival_speed_mps = ahead_found ? rival_speed : 1e9;
         m.follow_speed_mps = 1e9;
         // More room on slippery ground: a car ahead that slides is harder to miss.
         // (The ground it will brake on: ice ahead means a longer gap now.)
         const double slippery = std::clamp(0.85 / std::max(0.05, mu_ahead), 1.0, 3.0);
-        const double safe = kGapMin + kGapTime * v * slippery;
+        // (A bolder driver follows closer: 0.35 s at aggression 0, 0.2 s at 1.)
+        const double safe = kGapMin + (kGapTime - kGapTimeBold * aggression) * v * slippery;
         // Near: within 2.5 s of closing, or within the distance it needs to
         // brake to the rival's speed (ice).
         const double a_near = 0.6 * def.tyres.peak_mu * mu_ahead * kGravity;
@@ -276,53 +413,147 @@ DriverInput RaceDriver::Impl::drive(const World& world, VehicleId self) {
                                                     (2.0 * a_near)
                                               : 0.0;
         const double near = std::max(safe + std::max(0.0, closing) * 2.5 + 4.0, safe + stop_gap + 4.0);
-        if (!ahead_found) m.rival_speed_mps = 1e9;
         // (Backing out is not interrupted: the traffic only sets its speed.)
         const bool recovering = m.mode == DriverMode::Reversing;
-        if (ahead_found && gap < near) {
-            // Room either side of the rival, beside the line, for this car's centre.
-            const double need = width + kSideRoom + 0.2;
-            const double room_l = line.room_left_m[m.station], room_r = line.room_right_m[m.station];
-            const double to_left = rival_line_lat + need, to_right = rival_line_lat - need;
-            const bool fits_l = to_left <= room_l, fits_r = -to_right <= room_r;
-            const bool faster = closing > 0.3 || planSpeedAt(20.0) > rival_speed + 1.0;
-            // Only where the line runs nearly straight for a while: off its
-            // line in a bend the plan's speed is not this line's.
-            double bend = 0.0;
-            for (std::size_t k = 0, i = m.station; k < 30; ++k, i = (i + 1) % n)
-                bend = std::max(bend, std::fabs(line.curvature[i]));
+        // Room beside the line over the stretch it pulls out on (a second,
+        // 15 m at least: where the line runs to a corner's apex the inside
+        // closes, and the car it dives inside of has to leave it room).
+        double pass_l = 1e9, pass_r = 1e9;
+        {
+            const double reach = std::max(15.0, kPassLookTime * v);
+            double d = 0.0;
+            // (On ground fit to race on: a pass is no pass through the powder.)
+            for (std::size_t k = 0, i = m.station; k < n && d <= reach; ++k, i = (i + 1) % n) {
+                pass_l = std::min(pass_l, line.pass_left_m[i]);
+                pass_r = std::min(pass_r, line.pass_right_m[i]);
+                d += plan->points[i].ds_m;
+            }
+        }
+        // Centre to centre beside a car it passes: its width and the room
+        // between (a bolder driver leaves less).
+        const double need = width + kSideRoom + 0.2 - kPassSqueeze * aggression;
+        auto fits = [&](double goal) { return goal <= pass_l && -goal <= pass_r; };
+
+        // An overtake under way: beside the car it passes, until it is ahead
+        // of it (or the room runs out, or the pass takes too long).
+        if (m.mode == DriverMode::Overtaking && !recovering) {
+            m.pass_s += seen_dt;
+            const bool done = !target_seen || target_ahead < -(length + kPassClear);
+            // (Fallen back from it: a pass from that far is only a worse line.)
+            const bool dropped = target_seen && target_ahead - length > safe + kPassStartGap + 8.0;
+            const double goal = target_line_lat + m.pass_side * need;
+            if (done || dropped || m.pass_s > kPassGiveUp) {
+                m.mode = DriverMode::Racing;
+                m.pass_target = 0;
+                m.pass_cool_s = done ? 0.0 : kPassCoolDown;
+            } else if (!fits(goal) && target_ahead > length && std::fabs(m.offset_m - target_line_lat) < 0.5 * width) {
+                m.mode = DriverMode::Following;  // the gap closed before it got alongside
+                m.pass_target = 0;
+                m.pass_cool_s = kPassCoolDown;
+            } else {
+                m.offset_goal_m = std::clamp(goal, -pass_r, pass_l);
+            }
+        }
+        if (!recovering && m.mode != DriverMode::Overtaking && ahead_found && gap < near) {
+            // Faster: closing on it, or its own plan a moment ahead quicker
+            // than the rival goes now (it loses time behind it).
+            const bool faster = closing > 0.3 || planSpeedAt(20.0) > rival_speed + 0.5 - 0.5 * aggression;
             // A car stopped ahead (not the grid's pulling away): go round it, slowly.
-            const bool started = static_cast<double>(m.ticks) * dt > kStartHold;
             const bool parked = started && rival_speed < 1.0;
             // (No passing on ground this slippery: there is no grip to spare.)
             const bool grippy = mu_ahead > 0.3;
-            if ((started && faster && grippy && bend < kOvertakeCurvature) || parked) {
-                if (fits_l || fits_r) {
-                    const bool pick_l =
-                        fits_l && (!fits_r || std::fabs(to_left - m.offset_m) <= std::fabs(to_right - m.offset_m));
-                    m.offset_goal_m = pick_l ? to_left : to_right;
+            m.mode = DriverMode::Following;
+            // (Out of the line only once it is close: within a few metres of
+            // the gap it keeps, it pulls out and goes by.)
+            // On a straight it stays in the wake until it is right behind
+            // (the slipstream pulls it up), then slings out; toward a corner
+            // it dives for the inside from further back (it brakes later).
+            const double brake_reach = v * v / (2.0 * std::max(1.0, course->car.brake_decel_mps2)) + kDiveReach;
+            const bool to_corner = inside != 0 && course->next_corner_m[m.station] < brake_reach;
+            const bool close = gap < (to_corner ? safe + kPassStartGap : kGapMin + kSlingGap);
+            if ((started && faster && grippy && close && m.pass_cool_s <= 0.0) || parked) {
+                // The side: the inside of the next corner when it fits there
+                // (it arrives on the inside, brakes later and has the line),
+                // else the other.
+                const double to_l = rival_line_lat + need, to_r = rival_line_lat - need;
+                int side = 0;
+                // (Else the side of a pass given up: no weaving from side to side.)
+                const int first = inside != 0 ? inside
+                                  : m.pass_side != 0 ? m.pass_side
+                                                     : (pass_l - rival_line_lat >= pass_r + rival_line_lat ? 1 : -1);
+                if (fits(first > 0 ? to_l : to_r)) side = first;
+                else if (fits(first > 0 ? to_r : to_l)) side = -first;
+                if (side != 0) {
+                    m.mode = DriverMode::Overtaking;
+                    m.pass_side = side;
+                    m.pass_target = ahead_id;
+                    m.pass_s = 0.0;
+                    m.offset_goal_m = side > 0 ? to_l : to_r;
+                    target_seen = true;
+                    target_ahead = gap + length;
+                    target_line_lat = rival_line_lat;
                 } else if (parked) {  // squeeze past on the roomier side
-                    m.offset_goal_m = room_l - rival_line_lat > room_r + rival_line_lat ? room_l : -room_r;
+                    m.offset_goal_m = pass_l - rival_line_lat > pass_r + rival_line_lat ? pass_l : -pass_r;
                 }
-                if (!recovering) m.mode = DriverMode::Overtaking;
-            } else if (!recovering) {
-                m.mode = DriverMode::Following;
             }
-            // Never into it: close only as fast as it could still brake to
-            // the rival's speed by the safe gap, on the ground under it (on
-            // ice that is a long way); round a parked car at a crawl.
-            const double a_stop = 0.6 * def.tyres.peak_mu * mu_ahead * kGravity;
-            const double rv = std::max(0.0, rival_speed);
-            const double braking = std::sqrt(rv * rv + 2.0 * a_stop * std::max(0.0, gap - safe));
-            m.follow_speed_mps = std::max(parked ? 2.5 : 0.0, std::min(braking, rival_speed + 0.8 * (gap - safe) + 1e9 * (gap > safe)));
-            if (m.mode == DriverMode::Overtaking && std::fabs(m.offset_m - m.offset_goal_m) < 0.5 && !parked)
-                m.follow_speed_mps = 1e9;  // beside it now: its own line is clear
-        } else if (!recovering) {
+        } else if (!recovering && m.mode != DriverMode::Overtaking) {
             m.mode = DriverMode::Racing;
             if (!alongside) m.offset_goal_m = 0.0;
+            if (!ahead_found || gap > near) m.pass_side = 0;  // (free again: the next pass picks its side anew)
+        }
+        // Never into the car ahead in its lane: close only as fast as it
+        // could still brake to its speed by the safe gap, on the ground under
+        // it (on ice that is a long way); round a parked car at a crawl. The
+        // car it passes holds it back only until it is beside it.
+        if (ahead_found && gap < near) {
+            const bool passing = m.mode == DriverMode::Overtaking && ahead_id == m.pass_target;
+            const double apart = passing ? std::fabs(m.offset_m - target_line_lat) : 0.0;
+            // Half out of its lane already, it may close to a car's length
+            // (a touch now is a glance, not a rear-ending); beside it, not held at all.
+            const double keep = apart >= 0.5 * width ? kGapMin : safe;
+            if (apart < width + 0.3) {
+                const double a_stop = 0.6 * def.tyres.peak_mu * mu_ahead * kGravity;
+                const double rv = std::max(0.0, rival_speed);
+                const double braking = std::sqrt(rv * rv + 2.0 * a_stop * std::max(0.0, gap - keep));
+                const bool parked = started && rival_speed < 1.0;
+                m.follow_speed_mps =
+                    std::max(parked ? 2.5 : 0.0, std::min(braking, rival_speed + 0.8 * (gap - keep) + 1e9 * (gap > keep)));
+            }
+        }
+        // Defending: a faster car close behind before a corner, not yet
+        // alongside: it covers the inside once for that corner (no weaving:
+        // one move, held to the corner).
+        const std::uint64_t corner = inside != 0 ? (m.station + static_cast<std::uint64_t>(
+                                                                    course->next_corner_stations[m.station])) % n
+                                                 : n;
+        if (!recovering && m.mode != DriverMode::Overtaking) {
+            if (m.mode == DriverMode::Defending || m.mode == DriverMode::LettingBy) m.mode = DriverMode::Racing;
+            if (lapper_behind && behind_gap < kLetByGap) {
+                // A car a lap up close behind: off the line to the outside, and lift.
+                m.mode = DriverMode::LettingBy;
+                const int away = inside != 0 ? -inside : 1;
+                m.offset_goal_m = std::clamp(away * need, -pass_r, pass_l);
+            } else if (!lapper_behind && inside != 0 && behind_gap < kDefendGap && behind_gap > 0.5 &&
+                       behind_closing > -0.5 && aggression > 0.0 && started && corner != m.defended_corner &&
+                       course->next_corner_m[m.station] < kDefendReach) {
+                m.mode = DriverMode::Defending;
+                m.defended_corner = corner;
+                m.defend_side = inside;
+            }
+            if (m.defended_corner < n && m.defend_side != 0 && corner == m.defended_corner && !lapper_behind) {
+                // (Held until the corner: where the next corner is another one.)
+                m.mode = DriverMode::Defending;
+                const double cover = kDefendCover * aggression * (0.5 + 0.5 * config.skill);
+                m.offset_goal_m = std::clamp(m.defend_side * cover, -pass_r, pass_l);
+            } else {
+                m.defend_side = 0;
+            }
         }
         if (push != 0.0) m.offset_goal_m = m.offset_m + push;
+        m.conceding = concede;
     }
+    // ---- mistakes: a driver below skill 1 gets a corner wrong now and then ----
+    chooseMistake();
     // Within the room the road leaves beside its line from here to where it
     // will be in a moment and a half (a bollard ahead narrows it before the
     // car gets there: a car in its grid lane must be off that lane by then).
@@ -337,7 +568,14 @@ DriverInput RaceDriver::Impl::drive(const World& world, VehicleId self) {
     // Back onto its line slowly, aside quickly (and quickly when the road
     // ahead narrows: that is not a merge).
     const bool squeezed = m.offset_m > room_l || m.offset_m < -room_r;
-    const double rate = std::fabs(m.offset_goal_m) < std::fabs(m.offset_m) && !squeezed ? kMergeRate : kOffsetRate;
+    double rate = std::fabs(m.offset_goal_m) < std::fabs(m.offset_m) && !squeezed ? kMergeRate : kOffsetRate;
+    // In a corner at the limit there is no grip to spare for a lane change:
+    // as slowly as the grip the turn leaves allows (0.3 of it at the limit).
+    if (!squeezed) {
+        const double a_grip = usableGrip(course->car, plan->points[m.station].mu_road, plan_config);
+        const double a_turn = v * v * std::fabs(line.curvature[m.station]);
+        rate *= std::clamp(1.0 - a_turn / std::max(0.1, a_grip), 0.3, 1.0);
+    }
     m.offset_m += std::clamp(m.offset_goal_m - m.offset_m, -rate * dt, rate * dt);
 
     double mu_here_est = 1e9;  // the slipperiest ground under its tyres
@@ -364,6 +602,8 @@ DriverInput RaceDriver::Impl::drive(const World& world, VehicleId self) {
         wander = wander_amp_m * (std::sin(2.0 * kPi * s_target / wander_wave_m[0] + wander_phase[0]) +
                                   0.5 * std::sin(2.0 * kPi * s_target / wander_wave_m[1] + wander_phase[1])) /
                  1.5;
+    // Running wide (a mistake): toward the corner's outside.
+    if (activeMistake() == MistakeKind::RunWide) wander -= m.mistake_side * m.mistake_amount;
     // (The wander too stays within the room ahead: a bollard is not wandered into.)
     const double lateral = std::clamp(m.offset_m + wander, -std::min(room_r, line.room_right_m[ti]),
                                       std::min(room_l, line.room_left_m[ti]));
@@ -406,13 +646,34 @@ DriverInput RaceDriver::Impl::drive(const World& world, VehicleId self) {
     }
 
     // ---- speed: the plan a moment ahead, the traffic, the line's distance ----
-    double v_target = planSpeedAt(along + std::max(1.0, v * kReactTime));
+    const MistakeKind mistake = activeMistake();
+    // (Braking late: it reads the plan where it was a moment ago; early: further on.)
+    const double misread = mistake == MistakeKind::LateBrake ? -m.mistake_amount
+                           : mistake == MistakeKind::EarlyBrake ? m.mistake_amount : 0.0;
+    double v_target = planSpeedAt(along + std::max(1.0, v * kReactTime) + misread);
     if (config.rubber_banding) v_target *= std::sqrt(m.pace);
-    if (std::fabs(lateral) > 1.0) v_target *= kOffLineSpeed;  // beside its line: a little slower
+    // Beside its line: the corners as they are on that path (an inside line
+    // is tighter, an outside one wider), braking for them in time.
+    if (std::fabs(lateral) > 0.3) {
+        // Where the plan is held by the corner, a path outside the line is
+        // wider (and faster) and one inside tighter; the braking for what
+        // comes as it is on that path.
+        const double kappa = plan->points[m.station].curvature;
+        if (plan->plan.phase[m.station] == PlanPhase::Corner && std::fabs(kappa) > 1e-6) {
+            const double widen = std::sqrt(std::max(0.2, 1.0 - kappa * lateral));
+            v_target *= std::min(widen, kMaxWiden);
+        }
+        v_target = std::min(v_target, offsetSpeedLimit(lateral, along, v));
+    }
+    // Beside a car it passes, it pushes a little harder (the grip it keeps in hand, less).
+    if (m.mode == DriverMode::Overtaking && m.follow_speed_mps > 1e8) v_target *= 1.0 + kPassPush * aggression;
+    if (m.mode == DriverMode::LettingBy) v_target *= kLetByLift;
+    if (m.conceding) v_target *= kConcedeLift;
     const double off_line = std::fabs(line_lateral - lateral);
     if (off_line > 4.0) v_target = std::min(v_target, std::max(8.0, 25.0 - 2.0 * off_line));
     if (std::fabs(alpha) > 1.2) v_target = std::min(v_target, 6.0);  // facing away: turn round slowly
     v_target = std::min(v_target, m.follow_speed_mps);
+    trace = {line_lateral, m.offset_m, m.offset_goal_m, v_target, planSpeedAt(along), m.follow_speed_mps};
 
     // The grip under the car now (its tyres'), for the pedals' limits.
     const double mu_here = mu_here_est;
@@ -424,9 +685,18 @@ DriverInput RaceDriver::Impl::drive(const World& world, VehicleId self) {
     const double v_next = planSpeedAt(along + ahead_d);
     const double need_decel = (v_fwd * v_fwd - std::min(v_next, v_target) * std::min(v_next, v_target)) / (2.0 * ahead_d);
     const double pedal_ff = std::max(0.0, need_decel) / std::max(1.0, course->car.brake_decel_mps2);
-    const double max_brake = def.assists.abs ? 1.0
-                                             : std::min(1.0, def.tyres.peak_mu * mu_here * kGravity * 0.95 /
-                                                                 std::max(1.0, course->car.brake_decel_mps2));
+    double max_brake = def.assists.abs ? 1.0
+                                       : std::min(1.0, def.tyres.peak_mu * mu_here * kGravity * 0.95 /
+                                                           std::max(1.0, course->car.brake_decel_mps2));
+    // In a corner the turn takes its share of the grip first (the friction
+    // circle): braking hard mid-corner behind a car on snow spun it. What is
+    // left, as a pedal, and a little always (a car must be able to slow).
+    {
+        const double a_grip = def.tyres.peak_mu * mu_here * kGravity;
+        const double a_lat = std::min(a_grip, v * std::fabs(s.yaw_rate));
+        const double left_over = std::sqrt(std::max(0.0, a_grip * a_grip - a_lat * a_lat));
+        max_brake = std::min(max_brake, std::max(kMinBrakeInTurn, left_over / std::max(1.0, course->car.brake_decel_mps2)));
+    }
     if (err < -0.2) {
         in.brake = std::clamp(pedal_ff + 0.4 * (-err - 0.2), 0.0, max_brake);
     } else {
@@ -489,7 +759,11 @@ DriverInput RaceDriver::Impl::drive(const World& world, VehicleId self) {
         const double front_travel = std::atan2(vy + def.body.cg_to_front_axle_m * r, v_fwd);
         const double front_slip = s.steer_rad - front_travel;
         const double slide_at = kSlideRear * physics::degToRad(def.tyres.peak_slip_deg);
-        if (std::fabs(rear_travel) > slide_at && std::fabs(rear_travel) > std::fabs(front_slip)) {
+        const bool sliding = std::fabs(rear_travel) > slide_at && std::fabs(rear_travel) > std::fabs(front_slip);
+        // (A slide caught late, a mistake: it reacts only once it has slid a while.)
+        m.slide_s = sliding ? m.slide_s + dt : 0.0;
+        const double react = activeMistake() == MistakeKind::SlideLate ? m.mistake_amount : 0.0;
+        if (sliding && m.slide_s > react) {
             in.steer = std::clamp(-front_travel / max_steer, -1.0, 1.0);
             if (def.drive != DriveLayout::Front) in.throttle = 0.0;
             in.brake = 0.0;

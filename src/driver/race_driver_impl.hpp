@@ -13,6 +13,9 @@
 
 namespace traction {
 
+/// A mistake a driver below skill 1 makes at a corner (RaceDriver::Impl::chooseMistake).
+enum class MistakeKind : std::int32_t { None = 0, LateBrake, EarlyBrake, RunWide, SlideLate };
+
 struct RaceDriver::Impl {
     /// The plan for the grip of each of the level's surfaces as last read.
     struct Plan {
@@ -31,7 +34,14 @@ struct RaceDriver::Impl {
     void replan(const World& world);
     /// Plans for this grip (no World: what a restore does too).
     void planFor(const std::vector<PlanGrip>& seen);
+    /// The plan's speed `ahead_m` along from its station (behind it when negative).
     double planSpeedAt(double ahead_m) const;
+    /// The speed it may have now on a path `offset_m` beside the line (+ left).
+    double offsetSpeedLimit(double offset_m, double along_m, double v_now) const;
+    /// Decides at a braking zone's start whether it gets this corner wrong.
+    void chooseMistake();
+    /// The mistake it is making here, if any.
+    MistakeKind activeMistake() const;
     DriverInput drive(const World& world, VehicleId self);
 
     std::shared_ptr<const RaceCourse> course;
@@ -40,11 +50,13 @@ struct RaceDriver::Impl {
     SpeedPlanConfig plan_config;
     double wander_amp_m = 0.0, wander_phase[2] = {0.0, 0.0}, wander_wave_m[2] = {170.0, 61.0};
     int sense_every = 1;
+    std::uint64_t mistake_seed = 0;
 
     std::shared_ptr<Plan> plan;
     std::vector<VehicleId> rivals;
     std::vector<PlanGrip> read_grip;  ///< replan's scratch: the grip as read from the World
     driver_detail::DriverMemory m;
+    DriverTrace trace;
 };
 
 }  // namespace traction

@@ -521,6 +521,7 @@ RacingLine computeRacingLine(const LevelDef& level, double car_width_m, const Ra
     };
     std::vector<double> sample_a;
     std::vector<float> sample_s;
+    std::vector<float> best_score_at(m);  ///< the best speed score across each station
     for (std::size_t i = 0; i < m; ++i) {
         double a = 0.0;
         while (a + step <= cfg.max_half_width_m && usable(i, c[i] + nrm[i] * (a + step))) a += step;
@@ -546,6 +547,7 @@ RacingLine computeRacingLine(const LevelDef& level, double car_width_m, const Ra
             sample_s.push_back(sc);
             best = std::max(best, sc);
         }
+        best_score_at[i] = best;
         double fast_lo = l, fast_hi = h, widest = -1.0;
         bool narrowed = false;
         const float cut = best - static_cast<float>(cfg.surface_tolerance) * std::fabs(best);
@@ -629,6 +631,8 @@ RacingLine computeRacingLine(const LevelDef& level, double car_width_m, const Ra
             line.curvature.resize(m);
             line.room_left_m.resize(m);
             line.room_right_m.resize(m);
+            line.pass_left_m.resize(m);
+            line.pass_right_m.resize(m);
             double s = 0.0;
             for (std::size_t i = 0; i < m; ++i) {
                 const Vec2 t = unit(line.points[(i + 1) % m] - line.points[(i + m - 1) % m]);
@@ -638,6 +642,19 @@ RacingLine computeRacingLine(const LevelDef& level, double car_width_m, const Ra
                 s += (line.points[(i + 1) % m] - line.points[i]).length();
                 line.room_left_m[i] = std::max(0.0, wall_hi[i] - alpha[i]);
                 line.room_right_m[i] = std::max(0.0, alpha[i] - wall_lo[i]);
+                // Fit to pass on: out from the line while the ground under the
+                // outer wheels scores within the tolerance of the station's best.
+                const float pass_cut = best_score_at[i] - static_cast<float>(cfg.pass_tolerance) * std::fabs(best_score_at[i]);
+                for (int side = -1; side <= 1; side += 2) {
+                    const double room = side > 0 ? line.room_left_m[i] : line.room_right_m[i];
+                    double ok = 0.0;
+                    for (double d = 0.5; d <= room + 1e-9; d += 0.5) {
+                        const SurfaceDef& g = *ground.sample(line.points[i] + nrm[i] * (side * (d + half))).surface;
+                        if (surfaceSpeedScore(g.adhesion, g.rolling_resistance, g.sink_drag_per_mps) < pass_cut) break;
+                        ok = d;
+                    }
+                    (side > 0 ? line.pass_left_m[i] : line.pass_right_m[i]) = std::min(ok, room);
+                }
             }
             line.length_m = s;
             // Curvature over ±2 stations, then averaged with its neighbours: the

@@ -287,6 +287,26 @@ void planGroundFrom(const std::vector<PlanSample>& samples, const std::vector<Pl
     }
 }
 
+void findCorners(const RacingLine& line, std::vector<std::int8_t>& side, std::vector<float>& distance_m,
+                 std::vector<std::uint16_t>& stations) {
+    const std::size_t n = line.size();
+    side.assign(n, 0);
+    distance_m.assign(n, 0.0f);
+    stations.assign(n, 0);
+    for (std::size_t i = 0; i < n; ++i) {
+        double d = 0.0;
+        for (std::size_t k = 0, j = i; k < n && d <= kCornerLookahead; ++k, j = (j + 1) % n) {
+            if (std::fabs(line.curvature[j]) > kCornerCurvature) {
+                side[i] = line.curvature[j] > 0.0 ? 1 : -1;
+                distance_m[i] = static_cast<float>(d);
+                stations[i] = static_cast<std::uint16_t>(std::min<std::size_t>(k, 65535));
+                break;
+            }
+            d += (line.points[(j + 1) % n] - line.points[j]).length();
+        }
+    }
+}
+
 namespace {
 
 std::uint64_t fingerprintOf(const RaceCourse& c) {
@@ -320,6 +340,7 @@ std::shared_ptr<const RaceCourse> computeCourse(const LevelDef& level, const Veh
     c->points = planPoints(c->line, ground, 0.5 * vehicle.body.width_m);
     c->samples = planSamples(c->line, ground, 0.5 * vehicle.body.width_m);
     for (const SurfaceDef& s : ground.surfaces()) c->level_grip.push_back(planGrip(s));
+    findCorners(c->line, c->next_corner_side, c->next_corner_m, c->next_corner_stations);
     c->fingerprint = fingerprintOf(*c);
     return c;
 }

@@ -13,6 +13,15 @@ Vec2 dragForce(Vec2 v_local, Vec2 drag_constant) {
     return {drag_constant.x * v_local.x * speed, drag_constant.y * v_local.y * speed};
 }
 
+double slipstreamReduction(double gap_m, double lateral_m, double wake_length_m, double wake_half_width_m,
+                           double max_reduction) {
+    if (!(gap_m > 0.0) || !(gap_m < wake_length_m) || !(wake_half_width_m > 0.0)) return 0.0;
+    const double along = 1.0 - gap_m / wake_length_m;
+    const double across = 1.0 - std::fabs(lateral_m) / wake_half_width_m;
+    if (!(across > 0.0)) return 0.0;
+    return max_reduction * along * across;
+}
+
 double normalForce(double mass_kg, double grade_rad) {
     return mass_kg * kGravity * std::cos(grade_rad);
 }

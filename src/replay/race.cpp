@@ -11,6 +11,7 @@
 #include "traction/level_io.hpp"
 #include "traction/limits.hpp"
 #include "defs/byte_codec.hpp"
+#include <nlohmann/json.hpp>
 
 namespace traction {
 
@@ -22,6 +23,11 @@ constexpr double kIncidentSpeed = 1.0;
 constexpr double kStartStagger = 0.6;
 // Gap between grid rows, bumper to bumper, m.
 constexpr double kRowGap = 3.0;
+// A pass counts once the passer has stayed ahead this long, s (cars side by
+// side trade places tick by tick: that is not a pass yet).
+constexpr double kOvertakeHold = 1.0;
+// The order on the road is looked at every this many ticks.
+constexpr std::uint64_t kOrderEvery = 6;
 
 std::size_t nearestStation(const RacingLine& line, Vec2 p) {
     std::size_t best = 0;
@@ -116,10 +122,23 @@ struct Race::Impl {
     /// the World records from resumed_at on.
     std::vector<InputTape> tapes_before;
     std::uint64_t resumed_at = 0;
+    // The order on the road, for the overtakes: each car's distance in laps
+    // (from its station on its course's line, carried across the finish),
+    // and for each pair who was ahead when last counted and how long the
+    // other has been (a pass counts once it holds for kOvertakeHold).
+    std::vector<double> dist_laps;
+    std::vector<std::uint64_t> road_station;
+    std::vector<std::int8_t> pair_ahead;   ///< [i·n + j], i < j: 1 when i was ahead
+    std::vector<std::uint32_t> pair_flip;  ///< ticks the order has been the other way
+    std::vector<std::vector<int>> lap_chart;
+    std::vector<RaceOvertake> overtakes;
 
     double skillOf(std::size_t i) const { return config.skills.empty() ? config.skill : config.skills[i]; }
     InputTape tapeOf(std::size_t i) const;
     void driverConfigs();
+    /// The cars' stations and distances now; `first`: found anew (the start).
+    void followRoad(bool first);
+    void countOvertakes();
 };
 
 namespace {
@@ -178,6 +197,76 @@ void Race::Impl::driverConfigs() {
     }
 }
 
+void Race::Impl::followRoad(bool first) {
+    const std::size_t nc = ids.size();
+    if (first) {
+        dist_laps.assign(nc, 0.0);
+        road_station.assign(nc, 0);
+    }
+    for (std::size_t i = 0; i < nc; ++i) {
+        const RacingLine& line = drivers.driver(i).course().line;
+        const Vec2 p = world->state(ids[i]).position;
+        const std::size_t n = line.size();
+        // Near where it was (the whole line at the start).
+        std::size_t best = static_cast<std::size_t>(road_station[i]);
+        double bd = 1e300;
+        auto look = [&](std::size_t k) {
+            const Vec2 d = line.points[k] - p;
+            if (dot(d, d) < bd) bd = dot(d, d), best = k;
+        };
+        if (first) {
+            for (std::size_t k = 0; k < n; ++k) look(k);
+        } else {
+            const std::size_t at = static_cast<std::size_t>(road_station[i]);
+            for (std::size_t k = 0; k <= 40; ++k) look((at + k) % n), look((at + n - k % n) % n);
+        }
+        const double s_now = line.s_m[best], L = line.length_m;
+        if (first) {
+            // Behind the finish (the line's station 0) or past it.
+            dist_laps[i] = s_now < 0.5 * L ? s_now / L : s_now / L - 1.0;
+        } else {
+            double ds = s_now - line.s_m[static_cast<std::size_t>(road_station[i])];
+            if (ds > 0.5 * L) ds -= L;
+            if (ds < -0.5 * L) ds += L;
+            dist_laps[i] += ds / L;
+        }
+        road_station[i] = best;
+    }
+    if (first) {
+        pair_ahead.assign(nc * nc, 0);
+        pair_flip.assign(nc * nc, 0);
+        for (std::size_t i = 0; i < nc; ++i)
+            for (std::size_t j = i + 1; j < nc; ++j) pair_ahead[i * nc + j] = dist_laps[i] >= dist_laps[j] ? 1 : -1;
+    }
+}
+
+void Race::Impl::countOvertakes() {
+    const std::size_t nc = ids.size();
+    const auto hold = static_cast<std::uint32_t>(kOvertakeHold * config.tick_hz);
+    for (std::size_t i = 0; i < nc; ++i)
+        for (std::size_t j = i + 1; j < nc; ++j) {
+            const std::size_t k = i * nc + j;
+            // (Not once either has finished: the race between them is over.)
+            if (cars[i].finished || cars[j].finished) {
+                pair_flip[k] = 0;
+                continue;
+            }
+            const std::int8_t now = dist_laps[i] >= dist_laps[j] ? 1 : -1;
+            if (now == pair_ahead[k]) {
+                pair_flip[k] = 0;
+                continue;
+            }
+            pair_flip[k] += static_cast<std::uint32_t>(kOrderEvery);
+            if (pair_flip[k] < hold) continue;
+            pair_ahead[k] = now;
+            pair_flip[k] = 0;
+            const int passer = static_cast<int>(now > 0 ? i : j), passed = static_cast<int>(now > 0 ? j : i);
+            overtakes.push_back({tick, passer, passed, cars[static_cast<std::size_t>(passer)].laps + 1});
+            ++cars[static_cast<std::size_t>(passer)].overtakes;
+            ++cars[static_cast<std::size_t>(passed)].overtaken;
+        }
+}
+
 Race::Race(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 Race::~Race() = default;
 
@@ -229,6 +318,7 @@ Race::Race(const std::string& level_ref, std::shared_ptr<const LevelDef> level, 
     r.cars.resize(r.ids.size());
     r.lap_start.assign(r.ids.size(), 0);
     r.finish_tick.assign(r.ids.size(), 0);
+    r.followRoad(true);
 }
 
 bool Race::over() const { return impl_->tick >= impl_->max_ticks || impl_->finished >= impl_->ids.size(); }
@@ -278,6 +368,10 @@ void Race::step() {
             rc.lap_times_s.push_back(static_cast<double>(tick - r.lap_start[i]) / cfg.tick_hz);
             r.lap_start[i] = tick;
             rc.laps = p.laps;
+            if (r.lap_chart.size() < static_cast<std::size_t>(rc.laps)) r.lap_chart.resize(static_cast<std::size_t>(rc.laps));
+            std::vector<int>& across = r.lap_chart[static_cast<std::size_t>(rc.laps) - 1];
+            across.push_back(static_cast<int>(i));
+            rc.positions_by_lap.push_back(static_cast<int>(across.size()));
             if (rc.laps >= cfg.laps) {
                 rc.finished = true;
                 r.finish_tick[i] = tick;
@@ -285,6 +379,8 @@ void Race::step() {
             }
         }
     }
+    r.followRoad(false);
+    if (tick % kOrderEvery == 0) r.countOvertakes();
     if (cfg.after_tick) cfg.after_tick(world);
 }
 
@@ -296,6 +392,9 @@ RaceResult Race::result() const {
     RaceResult result;
     result.predicted_lap_s = r.predicted_lap_s;
     result.cars = r.cars;
+    result.lap_chart = r.lap_chart;
+    result.laps = cfg.laps;
+    result.overtakes = r.overtakes;
     const std::uint64_t tick = r.tick;
     ReplayDef& rp = result.replay;
     rp.level = r.level_ref;
@@ -312,6 +411,9 @@ RaceResult Race::result() const {
         RaceCarResult& rc = result.cars[i];
         const RaceDriver& driver = r.drivers.driver(i);
         rc.car = static_cast<int>(i);
+        rc.skill = r.skillOf(i);
+        rc.vehicle = r.vehicles[i].def->name;
+        rc.mistakes = driver.mistakes();
         rc.stuck_s = driver.stuckSeconds();
         rc.replans = driver.replans();
         rc.total_s = static_cast<double>(rc.finished ? r.finish_tick[i] : tick) / cfg.tick_hz;
@@ -395,11 +497,21 @@ template <class A> void io(A& a, RaceCarResult::Impact& i) {
 }
 
 template <class A> void io(A& a, double& d) { a.f(d, "number"); }
+template <class A> void io(A& a, int& d) { a.f(d, "number"); }
+template <class A> void io(A& a, std::uint32_t& d) { a.f(d, "number"); }
+template <class A> void io(A& a, std::int8_t& d) {
+    std::uint8_t b = static_cast<std::uint8_t>(d);
+    a.f(b, "order");
+    d = static_cast<std::int8_t>(b);
+}
+template <class A> void io(A& a, RaceOvertake& o) { a.f(o.tick, "overtake"), a.f(o.car, "overtake"), a.f(o.passed, "overtake"), a.f(o.lap, "overtake"); }
+template <class A> void io(A& a, std::vector<int>& v);
 template <class A, class T> void list(A& a, std::vector<T>& v, std::size_t min_item, const char* what) {
     const std::size_t n = a.count(v.size(), min_item, what);
     if (A::reading) v.resize(n);
     for (T& x : v) io(a, x);
 }
+template <class A> void io(A& a, std::vector<int>& v) { list(a, v, 4, "cars"); }
 
 /// The race's own part, in order: how it was set up, then each car's race so far.
 template <class A> void io(A& a, Race::Impl& r, std::vector<std::uint32_t>& ids, std::vector<InputTape>& tapes) {
@@ -422,6 +534,7 @@ template <class A> void io(A& a, Race::Impl& r, std::vector<std::uint32_t>& ids,
             if (!(k >= 0.0 && k <= 1.0)) a.refuse("a skill of " + std::to_string(k));
         r.replay_cars.resize(cars), r.vehicles.resize(cars), r.cars.resize(cars);
         r.lap_start.resize(cars), r.finish_tick.resize(cars), ids.resize(cars), tapes.resize(cars);
+        r.dist_laps.resize(cars), r.road_station.resize(cars);
     }
     for (std::size_t i = 0; i < cars; ++i) {
         ReplayCar& car = r.replay_cars[i];
@@ -441,7 +554,25 @@ template <class A> void io(A& a, Race::Impl& r, std::vector<std::uint32_t>& ids,
         a.f(res.wall_contacts, "wall contacts");
         list(a, res.wall_impacts, 21, "impacts");
         a.f(res.car_contacts, "car contacts");
+        a.f(res.overtakes, "overtakes"), a.f(res.overtaken, "overtaken");
+        list(a, res.positions_by_lap, 4, "positions by lap");
+        a.f(r.dist_laps[i], "distance"), a.f(r.road_station[i], "station");
         io(a, tapes[i]);
+    }
+    list(a, r.pair_ahead, 1, "order");
+    list(a, r.pair_flip, 4, "order");
+    list(a, r.lap_chart, 8, "lap chart");
+    list(a, r.overtakes, 20, "overtakes");
+    if (A::reading) {
+        if (r.pair_ahead.size() != std::size_t{cars} * cars || r.pair_flip.size() != r.pair_ahead.size())
+            a.refuse("the order of " + std::to_string(r.pair_ahead.size()) + " pairs for " + std::to_string(cars) + " cars");
+        for (const std::vector<int>& lap : r.lap_chart)
+            for (int k : lap)
+                if (k < 0 || static_cast<std::uint32_t>(k) >= cars) a.refuse("car " + std::to_string(k) + " in the lap chart");
+        for (const RaceOvertake& o : r.overtakes)
+            if (o.car < 0 || o.passed < 0 || static_cast<std::uint32_t>(o.car) >= cars ||
+                static_cast<std::uint32_t>(o.passed) >= cars)
+                a.refuse("an overtake of car " + std::to_string(o.car));
     }
     a.f(r.tick, "tick");
     std::uint64_t finished = r.finished;
@@ -510,6 +641,9 @@ std::unique_ptr<Race> Race::resume(const std::uint8_t* data, std::size_t size, s
     r.tapes_before = std::move(tapes);
     r.resumed_at = r.tick;
     if (r.world->tick() != r.tick) head.refuse("the race's tick differs from the World's (corrupted)");
+    for (std::size_t i = 0; i < r.ids.size(); ++i)
+        if (r.road_station[i] >= r.drivers.driver(i).course().line.size())
+            head.refuse("car " + std::to_string(i + 1) + "'s station beyond its line (corrupted)");
     return std::unique_ptr<Race>(new Race(std::move(impl)));
 }
 
@@ -521,8 +655,60 @@ RaceResult runRace(const std::string& level_ref, std::shared_ptr<const LevelDef>
     return race.result();
 }
 
+std::string raceResultsJson(const RaceResult& res) {
+    using nlohmann::json;
+    json cars = json::array();
+    for (const RaceCarResult& c : res.cars) {
+        json positions = json::array();
+        for (int p : c.positions_by_lap) positions.push_back(p);
+        cars.push_back({{"car", c.car + 1},
+                        {"grid", c.car + 1},
+                        {"vehicle", c.vehicle},
+                        {"skill", c.skill},
+                        {"position", c.position},
+                        {"finished", c.finished},
+                        {"laps", c.laps},
+                        {"lap_times_s", c.lap_times_s},
+                        {"best_lap_s", c.best_lap_s},
+                        {"total_s", c.total_s},
+                        {"wall_contacts", c.wall_contacts},
+                        {"car_contacts", c.car_contacts},
+                        {"stuck_s", c.stuck_s},
+                        {"mistakes", c.mistakes},
+                        {"overtakes", c.overtakes},
+                        {"overtaken", c.overtaken},
+                        {"positions_by_lap", positions}});
+        if (!c.finished) cars.back()["why_not"] = c.why_not;
+    }
+    json chart = json::array();
+    for (const std::vector<int>& lap : res.lap_chart) {
+        json order = json::array();
+        for (int c : lap) order.push_back(c + 1);
+        chart.push_back(order);
+    }
+    json passes = json::array();
+    const double hz = res.replay.tick_hz;
+    for (const RaceOvertake& o : res.overtakes)
+        passes.push_back({{"time_s", static_cast<double>(o.tick) / hz}, {"car", o.car + 1}, {"passed", o.passed + 1}, {"lap", o.lap}});
+    json order = json::array();
+    for (int c : res.order) order.push_back(c + 1);
+    json j = {{"format", "traction-race-results"},
+              {"version", 1},
+              {"level", res.replay.level},
+              {"laps", res.laps},
+              {"ticks", res.ticks},
+              {"tick_hz", hz},
+              {"state_hash", hashToHex(res.state_hash)},
+              {"predicted_lap_s", res.predicted_lap_s},
+              {"finishing_order", order},
+              {"cars", cars},
+              {"lap_chart", chart},
+              {"overtakes", passes}};
+    return j.dump(2) + "\n";
+}
+
 std::string raceTable(const RaceResult& res) {
-    std::string out = "pos  car  laps  best lap   total     gap       walls  cars  stuck\n";
+    std::string out = "pos  car  laps  best lap   total     gap       walls  cars  passes  stuck\n";
     const RaceCarResult* winner = res.order.empty() ? nullptr : &res.cars[static_cast<std::size_t>(res.order[0])];
     char buf[256];
     for (int idx : res.order) {
@@ -537,8 +723,9 @@ std::string raceTable(const RaceResult& res) {
         char total[32];
         if (c.finished) std::snprintf(total, sizeof total, "%.2f s", c.total_s);
         else std::snprintf(total, sizeof total, "DNF");
-        std::snprintf(buf, sizeof buf, "%-4d %-4d %-5d %-10s %-9s %-9s %-6d %-5d %.1f s%s%s\n", c.position, c.car + 1,
-                      c.laps, best, total, gap, c.wall_contacts, c.car_contacts, c.stuck_s, c.finished ? "" : "  ",
+        std::snprintf(buf, sizeof buf, "%-4d %-4d %-5d %-10s %-9s %-9s %-6d %-5d %-7d %.1f s%s%s\n", c.position,
+                      c.car + 1, c.laps, best, total, gap, c.wall_contacts, c.car_contacts, c.overtakes, c.stuck_s,
+                      c.finished ? "" : "  ",
                       c.finished ? "" : c.why_not.c_str());
         out += buf;
     }

@@ -662,7 +662,9 @@ void VehicleRuntime::stageTyreForces(double dt) {
 
     // Drag on the chassis per axis of the vehicle frame (thesis §4.2).
     const b2Rot& cq = chassis->GetTransform().q;
-    const Vec2 drag = toWorld(cq, dragForce(state.local_velocity, model.drag_constant));
+    Vec2 drag_local = dragForce(state.local_velocity, model.drag_constant);
+    drag_local.x *= drag_scale;  // in another car's wake (the slipstream stage)
+    const Vec2 drag = toWorld(cq, drag_local);
 
     // Rotating inertia (defect 6): a rolling wheel turns with the road, so
     // the car's acceleration also spins up its wheels and, through a closed

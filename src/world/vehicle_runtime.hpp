@@ -147,6 +147,9 @@ public:
 
     VehicleId id;
     GameLoad game_load;  ///< applied at the next tyre-force stage, then cleared
+    /// The share of its frontal drag it feels this tick (1 − the slipstream's
+    /// reduction behind another car; World::Impl::stageWake sets it).
+    double drag_scale = 1.0;
     std::shared_ptr<const VehicleDef> def;
     VehicleModel model;
     DriverInput input;

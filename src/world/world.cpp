@@ -11,6 +11,7 @@
 #include "traction/level_checkpoints.hpp"
 #include "traction/level_ground.hpp"
 #include "traction/physics/constants.hpp"
+#include "traction/physics/resistance.hpp"
 #include "traction/vehicle_io.hpp"
 #include "body_tags.hpp"
 #include "level_bodies.hpp"
@@ -458,6 +459,58 @@ void World::Impl::checkProps() {
     }
 }
 
+void World::Impl::stageWake() {
+    // Which car drives in whose wake, from the poses and velocities at the
+    // tick's start (every car sees the same world, whatever the order).
+    // The cars sorted by x (kept from tick to tick: insertion sort on a
+    // nearly sorted list is one pass), each compared with those within the
+    // longest wake along x: no per-tick work beyond the neighbours.
+    const std::size_t n = vehicles.size();
+    double reach = 0.0;
+    for (const auto& v : vehicles) {
+        v->drag_scale = 1.0;
+        reach = std::max(reach, v->def->body.wake_length_m + v->def->body.length_m);
+    }
+    if (n < 2 || reach <= 0.0) return;
+    if (wake_order.size() != n) {
+        wake_order.resize(n);
+        for (std::size_t i = 0; i < n; ++i) wake_order[i] = static_cast<std::uint32_t>(i);
+    }
+    auto x = [&](std::uint32_t i) { return vehicles[i]->state.position.x; };
+    for (std::size_t i = 1; i < n; ++i) {
+        const std::uint32_t k = wake_order[i];
+        std::size_t j = i;
+        for (; j > 0 && x(wake_order[j - 1]) > x(k); --j) wake_order[j] = wake_order[j - 1];
+        wake_order[j] = k;
+    }
+    constexpr double kMinSpeed = 5.0;  // m/s: slower, no wake worth the name
+    for (std::size_t a = 0; a < n; ++a) {
+        VehicleRuntime& f = *vehicles[wake_order[a]];
+        const VehicleState& fs = f.state;
+        if (f.held || fs.speed_mps < kMinSpeed) continue;
+        const Vec2 way = fs.velocity * (1.0 / fs.speed_mps);
+        double best = 0.0;
+        for (int dir : {-1, 1}) {
+            for (std::size_t b = a;;) {
+                if (dir < 0 ? b == 0 : b + 1 == n) break;
+                b = dir < 0 ? b - 1 : b + 1;
+                const VehicleRuntime& l = *vehicles[wake_order[b]];
+                const Vec2 d = l.state.position - fs.position;
+                if (std::fabs(d.x) > reach) break;
+                if (l.held || l.state.speed_mps < kMinSpeed) continue;
+                // The leader going the same way (within ~35°).
+                if (dot(l.state.velocity, way) < 0.8 * l.state.speed_mps) continue;
+                const BodyDef& lb = l.def->body;
+                const double gap = dot(d, way) - 0.5 * (lb.length_m + f.def->body.length_m);
+                const double lateral = d.x * way.y - d.y * way.x;
+                best = std::max(best, physics::slipstreamReduction(gap, lateral, lb.wake_length_m, 0.5 * lb.width_m +
+                                                                   0.5 * f.def->body.width_m, lb.wake_drag_reduction));
+            }
+        }
+        f.drag_scale = 1.0 - best;
+    }
+}
+
 void World::step() {
     const bool just_rebuilt = impl_->just_rebuilt;  // before notInHook clears it
     impl_->notInHook("World::step");
@@ -473,6 +526,7 @@ void World::step() {
     // steps never carry over, so no save can change them).
     if (w.config.neutral_saves && !just_rebuilt) w.canonicalise();
     const Ground& ground = w.sampling();
+    w.stageWake();  // slipstream: each car's drag behind the others, from where all are now
     // The named stages of one tick. Before the Box2D step a vehicle reads
     // only its own bodies and the ground, so its stages run back to back
     // (one pass over memory) and every vehicle still sees the same world.

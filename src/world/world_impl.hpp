@@ -185,6 +185,9 @@ struct World::Impl : b2ContactListener {
         throw std::out_of_range("World: no vehicle with id " + std::to_string(id));
     }
     VehicleRuntime& find(VehicleId id) const { return *vehicles[indexOf(id)]; }
+    /// The slipstream stage (before the cars' own stages): drag_scale of each.
+    void stageWake();
+    std::vector<std::uint32_t> wake_order;  ///< vehicles' indices by x, kept between ticks
 
     std::shared_ptr<const Ground> ground;
     detail::TunedGround tuned;

@@ -129,9 +129,9 @@ TEST(DriverState, BadBytesAreRefusedByNameAndChangeNothing) {
     const double two = 2.0;
     std::memcpy(skill.data() + 24, &two, 8);
     EXPECT_NE(refusal(skill).find("skill 2.000000 outside 0..1"), std::string::npos) << refusal(skill);
-    auto nan = good;     // a number of its memory: its offset beside the line (after ticks, station, located, check_at)
+    auto nan = good;     // a number of its memory: its offset beside the line (after the config, then ticks, station, located, check_at)
     const double not_a_number = std::nan("");
-    std::memcpy(nan.data() + 24 + 8 + 8 + 1 + 8 + 8 + 8 + 1 + 8, &not_a_number, 8);
+    std::memcpy(nan.data() + 24 + 8 + 8 + 1 + 8 + 8 + 8 + 8 + 1 + 8, &not_a_number, 8);
     EXPECT_NE(refusal(nan).find("offset_m is nan"), std::string::npos) << refusal(nan);
     EXPECT_EQ(d.saveState(), before);  // every refusal left it as it was
     // A set's bytes naming a car the World has not.

@@ -50,3 +50,18 @@ TEST(RollingResistance, IsCoefficientTimesNormalForce) {
     EXPECT_NEAR(rollingResistanceForce(0.015, normalForce(2200.0, 0.0)), 323.73, 0.01);
     EXPECT_EQ(rollingResistanceForce(0.0, 1000.0), 0.0);
 }
+
+// The slipstream (docs/physics.md, "Slipstream"): the reduction right
+// behind, linear to nothing at the wake's length and at its edge.
+TEST(Slipstream, FallsLinearlyBehindAndToTheSide) {
+    EXPECT_DOUBLE_EQ(slipstreamReduction(1e-9, 0.0, 30.0, 2.1, 0.35), 0.35 * (1.0 - 1e-9 / 30.0));
+    EXPECT_DOUBLE_EQ(slipstreamReduction(15.0, 0.0, 30.0, 2.1, 0.35), 0.175);
+    EXPECT_DOUBLE_EQ(slipstreamReduction(15.0, 1.05, 30.0, 2.1, 0.35), 0.0875);
+    EXPECT_DOUBLE_EQ(slipstreamReduction(15.0, -1.05, 30.0, 2.1, 0.35), 0.0875);
+    EXPECT_EQ(slipstreamReduction(30.0, 0.0, 30.0, 2.1, 0.35), 0.0);   // at the wake's end
+    EXPECT_EQ(slipstreamReduction(10.0, 2.1, 30.0, 2.1, 0.35), 0.0);   // at its edge
+    EXPECT_EQ(slipstreamReduction(0.0, 0.0, 30.0, 2.1, 0.35), 0.0);    // overlapping: beside, no wake
+    EXPECT_EQ(slipstreamReduction(-3.0, 0.0, 30.0, 2.1, 0.35), 0.0);
+    EXPECT_EQ(slipstreamReduction(5.0, 0.0, 0.0, 2.1, 0.35), 0.0);     // no wake at all
+    EXPECT_EQ(slipstreamReduction(std::nan(""), 0.0, 30.0, 2.1, 0.35), 0.0);
+}

@@ -599,3 +599,49 @@ TEST(DriftCar, TheThesisCarsHaveNoneOfItsAssists) {
 
 }  // namespace
 }  // namespace traction
+
+namespace traction {
+namespace {
+
+// The slipstream in the World: a car 6 m behind another, both coasting from
+// 120 km/h on asphalt, keeps more speed than the one in front (less drag) and
+// than a car alone; beside the leader (5 m to the side) it gets nothing.
+double coastBehind(double behind_m, double side_m, bool leader) {
+    World world(test::uniform("asphalt"), WorldConfig{60.0});
+    const double v = physics::kmhToMps(120.0);
+    const VehicleDef& def = *test::bundled("buggy");
+    if (leader) {
+        const auto l = world.addVehicle(test::bundled("buggy"), Pose{{0.0, 0.0}, 0.0});
+        world.resetVehicle(l, Pose{{0.0, 0.0}, 0.0}, Vec2{v, 0.0});
+    }
+    const Vec2 at{-(behind_m + def.body.length_m), side_m};
+    const auto f = world.addVehicle(test::bundled("buggy"), Pose{at, 0.0});
+    world.resetVehicle(f, Pose{at, 0.0}, Vec2{v, 0.0});
+    for (int i = 0; i < 180; ++i) world.step();
+    return world.state(f).speed_mps;
+}
+
+}  // namespace
+
+TEST(Slipstream, ACarInAnothersWakeKeepsMoreSpeed) {
+    const double alone = coastBehind(6.0, 0.0, false);
+    const double behind = coastBehind(6.0, 0.0, true);
+    const double beside = coastBehind(6.0, 5.0, true);
+    std::printf("coasting 3 s from 120 km/h: alone %.3f m/s, 6 m behind %.3f, 6 m behind and 5 m aside %.3f\n", alone,
+                behind, beside);
+    EXPECT_GT(behind, alone + 0.2);
+    EXPECT_NEAR(beside, alone, 1e-5);
+    // No wake in the data: no slipstream.
+    World world(test::uniform("asphalt"), WorldConfig{60.0});
+    auto still = std::make_shared<VehicleDef>(*test::bundled("buggy"));
+    still->body.wake_length_m = 0.0;
+    const double v = physics::kmhToMps(120.0);
+    const auto l = world.addVehicle(still, Pose{{0.0, 0.0}, 0.0});
+    const auto f = world.addVehicle(test::bundled("buggy"), Pose{{-10.8, 0.0}, 0.0});
+    world.resetVehicle(l, Pose{{0.0, 0.0}, 0.0}, Vec2{v, 0.0});
+    world.resetVehicle(f, Pose{{-10.8, 0.0}, 0.0}, Vec2{v, 0.0});
+    for (int i = 0; i < 180; ++i) world.step();
+    EXPECT_NEAR(world.state(f).speed_mps, alone, 1e-5);  // (another body in the Box2D world: a float apart)
+}
+
+}  // namespace traction

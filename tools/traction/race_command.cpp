@@ -50,6 +50,9 @@ const char* const kRaceUsage =
     "                      cars, drivers and laps come from the file)\n"
     "  --out REPLAY.json   the race as a replay with an expect block (hash, laps)\n"
     "  --summary OUT.json  the replay's summary, as traction run --summary writes it\n"
+    "  --results OUT.json  the results: per car (from 1) its grid place, vehicle, skill,\n"
+    "                      place, laps, lap times, contacts, overtakes, place at each lap;\n"
+    "                      the lap chart and every overtake (docs/ai.md, \"Results\")\n"
     "  --video FILE.mp4    the race as a video (H.264 in MP4, HUD and positions drawn in)\n"
     "  --camera C          the video's camera: leader (default: follows whoever leads), follow\n"
     "                      (--car N), look-ahead, chase, overview (the whole level, every car\n"
@@ -86,7 +89,7 @@ std::string replayRef(const std::string& arg, const fs::path& out_dir) {
 }  // namespace
 
 int raceCommand(const Args& args) {
-    std::string level_arg, out, summary, vehicle = "buggy", resume, save_path;
+    std::string level_arg, out, summary, results, vehicle = "buggy", resume, save_path;
     std::vector<std::string> skills, vehicles;
     long long save_tick = -1;
     RaceConfig cfg;
@@ -117,6 +120,7 @@ int raceCommand(const Args& args) {
         } else if (a == "--resume") resume = value();
         else if (a == "--out") out = value();
         else if (a == "--summary") summary = value();
+        else if (a == "--results") results = value();
         else if (arg.isOption()) throw UsageError("unknown option \"" + a + "\"");
         else if (level_arg.empty()) level_arg = a;
         else throw UsageError("race takes one LEVEL");
@@ -205,6 +209,13 @@ int raceCommand(const Args& args) {
             return 2;
         }
         std::printf("wrote %s\n", out.c_str());
+    }
+    if (!results.empty()) {
+        if (std::string error; !writeFileAtomically(results, raceResultsJson(res), error)) {
+            std::fprintf(stderr, "traction race: %s\n", error.c_str());
+            return 2;
+        }
+        std::printf("wrote %s\n", results.c_str());
     }
     if (!summary.empty()) {
         ReplayDef replay = res.replay;

@@ -13,6 +13,16 @@ double dragConstant(double area_m2, double cd, double rho);
 /// drag_constant: per-axis constants from dragConstant() (negative), N·s²/m².
 Vec2 dragForce(Vec2 v_local, Vec2 drag_constant);
 
+/// The share of its frontal drag a car loses in another's wake (the
+/// slipstream; not in the thesis, docs/physics.md): `max_reduction` right
+/// behind the leader, falling linearly to 0 at `wake_length_m` behind it and
+/// at `wake_half_width_m` to either side of its axis. gap_m: from the
+/// leader's tail to the follower's nose along the follower's way, m (≤ 0:
+/// beside or ahead, no wake); lateral_m: the leader's axis from the
+/// follower's centre, m. Returns [0, max_reduction].
+double slipstreamReduction(double gap_m, double lateral_m, double wake_length_m, double wake_half_width_m,
+                           double max_reduction);
+
 /// Normal force of the ground on the whole car, N: m·g·cos θ (thesis §2.1.1).
 /// mass_kg: kg; grade_rad: slope angle θ, rad.
 double normalForce(double mass_kg, double grade_rad);
