@@ -25,7 +25,7 @@
 namespace traction {
 
 struct RaceDriverConfig {
-    /// 0..1: the grip fraction the plan uses (0.80 at 0 to 0.92 at 1), how
+    /// 0..1: the grip fraction the plan uses (0.76 at 0 to 0.92 at 1), how
     /// closely it keeps to its line (an offset wandering up to 1.5 m at 0),
     /// and how often it looks at the other cars (every tick at 1, every 6th at 0).
     double skill = 1.0;

@@ -59,6 +59,8 @@ namespace traction::driver_detail {
     X(std::int32_t, mistake_side, 0, "the corner's inside then, +1 left, -1 right")                  \
     X(std::int32_t, mistakes, 0, "mistakes so far")                                                  \
     X(double, slide_s, 0.0, "how long the rear has been sliding, s")                                 \
+    X(double, held_s, 0.0, "how long the car ahead has kept it under its plan, s")                   \
+    X(bool, attacking, false, "closing up behind a slower car to pass it")                            \
     X(bool, conceding, false, "a car beside it on the inside of the next corner: it gives way")
 
 struct DriverMemory {

@@ -27,8 +27,8 @@ std::uint64_t splitmix(std::uint64_t& x) {
 double unitFrom(std::uint64_t& x) { return static_cast<double>(splitmix(x) >> 11) * (1.0 / 9007199254740992.0); }
 
 // Tunings of the driver, each with its unit and why.
-constexpr double kGripAtSkill0 = 0.80;      // grip fraction of a skill-0 driver
-constexpr double kGripPerSkill = 0.08;      // more for each unit of skill
+constexpr double kGripAtSkill0 = 0.76;      // grip fraction of a skill-0 driver (a lap ~7 % slower)
+constexpr double kGripPerSkill = 0.16;      // more for each unit of skill
 constexpr double kWanderAtSkill0 = 1.5;     // line wander of a skill-0 driver, m
 constexpr double kReactTime = 0.2;          // s ahead it reads the plan (a driver looks ahead)
 constexpr double kLostDistance = 15.0;      // m off its station: search the whole line again
@@ -45,9 +45,11 @@ constexpr double kSideRoom = 1.0;           // m kept between cars side by side
 constexpr double kYawDamping = 0.12;        // rad of steering per rad/s of yaw-rate error (s)
 constexpr double kPassLookTime = 1.0;       // s of road ahead a pass needs room beside the line for
 constexpr double kPassSqueeze = 0.4;        // m less room between cars beside each other at aggression 1
-constexpr double kPassStartGap = 8.0;
+constexpr double kPassStartGap = 4.0;
 constexpr double kDiveReach = 40.0;         // m before its braking point a corner counts as the next place to pass
-constexpr double kSlingGap = 3.0;           // m beyond kGapMin behind a car on a straight before it pulls out       // m beyond the gap it keeps within which it pulls out to pass
+constexpr double kSlingGap = 1.5;           // m beyond the attack gap behind a car on a straight before it pulls out
+constexpr double kAttackTime = 0.12;        // s of gap (plus kGapMin) a faster car closes to behind one it will pass       // m beyond the gap it keeps within which it pulls out to pass
+constexpr double kHeldBeforePass = 2.0;     // s held back behind a car before it counts as faster than it
 constexpr double kPassCoolDown = 1.5;       // s after a pass given up before it tries another
 constexpr double kMinBrakeInTurn = 0.15;    // pedal it may always use, however hard it turns
 constexpr double kPassPush = 0.06;          // of the plan's speed more beside a car it passes, at aggression 1
@@ -338,7 +340,7 @@ DriverInput RaceDriver::Impl::drive(const World& world, VehicleId self) {
     if ((m.ticks + self) % static_cast<std::uint64_t>(sense_every) == 0) {
         const double seen_dt = dt * sense_every;  // time since it last looked, s
         m.pass_cool_s = std::max(0.0, m.pass_cool_s - seen_dt);
-        double gap = 1e9, closing = 0.0, rival_speed = 0.0, rival_line_lat = 0.0;
+        double gap = 1e9, closing = 0.0, rival_speed = 0.0, rival_line_lat = 0.0, rival_lat = 0.0;
         VehicleId ahead_id = 0;
         double push = 0.0;
         bool alongside = false;
@@ -385,6 +387,7 @@ DriverInput RaceDriver::Impl::drive(const World& world, VehicleId self) {
                     closing = v_fwd - ov;
                     rival_speed = ov;
                     rival_line_lat = r_line_lat;
+                    rival_lat = lat;
                     ahead_id = id;
                 }
             }
@@ -413,6 +416,9 @@ DriverInput RaceDriver::Impl::drive(const World& world, VehicleId self) {
                                                     (2.0 * a_near)
                                               : 0.0;
         const double near = std::max(safe + std::max(0.0, closing) * 2.5 + 4.0, safe + stop_gap + 4.0);
+        // The gap a faster car closes to behind one it means to pass (on
+        // grippy ground: on ice it keeps the safe gap).
+        const double attack = std::min(safe, kGapMin + kAttackTime * v);
         // (Backing out is not interrupted: the traffic only sets its speed.)
         const bool recovering = m.mode == DriverMode::Reversing;
         // Room beside the line over the stretch it pulls out on (a second,
@@ -457,20 +463,25 @@ DriverInput RaceDriver::Impl::drive(const World& world, VehicleId self) {
         if (!recovering && m.mode != DriverMode::Overtaking && ahead_found && gap < near) {
             // Faster: closing on it, or its own plan a moment ahead quicker
             // than the rival goes now (it loses time behind it).
-            const bool faster = closing > 0.3 || planSpeedAt(20.0) > rival_speed + 0.5 - 0.5 * aggression;
+            // (Or held back behind it a while: a car a percent slower never
+            // opens a gap, but it costs time lap after lap.)
+            const bool faster = closing > 0.3 || planSpeedAt(20.0) > rival_speed + 0.5 - 0.5 * aggression ||
+                                m.held_s > kHeldBeforePass;
             // A car stopped ahead (not the grid's pulling away): go round it, slowly.
             const bool parked = started && rival_speed < 1.0;
             // (No passing on ground this slippery: there is no grip to spare.)
             const bool grippy = mu_ahead > 0.3;
             m.mode = DriverMode::Following;
+            m.attacking = started && faster && grippy;
             // (Out of the line only once it is close: within a few metres of
             // the gap it keeps, it pulls out and goes by.)
-            // On a straight it stays in the wake until it is right behind
-            // (the slipstream pulls it up), then slings out; toward a corner
-            // it dives for the inside from further back (it brakes later).
+            // It closes up behind on the line (in the wake: a line beside it
+            // through the corners is slower than the racing line), and pulls
+            // out only once it is right behind; toward a corner from a
+            // little further (it dives for the inside and brakes later).
             const double brake_reach = v * v / (2.0 * std::max(1.0, course->car.brake_decel_mps2)) + kDiveReach;
             const bool to_corner = inside != 0 && course->next_corner_m[m.station] < brake_reach;
-            const bool close = gap < (to_corner ? safe + kPassStartGap : kGapMin + kSlingGap);
+            const bool close = gap < attack + (to_corner ? kPassStartGap : kSlingGap);
             if ((started && faster && grippy && close && m.pass_cool_s <= 0.0) || parked) {
                 // The side: the inside of the next corner when it fits there
                 // (it arrives on the inside, brakes later and has the line),
@@ -498,6 +509,7 @@ DriverInput RaceDriver::Impl::drive(const World& world, VehicleId self) {
             }
         } else if (!recovering && m.mode != DriverMode::Overtaking) {
             m.mode = DriverMode::Racing;
+            m.attacking = false;
             if (!alongside) m.offset_goal_m = 0.0;
             if (!ahead_found || gap > near) m.pass_side = 0;  // (free again: the next pass picks its side anew)
         }
@@ -506,11 +518,11 @@ DriverInput RaceDriver::Impl::drive(const World& world, VehicleId self) {
         // it (on ice that is a long way); round a parked car at a crawl. The
         // car it passes holds it back only until it is beside it.
         if (ahead_found && gap < near) {
-            const bool passing = m.mode == DriverMode::Overtaking && ahead_id == m.pass_target;
-            const double apart = passing ? std::fabs(m.offset_m - target_line_lat) : 0.0;
+            // (How far beside it this car is, across its own heading.)
+            const double apart = std::fabs(rival_lat);
             // Half out of its lane already, it may close to a car's length
             // (a touch now is a glance, not a rear-ending); beside it, not held at all.
-            const double keep = apart >= 0.5 * width ? kGapMin : safe;
+            const double keep = apart >= 0.5 * width ? kGapMin : m.attacking ? attack : safe;
             if (apart < width + 0.3) {
                 const double a_stop = 0.6 * def.tyres.peak_mu * mu_ahead * kGravity;
                 const double rv = std::max(0.0, rival_speed);
@@ -551,6 +563,9 @@ DriverInput RaceDriver::Impl::drive(const World& world, VehicleId self) {
         }
         if (push != 0.0) m.offset_goal_m = m.offset_m + push;
         m.conceding = concede;
+        // Held back: the car ahead keeps it under its own plan.
+        const bool held = m.follow_speed_mps < planSpeedAt(along + std::max(1.0, v * kReactTime)) - 0.3;
+        m.held_s = held ? m.held_s + seen_dt : std::max(0.0, m.held_s - seen_dt);
     }
     // ---- mistakes: a driver below skill 1 gets a corner wrong now and then ----
     chooseMistake();

@@ -96,11 +96,14 @@ TEST_P(PackRace, EveryCarFinishesNoneIsStuckMoreThanFiveSecondsAnd120HzAgrees) {
     cfg.tick_hz = 120.0;
     const RaceResult fine = runRace(ref, level, "buggy", setup().vehicle, cfg, course);
     EXPECT_TRUE(fine.all_finished()) << raceTable(fine);
+    // The field's pace: the median of the cars' best laps (one car's best
+    // in a pack can be a lap in another's slipstream or a pass that came off).
     auto best = [](const RaceResult& x) {
-        double b = 1e9;
+        std::vector<double> b;
         for (const RaceCarResult& c : x.cars)
-            if (c.best_lap_s > 0.0) b = std::min(b, c.best_lap_s);
-        return b;
+            if (c.best_lap_s > 0.0) b.push_back(c.best_lap_s);
+        std::sort(b.begin(), b.end());
+        return b.empty() ? 1e9 : b[b.size() / 2];
     };
     EXPECT_NEAR(best(fine), best(r), 0.02 * best(r)) << raceTable(r) << raceTable(fine);
 }
