@@ -98,6 +98,14 @@ traction_layer_library(driver
 target_include_directories(traction_driver PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(traction_driver PUBLIC traction_world)
 
+# traction::race — a race's standings from a World: positions, laps, gaps,
+# wrong way and off track, the nearest point on the track (docs/race.md).
+# Above the driver (it may use the racing line), below the replays.
+traction_layer_library(race
+  race/standings.cpp)
+target_include_directories(traction_race PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(traction_race PUBLIC traction_driver)
+
 # traction::replay — replays, their io and runner, the autopilot and races.
 traction_layer_library(replay
   replay/autopilot.cpp
@@ -107,17 +115,18 @@ traction_layer_library(replay
   replay/replay_runner.cpp)
 target_include_directories(traction_replay PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(traction_replay
-  PUBLIC traction_driver
+  PUBLIC traction_race
   PRIVATE nlohmann_json::nlohmann_json)
 
 # traction::traction — what a game links: every layer above, from the
-# definitions to the replays (and traction::physics under them). One target;
+# definitions to the replays (and traction::physics under them), the race's
+# standings among them. One target;
 # Box2D and nlohmann-json stay private to the layers that use them.
 add_library(traction_core INTERFACE)
 add_library(traction::traction ALIAS traction_core)
 set_target_properties(traction_core PROPERTIES EXPORT_NAME traction)
 target_link_libraries(traction_core INTERFACE
-  traction_physics traction_defs traction_level traction_world traction_driver traction_replay)
+  traction_physics traction_defs traction_level traction_world traction_driver traction_race traction_replay)
 
 # traction::tiled — Tiled maps in and out (src/tiled/).
 add_subdirectory(tiled)
@@ -136,7 +145,8 @@ endif()
 # The core of the package: what plain find_package(traction) gives (Box2D and
 # nlohmann-json are all it needs). tiled, render and editor are components,
 # each its own export set (CMakeLists.txt, cmake/tractionConfig.cmake.in).
-install(TARGETS traction_physics traction_defs traction_level traction_world traction_driver traction_replay
+install(TARGETS traction_physics traction_defs traction_level traction_world traction_driver traction_race
+                traction_replay
                 traction_core
         EXPORT tractionTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

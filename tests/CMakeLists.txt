@@ -143,6 +143,9 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/world/tests.cmake)
 # The racing AI: line, speed plan, driver.
 include(${CMAKE_CURRENT_SOURCE_DIR}/driver/tests.cmake)
 
+# Race standings.
+include(${CMAKE_CURRENT_SOURCE_DIR}/race/tests.cmake)
+
 # Replays and headless runs.
 include(${CMAKE_CURRENT_SOURCE_DIR}/replay/tests.cmake)
 
