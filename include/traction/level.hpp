@@ -7,6 +7,7 @@
 //
 // Units: metres and degrees, as in the file. World x east, y north, angles
 // counter-clockwise from +x (heading_deg 0 faces +x, 90 faces +y).
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -59,10 +60,29 @@ struct LevelRegion {
     LevelNotes notes = {};
 };
 
+/// Collision categories (Box2D's filter bits; World: "Collision filters"):
+/// what each body is by default. Two bodies touch only when each one's
+/// category is in the other's mask.
+inline constexpr std::uint16_t kCategoryStatic = 0x0001;   ///< walls and static obstacles
+inline constexpr std::uint16_t kCategoryVehicle = 0x0002;  ///< cars
+inline constexpr std::uint16_t kCategoryProp = 0x0004;     ///< dynamic props
+inline constexpr std::uint16_t kMaskAll = 0xFFFF;          ///< touches every category
+
+/// A body's collision filter: the categories it is in and the ones it touches.
+struct CollisionFilter {
+    std::uint16_t category = kCategoryStatic;  ///< its category bits, not 0
+    std::uint16_t mask = kMaskAll;             ///< the categories it touches
+    /// Whether a body with this filter and one with `o` touch.
+    bool touches(const CollisionFilter& o) const { return (category & o.mask) != 0 && (o.category & mask) != 0; }
+    bool operator==(const CollisionFilter& o) const { return category == o.category && mask == o.mask; }
+    bool operator!=(const CollisionFilter& o) const { return !(*this == o); }
+};
+
 /// A static chain of wall segments (Box2D chain shape in the World).
 struct LevelWall {
     std::vector<Vec2> points;  ///< m, at least 2 (3 for a loop), no repeated neighbour
     bool loop = false;         ///< closes the last point back to the first
+    CollisionFilter filter{kCategoryStatic, kMaskAll};  ///< the file's "category" and "mask"
     LevelNotes notes = {};
 };
 
@@ -74,8 +94,14 @@ struct LevelObstacle {
     double friction = 0.5;         ///< contact friction against cars and walls (Box2D), —
     double ground_friction = 0.5;  ///< sliding friction μ of a prop on the ground: F = μ·m·g, —
     double restitution = 0.1;      ///< bounciness of contacts, [0, 1]
+    /// The file's "category" (0 when it has none: kCategoryStatic for a
+    /// static obstacle, kCategoryProp for a prop) and "mask".
+    std::uint16_t category = 0;
+    std::uint16_t mask = kMaskAll;
     LevelNotes notes = {};
 };
+/// The filter an obstacle's fixtures get: its category, or its kind's.
+CollisionFilter obstacleFilter(const LevelObstacle& o);
 
 struct LevelSpawn {
     Vec2 position;             ///< m, the car's centre
@@ -86,6 +112,15 @@ struct LevelSpawn {
 /// A line crossed in order; crossing the last completes a lap.
 struct LevelCheckpoint {
     Vec2 a, b;  ///< ends of the segment, m, not the same point
+    LevelNotes notes = {};
+};
+
+/// A named area that reports cars entering and leaving it (World::
+/// triggerEvents): a pit lane, a boost pad, a finish line a game draws. It
+/// has no body: nothing collides with it.
+struct LevelTrigger {
+    std::string name;  ///< not empty, unique in the level
+    LevelShape shape;  ///< a polygon, circle or rect, as a region's
     LevelNotes notes = {};
 };
 
@@ -116,6 +151,7 @@ struct LevelDef {
     std::vector<LevelObstacle> obstacles;
     std::vector<LevelSpawn> spawns;            ///< ordered: player 1 takes spawns[0]
     std::vector<LevelCheckpoint> checkpoints;  ///< in crossing order
+    std::vector<LevelTrigger> triggers;        ///< in file order: a trigger's index is its place here
     LevelDrivingLine driving_line;             ///< empty points when the file has none
     LevelNotes notes;                          ///< the file's top-level notes
     std::vector<LevelSurfaceNotes> surface_notes;  ///< notes of "surfaces" entries (and the table's, as "")
@@ -133,6 +169,7 @@ bool operator==(const LevelWall& a, const LevelWall& b);
 bool operator==(const LevelObstacle& a, const LevelObstacle& b);
 bool operator==(const LevelSpawn& a, const LevelSpawn& b);
 bool operator==(const LevelCheckpoint& a, const LevelCheckpoint& b);
+bool operator==(const LevelTrigger& a, const LevelTrigger& b);
 bool operator==(const LevelDrivingLine& a, const LevelDrivingLine& b);
 bool operator==(const LevelDef& a, const LevelDef& b);
 inline bool operator!=(const LevelDef& a, const LevelDef& b) { return !(a == b); }

@@ -57,6 +57,10 @@ inline constexpr std::size_t kMaxWalls = 10000;
 inline constexpr std::size_t kMaxObstacles = 10000;
 inline constexpr std::size_t kMaxSpawns = 256;
 inline constexpr std::size_t kMaxCheckpoints = 1000;
+/// Triggers a level or a World may have: every car tests each one every
+/// tick (a bounding box first), so 256 cars and 1000 triggers are 256,000
+/// box tests a tick.
+inline constexpr std::size_t kMaxTriggers = 1000;
 /// Points of one region polygon, one wall, or the driving line.
 inline constexpr std::size_t kMaxPolygonPoints = 100000;
 inline constexpr std::size_t kMaxWallPoints = 100000;

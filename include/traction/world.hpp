@@ -67,6 +67,10 @@ struct WorldConfig {
     /// and a cold solver each tick) and gives other hashes than the default,
     /// so a run and its playback must agree on it (traction run --neutral).
     bool neutral_saves = false;
+    /// Contact hit events (World::contactHits): two touching bodies closing
+    /// at least this fast at a contact point, m/s (Box2D v3's
+    /// hitEventThreshold). It changes no run, only what is reported. ≥ 0.
+    double hit_speed_mps = 1.0;
 };
 
 struct Pose {
@@ -126,6 +130,39 @@ struct ContactEvent {
     double impulse_ns = 0.0;
 };
 
+/// Two bodies that stopped touching in a tick (World::contactEnds()): the
+/// end of a pair a ContactEvent began, `a` and `b` as it had them. A pair
+/// ends too when one of them is held or its filter stops it touching.
+struct ContactEndEvent {
+    std::uint64_t tick = 0;  ///< the tick it ended in
+    BodyRef a, b;
+};
+
+/// A car that came into or went out of a trigger in a tick
+/// (World::triggerEvents()): its centre crossed the trigger's outline.
+struct TriggerEvent {
+    enum class Kind : std::uint8_t { Enter, Leave };
+    Kind kind = Kind::Enter;
+    std::uint64_t tick = 0;  ///< the tick it happened in
+    int trigger = 0;         ///< its index in World::triggers()
+    VehicleId vehicle = 0;
+};
+
+/// What a ray cast or an area query reports (Box2D v3's b2QueryFilter): a
+/// body whose category is in `mask` and whose own mask holds `category`,
+/// and never the car `ignore` (its own feelers). The default reports every
+/// body that touches anything.
+struct QueryFilter {
+    std::uint16_t category = kMaskAll;  ///< what the query counts as
+    std::uint16_t mask = kMaskAll;      ///< the categories it reports
+    VehicleId ignore = 0;               ///< a car it never reports (0: none; ids start at 1)
+    /// Whether a body `body` with filter `f` is reported.
+    bool reports(BodyRef body, const CollisionFilter& f) const {
+        if (body.kind == BodyKind::Vehicle && body.id == ignore && ignore != 0) return false;
+        return (f.category & mask) != 0 && (f.mask & category) != 0;
+    }
+};
+
 /// A tyre that came onto another surface in a tick (World::surfaceChanges()).
 struct SurfaceEvent {
     std::uint64_t tick = 0;
@@ -146,6 +183,7 @@ struct AddedStatic {
     double angle_rad = 0.0;    ///< a box's
     double radius = 0.0;       ///< a circle's, m
     BodyRef body;              ///< what contacts and rays report it as
+    CollisionFilter filter;    ///< its category (kCategoryStatic unless given) and mask
 };
 
 /// The first thing a ray met (World::rayCast).
@@ -214,9 +252,10 @@ struct WorldCommand {
         Retune,         ///< car, def (setVehicleDefinition)
         SetSurface,     ///< surface, values
         ResetSurface,   ///< surface
-        Wall,           ///< points, loop
-        Box,            ///< center, size, angle_rad
-        Circle,         ///< center, radius
+        Wall,           ///< points, loop, filter
+        Box,            ///< center, size, angle_rad, filter
+        Circle,         ///< center, radius, filter
+        Filter,         ///< car, filter (setCollisionFilter)
     };
     Kind kind = Kind::Impulse;
     /// World::tick() when the call was made: it acts before that tick's step.
@@ -235,6 +274,7 @@ struct WorldCommand {
     Vec2 center, size;           ///< box (size: full sides, m), circle (center)
     double angle_rad = 0.0;      ///< box
     double radius = 0.0;         ///< circle, m
+    CollisionFilter filter;      ///< wall, box, circle, and a car's (Filter)
 };
 
 class World {
@@ -271,14 +311,49 @@ public:
     /// (3 for a loop) within the world extent, each at least
     /// limits::kMinWallPointGap from the one before it as floats (and, for a
     /// loop, the last from the first).
-    void addWall(const std::vector<Vec2>& points, bool loop);
+    /// `filter`: its collision category and mask (docs/embedding.md,
+    /// "Collision filters"); the category must not be 0.
+    void addWall(const std::vector<Vec2>& points, bool loop, CollisionFilter filter = {});
     /// A static box (centre, size, angle) as an obstacle. Throws
     /// std::invalid_argument for a centre outside the world extent, a side
     /// outside [limits::kMinShapeSize, 2 × kWorldExtent] or an angle that is
     /// not finite or beyond ±1e4 rad.
-    void addStaticBox(Vec2 center, Vec2 size, double angle_rad);
+    void addStaticBox(Vec2 center, Vec2 size, double angle_rad, CollisionFilter filter = {});
     /// A static circle obstacle; the same checks on its centre and radius.
-    void addStaticCircle(Vec2 center, double radius);
+    void addStaticCircle(Vec2 center, double radius, CollisionFilter filter = {});
+
+    // ---- collision filters and user data ----
+    /// A car's collision filter from now on (by default {kCategoryVehicle,
+    /// kMaskAll}): a ghost car, {kCategoryVehicle, kMaskAll & ~kCategoryVehicle},
+    /// passes through other cars but not through walls. Part of the car's
+    /// state (snapshots and state bytes keep it) and of a recording (it
+    /// changes the run). Throws std::invalid_argument for category 0,
+    /// std::out_of_range for a bad id.
+    void setCollisionFilter(VehicleId id, CollisionFilter filter);
+    /// Any body's filter: a car's, a wall's or obstacle's (the level's or
+    /// the one it was added with), a prop's. Throws std::out_of_range for a
+    /// body there is none of.
+    CollisionFilter collisionFilter(BodyRef body) const;
+    /// A number the game keeps with a body (an entity id, a pointer cast to
+    /// it); 0 until set. It changes nothing in the run and is in no hash: a
+    /// car's goes with the car (snapshots and state bytes keep it), a wall's,
+    /// obstacle's or prop's with the World (a restore leaves it). Throws
+    /// std::out_of_range for a body there is none of.
+    void setUserData(BodyRef body, std::uint64_t value);
+    std::uint64_t userData(BodyRef body) const;
+
+    // ---- triggers ----
+    /// A trigger added in code after the level's (its shape checked as a
+    /// level region's; throws std::invalid_argument naming the field, for an
+    /// empty or taken name, or beyond limits::kMaxTriggers). Returns its
+    /// index in triggers(). A restore takes back those added after its save.
+    int addTrigger(const LevelTrigger& trigger);
+    /// The level's triggers, then those added in code.
+    const std::vector<LevelTrigger>& triggers() const;
+    /// The index of the trigger named `name`, or -1.
+    int findTrigger(const std::string& name) const;
+    /// Whether the car's centre was inside the trigger after the last step.
+    bool inTrigger(VehicleId id, int trigger) const;
 
     /// The input from the next tick on. Values are clamped to their ranges
     /// (throttle, brake, handbrake 0..1, steer −1..1); NaN counts as 0.
@@ -343,15 +418,30 @@ public:
     /// Impacts that began: vehicle against wall, obstacle, prop or vehicle,
     /// prop against wall, obstacle or prop.
     const std::vector<ContactEvent>& contacts() const;
+    /// The same as contacts(), by Box2D v3's name.
+    const std::vector<ContactEvent>& contactBegins() const { return contacts(); }
+    /// Pairs that stopped touching (each a pair contacts() began).
+    const std::vector<ContactEndEvent>& contactEnds() const;
+    /// Hits: a touching pair whose bodies closed at least
+    /// WorldConfig::hit_speed_mps fast at a contact point at the start of
+    /// the tick (the first tick of an impact, and a hard knock between two
+    /// bodies that already touch), one a pair a tick, with the fastest
+    /// point's speed and where, and the normal impulse the solver gave the
+    /// pair in the tick.
+    const std::vector<ContactEvent>& contactHits() const;
     /// Tyres that came onto another surface (not the first sample of a car).
     const std::vector<SurfaceEvent>& surfaceChanges() const;
+    /// Cars whose centre came into or went out of a trigger.
+    const std::vector<TriggerEvent>& triggerEvents() const;
 
     // ---- queries (between steps; they do not change the world) ----
-    /// The first wall, obstacle, prop or vehicle the segment from → to meets.
-    std::optional<RayHit> rayCast(Vec2 from, Vec2 to) const;
-    /// Vehicles and props whose centre lies in the box or the circle.
-    std::vector<BodyRef> bodiesIn(const Aabb& box) const;
-    std::vector<BodyRef> bodiesNear(Vec2 center, double radius_m) const;
+    /// The first wall, obstacle, prop or vehicle the segment from → to
+    /// meets, of those the filter reports.
+    std::optional<RayHit> rayCast(Vec2 from, Vec2 to, const QueryFilter& filter = {}) const;
+    /// Vehicles and props whose centre lies in the box or the circle, of
+    /// those the filter reports.
+    std::vector<BodyRef> bodiesIn(const Aabb& box, const QueryFilter& filter = {}) const;
+    std::vector<BodyRef> bodiesNear(Vec2 center, double radius_m, const QueryFilter& filter = {}) const;
     /// The surface and slope at any point (the World's ground, with setSurface's changes).
     GroundSample surfaceAt(Vec2 point) const;
 

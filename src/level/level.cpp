@@ -30,12 +30,18 @@ bool operator==(const LevelRegion& a, const LevelRegion& b) {
 }
 
 bool operator==(const LevelWall& a, const LevelWall& b) {
-    return a.points == b.points && a.loop == b.loop && a.notes == b.notes;
+    return a.points == b.points && a.loop == b.loop && a.filter == b.filter && a.notes == b.notes;
+}
+
+CollisionFilter obstacleFilter(const LevelObstacle& o) {
+    const std::uint16_t own = o.mass_kg > 0.0 ? kCategoryProp : kCategoryStatic;
+    return {o.category != 0 ? o.category : own, o.mask};
 }
 
 bool operator==(const LevelObstacle& a, const LevelObstacle& b) {
     return a.shape == b.shape && a.mass_kg == b.mass_kg && a.friction == b.friction &&
-           a.ground_friction == b.ground_friction && a.restitution == b.restitution && a.notes == b.notes;
+           a.ground_friction == b.ground_friction && a.restitution == b.restitution && a.category == b.category &&
+           a.mask == b.mask && a.notes == b.notes;
 }
 
 bool operator==(const LevelSpawn& a, const LevelSpawn& b) {
@@ -46,6 +52,10 @@ bool operator==(const LevelCheckpoint& a, const LevelCheckpoint& b) {
     return a.a == b.a && a.b == b.b && a.notes == b.notes;
 }
 
+bool operator==(const LevelTrigger& a, const LevelTrigger& b) {
+    return a.name == b.name && a.shape == b.shape && a.notes == b.notes;
+}
+
 bool operator==(const LevelDrivingLine& a, const LevelDrivingLine& b) {
     return a.points == b.points && a.corner_radius == b.corner_radius && a.notes == b.notes;
 }
@@ -53,7 +63,7 @@ bool operator==(const LevelDrivingLine& a, const LevelDrivingLine& b) {
 bool operator==(const LevelDef& a, const LevelDef& b) {
     return a.name == b.name && a.surfaces == b.surfaces && a.default_surface == b.default_surface &&
            a.regions == b.regions && a.walls == b.walls && a.obstacles == b.obstacles && a.spawns == b.spawns &&
-           a.checkpoints == b.checkpoints && a.driving_line == b.driving_line && a.notes == b.notes &&
+           a.checkpoints == b.checkpoints && a.triggers == b.triggers && a.driving_line == b.driving_line && a.notes == b.notes &&
            a.surface_notes == b.surface_notes;
 }
 

@@ -177,6 +177,16 @@ LevelShape readShape(JsonObject& o, bool allow_polygon) {
     return s;
 }
 
+// A wall's or an obstacle's optional collision filter: "category" (its
+// bits, 1..65535) and "mask" (the categories it touches, 0..65535).
+void readFilter(JsonObject& o, std::uint16_t& category, std::uint16_t& mask) {
+    int c = category, m = mask;
+    o.integer("category", c, 1, 0xFFFF);
+    o.integer("mask", m, 0, 0xFFFF);
+    category = static_cast<std::uint16_t>(c);
+    mask = static_cast<std::uint16_t>(m);
+}
+
 // ---- sections -------------------------------------------------------------
 
 // read_one(element, its notes) for each element of the array `key`.
@@ -226,6 +236,7 @@ LevelDef readLevelDocument(const json& doc, const std::string& file) {
             wall.notes = std::move(notes);
             wall.points = readPoints(w, "points");
             w.boolean("loop", wall.loop);
+            readFilter(w, wall.filter.category, wall.filter.mask);
             level.walls.push_back(std::move(wall));
         });
 
@@ -237,6 +248,7 @@ LevelDef readLevelDocument(const json& doc, const std::string& file) {
             b.number("friction", ob.friction);
             b.number("ground_friction", ob.ground_friction);
             b.number("restitution", ob.restitution);
+            readFilter(b, ob.category, ob.mask);
             ob.shape = readShape(b, false);
             level.obstacles.push_back(std::move(ob));
         });
@@ -256,6 +268,15 @@ LevelDef readLevelDocument(const json& doc, const std::string& file) {
             cp.a = readXY(c, "a");
             cp.b = readXY(c, "b");
             level.checkpoints.push_back(cp);
+        });
+
+    if (o.has("triggers"))
+        readArray(o, "triggers", [&](JsonObject& t, LevelNotes notes) {
+            LevelTrigger trigger;
+            trigger.notes = std::move(notes);
+            trigger.name = t.requireString("name");
+            trigger.shape = readShape(t, true);
+            level.triggers.push_back(std::move(trigger));
         });
 
     if (o.has("driving_line")) {

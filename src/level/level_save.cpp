@@ -170,6 +170,8 @@ std::string saveLevelText(const LevelDef& level) {
     section(doc, "walls", level.walls, [](Line& l, const LevelWall& w) {
         l.notes(w.notes).points("points", w.points);
         if (w.loop) l.boolean("loop", true);
+        if (w.filter.category != kCategoryStatic) l.integer("category", w.filter.category);
+        if (w.filter.mask != kMaskAll) l.integer("mask", w.filter.mask);
     });
     section(doc, "obstacles", level.obstacles, [](Line& l, const LevelObstacle& o) {
         l.notes(o.notes);
@@ -178,12 +180,18 @@ std::string saveLevelText(const LevelDef& level) {
         if (o.friction != kDefaultObstacle.friction) l.number("friction", o.friction);
         if (o.ground_friction != kDefaultObstacle.ground_friction) l.number("ground_friction", o.ground_friction);
         if (o.restitution != kDefaultObstacle.restitution) l.number("restitution", o.restitution);
+        if (o.category != kDefaultObstacle.category) l.integer("category", o.category);
+        if (o.mask != kDefaultObstacle.mask) l.integer("mask", o.mask);
     });
     section(doc, "spawns", level.spawns, [](Line& l, const LevelSpawn& s) {
         l.notes(s.notes).point("position", s.position).number("heading_deg", s.heading_deg);
     });
     section(doc, "checkpoints", level.checkpoints, [](Line& l, const LevelCheckpoint& c) {
         l.notes(c.notes).point("a", c.a).point("b", c.b);
+    });
+    section(doc, "triggers", level.triggers, [](Line& l, const LevelTrigger& t) {
+        l.notes(t.notes).string("name", t.name);
+        shape(l, t.shape);
     });
     if (!level.driving_line.points.empty()) {
         Line d("/driving_line");

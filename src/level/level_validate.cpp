@@ -37,6 +37,7 @@ public:
         groundCost();
         spawns();
         checkpoints();
+        triggers();
         drivingLine();
         return std::move(problems_);
     }
@@ -101,8 +102,10 @@ private:
         most(level_.obstacles.size(), limits::kMaxObstacles, "obstacles", "obstacles");
         most(level_.spawns.size(), limits::kMaxSpawns, "spawns", "spawns");
         most(level_.checkpoints.size(), limits::kMaxCheckpoints, "checkpoints", "checkpoints");
+        most(level_.triggers.size(), limits::kMaxTriggers, "triggers", "triggers");
         std::size_t points = 0;
         for (const LevelRegion& r : level_.regions) points += r.shape.points.size();
+        for (const LevelTrigger& t : level_.triggers) points += t.shape.points.size();
         for (const LevelWall& w : level_.walls) points += w.points.size();
         item([&] {
             if (points > limits::kMaxLevelPoints)
@@ -180,6 +183,27 @@ private:
         if (polygonSignedArea(pts) == 0.0) fail(p, "has zero area");
     }
 
+    // Triggers: named (uniquely: a game finds one by its name), a region's shapes.
+    void triggers() {
+        for (std::size_t i = 0; i < level_.triggers.size(); ++i) item([&] {
+            const LevelTrigger& t = level_.triggers[i];
+            const std::string p = at("triggers", i);
+            if (t.name.empty()) fail(p + "/name", "a trigger needs a name");
+            for (std::size_t k = 0; k < i; ++k)
+                if (level_.triggers[k].name == t.name)
+                    fail(p + "/name", "the name " + jsonio::quote(t.name) + " is the trigger's at " + at("triggers", k) +
+                                          " too; a trigger's name is its own");
+            shape(t.shape, p);
+        });
+    }
+
+    // A collision category of 0 would touch nothing, and reads as "unset".
+    void filter(std::uint16_t category, const std::string& p) {
+        item([&] {
+            if (category == 0) fail(p + "/category", "a collision category needs at least one bit (1..65535)");
+        });
+    }
+
     void regions() {
         const int n = static_cast<int>(level_.surfaces.size());
         for (std::size_t i = 0; i < level_.regions.size(); ++i) item([&] {
@@ -222,6 +246,7 @@ private:
                 fail(p + "/" + std::to_string(w.points.size() - 1),
                      "repeats the first point; a loop closes itself, leave it out");
         });
+        for (std::size_t i = 0; i < level_.walls.size(); ++i) filter(level_.walls[i].filter.category, at("walls", i));
     }
 
     void obstacles() {

@@ -22,13 +22,30 @@ namespace {
 const std::vector<std::string>& kindNames() {
     static const std::vector<std::string> names = {"add_car", "remove_car", "impulse",       "force",
                                                    "reset",   "respawn",    "retune",        "set_surface",
-                                                   "reset_surface", "wall", "box",           "circle"};
+                                                   "reset_surface", "wall", "box",           "circle",
+                                                   "filter"};
     return names;
 }
 
 bool namesCar(Kind k) {
     return k == Kind::AddVehicle || k == Kind::RemoveVehicle || k == Kind::Impulse || k == Kind::Force ||
-           k == Kind::Reset || k == Kind::Respawn || k == Kind::Retune;
+           k == Kind::Reset || k == Kind::Respawn || k == Kind::Retune || k == Kind::Filter;
+}
+
+// A collision filter's "category" (1..65535) and "mask" (0..65535), each
+// optional: `f` keeps what it has for one not given.
+void readFilter(JsonObject& o, CollisionFilter& f) {
+    int c = f.category, m = f.mask;
+    o.integer("category", c, 1, 0xFFFF);
+    o.integer("mask", m, 0, 0xFFFF);
+    f.category = static_cast<std::uint16_t>(c);
+    f.mask = static_cast<std::uint16_t>(m);
+}
+
+// The same, written when it differs from `usual`.
+void writeFilter(ojson& j, const CollisionFilter& f, const CollisionFilter& usual) {
+    if (f.category != usual.category) j["category"] = f.category;
+    if (f.mask != usual.mask) j["mask"] = f.mask;
 }
 
 Vec2 readXY(JsonObject& o, const std::string& key) {
@@ -69,7 +86,7 @@ ReplayEvent readReplayEvent(JsonObject o, const ReplayDef& r) {
     c.tick = static_cast<std::uint64_t>(tick);
     const int kind = o.choice("kind", kindNames());
     if (kind < 0) o.fail("kind", "missing: one of add_car, remove_car, impulse, force, reset, respawn, retune, "
-                                 "set_surface, reset_surface, wall, box, circle");
+                                 "set_surface, reset_surface, wall, box, circle, filter");
     c.kind = static_cast<Kind>(kind);
     if (namesCar(c.kind)) {
         o.integer("car", e.car, -1, 1 << 30);
@@ -122,16 +139,23 @@ ReplayEvent readReplayEvent(JsonObject o, const ReplayDef& r) {
                 c.points.push_back({p.x, p.y});
             }
             o.boolean("loop", c.loop);
+            readFilter(o, c.filter);
             break;
         }
         case Kind::Box:
             c.center = readXY(o, "center");
             c.size = readXY(o, "size");
             o.number("angle_rad", c.angle_rad);
+            readFilter(o, c.filter);
             break;
         case Kind::Circle:
             c.center = readXY(o, "center");
             c.radius = o.requireNumber("radius", Range::positive());
+            readFilter(o, c.filter);
+            break;
+        case Kind::Filter:
+            c.filter = {kCategoryVehicle, kMaskAll};
+            readFilter(o, c.filter);
             break;
     }
     o.finish();
@@ -172,16 +196,24 @@ std::string replayEventJson(const ReplayEvent& e) {
             for (Vec2 p : c.points) pts.push_back(xy(p));
             j["points"] = pts;
             j["loop"] = c.loop;
+            writeFilter(j, c.filter, {});
             break;
         }
         case Kind::Box:
             j["center"] = xy(c.center);
             j["size"] = xy(c.size);
             j["angle_rad"] = c.angle_rad;
+            writeFilter(j, c.filter, {});
             break;
         case Kind::Circle:
             j["center"] = xy(c.center);
             j["radius"] = c.radius;
+            writeFilter(j, c.filter, {});
+            break;
+        case Kind::Filter:
+            // Both, always: a car's filter is whole as the call gave it.
+            j["category"] = c.filter.category;
+            j["mask"] = c.filter.mask;
             break;
     }
     return j.dump();
@@ -214,9 +246,10 @@ void applyReplayEvent(World& world, const ReplayDef& r, std::vector<VehicleId>& 
         case Kind::Retune: world.setVehicleDefinition(id(), c.def); break;
         case Kind::SetSurface: world.setSurface(c.surface, c.values); break;
         case Kind::ResetSurface: world.resetSurface(c.surface); break;
-        case Kind::Wall: world.addWall(c.points, c.loop); break;
-        case Kind::Box: world.addStaticBox(c.center, c.size, c.angle_rad); break;
-        case Kind::Circle: world.addStaticCircle(c.center, c.radius); break;
+        case Kind::Wall: world.addWall(c.points, c.loop, c.filter); break;
+        case Kind::Box: world.addStaticBox(c.center, c.size, c.angle_rad, c.filter); break;
+        case Kind::Circle: world.addStaticCircle(c.center, c.radius, c.filter); break;
+        case Kind::Filter: world.setCollisionFilter(id(), c.filter); break;
     }
 }
 

@@ -10,7 +10,8 @@
 
 namespace traction::detail {
 
-void addWallChains(b2Body* statics, const std::vector<Vec2>& points, bool loop, std::uintptr_t tag) {
+void addWallChains(b2Body* statics, const std::vector<Vec2>& points, bool loop, std::uintptr_t tag,
+                   const CollisionFilter& filter) {
     checkWall("World::addWall", points, loop);
     std::vector<b2Vec2> pts;
     pts.reserve(points.size());
@@ -32,6 +33,7 @@ void addWallChains(b2Body* statics, const std::vector<Vec2>& points, bool loop, 
         b2FixtureDef fd;
         fd.shape = &chain;
         fd.friction = 0.3f;
+        fd.filter = toB2(filter);
         fd.userData.pointer = tag;
         statics->CreateFixture(&fd);
         std::reverse(pts.begin(), pts.end());
@@ -42,7 +44,7 @@ std::vector<PropBody> addLevelBodies(b2World& world, b2Body* statics, const Leve
     std::vector<PropBody> props;
     for (std::size_t i = 0; statics && i < level.walls.size(); ++i)
         addWallChains(statics, level.walls[i].points, level.walls[i].loop,
-                      tagOf(BodyKind::Wall, static_cast<std::uint32_t>(i)));
+                      tagOf(BodyKind::Wall, static_cast<std::uint32_t>(i)), level.walls[i].filter);
     for (std::size_t i = 0; i < level.obstacles.size(); ++i) {
         const LevelObstacle& o = level.obstacles[i];
         // validateLevel has said all this of a loaded level; a level built in
@@ -68,6 +70,7 @@ std::vector<PropBody> addLevelBodies(b2World& world, b2Body* statics, const Leve
         b2FixtureDef fd;
         fd.friction = static_cast<float>(o.friction);
         fd.restitution = static_cast<float>(o.restitution);
+        fd.filter = toB2(obstacleFilter(o));
         b2PolygonShape box;
         b2CircleShape circle;
         const double angle = physics::degToRad(o.shape.angle_deg);

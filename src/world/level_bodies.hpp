@@ -16,7 +16,18 @@ namespace traction::detail {
 /// limits::kMinWallPointGap as floats), naming the first bad one.
 /// `tag` goes to the fixtures' user data (body_tags.hpp): what a contact or
 /// a ray cast reports it hit.
-void addWallChains(b2Body* statics, const std::vector<Vec2>& points, bool loop, std::uintptr_t tag = 0);
+/// `filter`: the fixtures' collision category and mask.
+void addWallChains(b2Body* statics, const std::vector<Vec2>& points, bool loop, std::uintptr_t tag = 0,
+                   const CollisionFilter& filter = {});
+
+/// Box2D's filter of ours.
+inline b2Filter toB2(const CollisionFilter& f) {
+    b2Filter b;
+    b.categoryBits = f.category;
+    b.maskBits = f.mask;
+    return b;
+}
+inline CollisionFilter fromB2(const b2Filter& f) { return {f.categoryBits, f.maskBits}; }
 
 /// A dynamic prop and the friction it slides on the ground with.
 struct PropBody {

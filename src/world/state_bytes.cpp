@@ -765,6 +765,10 @@ void World::restoreStateBytes(const std::uint8_t* data, std::size_t size) {
         d.surface_changes.push_back(s);
     }
     d.recording = p.recording;
+    // Triggers as the World has them, no car in any until its first step.
+    d.triggers = w.triggers;
+    d.inside_words = w.inside_words;
+    d.inside.assign(p.cars.size() * w.inside_words, 0);
     w.setStaticAdditions(std::move(p.additions));
     w.rebuild(d, false);
     w.just_rebuilt = true;

@@ -60,6 +60,9 @@ std::uint64_t World::stateHash() const {
             h.value(t.spin_rad_s), h.value(t.sliding), h.value(t.load_n);
             h.value(t.force_n.x), h.value(t.force_n.y), h.value(t.region);
         }
+        // A filter other than a car's own changes what it touches: hashed,
+        // but only then, so that runs without filters keep their hashes.
+        if (v.filter != CollisionFilter{kCategoryVehicle, kMaskAll}) h.value(v.filter.category), h.value(v.filter.mask);
         const RaceProgress& r = w.races[i]->progress;
         h.value(r.next_checkpoint), h.value(r.laps), h.value(r.lap_start_tick);
     }

@@ -135,12 +135,16 @@ void StaticPieces::addNear(b2World& world, b2Body* statics, std::vector<std::int
     }
 }
 
-std::optional<StaticHit> StaticPieces::rayCast(b2Vec2 from, b2Vec2 to) const {
+std::optional<StaticHit> StaticPieces::rayCast(b2Vec2 from, b2Vec2 to, const b2Filter& query) const {
     struct Nearest {
         const StaticPieces* self;
+        const b2Filter& query;
         std::optional<StaticHit> hit;
         float RayCastCallback(const b2RayCastInput& input, int32 proxy) {
             const StaticPiece& p = self->pieces_[indexOf(self->tree_->GetUserData(proxy))];
+            // The query's filter (World::QueryFilter): this piece's fixture's category and mask.
+            const b2Filter& f = self->fixtures_[p.fixture].filter;
+            if ((f.categoryBits & query.maskBits) == 0 || (f.maskBits & query.categoryBits) == 0) return input.maxFraction;
             b2Transform identity;
             identity.SetIdentity();
             b2RayCastOutput out;
@@ -159,7 +163,7 @@ std::optional<StaticHit> StaticPieces::rayCast(b2Vec2 from, b2Vec2 to) const {
                             self->fixtures_[p.fixture].userData.pointer};
             return out.fraction;  // only nearer ones from now on
         }
-    } nearest{this, std::nullopt};
+    } nearest{this, query, std::nullopt};
     b2RayCastInput input;
     input.p1 = from;
     input.p2 = to;

@@ -49,8 +49,10 @@ public:
     void addNear(b2World& world, b2Body* statics, std::vector<std::int32_t>& scratch) const;
 
     /// The nearest piece the segment from→to crosses, from either side
-    /// (as b2World::RayCast meets a chain's edge).
-    std::optional<StaticHit> rayCast(b2Vec2 from, b2Vec2 to) const;
+    /// (as b2World::RayCast meets a chain's edge), of the pieces whose
+    /// fixture's category is in the query's mask and whose mask holds its
+    /// category.
+    std::optional<StaticHit> rayCast(b2Vec2 from, b2Vec2 to, const b2Filter& query = b2Filter()) const;
 
 private:
     const b2Shape& shapeOf(const StaticPiece& p) const;

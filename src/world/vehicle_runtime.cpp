@@ -128,7 +128,7 @@ VehicleRuntime::VehicleRuntime(VehicleId id_, b2World& world, std::shared_ptr<co
 }
 
 VehicleRuntime::VehicleRuntime(b2World& world, const VehicleSnapshot& s, const VehicleModel* model_of_def)
-    : held(s.held), id(s.id), game_load(s.game_load), def(s.def), model(model_of_def ? *model_of_def : VehicleModel(*def)),
+    : held(s.held), id(s.id), game_load(s.game_load), filter(s.filter), user_data(s.user_data), def(s.def), model(model_of_def ? *model_of_def : VehicleModel(*def)),
       input(s.input), state(s.state),
       drivetrain(s.drivetrain), world_(&world), last_velocity_(s.last_velocity), sliding_(s.sliding),
       rolling_slip_(s.rolling_slip), forces_finite_(s.forces_finite) {
@@ -159,6 +159,8 @@ void VehicleRuntime::createBodies(const VehicleSnapshot* from, Pose pose) {
     fd.density = 0.0f;
     fd.friction = 0.4f;
     fd.restitution = 0.1f;
+    fd.filter.categoryBits = filter.category;
+    fd.filter.maskBits = filter.mask;
     chassis->CreateFixture(&fd);
     b2MassData md;
     md.mass = static_cast<float>(model.chassis_mass_kg);
@@ -233,6 +235,14 @@ void VehicleRuntime::rebuildBodies(b2World& world, const VehicleSnapshot& s, boo
     createBodies(&s, Pose{});
 }
 
+void VehicleRuntime::setFilter(const CollisionFilter& f) {
+    filter = f;
+    b2Filter bf;
+    bf.categoryBits = f.category;
+    bf.maskBits = f.mask;
+    for (b2Fixture* x = chassis->GetFixtureList(); x; x = x->GetNext()) x->SetFilterData(bf);
+}
+
 VehicleSnapshot VehicleRuntime::save() const {
     VehicleSnapshot s;
     s.id = id;
@@ -246,6 +256,8 @@ VehicleSnapshot VehicleRuntime::save() const {
     s.last_velocity = last_velocity_;
     s.sliding = sliding_;
     s.rolling_slip = rolling_slip_;
+    s.filter = filter;
+    s.user_data = user_data;
     s.chassis = motionOf(chassis);
     for (std::size_t i = 0; i < 4; ++i) {
         s.tyres[i] = motionOf(tyres[i]);

@@ -87,6 +87,8 @@ struct VehicleSnapshot {
     std::array<BodyMotion, 4> tyres{};
     std::array<b2Vec2, 4> anchor_chassis{}, anchor_tyre{};  ///< joints' local anchors, m
     std::array<float, 4> reference_angle{}, lower{}, upper{};
+    CollisionFilter filter{kCategoryVehicle, kMaskAll};  ///< World::setCollisionFilter
+    std::uint64_t user_data = 0;                         ///< World::setUserData
 };
 
 class VehicleRuntime {
@@ -147,6 +149,11 @@ public:
 
     VehicleId id;
     GameLoad game_load;  ///< applied at the next tyre-force stage, then cleared
+    /// The chassis fixture's collision filter (World::setCollisionFilter).
+    CollisionFilter filter{kCategoryVehicle, kMaskAll};
+    std::uint64_t user_data = 0;  ///< the game's (World::setUserData)
+    /// Sets the filter, on the chassis's fixture too.
+    void setFilter(const CollisionFilter& f);
     std::shared_ptr<const VehicleDef> def;
     VehicleModel model;
     DriverInput input;

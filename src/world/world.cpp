@@ -105,19 +105,140 @@ void World::Impl::EndContact(b2Contact* contact) {
     const auto pair = pairOf(contact);
     if (!pair) return;
     auto t = findPair(touching, *pair);
-    if (t != touching.end() && --t->second <= 0) touching.erase(t);
+    if (t == touching.end() || --t->second > 0) return;
+    touching.erase(t);
+    // The pair's last Box2D contact: it parted (in a step: a car removed
+    // between steps is gone, and one rebuilt by setVehicleDefinition begins
+    // again at once, as still_touching says).
+    if (stepping && std::find(still_touching.begin(), still_touching.end(), *pair) == still_touching.end())
+        contact_ends.push_back({tick + 1, pair->first, pair->second});
+}
+
+void World::Impl::PreSolve(b2Contact* contact, const b2Manifold*) {
+    bool flipped = false;
+    const auto pair = pairOf(contact, &flipped);
+    if (!pair) return;
+    // The fastest closing point of the contact before the solver acts (the
+    // bodies' velocities as the last step left them).
+    b2WorldManifold wm;
+    contact->GetWorldManifold(&wm);
+    const b2Body* body_a = (flipped ? contact->GetFixtureB() : contact->GetFixtureA())->GetBody();
+    const b2Body* body_b = (flipped ? contact->GetFixtureA() : contact->GetFixtureB())->GetBody();
+    const b2Vec2 normal = flipped ? -wm.normal : wm.normal;
+    const int n = contact->GetManifold()->pointCount;
+    double best = -1.0;
+    b2Vec2 at(0.0f, 0.0f);
+    for (int k = 0; k < n; ++k) {
+        const b2Vec2 rel = body_b->GetLinearVelocityFromWorldPoint(wm.points[k]) -
+                           body_a->GetLinearVelocityFromWorldPoint(wm.points[k]);
+        const double approach = -static_cast<double>(b2Dot(rel, normal));
+        if (approach > best) best = approach, at = wm.points[k];
+    }
+    if (!(best >= config.hit_speed_mps) || best <= 0.0) return;
+    // One hit a pair a tick (a wall's chain touches through an edge each;
+    // a continuous-collision sub-step asks again): its fastest point.
+    std::size_t i = 0;
+    while (i < hits.size() && !(hits[i].a == pair->first && hits[i].b == pair->second)) ++i;
+    if (i == hits.size()) {
+        ContactEvent e;
+        e.tick = tick + 1;
+        e.a = pair->first;
+        e.b = pair->second;
+        hits.push_back(e);
+    }
+    ContactEvent& e = hits[i];
+    if (best > e.approach_speed_mps) {
+        e.approach_speed_mps = best;
+        e.point = fromB2v(at);
+        e.normal = fromB2v(normal);
+    }
+    for (const auto& h : hit_of)
+        if (h.first == contact) return;
+    hit_of.emplace_back(contact, i);
 }
 
 void World::Impl::PostSolve(b2Contact* contact, const b2ContactImpulse* impulse) {
-    // Only the contacts that began in this step (a few): a short search.
-    // Every solve of the tick adds (a continuous-collision sub-step too).
+    // Only the contacts that began in this step, and those of its hits (a
+    // few): short searches. Every solve of the tick adds (a
+    // continuous-collision sub-step too).
+    double sum = -1.0;
+    auto impulseSum = [&] {
+        if (sum < 0.0) {
+            sum = 0.0;
+            for (int k = 0; k < impulse->count; ++k) sum += impulse->normalImpulses[k];
+        }
+        return sum;
+    };
     for (const auto& [c, i] : contact_of)
         if (c == contact) {
-            double sum = 0.0;
-            for (int k = 0; k < impulse->count; ++k) sum += impulse->normalImpulses[k];
-            contacts[i].impulse_ns += sum;
-            return;
+            contacts[i].impulse_ns += impulseSum();
+            break;
         }
+    for (const auto& [c, i] : hit_of)
+        if (c == contact) {
+            hits[i].impulse_ns += impulseSum();
+            break;
+        }
+}
+
+bool World::Impl::exists(const BodyRef& r) const {
+    const std::size_t level_walls = level ? level->walls.size() : 0, level_obstacles = level ? level->obstacles.size() : 0;
+    switch (r.kind) {
+        case BodyKind::Vehicle: return tryIndexOf(r.id).has_value();
+        case BodyKind::Wall: return r.id < level_walls + walls_added;
+        case BodyKind::Obstacle: {
+            if (r.id >= level_obstacles + obstacles_added) return false;
+            // A level obstacle with mass is a prop, not an obstacle.
+            return r.id >= level_obstacles || !(level->obstacles[r.id].mass_kg > 0.0);
+        }
+        case BodyKind::Prop: return r.id < props.size();
+    }
+    return false;
+}
+
+void World::Impl::endPartedPairs() {
+    // Pairs from the last rebuild that Box2D has looked at in this step
+    // (one of the bodies awake) were found again or have parted; a pair
+    // asleep waits until it wakes. One whose car has gone ended with it.
+    if (still_touching.empty()) return;
+    std::size_t kept = 0;
+    for (std::size_t i = 0; i < still_touching.size(); ++i) {
+        const detail::TouchingPair& p = still_touching[i];
+        if (mayTouch(p.first) && mayTouch(p.second)) {
+            still_touching[kept++] = p;
+            continue;
+        }
+        if (exists(p.first) && exists(p.second)) contact_ends.push_back({tick + 1, p.first, p.second});
+    }
+    still_touching.resize(kept);
+}
+
+void World::Impl::stepTriggers() {
+    const detail::TriggerSet& set = *triggers;
+    for (std::size_t i = 0; i < vehicles.size(); ++i) {
+        const Vec2 p = vehicles[i]->state.position;
+        for (std::size_t k = 0; k < set.list.size(); ++k) {
+            const bool now = set.bounds[k].contains(p) && pointInShape(set.list[k].shape, p);
+            if (now == insideBit(i, k)) continue;
+            inside[i * inside_words + k / 64] ^= std::uint64_t{1} << (k % 64);
+            TriggerEvent e;
+            e.kind = now ? TriggerEvent::Kind::Enter : TriggerEvent::Kind::Leave;
+            e.tick = tick;
+            e.trigger = static_cast<int>(k);
+            e.vehicle = vehicles[i]->id;
+            trigger_events.push_back(e);
+        }
+    }
+}
+
+void World::Impl::widenInside(std::size_t count) {
+    const std::size_t words = (count + 63) / 64;
+    if (words <= inside_words) return;
+    std::vector<std::uint64_t> wider(vehicles.size() * words, 0);
+    for (std::size_t i = 0; i < vehicles.size(); ++i)
+        for (std::size_t k = 0; k < inside_words; ++k) wider[i * words + k] = inside[i * inside_words + k];
+    inside = std::move(wider);
+    inside_words = words;
 }
 
 bool World::Impl::mayTouch(const BodyRef& r) const {
@@ -189,6 +310,13 @@ World::World(std::shared_ptr<const LevelDef> level, WorldConfig config)
     impl_->checkpoints = std::make_shared<const std::vector<LevelCheckpoint>>(lv.checkpoints);
     impl_->props = detail::addLevelBodies(*impl_->box2d, impl_->statics, lv);
     impl_->refreshPieces();
+    if (!lv.triggers.empty()) {
+        auto set = std::make_shared<detail::TriggerSet>();
+        set->list = lv.triggers;
+        for (const LevelTrigger& t : lv.triggers) set->bounds.push_back(shapeBounds(t.shape));
+        impl_->triggers = std::move(set);
+        impl_->widenInside(lv.triggers.size());
+    }
 }
 
 Pose World::spawnPose(int index) const {
@@ -245,6 +373,7 @@ VehicleId World::addVehicle(std::shared_ptr<const VehicleDef> def, Pose spawn) {
     impl_->races.push_back(std::make_unique<Impl::Race>(Impl::Race{
         CheckpointTracker(impl_->checkpoints),
         RaceProgress{}, v.state.position, TapeRecorder{}, Pose{v.state.position, v.state.heading_rad}, spawn}));
+    impl_->inside.resize(impl_->inside.size() + impl_->inside_words, 0);  // in no trigger until its first step
     impl_->log(WorldCommand::Kind::AddVehicle, [&](WorldCommand& c) {
         c.car = id;
         c.def = v.def;
@@ -264,6 +393,9 @@ bool World::removeVehicle(VehicleId id) {
         c.pose = impl_->races[*i]->added_pose;  // and where it was added
     });
     impl_->races.erase(impl_->races.begin() + static_cast<std::ptrdiff_t>(*i));
+    const auto words = static_cast<std::ptrdiff_t>(impl_->inside_words);
+    impl_->inside.erase(impl_->inside.begin() + static_cast<std::ptrdiff_t>(*i) * words,
+                        impl_->inside.begin() + static_cast<std::ptrdiff_t>(*i + 1) * words);
     impl_->vehicles.erase(impl_->vehicles.begin() + static_cast<std::ptrdiff_t>(*i));
     return true;
 }
@@ -286,7 +418,7 @@ namespace detail {
 void addStatic(b2Body* statics, const StaticAddition& a) {
     const std::uintptr_t tag = tagOf(a.body.kind, a.body.id);
     if (a.kind == StaticAddition::Kind::Wall) {
-        addWallChains(statics, a.points, a.loop, tag);
+        addWallChains(statics, a.points, a.loop, tag, a.filter);
         return;
     }
     b2PolygonShape box;
@@ -302,6 +434,7 @@ void addStatic(b2Body* statics, const StaticAddition& a) {
         fd.shape = &circle;
     }
     fd.friction = 0.3f;
+    fd.filter = toB2(a.filter);
     fd.userData.pointer = tag;
     statics->CreateFixture(&fd);
 }
@@ -313,24 +446,34 @@ std::uint32_t nextObstacle(const LevelDef* level, std::uint32_t& added) {
 }
 }  // namespace
 
-void World::addWall(const std::vector<Vec2>& points, bool loop) {
+namespace {
+void checkFilter(const char* call, const CollisionFilter& f) {
+    if (f.category == 0) throw std::invalid_argument(std::string(call) + ": a collision category needs at least one bit");
+}
+}  // namespace
+
+void World::addWall(const std::vector<Vec2>& points, bool loop, CollisionFilter filter) {
     impl_->notInHook("World::addWall");
+    checkFilter("World::addWall", filter);
     const std::uint32_t index = (impl_->level ? static_cast<std::uint32_t>(impl_->level->walls.size()) : 0u) + impl_->walls_added;
     detail::StaticAddition a;
     a.points = points;
     a.loop = loop;
     a.body = {BodyKind::Wall, index};
+    a.filter = filter;
     impl_->keepStatic(std::move(a));  // throws for a bad wall, before anything is kept
     ++impl_->walls_added;
     impl_->log(WorldCommand::Kind::Wall, [&](WorldCommand& c) {
         c.points = points;
         c.loop = loop;
+        c.filter = filter;
     });
 }
 
-void World::addStaticBox(Vec2 center, Vec2 size, double angle_rad) {
+void World::addStaticBox(Vec2 center, Vec2 size, double angle_rad, CollisionFilter filter) {
     impl_->notInHook("World::addStaticBox");
     const std::string call = "World::addStaticBox";
+    checkFilter("World::addStaticBox", filter);
     detail::checkPoint(call, "center", center);
     detail::checkSize(call, "size.x", size.x);
     detail::checkSize(call, "size.y", size.y);
@@ -341,16 +484,19 @@ void World::addStaticBox(Vec2 center, Vec2 size, double angle_rad) {
     a.size = size;
     a.angle_rad = angle_rad;
     a.body = {BodyKind::Obstacle, nextObstacle(impl_->level.get(), impl_->obstacles_added)};
+    a.filter = filter;
     impl_->keepStatic(std::move(a));
     impl_->log(WorldCommand::Kind::Box, [&](WorldCommand& c) {
         c.center = center;
         c.size = size;
         c.angle_rad = angle_rad;
+        c.filter = filter;
     });
 }
 
-void World::addStaticCircle(Vec2 center, double radius) {
+void World::addStaticCircle(Vec2 center, double radius, CollisionFilter filter) {
     impl_->notInHook("World::addStaticCircle");
+    checkFilter("World::addStaticCircle", filter);
     detail::checkPoint("World::addStaticCircle", "center", center);
     detail::checkSize("World::addStaticCircle", "radius", radius);
     detail::StaticAddition a;
@@ -358,11 +504,112 @@ void World::addStaticCircle(Vec2 center, double radius) {
     a.center = center;
     a.radius = radius;
     a.body = {BodyKind::Obstacle, nextObstacle(impl_->level.get(), impl_->obstacles_added)};
+    a.filter = filter;
     impl_->keepStatic(std::move(a));
     impl_->log(WorldCommand::Kind::Circle, [&](WorldCommand& c) {
         c.center = center;
         c.radius = radius;
+        c.filter = filter;
     });
+}
+
+void World::setCollisionFilter(VehicleId id, CollisionFilter filter) {
+    impl_->notInHook("World::setCollisionFilter");
+    checkFilter("World::setCollisionFilter", filter);
+    VehicleRuntime& v = impl_->find(id);
+    if (v.filter == filter) return;  // Box2D's refilter touches the broad phase: not for nothing
+    v.setFilter(filter);
+    impl_->log(WorldCommand::Kind::Filter, [&](WorldCommand& c) {
+        c.car = id;
+        c.filter = filter;
+    });
+}
+
+namespace {
+[[noreturn]] void noBody(const char* call, const BodyRef& r) {
+    static const char* const kinds[] = {"vehicle", "wall", "obstacle", "prop"};
+    throw std::out_of_range(std::string(call) + ": no " + kinds[static_cast<int>(r.kind) & 3] + " " + std::to_string(r.id));
+}
+}  // namespace
+
+CollisionFilter World::collisionFilter(BodyRef body) const {
+    const Impl& w = *impl_;
+    if (!w.exists(body)) noBody("World::collisionFilter", body);
+    switch (body.kind) {
+        case BodyKind::Vehicle: return w.find(body.id).filter;
+        case BodyKind::Prop: return detail::fromB2(w.props[body.id].body->GetFixtureList()->GetFilterData());
+        case BodyKind::Wall:
+            if (w.level && body.id < w.level->walls.size()) return w.level->walls[body.id].filter;
+            break;
+        case BodyKind::Obstacle:
+            if (w.level && body.id < w.level->obstacles.size()) return obstacleFilter(w.level->obstacles[body.id]);
+            break;
+    }
+    for (const AddedStatic& a : w.static_additions)
+        if (a.body == body) return a.filter;
+    noBody("World::collisionFilter", body);
+}
+
+void World::setUserData(BodyRef body, std::uint64_t value) {
+    Impl& w = *impl_;
+    if (!w.exists(body)) noBody("World::setUserData", body);
+    if (body.kind == BodyKind::Vehicle) {
+        w.find(body.id).user_data = value;
+        return;
+    }
+    for (auto& [ref, v] : w.user_data)
+        if (ref == body) {
+            v = value;
+            return;
+        }
+    w.user_data.emplace_back(body, value);
+}
+
+std::uint64_t World::userData(BodyRef body) const {
+    const Impl& w = *impl_;
+    if (!w.exists(body)) noBody("World::userData", body);
+    if (body.kind == BodyKind::Vehicle) return w.find(body.id).user_data;
+    for (const auto& [ref, v] : w.user_data)
+        if (ref == body) return v;
+    return 0;
+}
+
+int World::addTrigger(const LevelTrigger& trigger) {
+    impl_->notInHook("World::addTrigger");
+    const detail::TriggerSet& now = *impl_->triggers;
+    if (now.list.size() >= limits::kMaxTriggers)
+        throw std::invalid_argument("World::addTrigger: a World may have at most " + std::to_string(limits::kMaxTriggers) +
+                                    " triggers");
+    if (findTrigger(trigger.name) >= 0)
+        throw std::invalid_argument("World::addTrigger: there is a trigger " + jsonio::quote(trigger.name) + " already");
+    // The level's own checks on it: a level of just this trigger.
+    LevelDef probe;
+    probe.surfaces = builtinSurfaces();
+    probe.spawns.push_back({});
+    probe.triggers.push_back(trigger);
+    const std::vector<LoadError> problems = levelProblems(probe, "World::addTrigger");
+    if (!problems.empty()) throw std::invalid_argument(problems.front().what());
+    auto next = std::make_shared<detail::TriggerSet>(now);
+    next->list.push_back(trigger);
+    next->bounds.push_back(shapeBounds(trigger.shape));
+    impl_->triggers = std::move(next);
+    impl_->widenInside(impl_->triggers->list.size());
+    return static_cast<int>(impl_->triggers->list.size()) - 1;
+}
+
+const std::vector<LevelTrigger>& World::triggers() const { return impl_->triggers->list; }
+
+int World::findTrigger(const std::string& name) const {
+    const auto& list = impl_->triggers->list;
+    for (std::size_t i = 0; i < list.size(); ++i)
+        if (list[i].name == name) return static_cast<int>(i);
+    return -1;
+}
+
+bool World::inTrigger(VehicleId id, int trigger) const {
+    const std::size_t i = impl_->indexOf(id);
+    return trigger >= 0 && static_cast<std::size_t>(trigger) < impl_->triggers->list.size() &&
+           impl_->insideBit(i, static_cast<std::size_t>(trigger));
 }
 
 namespace {
@@ -467,6 +714,10 @@ void World::step() {
     w.contacts.clear();
     w.contact_of.clear();
     w.surface_changes.clear();
+    w.contact_ends.clear();
+    w.hits.clear();
+    w.hit_of.clear();
+    w.trigger_events.clear();
     // Neutral saves: the Box2D world this step runs in is always the one
     // restoreState would build from the state now, whether or not the game
     // saved or restored since the last step (the caches Box2D keeps between
@@ -527,6 +778,11 @@ void World::step() {
     }
     for (detail::PropBody& p : w.props) p.previous = p.body->GetTransform();  // for drawing between ticks
     w.stepProps();                    // props slide on the ground
+    struct NotSteppingOnExit {  // even when Box2D's listener throws
+        bool& flag;
+        ~NotSteppingOnExit() { flag = false; }
+    } not_stepping_on_exit{w.stepping};
+    w.stepping = true;
     w.box2d->Step(static_cast<float>(dt), w.config.velocity_iterations,
                  w.config.position_iterations);  // Box2D step
     for (auto& v : w.vehicles) {      // state
@@ -538,17 +794,11 @@ void World::step() {
         v->stageAfterStep(dt);
     }
     w.checkProps();
-    // Pairs from the last rebuild that Box2D has looked at in this step
-    // (one of the bodies awake) were found again or have parted; a pair
-    // asleep waits until it wakes.
-    if (!w.still_touching.empty())
-        w.still_touching.erase(std::remove_if(w.still_touching.begin(), w.still_touching.end(),
-                                              [&](const detail::TouchingPair& p) {
-                                                  return !(w.mayTouch(p.first) && w.mayTouch(p.second));
-                                              }),
-                               w.still_touching.end());
+    w.endPartedPairs();
+    w.stepping = false;
     ++w.tick;
-    w.stepRaces();  // events: checkpoints and laps, stamped with this tick
+    w.stepRaces();     // events: checkpoints and laps, stamped with this tick
+    w.stepTriggers();  // and cars into and out of triggers
 }
 
 bool World::held(VehicleId id) const { return impl_->find(id).held; }
@@ -569,24 +819,30 @@ const InputTape& World::recordedInputs(VehicleId id) const {
 
 const std::vector<ContactEvent>& World::contacts() const { return impl_->contacts; }
 const std::vector<SurfaceEvent>& World::surfaceChanges() const { return impl_->surface_changes; }
+const std::vector<ContactEndEvent>& World::contactEnds() const { return impl_->contact_ends; }
+const std::vector<ContactEvent>& World::contactHits() const { return impl_->hits; }
+const std::vector<TriggerEvent>& World::triggerEvents() const { return impl_->trigger_events; }
 
-std::optional<RayHit> World::rayCast(Vec2 from, Vec2 to) const {
+std::optional<RayHit> World::rayCast(Vec2 from, Vec2 to, const QueryFilter& filter) const {
     detail::checkPoint("World::rayCast", "from", from);
     detail::checkPoint("World::rayCast", "to", to);
     // Box2D asserts on a ray of no length as floats (and near the origin
     // its squared length can underflow): no ray, no hit.
     if (!((toB2(to) - toB2(from)).LengthSquared() > 0.0f)) return std::nullopt;
     struct Closest : b2RayCastCallback {
+        explicit Closest(const QueryFilter& f) : filter(f) {}
+        const QueryFilter& filter;
         std::optional<RayHit> hit;
         const b2Body* skip = nullptr;
         float ReportFixture(b2Fixture* f, const b2Vec2& p, const b2Vec2& n, float fraction) override {
             if (f->GetBody() == skip) return -1.0f;
             const auto ref = detail::untag(f->GetUserData().pointer);
             if (!ref) return -1.0f;  // not ours: go on as if it were not there
+            if (!filter.reports(*ref, detail::fromB2(f->GetFilterData()))) return -1.0f;
             hit = RayHit{*ref, fromB2v(p), fromB2v(n), fraction};
             return fraction;  // only nearer ones from now on
         }
-    } cb;
+    } cb(filter);
     if (!impl_->config.neutral_saves) {
         impl_->box2d->RayCast(&cb, toB2(from), toB2(to));
         return cb.hit;
@@ -595,30 +851,18 @@ std::optional<RayHit> World::rayCast(Vec2 from, Vec2 to) const {
     // bodies; the pieces hold all of them.
     cb.skip = impl_->statics;
     impl_->box2d->RayCast(&cb, toB2(from), toB2(to));
-    const auto s = impl_->pieces.rayCast(toB2(from), toB2(to));
+    const auto s = impl_->pieces.rayCast(toB2(from), toB2(to), detail::toB2(CollisionFilter{filter.category, filter.mask}));
     if (s && (!cb.hit || s->fraction < cb.hit->fraction))
         if (const auto ref = detail::untag(s->tag)) return RayHit{*ref, fromB2v(s->point), fromB2v(s->normal), s->fraction};
     return cb.hit;
 }
 
-std::vector<BodyRef> World::bodiesIn(const Aabb& box) const {
-    std::vector<BodyRef> out;
-    for (const auto& v : impl_->vehicles)
-        if (box.contains(v->state.position)) out.push_back({BodyKind::Vehicle, v->id});
-    for (std::size_t i = 0; i < impl_->props.size(); ++i)
-        if (box.contains(fromB2v(impl_->props[i].body->GetPosition())))
-            out.push_back({BodyKind::Prop, static_cast<std::uint32_t>(i)});
-    return out;
+std::vector<BodyRef> World::bodiesIn(const Aabb& box, const QueryFilter& filter) const {
+    return impl_->bodiesWhere(filter, [&](Vec2 p) { return box.contains(p); });
 }
 
-std::vector<BodyRef> World::bodiesNear(Vec2 center, double radius_m) const {
-    std::vector<BodyRef> out;
-    for (const auto& v : impl_->vehicles)
-        if ((v->state.position - center).length() <= radius_m) out.push_back({BodyKind::Vehicle, v->id});
-    for (std::size_t i = 0; i < impl_->props.size(); ++i)
-        if ((fromB2v(impl_->props[i].body->GetPosition()) - center).length() <= radius_m)
-            out.push_back({BodyKind::Prop, static_cast<std::uint32_t>(i)});
-    return out;
+std::vector<BodyRef> World::bodiesNear(Vec2 center, double radius_m, const QueryFilter& filter) const {
+    return impl_->bodiesWhere(filter, [&](Vec2 p) { return (p - center).length() <= radius_m; });
 }
 
 GroundSample World::surfaceAt(Vec2 point) const { return impl_->sampling().sample(point); }
@@ -793,6 +1037,12 @@ std::shared_ptr<WorldSnapshot::Data> World::Impl::snapshot() const {
     s->events = events;
     s->contacts = contacts;
     s->surface_changes = surface_changes;
+    s->contact_ends = contact_ends;
+    s->hits = hits;
+    s->trigger_events = trigger_events;
+    s->triggers = triggers;
+    s->inside = inside;
+    s->inside_words = inside_words;
     s->recording = recording;
     s->commands = commands.size();
     return s;
@@ -868,6 +1118,16 @@ void World::Impl::rebuild(const WorldSnapshot::Data& s, bool bodies_only) {
     contacts = s.contacts;
     contact_of.clear();
     surface_changes = s.surface_changes;
+    contact_ends = s.contact_ends;
+    hits = s.hits;
+    hit_of.clear();
+    trigger_events = s.trigger_events;
+    if (s.triggers) triggers = s.triggers;
+    inside = s.inside;
+    inside_words = s.inside_words;
+    // The game's numbers on walls and obstacles the restore took back go with them.
+    user_data.erase(std::remove_if(user_data.begin(), user_data.end(), [&](const auto& e) { return !exists(e.first); }),
+                    user_data.end());
     recording = s.recording;
     if (commands.size() > s.commands) commands.resize(s.commands);
 }

@@ -132,6 +132,14 @@ struct RaceRuntime {
     Pose added_pose;                ///< where addVehicle put it
 };
 
+/// The World's triggers (the level's, then those added in code) and their
+/// bounding boxes. Shared, never changed: an addition makes a new set, so a
+/// snapshot holds the set of its tick for nothing.
+struct TriggerSet {
+    std::vector<LevelTrigger> list;
+    std::vector<Aabb> bounds;
+};
+
 /// Two bodies that touch, the vehicle (else the prop) first.
 using TouchingPair = std::pair<BodyRef, BodyRef>;
 
@@ -148,6 +156,8 @@ struct World::Impl : b2ContactListener {
             config.velocity_iterations > kMaxSolverIterations || config.position_iterations > kMaxSolverIterations)
             throw std::invalid_argument("World: solver iterations must be within [1, " +
                                         std::to_string(kMaxSolverIterations) + "]");
+        if (!(config.hit_speed_mps >= 0.0 && config.hit_speed_mps <= 1e6))
+            throw std::invalid_argument("World: hit_speed_mps must be within [0, 1e6] m/s");
         dt = 1.0 / config.tick_hz;
         statics = box2d->CreateBody(&static_def);
         box2d->SetContactListener(this);
@@ -161,6 +171,8 @@ struct World::Impl : b2ContactListener {
     // gives them in the same step.
     void BeginContact(b2Contact* contact) override;
     void EndContact(b2Contact* contact) override;
+    /// Hits: every touching contact before it is solved, with its points' closing speed.
+    void PreSolve(b2Contact* contact, const b2Manifold* old_manifold) override;
     void PostSolve(b2Contact* contact, const b2ContactImpulse* impulse) override;
     /// The ground the stages sample: tuned when setSurface changed something.
     const Ground& sampling() const { return tuned.empty() ? *ground : static_cast<const Ground&>(tuned); }
@@ -227,6 +239,49 @@ struct World::Impl : b2ContactListener {
     /// through (a wall's chain is a fixture an edge).
     std::vector<std::pair<detail::TouchingPair, int>> touching;
     std::vector<SurfaceEvent> surface_changes;
+    std::vector<ContactEndEvent> contact_ends;
+    std::vector<ContactEvent> hits;
+    /// The Box2D contacts of this step's hits and the hit each adds its impulse to.
+    std::vector<std::pair<b2Contact*, std::size_t>> hit_of;
+    std::vector<TriggerEvent> trigger_events;
+    /// Inside World::step (EndContact reports an end only then: a car
+    /// removed between steps is gone, not parted).
+    bool stepping = false;
+    std::shared_ptr<const detail::TriggerSet> triggers = std::make_shared<const detail::TriggerSet>();
+    /// Which triggers each car's centre was in after the last step: a bit a
+    /// trigger, `inside_words` words a car, in `vehicles` order (one flat
+    /// list, so a restore copies it into the space it had: no allocation in
+    /// the steps after).
+    std::vector<std::uint64_t> inside;
+    std::size_t inside_words = 0;
+    bool insideBit(std::size_t car, std::size_t trigger) const {
+        return (inside[car * inside_words + trigger / 64] >> (trigger % 64)) & 1u;
+    }
+    /// Room for `triggers` bits a car (a trigger added), the bits kept.
+    void widenInside(std::size_t triggers);
+    /// The game's numbers on walls, obstacles and props (a car's is on the car).
+    std::vector<std::pair<BodyRef, std::uint64_t>> user_data;
+    /// The cars and props whose centre `inside` takes, of those `filter`
+    /// reports (World::bodiesIn, bodiesNear).
+    template <class Inside>
+    std::vector<BodyRef> bodiesWhere(const QueryFilter& filter, Inside inside) const {
+        std::vector<BodyRef> out;
+        for (const auto& v : vehicles) {
+            const BodyRef r{BodyKind::Vehicle, v->id};
+            if (inside(v->state.position) && filter.reports(r, v->filter)) out.push_back(r);
+        }
+        for (std::size_t i = 0; i < props.size(); ++i) {
+            const BodyRef r{BodyKind::Prop, static_cast<std::uint32_t>(i)};
+            const b2Body* b = props[i].body;
+            const Vec2 at{b->GetPosition().x, b->GetPosition().y};
+            if (inside(at) && filter.reports(r, detail::fromB2(b->GetFixtureList()->GetFilterData())))
+                out.push_back(r);
+        }
+        return out;
+    }
+    /// Whether the body is in the World now (a car present, a wall or
+    /// obstacle of the level or added, a prop of the level).
+    bool exists(const BodyRef& r) const;
     std::uint32_t walls_added = 0, obstacles_added = 0;  ///< code-added, numbered after the level's
     std::vector<detail::PropBody> props;
     bool recording = false;
@@ -308,6 +363,11 @@ struct World::Impl : b2ContactListener {
     std::shared_ptr<const VehicleDef> definitionRead(const std::string& text, std::size_t index);
     void stepProps();
     void stepRaces();
+    /// Enter and leave events of the cars' centres against the triggers.
+    void stepTriggers();
+    /// End events for the pairs still touching at the last rebuild that
+    /// Box2D looked at in this step and did not find again: they parted.
+    void endPartedPairs();
     /// Puts vehicle i down at a pose, moving (reset and respawn), the call's
     /// name in errors and `kind` in the recording; its race progress as it was.
     void placeVehicle(std::size_t i, const char* call, WorldCommand::Kind kind, Pose pose, Vec2 velocity,
@@ -341,6 +401,12 @@ struct WorldSnapshot::Data {
     std::vector<WorldEvent> events;
     std::vector<ContactEvent> contacts;
     std::vector<SurfaceEvent> surface_changes;
+    std::vector<ContactEndEvent> contact_ends;
+    std::vector<ContactEvent> hits;
+    std::vector<TriggerEvent> trigger_events;
+    std::shared_ptr<const detail::TriggerSet> triggers;
+    std::vector<std::uint64_t> inside;
+    std::size_t inside_words = 0;
     bool recording = false;
     std::size_t commands = 0;  ///< the command log's length then
 };

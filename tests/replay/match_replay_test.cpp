@@ -33,7 +33,8 @@ struct Match {
 // 30 s of city as a game would drive it: three cars, a fourth joining at 5 s
 // and one leaving at 20 s, a boost, a tow, a reset and a respawn, one car's
 // tyres changed in code, rain from 12 s and dry again at 25 s, a barrier
-// dropped on the road at 15 s.
+// dropped on the road at 15 s, a post of its own collision category at
+// 15.8 s, and the first car a ghost from 8.3 s to 13.4 s.
 Match playMatch(bool neutral) {
     WorldConfig config;
     config.neutral_saves = neutral;
@@ -63,6 +64,10 @@ Match playMatch(bool neutral) {
             w.setVehicleDefinition(cars[0], std::make_shared<const VehicleDef>(grippy));
         }
         if (t == 900) w.addStaticBox({120.0, 8.0}, {1.0, 3.0}, 0.3);
+        if (t == 950) w.addStaticCircle({140.0, 12.0}, 1.0, {0x0100, kMaskAll});  // its own category
+        // Car 0 a ghost for 5 s (through the other cars, not the walls).
+        if (t == 500) w.setCollisionFilter(cars[0], {kCategoryVehicle, kMaskAll & ~kCategoryVehicle});
+        if (t == 810) w.setCollisionFilter(cars[0], {kCategoryVehicle, kMaskAll});
         if (t == 1000) w.resetVehicle(cars[3], w.spawnPose(3));
         if (t == 1200) {
             w.removeVehicle(cars[1]);
@@ -92,7 +97,10 @@ TEST(MatchReplay, ARecordedMatchPlaysBackBitForBit) {
         EXPECT_EQ(replayFormatVersion(back), 2);
         ASSERT_EQ(back.cars.size(), 4u);
         EXPECT_FALSE(back.cars[0].inline_definition);  // "buggy" loads to what it drove
-        EXPECT_GE(back.events.size(), 4u + 1u + 30u + 1u + 1u + 1u + 1u + 1u + 1u + 1u);
+        EXPECT_GE(back.events.size(), 4u + 1u + 30u + 1u + 1u + 1u + 1u + 1u + 1u + 1u + 1u + 2u);
+        const std::string text = saveReplay(m.replay);
+        EXPECT_NE(text.find(R"("kind":"filter","car":0,"category":2,"mask":65533)"), std::string::npos);
+        EXPECT_NE(text.find(R"("category":256)"), std::string::npos);
         const RunSummary s = runReplay(back);
         EXPECT_EQ(s.state_hash, m.hash) << (neutral ? "neutral" : "default");
         EXPECT_TRUE(s.passed()) << summaryText(s);

@@ -1,6 +1,7 @@
 # Box2D world tests: scripted drives that check outcomes.
 add_executable(world_tests
   world/assists_test.cpp
+  world/contact_events_test.cpp
   world/embedding_events_test.cpp
   world/dynamics_v2_test.cpp
   world/embedding_test.cpp
