@@ -65,6 +65,10 @@ add_test(NAME cli.run.state_options
     -DREPLAY=${PROJECT_SOURCE_DIR}/levels/replays/city_lap.json
     -DOTHER_REPLAY=${PROJECT_SOURCE_DIR}/levels/replays/offroad_lap.json -DWORK=${CMAKE_CURRENT_BINARY_DIR}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/state_cli.cmake)
+# --synctest says that it passed, and in how many ticks (issue 31).
+add_test(NAME cli.run.synctest_prints_its_pass
+  COMMAND traction_cli run ${CMAKE_CURRENT_SOURCE_DIR}/replays/match_events.json --synctest 8 --quiet)
+set_tests_properties(cli.run.synctest_prints_its_pass PROPERTIES PASS_REGULAR_EXPRESSION "^synctest 8: passed, 1200 ticks\n$")
 add_test(NAME cli.run.match_replay_state_options
   COMMAND ${CMAKE_COMMAND} -DTRACTION=$<TARGET_FILE:traction_cli>
     -DREPLAY=${CMAKE_CURRENT_SOURCE_DIR}/replays/match_events.json -DWORK=${CMAKE_CURRENT_BINARY_DIR}

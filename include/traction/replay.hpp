@@ -111,6 +111,13 @@ struct ReplayLimits {
 
 /// Loads, validates and resolves a replay file (its level and vehicles too).
 ReplayDef loadReplayFile(const std::string& path, const ReplayLimits& limits = {});
+/// A bundled replay by name ("city_lap": replays/city_lap.json in the data
+/// folders, found as loadLevel finds "city"; LoadError naming it and every
+/// folder searched when none has it), or a file by path (a name with a '/'
+/// or ending in ".json").
+ReplayDef loadReplay(const std::string& name_or_path, const ReplayLimits& limits = {});
+/// The bundled replays' names: a lap of each bundled level.
+std::vector<std::string> bundledReplayNames();
 /// The same from text; relative paths resolve against base_dir.
 ReplayDef loadReplayText(const std::string& text, const std::string& file_label,
                          const std::string& base_dir, const ReplayLimits& limits = {});

@@ -329,6 +329,14 @@ ReplayDef loadReplayFile(const std::string& path, const ReplayLimits& limits) {
     return loadReplayText(jsonio::readFile(path), path, fs::path(path).parent_path().string(), limits);
 }
 
+ReplayDef loadReplay(const std::string& name_or_path, const ReplayLimits& limits) {
+    return loadReplayFile(
+        isPathReference(name_or_path) ? name_or_path : bundledPath("replays/" + name_or_path + ".json", "replay"),
+        limits);
+}
+
+std::vector<std::string> bundledReplayNames() { return {"city_lap", "offroad_lap", "snow_lap"}; }
+
 std::string saveReplay(const ReplayDef& r) {
     using ojson = nlohmann::ordered_json;  // keep the keys in the order written
     // Written by hand around nlohmann's dump so that a tape reads one input

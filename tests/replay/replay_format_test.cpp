@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -126,3 +127,38 @@ TEST(ReplayFormat, HashHex) {
     EXPECT_EQ(hashToHex(0x0123456789abcdefull), "0123456789abcdef");
     EXPECT_EQ(hashToHex(1), "0000000000000001");
 }
+
+namespace traction {
+namespace {
+
+// loadReplay finds a bundled replay by name as loadLevel finds a level
+// (issue 31, item 8), and the list of names is the folder's.
+TEST(BundledReplays, AreFoundByName) {
+    std::vector<std::string> files;
+    for (const auto& e : std::filesystem::directory_iterator(TRACTION_BUNDLED_REPLAYS_DIR))
+        if (e.path().extension() == ".json") files.push_back(e.path().stem().string());
+    std::sort(files.begin(), files.end());
+    std::vector<std::string> names = bundledReplayNames();
+    std::sort(names.begin(), names.end());
+    EXPECT_EQ(names, files);
+    for (const std::string& name : bundledReplayNames()) {
+        const ReplayDef by_name = loadReplay(name);
+        const ReplayDef by_path = loadReplayFile(std::string(TRACTION_BUNDLED_REPLAYS_DIR) + "/" + name + ".json");
+        EXPECT_EQ(saveReplay(by_name), saveReplay(by_path)) << name;
+        EXPECT_GT(by_name.ticks, 1000u) << name;
+    }
+}
+
+TEST(BundledReplays, AMissingNameIsALoadErrorNamingIt) {
+    try {
+        loadReplay("no_such_replay");
+        ADD_FAILURE() << "no such replay";
+    } catch (const LoadError& e) {
+        const std::string m = e.what();
+        EXPECT_NE(m.find("replays/no_such_replay.json"), std::string::npos) << m;
+        EXPECT_NE(m.find("replay"), std::string::npos) << m;
+    }
+}
+
+}  // namespace
+}  // namespace traction

@@ -70,10 +70,11 @@ struct StateOptions {
     bool any() const { return synctest > 0 || !save_state_file.empty() || !resume.empty() || !hashes_file.empty(); }
 };
 /// Plays the replay in WorldConfig::neutral_saves as the options ask;
-/// final_hash is where it ended. 0, or 1 (the sync test diverged, said on
+/// final_hash is where it ended, `played` the ticks it played (from the
+/// resumed tick with --resume). 0, or 1 (the sync test diverged, said on
 /// stderr), or 2 with `error` naming the file.
 int runStateOptions(const std::string& path, const ReplayDef& replay, const StateOptions& options,
-                    std::uint64_t& final_hash, std::string& error);
+                    std::uint64_t& final_hash, std::string& error, std::uint64_t* played = nullptr);
 
 /// `traction autodrive LEVEL --out REPLAY.json …`: the autopilot laps the
 /// level's driving line and the drive is written as a replay.

@@ -35,6 +35,7 @@ struct Job {
     bool ran = false;
     int exit_code = 2;          ///< when it did not run: 2 bad input, 1 the sync test diverged
     std::string resumed;        ///< --resume: what is printed instead of a summary
+    std::string synctest;       ///< --synctest: its pass line
     std::optional<std::uint64_t> state_hash;  ///< the state options' run's end
 };
 
@@ -48,7 +49,8 @@ bool writeFile(const std::string& path, const std::string& text, std::string& er
 const char* const kRunUsage =
     "usage: traction run REPLAY.json... [options]\n"
     "  plays replays headless and prints each car's summary and the expect checks;\n"
-    "  exit 1 when an expectation fails or the world went non-finite, 2 on bad input\n"
+    "  exit 1 when an expectation fails or the world went non-finite, 2 on bad input;\n"
+    "  a bundled replay is named without a path (traction run city_lap)\n"
     "  --summary OUT.json   the summary as JSON (an array with several replays)\n"
     "  --telemetry OUT.csv  a row a tick a car (a folder, one CSV a replay, with several)\n"
     "  --jobs N             replays played at once (default: one a core)\n"
@@ -58,8 +60,9 @@ const char* const kRunUsage =
     "  --neutral            play with neutral saves (WorldConfig::neutral_saves), as\n"
     "                       the options below always do: other hashes than without\n"
     "  --synctest N         one replay: save every tick, roll back N ticks after each\n"
-    "                       and play them again; exit 1 naming the first tick whose\n"
-    "                       hash differs\n"
+    "                       and play them again; prints \"synctest N: passed, T ticks\",\n"
+    "                       or exits 1 naming the first tick whose hash differs and\n"
+    "                       the car and field\n"
     "  --save-state TICK FILE  one replay: write the state bytes after TICK ticks\n"
     "  --resume FILE        one replay: start from state bytes, play the rest\n"
     "  --hashes FILE        one replay: the state hash after every tick, a line each\n";
@@ -124,15 +127,18 @@ int runCommand(const Args& args) {
         for (std::size_t i; (i = next++) < work.size();) {
             Job& j = work[i];
             try {
-                const ReplayDef r = loadReplayFile(j.path, limits);
+                const ReplayDef r = loadReplay(j.path, limits);  // a bundled name too
                 if (state.any()) {
-                    std::uint64_t final_hash = 0;
-                    const int rc = runStateOptions(j.path, r, state, final_hash, j.error);
+                    std::uint64_t final_hash = 0, played = 0;
+                    const int rc = runStateOptions(j.path, r, state, final_hash, j.error, &played);
                     if (rc != 0) {
                         j.exit_code = rc;
                         if (j.error.empty()) j.error = j.path + ": --synctest diverged";
                         continue;
                     }
+                    if (state.synctest > 0)
+                        j.synctest = "synctest " + std::to_string(state.synctest) + ": passed, " + std::to_string(played) +
+                                     " ticks\n";
                     if (!state.resume.empty()) {
                         // The resumed run's end: the line a plain run's summary begins with.
                         j.resumed = j.path + ": resumed from " + state.resume + ", " + std::to_string(r.ticks) +
@@ -187,6 +193,7 @@ int runCommand(const Args& args) {
             code = std::max(code, j.exit_code);
             continue;
         }
+        std::fputs(j.synctest.c_str(), stdout);  // the check's result: said even --quiet
         if (!j.resumed.empty()) {
             std::fputs(j.resumed.c_str(), stdout);
             continue;

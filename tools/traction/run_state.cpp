@@ -17,7 +17,7 @@
 namespace traction::cli {
 
 int runStateOptions(const std::string& path, const ReplayDef& r, const StateOptions& o, std::uint64_t& final_hash,
-                    std::string& error) {
+                    std::string& error, std::uint64_t* played) {
     WorldConfig config;
     config.neutral_saves = true;
     // Through the playback: the replay's events (cars joining, impulses,
@@ -114,6 +114,7 @@ int runStateOptions(const std::string& path, const ReplayDef& r, const StateOpti
         if (!writeFileAtomically(o.hashes_file, text, error)) return 2;
     }
     final_hash = w.stateHash();
+    if (played) *played = r.ticks > first ? r.ticks - first : 0;
     return 0;
 }
 
