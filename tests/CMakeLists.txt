@@ -69,6 +69,10 @@ add_test(NAME cli.run.state_options
 add_test(NAME cli.run.synctest_prints_its_pass
   COMMAND traction_cli run ${CMAKE_CURRENT_SOURCE_DIR}/replays/match_events.json --synctest 8 --quiet)
 set_tests_properties(cli.run.synctest_prints_its_pass PROPERTIES PASS_REGULAR_EXPRESSION "^synctest 8: passed, 1200 ticks\n$")
+add_test(NAME cli.diff.states_field_by_field
+  COMMAND ${CMAKE_COMMAND} -DTRACTION=$<TARGET_FILE:traction_cli>
+    -DREPLAY=${PROJECT_SOURCE_DIR}/levels/replays/city_lap.json -DWORK=${CMAKE_CURRENT_BINARY_DIR}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/state_diff.cmake)
 add_test(NAME cli.run.match_replay_state_options
   COMMAND ${CMAKE_COMMAND} -DTRACTION=$<TARGET_FILE:traction_cli>
     -DREPLAY=${CMAKE_CURRENT_SOURCE_DIR}/replays/match_events.json -DWORK=${CMAKE_CURRENT_BINARY_DIR}

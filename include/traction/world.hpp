@@ -542,6 +542,18 @@ public:
         std::shared_ptr<const VehicleDef> def;
     };
     std::vector<StateBytesCar> stateBytesCars(const std::uint8_t* data, std::size_t size) const;
+    /// One field of state bytes: its name, the scopes it is in and its own
+    /// ("car 2.state.tyre front_left.load_n"; items of a list count from
+    /// 1), and its value as text, every digit of it (a definition's JSON
+    /// and the extension as their length and FNV-1a hash).
+    struct StateBytesField {
+        std::string name, value;
+    };
+    /// Every field the bytes hold, in their order, after checking the header
+    /// and the checksum as restoreStateBytes does (std::invalid_argument
+    /// naming what is wrong): what `traction diff A.state B.state` compares.
+    /// Needs no World and no level.
+    static std::vector<StateBytesField> stateBytesFields(const std::uint8_t* data, std::size_t size);
     /// Back to saved bytes: as restoreState, from then on the same states
     /// and hashes as the World that saved them (with neutral_saves, as any
     /// run of it). Recording goes on as the bytes say, with empty tapes.

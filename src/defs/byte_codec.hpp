@@ -90,6 +90,11 @@ public:
         u64(n);
         return n;
     }
+    /// The field lists' structure (a car, a tyre, a position), for a
+    /// reader that names every field (the World's stateBytesFields); the
+    /// writer needs none of it. `index`: an item of a list, or kNoIndex.
+    void enter(const char*, std::size_t = 0) {}
+    void leave() {}
     static constexpr bool reading = false;
 
 private:
@@ -156,6 +161,9 @@ public:
         return static_cast<std::size_t>(n);
     }
     std::size_t left() const { return n_ - at_; }
+    /// As the writer's: the innermost scope's name goes into the messages.
+    void enter(const char* name, std::size_t = 0) { scope_ = name; }
+    void leave() { scope_ = ""; }
     static constexpr bool reading = true;
 
 private:
@@ -164,11 +172,13 @@ private:
     }
     // Out of line, so that need() is a compare where it is called.
     [[noreturn]] __attribute__((noinline, cold)) void truncated(const char* what) const {
-        refuse(std::string("truncated: ") + what + " at byte " + std::to_string(at_));
+        refuse(std::string("truncated: ") + (*scope_ ? std::string(scope_) + " " : std::string()) + what + " at byte " +
+               std::to_string(at_));
     }
     const std::uint8_t* p_;
     std::size_t n_, at_ = 0;
     const char* who_;
+    const char* scope_ = "";
 };
 
 }  // namespace traction::bytes

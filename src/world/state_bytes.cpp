@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <limits>
 #include <map>
@@ -78,32 +79,62 @@ std::uint64_t payloadChecksum(const std::uint8_t* p, std::size_t n) {
 [[noreturn]] void refuse(const std::string& what) { throw std::invalid_argument(std::string(kRestore) + ": " + what); }
 
 // ---- the field lists ----
+// Each field by the name traction diff lists it under (stateBytesFields),
+// within the scopes the lists open (a car, a tyre, a position).
 
-template <class A> void io(A& a, Vec2& v, const char* w) { a.f(v.x, w), a.f(v.y, w); }
-template <class A> void io(A& a, b2Vec2& v, const char* w) { a.f(v.x, w), a.f(v.y, w); }
-template <class A> void io(A& a, b2Transform& t, const char* w) { io(a, t.p, w), a.f(t.q.s, w), a.f(t.q.c, w); }
-template <class A> void io(A& a, Pose& p, const char* w) { io(a, p.position, w), a.f(p.heading_rad, w); }
+/// A scope of the field lists for as long as it lives.
+template <class A>
+struct Scope {
+    A& a;
+    Scope(A& visitor, const char* name, std::size_t index = kNoItem) : a(visitor) { a.enter(name, index); }
+    ~Scope() { a.leave(); }
+    Scope(const Scope&) = delete;
+    Scope& operator=(const Scope&) = delete;
+    static constexpr std::size_t kNoItem = static_cast<std::size_t>(-1);
+};
+
+template <class A> void io(A& a, Vec2& v, const char* w) {
+    Scope<A> s(a, w);
+    a.f(v.x, "x"), a.f(v.y, "y");
+}
+template <class A> void io(A& a, b2Vec2& v, const char* w) {
+    Scope<A> s(a, w);
+    a.f(v.x, "x"), a.f(v.y, "y");
+}
+template <class A> void io(A& a, b2Transform& t, const char* w) {
+    Scope<A> s(a, w);
+    io(a, t.p, "position"), a.f(t.q.s, "sin"), a.f(t.q.c, "cos");
+}
+template <class A> void io(A& a, Pose& p, const char* w) {
+    Scope<A> s(a, w);
+    io(a, p.position, "position"), a.f(p.heading_rad, "heading_rad");
+}
 template <class A> void io(A& a, BodyRef& r, const char* w) {
+    Scope<A> s(a, w);
     std::uint8_t k = static_cast<std::uint8_t>(r.kind);
-    a.f(k, w);
+    a.f(k, "kind");
     if (k > static_cast<std::uint8_t>(BodyKind::Prop)) refuse(std::string(w) + ": no body kind " + std::to_string(k));
     r.kind = static_cast<BodyKind>(k);
-    a.f(r.id, w);
+    a.f(r.id, "id");
 }
 template <class A> void io(A& a, DriverInput& in) {
-    a.f(in.throttle, "input"), a.f(in.brake, "input"), a.f(in.steer, "input"), a.f(in.handbrake, "input");
-    a.f(in.reverse, "input"), a.f(in.shift, "input");
+    Scope<A> s(a, "input");
+    a.f(in.throttle, "throttle"), a.f(in.brake, "brake"), a.f(in.steer, "steer"), a.f(in.handbrake, "handbrake");
+    a.f(in.reverse, "reverse"), a.f(in.shift, "shift");
 }
 template <class A> void io(A& a, physics::DrivetrainState& d) {
-    const char* w = "drivetrain";
-    a.f(d.gear, w), a.f(d.rpm, w), a.f(d.lockout_s, w), a.f(d.clutch_slipping, w), a.f(d.shifts, w);
-    a.f(d.pending_shift, w), a.f(d.shifting_s, w), a.f(d.limited, w);
+    Scope<A> s(a, "drivetrain");
+    a.f(d.gear, "gear"), a.f(d.rpm, "rpm"), a.f(d.lockout_s, "lockout_s"), a.f(d.clutch_slipping, "clutch_slipping");
+    a.f(d.shifts, "shifts"), a.f(d.pending_shift, "pending_shift"), a.f(d.shifting_s, "shifting_s"), a.f(d.limited, "limited");
 }
-template <class A> void io(A& a, detail::BodyMotion& m) {
-    const char* w = "body motion";
-    io(a, m.position, w), a.f(m.angle, w), io(a, m.velocity, w), a.f(m.angular_velocity, w);
-    a.f(m.awake, w), a.f(m.enabled, w);
+template <class A> void io(A& a, detail::BodyMotion& m, const char* w) {
+    Scope<A> s(a, w);
+    io(a, m.position, "position"), a.f(m.angle, "angle"), io(a, m.velocity, "velocity");
+    a.f(m.angular_velocity, "angular_velocity"), a.f(m.awake, "awake"), a.f(m.enabled, "enabled");
 }
+
+/// The tyres' names, in TyreIndex order.
+constexpr const char* kTyres[4] = {"tyre front_left", "tyre front_right", "tyre rear_left", "tyre rear_right"};
 
 /// A pointer to one of the World's surfaces, as an index: 0 none, 1 + i
 /// the level's surface i, 1 + n + i the values setSurface gave surface i.
@@ -132,17 +163,22 @@ struct SurfaceIndex {
 };
 
 template <class A> void io(A& a, TyreState& t, std::uint32_t& surface) {
-    const char* w = "tyre state";
-    a.f(surface, w), a.f(t.region, w), io(a, t.position, w), a.f(t.angle_rad, w), a.f(t.steer_rad, w);
-    a.f(t.load_n, w), a.f(t.slip_angle_rad, w), a.f(t.slip_ratio, w), a.f(t.spin_rad_s, w);
-    io(a, t.force_n, w), a.f(t.budget_n, w), a.f(t.saturated, w), a.f(t.sliding, w), a.f(t.slip_speed_mps, w);
+    a.f(surface, "surface"), a.f(t.region, "region"), io(a, t.position, "position"), a.f(t.angle_rad, "angle_rad");
+    a.f(t.steer_rad, "steer_rad"), a.f(t.load_n, "load_n"), a.f(t.slip_angle_rad, "slip_angle_rad");
+    a.f(t.slip_ratio, "slip_ratio"), a.f(t.spin_rad_s, "spin_rad_s"), io(a, t.force_n, "force_n");
+    a.f(t.budget_n, "budget_n"), a.f(t.saturated, "saturated"), a.f(t.sliding, "sliding");
+    a.f(t.slip_speed_mps, "slip_speed_mps");
 }
 template <class A> void io(A& a, VehicleState& s, std::array<std::uint32_t, 4>& surfaces) {
-    const char* w = "vehicle state";
-    io(a, s.position, w), a.f(s.heading_rad, w), io(a, s.velocity, w), io(a, s.local_velocity, w);
-    a.f(s.yaw_rate, w), a.f(s.speed_mps, w), io(a, s.local_accel, w), a.f(s.engine_rpm, w);
-    a.f(s.gear, w), a.f(s.shifts, w), a.f(s.clutch_slipping, w), a.f(s.steer_rad, w);
-    for (std::size_t k = 0; k < 4; ++k) io(a, s.tyres[k], surfaces[k]);
+    Scope<A> sc(a, "state");
+    io(a, s.position, "position"), a.f(s.heading_rad, "heading_rad"), io(a, s.velocity, "velocity");
+    io(a, s.local_velocity, "local_velocity"), a.f(s.yaw_rate, "yaw_rate"), a.f(s.speed_mps, "speed_mps");
+    io(a, s.local_accel, "local_accel"), a.f(s.engine_rpm, "engine_rpm"), a.f(s.gear, "gear"), a.f(s.shifts, "shifts");
+    a.f(s.clutch_slipping, "clutch_slipping"), a.f(s.steer_rad, "steer_rad");
+    for (std::size_t k = 0; k < 4; ++k) {
+        Scope<A> t(a, kTyres[k]);
+        io(a, s.tyres[k], surfaces[k]);
+    }
 }
 
 /// A car as the bytes hold it: its snapshot, its definition's index in the
@@ -153,18 +189,25 @@ struct CarBytes {
     std::array<std::uint32_t, 4> surfaces{};
 };
 template <class A> void io(A& a, CarBytes& c) {
-    const char* w = "car";
-    a.f(c.v.id, "car id"), a.f(c.def, "car definition index");
+    a.f(c.v.id, "id"), a.f(c.def, "definition index");
     io(a, c.v.input), io(a, c.v.state, c.surfaces), io(a, c.v.drivetrain);
-    a.f(c.v.held, w), a.f(c.v.forces_finite, w), io(a, c.v.game_load.force_n, w), a.f(c.v.game_load.torque_nm, w);
-    io(a, c.v.last_velocity, w);
-    for (bool& b : c.v.sliding) a.f(b, w);
-    for (double& d : c.v.rolling_slip) a.f(d, w);
-    io(a, c.v.chassis);
-    for (auto& t : c.v.tyres) io(a, t);
+    a.f(c.v.held, "held"), a.f(c.v.forces_finite, "forces_finite"), io(a, c.v.game_load.force_n, "game force_n");
+    a.f(c.v.game_load.torque_nm, "game torque_nm"), io(a, c.v.last_velocity, "last_velocity");
     for (std::size_t k = 0; k < 4; ++k) {
-        io(a, c.v.anchor_chassis[k], "joint"), io(a, c.v.anchor_tyre[k], "joint");
-        a.f(c.v.reference_angle[k], "joint"), a.f(c.v.lower[k], "joint"), a.f(c.v.upper[k], "joint");
+        Scope<A> t(a, kTyres[k]);
+        a.f(c.v.sliding[k], "sliding (carried)");
+    }
+    for (std::size_t k = 0; k < 4; ++k) {
+        Scope<A> t(a, kTyres[k]);
+        a.f(c.v.rolling_slip[k], "rolling_slip");
+    }
+    io(a, c.v.chassis, "chassis body");
+    for (std::size_t k = 0; k < 4; ++k) io(a, c.v.tyres[k], kTyres[k]);
+    for (std::size_t k = 0; k < 4; ++k) {
+        Scope<A> t(a, kTyres[k]);
+        Scope<A> j(a, "joint");
+        io(a, c.v.anchor_chassis[k], "anchor_chassis"), io(a, c.v.anchor_tyre[k], "anchor_tyre");
+        a.f(c.v.reference_angle[k], "reference_angle"), a.f(c.v.lower[k], "lower"), a.f(c.v.upper[k], "upper");
     }
 }
 
@@ -175,10 +218,10 @@ struct RaceBytes {
     Pose previous;
 };
 template <class A> void io(A& a, RaceBytes& r) {
-    const char* w = "race";
-    a.f(r.next_checkpoint, w), a.f(r.laps, w);
-    a.f(r.progress.next_checkpoint, w), a.f(r.progress.laps, w), a.f(r.progress.lap_start_tick, w);
-    io(a, r.last_position, w), io(a, r.previous, w);
+    a.f(r.next_checkpoint, "tracker next_checkpoint"), a.f(r.laps, "tracker laps");
+    a.f(r.progress.next_checkpoint, "next_checkpoint"), a.f(r.progress.laps, "laps");
+    a.f(r.progress.lap_start_tick, "lap_start_tick");
+    io(a, r.last_position, "last_position"), io(a, r.previous, "previous pose");
 }
 
 struct PropBytes {
@@ -187,19 +230,22 @@ struct PropBytes {
     b2Transform good, previous;
 };
 template <class A> void io(A& a, PropBytes& p) {
-    io(a, p.motion), a.f(p.held, "prop"), io(a, p.good, "prop"), io(a, p.previous, "prop");
+    io(a, p.motion, "body"), a.f(p.held, "held"), io(a, p.good, "last finite"), io(a, p.previous, "previous");
 }
 
 template <class A> void io(A& a, detail::StaticAddition& s) {
-    const char* w = "static addition";
     std::uint8_t k = static_cast<std::uint8_t>(s.kind);
-    a.f(k, w);
-    if (k > 2) refuse(std::string(w) + ": no kind " + std::to_string(k));
+    a.f(k, "kind");
+    if (k > 2) refuse("static addition: no kind " + std::to_string(k));
     s.kind = static_cast<detail::StaticAddition::Kind>(k);
     std::size_t n = a.count(s.points.size(), 16, "wall points");
     if (A::reading) s.points.resize(n);
-    for (Vec2& p : s.points) io(a, p, w);
-    a.f(s.loop, w), io(a, s.center, w), io(a, s.size, w), a.f(s.angle_rad, w), a.f(s.radius, w);
+    for (std::size_t i = 0; i < s.points.size(); ++i) {
+        Scope<A> sc(a, "wall points", i);
+        io(a, s.points[i], "point");
+    }
+    a.f(s.loop, "loop"), io(a, s.center, "center"), io(a, s.size, "size"), a.f(s.angle_rad, "angle_rad");
+    a.f(s.radius, "radius");
 }
 
 struct SurfaceBytes {
@@ -208,33 +254,78 @@ struct SurfaceBytes {
     SurfaceDef values;
 };
 template <class A> void io(A& a, SurfaceBytes& s) {
-    const char* w = "changed surface";
-    a.f(s.on, w), a.f(s.base, w), a.f(s.values.name, w), a.f(s.values.adhesion, w);
-    a.f(s.values.rolling_resistance, w), a.f(s.values.sink_drag_per_mps, w);
-    a.f(s.values.color.r, w), a.f(s.values.color.g, w), a.f(s.values.color.b, w), a.f(s.values.sliding_adhesion, w);
+    a.f(s.on, "on"), a.f(s.base, "level surface"), a.f(s.values.name, "name"), a.f(s.values.adhesion, "adhesion");
+    a.f(s.values.rolling_resistance, "rolling_resistance"), a.f(s.values.sink_drag_per_mps, "sink_drag_per_mps");
+    a.f(s.values.color.r, "color r"), a.f(s.values.color.g, "color g"), a.f(s.values.color.b, "color b");
+    a.f(s.values.sliding_adhesion, "sliding_adhesion");
 }
 
 template <class A> void io(A& a, WorldEvent& e) {
-    const char* w = "event";
     std::uint8_t k = static_cast<std::uint8_t>(e.kind);
-    a.f(k, w);
+    a.f(k, "kind");
     if (k > static_cast<std::uint8_t>(WorldEvent::Kind::PropHeld)) refuse("event: no kind " + std::to_string(k));
     e.kind = static_cast<WorldEvent::Kind>(k);
-    a.f(e.tick, w), a.f(e.vehicle, w), a.f(e.checkpoint, w), a.f(e.laps, w), a.f(e.prop, w);
+    a.f(e.tick, "tick"), a.f(e.vehicle, "vehicle"), a.f(e.checkpoint, "checkpoint"), a.f(e.laps, "laps");
+    a.f(e.prop, "prop");
 }
 template <class A> void io(A& a, ContactEvent& e) {
-    const char* w = "contact";
-    a.f(e.tick, w), io(a, e.a, w), io(a, e.b, w), io(a, e.point, w), io(a, e.normal, w);
-    a.f(e.approach_speed_mps, w), a.f(e.impulse_ns, w);
+    a.f(e.tick, "tick"), io(a, e.a, "a"), io(a, e.b, "b"), io(a, e.point, "point"), io(a, e.normal, "normal");
+    a.f(e.approach_speed_mps, "approach_speed_mps"), a.f(e.impulse_ns, "impulse_ns");
 }
 struct SurfaceEventBytes {
     SurfaceEvent e;
     std::uint32_t from = 0, to = 0;
 };
 template <class A> void io(A& a, SurfaceEventBytes& s) {
-    const char* w = "surface change";
-    a.f(s.e.tick, w), a.f(s.e.vehicle, w), a.f(s.e.tyre, w), a.f(s.from, w), a.f(s.to, w);
-    a.f(s.e.region_from, w), a.f(s.e.region_to, w);
+    a.f(s.e.tick, "tick"), a.f(s.e.vehicle, "vehicle"), a.f(s.e.tyre, "tyre"), a.f(s.from, "from"), a.f(s.to, "to");
+    a.f(s.e.region_from, "region_from"), a.f(s.e.region_to, "region_to");
+}
+
+/// A collision filter as one u32: the category, then the mask above it.
+template <class A> void io(A& a, CollisionFilter& f, const char* w) {
+    Scope<A> s(a, w);
+    std::uint32_t v = f.category | static_cast<std::uint32_t>(f.mask) << 16;
+    a.f(v, "category | mask << 16");
+    f.category = static_cast<std::uint16_t>(v & 0xFFFF);
+    f.mask = static_cast<std::uint16_t>(v >> 16);
+}
+
+/// Version 3: what a car carries beside its version 2 fields.
+struct CarExtraBytes {
+    CollisionFilter filter;
+    std::uint64_t user_data = 0;
+    std::vector<std::uint64_t> inside;  ///< the triggers it is in, a bit each (inside_words words)
+};
+template <class A> void io(A& a, CarExtraBytes& c, std::size_t words) {
+    io(a, c.filter, "filter"), a.f(c.user_data, "user data");
+    if (A::reading) c.inside.resize(words);
+    for (std::uint64_t& w : c.inside) a.f(w, "in triggers (bits)");
+}
+
+/// A trigger added in code.
+template <class A> void io(A& a, LevelTrigger& t) {
+    a.f(t.name, "name");
+    std::uint8_t k = static_cast<std::uint8_t>(t.shape.kind);
+    a.f(k, "shape kind");
+    if (k > static_cast<std::uint8_t>(ShapeKind::Rect)) refuse("trigger: no shape kind " + std::to_string(k));
+    t.shape.kind = static_cast<ShapeKind>(k);
+    std::size_t n = a.count(t.shape.points.size(), 16, "trigger points");
+    if (A::reading) t.shape.points.resize(n);
+    for (std::size_t i = 0; i < t.shape.points.size(); ++i) {
+        Scope<A> sc(a, "trigger points", i);
+        io(a, t.shape.points[i], "point");
+    }
+    io(a, t.shape.center, "center"), a.f(t.shape.radius, "radius"), io(a, t.shape.size, "size");
+    a.f(t.shape.angle_deg, "angle_deg");
+}
+
+template <class A> void io(A& a, ContactEndEvent& e) { a.f(e.tick, "tick"), io(a, e.a, "a"), io(a, e.b, "b"); }
+template <class A> void io(A& a, TriggerEvent& e) {
+    std::uint8_t k = static_cast<std::uint8_t>(e.kind);
+    a.f(k, "kind");
+    if (k > static_cast<std::uint8_t>(TriggerEvent::Kind::Leave)) refuse("trigger event: no kind " + std::to_string(k));
+    e.kind = static_cast<TriggerEvent::Kind>(k);
+    a.f(e.tick, "tick"), a.f(e.trigger, "trigger"), a.f(e.vehicle, "vehicle");
 }
 
 /// Everything after the header, in its order.
@@ -257,23 +348,42 @@ struct Payload {
     std::vector<WorldEvent> events;
     std::vector<ContactEvent> contacts;
     std::vector<SurfaceEventBytes> surface_changes;
+    // Version 3: the events and queries of issue 31 (defaults for version 2 bytes).
+    std::uint64_t inside_words = 0;               ///< words of trigger bits a car
+    std::vector<CarExtraBytes> car_extras;        ///< one a car
+    std::vector<CollisionFilter> addition_filters;  ///< one a static addition
+    std::vector<LevelTrigger> added_triggers;     ///< after the level's
+    std::vector<ContactEndEvent> contact_ends;
+    std::vector<ContactEvent> hits;
+    std::vector<TriggerEvent> trigger_events;
     std::string extension;  ///< version 3: the layers above's bytes, opaque here
 };
 
-template <class A> void io(A& a, std::string& s) { a.f(s, "car definition"); }
-template <class A> void io(A& a, detail::TouchingPair& p) { io(a, p.first, "touching"), io(a, p.second, "touching"); }
+template <class A> void io(A& a, CollisionFilter& f) { io(a, f, "filter"); }
 
+template <class A> void io(A& a, std::string& s) { a.f(s, "json"); }
+template <class A> void io(A& a, detail::TouchingPair& p) { io(a, p.first, "a"), io(a, p.second, "b"); }
+
+/// A list: its count named `what`, its items in scopes named `items`
+/// (a list of version 3 whose items belong to another list's).
 template <class A, class T>
-void list(A& a, std::vector<T>& v, std::size_t min_item, const char* what) {
+void list(A& a, std::vector<T>& v, std::size_t min_item, const char* what, const char* items) {
     const std::size_t n = a.count(v.size(), min_item, what);
     if (A::reading) v.resize(n);
-    for (T& x : v) io(a, x);
+    for (std::size_t i = 0; i < v.size(); ++i) {
+        Scope<A> s(a, items, i);
+        io(a, v[i]);
+    }
+}
+template <class A, class T>
+void list(A& a, std::vector<T>& v, std::size_t min_item, const char* what) {
+    list(a, v, min_item, what, what);
 }
 
 
 template <class A> void io(A& a, Payload& p, std::uint32_t version) {
     a.f(p.level_hash, "level hash"), a.f(p.tick_hz, "tick rate");
-    a.f(p.velocity_iterations, "solver"), a.f(p.position_iterations, "solver"), a.f(p.neutral_saves, "mode");
+    a.f(p.velocity_iterations, "velocity iterations"), a.f(p.position_iterations, "position iterations"), a.f(p.neutral_saves, "mode");
     list(a, p.definitions, 8, "car definitions");
     a.f(p.tick, "tick"), a.f(p.next_id, "next id"), a.f(p.recording, "recording");
     list(a, p.cars, 64, "cars");
@@ -286,8 +396,81 @@ template <class A> void io(A& a, Payload& p, std::uint32_t version) {
     list(a, p.events, 16, "events");
     list(a, p.contacts, 16, "contacts");
     list(a, p.surface_changes, 16, "surface changes");
-    if (version >= 3) a.f(p.extension, "extension");
+    if (version < 3) return;
+    a.f(p.inside_words, "trigger words");
+    if (p.inside_words > (limits::kMaxTriggers + 63) / 64) refuse("trigger words " + std::to_string(p.inside_words));
+    const std::size_t extras = a.count(p.car_extras.size(), 12, "cars' filters");
+    if (A::reading) p.car_extras.resize(extras);
+    for (std::size_t i = 0; i < p.car_extras.size(); ++i) {
+        Scope<A> s(a, "cars", i);
+        io(a, p.car_extras[i], static_cast<std::size_t>(p.inside_words));
+    }
+    list(a, p.addition_filters, 4, "static additions' filters", "static additions");
+    list(a, p.added_triggers, 16, "added triggers");
+    list(a, p.contact_ends, 18, "contact ends");
+    list(a, p.hits, 16, "hits");
+    list(a, p.trigger_events, 17, "trigger events");
+    a.f(p.extension, "extension");
 }
+
+/// A reader that names every field it reads, with its value
+/// (World::stateBytesFields): the field lists' scopes make the names.
+class Lister : public bytes::Reader {
+public:
+    using Reader::Reader;
+    std::vector<World::StateBytesField> fields;
+    template <class T>
+    void f(T& v, const char* what) {
+        Reader::f(v, what);
+        record(what, text(v));
+    }
+    std::size_t count(std::size_t n, std::size_t min_item, const char* what) {
+        const std::size_t c = Reader::count(n, min_item, what);
+        record(std::string(what) + " (count)", std::to_string(c));
+        return c;
+    }
+    void enter(const char* name, std::size_t index = Scope<Lister>::kNoItem) {
+        scopes_.push_back(index == Scope<Lister>::kNoItem ? std::string(name) : item(name, index));
+    }
+    void leave() { scopes_.pop_back(); }
+    /// A field that is not read from the payload (the header's version).
+    void note(const char* what, std::string value) { record(what, std::move(value)); }
+    static constexpr bool reading = true;
+
+private:
+    std::vector<std::string> scopes_;
+    void record(const std::string& what, std::string value) {
+        std::string name;
+        for (const std::string& s : scopes_) name += s + ".";
+        fields.push_back({name + what, std::move(value)});
+    }
+    /// A list's item as a user counts it: "cars", 0 → "car 1".
+    static std::string item(const char* list, std::size_t index) {
+        std::string one = list;
+        if (!one.empty() && one.back() == 's') one.pop_back();
+        return one + " " + std::to_string(index + 1);
+    }
+    static std::string text(double v) {
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%.17g", v);
+        return buf;
+    }
+    static std::string text(float v) {
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%.9g", static_cast<double>(v));
+        return buf;
+    }
+    static std::string text(bool v) { return v ? "true" : "false"; }
+    static std::string text(std::uint8_t v) { return std::to_string(v); }
+    static std::string text(std::uint32_t v) { return std::to_string(v); }
+    static std::string text(std::uint64_t v) { return std::to_string(v); }
+    static std::string text(int v) { return std::to_string(v); }
+    static std::string text(const std::string& v) {
+        char buf[64];
+        std::snprintf(buf, sizeof buf, "%zu bytes, FNV-1a %016llx", v.size(), static_cast<unsigned long long>(fnv1a(v)));
+        return buf;
+    }
+};
 
 bool finite(b2Vec2 v) { return std::isfinite(v.x) && std::isfinite(v.y); }
 bool finite(Vec2 v) { return std::isfinite(v.x) && std::isfinite(v.y); }
@@ -410,6 +593,21 @@ std::vector<std::uint8_t> World::saveStateBytes(const std::uint8_t* extension, s
     p.contacts = data->contacts;
     for (const SurfaceEvent& e : data->surface_changes)
         p.surface_changes.push_back({e, surfaces.of(e.from), surfaces.of(e.to)});
+    p.inside_words = data->inside_words;
+    for (std::size_t i = 0; i < data->vehicles.size(); ++i) {
+        const auto words = static_cast<std::ptrdiff_t>(data->inside_words);
+        const auto at = data->inside.begin() + static_cast<std::ptrdiff_t>(i) * words;
+        p.car_extras.push_back({data->vehicles[i].filter, data->vehicles[i].user_data,
+                                std::vector<std::uint64_t>(at, at + words)});
+    }
+    for (const detail::StaticAddition& a : w.static_additions) p.addition_filters.push_back(a.filter);
+    const std::size_t level_triggers = w.level->triggers.size();
+    if (data->triggers)
+        p.added_triggers.assign(data->triggers->list.begin() + static_cast<std::ptrdiff_t>(level_triggers),
+                                data->triggers->list.end());
+    p.contact_ends = data->contact_ends;
+    p.hits = data->hits;
+    p.trigger_events = data->trigger_events;
     if (extension_size > 0) p.extension.assign(reinterpret_cast<const char*>(extension), extension_size);
 
     // The header with room for the size and checksum, filled in after the payload.
@@ -486,6 +684,16 @@ std::vector<std::uint8_t> World::stateBytesExtension(const std::uint8_t* data, s
     io(all, p, c.version);
     if (all.left() != 0) refuse(std::to_string(all.left()) + " bytes after the state (corrupted)");
     return std::vector<std::uint8_t>(p.extension.begin(), p.extension.end());
+}
+
+std::vector<World::StateBytesField> World::stateBytesFields(const std::uint8_t* data, std::size_t size) {
+    const CheckedBytes c = checkHeader(data, size);
+    Lister all(c.body, static_cast<std::size_t>(c.length), kRestore);
+    all.note("version", std::to_string(c.version));  // the header's, not the payload's
+    Payload p;
+    io(all, p, c.version);
+    if (all.left() != 0) refuse(std::to_string(all.left()) + " bytes after the state (corrupted)");
+    return std::move(all.fields);
 }
 
 std::vector<World::StateBytesCar> World::stateBytesCars(const std::uint8_t* data, std::size_t size) const {
@@ -642,6 +850,48 @@ void World::restoreStateBytes(const std::uint8_t* data, std::size_t size) {
         checkSurface(e.from, "surface change");
         checkSurface(e.to, "surface change");
     }
+    // Version 3's: filters, the triggers added (checked as addTrigger
+    // checks them), which each car is in, the events of issue 31.
+    const bool v3 = checked.version >= 3;
+    const std::size_t level_triggers = level.triggers.size();
+    const std::size_t triggers = level_triggers + p.added_triggers.size();
+    const std::size_t words = (triggers + 63) / 64;
+    if (v3) {
+        if (p.car_extras.size() != p.cars.size()) refuse("cars and their filters differ in number (corrupted)");
+        if (p.addition_filters.size() != p.additions.size())
+            refuse("static additions and their filters differ in number (corrupted)");
+        if (triggers > limits::kMaxTriggers) refuse(std::to_string(triggers) + " triggers");
+        if (p.inside_words != words)
+            refuse(std::to_string(p.inside_words) + " words of trigger bits a car for " + std::to_string(triggers) +
+                   " triggers (corrupted)");
+        for (std::size_t i = 0; i < p.car_extras.size(); ++i) {
+            const CarExtraBytes& c = p.car_extras[i];
+            if (c.filter.category == 0) refuse("car " + std::to_string(i) + ": a collision category of 0");
+            for (std::size_t k = 0; k < words; ++k) {
+                const std::size_t bits = std::min<std::size_t>(64, triggers - 64 * k);
+                if (bits < 64 && (c.inside[k] >> bits) != 0)
+                    refuse("car " + std::to_string(i) + ": in a trigger there is none of");
+            }
+        }
+        for (const CollisionFilter& f : p.addition_filters)
+            if (f.category == 0) refuse("a static addition of collision category 0");
+        for (std::size_t i = 0; i < p.added_triggers.size(); ++i) {
+            const LevelTrigger& t = p.added_triggers[i];
+            for (std::size_t k = 0; k < level_triggers + i; ++k) {
+                const LevelTrigger& other = k < level_triggers ? level.triggers[k] : p.added_triggers[k - level_triggers];
+                if (other.name == t.name) refuse("two triggers named " + jsonio::quote(t.name));
+            }
+            LevelDef probe;
+            probe.surfaces = builtinSurfaces();
+            probe.spawns.push_back({});
+            probe.triggers.push_back(t);
+            const std::vector<LoadError> problems = levelProblems(probe, kRestore);
+            if (!problems.empty()) refuse(std::string("a trigger added: ") + problems.front().what());
+        }
+        for (const TriggerEvent& e : p.trigger_events)
+            if (e.trigger < 0 || static_cast<std::size_t>(e.trigger) >= triggers)
+                refuse("a trigger event of trigger " + std::to_string(e.trigger));
+    }
 
     // Everything checked: the World changes from here on. Its surfaces as
     // the bytes have them (entries the bytes lack are turned off), then the
@@ -693,10 +943,30 @@ void World::restoreStateBytes(const std::uint8_t* data, std::size_t size) {
         d.surface_changes.push_back(s);
     }
     d.recording = p.recording;
-    // Triggers as the World has them, no car in any until its first step.
-    d.triggers = w.triggers;
-    d.inside_words = w.inside_words;
-    d.inside.assign(p.cars.size() * w.inside_words, 0);
+    // The level's triggers and those the bytes added; which each car is in
+    // (version 2 bytes: none until its first step).
+    if (p.added_triggers.empty() && w.triggers->list.size() == level_triggers) {
+        d.triggers = w.triggers;
+    } else {
+        auto set = std::make_shared<detail::TriggerSet>();
+        set->list = level.triggers;
+        set->list.insert(set->list.end(), p.added_triggers.begin(), p.added_triggers.end());
+        for (const LevelTrigger& t : set->list) set->bounds.push_back(shapeBounds(t.shape));
+        d.triggers = std::move(set);
+    }
+    d.inside_words = words;
+    d.inside.assign(p.cars.size() * words, 0);
+    if (v3) {
+        for (std::size_t i = 0; i < p.cars.size(); ++i) {
+            d.vehicles[i].filter = p.car_extras[i].filter;
+            d.vehicles[i].user_data = p.car_extras[i].user_data;
+            std::copy(p.car_extras[i].inside.begin(), p.car_extras[i].inside.end(), d.inside.begin() + static_cast<std::ptrdiff_t>(i * words));
+        }
+        for (std::size_t i = 0; i < p.additions.size(); ++i) p.additions[i].filter = p.addition_filters[i];
+        d.contact_ends = std::move(p.contact_ends);
+        d.hits = std::move(p.hits);
+        d.trigger_events = std::move(p.trigger_events);
+    }
     w.setStaticAdditions(std::move(p.additions));
     w.rebuild(d, false);
     w.just_rebuilt = true;

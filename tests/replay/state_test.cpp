@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <random>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -352,13 +353,24 @@ TEST(StateBytes, AnExtensionTravelsUnderTheChecksumAndComesBack) {
     EXPECT_THROW(a.w.saveStateBytes(nullptr, 3), std::invalid_argument);
 }
 
+/// The bytes of version 3's section of issue 31 (docs/state-format.md:
+/// trigger words, each car's filter, user data and trigger bits, the
+/// additions' filters, the triggers added, the ends, hits and trigger
+/// events) for a World with no trigger added in code.
+std::size_t eventsSectionSize(const World& w) {
+    const std::size_t words = (w.triggers().size() + 63) / 64;
+    return 8 + 8 + w.vehicles().size() * (4 + 8 + 8 * words) + 8 + 4 * w.addedStatics().size() + 8 +
+           8 + 18 * w.contactEnds().size() + 8 + 66 * w.contactHits().size() + 8 + 17 * w.triggerEvents().size();
+}
+
 TEST(StateBytes, VersionTwoBytesAreStillRead) {
-    // Version 2 is version 3 without the extension's field (its u64 length,
-    // the last 8 bytes of bytes with an empty one).
+    // Version 2 is version 3 without its section of issue 31 and the
+    // extension's field (its u64 length, the last 8 bytes of bytes with an
+    // empty one).
     CityRace a;
     a.run(0, 50);
     std::vector<std::uint8_t> v2 = a.w.saveStateBytes();
-    v2.resize(v2.size() - 8);
+    v2.resize(v2.size() - 8 - eventsSectionSize(a.w));
     putLE(v2.data() + 8, 2, 4);
     putLE(v2.data() + 16, v2.size() - 32, 8);
     putLE(v2.data() + 24, specChecksum(v2.data() + 32, v2.size() - 32), 8);
@@ -420,4 +432,140 @@ TEST(StateBytes, SixKindsOfDamagedBytesAreRefusedByName) {
 TEST(StateBytes, AWorldWithoutALevelSaysSo) {
     World w(std::make_shared<UniformGround>(builtinSurface("asphalt")));
     EXPECT_THROW(w.saveStateBytes(), std::logic_error);
+}
+
+namespace {
+
+// A World with everything issue 31's events and queries keep: a ghost car,
+// user data, a wall of its own category, a trigger added in code with a car
+// in it, contacts that end and hit.
+struct EventsWorld {
+    std::shared_ptr<const LevelDef> level = std::make_shared<const LevelDef>(loadLevel("city"));
+    World w;
+    std::vector<VehicleId> ids;
+    explicit EventsWorld(WorldConfig c) : w(level, c) {
+        auto buggy = std::make_shared<const VehicleDef>(loadVehicle("buggy"));
+        for (int i = 0; i < 4; ++i) ids.push_back(w.addVehicle(buggy, w.spawnPose(i)));
+        w.setCollisionFilter(ids[1], {kCategoryVehicle, kMaskAll & ~kCategoryVehicle});
+        w.setUserData({BodyKind::Vehicle, ids[2]}, 0x1234567890abcdefull);
+        w.addWall({{60.0, 20.0}, {80.0, 20.0}}, false, {0x0010, kCategoryVehicle});
+        LevelTrigger t;
+        t.name = "start";
+        t.shape.kind = ShapeKind::Rect;
+        t.shape.center = {70.0, 12.0};
+        t.shape.size = {30.0, 16.0};
+        w.addTrigger(t);
+    }
+    std::vector<std::uint64_t> run(std::uint64_t from, std::uint64_t to, std::size_t* events = nullptr) {
+        std::vector<std::uint64_t> h;
+        for (std::uint64_t t = from; t < to; ++t) {
+            for (std::size_t i = 0; i < ids.size(); ++i) {
+                DriverInput in;
+                in.throttle = 0.9;
+                in.steer = std::sin(0.02 * static_cast<double>(t) + 2.0 * static_cast<double>(i));
+                w.setInput(ids[i], in);
+            }
+            w.step();
+            h.push_back(w.stateHash());
+            // The events of each tick, folded into the hash list: they must match too.
+            std::uint64_t e = 0;
+            for (const ContactEndEvent& x : w.contactEnds()) e = e * 31 + x.tick + x.b.id;
+            for (const ContactEvent& x : w.contactHits()) e = e * 31 + x.tick + static_cast<std::uint64_t>(x.approach_speed_mps * 1e6);
+            for (const TriggerEvent& x : w.triggerEvents()) e = e * 31 + x.tick + static_cast<std::uint64_t>(x.trigger) * 7 + x.vehicle;
+            h.push_back(e);
+            if (events) *events += w.contactEnds().size() + w.contactHits().size() + w.triggerEvents().size();
+        }
+        return h;
+    }
+};
+
+}  // namespace
+
+TEST(StateBytes, FiltersUserDataTriggersAndTheNewEventsTravelInTheBytes) {
+    for (bool neutral_mode : {true, false}) {
+        SCOPED_TRACE(neutral_mode ? "neutral" : "default");
+        WorldConfig c;
+        c.neutral_saves = neutral_mode;
+        EventsWorld a(c);
+        std::size_t seen = 0;
+        a.run(0, 200, &seen);
+        // Save at a tick whose events are not empty.
+        std::uint64_t t = 200;
+        while (a.w.contactHits().empty() && a.w.contactEnds().empty() && a.w.triggerEvents().empty() && t < 900)
+            a.run(t, t + 1, &seen), ++t;
+        ASSERT_LT(t, 900u) << "no tick with an end, a hit or a trigger event";
+        if (!neutral_mode) a.w.saveState();
+        const std::vector<std::uint8_t> bytes = a.w.saveStateBytes();
+        EventsWorld b(c);  // its own trigger and wall: the bytes' replace them
+        b.w.restoreStateBytes(bytes.data(), bytes.size());
+        EXPECT_EQ(b.w.stateHash(), a.w.stateHash());
+        EXPECT_EQ(b.w.saveStateBytes(), bytes) << "restored bytes save as they were";
+        EXPECT_EQ(b.w.collisionFilter({BodyKind::Vehicle, a.ids[1]}), (CollisionFilter{kCategoryVehicle, kMaskAll & ~kCategoryVehicle}));
+        EXPECT_EQ(b.w.userData({BodyKind::Vehicle, a.ids[2]}), 0x1234567890abcdefull);
+        ASSERT_EQ(b.w.addedStatics().size(), 1u);
+        EXPECT_EQ(b.w.addedStatics()[0].filter, (CollisionFilter{0x0010, kCategoryVehicle}));
+        ASSERT_EQ(b.w.triggers().size(), a.w.triggers().size());
+        EXPECT_EQ(b.w.triggers().back(), a.w.triggers().back());
+        for (VehicleId id : a.ids) EXPECT_EQ(b.w.inTrigger(id, 0), a.w.inTrigger(id, 0));
+        EXPECT_EQ(b.w.contactEnds().size(), a.w.contactEnds().size());
+        EXPECT_EQ(b.w.contactHits().size(), a.w.contactHits().size());
+        EXPECT_EQ(b.w.triggerEvents().size(), a.w.triggerEvents().size());
+        std::size_t after = 0;
+        EXPECT_EQ(b.run(t, t + 400), a.run(t, t + 400, &after)) << "the same hashes and events from there";
+        EXPECT_GT(seen + after, 5u);
+    }
+}
+
+TEST(StateBytes, ABadFilterOrTriggerBehindARightChecksumIsRefusedByName) {
+    EventsWorld a(neutral());
+    a.run(0, 30);
+    std::vector<std::uint8_t> good = a.w.saveStateBytes();
+    // The section's last lists are empty or not; its first field is at a
+    // known place from the end: the trigger words, then the cars' extras.
+    // The trigger added: its name (8 + 5), its kind (1), no points (8), a
+    // centre, radius, size and angle (16 + 8 + 16 + 8).
+    const std::size_t section = good.size() - 8 - eventsSectionSize(a.w) - (8 + 5 + 1 + 8 + 16 + 8 + 16 + 8);
+    auto remade = [&](std::vector<std::uint8_t> b) {
+        putLE(b.data() + 24, specChecksum(b.data() + 32, b.size() - 32), 8);
+        return b;
+    };
+    auto words = good;
+    putLE(words.data() + section, 99, 8);
+    EXPECT_NE(refusal(a.w, remade(words)).find("trigger words 99"), std::string::npos) << refusal(a.w, remade(words));
+    auto category = good;
+    putLE(category.data() + section + 16 + (4 + 8 + 8), 0, 2);  // car 1's filter: category 0
+    EXPECT_NE(refusal(a.w, remade(category)).find("car 1: a collision category of 0"), std::string::npos)
+        << refusal(a.w, remade(category));
+    auto bit = good;
+    bit[section + 16 + 12] |= 0x80;  // car 0 in trigger 7 of 1
+    EXPECT_NE(refusal(a.w, remade(bit)).find("car 0: in a trigger there is none of"), std::string::npos)
+        << refusal(a.w, remade(bit));
+}
+
+TEST(StateBytes, EveryFieldIsListedByAName) {
+    CityRace a;
+    a.run(0, 60);
+    const std::vector<std::uint8_t> bytes = a.w.saveStateBytes();
+    const std::vector<World::StateBytesField> fields = World::stateBytesFields(bytes.data(), bytes.size());
+    std::set<std::string> names;
+    for (const World::StateBytesField& f : fields) EXPECT_TRUE(names.insert(f.name).second) << "twice: " << f.name;
+    ASSERT_FALSE(fields.empty());
+    EXPECT_EQ(fields.front().name, "version");
+    EXPECT_EQ(fields.front().value, "3");
+    auto value = [&](const std::string& name) {
+        for (const World::StateBytesField& f : fields)
+            if (f.name == name) return f.value;
+        return std::string("(none)");
+    };
+    EXPECT_EQ(value("tick"), "60");
+    EXPECT_EQ(value("cars (count)"), "4");
+    char x[32];
+    std::snprintf(x, sizeof x, "%.17g", a.w.state(a.ids[3]).position.x);
+    EXPECT_EQ(value("car 4.state.position.x"), x);
+    EXPECT_EQ(value("car 4.state.tyre rear_right.sliding"), a.w.state(a.ids[3]).tyres[3].sliding ? "true" : "false");
+    EXPECT_EQ(value("car 2.filter.category | mask << 16"), std::to_string(std::uint32_t{kCategoryVehicle} | std::uint32_t{kMaskAll} << 16));
+    // Damaged bytes are refused as a restore refuses them.
+    auto damaged = bytes;
+    damaged[damaged.size() - 50] ^= 1;
+    EXPECT_THROW(World::stateBytesFields(damaged.data(), damaged.size()), std::invalid_argument);
 }

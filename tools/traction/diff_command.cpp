@@ -2,9 +2,13 @@
 // replay (REPLAY.json, played with neutral saves as traction run's state
 // options play it) or a hash file (`traction run --hashes`, a line a tick:
 // "TICK HASH"). Two replays are played side by side, so at the first tick
-// whose hashes differ the car and the field that differ are named.
+// whose hashes differ the car and the field that differ are named. Two
+// state files (World::saveStateBytes: `run --save-state`, a netplay desync
+// dump) are compared field by field: every field that differs, by car and
+// name (issue 31).
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -23,8 +27,10 @@ const char* const kDiffUsage =
     "usage: traction diff A B\n"
     "  where two runs part: A and B are replays (played with neutral saves) or\n"
     "  hash files (traction run --hashes); prints the first tick whose state hash\n"
-    "  differs and, for two replays, the car and the field; exit 0 when they\n"
-    "  agree, 1 when they differ, 2 on bad input\n";
+    "  differs and, for two replays, the car and the field; A and B may also be\n"
+    "  two state files (run --save-state, a desync dump): every field that\n"
+    "  differs, by car and name; exit 0 when they agree, 1 when they differ, 2 on\n"
+    "  bad input\n";
 
 namespace {
 
@@ -56,6 +62,66 @@ std::vector<std::uint64_t> readHashes(const std::string& path) {
     return out;
 }
 
+/// Whether the file holds state bytes (their magic first).
+bool isState(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    char magic[8] = {};
+    return in.read(magic, 8) && std::string(magic, 8) == "TRACSTAT";
+}
+
+std::vector<World::StateBytesField> stateFields(const std::string& path) {
+    std::string bytes;
+    try {
+        bytes = readFileBounded(path);
+    } catch (const LoadError& e) {
+        throw std::runtime_error(e.what());
+    }
+    try {
+        return World::stateBytesFields(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
+    } catch (const std::invalid_argument& e) {
+        throw std::runtime_error(path + ": " + e.what());
+    }
+}
+
+/// "car 2.state.position.x" as "car 2: state.position.x": the car (or the
+/// list item) first, as a desync hunter reads it.
+std::string byCar(const std::string& name) {
+    const std::size_t dot = name.find('.');
+    if (dot == std::string::npos || name.find(' ') > dot) return name;
+    return name.substr(0, dot) + ": " + name.substr(dot + 1);
+}
+
+/// Every field of two state files that differs, by car and name.
+int diffStates(const std::string& a_path, const std::string& b_path) {
+    const std::vector<World::StateBytesField> a = stateFields(a_path), b = stateFields(b_path);
+    constexpr std::size_t kMostLines = 200;  // a car gone astray differs in most of its ~200 fields
+    std::vector<std::string> lines;
+    std::size_t differ = 0;
+    std::size_t i = 0;
+    for (; i < a.size() && i < b.size(); ++i) {
+        if (a[i].name != b[i].name) break;  // their lists part: the rest is not field against field
+        if (a[i].value == b[i].value) continue;
+        ++differ;
+        if (lines.size() < kMostLines) lines.push_back("  " + byCar(a[i].name) + ": " + a[i].value + " against " + b[i].value);
+    }
+    const bool parted = i < a.size() || i < b.size();
+    if (!parted && differ == 0) {
+        std::printf("agree in all %zu fields\n", a.size());
+        return 0;
+    }
+    std::printf("%zu fields differ\n", differ);
+    for (const std::string& l : lines) std::printf("%s\n", l.c_str());
+    if (differ > lines.size()) std::printf("  ... and %zu more\n", differ - lines.size());
+    if (parted) {
+        // The lists differ in their shape (another number of cars, of events):
+        // name where, and the rest by name alone.
+        const std::string at_a = i < a.size() ? byCar(a[i].name) + " " + a[i].value : "(the end)";
+        const std::string at_b = i < b.size() ? byCar(b[i].name) + " " + b[i].value : "(the end)";
+        std::printf("the fields part at field %zu: %s against %s\n", i + 1, at_a.c_str(), at_b.c_str());
+    }
+    return 1;
+}
+
 std::vector<std::uint64_t> replayHashes(const ReplayDef& r) {
     WorldConfig c;
     c.neutral_saves = true;
@@ -79,6 +145,12 @@ int diffCommand(const Args& args) {
     }
     if (files.size() != 2) throw UsageError("diff needs two files, A and B");
     try {
+        if (isState(files[0]) || isState(files[1])) {
+            if (!isState(files[0]) || !isState(files[1]))
+                throw std::runtime_error("a state file is compared with another state file, not with " +
+                                         (isState(files[0]) ? files[1] : files[0]));
+            return diffStates(files[0], files[1]);
+        }
         if (isReplay(files[0]) && isReplay(files[1])) {
             const ReplayDef ra = loadReplayFile(files[0]), rb = loadReplayFile(files[1]);
             WorldConfig c;
