@@ -31,7 +31,8 @@ traction_layer_library(physics
   physics/drivetrain.cpp
   physics/turning.cpp
   physics/tyre_curve.cpp
-  physics/weight_transfer.cpp)
+  physics/weight_transfer.cpp
+  physics/portable_math.cpp)
 target_include_directories(traction_physics PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

@@ -5,6 +5,7 @@ include(GoogleTest)
 # higher one would not link. Pure-model tests: traction::physics, no Box2D.
 add_executable(physics_tests
   physics/assists_test.cpp
+  physics/portable_math_test.cpp
   physics/braking_test.cpp
   physics/drag_and_resistance_test.cpp
   physics/differential_test.cpp

@@ -10,6 +10,7 @@ add_executable(traction_cli
   traction/state_difference.cpp
   traction/autodrive_command.cpp
   traction/laptime_command.cpp
+  traction/generate_command.cpp
   traction/race_command.cpp
   traction/validate_command.cpp
   traction/tiled_commands.cpp

@@ -37,7 +37,6 @@ add_library(traction_editor STATIC
   level_raster.cpp
   level_tracks.cpp
   test_drive.cpp
-  track_shape.cpp
   $<TARGET_OBJECTS:traction_imgui_sdlrenderer>)
 add_library(traction::editor ALIAS traction_editor)
 target_compile_definitions(traction_editor PRIVATE TRACTION_BUILDING_LIBRARY)  # data_paths.hpp

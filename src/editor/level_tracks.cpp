@@ -125,24 +125,9 @@ void place(LevelDef& level, const LevelTrack& t, const TrackGeometry& g) {
     int surface = level.findSurface(t.surface);
     if (surface < 0) surface = level.default_surface;
 
-    std::vector<LevelRegion> regions;
-    for (const std::vector<Vec2>& piece : g.surface) {
-        LevelRegion r;
-        r.surface = surface;
-        r.shape.kind = ShapeKind::Polygon;
-        r.shape.points = piece;
-        regions.push_back(std::move(r));
-    }
-    putIn(level.regions, takeOut(level.regions, t.id), tagged(std::move(regions), t.id));
-
-    std::vector<LevelWall> walls;
-    for (const std::vector<Vec2>* side : {&g.left_wall, &g.right_wall}) {
-        LevelWall w;
-        w.points = *side;
-        w.loop = true;
-        walls.push_back(std::move(w));
-    }
-    putIn(level.walls, takeOut(level.walls, t.id), tagged(std::move(walls), t.id));
+    TrackPieces pieces = trackPieces(g, surface);
+    putIn(level.regions, takeOut(level.regions, t.id), tagged(std::move(pieces.regions), t.id));
+    putIn(level.walls, takeOut(level.walls, t.id), tagged(std::move(pieces.walls), t.id));
 
     const std::size_t cp_at = takeOut(level.checkpoints, t.id);
     const std::size_t sp_at = takeOut(level.spawns, t.id);
@@ -152,15 +137,10 @@ void place(LevelDef& level, const LevelTrack& t, const TrackGeometry& g) {
     const LevelNotes line_notes = tagOf(level.driving_line.notes) == t.id ? level.driving_line.notes : LevelNotes{};
     if (tagOf(level.driving_line.notes) == t.id) level.driving_line = LevelDrivingLine{};
     if (!t.lap) return;
-    std::vector<LevelCheckpoint> cps;
-    for (const auto& [a, b] : g.checkpoints) cps.push_back({a, b});
-    putIn(level.checkpoints, cp_at, tagged(std::move(cps), t.id));
-    std::vector<LevelSpawn> sps;
-    for (const auto& [p, h] : g.spawns) sps.push_back({p, h});
-    putIn(level.spawns, sp_at, tagged(std::move(sps), t.id));
+    putIn(level.checkpoints, cp_at, tagged(std::move(pieces.checkpoints), t.id));
+    putIn(level.spawns, sp_at, tagged(std::move(pieces.spawns), t.id));
     if (!line_ours) return;
-    level.driving_line.points = g.line;
-    level.driving_line.corner_radius = g.line_radius_m;
+    level.driving_line = std::move(pieces.driving_line);
     level.driving_line.notes = line_notes;
     tag(level.driving_line.notes, t.id);
 }

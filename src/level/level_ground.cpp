@@ -215,7 +215,7 @@ void LevelGround::buildGrid(const std::vector<std::vector<Vec2>>& outlines, cons
         tail[c] = id;
     };
 
-    enum class Touch { None, Partly, Covers };
+    std::vector<unsigned char> touched;  // a polygon's cells that one of its edges meets
     // Topmost first, so each cell's list comes out in the order a query tests it.
     for (std::size_t i = regions_.size(); i-- > 0;) {
         const Region& r = regions_[i];
@@ -225,33 +225,73 @@ void LevelGround::buildGrid(const std::vector<std::vector<Vec2>>& outlines, cons
         const Aabb& box = boxes[i];
         const int x0 = index(box.min.x - eps, origin_.x, columns_), x1 = index(box.max.x + eps, origin_.x, columns_);
         const int y0 = index(box.min.y - eps, origin_.y, rows_), y1 = index(box.max.y + eps, origin_.y, rows_);
-        for (int iy = y0; iy <= y1; ++iy) {
-            for (int ix = x0; ix <= x1; ++ix) {
-                const std::size_t c = static_cast<std::size_t>(iy) * static_cast<std::size_t>(columns_) +
-                                      static_cast<std::size_t>(ix);
-                if (closed[c]) continue;
-                const Aabb b = cellBox(ix, iy);
-                Touch touch = Touch::None;
-                if (r.kind == ShapeKind::Circle) {
+        auto cellAt = [&](int ix, int iy) {
+            return static_cast<std::size_t>(iy) * static_cast<std::size_t>(columns_) + static_cast<std::size_t>(ix);
+        };
+        if (r.kind == ShapeKind::Circle) {
+            for (int iy = y0; iy <= y1; ++iy) {
+                for (int ix = x0; ix <= x1; ++ix) {
+                    const std::size_t c = cellAt(ix, iy);
+                    if (closed[c]) continue;
+                    const Aabb b = cellBox(ix, iy);
                     const Vec2 centre = r.a;
                     const double radius2 = r.c.x;
                     const Vec2 nearest{std::clamp(centre.x, b.min.x, b.max.x), std::clamp(centre.y, b.min.y, b.max.y)};
                     const Vec2 d = nearest - centre;
-                    if (dot(d, d) <= radius2) {
-                        const double fx = std::max(std::fabs(b.min.x - centre.x), std::fabs(b.max.x - centre.x));
-                        const double fy = std::max(std::fabs(b.min.y - centre.y), std::fabs(b.max.y - centre.y));
-                        touch = fx * fx + fy * fy <= radius2 ? Touch::Covers : Touch::Partly;
+                    if (dot(d, d) > radius2) continue;
+                    const double fx = std::max(std::fabs(b.min.x - centre.x), std::fabs(b.max.x - centre.x));
+                    const double fy = std::max(std::fabs(b.min.y - centre.y), std::fabs(b.max.y - centre.y));
+                    if (fx * fx + fy * fy <= radius2) {
+                        append(c, kDirect | static_cast<std::uint32_t>(i + 1));
+                        closed[c] = 1;
+                    } else {
+                        append(c, static_cast<std::uint32_t>(i));
                     }
-                } else {
-                    bool edge = false;
-                    for (std::size_t k = 0, j = outline.size() - 1; k < outline.size() && !edge; j = k++)
-                        edge = segmentIntersectsBox(outline[j], outline[k], b);
-                    if (edge) touch = Touch::Partly;
-                    else if (pointInPolygon(outline, (b.min + b.max) * 0.5)) touch = Touch::Covers;
                 }
-                if (touch == Touch::Partly) {
+            }
+            continue;
+        }
+        // A polygon or a rect's outline. The cells an edge meets (each edge
+        // tested only against the cells of its own box) hold part of it; a
+        // row's run of other cells, not interrupted by one of those or by a
+        // cell already covered, lies wholly inside or wholly outside (no edge
+        // crosses it), so one point-in-polygon test at its first cell's
+        // centre decides the run: the same answers as testing every cell
+        // against every edge, at the cost of the edges' lengths.
+        const int span = x1 - x0 + 1;
+        touched.assign(static_cast<std::size_t>(span) * static_cast<std::size_t>(y1 - y0 + 1), 0);
+        for (std::size_t k = 0, j = outline.size() - 1; k < outline.size(); j = k++) {
+            const Vec2 a = outline[j], e = outline[k];
+            const int ex0 = std::max(x0, index(std::min(a.x, e.x) - eps, origin_.x, columns_));
+            const int ex1 = std::min(x1, index(std::max(a.x, e.x) + eps, origin_.x, columns_));
+            const int ey0 = std::max(y0, index(std::min(a.y, e.y) - eps, origin_.y, rows_));
+            const int ey1 = std::min(y1, index(std::max(a.y, e.y) + eps, origin_.y, rows_));
+            for (int iy = ey0; iy <= ey1; ++iy)
+                for (int ix = ex0; ix <= ex1; ++ix) {
+                    unsigned char& t = touched[static_cast<std::size_t>(iy - y0) * static_cast<std::size_t>(span) +
+                                               static_cast<std::size_t>(ix - x0)];
+                    if (!t && !closed[cellAt(ix, iy)] && segmentIntersectsBox(a, e, cellBox(ix, iy))) t = 1;
+                }
+        }
+        for (int iy = y0; iy <= y1; ++iy) {
+            bool in_run = false, inside = false;
+            for (int ix = x0; ix <= x1; ++ix) {
+                const std::size_t c = cellAt(ix, iy);
+                if (closed[c]) {
+                    in_run = false;
+                    continue;
+                }
+                if (touched[static_cast<std::size_t>(iy - y0) * static_cast<std::size_t>(span) + static_cast<std::size_t>(ix - x0)]) {
                     append(c, static_cast<std::uint32_t>(i));
-                } else if (touch == Touch::Covers) {
+                    in_run = false;
+                    continue;
+                }
+                if (!in_run) {
+                    const Aabb b = cellBox(ix, iy);
+                    inside = pointInPolygon(outline, (b.min + b.max) * 0.5);
+                    in_run = true;
+                }
+                if (inside) {
                     append(c, kDirect | static_cast<std::uint32_t>(i + 1));
                     closed[c] = 1;
                 }

@@ -6,8 +6,10 @@ target_sources(traction_level PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/level_checkpoints.cpp
   ${CMAKE_CURRENT_LIST_DIR}/level_drivability.cpp
   ${CMAKE_CURRENT_LIST_DIR}/level_driving_line.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/level_generate.cpp
   ${CMAKE_CURRENT_LIST_DIR}/level_geometry.cpp
   ${CMAKE_CURRENT_LIST_DIR}/level_ground.cpp
   ${CMAKE_CURRENT_LIST_DIR}/level_io.cpp
   ${CMAKE_CURRENT_LIST_DIR}/level_save.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/level_validate.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/level_validate.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/track_shape.cpp)

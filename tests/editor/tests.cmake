@@ -2,7 +2,6 @@
 add_executable(editor_tests
   ${CMAKE_CURRENT_LIST_DIR}/editor_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/level_raster_test.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/track_shape_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/lap_trace_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/level_tracks_test.cpp)
 # White-box: the raster is the editor's own (src/editor/level_raster.hpp).

@@ -9,7 +9,9 @@ add_executable(level_tests
   ${CMAKE_CURRENT_LIST_DIR}/level_drivability_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/checkpoint_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/self_intersection_test.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/bundled_levels_test.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/bundled_levels_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/track_shape_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/level_generate_test.cpp)
 target_link_libraries(level_tests PRIVATE traction::level GTest::gtest_main
   $<BUILD_INTERFACE:traction_build_flags>)
 target_compile_definitions(level_tests PRIVATE
@@ -54,3 +56,36 @@ add_test(NAME cli.check.strict
     -DEXPECT_EXIT=1
     "-DEXPECT_OUTPUT=faces 180° away from the first checkpoint"
     -P ${PROJECT_SOURCE_DIR}/tests/expect_exit.cmake)
+
+# `traction generate`: a level from a seed that `check --strict` passes; the
+# same arguments the same bytes (the table in level_generate_test.cpp pins
+# them for every compiler); bad arguments exit 2 naming the option.
+add_test(NAME cli.generate.writes_a_level_check_strict_passes
+  COMMAND sh -c "'$<TARGET_FILE:traction_cli>' generate --seed 12 --style rally --out gen_rally_12.json && '$<TARGET_FILE:traction_cli>' check --strict gen_rally_12.json"
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(cli.generate.writes_a_level_check_strict_passes PROPERTIES
+  PASS_REGULAR_EXPRESSION "wrote gen_rally_12.json: rally 12, 12 checkpoints, 8 spawns.*spawns: 8")
+add_test(NAME cli.generate.same_bytes_twice
+  COMMAND sh -c "'$<TARGET_FILE:traction_cli>' generate --seed 18446744073709551615 --style city --length 750 --out - > gen_a.json && '$<TARGET_FILE:traction_cli>' generate --seed 18446744073709551615 --style city --length 750 --out gen_b.json >/dev/null && cmp gen_a.json gen_b.json && grep -c '\"_generated\": {\"generator\":1,\"length_m\":750,\"seed\":18446744073709551615,\"style\":\"city\"}' gen_a.json"
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(cli.generate.same_bytes_twice PROPERTIES PASS_REGULAR_EXPRESSION "^1\n$")
+foreach(bad "seed|-1|--seed must be a whole number" "seed|18446744073709551616|--seed must be below 2^64"
+            "seed|1.5|--seed must be a whole number" "style|hills|--style must be circuit, rally or city"
+            "length|100|--length" "length|nan|--length")
+  string(REPLACE "|" ";" parts "${bad}")
+  list(GET parts 0 option)
+  list(GET parts 1 value)
+  list(GET parts 2 message)
+  set(args "generate|--seed|1|--out|-")
+  if(option STREQUAL "seed")
+    set(args "generate|--seed|${value}|--out|-")
+  else()
+    set(args "generate|--seed|1|--${option}|${value}|--out|-")
+  endif()
+  add_test(NAME "cli.generate.bad_${option}_${value}_exits_2"
+    COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:traction_cli> "-DARGS=${args}" -DEXPECT_EXIT=2
+      "-DEXPECT_OUTPUT=${message}" -P ${PROJECT_SOURCE_DIR}/tests/expect_exit.cmake)
+endforeach()
+add_test(NAME cli.generate.needs_a_seed
+  COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:traction_cli> "-DARGS=generate|--out|x.json" -DEXPECT_EXIT=2
+    "-DEXPECT_OUTPUT=generate needs --seed S" -P ${PROJECT_SOURCE_DIR}/tests/expect_exit.cmake)

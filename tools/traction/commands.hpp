@@ -39,6 +39,7 @@ extern const char* const kRunUsage;
 extern const char* const kDiffUsage;
 extern const char* const kAutodriveUsage;
 extern const char* const kLaptimeUsage;
+extern const char* const kGenerateUsage;
 extern const char* const kRaceUsage;
 extern const char* const kValidateUsage;
 extern const char* const kRenderUsage;
@@ -82,6 +83,9 @@ int autodriveCommand(const Args& args);
 /// `traction laptime LEVEL [--vehicle V]… [--out DIR]`: the racing line and
 /// the speed plan's predicted lap; exit 2 when the level gives no line.
 int laptimeCommand(const Args& args);
+
+/// `traction generate --seed S [--style S] [--length M] --out FILE`: a level from a seed.
+int generateCommand(const Args& args);
 
 /// `traction race LEVEL [--cars N] [--laps N] …`: a headless race of AI cars,
 /// its results table, replay and summary; exit 1 when a car did not finish.

@@ -38,6 +38,7 @@ const std::vector<Command>& commandTable() {
          autodriveCommand},
         {"laptime", "a level's racing line and the lap the speed plan predicts on it", kLaptimeUsage,
          laptimeCommand},
+        {"generate", "a new raceable level from a seed (circuit, rally or city)", kGenerateUsage, generateCommand},
         {"race", "a headless race of AI cars: results, replay and summary", kRaceUsage, raceCommand},
         {"validate", "driving scenarios against reference values, as docs/validation.md", kValidateUsage,
          validateCommand},

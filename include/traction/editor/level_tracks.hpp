@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "traction/editor/level_objects.hpp"
-#include "traction/editor/track_shape.hpp"
+#include "traction/track_shape.hpp"
 
 namespace traction::editor {
 

@@ -4,14 +4,18 @@
 // control points (each with its own width) and is sampled evenly along its
 // length; offsets of it give the track surface's edges and the walls, and
 // stations along it the checkpoints, the driving line and the grid.
-// Metres and degrees; no LevelDef, no UI, so every rule is testable alone.
+// Metres and degrees; no UI, so every rule is testable alone. The level
+// layer's, since both the editor's track tool and the level generator
+// (traction/level_generate.hpp) build tracks with it. No libm transcendental
+// (physics/portable_math.hpp), so a track is the same bits on every machine.
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "traction/level.hpp"
 #include "traction/vec2.hpp"
 
-namespace traction::editor {
+namespace traction {
 
 /// One control point of a centreline: where it is and how wide the track is there.
 struct TrackControl {
@@ -86,4 +90,16 @@ TrackGeometry buildTrack(const TrackSpec& spec);
 /// 6 m ahead of the finish line.
 std::pair<double, double> gridSlot(int k, int spawns, double width_m);
 
-}  // namespace traction::editor
+/// A track's geometry as level objects: its two surface polygons painted
+/// with `surface` (an index into the level's surfaces), its two loop walls,
+/// its checkpoints, its grid of spawns and its driving line (no notes).
+struct TrackPieces {
+    std::vector<LevelRegion> regions;
+    std::vector<LevelWall> walls;
+    std::vector<LevelCheckpoint> checkpoints;
+    std::vector<LevelSpawn> spawns;
+    LevelDrivingLine driving_line;
+};
+TrackPieces trackPieces(const TrackGeometry& geometry, int surface);
+
+}  // namespace traction

@@ -5,12 +5,11 @@
 
 #include <cmath>
 
-#include "traction/editor/track_shape.hpp"
+#include "traction/track_shape.hpp"
 #include "traction/level_geometry.hpp"
 #include "traction/level_driving_line.hpp"
 
 using namespace traction;
-using namespace traction::editor;
 
 namespace {
 

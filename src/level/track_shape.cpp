@@ -1,12 +1,13 @@
-#include "traction/editor/track_shape.hpp"
+#include "traction/track_shape.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 #include "traction/level_geometry.hpp"
 #include "traction/physics/constants.hpp"
+#include "traction/physics/portable_math.hpp"
 
-namespace traction::editor {
+namespace traction {
 
 namespace {
 
@@ -225,8 +226,10 @@ TrackGeometry buildTrack(const TrackSpec& spec) {
     for (std::size_t k = 0; k < m; ++k) {
         const Vec2 prev = g.line[(k + m - 1) % m], here = g.line[k], next = g.line[(k + 1) % m];
         const Vec2 in = here - prev, out = next - here;
-        const double turn = std::atan2(std::fabs(cross(in, out)), dot(in, out));
-        const double t = std::tan(0.5 * turn);
+        // tan(turn/2) = sin turn / (1 + cos turn), from the cross and dot
+        // products alone: no libm, the same bits everywhere.
+        const double lens = in.length() * out.length();
+        const double t = lens > 0.0 ? std::fabs(cross(in, out)) / (lens + dot(in, out)) : 0.0;
         if (t > 1e-9) radius = std::min(radius, 0.45 * std::min(in.length(), out.length()) / t);
     }
     g.line_radius_m = std::max(0.1, std::floor(radius * 10.0) / 10.0);
@@ -254,11 +257,33 @@ TrackGeometry buildTrack(const TrackSpec& spec) {
         const auto [along, across_frac] = gridSlot(k, spawns, 1.0);
         const TrackSample& t = at(along);
         const Vec2 p = t.p + leftOf(t.dir) * (across_frac * t.width_m);
-        double heading = physics::radToDeg(std::atan2(t.dir.y, t.dir.x));
+        double heading = physics::radToDeg(physics::portableAtan2(t.dir.y, t.dir.x));
         heading = std::round(heading * 10.0) / 10.0 + 0.0;
         g.spawns.push_back({cm(p), heading});
     }
     return g;
 }
 
-}  // namespace traction::editor
+TrackPieces trackPieces(const TrackGeometry& g, int surface) {
+    TrackPieces p;
+    for (const std::vector<Vec2>& piece : g.surface) {
+        LevelRegion r;
+        r.surface = surface;
+        r.shape.kind = ShapeKind::Polygon;
+        r.shape.points = piece;
+        p.regions.push_back(std::move(r));
+    }
+    for (const std::vector<Vec2>* side : {&g.left_wall, &g.right_wall}) {
+        LevelWall w;
+        w.points = *side;
+        w.loop = true;
+        p.walls.push_back(std::move(w));
+    }
+    for (const auto& [a, b] : g.checkpoints) p.checkpoints.push_back({a, b});
+    for (const auto& [at, heading] : g.spawns) p.spawns.push_back({at, heading});
+    p.driving_line.points = g.line;
+    p.driving_line.corner_radius = g.line_radius_m;
+    return p;
+}
+
+}  // namespace traction
