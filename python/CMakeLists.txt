@@ -31,7 +31,8 @@ pybind11_add_module(traction_python MODULE NO_EXTRAS  # no LTO: its serial-compi
   src/core_bindings.cpp
   src/env_bindings.cpp
   src/picture_bindings.cpp
-  src/race_env.cpp)
+  src/race_env.cpp
+  src/window_bindings.cpp)
 set_target_properties(traction_python PROPERTIES
   OUTPUT_NAME _traction
   LIBRARY_OUTPUT_DIRECTORY "${package_dir}")
@@ -40,7 +41,8 @@ set_target_properties(traction_python PROPERTIES
 # installed (traction/_paths.py, written below for each).
 target_compile_definitions(traction_python PRIVATE TRACTION_BUILDING_LIBRARY)
 target_include_directories(traction_python PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(traction_python PRIVATE traction::traction traction::render traction_build_flags)
+find_package(SDL2 REQUIRED)  # render_mode="human"'s window (window_bindings.cpp)
+target_link_libraries(traction_python PRIVATE traction::traction traction::render SDL2::SDL2 traction_build_flags)
 # pybind11's own headers are not warning-clean under -Wshadow/-Wconversion:
 # they come in as system headers.
 target_include_directories(traction_python SYSTEM PRIVATE ${pybind11_INCLUDE_DIRS} ${Python3_INCLUDE_DIRS})

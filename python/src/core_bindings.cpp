@@ -20,6 +20,7 @@
 #include "traction/surface.hpp"
 #include "traction/vehicle_io.hpp"
 #include "traction/world.hpp"
+#include "race_env.hpp"
 #include "vec2_caster.hpp"
 
 namespace py = pybind11;
@@ -57,6 +58,7 @@ std::string surfaceName(const SurfaceDef* s) { return s ? s->name : std::string(
 struct PyWorld {
     Level level;
     std::unique_ptr<World> world;
+    std::shared_ptr<ThreadGuard> guard = std::make_shared<ThreadGuard>();  ///< one Python thread at a time
 };
 
 Vehicle vehicleOf(const py::object& v) {
@@ -68,7 +70,28 @@ Vehicle vehicleOf(const py::object& v) {
     throw py::type_error("a traction.Vehicle or a vehicle's name or path");
 }
 
+std::vector<OwnedSurfaceChange> ownedChanges(const std::vector<SurfaceEvent>& events) {
+    std::vector<OwnedSurfaceChange> out;
+    out.reserve(events.size());
+    for (const SurfaceEvent& e : events) {
+        OwnedSurfaceChange o{e, surfaceName(e.from), surfaceName(e.to)};
+        o.e.from = o.e.to = nullptr;
+        out.push_back(std::move(o));
+    }
+    return out;
+}
+
 }  // namespace
+
+OwnedVehicleState ownedState(const VehicleState& s) {
+    OwnedVehicleState o{s, {}};
+    for (std::size_t k = 0; k < 4; ++k) {
+        o.tyres[k] = OwnedTyre{s.tyres[k], surfaceName(s.tyres[k].surface), s.tyres[k].surface ? s.tyres[k].surface->adhesion : 0.0};
+        o.tyres[k].t.surface = nullptr;
+        o.s.tyres[k].surface = nullptr;
+    }
+    return o;
+}
 
 void bindCore(py::module_& m) {
     // ---- errors -------------------------------------------------------------
@@ -165,42 +188,43 @@ void bindCore(py::module_& m) {
           "A vehicle from traction-vehicle JSON text (a relative engine path resolves against label). Raises LoadError.");
 
     // ---- states and events -------------------------------------------------
-    py::class_<TyreState>(m, "TyreState", "One tyre after a tick. SI units.")
-        .def_property_readonly("surface", [](const TyreState& t) { return surfaceName(t.surface); },
+    py::class_<OwnedTyre>(m, "TyreState", "One tyre after a tick (a copy that owns what it reads). SI units.")
+        .def_property_readonly("surface", [](const OwnedTyre& t) { return t.surface; },
                                "The surface under it.")
-        .def_property_readonly("mu", [](const TyreState& t) { return t.surface ? t.surface->adhesion : 0.0; },
+        .def_property_readonly("mu", [](const OwnedTyre& t) { return t.mu; },
                                "The surface's peak adhesion μ_road under it.")
-        .def_readonly("region", &TyreState::region)
-        .def_readonly("position", &TyreState::position, "Tyre centre, world, m.")
-        .def_readonly("angle_rad", &TyreState::angle_rad, "Heading, world, rad.")
-        .def_readonly("steer_rad", &TyreState::steer_rad, "Relative to the chassis, rad (+ left).")
-        .def_readonly("load_n", &TyreState::load_n, "Normal load, N.")
-        .def_readonly("slip_angle_rad", &TyreState::slip_angle_rad)
-        .def_readonly("slip_ratio", &TyreState::slip_ratio)
-        .def_readonly("spin_rad_s", &TyreState::spin_rad_s, "Wheel spin ω, rad/s.")
-        .def_readonly("force_n", &TyreState::force_n, "Tyre frame (x along, y left), N.")
-        .def_readonly("budget_n", &TyreState::budget_n, "Friction-circle radius, N.")
-        .def_readonly("saturated", &TyreState::saturated)
-        .def_readonly("sliding", &TyreState::sliding)
-        .def_readonly("slip_speed_mps", &TyreState::slip_speed_mps, "Contact patch sliding speed, m/s.");
+        .def_property_readonly("region", [](const OwnedTyre& t) { return t.t.region; })
+        .def_property_readonly("position", [](const OwnedTyre& t) { return t.t.position; }, "Tyre centre, world, m.")
+        .def_property_readonly("angle_rad", [](const OwnedTyre& t) { return t.t.angle_rad; }, "Heading, world, rad.")
+        .def_property_readonly("steer_rad", [](const OwnedTyre& t) { return t.t.steer_rad; }, "Relative to the chassis, rad (+ left).")
+        .def_property_readonly("load_n", [](const OwnedTyre& t) { return t.t.load_n; }, "Normal load, N.")
+        .def_property_readonly("slip_angle_rad", [](const OwnedTyre& t) { return t.t.slip_angle_rad; })
+        .def_property_readonly("slip_ratio", [](const OwnedTyre& t) { return t.t.slip_ratio; })
+        .def_property_readonly("spin_rad_s", [](const OwnedTyre& t) { return t.t.spin_rad_s; }, "Wheel spin ω, rad/s.")
+        .def_property_readonly("force_n", [](const OwnedTyre& t) { return t.t.force_n; }, "Tyre frame (x along, y left), N.")
+        .def_property_readonly("budget_n", [](const OwnedTyre& t) { return t.t.budget_n; }, "Friction-circle radius, N.")
+        .def_property_readonly("saturated", [](const OwnedTyre& t) { return t.t.saturated; })
+        .def_property_readonly("sliding", [](const OwnedTyre& t) { return t.t.sliding; })
+        .def_property_readonly("slip_speed_mps", [](const OwnedTyre& t) { return t.t.slip_speed_mps; }, "Contact patch sliding speed, m/s.");
 
-    py::class_<VehicleState>(m, "VehicleState", "A vehicle after a tick (a copy). SI units.")
-        .def_readonly("position", &VehicleState::position, "Centre of mass, world, m.")
-        .def_readonly("heading_rad", &VehicleState::heading_rad, "0 faces +x, counter-clockwise.")
-        .def_readonly("velocity", &VehicleState::velocity, "World frame, m/s.")
-        .def_readonly("local_velocity", &VehicleState::local_velocity, "Vehicle frame (x forward, y left), m/s.")
-        .def_readonly("yaw_rate", &VehicleState::yaw_rate, "rad/s, + counter-clockwise.")
-        .def_readonly("speed_mps", &VehicleState::speed_mps, "|velocity|, m/s.")
-        .def_readonly("local_accel", &VehicleState::local_accel, "From the tyres, vehicle frame, m/s².")
-        .def_readonly("engine_rpm", &VehicleState::engine_rpm)
-        .def_readonly("gear", &VehicleState::gear, "-1 reverse, 0 neutral, 1..n.")
-        .def_readonly("shifts", &VehicleState::shifts)
-        .def_readonly("clutch_slipping", &VehicleState::clutch_slipping)
-        .def_readonly("steer_rad", &VehicleState::steer_rad, "Front wheels' angle, rad (+ left).")
+    py::class_<OwnedVehicleState>(m, "VehicleState", "A vehicle after a tick (a copy that owns what it reads: it outlives its World). SI units.")
+        .def_property_readonly("position", [](const OwnedVehicleState& v) { return v.s.position; }, "Centre of mass, world, m.")
+        .def_property_readonly("heading_rad", [](const OwnedVehicleState& v) { return v.s.heading_rad; }, "0 faces +x, counter-clockwise.")
+        .def_property_readonly("velocity", [](const OwnedVehicleState& v) { return v.s.velocity; }, "World frame, m/s.")
+        .def_property_readonly("local_velocity", [](const OwnedVehicleState& v) { return v.s.local_velocity; }, "Vehicle frame (x forward, y left), m/s.")
+        .def_property_readonly("yaw_rate", [](const OwnedVehicleState& v) { return v.s.yaw_rate; }, "rad/s, + counter-clockwise.")
+        .def_property_readonly("speed_mps", [](const OwnedVehicleState& v) { return v.s.speed_mps; }, "|velocity|, m/s.")
+        .def_property_readonly("local_accel", [](const OwnedVehicleState& v) { return v.s.local_accel; }, "From the tyres, vehicle frame, m/s².")
+        .def_property_readonly("engine_rpm", [](const OwnedVehicleState& v) { return v.s.engine_rpm; })
+        .def_property_readonly("gear", [](const OwnedVehicleState& v) { return v.s.gear; }, "-1 reverse, 0 neutral, 1..n.")
+        .def_property_readonly("shifts", [](const OwnedVehicleState& v) { return v.s.shifts; })
+        .def_property_readonly("clutch_slipping", [](const OwnedVehicleState& v) { return v.s.clutch_slipping; })
+        .def_property_readonly("steer_rad", [](const OwnedVehicleState& v) { return v.s.steer_rad; }, "Front wheels' angle, rad (+ left).")
         .def_property_readonly("tyres",
-             [](const VehicleState& s) { return std::vector<TyreState>(s.tyres.begin(), s.tyres.end()); },
+             [](const OwnedVehicleState& v) { return std::vector<OwnedTyre>(v.tyres.begin(), v.tyres.end()); },
              "Front left, front right, rear left, rear right.")
-        .def("__repr__", [](const VehicleState& s) {
+        .def("__repr__", [](const OwnedVehicleState& v) {
+            const VehicleState& s = v.s;
             return "<traction.VehicleState x=" + std::to_string(s.position.x) + " y=" + std::to_string(s.position.y) +
                    " speed_mps=" + std::to_string(s.speed_mps) + ">";
         });
@@ -227,12 +251,17 @@ void bindCore(py::module_& m) {
         .def_readonly("approach_speed_mps", &ContactEvent::approach_speed_mps, "m/s.")
         .def_readonly("impulse_ns", &ContactEvent::impulse_ns, "N·s.");
 
-    py::class_<SurfaceEvent>(m, "SurfaceChange", "A tyre that came onto another surface in a tick.")
-        .def_readonly("tick", &SurfaceEvent::tick)
-        .def_readonly("vehicle", &SurfaceEvent::vehicle)
-        .def_readonly("tyre", &SurfaceEvent::tyre, "0 front left, 1 front right, 2 rear left, 3 rear right.")
-        .def_property_readonly("from_surface", [](const SurfaceEvent& e) { return surfaceName(e.from); })
-        .def_property_readonly("to_surface", [](const SurfaceEvent& e) { return surfaceName(e.to); });
+    py::class_<OwnedSurfaceChange>(m, "SurfaceChange", "A tyre that came onto another surface in a tick (a copy that owns its names).")
+        .def_property_readonly("tick", [](const OwnedSurfaceChange& c) { return c.e.tick; })
+        .def_property_readonly("vehicle", [](const OwnedSurfaceChange& c) { return c.e.vehicle; })
+        .def_property_readonly("tyre", [](const OwnedSurfaceChange& c) { return c.e.tyre; },
+                               "0 front left, 1 front right, 2 rear left, 3 rear right.")
+        .def_property_readonly("from_surface", [](const OwnedSurfaceChange& c) { return c.from; })
+        .def_property_readonly("to_surface", [](const OwnedSurfaceChange& c) { return c.to; })
+        .def("__repr__", [](const OwnedSurfaceChange& c) {
+            return "<traction.SurfaceChange vehicle=" + std::to_string(c.e.vehicle) + " tyre=" + std::to_string(c.e.tyre) +
+                   " " + c.from + " -> " + c.to + ">";
+        });
 
     py::class_<RayHit>(m, "RayHit", "The first thing a ray met.")
         .def_property_readonly("body", [](const RayHit& h) { return bodyRef(h.body); }, "(kind, id).")
@@ -252,9 +281,9 @@ void bindCore(py::module_& m) {
              }),
              py::arg("level"), py::arg("tick_hz") = 60.0, py::arg("neutral_saves") = false,
              "A world built from a level (its ground, walls, obstacles, props, checkpoints); tick_hz in Hz (30..2000).")
-        .def_property_readonly("level", [](const PyWorld& w) { return w.level; })
+        .def_property_readonly("level", [](const PyWorld& w) { ThreadGuard::Hold hold(*w.guard, "World"); return w.level; })
         .def("add_vehicle",
-             [](PyWorld& w, const py::object& vehicle, int spawn, const py::object& pose) {
+             [](PyWorld& w, const py::object& vehicle, int spawn, const py::object& pose) { ThreadGuard::Hold hold(*w.guard, "World");
                  const Vehicle v = vehicleOf(vehicle);
                  Pose p;
                  if (pose.is_none()) {
@@ -269,17 +298,17 @@ void bindCore(py::module_& m) {
              py::arg("vehicle"), py::arg("spawn") = 0, py::arg("pose") = py::none(),
              "Adds a vehicle (a Vehicle, or a name or path) at rest at the level's spawn `spawn`, or at pose "
              "(x m, y m, heading rad); returns its id.")
-        .def("remove_vehicle", [](PyWorld& w, VehicleId id) { return w.world->removeVehicle(id); }, py::arg("id"))
-        .def("vehicles", [](const PyWorld& w) { return w.world->vehicles(); }, "Ids, in the order added.")
+        .def("remove_vehicle", [](PyWorld& w, VehicleId id) { ThreadGuard::Hold hold(*w.guard, "World"); return w.world->removeVehicle(id); }, py::arg("id"))
+        .def("vehicles", [](const PyWorld& w) { ThreadGuard::Hold hold(*w.guard, "World"); return w.world->vehicles(); }, "Ids, in the order added.")
         .def("spawn_pose",
-             [](const PyWorld& w, int i) {
+             [](const PyWorld& w, int i) { ThreadGuard::Hold hold(*w.guard, "World");
                  const Pose p = w.world->spawnPose(i);
                  return py::make_tuple(p.position.x, p.position.y, p.heading_rad);
              },
              py::arg("index"), "(x m, y m, heading rad) of the level's spawn.")
         .def("set_input",
              [](PyWorld& w, VehicleId id, double throttle, double brake, double steer, double handbrake, bool reverse,
-                int shift) {
+                int shift) { ThreadGuard::Hold hold(*w.guard, "World");
                  DriverInput in;
                  in.throttle = throttle;
                  in.brake = brake;
@@ -294,17 +323,17 @@ void bindCore(py::module_& m) {
              "The input from the next tick on: throttle, brake, handbrake 0..1, steer -1 (full left) .. +1 "
              "(full right), clamped; reverse selects reverse (automatic); shift +1/-1 (manual).")
         .def("step",
-             [](PyWorld& w, long long n) {
+             [](PyWorld& w, long long n) { ThreadGuard::Hold hold(*w.guard, "World");
                  if (n < 0) throw py::value_error("step: n >= 0");
                  py::gil_scoped_release release;
                  for (long long i = 0; i < n; ++i) w.world->step();
              },
              py::arg("n") = 1, "Advances n fixed ticks (the GIL released meanwhile).")
-        .def("state", [](const PyWorld& w, VehicleId id) { return w.world->state(id); }, py::arg("id"),
+        .def("state", [](const PyWorld& w, VehicleId id) { ThreadGuard::Hold hold(*w.guard, "World"); return ownedState(w.world->state(id)); }, py::arg("id"),
              "The vehicle's state after the last tick (a copy). Raises IndexError for a bad id.")
-        .def("held", [](const PyWorld& w, VehicleId id) { return w.world->held(id); }, py::arg("id"))
+        .def("held", [](const PyWorld& w, VehicleId id) { ThreadGuard::Hold hold(*w.guard, "World"); return w.world->held(id); }, py::arg("id"))
         .def("progress",
-             [](const PyWorld& w, VehicleId id) {
+             [](const PyWorld& w, VehicleId id) { ThreadGuard::Hold hold(*w.guard, "World");
                  const RaceProgress& p = w.world->progress(id);
                  py::dict d;
                  d["next_checkpoint"] = p.next_checkpoint;
@@ -313,21 +342,21 @@ void bindCore(py::module_& m) {
                  return d;
              },
              py::arg("id"), "{'next_checkpoint', 'laps', 'lap_start_tick'}.")
-        .def("state_hash", [](const PyWorld& w) { return hashToHex(w.world->stateHash()); },
+        .def("state_hash", [](const PyWorld& w) { ThreadGuard::Hold hold(*w.guard, "World"); return hashToHex(w.world->stateHash()); },
              "The state hash as the CLI prints it: 16 hex digits.")
-        .def("state_hash_int", [](const PyWorld& w) { return w.world->stateHash(); })
-        .def_property_readonly("tick", [](const PyWorld& w) { return w.world->tick(); }, "Ticks done so far.")
-        .def_property_readonly("dt", [](const PyWorld& w) { return w.world->dt(); }, "One tick, s.")
-        .def_property_readonly("time_s", [](const PyWorld& w) { return static_cast<double>(w.world->tick()) * w.world->dt(); })
-        .def("events", [](const PyWorld& w) { return w.world->events(); }, "The last step's events.")
-        .def("contacts", [](const PyWorld& w) { return w.world->contacts(); }, "Impacts that began in the last step.")
-        .def("surface_changes", [](const PyWorld& w) { return w.world->surfaceChanges(); },
+        .def("state_hash_int", [](const PyWorld& w) { ThreadGuard::Hold hold(*w.guard, "World"); return w.world->stateHash(); })
+        .def_property_readonly("tick", [](const PyWorld& w) { ThreadGuard::Hold hold(*w.guard, "World"); return w.world->tick(); }, "Ticks done so far.")
+        .def_property_readonly("dt", [](const PyWorld& w) { ThreadGuard::Hold hold(*w.guard, "World"); return w.world->dt(); }, "One tick, s.")
+        .def_property_readonly("time_s", [](const PyWorld& w) { ThreadGuard::Hold hold(*w.guard, "World"); return static_cast<double>(w.world->tick()) * w.world->dt(); })
+        .def("events", [](const PyWorld& w) { ThreadGuard::Hold hold(*w.guard, "World"); return w.world->events(); }, "The last step's events.")
+        .def("contacts", [](const PyWorld& w) { ThreadGuard::Hold hold(*w.guard, "World"); return w.world->contacts(); }, "Impacts that began in the last step.")
+        .def("surface_changes", [](const PyWorld& w) { ThreadGuard::Hold hold(*w.guard, "World"); return ownedChanges(w.world->surfaceChanges()); },
              "Tyres that came onto another surface in the last step.")
-        .def("ray_cast", [](const PyWorld& w, Vec2 from, Vec2 to) { return w.world->rayCast(from, to); },
+        .def("ray_cast", [](const PyWorld& w, Vec2 from, Vec2 to) { ThreadGuard::Hold hold(*w.guard, "World"); return w.world->rayCast(from, to); },
              py::arg("start"), py::arg("end"),
              "The first wall, obstacle, prop or vehicle on the segment start -> end (m), or None.")
         .def("surface_at",
-             [](const PyWorld& w, Vec2 p) {
+             [](const PyWorld& w, Vec2 p) { ThreadGuard::Hold hold(*w.guard, "World");
                  const GroundSample g = w.world->surfaceAt(p);
                  py::dict d;
                  d["surface"] = surfaceName(g.surface);
@@ -337,16 +366,16 @@ void bindCore(py::module_& m) {
                  return d;
              },
              py::arg("point"), "{'surface', 'mu', 'grade_rad', 'region'} at a point (m).")
-        .def("apply_impulse", [](PyWorld& w, VehicleId id, Vec2 j) { w.world->applyImpulse(id, j); },
+        .def("apply_impulse", [](PyWorld& w, VehicleId id, Vec2 j) { ThreadGuard::Hold hold(*w.guard, "World"); w.world->applyImpulse(id, j); },
              py::arg("id"), py::arg("impulse_ns"), "An impulse on the body now, N·s, at its centre of mass.")
         .def("reset_vehicle",
-             [](PyWorld& w, VehicleId id, Vec2 position, double heading, Vec2 velocity, double yaw_rate) {
+             [](PyWorld& w, VehicleId id, Vec2 position, double heading, Vec2 velocity, double yaw_rate) { ThreadGuard::Hold hold(*w.guard, "World");
                  w.world->resetVehicle(id, Pose{position, heading}, velocity, yaw_rate);
              },
              py::arg("id"), py::arg("position"), py::arg("heading_rad"), py::arg("velocity") = Vec2{},
              py::arg("yaw_rate") = 0.0, "Teleports a vehicle (its race starts again); velocity m/s, yaw_rate rad/s.")
         .def("save_state_bytes",
-             [](PyWorld& w, bool rebuild) {
+             [](PyWorld& w, bool rebuild) { ThreadGuard::Hold hold(*w.guard, "World");
                  if (rebuild && !w.world->config().neutral_saves) (void)w.world->saveState();
                  const std::vector<std::uint8_t> b = w.world->saveStateBytes();
                  return py::bytes(reinterpret_cast<const char*>(b.data()), b.size());
@@ -357,12 +386,12 @@ void bindCore(py::module_& m) {
              "first rebuilds its Box2D world as a C++ saveState() does, so that it and the restored one go on "
              "bit for bit alike (a run that saves then differs in the last bits from one that does not; with "
              "neutral_saves=True saving changes nothing either way).")
-        .def("set_recording", [](PyWorld& w, bool on) { w.world->setRecording(on); }, py::arg("on"),
+        .def("set_recording", [](PyWorld& w, bool on) { ThreadGuard::Hold hold(*w.guard, "World"); w.world->setRecording(on); }, py::arg("on"),
              "Record each car's inputs and every call that changes the run (cars added and removed, impulses, "
              "resets, surfaces...) from now on; recorded_replay() turns them into a replay. Turn it on before "
              "the first step.")
         .def("recorded_replay",
-             [](const PyWorld& w, const std::string& level_ref, const py::object& names) {
+             [](const PyWorld& w, const std::string& level_ref, const py::object& names) { ThreadGuard::Hold hold(*w.guard, "World");
                  std::map<VehicleId, std::string> by_id;
                  if (!names.is_none())
                      for (auto item : names.cast<py::dict>())
@@ -381,7 +410,7 @@ void bindCore(py::module_& m) {
              "loaded); vehicle_names maps ids to bundled names or paths (default: each definition's name; a car "
              "changed in code carries its definition inline).")
         .def("restore_state_bytes",
-             [](PyWorld& w, const py::bytes& data) {
+             [](PyWorld& w, const py::bytes& data) { ThreadGuard::Hold hold(*w.guard, "World");
                  const std::string_view s = data;
                  w.world->restoreStateBytes(reinterpret_cast<const std::uint8_t*>(s.data()), s.size());
              },

@@ -6,4 +6,5 @@ PYBIND11_MODULE(_traction, m) {
     traction::python::bindCore(m);
     traction::python::bindEnv(m);
     traction::python::bindPictures(m);
+    traction::python::bindWindow(m);
 }

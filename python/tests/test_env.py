@@ -51,9 +51,10 @@ def test_pixel_observation_shape_and_dtype():
     obs, _ = env.reset(seed=0)
     assert obs.shape == env.observation_space.shape == (96, 96, 3)
     assert obs.dtype == np.uint8
-    # The car is drawn in the middle (car-centred), in its colour (red).
+    # The car is drawn in the middle (car-centred), white: apart from the road,
+    # the verge and the walls in grayscale too.
     centre = obs[44:52, 44:52].reshape(-1, 3).astype(int)
-    assert (centre[:, 0] - centre[:, 2]).max() > 60
+    assert (centre == 255).all(axis=1).sum() >= 10
     obs2, *_ = env.step([0.0, 1.0, 0.0])
     assert obs2.shape == (96, 96, 3) and obs2.dtype == np.uint8
 
@@ -121,10 +122,13 @@ def test_scripted_policy_beats_random():
 
 
 def test_reward_terms_are_configurable():
-    env = traction.RaceEnv(time_cost=1.0, progress_weight=0.0, wall_penalty=0.0, randomize_start=False)
-    env.reset(seed=0)
-    _, r, *_ = env.step([0, 1, 0])
-    assert r == pytest.approx(-1.0)
+    # time_cost is per simulated second: the same task at any ticks_per_step.
+    for ticks in (1, 4):
+        env = traction.RaceEnv(time_cost=1.0, progress_weight=0.0, wall_penalty=0.0, randomize_start=False,
+                               ticks_per_step=ticks)
+        env.reset(seed=0)
+        _, r, *_ = env.step([0, 1, 0])
+        assert r == pytest.approx(-ticks / 60.0)
     with pytest.raises(TypeError):
         traction.RaceEnv(no_such_option=1)
     with pytest.raises(ValueError):

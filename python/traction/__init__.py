@@ -26,6 +26,8 @@ from ._traction import (  # noqa: F401  (the public API)
     VehicleState,
     World,
     bundled_levels,
+    default_env_threads,
+    generate_level,
     data_dirs,
     hash_to_hex,
     level_from_json,
@@ -40,12 +42,13 @@ LoadError.__module__ = "traction"
 _traction._add_data_dir(_paths.DATA_DIR)
 
 from . import env  # noqa: E402
-from .env import RaceEnv, VectorRaceEnv, make  # noqa: E402,F401
+from .env import RaceEnv, VectorRaceEnv, make, make_vec  # noqa: E402,F401
 
 __all__ = [
     "Canvas", "Contact", "Event", "Level", "LoadError", "Playback", "RayHit", "SurfaceChange", "TyreState", "Vehicle",
     "VehicleState", "World", "bundled_levels", "data_dirs", "hash_to_hex", "level_from_json", "load_level",
     "load_vehicle", "run_replay", "save_png", "vehicle_from_json", "env", "sweep", "RaceEnv", "VectorRaceEnv", "make",
+    "generate_level", "make_vec",
 ]
 __version__ = "0.1.0"
 

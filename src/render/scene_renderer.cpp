@@ -241,7 +241,8 @@ void SceneRenderer::drawMoving(Impl& m, const SceneSnapshot& scene, std::size_t 
         drawObstacle(m.frame, o.shape, scene.props[i].position, scene.props[i].angle_rad, m.view,
                      kPropColor, 1.0f);
     }
-    for (std::size_t i = 0; i < scene.cars.size(); ++i) drawCar(m.frame, scene.cars[i], m.view, carColor(i));
+    for (std::size_t i = 0; i < scene.cars.size(); ++i)
+        drawCar(m.frame, scene.cars[i], m.view, i < m.options.car_colors.size() ? m.options.car_colors[i] : carColor(i));
     if (m.options.hud && !scene.cars.empty()) {
         focus = std::min(focus, scene.cars.size() - 1);
         const int scale = std::max(1, m.frame.height() / 360);

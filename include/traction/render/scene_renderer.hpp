@@ -24,6 +24,9 @@ struct SceneOptions {
     /// A racing line to draw on the ground (a closed loop of points, m;
     /// traction/racing_line.hpp), in kRacingLineColor; empty: none.
     std::vector<Vec2> racing_line;
+    /// Each car's colour by its index in the scene; cars past the list's end
+    /// (all, when it is empty) take the palette's carColor(index).
+    std::vector<Rgb> car_colors;
 };
 
 class SceneRenderer {
