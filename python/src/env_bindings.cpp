@@ -198,6 +198,29 @@ void bindEnv(py::module_& m) {
           },
           py::arg("seed"), py::arg("style") = "circuit", py::arg("length_m") = 0.0,
           "A generated level, as `traction generate` writes it: the same seed, the same level on every machine.");
+    m.def("ai_lap",
+          [](const Level& level, const Vehicle& vehicle, double max_seconds, double skill) -> py::object {
+              if (!(max_seconds > 0.0 && max_seconds <= 36000.0)) throw py::value_error("max_seconds within (0, 36000]");
+              if (!(skill >= 0.0 && skill <= 1.0)) throw py::value_error("skill within 0..1");
+              double lap = -1.0;
+              {
+                  py::gil_scoped_release release;
+                  World world(level.def, WorldConfig{});
+                  const VehicleId id = world.addVehicle(vehicle.def, world.spawnPose(0));
+                  RaceDriverConfig dc;
+                  dc.skill = skill;
+                  RaceDriver driver(computeCourse(*level.def, *vehicle.def), dc);
+                  const auto ticks = static_cast<std::uint64_t>(max_seconds / world.dt());
+                  for (std::uint64_t t = 0; t < ticks && world.progress(id).laps < 1; ++t) {
+                      world.setInput(id, driver.drive(world, id));
+                      world.step();
+                  }
+                  if (world.progress(id).laps >= 1) lap = static_cast<double>(world.tick()) * world.dt();
+              }
+              return lap < 0.0 ? py::none() : py::cast(lap);
+          },
+          py::arg("level"), py::arg("vehicle"), py::arg("max_seconds") = 300.0, py::arg("skill") = 1.0,
+          "One AI car (RaceDriver) from spawn 0: the time of its first lap, s, or None within max_seconds (the GIL released).");
     m.def("default_env_threads", &defaultEnvThreads,
           "The threads VectorRaceEnv(threads=0) uses: one per core, or one when the load leaves less than a core free.");
 

@@ -2,7 +2,7 @@
 # file, run by Debian's interpreter against build/python. They skip (ctest
 # reports "Not Run", not a failure) only when that Python lacks pytest or
 # numpy; with tools/build.sh's packages installed they run.
-set(python_tests core env vector sweep)
+set(python_tests core env vector rl sweep)
 
 foreach(t IN LISTS python_tests)
   add_test(NAME python.${t}

@@ -25,6 +25,7 @@ from ._traction import (  # noqa: F401  (the public API)
     Vehicle,
     VehicleState,
     World,
+    ai_lap,
     bundled_levels,
     default_env_threads,
     generate_level,
@@ -48,7 +49,7 @@ __all__ = [
     "Canvas", "Contact", "Event", "Level", "LoadError", "Playback", "RayHit", "SurfaceChange", "TyreState", "Vehicle",
     "VehicleState", "World", "bundled_levels", "data_dirs", "hash_to_hex", "level_from_json", "load_level",
     "load_vehicle", "run_replay", "save_png", "vehicle_from_json", "env", "sweep", "RaceEnv", "VectorRaceEnv", "make",
-    "generate_level", "make_vec",
+    "generate_level", "make_vec", "ai_lap", "default_env_threads",
 ]
 __version__ = "0.1.0"
 
