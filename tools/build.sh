@@ -3,6 +3,8 @@
 #   bash tools/build.sh main   install what is missing, build, run the main job
 #   bash tools/build.sh test   install what is missing, build, run every test
 #   bash tools/build.sh deps   only install what is missing
+#   bash tools/build.sh deps-train   also PyTorch (python3-torch) for examples/python/train_ppo.py;
+#                                    no test needs it
 # (CI then runs tools/sanitize.sh: the sanitizer build and the fuzzers.)
 # BUILD_DIR (default: build) and JOBS (default: nproc) may be set.
 set -euo pipefail
@@ -21,6 +23,9 @@ packages=(build-essential cmake pkg-config libbox2d-dev libsdl2-dev libsdl2-imag
           clang-14 libfuzzer-14-dev libclang-rt-14-dev  # the sanitizer and fuzzing stage (tools/sanitize.sh;
                                                         # libclang-rt-14-dev has the ASan/UBSan runtimes)
           tiled)  # tiled: the Tiled 1.8 map editor, for the test that round-trips maps through it
+# The reference PPO training script's PyTorch (Debian's, CPU; about 1 GB with its
+# libraries): only `deps-train` installs it, and no test needs it.
+[ "$mode" = deps-train ] && packages+=(python3-torch)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -33,7 +38,7 @@ if ((${#missing[@]})); then
   $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
 fi
 
-[ "$mode" = deps ] && exit 0
+[ "$mode" = deps ] || [ "$mode" = deps-train ] && exit 0
 
 cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release
 cmake --build "$build_dir" -j "$jobs"

@@ -18,6 +18,7 @@ foreach(t IN LISTS python_tests)
 endforeach()
 
 set_tests_properties(python.sweep PROPERTIES RUN_SERIAL TRUE)  # its cluster wants both cores
+set_tests_properties(python.rl PROPERTIES TIMEOUT 400)  # 90 AI laps on generated tracks, two at a time
 
 # The examples run as they are (examples/python/), when this Python has what they import.
 execute_process(COMMAND ${Python3_EXECUTABLE} -c "import numpy, distributed"
@@ -34,6 +35,14 @@ if(python_examples_missing EQUAL 0)
 else()
   message(STATUS "traction Python package: the examples' tests need numpy and distributed in ${Python3_EXECUTABLE}")
 endif()
+
+# The CEM baseline trains for a few iterations on generated tracks and must
+# improve (examples/python/train_cem.py --quick; numpy only, under a minute).
+add_test(NAME python.example.train_cem
+  COMMAND ${CMAKE_COMMAND} -E env "PYTHONPATH=${TRACTION_PYTHON_DIR}" "PYTHONDONTWRITEBYTECODE=1"
+          ${Python3_EXECUTABLE} "${PROJECT_SOURCE_DIR}/examples/python/train_cem.py" --quick
+  WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+set_tests_properties(python.example.train_cem PROPERTIES TIMEOUT 120 LABELS python)
 
 # `cmake --install` puts an importable package under a prefix that finds its
 # data there (not in the source tree).

@@ -450,10 +450,14 @@ def _merge_infos(infos: Sequence[Optional[Dict[str, Any]]], n: int) -> Dict[str,
             continue
         for k, v in info.items():
             if k not in out:
-                numeric = isinstance(v, (int, float, bool)) and not isinstance(v, str)
-                out[k] = np.zeros(n, dtype=type(v) if numeric else object) if numeric else np.empty(n, dtype=object)
+                dtype = {bool: np.bool_, int: np.int64, float: np.float64}.get(type(v), object)
+                out[k] = np.zeros(n, dtype=dtype) if dtype is not object else np.empty(n, dtype=object)
                 out["_" + k] = np.zeros(n, dtype=np.bool_)
-            out[k][i] = v
+            try:
+                out[k][i] = v
+            except (OverflowError, TypeError, ValueError):  # a seed past int64, a list: as objects
+                out[k] = out[k].astype(object)
+                out[k][i] = v
             out["_" + k][i] = True
     return out
 
