@@ -8,8 +8,9 @@ option(TRACTION_BUILD_TOOLS "Build the traction command-line tool" ON)
 option(TRACTION_BUILD_RENDER "Build the SDL2 renderer (traction::render) and the render/play commands" ON)
 option(TRACTION_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
 # The Python package (python/, docs/python.md): skipped with a message when
-# Python's headers or pybind11 are missing, and in the sanitizer build (an
-# instrumented extension needs the ASan runtime preloaded into Python).
+# Python's headers or pybind11 are missing. In the sanitizer build it is
+# instrumented too, and its tests run with the ASan runtime preloaded into
+# Debian's (uninstrumented) Python (python/tests/CMakeLists.txt).
 option(TRACTION_BUILD_PYTHON "Build the Python package traction (pybind11) into build/python" ON)
 include(CMakeDependentOption)
 cmake_dependent_option(TRACTION_BUILD_EDITOR
@@ -63,7 +64,7 @@ add_subdirectory(src)
 if(TRACTION_BUILD_TOOLS)
   add_subdirectory(tools)
 endif()
-if(TRACTION_BUILD_PYTHON AND TRACTION_BUILD_RENDER AND NOT TRACTION_SANITIZE AND NOT TRACTION_BUILD_FUZZERS)
+if(TRACTION_BUILD_PYTHON AND TRACTION_BUILD_RENDER)
   add_subdirectory(python)
 endif()
 if(BUILD_TESTING)

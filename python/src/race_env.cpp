@@ -190,8 +190,8 @@ double paceSeconds(const LevelDef& level, const VehicleDef& vehicle) {
 
 ThreadGuard::Hold::Hold(ThreadGuard& g, const char* what) : g_(g) {
     if (g_.busy_.exchange(true, std::memory_order_acquire))
-        throw std::runtime_error(std::string(what) +
-                                 " is in use by another thread: one thread at a time per environment (make one each)");
+        throw std::runtime_error(std::string(what) + " is in use by another thread: one thread at a time per " + what +
+                                 " (give each thread its own)");
 }
 ThreadGuard::Hold::~Hold() { g_.busy_.store(false, std::memory_order_release); }
 

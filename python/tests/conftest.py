@@ -11,6 +11,11 @@ SOURCE_DIR = Path(os.environ.get("TRACTION_SOURCE_DIR", Path(__file__).resolve()
 BUNDLED_REPLAYS = sorted(str(p.relative_to(SOURCE_DIR)) for p in (SOURCE_DIR / "levels" / "replays").glob("*.json"))
 
 
+# The environment for the traction command: without the sanitizer build's
+# preloaded ASan runtime, which its own (static) one must not meet.
+CLI_ENV = {k: v for k, v in os.environ.items() if k != "LD_PRELOAD"}
+
+
 @pytest.fixture(autouse=True)
 def _in_source_dir(monkeypatch):
     monkeypatch.chdir(SOURCE_DIR)
@@ -28,5 +33,5 @@ def cli_summary(cli, replay, tmp_path):
     """What `traction run REPLAY --summary OUT` writes, as a dict."""
     out = Path(tmp_path) / (Path(replay).stem + ".summary.json")
     subprocess.run([cli, "run", replay, "--quiet", "--summary", str(out)], cwd=SOURCE_DIR, check=False,
-                   stdout=subprocess.DEVNULL, timeout=120)
+                   stdout=subprocess.DEVNULL, timeout=120, env=CLI_ENV)
     return json.loads(out.read_text())

@@ -15,10 +15,12 @@ import numpy as np
 import pytest
 
 import traction
+from conftest import CLI_ENV
 from traction.env import ENV_IDS, make
 
 STYLES = ("circuit", "rally", "city")
-SEEDS = range(30)
+# 30 seeds a style; fewer in the sanitizer build (TRACTION_TEST_SEEDS), where ASan slows the AI laps.
+SEEDS = range(int(os.environ.get("TRACTION_TEST_SEEDS", "30")))
 
 
 @pytest.fixture(scope="module")
@@ -34,7 +36,8 @@ def test_generated_tracks_pass_check_strict_and_are_all_different(generated, cli
         f = tmp_path / f"{st}_{s}.json"
         f.write_text(text)
         files.append(str(f))
-    r = subprocess.run([cli, "check", "--strict", "--quiet", *files], capture_output=True, text=True, timeout=120)
+    r = subprocess.run([cli, "check", "--strict", "--quiet", *files], capture_output=True, text=True, timeout=120,
+                       env=CLI_ENV)
     assert r.returncode == 0, r.stdout[-2000:] + r.stderr[-2000:]
     assert "warning" not in r.stdout + r.stderr
 
@@ -58,7 +61,7 @@ def test_same_seed_same_bytes_in_two_processes_and_as_the_cli_writes(cli):
             for st in STYLES for s in (0, 5, 2 ** 64 - 1)]
     assert other == here
     out = subprocess.run([cli, "generate", "--seed", "5", "--style", "rally", "--out", "-"], capture_output=True,
-                         check=True, timeout=60).stdout.decode()
+                         check=True, timeout=60, env=CLI_ENV).stdout.decode()
     assert out == traction.generate_level(5, "rally").to_json()
 
 
