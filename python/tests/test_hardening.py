@@ -117,7 +117,7 @@ def hammer(target, threads=4):
 def test_a_second_thread_in_an_env_gets_runtime_error():
     env = traction.RaceEnv(level="city")
     env.reset(seed=0)
-    errors = hammer(lambda: [env.step([0.3, 1.0, 0.0]) for _ in range(3000)])
+    errors = hammer(lambda: [env.step([0.3, 1.0, 0.0]) for _ in range(3000)])  # 3000 steps each: they meet
     assert errors and all("RaceEnv is in use by another thread" in e for e in errors)
     env.step([0.0, 1.0, 0.0])  # still whole
     vec = traction.VectorRaceEnv(8, threads=2)
@@ -134,15 +134,18 @@ def test_a_second_thread_in_a_world_gets_runtime_error():
     for i in range(4):
         w.add_vehicle(buggy, spawn=i)
     errors = []
+    import time
 
-    def worker(f):
-        try:
-            for _ in range(300):
+    deadline = time.monotonic() + 20.0
+
+    def worker(f):  # until some thread has met another (the GIL lets them in only while one steps)
+        while not errors and time.monotonic() < deadline:
+            try:
                 f()
-        except RuntimeError as e:
-            errors.append(str(e))
+            except RuntimeError as e:
+                errors.append(str(e))
 
-    jobs = [lambda: w.step(5), lambda: w.step(5),
+    jobs = [lambda: w.step(100), lambda: w.step(100),
             lambda: w.remove_vehicle(w.add_vehicle(buggy, pose=(150.0, 100.0, 0.0))),
             lambda: w.restore_state_bytes(w.save_state_bytes())]
     ts = [threading.Thread(target=worker, args=(f,)) for f in jobs]
