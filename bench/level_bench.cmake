@@ -4,3 +4,8 @@ add_executable(level_bench
   ${CMAKE_CURRENT_LIST_DIR}/level_bench.cpp)
 target_link_libraries(level_bench PRIVATE traction::traction benchmark::benchmark
   $<BUILD_INTERFACE:traction_build_flags>)
+
+# A generated track and the World on it (RaceEnv's random reset).
+add_executable(generate_bench ${CMAKE_CURRENT_LIST_DIR}/generate_bench.cpp)
+target_link_libraries(generate_bench PRIVATE traction::traction benchmark::benchmark
+  $<BUILD_INTERFACE:traction_build_flags>)

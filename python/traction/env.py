@@ -230,23 +230,28 @@ def _spaces_for(c: "_traction.EnvConfig") -> Tuple[Any, Any]:
     return observation_space, action_space
 
 
-def _action_array(action: Any, c: "_traction.EnvConfig", shape: Tuple[int, ...], what: str = "action") -> np.ndarray:
-    """The action(s) as float32, checked: shape, a real dtype, finite, a discrete index in range."""
-    a = np.asarray(action)
-    if a.dtype.kind not in "fiub":
-        raise TypeError(f"{what} must be real numbers, got dtype {a.dtype}")
-    if a.shape != shape:
-        raise ValueError(f"{what} must have shape {shape}, got {a.shape}")
-    if c.discrete:
-        n = 6 if c.discrete_reverse else 5
-        if a.dtype.kind == "f" and not np.all(a == np.floor(a)):
-            raise ValueError(f"{what}: a discrete action is an int 0..{n - 1}, got {action!r}")
-        if np.any(a < 0) or np.any(a >= n):
-            raise ValueError(f"{what}: a discrete action is 0..{n - 1}, got {action!r}")
-    f = a.astype(np.float32)
-    if not np.all(np.isfinite(f)):
+def _action_array(action: Any, c: "_traction.EnvConfig", shape: Tuple[int, ...], what: str = "action",
+                  check_finite: bool = True) -> np.ndarray:
+    """The action(s) as float32, checked: shape, a real dtype, a discrete index in range, finite (the
+    single env's C++ checks that itself before it steps: check_finite=False skips the copy here)."""
+    if type(action) is np.ndarray and action.dtype == np.float32 and action.shape == shape and not c.discrete:
+        a = action  # the common case: nothing to convert
+    else:
+        a = np.asarray(action)
+        if a.dtype.kind not in "fiub":
+            raise TypeError(f"{what} must be real numbers, got dtype {a.dtype}")
+        if a.shape != shape:
+            raise ValueError(f"{what} must have shape {shape}, got {a.shape}")
+        if c.discrete:
+            n = 6 if c.discrete_reverse else 5
+            if a.dtype.kind == "f" and not np.all(a == np.floor(a)):
+                raise ValueError(f"{what}: a discrete action is an int 0..{n - 1}, got {action!r}")
+            if np.any(a < 0) or np.any(a >= n):
+                raise ValueError(f"{what}: a discrete action is 0..{n - 1}, got {action!r}")
+        a = a.astype(np.float32)
+    if check_finite and not np.isfinite(a).all():
         raise ValueError(f"{what} must be finite, got {action!r}")
-    return np.ascontiguousarray(f.reshape(-1))
+    return a.reshape(-1) if a.ndim != 1 else a
 
 
 def _pickled(v: Any) -> Any:
@@ -381,7 +386,7 @@ class RaceEnv(_EnvBase):
         self._live("step")
         if not self._started:
             raise RuntimeError("RaceEnv.step before reset")
-        a = _action_array(action, self._config, self.action_space.shape)
+        a = _action_array(action, self._config, self.action_space.shape, check_finite=False)
         reward, terminated, truncated = self._core.step(a, self._obs)
         if self._window is not None:
             self._window.show(self._core.render())
