@@ -222,7 +222,7 @@ void bindEnv(py::module_& m) {
           py::arg("level"), py::arg("vehicle"), py::arg("max_seconds") = 300.0, py::arg("skill") = 1.0,
           "One AI car (RaceDriver) from spawn 0: the time of its first lap, s, or None within max_seconds (the GIL released).");
     m.def("default_env_threads", &defaultEnvThreads,
-          "The threads VectorRaceEnv(threads=0) uses: one per core, or one when the load leaves less than a core free.");
+          "The threads VectorRaceEnv(threads=0)'s pool has: one per core (it then measures whether they beat one alone).");
 
     py::class_<RaceEnvCore>(m, "RaceEnvCore", "One racing environment (use traction.RaceEnv).")
         .def(py::init<EnvConfig>(), py::arg("config"))
@@ -321,13 +321,14 @@ void bindEnv(py::module_& m) {
                      PyErr_SetString(PyExc_MemoryError, msg.c_str());
                      throw py::error_already_set();
                  }
-                 if (threads == 0) threads = defaultEnvThreads();
                  py::gil_scoped_release release;
                  return new VectorEnvCore(configs, threads, mode == "next_step" ? Autoreset::NextStep : Autoreset::SameStep);
              }),
              py::arg("configs"), py::arg("threads") = 0, py::arg("autoreset_mode") = "next_step")
         .def_property_readonly("num_envs", &VectorEnvCore::numEnvs)
         .def_property_readonly("threads", &VectorEnvCore::threads)
+        .def_property_readonly("active_threads", &VectorEnvCore::activeThreads)
+        .def_property_readonly("adaptive", &VectorEnvCore::adaptive)
         .def("reset",
              [](VectorEnvCore& v, std::optional<std::uint64_t> seed, py::array obs, const py::object& level, bool random,
                 std::optional<std::uint64_t> track_seed) {

@@ -5,7 +5,6 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <fstream>
 #include <map>
 #include <random>
 #include <stdexcept>
@@ -765,8 +764,8 @@ void ThreadPool::work() {
     }
 }
 
-void ThreadPool::run(std::size_t n, const std::function<void(std::size_t)>& f) {
-    if (workers_.empty() || n <= 1) {
+void ThreadPool::run(std::size_t n, const std::function<void(std::size_t)>& f, bool serial) {
+    if (serial || workers_.empty() || n <= 1) {
         for (std::size_t i = 0; i < n; ++i) f(i);
         return;
     }
@@ -790,14 +789,7 @@ void ThreadPool::run(std::size_t n, const std::function<void(std::size_t)>& f) {
 
 // ---- the vector env ------------------------------------------------------------
 
-unsigned defaultEnvThreads() {
-    const unsigned cores = std::max(1u, std::min(kMaxEnvThreads, std::thread::hardware_concurrency()));
-    if (cores == 1) return 1;
-    double load = 0.0;
-    std::ifstream f("/proc/loadavg");
-    if (f >> load && load + 1.0 > cores) return 1;  // less than a core free: one thread alone is faster
-    return cores;
-}
+unsigned defaultEnvThreads() { return std::max(1u, std::min(kMaxEnvThreads, std::thread::hardware_concurrency())); }
 
 std::size_t envMemoryEstimate(const EnvConfig& c) {
     // Measured: a World of the city with one buggy, its path and buffers,
@@ -814,7 +806,8 @@ std::size_t envMemoryEstimate(const EnvConfig& c) {
 }
 
 VectorEnvCore::VectorEnvCore(const std::vector<EnvConfig>& configs, unsigned threads, Autoreset mode)
-    : pool_(std::min(threads, kMaxEnvThreads)), mode_(mode) {
+    : pool_(threads == 0 ? defaultEnvThreads() : std::min(threads, kMaxEnvThreads)), mode_(mode) {
+    adaptive_ = threads == 0 && pool_.size() > 1;
     if (configs.empty() || configs.size() > static_cast<std::size_t>(kMaxEnvs))
         throw std::invalid_argument("VectorRaceEnv: num_envs within 1..100000");
     auto shape = [](const EnvConfig& c) {
@@ -844,12 +837,26 @@ void VectorEnvCore::reset(const ResetRequest& request, std::uint8_t* obs) {
         ResetRequest r = request;
         if (request.seed) r.seed = *request.seed + i;
         envs_[i]->reset(r, obs + i * obs_bytes_);
-    });
+    }, !parallel_);
 }
+
+namespace {
+constexpr int kProbeEvery = 200;  // steps between probes
+constexpr int kProbe = 16;        // steps a probe runs, half each way
+}  // namespace
 
 void VectorEnvCore::step(const float* actions, std::uint8_t* obs, double* rewards, bool* terminated, bool* truncated,
                          std::uint8_t* final_obs, bool* reset_now) {
     const std::size_t na = static_cast<std::size_t>(envs_[0]->actionSize());
+    bool parallel = parallel_;
+    if (adaptive_) {
+        if (probe_left_ == 0 && (since_probe_ == 0 || since_probe_ >= kProbeEvery)) {
+            probe_left_ = kProbe;
+            probe_us_[0] = probe_us_[1] = 0.0;
+        }
+        if (probe_left_ > 0) parallel = probe_left_ % 2 == 0;  // each way in turn
+    }
+    const auto start = std::chrono::steady_clock::now();
     pool_.run(envs_.size(), [&](std::size_t i) {
         reset_now[i] = false;
         if (mode_ == Autoreset::NextStep && pending_[i]) {
@@ -873,7 +880,17 @@ void VectorEnvCore::step(const float* actions, std::uint8_t* obs, double* reward
         std::memcpy(final_obs + i * obs_bytes_, obs + i * obs_bytes_, obs_bytes_);
         envs_[i]->keepFinalInfo();
         envs_[i]->reset(ResetRequest{}, obs + i * obs_bytes_);
-    });
+    }, !parallel);
+    if (!adaptive_) return;
+    if (probe_left_ == 0) {
+        ++since_probe_;
+        return;
+    }
+    probe_us_[parallel ? 1 : 0] += std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
+    if (--probe_left_ == 0) {
+        parallel_ = probe_us_[1] <= probe_us_[0];
+        since_probe_ = 1;
+    }
 }
 
 }  // namespace traction::python

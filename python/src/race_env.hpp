@@ -262,7 +262,8 @@ class ThreadPool {
 public:
     explicit ThreadPool(unsigned threads);
     ~ThreadPool();
-    void run(std::size_t n, const std::function<void(std::size_t)>& f);
+    /// f(0..n−1), on the workers too unless `serial` (then the caller alone).
+    void run(std::size_t n, const std::function<void(std::size_t)>& f, bool serial = false);
     unsigned size() const { return static_cast<unsigned>(workers_.size()) + 1; }
 
 private:
@@ -285,10 +286,11 @@ private:
 constexpr unsigned kMaxEnvThreads = 64;
 /// The most environments a VectorRaceEnv holds.
 constexpr int kMaxEnvs = 100000;
-/// The threads a VectorRaceEnv uses by default: one per core, but one alone
-/// when the machine's other work leaves less than a core free (the load
-/// average, where the system reports one): a pool thread preempted in the
-/// middle of its share holds up the whole batch.
+/// The threads a VectorRaceEnv's pool has by default: one per core (at most
+/// kMaxEnvThreads). With threads = 0 the env also picks, as it runs, whether
+/// stepping on them beats the calling thread alone (VectorEnvCore: a pool
+/// thread preempted in the middle of its share holds up the whole batch, so
+/// on a loaded machine one thread can be faster).
 unsigned defaultEnvThreads();
 /// Bytes an environment of this configuration holds, about (its World,
 /// its observations, its renderer): what VectorRaceEnv checks against
@@ -304,6 +306,7 @@ enum class Autoreset {
 /// N environments stepped together on a pool.
 class VectorEnvCore {
 public:
+    /// threads 0: defaultEnvThreads(), used or not as measured (adaptive).
     VectorEnvCore(const std::vector<EnvConfig>& configs, unsigned threads, Autoreset mode);
     int numEnvs() const { return static_cast<int>(envs_.size()); }
     /// Environment i; std::out_of_range for a bad index.
@@ -318,6 +321,9 @@ public:
               std::uint8_t* final_obs, bool* reset_now);
     std::size_t obsBytes() const { return obs_bytes_; }
     unsigned threads() const { return pool_.size(); }
+    /// Threads the last step ran on (1 when the adaptive pool found one alone faster).
+    unsigned activeThreads() const { return parallel_ ? pool_.size() : 1; }
+    bool adaptive() const { return adaptive_; }
     Autoreset mode() const { return mode_; }
 
     ThreadGuard guard;
@@ -327,6 +333,14 @@ private:
     std::vector<char> pending_;  ///< finished last step, to reset at this one's start (next-step mode)
     ThreadPool pool_;
     Autoreset mode_;
+    // The adaptive pool: every kProbeEvery steps a probe of kProbe steps,
+    // the pool and the caller alone in turn; the way whose steps took less
+    // time on average runs until the next probe. Timing decides only where
+    // the work runs, never what it computes.
+    bool adaptive_ = false;
+    bool parallel_ = true;
+    int probe_left_ = 0, since_probe_ = 0;
+    double probe_us_[2] = {0.0, 0.0};  ///< this probe's time, caller alone [0] and pool [1], µs
     std::size_t obs_bytes_ = 0;
 };
 

@@ -478,8 +478,9 @@ class VectorRaceEnv(_VectorBase):
     ``"same_step"``: reset in the step that finished it, the last obs in ``infos["final_obs"]`` and its
     info in ``infos["final_info"]`` (masks ``_final_obs``, ``_final_info``). ``reset(seed=s)`` seeds env
     i with s + i. ``level`` may be a list, one per env (each a name, path, Level or "random"), and so
-    may ``opponent_skill``. ``threads`` 0 (the default): one per core, or one when the machine's load
-    leaves less than a core free (traction.default_env_threads()); at most 64."""
+    may ``opponent_skill``. ``threads`` 0 (the default): a pool of one per core
+    (traction.default_env_threads()) that measures, as it runs, whether stepping on it beats the
+    calling thread alone, and uses the faster (``active_threads``); at most 64."""
 
     def __init__(self, num_envs: int, level: Any = "city", vehicle: VehicleLike = "buggy", obs: str = "state",
                  laps: int = 1, max_steps: Optional[int] = None, opponents: int = 0, handbrake: bool = False,
@@ -548,7 +549,13 @@ class VectorRaceEnv(_VectorBase):
 
     @property
     def threads(self) -> int:
+        """Threads in the pool."""
         return self._core.threads
+
+    @property
+    def active_threads(self) -> int:
+        """Threads the last step ran on (threads=0: 1 while one alone measured faster)."""
+        return self._core.active_threads
 
     def _live(self, what: str) -> None:
         if self._closed:
