@@ -48,7 +48,7 @@ add_test(NAME docs.validation_report_is_a_report
 add_test(NAME cli.unknown_command COMMAND traction_cli frobnicate)
 set_tests_properties(cli.unknown_command PROPERTIES WILL_FAIL TRUE)
 # Every command answers --help with its usage (exit 0), and `traction help` lists them.
-set(cli_commands demo check run diff autodrive laptime race validate import-tiled export-tiled)
+set(cli_commands demo check run diff autodrive laptime generate race validate import-tiled export-tiled)
 if(TRACTION_BUILD_RENDER)
   list(APPEND cli_commands render play)
 endif()

@@ -54,17 +54,9 @@ def evaluate(vec, params, scale, seed, steps):
 
 def held_out_laps(mean, style, scale):
     """Laps the mean policy completes on the held-out tracks within each one's default time limit."""
-    vec = traction.VectorRaceEnv(len(HELD_OUT), level="random", style=style, autoreset_mode="same_step")
-    laps = 0
-    obs, _ = vec.reset(seed=HELD_OUT[0])
-    params = np.tile(mean, (vec.num_envs, 1))
-    alive = np.ones(vec.num_envs, dtype=bool)
-    while alive.any():
-        obs, r, te, tr, infos = vec.step(policy_actions(params, obs, scale))
-        for i in np.flatnonzero((te | tr) & alive):
-            laps += int(infos["final_info"]["laps"][i])
-        alive &= ~(te | tr)
-    return laps
+    params = np.tile(mean, (len(HELD_OUT), 1))
+    return sum(traction.env.episode_laps(lambda obs: policy_actions(params, obs, scale), HELD_OUT[0], len(HELD_OUT),
+                                         level="random", style=style))
 
 
 def main(argv=None):

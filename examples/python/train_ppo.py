@@ -44,6 +44,8 @@ class Agent(nn.Module):
         self.pi = mlp(n_obs, n_act)
         self.v = mlp(n_obs, 1)
         self.log_std = nn.Parameter(torch.full((n_act,), -0.5))
+        with torch.no_grad():  # start on the gas, off the brake (both at 0.5 the car stands still)
+            self.pi[-1].bias.copy_(torch.tensor([0.0, 1.5, -2.0]))
 
     def dist(self, x):
         return torch.distributions.Normal(self.pi(x), self.log_std.exp())
@@ -58,18 +60,13 @@ def squash(u):
 
 
 def held_out_laps(agent, scale, style, ticks_per_step):
-    vec = traction.VectorRaceEnv(len(HELD_OUT), level="random", style=style, autoreset_mode="same_step",
-                                 ticks_per_step=ticks_per_step)
-    obs, _ = vec.reset(seed=HELD_OUT[0])
-    laps, alive = 0, np.ones(vec.num_envs, dtype=bool)
-    while alive.any():
+    """Laps the policy's mean action completes on the held-out tracks within each one's default time limit."""
+    def policy(obs):
         with torch.no_grad():
-            u = agent.pi(torch.as_tensor(obs / scale, dtype=torch.float32)).numpy()
-        obs, r, te, tr, infos = vec.step(squash(u))
-        for i in np.flatnonzero((te | tr) & alive):
-            laps += int(infos["final_info"]["laps"][i])
-        alive &= ~(te | tr)
-    return laps
+            return squash(agent.pi(torch.as_tensor(obs / scale, dtype=torch.float32)).numpy())
+
+    return sum(traction.env.episode_laps(policy, HELD_OUT[0], len(HELD_OUT), level="random", style=style,
+                                         ticks_per_step=ticks_per_step))
 
 
 def main(argv=None):

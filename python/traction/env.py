@@ -635,6 +635,23 @@ class VectorRaceEnv(_VectorBase):
         self._closed = True
 
 
+def episode_laps(policy: Any, first_seed: int, count: int, **kwargs: Any) -> List[int]:
+    """Laps each of `count` episodes completes: VectorRaceEnv(count, **kwargs) reset with seed
+    first_seed (env i: first_seed + i), `policy(obs) -> actions` for all envs at once, each env's first
+    episode to its end (its default time limit unless kwargs say). How the training examples score a
+    policy on held-out tracks (level="random" and seeds never trained on)."""
+    vec = VectorRaceEnv(count, autoreset_mode="same_step", **kwargs)
+    obs, _ = vec.reset(seed=first_seed)
+    laps = [0] * count
+    alive = np.ones(count, dtype=bool)
+    while alive.any():
+        obs, _, te, tr, infos = vec.step(policy(obs))
+        for i in np.flatnonzero((te | tr) & alive):
+            laps[i] = int(infos["final_info"]["laps"][i])
+        alive &= ~(te | tr)
+    return laps
+
+
 # The ids, registered with gymnasium when it is there; make() knows them either way.
 ENV_IDS: Dict[str, Dict[str, Any]] = {
     "traction/City-v0": {"level": "city"},
@@ -667,4 +684,4 @@ def make_vec(level: Any = "city", num_envs: int = 8, **kwargs: Any) -> VectorRac
     return VectorRaceEnv(num_envs, level=level, **kwargs)
 
 
-__all__ = ["Box", "Discrete", "ENV_IDS", "RaceEnv", "VectorRaceEnv", "make", "make_vec"]
+__all__ = ["Box", "Discrete", "ENV_IDS", "RaceEnv", "VectorRaceEnv", "episode_laps", "make", "make_vec"]
