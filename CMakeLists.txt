@@ -59,6 +59,16 @@ find_package(nlohmann_json 3.10 REQUIRED)
 set(TRACTION_SOURCE_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/levels")
 set(TRACTION_INSTALL_DATA_DIR "${CMAKE_INSTALL_FULL_DATADIR}/traction")
 
+# The video plugin (src/render/video_ffmpeg.cpp, opened with dlopen when a
+# video is written): built into build/LIBDIR/traction, on the RUNPATH of
+# every binary of the build tree so each finds it; installed to
+# LIBDIR/traction, which the installed tool has on its RUNPATH ($ORIGIN).
+set(TRACTION_VIDEO_PLUGIN_RELDIR "${CMAKE_INSTALL_LIBDIR}/traction")
+set(TRACTION_VIDEO_PLUGIN_BUILD_DIR "${PROJECT_BINARY_DIR}/${TRACTION_VIDEO_PLUGIN_RELDIR}")
+if(TRACTION_BUILD_RENDER)
+  list(APPEND CMAKE_BUILD_RPATH "${TRACTION_VIDEO_PLUGIN_BUILD_DIR}")
+endif()
+
 add_subdirectory(src)
 if(TRACTION_BUILD_TOOLS)
   add_subdirectory(tools)

@@ -23,3 +23,15 @@ endif()
 if(TRACTION_BUILD_EDITOR)
   include(${CMAKE_CURRENT_SOURCE_DIR}/editor_bench.cmake)
 endif()
+
+# Start-up as whole processes (startup_bench.cpp): `traction --help` and a
+# one-tick `traction run` beside the smallest Box2D program (bare_box2d.cpp).
+add_executable(bare_box2d bare_box2d.cpp)
+target_link_libraries(bare_box2d PRIVATE box2d::box2d)
+if(TARGET traction_cli)
+  add_executable(startup_bench startup_bench.cpp)
+  target_link_libraries(startup_bench PRIVATE benchmark::benchmark $<BUILD_INTERFACE:traction_build_flags>)
+  target_compile_definitions(startup_bench PRIVATE TRACTION_CLI="$<TARGET_FILE:traction_cli>"
+    TRACTION_BARE_BOX2D="$<TARGET_FILE:bare_box2d>" TRACTION_SOURCE_LEVELS_DIR="${PROJECT_SOURCE_DIR}/levels")
+  add_dependencies(startup_bench traction_cli bare_box2d)
+endif()

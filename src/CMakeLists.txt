@@ -49,7 +49,10 @@ traction_layer_library(defs
   defs/surface.cpp
   defs/vehicle_def.cpp
   defs/vehicle_io.cpp
+  defs/version.cpp
   json/json_reader.cpp)
+# The version, from project(VERSION) alone (include/traction/version.hpp).
+set_source_files_properties(defs/version.cpp PROPERTIES COMPILE_DEFINITIONS "TRACTION_VERSION=\"${PROJECT_VERSION}\"")
 target_include_directories(traction_defs PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # Where bundled data is found (include/traction/data_paths.hpp): the library
 # knows only the prefix it was configured for; each program that links the

@@ -47,7 +47,7 @@ add_test(NAME docs.validation_report_is_a_report
 add_test(NAME cli.unknown_command COMMAND traction_cli frobnicate)
 set_tests_properties(cli.unknown_command PROPERTIES WILL_FAIL TRUE)
 # Every command answers --help with its usage (exit 0), and `traction help` lists them.
-set(cli_commands demo check run diff autodrive laptime race validate import-tiled export-tiled)
+set(cli_commands demo check run diff autodrive laptime race validate import-tiled export-tiled list)
 if(TRACTION_BUILD_RENDER)
   list(APPEND cli_commands render play)
 endif()
@@ -74,15 +74,64 @@ add_test(NAME tools.gallery
     -P ${CMAKE_CURRENT_SOURCE_DIR}/gallery.cmake)
 add_test(NAME docs.readme_licence
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/readme_licence.cmake)
-add_test(NAME cli.readme_lists_every_option
-  COMMAND ${CMAKE_COMMAND} -DTRACTION=$<TARGET_FILE:traction_cli> -DREADME=${PROJECT_SOURCE_DIR}/README.md
-    "-DCOMMANDS=${cli_command_list}" -P ${CMAKE_CURRENT_SOURCE_DIR}/readme_usage.cmake)
+add_test(NAME cli.docs_list_every_option
+  COMMAND ${CMAKE_COMMAND} -DTRACTION=$<TARGET_FILE:traction_cli> -DDOC=${PROJECT_SOURCE_DIR}/docs/cli.md
+    "-DCOMMANDS=${cli_command_list}" -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_doc_usage.cmake)
 add_test(NAME cli.help.overview
   COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:traction_cli> -DARGS=help -DEXPECT_EXIT=0
     "-DEXPECT_OUTPUT=  autodrive     lap a level's driving line" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
 add_test(NAME cli.usage_error_prints_the_commands_usage
   COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:traction_cli> "-DARGS=run|--frobnicate" -DEXPECT_EXIT=2
     "-DEXPECT_OUTPUT=traction run: unknown option \"--frobnicate\"" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+# The command line's shared reading (tools/traction/cli_args.*).
+add_executable(cli_args_tests cli/cli_args_test.cpp ${PROJECT_SOURCE_DIR}/tools/traction/cli_args.cpp)
+target_include_directories(cli_args_tests PRIVATE ${PROJECT_SOURCE_DIR}/tools/traction)
+target_link_libraries(cli_args_tests PRIVATE traction::defs GTest::gtest_main $<BUILD_INTERFACE:traction_build_flags>)
+gtest_discover_tests(cli_args_tests TEST_PREFIX cli. DISCOVERY_TIMEOUT 60)
+
+# The CLI basics: `list`, "did you mean" for commands, options and names,
+# --opt=value, bundled replays by name, a bundled "NAME.json" (issue 38).
+# cli_expect(NAME EXIT OUTPUT ARG...): `traction ARG...` exits EXIT and its
+# output holds OUTPUT (expect_exit.cmake).
+function(cli_expect name exit_code output)
+  list(JOIN ARGN "|" args)
+  add_test(NAME ${name}
+    COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:traction_cli> "-DARGS=${args}" -DEXPECT_EXIT=${exit_code}
+      "-DEXPECT_OUTPUT=${output}" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+endfunction()
+cli_expect(cli.list 0 "  city_lap     city, 1 car, 72.1 s" list)
+cli_expect(cli.list.vehicles 0 "vehicles:\n  boxster_s  1355 kg, rear drive, 6 gears" list vehicles)
+cli_expect(cli.list.did_you_mean 2 "list takes levels, vehicles or replays, got \"levls\"; did you mean \"levels\"?"
+  list levls)
+cli_expect(cli.did_you_mean.command 2 "traction: unknown command \"rnu\"; did you mean \"run\"?" rnu)
+cli_expect(cli.did_you_mean.option 2 "traction race: unknown option \"--lpas\"; did you mean \"--laps\"?"
+  race city --lpas 1)
+cli_expect(cli.did_you_mean.level 2
+  "ctiy.json: no bundled level of that name; did you mean \"city\"? (bundled: city, offroad, snow; searched "
+  check ctiy)
+cli_expect(cli.did_you_mean.vehicle 2 "vehicles/bugy.json: no bundled vehicle of that name; did you mean \"buggy\"?"
+  laptime city --vehicle=bugy)
+cli_expect(cli.option_equals_value 0 "Frozen lake, drift (skill 0.50): racing line"
+  laptime --vehicle=drift --skill=0.5 snow)
+cli_expect(cli.flag_given_a_value 2 "traction check: --quiet takes no value" check --quiet=yes city)
+cli_expect(cli.run.bundled_replay_by_name 0 "snow_lap.json: 6705 ticks at 60 Hz" run snow_lap)
+cli_expect(cli.bundled_level_as_a_json_name 0 "offroad.json: \"Off-road\"" check offroad.json)
+set_tests_properties(cli.bundled_level_as_a_json_name PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+
+# The version, from project(VERSION) alone (python.core checks Python's against it).
+add_test(NAME cli.version
+  COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:traction_cli> -DARGS=--version -DEXPECT_EXIT=0
+    "-DEXPECT_OUTPUT=traction ${PROJECT_VERSION}" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+# The start-up: `traction` maps neither SDL2 nor FFmpeg, the renderer's
+# program not FFmpeg (the video plugin alone links it).
+if(TRACTION_BUILD_RENDER)
+  add_test(NAME cli.startup_links
+    COMMAND ${CMAKE_COMMAND} -DTRACTION=$<TARGET_FILE:traction_cli> -DRENDERER=$<TARGET_FILE:traction_render_cli>
+      -DPLUGIN=$<TARGET_FILE:traction_video> -P ${CMAKE_CURRENT_SOURCE_DIR}/startup_links.cmake)
+else()
+  add_test(NAME cli.startup_links
+    COMMAND ${CMAKE_COMMAND} -DTRACTION=$<TARGET_FILE:traction_cli> -P ${CMAKE_CURRENT_SOURCE_DIR}/startup_links.cmake)
+endif()
 # A state or hash file that is a device or a folder is refused by name (a
 # device was read without end, or taken for an empty hash file).
 add_test(NAME cli.run.resume_from_a_device

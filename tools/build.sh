@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # One entry point for people and CI, on a fresh Debian 12 machine as root:
-#   bash tools/build.sh main   install what is missing, build, run the main job
-#   bash tools/build.sh test   install what is missing, build, run every test
-#   bash tools/build.sh deps   only install what is missing
-# (CI then runs tools/sanitize.sh: the sanitizer build and the fuzzers.)
+#   bash tools/build.sh main     install what the main job needs, build, run it
+#   bash tools/build.sh test     install what the tests need, build, run every test
+#   bash tools/build.sh deps     only install what the tests need (deps-main: the main job's)
+#   bash tools/build.sh deps-ci  the tests' packages and the sanitizer and fuzzing
+#                                toolchain (clang-14, libFuzzer): CI (.ci/run) calls
+#                                it before tools/sanitize.sh
 # BUILD_DIR (default: build) and JOBS (default: nproc) may be set.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -12,15 +14,29 @@ mode=${1:-main}
 build_dir=${BUILD_DIR:-build}
 jobs=${JOBS:-$(nproc)}
 
-packages=(build-essential cmake pkg-config libbox2d-dev libsdl2-dev libsdl2-image-dev
-          nlohmann-json3-dev googletest libgtest-dev libbenchmark-dev libimgui-dev libstb-dev
-          libpng-dev zlib1g-dev
-          libavcodec-dev libavformat-dev libswscale-dev  # video out: H.264 in MP4 (docs/rendering.md)
-          python3-dev python3-pybind11 python3-numpy  # the Python package (python/, docs/python.md)
-          python3-pytest python3-distributed python3-dask  # its tests; Dask batch runs (traction.sweep)
-          clang-14 libfuzzer-14-dev libclang-rt-14-dev  # the sanitizer and fuzzing stage (tools/sanitize.sh;
-                                                        # libclang-rt-14-dev has the ASan/UBSan runtimes)
-          tiled)  # tiled: the Tiled 1.8 map editor, for the test that round-trips maps through it
+# What building the library, the tool, the renderer, the editor and the
+# Python package needs: the main job builds these and runs them.
+main_packages=(build-essential cmake pkg-config libbox2d-dev libsdl2-dev libsdl2-image-dev
+               nlohmann-json3-dev libimgui-dev libstb-dev libpng-dev zlib1g-dev
+               libavcodec-dev libavformat-dev libswscale-dev  # video out: H.264 in MP4 (docs/rendering.md)
+               python3-dev python3-pybind11)  # building the Python package (python/, docs/python.md)
+# What the tests and benchmarks add.
+test_packages=(googletest libgtest-dev libbenchmark-dev
+               python3-numpy python3-pytest python3-distributed python3-dask  # the Python tests; Dask batch runs
+               tiled)  # the Tiled 1.8 map editor, for the test that round-trips maps through it (it skips without)
+# What the sanitizer and fuzzing stage adds (tools/sanitize.sh; libclang-rt-14-dev
+# has the ASan/UBSan runtimes).
+ci_packages=(clang-14 libfuzzer-14-dev libclang-rt-14-dev)
+
+case "$mode" in
+  main|deps-main) packages=("${main_packages[@]}") ;;
+  test|deps) packages=("${main_packages[@]}" "${test_packages[@]}") ;;
+  deps-ci) packages=("${main_packages[@]}" "${test_packages[@]}" "${ci_packages[@]}") ;;
+  *)
+    echo "usage: bash tools/build.sh [main|test|deps|deps-main|deps-ci]" >&2
+    exit 2
+    ;;
+esac
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -33,9 +49,15 @@ if ((${#missing[@]})); then
   $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
 fi
 
-[ "$mode" = deps ] && exit 0
+case "$mode" in deps|deps-main|deps-ci) exit 0 ;; esac
 
-cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release
+if [ "$mode" = main ]; then
+  # The main job builds no tests or benchmarks (nor needs GoogleTest or
+  # Google Benchmark); the test command turns them on again in the same folder.
+  cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=OFF -DTRACTION_BUILD_BENCHMARKS=OFF
+else
+  cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=ON -DTRACTION_BUILD_BENCHMARKS=ON
+fi
 cmake --build "$build_dir" -j "$jobs"
 
 case "$mode" in
@@ -96,9 +118,5 @@ case "$mode" in
     ;;
   test)
     ctest --test-dir "$build_dir" --output-on-failure -j "$jobs"
-    ;;
-  *)
-    echo "usage: bash tools/build.sh [main|test]" >&2
-    exit 2
     ;;
 esac

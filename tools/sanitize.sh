@@ -14,7 +14,7 @@ build_dir=${BUILD_DIR:-build-sanitize}
 jobs=${JOBS:-$(nproc)}
 fuzz_seconds=${FUZZ_SECONDS:-20}
 
-bash tools/build.sh deps
+bash tools/build.sh deps-ci
 start=$(date +%s)
 # -O1 and line tables only: ASan's recommended optimisation, symbolised
 # reports, and about a third less compile time than -O2 -g on 2 cores.

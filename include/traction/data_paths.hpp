@@ -27,6 +27,15 @@ std::vector<std::string> dataDirs();
 /// '/' or ends in ".json") rather than a bundled name ("buggy", "city").
 bool isPathReference(const std::string& name_or_path);
 
+/// The bundled name a reference means, or "" when it means a file: a
+/// reference that is no path ("city") is the name itself; a bare
+/// "NAME.json" (no folder) that is no file (beside `base_dir`, or here) but
+/// is bundled in `folder` ("" for levels, "vehicles", "replays") is NAME,
+/// so `play city.json` plays the bundled city as `play city` does. Every
+/// loader that takes a name or a path decides with it.
+std::string bundledNameFor(const std::string& name_or_path, const std::string& folder,
+                           const std::string& base_dir = "");
+
 /// `path` relative to `base_dir`, unless it is absolute or base_dir is empty.
 std::string resolveRelative(const std::string& base_dir, const std::string& path);
 
@@ -36,9 +45,22 @@ std::string resolveRelative(const std::string& base_dir, const std::string& path
 std::string fileFormat(const std::string& path);
 
 /// Path of a bundled file, e.g. bundledPath("vehicles/buggy.json"); throws
-/// traction::LoadError naming `what` and every folder searched when no data
-/// folder has it.
+/// traction::LoadError naming `what`, the bundled names of that kind (the
+/// nearest first, as "did you mean"), and every folder searched when no
+/// data folder has it.
 std::string bundledPath(const std::string& relative, const std::string& what);
+
+/// The bundled names in `folder` of the data folders ("" for levels,
+/// "vehicles", "vehicles/engines", "replays"): each "*.json" file's name
+/// without ".json", sorted, each once (the first data folder's wins, as in
+/// bundledPath).
+std::vector<std::string> bundledNames(const std::string& folder);
+
+/// The candidate nearest `word` (edit distance, a swap of two neighbours
+/// counting one), when near enough to be a slip: at most a third of the
+/// word's length (at least 1), or the only candidate `word` begins (3
+/// characters or more). "" for none. For "did you mean" messages.
+std::string nearestName(const std::string& word, const std::vector<std::string>& candidates);
 
 namespace detail {
 /// Adds the data folder of the package the program was built against (step 3

@@ -111,6 +111,10 @@ struct ReplayLimits {
 
 /// Loads, validates and resolves a replay file (its level and vehicles too).
 ReplayDef loadReplayFile(const std::string& path, const ReplayLimits& limits = {});
+/// A bundled replay by name ("city_lap": replays/city_lap.json in the data
+/// folders, data_paths.hpp) or a replay file, as loadLevel takes a level;
+/// throws LoadError listing the bundled replays when the name is none.
+ReplayDef loadReplay(const std::string& name_or_path, const ReplayLimits& limits = {});
 /// The same from text; relative paths resolve against base_dir.
 ReplayDef loadReplayText(const std::string& text, const std::string& file_label,
                          const std::string& base_dir, const ReplayLimits& limits = {});

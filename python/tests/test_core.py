@@ -1,6 +1,8 @@
 """The core bindings: levels, vehicles, the World, state bytes, errors, replays."""
 import json
 import math
+import re
+import subprocess
 import threading
 
 import pytest
@@ -18,6 +20,13 @@ def test_bundled_replays_are_the_clis(cli, tmp_path):
         assert mine == theirs, replay
         assert len(mine["state_hash"]) == 16 and int(mine["state_hash"], 16) >= 0
         assert mine["expect"]["passed"]
+
+
+def test_the_version_is_the_clis(cli):
+    # One version, CMakeLists.txt's project(VERSION): the CLI and Python read it alike.
+    out = subprocess.run([cli, "--version"], capture_output=True, text=True, check=True).stdout
+    assert out == f"traction {traction.__version__}\n"
+    assert re.fullmatch(r"\d+\.\d+\.\d+", traction.__version__), traction.__version__
 
 
 def test_world_steps_in_si_units():

@@ -47,7 +47,8 @@ __all__ = [
     "VehicleState", "World", "bundled_levels", "data_dirs", "hash_to_hex", "level_from_json", "load_level",
     "load_vehicle", "run_replay", "save_png", "vehicle_from_json", "env", "sweep", "RaceEnv", "VectorRaceEnv", "make",
 ]
-__version__ = "0.1.0"
+# The C++ library's version, from CMakeLists.txt's project(VERSION): one place for all.
+__version__ = _traction.__version__
 
 
 def __getattr__(name):  # traction.sweep on first use (it is also `python3 -m traction.sweep`)

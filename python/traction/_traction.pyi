@@ -9,6 +9,8 @@ Vec2 = Tuple[float, float]
 BodyRef = Tuple[str, int]  # ("vehicle" | "wall" | "obstacle" | "prop", id)
 Colour = Sequence[int]  # (r, g, b) or (r, g, b, a), 0..255
 
+__version__: str  # the library's, from CMakeLists.txt's project(VERSION)
+
 class LoadError(ValueError):
     """Bad input in a level, vehicle or replay file."""
     file: str  # the file as named

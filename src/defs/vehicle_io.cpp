@@ -421,8 +421,8 @@ VehicleDef loadVehicleFile(const std::string& path) {
 }
 
 VehicleDef loadVehicle(const std::string& name_or_path, const std::string& base_dir) {
-    if (!isPathReference(name_or_path))
-        return loadVehicleFile(bundledPath("vehicles/" + name_or_path + ".json", "vehicle"));
+    const std::string bundled = bundledNameFor(name_or_path, "vehicles", base_dir);
+    if (!bundled.empty()) return loadVehicleFile(bundledPath("vehicles/" + bundled + ".json", "vehicle"));
     return loadVehicleFile(resolveRelative(base_dir, name_or_path));
 }
 

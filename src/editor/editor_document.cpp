@@ -21,8 +21,9 @@ EditorDocument::EditorDocument(LevelDef level, std::string path, std::string lab
     : level_(std::make_shared<const LevelDef>(std::move(level))), path_(std::move(path)), label_(std::move(label)) {}
 
 EditorDocument EditorDocument::open(const std::string& name_or_path) {
-    const bool is_path = isPathReference(name_or_path);
-    const std::string file = is_path ? name_or_path : bundledPath(name_or_path + ".json", "level");
+    const std::string bundled = bundledNameFor(name_or_path, "");
+    const bool is_path = bundled.empty();
+    const std::string file = is_path ? name_or_path : bundledPath(bundled + ".json", "level");
     // Read and parse with the loader's own reader; validation comes after,
     // as the problem list.
     return EditorDocument(parseLevelFile(file), is_path ? file : "", file);

@@ -33,13 +33,20 @@ render::SceneOptions sceneOptions(int width, int height) {
 // The AI lap's time limit, s of game time.
 constexpr double kAutopilotSeconds = 600.0;
 
+// A test drive starts at once: a designer tries the level, no race countdown.
+render::PlayConfig testDriveConfig() {
+    render::PlayConfig c;
+    c.countdown_s = 0.0;
+    return c;
+}
+
 }  // namespace
 
 TestDrive::TestDrive(std::shared_ptr<const LevelDef> level, const std::string& vehicle, int width, int height)
     : level_(level),
       vehicle_(std::make_shared<const VehicleDef>(loadVehicle(vehicle))),
       vehicle_name_(vehicle),
-      session_(level, vehicle_),
+      session_(level, vehicle_, testDriveConfig()),
       renderer_(level, sceneOptions(width, height)),
       overlay_(level, width, height) {
     session_.onTick([this](const render::SceneSnapshot& s) { renderer_.addSkidMarks(s); });
@@ -208,10 +215,10 @@ void Editor::Impl::runAIRace() {
         std::snprintf(buf, sizeof buf,
                       "AI race of %d %s, %d lap(s): %d of %d finished; winner car %d in %.2f s, last +%.2f s; "
                       "%d wall and %d car contact(s); most stuck %.1f s",
-                      cfg.cars, opt.vehicle.c_str(), cfg.laps, finished, cfg.cars, first.car, first.total_s,
+                      cfg.cars, opt.vehicle.c_str(), cfg.laps, finished, cfg.cars, first.car + 1, first.total_s,
                       last.total_s - first.total_s, walls, cars / 2, stuck);
         std::string msg = buf;
-        if (out) msg += "; car " + std::to_string(out->car) + " did not finish: " + out->why_not;
+        if (out) msg += "; car " + std::to_string(out->car + 1) + " did not finish: " + out->why_not;
         say(msg);
         showLap(std::move(traces[static_cast<std::size_t>(r.order[0])]), *course,
                 "the winner's race, car " + std::to_string(first.car) + "; X clears it from the map");

@@ -287,10 +287,11 @@ LevelDef loadLevelFile(const std::string& path) {
     return loadLevelText(jsonio::readFile(path), path);
 }
 
-std::vector<std::string> bundledLevelNames() { return {"city", "offroad", "snow"}; }
+std::vector<std::string> bundledLevelNames() { return bundledNames(""); }
 
 LevelDef loadLevel(const std::string& name_or_path) {
-    return loadLevelFile(isPathReference(name_or_path) ? name_or_path : bundledPath(name_or_path + ".json", "level"));
+    const std::string bundled = bundledNameFor(name_or_path, "");
+    return loadLevelFile(bundled.empty() ? name_or_path : bundledPath(bundled + ".json", "level"));
 }
 
 }  // namespace traction

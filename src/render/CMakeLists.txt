@@ -5,7 +5,10 @@ find_package(SDL2 REQUIRED)
 find_package(SDL2_image REQUIRED)
 find_package(PNG REQUIRED)  # libpng-dev: frames written at a chosen compression
 find_package(Threads REQUIRED)  # frames encoded while the next is drawn
-# Video out (video_encoder.cpp): H.264 in MP4. Debian 12: libavcodec-dev,
+# Video out: H.264 in MP4 through FFmpeg, in a plugin of its own
+# (libtraction_video.so, video_ffmpeg.cpp, below) that VideoEncoder opens
+# with dlopen when a video is written: no other process maps FFmpeg's
+# libraries (docs/performance.md, "Start-up"). Debian 12: libavcodec-dev,
 # libavformat-dev, libswscale-dev (libavutil-dev comes with them).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavcodec libavformat libswscale libavutil)
@@ -43,7 +46,26 @@ set_target_properties(traction_render PROPERTIES EXPORT_NAME render OUTPUT_NAME 
 target_include_directories(traction_render PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(traction_render
   PUBLIC traction::replay
-  PRIVATE SDL2::SDL2 SDL2_image::SDL2_image PNG::PNG Threads::Threads PkgConfig::LIBAV $<BUILD_INTERFACE:traction_build_flags>)
+  PRIVATE SDL2::SDL2 SDL2_image::SDL2_image PNG::PNG Threads::Threads ${CMAKE_DL_LIBS}
+          $<BUILD_INTERFACE:traction_build_flags>)
+# Where VideoEncoder looks for the plugin (video_encoder.cpp): <exe>/../RELDIR,
+# and the folder this prefix installs it to.
+set_source_files_properties(video_encoder.cpp PROPERTIES COMPILE_DEFINITIONS
+  "TRACTION_VIDEO_PLUGIN_RELDIR=\"${TRACTION_VIDEO_PLUGIN_RELDIR}\";TRACTION_VIDEO_PLUGIN_INSTALLED_DIR=\"${CMAKE_INSTALL_FULL_LIBDIR}/traction\"")
+
+# The video plugin: a module (dlopen only, nothing links it), built into
+# ${TRACTION_VIDEO_PLUGIN_BUILD_DIR}, which every target of the build tree
+# has on its RUNPATH (CMakeLists.txt), and installed to LIBDIR/traction.
+add_library(traction_video MODULE video_ffmpeg.cpp)
+set_target_properties(traction_video PROPERTIES
+  OUTPUT_NAME traction_video
+  LIBRARY_OUTPUT_DIRECTORY "${TRACTION_VIDEO_PLUGIN_BUILD_DIR}"
+  CXX_VISIBILITY_PRESET hidden)
+target_include_directories(traction_video PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(traction_video PRIVATE PkgConfig::LIBAV $<BUILD_INTERFACE:traction_build_flags>)
+# The render library needs it at run time for video: built with it.
+add_dependencies(traction_render traction_video)
+install(TARGETS traction_video LIBRARY DESTINATION ${TRACTION_VIDEO_PLUGIN_RELDIR})
 
 install(TARGETS traction_render
         EXPORT traction-renderTargets  # the package's component "render"

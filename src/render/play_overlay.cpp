@@ -140,6 +140,16 @@ void PlayOverlay::draw(Canvas& c, const PlaySession& session, const View& view, 
         }
     }
 
+    // The countdown, large in the middle: 3, 2, 1 (the start follows at 0).
+    if (session.countdown() > 0.0) {
+        const std::string n = std::to_string(static_cast<int>(std::ceil(session.countdown())));
+        const int huge = 8 * s;
+        const int tw = Canvas::textWidth(n, huge), th = Canvas::textHeight(huge);
+        const int x = (m.width - tw) / 2, y = (m.height - th) / 2 - m.height / 8;
+        c.fillRect({x - 3 * pad, y - 3 * pad, tw + 6 * pad, th + 6 * pad}, kPanel);
+        c.text(x, y, n, Rgba{kNextCheckpoint}, huge);
+    }
+
     // The latest message, big, in the middle at the top.
     const auto within = static_cast<std::uint64_t>(kMessageSeconds / world.dt());
     if (const RaceMessage* msg = session.message(within)) {

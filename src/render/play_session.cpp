@@ -47,18 +47,25 @@ struct PlaySession::Impl {
     bool reverse = false;
     int pending_shift = 0;
     double accumulator = 0.0;  // real time not yet simulated, s
+    double countdown = 0.0;    // real time before the start, s
     SceneSnapshot previous, current;
     int restarts = 0;
     std::function<void(const SceneSnapshot&)> on_tick;
     std::function<void()> on_restart;
 
+    // The player behind the opponents on the grid (PlayConfig::spawn).
+    int playerSpawn() const { return config.spawn + config.opponents; }
+
+    bool racing() const { return config.laps > 0 && !level->checkpoints.empty(); }
+
     void start() {
         world = std::make_unique<World>(level, WorldConfig{config.tick_hz});
-        id = world->addVehicle(vehicle, world->spawnPose(config.spawn));
+        // The player is the World's first car still (the HUD's, the replay's car 1).
+        id = world->addVehicle(vehicle, world->spawnPose(playerSpawn()));
         opponents.clear();
         for (int k = 1; k <= config.opponents; ++k) {
             Opponent o;
-            o.spawn = config.spawn + k;
+            o.spawn = config.spawn + k - 1;
             o.id = world->addVehicle(opponent_vehicle, world->spawnPose(o.spawn));
             RaceDriverConfig dc;
             dc.skill = config.opponent_skill;
@@ -76,8 +83,8 @@ struct PlaySession::Impl {
         for (std::size_t k = 0; k < opponents.size(); ++k) standings[k + 1].vehicle = opponents[k].id;
         lap_start.assign(standings.size(), 0);
         messages.clear();
-        if (config.laps > 0 && !level->checkpoints.empty())
-            messages.push_back({"LAP 1 OF " + std::to_string(config.laps), 0});
+        if (racing()) messages.push_back({"LAP 1 OF " + std::to_string(config.laps), 0});
+        countdown = racing() ? std::max(0.0, config.countdown_s) : 0.0;
         accumulator = 0.0;
         reverse = false;
         pending_shift = 0;
@@ -254,6 +261,13 @@ void PlaySession::restart() {
 int PlaySession::advance(double seconds) {
     Impl& m = *impl_;
     if (!(seconds > 0.0)) return 0;
+    if (m.countdown > 0.0) {
+        m.countdown -= seconds;
+        if (m.countdown > 0.0) return 0;
+        seconds = -m.countdown;  // what is left of this frame's time runs ticks
+        m.countdown = 0.0;
+        m.messages.push_back({"GO!   LAP 1 OF " + std::to_string(m.config.laps), m.world->tick()});
+    }
     const double dt = m.world->dt();
     m.accumulator += seconds;
     int n = 0;
@@ -267,7 +281,13 @@ int PlaySession::advance(double seconds) {
     return n;
 }
 
-void PlaySession::step() { impl_->tick(); }
+void PlaySession::step() {
+    impl_->countdown = 0.0;  // a scripted drive starts at once
+    impl_->tick();
+}
+
+double PlaySession::countdown() const { return impl_->countdown; }
+int PlaySession::playerSpawn() const { return impl_->playerSpawn(); }
 
 double PlaySession::alpha() const { return std::clamp(impl_->accumulator / impl_->world->dt(), 0.0, 1.0); }
 
@@ -312,7 +332,7 @@ ReplayDef PlaySession::recordedReplay(const std::string& level_ref, const std::s
         car.def = std::move(def);
         r.cars.push_back(std::move(car));
     };
-    add(m.id, m.config.spawn, vehicle_ref, m.vehicle);
+    add(m.id, m.playerSpawn(), vehicle_ref, m.vehicle);
     for (const Impl::Opponent& o : m.opponents)
         add(o.id, o.spawn, opponent_ref.empty() ? vehicle_ref : opponent_ref, m.opponent_vehicle);
     ReplayExpect e;

@@ -196,9 +196,9 @@ RenderJobResult renderReplay(const ReplayDef& replay, const std::string& dir, co
     if (options.every < 1) throw std::invalid_argument("a frame every 0 ticks");
     if (replay.cars.empty()) throw std::invalid_argument("the replay has no cars");
     if (options.car >= replay.cars.size())
-        throw std::invalid_argument("car " + std::to_string(options.car) + ": the replay has " +
-                                    std::to_string(replay.cars.size()) + " cars (0.." +
-                                    std::to_string(replay.cars.size() - 1) + ")");
+        throw std::invalid_argument("car " + std::to_string(options.car + 1) + ": the replay has " +
+                                    std::to_string(replay.cars.size()) + " cars (1.." +
+                                    std::to_string(replay.cars.size()) + ")");
     if (dir.empty() && options.video.empty()) throw std::invalid_argument("neither a folder nor a video to write");
     RenderJobResult result;
     const bool pngs = options.frames && !dir.empty();

@@ -329,6 +329,12 @@ ReplayDef loadReplayFile(const std::string& path, const ReplayLimits& limits) {
     return loadReplayText(jsonio::readFile(path), path, fs::path(path).parent_path().string(), limits);
 }
 
+ReplayDef loadReplay(const std::string& name_or_path, const ReplayLimits& limits) {
+    const std::string bundled = bundledNameFor(name_or_path, "replays");
+    return loadReplayFile(bundled.empty() ? name_or_path : bundledPath("replays/" + bundled + ".json", "replay"),
+                          limits);
+}
+
 std::string saveReplay(const ReplayDef& r) {
     using ojson = nlohmann::ordered_json;  // keep the keys in the order written
     // Written by hand around nlohmann's dump so that a tape reads one input

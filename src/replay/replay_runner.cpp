@@ -359,7 +359,7 @@ RunSummary runReplay(const ReplayDef& r, TelemetryWriter* telemetry, WorldConfig
     for (std::size_t i = 0; i < n; ++i)
         if (const auto& t = s.cars[i].held_tick)
             check(s, "cars/" + std::to_string(i) + "/finite", false,
-                  "car " + std::to_string(i) + " (" + s.cars[i].vehicle + ") went non-finite at tick " +
+                  "car " + std::to_string(i + 1) + " (" + s.cars[i].vehicle + ") went non-finite at tick " +
                       std::to_string(*t) + "; the world held it there");
     for (const auto& [prop, tick] : s.held_props)
         check(s, "props/" + std::to_string(prop) + "/finite", false,
@@ -408,7 +408,7 @@ std::string summaryText(const RunSummary& s) {
         std::snprintf(buf, sizeof buf,
                       "  car %zu %s: ends at (%.1f, %.1f) heading %.0f° at %.1f km/h on %s; "
                       "max %.1f km/h, %.0f m, %d checkpoints, %zu laps",
-                      i, c.vehicle.c_str(), c.final_position.x, c.final_position.y,
+                      i + 1, c.vehicle.c_str(), c.final_position.x, c.final_position.y,
                       c.final_heading_deg, c.final_speed_kmh, c.final_surface.c_str(),
                       c.max_speed_kmh, c.distance_m, c.checkpoints, c.lap_times_s.size());
         out += buf;

@@ -70,7 +70,11 @@ TEST(DataPaths, AnUnknownVehicleListsEveryFolderSearched) {
     const auto dirs = dataDirs();
     ASSERT_GE(dirs.size(), 3u);  // the environment, the program's prefix, the package, the configured prefix
     const std::string e = messageOf("tank");
-    EXPECT_EQ(e.rfind("vehicles/tank.json: no bundled vehicle of that name (searched /nonexistent/traction-data, ", 0), 0u) << e;
+    EXPECT_EQ(e.rfind("vehicles/tank.json: no bundled vehicle of that name (bundled: boxster_s, buggy, buggy_v8, drift; "
+                      "searched /nonexistent/traction-data, ",
+                      0),
+              0u)
+        << e;
     expectListedInOrder(e, dirs);
     EXPECT_NE(e.find("TRACTION_DATA_DIR"), std::string::npos) << e;
 }
@@ -84,6 +88,47 @@ TEST(DataPaths, AnUnknownEngineListsEveryFolderSearched) {
         }
         return std::string();
     }();
-    EXPECT_NE(e.find("vehicles/engines/warp_drive.json: no bundled engine of that name (searched "), std::string::npos) << e;
+    EXPECT_NE(e.find("vehicles/engines/warp_drive.json: no bundled engine of that name (bundled: "), std::string::npos)
+        << e;
     expectListedInOrder(e, dataDirs());
+}
+
+TEST(DataPaths, ANameNearABundledOneSaysWhichWasMeant) {
+    EXPECT_EQ(messageOf("bugy").rfind("vehicles/bugy.json: no bundled vehicle of that name; did you mean \"buggy\"? "
+                                      "(bundled: boxster_s, buggy, buggy_v8, drift; searched ",
+                                      0),
+              0u)
+        << messageOf("bugy");
+    EXPECT_EQ(messageOf("tank").find("did you mean"), std::string::npos) << "nothing is near tank";
+}
+
+TEST(DataPaths, TheBundledNamesOfEachKind) {
+    EXPECT_EQ(bundledNames(""), (std::vector<std::string>{"city", "offroad", "snow"}));
+    EXPECT_EQ(bundledNames("vehicles"), (std::vector<std::string>{"boxster_s", "buggy", "buggy_v8", "drift"}));
+    EXPECT_EQ(bundledNames("replays"), (std::vector<std::string>{"city_lap", "offroad_lap", "snow_lap"}));
+    EXPECT_TRUE(bundledNames("no_such_folder").empty());
+}
+
+TEST(DataPaths, ABareJsonNameThatIsNoFileHereIsTheBundledOne) {
+    EXPECT_EQ(bundledNameFor("buggy", "vehicles"), "buggy");
+    EXPECT_EQ(bundledNameFor("buggy.json", "vehicles"), "buggy") << "no buggy.json here: the bundled one";
+    EXPECT_EQ(bundledNameFor("./buggy.json", "vehicles"), "") << "a path with a folder is a path";
+    EXPECT_EQ(bundledNameFor("tank.json", "vehicles"), "") << "not bundled either: a file, whose error says so";
+    // A file of that name beside base_dir wins over the bundled one.
+    EXPECT_EQ(bundledNameFor("buggy.json", "vehicles", std::string(TRACTION_PACKAGE_DATA_DIR) + "/vehicles"), "");
+    EXPECT_EQ(loadVehicle("drift.json").name, "drift");
+}
+
+TEST(DataPaths, TheNearestNameIsASlipAwayOrNone) {
+    const std::vector<std::string> levels = {"city", "offroad", "snow"};
+    EXPECT_EQ(nearestName("ctiy", levels), "city") << "a swap counts one";
+    EXPECT_EQ(nearestName("offroda", levels), "offroad");
+    EXPECT_EQ(nearestName("snwo", levels), "snow");
+    EXPECT_EQ(nearestName("desert", levels), "");
+    EXPECT_EQ(nearestName("off", levels), "offroad") << "the one name it begins";
+    const std::vector<std::string> options = {"--video", "--view-height", "--vehicle"};
+    EXPECT_EQ(nearestName("--vidoe", options), "--video");
+    EXPECT_EQ(nearestName("--v", options), "") << "too short to choose";
+    EXPECT_EQ(nearestName("--vi", options), "") << "two names begin with it";
+    EXPECT_EQ(nearestName("x", {}), "");
 }

@@ -235,10 +235,10 @@ TEST(WorldGuard, ARunThatWentNonFiniteFails) {
     EXPECT_FALSE(s.passed());
     ASSERT_EQ(s.expects.size(), 1u);
     EXPECT_EQ(s.expects[0].name, "cars/0/finite");
-    EXPECT_EQ(s.expects[0].detail, "car 0 (buggy) went non-finite at tick 1; the world held it there");
+    EXPECT_EQ(s.expects[0].detail, "car 1 (buggy) went non-finite at tick 1; the world held it there");
     EXPECT_EQ(s.cars[0].held_tick, std::optional<std::uint64_t>(1));
     EXPECT_TRUE(s.cars[0].lap_times_s.empty());
-    EXPECT_EQ(summaryText(s).find("FAIL cars/0/finite: car 0 (buggy) went non-finite at tick 1") != std::string::npos, true);
+    EXPECT_EQ(summaryText(s).find("FAIL cars/0/finite: car 1 (buggy) went non-finite at tick 1") != std::string::npos, true);
 }
 
 TEST(WorldGuard, ACodeBuiltLevelIsCheckedWhereBox2DNeedsIt) {

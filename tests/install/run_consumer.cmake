@@ -112,13 +112,13 @@ if(MODE STREQUAL "core")
 
   # A name found nowhere lists every folder searched, the prefix's among them.
   run("${consumer}" 2 out atlantis)
-  expect_in("${out}" "atlantis.json: no bundled level of that name (searched ")
+  expect_in("${out}" "atlantis.json: no bundled level of that name (bundled: city, offroad, snow; searched ")
   expect_in("${out}" "${prefix}/share/traction")
   expect_in("${out}" "${WORK_DIR}/share/traction")  # the program's own prefix
   expect_in("${out}" "TRACTION_DATA_DIR")
   set(ENV{TRACTION_DATA_DIR} "${WORK_DIR}/elsewhere")
   run("${consumer}" 2 out atlantis)
-  expect_in("${out}" "(searched ${WORK_DIR}/elsewhere, ")
+  expect_in("${out}" "; searched ${WORK_DIR}/elsewhere, ")
   unset(ENV{TRACTION_DATA_DIR})
 
   # The prefix moved: a consumer configured against it finds the data there.
@@ -139,12 +139,24 @@ elseif(MODE STREQUAL "render")
   build_consumer("${CONSUMER_SOURCE_DIR}" "${WORK_DIR}/build" "-DWITH_EDITOR=${WITH_EDITOR}")
   run("${WORK_DIR}/build/render_consumer" 0 out "${WORK_DIR}/level.png")
   expect_in("${out}" "drew City to ")
-  if(NOT EXISTS "${WORK_DIR}/level.png")
-    message(FATAL_ERROR "no level.png")
+  expect_in("${out}" "video: 4 frames")
+  if(NOT EXISTS "${WORK_DIR}/level.png" OR NOT EXISTS "${WORK_DIR}/level.png.mp4")
+    message(FATAL_ERROR "no level.png or level.png.mp4")
   endif()
   if(WITH_EDITOR)
     expect_in("${out}" "editor: City, undo left a redo")
   endif()
+  # The installed tool: a headless command in `traction` itself, one that
+  # draws handed to libexec/traction-render, its video through the plugin.
+  run("${prefix}/bin/traction" 0 out list levels)
+  expect_in("${out}" "city ")
+  run("${prefix}/bin/traction" 0 out render city --out "${WORK_DIR}/tool_city")
+  if(NOT EXISTS "${WORK_DIR}/tool_city/level.png")
+    message(FATAL_ERROR "the installed traction render wrote no level.png:\n${out}")
+  endif()
+  run("${prefix}/bin/traction" 0 out render "${prefix}/share/traction/replays/city_lap.json" --video
+      "${WORK_DIR}/tool.mp4" --size 64x32 --fps 5 --preset ultrafast)
+  expect_in("${out}" "tool.mp4: ")
 
 elseif(MODE STREQUAL "components")
   # A tiny project per case, written here.

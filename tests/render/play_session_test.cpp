@@ -71,7 +71,9 @@ TEST(PlaySession, KeysAndGamepadCombine) {
 }
 
 TEST(PlaySession, AdvanceRunsWholeTicksAndKeepsTheRest) {
-    PlaySession s(test::icePad(), buggy());
+    PlayConfig no_countdown;  // (a race's countdown runs no ticks: race_test.cpp)
+    no_countdown.countdown_s = 0.0;
+    PlaySession s(test::icePad(), buggy(), no_countdown);
     EXPECT_EQ(s.advance(0.5 / 60.0), 0);
     EXPECT_NEAR(s.alpha(), 0.5, 1e-9);
     EXPECT_EQ(s.advance(0.75 / 60.0), 1);

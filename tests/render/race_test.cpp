@@ -31,7 +31,7 @@ PlayConfig race(int opponents, int laps) {
     return c;
 }
 
-TEST(Race, OpponentsLapFinishAndOvertakeAStandingPlayer) {
+TEST(Race, OpponentsStartAheadOfAStandingPlayerAndLapUnhindered) {
     PlaySession s(city(), buggy(), race(3, 1));
     // The AI drivers' lap as their speed plan predicts it (from a standing start: a little more).
     const double predicted = RaceDriver(computeCourse(*city(), *buggy())).plan().lap_time_s;
@@ -52,7 +52,10 @@ TEST(Race, OpponentsLapFinishAndOvertakeAStandingPlayer) {
         EXPECT_TRUE(st[k].finished);
         EXPECT_EQ(st[k].laps, 1);
         EXPECT_GT(st[k].last_lap_s, predicted);
-        EXPECT_LT(st[k].last_lap_s, 1.5 * predicted);  // held up by the standing player at the start
+        // The player starts behind them: nobody waits for a car that has not
+        // moved (three AI cars racing alone, `traction race city --cars 3
+        // --laps 1`, lap in 54.0, 56.0 and 57.2 s; these in 56.0 and 57.3).
+        EXPECT_LT(st[k].last_lap_s, 1.2 * predicted);
         EXPECT_EQ(st[k].best_lap_s, st[k].last_lap_s);
         EXPECT_EQ(st[k].finish_time_s, st[k].last_lap_s) << "one lap from the start";
     }
@@ -65,7 +68,10 @@ TEST(Race, OpponentsLapFinishAndOvertakeAStandingPlayer) {
     // Every car is in the recording, and it replays to the same state.
     const ReplayDef r = s.recordedReplay("city", "buggy");
     ASSERT_EQ(r.cars.size(), 4u);
-    EXPECT_EQ(r.cars[3].spawn, 3);
+    EXPECT_EQ(s.playerSpawn(), 3);
+    EXPECT_EQ(r.cars[0].spawn, 3) << "the player, the World's first car, on the grid's last spawn";
+    EXPECT_EQ(r.cars[1].spawn, 0);
+    EXPECT_EQ(r.cars[3].spawn, 2);
     EXPECT_EQ(runReplay(loadReplayText(saveReplay(r), "race.json", "")).state_hash, s.stateHash());
 }
 
@@ -85,6 +91,28 @@ TEST(Race, ThePlayersLapsAndFinishAreAnnounced) {
     EXPECT_EQ(finished.substr(0, 16), "FINISHED 1ST IN ") << finished;
     EXPECT_TRUE(s.standings()[0].finished);
     EXPECT_NEAR(s.standings()[0].finish_time_s, 70.1, 1.5) << "about the autopilot's own lap";
+}
+
+TEST(Race, ARaceStartsAfterACountdownInWhichNoCarMoves) {
+    PlaySession s(city(), buggy(), race(3, 1));
+    EXPECT_DOUBLE_EQ(s.countdown(), 3.0);
+    EXPECT_EQ(s.advance(1.0), 0) << "no tick in the countdown";
+    EXPECT_EQ(s.advance(1.5), 0);
+    EXPECT_DOUBLE_EQ(s.countdown(), 0.5);
+    EXPECT_EQ(s.ticks(), 0u);
+    // The frame that ends it runs what is left of its time: 0.1 s, 6 ticks at 60 Hz.
+    EXPECT_EQ(s.advance(0.6 + 1e-9), 6);
+    EXPECT_EQ(s.countdown(), 0.0);
+    ASSERT_NE(s.message(60), nullptr);
+    EXPECT_EQ(s.message(60)->text, "GO!   LAP 1 OF 1");
+    // A restart counts down again; free driving and a scripted step() do not.
+    s.restart();
+    EXPECT_DOUBLE_EQ(s.countdown(), 3.0);
+    s.step();
+    EXPECT_EQ(s.countdown(), 0.0);
+    PlaySession free_drive(city(), buggy(), race(0, 0));
+    EXPECT_EQ(free_drive.countdown(), 0.0);
+    EXPECT_EQ(free_drive.advance(0.1 + 1e-9), 6);
 }
 
 TEST(Race, OpponentsNeedARacingLineAndSpawns) {

@@ -122,6 +122,14 @@ add_test(NAME render.cli.video_unwritable
   COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:traction_cli>
     "-DARGS=render|${render_data}/ice_brake.json|--video|${render_data}/ice_pad.json/run.mp4" -DEXPECT_EXIT=2
     "-DEXPECT_OUTPUT=ice_pad.json/run.mp4: cannot write" -P ${expect})
+# The video plugin named by TRACTION_VIDEO_PLUGIN and not there: the error
+# says so, nothing is written (video_encoder.cpp).
+add_test(NAME render.cli.video_plugin_missing
+  COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:traction_cli>
+    "-DARGS=render|${render_data}/ice_brake.json|--video|${render_out}/never.mp4|--size|160x90"
+    "-DENV_ARGS=TRACTION_VIDEO_PLUGIN=/nonexistent/libtraction_video.so" -DEXPECT_EXIT=2
+    "-DEXPECT_OUTPUT=never.mp4: cannot write the video: the video plugin TRACTION_VIDEO_PLUGIN names cannot be used: /nonexistent/libtraction_video.so: cannot open shared object file"
+    -P ${expect})
 # `traction race --video`: the race drawn as it ran (5 s: the cars do not finish, exit 1).
 add_test(NAME render.cli.race_video
   COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:traction_cli>

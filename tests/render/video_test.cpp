@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <csignal>
 #include <filesystem>
 #include <fstream>
@@ -155,6 +156,61 @@ TEST(Video, FramesBetweenTicksShowTheCarsInterpolated) {
         previous = now;
     }
     EXPECT_EQ(checked, 3);
+}
+
+// The file's top-level boxes (ISO BMFF: a 32-bit big-endian size, then a
+// four-letter type), in order.
+std::vector<std::string> topLevelBoxes(const std::string& path) {
+    const std::string data = slurp(path);
+    std::vector<std::string> boxes;
+    std::size_t at = 0;
+    while (at + 8 <= data.size()) {
+        std::uint64_t size = 0;
+        for (int i = 0; i < 4; ++i) size = size << 8 | static_cast<unsigned char>(data[at + static_cast<std::size_t>(i)]);
+        boxes.push_back(data.substr(at + 4, 4));
+        if (size == 1 && at + 16 <= data.size()) {  // a 64-bit size follows the type
+            size = 0;
+            for (int i = 8; i < 16; ++i) size = size << 8 | static_cast<unsigned char>(data[at + static_cast<std::size_t>(i)]);
+        }
+        if (size < 8) break;
+        at += size;
+    }
+    return boxes;
+}
+
+TEST(Video, TheIndexComesFirstSoAPageCanStreamIt) {
+    // faststart: moov (the index) before mdat (the frames); a page's <video>
+    // then plays from the first bytes instead of fetching the file's end.
+    const std::string dir = test::scratchDir("video_faststart");
+    const RenderJobOptions o = clip(dir, 96, 64);
+    renderReplay(shortRun(30), "", o);
+    const std::vector<std::string> boxes = topLevelBoxes(o.video);
+    const auto moov = std::find(boxes.begin(), boxes.end(), "moov"), mdat = std::find(boxes.begin(), boxes.end(), "mdat");
+    ASSERT_NE(moov, boxes.end()) << ::testing::PrintToString(boxes);
+    ASSERT_NE(mdat, boxes.end()) << ::testing::PrintToString(boxes);
+    EXPECT_EQ(boxes.front(), "ftyp");
+    EXPECT_LT(moov - boxes.begin(), mdat - boxes.begin()) << ::testing::PrintToString(boxes);
+}
+
+// Whether a shared object whose path ends in `name` is mapped into this process.
+bool mapped(const std::string& name) {
+    std::ifstream maps("/proc/self/maps");
+    for (std::string line; std::getline(maps, line);)
+        if (line.size() >= name.size() && line.compare(line.size() - name.size(), name.size(), name) == 0) return true;
+    return false;
+}
+
+TEST(Video, ThePluginIsLoadedOnlyWhenAVideoIsWritten) {
+    // Each test is a process of its own under ctest: nothing has written a video yet.
+    const std::string dir = test::scratchDir("video_plugin_lazily");
+    RenderJobOptions o = clip(dir, 96, 64);
+    o.video.clear();
+    renderReplay(shortRun(30), dir, o);  // frames, overview and plots: no video
+    EXPECT_FALSE(mapped("/libtraction_video.so")) << "pictures alone load the video plugin";
+    o.video = dir + "/run.mp4";
+    renderReplay(shortRun(30), "", o);
+    EXPECT_TRUE(mapped("/libtraction_video.so"));
+    EXPECT_TRUE(videoPluginAvailable());
 }
 
 TEST(Video, BadOptionsAreRefusedBeforeAnythingIsWritten) {

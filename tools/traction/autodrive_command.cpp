@@ -100,10 +100,8 @@ int autodriveCommand(const Args& args) {
                          std::to_string(level->spawns.size()) + " spawns");
     // Paths in the replay are relative to the replay file.
     const fs::path out_dir = fs::absolute(out).parent_path();
-    const std::string level_ref =
-        isPathReference(level_arg) ? fs::relative(fs::absolute(level_arg), out_dir).generic_string() : level_arg;
-    const std::string vehicle_ref =
-        isPathReference(vehicle) ? fs::relative(fs::absolute(vehicle), out_dir).generic_string() : vehicle;
+    const std::string level_ref = replayReference(level_arg, "", out_dir.string());
+    const std::string vehicle_ref = replayReference(vehicle, "vehicles", out_dir.string());
     auto def = std::make_shared<const VehicleDef>(loadVehicle(vehicle));
     if (level->driving_line.points.size() < 3) return raceDrive(level_arg, level, level_ref, def, vehicle_ref, out,
                                                                 spawn, laps, tick_hz, max_seconds);

@@ -27,6 +27,11 @@ struct Command {
     const char* summary;
     const char* usage;
     int (*run)(const Args&);
+    /// Whether these arguments draw (a picture, a window, a video): the
+    /// `traction` program then hands the whole command line to
+    /// traction-render, the same commands linked with the renderer, so that
+    /// the headless commands never load SDL or FFmpeg (main.cpp). Null: never.
+    bool (*needs_renderer)(const Args&) = nullptr;
 };
 
 /// Every command of this build, in the order `traction help` lists them.
@@ -46,6 +51,15 @@ extern const char* const kPlayUsage;
 extern const char* const kEditUsage;
 extern const char* const kImportTiledUsage;
 extern const char* const kExportTiledUsage;
+extern const char* const kListUsage;
+
+/// Whether `name` is among the arguments, as "--name" or "--name=value".
+bool hasOption(const Args& args, const char* name);
+
+/// race: a video asked for, or one of its options (video_options.hpp).
+bool raceNeedsRenderer(const Args& args);
+/// laptime: --out (racing_line.png).
+bool laptimeNeedsRenderer(const Args& args);
 
 /// `traction demo [VEHICLE…]`: gear table, top speeds and stopping distances.
 int demoCommand(const Args& args);
@@ -111,5 +125,8 @@ int importTiledCommand(const Args& args);
 /// `traction export-tiled LEVEL.json|NAME --out MAP.tmj …`: a level as a
 /// Tiled map that import-tiled reads back to the same level.
 int exportTiledCommand(const Args& args);
+
+/// `traction list [levels|vehicles|replays]`: the bundled data by name.
+int listCommand(const Args& args);
 
 }  // namespace traction::cli

@@ -3,8 +3,10 @@
 // options play it) or a hash file (`traction run --hashes`, a line a tick:
 // "TICK HASH"). Two replays are played side by side, so at the first tick
 // whose hashes differ the car and the field that differ are named.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -13,6 +15,7 @@
 #include "cli_args.hpp"
 #include "commands.hpp"
 #include "state_difference.hpp"
+#include "traction/data_paths.hpp"
 #include "traction/read_file.hpp"
 #include "traction/replay.hpp"
 #include "traction/replay_runner.hpp"
@@ -21,15 +24,20 @@ namespace traction::cli {
 
 const char* const kDiffUsage =
     "usage: traction diff A B\n"
-    "  where two runs part: A and B are replays (played with neutral saves) or\n"
+    "  where two runs part: A and B are replays (files or bundled names, played with neutral saves) or\n"
     "  hash files (traction run --hashes); prints the first tick whose state hash\n"
     "  differs and, for two replays, the car and the field; exit 0 when they\n"
     "  agree, 1 when they differ, 2 on bad input\n";
 
 namespace {
 
+// A replay: a .json file, or a bundled replay's name ("city_lap") that is no file here.
 bool isReplay(const std::string& path) {
-    return path.size() > 5 && path.compare(path.size() - 5, 5, ".json") == 0;
+    if (path.size() > 5 && path.compare(path.size() - 5, 5, ".json") == 0) return true;
+    std::error_code ec;
+    if (std::filesystem::exists(path, ec) || isPathReference(path)) return false;
+    const std::vector<std::string> names = bundledNames("replays");
+    return std::find(names.begin(), names.end(), path) != names.end();
 }
 
 /// A hash file's hashes by tick (ticks 1, 2, … in order).
@@ -80,7 +88,7 @@ int diffCommand(const Args& args) {
     if (files.size() != 2) throw UsageError("diff needs two files, A and B");
     try {
         if (isReplay(files[0]) && isReplay(files[1])) {
-            const ReplayDef ra = loadReplayFile(files[0]), rb = loadReplayFile(files[1]);
+            const ReplayDef ra = loadReplay(files[0]), rb = loadReplay(files[1]);
             WorldConfig c;
             c.neutral_saves = true;
             ReplayPlayback a(ra, c), b(rb, c);
@@ -96,11 +104,11 @@ int diffCommand(const Args& args) {
                 for (std::size_t i = 0; i < cars; ++i)
                     if (a.vehicles()[i] == 0 || b.vehicles()[i] == 0) {
                         if (a.vehicles()[i] != b.vehicles()[i]) {
-                            std::printf("  car %zu: in the race in one run only\n", i);
+                            std::printf("  car %zu: in the race in one run only\n", i + 1);
                             break;
                         }
                     } else if (auto d = stateDifference(a.world().state(a.vehicles()[i]), b.world().state(b.vehicles()[i]))) {
-                        std::printf("  car %zu: %s\n", i, d->c_str());
+                        std::printf("  car %zu: %s\n", i + 1, d->c_str());
                         break;
                     }
                 return 1;
@@ -114,8 +122,8 @@ int diffCommand(const Args& args) {
             std::printf("agree for all %llu ticks\n", static_cast<unsigned long long>(a.tick()));
             return 0;
         }
-        const auto ha = isReplay(files[0]) ? replayHashes(loadReplayFile(files[0])) : readHashes(files[0]);
-        const auto hb = isReplay(files[1]) ? replayHashes(loadReplayFile(files[1])) : readHashes(files[1]);
+        const auto ha = isReplay(files[0]) ? replayHashes(loadReplay(files[0])) : readHashes(files[0]);
+        const auto hb = isReplay(files[1]) ? replayHashes(loadReplay(files[1])) : readHashes(files[1]);
         for (std::size_t i = 0; i < std::min(ha.size(), hb.size()); ++i)
             if (ha[i] != hb[i]) {
                 std::printf("tick %zu differs: %s against %s\n", i + 1, hashToHex(ha[i]).c_str(), hashToHex(hb[i]).c_str());

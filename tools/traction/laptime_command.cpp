@@ -31,6 +31,8 @@ const char* const kLaptimeUsage =
     "  --out DIR      draw racing_line.png there (the line coloured by speed, braking\n"
     "                 zones in white); with several vehicles racing_line_<vehicle>.png too\n";
 
+bool laptimeNeedsRenderer(const Args& args) { return hasOption(args, "--out"); }
+
 int laptimeCommand(const Args& args) {
     std::string level_arg, out;
     std::vector<std::string> vehicles;

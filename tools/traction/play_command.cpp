@@ -31,12 +31,14 @@ namespace {
 }  // namespace
 
 const char* const kPlayUsage =
-    "usage: traction play LEVEL.json [options]\n"
+    "usage: traction play LEVEL [options]   (a level file or a bundled name: traction list)\n"
     "  --vehicle NAME      a bundled vehicle or a vehicle file (default buggy)\n"
     "  --record OUT.json   write the drive (since the last restart) as a replay on exit\n"
-    "  --spawn N           the level's spawn to start from (default 0)\n"
+    "  --spawn N           the level's spawn to start from (default 0; with opponents the\n"
+    "                      grid's first: they start there and after, you behind them)\n"
     "  --size WxH          window size (default 1280x720)\n"
-    "  --opponents N       AI drivers on the spawns after yours (they race the racing line)\n"
+    "  --opponents N       AI drivers on the grid ahead of you (they race the racing line);\n"
+    "                      a race starts after a countdown, 3, 2, 1\n"
     "  --opponent-vehicle V  their car (default: yours)\n"
     "  --skill S           the opponents' skill, 0..1 (default 1)\n"
     "  --laps N            laps of the race (default 3; 0: free driving)\n"
@@ -148,11 +150,10 @@ int playCommand(const Args& args) {
     }
     // Paths in the replay are relative to the replay file.
     const fs::path out_dir = fs::absolute(record).parent_path();
-    auto ref = [&](const std::string& r) {
-        return isPathReference(r) ? fs::relative(fs::absolute(r), out_dir).generic_string() : r;
-    };
-    const ReplayDef replay =
-        session.recordedReplay(ref(level_arg), ref(vehicle), opponent_vehicle.empty() ? "" : ref(opponent_vehicle));
+    const std::string dir = out_dir.string();
+    const ReplayDef replay = session.recordedReplay(
+        replayReference(level_arg, "", dir), replayReference(vehicle, "vehicles", dir),
+        opponent_vehicle.empty() ? "" : replayReference(opponent_vehicle, "vehicles", dir));
     if (std::string write_error; !writeFileAtomically(record, saveReplay(replay), write_error)) {
         std::fprintf(stderr, "traction play: %s\n", write_error.c_str());
         return 2;

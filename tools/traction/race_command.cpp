@@ -44,13 +44,22 @@ const char* const kRaceUsage =
     "  --camera C          the video's camera: leader (default: follows whoever leads), follow\n"
     "                      (--car N), look-ahead, chase, overview (the whole level, every car\n"
     "                      and the racing line) or split (cars N..N+3, 2x2)\n"
-    "  --car N             the car followed, from 0; the split's first (default 0)\n"
+    "  --car N             the car followed, numbered from 1 as in the results; the split's\n"
+    "                      first (default 1)\n"
     "  --size WxH          video size, sides even (default 1280x720)\n"
     "  --fps N             video frames a second, 1..240 (default: the tick rate)\n"
     "  --quality CRF       x264's CRF, 0 (lossless) .. 51 (smallest); default 20\n"
     "  --preset P          x264 preset, ultrafast .. veryslow (default veryfast)\n"
     "  --view-height M     following cameras: metres of world top to bottom (default 90)\n"
     "  --jobs N            video encoder threads (default: one a core)\n";
+
+bool raceNeedsRenderer(const Args& args) {
+    // The video's options, as parseFrameOption reads them (video_options.cpp).
+    for (const char* o : {"--video", "--camera", "--car", "--size", "--fps", "--quality", "--preset", "--view-height",
+                          "--jobs"})
+        if (hasOption(args, o)) return true;
+    return false;
+}
 
 int raceCommand(const Args& args) {
     std::string level_arg, out, summary, vehicle = "buggy";
@@ -84,10 +93,8 @@ int raceCommand(const Args& args) {
     auto def = std::make_shared<const VehicleDef>(loadVehicle(vehicle));
     // Paths in the replay are relative to the replay file.
     const fs::path out_dir = fs::absolute(out.empty() ? "." : out).parent_path();
-    const std::string level_ref =
-        isPathReference(level_arg) ? fs::relative(fs::absolute(level_arg), out_dir).generic_string() : level_arg;
-    const std::string vehicle_ref =
-        isPathReference(vehicle) ? fs::relative(fs::absolute(vehicle), out_dir).generic_string() : vehicle;
+    const std::string level_ref = replayReference(level_arg, "", out_dir.string());
+    const std::string vehicle_ref = replayReference(vehicle, "vehicles", out_dir.string());
     std::shared_ptr<const RaceCourse> course;
     try {
         course = computeCourse(*level, *def);
@@ -136,7 +143,7 @@ int raceCommand(const Args& args) {
 #endif
     if (!res.all_finished()) {
         for (const RaceCarResult& c : res.cars)
-            if (!c.finished) std::printf("car %d did not finish: %s\n", c.car, c.why_not.c_str());
+            if (!c.finished) std::printf("car %d did not finish: %s\n", c.car + 1, c.why_not.c_str());
         return 1;
     }
     return 0;

@@ -4,6 +4,7 @@
 // pictures of a run (frames, the overview, telemetry plots) or of a level
 // with its legend, as PNG files, and a run as an H.264 video (SDL2
 // offscreen, no display needed). The work is traction::render::renderReplay/renderLevel.
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -27,8 +28,9 @@ namespace {
 }  // namespace
 
 const char* const kRenderUsage =
-    "usage: traction render REPLAY.json|LEVEL.json|LEVEL --out DIR [options]\n"
-    "       traction render REPLAY.json --video FILE.mp4 [--out DIR] [options]\n"
+    "usage: traction render REPLAY|LEVEL --out DIR [options]\n"
+    "       traction render REPLAY --video FILE.mp4 [--out DIR] [options]\n"
+    "  (each a file or a bundled name: traction list)\n"
     "  a replay: frame_NNNNNN.png (NNNNNN = tick), overview.png, plot_speed.png,\n"
     "            plot_friction_circle.png, plot_tyre_curve.png, plot_dynamics.png, plot_gg.png;\n"
     "            with --video, the run as an H.264 MP4 video (the frames as drawn, HUD and all)\n"
@@ -40,7 +42,8 @@ const char* const kRenderUsage =
     "                         (look-ahead: more road ahead; chase: turned with the car), the\n"
     "                         race's leader, show the whole level with every car and the\n"
     "                         racing line, or four cars 2x2 (default follow)\n"
-    "  --car N                the car to follow and plot, from 0 (the split: cars N..N+3; default 0)\n"
+    "  --car N                the car to follow and plot, numbered from 1 as in the results\n"
+    "                         (the split: cars N..N+3; default 1)\n"
     "  --no-frames            only the overview and the plots\n"
     "  --no-pictures          only the frames (and the video): no overview or plots\n"
     "  --plot-size WxH        plots (default 960x600)\n"
@@ -57,6 +60,20 @@ const char* const kRenderUsage =
 
 namespace {
 
+// A name that is no file here: a bundled level's, or else (a bundled
+// replay's, or nearer a replay's than a level's, for the error's "did you
+// mean") a replay's.
+bool namesLevel(const std::string& input) {
+    const std::string level = bundledNameFor(input, ""), replay = bundledNameFor(input, "replays");
+    if (!isPathReference(input) || !level.empty() || !replay.empty()) {
+        const std::vector<std::string> levels = bundledNames(""), replays = bundledNames("replays");
+        const std::string name = level.empty() ? replay : level;
+        if (std::find(levels.begin(), levels.end(), name) != levels.end()) return true;
+        if (std::find(replays.begin(), replays.end(), name) != replays.end()) return false;
+        return !nearestName(name, levels).empty() || nearestName(name, replays).empty();
+    }
+    return true;  // a path that is no file: the level loader says so
+}
 
 // Makes the folder and checks a file can be written into it.
 bool prepareFolder(const std::string& dir, std::string& error) {
@@ -104,14 +121,13 @@ int renderCommand(const Args& args) {
 
     try {
         // Load first: a bad file is reported before any folder is made. A
-        // bundled level may be named ("city") as well as given as a file.
-        const bool bundled = !fs::is_regular_file(input) && !isPathReference(input);
-        const bool is_level = bundled || fileFormat(input) == "traction-level";
+        // file is a level or a replay by its format; a name ("city",
+        // "city_lap", "city.json") is a bundled level, else a bundled replay.
+        const bool is_level = fs::is_regular_file(input) ? fileFormat(input) == "traction-level" : namesLevel(input);
         LevelDef level;
         ReplayDef replay;
-        if (bundled) level = loadLevel(input);
-        else if (is_level) level = loadLevelFile(input);
-        else replay = loadReplayFile(input);
+        if (is_level) level = loadLevel(input);
+        else replay = loadReplay(input);
 
         if (is_level && !opt.video.empty()) throw UsageError("--video needs a replay: a level alone does not move");
         std::string error;

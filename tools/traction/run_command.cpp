@@ -46,7 +46,8 @@ bool writeFile(const std::string& path, const std::string& text, std::string& er
 }  // namespace
 
 const char* const kRunUsage =
-    "usage: traction run REPLAY.json... [options]\n"
+    "usage: traction run REPLAY... [options]\n"
+    "  (a REPLAY is a replay file or a bundled replay's name: traction list replays)\n"
     "  plays replays headless and prints each car's summary and the expect checks;\n"
     "  exit 1 when an expectation fails or the world went non-finite, 2 on bad input\n"
     "  --summary OUT.json   the summary as JSON (an array with several replays)\n"
@@ -124,7 +125,7 @@ int runCommand(const Args& args) {
         for (std::size_t i; (i = next++) < work.size();) {
             Job& j = work[i];
             try {
-                const ReplayDef r = loadReplayFile(j.path, limits);
+                const ReplayDef r = loadReplay(j.path, limits);
                 if (state.any()) {
                     std::uint64_t final_hash = 0;
                     const int rc = runStateOptions(j.path, r, state, final_hash, j.error);

@@ -80,12 +80,12 @@ int runStateOptions(const std::string& path, const ReplayDef& r, const StateOpti
                     const auto& then = straight[k % window];
                     for (std::size_t i = 0; i < now.size() && i < then.size(); ++i) {
                         if (now[i].has_value() != then[i].has_value()) {
-                            what = "car " + std::to_string(i) + " is in the race in one run only";
+                            what = "car " + std::to_string(i + 1) + " is in the race in one run only";
                             break;
                         }
                         if (!now[i]) continue;
                         if (auto d = stateDifference(*now[i], *then[i])) {
-                            what = "car " + std::to_string(i) + ": " + *d;
+                            what = "car " + std::to_string(i + 1) + ": " + *d;
                             break;
                         }
                     }

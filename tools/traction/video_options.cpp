@@ -9,7 +9,8 @@ namespace traction::cli {
 
 bool parseFrameOption(const std::string& a, ArgCursor& arg, render::RenderJobOptions& opt) {
     if (a == "--size") parseSize(a, arg.value(), render::kMaxCanvasSide, opt.width, opt.height);
-    else if (a == "--car") opt.car = static_cast<std::size_t>(parseInteger(a, arg.value(), 0, 1000000));
+    // Cars count from 1, as the results table and the HUD number them.
+    else if (a == "--car") opt.car = static_cast<std::size_t>(parseInteger(a, arg.value(), 1, 1000000) - 1);
     else if (a == "--view-height") opt.follow_view_height_m = parseNumber(a, arg.value(), 1.0, 100000.0);
     else if (a == "--jobs") opt.jobs = static_cast<unsigned>(parseInteger(a, arg.value(), 1, 64));
     else if (a == "--video") opt.video = arg.value();

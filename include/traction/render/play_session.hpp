@@ -31,7 +31,11 @@ struct AnalogInput {
 };
 
 struct PlayConfig {
-    int spawn = 0;           ///< the level's spawn to start from
+    /// The level's spawn to start from; with opponents the grid's first:
+    /// they take it and the spawns after, and the player starts behind them
+    /// (spawn + opponents), so no AI car waits behind a player who has not
+    /// moved yet.
+    int spawn = 0;
     double tick_hz = 60.0;   ///< fixed ticks per second
     /// Most ticks one advance() runs (a stall does not make the game race to catch up).
     int max_ticks_per_advance = 10;
@@ -45,6 +49,11 @@ struct PlayConfig {
     double opponent_skill = 1.0;
     /// Laps of a race (each car's finish is marked after them); 0: free driving.
     int laps = 3;
+    /// A race (laps and checkpoints) starts after a countdown of this many
+    /// seconds of real time ("3", "2", "1", then "GO!"), in which advance()
+    /// runs no tick: every car waits for it alike. step() (scripted and test
+    /// drives, one tick a frame) starts at once. 0: none.
+    double countdown_s = 3.0;
 };
 
 /// Where one car stands in the race, after the last tick.
@@ -119,6 +128,11 @@ public:
     /// Every car's race, in World::vehicles() order (the player first).
     const std::vector<RaceStanding>& standings() const;
     int raceLaps() const;
+    /// Seconds of the countdown left before the start (0: under way, or none).
+    double countdown() const;
+    /// The spawn the player's car started on (PlayConfig::spawn alone, or
+    /// behind the opponents).
+    int playerSpawn() const;
     /// The latest message, if one was given in the last `within_ticks` ticks.
     const RaceMessage* message(std::uint64_t within_ticks) const;
     /// The input the next tick will be stepped with.

@@ -1,8 +1,14 @@
 #pragma once
 // A video file from frames: H.264 (libx264 through libavcodec) in an MP4
-// container (libavformat), the canvas's pixels converted to yuv420p
-// (libswscale) so every player opens it. No FFmpeg type shows here: frames
-// come in as Canvas::copyPixels lays them out.
+// container (libavformat) with its index first (faststart: a page streams
+// it), the canvas's pixels converted to yuv420p (libswscale) so every player
+// opens it. No FFmpeg type shows here: frames come in as Canvas::copyPixels
+// lays them out, and FFmpeg is called from the video plugin
+// libtraction_video.so, which the first VideoEncoder opens (dlopen): a
+// program maps FFmpeg's libraries only when it writes a video. The plugin is
+// looked for in $TRACTION_VIDEO_PLUGIN (a file), then by the dynamic
+// linker (the program's RUNPATH, LD_LIBRARY_PATH), then in
+// <exe>/../lib/traction/ and the installed lib/traction/.
 //
 // The file is written through traction::AtomicFile: to a temporary beside
 // the target, renamed over it only when the last frame and the container's
@@ -33,12 +39,16 @@ struct VideoOptions {
     unsigned threads = 0;
 };
 
+/// Whether the video plugin can be opened (it is, once, by this call or
+/// the first VideoEncoder); false with `why_not` saying where it was looked for.
+bool videoPluginAvailable(std::string* why_not = nullptr);
+
 class VideoEncoder {
 public:
     /// Opens the encoder and the temporary file beside `path`. Throws
     /// std::invalid_argument for bad options (odd sides, a preset that is
     /// none, fps ≤ 0) and std::runtime_error naming `path` when the file
-    /// cannot be created or the encoder not opened.
+    /// cannot be created, the plugin not found or the encoder not opened.
     VideoEncoder(const std::string& path, const VideoOptions& options);
     /// Without a successful finish(): the temporary removed, the old file kept.
     ~VideoEncoder();

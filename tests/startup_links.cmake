@@ -1,0 +1,40 @@
+# What each program maps at start (ldd: the shared libraries the dynamic
+# linker loads before main): `traction` neither SDL2 nor FFmpeg (it starts
+# as a bare Box2D program does; docs/performance.md, "Start-up"), the
+# renderer's program SDL2 but not FFmpeg, which only the video plugin links
+# (opened with dlopen when a video is written).
+#   cmake -DTRACTION=... [-DRENDERER=... -DPLUGIN=...] -P startup_links.cmake
+function(libraries_of program out)
+  execute_process(COMMAND ldd ${program} RESULT_VARIABLE rc OUTPUT_VARIABLE text ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "ldd ${program}: ${err}")
+  endif()
+  set(${out} "${text}" PARENT_SCOPE)
+endfunction()
+function(expect_not program text library)
+  if(text MATCHES "${library}")
+    message(FATAL_ERROR "${program} maps ${library} at start:\n${text}")
+  endif()
+endfunction()
+function(expect_has program text library)
+  if(NOT text MATCHES "${library}")
+    message(FATAL_ERROR "${program} does not link ${library}:\n${text}")
+  endif()
+endfunction()
+
+libraries_of(${TRACTION} cli)
+foreach(lib libSDL2 libavcodec libavformat libswscale libimgui libpng)
+  expect_not(${TRACTION} "${cli}" ${lib})
+endforeach()
+string(REGEX MATCHALL "\n" lines "${cli}")
+list(LENGTH lines count)
+message("${TRACTION}: ${count} shared libraries at start")
+if(DEFINED RENDERER)
+  libraries_of(${RENDERER} renderer)
+  expect_has(${RENDERER} "${renderer}" libSDL2)
+  foreach(lib libavcodec libavformat libswscale)
+    expect_not(${RENDERER} "${renderer}" ${lib})
+  endforeach()
+  libraries_of(${PLUGIN} plugin)
+  expect_has(${PLUGIN} "${plugin}" libavcodec)
+endif()
