@@ -45,8 +45,9 @@ void respawnIfStuck(World& w, VehicleId id, int& stuck_ticks) {
     const LevelCheckpoint& to = cps[static_cast<std::size_t>(next)];
     const Vec2 a = (from.a + from.b) * 0.5, b = (to.a + to.b) * 0.5;
     w.respawnVehicle(id, Pose{a, std::atan2(b.y - a.y, b.x - a.x)});
+    // Checkpoints as a player reads them, from 1.
     std::printf("t=%6.2f s  car %u stuck: respawned at checkpoint %d\n", static_cast<double>(w.tick()) * w.dt(), id,
-                (next + n - 1) % n);
+                (next + n - 1) % n + 1);
 }
 
 }  // namespace
@@ -99,8 +100,8 @@ int main() {
     std::stable_sort(order.begin(), order.end(), [&](VehicleId a, VehicleId b) { return done(a) > done(b); });
     std::printf("standings:");
     for (VehicleId id : order)
-        std::printf(" %u%s (%d laps, next checkpoint %d)", id, id == me ? " (you)" : "", world.progress(id).laps,
-                    world.progress(id).next_checkpoint);
+        std::printf(" car %u%s (%d laps, next checkpoint %d)", id, id == me ? " (you)" : "", world.progress(id).laps,
+                    world.progress(id).next_checkpoint + 1);
     std::printf("\n");
     return winner != 0 ? 0 : 1;  // someone wins (ctest checks it)
 }

@@ -83,8 +83,9 @@ add_test(NAME cli.help.overview
 add_test(NAME cli.usage_error_prints_the_commands_usage
   COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:traction_cli> "-DARGS=run|--frobnicate" -DEXPECT_EXIT=2
     "-DEXPECT_OUTPUT=traction run: unknown option \"--frobnicate\"" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
-# The command line's shared reading (tools/traction/cli_args.*).
-add_executable(cli_args_tests cli/cli_args_test.cpp ${PROJECT_SOURCE_DIR}/tools/traction/cli_args.cpp)
+# The command line's shared reading (tools/traction/cli_args.*) and its progress line.
+add_executable(cli_args_tests cli/cli_args_test.cpp cli/progress_line_test.cpp ${PROJECT_SOURCE_DIR}/tools/traction/cli_args.cpp
+  ${PROJECT_SOURCE_DIR}/tools/traction/progress_line.cpp)
 target_include_directories(cli_args_tests PRIVATE ${PROJECT_SOURCE_DIR}/tools/traction)
 target_link_libraries(cli_args_tests PRIVATE traction::defs GTest::gtest_main $<BUILD_INTERFACE:traction_build_flags>)
 gtest_discover_tests(cli_args_tests TEST_PREFIX cli. DISCOVERY_TIMEOUT 60)

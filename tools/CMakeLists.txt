@@ -15,6 +15,7 @@ set(cli_headless_sources
   traction/validate_command.cpp
   traction/tiled_commands.cpp
   traction/list_command.cpp
+  traction/progress_line.cpp
   traction/cli_args.cpp)
 # Compiled once for both programs.
 add_library(traction_cli_commands OBJECT ${cli_headless_sources})

@@ -31,6 +31,7 @@ import json
 import math
 import os
 import sys
+import time
 from typing import Any, Dict, Iterable, List, Optional, Sequence
 
 import traction
@@ -84,19 +85,47 @@ def braking_distance(peak_mu: float, vehicle: str = "buggy", speed_mps: float = 
 # ---- on a client ----------------------------------------------------------------
 
 
+def _progress_wanted() -> bool:
+    """As the traction command's progress line: on a terminal, or as TRACTION_PROGRESS says."""
+    env = os.environ.get("TRACTION_PROGRESS", "")
+    return env[:1] != "0" if env else sys.stderr.isatty()
+
+
+def _gather(client: Any, futures: List[Any], what: str) -> List[Any]:
+    """The futures' results in order; on a terminal, once it has taken 2 s,
+    a line on stderr counting the tasks done ("traction.sweep: 12 of 40
+    replays"), rewritten in place and cleared at the end."""
+    if not _progress_wanted() or not futures:
+        return client.gather(futures)
+    from dask.distributed import as_completed
+
+    start, last, shown = time.monotonic(), 0.0, 0
+    for done, _ in enumerate(as_completed(futures), 1):
+        now = time.monotonic()
+        if now - start >= 2.0 and now - last >= 0.2:
+            line = f"traction.sweep: {done} of {len(futures)} {what}"
+            sys.stderr.write("\r" + line.ljust(shown))
+            sys.stderr.flush()
+            last, shown = now, len(line)
+    if shown:
+        sys.stderr.write("\r" + " " * shown + "\r")
+        sys.stderr.flush()
+    return client.gather(futures)
+
+
 def run(replays: Sequence[str], client: Any) -> List[Dict[str, Any]]:
     """Each replay a task on the Dask ``client``; the lines in input order."""
     replays = list(replays)
     paths = [os.path.abspath(r) for r in replays]
     futures = client.map(run_one, replays, paths, pure=False)
-    return client.gather(futures)
+    return _gather(client, futures, "replays")
 
 
 def sweep(function: Any, points: Iterable[Any], client: Any, **kwargs: Any) -> List[Any]:
     """``function(point, **kwargs)`` for each point, each a task; results in order.
     The function must be importable by the workers (defined in a module)."""
     futures = [client.submit(function, p, pure=False, **kwargs) for p in points]
-    return client.gather(futures)
+    return _gather(client, futures, "points")
 
 
 def braking_sweep(mus: Iterable[float], client: Any, **kwargs: Any) -> List[Dict[str, float]]:

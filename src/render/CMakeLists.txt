@@ -20,6 +20,7 @@ add_library(traction_render STATIC
   gamepads.cpp
   hud.cpp
   image.cpp
+  labels.cpp
   legend.cpp
   level_art.cpp
   level_picture.cpp

@@ -18,6 +18,7 @@ namespace {
 constexpr Rgb kEmptyQuarter{28, 28, 32};  // a split's quarter with no car for it
 constexpr Rgba kDivider{0, 0, 0};
 constexpr Rgba kPanel{0, 0, 0, 160};
+constexpr Rgb kStrip{16, 16, 20};  // a split's panel strip
 // The leader camera moves to a new leader once it has led this long, s: two
 // cars side by side trade the lead tick by tick, and a cut each time would
 // shake the picture from one to the other.
@@ -40,6 +41,10 @@ struct CameraFrames::Impl {
     std::optional<std::size_t> followed;     // the leader camera's car
     std::size_t challenger = 0;              // leading, not yet followed ...
     std::uint64_t challenger_since = 0;      // ... since this tick
+    double dt = 1.0 / 60.0;                  // the World's tick, s
+    std::vector<Overlay> overlays;           // the last frame's
+    std::vector<std::string> panel_rows, result_rows;
+    int strip_h = 0;                         // a split's panel strip at the bottom, px
 
     void followLeader(const World& world) {
         if (order.empty()) return;
@@ -60,8 +65,30 @@ struct CameraFrames::Impl {
         : level(std::move(lv)), options(std::move(o)) {}
 
     bool split() const { return options.camera == CameraMode::Split; }
+    bool panel() const { return options.race_panel && !level->checkpoints.empty(); }
+    int scale() const { return std::max(1, options.height / 360); }
+
+    // A row of the panel: position, car (numbered from 1, as the results
+    // table and the HUD number them) and lap.
+    std::string panelRow(std::size_t position, std::size_t car) const {
+        char buf[64];
+        const int done = laps[car], of = options.race_laps;
+        if (of > 0 && done >= of) std::snprintf(buf, sizeof buf, "%zu  CAR %zu  FIN", position + 1, car + 1);
+        else if (of > 0) std::snprintf(buf, sizeof buf, "%zu  CAR %zu  L%d/%d", position + 1, car + 1, done + 1, of);
+        else std::snprintf(buf, sizeof buf, "%zu  CAR %zu  L%d", position + 1, car + 1, done + 1);
+        return buf;
+    }
+    // The widest a row gets (two-digit positions and cars, the race's laps):
+    // what the panel's strip and column are sized for before the race runs.
+    int rowWidth() const {
+        const int of = std::max(options.race_laps, 10);
+        const std::string widest = "99  CAR 99  L" + std::to_string(of) + "/" + std::to_string(of);
+        const int s = scale();
+        return Canvas::textWidth(widest, s) + 6 * s + 3 * 4 * s;  // text, swatch, padding
+    }
 
     void rank(const World& world) {
+        dt = world.dt();
         const std::vector<VehicleId>& ids = world.vehicles();
         order.resize(ids.size());
         laps.resize(ids.size());
@@ -98,38 +125,96 @@ struct CameraFrames::Impl {
         });
     }
 
-    // Top right: each car's position, number and laps, in its colour.
     Canvas& frame() { return split_frame ? *split_frame : renderers.front()->frame(); }
 
+    // Each car's position, number and laps, in its colour: a column at the
+    // top right (as many rows as fit, then "+N MORE"), or under a split's
+    // quarters a strip of cells, row after row.
     void drawPanel(std::size_t cars) {
-        Canvas& frame = this->frame();
-        if (!options.race_panel || level->checkpoints.empty() || order.empty()) return;
-        const int s = std::max(1, frame.height() / 360);
-        const int line = 9 * s, pad = 4 * s;
-        std::vector<std::string> rows;
-        char buf[64];
-        const int of = options.race_laps;
-        for (std::size_t k = 0; k < order.size() && k < cars; ++k) {
-            const int done = laps[order[k]];
-            if (of > 0 && done >= of) std::snprintf(buf, sizeof buf, "%zu  CAR %zu  FIN", k + 1, order[k] + 1);
-            else if (of > 0) std::snprintf(buf, sizeof buf, "%zu  CAR %zu  L%d/%d", k + 1, order[k] + 1, done + 1, of);
-            else std::snprintf(buf, sizeof buf, "%zu  CAR %zu  L%d", k + 1, order[k] + 1, done + 1);
-            rows.emplace_back(buf);
+        panel_rows.clear();
+        if (!panel() || order.empty()) return;
+        Canvas& f = frame();
+        const int s = scale();
+        const int line = 9 * s, pad = 4 * s, swatch = 6 * s;
+        for (std::size_t k = 0; k < order.size() && k < cars; ++k) panel_rows.push_back(panelRow(k, order[k]));
+        if (split()) {
+            const RectI strip{0, f.height() - strip_h, f.width(), strip_h};
+            f.fillRect(strip, Rgba{kStrip});
+            const int cell = rowWidth();
+            const int per_line = std::max(1, (f.width() - pad) / cell);
+            for (std::size_t k = 0; k < panel_rows.size(); ++k) {
+                const int col = static_cast<int>(k) % per_line, row = static_cast<int>(k) / per_line;
+                const int x = pad + col * cell, y = strip.y + pad + row * line;
+                if (y + line > f.height()) break;
+                f.fillRect({x, y, swatch, 7 * s}, Rgba{carColor(order[k])});
+                f.text(x + swatch + pad, y, panel_rows[k], Rgba{255, 255, 255}, s);
+            }
+            overlays.push_back({Overlay::Kind::Panel, strip});
+            return;
+        }
+        // As many rows as fit the frame's height; the rest counted.
+        const int fit = std::max(1, (f.height() - 2 * pad - 2 * pad) / line);
+        std::size_t shown = panel_rows.size();
+        if (static_cast<int>(shown) > fit) {
+            shown = static_cast<std::size_t>(fit - 1);
+            panel_rows.resize(shown);
+            panel_rows.push_back("+" + std::to_string(order.size() - shown) + " MORE");
         }
         int w = 0;
-        for (const std::string& r : rows) w = std::max(w, Canvas::textWidth(r, s));
-        const int swatch = 6 * s;
-        const RectI panel{frame.width() - w - swatch - 4 * pad, pad, w + swatch + 3 * pad,
-                          static_cast<int>(rows.size()) * line + 2 * pad - 2 * s};
-        // In a split, under the top-right quarter's HUD would hide it: the middle then.
-        const RectI at = split() ? RectI{(frame.width() - panel.w) / 2, (frame.height() - panel.h) / 2, panel.w, panel.h}
-                                 : panel;
-        frame.fillRect(at, kPanel);
-        for (std::size_t k = 0; k < rows.size(); ++k) {
+        for (const std::string& r : panel_rows) w = std::max(w, Canvas::textWidth(r, s));
+        const RectI at{f.width() - w - swatch - 4 * pad, pad, w + swatch + 3 * pad,
+                       static_cast<int>(panel_rows.size()) * line + 2 * pad - 2 * s};
+        f.fillRect(at, kPanel);
+        for (std::size_t k = 0; k < panel_rows.size(); ++k) {
             const int y = at.y + pad + static_cast<int>(k) * line;
-            frame.fillRect({at.x + pad, y, swatch, 7 * s}, Rgba{carColor(order[k])});
-            frame.text(at.x + 2 * pad + swatch, y, rows[k], Rgba{255, 255, 255}, s);
+            if (k < shown) f.fillRect({at.x + pad, y, swatch, 7 * s}, Rgba{carColor(order[k])});
+            f.text(at.x + 2 * pad + swatch, y, panel_rows[k], Rgba{255, 255, 255}, s);
         }
+        overlays.push_back({Overlay::Kind::Panel, at});
+    }
+
+    // The results: each car's place, number, time and gap to the winner
+    // (or the laps it did), on a card in the middle of the frame.
+    void drawResults() {
+        result_rows.clear();
+        if (order.empty()) return;
+        Canvas& f = frame();
+        const int s = scale();
+        const int line = 10 * s, pad = 6 * s, swatch = 6 * s;
+        const bool finished_any = !finished_at.empty() && finished_at[order.front()] > 0;
+        const double winner = finished_any ? static_cast<double>(finished_at[order.front()]) * dt : 0.0;
+        for (std::size_t k = 0; k < order.size(); ++k) {
+            const std::size_t car = order[k];
+            char buf[80];
+            if (!finished_at.empty() && finished_at[car] > 0) {
+                const double t = static_cast<double>(finished_at[car]) * dt;
+                if (k == 0) std::snprintf(buf, sizeof buf, "%2zu  CAR %-2zu  %7.2f S   -", k + 1, car + 1, t);
+                else std::snprintf(buf, sizeof buf, "%2zu  CAR %-2zu  %7.2f S  +%.2f S", k + 1, car + 1, t, t - winner);
+            } else {
+                std::snprintf(buf, sizeof buf, "%2zu  CAR %-2zu  %d LAP%s   DNF", k + 1, car + 1, laps[car],
+                              laps[car] == 1 ? "" : "S");
+            }
+            result_rows.emplace_back(buf);
+        }
+        const std::string title = "RESULTS";
+        const int big = 2 * s;
+        // As many rows as the frame holds.
+        const int fit = std::max(1, (f.height() - 4 * pad - Canvas::textHeight(big)) / line - 1);
+        if (static_cast<int>(result_rows.size()) > fit) result_rows.resize(static_cast<std::size_t>(fit));
+        int w = Canvas::textWidth(title, big);
+        for (const std::string& r : result_rows) w = std::max(w, Canvas::textWidth(r, s) + swatch + pad);
+        const int h = Canvas::textHeight(big) + pad + static_cast<int>(result_rows.size()) * line;
+        const RectI card{(f.width() - w) / 2 - pad, (f.height() - h) / 2 - pad, w + 2 * pad, h + 2 * pad};
+        f.fillRect(card, Rgba{0, 0, 0, 200});
+        f.text(card.x + pad, card.y + pad, title, Rgba{255, 255, 255}, big);
+        for (std::size_t k = 0; k < result_rows.size(); ++k) {
+            const int y = card.y + pad + Canvas::textHeight(big) + pad + static_cast<int>(k) * line;
+            f.fillRect({card.x + pad, y, swatch, 7 * s}, Rgba{carColor(order[k])});
+            f.text(card.x + pad + swatch + pad, y, result_rows[k], Rgba{255, 255, 255}, s);
+        }
+        // The card is what the frame shows now: it covers the HUDs and the panel on purpose.
+        overlays.clear();
+        overlays.push_back({Overlay::Kind::Results, card});
     }
 };
 
@@ -145,10 +230,20 @@ CameraFrames::CameraFrames(std::shared_ptr<const LevelDef> level, CameraFramesOp
         // Half the height of world in half the height of frame: the cars at
         // the scale a full frame shows them.
         so.follow_view_height_m = 0.5 * m.options.follow_view_height_m;
+        // The panel's strip under the quarters: lines of cells for the race's
+        // cars (at most two lines: a race of more shows the first that fit),
+        // so no quarter's HUD is under it.
+        if (m.panel()) {
+            const int s = m.scale(), per_line = std::max(1, (w - 4 * s) / m.rowWidth());
+            const int cars = static_cast<int>(m.options.cars > 0 ? m.options.cars : 8);
+            const int lines = std::min(2, (cars + per_line - 1) / per_line);
+            m.strip_h = std::min(h / 4, lines * 9 * s + 8 * s - 2 * s);
+        }
+        const int ph = h - m.strip_h;
         // Quarters of whole pixels; an odd side gives the right or lower ones the extra pixel.
-        const int lw = w / 2, th = h / 2;
-        m.quarters = {RectI{0, 0, lw, th}, RectI{lw, 0, w - lw, th}, RectI{0, th, lw, h - th},
-                      RectI{lw, th, w - lw, h - th}};
+        const int lw = w / 2, th = ph / 2;
+        m.quarters = {RectI{0, 0, lw, th}, RectI{lw, 0, w - lw, th}, RectI{0, th, lw, ph - th},
+                      RectI{lw, th, w - lw, ph - th}};
         for (const RectI& q : m.quarters) {
             so.width = std::max(1, q.w);
             so.height = std::max(1, q.h);
@@ -158,7 +253,13 @@ CameraFrames::CameraFrames(std::shared_ptr<const LevelDef> level, CameraFramesOp
         m.quarters = {RectI{0, 0, w, h}, RectI{}, RectI{}, RectI{}};
         so.width = w;
         so.height = h;
-        if (m.options.camera == CameraMode::Overview) so.racing_line = m.options.racing_line;
+        if (m.options.camera == CameraMode::Overview) {
+            so.racing_line = m.options.racing_line;
+            // The whole level, beside the panel rather than under it, and
+            // no HUD over its corner (the panel says where each car is).
+            so.hud = false;
+            if (m.panel()) so.overview_area = {0, 0, std::max(1, w - m.rowWidth() - 4 * m.scale()), h};
+        }
         m.renderers.push_back(std::make_unique<SceneRenderer>(m.level, so));
     }
 }
@@ -174,6 +275,7 @@ void CameraFrames::addTick(const SceneSnapshot& scene, const World& world) {
 void CameraFrames::draw(const SceneSnapshot& scene) {
     Impl& m = *impl_;
     const CameraMode cam = m.options.camera;
+    m.overlays.clear();
     if (!m.split()) {
         std::size_t focus = m.options.car;
         CameraMode mode = cam;
@@ -183,6 +285,7 @@ void CameraFrames::draw(const SceneSnapshot& scene) {
         }
         SceneRenderer& r = *m.renderers.front();
         r.draw(scene, mode, focus);
+        if (const RectI hud = r.hudBox(); hud.w > 0) m.overlays.push_back({Overlay::Kind::Hud, hud});
         m.drawPanel(scene.cars.size());
         return;
     }
@@ -197,13 +300,23 @@ void CameraFrames::draw(const SceneSnapshot& scene) {
         SceneRenderer& r = *m.renderers[q];
         r.draw(scene, CameraMode::Follow, car);
         frame.blit(r.frame(), {0, 0, at.w, at.h}, at);
+        if (RectI hud = r.hudBox(); hud.w > 0) {
+            hud.x += at.x;
+            hud.y += at.y;
+            m.overlays.push_back({Overlay::Kind::Hud, hud});
+        }
     }
     // The dividers, 2 px (at least one a side at small sizes).
     const int t = std::max(1, frame.height() / 360);
-    frame.fillRect({m.quarters[1].x - t, 0, 2 * t, frame.height()}, kDivider);
+    frame.fillRect({m.quarters[1].x - t, 0, 2 * t, frame.height() - m.strip_h}, kDivider);
     frame.fillRect({0, m.quarters[2].y - t, frame.width(), 2 * t}, kDivider);
     m.drawPanel(scene.cars.size());
 }
+
+void CameraFrames::drawResults() { impl_->drawResults(); }
+const std::vector<CameraFrames::Overlay>& CameraFrames::overlays() const { return impl_->overlays; }
+const std::vector<std::string>& CameraFrames::panelRows() const { return impl_->panel_rows; }
+const std::vector<std::string>& CameraFrames::resultRows() const { return impl_->result_rows; }
 
 const Canvas& CameraFrames::frame() const { return impl_->frame(); }
 const std::vector<std::size_t>& CameraFrames::order() const { return impl_->order; }

@@ -9,13 +9,25 @@
 
 namespace traction::render {
 
+namespace {
+
+// The HUD's text lines and bar, px, without its padding.
+int hudContentHeight(int scale) {
+    const int line = 9 * scale, big = 2 * scale, bar_h = 4 * scale;
+    return line + 9 * big + line + bar_h + 3 * scale + 2 * line;
+}
+
+}  // namespace
+
+int hudBottom(int scale) { return 4 * scale + hudContentHeight(scale) + 2 * 4 * scale; }
+
 std::string gearLabel(int gear) {
     if (gear < 0) return "R";
     if (gear == 0) return "N";
     return std::to_string(gear);
 }
 
-void drawHud(Canvas& canvas, const CarSnapshot& car, std::size_t car_index, double time_s, int scale) {
+RectI drawHud(Canvas& canvas, const CarSnapshot& car, std::size_t car_index, double time_s, int scale) {
     char buf[96];
     const int pad = 4 * scale, line = 9 * scale;
     const Rgba text{255, 255, 255};
@@ -41,8 +53,9 @@ void drawHud(Canvas& canvas, const CarSnapshot& car, std::size_t car_index, doub
                                 Canvas::textWidth(engine, scale), Canvas::textWidth(wheels[0], scale),
                                 Canvas::textWidth(wheels[1], scale)});
     const int bar_h = 4 * scale;
-    const int height = line + 9 * big + line + bar_h + 3 * scale + 2 * line;
-    canvas.fillRect({pad, pad, width + 2 * pad, height + 2 * pad}, Rgba{0, 0, 0, 150});
+    const int height = hudContentHeight(scale);
+    const RectI box{pad, pad, width + 2 * pad, height + 2 * pad};
+    canvas.fillRect(box, Rgba{0, 0, 0, 150});
 
     int y = 2 * pad;
     const int x = 2 * pad;
@@ -61,6 +74,7 @@ void drawHud(Canvas& canvas, const CarSnapshot& car, std::size_t car_index, doub
     canvas.text(x, y, wheels[0], text, scale);
     y += line;
     canvas.text(x, y, wheels[1], text, scale);
+    return box;
 }
 
 }  // namespace traction::render

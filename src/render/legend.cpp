@@ -27,14 +27,21 @@ int legendWidth(const std::vector<LegendEntry>& entries, int scale) {
     return w + 2 * pad(s);
 }
 
-void drawLegend(Canvas& canvas, RectI area, const std::vector<LegendEntry>& entries, int scale) {
+void drawLegend(Canvas& canvas, RectI area, const std::vector<LegendEntry>& entries, int scale, const View* scale_of) {
     const int s = scale, p = pad(s), line = 9 * s, sw = swatchSize(s);
     canvas.fillRect(area, Rgba{28, 28, 32});
     const Rgba ink{235, 235, 235};
     int y = area.y + p;
     const int x = area.x + p;
+    // The scale bar's room at the bottom: the entries stop above it.
+    const int bottom = area.y + area.h - (scale_of ? 20 * s : 0);
+    if (scale_of) {
+        // As long as a round length allows in the panel, beside its label ("50 M").
+        const int room = area.w - 2 * p - Canvas::textWidth("0000 M", s) - 5 * s;
+        drawScaleBar(canvas, *scale_of, x + 3 * s, area.y + area.h - 8 * s, 6 * std::max(room, 6), s);
+    }
     for (const LegendEntry& e : entries) {
-        if (y > area.y + area.h - line) break;  // out of room: the rest is left off
+        if (y > bottom - line) break;  // out of room: the rest is left off
         switch (e.kind) {
             case LegendEntry::Kind::Title:
                 canvas.text(x, y, e.text, Rgba{255, 255, 255}, s);

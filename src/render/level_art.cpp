@@ -1,5 +1,7 @@
 #include "traction/render/level_art.hpp"
 
+#include "labels.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -78,7 +80,8 @@ void drawCheckpoint(Canvas& canvas, const LevelCheckpoint& cp, const View& view,
                     kCheckpointDash);
 }
 
-void drawSpawn(Canvas& canvas, const LevelSpawn& s, int index, const View& view, int scale) {
+// A spawn's arrow; its number comes with the labels, last.
+void drawSpawn(Canvas& canvas, const LevelSpawn& s, const View& view) {
     // An arrow the size of a car (4.8 × 2.1 m), pointing the way it faces.
     const Vec2 f = directionFromDegrees(s.heading_deg);
     const Vec2 l{-f.y, f.x};
@@ -89,9 +92,6 @@ void drawSpawn(Canvas& canvas, const LevelSpawn& s, int index, const View& view,
     canvas.fillConvex(rim, 3, Rgba{20, 20, 20});
     const PointF tri[3] = {view.toScreen(tip), view.toScreen(back + l * 1.05), view.toScreen(back - l * 1.05)};
     canvas.fillConvex(tri, 3, Rgba{255, 255, 255});
-    const PointF at = view.toScreen(s.position + l * 2.5);
-    canvas.text(static_cast<int>(at.x), static_cast<int>(at.y), std::to_string(index + 1),
-                Rgba{255, 255, 255}, scale);
 }
 
 }  // namespace
@@ -105,8 +105,11 @@ Vec2 checkpointLabelPoint(const LevelDef& level, std::size_t index, double pixel
     if (!(pixels_per_metre > 0.0) || !std::isfinite(pixels_per_metre)) return usual;
     const double m = 1.0 / pixels_per_metre;
     const std::string label = index + 1 == level.checkpoints.size() ? "FINISH" : std::to_string(index + 1);
-    const double half_w = (Canvas::textWidth(label, text_scale) / 2 + 2) * m;
-    const double half_h = (Canvas::textHeight(text_scale) / 2 + 2) * m;
+    // The label's plate (labels.hpp: 2 px a scale round the text), and the
+    // same round each spawn's number, one more pixel between the two.
+    const double plate = (2 * text_scale + 1) * m;
+    const double half_w = (Canvas::textWidth(label, text_scale) / 2.0 + 1) * m + plate;
+    const double half_h = (Canvas::textHeight(text_scale) / 2.0 + 1) * m + plate;
     auto overlaps = [&](Vec2 c) {
         int n = 0;
         for (std::size_t k = 0; k < level.spawns.size(); ++k) {
@@ -117,8 +120,9 @@ Vec2 checkpointLabelPoint(const LevelDef& level, std::size_t index, double pixel
             const Vec2 at = s.position + Vec2{-f.y, f.x} * 2.5;
             const double nw = Canvas::textWidth(std::to_string(k + 1), text_scale) * m;
             const double nh = Canvas::textHeight(text_scale) * m;
-            const bool on_number = c.x + half_w > at.x && c.x - half_w < at.x + nw && c.y + half_h > at.y - nh &&
-                                   c.y - half_h < at.y;
+            const double pm = 2 * text_scale * m;  // the number's plate
+            const bool on_number = c.x + half_w > at.x - pm && c.x - half_w < at.x + nw + pm &&
+                                   c.y + half_h > at.y - nh - pm && c.y - half_h < at.y + pm;
             const bool on_arrow = std::fabs(c.x - s.position.x) < half_w + 3.0 && std::fabs(c.y - s.position.y) < half_h + 3.0;
             n += on_number || on_arrow;
         }
@@ -126,7 +130,7 @@ Vec2 checkpointLabelPoint(const LevelDef& level, std::size_t index, double pixel
     };
     Vec2 best = usual;
     int fewest = overlaps(usual);
-    for (double t : {0.8, 0.05, 0.95, 0.35, 0.65, 0.5}) {
+    for (double t : {0.8, 0.05, 0.95, 0.35, 0.65, 0.5, 0.1, 0.9, 0.3, 0.7, 0.4, 0.6}) {
         if (fewest == 0) break;
         const Vec2 p = cp.a + (cp.b - cp.a) * t;
         const int n = overlaps(p);
@@ -134,6 +138,23 @@ Vec2 checkpointLabelPoint(const LevelDef& level, std::size_t index, double pixel
             fewest = n;
             best = p;
         }
+    }
+    // Nowhere on the line (a wide FINISH beside the grid): beside it, to
+    // either side by its own half size across the line.
+    const double len = (cp.b - cp.a).length();
+    if (fewest > 0 && len > 0.0) {
+        const Vec2 u = (cp.b - cp.a) * (1.0 / len), n{-u.y, u.x};
+        const double across = std::fabs(n.x) * half_w + std::fabs(n.y) * half_h + m;
+        for (double t : {0.05, 0.2, 0.5, 0.8, 0.95})
+            for (double side : {-1.0, 1.0}) {
+                if (fewest == 0) break;
+                const Vec2 p = cp.a + (cp.b - cp.a) * t + n * (side * across);
+                const int k = overlaps(p);
+                if (k < fewest) {
+                    fewest = k;
+                    best = p;
+                }
+            }
     }
     return best;
 }
@@ -330,6 +351,46 @@ void drawLevel(Canvas& canvas, const LevelDef& level, const View& view, const Le
     drawLevelArea(canvas, level, view, RectI{0, 0, canvas.width(), canvas.height()}, options);
 }
 
+namespace {
+
+// The labels, only those whose anchor lies in `cull` (m) when given.
+void drawLevelLabels(Canvas& canvas, const LevelDef& level, const View& view, const LevelArtOptions& options,
+                     const Aabb* cull) {
+    const auto seen = [&](Vec2 a, Vec2 b) {
+        Aabb box;
+        box.add(a);
+        box.add(b);
+        return !cull || cull->overlaps(box);
+    };
+    const int ts = options.text_scale;
+    auto keep = [&](RectI plate) {
+        if (options.label_boxes) options.label_boxes->push_back(plate);
+    };
+    if (options.checkpoints && options.labels)
+        for (std::size_t i = 0; i < level.checkpoints.size(); ++i) {
+            const LevelCheckpoint& cp = level.checkpoints[i];
+            if (!seen(cp.a, cp.b)) continue;
+            const std::string label = i + 1 == level.checkpoints.size() ? "FINISH" : std::to_string(i + 1);
+            const PointF at = view.toScreen(checkpointLabelPoint(level, i, view.pixels_per_metre, ts));
+            keep(drawPlatedLabel(canvas, static_cast<int>(at.x) - Canvas::textWidth(label, ts) / 2,
+                                 static_cast<int>(at.y) - Canvas::textHeight(ts) / 2, label, ts));
+        }
+    if (options.spawns)
+        for (std::size_t i = 0; i < level.spawns.size(); ++i) {
+            const LevelSpawn& s = level.spawns[i];
+            if (!seen(s.position - Vec2{3, 3}, s.position + Vec2{3, 3})) continue;
+            const Vec2 f = directionFromDegrees(s.heading_deg);
+            const PointF at = view.toScreen(s.position + Vec2{-f.y, f.x} * 2.5);
+            keep(drawPlatedLabel(canvas, static_cast<int>(at.x), static_cast<int>(at.y), std::to_string(i + 1), ts));
+        }
+}
+
+}  // namespace
+
+void drawLevelLabels(Canvas& canvas, const LevelDef& level, const View& view, const LevelArtOptions& options) {
+    drawLevelLabels(canvas, level, view, options, nullptr);
+}
+
 void drawLevelArea(Canvas& canvas, const LevelDef& level, const View& view, RectI area,
                    const LevelArtOptions& options) {
     const auto surface = [&](int i) {
@@ -380,16 +441,6 @@ void drawLevelArea(Canvas& canvas, const LevelDef& level, const View& view, Rect
             if (!cull.overlaps(segmentBox(cp.a, cp.b))) continue;
             if (i + 1 == level.checkpoints.size()) drawFinish(canvas, cp, view, 2.0f * options.min_line_px);
             else drawCheckpoint(canvas, cp, view, w);
-            if (options.labels) {
-                const Vec2 mid = checkpointLabelPoint(level, i, view.pixels_per_metre, options.text_scale);
-                const std::string label = i + 1 == level.checkpoints.size() ? "FINISH" : std::to_string(i + 1);
-                const PointF at = view.toScreen(mid);
-                const int tw = Canvas::textWidth(label, options.text_scale);
-                const int th = Canvas::textHeight(options.text_scale);
-                const int x = static_cast<int>(at.x) - tw / 2, y = static_cast<int>(at.y) - th / 2;
-                canvas.fillRect({x - 2, y - 2, tw + 4, th + 4}, Rgba{0, 0, 0, 170});
-                canvas.text(x, y, label, Rgba{255, 255, 255}, options.text_scale);
-            }
         }
     }
 
@@ -418,10 +469,16 @@ void drawLevelArea(Canvas& canvas, const LevelDef& level, const View& view, Rect
                      dynamic ? kPropColor : kObstacleColor, options.min_line_px);
     }
 
+    const auto near_spawn = [&](std::size_t i) {
+        return cull.overlaps(segmentBox(level.spawns[i].position - Vec2{3, 3}, level.spawns[i].position + Vec2{3, 3}));
+    };
     if (options.spawns)
         for (std::size_t i = 0; i < level.spawns.size(); ++i)
-            if (cull.overlaps(segmentBox(level.spawns[i].position - Vec2{3, 3}, level.spawns[i].position + Vec2{3, 3})))
-                drawSpawn(canvas, level.spawns[i], static_cast<int>(i), view, options.text_scale);
+            if (near_spawn(i)) drawSpawn(canvas, level.spawns[i], view);
+
+    // The labels last, each on its dark plate: over walls, shading and
+    // arrows, readable on snow as on asphalt.
+    if (!options.defer_labels) drawLevelLabels(canvas, level, view, options, &cull);
     if (!whole) canvas.resetClip();
 }
 

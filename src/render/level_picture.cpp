@@ -19,7 +19,24 @@ namespace {
 
 }  // namespace
 
-View drawLevelPicture(Canvas& canvas, const LevelDef& level) {
+View drawLevelPicture(Canvas& canvas, const LevelDef& level, PictureLayout* layout) {
+    return drawLevelPictureWith(canvas, level, {}, layout);
+}
+
+LevelArtOptions levelPictureArt(int scale, PictureLayout* layout) {
+    LevelArtOptions art;
+    art.dynamic_props = true;
+    art.spawns = true;
+    art.driving_line = true;
+    art.labels = true;
+    art.min_line_px = 1.0f;
+    art.text_scale = scale;
+    art.label_boxes = layout ? &layout->labels : nullptr;
+    return art;
+}
+
+View drawLevelPictureWith(Canvas& canvas, const LevelDef& level, const std::vector<LegendEntry>& first,
+                          PictureLayout* layout, bool defer_labels) {
     const int w = canvas.width(), h = canvas.height();
     const int s = std::max(1, std::min(w / 640, h / 360));
 
@@ -27,7 +44,7 @@ View drawLevelPicture(Canvas& canvas, const LevelDef& level) {
     // the level's table order.
     std::set<int> used{level.default_surface};
     for (const LevelRegion& r : level.regions) used.insert(r.surface);
-    std::vector<LegendEntry> entries;
+    std::vector<LegendEntry> entries = first;
     entries.push_back({LegendEntry::Kind::Title, {}, level.name.empty() ? "LEVEL" : level.name});
     entries.push_back({LegendEntry::Kind::Text, {}, "SURFACES (MU ROAD)"});
     char buf[128];
@@ -49,17 +66,17 @@ View drawLevelPicture(Canvas& canvas, const LevelDef& level) {
     const int legend_w = std::min(legendWidth(entries, s), w / 2);
 
     const View view = pictureView(level, RectI{0, 0, w - legend_w, h});
-    LevelArtOptions art;
-    art.dynamic_props = true;
-    art.spawns = true;
-    art.driving_line = true;
-    art.labels = true;
-    art.min_line_px = 1.0f;
-    art.text_scale = s;
+    LevelArtOptions art = levelPictureArt(s, layout);
+    art.defer_labels = defer_labels;
     drawLevel(canvas, level, view, art);
     drawSlopeArrows(canvas, level, view, s);
-    drawScaleBar(canvas, view, 12 * s, h - 10 * s, w - legend_w, s);
-    drawLegend(canvas, RectI{w - legend_w, 0, legend_w, h}, entries, s);
+    const RectI legend{w - legend_w, 0, legend_w, h};
+    drawLegend(canvas, legend, entries, s, &view);
+    if (layout) {
+        layout->panels.push_back(legend);
+        for (const LegendEntry& e : entries)
+            if (e.kind == LegendEntry::Kind::Swatch) layout->swatches.push_back(e.color);
+    }
     return view;
 }
 

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <string>
 
+#include "labels.hpp"
 #include "legend.hpp"
 #include "traction/physics/constants.hpp"
 #include "traction/render/level_art.hpp"
@@ -51,6 +52,7 @@ View drawOverview(Canvas& canvas, const LevelDef& level, const RunTrace& trace) 
     art.min_line_px = 1.0f;
     drawLevel(canvas, level, view, art);
 
+    LabelPlacer labels(RectI{0, 0, w - legend_w, h});
     const float path_w = std::max(2.0f, 1.5f * static_cast<float>(s));
     const float brake_w = path_w + 4.0f * static_cast<float>(s);
     const float slide_w = path_w + 8.0f * static_cast<float>(s);
@@ -80,8 +82,7 @@ View drawOverview(Canvas& canvas, const LevelDef& level, const RunTrace& trace) 
         // The start: the car's colour, numbered.
         const PointF start = view.toScreen(ss.front().position);
         canvas.fillCircle(start, 3.0f * path_w, carColor(car));
-        canvas.text(static_cast<int>(start.x + 3.5f * path_w), static_cast<int>(start.y - 3.5f * path_w),
-                    std::to_string(car + 1), Rgba{255, 255, 255}, s);
+        labels.place(canvas, start, 3.0f * path_w, std::to_string(car + 1), s);
     }
     // Crossings: a ring round the point, clear of the path inside it, and
     // the checkpoint's number (L and the lap at the finish).
@@ -95,14 +96,10 @@ View drawOverview(Canvas& canvas, const LevelDef& level, const RunTrace& trace) 
         for (const TraceCrossing& y : trace.crossings())
             if (y.car == x.car && y.lap && y.tick <= x.tick) ++lap;
         const std::string label = x.lap ? "L" + std::to_string(lap) : std::to_string(x.checkpoint + 1);
-        // White text on a dark box: readable on every surface's colour.
-        const int tx = static_cast<int>(p.x + ring_r + 2.0f), ty = static_cast<int>(p.y - ring_r) - 7 * s;
-        canvas.fillRect(RectI{tx - s, ty - s, (6 * static_cast<int>(label.size()) + 1) * s, 9 * s},
-                        Rgba{30, 30, 34, 200});
-        canvas.text(tx, ty, label, Rgba{255, 255, 255}, s);
+        // White text on a dark plate beside the ring, clear of the others.
+        labels.place(canvas, p, ring_r + 2.0f, label, s);
     }
-    drawScaleBar(canvas, view, 12 * s, h - 10 * s, w - legend_w, s);
-    drawLegend(canvas, RectI{w - legend_w, 0, legend_w, h}, entries, s);
+    drawLegend(canvas, RectI{w - legend_w, 0, legend_w, h}, entries, s, &view);
     return view;
 }
 

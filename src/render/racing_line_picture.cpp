@@ -6,6 +6,8 @@
 #include <vector>
 
 #include "traction/physics/constants.hpp"
+#include "labels.hpp"
+#include "legend.hpp"
 #include "traction/render/level_picture.hpp"
 
 namespace traction::render {
@@ -22,10 +24,32 @@ Rgba speedColour(double v, double top) {
 }
 
 void drawRacingLinePicture(Canvas& canvas, const LevelDef& level, const RacingLine& line, const SpeedPlan& plan,
-                           const std::string& title) {
-    const View view = drawLevelPicture(canvas, level);
+                           const std::string& title, PictureLayout* layout) {
+    // The figures and the speed scale head the legend, beside the map (a box
+    // of them on the map covered the track's corner).
+    char buf[160];
+    std::vector<LegendEntry> first;
+    first.push_back({LegendEntry::Kind::Title, {}, title});
+    std::snprintf(buf, sizeof buf, "PREDICTED LAP %.2f S", plan.lap_time_s);
+    first.push_back({LegendEntry::Kind::Text, {}, buf});
+    std::snprintf(buf, sizeof buf, "TOP %.0f, SLOWEST %.0f KM/H", physics::mpsToKmh(plan.top_speed_mps),
+                  physics::mpsToKmh(plan.slowest_corner_mps));
+    first.push_back({LegendEntry::Kind::Text, {}, buf});
+    std::snprintf(buf, sizeof buf, "%.0f M LINE", line.length_m);
+    first.push_back({LegendEntry::Kind::Text, {}, buf});
+    std::snprintf(buf, sizeof buf, "SPEED 0 - %.0f KM/H", physics::mpsToKmh(plan.top_speed_mps));
+    first.push_back({LegendEntry::Kind::Ramp, {}, buf});
+    first.push_back({LegendEntry::Kind::Line, Rgb{255, 255, 255}, "BRAKING"});
+    first.push_back({LegendEntry::Kind::Gap, {}, ""});
+    PictureLayout own;
+    PictureLayout& placed = layout ? *layout : own;
+    const View view = drawLevelPictureWith(canvas, level, first, &placed, true);
+    const int s = std::max(1, std::min(canvas.width() / 640, canvas.height() / 360));
     const std::size_t n = line.size();
-    if (n < 2 || plan.v_mps.size() != n) return;
+    if (n < 2 || plan.v_mps.size() != n) {
+        drawLevelLabels(canvas, level, view, levelPictureArt(s, &placed));
+        return;
+    }
     const float w = std::max(2.0f, view.toPixels(1.0));
     // The corridor's centre, thin, for reference.
     std::vector<PointF> centre;
@@ -42,31 +66,31 @@ void drawRacingLinePicture(Canvas& canvas, const LevelDef& level, const RacingLi
         canvas.line(view.toScreen(line.points[i]), view.toScreen(line.points[(i + 1) % n]), w * 1.4f,
                     speedColour(v, plan.top_speed_mps));
     }
-    // The slowest corner and the top speed.
+    // The level's labels over the line (they went under it).
+    drawLevelLabels(canvas, level, view, levelPictureArt(s, &placed));
+    // The slowest corner and the top speed, ringed, their speeds beside on
+    // plates clear of every other label, of the legend and of the line.
     const PointF low = view.toScreen(line.points[plan.slowest_corner_at]);
     const PointF top = view.toScreen(line.points[plan.top_speed_at]);
-    canvas.ring(low, w * 4.0f, 2.0f, Rgba(40, 60, 255));
-    canvas.ring(top, w * 4.0f, 2.0f, Rgba(255, 30, 20));
-    char buf[160];
+    const float ring = w * 4.0f;
+    canvas.ring(low, ring, 2.0f, Rgba(40, 60, 255));
+    canvas.ring(top, ring, 2.0f, Rgba(255, 30, 20));
+    const RectI map{0, 0, placed.panels.empty() ? canvas.width() : placed.panels.front().x, canvas.height()};
+    LabelPlacer labels(map);
+    for (const RectI& r : placed.labels) labels.reserve(r);
+    const int lw = static_cast<int>(std::ceil(w * 1.4f));
+    for (std::size_t i = 0; i < n; i += 2) {
+        const PointF p = view.toScreen(line.points[i]);
+        labels.reserve({static_cast<int>(p.x) - lw, static_cast<int>(p.y) - lw, 2 * lw, 2 * lw});
+    }
+    for (const PointF p : {low, top}) {
+        const int r = static_cast<int>(std::ceil(ring)) + 2;
+        labels.reserve({static_cast<int>(p.x) - r, static_cast<int>(p.y) - r, 2 * r, 2 * r});
+    }
     std::snprintf(buf, sizeof buf, "%.0f KM/H", physics::mpsToKmh(plan.slowest_corner_mps));
-    canvas.text(static_cast<int>(low.x + w * 5), static_cast<int>(low.y - 4), buf, Rgba(255, 255, 255), 2);
+    placed.labels.push_back(labels.place(canvas, low, ring + 2.0f, buf, s));
     std::snprintf(buf, sizeof buf, "%.0f KM/H", physics::mpsToKmh(plan.top_speed_mps));
-    canvas.text(static_cast<int>(top.x + w * 5), static_cast<int>(top.y - 4), buf, Rgba(255, 255, 255), 2);
-    // The figures, top left, on a dark box.
-    std::snprintf(buf, sizeof buf, "%s\nPREDICTED LAP %.2f S\nTOP %.0f KM/H  SLOWEST %.0f KM/H\n%.0f M LINE",
-                  title.c_str(), plan.lap_time_s, physics::mpsToKmh(plan.top_speed_mps),
-                  physics::mpsToKmh(plan.slowest_corner_mps), line.length_m);
-    const int tw = Canvas::textWidth(buf, 2), th = Canvas::textHeight(2) * 4 + 12;
-    canvas.fillRect({6, 6, tw + 12, th + 8}, Rgba(0, 0, 0, 170));
-    canvas.text(12, 12, buf, Rgba(255, 255, 255), 2);
-    // The speed scale beneath.
-    const int sy = 12 + th + 6;
-    canvas.fillRect({6, sy - 2, 212, 28}, Rgba(0, 0, 0, 170));
-    for (int x = 0; x < 200; ++x)
-        canvas.fillRect({12 + x, sy, 1, 10}, speedColour(plan.top_speed_mps * x / 199.0, plan.top_speed_mps));
-    canvas.text(12, sy + 13, "SLOW", Rgba(255, 255, 255), 1);
-    canvas.text(12 + 200 - Canvas::textWidth("FAST"), sy + 13, "FAST", Rgba(255, 255, 255), 1);
-    canvas.text(12 + 80, sy + 13, "WHITE: BRAKING", Rgba(255, 255, 255), 1);
+    placed.labels.push_back(labels.place(canvas, top, ring + 2.0f, buf, s));
 }
 
 }  // namespace traction::render

@@ -234,6 +234,7 @@ RenderJobResult renderReplay(const ReplayDef& replay, const std::string& dir, co
     co.car = options.car;
     co.follow_view_height_m = options.follow_view_height_m;
     co.race_laps = options.race_laps > 0 ? options.race_laps : expectedLaps(replay);
+    co.cars = replay.cars.size();
     if (options.camera == CameraMode::Overview) co.racing_line = racingLineFor(replay, options);
     // Frames only when asked for: the renderer holds a frame-sized canvas
     // and a cached level raster, released before the overview is drawn.
@@ -276,11 +277,22 @@ RenderJobResult renderReplay(const ReplayDef& replay, const std::string& dir, co
 
     trace.record(world);
     frame();
+    const double total_ticks = static_cast<double>(std::max<std::uint64_t>(replay.ticks, 1));
     while (!playback.done()) {
         playback.step();
         trace.record(world);
         frame();
+        if (options.progress && world.tick() % 30 == 0) options.progress(static_cast<double>(world.tick()) / total_ticks);
     }
+    // A race ends on its results, held a while (the last frame with the card over it).
+    if (video && co.race_laps > 0 && !replay.level_def->checkpoints.empty() && options.results_seconds > 0.0) {
+        renderer->draw(previous);
+        renderer->drawResults();
+        const auto held = static_cast<std::uint64_t>(std::lround(options.results_seconds * rate.num / rate.den));
+        for (std::uint64_t k = 0; k < held; ++k) video_writer->write("", renderer->frame());
+        next_video_frame += held;
+    }
+    if (options.progress) options.progress(1.0);
     if (video) {
         video_writer->finish();
         video->finish();  // renamed over the target only now

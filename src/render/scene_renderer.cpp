@@ -24,6 +24,9 @@ constexpr double kCacheMaxPixels = 32.0 * 1024 * 1024;
 constexpr double kMarkJump = 5.0;
 // A skidding tyre that moved less than this leaves its mark with the next move, m.
 constexpr double kMarkMinStep = 0.02;
+// The most of a following view's height at its top the car is kept out
+// of (the HUD's band; clampedCentre).
+constexpr double kMaxTopBand = 0.5;
 // The look-ahead camera shows where the car will be this much later, s.
 constexpr double kLookAheadS = 0.6;
 // The chase camera turns this far towards the car's heading each frame (of what is left).
@@ -35,6 +38,27 @@ Aabb grown(Aabb b, double m) {
     b.max = b.max + Vec2{m, m};
     return b;
 }
+
+}  // namespace
+
+Vec2 clampedCentre(const Aabb& box, Vec2 centre, double view_w_m, double view_h_m, double angle_rad,
+                   double top_band) {
+    // The turned view's extent along the world's axes (its bounding box):
+    // inside the box, the view is.
+    const double c = std::fabs(std::cos(angle_rad)), s = std::fabs(std::sin(angle_rad));
+    const double hx = 0.5 * (c * view_w_m + s * view_h_m), hy = 0.5 * (s * view_w_m + c * view_h_m);
+    auto axis = [](double v, double lo, double hi, double half) {
+        return hi - lo <= 2.0 * half ? 0.5 * (lo + hi) : std::clamp(v, lo + half, hi - half);
+    };
+    Vec2 at{axis(centre.x, box.min.x, box.max.x, hx), axis(centre.y, box.min.y, box.max.y, hy)};
+    // The top band (a north-up view's top quarter) holds the HUD and the
+    // race panel: the car followed stays below it, the view reaching past
+    // the level's top edge by what that takes rather than the car going under them.
+    if (angle_rad == 0.0) at.y = std::max(at.y, centre.y - hy + top_band * view_h_m);
+    return at;
+}
+
+namespace {
 
 }  // namespace
 
@@ -58,6 +82,7 @@ struct SceneRenderer::Impl {
     std::vector<Mark> marks;
     std::vector<std::optional<std::array<Vec2, 4>>> last_tyres;  // per car, where each tyre was last
     View view;
+    RectI hud_box{};
 
     Impl(std::shared_ptr<const LevelDef> lv, SceneOptions opt)
         : level(std::move(lv)), options(opt), frame(opt.width, opt.height) {}
@@ -169,8 +194,10 @@ std::size_t SceneRenderer::skidMarkCount() const { return impl_->marks.size(); }
 View SceneRenderer::cameraView(const SceneSnapshot& scene, CameraMode camera, std::size_t focus) const {
     const Impl& m = *impl_;
     const int w = m.frame.width(), h = m.frame.height();
-    if (camera == CameraMode::Overview || scene.cars.empty())
-        return fitView(m.box, RectI{0, 0, w, h});
+    if (camera == CameraMode::Overview || scene.cars.empty()) {
+        const RectI& a = m.options.overview_area;
+        return fitView(m.box, a.w > 0 && a.h > 0 ? a : RectI{0, 0, w, h});
+    }
     focus = std::min(focus, scene.cars.size() - 1);
     const double view_h = std::max(m.options.follow_view_height_m, 1.0);
     const double ppm = h / view_h;
@@ -183,7 +210,10 @@ View SceneRenderer::cameraView(const SceneSnapshot& scene, CameraMode camera, st
     }
     // The chase camera turns so the car's forward points up the screen.
     const double angle = camera == CameraMode::Chase ? m.chase_angle.value_or(car.heading_rad - kHalfTurn) : 0.0;
-    return centeredView(centre, ppm, w, h, angle);
+    // Kept out of the HUD's band at the top, and a car's length more.
+    const double band = m.options.hud ? std::min(kMaxTopBand, (hudBottom(std::max(1, h / 360)) + 0.5 * car.length_m * ppm) / h)
+                                      : 0.0;
+    return centeredView(clampedCentre(m.box, centre, w / ppm, h / ppm, angle, band), ppm, w, h, angle);
 }
 
 void SceneRenderer::setFollowViewHeight(double metres) {
@@ -242,16 +272,18 @@ void SceneRenderer::drawMoving(Impl& m, const SceneSnapshot& scene, std::size_t 
                      kPropColor, 1.0f);
     }
     for (std::size_t i = 0; i < scene.cars.size(); ++i) drawCar(m.frame, scene.cars[i], m.view, carColor(i));
+    m.hud_box = {};
     if (m.options.hud && !scene.cars.empty()) {
         focus = std::min(focus, scene.cars.size() - 1);
         const int scale = std::max(1, m.frame.height() / 360);
-        drawHud(m.frame, scene.cars[focus], focus, scene.time_s, scale);
+        m.hud_box = drawHud(m.frame, scene.cars[focus], focus, scene.time_s, scale);
     }
 }
 
 const Canvas& SceneRenderer::frame() const { return impl_->frame; }
 Canvas& SceneRenderer::frame() { return impl_->frame; }
 const View& SceneRenderer::view() const { return impl_->view; }
+RectI SceneRenderer::hudBox() const { return impl_->hud_box; }
 
 void drawCar(Canvas& canvas, const CarSnapshot& car, const View& view, Rgb body) {
     const Vec2 f{std::cos(car.heading_rad), std::sin(car.heading_rad)};

@@ -4,7 +4,9 @@
 // four quarters. Pixels read back from frames of a short AI race on city.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <set>
 
 #include "render_test_util.hpp"
@@ -75,15 +77,33 @@ void play(CameraFramesOptions o, std::uint64_t every, Check check) {
     }
 }
 
-TEST(Cameras, FollowKeepsTheChosenCarAtTheCentre) {
+// The view shows nothing beyond the level and its 10 m margin (the
+// following cameras are clamped to it; issue 38: the first 8 s were half
+// empty ground outside the town).
+void expectWithinLevel(const View& v, int w, int h, std::uint64_t tick) {
+    Aabb box = levelBounds(*race().replay.level_def);
+    const Vec2 a = v.toWorld(0, 0), b = v.toWorld(w, h);
+    EXPECT_GE(std::min(a.x, b.x), box.min.x - 10.0 - 1e-6) << "tick " << tick;
+    EXPECT_LE(std::max(a.x, b.x), box.max.x + 10.0 + 1e-6) << "tick " << tick;
+    EXPECT_GE(std::min(a.y, b.y), box.min.y - 10.0 - 1e-6) << "tick " << tick;
+    // The top band may reach past it (the car kept out from under the HUD),
+    // at most half the view.
+    EXPECT_LE(std::max(a.y, b.y), box.max.y + 10.0 + 0.5 * (std::max(a.y, b.y) - std::min(a.y, b.y)) + 1e-6)
+        << "tick " << tick;
+}
+
+TEST(Cameras, FollowKeepsTheChosenCarInViewAndTheViewInTheLevel) {
     CameraFramesOptions o;
     o.camera = CameraMode::Follow;
     o.car = 2;
     int checked = 0;
     play(o, 300, [&](const CameraFrames& f, const SceneSnapshot& s) {
         const Image img = f.frame().image();
-        EXPECT_TRUE(colourNear(img, {kW / 2.0f, kH / 2.0f}, carColor(2))) << "tick " << s.tick;
-        EXPECT_FALSE(colourNear(img, {kW / 2.0f, kH / 2.0f}, carColor(0), 0)) << "tick " << s.tick;
+        const PointF at = f.view().toScreen(s.cars[2].position);
+        EXPECT_TRUE(colourNear(img, at, carColor(2))) << "tick " << s.tick;
+        expectWithinLevel(f.view(), kW, kH, s.tick);
+        EXPECT_GT(at.y, static_cast<float>(f.overlays().front().box.y + f.overlays().front().box.h))
+            << "tick " << s.tick << ": the car under the HUD";
         ++checked;
         return true;
     });
@@ -113,7 +133,10 @@ TEST(Cameras, LeaderFollowsWhoeverLeads) {
         }
         if (s.tick % 60 == 0) {
             const Image img = f.frame().image();
-            EXPECT_TRUE(colourNear(img, {kW / 2.0f, kH / 2.0f}, carColor(car))) << "tick " << s.tick << " car " << car;
+            const PointF at = f.view().toScreen(s.cars[car].position);
+            EXPECT_TRUE(colourNear(img, at, carColor(car)))
+                << "tick " << s.tick << " car " << car << " at " << at.x << ", " << at.y;
+            expectWithinLevel(f.view(), kW, kH, s.tick);
         }
         return true;
     });
@@ -174,7 +197,10 @@ TEST(Cameras, SplitShowsFourCarsInFourQuarters) {
             const RectI r = f.quarter(q);
             EXPECT_EQ(r.w, kW);
             EXPECT_EQ(r.h, kH);
-            EXPECT_TRUE(colourNear(img, centre(r), carColor(static_cast<std::size_t>(q)))) << "quarter " << q << " tick " << s.tick;
+            const PointF at = f.view(q).toScreen(s.cars[static_cast<std::size_t>(q)].position);
+            EXPECT_TRUE(colourNear(img, {at.x + static_cast<float>(r.x), at.y + static_cast<float>(r.y)},
+                                   carColor(static_cast<std::size_t>(q))))
+                << "quarter " << q << " tick " << s.tick;
         }
         ++checked;
         return true;
@@ -182,10 +208,11 @@ TEST(Cameras, SplitShowsFourCarsInFourQuarters) {
     EXPECT_EQ(checked, 4);  // ticks 0, 500, 1000, 1500
     // From car 2 of four: two quarters, the rest empty.
     o.car = 2;
-    play(o, 1, [&](const CameraFrames& f, const SceneSnapshot&) {
+    play(o, 1, [&](const CameraFrames& f, const SceneSnapshot& s0) {
         const Image img = f.frame().image();
         const RectI r2 = f.quarter(2), r3 = f.quarter(3);
-        EXPECT_TRUE(colourNear(img, centre(f.quarter(0)), carColor(2)));
+        const PointF at = f.view(0).toScreen(s0.cars[2].position);
+        EXPECT_TRUE(colourNear(img, at, carColor(2)));
         EXPECT_TRUE(near(img.at(r2.x + r2.w / 2, r2.y + r2.h / 2), img.at(r3.x + r3.w / 2, r3.y + r3.h / 2)));
         EXPECT_FALSE(colourNear(img, centre(r2), carColor(0), 3));
         return false;
@@ -198,16 +225,25 @@ TEST(Cameras, SplitShowsFourCarsInFourQuarters) {
 namespace traction::render {
 namespace {
 
+// A whole race of three AI cars, one lap of city.
+const RaceResult& threeCarLap() {
+    static const RaceResult r = [] {
+        auto level = std::make_shared<const LevelDef>(loadLevel("city"));
+        auto buggy = std::make_shared<const VehicleDef>(loadVehicle("buggy"));
+        RaceConfig cfg;
+        cfg.cars = 3;
+        cfg.laps = 1;
+        return runRace("city", level, "buggy", buggy, cfg);
+    }();
+    return r;
+}
+
 TEST(Cameras, TheStandingsEndAsTheRaceResultsDo) {
     // A whole one-lap race: finishers keep the place they finished in (the
     // World counts on as they roll past the line), the order ends as
     // traction race's results table.
-    auto level = std::make_shared<const LevelDef>(loadLevel("city"));
-    auto buggy = std::make_shared<const VehicleDef>(loadVehicle("buggy"));
-    RaceConfig cfg;
-    cfg.cars = 3;
-    cfg.laps = 1;
-    const RaceResult result = runRace("city", level, "buggy", buggy, cfg);
+    const RaceResult& result = threeCarLap();
+    const auto level = result.replay.level_def;
     ASSERT_TRUE(result.all_finished());
     CameraFramesOptions o;
     o.width = 64;
@@ -223,6 +259,113 @@ TEST(Cameras, TheStandingsEndAsTheRaceResultsDo) {
     ASSERT_EQ(frames.order().size(), 3u);
     for (std::size_t k = 0; k < 3; ++k)
         EXPECT_EQ(frames.order()[k], static_cast<std::size_t>(result.order[k])) << "position " << k + 1;
+}
+
+}  // namespace
+}  // namespace traction::render
+
+namespace traction::render {
+namespace {
+
+bool intersects(RectI a, RectI b) {
+    return a.x < b.x + b.w && b.x < a.x + a.w && a.y < b.y + b.h && b.y < a.y + a.h;
+}
+
+// A short race of `cars` AI cars on city: enough ticks for the panel's rows.
+ReplayDef shortRace(int cars) {
+    auto level = std::make_shared<const LevelDef>(loadLevel("city"));
+    auto buggy = std::make_shared<const VehicleDef>(loadVehicle("buggy"));
+    RaceConfig cfg;
+    cfg.cars = cars;
+    cfg.laps = 2;
+    cfg.max_seconds = 2;
+    return runRace("city", level, "buggy", buggy, cfg).replay;
+}
+
+TEST(Cameras, NoPanelCoversAHudOrAnotherPanelInAnyCamera) {
+    // Every camera at both video sizes, with 4 cars (a full split) and 8 (a
+    // panel longer than the split shows): the HUDs and the race panel drawn
+    // side by side, never over each other, each inside the frame; the
+    // overview's level beside the panel, not under it (issue 38: the split's
+    // panel covered car 4's HUD in every frame).
+    for (const int cars : {4, 8}) {
+        const ReplayDef replay = shortRace(cars);
+        for (const auto& [w, h] : {std::pair{640, 360}, std::pair{1280, 720}})
+            for (const CameraMode cam : {CameraMode::Follow, CameraMode::LookAhead, CameraMode::Chase,
+                                         CameraMode::Leader, CameraMode::Overview, CameraMode::Split}) {
+                SCOPED_TRACE(::testing::Message() << cars << " cars, " << w << "x" << h << ", camera "
+                                                  << static_cast<int>(cam));
+                CameraFramesOptions o;
+                o.width = w;
+                o.height = h;
+                o.camera = cam;
+                o.race_laps = 2;
+                ReplayPlayback playback(replay);
+                CameraFrames frames(replay.level_def, o);
+                SceneSnapshot scene;
+                for (int t = 0; t <= 60; ++t, playback.step()) {
+                    scene = captureScene(playback.world());
+                    frames.addTick(scene, playback.world());
+                }
+                frames.draw(scene);
+                const auto& boxes = frames.overlays();
+                const std::size_t huds = std::count_if(boxes.begin(), boxes.end(), [](const CameraFrames::Overlay& b) {
+                    return b.kind == CameraFrames::Overlay::Kind::Hud;
+                });
+                EXPECT_EQ(huds, cam == CameraMode::Split ? 4u : cam == CameraMode::Overview ? 0u : 1u);
+                ASSERT_EQ(boxes.back().kind, CameraFrames::Overlay::Kind::Panel);
+                EXPECT_EQ(frames.panelRows().size(), static_cast<std::size_t>(cars));
+                for (std::size_t i = 0; i < boxes.size(); ++i) {
+                    const RectI b = boxes[i].box;
+                    EXPECT_TRUE(b.w > 20 && b.h > 10) << "overlay " << i << ": " << b.w << "x" << b.h;
+                    EXPECT_TRUE(b.x >= 0 && b.y >= 0 && b.x + b.w <= w && b.y + b.h <= h) << "overlay " << i;
+                    for (std::size_t j = i + 1; j < boxes.size(); ++j)
+                        EXPECT_FALSE(intersects(b, boxes[j].box)) << "overlays " << i << " and " << j;
+                }
+                if (cam == CameraMode::Overview) {
+                    const Aabb level = levelBounds(*replay.level_def);
+                    const PointF a = frames.view().toScreen(level.min), b = frames.view().toScreen(level.max);
+                    const RectI drawn{static_cast<int>(std::min(a.x, b.x)), static_cast<int>(std::min(a.y, b.y)),
+                                      static_cast<int>(std::fabs(b.x - a.x)), static_cast<int>(std::fabs(b.y - a.y))};
+                    EXPECT_FALSE(intersects(drawn, boxes.back().box)) << "the level under the panel";
+                }
+            }
+    }
+}
+
+TEST(Cameras, ARaceEndsOnItsResultsCard) {
+    // The card's rows are the standings' end: finishers by their finishing
+    // time, numbered from 1 as the HUD and the panel number them.
+    const RaceResult& result = threeCarLap();
+    const auto level = result.replay.level_def;
+    ASSERT_TRUE(result.all_finished());
+    CameraFramesOptions o;
+    o.width = 640;
+    o.height = 360;
+    o.camera = CameraMode::Leader;
+    o.race_laps = 1;
+    ReplayPlayback playback(result.replay);
+    CameraFrames frames(level, o);
+    SceneSnapshot scene = captureScene(playback.world());
+    frames.addTick(scene, playback.world());
+    while (!playback.done()) {
+        playback.step();
+        scene = captureScene(playback.world());
+        frames.addTick(scene, playback.world());
+    }
+    frames.draw(scene);
+    frames.drawResults();
+    ASSERT_EQ(frames.resultRows().size(), 3u);
+    for (std::size_t k = 0; k < 3; ++k) {
+        const RaceCarResult& c = result.cars[static_cast<std::size_t>(result.order[k])];
+        char want[64];
+        std::snprintf(want, sizeof want, "%2zu  CAR %-2d  %7.2f S", k + 1, c.car + 1, c.total_s);
+        EXPECT_EQ(frames.resultRows()[k].rfind(want, 0), 0u) << frames.resultRows()[k] << " / " << want;
+        // The panel said the same order, finished.
+        EXPECT_EQ(frames.panelRows()[k], std::to_string(k + 1) + "  CAR " + std::to_string(c.car + 1) + "  FIN");
+    }
+    ASSERT_EQ(frames.overlays().size(), 1u);
+    EXPECT_EQ(frames.overlays().front().kind, CameraFrames::Overlay::Kind::Results);
 }
 
 }  // namespace

@@ -5,13 +5,17 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <set>
 
 #include "render_test_util.hpp"
 #include "traction/autopilot.hpp"
+#include "traction/level_io.hpp"
+#include "traction/race_driver.hpp"
 #include "traction/render/level_picture.hpp"
+#include "traction/render/racing_line_picture.hpp"
 #include "traction/render/overview.hpp"
 #include "traction/render/palette.hpp"
 #include "traction/render/plots.hpp"
@@ -214,6 +218,77 @@ TEST(RenderJob, WritesTheFramesOverviewAndPlotsItNames) {
     const RenderJobResult lv = renderLevel(*test::icePad(), dir, o);
     ASSERT_EQ(lv.pictures.size(), 1u);
     EXPECT_EQ(loadPng(lv.pictures[0]).height, 90);
+}
+
+}  // namespace
+}  // namespace traction::render
+
+namespace traction::render {
+namespace {
+
+bool overlap(RectI a, RectI b) { return a.x < b.x + b.w && b.x < a.x + a.w && a.y < b.y + b.h && b.y < a.y + a.h; }
+
+// CIE76 colour difference (sRGB, D65): about 2.3 is the least an eye sees
+// side by side; 10 is clearly another colour.
+double deltaE(Rgb a, Rgb b) {
+    auto lab = [](Rgb c) {
+        auto lin = [](std::uint8_t u) {
+            const double v = u / 255.0;
+            return v > 0.04045 ? std::pow((v + 0.055) / 1.055, 2.4) : v / 12.92;
+        };
+        const double r = lin(c.r), g = lin(c.g), bl = lin(c.b);
+        const double x = (0.4124 * r + 0.3576 * g + 0.1805 * bl) / 0.95047, y = 0.2126 * r + 0.7152 * g + 0.0722 * bl,
+                     z = (0.0193 * r + 0.1192 * g + 0.9505 * bl) / 1.08883;
+        auto f = [](double t) { return t > 0.008856 ? std::cbrt(t) : 7.787 * t + 16.0 / 116.0; };
+        return std::array<double, 3>{116 * f(y) - 16, 500 * (f(x) - f(y)), 200 * (f(y) - f(z))};
+    };
+    const auto p = lab(a), q = lab(b);
+    return std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2]));
+}
+
+TEST(Labels, NoLabelCoversAnotherOrTheLegendOnAnyBundledLevel) {
+    // The racing-line picture (the level picture with the line and its two
+    // speed labels) of each bundled level at both sizes the main job and a
+    // small screen use: every label's plate apart from every other's, on the
+    // map and off the legend (issue 38: FINISH under the scale bar, the
+    // figures' box over the track, labels under the line).
+    for (const char* name : {"city", "offroad", "snow"}) {
+        const LevelDef level = loadLevel(name);
+        const auto course = computeCourse(level, loadVehicle("buggy"));
+        const RaceDriver driver(course);
+        for (const auto& [w, h] : {std::pair{1280, 720}, std::pair{640, 360}}) {
+            SCOPED_TRACE(::testing::Message() << name << " " << w << "x" << h);
+            Canvas c(w, h);
+            PictureLayout layout;
+            drawRacingLinePicture(c, level, course->line, driver.plan(), "BUGGY", &layout);
+            ASSERT_EQ(layout.panels.size(), 1u);
+            const RectI legend = layout.panels.front();
+            const std::size_t expected = level.checkpoints.size() + level.spawns.size() + 2;  // + the two speeds
+            EXPECT_EQ(layout.labels.size(), expected);
+            for (std::size_t i = 0; i < layout.labels.size(); ++i) {
+                const RectI a = layout.labels[i];
+                EXPECT_TRUE(a.x >= 0 && a.y >= 0 && a.x + a.w <= legend.x && a.y + a.h <= h) << "label " << i;
+                for (std::size_t j = i + 1; j < layout.labels.size(); ++j)
+                    EXPECT_FALSE(overlap(a, layout.labels[j])) << "labels " << i << " and " << j;
+            }
+        }
+    }
+}
+
+TEST(Labels, TheLegendsSwatchesAreColoursApart) {
+    // Each bundled level's legend: every two swatches at least 10 apart
+    // (CIE76), so the legend says which is which (issue 38: snow and powder
+    // both white, wet dirt and mud one brown).
+    for (const char* name : {"city", "offroad", "snow"}) {
+        SCOPED_TRACE(name);
+        Canvas c(640, 360);
+        PictureLayout layout;
+        drawLevelPicture(c, loadLevel(name), &layout);
+        ASSERT_GE(layout.swatches.size(), 4u);
+        for (std::size_t i = 0; i < layout.swatches.size(); ++i)
+            for (std::size_t j = i + 1; j < layout.swatches.size(); ++j)
+                EXPECT_GE(deltaE(layout.swatches[i], layout.swatches[j]), 10.0) << "swatches " << i << " and " << j;
+    }
 }
 
 }  // namespace

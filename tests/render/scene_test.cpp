@@ -53,12 +53,37 @@ TEST(SceneRenderer, PixelUnderEachCarsCentreHasTheCarsColour) {
         EXPECT_EQ(pixelAt(img, r.view(), world.state(a).position), carColor(0));
         EXPECT_EQ(pixelAt(img, r.view(), world.state(b).position), carColor(1));
         if (camera == CameraMode::Follow) {
-            // The followed car is in the middle of the frame.
-            const PointF s = r.view().toScreen(world.state(b).position);
-            EXPECT_NEAR(s.x, 160.0, 1.0);
-            EXPECT_NEAR(s.y, 90.0, 1.0);
+            // The followed car is where the camera, kept within the level and
+            // its 10 m margin, puts it: the middle, moved as the clamp says.
+            const double ppm = r.view().pixels_per_metre;
+            Aabb box = levelBounds(*level);
+            box.min = box.min - Vec2{10, 10};
+            box.max = box.max + Vec2{10, 10};
+            const Vec2 car = world.state(b).position;
+            const Vec2 c = clampedCentre(box, car, 320 / ppm, 180 / ppm, 0.0);  // no HUD: no band
+            const PointF s = r.view().toScreen(car);
+            EXPECT_NEAR(s.x, 160.0 + (car.x - c.x) * ppm, 1.0);
+            EXPECT_NEAR(s.y, 90.0 - (car.y - c.y) * ppm, 1.0);
         }
     }
+}
+
+TEST(SceneRenderer, FollowingCamerasStayWithinTheLevel) {
+    // A view smaller than the box: the car at the centre away from the edges,
+    // off centre near one, the view never past the box.
+    const Aabb box{{0, 0}, {300, 200}};
+    EXPECT_EQ(clampedCentre(box, {150, 100}, 160, 90, 0.0), (Vec2{150, 100}));
+    EXPECT_EQ(clampedCentre(box, {20, 10}, 160, 90, 0.0), (Vec2{80, 45}));
+    EXPECT_EQ(clampedCentre(box, {299, 150}, 160, 90, 0.0), (Vec2{220, 150}));
+    // Near the top edge the car stays out of the band asked for (a quarter: 22.5 m).
+    EXPECT_EQ(clampedCentre(box, {150, 195}, 160, 90, 0.0), (Vec2{150, 155}));
+    EXPECT_EQ(clampedCentre(box, {150, 195}, 160, 90, 0.0, 0.25), (Vec2{150, 172.5}));
+    // Larger than the box on an axis: the box's middle on it.
+    EXPECT_EQ(clampedCentre(box, {20, 10}, 400, 90, 0.0), (Vec2{150, 45}));
+    // Turned a quarter, the view's width lies along y.
+    const Vec2 turned = clampedCentre(box, {20, 10}, 160, 90, 0.5 * 3.14159265358979);
+    EXPECT_NEAR(turned.x, 45.0, 1e-6);
+    EXPECT_NEAR(turned.y, 80.0, 1e-6);
 }
 
 // A replay's wall, box and circle events (a barrier dropped in mid-match)

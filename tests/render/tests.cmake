@@ -130,11 +130,12 @@ add_test(NAME render.cli.video_plugin_missing
     "-DENV_ARGS=TRACTION_VIDEO_PLUGIN=/nonexistent/libtraction_video.so" -DEXPECT_EXIT=2
     "-DEXPECT_OUTPUT=never.mp4: cannot write the video: the video plugin TRACTION_VIDEO_PLUGIN names cannot be used: /nonexistent/libtraction_video.so: cannot open shared object file"
     -P ${expect})
-# `traction race --video`: the race drawn as it ran (5 s: the cars do not finish, exit 1).
+# `traction race --video`: the race drawn as it ran (5 s: the cars do not finish, exit 1),
+# then its results card for 4 s (240 frames).
 add_test(NAME render.cli.race_video
   COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:traction_cli>
     "-DARGS=race|city|--cars|2|--laps|1|--max-seconds|5|--video|${render_out}/race.mp4|--size|160x90|--camera|split|--preset|ultrafast"
-    -DEXPECT_EXIT=1 "-DEXPECT_OUTPUT=race.mp4: 301 frames of 160x90 at 60 frames/s, 5.02 s" -P ${expect})
+    -DEXPECT_EXIT=1 "-DEXPECT_OUTPUT=race.mp4: 541 frames of 160x90 at 60 frames/s, 9.02 s" -P ${expect})
 add_test(NAME render.cli.race_video_no_such_car
   COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:traction_cli>
     "-DARGS=race|city|--cars|2|--laps|1|--max-seconds|2|--video|${render_out}/never.mp4|--camera|follow|--car|5"

@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "cli_args.hpp"
+#include "progress_line.hpp"
 #include "commands.hpp"
 #include "traction/level_io.hpp"
 #include "traction/physics/constants.hpp"
@@ -53,7 +54,9 @@ int laptimeCommand(const Args& args) {
     std::vector<VehicleDef> defs;
     for (const std::string& v : vehicles) defs.push_back(loadVehicle(v));
     if (!out.empty()) fs::create_directories(out);
+    ProgressLine progress("laptime");
     for (std::size_t k = 0; k < defs.size(); ++k) {
+        progress.text("vehicle " + std::to_string(k + 1) + " of " + std::to_string(defs.size()));
         std::shared_ptr<const RaceCourse> course;
         try {
             course = computeCourse(level, defs[k]);
@@ -62,6 +65,7 @@ int laptimeCommand(const Args& args) {
                          vehicles[k].c_str(), e.what());
             return 2;
         }
+        progress.done();
         const RaceDriver driver(course, RaceDriverConfig{skill});
         const SpeedPlan& plan = driver.plan();
         const RacingLine& line = course->line;

@@ -10,6 +10,7 @@
 #include <fstream>
 
 #include "cli_args.hpp"
+#include "progress_line.hpp"
 #include "commands.hpp"
 #include "traction/atomic_file.hpp"
 #include "traction/data_paths.hpp"
@@ -134,7 +135,11 @@ int raceCommand(const Args& args) {
         video.racing_line = course->line.points;  // the line the drivers raced on
         video.race_laps = cfg.laps;
         try {
-            printVideoWritten(render::renderReplay(res.replay, "", video), video, cfg.tick_hz);
+            ProgressLine progress("video " + video.video);
+            video.progress = [&](double done) { progress.fraction(done); };
+            const render::RenderJobResult r = render::renderReplay(res.replay, "", video);
+            progress.done();
+            printVideoWritten(r, video, cfg.tick_hz);
         } catch (const std::exception& e) {
             std::fprintf(stderr, "traction race: %s\n", e.what());
             return 2;

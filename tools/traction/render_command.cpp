@@ -11,6 +11,7 @@
 #include <fstream>
 
 #include "cli_args.hpp"
+#include "progress_line.hpp"
 #include "commands.hpp"
 #include "traction/data_paths.hpp"
 #include "traction/level_io.hpp"
@@ -135,8 +136,11 @@ int renderCommand(const Args& args) {
             std::fprintf(stderr, "traction render: %s\n", error.c_str());
             return 2;
         }
+        ProgressLine progress("render " + (opt.video.empty() ? out : opt.video));
+        opt.progress = [&](double done) { progress.fraction(done); };
         const render::RenderJobResult r =
             is_level ? render::renderLevel(level, out, opt) : render::renderReplay(replay, out, opt);
+        progress.done();
         if (!r.frames.empty())
             std::printf("%zu frames (every %llu ticks): %s .. %s\n", r.frames.size(),
                         static_cast<unsigned long long>(opt.every), r.frames.front().c_str(),

@@ -14,9 +14,11 @@
 #include <memory>
 #include <optional>
 #include <sstream>
+#include <mutex>
 #include <thread>
 
 #include "cli_args.hpp"
+#include "progress_line.hpp"
 #include "commands.hpp"
 #include "traction/atomic_file.hpp"
 #include "traction/replay.hpp"
@@ -120,9 +122,15 @@ int runCommand(const Args& args) {
 
     std::vector<Job> work(replays.size());
     for (std::size_t i = 0; i < replays.size(); ++i) work[i].path = replays[i];
-    std::atomic<std::size_t> next{0};
+    std::atomic<std::size_t> next{0}, finished{0};
+    ProgressLine progress("run");
+    std::mutex progress_mutex;
     auto worker = [&] {
-        for (std::size_t i; (i = next++) < work.size();) {
+        for (std::size_t i; (i = next++) < work.size(); ++finished) {
+            if (many) {
+                const std::lock_guard<std::mutex> lock(progress_mutex);
+                progress.text(std::to_string(finished.load()) + " of " + std::to_string(work.size()) + " replays");
+            }
             Job& j = work[i];
             try {
                 const ReplayDef r = loadReplay(j.path, limits);
@@ -178,6 +186,7 @@ int runCommand(const Args& args) {
     for (unsigned t = 1; t < n_threads; ++t) threads.emplace_back(worker);
     worker();
     for (auto& t : threads) t.join();
+    progress.done();
 
     int code = 0;
     std::string json = many ? "[\n" : "";

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "cli_args.hpp"
+#include "progress_line.hpp"
 #include "commands.hpp"
 #include "traction/atomic_file.hpp"
 #include "traction/autopilot.hpp"
@@ -547,6 +548,11 @@ std::string pct(double measured, double reference) {
 
 struct Report {
     std::vector<Row> rows;
+    std::function<void(std::size_t)> on_row;  // rows so far (a progress line)
+    void push(Row r) {
+        rows.push_back(std::move(r));
+        if (on_row) on_row(rows.size());
+    }
 
     Verdict judge(Section s, bool ok) const {
         return ok ? Verdict::Pass : s == Section::Verification ? Verdict::Fail : Verdict::OutOfBand;
@@ -558,17 +564,17 @@ struct Report {
         const double dev = 100.0 * (measured / ref - 1.0);
         const std::string band = lo_pct == -hi_pct ? fmt("±%g %%", hi_pct)
                                                     : fmt("%+g", lo_pct) + " … " + fmt("%+g %%", hi_pct);
-        rows.push_back({s, std::move(scenario), fmt(value_fmt, ref), band, std::move(source), fmt(value_fmt, measured),
+        push({s, std::move(scenario), fmt(value_fmt, ref), band, std::move(source), fmt(value_fmt, measured),
                         pct(measured, ref), judge(s, dev >= lo_pct - 1e-9 && dev <= hi_pct + 1e-9)});
     }
     // A row with a band of its own words and a verdict from `ok`.
     void check(Section s, std::string scenario, std::string reference, std::string band, std::string source,
                std::string measured, std::string deviation, bool ok) {
-        rows.push_back({s, std::move(scenario), std::move(reference), std::move(band), std::move(source),
+        push({s, std::move(scenario), std::move(reference), std::move(band), std::move(source),
                         std::move(measured), std::move(deviation), judge(s, ok)});
     }
     void skip(Section s, std::string scenario, std::string reference, std::string band, std::string source) {
-        rows.push_back({s, std::move(scenario), std::move(reference), std::move(band), std::move(source), "—", "—",
+        push({s, std::move(scenario), std::move(reference), std::move(band), std::move(source), "—", "—",
                         Verdict::Skipped});
     }
     int count(Section s, Verdict v) const {
@@ -974,9 +980,12 @@ int validateCommand(const Args& args) {
         else throw UsageError("unknown argument " + a.current());
     }
     Report rep;
+    ProgressLine progress("validate");
+    rep.on_row = [&](std::size_t n) { progress.text(std::to_string(n) + " rows"); };
     verificationRows(rep);
     double quarter_mile = 0.0;
     validationRows(rep, quarter_mile);
+    progress.done();
 
     const int ver = rep.count(kVer), ver_pass = rep.count(kVer, Verdict::Pass), ver_fail = rep.count(kVer, Verdict::Fail),
               ver_skip = rep.count(kVer, Verdict::Skipped);

@@ -5,10 +5,15 @@
 //   leader                     the car leading the race (once it has led 1 s)
 //   overview                   the whole level, every car, the racing line
 //   split                      2×2: four cars, each quarter following one
-// with a race panel (every car's position and lap) over the frame when the
-// level has checkpoints. The standings come from the World after each tick.
+// with a race panel (every car's position and lap) when the level has
+// checkpoints: top right over a following camera, beside the level for the
+// overview (fitted into the rest), in a strip of its own under a split's
+// quarters, so it never covers a car's HUD. The standings come from the
+// World after each tick; at a race's end drawResults() lays a results card
+// over the frame.
 #include <cstddef>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "traction/level.hpp"
@@ -34,6 +39,8 @@ struct CameraFramesOptions {
     bool race_panel = true;              ///< the positions panel, when the level has checkpoints
     /// The race's laps, for the panel ("L2/3", "FIN" once done); 0: not known ("L2").
     int race_laps = 0;
+    /// The race's cars, for the room a split's panel strip takes (0: room for 8).
+    std::size_t cars = 0;
 };
 
 class CameraFrames {
@@ -49,7 +56,22 @@ public:
     void addTick(const SceneSnapshot& scene, const World& world);
     /// Draws `scene` (a tick's, or one interpolated between two) into frame().
     void draw(const SceneSnapshot& scene);
+    /// The results card over the frame last drawn: every car's position,
+    /// number, finishing time and gap (or laps done), as the standings end.
+    void drawResults();
     const Canvas& frame() const;
+
+    /// What the last frame drew over the picture, px: each HUD (a split's
+    /// four), the race panel, the results card; each never covers another.
+    struct Overlay {
+        enum class Kind { Hud, Panel, Results } kind;
+        RectI box;
+    };
+    const std::vector<Overlay>& overlays() const;
+    /// The race panel's rows as last drawn ("1  CAR 3  L2/3"), leader first.
+    const std::vector<std::string>& panelRows() const;
+    /// The results card's rows as last drawn ("1  CAR 3  54.12 S  -").
+    const std::vector<std::string>& resultRows() const;
 
     /// Car indices (World::vehicles() order) by race position after the last
     /// addTick, the leader first: laps and checkpoints passed, then the

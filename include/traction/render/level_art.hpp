@@ -28,6 +28,12 @@ struct LevelArtOptions {
     bool shade_out_of_play = true;  ///< darken the ground outside the wall round the track (playLoop)
     float min_line_px = 1.5f;       ///< walls and lines at least this wide, px
     int text_scale = 1;             ///< font scale for labels
+    /// When given, each label's plate (checkpoint numbers, FINISH, spawn
+    /// numbers) is added here, px: what other labels must keep clear of.
+    std::vector<RectI>* label_boxes = nullptr;
+    /// Leave the labels out; the caller draws them last with drawLevelLabels
+    /// (over a racing line drawn on the level, say).
+    bool defer_labels = false;
 };
 
 /// A view showing the whole level (levelBounds plus a 6 m margin of ground)
@@ -54,6 +60,11 @@ void drawLevel(Canvas& canvas, const LevelDef& level, const View& view,
 /// uncovered. The pixels equal drawLevel's there.
 void drawLevelArea(Canvas& canvas, const LevelDef& level, const View& view, RectI area,
                    const LevelArtOptions& options = {});
+
+/// The labels drawLevel puts last (checkpoint numbers and FINISH with
+/// options.labels, spawn numbers with options.spawns), each on a dark plate
+/// recorded in options.label_boxes.
+void drawLevelLabels(Canvas& canvas, const LevelDef& level, const View& view, const LevelArtOptions& options);
 
 /// How far outside an object's own bounds its picture may reach, px (wall and
 /// line widths, rims, labels): what an area redraw must add round a change.

@@ -6,9 +6,22 @@
 #include "traction/render/canvas.hpp"
 #include "traction/render/view.hpp"
 
+#include <vector>
+
 namespace traction::render {
 
+/// Where a picture put its text, px: each label's plate on the map, and
+/// the panels (the legend column with the scale bar at its foot) that
+/// nothing on the map may sit under. Tests check that none overlaps another.
+struct PictureLayout {
+    std::vector<RectI> labels;
+    std::vector<RectI> panels;
+    /// The legend's swatches (surfaces, blocks, obstacles, props), in its order.
+    std::vector<Rgb> swatches;
+};
+
 /// Draws onto the whole canvas; returns the view the map was drawn with.
-View drawLevelPicture(Canvas& canvas, const LevelDef& level);
+/// `layout`, when given, receives where the labels and the legend went.
+View drawLevelPicture(Canvas& canvas, const LevelDef& level, PictureLayout* layout = nullptr);
 
 }  // namespace traction::render

@@ -2,6 +2,7 @@
 // `traction render` as library calls: a replay played and drawn into a
 // folder (frames, the overview, the plots), or a level drawn alone.
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -46,6 +47,13 @@ struct RenderJobOptions {
     int fps = 0;
     int video_crf = 20;                    ///< VideoOptions::crf, 0..51
     std::string video_preset = "veryfast";  ///< VideoOptions::preset
+    /// A race's video (race_laps, or an expect block with laps, and a level
+    /// with checkpoints) ends on its results card (CameraFrames::drawResults)
+    /// held this long, s; 0: none.
+    double results_seconds = 4.0;
+    /// Called with the share of the work done, 0..1, as frames are drawn (a
+    /// progress line); null: none.
+    std::function<void(double)> progress;
 };
 
 /// The highest video frame rate asked for, frames a second.

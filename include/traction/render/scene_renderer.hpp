@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "traction/level.hpp"
+#include "traction/level_geometry.hpp"
 #include "traction/render/canvas.hpp"
 #include "traction/render/scene.hpp"
 #include "traction/render/view.hpp"
@@ -24,6 +25,9 @@ struct SceneOptions {
     /// A racing line to draw on the ground (a closed loop of points, m;
     /// traction/racing_line.hpp), in kRacingLineColor; empty: none.
     std::vector<Vec2> racing_line;
+    /// The overview camera fits the level into this part of the frame (px;
+    /// w or h 0: the whole frame), so a panel beside it covers none of it.
+    RectI overview_area{};
 };
 
 class SceneRenderer {
@@ -55,8 +59,13 @@ public:
     /// background is redrawn at the new scale with the next frame.
     void setFollowViewHeight(double metres);
     double followViewHeight() const;
-    /// The view the camera would use for `scene` (without drawing).
+    /// The view the camera would use for `scene` (without drawing). The
+    /// following cameras stay within the level and its margin (levelBounds
+    /// + 10 m): near an edge the car is off centre rather than the frame
+    /// half empty; a level smaller than the view is centred.
     View cameraView(const SceneSnapshot& scene, CameraMode camera, std::size_t focus) const;
+    /// The box the HUD covered in the last frame, px ({} without a HUD).
+    RectI hudBox() const;
 
     struct Impl;
 
@@ -64,6 +73,15 @@ private:
     static void drawMoving(Impl& m, const SceneSnapshot& scene, std::size_t focus);
     std::unique_ptr<Impl> impl_;
 };
+
+/// Where a following camera centres its view of view_w_m × view_h_m (turned
+/// by angle_rad) meant for `centre`: moved so the view stays inside `box`,
+/// or the box's centre on an axis where the view is the larger (m). A
+/// north-up view keeps `centre` out of the `top_band` share of its height at
+/// the top (the HUD's band: the following cameras give the HUD's height),
+/// reaching past the box's top edge if it must.
+Vec2 clampedCentre(const Aabb& box, Vec2 centre, double view_w_m, double view_h_m, double angle_rad,
+                   double top_band = 0.0);
 
 /// Draws one car (body, windscreen towards the front, tyres at their angles).
 void drawCar(Canvas& canvas, const CarSnapshot& car, const View& view, Rgb body);
