@@ -51,7 +51,8 @@ __all__ = [
     "load_vehicle", "run_replay", "save_png", "vehicle_from_json", "env", "sweep", "RaceEnv", "VectorRaceEnv", "make",
     "generate_level", "make_vec", "ai_lap", "default_env_threads",
 ]
-__version__ = "0.1.0"
+# The C++ library's version, from CMakeLists.txt's project(VERSION): one place for all.
+__version__ = _traction.__version__
 
 
 def __getattr__(name):  # traction.sweep on first use (it is also `python3 -m traction.sweep`)

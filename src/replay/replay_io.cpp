@@ -330,9 +330,9 @@ ReplayDef loadReplayFile(const std::string& path, const ReplayLimits& limits) {
 }
 
 ReplayDef loadReplay(const std::string& name_or_path, const ReplayLimits& limits) {
-    return loadReplayFile(
-        isPathReference(name_or_path) ? name_or_path : bundledPath("replays/" + name_or_path + ".json", "replay"),
-        limits);
+    const std::string bundled = bundledNameFor(name_or_path, "replays");
+    return loadReplayFile(bundled.empty() ? name_or_path : bundledPath("replays/" + bundled + ".json", "replay"),
+                          limits);
 }
 
 std::vector<std::string> bundledReplayNames() { return {"city_lap", "offroad_lap", "snow_lap"}; }

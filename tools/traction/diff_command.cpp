@@ -6,8 +6,10 @@
 // state files (World::saveStateBytes: `run --save-state`, a netplay desync
 // dump) are compared field by field: every field that differs, by car and
 // name (issue 31).
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <optional>
 #include <sstream>
@@ -17,6 +19,7 @@
 #include "cli_args.hpp"
 #include "commands.hpp"
 #include "state_difference.hpp"
+#include "traction/data_paths.hpp"
 #include "traction/read_file.hpp"
 #include "traction/replay.hpp"
 #include "traction/replay_runner.hpp"
@@ -25,7 +28,7 @@ namespace traction::cli {
 
 const char* const kDiffUsage =
     "usage: traction diff A B\n"
-    "  where two runs part: A and B are replays (played with neutral saves) or\n"
+    "  where two runs part: A and B are replays (files or bundled names, played with neutral saves) or\n"
     "  hash files (traction run --hashes); prints the first tick whose state hash\n"
     "  differs and, for two replays, the car and the field; A and B may also be\n"
     "  two state files (run --save-state, a desync dump): every field that\n"
@@ -34,8 +37,13 @@ const char* const kDiffUsage =
 
 namespace {
 
+// A replay: a .json file, or a bundled replay's name ("city_lap") that is no file here.
 bool isReplay(const std::string& path) {
-    return path.size() > 5 && path.compare(path.size() - 5, 5, ".json") == 0;
+    if (path.size() > 5 && path.compare(path.size() - 5, 5, ".json") == 0) return true;
+    std::error_code ec;
+    if (std::filesystem::exists(path, ec) || isPathReference(path)) return false;
+    const std::vector<std::string> names = bundledNames("replays");
+    return std::find(names.begin(), names.end(), path) != names.end();
 }
 
 /// A hash file's hashes by tick (ticks 1, 2, … in order).
@@ -152,7 +160,7 @@ int diffCommand(const Args& args) {
             return diffStates(files[0], files[1]);
         }
         if (isReplay(files[0]) && isReplay(files[1])) {
-            const ReplayDef ra = loadReplayFile(files[0]), rb = loadReplayFile(files[1]);
+            const ReplayDef ra = loadReplay(files[0]), rb = loadReplay(files[1]);
             WorldConfig c;
             c.neutral_saves = true;
             ReplayPlayback a(ra, c), b(rb, c);
@@ -168,11 +176,11 @@ int diffCommand(const Args& args) {
                 for (std::size_t i = 0; i < cars; ++i)
                     if (a.vehicles()[i] == 0 || b.vehicles()[i] == 0) {
                         if (a.vehicles()[i] != b.vehicles()[i]) {
-                            std::printf("  car %zu: in the race in one run only\n", i);
+                            std::printf("  car %zu: in the race in one run only\n", i + 1);
                             break;
                         }
                     } else if (auto d = stateDifference(a.world().state(a.vehicles()[i]), b.world().state(b.vehicles()[i]))) {
-                        std::printf("  car %zu: %s\n", i, d->c_str());
+                        std::printf("  car %zu: %s\n", i + 1, d->c_str());
                         break;
                     }
                 return 1;
@@ -186,8 +194,8 @@ int diffCommand(const Args& args) {
             std::printf("agree for all %llu ticks\n", static_cast<unsigned long long>(a.tick()));
             return 0;
         }
-        const auto ha = isReplay(files[0]) ? replayHashes(loadReplayFile(files[0])) : readHashes(files[0]);
-        const auto hb = isReplay(files[1]) ? replayHashes(loadReplayFile(files[1])) : readHashes(files[1]);
+        const auto ha = isReplay(files[0]) ? replayHashes(loadReplay(files[0])) : readHashes(files[0]);
+        const auto hb = isReplay(files[1]) ? replayHashes(loadReplay(files[1])) : readHashes(files[1]);
         for (std::size_t i = 0; i < std::min(ha.size(), hb.size()); ++i)
             if (ha[i] != hb[i]) {
                 std::printf("tick %zu differs: %s against %s\n", i + 1, hashToHex(ha[i]).c_str(), hashToHex(hb[i]).c_str());

@@ -10,6 +10,7 @@
 #include <fstream>
 
 #include "cli_args.hpp"
+#include "progress_line.hpp"
 #include "commands.hpp"
 #include "traction/atomic_file.hpp"
 #include "traction/data_paths.hpp"
@@ -57,13 +58,23 @@ const char* const kRaceUsage =
     "  --camera C          the video's camera: leader (default: follows whoever leads), follow\n"
     "                      (--car N), look-ahead, chase, overview (the whole level, every car\n"
     "                      and the racing line) or split (cars N..N+3, 2x2)\n"
-    "  --car N             the car followed, from 0; the split's first (default 0)\n"
+    "  --car N             the car followed, numbered from 1 as in the results; the split's\n"
+    "                      first (default 1)\n"
     "  --size WxH          video size, sides even (default 1280x720)\n"
     "  --fps N             video frames a second, 1..240 (default: the tick rate)\n"
     "  --quality CRF       x264's CRF, 0 (lossless) .. 51 (smallest); default 20\n"
     "  --preset P          x264 preset, ultrafast .. veryslow (default veryfast)\n"
     "  --view-height M     following cameras: metres of world top to bottom (default 90)\n"
     "  --jobs N            video encoder threads (default: one a core)\n";
+
+bool raceNeedsRenderer(const Args& args) {
+    // The video's options, as parseFrameOption reads them (video_options.cpp).
+    for (const char* o : {"--video", "--camera", "--car", "--size", "--fps", "--quality", "--preset", "--view-height",
+                          "--jobs"})
+        if (hasOption(args, o)) return true;
+    return false;
+}
+
 
 namespace {
 
@@ -79,11 +90,6 @@ std::vector<std::string> commaList(const std::string& flag, const std::string& t
         at = comma + 1;
     }
     return out;
-}
-
-/// A path as the replay writes it: relative to the replay's folder; a bundled name as it is.
-std::string replayRef(const std::string& arg, const fs::path& out_dir) {
-    return isPathReference(arg) ? fs::relative(fs::absolute(arg), out_dir).generic_string() : arg;
 }
 
 }  // namespace
@@ -160,14 +166,14 @@ int raceCommand(const Args& args) {
                 throw UsageError("--vehicles gives " + std::to_string(vehicles.size()) + " vehicles for " +
                                  std::to_string(cfg.cars) + " cars (--cars): one a car");
             for (const std::string& v : vehicles)
-                cfg.vehicles.push_back({replayRef(v, out_dir), std::make_shared<const VehicleDef>(loadVehicle(v))});
+                cfg.vehicles.push_back({replayReference(v, "vehicles", out_dir.string()), std::make_shared<const VehicleDef>(loadVehicle(v))});
         }
         // The level again on a resume: a bundled name as it is, a file by its absolute path.
         const std::string level_source =
             isPathReference(level_arg) ? fs::absolute(level_arg).lexically_normal().string() : level_arg;
         try {  // (each vehicle's line: the race's, and one for each other car)
             course = computeCourse(*level, *def);
-            race = std::make_unique<Race>(replayRef(level_arg, out_dir), level, replayRef(vehicle, out_dir), def, cfg,
+            race = std::make_unique<Race>(replayReference(level_arg, "", out_dir.string()), level, replayReference(vehicle, "vehicles", out_dir.string()), def, cfg,
                                           course, level_source);
         } catch (const RacingLineError& e) {
             std::fprintf(stderr, "traction race: %s: no racing line: %s\n", level_arg.c_str(), e.what());
@@ -235,7 +241,11 @@ int raceCommand(const Args& args) {
         video.racing_line = course->line.points;  // the line the drivers raced on
         video.race_laps = cfg.laps;
         try {
-            printVideoWritten(render::renderReplay(res.replay, "", video), video, cfg.tick_hz);
+            ProgressLine progress("video " + video.video);
+            video.progress = [&](double done) { progress.fraction(done); };
+            const render::RenderJobResult r = render::renderReplay(res.replay, "", video);
+            progress.done();
+            printVideoWritten(r, video, cfg.tick_hz);
         } catch (const std::exception& e) {
             std::fprintf(stderr, "traction race: %s\n", e.what());
             return 2;
