@@ -4,6 +4,7 @@ keeps its World alive; one thread at a time per World, RaceEnv and
 VectorRaceEnv (a second one gets RuntimeError); every count, index, seed and
 option bounded before any work, with the documented exception."""
 import gc
+import os
 import subprocess
 import sys
 import threading
@@ -187,6 +188,8 @@ def test_options_are_finite():
 
 
 def test_many_envs_raise_memory_error_not_a_crash(tmp_path):
+    if "asan" in os.environ.get("LD_PRELOAD", ""):
+        pytest.skip("the sanitizer build: ASan's shadow memory does not fit under an address-space limit")
     code = ("import resource, traction\n"
             "resource.setrlimit(resource.RLIMIT_AS, (1500 * 2**20, resource.RLIM_INFINITY))\n"
             "try:\n"
