@@ -3,17 +3,22 @@
 # reports "Not Run", not a failure) only when that Python lacks pytest or
 # numpy; with tools/build.sh's packages installed they run.
 set(python_tests core env vector rl hardening sweep)
+if(TRACTION_SANITIZE)
+  # ASan's slowdown: the Dask sweep (worker processes) and the examples stay
+  # in the plain build; every other pytest file runs on the instrumented module.
+  list(REMOVE_ITEM python_tests sweep)
+endif()
 
 # The sanitizer build: the module is instrumented, Python is not, so the ASan
 # runtime (with UBSan's) is preloaded; CPython's own allocations at exit are
-# not leaks of ours. The generated-track tests take 5 seeds a style there
+# not leaks of ours. The generated-track tests take 3 seeds a style there
 # (TRACTION_TEST_SEEDS), not 30: ASan's slowdown on 90 AI laps.
 set(python_env)
 if(TRACTION_SANITIZE)
   execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libclang_rt.asan-x86_64.so
                   OUTPUT_VARIABLE asan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
   set(python_env "LD_PRELOAD=${asan_runtime}" "ASAN_OPTIONS=detect_leaks=0:halt_on_error=1:abort_on_error=1"
-      "TRACTION_TEST_SEEDS=5")
+      "TRACTION_TEST_SEEDS=3")
   set(python_env_sh "LD_PRELOAD='${asan_runtime}' ASAN_OPTIONS=detect_leaks=0 ")
 endif()
 
@@ -30,13 +35,15 @@ foreach(t IN LISTS python_tests)
   set_tests_properties(python.${t} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS python)
 endforeach()
 
-set_tests_properties(python.sweep PROPERTIES RUN_SERIAL TRUE)  # its cluster wants both cores
+if(TEST python.sweep)
+  set_tests_properties(python.sweep PROPERTIES RUN_SERIAL TRUE)  # its cluster wants both cores
+endif()
 set_tests_properties(python.rl PROPERTIES TIMEOUT 400)  # 90 AI laps on generated tracks, two at a time
 
 # The examples run as they are (examples/python/), when this Python has what they import.
 execute_process(COMMAND ${Python3_EXECUTABLE} -c "import numpy, distributed"
                 RESULT_VARIABLE python_examples_missing OUTPUT_QUIET ERROR_QUIET)
-if(python_examples_missing EQUAL 0)
+if(python_examples_missing EQUAL 0 AND NOT TRACTION_SANITIZE)
   foreach(example race_loop braking_sweep)
     add_test(NAME python.example.${example}
       COMMAND ${CMAKE_COMMAND} -E env ${python_env} "PYTHONPATH=${TRACTION_PYTHON_DIR}" "PYTHONDONTWRITEBYTECODE=1"
@@ -51,11 +58,13 @@ endif()
 
 # The CEM baseline trains for a few iterations on generated tracks and must
 # improve (examples/python/train_cem.py --quick; numpy only, under a minute).
+if(NOT TRACTION_SANITIZE)
 add_test(NAME python.example.train_cem
   COMMAND ${CMAKE_COMMAND} -E env ${python_env} "PYTHONPATH=${TRACTION_PYTHON_DIR}" "PYTHONDONTWRITEBYTECODE=1"
           ${Python3_EXECUTABLE} "${PROJECT_SOURCE_DIR}/examples/python/train_cem.py" --quick
   WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
 set_tests_properties(python.example.train_cem PROPERTIES TIMEOUT 120 LABELS python)
+endif()
 
 # `cmake --install` puts an importable package under a prefix that finds its
 # data there (not in the source tree).
