@@ -6,6 +6,8 @@ project(traction VERSION 0.1.0
 # Everything comes from Debian 12's packages: no FetchContent, no downloads.
 option(TRACTION_BUILD_TOOLS "Build the traction command-line tool" ON)
 option(TRACTION_BUILD_RENDER "Build the SDL2 renderer (traction::render) and the render/play commands" ON)
+# Online play (traction::netplay, traction netplay, play --host/--join; docs/netplay.md): ENet from libenet-dev.
+option(TRACTION_BUILD_NETPLAY "Build the netplay layer (traction::netplay) and the netplay commands" ON)
 option(TRACTION_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
 # The Python package (python/, docs/python.md): skipped with a message when
 # Python's headers or pybind11 are missing, and in the sanitizer build (an

@@ -122,6 +122,11 @@ target_link_libraries(traction_core INTERFACE
 # traction::tiled — Tiled maps in and out (src/tiled/).
 add_subdirectory(tiled)
 
+# traction::netplay — online play over UDP with rollback (src/netplay/).
+if(TRACTION_BUILD_NETPLAY)
+  add_subdirectory(netplay)
+endif()
+
 # traction::render — the SDL2 offscreen renderer, its own library so the core
 # stays free of SDL (src/render/, owned by the renderer work).
 if(TRACTION_BUILD_RENDER)

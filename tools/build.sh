@@ -15,6 +15,7 @@ jobs=${JOBS:-$(nproc)}
 packages=(build-essential cmake pkg-config libbox2d-dev libsdl2-dev libsdl2-image-dev
           nlohmann-json3-dev googletest libgtest-dev libbenchmark-dev libimgui-dev libstb-dev
           libpng-dev zlib1g-dev
+          libenet-dev  # netplay's transport: ENet (docs/netplay.md)
           libavcodec-dev libavformat-dev libswscale-dev  # video out: H.264 in MP4 (docs/rendering.md)
           python3-dev python3-pybind11 python3-numpy  # the Python package (python/, docs/python.md)
           python3-pytest python3-distributed python3-dask  # its tests; Dask batch runs (traction.sweep)

@@ -46,6 +46,7 @@ extern const char* const kPlayUsage;
 extern const char* const kEditUsage;
 extern const char* const kImportTiledUsage;
 extern const char* const kExportTiledUsage;
+extern const char* const kNetplayUsage;
 
 /// `traction demo [VEHICLE…]`: gear table, top speeds and stopping distances.
 int demoCommand(const Args& args);
@@ -111,5 +112,9 @@ int importTiledCommand(const Args& args);
 /// `traction export-tiled LEVEL.json|NAME --out MAP.tmj …`: a level as a
 /// Tiled map that import-tiled reads back to the same level.
 int exportTiledCommand(const Args& args);
+
+/// `traction netplay host|join ...`: a race over UDP with rollback, headless
+/// (docs/netplay.md); exit 1 on a desync or a failed match, 2 on bad input or a refusal.
+int netplayCommand(const Args& args);
 
 }  // namespace traction::cli

@@ -19,6 +19,12 @@ int noRenderer(const Args&) {
 }
 const char* const kNoRenderer = "this build has no renderer (TRACTION_BUILD_RENDER=OFF)\n";
 #endif
+#ifdef TRACTION_NO_NETPLAY
+int noNetplay(const Args&) {
+    std::fprintf(stderr, "traction netplay: this build has no netplay (TRACTION_BUILD_NETPLAY=OFF)\n");
+    return 2;
+}
+#endif
 #ifdef TRACTION_NO_EDITOR
 int noEditor(const Args&) {
     std::fprintf(stderr, "traction edit: this build has no editor (TRACTION_BUILD_EDITOR=OFF)\n");
@@ -52,6 +58,11 @@ const std::vector<Command>& commandTable() {
         {"edit", "the level editor (headless with --script)", kEditUsage, editCommand},
 #else
         {"edit", "(not in this build)", "this build has no editor (TRACTION_BUILD_EDITOR=OFF)\n", noEditor},
+#endif
+#ifndef TRACTION_NO_NETPLAY
+        {"netplay", "host or join a race over UDP with rollback (headless)", kNetplayUsage, netplayCommand},
+#else
+        {"netplay", "(not in this build)", "this build has no netplay (TRACTION_BUILD_NETPLAY=OFF)\n", noNetplay},
 #endif
         {"import-tiled", "a Tiled map as a level", kImportTiledUsage, importTiledCommand},
         {"export-tiled", "a level as a Tiled map that import-tiled reads back the same", kExportTiledUsage,
