@@ -96,7 +96,7 @@ struct RaceGame::Impl {
         if (!match.level || !match.vehicle) throw std::invalid_argument("netplay: a match needs a level and a vehicle");
         if (match.players < 1 || match.seats() > kMaxSeats)
             throw std::invalid_argument("netplay: " + std::to_string(match.seats()) + " seats, 1 to " + std::to_string(kMaxSeats));
-        course = computeCourse(*match.level, *match.vehicle);
+        course = match.course ? match.course : computeCourse(*match.level, *match.vehicle);
         grid = gridPoses(*match.level, course->line, *match.vehicle, match.seats() + kMaxSeats);
         WorldConfig config;
         config.tick_hz = match.tick_hz;

@@ -29,9 +29,9 @@ constexpr std::uint32_t kMaxAutoInputDelay = 8;
 constexpr int kMaxFramesPerTurn = 10;
 /// Time sync waits at most this often, frames, and this much at once.
 constexpr std::uint32_t kSyncEveryFrames = 20;
-constexpr double kMaxSyncWait = 3.0;
-/// A link's first frames are not time-synced against (a late joiner catching up).
-constexpr std::uint32_t kSyncWarmupFrames = 60;
+constexpr double kMaxSyncAdjust = 30.0;
+/// Round trips the host measures to each client before it chooses the input delay.
+constexpr std::uint32_t kRttSamplesToStart = 8;
 /// A connection must say Hello within this, wall s (a connection flood).
 constexpr double kHelloWithinS = 3.0;
 /// The lobby goes out this often, wall ms.
@@ -67,6 +67,7 @@ struct Link {
     std::uint32_t echo_ms = 0;  ///< its clock_ms last heard
     double echo_wall = 0.0;     ///< when
     bool heard_clock = false;
+    std::uint32_t heard_frame = 0;  ///< its frame in its last Inputs
     std::array<std::uint32_t, kMaxSeats> acked{};  ///< what it has of each seat's inputs
     std::uint32_t hash_ack = 0;  ///< frames of my hashes it has
     std::uint32_t start = 0;     ///< its first frame
@@ -105,7 +106,6 @@ struct Peer::Impl {
     DriverInput local_input;
     std::optional<RaceDriver> ai;
     std::size_t ai_sees = 0;  ///< the cars the AI was last told of
-    std::shared_ptr<const RaceCourse> course;
     DropCounts dropped;
     std::uint64_t desyncs = 0;
     std::vector<std::string> dumps;
@@ -113,6 +113,7 @@ struct Peer::Impl {
     std::uint64_t stalled = 0, clock_frames = 0;
     std::uint32_t last_due = 0;
     std::uint32_t last_sync_frame = 0;
+    std::uint32_t last_report = 0;
     double last_lobby_wall = 0.0;
     double start_wall = 0.0, finished_wall = 0.0, last_send_wall = 0.0;
     std::uint32_t last_sent_due = kNever;
@@ -201,6 +202,7 @@ struct Peer::Impl {
         if (!session || (l.state != Link::State::Playing && l.state != Link::State::Finished)) return;  // the lobby's pings
         RollbackSession& s = *session;
         l.sync.heard(m.frame, m.advantage / 4.0, l.rtt.meanMs(), s.frame(), clock.frameMs());
+        l.heard_frame = m.frame;
         if (!is_host) s.setEventsAnnounced(m.events_total);
         l.hash_ack = std::max(l.hash_ack, std::min(m.hash_ack, s.finalFrames()));
         for (const Ack& a : m.acks) {
@@ -245,6 +247,9 @@ struct Peer::Impl {
         // Hello and Refuse come before a token; a client learns its own from
         // the Welcome. Anything else must carry this connection's.
         const bool before_token = m.kind() == Kind::Hello || m.kind() == Kind::Refuse || (!is_host && m.kind() == Kind::Welcome && l.token == 0);
+        if (!before_token && !is_host && l.token == 0) {
+            return false;  // the host's pings can overtake its Welcome: not a forgery, not ours yet
+        }
         if (!before_token && (l.token == 0 || m.token != l.token)) {
             ++dropped.forged;
             say(std::string("dropped a ") + kindName(m.kind()) + " with another token from " + transport->address(e.connection));
@@ -301,15 +306,18 @@ struct Peer::Impl {
         compareHashes();
         const std::uint32_t due = clock.framesDue();
         const std::uint32_t limit = end_tick > 0 ? std::min(due, end_tick) : std::min(due, kMaxMatchTicks);
-        // Time sync: wait when ahead of a remote, at most every kSyncEveryFrames.
-        if (s.frame() >= last_sync_frame + kSyncEveryFrames) {
-            double wait = 0.0;
-            for (auto& [id, l] : links)
-                if (l.state == Link::State::Playing && l.sync.heardAny() && s.frame() >= l.start + kSyncWarmupFrames)
-                    wait = std::max(wait, l.sync.recommendWait(kMaxSyncWait));
-            if (wait >= 1.0) {
-                clock.wait(wait);
-                last_sync_frame = s.frame();
+        // Time sync (time_sync.hpp): the host's clock is the match's; a
+        // client waits when ahead of it and moves on when behind, at most
+        // every kSyncEveryFrames.
+        if (!is_host && s.frame() >= last_sync_frame + kSyncEveryFrames) {
+            Link& l = hostLink();
+            if (l.state == Link::State::Playing && l.sync.heardAny() && l.rtt.samples() >= 4) {
+                const double adjust = l.sync.recommendAdjust(kMaxSyncAdjust);
+                if (adjust != 0.0) {
+                    clock.wait(adjust);
+                    l.sync.acted(adjust);
+                    last_sync_frame = s.frame();
+                }
             }
         }
         bool barrier = false;
@@ -321,8 +329,19 @@ struct Peer::Impl {
             giveLocalInput();
             s.advance();
         }
+        if (opt.verbose && s.frame() / 300 != last_report / 300) {
+            last_report = s.frame();
+            std::string line = "frame " + std::to_string(s.frame()) + " due " + std::to_string(due) + " confirmed " + std::to_string(s.confirmed());
+            for (auto& [id, l] : links)
+                line += "; link " + std::to_string(l.seat + 1) + ": heard frame " + std::to_string(l.heard_frame) + " adv " +
+                        std::to_string(l.sync.localAdvantage()) + "/" + std::to_string(l.sync.remoteAdvantage()) + " rtt " +
+                        std::to_string(l.rtt.meanMs());
+            say(line);
+        }
         if (due > last_due) {
-            const std::uint32_t fresh = due - last_due;
+            // Clock frames of the match (not those after its end, waiting for the others).
+            const std::uint32_t end = end_tick > 0 ? end_tick : kMaxMatchTicks;
+            const std::uint32_t fresh = last_due >= end ? 0 : std::min(due, end) - last_due;
             clock_frames += fresh;
             if (barrier && s.frame() < limit) stalled += fresh;
             last_due = due;
@@ -352,10 +371,9 @@ struct Peer::Impl {
 
     void makeAi() {
         if (opt.driver != LocalDriver::Ai || my_seat < 0) return;
-        if (!course) course = computeCourse(*match.level, *match.vehicle);
         RaceDriverConfig c;
         c.seed = static_cast<std::uint64_t>(my_seat);
-        ai.emplace(course, c);
+        ai.emplace(match.course, c);
         ai->setRivals(game->world().vehicles());
         ai_sees = game->world().vehicles().size();
     }
@@ -618,14 +636,14 @@ struct Peer::Impl {
             if (!here) return false;
         }
         for (const auto& [id, l] : links)
-            if (l.state == Link::State::Lobby && !(l.loaded && l.ready)) return false;
+            if (l.state == Link::State::Lobby && (!(l.loaded && l.ready) || l.rtt.samples() < kRttSamplesToStart)) return false;
         return true;
     }
 
     void startRace() {
         double rtt = 0.0;
         for (const auto& [id, l] : links)
-            if (l.state == Link::State::Lobby) rtt = std::max(rtt, l.rtt.meanMs());
+            if (l.state == Link::State::Lobby) rtt = std::max(rtt, l.rtt.medianMs());
         input_delay = opt.input_delay >= 0 ? static_cast<std::uint32_t>(opt.input_delay)
                                            : inputDelayFor(rtt, clock.frameMs(), kMaxAutoInputDelay);
         std::vector<bool> starting(static_cast<std::size_t>(match.seats()), false);
@@ -774,6 +792,13 @@ struct Peer::Impl {
                 match.players = welcome.players;
                 match.bots = welcome.seats - welcome.players;
                 match.laps = welcome.laps;
+                try {
+                    // Now, not when the race starts: it takes a while, and the clock would start that late.
+                    match.course = computeCourse(*match.level, *match.vehicle);
+                } catch (const std::exception& ex) {
+                    fail("the host's level \"" + welcome.level + "\" gives no racing line here: " + ex.what());
+                    return;
+                }
                 const std::uint64_t lh = contentHash(*match.level), vh = contentHash(*match.vehicle);
                 if (lh != welcome.level_hash) {
                     fail("the host's level \"" + welcome.level + "\" is not mine (content hash " + hex(welcome.level_hash) + " there, " + hex(lh) + " here)");
@@ -986,6 +1011,7 @@ std::unique_ptr<Peer> Peer::host(const PeerOptions& options, const MatchDef& mat
     auto m = std::make_unique<Impl>(options);
     m->is_host = true;
     m->match = match;
+    if (!m->match.course) m->match.course = computeCourse(*match.level, *match.vehicle);
     m->my_seat = 0;
     if (match.players < 1 || match.seats() > kMaxSeats || match.seats() < 1)
         throw std::invalid_argument("netplay: 1 to 8 seats (players and bots)");

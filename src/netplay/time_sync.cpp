@@ -59,10 +59,27 @@ double TimeSync::recommendWait(double most) const {
     return std::min(std::floor(wait), most);
 }
 
+double TimeSync::recommendAdjust(double most) const {
+    if (!heard_) return 0.0;
+    const double lead = (local_ - remote_) / 2.0;
+    if (std::abs(lead) < 1.0) return 0.0;
+    return std::clamp(std::trunc(lead), -most, most);
+}
+
 void RttMeter::sample(double rtt_ms) {
     if (!(rtt_ms >= 0.0) || rtt_ms > 60000.0) return;
     mean_ = samples_ == 0 ? rtt_ms : mean_ + 0.125 * (rtt_ms - mean_);
+    recent_[samples_ % kRecent] = rtt_ms;
     ++samples_;
+}
+
+double RttMeter::medianMs() const {
+    const std::size_t n = std::min<std::size_t>(samples_, kRecent);
+    if (n == 0) return 0.0;
+    double v[kRecent];
+    std::copy(recent_, recent_ + n, v);
+    std::nth_element(v, v + n / 2, v + n);
+    return v[n / 2];
 }
 
 }  // namespace traction::netplay

@@ -18,6 +18,7 @@
 #include "traction/level.hpp"
 #include "traction/netplay/wire.hpp"
 #include "traction/race_driver.hpp"
+#include "traction/speed_plan.hpp"
 #include "traction/vehicle_def.hpp"
 #include "traction/world.hpp"
 
@@ -31,6 +32,9 @@ struct MatchDef {
     int bots = 0;     ///< seats players..players+bots-1
     int laps = 3;
     double tick_hz = 60.0;
+    /// The racing line and speed plan the bots drive (computeCourse of the
+    /// level and vehicle); made from them when null.
+    std::shared_ptr<const RaceCourse> course;
     int seats() const { return players + bots; }
 };
 

@@ -5,14 +5,16 @@
 // A peer plays a frame whenever its clock says one is due (60 Hz of the
 // wall clock; `--fast` runs the same clock `speed` times faster, for tests,
 // the link simulator's delays scaled alike). Clocks of two processes drift
-// and start apart: the one that runs ahead predicts more and makes the
-// other roll back more. So each side tells the other its frame and its
-// frame advantage (how far ahead of the other it thinks it is: its frame
-// minus the other's last frame heard plus half the round trip in frames);
-// when mine is larger than theirs the two disagree by twice the lead I
-// have, and I wait half the difference, a frame at a time (GGPO's
-// TimeSync::recommend_frame_wait_duration), so both sides end up seeing
-// the remote inputs equally late.
+// and start apart (a Start resent by ENet, a slow first frame): the one
+// that runs ahead predicts more, makes the other roll back more and stalls
+// at its barrier. So each side tells the other its frame and its frame
+// advantage (how far ahead of the other it thinks it is: its frame minus
+// the other's last frame heard plus half the round trip in frames). Their
+// disagreement halved is how far ahead I am (GGPO's
+// TimeSync::recommend_frame_wait_duration); in a star the host's clock is
+// the reference and each client corrects the whole of it: it waits when
+// ahead, and when behind moves its clock on and plays the frames it missed
+// at once (what a late joiner does to catch up).
 #include <chrono>
 #include <cstdint>
 
@@ -60,6 +62,12 @@ public:
     /// Frames I should wait now: half the disagreement, when at least one
     /// whole frame; 0 otherwise, and at most `most`.
     double recommendWait(double most = 3.0) const;
+    /// The same, signed: negative when I am behind (frames to move on), 0
+    /// within a frame, within ±most.
+    double recommendAdjust(double most) const;
+    /// I moved my clock by `frames` (positive: waited): my advantage is that
+    /// much less from now on (the mean would take its time to see it).
+    void acted(double frames) { local_ -= frames; }
     bool heardAny() const { return heard_; }
 
 private:
@@ -67,16 +75,21 @@ private:
     bool heard_ = false;
 };
 
-/// An exponentially weighted mean of round trips (ms), as ENet's own.
+/// Round trips (ms): an exponentially weighted mean, as ENet's own, and the
+/// median of the last 15, which a peer's slow turn (a course computed, a
+/// page fault) does not move: what the input delay is chosen from.
 class RttMeter {
 public:
     void sample(double rtt_ms);
     double meanMs() const { return mean_; }
+    double medianMs() const;
     bool any() const { return samples_ > 0; }
     std::uint32_t samples() const { return samples_; }
 
 private:
+    static constexpr std::size_t kRecent = 15;
     double mean_ = 0.0;
+    double recent_[kRecent] = {};
     std::uint32_t samples_ = 0;
 };
 
