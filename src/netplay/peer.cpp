@@ -201,11 +201,17 @@ struct Peer::Impl {
         l.heard_clock = true;
         if (!session || (l.state != Link::State::Playing && l.state != Link::State::Finished)) return;  // the lobby's pings
         RollbackSession& s = *session;
-        l.sync.heard(m.frame, m.advantage / 4.0, l.rtt.meanMs(), s.frame(), clock.frameMs());
-        l.heard_frame = m.frame;
+        // Its frames from before it played (a late joiner's pings in the
+        // lobby, still on their way) say nothing of its clock.
+        if (m.frame >= l.start && m.frame != 0) {
+            l.sync.heard(m.frame, m.advantage / 4.0, l.rtt.meanMs(), s.frame(), clock.frameMs());
+            l.heard_frame = m.frame;
+        }
         if (!is_host) s.setEventsAnnounced(m.events_total);
         l.hash_ack = std::max(l.hash_ack, std::min(m.hash_ack, s.finalFrames()));
         for (const Ack& a : m.acks) {
+            // kNever: it needs none of that seat's now (no car yet, or a bot's) — not "it has them all".
+            if (a.known == kNever) continue;
             auto& acked = l.acked[a.seat];
             acked = std::max(acked, a.known);
         }

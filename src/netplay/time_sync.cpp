@@ -61,7 +61,9 @@ double TimeSync::recommendWait(double most) const {
 
 double TimeSync::recommendAdjust(double most) const {
     if (!heard_) return 0.0;
-    const double lead = (local_ - remote_) / 2.0;
+    // The follower's own measure of its lead (the reference does not move,
+    // so its word on the advantage would only lag behind this one).
+    const double lead = local_;
     if (std::abs(lead) < 1.0) return 0.0;
     return std::clamp(std::trunc(lead), -most, most);
 }

@@ -155,6 +155,12 @@ bool Transport::poll(Event& e) {
                     ev.peer->data = reinterpret_cast<void*>(static_cast<std::uintptr_t>(id));
                     m.peers[id] = ev.peer;
                 }
+                // ENet drops unreliable packets at the sender when the round
+                // trip grows (its packet throttle): a jittery link or a state
+                // sent to a joiner would starve the inputs. Inputs are a few
+                // hundred bytes a frame: never throttle them.
+                enet_peer_throttle_configure(ev.peer, ENET_PEER_PACKET_THROTTLE_INTERVAL, ENET_PEER_PACKET_THROTTLE_SCALE, 0);
+                ev.peer->packetThrottle = ENET_PEER_PACKET_THROTTLE_SCALE;
                 e.type = Event::Type::Connect;
                 e.connection = id;
                 return true;

@@ -11,10 +11,10 @@
 // advantage (how far ahead of the other it thinks it is: its frame minus
 // the other's last frame heard plus half the round trip in frames). Their
 // disagreement halved is how far ahead I am (GGPO's
-// TimeSync::recommend_frame_wait_duration); in a star the host's clock is
-// the reference and each client corrects the whole of it: it waits when
-// ahead, and when behind moves its clock on and plays the frames it missed
-// at once (what a late joiner does to catch up).
+// TimeSync::recommend_frame_wait_duration). In a star the host's clock is
+// the reference and each client corrects its whole lead over it as it
+// measures it: it waits when ahead, and when behind moves its clock on and
+// plays the frames it missed at once (what a late joiner does to catch up).
 #include <chrono>
 #include <cstdint>
 
@@ -62,8 +62,9 @@ public:
     /// Frames I should wait now: half the disagreement, when at least one
     /// whole frame; 0 otherwise, and at most `most`.
     double recommendWait(double most = 3.0) const;
-    /// The same, signed: negative when I am behind (frames to move on), 0
-    /// within a frame, within ±most.
+    /// For a follower of a reference clock (a client of the host): my lead
+    /// over it as I measure it, signed (negative: behind, frames to move on),
+    /// 0 within a frame, within ±most.
     double recommendAdjust(double most) const;
     /// I moved my clock by `frames` (positive: waited): my advantage is that
     /// much less from now on (the mean would take its time to see it).
