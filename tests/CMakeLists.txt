@@ -161,3 +161,43 @@ endif()
 if(TRACTION_BUILD_EDITOR)
   include(${CMAKE_CURRENT_SOURCE_DIR}/editor/tests.cmake)
 endif()
+
+# Netplay (docs/netplay.md; ctest -L netplay): the layer's units, and
+# matches of `traction netplay` processes on loopback, each bounded by
+# run_match.py's deadline (it kills its children by pid) under ctest's TIMEOUT.
+if(TRACTION_BUILD_NETPLAY)
+  add_executable(netplay_tests netplay/netplay_test.cpp)
+  target_include_directories(netplay_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(netplay_tests PRIVATE traction::netplay GTest::gtest_main $<BUILD_INTERFACE:traction_build_flags>)
+  gtest_discover_tests(netplay_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS netplay)
+
+  add_executable(netplay_hostile netplay/hostile_peer.cpp)
+  target_include_directories(netplay_hostile PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(netplay_hostile PRIVATE traction::netplay $<BUILD_INTERFACE:traction_build_flags>)
+
+  find_package(Python3 COMPONENTS Interpreter REQUIRED)
+  set(netplay_match ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/netplay/run_match.py $<TARGET_FILE:traction_cli>)
+  set(netplay_link --fast --link-delay-ms 80 --link-jitter-ms 20 --link-loss 0.05)
+  # The issue's match: a host and two joiners, three players and a bot; the
+  # second joiner comes at tick 600 and takes a car; 80 ± 20 ms, 5 % loss.
+  add_test(NAME netplay.late_joiner COMMAND ${netplay_match} --timeout 80
+    --host "--players 3 --bots 1 --ticks 1800 --fast --ai"
+    --join "--ai ${netplay_link} --seed 1"
+    --join "@0.3 --ai --join-at 600 ${netplay_link} --seed 2"
+    --expect-min-rollbacks 1 --expect-seat 4:bot
+    --expect-text "join2:restored the host's state of tick")
+  # Eight cars from four processes: four players and four bots.
+  add_test(NAME netplay.eight_cars COMMAND ${netplay_match} --timeout 80
+    --host "--players 4 --bots 4 --ticks 1200 --fast --ai"
+    --join "--ai ${netplay_link} --seed 3"
+    --join "@0.2 --ai ${netplay_link} --seed 4"
+    --join "@0.4 --ai ${netplay_link} --seed 5"
+    --expect-seat 8:bot)
+  # A player leaves mid-race: its car goes on as a bot on every peer.
+  add_test(NAME netplay.leaver_becomes_bot COMMAND ${netplay_match} --timeout 80
+    --host "--players 3 --ticks 1500 --fast --ai"
+    --join "--ai ${netplay_link} --seed 6"
+    --join "@0.3 --ai --leave-at 700 ${netplay_link} --seed 7"
+    --no-hash-check join2 --expect-seat 3:bot)
+  set_tests_properties(netplay.late_joiner netplay.eight_cars netplay.leaver_becomes_bot PROPERTIES LABELS netplay TIMEOUT 100)
+endif()

@@ -494,7 +494,13 @@ struct Peer::Impl {
                 l.name = h.name.empty() ? "player" : h.name;
                 l.spectator = h.spectator;
                 l.join_at = h.join_at;
-                if (!h.spectator) {
+                if (h.spectator) {
+                    int watching = 0;
+                    for (const auto& [id, o] : links) watching += o.spectator && o.state != Link::State::Gone && o.state != Link::State::Hello;
+                    if (watching >= opt.spectators)
+                        return refuse(l, opt.spectators == 0 ? "this match takes no spectators"
+                                                             : "the match has its " + std::to_string(opt.spectators) + " spectators");
+                } else {
                     l.seat = freeSeat();
                     if (l.seat < 0) return refuse(l, "the match is full (" + std::to_string(match.players) + " players)");
                 }
@@ -997,6 +1003,14 @@ struct Peer::Impl {
             playFrames();
             compareHashes();
             clientEnd();
+            if (opt.leave_at > 0 && phase == Phase::Running && session->frame() >= opt.leave_at) {
+                Link& l = hostLink();
+                sendReliable(l, Leave{});
+                transport->disconnect(l.conn);
+                l.state = Link::State::Finished;
+                phase = Phase::Finished;
+                say("left the match at frame " + std::to_string(session->frame()));
+            }
         }
         if (phase != Phase::Connecting) sendInputsIfDue();
         if (phase == Phase::Running || phase == Phase::Lobby) checkSilence();
@@ -1030,7 +1044,8 @@ std::unique_ptr<Peer> Peer::host(const PeerOptions& options, const MatchDef& mat
     m->welcome.level_hash = contentHash(*match.level);
     m->welcome.vehicle_hash = contentHash(*match.vehicle);
     m->end_tick = options.ticks;
-    const std::size_t peers = static_cast<std::size_t>(match.players) + 8;  // players, spectators, room for a refusal
+    // Players, spectators, and room for connections that are refused.
+    const std::size_t peers = static_cast<std::size_t>(match.players + std::max(0, options.spectators)) + 8;
     if (options.link.active()) {
         // ENet on a loopback port of its own; the relay has the match's port.
         m->transport = Transport::listen("127.0.0.1", 0, peers);

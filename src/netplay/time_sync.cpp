@@ -34,7 +34,9 @@ void FrameClock::startAt(std::uint32_t frame) {
 
 std::uint32_t inputDelayFor(double rtt_ms, double frame_ms, std::uint32_t max_delay) {
     if (!(rtt_ms > 0.0) || !(frame_ms > 0.0)) return 0;
-    const double frames = std::round(rtt_ms / 2.0 / frame_ms);
+    // Whole frames that hold the one-way time (a twentieth of a frame over
+    // is noise, not a frame more).
+    const double frames = std::max(0.0, std::ceil(rtt_ms / 2.0 / frame_ms - 0.05));
     return static_cast<std::uint32_t>(std::min<double>(frames, max_delay));
 }
 

@@ -145,7 +145,16 @@ std::uint16_t Transport::port() const { return impl_->host->address.port; }
 bool Transport::poll(Event& e) {
     Impl& m = *impl_;
     ENetEvent ev;
-    while (enet_host_service(m.host, &ev, 0) > 0) {
+    // A datagram larger than ENet's buffer (a 64 KB one) makes a service call
+    // fail (-1) before the filter sees it: counted, and the next one read,
+    // so a flood of them cannot hold the queue behind it.
+    for (int budget = 0; budget < 65536; ++budget) {
+        const int got = enet_host_service(m.host, &ev, 0);
+        if (got < 0) {
+            ++m.stats.oversized;
+            continue;
+        }
+        if (got == 0) break;
         e = Event{};
         switch (ev.type) {
             case ENET_EVENT_TYPE_CONNECT: {

@@ -13,6 +13,10 @@ the host listens; "{port}" in any ARGS is the host's port. Checks:
   --expect-min-rollbacks N  every playing peer rolled back at least N times
   --hostile KIND:COUNT      also run the hostile peer (netplay_hostile) against the host
   --no-hash-check ROLE      ROLE's hash is not compared (a leaver's)
+  --expect-text ROLE:REGEX  ROLE's output has a line matching REGEX
+  --hostile-bin PATH        the hostile peer's program
+A raw attacker's "hostile: sent N datagrams" must be matched by at least N
+dropped in the host's count.
 """
 import os
 import re
@@ -35,6 +39,7 @@ def main():
     hostile = []
     hostile_bin = None
     no_hash = set()
+    expect_text = []
     while args:
         a = args.pop(0)
         if a == "--timeout":
@@ -55,6 +60,8 @@ def main():
             hostile.append(args.pop(0))
         elif a == "--hostile-bin":
             hostile_bin = args.pop(0)
+        elif a == "--expect-text":
+            expect_text.append(args.pop(0))
         elif a == "--no-hash-check":
             no_hash.add(args.pop(0))
         else:
@@ -145,6 +152,18 @@ def main():
         print("FAIL: the peers end at different hashes: %s" % hashes)
         ok = False
     host_text = outputs.get("host", "")
+    # Every datagram a raw attacker sent is counted by the host as dropped.
+    sent = sum(int(n) for role, text in outputs.items() if role.startswith("hostile")
+               for n in re.findall(r"^hostile: sent (\d+) datagrams", text, re.M))
+    dropped = re.findall(r"^netplay host: dropped (\d+) ", host_text, re.M)
+    if sent and (not dropped or int(dropped[-1]) < sent):
+        print("FAIL: the host counted %s dropped, the attackers sent %d datagrams" % (dropped[-1] if dropped else "none", sent))
+        ok = False
+    for pattern in expect_text:
+        role, _, regex = pattern.partition(":")
+        if not re.search(regex, outputs.get(role, ""), re.M):
+            print("FAIL: %s's output has no line matching %r" % (role, regex))
+            ok = False
     seats = re.findall(r"^netplay host: seats (.*)$", host_text, re.M)
     for seat, kind in expect_seat:
         line = seats[-1] if seats else ""

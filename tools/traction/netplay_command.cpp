@@ -34,11 +34,13 @@ const char* const kNetplayUsage =
     "  --vehicle V         every car's vehicle (default buggy)\n"
     "  --laps K            laps, 1..100 (default 3)\n"
     "  --ticks T           end after T frames (default: when every car has its laps)\n"
+    "  --spectators N      spectators it takes, 0..16 (default 0: it refuses them)\n"
     "join:\n"
     "  --ai                drive with an AI driver's inputs (default: the car stands)\n"
     "  --join-at TICK      take the car once the host has reached this tick (a late join:\n"
     "                      the host sends the state and places the car)\n"
     "  --spectate          follow the race without a car\n"
+    "  --leave-at FRAME    leave the match at this frame (its car goes on as a bot)\n"
     "  --level L, --vehicle V  load these files for the host's level and vehicle\n"
     "both:\n"
     "  --ai                (host too) the host's car driven by an AI driver\n";
@@ -95,6 +97,8 @@ int hostCommand(ArgCursor& arg) {
             port_file = arg.value();
         } else if (a == "--ai") {
             o.driver = netplay::LocalDriver::Ai;
+        } else if (a == "--spectators") {
+            o.spectators = static_cast<int>(parseInteger(a, arg.value(), 0, 16));
         } else {
             throw UsageError("unknown option \"" + a + "\"");
         }
@@ -102,7 +106,7 @@ int hostCommand(ArgCursor& arg) {
     if (!port_given) throw UsageError("host needs --port P");
     if (shape.players == 0) throw UsageError("host needs --players N");
     if (shape.seats() > netplay::kMaxSeats) throw UsageError("--players and --bots: at most 8 seats in all");
-    if (o.join_at != 0 || o.spectator) throw UsageError("--join-at and --spectate are for join");
+    if (o.join_at != 0 || o.spectator || o.leave_at != 0) throw UsageError("--join-at, --leave-at and --spectate are for join");
     netplay::MatchDef match;
     try {
         match = loadNetplayMatch(o, shape);

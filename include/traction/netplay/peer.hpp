@@ -58,6 +58,7 @@ struct PeerOptions {
     std::uint16_t port = 0;          ///< 0: any free one (port() says which)
     std::string level_ref = "city", vehicle_ref = "buggy";  ///< as the clients load them
     std::uint32_t ticks = 0;         ///< the match's length; 0: until every car has its laps
+    int spectators = 0;              ///< spectators the host takes (each gets the state)
     /// Start once every player seat is taken and ready (headless); false:
     /// when start() is called (the window's Enter).
     bool auto_start = true;
@@ -65,6 +66,7 @@ struct PeerOptions {
     std::string host = "127.0.0.1";
     bool spectator = false;
     std::uint32_t join_at = 0;       ///< take the car once the host is at this tick (0: at once)
+    std::uint32_t leave_at = 0;      ///< leave the match at this frame (tests; 0: stay to the end)
 };
 
 enum class Phase { Connecting, Lobby, Running, Finished, Failed };

@@ -44,9 +44,9 @@ private:
     double first_frame_ = 0.0, waited_frames_ = 0.0;
 };
 
-/// The input delay a round trip asks for, frames: the one-way time in whole
-/// frames, rounded, so that an input mostly arrives by the frame it is
-/// played at; at most max_delay. A star's two clients are two legs apart:
+/// The input delay a round trip asks for, frames: the whole frames that hold
+/// the one-way time, so that an input arrives by the frame it is played at
+/// from a host to a client; at most max_delay. A star's two clients are two legs apart:
 /// the host gives the largest of its clients' round trips.
 std::uint32_t inputDelayFor(double rtt_ms, double frame_ms, std::uint32_t max_delay);
 
