@@ -177,13 +177,13 @@ if(TRACTION_BUILD_NETPLAY)
 
   find_package(Python3 COMPONENTS Interpreter REQUIRED)
   set(netplay_match ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/netplay/run_match.py $<TARGET_FILE:traction_cli>)
-  set(netplay_link --fast --link-delay-ms 80 --link-jitter-ms 20 --link-loss 0.05)
+  set(netplay_link "--fast --link-delay-ms 80 --link-jitter-ms 20 --link-loss 0.05")
   # The issue's match: a host and two joiners, three players and a bot; the
   # second joiner comes at tick 600 and takes a car; 80 ± 20 ms, 5 % loss.
   add_test(NAME netplay.late_joiner COMMAND ${netplay_match} --timeout 80
     --host "--players 3 --bots 1 --ticks 1800 --fast --ai"
     --join "--ai ${netplay_link} --seed 1"
-    --join "@0.3 --ai --join-at 600 ${netplay_link} --seed 2"
+    --join "@0.3 --ai --join-at 600 --verbose ${netplay_link} --seed 2"
     --expect-min-rollbacks 1 --expect-seat 4:bot
     --expect-text "join2:restored the host's state of tick")
   # Eight cars from four processes: four players and four bots.
@@ -199,5 +199,37 @@ if(TRACTION_BUILD_NETPLAY)
     --join "--ai ${netplay_link} --seed 6"
     --join "@0.3 --ai --leave-at 700 ${netplay_link} --seed 7"
     --no-hash-check join2 --expect-seat 3:bot)
-  set_tests_properties(netplay.late_joiner netplay.eight_cars netplay.leaver_becomes_bot PROPERTIES LABELS netplay TIMEOUT 100)
+  # Hostile peers (issue 37, point 8; ../shared/hardening/v3/netplay's attacks
+  # on the new layer): datagrams from a process with no connection, each
+  # counted as dropped; messages out of place and refused handshakes over a
+  # real connection; a player that forges other seats' inputs, tokens and the
+  # host's messages; and a flood while a joiner dies: the host still hears its
+  # silence and its car goes on as a bot. Every honest peer ends at one hash.
+  set(netplay_hostile_run --hostile-bin $<TARGET_FILE:netplay_hostile>)
+  add_test(NAME netplay.hostile_datagrams COMMAND ${netplay_match} --timeout 80 ${netplay_hostile_run}
+    --host "--players 2 --ticks 1500 --fast --ai"
+    --join "--ai ${netplay_link} --seed 8"
+    --hostile garbage:1500 --hostile oversized:200 --hostile bad_header:800 --hostile spoof:800 --hostile forged:800)
+  add_test(NAME netplay.hostile_connection COMMAND ${netplay_match} --timeout 80 ${netplay_hostile_run}
+    --host "--players 2 --ticks 1200 --fast --ai"
+    --join "--ai ${netplay_link} --seed 9"
+    --hostile before_hello:400 --hostile wrong_build:1 --hostile spectator:1
+    "--expect-text" "hostile_wrong_build:^hostile: refused: this build steps the World differently from the host's"
+    "--expect-text" "hostile_spectator:^hostile: refused: this match takes no spectators"
+    "--expect-text" "hostile_spectator:^hostile: got 1 messages"
+    "--expect-text" "host:out of place [1-9][0-9][0-9]")
+  add_test(NAME netplay.hostile_player COMMAND ${netplay_match} --timeout 80 ${netplay_hostile_run}
+    --host "--players 3 --ticks 1500 --fast --ai"
+    --join "--ai ${netplay_link} --seed 10"
+    --hostile player:280
+    "--expect-text" "host:forged [1-9][0-9]*, out of place [1-9]"
+    "--expect-text" "hostile_player:^hostile: played seat [23] and sent 280 forged messages")
+  add_test(NAME netplay.flood_and_silence COMMAND ${netplay_match} --timeout 80 ${netplay_hostile_run}
+    --host "--players 3 --ticks 1500 --fast --ai --silence 1"
+    --join "--ai ${netplay_link} --seed 11"
+    --join "@0.3 --ai --vanish-at 500 ${netplay_link} --seed 12"
+    --hostile flood:400000
+    --expect-exit join2:3 --expect-seat 3:bot)
+  set_tests_properties(netplay.late_joiner netplay.eight_cars netplay.leaver_becomes_bot netplay.hostile_datagrams
+    netplay.hostile_connection netplay.hostile_player netplay.flood_and_silence PROPERTIES LABELS netplay TIMEOUT 100)
 endif()

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <optional>
@@ -32,6 +33,7 @@ constexpr std::uint32_t kSyncEveryFrames = 20;
 constexpr double kMaxSyncAdjust = 30.0;
 /// Round trips the host measures to each client before it chooses the input delay.
 constexpr std::uint32_t kRttSamplesToStart = 8;
+constexpr double kRttWaitMs = 2000.0;
 /// A connection must say Hello within this, wall s (a connection flood).
 constexpr double kHelloWithinS = 3.0;
 /// The lobby goes out this often, wall ms.
@@ -61,7 +63,7 @@ struct Link {
     bool spectator = false, ready = false, loaded = false;
     std::string name;
     std::uint32_t join_at = 0;
-    double connected_wall = 0.0, last_valid_wall = 0.0;
+    double connected_wall = 0.0, last_valid_wall = 0.0, loaded_wall = 0.0;
     RttMeter rtt;
     TimeSync sync;
     std::uint32_t echo_ms = 0;  ///< its clock_ms last heard
@@ -248,6 +250,11 @@ struct Peer::Impl {
         if (!decodeMessage(e.data.data(), e.data.size(), match.seats() > 0 ? match.seats() : kMaxSeats, m, why)) {
             ++dropped.malformed;
             say("dropped a message from " + transport->address(e.connection) + ": " + why);
+            return false;
+        }
+        if (is_host && l.state == Link::State::Hello && m.kind() != Kind::Hello) {
+            ++dropped.out_of_place;  // nothing but a Hello before the Hello
+            say(std::string("dropped a ") + kindName(m.kind()) + " before Hello from " + transport->address(l.conn));
             return false;
         }
         // Hello and Refuse come before a token; a client learns its own from
@@ -528,6 +535,7 @@ struct Peer::Impl {
                 if (r.vehicle_hash != welcome.vehicle_hash)
                     return refuse(l, "your vehicle \"" + welcome.vehicle + "\" differs from the host's (content hash " + hex(r.vehicle_hash) +
                                          ", the host's " + hex(welcome.vehicle_hash) + ")");
+                if (!l.loaded) l.loaded_wall = wallMs();
                 l.loaded = true;
                 l.ready = r.ready;
                 if (session && l.state == Link::State::Lobby) {
@@ -647,8 +655,13 @@ struct Peer::Impl {
                 here = here || (l.seat == s && (l.state == Link::State::Lobby) && l.loaded && l.ready);
             if (!here) return false;
         }
+        // Every client ready, and its round trip measured (or, from one that
+        // does not answer the pings, 2 s of waiting for it).
+        const double now = wallMs();
         for (const auto& [id, l] : links)
-            if (l.state == Link::State::Lobby && (!(l.loaded && l.ready) || l.rtt.samples() < kRttSamplesToStart)) return false;
+            if (l.state == Link::State::Lobby &&
+                (!(l.loaded && l.ready) || (l.rtt.samples() < kRttSamplesToStart && now - l.loaded_wall < kRttWaitMs)))
+                return false;
         return true;
     }
 
@@ -1003,6 +1016,10 @@ struct Peer::Impl {
             playFrames();
             compareHashes();
             clientEnd();
+            if (opt.vanish_at > 0 && session->frame() >= opt.vanish_at) {
+                std::fprintf(stderr, "netplay: vanishing at frame %u (--vanish-at)\n", session->frame());
+                std::_Exit(3);
+            }
             if (opt.leave_at > 0 && phase == Phase::Running && session->frame() >= opt.leave_at) {
                 Link& l = hostLink();
                 sendReliable(l, Leave{});

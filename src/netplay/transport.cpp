@@ -3,6 +3,7 @@
 #include <enet/enet.h>
 
 #include <arpa/inet.h>
+#include <sys/socket.h>
 
 #include <algorithm>
 #include <cstdint>
@@ -98,6 +99,9 @@ struct Transport::Impl {
 
     void configure() {
         host->intercept = &Impl::filter;
+        // Room for bursts (a flood, 64 KB datagrams) before the kernel drops
+        // datagrams nobody has counted.
+        enet_socket_set_option(host->socket, ENET_SOCKOPT_RCVBUF, 4 << 20);
         host->maximumPacketSize = kMaxStateBytes + 1024;
         host->maximumWaitingData = 2 * (kMaxStateBytes + 1024);
         registry()[host] = this;
@@ -148,13 +152,24 @@ bool Transport::poll(Event& e) {
     // A datagram larger than ENet's buffer (a 64 KB one) makes a service call
     // fail (-1) before the filter sees it: counted, and the next one read,
     // so a flood of them cannot hold the queue behind it.
-    for (int budget = 0; budget < 65536; ++budget) {
+    // At most this many calls (each reads up to 256 datagrams) before the
+    // turn goes on: a flood must not keep a peer from its frames and its
+    // silence check (what stays in the socket is read in the next turn).
+    for (int budget = 0; budget < 32; ++budget) {
         const int got = enet_host_service(m.host, &ev, 0);
         if (got < 0) {
             ++m.stats.oversized;
             continue;
         }
-        if (got == 0) break;
+        if (got == 0) {
+            // ENet stops reading at an empty datagram (it takes the 0 bytes
+            // for "nothing there", and that one is gone uncounted: no hook
+            // sees it) and after 256 in one call: while the socket holds
+            // more, read on, so that neither holds back those behind them.
+            char byte = 0;
+            if (::recv(m.host->socket, &byte, 1, MSG_PEEK | MSG_DONTWAIT) < 0) break;
+            continue;
+        }
         e = Event{};
         switch (ev.type) {
             case ENET_EVENT_TYPE_CONNECT: {

@@ -91,9 +91,10 @@ int rawAttack(const char* host, int port, const std::string& kind, std::uint64_t
     Raw raw(host, port);
     for (std::uint64_t i = 0; i < count; ++i) {
         if (kind == "garbage") {
-            raw.send(garbage(rng() % 200));
+            raw.send(garbage(1 + rng() % 200));  // an empty datagram no hook of ENet's sees (transport.cpp)
         } else if (kind == "oversized") {
             raw.send(randomBytes(60000));
+            std::this_thread::sleep_for(std::chrono::milliseconds(4));
         } else if (kind == "bad_header") {
             std::vector<std::uint8_t> b = garbage(4 + rng() % 40);
             const std::uint16_t id = static_cast<std::uint16_t>(8 + rng() % 0xFF0);  // beyond the host's peers
@@ -120,15 +121,19 @@ int rawAttack(const char* host, int port, const std::string& kind, std::uint64_t
             else if (which == 2) raw.send(encoded(0, Hello{kProtocolVersion, determinismIdentity(), false, false, 0, "hijack"}));
             else raw.send(encoded(rng(), Leave{}));
         } else if (kind == "flood") {
-            raw.send(garbage(rng() % 200));
-            continue;  // as fast as it goes
+            raw.send(garbage(rng() % 200));  // empty ones too: they must not stop the host reading
+            if (i % 64 == 63) std::this_thread::sleep_for(std::chrono::microseconds(500));  // ~100,000 a second
+            continue;
         } else {
             std::fprintf(stderr, "netplay_hostile: unknown kind %s\n", kind.c_str());
             return 2;
         }
         pace(i);
     }
-    std::printf("hostile: sent %llu datagrams of %s\n", static_cast<unsigned long long>(raw.sent), kind.c_str());
+    // A flood's datagrams are partly dropped by the kernel before the host
+    // can count them: said apart, not compared.
+    std::printf(kind == "flood" ? "hostile: flooded %llu datagrams of %s\n" : "hostile: sent %llu datagrams of %s\n",
+                static_cast<unsigned long long>(raw.sent), kind.c_str());
     return 0;
 }
 
@@ -186,8 +191,9 @@ int enetAttack(const char* host, int port, const std::string& kind, std::uint64_
         std::printf("hostile: sent %llu messages before any Hello\n", static_cast<unsigned long long>(sent));
         return 0;
     }
-    if (kind == "wrong_build") {
-        say(rel, encoded(0, Hello{kProtocolVersion, determinismIdentity() ^ 1, false, false, 0, "other build"}));
+    if (kind == "wrong_build" || kind == "spectator") {
+        if (kind == "wrong_build") say(rel, encoded(0, Hello{kProtocolVersion, determinismIdentity() ^ 1, false, false, 0, "other build"}));
+        else say(rel, encoded(0, Hello{kProtocolVersion, determinismIdentity(), true, false, 0, "watcher"}));
         service(*t, 1500, &got, &state_bytes);
         for (const Message& m : got)
             if (m.kind() == Kind::Refuse) std::printf("hostile: refused: %s\n", std::get<Refuse>(m.payload).reason.c_str());
@@ -222,7 +228,7 @@ int enetAttack(const char* host, int port, const std::string& kind, std::uint64_
     }
     // Play: neutral inputs for its own seat from what the host acknowledges,
     // and between them the forgeries.
-    std::uint32_t acked = 0, host_frame = 0;
+    std::uint32_t acked = 0, host_frame = 0, host_clock = 0;
     bool started = false;
     std::uint64_t forged = 0;
     bool done = false;
@@ -237,6 +243,7 @@ int enetAttack(const char* host, int port, const std::string& kind, std::uint64_
             if (m.kind() != Kind::Inputs) continue;
             const Inputs& in = std::get<Inputs>(m.payload);
             host_frame = in.frame;
+            host_clock = in.clock_ms;
             for (const Ack& a : in.acks)
                 if (a.seat == seat && a.known != 0xFFFFFFFFu) acked = std::max(acked, a.known);
         }
@@ -244,6 +251,7 @@ int enetAttack(const char* host, int port, const std::string& kind, std::uint64_
         Inputs mine;
         mine.frame = host_frame;
         mine.clock_ms = 1;
+        mine.echo_ms = host_clock;  // answers the host's pings, as a player does
         if (started) {
             InputBlock b{static_cast<std::uint8_t>(seat), acked, {}};
             for (std::uint32_t f = acked; f < host_frame + 8 && b.inputs.size() < kMaxInputsPerBlock; ++f) b.inputs.push_back(WireInput{});
@@ -295,7 +303,7 @@ int main(int argc, char** argv) {
     const std::uint64_t count = std::strtoull(argv[4], nullptr, 10);
     const int port = std::atoi(argv[2]);
     try {
-        if (kind == "before_hello" || kind == "wrong_build" || kind == "player") return enetAttack(argv[1], port, kind, count);
+        if (kind == "before_hello" || kind == "wrong_build" || kind == "spectator" || kind == "player") return enetAttack(argv[1], port, kind, count);
         return rawAttack(argv[1], port, kind, count);
     } catch (const std::exception& e) {
         std::fprintf(stderr, "netplay_hostile: %s\n", e.what());

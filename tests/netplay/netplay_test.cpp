@@ -253,8 +253,12 @@ TEST(NetplayRollback, EndsAtTheStraightRunsHash) {
         if (f % 10 == 0) {
             for (; given2 < f && given2 < n; ++given2) s.addInput(2, given2, scripted(2, given2));
         }
-        if (f == 195) ASSERT_EQ(s.addEvent(join), RollbackSession::Take::Taken);
-        if (f == 305) ASSERT_EQ(s.addEvent(leave), RollbackSession::Take::Taken);  // after its frame: a rollback
+        if (f == 195) {
+            ASSERT_EQ(s.addEvent(join), RollbackSession::Take::Taken);
+        }
+        if (f == 305) {
+            ASSERT_EQ(s.addEvent(leave), RollbackSession::Take::Taken);  // after its frame: a rollback
+        }
         s.rollbackIfNeeded();
         ASSERT_TRUE(s.canAdvance()) << "frame " << f;
         s.advance();

@@ -41,6 +41,7 @@ const char* const kNetplayUsage =
     "                      the host sends the state and places the car)\n"
     "  --spectate          follow the race without a car\n"
     "  --leave-at FRAME    leave the match at this frame (its car goes on as a bot)\n"
+    "  --vanish-at FRAME   stop dead at this frame, telling no one (tests: exit 3)\n"
     "  --level L, --vehicle V  load these files for the host's level and vehicle\n"
     "both:\n"
     "  --ai                (host too) the host's car driven by an AI driver\n";
@@ -106,7 +107,7 @@ int hostCommand(ArgCursor& arg) {
     if (!port_given) throw UsageError("host needs --port P");
     if (shape.players == 0) throw UsageError("host needs --players N");
     if (shape.seats() > netplay::kMaxSeats) throw UsageError("--players and --bots: at most 8 seats in all");
-    if (o.join_at != 0 || o.spectator || o.leave_at != 0) throw UsageError("--join-at, --leave-at and --spectate are for join");
+    if (o.join_at != 0 || o.spectator || o.leave_at != 0 || o.vanish_at != 0) throw UsageError("--join-at, --leave-at, --vanish-at and --spectate are for join");
     netplay::MatchDef match;
     try {
         match = loadNetplayMatch(o, shape);

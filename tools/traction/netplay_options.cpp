@@ -74,6 +74,8 @@ bool parseNetplayOption(const std::string& a, ArgCursor& arg, netplay::PeerOptio
         o.join_at = static_cast<std::uint32_t>(parseInteger(a, value(), 0, 216000));
     } else if (a == "--leave-at") {
         o.leave_at = static_cast<std::uint32_t>(parseInteger(a, value(), 1, 216000));
+    } else if (a == "--vanish-at") {
+        o.vanish_at = static_cast<std::uint32_t>(parseInteger(a, value(), 1, 216000));
     } else if (a == "--spectate") {
         o.spectator = true;
     } else {
