@@ -647,14 +647,7 @@ struct Peer::Impl {
     }
 
     bool mayStart() const {
-        if (session) return false;
-        if (!opt.auto_start) return start_requested;
-        for (int s = 1; s < match.players; ++s) {
-            bool here = false;
-            for (const auto& [id, l] : links)
-                here = here || (l.seat == s && (l.state == Link::State::Lobby) && l.loaded && l.ready);
-            if (!here) return false;
-        }
+        if (session || phase != Phase::Lobby) return false;
         // Every client ready, and its round trip measured (or, from one that
         // does not answer the pings, 2 s of waiting for it).
         const double now = wallMs();
@@ -662,6 +655,14 @@ struct Peer::Impl {
             if (l.state == Link::State::Lobby &&
                 (!(l.loaded && l.ready) || (l.rtt.samples() < kRttSamplesToStart && now - l.loaded_wall < kRttWaitMs)))
                 return false;
+        // A window's host starts when asked (the seats still open take late joiners);
+        // a headless one when every player seat is taken.
+        if (!opt.auto_start) return start_requested;
+        for (int s = 1; s < match.players; ++s) {
+            bool here = false;
+            for (const auto& [id, l] : links) here = here || (l.seat == s && l.state == Link::State::Lobby);
+            if (!here) return false;
+        }
         return true;
     }
 

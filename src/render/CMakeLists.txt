@@ -27,6 +27,7 @@ add_library(traction_render STATIC
   play_window.cpp
   png_file.cpp
   polygon_fill.cpp
+  race_window.cpp
   plot_frame.cpp
   plots.cpp
   racing_line_picture.cpp

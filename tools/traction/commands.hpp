@@ -116,5 +116,9 @@ int exportTiledCommand(const Args& args);
 /// `traction netplay host|join ...`: a race over UDP with rollback, headless
 /// (docs/netplay.md); exit 1 on a desync or a failed match, 2 on bad input or a refusal.
 int netplayCommand(const Args& args);
+/// Whether `traction play`'s arguments ask for a network race (--host, --join),
+/// and that race in a window (play_netplay.cpp).
+bool isNetplayPlay(const Args& args);
+int playNetplay(const Args& args);
 
 }  // namespace traction::cli

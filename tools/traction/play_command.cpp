@@ -47,6 +47,11 @@ const char* const kPlayUsage =
     "  --screenshot PNG    save the last frame when the window closes\n"
     "  --ticks N           quit after N ticks, one tick per frame (repeatable runs)\n"
     "  --script EVENTS     inject keys: TICK:down|up:KEY,... e.g. 0:down:Up,120:up:Up\n"
+    "a network race (docs/netplay.md): traction play [LEVEL] --host PORT [--players N]\n"
+    "  [--bots B] [--laps K] [--ticks T] [--vehicle V] ..., or traction play --join HOST:PORT;\n"
+    "  the lobby line shows who is connected, their ping and who is ready: Enter (a\n"
+    "  controller's A) is ready, and starts the race on the host; traction netplay --help\n"
+    "  has the match's options, --screenshot-at TICK:PNG saves a frame of the race\n"
     "keys: arrows/WASD drive, Space handbrake, Q reverse (or shift down), E drive\n"
     "      (or shift up), +/- zoom, C camera, M minimap, F fps, R restart, Esc quit;\n"
     "      a game controller works too\n";
@@ -56,6 +61,9 @@ namespace {
 }  // namespace
 
 int playCommand(const Args& args) {
+#ifndef TRACTION_NO_NETPLAY
+    if (isNetplayPlay(args)) return playNetplay(args);
+#endif
     std::string level_arg, vehicle = "buggy", opponent_vehicle, record;
     int spawn = 0, opponents = 0, laps = 3;
     double skill = 1.0;
