@@ -6,6 +6,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "traction/driver_set.hpp"
 #include "traction/ground.hpp"
 #include "traction/level_io.hpp"
 #include "traction/race.hpp"
@@ -17,11 +18,11 @@ namespace traction::netplay {
 
 namespace {
 
-// The bytes of a RaceGame (docs/netplay.md, "What is state"): "TNPG", a
-// version, the seats (kind, car id), then the World's state bytes and
-// each bot's driver state.
+// The race's part of a RaceGame's bytes (docs/netplay.md, "What is
+// state"), the extension of the World's state bytes: "TNPG", a version,
+// the seats (kind, car id), the bots' drivers.
 constexpr std::uint32_t kGameMagic = 0x47504E54u;  // "TNPG"
-constexpr std::uint8_t kGameVersion = 1;
+constexpr std::uint8_t kGameVersion = 2;
 // A joiner's car goes where no other car is within this, m.
 constexpr double kClearRadius = 8.0;
 
@@ -81,14 +82,15 @@ std::uint64_t determinismIdentity() {
 struct RaceGame::Impl {
     MatchDef match;
     std::shared_ptr<const RaceCourse> course;
+    std::shared_ptr<CourseCache> courses;
     std::vector<Pose> grid;  ///< seat order, then more spots for joiners
     std::unique_ptr<World> world;
     std::vector<SeatState> seats;
-    std::vector<std::optional<RaceDriver>> drivers;  ///< a bot seat's
+    DriverSet bots;  ///< the bot seats' drivers, state like the World
     struct Slot {
         WorldSnapshot world;
         std::vector<SeatState> seats;
-        std::vector<std::optional<RaceDriver>> drivers;
+        DriverSet bots;
     };
     std::vector<Slot> slots;
 
@@ -97,13 +99,15 @@ struct RaceGame::Impl {
         if (match.players < 1 || match.seats() > kMaxSeats)
             throw std::invalid_argument("netplay: " + std::to_string(match.seats()) + " seats, 1 to " + std::to_string(kMaxSeats));
         course = match.course ? match.course : computeCourse(*match.level, *match.vehicle);
+        courses = std::make_shared<CourseCache>(match.level);
+        courses->add(course);
+        bots = DriverSet(courses);
         grid = gridPoses(*match.level, course->line, *match.vehicle, match.seats() + kMaxSeats);
         WorldConfig config;
         config.tick_hz = match.tick_hz;
         config.neutral_saves = true;
         world = std::make_unique<World>(match.level, config);
         seats.assign(static_cast<std::size_t>(match.seats()), SeatState{});
-        drivers.resize(seats.size());
     }
 
     void addCar(int seat, SeatKind kind, const Pose& pose) {
@@ -112,17 +116,12 @@ struct RaceGame::Impl {
         s.car = world->addVehicle(match.vehicle, pose);
         s.kind = kind;
         if (kind == SeatKind::Bot) makeDriver(seat);
-        seeEveryone();
+        bots.setRivals(world->vehicles());
     }
     void makeDriver(int seat) {
         RaceDriverConfig c;
         c.seed = 1000 + static_cast<std::uint64_t>(seat);
-        drivers[static_cast<std::size_t>(seat)].emplace(course, c);
-    }
-    void seeEveryone() {
-        const std::vector<VehicleId> all = world->vehicles();
-        for (auto& d : drivers)
-            if (d) d->setRivals(all);
+        bots.add(seats[static_cast<std::size_t>(seat)].car, course, c);
     }
     void apply(const SeatEvent& e) {
         const int seat = e.seat;
@@ -135,7 +134,7 @@ struct RaceGame::Impl {
                 if (s.car == 0 || s.kind == SeatKind::Bot) return;
                 s.kind = SeatKind::Bot;
                 makeDriver(seat);
-                seeEveryone();
+                bots.setRivals(world->vehicles());
                 break;
             }
         }
@@ -163,14 +162,11 @@ void RaceGame::step(const FrameInput& in) {
     for (const SeatEvent& e : in.events) m.apply(e);
     for (std::size_t s = 0; s < m.seats.size(); ++s) {
         const SeatState& seat = m.seats[s];
-        if (seat.car == 0) continue;
-        if (seat.kind == SeatKind::Bot) {
-            // What a bot does is what its driver makes of the state, on every peer alike.
-            m.world->setInput(seat.car, expand(quantize(m.drivers[s]->drive(*m.world, seat.car))));
-        } else {
+        if (seat.car != 0 && seat.kind == SeatKind::Player)
             m.world->setInput(seat.car, expand(s < in.seats.size() ? in.seats[s] : WireInput{}));
-        }
     }
+    // What a bot does is what its driver makes of the state, on every peer alike.
+    m.bots.drive(*m.world);
     m.world->step();
 }
 
@@ -179,12 +175,7 @@ void RaceGame::save(std::size_t slot) {
     Impl::Slot& k = m.slots.at(slot);
     k.world = m.world->saveState();
     k.seats = m.seats;
-    k.drivers.resize(m.drivers.size());
-    for (std::size_t i = 0; i < m.drivers.size(); ++i) {
-        if (!m.drivers[i]) k.drivers[i].reset();
-        else if (k.drivers[i]) *k.drivers[i] = *m.drivers[i];  // keeps its buffers
-        else k.drivers[i].emplace(*m.drivers[i]);
-    }
+    k.bots = m.bots;
 }
 
 void RaceGame::restore(std::size_t slot) {
@@ -193,33 +184,32 @@ void RaceGame::restore(std::size_t slot) {
     if (k.world.empty()) throw std::logic_error("netplay: restore of an empty slot");
     m.world->restoreState(k.world);
     m.seats = k.seats;
-    for (std::size_t i = 0; i < m.drivers.size(); ++i) {
-        if (!k.drivers[i]) m.drivers[i].reset();
-        else if (m.drivers[i]) *m.drivers[i] = *k.drivers[i];
-        else m.drivers[i].emplace(*k.drivers[i]);
-    }
+    m.bots = k.bots;
 }
 
 std::vector<std::uint8_t> RaceGame::saveBytes() const {
+    // The World's state bytes with the race's part as their extension:
+    // "TNPG", a version, the seats (kind, car id), the bots (DriverSet bytes).
     const Impl& m = *impl_;
-    std::vector<std::uint8_t> out;
-    putU32(out, kGameMagic);
-    out.push_back(kGameVersion);
-    out.push_back(static_cast<std::uint8_t>(m.seats.size()));
+    std::vector<std::uint8_t> ext;
+    putU32(ext, kGameMagic);
+    ext.push_back(kGameVersion);
+    ext.push_back(static_cast<std::uint8_t>(m.seats.size()));
     for (const SeatState& s : m.seats) {
-        out.push_back(static_cast<std::uint8_t>(s.kind));
-        putU32(out, s.car);
+        ext.push_back(static_cast<std::uint8_t>(s.kind));
+        putU32(ext, s.car);
     }
-    const std::vector<std::uint8_t> world = m.world->saveStateBytes();
-    putU32(out, static_cast<std::uint32_t>(world.size()));
-    out.insert(out.end(), world.begin(), world.end());
-    return out;
+    m.bots.saveBytes(ext);
+    return m.world->saveStateBytes(ext);
 }
 
 void RaceGame::restoreBytes(const std::vector<std::uint8_t>& bytes) {
     Impl& m = *impl_;
-    ByteReader r{bytes};
-    if (r.u32() != kGameMagic) throw std::invalid_argument("netplay game state: not TNPG bytes");
+    // Everything checked before anything changes: the World's header and
+    // checksum, the race's part, the seats' cars in the bytes.
+    const std::vector<std::uint8_t> ext = World::stateBytesExtension(bytes.data(), bytes.size());
+    ByteReader r{ext};
+    if (ext.size() < 4 || r.u32() != kGameMagic) throw std::invalid_argument("netplay game state: the World's bytes carry no race (no TNPG extension)");
     if (r.u8() != kGameVersion) throw std::invalid_argument("netplay game state: another version");
     const std::size_t n = r.u8();
     if (n != m.seats.size())
@@ -231,22 +221,23 @@ void RaceGame::restoreBytes(const std::vector<std::uint8_t>& bytes) {
         s.kind = static_cast<SeatKind>(kind);
         s.car = r.u32();
     }
-    const std::size_t world_size = r.u32();
-    r.need(world_size);
-    if (r.at + world_size != bytes.size()) throw std::invalid_argument("netplay game state: bytes after the World's");
-    m.world->restoreStateBytes(bytes.data() + r.at, world_size);
-    const std::vector<VehicleId> cars = m.world->vehicles();
-    for (const SeatState& s : seats) {
-        const bool has = s.car != 0 && std::find(cars.begin(), cars.end(), s.car) != cars.end();
+    const std::vector<World::StateBytesCar> cars = m.world->stateBytesCars(bytes.data(), bytes.size());
+    std::size_t bot_seats = 0;
+    for (std::size_t i = 0; i < seats.size(); ++i) {
+        const SeatState& s = seats[i];
+        bool has = false;
+        for (const World::StateBytesCar& c : cars) has = has || c.id == s.car;
         if ((s.car != 0) != has || (s.car == 0) != (s.kind == SeatKind::Open))
-            throw std::invalid_argument("netplay game state: a seat's car is not in the World");
+            throw std::invalid_argument("netplay game state: seat " + std::to_string(i + 1) + "'s car is not in the World's bytes");
+        for (std::size_t j = 0; j < i; ++j)
+            if (s.car != 0 && seats[j].car == s.car) throw std::invalid_argument("netplay game state: two seats with one car");
+        bot_seats += s.kind == SeatKind::Bot;
     }
+    // The World, then the drivers (DriverSet checks its part first and leaves both as they were on a refusal).
+    m.bots.restoreStateBytes(*m.world, bytes.data(), bytes.size(), ext.data() + r.at, ext.size() - r.at);
+    if (m.bots.size() != bot_seats) throw std::invalid_argument("netplay game state: the bots are not the bot seats'");
     m.seats = std::move(seats);
-    for (std::size_t i = 0; i < m.seats.size(); ++i) {
-        m.drivers[i].reset();
-        if (m.seats[i].kind == SeatKind::Bot) m.makeDriver(static_cast<int>(i));
-    }
-    m.seeEveryone();
+    m.bots.setRivals(m.world->vehicles());
 }
 
 std::uint64_t RaceGame::hash() const {

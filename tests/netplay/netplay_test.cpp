@@ -314,6 +314,39 @@ TEST(NetplayGame, StateBytesRestoreToTheSameHash) {
     EXPECT_EQ(b.hash(), a.hash());  // unchanged by the refusals
 }
 
+// A late joiner's start: the bytes of a race with bots restore into an
+// empty race of the match and both go on to the same hash (the drivers
+// come with the World, issue 31's DriverSet in the extension).
+TEST(NetplayGame, BotsComeWithTheStateBytes) {
+    const MatchDef match = cityMatch(2, 2);
+    RaceGame a(match, {true, true}, 4);
+    auto play = [](RaceGame& g, std::uint32_t from, std::uint32_t to) {
+        for (std::uint32_t f = from; f < to; ++f) {
+            FrameInput in;
+            in.seats = {scripted(0, f), scripted(1, f), WireInput{}, WireInput{}};
+            if (f == 150) in.events.push_back(SeatEvent{0, 150, SeatEvent::Type::ToBot, 1, 0, 0, 0});
+            g.step(in);
+        }
+    };
+    play(a, 0, 240);
+    RaceGame b(match, 4);
+    b.restoreBytes(a.saveBytes());
+    EXPECT_EQ(b.hash(), a.hash());
+    EXPECT_EQ(b.seats()[1].kind, SeatKind::Bot);
+    play(a, 240, 480);
+    play(b, 240, 480);
+    EXPECT_EQ(b.hash(), a.hash());
+    // The World's own bytes (no race in them) are refused by name.
+    RaceGame c(match, 4);
+    const std::vector<std::uint8_t> world_only = a.world().saveStateBytes();
+    try {
+        c.restoreBytes(world_only);
+        ADD_FAILURE() << "restored";
+    } catch (const std::invalid_argument& e) {
+        EXPECT_STREQ(e.what(), "netplay game state: the World's bytes carry no race (no TNPG extension)");
+    }
+}
+
 TEST(NetplayGame, TheIdentitiesOfWhatPeersMustShare) {
     const MatchDef match = cityMatch(2, 0);
     EXPECT_EQ(contentHash(*match.level), contentHash(loadLevel("city")));
