@@ -1,4 +1,4 @@
-// A GGPO frame where examples/netplay plays it: AI drivers racing on the city
+// A GGPO frame where netplay plays it (docs/netplay.md): AI drivers racing on the city
 // (its walls and bollards, which a neutral save's rebuild makes again every
 // tick), WorldConfig::neutral_saves. Ten seconds into the race, the frame is
 // what a peer does when an input 8 frames old turns out wrong: restore the

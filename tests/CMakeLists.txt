@@ -199,6 +199,14 @@ if(TRACTION_BUILD_NETPLAY)
     --join "--ai ${netplay_link} --seed 6"
     --join "@0.3 --ai --leave-at 700 ${netplay_link} --seed 7"
     --no-hash-check join2 --expect-seat 3:bot)
+  # A desync (a bug one peer has): both sides find it at its frame and dump their states.
+  add_test(NAME netplay.desync_found COMMAND ${netplay_match} --timeout 80
+    --host "--players 2 --ticks 900 --fast --ai"
+    --join "--ai ${netplay_link} --seed 13 --inject-desync-at 300"
+    --expect-exit host:1 --expect-exit join1:1
+    "--expect-text" "host:DESYNC at frame 300: my hash [0-9a-f]+, seat 2's [0-9a-f]+; my state after it dumped to .*desync-tick301-host.state"
+    "--expect-text" "join1:DESYNC at frame 300: my hash [0-9a-f]+, the host's [0-9a-f]+; my state after it dumped to .*desync-tick301-seat2.state"
+    "--expect-text" "host:^netplay host: desync dump .*desync-tick301-host.state")
   # Hostile peers (issue 37, point 8; ../shared/hardening/v3/netplay's attacks
   # on the new layer): datagrams from a process with no connection, each
   # counted as dropped; messages out of place and refused handshakes over a
@@ -230,6 +238,6 @@ if(TRACTION_BUILD_NETPLAY)
     --join "@0.3 --ai --vanish-at 500 ${netplay_link} --seed 12"
     --hostile flood:400000
     --expect-exit join2:3 --expect-seat 3:bot)
-  set_tests_properties(netplay.late_joiner netplay.eight_cars netplay.leaver_becomes_bot netplay.hostile_datagrams
+  set_tests_properties(netplay.late_joiner netplay.eight_cars netplay.leaver_becomes_bot netplay.desync_found netplay.hostile_datagrams
     netplay.hostile_connection netplay.hostile_player netplay.flood_and_silence PROPERTIES LABELS netplay TIMEOUT 100)
 endif()

@@ -93,6 +93,7 @@ struct RaceGame::Impl {
         DriverSet bots;
     };
     std::vector<Slot> slots;
+    std::uint32_t desync_at = 0;  ///< 0: none
 
     Impl(MatchDef m, std::size_t n) : match(std::move(m)), slots(n) {
         if (!match.level || !match.vehicle) throw std::invalid_argument("netplay: a match needs a level and a vehicle");
@@ -167,6 +168,10 @@ void RaceGame::step(const FrameInput& in) {
     }
     // What a bot does is what its driver makes of the state, on every peer alike.
     m.bots.drive(*m.world);
+    if (m.desync_at != 0 && m.world->tick() == m.desync_at) {
+        const std::vector<VehicleId> cars = m.world->vehicles();
+        if (!cars.empty()) m.world->applyImpulse(cars.front(), {0.0, 3000.0});
+    }
     m.world->step();
 }
 
@@ -288,6 +293,8 @@ bool RaceGame::allFinished() const {
     }
     return any;
 }
+
+void RaceGame::injectDesyncAt(std::uint32_t frame) { impl_->desync_at = frame; }
 
 std::vector<int> RaceGame::checkpointsPassed() const {
     const Impl& m = *impl_;

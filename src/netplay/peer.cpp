@@ -43,6 +43,10 @@ constexpr double kFinWaitS = 5.0;
 /// A match without --ticks ends by laps, or after this many frames at most.
 constexpr std::uint32_t kMaxMatchTicks = 60u * 60u * 60u;
 
+/// Saves kept: the barrier's and 32 more, so that a desync found when the
+/// other side's hash comes (a round trip later) still has the tick to dump.
+std::size_t slotsFor(std::uint32_t max_prediction) { return max_prediction + 32; }
+
 double wallMs() {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
@@ -124,7 +128,7 @@ struct Peer::Impl {
 
     Impl(const PeerOptions& o) : opt(o), clock(o.clock_speed), max_prediction(o.max_prediction) {
         start_wall = wallMs();
-        slots = max_prediction + 4;
+        slots = slotsFor(max_prediction);
     }
 
     // ---- output ----
@@ -680,6 +684,7 @@ struct Peer::Impl {
         for (int s = 0; s < match.seats(); ++s)
             if (starting[static_cast<std::size_t>(s)] || s >= match.players) mask = static_cast<std::uint8_t>(mask | (1u << s));
         game = std::make_unique<RaceGame>(match, starting, slots);
+        if (opt.inject_desync_at > 0) game->injectDesyncAt(opt.inject_desync_at);
         initial_hash = game->hash();
         session = std::make_unique<RollbackSession>(*game, match.seats(), max_prediction, slots);
         makeAi();
@@ -863,7 +868,7 @@ struct Peer::Impl {
                 const Start& st = std::get<Start>(m.payload);
                 input_delay = st.input_delay;
                 max_prediction = st.max_prediction;
-                slots = max_prediction + 4;
+                slots = slotsFor(max_prediction);
                 std::vector<bool> starting(static_cast<std::size_t>(match.seats()));
                 for (int s = 0; s < match.seats(); ++s) starting[static_cast<std::size_t>(s)] = (st.starting >> s) & 1u;
                 if (!starting[0] || (my_seat >= 0 && !starting[static_cast<std::size_t>(my_seat)])) {
@@ -871,6 +876,7 @@ struct Peer::Impl {
                     return;
                 }
                 game = std::make_unique<RaceGame>(match, starting, slots);
+                if (opt.inject_desync_at > 0) game->injectDesyncAt(opt.inject_desync_at);
                 initial_hash = game->hash();
                 session = std::make_unique<RollbackSession>(*game, match.seats(), max_prediction, slots);
                 beginPlaying(l, 0, 0);
@@ -885,7 +891,7 @@ struct Peer::Impl {
                 const State& st = std::get<State>(m.payload);
                 input_delay = st.input_delay;
                 max_prediction = st.max_prediction;
-                slots = max_prediction + 4;
+                slots = slotsFor(max_prediction);
                 auto g = std::make_unique<RaceGame>(match, slots);
                 try {
                     g->restoreBytes(st.bytes);

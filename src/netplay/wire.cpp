@@ -79,18 +79,9 @@ public:
         if ((in.flags & 6) == 6) fail("an input shifts up and down at once");
         return in;
     }
-    std::string text8(std::size_t most, const char* field) {
-        const std::size_t n = u8();
-        if (n > most) fail(std::string(field) + " is " + std::to_string(n) + " bytes, at most " + std::to_string(most));
-        need(n);
-        std::string s(reinterpret_cast<const char*>(data_ + at_), n);
-        at_ += n;
-        for (char c : s)
-            if (c < 0x20 || c > 0x7e) fail(std::string(field) + " has a byte that is not printable ASCII");
-        return s;
-    }
-    std::string text16(std::size_t most, const char* field) {
-        const std::size_t n = u16();
+    /// Printable ASCII text after its length (a u8, or a u16 when `wide`).
+    std::string text(bool wide, std::size_t most, const char* field) {
+        const std::size_t n = wide ? u16() : u8();
         if (n > most) fail(std::string(field) + " is " + std::to_string(n) + " bytes, at most " + std::to_string(most));
         need(n);
         std::string s(reinterpret_cast<const char*>(data_ + at_), n);
@@ -253,10 +244,10 @@ Payload decodePayload(Kind kind, Reader& r, int seats) {
             h.spectator = (flags & 1) != 0;
             h.ai = (flags & 2) != 0;
             h.join_at = r.u32();
-            h.name = r.text8(kMaxNameBytes, "the name");
+            h.name = r.text(false, kMaxNameBytes, "the name");
             return h;
         }
-        case Kind::Refuse: return Refuse{r.text16(kMaxReasonBytes, "the reason")};
+        case Kind::Refuse: return Refuse{r.text(true, kMaxReasonBytes, "the reason")};
         case Kind::Welcome: {
             Welcome m;
             m.seat = r.u8();
@@ -264,8 +255,8 @@ Payload decodePayload(Kind kind, Reader& r, int seats) {
             m.players = r.u8();
             m.laps = r.u16();
             m.ticks = r.u32();
-            m.level = r.text8(kMaxRefBytes, "the level's name");
-            m.vehicle = r.text8(kMaxRefBytes, "the vehicle's name");
+            m.level = r.text(false, kMaxRefBytes, "the level's name");
+            m.vehicle = r.text(false, kMaxRefBytes, "the vehicle's name");
             m.level_hash = r.u64();
             m.vehicle_hash = r.u64();
             const std::uint8_t running = r.u8();
@@ -290,7 +281,7 @@ Payload decodePayload(Kind kind, Reader& r, int seats) {
                 s.connected = (flags & 1) != 0;
                 s.ready = (flags & 2) != 0;
                 s.ping_ms = r.u16();
-                s.name = r.text8(kMaxNameBytes, "a seat's name");
+                s.name = r.text(false, kMaxNameBytes, "a seat's name");
                 m.seats.push_back(std::move(s));
             }
             return m;

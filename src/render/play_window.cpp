@@ -10,6 +10,7 @@
 
 #include "canvas_impl.hpp"
 #include "gamepads.hpp"
+#include "window_setup.hpp"
 #include "traction/render/play_overlay.hpp"
 #include "traction/render/scene_renderer.hpp"
 
@@ -37,15 +38,43 @@ bool envSet(const char* name) {
     return v && *v;
 }
 
-struct Window {
-    SDL_Window* window = nullptr;
-    ~Window() {
-        if (window) SDL_DestroyWindow(window);
-        SDL_Quit();
-    }
-};
-
 }  // namespace
+
+SdlWindow::~SdlWindow() {
+    if (window) SDL_DestroyWindow(window);
+    SDL_Quit();
+}
+
+bool openWindow(SdlWindow& w, const std::string& title, int width, int height, std::string& error) {
+    if (!displayAvailable()) {
+        error = "no display: neither DISPLAY nor WAYLAND_DISPLAY is set (for a run without one, "
+                "set SDL_VIDEODRIVER=dummy or offscreen)";
+        return false;
+    }
+    if (SDL_Init(SDL_INIT_VIDEO) != 0) {
+        error = std::string("no display: SDL video does not start: ") + SDL_GetError();
+        return false;
+    }
+    w.window = SDL_CreateWindow(title.c_str(), SDL_WINDOWPOS_CENTERED, SDL_WINDOWPOS_CENTERED, width, height, 0);
+    if (!w.window) {
+        error = std::string("no display: cannot open a window: ") + SDL_GetError();
+        return false;
+    }
+    return true;
+}
+
+void pushScriptedKeys(const std::vector<ScriptedKey>& script, std::size_t& next, std::uint64_t frame, SDL_Window* window) {
+    while (next < script.size() && script[next].tick <= frame) {
+        const ScriptedKey& k = script[next++];
+        SDL_Event e{};
+        e.type = k.down ? SDL_KEYDOWN : SDL_KEYUP;
+        e.key.state = k.down ? SDL_PRESSED : SDL_RELEASED;
+        e.key.windowID = SDL_GetWindowID(window);
+        e.key.keysym.sym = SDL_GetKeyFromName(k.key.c_str());
+        e.key.keysym.scancode = SDL_GetScancodeFromKey(e.key.keysym.sym);
+        SDL_PushEvent(&e);
+    }
+}
 
 std::vector<ScriptedKey> parseKeyScript(const std::string& text) {
     std::vector<ScriptedKey> out;
@@ -94,24 +123,9 @@ bool displayAvailable() {
 }
 
 int runPlayWindow(PlaySession& session, const PlayWindowOptions& options, std::string& error) {
-    if (!displayAvailable()) {
-        error = "no display: neither DISPLAY nor WAYLAND_DISPLAY is set (for a run without one, "
-                "set SDL_VIDEODRIVER=dummy or offscreen)";
-        return 2;
-    }
-    if (SDL_Init(SDL_INIT_VIDEO) != 0) {
-        error = std::string("no display: SDL video does not start: ") + SDL_GetError();
-        SDL_Quit();
-        return 2;
-    }
-    Window w;
+    SdlWindow w;
+    if (!openWindow(w, options.title, options.width, options.height, error)) return 2;
     Gamepads pads;
-    w.window = SDL_CreateWindow(options.title.c_str(), SDL_WINDOWPOS_CENTERED, SDL_WINDOWPOS_CENTERED,
-                                options.width, options.height, 0);
-    if (!w.window) {
-        error = std::string("no display: cannot open a window: ") + SDL_GetError();
-        return 2;
-    }
 
     SceneOptions so;
     so.width = options.width;
@@ -150,16 +164,7 @@ int runPlayWindow(PlaySession& session, const PlayWindowOptions& options, std::s
     Uint64 last_frame = last;
     bool quit = false;
     while (!quit) {
-        while (fixed && next_key < options.script.size() && options.script[next_key].tick <= steps) {
-            const ScriptedKey& k = options.script[next_key++];
-            SDL_Event e{};
-            e.type = k.down ? SDL_KEYDOWN : SDL_KEYUP;
-            e.key.state = k.down ? SDL_PRESSED : SDL_RELEASED;
-            e.key.windowID = SDL_GetWindowID(w.window);
-            e.key.keysym.sym = SDL_GetKeyFromName(k.key.c_str());
-            e.key.keysym.scancode = SDL_GetScancodeFromKey(e.key.keysym.sym);
-            SDL_PushEvent(&e);
-        }
+        if (fixed) pushScriptedKeys(options.script, next_key, steps, w.window);
         SDL_Event e;
         while (SDL_PollEvent(&e)) {
             switch (e.type) {

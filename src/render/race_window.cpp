@@ -9,6 +9,7 @@
 
 #include "canvas_impl.hpp"
 #include "gamepads.hpp"
+#include "window_setup.hpp"
 #include "traction/render/palette.hpp"
 #include "traction/render/scene.hpp"
 #include "traction/render/scene_renderer.hpp"
@@ -21,14 +22,6 @@ constexpr Rgba kBand{0, 0, 0, 170};
 constexpr Rgba kText{255, 255, 255, 255};
 // The lines' text scale and the space between them, px.
 constexpr int kTextScale = 2, kLineGap = 4;
-
-struct Window {
-    SDL_Window* window = nullptr;
-    ~Window() {
-        if (window) SDL_DestroyWindow(window);
-        SDL_Quit();
-    }
-};
 
 /// Held keys and a controller's axes as one input (the larger pedal wins,
 /// the keys steer when they are held).
@@ -69,24 +62,9 @@ void drawLines(Canvas& c, const std::vector<std::string>& lines) {
 }  // namespace
 
 int runRaceWindow(LiveRace& race, const RaceWindowOptions& options, std::string& error) {
-    if (!displayAvailable()) {
-        error = "no display: neither DISPLAY nor WAYLAND_DISPLAY is set (for a run without one, "
-                "set SDL_VIDEODRIVER=dummy or offscreen)";
-        return 2;
-    }
-    if (SDL_Init(SDL_INIT_VIDEO) != 0) {
-        error = std::string("no display: SDL video does not start: ") + SDL_GetError();
-        SDL_Quit();
-        return 2;
-    }
-    Window w;
+    SdlWindow w;
+    if (!openWindow(w, options.title, options.width, options.height, error)) return 2;
     Gamepads pads;
-    w.window = SDL_CreateWindow(options.title.c_str(), SDL_WINDOWPOS_CENTERED, SDL_WINDOWPOS_CENTERED, options.width,
-                                options.height, 0);
-    if (!w.window) {
-        error = std::string("no display: cannot open a window: ") + SDL_GetError();
-        return 2;
-    }
     std::unique_ptr<SceneRenderer> renderer;
     Canvas blank(options.width, options.height);
     Controls controls;
@@ -95,16 +73,7 @@ int runRaceWindow(LiveRace& race, const RaceWindowOptions& options, std::string&
     bool quit = false, over = false, shot_at_tick = false;
     auto over_since = std::chrono::steady_clock::now();
     while (!quit) {
-        while (next_key < options.script.size() && options.script[next_key].tick <= frames) {
-            const ScriptedKey& k = options.script[next_key++];
-            SDL_Event e{};
-            e.type = k.down ? SDL_KEYDOWN : SDL_KEYUP;
-            e.key.state = k.down ? SDL_PRESSED : SDL_RELEASED;
-            e.key.windowID = SDL_GetWindowID(w.window);
-            e.key.keysym.sym = SDL_GetKeyFromName(k.key.c_str());
-            e.key.keysym.scancode = SDL_GetScancodeFromKey(e.key.keysym.sym);
-            SDL_PushEvent(&e);
-        }
+        pushScriptedKeys(options.script, next_key, frames, w.window);
         SDL_Event e;
         while (SDL_PollEvent(&e)) {
             switch (e.type) {

@@ -136,7 +136,7 @@ def main():
                 ok = False
             continue
         h, desyncs, rollbacks, depth, stalled = m[-1]
-        if int(desyncs) != 0:
+        if int(desyncs) != 0 and want == 0:
             print("FAIL: %s reports %s desyncs" % (role, desyncs))
             ok = False
         if role not in no_hash and want == 0:

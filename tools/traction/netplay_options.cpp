@@ -23,7 +23,8 @@ const char* const kNetplayCommonUsage =
     "                      taken as gone, 0.5..600 (default 5)\n"
     "  --timeout S         give up after S wall seconds, 1..86400 (default 900)\n"
     "  --dump-dir DIR      where a desync's state is written (default .)\n"
-    "  --verbose           a line on stderr for each connection, event and refusal\n";
+    "  --verbose           a line on stderr for each connection, event and refusal\n"
+    "  --inject-desync-at F  tests: this peer alone shoves a car before frame F (a desync)\n";
 
 bool parseNetplayOption(const std::string& a, ArgCursor& arg, netplay::PeerOptions& o, netplay::MatchDef& match) {
     auto value = [&] { return arg.value(); };
@@ -74,6 +75,8 @@ bool parseNetplayOption(const std::string& a, ArgCursor& arg, netplay::PeerOptio
         o.join_at = static_cast<std::uint32_t>(parseInteger(a, value(), 0, 216000));
     } else if (a == "--leave-at") {
         o.leave_at = static_cast<std::uint32_t>(parseInteger(a, value(), 1, 216000));
+    } else if (a == "--inject-desync-at") {
+        o.inject_desync_at = static_cast<std::uint32_t>(parseInteger(a, value(), 1, 216000));
     } else if (a == "--vanish-at") {
         o.vanish_at = static_cast<std::uint32_t>(parseInteger(a, value(), 1, 216000));
     } else if (a == "--spectate") {

@@ -111,6 +111,9 @@ public:
     Pose placeFor(int seat) const;
     /// Whether every car has done the match's laps.
     bool allFinished() const;
+    /// A bug only this peer has (tests of the desync report): before every
+    /// play of frame `frame` the first car gets a 3 kN·s shove.
+    void injectDesyncAt(std::uint32_t frame);
     /// Cars' checkpoints passed, in seat order (laps × checkpoints + the next one), -1 for no car.
     std::vector<int> checkpointsPassed() const;
 

@@ -67,6 +67,7 @@ struct PeerOptions {
     bool spectator = false;
     std::uint32_t join_at = 0;       ///< take the car once the host is at this tick (0: at once)
     std::uint32_t leave_at = 0;      ///< leave the match at this frame (tests; 0: stay to the end)
+    std::uint32_t inject_desync_at = 0;  ///< tests: this peer alone shoves a car before that frame (RaceGame::injectDesyncAt)
     std::uint32_t vanish_at = 0;     ///< stop dead at this frame, saying nothing (tests: a crash or a pulled cable)
 };
 
