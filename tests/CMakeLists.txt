@@ -54,6 +54,9 @@ endif()
 if(TRACTION_BUILD_EDITOR)
   list(APPEND cli_commands edit)
 endif()
+if(TRACTION_BUILD_NETPLAY)
+  list(APPEND cli_commands netplay)
+endif()
 foreach(c ${cli_commands})
   add_test(NAME cli.help.${c}
     COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:traction_cli> "-DARGS=${c}|--help" -DEXPECT_EXIT=0
@@ -202,6 +205,17 @@ if(TRACTION_BUILD_NETPLAY)
     --join "@2.0 --spectate --verbose ${netplay_link} --seed 14"
     --no-hash-check join2 --expect-seat 3:bot
     "--expect-text" "join3:restored the host's state of tick [1-9]")
+  # The handshake refuses by name: a joiner whose level is not the host's
+  # (--level names another file for it) says so and exits 2; a host without
+  # its port is a usage error.
+  add_test(NAME netplay.content_refused COMMAND ${netplay_match} --timeout 60
+    --host "--players 2 --ticks 600 --fast --timeout 6"
+    --join "--fast --level snow"
+    --expect-exit host:1 --expect-exit join1:2
+    "--expect-text" "join1:the host's level \"city\" is not mine \\(content hash [0-9a-f]+ there, [0-9a-f]+ here\\)")
+  add_test(NAME netplay.usage_no_port
+    COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:traction_cli> "-DARGS=netplay|host|--players|2" -DEXPECT_EXIT=2
+      "-DEXPECT_OUTPUT=host needs --port P" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
   # A desync (a bug one peer has): both sides find it at its frame and dump their states.
   add_test(NAME netplay.desync_found COMMAND ${netplay_match} --timeout 80
     --host "--players 2 --ticks 900 --fast --ai"
@@ -241,6 +255,7 @@ if(TRACTION_BUILD_NETPLAY)
     --join "@0.3 --ai --vanish-at 500 ${netplay_link} --seed 12"
     --hostile flood:400000
     --expect-exit join2:3 --expect-seat 3:bot)
-  set_tests_properties(netplay.late_joiner netplay.eight_cars netplay.leaver_becomes_bot netplay.desync_found netplay.hostile_datagrams
+  set_tests_properties(netplay.late_joiner netplay.eight_cars netplay.leaver_becomes_bot netplay.desync_found
+    netplay.content_refused netplay.usage_no_port netplay.hostile_datagrams
     netplay.hostile_connection netplay.hostile_player netplay.flood_and_silence PROPERTIES LABELS netplay TIMEOUT 100)
 endif()

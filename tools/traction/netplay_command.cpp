@@ -36,7 +36,6 @@ const char* const kNetplayUsage =
     "  --ticks T           end after T frames (default: when every car has its laps)\n"
     "  --spectators N      spectators it takes, 0..16 (default 0: it refuses them)\n"
     "join:\n"
-    "  --ai                drive with an AI driver's inputs (default: the car stands)\n"
     "  --join-at TICK      take the car once the host has reached this tick (a late join:\n"
     "                      the host sends the state and places the car)\n"
     "  --spectate          follow the race without a car\n"
@@ -44,7 +43,8 @@ const char* const kNetplayUsage =
     "  --vanish-at FRAME   stop dead at this frame, telling no one (tests: exit 3)\n"
     "  --level L, --vehicle V  load these files for the host's level and vehicle\n"
     "both:\n"
-    "  --ai                (host too) the host's car driven by an AI driver\n";
+    "  --ai                the local car driven by an AI driver (default: it stands)\n"
+    TRACTION_NETPLAY_COMMON_USAGE;
 
 namespace {
 

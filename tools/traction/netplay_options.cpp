@@ -7,25 +7,6 @@
 
 namespace traction::cli {
 
-const char* const kNetplayCommonUsage =
-    "  --name NAME         the player's name in the lobby (default: host / player)\n"
-    "  --input-delay N     frames between a control and its effect, 0..30 (host; default:\n"
-    "                      chosen from the round trip, at most 8)\n"
-    "  --max-prediction N  frames a peer runs ahead of its confirmed ones, 2..60 (host; default 16)\n"
-    "  --fast              a frame clock 8 times real time (tests only; the link's delays\n"
-    "                      are game time, so they shrink with it)\n"
-    "  --link-delay-ms MS  simulate a link: one-way delay, 0..2000 (each direction)\n"
-    "  --link-jitter-ms MS ± this, uniform, up to the delay (datagrams reorder)\n"
-    "  --link-loss P       the probability a datagram is lost, 0..0.5\n"
-    "  --link-duplicate P  the probability a datagram arrives twice, 0..0.5\n"
-    "  --seed S            the link simulator's seed (default 1)\n"
-    "  --silence S         wall seconds without a valid message before the other side is\n"
-    "                      taken as gone, 0.5..600 (default 5)\n"
-    "  --timeout S         give up after S wall seconds, 1..86400 (default 900)\n"
-    "  --dump-dir DIR      where a desync's state is written (default .)\n"
-    "  --verbose           a line on stderr for each connection, event and refusal\n"
-    "  --inject-desync-at F  tests: this peer alone shoves a car before frame F (a desync)\n";
-
 bool parseNetplayOption(const std::string& a, ArgCursor& arg, netplay::PeerOptions& o, netplay::MatchDef& match) {
     auto value = [&] { return arg.value(); };
     if (a == "--name") {
