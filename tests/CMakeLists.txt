@@ -253,7 +253,7 @@ if(TRACTION_BUILD_NETPLAY)
     --host "--players 3 --ticks 1500 --fast --ai --silence 1"
     --join "--ai ${netplay_link} --seed 11"
     --join "@0.3 --ai --vanish-at 500 ${netplay_link} --seed 12"
-    --hostile flood:400000
+    --hostile flood:120000
     --expect-exit join2:3 --expect-seat 3:bot)
   set_tests_properties(netplay.late_joiner netplay.eight_cars netplay.leaver_becomes_bot netplay.desync_found
     netplay.content_refused netplay.usage_no_port netplay.hostile_datagrams

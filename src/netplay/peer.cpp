@@ -122,6 +122,7 @@ struct Peer::Impl {
     std::uint32_t last_report = 0;
     double last_lobby_wall = 0.0;
     double start_wall = 0.0, finished_wall = 0.0, last_send_wall = 0.0;
+    double end_wall = 0.0;  ///< host: when its own frames reached the end
     std::uint32_t last_sent_due = kNever;
     bool ready = false;
     bool start_requested = false;
@@ -718,9 +719,16 @@ struct Peer::Impl {
         }
         if (end_tick == 0 && s.frame() >= kMaxMatchTicks) end_tick = kMaxMatchTicks;
         if (end_tick == 0 || s.finalFrames() < end_tick) return;
-        if (!fin) fin = Fin{end_tick, s.hash(end_tick - 1)};
-        bool all = true;
         const double now = wallMs();
+        if (!fin) {
+            fin = Fin{end_tick, s.hash(end_tick - 1)};
+            end_wall = now;
+        }
+        // A joiner that has not confirmed the end kFinWaitS after the host
+        // had it (it sends no hashes, or lags hopelessly) does not hold the
+        // match open: the host ends without it.
+        const bool waited_enough = now - end_wall > kFinWaitS * 1000.0;
+        bool all = true;
         for (auto& [id, l] : links) {
             if (l.state == Link::State::Gone || l.state == Link::State::Hello) continue;
             if (l.state == Link::State::Lobby || l.state == Link::State::Waiting) {
@@ -737,7 +745,7 @@ struct Peer::Impl {
             }
             if (!l.fin_acked) {
                 all = false;
-                if (l.fin_sent && now - l.fin_sent_wall > kFinWaitS * 1000.0) {
+                if ((l.fin_sent && now - l.fin_sent_wall > kFinWaitS * 1000.0) || waited_enough) {
                     say((l.seat >= 0 ? "seat " + std::to_string(l.seat + 1) : std::string("a spectator")) + " did not confirm the end");
                     l.state = Link::State::Gone;
                 }

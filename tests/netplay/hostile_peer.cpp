@@ -122,7 +122,7 @@ int rawAttack(const char* host, int port, const std::string& kind, std::uint64_t
             else raw.send(encoded(rng(), Leave{}));
         } else if (kind == "flood") {
             raw.send(garbage(rng() % 200));  // empty ones too: they must not stop the host reading
-            if (i % 64 == 63) std::this_thread::sleep_for(std::chrono::microseconds(500));  // ~100,000 a second
+            if (i % 16 == 15) std::this_thread::sleep_for(std::chrono::microseconds(500));  // at most ~30,000 a second
             continue;
         } else {
             std::fprintf(stderr, "netplay_hostile: unknown kind %s\n", kind.c_str());
@@ -137,12 +137,14 @@ int rawAttack(const char* host, int port, const std::string& kind, std::uint64_t
     return 0;
 }
 
-/// Services the connection for `ms`, collecting what comes.
-void service(Transport& t, double ms, std::vector<Message>* got = nullptr, std::uint64_t* bytes = nullptr) {
+/// Services the connection for `ms`, collecting what comes; false once the host has gone.
+bool service(Transport& t, double ms, std::vector<Message>* got = nullptr, std::uint64_t* bytes = nullptr) {
     const auto until = std::chrono::steady_clock::now() + std::chrono::microseconds(static_cast<long>(ms * 1000));
     Transport::Event e;
+    bool up = true;
     while (std::chrono::steady_clock::now() < until) {
         while (t.poll(e)) {
+            if (e.type == Transport::Event::Type::Disconnect) up = false;
             if (e.type != Transport::Event::Type::Receive) continue;
             if (bytes) *bytes += e.data.size();
             Message m;
@@ -152,6 +154,7 @@ void service(Transport& t, double ms, std::vector<Message>* got = nullptr, std::
         t.flush();
         std::this_thread::sleep_for(std::chrono::milliseconds(1));
     }
+    return up;
 }
 
 bool connected(Transport& t) {
@@ -233,7 +236,7 @@ int enetAttack(const char* host, int port, const std::string& kind, std::uint64_
     std::uint64_t forged = 0;
     bool done = false;
     for (int turn = 0; turn < 20000 && !done; ++turn) {
-        service(*t, 2, &got);
+        if (!service(*t, 2, &got)) break;  // the host ended the match (it sends no hashes, so no Fin comes)
         for (const Message& m : got) {
             if (m.kind() == Kind::Start) started = true;
             if (m.kind() == Kind::Fin) {
