@@ -34,6 +34,8 @@ constexpr double kMaxSyncAdjust = 30.0;
 /// Round trips the host measures to each client before it chooses the input delay.
 constexpr std::uint32_t kRttSamplesToStart = 8;
 constexpr double kRttWaitMs = 2000.0;
+/// Silence allowed before the race, wall s (at least; --silence if longer).
+constexpr double kLobbySilenceS = 10.0;
 /// A connection must say Hello within this, wall s (a connection flood).
 constexpr double kHelloWithinS = 3.0;
 /// The lobby goes out this often, wall ms.
@@ -418,10 +420,14 @@ struct Peer::Impl {
                 l.state = Link::State::Gone;
                 continue;
             }
-            if (now - since > opt.silence_s * 1000.0 && l.state != Link::State::Finished) {
+            // Before the race a peer may be busy a while (a joiner computes
+            // the course when it hears the match): the lobby allows more.
+            const bool racing = l.state == Link::State::Playing && phase == Phase::Running;
+            const double allowed_s = racing ? opt.silence_s : std::max(opt.silence_s, kLobbySilenceS);
+            if (now - since > allowed_s * 1000.0 && l.state != Link::State::Finished) {
                 if (is_host) {
                     say((l.seat >= 0 ? "seat " + std::to_string(l.seat + 1) : std::string("a spectator")) + " is silent: taken as gone");
-                    transport->drop(l.conn);
+                    transport->disconnect(l.conn);
                     leave(l);
                 } else {
                     fail("the host is silent (nothing valid for " + std::to_string(static_cast<int>(opt.silence_s)) + " s)");
