@@ -165,6 +165,7 @@ struct Peer::Impl {
             m.echo_ms = l.echo_ms;
             m.echo_age_ms = static_cast<std::uint16_t>(std::clamp((wallMs() - l.echo_wall) * clock.speed(), 0.0, 65535.0));
         }
+        bool behind = false;
         if (session && (l.state == Link::State::Playing || l.state == Link::State::Finished)) {
             RollbackSession& s = *session;
             const int seats = match.seats();
@@ -179,10 +180,15 @@ struct Peer::Impl {
                 const std::uint32_t from = std::max({l.acked[static_cast<std::size_t>(seat)], s.from(seat), l.start});
                 const std::uint32_t to = std::min({s.realNext(seat), s.until(seat), from + static_cast<std::uint32_t>(kMaxInputsPerBlock)});
                 if (from >= to) continue;
+                if (!s.hasInput(seat, from)) {
+                    // It lags so far that the inputs it needs are no longer held.
+                    behind = true;
+                    continue;
+                }
                 InputBlock b;
                 b.seat = static_cast<std::uint8_t>(seat);
                 b.first = from;
-                for (std::uint32_t f = from; f < to; ++f) b.inputs.push_back(s.input(seat, f));
+                for (std::uint32_t f = from; f < to && s.hasInput(seat, f); ++f) b.inputs.push_back(s.input(seat, f));
                 m.blocks.push_back(std::move(b));
             }
             const std::uint32_t final_frames = s.finalFrames();
@@ -195,6 +201,12 @@ struct Peer::Impl {
             }
         }
         send(l, Transport::Channel::Unreliable, std::move(m));
+        if (behind && is_host) {
+            say((l.seat >= 0 ? "seat " + std::to_string(l.seat + 1) : std::string("a spectator")) +
+                " fell further behind than the inputs kept (" + std::to_string(kInputWindow) + " frames): dropped");
+            transport->disconnect(l.conn);
+            leave(l);
+        }
     }
 
     // ---- receiving ----

@@ -121,6 +121,12 @@ WireInput RollbackSession::input(int seat, std::uint32_t f) const {
     return c.frame == f && c.has_real ? c.real : WireInput{};
 }
 
+bool RollbackSession::hasInput(int seat, std::uint32_t f) const {
+    if (!needs(seat, f)) return false;
+    const Cell& c = cell(seat, f);
+    return c.frame == f && c.has_real;
+}
+
 void RollbackSession::play(std::uint32_t f) {
     for (int s = 0; s < seats_; ++s) {
         WireInput v{};

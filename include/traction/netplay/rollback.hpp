@@ -26,9 +26,11 @@
 namespace traction::netplay {
 
 inline constexpr std::uint32_t kNever = std::numeric_limits<std::uint32_t>::max();
-/// Frames of inputs a session keeps per seat, from its confirmed frame on:
-/// an input for a frame beyond is refused (an honest peer is never so far ahead).
-inline constexpr std::uint32_t kInputWindow = 256;
+/// Frames of inputs a session keeps per seat (68 s at 60 Hz): an input for a
+/// frame that far beyond the confirmed ones is refused (an honest peer is
+/// never so far ahead), and a host relays to a peer that lags behind it by
+/// up to this much (one further behind is dropped: the inputs it needs are gone).
+inline constexpr std::uint32_t kInputWindow = 4096;
 /// Frames of hashes a session keeps (the desync check compares within them).
 inline constexpr std::uint32_t kHashWindow = 1024;
 /// Seat events in one match, at most (joins and leaves).
@@ -89,6 +91,8 @@ public:
     bool needs(int seat, std::uint32_t f) const;
     /// The real input of a known frame (neutral for one it needs none for).
     WireInput input(int seat, std::uint32_t f) const;
+    /// Whether the real input of frame f is still held (within the window).
+    bool hasInput(int seat, std::uint32_t f) const;
     /// The hash after frame f as last played (f within kHashWindow of frame()).
     bool hasHash(std::uint32_t f) const;
     std::uint64_t hash(std::uint32_t f) const;
