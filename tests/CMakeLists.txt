@@ -197,15 +197,14 @@ if(TRACTION_BUILD_NETPLAY)
     --join "@0.4 --ai ${netplay_link} --seed 5"
     --expect-seat 8:bot)
   # A player leaves mid-race: its car goes on as a bot on every peer; a
-  # spectator (who comes during the race, or before it on a slow machine)
-  # ends at the same hash.
+  # spectator served the state at tick 900 ends at the same hash.
   add_test(NAME netplay.leaver_becomes_bot COMMAND ${netplay_match} --timeout 80
     --host "--players 3 --ticks 1500 --fast --ai --spectators 1"
     --join "--ai ${netplay_link} --seed 6"
     --join "@0.3 --ai --leave-at 700 ${netplay_link} --seed 7"
-    --join "@3.0 --spectate --verbose ${netplay_link} --seed 14"
+    --join "@0.6 --spectate --join-at 900 --verbose ${netplay_link} --seed 14"
     --no-hash-check join2 --expect-seat 3:bot
-    "--expect-text" "join3:(restored the host's state of tick [1-9]|the race starts)")
+    "--expect-text" "join3:restored the host's state of tick [1-9]")
   # The handshake refuses by name: a joiner whose level is not the host's
   # (--level names another file for it) says so and exits 2; a host without
   # its port is a usage error.

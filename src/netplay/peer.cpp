@@ -562,9 +562,9 @@ struct Peer::Impl {
                 l.loaded = true;
                 l.ready = r.ready;
                 if (session && l.state == Link::State::Lobby) {
-                    // The race is under way: a late joiner (join at once unless it asked for a tick).
-                    if (l.spectator) serveState(l, nullptr);
-                    else l.state = Link::State::Waiting;
+                    // The race is under way: a late joiner or spectator, served at
+                    // once or at the tick it asked for (seatLateJoiners).
+                    l.state = Link::State::Waiting;
                 }
                 broadcastLobby();
                 return;
@@ -654,6 +654,10 @@ struct Peer::Impl {
     void seatLateJoiners() {
         for (auto& [id, l] : links) {
             if (l.state != Link::State::Waiting || !l.loaded || session->frame() < l.join_at) continue;
+            if (l.spectator) {
+                serveState(l, nullptr);
+                continue;
+            }
             SeatEvent e;
             e.type = SeatEvent::Type::AddPlayer;
             e.seat = static_cast<std::uint8_t>(l.seat);
@@ -712,7 +716,7 @@ struct Peer::Impl {
         Start st{static_cast<std::uint8_t>(input_delay), static_cast<std::uint8_t>(max_prediction), mask};
         for (auto& [id, l] : links) {
             if (l.state != Link::State::Lobby) continue;
-            if (l.seat >= 0 && !starting[static_cast<std::size_t>(l.seat)]) {
+            if ((l.seat >= 0 && !starting[static_cast<std::size_t>(l.seat)]) || (l.spectator && l.join_at > 0)) {
                 // Late (it asked for a tick, or has not loaded the match yet):
                 // its car comes when it is ready and the host at its tick.
                 l.state = Link::State::Waiting;

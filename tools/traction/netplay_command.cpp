@@ -38,7 +38,7 @@ const char* const kNetplayUsage =
     "join:\n"
     "  --join-at TICK      take the car once the host has reached this tick (a late join:\n"
     "                      the host sends the state and places the car)\n"
-    "  --spectate          follow the race without a car\n"
+    "  --spectate          follow the race without a car (with --join-at: from that tick)\n"
     "  --leave-at FRAME    leave the match at this frame (its car goes on as a bot)\n"
     "  --vanish-at FRAME   stop dead at this frame, telling no one (tests: exit 3)\n"
     "  --level L, --vehicle V  load these files for the host's level and vehicle\n"
