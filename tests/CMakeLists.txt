@@ -5,6 +5,7 @@ include(GoogleTest)
 # higher one would not link. Pure-model tests: traction::physics, no Box2D.
 add_executable(physics_tests
   physics/assists_test.cpp
+  physics/portable_math_test.cpp
   physics/braking_test.cpp
   physics/drag_and_resistance_test.cpp
   physics/differential_test.cpp
@@ -47,7 +48,7 @@ add_test(NAME docs.validation_report_is_a_report
 add_test(NAME cli.unknown_command COMMAND traction_cli frobnicate)
 set_tests_properties(cli.unknown_command PROPERTIES WILL_FAIL TRUE)
 # Every command answers --help with its usage (exit 0), and `traction help` lists them.
-set(cli_commands demo check run diff autodrive laptime race validate import-tiled export-tiled)
+set(cli_commands demo check run diff autodrive laptime generate race validate import-tiled export-tiled)
 if(TRACTION_BUILD_RENDER)
   list(APPEND cli_commands render play)
 endif()
@@ -68,6 +69,14 @@ add_test(NAME cli.run.state_options
     -DREPLAY=${PROJECT_SOURCE_DIR}/levels/replays/city_lap.json
     -DOTHER_REPLAY=${PROJECT_SOURCE_DIR}/levels/replays/offroad_lap.json -DWORK=${CMAKE_CURRENT_BINARY_DIR}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/state_cli.cmake)
+# --synctest says that it passed, and in how many ticks (issue 31).
+add_test(NAME cli.run.synctest_prints_its_pass
+  COMMAND traction_cli run ${CMAKE_CURRENT_SOURCE_DIR}/replays/match_events.json --synctest 8 --quiet)
+set_tests_properties(cli.run.synctest_prints_its_pass PROPERTIES PASS_REGULAR_EXPRESSION "^synctest 8: passed, 1200 ticks\n$")
+add_test(NAME cli.diff.states_field_by_field
+  COMMAND ${CMAKE_COMMAND} -DTRACTION=$<TARGET_FILE:traction_cli>
+    -DREPLAY=${PROJECT_SOURCE_DIR}/levels/replays/city_lap.json -DWORK=${CMAKE_CURRENT_BINARY_DIR}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/state_diff.cmake)
 add_test(NAME cli.run.match_replay_state_options
   COMMAND ${CMAKE_COMMAND} -DTRACTION=$<TARGET_FILE:traction_cli>
     -DREPLAY=${CMAKE_CURRENT_SOURCE_DIR}/replays/match_events.json -DWORK=${CMAKE_CURRENT_BINARY_DIR}
@@ -145,6 +154,9 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/world/tests.cmake)
 
 # The racing AI: line, speed plan, driver.
 include(${CMAKE_CURRENT_SOURCE_DIR}/driver/tests.cmake)
+
+# Race standings.
+include(${CMAKE_CURRENT_SOURCE_DIR}/race/tests.cmake)
 
 # Replays and headless runs.
 include(${CMAKE_CURRENT_SOURCE_DIR}/replay/tests.cmake)
