@@ -32,6 +32,14 @@ set_target_properties(traction_cli PROPERTIES OUTPUT_NAME traction)
 target_link_libraries(traction_cli PRIVATE traction::traction traction::tiled Threads::Threads
   $<BUILD_INTERFACE:traction_build_flags>)
 target_compile_definitions(traction_cli PRIVATE TRACTION_NO_RENDER TRACTION_NO_EDITOR)
+# Online play (docs/netplay.md): a headless command, in both programs; the
+# window's --host/--join in the renderer's.
+if(TRACTION_BUILD_NETPLAY)
+  target_sources(traction_cli PRIVATE traction/netplay_command.cpp traction/netplay_options.cpp)
+  target_link_libraries(traction_cli PRIVATE traction::netplay)
+else()
+  target_compile_definitions(traction_cli PRIVATE TRACTION_NO_NETPLAY)
+endif()
 install(TARGETS traction_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 if(TRACTION_BUILD_RENDER)
@@ -51,6 +59,13 @@ if(TRACTION_BUILD_RENDER)
     target_link_libraries(traction_render_cli PRIVATE traction::editor)
   else()
     target_compile_definitions(traction_render_cli PRIVATE TRACTION_NO_EDITOR)
+  endif()
+  if(TRACTION_BUILD_NETPLAY)
+    target_sources(traction_render_cli PRIVATE traction/netplay_command.cpp traction/netplay_options.cpp
+      traction/play_netplay.cpp)
+    target_link_libraries(traction_render_cli PRIVATE traction::netplay)
+  else()
+    target_compile_definitions(traction_render_cli PRIVATE TRACTION_NO_NETPLAY)
   endif()
   install(TARGETS traction_render_cli RUNTIME DESTINATION ${CMAKE_INSTALL_LIBEXECDIR})
   # `traction` hands the commands that draw to it (main.cpp), relative to itself.

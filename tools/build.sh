@@ -20,6 +20,7 @@ jobs=${JOBS:-$(nproc)}
 # Python package needs: the main job builds these and runs them.
 main_packages=(build-essential cmake pkg-config libbox2d-dev libsdl2-dev libsdl2-image-dev
                nlohmann-json3-dev libimgui-dev libstb-dev libpng-dev zlib1g-dev
+               libenet-dev  # netplay's transport: ENet (docs/netplay.md)
                libavcodec-dev libavformat-dev libswscale-dev  # video out: H.264 in MP4 (docs/rendering.md)
                python3-dev python3-pybind11)  # building the Python package (python/, docs/python.md)
 # What the tests and benchmarks add.

@@ -61,6 +61,7 @@ bool hasOption(const Args& args, const char* name);
 bool raceNeedsRenderer(const Args& args);
 /// laptime: --out (racing_line.png).
 bool laptimeNeedsRenderer(const Args& args);
+extern const char* const kNetplayUsage;
 
 /// `traction demo [VEHICLE…]`: gear table, top speeds and stopping distances.
 int demoCommand(const Args& args);
@@ -133,5 +134,12 @@ int exportTiledCommand(const Args& args);
 
 /// `traction list [levels|vehicles|replays]`: the bundled data by name.
 int listCommand(const Args& args);
+/// `traction netplay host|join ...`: a race over UDP with rollback, headless
+/// (docs/netplay.md); exit 1 on a desync or a failed match, 2 on bad input or a refusal.
+int netplayCommand(const Args& args);
+/// Whether `traction play`'s arguments ask for a network race (--host, --join),
+/// and that race in a window (play_netplay.cpp).
+bool isNetplayPlay(const Args& args);
+int playNetplay(const Args& args);
 
 }  // namespace traction::cli
