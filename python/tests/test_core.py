@@ -8,7 +8,7 @@ import threading
 import pytest
 
 import traction
-from conftest import BUNDLED_REPLAYS, cli_summary
+from conftest import BUNDLED_REPLAYS, CLI_ENV, cli_summary
 
 
 def test_bundled_replays_are_the_clis(cli, tmp_path):
@@ -24,7 +24,7 @@ def test_bundled_replays_are_the_clis(cli, tmp_path):
 
 def test_the_version_is_the_clis(cli):
     # One version, CMakeLists.txt's project(VERSION): the CLI and Python read it alike.
-    out = subprocess.run([cli, "--version"], capture_output=True, text=True, check=True).stdout
+    out = subprocess.run([cli, "--version"], capture_output=True, text=True, check=True, env=CLI_ENV).stdout
     assert out == f"traction {traction.__version__}\n"
     assert re.fullmatch(r"\d+\.\d+\.\d+", traction.__version__), traction.__version__
 

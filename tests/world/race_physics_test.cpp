@@ -609,12 +609,12 @@ namespace {
 double coastBehind(double behind_m, double side_m, bool leader) {
     World world(test::uniform("asphalt"), WorldConfig{60.0});
     const double v = physics::kmhToMps(120.0);
-    const VehicleDef& def = *test::bundled("buggy");
+    const auto def = test::bundled("buggy");  // (held: a reference into a temporary dangles)
     if (leader) {
         const auto l = world.addVehicle(test::bundled("buggy"), Pose{{0.0, 0.0}, 0.0});
         world.resetVehicle(l, Pose{{0.0, 0.0}, 0.0}, Vec2{v, 0.0});
     }
-    const Vec2 at{-(behind_m + def.body.length_m), side_m};
+    const Vec2 at{-(behind_m + def->body.length_m), side_m};
     const auto f = world.addVehicle(test::bundled("buggy"), Pose{at, 0.0});
     world.resetVehicle(f, Pose{at, 0.0}, Vec2{v, 0.0});
     for (int i = 0; i < 180; ++i) world.step();
