@@ -119,6 +119,9 @@ cli_expect(cli.list.did_you_mean 2 "list takes levels, vehicles or replays, got 
 cli_expect(cli.did_you_mean.command 2 "traction: unknown command \"rnu\"; did you mean \"run\"?" rnu)
 cli_expect(cli.did_you_mean.option 2 "traction race: unknown option \"--lpas\"; did you mean \"--laps\"?"
   race city --lpas 1)
+cli_expect(cli.race.aggression_one_a_car 2 "--aggression gives 1 values for 2 cars (--cars): one a car"
+  race city --cars 2 --aggression 0.3)
+cli_expect(cli.race.rain_at_out_of_range 2 "--rain-at" race city --rain-at=-5)
 cli_expect(cli.did_you_mean.level 2
   "ctiy.json: no bundled level of that name; did you mean \"city\"? (bundled: city, offroad, snow; searched "
   check ctiy)

@@ -34,6 +34,15 @@ struct RaceConfig {
     /// One vehicle a car, in grid order (so many as the cars); empty: the
     /// race's vehicle for all. Each gets its own course (its width, its plan).
     std::vector<RaceVehicle> vehicles;
+    /// One aggression a car (RaceDriverConfig::aggression, 0..1), in grid
+    /// order (so many as the cars); empty: RaceDriverConfig's default for all.
+    std::vector<double> aggressions;
+    /// Rain from this simulated second on (`traction race --rain-at`): every
+    /// surface X of the level that has a wet_X (asphalt, concrete, dirt, as
+    /// the built-in table or the level defines them) grips as wet_X from the
+    /// tick at that second, as World::setSurface events the replay records,
+    /// so `traction run` plays the wet race back to its hash. < 0: dry.
+    double rain_at_s = -1.0;
     std::uint64_t seed = 1;      ///< car i's driver gets seed·1000 + i
     /// The World's mode (WorldConfig::neutral_saves): a race saved part way
     /// goes on alike however often it saved; the replay says so, so that

@@ -51,6 +51,7 @@ constexpr double kSlingGap = 1.5;           // m beyond the attack gap behind a 
 constexpr double kAttackTime = 0.12;        // s of gap (plus kGapMin) a faster car closes to behind one it will pass       // m beyond the gap it keeps within which it pulls out to pass
 constexpr double kHeldBeforePass = 2.0;     // s held back behind a car before it counts as faster than it
 constexpr double kPassCoolDown = 1.5;       // s after a pass given up before it tries another
+constexpr double kPassMinMu = 0.3;         // μ_road ahead at or below which it does not pass (snow, ice: at 0.15 a car passing on the snow level ran into the powder and was stuck 106 s)
 constexpr double kMinBrakeInTurn = 0.15;    // pedal it may always use, however hard it turns
 constexpr double kPassPush = 0.06;          // of the plan's speed more beside a car it passes, at aggression 1
 constexpr double kMaxWiden = 1.05;          // the most a wider path than the line raises a corner's speed by
@@ -469,8 +470,8 @@ DriverInput RaceDriver::Impl::drive(const World& world, VehicleId self) {
                                 m.held_s > kHeldBeforePass;
             // A car stopped ahead (not the grid's pulling away): go round it, slowly.
             const bool parked = started && rival_speed < 1.0;
-            // (No passing on ground this slippery: there is no grip to spare.)
-            const bool grippy = mu_ahead > 0.3;
+            // (No passing on snow or ice: there is no grip to spare.)
+            const bool grippy = mu_ahead > kPassMinMu;
             m.mode = DriverMode::Following;
             m.attacking = started && faster && grippy;
             // (Out of the line only once it is close: within a few metres of

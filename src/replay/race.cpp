@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <optional>
 #include <stdexcept>
 
 #include "traction/physics/constants.hpp"
@@ -134,6 +135,12 @@ struct Race::Impl {
     std::vector<RaceOvertake> overtakes;
 
     double skillOf(std::size_t i) const { return config.skills.empty() ? config.skill : config.skills[i]; }
+    double aggressionOf(std::size_t i) const {
+        return config.aggressions.empty() ? RaceDriverConfig{}.aggression : config.aggressions[i];
+    }
+    /// The tick the rain starts at (none when dry) and what it does then.
+    std::optional<std::uint64_t> rainTick() const;
+    std::vector<WorldCommand> rainCommands() const;
     InputTape tapeOf(std::size_t i) const;
     void driverConfigs();
     /// The cars' stations and distances now; `first`: found anew (the start).
@@ -156,6 +163,13 @@ void checkConfig(const RaceConfig& cfg) {
                                     std::to_string(cfg.cars) + " cars (one a car, or none)");
     for (const RaceVehicle& v : cfg.vehicles)
         if (!v.def) throw std::invalid_argument("runRace: a vehicle without a definition");
+    if (!cfg.aggressions.empty() && cfg.aggressions.size() != static_cast<std::size_t>(cfg.cars))
+        throw std::invalid_argument("runRace: " + std::to_string(cfg.aggressions.size()) + " aggressions for " +
+                                    std::to_string(cfg.cars) + " cars (one a car, or none)");
+    for (double g : cfg.aggressions)
+        if (!(g >= 0.0 && g <= 1.0)) throw std::invalid_argument("runRace: an aggression outside 0..1");
+    if (std::isnan(cfg.rain_at_s) || std::isinf(cfg.rain_at_s))
+        throw std::invalid_argument("runRace: the rain's start is not a finite number of seconds");
 }
 
 /// The tape recorded before a resume at `from`, then the World's from
@@ -187,10 +201,37 @@ InputTape Race::Impl::tapeOf(std::size_t i) const {
     return joinTapes(tapes_before[i], now, resumed_at);
 }
 
+std::optional<std::uint64_t> Race::Impl::rainTick() const {
+    if (config.rain_at_s < 0.0) return std::nullopt;
+    return static_cast<std::uint64_t>(std::llround(config.rain_at_s * config.tick_hz));
+}
+
+std::vector<WorldCommand> Race::Impl::rainCommands() const {
+    // Each surface X with a wet_X beside it in the level's table turns wet:
+    // wet_X's grip, under X's name (so every region painted X changes).
+    std::vector<WorldCommand> out;
+    const auto at = rainTick();
+    if (!at) return out;
+    for (const SurfaceDef& dry : level->surfaces) {
+        const auto wet = std::find_if(level->surfaces.begin(), level->surfaces.end(),
+                                      [&](const SurfaceDef& s) { return s.name == "wet_" + dry.name; });
+        if (wet == level->surfaces.end()) continue;
+        WorldCommand c;
+        c.kind = WorldCommand::Kind::SetSurface;
+        c.tick = *at;
+        c.surface = dry.name;
+        c.values = *wet;
+        c.values.name = dry.name;
+        out.push_back(c);
+    }
+    return out;
+}
+
 void Race::Impl::driverConfigs() {
     for (std::size_t i = 0; i < ids.size(); ++i) {
         RaceDriverConfig dc;
         dc.skill = skillOf(i);
+        dc.aggression = aggressionOf(i);
         dc.seed = config.seed * 1000 + i;
         dc.rubber_banding = config.rubber_banding;
         drivers.add(ids[i], courses->course(*vehicles[i].def), dc);
@@ -332,6 +373,10 @@ void Race::step() {
     World& world = *r.world;
     const RaceConfig& cfg = r.config;
     const std::vector<VehicleId>& ids = r.ids;
+    // Rain: before the tick at its second is stepped (a replay's event acts
+    // before its tick's step too), so the drivers read the wet grip at once.
+    if (const auto rain = r.rainTick(); rain && *rain == world.tick())
+        for (const WorldCommand& c : r.rainCommands()) world.setSurface(c.surface, c.values);
     for (std::size_t i = 0; i < ids.size(); ++i) {
         // A staggered start: row k of the grid (two cars a row) goes
         // kStartStagger·k after the first, so the field reaches the first
@@ -402,6 +447,8 @@ RaceResult Race::result() const {
     rp.tick_hz = cfg.tick_hz;
     if (cfg.neutral_saves) rp.neutral_saves = true;
     rp.cars = r.replay_cars;
+    if (const auto rain = r.rainTick(); rain && *rain < world.tick())
+        for (const WorldCommand& c : r.rainCommands()) rp.events.push_back(ReplayEvent{-1, c});
     rp.ticks = tick;
     result.ticks = tick;
     result.state_hash = world.stateHash();
@@ -458,8 +505,8 @@ namespace {
 
 constexpr const char* kResume = "Race::resume";
 constexpr char kRaceTag[4] = {'T', 'R', 'R', 'C'};
-/// 1: the first.
-constexpr std::uint32_t kRaceVersion = 1;
+/// 1: the first; 2: the aggressions and the rain's start after the seed.
+constexpr std::uint32_t kRaceVersion = 2;
 
 // The visitor's fields for both directions (the codec's Writer and Reader
 // take each by reference, so one list writes and reads).
@@ -514,7 +561,8 @@ template <class A, class T> void list(A& a, std::vector<T>& v, std::size_t min_i
 template <class A> void io(A& a, std::vector<int>& v) { list(a, v, 4, "cars"); }
 
 /// The race's own part, in order: how it was set up, then each car's race so far.
-template <class A> void io(A& a, Race::Impl& r, std::vector<std::uint32_t>& ids, std::vector<InputTape>& tapes) {
+template <class A>
+void io(A& a, Race::Impl& r, std::vector<std::uint32_t>& ids, std::vector<InputTape>& tapes, std::uint32_t version) {
     RaceConfig& c = r.config;
     a.f(r.level_ref, "level"), a.f(r.level_source, "level");
     std::uint32_t cars = static_cast<std::uint32_t>(r.replay_cars.size());
@@ -524,6 +572,7 @@ template <class A> void io(A& a, Race::Impl& r, std::vector<std::uint32_t>& ids,
     a.f(c.laps, "laps"), a.f(c.tick_hz, "tick rate"), a.f(c.skill, "skill");
     list(a, c.skills, 8, "skills");
     a.f(c.seed, "seed"), a.f(c.rubber_banding, "rubber banding"), a.f(c.neutral_saves, "mode");
+    if (version >= 2) list(a, c.aggressions, 8, "aggressions"), a.f(c.rain_at_s, "rain");
     a.f(c.max_seconds, "max seconds"), a.f(r.max_ticks, "max ticks"), a.f(r.predicted_lap_s, "predicted lap");
     if (A::reading) {
         if (c.laps < 1 || c.laps > 1000000) a.refuse("laps " + std::to_string(c.laps));
@@ -532,6 +581,10 @@ template <class A> void io(A& a, Race::Impl& r, std::vector<std::uint32_t>& ids,
         if (!c.skills.empty() && c.skills.size() != cars) a.refuse(std::to_string(c.skills.size()) + " skills");
         for (double k : c.skills)
             if (!(k >= 0.0 && k <= 1.0)) a.refuse("a skill of " + std::to_string(k));
+        if (!c.aggressions.empty() && c.aggressions.size() != cars) a.refuse(std::to_string(c.aggressions.size()) + " aggressions");
+        for (double g : c.aggressions)
+            if (!(g >= 0.0 && g <= 1.0)) a.refuse("an aggression of " + std::to_string(g));
+        if (!std::isfinite(c.rain_at_s)) a.refuse("the rain's start " + std::to_string(c.rain_at_s));
         r.replay_cars.resize(cars), r.vehicles.resize(cars), r.cars.resize(cars);
         r.lap_start.resize(cars), r.finish_tick.resize(cars), ids.resize(cars), tapes.resize(cars);
         r.dist_laps.resize(cars), r.road_station.resize(cars);
@@ -592,7 +645,7 @@ std::vector<std::uint8_t> Race::saveStateBytes() const {
     w.put(kRaceTag, 4);
     w.u32(kRaceVersion);
     w.u64(0);  // the race part's length, below
-    io(w, r, ids, tapes);
+    io(w, r, ids, tapes, kRaceVersion);
     std::vector<std::uint8_t> ext = w.finish();
     const std::uint64_t length = ext.size();
     for (int i = 0; i < 8; ++i) ext[8 + static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(length >> (8 * i));
@@ -607,8 +660,8 @@ std::unique_ptr<Race> Race::resume(const std::uint8_t* data, std::size_t size, s
         head.refuse("the state bytes hold no race (saved by a World or drivers alone, not by traction race)");
     head.u32("tag");
     const std::uint32_t version = head.u32("version");
-    if (version != kRaceVersion)
-        head.refuse("race version " + std::to_string(version) + ", this build reads version " + std::to_string(kRaceVersion));
+    if (version < 1 || version > kRaceVersion)
+        head.refuse("race version " + std::to_string(version) + ", this build reads versions 1 to " + std::to_string(kRaceVersion));
     const std::uint64_t length = head.u64("length");
     if (length < 16 || length > ext.size()) head.refuse("the race's part is truncated");
     auto impl = std::make_unique<Impl>();
@@ -616,7 +669,7 @@ std::unique_ptr<Race> Race::resume(const std::uint8_t* data, std::size_t size, s
     std::vector<std::uint32_t> ids;
     std::vector<InputTape> tapes;
     bytes::Reader body(ext.data() + 16, static_cast<std::size_t>(length) - 16, kResume);
-    io(body, r, ids, tapes);
+    io(body, r, ids, tapes, version);
     if (body.left() != 0) body.refuse(std::to_string(body.left()) + " bytes after the race (corrupted)");
     r.config.after_tick = std::move(after_tick);
     r.level = std::make_shared<const LevelDef>(loadLevel(r.level_source));

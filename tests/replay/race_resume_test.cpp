@@ -9,6 +9,7 @@
 #include "traction/race.hpp"
 #include "traction/replay_runner.hpp"
 #include "traction/vehicle_io.hpp"
+#include "traction/surface.hpp"
 
 using namespace traction;
 
@@ -57,6 +58,60 @@ TEST(RaceResume, EndsAsTheRacePlayedThrough) {
     const ReplayDef played = loadReplayText(text, "resumed.json", ".");
     EXPECT_EQ(played.neutral_saves, std::optional<bool>(true));
     EXPECT_EQ(runReplay(played).state_hash, a.state_hash);
+}
+
+// Rain from the race's config (`traction race --rain-at`) and an aggression
+// a car: the rain is a set_surface event in the replay for each surface
+// with a wet twin (the city: asphalt, concrete, dirt) at the tick of its
+// second, and both travel in the state bytes, saved before or after it fell.
+TEST(RaceResume, TheRainAndTheAggressionsGoWithTheRaceAndItsReplay) {
+    auto level = std::make_shared<const LevelDef>(loadLevel("city"));
+    auto buggy = std::make_shared<const VehicleDef>(loadVehicle("buggy"));
+    RaceConfig cfg;
+    cfg.cars = 2;
+    cfg.laps = 1;
+    cfg.neutral_saves = true;
+    cfg.rain_at_s = 10.0;
+    cfg.aggressions = {0.1, 0.9};
+    Race through("city", level, "buggy", buggy, cfg);
+    std::vector<std::uint8_t> before, after;
+    while (!through.over()) {
+        if (through.tick() == 300) before = through.saveStateBytes();
+        if (through.tick() == 1200) after = through.saveStateBytes();
+        through.step();
+    }
+    const RaceResult a = through.result();
+    ASSERT_TRUE(a.all_finished()) << raceTable(a);
+    std::vector<std::string> wet;
+    for (const ReplayEvent& e : a.replay.events) {
+        ASSERT_EQ(e.command.kind, WorldCommand::Kind::SetSurface);
+        EXPECT_EQ(e.command.tick, 600u);
+        EXPECT_EQ(e.command.values.name, e.command.surface);
+        EXPECT_EQ(e.command.values.adhesion, builtinSurface("wet_" + e.command.surface).adhesion);
+        wet.push_back(e.command.surface);
+    }
+    EXPECT_EQ(wet, (std::vector<std::string>{"asphalt", "concrete", "dirt"}));
+    // Slower than dry: the lap is over a second longer.
+    cfg.rain_at_s = -1.0;
+    const RaceResult dry = runRace("city", level, "buggy", buggy, cfg);
+    EXPECT_TRUE(dry.replay.events.empty());
+    EXPECT_GT(a.cars[0].total_s, dry.cars[0].total_s + 1.0);
+    for (const auto* bytes : {&before, &after}) {
+        const std::unique_ptr<Race> resumed = Race::resume(bytes->data(), bytes->size());
+        EXPECT_EQ(resumed->config().rain_at_s, 10.0);
+        EXPECT_EQ(resumed->config().aggressions, (std::vector<double>{0.1, 0.9}));
+        while (!resumed->over()) resumed->step();
+        const RaceResult b = resumed->result();
+        EXPECT_EQ(b.state_hash, a.state_hash);
+        EXPECT_EQ(b.replay.events.size(), a.replay.events.size());
+    }
+    const ReplayDef played = loadReplayText(saveReplay(a.replay), "rain.json", ".");
+    EXPECT_EQ(runReplay(played).state_hash, a.state_hash);
+    // One aggression a car, each 0..1.
+    cfg.aggressions = {0.5};
+    EXPECT_THROW(runRace("city", level, "buggy", buggy, cfg), std::invalid_argument);
+    cfg.aggressions = {0.5, 1.5};
+    EXPECT_THROW(runRace("city", level, "buggy", buggy, cfg), std::invalid_argument);
 }
 
 TEST(RaceResume, RefusesStateBytesThatHoldNoRace) {

@@ -119,6 +119,42 @@ INSTANTIATE_TEST_SUITE_P(Levels, PackRace,
                              return std::string(i.param.level) + "_" + std::to_string(i.param.cars) + "_cars";
                          });
 
+// Racing AI v2's first test (issue 30): two cars, a skill-0 driver on the
+// first spawn ahead of a skill-1 driver, 5 laps, on every bundled level and
+// the test levels with room to pass: the faster driver gets by and wins,
+// with its pass counted (the overtakes) and without spending laps stuck.
+// Not yet on snow (no passing where μ_road ahead is 0.3 or less: allowed
+// at 0.15, a passing car ran into the powder and was stuck 106 s), nor on
+// twisty, ice_hairpin and narrow_obstacles: there it pulls out ~10 m back
+// and cannot gain a car's length on a line beside the racing line before
+// the room or its 10 s run out (docs/ai.md, "Known limits").
+class SkillPass : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(SkillPass, TheSkillOneCarBehindASkillZeroCarPassesItAndWins) {
+    const std::string name = GetParam();
+    const bool bundled = name == "city" || name == "offroad" || name == "snow";
+    const std::string ref = bundled ? name : std::string(TRACTION_DRIVER_LEVELS_DIR) + "/" + name + ".json";
+    auto level = std::make_shared<const LevelDef>(loadLevel(ref));
+    RaceConfig cfg;
+    cfg.cars = 2;
+    cfg.laps = 5;
+    cfg.skills = {0.0, 1.0};
+    // Behind it: car 1 on the first spawn, car 2 on the first grid place
+    // behind the spawns (a level's spawns may be side by side).
+    const auto course = computeCourse(*level, *setup().vehicle);
+    const std::size_t behind = std::max<std::size_t>(1, level->spawns.size());
+    const std::vector<Pose> grid = gridPoses(*level, course->line, *setup().vehicle, static_cast<int>(behind) + 1);
+    cfg.starts = {grid[0], grid[behind]};
+    const RaceResult r = runRace(ref, level, "buggy", setup().vehicle, cfg, course);
+    ASSERT_TRUE(r.all_finished()) << raceTable(r);
+    EXPECT_EQ(r.order[0], 1) << raceTable(r);
+    EXPECT_GE(r.cars[1].overtakes, 1) << raceTable(r);
+    EXPECT_LE(r.cars[1].stuck_s, 5.0) << raceTable(r);
+}
+
+INSTANTIATE_TEST_SUITE_P(Levels, SkillPass,
+                         ::testing::Values("city", "offroad", "mud_band"));
+
 TEST(Race, TheReplayPlaysBackToTheRacesHashAndPassesItsExpectBlock) {
     const RaceResult r = race(6, 1);
     ASSERT_TRUE(r.replay.expect.has_value());

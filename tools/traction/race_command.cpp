@@ -38,6 +38,10 @@ const char* const kRaceUsage =
     "  --skill S           the drivers' skill, 0..1 (default 1)\n"
     "  --skills S1,S2,...  one skill a car, in grid order (so many as --cars)\n"
     "  --vehicles V1,V2,...  one vehicle a car, in grid order (so many as --cars)\n"
+    "  --aggression A1,...  one aggression a car, 0..1, in grid order (so many as --cars;\n"
+    "                      default 0.5): how hard it defends and how close it attacks\n"
+    "  --rain-at S         rain from S seconds on: asphalt, concrete and dirt grip as their\n"
+    "                      wet surfaces (set_surface events the replay records)\n"
     "  --seed S            seeds the drivers' variation, 0..2^53 (default 1)\n"
     "  --tick-hz H         ticks a second, 30..2000 (default 60)\n"
     "  --max-seconds S     end the race after S simulated seconds (default: 2.5 times\n"
@@ -96,7 +100,7 @@ std::vector<std::string> commaList(const std::string& flag, const std::string& t
 
 int raceCommand(const Args& args) {
     std::string level_arg, out, summary, results, vehicle = "buggy", resume, save_path;
-    std::vector<std::string> skills, vehicles;
+    std::vector<std::string> skills, vehicles, aggressions;
     long long save_tick = -1;
     RaceConfig cfg;
 #ifndef TRACTION_NO_RENDER
@@ -116,6 +120,8 @@ int raceCommand(const Args& args) {
         else if (a == "--vehicles") vehicles = commaList(a, value());
         else if (a == "--skill") cfg.skill = parseNumber(a, value(), 0.0, 1.0);
         else if (a == "--skills") skills = commaList(a, value());
+        else if (a == "--aggression") aggressions = commaList(a, value());
+        else if (a == "--rain-at") cfg.rain_at_s = parseNumber(a, value(), 0.0, 86400.0);
         else if (a == "--seed") cfg.seed = static_cast<std::uint64_t>(parseInteger(a, value(), 0, 9007199254740992LL));
         else if (a == "--tick-hz") cfg.tick_hz = parseNumber(a, value(), kMinTickHz, kMaxTickHz);
         else if (a == "--max-seconds") cfg.max_seconds = parseNumber(a, value(), 1, 86400);
@@ -160,6 +166,12 @@ int raceCommand(const Args& args) {
                 throw UsageError("--skills gives " + std::to_string(skills.size()) + " skills for " +
                                  std::to_string(cfg.cars) + " cars (--cars): one a car");
             for (const std::string& k : skills) cfg.skills.push_back(parseNumber("--skills", k, 0.0, 1.0));
+        }
+        if (!aggressions.empty()) {
+            if (aggressions.size() != static_cast<std::size_t>(cfg.cars))
+                throw UsageError("--aggression gives " + std::to_string(aggressions.size()) + " values for " +
+                                 std::to_string(cfg.cars) + " cars (--cars): one a car");
+            for (const std::string& g : aggressions) cfg.aggressions.push_back(parseNumber("--aggression", g, 0.0, 1.0));
         }
         if (!vehicles.empty()) {
             if (vehicles.size() != static_cast<std::size_t>(cfg.cars))
