@@ -16,6 +16,10 @@ VehicleDef loadVehicleFile(const std::string& path);
 /// Loads a vehicle from JSON text; file_label names it in errors and is the
 /// base for a relative engine path.
 VehicleDef loadVehicleText(const std::string& text, const std::string& file_label);
+/// The same with the folder a relative engine path is resolved against (a
+/// definition inside another file: a replay's inline definition, whose
+/// label is no path).
+VehicleDef loadVehicleText(const std::string& text, const std::string& file_label, const std::string& base_dir);
 
 /// A bundled vehicle name ("buggy") or a path to a file ("cars/my.json",
 /// relative to base_dir unless absolute).

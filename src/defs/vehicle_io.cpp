@@ -241,7 +241,7 @@ void readDifferential(JsonObject o, DifferentialDef& f) {
     o.finish();
 }
 
-VehicleDef readVehicleDocument(const json& doc, const std::string& file) {
+VehicleDef readVehicleDocument(const json& doc, const std::string& file, const std::string& base_dir) {
     JsonObject o(doc, file, "");
     jsonio::requireFormat(o, kVehicleFormat, kVersion);
     VehicleDef v;
@@ -253,7 +253,7 @@ VehicleDef readVehicleDocument(const json& doc, const std::string& file) {
             try {
                 v.engine = loadEngineFile(
                     isPathReference(v.engine_ref)
-                        ? resolveRelative(fs::path(file).parent_path().string(), v.engine_ref)
+                        ? resolveRelative(base_dir, v.engine_ref)
                         : bundledPath("vehicles/engines/" + v.engine_ref + ".json", "engine"));
             } catch (const LoadError& err) {
                 // Say which vehicle key pulled the engine in, and keep its own message.
@@ -414,7 +414,12 @@ EngineDef loadEngineFile(const std::string& path) {
 }
 
 VehicleDef loadVehicleText(const std::string& text, const std::string& file_label) {
-    return jsonio::guarded(file_label, [&] { return readVehicleDocument(jsonio::parse(text, file_label), file_label); });
+    return loadVehicleText(text, file_label, fs::path(file_label).parent_path().string());
+}
+
+VehicleDef loadVehicleText(const std::string& text, const std::string& file_label, const std::string& base_dir) {
+    return jsonio::guarded(file_label,
+                           [&] { return readVehicleDocument(jsonio::parse(text, file_label), file_label, base_dir); });
 }
 
 VehicleDef loadVehicleFile(const std::string& path) {

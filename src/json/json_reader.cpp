@@ -196,6 +196,12 @@ json parse(const std::string& text, const std::string& file_label) {
         throw LoadError(file_label, "",
                         "holds up to " + std::to_string(n) + " values (objects, arrays, numbers, strings); a file may hold " +
                             std::to_string(limits::kMaxJsonValues));
+    // A NUL byte is never JSON (in a string it is written \u0000), and
+    // nlohmann's lexer takes one for the end of the input: what follows it
+    // (garbage, a second document) would be ignored silently.
+    if (const std::size_t nul = text.find('\0'); nul != std::string::npos)
+        throw LoadError(file_label, lineColumn(text, nul),
+                        "a NUL byte (\\0), which JSON never holds: the file is not one JSON value");
     json root;
     StrictBuilder builder(root);
     bool ok = false;
@@ -233,7 +239,14 @@ json parse(const std::string& text, const std::string& file_label) {
     throw LoadError(file_label, lineColumn(text, at), "not valid JSON: " + why);
 }
 
-std::string truncated(const std::string& s) {
+std::string truncated(const std::string& text) {
+    // (A NUL printed as \0: a terminal or a log would cut the message there.)
+    std::string s;
+    if (text.find('\0') == std::string::npos) {
+        s = text;
+    } else {
+        for (char c : text) c == '\0' ? s += "\\0" : s += c;
+    }
     if (s.size() <= limits::kMaxQuotedChars) return s;
     // Cut on a UTF-8 character boundary.
     std::size_t cut = limits::kMaxQuotedChars;

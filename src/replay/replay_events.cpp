@@ -75,7 +75,7 @@ SurfaceDef readSurfaceValues(JsonObject v, const std::string& name) {
 
 }  // namespace
 
-ReplayEvent readReplayEvent(JsonObject o, const ReplayDef& r) {
+ReplayEvent readReplayEvent(JsonObject o, const ReplayDef& r, const std::string& base_dir) {
     ReplayEvent e;
     WorldCommand& c = e.command;
     const double tick = o.requireNumber("tick", Range::nonNegative());
@@ -118,7 +118,7 @@ ReplayEvent readReplayEvent(JsonObject o, const ReplayDef& r) {
             const json& d = o.raw("definition");
             if (!d.is_object()) o.fail("definition", "expected a vehicle definition (an object)");
             try {
-                c.def = std::make_shared<const VehicleDef>(loadVehicleText(d.dump(), o.file() + " " + at));
+                c.def = std::make_shared<const VehicleDef>(loadVehicleText(d.dump(), o.file() + " " + at, base_dir));
             } catch (const LoadError& err) {
                 o.fail("definition", err.what());
             }

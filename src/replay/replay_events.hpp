@@ -17,7 +17,7 @@ namespace traction::detail {
 
 /// The event at `o` (an element of "events"); `r` is the replay so far (its
 /// level, ticks and cars read). Throws LoadError naming the member.
-ReplayEvent readReplayEvent(jsonio::JsonObject o, const ReplayDef& r);
+ReplayEvent readReplayEvent(jsonio::JsonObject o, const ReplayDef& r, const std::string& base_dir);
 
 /// The event as one line of JSON.
 std::string replayEventJson(const ReplayEvent& e);

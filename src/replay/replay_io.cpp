@@ -120,7 +120,7 @@ ReplayCar readCar(JsonObject o, const ReplayDef& r, const std::string& base_dir,
         const json& d = o.raw("definition");
         if (!d.is_object()) o.fail("definition", "expected a vehicle definition (an object)");
         try {
-            c.def = std::make_shared<const VehicleDef>(loadVehicleText(d.dump(), o.file() + " " + o.pointerOf("definition")));
+            c.def = std::make_shared<const VehicleDef>(loadVehicleText(d.dump(), o.file() + " " + o.pointerOf("definition"), base_dir));
         } catch (const LoadError& e) {
             o.fail("definition", e.what());
         }
@@ -271,7 +271,7 @@ ReplayDef readReplay(const std::string& text, const std::string& file_label, con
         const json& events = o.array("events");
         for (std::size_t i = 0; i < events.size(); ++i) {
             const std::string at = "/events/" + std::to_string(i);
-            ReplayEvent e = detail::readReplayEvent(JsonObject(events[i], file_label, at), r);
+            ReplayEvent e = detail::readReplayEvent(JsonObject(events[i], file_label, at), r, base_dir);
             if (!r.events.empty() && e.command.tick < r.events.back().command.tick)
                 throw LoadError(file_label, at + "/tick",
                                 "ticks must not decrease: " + std::to_string(e.command.tick) + " follows " +

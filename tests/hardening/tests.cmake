@@ -256,3 +256,29 @@ add_test(NAME hardening.v2.streamed_outputs_atomic
   COMMAND ${CMAKE_COMMAND} -DTRACTION=$<TARGET_FILE:traction_cli> -DREPLAY=${PROJECT_SOURCE_DIR}/levels/replays/city_lap.json
     -DOUT=${CMAKE_CURRENT_BINARY_DIR}/streamed_outputs -P ${CMAKE_CURRENT_LIST_DIR}/streamed_outputs.cmake)
 set_tests_properties(hardening.v2.streamed_outputs_atomic PROPERTIES TIMEOUT 120 LABELS hardening)
+
+# The fourth campaign (issue 37): repros_v3/ holds files of ../shared/hardening/v3
+# (its README says what each did before), each case run in its own folder.
+function(hardening_v3_case name exit_code output dir)
+  list(JOIN ARGN "|" args)
+  add_test(NAME hardening.v3.${name}
+    COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:traction_cli> "-DARGS=${args}"
+      -DEXPECT_EXIT=${exit_code} "-DEXPECT_OUTPUT=${output}" -DRUN_DIR=${CMAKE_CURRENT_LIST_DIR}/repros_v3/${dir}
+      -P ${PROJECT_SOURCE_DIR}/tests/expect_exit.cmake)
+  set_tests_properties(hardening.v3.${name} PROPERTIES TIMEOUT 20 LABELS hardening)
+endfunction()
+
+hardening_v3_case(nul_after_the_json 2
+  "city_nul_garbage.json: 1:4148: a NUL byte (\\0), which JSON never holds: the file is not one JSON value"
+  nul check city_nul_garbage.json)
+hardening_v3_case(nul_in_a_string_printed 2
+  "/level: cannot load level \"city\\0/../x\""
+  nul run nul_in_string.replay.json)
+hardening_v3_case(inline_definition_engine_beside_the_replay 0
+  "inline_def_engine_path.replay.json: 600 ticks at 60 Hz"
+  inline_engine run inline_def_engine_path.replay.json)
+hardening_v3_case(laptime_line_misses_checkpoints 2
+  "the racing line for buggy misses checkpoints 1, 2 (/checkpoints/0, /checkpoints/1): no lap to predict"
+  laptime laptime laptime_misses_checkpoints.json)
+# (The maze's racing line takes ~14 s to compute, more under the sanitizers.)
+set_tests_properties(hardening.v3.laptime_line_misses_checkpoints PROPERTIES TIMEOUT 180)

@@ -66,6 +66,20 @@ int laptimeCommand(const Args& args) {
             return 2;
         }
         progress.done();
+        if (course->line.gate_misses > 0) {
+            // A line that misses a gate laps nothing the race counts: no
+            // prediction (it was printed with a warning, exit 0, before).
+            std::string which, where;
+            for (std::size_t g = 0; g < course->line.gate_station.size(); ++g)
+                if (course->line.gate_station[g] < 0) {
+                    which += (which.empty() ? "" : ", ") + std::to_string(g + 1);
+                    where += (where.empty() ? "" : ", ") + std::string("/checkpoints/") + std::to_string(g);
+                }
+            std::fprintf(stderr, "traction laptime: %s: the racing line for %s misses checkpoint%s %s (%s): no lap to predict\n",
+                         level_arg.c_str(), vehicles[k].c_str(), course->line.gate_misses == 1 ? "" : "s", which.c_str(),
+                         where.c_str());
+            return 2;
+        }
         const RaceDriver driver(course, RaceDriverConfig{skill});
         const SpeedPlan& plan = driver.plan();
         const RacingLine& line = course->line;
@@ -77,8 +91,6 @@ int laptimeCommand(const Args& args) {
                     line.s_m[plan.top_speed_at], top.x, top.y);
         std::printf("slowest corner: %.1f km/h at %.0f m (%.0f, %.0f)\n", physics::mpsToKmh(plan.slowest_corner_mps),
                     line.s_m[plan.slowest_corner_at], low.x, low.y);
-        if (line.gate_misses > 0)
-            std::printf("warning: the line misses %d checkpoint(s)\n", line.gate_misses);
         if (!out.empty()) {
 #ifndef TRACTION_NO_RENDER
             render::Canvas canvas(1280, 720);
