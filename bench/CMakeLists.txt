@@ -7,7 +7,8 @@ add_executable(traction_bench
   world_bench.cpp
   replay_bench.cpp
   driver_bench.cpp
-  netplay_bench.cpp)
+  netplay_bench.cpp
+  race_bench.cpp)
 target_compile_definitions(traction_bench PRIVATE
   TRACTION_BENCH_DRIVER_LEVELS="${PROJECT_SOURCE_DIR}/tests/driver/levels")
 # world_bench builds the bare-Box2D baseline from the library's own internal

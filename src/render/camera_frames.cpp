@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "traction/race/standings.hpp"
 #include "traction/render/palette.hpp"
 #include "traction/render/scene_renderer.hpp"
 
@@ -34,14 +35,13 @@ struct CameraFrames::Impl {
     // One renderer, or the split's four (each a quarter's size).
     std::vector<std::unique_ptr<SceneRenderer>> renderers;
     std::array<RectI, 4> quarters{};
-    std::vector<std::size_t> order;
-    std::vector<int> laps;  // by car, after the last tick
-    std::vector<std::uint64_t> finished_at;  // by car: the tick it did the race's laps (0: not yet)
+    race::Standings standings;
     std::optional<std::size_t> followed;     // the leader camera's car
     std::size_t challenger = 0;              // leading, not yet followed ...
     std::uint64_t challenger_since = 0;      // ... since this tick
 
     void followLeader(const World& world) {
+        const std::vector<std::size_t>& order = this->order();
         if (order.empty()) return;
         const std::size_t lead = order.front();
         if (!followed || lead == *followed || *followed >= order.size()) {
@@ -57,52 +57,22 @@ struct CameraFrames::Impl {
     }
 
     Impl(std::shared_ptr<const LevelDef> lv, CameraFramesOptions o)
-        : level(std::move(lv)), options(std::move(o)) {}
+        : level(std::move(lv)), options(std::move(o)),
+          standings(level, race::StandingsConfig{std::max(0, options.race_laps)},
+                    options.racing_line.size() >= 3 ? options.racing_line : std::vector<Vec2>{}) {}
 
     bool split() const { return options.camera == CameraMode::Split; }
 
-    void rank(const World& world) {
-        const std::vector<VehicleId>& ids = world.vehicles();
-        order.resize(ids.size());
-        laps.resize(ids.size());
-        for (std::size_t i = 0; i < ids.size(); ++i) {
-            order[i] = i;
-            laps[i] = world.progress(ids[i]).laps;
-        }
-        const auto& cps = level->checkpoints;
-        if (cps.empty()) return;
-        // Checkpoints passed (a lap passes them all), then the nearer the next one the better.
-        std::vector<long> passed(ids.size());
-        std::vector<double> to_next(ids.size());
-        for (std::size_t i = 0; i < ids.size(); ++i) {
-            const RaceProgress& p = world.progress(ids[i]);
-            passed[i] = static_cast<long>(p.laps) * static_cast<long>(cps.size()) + p.next_checkpoint;
-            const LevelCheckpoint& cp = cps[static_cast<std::size_t>(p.next_checkpoint) % cps.size()];
-            to_next[i] = (world.state(ids[i]).position - (cp.a + cp.b) * 0.5).length();
-        }
-        // A finisher stays where it finished: its checkpoints passed stop at
-        // the race's laps (the World goes on counting as it rolls on).
-        if (options.race_laps > 0)
-            for (std::size_t i = 0; i < ids.size(); ++i)
-                if (laps[i] >= options.race_laps) {
-                    if (finished_at.size() < ids.size()) finished_at.assign(ids.size(), 0);
-                    if (finished_at[i] == 0) finished_at[i] = world.tick();
-                    passed[i] = static_cast<long>(options.race_laps) * static_cast<long>(cps.size());
-                }
-        std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-            const bool fa = !finished_at.empty() && finished_at[a] > 0, fb = !finished_at.empty() && finished_at[b] > 0;
-            if (fa != fb) return fa;
-            if (fa) return finished_at[a] < finished_at[b];
-            if (passed[a] != passed[b]) return passed[a] > passed[b];
-            return to_next[a] < to_next[b];
-        });
-    }
+    // The race's standings (traction::race): the order, the laps, the finishes.
+    void rank(const World& world) { standings.update(world); }
+    const std::vector<std::size_t>& order() const { return standings.order(); }
 
     // Top right: each car's position, number and laps, in its colour.
     Canvas& frame() { return split_frame ? *split_frame : renderers.front()->frame(); }
 
     void drawPanel(std::size_t cars) {
         Canvas& frame = this->frame();
+        const std::vector<std::size_t>& order = this->order();
         if (!options.race_panel || level->checkpoints.empty() || order.empty()) return;
         const int s = std::max(1, frame.height() / 360);
         const int line = 9 * s, pad = 4 * s;
@@ -110,7 +80,7 @@ struct CameraFrames::Impl {
         char buf[64];
         const int of = options.race_laps;
         for (std::size_t k = 0; k < order.size() && k < cars; ++k) {
-            const int done = laps[order[k]];
+            const int done = standings.cars()[order[k]].laps;
             if (of > 0 && done >= of) std::snprintf(buf, sizeof buf, "%zu  CAR %zu  FIN", k + 1, order[k] + 1);
             else if (of > 0) std::snprintf(buf, sizeof buf, "%zu  CAR %zu  L%d/%d", k + 1, order[k] + 1, done + 1, of);
             else std::snprintf(buf, sizeof buf, "%zu  CAR %zu  L%d", k + 1, order[k] + 1, done + 1);
@@ -206,7 +176,8 @@ void CameraFrames::draw(const SceneSnapshot& scene) {
 }
 
 const Canvas& CameraFrames::frame() const { return impl_->frame(); }
-const std::vector<std::size_t>& CameraFrames::order() const { return impl_->order; }
+const std::vector<std::size_t>& CameraFrames::order() const { return impl_->order(); }
+const race::Standings& CameraFrames::standings() const { return impl_->standings; }
 std::size_t CameraFrames::followedLeader() const { return impl_->followed.value_or(0); }
 RectI CameraFrames::quarter(int q) const { return impl_->quarters.at(static_cast<std::size_t>(q)); }
 const View& CameraFrames::view(int quarter) const {

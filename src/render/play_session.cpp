@@ -4,8 +4,10 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <stdexcept>
 
+#include "traction/race/standings.hpp"
 #include "traction/race_driver.hpp"
 #include "traction/physics/drivetrain.hpp"
 #include "traction/render/play_overlay.hpp"
@@ -75,6 +77,8 @@ struct PlaySession::Impl {
         standings[0].player = true;
         for (std::size_t k = 0; k < opponents.size(); ++k) standings[k + 1].vehicle = opponents[k].id;
         lap_start.assign(standings.size(), 0);
+        race_standings.emplace(level, race::StandingsConfig{std::max(0, config.laps)},
+                               course ? course->line.points : std::vector<Vec2>{});
         messages.clear();
         if (config.laps > 0 && !level->checkpoints.empty())
             messages.push_back({"LAP 1 OF " + std::to_string(config.laps), 0});
@@ -121,32 +125,21 @@ struct PlaySession::Impl {
         return in;
     }
 
-    double progress(const RaceStanding& r) const {
-        const double n = static_cast<double>(std::max<std::size_t>(1, level->checkpoints.size()));
-        return r.laps * n + r.next_checkpoint;
-    }
-
-    double toNextCheckpoint(const RaceStanding& r) const {
-        if (level->checkpoints.empty()) return 0.0;
-        const LevelCheckpoint& cp = level->checkpoints[static_cast<std::size_t>(r.next_checkpoint) % level->checkpoints.size()];
-        return (world->state(r.vehicle).position - (cp.a + cp.b) * 0.5).length();
-    }
-
-    // Positions: finishers by their time, then by checkpoints passed, then by
-    // the distance to the next one.
-    std::vector<std::size_t> order;  // rank()'s, kept so a tick does not allocate
+    // Positions, gaps, wrong way and off track (traction::race): finishers
+    // by their time, then by checkpoints passed, then by the distance to
+    // the next one.
+    std::optional<race::Standings> race_standings;
 
     void rank() {
-        order.resize(standings.size());
-        for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
-        std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-            const RaceStanding &x = standings[a], &y = standings[b];
-            if (x.finished != y.finished) return x.finished;
-            if (x.finished) return x.finish_time_s < y.finish_time_s;
-            if (progress(x) != progress(y)) return progress(x) > progress(y);
-            return toNextCheckpoint(x) < toNextCheckpoint(y);
-        });
-        for (std::size_t p = 0; p < order.size(); ++p) standings[order[p]].position = static_cast<int>(p) + 1;
+        race_standings->update(*world);
+        for (RaceStanding& r : standings) {
+            const race::CarStanding* c = race_standings->car(r.vehicle);
+            if (!c) continue;
+            r.position = c->position;
+            r.gap_to_leader_s = c->gap_to_leader_s;
+            r.wrong_way = c->wrong_way;
+            r.off_track = c->off_track;
+        }
     }
 
     void race() {

@@ -7,6 +7,7 @@ add_executable(replay_tests
   replay/lifetime_test.cpp
   replay/match_replay_test.cpp
   replay/race_test.cpp
+  replay/standings_replay_test.cpp
   replay/race_resume_test.cpp
   replay/state_test.cpp)
 target_link_libraries(replay_tests PRIVATE traction::replay GTest::gtest_main

@@ -6,12 +6,14 @@
 //   overview                   the whole level, every car, the racing line
 //   split                      2×2: four cars, each quarter following one
 // with a race panel (every car's position and lap) over the frame when the
-// level has checkpoints. The standings come from the World after each tick.
+// level has checkpoints. The standings come from the World after each tick
+// (traction::race::Standings).
 #include <cstddef>
 #include <memory>
 #include <vector>
 
 #include "traction/level.hpp"
+#include "traction/race/standings.hpp"
 #include "traction/render/canvas.hpp"
 #include "traction/render/scene.hpp"
 #include "traction/render/view.hpp"
@@ -52,9 +54,12 @@ public:
     const Canvas& frame() const;
 
     /// Car indices (World::vehicles() order) by race position after the last
-    /// addTick, the leader first: laps and checkpoints passed, then the
-    /// distance to the next checkpoint. Without checkpoints: index order.
+    /// addTick, the leader first (traction::race's Standings: laps and
+    /// checkpoints passed, then the distance to the next checkpoint).
+    /// Without checkpoints: index order.
     const std::vector<std::size_t>& order() const;
+    /// The race's standings after the last addTick (gaps, wrong way, …).
+    const race::Standings& standings() const;
     /// The car the leader camera follows: the leader, once it has led for a
     /// second (cars side by side trade the lead tick by tick; the camera
     /// cuts to a new leader, it does not shake between them).

@@ -59,6 +59,9 @@ struct RaceStanding {
     int position = 1;           ///< 1 leads: finishers by time, then by laps, checkpoints and distance
     bool finished = false;      ///< the race's laps done
     double finish_time_s = 0.0; ///< when, s from the start
+    double gap_to_leader_s = 0.0;  ///< how long ago the leader was here, s (traction::race)
+    bool wrong_way = false;     ///< going back along the track for a second
+    bool off_track = false;     ///< all four wheels off the road's surfaces
 };
 
 /// The automatic gearbox's selector as a player sees it.
