@@ -154,6 +154,9 @@ public:
     std::uint64_t user_data = 0;  ///< the game's (World::setUserData)
     /// Sets the filter, on the chassis's fixture too.
     void setFilter(const CollisionFilter& f);
+    /// The share of its frontal drag it feels this tick (1 − the slipstream's
+    /// reduction behind another car; World::Impl::stageWake sets it).
+    double drag_scale = 1.0;
     std::shared_ptr<const VehicleDef> def;
     VehicleModel model;
     DriverInput input;
