@@ -1,7 +1,7 @@
 cmake_minimum_required(VERSION 3.20)
 project(traction VERSION 0.1.0
         DESCRIPTION "Top-down vehicle dynamics on painted ground surfaces, on Box2D"
-        LANGUAGES CXX)
+        LANGUAGES CXX C)  # C: the C API's example and tests (traction/traction.h)
 
 # Everything comes from Debian 12's packages: no FetchContent, no downloads.
 option(TRACTION_BUILD_TOOLS "Build the traction command-line tool" ON)

@@ -8,6 +8,18 @@ foreach(example game_loop race custom_ground rollback)
   set_tests_properties(examples.${example} PROPERTIES LABELS examples TIMEOUT 120)
 endforeach()
 
+# Example 6, in C (examples/c_race.c, docs/c-api.md): two AI cars through the
+# C API's shared library, saved and restored into a second world that ends at
+# the same hash. The build tree's library has no share/traction beside it.
+add_executable(example_c_race c_race.c)
+set_target_properties(example_c_race PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+target_compile_options(example_c_race PRIVATE -Wall -Wextra -Wpedantic -Werror)
+target_link_libraries(example_c_race PRIVATE traction::c)
+add_test(NAME examples.c_race COMMAND example_c_race)
+set_tests_properties(examples.c_race PROPERTIES LABELS examples TIMEOUT 120
+  ENVIRONMENT "TRACTION_DATA_DIR=${PROJECT_SOURCE_DIR}/levels"
+  PASS_REGULAR_EXPRESSION "the same after 1800 ticks: state hash [0-9a-f]+ in both worlds")
+
 # Example 5, netplay (examples/netplay/main.cpp, docs/embedding.md "Netplay"):
 # processes over UDP on loopback with prediction, rollback and a simulated
 # link. One test plays 60 s of game time with a late joiner and checks that

@@ -108,6 +108,32 @@ traction_layer_library(race
 target_include_directories(traction_race PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(traction_race PUBLIC traction_driver)
 
+# traction::c — the C API (include/traction/traction.h, docs/c-api.md): one
+# shared library, libtraction_c.so, with the core inside it (linked from the
+# static layers, built position-independent) and only the traction_* symbols
+# exported (a version script), so C, C#, Rust or Python's ctypes bind it.
+# It finds its data in <libdir>/../share/traction, worked out from where the
+# library is (the relative path below; no absolute path is compiled in).
+file(RELATIVE_PATH traction_c_data_from_lib "${CMAKE_INSTALL_FULL_LIBDIR}" "${CMAKE_INSTALL_FULL_DATADIR}/traction")
+add_library(traction_c SHARED c/traction_c.cpp)
+add_library(traction::c ALIAS traction_c)
+set_target_properties(traction_c PROPERTIES EXPORT_NAME c OUTPUT_NAME traction_c
+  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
+  LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/c/traction_c.map)
+target_include_directories(traction_c PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_definitions(traction_c PRIVATE TRACTION_BUILDING_LIBRARY TRACTION_C_BUILDING
+  TRACTION_C_DATA_FROM_LIB="${traction_c_data_from_lib}" TRACTION_C_VERSION="${PROJECT_VERSION}")
+target_link_libraries(traction_c PRIVATE traction_race ${CMAKE_DL_LIBS} $<BUILD_INTERFACE:traction_build_flags>)
+target_link_options(traction_c PRIVATE "LINKER:--version-script=${CMAKE_CURRENT_SOURCE_DIR}/c/traction_c.map")
+if(NOT TRACTION_SANITIZE)
+  # Every symbol resolved in the library itself (a sanitized one takes the
+  # sanitizers' runtime from the program that loads it).
+  target_link_options(traction_c PRIVATE "LINKER:--no-undefined")
+endif()
+
 # traction::replay — replays, their io and runner, the autopilot and races.
 traction_layer_library(replay
   replay/autopilot.cpp
@@ -148,7 +174,7 @@ endif()
 # nlohmann-json are all it needs). tiled, render and editor are components,
 # each its own export set (CMakeLists.txt, cmake/tractionConfig.cmake.in).
 install(TARGETS traction_physics traction_defs traction_level traction_world traction_driver traction_race
-                traction_replay
+                traction_replay traction_c
                 traction_core
         EXPORT tractionTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -109,7 +109,7 @@ add_test(NAME cli.diff.hash_file_that_is_a_folder
 # answers for a missing dependency, an optional component and an unknown one.
 # Each installs into its own scratch folder, so they run in parallel.
 list(JOIN TRACTION_SANITIZER_FLAGS "|" consumer_flags)
-set(install_tests core consumer components -)  # components: no project of its own
+set(install_tests core consumer components - c c_consumer)  # components: no project of its own
 if(TRACTION_BUILD_RENDER)
   list(APPEND install_tests render render_consumer)
 endif()
@@ -120,6 +120,8 @@ while(install_tests)
     set(name install.consumer)
   elseif(mode STREQUAL "render")
     set(name install.consumer_render)
+  elseif(mode STREQUAL "c")
+    set(name install.c_consumer)
   endif()
   add_test(NAME ${name}
     COMMAND ${CMAKE_COMMAND}
@@ -134,6 +136,7 @@ while(install_tests)
       # The consumer builds with this build's compiler and sanitizer flags, so
       # it links the sanitized library (and runs in the sanitizer stage too).
       -DCONSUMER_CXX_COMPILER=${CMAKE_CXX_COMPILER}
+      -DCONSUMER_C_COMPILER=${CMAKE_C_COMPILER}
       "-DCONSUMER_FLAGS=${consumer_flags}"
       -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run_consumer.cmake)
   set_tests_properties(${name} PROPERTIES TIMEOUT 300 LABELS slow)
@@ -153,6 +156,9 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/driver/tests.cmake)
 
 # Race standings.
 include(${CMAKE_CURRENT_SOURCE_DIR}/race/tests.cmake)
+
+# The C API.
+include(${CMAKE_CURRENT_SOURCE_DIR}/c/tests.cmake)
 
 # Replays and headless runs.
 include(${CMAKE_CURRENT_SOURCE_DIR}/replay/tests.cmake)

@@ -270,20 +270,20 @@ struct World::Impl : b2ContactListener {
     void widenInside(std::size_t triggers);
     /// The game's numbers on walls, obstacles and props (a car's is on the car).
     std::vector<std::pair<BodyRef, std::uint64_t>> user_data;
-    /// The cars and props whose centre `inside` takes, of those `filter`
+    /// The cars and props whose centre `takes` takes, of those `filter`
     /// reports (World::bodiesIn, bodiesNear).
-    template <class Inside>
-    std::vector<BodyRef> bodiesWhere(const QueryFilter& filter, Inside inside) const {
+    template <class Takes>
+    std::vector<BodyRef> bodiesWhere(const QueryFilter& filter, Takes takes) const {
         std::vector<BodyRef> out;
         for (const auto& v : vehicles) {
             const BodyRef r{BodyKind::Vehicle, v->id};
-            if (inside(v->state.position) && filter.reports(r, v->filter)) out.push_back(r);
+            if (takes(v->state.position) && filter.reports(r, v->filter)) out.push_back(r);
         }
         for (std::size_t i = 0; i < props.size(); ++i) {
             const BodyRef r{BodyKind::Prop, static_cast<std::uint32_t>(i)};
             const b2Body* b = props[i].body;
             const Vec2 at{b->GetPosition().x, b->GetPosition().y};
-            if (inside(at) && filter.reports(r, detail::fromB2(b->GetFixtureList()->GetFilterData())))
+            if (takes(at) && filter.reports(r, detail::fromB2(b->GetFixtureList()->GetFilterData())))
                 out.push_back(r);
         }
         return out;

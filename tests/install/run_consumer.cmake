@@ -9,6 +9,9 @@
 #                    a moved prefix still finds its data.
 #   MODE=render      tests/install/render_consumer: COMPONENTS render tiled (and
 #                    editor with WITH_EDITOR=ON), drawing a level picture.
+#   MODE=c           tests/install/c_consumer: a C program (C99, the only
+#                    language of its project) against traction::c, the C API's
+#                    shared library; its data from the prefix.
 #   MODE=components  configure-only: a component whose dependency is missing (or,
 #                    with WITH_RENDER=OFF, that was not built), an optional one,
 #                    the package found twice, and a component that does not exist.
@@ -34,8 +37,8 @@ unset(ENV{TRACTION_DATA_DIR})
 function(configure source build result output)
   execute_process(COMMAND ${CMAKE_COMMAND} -S "${source}" -B "${build}"
                           -G "${CMAKE_GENERATOR}" "-DCMAKE_PREFIX_PATH=${prefix_path}"
-                          "-DCMAKE_CXX_COMPILER=${CONSUMER_CXX_COMPILER}"
-                          "-DCMAKE_CXX_FLAGS=${flags}" "-DCMAKE_EXE_LINKER_FLAGS=${flags}" ${ARGN}
+                          "-DCMAKE_CXX_COMPILER=${CONSUMER_CXX_COMPILER}" "-DCMAKE_C_COMPILER=${CONSUMER_C_COMPILER}"
+                          "-DCMAKE_CXX_FLAGS=${flags}" "-DCMAKE_C_FLAGS=${flags}" "-DCMAKE_EXE_LINKER_FLAGS=${flags}" ${ARGN}
                   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
   set(${result} "${rc}" PARENT_SCOPE)
   set(${output} "${out}${err}" PARENT_SCOPE)
@@ -135,6 +138,24 @@ if(MODE STREQUAL "core")
   expect_in("${out}" "data: ${moved}/share/traction/city.json")
   unset(ENV{TRACTION_DATA_DIR})
 
+elseif(MODE STREQUAL "c")
+  # A C program against the C API's shared library: the data from the prefix
+  # (the library finds <libdir>/../share/traction from where it is), the
+  # source tree named nowhere in it.
+  build_consumer("${CONSUMER_SOURCE_DIR}" "${WORK_DIR}/build")
+  file(GLOB_RECURSE shared "${prefix}/libtraction_c.so*")
+  if(NOT shared)
+    message(FATAL_ERROR "no libtraction_c.so under ${prefix}")
+  endif()
+  foreach(f ${shared})
+    not_in_file("${f}" "${SOURCE_LEVELS_DIR}")
+  endforeach()
+  run("${WORK_DIR}/build/c_race" 0 out)
+  expect_in("${out}" "the same after 1800 ticks: state hash ")
+  expect_in("${out}" "a missing level: status 2 (TRACTION_NOT_FOUND is 2): ")
+  expect_in("${out}" "atlantis")
+  expect_in("${out}" "${prefix}/share/traction")  # among the folders it searched
+
 elseif(MODE STREQUAL "render")
   build_consumer("${CONSUMER_SOURCE_DIR}" "${WORK_DIR}/build" "-DWITH_EDITOR=${WITH_EDITOR}")
   run("${WORK_DIR}/build/render_consumer" 0 out "${WORK_DIR}/level.png")
@@ -200,5 +221,5 @@ elseif(MODE STREQUAL "components")
          "The component \"editor\" needs the render component" -DCMAKE_DISABLE_FIND_PACKAGE_SDL2=ON)
   endif()
 else()
-  message(FATAL_ERROR "MODE must be core, render or components")
+  message(FATAL_ERROR "MODE must be core, render, c or components")
 endif()

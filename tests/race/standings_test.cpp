@@ -163,8 +163,8 @@ TEST(Track, ALevelWithoutADrivingLineRacesAlongItsCheckpointsMiddles) {
 
 // Two buggies on the ring's east side, the same inputs, the second added a
 // second (60 ticks) after the first where the first was added; ghosts of
-// each other, so neither touches the other and the second drives the
-// first's run exactly, a second later.
+// each other and without a slipstream, so neither touches the other and the
+// second drives the first's run exactly, a second later.
 struct Chase {
     std::shared_ptr<const LevelDef> level = ringLevel();
     World world{level};
@@ -173,8 +173,14 @@ struct Chase {
     static constexpr int kDelay = 60;
     const Pose start{{90.0, -80.0}, physics::kPi / 2};
     const CollisionFilter ghost{kCategoryVehicle, kMaskAll & ~kCategoryVehicle};
+    // No slipstream: the second car in the first's wake would drive another run.
+    std::shared_ptr<const VehicleDef> car = [] {
+        VehicleDef d = *buggy();
+        d.body.wake_length_m = 0.0;
+        return std::make_shared<const VehicleDef>(d);
+    }();
     Chase() {
-        first = world.addVehicle(buggy(), start);
+        first = world.addVehicle(car, start);
         world.setCollisionFilter(first, ghost);
     }
     static DriverInput input() {
@@ -184,7 +190,7 @@ struct Chase {
     }
     void step() {
         if (world.tick() == kDelay) {
-            second = world.addVehicle(buggy(), start);
+            second = world.addVehicle(car, start);
             world.setCollisionFilter(second, ghost);
         }
         world.setInput(first, input());
