@@ -6,10 +6,13 @@ project(traction VERSION 0.1.0
 # Everything comes from Debian 12's packages: no FetchContent, no downloads.
 option(TRACTION_BUILD_TOOLS "Build the traction command-line tool" ON)
 option(TRACTION_BUILD_RENDER "Build the SDL2 renderer (traction::render) and the render/play commands" ON)
+# Online play (traction::netplay, traction netplay, play --host/--join; docs/netplay.md): ENet from libenet-dev.
+option(TRACTION_BUILD_NETPLAY "Build the netplay layer (traction::netplay) and the netplay commands" ON)
 option(TRACTION_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
 # The Python package (python/, docs/python.md): skipped with a message when
-# Python's headers or pybind11 are missing, and in the sanitizer build (an
-# instrumented extension needs the ASan runtime preloaded into Python).
+# Python's headers or pybind11 are missing. In the sanitizer build it is
+# instrumented too, and its tests run with the ASan runtime preloaded into
+# Debian's (uninstrumented) Python (python/tests/CMakeLists.txt).
 option(TRACTION_BUILD_PYTHON "Build the Python package traction (pybind11) into build/python" ON)
 include(CMakeDependentOption)
 cmake_dependent_option(TRACTION_BUILD_EDITOR
@@ -59,11 +62,21 @@ find_package(nlohmann_json 3.10 REQUIRED)
 set(TRACTION_SOURCE_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/levels")
 set(TRACTION_INSTALL_DATA_DIR "${CMAKE_INSTALL_FULL_DATADIR}/traction")
 
+# The video plugin (src/render/video_ffmpeg.cpp, opened with dlopen when a
+# video is written): built into build/LIBDIR/traction, on the RUNPATH of
+# every binary of the build tree so each finds it; installed to
+# LIBDIR/traction, which the installed tool has on its RUNPATH ($ORIGIN).
+set(TRACTION_VIDEO_PLUGIN_RELDIR "${CMAKE_INSTALL_LIBDIR}/traction")
+set(TRACTION_VIDEO_PLUGIN_BUILD_DIR "${PROJECT_BINARY_DIR}/${TRACTION_VIDEO_PLUGIN_RELDIR}")
+if(TRACTION_BUILD_RENDER)
+  list(APPEND CMAKE_BUILD_RPATH "${TRACTION_VIDEO_PLUGIN_BUILD_DIR}")
+endif()
+
 add_subdirectory(src)
 if(TRACTION_BUILD_TOOLS)
   add_subdirectory(tools)
 endif()
-if(TRACTION_BUILD_PYTHON AND TRACTION_BUILD_RENDER AND NOT TRACTION_SANITIZE AND NOT TRACTION_BUILD_FUZZERS)
+if(TRACTION_BUILD_PYTHON AND TRACTION_BUILD_RENDER)
   add_subdirectory(python)
 endif()
 if(BUILD_TESTING)

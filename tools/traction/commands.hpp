@@ -27,6 +27,11 @@ struct Command {
     const char* summary;
     const char* usage;
     int (*run)(const Args&);
+    /// Whether these arguments draw (a picture, a window, a video): the
+    /// `traction` program then hands the whole command line to
+    /// traction-render, the same commands linked with the renderer, so that
+    /// the headless commands never load SDL or FFmpeg (main.cpp). Null: never.
+    bool (*needs_renderer)(const Args&) = nullptr;
 };
 
 /// Every command of this build, in the order `traction help` lists them.
@@ -39,6 +44,7 @@ extern const char* const kRunUsage;
 extern const char* const kDiffUsage;
 extern const char* const kAutodriveUsage;
 extern const char* const kLaptimeUsage;
+extern const char* const kGenerateUsage;
 extern const char* const kRaceUsage;
 extern const char* const kValidateUsage;
 extern const char* const kRenderUsage;
@@ -46,6 +52,16 @@ extern const char* const kPlayUsage;
 extern const char* const kEditUsage;
 extern const char* const kImportTiledUsage;
 extern const char* const kExportTiledUsage;
+extern const char* const kListUsage;
+
+/// Whether `name` is among the arguments, as "--name" or "--name=value".
+bool hasOption(const Args& args, const char* name);
+
+/// race: a video asked for, or one of its options (video_options.hpp).
+bool raceNeedsRenderer(const Args& args);
+/// laptime: --out (racing_line.png).
+bool laptimeNeedsRenderer(const Args& args);
+extern const char* const kNetplayUsage;
 
 /// `traction demo [VEHICLE…]`: gear table, top speeds and stopping distances.
 int demoCommand(const Args& args);
@@ -84,6 +100,9 @@ int autodriveCommand(const Args& args);
 /// the speed plan's predicted lap; exit 2 when the level gives no line.
 int laptimeCommand(const Args& args);
 
+/// `traction generate --seed S [--style S] [--length M] --out FILE`: a level from a seed.
+int generateCommand(const Args& args);
+
 /// `traction race LEVEL [--cars N] [--laps N] …`: a headless race of AI cars,
 /// its results table, replay and summary; exit 1 when a car did not finish.
 int raceCommand(const Args& args);
@@ -112,5 +131,15 @@ int importTiledCommand(const Args& args);
 /// `traction export-tiled LEVEL.json|NAME --out MAP.tmj …`: a level as a
 /// Tiled map that import-tiled reads back to the same level.
 int exportTiledCommand(const Args& args);
+
+/// `traction list [levels|vehicles|replays]`: the bundled data by name.
+int listCommand(const Args& args);
+/// `traction netplay host|join ...`: a race over UDP with rollback, headless
+/// (docs/netplay.md); exit 1 on a desync or a failed match, 2 on bad input or a refusal.
+int netplayCommand(const Args& args);
+/// Whether `traction play`'s arguments ask for a network race (--host, --join),
+/// and that race in a window (play_netplay.cpp).
+bool isNetplayPlay(const Args& args);
+int playNetplay(const Args& args);
 
 }  // namespace traction::cli
