@@ -29,6 +29,7 @@ traction_layer_library(physics
   physics/tyre_force.cpp
   physics/differential.cpp
   physics/drivetrain.cpp
+  physics/flight.cpp
   physics/turning.cpp
   physics/tyre_curve.cpp
   physics/weight_transfer.cpp

@@ -10,6 +10,7 @@ add_executable(physics_tests
   physics/drag_and_resistance_test.cpp
   physics/differential_test.cpp
   physics/drivetrain_test.cpp
+  physics/flight_test.cpp
   physics/gearbox_test.cpp
   physics/rpm_model_test.cpp
   physics/straight_line_test.cpp

@@ -49,6 +49,15 @@ struct LevelSlope {
     double downhill_deg = 0.0;  ///< direction the ground falls towards, degrees
 };
 
+/// A ramp: a car whose centre leaves the region at its far edge, moving the
+/// ramp's way, takes off (docs/physics.md, "Jumps"): it rises at its speed
+/// along `heading_deg` times tan(angle_deg) and flies, the plane motion
+/// going on, until it lands.
+struct LevelRamp {
+    double angle_deg = 15.0;   ///< take-off angle at the lip, degrees, (0, 60]
+    double heading_deg = 0.0;  ///< the way up the ramp (towards the lip), degrees
+};
+
 /// One painted region. Regions paint in order: a later one covers an earlier
 /// one where they overlap.
 struct LevelRegion {
@@ -57,6 +66,8 @@ struct LevelRegion {
     LevelShape shape;
     bool has_slope = false;
     LevelSlope slope;     ///< meaningful only when has_slope
+    bool has_ramp = false;
+    LevelRamp ramp;       ///< meaningful only when has_ramp
     LevelNotes notes = {};
 };
 
@@ -83,6 +94,11 @@ struct LevelWall {
     std::vector<Vec2> points;  ///< m, at least 2 (3 for a loop), no repeated neighbour
     bool loop = false;         ///< closes the last point back to the first
     CollisionFilter filter{kCategoryStatic, kMaskAll};  ///< the file's "category" and "mask"
+    double friction = 0.3;     ///< contact friction against cars and props (Box2D), [0, 10]
+    double restitution = 0.0;  ///< bounciness of its contacts, [0, 1] (Box2D takes the larger of two)
+    /// How tall it is, m: a car flying higher passes over it. 0: taller
+    /// than anything flies.
+    double height_m = 0.0;
     LevelNotes notes = {};
 };
 
@@ -98,6 +114,7 @@ struct LevelObstacle {
     /// static obstacle, kCategoryProp for a prop) and "mask".
     std::uint16_t category = 0;
     std::uint16_t mask = kMaskAll;
+    double height_m = 0.0;         ///< m, as a wall's: 0 taller than anything flies
     LevelNotes notes = {};
 };
 /// The filter an obstacle's fixtures get: its category, or its kind's.
@@ -164,6 +181,7 @@ struct LevelDef {
 /// round trip through the writer and the loader must keep.
 bool operator==(const LevelShape& a, const LevelShape& b);
 bool operator==(const LevelSlope& a, const LevelSlope& b);
+bool operator==(const LevelRamp& a, const LevelRamp& b);
 bool operator==(const LevelRegion& a, const LevelRegion& b);
 bool operator==(const LevelWall& a, const LevelWall& b);
 bool operator==(const LevelObstacle& a, const LevelObstacle& b);

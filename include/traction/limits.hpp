@@ -46,6 +46,9 @@ inline constexpr double kMinPropMass = 0.1;
 inline constexpr double kMaxPropMass = 100000.0;
 /// A contact's friction coefficient, and a prop's ground friction.
 inline constexpr double kMaxFriction = 10.0;
+/// A wall's or obstacle's height, m (0: taller than anything flies): a
+/// kilometre is more than any jump.
+inline constexpr double kMaxStaticHeight = 1000.0;
 
 // ---- levels ----------------------------------------------------------------
 

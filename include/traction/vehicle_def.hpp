@@ -47,7 +47,10 @@ namespace traction {
     X(wake_length_m, 30.0, kWakeLength, "how far behind it the air it pushes aside lowers a following car's drag, m (0: no slipstream; docs/physics.md)") \
     X(wake_drag_reduction, 0.35, kShare, "a following car's frontal drag reduction right behind it, a share (falls linearly to 0 at wake_length_m and at the width either side)") \
     X(front_roll_share, 0.0, kShare,                                                      \
-      "the front axle's share of the lateral load transfer (roll stiffness); 0: its share of the load")
+      "the front axle's share of the lateral load transfer (roll stiffness); 0: its share of the load") \
+    X(friction, 0.4, kFriction, "the body's contact friction against walls, cars and props (Box2D: sqrt of the two)") \
+    X(restitution, 0.1, kShare, "the bounciness of its contacts, [0, 1] (Box2D: the larger of the two)") \
+    X(landing_s, 0.1, kLanding, "how long its suspension takes a landing off a ramp, s: the load spike lasts this long (docs/physics.md)")
 
 #define TRACTION_TRANSMISSION_NUMBERS(X)                                                  \
     X(reverse_ratio, 3.20, kRatio, "magnitude; reverse turns the wheels backwards")       \

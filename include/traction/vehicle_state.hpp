@@ -48,6 +48,12 @@ struct VehicleState {
     bool clutch_slipping = false;
     double steer_rad = 0.0;   ///< front wheels' steering angle, rad (+ left)
     std::array<TyreState, 4> tyres{};  ///< indexed by TyreIndex
+    /// Off a ramp (docs/physics.md, "Jumps"): flying, its body this high
+    /// above the ground, m, rising at vertical_speed_mps (falling: < 0). No
+    /// tyre touches the ground meanwhile (no surface, no tyre forces).
+    bool airborne = false;
+    double height_m = 0.0;
+    double vertical_speed_mps = 0.0;
 };
 
 }  // namespace traction

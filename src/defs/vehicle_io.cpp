@@ -52,6 +52,8 @@ constexpr Range kHandbrake = zeroTo(2.0);
 constexpr Range kSteerAngle{0.0, 60.0, true, false};
 constexpr Range kSteerRate = upTo(L::kMaxSteerRate);
 constexpr Range kShare = zeroTo(1.0);
+constexpr Range kFriction = zeroTo(L::kMaxFriction);
+constexpr Range kLanding{0.01, 2.0, false, false};
 constexpr Range kEfficiency = upTo(1.0);
 constexpr Range kShiftTime = zeroTo(2.0);
 constexpr Range kSlipRatio = upTo(1.0);

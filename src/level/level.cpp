@@ -24,13 +24,19 @@ bool operator==(const LevelSlope& a, const LevelSlope& b) {
     return a.grade_deg == b.grade_deg && a.downhill_deg == b.downhill_deg;
 }
 
+bool operator==(const LevelRamp& a, const LevelRamp& b) {
+    return a.angle_deg == b.angle_deg && a.heading_deg == b.heading_deg;
+}
+
 bool operator==(const LevelRegion& a, const LevelRegion& b) {
     return a.name == b.name && a.surface == b.surface && a.shape == b.shape && a.has_slope == b.has_slope &&
-           (!a.has_slope || a.slope == b.slope) && a.notes == b.notes;
+           (!a.has_slope || a.slope == b.slope) && a.has_ramp == b.has_ramp && (!a.has_ramp || a.ramp == b.ramp) &&
+           a.notes == b.notes;
 }
 
 bool operator==(const LevelWall& a, const LevelWall& b) {
-    return a.points == b.points && a.loop == b.loop && a.filter == b.filter && a.notes == b.notes;
+    return a.points == b.points && a.loop == b.loop && a.filter == b.filter && a.friction == b.friction &&
+           a.restitution == b.restitution && a.height_m == b.height_m && a.notes == b.notes;
 }
 
 CollisionFilter obstacleFilter(const LevelObstacle& o) {
@@ -41,7 +47,7 @@ CollisionFilter obstacleFilter(const LevelObstacle& o) {
 bool operator==(const LevelObstacle& a, const LevelObstacle& b) {
     return a.shape == b.shape && a.mass_kg == b.mass_kg && a.friction == b.friction &&
            a.ground_friction == b.ground_friction && a.restitution == b.restitution && a.category == b.category &&
-           a.mask == b.mask && a.notes == b.notes;
+           a.mask == b.mask && a.height_m == b.height_m && a.notes == b.notes;
 }
 
 bool operator==(const LevelSpawn& a, const LevelSpawn& b) {

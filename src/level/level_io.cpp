@@ -196,7 +196,7 @@ void readArray(JsonObject& o, const std::string& key, ReadOne read_one) {
     const std::string at = o.pointerOf(key);
     for (std::size_t i = 0; i < a.size(); ++i) {
         JsonObject e(a[i], o.file(), at + "/" + std::to_string(i));
-        read_one(e, readNotes(a[i], {"circle", "rect", "slope"}));
+        read_one(e, readNotes(a[i], {"circle", "rect", "slope", "ramp"}));
         e.finish();
     }
 }
@@ -226,6 +226,13 @@ LevelDef readLevelDocument(const json& doc, const std::string& file) {
                 region.slope.downhill_deg = s.requireNumber("downhill_deg");
                 s.finish();
             }
+            if (r.has("ramp")) {
+                JsonObject s = r.object("ramp");
+                region.has_ramp = true;
+                region.ramp.angle_deg = s.requireNumber("angle_deg");
+                s.number("heading_deg", region.ramp.heading_deg);
+                s.finish();
+            }
             region.shape = readShape(r, true);
             level.regions.push_back(std::move(region));
         });
@@ -237,6 +244,9 @@ LevelDef readLevelDocument(const json& doc, const std::string& file) {
             wall.points = readPoints(w, "points");
             w.boolean("loop", wall.loop);
             readFilter(w, wall.filter.category, wall.filter.mask);
+            w.number("friction", wall.friction);
+            w.number("restitution", wall.restitution);
+            w.number("height", wall.height_m);
             level.walls.push_back(std::move(wall));
         });
 
@@ -249,6 +259,7 @@ LevelDef readLevelDocument(const json& doc, const std::string& file) {
             b.number("ground_friction", ob.ground_friction);
             b.number("restitution", ob.restitution);
             readFilter(b, ob.category, ob.mask);
+            b.number("height", ob.height_m);
             ob.shape = readShape(b, false);
             level.obstacles.push_back(std::move(ob));
         });

@@ -15,6 +15,8 @@ namespace {
 const LevelShape kDefaultShape{};
 constexpr std::size_t kPointsPerLine = 8;
 const LevelObstacle kDefaultObstacle{};
+const LevelWall kDefaultWall{};
+const LevelRamp kDefaultRamp{};
 
 // One JSON object written key by key on one line; `at` is its JSON pointer,
 // for the error a non-finite value gets.
@@ -165,6 +167,12 @@ std::string saveLevelText(const LevelDef& level) {
             Line s(l.at() + "/slope");
             l.object("slope", s.number("grade_deg", r.slope.grade_deg).number("downhill_deg", r.slope.downhill_deg));
         }
+        if (r.has_ramp) {
+            Line s(l.at() + "/ramp");
+            s.number("angle_deg", r.ramp.angle_deg);
+            if (r.ramp.heading_deg != kDefaultRamp.heading_deg) s.number("heading_deg", r.ramp.heading_deg);
+            l.object("ramp", s);
+        }
         shape(l, r.shape);
     });
     section(doc, "walls", level.walls, [](Line& l, const LevelWall& w) {
@@ -172,6 +180,9 @@ std::string saveLevelText(const LevelDef& level) {
         if (w.loop) l.boolean("loop", true);
         if (w.filter.category != kCategoryStatic) l.integer("category", w.filter.category);
         if (w.filter.mask != kMaskAll) l.integer("mask", w.filter.mask);
+        if (w.friction != kDefaultWall.friction) l.number("friction", w.friction);
+        if (w.restitution != kDefaultWall.restitution) l.number("restitution", w.restitution);
+        if (w.height_m != kDefaultWall.height_m) l.number("height", w.height_m);
     });
     section(doc, "obstacles", level.obstacles, [](Line& l, const LevelObstacle& o) {
         l.notes(o.notes);
@@ -182,6 +193,7 @@ std::string saveLevelText(const LevelDef& level) {
         if (o.restitution != kDefaultObstacle.restitution) l.number("restitution", o.restitution);
         if (o.category != kDefaultObstacle.category) l.integer("category", o.category);
         if (o.mask != kDefaultObstacle.mask) l.integer("mask", o.mask);
+        if (o.height_m != kDefaultObstacle.height_m) l.number("height", o.height_m);
     });
     section(doc, "spawns", level.spawns, [](Line& l, const LevelSpawn& s) {
         l.notes(s.notes).point("position", s.position).number("heading_deg", s.heading_deg);

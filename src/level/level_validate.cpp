@@ -216,6 +216,10 @@ private:
                 number(r.slope.grade_deg, Range::closed(0.0, 45.0), p + "/slope/grade_deg");
                 angle(r.slope.downhill_deg, p + "/slope/downhill_deg");
             }
+            if (r.has_ramp) {
+                number(r.ramp.angle_deg, {0.0, 60.0, true, false}, p + "/ramp/angle_deg");
+                angle(r.ramp.heading_deg, p + "/ramp/heading_deg");
+            }
         });
     }
 
@@ -246,7 +250,16 @@ private:
                 fail(p + "/" + std::to_string(w.points.size() - 1),
                      "repeats the first point; a loop closes itself, leave it out");
         });
-        for (std::size_t i = 0; i < level_.walls.size(); ++i) filter(level_.walls[i].filter.category, at("walls", i));
+        for (std::size_t i = 0; i < level_.walls.size(); ++i) {
+            filter(level_.walls[i].filter.category, at("walls", i));
+            item([&] {
+                const LevelWall& w = level_.walls[i];
+                const std::string p = at("walls", i);
+                number(w.friction, Range::closed(0.0, limits::kMaxFriction), p + "/friction");
+                number(w.restitution, Range::closed(0.0, 1.0), p + "/restitution");
+                number(w.height_m, Range::closed(0.0, limits::kMaxStaticHeight), p + "/height");
+            });
+        }
     }
 
     void obstacles() {
@@ -266,6 +279,7 @@ private:
             number(o.friction, friction, p + "/friction");
             number(o.ground_friction, friction, p + "/ground_friction");
             number(o.restitution, Range::closed(0.0, 1.0), p + "/restitution");
+            number(o.height_m, Range::closed(0.0, limits::kMaxStaticHeight), p + "/height");
         });
     }
 

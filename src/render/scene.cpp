@@ -43,6 +43,7 @@ SceneSnapshot captureScene(const World& world) {
         c.body_offset_m = 0.5 * (def.body.cg_to_front_axle_m - def.body.cg_to_rear_axle_m);
         c.tyre_length_m = 2.0 * def.tyres.radius_m;
         c.tyre_width_m = def.tyres.width_m;
+        c.height_m = st.airborne ? st.height_m : 0.0;
         for (std::size_t i = 0; i < 4; ++i) {
             const TyreState& t = st.tyres[i];
             TyreSnapshot& ts = c.tyres[i];
@@ -69,6 +70,7 @@ SceneSnapshot interpolateScene(const SceneSnapshot& a, const SceneSnapshot& b, d
         c.heading_rad = lerpAngle(ca.heading_rad, c.heading_rad, t);
         c.speed_mps = ca.speed_mps + (c.speed_mps - ca.speed_mps) * t;
         c.engine_rpm = ca.engine_rpm + (c.engine_rpm - ca.engine_rpm) * t;
+        c.height_m = ca.height_m + (c.height_m - ca.height_m) * t;
         for (std::size_t k = 0; k < 4; ++k) {
             c.tyres[k].position = lerp(ca.tyres[k].position, c.tyres[k].position, t);
             c.tyres[k].angle_rad = lerpAngle(ca.tyres[k].angle_rad, c.tyres[k].angle_rad, t);

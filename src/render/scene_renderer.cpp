@@ -31,6 +31,12 @@ constexpr double kMaxTopBand = 0.5;
 constexpr double kLookAheadS = 0.6;
 // The chase camera turns this far towards the car's heading each frame (of what is left).
 constexpr double kChaseFollow = 0.2;
+// A car in the air (docs/rendering.md): 6 % larger a metre up, its shadow
+// 0.6 m a metre to the south-east (a sun from the north-west, high), a
+// third dark.
+constexpr double kShadowGrow = 0.06;
+constexpr double kShadowSlant = 0.6;
+constexpr Rgba kShadow{0, 0, 0, 90};
 constexpr double kHalfTurn = 0.5 * physics::kPi;  // rad: heading 0 (east) points up the screen
 
 Aabb grown(Aabb b, double m) {
@@ -289,7 +295,12 @@ RectI SceneRenderer::hudBox() const { return impl_->hud_box; }
 void drawCar(Canvas& canvas, const CarSnapshot& car, const View& view, Rgb body) {
     const Vec2 f{std::cos(car.heading_rad), std::sin(car.heading_rad)};
     const Vec2 l{-f.y, f.x};
-    const Vec2 c = car.position + f * car.body_offset_m;
+    // In the air (off a ramp) the car is drawn nearer the eye, kShadowGrow
+    // larger a metre up, and its shadow falls kShadowSlant m a metre to the
+    // south-east of it, on the ground where it will land.
+    const double h = std::max(0.0, car.height_m);
+    const double grow = 1.0 + kShadowGrow * h;
+    const Vec2 c0 = car.position + f * car.body_offset_m;
     auto quad = [&](Vec2 center, Vec2 fwd, Vec2 left, double along0, double along1, double half_w, Rgba color) {
         const PointF q[4] = {view.toScreen(center + fwd * along0 + left * half_w),
                              view.toScreen(center + fwd * along1 + left * half_w),
@@ -298,19 +309,23 @@ void drawCar(Canvas& canvas, const CarSnapshot& car, const View& view, Rgb body)
         canvas.fillConvex(q, 4, color);
     };
     const double hl = 0.5 * car.length_m, hw = 0.5 * car.width_m;
-    quad(c, f, l, -hl, hl, hw, body);
+    if (h > 0.0) quad(c0 + Vec2{kShadowSlant * h, -kShadowSlant * h}, f, l, -hl, hl, hw, kShadow);
+    const Vec2 c = c0;
+    const double shl = hl * grow, shw = hw * grow;
+    quad(c, f, l, -shl, shl, shw, body);
     // Windscreen and rear window, so the heading reads at a glance; clear of
     // the centre of mass, which shows the body colour.
     const Rgb glass{static_cast<std::uint8_t>(body.r / 3), static_cast<std::uint8_t>(body.g / 3),
                     static_cast<std::uint8_t>(body.b / 3 + 30)};
-    quad(c, f, l, 0.18 * car.length_m, 0.32 * car.length_m, 0.4 * car.width_m, glass);
-    quad(c, f, l, -0.42 * car.length_m, -0.34 * car.length_m, 0.38 * car.width_m, glass);
+    quad(c, f, l, 0.18 * grow * car.length_m, 0.32 * grow * car.length_m, 0.4 * grow * car.width_m, glass);
+    quad(c, f, l, -0.42 * grow * car.length_m, -0.34 * grow * car.length_m, 0.38 * grow * car.width_m, glass);
     // Tyres on top (they sit under the body, but their angles are the point).
     for (const TyreSnapshot& t : car.tyres) {
         const Vec2 tf{std::cos(t.angle_rad), std::sin(t.angle_rad)};
         const Vec2 tl{-tf.y, tf.x};
-        const double half_w = std::max(0.5 * car.tyre_width_m, 0.5 / view.pixels_per_metre);
-        quad(t.position, tf, tl, -0.5 * car.tyre_length_m, 0.5 * car.tyre_length_m, half_w, kTyreColor);
+        const double half_w = std::max(0.5 * grow * car.tyre_width_m, 0.5 / view.pixels_per_metre);
+        const Vec2 at = car.position + (t.position - car.position) * grow;
+        quad(at, tf, tl, -0.5 * grow * car.tyre_length_m, 0.5 * grow * car.tyre_length_m, half_w, kTyreColor);
     }
 }
 

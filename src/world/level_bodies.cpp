@@ -11,7 +11,9 @@
 namespace traction::detail {
 
 void addWallChains(b2Body* statics, const std::vector<Vec2>& points, bool loop, std::uintptr_t tag,
-                   const CollisionFilter& filter) {
+                   const CollisionFilter& filter, double friction, double restitution) {
+    if (!(friction >= 0.0 && friction <= limits::kMaxFriction && restitution >= 0.0 && restitution <= 1.0))
+        throw std::invalid_argument("World::addWall: friction or restitution out of range");
     checkWall("World::addWall", points, loop);
     std::vector<b2Vec2> pts;
     pts.reserve(points.size());
@@ -32,7 +34,8 @@ void addWallChains(b2Body* statics, const std::vector<Vec2>& points, bool loop, 
         }
         b2FixtureDef fd;
         fd.shape = &chain;
-        fd.friction = 0.3f;
+        fd.friction = static_cast<float>(friction);
+        fd.restitution = static_cast<float>(restitution);
         fd.filter = toB2(filter);
         fd.userData.pointer = tag;
         statics->CreateFixture(&fd);
@@ -44,7 +47,8 @@ std::vector<PropBody> addLevelBodies(b2World& world, b2Body* statics, const Leve
     std::vector<PropBody> props;
     for (std::size_t i = 0; statics && i < level.walls.size(); ++i)
         addWallChains(statics, level.walls[i].points, level.walls[i].loop,
-                      tagOf(BodyKind::Wall, static_cast<std::uint32_t>(i)), level.walls[i].filter);
+                      tagOf(BodyKind::Wall, static_cast<std::uint32_t>(i)), level.walls[i].filter,
+                      level.walls[i].friction, level.walls[i].restitution);
     for (std::size_t i = 0; i < level.obstacles.size(); ++i) {
         const LevelObstacle& o = level.obstacles[i];
         // validateLevel has said all this of a loaded level; a level built in

@@ -16,9 +16,10 @@ namespace traction::detail {
 /// limits::kMinWallPointGap as floats), naming the first bad one.
 /// `tag` goes to the fixtures' user data (body_tags.hpp): what a contact or
 /// a ray cast reports it hit.
-/// `filter`: the fixtures' collision category and mask.
+/// `filter`: the fixtures' collision category and mask; friction and
+/// restitution their contacts' (a level wall's, or 0.3 and 0 for one added in code).
 void addWallChains(b2Body* statics, const std::vector<Vec2>& points, bool loop, std::uintptr_t tag = 0,
-                   const CollisionFilter& filter = {});
+                   const CollisionFilter& filter = {}, double friction = 0.3, double restitution = 0.0);
 
 /// Box2D's filter of ours.
 inline b2Filter toB2(const CollisionFilter& f) {

@@ -37,7 +37,7 @@ constexpr char kMagic[8] = {'T', 'R', 'A', 'C', 'S', 'T', 'A', 'T'};
 /// 3: an extension after the World's state, bytes of the layers above it
 /// (the AI drivers) that the World carries under its checksum. Version 2
 /// bytes are still read (as having no extension).
-constexpr std::uint32_t kVersion = 3;
+constexpr std::uint32_t kVersion = 4;
 constexpr std::uint32_t kOldestVersion = 2;
 /// magic, version, flags, payload size, checksum.
 constexpr std::size_t kHeaderSize = 8 + 4 + 4 + 8 + 8;
@@ -302,6 +302,19 @@ template <class A> void io(A& a, CarExtraBytes& c, std::size_t words) {
     for (std::uint64_t& w : c.inside) a.f(w, "in triggers (bits)");
 }
 
+/// Version 4: a car's flight off a ramp (VehicleState's and its
+/// detail::Flight; docs/physics.md, "Jumps"), one a car.
+struct FlightBytes {
+    bool airborne = false;
+    double height_m = 0.0, vertical_speed_mps = 0.0;
+    detail::Flight flight;
+};
+template <class A> void io(A& a, FlightBytes& c) {
+    a.f(c.airborne, "airborne"), a.f(c.height_m, "height_m"), a.f(c.vertical_speed_mps, "vertical_speed_mps");
+    a.f(c.flight.ramp_region, "ramp_region"), a.f(c.flight.landing_load_n, "landing_load_n");
+    a.f(c.flight.landing_left_s, "landing_left_s");
+}
+
 /// A trigger added in code.
 template <class A> void io(A& a, LevelTrigger& t) {
     a.f(t.name, "name");
@@ -356,6 +369,8 @@ struct Payload {
     std::vector<ContactEndEvent> contact_ends;
     std::vector<ContactEvent> hits;
     std::vector<TriggerEvent> trigger_events;
+    // Version 4: ramps (defaults, on the ground, for older bytes).
+    std::vector<FlightBytes> flights;  ///< one a car
     std::string extension;  ///< version 3: the layers above's bytes, opaque here
 };
 
@@ -410,6 +425,7 @@ template <class A> void io(A& a, Payload& p, std::uint32_t version) {
     list(a, p.contact_ends, 18, "contact ends");
     list(a, p.hits, 16, "hits");
     list(a, p.trigger_events, 17, "trigger events");
+    if (version >= 4) list(a, p.flights, 37, "flights", "cars");
     a.f(p.extension, "extension");
 }
 
@@ -597,8 +613,9 @@ std::vector<std::uint8_t> World::saveStateBytes(const std::uint8_t* extension, s
     for (std::size_t i = 0; i < data->vehicles.size(); ++i) {
         const auto words = static_cast<std::ptrdiff_t>(data->inside_words);
         const auto at = data->inside.begin() + static_cast<std::ptrdiff_t>(i) * words;
-        p.car_extras.push_back({data->vehicles[i].filter, data->vehicles[i].user_data,
-                                std::vector<std::uint64_t>(at, at + words)});
+        const detail::VehicleSnapshot& v = data->vehicles[i];
+        p.car_extras.push_back({v.filter, v.user_data, std::vector<std::uint64_t>(at, at + words)});
+        p.flights.push_back({v.state.airborne, v.state.height_m, v.state.vertical_speed_mps, v.flight});
     }
     for (const detail::StaticAddition& a : w.static_additions) p.addition_filters.push_back(a.filter);
     const std::size_t level_triggers = w.level->triggers.size();
@@ -892,6 +909,25 @@ void World::restoreStateBytes(const std::uint8_t* data, std::size_t size) {
             if (e.trigger < 0 || static_cast<std::size_t>(e.trigger) >= triggers)
                 refuse("a trigger event of trigger " + std::to_string(e.trigger));
     }
+    // Version 4's: each car's flight, within what a flight can be (a ramp
+    // under it of the level's ramps; no height on the ground; a landing's
+    // spike no longer than limits allow a vehicle's landing_s).
+    const bool v4 = checked.version >= 4;
+    if (v4) {
+        if (p.flights.size() != p.cars.size()) refuse("cars and their flights differ in number (corrupted)");
+        for (std::size_t i = 0; i < p.flights.size(); ++i) {
+            const FlightBytes& c = p.flights[i];
+            const detail::Flight& f = c.flight;
+            const bool ramp = f.ramp_region == -1 ||
+                              (f.ramp_region >= 0 && static_cast<std::size_t>(f.ramp_region) < level.regions.size() &&
+                               level.regions[static_cast<std::size_t>(f.ramp_region)].has_ramp);
+            if (!ramp) refuse("car " + std::to_string(i) + ": on a ramp of region " + std::to_string(f.ramp_region) + ", which is none");
+            if (!(c.height_m >= 0.0 && c.height_m <= 1e4) || !(std::fabs(c.vertical_speed_mps) <= 1e4) ||
+                !(f.landing_load_n >= 0.0 && f.landing_load_n < 1e12) ||
+                !(f.landing_left_s >= 0.0 && f.landing_left_s <= 2.0) || (!c.airborne && c.height_m != 0.0))
+                refuse("car " + std::to_string(i) + ": its flight is out of range (corrupted)");
+        }
+    }
 
     // Everything checked: the World changes from here on. Its surfaces as
     // the bytes have them (entries the bytes lack are turned off), then the
@@ -966,6 +1002,13 @@ void World::restoreStateBytes(const std::uint8_t* data, std::size_t size) {
         d.contact_ends = std::move(p.contact_ends);
         d.hits = std::move(p.hits);
         d.trigger_events = std::move(p.trigger_events);
+    }
+    for (std::size_t i = 0; v4 && i < p.cars.size(); ++i) {
+        VehicleState& st = d.vehicles[i].state;
+        st.airborne = p.flights[i].airborne;
+        st.height_m = p.flights[i].height_m;
+        st.vertical_speed_mps = p.flights[i].vertical_speed_mps;
+        d.vehicles[i].flight = p.flights[i].flight;
     }
     w.setStaticAdditions(std::move(p.additions));
     w.rebuild(d, false);

@@ -38,6 +38,12 @@ private:
     std::uint64_t h_ = 0xcbf29ce484222325ull;
 };
 
+/// Whether the car flies, or is on a ramp, or lands: what a level without
+/// ramps never has.
+bool s_air(const detail::VehicleRuntime& v) {
+    return v.state.airborne || !(v.flight == detail::Flight{});
+}
+
 }  // namespace
 
 std::uint64_t World::stateHash() const {
@@ -63,6 +69,11 @@ std::uint64_t World::stateHash() const {
         // A filter other than a car's own changes what it touches: hashed,
         // but only then, so that runs without filters keep their hashes.
         if (v.filter != CollisionFilter{kCategoryVehicle, kMaskAll}) h.value(v.filter.category), h.value(v.filter.mask);
+        // A flight (or a ramp under it, or a landing's spike) likewise: only then.
+        if (s_air(v)) {
+            h.value(v.state.airborne), h.value(v.state.height_m), h.value(v.state.vertical_speed_mps);
+            h.value(v.flight.ramp_region), h.value(v.flight.landing_load_n), h.value(v.flight.landing_left_s);
+        }
         const RaceProgress& r = w.races[i]->progress;
         h.value(r.next_checkpoint), h.value(r.laps), h.value(r.lap_start_tick);
     }

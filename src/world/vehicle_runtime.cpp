@@ -128,7 +128,7 @@ VehicleRuntime::VehicleRuntime(VehicleId id_, b2World& world, std::shared_ptr<co
 }
 
 VehicleRuntime::VehicleRuntime(b2World& world, const VehicleSnapshot& s, const VehicleModel* model_of_def)
-    : held(s.held), id(s.id), game_load(s.game_load), filter(s.filter), user_data(s.user_data), def(s.def), model(model_of_def ? *model_of_def : VehicleModel(*def)),
+    : held(s.held), id(s.id), game_load(s.game_load), filter(s.filter), user_data(s.user_data), flight(s.flight), def(s.def), model(model_of_def ? *model_of_def : VehicleModel(*def)),
       input(s.input), state(s.state),
       drivetrain(s.drivetrain), world_(&world), last_velocity_(s.last_velocity), sliding_(s.sliding),
       rolling_slip_(s.rolling_slip), forces_finite_(s.forces_finite) {
@@ -157,8 +157,8 @@ void VehicleRuntime::createBodies(const VehicleSnapshot* from, Pose pose) {
     // the box's own for nothing (the body is at rest then, so either way
     // ends with the same bits).
     fd.density = 0.0f;
-    fd.friction = 0.4f;
-    fd.restitution = 0.1f;
+    fd.friction = static_cast<float>(def->body.friction);        // 0.4 unless the file says
+    fd.restitution = static_cast<float>(def->body.restitution);  // 0.1 unless the file says
     fd.filter.categoryBits = filter.category;
     fd.filter.maskBits = filter.mask;
     chassis->CreateFixture(&fd);
@@ -243,6 +243,10 @@ void VehicleRuntime::setFilter(const CollisionFilter& f) {
     for (b2Fixture* x = chassis->GetFixtureList(); x; x = x->GetNext()) x->SetFilterData(bf);
 }
 
+void VehicleRuntime::refilter() {
+    for (b2Fixture* x = chassis->GetFixtureList(); x; x = x->GetNext()) x->Refilter();
+}
+
 VehicleSnapshot VehicleRuntime::save() const {
     VehicleSnapshot s;
     s.id = id;
@@ -258,6 +262,7 @@ VehicleSnapshot VehicleRuntime::save() const {
     s.rolling_slip = rolling_slip_;
     s.filter = filter;
     s.user_data = user_data;
+    s.flight = flight;
     s.chassis = motionOf(chassis);
     for (std::size_t i = 0; i < 4; ++i) {
         s.tyres[i] = motionOf(tyres[i]);
@@ -302,6 +307,10 @@ void VehicleRuntime::reset(Pose pose) {
     drivetrain = {};
     drivetrain.rpm = def->engine.idle_rpm;
     sliding_ = {};
+    // Put down: on the ground, whatever it was doing.
+    flight = {};
+    state.airborne = false;
+    state.height_m = state.vertical_speed_mps = 0.0;
     rolling_slip_ = {};
     front_angle_ = {};
     force_accel_ = {};
@@ -434,6 +443,11 @@ void VehicleRuntime::stageSurfaces(const Ground& ground) {
 
 // ---- stage: loads ----------------------------------------------------------
 void VehicleRuntime::stageLoads() {
+    // In the air no tyre carries anything (so none has grip, or rolls).
+    if (state.airborne) {
+        for (TyreState& t : state.tyres) t.load_n = 0.0;
+        return;
+    }
     const auto& b = def->body;
     const WheelLoads w = wheelLoads(b.mass_kg, b.cg_to_front_axle_m, b.cg_to_rear_axle_m,
                                     b.cg_height_m, b.track_width_m, state.local_accel.x,
@@ -442,6 +456,13 @@ void VehicleRuntime::stageLoads() {
     state.tyres[kFrontRight].load_n = w.front_right_n;
     state.tyres[kRearLeft].load_n = w.rear_left_n;
     state.tyres[kRearRight].load_n = w.rear_right_n;
+    // A landing's spike, shared as the car's weight is at rest.
+    if (flight.landing_left_s > 0.0) {
+        double static_sum = 0.0;
+        for (double l : model.static_load_n) static_sum += l;
+        for (std::size_t i = 0; i < 4; ++i)
+            state.tyres[i].load_n += flight.landing_load_n * model.static_load_n[i] / static_sum;
+    }
 }
 
 // ---- stage: drivetrain -----------------------------------------------------

@@ -68,6 +68,19 @@ struct GameLoad {
     double torque_nm = 0.0;
 };
 
+/// A car's flight off a ramp and its landing (World's flight stage): the
+/// height and rising speed are in VehicleState too, what the HUD reads.
+struct Flight {
+    /// The ramp region its centre was on after the last tick (-1: none).
+    int ramp_region = -1;
+    /// A landing's load spike on the tyres together, N, for landing_left_s more.
+    double landing_load_n = 0.0;
+    double landing_left_s = 0.0;
+    bool operator==(const Flight& o) const {
+        return ramp_region == o.ramp_region && landing_load_n == o.landing_load_n && landing_left_s == o.landing_left_s;
+    }
+};
+
 /// Everything a World snapshot keeps of one car: its definition, input and
 /// state, the stages' carried values, and the exact motion of its bodies and
 /// the geometry of its joints.
@@ -89,6 +102,7 @@ struct VehicleSnapshot {
     std::array<float, 4> reference_angle{}, lower{}, upper{};
     CollisionFilter filter{kCategoryVehicle, kMaskAll};  ///< World::setCollisionFilter
     std::uint64_t user_data = 0;                         ///< World::setUserData
+    Flight flight;
 };
 
 class VehicleRuntime {
@@ -155,8 +169,12 @@ public:
     /// The chassis fixture's collision filter (World::setCollisionFilter).
     CollisionFilter filter{kCategoryVehicle, kMaskAll};
     std::uint64_t user_data = 0;  ///< the game's (World::setUserData)
+    Flight flight;                ///< off a ramp (state.airborne and its height too)
     /// Sets the filter, on the chassis's fixture too.
     void setFilter(const CollisionFilter& f);
+    /// Box2D asks its contact filter again about the chassis's contacts
+    /// (its height changed: World's height filter).
+    void refilter();
     std::shared_ptr<const VehicleDef> def;
     VehicleModel model;
     DriverInput input;

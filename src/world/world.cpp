@@ -11,6 +11,7 @@
 #include "traction/level_checkpoints.hpp"
 #include "traction/level_ground.hpp"
 #include "traction/physics/constants.hpp"
+#include "traction/physics/flight.hpp"
 #include "traction/physics/resistance.hpp"
 #include "traction/vehicle_io.hpp"
 #include "body_tags.hpp"
@@ -182,6 +183,94 @@ void World::Impl::PostSolve(b2Contact* contact, const b2ContactImpulse* impulse)
         }
 }
 
+double World::Impl::heightOf(const BodyRef& r) const {
+    if (!level) return 0.0;
+    switch (r.kind) {
+        case BodyKind::Wall: return r.id < level->walls.size() ? level->walls[r.id].height_m : 0.0;
+        case BodyKind::Obstacle: return r.id < level->obstacles.size() ? level->obstacles[r.id].height_m : 0.0;
+        case BodyKind::Prop: return r.id < prop_obstacle.size() ? level->obstacles[prop_obstacle[r.id]].height_m : 0.0;
+        case BodyKind::Vehicle: break;
+    }
+    return 0.0;
+}
+
+namespace {
+/// The least rising speed off a ramp that is a flight, m/s: a car rolling
+/// off slower would rise under 1.3 cm (vz²/2g).
+constexpr double kMinLaunchSpeed = 0.5;
+}  // namespace
+
+bool World::Impl::HeightFilter::ShouldCollide(b2Fixture* a, b2Fixture* b) {
+    if (!b2ContactFilter::ShouldCollide(a, b)) return false;
+    const auto ra = detail::untag(a->GetUserData().pointer), rb = detail::untag(b->GetUserData().pointer);
+    if (!ra || !rb) return true;
+    // A body's span of heights: a car's from its height in the air up by
+    // its body's; a static's from the ground (0: no top).
+    struct Span {
+        double low = 0.0, high = 0.0;  // high 0: unbounded
+    };
+    auto span = [&](const BodyRef& r) {
+        if (r.kind != BodyKind::Vehicle) return Span{0.0, world->heightOf(r)};
+        const auto i = world->tryIndexOf(r.id);
+        if (!i) return Span{};
+        const VehicleRuntime& v = *world->vehicles[*i];
+        return Span{v.state.height_m, v.state.height_m + v.def->body.height_m};
+    };
+    const Span x = span(*ra), y = span(*rb);
+    if (x.low == 0.0 && y.low == 0.0) return true;  // both on the ground: as Box2D has it
+    const bool x_below_y_top = y.high == 0.0 || x.low < y.high;
+    const bool y_below_x_top = x.high == 0.0 || y.low < x.high;
+    return x_below_y_top && y_below_x_top;
+}
+
+void World::Impl::stageFlight(VehicleRuntime& v) {
+    detail::Flight& f = v.flight;
+    VehicleState& s = v.state;
+    if (f.landing_left_s > 0.0) {
+        f.landing_left_s -= dt;
+        if (f.landing_left_s <= 0.0) f.landing_left_s = 0.0, f.landing_load_n = 0.0;
+    }
+    if (s.airborne) {
+        const physics::FlightStep next = physics::flightStep(s.height_m, s.vertical_speed_mps, dt);
+        if (next.height_m > 0.0) {
+            s.height_m = next.height_m;
+            s.vertical_speed_mps = next.vertical_speed_mps;
+        } else {
+            // Down: the suspension takes the impact's momentum over its landing time.
+            f.landing_load_n = physics::landingLoad(v.def->body.mass_kg, -next.vertical_speed_mps, v.def->body.landing_s);
+            f.landing_left_s = v.def->body.landing_s;
+            s.airborne = false;
+            s.height_m = s.vertical_speed_mps = 0.0;
+        }
+        v.refilter();  // its height changed what it may touch
+        return;
+    }
+    if (ramp_regions.empty()) return;
+    // The ramp region its centre is on now (the topmost region there).
+    const int region = sampling().sample(s.position).region;
+    const int on = region >= 0 && static_cast<std::size_t>(region) < ramp_regions.size() &&
+                           ramp_regions[static_cast<std::size_t>(region)]
+                       ? region
+                       : -1;
+    if (f.ramp_region >= 0 && on != f.ramp_region) {
+        // Off the ramp it was on: over its lip when moving its way up.
+        const LevelRamp& ramp = level->regions[static_cast<std::size_t>(f.ramp_region)].ramp;
+        const Vec2 up = directionFromDegrees(ramp.heading_deg);
+        const double vz = physics::launchVerticalSpeed(s.velocity.x * up.x + s.velocity.y * up.y,
+                                                       physics::degToRad(ramp.angle_deg));
+        if (vz >= kMinLaunchSpeed) {
+            s.airborne = true;
+            s.height_m = 0.0;
+            s.vertical_speed_mps = vz;
+            for (TyreState& t : s.tyres) t.surface = nullptr, t.region = -1;  // no wheel on any ground now
+            f.ramp_region = -1;
+            v.refilter();
+            return;
+        }
+    }
+    f.ramp_region = on;
+}
+
 bool World::Impl::exists(const BodyRef& r) const {
     const std::size_t level_walls = level ? level->walls.size() : 0, level_obstacles = level ? level->obstacles.size() : 0;
     switch (r.kind) {
@@ -311,6 +400,12 @@ World::World(std::shared_ptr<const LevelDef> level, WorldConfig config)
     impl_->checkpoints = std::make_shared<const std::vector<LevelCheckpoint>>(lv.checkpoints);
     impl_->props = detail::addLevelBodies(*impl_->box2d, impl_->statics, lv);
     impl_->refreshPieces();
+    for (std::uint32_t i = 0; i < lv.obstacles.size(); ++i)
+        if (lv.obstacles[i].mass_kg > 0.0) impl_->prop_obstacle.push_back(i);
+    bool ramps = false;
+    for (const LevelRegion& r : lv.regions) ramps = ramps || r.has_ramp;
+    if (ramps)
+        for (const LevelRegion& r : lv.regions) impl_->ramp_regions.push_back(r.has_ramp);
     if (!lv.triggers.empty()) {
         auto set = std::make_shared<detail::TriggerSet>();
         set->list = lv.triggers;
@@ -793,6 +888,8 @@ void World::step() {
         std::array<int, 4> was_region;
         for (std::size_t k = 0; k < 4; ++k) was[k] = v->state.tyres[k].surface, was_region[k] = v->state.tyres[k].region;
         v->stageSurfaces(ground);     // surfaces under the tyres
+        if (v->state.airborne)        // (in the air: none touches any)
+            for (TyreState& t : v->state.tyres) t.surface = nullptr, t.region = -1;
         for (std::size_t k = 0; k < 4; ++k)
             if (v->state.tyres[k].surface != was[k] && was[k] &&
                 // setSurface changes what a surface grips, not where it is
@@ -846,6 +943,7 @@ void World::step() {
             continue;
         }
         v->stageAfterStep(dt);
+        w.stageFlight(*v);            // flight: off a ramp, in the air, landing
     }
     w.checkProps();
     w.endPartedPairs();
@@ -1127,6 +1225,7 @@ void World::Impl::rebuild(const WorldSnapshot::Data& s, bool bodies_only) {
     const bool near_statics = config.neutral_saves;
     std::unique_ptr<b2World, InPlace> fresh(newBox2D());
     fresh->SetContactListener(this);
+    fresh->SetContactFilter(&height_filter);
     b2Body* fresh_statics = fresh->CreateBody(&static_def);
     std::vector<detail::PropBody> fresh_props;
     if (level) fresh_props = detail::addLevelBodies(*fresh, near_statics ? nullptr : fresh_statics, *level);

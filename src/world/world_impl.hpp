@@ -152,6 +152,14 @@ using TouchingPair = std::pair<BodyRef, BodyRef>;
 }  // namespace detail
 
 struct World::Impl : b2ContactListener {
+    /// Box2D's filter (categories and masks), then heights: a car flying off
+    /// a ramp touches a wall, obstacle or prop only below its height, another
+    /// car only where their bodies' heights overlap (docs/physics.md, "Jumps").
+    struct HeightFilter final : b2ContactFilter {
+        const Impl* world = nullptr;
+        bool ShouldCollide(b2Fixture* a, b2Fixture* b) override;
+    };
+
     Impl(std::shared_ptr<const Ground> g, WorldConfig c)
         : ground(std::move(g)), tuned(ground), config(c), box2d(new (places[0]->bytes) b2World(b2Vec2(0.0f, 0.0f))) {
         if (!ground) throw std::invalid_argument("World: ground must not be null");
@@ -167,6 +175,8 @@ struct World::Impl : b2ContactListener {
         dt = 1.0 / config.tick_hz;
         statics = box2d->CreateBody(&static_def);
         box2d->SetContactListener(this);
+        height_filter.world = this;
+        box2d->SetContactFilter(&height_filter);
         static std::atomic<std::uint64_t> serials{0};
         serial = ++serials;
     }
@@ -292,6 +302,16 @@ struct World::Impl : b2ContactListener {
     /// obstacle of the level or added, a prop of the level).
     bool exists(const BodyRef& r) const;
     std::uint32_t walls_added = 0, obstacles_added = 0;  ///< code-added, numbered after the level's
+    HeightFilter height_filter;
+    /// By the level's region: whether it is a ramp (empty: the level has none,
+    /// and the flight stage samples nothing).
+    std::vector<bool> ramp_regions;
+    /// By prop (World::props() order): its obstacle in the level.
+    std::vector<std::uint32_t> prop_obstacle;
+    /// How tall a wall, obstacle or prop is, m (0: taller than anything flies).
+    double heightOf(const BodyRef& r) const;
+    /// A car's flight: off a ramp's lip, in the air, landing (after the Box2D step).
+    void stageFlight(VehicleRuntime& v);
     std::vector<detail::PropBody> props;
     bool recording = false;
     /// The game-side calls logged while recording (World::recordedCommands).

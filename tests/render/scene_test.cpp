@@ -289,3 +289,41 @@ TEST(SceneRenderer, NorthIsUpAndEastIsRightOnTheScreen) {
 
 }  // namespace
 }  // namespace traction::render
+
+namespace traction::render {
+namespace {
+
+// A car in the air (issue 31): its shadow falls on the ground south-east of
+// it, and it is drawn a little larger; on the ground neither.
+TEST(SceneRenderer, ACarInTheAirCastsAShadow) {
+    const auto level = test::icePad();
+    World world(level);
+    world.addVehicle(std::make_shared<const VehicleDef>(loadVehicle("buggy")), Pose{{0.0, 0.0}, 0.0});
+    SceneOptions o;
+    o.width = 320;
+    o.height = 180;
+    o.hud = false;
+    SceneRenderer r(level, o);
+    SceneSnapshot scene = captureScene(world);
+    const std::string dir = test::scratchDir("shadow");
+    auto draw = [&](double height, const char* name) {
+        scene.cars[0].height_m = height;
+        r.draw(scene, CameraMode::Follow, 0);
+        r.frame().savePng(dir + "/" + name);
+        return loadPng(dir + "/" + name);
+    };
+    const Image ground = draw(0.0, "ground.png"), air = draw(3.0, "air.png");
+    // 1.8 m south-east of the centre at 3 m up: the shadow's middle, 2.3 m
+    // right of the car's middle (clear of its 1.05 m half width, and of the
+    // 18 % more it is drawn); on the ground, the ice.
+    const Vec2 shadow{3.0 * 0.6 + 0.5, -3.0 * 0.6 - 0.5};
+    const Rgb ice = pixelAt(ground, r.view(), shadow), dark = pixelAt(air, r.view(), shadow);
+    EXPECT_LT(dark.r + dark.g + dark.b, 0.75 * (ice.r + ice.g + ice.b)) << "a shadow: a third dark";
+    // 3 m up the body is 18 % larger: its front edge reaches further ahead.
+    const Vec2 past_nose{0.5 * 4.8 + 0.3, 0.0};
+    EXPECT_NE(pixelAt(ground, r.view(), past_nose), carColor(0));
+    EXPECT_EQ(pixelAt(air, r.view(), past_nose), carColor(0));
+}
+
+}  // namespace
+}  // namespace traction::render

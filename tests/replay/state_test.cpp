@@ -335,7 +335,7 @@ TEST(StateBytes, AnExtensionTravelsUnderTheChecksumAndComesBack) {
     a.run(0, 50);
     const std::vector<std::uint8_t> ext{1, 2, 3, 0, 255, 7};
     const std::vector<std::uint8_t> with = a.w.saveStateBytes(ext), without = a.w.saveStateBytes();
-    EXPECT_EQ(with[8], 3);  // version 3
+    EXPECT_EQ(with[8], 4);  // version 4
     EXPECT_EQ(with.size(), without.size() + ext.size());
     EXPECT_EQ(World::stateBytesExtension(with.data(), with.size()), ext);
     EXPECT_TRUE(World::stateBytesExtension(without.data(), without.size()).empty());
@@ -363,13 +363,39 @@ std::size_t eventsSectionSize(const World& w) {
            8 + 18 * w.contactEnds().size() + 8 + 66 * w.contactHits().size() + 8 + 17 * w.triggerEvents().size();
 }
 
+/// The bytes of version 4's flights (a count, then each car's airborne u8,
+/// height, vertical speed, ramp region i32, landing load, landing time left).
+std::size_t flightsSectionSize(const World& w) { return 8 + w.vehicles().size() * (1 + 8 + 8 + 4 + 8 + 8); }
+
+/// `bytes` (with an empty extension) as the version before it wrote them:
+/// its section cut out before the extension's u64 length, the header redone.
+std::vector<std::uint8_t> olderVersion(std::vector<std::uint8_t> bytes, std::size_t section, std::uint32_t version) {
+    bytes.erase(bytes.end() - 8 - static_cast<std::ptrdiff_t>(section), bytes.end() - 8);
+    putLE(bytes.data() + 8, version, 4);
+    putLE(bytes.data() + 16, bytes.size() - 32, 8);
+    putLE(bytes.data() + 24, specChecksum(bytes.data() + 32, bytes.size() - 32), 8);
+    return bytes;
+}
+
+TEST(StateBytes, VersionThreeBytesAreStillRead) {
+    // Version 3 is version 4 without the flights (a level without ramps:
+    // every car on the ground, as version 3 bytes restore them).
+    CityRace a;
+    a.run(0, 50);
+    const std::vector<std::uint8_t> v3 = olderVersion(a.w.saveStateBytes(), flightsSectionSize(a.w), 3);
+    CityRace b;
+    b.w.restoreStateBytes(v3.data(), v3.size());
+    EXPECT_EQ(b.w.stateHash(), a.w.stateHash());
+    EXPECT_EQ(b.run(50, 80), a.run(50, 80));
+}
+
 TEST(StateBytes, VersionTwoBytesAreStillRead) {
     // Version 2 is version 3 without its section of issue 31 and the
     // extension's field (its u64 length, the last 8 bytes of bytes with an
     // empty one).
     CityRace a;
     a.run(0, 50);
-    std::vector<std::uint8_t> v2 = a.w.saveStateBytes();
+    std::vector<std::uint8_t> v2 = olderVersion(a.w.saveStateBytes(), flightsSectionSize(a.w), 3);
     v2.resize(v2.size() - 8 - eventsSectionSize(a.w));
     putLE(v2.data() + 8, 2, 4);
     putLE(v2.data() + 16, v2.size() - 32, 8);
@@ -378,11 +404,11 @@ TEST(StateBytes, VersionTwoBytesAreStillRead) {
     b.w.restoreStateBytes(v2.data(), v2.size());
     EXPECT_TRUE(World::stateBytesExtension(v2.data(), v2.size()).empty());
     EXPECT_EQ(b.run(50, 80), a.run(50, 80));
-    // Version 1 and 4 are refused by name.
-    for (std::uint64_t v : {1u, 4u}) {
+    // Version 1 and 5 are refused by name.
+    for (std::uint64_t v : {1u, 5u}) {
         auto other = v2;
         putLE(other.data() + 8, v, 4);
-        EXPECT_NE(refusal(b.w, other).find("version " + std::to_string(v) + ", this build reads versions 2 to 3"),
+        EXPECT_NE(refusal(b.w, other).find("version " + std::to_string(v) + ", this build reads versions 2 to 4"),
                   std::string::npos)
             << refusal(b.w, other);
     }
@@ -524,7 +550,8 @@ TEST(StateBytes, ABadFilterOrTriggerBehindARightChecksumIsRefusedByName) {
     // known place from the end: the trigger words, then the cars' extras.
     // The trigger added: its name (8 + 5), its kind (1), no points (8), a
     // centre, radius, size and angle (16 + 8 + 16 + 8).
-    const std::size_t section = good.size() - 8 - eventsSectionSize(a.w) - (8 + 5 + 1 + 8 + 16 + 8 + 16 + 8);
+    const std::size_t section =
+        good.size() - 8 - flightsSectionSize(a.w) - eventsSectionSize(a.w) - (8 + 5 + 1 + 8 + 16 + 8 + 16 + 8);
     auto remade = [&](std::vector<std::uint8_t> b) {
         putLE(b.data() + 24, specChecksum(b.data() + 32, b.size() - 32), 8);
         return b;
@@ -542,6 +569,37 @@ TEST(StateBytes, ABadFilterOrTriggerBehindARightChecksumIsRefusedByName) {
         << refusal(a.w, remade(bit));
 }
 
+TEST(StateBytes, ABadFlightBehindARightChecksumIsRefusedByName) {
+    // The city has no ramp: the first car (car 0 in the message, as the
+    // other refusals count) on a ramp of region 0, below the ground, or
+    // above it while not flying, is a corruption.
+    CityRace a;
+    a.run(0, 30);
+    const std::vector<std::uint8_t> good = a.w.saveStateBytes();
+    // Its flight: its airborne u8, height f64, vertical speed f64, ramp i32, ...
+    const std::size_t car0 = good.size() - 8 - flightsSectionSize(a.w) + 8;
+    auto remade = [&](std::vector<std::uint8_t> b) {
+        putLE(b.data() + 24, specChecksum(b.data() + 32, b.size() - 32), 8);
+        return b;
+    };
+    CityRace b;
+    b.w.restoreStateBytes(remade(good).data(), good.size());  // the checksum remade as the library's
+    EXPECT_EQ(b.w.stateHash(), a.w.stateHash());
+    auto ramp = good;
+    putLE(ramp.data() + car0 + 1 + 8 + 8, 0, 4);
+    EXPECT_NE(refusal(b.w, remade(ramp)).find("car 0: on a ramp of region 0, which is none"), std::string::npos)
+        << refusal(b.w, remade(ramp));
+    auto below = good;
+    below[car0] = 1;
+    putLE(below.data() + car0 + 1, 0xBFF0000000000000ull, 8);  // -1.0 m
+    EXPECT_NE(refusal(b.w, remade(below)).find("car 0: its flight is out of range"), std::string::npos)
+        << refusal(b.w, remade(below));
+    auto grounded_up = good;
+    putLE(grounded_up.data() + car0 + 1, 0x3FF0000000000000ull, 8);  // 1.0 m, not airborne
+    EXPECT_NE(refusal(b.w, remade(grounded_up)).find("car 0: its flight is out of range"), std::string::npos);
+    EXPECT_EQ(b.w.stateHash(), a.w.stateHash()) << "each refusal left the World as it was";
+}
+
 TEST(StateBytes, EveryFieldIsListedByAName) {
     CityRace a;
     a.run(0, 60);
@@ -551,7 +609,7 @@ TEST(StateBytes, EveryFieldIsListedByAName) {
     for (const World::StateBytesField& f : fields) EXPECT_TRUE(names.insert(f.name).second) << "twice: " << f.name;
     ASSERT_FALSE(fields.empty());
     EXPECT_EQ(fields.front().name, "version");
-    EXPECT_EQ(fields.front().value, "3");
+    EXPECT_EQ(fields.front().value, "4");
     auto value = [&](const std::string& name) {
         for (const World::StateBytesField& f : fields)
             if (f.name == name) return f.value;

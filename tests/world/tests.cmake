@@ -5,6 +5,7 @@ add_executable(world_tests
   world/embedding_events_test.cpp
   world/dynamics_v2_test.cpp
   world/embedding_test.cpp
+  world/jump_test.cpp
   world/level_world_test.cpp
   world/low_speed_test.cpp
   world/neutral_statics_test.cpp

@@ -32,6 +32,9 @@ struct CarSnapshot {
     double body_offset_m = 0.0;
     double tyre_length_m = 0.76, tyre_width_m = 0.28;  ///< tyre footprint drawn, m
     std::array<TyreSnapshot, 4> tyres{};               ///< by traction::TyreIndex
+    /// Off a ramp, its body this high above the ground, m (0 on it): drawn
+    /// a little larger, its shadow on the ground beside it.
+    double height_m = 0.0;
 };
 
 struct PropSnapshot {
