@@ -42,7 +42,10 @@ RectI drawHud(Canvas& canvas, const CarSnapshot& car, std::size_t car_index, dou
     static const char* const kNames[4] = {"FL", "FR", "RL", "RR"};
     std::string wheels[2];
     for (std::size_t i = 0; i < 4; ++i) {
-        std::string w = std::string(kNames[i]) + " " + (car.tyres[i].surface.empty() ? "-" : car.tyres[i].surface);
+        // "wet_asphalt" reads WET ASPHALT.
+        std::string surface = car.tyres[i].surface.empty() ? "-" : car.tyres[i].surface;
+        std::replace(surface.begin(), surface.end(), '_', ' ');
+        std::string w = std::string(kNames[i]) + " " + surface;
         if (car.tyres[i].skidding) w += "*";
         if (i % 2 == 0) w.resize(std::max<std::size_t>(w.size(), 16), ' ');
         wheels[i / 2] += w;

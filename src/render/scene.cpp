@@ -21,12 +21,47 @@ double lerpAngle(double a, double b, double t) {
     return a + d * t;
 }
 
+// Whether two surfaces grip alike (every value of the tyre model's; name and
+// colour aside).
+bool gripsAlike(const SurfaceDef& a, const SurfaceDef& b) {
+    return a.adhesion == b.adhesion && a.rolling_resistance == b.rolling_resistance &&
+           a.sink_drag_per_mps == b.sink_drag_per_mps && a.sliding_adhesion == b.sliding_adhesion;
+}
+
+// The name a level's surface shows now: its own, or, when setSurface made
+// it grip as a built-in surface does (rain: asphalt as wet_asphalt), that one's.
+std::string nameNow(const SurfaceDef& level_own, const SurfaceDef& now) {
+    if (gripsAlike(level_own, now)) return level_own.name;
+    for (const SurfaceDef& b : builtinSurfaces())
+        if (gripsAlike(b, now)) return b.name;
+    return level_own.name;
+}
+
 }  // namespace
 
 SceneSnapshot captureScene(const World& world) {
     SceneSnapshot s;
     s.tick = world.tick();
     s.time_s = static_cast<double>(world.tick()) * world.dt();
+    // The level's surfaces as they are now (setSurface's changes).
+    const LevelDef* level = world.level();
+    std::vector<std::string> names;
+    if (level) {
+        s.surface_colors.reserve(level->surfaces.size());
+        names.reserve(level->surfaces.size());
+        for (std::size_t i = 0; i < level->surfaces.size(); ++i) {
+            const SurfaceDef& now = world.surfaceNow(i);
+            s.surface_colors.push_back(now.color);
+            names.push_back(nameNow(level->surfaces[i], now));
+        }
+    }
+    auto surfaceName = [&](const SurfaceDef* t) {
+        if (!t) return std::string();
+        if (level)
+            for (std::size_t i = 0; i < level->surfaces.size(); ++i)
+                if (level->surfaces[i].name == t->name) return names[i];
+        return t->name;
+    };
     for (const VehicleId id : world.vehicles()) {
         const VehicleState& st = world.state(id);
         const VehicleDef& def = world.definition(id);
@@ -50,7 +85,7 @@ SceneSnapshot captureScene(const World& world) {
             ts.position = t.position;
             ts.angle_rad = t.angle_rad;
             ts.skidding = t.saturated || t.sliding;
-            ts.surface = t.surface ? t.surface->name : std::string();
+            ts.surface = surfaceName(t.surface);
         }
         s.cars.push_back(std::move(c));
     }

@@ -69,12 +69,13 @@ namespace {
 }  // namespace
 
 struct SceneRenderer::Impl {
-    struct Mark {
-        Vec2 a, b;
-        double width_m = 0.28;
-    };
+    using Mark = SkidMark;
 
     std::shared_ptr<const LevelDef> level;
+    // The level as drawn: the level itself, or a copy in the surfaces'
+    // colours a scene had (setSurface), and those colours.
+    std::shared_ptr<const LevelDef> drawn;
+    std::vector<Rgb> drawn_colors;
     SceneOptions options;
     Canvas frame;
     Aabb box;  // the level and its margin, m
@@ -85,8 +86,18 @@ struct SceneRenderer::Impl {
     View cache_view;
     std::optional<double> chase_angle;  // the chase camera's angle now, rad
 
-    std::vector<Mark> marks;
-    std::vector<std::optional<std::array<Vec2, 4>>> last_tyres;  // per car, where each tyre was last
+    std::vector<Mark> marks;   // oldest first: marks[0, baked) are in the cache
+    std::size_t baked = 0;
+    using Tyres = std::vector<std::optional<std::array<Vec2, 4>>>;
+    Tyres last_tyres;          // per car, where each tyre was last
+    // After each of the last kSkidMarkRollbackTicks ticks, last_tyres (a
+    // ring by tick), for a rollback to put back.
+    struct Kept {
+        std::uint64_t tick_plus_1 = 0;  // 0: none
+        Tyres tyres;
+    };
+    std::vector<Kept> kept = std::vector<Kept>(kSkidMarkRollbackTicks);
+    std::optional<std::uint64_t> last_tick;  // of the last addSkidMarks
     View view;
     RectI hud_box{};
 
@@ -106,9 +117,34 @@ struct SceneRenderer::Impl {
         cache.emplace(w, h, ground);
         cache_view.top_left = {box.min.x, box.max.y};
         cache_view.pixels_per_metre = want;
-        drawLevel(*cache, *level, cache_view, LevelArtOptions{});
+        drawLevel(*cache, *drawn, cache_view, LevelArtOptions{});
         drawRacingLine(*cache, cache_view);
-        for (const Mark& m : marks) drawMark(m);
+        for (std::size_t i = 0; i < baked; ++i) drawMark(marks[i]);
+    }
+
+    // The background's colour beyond the level: its default surface's,
+    // out of play when a wall goes round it.
+    void groundColor() {
+        ground = drawn->surfaces.at(static_cast<std::size_t>(drawn->default_surface)).color;
+        if (playLoop(*drawn) >= 0) ground = outOfPlay(ground);
+    }
+
+    // The surfaces in the scene's colours: a change (rain, or the rain
+    // gone) redraws the background in them.
+    void useColors(const std::vector<Rgb>& colors) {
+        if (colors.empty() || colors.size() != level->surfaces.size() || colors == drawn_colors) return;
+        drawn_colors = colors;
+        bool own = true;
+        for (std::size_t i = 0; i < colors.size(); ++i) own = own && colors[i] == level->surfaces[i].color;
+        if (own) {
+            drawn = level;
+        } else {
+            auto copy = std::make_shared<LevelDef>(*level);
+            for (std::size_t i = 0; i < colors.size(); ++i) copy->surfaces[i].color = colors[i];
+            drawn = std::move(copy);
+        }
+        groundColor();
+        cache.reset();
     }
 
     // The racing line, if one was given: 0.5 m wide, at least 2 px.
@@ -120,9 +156,32 @@ struct SceneRenderer::Impl {
         canvas.polyline(pts, std::max(2.0f, v.toPixels(0.5)), kRacingLineColor, true);
     }
 
-    void drawMark(const Mark& m) {
-        const float w = std::max(1.5f, cache_view.toPixels(m.width_m));
-        cache->line(cache_view.toScreen(m.a), cache_view.toScreen(m.b), w, kSkidColor);
+    void drawMark(const Mark& m) { drawMarkOn(*cache, cache_view, m); }
+    static void drawMarkOn(Canvas& canvas, const View& v, const Mark& m) {
+        canvas.line(v.toScreen(m.a), v.toScreen(m.b), std::max(1.5f, v.toPixels(m.width_m)), kSkidColor);
+    }
+
+    // A scene of tick `tick` after the last one of `last_tick`: a tick not
+    // after it is a rollback to it, and what was laid from it on goes.
+    void rollBackTo(std::uint64_t tick) {
+        std::size_t keep = marks.size();
+        while (keep > 0 && marks[keep - 1].tick >= tick) --keep;
+        if (keep < baked) {  // into the cache: redrawn without them
+            baked = keep;
+            cache.reset();
+        }
+        marks.resize(keep);
+        // The tyres' places after the tick before, if kept (else afresh).
+        const Kept* before = nullptr;
+        if (tick > 0) {
+            const Kept& k = kept[(tick - 1) % kSkidMarkRollbackTicks];
+            if (k.tick_plus_1 == tick) before = &k;
+        }
+        if (before) last_tyres = before->tyres;
+        else last_tyres.clear();
+        // What was kept of that tick and later is of the run taken back.
+        for (Kept& k : kept)
+            if (k.tick_plus_1 > tick) k.tick_plus_1 = 0;
     }
 
     // Copies the part of the background in `view` onto the frame.
@@ -151,9 +210,10 @@ SceneRenderer::SceneRenderer(std::shared_ptr<const LevelDef> level, SceneOptions
     impl_ = std::make_unique<Impl>(std::move(level), options);
     Impl& m = *impl_;
     m.box = grown(levelBounds(*m.level), kMargin);
-    m.ground = m.level->surfaces.at(static_cast<std::size_t>(m.level->default_surface)).color;
+    m.drawn = m.level;
+    for (const SurfaceDef& s : m.level->surfaces) m.drawn_colors.push_back(s.color);
     // Beyond the cached background is beyond the level: out of play, when it has a wall round it.
-    if (playLoop(*m.level) >= 0) m.ground = outOfPlay(m.ground);
+    m.groundColor();
     for (std::size_t i = 0; i < m.level->obstacles.size(); ++i)
         if (m.level->obstacles[i].mass_kg > 0.0) m.props.push_back(i);
 }
@@ -163,6 +223,8 @@ SceneRenderer::~SceneRenderer() = default;
 void SceneRenderer::addSkidMarks(const SceneSnapshot& now) {
     Impl& m = *impl_;
     if (!m.options.skid_marks) return;
+    if (m.last_tick && now.tick <= *m.last_tick) m.rollBackTo(now.tick);
+    m.last_tick = now.tick;
     m.last_tyres.resize(now.cars.size());
     for (std::size_t i = 0; i < now.cars.size(); ++i) {
         const CarSnapshot& car = now.cars[i];
@@ -180,22 +242,32 @@ void SceneRenderer::addSkidMarks(const SceneSnapshot& now) {
                 continue;
             }
             if (step < kMarkMinStep) continue;
-            const Impl::Mark mark{last[k], t.position, car.tyre_width_m};
-            m.marks.push_back(mark);
-            if (m.cache) m.drawMark(mark);
+            m.marks.push_back({last[k], t.position, car.tyre_width_m, now.tick});
             last[k] = t.position;
         }
     }
+    // Marks older than a rollback goes back are for good: into the cache.
+    while (m.baked < m.marks.size() && m.marks[m.baked].tick + kSkidMarkRollbackTicks <= now.tick) {
+        if (m.cache) m.drawMark(m.marks[m.baked]);
+        ++m.baked;
+    }
+    Impl::Kept& k = m.kept[now.tick % kSkidMarkRollbackTicks];
+    k.tick_plus_1 = now.tick + 1;
+    k.tyres = m.last_tyres;  // (the ring's vectors keep their room: no allocation once warm)
 }
 
 void SceneRenderer::clearSkidMarks() {
     Impl& m = *impl_;
     m.marks.clear();
+    m.baked = 0;
     m.last_tyres.clear();
+    for (Impl::Kept& k : m.kept) k.tick_plus_1 = 0;
+    m.last_tick.reset();
     m.cache.reset();  // rebuilt without them at the next frame
 }
 
 std::size_t SceneRenderer::skidMarkCount() const { return impl_->marks.size(); }
+const std::vector<SkidMark>& SceneRenderer::skidMarks() const { return impl_->marks; }
 
 View SceneRenderer::cameraView(const SceneSnapshot& scene, CameraMode camera, std::size_t focus) const {
     const Impl& m = *impl_;
@@ -241,11 +313,12 @@ void SceneRenderer::draw(const SceneSnapshot& scene, CameraMode camera, std::siz
     } else {
         m.chase_angle.reset();
     }
+    m.useColors(scene.surface_colors);
     m.view = cameraView(scene, camera, focus);
     if (m.view.turned()) {
         // A turned view cannot copy the north-up cache: the level is drawn
         // for the frame, and the skid marks over it.
-        drawLevel(m.frame, *m.level, m.view, LevelArtOptions{});
+        drawLevel(m.frame, *m.drawn, m.view, LevelArtOptions{});
         m.drawRacingLine(m.frame, m.view);
         const Vec2 c = m.view.toWorld(0.5 * m.frame.width(), 0.5 * m.frame.height());
         const double reach = std::hypot(m.frame.width(), m.frame.height()) / m.view.pixels_per_metre;
@@ -267,6 +340,8 @@ void SceneRenderer::draw(const SceneSnapshot& scene, CameraMode camera, std::siz
                             std::round((m.cache_view.top_left.y - m.view.top_left.y) * ppm) / ppm;
     }
     m.blitBackground();
+    // The marks a rollback may still take back, over the background.
+    for (std::size_t i = m.baked; i < m.marks.size(); ++i) Impl::drawMarkOn(m.frame, m.view, m.marks[i]);
     drawMoving(m, scene, focus);
 }
 

@@ -287,12 +287,6 @@ TEST(SceneRenderer, NorthIsUpAndEastIsRightOnTheScreen) {
     EXPECT_EQ(at(280, 280), color("grass"));  // bottom right: south-east
 }
 
-}  // namespace
-}  // namespace traction::render
-
-namespace traction::render {
-namespace {
-
 // A car in the air (issue 31): its shadow falls on the ground south-east of
 // it, and it is drawn a little larger; on the ground neither.
 TEST(SceneRenderer, ACarInTheAirCastsAShadow) {
@@ -323,6 +317,116 @@ TEST(SceneRenderer, ACarInTheAirCastsAShadow) {
     const Vec2 past_nose{0.5 * 4.8 + 0.3, 0.0};
     EXPECT_NE(pixelAt(ground, r.view(), past_nose), carColor(0));
     EXPECT_EQ(pixelAt(air, r.view(), past_nose), carColor(0));
+}
+
+// Rain (issue 31, item 6): World::setSurface gives the level's asphalt the
+// built-in wet asphalt's values; the frame draws it in their darker colour
+// and the HUD names it WET ASPHALT; resetSurface brings both back.
+TEST(SceneRenderer, RainDarkensTheAsphaltAndTheHudReadsWetAsphalt) {
+    const auto level = test::icePad();
+    World world(level);
+    world.addVehicle(std::make_shared<const VehicleDef>(loadVehicle("buggy")), world.spawnPose(0));
+    world.step();
+    SceneOptions o;
+    o.width = 320;
+    o.height = 180;
+    o.hud = false;
+    SceneRenderer r(level, o);
+    o.hud = true;
+    SceneRenderer with_hud(level, o);
+    const Vec2 beside{15.0, 26.0};  // asphalt, 6 m north of the car
+    ASSERT_EQ(world.surfaceAt(beside).surface->name, "asphalt");
+    auto frame = [&](SceneRenderer& rr) {
+        const SceneSnapshot s = captureScene(world);
+        rr.draw(s, CameraMode::Follow, 0);
+        return std::make_pair(s, rr.frame().image());
+    };
+    const auto [dry, dry_img] = frame(r);
+    EXPECT_EQ(pixelAt(dry_img, r.view(), beside), builtinSurface("asphalt").color);
+    EXPECT_EQ(dry.cars[0].tyres[0].surface, "asphalt");
+    const Image dry_hud = frame(with_hud).second;
+
+    world.setSurface("asphalt", builtinSurface("wet_asphalt"));
+    world.step();
+    const auto [wet, wet_img] = frame(r);
+    EXPECT_EQ(pixelAt(wet_img, r.view(), beside), builtinSurface("wet_asphalt").color) << "the background redrawn wet";
+    for (const TyreSnapshot& t : wet.cars[0].tyres) EXPECT_EQ(t.surface, "wet_asphalt");
+    const Image wet_hud = frame(with_hud).second;
+    // The HUD's wheel lines changed (ASPHALT to WET ASPHALT), the rest of it not.
+    const RectI hud = with_hud.hudBox();
+    ASSERT_GT(hud.w, 0);
+    int changed = 0;
+    for (int y = hud.y; y < hud.y + hud.h; ++y)
+        for (int x = hud.x; x < hud.x + hud.w; ++x) changed += dry_hud.at(x, y) != wet_hud.at(x, y) ? 1 : 0;
+    EXPECT_GT(changed, 50) << "the wheels' surface names";
+
+    world.resetSurface("asphalt");
+    world.step();
+    const auto [again, again_img] = frame(r);
+    EXPECT_EQ(pixelAt(again_img, r.view(), beside), builtinSurface("asphalt").color) << "the rain gone";
+    EXPECT_EQ(again.cars[0].tyres[0].surface, "asphalt");
+}
+
+// Skid marks a rollback takes back (issue 31, item 6): braking on ice with
+// a rollback of 8 ticks every 5 ticks, each first re-simulated with other
+// inputs (a misprediction: full throttle, steering), leaves the marks, and
+// the frame, of the run that never rolled back.
+TEST(SceneRenderer, ARollbackOf8TicksLeavesTheSameSkidMarksAsNoRollback) {
+    const ReplayDef replay = test::iceBrake();
+    WorldConfig config{replay.tick_hz};
+    config.neutral_saves = true;
+    SceneOptions o;
+    o.width = 320;
+    o.height = 180;
+    o.hud = false;
+    struct Run {
+        World world;
+        VehicleId id;
+        SceneRenderer renderer;
+        Run(const ReplayDef& r, WorldConfig c, SceneOptions o)
+            : world(r.level_def, c), id(world.addVehicle(r.cars[0].def, world.spawnPose(0))), renderer(r.level_def, o) {
+            renderer.addSkidMarks(captureScene(world));
+        }
+        void tick(const DriverInput& in) {
+            world.setInput(id, in);
+            world.step();
+            renderer.addSkidMarks(captureScene(world));
+        }
+    };
+    TapePlayer tape(replay.cars[0].inputs);
+    Run plain(replay, config, o), rolled(replay, config, o);
+    DriverInput wrong;
+    wrong.throttle = 1.0;
+    wrong.steer = 0.6;
+    std::size_t mispredicted_marks = 0;
+    for (std::uint64_t t = 0; t < 600; ++t) {
+        plain.tick(tape.inputAt(t));
+        rolled.tick(tape.inputAt(t));
+        if (t >= 8 && t % 5 == 0) {
+            // Back 8 ticks: re-simulated wrongly, then rightly.
+            const WorldSnapshot now = rolled.world.saveState();
+            const std::size_t before = rolled.renderer.skidMarkCount();
+            for (int k = 0; k < 8; ++k) rolled.tick(wrong);
+            mispredicted_marks += rolled.renderer.skidMarkCount() - before;
+            rolled.world.restoreState(now);
+            // The tick restored (t + 1) comes again: the renderer takes back
+            // the marks from it on and lays its own again.
+            rolled.renderer.addSkidMarks(captureScene(rolled.world));
+        }
+    }
+    EXPECT_GT(mispredicted_marks, 100u) << "the wrong inputs laid marks of their own";
+    ASSERT_GT(plain.renderer.skidMarkCount(), 100u);
+    ASSERT_EQ(rolled.renderer.skidMarkCount(), plain.renderer.skidMarkCount());
+    EXPECT_TRUE(rolled.renderer.skidMarks() == plain.renderer.skidMarks()) << "every mark, bit for bit";
+    // And the frames: marks older than kSkidMarkRollbackTicks in the cache, the rest over it.
+    const SceneSnapshot scene = captureScene(plain.world);
+    plain.renderer.draw(scene, CameraMode::Follow, 0);
+    rolled.renderer.draw(scene, CameraMode::Follow, 0);
+    const Image a = plain.renderer.frame().image(), b = rolled.renderer.frame().image();
+    ASSERT_EQ(a.pixels.size(), b.pixels.size());
+    std::size_t differ = 0;
+    for (std::size_t i = 0; i < a.pixels.size(); ++i) differ += a.pixels[i] != b.pixels[i] ? 1 : 0;
+    EXPECT_EQ(differ, 0u);
 }
 
 }  // namespace

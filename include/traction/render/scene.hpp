@@ -17,7 +17,10 @@ struct TyreSnapshot {
     double angle_rad = 0.0;  ///< tyre heading, world, rad
     /// Past its traction budget or spinning/locked this tick (leaves a skid mark).
     bool skidding = false;
-    std::string surface;     ///< the surface under it ("" when unknown)
+    /// The surface under it ("" when unknown) as it grips now: the level's
+    /// name, or for a surface World::setSurface gave a built-in surface's
+    /// grip, that one's ("wet_asphalt" for the level's asphalt in the rain).
+    std::string surface;
 };
 
 struct CarSnapshot {
@@ -50,6 +53,10 @@ struct SceneSnapshot {
     /// The walls and obstacles the game added (World::addedStatics): they
     /// are not in the level the renderer caches.
     std::vector<AddedStatic> statics;
+    /// Each of the level's surfaces' colour now (World::surfaceNow, the
+    /// level's order): what setSurface gave it (rain darkens asphalt).
+    /// Empty for a World without a level.
+    std::vector<Rgb> surface_colors;
 };
 
 /// The world as it is after its last tick.

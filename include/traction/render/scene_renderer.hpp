@@ -1,10 +1,15 @@
 #pragma once
 // Frames of a running level: the level's still parts are rasterised once into
-// a cached background at the camera's scale; each frame blits the part in
-// view, then draws props, cars, tyres and the HUD on top. Skid marks build up
-// in the cached background as they are added, so a frame costs about a screen
-// copy plus the cars, whatever the level (docs/rendering.md).
+// a cached background at the camera's scale (in the surfaces' colours the
+// scene has: setSurface's rain redraws it darker); each frame blits the part
+// in view, then draws props, cars, tyres and the HUD on top. Skid marks are
+// stamped with their tick: the last kSkidMarkRollbackTicks ticks' are drawn
+// over the background each frame, and a tick that comes again (a rollback)
+// takes back the marks from it on; older ones build up in the cached
+// background, so a frame costs about a screen copy plus the cars, whatever
+// the level (docs/rendering.md).
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -16,6 +21,18 @@
 #include "traction/vec2.hpp"
 
 namespace traction::render {
+
+/// How far back a rollback may go and still leave the skid marks a run
+/// without it leaves, ticks (a deeper one starts each tyre's mark afresh).
+inline constexpr std::uint64_t kSkidMarkRollbackTicks = 64;
+
+/// A skid mark: a tyre's way over one tick while it skidded.
+struct SkidMark {
+    Vec2 a, b;                ///< from, to, m
+    double width_m = 0.28;    ///< the tyre's width, m
+    std::uint64_t tick = 0;   ///< the scene's tick that laid it
+    bool operator==(const SkidMark& o) const { return a == o.a && b == o.b && width_m == o.width_m && tick == o.tick; }
+};
 
 struct SceneOptions {
     int width = 1280, height = 720;     ///< frame size, px (1..kMaxCanvasSide)
@@ -43,10 +60,16 @@ public:
 
     /// Lays down a skid mark for every skidding tyre from where it was at the
     /// previous call to where it is now. Call once per tick, after the step.
+    /// A scene of a tick not after the last one's (a rollback re-simulating
+    /// from it) first takes back the marks of that tick and later, and the
+    /// tyres' places go back to that tick's, so the marks are what the state
+    /// says (up to kSkidMarkRollbackTicks back).
     void addSkidMarks(const SceneSnapshot& now);
     /// Forgets the marks (a restart).
     void clearSkidMarks();
     std::size_t skidMarkCount() const;
+    /// The marks laid, oldest first.
+    const std::vector<SkidMark>& skidMarks() const;
 
     /// Draws a frame of `scene` into frame(): the follow camera centres on car
     /// `focus` (clamped to the cars there are), whose HUD is shown.
