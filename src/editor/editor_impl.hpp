@@ -57,6 +57,9 @@ struct Drag {
     bool additive = false;         ///< Box: shift held, add to the selection
     bool inserting = false;        ///< Handle: a corner inserted on an edge by this drag
     bool pick_next = false;        ///< Move: a click again on the selection, where the last was
+    /// Move: pressed on the selection under another object; let go without a
+    /// drag, the click picks that one (the top object there).
+    std::optional<ObjectRef> click_picks;
 };
 
 /// Questions that stop the editor until answered.
@@ -180,6 +183,10 @@ struct Editor::Impl {
     /// Alt+click and N: selects the object under (x, y) after the selected one (top first, round again).
     void pickNextAt(int x, int y);
     void pruneSelection();
+    /// Whether two refs are one object to select and move: the same, or parts of one track.
+    bool sameObject(ObjectRef a, ObjectRef b) const;
+    /// Whether the object is selected (a track's part: when any part of its track is).
+    bool inSelection(ObjectRef ref) const;
     std::optional<Handle> handleAt(int x, int y) const;
     void deleteSelection();
     void duplicateSelection();

@@ -377,7 +377,9 @@ void Editor::Impl::objectPanel() {
         ImGui::Text("%zu objects selected", selection.size());
         bool any_region = false;
         for (const ObjectRef& r : selection) any_region = any_region || r.kind == ObjectKind::Region;
-        if (any_region) ImGui::TextWrapped("Click a surface in the Surfaces tab to paint every selected region with it.");
+        if (any_region)
+            ImGui::TextWrapped("Click a surface in the Surfaces tab to paint every selected region with it (a track's "
+                               "whole ring).");
         if (button("Duplicate")) duplicateSelection();
         ImGui::SameLine();
         if (button("Delete")) deleteSelection();
@@ -447,8 +449,13 @@ void Editor::Impl::objectPanel() {
             if (ImGui::BeginCombo("Surface", level.surfaces[static_cast<std::size_t>(r.surface)].name.c_str())) {
                 for (std::size_t k = 0; k < level.surfaces.size(); ++k) {
                     const std::string l = surfaceLabel(level.surfaces[k]) + "##surf" + std::to_string(k);
-                    if (ImGui::Selectable(l.c_str(), static_cast<int>(k) == r.surface))
-                        doc.edit("set surface", [&](LevelDef& lv) { lv.regions[i].surface = static_cast<int>(k); });
+                    if (ImGui::Selectable(l.c_str(), static_cast<int>(k) == r.surface)) {
+                        // A track's region: the whole track's ring (repaint).
+                        const std::string what = repaintText(repaintTargets(level, {ref}));
+                        doc.edit("paint " + what + " " + level.surfaces[k].name,
+                                 [&](LevelDef& lv) { repaint(lv, {ref}, static_cast<int>(k)); });
+                        say("painted " + what + " " + level.surfaces[k].name + " (Ctrl+Z undoes it)");
+                    }
                     gui->noteItem(("surface " + level.surfaces[k].name).c_str());
                 }
                 ImGui::EndCombo();
@@ -613,6 +620,21 @@ void Editor::Impl::layersPanel() {
     ImGui::TextWrapped("Top of the paint order first. Ticks: shown, locked (not picked in the view).");
     ImGui::PopStyleColor();
     ImGui::BeginChild("layers", ImVec2(0, 0), true);
+    // The tracks first, each a row that selects it whole (issue 35: the
+    // layers listed a track's parts as "(unnamed) asphalt").
+    for (const LevelTrack& t : levelTracks(level)) {
+        const std::vector<ObjectRef> parts = trackObjects(level, t.id);
+        const std::vector<TrackSample> centre = sampleCentreline(t.spec.controls, 2.0);
+        char label[160];
+        std::snprintf(label, sizeof label, "track %d  %s  %zu points, %.0f m%s##track%d", t.id, t.surface.c_str(),
+                      t.spec.controls.size(), centre.empty() ? 0.0 : centre.back().s_m, t.lap ? ", the lap" : "", t.id);
+        const bool selected = !parts.empty() && inSelection(parts.front());
+        if (ImGui::Selectable(label, selected) && !parts.empty()) {
+            select({parts.front()});
+            say("track " + std::to_string(t.id) + " selected: " + std::to_string(parts.size()) + " parts");
+        }
+        gui->noteItem(("track " + std::to_string(t.id)).c_str());
+    }
     const int n = static_cast<int>(level.regions.size());
     ImGuiListClipper clip;
     clip.Begin(n);
@@ -634,10 +656,23 @@ void Editor::Impl::layersPanel() {
             ImGui::ColorButton("##c", imColor(level.surfaces[static_cast<std::size_t>(r.surface)].color),
                                ImGuiColorEditFlags_NoTooltip, ImVec2(12, 12));
             ImGui::SameLine();
-            const bool selected = std::find(selection.begin(), selection.end(), ObjectRef{ObjectKind::Region, k}) != selection.end();
+            const bool selected = inSelection({ObjectKind::Region, k});
             // Shown 1-based, as everywhere a designer reads a number; the
             // script's label ("layer K") keeps the JSON index.
-            const std::string label = std::to_string(k + 1) + "  " + (r.name.empty() ? std::string("(unnamed)") : r.name) +
+            std::string name = r.name;
+            if (name.empty())
+                if (const int id = madeBy(level, {ObjectKind::Region, k})) {
+                    // Which half of the track's ring: its place among the track's regions.
+                    int half = 0, halves = 0;
+                    for (const ObjectRef& p : trackObjects(level, id))
+                        if (p.kind == ObjectKind::Region) {
+                            ++halves;
+                            if (p.index == k) half = halves;
+                        }
+                    name = "track " + std::to_string(id) + " surface, part " + std::to_string(half) + " of " +
+                           std::to_string(halves);
+                }
+            const std::string label = std::to_string(k + 1) + "  " + (name.empty() ? std::string("(unnamed)") : name) +
                                       "  " + level.surfaces[static_cast<std::size_t>(r.surface)].name;
             if (ImGui::Selectable(label.c_str(), selected)) {
                 if (ImGui::GetIO().KeyShift) {
@@ -672,15 +707,21 @@ void Editor::Impl::surfacesPanel() {
                       s.sink_drag_per_mps > 0.0 ? "  sinks" : "", own ? (k >= builtins ? "  (level's own)" : "  (changed)") : "");
         if (ImGui::Selectable(label, static_cast<int>(k) == paint_surface)) {
             paint_surface = static_cast<int>(k);
-            // With the select tool, the selected regions take the paint too;
-            // with a drawing tool it is only the brush for the next shape.
-            std::vector<ObjectRef> regions;
-            for (const ObjectRef& r : selection)
-                if (r.kind == ObjectKind::Region && tool == Tool::Select) regions.push_back(r);
-            if (!regions.empty())
-                doc.edit("paint " + s.name, [&](LevelDef& l) {
-                    for (const ObjectRef& r : regions) l.regions[static_cast<std::size_t>(r.index)].surface = static_cast<int>(k);
-                });
+            // With the select tool the selected regions take the paint too, a
+            // track's whole ring at once (issue 35: one half of a selected
+            // track's ring took it, silently); with a drawing tool, or with
+            // no region selected, it is only the paint for the next shape.
+            // The status line says which it was.
+            const std::vector<ObjectRef> objs = tool == Tool::Select ? selection : std::vector<ObjectRef>{};
+            const RepaintResult painted = repaintTargets(doc.level(), objs);
+            if (painted.any()) {
+                const std::string what = repaintText(painted);
+                doc.edit("paint " + what + " " + s.name, [&](LevelDef& l) { repaint(l, objs, static_cast<int>(k)); });
+                say("painted " + what + " " + s.name + " (Ctrl+Z undoes it); " + s.name + " is the paint for new shapes too");
+            } else {
+                say(s.name + " is the paint for new shapes" +
+                    (selection.empty() ? std::string() : std::string(" (no region selected to repaint)")));
+            }
         }
         gui->noteItem(("paint " + s.name).c_str());
         ImGui::PopID();

@@ -81,6 +81,16 @@ void Editor::Impl::select(std::vector<ObjectRef> objects) {
     selection = std::move(objects);
 }
 
+bool Editor::Impl::sameObject(ObjectRef a, ObjectRef b) const {
+    if (a == b) return true;
+    const int id = madeBy(doc.level(), a);
+    return id != 0 && id == madeBy(doc.level(), b);
+}
+
+bool Editor::Impl::inSelection(ObjectRef ref) const {
+    return std::any_of(selection.begin(), selection.end(), [&](const ObjectRef& s) { return sameObject(s, ref); });
+}
+
 void Editor::Impl::pruneSelection() {
     const LevelDef& level = doc.level();
     selection.erase(std::remove_if(selection.begin(), selection.end(), [&](const ObjectRef& r) { return !exists(level, r); }),
@@ -249,17 +259,29 @@ void Editor::Impl::mouseDown(Uint8 button, int x, int y, int /*clicks*/) {
             }
             last_pick_x = x;
             last_pick_y = y;
-            if (hit && !again && under.size() > 1 && !shift(mods)) sayPicked(*hit, under);
+            // A press on anything of the selection (a track's parts count as
+            // one) moves the selection, whatever lies over it there: a drag
+            // from a wall inside a selected rect moves the rect, not the
+            // wall's track (issue 35). Let go without a drag, it picks the top
+            // object as any click does.
+            if (hit && !again && !shift(mods) && !inSelection(*hit))
+                for (const ObjectRef& u : under)
+                    if (inSelection(u)) {
+                        drag.click_picks = *hit;
+                        hit = u;
+                        break;
+                    }
+            if (hit && !again && !drag.click_picks && under.size() > 1 && !shift(mods)) sayPicked(*hit, under);
             if (!hit) {
                 drag.kind = DragKind::Box;
                 drag.additive = shift(mods);
                 if (!drag.additive) select({});
                 return;
             }
-            const bool selected = std::find(selection.begin(), selection.end(), *hit) != selection.end();
+            const bool selected = inSelection(*hit);
             if (shift(mods)) {
                 std::vector<ObjectRef> s2 = selection;
-                if (selected) s2.erase(std::remove(s2.begin(), s2.end(), *hit), s2.end());
+                if (selected) s2.erase(std::remove_if(s2.begin(), s2.end(), [&](const ObjectRef& r) { return sameObject(r, *hit); }), s2.end());
                 else s2.push_back(*hit);
                 select(s2);
                 return;
@@ -443,6 +465,11 @@ void Editor::Impl::mouseUp(Uint8 button, int x, int y) {
         }
         case DragKind::Move:
             doc.endGesture();
+            if (was_click && d.click_picks) {  // a click on something over the selection picks it
+                const std::vector<ObjectRef> under = objectsAt(doc.level(), d.world, pickTolerance());
+                select({*d.click_picks});
+                if (under.size() > 1) sayPicked(*d.click_picks, under);
+            }
             if (was_click && d.pick_next && selection.size() == 1) {  // the next object down
                 const std::vector<ObjectRef> under = objectsAt(doc.level(), d.world, pickTolerance());
                 const auto at = std::find(under.begin(), under.end(), selection.front());

@@ -228,13 +228,28 @@ void Editor::Impl::drawOverlays() {
     // The object under the cursor (select tool, nothing dragged).
     if (tool == Tool::Select && drag.kind == DragKind::None && mouse_x >= 0)
         if (auto ref = pickObject(level, toWorld(mouse_x, mouse_y), pickTolerance()))
-            if (std::find(selection.begin(), selection.end(), *ref) == selection.end())
-                outline(c, view, level, *ref, kHoverColor, 1.5f);
+            if (!inSelection(*ref)) outline(c, view, level, *ref, kHoverColor, 1.5f);
 
-    for (const ObjectRef& ref : selection)
-        if (exists(level, ref)) outline(c, view, level, ref, kSelectColor, 2.0f);
+    // The selection, a track whole: every part of a selected track (both
+    // halves of its ring, its walls, checkpoints, spawns and line) outlined,
+    // its handles once (issue 35: only the half-ring clicked showed).
+    std::vector<ObjectRef> shown, with_handles;
+    std::vector<int> tracks_shown;
+    for (const ObjectRef& ref : selection) {
+        if (!exists(level, ref)) continue;
+        const int id = madeBy(level, ref);
+        if (id && std::find(tracks_shown.begin(), tracks_shown.end(), id) != tracks_shown.end()) continue;
+        with_handles.push_back(ref);
+        if (!id) {
+            shown.push_back(ref);
+            continue;
+        }
+        tracks_shown.push_back(id);
+        for (const ObjectRef& part : trackObjects(level, id)) shown.push_back(part);
+    }
+    for (const ObjectRef& ref : shown) outline(c, view, level, ref, kSelectColor, 2.0f);
     if (selection.size() <= 16)
-        for (const ObjectRef& ref : selection) {
+        for (const ObjectRef& ref : with_handles) {
             const auto hs = handlesOf(level, ref, knobDistance());
             for (const Handle& h : hs) {
                 if (h.kind == HandleKind::RectRotate || h.kind == HandleKind::SpawnHeading || h.kind == HandleKind::SlopeArrow) {

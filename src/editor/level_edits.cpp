@@ -233,6 +233,44 @@ std::vector<ObjectRef> duplicate(LevelDef& level, const std::vector<ObjectRef>& 
     return added;
 }
 
+RepaintResult repaintTargets(const LevelDef& level, const std::vector<ObjectRef>& objects) {
+    RepaintResult out;
+    for (const ObjectRef& ref : objects) {
+        if (ref.kind != ObjectKind::Region || !exists(level, ref)) continue;
+        if (const int id = madeBy(level, ref)) {
+            if (std::find(out.tracks.begin(), out.tracks.end(), id) == out.tracks.end()) out.tracks.push_back(id);
+        } else {
+            ++out.regions;
+        }
+    }
+    return out;
+}
+
+void repaint(LevelDef& level, const std::vector<ObjectRef>& objects, int surface) {
+    if (surface < 0 || surface >= static_cast<int>(level.surfaces.size())) return;
+    for (int id : repaintTargets(level, objects).tracks) {
+        auto t = findTrack(level, id);
+        t->surface = level.surfaces[static_cast<std::size_t>(surface)].name;
+        setTrack(level, *t);
+    }
+    for (const ObjectRef& ref : objects)
+        if (ref.kind == ObjectKind::Region && exists(level, ref) && !madeBy(level, ref))
+            level.regions[static_cast<std::size_t>(ref.index)].surface = surface;
+}
+
+std::string repaintText(const RepaintResult& painted) {
+    std::string text;
+    for (int id : painted.tracks) {
+        if (!text.empty()) text += ", ";
+        text += "track " + std::to_string(id) + " (its 2 surface regions)";
+    }
+    if (painted.regions > 0) {
+        if (!text.empty()) text += " and ";
+        text += std::to_string(painted.regions) + (painted.regions == 1 ? " region" : " regions");
+    }
+    return text;
+}
+
 void erase(LevelDef& level, std::vector<ObjectRef> objects) {
     // A part of a track goes with the whole track (detach it to delete one part).
     std::vector<int> tracks;

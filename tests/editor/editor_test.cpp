@@ -990,3 +990,108 @@ TEST(EditorBackground, APngLaidInMetresShowsOverTheLevelAndIsKeptAsANote) {
     EXPECT_NE(at({27.3, 53.6}), half);
     fs::remove_all(dir);
 }
+
+// ---- issue 35: no edit that silently damages a track ----------------------------------
+
+namespace {
+// Cyan selection outline pixels (editor_view.cpp kSelectColor) within `r` px of world point `p`.
+int selectPixelsNear(Editor& ed, Vec2 p, int r) {
+    const render::PointF q = ed.view().toScreen(p);
+    int n = 0;
+    for (int dy = -r; dy <= r; ++dy)
+        for (int dx = -r; dx <= r; ++dx) {
+            const render::Rgba c = ed.picture().pixel(static_cast<int>(q.x) + dx, static_cast<int>(q.y) + dy);
+            n += c.r == 0 && c.g == 210 && c.b == 255;
+        }
+    return n;
+}
+}  // namespace
+
+TEST(EditorTrack, APaletteClickOnASelectedTrackPaintsItWholeAsOneNamedStep) {
+    Session s(blank());
+    s.run(kTrackClicks);
+    const LevelDef made = s.level();
+    const std::size_t undo = s.editor().document().undoDepth();
+    // One half of the ring clicked, then a palette paint: the whole ring and
+    // the track's own surface (its next rebuild keeps it), one undo step, said.
+    s.run("tool select\nclick 135 24\npress Surfaces\npress paint mud");
+    EXPECT_EQ(s.editor().document().undoDepth(), undo + 1);
+    ASSERT_EQ(s.level().regions.size(), 2u);
+    for (const LevelRegion& r : s.level().regions) EXPECT_EQ(r.surface, s.level().findSurface("mud"));
+    EXPECT_EQ(findTrack(s.level(), 1)->surface, "mud");
+    s.run("expect message painted track 1 (its 2 surface regions) mud (Ctrl+Z undoes it)");
+    EXPECT_EQ(s.editor().document().undoName(), "paint track 1 (its 2 surface regions) mud");
+    // A change of the track afterwards keeps the paint (drag a point).
+    s.run("drag 170 25 172 25");
+    for (const LevelRegion& r : s.level().regions) EXPECT_EQ(r.surface, s.level().findSurface("mud"));
+    s.run("key ctrl+z\nkey ctrl+z");
+    EXPECT_TRUE(s.level() == made);
+    // With a drawing tool the palette is only the next shape's paint, and the
+    // status line says so: the selected track is left alone.
+    s.run("click 135 24\ntool rect\npress paint ice\nexpect message ice is the paint for new shapes");
+    EXPECT_TRUE(s.level() == made);
+    // A wall of the track selected: no region to repaint, said so.
+    s.run("tool select\nkey Escape\npress paint grass\nexpect message grass is the paint for new shapes");
+    EXPECT_TRUE(s.level() == made);
+}
+
+TEST(EditorTrack, ADragFromAWallInsideTheSelectedRectMovesTheRectNotTheTrack) {
+    Session s(blank());
+    s.run(kTrackClicks);
+    // A mud rect over the finish stretch, both walls under it, on top.
+    s.run("tool rect\npress Surfaces\npress paint mud\ndrag 88 2 112 38\ntool select\nkey Escape");
+    ASSERT_EQ(s.level().regions.size(), 3u);
+    const LevelTrack track = *findTrack(s.level(), 1);
+    const std::vector<LevelWall> walls = s.level().walls;
+    // The rect selected where only it is, then a drag from a corner of the
+    // track's south wall inside it: the rect moves, the track stays.
+    s.run("click 90 4\nexpect selection 1");
+    Vec2 on_wall{1e9, 1e9};
+    for (const LevelWall& w : walls)
+        for (Vec2 p : w.points)
+            if (p.x > 92 && p.x < 108 && p.y < 20 && (p - Vec2{100, 11}).length() < (on_wall - Vec2{100, 11}).length())
+                on_wall = p;
+    ASSERT_LT((on_wall - Vec2{100, 11}).length(), 4.0);
+    char drag[96];
+    std::snprintf(drag, sizeof drag, "drag %.2f %.2f %.2f %.2f", on_wall.x, on_wall.y, on_wall.x + 5, on_wall.y + 3);
+    s.run(drag);
+    EXPECT_EQ(s.level().regions[2].shape.center, (Vec2{105, 23}));
+    EXPECT_EQ(findTrack(s.level(), 1)->spec, track.spec);
+    EXPECT_EQ(s.level().walls, walls);
+    // A click there without a drag picks the top object (the finish line's
+    // checkpoint, over the wall and the rect), as any click does.
+    char click[64];
+    std::snprintf(click, sizeof click, "click %.2f %.2f", on_wall.x, on_wall.y);
+    s.run(std::string("key ctrl+z\nclick 90 4\nexpect selection 1\n") + click +
+          "\nexpect selection 1\nexpect message 1 of 3 here: click again for the next");
+    EXPECT_TRUE(contains(s.editor().messages().back(), "checkpoint")) << s.editor().messages().back();
+    EXPECT_EQ(findTrack(s.level(), 1)->spec, track.spec);
+}
+
+TEST(EditorTrack, ASelectedTrackShowsAllItsPartsAndTheLayersNameThem) {
+    Session s(blank());
+    s.run(kTrackClicks);
+    // The far half of the ring (the region not clicked) and the walls, at
+    // their points furthest from the click: not outlined before the click.
+    ASSERT_EQ(s.level().regions.size(), 2u);
+    auto furthest = [](const std::vector<Vec2>& pts) {
+        Vec2 best = pts.front();
+        for (Vec2 p : pts)
+            if ((p - Vec2{135, 24}).length() > (best - Vec2{135, 24}).length()) best = p;
+        return best;
+    };
+    const Vec2 far_half = furthest(s.level().regions[1].shape.points);
+    const Vec2 far_wall = furthest(s.level().walls[0].points);
+    ASSERT_GT(far_half.y, 80.0);
+    s.run("tool select\nkey Escape\nframe");
+    EXPECT_EQ(selectPixelsNear(s.editor(), far_half, 2), 0);
+    EXPECT_EQ(selectPixelsNear(s.editor(), far_wall, 2), 0);
+    // One half clicked (region 1, near the start): the other half and the walls are outlined too.
+    s.run("click 135 24\nexpect selection 1\nframe");
+    EXPECT_GT(selectPixelsNear(s.editor(), far_half, 2), 0);
+    EXPECT_GT(selectPixelsNear(s.editor(), far_wall, 2), 0);
+    // Layers: a row for the track, which selects it.
+    s.run("key Escape\npress Layers\npress track 1\nexpect selection 1\nexpect message track 1 selected: ");
+    const std::string m = s.editor().messages().back();
+    EXPECT_TRUE(contains(m, "17 parts")) << m;  // 2 regions, 2 walls, 8 checkpoints, 4 spawns, the line
+}

@@ -4,6 +4,7 @@
 // layers and checkpoints, add surfaces. Each leaves every other object as it
 // was. They do not validate: the editor runs the loader's own checks
 // (levelProblems) after each edit and lists what is wrong.
+#include <string>
 #include <vector>
 
 #include "traction/editor/level_objects.hpp"
@@ -37,6 +38,22 @@ bool deleteVertex(LevelDef& level, ObjectRef ref, int vertex);
 /// of its kind (regions on top of the paint order); returns the copies. The
 /// driving line, of which a level has one, is not copied.
 std::vector<ObjectRef> duplicate(LevelDef& level, const std::vector<ObjectRef>& objects, Vec2 offset);
+
+/// What a repaint painted: the plain regions and the tracks (each whole,
+/// both halves of its ring and its stored surface, so the next change of the
+/// track makes it in the new paint too).
+struct RepaintResult {
+    int regions = 0;          ///< plain regions repainted
+    std::vector<int> tracks;  ///< ids of the tracks repainted, in the order met
+    bool any() const { return regions > 0 || !tracks.empty(); }
+};
+/// What repaint would paint of these objects: a region a track made stands
+/// for its whole track; other kinds of object are not painted.
+RepaintResult repaintTargets(const LevelDef& level, const std::vector<ObjectRef>& objects);
+/// Paints them (repaintTargets) with `surface`, an index into the level's surfaces.
+void repaint(LevelDef& level, const std::vector<ObjectRef>& objects, int surface);
+/// "track 1 (2 regions)", "3 regions", "track 1 (2 regions) and 1 region": what a repaint painted.
+std::string repaintText(const RepaintResult& painted);
 
 /// Removes the objects (the driving line: its points).
 void erase(LevelDef& level, std::vector<ObjectRef> objects);
