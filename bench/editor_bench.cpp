@@ -118,7 +118,7 @@ BENCHMARK(BM_EditorFramePan)->Unit(benchmark::kMillisecond);
 void BM_EditorFramePanWithLap(benchmark::State& state) {
     Fixture f;
     f.run("view 500 300 0.7\ntool track\nclick 150 80\nclick 850 80\nclick 920 300\nclick 850 520\nclick 500 450\n"
-          "click 150 520\nclick 80 300\nkey Return\nkey F6");
+          "click 150 520\nclick 80 300\nkey Return\nkey F6\nwait");
     const std::string said = f.ed.messages().back();
     if (said.find("1 lap in") == std::string::npos) {
         std::string why = said;

@@ -6,6 +6,7 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 find_package(SDL2 REQUIRED)
+find_package(Threads REQUIRED)  # the AI's test runs on a worker (test_run.cpp); render's config finds it too
 find_file(TRACTION_IMGUI_SDLRENDERER_SOURCE imgui_impl_sdlrenderer.cpp
   PATHS /usr/share/doc/libimgui-dev/examples/backends
   DOC "Dear ImGui's SDL_Renderer backend source (Debian: libimgui-dev)"
@@ -37,6 +38,7 @@ add_library(traction_editor STATIC
   level_raster.cpp
   level_tracks.cpp
   test_drive.cpp
+  test_run.cpp
   $<TARGET_OBJECTS:traction_imgui_sdlrenderer>)
 add_library(traction::editor ALIAS traction_editor)
 target_compile_definitions(traction_editor PRIVATE TRACTION_BUILDING_LIBRARY)  # data_paths.hpp
@@ -48,7 +50,7 @@ target_include_directories(traction_editor PRIVATE
 # libimgui.a needs libstb (stbtt_*) at link time: the static flags of imgui.pc.
 target_link_libraries(traction_editor
   PUBLIC traction::render
-  PRIVATE PkgConfig::IMGUI ${IMGUI_STATIC_LIBRARIES} SDL2::SDL2 $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> $<BUILD_INTERFACE:traction_build_flags>)
+  PRIVATE PkgConfig::IMGUI ${IMGUI_STATIC_LIBRARIES} SDL2::SDL2 Threads::Threads $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> $<BUILD_INTERFACE:traction_build_flags>)
 
 # Installed as the package's component "editor" (find_package(traction
 # COMPONENTS editor)): its consumers find Dear ImGui through pkg-config, as here.

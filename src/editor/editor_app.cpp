@@ -18,6 +18,7 @@ namespace {
 // Idle windows wait this long for an event before drawing again, ms.
 constexpr int kIdleWaitMs = 500;   // ms between frames when nothing happens
 constexpr int kSettleFrames = 3;   // frames drawn after any input before it waits again
+constexpr int kRunFrameMs = 30;    // ms between frames while a test run goes (no input)
 
 render::LevelArtOptions editorArt() {
     render::LevelArtOptions o;
@@ -39,6 +40,7 @@ Editor::Impl::Impl(EditorDocument d, EditorOptions o) : doc(std::move(d)), opt(s
 }
 
 Editor::Impl::~Impl() {
+    test_run.reset();  // cancels and joins its worker
     drive.reset();
     gui.reset();
     dropBackground();  // its texture lives in the frame's renderer
@@ -109,6 +111,12 @@ void Editor::Impl::updateTitle() {
 }
 
 void Editor::Impl::handleEvent(const SDL_Event& e) {
+    // Esc stops a test run, whatever had the keyboard (issue 35: F7 could
+    // not be stopped), and only that: a field being typed in keeps its text.
+    if (test_run && modal == Modal::None && !drive && e.type == SDL_KEYDOWN && e.key.keysym.sym == SDLK_ESCAPE) {
+        cancelRun();
+        return;
+    }
     gui->processEvent(e);
     if (e.type == SDL_QUIT) {
         if (drive) stopDrive();
@@ -151,7 +159,11 @@ void Editor::Impl::handleEvent(const SDL_Event& e) {
             break;
         case SDL_KEYDOWN:
             if (e.key.keysym.sym == SDLK_SPACE) space_held = true;
-            if (!gui->wantsKeyboard()) shortcut(e.key.keysym);
+            // The function keys (F5 drive, F6 lap, F7 race) whatever panel
+            // had focus (issue 35: F7 did nothing after typing in a field);
+            // the others go to a field being typed in.
+            if (!gui->wantsKeyboard() || (e.key.keysym.sym >= SDLK_F1 && e.key.keysym.sym <= SDLK_F12))
+                shortcut(e.key.keysym);
             break;
         case SDL_KEYUP:
             if (e.key.keysym.sym == SDLK_SPACE) space_held = false;
@@ -176,6 +188,7 @@ void Editor::Impl::runFrame() {
                                                    static_cast<double>(SDL_GetPerformanceFrequency());
     last_counter = now;
 
+    pollRun();
     gui->beginFrame();
     if (drive) {
         drive->advance(seconds, opt.headless);
@@ -222,7 +235,12 @@ void Editor::run() {
         // on, and after any input a few frames more (Dear ImGui takes a frame
         // or two to settle a click); otherwise a frame every kIdleWaitMs.
         if (m.drive || m.doc.inGesture()) settle = kSettleFrames;
-        else if (settle > 0) --settle;
+        else if (m.test_run) {
+            // A test run on its worker: its progress drawn ~30 times a
+            // second, at once on input, the rest of the cores the worker's.
+            SDL_WaitEventTimeout(nullptr, kRunFrameMs);
+            settle = kSettleFrames;
+        } else if (settle > 0) --settle;
         else if (SDL_WaitEventTimeout(nullptr, kIdleWaitMs)) settle = kSettleFrames;
         m.runFrame();
     }

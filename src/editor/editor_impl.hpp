@@ -18,6 +18,7 @@
 #include "lap_trace.hpp"
 #include "level_raster.hpp"
 #include "test_drive.hpp"
+#include "test_run.hpp"
 #include "traction/editor/editor.hpp"
 #include "traction/editor/level_edits.hpp"
 #include "traction/editor/level_objects.hpp"
@@ -141,6 +142,9 @@ struct Editor::Impl {
     std::string last_drive_vehicle;
     std::vector<std::string> vehicle_choices;
     std::unique_ptr<LapTrace> lap;  ///< the last F6 lap or F7 winner, drawn on the map until X
+    std::unique_ptr<TestRun> test_run;  ///< the F6 or F7 run going on its worker, or null
+    std::string test_run_what;          ///< "AI race of 64 buggy, 5 lap(s)"
+    RaceFrames race_frames;             ///< the run's cars so far (drawn where they are now)
 
     // ---- editor_app.cpp -----------------------------------------------------
     bool start(std::string& error);
@@ -239,13 +243,15 @@ struct Editor::Impl {
     void runAIRace();
     /// Says which of the objects under the cursor a click picked.
     void sayPicked(ObjectRef picked, const std::vector<ObjectRef>& under);
-    /// The racing AI's course of the level for the chosen vehicle (F6, F7),
-    /// or null after saying why not (`what` begins the message); throws
-    /// LoadError for a vehicle that does not load.
-    std::shared_ptr<const RaceCourse> aiCourse(const std::string& what, std::shared_ptr<const VehicleDef>& vehicle);
+    /// F6 (`lap_only`) and F7: starts the run on its worker (test_run.hpp),
+    /// or says why not (a run going, problems, a vehicle that does not load).
+    bool startRun(bool lap_only);
+    /// Esc while a run goes: asks its worker to stop.
+    void cancelRun();
+    /// Each frame: takes the run's new frames; once done, its summary and its lap on the map.
+    void pollRun();
+    void drawRun();  ///< editor_view.cpp: the cars where the run has them now
     void saveDriveReplay(const std::string& path);
-    /// A race's after_tick that records every car into `traces` (by car index).
-    static std::function<void(World&)> traceCars(std::vector<LapTrace>& traces);
     void showLap(LapTrace trace, const RaceCourse& course, const std::string& what);
     void drawLap();  ///< editor_view.cpp: the lap over the level
 };

@@ -311,6 +311,17 @@ void Editor::Impl::toolPanel() {
     if (ImGui::InputInt("laps##race", &opt.race_laps)) opt.race_laps = std::clamp(opt.race_laps, 1, 100);
     gui->noteItem("laps##race");
     if (button("AI race (F7)")) runAIRace();
+    if (test_run) {
+        // The run on its worker: how far, and how to stop it.
+        const TestRunRequest& req = test_run->request();
+        const TestRunProgress p = test_run->progress();
+        const std::string text = runProgressText(p, req.lap, req.config.cars, req.config.laps);
+        char percent[16];
+        std::snprintf(percent, sizeof percent, "%.0f %%", p.fraction * 100.0);
+        ImGui::ProgressBar(static_cast<float>(p.fraction), ImVec2(-1.0f, 0.0f), percent);
+        ImGui::TextWrapped("%s", text.c_str());
+        if (button(test_run->cancelling() ? "Cancelling..." : "Cancel (Esc)")) cancelRun();
+    }
     if (last_drive) {
         if (ImGui::Button("Save test drive...")) {
             modal = Modal::SaveReplay;

@@ -46,6 +46,8 @@ double number(const std::string& s) {
 // The most frames one `frame N` runs: 100,000 (28 minutes at 60 frames a
 // second), so a script cannot ask for a run without end.
 constexpr long long kMaxScriptFrames = 100000;
+// The longest `wait` for a test run, ms.
+constexpr Uint64 kMaxWaitMs = 600000;
 
 // A whole number within [lo, hi], checked before any cast (issue 24: `frame
 // 1e10` or `expect selection -1` cast out of range, undefined behaviour).
@@ -97,7 +99,8 @@ public:
         const std::vector<std::string> w = words(line);
         const std::string& cmd = w[0];
         const std::string rest = trim(line.substr(cmd.size()));
-        if (cmd == "frame") frames(w.size() > 1 ? static_cast<int>(integer(w[1], 0, kMaxScriptFrames, "frame's count")) : 1);
+        if (cmd == "wait") waitRun();
+        else if (cmd == "frame") frames(w.size() > 1 ? static_cast<int>(integer(w[1], 0, kMaxScriptFrames, "frame's count")) : 1);
         else if (cmd == "tool") tool(need(w, 2, "tool NAME")[1]);
         else if (cmd == "move") motion(px(w, 1));
         else if (cmd == "down" || cmd == "up") {
@@ -164,6 +167,17 @@ private:
     }
     void frames(int n) {
         for (int i = 0; i < n; ++i) m_.runFrame();
+    }
+    // Frames until the test run (F6, F7) is over: its summary is then the
+    // last message. Bounded, as `frame` is.
+    void waitRun() {
+        const Uint64 start = SDL_GetTicks64();
+        while (m_.test_run) {
+            if (SDL_GetTicks64() - start > kMaxWaitMs)
+                throw ScriptError("the test run did not end within " + std::to_string(kMaxWaitMs / 1000) + " s");
+            m_.runFrame();
+            if (m_.test_run && !m_.test_run->done()) SDL_Delay(2);  // the worker has the core
+        }
     }
     Px px(const std::vector<std::string>& w, std::size_t at) const {
         if (w.size() < at + 2) throw ScriptError("\"" + w[0] + "\" needs a point X Y (metres)");

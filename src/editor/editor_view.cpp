@@ -217,6 +217,7 @@ void Editor::Impl::drawOverlays() {
     }
 
     if (lap) drawLap();
+    if (test_run) drawRun();
     drawDirections();
 
     // What the check finds wrong, in red.
@@ -348,6 +349,23 @@ void Editor::Impl::drawDirections() {
         c.line(p, tip, 2.0f, kArrow);
         c.line(tip, {tip.x - ux * 6.0f - uy * 4.0f, tip.y - uy * 6.0f + ux * 4.0f}, 2.0f, kArrow);
         c.line(tip, {tip.x - ux * 6.0f + uy * 4.0f, tip.y - uy * 6.0f - ux * 4.0f}, 2.0f, kArrow);
+    }
+}
+
+void Editor::Impl::drawRun() {
+    // Each car where the run has it now: a dot with a nose along its
+    // heading, car 1 (the first on the grid) yellow, the others orange.
+    render::Canvas& c = *frame;
+    const std::size_t n = race_frames.frames();
+    if (n == 0) return;
+    const double t = race_frames.seconds();
+    for (int k = 0; k < race_frames.cars; ++k) {
+        const RaceFrames::Pose pose = race_frames.at(k, t);
+        const PointF p = view.toScreen({pose.x, pose.y});
+        const PointF nose = view.toScreen({pose.x + 2.0 * std::cos(pose.heading), pose.y + 2.0 * std::sin(pose.heading)});
+        const Rgba colour = k == 0 ? Rgba{255, 200, 60} : Rgba{255, 90, 40};
+        c.fillCircle(p, 4.0f, colour);
+        c.line(p, nose, 2.0f, colour);
     }
 }
 

@@ -131,99 +131,105 @@ void Editor::Impl::stopDrive() {
     drive.reset();
 }
 
-std::shared_ptr<const RaceCourse> Editor::Impl::aiCourse(const std::string& what,
-                                                          std::shared_ptr<const VehicleDef>& vehicle) {
-    if (!doc.problems().empty()) {
-        say(what + ": the level has " + std::to_string(doc.problems().size()) + " problem(s); see the check list");
-        return nullptr;
-    }
-    vehicle = std::make_shared<const VehicleDef>(loadVehicle(opt.vehicle));  // LoadError: the caller says it
-    try {
-        return computeCourse(*doc.shared(), *vehicle);
-    } catch (const RacingLineError& e) {
-        say(what + ": the level gives no racing line: " + e.what());
-        return nullptr;
-    }
-}
-
-std::function<void(World&)> Editor::Impl::traceCars(std::vector<LapTrace>& traces) {
-    return [&traces](World& w) {
-        const std::vector<VehicleId> ids = w.vehicles();
-        if (traces.size() < ids.size()) traces.resize(ids.size());
-        for (std::size_t k = 0; k < ids.size(); ++k) addSample(traces[k], lapSample(w.state(ids[k]), w.input(ids[k])));
-    };
-}
-
 void Editor::Impl::showLap(LapTrace trace, const RaceCourse& course, const std::string& what) {
     trace.racing_line = course.line.points;
     trace.what = what;
     lap = std::make_unique<LapTrace>(std::move(trace));
 }
 
-void Editor::Impl::runAutopilot() {
+bool Editor::Impl::startRun(bool lap_only) {
+    const std::string what = lap_only ? "AI lap" : "AI race";
+    if (test_run) {
+        say(what + ": a test run is going (" + test_run_what + "); Esc cancels it");
+        return false;
+    }
+    if (!doc.problems().empty()) {
+        say(what + ": the level has " + std::to_string(doc.problems().size()) + " problem(s); see the check list");
+        return false;
+    }
+    TestRunRequest req;
+    req.lap = lap_only;
+    req.level = doc.shared();
+    req.vehicle_ref = opt.vehicle;
     try {
-        std::shared_ptr<const VehicleDef> vehicle;
-        const std::shared_ptr<const RaceCourse> course = aiCourse("AI lap", vehicle);
-        if (!course) return;
+        req.vehicle = std::make_shared<const VehicleDef>(loadVehicle(opt.vehicle));
+    } catch (const std::exception& e) {
+        say(what + ": " + e.what());
+        return false;
+    }
+    if (lap_only) {
         // One AI driver (docs/ai.md), one lap from spawn 0: as traction race --cars 1 --laps 1.
-        RaceConfig cfg;
-        cfg.cars = 1;
-        cfg.laps = 1;
-        cfg.max_seconds = kAutopilotSeconds;
-        std::vector<LapTrace> traces;
-        cfg.after_tick = traceCars(traces);
-        const RaceResult r = runRace("level.json", doc.shared(), opt.vehicle, vehicle, cfg, course);
+        req.config.cars = 1;
+        req.config.laps = 1;
+        req.config.max_seconds = kAutopilotSeconds;
+    } else {
+        // As traction race LEVEL --cars N --laps L: the spawns, then a grid behind them.
+        req.config.cars = std::clamp(opt.race_cars, 1, static_cast<int>(limits::kDefaultMaxCars));
+        req.config.laps = std::clamp(opt.race_laps, 1, 100);
+    }
+    char buf[160];
+    if (lap_only) std::snprintf(buf, sizeof buf, "AI lap with %s", opt.vehicle.c_str());
+    else std::snprintf(buf, sizeof buf, "AI race of %d %s, %d lap(s)", req.config.cars, opt.vehicle.c_str(), req.config.laps);
+    test_run_what = buf;
+    race_frames = RaceFrames{};
+    test_run = std::make_unique<TestRun>(std::move(req));
+    say(test_run_what + ": running (Esc cancels)");
+    return true;
+}
+
+void Editor::Impl::runAutopilot() { startRun(true); }
+
+void Editor::Impl::runAIRace() { startRun(false); }
+
+void Editor::Impl::cancelRun() {
+    if (!test_run || test_run->cancelling()) return;
+    test_run->cancel();
+    say(test_run_what + ": cancelling");
+}
+
+void Editor::Impl::pollRun() {
+    if (!test_run) return;
+    test_run->framesSince(race_frames.frames(), race_frames);
+    if (!test_run->done()) return;
+    const TestRunRequest& req = test_run->request();
+    const bool lap_only = req.lap;
+    const int cars = req.config.cars, laps = req.config.laps;
+    const TestRunProgress p = test_run->progress();
+    TestRunOutcome out = test_run->take();
+    test_run.reset();
+    const std::string what = lap_only ? "AI lap" : "AI race";
+    if (!out.error.empty()) {
+        say(what + ": " + out.error);
+        return;
+    }
+    if (out.cancelled) {
+        char buf[200];
+        std::snprintf(buf, sizeof buf, "%s: cancelled after %.1f s of race (%.0f %% done); nothing kept on the map",
+                      test_run_what.c_str(), p.race_s, p.fraction * 100.0);
+        say(buf);
+        race_frames = RaceFrames{};
+        return;
+    }
+    const RaceResult& r = out.result;
+    if (lap_only) {
         const RaceCarResult& c = r.cars[0];
         char buf[200];
         if (c.finished)
             std::snprintf(buf, sizeof buf, "AI lap with %s: 1 lap in %.2f s (predicted flying lap %.2f s)",
-                          opt.vehicle.c_str(), c.lap_times_s[0], r.predicted_lap_s);
+                          req.vehicle_ref.c_str(), c.lap_times_s[0], r.predicted_lap_s);
         else
-            std::snprintf(buf, sizeof buf, "AI lap with %s: %s", opt.vehicle.c_str(), c.why_not.c_str());
+            std::snprintf(buf, sizeof buf, "AI lap with %s: %s", req.vehicle_ref.c_str(), c.why_not.c_str());
         say(buf);
-        showLap(std::move(traces[0]), *course, std::string(buf) + "; X clears the lap from the map");
-    } catch (const std::exception& e) {
-        say(std::string("AI lap: ") + e.what());
+        if (!out.traces.empty()) showLap(std::move(out.traces[0]), *out.course, std::string(buf) + "; X clears the lap from the map");
+        return;
     }
-}
-
-void Editor::Impl::runAIRace() {
-    try {
-        std::shared_ptr<const VehicleDef> vehicle;
-        const std::shared_ptr<const RaceCourse> course = aiCourse("AI race", vehicle);
-        if (!course) return;
-        // As traction race LEVEL --cars N --laps L: the spawns, then a grid behind them.
-        RaceConfig cfg;
-        cfg.cars = std::clamp(opt.race_cars, 1, static_cast<int>(limits::kDefaultMaxCars));
-        cfg.laps = std::clamp(opt.race_laps, 1, 100);
-        std::vector<LapTrace> traces;
-        cfg.after_tick = traceCars(traces);
-        const RaceResult r = runRace("level.json", doc.shared(), opt.vehicle, vehicle, cfg, course);
-        int finished = 0, walls = 0, cars = 0;
-        double stuck = 0.0;
-        const RaceCarResult* out = nullptr;  // the first car that did not finish
-        for (const RaceCarResult& c : r.cars) {
-            finished += c.finished;
-            walls += c.wall_contacts;
-            cars += c.car_contacts;
-            stuck = std::max(stuck, c.stuck_s);
-            if (!c.finished && !out) out = &c;
-        }
-        const RaceCarResult& first = r.cars[static_cast<std::size_t>(r.order[0])];
-        const RaceCarResult& last = r.cars[static_cast<std::size_t>(r.order.back())];
-        char buf[400];
-        std::snprintf(buf, sizeof buf,
-                      "AI race of %d %s, %d lap(s): %d of %d finished; winner car %d in %.2f s, last +%.2f s; "
-                      "%d wall and %d car contact(s); most stuck %.1f s",
-                      cfg.cars, opt.vehicle.c_str(), cfg.laps, finished, cfg.cars, first.car + 1, first.total_s,
-                      last.total_s - first.total_s, walls, cars / 2, stuck);
-        std::string msg = buf;
-        if (out) msg += "; car " + std::to_string(out->car + 1) + " did not finish: " + out->why_not;
-        say(msg);
-        showLap(std::move(traces[static_cast<std::size_t>(r.order[0])]), *course,
-                "the winner's race, car " + std::to_string(first.car) + "; X clears it from the map");
-    } catch (const std::exception& e) {
-        say(std::string("AI race: ") + e.what());
+    say(raceSummary(r, req.vehicle_ref, cars, laps));
+    const int shown = r.order.front();
+    if (static_cast<std::size_t>(shown) < out.traces.size()) {
+        const RaceCarResult& c = r.cars[static_cast<std::size_t>(shown)];
+        showLap(std::move(out.traces[static_cast<std::size_t>(shown)]), *out.course,
+                std::string(c.finished ? "the winner's race, car " : "the leader's race, car ") +
+                    std::to_string(c.car + 1) + "; X clears it from the map");
     }
 }
 

@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -20,6 +21,10 @@
 #include "traction/editor/level_background.hpp"
 #include "traction/editor/level_measure.hpp"
 #include "traction/editor/level_tracks.hpp"
+#include "traction/race.hpp"
+#include "traction/racing_line.hpp"
+#include "traction/vehicle_io.hpp"
+#include "test_run.hpp"
 #include "traction/level_drivability.hpp"
 #include "traction/level_geometry.hpp"
 #include "traction/level_io.hpp"
@@ -627,7 +632,7 @@ TEST(EditorDrive, AnInvalidLevelIsNotDriven) {
 
 TEST(EditorDrive, F6LapsWithTheAIOrSaysWhy) {
     Session city(EditorDocument::open("city"));
-    city.run("key F6\nexpect message AI lap with buggy: 1 lap in ");
+    city.run("key F6\nwait\nexpect message AI lap with buggy: 1 lap in ");
     // The lap (from a standing start) near the speed plan's flying lap, both as it says.
     const std::string m = city.editor().messages().back();
     double lap = 0.0, predicted = 0.0;
@@ -637,12 +642,12 @@ TEST(EditorDrive, F6LapsWithTheAIOrSaysWhy) {
     EXPECT_LT(lap, 1.15 * predicted);
     // No checkpoints: no racing line, said so.
     Session blank_level(blank());
-    blank_level.run("key F6\nexpect message AI lap: the level gives no racing line");
+    blank_level.run("key F6\nwait\nexpect message AI lap: the level gives no racing line");
     // A wall across the road: no way round, and which checkpoints it parts.
     LevelDef l = loadLevel("city");
     l.walls.push_back({{{150, 0}, {150, 24}}, false});
     Session blocked(l);
-    blocked.run("key F6\nexpect message AI lap: the level gives no racing line");
+    blocked.run("key F6\nwait\nexpect message AI lap: the level gives no racing line");
     EXPECT_TRUE(contains(blocked.editor().messages().back(), "from checkpoint 9 (/checkpoints/8) to checkpoint 1 (/checkpoints/0)"))
         << blocked.editor().messages().back();
 }
@@ -650,24 +655,29 @@ TEST(EditorDrive, F6LapsWithTheAIOrSaysWhy) {
 TEST(EditorDrive, F7RacesAPackOfAIDriversAndSaysHowItWent) {
     // The default field: six buggies, one lap, from the spawns and a grid behind.
     Session city(EditorDocument::open("city"));
-    city.run("key F7\nexpect message AI race of 6 buggy, 1 lap(s): 6 of 6 finished; winner car ");
+    city.run("key F7\nwait\nexpect message AI race of 6 buggy, 1 lap(s): 6 of 6 finished; winner car ");
     const std::string m = city.editor().messages().back();
     double winner = 0.0, behind = 0.0, stuck = 0.0;
-    int car = -1, walls = -1, contacts = -1;
+    int car = -1, last = -1, walls = -1, contacts = -1;
     ASSERT_EQ(std::sscanf(m.c_str(),
-                          "AI race of 6 buggy, 1 lap(s): 6 of 6 finished; winner car %d in %lf s, last +%lf s; "
+                          "AI race of 6 buggy, 1 lap(s): 6 of 6 finished; winner car %d in %lf s, last finisher car %d +%lf s; "
                           "%d wall and %d car contact(s); most stuck %lf s",
-                          &car, &winner, &behind, &walls, &contacts, &stuck),
-              6)
+                          &car, &winner, &last, &behind, &walls, &contacts, &stuck),
+              7)
         << m;
-    EXPECT_GE(car, 0);
+    // Cars from 1, as traction race's table numbers them.
+    EXPECT_GE(car, 1);
+    EXPECT_LE(car, 6);
+    EXPECT_GE(last, 1);
+    EXPECT_LE(last, 6);
+    EXPECT_NE(car, last);
     EXPECT_GT(winner, 45.0);  // city's lap from a standing start: about 53 s
     EXPECT_LT(winner, 65.0);
     EXPECT_GE(behind, 0.0);
     EXPECT_LE(stuck, 5.0);
     // No checkpoints: no racing line, said so, as F6 says it.
     Session blank_level(blank());
-    blank_level.run("key F7\nexpect message AI race: the level gives no racing line");
+    blank_level.run("key F7\nwait\nexpect message AI race: the level gives no racing line");
 }
 
 // ---- quitting ---------------------------------------------------------------------------
@@ -810,7 +820,7 @@ TEST(EditorLap, F6DrawsTheLapOnTheMapAndXClearsIt) {
     s.run(std::string(kTrackClicks) + "\ntool select\nkey Escape\nview 100 60 3.6\nframe");
     const render::Image before = s.editor().picture().image();
     const int plain = saturatedPixels(before);
-    s.run("key F6\nframe");
+    s.run("key F6\nwait\nframe");
     ASSERT_TRUE(contains(s.editor().messages().back(), "1 lap in")) << s.editor().messages().back();
     const render::Image lap = s.editor().picture().image();
     // A 430 m route 3 px wide at 3.6 px/m: thousands of coloured pixels.
@@ -1094,4 +1104,90 @@ TEST(EditorTrack, ASelectedTrackShowsAllItsPartsAndTheLayersNameThem) {
     s.run("key Escape\npress Layers\npress track 1\nexpect selection 1\nexpect message track 1 selected: ");
     const std::string m = s.editor().messages().back();
     EXPECT_TRUE(contains(m, "17 parts")) << m;  // 2 regions, 2 walls, 8 checkpoints, 4 spawns, the line
+}
+
+// ---- issue 35: test runs that never freeze the window ----------------------------------
+
+TEST(EditorRun, F7RunsInTheBackgroundAndSaysWhatTheRaceItselfSays) {
+    Session s(blank());
+    s.run(kTrackClicks);
+    s.run("tool select\nkey Escape\nfield cars##race = 3");
+    // The key returns at once: the run goes on its worker while frames are drawn.
+    s.run("key F7\nexpect message AI race of 3 buggy, 1 lap(s): running (Esc cancels)\nframe 2");
+    // A second run while one goes: said, not started.
+    s.run("key F6\nexpect message AI lap: a test run is going (AI race of 3 buggy, 1 lap(s)); Esc cancels it");
+    s.run("wait");
+    // The summary is the race's own, run here on the same level: the
+    // background run changes nothing of the race.
+    RaceConfig cfg;
+    cfg.cars = 3;
+    cfg.laps = 1;
+    const auto level = std::make_shared<const LevelDef>(s.level());
+    const auto vehicle = std::make_shared<const VehicleDef>(loadVehicle("buggy"));
+    const RaceResult r = runRace("level.json", level, "buggy", vehicle, cfg);
+    EXPECT_EQ(s.editor().messages().back(), raceSummary(r, "buggy", 3, 1));
+    EXPECT_TRUE(contains(s.editor().messages().back(), "AI race of 3 buggy, 1 lap(s): 3 of 3 finished; winner car "))
+        << s.editor().messages().back();
+}
+
+TEST(EditorRun, EscCancelsARunAndF7WorksAfterTypingInAField) {
+    Session s(blank());
+    s.run(kTrackClicks);
+    // Typing in a field leaves it the keyboard's; F7 still starts the race
+    // (issue 35: it did nothing).
+    s.run("tool select\nkey Escape\nfield laps##race = 12\npress Level\npress Level name\ntype Oval");
+    EXPECT_EQ(s.level().name, "testOval");
+    s.run("key F7\nexpect message AI race of 6 buggy, 12 lap(s): running (Esc cancels)\nframe 3");
+    // Esc stops it within a tick once asked; the map keeps no half race.
+    const auto asked = std::chrono::steady_clock::now();
+    s.run("key Escape\nwait\nexpect message AI race of 6 buggy, 12 lap(s): cancelled after ");
+    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - asked).count(), 5.0);
+    EXPECT_TRUE(contains(s.editor().messages().back(), "done); nothing kept on the map")) << s.editor().messages().back();
+    // The field kept what was typed (Esc went to the run, not to the field),
+    // and a run can start again.
+    EXPECT_EQ(s.level().name, "testOval");
+    s.run("key F6\nwait\nexpect message AI lap with buggy: 1 lap in ");
+}
+
+TEST(EditorRun, TheRaceSummaryAddsUp) {
+    // Three cars: car 3 won, car 1 second, car 2 did not finish.
+    RaceResult r;
+    r.cars.resize(3);
+    for (int k = 0; k < 3; ++k) r.cars[static_cast<std::size_t>(k)].car = k;
+    r.cars[2].finished = r.cars[0].finished = true;
+    r.cars[2].total_s = 50.25;
+    r.cars[0].total_s = 53.5;
+    r.cars[1].laps = 1;
+    r.cars[1].why_not = "1 of 2 laps after 160 s, stuck";
+    r.cars[1].wall_contacts = 2;
+    r.cars[0].car_contacts = r.cars[2].car_contacts = 1;
+    r.cars[1].stuck_s = 12.0;
+    r.order = {2, 0, 1};
+    r.ticks = 9600;
+    EXPECT_EQ(raceSummary(r, "buggy", 3, 2),
+              "AI race of 3 buggy, 2 lap(s): 2 of 3 finished; winner car 3 in 50.25 s, last finisher car 1 +3.25 s; "
+              "2 wall and 1 car contact(s); most stuck 12.0 s; car 2 did not finish: 1 of 2 laps after 160 s, stuck");
+    // Nobody finished (issue 35: "0 of 64 finished; winner car 5 in 669.47 s, last +0.00 s").
+    for (RaceCarResult& c : r.cars) c.finished = false;
+    r.cars[0].laps = 1;
+    r.cars[0].why_not = "1 of 2 laps after 160 s";
+    r.order = {0, 1, 2};
+    EXPECT_EQ(raceSummary(r, "buggy", 3, 2),
+              "AI race of 3 buggy, 2 lap(s): 0 of 3 finished; no winner after 160.00 s, the leader car 1 with 1 of 2 "
+              "laps done; 2 wall and 1 car contact(s); most stuck 12.0 s; car 1 did not finish: 1 of 2 laps after 160 s");
+    // One finisher: no "last".
+    r.cars[1].finished = true;
+    r.cars[1].total_s = 80.0;
+    r.order = {1, 0, 2};
+    EXPECT_TRUE(contains(raceSummary(r, "buggy", 3, 2), "1 of 3 finished; winner car 2 in 80.00 s; 2 wall"));
+    // The progress line.
+    TestRunProgress p;
+    EXPECT_EQ(runProgressText(p, false, 64, 5), "computing the racing line");
+    p.course_ready = true;
+    p.fraction = 0.342;
+    p.race_s = 120.54;
+    p.leader_lap = 2;
+    p.finished = 3;
+    EXPECT_EQ(runProgressText(p, false, 64, 5), "34 %, 120.5 s, lap 2 of 5, 3 of 64 finished");
+    EXPECT_EQ(runProgressText(p, true, 1, 1), "34 % of the lap, 120.5 s");
 }
