@@ -31,6 +31,7 @@ add_library(traction_editor STATIC
   imgui_frame.cpp
   lap_trace.cpp
   level_background.cpp
+  level_checks.cpp
   level_clipboard.cpp
   level_edits.cpp
   level_measure.cpp

@@ -20,6 +20,7 @@
 #include "test_drive.hpp"
 #include "test_run.hpp"
 #include "traction/editor/editor.hpp"
+#include "traction/editor/level_checks.hpp"
 #include "traction/editor/level_edits.hpp"
 #include "traction/editor/level_objects.hpp"
 #include "traction/editor/level_tracks.hpp"
@@ -145,6 +146,16 @@ struct Editor::Impl {
     std::unique_ptr<TestRun> test_run;  ///< the F6 or F7 run going on its worker, or null
     std::string test_run_what;          ///< "AI race of 64 buggy, 5 lap(s)"
     RaceFrames race_frames;             ///< the run's cars so far (drawn where they are now)
+    std::uint64_t test_run_revision = 0;  ///< the document's revision the run was started on
+
+    // ---- the designer's checks (level_checks.hpp) ------------------------------
+    std::vector<DesignWarning> design_warnings;  ///< the live ones, of design_revision
+    std::uint64_t design_revision = ~std::uint64_t{0};
+    std::vector<DesignWarning> run_warnings;     ///< the last run's (racing line, race grid), of run_revision
+    std::uint64_t run_revision = ~std::uint64_t{0};
+    /// The live checks and the last run's, for the level as it is now (the
+    /// live ones wait for a drag to end).
+    std::vector<DesignWarning> checks();
 
     // ---- editor_app.cpp -----------------------------------------------------
     bool start(std::string& error);

@@ -861,12 +861,15 @@ void Editor::Impl::checkPanel() {
     ImGui::SetNextWindowSize(ImVec2(static_cast<float>(kSidePanelWidth), static_cast<float>(h - kStatusHeight) - top));
     const auto& problems = doc.problems();
     const auto& warnings = doc.warnings();
+    const std::vector<DesignWarning> designer = checks();
+    const std::size_t n_warnings = warnings.size() + designer.size();
     char title[96];
     std::snprintf(title, sizeof title, "Check: %zu problem%s, %zu warning%s###check", problems.size(),
-                  problems.size() == 1 ? "" : "s", warnings.size(), warnings.size() == 1 ? "" : "s");
+                  problems.size() == 1 ? "" : "s", n_warnings, n_warnings == 1 ? "" : "s");
     ImGui::Begin(title, nullptr, kPanelFlags);
-    if (problems.empty() && warnings.empty()) ImGui::TextColored(kDimText, "traction check finds nothing wrong.");
-    auto entry = [&](const std::string& where, const std::string& text, const ImVec4& color, int k, const char* kind) {
+    if (problems.empty() && n_warnings == 0) ImGui::TextColored(kDimText, "traction check finds nothing wrong.");
+    auto entry = [&](const std::string& where, const std::string& text, const ImVec4& color, int k, const char* kind,
+                     const Vec2* look = nullptr) {
         // A selectable row as tall as the wrapped message, the message over it.
         const float wrap = ImGui::GetContentRegionAvail().x;
         const ImVec2 size = ImGui::CalcTextSize(text.c_str(), nullptr, false, wrap);
@@ -880,17 +883,23 @@ void Editor::Impl::checkPanel() {
         ImGui::TextUnformatted(text.c_str());
         ImGui::PopTextWrapPos();
         ImGui::PopStyleColor();
-        if (clicked)
+        if (clicked) {
             if (auto ref = objectAtPointer(where); ref && exists(doc.level(), *ref)) {
                 select({*ref});
                 centreOn(objectCenter(doc.level(), *ref));
                 panel_tab_request = 0;
             }
+            if (look) centreOn(*look);  // the place itself (a crossing, a stretch of the racing line)
+        }
     };
     for (std::size_t k = 0; k < problems.size(); ++k)
         entry(problems[k].where(), problems[k].where() + ": " + problems[k].detail(), kProblemText, static_cast<int>(k), "problem");
     for (std::size_t k = 0; k < warnings.size(); ++k)
         entry(warnings[k].where, warnings[k].where + ": " + warnings[k].detail, kWarningText, static_cast<int>(k), "warning");
+    // The designer's checks (level_checks.hpp): "check K" in scripts.
+    for (std::size_t k = 0; k < designer.size(); ++k)
+        entry(designer[k].where, (designer[k].where.empty() ? "" : designer[k].where + ": ") + designer[k].detail,
+              kWarningText, static_cast<int>(k), "check", &designer[k].at);
     ImGui::End();
 }
 

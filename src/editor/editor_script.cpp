@@ -365,7 +365,7 @@ private:
                 throw ScriptError("expected " + w[2] + " " + what + ", have " + std::to_string(have));
         };
         if (what == "problems") count(m_.doc.problems().size());
-        else if (what == "warnings") count(m_.doc.warnings().size());
+        else if (what == "warnings") count(m_.doc.warnings().size() + m_.checks().size());
         else if (what == "selection") count(m_.selection.size());
         else if (what == "driving") {
             const bool want = w[2] == "yes";

@@ -137,6 +137,16 @@ void Editor::Impl::showLap(LapTrace trace, const RaceCourse& course, const std::
     lap = std::make_unique<LapTrace>(std::move(trace));
 }
 
+std::vector<DesignWarning> Editor::Impl::checks() {
+    if (design_revision != doc.revision() && !(doc.inGesture() && design_revision != ~std::uint64_t{0})) {
+        design_warnings = designWarnings(doc.level());
+        design_revision = doc.revision();
+    }
+    std::vector<DesignWarning> all = design_warnings;
+    if (run_revision == doc.revision()) all.insert(all.end(), run_warnings.begin(), run_warnings.end());
+    return all;
+}
+
 bool Editor::Impl::startRun(bool lap_only) {
     const std::string what = lap_only ? "AI lap" : "AI race";
     if (test_run) {
@@ -172,6 +182,7 @@ bool Editor::Impl::startRun(bool lap_only) {
     else std::snprintf(buf, sizeof buf, "AI race of %d %s, %d lap(s)", req.config.cars, opt.vehicle.c_str(), req.config.laps);
     test_run_what = buf;
     race_frames = RaceFrames{};
+    test_run_revision = doc.revision();
     test_run = std::make_unique<TestRun>(std::move(req));
     say(test_run_what + ": running (Esc cancels)");
     return true;
@@ -191,7 +202,7 @@ void Editor::Impl::pollRun() {
     if (!test_run) return;
     test_run->framesSince(race_frames.frames(), race_frames);
     if (!test_run->done()) return;
-    const TestRunRequest& req = test_run->request();
+    const TestRunRequest req = test_run->request();  // a copy: the run goes below
     const bool lap_only = req.lap;
     const int cars = req.config.cars, laps = req.config.laps;
     const TestRunProgress p = test_run->progress();
@@ -211,6 +222,23 @@ void Editor::Impl::pollRun() {
         return;
     }
     const RaceResult& r = out.result;
+    // What the run shows of the level that the live checks cannot: where its
+    // racing line leaves the road, and the grid places a race adds.
+    std::vector<DesignWarning> found = racingLineWarnings(*req.level, out.course->line.points);
+    if (!lap_only && cars > static_cast<int>(req.level->spawns.size())) try {
+            for (DesignWarning& w : gridWarnings(*req.level, gridPoses(*req.level, out.course->line, *req.vehicle, cars)))
+                if (w.where == "/spawns") found.push_back(std::move(w));  // the spawns: the live check's
+        } catch (const std::exception&) {
+            // No room for the grid: the race itself said so.
+        }
+    if (doc.revision() == test_run_revision) {  // else the level changed meanwhile: they would mislead
+        run_warnings = found;
+        run_revision = test_run_revision;
+    }
+    std::string checked;
+    if (!found.empty())
+        checked = "; " + found.front().detail +
+                  (found.size() > 1 ? " (" + std::to_string(found.size() - 1) + " more in the check list)" : "");
     if (lap_only) {
         const RaceCarResult& c = r.cars[0];
         char buf[200];
@@ -219,11 +247,11 @@ void Editor::Impl::pollRun() {
                           req.vehicle_ref.c_str(), c.lap_times_s[0], r.predicted_lap_s);
         else
             std::snprintf(buf, sizeof buf, "AI lap with %s: %s", req.vehicle_ref.c_str(), c.why_not.c_str());
-        say(buf);
+        say(buf + checked);
         if (!out.traces.empty()) showLap(std::move(out.traces[0]), *out.course, std::string(buf) + "; X clears the lap from the map");
         return;
     }
-    say(raceSummary(r, req.vehicle_ref, cars, laps));
+    say(raceSummary(r, req.vehicle_ref, cars, laps) + checked);
     const int shown = r.order.front();
     if (static_cast<std::size_t>(shown) < out.traces.size()) {
         const RaceCarResult& c = r.cars[static_cast<std::size_t>(shown)];

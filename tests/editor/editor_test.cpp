@@ -17,6 +17,7 @@
 #include <sstream>
 
 #include "traction/editor/editor.hpp"
+#include "traction/editor/level_checks.hpp"
 #include "traction/editor/level_edits.hpp"
 #include "traction/editor/level_background.hpp"
 #include "traction/editor/level_measure.hpp"
@@ -1190,4 +1191,94 @@ TEST(EditorRun, TheRaceSummaryAddsUp) {
     p.finished = 3;
     EXPECT_EQ(runProgressText(p, false, 64, 5), "34 %, 120.5 s, lap 2 of 5, 3 of 64 finished");
     EXPECT_EQ(runProgressText(p, true, 1, 1), "34 % of the lap, 120.5 s");
+}
+
+// ---- issue 35: the checks a designer needs -------------------------------------------------
+
+TEST(EditorChecks, AFigureEightTrackIsWarnedAboutAndTheCheckJumpsThere) {
+    Session s(blank());
+    // A figure-8: the centreline crosses itself near (100, 60).
+    s.run("tool track\nclick 40 25\nclick 100 60\nclick 160 95\nclick 180 60\nclick 160 25\nclick 100 60.5\nclick 40 95\n"
+          "click 20 60\nkey Return\ntool select\nkey Escape\nframe");
+    ASSERT_TRUE(findTrack(s.level(), 1).has_value()) << s.editor().messages().back();
+    const std::vector<DesignWarning> w = crossingWarnings(s.level());
+    ASSERT_EQ(w.size(), 1u);
+    EXPECT_LT((w[0].at - Vec2{100, 60}).length(), 3.0);
+    char text[200];
+    std::snprintf(text, sizeof text,
+                  "track 1's centreline crosses itself at (%.1f, %.1f): the two roads meet flat there (a level has no "
+                  "bridges), so cars on one drive across the other",
+                  w[0].at.x, w[0].at.y);
+    EXPECT_EQ(w[0].detail, text);
+    EXPECT_EQ(w[0].where.rfind("/regions/", 0), 0u) << w[0].where;
+    // The check list has it; a click on it selects the track and centres the view there.
+    s.run("view 0 0 4\npress check 0\nexpect selection 1");
+    const render::PointF c = s.editor().view().toScreen(w[0].at);
+    EXPECT_NEAR(c.x, 196 + (1280 - 196 - 340) / 2.0, 2.0);
+    // A plain loop: no warning.
+    Session o(blank());
+    o.run(kTrackClicks);
+    EXPECT_TRUE(crossingWarnings(o.level()).empty());
+}
+
+TEST(EditorChecks, ASpawnOffTheRoadIsWarnedAbout) {
+    // The track's spawn 1 moved onto the verge beside the start (the
+    // centreline through (100, 20), the road 7 m either side, the wall at 9 m).
+    Session t(blank());
+    t.run(kTrackClicks);
+    t.run("expect warnings 0");
+    LevelDef l = t.level();
+    l.spawns[0].position = {96, 12.5};
+    const Vec2 p = l.spawns[0].position;
+    Session s(l);
+    char text[160];
+    std::snprintf(text, sizeof text, "spawn 1 at (%.1f, %.1f) is off the road: outside the track, on asphalt", p.x, p.y);
+    const std::vector<DesignWarning> w = designWarnings(s.level());
+    ASSERT_EQ(w.size(), 1u);
+    EXPECT_EQ(w[0].detail, text);
+    EXPECT_EQ(w[0].where, "/spawns/0");
+    s.run("expect warnings " + std::to_string(s.editor().document().warnings().size() + 1) +
+          "\npress check 0\nexpect selection 1");
+    // Without tracks: a spawn on a slower surface than the driving line beside it.
+    LevelDef g = withGrassSquare();
+    g.driving_line.points = {{10, 10}, {190, 10}, {190, 110}, {10, 110}};
+    g.spawns[0].position = {30, 30};
+    const std::vector<DesignWarning> v = designWarnings(g);
+    ASSERT_EQ(v.size(), 1u);
+    EXPECT_EQ(v[0].detail, "spawn 1 at (30.0, 30.0) is off the road: on grass, slower than the asphalt of the road beside it");
+    // The grid places a race adds count from the spawns on.
+    const std::vector<DesignWarning> r = gridWarnings(g, {{{100, 10}, 0.0}, {{40, 40}, 0.0}});
+    ASSERT_EQ(r.size(), 1u);
+    EXPECT_EQ(r[0].where, "/spawns");
+    EXPECT_EQ(r[0].detail, "grid place 2 (a race of 2 cars puts it behind the spawns) at (40.0, 40.0) is off the road: on "
+                           "grass, slower than the asphalt of the road beside it");
+}
+
+TEST(EditorChecks, TheRacingLineLeavingTheRoadIsWarnedAboutOnceAStretch) {
+    Session s(blank());
+    s.run(kTrackClicks);
+    std::vector<Vec2> line;
+    for (const TrackSample& t : sampleCentreline(findTrack(s.level(), 1)->spec.controls, 2.0)) line.push_back(t.p);
+    ASSERT_GT(line.size(), 40u);
+    EXPECT_TRUE(racingLineWarnings(s.level(), line).empty());
+    // Points 10 to 14 pushed 12 m out (the road is 7 m either side): one stretch, 8 m long.
+    const std::vector<TrackSample> centre = sampleCentreline(findTrack(s.level(), 1)->spec.controls, 2.0);
+    double length = 0.0;
+    for (int k = 10; k <= 14; ++k) {
+        const Vec2 d = centre[static_cast<std::size_t>(k)].dir;
+        line[static_cast<std::size_t>(k)] = centre[static_cast<std::size_t>(k)].p + Vec2{d.y, -d.x} * 12.0;
+        if (k > 10) length += (line[static_cast<std::size_t>(k)] - line[static_cast<std::size_t>(k - 1)]).length();
+    }
+    const std::vector<DesignWarning> w = racingLineWarnings(s.level(), line);
+    ASSERT_EQ(w.size(), 1u);
+    char text[200];
+    std::snprintf(text, sizeof text,
+                  "the racing line leaves the road at (%.1f, %.1f) for %.0f m: outside the track, on asphalt (the AI "
+                  "and laptime drive it there)",
+                  line[10].x, line[10].y, length);
+    EXPECT_EQ(w[0].detail, text);
+    EXPECT_EQ(w[0].at, line[10]);
+    // Two stretches apart: two warnings.
+    line[30] = centre[30].p + Vec2{centre[30].dir.y, -centre[30].dir.x} * 12.0;
+    EXPECT_EQ(racingLineWarnings(s.level(), line).size(), 2u);
 }
