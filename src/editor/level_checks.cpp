@@ -168,11 +168,15 @@ std::vector<DesignWarning> racingLineWarnings(const LevelDef& level, const std::
             ++i;
             continue;
         }
-        // A stretch off the road, from k while off (it ends before `start`, which is on).
-        double length = 0.0;
+        // A stretch off the road, from k while off (it ends before `start`,
+        // which is on), with half the way to the points on the road either
+        // side: a single point off counts half its two segments.
         std::size_t m = i;
-        for (; m + 1 < n && !why[(start + m + 1) % n].empty(); ++m)
-            length += (line[(start + m + 1) % n] - line[(start + m) % n]).length();
+        for (; m + 1 < n && !why[(start + m + 1) % n].empty(); ++m) {}
+        double length = 0.0;
+        for (std::size_t j = i; j < m; ++j) length += (line[(start + j + 1) % n] - line[(start + j) % n]).length();
+        length += 0.5 * (line[k] - line[(start + i + n - 1) % n]).length();
+        length += 0.5 * (line[(start + m + 1) % n] - line[(start + m) % n]).length();
         char buf[32];
         std::snprintf(buf, sizeof buf, "%.0f m", length);
         out.push_back({"", line[k],

@@ -1261,7 +1261,8 @@ TEST(EditorChecks, TheRacingLineLeavingTheRoadIsWarnedAboutOnceAStretch) {
     for (const TrackSample& t : sampleCentreline(findTrack(s.level(), 1)->spec.controls, 2.0)) line.push_back(t.p);
     ASSERT_GT(line.size(), 40u);
     EXPECT_TRUE(racingLineWarnings(s.level(), line).empty());
-    // Points 10 to 14 pushed 12 m out (the road is 7 m either side): one stretch, 8 m long.
+    // Points 10 to 14 pushed 12 m out (the road is 7 m either side): one
+    // stretch, its length with half the way to the points either side.
     const std::vector<TrackSample> centre = sampleCentreline(findTrack(s.level(), 1)->spec.controls, 2.0);
     double length = 0.0;
     for (int k = 10; k <= 14; ++k) {
@@ -1269,6 +1270,7 @@ TEST(EditorChecks, TheRacingLineLeavingTheRoadIsWarnedAboutOnceAStretch) {
         line[static_cast<std::size_t>(k)] = centre[static_cast<std::size_t>(k)].p + Vec2{d.y, -d.x} * 12.0;
         if (k > 10) length += (line[static_cast<std::size_t>(k)] - line[static_cast<std::size_t>(k - 1)]).length();
     }
+    length += 0.5 * ((line[10] - line[9]).length() + (line[15] - line[14]).length());
     const std::vector<DesignWarning> w = racingLineWarnings(s.level(), line);
     ASSERT_EQ(w.size(), 1u);
     char text[200];
