@@ -113,8 +113,10 @@ void Editor::Impl::updateTitle() {
 void Editor::Impl::handleEvent(const SDL_Event& e) {
     // Esc stops a test run, whatever had the keyboard (issue 35: F7 could
     // not be stopped), and only that: a field being typed in keeps its text.
-    if (test_run && modal == Modal::None && !drive && e.type == SDL_KEYDOWN && e.key.keysym.sym == SDLK_ESCAPE) {
-        cancelRun();
+    if ((test_run || watching) && modal == Modal::None && !drive && e.type == SDL_KEYDOWN &&
+        e.key.keysym.sym == SDLK_ESCAPE) {
+        if (test_run) cancelRun();
+        else toggleWatch();
         return;
     }
     gui->processEvent(e);
@@ -189,6 +191,14 @@ void Editor::Impl::runFrame() {
     last_counter = now;
 
     pollRun();
+    if (watching) {
+        // Headless, a frame is a 60th of a second, as a drive's tick: scripts see the same.
+        watch_s += (opt.headless ? 1.0 / 60.0 : std::min(seconds, 0.1)) * watch_speed;
+        if (watch_s >= race_frames.seconds()) {
+            watching = false;
+            say("watched to the end of the run");
+        }
+    }
     gui->beginFrame();
     if (drive) {
         drive->advance(seconds, opt.headless);
@@ -235,7 +245,7 @@ void Editor::run() {
         // on, and after any input a few frames more (Dear ImGui takes a frame
         // or two to settle a click); otherwise a frame every kIdleWaitMs.
         if (m.drive || m.doc.inGesture()) settle = kSettleFrames;
-        else if (m.test_run) {
+        else if (m.test_run || m.watching) {
             // A test run on its worker: its progress drawn ~30 times a
             // second, at once on input, the rest of the cores the worker's.
             SDL_WaitEventTimeout(nullptr, kRunFrameMs);

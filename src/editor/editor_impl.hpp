@@ -145,7 +145,10 @@ struct Editor::Impl {
     std::unique_ptr<LapTrace> lap;  ///< the last F6 lap or F7 winner, drawn on the map until X
     std::unique_ptr<TestRun> test_run;  ///< the F6 or F7 run going on its worker, or null
     std::string test_run_what;          ///< "AI race of 64 buggy, 5 lap(s)"
-    RaceFrames race_frames;             ///< the run's cars so far (drawn where they are now)
+    RaceFrames race_frames;             ///< the run's cars so far (drawn where they are now), kept to watch
+    bool watching = false;              ///< F8: the last run played on the map
+    double watch_s = 0.0;               ///< race time shown, s
+    int watch_speed = 4;                ///< ×1, ×2, ×4 or ×8
     std::uint64_t test_run_revision = 0;  ///< the document's revision the run was started on
 
     // ---- the designer's checks (level_checks.hpp) ------------------------------
@@ -261,7 +264,10 @@ struct Editor::Impl {
     void cancelRun();
     /// Each frame: takes the run's new frames; once done, its summary and its lap on the map.
     void pollRun();
-    void drawRun();  ///< editor_view.cpp: the cars where the run has them now
+    /// editor_view.cpp: the run's cars at race time `t` (s; past the frames: where the run has them now).
+    void drawRun(double t);
+    /// F8: plays the last run's cars on the map from the start, or stops.
+    void toggleWatch();
     void saveDriveReplay(const std::string& path);
     void showLap(LapTrace trace, const RaceCourse& course, const std::string& what);
     void drawLap();  ///< editor_view.cpp: the lap over the level

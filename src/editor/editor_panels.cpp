@@ -322,6 +322,17 @@ void Editor::Impl::toolPanel() {
         ImGui::TextWrapped("%s", text.c_str());
         if (button(test_run->cancelling() ? "Cancelling..." : "Cancel (Esc)")) cancelRun();
     }
+    if (!test_run && race_frames.frames() >= 2) {
+        // The last run's cars, played on the map.
+        if (button(watching ? "Stop (F8)" : "Watch the run (F8)")) toggleWatch();
+        for (int speed : {1, 2, 4, 8}) {
+            if (speed > 1) ImGui::SameLine();
+            const std::string l = "x" + std::to_string(speed);
+            if (ImGui::RadioButton(l.c_str(), watch_speed == speed)) watch_speed = speed;
+            gui->noteItem(("speed " + l).c_str());
+        }
+        if (watching) ImGui::Text("%.1f of %.1f s", watch_s, race_frames.seconds());
+    }
     if (last_drive) {
         if (ImGui::Button("Save test drive...")) {
             modal = Modal::SaveReplay;

@@ -723,6 +723,7 @@ bool Editor::Impl::shortcut(const SDL_Keysym& k) {
         case SDLK_F5: startDrive(); return true;
         case SDLK_F6: runAutopilot(); return true;
         case SDLK_F7: runAIRace(); return true;
+        case SDLK_F8: toggleWatch(); return true;
         default: break;
     }
     for (const ToolInfo& t : toolTable())

@@ -217,7 +217,8 @@ void Editor::Impl::drawOverlays() {
     }
 
     if (lap) drawLap();
-    if (test_run) drawRun();
+    if (test_run) drawRun(race_frames.seconds());
+    else if (watching) drawRun(watch_s);
     drawDirections();
 
     // What the check finds wrong, in red.
@@ -352,13 +353,12 @@ void Editor::Impl::drawDirections() {
     }
 }
 
-void Editor::Impl::drawRun() {
+void Editor::Impl::drawRun(double t) {
     // Each car where the run has it now: a dot with a nose along its
     // heading, car 1 (the first on the grid) yellow, the others orange.
     render::Canvas& c = *frame;
     const std::size_t n = race_frames.frames();
     if (n == 0) return;
-    const double t = race_frames.seconds();
     for (int k = 0; k < race_frames.cars; ++k) {
         const RaceFrames::Pose pose = race_frames.at(k, t);
         const PointF p = view.toScreen({pose.x, pose.y});

@@ -182,10 +182,29 @@ bool Editor::Impl::startRun(bool lap_only) {
     else std::snprintf(buf, sizeof buf, "AI race of %d %s, %d lap(s)", req.config.cars, opt.vehicle.c_str(), req.config.laps);
     test_run_what = buf;
     race_frames = RaceFrames{};
+    watching = false;
     test_run_revision = doc.revision();
     test_run = std::make_unique<TestRun>(std::move(req));
     say(test_run_what + ": running (Esc cancels)");
     return true;
+}
+
+void Editor::Impl::toggleWatch() {
+    if (watching) {
+        watching = false;
+        say("watching stopped");
+        return;
+    }
+    if (test_run || race_frames.frames() < 2) {
+        say(test_run ? "F8 watches the run once it is over" : "nothing to watch yet: F6 or F7 runs the AI first");
+        return;
+    }
+    watching = true;
+    watch_s = 0.0;
+    char buf[120];
+    std::snprintf(buf, sizeof buf, "watching the run at x%d: %.1f s of race (F8 or Esc stops)", watch_speed,
+                  race_frames.seconds());
+    say(buf);
 }
 
 void Editor::Impl::runAutopilot() { startRun(true); }
@@ -202,6 +221,7 @@ void Editor::Impl::pollRun() {
     if (!test_run) return;
     test_run->framesSince(race_frames.frames(), race_frames);
     if (!test_run->done()) return;
+    test_run->framesSince(race_frames.frames(), race_frames);  // those of its last ticks
     const TestRunRequest req = test_run->request();  // a copy: the run goes below
     const bool lap_only = req.lap;
     const int cars = req.config.cars, laps = req.config.laps;

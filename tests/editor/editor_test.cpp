@@ -1284,3 +1284,42 @@ TEST(EditorChecks, TheRacingLineLeavingTheRoadIsWarnedAboutOnceAStretch) {
     line[30] = centre[30].p + Vec2{centre[30].dir.y, -centre[30].dir.x} * 12.0;
     EXPECT_EQ(racingLineWarnings(s.level(), line).size(), 2u);
 }
+
+TEST(EditorRun, F8PlaysTheLastRunOnTheMapAtTheChosenSpeed) {
+    Session s(blank());
+    s.run(kTrackClicks);
+    s.run("tool select\nkey Escape\nkey F8\nexpect message nothing to watch yet: F6 or F7 runs the AI first");
+    s.run("key F6\nwait\nkey x\nview 100 60 4\nframe");
+    auto yellowInView = [&] {
+        int n = 0;
+        const render::Canvas& pic = s.editor().picture();
+        for (int y = 19; y < 696; ++y)
+            for (int x = 196; x < 940; ++x) {
+                const render::Rgba c = pic.pixel(x, y);
+                n += c.r == 255 && c.g == 200 && c.b == 60;
+            }
+        return n;
+    };
+    EXPECT_EQ(yellowInView(), 0);
+    s.run("press speed x8\nkey F8\nexpect message watching the run at x8: ");
+    // 30 frames headless at x8: 4 s of race. Car 1 (yellow) is drawn where
+    // the lap had it then; it had left the grid.
+    s.run("frame 29");
+    const LevelDef& l = s.level();
+    auto yellowNear = [&](Vec2 p) {
+        const render::PointF q = s.editor().view().toScreen(p);
+        int n = 0;
+        for (int dy = -3; dy <= 3; ++dy)
+            for (int dx = -3; dx <= 3; ++dx) {
+                const render::Rgba c = s.editor().picture().pixel(static_cast<int>(q.x) + dx, static_cast<int>(q.y) + dy);
+                n += c.r == 255 && c.g == 200 && c.b == 60;
+            }
+        return n;
+    };
+    EXPECT_EQ(yellowNear(l.spawns[0].position), 0);
+    // Far from the grid after 4 s (the buggy does over 20 m): somewhere on the
+    // road ahead, drawn yellow; found by a scan of the view.
+    EXPECT_GT(yellowInView(), 20);
+    // Esc stops it; F8 again plays it to the end.
+    s.run("key Escape\nexpect message watching stopped\nkey F8\nframe 400\nexpect message watched to the end of the run");
+}
