@@ -311,6 +311,28 @@ void Editor::Impl::toolPanel() {
     if (ImGui::InputInt("laps##race", &opt.race_laps)) opt.race_laps = std::clamp(opt.race_laps, 1, 100);
     gui->noteItem("laps##race");
     if (button("AI race (F7)")) runAIRace();
+    if (test_run) {
+        // The run on its worker: how far, and how to stop it.
+        const TestRunRequest& req = test_run->request();
+        const TestRunProgress p = test_run->progress();
+        const std::string text = runProgressText(p, req.lap, req.config.cars, req.config.laps);
+        char percent[16];
+        std::snprintf(percent, sizeof percent, "%.0f %%", p.fraction * 100.0);
+        ImGui::ProgressBar(static_cast<float>(p.fraction), ImVec2(-1.0f, 0.0f), percent);
+        ImGui::TextWrapped("%s", text.c_str());
+        if (button(test_run->cancelling() ? "Cancelling..." : "Cancel (Esc)")) cancelRun();
+    }
+    if (!test_run && race_frames.frames() >= 2) {
+        // The last run's cars, played on the map.
+        if (button(watching ? "Stop (F8)" : "Watch the run (F8)")) toggleWatch();
+        for (int speed : {1, 2, 4, 8}) {
+            if (speed > 1) ImGui::SameLine();
+            const std::string l = "x" + std::to_string(speed);
+            if (ImGui::RadioButton(l.c_str(), watch_speed == speed)) watch_speed = speed;
+            gui->noteItem(("speed " + l).c_str());
+        }
+        if (watching) ImGui::Text("%.1f of %.1f s", watch_s, race_frames.seconds());
+    }
     if (last_drive) {
         if (ImGui::Button("Save test drive...")) {
             modal = Modal::SaveReplay;
@@ -377,7 +399,9 @@ void Editor::Impl::objectPanel() {
         ImGui::Text("%zu objects selected", selection.size());
         bool any_region = false;
         for (const ObjectRef& r : selection) any_region = any_region || r.kind == ObjectKind::Region;
-        if (any_region) ImGui::TextWrapped("Click a surface in the Surfaces tab to paint every selected region with it.");
+        if (any_region)
+            ImGui::TextWrapped("Click a surface in the Surfaces tab to paint every selected region with it (a track's "
+                               "whole ring).");
         if (button("Duplicate")) duplicateSelection();
         ImGui::SameLine();
         if (button("Delete")) deleteSelection();
@@ -447,8 +471,13 @@ void Editor::Impl::objectPanel() {
             if (ImGui::BeginCombo("Surface", level.surfaces[static_cast<std::size_t>(r.surface)].name.c_str())) {
                 for (std::size_t k = 0; k < level.surfaces.size(); ++k) {
                     const std::string l = surfaceLabel(level.surfaces[k]) + "##surf" + std::to_string(k);
-                    if (ImGui::Selectable(l.c_str(), static_cast<int>(k) == r.surface))
-                        doc.edit("set surface", [&](LevelDef& lv) { lv.regions[i].surface = static_cast<int>(k); });
+                    if (ImGui::Selectable(l.c_str(), static_cast<int>(k) == r.surface)) {
+                        // A track's region: the whole track's ring (repaint).
+                        const std::string what = repaintText(repaintTargets(level, {ref}));
+                        doc.edit("paint " + what + " " + level.surfaces[k].name,
+                                 [&](LevelDef& lv) { repaint(lv, {ref}, static_cast<int>(k)); });
+                        say("painted " + what + " " + level.surfaces[k].name + " (Ctrl+Z undoes it)");
+                    }
                     gui->noteItem(("surface " + level.surfaces[k].name).c_str());
                 }
                 ImGui::EndCombo();
@@ -613,6 +642,21 @@ void Editor::Impl::layersPanel() {
     ImGui::TextWrapped("Top of the paint order first. Ticks: shown, locked (not picked in the view).");
     ImGui::PopStyleColor();
     ImGui::BeginChild("layers", ImVec2(0, 0), true);
+    // The tracks first, each a row that selects it whole (issue 35: the
+    // layers listed a track's parts as "(unnamed) asphalt").
+    for (const LevelTrack& t : levelTracks(level)) {
+        const std::vector<ObjectRef> parts = trackObjects(level, t.id);
+        const std::vector<TrackSample> centre = sampleCentreline(t.spec.controls, 2.0);
+        char label[160];
+        std::snprintf(label, sizeof label, "track %d  %s  %zu points, %.0f m%s##track%d", t.id, t.surface.c_str(),
+                      t.spec.controls.size(), centre.empty() ? 0.0 : centre.back().s_m, t.lap ? ", the lap" : "", t.id);
+        const bool selected = !parts.empty() && inSelection(parts.front());
+        if (ImGui::Selectable(label, selected) && !parts.empty()) {
+            select({parts.front()});
+            say("track " + std::to_string(t.id) + " selected: " + std::to_string(parts.size()) + " parts");
+        }
+        gui->noteItem(("track " + std::to_string(t.id)).c_str());
+    }
     const int n = static_cast<int>(level.regions.size());
     ImGuiListClipper clip;
     clip.Begin(n);
@@ -634,10 +678,23 @@ void Editor::Impl::layersPanel() {
             ImGui::ColorButton("##c", imColor(level.surfaces[static_cast<std::size_t>(r.surface)].color),
                                ImGuiColorEditFlags_NoTooltip, ImVec2(12, 12));
             ImGui::SameLine();
-            const bool selected = std::find(selection.begin(), selection.end(), ObjectRef{ObjectKind::Region, k}) != selection.end();
+            const bool selected = inSelection({ObjectKind::Region, k});
             // Shown 1-based, as everywhere a designer reads a number; the
             // script's label ("layer K") keeps the JSON index.
-            const std::string label = std::to_string(k + 1) + "  " + (r.name.empty() ? std::string("(unnamed)") : r.name) +
+            std::string name = r.name;
+            if (name.empty())
+                if (const int id = madeBy(level, {ObjectKind::Region, k})) {
+                    // Which half of the track's ring: its place among the track's regions.
+                    int half = 0, halves = 0;
+                    for (const ObjectRef& p : trackObjects(level, id))
+                        if (p.kind == ObjectKind::Region) {
+                            ++halves;
+                            if (p.index == k) half = halves;
+                        }
+                    name = "track " + std::to_string(id) + " surface, part " + std::to_string(half) + " of " +
+                           std::to_string(halves);
+                }
+            const std::string label = std::to_string(k + 1) + "  " + (name.empty() ? std::string("(unnamed)") : name) +
                                       "  " + level.surfaces[static_cast<std::size_t>(r.surface)].name;
             if (ImGui::Selectable(label.c_str(), selected)) {
                 if (ImGui::GetIO().KeyShift) {
@@ -672,15 +729,21 @@ void Editor::Impl::surfacesPanel() {
                       s.sink_drag_per_mps > 0.0 ? "  sinks" : "", own ? (k >= builtins ? "  (level's own)" : "  (changed)") : "");
         if (ImGui::Selectable(label, static_cast<int>(k) == paint_surface)) {
             paint_surface = static_cast<int>(k);
-            // With the select tool, the selected regions take the paint too;
-            // with a drawing tool it is only the brush for the next shape.
-            std::vector<ObjectRef> regions;
-            for (const ObjectRef& r : selection)
-                if (r.kind == ObjectKind::Region && tool == Tool::Select) regions.push_back(r);
-            if (!regions.empty())
-                doc.edit("paint " + s.name, [&](LevelDef& l) {
-                    for (const ObjectRef& r : regions) l.regions[static_cast<std::size_t>(r.index)].surface = static_cast<int>(k);
-                });
+            // With the select tool the selected regions take the paint too, a
+            // track's whole ring at once (issue 35: one half of a selected
+            // track's ring took it, silently); with a drawing tool, or with
+            // no region selected, it is only the paint for the next shape.
+            // The status line says which it was.
+            const std::vector<ObjectRef> objs = tool == Tool::Select ? selection : std::vector<ObjectRef>{};
+            const RepaintResult painted = repaintTargets(doc.level(), objs);
+            if (painted.any()) {
+                const std::string what = repaintText(painted);
+                doc.edit("paint " + what + " " + s.name, [&](LevelDef& l) { repaint(l, objs, static_cast<int>(k)); });
+                say("painted " + what + " " + s.name + " (Ctrl+Z undoes it); " + s.name + " is the paint for new shapes too");
+            } else {
+                say(s.name + " is the paint for new shapes" +
+                    (selection.empty() ? std::string() : std::string(" (no region selected to repaint)")));
+            }
         }
         gui->noteItem(("paint " + s.name).c_str());
         ImGui::PopID();
@@ -809,12 +872,15 @@ void Editor::Impl::checkPanel() {
     ImGui::SetNextWindowSize(ImVec2(static_cast<float>(kSidePanelWidth), static_cast<float>(h - kStatusHeight) - top));
     const auto& problems = doc.problems();
     const auto& warnings = doc.warnings();
+    const std::vector<DesignWarning> designer = checks();
+    const std::size_t n_warnings = warnings.size() + designer.size();
     char title[96];
     std::snprintf(title, sizeof title, "Check: %zu problem%s, %zu warning%s###check", problems.size(),
-                  problems.size() == 1 ? "" : "s", warnings.size(), warnings.size() == 1 ? "" : "s");
+                  problems.size() == 1 ? "" : "s", n_warnings, n_warnings == 1 ? "" : "s");
     ImGui::Begin(title, nullptr, kPanelFlags);
-    if (problems.empty() && warnings.empty()) ImGui::TextColored(kDimText, "traction check finds nothing wrong.");
-    auto entry = [&](const std::string& where, const std::string& text, const ImVec4& color, int k, const char* kind) {
+    if (problems.empty() && n_warnings == 0) ImGui::TextColored(kDimText, "traction check finds nothing wrong.");
+    auto entry = [&](const std::string& where, const std::string& text, const ImVec4& color, int k, const char* kind,
+                     const Vec2* look = nullptr) {
         // A selectable row as tall as the wrapped message, the message over it.
         const float wrap = ImGui::GetContentRegionAvail().x;
         const ImVec2 size = ImGui::CalcTextSize(text.c_str(), nullptr, false, wrap);
@@ -828,17 +894,23 @@ void Editor::Impl::checkPanel() {
         ImGui::TextUnformatted(text.c_str());
         ImGui::PopTextWrapPos();
         ImGui::PopStyleColor();
-        if (clicked)
+        if (clicked) {
             if (auto ref = objectAtPointer(where); ref && exists(doc.level(), *ref)) {
                 select({*ref});
                 centreOn(objectCenter(doc.level(), *ref));
                 panel_tab_request = 0;
             }
+            if (look) centreOn(*look);  // the place itself (a crossing, a stretch of the racing line)
+        }
     };
     for (std::size_t k = 0; k < problems.size(); ++k)
         entry(problems[k].where(), problems[k].where() + ": " + problems[k].detail(), kProblemText, static_cast<int>(k), "problem");
     for (std::size_t k = 0; k < warnings.size(); ++k)
         entry(warnings[k].where, warnings[k].where + ": " + warnings[k].detail, kWarningText, static_cast<int>(k), "warning");
+    // The designer's checks (level_checks.hpp): "check K" in scripts.
+    for (std::size_t k = 0; k < designer.size(); ++k)
+        entry(designer[k].where, (designer[k].where.empty() ? "" : designer[k].where + ": ") + designer[k].detail,
+              kWarningText, static_cast<int>(k), "check", &designer[k].at);
     ImGui::End();
 }
 
