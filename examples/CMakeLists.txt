@@ -15,6 +15,11 @@ add_executable(example_c_race c_race.c)
 set_target_properties(example_c_race PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
 target_compile_options(example_c_race PRIVATE -Wall -Wextra -Wpedantic -Werror)
 target_link_libraries(example_c_race PRIVATE traction::c)
+if(TRACTION_SANITIZE)
+  # The library is C++ built with UBSan's C++ checks: clang links their
+  # runtime (and libstdc++) only into a C++ link.
+  set_target_properties(example_c_race PROPERTIES LINKER_LANGUAGE CXX)
+endif()
 add_test(NAME examples.c_race COMMAND example_c_race)
 set_tests_properties(examples.c_race PROPERTIES LABELS examples TIMEOUT 120
   ENVIRONMENT "TRACTION_DATA_DIR=${PROJECT_SOURCE_DIR}/levels"

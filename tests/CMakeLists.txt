@@ -167,6 +167,12 @@ add_test(NAME cli.diff.hash_file_that_is_a_folder
 # answers for a missing dependency, an optional component and an unknown one.
 # Each installs into its own scratch folder, so they run in parallel.
 list(JOIN TRACTION_SANITIZER_FLAGS "|" consumer_flags)
+# A C consumer of the sanitized (C++) library links UBSan's C++ runtime and
+# libstdc++ itself: clang adds them only to a C++ link.
+set(consumer_link_flags "")
+if(TRACTION_SANITIZE)
+  set(consumer_link_flags "-fsanitize-link-c++-runtime|-lstdc++")
+endif()
 set(install_tests core consumer components - c c_consumer)  # components: no project of its own
 if(TRACTION_BUILD_RENDER)
   list(APPEND install_tests render render_consumer)
@@ -196,6 +202,7 @@ while(install_tests)
       -DCONSUMER_CXX_COMPILER=${CMAKE_CXX_COMPILER}
       -DCONSUMER_C_COMPILER=${CMAKE_C_COMPILER}
       "-DCONSUMER_FLAGS=${consumer_flags}"
+      "-DCONSUMER_LINK_FLAGS=${consumer_link_flags}"
       -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run_consumer.cmake)
   set_tests_properties(${name} PROPERTIES TIMEOUT 300 LABELS slow)
 endwhile()

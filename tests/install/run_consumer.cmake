@@ -29,6 +29,7 @@ endif()
 # The same compiler and sanitizer flags as the build under test (CONSUMER_FLAGS
 # holds them "|"-separated).
 string(REPLACE "|" " " flags "${CONSUMER_FLAGS}")
+string(REPLACE "|" " " link_flags "${CONSUMER_LINK_FLAGS}")  # (more for links only)
 # A program run here sees no $TRACTION_DATA_DIR unless a step sets it.
 unset(ENV{TRACTION_DATA_DIR})
 
@@ -38,7 +39,7 @@ function(configure source build result output)
   execute_process(COMMAND ${CMAKE_COMMAND} -S "${source}" -B "${build}"
                           -G "${CMAKE_GENERATOR}" "-DCMAKE_PREFIX_PATH=${prefix_path}"
                           "-DCMAKE_CXX_COMPILER=${CONSUMER_CXX_COMPILER}" "-DCMAKE_C_COMPILER=${CONSUMER_C_COMPILER}"
-                          "-DCMAKE_CXX_FLAGS=${flags}" "-DCMAKE_C_FLAGS=${flags}" "-DCMAKE_EXE_LINKER_FLAGS=${flags}" ${ARGN}
+                          "-DCMAKE_CXX_FLAGS=${flags}" "-DCMAKE_C_FLAGS=${flags}" "-DCMAKE_EXE_LINKER_FLAGS=${flags} ${link_flags}" ${ARGN}
                   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
   set(${result} "${rc}" PARENT_SCOPE)
   set(${output} "${out}${err}" PARENT_SCOPE)
