@@ -17,8 +17,29 @@ namespace {
 
 // Below this the driver is not braking (pedal fraction).
 constexpr double kBrakeThreshold = 0.05;
+// A run whose paths span less than this share of the level (both ways) is
+// framed on its own extent: a brake test's 60 m are lost in a 300 m level.
+constexpr double kOwnExtentShare = 0.4;
+// Ground round a run framed on its own extent: this share of its size, at least kOwnMarginMinM.
+constexpr double kOwnMarginShare = 0.25;
+constexpr double kOwnMarginMinM = 15.0;
 
 }  // namespace
+
+View overviewView(const LevelDef& level, const RunTrace& trace, RectI area) {
+    Aabb run;
+    for (const CarTrace& c : trace.cars())
+        for (const CarSample& s : c.samples) run.add(s.position);
+    const Aabb whole = levelBounds(level);
+    if (run.empty()) return pictureView(level, area);
+    const Vec2 size = run.max - run.min, level_size = whole.max - whole.min;
+    if (size.x > kOwnExtentShare * level_size.x || size.y > kOwnExtentShare * level_size.y)
+        return pictureView(level, area);
+    const double margin = std::max(kOwnMarginMinM, kOwnMarginShare * std::max(size.x, size.y));
+    run.min = run.min - Vec2{margin, margin};
+    run.max = run.max + Vec2{margin, margin};
+    return fitView(run, area);
+}
 
 View drawOverview(Canvas& canvas, const LevelDef& level, const RunTrace& trace) {
     const int w = canvas.width(), h = canvas.height();
@@ -47,7 +68,7 @@ View drawOverview(Canvas& canvas, const LevelDef& level, const RunTrace& trace) 
     }
     const int legend_w = std::min(legendWidth(entries, s), w / 2);
 
-    const View view = pictureView(level, RectI{0, 0, w - legend_w, h});
+    const View view = overviewView(level, trace, RectI{0, 0, w - legend_w, h});
     LevelArtOptions art;
     art.min_line_px = 1.0f;
     drawLevel(canvas, level, view, art);
