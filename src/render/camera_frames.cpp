@@ -73,9 +73,10 @@ struct CameraFrames::Impl {
     std::string panelRow(std::size_t position, std::size_t car) const {
         char buf[64];
         const int done = laps[car], of = options.race_laps;
-        if (of > 0 && done >= of) std::snprintf(buf, sizeof buf, "%zu  CAR %zu  FIN", position + 1, car + 1);
-        else if (of > 0) std::snprintf(buf, sizeof buf, "%zu  CAR %zu  L%d/%d", position + 1, car + 1, done + 1, of);
-        else std::snprintf(buf, sizeof buf, "%zu  CAR %zu  L%d", position + 1, car + 1, done + 1);
+        const std::string name = carName(car);
+        if (of > 0 && done >= of) std::snprintf(buf, sizeof buf, "%zu  %s  FIN", position + 1, name.c_str());
+        else if (of > 0) std::snprintf(buf, sizeof buf, "%zu  %s  L%d/%d", position + 1, name.c_str(), done + 1, of);
+        else std::snprintf(buf, sizeof buf, "%zu  %s  L%d", position + 1, name.c_str(), done + 1);
         return buf;
     }
     // The widest a row gets (two-digit positions and cars, the race's laps):
@@ -186,12 +187,13 @@ struct CameraFrames::Impl {
         for (std::size_t k = 0; k < order.size(); ++k) {
             const std::size_t car = order[k];
             char buf[80];
+            const std::string name = carName(car);
             if (!finished_at.empty() && finished_at[car] > 0) {
                 const double t = static_cast<double>(finished_at[car]) * dt;
-                if (k == 0) std::snprintf(buf, sizeof buf, "%2zu  CAR %-2zu  %7.2f S   -", k + 1, car + 1, t);
-                else std::snprintf(buf, sizeof buf, "%2zu  CAR %-2zu  %7.2f S  +%.2f S", k + 1, car + 1, t, t - winner);
+                if (k == 0) std::snprintf(buf, sizeof buf, "%2zu  %-6s  %7.2f S   -", k + 1, name.c_str(), t);
+                else std::snprintf(buf, sizeof buf, "%2zu  %-6s  %7.2f S  +%.2f S", k + 1, name.c_str(), t, t - winner);
             } else {
-                std::snprintf(buf, sizeof buf, "%2zu  CAR %-2zu  %d LAP%s   DNF", k + 1, car + 1, laps[car],
+                std::snprintf(buf, sizeof buf, "%2zu  %-6s  %d LAP%s   DNF", k + 1, name.c_str(), laps[car],
                               laps[car] == 1 ? "" : "S");
             }
             result_rows.emplace_back(buf);

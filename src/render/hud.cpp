@@ -32,7 +32,7 @@ RectI drawHud(Canvas& canvas, const CarSnapshot& car, std::size_t car_index, dou
     const int pad = 4 * scale, line = 9 * scale;
     const Rgba text{255, 255, 255};
 
-    std::snprintf(buf, sizeof buf, "CAR %zu   T %.1f S", car_index + 1, time_s);
+    std::snprintf(buf, sizeof buf, "%s   T %.1f S", carName(car_index).c_str(), time_s);
     const std::string head = buf;
     std::snprintf(buf, sizeof buf, "%.0f KM/H", physics::mpsToKmh(car.speed_mps));
     const std::string speed = buf;

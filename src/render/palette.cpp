@@ -31,4 +31,6 @@ Rgb speedColor(double fraction) {
     }
 }
 
+std::string carName(std::size_t index) { return "CAR " + std::to_string(index + 1); }
+
 }  // namespace traction::render

@@ -8,6 +8,9 @@
 #include <cmath>
 #include <cstdio>
 #include <set>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
 
 #include "render_test_util.hpp"
 #include "traction/level_io.hpp"
@@ -366,6 +369,63 @@ TEST(Cameras, ARaceEndsOnItsResultsCard) {
     }
     ASSERT_EQ(frames.overlays().size(), 1u);
     EXPECT_EQ(frames.overlays().front().kind, CameraFrames::Overlay::Kind::Results);
+}
+
+}  // namespace
+}  // namespace traction::render
+
+namespace traction::render {
+namespace {
+
+TEST(Cameras, OneNumberingInTheTableTheResultsFileAndTheVideo) {
+    // The same race as the results table prints it, as the results file
+    // (raceResultsJson) writes it, and as its video's panel, results card and
+    // HUD draw it (all from carName): each position the same car number,
+    // from 1 (issue 38: the terminal's winner "car 1" was "CAR 2" on screen).
+    const RaceResult& result = threeCarLap();
+    std::vector<int> table;  // car by position, from the table's rows
+    {
+        std::istringstream rows(raceTable(result));
+        std::string line;
+        std::getline(rows, line);  // the header
+        for (int pos, car; rows >> pos >> car && std::getline(rows, line);) {
+            EXPECT_EQ(pos, static_cast<int>(table.size()) + 1);
+            table.push_back(car);
+        }
+    }
+    ASSERT_EQ(table.size(), 3u);
+    std::vector<int> file(3, 0);  // car by position, from the results file
+    const nlohmann::json doc = nlohmann::json::parse(raceResultsJson(result));
+    for (const auto& c : doc.at("cars"))
+        file.at(c.at("position").get<std::size_t>() - 1) = c.at("car").get<int>();
+    EXPECT_EQ(file, table);
+
+    CameraFramesOptions o;
+    o.width = 640;
+    o.height = 360;
+    o.camera = CameraMode::Leader;
+    o.race_laps = 1;
+    ReplayPlayback playback(result.replay);
+    CameraFrames frames(result.replay.level_def, o);
+    SceneSnapshot scene = captureScene(playback.world());
+    frames.addTick(scene, playback.world());
+    while (!playback.done()) {
+        playback.step();
+        scene = captureScene(playback.world());
+        frames.addTick(scene, playback.world());
+    }
+    frames.draw(scene);
+    const std::vector<std::string> panel = frames.panelRows();
+    frames.drawResults();
+    for (std::size_t k = 0; k < 3; ++k) {
+        const std::string name = carName(static_cast<std::size_t>(table[k] - 1));
+        EXPECT_EQ(name, "CAR " + std::to_string(table[k]));
+        EXPECT_NE(panel[k].find("  " + name + "  "), std::string::npos) << panel[k];
+        EXPECT_NE(frames.resultRows()[k].find("  " + name + "  "), std::string::npos) << frames.resultRows()[k];
+        EXPECT_EQ(frames.order()[k] + 1, static_cast<std::size_t>(table[k]));
+    }
+    // The HUD of the car the leader camera follows at the end: the winner's.
+    EXPECT_EQ(frames.followedLeader() + 1, static_cast<std::size_t>(table[0]));
 }
 
 }  // namespace

@@ -16,7 +16,7 @@ add_executable(render_tests
 # The video tests read what was written back through libavformat, as a player would.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavcodec libavformat libswscale libavutil)
-target_link_libraries(render_tests PRIVATE traction::render traction::traction GTest::gtest_main
+target_link_libraries(render_tests PRIVATE traction::render traction::traction GTest::gtest_main nlohmann_json::nlohmann_json
   PkgConfig::LIBAV $<BUILD_INTERFACE:traction_build_flags>)
 target_compile_definitions(render_tests PRIVATE
   TRACTION_RENDER_TEST_DATA_DIR="${CMAKE_CURRENT_LIST_DIR}/data"

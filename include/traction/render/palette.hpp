@@ -2,6 +2,7 @@
 // The renderer's colours, named so tests and tools can look for them. Car
 // and path colours are chosen apart from every built-in surface colour.
 #include <cstddef>
+#include <string>
 
 #include "traction/render/canvas.hpp"
 #include "traction/surface.hpp"
@@ -10,6 +11,10 @@ namespace traction::render {
 
 /// Car i's body colour (a short palette that repeats after 6 cars).
 Rgb carColor(std::size_t index);
+/// The name the car of World::vehicles() index `index` goes by on screen:
+/// "CAR 3" for index 2, numbered from 1 as the results table and file
+/// number it. The HUD, the race panel and the results card all say it so.
+std::string carName(std::size_t index);
 
 /// A path's colour for a speed, as a fraction of the run's top speed
 /// (clamped to 0..1): fully saturated hues from blue (slow) through cyan,
