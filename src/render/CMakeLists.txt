@@ -17,6 +17,7 @@ add_library(traction_render STATIC
   camera_frames.cpp
   canvas.cpp
   font5x7.cpp
+  game_look.cpp
   gamepads.cpp
   hud.cpp
   image.cpp

@@ -227,6 +227,7 @@ CameraFrames::CameraFrames(std::shared_ptr<const LevelDef> level, CameraFramesOp
     const int w = m.options.width, h = m.options.height;
     SceneOptions so;
     so.follow_view_height_m = m.options.follow_view_height_m;
+    so.look = m.options.look;
     if (m.split()) {
         m.split_frame.emplace(w, h);
         // Half the height of world in half the height of frame: the cars at

@@ -1,5 +1,6 @@
 #include "traction/render/level_art.hpp"
 
+#include "game_look.hpp"
 #include "labels.hpp"
 
 #include <algorithm>
@@ -8,6 +9,7 @@
 #include <string>
 
 #include "traction/level_driving_line.hpp"
+#include "traction/level_ground.hpp"
 #include "traction/physics/constants.hpp"
 #include "traction/render/palette.hpp"
 
@@ -428,6 +430,7 @@ void drawLevelArea(Canvas& canvas, const LevelDef& level, const View& view, Rect
     }
     for (const LevelRegion& r : level.regions)
         if (cull.overlaps(shapeBounds(r.shape))) fillShape(canvas, r.shape, view, surface(r.surface));
+    if (options.game) textureGround(canvas, LevelGround(level), view, area);
 
     if (options.driving_line && level.driving_line.points.size() >= 3 &&
         cull.overlaps(pointsBox(level.driving_line.points)))
@@ -452,14 +455,31 @@ void drawLevelArea(Canvas& canvas, const LevelDef& level, const View& view, Rect
         if (const int outer = playLoop(level); outer >= 0)
             shadeOutside(canvas, level.walls[static_cast<std::size_t>(outer)].points, view, area, kOutOfPlayShade);
 
+    // The sun's shadows first, under the blocks and walls that cast them.
+    if (options.game) {
+        for (std::size_t i : blockWalls(level))
+            if (cull.overlaps(pointsBox(level.walls[i].points))) blockShadow(canvas, level.walls[i].points, view);
+        for (const LevelWall& wall : level.walls)
+            if (cull.overlaps(pointsBox(wall.points))) wallShadow(canvas, wall.points, wall.loop, kWallWidth, view);
+    }
     // Blocks filled, so a city's houses read as buildings, not as roads.
     for (std::size_t i : blockWalls(level))
         if (cull.overlaps(pointsBox(level.walls[i].points)))
             canvas.fillPolygon(toScreen(view, level.walls[i].points), kBlockColor);
+    if (options.game) {
+        // Trees where the ground is natural, roofs in a town.
+        const SurfaceLook ground = surfaceLook(level.surfaces.at(static_cast<std::size_t>(level.default_surface)).name);
+        const bool snowy = ground == SurfaceLook::Snow || ground == SurfaceLook::Powder || ground == SurfaceLook::Ice;
+        const bool forest = snowy || ground == SurfaceLook::Grass || ground == SurfaceLook::Dirt ||
+                            ground == SurfaceLook::Mud || ground == SurfaceLook::Gravel;
+        textureBlocks(canvas, kBlockColor, forest, snowy, view, area);
+    }
     const float wall_w = std::max(options.min_line_px, view.toPixels(kWallWidth));
     for (const LevelWall& wall : level.walls)
-        if (cull.overlaps(pointsBox(wall.points)))
-            canvas.polyline(toScreen(view, wall.points), wall_w, kWallColor, wall.loop);
+        if (cull.overlaps(pointsBox(wall.points))) {
+            if (options.game) drawBarrier(canvas, wall.points, wall.loop, kWallWidth, view, options.min_line_px);
+            else canvas.polyline(toScreen(view, wall.points), wall_w, kWallColor, wall.loop);
+        }
 
     for (const LevelObstacle& o : level.obstacles) {
         const bool dynamic = o.mass_kg > 0.0;

@@ -117,6 +117,7 @@ int runPlayWindow(PlaySession& session, const PlayWindowOptions& options, std::s
     so.width = options.width;
     so.height = options.height;
     so.follow_view_height_m = options.view_height_m;
+    so.look = options.look;
     SceneRenderer renderer(session.level(), so);
     PlayOverlay overlay(session.level(), options.width, options.height);
     PlayOverlayOptions shown;

@@ -233,6 +233,7 @@ RenderJobResult renderReplay(const ReplayDef& replay, const std::string& dir, co
     co.camera = options.camera;
     co.car = options.car;
     co.follow_view_height_m = options.follow_view_height_m;
+    co.look = options.look;
     co.race_laps = options.race_laps > 0 ? options.race_laps : expectedLaps(replay);
     co.cars = replay.cars.size();
     if (options.camera == CameraMode::Overview) co.racing_line = racingLineFor(replay, options);

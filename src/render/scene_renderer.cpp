@@ -6,6 +6,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "game_look.hpp"
 #include "hud.hpp"
 #include "traction/physics/constants.hpp"
 #include "traction/render/level_art.hpp"
@@ -66,6 +67,7 @@ struct SceneRenderer::Impl {
     struct Mark {
         Vec2 a, b;
         double width_m = 0.28;
+        double time_s = 0.0;  // when it was laid
     };
 
     std::shared_ptr<const LevelDef> level;
@@ -80,6 +82,7 @@ struct SceneRenderer::Impl {
     std::optional<double> chase_angle;  // the chase camera's angle now, rad
 
     std::vector<Mark> marks;
+    std::size_t first_live_mark = 0;  // the game look: marks before this one have faded
     std::vector<std::optional<std::array<Vec2, 4>>> last_tyres;  // per car, where each tyre was last
     View view;
     RectI hud_box{};
@@ -100,9 +103,34 @@ struct SceneRenderer::Impl {
         cache.emplace(w, h, ground);
         cache_view.top_left = {box.min.x, box.max.y};
         cache_view.pixels_per_metre = want;
-        drawLevel(*cache, *level, cache_view, LevelArtOptions{});
+        drawLevel(*cache, *level, cache_view, art());
         drawRacingLine(*cache, cache_view);
-        for (const Mark& m : marks) drawMark(m);
+        if (!game())
+            for (const Mark& m : marks) drawMark(m);
+    }
+
+    bool game() const { return options.look == Look::Game; }
+    LevelArtOptions art() const {
+        LevelArtOptions a;
+        a.game = game();
+        return a;
+    }
+
+    // The game look's marks, drawn every frame, fading with their age.
+    void drawLiveMarks(const View& v, double now_s) {
+        while (first_live_mark < marks.size() && now_s - marks[first_live_mark].time_s > kSkidMarkLifeS)
+            ++first_live_mark;
+        const Vec2 c = v.toWorld(0.5 * frame.width(), 0.5 * frame.height());
+        const double reach = std::hypot(frame.width(), frame.height()) / v.pixels_per_metre;
+        for (std::size_t i = first_live_mark; i < marks.size(); ++i) {
+            const Mark& mk = marks[i];
+            if ((mk.a - c).length() > reach) continue;
+            const double fade = 1.0 - std::max(0.0, now_s - mk.time_s) / kSkidMarkLifeS;
+            const auto alpha = static_cast<std::uint8_t>(std::lround(kSkidColor.a * fade));
+            if (alpha < 4) continue;
+            frame.line(v.toScreen(mk.a), v.toScreen(mk.b), std::max(1.5f, v.toPixels(mk.width_m)),
+                       Rgba{kSkidColor.r, kSkidColor.g, kSkidColor.b, alpha});
+        }
     }
 
     // The racing line, if one was given: 0.5 m wide, at least 2 px.
@@ -174,9 +202,9 @@ void SceneRenderer::addSkidMarks(const SceneSnapshot& now) {
                 continue;
             }
             if (step < kMarkMinStep) continue;
-            const Impl::Mark mark{last[k], t.position, car.tyre_width_m};
+            const Impl::Mark mark{last[k], t.position, car.tyre_width_m, now.time_s};
             m.marks.push_back(mark);
-            if (m.cache) m.drawMark(mark);
+            if (m.cache && !m.game()) m.drawMark(mark);
             last[k] = t.position;
         }
     }
@@ -185,6 +213,7 @@ void SceneRenderer::addSkidMarks(const SceneSnapshot& now) {
 void SceneRenderer::clearSkidMarks() {
     Impl& m = *impl_;
     m.marks.clear();
+    m.first_live_mark = 0;
     m.last_tyres.clear();
     m.cache.reset();  // rebuilt without them at the next frame
 }
@@ -236,6 +265,13 @@ void SceneRenderer::draw(const SceneSnapshot& scene, CameraMode camera, std::siz
         m.chase_angle.reset();
     }
     m.view = cameraView(scene, camera, focus);
+    if (m.view.turned() && m.game()) {
+        // The textured ground is dear to draw: the north-up cache, turned.
+        m.ensureCache(m.view.pixels_per_metre);
+        blitTurned(*m.cache, m.cache_view, m.frame, m.view, m.ground);
+        drawMoving(m, scene, focus);
+        return;
+    }
     if (m.view.turned()) {
         // A turned view cannot copy the north-up cache: the level is drawn
         // for the frame, and the skid marks over it.
@@ -265,13 +301,17 @@ void SceneRenderer::draw(const SceneSnapshot& scene, CameraMode camera, std::siz
 }
 
 void SceneRenderer::drawMoving(Impl& m, const SceneSnapshot& scene, std::size_t focus) {
+    if (m.game()) m.drawLiveMarks(m.view, scene.time_s);
     drawAddedStatics(m.frame, scene.statics, m.view, 1.0f);
     for (std::size_t i = 0; i < scene.props.size() && i < m.props.size(); ++i) {
         const LevelObstacle& o = m.level->obstacles[m.props[i]];
         drawObstacle(m.frame, o.shape, scene.props[i].position, scene.props[i].angle_rad, m.view,
                      kPropColor, 1.0f);
     }
-    for (std::size_t i = 0; i < scene.cars.size(); ++i) drawCar(m.frame, scene.cars[i], m.view, carColor(i));
+    for (std::size_t i = 0; i < scene.cars.size(); ++i) {
+        if (m.game()) drawGameCar(m.frame, scene.cars[i], m.view, carColor(i));
+        else drawCar(m.frame, scene.cars[i], m.view, carColor(i));
+    }
     m.hud_box = {};
     if (m.options.hud && !scene.cars.empty()) {
         focus = std::min(focus, scene.cars.size() - 1);

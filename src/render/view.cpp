@@ -25,6 +25,13 @@ View fitView(const Aabb& box, RectI area) {
     return v;
 }
 
+bool parseLook(const std::string& name, Look& look) {
+    if (name == "flat") look = Look::Flat;
+    else if (name == "game") look = Look::Game;
+    else return false;
+    return true;
+}
+
 bool parseCameraMode(const std::string& name, CameraMode& mode) {
     if (name == "follow") mode = CameraMode::Follow;
     else if (name == "overview") mode = CameraMode::Overview;

@@ -10,6 +10,7 @@
 #include "render_test_util.hpp"
 #include "traction/level_geometry.hpp"
 #include "traction/level_ground.hpp"
+#include "traction/level_io.hpp"
 #include "traction/render/level_art.hpp"
 #include "traction/render/palette.hpp"
 #include "traction/render/scene_renderer.hpp"
@@ -285,6 +286,106 @@ TEST(SceneRenderer, NorthIsUpAndEastIsRightOnTheScreen) {
     EXPECT_EQ(at(280, 120), color("snow"));   // top right: north-east
     EXPECT_EQ(at(120, 280), color("mud"));    // bottom left: south-west
     EXPECT_EQ(at(280, 280), color("grass"));  // bottom right: south-east
+}
+
+}  // namespace
+}  // namespace traction::render
+
+namespace traction::render {
+namespace {
+
+// The spread of one channel over a square of pixels round (x, y).
+double spread(const Image& img, int x, int y, int half) {
+    double sum = 0, sq = 0;
+    int n = 0;
+    for (int j = y - half; j <= y + half; ++j)
+        for (int i = x - half; i <= x + half; ++i) {
+            const double v = img.at(i, j).g;
+            sum += v;
+            sq += v * v;
+            ++n;
+        }
+    const double mean = sum / n;
+    return std::sqrt(std::max(0.0, sq / n - mean * mean));
+}
+
+// A frame of the bundled city with one buggy on its grid, in a look.
+Image cityFrame(Look look, CameraMode camera = CameraMode::Follow) {
+    auto level = std::make_shared<const LevelDef>(loadLevel("city"));
+    World world(level);
+    world.addVehicle(std::make_shared<const VehicleDef>(loadVehicle("buggy")), world.spawnPose(0));
+    SceneOptions o;
+    o.width = 320;
+    o.height = 180;
+    o.hud = false;
+    o.follow_view_height_m = 40;
+    o.look = look;
+    SceneRenderer r(level, o);
+    r.draw(captureScene(world), camera, 0);
+    return r.frame().image();
+}
+
+TEST(GameLook, TexturesTheGroundTheFlatLookDoesNot) {
+    // The same frame in both looks: asphalt flat is one colour, textured it
+    // varies (grain and patches); the game look is drawn the same each time.
+    const Image flat = cityFrame(Look::Flat), game = cityFrame(Look::Game);
+    // A stretch of bare asphalt below the grid (the car at the view's centre, clamped).
+    EXPECT_EQ(spread(flat, 40, 150, 6), 0.0);
+    EXPECT_GT(spread(game, 40, 150, 6), 2.0);
+    const Image again = cityFrame(Look::Game);
+    for (int y = 0; y < 180; y += 7)
+        for (int x = 0; x < 320; x += 7) ASSERT_EQ(game.at(x, y), again.at(x, y)) << x << ", " << y;
+    // The chase camera in the game look turns the textured ground (no flat hole).
+    const Image chase = cityFrame(Look::Game, CameraMode::Chase);
+    EXPECT_GT(spread(chase, 40, 150, 6) + spread(chase, 280, 30, 6), 2.0);
+}
+
+TEST(GameLook, SkidMarksFadeWithTheirAge) {
+    // One mark laid at 0 s: dark at first, fainter at half its life, gone
+    // after it; the flat look keeps it as it was.
+    const auto level = test::icePad();
+    for (const Look look : {Look::Game, Look::Flat}) {
+        SCOPED_TRACE(look == Look::Game ? "game" : "flat");
+        SceneOptions o;
+        o.width = 160;
+        o.height = 90;
+        o.hud = false;
+        o.look = look;
+        SceneRenderer r(level, o);
+        SceneSnapshot s;
+        CarSnapshot car;
+        car.position = {260, 8};  // out of the way of the mark
+        for (TyreSnapshot& t : car.tyres) t.position = {130, 20};
+        s.cars.push_back(car);
+        r.addSkidMarks(s);
+        // Along the ice sheet, a metre a tick (a longer step is a reset, no mark).
+        for (double x = 131; x <= 200; x += 1.0) {
+            for (TyreSnapshot& t : s.cars[0].tyres) {
+                t.position = {x, 20};
+                t.skidding = true;
+            }
+            r.addSkidMarks(s);
+        }
+        const View v = r.cameraView(s, CameraMode::Overview, 0);
+        const PointF mid = v.toScreen({165, 20});
+        auto darkness = [&](double at_s) {
+            s.time_s = at_s;
+            r.draw(s, CameraMode::Overview, 0);
+            const Rgb under = r.frame().pixel(static_cast<int>(mid.x), static_cast<int>(mid.y));
+            const Rgb beside = r.frame().pixel(static_cast<int>(mid.x), static_cast<int>(mid.y) + 5);
+            return static_cast<int>(beside.g) - static_cast<int>(under.g);
+        };
+        const int fresh = darkness(0.0), half = darkness(0.5 * kSkidMarkLifeS), gone = darkness(1.2 * kSkidMarkLifeS);
+        EXPECT_GT(fresh, 30);
+        if (look == Look::Game) {
+            EXPECT_LT(half, fresh - 10);
+            EXPECT_GT(half, 5);
+            EXPECT_LE(std::abs(gone), 12) << "gone (the ground's texture left)";
+        } else {
+            EXPECT_EQ(half, fresh);
+            EXPECT_EQ(gone, fresh);
+        }
+    }
 }
 
 }  // namespace

@@ -45,6 +45,8 @@ const char* const kPlayUsage =
     "  --view-height M     world shown top to bottom, m (default 50; +/- and the wheel zoom)\n"
     "  --camera follow|look-ahead|chase  the camera (default follow; chase turns with\n"
     "                      the car; C switches)\n"
+    "  --look game|flat    the game look (default: textured ground, shadows, fading marks)\n"
+    "                      or flat colours\n"
     "  --fps               show the frame rate (F switches)\n"
     "  --screenshot PNG    save the last frame when the window closes\n"
     "  --ticks N           quit after N ticks, one tick per frame (repeatable runs)\n"
@@ -74,6 +76,10 @@ int playCommand(const Args& args) {
         else if (a == "--laps") laps = static_cast<int>(parseInteger(a, value(), 0, 1000));
         else if (a == "--view-height") win.view_height_m = parseNumber(a, value(), 15.0, 400.0);
         else if (a == "--fps") win.fps = true;
+        else if (a == "--look") {
+            const std::string v = value();
+            if (!render::parseLook(v, win.look)) throw UsageError("--look must be flat or game, got \"" + v + "\"");
+        }
         else if (a == "--screenshot") win.screenshot = value();
         else if (a == "--camera") {
             const std::string v = value();

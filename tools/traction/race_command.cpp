@@ -60,6 +60,8 @@ const char* const kRaceUsage =
     "                      and the racing line) or split (cars N..N+3, 2x2)\n"
     "  --car N             the car followed, numbered from 1 as in the results; the split's\n"
     "                      first (default 1)\n"
+    "  --look L            the video's look: flat (default) or game (textured ground,\n"
+    "                      shadows, shaded cars, tyre marks that fade)\n"
     "  --size WxH          video size, sides even (default 1280x720)\n"
     "  --fps N             video frames a second, 1..240 (default: the tick rate)\n"
     "  --quality CRF       x264's CRF, 0 (lossless) .. 51 (smallest); default 20\n"
@@ -70,7 +72,7 @@ const char* const kRaceUsage =
 bool raceNeedsRenderer(const Args& args) {
     // The video's options, as parseFrameOption reads them (video_options.cpp).
     for (const char* o : {"--video", "--camera", "--car", "--size", "--fps", "--quality", "--preset", "--view-height",
-                          "--jobs"})
+                          "--jobs", "--look"})
         if (hasOption(args, o)) return true;
     return false;
 }

@@ -43,6 +43,8 @@ const char* const kRenderUsage =
     "                         (look-ahead: more road ahead; chase: turned with the car), the\n"
     "                         race's leader, show the whole level with every car and the\n"
     "                         racing line, or four cars 2x2 (default follow)\n"
+    "  --look flat|game       frames and video: flat colours (default), or the game look\n"
+    "                         (textured ground, soft shadows, shaded cars, tyre marks that fade)\n"
     "  --car N                the car to follow and plot, numbered from 1 as in the results\n"
     "                         (the split: cars N..N+3; default 1)\n"
     "  --no-frames            only the overview and the plots\n"

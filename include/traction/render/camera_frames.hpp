@@ -37,6 +37,7 @@ struct CameraFramesOptions {
     /// Drawn by the overview camera (a closed loop, m); empty: none.
     std::vector<Vec2> racing_line;
     bool race_panel = true;              ///< the positions panel, when the level has checkpoints
+    Look look = Look::Flat;              ///< SceneOptions::look
     /// The race's laps, for the panel ("L2/3", "FIN" once done); 0: not known ("L2").
     int race_laps = 0;
     /// The race's cars, for the room a split's panel strip takes (0: room for 8).

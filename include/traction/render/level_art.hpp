@@ -34,6 +34,9 @@ struct LevelArtOptions {
     /// Leave the labels out; the caller draws them last with drawLevelLabels
     /// (over a racing line drawn on the level, say).
     bool defer_labels = false;
+    /// The game look (SceneOptions::look): the ground textured by surface,
+    /// soft shadows south-east of walls and blocks.
+    bool game = false;
 };
 
 /// A view showing the whole level (levelBounds plus a 6 m margin of ground)

@@ -35,6 +35,7 @@ struct PlayWindowOptions {
     /// a 720 px window. +/− and the wheel zoom from there.
     double view_height_m = 50.0;
     CameraMode camera = CameraMode::Follow;  ///< C switches follow, look-ahead and chase
+    Look look = Look::Game;                  ///< a game's: textured ground, shadows, fading marks
     bool minimap = true;                     ///< M shows or hides it
     bool fps = false;                        ///< F shows or hides the frame rate
     /// Written as a PNG when the window closes ("" for none): tests look at it.

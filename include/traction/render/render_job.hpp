@@ -20,6 +20,9 @@ struct RenderJobOptions {
     /// Frames' and video's camera (camera_frames.hpp: follow, look-ahead,
     /// chase, leader, overview with the racing line, a 2×2 split).
     CameraMode camera = CameraMode::Follow;
+    /// Frames' and video's look (view.hpp): Flat, or Game (textured ground,
+    /// shadows, shaded cars, fading marks). Pictures and plots are flat.
+    Look look = Look::Flat;
     std::size_t car = 0;                  ///< followed, and plotted (the split's first)
     /// The overview camera's racing line (m); empty: the course of car 0's
     /// vehicle on the level (computeCourse), when the level gives one.

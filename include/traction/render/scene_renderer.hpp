@@ -22,6 +22,9 @@ struct SceneOptions {
     double follow_view_height_m = 90.0; ///< follow camera: world shown top to bottom, m
     bool hud = true;                    ///< speed, rpm, gear and surfaces of the focus car
     bool skid_marks = true;
+    /// Flat or Game (view.hpp). In the game look skid marks fade over
+    /// kSkidMarkLifeS and the chase camera turns the cached ground.
+    Look look = Look::Flat;
     /// A racing line to draw on the ground (a closed loop of points, m;
     /// traction/racing_line.hpp), in kRacingLineColor; empty: none.
     std::vector<Vec2> racing_line;
@@ -82,6 +85,10 @@ private:
 /// reaching past the box's top edge if it must.
 Vec2 clampedCentre(const Aabb& box, Vec2 centre, double view_w_m, double view_h_m, double angle_rad,
                    double top_band = 0.0);
+
+/// How long a skid mark lasts in the game look, s: fully dark when laid,
+/// gone after this (the flat look keeps every mark).
+constexpr double kSkidMarkLifeS = 20.0;
 
 /// Draws one car (body, windscreen towards the front, tyres at their angles).
 void drawCar(Canvas& canvas, const CarSnapshot& car, const View& view, Rgb body);

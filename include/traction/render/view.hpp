@@ -66,4 +66,12 @@ enum class CameraMode {
 /// "follow", "overview", "look-ahead", "chase", "leader" or "split"; false when it is none.
 bool parseCameraMode(const std::string& name, CameraMode& mode);
 
+/// How frames look (docs/rendering.md, "Looks"): Flat, plain colours and
+/// simple cars (plots, tests, diagrams), or Game: the ground textured by
+/// surface, soft shadows, shaded cars, tyre marks that fade.
+enum class Look { Flat, Game };
+
+/// "flat" or "game"; false when it is neither.
+bool parseLook(const std::string& name, Look& look);
+
 }  // namespace traction::render
