@@ -72,6 +72,8 @@ add_test(NAME cli.run.match_replay_state_options
 add_test(NAME tools.gallery
   COMMAND ${CMAKE_COMMAND} -DGALLERY=${PROJECT_SOURCE_DIR}/tools/gallery.sh -DWORK=${CMAKE_CURRENT_BINARY_DIR}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/gallery.cmake)
+add_test(NAME docs.front_page
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/docs_front_page.cmake)
 add_test(NAME docs.readme_licence
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/readme_licence.cmake)
 add_test(NAME cli.docs_list_every_option

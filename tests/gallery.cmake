@@ -13,8 +13,11 @@ set(files
   race/frame_000000.png race/frame_001800.png race/overview.png
   race/race_leader.mp4 race/race_split.mp4 race/race_overview.mp4
   race/leader_frames/frame_000600.png
+  race_snow/race_snow_chase.mp4 hero.webp
   readme_play.png)
-foreach(f ${files})
+# Posters go with their videos, not on their own.
+set(posters race/race_leader_poster.png race/race_split_poster.png)
+foreach(f ${files} ${posters})
   file(WRITE "${dir}/${f}" "x")
 endforeach()
 # gallery(): runs the script on the fixture; rc, out and err in the caller's scope.
@@ -50,9 +53,36 @@ endforeach()
 if(page MATCHES "<script" OR page MATCHES "https?://")
   message(FATAL_ERROR "the gallery must be static and local:\n${page}")
 endif()
-if(NOT page MATCHES "race/race_split.mp4</a>: race: video, four cars split 2x2")
+if(NOT page MATCHES "race/race_split.mp4</a>: four cars at once, split 2x2")
   message(FATAL_ERROR "the split video's caption is wrong:\n${page}")
 endif()
+# A landing page: the contents first, the races (videos, with their posters)
+# before the levels, the runs and the editor, and a sentence for each scenario.
+foreach(poster ${posters})
+  string(REGEX REPLACE "_poster.png$" ".mp4" video "${poster}")
+  if(NOT page MATCHES "src=\"${video}\" poster=\"${poster}\"")
+    message(FATAL_ERROR "${video} is shown without its poster ${poster}:\n${page}")
+  endif()
+endforeach()
+if(NOT page MATCHES "src=\"race/race_overview.mp4\" controls")
+  message(FATAL_ERROR "a video without a poster is shown without one:\n${page}")
+endif()
+set(at_last -1)
+foreach(mark "<nav>" "<h2 id=\"races\">" "<h2 id=\"frames\">" "<h2 id=\"levels\">" "<h2 id=\"runs\">"
+             "<h2 id=\"editor\">")
+  string(FIND "${page}" "${mark}" at)
+  if(at LESS_EQUAL at_last)
+    message(FATAL_ERROR "${mark} is missing or out of order:\n${page}")
+  endif()
+  set(at_last ${at})
+endforeach()
+foreach(sentence "A lap of the city by the autopilot" "The city: six walled blocks"
+                 "in the game look.")
+  string(FIND "${page}" "${sentence}" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "no \"${sentence}\" on the page:\n${page}")
+  endif()
+endforeach()
 # A kind of file without a caption: an error naming it, and no page left half written.
 file(REMOVE "${dir}/index.html")
 file(WRITE "${dir}/race/mystery.png" "x")

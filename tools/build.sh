@@ -19,6 +19,7 @@ jobs=${JOBS:-$(nproc)}
 main_packages=(build-essential cmake pkg-config libbox2d-dev libsdl2-dev libsdl2-image-dev
                nlohmann-json3-dev libimgui-dev libstb-dev libpng-dev zlib1g-dev
                libavcodec-dev libavformat-dev libswscale-dev  # video out: H.264 in MP4 (docs/rendering.md)
+               libwebp-dev                                    # and animated WebP (the README's hero)
                python3-dev python3-pybind11)  # building the Python package (python/, docs/python.md)
 # What the tests and benchmarks add.
 test_packages=(googletest libgtest-dev libbenchmark-dev
@@ -91,28 +92,50 @@ case "$mode" in
     echo "pictures: $build_dir/pictures/<level>/{level,racing_line}.png," \
          "$build_dir/pictures/<replay>/{overview,plot_speed,plot_friction_circle,plot_tyre_curve,plot_dynamics,plot_gg}.png and" \
          "$build_dir/pictures/editor/editor_*.png"
-    # Videos (docs/rendering.md, "Video"): a race of four AI drivers on city,
-    # one lap, as the leader camera sees it (exit 1 would mean a car did not
-    # finish: the table says which, the job goes on), then the same race split
-    # 2x2 and from above, and the bundled city lap, at 30 frames/s.
+    # Videos (docs/rendering.md, "Video" and "Looks"): a race of four AI
+    # drivers on city, one lap, as the leader camera sees it in the game look
+    # (exit 1 would mean a car did not finish: the table says which, the job
+    # goes on), then the same race split 2x2 and from above (flat, with the
+    # racing line); a race on the off-road course and one on the snow, in the
+    # game look, at 960x540; each video with a poster frame beside it for the
+    # gallery (NAME_poster.png).
+    t="$build_dir/tools/traction"
     race="$build_dir/pictures/race"
     mkdir -p "$race"
     rc=0
-    "$build_dir/tools/traction" race city --cars 4 --laps 1 --out "$race/race.json" \
-      --video "$race/race_leader.mp4" || rc=$?
+    "$t" race city --cars 4 --laps 1 --out "$race/race.json" --video "$race/race_leader.mp4" --look game \
+      --view-height 60 || rc=$?
     [ "$rc" -le 1 ] || exit "$rc"
-    "$build_dir/tools/traction" render "$race/race.json" --camera split --fps 30 --video "$race/race_split.mp4"
+    "$t" render "$race/race.json" --camera split --look game --fps 30 --video "$race/race_split.mp4"
     # The overview camera's frames every 10 s beside its video, and the race's overview and plots.
-    "$build_dir/tools/traction" render "$race/race.json" --camera overview --every 600 --out "$race" \
+    "$t" render "$race/race.json" --camera overview --every 600 --out "$race" \
       --fps 30 --video "$race/race_overview.mp4"
-    # Frames of play with the HUD: the leader, closer in.
-    "$build_dir/tools/traction" render "$race/race.json" --camera leader --view-height 60 --every 600 \
+    # Frames of play with the HUD: the leader, closer in; and the split's.
+    "$t" render "$race/race.json" --camera leader --look game --view-height 60 --every 600 \
       --no-pictures --out "$race/leader_frames"
-    # The README's three pictures, made again from this build (README, top).
-    cp "$race/frame_001800.png" docs/images/readme_race_overview.png
-    cp "$race/leader_frames/frame_000600.png" docs/images/readme_play.png
+    "$t" render "$race/race.json" --camera split --look game --every 1200 --no-pictures --out "$race/split_frames"
+    cp "$race/leader_frames/frame_000600.png" "$race/race_leader_poster.png"
+    cp "$race/split_frames/frame_001200.png" "$race/race_split_poster.png"
+    cp "$race/frame_001800.png" "$race/race_overview_poster.png"
+    for level in offroad snow; do
+      out="$build_dir/pictures/race_$level"
+      mkdir -p "$out"
+      camera=leader
+      [ "$level" = snow ] && camera=chase
+      rc=0
+      "$t" race "$level" --cars 4 --laps 1 --out "$out/race.json" >/dev/null || rc=$?
+      [ "$rc" -le 1 ] || exit "$rc"
+      "$t" render "$out/race.json" --camera "$camera" --look game --view-height 50 --size 960x540 --fps 30 \
+        --every 900 --no-pictures --out "$out" --video "$out/race_${level}_${camera}.mp4"
+      cp "$out/frame_000900.png" "$out/race_${level}_${camera}_poster.png"
+    done
+    # The README's hero: 8 s of the off-road race in the game look, as a
+    # looping WebP a page shows as an image (README, top).
+    "$t" render "$build_dir/pictures/race_offroad/race.json" --camera leader --look game --view-height 40 \
+      --size 640x360 --fps 12 --from 16 --to 24 --quality 40 --preset medium --video docs/images/hero.webp
+    cp docs/images/hero.webp "$build_dir/pictures/race_offroad/race_offroad_hero.webp"
     cp "$build_dir/pictures/editor/editor_overview.png" docs/images/editor_overview.png
-    echo "README pictures: docs/images/readme_race_overview.png, docs/images/readme_play.png, docs/images/editor_overview.png"
+    echo "README pictures: docs/images/hero.webp, docs/images/editor_overview.png"
     # One page with everything above.
     echo "gallery: $(bash tools/gallery.sh "$build_dir/pictures")"
     ;;

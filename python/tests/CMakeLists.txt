@@ -23,7 +23,7 @@ set_tests_properties(python.sweep PROPERTIES RUN_SERIAL TRUE)  # its cluster wan
 execute_process(COMMAND ${Python3_EXECUTABLE} -c "import numpy, distributed"
                 RESULT_VARIABLE python_examples_missing OUTPUT_QUIET ERROR_QUIET)
 if(python_examples_missing EQUAL 0)
-  foreach(example race_loop braking_sweep)
+  foreach(example hello race_loop braking_sweep)
     add_test(NAME python.example.${example}
       COMMAND ${CMAKE_COMMAND} -E env "PYTHONPATH=${TRACTION_PYTHON_DIR}" "PYTHONDONTWRITEBYTECODE=1"
               ${Python3_EXECUTABLE} "${PROJECT_SOURCE_DIR}/examples/python/${example}.py"

@@ -58,13 +58,15 @@ set_source_files_properties(video_encoder.cpp PROPERTIES COMPILE_DEFINITIONS
 # The video plugin: a module (dlopen only, nothing links it), built into
 # ${TRACTION_VIDEO_PLUGIN_BUILD_DIR}, which every target of the build tree
 # has on its RUNPATH (CMakeLists.txt), and installed to LIBDIR/traction.
-add_library(traction_video MODULE video_ffmpeg.cpp)
+# libwebp-dev (libwebpmux): animated WebP, a looping clip a page shows as an image.
+pkg_check_modules(WEBP REQUIRED IMPORTED_TARGET libwebpmux libwebp)
+add_library(traction_video MODULE video_ffmpeg.cpp video_webp.cpp)
 set_target_properties(traction_video PROPERTIES
   OUTPUT_NAME traction_video
   LIBRARY_OUTPUT_DIRECTORY "${TRACTION_VIDEO_PLUGIN_BUILD_DIR}"
   CXX_VISIBILITY_PRESET hidden)
 target_include_directories(traction_video PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(traction_video PRIVATE PkgConfig::LIBAV $<BUILD_INTERFACE:traction_build_flags>)
+target_link_libraries(traction_video PRIVATE PkgConfig::LIBAV PkgConfig::WEBP $<BUILD_INTERFACE:traction_build_flags>)
 # The render library needs it at run time for video: built with it.
 add_dependencies(traction_render traction_video)
 install(TARGETS traction_video LIBRARY DESTINATION ${TRACTION_VIDEO_PLUGIN_RELDIR})

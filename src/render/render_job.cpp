@@ -217,8 +217,23 @@ RenderJobResult renderReplay(const ReplayDef& replay, const std::string& dir, co
         vo.crf = options.video_crf;
         vo.preset = options.video_preset;
         vo.threads = options.jobs;
+        if (options.video_from_s < 0.0 || (options.video_to_s >= 0.0 && options.video_to_s <= options.video_from_s))
+            throw std::invalid_argument("the video's part of the run: from " + std::to_string(options.video_from_s) +
+                                        " s to " + std::to_string(options.video_to_s) + " s");
         video = std::make_unique<VideoEncoder>(options.video, vo);
         video_frames = videoFrameCount(replay.ticks, replay.tick_hz, rate);
+    }
+    // The clip asked for: frames first_video_frame .. video_frames - 1 of the run's.
+    std::uint64_t first_video_frame = 0;
+    bool clip_to_end = true;
+    if (video) {
+        const double fps = static_cast<double>(rate.num) / rate.den;
+        first_video_frame = std::min(video_frames, static_cast<std::uint64_t>(std::ceil(options.video_from_s * fps - 1e-9)));
+        if (options.video_to_s >= 0.0) {
+            const auto last = static_cast<std::uint64_t>(std::floor(options.video_to_s * fps + 1e-9)) + 1;
+            clip_to_end = last >= video_frames;
+            video_frames = std::min(video_frames, last);
+        }
     }
 
     // The run exactly as traction::runReplay plays it.
@@ -249,7 +264,7 @@ RenderJobResult renderReplay(const ReplayDef& replay, const std::string& dir, co
             true);
     RunTrace trace;
     SceneSnapshot previous;
-    std::uint64_t next_video_frame = 0;
+    std::uint64_t next_video_frame = first_video_frame;
     auto frame = [&] {
         // Skid marks and standings need every tick; the snapshot is cheap next to a step.
         if (!renderer) return;
@@ -286,7 +301,8 @@ RenderJobResult renderReplay(const ReplayDef& replay, const std::string& dir, co
         if (options.progress && world.tick() % 30 == 0) options.progress(static_cast<double>(world.tick()) / total_ticks);
     }
     // A race ends on its results, held a while (the last frame with the card over it).
-    if (video && co.race_laps > 0 && !replay.level_def->checkpoints.empty() && options.results_seconds > 0.0) {
+    if (video && clip_to_end && co.race_laps > 0 && !replay.level_def->checkpoints.empty() &&
+        options.results_seconds > 0.0) {
         renderer->draw(previous);
         renderer->drawResults();
         const auto held = static_cast<std::uint64_t>(std::lround(options.results_seconds * rate.num / rate.den));

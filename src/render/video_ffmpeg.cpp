@@ -163,6 +163,8 @@ private:
 
 }  // namespace
 
+VideoBackend* openWebpVideo(const VideoBackendOptions& options);  // video_webp.cpp
+
 }  // namespace traction::render
 
 extern "C" {
@@ -171,6 +173,9 @@ __attribute__((visibility("default"))) int traction_video_backend_abi() { return
 
 __attribute__((visibility("default"))) traction::render::VideoBackend* traction_video_backend_open(
     const traction::render::VideoBackendOptions& options) {
+    // By the name: an animated WebP for ".webp", else H.264 in MP4.
+    const std::string& p = options.display_path;
+    if (p.size() > 5 && p.compare(p.size() - 5, 5, ".webp") == 0) return traction::render::openWebpVideo(options);
     return new traction::render::FfmpegVideo(options);
 }
 

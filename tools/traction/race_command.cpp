@@ -62,6 +62,8 @@ const char* const kRaceUsage =
     "                      first (default 1)\n"
     "  --look L            the video's look: flat (default) or game (textured ground,\n"
     "                      shadows, shaded cars, tyre marks that fade)\n"
+    "  --from S, --to S    the video shows the race from S s to S s (default: all of it,\n"
+    "                      then its results card); FILE.webp: an animated WebP that loops\n"
     "  --size WxH          video size, sides even (default 1280x720)\n"
     "  --fps N             video frames a second, 1..240 (default: the tick rate)\n"
     "  --quality CRF       x264's CRF, 0 (lossless) .. 51 (smallest); default 20\n"
@@ -72,7 +74,7 @@ const char* const kRaceUsage =
 bool raceNeedsRenderer(const Args& args) {
     // The video's options, as parseFrameOption reads them (video_options.cpp).
     for (const char* o : {"--video", "--camera", "--car", "--size", "--fps", "--quality", "--preset", "--view-height",
-                          "--jobs", "--look"})
+                          "--jobs", "--look", "--from", "--to"})
         if (hasOption(args, o)) return true;
     return false;
 }

@@ -56,6 +56,8 @@ const char* const kRenderUsage =
     "  --jobs N               threads encoding frames while the next is drawn (default: one a core)\n"
     "  --video FILE.mp4       write the run as a video (yuv420p H.264 in MP4; --size sides even);\n"
     "                         the old file is kept until the new one is whole\n"
+    "  --from S, --to S       the video shows the run from S s to S s (default: all of it);\n"
+    "                         a FILE.webp is an animated WebP that loops (a page's <img>)\n"
     "  --fps N                video frames a second, 1..240 (default: the replay's tick rate);\n"
     "                         frames between ticks show the cars' poses interpolated\n"
     "  --quality CRF          video quality, x264's CRF: 0 (lossless) .. 51 (smallest); default 20\n"

@@ -21,6 +21,10 @@ bool parseFrameOption(const std::string& a, ArgCursor& arg, render::RenderJobOpt
         if (!render::isVideoPreset(opt.video_preset))
             throw UsageError("--preset must be an x264 preset (ultrafast, superfast, veryfast, faster, fast, "
                              "medium, slow, slower, veryslow), got \"" + opt.video_preset + "\"");
+    } else if (a == "--from") {
+        opt.video_from_s = parseNumber(a, arg.value(), 0.0, 1e7);
+    } else if (a == "--to") {
+        opt.video_to_s = parseNumber(a, arg.value(), 0.0, 1e7);
     } else if (a == "--look") {
         const std::string v = arg.value();
         if (!render::parseLook(v, opt.look)) throw UsageError("--look must be flat or game, got \"" + v + "\"");

@@ -50,6 +50,10 @@ struct RenderJobOptions {
     int fps = 0;
     int video_crf = 20;                    ///< VideoOptions::crf, 0..51
     std::string video_preset = "veryfast";  ///< VideoOptions::preset
+    /// The part of the run the video shows, s of the run: its frames from
+    /// `video_from_s` to `video_to_s` (< 0: to the end). A clip (the README's
+    /// hero) rather than the whole race; the results card only at the end.
+    double video_from_s = 0.0, video_to_s = -1.0;
     /// A race's video (race_laps, or an expect block with laps, and a level
     /// with checkpoints) ends on its results card (CameraFrames::drawResults)
     /// held this long, s; 0: none.
