@@ -202,6 +202,7 @@ bool mapped(const std::string& name) {
 
 TEST(Video, ThePluginIsLoadedOnlyWhenAVideoIsWritten) {
     // Each test is a process of its own under ctest: nothing has written a video yet.
+    if (mapped("/libtraction_video.so")) GTEST_SKIP() << "another test in this process wrote a video first";
     const std::string dir = test::scratchDir("video_plugin_lazily");
     RenderJobOptions o = clip(dir, 96, 64);
     o.video.clear();
@@ -211,6 +212,35 @@ TEST(Video, ThePluginIsLoadedOnlyWhenAVideoIsWritten) {
     renderReplay(shortRun(30), "", o);
     EXPECT_TRUE(mapped("/libtraction_video.so"));
     EXPECT_TRUE(videoPluginAvailable());
+}
+
+TEST(Video, AClipOfTheRunAsALoopingWebp) {
+    // --from 0.5 --to 1.5 at 10 frames/s: frames at 0.5, 0.6, .., 1.5 s of
+    // the run, 11 of them, as an animated WebP (RIFF, WEBP, an ANIM chunk,
+    // an ANMF chunk a frame) that loops for ever.
+    const std::string dir = test::scratchDir("video_webp");
+    RenderJobOptions o = clip(dir, 96, 64);
+    o.video = dir + "/clip.webp";
+    o.fps = 10;
+    o.video_from_s = 0.5;
+    o.video_to_s = 1.5;
+    const RenderJobResult r = renderReplay(shortRun(), "", o);
+    EXPECT_EQ(r.video_frames, 11u);
+    const std::string data = slurp(o.video);
+    ASSERT_GT(data.size(), 40u);
+    EXPECT_EQ(data.substr(0, 4), "RIFF");
+    EXPECT_EQ(data.substr(8, 4), "WEBP");
+    const std::size_t anim = data.find("ANIM");
+    ASSERT_NE(anim, std::string::npos);
+    EXPECT_EQ(static_cast<unsigned char>(data[anim + 12]) | static_cast<unsigned char>(data[anim + 13]) << 8, 0)
+        << "loop count 0: for ever";
+    std::size_t frames = 0;
+    for (std::size_t at = data.find("ANMF"); at != std::string::npos; at = data.find("ANMF", at + 4)) ++frames;
+    EXPECT_EQ(frames, 11u);
+    // A clip of the same run as MP4 decodes to the same count.
+    o.video = dir + "/clip.mp4";
+    renderReplay(shortRun(), "", o);
+    EXPECT_EQ(test::decodeVideo(o.video).frames.size(), 11u);
 }
 
 TEST(Video, BadOptionsAreRefusedBeforeAnythingIsWritten) {
