@@ -6,6 +6,8 @@
 #   bash tools/build.sh deps-ci  the tests' packages and the sanitizer and fuzzing
 #                                toolchain (clang-14, libFuzzer): CI (.ci/run) calls
 #                                it before tools/sanitize.sh
+#   bash tools/build.sh deps-train  the tests' packages and PyTorch (python3-torch) for
+#                                examples/python/train_ppo.py; no test needs it
 # BUILD_DIR (default: build) and JOBS (default: nproc) may be set.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -18,6 +20,7 @@ jobs=${JOBS:-$(nproc)}
 # Python package needs: the main job builds these and runs them.
 main_packages=(build-essential cmake pkg-config libbox2d-dev libsdl2-dev libsdl2-image-dev
                nlohmann-json3-dev libimgui-dev libstb-dev libpng-dev zlib1g-dev
+               libenet-dev  # netplay's transport: ENet (docs/netplay.md)
                libavcodec-dev libavformat-dev libswscale-dev  # video out: H.264 in MP4 (docs/rendering.md)
                libwebp-dev                                    # and animated WebP (the README's hero)
                python3-dev python3-pybind11)  # building the Python package (python/, docs/python.md)
@@ -33,8 +36,11 @@ case "$mode" in
   main|deps-main) packages=("${main_packages[@]}") ;;
   test|deps) packages=("${main_packages[@]}" "${test_packages[@]}") ;;
   deps-ci) packages=("${main_packages[@]}" "${test_packages[@]}" "${ci_packages[@]}") ;;
+  # The reference PPO training script's PyTorch (Debian's, CPU; about 1 GB with
+  # its libraries): only deps-train installs it, and no test needs it.
+  deps-train) packages=("${main_packages[@]}" "${test_packages[@]}" python3-torch) ;;
   *)
-    echo "usage: bash tools/build.sh [main|test|deps|deps-main|deps-ci]" >&2
+    echo "usage: bash tools/build.sh [main|test|deps|deps-main|deps-ci|deps-train]" >&2
     exit 2
     ;;
 esac
@@ -50,7 +56,7 @@ if ((${#missing[@]})); then
   $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
 fi
 
-case "$mode" in deps|deps-main|deps-ci) exit 0 ;; esac
+case "$mode" in deps|deps-main|deps-ci|deps-train) exit 0 ;; esac
 
 if [ "$mode" = main ]; then
   # The main job builds no tests or benchmarks (nor needs GoogleTest or

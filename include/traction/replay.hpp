@@ -115,6 +115,8 @@ ReplayDef loadReplayFile(const std::string& path, const ReplayLimits& limits = {
 /// folders, data_paths.hpp) or a replay file, as loadLevel takes a level;
 /// throws LoadError listing the bundled replays when the name is none.
 ReplayDef loadReplay(const std::string& name_or_path, const ReplayLimits& limits = {});
+/// The bundled replays' names: a lap of each bundled level.
+std::vector<std::string> bundledReplayNames();
 /// The same from text; relative paths resolve against base_dir.
 ReplayDef loadReplayText(const std::string& text, const std::string& file_label,
                          const std::string& base_dir, const ReplayLimits& limits = {});

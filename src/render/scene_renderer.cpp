@@ -309,8 +309,9 @@ void SceneRenderer::drawMoving(Impl& m, const SceneSnapshot& scene, std::size_t 
                      kPropColor, 1.0f);
     }
     for (std::size_t i = 0; i < scene.cars.size(); ++i) {
-        if (m.game()) drawGameCar(m.frame, scene.cars[i], m.view, carColor(i));
-        else drawCar(m.frame, scene.cars[i], m.view, carColor(i));
+        const Rgb colour = i < m.options.car_colors.size() ? m.options.car_colors[i] : carColor(i);
+        if (m.game()) drawGameCar(m.frame, scene.cars[i], m.view, colour);
+        else drawCar(m.frame, scene.cars[i], m.view, colour);
     }
     m.hud_box = {};
     if (m.options.hud && !scene.cars.empty()) {

@@ -335,6 +335,8 @@ ReplayDef loadReplay(const std::string& name_or_path, const ReplayLimits& limits
                           limits);
 }
 
+std::vector<std::string> bundledReplayNames() { return {"city_lap", "offroad_lap", "snow_lap"}; }
+
 std::string saveReplay(const ReplayDef& r) {
     using ojson = nlohmann::ordered_json;  // keep the keys in the order written
     // Written by hand around nlohmann's dump so that a tape reads one input

@@ -44,6 +44,7 @@ extern const char* const kRunUsage;
 extern const char* const kDiffUsage;
 extern const char* const kAutodriveUsage;
 extern const char* const kLaptimeUsage;
+extern const char* const kGenerateUsage;
 extern const char* const kRaceUsage;
 extern const char* const kValidateUsage;
 extern const char* const kRenderUsage;
@@ -60,6 +61,7 @@ bool hasOption(const Args& args, const char* name);
 bool raceNeedsRenderer(const Args& args);
 /// laptime: --out (racing_line.png).
 bool laptimeNeedsRenderer(const Args& args);
+extern const char* const kNetplayUsage;
 
 /// `traction demo [VEHICLE…]`: gear table, top speeds and stopping distances.
 int demoCommand(const Args& args);
@@ -84,10 +86,11 @@ struct StateOptions {
     bool any() const { return synctest > 0 || !save_state_file.empty() || !resume.empty() || !hashes_file.empty(); }
 };
 /// Plays the replay in WorldConfig::neutral_saves as the options ask;
-/// final_hash is where it ended. 0, or 1 (the sync test diverged, said on
+/// final_hash is where it ended, `played` the ticks it played (from the
+/// resumed tick with --resume). 0, or 1 (the sync test diverged, said on
 /// stderr), or 2 with `error` naming the file.
 int runStateOptions(const std::string& path, const ReplayDef& replay, const StateOptions& options,
-                    std::uint64_t& final_hash, std::string& error);
+                    std::uint64_t& final_hash, std::string& error, std::uint64_t* played = nullptr);
 
 /// `traction autodrive LEVEL --out REPLAY.json …`: the autopilot laps the
 /// level's driving line and the drive is written as a replay.
@@ -96,6 +99,9 @@ int autodriveCommand(const Args& args);
 /// `traction laptime LEVEL [--vehicle V]… [--out DIR]`: the racing line and
 /// the speed plan's predicted lap; exit 2 when the level gives no line.
 int laptimeCommand(const Args& args);
+
+/// `traction generate --seed S [--style S] [--length M] --out FILE`: a level from a seed.
+int generateCommand(const Args& args);
 
 /// `traction race LEVEL [--cars N] [--laps N] …`: a headless race of AI cars,
 /// its results table, replay and summary; exit 1 when a car did not finish.
@@ -128,5 +134,12 @@ int exportTiledCommand(const Args& args);
 
 /// `traction list [levels|vehicles|replays]`: the bundled data by name.
 int listCommand(const Args& args);
+/// `traction netplay host|join ...`: a race over UDP with rollback, headless
+/// (docs/netplay.md); exit 1 on a desync or a failed match, 2 on bad input or a refusal.
+int netplayCommand(const Args& args);
+/// Whether `traction play`'s arguments ask for a network race (--host, --join),
+/// and that race in a window (play_netplay.cpp).
+bool isNetplayPlay(const Args& args);
+int playNetplay(const Args& args);
 
 }  // namespace traction::cli

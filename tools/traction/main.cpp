@@ -40,6 +40,12 @@ int noRenderer(const Args&) {
 const char* const kNoRenderer = "this build has no renderer (TRACTION_BUILD_RENDER=OFF)\n";
 #endif
 #endif
+#ifdef TRACTION_NO_NETPLAY
+int noNetplay(const Args&) {
+    std::fprintf(stderr, "traction netplay: this build has no netplay (TRACTION_BUILD_NETPLAY=OFF)\n");
+    return 2;
+}
+#endif
 #ifdef TRACTION_NO_EDITOR
 #ifndef TRACTION_RENDERER_PROGRAM
 int noEditor(const Args&) {
@@ -66,6 +72,7 @@ const std::vector<Command>& commandTable() {
          autodriveCommand},
         {"laptime", "a level's racing line and the lap the speed plan predicts on it", kLaptimeUsage,
          laptimeCommand, laptimeNeedsRenderer},
+        {"generate", "a new raceable level from a seed (circuit, rally or city)", kGenerateUsage, generateCommand},
         {"race", "a headless race of AI cars: results, replay and summary", kRaceUsage, raceCommand,
          raceNeedsRenderer},
         {"validate", "driving scenarios against reference values, as docs/validation.md", kValidateUsage,
@@ -86,6 +93,11 @@ const std::vector<Command>& commandTable() {
         {"edit", "the level editor (headless with --script)", kEditUsage, editCommand},
 #else
         {"edit", "(not in this build)", "this build has no editor (TRACTION_BUILD_EDITOR=OFF)\n", noEditor},
+#endif
+#ifndef TRACTION_NO_NETPLAY
+        {"netplay", "host or join a race over UDP with rollback (headless)", kNetplayUsage, netplayCommand},
+#else
+        {"netplay", "(not in this build)", "this build has no netplay (TRACTION_BUILD_NETPLAY=OFF)\n", noNetplay},
 #endif
         {"import-tiled", "a Tiled map as a level", kImportTiledUsage, importTiledCommand},
         {"export-tiled", "a level as a Tiled map that import-tiled reads back the same", kExportTiledUsage,

@@ -79,6 +79,7 @@ bool raceNeedsRenderer(const Args& args) {
     return false;
 }
 
+
 namespace {
 
 /// "a,b,c" as its items (an empty item refused).
@@ -93,12 +94,6 @@ std::vector<std::string> commaList(const std::string& flag, const std::string& t
         at = comma + 1;
     }
     return out;
-}
-
-/// A path as the replay writes it: relative to the replay's folder; a bundled
-/// name as it is ("city.json" that is the bundled one too: replayReference).
-std::string replayRef(const std::string& arg, const char* folder, const fs::path& out_dir) {
-    return replayReference(arg, folder, out_dir.string());
 }
 
 }  // namespace
@@ -175,7 +170,7 @@ int raceCommand(const Args& args) {
                 throw UsageError("--vehicles gives " + std::to_string(vehicles.size()) + " vehicles for " +
                                  std::to_string(cfg.cars) + " cars (--cars): one a car");
             for (const std::string& v : vehicles)
-                cfg.vehicles.push_back({replayRef(v, "vehicles", out_dir), std::make_shared<const VehicleDef>(loadVehicle(v))});
+                cfg.vehicles.push_back({replayReference(v, "vehicles", out_dir.string()), std::make_shared<const VehicleDef>(loadVehicle(v))});
         }
         // The level again on a resume: a bundled name as it is, a file by its absolute path.
         const std::string level_bundled = bundledNameFor(level_arg, "");
@@ -183,7 +178,7 @@ int raceCommand(const Args& args) {
             level_bundled.empty() ? fs::absolute(level_arg).lexically_normal().string() : level_bundled;
         try {  // (each vehicle's line: the race's, and one for each other car)
             course = computeCourse(*level, *def);
-            race = std::make_unique<Race>(replayRef(level_arg, "", out_dir), level, replayRef(vehicle, "vehicles", out_dir), def, cfg,
+            race = std::make_unique<Race>(replayReference(level_arg, "", out_dir.string()), level, replayReference(vehicle, "vehicles", out_dir.string()), def, cfg,
                                           course, level_source);
         } catch (const RacingLineError& e) {
             std::fprintf(stderr, "traction race: %s: no racing line: %s\n", level_arg.c_str(), e.what());
