@@ -12,7 +12,7 @@ set(files
   editor/editor_overview.png editor/editor_drive.png
   race/frame_000000.png race/frame_001800.png race/overview.png
   race/race_leader.mp4 race/race_split.mp4 race/race_overview.mp4
-  race/leader_frames/frame_000600.png
+  race/leader_frames/frame_000600.png race/split_frames/frame_001200.png
   race_snow/race_snow_chase.mp4 hero.webp
   readme_play.png)
 # Posters go with their videos, not on their own.
@@ -77,12 +77,17 @@ foreach(mark "<nav>" "<h2 id=\"races\">" "<h2 id=\"frames\">" "<h2 id=\"levels\"
   set(at_last ${at})
 endforeach()
 foreach(sentence "A lap of the city by the autopilot" "The city: six walled blocks"
-                 "in the game look.")
+                 "in the game look." "<h3>race/leader_frames</h3><p class=\"what\">The same race as the leader camera"
+                 "<h3>race/split_frames</h3><p class=\"what\">The same race split 2x2")
   string(FIND "${page}" "${sentence}" at)
   if(at EQUAL -1)
     message(FATAL_ERROR "no \"${sentence}\" on the page:\n${page}")
   endif()
 endforeach()
+# Every folder the main job writes has its own sentence (none falls back to "The run NAME.").
+if(page MATCHES "<p class=\"what\">The run ")
+  message(FATAL_ERROR "a folder without its sentence:\n${page}")
+endif()
 # A kind of file without a caption: an error naming it, and no page left half written.
 file(REMOVE "${dir}/index.html")
 file(WRITE "${dir}/race/mystery.png" "x")

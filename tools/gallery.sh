@@ -12,9 +12,13 @@ set -euo pipefail
 dir=${1:?usage: tools/gallery.sh DIR}
 cd "$dir"
 
-# scenario FOLDER: what the run or level in that folder is (a sentence).
+# scenario FOLDER: what the run or level in that folder is (a sentence);
+# FOLDER as under DIR (race/leader_frames).
 scenario() {
   case "$1" in
+    */leader_frames) echo "The same race as the leader camera follows whoever leads, closer in, in the game look: a frame every 10 s." ;;
+    */split_frames) echo "The same race split 2x2, a quarter for each car, in the game look: a frame every 20 s." ;;
+    */*) scenario "$(basename "$1")" ;;
     city) echo "The city: six walled blocks, streets of asphalt and concrete, a cobbled stretch, puddles." ;;
     offroad) echo "The off-road course: a dirt track through grass and forest, a gravel straight, mud pits." ;;
     snow) echo "The frozen lake: packed snow round a forest, powder off the track, an ice sheet to cross straight." ;;
@@ -125,9 +129,9 @@ page=index.html.tmp
         heading_done=1
       fi
       d=$(dirname "$f")
-      if [ "$d" != "$folder" ] && [ "$want" != editor ] && [ "$want" != other ]; then
+      if [ "$d" != "$folder" ] && [ "$d" != . ] && [ "$want" != editor ] && [ "$want" != other ]; then
         folder=$d
-        echo "<h3>$(basename "$d")</h3><p class=\"what\">$(scenario "$(basename "$d")")</p>"
+        echo "<h3>$d</h3><p class=\"what\">$(scenario "$d")</p>"
       fi
       if ! c=$(caption "$f"); then
         echo "tools/gallery.sh: $dir/$f: no caption for this kind of file (add one to tools/gallery.sh)" >&2

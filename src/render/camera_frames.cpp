@@ -4,6 +4,7 @@
 #include <array>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -206,17 +207,62 @@ struct CameraFrames::Impl {
         int w = Canvas::textWidth(title, big);
         for (const std::string& r : result_rows) w = std::max(w, Canvas::textWidth(r, s) + swatch + pad);
         const int h = Canvas::textHeight(big) + pad + static_cast<int>(result_rows.size()) * line;
-        const RectI card{(f.width() - w) / 2 - pad, (f.height() - h) / 2 - pad, w + 2 * pad, h + 2 * pad};
-        f.fillRect(card, Rgba{0, 0, 0, 200});
+        // Clear of the HUDs and the panel; else clear of the HUDs, over the
+        // panel (the card says what it says, and more); else in the middle.
+        std::optional<RectI> place = resultsCardBox(w + 2 * pad, h + 2 * pad, pad, false);
+        if (!place) place = resultsCardBox(w + 2 * pad, h + 2 * pad, pad, true);
+        const RectI card = place.value_or(
+            RectI{(f.width() - w) / 2 - pad, (f.height() - h) / 2 - pad, w + 2 * pad, h + 2 * pad});
+        f.fillRect(card, Rgba{0, 0, 0, 225});
         f.text(card.x + pad, card.y + pad, title, Rgba{255, 255, 255}, big);
         for (std::size_t k = 0; k < result_rows.size(); ++k) {
             const int y = card.y + pad + Canvas::textHeight(big) + pad + static_cast<int>(k) * line;
             f.fillRect({card.x + pad, y, swatch, 7 * s}, Rgba{carColor(order[k])});
             f.text(card.x + pad + swatch + pad, y, result_rows[k], Rgba{255, 255, 255}, s);
         }
-        // The card is what the frame shows now: it covers the HUDs and the panel on purpose.
-        overlays.clear();
+        // What the card covers is no longer shown: the panel it took the place
+        // of, or (no place clear of the HUDs) everything.
+        overlays.erase(std::remove_if(overlays.begin(), overlays.end(),
+                                      [&](const Overlay& o) {
+                                          return o.kind == Overlay::Kind::Panel && boxesMeet(o.box, card);
+                                      }),
+                       overlays.end());
+        if (!place) overlays.clear();
         overlays.push_back({Overlay::Kind::Results, card});
+    }
+
+    static bool boxesMeet(const RectI& a, const RectI& b) {
+        return a.x < b.x + b.w && b.x < a.x + a.w && a.y < b.y + b.h && b.y < a.y + a.h;
+    }
+
+    // The results card's place, w x h px: the place nearest the middle of the
+    // frame that is clear of every HUD and (unless `huds_only`) the panel,
+    // `gap` px from them (a split's four HUDs sit across the middle: the card
+    // goes under the lower quarters' HUDs); none if there is none.
+    std::optional<RectI> resultsCardBox(int w, int h, int gap, bool huds_only) {
+        const Canvas& f = frame();
+        const int cx = (f.width() - w) / 2, cy = (f.height() - h) / 2;
+        std::vector<int> xs{cx}, ys{cy};
+        const auto in_the_way = [&](const Overlay& o) { return !huds_only || o.kind == Overlay::Kind::Hud; };
+        for (const Overlay& o : overlays) {
+            if (!in_the_way(o)) continue;
+            xs.push_back(o.box.x + o.box.w + gap);
+            xs.push_back(o.box.x - gap - w);
+            ys.push_back(o.box.y + o.box.h + gap);
+            ys.push_back(o.box.y - gap - h);
+        }
+        std::optional<RectI> best;
+        const auto off = [&](const RectI& c) { return std::abs(c.x - cx) + std::abs(c.y - cy); };
+        for (const int x : xs)
+            for (const int y : ys) {
+                const RectI c{x, y, w, h};
+                if (x < 0 || y < 0 || x + w > f.width() || y + h > f.height()) continue;
+                if (std::any_of(overlays.begin(), overlays.end(),
+                                [&](const Overlay& o) { return in_the_way(o) && boxesMeet(o.box, c); }))
+                    continue;
+                if (!best || off(c) < off(*best)) best = c;
+            }
+        return best;
     }
 };
 

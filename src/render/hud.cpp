@@ -49,17 +49,22 @@ RectI drawHud(Canvas& canvas, const CarSnapshot& car, std::size_t car_index, dou
     }
 
     const int big = 2 * scale;
-    const int width = std::max({Canvas::textWidth(head, scale), Canvas::textWidth(speed, big),
+    // The head: a swatch of the car's colour, then its name and the time in
+    // white (the name in the car's own colour was hard to read: blue on black).
+    const int swatch = 6 * scale, head_x = swatch + 3 * scale;
+    const int width = std::max({head_x + Canvas::textWidth(head, scale), Canvas::textWidth(speed, big),
                                 Canvas::textWidth(engine, scale), Canvas::textWidth(wheels[0], scale),
                                 Canvas::textWidth(wheels[1], scale)});
     const int bar_h = 4 * scale;
     const int height = hudContentHeight(scale);
     const RectI box{pad, pad, width + 2 * pad, height + 2 * pad};
-    canvas.fillRect(box, Rgba{0, 0, 0, 150});
+    // Dark enough that the ground's light props do not show through the text.
+    canvas.fillRect(box, Rgba{0, 0, 0, 190});
 
     int y = 2 * pad;
     const int x = 2 * pad;
-    canvas.text(x, y, head, Rgba{carColor(car_index)}, scale);
+    canvas.fillRect({x, y, swatch, 7 * scale}, Rgba{carColor(car_index)});
+    canvas.text(x + head_x, y, head, text, scale);
     y += line;
     canvas.text(x, y, speed, text, big);
     y += 9 * big;

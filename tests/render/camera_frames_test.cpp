@@ -332,6 +332,28 @@ TEST(Cameras, NoPanelCoversAHudOrAnotherPanelInAnyCamera) {
                                       static_cast<int>(std::fabs(b.x - a.x)), static_cast<int>(std::fabs(b.y - a.y))};
                     EXPECT_FALSE(intersects(drawn, boxes.back().box)) << "the level under the panel";
                 }
+                // The results card over the last frame: clear of every HUD
+                // (issue 38: in the split it covered car 4's HUD), and of the
+                // panel but where there is no room (8 cars at 640x360 split:
+                // then over the panel, which it stands for); inside the frame.
+                const std::vector<CameraFrames::Overlay> before = boxes;
+                frames.drawResults();
+                const auto& after = frames.overlays();
+                const bool over_the_panel = cars == 8 && w == 640 && cam == CameraMode::Split;
+                ASSERT_EQ(after.size(), before.size() + (over_the_panel ? 0 : 1)) << [&] {
+                    std::string m = "the card over the HUDs or the panel: card " + std::to_string(after.back().box.w) +
+                                    "x" + std::to_string(after.back().box.h) + "; boxes";
+                    for (const CameraFrames::Overlay& b : before)
+                        m += " " + std::to_string(b.box.x) + "," + std::to_string(b.box.y) + " " +
+                             std::to_string(b.box.w) + "x" + std::to_string(b.box.h);
+                    return m;
+                }();
+                const RectI card = after.back().box;
+                EXPECT_EQ(after.back().kind, CameraFrames::Overlay::Kind::Results);
+                EXPECT_TRUE(card.x >= 0 && card.y >= 0 && card.x + card.w <= w && card.y + card.h <= h);
+                for (const CameraFrames::Overlay& b : before)
+                    if (b.kind == CameraFrames::Overlay::Kind::Hud || !over_the_panel)
+                        EXPECT_FALSE(intersects(card, b.box));
             }
     }
 }
@@ -367,8 +389,9 @@ TEST(Cameras, ARaceEndsOnItsResultsCard) {
         // The panel said the same order, finished.
         EXPECT_EQ(frames.panelRows()[k], std::to_string(k + 1) + "  CAR " + std::to_string(c.car + 1) + "  FIN");
     }
-    ASSERT_EQ(frames.overlays().size(), 1u);
-    EXPECT_EQ(frames.overlays().front().kind, CameraFrames::Overlay::Kind::Results);
+    // Beside the HUD and the panel, not over them.
+    ASSERT_EQ(frames.overlays().size(), 3u);
+    EXPECT_EQ(frames.overlays().back().kind, CameraFrames::Overlay::Kind::Results);
 }
 
 }  // namespace

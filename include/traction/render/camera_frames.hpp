@@ -58,7 +58,10 @@ public:
     /// Draws `scene` (a tick's, or one interpolated between two) into frame().
     void draw(const SceneSnapshot& scene);
     /// The results card over the frame last drawn: every car's position,
-    /// number, finishing time and gap (or laps done), as the standings end.
+    /// number, finishing time and gap (or laps done), as the standings end;
+    /// clear of the HUDs and the panel where the frame has room for it, else
+    /// clear of the HUDs over the panel (which it stands for); overlays() then
+    /// lists what is still shown with it last (it alone if no place was clear).
     void drawResults();
     const Canvas& frame() const;
 
