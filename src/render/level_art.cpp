@@ -248,8 +248,21 @@ void drawSlopeArrows(Canvas& canvas, const LevelDef& level, const View& view, in
         canvas.fillConvex(head, 3, ink);
         char buf[32];
         std::snprintf(buf, sizeof buf, "%.0f°", r.slope.grade_deg);
-        const PointF at = view.toScreen(c + l * (0.3 * len));
-        canvas.text(static_cast<int>(at.x), static_cast<int>(at.y), buf, Rgba{255, 255, 255}, s);
+        // On a plate, as the other labels (white text alone vanished on snow and
+        // gravel), beside the arrow on the side of `l`: its near edge 0.3 len
+        // from the shaft, past the head's 0.2 len.
+        const PointF mid = view.toScreen(c), side = view.toScreen(c + l * (0.3 * len));
+        const int tw = Canvas::textWidth(buf, s), th = Canvas::textHeight(s), m = 2 * s;
+        const float dx = side.x - mid.x, dy = side.y - mid.y;
+        int x = static_cast<int>(side.x), y = static_cast<int>(side.y);
+        if (std::fabs(dx) >= std::fabs(dy)) {
+            x = dx < 0 ? x - m - tw : x + m;
+            y -= th / 2;
+        } else {
+            x -= tw / 2;
+            y = dy < 0 ? y - m - th : y + m;
+        }
+        drawPlatedLabel(canvas, x, y, buf, s, Rgba{255, 255, 255});
     }
 }
 
