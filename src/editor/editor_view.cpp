@@ -217,6 +217,8 @@ void Editor::Impl::drawOverlays() {
     }
 
     if (lap) drawLap();
+    if (test_run) drawRun(race_frames.seconds());
+    else if (watching) drawRun(watch_s);
     drawDirections();
 
     // What the check finds wrong, in red.
@@ -228,13 +230,28 @@ void Editor::Impl::drawOverlays() {
     // The object under the cursor (select tool, nothing dragged).
     if (tool == Tool::Select && drag.kind == DragKind::None && mouse_x >= 0)
         if (auto ref = pickObject(level, toWorld(mouse_x, mouse_y), pickTolerance()))
-            if (std::find(selection.begin(), selection.end(), *ref) == selection.end())
-                outline(c, view, level, *ref, kHoverColor, 1.5f);
+            if (!inSelection(*ref)) outline(c, view, level, *ref, kHoverColor, 1.5f);
 
-    for (const ObjectRef& ref : selection)
-        if (exists(level, ref)) outline(c, view, level, ref, kSelectColor, 2.0f);
+    // The selection, a track whole: every part of a selected track (both
+    // halves of its ring, its walls, checkpoints, spawns and line) outlined,
+    // its handles once (issue 35: only the half-ring clicked showed).
+    std::vector<ObjectRef> shown, with_handles;
+    std::vector<int> tracks_shown;
+    for (const ObjectRef& ref : selection) {
+        if (!exists(level, ref)) continue;
+        const int id = madeBy(level, ref);
+        if (id && std::find(tracks_shown.begin(), tracks_shown.end(), id) != tracks_shown.end()) continue;
+        with_handles.push_back(ref);
+        if (!id) {
+            shown.push_back(ref);
+            continue;
+        }
+        tracks_shown.push_back(id);
+        for (const ObjectRef& part : trackObjects(level, id)) shown.push_back(part);
+    }
+    for (const ObjectRef& ref : shown) outline(c, view, level, ref, kSelectColor, 2.0f);
     if (selection.size() <= 16)
-        for (const ObjectRef& ref : selection) {
+        for (const ObjectRef& ref : with_handles) {
             const auto hs = handlesOf(level, ref, knobDistance());
             for (const Handle& h : hs) {
                 if (h.kind == HandleKind::RectRotate || h.kind == HandleKind::SpawnHeading || h.kind == HandleKind::SlopeArrow) {
@@ -333,6 +350,22 @@ void Editor::Impl::drawDirections() {
         c.line(p, tip, 2.0f, kArrow);
         c.line(tip, {tip.x - ux * 6.0f - uy * 4.0f, tip.y - uy * 6.0f + ux * 4.0f}, 2.0f, kArrow);
         c.line(tip, {tip.x - ux * 6.0f + uy * 4.0f, tip.y - uy * 6.0f - ux * 4.0f}, 2.0f, kArrow);
+    }
+}
+
+void Editor::Impl::drawRun(double t) {
+    // Each car where the run has it now: a dot with a nose along its
+    // heading, car 1 (the first on the grid) yellow, the others orange.
+    render::Canvas& c = *frame;
+    const std::size_t n = race_frames.frames();
+    if (n == 0) return;
+    for (int k = 0; k < race_frames.cars; ++k) {
+        const RaceFrames::Pose pose = race_frames.at(k, t);
+        const PointF p = view.toScreen({pose.x, pose.y});
+        const PointF nose = view.toScreen({pose.x + 2.0 * std::cos(pose.heading), pose.y + 2.0 * std::sin(pose.heading)});
+        const Rgba colour = k == 0 ? Rgba{255, 200, 60} : Rgba{255, 90, 40};
+        c.fillCircle(p, 4.0f, colour);
+        c.line(p, nose, 2.0f, colour);
     }
 }
 

@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "traction/race/standings.hpp"
 #include "traction/render/palette.hpp"
 #include "traction/render/scene_renderer.hpp"
 
@@ -36,8 +37,9 @@ struct CameraFrames::Impl {
     // One renderer, or the split's four (each a quarter's size).
     std::vector<std::unique_ptr<SceneRenderer>> renderers;
     std::array<RectI, 4> quarters{};
-    std::vector<std::size_t> order;
-    std::vector<int> laps;  // by car, after the last tick
+    race::Standings standings;               // the race's (traction::race), after the last tick
+    std::vector<std::size_t> order;          // standings' order, the leader first
+    std::vector<int> laps;                   // by car, after the last tick
     std::vector<std::uint64_t> finished_at;  // by car: the tick it did the race's laps (0: not yet)
     std::optional<std::size_t> followed;     // the leader camera's car
     std::size_t challenger = 0;              // leading, not yet followed ...
@@ -63,7 +65,9 @@ struct CameraFrames::Impl {
     }
 
     Impl(std::shared_ptr<const LevelDef> lv, CameraFramesOptions o)
-        : level(std::move(lv)), options(std::move(o)) {}
+        : level(std::move(lv)), options(std::move(o)),
+          standings(level, race::StandingsConfig{std::max(0, options.race_laps)},
+                    options.racing_line.size() >= 3 ? options.racing_line : std::vector<Vec2>{}) {}
 
     bool split() const { return options.camera == CameraMode::Split; }
     bool panel() const { return options.race_panel && !level->checkpoints.empty(); }
@@ -89,42 +93,18 @@ struct CameraFrames::Impl {
         return Canvas::textWidth(widest, s) + 6 * s + 3 * 4 * s;  // text, swatch, padding
     }
 
+    // The race's standings (traction::race): the order, the laps, the finishes.
     void rank(const World& world) {
         dt = world.dt();
-        const std::vector<VehicleId>& ids = world.vehicles();
-        order.resize(ids.size());
-        laps.resize(ids.size());
-        for (std::size_t i = 0; i < ids.size(); ++i) {
-            order[i] = i;
-            laps[i] = world.progress(ids[i]).laps;
+        standings.update(world);
+        order = standings.order();
+        const std::vector<race::CarStanding>& cars = standings.cars();
+        laps.resize(cars.size());
+        finished_at.assign(cars.size(), 0);
+        for (std::size_t i = 0; i < cars.size(); ++i) {
+            laps[i] = cars[i].laps;
+            if (cars[i].finished) finished_at[i] = std::max<std::uint64_t>(1, cars[i].finish_tick);
         }
-        const auto& cps = level->checkpoints;
-        if (cps.empty()) return;
-        // Checkpoints passed (a lap passes them all), then the nearer the next one the better.
-        std::vector<long> passed(ids.size());
-        std::vector<double> to_next(ids.size());
-        for (std::size_t i = 0; i < ids.size(); ++i) {
-            const RaceProgress& p = world.progress(ids[i]);
-            passed[i] = static_cast<long>(p.laps) * static_cast<long>(cps.size()) + p.next_checkpoint;
-            const LevelCheckpoint& cp = cps[static_cast<std::size_t>(p.next_checkpoint) % cps.size()];
-            to_next[i] = (world.state(ids[i]).position - (cp.a + cp.b) * 0.5).length();
-        }
-        // A finisher stays where it finished: its checkpoints passed stop at
-        // the race's laps (the World goes on counting as it rolls on).
-        if (options.race_laps > 0)
-            for (std::size_t i = 0; i < ids.size(); ++i)
-                if (laps[i] >= options.race_laps) {
-                    if (finished_at.size() < ids.size()) finished_at.assign(ids.size(), 0);
-                    if (finished_at[i] == 0) finished_at[i] = world.tick();
-                    passed[i] = static_cast<long>(options.race_laps) * static_cast<long>(cps.size());
-                }
-        std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-            const bool fa = !finished_at.empty() && finished_at[a] > 0, fb = !finished_at.empty() && finished_at[b] > 0;
-            if (fa != fb) return fa;
-            if (fa) return finished_at[a] < finished_at[b];
-            if (passed[a] != passed[b]) return passed[a] > passed[b];
-            return to_next[a] < to_next[b];
-        });
     }
 
     Canvas& frame() { return split_frame ? *split_frame : renderers.front()->frame(); }
@@ -369,6 +349,7 @@ const std::vector<std::string>& CameraFrames::resultRows() const { return impl_-
 
 const Canvas& CameraFrames::frame() const { return impl_->frame(); }
 const std::vector<std::size_t>& CameraFrames::order() const { return impl_->order; }
+const race::Standings& CameraFrames::standings() const { return impl_->standings; }
 std::size_t CameraFrames::followedLeader() const { return impl_->followed.value_or(0); }
 RectI CameraFrames::quarter(int q) const { return impl_->quarters.at(static_cast<std::size_t>(q)); }
 const View& CameraFrames::view(int quarter) const {

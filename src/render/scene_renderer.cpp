@@ -32,6 +32,12 @@ constexpr double kMaxTopBand = 0.5;
 constexpr double kLookAheadS = 0.6;
 // The chase camera turns this far towards the car's heading each frame (of what is left).
 constexpr double kChaseFollow = 0.2;
+// A car in the air (docs/rendering.md): 6 % larger a metre up, its shadow
+// 0.6 m a metre to the south-east (a sun from the north-west, high), a
+// third dark.
+constexpr double kShadowGrow = 0.06;
+constexpr double kShadowSlant = 0.6;
+constexpr Rgba kShadow{0, 0, 0, 90};
 constexpr double kHalfTurn = 0.5 * physics::kPi;  // rad: heading 0 (east) points up the screen
 
 Aabb grown(Aabb b, double m) {
@@ -64,13 +70,13 @@ namespace {
 }  // namespace
 
 struct SceneRenderer::Impl {
-    struct Mark {
-        Vec2 a, b;
-        double width_m = 0.28;
-        double time_s = 0.0;  // when it was laid
-    };
+    using Mark = SkidMark;
 
     std::shared_ptr<const LevelDef> level;
+    // The level as drawn: the level itself, or a copy in the surfaces'
+    // colours a scene had (setSurface), and those colours.
+    std::shared_ptr<const LevelDef> drawn;
+    std::vector<Rgb> drawn_colors;
     SceneOptions options;
     Canvas frame;
     Aabb box;  // the level and its margin, m
@@ -81,9 +87,19 @@ struct SceneRenderer::Impl {
     View cache_view;
     std::optional<double> chase_angle;  // the chase camera's angle now, rad
 
-    std::vector<Mark> marks;
+    std::vector<Mark> marks;   // oldest first: marks[0, baked) are in the cache (the flat look)
+    std::size_t baked = 0;
     std::size_t first_live_mark = 0;  // the game look: marks before this one have faded
-    std::vector<std::optional<std::array<Vec2, 4>>> last_tyres;  // per car, where each tyre was last
+    using Tyres = std::vector<std::optional<std::array<Vec2, 4>>>;
+    Tyres last_tyres;          // per car, where each tyre was last
+    // After each of the last kSkidMarkRollbackTicks ticks, last_tyres (a
+    // ring by tick), for a rollback to put back.
+    struct Kept {
+        std::uint64_t tick_plus_1 = 0;  // 0: none
+        Tyres tyres;
+    };
+    std::vector<Kept> kept = std::vector<Kept>(kSkidMarkRollbackTicks);
+    std::optional<std::uint64_t> last_tick;  // of the last addSkidMarks
     View view;
     RectI hud_box{};
 
@@ -103,10 +119,10 @@ struct SceneRenderer::Impl {
         cache.emplace(w, h, ground);
         cache_view.top_left = {box.min.x, box.max.y};
         cache_view.pixels_per_metre = want;
-        drawLevel(*cache, *level, cache_view, art());
+        drawLevel(*cache, *drawn, cache_view, art());
         drawRacingLine(*cache, cache_view);
         if (!game())
-            for (const Mark& m : marks) drawMark(m);
+            for (std::size_t i = 0; i < baked; ++i) drawMark(marks[i]);
     }
 
     bool game() const { return options.look == Look::Game; }
@@ -118,6 +134,9 @@ struct SceneRenderer::Impl {
 
     // The game look's marks, drawn every frame, fading with their age.
     void drawLiveMarks(const View& v, double now_s) {
+        first_live_mark = std::min(first_live_mark, marks.size());
+        // A rollback turns the clock back: marks just faded may show again.
+        while (first_live_mark > 0 && now_s - marks[first_live_mark - 1].time_s <= kSkidMarkLifeS) --first_live_mark;
         while (first_live_mark < marks.size() && now_s - marks[first_live_mark].time_s > kSkidMarkLifeS)
             ++first_live_mark;
         const Vec2 c = v.toWorld(0.5 * frame.width(), 0.5 * frame.height());
@@ -133,6 +152,31 @@ struct SceneRenderer::Impl {
         }
     }
 
+    // The background's colour beyond the level: its default surface's,
+    // out of play when a wall goes round it.
+    void groundColor() {
+        ground = drawn->surfaces.at(static_cast<std::size_t>(drawn->default_surface)).color;
+        if (playLoop(*drawn) >= 0) ground = outOfPlay(ground);
+    }
+
+    // The surfaces in the scene's colours: a change (rain, or the rain
+    // gone) redraws the background in them.
+    void useColors(const std::vector<Rgb>& colors) {
+        if (colors.empty() || colors.size() != level->surfaces.size() || colors == drawn_colors) return;
+        drawn_colors = colors;
+        bool own = true;
+        for (std::size_t i = 0; i < colors.size(); ++i) own = own && colors[i] == level->surfaces[i].color;
+        if (own) {
+            drawn = level;
+        } else {
+            auto copy = std::make_shared<LevelDef>(*level);
+            for (std::size_t i = 0; i < colors.size(); ++i) copy->surfaces[i].color = colors[i];
+            drawn = std::move(copy);
+        }
+        groundColor();
+        cache.reset();
+    }
+
     // The racing line, if one was given: 0.5 m wide, at least 2 px.
     void drawRacingLine(Canvas& canvas, const View& v) const {
         if (options.racing_line.size() < 2) return;
@@ -142,9 +186,32 @@ struct SceneRenderer::Impl {
         canvas.polyline(pts, std::max(2.0f, v.toPixels(0.5)), kRacingLineColor, true);
     }
 
-    void drawMark(const Mark& m) {
-        const float w = std::max(1.5f, cache_view.toPixels(m.width_m));
-        cache->line(cache_view.toScreen(m.a), cache_view.toScreen(m.b), w, kSkidColor);
+    void drawMark(const Mark& m) { drawMarkOn(*cache, cache_view, m); }
+    static void drawMarkOn(Canvas& canvas, const View& v, const Mark& m) {
+        canvas.line(v.toScreen(m.a), v.toScreen(m.b), std::max(1.5f, v.toPixels(m.width_m)), kSkidColor);
+    }
+
+    // A scene of tick `tick` after the last one of `last_tick`: a tick not
+    // after it is a rollback to it, and what was laid from it on goes.
+    void rollBackTo(std::uint64_t tick) {
+        std::size_t keep = marks.size();
+        while (keep > 0 && marks[keep - 1].tick >= tick) --keep;
+        if (keep < baked) {  // into the cache (the flat look): redrawn without them
+            baked = keep;
+            if (!game()) cache.reset();
+        }
+        marks.resize(keep);
+        // The tyres' places after the tick before, if kept (else afresh).
+        const Kept* before = nullptr;
+        if (tick > 0) {
+            const Kept& k = kept[(tick - 1) % kSkidMarkRollbackTicks];
+            if (k.tick_plus_1 == tick) before = &k;
+        }
+        if (before) last_tyres = before->tyres;
+        else last_tyres.clear();
+        // What was kept of that tick and later is of the run taken back.
+        for (Kept& k : kept)
+            if (k.tick_plus_1 > tick) k.tick_plus_1 = 0;
     }
 
     // Copies the part of the background in `view` onto the frame.
@@ -173,9 +240,10 @@ SceneRenderer::SceneRenderer(std::shared_ptr<const LevelDef> level, SceneOptions
     impl_ = std::make_unique<Impl>(std::move(level), options);
     Impl& m = *impl_;
     m.box = grown(levelBounds(*m.level), kMargin);
-    m.ground = m.level->surfaces.at(static_cast<std::size_t>(m.level->default_surface)).color;
+    m.drawn = m.level;
+    for (const SurfaceDef& s : m.level->surfaces) m.drawn_colors.push_back(s.color);
     // Beyond the cached background is beyond the level: out of play, when it has a wall round it.
-    if (playLoop(*m.level) >= 0) m.ground = outOfPlay(m.ground);
+    m.groundColor();
     for (std::size_t i = 0; i < m.level->obstacles.size(); ++i)
         if (m.level->obstacles[i].mass_kg > 0.0) m.props.push_back(i);
 }
@@ -185,6 +253,8 @@ SceneRenderer::~SceneRenderer() = default;
 void SceneRenderer::addSkidMarks(const SceneSnapshot& now) {
     Impl& m = *impl_;
     if (!m.options.skid_marks) return;
+    if (m.last_tick && now.tick <= *m.last_tick) m.rollBackTo(now.tick);
+    m.last_tick = now.tick;
     m.last_tyres.resize(now.cars.size());
     for (std::size_t i = 0; i < now.cars.size(); ++i) {
         const CarSnapshot& car = now.cars[i];
@@ -202,23 +272,33 @@ void SceneRenderer::addSkidMarks(const SceneSnapshot& now) {
                 continue;
             }
             if (step < kMarkMinStep) continue;
-            const Impl::Mark mark{last[k], t.position, car.tyre_width_m, now.time_s};
-            m.marks.push_back(mark);
-            if (m.cache && !m.game()) m.drawMark(mark);
+            m.marks.push_back({last[k], t.position, car.tyre_width_m, now.tick, now.time_s});
             last[k] = t.position;
         }
     }
+    // Marks older than a rollback goes back are for good: into the cache.
+    while (m.baked < m.marks.size() && m.marks[m.baked].tick + kSkidMarkRollbackTicks <= now.tick) {
+        if (m.cache && !m.game()) m.drawMark(m.marks[m.baked]);
+        ++m.baked;
+    }
+    Impl::Kept& k = m.kept[now.tick % kSkidMarkRollbackTicks];
+    k.tick_plus_1 = now.tick + 1;
+    k.tyres = m.last_tyres;  // (the ring's vectors keep their room: no allocation once warm)
 }
 
 void SceneRenderer::clearSkidMarks() {
     Impl& m = *impl_;
     m.marks.clear();
+    m.baked = 0;
     m.first_live_mark = 0;
     m.last_tyres.clear();
+    for (Impl::Kept& k : m.kept) k.tick_plus_1 = 0;
+    m.last_tick.reset();
     m.cache.reset();  // rebuilt without them at the next frame
 }
 
 std::size_t SceneRenderer::skidMarkCount() const { return impl_->marks.size(); }
+const std::vector<SkidMark>& SceneRenderer::skidMarks() const { return impl_->marks; }
 
 View SceneRenderer::cameraView(const SceneSnapshot& scene, CameraMode camera, std::size_t focus) const {
     const Impl& m = *impl_;
@@ -264,6 +344,7 @@ void SceneRenderer::draw(const SceneSnapshot& scene, CameraMode camera, std::siz
     } else {
         m.chase_angle.reset();
     }
+    m.useColors(scene.surface_colors);
     m.view = cameraView(scene, camera, focus);
     if (m.view.turned() && m.game()) {
         // The textured ground is dear to draw: the north-up cache, turned.
@@ -275,7 +356,7 @@ void SceneRenderer::draw(const SceneSnapshot& scene, CameraMode camera, std::siz
     if (m.view.turned()) {
         // A turned view cannot copy the north-up cache: the level is drawn
         // for the frame, and the skid marks over it.
-        drawLevel(m.frame, *m.level, m.view, LevelArtOptions{});
+        drawLevel(m.frame, *m.drawn, m.view, LevelArtOptions{});
         m.drawRacingLine(m.frame, m.view);
         const Vec2 c = m.view.toWorld(0.5 * m.frame.width(), 0.5 * m.frame.height());
         const double reach = std::hypot(m.frame.width(), m.frame.height()) / m.view.pixels_per_metre;
@@ -297,6 +378,10 @@ void SceneRenderer::draw(const SceneSnapshot& scene, CameraMode camera, std::siz
                             std::round((m.cache_view.top_left.y - m.view.top_left.y) * ppm) / ppm;
     }
     m.blitBackground();
+    // The marks a rollback may still take back, over the background.
+    // (The game look draws its fading marks in drawMoving.)
+    if (!m.game())
+        for (std::size_t i = m.baked; i < m.marks.size(); ++i) Impl::drawMarkOn(m.frame, m.view, m.marks[i]);
     drawMoving(m, scene, focus);
 }
 
@@ -329,7 +414,12 @@ RectI SceneRenderer::hudBox() const { return impl_->hud_box; }
 void drawCar(Canvas& canvas, const CarSnapshot& car, const View& view, Rgb body) {
     const Vec2 f{std::cos(car.heading_rad), std::sin(car.heading_rad)};
     const Vec2 l{-f.y, f.x};
-    const Vec2 c = car.position + f * car.body_offset_m;
+    // In the air (off a ramp) the car is drawn nearer the eye, kShadowGrow
+    // larger a metre up, and its shadow falls kShadowSlant m a metre to the
+    // south-east of it, on the ground where it will land.
+    const double h = std::max(0.0, car.height_m);
+    const double grow = 1.0 + kShadowGrow * h;
+    const Vec2 c0 = car.position + f * car.body_offset_m;
     auto quad = [&](Vec2 center, Vec2 fwd, Vec2 left, double along0, double along1, double half_w, Rgba color) {
         const PointF q[4] = {view.toScreen(center + fwd * along0 + left * half_w),
                              view.toScreen(center + fwd * along1 + left * half_w),
@@ -338,19 +428,23 @@ void drawCar(Canvas& canvas, const CarSnapshot& car, const View& view, Rgb body)
         canvas.fillConvex(q, 4, color);
     };
     const double hl = 0.5 * car.length_m, hw = 0.5 * car.width_m;
-    quad(c, f, l, -hl, hl, hw, body);
+    if (h > 0.0) quad(c0 + Vec2{kShadowSlant * h, -kShadowSlant * h}, f, l, -hl, hl, hw, kShadow);
+    const Vec2 c = c0;
+    const double shl = hl * grow, shw = hw * grow;
+    quad(c, f, l, -shl, shl, shw, body);
     // Windscreen and rear window, so the heading reads at a glance; clear of
     // the centre of mass, which shows the body colour.
     const Rgb glass{static_cast<std::uint8_t>(body.r / 3), static_cast<std::uint8_t>(body.g / 3),
                     static_cast<std::uint8_t>(body.b / 3 + 30)};
-    quad(c, f, l, 0.18 * car.length_m, 0.32 * car.length_m, 0.4 * car.width_m, glass);
-    quad(c, f, l, -0.42 * car.length_m, -0.34 * car.length_m, 0.38 * car.width_m, glass);
+    quad(c, f, l, 0.18 * grow * car.length_m, 0.32 * grow * car.length_m, 0.4 * grow * car.width_m, glass);
+    quad(c, f, l, -0.42 * grow * car.length_m, -0.34 * grow * car.length_m, 0.38 * grow * car.width_m, glass);
     // Tyres on top (they sit under the body, but their angles are the point).
     for (const TyreSnapshot& t : car.tyres) {
         const Vec2 tf{std::cos(t.angle_rad), std::sin(t.angle_rad)};
         const Vec2 tl{-tf.y, tf.x};
-        const double half_w = std::max(0.5 * car.tyre_width_m, 0.5 / view.pixels_per_metre);
-        quad(t.position, tf, tl, -0.5 * car.tyre_length_m, 0.5 * car.tyre_length_m, half_w, kTyreColor);
+        const double half_w = std::max(0.5 * grow * car.tyre_width_m, 0.5 / view.pixels_per_metre);
+        const Vec2 at = car.position + (t.position - car.position) * grow;
+        quad(at, tf, tl, -0.5 * grow * car.tyre_length_m, 0.5 * grow * car.tyre_length_m, half_w, kTyreColor);
     }
 }
 

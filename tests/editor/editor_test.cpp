@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -16,10 +17,15 @@
 #include <sstream>
 
 #include "traction/editor/editor.hpp"
+#include "traction/editor/level_checks.hpp"
 #include "traction/editor/level_edits.hpp"
 #include "traction/editor/level_background.hpp"
 #include "traction/editor/level_measure.hpp"
 #include "traction/editor/level_tracks.hpp"
+#include "traction/race.hpp"
+#include "traction/racing_line.hpp"
+#include "traction/vehicle_io.hpp"
+#include "test_run.hpp"
 #include "traction/level_drivability.hpp"
 #include "traction/level_geometry.hpp"
 #include "traction/level_io.hpp"
@@ -627,7 +633,7 @@ TEST(EditorDrive, AnInvalidLevelIsNotDriven) {
 
 TEST(EditorDrive, F6LapsWithTheAIOrSaysWhy) {
     Session city(EditorDocument::open("city"));
-    city.run("key F6\nexpect message AI lap with buggy: 1 lap in ");
+    city.run("key F6\nwait\nexpect message AI lap with buggy: 1 lap in ");
     // The lap (from a standing start) near the speed plan's flying lap, both as it says.
     const std::string m = city.editor().messages().back();
     double lap = 0.0, predicted = 0.0;
@@ -637,12 +643,12 @@ TEST(EditorDrive, F6LapsWithTheAIOrSaysWhy) {
     EXPECT_LT(lap, 1.15 * predicted);
     // No checkpoints: no racing line, said so.
     Session blank_level(blank());
-    blank_level.run("key F6\nexpect message AI lap: the level gives no racing line");
+    blank_level.run("key F6\nwait\nexpect message AI lap: the level gives no racing line");
     // A wall across the road: no way round, and which checkpoints it parts.
     LevelDef l = loadLevel("city");
     l.walls.push_back({{{150, 0}, {150, 24}}, false});
     Session blocked(l);
-    blocked.run("key F6\nexpect message AI lap: the level gives no racing line");
+    blocked.run("key F6\nwait\nexpect message AI lap: the level gives no racing line");
     EXPECT_TRUE(contains(blocked.editor().messages().back(), "from checkpoint 9 (/checkpoints/8) to checkpoint 1 (/checkpoints/0)"))
         << blocked.editor().messages().back();
 }
@@ -650,24 +656,29 @@ TEST(EditorDrive, F6LapsWithTheAIOrSaysWhy) {
 TEST(EditorDrive, F7RacesAPackOfAIDriversAndSaysHowItWent) {
     // The default field: six buggies, one lap, from the spawns and a grid behind.
     Session city(EditorDocument::open("city"));
-    city.run("key F7\nexpect message AI race of 6 buggy, 1 lap(s): 6 of 6 finished; winner car ");
+    city.run("key F7\nwait\nexpect message AI race of 6 buggy, 1 lap(s): 6 of 6 finished; winner car ");
     const std::string m = city.editor().messages().back();
     double winner = 0.0, behind = 0.0, stuck = 0.0;
-    int car = -1, walls = -1, contacts = -1;
+    int car = -1, last = -1, walls = -1, contacts = -1;
     ASSERT_EQ(std::sscanf(m.c_str(),
-                          "AI race of 6 buggy, 1 lap(s): 6 of 6 finished; winner car %d in %lf s, last +%lf s; "
+                          "AI race of 6 buggy, 1 lap(s): 6 of 6 finished; winner car %d in %lf s, last finisher car %d +%lf s; "
                           "%d wall and %d car contact(s); most stuck %lf s",
-                          &car, &winner, &behind, &walls, &contacts, &stuck),
-              6)
+                          &car, &winner, &last, &behind, &walls, &contacts, &stuck),
+              7)
         << m;
-    EXPECT_GE(car, 0);
+    // Cars from 1, as traction race's table numbers them.
+    EXPECT_GE(car, 1);
+    EXPECT_LE(car, 6);
+    EXPECT_GE(last, 1);
+    EXPECT_LE(last, 6);
+    EXPECT_NE(car, last);
     EXPECT_GT(winner, 45.0);  // city's lap from a standing start: about 53 s
     EXPECT_LT(winner, 65.0);
     EXPECT_GE(behind, 0.0);
     EXPECT_LE(stuck, 5.0);
     // No checkpoints: no racing line, said so, as F6 says it.
     Session blank_level(blank());
-    blank_level.run("key F7\nexpect message AI race: the level gives no racing line");
+    blank_level.run("key F7\nwait\nexpect message AI race: the level gives no racing line");
 }
 
 // ---- quitting ---------------------------------------------------------------------------
@@ -810,7 +821,7 @@ TEST(EditorLap, F6DrawsTheLapOnTheMapAndXClearsIt) {
     s.run(std::string(kTrackClicks) + "\ntool select\nkey Escape\nview 100 60 3.6\nframe");
     const render::Image before = s.editor().picture().image();
     const int plain = saturatedPixels(before);
-    s.run("key F6\nframe");
+    s.run("key F6\nwait\nframe");
     ASSERT_TRUE(contains(s.editor().messages().back(), "1 lap in")) << s.editor().messages().back();
     const render::Image lap = s.editor().picture().image();
     // A 430 m route 3 px wide at 3.6 px/m: thousands of coloured pixels.
@@ -989,4 +1000,326 @@ TEST(EditorBackground, APngLaidInMetresShowsOverTheLevelAndIsKeptAsANote) {
     EXPECT_FALSE(levelBackground(s.level()).has_value());
     EXPECT_NE(at({27.3, 53.6}), half);
     fs::remove_all(dir);
+}
+
+// ---- issue 35: no edit that silently damages a track ----------------------------------
+
+namespace {
+// Cyan selection outline pixels (editor_view.cpp kSelectColor) within `r` px of world point `p`.
+int selectPixelsNear(Editor& ed, Vec2 p, int r) {
+    const render::PointF q = ed.view().toScreen(p);
+    int n = 0;
+    for (int dy = -r; dy <= r; ++dy)
+        for (int dx = -r; dx <= r; ++dx) {
+            const render::Rgba c = ed.picture().pixel(static_cast<int>(q.x) + dx, static_cast<int>(q.y) + dy);
+            n += c.r == 0 && c.g == 210 && c.b == 255;
+        }
+    return n;
+}
+}  // namespace
+
+TEST(EditorTrack, APaletteClickOnASelectedTrackPaintsItWholeAsOneNamedStep) {
+    Session s(blank());
+    s.run(kTrackClicks);
+    const LevelDef made = s.level();
+    const std::size_t undo = s.editor().document().undoDepth();
+    // One half of the ring clicked, then a palette paint: the whole ring and
+    // the track's own surface (its next rebuild keeps it), one undo step, said.
+    s.run("tool select\nclick 135 24\npress Surfaces\npress paint mud");
+    EXPECT_EQ(s.editor().document().undoDepth(), undo + 1);
+    ASSERT_EQ(s.level().regions.size(), 2u);
+    for (const LevelRegion& r : s.level().regions) EXPECT_EQ(r.surface, s.level().findSurface("mud"));
+    EXPECT_EQ(findTrack(s.level(), 1)->surface, "mud");
+    s.run("expect message painted track 1 (its 2 surface regions) mud (Ctrl+Z undoes it)");
+    EXPECT_EQ(s.editor().document().undoName(), "paint track 1 (its 2 surface regions) mud");
+    // A change of the track afterwards keeps the paint (drag a point).
+    s.run("drag 170 25 172 25");
+    for (const LevelRegion& r : s.level().regions) EXPECT_EQ(r.surface, s.level().findSurface("mud"));
+    s.run("key ctrl+z\nkey ctrl+z");
+    EXPECT_TRUE(s.level() == made);
+    // With a drawing tool the palette is only the next shape's paint, and the
+    // status line says so: the selected track is left alone.
+    s.run("click 135 24\ntool rect\npress paint ice\nexpect message ice is the paint for new shapes");
+    EXPECT_TRUE(s.level() == made);
+    // A wall of the track selected: no region to repaint, said so.
+    s.run("tool select\nkey Escape\npress paint grass\nexpect message grass is the paint for new shapes");
+    EXPECT_TRUE(s.level() == made);
+}
+
+TEST(EditorTrack, ADragFromAWallInsideTheSelectedRectMovesTheRectNotTheTrack) {
+    Session s(blank());
+    s.run(kTrackClicks);
+    // A mud rect over the finish stretch, both walls under it, on top.
+    s.run("tool rect\npress Surfaces\npress paint mud\ndrag 88 2 112 38\ntool select\nkey Escape");
+    ASSERT_EQ(s.level().regions.size(), 3u);
+    const LevelTrack track = *findTrack(s.level(), 1);
+    const std::vector<LevelWall> walls = s.level().walls;
+    // The rect selected where only it is, then a drag from a corner of the
+    // track's south wall inside it: the rect moves, the track stays.
+    s.run("click 90 4\nexpect selection 1");
+    Vec2 on_wall{1e9, 1e9};
+    for (const LevelWall& w : walls)
+        for (Vec2 p : w.points)
+            if (p.x > 92 && p.x < 108 && p.y < 20 && (p - Vec2{100, 11}).length() < (on_wall - Vec2{100, 11}).length())
+                on_wall = p;
+    ASSERT_LT((on_wall - Vec2{100, 11}).length(), 4.0);
+    char drag[96];
+    std::snprintf(drag, sizeof drag, "drag %.2f %.2f %.2f %.2f", on_wall.x, on_wall.y, on_wall.x + 5, on_wall.y + 3);
+    s.run(drag);
+    EXPECT_EQ(s.level().regions[2].shape.center, (Vec2{105, 23}));
+    EXPECT_EQ(findTrack(s.level(), 1)->spec, track.spec);
+    EXPECT_EQ(s.level().walls, walls);
+    // A click there without a drag picks the top object (the finish line's
+    // checkpoint, over the wall and the rect), as any click does.
+    char click[64];
+    std::snprintf(click, sizeof click, "click %.2f %.2f", on_wall.x, on_wall.y);
+    s.run(std::string("key ctrl+z\nclick 90 4\nexpect selection 1\n") + click +
+          "\nexpect selection 1\nexpect message 1 of 3 here: click again for the next");
+    EXPECT_TRUE(contains(s.editor().messages().back(), "checkpoint")) << s.editor().messages().back();
+    EXPECT_EQ(findTrack(s.level(), 1)->spec, track.spec);
+}
+
+TEST(EditorTrack, ASelectedTrackShowsAllItsPartsAndTheLayersNameThem) {
+    Session s(blank());
+    s.run(kTrackClicks);
+    // The far half of the ring (the region not clicked) and the walls, at
+    // their points furthest from the click: not outlined before the click.
+    ASSERT_EQ(s.level().regions.size(), 2u);
+    auto furthest = [](const std::vector<Vec2>& pts) {
+        Vec2 best = pts.front();
+        for (Vec2 p : pts)
+            if ((p - Vec2{135, 24}).length() > (best - Vec2{135, 24}).length()) best = p;
+        return best;
+    };
+    const Vec2 far_half = furthest(s.level().regions[1].shape.points);
+    const Vec2 far_wall = furthest(s.level().walls[0].points);
+    ASSERT_GT(far_half.y, 80.0);
+    s.run("tool select\nkey Escape\nframe");
+    EXPECT_EQ(selectPixelsNear(s.editor(), far_half, 2), 0);
+    EXPECT_EQ(selectPixelsNear(s.editor(), far_wall, 2), 0);
+    // One half clicked (region 1, near the start): the other half and the walls are outlined too.
+    s.run("click 135 24\nexpect selection 1\nframe");
+    EXPECT_GT(selectPixelsNear(s.editor(), far_half, 2), 0);
+    EXPECT_GT(selectPixelsNear(s.editor(), far_wall, 2), 0);
+    // Layers: a row for the track, which selects it.
+    s.run("key Escape\npress Layers\npress track 1\nexpect selection 1\nexpect message track 1 selected: ");
+    const std::string m = s.editor().messages().back();
+    EXPECT_TRUE(contains(m, "17 parts")) << m;  // 2 regions, 2 walls, 8 checkpoints, 4 spawns, the line
+}
+
+// ---- issue 35: test runs that never freeze the window ----------------------------------
+
+TEST(EditorRun, F7RunsInTheBackgroundAndSaysWhatTheRaceItselfSays) {
+    Session s(blank());
+    s.run(kTrackClicks);
+    s.run("tool select\nkey Escape\nfield cars##race = 3");
+    // The key returns at once: the run goes on its worker while frames are drawn.
+    s.run("key F7\nexpect message AI race of 3 buggy, 1 lap(s): running (Esc cancels)\nframe 2");
+    // A second run while one goes: said, not started.
+    s.run("key F6\nexpect message AI lap: a test run is going (AI race of 3 buggy, 1 lap(s)); Esc cancels it");
+    s.run("wait");
+    // The summary is the race's own, run here on the same level: the
+    // background run changes nothing of the race.
+    RaceConfig cfg;
+    cfg.cars = 3;
+    cfg.laps = 1;
+    const auto level = std::make_shared<const LevelDef>(s.level());
+    const auto vehicle = std::make_shared<const VehicleDef>(loadVehicle("buggy"));
+    const RaceResult r = runRace("level.json", level, "buggy", vehicle, cfg);
+    EXPECT_EQ(s.editor().messages().back(), raceSummary(r, "buggy", 3, 1));
+    EXPECT_TRUE(contains(s.editor().messages().back(), "AI race of 3 buggy, 1 lap(s): 3 of 3 finished; winner car "))
+        << s.editor().messages().back();
+}
+
+TEST(EditorRun, EscCancelsARunAndF7WorksAfterTypingInAField) {
+    Session s(blank());
+    s.run(kTrackClicks);
+    // Typing in a field leaves it the keyboard's; F7 still starts the race
+    // (issue 35: it did nothing).
+    s.run("tool select\nkey Escape\nfield laps##race = 12\npress Level\npress Level name\ntype Oval");
+    EXPECT_EQ(s.level().name, "testOval");
+    s.run("key F7\nexpect message AI race of 6 buggy, 12 lap(s): running (Esc cancels)\nframe 3");
+    // Esc stops it within a tick once asked; the map keeps no half race.
+    const auto asked = std::chrono::steady_clock::now();
+    s.run("key Escape\nwait\nexpect message AI race of 6 buggy, 12 lap(s): cancelled after ");
+    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - asked).count(), 5.0);
+    EXPECT_TRUE(contains(s.editor().messages().back(), "done); nothing kept on the map")) << s.editor().messages().back();
+    // The field kept what was typed (Esc went to the run, not to the field),
+    // and a run can start again.
+    EXPECT_EQ(s.level().name, "testOval");
+    s.run("key F6\nwait\nexpect message AI lap with buggy: 1 lap in ");
+}
+
+TEST(EditorRun, TheRaceSummaryAddsUp) {
+    // Three cars: car 3 won, car 1 second, car 2 did not finish.
+    RaceResult r;
+    r.cars.resize(3);
+    for (int k = 0; k < 3; ++k) r.cars[static_cast<std::size_t>(k)].car = k;
+    r.cars[2].finished = r.cars[0].finished = true;
+    r.cars[2].total_s = 50.25;
+    r.cars[0].total_s = 53.5;
+    r.cars[1].laps = 1;
+    r.cars[1].why_not = "1 of 2 laps after 160 s, stuck";
+    r.cars[1].wall_contacts = 2;
+    r.cars[0].car_contacts = r.cars[2].car_contacts = 1;
+    r.cars[1].stuck_s = 12.0;
+    r.order = {2, 0, 1};
+    r.ticks = 9600;
+    EXPECT_EQ(raceSummary(r, "buggy", 3, 2),
+              "AI race of 3 buggy, 2 lap(s): 2 of 3 finished; winner car 3 in 50.25 s, last finisher car 1 +3.25 s; "
+              "2 wall and 1 car contact(s); most stuck 12.0 s; car 2 did not finish: 1 of 2 laps after 160 s, stuck");
+    // Nobody finished (issue 35: "0 of 64 finished; winner car 5 in 669.47 s, last +0.00 s").
+    for (RaceCarResult& c : r.cars) c.finished = false;
+    r.cars[0].laps = 1;
+    r.cars[0].why_not = "1 of 2 laps after 160 s";
+    r.order = {0, 1, 2};
+    EXPECT_EQ(raceSummary(r, "buggy", 3, 2),
+              "AI race of 3 buggy, 2 lap(s): 0 of 3 finished; no winner after 160.00 s, the leader car 1 with 1 of 2 "
+              "laps done; 2 wall and 1 car contact(s); most stuck 12.0 s; car 1 did not finish: 1 of 2 laps after 160 s");
+    // One finisher: no "last".
+    r.cars[1].finished = true;
+    r.cars[1].total_s = 80.0;
+    r.order = {1, 0, 2};
+    EXPECT_TRUE(contains(raceSummary(r, "buggy", 3, 2), "1 of 3 finished; winner car 2 in 80.00 s; 2 wall"));
+    // The progress line.
+    TestRunProgress p;
+    EXPECT_EQ(runProgressText(p, false, 64, 5), "computing the racing line");
+    p.course_ready = true;
+    p.fraction = 0.342;
+    p.race_s = 120.54;
+    p.leader_lap = 2;
+    p.finished = 3;
+    EXPECT_EQ(runProgressText(p, false, 64, 5), "34 %, 120.5 s, lap 2 of 5, 3 of 64 finished");
+    EXPECT_EQ(runProgressText(p, true, 1, 1), "34 % of the lap, 120.5 s");
+}
+
+// ---- issue 35: the checks a designer needs -------------------------------------------------
+
+TEST(EditorChecks, AFigureEightTrackIsWarnedAboutAndTheCheckJumpsThere) {
+    Session s(blank());
+    // A figure-8: the centreline crosses itself near (100, 60).
+    s.run("tool track\nclick 40 25\nclick 100 60\nclick 160 95\nclick 180 60\nclick 160 25\nclick 100 60.5\nclick 40 95\n"
+          "click 20 60\nkey Return\ntool select\nkey Escape\nframe");
+    ASSERT_TRUE(findTrack(s.level(), 1).has_value()) << s.editor().messages().back();
+    const std::vector<DesignWarning> w = crossingWarnings(s.level());
+    ASSERT_EQ(w.size(), 1u);
+    EXPECT_LT((w[0].at - Vec2{100, 60}).length(), 3.0);
+    char text[200];
+    std::snprintf(text, sizeof text,
+                  "track 1's centreline crosses itself at (%.1f, %.1f): the two roads meet flat there (a level has no "
+                  "bridges), so cars on one drive across the other",
+                  w[0].at.x, w[0].at.y);
+    EXPECT_EQ(w[0].detail, text);
+    EXPECT_EQ(w[0].where.rfind("/regions/", 0), 0u) << w[0].where;
+    // The check list has it; a click on it selects the track and centres the view there.
+    s.run("view 0 0 4\npress check 0\nexpect selection 1");
+    const render::PointF c = s.editor().view().toScreen(w[0].at);
+    EXPECT_NEAR(c.x, 196 + (1280 - 196 - 340) / 2.0, 2.0);
+    // A plain loop: no warning.
+    Session o(blank());
+    o.run(kTrackClicks);
+    EXPECT_TRUE(crossingWarnings(o.level()).empty());
+}
+
+TEST(EditorChecks, ASpawnOffTheRoadIsWarnedAbout) {
+    // The track's spawn 1 moved onto the verge beside the start (the
+    // centreline through (100, 20), the road 7 m either side, the wall at 9 m).
+    Session t(blank());
+    t.run(kTrackClicks);
+    t.run("expect warnings 0");
+    LevelDef l = t.level();
+    l.spawns[0].position = {96, 12.5};
+    const Vec2 p = l.spawns[0].position;
+    Session s(l);
+    char text[160];
+    std::snprintf(text, sizeof text, "spawn 1 at (%.1f, %.1f) is off the road: outside the track, on asphalt", p.x, p.y);
+    const std::vector<DesignWarning> w = designWarnings(s.level());
+    ASSERT_EQ(w.size(), 1u);
+    EXPECT_EQ(w[0].detail, text);
+    EXPECT_EQ(w[0].where, "/spawns/0");
+    s.run("expect warnings " + std::to_string(s.editor().document().warnings().size() + 1) +
+          "\npress check 0\nexpect selection 1");
+    // Without tracks: a spawn on a slower surface than the driving line beside it.
+    LevelDef g = withGrassSquare();
+    g.driving_line.points = {{10, 10}, {190, 10}, {190, 110}, {10, 110}};
+    g.spawns[0].position = {30, 30};
+    const std::vector<DesignWarning> v = designWarnings(g);
+    ASSERT_EQ(v.size(), 1u);
+    EXPECT_EQ(v[0].detail, "spawn 1 at (30.0, 30.0) is off the road: on grass, slower than the asphalt of the road beside it");
+    // The grid places a race adds count from the spawns on.
+    const std::vector<DesignWarning> r = gridWarnings(g, {{{100, 10}, 0.0}, {{40, 40}, 0.0}});
+    ASSERT_EQ(r.size(), 1u);
+    EXPECT_EQ(r[0].where, "/spawns");
+    EXPECT_EQ(r[0].detail, "grid place 2 (a race of 2 cars puts it behind the spawns) at (40.0, 40.0) is off the road: on "
+                           "grass, slower than the asphalt of the road beside it");
+}
+
+TEST(EditorChecks, TheRacingLineLeavingTheRoadIsWarnedAboutOnceAStretch) {
+    Session s(blank());
+    s.run(kTrackClicks);
+    std::vector<Vec2> line;
+    for (const TrackSample& t : sampleCentreline(findTrack(s.level(), 1)->spec.controls, 2.0)) line.push_back(t.p);
+    ASSERT_GT(line.size(), 40u);
+    EXPECT_TRUE(racingLineWarnings(s.level(), line).empty());
+    // Points 10 to 14 pushed 12 m out (the road is 7 m either side): one
+    // stretch, its length with half the way to the points either side.
+    const std::vector<TrackSample> centre = sampleCentreline(findTrack(s.level(), 1)->spec.controls, 2.0);
+    double length = 0.0;
+    for (int k = 10; k <= 14; ++k) {
+        const Vec2 d = centre[static_cast<std::size_t>(k)].dir;
+        line[static_cast<std::size_t>(k)] = centre[static_cast<std::size_t>(k)].p + Vec2{d.y, -d.x} * 12.0;
+        if (k > 10) length += (line[static_cast<std::size_t>(k)] - line[static_cast<std::size_t>(k - 1)]).length();
+    }
+    length += 0.5 * ((line[10] - line[9]).length() + (line[15] - line[14]).length());
+    const std::vector<DesignWarning> w = racingLineWarnings(s.level(), line);
+    ASSERT_EQ(w.size(), 1u);
+    char text[200];
+    std::snprintf(text, sizeof text,
+                  "the racing line leaves the road at (%.1f, %.1f) for %.0f m: outside the track, on asphalt (the AI "
+                  "and laptime drive it there)",
+                  line[10].x, line[10].y, length);
+    EXPECT_EQ(w[0].detail, text);
+    EXPECT_EQ(w[0].at, line[10]);
+    // Two stretches apart: two warnings.
+    line[30] = centre[30].p + Vec2{centre[30].dir.y, -centre[30].dir.x} * 12.0;
+    EXPECT_EQ(racingLineWarnings(s.level(), line).size(), 2u);
+}
+
+TEST(EditorRun, F8PlaysTheLastRunOnTheMapAtTheChosenSpeed) {
+    Session s(blank());
+    s.run(kTrackClicks);
+    s.run("tool select\nkey Escape\nkey F8\nexpect message nothing to watch yet: F6 or F7 runs the AI first");
+    s.run("key F6\nwait\nkey x\nview 100 60 4\nframe");
+    auto yellowInView = [&] {
+        int n = 0;
+        const render::Canvas& pic = s.editor().picture();
+        for (int y = 19; y < 696; ++y)
+            for (int x = 196; x < 940; ++x) {
+                const render::Rgba c = pic.pixel(x, y);
+                n += c.r == 255 && c.g == 200 && c.b == 60;
+            }
+        return n;
+    };
+    EXPECT_EQ(yellowInView(), 0);
+    s.run("press speed x8\nkey F8\nexpect message watching the run at x8: ");
+    // 30 frames headless at x8: 4 s of race. Car 1 (yellow) is drawn where
+    // the lap had it then; it had left the grid.
+    s.run("frame 29");
+    const LevelDef& l = s.level();
+    auto yellowNear = [&](Vec2 p) {
+        const render::PointF q = s.editor().view().toScreen(p);
+        int n = 0;
+        for (int dy = -3; dy <= 3; ++dy)
+            for (int dx = -3; dx <= 3; ++dx) {
+                const render::Rgba c = s.editor().picture().pixel(static_cast<int>(q.x) + dx, static_cast<int>(q.y) + dy);
+                n += c.r == 255 && c.g == 200 && c.b == 60;
+            }
+        return n;
+    };
+    EXPECT_EQ(yellowNear(l.spawns[0].position), 0);
+    // Far from the grid after 4 s (the buggy does over 20 m): somewhere on the
+    // road ahead, drawn yellow; found by a scan of the view.
+    EXPECT_GT(yellowInView(), 20);
+    // Esc stops it; F8 again plays it to the end.
+    s.run("key Escape\nexpect message watching stopped\nkey F8\nframe 400\nexpect message watched to the end of the run");
 }
