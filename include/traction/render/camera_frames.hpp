@@ -38,6 +38,7 @@ struct CameraFramesOptions {
     /// Drawn by the overview camera (a closed loop, m); empty: none.
     std::vector<Vec2> racing_line;
     bool race_panel = true;              ///< the positions panel, when the level has checkpoints
+    Look look = Look::Flat;              ///< SceneOptions::look
     /// The race's laps, for the panel ("L2/3", "FIN" once done); 0: not known ("L2").
     int race_laps = 0;
     /// The race's cars, for the room a split's panel strip takes (0: room for 8).
@@ -58,7 +59,10 @@ public:
     /// Draws `scene` (a tick's, or one interpolated between two) into frame().
     void draw(const SceneSnapshot& scene);
     /// The results card over the frame last drawn: every car's position,
-    /// number, finishing time and gap (or laps done), as the standings end.
+    /// number, finishing time and gap (or laps done), as the standings end;
+    /// clear of the HUDs and the panel where the frame has room for it, else
+    /// clear of the HUDs over the panel (which it stands for); overlays() then
+    /// lists what is still shown with it last (it alone if no place was clear).
     void drawResults();
     const Canvas& frame() const;
 
