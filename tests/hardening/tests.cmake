@@ -104,102 +104,105 @@ gtest_discover_tests(hardening_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS hard
 # The third campaign (issue 24): repros_v2/ holds the files of
 # ../shared/hardening/v2 that a loader now refuses by name (its README says
 # what each did before). Each case runs in its own folder, as the campaign did.
-function(hardening_v2_case name exit_code output dir)
+# hardening_repro_case(vN NAME EXIT OUTPUT DIR ARG...): hardening.vN.NAME runs
+# `traction ARG...` in repros_vN/DIR and expects EXIT with OUTPUT in its output.
+function(hardening_repro_case campaign name exit_code output dir)
   list(JOIN ARGN "|" args)
-  add_test(NAME hardening.v2.${name}
+  add_test(NAME hardening.${campaign}.${name}
     COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:traction_cli> "-DARGS=${args}"
-      -DEXPECT_EXIT=${exit_code} "-DEXPECT_OUTPUT=${output}" -DRUN_DIR=${CMAKE_CURRENT_LIST_DIR}/repros_v2/${dir}
+      -DEXPECT_EXIT=${exit_code} "-DEXPECT_OUTPUT=${output}" -DRUN_DIR=${CMAKE_CURRENT_LIST_DIR}/repros_${campaign}/${dir}
       -P ${PROJECT_SOURCE_DIR}/tests/expect_exit.cmake)
-  set_tests_properties(hardening.v2.${name} PROPERTIES TIMEOUT 20 LABELS hardening)
+  set_tests_properties(hardening.${campaign}.${name} PROPERTIES TIMEOUT 20 LABELS hardening)
 endfunction()
 
-hardening_v2_case(vehicle-0518 2
+
+hardening_repro_case(v2 vehicle-0518 2
   "vehicle.json: /transmission/final_drive: must be at least 1e-09 (smaller means nothing here), got 1e-320"
   vehicle_denormals/vehicle-0518 demo vehicle.json)
-hardening_v2_case(vehicle-0518_run 2
+hardening_repro_case(v2 vehicle-0518_run 2
   "vehicle.json: /transmission/final_drive: must be at least 1e-09 (smaller means nothing here), got 1e-320"
   vehicle_denormals/vehicle-0518 run drive.json)
-hardening_v2_case(vehicle-0541 2
+hardening_repro_case(v2 vehicle-0541 2
   "vehicle.json: /transmission/efficiency: must be at least 1e-09 (smaller means nothing here), got 1e-320"
   vehicle_denormals/vehicle-0541 demo vehicle.json)
-hardening_v2_case(vehicle-0541_run 2
+hardening_repro_case(v2 vehicle-0541_run 2
   "vehicle.json: /transmission/efficiency: must be at least 1e-09 (smaller means nothing here), got 1e-320"
   vehicle_denormals/vehicle-0541 run drive.json)
-hardening_v2_case(vehicle-0559 2
+hardening_repro_case(v2 vehicle-0559 2
   "vehicle.json: /tyres/peak_mu: must be at least 1e-09 (smaller means nothing here), got 1e-320"
   vehicle_denormals/vehicle-0559 demo vehicle.json)
-hardening_v2_case(vehicle-0559_run 2
+hardening_repro_case(v2 vehicle-0559_run 2
   "vehicle.json: /tyres/peak_mu: must be at least 1e-09 (smaller means nothing here), got 1e-320"
   vehicle_denormals/vehicle-0559 run drive.json)
-hardening_v2_case(vehicle-0565 2
+hardening_repro_case(v2 vehicle-0565 2
   "vehicle.json: /tyres/peak_slip_deg: must be at least 1e-09 (smaller means nothing here), got 1e-320"
   vehicle_denormals/vehicle-0565 demo vehicle.json)
-hardening_v2_case(vehicle-0565_run 2
+hardening_repro_case(v2 vehicle-0565_run 2
   "vehicle.json: /tyres/peak_slip_deg: must be at least 1e-09 (smaller means nothing here), got 1e-320"
   vehicle_denormals/vehicle-0565 run drive.json)
-hardening_v2_case(vehicle-0591 2
+hardening_repro_case(v2 vehicle-0591 2
   "vehicle.json: /steering/rate_deg_per_s: must be at least 1e-09 (smaller means nothing here), got 1e-320"
   vehicle_denormals/vehicle-0591 demo vehicle.json)
-hardening_v2_case(vehicle-0591_run 2
+hardening_repro_case(v2 vehicle-0591_run 2
   "vehicle.json: /steering/rate_deg_per_s: must be at least 1e-09 (smaller means nothing here), got 1e-320"
   vehicle_denormals/vehicle-0591 run drive.json)
-hardening_v2_case(vehicle-0597 2
+hardening_repro_case(v2 vehicle-0597 2
   "vehicle.json: /transmission/gears/0: must be at least 1e-09 (smaller means nothing here), got 1e-320"
   vehicle_denormals/vehicle-0597 demo vehicle.json)
-hardening_v2_case(vehicle-0597_run 2
+hardening_repro_case(v2 vehicle-0597_run 2
   "vehicle.json: /transmission/gears/0: must be at least 1e-09 (smaller means nothing here), got 1e-320"
   vehicle_denormals/vehicle-0597 run drive.json)
-hardening_v2_case(vehicle-0606 2
+hardening_repro_case(v2 vehicle-0606 2
   "vehicle.json: /transmission/launch_rpm: must be within the engine's idle_rpm (800) and redline_rpm (6500), got 100"
   vehicle_denormals/vehicle-0606 demo vehicle.json)
-hardening_v2_case(vehicle-0606_run 2
+hardening_repro_case(v2 vehicle-0606_run 2
   "vehicle.json: /transmission/launch_rpm: must be within the engine's idle_rpm (800) and redline_rpm (6500), got 100"
   vehicle_denormals/vehicle-0606 run drive.json)
-hardening_v2_case(engine-0349 2
+hardening_repro_case(v2 engine-0349 2
   "vehicle.json: /engine: cannot load engine \"eng.json\": eng.json: /torque_curve/0/0: must be at least 1e-09 (smaller means nothing here), got 1e-320"
   engine_nonsense/engine-0349 demo vehicle.json)
-hardening_v2_case(engine-0349_run 2
+hardening_repro_case(v2 engine-0349_run 2
   "vehicle.json: /engine: cannot load engine \"eng.json\": eng.json: /torque_curve/0/0: must be at least 1e-09 (smaller means nothing here), got 1e-320"
   engine_nonsense/engine-0349 run drive.json)
-hardening_v2_case(engine-0350 2
+hardening_repro_case(v2 engine-0350 2
   "vehicle.json: /engine: cannot load engine \"eng.json\": eng.json: /torque_curve: lies wholly below idle_rpm (800): its last point is at 300 rpm"
   engine_nonsense/engine-0350 demo vehicle.json)
-hardening_v2_case(engine-0350_run 2
+hardening_repro_case(v2 engine-0350_run 2
   "vehicle.json: /engine: cannot load engine \"eng.json\": eng.json: /torque_curve: lies wholly below idle_rpm (800): its last point is at 300 rpm"
   engine_nonsense/engine-0350 run drive.json)
-hardening_v2_case(engine-0351 2
+hardening_repro_case(v2 engine-0351 2
   "vehicle.json: /engine: cannot load engine \"eng.json\": eng.json: /torque_curve: lies wholly above redline_rpm (6500): its first point is at 7000 rpm"
   engine_nonsense/engine-0351 demo vehicle.json)
-hardening_v2_case(engine-0351_run 2
+hardening_repro_case(v2 engine-0351_run 2
   "vehicle.json: /engine: cannot load engine \"eng.json\": eng.json: /torque_curve: lies wholly above redline_rpm (6500): its first point is at 7000 rpm"
   engine_nonsense/engine-0351 run drive.json)
-hardening_v2_case(engine-0355 2
+hardening_repro_case(v2 engine-0355 2
   "vehicle.json: /engine: cannot load engine \"eng.json\": eng.json: /idle_rpm: must be at least 1e-09 (smaller means nothing here), got 1e-320"
   engine_nonsense/engine-0355 demo vehicle.json)
-hardening_v2_case(engine-0355_run 2
+hardening_repro_case(v2 engine-0355_run 2
   "vehicle.json: /engine: cannot load engine \"eng.json\": eng.json: /idle_rpm: must be at least 1e-09 (smaller means nothing here), got 1e-320"
   engine_nonsense/engine-0355 run drive.json)
-hardening_v2_case(region_circle_radius_1e-320 2
+hardening_repro_case(v2 region_circle_radius_1e-320 2
   "region_circle_radius_1e-320.json: /regions/8/circle/radius: must be at least 1e-09 (smaller means nothing here), got 1e-320"
   level_misc check region_circle_radius_1e-320.json)
 
 # The editor (issue 24): a zoom refused is not kept (the grid loop then spun
 # for ever), and script numbers are range-checked before any cast.
 if(TARGET traction_editor)
-  hardening_v2_case(editor_negative_zoom 2 "script.txt:1: the zoom must be > 0 px/m"
+  hardening_repro_case(v2 editor_negative_zoom 2 "script.txt:1: the zoom must be > 0 px/m"
     editor_view_negative_zoom_hang edit city --script script.txt --out out_never_written.json)
-  hardening_v2_case(editor_zero_zoom 2 "script_zero.txt:1: the zoom must be > 0 px/m"
+  hardening_repro_case(v2 editor_zero_zoom 2 "script_zero.txt:1: the zoom must be > 0 px/m"
     editor_view_negative_zoom_hang edit city --script script_zero.txt --out out_never_written.json)
-  hardening_v2_case(editor_frame_1e10 2
+  hardening_repro_case(v2 editor_frame_1e10 2
     "frame_1e10.txt:1: frame's count must be a whole number within [0, 100000], got 1e10"
     editor_script_casts edit city --script frame_1e10.txt)
-  hardening_v2_case(editor_wheel_1e10 2
+  hardening_repro_case(v2 editor_wheel_1e10 2
     "wheel_1e10.txt:1: wheel's steps must be a whole number within [-1000, 1000], got 1e10"
     editor_script_casts edit city --script wheel_1e10.txt)
-  hardening_v2_case(editor_pixel_click_1e10 2
+  hardening_repro_case(v2 editor_pixel_click_1e10 2
     "pixel_click_1e10.txt:1: a pixel must be a whole number within [-100000, 100000], got 1e10"
     editor_script_casts edit city --script pixel_click_1e10.txt)
-  hardening_v2_case(editor_expect_selection_minus_1 2
+  hardening_repro_case(v2 editor_expect_selection_minus_1 2
     "expect_selection_minus_1.txt:1: the count must be a whole number within [0, 1000000000], got -1"
     editor_script_casts edit city --script expect_selection_minus_1.txt)
 endif()
@@ -208,16 +211,16 @@ endif()
 # listed twice painted the last entry's surface, a denormal ellipse was a
 # region, and a level import-tiled wrote could not be loaded.
 set(v2_out ${CMAKE_CURRENT_BINARY_DIR}/hardening_v2_never_written.json)
-hardening_v2_case(tmj_gid_past_32_bits 2
+hardening_repro_case(v2 tmj_gid_past_32_bits 2
   "gid_2pow32_plus1_wraps.tmj: /layers/0/data: layer \"ground\": tile id 4294967297 is past 32 bits (4294967295, the flip flags included)"
   tmj_misc import-tiled gid_2pow32_plus1_wraps.tmj --out ${v2_out})
-hardening_v2_case(tmj_duplicate_tile_id 2
+hardening_repro_case(v2 tmj_duplicate_tile_id 2
   "duplicate_tile_id.tmj: /tilesets/0/tiles/1/id: tile 0 of tileset \"ground\" is listed twice (also at /tilesets/0/tiles/0)"
   tmj_misc import-tiled duplicate_tile_id.tmj --out ${v2_out})
-hardening_v2_case(tmj_ellipse_denormal 2
+hardening_repro_case(v2 tmj_ellipse_denormal 2
   "ellipse_1e-320.tmj: /layers/0/objects/2: object 3 in layer \"regions\": must be at least 1e-09 (smaller means nothing here)"
   tmj_misc import-tiled ellipse_1e-320.tmj --out ${v2_out})
-hardening_v2_case(tmj_note_62_deep 2
+hardening_repro_case(v2 tmj_note_62_deep 2
   "object_note_62_deep.tmj: the level it makes would not load, not written"
   tmj_misc import-tiled object_note_62_deep.tmj --out ${v2_out})
 
@@ -225,20 +228,20 @@ hardening_v2_case(tmj_note_62_deep 2
 # decoded, its regions before they are built (these took 3.5-8.6 GB and up
 # to 101 s; now a fraction of a second).
 foreach(map alt_4000x4000_gzip declared_30000x30000 declared_46341x46341)
-  hardening_v2_case(tmj_${map} 2 "${map}.tmj: /layers/0/width: layer \"ground\": "
+  hardening_repro_case(v2 tmj_${map} 2 "${map}.tmj: /layers/0/width: layer \"ground\": "
     tmj_tile_runs import-tiled ${map}.tmj --out ${v2_out})
 endforeach()
-hardening_v2_case(tmj_alt_2000x2000_zlib 2
+hardening_repro_case(v2 tmj_alt_2000x2000_zlib 2
   "alt_2000x2000_zlib.tmj: /layers/0/data: layer \"ground\": its runs of tiles would make 4000000 regions, more than a level may have (100000)"
   tmj_tile_runs import-tiled alt_2000x2000_zlib.tmj --out ${v2_out})
 
 # Accepted means bounded (issue 24): dynamic props that overlap at the start
 # (1000 or 5000 on the city: check passed them, run took minutes and GBs).
 foreach(n 1000 5000)
-  hardening_v2_case(props_overlapping_${n} 2
+  hardening_repro_case(v2 props_overlapping_${n} 2
     "level_${n}.json: /obstacles/11: a dynamic prop overlaps the one at /obstacles/10 at the start; props must start apart"
     props_overlapping check level_${n}.json)
-  hardening_v2_case(props_overlapping_${n}_run 2
+  hardening_repro_case(v2 props_overlapping_${n}_run 2
     "level_${n}.json: /obstacles/11: a dynamic prop overlaps the one at /obstacles/10 at the start; props must start apart"
     props_overlapping run drive_${n}_60ticks.json)
 endforeach()
@@ -259,25 +262,17 @@ set_tests_properties(hardening.v2.streamed_outputs_atomic PROPERTIES TIMEOUT 120
 
 # The fourth campaign (issue 37): repros_v3/ holds files of ../shared/hardening/v3
 # (its README says what each did before), each case run in its own folder.
-function(hardening_v3_case name exit_code output dir)
-  list(JOIN ARGN "|" args)
-  add_test(NAME hardening.v3.${name}
-    COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:traction_cli> "-DARGS=${args}"
-      -DEXPECT_EXIT=${exit_code} "-DEXPECT_OUTPUT=${output}" -DRUN_DIR=${CMAKE_CURRENT_LIST_DIR}/repros_v3/${dir}
-      -P ${PROJECT_SOURCE_DIR}/tests/expect_exit.cmake)
-  set_tests_properties(hardening.v3.${name} PROPERTIES TIMEOUT 20 LABELS hardening)
-endfunction()
 
-hardening_v3_case(nul_after_the_json 2
+hardening_repro_case(v3 nul_after_the_json 2
   "city_nul_garbage.json: 1:4148: a NUL byte (\\0), which JSON never holds: the file is not one JSON value"
   nul check city_nul_garbage.json)
-hardening_v3_case(nul_in_a_string_printed 2
+hardening_repro_case(v3 nul_in_a_string_printed 2
   "/level: cannot load level \"city\\0/../x\""
   nul run nul_in_string.replay.json)
-hardening_v3_case(inline_definition_engine_beside_the_replay 0
+hardening_repro_case(v3 inline_definition_engine_beside_the_replay 0
   "inline_def_engine_path.replay.json: 600 ticks at 60 Hz"
   inline_engine run inline_def_engine_path.replay.json)
-hardening_v3_case(laptime_line_misses_checkpoints 2
+hardening_repro_case(v3 laptime_line_misses_checkpoints 2
   "the racing line for buggy misses checkpoints 1, 2 (/checkpoints/0, /checkpoints/1): no lap to predict"
   laptime laptime laptime_misses_checkpoints.json)
 # (The maze's racing line takes ~14 s to compute, more under the sanitizers.)
