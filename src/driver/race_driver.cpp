@@ -27,8 +27,8 @@ std::uint64_t splitmix(std::uint64_t& x) {
 double unitFrom(std::uint64_t& x) { return static_cast<double>(splitmix(x) >> 11) * (1.0 / 9007199254740992.0); }
 
 // Tunings of the driver, each with its unit and why.
-constexpr double kGripAtSkill0 = 0.76;      // grip fraction of a skill-0 driver (a lap ~7 % slower)
-constexpr double kGripPerSkill = 0.16;      // more for each unit of skill
+constexpr double kGripAtSkill1 = 0.92;      // grip fraction of a skill-1 driver (the plan's margin: a lap ~2 % over `laptime`'s)
+constexpr double kGripLackAtSkill0 = 0.28;  // less at skill 0: a novice, 12-15 % slower a lap (0.64 of the grip)
 constexpr double kWanderAtSkill0 = 1.5;     // line wander of a skill-0 driver, m
 constexpr double kReactTime = 0.2;          // s ahead it reads the plan (a driver looks ahead)
 constexpr double kLostDistance = 15.0;      // m off its station: search the whole line again
@@ -47,6 +47,7 @@ constexpr double kPassLookTime = 1.0;       // s of road ahead a pass needs room
 constexpr double kPassSqueeze = 0.4;        // m less room between cars beside each other at aggression 1
 constexpr double kPassStartGap = 4.0;
 constexpr double kDiveReach = 40.0;         // m before its braking point a corner counts as the next place to pass
+constexpr double kDiveRoomMin = 8.0;        // m of road ahead a dive for a corner's inside needs room beside the line for, at least
 constexpr double kSlingGap = 1.5;           // m beyond the attack gap behind a car on a straight before it pulls out
 constexpr double kAttackTime = 0.12;        // s of gap (plus kGapMin) a faster car closes to behind one it will pass       // m beyond the gap it keeps within which it pulls out to pass
 constexpr double kHeldBeforePass = 2.0;     // s held back behind a car before it counts as faster than it
@@ -56,7 +57,7 @@ constexpr double kMinBrakeInTurn = 0.15;    // pedal it may always use, however 
 constexpr double kPassPush = 0.06;          // of the plan's speed more beside a car it passes, at aggression 1
 constexpr double kMaxWiden = 1.05;          // the most a wider path than the line raises a corner's speed by
 constexpr double kPassClear = 1.5;          // m its tail must be ahead of the car it passed to be done
-constexpr double kPassGiveUp = 10.0;        // s beside a car before a pass is given up
+constexpr double kPassGiveUp = 10.0;        // s of a pass that gains nothing on the car before it is given up
 constexpr double kLetByGap = 15.0;          // m behind: a car a lap up that close is let by
 constexpr double kConcedeReach = 60.0;      // m to a corner within which a car beside on its inside has it
 constexpr double kConcedeLift = 0.95;       // of the plan's speed the car on the outside lifts to
@@ -102,7 +103,7 @@ RaceDriver::Impl::Impl(std::shared_ptr<const RaceCourse> c, RaceDriverConfig cfg
 void RaceDriver::Impl::configure() {
     config.skill = std::clamp(std::isfinite(config.skill) ? config.skill : 1.0, 0.0, 1.0);
     plan_config = SpeedPlanConfig{};
-    plan_config.grip_fraction = kGripAtSkill0 + kGripPerSkill * config.skill;
+    plan_config.grip_fraction = kGripAtSkill1 - kGripLackAtSkill0 * (1.0 - config.skill);
     std::uint64_t x = config.seed;
     wander_amp_m = kWanderAtSkill0 * (1.0 - config.skill);
     wander_phase[0] = 2.0 * kPi * unitFrom(x);
@@ -346,7 +347,7 @@ DriverInput RaceDriver::Impl::drive(const World& world, VehicleId self) {
         double push = 0.0;
         bool alongside = false;
         bool target_seen = false;
-        double target_ahead = 0.0, target_line_lat = 0.0;
+        double target_ahead = 0.0, target_line_lat = 0.0, target_gain = 0.0;
         double behind_gap = 1e9, behind_closing = 0.0;
         bool lapper_behind = false;
         const int my_laps = world.progress(self).laps;
@@ -366,6 +367,7 @@ DriverInput RaceDriver::Impl::drive(const World& world, VehicleId self) {
                 target_seen = true;
                 target_ahead = ahead;
                 target_line_lat = r_line_lat;
+                target_gain = v_fwd - dot(o.velocity, fwd);
             }
             // Side by side: each keeps its own lane (no merging onto the line
             // into a car beside it), and kSideRoom between them.
@@ -426,13 +428,18 @@ DriverInput RaceDriver::Impl::drive(const World& world, VehicleId self) {
         // 15 m at least: where the line runs to a corner's apex the inside
         // closes, and the car it dives inside of has to leave it room).
         double pass_l = 1e9, pass_r = 1e9;
+        // (A dive for the inside needs the room only to the corner: it
+        // arrives there alongside, and the car on the outside gives way.)
+        double dive_l = 1e9, dive_r = 1e9;
         {
             const double reach = std::max(15.0, kPassLookTime * v);
+            const double dive_reach = inside != 0 ? std::min(reach, std::max(kDiveRoomMin, static_cast<double>(course->next_corner_m[m.station]))) : reach;
             double d = 0.0;
             // (On ground fit to race on: a pass is no pass through the powder.)
             for (std::size_t k = 0, i = m.station; k < n && d <= reach; ++k, i = (i + 1) % n) {
                 pass_l = std::min(pass_l, line.pass_left_m[i]);
                 pass_r = std::min(pass_r, line.pass_right_m[i]);
+                if (d <= dive_reach) dive_l = pass_l, dive_r = pass_r;
                 d += plan->points[i].ds_m;
             }
         }
@@ -444,7 +451,9 @@ DriverInput RaceDriver::Impl::drive(const World& world, VehicleId self) {
         // An overtake under way: beside the car it passes, until it is ahead
         // of it (or the room runs out, or the pass takes too long).
         if (m.mode == DriverMode::Overtaking && !recovering) {
-            m.pass_s += seen_dt;
+            // (The clock runs while it gains nothing: a pass that closes in
+            // a little at each corner goes on.)
+            m.pass_s = target_gain > 0.3 ? std::max(0.0, m.pass_s - seen_dt) : m.pass_s + seen_dt;
             const bool done = !target_seen || target_ahead < -(length + kPassClear);
             // (Fallen back from it: a pass from that far is only a worse line.)
             const bool dropped = target_seen && target_ahead - length > safe + kPassStartGap + 8.0;
@@ -493,7 +502,9 @@ DriverInput RaceDriver::Impl::drive(const World& world, VehicleId self) {
                 const int first = inside != 0 ? inside
                                   : m.pass_side != 0 ? m.pass_side
                                                      : (pass_l - rival_line_lat >= pass_r + rival_line_lat ? 1 : -1);
-                if (fits(first > 0 ? to_l : to_r)) side = first;
+                const bool dive = to_corner && first == inside;
+                auto fits_first = [&](double goal) { return dive ? goal <= dive_l && -goal <= dive_r : fits(goal); };
+                if (fits_first(first > 0 ? to_l : to_r)) side = first;
                 else if (fits(first > 0 ? to_r : to_l)) side = -first;
                 if (side != 0) {
                     m.mode = DriverMode::Overtaking;
