@@ -41,6 +41,11 @@ struct RacingLineConfig {
     /// clearance (less the car's) plus this, m: a junction's unused arms and
     /// the far side of a wide square do not count as road for this lap.
     double junction_reach_m = 3.0;
+    /// The car's turning circle (its centre's radius at full lock, m; 0: not
+    /// known): where the corridor's centre bends tighter, the corridor's
+    /// outside reaches to the walls, beyond junction_reach_m (computeCourse
+    /// sets it from the vehicle: turningCurvature).
+    double min_turn_radius_m = 0.0;
     /// The fast part of a station must leave the car's centre at least this
     /// much room to count as a corridor of its own, m.
     double min_fast_width_m = 1.0;
@@ -99,6 +104,12 @@ using RacingLineScorer = std::function<double(const RacingLine&)>;
 
 /// The racing line of a level for a car `car_width_m` wide. Throws
 /// RacingLineError when the level gives none.
+/// A line's curvature at each station, 1/m (+ left): through the points ±2
+/// stations apart, then averaged with its neighbours (¼, ½, ¼). The points
+/// are centre[i] + normals[i]·alpha[i], closed.
+std::vector<double> smoothedCurvature(const std::vector<Vec2>& centre, const std::vector<Vec2>& normals,
+                                      const std::vector<double>& alpha);
+
 RacingLine computeRacingLine(const LevelDef& level, double car_width_m, const RacingLineConfig& config = {},
                              const RacingLineScorer& scorer = {});
 

@@ -209,6 +209,15 @@ inline constexpr double kCornerLookahead = 250.0;
 void findCorners(const RacingLine& line, std::vector<std::int8_t>& side, std::vector<float>& distance_m,
                  std::vector<std::uint16_t>& stations);
 
+/// The tightest bend a car's line may have, 1/m: its kinematic turning
+/// circle at full lock (tan(lock) / wheelbase) with kTurnMargin to track it.
+/// Lines that bend tighter are kept only where no candidate line is wider.
+inline constexpr double kTurnMargin = 1.15;
+/// What a line bending tighter than turningCurvature costs in the choice
+/// among candidate lines, s per (1/m · m) of curvature beyond it.
+inline constexpr double kTightBendCost = 1000.0;
+double turningCurvature(const VehicleDef& vehicle);
+
 /// Builds the course; throws RacingLineError when the level has no line.
 /// The returned course's car points at its own vehicle: keep it where it is
 /// (a shared_ptr), never copy it by value.

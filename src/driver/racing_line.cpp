@@ -357,6 +357,19 @@ int solveLevel(const std::vector<Vec2>& c, const std::vector<Vec2>& nrm, const s
 
 }  // namespace
 
+std::vector<double> smoothedCurvature(const std::vector<Vec2>& centre, const std::vector<Vec2>& normals,
+                                      const std::vector<double>& alpha) {
+    // Curvature over ±2 stations, then averaged with its neighbours: the
+    // stations' small zigzags are not corners.
+    const std::size_t m = centre.size();
+    std::vector<Vec2> p(m);
+    for (std::size_t i = 0; i < m; ++i) p[i] = centre[i] + normals[i] * alpha[i];
+    std::vector<double> k(m), out(m);
+    for (std::size_t i = 0; i < m; ++i) k[i] = curvatureThrough(p[(i + m - 2) % m], p[i], p[(i + 2) % m]);
+    for (std::size_t i = 0; i < m; ++i) out[i] = (k[(i + m - 1) % m] + 2.0 * k[i] + k[(i + 1) % m]) * 0.25;
+    return out;
+}
+
 double curvatureThrough(Vec2 a, Vec2 b, Vec2 c) {
     const double ab = (b - a).length(), bc = (c - b).length(), ca = (a - c).length();
     const double denom = ab * bc * ca;
@@ -522,16 +535,33 @@ RacingLine computeRacingLine(const LevelDef& level, double car_width_m, const Ra
     std::vector<double> sample_a;
     std::vector<float> sample_s;
     std::vector<float> best_score_at(m);  ///< the best speed score across each station
+    // Where the corridor's centre bends tighter than the car turns (within
+    // kTightReach stations either way), its outside is the whole road: a
+    // line the car can steer round a hairpin needs the width the junction
+    // reach would cut.
+    std::vector<double> kc(m);
+    for (std::size_t i = 0; i < m; ++i) kc[i] = curvatureThrough(c[(i + m - 2) % m], c[i], c[(i + 2) % m]);
+    const double k_turn = cfg.min_turn_radius_m > 0.0 ? 1.0 / cfg.min_turn_radius_m : kInf;
+    const int kTightReach = 10;      // stations either way of a tight bend whose outside is opened
+    const int kTightRounds = 24;     // solves at most to push a line off a hairpin's inside
+    const int kTightSpread = 3;      // stations either way of a too-tight one whose inside moves out
+    const double kTightStep = 0.5;   // m the inside moves out by in a round
     for (std::size_t i = 0; i < m; ++i) {
+        bool out_lo = false, out_hi = false;  // (turning left, the outside is the right: lo)
+        for (int d = -kTightReach; d <= kTightReach && k_turn < kInf; ++d) {
+            const double kj = kc[(i + m + static_cast<std::size_t>(d + static_cast<int>(m))) % m];
+            out_lo = out_lo || kj > k_turn;
+            out_hi = out_hi || kj < -k_turn;
+        }
         double a = 0.0;
         while (a + step <= cfg.max_half_width_m && usable(i, c[i] + nrm[i] * (a + step))) a += step;
         double b = 0.0;
         while (b + step <= cfg.max_half_width_m && usable(i, c[i] - nrm[i] * (b + step))) b += step;
         double h = a, l = -b;
         const double reach = std::max(0.0, g.clearanceAt(c[i]) - keep) + cfg.junction_reach_m;
-        h = std::min(h, reach);
-        l = std::max(l, -reach);
-        const double k = curvatureThrough(c[(i + m - 2) % m], c[i], c[(i + 2) % m]);
+        if (!out_hi) h = std::min(h, reach);
+        if (!out_lo) l = std::max(l, -reach);
+        const double k = kc[i];
         if (k > 1e-6) h = std::min(h, 0.8 / k);
         if (k < -1e-6) l = std::max(l, -0.8 / -k);
         wall_lo[i] = l;
@@ -619,9 +649,38 @@ RacingLine computeRacingLine(const LevelDef& level, double car_width_m, const Ra
             line.length_weight = lambda;
             line.surface_corridor = variant == 0;
             // Each weight starts from the last one's line in the same corridor.
-            const std::vector<double> alpha =
+            std::vector<double> alpha =
                 minimumCurvatureOffsets(c, nrm, lo_v, hi_v, cfg.max_sweeps, &line.sweeps, lambda, wi > 0 ? &warm : nullptr);
             warm = alpha;
+            // A bend tighter than the car turns: the discrete problem's second
+            // differences grow with the spacing where the normals fan out
+            // round a hairpin, so its optimum hugs the inside there. Push the
+            // corridor's inside out at each such bend and solve again, until
+            // the line turns no tighter than the car (or the road runs out).
+            if (k_turn < kInf) {
+                std::vector<double> lo_t = lo_v, hi_t = hi_v;
+                for (int round = 0; round < kTightRounds; ++round) {
+                    bool pushed = false;
+                    const std::vector<double> kl = smoothedCurvature(c, nrm, alpha);
+                    for (std::size_t i = 0; i < m; ++i) {
+                        if (std::fabs(kl[i]) <= k_turn) continue;
+                        for (int d = -kTightSpread; d <= kTightSpread; ++d) {
+                            const std::size_t j = (i + m + static_cast<std::size_t>(d + static_cast<int>(m))) % m;
+                            if (kl[i] > 0.0 && hi_t[j] > lo_t[j]) {  // turning left: its inside is + (left)
+                                hi_t[j] = std::max(lo_t[j], std::min(hi_t[j], alpha[j] - kTightStep));
+                                pushed = true;
+                            } else if (kl[i] < 0.0 && lo_t[j] < hi_t[j]) {
+                                lo_t[j] = std::min(hi_t[j], std::max(lo_t[j], alpha[j] + kTightStep));
+                                pushed = true;
+                            }
+                        }
+                    }
+                    if (!pushed) break;
+                    int more = 0;
+                    alpha = minimumCurvatureOffsets(c, nrm, lo_t, hi_t, cfg.max_sweeps, &more, lambda, &alpha);
+                    line.sweeps += more;
+                }
+            }
             line.centre = c;
             line.points.resize(m);
             for (std::size_t i = 0; i < m; ++i) line.points[i] = c[i] + nrm[i] * alpha[i];
@@ -657,12 +716,7 @@ RacingLine computeRacingLine(const LevelDef& level, double car_width_m, const Ra
                 }
             }
             line.length_m = s;
-            // Curvature over ±2 stations, then averaged with its neighbours: the
-            // stations' small zigzags are not corners.
-            std::vector<double> k(m);
-            for (std::size_t i = 0; i < m; ++i)
-                k[i] = curvatureThrough(line.points[(i + m - 2) % m], line.points[i], line.points[(i + 2) % m]);
-            for (std::size_t i = 0; i < m; ++i) line.curvature[i] = (k[(i + m - 1) % m] + 2.0 * k[i] + k[(i + 1) % m]) * 0.25;
+            line.curvature = smoothedCurvature(c, nrm, alpha);
             // Every gate crossed? Look near where the corridor crossed it, then anywhere.
             line.gate_station.assign(gates, -1);
             for (std::size_t gk = 0; gk < gates; ++gk) {

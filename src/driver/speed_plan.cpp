@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <cstdio>
+#include <cstdlib>
 #include <memory>
 
 #include "traction/ground.hpp"
@@ -326,17 +328,35 @@ std::uint64_t fingerprintOf(const RaceCourse& c) {
 
 }  // namespace
 
+double turningCurvature(const VehicleDef& vehicle) {
+    const double lock = physics::degToRad(vehicle.steering.max_angle_deg);
+    return std::tan(lock) / std::max(0.1, vehicle.body.wheelbase()) / kTurnMargin;
+}
+
 std::shared_ptr<const RaceCourse> computeCourse(const LevelDef& level, const VehicleDef& vehicle,
                                                 const RacingLineConfig& config) {
     auto c = std::make_shared<RaceCourse>();
     c->vehicle = vehicle;
     c->car = planCar(c->vehicle);
     const LevelGround ground(level);
-    // Each candidate line scored by the lap a skill-1 driver's plan predicts on it.
+    // Each candidate line scored by the lap a skill-1 driver's plan predicts
+    // on it, and a line the car cannot steer round kept only when no other
+    // can be: a bend tighter than its turning circle at full lock (plus a
+    // margin for tracking it) costs 1,000 s a metre of curvature beyond it.
+    const double kappa_turn = turningCurvature(vehicle);
     const auto scorer = [&](const RacingLine& line) {
-        return planSpeeds(planPoints(line, ground, 0.5 * vehicle.body.width_m), c->car, SpeedPlanConfig{}).lap_time_s;
+        double beyond = 0.0;
+        for (std::size_t i = 0; i < line.size(); ++i)
+            beyond += std::max(0.0, std::fabs(line.curvature[i]) - kappa_turn) *
+                      (line.points[(i + 1) % line.size()] - line.points[i]).length();
+        double km = 0; for (double k : line.curvature) km = std::max(km, std::fabs(k));
+        const double lt = planSpeeds(planPoints(line, ground, 0.5 * vehicle.body.width_m), c->car, SpeedPlanConfig{}).lap_time_s;
+        if (getenv("KDBG")) fprintf(stderr, "cand lambda %.2f surf %d minR %.1f beyond %.3f lap %.2f\n", line.length_weight, line.surface_corridor, 1/km, beyond, lt);
+        return lt + kTightBendCost * beyond;
     };
-    c->line = computeRacingLine(level, vehicle.body.width_m, config, scorer);
+    RacingLineConfig line_config = config;
+    if (line_config.min_turn_radius_m <= 0.0) line_config.min_turn_radius_m = 1.0 / kappa_turn;
+    c->line = computeRacingLine(level, vehicle.body.width_m, line_config, scorer);
     c->points = planPoints(c->line, ground, 0.5 * vehicle.body.width_m);
     c->samples = planSamples(c->line, ground, 0.5 * vehicle.body.width_m);
     for (const SurfaceDef& s : ground.surfaces()) c->level_grip.push_back(planGrip(s));

@@ -5,7 +5,12 @@
 // lap at 60 and 120 Hz; rain makes it plan again at once.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "drive_helpers.hpp"
+#include "traction/physics/constants.hpp"
+#include "traction/speed_plan.hpp"
 
 namespace traction {
 namespace {
@@ -25,7 +30,26 @@ TEST_P(BestLap, IsWithinFivePercentOfThePrediction) {
 
 INSTANTIATE_TEST_SUITE_P(Levels, BestLap,
                          ::testing::Values("city", "offroad", "snow", "twisty", "mud_band", "ice_hairpin",
-                                           "narrow_obstacles"));
+                                           "narrow_obstacles", "tight_hairpin"));
+
+// A hairpin tighter than the car's turning circle on the inside (10 m on
+// the centre, the inner wall at 5 m; the buggy turns no tighter than 10.7 m
+// at full lock): the line takes the outside, never bending tighter than the
+// car can steer (before: 8.1 m at the apex, a lap 4.7 % over a prediction
+// the car could not drive), and the car laps it without touching a wall.
+TEST(TightHairpin, TheLineFitsTheCarsTurningCircleAndNoLapTouchesAWall) {
+    auto level = std::make_shared<const LevelDef>(loadLevel(test::levelPath("tight_hairpin")));
+    auto def = std::make_shared<const VehicleDef>(loadVehicle("buggy"));
+    const auto course = computeCourse(*level, *def);
+    const double kinematic_radius = def->body.wheelbase() / std::tan(physics::degToRad(def->steering.max_angle_deg));
+    double tightest = 1e9;
+    for (double k : course->line.curvature) tightest = std::min(tightest, 1.0 / std::max(1e-9, std::fabs(k)));
+    EXPECT_GE(tightest, 0.98 * kinematic_radius) << "the line's tightest bend, m";
+    const test::SoloRun run = driveSolo("tight_hairpin", 3);
+    ASSERT_EQ(run.laps_s.size(), 3u) << "stuck " << run.stuck_s << " s";
+    EXPECT_EQ(run.wall_contacts, 0);
+    EXPECT_NEAR(run.bestFlyingLap(), run.predicted_s, 0.05 * run.predicted_s);
+}
 
 TEST(BestLap, OnCityItBeatsTheAutopilotByTenPercent) {
     // The autopilot's lap of city with the buggy (issue 19: 70.67 s).

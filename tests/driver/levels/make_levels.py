@@ -134,3 +134,36 @@ write("narrow_obstacles.json", level("Narrow with obstacles", "A rounded rectang
                  {"rect": {"center": [150, 168], "size": [2, 3]}},
                  {"circle": {"center": [31, 100], "radius": 0.3}, "mass": 4, "ground_friction": 0.8},
                  {"circle": {"center": [29, 110], "radius": 0.3}, "mass": 4, "ground_friction": 0.8}]))
+
+# 5. Tight hairpin: a stadium whose one end is a hairpin of 10 m radius on
+# the centre (inner wall 5 m, outer 15 m: a 10 m road) where the buggy turns
+# no tighter than 10.7 m at full lock; the other end a 30 m bend. The two
+# straights converge toward the hairpin, tangent to both ends.
+def belt(t, r=10.0, R=30.0, c_small=(150.0, 30.0), c_big=(30.0, 30.0)):
+    d = c_small[0] - c_big[0]
+    phi = math.asin((R - r) / d)  # the straights' slope toward the hairpin
+    top, bottom = math.pi / 2 - phi, -(math.pi / 2 - phi)  # tangent points' angles on the small circle
+    arc_small = r * (top - bottom)
+    straight = d * math.cos(phi)
+    arc_big = R * (2 * math.pi - (top - bottom))
+    per = arc_small + arc_big + 2 * straight
+    s = t / (2 * math.pi) * per
+    # Counter-clockwise from the bottom straight's start (on the big circle).
+    def on(c, rad, a): return (c[0] + rad * math.cos(a), c[1] + rad * math.sin(a))
+    a0, b0 = on(c_big, R, bottom), on(c_small, r, bottom)
+    if s <= straight:
+        f = s / straight
+        return (a0[0] + (b0[0] - a0[0]) * f, a0[1] + (b0[1] - a0[1]) * f)
+    s -= straight
+    if s <= arc_small: return on(c_small, r, bottom + s / r)
+    s -= arc_small
+    a1, b1 = on(c_small, r, top), on(c_big, R, top)
+    if s <= straight:
+        f = s / straight
+        return (a1[0] + (b1[0] - a1[0]) * f, a1[1] + (b1[1] - a1[1]) * f)
+    s -= straight
+    return on(c_big, R, top + s / R)
+N = 200
+pts, outer, inner = ring(belt, N, 5.0)
+write("tight_hairpin.json", level("Tight hairpin", "A stadium whose hairpin (10 m radius on the centre, a 10 m road: inner wall 5 m) is tighter than the buggy's 10.7 m turning circle on the inside: the line must use the outside.",
+      [outer, inner], gates(pts, [15, 60, 100, 140, 180], 5.0), spawns_behind(pts, 15, 2, 2.0)))
