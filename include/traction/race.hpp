@@ -24,6 +24,9 @@ struct RaceVehicle {
     std::shared_ptr<const VehicleDef> def;
 };
 
+/// The largest RaceConfig::line_margin_m, m.
+inline constexpr double kMaxLineMargin = 10.0;
+
 struct RaceConfig {
     int cars = 4;                ///< 1..limits::kDefaultMaxCars
     int laps = 3;                ///< ≥ 1
@@ -43,6 +46,10 @@ struct RaceConfig {
     /// tick at that second, as World::setSurface events the replay records,
     /// so `traction run` plays the wet race back to its hash. < 0: dry.
     double rain_at_s = -1.0;
+    /// Clearance the racing line keeps beyond half a car's width from walls
+    /// and obstacles, m (RacingLineConfig::margin_m; `traction race
+    /// --line-margin`), 0..10: every car's line is computed with it.
+    double line_margin_m = RacingLineConfig{}.margin_m;
     std::uint64_t seed = 1;      ///< car i's driver gets seed·1000 + i
     /// The World's mode (WorldConfig::neutral_saves): a race saved part way
     /// goes on alike however often it saved; the replay says so, so that

@@ -170,6 +170,15 @@ void checkConfig(const RaceConfig& cfg) {
         if (!(g >= 0.0 && g <= 1.0)) throw std::invalid_argument("runRace: an aggression outside 0..1");
     if (std::isnan(cfg.rain_at_s) || std::isinf(cfg.rain_at_s))
         throw std::invalid_argument("runRace: the rain's start is not a finite number of seconds");
+    if (!(cfg.line_margin_m >= 0.0 && cfg.line_margin_m <= kMaxLineMargin))
+        throw std::invalid_argument("runRace: the line margin is not 0..10 m");
+}
+
+/// The racing line's settings of a race (its margin).
+RacingLineConfig lineConfig(const RaceConfig& cfg) {
+    RacingLineConfig lc;
+    lc.margin_m = cfg.line_margin_m;
+    return lc;
 }
 
 /// The tape recorded before a resume at `from`, then the World's from
@@ -321,9 +330,9 @@ Race::Race(const std::string& level_ref, std::shared_ptr<const LevelDef> level, 
     r.level_source = level_source.empty() ? level_ref : std::move(level_source);
     r.level = std::move(level);
     r.config = cfg;
-    r.courses = std::make_shared<CourseCache>(r.level);
+    r.courses = std::make_shared<CourseCache>(r.level, lineConfig(cfg));
     r.drivers = DriverSet(r.courses);
-    if (!course) course = computeCourse(*r.level, *vehicle);
+    if (!course) course = computeCourse(*r.level, *vehicle, lineConfig(cfg));
     r.courses->add(course);
     for (int i = 0; i < cfg.cars; ++i)
         r.vehicles.push_back(cfg.vehicles.empty() ? RaceVehicle{vehicle_ref, vehicle} : cfg.vehicles[static_cast<std::size_t>(i)]);
@@ -505,8 +514,9 @@ namespace {
 
 constexpr const char* kResume = "Race::resume";
 constexpr char kRaceTag[4] = {'T', 'R', 'R', 'C'};
-/// 1: the first; 2: the aggressions and the rain's start after the seed.
-constexpr std::uint32_t kRaceVersion = 2;
+/// 1: the first; 2: the aggressions and the rain's start after the seed;
+/// 3: the racing line's margin after the rain's start.
+constexpr std::uint32_t kRaceVersion = 3;
 
 // The visitor's fields for both directions (the codec's Writer and Reader
 // take each by reference, so one list writes and reads).
@@ -573,6 +583,7 @@ void io(A& a, Race::Impl& r, std::vector<std::uint32_t>& ids, std::vector<InputT
     list(a, c.skills, 8, "skills");
     a.f(c.seed, "seed"), a.f(c.rubber_banding, "rubber banding"), a.f(c.neutral_saves, "mode");
     if (version >= 2) list(a, c.aggressions, 8, "aggressions"), a.f(c.rain_at_s, "rain");
+    if (version >= 3) a.f(c.line_margin_m, "line margin");
     a.f(c.max_seconds, "max seconds"), a.f(r.max_ticks, "max ticks"), a.f(r.predicted_lap_s, "predicted lap");
     if (A::reading) {
         if (c.laps < 1 || c.laps > 1000000) a.refuse("laps " + std::to_string(c.laps));
@@ -585,6 +596,8 @@ void io(A& a, Race::Impl& r, std::vector<std::uint32_t>& ids, std::vector<InputT
         for (double g : c.aggressions)
             if (!(g >= 0.0 && g <= 1.0)) a.refuse("an aggression of " + std::to_string(g));
         if (!std::isfinite(c.rain_at_s)) a.refuse("the rain's start " + std::to_string(c.rain_at_s));
+        if (!(c.line_margin_m >= 0.0 && c.line_margin_m <= kMaxLineMargin))
+            a.refuse("a line margin of " + std::to_string(c.line_margin_m) + " m");
         r.replay_cars.resize(cars), r.vehicles.resize(cars), r.cars.resize(cars);
         r.lap_start.resize(cars), r.finish_tick.resize(cars), ids.resize(cars), tapes.resize(cars);
         r.dist_laps.resize(cars), r.road_station.resize(cars);
@@ -686,7 +699,7 @@ std::unique_ptr<Race> Race::resume(const std::uint8_t* data, std::size_t size, s
         r.replay_cars[i].def = it->def;
         r.ids.push_back(ids[i]);
     }
-    r.courses = std::make_shared<CourseCache>(r.level);
+    r.courses = std::make_shared<CourseCache>(r.level, lineConfig(r.config));
     r.drivers = DriverSet(r.courses);
     const std::uint8_t* drivers = ext.data() + length;
     r.drivers.restoreStateBytes(*r.world, data, size, drivers, ext.size() - static_cast<std::size_t>(length));

@@ -114,6 +114,49 @@ TEST(RaceResume, TheRainAndTheAggressionsGoWithTheRaceAndItsReplay) {
     EXPECT_THROW(runRace("city", level, "buggy", buggy, cfg), std::invalid_argument);
 }
 
+// The racing line's margin (`traction race --line-margin`): every car's
+// line is computed with it, and it travels in the state bytes (race part
+// version 3), so the resumed race drives the same lines to the same hash.
+TEST(RaceResume, TheLineMarginGoesWithTheRace) {
+    auto level = std::make_shared<const LevelDef>(loadLevel("city"));
+    auto buggy = std::make_shared<const VehicleDef>(loadVehicle("buggy"));
+    RaceConfig cfg;
+    cfg.cars = 2;
+    cfg.laps = 1;
+    cfg.neutral_saves = true;
+    cfg.line_margin_m = 2.5;
+    Race through("city", level, "buggy", buggy, cfg);
+    const RaceCourse& wide = through.drivers().driver(0).course();
+    const auto narrow = computeCourse(*level, *buggy);
+    EXPECT_NE(wide.fingerprint, narrow->fingerprint);
+    // 1.7 m more kept from the walls each side: the corridor beside the line
+    // 2.5 m narrower on the city on average (18.9 m against 16.4 m; less than
+    // 3.4 m where the junction reach, not the walls, bounds it).
+    auto corridor = [](const RacingLine& l) {
+        double sum = 0.0;
+        for (std::size_t i = 0; i < l.size(); ++i) sum += l.room_left_m[i] + l.room_right_m[i];
+        return sum / static_cast<double>(l.size());
+    };
+    EXPECT_LT(corridor(wide.line), corridor(narrow->line) - 2.0)
+        << corridor(wide.line) << " m against " << corridor(narrow->line) << " m";
+    std::vector<std::uint8_t> bytes;
+    while (!through.over()) {
+        if (through.tick() == 900) bytes = through.saveStateBytes();
+        through.step();
+    }
+    const RaceResult a = through.result();
+    ASSERT_TRUE(a.all_finished()) << raceTable(a);
+    const std::unique_ptr<Race> resumed = Race::resume(bytes.data(), bytes.size());
+    EXPECT_EQ(resumed->config().line_margin_m, 2.5);
+    EXPECT_EQ(resumed->drivers().driver(0).course().fingerprint, wide.fingerprint);
+    while (!resumed->over()) resumed->step();
+    EXPECT_EQ(resumed->result().state_hash, a.state_hash);
+    cfg.line_margin_m = 10.5;
+    EXPECT_THROW(runRace("city", level, "buggy", buggy, cfg), std::invalid_argument);
+    cfg.line_margin_m = -0.1;
+    EXPECT_THROW(runRace("city", level, "buggy", buggy, cfg), std::invalid_argument);
+}
+
 TEST(RaceResume, RefusesStateBytesThatHoldNoRace) {
     auto level = std::make_shared<const LevelDef>(loadLevel("city"));
     World w(level);

@@ -11,6 +11,7 @@
 #include "commands.hpp"
 #include "traction/level_io.hpp"
 #include "traction/physics/constants.hpp"
+#include "traction/race.hpp"
 #include "traction/race_driver.hpp"
 #include "traction/vehicle_io.hpp"
 #ifndef TRACTION_NO_RENDER
@@ -29,6 +30,8 @@ const char* const kLaptimeUsage =
     "  --vehicle V    a bundled vehicle or a vehicle file (default buggy); give it\n"
     "                 several times to compare cars\n"
     "  --skill S      the AI driver's skill the plan is for, 0..1 (default 1)\n"
+    "  --line-margin M  clearance the line keeps beyond half the car's width from walls\n"
+    "                 and obstacles, 0..10 m (default 0.8)\n"
     "  --out DIR      draw racing_line.png there (the line coloured by speed, braking\n"
     "                 zones in white); with several vehicles racing_line_<vehicle>.png too\n";
 
@@ -38,11 +41,13 @@ int laptimeCommand(const Args& args) {
     std::string level_arg, out;
     std::vector<std::string> vehicles;
     double skill = 1.0;
+    RacingLineConfig line_config;
     ArgCursor arg(args);
     while (arg.next()) {
         const std::string& a = arg.current();
         if (a == "--vehicle") vehicles.push_back(arg.value());
         else if (a == "--skill") skill = parseNumber(a, arg.value(), 0.0, 1.0);
+        else if (a == "--line-margin") line_config.margin_m = parseNumber(a, arg.value(), 0.0, kMaxLineMargin);
         else if (a == "--out") out = arg.value();
         else if (arg.isOption()) throw UsageError("unknown option \"" + a + "\"");
         else if (level_arg.empty()) level_arg = a;
@@ -59,7 +64,7 @@ int laptimeCommand(const Args& args) {
         progress.text("vehicle " + std::to_string(k + 1) + " of " + std::to_string(defs.size()));
         std::shared_ptr<const RaceCourse> course;
         try {
-            course = computeCourse(level, defs[k]);
+            course = computeCourse(level, defs[k], line_config);
         } catch (const RacingLineError& e) {
             std::fprintf(stderr, "traction laptime: %s: no racing line for %s: %s\n", level_arg.c_str(),
                          vehicles[k].c_str(), e.what());

@@ -42,6 +42,8 @@ const char* const kRaceUsage =
     "                      default 0.5): how hard it defends and how close it attacks\n"
     "  --rain-at S         rain from S seconds on: asphalt, concrete and dirt grip as their\n"
     "                      wet surfaces (set_surface events the replay records)\n"
+    "  --line-margin M     clearance the racing line keeps beyond half a car's width\n"
+    "                      from walls and obstacles, 0..10 m (default 0.8)\n"
     "  --seed S            seeds the drivers' variation, 0..2^53 (default 1)\n"
     "  --tick-hz H         ticks a second, 30..2000 (default 60)\n"
     "  --max-seconds S     end the race after S simulated seconds (default: 2.5 times\n"
@@ -126,6 +128,7 @@ int raceCommand(const Args& args) {
         else if (a == "--skills") skills = commaList(a, value());
         else if (a == "--aggression") aggressions = commaList(a, value());
         else if (a == "--rain-at") cfg.rain_at_s = parseNumber(a, value(), 0.0, 86400.0);
+        else if (a == "--line-margin") cfg.line_margin_m = parseNumber(a, value(), 0.0, kMaxLineMargin);
         else if (a == "--seed") cfg.seed = static_cast<std::uint64_t>(parseInteger(a, value(), 0, 9007199254740992LL));
         else if (a == "--tick-hz") cfg.tick_hz = parseNumber(a, value(), kMinTickHz, kMaxTickHz);
         else if (a == "--max-seconds") cfg.max_seconds = parseNumber(a, value(), 1, 86400);
@@ -189,7 +192,9 @@ int raceCommand(const Args& args) {
         const std::string level_source =
             level_bundled.empty() ? fs::absolute(level_arg).lexically_normal().string() : level_bundled;
         try {  // (each vehicle's line: the race's, and one for each other car)
-            course = computeCourse(*level, *def);
+            RacingLineConfig line_config;
+            line_config.margin_m = cfg.line_margin_m;
+            course = computeCourse(*level, *def, line_config);
             race = std::make_unique<Race>(replayReference(level_arg, "", out_dir.string()), level, replayReference(vehicle, "vehicles", out_dir.string()), def, cfg,
                                           course, level_source);
         } catch (const RacingLineError& e) {
