@@ -26,7 +26,8 @@ traction_layer_library(physics
   physics/straight_line.cpp
   physics/torque_curve.cpp
   physics/traction_budget.cpp
-  physics/tyre_force.cpp
+  physics/vehicle_dynamics.cpp
+  physics/wheel_dynamics.cpp
   physics/differential.cpp
   physics/drivetrain.cpp
   physics/turning.cpp

@@ -16,7 +16,8 @@ add_executable(physics_tests
   physics/traction_budget_test.cpp
   physics/turning_test.cpp
   physics/tyre_curve_test.cpp
-  physics/tyre_force_test.cpp
+  physics/vehicle_dynamics_test.cpp
+  physics/wheel_dynamics_test.cpp
   physics/weight_transfer_test.cpp)
 target_link_libraries(physics_tests PRIVATE traction::physics GTest::gtest_main
   $<BUILD_INTERFACE:traction_build_flags>)

@@ -70,7 +70,9 @@ namespace traction {
       "fraction of μ lost per 100 % of load above the static wheel load")                 \
     X(front_peak_slip_deg, 0.0, kPeakSlipOrZero, "front tyres' α_max, degrees; 0: peak_slip_deg") \
     X(rear_peak_slip_deg, 0.0, kPeakSlipOrZero, "rear tyres' α_max, degrees; 0: peak_slip_deg") \
-    X(grip_scale, 1.0, kGripScale, "arcade: every surface's μ_road times this for this car (1: as the ground is)")
+    X(grip_scale, 1.0, kGripScale, "arcade: every surface's μ_road times this for this car (1: as the ground is)") \
+    X(relaxation_length_m, 0.4, kRelaxation, "lateral relaxation length σ_y: the distance rolled to build the steady slip angle's force, m") \
+    X(longitudinal_relaxation_m, 0.15, kRelaxation, "longitudinal relaxation length σ_x, m")
 
 #define TRACTION_BRAKE_NUMBERS(X)                                                         \
     X(stopping_distance_m, 42.06, kStoppingDistance,                                      \
@@ -94,7 +96,8 @@ namespace traction {
 #define TRACTION_DIFFERENTIAL_NUMBERS(X)                                                  \
     X(locking_ratio, 0.0, kShare, "limited_slip: the share of the torque through it that it can move to the slower wheel") \
     X(preload_nm, 0.0, kTorque, "limited_slip: the torque it can always move, N·m at the wheels") \
-    X(front_share, 0.5, kShare, "all-wheel drive: the front axle's share of the drive torque")
+    X(front_share, 0.5, kShare, "all-wheel drive: the front axle's share of the drive torque") \
+    X(viscous_nm_per_rad_s, 0.0, kViscous, "viscous: N·m moved to the slower wheel per rad/s of the wheels' spin difference")
 
 #define TRACTION_ASSIST_NUMBERS(X)                                                        \
     X(counter_steer, 0.0, kShare,                                                         \

@@ -29,6 +29,16 @@ struct TyreState {
     /// ω·r, v_lat)| this tick. What a game scales tyre squeal, smoke and
     /// skid marks with (issue 20).
     double slip_speed_mps = 0.0;
+    /// The contact patch's deflection (tyre frame, m): the tyre's state
+    /// between ticks, which its force comes from through the relaxation
+    /// length (physics v4, issue 34; docs/physics.md).
+    Vec2 deflection_m;
+    /// Torque on the wheel this tick (its mean over the sub-steps), N·m:
+    /// the drive through its half-shaft (+ forward) and the brakes applied
+    /// (≥ 0: the pedal's share ABS lets through, the handbrake, stability
+    /// control).
+    double drive_torque_nm = 0.0;
+    double brake_torque_nm = 0.0;
 };
 
 struct VehicleState {

@@ -22,6 +22,7 @@ const char* toString(DifferentialType d) {
     switch (d) {
         case DifferentialType::LimitedSlip: return "limited_slip";
         case DifferentialType::Locked: return "locked";
+        case DifferentialType::Viscous: return "viscous";
         case DifferentialType::Open: break;
     }
     return "open";

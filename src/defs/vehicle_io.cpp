@@ -56,6 +56,11 @@ constexpr Range kShiftTime = zeroTo(2.0);
 constexpr Range kSlipRatio = upTo(1.0);
 constexpr Range kPeakSlipOrZero{0.0, 45.0, false, false};
 constexpr Range kGripScale = upTo(10.0);
+// Relaxation lengths: a tyre builds its force within a rolled distance of
+// the order of its radius; [0.01, 5] m keeps the deflections' springs
+// stiff enough to hold and soft enough for the sub-steps.
+constexpr Range kRelaxation{0.01, 5.0, false, false};
+constexpr Range kViscous = zeroTo(1.0e5);
 constexpr Range kSpeedKmhOrZero = zeroTo(L::kMaxSpeed * 3.6);
 
 // The chassis is the body less its tyres, centred so the whole car's centre
@@ -234,7 +239,7 @@ void readAssists(JsonObject o, AssistsDef& a) {
 }
 
 void readDifferential(JsonObject o, DifferentialDef& f) {
-    const int type = o.choice("type", {"open", "limited_slip", "locked"});
+    const int type = o.choice("type", {"open", "limited_slip", "locked", "viscous"});
     if (type >= 0) f.type = static_cast<DifferentialType>(type);
     TRACTION_DIFFERENTIAL_NUMBERS(READ_NUMBER(f))
     o.finish();

@@ -134,6 +134,19 @@ void selectGear(const DrivetrainParams& p, DrivetrainState& s, const DrivetrainI
 
 }  // namespace
 
+double coupledWheelTorque(const DrivetrainParams& p, int gear, double throttle, double spin) {
+    const double ratio = overallRatio(p, gear);
+    if (ratio == 0.0) return 0.0;
+    const double rpm = std::max(0.0, tiedRpm(p, gear, spin));
+    double torque = 0.0;
+    if (throttle > 0.0)
+        torque = torqueAt(*p.torque_curve, rpm) * std::min(throttle, 1.0) * limiterFactor(rpm, revLimit(p, gear));
+    // Closed throttle (or past the limiter's band): engine braking. The
+    // driveline's losses take from the drive and add to the braking.
+    torque = torque > 0.0 ? torque * p.efficiency : -p.engine_brake_nm * rpm / p.redline_rpm / p.efficiency;
+    return torque * ratio;
+}
+
 DrivetrainOutput stepDrivetrain(const DrivetrainParams& p, DrivetrainState& s,
                                 const DrivetrainInput& in) {
     selectGear(p, s, in);
@@ -170,15 +183,13 @@ DrivetrainOutput stepDrivetrain(const DrivetrainParams& p, DrivetrainState& s,
         s.rpm = tied;
         if (throttle > 0.0) {
             const double limit = revLimit(p, s.gear);
-            const double f = limiterFactor(s.rpm, limit);
-            s.limited = f < 1.0;
-            engine_torque = torqueAt(*p.torque_curve, s.rpm) * throttle * f;
+            s.limited = limiterFactor(s.rpm, limit) < 1.0;
             // Halfway into the band: the soft limiter's torque there is half.
             out.limit_spin_rad_s = wheelSpeedFromRpm(limit * (1.0 + 0.5 * kLimiterBand), ratio, 1.0);
         }
-        // Closed throttle (or past the limiter's band): engine braking.
-        if (engine_torque <= 0.0) engine_torque = -p.engine_brake_nm * s.rpm / p.redline_rpm;
         out.reflected_inertia_kgm2 = p.engine_inertia_kgm2 * ratio * ratio;
+        out.wheel_torque_nm = coupledWheelTorque(p, s.gear, throttle, in.driven_spin_rad_s);
+        return out;
     } else {
         // Clutch slipping (launch): the engine runs at its launch speed and
         // passes its torque until the wheels reach it through the gear.

@@ -289,8 +289,16 @@ template <class A> void io(A& a, CarBytes& c) {
     io(a, c.v.input), io(a, c.v.state, c.surfaces), io(a, c.v.drivetrain);
     a.f(c.v.held, w), a.f(c.v.forces_finite, w), io(a, c.v.game_load.force_n, w), a.f(c.v.game_load.torque_nm, w);
     io(a, c.v.last_velocity, w);
-    for (bool& b : c.v.sliding) a.f(b, w);
-    for (double& d : c.v.rolling_slip) a.f(d, w);
+    // Version 2's per-tyre flags and slips of the issue-20 tyre model, which
+    // issue 34's deflections replaced: written as none, read and dropped.
+    for (int k = 0; k < 4; ++k) {
+        bool none = false;
+        a.f(none, w);
+    }
+    for (int k = 0; k < 4; ++k) {
+        double none = 0.0;
+        a.f(none, w);
+    }
     io(a, c.v.chassis);
     for (auto& t : c.v.tyres) io(a, t);
     for (std::size_t k = 0; k < 4; ++k) {
@@ -432,8 +440,7 @@ bool finiteCar(const detail::VehicleSnapshot& v) {
         ok = ok && finite(t.position) && std::isfinite(t.angle_rad) && std::isfinite(t.steer_rad) &&
              std::isfinite(t.load_n) && std::isfinite(t.slip_angle_rad) && std::isfinite(t.slip_ratio) &&
              std::isfinite(t.spin_rad_s) && finite(t.force_n) && std::isfinite(t.budget_n) &&
-             std::isfinite(t.slip_speed_mps);
-    for (double r : v.rolling_slip) ok = ok && std::isfinite(r);
+             std::isfinite(t.slip_speed_mps) && finite(t.deflection_m);
     return ok;
 }
 

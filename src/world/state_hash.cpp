@@ -55,9 +55,8 @@ std::uint64_t World::stateHash() const {
             h.value(d.shifts), h.value(d.pending_shift), h.value(d.shifting_s), h.value(d.limited);
         const VehicleState& s = v.state;
         h.value(s.steer_rad), h.value(s.local_accel.x), h.value(s.local_accel.y);
-        for (double slip : v.rollingSlip()) h.value(slip);
         for (const TyreState& t : s.tyres) {
-            h.value(t.spin_rad_s), h.value(t.sliding), h.value(t.load_n);
+            h.value(t.spin_rad_s), h.value(t.deflection_m.x), h.value(t.deflection_m.y), h.value(t.load_n);
             h.value(t.force_n.x), h.value(t.force_n.y), h.value(t.region);
         }
         const RaceProgress& r = w.races[i]->progress;

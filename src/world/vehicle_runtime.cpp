@@ -12,7 +12,7 @@
 #include "traction/physics/resistance.hpp"
 #include "traction/physics/turning.hpp"
 #include "traction/physics/tyre_curve.hpp"
-#include "traction/physics/tyre_force.hpp"
+#include "traction/physics/vehicle_dynamics.hpp"
 #include "traction/physics/weight_transfer.hpp"
 #include "traction/surface.hpp"
 
@@ -40,6 +40,10 @@ constexpr double kAccelFilterTau = 0.05;
 VehicleModel::VehicleModel(const VehicleDef& d) {
     const auto& b = d.body;
     drivetrain = drivetrainParams(d);
+    differential.type = d.differential.type;
+    differential.locking_ratio = d.differential.locking_ratio;
+    differential.preload_nm = d.differential.preload_nm;
+    differential.viscous_nm_s = d.differential.viscous_nm_per_rad_s;
 
     drag_constant = {dragConstant(b.frontal_area_m2, b.drag_coefficient_front, b.air_density_kg_m3),
                      dragConstant(b.side_area_m2, b.drag_coefficient_side, b.air_density_kg_m3)};
@@ -67,6 +71,7 @@ VehicleModel::VehicleModel(const VehicleDef& d) {
                                                                       : d.tyres.peak_slip_deg),
                           degToRad(d.tyres.rear_peak_slip_deg > 0.0 ? d.tyres.rear_peak_slip_deg
                                                                      : d.tyres.peak_slip_deg)};
+    axle_tan_peak_slip = {std::tan(axle_peak_slip_rad[0]), std::tan(axle_peak_slip_rad[1])};
     {
         const double front = 0.5 * b.mass_kg * kGravity * b.cg_to_rear_axle_m / b.wheelbase();
         const double rear = 0.5 * b.mass_kg * kGravity * b.cg_to_front_axle_m / b.wheelbase();
@@ -105,14 +110,9 @@ VehicleModel::VehicleModel(const VehicleDef& d) {
         total_inertia - tyre_inertia_sum - chassis_mass_kg * dot(chassis_center, chassis_center),
         0.05 * total_inertia);
     chassis_inertia = about_own_center + chassis_mass_kg * dot(chassis_center, chassis_center);
-    // Static loads are the mass shares near rest: m_front per front tyre etc.
-    const double front_share = 0.5 * b.mass_kg * b.cg_to_rear_axle_m / b.wheelbase();
-    const double rear_share = 0.5 * b.mass_kg * b.cg_to_front_axle_m / b.wheelbase();
-    double lever_sum = 0.0;
-    for (std::size_t i = 0; i < 4; ++i)
-        lever_sum += (i < 2 ? front_share : rear_share) * dot(tyre_offset[i], tyre_offset[i]);
-    yaw_overcorrection = lever_sum / (about_own_center + chassis_mass_kg * dot(chassis_center, chassis_center) +
-                                      tyre_inertia_sum);
+    // What Box2D's five bodies add up to about the car's centre of mass: the
+    // sub-steps' rigid car (vehicle_dynamics.hpp) must turn as they do.
+    rigid_yaw_inertia = chassis_inertia + tyre_inertia_sum;
     // Equal overhangs front and rear.
     box_center = {0.5 * (b.cg_to_front_axle_m - b.cg_to_rear_axle_m), 0.0};
 }
@@ -130,8 +130,7 @@ VehicleRuntime::VehicleRuntime(VehicleId id_, b2World& world, std::shared_ptr<co
 VehicleRuntime::VehicleRuntime(b2World& world, const VehicleSnapshot& s, const VehicleModel* model_of_def)
     : held(s.held), id(s.id), game_load(s.game_load), def(s.def), model(model_of_def ? *model_of_def : VehicleModel(*def)),
       input(s.input), state(s.state),
-      drivetrain(s.drivetrain), world_(&world), last_velocity_(s.last_velocity), sliding_(s.sliding),
-      rolling_slip_(s.rolling_slip), forces_finite_(s.forces_finite) {
+      drivetrain(s.drivetrain), world_(&world), last_velocity_(s.last_velocity), forces_finite_(s.forces_finite) {
     createBodies(&s, Pose{});
 }
 
@@ -244,8 +243,6 @@ VehicleSnapshot VehicleRuntime::save() const {
     s.forces_finite = forces_finite_;
     s.game_load = game_load;
     s.last_velocity = last_velocity_;
-    s.sliding = sliding_;
-    s.rolling_slip = rolling_slip_;
     s.chassis = motionOf(chassis);
     for (std::size_t i = 0; i < 4; ++i) {
         s.tyres[i] = motionOf(tyres[i]);
@@ -289,9 +286,9 @@ void VehicleRuntime::reset(Pose pose) {
     }
     drivetrain = {};
     drivetrain.rpm = def->engine.idle_rpm;
-    sliding_ = {};
-    rolling_slip_ = {};
     front_angle_ = {};
+    front_cos_ = {1.0, 1.0};
+    front_sin_ = {};
     force_accel_ = {};
     state = {};
     readState();
@@ -330,7 +327,8 @@ void VehicleRuntime::hold() {
     }
     clean(state.steer_rad), clean(state.local_accel.x), clean(state.local_accel.y);
     clean(force_accel_.x), clean(force_accel_.y), clean(front_angle_[0]), clean(front_angle_[1]);
-    for (double& s : rolling_slip_) clean(s);
+    for (TyreState& t : state.tyres) clean(t.deflection_m.x), clean(t.deflection_m.y);
+    clean(front_cos_[0]), clean(front_cos_[1]), clean(front_sin_[0]), clean(front_sin_[1]);
     if (!std::isfinite(drivetrain.rpm)) drivetrain.rpm = def->engine.idle_rpm;
     clean(drivetrain.lockout_s);
     state.engine_rpm = drivetrain.rpm;
@@ -401,8 +399,12 @@ void VehicleRuntime::stageInputs(double dt) {
         const FrontAngles fa = ackermannAngles(key.steer, key.wheelbase, key.track, key.factor);
         ackermann_angle_ = {fa.left_rad, fa.right_rad};
         ackermann_key_ = key;
+        ackermann_cos_ = {std::cos(fa.left_rad), std::cos(fa.right_rad)};
+        ackermann_sin_ = {std::sin(fa.left_rad), std::sin(fa.right_rad)};
     }
     front_angle_ = ackermann_angle_;
+    front_cos_ = ackermann_cos_;
+    front_sin_ = ackermann_sin_;
     const float l = static_cast<float>(front_angle_[0]), r = static_cast<float>(front_angle_[1]);
     joints[kFrontLeft]->SetLimits(l, l);
     joints[kFrontRight]->SetLimits(r, r);
@@ -447,81 +449,24 @@ void VehicleRuntime::stageDrivetrain(double dt) {
     // declutches for a handbrake turn; the rear wheels then lock at once).
     in.brake = std::max(input.brake, input.handbrake);
     in.dt_s = dt;
-    const DrivetrainOutput out = stepDrivetrain(model.drivetrain, drivetrain, in);
+    drive_out_ = stepDrivetrain(model.drivetrain, drivetrain, in);
     input.shift = 0;  // a request is acted on once
-    wheel_torque_nm_ = out.wheel_torque_nm;
-    reflected_inertia_ = out.reflected_inertia_kgm2;
-    clutch_spin_ = out.clutch_spin_rad_s;
-    limit_spin_ = out.limit_spin_rad_s;
-    coupled_inertia_ = out.coupled_inertia_kgm2;
+    wheel_torque_nm_ = drive_out_.wheel_torque_nm;
 }
 
 // ---- stage: tyre forces ----------------------------------------------------
-// The drive torque at each wheel: the axles' shares (all-wheel drive: the
-// differential's front_share), each axle's split by its differential
-// (physics/differential.hpp) from the wheels' spins at the start of the tick.
-void VehicleRuntime::splitDriveTorque(double dt) {
-    const auto& d = *def;
-    wheel_torque_.fill(0.0);
-    const bool front = model.driven[kFrontLeft], rear = model.driven[kRearLeft];
-    const double front_t = front && rear ? wheel_torque_nm_ * d.differential.front_share
-                                         : (front ? wheel_torque_nm_ : 0.0);
-    const double rear_t = wheel_torque_nm_ - front_t;
-    physics::DifferentialParams diff;
-    diff.type = d.differential.type;
-    diff.locking_ratio = d.differential.locking_ratio;
-    diff.preload_nm = d.differential.preload_nm;
-    const auto side = [&](std::size_t i) {
-        AxleSide a;
-        a.spin_rad_s = state.tyres[i].spin_rad_s;
-        a.inertia_kgm2 = d.tyres.inertia_kgm2 + reflected_inertia_ / model.driven_count;
-        const double mu = ground_[i].surface->adhesion * grip_scale_[i] * d.tyres.grip_scale;
-        a.stiffness_n = d.tyres.peak_mu * mu * std::max(state.tyres[i].load_n, 0.0) / d.tyres.peak_slip_ratio;
-        a.sliding = sliding_[i];
-        return a;
-    };
-    const auto axle = [&](std::size_t l, std::size_t rgt, double torque) {
-        if (diff.type == DifferentialType::Open) {  // half each: nothing to gather
-            wheel_torque_[l] = wheel_torque_[rgt] = 0.5 * torque;
-            return;
-        }
-        const AxleTorques t =
-            splitAxleTorque(diff, torque, side(l), side(rgt), state.local_velocity.x, d.tyres.radius_m, dt);
-        wheel_torque_[l] = t.left_nm;
-        wheel_torque_[rgt] = t.right_nm;
-    };
-    if (front) axle(kFrontLeft, kFrontRight, front_t);
-    if (rear) axle(kRearLeft, kRearRight, rear_t);
-}
-
+// The tick's wheels, tyres and chassis in sub-steps (physics/vehicle_dynamics.hpp):
+// what the tick fixes (loads, surfaces, steering, brakes, the engine's gear
+// and clutch) goes into a CarSetup; the sub-steps' mean motion is what Box2D
+// moves the bodies with, their end motion what the bodies have after it.
 void VehicleRuntime::stageTyreForces(double dt) {
     const auto& d = *def;
     const double r = d.tyres.radius_m;
     double load_sum = 0.0;
     for (const auto& t : state.tyres) load_sum += t.load_n;
     const double inv_load = load_sum > 0.0 ? 1.0 / load_sum : 0.0;
+    const b2Rot& cq = chassis->GetTransform().q;
 
-    std::array<TyreInput, 4> in{};
-    std::array<double, 4> hold{}, capacity{}, resistive{};
-    std::array<Vec2, 4> slope_accel{};
-    const double inv_dt = 1.0 / dt;
-    // The stop-this-tick forces use each tyre's translational mass share. A
-    // force at a tyre also turns the car, so together they correct a yaw
-    // error q = Σ m_i·|r_i|² / I_z times over (decision 1); past q = 2 a slow
-    // car's yaw would ring. A car with a small yaw inertia for its wheelbase
-    // gets its stop forces scaled down to an over-correction of at most 1.5
-    // (the bundled cars have q ≈ 1.2 and are not scaled).
-    const double stop_scale = std::min(1.0, 1.5 / model.yaw_overcorrection);
-    // How far the driven wheels' mean spin is from the limiter's (each wheel
-    // may spin up by that much more), rad/s; ∞ with no limit this tick.
-    double limit_headroom = 1.0 / 0.0;
-    if (std::isfinite(limit_spin_)) {
-        const double dir = limit_spin_ > 0.0 ? 1.0 : -1.0;
-        double mean = 0.0;
-        for (std::size_t j = 0; j < 4; ++j)
-            if (model.driven[j]) mean += dir * state.tyres[j].spin_rad_s;
-        limit_headroom = std::fabs(limit_spin_) - mean / model.driven_count;
-    }
     // Stability control (issue 20; off for the thesis's cars): single-wheel
     // brakes against a yaw rate the steering and the grip do not ask for,
     // and less throttle meanwhile.
@@ -534,181 +479,147 @@ void VehicleRuntime::stageTyreForces(double dt) {
         const double ref = referenceYawRate(state.local_velocity.x, steer, d.body.wheelbase(), grip);
         const double weight = d.body.mass_kg * kGravity;
         esc = stabilityControl(state.local_velocity.x, state.yaw_rate, ref, weight, 0.25 * weight);
-        if (wheel_torque_nm_ > 0.0) wheel_torque_nm_ *= esc.throttle_scale;
     }
-    splitDriveTorque(dt);
+
+    CarSetup car;
+    car.mass_kg = model.mass_kg;
+    car.yaw_inertia_kgm2 = model.rigid_yaw_inertia;
+    car.drag_constant = model.drag_constant;
+    car.differential = model.differential;
+    car.front_share = d.differential.front_share;
+    car.dt_s = dt;
     for (std::size_t i = 0; i < 4; ++i) {
-        const b2Body* body = tyres[i];
-        const b2Rot& q = body->GetTransform().q;  // cos and sin of the tyre's angle
-        const Vec2 fwd{q.c, q.s}, left{-fwd.y, fwd.x};
-        const Vec2 v = fromB2(body->GetLinearVelocity());
+        WheelSetup& w = car.wheels[i];
         const GroundSample& g = ground_[i];
-        const SurfaceDef& s = *g.surface;
-        const Vec2 slope = g.grade_rad == 0.0 ? Vec2{}
-                                              : g.downhill * (kGravity * std::sin(g.grade_rad));  // m/s², world
-        slope_accel[i] = slope;
-        TyreInput& t = in[i];
-        t.v_long_mps = dot(v, fwd);
-        t.v_lat_mps = dot(v, left);
-        t.load_n = state.tyres[i].load_n;
-        t.mass_share_kg = d.body.mass_kg * t.load_n * inv_load;
-        t.stick_n = {-t.mass_share_kg * (stop_scale * t.v_long_mps * inv_dt + dot(slope, fwd)),
-                     -t.mass_share_kg * (stop_scale * t.v_lat_mps * inv_dt + dot(slope, left))};
-        t.mu_road = s.adhesion * grip_scale_[i] * d.tyres.grip_scale;
-        t.slide_fraction = s.slideFraction();
-        t.rolling_resistance = s.rolling_resistance;
-        t.sink_drag_per_mps = s.sink_drag_per_mps;
-        t.rolling_n = resistiveCapacity(0.0, s.rolling_resistance, s.sink_drag_per_mps, t.load_n, t.v_long_mps);
+        const SurfaceDef& sf = *g.surface;
+        const double load = state.tyres[i].load_n;
+        w.offset_m = model.tyre_offset[i];
+        if (i < 2) w.cos_steer = front_cos_[i], w.sin_steer = front_sin_[i];
+        w.load_n = load;
+        w.mass_share_kg = d.body.mass_kg * load * inv_load;
+        // Gravity along the slope under this tyre (decision 8), into the
+        // vehicle frame.
+        if (g.grade_rad != 0.0) w.slope_accel = toLocal(cq, g.downhill * (kGravity * std::sin(g.grade_rad)));
+        w.mu_road = sf.adhesion * grip_scale_[i] * d.tyres.grip_scale;
+        w.slide_fraction = sf.slideFraction();
         // Load sensitivity: μ_max falls as the load rises past the static one.
-        t.peak_mu = loadSensitiveMu(d.tyres.peak_mu, t.load_n, model.static_load_n[i], d.tyres.load_sensitivity);
-        t.peak_slip_rad = model.axle_peak_slip_rad[i < 2 ? 0 : 1];
-        t.peak_slip_ratio = d.tyres.peak_slip_ratio;
-        t.radius_m = r;
-        t.spin_inertia_kgm2 = d.tyres.inertia_kgm2;
-        t.coupled_inertia_kgm2 = d.tyres.inertia_kgm2;
-        if (model.driven[i]) {
-            t.drive_force_n = wheel_torque_[i] / r;
-            t.spin_inertia_kgm2 += reflected_inertia_ / model.driven_count;
-            t.clutch_spin_rad_s = clutch_spin_;
-            // The engine turns at the driven wheels' mean spin (through the
-            // differential): each may spin up by its share of what keeps
-            // that mean at the limit (all of them may spin up this tick).
-            if (limit_headroom < 1.0 / 0.0) {
-                const double dir = limit_spin_ > 0.0 ? 1.0 : -1.0;
-                t.drive_spin_limit_rad_s = dir * state.tyres[i].spin_rad_s + limit_headroom;
-            }
-            t.coupled_inertia_kgm2 += coupled_inertia_ / model.driven_count;
-        }
-        // The thesis's braking force a·m_wheel (§2.1.5), calibrated; the
-        // handbrake on the rear only, a torque that locks them, and that ABS
-        // does not release.
-        // A fixed bias gives each axle its share of the whole car's brake
-        // force; without one each wheel brakes by its load (the thesis).
+        w.peak_mu = loadSensitiveMu(d.tyres.peak_mu, load, model.static_load_n[i], d.tyres.load_sensitivity);
+        w.peak_slip_ratio = d.tyres.peak_slip_ratio;
+        w.tan_peak_slip = model.axle_tan_peak_slip[i < 2 ? 0 : 1];
+        w.relax_long_m = d.tyres.longitudinal_relaxation_m;
+        w.relax_lat_m = d.tyres.relaxation_length_m;
+        w.radius_m = r;
+        w.inertia_kgm2 = d.tyres.inertia_kgm2;
+        const double pos_load = std::max(load, 0.0);
+        w.sink_drag_n_per_mps = sf.sink_drag_per_mps * pos_load;
+        w.rolling_nm = sf.rolling_resistance * pos_load * r;
+        // The thesis's braking force a·m_wheel (§2.1.5), calibrated, as a
+        // torque; a fixed bias gives each axle its share of the whole car's
+        // brake force instead. The handbrake on the rear only, a torque that
+        // locks them, which ABS does not release.
         const double bias = d.brakes.front_bias;
-        const double m_wheel = bias > 0.0 ? 0.5 * d.body.mass_kg * (i < 2 ? bias : 1.0 - bias) : t.load_n / kGravity;
-        const double brake = input.brake * model.brake_decel * m_wheel * brake_scale_[i];
+        const double m_wheel = bias > 0.0 ? 0.5 * d.body.mass_kg * (i < 2 ? bias : 1.0 - bias) : load / kGravity;
+        w.pedal_brake_nm = std::max(0.0, input.brake) * model.brake_decel * m_wheel * brake_scale_[i] * r;
         const double handbrake =
             i >= 2 ? std::clamp(input.handbrake, 0.0, 1.0) * model.handbrake_force_n * brake_scale_[i] : 0.0;
-        t.brake_capacity_n = brake + handbrake + esc.brake_n[i];
-        t.abs = d.assists.abs && handbrake == 0.0;
-        t.traction_control = d.assists.traction_control;
-        t.spin_rad_s = state.tyres[i].spin_rad_s;
-        t.sliding = sliding_[i];
-        t.rolling_slip_mps = rolling_slip_[i];
-        t.dt_s = dt;
-        // The same test solveTyre makes: a wheel that grips again this tick
-        // keeps its brakes (defect 2).
-        const bool slides = slidesThisTick(t);
-        // Traction control first, so the brakes are shared out against the
-        // drive the wheels will really get (throttle and brake together must
-        // hold the car, not creep it backwards).
-        if (t.traction_control) t.drive_force_n = slides ? 0.0 : tractionControlDrive(t);
-        hold[i] = t.stick_n.x - t.drive_force_n;
-        // A sliding wheel's brakes act on its spin; its rolling resistance
-        // still acts on the car (defect 3).
-        capacity[i] = slides ? t.rolling_n : t.brake_capacity_n + t.rolling_n;
+        w.fixed_brake_nm = (handbrake + esc.brake_n[i]) * r;
+        w.abs = d.assists.abs && handbrake == 0.0;
+        w.driven = model.driven[i];
     }
     // ABS select-low on the rear axle when its wheels stand on split μ (their
-    // μ_road more than 10 % apart): both get the brake force the one with
-    // less grip can take, so the rear stays in line instead of yawing the car
-    // toward the grip. On one surface each rear wheel is regulated on its
-    // own: in a braked turn the loaded outer wheel's braking holds the car's
-    // yaw (with select-low everywhere a Boxster S trail-braking at half lock
-    // from 100 km/h rotated to 21° of body slip; 6° without).
-    const auto& rl = in[kRearLeft];
-    const auto& rr = in[kRearRight];
-    const bool split = std::fabs(rl.mu_road - rr.mu_road) > 0.1 * std::max(rl.mu_road, rr.mu_road);
-    if (d.assists.abs && rl.abs && rr.abs && split) {
-        const double low = std::min(absBrakeLimit(in[kRearLeft]), absBrakeLimit(in[kRearRight]));
-        for (std::size_t i : {std::size_t{kRearLeft}, std::size_t{kRearRight}}) {
-            if (in[i].brake_capacity_n <= low) continue;
-            in[i].brake_capacity_n = low;
-            if (!slidesThisTick(in[i])) capacity[i] = in[i].brake_capacity_n + in[i].rolling_n;
+    // μ_road more than 10 % apart): both get the brake the one with less grip
+    // takes, so the rear stays in line instead of yawing the car toward the
+    // grip. On one surface each rear wheel is regulated on its own (with
+    // select-low everywhere a Boxster S trail-braking at half lock from
+    // 100 km/h rotated to 21° of body slip; 6° without).
+    {
+        const double a = car.wheels[kRearLeft].mu_road, b = car.wheels[kRearRight].mu_road;
+        car.rear_select_low = d.assists.abs && std::fabs(a - b) > 0.1 * std::max(a, b);
+    }
+    // The engine's link to the driven wheels this tick.
+    EngineLink& e = car.engine;
+    e.params = &model.drivetrain;
+    e.gear = drivetrain.gear;
+    e.throttle = std::clamp(input.throttle, 0.0, 1.0);
+    e.traction_control = d.assists.traction_control;
+    if (drive_out_.reflected_inertia_kgm2 > 0.0) {
+        e.mode = EngineLink::Mode::Coupled;
+        e.inertia_kgm2 = drive_out_.reflected_inertia_kgm2;
+    } else if (drive_out_.wheel_torque_nm != 0.0) {
+        e.mode = EngineLink::Mode::Slipping;
+        e.slip_torque_nm = drive_out_.wheel_torque_nm;
+        e.close_spin_rad_s = drive_out_.clutch_spin_rad_s;
+        e.inertia_kgm2 = drive_out_.coupled_inertia_kgm2;
+    }
+    if (controlled_ && wheel_torque_nm_ != drive_out_.wheel_torque_nm) {
+        // A stage hook changed the drive: its torque in the engine's place
+        // (as a scale of the engine's, so that the limiter still cuts).
+        if (drive_out_.wheel_torque_nm != 0.0 && wheel_torque_nm_ * drive_out_.wheel_torque_nm > 0.0) {
+            e.drive_scale = wheel_torque_nm_ / drive_out_.wheel_torque_nm;
+        } else {
+            e.mode = EngineLink::Mode::Slipping;
+            e.slip_torque_nm = wheel_torque_nm_;
+            e.close_spin_rad_s = 1.0 / 0.0;
+            e.inertia_kgm2 = 0.0;
         }
     }
-    shareResistance(hold.data(), capacity.data(), resistive.data(), 4);
+    e.drive_scale *= esc.throttle_scale;
     if (controlled_) {
         brake_scale_.fill(1.0);
         grip_scale_.fill(1.0);
         controlled_ = false;
     }
 
-    // Forces are applied only when all are finite: a NaN from here on would
-    // reach Box2D and, through contacts, the other bodies.
-    std::array<Vec2, 4> world_forces{};
+    // The chassis's motion now, in the vehicle frame.
+    const Vec2 v_world = fromB2(chassis->GetLinearVelocityFromLocalPoint(b2Vec2(0.0f, 0.0f)));
+    ChassisMotion motion{toLocal(cq, v_world), chassis->GetAngularVelocity()};
+    std::array<WheelMotion, 4> wheels{};
+    for (std::size_t i = 0; i < 4; ++i) wheels[i] = {state.tyres[i].spin_rad_s, state.tyres[i].deflection_m};
+    // A car Box2D put to sleep with nothing asked of it stays asleep: its
+    // tyres hold it (their deflections do not change at rest).
+    const bool idle = input.throttle <= 0.0 && !(drive_out_.wheel_torque_nm != 0.0);
+    if (!chassis->IsAwake() && idle && motion.velocity == Vec2{} && motion.yaw_rate == 0.0) {
+        moved_ = false;
+        forces_finite_ = std::isfinite(drivetrain.rpm);
+        return;
+    }
+    const TickResult res = integrateTick(car, motion, wheels);
+
     for (std::size_t i = 0; i < 4; ++i) {
-        in[i].resistive_n = resistive[i];
-        const TyreOutput o = solveTyre(in[i]);
         TyreState& ts = state.tyres[i];
+        const WheelTick& o = res.wheels[i];
         ts.force_n = o.force_n;
-        ts.budget_n = o.budget_n;
+        ts.budget_n = std::max(0.0, car.wheels[i].peak_mu * car.wheels[i].mu_road * ts.load_n);
         ts.slip_angle_rad = o.slip_angle_rad;
         ts.slip_ratio = o.slip_ratio;
-        ts.spin_rad_s = o.spin_rad_s;
-        ts.saturated = o.saturated;
-        ts.sliding = o.sliding;
-        {
-            const double along = in[i].v_long_mps - o.spin_rad_s * r;
-            ts.slip_speed_mps = std::sqrt(along * along + in[i].v_lat_mps * in[i].v_lat_mps);
-        }
-        sliding_[i] = o.sliding;
-        rolling_slip_[i] = o.rolling_slip_mps;
-        // Gravity along the slope under this tyre, on the mass it carries
-        // (decision 8): a car straddling a slope's edge feels only part of it.
-        const Vec2 world_force = toWorld(tyres[i]->GetTransform().q, o.force_n) +
-                                 slope_accel[i] * in[i].mass_share_kg;
-        world_forces[i] = world_force;
+        ts.spin_rad_s = wheels[i].spin_rad_s;
+        ts.deflection_m = wheels[i].deflection_m;
+        ts.saturated = o.normalised_slip >= 1.0;
+        ts.sliding = o.long_past_peak;
+        ts.slip_speed_mps = o.slip_speed_mps;
+        ts.drive_torque_nm = o.drive_nm;
+        ts.brake_torque_nm = o.brake_nm;
     }
+    // The weight transfer works from the tyres' forces alone (issue 20): slope
+    // gravity acts at the centre of mass and drag near its height.
+    force_accel_ = res.ground_accel;
+    mean_velocity_ = toWorld(cq, res.mean.velocity);
+    end_velocity_ = toWorld(cq, res.end.velocity);
+    mean_yaw_rate_ = res.mean.yaw_rate;
+    end_yaw_rate_ = res.end.yaw_rate;
 
-    // Drag on the chassis per axis of the vehicle frame (thesis §4.2).
-    const b2Rot& cq = chassis->GetTransform().q;
-    const Vec2 drag = toWorld(cq, dragForce(state.local_velocity, model.drag_constant));
-
-    // Rotating inertia (defect 6): a rolling wheel turns with the road, so
-    // the car's acceleration also spins up its wheels and, through a closed
-    // clutch, the engine: each adds I/r² to the mass being accelerated. The
-    // forward acceleration the forces give with that mass, and each rolling
-    // tyre's force less what its rotating parts take of it.
-    {
-        Vec2 total = drag;
-        for (const Vec2& f : world_forces) total = total + f;
-        std::array<double, 4> m_rot{};
-        double m_rot_sum = 0.0;
-        for (std::size_t i = 0; i < 4; ++i) {
-            if (sliding_[i]) continue;  // a sliding wheel's inertia is in its own spin
-            m_rot[i] = in[i].spin_inertia_kgm2 / (r * r);
-            m_rot_sum += m_rot[i];
-        }
-        const double a_fwd = toLocal(cq, total).x / (model.mass_kg + m_rot_sum);
-        for (std::size_t i = 0; i < 4; ++i) {
-            if (m_rot[i] == 0.0) continue;
-            const b2Rot& tq = tyres[i]->GetTransform().q;
-            const double along = tq.c * cq.c + tq.s * cq.s;  // cos of the tyre's angle to the car
-            const double fx = -m_rot[i] * a_fwd * along;
-            state.tyres[i].force_n.x += fx;
-            world_forces[i] = world_forces[i] + toWorld(tq, Vec2{fx, 0.0});
-        }
-        // The acceleration the weight transfer works from: that of the
-        // forces at the ground alone (issue 20). The load moves between the
-        // axles by the pitch moment about the centre of mass, and only forces
-        // at the contact patches make one: slope gravity acts at the centre
-        // of mass (so a car held on a 15° slope has m·g·sinθ·h/L more on its
-        // downhill axle, which the sum with gravity cancelled), and drag acts
-        // near its height (its centre of pressure); a wall's impulse is
-        // neither (defect 10).
-        Vec2 ground_forces;
-        for (std::size_t i = 0; i < 4; ++i) ground_forces = ground_forces + (world_forces[i] - slope_accel[i] * in[i].mass_share_kg);
-        force_accel_ = toLocal(cq, ground_forces) * (1.0 / model.mass_kg);
+    forces_finite_ = std::isfinite(drivetrain.rpm) && floatable(mean_velocity_) && floatable(end_velocity_) &&
+                     std::isfinite(mean_yaw_rate_) && std::isfinite(end_yaw_rate_) &&
+                     std::fabs(end_yaw_rate_) < 1e6 && std::fabs(mean_yaw_rate_) < 1e6;
+    for (const TyreState& t : state.tyres)
+        forces_finite_ = forces_finite_ && std::isfinite(t.spin_rad_s) && std::isfinite(t.deflection_m.x) &&
+                         std::isfinite(t.deflection_m.y) && floatable(t.force_n);
+    if (!forces_finite_) {
+        moved_ = false;
+        return;
     }
-    forces_finite_ = floatable(drag) && std::isfinite(drivetrain.rpm);
-    for (const Vec2& f : world_forces) forces_finite_ = forces_finite_ && floatable(f);
-    if (!forces_finite_) return;
-    for (std::size_t i = 0; i < 4; ++i) {
-        // A zero force must not wake a sleeping (parked) car.
-        const bool wake = world_forces[i].x != 0.0 || world_forces[i].y != 0.0;
-        tyres[i]->ApplyForceToCenter(toB2(world_forces[i]), wake);
-    }
-    chassis->ApplyForceToCenter(toB2(drag), drag.x != 0.0 || drag.y != 0.0);
+    setRigidVelocity(mean_velocity_, mean_yaw_rate_, false);
+    moved_ = true;
     // The arcade drift assist (off for the thesis's cars): a yaw torque that
     // holds the body slip near the drift the driver's steer asks for.
     if (d.assists.drift_assist > 0.0) {
@@ -726,8 +637,30 @@ void VehicleRuntime::stageTyreForces(double dt) {
     }
 }
 
+void VehicleRuntime::setRigidVelocity(Vec2 velocity, double yaw_rate, bool add) {
+    const b2Vec2 c = chassis->GetPosition();  // the car's centre of mass
+    std::array<b2Body*, 5> bodies{chassis, tyres[0], tyres[1], tyres[2], tyres[3]};
+    for (b2Body* b : bodies) {
+        const b2Vec2 p = b->GetWorldCenter() - c;  // ω × r, ω about z
+        const b2Vec2 v = toB2(velocity + Vec2{-yaw_rate * p.y, yaw_rate * p.x});
+        const float w = static_cast<float>(yaw_rate);
+        if (add) {
+            if (v.x == 0.0f && v.y == 0.0f && w == 0.0f) continue;
+            b->SetLinearVelocity(b->GetLinearVelocity() + v);
+            b->SetAngularVelocity(b->GetAngularVelocity() + w);
+        } else {
+            b->SetLinearVelocity(v);
+            b->SetAngularVelocity(w);
+        }
+    }
+}
+
 // ---- stage: after the Box2D step ------------------------------------------
 void VehicleRuntime::stageAfterStep(double dt) {
+    // From the mean motion Box2D moved the bodies with to the sub-steps' end
+    // motion, on top of whatever Box2D's contacts changed.
+    if (moved_) setRigidVelocity(end_velocity_ - mean_velocity_, end_yaw_rate_ - mean_yaw_rate_, true);
+    moved_ = false;
     makeRigid();
     readState();
     // Measured acceleration of the centre of mass, into the vehicle frame,
@@ -736,7 +669,7 @@ void VehicleRuntime::stageAfterStep(double dt) {
     // the whole weight on one wheel), not from the measured velocity change.
     last_velocity_ = state.velocity;
     const Vec2 a_local = force_accel_;
-    const double k = dt / (kAccelFilterTau + dt);
+    const double k = -std::expm1(-dt / kAccelFilterTau);  // exact for a step: the same at every tick rate
     state.local_accel = state.local_accel + (a_local - state.local_accel) * k;
     state.engine_rpm = drivetrain.rpm;
     state.gear = drivetrain.gear;

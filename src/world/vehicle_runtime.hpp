@@ -9,6 +9,7 @@
 #include "traction/driver_input.hpp"
 #include "traction/ground.hpp"
 #include "traction/physics/drivetrain.hpp"
+#include "traction/physics/vehicle_dynamics.hpp"
 #include "traction/vehicle_def.hpp"
 #include "traction/vehicle_state.hpp"
 #include "traction/world.hpp"
@@ -20,6 +21,7 @@ struct VehicleModel {
     explicit VehicleModel(const VehicleDef& def);
 
     physics::DrivetrainParams drivetrain;
+    physics::DifferentialParams differential;  ///< the driven axles' differentials
     Vec2 drag_constant;           ///< N·s²/m², vehicle frame
     double mass_kg = 0.0;
     double brake_decel = 0.0;     ///< m/s² (positive)
@@ -28,6 +30,7 @@ struct VehicleModel {
     double steer_rate_rad_s = 0.0;
     double peak_slip_rad = 0.0;
     std::array<double, 2> axle_peak_slip_rad{};  ///< front, rear α_max, rad
+    std::array<double, 2> axle_tan_peak_slip{};  ///< their tangents (the curve's normalised lateral slip)
     std::array<double, 4> static_load_n{};       ///< each tyre's load at rest on level ground, N
     double handbrake_force_n = 0.0;   ///< full handbrake at each rear wheel, N
     double wheel_rotating_mass = 0.0; ///< I_wheel/r², kg: what a rolling wheel adds to the car's mass
@@ -37,10 +40,11 @@ struct VehicleModel {
     double chassis_mass_kg = 0.0;
     Vec2 chassis_center;          ///< chassis's own centre of mass, vehicle frame, m
     double chassis_inertia = 0.0; ///< about the body origin (the car's centre of mass), kg·m²
-    /// Σ m_i·|r_i|² / I_z with static mass shares: how many times over the
-    /// tyres' stop-this-tick forces correct a yaw error (decision 1).
-    double yaw_overcorrection = 1.0;
     double tyre_yaw_inertia = 0.0;
+    /// The five bodies' yaw inertia about the car's centre of mass, kg·m²
+    /// (yaw_inertia but where the chassis's own had to be raised to stay
+    /// positive): the rigid car the sub-steps turn.
+    double rigid_yaw_inertia = 0.0;
     double yaw_inertia = 0.0;     ///< the whole car's, about its centre of mass, kg·m²
     Vec2 box_center;              ///< chassis collision box centre, vehicle frame, m
 };
@@ -81,8 +85,6 @@ struct VehicleSnapshot {
     bool forces_finite = true;
     GameLoad game_load;
     Vec2 last_velocity;
-    std::array<bool, 4> sliding{};
-    std::array<double, 4> rolling_slip{};
     BodyMotion chassis;
     std::array<BodyMotion, 4> tyres{};
     std::array<b2Vec2, 4> anchor_chassis{}, anchor_tyre{};  ///< joints' local anchors, m
@@ -162,13 +164,10 @@ private:
     // Per-tick scratch between stages (no allocation in the tick).
     std::array<GroundSample, 4> ground_{};
     double grade_rad_ = 0.0;              ///< mean slope under the tyres, rad
-    double wheel_torque_nm_ = 0.0;        ///< drivetrain → driven wheels, together
-    double reflected_inertia_ = 0.0;      ///< engine inertia at the driven wheels, together
-    double clutch_spin_ = 1.0 / 0.0;      ///< where a slipping clutch closes, rad/s (∞: not slipping)
-    double limit_spin_ = 1.0 / 0.0;       ///< driven wheels' mean spin at the limiter's end, rad/s (∞: none)
-    std::array<double, 4> wheel_torque_{};  ///< this tick's drive torque at each wheel, N·m (splitDriveTorque)
-    double coupled_inertia_ = 0.0;        ///< engine inertia at the driven wheels once it has
+    physics::DrivetrainOutput drive_out_; ///< this tick's stepDrivetrain
+    double wheel_torque_nm_ = 0.0;        ///< drivetrain → driven wheels, together, N·m (a hook may change it)
     std::array<double, 2> front_angle_{}; ///< left, right steering angle (Ackermann), rad
+    std::array<double, 2> front_cos_{1.0, 1.0}, front_sin_{};  ///< their cosines and sines
     // The last ackermannAngles call's arguments and result: a cache, not
     // state (the same arguments give the same angles), so not in snapshots.
     struct AckermannKey {
@@ -179,10 +178,16 @@ private:
     };
     AckermannKey ackermann_key_;
     std::array<double, 2> ackermann_angle_{};
+    std::array<double, 2> ackermann_cos_{1.0, 1.0}, ackermann_sin_{};
+    // The sub-steps' motion for this tick's Box2D step, world frame: the
+    // mean velocity and yaw rate Box2D moves the bodies with, and the end
+    // ones they have after it (stageAfterStep adds the difference, which
+    // keeps what Box2D's contacts did). Scratch between the two stages.
+    Vec2 mean_velocity_, end_velocity_;
+    double mean_yaw_rate_ = 0.0, end_yaw_rate_ = 0.0;
+    bool moved_ = false;                  ///< the sub-steps set the bodies' velocities this tick
     Vec2 force_accel_;                    ///< this tick's acceleration from the applied forces, vehicle frame
     Vec2 last_velocity_;                  ///< for the measured acceleration
-    std::array<bool, 4> sliding_{};
-    std::array<double, 4> rolling_slip_{};  ///< TyreOutput::rolling_slip_mps, fed back
     bool forces_finite_ = true;
     bool detached_ = false;
     // A stage hook's scales for this tick (1 without one; back to 1 after use).
@@ -190,14 +195,11 @@ private:
     std::array<double, 4> grip_scale_{1.0, 1.0, 1.0, 1.0};
     bool controlled_ = false;
 
-public:
-    /// For the state hash: the per-tyre state the next tick starts from.
-    const std::array<double, 4>& rollingSlip() const { return rolling_slip_; }
-
-private:
     void readState();
     void makeRigid();
-    void splitDriveTorque(double dt);
+    /// Sets every body's velocity to the rigid car's motion (world frame,
+    /// about the car's centre of mass) plus `add` of it.
+    void setRigidVelocity(Vec2 velocity, double yaw_rate, bool add);
     void createBodies(const VehicleSnapshot* from, Pose pose);
     void destroyBodies();
 };

@@ -108,6 +108,15 @@ inline double overallRatio(const DrivetrainParams& p, int gear) {
     return (*p.gears)[static_cast<std::size_t>(gear - 1)] * p.final_drive;
 }
 
+/// With the clutch closed in `gear`: the torque at the driven wheels
+/// together when their mean spin is `spin_rad_s` (signed as the gear turns
+/// them), N·m: the curve at that engine speed × throttle × the limiter ×
+/// efficiency × the ratio, or, with the throttle closed or past the
+/// limiter's band, engine braking ÷ efficiency × the ratio. What
+/// stepDrivetrain gives at the tick's start and the sub-steps
+/// (vehicle_dynamics.hpp) at each of theirs.
+double coupledWheelTorque(const DrivetrainParams& p, int gear, double throttle, double spin_rad_s);
+
 /// Advances shifting, clutch and engine speed by one tick and returns the
 /// torque for the driven wheels.
 DrivetrainOutput stepDrivetrain(const DrivetrainParams& p, DrivetrainState& s,

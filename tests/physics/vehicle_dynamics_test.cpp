@@ -1,0 +1,130 @@
+#include "traction/physics/vehicle_dynamics.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "traction/physics/constants.hpp"
+
+using namespace traction;
+using namespace traction::physics;
+
+namespace {
+
+// A 1500 kg car, 2.6 m wheelbase, 1.5 m track, 50/50, on asphalt.
+CarSetup car(double dt = 1.0 / 60.0) {
+    CarSetup c;
+    c.mass_kg = 1500.0;
+    c.yaw_inertia_kgm2 = 2500.0;
+    c.dt_s = dt;
+    const Vec2 at[4] = {{1.3, 0.75}, {1.3, -0.75}, {-1.3, 0.75}, {-1.3, -0.75}};
+    for (int i = 0; i < 4; ++i) {
+        WheelSetup& w = c.wheels[i];
+        w.offset_m = at[i];
+        w.load_n = 1500.0 * kGravity / 4.0;
+        w.mass_share_kg = 375.0;
+        w.mu_road = 0.85;
+        w.slide_fraction = 0.75 / 0.85;
+        w.peak_mu = 1.2;
+        w.peak_slip_ratio = 0.1;
+        w.tan_peak_slip = std::tan(degToRad(5.0));
+        w.radius_m = 0.3;
+        w.inertia_kgm2 = 1.2;
+    }
+    return c;
+}
+
+std::array<WheelMotion, 4> rolling(double v, double r = 0.3) {
+    std::array<WheelMotion, 4> w{};
+    for (auto& m : w) m.spin_rad_s = v / r;
+    return w;
+}
+
+}  // namespace
+
+TEST(VehicleDynamics, SubstepsOfEachTickRate) {
+    EXPECT_EQ(substepsFor(1.0 / 30.0), 16);
+    EXPECT_EQ(substepsFor(1.0 / 60.0), 8);
+    EXPECT_EQ(substepsFor(1.0 / 120.0), 4);
+    EXPECT_EQ(substepsFor(1.0 / 240.0), 2);
+    EXPECT_EQ(substepsFor(1.0 / 480.0), 1);
+    EXPECT_EQ(substepsFor(1.0 / 1000.0), 1);
+}
+
+// Rolling freely, only the rolling resistance torque μ_rr·F_z·r slows the car:
+// m_e·a = μ_rr·m·g with m_e = m + 4·I/r².
+TEST(VehicleDynamics, RollingResistanceSlowsAFreeCar) {
+    CarSetup c = car();
+    for (auto& w : c.wheels) w.rolling_nm = 0.015 * w.load_n * w.radius_m;
+    ChassisMotion m{{20.0, 0.0}, 0.0};
+    auto wheels = rolling(20.0);
+    for (int i = 0; i < 60; ++i) {
+        const TickResult r = integrateTick(c, m, wheels);
+        m = r.end;
+    }
+    const double me = 1500.0 + 4.0 * 1.2 / 0.09;
+    EXPECT_NEAR(m.velocity.x, 20.0 - 0.015 * 1500.0 * kGravity / me, 2e-3);
+    EXPECT_NEAR(m.velocity.y, 0.0, 1e-9);
+}
+
+// All four wheels locked: the car slides at the ground's sliding μ times the
+// tyre's peak (the curve falls to slide_fraction of μ_max·μ_road).
+TEST(VehicleDynamics, LockedWheelsSlideAtTheSlidingAdhesion) {
+    CarSetup c = car();
+    for (auto& w : c.wheels) w.fixed_brake_nm = 1.0e5;
+    ChassisMotion m{{20.0, 0.0}, 0.0};
+    auto wheels = rolling(20.0);
+    for (int i = 0; i < 30; ++i) m = integrateTick(c, m, wheels).end;  // lock and settle
+    const double v0 = m.velocity.x;
+    for (int i = 0; i < 30; ++i) m = integrateTick(c, m, wheels).end;
+    const double decel = (v0 - m.velocity.x) / 0.5;
+    for (const auto& w : wheels) EXPECT_DOUBLE_EQ(w.spin_rad_s, 0.0);
+    EXPECT_NEAR(decel, 1.2 * 0.75 * kGravity, 0.02 * decel);
+}
+
+// Parked on a 10° slope with the brakes on, the tyres' deflection holds the
+// car: no creep.
+TEST(VehicleDynamics, BrakedOnASlopeTheTyresHold) {
+    CarSetup c = car();
+    const double g = kGravity * std::sin(degToRad(10.0));
+    for (auto& w : c.wheels) {
+        w.fixed_brake_nm = 5000.0;
+        w.slope_accel = {-g, 0.0};  // downhill backwards
+        w.load_n *= std::cos(degToRad(10.0));
+    }
+    ChassisMotion m{};
+    std::array<WheelMotion, 4> wheels{};
+    double travel = 0.0;
+    for (int i = 0; i < 600; ++i) {
+        const TickResult r = integrateTick(c, m, wheels);
+        travel += r.mean.velocity.x / 60.0;
+        m = r.end;
+    }
+    EXPECT_LT(std::fabs(m.velocity.x), 1e-6);
+    EXPECT_LT(std::fabs(travel), 0.01);  // the deflection's few millimetres
+}
+
+// One tick of 1/60 s is eight sub-steps of 1/480 s: the same as eight ticks of 1/480 s.
+TEST(VehicleDynamics, ATickIsItsSubsteps) {
+    CarSetup a = car(1.0 / 60.0), b = car(1.0 / 480.0);
+    for (CarSetup* c : {&a, &b}) {
+        c->wheels[0].cos_steer = c->wheels[1].cos_steer = std::cos(0.05);
+        c->wheels[0].sin_steer = c->wheels[1].sin_steer = std::sin(0.05);
+    }
+    // Each tick's end motion into the next tick's frame (the car turned by
+    // the heading change).
+    const auto next = [](const TickResult& r) {
+        const double c = std::cos(r.heading_change_rad), s = std::sin(r.heading_change_rad);
+        const Vec2 v = r.end.velocity;
+        return ChassisMotion{{c * v.x + s * v.y, -s * v.x + c * v.y}, r.end.yaw_rate};
+    };
+    ChassisMotion ma{{15.0, 0.0}, 0.0}, mb = ma;
+    auto wa = rolling(15.0), wb = rolling(15.0);
+    for (int t = 0; t < 30; ++t) ma = next(integrateTick(a, ma, wa));
+    for (int t = 0; t < 240; ++t) mb = next(integrateTick(b, mb, wb));
+    EXPECT_GT(mb.yaw_rate, 0.2);
+    EXPECT_NEAR(mb.yaw_rate, ma.yaw_rate, 1e-4);
+    EXPECT_NEAR(mb.velocity.x, ma.velocity.x, 1e-4);
+    EXPECT_NEAR(mb.velocity.y, ma.velocity.y, 1e-4);
+    for (int i = 0; i < 4; ++i) EXPECT_NEAR(wa[i].spin_rad_s, wb[i].spin_rad_s, 1e-3);
+}
