@@ -134,17 +134,41 @@ void selectGear(const DrivetrainParams& p, DrivetrainState& s, const DrivetrainI
 
 }  // namespace
 
-double coupledWheelTorque(const DrivetrainParams& p, int gear, double throttle, double spin) {
-    const double ratio = overallRatio(p, gear);
+CoupledTorque coupledTorque(const DrivetrainParams& p, int gear, double throttle, double near_spin) {
+    CoupledTorque c;
+    c.ratio = overallRatio(p, gear);
+    c.rpm_per_spin = rpmFromWheelSpeed(1.0, c.ratio, 1.0);
+    c.throttle = std::clamp(throttle, 0.0, 1.0);
+    c.limit_rpm = revLimit(p, gear);
+    c.efficiency = p.efficiency;
+    c.brake_per_rpm = p.engine_brake_nm / p.redline_rpm;
+    // The curve's straight piece around this engine speed (flat outside
+    // its points, as torqueAt).
+    const std::vector<TorquePoint>& pts = *p.torque_curve;
+    const double rpm = std::max(0.0, near_spin * c.rpm_per_spin);
+    c.curve_nm = torqueAt(pts, rpm);
+    if (pts.size() >= 2 && rpm > pts.front().rpm && rpm < pts.back().rpm) {
+        std::size_t k = 1;
+        while (pts[k].rpm <= rpm) ++k;
+        c.curve_slope = (pts[k].torque_nm - pts[k - 1].torque_nm) / (pts[k].rpm - pts[k - 1].rpm);
+        c.curve_nm = pts[k - 1].torque_nm - c.curve_slope * pts[k - 1].rpm;
+    }
+    return c;
+}
+
+double CoupledTorque::at(double spin) const {
     if (ratio == 0.0) return 0.0;
-    const double rpm = std::max(0.0, tiedRpm(p, gear, spin));
+    const double rpm = std::max(0.0, spin * rpm_per_spin);
     double torque = 0.0;
-    if (throttle > 0.0)
-        torque = torqueAt(*p.torque_curve, rpm) * std::min(throttle, 1.0) * limiterFactor(rpm, revLimit(p, gear));
+    if (throttle > 0.0) torque = (curve_nm + curve_slope * rpm) * throttle * limiterFactor(rpm, limit_rpm);
     // Closed throttle (or past the limiter's band): engine braking. The
     // driveline's losses take from the drive and add to the braking.
-    torque = torque > 0.0 ? torque * p.efficiency : -p.engine_brake_nm * rpm / p.redline_rpm / p.efficiency;
+    torque = torque > 0.0 ? torque * efficiency : -brake_per_rpm * rpm / efficiency;
     return torque * ratio;
+}
+
+double coupledWheelTorque(const DrivetrainParams& p, int gear, double throttle, double spin) {
+    return coupledTorque(p, gear, throttle, spin).at(spin);
 }
 
 DrivetrainOutput stepDrivetrain(const DrivetrainParams& p, DrivetrainState& s,

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "traction/physics/turning.hpp"
 #include "traction/physics/tyre_model.hpp"
 
 namespace traction::physics {
@@ -26,11 +27,19 @@ constexpr double kAssistSlip = 0.72;
 // car's: below it the wheels may lock).
 constexpr double kAbsMinSpeed = 1.5;
 
+// What a wheel keeps for the whole tick (its setup turned into the
+// sub-steps' factors).
 struct Pre {
-    double budget;          // μ_max·μ_road·F_z, N
-    double inv_x, inv_y;    // 1/(σ_x·κ_max), 1/(σ_y·tan α_max), 1/m
-    double cap_x, cap_y;    // the deflections at the peak, σ·κ_max and σ·tan α_max, m
-    double damp_x, damp_y;  // critical-share damping at rest, N·s/m
+    double lx, ly;             // the patch's speed along and across the tyre per rad/s of yaw
+    double ox, oy, cs, sn;     // offset and road-wheel angle
+    double budget;             // μ_max·μ_road·F_z, N
+    double inv_x, inv_y;       // 1/(σ_x·κ_max), 1/(σ_y·tan α_max), 1/m
+    double cap_x, cap_y;       // the deflections at the peak, σ·κ_max and σ·tan α_max, m
+    double hs_x, hs_y;         // h/σ_x, h/σ_y
+    double damp_x, damp_y;     // the deflection springs' damping at rest, N·s/m (when slow)
+    double r, g, ghr, ghr2;    // radius; h/I; g·h·r; g·h·r²
+    double slide, sink, relax_x, relax_y;
+    double pedal, fixed, rolling;  // N·m
 };
 
 // The longitudinal slip ratio ABS and traction control aim at with the
@@ -39,6 +48,8 @@ double assistSlipRatio(double peak_slip_ratio, double qy) {
     const double t2 = kAssistSlip * kAssistSlip;
     return peak_slip_ratio * std::sqrt(std::max(t2 - qy * qy, 0.09 * t2));
 }
+
+double signOf(double v) { return v > 0.0 ? 1.0 : (v < 0.0 ? -1.0 : 0.0); }
 
 }  // namespace
 
@@ -50,191 +61,246 @@ int substepsFor(double dt_s) {
 TickResult integrateTick(const CarSetup& car, ChassisMotion motion, std::array<WheelMotion, 4>& wm) {
     const int n = substepsFor(car.dt_s);
     const double h = car.dt_s / n;
+    const double inv_h = 1.0 / h;
     const double inv_n = 1.0 / n;
     TickResult out;
 
-    std::array<Pre, 4> pre{};
+    std::array<Pre, 4> pre;
     int driven_count = 0;
+    bool any_abs = false;
+    Vec2 slope_sum;                // Σ m·g_slope, F0, N
+    double slope_cross = 0.0, slope_dot = 0.0;  // Σ m·(o × g), Σ m·(o · g): the slope's torque at a rotation θ
     for (std::size_t i = 0; i < 4; ++i) {
         const WheelSetup& w = car.wheels[i];
         Pre& p = pre[i];
+        p.ox = w.offset_m.x, p.oy = w.offset_m.y, p.cs = w.cos_steer, p.sn = w.sin_steer;
+        p.lx = p.sn * p.ox - p.cs * p.oy;
+        p.ly = p.cs * p.ox + p.sn * p.oy;
         p.budget = std::max(0.0, w.peak_mu * w.mu_road * w.load_n);
         p.cap_x = w.relax_long_m * w.peak_slip_ratio;
         p.cap_y = w.relax_lat_m * w.tan_peak_slip;
         p.inv_x = 1.0 / p.cap_x;
         p.inv_y = 1.0 / p.cap_y;
-        // The deflection springs' stiffness at rest is 2·budget per unit
-        // normalised slip (Ming's slope), N/m.
-        const double m = std::max(w.mass_share_kg, 0.0);
-        p.damp_x = 2.0 * kDampingRatio * std::sqrt(2.0 * p.budget * p.inv_x * m);
-        p.damp_y = 2.0 * kDampingRatio * std::sqrt(2.0 * p.budget * p.inv_y * m);
+        p.hs_x = h / w.relax_long_m;
+        p.hs_y = h / w.relax_lat_m;
+        p.damp_x = p.damp_y = -1.0;  // worked out when first needed
+        p.r = w.radius_m;
+        p.g = h / w.inertia_kgm2;
+        p.ghr = p.g * h * p.r;
+        p.ghr2 = p.ghr * p.r;
+        p.slide = w.slide_fraction;
+        p.sink = w.sink_drag_n_per_mps;
+        p.relax_x = w.relax_long_m, p.relax_y = w.relax_lat_m;
+        p.pedal = w.pedal_brake_nm, p.fixed = w.fixed_brake_nm, p.rolling = w.rolling_nm;
         driven_count += w.driven ? 1 : 0;
+        any_abs = any_abs || (w.abs && w.pedal_brake_nm > 0.0);
+        const Vec2 fg = w.slope_accel * w.mass_share_kg;
+        slope_sum = slope_sum + fg;
+        slope_cross += cross(w.offset_m, fg);
+        slope_dot += dot(w.offset_m, fg);
     }
     const EngineLink& eng = car.engine;
     bool slipping = eng.mode == EngineLink::Mode::Slipping && driven_count > 0;
     bool coupled = eng.mode == EngineLink::Mode::Coupled && driven_count > 0;
     const bool front_driven = car.wheels[0].driven, rear_driven = car.wheels[2].driven;
     const double front_share = front_driven && rear_driven ? car.front_share : (front_driven ? 1.0 : 0.0);
+    const double inv_driven = driven_count > 0 ? 1.0 / driven_count : 0.0;
+    const auto meanDrivenSpin = [&] {
+        double sum = 0.0;
+        for (std::size_t i = 0; i < 4; ++i)
+            if (car.wheels[i].driven) sum += wm[i].spin_rad_s;
+        return sum * inv_driven;
+    };
+    CoupledTorque engine_curve;
+    if (eng.params && driven_count > 0)
+        engine_curve = coupledTorque(*eng.params, eng.gear, eng.throttle,
+                                     coupled ? meanDrivenSpin() : eng.close_spin_rad_s);
+    const double engine_dir = eng.gear < 0 ? -1.0 : 1.0;
+    // One open axle of two driven wheels: its spins are affine in the drive
+    // in closed form (the common case; the general one below).
+    const bool one_open_axle = car.differential.type == DifferentialType::Open && driven_count == 2 &&
+                               (front_driven != rear_driven);
+    const std::size_t dl = front_driven ? 0 : 2, dr = dl + 1;
 
     Vec2 vel = motion.velocity;  // in F0, the vehicle frame at the tick's start
     double yaw = motion.yaw_rate;
     double c = 1.0, s = 0.0, theta = 0.0;  // the body's rotation from F0
-    Vec2 mean_vel;
+    Vec2 mean_vel, ground;
     double mean_yaw = 0.0;
-    std::array<double, 4> drive_prev{};  // last sub-step's half-shaft torques (ABS on driven wheels)
-    std::array<double, 4> v_long{}, v_lat{};
-    std::array<double, 4> qx_last{}, qy_last{};
+    std::array<double, 4> drive_prev{}, v_long{}, v_lat{}, qy_last{};
+    std::array<double, 4> force_x{}, force_y{}, drive_sum{}, brake_sum{};
 
     for (int k = 0; k < n; ++k) {
-        const Vec2 vb{c * vel.x + s * vel.y, -s * vel.x + c * vel.y};  // body frame
-        // The engine's torque this sub-step, from the driven wheels' mean spin.
-        double mean_spin = 0.0;
-        for (std::size_t i = 0; i < 4; ++i)
-            if (car.wheels[i].driven) mean_spin += wm[i].spin_rad_s;
-        if (driven_count > 0) mean_spin /= driven_count;
-        if (slipping && (eng.close_spin_rad_s >= 0.0 ? mean_spin >= eng.close_spin_rad_s
-                                                      : mean_spin <= eng.close_spin_rad_s)) {
-            slipping = false;
-            coupled = true;
-            out.clutch_closed = true;
-        }
-        double engine_t = 0.0, inertia = 0.0;
-        if (slipping) {
-            engine_t = eng.slip_torque_nm * eng.drive_scale;
-        } else if (coupled) {
-            engine_t = coupledWheelTorque(*eng.params, eng.gear, eng.throttle, mean_spin);
-            if (engine_t * (eng.gear < 0 ? -1.0 : 1.0) > 0.0) engine_t *= eng.drive_scale;
-            inertia = eng.inertia_kgm2;
-        }
+        const double vbx = c * vel.x + s * vel.y, vby = c * vel.y - s * vel.x;  // body frame
 
         // Each tyre: its patch's velocity, its curve at the sub-step's
         // start, its lateral deflection (implicit relaxation) and the
         // response of its wheel and longitudinal deflection.
-        std::array<WheelResponse, 4> resp{};
-        std::array<double, 4> fy{}, cap_x_now{}, gain{};
+        std::array<WheelResponse, 4> resp;
+        std::array<double, 4> fy, gain, friction;
         for (std::size_t i = 0; i < 4; ++i) {
-            const WheelSetup& w = car.wheels[i];
-            const Pre& p = pre[i];
-            const double px = vb.x - yaw * w.offset_m.y, py = vb.y + yaw * w.offset_m.x;
-            const double vl = w.cos_steer * px + w.sin_steer * py;
-            const double vt = -w.sin_steer * px + w.cos_steer * py;
+            Pre& p = pre[i];
+            const double vl = p.cs * vbx + p.sn * vby + yaw * p.lx;
+            const double vt = p.cs * vby - p.sn * vbx + yaw * p.ly;
             v_long[i] = vl, v_lat[i] = vt;
-            const Vec2 u = wm[i].deflection_m;
-            const double qx = u.x * p.inv_x, qy = u.y * p.inv_y;
-            const double g = p.budget * thesisCurveGain(qx * qx + qy * qy, w.slide_fraction);
+            const double ux = wm[i].deflection_m.x, uy0 = wm[i].deflection_m.y;
+            const double qx = ux * p.inv_x, qy = uy0 * p.inv_y;
+            qy_last[i] = qy;
+            const double g = p.budget * thesisCurveGain(qx * qx + qy * qy, p.slide);
             gain[i] = g;
-            const double fade = std::max(0.0, 1.0 - std::fabs(vl) / kDampingFadeSpeed);
-            const double speed = std::max(std::fabs(vl), kSlipSpeedFloor);
-            // Lateral: du/dt = −v_lat − |v_long|·u/σ, implicit; no further
-            // past the peak than the steady slip says.
-            double uy = (u.y - h * vt) / (1.0 + h * std::fabs(vl) / w.relax_lat_m);
-            const double lim_y = std::max(p.cap_y, w.relax_lat_m * std::fabs(vt) / speed);
-            uy = std::clamp(uy, -lim_y, lim_y);
-            const double cy = p.damp_y * fade;
-            fy[i] = g * p.inv_y * uy + cy * (uy - u.y) / h;
+            const double speed = std::fabs(vl);
+            // Lateral: du/dt = −v_lat − |v_long|·u/σ, implicit; past the
+            // peak no further than the steady slip says.
+            double uy = (uy0 - h * vt) / (1.0 + p.hs_y * speed);
+            if (std::fabs(uy) > p.cap_y) {
+                const double lim = std::max(p.cap_y, p.relax_y * std::fabs(vt) / std::max(speed, kSlipSpeedFloor));
+                uy = std::clamp(uy, -lim, lim);
+            }
+            // Longitudinal: the wheel and its deflection together.
+            double ke = g * p.inv_x, f0 = 0.0, f_y = g * p.inv_y * uy;
+            if (speed < kDampingFadeSpeed) {
+                // Low-speed damping of the deflection springs: this share of
+                // their critical damping with the tyre's mass share.
+                if (p.damp_x < 0.0) {
+                    const double m = std::max(car.wheels[i].mass_share_kg, 0.0);
+                    p.damp_x = 2.0 * kDampingRatio * std::sqrt(2.0 * p.budget * p.inv_x * m);
+                    p.damp_y = 2.0 * kDampingRatio * std::sqrt(2.0 * p.budget * p.inv_y * m);
+                }
+                const double fade = (1.0 - speed / kDampingFadeSpeed) * inv_h;
+                f_y += p.damp_y * fade * (uy - uy0);
+                ke += p.damp_x * fade;
+                f0 = -p.damp_x * fade * ux;
+            }
+            fy[i] = f_y;
             wm[i].deflection_m.y = uy;
-            cap_x_now[i] = std::max(p.cap_x, w.relax_long_m * std::fabs(wm[i].spin_rad_s * w.radius_m - vl) / speed);
-            resp[i] = wheelResponse(wm[i].spin_rad_s, u.x, vl, g * p.inv_x, p.damp_x * fade, w.relax_long_m,
-                                    w.radius_m, w.inertia_kgm2, h);
-            qx_last[i] = qx, qy_last[i] = qy;
+            WheelResponse& w = resp[i];
+            const double spin = wm[i].spin_rad_s;
+            const double inv_d = 1.0 / (1.0 + p.hs_x * speed + p.ghr2 * ke);
+            w.ke = ke, w.f0 = f0;
+            w.u0 = (ux + h * (p.r * spin - vl) - p.ghr2 * f0) * inv_d;
+            w.u1 = p.ghr * inv_d;
+            w.w0 = spin - p.g * p.r * (f0 + ke * w.u0);
+            w.w1 = p.g * (1.0 - p.r * ke * w.u1);
+            friction[i] = p.pedal + p.fixed + p.rolling;
         }
 
-        // Brakes: the pedal's torque through ABS (select-low on a split
-        // rear axle), the fixed brakes and rolling resistance.
-        std::array<double, 4> friction{}, brake{};
-        for (std::size_t i = 0; i < 4; ++i) {
-            const WheelSetup& w = car.wheels[i];
-            const double fixed = w.fixed_brake_nm + w.rolling_nm;
-            double pedal = w.pedal_brake_nm;
-            if (w.abs && pedal > 0.0 && std::fabs(v_long[i]) > kAbsMinSpeed) {
+        // ABS: of the pedal's torque what keeps the wheel at its slip target
+        // (select-low on a split rear axle).
+        std::array<double, 4> pedal{pre[0].pedal, pre[1].pedal, pre[2].pedal, pre[3].pedal};
+        if (any_abs) {
+            for (std::size_t i = 0; i < 4; ++i) {
+                const WheelSetup& w = car.wheels[i];
+                const Pre& p = pre[i];
+                if (!w.abs || !(p.pedal > 0.0) || !(std::fabs(v_long[i]) > kAbsMinSpeed)) continue;
                 const double kappa = assistSlipRatio(w.peak_slip_ratio, qy_last[i]);
-                const double target = v_long[i] * (1.0 - kappa) / w.radius_m;
-                pedal = absPedalTorque(resp[i], drive_prev[i], fixed, pedal, target);
+                const double target = v_long[i] * (1.0 - kappa) / p.r;
+                pedal[i] = absPedalTorque(resp[i], drive_prev[i], p.fixed + p.rolling, p.pedal, target);
             }
-            brake[i] = pedal + w.fixed_brake_nm;
-            friction[i] = pedal + fixed;
-        }
-        if (car.rear_select_low && car.wheels[2].abs && car.wheels[3].abs) {
-            const double low = std::min(brake[2] - car.wheels[2].fixed_brake_nm, brake[3] - car.wheels[3].fixed_brake_nm);
-            for (std::size_t i : {std::size_t{2}, std::size_t{3}}) {
-                brake[i] = low + car.wheels[i].fixed_brake_nm;
-                friction[i] = brake[i] + car.wheels[i].rolling_nm;
-            }
+            if (car.rear_select_low && car.wheels[2].abs && car.wheels[3].abs) pedal[2] = pedal[3] = std::min(pedal[2], pedal[3]);
+            for (std::size_t i = 0; i < 4; ++i) friction[i] = pedal[i] + pre[i].fixed + pre[i].rolling;
         }
 
-        // The driven wheels: the engine's torque through the differentials,
-        // with the engine's inertia on their mean spin:
+        // The engine's torque this sub-step, from the driven wheels' mean
+        // spin, through the differentials to the half-shafts, with the
+        // engine's inertia J on their mean spin:
         //   J·(mean' − mean) = h·(T − Σ)
-        // for the total Σ of the half-shaft torques, each axle's share of it
-        // split by its differential. Every spin is affine in Σ (exactly, but
-        // for a limited slip that starts or stops slipping: linearised
-        // between Σ = T and T + 1).
+        // for the total Σ of the half-shaft torques. The Coulomb torques act
+        // against the spin each wheel would have with the last sub-step's drive.
         std::array<double, 4> drive{};
-        if (driven_count > 0) {
-            std::array<AxleWheels, 2> axle{};
-            for (int a = 0; a < 2; ++a) {
-                const std::size_t l = 2 * a, r = 2 * a + 1;
-                AxleWheels& x = axle[a];
-                x.left = resp[l], x.right = resp[r];
-                x.left_friction = friction[l], x.right_friction = friction[r];
-                // The Coulomb torques act against the spin they would have.
-                const double sl = resp[l].spin(drive_prev[l]), sr = resp[r].spin(drive_prev[r]);
-                x.left_sign = sl > 0.0 ? 1.0 : (sl < 0.0 ? -1.0 : 0.0);
-                x.right_sign = sr > 0.0 ? 1.0 : (sr < 0.0 ? -1.0 : 0.0);
+        if (slipping || coupled) {
+            const double mean_spin = meanDrivenSpin();
+            if (slipping && (eng.close_spin_rad_s >= 0.0 ? mean_spin >= eng.close_spin_rad_s
+                                                          : mean_spin <= eng.close_spin_rad_s)) {
+                slipping = false;
+                coupled = true;
+                out.clutch_closed = true;
             }
-            const auto spins = [&](double total, std::array<double, 4>& sp, std::array<double, 4>& half) {
+            double engine_t = 0.0, inertia = 0.0;
+            if (slipping) {
+                engine_t = eng.slip_torque_nm * eng.drive_scale;
+            } else {
+                engine_t = engine_curve.at(mean_spin);
+                if (engine_t * engine_dir > 0.0) engine_t *= eng.drive_scale;
+                inertia = eng.inertia_kgm2;
+            }
+            // The driven wheels' spins at no drive (their Coulomb torques
+            // only), and their mean's rate per N·m of Σ: every spin is affine
+            // in Σ (exactly, but for a limited slip that starts or stops
+            // slipping: then linearised between Σ = T and T + 1).
+            std::array<double, 4> sp{};
+            double m0 = 0.0, m1 = 0.0;
+            std::array<AxleWheels, 2> axle;
+            const auto spins = [&](double total) {
                 double mean = 0.0;
                 for (int a = 0; a < 2; ++a) {
-                    const std::size_t l = 2 * a, r = 2 * a + 1;
+                    const std::size_t l = 2 * a, r = l + 1;
                     if (!car.wheels[l].driven) continue;
-                    const double share = a == 0 ? front_share : 1.0 - front_share;
-                    const AxleSpins x = axleSpins(car.differential, axle[a], 0.5 * share * total);
+                    const double half = 0.5 * (a == 0 ? front_share : 1.0 - front_share) * total;
+                    const AxleSpins x = axleSpins(car.differential, axle[a], half);
                     sp[l] = x.left, sp[r] = x.right;
-                    half[l] = 0.5 * share * total + x.moved, half[r] = 0.5 * share * total - x.moved;
+                    drive[l] = half + x.moved, drive[r] = half - x.moved;
                     mean += x.left + x.right;
                 }
-                return mean / driven_count;
+                return mean * inv_driven;
             };
-            std::array<double, 4> sp{}, half{};
+            std::array<double, 4> a0{};
+            if (one_open_axle) {
+                a0[dl] = resp[dl].spin(-friction[dl] * signOf(resp[dl].spin(drive_prev[dl])));
+                a0[dr] = resp[dr].spin(-friction[dr] * signOf(resp[dr].spin(drive_prev[dr])));
+                m0 = 0.5 * (a0[dl] + a0[dr]);
+                m1 = 0.25 * (resp[dl].w1 + resp[dr].w1);
+            } else {
+                for (int a = 0; a < 2; ++a) {
+                    const std::size_t l = 2 * a, r = l + 1;
+                    axle[a] = {resp[l], resp[r], friction[l], friction[r], signOf(resp[l].spin(drive_prev[l])),
+                               signOf(resp[r].spin(drive_prev[r]))};
+                }
+            }
             const auto solve = [&](double t) {
                 if (inertia <= 0.0) return t;
-                const double m0 = spins(t, sp, half), m1 = spins(t + 1.0, sp, half) - m0;
-                return (h * t - inertia * (m0 - mean_spin) + inertia * m1 * t) / (h + inertia * m1);
+                if (!one_open_axle) {
+                    m0 = spins(t) , m1 = spins(t + 1.0) - m0;
+                    return (h * t - inertia * (m0 - mean_spin) + inertia * m1 * t) / (h + inertia * m1);
+                }
+                return (h * t - inertia * (m0 - mean_spin)) / (h + inertia * m1);
+            };
+            const auto apply = [&](double total) {
+                if (!one_open_axle) return void(spins(total));
+                drive[dl] = drive[dr] = 0.5 * total;
+                sp[dl] = a0[dl] + resp[dl].w1 * 0.5 * total;
+                sp[dr] = a0[dr] + resp[dr].w1 * 0.5 * total;
             };
             double total = solve(engine_t);
             // Traction control: no more of the engine's drive than keeps
-            // every driven wheel at its slip target (the torque the spins are
-            // affine in is found from the drive and none).
+            // every driven wheel at its slip target (the spins are affine in
+            // the drive: found from the drive and none).
             if (eng.traction_control && engine_t != 0.0) {
-                spins(total, sp, half);
+                apply(total);
                 const std::array<double, 4> with = sp;
-                const double none = solve(0.0);
-                spins(none, sp, half);
+                apply(solve(0.0));
+                const double d = engine_t > 0.0 ? 1.0 : -1.0;  // + drive forward
                 double keep = 1.0;
                 for (std::size_t i = 0; i < 4; ++i) {
                     const WheelSetup& w = car.wheels[i];
                     if (!w.driven) continue;
-                    const double d = engine_t > 0.0 ? 1.0 : -1.0;  // + drive forward
                     const double kappa = assistSlipRatio(w.peak_slip_ratio, qy_last[i]);
-                    const double limit = (d * v_long[i] + kappa * std::max(std::fabs(v_long[i]), kSlipSpeedFloor)) / w.radius_m;
+                    const double limit =
+                        (d * v_long[i] + kappa * std::max(std::fabs(v_long[i]), kSlipSpeedFloor)) / w.radius_m;
                     const double hi = d * with[i], lo = d * sp[i];
                     if (hi > limit && hi > lo) keep = std::min(keep, std::max(0.0, (limit - lo) / (hi - lo)));
                 }
                 if (keep < 1.0) total = solve(engine_t * keep);
             }
-            spins(total, sp, half);
-            for (std::size_t i = 0; i < 4; ++i) drive[i] = car.wheels[i].driven ? half[i] : 0.0;
+            apply(total);
         }
 
         // Each wheel's spin and deflection for its torques, its tyre's
         // force, the chassis's forces.
-        Vec2 force;
-        double torque = 0.0;
+        double fbx_sum = 0.0, fby_sum = 0.0, torque = 0.0;
         for (std::size_t i = 0; i < 4; ++i) {
-            const WheelSetup& w = car.wheels[i];
             const Pre& p = pre[i];
             const WheelResponse& r = resp[i];
-            double net = coulombNetTorque(r, drive[i], friction[i]);
+            const double net = coulombNetTorque(r, drive[i], friction[i]);
             double spin = r.spin(net);
             double ux = r.deflection(net);
             double fx = r.ke * ux + r.f0;
@@ -242,12 +308,15 @@ TickResult integrateTick(const CarSetup& car, ChassisMotion motion, std::array<W
             // deflection's force is what the curve gives there, and the wheel
             // turns against that force (explicitly: it no longer depends on
             // the spin).
-            if (std::fabs(ux) > cap_x_now[i]) {
-                ux = std::clamp(ux, -cap_x_now[i], cap_x_now[i]);
-                fx = gain[i] * p.inv_x * ux;
-                const double g = h / w.inertia_kgm2;
-                const double free_spin = wm[i].spin_rad_s + g * (drive[i] - w.radius_m * fx);
-                spin = std::fabs(free_spin) <= g * friction[i] ? 0.0 : free_spin - g * friction[i] * (free_spin > 0.0 ? 1.0 : -1.0);
+            if (std::fabs(ux) > p.cap_x) {
+                const double slip = std::fabs(wm[i].spin_rad_s * p.r - v_long[i]);
+                const double lim = std::max(p.cap_x, p.relax_x * slip / std::max(std::fabs(v_long[i]), kSlipSpeedFloor));
+                if (std::fabs(ux) > lim) {
+                    ux = std::clamp(ux, -lim, lim);
+                    fx = gain[i] * p.inv_x * ux;
+                    const double free_spin = wm[i].spin_rad_s + p.g * (drive[i] - p.r * fx);
+                    spin = std::fabs(free_spin) <= p.g * friction[i] ? 0.0 : free_spin - p.g * friction[i] * signOf(free_spin);
+                }
             }
             double f_y = fy[i];
             // Never past the friction circle (the low-speed damping could
@@ -256,37 +325,33 @@ TickResult integrateTick(const CarSetup& car, ChassisMotion motion, std::array<W
             const double f2 = fx * fx + f_y * f_y;
             if (f2 > p.budget * p.budget && f2 > 0.0) {
                 const double cut = p.budget / std::sqrt(f2);
-                spin += h / w.inertia_kgm2 * w.radius_m * fx * (1.0 - cut);
+                spin += p.g * p.r * fx * (1.0 - cut);
                 fx *= cut, f_y *= cut;
             }
             wm[i].spin_rad_s = spin;
             wm[i].deflection_m.x = ux;
             drive_prev[i] = drive[i];
             // Soft ground's sinking drag acts on the car, outside the circle.
-            const double fx_all = fx - w.sink_drag_n_per_mps * v_long[i];
-            const Vec2 fb{w.cos_steer * fx_all - w.sin_steer * f_y, w.sin_steer * fx_all + w.cos_steer * f_y};
-            force = force + fb;
-            torque += cross(w.offset_m, fb);
-            WheelTick& o = out.wheels[i];
-            o.force_n = o.force_n + Vec2{fx_all, f_y} * inv_n;
-            const Vec2 f0{c * fb.x - s * fb.y, s * fb.x + c * fb.y};
-            o.ground_force_n = o.ground_force_n + f0 * inv_n;
-            o.drive_nm += drive[i] * inv_n;
-            o.brake_nm += brake[i] * inv_n;
-            // Slope gravity on its mass share, at the tyre (a car straddling
-            // a slope's edge feels part of it).
-            const Vec2 g_body{c * w.slope_accel.x + s * w.slope_accel.y, -s * w.slope_accel.x + c * w.slope_accel.y};
-            const Vec2 fg = g_body * w.mass_share_kg;
-            force = force + fg;
-            torque += cross(w.offset_m, fg);
-            out.drive_nm += drive[i] * inv_n;
+            const double fx_all = fx - p.sink * v_long[i];
+            const double fbx = p.cs * fx_all - p.sn * f_y, fby = p.sn * fx_all + p.cs * f_y;
+            fbx_sum += fbx, fby_sum += fby;
+            torque += p.ox * fby - p.oy * fbx;
+            force_x[i] += fx_all, force_y[i] += f_y;
+            drive_sum[i] += drive[i];
+            brake_sum[i] += pedal[i] + p.fixed;
         }
-        // Drag per axis of the vehicle frame (thesis §4.2).
-        force = force + Vec2{car.drag_constant.x * vb.x * std::fabs(vb.x), car.drag_constant.y * vb.y * std::fabs(vb.y)};
+        ground.x += fbx_sum, ground.y += fby_sum;
+        // Slope gravity on each tyre's mass share, at the tyre (a car
+        // straddling a slope's edge feels part of it); drag per axis of the
+        // vehicle frame (thesis §4.2).
+        const double fx_body = fbx_sum + c * slope_sum.x + s * slope_sum.y + car.drag_constant.x * vbx * std::fabs(vbx);
+        const double fy_body = fby_sum + c * slope_sum.y - s * slope_sum.x + car.drag_constant.y * vby * std::fabs(vby);
+        torque += c * slope_cross - s * slope_dot;
 
         // The chassis, semi-implicitly: velocity first, then the rotation.
-        const Vec2 a0{(c * force.x - s * force.y) / car.mass_kg, (s * force.x + c * force.y) / car.mass_kg};
-        vel = vel + a0 * h;
+        const double hm = h / car.mass_kg;
+        vel.x += hm * (c * fx_body - s * fy_body);
+        vel.y += hm * (s * fx_body + c * fy_body);
         yaw += h * torque / car.yaw_inertia_kgm2;
         const double d = h * yaw;
         theta += d;
@@ -294,29 +359,32 @@ TickResult integrateTick(const CarSetup& car, ChassisMotion motion, std::array<W
         const double cd = 1.0 - 0.5 * d * d;
         const double c2 = c * cd - s * d, s2 = s * cd + c * d;
         c = c2, s = s2;
-        mean_vel = mean_vel + vel * inv_n;
-        mean_yaw += yaw * inv_n;
+        mean_vel = mean_vel + vel;
+        mean_yaw += yaw;
     }
 
     out.end = {vel, yaw};
-    out.mean = {mean_vel, mean_yaw};
+    out.mean = {mean_vel * inv_n, mean_yaw * inv_n};
     out.heading_change_rad = theta;
-    Vec2 ground;
     for (std::size_t i = 0; i < 4; ++i) {
-        const WheelSetup& w = car.wheels[i];
+        const Pre& p = pre[i];
         WheelTick& o = out.wheels[i];
-        ground = ground + o.ground_force_n;
+        o.force_n = {force_x[i] * inv_n, force_y[i] * inv_n};
+        o.drive_nm = drive_sum[i] * inv_n;
+        o.brake_nm = brake_sum[i] * inv_n;
+        out.drive_nm += o.drive_nm;
         const double vl = v_long[i], vt = v_lat[i];
-        o.slip_angle_rad = (vl == 0.0 && vt == 0.0) ? 0.0 : std::atan2(vt, std::fabs(vl));
-        const double slip = wm[i].spin_rad_s * w.radius_m - vl;
+        o.slip_angle_rad = tyreSlipAngle(vl, vt);
+        const double slip = wm[i].spin_rad_s * p.r - vl;
         o.slip_ratio = slip / std::max(std::fabs(vl), 1.0);
         o.slip_speed_mps = std::sqrt(slip * slip + vt * vt);
-        const Pre& p = pre[i];
         const double qx = wm[i].deflection_m.x * p.inv_x, qy = wm[i].deflection_m.y * p.inv_y;
         o.normalised_slip = std::sqrt(qx * qx + qy * qy);
         o.long_past_peak = std::fabs(qx) > 1.0;
     }
-    out.ground_accel = ground * (1.0 / car.mass_kg);
+    // The tyres' forces over the mass, in the body's frame (the mean over
+    // the sub-steps): what the weight transfer works from.
+    out.ground_accel = ground * (inv_n / car.mass_kg);
     return out;
 }
 

@@ -10,8 +10,8 @@ constexpr double kH = 1.0 / 480.0;
 // stiffness), the right on asphalt, both at 10 m/s.
 AxleWheels splitAxle(double left_spin = 27.0, double right_spin = 26.4) {
     AxleWheels a;
-    a.left = wheelResponse(left_spin, 0.0, 10.0, 2.0e3, 0.0, 0.15, 0.38, 1.8, kH);
-    a.right = wheelResponse(right_spin, 0.0, 10.0, 2.0e5, 0.0, 0.15, 0.38, 1.8, kH);
+    a.left = wheelResponse(left_spin, 0.0, 10.0, 2.0e3, 0.0, kH / 0.15, 0.38, kH / 1.8, kH);
+    a.right = wheelResponse(right_spin, 0.0, 10.0, 2.0e5, 0.0, kH / 0.15, 0.38, kH / 1.8, kH);
     return a;
 }
 }  // namespace

@@ -108,13 +108,28 @@ inline double overallRatio(const DrivetrainParams& p, int gear) {
     return (*p.gears)[static_cast<std::size_t>(gear - 1)] * p.final_drive;
 }
 
-/// With the clutch closed in `gear`: the torque at the driven wheels
-/// together when their mean spin is `spin_rad_s` (signed as the gear turns
+/// With the clutch closed in a gear: the torque at the driven wheels
+/// together as a function of their mean spin (signed as the gear turns
 /// them), N·m: the curve at that engine speed × throttle × the limiter ×
 /// efficiency × the ratio, or, with the throttle closed or past the
-/// limiter's band, engine braking ÷ efficiency × the ratio. What
-/// stepDrivetrain gives at the tick's start and the sub-steps
-/// (vehicle_dynamics.hpp) at each of theirs.
+/// limiter's band, engine braking ÷ efficiency × the ratio. Made for one
+/// piece of the torque curve (the straight line between the points around
+/// the engine speed it is made at, which a tick does not leave by more
+/// than a few rev/min): what the sub-steps (vehicle_dynamics.hpp) evaluate
+/// at each of theirs.
+struct CoupledTorque {
+    double rpm_per_spin = 0.0;   ///< engine rev/min per rad/s of the mean spin
+    double curve_nm = 0.0;       ///< the curve's piece: curve_nm + curve_slope·rpm, N·m
+    double curve_slope = 0.0;    ///< N·m per rev/min
+    double throttle = 0.0;       ///< [0, 1]
+    double limit_rpm = 0.0;      ///< the gear's rev limit
+    double efficiency = 1.0;
+    double ratio = 0.0;          ///< signed overall ratio
+    double brake_per_rpm = 0.0;  ///< engine braking, N·m per rev/min
+    double at(double spin_rad_s) const;
+};
+CoupledTorque coupledTorque(const DrivetrainParams& p, int gear, double throttle, double near_spin_rad_s);
+/// coupledTorque made at `spin_rad_s` and evaluated there.
 double coupledWheelTorque(const DrivetrainParams& p, int gear, double throttle, double spin_rad_s);
 
 /// Advances shifting, clutch and engine speed by one tick and returns the

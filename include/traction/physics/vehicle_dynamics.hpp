@@ -20,9 +20,12 @@
 namespace traction::physics {
 
 /// The sub-steps' rate: a tick of dt s takes ceil(dt·kSubstepHz) of them
-/// (60 Hz: 8, 120 Hz: 4, 240 Hz: 2, 480 Hz and faster: 1), so every tick
-/// rate up to 480 Hz integrates the tyres with the same step.
-inline constexpr double kSubstepHz = 480.0;
+/// (30 Hz: 8, 60 Hz: 4, 120 Hz: 2, 240 Hz and faster: 1), so the tick rates
+/// up to 240 Hz integrate the tyres with the same step, and 480 Hz with
+/// half of it. (At 480 Hz sub-steps the World step cost 1.5× what it does
+/// at 240; the outcomes at the limit moved by less than 3 points of a sine
+/// with dwell's yaw ratio: docs/physics.md.)
+inline constexpr double kSubstepHz = 240.0;
 /// Sub-steps of a tick of `dt_s` seconds.
 int substepsFor(double dt_s);
 
@@ -102,7 +105,6 @@ struct ChassisMotion {
 
 struct WheelTick {
     Vec2 force_n;            ///< the tyre's force, tyre frame, the tick's mean, N
-    Vec2 ground_force_n;     ///< the same in the vehicle frame at the tick's start (slope gravity not in it), N
     double drive_nm = 0.0;   ///< half-shaft torque, the tick's mean, N·m
     double brake_nm = 0.0;   ///< brake torque applied (ABS's share of the pedal, fixed brakes), mean, N·m
     double slip_angle_rad = 0.0;  ///< kinematic, of the last sub-step: atan2(v_lat, |v_long|)

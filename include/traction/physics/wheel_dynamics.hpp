@@ -24,13 +24,26 @@ struct WheelResponse {
 };
 
 /// Backward Euler of
-///   I·dω/dt = T − r·F,   du/dt = (ω·r − v) − (|v|/σ)·u,   F = k·u + c·du/dt
+///   I·dω/dt = T − r·F,   du/dt = (ω·r − v) − (|v|/σ)·u,   F = ke·u' + f0
 /// over `h` s: `spin` ω (rad/s), `deflection` u (m), `v_long` the patch's
-/// speed along the tyre (m/s), `stiffness` k (N/m, ≥ 0, the secant of the
-/// curve at the sub-step's start), `damping` c (N·s/m, ≥ 0), `relax_m` σ,
-/// `radius_m` r, `inertia` I (kg·m²).
-WheelResponse wheelResponse(double spin, double deflection, double v_long, double stiffness, double damping,
-                            double relax_m, double radius_m, double inertia, double h);
+/// speed along the tyre (m/s), `ke` (N/m, ≥ 0: the curve's secant stiffness
+/// at the sub-step's start plus a damper's c/h) and `f0` (N: the damper's
+/// −c·u/h), `h_over_relax` h/σ (1/m), `radius_m` r, `h_over_inertia` h/I.
+/// Eliminating ω' from the two equations gives u' and then ω', both affine
+/// in T.
+inline WheelResponse wheelResponse(double spin, double deflection, double v_long, double ke, double f0,
+                                   double h_over_relax, double radius_m, double h_over_inertia, double h) {
+    WheelResponse w;
+    w.ke = ke;
+    w.f0 = f0;
+    const double r = radius_m, g = h_over_inertia, ghr2 = g * h * r * r;
+    const double denom = 1.0 + h_over_relax * std::fabs(v_long) + ghr2 * ke;
+    w.u0 = (deflection + h * (r * spin - v_long) - ghr2 * f0) / denom;
+    w.u1 = g * h * r / denom;
+    w.w0 = spin - g * r * (f0 + ke * w.u0);
+    w.w1 = g * (1.0 - r * ke * w.u1);
+    return w;
+}
 
 /// The net torque of a wheel driven by `drive` against a Coulomb torque of
 /// magnitude `friction` (brakes and rolling resistance, N·m ≥ 0), which
