@@ -26,6 +26,8 @@ constexpr double kAssistSlip = 0.72;
 // ABS works above this speed of the patch, m/s (about 5 km/h, as a road
 // car's: below it the wheels may lock).
 constexpr double kAbsMinSpeed = 1.5;
+// A deflection this close to the peak (|q|² ≥ this) is held there: the tyre slides.
+constexpr double kAtPeak = 1.0 - 1e-9;
 
 // What a wheel keeps for the whole tick (its setup turned into the
 // sub-steps' factors).
@@ -38,7 +40,7 @@ struct Pre {
     double hs_x, hs_y;         // h/σ_x, h/σ_y
     double damp_x, damp_y;     // the deflection springs' damping at rest, N·s/m (when slow)
     double r, g, ghr, ghr2;    // radius; h/I; g·h·r; g·h·r²
-    double slide, sink, relax_x, relax_y;
+    double slide, sink, inv_kx, inv_ty;  // slide fraction; sinking drag; 1/κ_max, 1/tan α_max
     double pedal, fixed, rolling;  // N·m
 };
 
@@ -90,7 +92,7 @@ TickResult integrateTick(const CarSetup& car, ChassisMotion motion, std::array<W
         p.ghr2 = p.ghr * p.r;
         p.slide = w.slide_fraction;
         p.sink = w.sink_drag_n_per_mps;
-        p.relax_x = w.relax_long_m, p.relax_y = w.relax_lat_m;
+        p.inv_kx = 1.0 / w.peak_slip_ratio, p.inv_ty = 1.0 / w.tan_peak_slip;
         p.pedal = w.pedal_brake_nm, p.fixed = w.fixed_brake_nm, p.rolling = w.rolling_nm;
         driven_count += w.driven ? 1 : 0;
         any_abs = any_abs || (w.abs && w.pedal_brake_nm > 0.0);
@@ -137,7 +139,7 @@ TickResult integrateTick(const CarSetup& car, ChassisMotion motion, std::array<W
         // start, its lateral deflection (implicit relaxation) and the
         // response of its wheel and longitudinal deflection.
         std::array<WheelResponse, 4> resp;
-        std::array<double, 4> fy, gain, friction;
+        std::array<double, 4> fy, friction, gain;
         for (std::size_t i = 0; i < 4; ++i) {
             Pre& p = pre[i];
             const double vl = p.cs * vbx + p.sn * vby + yaw * p.lx;
@@ -146,31 +148,46 @@ TickResult integrateTick(const CarSetup& car, ChassisMotion motion, std::array<W
             const double ux = wm[i].deflection_m.x, uy0 = wm[i].deflection_m.y;
             const double qx = ux * p.inv_x, qy = uy0 * p.inv_y;
             qy_last[i] = qy;
-            const double g = p.budget * thesisCurveGain(qx * qx + qy * qy, p.slide);
-            gain[i] = g;
+            const double q2 = qx * qx + qy * qy;
             const double speed = std::fabs(vl);
-            // Lateral: du/dt = −v_lat − |v_long|·u/σ, implicit; past the
-            // peak no further than the steady slip says.
-            double uy = (uy0 - h * vt) / (1.0 + p.hs_y * speed);
-            if (std::fabs(uy) > p.cap_y) {
-                const double lim = std::max(p.cap_y, p.relax_y * std::fabs(vt) / std::max(speed, kSlipSpeedFloor));
-                uy = std::clamp(uy, -lim, lim);
+            // The force per unit normalised deflection: the curve's rising
+            // side, and past the peak (the deflection held there) its fall
+            // with the steady slip.
+            const bool sliding = q2 >= kAtPeak;
+            double g = p.budget * thesisRisingGain(q2);
+            if (sliding) {
+                const double inv_speed = 1.0 / std::max(speed, kSlipSpeedFloor);
+                const double px = (wm[i].spin_rad_s * p.r - vl) * inv_speed * p.inv_kx;
+                const double py = vt * inv_speed * p.inv_ty;
+                g *= thesisSlidingFactor(px * px + py * py, p.slide);
             }
-            // Longitudinal: the wheel and its deflection together.
-            double ke = g * p.inv_x, f0 = 0.0, f_y = g * p.inv_y * uy;
-            if (speed < kDampingFadeSpeed) {
-                // Low-speed damping of the deflection springs: this share of
-                // their critical damping with the tyre's mass share.
-                if (p.damp_x < 0.0) {
-                    const double m = std::max(car.wheels[i].mass_share_kg, 0.0);
-                    p.damp_x = 2.0 * kDampingRatio * std::sqrt(2.0 * p.budget * p.inv_x * m);
-                    p.damp_y = 2.0 * kDampingRatio * std::sqrt(2.0 * p.budget * p.inv_y * m);
+            // Lateral: du/dt = −v_lat − |v_long|·u/σ, implicit (the combined
+            // deflection is held at the peak after the wheel's solve).
+            const double uy = (uy0 - h * vt) / (1.0 + p.hs_y * speed);
+            // Longitudinal: within the curve's peak the wheel and its
+            // deflection are solved together with the curve's secant
+            // stiffness at the sub-step's start (implicit: the wheel is
+            // stiff against its tyre there); past it the tyre slides, its
+            // force is the curve's there and the wheel turns against it
+            // (explicit: the force no longer grows with the slip).
+            double ke = 0.0, f0 = g * qx, f_y = g * p.inv_y * uy;
+            if (!sliding) {
+                ke = g * p.inv_x, f0 = 0.0;
+                if (speed < kDampingFadeSpeed) {
+                    // Low-speed damping of the deflection springs: this share
+                    // of their critical damping with the tyre's mass share.
+                    if (p.damp_x < 0.0) {
+                        const double m = std::max(car.wheels[i].mass_share_kg, 0.0);
+                        p.damp_x = 2.0 * kDampingRatio * std::sqrt(2.0 * p.budget * p.inv_x * m);
+                        p.damp_y = 2.0 * kDampingRatio * std::sqrt(2.0 * p.budget * p.inv_y * m);
+                    }
+                    const double fade = (1.0 - speed / kDampingFadeSpeed) * inv_h;
+                    f_y += p.damp_y * fade * (uy - uy0);
+                    ke += p.damp_x * fade;
+                    f0 = -p.damp_x * fade * ux;
                 }
-                const double fade = (1.0 - speed / kDampingFadeSpeed) * inv_h;
-                f_y += p.damp_y * fade * (uy - uy0);
-                ke += p.damp_x * fade;
-                f0 = -p.damp_x * fade * ux;
             }
+            gain[i] = g;
             fy[i] = f_y;
             wm[i].deflection_m.y = uy;
             WheelResponse& w = resp[i];
@@ -256,13 +273,17 @@ TickResult integrateTick(const CarSetup& car, ChassisMotion motion, std::array<W
                                signOf(resp[r].spin(drive_prev[r]))};
                 }
             }
+            const double cap = eng.clutch_capacity_nm;
             const auto solve = [&](double t) {
                 if (inertia <= 0.0) return t;
+                double total;
                 if (!one_open_axle) {
-                    m0 = spins(t) , m1 = spins(t + 1.0) - m0;
-                    return (h * t - inertia * (m0 - mean_spin) + inertia * m1 * t) / (h + inertia * m1);
+                    m0 = spins(t), m1 = spins(t + 1.0) - m0;
+                    total = (h * t - inertia * (m0 - mean_spin) + inertia * m1 * t) / (h + inertia * m1);
+                } else {
+                    total = (h * t - inertia * (m0 - mean_spin)) / (h + inertia * m1);
                 }
-                return (h * t - inertia * (m0 - mean_spin)) / (h + inertia * m1);
+                return std::clamp(total, -cap, cap);  // past it the clutch slips
             };
             const auto apply = [&](double total) {
                 if (!one_open_axle) return void(spins(total));
@@ -304,21 +325,23 @@ TickResult integrateTick(const CarSetup& car, ChassisMotion motion, std::array<W
             double spin = r.spin(net);
             double ux = r.deflection(net);
             double fx = r.ke * ux + r.f0;
-            // No further past the peak than the steady slip says: a capped
-            // deflection's force is what the curve gives there, and the wheel
-            // turns against that force (explicitly: it no longer depends on
-            // the spin).
-            if (std::fabs(ux) > p.cap_x) {
-                const double slip = std::fabs(wm[i].spin_rad_s * p.r - v_long[i]);
-                const double lim = std::max(p.cap_x, p.relax_x * slip / std::max(std::fabs(v_long[i]), kSlipSpeedFloor));
-                if (std::fabs(ux) > lim) {
-                    ux = std::clamp(ux, -lim, lim);
-                    fx = gain[i] * p.inv_x * ux;
+            // The deflection never past the curve's peak (|q| ≤ 1): held
+            // there, the tyre's force is the curve's at the peak and the
+            // wheel turns against it (explicitly: that force is bounded).
+            double uy = wm[i].deflection_m.y;
+            double f_y = fy[i];
+            const double qx2 = ux * p.inv_x, qy2 = uy * p.inv_y, s2 = qx2 * qx2 + qy2 * qy2;
+            if (s2 > 1.0) {
+                const double back = 1.0 / std::sqrt(s2);
+                ux *= back, uy *= back;
+                wm[i].deflection_m.y = uy;
+                f_y = gain[i] * qy2 * back;
+                if (r.ke > 0.0) {
+                    fx = gain[i] * qx2 * back;
                     const double free_spin = wm[i].spin_rad_s + p.g * (drive[i] - p.r * fx);
                     spin = std::fabs(free_spin) <= p.g * friction[i] ? 0.0 : free_spin - p.g * friction[i] * signOf(free_spin);
                 }
             }
-            double f_y = fy[i];
             // Never past the friction circle (the low-speed damping could
             // ask for more): what is cut from the longitudinal force goes
             // back into the wheel's spin.

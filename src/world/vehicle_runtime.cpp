@@ -65,6 +65,7 @@ VehicleModel::VehicleModel(const VehicleDef& d) {
     handbrake_decel = hb_decel * d.brakes.handbrake_scale;
     handbrake_force_n = handbrake_decel * 0.5 * b.mass_kg * b.cg_to_front_axle_m / b.wheelbase();
     max_steer_rad = degToRad(d.steering.max_angle_deg);
+    for (const TorquePoint& p : d.engine.torque_curve) max_engine_torque_nm = std::max(max_engine_torque_nm, p.torque_nm);
     steer_rate_rad_s = degToRad(d.steering.rate_deg_per_s);
     peak_slip_rad = degToRad(d.tyres.peak_slip_deg);
     axle_peak_slip_rad = {degToRad(d.tyres.front_peak_slip_deg > 0.0 ? d.tyres.front_peak_slip_deg
@@ -542,6 +543,12 @@ void VehicleRuntime::stageTyreForces(double dt) {
     e.gear = drivetrain.gear;
     e.throttle = std::clamp(input.throttle, 0.0, 1.0);
     e.traction_control = d.assists.traction_control;
+    // A clutch carries this much more than the engine's peak torque before
+    // it slips (a clutch's safety factor, 1.2-1.5: Naunheimer et al.,
+    // Automotive Transmissions, ch. 8).
+    constexpr double kClutchReserve = 1.5;
+    e.clutch_capacity_nm = kClutchReserve * model.max_engine_torque_nm *
+                           std::fabs(overallRatio(model.drivetrain, drivetrain.gear));
     if (drive_out_.reflected_inertia_kgm2 > 0.0) {
         e.mode = EngineLink::Mode::Coupled;
         e.inertia_kgm2 = drive_out_.reflected_inertia_kgm2;

@@ -27,6 +27,7 @@ struct VehicleModel {
     double brake_decel = 0.0;     ///< m/s² (positive)
     double handbrake_decel = 0.0; ///< m/s² (positive), rear wheels
     double max_steer_rad = 0.0;
+    double max_engine_torque_nm = 0.0;  ///< the torque curve's highest point, N·m
     double steer_rate_rad_s = 0.0;
     double peak_slip_rad = 0.0;
     std::array<double, 2> axle_peak_slip_rad{};  ///< front, rear α_max, rad

@@ -169,33 +169,61 @@ TEST(DynamicsV2, KineticEnergyNeverRisesInAFreeSlide) {
 
 // Defect 10: the fixture-less tyres ran on past a chassis stopped by a wall
 // and their joints pushed it (+4 % kinetic energy in the tick after a 45°
-// hit). The car's energy, moving and turning, must fall or stay through the
-// hit and after it.
+// hit). The car's energy, moving, turning and its wheels spinning, must fall
+// through the hit and after it, but for what its tyres' deflection springs
+// give back as they unwind (issue 34: each tyre's patch deflects up to its
+// peak force; a car pressed against a wall by its tyres is pushed back a
+// little as they relax): never more than each tyre's budget times how far
+// its deflection shrank in the tick. In neutral: with the clutch closed the
+// engine's flywheel drives the wheels on after the car stops short
+// (through the clutch, up to its capacity), which turns the engine's energy
+// into the car's, as in a real car.
 TEST(DynamicsV2, KineticEnergyNeverRisesInAWallHit) {
     for (const double kmh : {30.0, 60.0, 90.0}) {
-        Drive d(uniform("asphalt"));
+        auto def = std::make_shared<VehicleDef>(loadVehicle("buggy"));
+        def->transmission.automatic = false;
+        Drive d(uniform("asphalt"), def);
         d.world.addWall({{20.0, -100.0}, {20.0, 100.0}}, false);
         const double v = physics::kmhToMps(kmh);
         const double a = 0.25 * physics::kPi;  // 45° at the wall (north-east, the wall runs north)
         d.world.resetVehicle(d.id, Pose{{0.0, 0.0}, a}, Vec2{v * std::cos(a), v * std::sin(a)});
-        const auto& b = loadVehicle("buggy").body;
+        DriverInput neutral;
+        neutral.shift = -1;  // first to neutral
+        d.input(neutral);
+        d.world.step();
+        ASSERT_EQ(d.s().gear, 0);
+        const auto& b = def->body;
         const double m = b.mass_kg, inertia = m * (b.length_m * b.length_m + b.width_m * b.width_m) / 12.0;
         auto energy = [&] {
             const VehicleState& s = d.s();
-            return 0.5 * m * s.speed_mps * s.speed_mps + 0.5 * inertia * s.yaw_rate * s.yaw_rate;
+            double e = 0.5 * m * s.speed_mps * s.speed_mps + 0.5 * inertia * s.yaw_rate * s.yaw_rate;
+            for (const TyreState& t : s.tyres) e += 0.5 * def->tyres.inertia_kgm2 * t.spin_rad_s * t.spin_rad_s;
+            return e;
         };
-        double last = energy(), peak_rise = 0.0;
+        // What the tyres' springs can give back between two ticks, J.
+        auto springs = [&] {
+            std::array<Vec2, 4> u{};
+            for (std::size_t k = 0; k < 4; ++k) u[k] = d.s().tyres[k].deflection_m;
+            return u;
+        };
+        double last = energy(), peak_rise = 0.0, e0 = last;
+        auto u_last = springs();
         bool hit = false;
         for (int i = 0; i < 240; ++i) {
             d.world.step();
             for (const ContactEvent& e : d.world.contacts()) hit = hit || e.b.kind == BodyKind::Wall || e.a.kind == BodyKind::Wall;
             const double e = energy();
-            peak_rise = std::max(peak_rise, e / last - 1.0);
-            EXPECT_LE(e, last * (1.0 + 1e-6) + 1e-6) << kmh << " km/h, tick " << i;
-            last = e;
+            const auto u = springs();
+            double given_back = 0.0;
+            for (std::size_t k = 0; k < 4; ++k)
+                given_back += d.s().tyres[k].budget_n * (std::max(0.0, std::fabs(u_last[k].x) - std::fabs(u[k].x)) +
+                                                         std::max(0.0, std::fabs(u_last[k].y) - std::fabs(u[k].y)));
+            peak_rise = std::max(peak_rise, e - last);
+            EXPECT_LE(e, last * (1.0 + 1e-6) + 1e-6 + given_back) << kmh << " km/h, tick " << i;
+            last = e, u_last = u;
         }
         EXPECT_TRUE(hit) << kmh << " km/h: the car reaches the wall";
-        std::printf("wall hit at 45 deg, %.0f km/h: largest tick-to-tick energy change %+.2e\n", kmh, peak_rise);
+        std::printf("wall hit at 45 deg, %.0f km/h (%.0f J): largest tick-to-tick energy rise %.2f J\n", kmh, e0, peak_rise);
     }
 }
 

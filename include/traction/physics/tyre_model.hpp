@@ -15,20 +15,28 @@
 namespace traction::physics {
 
 /// The thesis's curve in normalised combined slip (the sliding regime of
-/// the issue-10 model, used now at every slip): with q = (κ'/κ_max,
-/// tan α'/tan α_max) and s = |q|, the force is μ_max·μ_road·F_z·shape(s)
-/// along q, shape the issue-10 slipCurveShape (Ming's 2s/(1+s²) up to the
-/// peak, falling toward slide_fraction past it). This returns shape(s)/s,
-/// the force per unit normalised slip (finite at s = 0, where it is 2:
-/// Ming's curve's slope), from s² (no square root up to the peak);
-/// slide_fraction in [0, 1].
-inline double thesisCurveGain(double s_squared, double slide_fraction) {
-    const double s2 = s_squared;
-    if (s2 <= 1.0) return 2.0 / (1.0 + s2);
-    const double s = std::sqrt(s2);
-    const double rising = 2.0 * s / (1.0 + s2);
+/// the issue-10 model, used now at every slip): with a normalised slip
+/// q = (κ/κ_max, tan α/tan α_max) and s = |q| the force is
+/// μ_max·μ_road·F_z·shape(s) along q, shape the issue-10 slipCurveShape:
+/// Ming's 2s/(1+s²) up to the peak (s = 1), falling toward slide_fraction
+/// past it, r + (1−r)·(2s/(1+s²))².
+///
+/// The deflection carries the rising side: it never goes past the peak
+/// (|q| ≤ 1: a brush's bristles slide once they carry the friction limit),
+/// and its force per unit normalised deflection is 2/(1+s²) times the
+/// budget (finite at s = 0: Ming's slope). From s² (no square root):
+inline double thesisRisingGain(double s_squared) { return 2.0 / (1.0 + s_squared); }
+
+/// Past the peak the tyre slides: its force is the peak's times this
+/// factor of the *steady* normalised slip p (from the patch's velocities:
+/// the slip the deflection would relax to), shape(|p|) for |p| > 1 and 1
+/// below; from p², slide_fraction in [0, 1].
+inline double thesisSlidingFactor(double p_squared, double slide_fraction) {
+    if (p_squared <= 1.0) return 1.0;
+    const double p = std::sqrt(p_squared);
+    const double rising = 2.0 * p / (1.0 + p_squared);
     const double r = slide_fraction < 0.0 ? 0.0 : (slide_fraction > 1.0 ? 1.0 : slide_fraction);
-    return (r + (1.0 - r) * rising * rising) / s;
+    return r + (1.0 - r) * rising * rising;
 }
 
 }  // namespace traction::physics

@@ -67,6 +67,11 @@ struct EngineLink {
     /// Coupled: the engine's inertia at the driven wheels' mean spin, kg·m²,
     /// and its torque from that spin (coupledWheelTorque).
     double inertia_kgm2 = 0.0;
+    /// The most torque the closed clutch carries, N·m at the driven wheels
+    /// together (≥ 0; infinite: no limit): past it the clutch slips, so the
+    /// engine's inertia cannot drive the wheels harder than this when the
+    /// car stops short (a wall).
+    double clutch_capacity_nm = 1.0 / 0.0;
     const DrivetrainParams* params = nullptr;
     int gear = 1;
     double throttle = 0.0;
