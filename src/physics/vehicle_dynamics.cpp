@@ -145,40 +145,61 @@ TickResult integrateTick(const CarSetup& car, ChassisMotion motion, std::array<W
             const double vl = p.cs * vbx + p.sn * vby + yaw * p.lx;
             const double vt = p.cs * vby - p.sn * vbx + yaw * p.ly;
             v_long[i] = vl, v_lat[i] = vt;
-            const double ux = wm[i].deflection_m.x, uy0 = wm[i].deflection_m.y;
-            const double qx = ux * p.inv_x, qy = uy0 * p.inv_y;
+            double ux = wm[i].deflection_m.x;
+            const double uy0 = wm[i].deflection_m.y;
+            double qx = ux * p.inv_x, qy = uy0 * p.inv_y;
             qy_last[i] = qy;
             const double q2 = qx * qx + qy * qy;
             const double speed = std::fabs(vl);
             // The force per unit normalised deflection: the curve's rising
             // side, and past the peak (the deflection held there) its fall
             // with the steady slip.
-            const bool sliding = q2 >= kAtPeak;
             double g = p.budget * thesisRisingGain(q2);
-            if (sliding) {
+            double uy, f_y, ke = 0.0, f0;
+            if (q2 >= kAtPeak) {
+                // At the peak. Sliding (the steady slip past it): the force
+                // falls with the steady slip and acts against the patch's
+                // slip velocity (a sliding tyre's friction opposes its
+                // sliding: a locked wheel does not steer), the deflection
+                // held at the peak along it; else the deflection relaxes back.
+                const double spin_slip = wm[i].spin_rad_s * p.r - vl;
                 const double inv_speed = 1.0 / std::max(speed, kSlipSpeedFloor);
-                const double px = (wm[i].spin_rad_s * p.r - vl) * inv_speed * p.inv_kx;
-                const double py = vt * inv_speed * p.inv_ty;
-                g *= thesisSlidingFactor(px * px + py * py, p.slide);
-            }
-            // Lateral: du/dt = −v_lat − |v_long|·u/σ, implicit (the combined
-            // deflection is held at the peak after the wheel's solve).
-            const double uy = (uy0 - h * vt) / (1.0 + p.hs_y * speed);
-            // Longitudinal: within the curve's peak the wheel and its
-            // deflection are solved together with the curve's secant
-            // stiffness at the sub-step's start (implicit: the wheel is
-            // stiff against its tyre there); past it the tyre slides, its
-            // force is the curve's there and the wheel turns against it
-            // (explicit: the force no longer grows with the slip).
-            double ke = 0.0, f0 = g * qx, f_y = g * p.inv_y * uy;
-            if (!sliding) {
+                const double px = spin_slip * inv_speed * p.inv_kx, py = vt * inv_speed * p.inv_ty;
+                const double p2 = px * px + py * py;
+                if (p2 > 1.0) {
+                    g *= thesisSlidingFactor(p2, p.slide);
+                    const double slip = std::sqrt(spin_slip * spin_slip + vt * vt);
+                    if (slip > 0.0) qx = spin_slip / slip, qy = -vt / slip;
+                    ux = qx * p.cap_x;
+                    uy = qy * p.cap_y;
+                    f_y = g * qy;
+                } else {
+                    uy = (uy0 - h * vt) / (1.0 + p.hs_y * speed);
+                    f_y = g * p.inv_y * uy;
+                }
+                f0 = g * qx;
+            } else {
+                // Within the peak the wheel and its deflection are solved
+                // together with the curve's secant stiffness at the
+                // sub-step's start (implicit: the wheel is stiff against its
+                // tyre there); past it the wheel turns against the tyre's
+                // force (explicit: that force no longer grows with the slip).
+                // Lateral: du/dt = −v_lat − |v_long|·u/σ, implicit (the
+                // combined deflection is held at the peak after the solve).
+                uy = (uy0 - h * vt) / (1.0 + p.hs_y * speed);
+                f_y = g * p.inv_y * uy;
                 ke = g * p.inv_x, f0 = 0.0;
                 if (speed < kDampingFadeSpeed) {
                     // Low-speed damping of the deflection springs: this share
-                    // of their critical damping with the tyre's mass share.
+                    // of their critical damping with the tyre's mass share,
+                    // against the car's motion on them: across the tyre, and
+                    // along it only while the wheel is braked (its spin held,
+                    // the car rocks on the spring; a free wheel turns with
+                    // it, and a damper there would hold the wheel to the
+                    // road like a brake).
                     if (p.damp_x < 0.0) {
                         const double m = std::max(car.wheels[i].mass_share_kg, 0.0);
-                        p.damp_x = 2.0 * kDampingRatio * std::sqrt(2.0 * p.budget * p.inv_x * m);
+                        p.damp_x = p.pedal + p.fixed > 0.0 ? 2.0 * kDampingRatio * std::sqrt(2.0 * p.budget * p.inv_x * m) : 0.0;
                         p.damp_y = 2.0 * kDampingRatio * std::sqrt(2.0 * p.budget * p.inv_y * m);
                     }
                     const double fade = (1.0 - speed / kDampingFadeSpeed) * inv_h;
@@ -224,14 +245,15 @@ TickResult integrateTick(const CarSetup& car, ChassisMotion motion, std::array<W
         // for the total Σ of the half-shaft torques. The Coulomb torques act
         // against the spin each wheel would have with the last sub-step's drive.
         std::array<double, 4> drive{};
-        if (slipping || coupled) {
-            const double mean_spin = meanDrivenSpin();
-            if (slipping && (eng.close_spin_rad_s >= 0.0 ? mean_spin >= eng.close_spin_rad_s
-                                                          : mean_spin <= eng.close_spin_rad_s)) {
-                slipping = false;
-                coupled = true;
-                out.clutch_closed = true;
-            }
+        const bool driving = slipping || coupled;
+        const double mean_spin = driving ? meanDrivenSpin() : 0.0;
+        if (slipping && (eng.close_spin_rad_s >= 0.0 ? mean_spin >= eng.close_spin_rad_s
+                                                      : mean_spin <= eng.close_spin_rad_s)) {
+            slipping = false;
+            coupled = true;
+            out.clutch_closed = true;
+        }
+        const auto solveDrive = [&] {
             double engine_t = 0.0, inertia = 0.0;
             if (slipping) {
                 engine_t = eng.slip_torque_nm * eng.drive_scale;
@@ -313,7 +335,28 @@ TickResult integrateTick(const CarSetup& car, ChassisMotion motion, std::array<W
                 if (keep < 1.0) total = solve(engine_t * keep);
             }
             apply(total);
+        };
+        if (driving) solveDrive();
+        // A gripping tyre whose deflection this drive (or brake) takes past
+        // the peak slides within the sub-step: its force is the peak's, and
+        // the wheel turns against that (so the drive is solved again with
+        // what the wheels really do: an open axle's wheel that grips and one
+        // that spins must share the engine's torque as they will turn).
+        bool changed = false;
+        for (std::size_t i = 0; i < 4; ++i) {
+            WheelResponse& r = resp[i];
+            if (!(r.ke > 0.0)) continue;
+            const Pre& p = pre[i];
+            const double ux = r.deflection(coulombNetTorque(r, drive[i], friction[i]));
+            const double qx = ux * p.inv_x, qy = wm[i].deflection_m.y * p.inv_y, s2 = qx * qx + qy * qy;
+            if (s2 <= 1.0) continue;
+            const double back = 1.0 / std::sqrt(s2);
+            fy[i] = gain[i] * qy * back;
+            r = wheelResponse(wm[i].spin_rad_s, wm[i].deflection_m.x, v_long[i], 0.0, gain[i] * qx * back, p.hs_x,
+                              p.r, p.g, h);
+            changed = changed || car.wheels[i].driven;
         }
+        if (driving && changed) solveDrive();
 
         // Each wheel's spin and deflection for its torques, its tyre's
         // force, the chassis's forces.
@@ -321,8 +364,12 @@ TickResult integrateTick(const CarSetup& car, ChassisMotion motion, std::array<W
         for (std::size_t i = 0; i < 4; ++i) {
             const Pre& p = pre[i];
             const WheelResponse& r = resp[i];
-            const double net = coulombNetTorque(r, drive[i], friction[i]);
-            double spin = r.spin(net);
+            // The brakes' Coulomb torque (coulombNetTorque), with a held
+            // wheel's spin exactly 0.
+            const double free_spin = r.spin(drive[i]);
+            const bool held = std::fabs(free_spin) <= r.w1 * friction[i];
+            const double net = held ? -r.w0 / r.w1 : drive[i] - friction[i] * signOf(free_spin);
+            double spin = held ? 0.0 : r.spin(net);
             double ux = r.deflection(net);
             double fx = r.ke * ux + r.f0;
             // The deflection never past the curve's peak (|q| ≤ 1): held
@@ -335,8 +382,8 @@ TickResult integrateTick(const CarSetup& car, ChassisMotion motion, std::array<W
                 const double back = 1.0 / std::sqrt(s2);
                 ux *= back, uy *= back;
                 wm[i].deflection_m.y = uy;
-                f_y = gain[i] * qy2 * back;
-                if (r.ke > 0.0) {
+                if (r.ke > 0.0) {  // gripping: the force the held deflection gives (sliding: as it was)
+                    f_y = gain[i] * qy2 * back;
                     fx = gain[i] * qx2 * back;
                     const double free_spin = wm[i].spin_rad_s + p.g * (drive[i] - p.r * fx);
                     spin = std::fabs(free_spin) <= p.g * friction[i] ? 0.0 : free_spin - p.g * friction[i] * signOf(free_spin);
@@ -403,7 +450,8 @@ TickResult integrateTick(const CarSetup& car, ChassisMotion motion, std::array<W
         o.slip_speed_mps = std::sqrt(slip * slip + vt * vt);
         const double qx = wm[i].deflection_m.x * p.inv_x, qy = wm[i].deflection_m.y * p.inv_y;
         o.normalised_slip = std::sqrt(qx * qx + qy * qy);
-        o.long_past_peak = std::fabs(qx) > 1.0;
+        // Spinning or locking: the steady slip ratio past the curve's peak.
+        o.long_past_peak = std::fabs(slip) * p.inv_kx > std::max(std::fabs(vl), kSlipSpeedFloor);
     }
     // The tyres' forces over the mass, in the body's frame (the mean over
     // the sub-steps): what the weight transfer works from.

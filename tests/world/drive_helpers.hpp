@@ -14,6 +14,23 @@ inline std::shared_ptr<const VehicleDef> bundled(const char* name) {
     return std::make_shared<const VehicleDef>(loadVehicle(name));
 }
 
+/// The buggy with a manual gearbox, for a car that coasts in neutral
+/// (`coast()` asks for it at the first tick): since issue 34 the engine's
+/// flywheel, through a closed clutch, drives the wheels on when a car stops
+/// short against a wall or a car and pushes it back into it, a second touch;
+/// in neutral the wheels have only their own spin.
+inline std::shared_ptr<const VehicleDef> manualBuggy() {
+    auto def = std::make_shared<VehicleDef>(loadVehicle("buggy"));
+    def->transmission.automatic = false;
+    return def;
+}
+/// First gear to neutral (a manual's shift request, acted on once).
+inline DriverInput coast() {
+    DriverInput in;
+    in.shift = -1;
+    return in;
+}
+
 inline std::shared_ptr<const Ground> uniform(const char* surface, double grade_deg = 0.0,
                                              Vec2 downhill = {0.0, -1.0}) {
     return std::make_shared<UniformGround>(builtinSurface(surface),

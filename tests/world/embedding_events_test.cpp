@@ -60,8 +60,9 @@ TEST(ContactContracts, AContactAsleepAtASaveIsNotAnImpactWhenItWakes) {
 TEST(ContactContracts, ACornerOfTheWallIsOneImpact) {
     World w(box());
     const Pose p{{-44.0, -44.0}, -3 * physics::kPi / 4};
-    const VehicleId car = w.addVehicle(bundled("buggy"), p);
+    const VehicleId car = w.addVehicle(test::manualBuggy(), p);
     w.resetVehicle(car, p, Vec2{-7.0, -7.0});
+    w.setInput(car, test::coast());
     std::vector<ContactEvent> seen;
     for (int i = 0; i < 120; ++i) {
         w.step();

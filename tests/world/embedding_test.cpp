@@ -47,8 +47,9 @@ DriverInput throttle(double t, double steer = 0.0) {
 
 TEST(Contacts, ACarHittingAWallIsOneEventWithItsSpeedAndNormal) {
     World w(arena());
-    const VehicleId car = w.addVehicle(bundled("buggy"), Pose{{-45.0, 0.0}, physics::kPi});
+    const VehicleId car = w.addVehicle(test::manualBuggy(), Pose{{-45.0, 0.0}, physics::kPi});
     w.resetVehicle(car, Pose{{-45.0, 0.0}, physics::kPi}, Vec2{-12.0, 0.0});
+    w.setInput(car, test::coast());
     std::vector<ContactEvent> seen;
     for (int i = 0; i < 120; ++i) {
         w.step();
@@ -69,10 +70,12 @@ TEST(Contacts, ACarHittingAWallIsOneEventWithItsSpeedAndNormal) {
 
 TEST(Contacts, TwoCarsMeetingAreOneVehicleEvent) {
     World w(arena());
-    const VehicleId a = w.addVehicle(bundled("buggy"), Pose{{-6.0, 0.0}, 0.0});
-    const VehicleId b = w.addVehicle(bundled("buggy"), Pose{{6.0, 0.0}, physics::kPi});
+    const VehicleId a = w.addVehicle(test::manualBuggy(), Pose{{-6.0, 0.0}, 0.0});
+    const VehicleId b = w.addVehicle(test::manualBuggy(), Pose{{6.0, 0.0}, physics::kPi});
     w.resetVehicle(a, Pose{{-6.0, 0.0}, 0.0}, Vec2{5.0, 0.0});
     w.resetVehicle(b, Pose{{6.0, 0.0}, physics::kPi}, Vec2{-5.0, 0.0});
+    w.setInput(a, test::coast());
+    w.setInput(b, test::coast());
     std::vector<ContactEvent> seen;
     for (int i = 0; i < 90; ++i) {
         w.step();

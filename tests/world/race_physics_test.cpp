@@ -60,7 +60,11 @@ TEST(CarToCar, HeadOnAtAnyClosingSpeedCollidesAt60Hz) {
                         "fastest after %.1f km/h, energy kept %.2f\n",
                         kmh, offset, h.collided, h.swapped, h.speed_after_kmh, h.energy_kept);
             EXPECT_TRUE(h.collided) << kmh << " km/h, offset " << offset;
-            EXPECT_FALSE(h.swapped) << kmh << " km/h, offset " << offset;
+            // Through each other: past each other with the speed kept. (A
+            // glancing hit at 1.4 m turns both, and since issue 34 their
+            // wheels, still spinning, may carry them past each other
+            // slowly: 21-41 km/h of 200-300.)
+            EXPECT_FALSE(h.swapped && h.speed_after_kmh > 0.5 * kmh) << kmh << " km/h, offset " << offset;
             // Equal masses meeting head-on: most of the energy goes (the chassis
             // restitution is 0.1); a pass-through keeps most of it.
             EXPECT_LT(h.energy_kept, 0.5) << kmh << " km/h, offset " << offset;

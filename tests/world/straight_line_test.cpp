@@ -27,12 +27,12 @@ double predictedStop(const char* surface) {
     const SurfaceDef s = builtinSurface(surface);
     double a = v.brakes.deceleration();
     if (a > v.tyres.peak_mu * s.adhesion * physics::kGravity) {
-        // Locked: the sliding adhesion, plus what the brake data held
-        // already and the locked car has on top: the ground's rolling
-        // resistance and drag (its mean over a stop is c·v₀²/2m).
+        // Locked: the sliding adhesion, plus drag (its mean over a stop is
+        // c·v₀²/2m). No rolling resistance: it acts on a rolling wheel's
+        // spin, and a locked tyre slides (issue 34).
         const double v0 = physics::kmhToMps(100.0);
         a = v.tyres.peak_mu * s.adhesion * s.slideFraction() * physics::kGravity +
-            s.rolling_resistance * physics::kGravity + 0.829 * v0 * v0 / (2.0 * v.body.mass_kg);
+            0.829 * v0 * v0 / (2.0 * v.body.mass_kg);
     }
     return physics::stoppingDistance(physics::kmhToMps(100.0), a);
 }

@@ -115,8 +115,10 @@ struct WheelTick {
     double slip_angle_rad = 0.0;  ///< kinematic, of the last sub-step: atan2(v_lat, |v_long|)
     double slip_ratio = 0.0;      ///< (ω·r − v)/max(|v|, 1), last sub-step
     double slip_speed_mps = 0.0;  ///< |(v_long − ω·r, v_lat)|, last sub-step
-    double normalised_slip = 0.0; ///< |q| of the curve, last sub-step (1: the peak)
-    bool long_past_peak = false;  ///< |κ'| past κ_max: spinning or locking
+    double normalised_slip = 0.0; ///< |q| of the deflection, last sub-step (1: at the curve's peak)
+    /// Spinning or locking: the steady slip ratio (ω·r − v)/max(|v|, 1 m/s)
+    /// past κ_max.
+    bool long_past_peak = false;
 };
 
 struct TickResult {
