@@ -34,8 +34,9 @@
 namespace traction {
 
 /// Tick rates a World accepts, Hz. Box2D moves a body at most 2 m per step
-/// (b2_maxTranslation), so below 30 Hz a car would be capped at 216 km/h; at
-/// 60 Hz the cap is 432 km/h.
+/// (b2_maxTranslation): a tick below 60 Hz takes Box2D steps of at most
+/// 1/60 s, so no car is held below 432 km/h at any tick rate (at 30 Hz it
+/// was capped at 216 km/h until issue 34).
 inline constexpr double kMinTickHz = 30.0;
 inline constexpr double kMaxTickHz = 2000.0;
 

@@ -78,7 +78,10 @@ TickResult integrateTick(const CarSetup& car, ChassisMotion motion, std::array<W
         p.ox = w.offset_m.x, p.oy = w.offset_m.y, p.cs = w.cos_steer, p.sn = w.sin_steer;
         p.lx = p.sn * p.ox - p.cs * p.oy;
         p.ly = p.cs * p.ox + p.sn * p.oy;
-        p.budget = std::max(0.0, w.peak_mu * w.mu_road * w.load_n);
+        // (A NaN grip stays NaN: the caller holds a car whose forces are not
+        // finite, where std::max would have read it as no grip.)
+        const double budget = w.peak_mu * w.mu_road * w.load_n;
+        p.budget = budget < 0.0 ? 0.0 : budget;
         p.cap_x = w.relax_long_m * w.peak_slip_ratio;
         p.cap_y = w.relax_lat_m * w.tan_peak_slip;
         p.inv_x = 1.0 / p.cap_x;
@@ -385,8 +388,8 @@ TickResult integrateTick(const CarSetup& car, ChassisMotion motion, std::array<W
                 if (r.ke > 0.0) {  // gripping: the force the held deflection gives (sliding: as it was)
                     f_y = gain[i] * qy2 * back;
                     fx = gain[i] * qx2 * back;
-                    const double free_spin = wm[i].spin_rad_s + p.g * (drive[i] - p.r * fx);
-                    spin = std::fabs(free_spin) <= p.g * friction[i] ? 0.0 : free_spin - p.g * friction[i] * signOf(free_spin);
+                    const double turned = wm[i].spin_rad_s + p.g * (drive[i] - p.r * fx);
+                    spin = std::fabs(turned) <= p.g * friction[i] ? 0.0 : turned - p.g * friction[i] * signOf(turned);
                 }
             }
             // Never past the friction circle (the low-speed damping could
@@ -414,9 +417,10 @@ TickResult integrateTick(const CarSetup& car, ChassisMotion motion, std::array<W
         // Slope gravity on each tyre's mass share, at the tyre (a car
         // straddling a slope's edge feels part of it); drag per axis of the
         // vehicle frame (thesis §4.2).
-        const double fx_body = fbx_sum + c * slope_sum.x + s * slope_sum.y + car.drag_constant.x * vbx * std::fabs(vbx);
-        const double fy_body = fby_sum + c * slope_sum.y - s * slope_sum.x + car.drag_constant.y * vby * std::fabs(vby);
-        torque += c * slope_cross - s * slope_dot;
+        const double gx = slope_sum.x + car.external_force_n.x, gy = slope_sum.y + car.external_force_n.y;
+        const double fx_body = fbx_sum + c * gx + s * gy + car.drag_constant.x * vbx * std::fabs(vbx);
+        const double fy_body = fby_sum + c * gy - s * gx + car.drag_constant.y * vby * std::fabs(vby);
+        torque += c * slope_cross - s * slope_dot + car.external_torque_nm;
 
         // The chassis, semi-implicitly: velocity first, then the rotation.
         const double hm = h / car.mass_kg;

@@ -34,8 +34,10 @@ constexpr char kMagic[8] = {'T', 'R', 'A', 'C', 'S', 'T', 'A', 'T'};
 /// 2: the checksum over 64-bit words in four lanes (1: FNV-1a byte by byte,
 /// which at ~4 cycles a byte was half the cost of saving 100 cars' bytes).
 /// 3: an extension after the World's state, bytes of the layers above it
-/// (the AI drivers) that the World carries under its checksum. Version 2
-/// bytes are still read (as having no extension).
+/// (the AI drivers) that the World carries under its checksum; each car's
+/// tyres' deflections and wheel torques (issue 34) where version 2 had the
+/// issue-20 tyre model's flags and slips. Version 2 bytes are still read
+/// (as having no extension, the tyres undeflected).
 constexpr std::uint32_t kVersion = 3;
 constexpr std::uint32_t kOldestVersion = 2;
 /// magic, version, flags, payload size, checksum.
@@ -152,21 +154,31 @@ struct CarBytes {
     std::uint32_t def = 0;
     std::array<std::uint32_t, 4> surfaces{};
 };
-template <class A> void io(A& a, CarBytes& c) {
+template <class A> void io(A& a, CarBytes& c, std::uint32_t version) {
     const char* w = "car";
     a.f(c.v.id, "car id"), a.f(c.def, "car definition index");
     io(a, c.v.input), io(a, c.v.state, c.surfaces), io(a, c.v.drivetrain);
     a.f(c.v.held, w), a.f(c.v.forces_finite, w), io(a, c.v.game_load.force_n, w), a.f(c.v.game_load.torque_nm, w);
     io(a, c.v.last_velocity, w);
-    // Version 2's per-tyre flags and slips of the issue-20 tyre model, which
-    // issue 34's deflections replaced: written as none, read and dropped.
-    for (int k = 0; k < 4; ++k) {
-        bool none = false;
-        a.f(none, w);
-    }
-    for (int k = 0; k < 4; ++k) {
-        double none = 0.0;
-        a.f(none, w);
+    if (version >= 3) {
+        // Issue 34's tyre state: each patch's deflection (what its force
+        // comes from next tick) and the torques on its wheel this tick.
+        for (TyreState& t : c.v.state.tyres) {
+            io(a, t.deflection_m, "tyre deflection");
+            a.f(t.drive_torque_nm, "tyre torque"), a.f(t.brake_torque_nm, "tyre torque");
+        }
+    } else {
+        // Version 2's per-tyre flags and slips of the issue-20 tyre model,
+        // which the deflections replaced: read and dropped (a car resumes
+        // with its tyres undeflected).
+        for (int k = 0; k < 4; ++k) {
+            bool none = false;
+            a.f(none, w);
+        }
+        for (int k = 0; k < 4; ++k) {
+            double none = 0.0;
+            a.f(none, w);
+        }
     }
     io(a, c.v.chassis);
     for (auto& t : c.v.tyres) io(a, t);
@@ -284,7 +296,11 @@ template <class A> void io(A& a, Payload& p, std::uint32_t version) {
     a.f(p.velocity_iterations, "solver"), a.f(p.position_iterations, "solver"), a.f(p.neutral_saves, "mode");
     list(a, p.definitions, 8, "car definitions");
     a.f(p.tick, "tick"), a.f(p.next_id, "next id"), a.f(p.recording, "recording");
-    list(a, p.cars, 64, "cars");
+    {
+        const std::size_t n = a.count(p.cars.size(), 64, "cars");
+        if (A::reading) p.cars.resize(n);
+        for (CarBytes& c : p.cars) io(a, c, version);
+    }
     list(a, p.races, 16, "races");
     list(a, p.props, 16, "props");
     list(a, p.additions, 16, "static additions");
@@ -312,7 +328,8 @@ bool finiteCar(const detail::VehicleSnapshot& v) {
         ok = ok && finite(t.position) && std::isfinite(t.angle_rad) && std::isfinite(t.steer_rad) &&
              std::isfinite(t.load_n) && std::isfinite(t.slip_angle_rad) && std::isfinite(t.slip_ratio) &&
              std::isfinite(t.spin_rad_s) && finite(t.force_n) && std::isfinite(t.budget_n) &&
-             std::isfinite(t.slip_speed_mps) && finite(t.deflection_m);
+             std::isfinite(t.slip_speed_mps) && finite(t.deflection_m) &&
+             std::isfinite(t.drive_torque_nm) && std::isfinite(t.brake_torque_nm);
     return ok;
 }
 

@@ -577,6 +577,28 @@ void VehicleRuntime::stageTyreForces(double dt) {
         controlled_ = false;
     }
 
+    // The game's push for this tick (World::applyForce) and the arcade drift
+    // assist (off for the thesis's cars): a yaw torque that holds the body
+    // slip near the drift the driver's steer asks for; both act on the
+    // chassis within the sub-steps.
+    car.external_force_n = toLocal(cq, game_load.force_n);
+    car.external_torque_nm = game_load.torque_nm;
+    const bool pushed = game_load.force_n != Vec2{} || game_load.torque_nm != 0.0;
+    game_load = {};
+    if (d.assists.drift_assist > 0.0) {
+        const Vec2 v = state.local_velocity;
+        const double v2 = dot(v, v);
+        if (v2 > 1.0) {
+            const Vec2 a = state.local_accel;
+            const double slip = std::atan2(v.y, v.x);
+            const double slip_rate = (v.x * a.y - v.y * a.x) / v2 - state.yaw_rate;
+            const double max_torque = d.tyres.peak_mu * d.body.mass_kg * kGravity * 0.5 * d.body.wheelbase();
+            const double m = driftAssistTorque(d.assists.drift_assist, model.yaw_inertia, slip, slip_rate, input.steer,
+                                               input.throttle, v.x, max_torque);
+            if (std::isfinite(m)) car.external_torque_nm += m;
+        }
+    }
+
     // The chassis's motion now, in the vehicle frame.
     const Vec2 v_world = fromB2(chassis->GetLinearVelocityFromLocalPoint(b2Vec2(0.0f, 0.0f)));
     ChassisMotion motion{toLocal(cq, v_world), chassis->GetAngularVelocity()};
@@ -585,7 +607,7 @@ void VehicleRuntime::stageTyreForces(double dt) {
     // A car Box2D put to sleep with nothing asked of it stays asleep: its
     // tyres hold it (their deflections do not change at rest).
     const bool idle = input.throttle <= 0.0 && !(drive_out_.wheel_torque_nm != 0.0);
-    if (!chassis->IsAwake() && idle && motion.velocity == Vec2{} && motion.yaw_rate == 0.0) {
+    if (!chassis->IsAwake() && idle && !pushed && motion.velocity == Vec2{} && motion.yaw_rate == 0.0) {
         moved_ = false;
         forces_finite_ = std::isfinite(drivetrain.rpm);
         return;
@@ -627,21 +649,6 @@ void VehicleRuntime::stageTyreForces(double dt) {
     }
     setRigidVelocity(mean_velocity_, mean_yaw_rate_, false);
     moved_ = true;
-    // The arcade drift assist (off for the thesis's cars): a yaw torque that
-    // holds the body slip near the drift the driver's steer asks for.
-    if (d.assists.drift_assist > 0.0) {
-        const Vec2 v = state.local_velocity;
-        const double v2 = dot(v, v);
-        if (v2 > 1.0) {
-            const Vec2 a = state.local_accel;
-            const double slip = std::atan2(v.y, v.x);
-            const double slip_rate = (v.x * a.y - v.y * a.x) / v2 - state.yaw_rate;
-            const double max_torque = d.tyres.peak_mu * d.body.mass_kg * kGravity * 0.5 * d.body.wheelbase();
-            const double m = driftAssistTorque(d.assists.drift_assist, model.yaw_inertia, slip, slip_rate, input.steer,
-                                               input.throttle, v.x, max_torque);
-            if (m != 0.0 && std::isfinite(m)) chassis->ApplyTorque(static_cast<float>(m), true);
-        }
-    }
 }
 
 void VehicleRuntime::setRigidVelocity(Vec2 velocity, double yaw_rate, bool add) {

@@ -134,7 +134,8 @@ bool World::Impl::mayTouch(const BodyRef& r) const {
 
 void World::Impl::stepProps() {
     // Props slide on the ground: Coulomb friction μ·m·g against their
-    // velocity, never more than stops them this tick (decision 1's rule).
+    // velocity, never more than stops them this tick (decision 1's rule), as
+    // the impulse of the tick (Box2D may take the tick in several steps).
     for (const detail::PropBody& p : props) {
         b2Body* b = p.body;
         if (p.held || !b->IsAwake()) continue;
@@ -143,7 +144,7 @@ void World::Impl::stepProps() {
         const double speed = std::sqrt(double(v.x) * v.x + double(v.y) * v.y);
         if (speed > 0.0) {
             const double f = std::min(p.ground_friction * m * physics::kGravity, m * speed / dt);
-            b->ApplyForceToCenter(toB2(Vec2{-v.x / speed * f, -v.y / speed * f}), false);
+            b->ApplyLinearImpulseToCenter(toB2(Vec2{-v.x / speed * f * dt, -v.y / speed * f * dt}), false);
         }
         // Spin slows the same way, as if the friction acted at the radius of gyration.
         const double w = b->GetAngularVelocity();
@@ -152,7 +153,7 @@ void World::Impl::stepProps() {
             const double k = std::sqrt(inertia / m);
             const double t = std::min(p.ground_friction * m * physics::kGravity * k,
                                       inertia * std::fabs(w) / dt);
-            b->ApplyTorque(static_cast<float>(-std::copysign(t, w)), false);
+            b->ApplyAngularImpulse(static_cast<float>(-std::copysign(t, w) * dt), false);
         }
     }
 }
@@ -518,17 +519,16 @@ void World::step() {
             w.holdVehicle(*v);
             continue;
         }
-        detail::GameLoad& load = v->game_load;  // the game's applyForce, for this tick
-        if (load.force_n.x != 0.0 || load.force_n.y != 0.0 || load.torque_nm != 0.0) {
-            v->chassis->ApplyForceToCenter(toB2(load.force_n), true);
-            v->chassis->ApplyTorque(static_cast<float>(load.torque_nm), true);
-            load = {};
-        }
     }
     for (detail::PropBody& p : w.props) p.previous = p.body->GetTransform();  // for drawing between ticks
     w.stepProps();                    // props slide on the ground
-    w.box2d->Step(static_cast<float>(dt), w.config.velocity_iterations,
-                 w.config.position_iterations);  // Box2D step
+    // Box2D step: in steps of at most 1/60 s, as Box2D moves a body at most
+    // b2_maxTranslation (2 m) a step: a 30 Hz tick takes two, so no car is
+    // held below 432 km/h (it was capped at 216 km/h at 30 Hz). Nothing is
+    // applied as a force (the vehicles set their velocities, props and
+    // impulses change theirs), so each step moves with the same.
+    for (int k = 0; k < w.box2d_steps; ++k)
+        w.box2d->Step(static_cast<float>(dt / w.box2d_steps), w.config.velocity_iterations, w.config.position_iterations);
     for (auto& v : w.vehicles) {      // state
         if (v->held) continue;
         if (!v->bodiesFinite()) {

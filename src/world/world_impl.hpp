@@ -155,6 +155,7 @@ struct World::Impl : b2ContactListener {
             throw std::invalid_argument("World: solver iterations must be within [1, " +
                                         std::to_string(kMaxSolverIterations) + "]");
         dt = 1.0 / config.tick_hz;
+        box2d_steps = std::max(1, static_cast<int>(std::ceil(config.tick_hz > 0.0 ? 60.0 / config.tick_hz - 1e-9 : 1.0)));
         statics = box2d->CreateBody(&static_def);
         box2d->SetContactListener(this);
         static std::atomic<std::uint64_t> serials{0};
@@ -190,6 +191,8 @@ struct World::Impl : b2ContactListener {
     detail::TunedGround tuned;
     WorldConfig config;
     double dt = 1.0 / 60.0;
+    /// Box2D steps a tick takes: each at most 1/60 s (b2_maxTranslation).
+    int box2d_steps = 1;
     /// Behind a pointer: saveState and restoreState build it anew, in the
     /// other of two places by turns (a b2World is ~100 KB: allocating one
     /// anew each time costs more than filling it).

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <random>
 #include <string>
 #include <vector>
@@ -353,19 +355,31 @@ TEST(StateBytes, AnExtensionTravelsUnderTheChecksumAndComesBack) {
 }
 
 TEST(StateBytes, VersionTwoBytesAreStillRead) {
-    // Version 2 is version 3 without the extension's field (its u64 length,
-    // the last 8 bytes of bytes with an empty one).
-    CityRace a;
-    a.run(0, 50);
-    std::vector<std::uint8_t> v2 = a.w.saveStateBytes();
-    v2.resize(v2.size() - 8);
-    putLE(v2.data() + 8, 2, 4);
-    putLE(v2.data() + 16, v2.size() - 32, 8);
-    putLE(v2.data() + 24, specChecksum(v2.data() + 32, v2.size() - 32), 8);
+    // tests/replay/data/city_race_v2.bin: this CityRace after 50 ticks as
+    // the last version-2 writer saved it (the tree before issue 34, which
+    // replaced the tyres' flags and slips with deflections in version 3).
+    std::ifstream f(std::string(TRACTION_REPLAY_DATA_DIR) + "/city_race_v2.bin", std::ios::binary);
+    const std::vector<std::uint8_t> v2((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+    ASSERT_EQ(v2.size(), 8961u);
+    ASSERT_EQ(v2[8], 2u);
     CityRace b;
     b.w.restoreStateBytes(v2.data(), v2.size());
     EXPECT_TRUE(World::stateBytesExtension(v2.data(), v2.size()).empty());
-    EXPECT_EQ(b.run(50, 80), a.run(50, 80));
+    EXPECT_EQ(b.w.tick(), 50u);
+    // Where the cars were (printed by the writer), their tyres undeflected.
+    const Vec2 at[4] = {{71.166985, 7.939667}, {71.646759, 15.700350}, {57.167999, 7.872156}, {57.704563, 16.045237}};
+    for (std::size_t i = 0; i < 4; ++i) {
+        const VehicleState& s = b.w.state(b.ids[i]);
+        EXPECT_NEAR(s.position.x, at[i].x, 1e-5) << i;
+        EXPECT_NEAR(s.position.y, at[i].y, 1e-5) << i;
+        for (const TyreState& t : s.tyres) EXPECT_EQ(t.deflection_m, Vec2{});
+    }
+    // They drive on from there, the same from every restore of those bytes.
+    const std::vector<std::uint64_t> once = b.run(50, 80);
+    CityRace c;
+    c.w.restoreStateBytes(v2.data(), v2.size());
+    EXPECT_EQ(c.run(50, 80), once);
+    for (std::size_t i = 0; i < 4; ++i) EXPECT_GT((c.w.state(c.ids[i]).position - at[i]).length(), 0.5) << i;
     // Version 1 and 4 are refused by name.
     for (std::uint64_t v : {1u, 4u}) {
         auto other = v2;

@@ -88,6 +88,11 @@ struct CarSetup {
     std::array<WheelSetup, 4> wheels{};  ///< front left, front right, rear left, rear right
     DifferentialParams differential;
     double front_share = 0.5;      ///< all-wheel drive: the front axle's share of the drive
+    /// Forces on the chassis from outside the model for the tick (a game's
+    /// push, an arcade assist's yaw torque): at the centre of mass, vehicle
+    /// frame at the tick's start, N, and about it, N·m.
+    Vec2 external_force_n;
+    double external_torque_nm = 0.0;
     EngineLink engine;
     /// ABS select-low on the rear axle (its wheels on split μ): both get
     /// the pedal torque the one with less grip takes.
