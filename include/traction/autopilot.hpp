@@ -21,6 +21,11 @@ struct AutopilotConfig {
     /// Braking deceleration planned ahead of a corner, as a fraction of that budget.
     double brake_grip = 0.5;
     double max_speed_mps = 60.0;  ///< never faster than this, m/s
+    /// The World's ticks a second the autopilot drives at, Hz: its feel for
+    /// wheelspin (the throttle it allows halved for every 1/60 s a rear tyre
+    /// is past its budget, recovering 1.2 a second) is per second, not per
+    /// tick (issue 34: per tick it cut a 480 Hz launch eight times as hard).
+    double tick_hz = 60.0;
 };
 
 class Autopilot {
@@ -47,6 +52,8 @@ private:
     bool located_ = false;
     double throttle_limit_ = 1.0;  ///< lowered by wheelspin, recovers slowly
     double last_throttle_ = 0.0;
+    double spin_cut_ = 0.5;        ///< the throttle limit's factor per tick of wheelspin
+    double spin_recovery_ = 0.02;  ///< and its rise per tick without
 };
 
 /// How an autopilot drive went, and why it stopped short when it did.

@@ -60,6 +60,120 @@ int substepsFor(double dt_s) {
     return std::max(1, static_cast<int>(std::ceil(dt_s * kSubstepHz - 1e-9)));
 }
 
+namespace {
+
+// The engine's link and the driven wheels of a tick, and the solve of one
+// sub-step's drive: the engine's torque through the differentials to the
+// half-shafts, with the engine's inertia J on the driven wheels' mean spin,
+//   J·(mean' − mean) = h·(T − Σ),
+// for the total Σ of the half-shaft torques. Every spin is affine in Σ
+// (exactly, but for a limited slip that starts or stops slipping: then
+// linearised between Σ = T and T + 1). The Coulomb torques of the brakes and
+// rolling resistance act against the spin each wheel would have with the
+// last sub-step's drive.
+struct Drive {
+    const CarSetup& car;
+    double h;
+    bool front, rear;          // which axles are driven
+    double front_share;
+    int count;
+    double inv_count;
+    bool one_open_axle;        // a single open axle: the closed form
+    std::size_t dl, dr;        // its wheels
+
+    double mean(const std::array<WheelMotion, 4>& wm) const {
+        double sum = 0.0;
+        for (std::size_t i = 0; i < 4; ++i)
+            if (car.wheels[i].driven) sum += wm[i].spin_rad_s;
+        return sum * inv_count;
+    }
+
+    // Fills drive[] (half-shaft torques) and spin[] (the driven wheels'
+    // spins) for the engine torque T (at the driven wheels together) and
+    // inertia J.
+    void solve(double engine_t, double inertia, double cap, double mean_spin, const std::array<WheelResponse, 4>& resp,
+               const std::array<double, 4>& friction, const std::array<double, 4>& spin_now,
+               const std::array<double, 4>& v_long, const std::array<double, 4>& qy, std::array<double, 4>& drive) const {
+        std::array<double, 4> sp{};
+        std::array<AxleWheels, 2> axle;
+        std::array<double, 4> a0{};
+        double m0 = 0.0, m1 = 0.0;
+        // The way each wheel turns, which its Coulomb torques act against (a
+        // wheel at rest: the way this sub-step's drive would turn it).
+        std::array<double, 4> turn{};
+        for (std::size_t i = 0; i < 4; ++i) {
+            if (!car.wheels[i].driven) continue;
+            const double share = 0.5 * (i < 2 ? front_share : 1.0 - front_share);
+            turn[i] = signOf(spin_now[i]);
+            if (turn[i] == 0.0) turn[i] = signOf(resp[i].spin(share * engine_t));
+        }
+        if (one_open_axle) {
+            a0[dl] = resp[dl].spin(-friction[dl] * turn[dl]);
+            a0[dr] = resp[dr].spin(-friction[dr] * turn[dr]);
+            m0 = 0.5 * (a0[dl] + a0[dr]);
+            m1 = 0.25 * (resp[dl].w1 + resp[dr].w1);
+        } else {
+            for (std::size_t a = 0; a < 2; ++a) {
+                const std::size_t l = 2 * a, r = l + 1;
+                axle[a] = {resp[l], resp[r], friction[l], friction[r], turn[l], turn[r]};
+            }
+        }
+        const auto spins = [&](double total) {  // the general case: mean spin for Σ = total
+            double mean = 0.0;
+            for (std::size_t a = 0; a < 2; ++a) {
+                const std::size_t l = 2 * a, r = l + 1;
+                if (!car.wheels[l].driven) continue;
+                const double half = 0.5 * (a == 0 ? front_share : 1.0 - front_share) * total;
+                const AxleSpins x = axleSpins(car.differential, axle[a], half);
+                sp[l] = x.left, sp[r] = x.right;
+                drive[l] = half + x.moved, drive[r] = half - x.moved;
+                mean += x.left + x.right;
+            }
+            return mean * inv_count;
+        };
+        const auto total = [&](double t) {
+            if (inertia <= 0.0) return t;
+            double sum;
+            if (one_open_axle) {
+                sum = (h * t - inertia * (m0 - mean_spin)) / (h + inertia * m1);
+            } else {
+                m0 = spins(t), m1 = spins(t + 1.0) - m0;
+                sum = (h * t - inertia * (m0 - mean_spin) + inertia * m1 * t) / (h + inertia * m1);
+            }
+            return std::clamp(sum, -cap, cap);  // past it the clutch slips
+        };
+        const auto apply = [&](double sum) {
+            if (!one_open_axle) return void(spins(sum));
+            drive[dl] = drive[dr] = 0.5 * sum;
+            sp[dl] = a0[dl] + resp[dl].w1 * 0.5 * sum;
+            sp[dr] = a0[dr] + resp[dr].w1 * 0.5 * sum;
+        };
+        double sum = total(engine_t);
+        // Traction control: no more of the engine's drive than keeps every
+        // driven wheel at its slip target (the spins are affine in the
+        // drive: found from the drive and none).
+        if (car.engine.traction_control && engine_t != 0.0) {
+            apply(sum);
+            const std::array<double, 4> with = sp;
+            apply(total(0.0));
+            const double d = engine_t > 0.0 ? 1.0 : -1.0;  // + drive forward
+            double keep = 1.0;
+            for (std::size_t i = 0; i < 4; ++i) {
+                const WheelSetup& w = car.wheels[i];
+                if (!w.driven) continue;
+                const double kappa = assistSlipRatio(w.peak_slip_ratio, qy[i]);
+                const double limit = (d * v_long[i] + kappa * std::max(std::fabs(v_long[i]), kSlipSpeedFloor)) / w.radius_m;
+                const double hi = d * with[i], lo = d * sp[i];
+                if (hi > limit && hi > lo) keep = std::min(keep, std::max(0.0, (limit - lo) / (hi - lo)));
+            }
+            if (keep < 1.0) sum = total(engine_t * keep);
+        }
+        apply(sum);
+    }
+};
+
+}  // namespace
+
 TickResult integrateTick(const CarSetup& car, ChassisMotion motion, std::array<WheelMotion, 4>& wm) {
     const int n = substepsFor(car.dt_s);
     const double h = car.dt_s / n;
@@ -68,6 +182,7 @@ TickResult integrateTick(const CarSetup& car, ChassisMotion motion, std::array<W
     TickResult out;
 
     std::array<Pre, 4> pre;
+    std::array<double, 4> friction0;  // brakes and rolling resistance without ABS, N·m
     int driven_count = 0;
     bool any_abs = false;
     Vec2 slope_sum;                // Σ m·g_slope, F0, N
@@ -97,6 +212,7 @@ TickResult integrateTick(const CarSetup& car, ChassisMotion motion, std::array<W
         p.sink = w.sink_drag_n_per_mps;
         p.inv_kx = 1.0 / w.peak_slip_ratio, p.inv_ty = 1.0 / w.tan_peak_slip;
         p.pedal = w.pedal_brake_nm, p.fixed = w.fixed_brake_nm, p.rolling = w.rolling_nm;
+        friction0[i] = p.pedal + p.fixed + p.rolling;
         driven_count += w.driven ? 1 : 0;
         any_abs = any_abs || (w.abs && w.pedal_brake_nm > 0.0);
         const Vec2 fg = w.slope_accel * w.mass_share_kg;
@@ -107,25 +223,17 @@ TickResult integrateTick(const CarSetup& car, ChassisMotion motion, std::array<W
     const EngineLink& eng = car.engine;
     bool slipping = eng.mode == EngineLink::Mode::Slipping && driven_count > 0;
     bool coupled = eng.mode == EngineLink::Mode::Coupled && driven_count > 0;
-    const bool front_driven = car.wheels[0].driven, rear_driven = car.wheels[2].driven;
-    const double front_share = front_driven && rear_driven ? car.front_share : (front_driven ? 1.0 : 0.0);
-    const double inv_driven = driven_count > 0 ? 1.0 / driven_count : 0.0;
-    const auto meanDrivenSpin = [&] {
-        double sum = 0.0;
-        for (std::size_t i = 0; i < 4; ++i)
-            if (car.wheels[i].driven) sum += wm[i].spin_rad_s;
-        return sum * inv_driven;
-    };
+    Drive dv{car, h, car.wheels[0].driven, car.wheels[2].driven, 0.0, driven_count,
+             driven_count > 0 ? 1.0 / driven_count : 0.0, false, 0, 1};
+    dv.front_share = dv.front && dv.rear ? car.front_share : (dv.front ? 1.0 : 0.0);
+    dv.one_open_axle = car.differential.type == DifferentialType::Open && driven_count == 2 && dv.front != dv.rear;
+    dv.dl = dv.front ? 0 : 2, dv.dr = dv.dl + 1;
     CoupledTorque engine_curve;
     if (eng.params && driven_count > 0)
-        engine_curve = coupledTorque(*eng.params, eng.gear, eng.throttle,
-                                     coupled ? meanDrivenSpin() : eng.close_spin_rad_s);
+        engine_curve = coupledTorque(*eng.params, eng.gear, eng.throttle, coupled ? dv.mean(wm) : eng.close_spin_rad_s);
     const double engine_dir = eng.gear < 0 ? -1.0 : 1.0;
-    // One open axle of two driven wheels: its spins are affine in the drive
-    // in closed form (the common case; the general one below).
-    const bool one_open_axle = car.differential.type == DifferentialType::Open && driven_count == 2 &&
-                               (front_driven != rear_driven);
-    const std::size_t dl = front_driven ? 0 : 2, dr = dl + 1;
+    const Vec2 outside{slope_sum.x + car.external_force_n.x, slope_sum.y + car.external_force_n.y};
+    const double hm = h / car.mass_kg, hi = h / car.yaw_inertia_kgm2;
 
     Vec2 vel = motion.velocity;  // in F0, the vehicle frame at the tick's start
     double yaw = motion.yaw_rate;
@@ -134,6 +242,9 @@ TickResult integrateTick(const CarSetup& car, ChassisMotion motion, std::array<W
     double mean_yaw = 0.0;
     std::array<double, 4> drive_prev{}, v_long{}, v_lat{}, qy_last{};
     std::array<double, 4> force_x{}, force_y{}, drive_sum{}, brake_sum{};
+    // The wheels' state, local for the tick (written back at its end: the
+    // compiler need not fear that a store to it changes the setup).
+    std::array<WheelMotion, 4> wl = wm;
 
     for (int k = 0; k < n; ++k) {
         const double vbx = c * vel.x + s * vel.y, vby = c * vel.y - s * vel.x;  // body frame
@@ -142,14 +253,14 @@ TickResult integrateTick(const CarSetup& car, ChassisMotion motion, std::array<W
         // start, its lateral deflection (implicit relaxation) and the
         // response of its wheel and longitudinal deflection.
         std::array<WheelResponse, 4> resp;
-        std::array<double, 4> fy, friction, gain;
+        std::array<double, 4> fy, gain;
         for (std::size_t i = 0; i < 4; ++i) {
             Pre& p = pre[i];
             const double vl = p.cs * vbx + p.sn * vby + yaw * p.lx;
             const double vt = p.cs * vby - p.sn * vbx + yaw * p.ly;
             v_long[i] = vl, v_lat[i] = vt;
-            double ux = wm[i].deflection_m.x;
-            const double uy0 = wm[i].deflection_m.y;
+            double ux = wl[i].deflection_m.x;
+            const double uy0 = wl[i].deflection_m.y;
             double qx = ux * p.inv_x, qy = uy0 * p.inv_y;
             qy_last[i] = qy;
             const double q2 = qx * qx + qy * qy;
@@ -164,8 +275,10 @@ TickResult integrateTick(const CarSetup& car, ChassisMotion motion, std::array<W
                 // falls with the steady slip and acts against the patch's
                 // slip velocity (a sliding tyre's friction opposes its
                 // sliding: a locked wheel does not steer), the deflection
-                // held at the peak along it; else the deflection relaxes back.
-                const double spin_slip = wm[i].spin_rad_s * p.r - vl;
+                // held at the peak along it; else the deflection relaxes
+                // back. The wheel turns against that force (explicit: it no
+                // longer grows with the slip).
+                const double spin_slip = wl[i].spin_rad_s * p.r - vl;
                 const double inv_speed = 1.0 / std::max(speed, kSlipSpeedFloor);
                 const double px = spin_slip * inv_speed * p.inv_kx, py = vt * inv_speed * p.inv_ty;
                 const double p2 = px * px + py * py;
@@ -185,10 +298,9 @@ TickResult integrateTick(const CarSetup& car, ChassisMotion motion, std::array<W
                 // Within the peak the wheel and its deflection are solved
                 // together with the curve's secant stiffness at the
                 // sub-step's start (implicit: the wheel is stiff against its
-                // tyre there); past it the wheel turns against the tyre's
-                // force (explicit: that force no longer grows with the slip).
-                // Lateral: du/dt = −v_lat − |v_long|·u/σ, implicit (the
-                // combined deflection is held at the peak after the solve).
+                // tyre there). Lateral: du/dt = −v_lat − |v_long|·u/σ,
+                // implicit (the combined deflection is held at the peak
+                // after the solve).
                 uy = (uy0 - h * vt) / (1.0 + p.hs_y * speed);
                 f_y = g * p.inv_y * uy;
                 ke = g * p.inv_x, f0 = 0.0;
@@ -198,8 +310,8 @@ TickResult integrateTick(const CarSetup& car, ChassisMotion motion, std::array<W
                     // against the car's motion on them: across the tyre, and
                     // along it only while the wheel is braked (its spin held,
                     // the car rocks on the spring; a free wheel turns with
-                    // it, and a damper there would hold the wheel to the
-                    // road like a brake).
+                    // it, and a damper there would hold the wheel to the road
+                    // like a brake).
                     if (p.damp_x < 0.0) {
                         const double m = std::max(car.wheels[i].mass_share_kg, 0.0);
                         p.damp_x = p.pedal + p.fixed > 0.0 ? 2.0 * kDampingRatio * std::sqrt(2.0 * p.budget * p.inv_x * m) : 0.0;
@@ -213,20 +325,13 @@ TickResult integrateTick(const CarSetup& car, ChassisMotion motion, std::array<W
             }
             gain[i] = g;
             fy[i] = f_y;
-            wm[i].deflection_m.y = uy;
-            WheelResponse& w = resp[i];
-            const double spin = wm[i].spin_rad_s;
-            const double inv_d = 1.0 / (1.0 + p.hs_x * speed + p.ghr2 * ke);
-            w.ke = ke, w.f0 = f0;
-            w.u0 = (ux + h * (p.r * spin - vl) - p.ghr2 * f0) * inv_d;
-            w.u1 = p.ghr * inv_d;
-            w.w0 = spin - p.g * p.r * (f0 + ke * w.u0);
-            w.w1 = p.g * (1.0 - p.r * ke * w.u1);
-            friction[i] = p.pedal + p.fixed + p.rolling;
+            wl[i].deflection_m.y = uy;
+            resp[i] = wheelResponse(wl[i].spin_rad_s, ux, vl, ke, f0, p.hs_x, p.r, p.g, h);
         }
 
-        // ABS: of the pedal's torque what keeps the wheel at its slip target
-        // (select-low on a split rear axle).
+        // Brakes: the pedal's torque through ABS (select-low on a split rear
+        // axle), the fixed brakes and rolling resistance.
+        std::array<double, 4> friction = friction0;
         std::array<double, 4> pedal{pre[0].pedal, pre[1].pedal, pre[2].pedal, pre[3].pedal};
         if (any_abs) {
             for (std::size_t i = 0; i < 4; ++i) {
@@ -242,22 +347,19 @@ TickResult integrateTick(const CarSetup& car, ChassisMotion motion, std::array<W
         }
 
         // The engine's torque this sub-step, from the driven wheels' mean
-        // spin, through the differentials to the half-shafts, with the
-        // engine's inertia J on their mean spin:
-        //   J·(mean' − mean) = h·(T − Σ)
-        // for the total Σ of the half-shaft torques. The Coulomb torques act
-        // against the spin each wheel would have with the last sub-step's drive.
+        // spin (a slipping clutch closes where the wheels reach the engine).
         std::array<double, 4> drive{};
+        const std::array<double, 4> spin_now{wl[0].spin_rad_s, wl[1].spin_rad_s, wl[2].spin_rad_s, wl[3].spin_rad_s};
         const bool driving = slipping || coupled;
-        const double mean_spin = driving ? meanDrivenSpin() : 0.0;
-        if (slipping && (eng.close_spin_rad_s >= 0.0 ? mean_spin >= eng.close_spin_rad_s
-                                                      : mean_spin <= eng.close_spin_rad_s)) {
-            slipping = false;
-            coupled = true;
-            out.clutch_closed = true;
-        }
-        const auto solveDrive = [&] {
-            double engine_t = 0.0, inertia = 0.0;
+        double engine_t = 0.0, inertia = 0.0, mean_spin = 0.0;
+        if (driving) {
+            mean_spin = dv.mean(wl);
+            if (slipping && (eng.close_spin_rad_s >= 0.0 ? mean_spin >= eng.close_spin_rad_s
+                                                          : mean_spin <= eng.close_spin_rad_s)) {
+                slipping = false;
+                coupled = true;
+                out.clutch_closed = true;
+            }
             if (slipping) {
                 engine_t = eng.slip_torque_nm * eng.drive_scale;
             } else {
@@ -265,130 +367,64 @@ TickResult integrateTick(const CarSetup& car, ChassisMotion motion, std::array<W
                 if (engine_t * engine_dir > 0.0) engine_t *= eng.drive_scale;
                 inertia = eng.inertia_kgm2;
             }
-            // The driven wheels' spins at no drive (their Coulomb torques
-            // only), and their mean's rate per N·m of Σ: every spin is affine
-            // in Σ (exactly, but for a limited slip that starts or stops
-            // slipping: then linearised between Σ = T and T + 1).
-            std::array<double, 4> sp{};
-            double m0 = 0.0, m1 = 0.0;
-            std::array<AxleWheels, 2> axle;
-            const auto spins = [&](double total) {
-                double mean = 0.0;
-                for (int a = 0; a < 2; ++a) {
-                    const std::size_t l = 2 * a, r = l + 1;
-                    if (!car.wheels[l].driven) continue;
-                    const double half = 0.5 * (a == 0 ? front_share : 1.0 - front_share) * total;
-                    const AxleSpins x = axleSpins(car.differential, axle[a], half);
-                    sp[l] = x.left, sp[r] = x.right;
-                    drive[l] = half + x.moved, drive[r] = half - x.moved;
-                    mean += x.left + x.right;
-                }
-                return mean * inv_driven;
-            };
-            std::array<double, 4> a0{};
-            if (one_open_axle) {
-                a0[dl] = resp[dl].spin(-friction[dl] * signOf(resp[dl].spin(drive_prev[dl])));
-                a0[dr] = resp[dr].spin(-friction[dr] * signOf(resp[dr].spin(drive_prev[dr])));
-                m0 = 0.5 * (a0[dl] + a0[dr]);
-                m1 = 0.25 * (resp[dl].w1 + resp[dr].w1);
-            } else {
-                for (int a = 0; a < 2; ++a) {
-                    const std::size_t l = 2 * a, r = l + 1;
-                    axle[a] = {resp[l], resp[r], friction[l], friction[r], signOf(resp[l].spin(drive_prev[l])),
-                               signOf(resp[r].spin(drive_prev[r]))};
-                }
-            }
-            const double cap = eng.clutch_capacity_nm;
-            const auto solve = [&](double t) {
-                if (inertia <= 0.0) return t;
-                double total;
-                if (!one_open_axle) {
-                    m0 = spins(t), m1 = spins(t + 1.0) - m0;
-                    total = (h * t - inertia * (m0 - mean_spin) + inertia * m1 * t) / (h + inertia * m1);
-                } else {
-                    total = (h * t - inertia * (m0 - mean_spin)) / (h + inertia * m1);
-                }
-                return std::clamp(total, -cap, cap);  // past it the clutch slips
-            };
-            const auto apply = [&](double total) {
-                if (!one_open_axle) return void(spins(total));
-                drive[dl] = drive[dr] = 0.5 * total;
-                sp[dl] = a0[dl] + resp[dl].w1 * 0.5 * total;
-                sp[dr] = a0[dr] + resp[dr].w1 * 0.5 * total;
-            };
-            double total = solve(engine_t);
-            // Traction control: no more of the engine's drive than keeps
-            // every driven wheel at its slip target (the spins are affine in
-            // the drive: found from the drive and none).
-            if (eng.traction_control && engine_t != 0.0) {
-                apply(total);
-                const std::array<double, 4> with = sp;
-                apply(solve(0.0));
-                const double d = engine_t > 0.0 ? 1.0 : -1.0;  // + drive forward
-                double keep = 1.0;
-                for (std::size_t i = 0; i < 4; ++i) {
-                    const WheelSetup& w = car.wheels[i];
-                    if (!w.driven) continue;
-                    const double kappa = assistSlipRatio(w.peak_slip_ratio, qy_last[i]);
-                    const double limit =
-                        (d * v_long[i] + kappa * std::max(std::fabs(v_long[i]), kSlipSpeedFloor)) / w.radius_m;
-                    const double hi = d * with[i], lo = d * sp[i];
-                    if (hi > limit && hi > lo) keep = std::min(keep, std::max(0.0, (limit - lo) / (hi - lo)));
-                }
-                if (keep < 1.0) total = solve(engine_t * keep);
-            }
-            apply(total);
+            dv.solve(engine_t, inertia, eng.clutch_capacity_nm, mean_spin, resp, friction, spin_now, v_long, qy_last, drive);
+        }
+
+        // Each wheel's spin and deflection for its torques (the Coulomb
+        // torque holding a wheel exactly at rest where it can). A gripping
+        // tyre whose deflection this takes past the peak slides within the
+        // sub-step: its force is the peak's, and the wheel turns against
+        // that (a driven one's drive is solved again with what the wheels
+        // really do: an open axle's wheel that grips and one that spins must
+        // share the engine's torque as they will turn).
+        std::array<double, 4> spin_new, ux_new;
+        const auto settle = [&](std::size_t i) {
+            const WheelResponse& r = resp[i];
+            const double free_spin = r.spin(drive[i]);
+            const bool held = std::fabs(free_spin) <= r.w1 * friction[i];
+            const double net = held ? -r.w0 / r.w1 : drive[i] - friction[i] * signOf(free_spin);
+            spin_new[i] = held ? 0.0 : r.spin(net);
+            ux_new[i] = r.deflection(net);
         };
-        if (driving) solveDrive();
-        // A gripping tyre whose deflection this drive (or brake) takes past
-        // the peak slides within the sub-step: its force is the peak's, and
-        // the wheel turns against that (so the drive is solved again with
-        // what the wheels really do: an open axle's wheel that grips and one
-        // that spins must share the engine's torque as they will turn).
-        bool changed = false;
+        bool resolve = false;
         for (std::size_t i = 0; i < 4; ++i) {
-            WheelResponse& r = resp[i];
-            if (!(r.ke > 0.0)) continue;
+            settle(i);
+            if (!(resp[i].ke > 0.0)) continue;
             const Pre& p = pre[i];
-            const double ux = r.deflection(coulombNetTorque(r, drive[i], friction[i]));
-            const double qx = ux * p.inv_x, qy = wm[i].deflection_m.y * p.inv_y, s2 = qx * qx + qy * qy;
+            const double qx = ux_new[i] * p.inv_x, qy = wl[i].deflection_m.y * p.inv_y, s2 = qx * qx + qy * qy;
             if (s2 <= 1.0) continue;
             const double back = 1.0 / std::sqrt(s2);
             fy[i] = gain[i] * qy * back;
-            r = wheelResponse(wm[i].spin_rad_s, wm[i].deflection_m.x, v_long[i], 0.0, gain[i] * qx * back, p.hs_x,
-                              p.r, p.g, h);
-            changed = changed || car.wheels[i].driven;
+            resp[i] = wheelResponse(wl[i].spin_rad_s, wl[i].deflection_m.x, v_long[i], 0.0, gain[i] * qx * back, p.hs_x,
+                                    p.r, p.g, h);
+            if (car.wheels[i].driven) resolve = true;
+            else settle(i);
         }
-        if (driving && changed) solveDrive();
+        if (driving && resolve) {
+            dv.solve(engine_t, inertia, eng.clutch_capacity_nm, mean_spin, resp, friction, spin_now, v_long, qy_last, drive);
+            for (std::size_t i = 0; i < 4; ++i)
+                if (car.wheels[i].driven) settle(i);
+        }
 
-        // Each wheel's spin and deflection for its torques, its tyre's
-        // force, the chassis's forces.
+        // The tyres' forces and the chassis's.
         double fbx_sum = 0.0, fby_sum = 0.0, torque = 0.0;
         for (std::size_t i = 0; i < 4; ++i) {
             const Pre& p = pre[i];
             const WheelResponse& r = resp[i];
-            // The brakes' Coulomb torque (coulombNetTorque), with a held
-            // wheel's spin exactly 0.
-            const double free_spin = r.spin(drive[i]);
-            const bool held = std::fabs(free_spin) <= r.w1 * friction[i];
-            const double net = held ? -r.w0 / r.w1 : drive[i] - friction[i] * signOf(free_spin);
-            double spin = held ? 0.0 : r.spin(net);
-            double ux = r.deflection(net);
-            double fx = r.ke * ux + r.f0;
+            double spin = spin_new[i], ux = ux_new[i], uy = wl[i].deflection_m.y;
+            double fx = r.ke * ux + r.f0, f_y = fy[i];
             // The deflection never past the curve's peak (|q| ≤ 1): held
-            // there, the tyre's force is the curve's at the peak and the
-            // wheel turns against it (explicitly: that force is bounded).
-            double uy = wm[i].deflection_m.y;
-            double f_y = fy[i];
-            const double qx2 = ux * p.inv_x, qy2 = uy * p.inv_y, s2 = qx2 * qx2 + qy2 * qy2;
+            // there (a gripping tyre's force the held deflection's, and the
+            // wheel turning against that bounded force; a sliding one's as it was).
+            const double qx = ux * p.inv_x, qy = uy * p.inv_y, s2 = qx * qx + qy * qy;
             if (s2 > 1.0) {
                 const double back = 1.0 / std::sqrt(s2);
                 ux *= back, uy *= back;
-                wm[i].deflection_m.y = uy;
-                if (r.ke > 0.0) {  // gripping: the force the held deflection gives (sliding: as it was)
-                    f_y = gain[i] * qy2 * back;
-                    fx = gain[i] * qx2 * back;
-                    const double turned = wm[i].spin_rad_s + p.g * (drive[i] - p.r * fx);
+                wl[i].deflection_m.y = uy;
+                if (r.ke > 0.0) {
+                    f_y = gain[i] * qy * back;
+                    fx = gain[i] * qx * back;
+                    const double turned = wl[i].spin_rad_s + p.g * (drive[i] - p.r * fx);
                     spin = std::fabs(turned) <= p.g * friction[i] ? 0.0 : turned - p.g * friction[i] * signOf(turned);
                 }
             }
@@ -401,8 +437,8 @@ TickResult integrateTick(const CarSetup& car, ChassisMotion motion, std::array<W
                 spin += p.g * p.r * fx * (1.0 - cut);
                 fx *= cut, f_y *= cut;
             }
-            wm[i].spin_rad_s = spin;
-            wm[i].deflection_m.x = ux;
+            wl[i].spin_rad_s = spin;
+            wl[i].deflection_m.x = ux;
             drive_prev[i] = drive[i];
             // Soft ground's sinking drag acts on the car, outside the circle.
             const double fx_all = fx - p.sink * v_long[i];
@@ -415,18 +451,16 @@ TickResult integrateTick(const CarSetup& car, ChassisMotion motion, std::array<W
         }
         ground.x += fbx_sum, ground.y += fby_sum;
         // Slope gravity on each tyre's mass share, at the tyre (a car
-        // straddling a slope's edge feels part of it); drag per axis of the
-        // vehicle frame (thesis §4.2).
-        const double gx = slope_sum.x + car.external_force_n.x, gy = slope_sum.y + car.external_force_n.y;
-        const double fx_body = fbx_sum + c * gx + s * gy + car.drag_constant.x * vbx * std::fabs(vbx);
-        const double fy_body = fby_sum + c * gy - s * gx + car.drag_constant.y * vby * std::fabs(vby);
+        // straddling a slope's edge feels part of it), the outside push;
+        // drag per axis of the vehicle frame (thesis §4.2).
+        const double fx_body = fbx_sum + c * outside.x + s * outside.y + car.drag_constant.x * vbx * std::fabs(vbx);
+        const double fy_body = fby_sum + c * outside.y - s * outside.x + car.drag_constant.y * vby * std::fabs(vby);
         torque += c * slope_cross - s * slope_dot + car.external_torque_nm;
 
         // The chassis, semi-implicitly: velocity first, then the rotation.
-        const double hm = h / car.mass_kg;
         vel.x += hm * (c * fx_body - s * fy_body);
         vel.y += hm * (s * fx_body + c * fy_body);
-        yaw += h * torque / car.yaw_inertia_kgm2;
+        yaw += hi * torque;
         const double d = h * yaw;
         theta += d;
         // Rotate (c, s) by d: second order, |d| ≤ a few hundredths.
@@ -437,6 +471,7 @@ TickResult integrateTick(const CarSetup& car, ChassisMotion motion, std::array<W
         mean_yaw += yaw;
     }
 
+    wm = wl;
     out.end = {vel, yaw};
     out.mean = {mean_vel * inv_n, mean_yaw * inv_n};
     out.heading_change_rad = theta;

@@ -27,6 +27,10 @@ double circumradius(Vec2 a, Vec2 b, Vec2 c) {
 Autopilot::Autopilot(const LevelDef& level, const VehicleDef& vehicle, AutopilotConfig config)
     : path_(drivingLinePath(level.driving_line, 1.0)), vehicle_(vehicle), config_(config) {
     if (path_.size() < 3) throw std::invalid_argument("Autopilot: the level has no driving line");
+    if (config_.tick_hz > 0.0 && config_.tick_hz != 60.0) {
+        spin_cut_ = std::pow(0.5, 60.0 / config_.tick_hz);
+        spin_recovery_ = 0.02 * 60.0 / config_.tick_hz;
+    }
     const std::size_t n = path_.size();
     v_limit_.resize(n);
     mu_road_.resize(n);
@@ -95,8 +99,8 @@ DriverInput Autopilot::drive(const VehicleState& s) {
     // slowly once the tyres grip again.
     const bool spinning = s.tyres[kRearLeft].saturated || s.tyres[kRearRight].saturated ||
                           s.tyres[kRearLeft].sliding || s.tyres[kRearRight].sliding;
-    throttle_limit_ = spinning && last_throttle_ > 0.0 ? 0.5 * throttle_limit_
-                                                       : std::min(1.0, throttle_limit_ + 0.02);
+    throttle_limit_ = spinning && last_throttle_ > 0.0 ? spin_cut_ * throttle_limit_
+                                                       : std::min(1.0, throttle_limit_ + spin_recovery_);
     in.throttle = std::clamp(0.4 * err, 0.0, std::min(max_throttle, throttle_limit_));
     in.brake = std::clamp(-0.25 * err, 0.0, max_brake);
     if (in.brake > 0.0) in.throttle = 0.0;
@@ -115,6 +119,7 @@ ReplayDef autodrive(const std::string& level_ref, std::shared_ptr<const LevelDef
     World world(level, WorldConfig{tick_hz});
     const VehicleId id = world.addVehicle(vehicle, world.spawnPose(spawn));
     world.setRecording(true);
+    config.tick_hz = tick_hz;
     Autopilot pilot(*level, *vehicle, config);
     AutodriveReport rep;
     rep.checkpoints_total = static_cast<int>(level->checkpoints.size());

@@ -116,6 +116,24 @@ VehicleModel::VehicleModel(const VehicleDef& d) {
     rigid_yaw_inertia = chassis_inertia + tyre_inertia_sum;
     // Equal overhangs front and rear.
     box_center = {0.5 * (b.cg_to_front_axle_m - b.cg_to_rear_axle_m), 0.0};
+
+    setup.mass_kg = mass_kg;
+    setup.yaw_inertia_kgm2 = rigid_yaw_inertia;
+    setup.drag_constant = drag_constant;
+    setup.differential = differential;
+    setup.front_share = d.differential.front_share;
+    setup.engine.traction_control = d.assists.traction_control;
+    for (std::size_t i = 0; i < 4; ++i) {
+        physics::WheelSetup& w = setup.wheels[i];
+        w.offset_m = tyre_offset[i];
+        w.peak_slip_ratio = d.tyres.peak_slip_ratio;
+        w.tan_peak_slip = axle_tan_peak_slip[i < 2 ? 0 : 1];
+        w.relax_long_m = d.tyres.longitudinal_relaxation_m;
+        w.relax_lat_m = d.tyres.relaxation_length_m;
+        w.radius_m = d.tyres.radius_m;
+        w.inertia_kgm2 = d.tyres.inertia_kgm2;
+        w.driven = driven[i];
+    }
 }
 
 VehicleRuntime::VehicleRuntime(VehicleId id_, b2World& world, std::shared_ptr<const VehicleDef> d,
@@ -482,19 +500,13 @@ void VehicleRuntime::stageTyreForces(double dt) {
         esc = stabilityControl(state.local_velocity.x, state.yaw_rate, ref, weight, 0.25 * weight);
     }
 
-    CarSetup car;
-    car.mass_kg = model.mass_kg;
-    car.yaw_inertia_kgm2 = model.rigid_yaw_inertia;
-    car.drag_constant = model.drag_constant;
-    car.differential = model.differential;
-    car.front_share = d.differential.front_share;
+    CarSetup car = model.setup;
     car.dt_s = dt;
     for (std::size_t i = 0; i < 4; ++i) {
         WheelSetup& w = car.wheels[i];
         const GroundSample& g = ground_[i];
         const SurfaceDef& sf = *g.surface;
         const double load = state.tyres[i].load_n;
-        w.offset_m = model.tyre_offset[i];
         if (i < 2) w.cos_steer = front_cos_[i], w.sin_steer = front_sin_[i];
         w.load_n = load;
         w.mass_share_kg = d.body.mass_kg * load * inv_load;
@@ -505,12 +517,6 @@ void VehicleRuntime::stageTyreForces(double dt) {
         w.slide_fraction = sf.slideFraction();
         // Load sensitivity: μ_max falls as the load rises past the static one.
         w.peak_mu = loadSensitiveMu(d.tyres.peak_mu, load, model.static_load_n[i], d.tyres.load_sensitivity);
-        w.peak_slip_ratio = d.tyres.peak_slip_ratio;
-        w.tan_peak_slip = model.axle_tan_peak_slip[i < 2 ? 0 : 1];
-        w.relax_long_m = d.tyres.longitudinal_relaxation_m;
-        w.relax_lat_m = d.tyres.relaxation_length_m;
-        w.radius_m = r;
-        w.inertia_kgm2 = d.tyres.inertia_kgm2;
         const double pos_load = std::max(load, 0.0);
         w.sink_drag_n_per_mps = sf.sink_drag_per_mps * pos_load;
         w.rolling_nm = sf.rolling_resistance * pos_load * r;
@@ -525,7 +531,6 @@ void VehicleRuntime::stageTyreForces(double dt) {
             i >= 2 ? std::clamp(input.handbrake, 0.0, 1.0) * model.handbrake_force_n * brake_scale_[i] : 0.0;
         w.fixed_brake_nm = (handbrake + esc.brake_n[i]) * r;
         w.abs = d.assists.abs && handbrake == 0.0;
-        w.driven = model.driven[i];
     }
     // ABS select-low on the rear axle when its wheels stand on split μ (their
     // μ_road more than 10 % apart): both get the brake the one with less grip
@@ -539,10 +544,9 @@ void VehicleRuntime::stageTyreForces(double dt) {
     }
     // The engine's link to the driven wheels this tick.
     EngineLink& e = car.engine;
-    e.params = &model.drivetrain;
+    e.params = &model.drivetrain;  // (not in model.setup: a copied model would point into the old one)
     e.gear = drivetrain.gear;
     e.throttle = std::clamp(input.throttle, 0.0, 1.0);
-    e.traction_control = d.assists.traction_control;
     // A clutch carries this much more than the engine's peak torque before
     // it slips (a clutch's safety factor, 1.2-1.5: Naunheimer et al.,
     // Automotive Transmissions, ch. 8).

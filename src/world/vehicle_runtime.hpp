@@ -22,6 +22,10 @@ struct VehicleModel {
 
     physics::DrivetrainParams drivetrain;
     physics::DifferentialParams differential;  ///< the driven axles' differentials
+    /// What a tick's CarSetup takes from the definition alone (the wheels'
+    /// offsets and tyres, the mass, the differential); the tyre stage copies
+    /// it and fills in the tick's loads, grip, brakes and steering.
+    physics::CarSetup setup;
     Vec2 drag_constant;           ///< N·s²/m², vehicle frame
     double mass_kg = 0.0;
     double brake_decel = 0.0;     ///< m/s² (positive)

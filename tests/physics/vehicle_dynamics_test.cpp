@@ -43,10 +43,11 @@ std::array<WheelMotion, 4> rolling(double v, double r = 0.3) {
 }  // namespace
 
 TEST(VehicleDynamics, SubstepsOfEachTickRate) {
-    EXPECT_EQ(substepsFor(1.0 / 30.0), 8);
-    EXPECT_EQ(substepsFor(1.0 / 60.0), 4);
-    EXPECT_EQ(substepsFor(1.0 / 90.0), 3);
-    EXPECT_EQ(substepsFor(1.0 / 120.0), 2);
+    EXPECT_EQ(substepsFor(1.0 / 30.0), 4);
+    EXPECT_EQ(substepsFor(1.0 / 45.0), 3);
+    EXPECT_EQ(substepsFor(1.0 / 60.0), 2);
+    EXPECT_EQ(substepsFor(1.0 / 90.0), 2);
+    EXPECT_EQ(substepsFor(1.0 / 120.0), 1);
     EXPECT_EQ(substepsFor(1.0 / 240.0), 1);
     EXPECT_EQ(substepsFor(1.0 / 480.0), 1);
     EXPECT_EQ(substepsFor(1.0 / 1000.0), 1);
@@ -105,9 +106,9 @@ TEST(VehicleDynamics, BrakedOnASlopeTheTyresHold) {
     EXPECT_LT(std::fabs(travel), 0.01);  // the deflection's few millimetres
 }
 
-// One tick of 1/60 s is four sub-steps of 1/240 s: the same as four ticks of 1/240 s.
+// One tick of 1/60 s is two sub-steps of 1/120 s: the same as two ticks of 1/120 s.
 TEST(VehicleDynamics, ATickIsItsSubsteps) {
-    CarSetup a = car(1.0 / 60.0), b = car(1.0 / 240.0);
+    CarSetup a = car(1.0 / 60.0), b = car(1.0 / 120.0);
     for (CarSetup* c : {&a, &b}) {
         c->wheels[0].cos_steer = c->wheels[1].cos_steer = std::cos(0.05);
         c->wheels[0].sin_steer = c->wheels[1].sin_steer = std::sin(0.05);
@@ -122,7 +123,7 @@ TEST(VehicleDynamics, ATickIsItsSubsteps) {
     ChassisMotion ma{{15.0, 0.0}, 0.0}, mb = ma;
     auto wa = rolling(15.0), wb = rolling(15.0);
     for (int t = 0; t < 30; ++t) ma = next(integrateTick(a, ma, wa));
-    for (int t = 0; t < 120; ++t) mb = next(integrateTick(b, mb, wb));
+    for (int t = 0; t < 60; ++t) mb = next(integrateTick(b, mb, wb));
     EXPECT_GT(mb.yaw_rate, 0.2);
     EXPECT_NEAR(mb.yaw_rate, ma.yaw_rate, 1e-4);
     EXPECT_NEAR(mb.velocity.x, ma.velocity.x, 1e-4);

@@ -20,12 +20,12 @@
 namespace traction::physics {
 
 /// The sub-steps' rate: a tick of dt s takes ceil(dt·kSubstepHz) of them
-/// (30 Hz: 8, 60 Hz: 4, 120 Hz: 2, 240 Hz and faster: 1), so the tick rates
-/// up to 240 Hz integrate the tyres with the same step, and 480 Hz with
-/// half of it. (At 480 Hz sub-steps the World step cost 1.5× what it does
-/// at 240; the outcomes at the limit moved by less than 3 points of a sine
-/// with dwell's yaw ratio: docs/physics.md.)
-inline constexpr double kSubstepHz = 240.0;
+/// (30 Hz: 4, 60 Hz: 2, 120 Hz and faster: 1). The stiff parts (a wheel
+/// against its tyre, the deflections' relaxation) are implicit, so the
+/// sub-steps are for the chassis's motion at the limit: at 120 Hz a sine
+/// with dwell's yaw ratios stay within 8 points of 480 Hz sub-steps', at
+/// half the cost of 240 Hz (docs/physics.md, "Wheel and tyre dynamics").
+inline constexpr double kSubstepHz = 120.0;
 /// Sub-steps of a tick of `dt_s` seconds.
 int substepsFor(double dt_s);
 
