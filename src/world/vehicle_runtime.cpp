@@ -147,7 +147,7 @@ VehicleRuntime::VehicleRuntime(VehicleId id_, b2World& world, std::shared_ptr<co
 }
 
 VehicleRuntime::VehicleRuntime(b2World& world, const VehicleSnapshot& s, const VehicleModel* model_of_def)
-    : held(s.held), id(s.id), game_load(s.game_load), def(s.def), model(model_of_def ? *model_of_def : VehicleModel(*def)),
+    : held(s.held), id(s.id), game_load(s.game_load), filter(s.filter), user_data(s.user_data), def(s.def), model(model_of_def ? *model_of_def : VehicleModel(*def)),
       input(s.input), state(s.state),
       drivetrain(s.drivetrain), world_(&world), last_velocity_(s.last_velocity), forces_finite_(s.forces_finite) {
     createBodies(&s, Pose{});
@@ -177,6 +177,8 @@ void VehicleRuntime::createBodies(const VehicleSnapshot* from, Pose pose) {
     fd.density = 0.0f;
     fd.friction = 0.4f;
     fd.restitution = 0.1f;
+    fd.filter.categoryBits = filter.category;
+    fd.filter.maskBits = filter.mask;
     chassis->CreateFixture(&fd);
     b2MassData md;
     md.mass = static_cast<float>(model.chassis_mass_kg);
@@ -251,6 +253,14 @@ void VehicleRuntime::rebuildBodies(b2World& world, const VehicleSnapshot& s, boo
     createBodies(&s, Pose{});
 }
 
+void VehicleRuntime::setFilter(const CollisionFilter& f) {
+    filter = f;
+    b2Filter bf;
+    bf.categoryBits = f.category;
+    bf.maskBits = f.mask;
+    for (b2Fixture* x = chassis->GetFixtureList(); x; x = x->GetNext()) x->SetFilterData(bf);
+}
+
 VehicleSnapshot VehicleRuntime::save() const {
     VehicleSnapshot s;
     s.id = id;
@@ -262,6 +272,8 @@ VehicleSnapshot VehicleRuntime::save() const {
     s.forces_finite = forces_finite_;
     s.game_load = game_load;
     s.last_velocity = last_velocity_;
+    s.filter = filter;
+    s.user_data = user_data;
     s.chassis = motionOf(chassis);
     for (std::size_t i = 0; i < 4; ++i) {
         s.tyres[i] = motionOf(tyres[i]);
@@ -502,6 +514,7 @@ void VehicleRuntime::stageTyreForces(double dt) {
 
     CarSetup car = model.setup;
     car.dt_s = dt;
+    car.drag_constant.x *= drag_scale;  // in another car's wake (the slipstream stage)
     for (std::size_t i = 0; i < 4; ++i) {
         WheelSetup& w = car.wheels[i];
         const GroundSample& g = ground_[i];

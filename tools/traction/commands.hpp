@@ -39,6 +39,7 @@ extern const char* const kRunUsage;
 extern const char* const kDiffUsage;
 extern const char* const kAutodriveUsage;
 extern const char* const kLaptimeUsage;
+extern const char* const kGenerateUsage;
 extern const char* const kRaceUsage;
 extern const char* const kValidateUsage;
 extern const char* const kRenderUsage;
@@ -70,10 +71,11 @@ struct StateOptions {
     bool any() const { return synctest > 0 || !save_state_file.empty() || !resume.empty() || !hashes_file.empty(); }
 };
 /// Plays the replay in WorldConfig::neutral_saves as the options ask;
-/// final_hash is where it ended. 0, or 1 (the sync test diverged, said on
+/// final_hash is where it ended, `played` the ticks it played (from the
+/// resumed tick with --resume). 0, or 1 (the sync test diverged, said on
 /// stderr), or 2 with `error` naming the file.
 int runStateOptions(const std::string& path, const ReplayDef& replay, const StateOptions& options,
-                    std::uint64_t& final_hash, std::string& error);
+                    std::uint64_t& final_hash, std::string& error, std::uint64_t* played = nullptr);
 
 /// `traction autodrive LEVEL --out REPLAY.json …`: the autopilot laps the
 /// level's driving line and the drive is written as a replay.
@@ -82,6 +84,9 @@ int autodriveCommand(const Args& args);
 /// `traction laptime LEVEL [--vehicle V]… [--out DIR]`: the racing line and
 /// the speed plan's predicted lap; exit 2 when the level gives no line.
 int laptimeCommand(const Args& args);
+
+/// `traction generate --seed S [--style S] [--length M] --out FILE`: a level from a seed.
+int generateCommand(const Args& args);
 
 /// `traction race LEVEL [--cars N] [--laps N] …`: a headless race of AI cars,
 /// its results table, replay and summary; exit 1 when a car did not finish.
