@@ -6,6 +6,8 @@ project(traction VERSION 0.1.0
 # Everything comes from Debian 12's packages: no FetchContent, no downloads.
 option(TRACTION_BUILD_TOOLS "Build the traction command-line tool" ON)
 option(TRACTION_BUILD_RENDER "Build the SDL2 renderer (traction::render) and the render/play commands" ON)
+# Online play (traction::netplay, traction netplay, play --host/--join; docs/netplay.md): ENet from libenet-dev.
+option(TRACTION_BUILD_NETPLAY "Build the netplay layer (traction::netplay) and the netplay commands" ON)
 option(TRACTION_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
 # The Python package (python/, docs/python.md): skipped with a message when
 # Python's headers or pybind11 are missing. In the sanitizer build it is
@@ -59,6 +61,16 @@ find_package(nlohmann_json 3.10 REQUIRED)
 # from a build, in share/traction when installed (src/defs/data_paths.cpp).
 set(TRACTION_SOURCE_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/levels")
 set(TRACTION_INSTALL_DATA_DIR "${CMAKE_INSTALL_FULL_DATADIR}/traction")
+
+# The video plugin (src/render/video_ffmpeg.cpp, opened with dlopen when a
+# video is written): built into build/LIBDIR/traction, on the RUNPATH of
+# every binary of the build tree so each finds it; installed to
+# LIBDIR/traction, which the installed tool has on its RUNPATH ($ORIGIN).
+set(TRACTION_VIDEO_PLUGIN_RELDIR "${CMAKE_INSTALL_LIBDIR}/traction")
+set(TRACTION_VIDEO_PLUGIN_BUILD_DIR "${PROJECT_BINARY_DIR}/${TRACTION_VIDEO_PLUGIN_RELDIR}")
+if(TRACTION_BUILD_RENDER)
+  list(APPEND CMAKE_BUILD_RPATH "${TRACTION_VIDEO_PLUGIN_BUILD_DIR}")
+endif()
 
 add_subdirectory(src)
 if(TRACTION_BUILD_TOOLS)

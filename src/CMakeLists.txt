@@ -51,7 +51,10 @@ traction_layer_library(defs
   defs/surface.cpp
   defs/vehicle_def.cpp
   defs/vehicle_io.cpp
+  defs/version.cpp
   json/json_reader.cpp)
+# The version, from project(VERSION) alone (include/traction/version.hpp).
+set_source_files_properties(defs/version.cpp PROPERTIES COMPILE_DEFINITIONS "TRACTION_VERSION=\"${PROJECT_VERSION}\"")
 target_include_directories(traction_defs PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # Where bundled data is found (include/traction/data_paths.hpp): the library
 # knows only the prefix it was configured for; each program that links the
@@ -134,6 +137,11 @@ target_link_libraries(traction_core INTERFACE
 
 # traction::tiled — Tiled maps in and out (src/tiled/).
 add_subdirectory(tiled)
+
+# traction::netplay — online play over UDP with rollback (src/netplay/).
+if(TRACTION_BUILD_NETPLAY)
+  add_subdirectory(netplay)
+endif()
 
 # traction::render — the SDL2 offscreen renderer, its own library so the core
 # stays free of SDL (src/render/, owned by the renderer work).

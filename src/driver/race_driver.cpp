@@ -687,6 +687,7 @@ DriverInput RaceDriver::Impl::drive(const World& world, VehicleId self) {
     const double off_line = std::fabs(line_lateral - lateral);
     if (off_line > 4.0) v_target = std::min(v_target, std::max(8.0, 25.0 - 2.0 * off_line));
     if (std::fabs(alpha) > 1.2) v_target = std::min(v_target, 6.0);  // facing away: turn round slowly
+    const double v_plan_here = v_target;  // before the car ahead holds it back
     v_target = std::min(v_target, m.follow_speed_mps);
     trace = {line_lateral, m.offset_m, m.offset_goal_m, v_target, planSpeedAt(along), m.follow_speed_mps};
 
@@ -703,10 +704,11 @@ DriverInput RaceDriver::Impl::drive(const World& world, VehicleId self) {
     double max_brake = def.assists.abs ? 1.0
                                        : std::min(1.0, def.tyres.peak_mu * mu_here * kGravity * 0.95 /
                                                            std::max(1.0, course->car.brake_decel_mps2));
-    // In a corner the turn takes its share of the grip first (the friction
-    // circle): braking hard mid-corner behind a car on snow spun it. What is
-    // left, as a pedal, and a little always (a car must be able to slow).
-    {
+    // Braking for a car ahead (not for the plan's corners, whose braking the
+    // plan already keeps inside the friction circle): in a corner the turn
+    // takes its share of the grip first; braking hard mid-corner behind a
+    // car on snow spun it. What is left, as a pedal, and a little always.
+    if (m.follow_speed_mps < v_plan_here) {
         const double a_grip = def.tyres.peak_mu * mu_here * kGravity;
         const double a_lat = std::min(a_grip, v * std::fabs(s.yaw_rate));
         const double left_over = std::sqrt(std::max(0.0, a_grip * a_grip - a_lat * a_lat));

@@ -14,9 +14,11 @@
 #include <memory>
 #include <optional>
 #include <sstream>
+#include <mutex>
 #include <thread>
 
 #include "cli_args.hpp"
+#include "progress_line.hpp"
 #include "commands.hpp"
 #include "traction/atomic_file.hpp"
 #include "traction/replay.hpp"
@@ -47,7 +49,8 @@ bool writeFile(const std::string& path, const std::string& text, std::string& er
 }  // namespace
 
 const char* const kRunUsage =
-    "usage: traction run REPLAY.json... [options]\n"
+    "usage: traction run REPLAY... [options]\n"
+    "  (a REPLAY is a replay file or a bundled replay's name: traction list replays)\n"
     "  plays replays headless and prints each car's summary and the expect checks;\n"
     "  exit 1 when an expectation fails or the world went non-finite, 2 on bad input;\n"
     "  a bundled replay is named without a path (traction run city_lap)\n"
@@ -122,9 +125,15 @@ int runCommand(const Args& args) {
 
     std::vector<Job> work(replays.size());
     for (std::size_t i = 0; i < replays.size(); ++i) work[i].path = replays[i];
-    std::atomic<std::size_t> next{0};
+    std::atomic<std::size_t> next{0}, finished{0};
+    ProgressLine progress("run");
+    std::mutex progress_mutex;
     auto worker = [&] {
-        for (std::size_t i; (i = next++) < work.size();) {
+        for (std::size_t i; (i = next++) < work.size(); ++finished) {
+            if (many) {
+                const std::lock_guard<std::mutex> lock(progress_mutex);
+                progress.text(std::to_string(finished.load()) + " of " + std::to_string(work.size()) + " replays");
+            }
             Job& j = work[i];
             try {
                 const ReplayDef r = loadReplay(j.path, limits);  // a bundled name too
@@ -183,6 +192,7 @@ int runCommand(const Args& args) {
     for (unsigned t = 1; t < n_threads; ++t) threads.emplace_back(worker);
     worker();
     for (auto& t : threads) t.join();
+    progress.done();
 
     int code = 0;
     std::string json = many ? "[\n" : "";
