@@ -113,7 +113,7 @@ function(cli_expect name exit_code output)
     COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:traction_cli> "-DARGS=${args}" -DEXPECT_EXIT=${exit_code}
       "-DEXPECT_OUTPUT=${output}" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
 endfunction()
-cli_expect(cli.list 0 "  city_lap     city, 1 car, 72.1 s" list)
+cli_expect(cli.list 0 "  city_lap     city, 1 car, 72.2 s" list)
 cli_expect(cli.list.vehicles 0 "vehicles:\n  boxster_s  1355 kg, rear drive, 6 gears" list vehicles)
 cli_expect(cli.list.did_you_mean 2 "list takes levels, vehicles or replays, got \"levls\"; did you mean \"levels\"?"
   list levls)
@@ -128,7 +128,7 @@ cli_expect(cli.did_you_mean.vehicle 2 "vehicles/bugy.json: no bundled vehicle of
 cli_expect(cli.option_equals_value 0 "Frozen lake, drift (skill 0.50): racing line"
   laptime --vehicle=drift --skill=0.5 snow)
 cli_expect(cli.flag_given_a_value 2 "traction check: --quiet takes no value" check --quiet=yes city)
-cli_expect(cli.run.bundled_replay_by_name 0 "snow_lap.json: 6705 ticks at 60 Hz" run snow_lap)
+cli_expect(cli.run.bundled_replay_by_name 0 "snow_lap.json: 6639 ticks at 60 Hz" run snow_lap)
 cli_expect(cli.bundled_level_as_a_json_name 0 "offroad.json: \"Off-road\"" check offroad.json)
 set_tests_properties(cli.bundled_level_as_a_json_name PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 

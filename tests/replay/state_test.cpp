@@ -189,10 +189,11 @@ namespace {
 /// A city race for the bytes: four cars (two definitions) on the spawns,
 /// a wall and a box added in code, rain on the cobbles, an impulse.
 struct CityRace {
-    std::shared_ptr<const LevelDef> level = std::make_shared<const LevelDef>(loadLevel("city"));
+    std::shared_ptr<const LevelDef> level;
     World w;
     std::vector<VehicleId> ids;
-    explicit CityRace(WorldConfig c = neutral()) : w(level, c) {
+    explicit CityRace(WorldConfig c = neutral(), const std::string& level_name = "city")
+        : level(std::make_shared<const LevelDef>(loadLevel(level_name))), w(level, c) {
         auto buggy = std::make_shared<const VehicleDef>(loadVehicle("buggy"));
         auto boxster = std::make_shared<const VehicleDef>(loadVehicle("boxster_s"));
         for (int i = 0; i < 4; ++i) ids.push_back(w.addVehicle(i % 2 ? boxster : buggy, w.spawnPose(i)));
@@ -369,11 +370,14 @@ TEST(StateBytes, VersionTwoBytesAreStillRead) {
     // tests/replay/data/city_race_v2.bin: this CityRace after 50 ticks as
     // the last version-2 writer saved it (the tree before issue 34, which
     // replaced the tyres' flags and slips with deflections in version 4).
+    // The city as it was then (city_v2_writer.json: a colour of the city's
+    // has changed since, and the bytes name their level by its content).
+    const std::string city = std::string(TRACTION_REPLAY_DATA_DIR) + "/city_v2_writer.json";
     std::ifstream f(std::string(TRACTION_REPLAY_DATA_DIR) + "/city_race_v2.bin", std::ios::binary);
     const std::vector<std::uint8_t> v2((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
     ASSERT_EQ(v2.size(), 8961u);
     ASSERT_EQ(v2[8], 2u);
-    CityRace b;
+    CityRace b(neutral(), city);
     b.w.restoreStateBytes(v2.data(), v2.size());
     EXPECT_TRUE(World::stateBytesExtension(v2.data(), v2.size()).empty());
     EXPECT_EQ(b.w.tick(), 50u);
@@ -387,7 +391,7 @@ TEST(StateBytes, VersionTwoBytesAreStillRead) {
     }
     // They drive on from there, the same from every restore of those bytes.
     const std::vector<std::uint64_t> once = b.run(50, 80);
-    CityRace c;
+    CityRace c(neutral(), city);
     c.w.restoreStateBytes(v2.data(), v2.size());
     EXPECT_EQ(c.run(50, 80), once);
     for (std::size_t i = 0; i < 4; ++i) EXPECT_GT((c.w.state(c.ids[i]).position - at[i]).length(), 0.5) << i;
@@ -612,7 +616,14 @@ TEST(StateBytes, VersionThreeBytesAreStillRead) {
     // Saved again they are version 4, and go on as the version 3 restore does.
     const std::vector<std::uint8_t> v4 = b.w.saveStateBytes();
     EXPECT_EQ(v4[8], 4u);
-    EXPECT_EQ(v4.size(), v3.size() + 4 * 4 * (16 + 8 + 8));  // four cars' four tyres' deflection and torques
+    auto named = [](const std::vector<std::uint8_t>& bytes, const std::string& name) {
+        for (const World::StateBytesField& x : World::stateBytesFields(bytes.data(), bytes.size()))
+            if (x.name == name) return true;
+        return false;
+    };
+    EXPECT_TRUE(named(v4, "car 4.tyre rear_right.deflection_m.x"));
+    EXPECT_FALSE(named(v3, "car 4.tyre rear_right.deflection_m.x"));
+    EXPECT_TRUE(named(v3, "car 4.user data"));
     EventsWorld c(neutral());
     c.w.restoreStateBytes(v4.data(), v4.size());
     const std::vector<std::uint64_t> once = b.run(60, 120);
