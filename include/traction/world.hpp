@@ -525,7 +525,7 @@ public:
     /// checksum: the bytes of a layer above the World that must travel with
     /// it (the AI drivers: traction/driver_set.hpp). The World does not read
     /// them; stateBytesExtension gives them back. An empty one writes bytes
-    /// that differ from saveStateBytes() only in that field (format version 3).
+    /// that differ from saveStateBytes() only in that field (since format version 3).
     std::vector<std::uint8_t> saveStateBytes(const std::vector<std::uint8_t>& extension) const;
     std::vector<std::uint8_t> saveStateBytes(const std::uint8_t* extension, std::size_t extension_size) const;
     /// The extension saveStateBytes carried in these bytes (empty for none,
