@@ -10,6 +10,7 @@ add_executable(physics_tests
   physics/drag_and_resistance_test.cpp
   physics/differential_test.cpp
   physics/drivetrain_test.cpp
+  physics/flight_test.cpp
   physics/gearbox_test.cpp
   physics/rpm_model_test.cpp
   physics/straight_line_test.cpp
@@ -85,6 +86,8 @@ add_test(NAME cli.run.match_replay_state_options
 add_test(NAME tools.gallery
   COMMAND ${CMAKE_COMMAND} -DGALLERY=${PROJECT_SOURCE_DIR}/tools/gallery.sh -DWORK=${CMAKE_CURRENT_BINARY_DIR}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/gallery.cmake)
+add_test(NAME docs.front_page
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/docs_front_page.cmake)
 add_test(NAME docs.readme_licence
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/readme_licence.cmake)
 add_test(NAME cli.docs_list_every_option
@@ -120,6 +123,9 @@ cli_expect(cli.list.did_you_mean 2 "list takes levels, vehicles or replays, got 
 cli_expect(cli.did_you_mean.command 2 "traction: unknown command \"rnu\"; did you mean \"run\"?" rnu)
 cli_expect(cli.did_you_mean.option 2 "traction race: unknown option \"--lpas\"; did you mean \"--laps\"?"
   race city --lpas 1)
+cli_expect(cli.race.aggression_one_a_car 2 "--aggression gives 1 values for 2 cars (--cars): one a car"
+  race city --cars 2 --aggression 0.3)
+cli_expect(cli.race.rain_at_out_of_range 2 "--rain-at" race city --rain-at=-5)
 cli_expect(cli.did_you_mean.level 2
   "ctiy.json: no bundled level of that name; did you mean \"city\"? (bundled: city, offroad, snow; searched "
   check ctiy)
@@ -164,7 +170,13 @@ add_test(NAME cli.diff.hash_file_that_is_a_folder
 # answers for a missing dependency, an optional component and an unknown one.
 # Each installs into its own scratch folder, so they run in parallel.
 list(JOIN TRACTION_SANITIZER_FLAGS "|" consumer_flags)
-set(install_tests core consumer components -)  # components: no project of its own
+# A C consumer of the sanitized (C++) library links UBSan's C++ runtime and
+# libstdc++ itself: clang adds them only to a C++ link.
+set(consumer_link_flags "")
+if(TRACTION_SANITIZE)
+  set(consumer_link_flags "-fsanitize-link-c++-runtime|-lstdc++")
+endif()
+set(install_tests core consumer components - c c_consumer)  # components: no project of its own
 if(TRACTION_BUILD_RENDER)
   list(APPEND install_tests render render_consumer)
 endif()
@@ -175,6 +187,8 @@ while(install_tests)
     set(name install.consumer)
   elseif(mode STREQUAL "render")
     set(name install.consumer_render)
+  elseif(mode STREQUAL "c")
+    set(name install.c_consumer)
   endif()
   add_test(NAME ${name}
     COMMAND ${CMAKE_COMMAND}
@@ -189,7 +203,9 @@ while(install_tests)
       # The consumer builds with this build's compiler and sanitizer flags, so
       # it links the sanitized library (and runs in the sanitizer stage too).
       -DCONSUMER_CXX_COMPILER=${CMAKE_CXX_COMPILER}
+      -DCONSUMER_C_COMPILER=${CMAKE_C_COMPILER}
       "-DCONSUMER_FLAGS=${consumer_flags}"
+      "-DCONSUMER_LINK_FLAGS=${consumer_link_flags}"
       -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run_consumer.cmake)
   set_tests_properties(${name} PROPERTIES TIMEOUT 300 LABELS slow)
 endwhile()
@@ -208,6 +224,9 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/driver/tests.cmake)
 
 # Race standings.
 include(${CMAKE_CURRENT_SOURCE_DIR}/race/tests.cmake)
+
+# The C API.
+include(${CMAKE_CURRENT_SOURCE_DIR}/c/tests.cmake)
 
 # Replays and headless runs.
 include(${CMAKE_CURRENT_SOURCE_DIR}/replay/tests.cmake)

@@ -44,7 +44,7 @@ set_tests_properties(python.rl PROPERTIES TIMEOUT 400)  # 90 AI laps on generate
 execute_process(COMMAND ${Python3_EXECUTABLE} -c "import numpy, distributed"
                 RESULT_VARIABLE python_examples_missing OUTPUT_QUIET ERROR_QUIET)
 if(python_examples_missing EQUAL 0 AND NOT TRACTION_SANITIZE)
-  foreach(example race_loop braking_sweep)
+  foreach(example hello race_loop braking_sweep)
     add_test(NAME python.example.${example}
       COMMAND ${CMAKE_COMMAND} -E env ${python_env} "PYTHONPATH=${TRACTION_PYTHON_DIR}" "PYTHONDONTWRITEBYTECODE=1"
               ${Python3_EXECUTABLE} "${PROJECT_SOURCE_DIR}/examples/python/${example}.py"

@@ -18,7 +18,9 @@
 #include "lap_trace.hpp"
 #include "level_raster.hpp"
 #include "test_drive.hpp"
+#include "test_run.hpp"
 #include "traction/editor/editor.hpp"
+#include "traction/editor/level_checks.hpp"
 #include "traction/editor/level_edits.hpp"
 #include "traction/editor/level_objects.hpp"
 #include "traction/editor/level_tracks.hpp"
@@ -57,6 +59,9 @@ struct Drag {
     bool additive = false;         ///< Box: shift held, add to the selection
     bool inserting = false;        ///< Handle: a corner inserted on an edge by this drag
     bool pick_next = false;        ///< Move: a click again on the selection, where the last was
+    /// Move: pressed on the selection under another object; let go without a
+    /// drag, the click picks that one (the top object there).
+    std::optional<ObjectRef> click_picks;
 };
 
 /// Questions that stop the editor until answered.
@@ -138,6 +143,22 @@ struct Editor::Impl {
     std::string last_drive_vehicle;
     std::vector<std::string> vehicle_choices;
     std::unique_ptr<LapTrace> lap;  ///< the last F6 lap or F7 winner, drawn on the map until X
+    std::unique_ptr<TestRun> test_run;  ///< the F6 or F7 run going on its worker, or null
+    std::string test_run_what;          ///< "AI race of 64 buggy, 5 lap(s)"
+    RaceFrames race_frames;             ///< the run's cars so far (drawn where they are now), kept to watch
+    bool watching = false;              ///< F8: the last run played on the map
+    double watch_s = 0.0;               ///< race time shown, s
+    int watch_speed = 4;                ///< ×1, ×2, ×4 or ×8
+    std::uint64_t test_run_revision = 0;  ///< the document's revision the run was started on
+
+    // ---- the designer's checks (level_checks.hpp) ------------------------------
+    std::vector<DesignWarning> design_warnings;  ///< the live ones, of design_revision
+    std::uint64_t design_revision = ~std::uint64_t{0};
+    std::vector<DesignWarning> run_warnings;     ///< the last run's (racing line, race grid), of run_revision
+    std::uint64_t run_revision = ~std::uint64_t{0};
+    /// The live checks and the last run's, for the level as it is now (the
+    /// live ones wait for a drag to end).
+    std::vector<DesignWarning> checks();
 
     // ---- editor_app.cpp -----------------------------------------------------
     bool start(std::string& error);
@@ -180,6 +201,10 @@ struct Editor::Impl {
     /// Alt+click and N: selects the object under (x, y) after the selected one (top first, round again).
     void pickNextAt(int x, int y);
     void pruneSelection();
+    /// Whether two refs are one object to select and move: the same, or parts of one track.
+    bool sameObject(ObjectRef a, ObjectRef b) const;
+    /// Whether the object is selected (a track's part: when any part of its track is).
+    bool inSelection(ObjectRef ref) const;
     std::optional<Handle> handleAt(int x, int y) const;
     void deleteSelection();
     void duplicateSelection();
@@ -232,13 +257,18 @@ struct Editor::Impl {
     void runAIRace();
     /// Says which of the objects under the cursor a click picked.
     void sayPicked(ObjectRef picked, const std::vector<ObjectRef>& under);
-    /// The racing AI's course of the level for the chosen vehicle (F6, F7),
-    /// or null after saying why not (`what` begins the message); throws
-    /// LoadError for a vehicle that does not load.
-    std::shared_ptr<const RaceCourse> aiCourse(const std::string& what, std::shared_ptr<const VehicleDef>& vehicle);
+    /// F6 (`lap_only`) and F7: starts the run on its worker (test_run.hpp),
+    /// or says why not (a run going, problems, a vehicle that does not load).
+    bool startRun(bool lap_only);
+    /// Esc while a run goes: asks its worker to stop.
+    void cancelRun();
+    /// Each frame: takes the run's new frames; once done, its summary and its lap on the map.
+    void pollRun();
+    /// editor_view.cpp: the run's cars at race time `t` (s; past the frames: where the run has them now).
+    void drawRun(double t);
+    /// F8: plays the last run's cars on the map from the start, or stops.
+    void toggleWatch();
     void saveDriveReplay(const std::string& path);
-    /// A race's after_tick that records every car into `traces` (by car index).
-    static std::function<void(World&)> traceCars(std::vector<LapTrace>& traces);
     void showLap(LapTrace trace, const RaceCourse& course, const std::string& what);
     void drawLap();  ///< editor_view.cpp: the lap over the level
 };

@@ -4,10 +4,12 @@
 #include <array>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <optional>
 #include <stdexcept>
 #include <string>
 
+#include "traction/race/standings.hpp"
 #include "traction/render/palette.hpp"
 #include "traction/render/scene_renderer.hpp"
 
@@ -35,8 +37,9 @@ struct CameraFrames::Impl {
     // One renderer, or the split's four (each a quarter's size).
     std::vector<std::unique_ptr<SceneRenderer>> renderers;
     std::array<RectI, 4> quarters{};
-    std::vector<std::size_t> order;
-    std::vector<int> laps;  // by car, after the last tick
+    race::Standings standings;               // the race's (traction::race), after the last tick
+    std::vector<std::size_t> order;          // standings' order, the leader first
+    std::vector<int> laps;                   // by car, after the last tick
     std::vector<std::uint64_t> finished_at;  // by car: the tick it did the race's laps (0: not yet)
     std::optional<std::size_t> followed;     // the leader camera's car
     std::size_t challenger = 0;              // leading, not yet followed ...
@@ -62,7 +65,9 @@ struct CameraFrames::Impl {
     }
 
     Impl(std::shared_ptr<const LevelDef> lv, CameraFramesOptions o)
-        : level(std::move(lv)), options(std::move(o)) {}
+        : level(std::move(lv)), options(std::move(o)),
+          standings(level, race::StandingsConfig{std::max(0, options.race_laps)},
+                    options.racing_line.size() >= 3 ? options.racing_line : std::vector<Vec2>{}) {}
 
     bool split() const { return options.camera == CameraMode::Split; }
     bool panel() const { return options.race_panel && !level->checkpoints.empty(); }
@@ -73,9 +78,10 @@ struct CameraFrames::Impl {
     std::string panelRow(std::size_t position, std::size_t car) const {
         char buf[64];
         const int done = laps[car], of = options.race_laps;
-        if (of > 0 && done >= of) std::snprintf(buf, sizeof buf, "%zu  CAR %zu  FIN", position + 1, car + 1);
-        else if (of > 0) std::snprintf(buf, sizeof buf, "%zu  CAR %zu  L%d/%d", position + 1, car + 1, done + 1, of);
-        else std::snprintf(buf, sizeof buf, "%zu  CAR %zu  L%d", position + 1, car + 1, done + 1);
+        const std::string name = carName(car);
+        if (of > 0 && done >= of) std::snprintf(buf, sizeof buf, "%zu  %s  FIN", position + 1, name.c_str());
+        else if (of > 0) std::snprintf(buf, sizeof buf, "%zu  %s  L%d/%d", position + 1, name.c_str(), done + 1, of);
+        else std::snprintf(buf, sizeof buf, "%zu  %s  L%d", position + 1, name.c_str(), done + 1);
         return buf;
     }
     // The widest a row gets (two-digit positions and cars, the race's laps):
@@ -87,42 +93,18 @@ struct CameraFrames::Impl {
         return Canvas::textWidth(widest, s) + 6 * s + 3 * 4 * s;  // text, swatch, padding
     }
 
+    // The race's standings (traction::race): the order, the laps, the finishes.
     void rank(const World& world) {
         dt = world.dt();
-        const std::vector<VehicleId>& ids = world.vehicles();
-        order.resize(ids.size());
-        laps.resize(ids.size());
-        for (std::size_t i = 0; i < ids.size(); ++i) {
-            order[i] = i;
-            laps[i] = world.progress(ids[i]).laps;
+        standings.update(world);
+        order = standings.order();
+        const std::vector<race::CarStanding>& cars = standings.cars();
+        laps.resize(cars.size());
+        finished_at.assign(cars.size(), 0);
+        for (std::size_t i = 0; i < cars.size(); ++i) {
+            laps[i] = cars[i].laps;
+            if (cars[i].finished) finished_at[i] = std::max<std::uint64_t>(1, cars[i].finish_tick);
         }
-        const auto& cps = level->checkpoints;
-        if (cps.empty()) return;
-        // Checkpoints passed (a lap passes them all), then the nearer the next one the better.
-        std::vector<long> passed(ids.size());
-        std::vector<double> to_next(ids.size());
-        for (std::size_t i = 0; i < ids.size(); ++i) {
-            const RaceProgress& p = world.progress(ids[i]);
-            passed[i] = static_cast<long>(p.laps) * static_cast<long>(cps.size()) + p.next_checkpoint;
-            const LevelCheckpoint& cp = cps[static_cast<std::size_t>(p.next_checkpoint) % cps.size()];
-            to_next[i] = (world.state(ids[i]).position - (cp.a + cp.b) * 0.5).length();
-        }
-        // A finisher stays where it finished: its checkpoints passed stop at
-        // the race's laps (the World goes on counting as it rolls on).
-        if (options.race_laps > 0)
-            for (std::size_t i = 0; i < ids.size(); ++i)
-                if (laps[i] >= options.race_laps) {
-                    if (finished_at.size() < ids.size()) finished_at.assign(ids.size(), 0);
-                    if (finished_at[i] == 0) finished_at[i] = world.tick();
-                    passed[i] = static_cast<long>(options.race_laps) * static_cast<long>(cps.size());
-                }
-        std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-            const bool fa = !finished_at.empty() && finished_at[a] > 0, fb = !finished_at.empty() && finished_at[b] > 0;
-            if (fa != fb) return fa;
-            if (fa) return finished_at[a] < finished_at[b];
-            if (passed[a] != passed[b]) return passed[a] > passed[b];
-            return to_next[a] < to_next[b];
-        });
     }
 
     Canvas& frame() { return split_frame ? *split_frame : renderers.front()->frame(); }
@@ -186,12 +168,13 @@ struct CameraFrames::Impl {
         for (std::size_t k = 0; k < order.size(); ++k) {
             const std::size_t car = order[k];
             char buf[80];
+            const std::string name = carName(car);
             if (!finished_at.empty() && finished_at[car] > 0) {
                 const double t = static_cast<double>(finished_at[car]) * dt;
-                if (k == 0) std::snprintf(buf, sizeof buf, "%2zu  CAR %-2zu  %7.2f S   -", k + 1, car + 1, t);
-                else std::snprintf(buf, sizeof buf, "%2zu  CAR %-2zu  %7.2f S  +%.2f S", k + 1, car + 1, t, t - winner);
+                if (k == 0) std::snprintf(buf, sizeof buf, "%2zu  %-6s  %7.2f S   -", k + 1, name.c_str(), t);
+                else std::snprintf(buf, sizeof buf, "%2zu  %-6s  %7.2f S  +%.2f S", k + 1, name.c_str(), t, t - winner);
             } else {
-                std::snprintf(buf, sizeof buf, "%2zu  CAR %-2zu  %d LAP%s   DNF", k + 1, car + 1, laps[car],
+                std::snprintf(buf, sizeof buf, "%2zu  %-6s  %d LAP%s   DNF", k + 1, name.c_str(), laps[car],
                               laps[car] == 1 ? "" : "S");
             }
             result_rows.emplace_back(buf);
@@ -204,17 +187,62 @@ struct CameraFrames::Impl {
         int w = Canvas::textWidth(title, big);
         for (const std::string& r : result_rows) w = std::max(w, Canvas::textWidth(r, s) + swatch + pad);
         const int h = Canvas::textHeight(big) + pad + static_cast<int>(result_rows.size()) * line;
-        const RectI card{(f.width() - w) / 2 - pad, (f.height() - h) / 2 - pad, w + 2 * pad, h + 2 * pad};
-        f.fillRect(card, Rgba{0, 0, 0, 200});
+        // Clear of the HUDs and the panel; else clear of the HUDs, over the
+        // panel (the card says what it says, and more); else in the middle.
+        std::optional<RectI> place = resultsCardBox(w + 2 * pad, h + 2 * pad, pad, false);
+        if (!place) place = resultsCardBox(w + 2 * pad, h + 2 * pad, pad, true);
+        const RectI card = place.value_or(
+            RectI{(f.width() - w) / 2 - pad, (f.height() - h) / 2 - pad, w + 2 * pad, h + 2 * pad});
+        f.fillRect(card, Rgba{0, 0, 0, 225});
         f.text(card.x + pad, card.y + pad, title, Rgba{255, 255, 255}, big);
         for (std::size_t k = 0; k < result_rows.size(); ++k) {
             const int y = card.y + pad + Canvas::textHeight(big) + pad + static_cast<int>(k) * line;
             f.fillRect({card.x + pad, y, swatch, 7 * s}, Rgba{carColor(order[k])});
             f.text(card.x + pad + swatch + pad, y, result_rows[k], Rgba{255, 255, 255}, s);
         }
-        // The card is what the frame shows now: it covers the HUDs and the panel on purpose.
-        overlays.clear();
+        // What the card covers is no longer shown: the panel it took the place
+        // of, or (no place clear of the HUDs) everything.
+        overlays.erase(std::remove_if(overlays.begin(), overlays.end(),
+                                      [&](const Overlay& o) {
+                                          return o.kind == Overlay::Kind::Panel && boxesMeet(o.box, card);
+                                      }),
+                       overlays.end());
+        if (!place) overlays.clear();
         overlays.push_back({Overlay::Kind::Results, card});
+    }
+
+    static bool boxesMeet(const RectI& a, const RectI& b) {
+        return a.x < b.x + b.w && b.x < a.x + a.w && a.y < b.y + b.h && b.y < a.y + a.h;
+    }
+
+    // The results card's place, w x h px: the place nearest the middle of the
+    // frame that is clear of every HUD and (unless `huds_only`) the panel,
+    // `gap` px from them (a split's four HUDs sit across the middle: the card
+    // goes under the lower quarters' HUDs); none if there is none.
+    std::optional<RectI> resultsCardBox(int w, int h, int gap, bool huds_only) {
+        const Canvas& f = frame();
+        const int cx = (f.width() - w) / 2, cy = (f.height() - h) / 2;
+        std::vector<int> xs{cx}, ys{cy};
+        const auto in_the_way = [&](const Overlay& o) { return !huds_only || o.kind == Overlay::Kind::Hud; };
+        for (const Overlay& o : overlays) {
+            if (!in_the_way(o)) continue;
+            xs.push_back(o.box.x + o.box.w + gap);
+            xs.push_back(o.box.x - gap - w);
+            ys.push_back(o.box.y + o.box.h + gap);
+            ys.push_back(o.box.y - gap - h);
+        }
+        std::optional<RectI> best;
+        const auto off = [&](const RectI& c) { return std::abs(c.x - cx) + std::abs(c.y - cy); };
+        for (const int x : xs)
+            for (const int y : ys) {
+                const RectI c{x, y, w, h};
+                if (x < 0 || y < 0 || x + w > f.width() || y + h > f.height()) continue;
+                if (std::any_of(overlays.begin(), overlays.end(),
+                                [&](const Overlay& o) { return in_the_way(o) && boxesMeet(o.box, c); }))
+                    continue;
+                if (!best || off(c) < off(*best)) best = c;
+            }
+        return best;
     }
 };
 
@@ -225,6 +253,7 @@ CameraFrames::CameraFrames(std::shared_ptr<const LevelDef> level, CameraFramesOp
     const int w = m.options.width, h = m.options.height;
     SceneOptions so;
     so.follow_view_height_m = m.options.follow_view_height_m;
+    so.look = m.options.look;
     if (m.split()) {
         m.split_frame.emplace(w, h);
         // Half the height of world in half the height of frame: the cars at
@@ -320,6 +349,7 @@ const std::vector<std::string>& CameraFrames::resultRows() const { return impl_-
 
 const Canvas& CameraFrames::frame() const { return impl_->frame(); }
 const std::vector<std::size_t>& CameraFrames::order() const { return impl_->order; }
+const race::Standings& CameraFrames::standings() const { return impl_->standings; }
 std::size_t CameraFrames::followedLeader() const { return impl_->followed.value_or(0); }
 RectI CameraFrames::quarter(int q) const { return impl_->quarters.at(static_cast<std::size_t>(q)); }
 const View& CameraFrames::view(int quarter) const {

@@ -37,12 +37,14 @@ constexpr char kMagic[8] = {'T', 'R', 'A', 'C', 'S', 'T', 'A', 'T'};
 /// 3: an extension after the World's state, bytes of the layers above it
 /// (the AI drivers) that the World carries under its checksum; issue 31's
 /// filters, triggers and events.
-/// 4: each car's tyres' deflections and wheel torques at the end of its
+/// 4: each car's flight off a ramp (issue 31's ramps), before the extension.
+/// 5: each car's tyres' deflections and wheel torques at the end of its
 /// extras (issue 34: the issue-20 tyre model's flags and slips in its
 /// version 2 fields are written as none and ignored).
-/// Version 2 and 3 bytes are still read (version 2 as having none of
-/// version 3's; both with the tyres undeflected).
-constexpr std::uint32_t kVersion = 4;
+/// Version 2, 3 and 4 bytes are still read (version 2 as having none of
+/// version 3's, 2 and 3 with every car on the ground, all three with the
+/// tyres undeflected).
+constexpr std::uint32_t kVersion = 5;
 constexpr std::uint32_t kOldestVersion = 2;
 /// magic, version, flags, payload size, checksum.
 constexpr std::size_t kHeaderSize = 8 + 4 + 4 + 8 + 8;
@@ -199,7 +201,7 @@ template <class A> void io(A& a, CarBytes& c) {
     a.f(c.v.held, "held"), a.f(c.v.forces_finite, "forces_finite"), io(a, c.v.game_load.force_n, "game force_n");
     a.f(c.v.game_load.torque_nm, "game torque_nm"), io(a, c.v.last_velocity, "last_velocity");
     // Version 2's per-tyre flags and slips of the issue-20 tyre model, which
-    // issue 34's deflections (version 4's car extras) replaced: written as
+    // issue 34's deflections (version 5's car extras) replaced: written as
     // none, read and dropped.
     for (std::size_t k = 0; k < 4; ++k) {
         Scope<A> t(a, kTyres[k]);
@@ -300,12 +302,12 @@ template <class A> void io(A& a, CollisionFilter& f, const char* w) {
     f.mask = static_cast<std::uint16_t>(v >> 16);
 }
 
-/// Version 3: what a car carries beside its version 2 fields (version 4: and its tyres).
+/// Version 3: what a car carries beside its version 2 fields (version 5: and its tyres).
 struct CarExtraBytes {
     CollisionFilter filter;
     std::uint64_t user_data = 0;
     std::vector<std::uint64_t> inside;  ///< the triggers it is in, a bit each (inside_words words)
-    /// Version 4: issue 34's tyre state: each patch's deflection (what its force comes
+    /// Version 5: issue 34's tyre state: each patch's deflection (what its force comes
     /// from next tick) and the torques on its wheel this tick.
     struct Tyre {
         Vec2 deflection_m;
@@ -317,12 +319,25 @@ template <class A> void io(A& a, CarExtraBytes& c, std::size_t words, std::uint3
     io(a, c.filter, "filter"), a.f(c.user_data, "user data");
     if (A::reading) c.inside.resize(words);
     for (std::uint64_t& w : c.inside) a.f(w, "in triggers (bits)");
-    if (version < 4) return;  // version 3: the tyres undeflected
+    if (version < 5) return;  // versions 3 and 4: the tyres undeflected
     for (std::size_t k = 0; k < 4; ++k) {
         Scope<A> t(a, kTyres[k]);
         io(a, c.tyres[k].deflection_m, "deflection_m");
         a.f(c.tyres[k].drive_torque_nm, "drive_torque_nm"), a.f(c.tyres[k].brake_torque_nm, "brake_torque_nm");
     }
+}
+
+/// Version 4: a car's flight off a ramp (VehicleState's and its
+/// detail::Flight; docs/physics.md, "Jumps"), one a car.
+struct FlightBytes {
+    bool airborne = false;
+    double height_m = 0.0, vertical_speed_mps = 0.0;
+    detail::Flight flight;
+};
+template <class A> void io(A& a, FlightBytes& c) {
+    a.f(c.airborne, "airborne"), a.f(c.height_m, "height_m"), a.f(c.vertical_speed_mps, "vertical_speed_mps");
+    a.f(c.flight.ramp_region, "ramp_region"), a.f(c.flight.landing_load_n, "landing_load_n");
+    a.f(c.flight.landing_left_s, "landing_left_s");
 }
 
 /// A trigger added in code.
@@ -379,6 +394,8 @@ struct Payload {
     std::vector<ContactEndEvent> contact_ends;
     std::vector<ContactEvent> hits;
     std::vector<TriggerEvent> trigger_events;
+    // Version 4: ramps (defaults, on the ground, for older bytes).
+    std::vector<FlightBytes> flights;  ///< one a car
     std::string extension;  ///< version 3: the layers above's bytes, opaque here
 };
 
@@ -433,6 +450,7 @@ template <class A> void io(A& a, Payload& p, std::uint32_t version) {
     list(a, p.contact_ends, 18, "contact ends");
     list(a, p.hits, 16, "hits");
     list(a, p.trigger_events, 17, "trigger events");
+    if (version >= 4) list(a, p.flights, 37, "flights", "cars");
     a.f(p.extension, "extension");
 }
 
@@ -620,13 +638,14 @@ std::vector<std::uint8_t> World::saveStateBytes(const std::uint8_t* extension, s
     for (std::size_t i = 0; i < data->vehicles.size(); ++i) {
         const auto words = static_cast<std::ptrdiff_t>(data->inside_words);
         const auto at = data->inside.begin() + static_cast<std::ptrdiff_t>(i) * words;
-        CarExtraBytes extra{data->vehicles[i].filter, data->vehicles[i].user_data,
-                            std::vector<std::uint64_t>(at, at + words), {}};
+        const detail::VehicleSnapshot& v = data->vehicles[i];
+        CarExtraBytes extra{v.filter, v.user_data, std::vector<std::uint64_t>(at, at + words), {}};
         for (std::size_t k = 0; k < 4; ++k) {
             const TyreState& t = p.cars[i].v.state.tyres[k];
             extra.tyres[k] = {t.deflection_m, t.drive_torque_nm, t.brake_torque_nm};
         }
         p.car_extras.push_back(std::move(extra));
+        p.flights.push_back({v.state.airborne, v.state.height_m, v.state.vertical_speed_mps, v.flight});
     }
     for (const detail::StaticAddition& a : w.static_additions) p.addition_filters.push_back(a.filter);
     const std::size_t level_triggers = w.level->triggers.size();
@@ -762,7 +781,7 @@ void World::restoreStateBytes(const std::uint8_t* data, std::size_t size) {
     Reader all(body, static_cast<std::size_t>(length), kRestore);
     io(all, p, checked.version);
     if (all.left() != 0) refuse(std::to_string(all.left()) + " bytes after the state (corrupted)");
-    // Version 4's tyre state into the cars (version 2's and 3's tyres start undeflected).
+    // Version 5's tyre state into the cars (older bytes' tyres start undeflected).
     for (std::size_t i = 0; i < std::min(p.cars.size(), p.car_extras.size()); ++i)
         for (std::size_t k = 0; k < 4; ++k) {
             TyreState& t = p.cars[i].v.state.tyres[k];
@@ -927,6 +946,25 @@ void World::restoreStateBytes(const std::uint8_t* data, std::size_t size) {
             if (e.trigger < 0 || static_cast<std::size_t>(e.trigger) >= triggers)
                 refuse("a trigger event of trigger " + std::to_string(e.trigger));
     }
+    // Version 4's: each car's flight, within what a flight can be (a ramp
+    // under it of the level's ramps; no height on the ground; a landing's
+    // spike no longer than limits allow a vehicle's landing_s).
+    const bool v4 = checked.version >= 4;
+    if (v4) {
+        if (p.flights.size() != p.cars.size()) refuse("cars and their flights differ in number (corrupted)");
+        for (std::size_t i = 0; i < p.flights.size(); ++i) {
+            const FlightBytes& c = p.flights[i];
+            const detail::Flight& f = c.flight;
+            const bool ramp = f.ramp_region == -1 ||
+                              (f.ramp_region >= 0 && static_cast<std::size_t>(f.ramp_region) < level.regions.size() &&
+                               level.regions[static_cast<std::size_t>(f.ramp_region)].has_ramp);
+            if (!ramp) refuse("car " + std::to_string(i) + ": on a ramp of region " + std::to_string(f.ramp_region) + ", which is none");
+            if (!(c.height_m >= 0.0 && c.height_m <= 1e4) || !(std::fabs(c.vertical_speed_mps) <= 1e4) ||
+                !(f.landing_load_n >= 0.0 && f.landing_load_n < 1e12) ||
+                !(f.landing_left_s >= 0.0 && f.landing_left_s <= 2.0) || (!c.airborne && c.height_m != 0.0))
+                refuse("car " + std::to_string(i) + ": its flight is out of range (corrupted)");
+        }
+    }
 
     // Everything checked: the World changes from here on. Its surfaces as
     // the bytes have them (entries the bytes lack are turned off), then the
@@ -1001,6 +1039,13 @@ void World::restoreStateBytes(const std::uint8_t* data, std::size_t size) {
         d.contact_ends = std::move(p.contact_ends);
         d.hits = std::move(p.hits);
         d.trigger_events = std::move(p.trigger_events);
+    }
+    for (std::size_t i = 0; v4 && i < p.cars.size(); ++i) {
+        VehicleState& st = d.vehicles[i].state;
+        st.airborne = p.flights[i].airborne;
+        st.height_m = p.flights[i].height_m;
+        st.vertical_speed_mps = p.flights[i].vertical_speed_mps;
+        d.vehicles[i].flight = p.flights[i].flight;
     }
     w.setStaticAdditions(std::move(p.additions));
     w.rebuild(d, false);

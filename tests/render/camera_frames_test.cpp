@@ -8,6 +8,9 @@
 #include <cmath>
 #include <cstdio>
 #include <set>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
 
 #include "render_test_util.hpp"
 #include "traction/level_io.hpp"
@@ -329,6 +332,28 @@ TEST(Cameras, NoPanelCoversAHudOrAnotherPanelInAnyCamera) {
                                       static_cast<int>(std::fabs(b.x - a.x)), static_cast<int>(std::fabs(b.y - a.y))};
                     EXPECT_FALSE(intersects(drawn, boxes.back().box)) << "the level under the panel";
                 }
+                // The results card over the last frame: clear of every HUD
+                // (issue 38: in the split it covered car 4's HUD), and of the
+                // panel but where there is no room (8 cars at 640x360 split:
+                // then over the panel, which it stands for); inside the frame.
+                const std::vector<CameraFrames::Overlay> before = boxes;
+                frames.drawResults();
+                const auto& after = frames.overlays();
+                const bool over_the_panel = cars == 8 && w == 640 && cam == CameraMode::Split;
+                ASSERT_EQ(after.size(), before.size() + (over_the_panel ? 0 : 1)) << [&] {
+                    std::string m = "the card over the HUDs or the panel: card " + std::to_string(after.back().box.w) +
+                                    "x" + std::to_string(after.back().box.h) + "; boxes";
+                    for (const CameraFrames::Overlay& b : before)
+                        m += " " + std::to_string(b.box.x) + "," + std::to_string(b.box.y) + " " +
+                             std::to_string(b.box.w) + "x" + std::to_string(b.box.h);
+                    return m;
+                }();
+                const RectI card = after.back().box;
+                EXPECT_EQ(after.back().kind, CameraFrames::Overlay::Kind::Results);
+                EXPECT_TRUE(card.x >= 0 && card.y >= 0 && card.x + card.w <= w && card.y + card.h <= h);
+                for (const CameraFrames::Overlay& b : before)
+                    if (b.kind == CameraFrames::Overlay::Kind::Hud || !over_the_panel)
+                        EXPECT_FALSE(intersects(card, b.box));
             }
     }
 }
@@ -364,8 +389,66 @@ TEST(Cameras, ARaceEndsOnItsResultsCard) {
         // The panel said the same order, finished.
         EXPECT_EQ(frames.panelRows()[k], std::to_string(k + 1) + "  CAR " + std::to_string(c.car + 1) + "  FIN");
     }
-    ASSERT_EQ(frames.overlays().size(), 1u);
-    EXPECT_EQ(frames.overlays().front().kind, CameraFrames::Overlay::Kind::Results);
+    // Beside the HUD and the panel, not over them.
+    ASSERT_EQ(frames.overlays().size(), 3u);
+    EXPECT_EQ(frames.overlays().back().kind, CameraFrames::Overlay::Kind::Results);
+}
+
+}  // namespace
+}  // namespace traction::render
+
+namespace traction::render {
+namespace {
+
+TEST(Cameras, OneNumberingInTheTableTheResultsFileAndTheVideo) {
+    // The same race as the results table prints it, as the results file
+    // (raceResultsJson) writes it, and as its video's panel, results card and
+    // HUD draw it (all from carName): each position the same car number,
+    // from 1 (issue 38: the terminal's winner "car 1" was "CAR 2" on screen).
+    const RaceResult& result = threeCarLap();
+    std::vector<int> table;  // car by position, from the table's rows
+    {
+        std::istringstream rows(raceTable(result));
+        std::string line;
+        std::getline(rows, line);  // the header
+        for (int pos, car; rows >> pos >> car && std::getline(rows, line);) {
+            EXPECT_EQ(pos, static_cast<int>(table.size()) + 1);
+            table.push_back(car);
+        }
+    }
+    ASSERT_EQ(table.size(), 3u);
+    std::vector<int> file(3, 0);  // car by position, from the results file
+    const nlohmann::json doc = nlohmann::json::parse(raceResultsJson(result));
+    for (const auto& c : doc.at("cars"))
+        file.at(c.at("position").get<std::size_t>() - 1) = c.at("car").get<int>();
+    EXPECT_EQ(file, table);
+
+    CameraFramesOptions o;
+    o.width = 640;
+    o.height = 360;
+    o.camera = CameraMode::Leader;
+    o.race_laps = 1;
+    ReplayPlayback playback(result.replay);
+    CameraFrames frames(result.replay.level_def, o);
+    SceneSnapshot scene = captureScene(playback.world());
+    frames.addTick(scene, playback.world());
+    while (!playback.done()) {
+        playback.step();
+        scene = captureScene(playback.world());
+        frames.addTick(scene, playback.world());
+    }
+    frames.draw(scene);
+    const std::vector<std::string> panel = frames.panelRows();
+    frames.drawResults();
+    for (std::size_t k = 0; k < 3; ++k) {
+        const std::string name = carName(static_cast<std::size_t>(table[k] - 1));
+        EXPECT_EQ(name, "CAR " + std::to_string(table[k]));
+        EXPECT_NE(panel[k].find("  " + name + "  "), std::string::npos) << panel[k];
+        EXPECT_NE(frames.resultRows()[k].find("  " + name + "  "), std::string::npos) << frames.resultRows()[k];
+        EXPECT_EQ(frames.order()[k] + 1, static_cast<std::size_t>(table[k]));
+    }
+    // The HUD of the car the leader camera follows at the end: the winner's.
+    EXPECT_EQ(frames.followedLeader() + 1, static_cast<std::size_t>(table[0]));
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include "render_test_util.hpp"
 #include "traction/level_geometry.hpp"
 #include "traction/level_ground.hpp"
+#include "traction/level_io.hpp"
 #include "traction/render/level_art.hpp"
 #include "traction/render/palette.hpp"
 #include "traction/render/scene_renderer.hpp"
@@ -285,6 +286,260 @@ TEST(SceneRenderer, NorthIsUpAndEastIsRightOnTheScreen) {
     EXPECT_EQ(at(280, 120), color("snow"));   // top right: north-east
     EXPECT_EQ(at(120, 280), color("mud"));    // bottom left: south-west
     EXPECT_EQ(at(280, 280), color("grass"));  // bottom right: south-east
+}
+
+// A car in the air (issue 31): its shadow falls on the ground south-east of
+// it, and it is drawn a little larger; on the ground neither.
+TEST(SceneRenderer, ACarInTheAirCastsAShadow) {
+    const auto level = test::icePad();
+    World world(level);
+    world.addVehicle(std::make_shared<const VehicleDef>(loadVehicle("buggy")), Pose{{0.0, 0.0}, 0.0});
+    SceneOptions o;
+    o.width = 320;
+    o.height = 180;
+    o.hud = false;
+    SceneRenderer r(level, o);
+    SceneSnapshot scene = captureScene(world);
+    const std::string dir = test::scratchDir("shadow");
+    auto draw = [&](double height, const char* name) {
+        scene.cars[0].height_m = height;
+        r.draw(scene, CameraMode::Follow, 0);
+        r.frame().savePng(dir + "/" + name);
+        return loadPng(dir + "/" + name);
+    };
+    const Image ground = draw(0.0, "ground.png"), air = draw(3.0, "air.png");
+    // 1.8 m south-east of the centre at 3 m up: the shadow's middle, 2.3 m
+    // right of the car's middle (clear of its 1.05 m half width, and of the
+    // 18 % more it is drawn); on the ground, the ice.
+    const Vec2 shadow{3.0 * 0.6 + 0.5, -3.0 * 0.6 - 0.5};
+    const Rgb ice = pixelAt(ground, r.view(), shadow), dark = pixelAt(air, r.view(), shadow);
+    EXPECT_LT(dark.r + dark.g + dark.b, 0.75 * (ice.r + ice.g + ice.b)) << "a shadow: a third dark";
+    // 3 m up the body is 18 % larger: its front edge reaches further ahead.
+    const Vec2 past_nose{0.5 * 4.8 + 0.3, 0.0};
+    EXPECT_NE(pixelAt(ground, r.view(), past_nose), carColor(0));
+    EXPECT_EQ(pixelAt(air, r.view(), past_nose), carColor(0));
+}
+
+// Rain (issue 31, item 6): World::setSurface gives the level's asphalt the
+// built-in wet asphalt's values; the frame draws it in their darker colour
+// and the HUD names it WET ASPHALT; resetSurface brings both back.
+TEST(SceneRenderer, RainDarkensTheAsphaltAndTheHudReadsWetAsphalt) {
+    const auto level = test::icePad();
+    World world(level);
+    world.addVehicle(std::make_shared<const VehicleDef>(loadVehicle("buggy")), world.spawnPose(0));
+    world.step();
+    SceneOptions o;
+    o.width = 320;
+    o.height = 180;
+    o.hud = false;
+    SceneRenderer r(level, o);
+    o.hud = true;
+    SceneRenderer with_hud(level, o);
+    const Vec2 beside{15.0, 26.0};  // asphalt, 6 m north of the car
+    ASSERT_EQ(world.surfaceAt(beside).surface->name, "asphalt");
+    auto frame = [&](SceneRenderer& rr) {
+        const SceneSnapshot s = captureScene(world);
+        rr.draw(s, CameraMode::Follow, 0);
+        return std::make_pair(s, rr.frame().image());
+    };
+    const auto [dry, dry_img] = frame(r);
+    EXPECT_EQ(pixelAt(dry_img, r.view(), beside), builtinSurface("asphalt").color);
+    EXPECT_EQ(dry.cars[0].tyres[0].surface, "asphalt");
+    const Image dry_hud = frame(with_hud).second;
+
+    world.setSurface("asphalt", builtinSurface("wet_asphalt"));
+    world.step();
+    const auto [wet, wet_img] = frame(r);
+    EXPECT_EQ(pixelAt(wet_img, r.view(), beside), builtinSurface("wet_asphalt").color) << "the background redrawn wet";
+    for (const TyreSnapshot& t : wet.cars[0].tyres) EXPECT_EQ(t.surface, "wet_asphalt");
+    const Image wet_hud = frame(with_hud).second;
+    // The HUD's wheel lines changed (ASPHALT to WET ASPHALT), the rest of it not.
+    const RectI hud = with_hud.hudBox();
+    ASSERT_GT(hud.w, 0);
+    int changed = 0;
+    for (int y = hud.y; y < hud.y + hud.h; ++y)
+        for (int x = hud.x; x < hud.x + hud.w; ++x) changed += dry_hud.at(x, y) != wet_hud.at(x, y) ? 1 : 0;
+    EXPECT_GT(changed, 50) << "the wheels' surface names";
+
+    world.resetSurface("asphalt");
+    world.step();
+    const auto [again, again_img] = frame(r);
+    EXPECT_EQ(pixelAt(again_img, r.view(), beside), builtinSurface("asphalt").color) << "the rain gone";
+    EXPECT_EQ(again.cars[0].tyres[0].surface, "asphalt");
+}
+
+// Skid marks a rollback takes back (issue 31, item 6): braking on ice with
+// a rollback of 8 ticks every 5 ticks, each first re-simulated with other
+// inputs (a misprediction: full throttle, steering), leaves the marks, and
+// the frame, of the run that never rolled back. In both looks: the game
+// look bakes no marks but draws them fading by their time each frame.
+void rollbackOf8TicksLeavesTheSameSkidMarks(Look look) {
+    const ReplayDef replay = test::iceBrake();
+    WorldConfig config{replay.tick_hz};
+    config.neutral_saves = true;
+    SceneOptions o;
+    o.width = 320;
+    o.height = 180;
+    o.hud = false;
+    o.look = look;
+    struct Run {
+        World world;
+        VehicleId id;
+        SceneRenderer renderer;
+        Run(const ReplayDef& r, WorldConfig c, SceneOptions o)
+            : world(r.level_def, c), id(world.addVehicle(r.cars[0].def, world.spawnPose(0))), renderer(r.level_def, o) {
+            renderer.addSkidMarks(captureScene(world));
+        }
+        void tick(const DriverInput& in) {
+            world.setInput(id, in);
+            world.step();
+            renderer.addSkidMarks(captureScene(world));
+        }
+    };
+    TapePlayer tape(replay.cars[0].inputs);
+    Run plain(replay, config, o), rolled(replay, config, o);
+    DriverInput wrong;
+    wrong.throttle = 1.0;
+    wrong.steer = 0.6;
+    std::size_t mispredicted_marks = 0;
+    for (std::uint64_t t = 0; t < 600; ++t) {
+        plain.tick(tape.inputAt(t));
+        rolled.tick(tape.inputAt(t));
+        if (t >= 8 && t % 5 == 0) {
+            // Back 8 ticks: re-simulated wrongly, then rightly.
+            const WorldSnapshot now = rolled.world.saveState();
+            const std::size_t before = rolled.renderer.skidMarkCount();
+            for (int k = 0; k < 8; ++k) rolled.tick(wrong);
+            mispredicted_marks += rolled.renderer.skidMarkCount() - before;
+            rolled.world.restoreState(now);
+            // The tick restored (t + 1) comes again: the renderer takes back
+            // the marks from it on and lays its own again.
+            rolled.renderer.addSkidMarks(captureScene(rolled.world));
+        }
+    }
+    EXPECT_GT(mispredicted_marks, 100u) << "the wrong inputs laid marks of their own";
+    ASSERT_GT(plain.renderer.skidMarkCount(), 100u);
+    ASSERT_EQ(rolled.renderer.skidMarkCount(), plain.renderer.skidMarkCount());
+    EXPECT_TRUE(rolled.renderer.skidMarks() == plain.renderer.skidMarks()) << "every mark, bit for bit";
+    // And the frames: marks older than kSkidMarkRollbackTicks in the cache, the rest over it.
+    const SceneSnapshot scene = captureScene(plain.world);
+    plain.renderer.draw(scene, CameraMode::Follow, 0);
+    rolled.renderer.draw(scene, CameraMode::Follow, 0);
+    const Image a = plain.renderer.frame().image(), b = rolled.renderer.frame().image();
+    ASSERT_EQ(a.pixels.size(), b.pixels.size());
+    std::size_t differ = 0;
+    for (std::size_t i = 0; i < a.pixels.size(); ++i) differ += a.pixels[i] != b.pixels[i] ? 1 : 0;
+    EXPECT_EQ(differ, 0u);
+}
+
+TEST(SceneRenderer, ARollbackOf8TicksLeavesTheSameSkidMarksAsNoRollback) {
+    rollbackOf8TicksLeavesTheSameSkidMarks(Look::Flat);
+}
+
+TEST(SceneRenderer, ARollbackOf8TicksLeavesTheSameSkidMarksInTheGameLook) {
+    rollbackOf8TicksLeavesTheSameSkidMarks(Look::Game);
+}
+
+}  // namespace
+}  // namespace traction::render
+
+namespace traction::render {
+namespace {
+
+// The spread of one channel over a square of pixels round (x, y).
+double spread(const Image& img, int x, int y, int half) {
+    double sum = 0, sq = 0;
+    int n = 0;
+    for (int j = y - half; j <= y + half; ++j)
+        for (int i = x - half; i <= x + half; ++i) {
+            const double v = img.at(i, j).g;
+            sum += v;
+            sq += v * v;
+            ++n;
+        }
+    const double mean = sum / n;
+    return std::sqrt(std::max(0.0, sq / n - mean * mean));
+}
+
+// A frame of the bundled city with one buggy on its grid, in a look.
+Image cityFrame(Look look, CameraMode camera = CameraMode::Follow) {
+    auto level = std::make_shared<const LevelDef>(loadLevel("city"));
+    World world(level);
+    world.addVehicle(std::make_shared<const VehicleDef>(loadVehicle("buggy")), world.spawnPose(0));
+    SceneOptions o;
+    o.width = 320;
+    o.height = 180;
+    o.hud = false;
+    o.follow_view_height_m = 40;
+    o.look = look;
+    SceneRenderer r(level, o);
+    r.draw(captureScene(world), camera, 0);
+    return r.frame().image();
+}
+
+TEST(GameLook, TexturesTheGroundTheFlatLookDoesNot) {
+    // The same frame in both looks: asphalt flat is one colour, textured it
+    // varies (grain and patches); the game look is drawn the same each time.
+    const Image flat = cityFrame(Look::Flat), game = cityFrame(Look::Game);
+    // A stretch of bare asphalt below the grid (the car at the view's centre, clamped).
+    EXPECT_EQ(spread(flat, 40, 150, 6), 0.0);
+    EXPECT_GT(spread(game, 40, 150, 6), 2.0);
+    const Image again = cityFrame(Look::Game);
+    for (int y = 0; y < 180; y += 7)
+        for (int x = 0; x < 320; x += 7) ASSERT_EQ(game.at(x, y), again.at(x, y)) << x << ", " << y;
+    // The chase camera in the game look turns the textured ground (no flat hole).
+    const Image chase = cityFrame(Look::Game, CameraMode::Chase);
+    EXPECT_GT(spread(chase, 40, 150, 6) + spread(chase, 280, 30, 6), 2.0);
+}
+
+TEST(GameLook, SkidMarksFadeWithTheirAge) {
+    // One mark laid at 0 s: dark at first, fainter at half its life, gone
+    // after it; the flat look keeps it as it was.
+    const auto level = test::icePad();
+    for (const Look look : {Look::Game, Look::Flat}) {
+        SCOPED_TRACE(look == Look::Game ? "game" : "flat");
+        SceneOptions o;
+        o.width = 160;
+        o.height = 90;
+        o.hud = false;
+        o.look = look;
+        SceneRenderer r(level, o);
+        SceneSnapshot s;
+        CarSnapshot car;
+        car.position = {260, 8};  // out of the way of the mark
+        for (TyreSnapshot& t : car.tyres) t.position = {130, 20};
+        s.cars.push_back(car);
+        r.addSkidMarks(s);
+        // Along the ice sheet, a metre a tick (a longer step is a reset, no
+        // mark), every one at 0 s; a tick not after the last would be a rollback.
+        for (double x = 131; x <= 200; x += 1.0) {
+            ++s.tick;
+            for (TyreSnapshot& t : s.cars[0].tyres) {
+                t.position = {x, 20};
+                t.skidding = true;
+            }
+            r.addSkidMarks(s);
+        }
+        const View v = r.cameraView(s, CameraMode::Overview, 0);
+        const PointF mid = v.toScreen({165, 20});
+        auto darkness = [&](double at_s) {
+            s.time_s = at_s;
+            r.draw(s, CameraMode::Overview, 0);
+            const Rgb under = r.frame().pixel(static_cast<int>(mid.x), static_cast<int>(mid.y));
+            const Rgb beside = r.frame().pixel(static_cast<int>(mid.x), static_cast<int>(mid.y) + 5);
+            return static_cast<int>(beside.g) - static_cast<int>(under.g);
+        };
+        const int fresh = darkness(0.0), half = darkness(0.5 * kSkidMarkLifeS), gone = darkness(1.2 * kSkidMarkLifeS);
+        EXPECT_GT(fresh, 30);
+        if (look == Look::Game) {
+            EXPECT_LT(half, fresh - 10);
+            EXPECT_GT(half, 5);
+            EXPECT_LE(std::abs(gone), 12) << "gone (the ground's texture left)";
+        } else {
+            EXPECT_EQ(half, fresh);
+            EXPECT_EQ(gone, fresh);
+        }
+    }
 }
 
 }  // namespace

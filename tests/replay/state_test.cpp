@@ -338,7 +338,7 @@ TEST(StateBytes, AnExtensionTravelsUnderTheChecksumAndComesBack) {
     a.run(0, 50);
     const std::vector<std::uint8_t> ext{1, 2, 3, 0, 255, 7};
     const std::vector<std::uint8_t> with = a.w.saveStateBytes(ext), without = a.w.saveStateBytes();
-    EXPECT_EQ(with[8], 4);  // version 4
+    EXPECT_EQ(with[8], 5);  // version 5
     EXPECT_EQ(with.size(), without.size() + ext.size());
     EXPECT_EQ(World::stateBytesExtension(with.data(), with.size()), ext);
     EXPECT_TRUE(World::stateBytesExtension(without.data(), without.size()).empty());
@@ -356,7 +356,7 @@ TEST(StateBytes, AnExtensionTravelsUnderTheChecksumAndComesBack) {
     EXPECT_THROW(a.w.saveStateBytes(nullptr, 3), std::invalid_argument);
 }
 
-/// The bytes of version 3's section of issue 31 with version 4's tyres
+/// The bytes of version 3's section of issue 31 with version 5's tyres
 /// (docs/state-format.md: trigger words, each car's filter, user data,
 /// trigger bits and tyres' deflections and torques, the additions' filters, the triggers added, the ends, hits and trigger
 /// events) for a World with no trigger added in code.
@@ -366,10 +366,14 @@ std::size_t eventsSectionSize(const World& w) {
            8 + 18 * w.contactEnds().size() + 8 + 66 * w.contactHits().size() + 8 + 17 * w.triggerEvents().size();
 }
 
+/// The bytes of version 4's flights (a count, then each car's airborne u8,
+/// height, vertical speed, ramp region i32, landing load, landing time left).
+std::size_t flightsSectionSize(const World& w) { return 8 + w.vehicles().size() * (1 + 8 + 8 + 4 + 8 + 8); }
+
 TEST(StateBytes, VersionTwoBytesAreStillRead) {
     // tests/replay/data/city_race_v2.bin: this CityRace after 50 ticks as
     // the last version-2 writer saved it (the tree before issue 34, which
-    // replaced the tyres' flags and slips with deflections in version 4).
+    // replaced the tyres' flags and slips with deflections in version 5).
     // The city as it was then (city_v2_writer.json: a colour of the city's
     // has changed since, and the bytes name their level by its content).
     const std::string city = std::string(TRACTION_REPLAY_DATA_DIR) + "/city_v2_writer.json";
@@ -395,11 +399,11 @@ TEST(StateBytes, VersionTwoBytesAreStillRead) {
     c.w.restoreStateBytes(v2.data(), v2.size());
     EXPECT_EQ(c.run(50, 80), once);
     for (std::size_t i = 0; i < 4; ++i) EXPECT_GT((c.w.state(c.ids[i]).position - at[i]).length(), 0.5) << i;
-    // Version 1 and 4 are refused by name.
-    for (std::uint64_t v : {1u, 5u}) {
+    // Version 1 and 6 are refused by name.
+    for (std::uint64_t v : {1u, 6u}) {
         auto other = v2;
         putLE(other.data() + 8, v, 4);
-        EXPECT_NE(refusal(b.w, other).find("version " + std::to_string(v) + ", this build reads versions 2 to 4"),
+        EXPECT_NE(refusal(b.w, other).find("version " + std::to_string(v) + ", this build reads versions 2 to 5"),
                   std::string::npos)
             << refusal(b.w, other);
     }
@@ -543,7 +547,8 @@ TEST(StateBytes, ABadFilterOrTriggerBehindARightChecksumIsRefusedByName) {
     // torques).
     // The trigger added: its name (8 + 5), its kind (1), no points (8), a
     // centre, radius, size and angle (16 + 8 + 16 + 8).
-    const std::size_t section = good.size() - 8 - eventsSectionSize(a.w) - (8 + 5 + 1 + 8 + 16 + 8 + 16 + 8);
+    const std::size_t section =
+        good.size() - 8 - flightsSectionSize(a.w) - eventsSectionSize(a.w) - (8 + 5 + 1 + 8 + 16 + 8 + 16 + 8);
     auto remade = [&](std::vector<std::uint8_t> b) {
         putLE(b.data() + 24, specChecksum(b.data() + 32, b.size() - 32), 8);
         return b;
@@ -561,6 +566,37 @@ TEST(StateBytes, ABadFilterOrTriggerBehindARightChecksumIsRefusedByName) {
         << refusal(a.w, remade(bit));
 }
 
+TEST(StateBytes, ABadFlightBehindARightChecksumIsRefusedByName) {
+    // The city has no ramp: the first car (car 0 in the message, as the
+    // other refusals count) on a ramp of region 0, below the ground, or
+    // above it while not flying, is a corruption.
+    CityRace a;
+    a.run(0, 30);
+    const std::vector<std::uint8_t> good = a.w.saveStateBytes();
+    // Its flight: its airborne u8, height f64, vertical speed f64, ramp i32, ...
+    const std::size_t car0 = good.size() - 8 - flightsSectionSize(a.w) + 8;
+    auto remade = [&](std::vector<std::uint8_t> b) {
+        putLE(b.data() + 24, specChecksum(b.data() + 32, b.size() - 32), 8);
+        return b;
+    };
+    CityRace b;
+    b.w.restoreStateBytes(remade(good).data(), good.size());  // the checksum remade as the library's
+    EXPECT_EQ(b.w.stateHash(), a.w.stateHash());
+    auto ramp = good;
+    putLE(ramp.data() + car0 + 1 + 8 + 8, 0, 4);
+    EXPECT_NE(refusal(b.w, remade(ramp)).find("car 0: on a ramp of region 0, which is none"), std::string::npos)
+        << refusal(b.w, remade(ramp));
+    auto below = good;
+    below[car0] = 1;
+    putLE(below.data() + car0 + 1, 0xBFF0000000000000ull, 8);  // -1.0 m
+    EXPECT_NE(refusal(b.w, remade(below)).find("car 0: its flight is out of range"), std::string::npos)
+        << refusal(b.w, remade(below));
+    auto grounded_up = good;
+    putLE(grounded_up.data() + car0 + 1, 0x3FF0000000000000ull, 8);  // 1.0 m, not airborne
+    EXPECT_NE(refusal(b.w, remade(grounded_up)).find("car 0: its flight is out of range"), std::string::npos);
+    EXPECT_EQ(b.w.stateHash(), a.w.stateHash()) << "each refusal left the World as it was";
+}
+
 TEST(StateBytes, EveryFieldIsListedByAName) {
     CityRace a;
     a.run(0, 60);
@@ -570,7 +606,7 @@ TEST(StateBytes, EveryFieldIsListedByAName) {
     for (const World::StateBytesField& f : fields) EXPECT_TRUE(names.insert(f.name).second) << "twice: " << f.name;
     ASSERT_FALSE(fields.empty());
     EXPECT_EQ(fields.front().name, "version");
-    EXPECT_EQ(fields.front().value, "4");
+    EXPECT_EQ(fields.front().value, "5");
     auto value = [&](const std::string& name) {
         for (const World::StateBytesField& f : fields)
             if (f.name == name) return f.value;
@@ -592,7 +628,7 @@ TEST(StateBytes, EveryFieldIsListedByAName) {
 TEST(StateBytes, VersionThreeBytesAreStillRead) {
     // tests/replay/data/events_world_v3.bin: this EventsWorld (neutral
     // saves) after 60 ticks as main's version-3 writer saved it (the tree
-    // before issue 34's tyres joined the cars' extras as version 4).
+    // before main's version 4 and issue 34's tyres as version 5).
     std::ifstream f(std::string(TRACTION_REPLAY_DATA_DIR) + "/events_world_v3.bin", std::ios::binary);
     const std::vector<std::uint8_t> v3((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
     ASSERT_EQ(v3.size(), 7024u);
@@ -613,19 +649,65 @@ TEST(StateBytes, VersionThreeBytesAreStillRead) {
     EXPECT_EQ(b.w.collisionFilter({BodyKind::Vehicle, b.ids[1]}), (CollisionFilter{kCategoryVehicle, kMaskAll & ~kCategoryVehicle}));
     EXPECT_EQ(b.w.userData({BodyKind::Vehicle, b.ids[2]}), 0x1234567890abcdefull);
     EXPECT_EQ(b.w.triggers().size(), 1u);
-    // Saved again they are version 4, and go on as the version 3 restore does.
-    const std::vector<std::uint8_t> v4 = b.w.saveStateBytes();
-    EXPECT_EQ(v4[8], 4u);
+    // Saved again they are version 5, and go on as the version 3 restore does.
+    const std::vector<std::uint8_t> v5 = b.w.saveStateBytes();
+    EXPECT_EQ(v5[8], 5u);
     auto named = [](const std::vector<std::uint8_t>& bytes, const std::string& name) {
         for (const World::StateBytesField& x : World::stateBytesFields(bytes.data(), bytes.size()))
             if (x.name == name) return true;
         return false;
     };
-    EXPECT_TRUE(named(v4, "car 4.tyre rear_right.deflection_m.x"));
+    EXPECT_TRUE(named(v5, "car 4.tyre rear_right.deflection_m.x"));
     EXPECT_FALSE(named(v3, "car 4.tyre rear_right.deflection_m.x"));
     EXPECT_TRUE(named(v3, "car 4.user data"));
     EventsWorld c(neutral());
-    c.w.restoreStateBytes(v4.data(), v4.size());
+    c.w.restoreStateBytes(v5.data(), v5.size());
+    const std::vector<std::uint64_t> once = b.run(60, 120);
+    EXPECT_EQ(c.run(60, 120), once);
+    for (std::size_t i = 0; i < 4; ++i) EXPECT_GT((b.w.state(b.ids[i]).position - at[i]).length(), 0.5) << i;
+}
+
+TEST(StateBytes, VersionFourBytesAreStillRead) {
+    // tests/replay/data/events_world_v4.bin: this EventsWorld (neutral
+    // saves) after 60 ticks as main's version-4 writer saved it (main at
+    // c48d8fe, with issue 31's flights and before issue 34's tyres joined
+    // the cars' extras as version 5).
+    std::ifstream f(std::string(TRACTION_REPLAY_DATA_DIR) + "/events_world_v4.bin", std::ios::binary);
+    const std::vector<std::uint8_t> v4((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+    ASSERT_EQ(v4.size(), 7247u);
+    ASSERT_EQ(v4[8], 4u);
+    EventsWorld b(neutral());
+    b.w.restoreStateBytes(v4.data(), v4.size());
+    EXPECT_EQ(b.w.tick(), 60u);
+    // Where the cars were (printed by the writer), in the trigger added in
+    // code, their tyres undeflected; version 3's filters and user data kept,
+    // version 4's flights read (every car on the ground here).
+    const Vec2 at[4] = {{71.8596344, 7.75629663}, {71.8704605, 15.8459444}, {57.8206329, 8.36660671}, {57.8765945, 15.8460197}};
+    for (std::size_t i = 0; i < 4; ++i) {
+        const VehicleState& s = b.w.state(b.ids[i]);
+        EXPECT_NEAR(s.position.x, at[i].x, 1e-6) << i;
+        EXPECT_NEAR(s.position.y, at[i].y, 1e-6) << i;
+        EXPECT_TRUE(b.w.inTrigger(b.ids[i], 0)) << i;
+        for (const TyreState& t : s.tyres) EXPECT_EQ(t.deflection_m, Vec2{});
+        EXPECT_FALSE(s.airborne) << i;
+    }
+    EXPECT_EQ(b.w.collisionFilter({BodyKind::Vehicle, b.ids[1]}), (CollisionFilter{kCategoryVehicle, kMaskAll & ~kCategoryVehicle}));
+    EXPECT_EQ(b.w.userData({BodyKind::Vehicle, b.ids[2]}), 0x1234567890abcdefull);
+    EXPECT_EQ(b.w.triggers().size(), 1u);
+    // Saved again they are version 5, and go on as the version 4 restore does.
+    const std::vector<std::uint8_t> v5 = b.w.saveStateBytes();
+    EXPECT_EQ(v5[8], 5u);
+    auto named = [](const std::vector<std::uint8_t>& bytes, const std::string& name) {
+        for (const World::StateBytesField& x : World::stateBytesFields(bytes.data(), bytes.size()))
+            if (x.name == name) return true;
+        return false;
+    };
+    EXPECT_TRUE(named(v5, "car 4.tyre rear_right.deflection_m.x"));
+    EXPECT_FALSE(named(v4, "car 4.tyre rear_right.deflection_m.x"));
+    EXPECT_TRUE(named(v4, "car 4.user data"));
+    EXPECT_TRUE(named(v4, "car 4.airborne"));
+    EventsWorld c(neutral());
+    c.w.restoreStateBytes(v5.data(), v5.size());
     const std::vector<std::uint64_t> once = b.run(60, 120);
     EXPECT_EQ(c.run(60, 120), once);
     for (std::size_t i = 0; i < 4; ++i) EXPECT_GT((b.w.state(b.ids[i]).position - at[i]).length(), 0.5) << i;

@@ -38,6 +38,10 @@ const char* const kRaceUsage =
     "  --skill S           the drivers' skill, 0..1 (default 1)\n"
     "  --skills S1,S2,...  one skill a car, in grid order (so many as --cars)\n"
     "  --vehicles V1,V2,...  one vehicle a car, in grid order (so many as --cars)\n"
+    "  --aggression A1,...  one aggression a car, 0..1, in grid order (so many as --cars;\n"
+    "                      default 0.5): how hard it defends and how close it attacks\n"
+    "  --rain-at S         rain from S seconds on: asphalt, concrete and dirt grip as their\n"
+    "                      wet surfaces (set_surface events the replay records)\n"
     "  --seed S            seeds the drivers' variation, 0..2^53 (default 1)\n"
     "  --tick-hz H         ticks a second, 30..2000 (default 60)\n"
     "  --max-seconds S     end the race after S simulated seconds (default: 2.5 times\n"
@@ -60,6 +64,10 @@ const char* const kRaceUsage =
     "                      and the racing line) or split (cars N..N+3, 2x2)\n"
     "  --car N             the car followed, numbered from 1 as in the results; the split's\n"
     "                      first (default 1)\n"
+    "  --look L            the video's look: flat (default) or game (textured ground,\n"
+    "                      shadows, shaded cars, tyre marks that fade)\n"
+    "  --from S, --to S    the video shows the race from S s to S s (default: all of it,\n"
+    "                      then its results card); FILE.webp: an animated WebP that loops\n"
     "  --size WxH          video size, sides even (default 1280x720)\n"
     "  --fps N             video frames a second, 1..240 (default: the tick rate)\n"
     "  --quality CRF       x264's CRF, 0 (lossless) .. 51 (smallest); default 20\n"
@@ -70,7 +78,7 @@ const char* const kRaceUsage =
 bool raceNeedsRenderer(const Args& args) {
     // The video's options, as parseFrameOption reads them (video_options.cpp).
     for (const char* o : {"--video", "--camera", "--car", "--size", "--fps", "--quality", "--preset", "--view-height",
-                          "--jobs"})
+                          "--jobs", "--look", "--from", "--to"})
         if (hasOption(args, o)) return true;
     return false;
 }
@@ -96,7 +104,7 @@ std::vector<std::string> commaList(const std::string& flag, const std::string& t
 
 int raceCommand(const Args& args) {
     std::string level_arg, out, summary, results, vehicle = "buggy", resume, save_path;
-    std::vector<std::string> skills, vehicles;
+    std::vector<std::string> skills, vehicles, aggressions;
     long long save_tick = -1;
     RaceConfig cfg;
 #ifndef TRACTION_NO_RENDER
@@ -116,6 +124,8 @@ int raceCommand(const Args& args) {
         else if (a == "--vehicles") vehicles = commaList(a, value());
         else if (a == "--skill") cfg.skill = parseNumber(a, value(), 0.0, 1.0);
         else if (a == "--skills") skills = commaList(a, value());
+        else if (a == "--aggression") aggressions = commaList(a, value());
+        else if (a == "--rain-at") cfg.rain_at_s = parseNumber(a, value(), 0.0, 86400.0);
         else if (a == "--seed") cfg.seed = static_cast<std::uint64_t>(parseInteger(a, value(), 0, 9007199254740992LL));
         else if (a == "--tick-hz") cfg.tick_hz = parseNumber(a, value(), kMinTickHz, kMaxTickHz);
         else if (a == "--max-seconds") cfg.max_seconds = parseNumber(a, value(), 1, 86400);
@@ -161,6 +171,12 @@ int raceCommand(const Args& args) {
                                  std::to_string(cfg.cars) + " cars (--cars): one a car");
             for (const std::string& k : skills) cfg.skills.push_back(parseNumber("--skills", k, 0.0, 1.0));
         }
+        if (!aggressions.empty()) {
+            if (aggressions.size() != static_cast<std::size_t>(cfg.cars))
+                throw UsageError("--aggression gives " + std::to_string(aggressions.size()) + " values for " +
+                                 std::to_string(cfg.cars) + " cars (--cars): one a car");
+            for (const std::string& g : aggressions) cfg.aggressions.push_back(parseNumber("--aggression", g, 0.0, 1.0));
+        }
         if (!vehicles.empty()) {
             if (vehicles.size() != static_cast<std::size_t>(cfg.cars))
                 throw UsageError("--vehicles gives " + std::to_string(vehicles.size()) + " vehicles for " +
@@ -169,8 +185,9 @@ int raceCommand(const Args& args) {
                 cfg.vehicles.push_back({replayReference(v, "vehicles", out_dir.string()), std::make_shared<const VehicleDef>(loadVehicle(v))});
         }
         // The level again on a resume: a bundled name as it is, a file by its absolute path.
+        const std::string level_bundled = bundledNameFor(level_arg, "");
         const std::string level_source =
-            isPathReference(level_arg) ? fs::absolute(level_arg).lexically_normal().string() : level_arg;
+            level_bundled.empty() ? fs::absolute(level_arg).lexically_normal().string() : level_bundled;
         try {  // (each vehicle's line: the race's, and one for each other car)
             course = computeCourse(*level, *def);
             race = std::make_unique<Race>(replayReference(level_arg, "", out_dir.string()), level, replayReference(vehicle, "vehicles", out_dir.string()), def, cfg,

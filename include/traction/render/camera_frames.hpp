@@ -9,7 +9,7 @@
 // checkpoints: top right over a following camera, beside the level for the
 // overview (fitted into the rest), in a strip of its own under a split's
 // quarters, so it never covers a car's HUD. The standings come from the
-// World after each tick; at a race's end drawResults() lays a results card
+// World after each tick (traction::race::Standings); at a race's end drawResults() lays a results card
 // over the frame.
 #include <cstddef>
 #include <memory>
@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "traction/level.hpp"
+#include "traction/race/standings.hpp"
 #include "traction/render/canvas.hpp"
 #include "traction/render/scene.hpp"
 #include "traction/render/view.hpp"
@@ -37,6 +38,7 @@ struct CameraFramesOptions {
     /// Drawn by the overview camera (a closed loop, m); empty: none.
     std::vector<Vec2> racing_line;
     bool race_panel = true;              ///< the positions panel, when the level has checkpoints
+    Look look = Look::Flat;              ///< SceneOptions::look
     /// The race's laps, for the panel ("L2/3", "FIN" once done); 0: not known ("L2").
     int race_laps = 0;
     /// The race's cars, for the room a split's panel strip takes (0: room for 8).
@@ -57,7 +59,10 @@ public:
     /// Draws `scene` (a tick's, or one interpolated between two) into frame().
     void draw(const SceneSnapshot& scene);
     /// The results card over the frame last drawn: every car's position,
-    /// number, finishing time and gap (or laps done), as the standings end.
+    /// number, finishing time and gap (or laps done), as the standings end;
+    /// clear of the HUDs and the panel where the frame has room for it, else
+    /// clear of the HUDs over the panel (which it stands for); overlays() then
+    /// lists what is still shown with it last (it alone if no place was clear).
     void drawResults();
     const Canvas& frame() const;
 
@@ -74,9 +79,12 @@ public:
     const std::vector<std::string>& resultRows() const;
 
     /// Car indices (World::vehicles() order) by race position after the last
-    /// addTick, the leader first: laps and checkpoints passed, then the
-    /// distance to the next checkpoint. Without checkpoints: index order.
+    /// addTick, the leader first (traction::race's Standings: laps and
+    /// checkpoints passed, then the distance to the next checkpoint).
+    /// Without checkpoints: index order.
     const std::vector<std::size_t>& order() const;
+    /// The race's standings after the last addTick (gaps, wrong way, …).
+    const race::Standings& standings() const;
     /// The car the leader camera follows: the leader, once it has led for a
     /// second (cars side by side trade the lead tick by tick; the camera
     /// cuts to a new leader, it does not shake between them).

@@ -1,10 +1,15 @@
 #pragma once
 // Frames of a running level: the level's still parts are rasterised once into
-// a cached background at the camera's scale; each frame blits the part in
-// view, then draws props, cars, tyres and the HUD on top. Skid marks build up
-// in the cached background as they are added, so a frame costs about a screen
-// copy plus the cars, whatever the level (docs/rendering.md).
+// a cached background at the camera's scale (in the surfaces' colours the
+// scene has: setSurface's rain redraws it darker); each frame blits the part
+// in view, then draws props, cars, tyres and the HUD on top. Skid marks are
+// stamped with their tick: the last kSkidMarkRollbackTicks ticks' are drawn
+// over the background each frame, and a tick that comes again (a rollback)
+// takes back the marks from it on; older ones build up in the cached
+// background, so a frame costs about a screen copy plus the cars, whatever
+// the level (docs/rendering.md).
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -17,11 +22,29 @@
 
 namespace traction::render {
 
+/// How far back a rollback may go and still leave the skid marks a run
+/// without it leaves, ticks (a deeper one starts each tyre's mark afresh).
+inline constexpr std::uint64_t kSkidMarkRollbackTicks = 64;
+
+/// A skid mark: a tyre's way over one tick while it skidded.
+struct SkidMark {
+    Vec2 a, b;                ///< from, to, m
+    double width_m = 0.28;    ///< the tyre's width, m
+    std::uint64_t tick = 0;   ///< the scene's tick that laid it
+    double time_s = 0.0;      ///< the scene's time then, s (the game look fades it by its age)
+    bool operator==(const SkidMark& o) const {
+        return a == o.a && b == o.b && width_m == o.width_m && tick == o.tick && time_s == o.time_s;
+    }
+};
+
 struct SceneOptions {
     int width = 1280, height = 720;     ///< frame size, px (1..kMaxCanvasSide)
     double follow_view_height_m = 90.0; ///< follow camera: world shown top to bottom, m
     bool hud = true;                    ///< speed, rpm, gear and surfaces of the focus car
     bool skid_marks = true;
+    /// Flat or Game (view.hpp). In the game look skid marks fade over
+    /// kSkidMarkLifeS and the chase camera turns the cached ground.
+    Look look = Look::Flat;
     /// A racing line to draw on the ground (a closed loop of points, m;
     /// traction/racing_line.hpp), in kRacingLineColor; empty: none.
     std::vector<Vec2> racing_line;
@@ -43,10 +66,16 @@ public:
 
     /// Lays down a skid mark for every skidding tyre from where it was at the
     /// previous call to where it is now. Call once per tick, after the step.
+    /// A scene of a tick not after the last one's (a rollback re-simulating
+    /// from it) first takes back the marks of that tick and later, and the
+    /// tyres' places go back to that tick's, so the marks are what the state
+    /// says (up to kSkidMarkRollbackTicks back).
     void addSkidMarks(const SceneSnapshot& now);
     /// Forgets the marks (a restart).
     void clearSkidMarks();
     std::size_t skidMarkCount() const;
+    /// The marks laid, oldest first.
+    const std::vector<SkidMark>& skidMarks() const;
 
     /// Draws a frame of `scene` into frame(): the follow camera centres on car
     /// `focus` (clamped to the cars there are), whose HUD is shown.
@@ -85,6 +114,10 @@ private:
 /// reaching past the box's top edge if it must.
 Vec2 clampedCentre(const Aabb& box, Vec2 centre, double view_w_m, double view_h_m, double angle_rad,
                    double top_band = 0.0);
+
+/// How long a skid mark lasts in the game look, s: fully dark when laid,
+/// gone after this (the flat look keeps every mark).
+constexpr double kSkidMarkLifeS = 20.0;
 
 /// Draws one car (body, windscreen towards the front, tyres at their angles).
 void drawCar(Canvas& canvas, const CarSnapshot& car, const View& view, Rgb body);
