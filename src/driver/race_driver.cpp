@@ -53,6 +53,9 @@ constexpr double kHeldBeforePass = 2.0;     // s held back behind a car before i
 constexpr double kPassCoolDown = 1.5;       // s after a pass given up before it tries another
 constexpr double kPassMinMu = 0.3;         // μ_road ahead at or below which it does not pass (snow, ice: at 0.15 a car passing on the snow level ran into the powder and was stuck 106 s)
 constexpr double kMinBrakeInTurn = 0.15;    // pedal it may always use, however hard it turns
+constexpr double kBrakeLookahead = 0.15;    // s ahead of the front wheels whose grip the pedal keeps within
+constexpr double kResistanceMargin = 1.3;   // the throttle's floor: this times what the ground's resistance takes
+constexpr double kLockedSlip = 0.3;         // slip ratio (−) of a wheel it takes for locked, and lets roll
 constexpr double kPassPush = 0.06;          // of the plan's speed more beside a car it passes, at aggression 1
 constexpr double kMaxWiden = 1.05;          // the most a wider path than the line raises a corner's speed by
 constexpr double kPassClear = 1.5;          // m its tail must be ahead of the car it passed to be done
@@ -702,8 +705,21 @@ DriverInput RaceDriver::Impl::drive(const World& world, VehicleId self) {
     const double v_next = planSpeedAt(along + ahead_d);
     const double need_decel = (v_fwd * v_fwd - std::min(v_next, v_target) * std::min(v_next, v_target)) / (2.0 * ahead_d);
     const double pedal_ff = std::max(0.0, need_decel) / std::max(1.0, course->car.brake_decel_mps2);
+    // Without ABS no more pedal than the grip it brakes on holds: the
+    // slipperiest of the ground under it and the plan's μ where its front
+    // wheels will be in a moment (braking onto ice with asphalt's pedal
+    // locked the wheels, and a locked wheel does not steer).
+    double mu_brake = mu_here;
+    {
+        const double reach = def.body.cg_to_front_axle_m + std::max(1.0, v * kBrakeLookahead);
+        std::size_t k = m.station;
+        for (double gone = -along; gone < reach && k != (m.station + n - 1) % n; k = (k + 1) % n) {
+            mu_brake = std::min(mu_brake, plan->points[k].mu_road);
+            gone += plan->points[k].ds_m;
+        }
+    }
     double max_brake = def.assists.abs ? 1.0
-                                       : std::min(1.0, def.tyres.peak_mu * mu_here * kGravity * 0.95 /
+                                       : std::min(1.0, def.tyres.peak_mu * mu_brake * kGravity * 0.95 /
                                                            std::max(1.0, course->car.brake_decel_mps2));
     // Braking for a car ahead (not for the plan's corners, whose braking the
     // plan already keeps inside the friction circle): in a corner the turn
@@ -715,8 +731,23 @@ DriverInput RaceDriver::Impl::drive(const World& world, VehicleId self) {
         const double left_over = std::sqrt(std::max(0.0, a_grip * a_grip - a_lat * a_lat));
         max_brake = std::min(max_brake, std::max(kMinBrakeInTurn, left_over / std::max(1.0, course->car.brake_decel_mps2)));
     }
+    // Without ABS, in a turn the turn's share of the grip first, the
+    // pedal what is left (braking on ice into the hairpin at the straight's
+    // limit locked all four wheels, and a locked wheel does not steer).
+    if (!def.assists.abs) {
+        const double a_grip = def.tyres.peak_mu * mu_here * kGravity;
+        const double a_lat = std::min(a_grip, v * std::fabs(s.yaw_rate));
+        const double left_over = std::sqrt(std::max(0.0, a_grip * a_grip - a_lat * a_lat));
+        max_brake = std::min(max_brake, std::max(0.25 * max_brake, 0.95 * left_over / std::max(1.0, course->car.brake_decel_mps2)));
+    }
     if (err < -0.2) {
         in.brake = std::clamp(pedal_ff + 0.4 * (-err - 0.2), 0.0, max_brake);
+        // A wheel locked all the same (it slides, so it grips less than the
+        // pedal that locked it): off the brake until it turns again, as a
+        // driver without ABS pumps the pedal.
+        if (!def.assists.abs)
+            for (const TyreState& ty : s.tyres)
+                if (ty.slip_ratio < -kLockedSlip && ty.slip_speed_mps > kSpinSlipSpeed) in.brake = 0.0;
     } else {
         // Where the plan accelerates, full throttle; near a steady speed, enough to hold it.
         const double accelerating = v_next > v_target + 0.2 ? 0.2 : 0.0;
@@ -744,9 +775,17 @@ DriverInput RaceDriver::Impl::drive(const World& world, VehicleId self) {
     if (!def.assists.traction_control) {
         const PlanCar& car = course->car;
         const double pull = driveForce(car, std::max(0.0, v_fwd));
+        // The ground's resistance under it, per unit weight.
+        double rolling = 0.0, sinking = 0.0;
+        for (const TyreState& t : s.tyres)
+            if (t.surface) {
+                rolling = std::max(rolling, t.surface->rolling_resistance);
+                sinking = std::max(sinking, t.surface->sink_drag_per_mps * std::fabs(v_fwd));
+            }
+        const double weight = car.mass_kg * kGravity;
         // Past its share of the grip a driven wheel spins (soft ground's
         // resistance does not hold it back: it only holds the car).
-        const double grip = def.tyres.peak_mu * mu_here * car.driven_share * kGravity * car.mass_kg;
+        const double grip = def.tyres.peak_mu * mu_here * car.driven_share * weight;
         if (pull > 0.0) traction_cap = std::clamp(1.1 * grip / pull, 0.1, 1.0);
         // A wheel that spins regrips only well below its grip: back off
         // hard, then feed the throttle in again. Slow (pulling away, stuck
@@ -762,6 +801,11 @@ DriverInput RaceDriver::Impl::drive(const World& world, VehicleId self) {
             m.throttle_limit = std::min(ceiling, m.throttle_limit + (m.throttle_limit < 0.8 * traction_cap ? 0.6 : kFeelRate) * dt);
         if (slow && !m.was_slow) m.throttle_limit = std::min(m.throttle_limit, 0.8 * traction_cap);
         m.was_slow = slow;
+        // Never less than what the ground under it holds the whole car
+        // back with (rolling resistance is a torque on the wheels since
+        // physics v4: a cap below it left a car standing in powder for 351 s).
+        const double floor = pull > 0.0 ? std::min(1.0, kResistanceMargin * (rolling + sinking) * weight / pull) : 0.0;
+        m.throttle_limit = std::max(m.throttle_limit, floor);
         in.throttle = std::min(in.throttle, m.throttle_limit);
     }
     in.steer = steer_fwd;
