@@ -9,6 +9,7 @@ add_executable(world_tests
   world/level_world_test.cpp
   world/low_speed_test.cpp
   world/neutral_statics_test.cpp
+  world/proving_ground_test.cpp
   world/robustness_test.cpp
   world/straight_line_test.cpp
   world/race_physics_test.cpp
