@@ -625,63 +625,27 @@ TEST(StateBytes, EveryFieldIsListedByAName) {
     EXPECT_THROW(World::stateBytesFields(damaged.data(), damaged.size()), std::invalid_argument);
 }
 
-TEST(StateBytes, VersionThreeBytesAreStillRead) {
-    // tests/replay/data/events_world_v3.bin: this EventsWorld (neutral
-    // saves) after 60 ticks as main's version-3 writer saved it (the tree
-    // before main's version 4 and issue 34's tyres as version 5).
-    std::ifstream f(std::string(TRACTION_REPLAY_DATA_DIR) + "/events_world_v3.bin", std::ios::binary);
-    const std::vector<std::uint8_t> v3((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
-    ASSERT_EQ(v3.size(), 7024u);
-    ASSERT_EQ(v3[8], 3u);
-    EventsWorld b(neutral());
-    b.w.restoreStateBytes(v3.data(), v3.size());
-    EXPECT_EQ(b.w.tick(), 60u);
-    // Where the cars were (printed by the writer), in the trigger added in
-    // code, their tyres undeflected; version 3's filters and user data kept.
-    const Vec2 at[4] = {{71.8596344, 7.75629663}, {71.8704605, 15.8459444}, {57.8206329, 8.36660671}, {57.8765945, 15.8460197}};
-    for (std::size_t i = 0; i < 4; ++i) {
-        const VehicleState& s = b.w.state(b.ids[i]);
-        EXPECT_NEAR(s.position.x, at[i].x, 1e-6) << i;
-        EXPECT_NEAR(s.position.y, at[i].y, 1e-6) << i;
-        EXPECT_TRUE(b.w.inTrigger(b.ids[i], 0)) << i;
-        for (const TyreState& t : s.tyres) EXPECT_EQ(t.deflection_m, Vec2{});
-    }
-    EXPECT_EQ(b.w.collisionFilter({BodyKind::Vehicle, b.ids[1]}), (CollisionFilter{kCategoryVehicle, kMaskAll & ~kCategoryVehicle}));
-    EXPECT_EQ(b.w.userData({BodyKind::Vehicle, b.ids[2]}), 0x1234567890abcdefull);
-    EXPECT_EQ(b.w.triggers().size(), 1u);
-    // Saved again they are version 5, and go on as the version 3 restore does.
-    const std::vector<std::uint8_t> v5 = b.w.saveStateBytes();
-    EXPECT_EQ(v5[8], 5u);
-    auto named = [](const std::vector<std::uint8_t>& bytes, const std::string& name) {
-        for (const World::StateBytesField& x : World::stateBytesFields(bytes.data(), bytes.size()))
-            if (x.name == name) return true;
-        return false;
-    };
-    EXPECT_TRUE(named(v5, "car 4.tyre rear_right.deflection_m.x"));
-    EXPECT_FALSE(named(v3, "car 4.tyre rear_right.deflection_m.x"));
-    EXPECT_TRUE(named(v3, "car 4.user data"));
-    EventsWorld c(neutral());
-    c.w.restoreStateBytes(v5.data(), v5.size());
-    const std::vector<std::uint64_t> once = b.run(60, 120);
-    EXPECT_EQ(c.run(60, 120), once);
-    for (std::size_t i = 0; i < 4; ++i) EXPECT_GT((b.w.state(b.ids[i]).position - at[i]).length(), 0.5) << i;
+namespace {
+
+bool namesField(const std::vector<std::uint8_t>& bytes, const std::string& name) {
+    for (const World::StateBytesField& x : World::stateBytesFields(bytes.data(), bytes.size()))
+        if (x.name == name) return true;
+    return false;
 }
 
-TEST(StateBytes, VersionFourBytesAreStillRead) {
-    // tests/replay/data/events_world_v4.bin: this EventsWorld (neutral
-    // saves) after 60 ticks as main's version-4 writer saved it (main at
-    // c48d8fe, with issue 31's flights and before issue 34's tyres joined
-    // the cars' extras as version 5).
-    std::ifstream f(std::string(TRACTION_REPLAY_DATA_DIR) + "/events_world_v4.bin", std::ios::binary);
-    const std::vector<std::uint8_t> v4((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
-    ASSERT_EQ(v4.size(), 7247u);
-    ASSERT_EQ(v4[8], 4u);
+/// An EventsWorld (neutral saves) after 60 ticks as an older writer saved it
+/// in tests/replay/data/`file` (`size` bytes, format `version`): restored
+/// where the cars were (printed by the writer), in the trigger added in code,
+/// their tyres undeflected, version 3's filters and user data kept; saved
+/// again as version 5, which goes on as the old bytes' restore does.
+void expectOlderEventsWorldBytesRead(const char* file, std::size_t size, std::uint8_t version) {
+    std::ifstream f(std::string(TRACTION_REPLAY_DATA_DIR) + "/" + file, std::ios::binary);
+    const std::vector<std::uint8_t> old((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+    ASSERT_EQ(old.size(), size);
+    ASSERT_EQ(old[8], version);
     EventsWorld b(neutral());
-    b.w.restoreStateBytes(v4.data(), v4.size());
+    b.w.restoreStateBytes(old.data(), old.size());
     EXPECT_EQ(b.w.tick(), 60u);
-    // Where the cars were (printed by the writer), in the trigger added in
-    // code, their tyres undeflected; version 3's filters and user data kept,
-    // version 4's flights read (every car on the ground here).
     const Vec2 at[4] = {{71.8596344, 7.75629663}, {71.8704605, 15.8459444}, {57.8206329, 8.36660671}, {57.8765945, 15.8460197}};
     for (std::size_t i = 0; i < 4; ++i) {
         const VehicleState& s = b.w.state(b.ids[i]);
@@ -694,21 +658,29 @@ TEST(StateBytes, VersionFourBytesAreStillRead) {
     EXPECT_EQ(b.w.collisionFilter({BodyKind::Vehicle, b.ids[1]}), (CollisionFilter{kCategoryVehicle, kMaskAll & ~kCategoryVehicle}));
     EXPECT_EQ(b.w.userData({BodyKind::Vehicle, b.ids[2]}), 0x1234567890abcdefull);
     EXPECT_EQ(b.w.triggers().size(), 1u);
-    // Saved again they are version 5, and go on as the version 4 restore does.
     const std::vector<std::uint8_t> v5 = b.w.saveStateBytes();
     EXPECT_EQ(v5[8], 5u);
-    auto named = [](const std::vector<std::uint8_t>& bytes, const std::string& name) {
-        for (const World::StateBytesField& x : World::stateBytesFields(bytes.data(), bytes.size()))
-            if (x.name == name) return true;
-        return false;
-    };
-    EXPECT_TRUE(named(v5, "car 4.tyre rear_right.deflection_m.x"));
-    EXPECT_FALSE(named(v4, "car 4.tyre rear_right.deflection_m.x"));
-    EXPECT_TRUE(named(v4, "car 4.user data"));
-    EXPECT_TRUE(named(v4, "car 4.airborne"));
+    EXPECT_TRUE(namesField(v5, "car 4.tyre rear_right.deflection_m.x"));
+    EXPECT_FALSE(namesField(old, "car 4.tyre rear_right.deflection_m.x"));
+    EXPECT_TRUE(namesField(old, "car 4.user data"));
+    EXPECT_EQ(namesField(old, "car 4.airborne"), version >= 4);  // version 4's flights
     EventsWorld c(neutral());
     c.w.restoreStateBytes(v5.data(), v5.size());
     const std::vector<std::uint64_t> once = b.run(60, 120);
     EXPECT_EQ(c.run(60, 120), once);
     for (std::size_t i = 0; i < 4; ++i) EXPECT_GT((b.w.state(b.ids[i]).position - at[i]).length(), 0.5) << i;
+}
+
+}  // namespace
+
+TEST(StateBytes, VersionThreeBytesAreStillRead) {
+    // Main's version-3 writer (before main's version 4 and issue 34's tyres
+    // as version 5): no flights, every car on the ground.
+    expectOlderEventsWorldBytesRead("events_world_v3.bin", 7024, 3);
+}
+
+TEST(StateBytes, VersionFourBytesAreStillRead) {
+    // Main's version-4 writer at c48d8fe (issue 31's flights, before issue
+    // 34's tyres joined the cars' extras as version 5).
+    expectOlderEventsWorldBytesRead("events_world_v4.bin", 7247, 4);
 }
