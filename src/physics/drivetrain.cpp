@@ -134,6 +134,43 @@ void selectGear(const DrivetrainParams& p, DrivetrainState& s, const DrivetrainI
 
 }  // namespace
 
+CoupledTorque coupledTorque(const DrivetrainParams& p, int gear, double throttle, double near_spin) {
+    CoupledTorque c;
+    c.ratio = overallRatio(p, gear);
+    c.rpm_per_spin = rpmFromWheelSpeed(1.0, c.ratio, 1.0);
+    c.throttle = std::clamp(throttle, 0.0, 1.0);
+    c.limit_rpm = revLimit(p, gear);
+    c.efficiency = p.efficiency;
+    c.brake_per_rpm = p.engine_brake_nm / p.redline_rpm;
+    // The curve's straight piece around this engine speed (flat outside
+    // its points, as torqueAt).
+    const std::vector<TorquePoint>& pts = *p.torque_curve;
+    const double rpm = std::max(0.0, near_spin * c.rpm_per_spin);
+    c.curve_nm = torqueAt(pts, rpm);
+    if (pts.size() >= 2 && rpm > pts.front().rpm && rpm < pts.back().rpm) {
+        std::size_t k = 1;
+        while (pts[k].rpm <= rpm) ++k;
+        c.curve_slope = (pts[k].torque_nm - pts[k - 1].torque_nm) / (pts[k].rpm - pts[k - 1].rpm);
+        c.curve_nm = pts[k - 1].torque_nm - c.curve_slope * pts[k - 1].rpm;
+    }
+    return c;
+}
+
+double CoupledTorque::at(double spin) const {
+    if (ratio == 0.0) return 0.0;
+    const double rpm = std::max(0.0, spin * rpm_per_spin);
+    double torque = 0.0;
+    if (throttle > 0.0) torque = (curve_nm + curve_slope * rpm) * throttle * limiterFactor(rpm, limit_rpm);
+    // Closed throttle (or past the limiter's band): engine braking. The
+    // driveline's losses take from the drive and add to the braking.
+    torque = torque > 0.0 ? torque * efficiency : -brake_per_rpm * rpm / efficiency;
+    return torque * ratio;
+}
+
+double coupledWheelTorque(const DrivetrainParams& p, int gear, double throttle, double spin) {
+    return coupledTorque(p, gear, throttle, spin).at(spin);
+}
+
 DrivetrainOutput stepDrivetrain(const DrivetrainParams& p, DrivetrainState& s,
                                 const DrivetrainInput& in) {
     selectGear(p, s, in);
@@ -170,15 +207,13 @@ DrivetrainOutput stepDrivetrain(const DrivetrainParams& p, DrivetrainState& s,
         s.rpm = tied;
         if (throttle > 0.0) {
             const double limit = revLimit(p, s.gear);
-            const double f = limiterFactor(s.rpm, limit);
-            s.limited = f < 1.0;
-            engine_torque = torqueAt(*p.torque_curve, s.rpm) * throttle * f;
+            s.limited = limiterFactor(s.rpm, limit) < 1.0;
             // Halfway into the band: the soft limiter's torque there is half.
             out.limit_spin_rad_s = wheelSpeedFromRpm(limit * (1.0 + 0.5 * kLimiterBand), ratio, 1.0);
         }
-        // Closed throttle (or past the limiter's band): engine braking.
-        if (engine_torque <= 0.0) engine_torque = -p.engine_brake_nm * s.rpm / p.redline_rpm;
         out.reflected_inertia_kgm2 = p.engine_inertia_kgm2 * ratio * ratio;
+        out.wheel_torque_nm = coupledWheelTorque(p, s.gear, throttle, in.driven_spin_rad_s);
+        return out;
     } else {
         // Clutch slipping (launch): the engine runs at its launch speed and
         // passes its torque until the wheels reach it through the gear.

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <random>
 #include <set>
 #include <string>
@@ -187,10 +189,11 @@ namespace {
 /// A city race for the bytes: four cars (two definitions) on the spawns,
 /// a wall and a box added in code, rain on the cobbles, an impulse.
 struct CityRace {
-    std::shared_ptr<const LevelDef> level = std::make_shared<const LevelDef>(loadLevel("city"));
+    std::shared_ptr<const LevelDef> level;
     World w;
     std::vector<VehicleId> ids;
-    explicit CityRace(WorldConfig c = neutral()) : w(level, c) {
+    explicit CityRace(WorldConfig c = neutral(), const std::string& level_name = "city")
+        : level(std::make_shared<const LevelDef>(loadLevel(level_name))), w(level, c) {
         auto buggy = std::make_shared<const VehicleDef>(loadVehicle("buggy"));
         auto boxster = std::make_shared<const VehicleDef>(loadVehicle("boxster_s"));
         for (int i = 0; i < 4; ++i) ids.push_back(w.addVehicle(i % 2 ? boxster : buggy, w.spawnPose(i)));
@@ -335,7 +338,7 @@ TEST(StateBytes, AnExtensionTravelsUnderTheChecksumAndComesBack) {
     a.run(0, 50);
     const std::vector<std::uint8_t> ext{1, 2, 3, 0, 255, 7};
     const std::vector<std::uint8_t> with = a.w.saveStateBytes(ext), without = a.w.saveStateBytes();
-    EXPECT_EQ(with[8], 4);  // version 4
+    EXPECT_EQ(with[8], 5);  // version 5
     EXPECT_EQ(with.size(), without.size() + ext.size());
     EXPECT_EQ(World::stateBytesExtension(with.data(), with.size()), ext);
     EXPECT_TRUE(World::stateBytesExtension(without.data(), without.size()).empty());
@@ -353,13 +356,13 @@ TEST(StateBytes, AnExtensionTravelsUnderTheChecksumAndComesBack) {
     EXPECT_THROW(a.w.saveStateBytes(nullptr, 3), std::invalid_argument);
 }
 
-/// The bytes of version 3's section of issue 31 (docs/state-format.md:
-/// trigger words, each car's filter, user data and trigger bits, the
-/// additions' filters, the triggers added, the ends, hits and trigger
+/// The bytes of version 3's section of issue 31 with version 5's tyres
+/// (docs/state-format.md: trigger words, each car's filter, user data,
+/// trigger bits and tyres' deflections and torques, the additions' filters, the triggers added, the ends, hits and trigger
 /// events) for a World with no trigger added in code.
 std::size_t eventsSectionSize(const World& w) {
     const std::size_t words = (w.triggers().size() + 63) / 64;
-    return 8 + 8 + w.vehicles().size() * (4 + 8 + 8 * words) + 8 + 4 * w.addedStatics().size() + 8 +
+    return 8 + 8 + w.vehicles().size() * (4 + 8 + 8 * words + 4 * 4 * 8) + 8 + 4 * w.addedStatics().size() + 8 +
            8 + 18 * w.contactEnds().size() + 8 + 66 * w.contactHits().size() + 8 + 17 * w.triggerEvents().size();
 }
 
@@ -367,48 +370,40 @@ std::size_t eventsSectionSize(const World& w) {
 /// height, vertical speed, ramp region i32, landing load, landing time left).
 std::size_t flightsSectionSize(const World& w) { return 8 + w.vehicles().size() * (1 + 8 + 8 + 4 + 8 + 8); }
 
-/// `bytes` (with an empty extension) as the version before it wrote them:
-/// its section cut out before the extension's u64 length, the header redone.
-std::vector<std::uint8_t> olderVersion(std::vector<std::uint8_t> bytes, std::size_t section, std::uint32_t version) {
-    bytes.erase(bytes.end() - 8 - static_cast<std::ptrdiff_t>(section), bytes.end() - 8);
-    putLE(bytes.data() + 8, version, 4);
-    putLE(bytes.data() + 16, bytes.size() - 32, 8);
-    putLE(bytes.data() + 24, specChecksum(bytes.data() + 32, bytes.size() - 32), 8);
-    return bytes;
-}
-
-TEST(StateBytes, VersionThreeBytesAreStillRead) {
-    // Version 3 is version 4 without the flights (a level without ramps:
-    // every car on the ground, as version 3 bytes restore them).
-    CityRace a;
-    a.run(0, 50);
-    const std::vector<std::uint8_t> v3 = olderVersion(a.w.saveStateBytes(), flightsSectionSize(a.w), 3);
-    CityRace b;
-    b.w.restoreStateBytes(v3.data(), v3.size());
-    EXPECT_EQ(b.w.stateHash(), a.w.stateHash());
-    EXPECT_EQ(b.run(50, 80), a.run(50, 80));
-}
-
 TEST(StateBytes, VersionTwoBytesAreStillRead) {
-    // Version 2 is version 3 without its section of issue 31 and the
-    // extension's field (its u64 length, the last 8 bytes of bytes with an
-    // empty one).
-    CityRace a;
-    a.run(0, 50);
-    std::vector<std::uint8_t> v2 = olderVersion(a.w.saveStateBytes(), flightsSectionSize(a.w), 3);
-    v2.resize(v2.size() - 8 - eventsSectionSize(a.w));
-    putLE(v2.data() + 8, 2, 4);
-    putLE(v2.data() + 16, v2.size() - 32, 8);
-    putLE(v2.data() + 24, specChecksum(v2.data() + 32, v2.size() - 32), 8);
-    CityRace b;
+    // tests/replay/data/city_race_v2.bin: this CityRace after 50 ticks as
+    // the last version-2 writer saved it (the tree before issue 34, which
+    // replaced the tyres' flags and slips with deflections in version 5).
+    // The city as it was then (city_v2_writer.json: a colour of the city's
+    // has changed since, and the bytes name their level by its content).
+    const std::string city = std::string(TRACTION_REPLAY_DATA_DIR) + "/city_v2_writer.json";
+    std::ifstream f(std::string(TRACTION_REPLAY_DATA_DIR) + "/city_race_v2.bin", std::ios::binary);
+    const std::vector<std::uint8_t> v2((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+    ASSERT_EQ(v2.size(), 8961u);
+    ASSERT_EQ(v2[8], 2u);
+    CityRace b(neutral(), city);
     b.w.restoreStateBytes(v2.data(), v2.size());
     EXPECT_TRUE(World::stateBytesExtension(v2.data(), v2.size()).empty());
-    EXPECT_EQ(b.run(50, 80), a.run(50, 80));
-    // Version 1 and 5 are refused by name.
-    for (std::uint64_t v : {1u, 5u}) {
+    EXPECT_EQ(b.w.tick(), 50u);
+    // Where the cars were (printed by the writer), their tyres undeflected.
+    const Vec2 at[4] = {{71.166985, 7.939667}, {71.646759, 15.700350}, {57.167999, 7.872156}, {57.704563, 16.045237}};
+    for (std::size_t i = 0; i < 4; ++i) {
+        const VehicleState& s = b.w.state(b.ids[i]);
+        EXPECT_NEAR(s.position.x, at[i].x, 1e-5) << i;
+        EXPECT_NEAR(s.position.y, at[i].y, 1e-5) << i;
+        for (const TyreState& t : s.tyres) EXPECT_EQ(t.deflection_m, Vec2{});
+    }
+    // They drive on from there, the same from every restore of those bytes.
+    const std::vector<std::uint64_t> once = b.run(50, 80);
+    CityRace c(neutral(), city);
+    c.w.restoreStateBytes(v2.data(), v2.size());
+    EXPECT_EQ(c.run(50, 80), once);
+    for (std::size_t i = 0; i < 4; ++i) EXPECT_GT((c.w.state(c.ids[i]).position - at[i]).length(), 0.5) << i;
+    // Version 1 and 6 are refused by name.
+    for (std::uint64_t v : {1u, 6u}) {
         auto other = v2;
         putLE(other.data() + 8, v, 4);
-        EXPECT_NE(refusal(b.w, other).find("version " + std::to_string(v) + ", this build reads versions 2 to 4"),
+        EXPECT_NE(refusal(b.w, other).find("version " + std::to_string(v) + ", this build reads versions 2 to 5"),
                   std::string::npos)
             << refusal(b.w, other);
     }
@@ -547,7 +542,9 @@ TEST(StateBytes, ABadFilterOrTriggerBehindARightChecksumIsRefusedByName) {
     a.run(0, 30);
     std::vector<std::uint8_t> good = a.w.saveStateBytes();
     // The section's last lists are empty or not; its first field is at a
-    // known place from the end: the trigger words, then the cars' extras.
+    // known place from the end: the trigger words, then the cars' extras
+    // (a car's: filter, user data, trigger bits, four tyres' deflection and
+    // torques).
     // The trigger added: its name (8 + 5), its kind (1), no points (8), a
     // centre, radius, size and angle (16 + 8 + 16 + 8).
     const std::size_t section =
@@ -560,7 +557,7 @@ TEST(StateBytes, ABadFilterOrTriggerBehindARightChecksumIsRefusedByName) {
     putLE(words.data() + section, 99, 8);
     EXPECT_NE(refusal(a.w, remade(words)).find("trigger words 99"), std::string::npos) << refusal(a.w, remade(words));
     auto category = good;
-    putLE(category.data() + section + 16 + (4 + 8 + 8), 0, 2);  // car 1's filter: category 0
+    putLE(category.data() + section + 16 + (4 + 8 + 8 + 4 * 4 * 8), 0, 2);  // car 1's filter: category 0
     EXPECT_NE(refusal(a.w, remade(category)).find("car 1: a collision category of 0"), std::string::npos)
         << refusal(a.w, remade(category));
     auto bit = good;
@@ -609,7 +606,7 @@ TEST(StateBytes, EveryFieldIsListedByAName) {
     for (const World::StateBytesField& f : fields) EXPECT_TRUE(names.insert(f.name).second) << "twice: " << f.name;
     ASSERT_FALSE(fields.empty());
     EXPECT_EQ(fields.front().name, "version");
-    EXPECT_EQ(fields.front().value, "4");
+    EXPECT_EQ(fields.front().value, "5");
     auto value = [&](const std::string& name) {
         for (const World::StateBytesField& f : fields)
             if (f.name == name) return f.value;
@@ -626,4 +623,64 @@ TEST(StateBytes, EveryFieldIsListedByAName) {
     auto damaged = bytes;
     damaged[damaged.size() - 50] ^= 1;
     EXPECT_THROW(World::stateBytesFields(damaged.data(), damaged.size()), std::invalid_argument);
+}
+
+namespace {
+
+bool namesField(const std::vector<std::uint8_t>& bytes, const std::string& name) {
+    for (const World::StateBytesField& x : World::stateBytesFields(bytes.data(), bytes.size()))
+        if (x.name == name) return true;
+    return false;
+}
+
+/// An EventsWorld (neutral saves) after 60 ticks as an older writer saved it
+/// in tests/replay/data/`file` (`size` bytes, format `version`): restored
+/// where the cars were (printed by the writer), in the trigger added in code,
+/// their tyres undeflected, version 3's filters and user data kept; saved
+/// again as version 5, which goes on as the old bytes' restore does.
+void expectOlderEventsWorldBytesRead(const char* file, std::size_t size, std::uint8_t version) {
+    std::ifstream f(std::string(TRACTION_REPLAY_DATA_DIR) + "/" + file, std::ios::binary);
+    const std::vector<std::uint8_t> old((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+    ASSERT_EQ(old.size(), size);
+    ASSERT_EQ(old[8], version);
+    EventsWorld b(neutral());
+    b.w.restoreStateBytes(old.data(), old.size());
+    EXPECT_EQ(b.w.tick(), 60u);
+    const Vec2 at[4] = {{71.8596344, 7.75629663}, {71.8704605, 15.8459444}, {57.8206329, 8.36660671}, {57.8765945, 15.8460197}};
+    for (std::size_t i = 0; i < 4; ++i) {
+        const VehicleState& s = b.w.state(b.ids[i]);
+        EXPECT_NEAR(s.position.x, at[i].x, 1e-6) << i;
+        EXPECT_NEAR(s.position.y, at[i].y, 1e-6) << i;
+        EXPECT_TRUE(b.w.inTrigger(b.ids[i], 0)) << i;
+        for (const TyreState& t : s.tyres) EXPECT_EQ(t.deflection_m, Vec2{});
+        EXPECT_FALSE(s.airborne) << i;
+    }
+    EXPECT_EQ(b.w.collisionFilter({BodyKind::Vehicle, b.ids[1]}), (CollisionFilter{kCategoryVehicle, kMaskAll & ~kCategoryVehicle}));
+    EXPECT_EQ(b.w.userData({BodyKind::Vehicle, b.ids[2]}), 0x1234567890abcdefull);
+    EXPECT_EQ(b.w.triggers().size(), 1u);
+    const std::vector<std::uint8_t> v5 = b.w.saveStateBytes();
+    EXPECT_EQ(v5[8], 5u);
+    EXPECT_TRUE(namesField(v5, "car 4.tyre rear_right.deflection_m.x"));
+    EXPECT_FALSE(namesField(old, "car 4.tyre rear_right.deflection_m.x"));
+    EXPECT_TRUE(namesField(old, "car 4.user data"));
+    EXPECT_EQ(namesField(old, "car 4.airborne"), version >= 4);  // version 4's flights
+    EventsWorld c(neutral());
+    c.w.restoreStateBytes(v5.data(), v5.size());
+    const std::vector<std::uint64_t> once = b.run(60, 120);
+    EXPECT_EQ(c.run(60, 120), once);
+    for (std::size_t i = 0; i < 4; ++i) EXPECT_GT((b.w.state(b.ids[i]).position - at[i]).length(), 0.5) << i;
+}
+
+}  // namespace
+
+TEST(StateBytes, VersionThreeBytesAreStillRead) {
+    // Main's version-3 writer (before main's version 4 and issue 34's tyres
+    // as version 5): no flights, every car on the ground.
+    expectOlderEventsWorldBytesRead("events_world_v3.bin", 7024, 3);
+}
+
+TEST(StateBytes, VersionFourBytesAreStillRead) {
+    // Main's version-4 writer at c48d8fe (issue 31's flights, before issue
+    // 34's tyres joined the cars' extras as version 5).
+    expectOlderEventsWorldBytesRead("events_world_v4.bin", 7247, 4);
 }
