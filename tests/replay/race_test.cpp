@@ -156,40 +156,50 @@ INSTANTIATE_TEST_SUITE_P(Levels, SkillPass,
                          ::testing::Values("city", "offroad", "mud_band", "twisty"));
 
 // The race: 8 cars on a reverse grid of skills 0..1 (the slowest on
-// the first spawn), 4 laps. Every car home; at least 6 of the 28 pairs of
-// cars in another order at the finish than at the end of lap 1; the
-// Spearman correlation of skill with finishing place -0.5 or less (the
-// faster cars come through the field).
+// the first spawn), 4 laps, three seeds (one race is one draw of the
+// drivers' mistakes and wander). Every car home; in each race at least 6 of
+// the 28 pairs of cars in another order at the finish than at the end of
+// lap 1; the Spearman correlation of skill with finishing place -0.5 or
+// less on the mean of the three (the faster cars come through the field).
 class ReverseGrid : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(ReverseGrid, TheFasterCarsComeThroughTheField) {
-    RaceConfig cfg;
-    cfg.cars = 8;
-    cfg.laps = 4;
-    for (int k = 0; k < 8; ++k) cfg.skills.push_back(k / 7.0);
     auto level = std::make_shared<const LevelDef>(loadLevel(GetParam()));
-    const RaceResult r = runRace(GetParam(), level, "buggy", setup().vehicle, cfg, computeCourse(*level, *setup().vehicle));
-    ASSERT_TRUE(r.all_finished()) << raceTable(r);
-    ASSERT_FALSE(r.lap_chart.empty());
-    const std::vector<int>& lap1 = r.lap_chart[0];
-    ASSERT_EQ(lap1.size(), 8u);
-    auto place = [](const std::vector<int>& order, int car) {
-        return static_cast<int>(std::find(order.begin(), order.end(), car) - order.begin());
-    };
-    const std::vector<int>& finish = r.order;  // (car indices, as the lap chart's)
-    int changed = 0;
-    for (std::size_t a = 0; a < 8; ++a)
-        for (std::size_t b = a + 1; b < 8; ++b)
-            changed += (place(lap1, lap1[a]) < place(lap1, lap1[b])) != (place(finish, lap1[a]) < place(finish, lap1[b]));
-    // Skill rises with the grid place here, so its rank is the car's index (from 0).
-    double d2 = 0.0;
-    for (const RaceCarResult& c : r.cars) {
-        const double dr = static_cast<double>(c.car) - static_cast<double>(c.position - 1);
-        d2 += dr * dr;
+    const auto course = computeCourse(*level, *setup().vehicle);
+    double rho_sum = 0.0;
+    std::string tables;
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+        RaceConfig cfg;
+        cfg.cars = 8;
+        cfg.laps = 4;
+        cfg.seed = seed;
+        for (int k = 0; k < 8; ++k) cfg.skills.push_back(k / 7.0);
+        const RaceResult r = runRace(GetParam(), level, "buggy", setup().vehicle, cfg, course);
+        ASSERT_TRUE(r.all_finished()) << raceTable(r);
+        ASSERT_FALSE(r.lap_chart.empty());
+        const std::vector<int>& lap1 = r.lap_chart[0];
+        ASSERT_EQ(lap1.size(), 8u);
+        auto place = [](const std::vector<int>& order, int car) {
+            return static_cast<int>(std::find(order.begin(), order.end(), car) - order.begin());
+        };
+        const std::vector<int>& finish = r.order;  // (car indices, as the lap chart's)
+        int changed = 0;
+        for (std::size_t a = 0; a < 8; ++a)
+            for (std::size_t b = a + 1; b < 8; ++b)
+                changed += (place(lap1, lap1[a]) < place(lap1, lap1[b])) != (place(finish, lap1[a]) < place(finish, lap1[b]));
+        // Skill rises with the grid place here, so its rank is the car's index (from 0).
+        double d2 = 0.0;
+        for (const RaceCarResult& c : r.cars) {
+            const double dr = static_cast<double>(c.car) - static_cast<double>(c.position - 1);
+            d2 += dr * dr;
+        }
+        const double rho = 1.0 - 6.0 * d2 / (8.0 * 63.0);
+        rho_sum += rho;
+        tables += "seed " + std::to_string(seed) + ": pairs changed " + std::to_string(changed) + ", Spearman " +
+                  std::to_string(rho) + "\n" + raceTable(r);
+        EXPECT_GE(changed, 6) << "seed " << seed << "\n" << raceTable(r);
     }
-    const double rho = 1.0 - 6.0 * d2 / (8.0 * 63.0);
-    EXPECT_GE(changed, 6) << "pairs changed " << changed << "\n" << raceTable(r);
-    EXPECT_LE(rho, -0.5) << "Spearman " << rho << "\n" << raceTable(r);
+    EXPECT_LE(rho_sum / 3.0, -0.5) << tables;
 }
 
 INSTANTIATE_TEST_SUITE_P(Levels, ReverseGrid, ::testing::Values("city", "offroad"));
