@@ -83,6 +83,7 @@ traction_layer_library(world
   world/input_tape.cpp
   world/level_bodies.cpp
   world/state_bytes.cpp
+  world/static_pairing.cpp
   world/static_pieces.cpp
   world/state_hash.cpp
   world/vehicle_runtime.cpp

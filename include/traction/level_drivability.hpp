@@ -30,7 +30,12 @@ constexpr double kCarPassage = 2.0;
 ///    obstacle (a car can go round it) in a level that has walls;
 ///  - a spawn or a checkpoint that cannot be reached from spawn 0 without
 ///    crossing a wall (a flood fill on a grid of at most ~2 million cells, walls
-///    and static obstacles widened to close gaps narrower than kCarPassage).
+///    and static obstacles widened to close gaps narrower than kCarPassage);
+///  - walls or static obstacles that are copies of one before them (the same
+///    points or shape, filter, friction, restitution and height: the World
+///    makes their shape once), the first five named, the rest counted;
+///  - a pile: a static shape whose box (a wall's segment's, one by one)
+///    overlaps more than 64 others' (copies left out), the worst one named.
 std::vector<LevelWarning> drivabilityWarnings(const LevelDef& level);
 
 }  // namespace traction

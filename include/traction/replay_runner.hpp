@@ -118,8 +118,9 @@ public:
     /// Goes on from state bytes (World::saveStateBytes of a playback of this
     /// replay, in this process or another): the World restored from them,
     /// the tapes and events at its tick. Throws what restoreStateBytes
-    /// throws (the playback unchanged), or std::invalid_argument for bytes
-    /// past the replay's end.
+    /// throws, or std::invalid_argument for bytes past the replay's end or
+    /// of another run (their cars, their ids or definitions, are not the
+    /// replay's at their tick), the playback unchanged.
     void resumeFromBytes(const std::uint8_t* data, std::size_t size);
 
     /// Ticks between keyframes (default 300: 5 s at 60 Hz); 0: none.

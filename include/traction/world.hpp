@@ -444,6 +444,12 @@ public:
     /// those the filter reports.
     std::vector<BodyRef> bodiesIn(const Aabb& box, const QueryFilter& filter = {}) const;
     std::vector<BodyRef> bodiesNear(Vec2 center, double radius_m, const QueryFilter& filter = {}) const;
+    /// The walls, obstacles, props and other vehicles a vehicle's body
+    /// overlaps or touches now (Box2D's shapes, their 1 cm skin included),
+    /// those it collides with only, in BodyKind then id order: a car put
+    /// where it does not fit (a replay refuses it, docs/replay-format.md).
+    /// Throws std::out_of_range for an id not in the World.
+    std::vector<BodyRef> overlapsOf(VehicleId id) const;
     /// The surface and slope at any point (the World's ground, with setSurface's changes).
     GroundSample surfaceAt(Vec2 point) const;
     /// The values the level's surface `index` grips with now (its index in

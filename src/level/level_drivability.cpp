@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <string>
+#include <vector>
 
 #include "traction/level_driving_line.hpp"
 #include "traction/level_geometry.hpp"
@@ -274,6 +276,131 @@ void reachability(const LevelDef& level, const std::vector<std::pair<Vec2, Vec2>
     }
 }
 
+// Copies and piles of static shapes: each wall segment and static obstacle
+// is a shape of its own in Box2D, and shapes piled on one spot cost the
+// square of their number when the World is built (they are fine to load:
+// the World keeps them from pairing, docs/limits.md). A copy adds nothing;
+// a pile is most likely a generator's or an importer's mistake.
+constexpr std::size_t kPileOverlaps = 64;             // boxes one static shape may overlap before it is a pile
+constexpr std::size_t kPileComparisons = 20'000'000;  // the sweep's budget (~20 ms)
+constexpr std::size_t kCopyWarnings = 5;              // copy groups named one by one
+
+// The key of a wall or static obstacle as the World tells copies apart
+// (src/world/level_bodies.hpp): everything but where it is in the file.
+std::vector<double> commonKey(const CollisionFilter& f, double friction, double restitution, double height_m) {
+    return {static_cast<double>(f.category), static_cast<double>(f.mask), friction, restitution, height_m};
+}
+
+std::vector<double> wallKey(const LevelWall& w) {
+    std::vector<double> k = commonKey(w.filter, w.friction, w.restitution, w.height_m);
+    k.push_back(w.loop ? 1.0 : 0.0);
+    for (const Vec2& p : w.points) k.push_back(p.x), k.push_back(p.y);
+    return k;
+}
+
+std::vector<double> obstacleKey(const LevelObstacle& o) {
+    const LevelShape& s = o.shape;
+    std::vector<double> k = commonKey(obstacleFilter(o), o.friction, o.restitution, o.height_m);
+    k.push_back(-1.0 - static_cast<double>(s.kind));  // never a wall's loop flag
+    if (s.kind == ShapeKind::Polygon)
+        for (const Vec2& p : s.points) k.push_back(p.x), k.push_back(p.y);
+    else if (s.kind == ShapeKind::Circle) k.insert(k.end(), {s.center.x, s.center.y, s.radius});
+    else k.insert(k.end(), {s.center.x, s.center.y, s.size.x, s.size.y, s.angle_deg});
+    return k;
+}
+
+/// The walls, then the static obstacles, each either the first of its kind
+/// or a copy of one before it (the World makes a copy's shape once).
+struct StaticShapes {
+    std::vector<std::string> where;
+    std::vector<bool> copy;
+    std::size_t walls = 0;
+};
+
+StaticShapes staticCopies(const LevelDef& level, std::vector<LevelWarning>& out) {
+    StaticShapes shapes;
+    std::vector<std::vector<double>> keys;
+    for (std::size_t i = 0; i < level.walls.size(); ++i) {
+        keys.push_back(wallKey(level.walls[i]));
+        shapes.where.push_back(at("walls", i));
+    }
+    shapes.walls = keys.size();
+    for (std::size_t i = 0; i < level.obstacles.size(); ++i)
+        if (level.obstacles[i].mass_kg == 0.0) {
+            keys.push_back(obstacleKey(level.obstacles[i]));
+            shapes.where.push_back(at("obstacles", i));
+        }
+    shapes.copy.assign(keys.size(), false);
+    std::vector<std::size_t> order(keys.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return keys[a] < keys[b]; });
+    std::vector<std::pair<std::size_t, std::size_t>> groups;  // (first in file order, copies)
+    for (std::size_t i = 0; i < order.size();) {
+        std::size_t j = i + 1;
+        while (j < order.size() && keys[order[j]] == keys[order[i]]) shapes.copy[order[j++]] = true;
+        if (j - i > 1) groups.emplace_back(order[i], j - i - 1);
+        i = j;
+    }
+    std::sort(groups.begin(), groups.end());
+    std::size_t copies = 0;
+    for (std::size_t g = 0; g < groups.size(); ++g) {
+        copies += groups[g].second;
+        if (g < kCopyWarnings)
+            out.push_back({shapes.where[groups[g].first],
+                           std::to_string(groups[g].second) + (groups[g].second == 1 ? " copy" : " copies") +
+                               " of it follow in the level (the same " +
+                               (groups[g].first < shapes.walls ? "points" : "shape") +
+                               "): a copy stops nothing more, and the World makes its shape once"});
+    }
+    if (groups.size() > kCopyWarnings)
+        out.push_back({"/", std::to_string(groups.size() - kCopyWarnings) +
+                                " more walls or static obstacles have copies (" + std::to_string(copies) +
+                                " copies in all)"});
+    return shapes;
+}
+
+void staticPiles(const LevelDef& level, const StaticShapes& shapes, std::vector<LevelWarning>& out) {
+    // Every static shape's box (a wall's segments one by one, as Box2D has
+    // them; copies left out, as the World leaves them out), swept along x:
+    // how many boxes each overlaps, within a budget.
+    struct Piece {
+        Aabb box;
+        std::size_t shape;  // in StaticShapes' order
+    };
+    std::vector<Piece> pieces;
+    std::size_t s = 0;
+    for (std::size_t i = 0; i < level.walls.size(); ++i, ++s) {
+        if (shapes.copy[s]) continue;
+        const LevelWall& w = level.walls[i];
+        const std::size_t n = w.points.size(), segments = w.loop ? n : n - 1;
+        for (std::size_t k = 0; k < segments && n >= 2; ++k) {
+            Aabb b;
+            b.add(w.points[k]);
+            b.add(w.points[(k + 1) % n]);
+            pieces.push_back({b, s});
+        }
+    }
+    for (std::size_t i = 0; i < level.obstacles.size(); ++i)
+        if (level.obstacles[i].mass_kg == 0.0 && !shapes.copy[s++])
+            pieces.push_back({shapeBounds(level.obstacles[i].shape), s - 1});
+    std::sort(pieces.begin(), pieces.end(), [](const Piece& a, const Piece& b) { return a.box.min.x < b.box.min.x; });
+    std::vector<std::size_t> overlaps(pieces.size(), 0);
+    std::size_t budget = kPileComparisons;
+    for (std::size_t i = 0; i < pieces.size() && budget > 0; ++i)
+        for (std::size_t j = i + 1; j < pieces.size() && pieces[j].box.min.x <= pieces[i].box.max.x && budget > 0;
+             ++j, --budget)
+            if (pieces[i].box.overlaps(pieces[j].box)) ++overlaps[i], ++overlaps[j];
+    std::size_t worst = 0;
+    for (std::size_t i = 1; i < pieces.size(); ++i)
+        if (overlaps[i] > overlaps[worst] || (overlaps[i] == overlaps[worst] && pieces[i].shape < pieces[worst].shape))
+            worst = i;
+    if (!pieces.empty() && overlaps[worst] > kPileOverlaps)
+        out.push_back({shapes.where[pieces[worst].shape],
+                       "its box overlaps " + std::to_string(overlaps[worst]) +
+                           " other static shapes' boxes (a pile on one spot): each is one more contact for a car "
+                           "that drives into them, and Box2D looks through a car's contacts for each new one"});
+}
+
 }  // namespace
 
 std::vector<LevelWarning> drivabilityWarnings(const LevelDef& level) {
@@ -283,6 +410,7 @@ std::vector<LevelWarning> drivabilityWarnings(const LevelDef& level) {
     lineOrder(level, out);
     checkpointSpans(level, segs, out);
     reachability(level, segs, out);
+    staticPiles(level, staticCopies(level, out), out);
     return out;
 }
 

@@ -25,7 +25,7 @@ double bestGearTraction(const PowertrainData& p, double speed_mps) {
         if (rpm > p.redline_rpm) continue;
         const double f =
             tractionForce(wheelTorque(torqueAt(*p.torque_curve, rpm), g, p.final_drive),
-                          p.wheel_radius_m);
+                          p.wheel_radius_m) * p.efficiency;
         best = std::max(best, f);
     }
     return best;

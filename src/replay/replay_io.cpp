@@ -176,6 +176,43 @@ std::uint64_t parseHash(JsonObject& o, const std::string& key) {
     return std::stoull(s, nullptr, 16);
 }
 
+
+// A car put where it does not fit is refused by name (the World pushes it out
+// of what it overlaps in the first steps, and out through a wall): what it
+// overlaps as the level and the replay number it, cars from 1.
+void checkCarFits(const World& world, const ReplayDef& r, const std::vector<VehicleId>& ids, std::size_t i,
+                  const std::string& file_label) {
+    const std::vector<BodyRef> in_the_way = world.overlapsOf(ids[i]);
+    if (in_the_way.empty()) return;
+    const BodyRef& b = in_the_way.front();
+    const LevelDef& level = *r.level_def;
+    std::string what;
+    switch (b.kind) {
+        case BodyKind::Vehicle:
+            for (std::size_t k = 0; k < ids.size(); ++k)
+                if (ids[k] == b.id) what = "car " + std::to_string(k + 1) + " (/cars/" + std::to_string(k) + ")";
+            break;
+        case BodyKind::Wall: what = "the level's wall /walls/" + std::to_string(b.id); break;
+        case BodyKind::Obstacle: what = "the level's obstacle /obstacles/" + std::to_string(b.id); break;
+        case BodyKind::Prop: {
+            std::uint32_t prop = 0;
+            for (std::size_t k = 0; k < level.obstacles.size(); ++k)
+                if (level.obstacles[k].mass_kg > 0.0 && prop++ == b.id) what = "the level's prop /obstacles/" + std::to_string(k);
+            break;
+        }
+    }
+    const ReplayCar& car = r.cars[i];
+    const std::string where = car.start ? "its start (" + jsonio::formatNumber(car.start->position.x) + ", " +
+                                              jsonio::formatNumber(car.start->position.y) + ")"
+                                        : "spawn " + std::to_string(car.spawn);
+    throw LoadError(file_label, "/cars/" + std::to_string(i) + (car.start ? "/start" : "/spawn"),
+                    "car " + std::to_string(i + 1) + " (" + car.def->name + ", " +
+                        jsonio::formatNumber(car.def->body.length_m) + " x " + jsonio::formatNumber(car.def->body.width_m) +
+                        " m) does not fit at " + where + ": it overlaps " + what +
+                        (in_the_way.size() > 1 ? " and " + std::to_string(in_the_way.size() - 1) + " more" : "") +
+                        "; each car must start clear of the walls, the obstacles and the other cars");
+}
+
 }  // namespace
 
 std::string hashToHex(std::uint64_t hash) {
@@ -278,17 +315,24 @@ ReplayDef readReplay(const std::string& text, const std::string& file_label, con
                                     std::to_string(r.events.back().command.tick));
             r.events.push_back(std::move(e));
         }
-        // What the World would refuse (a car not in the race, a wall too
-        // short, a surface the level has not, a pose out of the world), found
-        // now with its path rather than mid-run: the events applied in order
-        // to a World of the level that is never stepped.
+    }
+    {
+        // The cars as the run puts them down, in a World of the level that
+        // is never stepped: each must fit where it starts (Box2D pushes a car
+        // out of what it overlaps, and out through a wall: 57 of 256 cars on
+        // one spawn ended outside the city). Then what the World would refuse
+        // of the events (a car not in the race, a wall too short, a surface
+        // the level has not, a pose out of the world), found now with its
+        // path rather than mid-run: the events applied in order.
         World scratch(r.level_def, replayWorldConfig(r));
         const std::vector<bool> joins = detail::joiningCars(r);
         std::vector<VehicleId> ids(r.cars.size(), 0);
         for (std::size_t i = 0; i < r.cars.size(); ++i)
-            if (!joins[i])
+            if (!joins[i]) {
                 ids[i] = scratch.addVehicle(r.cars[i].def, r.cars[i].start ? startPose(*r.cars[i].start)
                                                                            : scratch.spawnPose(r.cars[i].spawn));
+                checkCarFits(scratch, r, ids, i, file_label);
+            }
         for (std::size_t i = 0; i < r.events.size(); ++i) {
             try {
                 detail::applyReplayEvent(scratch, r, ids, r.events[i]);

@@ -10,6 +10,8 @@
 #include "traction/physics/constants.hpp"
 #include "traction/physics/turning.hpp"
 #include "traction/surface.hpp"
+#include "traction/vehicle_io.hpp"
+#include "json/json_reader.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -237,25 +239,53 @@ void ReplayPlayback::rewind(const Mark& m) {
 }
 
 void ReplayPlayback::resumeFromBytes(const std::uint8_t* data, std::size_t size) {
-    world_->restoreStateBytes(data, size);
-    const std::uint64_t t = world_->tick();
+    // First in a World of their own: the bytes must be of this run, and a
+    // refusal leaves this playback as it was. The level and the settings
+    // restoreStateBytes checks; the cars here: the replay's at the bytes'
+    // tick, with the ids and the definitions the run gave them.
+    const ReplayDef& r = *replay_;
+    World probe(r.level_def, config_);
+    probe.restoreStateBytes(data, size);
+    const std::uint64_t t = probe.tick();
     if (t > ticks_)
         throw std::invalid_argument("saved at tick " + std::to_string(t) + ", past the replay's " +
                                     std::to_string(ticks_) + " ticks");
     // The ids as the run gave them: the cars that start the replay first,
     // then each added by an event, in order (a World's ids only grow).
-    const ReplayDef& r = *replay_;
     const std::vector<bool> joins = detail::joiningCars(r);
-    ids_.assign(r.cars.size(), 0);
+    std::vector<VehicleId> ids(r.cars.size(), 0);
     VehicleId next = 1;
     for (std::size_t i = 0; i < r.cars.size(); ++i)
-        if (!joins[i]) ids_[i] = next++;
-    next_event_ = 0;
-    for (; next_event_ < r.events.size() && r.events[next_event_].command.tick < t; ++next_event_) {
-        const ReplayEvent& e = r.events[next_event_];
-        if (e.command.kind == WorldCommand::Kind::AddVehicle) ids_[static_cast<std::size_t>(e.car)] = next++;
-        if (e.command.kind == WorldCommand::Kind::RemoveVehicle) ids_[static_cast<std::size_t>(e.car)] = 0;
+        if (!joins[i]) ids[i] = next++;
+    std::size_t next_event = 0;
+    for (; next_event < r.events.size() && r.events[next_event].command.tick < t; ++next_event) {
+        const ReplayEvent& e = r.events[next_event];
+        if (e.command.kind == WorldCommand::Kind::AddVehicle) ids[static_cast<std::size_t>(e.car)] = next++;
+        if (e.command.kind == WorldCommand::Kind::RemoveVehicle) ids[static_cast<std::size_t>(e.car)] = 0;
     }
+    std::vector<std::size_t> racing;  // replay cars in the race at tick t, by id (the World's order)
+    for (std::size_t i = 0; i < ids.size(); ++i)
+        if (ids[i] != 0) racing.push_back(i);
+    const std::vector<VehicleId> held = probe.vehicles();
+    const std::string another = "the bytes are of another run than " + r.file + ": ";
+    if (held.size() != racing.size())
+        throw std::invalid_argument(another + "they hold " + std::to_string(held.size()) + " car" +
+                                    (held.size() == 1 ? "" : "s") + " at tick " + std::to_string(t) + ", the replay has " +
+                                    std::to_string(racing.size()) + " then");
+    for (std::size_t k = 0; k < racing.size(); ++k) {
+        const std::size_t i = racing[k];
+        const std::string car = "car " + std::to_string(i + 1) + " (/cars/" + std::to_string(i) + ")";
+        if (held[k] != ids[i])
+            throw std::invalid_argument(another + car + " has id " + std::to_string(ids[i]) + " in the replay, " +
+                                        std::to_string(held[k]) + " in the bytes");
+        const VehicleDef& def = probe.definition(held[k]);
+        if (&def != r.cars[i].def.get() && saveVehicle(def) != saveVehicle(*r.cars[i].def))
+            throw std::invalid_argument(another + car + " is " + jsonio::quote(r.cars[i].def->name) +
+                                        " in the replay, " + jsonio::quote(def.name) + " in the bytes (another definition)");
+    }
+    world_->restoreStateBytes(data, size);
+    ids_ = std::move(ids);
+    next_event_ = next_event;
     for (TapePlayer& p : players_) p.seek(t);
     tick_ = t;
     keyframes_.clear();  // of the run before: not this one's

@@ -2,6 +2,7 @@
 #include "level_bodies.hpp"
 
 #include <algorithm>
+#include <cstring>
 #include <stdexcept>
 
 #include "traction/physics/constants.hpp"
@@ -9,6 +10,37 @@
 #include "world_checks.hpp"
 
 namespace traction::detail {
+
+namespace {
+void appendBytes(std::string& key, double v) {
+    char b[sizeof v];
+    std::memcpy(b, &v, sizeof v);
+    key.append(b, sizeof v);
+}
+void appendCommon(std::string& key, const CollisionFilter& filter, double friction, double restitution, double height_m) {
+    appendBytes(key, filter.category);
+    appendBytes(key, filter.mask);
+    appendBytes(key, friction);
+    appendBytes(key, restitution);
+    appendBytes(key, height_m);
+}
+}  // namespace
+
+std::string wallCopyKey(const std::vector<Vec2>& points, bool loop, const CollisionFilter& filter, double friction,
+                        double restitution, double height_m) {
+    std::string key(loop ? "L" : "W");
+    appendCommon(key, filter, friction, restitution, height_m);
+    for (Vec2 p : points) appendBytes(key, p.x), appendBytes(key, p.y);
+    return key;
+}
+
+std::string shapeCopyKey(bool circle, Vec2 center, Vec2 size, double angle_rad, const CollisionFilter& filter,
+                         double friction, double restitution, double height_m) {
+    std::string key(circle ? "C" : "B");
+    appendCommon(key, filter, friction, restitution, height_m);
+    for (double v : {center.x, center.y, size.x, size.y, angle_rad}) appendBytes(key, v);
+    return key;
+}
 
 void addWallChains(b2Body* statics, const std::vector<Vec2>& points, bool loop, std::uintptr_t tag,
                    const CollisionFilter& filter, double friction, double restitution) {
@@ -43,10 +75,12 @@ void addWallChains(b2Body* statics, const std::vector<Vec2>& points, bool loop, 
     }
 }
 
-std::vector<PropBody> addLevelBodies(b2World& world, b2Body* statics, const LevelDef& level) {
+std::vector<PropBody> addLevelBodies(b2World& world, b2Body* statics, const LevelDef& level, StaticCopies* copies) {
     std::vector<PropBody> props;
     for (std::size_t i = 0; statics && i < level.walls.size(); ++i)
-        addWallChains(statics, level.walls[i].points, level.walls[i].loop,
+        if (const LevelWall& w = level.walls[i];
+            !copies || copies->isNew(wallCopyKey(w.points, w.loop, w.filter, w.friction, w.restitution, w.height_m)))
+            addWallChains(statics, level.walls[i].points, level.walls[i].loop,
                       tagOf(BodyKind::Wall, static_cast<std::uint32_t>(i)), level.walls[i].filter,
                       level.walls[i].friction, level.walls[i].restitution);
     for (std::size_t i = 0; i < level.obstacles.size(); ++i) {
@@ -93,6 +127,10 @@ std::vector<PropBody> addLevelBodies(b2World& world, b2Body* statics, const Leve
         }
         if (!dynamic) {
             if (!statics) continue;
+            if (copies && !copies->isNew(shapeCopyKey(o.shape.kind == ShapeKind::Circle, o.shape.center,
+                                                      o.shape.kind == ShapeKind::Circle ? Vec2{o.shape.radius, 0.0} : o.shape.size,
+                                                      angle, obstacleFilter(o), o.friction, o.restitution, o.height_m)))
+                continue;
             fd.userData.pointer = tagOf(BodyKind::Obstacle, static_cast<std::uint32_t>(i));
             statics->CreateFixture(&fd);
             continue;

@@ -4,11 +4,36 @@
 #include <box2d/box2d.h>
 
 #include <cstdint>
+#include <string>
+#include <unordered_set>
 #include <vector>
 
 #include "traction/level.hpp"
 
 namespace traction::detail {
+
+/// The static shapes made on one static body so far, by what they are (the
+/// geometry, filter, friction, restitution and height, not the tag): a wall
+/// or obstacle the same as one made already would stop nothing more and cost
+/// a shape each (9,993 copies of one wall on the city; every copy is another
+/// contact for a car that drives into them, and Box2D looks through a body's
+/// contacts for each new one), so it is made once. Contacts and rays report
+/// the first of the copies. Pass none to make every shape.
+class StaticCopies {
+public:
+    /// Whether a shape of this key is new (and from now on not).
+    bool isNew(std::string key) { return seen_.insert(std::move(key)).second; }
+
+private:
+    std::unordered_set<std::string> seen_;
+};
+
+/// The key StaticCopies knows a wall by: what it is, byte for byte.
+std::string wallCopyKey(const std::vector<Vec2>& points, bool loop, const CollisionFilter& filter, double friction,
+                        double restitution, double height_m);
+/// A static circle's or box's key (a circle: size.x is its radius, size.y 0).
+std::string shapeCopyKey(bool circle, Vec2 center, Vec2 size, double angle_rad, const CollisionFilter& filter,
+                         double friction, double restitution, double height_m);
 
 /// A wall: two chains, one each way (Box2D 2.4 chains are one-sided), on the
 /// static body. Throws std::invalid_argument for points Box2D cannot chain
@@ -44,6 +69,9 @@ struct PropBody {
 /// are tagged (body_tags.hpp): walls and static obstacles by their index in
 /// the level, props by their index among the props. A null `statics`: the
 /// props alone (neutral saves' rebuild puts the statics in piece by piece).
-std::vector<PropBody> addLevelBodies(b2World& world, b2Body* statics, const LevelDef& level);
+/// `copies`: the shapes on `statics` so far; a wall or static obstacle the
+/// same as one of them is not made again.
+std::vector<PropBody> addLevelBodies(b2World& world, b2Body* statics, const LevelDef& level,
+                                     StaticCopies* copies = nullptr);
 
 }  // namespace traction::detail

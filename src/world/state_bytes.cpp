@@ -799,6 +799,11 @@ void World::restoreStateBytes(const std::uint8_t* data, std::size_t size) {
         const std::vector<LoadError> problems = levelProblems(probe, kRestore);
         if (!problems.empty()) refuse(std::string("a changed surface: ") + problems.front().what());
     }
+    // The next id: 0 is "no car", and the last one (2^32-1) leaves no id
+    // after it (addVehicle would wrap to 0 and then to ids in use).
+    if (p.next_id == 0 || p.next_id == std::numeric_limits<VehicleId>::max())
+        refuse("next vehicle id " + std::to_string(p.next_id) + ": ids run from 1 to " +
+               std::to_string(std::numeric_limits<VehicleId>::max() - 1));
     // Cars: ids rising and below the next one, definitions in the table,
     // bodies a Box2D world can take, gears the gearbox has.
     if (p.races.size() != p.cars.size()) refuse("cars and races differ in number (corrupted)");
@@ -808,7 +813,7 @@ void World::restoreStateBytes(const std::uint8_t* data, std::size_t size) {
     VehicleId last = 0;
     for (std::size_t i = 0; i < p.cars.size(); ++i) {
         CarBytes& c = p.cars[i];
-        const std::string what = "car " + std::to_string(i);  // short: no allocation
+        const std::string what = "car " + std::to_string(i + 1);  // short: no allocation
         if (c.v.id <= last || c.v.id >= p.next_id) refuse(what + ": id " + std::to_string(c.v.id) + " out of order");
         last = c.v.id;
         if (c.def >= defs.size()) refuse(what + ": no definition " + std::to_string(c.def));
@@ -840,10 +845,22 @@ void World::restoreStateBytes(const std::uint8_t* data, std::size_t size) {
         for (std::size_t k = 0; k < 4; ++k)
             if (c.v.state.tyres[k].region < -1 || c.v.state.tyres[k].region >= static_cast<int>(1u << 24))
                 refuse(what + ": tyre region " + std::to_string(c.v.state.tyres[k].region));
+        // The game's force and torque for the next tick (applyForce sums
+        // calls of at most kMaxGameForce each): finite, or the car goes
+        // non-finite at the first step.
+        if (!finite(c.v.game_load.force_n) || !std::isfinite(c.v.game_load.torque_nm))
+            refuse(what + ": the game's force or torque not finite");
         const RaceBytes& race = p.races[i];
-        if (race.next_checkpoint < 0 || race.next_checkpoint >= static_cast<int>(std::max<std::size_t>(checkpoints, 1)) ||
-            race.laps < 0)
+        const int last_checkpoint = static_cast<int>(std::max<std::size_t>(checkpoints, 1));
+        if (race.next_checkpoint < 0 || race.next_checkpoint >= last_checkpoint || race.laps < 0 ||
+            race.progress.next_checkpoint < 0 || race.progress.next_checkpoint >= last_checkpoint)
             refuse(what + ": next checkpoint " + std::to_string(race.next_checkpoint) + " of " + std::to_string(checkpoints));
+        // A lap takes a tick at least, and the next one must still count.
+        if (race.progress.laps < 0 || static_cast<std::uint64_t>(race.laps) > p.tick ||
+            static_cast<std::uint64_t>(race.progress.laps) > p.tick || race.progress.lap_start_tick > p.tick)
+            refuse(what + ": " + std::to_string(std::max(race.laps, race.progress.laps)) + " laps (lap begun at tick " +
+                   std::to_string(race.progress.lap_start_tick) + ") at tick " + std::to_string(p.tick) +
+                   ": more than a World could have driven");
     }
     for (std::size_t i = 0; i < p.props.size(); ++i) {
         const PropBytes& q = p.props[i];
@@ -883,11 +900,11 @@ void World::restoreStateBytes(const std::uint8_t* data, std::size_t size) {
                    " triggers (corrupted)");
         for (std::size_t i = 0; i < p.car_extras.size(); ++i) {
             const CarExtraBytes& c = p.car_extras[i];
-            if (c.filter.category == 0) refuse("car " + std::to_string(i) + ": a collision category of 0");
+            if (c.filter.category == 0) refuse("car " + std::to_string(i + 1) + ": a collision category of 0");
             for (std::size_t k = 0; k < words; ++k) {
                 const std::size_t bits = std::min<std::size_t>(64, triggers - 64 * k);
                 if (bits < 64 && (c.inside[k] >> bits) != 0)
-                    refuse("car " + std::to_string(i) + ": in a trigger there is none of");
+                    refuse("car " + std::to_string(i + 1) + ": in a trigger there is none of");
             }
         }
         for (const CollisionFilter& f : p.addition_filters)
@@ -921,11 +938,11 @@ void World::restoreStateBytes(const std::uint8_t* data, std::size_t size) {
             const bool ramp = f.ramp_region == -1 ||
                               (f.ramp_region >= 0 && static_cast<std::size_t>(f.ramp_region) < level.regions.size() &&
                                level.regions[static_cast<std::size_t>(f.ramp_region)].has_ramp);
-            if (!ramp) refuse("car " + std::to_string(i) + ": on a ramp of region " + std::to_string(f.ramp_region) + ", which is none");
+            if (!ramp) refuse("car " + std::to_string(i + 1) + ": on a ramp of region " + std::to_string(f.ramp_region) + ", which is none");
             if (!(c.height_m >= 0.0 && c.height_m <= 1e4) || !(std::fabs(c.vertical_speed_mps) <= 1e4) ||
                 !(f.landing_load_n >= 0.0 && f.landing_load_n < 1e12) ||
                 !(f.landing_left_s >= 0.0 && f.landing_left_s <= 2.0) || (!c.airborne && c.height_m != 0.0))
-                refuse("car " + std::to_string(i) + ": its flight is out of range (corrupted)");
+                refuse("car " + std::to_string(i + 1) + ": its flight is out of range (corrupted)");
         }
     }
 

@@ -46,6 +46,11 @@ void StaticPieces::assign(b2Body& statics) {
     circles_.clear();
     fixtures_.clear();
     tree_ = std::make_unique<b2DynamicTree>();
+    append(statics);
+}
+
+void StaticPieces::append(b2Body& statics) {
+    const std::size_t first = pieces_.size();
     std::vector<b2Fixture*> fixtures;
     for (b2Fixture* f = statics.GetFixtureList(); f; f = f->GetNext()) fixtures.push_back(f);
     std::reverse(fixtures.begin(), fixtures.end());  // Box2D lists the newest first
@@ -86,7 +91,7 @@ void StaticPieces::assign(b2Body& statics) {
     }
     b2Transform identity;
     identity.SetIdentity();
-    for (std::size_t i = 0; i < pieces_.size(); ++i) {
+    for (std::size_t i = first; i < pieces_.size(); ++i) {
         b2AABB box;
         shapeOf(pieces_[i]).ComputeAABB(&box, identity, 0);
         tree_->CreateProxy(box, indexData(i));

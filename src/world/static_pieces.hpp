@@ -40,6 +40,10 @@ public:
 
     /// Every shape of `statics`' fixtures, in the order they were made.
     void assign(b2Body& statics);
+    /// `statics`' shapes after those there are (an added wall or obstacle:
+    /// the pieces stay in the order assign would give them, without taking
+    /// every other piece apart again).
+    void append(b2Body& statics);
 
     /// Puts on `statics` (of a world whose dynamic bodies are all made)
     /// every piece that one of the world's enabled dynamic bodies with

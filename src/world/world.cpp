@@ -4,8 +4,10 @@
 #include <box2d/box2d.h>
 
 #include <algorithm>
+#include <cfloat>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "traction/level_checkpoints.hpp"
@@ -16,6 +18,7 @@
 #include "traction/vehicle_io.hpp"
 #include "body_tags.hpp"
 #include "level_bodies.hpp"
+#include "static_pairing.hpp"
 #include "traction/level_io.hpp"
 #include "vehicle_runtime.hpp"
 #include "world_checks.hpp"
@@ -398,7 +401,7 @@ World::World(std::shared_ptr<const LevelDef> level, WorldConfig config)
     impl_->level = std::move(level);
     const LevelDef& lv = *impl_->level;
     impl_->checkpoints = std::make_shared<const std::vector<LevelCheckpoint>>(lv.checkpoints);
-    impl_->props = detail::addLevelBodies(*impl_->box2d, impl_->statics, lv);
+    impl_->props = detail::addLevelBodies(*impl_->box2d, impl_->statics, lv, &impl_->copies);
     impl_->refreshPieces();
     for (std::uint32_t i = 0; i < lv.obstacles.size(); ++i)
         if (lv.obstacles[i].mass_kg > 0.0) impl_->prop_obstacle.push_back(i);
@@ -459,6 +462,10 @@ VehicleId World::addVehicle(std::shared_ptr<const VehicleDef> def, Pose spawn) {
     if (!def) throw std::invalid_argument("World::addVehicle: definition must not be null");
     validateVehicle(*def, "vehicle " + jsonio::quote(def->name));
     checkPose("World::addVehicle", spawn);
+    // Ids only grow (a removed car's is never given again): the last one
+    // would wrap to 0, "no car", and then to ids in use.
+    if (impl_->next_id == std::numeric_limits<VehicleId>::max())
+        throw std::length_error("World::addVehicle: every vehicle id (1 to 4294967294) has been given");
     const VehicleId id = impl_->next_id++;
     impl_->vehicles.push_back(
         std::make_unique<VehicleRuntime>(id, *impl_->box2d, std::move(def), spawn));
@@ -511,12 +518,22 @@ bool operator==(const AddedStatic& a, const AddedStatic& b) {
 }
 
 namespace detail {
-void addStatic(b2Body* statics, const StaticAddition& a) {
+void addStatic(b2Body* statics, const StaticAddition& a, StaticCopies* copies) {
     const std::uintptr_t tag = tagOf(a.body.kind, a.body.id);
+    // What addWallChains gives a wall added in code, and a box or circle below.
+    constexpr double friction = 0.3, restitution = 0.0, height_m = 0.0;
     if (a.kind == StaticAddition::Kind::Wall) {
-        addWallChains(statics, a.points, a.loop, tag, a.filter);
+        if (copies && !copies->isNew(wallCopyKey(a.points, a.loop, a.filter, friction, restitution, height_m))) {
+            checkWall("World::addWall", a.points, a.loop);  // a copy is checked as the first was
+            return;
+        }
+        addWallChains(statics, a.points, a.loop, tag, a.filter, friction, restitution);
         return;
     }
+    const bool round = a.kind != StaticAddition::Kind::Box;
+    if (copies && !copies->isNew(shapeCopyKey(round, a.center, round ? Vec2{a.radius, 0.0} : a.size, round ? 0.0 : a.angle_rad,
+                                              a.filter, friction, restitution, height_m)))
+        return;
     b2PolygonShape box;
     b2CircleShape circle;
     b2FixtureDef fd;
@@ -529,7 +546,7 @@ void addStatic(b2Body* statics, const StaticAddition& a) {
         circle.m_radius = static_cast<float>(a.radius);
         fd.shape = &circle;
     }
-    fd.friction = 0.3f;
+    fd.friction = static_cast<float>(friction);
     fd.filter = toB2(a.filter);
     fd.userData.pointer = tag;
     statics->CreateFixture(&fd);
@@ -934,6 +951,7 @@ void World::step() {
         ~NotSteppingOnExit() { flag = false; }
     } not_stepping_on_exit{w.stepping};
     w.stepping = true;
+    detail::boundStaticPairing(*w.box2d);  // a pile of new statics: no N² pairs among them
     w.box2d->Step(static_cast<float>(dt), w.config.velocity_iterations,
                  w.config.position_iterations);  // Box2D step
     for (auto& v : w.vehicles) {      // state
@@ -1016,6 +1034,42 @@ std::vector<BodyRef> World::bodiesIn(const Aabb& box, const QueryFilter& filter)
 
 std::vector<BodyRef> World::bodiesNear(Vec2 center, double radius_m, const QueryFilter& filter) const {
     return impl_->bodiesWhere(filter, [&](Vec2 p) { return (p - center).length() <= radius_m; });
+}
+
+std::vector<BodyRef> World::overlapsOf(VehicleId id) const {
+    const VehicleRuntime& v = impl_->find(id);
+    struct Overlaps : b2QueryCallback {
+        const b2Body* self = nullptr;
+        std::vector<BodyRef> out;
+        bool ReportFixture(b2Fixture* other) override {
+            if (other->GetBody() == self || other->IsSensor()) return true;
+            for (const b2Fixture* f = self->GetFixtureList(); f; f = f->GetNext()) {
+                const b2Filter& a = f->GetFilterData();
+                const b2Filter& b = other->GetFilterData();
+                if ((a.categoryBits & b.maskBits) == 0 || (b.categoryBits & a.maskBits) == 0) continue;
+                for (int32 k = 0; k < other->GetShape()->GetChildCount(); ++k)
+                    if (b2TestOverlap(f->GetShape(), 0, other->GetShape(), k, self->GetTransform(),
+                                      other->GetBody()->GetTransform()))
+                        if (const auto ref = detail::untag(other->GetUserData().pointer)) {
+                            out.push_back(*ref);
+                            return true;
+                        }
+            }
+            return true;
+        }
+    } overlaps;
+    overlaps.self = v.chassis;
+    b2AABB box;
+    box.lowerBound = b2Vec2(FLT_MAX, FLT_MAX);
+    box.upperBound = b2Vec2(-FLT_MAX, -FLT_MAX);
+    for (const b2Fixture* f = v.chassis->GetFixtureList(); f; f = f->GetNext()) box.Combine(f->GetAABB(0));
+    impl_->box2d->QueryAABB(&overlaps, box);
+    std::vector<BodyRef>& out = overlaps.out;
+    std::sort(out.begin(), out.end(), [](const BodyRef& a, const BodyRef& b) {
+        return a.kind != b.kind ? a.kind < b.kind : a.id < b.id;
+    });
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    return out;
 }
 
 GroundSample World::surfaceAt(Vec2 point) const { return impl_->sampling().sample(point); }
@@ -1130,15 +1184,23 @@ void World::Impl::refreshPieces() {
     // (~100 KB, so not on the stack), taken apart into pieces.
     auto scratch = std::make_unique<b2World>(b2Vec2(0.0f, 0.0f));
     b2Body* body = scratch->CreateBody(&static_def);
-    if (level) detail::addLevelBodies(*scratch, body, *level);
-    for (const detail::StaticAddition& a : static_additions) detail::addStatic(body, a);
+    piece_copies = {};
+    if (level) detail::addLevelBodies(*scratch, body, *level, &piece_copies);
+    for (const detail::StaticAddition& a : static_additions) detail::addStatic(body, a, &piece_copies);
     pieces.assign(*body);
 }
 
 void World::Impl::keepStatic(detail::StaticAddition a) {
-    detail::addStatic(statics, a);
+    detail::addStatic(statics, a, &copies);
     static_additions.push_back(std::move(a));
-    refreshPieces();
+    if (!config.neutral_saves) return;
+    // The new one's pieces after the others' (taking every piece apart again
+    // at each addition cost the square of their number: 10,000 walls added
+    // by a replay's events took minutes).
+    auto scratch = std::make_unique<b2World>(b2Vec2(0.0f, 0.0f));
+    b2Body* body = scratch->CreateBody(&static_def);
+    detail::addStatic(body, static_additions.back(), &piece_copies);
+    pieces.append(*body);
 }
 
 void World::Impl::setStaticAdditions(std::vector<detail::StaticAddition> a) {
@@ -1228,9 +1290,10 @@ void World::Impl::rebuild(const WorldSnapshot::Data& s, bool bodies_only) {
     fresh->SetContactFilter(&height_filter);
     b2Body* fresh_statics = fresh->CreateBody(&static_def);
     std::vector<detail::PropBody> fresh_props;
-    if (level) fresh_props = detail::addLevelBodies(*fresh, near_statics ? nullptr : fresh_statics, *level);
+    detail::StaticCopies fresh_copies;
+    if (level) fresh_props = detail::addLevelBodies(*fresh, near_statics ? nullptr : fresh_statics, *level, &fresh_copies);
     if (!near_statics)
-        for (const detail::StaticAddition& a : static_additions) detail::addStatic(fresh_statics, a);
+        for (const detail::StaticAddition& a : static_additions) detail::addStatic(fresh_statics, a, &fresh_copies);
     for (std::size_t i = 0; i < fresh_props.size() && i < s.props.size(); ++i) {
         detail::PropBody& p = fresh_props[i];
         const detail::BodyMotion& m = s.props[i];
@@ -1266,6 +1329,7 @@ void World::Impl::rebuild(const WorldSnapshot::Data& s, bool bodies_only) {
     if (near_statics) pieces.addNear(*fresh, fresh_statics, pieces_scratch);
     props = std::move(fresh_props);
     statics = fresh_statics;
+    copies = std::move(fresh_copies);
     box2d = std::move(fresh);
     place = 1 - place;
     touching.clear();  // the old world went without EndContact calls

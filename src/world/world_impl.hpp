@@ -126,7 +126,8 @@ private:
 /// list is what World::addedStatics() hands out.
 using StaticAddition = AddedStatic;
 /// Its fixtures on `statics`, tagged as its `body` (body_tags.hpp).
-void addStatic(b2Body* statics, const StaticAddition& a);
+/// `copies`: the shapes on `statics` so far (a copy of one is not made again).
+void addStatic(b2Body* statics, const StaticAddition& a, StaticCopies* copies = nullptr);
 
 /// A vehicle's race and what the World keeps of it between ticks.
 struct RaceRuntime {
@@ -328,6 +329,9 @@ struct World::Impl : b2ContactListener {
         commands.push_back(std::move(c));
     }
     std::vector<detail::StaticAddition> static_additions;
+    /// The shapes on the static body (`statics`), and on the pieces' scratch
+    /// body (refreshPieces): copies are made once (level_bodies.hpp).
+    detail::StaticCopies copies, piece_copies;
     /// Neutral saves: the static body's shapes (the level's and the added
     /// ones) that each rebuild picks the near ones from, and that ray casts
     /// ask; made again whenever the statics change (refreshPieces), not

@@ -106,12 +106,19 @@ gtest_discover_tests(hardening_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS hard
 # what each did before). Each case runs in its own folder, as the campaign did.
 # hardening_repro_case(vN NAME EXIT OUTPUT DIR ARG...): hardening.vN.NAME runs
 # `traction ARG...` in repros_vN/DIR and expects EXIT with OUTPUT in its output.
+# A variable hardening_memory_kb set when it is called runs the case under
+# that address-space limit (ulimit -v), but not under the sanitizers (their
+# shadow memory reserves terabytes of address space).
 function(hardening_repro_case campaign name exit_code output dir)
   list(JOIN ARGN "|" args)
+  set(memory)
+  if(DEFINED hardening_memory_kb AND NOT TRACTION_SANITIZE)
+    set(memory -DMEMORY_KB=${hardening_memory_kb})
+  endif()
   add_test(NAME hardening.${campaign}.${name}
     COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:traction_cli> "-DARGS=${args}"
       -DEXPECT_EXIT=${exit_code} "-DEXPECT_OUTPUT=${output}" -DRUN_DIR=${CMAKE_CURRENT_LIST_DIR}/repros_${campaign}/${dir}
-      -P ${PROJECT_SOURCE_DIR}/tests/expect_exit.cmake)
+      ${memory} -P ${PROJECT_SOURCE_DIR}/tests/expect_exit.cmake)
   set_tests_properties(hardening.${campaign}.${name} PROPERTIES TIMEOUT 20 LABELS hardening)
 endfunction()
 
@@ -277,3 +284,85 @@ hardening_repro_case(v3 laptime_line_misses_checkpoints 2
   laptime laptime laptime_misses_checkpoints.json)
 # (The maze's racing line takes ~14 s to compute, more under the sanitizers.)
 set_tests_properties(hardening.v3.laptime_line_misses_checkpoints PROPERTIES TIMEOUT 180)
+
+# Static geometry bounded by cost (issue 37, point 1): piles of identical walls,
+# circles and boxes on the city, from a Tiled map and through a replay's
+# events took 8-40 s and up to 2.8 GB for one tick, and died (SIGSEGV) under a
+# 2 GB limit. Each now plays in both modes under a 1 GB address-space limit in
+# well under a second (a copy is made once; statics never pair among themselves).
+set(hardening_memory_kb 1048576)
+foreach(mode default neutral)
+  set(flag)
+  if(mode STREQUAL neutral)
+    set(flag --neutral)
+  endif()
+  foreach(replay r_wall_pile_10000.replay.json r_static_pile_10000.replay.json box_pile_10000_1tick.replay.json)
+    hardening_repro_case(v3 static_pile_${replay}_${mode} 0 "${replay}: 1 ticks at 60 Hz"
+      static_piles run ${replay} ${flag})
+  endforeach()
+  hardening_repro_case(v3 static_pile_r_tiled_wall_pile_${mode} 0 "r_tiled_wall_pile.json: 1 ticks at 60 Hz"
+    static_piles run r_tiled_wall_pile.json ${flag})
+  # A car driven into 10,000 walls, 20,000 circles or 20,000 boxes (ten spots)
+  # added at tick 1: 300 ticks.
+  foreach(replay ev_walls_10k.replay.json ev_circles_20k_at_spawn_row.replay.json ev_boxes_20k_on_car.replay.json)
+    hardening_repro_case(v3 static_pile_${replay}_${mode} 0 "${replay}: 300 ticks at 60 Hz"
+      static_piles run ${replay} ${flag})
+  endforeach()
+endforeach()
+hardening_repro_case(v3 static_pile_check_warns_of_copies 0
+  "city_wall_pile_10000.json: warning: /walls/7: 9992 copies of it follow in the level (the same points): a copy stops nothing more, and the World makes its shape once"
+  static_piles check city_wall_pile_10000.json)
+hardening_repro_case(v3 static_pile_check_warns_of_copied_obstacles 0
+  "city_static_pile_10000.json: warning: /obstacles/10: 9989 copies of it follow in the level (the same shape)"
+  static_piles check city_static_pile_10000.json)
+hardening_repro_case(v3 static_pile_tiled_import 0 "tiled_wall_pile.tmj: \"Square\": 1 regions, 9001 walls" static_piles
+  import-tiled tiled_wall_pile.tmj --out ${CMAKE_CURRENT_BINARY_DIR}/hardening_v3_tiled_wall_pile.json)
+
+# Spawns that fit (issue 37, point 2): 256 cars on one spawn (57 ended outside
+# the city's outer wall) and a 100 m car on a 2.5 m spawn (it started through
+# the wall) are refused by name.
+hardening_repro_case(v3 cars_256_on_one_spawn 2
+  "cars_256_same_spawn.replay.json: /cars/1/spawn: car 2 (buggy, 4.8 x 2.1 m) does not fit at spawn 0: it overlaps car 1 (/cars/0); each car must start clear of the walls, the obstacles and the other cars"
+  spawns run cars_256_same_spawn.replay.json)
+hardening_repro_case(v3 car_larger_than_its_spawn 2
+  "mass_1_huge.replay.json: /cars/0/spawn: car 1 (buggy, 100 x 100 m) does not fit at spawn 0: it overlaps the level's wall /walls/0 and 4 more; each car must start clear"
+  spawns run mass_1_huge.replay.json)
+unset(hardening_memory_kb)
+
+# State bytes tied to their run (issue 37, point 6): --resume does what a
+# plain run does, restore checks each number, bytes of another run are refused.
+hardening_repro_case(v3 resume_checks_the_expect_block 1
+  "FAIL cars/0/laps: expected 5, got 1"
+  state run city_lap_expect5.json --resume base_city_lap_tick600.state)
+hardening_repro_case(v3 resume_prints_the_summary 0
+  "city_lap.json: 4326 ticks at 60 Hz (72.1 s), state hash b2778551191ed349\n  car 1 buggy: ends at (53.7, 11.2)"
+  state run city_lap.json --resume base_city_lap_tick600.state)
+hardening_repro_case(v3 resume_nan_game_force 2
+  "traction run: nan_game_force.state: World::restoreStateBytes: car 1: the game's force or torque not finite"
+  state run city_lap.json --resume nan_game_force.state)
+hardening_repro_case(v3 resume_laps_int_max 2
+  "traction run: laps_int_max.state: World::restoreStateBytes: car 1: 2147483647 laps (lap begun at tick 0) at tick 600: more than a World could have driven"
+  state run city_lap.json --resume laps_int_max.state)
+hardening_repro_case(v3 resume_next_id_max 2
+  "traction run: next_id_max.state: World::restoreStateBytes: next vehicle id 4294967295: ids run from 1 to 4294967294"
+  state run city_lap.json --resume next_id_max.state)
+hardening_repro_case(v3 resume_no_cars 2
+  "traction run: cars_0.state: the bytes are of another run than city_lap.json: they hold 0 cars at tick 600, the replay has 1 then"
+  state run city_lap.json --resume cars_0.state)
+hardening_repro_case(v3 resume_a_definition_with_a_nul 2
+  "traction run: definition_nul_garbage.state: state bytes: car definition 0: 105:1: a NUL byte (\\0), which JSON never holds"
+  state run city_lap.json --resume definition_nul_garbage.state)
+hardening_repro_case(v3 resume_a_match_into_the_city_lap 2
+  "traction run: match_events_tick600.state: the bytes are of another run than city_lap.json: they hold 3 cars at tick 600, the replay has 1 then"
+  state run city_lap.json --resume match_events_tick600.state)
+hardening_repro_case(v3 resume_the_city_lap_into_a_match 2
+  "traction run: base_city_lap_tick600.state: the bytes are of another run than match_events.json: they hold 1 car at tick 600, the replay has 3 then"
+  state run match_events.json --resume base_city_lap_tick600.state)
+
+# demo (issue 37): the top speed against drag counts the transmission's
+# efficiency (at 1e-9 the car never moves; demo said 192.6 km/h, the buggy's at
+# 1.0), and the drag constant is printed as the size the vehicle file gives
+# (it printed -0.829).
+hardening_repro_case(v3 demo_counts_the_efficiency 0
+  "drag constant 0.829 N·s²/m² forward; top speed against drag and rolling resistance: 0.0 km/h"
+  vehicle demo efficiency_tiny.vehicle.json)

@@ -285,3 +285,47 @@ TEST(WorldGuard, GroundGridOnUnvalidatedBounds) {
     EXPECT_EQ(g.sample({kNaN, 0.0}).region, -1);
     EXPECT_EQ(g.sample({50.0, 114.0}).surface->name, "concrete");
 }
+
+// Issue 37, point 2: what a car put down overlaps, as Box2D's shapes have it
+// (a replay refuses a car that does not fit where it starts).
+TEST(WorldGuard, ACarKnowsWhatItOverlaps) {
+    World w(std::make_shared<PoisonedGround>());
+    w.addWall({{3, -5}, {3, 5}}, false);  // across the car's nose (the buggy is 4.2 m long)
+    const VehicleId a = w.addVehicle(buggy(), Pose{{1.5, 0}, 0.0});
+    const VehicleId b = w.addVehicle(buggy(), Pose{{1.5, 1.0}, 0.0});  // half on the first
+    const VehicleId c = w.addVehicle(buggy(), Pose{{-50, 0}, 0.0});
+    const std::vector<BodyRef> of_a = w.overlapsOf(a);
+    ASSERT_EQ(of_a.size(), 2u);
+    EXPECT_EQ(of_a[0], (BodyRef{BodyKind::Vehicle, b}));
+    EXPECT_EQ(of_a[1], (BodyRef{BodyKind::Wall, 0}));
+    EXPECT_EQ(w.overlapsOf(b).front(), (BodyRef{BodyKind::Vehicle, a}));
+    EXPECT_TRUE(w.overlapsOf(c).empty());
+    EXPECT_THROW(w.overlapsOf(99), std::out_of_range);
+}
+
+// Issue 37, point 1: a pile of distinct static boxes (1,000 on one spot, each
+// 0.1 mm from the last: no copies) costs Box2D no pairs among them, and a car
+// still meets them, whether they came before the car or after it.
+TEST(WorldGuard, APileOfStaticBoxesStillStopsACar) {
+    for (const bool pile_first : {true, false}) {
+        World w(std::make_shared<PoisonedGround>());
+        const auto pile = [&] {
+            for (int i = 0; i < 1000; ++i) w.addStaticBox({4.0 + 1e-4 * i, 0.0}, {1.0, 1.0}, 0.0);
+        };
+        if (pile_first) pile();
+        const VehicleId car = w.addVehicle(buggy(), Pose{{0, 0}, 0.0});
+        if (!pile_first) pile();
+        DriverInput in;
+        in.throttle = 1.0;
+        w.setInput(car, in);
+        bool met = false;
+        for (int t = 0; t < 120; ++t) {
+            w.step();
+            for (const ContactEvent& e : w.contacts()) met = met || e.b.kind == BodyKind::Obstacle;
+        }
+        EXPECT_TRUE(met) << (pile_first ? "pile first" : "car first");
+        // Its nose (2.1 m ahead of its centre) stays at the pile's near side (3.5 m).
+        EXPECT_LT(w.state(car).position.x, 1.5) << (pile_first ? "pile first" : "car first");
+        EXPECT_GT(w.state(car).position.x, 1.0) << (pile_first ? "pile first" : "car first");
+    }
+}

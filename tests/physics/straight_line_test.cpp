@@ -26,3 +26,17 @@ TEST(StraightLine, BuggyTopSpeedIsPlausible) {
     EXPECT_NEAR(bestGearTraction(p, v),
                 straightLineResistance(v, dragConstant(3.57, 0.36, kAirDensity), 0.015, 2200), 20.0);
 }
+
+TEST(StraightLine, TheTransmissionsEfficiencyScalesTractionAndTheTopSpeed) {
+    const std::vector<TorquePoint> curve = {{1650, 220}, {3200, 268}, {6500, 215}};
+    const std::vector<double> gears = {4.15, 2.37, 1.56, 1.16, 0.86, 0.67};
+    const PowertrainData whole{&curve, 6500.0, &gears, 4.06, 0.38};
+    const PowertrainData half{&curve, 6500.0, &gears, 4.06, 0.38, 0.5};
+    // Half the torque reaches the wheels at 0.5, in every gear.
+    EXPECT_NEAR(bestGearTraction(half, 20.0), 0.5 * bestGearTraction(whole, 20.0), 1e-9);
+    const double drag = dragConstant(3.57, 0.36, kAirDensity);
+    EXPECT_LT(resistanceLimitedTopSpeed(half, drag, 0.015, 2200), resistanceLimitedTopSpeed(whole, drag, 0.015, 2200) - 10.0);
+    // At 1e-9 (the least a vehicle file takes) nothing moves the car.
+    const PowertrainData none{&curve, 6500.0, &gears, 4.06, 0.38, 1e-9};
+    EXPECT_EQ(resistanceLimitedTopSpeed(none, drag, 0.015, 2200), 0.0);
+}

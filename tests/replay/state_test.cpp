@@ -560,12 +560,12 @@ TEST(StateBytes, ABadFilterOrTriggerBehindARightChecksumIsRefusedByName) {
     putLE(words.data() + section, 99, 8);
     EXPECT_NE(refusal(a.w, remade(words)).find("trigger words 99"), std::string::npos) << refusal(a.w, remade(words));
     auto category = good;
-    putLE(category.data() + section + 16 + (4 + 8 + 8), 0, 2);  // car 1's filter: category 0
-    EXPECT_NE(refusal(a.w, remade(category)).find("car 1: a collision category of 0"), std::string::npos)
+    putLE(category.data() + section + 16 + (4 + 8 + 8), 0, 2);  // the second car's filter: category 0
+    EXPECT_NE(refusal(a.w, remade(category)).find("car 2: a collision category of 0"), std::string::npos)
         << refusal(a.w, remade(category));
     auto bit = good;
-    bit[section + 16 + 12] |= 0x80;  // car 0 in trigger 7 of 1
-    EXPECT_NE(refusal(a.w, remade(bit)).find("car 0: in a trigger there is none of"), std::string::npos)
+    bit[section + 16 + 12] |= 0x80;  // the first car in trigger 7 of 1
+    EXPECT_NE(refusal(a.w, remade(bit)).find("car 1: in a trigger there is none of"), std::string::npos)
         << refusal(a.w, remade(bit));
 }
 
@@ -587,16 +587,16 @@ TEST(StateBytes, ABadFlightBehindARightChecksumIsRefusedByName) {
     EXPECT_EQ(b.w.stateHash(), a.w.stateHash());
     auto ramp = good;
     putLE(ramp.data() + car0 + 1 + 8 + 8, 0, 4);
-    EXPECT_NE(refusal(b.w, remade(ramp)).find("car 0: on a ramp of region 0, which is none"), std::string::npos)
+    EXPECT_NE(refusal(b.w, remade(ramp)).find("car 1: on a ramp of region 0, which is none"), std::string::npos)
         << refusal(b.w, remade(ramp));
     auto below = good;
     below[car0] = 1;
     putLE(below.data() + car0 + 1, 0xBFF0000000000000ull, 8);  // -1.0 m
-    EXPECT_NE(refusal(b.w, remade(below)).find("car 0: its flight is out of range"), std::string::npos)
+    EXPECT_NE(refusal(b.w, remade(below)).find("car 1: its flight is out of range"), std::string::npos)
         << refusal(b.w, remade(below));
     auto grounded_up = good;
     putLE(grounded_up.data() + car0 + 1, 0x3FF0000000000000ull, 8);  // 1.0 m, not airborne
-    EXPECT_NE(refusal(b.w, remade(grounded_up)).find("car 0: its flight is out of range"), std::string::npos);
+    EXPECT_NE(refusal(b.w, remade(grounded_up)).find("car 1: its flight is out of range"), std::string::npos);
     EXPECT_EQ(b.w.stateHash(), a.w.stateHash()) << "each refusal left the World as it was";
 }
 

@@ -38,12 +38,14 @@ void printVehicle(const VehicleDef& v) {
     const double drag_x =
         dragConstant(v.body.frontal_area_m2, v.body.drag_coefficient_front, v.body.air_density_kg_m3);
     const PowertrainData pt{&v.engine.torque_curve, v.engine.redline_rpm, &t.gears,
-                            t.final_drive, v.tyres.radius_m};
+                            t.final_drive, v.tyres.radius_m, t.efficiency};
     const double top = resistanceLimitedTopSpeed(pt, drag_x, v.tyres.rolling_resistance,
                                                  v.body.mass_kg);
+    // dragConstant is the model's −½·ρ·A·C_d (the force's sign in it); the
+    // vehicle file and validate give the size, so that is what is printed.
     std::printf("  drag constant %.3f N·s²/m² forward; top speed against drag and rolling "
                 "resistance: %.1f km/h\n",
-                drag_x, mpsToKmh(top));
+                -drag_x, mpsToKmh(top));
     const double v0 = kmhToMps(100.0);
     std::printf("  braking: %.2f m/s² from the brake data; stopping from 100 km/h:\n",
                 v.brakes.deceleration());

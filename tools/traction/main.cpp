@@ -19,6 +19,7 @@
 #include <cstring>
 #include <exception>
 #include <filesystem>
+#include <new>
 #include <string>
 #include <system_error>
 
@@ -196,6 +197,12 @@ int main(int argc, char** argv) {
     } catch (const traction::cli::UsageError& e) {
         std::fprintf(stderr, "traction %s: %s\n", cmd.c_str(), withSuggestion(e.what(), it->usage).c_str());
         std::fputs(it->usage, stderr);
+        return 2;
+    } catch (const std::bad_alloc&) {
+        // What the command was given, not "std::bad_alloc".
+        std::string given;
+        for (const std::string& a : args) given += " " + a;
+        std::fprintf(stderr, "traction %s:%s: out of memory\n", cmd.c_str(), given.c_str());
         return 2;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "traction %s: %s\n", cmd.c_str(), e.what());

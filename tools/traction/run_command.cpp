@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <new>
 #include <optional>
 #include <sstream>
 #include <mutex>
@@ -67,7 +68,8 @@ const char* const kRunUsage =
     "                       or exits 1 naming the first tick whose hash differs and\n"
     "                       the car and field\n"
     "  --save-state TICK FILE  one replay: write the state bytes after TICK ticks\n"
-    "  --resume FILE        one replay: start from state bytes, play the rest\n"
+    "  --resume FILE        one replay: start from state bytes of its run (refused\n"
+    "                       when of another), play the rest as a plain run does\n"
     "  --hashes FILE        one replay: the state hash after every tick, a line each\n";
 
 int runCommand(const Args& args) {
@@ -148,17 +150,19 @@ int runCommand(const Args& args) {
                     if (state.synctest > 0)
                         j.synctest = "synctest " + std::to_string(state.synctest) + ": passed, " + std::to_string(played) +
                                      " ticks\n";
-                    if (!state.resume.empty()) {
-                        // The resumed run's end: the line a plain run's summary begins with.
+                    if (!state.resume.empty())
+                        // The resumed run's end, then its summary as a plain run's.
                         j.resumed = j.path + ": resumed from " + state.resume + ", " + std::to_string(r.ticks) +
                                     " ticks, state hash " + hashToHex(final_hash) + "\n";
-                        j.ran = true;
-                        continue;
-                    }
                     j.state_hash = final_hash;
                 }
+                // The plain run's summary, telemetry, expect and finite checks
+                // and exit codes, also for the state options: with --resume
+                // the resumed run (above) must end at this run's hash, or
+                // the run fails (exit 1, below).
+                const auto play = [&](TelemetryWriter* tw) { return runReplay(r, tw, config); };
                 if (telemetry_path.empty()) {
-                    j.summary = runReplay(r, nullptr, config);
+                    j.summary = play(nullptr);
                 } else {
                     const std::string csv =
                         many ? (fs::path(telemetry_path) / (fs::path(j.path).stem().string() + ".csv")).string()
@@ -176,12 +180,15 @@ int runCommand(const Args& args) {
                         continue;
                     }
                     TelemetryWriter tw(out);
-                    j.summary = runReplay(r, &tw, config);
+                    j.summary = play(&tw);
                     out.close();
                     if (std::string error; !file.commit(error, !out.fail(), "error writing telemetry"))
                         j.error = error;
                 }
                 j.ran = j.error.empty();
+            } catch (const std::bad_alloc&) {
+                // The input asked for more memory than there is: its name, not "std::bad_alloc".
+                j.error = j.path + ": out of memory playing it (a smaller replay, or more memory)";
             } catch (const std::exception& e) {
                 j.error = e.what();
             }
@@ -204,10 +211,7 @@ int runCommand(const Args& args) {
             continue;
         }
         std::fputs(j.synctest.c_str(), stdout);  // the check's result: said even --quiet
-        if (!j.resumed.empty()) {
-            std::fputs(j.resumed.c_str(), stdout);
-            continue;
-        }
+        std::fputs(j.resumed.c_str(), stdout);
         // The state options' own run and the plain one must end alike.
         if (j.state_hash && *j.state_hash != j.summary.state_hash) {
             std::fprintf(stderr, "traction run: %s: the run with saves ended at %s, a plain run at %s\n",

@@ -25,6 +25,9 @@ struct PowertrainData {
     const std::vector<double>* gears = nullptr;
     double final_drive = 0.0;
     double wheel_radius_m = 0.0;
+    /// The transmission's share of the engine's torque that reaches the
+    /// wheels (the vehicle's transmission.efficiency), (0, 1].
+    double efficiency = 1.0;
 };
 
 /// Full-throttle traction force at a road speed in the best gear whose rpm
