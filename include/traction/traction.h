@@ -131,6 +131,9 @@ typedef struct traction_car_state {
     int wrong_way;           /* 1: going back along the track for a second */
     int off_track;           /* 1: all four wheels off the road's surfaces */
     int held;                /* 1: its state went non-finite; held until reset (docs/embedding.md) */
+    int airborne;            /* 1: in the air, off a ramp's lip (no tyre touches the ground) */
+    double height_m;         /* in the air: its body above the ground, m (0 on it) */
+    double vertical_speed_mps; /* in the air: rising (> 0) or falling (< 0), m/s (0 on the ground) */
 } traction_car_state;
 
 TRACTION_API traction_status traction_world_car_state(const traction_world* world, int car,

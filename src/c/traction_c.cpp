@@ -351,6 +351,7 @@ traction_status traction_world_car_state(const traction_world* world, int car, t
         o.steer_rad = s.steer_rad, o.engine_rpm = s.engine_rpm, o.gear = s.gear;
         o.laps = p.laps, o.next_checkpoint = p.next_checkpoint;
         o.held = w.world->held(id) ? 1 : 0;
+        o.airborne = s.airborne ? 1 : 0, o.height_m = s.height_m, o.vertical_speed_mps = s.vertical_speed_mps;
         if (const traction::race::CarStanding* c = w.standings->car(id)) {
             o.position = c->position;
             o.progress_m = c->progress_m;

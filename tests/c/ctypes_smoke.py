@@ -2,14 +2,23 @@
 language binds libtraction_c.so with nothing but its header's types. A car
 on the city drives a second at full throttle; the world is saved, restored
 into a second world, and both step on to the same hash; an AI driver laps;
-a missing level and a bad car id give their status and a message naming
-them; the library exports nothing but traction_* symbols.
+a car driven off a ramp reads as airborne, its height rising then falling,
+and lands; a missing level and a bad car id give their status and a message
+naming them; the library exports nothing but traction_* symbols.
 
     python3 ctypes_smoke.py path/to/libtraction_c.so
 """
 import ctypes
+import os
 import subprocess
 import sys
+import tempfile
+
+# A concrete kicker 15 degrees up to the east (x 0..10), the car 60 m before it.
+JUMP_LEVEL = """{"format": "traction-level", "version": 1, "name": "Jump", "default_surface": "asphalt",
+  "regions": [{"name": "kicker", "surface": "concrete", "rect": {"center": [5, 0], "size": [10, 8]},
+               "ramp": {"angle_deg": 15}}],
+  "walls": [{"points": [[-80, -40], [120, -40]]}], "spawns": [{"position": [-60, 0]}]}"""
 
 OK, INVALID_ARGUMENT, NOT_FOUND, BUFFER_TOO_SMALL = 0, 1, 2, 4
 
@@ -26,7 +35,8 @@ class CarState(ctypes.Structure):
                 ("gear", ctypes.c_int), ("laps", ctypes.c_int), ("next_checkpoint", ctypes.c_int),
                 ("position", ctypes.c_int), ("progress_m", ctypes.c_double), ("gap_to_leader_s", ctypes.c_double),
                 ("finished", ctypes.c_int), ("wrong_way", ctypes.c_int), ("off_track", ctypes.c_int),
-                ("held", ctypes.c_int)]
+                ("held", ctypes.c_int), ("airborne", ctypes.c_int), ("height_m", ctypes.c_double),
+                ("vertical_speed_mps", ctypes.c_double)]
 
 
 class Event(ctypes.Structure):
@@ -110,6 +120,38 @@ def main(path):
         checkpoints += sum(1 for e in events[:n.value] if e.kind in (0, 1) and e.car == car.value)
     print("the AI driver crossed %d checkpoints in 20 s" % checkpoints)
     assert checkpoints >= 2
+
+    # A jump: the car's flight as the state gives it (the height and vertical
+    # speed of docs/physics.md, "Jumps"), off the ground and back on it.
+    with tempfile.TemporaryDirectory() as folder:
+        level = os.path.join(folder, "jump.json")
+        with open(level, "w") as f:
+            f.write(JUMP_LEVEL)
+        j = world_p()
+        check(lib.traction_world_create(level.encode(), 60.0, ctypes.byref(j)), "create jump")
+    jumper = ctypes.c_int()
+    check(lib.traction_world_add_car(j, b"buggy", 0, ctypes.byref(jumper)), "add jumper")
+    check(lib.traction_world_set_input(j, jumper, ctypes.byref(full)), "input jumper")
+    airborne_ticks, peak, rising, falling, took_off_x, landed_x = 0, 0.0, False, False, None, None
+    for _ in range(600):
+        check(lib.traction_world_step(j, 1), "step jumper")
+        check(lib.traction_world_car_state(j, jumper, ctypes.byref(s)), "state jumper")
+        if s.airborne:
+            assert s.airborne == 1, s.airborne
+            airborne_ticks += 1
+            peak = max(peak, s.height_m)
+            rising = rising or s.vertical_speed_mps > 0.5
+            falling = falling or s.vertical_speed_mps < -0.5
+            took_off_x = s.x if took_off_x is None else took_off_x
+        else:
+            assert s.height_m == 0.0 and s.vertical_speed_mps == 0.0, (s.height_m, s.vertical_speed_mps)
+            if took_off_x is not None and landed_x is None:
+                landed_x = s.x
+    print("off the kicker at x %.1f m: %d ticks in the air, %.2f m up at the most, down at x %.1f m" %
+          (took_off_x or 0.0, airborne_ticks, peak, landed_x or 0.0))
+    assert airborne_ticks >= 20 and peak > 0.3 and rising and falling and landed_x is not None
+    assert 8.0 < took_off_x < 13.0 and landed_x > took_off_x + 5.0
+    lib.traction_world_destroy(j)
 
     # Failures: a status and a message that names what failed.
     none = world_p()
