@@ -27,6 +27,7 @@ add_library(traction_render STATIC
   level_picture.cpp
   overview.cpp
   palette.cpp
+  particles.cpp
   play_overlay.cpp
   play_session.cpp
   play_window.cpp

@@ -9,11 +9,7 @@
 
 namespace traction::render {
 
-namespace {
-
-// ---- noise: integer hashes of a lattice, smoothly interpolated -----------
-
-std::uint32_t hash(std::int32_t x, std::int32_t y, std::uint32_t seed) {
+std::uint32_t latticeHash(std::int32_t x, std::int32_t y, std::uint32_t seed) {
     std::uint32_t h = static_cast<std::uint32_t>(x) * 0x8da6b343u ^ static_cast<std::uint32_t>(y) * 0xd8163841u ^
                       seed * 0xcb1ab31fu;
     h ^= h >> 13;
@@ -22,8 +18,14 @@ std::uint32_t hash(std::int32_t x, std::int32_t y, std::uint32_t seed) {
     return h;
 }
 
-// A hash as a number in [0, 1).
-double unit(std::uint32_t h) { return static_cast<double>(h >> 8) * (1.0 / 16777216.0); }
+double unitOfHash(std::uint32_t h) { return static_cast<double>(h >> 8) * (1.0 / 16777216.0); }
+
+namespace {
+
+// ---- noise: integer hashes of a lattice, smoothly interpolated -----------
+
+std::uint32_t hash(std::int32_t x, std::int32_t y, std::uint32_t seed) { return latticeHash(x, y, seed); }
+double unit(std::uint32_t h) { return unitOfHash(h); }
 
 // Value noise in [0, 1) at lattice spacing `cell` m.
 double valueNoise(Vec2 p, double cell, std::uint32_t seed) {

@@ -11,6 +11,7 @@
 //   - tyre marks that fade (SceneRenderer draws them by their age).
 // Every pattern is a pure function of (surface, position) through an integer
 // hash: no state, no allocation per pixel, the same on every machine.
+#include <cstdint>
 #include <string>
 
 #include "traction/level.hpp"
@@ -20,6 +21,12 @@
 #include "traction/render/view.hpp"
 
 namespace traction::render {
+
+/// An integer hash of a lattice point and a seed (the same on every machine),
+/// and a hash as a number in [0, 1): the game look's patterns and the
+/// surface particles (particles.cpp) draw their randomness from these.
+std::uint32_t latticeHash(std::int32_t x, std::int32_t y, std::uint32_t seed);
+double unitOfHash(std::uint32_t h);
 
 /// What a surface looks like, from its name ("wet_asphalt": WetAsphalt;
 /// "powder", "slush" and any other name have theirs or a plain grain).

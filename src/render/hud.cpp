@@ -36,7 +36,10 @@ RectI drawHud(Canvas& canvas, const CarSnapshot& car, std::size_t car_index, dou
     const std::string head = buf;
     std::snprintf(buf, sizeof buf, "%.0f KM/H", physics::mpsToKmh(car.speed_mps));
     const std::string speed = buf;
-    std::snprintf(buf, sizeof buf, "%5.0f RPM   GEAR %s", car.engine_rpm, gearLabel(car.gear).c_str());
+    // Four digits wide (idle's 800 one space in), and CLUTCH while the
+    // engine turns free of the wheels (so its idle at speed, braking, reads right).
+    std::snprintf(buf, sizeof buf, "%4.0f RPM  GEAR %s%s", car.engine_rpm, gearLabel(car.gear).c_str(),
+                  car.clutch_open && car.gear != 0 ? " CLUTCH" : "");
     const std::string engine = buf;
     // Wheels in the order of traction::TyreIndex; * marks a skidding tyre.
     static const char* const kNames[4] = {"FL", "FR", "RL", "RR"};

@@ -69,9 +69,11 @@ SceneSnapshot captureScene(const World& world) {
         c.position = st.position;
         c.heading_rad = st.heading_rad;
         c.speed_mps = st.speed_mps;
+        c.velocity = st.velocity;
         c.engine_rpm = st.engine_rpm;
         c.redline_rpm = def.engine.redline_rpm;
         c.gear = st.gear;
+        c.clutch_open = st.clutch_slipping;
         c.length_m = def.body.length_m;
         c.width_m = def.body.width_m;
         // The World's body box has equal overhangs (src/world/vehicle_runtime.cpp).
@@ -104,6 +106,7 @@ SceneSnapshot interpolateScene(const SceneSnapshot& a, const SceneSnapshot& b, d
         c.position = lerp(ca.position, c.position, t);
         c.heading_rad = lerpAngle(ca.heading_rad, c.heading_rad, t);
         c.speed_mps = ca.speed_mps + (c.speed_mps - ca.speed_mps) * t;
+        c.velocity = lerp(ca.velocity, c.velocity, t);
         c.engine_rpm = ca.engine_rpm + (c.engine_rpm - ca.engine_rpm) * t;
         c.height_m = ca.height_m + (c.height_m - ca.height_m) * t;
         for (std::size_t k = 0; k < 4; ++k) {

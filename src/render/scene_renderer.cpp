@@ -11,6 +11,7 @@
 #include "traction/physics/constants.hpp"
 #include "traction/render/level_art.hpp"
 #include "traction/render/palette.hpp"
+#include "traction/render/particles.hpp"
 
 namespace traction::render {
 
@@ -102,6 +103,7 @@ struct SceneRenderer::Impl {
     std::optional<std::uint64_t> last_tick;  // of the last addSkidMarks
     View view;
     RectI hud_box{};
+    std::vector<Particle> particles;  // the last frame's (its room kept: no allocation once warm)
 
     Impl(std::shared_ptr<const LevelDef> lv, SceneOptions opt)
         : level(std::move(lv)), options(opt), frame(opt.width, opt.height) {}
@@ -149,6 +151,22 @@ struct SceneRenderer::Impl {
             if (alpha < 4) continue;
             frame.line(v.toScreen(mk.a), v.toScreen(mk.b), std::max(1.5f, v.toPixels(mk.width_m)),
                        Rgba{kSkidColor.r, kSkidColor.g, kSkidColor.b, alpha});
+        }
+    }
+
+    // The game look's surface particles of `scene`, over the ground and
+    // the marks, under the cars: each a soft disc (a faint rim round a
+    // denser core).
+    void drawParticles(const SceneSnapshot& scene) {
+        surfaceParticles(scene, particles);
+        const double w = frame.width(), h = frame.height();
+        for (const Particle& p : particles) {
+            const PointF at = view.toScreen(p.position);
+            const float r = std::max(0.75f, view.toPixels(p.radius_m));
+            if (at.x + r < 0 || at.y + r < 0 || at.x - r > w || at.y - r > h) continue;
+            const auto half = static_cast<std::uint8_t>(std::max(1, p.alpha / 2));
+            frame.fillCircle(at, r, Rgba{p.color.r, p.color.g, p.color.b, half});
+            frame.fillCircle(at, 0.6f * r, Rgba{p.color.r, p.color.g, p.color.b, half});
         }
     }
 
@@ -387,6 +405,7 @@ void SceneRenderer::draw(const SceneSnapshot& scene, CameraMode camera, std::siz
 
 void SceneRenderer::drawMoving(Impl& m, const SceneSnapshot& scene, std::size_t focus) {
     if (m.game()) m.drawLiveMarks(m.view, scene.time_s);
+    if (m.game() && m.options.particles) m.drawParticles(scene);
     drawAddedStatics(m.frame, scene.statics, m.view, 1.0f);
     for (std::size_t i = 0; i < scene.props.size() && i < m.props.size(); ++i) {
         const LevelObstacle& o = m.level->obstacles[m.props[i]];

@@ -7,6 +7,7 @@ add_executable(render_tests
   ${CMAKE_CURRENT_LIST_DIR}/triangulate_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/polygon_fill_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/scene_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/particles_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/pictures_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/play_session_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/race_test.cpp

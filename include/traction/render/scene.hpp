@@ -27,9 +27,14 @@ struct CarSnapshot {
     Vec2 position;               ///< centre of mass, m
     double heading_rad = 0.0;    ///< 0 faces +x, counter-clockwise
     double speed_mps = 0.0;
+    Vec2 velocity;               ///< of the centre of mass over the ground, m/s (surface particles fly from it)
     double engine_rpm = 0.0;
     double redline_rpm = 6500.0;
     int gear = 1;                ///< −1 reverse, 0 neutral, 1..n
+    /// The clutch slips or is open (braking without throttle, a shift, a
+    /// launch): the engine turns at its own speed, not the wheels' (the HUD
+    /// says CLUTCH beside the gear, so 800 rpm at 80 km/h in fifth reads right).
+    bool clutch_open = false;
     double length_m = 4.8, width_m = 2.1;  ///< body, m
     /// Body centre ahead of the centre of mass along the heading, m (equal overhangs).
     double body_offset_m = 0.0;

@@ -42,6 +42,9 @@ struct SceneOptions {
     double follow_view_height_m = 90.0; ///< follow camera: world shown top to bottom, m
     bool hud = true;                    ///< speed, rpm, gear and surfaces of the focus car
     bool skid_marks = true;
+    /// The game look's surface particles (particles.hpp: dust, spray, snow,
+    /// mud from tyres that slip or roll fast); the flat look draws none.
+    bool particles = true;
     /// Flat or Game (view.hpp). In the game look skid marks fade over
     /// kSkidMarkLifeS and the chase camera turns the cached ground.
     Look look = Look::Flat;
