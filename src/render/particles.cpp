@@ -15,7 +15,7 @@ namespace {
 // in dark clods that fly further and do not spread.
 constexpr ParticleStyle kDust{ParticleKind::Dust, {196, 172, 132}, 120, 0.35, 1.6, 1.2, 10, 2.5, 6.0, 22.0};
 constexpr ParticleStyle kSpray{ParticleKind::Spray, {200, 210, 224}, 110, 0.25, 0.9, 0.5, 8, 4.0, 8.0, 25.0};
-constexpr ParticleStyle kSnow{ParticleKind::Snow, {246, 249, 253}, 200, 0.18, 0.55, 0.8, 10, 3.0, 5.0, 20.0};
+constexpr ParticleStyle kSnow{ParticleKind::Snow, {246, 249, 253}, 220, 0.25, 0.8, 0.8, 10, 3.0, 5.0, 20.0};
 constexpr ParticleStyle kMud{ParticleKind::Mud, {62, 46, 32}, 230, 0.16, 0.30, 0.55, 8, 5.5, 6.0, 22.0};
 
 static_assert(kDust.per_tyre <= kMaxParticlesPerTyre && kSpray.per_tyre <= kMaxParticlesPerTyre &&

@@ -155,8 +155,8 @@ struct SceneRenderer::Impl {
     }
 
     // The game look's surface particles of `scene`, over the ground and
-    // the marks, under the cars: each a soft disc (a faint rim round a
-    // denser core).
+    // the marks, under the cars: each a soft disc, a faint rim a shade
+    // darker than its core (so snow on snow and spray on wet tarmac show).
     void drawParticles(const SceneSnapshot& scene) {
         surfaceParticles(scene, particles);
         const double w = frame.width(), h = frame.height();
@@ -165,8 +165,9 @@ struct SceneRenderer::Impl {
             const float r = std::max(0.75f, view.toPixels(p.radius_m));
             if (at.x + r < 0 || at.y + r < 0 || at.x - r > w || at.y - r > h) continue;
             const auto half = static_cast<std::uint8_t>(std::max(1, p.alpha / 2));
-            frame.fillCircle(at, r, Rgba{p.color.r, p.color.g, p.color.b, half});
-            frame.fillCircle(at, 0.6f * r, Rgba{p.color.r, p.color.g, p.color.b, half});
+            const auto shade = [](std::uint8_t c) { return static_cast<std::uint8_t>(c * 4 / 5); };
+            frame.fillCircle(at, r, Rgba{shade(p.color.r), shade(p.color.g), shade(p.color.b), half});
+            frame.fillCircle(at, 0.65f * r, Rgba{p.color.r, p.color.g, p.color.b, p.alpha});
         }
     }
 

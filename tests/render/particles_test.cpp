@@ -58,8 +58,8 @@ Image frameOf(const std::shared_ptr<const LevelDef>& level, const SceneSnapshot&
 }
 
 struct Change {
-    int pixels = 0;         // pixels that differ
-    long brightness = 0;    // their r+g+b with particles less without, summed
+    int pixels = 0;           // pixels that differ
+    int lighter = 0, darker = 0;  // of them, lighter or darker (r+g+b) with the particles
 };
 Change compare(const Image& without, const Image& with) {
     Change c;
@@ -68,7 +68,9 @@ Change compare(const Image& without, const Image& with) {
             const Rgb a = without.at(x, y), b = with.at(x, y);
             if (a == b) continue;
             ++c.pixels;
-            c.brightness += (b.r + b.g + b.b) - (a.r + a.g + a.b);
+            const int d = (b.r + b.g + b.b) - (a.r + a.g + a.b);
+            c.lighter += d > 0 ? 1 : 0;
+            c.darker += d < 0 ? 1 : 0;
         }
     return c;
 }
@@ -130,7 +132,7 @@ TEST(SurfaceParticles, TheCountIsBoundedAndNoneFlyFromACarInTheAir) {
     EXPECT_TRUE(out.empty());
 }
 
-// The pixels: a buggy spinning its wheels away on snow throws white snow
+// The pixels: a buggy spinning its wheels away on snow throws white flakes
 // behind it, on mud dark clods; on dry asphalt nothing; the flat look draws
 // none anywhere, so the tests' and plots' pixels stay as they were.
 TEST(SurfaceParticles, SnowSpraysWhiteMudDarkAndTheFlatLookDrawsNone) {
@@ -155,8 +157,10 @@ TEST(SurfaceParticles, SnowSpraysWhiteMudDarkAndTheFlatLookDrawsNone) {
         }
         ASSERT_TRUE(slipping || car.speed_mps > 5.0) << "the buggy spins its wheels or goes fast";
         EXPECT_GT(game.pixels, 40) << "particles behind the car";
-        if (c.lighter > 0) EXPECT_GT(game.brightness, 0) << "snow: lighter";
-        else EXPECT_LT(game.brightness, 0) << "mud: darker";
+        // Snow's flakes are lighter than the snow (their rims a shade
+        // darker); mud's clods darker through and through.
+        if (c.lighter > 0) EXPECT_GT(game.lighter, 20) << "snow: white flakes";
+        else EXPECT_EQ(game.lighter, 0) << "mud: dark clods";
     }
 }
 
