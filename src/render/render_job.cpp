@@ -202,6 +202,25 @@ RenderJobResult renderReplay(const ReplayDef& replay, const std::string& dir, co
     if (dir.empty() && options.video.empty()) throw std::invalid_argument("neither a folder nor a video to write");
     RenderJobResult result;
     const bool pngs = options.frames && !dir.empty();
+    // The part of the run the frames and the video show (the run is played
+    // whole: its hash, the overview and the plots are all of it).
+    const double run_s = static_cast<double>(replay.ticks) / replay.tick_hz;
+    auto seconds = [](double s) {
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%g", s);
+        return std::string(buf);
+    };
+    if (options.video_from_s < 0.0 || (options.video_to_s >= 0.0 && options.video_to_s <= options.video_from_s))
+        throw std::invalid_argument("--from " + seconds(options.video_from_s) + " s to --to " +
+                                    seconds(options.video_to_s) + " s: the part of the run shown must end after it begins");
+    if (options.video_from_s > run_s) {
+        throw std::invalid_argument("--from " + seconds(options.video_from_s) + " s: the run is only " +
+                                    seconds(run_s) + " s long");
+    }
+    auto shown = [&](std::uint64_t tick) {
+        const double t = static_cast<double>(tick) / replay.tick_hz;
+        return t >= options.video_from_s - 1e-9 && (options.video_to_s < 0.0 || t <= options.video_to_s + 1e-9);
+    };
 
     // The video's encoder first: a file that cannot be written is found
     // before the replay is played.
@@ -217,9 +236,6 @@ RenderJobResult renderReplay(const ReplayDef& replay, const std::string& dir, co
         vo.crf = options.video_crf;
         vo.preset = options.video_preset;
         vo.threads = options.jobs;
-        if (options.video_from_s < 0.0 || (options.video_to_s >= 0.0 && options.video_to_s <= options.video_from_s))
-            throw std::invalid_argument("the video's part of the run: from " + std::to_string(options.video_from_s) +
-                                        " s to " + std::to_string(options.video_to_s) + " s");
         video = std::make_unique<VideoEncoder>(options.video, vo);
         video_frames = videoFrameCount(replay.ticks, replay.tick_hz, rate);
     }
@@ -270,7 +286,7 @@ RenderJobResult renderReplay(const ReplayDef& replay, const std::string& dir, co
         if (!renderer) return;
         SceneSnapshot scene = captureScene(world);
         renderer->addTick(scene, world);
-        if (pngs && scene.tick % options.every == 0) {
+        if (pngs && scene.tick % options.every == 0 && shown(scene.tick)) {
             renderer->draw(scene);
             const std::string path = inDir(dir, frameName(scene.tick));
             writer.write(path, renderer->frame());

@@ -243,6 +243,45 @@ TEST(Video, AClipOfTheRunAsALoopingWebp) {
     EXPECT_EQ(test::decodeVideo(o.video).frames.size(), 11u);
 }
 
+TEST(Video, FromAndToChooseTheFramesAsTheyDoTheVideo) {
+    // The ice pad's replay is 60 Hz: --from 0.5 --to 1.5 with a frame every
+    // 15 ticks keeps the frames of ticks 30, 45, .., 90 and the video's 61
+    // frames of those seconds; the overview, plots and hash are the whole run's.
+    const std::string dir = test::scratchDir("video_from_to");
+    RenderJobOptions o = clip(dir, 96, 64);
+    o.every = 15;
+    o.video_from_s = 0.5;
+    o.video_to_s = 1.5;
+    const RenderJobResult whole = renderReplay(shortRun(), "", clip(dir, 96, 64));
+    const RenderJobResult r = renderReplay(shortRun(), dir, o);
+    ASSERT_EQ(r.frames.size(), 5u);
+    EXPECT_EQ(fs::path(r.frames.front()).filename(), "frame_000030.png");
+    EXPECT_EQ(fs::path(r.frames.back()).filename(), "frame_000090.png");
+    EXPECT_FALSE(fs::exists(dir + "/frame_000015.png"));
+    EXPECT_FALSE(fs::exists(dir + "/frame_000105.png"));
+    EXPECT_EQ(r.video_frames, 61u);
+    EXPECT_EQ(r.ticks, 120u) << "played whole";
+    EXPECT_EQ(r.state_hash, whole.state_hash);
+    EXPECT_EQ(r.pictures.size(), 6u) << "the overview and five plots";
+    // Nothing to show: refused by name, before anything is written.
+    o.video_from_s = 2.5;  // the run is 2 s
+    o.video_to_s = -1.0;
+    try {
+        renderReplay(shortRun(), dir, o);
+        FAIL() << "a start past the end";
+    } catch (const std::invalid_argument& e) {
+        EXPECT_STREQ(e.what(), "--from 2.5 s: the run is only 2 s long");
+    }
+    o.video_from_s = 1.0;
+    o.video_to_s = 1.0;
+    try {
+        renderReplay(shortRun(), dir, o);
+        FAIL() << "an end not after the start";
+    } catch (const std::invalid_argument& e) {
+        EXPECT_STREQ(e.what(), "--from 1 s to --to 1 s: the part of the run shown must end after it begins");
+    }
+}
+
 TEST(Video, BadOptionsAreRefusedBeforeAnythingIsWritten) {
     const std::string dir = test::scratchDir("video_bad");
     VideoOptions o;

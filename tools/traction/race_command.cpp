@@ -67,7 +67,8 @@ const char* const kRaceUsage =
     "  --look L            the video's look: flat (default) or game (textured ground,\n"
     "                      shadows, shaded cars, tyre marks that fade)\n"
     "  --from S, --to S    the video shows the race from S s to S s (default: all of it,\n"
-    "                      then its results card); FILE.webp: an animated WebP that loops\n"
+    "                      then its results card); the race is run whole, as its results\n"
+    "                      and replay; FILE.webp: an animated WebP that loops\n"
     "  --size WxH          video size, sides even (default 1280x720)\n"
     "  --fps N             video frames a second, 1..240 (default: the tick rate)\n"
     "  --quality CRF       x264's CRF, 0 (lossless) .. 51 (smallest); default 20\n"
@@ -75,10 +76,17 @@ const char* const kRaceUsage =
     "  --view-height M     following cameras: metres of world top to bottom (default 90)\n"
     "  --jobs N            video encoder threads (default: one a core)\n";
 
+namespace {
+
+// The video's options but --video itself, as parseFrameOption reads them (video_options.cpp).
+constexpr const char* kVideoOptions[] = {"--camera", "--car",  "--size", "--fps",  "--quality", "--preset",
+                                         "--view-height", "--jobs", "--look", "--from", "--to"};
+
+}  // namespace
+
 bool raceNeedsRenderer(const Args& args) {
-    // The video's options, as parseFrameOption reads them (video_options.cpp).
-    for (const char* o : {"--video", "--camera", "--car", "--size", "--fps", "--quality", "--preset", "--view-height",
-                          "--jobs", "--look", "--from", "--to"})
+    if (hasOption(args, "--video")) return true;
+    for (const char* o : kVideoOptions)
         if (hasOption(args, o)) return true;
     return false;
 }
@@ -144,6 +152,13 @@ int raceCommand(const Args& args) {
     if (resume.empty() && level_arg.empty()) throw UsageError("race needs a LEVEL (or --resume FILE)");
     if (!resume.empty() && !level_arg.empty())
         throw UsageError("--resume takes the level from the file: no LEVEL with it");
+#ifndef TRACTION_NO_RENDER
+    // A video's option with no video would be ignored: said instead.
+    if (video.video.empty())
+        for (const char* o : kVideoOptions)
+            if (hasOption(args, o))
+                throw UsageError(std::string(o) + " is an option of the race's video: it needs --video FILE");
+#endif
     if (save_tick >= 0 && resume.empty() && !cfg.neutral_saves)
         throw UsageError("--save-state needs --neutral (a World in the default mode cannot save without changing its run; docs/embedding.md)");
     // Paths in the replay are relative to the replay file.

@@ -56,8 +56,9 @@ const char* const kRenderUsage =
     "  --jobs N               threads encoding frames while the next is drawn (default: one a core)\n"
     "  --video FILE.mp4       write the run as a video (yuv420p H.264 in MP4; --size sides even);\n"
     "                         the old file is kept until the new one is whole\n"
-    "  --from S, --to S       the video shows the run from S s to S s (default: all of it);\n"
-    "                         a FILE.webp is an animated WebP that loops (a page's <img>)\n"
+    "  --from S, --to S       the frames and the video show the run from S s to S s (default:\n"
+    "                         all of it); the overview and plots are of the whole run, as is the\n"
+    "                         hash printed; a FILE.webp is an animated WebP that loops (a page's <img>)\n"
     "  --fps N                video frames a second, 1..240 (default: the replay's tick rate);\n"
     "                         frames between ticks show the cars' poses interpolated\n"
     "  --quality CRF          video quality, x264's CRF: 0 (lossless) .. 51 (smallest); default 20\n"
@@ -123,6 +124,9 @@ int renderCommand(const Args& args) {
     }
     if (input.empty() || (out.empty() && opt.video.empty()))
         throw UsageError("render needs REPLAY.json or LEVEL.json, and --out DIR");
+    if ((hasOption(args, "--from") || hasOption(args, "--to")) && !opt.frames && opt.video.empty())
+        throw UsageError("--from and --to choose the part of the run the frames and the video show: "
+                         "with --no-frames they need --video FILE");
 
     try {
         // Load first: a bad file is reported before any folder is made. A

@@ -50,9 +50,13 @@ struct RenderJobOptions {
     int fps = 0;
     int video_crf = 20;                    ///< VideoOptions::crf, 0..51
     std::string video_preset = "veryfast";  ///< VideoOptions::preset
-    /// The part of the run the video shows, s of the run: its frames from
-    /// `video_from_s` to `video_to_s` (< 0: to the end). A clip (the README's
-    /// hero) rather than the whole race; the results card only at the end.
+    /// The part of the run the PNG frames and the video show, s of the run:
+    /// from `video_from_s` to `video_to_s` (< 0: to the end). A clip (the
+    /// README's hero) rather than the whole race; the results card only at
+    /// the end. The run is still played whole from its first tick: its state
+    /// hash, the overview and the plots are the whole run's. A start past
+    /// the run's end, or an end not after the start, throws
+    /// std::invalid_argument naming both.
     double video_from_s = 0.0, video_to_s = -1.0;
     /// A race's video (race_laps, or an expect block with laps, and a level
     /// with checkpoints) ends on its results card (CameraFrames::drawResults)
