@@ -56,19 +56,14 @@ add_test(NAME render.cli.size_zero
     -P ${expect})
 # --from and --to choose frames and the video: with neither they would do
 # nothing, and a race's video options without --video likewise: refused.
-add_test(NAME render.cli.from_without_frames_or_video
-  COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:traction_cli>
-    "-DARGS=render|${render_data}/ice_brake.json|--out|${render_out}/never|--no-frames|--from|1" -DEXPECT_EXIT=2
-    "-DEXPECT_OUTPUT=--from and --to choose the part of the run the frames and the video show: with --no-frames they need --video FILE"
-    -P ${expect})
-add_test(NAME render.cli.from_past_the_end
-  COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:traction_cli>
-    "-DARGS=render|${render_data}/ice_brake.json|--out|${render_out}/never|--from|1000" -DEXPECT_EXIT=2
-    "-DEXPECT_OUTPUT=--from 1000 s: the run is only" -P ${expect})
-add_test(NAME render.cli.race_video_option_without_video
-  COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:traction_cli>
-    "-DARGS=race|city|--cars|1|--laps|1|--to|5" -DEXPECT_EXIT=2
-    "-DEXPECT_OUTPUT=--to is an option of the race's video: it needs --video FILE" -P ${expect})
+# (cli_expect: tests/CMakeLists.txt)
+cli_expect(render.cli.from_without_frames_or_video 2
+  "--from and --to choose the part of the run the frames and the video show: with --no-frames they need --video FILE"
+  render ${render_data}/ice_brake.json --out ${render_out}/never --no-frames --from 1)
+cli_expect(render.cli.from_past_the_end 2 "--from 1000 s: the run is only"
+  render ${render_data}/ice_brake.json --out ${render_out}/never --from 1000)
+cli_expect(render.cli.race_video_option_without_video 2
+  "--to is an option of the race's video: it needs --video FILE" race city --cars 1 --laps 1 --to 5)
 add_test(NAME render.cli.size_huge
   COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:traction_cli>
     "-DARGS=render|${render_data}/ice_brake.json|--out|${render_out}/never|--size|100000x100000" -DEXPECT_EXIT=2
