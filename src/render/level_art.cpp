@@ -224,7 +224,8 @@ void drawObstacle(Canvas& canvas, const LevelShape& shape, Vec2 center, double a
 // An arrow downhill with the grade, at the middle of each sloped region;
 // one arrow for regions that share a centre and a slope (a road and its
 // verges painted as one hill), so their labels do not pile up.
-void drawSlopeArrows(Canvas& canvas, const LevelDef& level, const View& view, int s, const Aabb* cull) {
+void drawSlopeArrows(Canvas& canvas, const LevelDef& level, const View& view, int s, const Aabb* cull,
+                     std::vector<RectI>* label_boxes) {
     std::vector<std::pair<Vec2, LevelSlope>> drawn;
     for (const LevelRegion& r : level.regions) {
         if (!r.has_slope || r.slope.grade_deg <= 0.0) continue;
@@ -262,7 +263,8 @@ void drawSlopeArrows(Canvas& canvas, const LevelDef& level, const View& view, in
             x -= tw / 2;
             y = dy < 0 ? y - m - th : y + m;
         }
-        drawPlatedLabel(canvas, x, y, buf, s, Rgba{255, 255, 255});
+        const RectI plate = drawPlatedLabel(canvas, x, y, buf, s, Rgba{255, 255, 255});
+        if (label_boxes) label_boxes->push_back(plate);
     }
 }
 

@@ -69,7 +69,9 @@ View drawLevelPictureWith(Canvas& canvas, const LevelDef& level, const std::vect
     LevelArtOptions art = levelPictureArt(s, layout);
     art.defer_labels = defer_labels;
     drawLevel(canvas, level, view, art);
-    drawSlopeArrows(canvas, level, view, s);
+    // The slopes' arrows and grades are labels too: deferred with the others
+    // (the racing line went over them), and recorded with them.
+    if (!defer_labels) drawSlopeArrows(canvas, level, view, s, nullptr, layout ? &layout->labels : nullptr);
     const RectI legend{w - legend_w, 0, legend_w, h};
     drawLegend(canvas, legend, entries, s, &view);
     if (layout) {

@@ -48,6 +48,7 @@ void drawRacingLinePicture(Canvas& canvas, const LevelDef& level, const RacingLi
     const std::size_t n = line.size();
     if (n < 2 || plan.v_mps.size() != n) {
         drawLevelLabels(canvas, level, view, levelPictureArt(s, &placed));
+        drawSlopeArrows(canvas, level, view, s, nullptr, &placed.labels);
         return;
     }
     const float w = std::max(2.0f, view.toPixels(1.0));
@@ -68,6 +69,7 @@ void drawRacingLinePicture(Canvas& canvas, const LevelDef& level, const RacingLi
     }
     // The level's labels over the line (they went under it).
     drawLevelLabels(canvas, level, view, levelPictureArt(s, &placed));
+    drawSlopeArrows(canvas, level, view, s, nullptr, &placed.labels);
     // The slowest corner and the top speed, ringed, their speeds beside on
     // plates clear of every other label, of the legend and of the line.
     const PointF low = view.toScreen(line.points[plan.slowest_corner_at]);

@@ -12,6 +12,7 @@
 
 #include "render_test_util.hpp"
 #include "traction/autopilot.hpp"
+#include "traction/level_geometry.hpp"
 #include "traction/level_io.hpp"
 #include "traction/race_driver.hpp"
 #include "traction/render/level_picture.hpp"
@@ -251,7 +252,8 @@ TEST(Labels, NoLabelCoversAnotherOrTheLegendOnAnyBundledLevel) {
     // speed labels) of each bundled level at both sizes the main job and a
     // small screen use: every label's plate apart from every other's, on the
     // map and off the legend (issue 38: FINISH under the scale bar, the
-    // figures' box over the track, labels under the line).
+    // figures' box over the track, labels under the line; the slopes' grades
+    // were drawn under the racing line and left out of the check).
     for (const char* name : {"city", "offroad", "snow"}) {
         const LevelDef level = loadLevel(name);
         const auto course = computeCourse(level, loadVehicle("buggy"));
@@ -263,7 +265,17 @@ TEST(Labels, NoLabelCoversAnotherOrTheLegendOnAnyBundledLevel) {
             drawRacingLinePicture(c, level, course->line, driver.plan(), "BUGGY", &layout);
             ASSERT_EQ(layout.panels.size(), 1u);
             const RectI legend = layout.panels.front();
-            const std::size_t expected = level.checkpoints.size() + level.spawns.size() + 2;  // + the two speeds
+            // Checkpoints, spawns, each slope's grade (offroad's two hills:
+            // a road and its runoff share one arrow) and the two speeds.
+            std::set<std::array<double, 4>> hills;
+            for (const LevelRegion& r : level.regions)
+                if (r.has_slope && r.slope.grade_deg > 0.0) {
+                    const Aabb b = shapeBounds(r.shape);
+                    hills.insert({std::round(b.min.x + b.max.x), std::round(b.min.y + b.max.y), r.slope.grade_deg,
+                                  r.slope.downhill_deg});
+                }
+            const std::size_t slopes = hills.size();
+            const std::size_t expected = level.checkpoints.size() + level.spawns.size() + slopes + 2;
             EXPECT_EQ(layout.labels.size(), expected);
             for (std::size_t i = 0; i < layout.labels.size(); ++i) {
                 const RectI a = layout.labels[i];

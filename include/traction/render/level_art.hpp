@@ -83,9 +83,10 @@ Vec2 checkpointLabelPoint(const LevelDef& level, std::size_t index, double pixel
 
 /// An arrow downhill with the grade ("5°") at the middle of each sloped
 /// region; one arrow for regions sharing a centre and a slope. `scale`: the
-/// font and line scale (1 at 640×360); `cull`: only regions overlapping it (m).
+/// font and line scale (1 at 640×360); `cull`: only regions overlapping it (m);
+/// `label_boxes`, when given, receives each grade's plate (px).
 void drawSlopeArrows(Canvas& canvas, const LevelDef& level, const View& view, int scale,
-                     const Aabb* cull = nullptr);
+                     const Aabb* cull = nullptr, std::vector<RectI>* label_boxes = nullptr);
 
 /// A dynamic prop (or any obstacle) drawn at a pose; `color` fills it.
 void drawObstacle(Canvas& canvas, const LevelShape& shape, Vec2 center, double angle_rad,
