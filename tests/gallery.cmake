@@ -10,7 +10,7 @@ set(files
   city_lap/overview.png city_lap/plot_speed.png city_lap/plot_friction_circle.png
   city_lap/plot_tyre_curve.png city_lap/plot_dynamics.png city_lap/plot_gg.png
   editor/editor_overview.png editor/editor_drive.png
-  race/frame_000000.png race/frame_001800.png race/overview.png
+  race/overview_frames/frame_000000.png race/overview_frames/frame_001800.png race/overview.png
   race/race_leader.mp4 race/race_split.mp4 race/race_overview.mp4
   race/leader_frames/frame_000600.png race/split_frames/frame_001200.png
   race_snow/race_snow_chase.mp4 hero.webp
@@ -78,7 +78,11 @@ foreach(mark "<nav>" "<h2 id=\"races\">" "<h2 id=\"frames\">" "<h2 id=\"levels\"
 endforeach()
 foreach(sentence "A lap of the city by the autopilot" "The city: six walled blocks"
                  "in the game look." "<h3>race/leader_frames</h3><p class=\"what\">The same race as the leader camera"
-                 "<h3>race/split_frames</h3><p class=\"what\">The same race split 2x2")
+                 "<h3>race/split_frames</h3><p class=\"what\">The same race split 2x2"
+                 "<h3>race/overview_frames</h3><p class=\"what\">The same race from above"
+                 "race/overview_frames/frame_001800.png</a>: the race at 30 s (tick 1800) from above: every car, the racing line"
+                 "race/split_frames/frame_001200.png</a>: the race at 20 s (tick 1200): four quarters, each with its car's HUD"
+                 "race/leader_frames/frame_000600.png</a>: the frame at 10 s (tick 600), as traction render draws it: the followed car's HUD")
   string(FIND "${page}" "${sentence}" at)
   if(at EQUAL -1)
     message(FATAL_ERROR "no \"${sentence}\" on the page:\n${page}")

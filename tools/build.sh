@@ -113,16 +113,18 @@ case "$mode" in
       --view-height 60 || rc=$?
     [ "$rc" -le 1 ] || exit "$rc"
     "$t" render "$race/race.json" --camera split --look game --fps 30 --video "$race/race_split.mp4"
-    # The overview camera's frames every 10 s beside its video, and the race's overview and plots.
-    "$t" render "$race/race.json" --camera overview --every 600 --out "$race" \
+    # The overview camera's frames every 10 s (a folder of their own, so the
+    # gallery says what they are) beside its video; the race's overview and plots.
+    "$t" render "$race/race.json" --camera overview --every 600 --no-pictures --out "$race/overview_frames" \
       --fps 30 --video "$race/race_overview.mp4"
+    "$t" render "$race/race.json" --no-frames --out "$race"
     # Frames of play with the HUD: the leader, closer in; and the split's.
     "$t" render "$race/race.json" --camera leader --look game --view-height 60 --every 600 \
       --no-pictures --out "$race/leader_frames"
     "$t" render "$race/race.json" --camera split --look game --every 1200 --no-pictures --out "$race/split_frames"
     cp "$race/leader_frames/frame_000600.png" "$race/race_leader_poster.png"
     cp "$race/split_frames/frame_001200.png" "$race/race_split_poster.png"
-    cp "$race/frame_001800.png" "$race/race_overview_poster.png"
+    cp "$race/overview_frames/frame_001800.png" "$race/race_overview_poster.png"
     for level in offroad snow; do
       out="$build_dir/pictures/race_$level"
       mkdir -p "$out"

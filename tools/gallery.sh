@@ -18,6 +18,7 @@ scenario() {
   case "$1" in
     */leader_frames) echo "The same race as the leader camera follows whoever leads, closer in, in the game look: a frame every 10 s." ;;
     */split_frames) echo "The same race split 2x2, a quarter for each car, in the game look: a frame every 20 s." ;;
+    */overview_frames) echo "The same race from above, as the overview camera draws it: the whole level, every car where it is, the racing line they race on and the positions beside; a frame every 10 s." ;;
     */*) scenario "$(basename "$1")" ;;
     city) echo "The city: six walled blocks, streets of asphalt and concrete, a cobbled stretch, puddles." ;;
     offroad) echo "The off-road course: a dirt track through grass and forest, a gravel straight, mud pits." ;;
@@ -53,7 +54,11 @@ caption() {
     frame_[0-9]*.png)
       local tick=${name#frame_}
       tick=$((10#${tick%.png}))
-      echo "the frame at $((tick / 60)) s (tick $tick), as traction render draws it: HUD and positions" ;;
+      case "$folder" in
+        overview_frames) echo "the race at $((tick / 60)) s (tick $tick) from above: every car, the racing line, the positions (no HUD: no car is followed)" ;;
+        split_frames) echo "the race at $((tick / 60)) s (tick $tick): four quarters, each with its car's HUD, the positions in a strip below" ;;
+        *) echo "the frame at $((tick / 60)) s (tick $tick), as traction render draws it: the followed car's HUD and the positions" ;;
+      esac ;;
     editor_*.png)
       local what=${name#editor_}
       echo "the level editor: ${what%.png} (docs/editor.md)" ;;
