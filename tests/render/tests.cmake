@@ -7,6 +7,7 @@ add_executable(render_tests
   ${CMAKE_CURRENT_LIST_DIR}/triangulate_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/polygon_fill_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/scene_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/particles_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/pictures_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/play_session_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/race_test.cpp
@@ -53,6 +54,16 @@ add_test(NAME render.cli.size_zero
     "-DARGS=render|${render_data}/ice_brake.json|--out|${render_out}/never|--size|0x720" -DEXPECT_EXIT=2
     "-DEXPECT_OUTPUT=--size 0x720: width 0 is out of range; each side must be 1..8192 pixels"
     -P ${expect})
+# --from and --to choose frames and the video: with neither they would do
+# nothing, and a race's video options without --video likewise: refused.
+# (cli_expect: tests/CMakeLists.txt)
+cli_expect(render.cli.from_without_frames_or_video 2
+  "--from and --to choose the part of the run the frames and the video show: with --no-frames they need --video FILE"
+  render ${render_data}/ice_brake.json --out ${render_out}/never --no-frames --from 1)
+cli_expect(render.cli.from_past_the_end 2 "--from 1000 s: the run is only"
+  render ${render_data}/ice_brake.json --out ${render_out}/never --from 1000)
+cli_expect(render.cli.race_video_option_without_video 2
+  "--to is an option of the race's video: it needs --video FILE" race city --cars 1 --laps 1 --to 5)
 add_test(NAME render.cli.size_huge
   COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:traction_cli>
     "-DARGS=render|${render_data}/ice_brake.json|--out|${render_out}/never|--size|100000x100000" -DEXPECT_EXIT=2
