@@ -9,7 +9,7 @@
 // checkpoints: top right over a following camera, beside the level for the
 // overview (fitted into the rest), in a strip of its own under a split's
 // quarters, so it never covers a car's HUD. The standings come from the
-// World after each tick; at a race's end drawResults() lays a results card
+// World after each tick (traction::race::Standings); at a race's end drawResults() lays a results card
 // over the frame.
 #include <cstddef>
 #include <memory>
@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "traction/level.hpp"
+#include "traction/race/standings.hpp"
 #include "traction/render/canvas.hpp"
 #include "traction/render/scene.hpp"
 #include "traction/render/view.hpp"
@@ -74,9 +75,12 @@ public:
     const std::vector<std::string>& resultRows() const;
 
     /// Car indices (World::vehicles() order) by race position after the last
-    /// addTick, the leader first: laps and checkpoints passed, then the
-    /// distance to the next checkpoint. Without checkpoints: index order.
+    /// addTick, the leader first (traction::race's Standings: laps and
+    /// checkpoints passed, then the distance to the next checkpoint).
+    /// Without checkpoints: index order.
     const std::vector<std::size_t>& order() const;
+    /// The race's standings after the last addTick (gaps, wrong way, …).
+    const race::Standings& standings() const;
     /// The car the leader camera follows: the leader, once it has led for a
     /// second (cars side by side trade the lead tick by tick; the camera
     /// cuts to a new leader, it does not shake between them).
