@@ -85,6 +85,8 @@ add_test(NAME cli.run.match_replay_state_options
 add_test(NAME tools.gallery
   COMMAND ${CMAKE_COMMAND} -DGALLERY=${PROJECT_SOURCE_DIR}/tools/gallery.sh -DWORK=${CMAKE_CURRENT_BINARY_DIR}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/gallery.cmake)
+add_test(NAME docs.front_page
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/docs_front_page.cmake)
 add_test(NAME docs.readme_licence
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/readme_licence.cmake)
 add_test(NAME cli.docs_list_every_option
@@ -167,6 +169,12 @@ add_test(NAME cli.diff.hash_file_that_is_a_folder
 # answers for a missing dependency, an optional component and an unknown one.
 # Each installs into its own scratch folder, so they run in parallel.
 list(JOIN TRACTION_SANITIZER_FLAGS "|" consumer_flags)
+# A C consumer of the sanitized (C++) library links UBSan's C++ runtime and
+# libstdc++ itself: clang adds them only to a C++ link.
+set(consumer_link_flags "")
+if(TRACTION_SANITIZE)
+  set(consumer_link_flags "-fsanitize-link-c++-runtime|-lstdc++")
+endif()
 set(install_tests core consumer components - c c_consumer)  # components: no project of its own
 if(TRACTION_BUILD_RENDER)
   list(APPEND install_tests render render_consumer)
@@ -196,6 +204,7 @@ while(install_tests)
       -DCONSUMER_CXX_COMPILER=${CMAKE_CXX_COMPILER}
       -DCONSUMER_C_COMPILER=${CMAKE_C_COMPILER}
       "-DCONSUMER_FLAGS=${consumer_flags}"
+      "-DCONSUMER_LINK_FLAGS=${consumer_link_flags}"
       -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run_consumer.cmake)
   set_tests_properties(${name} PROPERTIES TIMEOUT 300 LABELS slow)
 endwhile()

@@ -6,6 +6,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "game_look.hpp"
 #include "hud.hpp"
 #include "traction/physics/constants.hpp"
 #include "traction/render/level_art.hpp"
@@ -86,8 +87,9 @@ struct SceneRenderer::Impl {
     View cache_view;
     std::optional<double> chase_angle;  // the chase camera's angle now, rad
 
-    std::vector<Mark> marks;   // oldest first: marks[0, baked) are in the cache
+    std::vector<Mark> marks;   // oldest first: marks[0, baked) are in the cache (the flat look)
     std::size_t baked = 0;
+    std::size_t first_live_mark = 0;  // the game look: marks before this one have faded
     using Tyres = std::vector<std::optional<std::array<Vec2, 4>>>;
     Tyres last_tyres;          // per car, where each tyre was last
     // After each of the last kSkidMarkRollbackTicks ticks, last_tyres (a
@@ -117,9 +119,37 @@ struct SceneRenderer::Impl {
         cache.emplace(w, h, ground);
         cache_view.top_left = {box.min.x, box.max.y};
         cache_view.pixels_per_metre = want;
-        drawLevel(*cache, *drawn, cache_view, LevelArtOptions{});
+        drawLevel(*cache, *drawn, cache_view, art());
         drawRacingLine(*cache, cache_view);
-        for (std::size_t i = 0; i < baked; ++i) drawMark(marks[i]);
+        if (!game())
+            for (std::size_t i = 0; i < baked; ++i) drawMark(marks[i]);
+    }
+
+    bool game() const { return options.look == Look::Game; }
+    LevelArtOptions art() const {
+        LevelArtOptions a;
+        a.game = game();
+        return a;
+    }
+
+    // The game look's marks, drawn every frame, fading with their age.
+    void drawLiveMarks(const View& v, double now_s) {
+        first_live_mark = std::min(first_live_mark, marks.size());
+        // A rollback turns the clock back: marks just faded may show again.
+        while (first_live_mark > 0 && now_s - marks[first_live_mark - 1].time_s <= kSkidMarkLifeS) --first_live_mark;
+        while (first_live_mark < marks.size() && now_s - marks[first_live_mark].time_s > kSkidMarkLifeS)
+            ++first_live_mark;
+        const Vec2 c = v.toWorld(0.5 * frame.width(), 0.5 * frame.height());
+        const double reach = std::hypot(frame.width(), frame.height()) / v.pixels_per_metre;
+        for (std::size_t i = first_live_mark; i < marks.size(); ++i) {
+            const Mark& mk = marks[i];
+            if ((mk.a - c).length() > reach) continue;
+            const double fade = 1.0 - std::max(0.0, now_s - mk.time_s) / kSkidMarkLifeS;
+            const auto alpha = static_cast<std::uint8_t>(std::lround(kSkidColor.a * fade));
+            if (alpha < 4) continue;
+            frame.line(v.toScreen(mk.a), v.toScreen(mk.b), std::max(1.5f, v.toPixels(mk.width_m)),
+                       Rgba{kSkidColor.r, kSkidColor.g, kSkidColor.b, alpha});
+        }
     }
 
     // The background's colour beyond the level: its default surface's,
@@ -166,9 +196,9 @@ struct SceneRenderer::Impl {
     void rollBackTo(std::uint64_t tick) {
         std::size_t keep = marks.size();
         while (keep > 0 && marks[keep - 1].tick >= tick) --keep;
-        if (keep < baked) {  // into the cache: redrawn without them
+        if (keep < baked) {  // into the cache (the flat look): redrawn without them
             baked = keep;
-            cache.reset();
+            if (!game()) cache.reset();
         }
         marks.resize(keep);
         // The tyres' places after the tick before, if kept (else afresh).
@@ -242,13 +272,13 @@ void SceneRenderer::addSkidMarks(const SceneSnapshot& now) {
                 continue;
             }
             if (step < kMarkMinStep) continue;
-            m.marks.push_back({last[k], t.position, car.tyre_width_m, now.tick});
+            m.marks.push_back({last[k], t.position, car.tyre_width_m, now.tick, now.time_s});
             last[k] = t.position;
         }
     }
     // Marks older than a rollback goes back are for good: into the cache.
     while (m.baked < m.marks.size() && m.marks[m.baked].tick + kSkidMarkRollbackTicks <= now.tick) {
-        if (m.cache) m.drawMark(m.marks[m.baked]);
+        if (m.cache && !m.game()) m.drawMark(m.marks[m.baked]);
         ++m.baked;
     }
     Impl::Kept& k = m.kept[now.tick % kSkidMarkRollbackTicks];
@@ -260,6 +290,7 @@ void SceneRenderer::clearSkidMarks() {
     Impl& m = *impl_;
     m.marks.clear();
     m.baked = 0;
+    m.first_live_mark = 0;
     m.last_tyres.clear();
     for (Impl::Kept& k : m.kept) k.tick_plus_1 = 0;
     m.last_tick.reset();
@@ -315,6 +346,13 @@ void SceneRenderer::draw(const SceneSnapshot& scene, CameraMode camera, std::siz
     }
     m.useColors(scene.surface_colors);
     m.view = cameraView(scene, camera, focus);
+    if (m.view.turned() && m.game()) {
+        // The textured ground is dear to draw: the north-up cache, turned.
+        m.ensureCache(m.view.pixels_per_metre);
+        blitTurned(*m.cache, m.cache_view, m.frame, m.view, m.ground);
+        drawMoving(m, scene, focus);
+        return;
+    }
     if (m.view.turned()) {
         // A turned view cannot copy the north-up cache: the level is drawn
         // for the frame, and the skid marks over it.
@@ -341,19 +379,25 @@ void SceneRenderer::draw(const SceneSnapshot& scene, CameraMode camera, std::siz
     }
     m.blitBackground();
     // The marks a rollback may still take back, over the background.
-    for (std::size_t i = m.baked; i < m.marks.size(); ++i) Impl::drawMarkOn(m.frame, m.view, m.marks[i]);
+    // (The game look draws its fading marks in drawMoving.)
+    if (!m.game())
+        for (std::size_t i = m.baked; i < m.marks.size(); ++i) Impl::drawMarkOn(m.frame, m.view, m.marks[i]);
     drawMoving(m, scene, focus);
 }
 
 void SceneRenderer::drawMoving(Impl& m, const SceneSnapshot& scene, std::size_t focus) {
+    if (m.game()) m.drawLiveMarks(m.view, scene.time_s);
     drawAddedStatics(m.frame, scene.statics, m.view, 1.0f);
     for (std::size_t i = 0; i < scene.props.size() && i < m.props.size(); ++i) {
         const LevelObstacle& o = m.level->obstacles[m.props[i]];
         drawObstacle(m.frame, o.shape, scene.props[i].position, scene.props[i].angle_rad, m.view,
                      kPropColor, 1.0f);
     }
-    for (std::size_t i = 0; i < scene.cars.size(); ++i)
-        drawCar(m.frame, scene.cars[i], m.view, i < m.options.car_colors.size() ? m.options.car_colors[i] : carColor(i));
+    for (std::size_t i = 0; i < scene.cars.size(); ++i) {
+        const Rgb colour = i < m.options.car_colors.size() ? m.options.car_colors[i] : carColor(i);
+        if (m.game()) drawGameCar(m.frame, scene.cars[i], m.view, colour);
+        else drawCar(m.frame, scene.cars[i], m.view, colour);
+    }
     m.hud_box = {};
     if (m.options.hud && !scene.cars.empty()) {
         focus = std::min(focus, scene.cars.size() - 1);

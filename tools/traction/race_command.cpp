@@ -64,6 +64,10 @@ const char* const kRaceUsage =
     "                      and the racing line) or split (cars N..N+3, 2x2)\n"
     "  --car N             the car followed, numbered from 1 as in the results; the split's\n"
     "                      first (default 1)\n"
+    "  --look L            the video's look: flat (default) or game (textured ground,\n"
+    "                      shadows, shaded cars, tyre marks that fade)\n"
+    "  --from S, --to S    the video shows the race from S s to S s (default: all of it,\n"
+    "                      then its results card); FILE.webp: an animated WebP that loops\n"
     "  --size WxH          video size, sides even (default 1280x720)\n"
     "  --fps N             video frames a second, 1..240 (default: the tick rate)\n"
     "  --quality CRF       x264's CRF, 0 (lossless) .. 51 (smallest); default 20\n"
@@ -74,7 +78,7 @@ const char* const kRaceUsage =
 bool raceNeedsRenderer(const Args& args) {
     // The video's options, as parseFrameOption reads them (video_options.cpp).
     for (const char* o : {"--video", "--camera", "--car", "--size", "--fps", "--quality", "--preset", "--view-height",
-                          "--jobs"})
+                          "--jobs", "--look", "--from", "--to"})
         if (hasOption(args, o)) return true;
     return false;
 }
@@ -181,8 +185,9 @@ int raceCommand(const Args& args) {
                 cfg.vehicles.push_back({replayReference(v, "vehicles", out_dir.string()), std::make_shared<const VehicleDef>(loadVehicle(v))});
         }
         // The level again on a resume: a bundled name as it is, a file by its absolute path.
+        const std::string level_bundled = bundledNameFor(level_arg, "");
         const std::string level_source =
-            isPathReference(level_arg) ? fs::absolute(level_arg).lexically_normal().string() : level_arg;
+            level_bundled.empty() ? fs::absolute(level_arg).lexically_normal().string() : level_bundled;
         try {  // (each vehicle's line: the race's, and one for each other car)
             course = computeCourse(*level, *def);
             race = std::make_unique<Race>(replayReference(level_arg, "", out_dir.string()), level, replayReference(vehicle, "vehicles", out_dir.string()), def, cfg,
