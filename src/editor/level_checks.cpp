@@ -8,20 +8,22 @@
 #include "traction/editor/level_tracks.hpp"
 #include "traction/level_geometry.hpp"
 #include "traction/level_ground.hpp"
+#include "traction/racing_line.hpp"
 
 namespace traction::editor {
 
 namespace {
 
-// Differences below these are the same ground to a driver: adhesion
-// (dimensionless), rolling resistance (dimensionless).
-constexpr double kAdhesionSlack = 0.02;
-constexpr double kRollingSlack = 0.002;
-
-// Whether `s` is slower to drive on than `road`.
+// Whether `s` is slower to drive on than `road`: by the racing line's own
+// measure (surfaceSpeedScore: adhesion − 2·rolling resistance − 20·sink
+// drag) and its tolerance, so what the check calls off the road is what the
+// line planner leaves out of its fast corridor. (Adhesion, rolling
+// resistance and sinking compared one by one called asphalt slower than the
+// ice beside it, for its rolling resistance.)
 bool slower(const SurfaceDef& s, const SurfaceDef& road) {
-    return s.adhesion < road.adhesion - kAdhesionSlack || s.rolling_resistance > road.rolling_resistance + kRollingSlack ||
-           s.sink_drag_per_mps > road.sink_drag_per_mps;
+    const double here = surfaceSpeedScore(s.adhesion, s.rolling_resistance, s.sink_drag_per_mps);
+    const double best = surfaceSpeedScore(road.adhesion, road.rolling_resistance, road.sink_drag_per_mps);
+    return here < best - RacingLineConfig{}.surface_tolerance * std::fabs(best);
 }
 
 std::string at(Vec2 p) {
@@ -76,6 +78,16 @@ private:
     std::unique_ptr<LevelGround> ground_;
 };
 
+// Where the lines of segments ab and cd cross (the four ends' middle when
+// they are parallel).
+Vec2 whereSegmentsMeet(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
+    const Vec2 r = b - a, s = d - c;
+    const double den = r.x * s.y - r.y * s.x;
+    if (std::fabs(den) < 1e-12) return (a + b + c + d) * 0.25;
+    const double t = ((c.x - a.x) * s.y - (c.y - a.y) * s.x) / den;
+    return a + r * t;
+}
+
 // The first place a closed polyline crosses itself, or none.
 std::optional<Vec2> crossing(std::vector<Vec2> pts) {
     // findSelfIntersection wants no two consecutive points equal.
@@ -89,12 +101,7 @@ std::optional<Vec2> crossing(std::vector<Vec2> pts) {
     const std::size_t n = p.size();
     const Vec2 a = p[static_cast<std::size_t>(e.first)], b = p[(static_cast<std::size_t>(e.first) + 1) % n];
     const Vec2 c = p[static_cast<std::size_t>(e.second)], d = p[(static_cast<std::size_t>(e.second) + 1) % n];
-    // Where the two edges cross (their middles' midpoint when parallel).
-    const Vec2 r = b - a, s = d - c;
-    const double den = r.x * s.y - r.y * s.x;
-    if (std::fabs(den) < 1e-12) return (a + b + c + d) * 0.25;
-    const double t = ((c.x - a.x) * s.y - (c.y - a.y) * s.x) / den;
-    return a + r * t;
+    return whereSegmentsMeet(a, b, c, d);
 }
 
 }  // namespace
@@ -125,6 +132,58 @@ std::vector<DesignWarning> crossingWarnings(const LevelDef& level) {
             out.push_back({"/driving_line", *x,
                            "the driving line crosses itself at " + at(*x) +
                                ": the lap meets itself flat there (a level has no bridges)"});
+    return out;
+}
+
+std::vector<DesignWarning> outerWallWarnings(const LevelDef& level) {
+    std::vector<DesignWarning> out;
+    // The lines a lap runs along: each track's centreline, else the driving line.
+    struct Lap {
+        std::string what;
+        std::vector<Vec2> points;
+    };
+    std::vector<Lap> laps;
+    std::vector<char> track_wall(level.walls.size(), 0);
+    for (const LevelTrack& t : levelTracks(level)) {
+        Lap lap{"track " + std::to_string(t.id) + "'s centreline", {}};
+        for (const TrackSample& s : sampleCentreline(t.spec.controls, 2.0)) lap.points.push_back(s.p);
+        laps.push_back(std::move(lap));
+        for (const ObjectRef& r : trackObjects(level, t.id))
+            if (r.kind == ObjectKind::Wall) track_wall[static_cast<std::size_t>(r.index)] = 1;
+    }
+    if (laps.empty() && level.driving_line.points.size() >= 2) laps.push_back({"the driving line", level.driving_line.points});
+    for (std::size_t k = 0; k < level.walls.size(); ++k) {
+        const LevelWall& w = level.walls[k];
+        if (!w.loop || w.points.size() < 3 || track_wall[k]) continue;
+        for (const Lap& lap : laps) {
+            const std::size_t n = lap.points.size();
+            std::vector<char> inside(n);
+            std::size_t in = 0;
+            for (std::size_t i = 0; i < n; ++i) in += inside[i] = pointInPolygon(w.points, lap.points[i]) ? 1 : 0;
+            // Wholly inside: the wall encloses the lap; wholly outside: a
+            // building or a walled-off field beside it, not an outer wall.
+            if (in == 0 || in == n) continue;
+            // Where the lap first goes out through the wall (from a point
+            // inside to the next outside), at the wall's edge it crosses.
+            std::size_t i = 0;
+            while (!(inside[i] && !inside[(i + 1) % n])) ++i;
+            const Vec2 a = lap.points[i], b = lap.points[(i + 1) % n];
+            Vec2 where = (a + b) * 0.5;
+            for (std::size_t e = 0; e < w.points.size(); ++e) {
+                const Vec2 c = w.points[e], d = w.points[(e + 1) % w.points.size()];
+                if (!segmentsIntersect(a, b, c, d)) continue;
+                where = whereSegmentsMeet(a, b, c, d);
+                break;
+            }
+            std::size_t exits = 0;
+            for (std::size_t j = 0; j < n; ++j) exits += inside[j] && !inside[(j + 1) % n];
+            out.push_back({"/walls/" + std::to_string(k), where,
+                           "wall " + std::to_string(k + 1) + " (/walls/" + std::to_string(k) +
+                               "), the level's outer wall, does not enclose " + lap.what + ": it runs out through the wall at " +
+                               at(where) + (exits > 1 ? " (and at " + std::to_string(exits - 1) + " more place(s))" : "") +
+                               ", so the wall stands across the road"});
+        }
+    }
     return out;
 }
 
@@ -189,6 +248,7 @@ std::vector<DesignWarning> racingLineWarnings(const LevelDef& level, const std::
 
 std::vector<DesignWarning> designWarnings(const LevelDef& level) {
     std::vector<DesignWarning> out = crossingWarnings(level);
+    for (DesignWarning& w : outerWallWarnings(level)) out.push_back(std::move(w));
     std::vector<Pose> spawns;
     for (const LevelSpawn& s : level.spawns) spawns.push_back({s.position, 0.0});
     for (DesignWarning& w : gridWarnings(level, spawns)) out.push_back(std::move(w));

@@ -23,6 +23,8 @@
 #include "traction/editor/level_measure.hpp"
 #include "traction/editor/level_tracks.hpp"
 #include "traction/race.hpp"
+#include "traction/race_driver.hpp"
+#include "traction/speed_plan.hpp"
 #include "traction/racing_line.hpp"
 #include "traction/vehicle_io.hpp"
 #include "test_run.hpp"
@@ -1322,4 +1324,193 @@ TEST(EditorRun, F8PlaysTheLastRunOnTheMapAtTheChosenSpeed) {
     EXPECT_GT(yellowInView(), 20);
     // Esc stops it; F8 again plays it to the end.
     s.run("key Escape\nexpect message watching stopped\nkey F8\nframe 400\nexpect message watched to the end of the run");
+}
+
+// ---- issue 35: the outer wall, and a track the designer built ---------------------------------
+
+namespace {
+
+// kTrackClicks with its east point at (215, 60): out of the new level's
+// 200 m square, which then stays (it does not enclose the track) and stands
+// across the road.
+const char* kTrackOutOfTheSquare = R"(view 100 60 3
+tool track
+click 100 20
+click 170 25
+click 215 60
+click 160 100
+click 100 95
+click 40 100
+click 20 60
+click 35 22
+key Return
+tool select
+key Escape)";
+
+}  // namespace
+
+TEST(EditorChecks, AnOuterWallTheTrackRunsOutThroughIsWarnedAboutAndTheCheckJumpsThere) {
+    Session s(blank());
+    s.run(kTrackOutOfTheSquare);
+    ASSERT_TRUE(findTrack(s.level(), 1).has_value()) << s.editor().messages().back();
+    ASSERT_EQ(s.level().walls.size(), 3u);  // the square kept, the track's two loops
+    const std::vector<DesignWarning> w = outerWallWarnings(s.level());
+    ASSERT_EQ(w.size(), 1u);
+    EXPECT_EQ(w[0].where, "/walls/0");
+    // On the square's east side, where the centreline first runs out (it
+    // comes back in further north: one more place).
+    EXPECT_NEAR(w[0].at.x, 200.0, 1e-9);
+    EXPECT_GT(w[0].at.y, 20.0);
+    EXPECT_LT(w[0].at.y, 60.0);
+    char text[260];
+    std::snprintf(text, sizeof text,
+                  "wall 1 (/walls/0), the level's outer wall, does not enclose track 1's centreline: it runs out through "
+                  "the wall at (%.1f, %.1f), so the wall stands across the road",
+                  w[0].at.x, w[0].at.y);
+    EXPECT_EQ(w[0].detail, text);
+    // Live: in the check list (the designer's checks after the loader's),
+    // and a click selects the wall and centres the view on the place.
+    ASSERT_FALSE(designWarnings(s.level()).empty());
+    EXPECT_EQ(designWarnings(s.level())[0].detail, text);
+    s.run("view 0 0 4\npress check 0\nexpect selection 1");
+    const render::PointF c = s.editor().view().toScreen(w[0].at);
+    EXPECT_NEAR(c.x, 196 + (1280 - 196 - 340) / 2.0, 2.0);
+    // Moving the square's east side out to 240 m mends it: the warning goes.
+    LevelDef wider = s.level();
+    wider.walls[0].points[1].x = 240;
+    wider.walls[0].points[2].x = 240;
+    EXPECT_TRUE(outerWallWarnings(wider).empty());
+    // The track inside the square: the tool removed it, nothing to say.
+    Session inside(blank());
+    inside.run(kTrackClicks);
+    EXPECT_TRUE(outerWallWarnings(inside.level()).empty());
+    // Without tracks, the driving line; a loop wall beside the lap (a
+    // building) is no outer wall.
+    LevelDef g = blank();
+    g.driving_line.points = {{10, 10}, {230, 10}, {230, 110}, {10, 110}};
+    g.walls.push_back({{{300, 0}, {320, 0}, {320, 20}}, true});
+    const std::vector<DesignWarning> v = outerWallWarnings(g);
+    ASSERT_EQ(v.size(), 1u);
+    EXPECT_EQ(v[0].detail,
+              "wall 1 (/walls/0), the level's outer wall, does not enclose the driving line: it runs out through the "
+              "wall at (200.0, 10.0), so the wall stands across the road");
+}
+
+namespace {
+
+// A 1 km circuit as a designer builds it (issue 35): a 400 m × 260 m field
+// of grass, 16 clicks of the track tool, a 12 m road with 4 m grass verges
+// to its walls, 10 checkpoints and 6 spawns (958 m of centreline).
+LevelDef grassField() {
+    LevelDef l = blank();
+    l.default_surface = l.findSurface("grass");
+    l.walls[0].points = {{0, 0}, {400, 0}, {400, 260}, {0, 260}};
+    return l;
+}
+const char* kCircuitClicks = R"(view 200 130 2
+tool track
+field width m##track = 12
+field wall margin m##track = 4
+field checkpoints##track = 10
+field spawns##track = 6
+click 120 30
+click 220 30
+click 300 35
+click 350 60
+click 360 110
+click 330 150
+click 270 160
+click 230 130
+click 190 120
+click 160 150
+click 170 200
+click 120 225
+click 60 210
+click 40 160
+click 60 100
+click 50 50
+key Return
+tool select
+key Escape)";
+
+// The script that paints an ice patch on the circuit over 9 stations (16 m)
+// from `from` on, across the road from `near` m on the left of the
+// centreline to `far` m on its right (the right edge is at 6 m): clicks of
+// the polygon tool at 20 px/m with the snap off (each corner to 5 cm).
+std::string icePatch(const LevelDef& level, std::size_t from, double near, double far) {
+    const std::vector<TrackSample> c = sampleCentreline(findTrack(level, 1)->spec.controls, 2.0);
+    std::vector<Vec2> corners;
+    for (std::size_t k = from; k <= from + 8; ++k) corners.push_back(c[k].p + Vec2{-c[k].dir.y, c[k].dir.x} * near);
+    for (std::size_t k = from + 8; k + 1 > from; --k) corners.push_back(c[k].p + Vec2{c[k].dir.y, -c[k].dir.x} * far);
+    const Vec2 mid = c[from + 4].p;
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "key g\npress Surfaces\npress paint ice\nview %.0f %.0f 20\ntool polygon\n", mid.x, mid.y);
+    std::string script = buf;
+    for (Vec2 p : corners) {
+        std::snprintf(buf, sizeof buf, "click %.2f %.2f\n", std::round(p.x * 20) / 20, std::round(p.y * 20) / 20);
+        script += buf;
+    }
+    return script + "key Return\nkey g\ntool select\nkey Escape\nview 200 130 2";
+}
+
+double predictedLap(const LevelDef& level) {
+    const VehicleDef buggy = loadVehicle("buggy");
+    const RaceDriver driver(computeCourse(level, buggy));
+    return driver.plan().lap_time_s;
+}
+
+}  // namespace
+
+TEST(EditorChecks, AnIcePatchSpillingOntoTheGrassCostsUnderFivePercentAndSixCarsStartOnTheRoadAndFinish) {
+    Session plain(grassField());
+    plain.run(kCircuitClicks);
+    ASSERT_TRUE(findTrack(plain.level(), 1).has_value()) << plain.editor().messages().back();
+    const double dry = predictedLap(plain.level());
+    // The tightest bend's stretch (9 stations of 2 m round (160, 150), a
+    // right-hander), the ice over all but the 2 m of asphalt on its outside
+    // (too narrow for the buggy's wheels): flush with the inside edge (6 m
+    // right of the centreline), or spilling 1 m over it onto the verge.
+    const std::vector<TrackSample> c = sampleCentreline(findTrack(plain.level(), 1)->spec.controls, 2.0);
+    std::size_t tight = 0;
+    for (std::size_t k = 0; k < c.size(); ++k)
+        if ((c[k].p - Vec2{160, 150}).length() < (c[tight].p - Vec2{160, 150}).length()) tight = k;
+    std::vector<double> laps;
+    for (const double far : {5.9, 7.0}) {
+        Session s(grassField());
+        s.run(kCircuitClicks);
+        s.run(icePatch(s.level(), tight - 4, 4.0, far) + "\nexpect problems 0");
+        // The JSON the polygon tool wrote: an ice region on top, 18 corners.
+        const LevelRegion& ice = s.level().regions.back();
+        EXPECT_EQ(ice.surface, s.level().findSurface("ice"));
+        ASSERT_EQ(ice.shape.points.size(), 18u);
+        const Vec2 edge = c[tight].p + Vec2{c[tight].dir.y, -c[tight].dir.x} * far;
+        EXPECT_NEAR(ice.shape.points[13].x, edge.x, 0.05);
+        EXPECT_NEAR(ice.shape.points[13].y, edge.y, 0.05);
+        EXPECT_TRUE(contains(s.saved(), R"("surface": "ice", "polygon": [)")) << s.saved();
+        laps.push_back(predictedLap(s.level()));
+        // The racing line stays on the road, and a race of six, from the
+        // spawns on the road, has every car round.
+        s.run("key F7\nwait\nexpect message AI race of 6 buggy, 1 lap(s): 6 of 6 finished\nexpect warnings 0");
+        const VehicleDef buggy = loadVehicle("buggy");
+        const auto course = computeCourse(s.level(), buggy);
+        EXPECT_TRUE(racingLineWarnings(s.level(), course->line.points).empty());
+        EXPECT_TRUE(gridWarnings(s.level(), gridPoses(s.level(), course->line, buggy, 6)).empty());
+    }
+    // Asphalt beside an ice stretch of the driving line is not slower ground
+    // (it was, by its rolling resistance, compared on its own: "on asphalt,
+    // slower than the ice of the road beside it").
+    LevelDef a = blank();
+    LevelRegion sheet;
+    sheet.surface = a.findSurface("ice");
+    sheet.shape.kind = ShapeKind::Rect;
+    sheet.shape.center = {100, 10};
+    sheet.shape.size = {40, 6};
+    a.regions.push_back(sheet);
+    a.driving_line.points = {{10, 10}, {190, 10}, {190, 110}, {10, 110}};
+    a.spawns[0].position = {100, 16};
+    EXPECT_TRUE(designWarnings(a).empty()) << designWarnings(a)[0].detail;
+    std::printf("predicted laps: dry %.2f s, ice inside %.2f s, ice spilling 1 m onto the grass %.2f s\n", dry, laps[0],
+                laps[1]);
+    EXPECT_GT(laps[0], dry);  // the ice costs time
+    EXPECT_LT(std::fabs(laps[1] / laps[0] - 1.0), 0.05);
 }
