@@ -8,17 +8,13 @@
 
 #include "canvas_impl.hpp"
 #include "editor_impl.hpp"
+#include "frame_pace.hpp"
 #include "traction/render/level_art.hpp"
 #include "traction/render/play_window.hpp"
 
 namespace traction::editor {
 
 namespace {
-
-// Idle windows wait this long for an event before drawing again, ms.
-constexpr int kIdleWaitMs = 500;   // ms between frames when nothing happens
-constexpr int kSettleFrames = 3;   // frames drawn after any input before it waits again
-constexpr int kRunFrameMs = 30;    // ms between frames while a test run goes (no input)
 
 render::LevelArtOptions editorArt() {
     render::LevelArtOptions o;
@@ -240,18 +236,12 @@ void Editor::run() {
     Impl& m = *impl_;
     int settle = kSettleFrames;
     while (!m.quit) {
-        // Idle: no frame until something happens (issue 23: a redraw every
-        // 30 ms took a fifth of a core on any level). A drive and a drag run
-        // on, and after any input a few frames more (Dear ImGui takes a frame
-        // or two to settle a click); otherwise a frame every kIdleWaitMs.
-        if (m.drive || m.doc.inGesture()) settle = kSettleFrames;
-        else if (m.test_run || m.watching) {
-            // A test run on its worker: its progress drawn ~30 times a
-            // second, at once on input, the rest of the cores the worker's.
-            SDL_WaitEventTimeout(nullptr, kRunFrameMs);
-            settle = kSettleFrames;
-        } else if (settle > 0) --settle;
-        else if (SDL_WaitEventTimeout(nullptr, kIdleWaitMs)) settle = kSettleFrames;
+        // Idle: no frame until something happens (frame_pace.hpp). A drive
+        // runs on; a test run draws its progress; a drag, held still, idles.
+        const FramePace pace = framePace(m.drive != nullptr, m.test_run || m.watching, settle);
+        settle = pace.settle;
+        if (pace.wait == FramePace::Wait::Run) SDL_WaitEventTimeout(nullptr, pace.wait_ms);
+        else if (pace.wait == FramePace::Wait::Idle && SDL_WaitEventTimeout(nullptr, pace.wait_ms)) settle = kSettleFrames;
         m.runFrame();
     }
 }
@@ -264,5 +254,6 @@ const render::Canvas& Editor::picture() const { return *impl_->frame; }
 const render::View& Editor::view() const { return impl_->view; }
 const std::vector<std::string>& Editor::messages() const { return impl_->messages; }
 bool Editor::finished() const { return impl_->quit; }
+std::uint64_t Editor::framesDrawn() const { return impl_->frames; }
 
 }  // namespace traction::editor

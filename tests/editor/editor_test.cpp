@@ -15,6 +15,7 @@
 #include <random>
 #include <regex>
 #include <sstream>
+#include <thread>
 
 #include "traction/editor/editor.hpp"
 #include "traction/editor/level_checks.hpp"
@@ -27,6 +28,7 @@
 #include "traction/speed_plan.hpp"
 #include "traction/racing_line.hpp"
 #include "traction/vehicle_io.hpp"
+#include "frame_pace.hpp"
 #include "test_run.hpp"
 #include "traction/level_drivability.hpp"
 #include "traction/level_geometry.hpp"
@@ -1513,4 +1515,73 @@ TEST(EditorChecks, AnIcePatchSpillingOntoTheGrassCostsUnderFivePercentAndSixCars
                 laps[1]);
     EXPECT_GT(laps[0], dry);  // the ice costs time
     EXPECT_LT(std::fabs(laps[1] / laps[0] - 1.0), 0.05);
+}
+
+// ---- issue 35 point 6: costs --------------------------------------------------------------
+
+TEST(EditorPace, TheLoopDrawsASettleThenIdles) {
+    // After input: kSettleFrames frames at once, then a wait for an event.
+    int settle = kSettleFrames;
+    for (int k = 0; k < kSettleFrames; ++k) {
+        const FramePace p = framePace(false, false, settle);
+        EXPECT_EQ(p.wait, FramePace::Wait::None);
+        settle = p.settle;
+    }
+    const FramePace idle = framePace(false, false, settle);
+    EXPECT_EQ(idle.wait, FramePace::Wait::Idle);
+    EXPECT_EQ(idle.wait_ms, 500);
+    // A drive draws every frame; a test run every 30 ms.
+    EXPECT_EQ(framePace(true, false, 0).wait, FramePace::Wait::None);
+    EXPECT_EQ(framePace(false, true, 0).wait, FramePace::Wait::Run);
+    EXPECT_EQ(framePace(false, true, 0).wait_ms, 30);
+}
+
+TEST(EditorPace, ADragHeldStillIdlesAsTheIdleWindowDoes) {
+    // The grass square picked and its drag begun (button down, moved 5 m),
+    // then the window's own loop (Editor::run) while the mouse is held still
+    // for 1.5 s: it waits for events as an idle window does. It drew a
+    // frame after the other without a wait (44 % of a core in a real
+    // window, ~500 frames in 1.5 s headless).
+    Session s(withGrassSquare());
+    s.run("click 40 40\nexpect selection 1\ndown 40 40\nmove 42 40\nmove 45 40");
+    ASSERT_TRUE(s.editor().document().inGesture());
+    EXPECT_EQ(s.level().regions[0].shape.points[0], (Vec2{25, 20}));  // moved 5 m east so far
+    const render::PointF at = s.editor().view().toScreen({45, 40});
+    const std::uint64_t before = s.editor().framesDrawn();
+    std::thread hand([at] {
+        std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+        SDL_Event e{};
+        e.type = SDL_MOUSEBUTTONUP;
+        e.button.button = SDL_BUTTON_LEFT;
+        e.button.state = SDL_RELEASED;
+        e.button.clicks = 1;
+        e.button.x = static_cast<int>(std::lround(at.x));
+        e.button.y = static_cast<int>(std::lround(at.y));
+        SDL_PushEvent(&e);
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+        // Ctrl+Z takes the move back, so the quit has nothing to ask.
+        for (const bool down : {true, false}) {
+            SDL_Event k{};
+            k.type = down ? SDL_KEYDOWN : SDL_KEYUP;
+            k.key.state = down ? SDL_PRESSED : SDL_RELEASED;
+            k.key.keysym.sym = SDLK_z;
+            k.key.keysym.scancode = SDL_SCANCODE_Z;
+            k.key.keysym.mod = KMOD_LCTRL;
+            SDL_PushEvent(&k);
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+        SDL_Event q{};
+        q.type = SDL_QUIT;
+        SDL_PushEvent(&q);
+    });
+    const auto t0 = std::chrono::steady_clock::now();
+    s.editor().run();
+    hand.join();
+    const double held_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    EXPECT_GE(held_s, 1.5);
+    const std::uint64_t drawn = s.editor().framesDrawn() - before;
+    // Held still 1.5 s: the settle frames and a frame each 0.5 s of waiting;
+    // then the release's and the quit's settle frames.
+    EXPECT_LE(drawn, 20u) << drawn << " frames in " << held_s << " s";
+    EXPECT_EQ(s.level().regions[0].shape.points[0], (Vec2{20, 20}));  // the release ended the drag, Ctrl+Z undid it
 }

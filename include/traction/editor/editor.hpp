@@ -8,6 +8,7 @@
 // The same editor runs headless on SDL's dummy video driver, fed a script of
 // synthetic mouse and keyboard events that go through the same code as real
 // ones: that is how it is tested, benchmarked and how its pictures are made.
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -61,6 +62,8 @@ public:
     const std::vector<std::string>& messages() const;
     /// Whether the designer asked to quit (and has answered any question).
     bool finished() const;
+    /// Frames drawn since start (run() and scripts alike).
+    std::uint64_t framesDrawn() const;
 
     struct Impl;
 
