@@ -38,6 +38,7 @@ add_library(traction_editor STATIC
   level_objects.cpp
   level_raster.cpp
   level_tracks.cpp
+  level_transform.cpp
   test_drive.cpp
   test_run.cpp
   $<TARGET_OBJECTS:traction_imgui_sdlrenderer>)

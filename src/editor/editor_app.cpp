@@ -60,6 +60,13 @@ bool Editor::Impl::start(std::string& error) {
         error = "no display: neither DISPLAY nor WAYLAND_DISPLAY is set (to run a script without one, use --script)";
         return false;
     }
+    // The frame is drawn in software (a canvas) and only copied to the
+    // window: SDL's default on X11 tried a GL-textured window surface, which
+    // on a machine without a GPU (Mesa's llvmpipe) cost ~5 ms of CPU a frame
+    // more than the copy (7.1 against 2.4 ms a frame under Xvfb; 2.1 ms
+    // headless: docs/performance.md, "Editor"). The environment's
+    // SDL_FRAMEBUFFER_ACCELERATION still wins.
+    if (!opt.headless) SDL_SetHint(SDL_HINT_FRAMEBUFFER_ACCELERATION, "0");
     if (SDL_Init(SDL_INIT_VIDEO) != 0) {
         error = std::string("no display: SDL video does not start: ") + SDL_GetError();
         return false;

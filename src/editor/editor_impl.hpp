@@ -24,6 +24,7 @@
 #include "traction/editor/level_edits.hpp"
 #include "traction/editor/level_objects.hpp"
 #include "traction/editor/level_tracks.hpp"
+#include "traction/editor/level_transform.hpp"
 #include "traction/speed_plan.hpp"
 #include "traction/world.hpp"
 
@@ -213,6 +214,12 @@ struct Editor::Impl {
     void paste();
     void nudge(Vec2 d);
     void rotateSelection(double deg);
+    void scaleSelection(double factor);
+    void mirrorSelection(bool up_down);
+    /// One undo step `what`: the selection mapped by map(its pivot).
+    void transformSelection(const std::string& what, const std::function<PlaneMap(Vec2)>& map);
+    void alignSelection(AlignTo to, const std::string& what);
+    void distributeSelection(bool up);
     void moveLayer(int delta, bool to_end);
     void undo();
     void redo();

@@ -405,6 +405,22 @@ void Editor::Impl::objectPanel() {
         if (button("Duplicate")) duplicateSelection();
         ImGui::SameLine();
         if (button("Delete")) deleteSelection();
+        // Line them up on the selection's bounds, a track as one (issue 35, point 4).
+        ImGui::TextUnformatted("Align");
+        const struct {
+            const char* label;
+            AlignTo to;
+        } aligns[] = {{"Left", AlignTo::Left},     {"Centre", AlignTo::CentreX}, {"Right", AlignTo::Right},
+                      {"Bottom", AlignTo::Bottom}, {"Middle", AlignTo::CentreY}, {"Top", AlignTo::Top}};
+        for (std::size_t k = 0; k < 6; ++k) {
+            if (k % 3) ImGui::SameLine();
+            const std::string label = std::string(aligns[k].label) + "##align";
+            if (button(label.c_str())) alignSelection(aligns[k].to, std::string("align ") + aligns[k].label);
+        }
+        ImGui::TextUnformatted("Distribute");
+        if (button("Across##distribute")) distributeSelection(false);
+        ImGui::SameLine();
+        if (button("Up##distribute")) distributeSelection(true);
         return;
     }
     const ObjectRef ref = selection[0];

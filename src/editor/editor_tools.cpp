@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "editor_impl.hpp"
+#include "traction/editor/level_transform.hpp"
 #include "traction/editor/level_clipboard.hpp"
 #include "traction/editor/level_measure.hpp"
 #include "traction/level_io.hpp"
@@ -576,21 +577,47 @@ void Editor::Impl::nudge(Vec2 d) {
 }
 
 void Editor::Impl::rotateSelection(double deg) {
+    // Every shape and a selection of several, about its middle (issue 35:
+    // `]` on a track or a polygon did nothing, silently).
+    transformSelection("rotate", [&](Vec2 pivot) { return rotation(pivot, deg); });
+}
+
+void Editor::Impl::scaleSelection(double factor) {
+    transformSelection("scale", [&](Vec2 pivot) { return scaling(pivot, factor); });
+}
+
+void Editor::Impl::mirrorSelection(bool up_down) {
+    transformSelection(up_down ? "mirror up-down" : "mirror left-right",
+                       [&](Vec2 pivot) { return mirroring(pivot, up_down); });
+}
+
+void Editor::Impl::transformSelection(const std::string& what, const std::function<PlaneMap(Vec2)>& map) {
+    if (selection.empty()) {
+        say(what + ": nothing selected");
+        return;
+    }
     const std::vector<ObjectRef> objs = selection;
-    doc.edit("rotate", [&](LevelDef& l) {
-        for (const ObjectRef& r : objs) {
-            if (!exists(l, r)) continue;
-            const auto i = static_cast<std::size_t>(r.index);
-            auto turn = [&](double& a) {
-                a = std::remainder(a + deg, 360.0);
-                a = std::round(a * 10.0) / 10.0 + 0.0;
-            };
-            if (r.kind == ObjectKind::Spawn) turn(l.spawns[i].heading_deg);
-            if (r.kind == ObjectKind::Region && l.regions[i].shape.kind == ShapeKind::Rect) turn(l.regions[i].shape.angle_deg);
-            if (r.kind == ObjectKind::Obstacle && l.obstacles[i].shape.kind == ShapeKind::Rect)
-                turn(l.obstacles[i].shape.angle_deg);
-        }
-    });
+    const PlaneMap m = map(selectionPivot(doc.level(), objs));
+    doc.edit(what, [&](LevelDef& l) { transform(l, objs, m); });
+}
+
+void Editor::Impl::alignSelection(AlignTo to, const std::string& what) {
+    if (selection.size() < 2) {
+        say(what + ": select two objects or more");
+        return;
+    }
+    const std::vector<ObjectRef> objs = selection;
+    doc.edit(what, [&](LevelDef& l) { align(l, objs, to); });
+}
+
+void Editor::Impl::distributeSelection(bool up) {
+    const std::string what = up ? "distribute up" : "distribute across";
+    if (selection.size() < 3) {
+        say(what + ": select three objects or more");
+        return;
+    }
+    const std::vector<ObjectRef> objs = selection;
+    doc.edit(what, [&](LevelDef& l) { distribute(l, objs, up); });
 }
 
 void Editor::Impl::moveLayer(int delta, bool to_end) {
@@ -659,6 +686,7 @@ bool Editor::Impl::shortcut(const SDL_Keysym& k) {
             case SDLK_DOWN: panBy(0, -64); return true;
             case SDLK_PAGEUP: moveLayer(+1, true); return true;
             case SDLK_PAGEDOWN: moveLayer(-1, true); return true;
+            case SDLK_m: mirrorSelection(shift(m)); return true;
             default: return false;
         }
     }
@@ -692,6 +720,8 @@ bool Editor::Impl::shortcut(const SDL_Keysym& k) {
         }
         case SDLK_LEFTBRACKET: rotateSelection(shift(m) ? 1.0 : 15.0); return true;
         case SDLK_RIGHTBRACKET: rotateSelection(shift(m) ? -1.0 : -15.0); return true;
+        case SDLK_PERIOD: scaleSelection(shift(m) ? 1.01 : 1.1); return true;
+        case SDLK_COMMA: scaleSelection(shift(m) ? 1.0 / 1.01 : 1.0 / 1.1); return true;
         case SDLK_PAGEUP: moveLayer(+1, false); return true;
         case SDLK_PAGEDOWN: moveLayer(-1, false); return true;
         case SDLK_f:

@@ -23,6 +23,7 @@
 #include "traction/editor/level_background.hpp"
 #include "traction/editor/level_measure.hpp"
 #include "traction/editor/level_tracks.hpp"
+#include "traction/editor/level_transform.hpp"
 #include "traction/race.hpp"
 #include "traction/race_driver.hpp"
 #include "traction/speed_plan.hpp"
@@ -1584,4 +1585,136 @@ TEST(EditorPace, ADragHeldStillIdlesAsTheIdleWindowDoes) {
     // then the release's and the quit's settle frames.
     EXPECT_LE(drawn, 20u) << drawn << " frames in " << held_s << " s";
     EXPECT_EQ(s.level().regions[0].shape.points[0], (Vec2{20, 20}));  // the release ended the drag, Ctrl+Z undid it
+}
+
+// ---- issue 35 point 4: shape tools -------------------------------------------------------------
+
+TEST(EditorShapes, RotateScaleAndMirrorAPolygonWithKeys) {
+    Session s(withGrassSquare());
+    // `.` scales by 1.1 about the middle (40, 40), Ctrl+M mirrors left-right,
+    // `]` turns 15° clockwise: each one named undo step, the JSON to the cm.
+    s.run("tool select\nclick 40 40\nkey .");
+    EXPECT_EQ(s.level().regions[0].shape.points, (std::vector<Vec2>{{18, 18}, {62, 18}, {62, 62}, {18, 62}}));
+    EXPECT_TRUE(contains(s.saved(), R"("polygon": [[18, 18], [62, 18], [62, 62], [18, 62]])")) << s.saved();
+    EXPECT_EQ(s.editor().document().undoName(), "scale");
+    s.run("key ,");  // 1/1.1: back
+    EXPECT_EQ(s.level().regions[0].shape.points, (std::vector<Vec2>{{20, 20}, {60, 20}, {60, 60}, {20, 60}}));
+    // A mirror of an off-centre polygon: the triangle's point flips side.
+    Session t(blank());
+    t.run("tool polygon\nclick 20 20\nclick 40 20\nclick 24 50\nkey Return\ntool select\nclick 28 28\nkey ctrl+m");
+    // About the corners' mean, (28, 30).
+    EXPECT_EQ(t.level().regions[0].shape.points, (std::vector<Vec2>{{36, 20}, {16, 20}, {32, 50}}));
+    EXPECT_EQ(t.editor().document().undoName(), "mirror left-right");
+    t.run("key ctrl+shift+m");
+    EXPECT_EQ(t.level().regions[0].shape.points, (std::vector<Vec2>{{36, 40}, {16, 40}, {32, 10}}));
+    // Six turns of 15° clockwise about the same point: a quarter turn.
+    t.run("key ]\nkey ]\nkey ]\nkey ]\nkey ]\nkey ]");
+    const std::vector<Vec2> want = {{38, 22}, {38, 42}, {8, 26}};
+    for (std::size_t k = 0; k < 3; ++k) {
+        EXPECT_NEAR(t.level().regions[0].shape.points[k].x, want[k].x, 0.03) << k;  // six roundings to the cm
+        EXPECT_NEAR(t.level().regions[0].shape.points[k].y, want[k].y, 0.03) << k;
+    }
+    EXPECT_EQ(t.editor().document().undoName(), "rotate");
+    EXPECT_TRUE(levelProblems(t.level(), "t").empty());
+}
+
+TEST(EditorShapes, RectsCirclesSpawnsAndASelectionTurnScaleAndMirror) {
+    LevelDef l = withDirtRect({60, 30}, {20, 10}, 30);
+    LevelRegion c;
+    c.surface = l.findSurface("mud");
+    c.shape.kind = ShapeKind::Circle;
+    c.shape.center = {100, 30};
+    c.shape.radius = 5;
+    l.regions.push_back(c);
+    Session s(l);
+    // The rect alone: about its centre, its angle mirrored, its size scaled.
+    s.run("tool select\nclick 60 30\nkey ctrl+m");
+    EXPECT_EQ(s.level().regions[0].shape.center, (Vec2{60, 30}));
+    EXPECT_EQ(s.level().regions[0].shape.angle_deg, -30.0);
+    s.run("key .");
+    EXPECT_EQ(s.level().regions[0].shape.size, (Vec2{22, 11}));
+    // The rect and the circle together: a quarter turn (six `[`, 15° each,
+    // counter-clockwise) about the pair's middle; the rect's own angle turns
+    // with it, the circle keeps its radius.
+    s.run("click 100 30 shift\nexpect selection 2");
+    const Vec2 pivot = selectionPivot(s.level(), {{ObjectKind::Region, 0}, {ObjectKind::Region, 1}});
+    s.run("key [\nkey [\nkey [\nkey [\nkey [\nkey [");
+    EXPECT_EQ(pivot, (Vec2{80, 30}));  // the two centres' mean
+    EXPECT_NEAR(s.level().regions[1].shape.center.x, 80.0, 0.02);
+    EXPECT_NEAR(s.level().regions[1].shape.center.y, 50.0, 0.02);
+    EXPECT_NEAR(s.level().regions[0].shape.center.x, 80.0, 0.02);
+    EXPECT_NEAR(s.level().regions[0].shape.center.y, 10.0, 0.02);
+    EXPECT_EQ(s.level().regions[1].shape.radius, 5.0);
+    EXPECT_NEAR(s.level().regions[0].shape.angle_deg, 60.0, 0.1);  // -30 + 90
+    // A spawn alone turns on the spot.
+    Session p(blank());
+    p.run("tool select\nclick 20 60\nkey ]\nkey ctrl+m");
+    EXPECT_EQ(p.level().spawns[0].position, (Vec2{20, 60}));
+    EXPECT_EQ(p.level().spawns[0].heading_deg, -165.0);  // 0 -> -15 -> mirrored left-right
+    // Nothing selected: said so, nothing changed.
+    p.run("key Escape\nkey .\nexpect message scale: nothing selected");
+}
+
+TEST(EditorShapes, ATrackTurnsScalesAndMirrorsWhole) {
+    Session s(blank());
+    s.run(kTrackClicks);
+    const LevelTrack before = *findTrack(s.level(), 1);
+    // Its road picked (a part stands for the whole track), scaled by 1/1.1
+    // about the middle of all its parts: every control point and width, the
+    // walls, checkpoints and spawns made again, still a valid level.
+    s.run("tool select\nkey Escape\nclick 100 20\nkey ,");
+    ASSERT_TRUE(findTrack(s.level(), 1).has_value()) << s.editor().messages().back();
+    const LevelTrack after = *findTrack(s.level(), 1);
+    ASSERT_EQ(after.spec.controls.size(), before.spec.controls.size());
+    EXPECT_NEAR(after.spec.controls[0].width_m, 14.0 / 1.1, 0.01);
+    const Vec2 d0 = before.spec.controls[0].point - before.spec.controls[2].point;
+    const Vec2 d1 = after.spec.controls[0].point - after.spec.controls[2].point;
+    EXPECT_NEAR(d1.length(), d0.length() / 1.1, 0.02);
+    EXPECT_EQ(s.level().walls.size(), 2u);
+    EXPECT_TRUE(levelProblems(s.level(), "t").empty());
+    // Mirrored up-down: the lap runs clockwise now, and still checks clean.
+    s.run("key ctrl+shift+m");
+    const LevelTrack m = *findTrack(s.level(), 1);
+    EXPECT_NEAR(m.spec.controls[0].point.x, after.spec.controls[0].point.x, 1e-9);
+    EXPECT_NE(m.spec.controls[0].point.y, after.spec.controls[0].point.y);
+    EXPECT_TRUE(levelProblems(s.level(), "t").empty());
+    EXPECT_TRUE(drivabilityWarnings(s.level()).empty());
+    // One undo a step.
+    s.run("key ctrl+z\nkey ctrl+z");
+    EXPECT_EQ(findTrack(s.level(), 1)->spec.controls, before.spec.controls);
+}
+
+TEST(EditorShapes, AlignAndDistributeASelection) {
+    LevelDef l = blank();
+    for (const auto& [centre, radius] : std::vector<std::pair<Vec2, double>>{{{30, 30}, 2}, {{50, 45}, 4}, {{100, 38}, 3}}) {
+        LevelRegion c;
+        c.surface = l.findSurface("mud");
+        c.shape.kind = ShapeKind::Circle;
+        c.shape.center = centre;
+        c.shape.radius = radius;
+        l.regions.push_back(c);
+    }
+    Session s(l);
+    s.run("tool select\nclick 30 30\nclick 50 45 shift\nclick 100 38 shift\nexpect selection 3");
+    auto centres = [&] {
+        std::vector<Vec2> out;
+        for (const LevelRegion& r : s.level().regions) out.push_back(r.shape.center);
+        return out;
+    };
+    // Left edges on the selection's left (28 m).
+    s.run("press Left##align");
+    EXPECT_EQ(centres(), (std::vector<Vec2>{{30, 30}, {32, 45}, {31, 38}}));
+    EXPECT_EQ(s.editor().document().undoName(), "align Left");
+    EXPECT_TRUE(contains(s.saved(), R"("circle": {"center": [32, 45], "radius": 4})")) << s.saved();
+    s.run("key ctrl+z\npress Top##align");
+    EXPECT_EQ(centres(), (std::vector<Vec2>{{30, 47}, {50, 45}, {100, 46}}));
+    s.run("key ctrl+z\npress Middle##align");  // the bounds 28..49 m: 38.5
+    EXPECT_EQ(centres(), (std::vector<Vec2>{{30, 38.5}, {50, 38.5}, {100, 38.5}}));
+    // Distributed across: the middle one half way between the outer two.
+    s.run("key ctrl+z\npress Across##distribute");
+    EXPECT_EQ(centres(), (std::vector<Vec2>{{30, 30}, {65, 45}, {100, 38}}));
+    EXPECT_EQ(s.editor().document().undoName(), "distribute across");
+    // Two objects: nothing to distribute, said so.
+    s.run("key Escape\nclick 30 30\nclick 100 38 shift\npress Up##distribute\nexpect message distribute up: select three "
+          "objects or more");
 }
