@@ -102,16 +102,29 @@ LevelDef withGrassSquare() {
     return l;
 }
 
-// The blank level with a dirt rect painted on it.
-LevelDef withDirtRect(Vec2 center, Vec2 size, double angle_deg) {
-    LevelDef l = blank();
+// A region of `surface`: a circle, or a rect turned `angle_deg`.
+LevelRegion circleRegion(const LevelDef& l, const char* surface, Vec2 center, double radius) {
     LevelRegion r;
-    r.surface = l.findSurface("dirt");
+    r.surface = l.findSurface(surface);
+    r.shape.kind = ShapeKind::Circle;
+    r.shape.center = center;
+    r.shape.radius = radius;
+    return r;
+}
+LevelRegion rectRegion(const LevelDef& l, const char* surface, Vec2 center, Vec2 size, double angle_deg = 0.0) {
+    LevelRegion r;
+    r.surface = l.findSurface(surface);
     r.shape.kind = ShapeKind::Rect;
     r.shape.center = center;
     r.shape.size = size;
     r.shape.angle_deg = angle_deg;
-    l.regions.push_back(r);
+    return r;
+}
+
+// The blank level with a dirt rect painted on it.
+LevelDef withDirtRect(Vec2 center, Vec2 size, double angle_deg) {
+    LevelDef l = blank();
+    l.regions.push_back(rectRegion(l, "dirt", center, size, angle_deg));
     return l;
 }
 
@@ -367,12 +380,7 @@ TEST(EditorTools, ClickingAgainPicksWhatLiesUnderneath) {
 
 TEST(EditorTools, HiddenAndLockedLayersAreNotPickedAndSurviveSaving) {
     LevelDef l = blank();
-    LevelRegion r;
-    r.surface = l.findSurface("dirt");
-    r.shape.kind = ShapeKind::Circle;
-    r.shape.center = {50, 50};
-    r.shape.radius = 5;
-    l.regions.push_back(r);
+    l.regions.push_back(circleRegion(l, "dirt", {50, 50}, 5));
     Session s(l);
     s.run("press Layers\npress locked 0\npress Object\ntool select\nclick 50 50\nexpect selection 0");
     EXPECT_TRUE(regionLocked(s.level().regions[0]));
@@ -1503,12 +1511,7 @@ TEST(EditorChecks, AnIcePatchSpillingOntoTheGrassCostsUnderFivePercentAndSixCars
     // (it was, by its rolling resistance, compared on its own: "on asphalt,
     // slower than the ice of the road beside it").
     LevelDef a = blank();
-    LevelRegion sheet;
-    sheet.surface = a.findSurface("ice");
-    sheet.shape.kind = ShapeKind::Rect;
-    sheet.shape.center = {100, 10};
-    sheet.shape.size = {40, 6};
-    a.regions.push_back(sheet);
+    a.regions.push_back(rectRegion(a, "ice", {100, 10}, {40, 6}));
     a.driving_line.points = {{10, 10}, {190, 10}, {190, 110}, {10, 110}};
     a.spawns[0].position = {100, 16};
     EXPECT_TRUE(designWarnings(a).empty()) << designWarnings(a)[0].detail;
@@ -1620,12 +1623,7 @@ TEST(EditorShapes, RotateScaleAndMirrorAPolygonWithKeys) {
 
 TEST(EditorShapes, RectsCirclesSpawnsAndASelectionTurnScaleAndMirror) {
     LevelDef l = withDirtRect({60, 30}, {20, 10}, 30);
-    LevelRegion c;
-    c.surface = l.findSurface("mud");
-    c.shape.kind = ShapeKind::Circle;
-    c.shape.center = {100, 30};
-    c.shape.radius = 5;
-    l.regions.push_back(c);
+    l.regions.push_back(circleRegion(l, "mud", {100, 30}, 5));
     Session s(l);
     // The rect alone: about its centre, its angle mirrored, its size scaled.
     s.run("tool select\nclick 60 30\nkey ctrl+m");
@@ -1686,14 +1684,8 @@ TEST(EditorShapes, ATrackTurnsScalesAndMirrorsWhole) {
 
 TEST(EditorShapes, AlignAndDistributeASelection) {
     LevelDef l = blank();
-    for (const auto& [centre, radius] : std::vector<std::pair<Vec2, double>>{{{30, 30}, 2}, {{50, 45}, 4}, {{100, 38}, 3}}) {
-        LevelRegion c;
-        c.surface = l.findSurface("mud");
-        c.shape.kind = ShapeKind::Circle;
-        c.shape.center = centre;
-        c.shape.radius = radius;
-        l.regions.push_back(c);
-    }
+    for (const auto& [centre, radius] : std::vector<std::pair<Vec2, double>>{{{30, 30}, 2}, {{50, 45}, 4}, {{100, 38}, 3}})
+        l.regions.push_back(circleRegion(l, "mud", centre, radius));
     Session s(l);
     s.run("tool select\nclick 30 30\nclick 50 45 shift\nclick 100 38 shift\nexpect selection 3");
     auto centres = [&] {
