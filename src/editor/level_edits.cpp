@@ -333,13 +333,13 @@ bool removeSurface(LevelDef& level, int index) {
     return true;
 }
 
-LevelDef newLevel(const std::string& name) {
+LevelDef newLevel(const std::string& name, Vec2 size_m) {
     LevelDef level;
     level.name = name;
     level.surfaces = builtinSurfaces();
     level.default_surface = level.findSurface("asphalt");
-    level.walls.push_back({{{0, 0}, {200, 0}, {200, 120}, {0, 120}}, true});
-    level.spawns.push_back({{20, 60}, 0.0});
+    level.walls.push_back({{{0, 0}, {size_m.x, 0}, {size_m.x, size_m.y}, {0, size_m.y}}, true});
+    level.spawns.push_back({{20, 0.5 * size_m.y}, 0.0});
     return level;
 }
 

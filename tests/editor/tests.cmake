@@ -53,3 +53,16 @@ add_test(NAME edit.cli.track_tool
   COMMAND ${CMAKE_COMMAND} -DTRACTION=$<TARGET_FILE:traction_cli> -DSCRIPT=${edit_data}/track_tool.txt
     -DOUT=${CMAKE_CURRENT_BINARY_DIR}/edit_track_tool.json
     -P ${CMAKE_CURRENT_LIST_DIR}/track_tool.cmake)
+add_test(NAME edit.cli.level_size
+  COMMAND ${CMAKE_COMMAND} -DTRACTION=$<TARGET_FILE:traction_cli> -DSCRIPT=${edit_data}/no_edits.txt
+    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/edit_level_size.json
+    -P ${CMAKE_CURRENT_LIST_DIR}/level_size.cmake)
+add_test(NAME edit.cli.level_size_out_of_range
+  COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:traction_cli>
+    "-DARGS=edit|--new|${CMAKE_CURRENT_BINARY_DIR}/edit_level_size_bad.json|--level-size|10x260"
+    -DEXPECT_EXIT=2 "-DEXPECT_OUTPUT=--level-size 10x260: width 10 m is out of range; each side must be 20..5000 m"
+    -P ${PROJECT_SOURCE_DIR}/tests/expect_exit.cmake)
+add_test(NAME edit.cli.level_size_without_new
+  COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:traction_cli> "-DARGS=edit|city|--level-size|400x260"
+    -DEXPECT_EXIT=2 "-DEXPECT_OUTPUT=--level-size sizes a --new level"
+    -P ${PROJECT_SOURCE_DIR}/tests/expect_exit.cmake)

@@ -3,9 +3,11 @@
 // --script it runs headless on SDL's dummy video driver, feeds the script's
 // events through the real UI, then saves (--out) and takes a picture
 // (--screenshot): how the editor is tested and how its pictures are made.
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include "cli_args.hpp"
@@ -20,6 +22,22 @@ namespace traction::cli {
 
 namespace {
 
+// "400x260": a new level's square in metres, each side 20..5000 m.
+Vec2 parseLevelSize(const std::string& flag, const std::string& text) {
+    const std::string shape = flag + " " + text + ": expected WIDTHxHEIGHT in metres, e.g. 400x260";
+    const std::size_t x = text.find('x');
+    if (x == std::string::npos) throw UsageError(shape);
+    auto side = [&](const std::string& s, const char* what) {
+        char* end = nullptr;
+        const double n = std::strtod(s.c_str(), &end);
+        if (s.empty() || *end || !std::isfinite(n)) throw UsageError(shape);
+        if (n < 20.0 || n > 5000.0)
+            throw UsageError(flag + " " + text + ": " + what + " " + s + " m is out of range; each side must be 20..5000 m");
+        return n;
+    };
+    return {side(text.substr(0, x), "width"), side(text.substr(x + 1), "height")};
+}
+
 }  // namespace
 
 const char* const kEditUsage =
@@ -30,6 +48,7 @@ const char* const kEditUsage =
     "  --out OUT.json      after the script, save the level there (atomically)\n"
     "  --screenshot PNG    after the script (or at once, headless), save the editor's picture\n"
     "  --size WxH          window size (default 1280x720)\n"
+    "  --level-size WxH    with --new: the walled square's size in metres (default 200x120)\n"
     "  --vehicle NAME      the vehicle for test drives and autopilot laps (default buggy)\n"
     "  --show              with --script: run it in a visible window\n"
     "keys: V select, P polygon, R rect, C circle, W wall, O obstacle, S spawn, K checkpoint,\n"
@@ -58,6 +77,7 @@ std::string readScript(const std::string& path) {
 int editCommand(const Args& args) {
     std::string level_arg, new_path, script_path, out, screenshot;
     bool show = false;
+    std::optional<Vec2> level_size;
     editor::EditorOptions opt;
     ArgCursor arg(args);
     while (arg.next()) {
@@ -69,6 +89,7 @@ int editCommand(const Args& args) {
         else if (a == "--vehicle") opt.vehicle = arg.value();
         else if (a == "--show") show = true;
         else if (a == "--size") parseSize(a, arg.value(), render::kMaxCanvasSide, opt.width, opt.height);
+        else if (a == "--level-size") level_size = parseLevelSize(a, arg.value());
         else if (arg.isOption()) throw UsageError("unknown option \"" + a + "\"");
         else if (level_arg.empty()) level_arg = a;
         else throw UsageError("edit takes one LEVEL");
@@ -76,6 +97,7 @@ int editCommand(const Args& args) {
     if (level_arg.empty() == new_path.empty()) throw UsageError("edit needs a LEVEL, or --new OUT.json");
     if (opt.width < 640 || opt.height < 400) throw UsageError("--size: the editor needs at least 640x400");
     if (!out.empty() && script_path.empty()) throw UsageError("--out saves after a --script");
+    if (level_size && new_path.empty()) throw UsageError("--level-size sizes a --new level");
     const std::string script = script_path.empty() ? "" : readScript(script_path);
     opt.headless = (!script_path.empty() || !screenshot.empty()) && !show;
 
@@ -88,8 +110,9 @@ int editCommand(const Args& args) {
                              new_path.c_str(), new_path.c_str());
                 return 2;
             }
-            doc = std::make_unique<editor::EditorDocument>(editor::newLevel(fs::path(new_path).stem().string()),
-                                                           new_path, new_path);
+            doc = std::make_unique<editor::EditorDocument>(
+                editor::newLevel(fs::path(new_path).stem().string(), level_size.value_or(Vec2{200, 120})), new_path,
+                new_path);
         } else {
             doc = std::make_unique<editor::EditorDocument>(editor::EditorDocument::open(level_arg));
         }

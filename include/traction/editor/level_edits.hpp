@@ -72,8 +72,9 @@ int addSurface(LevelDef& level, const SurfaceDef& surface);
 /// is a built-in or in use.
 bool removeSurface(LevelDef& level, int index);
 
-/// A new level: a walled 200 m × 120 m square of the default surface
-/// (asphalt) with one spawn, ready to paint.
-LevelDef newLevel(const std::string& name);
+/// A new level: a walled square of the default surface (asphalt), 200 m ×
+/// 120 m unless `size_m` says (m; `traction edit --new --level-size`), with
+/// one spawn 20 m in from its west side, ready to paint.
+LevelDef newLevel(const std::string& name, Vec2 size_m = {200, 120});
 
 }  // namespace traction::editor
