@@ -34,8 +34,9 @@
 namespace traction {
 
 /// Tick rates a World accepts, Hz. Box2D moves a body at most 2 m per step
-/// (b2_maxTranslation), so below 30 Hz a car would be capped at 216 km/h; at
-/// 60 Hz the cap is 432 km/h.
+/// (b2_maxTranslation): a tick below 60 Hz takes Box2D steps of at most
+/// 1/60 s, so no car is held below 432 km/h at any tick rate (at 30 Hz it
+/// was capped at 216 km/h until issue 34).
 inline constexpr double kMinTickHz = 30.0;
 inline constexpr double kMaxTickHz = 2000.0;
 
@@ -524,7 +525,7 @@ public:
     /// checksum: the bytes of a layer above the World that must travel with
     /// it (the AI drivers: traction/driver_set.hpp). The World does not read
     /// them; stateBytesExtension gives them back. An empty one writes bytes
-    /// that differ from saveStateBytes() only in that field (format version 3).
+    /// that differ from saveStateBytes() only in that field (since format version 3).
     std::vector<std::uint8_t> saveStateBytes(const std::vector<std::uint8_t>& extension) const;
     std::vector<std::uint8_t> saveStateBytes(const std::uint8_t* extension, std::size_t extension_size) const;
     /// The extension saveStateBytes carried in these bytes (empty for none,

@@ -27,8 +27,8 @@ std::uint64_t splitmix(std::uint64_t& x) {
 double unitFrom(std::uint64_t& x) { return static_cast<double>(splitmix(x) >> 11) * (1.0 / 9007199254740992.0); }
 
 // Tunings of the driver, each with its unit and why.
-constexpr double kGripAtSkill0 = 0.76;      // grip fraction of a skill-0 driver (a lap ~7 % slower)
-constexpr double kGripPerSkill = 0.16;      // more for each unit of skill
+constexpr double kGripAtSkill1 = 0.92;      // grip fraction of a skill-1 driver (the plan's margin: a lap ~2 % over `laptime`'s)
+constexpr double kGripLackAtSkill0 = 0.28;  // less at skill 0: a novice, 12-15 % slower a lap (0.64 of the grip)
 constexpr double kWanderAtSkill0 = 1.5;     // line wander of a skill-0 driver, m
 constexpr double kReactTime = 0.2;          // s ahead it reads the plan (a driver looks ahead)
 constexpr double kLostDistance = 15.0;      // m off its station: search the whole line again
@@ -47,16 +47,20 @@ constexpr double kPassLookTime = 1.0;       // s of road ahead a pass needs room
 constexpr double kPassSqueeze = 0.4;        // m less room between cars beside each other at aggression 1
 constexpr double kPassStartGap = 4.0;
 constexpr double kDiveReach = 40.0;         // m before its braking point a corner counts as the next place to pass
+constexpr double kDiveRoomMin = 8.0;        // m of road ahead a dive for a corner's inside needs room beside the line for, at least
 constexpr double kSlingGap = 1.5;           // m beyond the attack gap behind a car on a straight before it pulls out
 constexpr double kAttackTime = 0.12;        // s of gap (plus kGapMin) a faster car closes to behind one it will pass       // m beyond the gap it keeps within which it pulls out to pass
 constexpr double kHeldBeforePass = 2.0;     // s held back behind a car before it counts as faster than it
 constexpr double kPassCoolDown = 1.5;       // s after a pass given up before it tries another
 constexpr double kPassMinMu = 0.3;         // μ_road ahead at or below which it does not pass (snow, ice: at 0.15 a car passing on the snow level ran into the powder and was stuck 106 s)
 constexpr double kMinBrakeInTurn = 0.15;    // pedal it may always use, however hard it turns
+constexpr double kBrakeLookahead = 0.15;    // s ahead of the front wheels whose grip the pedal keeps within
+constexpr double kResistanceMargin = 1.3;   // the throttle's floor: this times what the ground's resistance takes
+constexpr double kLockedSlip = 0.3;         // slip ratio (−) of a wheel it takes for locked, and lets roll
 constexpr double kPassPush = 0.06;          // of the plan's speed more beside a car it passes, at aggression 1
 constexpr double kMaxWiden = 1.05;          // the most a wider path than the line raises a corner's speed by
 constexpr double kPassClear = 1.5;          // m its tail must be ahead of the car it passed to be done
-constexpr double kPassGiveUp = 10.0;        // s beside a car before a pass is given up
+constexpr double kPassGiveUp = 10.0;        // s of a pass that gains nothing on the car before it is given up
 constexpr double kLetByGap = 15.0;          // m behind: a car a lap up that close is let by
 constexpr double kConcedeReach = 60.0;      // m to a corner within which a car beside on its inside has it
 constexpr double kConcedeLift = 0.95;       // of the plan's speed the car on the outside lifts to
@@ -102,7 +106,7 @@ RaceDriver::Impl::Impl(std::shared_ptr<const RaceCourse> c, RaceDriverConfig cfg
 void RaceDriver::Impl::configure() {
     config.skill = std::clamp(std::isfinite(config.skill) ? config.skill : 1.0, 0.0, 1.0);
     plan_config = SpeedPlanConfig{};
-    plan_config.grip_fraction = kGripAtSkill0 + kGripPerSkill * config.skill;
+    plan_config.grip_fraction = kGripAtSkill1 - kGripLackAtSkill0 * (1.0 - config.skill);
     std::uint64_t x = config.seed;
     wander_amp_m = kWanderAtSkill0 * (1.0 - config.skill);
     wander_phase[0] = 2.0 * kPi * unitFrom(x);
@@ -346,7 +350,7 @@ DriverInput RaceDriver::Impl::drive(const World& world, VehicleId self) {
         double push = 0.0;
         bool alongside = false;
         bool target_seen = false;
-        double target_ahead = 0.0, target_line_lat = 0.0;
+        double target_ahead = 0.0, target_line_lat = 0.0, target_gain = 0.0;
         double behind_gap = 1e9, behind_closing = 0.0;
         bool lapper_behind = false;
         const int my_laps = world.progress(self).laps;
@@ -366,6 +370,7 @@ DriverInput RaceDriver::Impl::drive(const World& world, VehicleId self) {
                 target_seen = true;
                 target_ahead = ahead;
                 target_line_lat = r_line_lat;
+                target_gain = v_fwd - dot(o.velocity, fwd);
             }
             // Side by side: each keeps its own lane (no merging onto the line
             // into a car beside it), and kSideRoom between them.
@@ -426,13 +431,18 @@ DriverInput RaceDriver::Impl::drive(const World& world, VehicleId self) {
         // 15 m at least: where the line runs to a corner's apex the inside
         // closes, and the car it dives inside of has to leave it room).
         double pass_l = 1e9, pass_r = 1e9;
+        // (A dive for the inside needs the room only to the corner: it
+        // arrives there alongside, and the car on the outside gives way.)
+        double dive_l = 1e9, dive_r = 1e9;
         {
             const double reach = std::max(15.0, kPassLookTime * v);
+            const double dive_reach = inside != 0 ? std::min(reach, std::max(kDiveRoomMin, static_cast<double>(course->next_corner_m[m.station]))) : reach;
             double d = 0.0;
             // (On ground fit to race on: a pass is no pass through the powder.)
             for (std::size_t k = 0, i = m.station; k < n && d <= reach; ++k, i = (i + 1) % n) {
                 pass_l = std::min(pass_l, line.pass_left_m[i]);
                 pass_r = std::min(pass_r, line.pass_right_m[i]);
+                if (d <= dive_reach) dive_l = pass_l, dive_r = pass_r;
                 d += plan->points[i].ds_m;
             }
         }
@@ -444,7 +454,9 @@ DriverInput RaceDriver::Impl::drive(const World& world, VehicleId self) {
         // An overtake under way: beside the car it passes, until it is ahead
         // of it (or the room runs out, or the pass takes too long).
         if (m.mode == DriverMode::Overtaking && !recovering) {
-            m.pass_s += seen_dt;
+            // (The clock runs while it gains nothing: a pass that closes in
+            // a little at each corner goes on.)
+            m.pass_s = target_gain > 0.3 ? std::max(0.0, m.pass_s - seen_dt) : m.pass_s + seen_dt;
             const bool done = !target_seen || target_ahead < -(length + kPassClear);
             // (Fallen back from it: a pass from that far is only a worse line.)
             const bool dropped = target_seen && target_ahead - length > safe + kPassStartGap + 8.0;
@@ -493,7 +505,9 @@ DriverInput RaceDriver::Impl::drive(const World& world, VehicleId self) {
                 const int first = inside != 0 ? inside
                                   : m.pass_side != 0 ? m.pass_side
                                                      : (pass_l - rival_line_lat >= pass_r + rival_line_lat ? 1 : -1);
-                if (fits(first > 0 ? to_l : to_r)) side = first;
+                const bool dive = to_corner && first == inside;
+                auto fits_first = [&](double goal) { return dive ? goal <= dive_l && -goal <= dive_r : fits(goal); };
+                if (fits_first(first > 0 ? to_l : to_r)) side = first;
                 else if (fits(first > 0 ? to_r : to_l)) side = -first;
                 if (side != 0) {
                     m.mode = DriverMode::Overtaking;
@@ -702,8 +716,21 @@ DriverInput RaceDriver::Impl::drive(const World& world, VehicleId self) {
     const double v_next = planSpeedAt(along + ahead_d);
     const double need_decel = (v_fwd * v_fwd - std::min(v_next, v_target) * std::min(v_next, v_target)) / (2.0 * ahead_d);
     const double pedal_ff = std::max(0.0, need_decel) / std::max(1.0, course->car.brake_decel_mps2);
+    // Without ABS no more pedal than the grip it brakes on holds: the
+    // slipperiest of the ground under it and the plan's μ where its front
+    // wheels will be in a moment (braking onto ice with asphalt's pedal
+    // locked the wheels, and a locked wheel does not steer).
+    double mu_brake = mu_here;
+    {
+        const double reach = def.body.cg_to_front_axle_m + std::max(1.0, v * kBrakeLookahead);
+        std::size_t k = m.station;
+        for (double gone = -along; gone < reach && k != (m.station + n - 1) % n; k = (k + 1) % n) {
+            mu_brake = std::min(mu_brake, plan->points[k].mu_road);
+            gone += plan->points[k].ds_m;
+        }
+    }
     double max_brake = def.assists.abs ? 1.0
-                                       : std::min(1.0, def.tyres.peak_mu * mu_here * kGravity * 0.95 /
+                                       : std::min(1.0, def.tyres.peak_mu * mu_brake * kGravity * 0.95 /
                                                            std::max(1.0, course->car.brake_decel_mps2));
     // Braking for a car ahead (not for the plan's corners, whose braking the
     // plan already keeps inside the friction circle): in a corner the turn
@@ -715,8 +742,23 @@ DriverInput RaceDriver::Impl::drive(const World& world, VehicleId self) {
         const double left_over = std::sqrt(std::max(0.0, a_grip * a_grip - a_lat * a_lat));
         max_brake = std::min(max_brake, std::max(kMinBrakeInTurn, left_over / std::max(1.0, course->car.brake_decel_mps2)));
     }
+    // Without ABS, in a turn the turn's share of the grip first, the
+    // pedal what is left (braking on ice into the hairpin at the straight's
+    // limit locked all four wheels, and a locked wheel does not steer).
+    if (!def.assists.abs) {
+        const double a_grip = def.tyres.peak_mu * mu_here * kGravity;
+        const double a_lat = std::min(a_grip, v * std::fabs(s.yaw_rate));
+        const double left_over = std::sqrt(std::max(0.0, a_grip * a_grip - a_lat * a_lat));
+        max_brake = std::min(max_brake, std::max(0.25 * max_brake, 0.95 * left_over / std::max(1.0, course->car.brake_decel_mps2)));
+    }
     if (err < -0.2) {
         in.brake = std::clamp(pedal_ff + 0.4 * (-err - 0.2), 0.0, max_brake);
+        // A wheel locked all the same (it slides, so it grips less than the
+        // pedal that locked it): off the brake until it turns again, as a
+        // driver without ABS pumps the pedal.
+        if (!def.assists.abs)
+            for (const TyreState& ty : s.tyres)
+                if (ty.slip_ratio < -kLockedSlip && ty.slip_speed_mps > kSpinSlipSpeed) in.brake = 0.0;
     } else {
         // Where the plan accelerates, full throttle; near a steady speed, enough to hold it.
         const double accelerating = v_next > v_target + 0.2 ? 0.2 : 0.0;
@@ -744,9 +786,17 @@ DriverInput RaceDriver::Impl::drive(const World& world, VehicleId self) {
     if (!def.assists.traction_control) {
         const PlanCar& car = course->car;
         const double pull = driveForce(car, std::max(0.0, v_fwd));
+        // The ground's resistance under it, per unit weight.
+        double rolling = 0.0, sinking = 0.0;
+        for (const TyreState& t : s.tyres)
+            if (t.surface) {
+                rolling = std::max(rolling, t.surface->rolling_resistance);
+                sinking = std::max(sinking, t.surface->sink_drag_per_mps * std::fabs(v_fwd));
+            }
+        const double weight = car.mass_kg * kGravity;
         // Past its share of the grip a driven wheel spins (soft ground's
         // resistance does not hold it back: it only holds the car).
-        const double grip = def.tyres.peak_mu * mu_here * car.driven_share * kGravity * car.mass_kg;
+        const double grip = def.tyres.peak_mu * mu_here * car.driven_share * weight;
         if (pull > 0.0) traction_cap = std::clamp(1.1 * grip / pull, 0.1, 1.0);
         // A wheel that spins regrips only well below its grip: back off
         // hard, then feed the throttle in again. Slow (pulling away, stuck
@@ -762,6 +812,11 @@ DriverInput RaceDriver::Impl::drive(const World& world, VehicleId self) {
             m.throttle_limit = std::min(ceiling, m.throttle_limit + (m.throttle_limit < 0.8 * traction_cap ? 0.6 : kFeelRate) * dt);
         if (slow && !m.was_slow) m.throttle_limit = std::min(m.throttle_limit, 0.8 * traction_cap);
         m.was_slow = slow;
+        // Never less than what the ground under it holds the whole car
+        // back with (rolling resistance is a torque on the wheels since
+        // physics v4: a cap below it left a car standing in powder for 351 s).
+        const double floor = pull > 0.0 ? std::min(1.0, kResistanceMargin * (rolling + sinking) * weight / pull) : 0.0;
+        m.throttle_limit = std::max(m.throttle_limit, floor);
         in.throttle = std::min(in.throttle, m.throttle_limit);
     }
     in.steer = steer_fwd;

@@ -35,9 +35,16 @@ constexpr char kMagic[8] = {'T', 'R', 'A', 'C', 'S', 'T', 'A', 'T'};
 /// 2: the checksum over 64-bit words in four lanes (1: FNV-1a byte by byte,
 /// which at ~4 cycles a byte was half the cost of saving 100 cars' bytes).
 /// 3: an extension after the World's state, bytes of the layers above it
-/// (the AI drivers) that the World carries under its checksum. Version 2
-/// bytes are still read (as having no extension).
-constexpr std::uint32_t kVersion = 4;
+/// (the AI drivers) that the World carries under its checksum; issue 31's
+/// filters, triggers and events.
+/// 4: each car's flight off a ramp (issue 31's ramps), before the extension.
+/// 5: each car's tyres' deflections and wheel torques at the end of its
+/// extras (issue 34: the issue-20 tyre model's flags and slips in its
+/// version 2 fields are written as none and ignored).
+/// Version 2, 3 and 4 bytes are still read (version 2 as having none of
+/// version 3's, 2 and 3 with every car on the ground, all three with the
+/// tyres undeflected).
+constexpr std::uint32_t kVersion = 5;
 constexpr std::uint32_t kOldestVersion = 2;
 /// magic, version, flags, payload size, checksum.
 constexpr std::size_t kHeaderSize = 8 + 4 + 4 + 8 + 8;
@@ -193,13 +200,18 @@ template <class A> void io(A& a, CarBytes& c) {
     io(a, c.v.input), io(a, c.v.state, c.surfaces), io(a, c.v.drivetrain);
     a.f(c.v.held, "held"), a.f(c.v.forces_finite, "forces_finite"), io(a, c.v.game_load.force_n, "game force_n");
     a.f(c.v.game_load.torque_nm, "game torque_nm"), io(a, c.v.last_velocity, "last_velocity");
+    // Version 2's per-tyre flags and slips of the issue-20 tyre model, which
+    // issue 34's deflections (version 5's car extras) replaced: written as
+    // none, read and dropped.
     for (std::size_t k = 0; k < 4; ++k) {
         Scope<A> t(a, kTyres[k]);
-        a.f(c.v.sliding[k], "sliding (carried)");
+        bool none = false;
+        a.f(none, "sliding (issue 20, unused)");
     }
     for (std::size_t k = 0; k < 4; ++k) {
         Scope<A> t(a, kTyres[k]);
-        a.f(c.v.rolling_slip[k], "rolling_slip");
+        double none = 0.0;
+        a.f(none, "rolling_slip (issue 20, unused)");
     }
     io(a, c.v.chassis, "chassis body");
     for (std::size_t k = 0; k < 4; ++k) io(a, c.v.tyres[k], kTyres[k]);
@@ -290,16 +302,29 @@ template <class A> void io(A& a, CollisionFilter& f, const char* w) {
     f.mask = static_cast<std::uint16_t>(v >> 16);
 }
 
-/// Version 3: what a car carries beside its version 2 fields.
+/// Version 3: what a car carries beside its version 2 fields (version 5: and its tyres).
 struct CarExtraBytes {
     CollisionFilter filter;
     std::uint64_t user_data = 0;
     std::vector<std::uint64_t> inside;  ///< the triggers it is in, a bit each (inside_words words)
+    /// Version 5: issue 34's tyre state: each patch's deflection (what its force comes
+    /// from next tick) and the torques on its wheel this tick.
+    struct Tyre {
+        Vec2 deflection_m;
+        double drive_torque_nm = 0.0, brake_torque_nm = 0.0;
+    };
+    std::array<Tyre, 4> tyres{};
 };
-template <class A> void io(A& a, CarExtraBytes& c, std::size_t words) {
+template <class A> void io(A& a, CarExtraBytes& c, std::size_t words, std::uint32_t version) {
     io(a, c.filter, "filter"), a.f(c.user_data, "user data");
     if (A::reading) c.inside.resize(words);
     for (std::uint64_t& w : c.inside) a.f(w, "in triggers (bits)");
+    if (version < 5) return;  // versions 3 and 4: the tyres undeflected
+    for (std::size_t k = 0; k < 4; ++k) {
+        Scope<A> t(a, kTyres[k]);
+        io(a, c.tyres[k].deflection_m, "deflection_m");
+        a.f(c.tyres[k].drive_torque_nm, "drive_torque_nm"), a.f(c.tyres[k].brake_torque_nm, "brake_torque_nm");
+    }
 }
 
 /// Version 4: a car's flight off a ramp (VehicleState's and its
@@ -418,7 +443,7 @@ template <class A> void io(A& a, Payload& p, std::uint32_t version) {
     if (A::reading) p.car_extras.resize(extras);
     for (std::size_t i = 0; i < p.car_extras.size(); ++i) {
         Scope<A> s(a, "cars", i);
-        io(a, p.car_extras[i], static_cast<std::size_t>(p.inside_words));
+        io(a, p.car_extras[i], static_cast<std::size_t>(p.inside_words), version);
     }
     list(a, p.addition_filters, 4, "static additions' filters", "static additions");
     list(a, p.added_triggers, 16, "added triggers");
@@ -503,8 +528,8 @@ bool finiteCar(const detail::VehicleSnapshot& v) {
         ok = ok && finite(t.position) && std::isfinite(t.angle_rad) && std::isfinite(t.steer_rad) &&
              std::isfinite(t.load_n) && std::isfinite(t.slip_angle_rad) && std::isfinite(t.slip_ratio) &&
              std::isfinite(t.spin_rad_s) && finite(t.force_n) && std::isfinite(t.budget_n) &&
-             std::isfinite(t.slip_speed_mps);
-    for (double r : v.rolling_slip) ok = ok && std::isfinite(r);
+             std::isfinite(t.slip_speed_mps) && finite(t.deflection_m) &&
+             std::isfinite(t.drive_torque_nm) && std::isfinite(t.brake_torque_nm);
     return ok;
 }
 
@@ -614,7 +639,12 @@ std::vector<std::uint8_t> World::saveStateBytes(const std::uint8_t* extension, s
         const auto words = static_cast<std::ptrdiff_t>(data->inside_words);
         const auto at = data->inside.begin() + static_cast<std::ptrdiff_t>(i) * words;
         const detail::VehicleSnapshot& v = data->vehicles[i];
-        p.car_extras.push_back({v.filter, v.user_data, std::vector<std::uint64_t>(at, at + words)});
+        CarExtraBytes extra{v.filter, v.user_data, std::vector<std::uint64_t>(at, at + words), {}};
+        for (std::size_t k = 0; k < 4; ++k) {
+            const TyreState& t = p.cars[i].v.state.tyres[k];
+            extra.tyres[k] = {t.deflection_m, t.drive_torque_nm, t.brake_torque_nm};
+        }
+        p.car_extras.push_back(std::move(extra));
         p.flights.push_back({v.state.airborne, v.state.height_m, v.state.vertical_speed_mps, v.flight});
     }
     for (const detail::StaticAddition& a : w.static_additions) p.addition_filters.push_back(a.filter);
@@ -751,6 +781,13 @@ void World::restoreStateBytes(const std::uint8_t* data, std::size_t size) {
     Reader all(body, static_cast<std::size_t>(length), kRestore);
     io(all, p, checked.version);
     if (all.left() != 0) refuse(std::to_string(all.left()) + " bytes after the state (corrupted)");
+    // Version 5's tyre state into the cars (older bytes' tyres start undeflected).
+    for (std::size_t i = 0; i < std::min(p.cars.size(), p.car_extras.size()); ++i)
+        for (std::size_t k = 0; k < 4; ++k) {
+            TyreState& t = p.cars[i].v.state.tyres[k];
+            const CarExtraBytes::Tyre& x = p.car_extras[i].tyres[k];
+            t.deflection_m = x.deflection_m, t.drive_torque_nm = x.drive_torque_nm, t.brake_torque_nm = x.brake_torque_nm;
+        }
     if (p.tick_hz != w.config.tick_hz || p.velocity_iterations != w.config.velocity_iterations ||
         p.position_iterations != w.config.position_iterations || p.neutral_saves != w.config.neutral_saves)
         refuse("the bytes are of a World with another WorldConfig (tick rate, solver iterations or neutral_saves)");

@@ -204,8 +204,9 @@ TEST(ContactHits, TheThresholdIsTheConfigs) {
     WorldConfig c;
     c.hit_speed_mps = 9.0;
     World w(box(), c);
-    const VehicleId car = w.addVehicle(bundled("buggy"), Pose{{-40.0, 0.0}, physics::kPi});
+    const VehicleId car = w.addVehicle(test::manualBuggy(), Pose{{-40.0, 0.0}, physics::kPi});
     w.resetVehicle(car, Pose{{-40.0, 0.0}, physics::kPi}, Vec2{-8.0, 0.0});
+    w.setInput(car, test::coast());  // in neutral: the engine does not push it back (drive_helpers.hpp)
     int hits = 0, begins = 0;
     for (int i = 0; i < 120; ++i) {
         w.step();
