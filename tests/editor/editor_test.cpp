@@ -15,6 +15,7 @@
 #include <random>
 #include <regex>
 #include <sstream>
+#include <thread>
 
 #include "traction/editor/editor.hpp"
 #include "traction/editor/level_checks.hpp"
@@ -22,9 +23,13 @@
 #include "traction/editor/level_background.hpp"
 #include "traction/editor/level_measure.hpp"
 #include "traction/editor/level_tracks.hpp"
+#include "traction/editor/level_transform.hpp"
 #include "traction/race.hpp"
+#include "traction/race_driver.hpp"
+#include "traction/speed_plan.hpp"
 #include "traction/racing_line.hpp"
 #include "traction/vehicle_io.hpp"
+#include "frame_pace.hpp"
 #include "test_run.hpp"
 #include "traction/level_drivability.hpp"
 #include "traction/level_geometry.hpp"
@@ -97,16 +102,29 @@ LevelDef withGrassSquare() {
     return l;
 }
 
-// The blank level with a dirt rect painted on it.
-LevelDef withDirtRect(Vec2 center, Vec2 size, double angle_deg) {
-    LevelDef l = blank();
+// A region of `surface`: a circle, or a rect turned `angle_deg`.
+LevelRegion circleRegion(const LevelDef& l, const char* surface, Vec2 center, double radius) {
     LevelRegion r;
-    r.surface = l.findSurface("dirt");
+    r.surface = l.findSurface(surface);
+    r.shape.kind = ShapeKind::Circle;
+    r.shape.center = center;
+    r.shape.radius = radius;
+    return r;
+}
+LevelRegion rectRegion(const LevelDef& l, const char* surface, Vec2 center, Vec2 size, double angle_deg = 0.0) {
+    LevelRegion r;
+    r.surface = l.findSurface(surface);
     r.shape.kind = ShapeKind::Rect;
     r.shape.center = center;
     r.shape.size = size;
     r.shape.angle_deg = angle_deg;
-    l.regions.push_back(r);
+    return r;
+}
+
+// The blank level with a dirt rect painted on it.
+LevelDef withDirtRect(Vec2 center, Vec2 size, double angle_deg) {
+    LevelDef l = blank();
+    l.regions.push_back(rectRegion(l, "dirt", center, size, angle_deg));
     return l;
 }
 
@@ -362,12 +380,7 @@ TEST(EditorTools, ClickingAgainPicksWhatLiesUnderneath) {
 
 TEST(EditorTools, HiddenAndLockedLayersAreNotPickedAndSurviveSaving) {
     LevelDef l = blank();
-    LevelRegion r;
-    r.surface = l.findSurface("dirt");
-    r.shape.kind = ShapeKind::Circle;
-    r.shape.center = {50, 50};
-    r.shape.radius = 5;
-    l.regions.push_back(r);
+    l.regions.push_back(circleRegion(l, "dirt", {50, 50}, 5));
     Session s(l);
     s.run("press Layers\npress locked 0\npress Object\ntool select\nclick 50 50\nexpect selection 0");
     EXPECT_TRUE(regionLocked(s.level().regions[0]));
@@ -1322,4 +1335,378 @@ TEST(EditorRun, F8PlaysTheLastRunOnTheMapAtTheChosenSpeed) {
     EXPECT_GT(yellowInView(), 20);
     // Esc stops it; F8 again plays it to the end.
     s.run("key Escape\nexpect message watching stopped\nkey F8\nframe 400\nexpect message watched to the end of the run");
+}
+
+// ---- issue 35: the outer wall, and a track the designer built ---------------------------------
+
+namespace {
+
+// kTrackClicks with its east point at (215, 60): out of the new level's
+// 200 m square, which then stays (it does not enclose the track) and stands
+// across the road.
+const char* kTrackOutOfTheSquare = R"(view 100 60 3
+tool track
+click 100 20
+click 170 25
+click 215 60
+click 160 100
+click 100 95
+click 40 100
+click 20 60
+click 35 22
+key Return
+tool select
+key Escape)";
+
+}  // namespace
+
+TEST(EditorChecks, AnOuterWallTheTrackRunsOutThroughIsWarnedAboutAndTheCheckJumpsThere) {
+    Session s(blank());
+    s.run(kTrackOutOfTheSquare);
+    ASSERT_TRUE(findTrack(s.level(), 1).has_value()) << s.editor().messages().back();
+    ASSERT_EQ(s.level().walls.size(), 3u);  // the square kept, the track's two loops
+    const std::vector<DesignWarning> w = outerWallWarnings(s.level());
+    ASSERT_EQ(w.size(), 1u);
+    EXPECT_EQ(w[0].where, "/walls/0");
+    // On the square's east side, where the centreline first runs out (it
+    // comes back in further north: one more place).
+    EXPECT_NEAR(w[0].at.x, 200.0, 1e-9);
+    EXPECT_GT(w[0].at.y, 20.0);
+    EXPECT_LT(w[0].at.y, 60.0);
+    char text[260];
+    std::snprintf(text, sizeof text,
+                  "wall 1 (/walls/0), the level's outer wall, does not enclose track 1's centreline: it runs out through "
+                  "the wall at (%.1f, %.1f), so the wall stands across the road",
+                  w[0].at.x, w[0].at.y);
+    EXPECT_EQ(w[0].detail, text);
+    // Live: in the check list (the designer's checks after the loader's),
+    // and a click selects the wall and centres the view on the place.
+    ASSERT_FALSE(designWarnings(s.level()).empty());
+    EXPECT_EQ(designWarnings(s.level())[0].detail, text);
+    s.run("view 0 0 4\npress check 0\nexpect selection 1");
+    const render::PointF c = s.editor().view().toScreen(w[0].at);
+    EXPECT_NEAR(c.x, 196 + (1280 - 196 - 340) / 2.0, 2.0);
+    // Moving the square's east side out to 240 m mends it: the warning goes.
+    LevelDef wider = s.level();
+    wider.walls[0].points[1].x = 240;
+    wider.walls[0].points[2].x = 240;
+    EXPECT_TRUE(outerWallWarnings(wider).empty());
+    // The track inside the square: the tool removed it, nothing to say.
+    Session inside(blank());
+    inside.run(kTrackClicks);
+    EXPECT_TRUE(outerWallWarnings(inside.level()).empty());
+    // Without tracks, the driving line; a loop wall beside the lap (a
+    // building) is no outer wall.
+    LevelDef g = blank();
+    g.driving_line.points = {{10, 10}, {230, 10}, {230, 110}, {10, 110}};
+    g.walls.push_back({{{300, 0}, {320, 0}, {320, 20}}, true});
+    const std::vector<DesignWarning> v = outerWallWarnings(g);
+    ASSERT_EQ(v.size(), 1u);
+    EXPECT_EQ(v[0].detail,
+              "wall 1 (/walls/0), the level's outer wall, does not enclose the driving line: it runs out through the "
+              "wall at (200.0, 10.0), so the wall stands across the road");
+}
+
+namespace {
+
+// A 1 km circuit as a designer builds it (issue 35): a 400 m × 260 m field
+// of grass, 16 clicks of the track tool, a 12 m road with 4 m grass verges
+// to its walls, 10 checkpoints and 6 spawns (958 m of centreline).
+LevelDef grassField() {
+    LevelDef l = blank();
+    l.default_surface = l.findSurface("grass");
+    l.walls[0].points = {{0, 0}, {400, 0}, {400, 260}, {0, 260}};
+    return l;
+}
+const char* kCircuitClicks = R"(view 200 130 2
+tool track
+field width m##track = 12
+field wall margin m##track = 4
+field checkpoints##track = 10
+field spawns##track = 6
+click 120 30
+click 220 30
+click 300 35
+click 350 60
+click 360 110
+click 330 150
+click 270 160
+click 230 130
+click 190 120
+click 160 150
+click 170 200
+click 120 225
+click 60 210
+click 40 160
+click 60 100
+click 50 50
+key Return
+tool select
+key Escape)";
+
+// The script that paints an ice patch on the circuit over 9 stations (16 m)
+// from `from` on, across the road from `near` m on the left of the
+// centreline to `far` m on its right (the right edge is at 6 m): clicks of
+// the polygon tool at 20 px/m with the snap off (each corner to 5 cm).
+std::string icePatch(const LevelDef& level, std::size_t from, double near, double far) {
+    const std::vector<TrackSample> c = sampleCentreline(findTrack(level, 1)->spec.controls, 2.0);
+    std::vector<Vec2> corners;
+    for (std::size_t k = from; k <= from + 8; ++k) corners.push_back(c[k].p + Vec2{-c[k].dir.y, c[k].dir.x} * near);
+    for (std::size_t k = from + 8; k + 1 > from; --k) corners.push_back(c[k].p + Vec2{c[k].dir.y, -c[k].dir.x} * far);
+    const Vec2 mid = c[from + 4].p;
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "key g\npress Surfaces\npress paint ice\nview %.0f %.0f 20\ntool polygon\n", mid.x, mid.y);
+    std::string script = buf;
+    for (Vec2 p : corners) {
+        std::snprintf(buf, sizeof buf, "click %.2f %.2f\n", std::round(p.x * 20) / 20, std::round(p.y * 20) / 20);
+        script += buf;
+    }
+    return script + "key Return\nkey g\ntool select\nkey Escape\nview 200 130 2";
+}
+
+double predictedLap(const LevelDef& level) {
+    const VehicleDef buggy = loadVehicle("buggy");
+    const RaceDriver driver(computeCourse(level, buggy));
+    return driver.plan().lap_time_s;
+}
+
+}  // namespace
+
+TEST(EditorChecks, AnIcePatchSpillingOntoTheGrassCostsUnderFivePercentAndSixCarsStartOnTheRoadAndFinish) {
+    Session plain(grassField());
+    plain.run(kCircuitClicks);
+    ASSERT_TRUE(findTrack(plain.level(), 1).has_value()) << plain.editor().messages().back();
+    const double dry = predictedLap(plain.level());
+    // The tightest bend's stretch (9 stations of 2 m round (160, 150), a
+    // right-hander), the ice over all but the 2 m of asphalt on its outside
+    // (too narrow for the buggy's wheels): flush with the inside edge (6 m
+    // right of the centreline), or spilling 1 m over it onto the verge.
+    const std::vector<TrackSample> c = sampleCentreline(findTrack(plain.level(), 1)->spec.controls, 2.0);
+    std::size_t tight = 0;
+    for (std::size_t k = 0; k < c.size(); ++k)
+        if ((c[k].p - Vec2{160, 150}).length() < (c[tight].p - Vec2{160, 150}).length()) tight = k;
+    std::vector<double> laps;
+    for (const double far : {5.9, 7.0}) {
+        Session s(grassField());
+        s.run(kCircuitClicks);
+        s.run(icePatch(s.level(), tight - 4, 4.0, far) + "\nexpect problems 0");
+        // The JSON the polygon tool wrote: an ice region on top, 18 corners.
+        const LevelRegion& ice = s.level().regions.back();
+        EXPECT_EQ(ice.surface, s.level().findSurface("ice"));
+        ASSERT_EQ(ice.shape.points.size(), 18u);
+        const Vec2 edge = c[tight].p + Vec2{c[tight].dir.y, -c[tight].dir.x} * far;
+        EXPECT_NEAR(ice.shape.points[13].x, edge.x, 0.05);
+        EXPECT_NEAR(ice.shape.points[13].y, edge.y, 0.05);
+        EXPECT_TRUE(contains(s.saved(), R"("surface": "ice", "polygon": [)")) << s.saved();
+        laps.push_back(predictedLap(s.level()));
+        // The racing line stays on the road, and a race of six, from the
+        // spawns on the road, has every car round.
+        s.run("key F7\nwait\nexpect message AI race of 6 buggy, 1 lap(s): 6 of 6 finished\nexpect warnings 0");
+        const VehicleDef buggy = loadVehicle("buggy");
+        const auto course = computeCourse(s.level(), buggy);
+        EXPECT_TRUE(racingLineWarnings(s.level(), course->line.points).empty());
+        EXPECT_TRUE(gridWarnings(s.level(), gridPoses(s.level(), course->line, buggy, 6)).empty());
+    }
+    // Asphalt beside an ice stretch of the driving line is not slower ground
+    // (it was, by its rolling resistance, compared on its own: "on asphalt,
+    // slower than the ice of the road beside it").
+    LevelDef a = blank();
+    a.regions.push_back(rectRegion(a, "ice", {100, 10}, {40, 6}));
+    a.driving_line.points = {{10, 10}, {190, 10}, {190, 110}, {10, 110}};
+    a.spawns[0].position = {100, 16};
+    EXPECT_TRUE(designWarnings(a).empty()) << designWarnings(a)[0].detail;
+    std::printf("predicted laps: dry %.2f s, ice inside %.2f s, ice spilling 1 m onto the grass %.2f s\n", dry, laps[0],
+                laps[1]);
+    EXPECT_GT(laps[0], dry);  // the ice costs time
+    EXPECT_LT(std::fabs(laps[1] / laps[0] - 1.0), 0.05);
+}
+
+// ---- issue 35 point 6: costs --------------------------------------------------------------
+
+TEST(EditorPace, TheLoopDrawsASettleThenIdles) {
+    // After input: kSettleFrames frames at once, then a wait for an event.
+    int settle = kSettleFrames;
+    for (int k = 0; k < kSettleFrames; ++k) {
+        const FramePace p = framePace(false, false, settle);
+        EXPECT_EQ(p.wait, FramePace::Wait::None);
+        settle = p.settle;
+    }
+    const FramePace idle = framePace(false, false, settle);
+    EXPECT_EQ(idle.wait, FramePace::Wait::Idle);
+    EXPECT_EQ(idle.wait_ms, 500);
+    // A drive draws every frame; a test run every 30 ms.
+    EXPECT_EQ(framePace(true, false, 0).wait, FramePace::Wait::None);
+    EXPECT_EQ(framePace(false, true, 0).wait, FramePace::Wait::Run);
+    EXPECT_EQ(framePace(false, true, 0).wait_ms, 30);
+}
+
+TEST(EditorPace, ADragHeldStillIdlesAsTheIdleWindowDoes) {
+    // The grass square picked and its drag begun (button down, moved 5 m),
+    // then the window's own loop (Editor::run) while the mouse is held still
+    // for 1.5 s: it waits for events as an idle window does. It drew a
+    // frame after the other without a wait (44 % of a core in a real
+    // window, ~500 frames in 1.5 s headless).
+    Session s(withGrassSquare());
+    s.run("click 40 40\nexpect selection 1\ndown 40 40\nmove 42 40\nmove 45 40");
+    ASSERT_TRUE(s.editor().document().inGesture());
+    EXPECT_EQ(s.level().regions[0].shape.points[0], (Vec2{25, 20}));  // moved 5 m east so far
+    const render::PointF at = s.editor().view().toScreen({45, 40});
+    const std::uint64_t before = s.editor().framesDrawn();
+    std::thread hand([at] {
+        std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+        SDL_Event e{};
+        e.type = SDL_MOUSEBUTTONUP;
+        e.button.button = SDL_BUTTON_LEFT;
+        e.button.state = SDL_RELEASED;
+        e.button.clicks = 1;
+        e.button.x = static_cast<int>(std::lround(at.x));
+        e.button.y = static_cast<int>(std::lround(at.y));
+        SDL_PushEvent(&e);
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+        // Ctrl+Z takes the move back, so the quit has nothing to ask.
+        for (const bool down : {true, false}) {
+            SDL_Event k{};
+            k.type = down ? SDL_KEYDOWN : SDL_KEYUP;
+            k.key.state = down ? SDL_PRESSED : SDL_RELEASED;
+            k.key.keysym.sym = SDLK_z;
+            k.key.keysym.scancode = SDL_SCANCODE_Z;
+            k.key.keysym.mod = KMOD_LCTRL;
+            SDL_PushEvent(&k);
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+        SDL_Event q{};
+        q.type = SDL_QUIT;
+        SDL_PushEvent(&q);
+    });
+    const auto t0 = std::chrono::steady_clock::now();
+    s.editor().run();
+    hand.join();
+    const double held_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    EXPECT_GE(held_s, 1.5);
+    const std::uint64_t drawn = s.editor().framesDrawn() - before;
+    // Held still 1.5 s: the settle frames and a frame each 0.5 s of waiting;
+    // then the release's and the quit's settle frames.
+    EXPECT_LE(drawn, 20u) << drawn << " frames in " << held_s << " s";
+    EXPECT_EQ(s.level().regions[0].shape.points[0], (Vec2{20, 20}));  // the release ended the drag, Ctrl+Z undid it
+}
+
+// ---- issue 35 point 4: shape tools -------------------------------------------------------------
+
+TEST(EditorShapes, RotateScaleAndMirrorAPolygonWithKeys) {
+    Session s(withGrassSquare());
+    // `.` scales by 1.1 about the middle (40, 40), Ctrl+M mirrors left-right,
+    // `]` turns 15° clockwise: each one named undo step, the JSON to the cm.
+    s.run("tool select\nclick 40 40\nkey .");
+    EXPECT_EQ(s.level().regions[0].shape.points, (std::vector<Vec2>{{18, 18}, {62, 18}, {62, 62}, {18, 62}}));
+    EXPECT_TRUE(contains(s.saved(), R"("polygon": [[18, 18], [62, 18], [62, 62], [18, 62]])")) << s.saved();
+    EXPECT_EQ(s.editor().document().undoName(), "scale");
+    s.run("key ,");  // 1/1.1: back
+    EXPECT_EQ(s.level().regions[0].shape.points, (std::vector<Vec2>{{20, 20}, {60, 20}, {60, 60}, {20, 60}}));
+    // A mirror of an off-centre polygon: the triangle's point flips side.
+    Session t(blank());
+    t.run("tool polygon\nclick 20 20\nclick 40 20\nclick 24 50\nkey Return\ntool select\nclick 28 28\nkey ctrl+m");
+    // About the corners' mean, (28, 30).
+    EXPECT_EQ(t.level().regions[0].shape.points, (std::vector<Vec2>{{36, 20}, {16, 20}, {32, 50}}));
+    EXPECT_EQ(t.editor().document().undoName(), "mirror left-right");
+    t.run("key ctrl+shift+m");
+    EXPECT_EQ(t.level().regions[0].shape.points, (std::vector<Vec2>{{36, 40}, {16, 40}, {32, 10}}));
+    // Six turns of 15° clockwise about the same point: a quarter turn.
+    t.run("key ]\nkey ]\nkey ]\nkey ]\nkey ]\nkey ]");
+    const std::vector<Vec2> want = {{38, 22}, {38, 42}, {8, 26}};
+    for (std::size_t k = 0; k < 3; ++k) {
+        EXPECT_NEAR(t.level().regions[0].shape.points[k].x, want[k].x, 0.03) << k;  // six roundings to the cm
+        EXPECT_NEAR(t.level().regions[0].shape.points[k].y, want[k].y, 0.03) << k;
+    }
+    EXPECT_EQ(t.editor().document().undoName(), "rotate");
+    EXPECT_TRUE(levelProblems(t.level(), "t").empty());
+}
+
+TEST(EditorShapes, RectsCirclesSpawnsAndASelectionTurnScaleAndMirror) {
+    LevelDef l = withDirtRect({60, 30}, {20, 10}, 30);
+    l.regions.push_back(circleRegion(l, "mud", {100, 30}, 5));
+    Session s(l);
+    // The rect alone: about its centre, its angle mirrored, its size scaled.
+    s.run("tool select\nclick 60 30\nkey ctrl+m");
+    EXPECT_EQ(s.level().regions[0].shape.center, (Vec2{60, 30}));
+    EXPECT_EQ(s.level().regions[0].shape.angle_deg, -30.0);
+    s.run("key .");
+    EXPECT_EQ(s.level().regions[0].shape.size, (Vec2{22, 11}));
+    // The rect and the circle together: a quarter turn (six `[`, 15° each,
+    // counter-clockwise) about the pair's middle; the rect's own angle turns
+    // with it, the circle keeps its radius.
+    s.run("click 100 30 shift\nexpect selection 2");
+    const Vec2 pivot = selectionPivot(s.level(), {{ObjectKind::Region, 0}, {ObjectKind::Region, 1}});
+    s.run("key [\nkey [\nkey [\nkey [\nkey [\nkey [");
+    EXPECT_EQ(pivot, (Vec2{80, 30}));  // the two centres' mean
+    EXPECT_NEAR(s.level().regions[1].shape.center.x, 80.0, 0.02);
+    EXPECT_NEAR(s.level().regions[1].shape.center.y, 50.0, 0.02);
+    EXPECT_NEAR(s.level().regions[0].shape.center.x, 80.0, 0.02);
+    EXPECT_NEAR(s.level().regions[0].shape.center.y, 10.0, 0.02);
+    EXPECT_EQ(s.level().regions[1].shape.radius, 5.0);
+    EXPECT_NEAR(s.level().regions[0].shape.angle_deg, 60.0, 0.1);  // -30 + 90
+    // A spawn alone turns on the spot.
+    Session p(blank());
+    p.run("tool select\nclick 20 60\nkey ]\nkey ctrl+m");
+    EXPECT_EQ(p.level().spawns[0].position, (Vec2{20, 60}));
+    EXPECT_EQ(p.level().spawns[0].heading_deg, -165.0);  // 0 -> -15 -> mirrored left-right
+    // Nothing selected: said so, nothing changed.
+    p.run("key Escape\nkey .\nexpect message scale: nothing selected");
+}
+
+TEST(EditorShapes, ATrackTurnsScalesAndMirrorsWhole) {
+    Session s(blank());
+    s.run(kTrackClicks);
+    const LevelTrack before = *findTrack(s.level(), 1);
+    // Its road picked (a part stands for the whole track), scaled by 1/1.1
+    // about the middle of all its parts: every control point and width, the
+    // walls, checkpoints and spawns made again, still a valid level.
+    s.run("tool select\nkey Escape\nclick 100 20\nkey ,");
+    ASSERT_TRUE(findTrack(s.level(), 1).has_value()) << s.editor().messages().back();
+    const LevelTrack after = *findTrack(s.level(), 1);
+    ASSERT_EQ(after.spec.controls.size(), before.spec.controls.size());
+    EXPECT_NEAR(after.spec.controls[0].width_m, 14.0 / 1.1, 0.01);
+    const Vec2 d0 = before.spec.controls[0].point - before.spec.controls[2].point;
+    const Vec2 d1 = after.spec.controls[0].point - after.spec.controls[2].point;
+    EXPECT_NEAR(d1.length(), d0.length() / 1.1, 0.02);
+    EXPECT_EQ(s.level().walls.size(), 2u);
+    EXPECT_TRUE(levelProblems(s.level(), "t").empty());
+    // Mirrored up-down: the lap runs clockwise now, and still checks clean.
+    s.run("key ctrl+shift+m");
+    const LevelTrack m = *findTrack(s.level(), 1);
+    EXPECT_NEAR(m.spec.controls[0].point.x, after.spec.controls[0].point.x, 1e-9);
+    EXPECT_NE(m.spec.controls[0].point.y, after.spec.controls[0].point.y);
+    EXPECT_TRUE(levelProblems(s.level(), "t").empty());
+    EXPECT_TRUE(drivabilityWarnings(s.level()).empty());
+    // One undo a step.
+    s.run("key ctrl+z\nkey ctrl+z");
+    EXPECT_EQ(findTrack(s.level(), 1)->spec.controls, before.spec.controls);
+}
+
+TEST(EditorShapes, AlignAndDistributeASelection) {
+    LevelDef l = blank();
+    for (const auto& [centre, radius] : std::vector<std::pair<Vec2, double>>{{{30, 30}, 2}, {{50, 45}, 4}, {{100, 38}, 3}})
+        l.regions.push_back(circleRegion(l, "mud", centre, radius));
+    Session s(l);
+    s.run("tool select\nclick 30 30\nclick 50 45 shift\nclick 100 38 shift\nexpect selection 3");
+    auto centres = [&] {
+        std::vector<Vec2> out;
+        for (const LevelRegion& r : s.level().regions) out.push_back(r.shape.center);
+        return out;
+    };
+    // Left edges on the selection's left (28 m).
+    s.run("press Left##align");
+    EXPECT_EQ(centres(), (std::vector<Vec2>{{30, 30}, {32, 45}, {31, 38}}));
+    EXPECT_EQ(s.editor().document().undoName(), "align Left");
+    EXPECT_TRUE(contains(s.saved(), R"("circle": {"center": [32, 45], "radius": 4})")) << s.saved();
+    s.run("key ctrl+z\npress Top##align");
+    EXPECT_EQ(centres(), (std::vector<Vec2>{{30, 47}, {50, 45}, {100, 46}}));
+    s.run("key ctrl+z\npress Middle##align");  // the bounds 28..49 m: 38.5
+    EXPECT_EQ(centres(), (std::vector<Vec2>{{30, 38.5}, {50, 38.5}, {100, 38.5}}));
+    // Distributed across: the middle one half way between the outer two.
+    s.run("key ctrl+z\npress Across##distribute");
+    EXPECT_EQ(centres(), (std::vector<Vec2>{{30, 30}, {65, 45}, {100, 38}}));
+    EXPECT_EQ(s.editor().document().undoName(), "distribute across");
+    // Two objects: nothing to distribute, said so.
+    s.run("key Escape\nclick 30 30\nclick 100 38 shift\npress Up##distribute\nexpect message distribute up: select three "
+          "objects or more");
 }
