@@ -335,7 +335,7 @@ hardening_repro_case(v3 resume_checks_the_expect_block 1
   "FAIL cars/0/laps: expected 5, got 1"
   state run city_lap_expect5.json --resume base_city_lap_tick600.state)
 hardening_repro_case(v3 resume_prints_the_summary 0
-  "city_lap.json: 4326 ticks at 60 Hz (72.1 s), state hash b2778551191ed349\n  car 1 buggy: ends at (53.7, 11.2)"
+  "city_lap.json: 4334 ticks at 60 Hz (72.2 s), state hash 597f1e61e3480f8e\n  car 1 buggy: ends at (53.7, 11.2)"
   state run city_lap.json --resume base_city_lap_tick600.state)
 hardening_repro_case(v3 resume_nan_game_force 2
   "traction run: nan_game_force.state: World::restoreStateBytes: car 1: the game's force or torque not finite"

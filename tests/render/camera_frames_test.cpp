@@ -351,9 +351,11 @@ TEST(Cameras, NoPanelCoversAHudOrAnotherPanelInAnyCamera) {
                 const RectI card = after.back().box;
                 EXPECT_EQ(after.back().kind, CameraFrames::Overlay::Kind::Results);
                 EXPECT_TRUE(card.x >= 0 && card.y >= 0 && card.x + card.w <= w && card.y + card.h <= h);
-                for (const CameraFrames::Overlay& b : before)
-                    if (b.kind == CameraFrames::Overlay::Kind::Hud || !over_the_panel)
+                for (const CameraFrames::Overlay& b : before) {
+                    if (b.kind == CameraFrames::Overlay::Kind::Hud || !over_the_panel) {
                         EXPECT_FALSE(intersects(card, b.box));
+                    }
+                }
             }
     }
 }
