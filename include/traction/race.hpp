@@ -27,6 +27,10 @@ struct RaceVehicle {
 /// The largest RaceConfig::line_margin_m, m.
 inline constexpr double kMaxLineMargin = 10.0;
 
+struct RaceConfig;
+/// The racing line's settings every car of a race gets (its margin).
+RacingLineConfig raceLineConfig(const RaceConfig& config);
+
 struct RaceConfig {
     int cars = 4;                ///< 1..limits::kDefaultMaxCars
     int laps = 3;                ///< ≥ 1

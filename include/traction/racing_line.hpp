@@ -102,14 +102,14 @@ struct RacingLineError : std::runtime_error {
 /// Scores a candidate line, lower is better (computeCourse: its predicted lap, s).
 using RacingLineScorer = std::function<double(const RacingLine&)>;
 
-/// The racing line of a level for a car `car_width_m` wide. Throws
-/// RacingLineError when the level gives none.
 /// A line's curvature at each station, 1/m (+ left): through the points ±2
 /// stations apart, then averaged with its neighbours (¼, ½, ¼). The points
 /// are centre[i] + normals[i]·alpha[i], closed.
 std::vector<double> smoothedCurvature(const std::vector<Vec2>& centre, const std::vector<Vec2>& normals,
                                       const std::vector<double>& alpha);
 
+/// The racing line of a level for a car `car_width_m` wide. Throws
+/// RacingLineError when the level gives none.
 RacingLine computeRacingLine(const LevelDef& level, double car_width_m, const RacingLineConfig& config = {},
                              const RacingLineScorer& scorer = {});
 

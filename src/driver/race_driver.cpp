@@ -49,7 +49,7 @@ constexpr double kPassStartGap = 4.0;
 constexpr double kDiveReach = 40.0;         // m before its braking point a corner counts as the next place to pass
 constexpr double kDiveRoomMin = 8.0;        // m of road ahead a dive for a corner's inside needs room beside the line for, at least
 constexpr double kSlingGap = 1.5;           // m beyond the attack gap behind a car on a straight before it pulls out
-constexpr double kAttackTime = 0.12;        // s of gap (plus kGapMin) a faster car closes to behind one it will pass       // m beyond the gap it keeps within which it pulls out to pass
+constexpr double kAttackTime = 0.12;        // s of gap (plus kGapMin) a faster car closes to behind one it will pass
 constexpr double kHeldBeforePass = 2.0;     // s held back behind a car before it counts as faster than it
 constexpr double kPassCoolDown = 1.5;       // s after a pass given up before it tries another
 constexpr double kPassMinMu = 0.3;         // μ_road ahead at or below which it does not pass (snow, ice: at 0.15 a car passing on the snow level ran into the powder and was stuck 106 s)
@@ -736,19 +736,16 @@ DriverInput RaceDriver::Impl::drive(const World& world, VehicleId self) {
     // plan already keeps inside the friction circle): in a corner the turn
     // takes its share of the grip first; braking hard mid-corner behind a
     // car on snow spun it. What is left, as a pedal, and a little always.
-    if (m.follow_speed_mps < v_plan_here) {
-        const double a_grip = def.tyres.peak_mu * mu_here * kGravity;
-        const double a_lat = std::min(a_grip, v * std::fabs(s.yaw_rate));
-        const double left_over = std::sqrt(std::max(0.0, a_grip * a_grip - a_lat * a_lat));
+    // (The grip the turn leaves of the friction circle, m/s².)
+    const double a_grip = def.tyres.peak_mu * mu_here * kGravity;
+    const double a_lat = std::min(a_grip, v * std::fabs(s.yaw_rate));
+    const double left_over = std::sqrt(std::max(0.0, a_grip * a_grip - a_lat * a_lat));
+    if (m.follow_speed_mps < v_plan_here)
         max_brake = std::min(max_brake, std::max(kMinBrakeInTurn, left_over / std::max(1.0, course->car.brake_decel_mps2)));
-    }
     // Without ABS, in a turn the turn's share of the grip first, the
     // pedal what is left (braking on ice into the hairpin at the straight's
     // limit locked all four wheels, and a locked wheel does not steer).
     if (!def.assists.abs) {
-        const double a_grip = def.tyres.peak_mu * mu_here * kGravity;
-        const double a_lat = std::min(a_grip, v * std::fabs(s.yaw_rate));
-        const double left_over = std::sqrt(std::max(0.0, a_grip * a_grip - a_lat * a_lat));
         max_brake = std::min(max_brake, std::max(0.25 * max_brake, 0.95 * left_over / std::max(1.0, course->car.brake_decel_mps2)));
     }
     if (err < -0.2) {
@@ -786,13 +783,11 @@ DriverInput RaceDriver::Impl::drive(const World& world, VehicleId self) {
     if (!def.assists.traction_control) {
         const PlanCar& car = course->car;
         const double pull = driveForce(car, std::max(0.0, v_fwd));
-        // The ground's resistance under it, per unit weight.
-        double rolling = 0.0, sinking = 0.0;
+        // The ground's resistance under it, per unit weight (its rolling
+        // resistance is `soft`, the most under any tyre).
+        double sinking = 0.0;
         for (const TyreState& t : s.tyres)
-            if (t.surface) {
-                rolling = std::max(rolling, t.surface->rolling_resistance);
-                sinking = std::max(sinking, t.surface->sink_drag_per_mps * std::fabs(v_fwd));
-            }
+            if (t.surface) sinking = std::max(sinking, t.surface->sink_drag_per_mps * std::fabs(v_fwd));
         const double weight = car.mass_kg * kGravity;
         // Past its share of the grip a driven wheel spins (soft ground's
         // resistance does not hold it back: it only holds the car).
@@ -815,7 +810,7 @@ DriverInput RaceDriver::Impl::drive(const World& world, VehicleId self) {
         // Never less than what the ground under it holds the whole car
         // back with (rolling resistance is a torque on the wheels since
         // physics v4: a cap below it left a car standing in powder for 351 s).
-        const double floor = pull > 0.0 ? std::min(1.0, kResistanceMargin * (rolling + sinking) * weight / pull) : 0.0;
+        const double floor = pull > 0.0 ? std::min(1.0, kResistanceMargin * (soft + sinking) * weight / pull) : 0.0;
         m.throttle_limit = std::max(m.throttle_limit, floor);
         in.throttle = std::min(in.throttle, m.throttle_limit);
     }

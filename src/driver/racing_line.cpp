@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <queue>
@@ -546,10 +547,13 @@ RacingLine computeRacingLine(const LevelDef& level, double car_width_m, const Ra
     const int kTightRounds = 24;     // solves at most to push a line off a hairpin's inside
     const int kTightSpread = 3;      // stations either way of a too-tight one whose inside moves out
     const double kTightStep = 0.5;   // m the inside moves out by in a round
+    auto around = [m](std::size_t i, int d) {  // the station d on from i, round the closed line
+        return (i + m + static_cast<std::size_t>(static_cast<std::ptrdiff_t>(m) + d)) % m;
+    };
     for (std::size_t i = 0; i < m; ++i) {
         bool out_lo = false, out_hi = false;  // (turning left, the outside is the right: lo)
         for (int d = -kTightReach; d <= kTightReach && k_turn < kInf; ++d) {
-            const double kj = kc[(i + m + static_cast<std::size_t>(d + static_cast<int>(m))) % m];
+            const double kj = kc[around(i, d)];
             out_lo = out_lo || kj > k_turn;
             out_hi = out_hi || kj < -k_turn;
         }
@@ -665,7 +669,7 @@ RacingLine computeRacingLine(const LevelDef& level, double car_width_m, const Ra
                     for (std::size_t i = 0; i < m; ++i) {
                         if (std::fabs(kl[i]) <= k_turn) continue;
                         for (int d = -kTightSpread; d <= kTightSpread; ++d) {
-                            const std::size_t j = (i + m + static_cast<std::size_t>(d + static_cast<int>(m))) % m;
+                            const std::size_t j = around(i, d);
                             if (kl[i] > 0.0 && hi_t[j] > lo_t[j]) {  // turning left: its inside is + (left)
                                 hi_t[j] = std::max(lo_t[j], std::min(hi_t[j], alpha[j] - kTightStep));
                                 pushed = true;
@@ -708,8 +712,8 @@ RacingLine computeRacingLine(const LevelDef& level, double car_width_m, const Ra
                     const double room = side > 0 ? line.room_left_m[i] : line.room_right_m[i];
                     double ok = 0.0;
                     for (double d = 0.5; d <= room + 1e-9; d += 0.5) {
-                        const SurfaceDef& g = *ground.sample(line.points[i] + nrm[i] * (side * (d + half))).surface;
-                        if (surfaceSpeedScore(g.adhesion, g.rolling_resistance, g.sink_drag_per_mps) < pass_cut) break;
+                        const SurfaceDef& under = *ground.sample(line.points[i] + nrm[i] * (side * (d + half))).surface;
+                        if (surfaceSpeedScore(under.adhesion, under.rolling_resistance, under.sink_drag_per_mps) < pass_cut) break;
                         ok = d;
                     }
                     (side > 0 ? line.pass_left_m[i] : line.pass_right_m[i]) = std::min(ok, room);

@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <cstdio>
-#include <cstdlib>
 #include <memory>
 
 #include "traction/ground.hpp"
@@ -349,10 +347,8 @@ std::shared_ptr<const RaceCourse> computeCourse(const LevelDef& level, const Veh
         for (std::size_t i = 0; i < line.size(); ++i)
             beyond += std::max(0.0, std::fabs(line.curvature[i]) - kappa_turn) *
                       (line.points[(i + 1) % line.size()] - line.points[i]).length();
-        double km = 0; for (double k : line.curvature) km = std::max(km, std::fabs(k));
-        const double lt = planSpeeds(planPoints(line, ground, 0.5 * vehicle.body.width_m), c->car, SpeedPlanConfig{}).lap_time_s;
-        if (getenv("KDBG")) fprintf(stderr, "cand lambda %.2f surf %d minR %.1f beyond %.3f lap %.2f\n", line.length_weight, line.surface_corridor, 1/km, beyond, lt);
-        return lt + kTightBendCost * beyond;
+        return planSpeeds(planPoints(line, ground, 0.5 * vehicle.body.width_m), c->car, SpeedPlanConfig{}).lap_time_s +
+               kTightBendCost * beyond;
     };
     RacingLineConfig line_config = config;
     if (line_config.min_turn_radius_m <= 0.0) line_config.min_turn_radius_m = 1.0 / kappa_turn;

@@ -174,12 +174,6 @@ void checkConfig(const RaceConfig& cfg) {
         throw std::invalid_argument("runRace: the line margin is not 0..10 m");
 }
 
-/// The racing line's settings of a race (its margin).
-RacingLineConfig lineConfig(const RaceConfig& cfg) {
-    RacingLineConfig lc;
-    lc.margin_m = cfg.line_margin_m;
-    return lc;
-}
 
 /// The tape recorded before a resume at `from`, then the World's from
 /// there: the World's record starts from a zero input, so its first tick is
@@ -317,6 +311,12 @@ void Race::Impl::countOvertakes() {
         }
 }
 
+RacingLineConfig raceLineConfig(const RaceConfig& config) {
+    RacingLineConfig lc;
+    lc.margin_m = config.line_margin_m;
+    return lc;
+}
+
 Race::Race(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 Race::~Race() = default;
 
@@ -330,9 +330,9 @@ Race::Race(const std::string& level_ref, std::shared_ptr<const LevelDef> level, 
     r.level_source = level_source.empty() ? level_ref : std::move(level_source);
     r.level = std::move(level);
     r.config = cfg;
-    r.courses = std::make_shared<CourseCache>(r.level, lineConfig(cfg));
+    r.courses = std::make_shared<CourseCache>(r.level, raceLineConfig(cfg));
     r.drivers = DriverSet(r.courses);
-    if (!course) course = computeCourse(*r.level, *vehicle, lineConfig(cfg));
+    if (!course) course = computeCourse(*r.level, *vehicle, raceLineConfig(cfg));
     r.courses->add(course);
     for (int i = 0; i < cfg.cars; ++i)
         r.vehicles.push_back(cfg.vehicles.empty() ? RaceVehicle{vehicle_ref, vehicle} : cfg.vehicles[static_cast<std::size_t>(i)]);
@@ -699,7 +699,7 @@ std::unique_ptr<Race> Race::resume(const std::uint8_t* data, std::size_t size, s
         r.replay_cars[i].def = it->def;
         r.ids.push_back(ids[i]);
     }
-    r.courses = std::make_shared<CourseCache>(r.level, lineConfig(r.config));
+    r.courses = std::make_shared<CourseCache>(r.level, raceLineConfig(r.config));
     r.drivers = DriverSet(r.courses);
     const std::uint8_t* drivers = ext.data() + length;
     r.drivers.restoreStateBytes(*r.world, data, size, drivers, ext.size() - static_cast<std::size_t>(length));

@@ -207,9 +207,7 @@ int raceCommand(const Args& args) {
         const std::string level_source =
             level_bundled.empty() ? fs::absolute(level_arg).lexically_normal().string() : level_bundled;
         try {  // (each vehicle's line: the race's, and one for each other car)
-            RacingLineConfig line_config;
-            line_config.margin_m = cfg.line_margin_m;
-            course = computeCourse(*level, *def, line_config);
+            course = computeCourse(*level, *def, raceLineConfig(cfg));
             race = std::make_unique<Race>(replayReference(level_arg, "", out_dir.string()), level, replayReference(vehicle, "vehicles", out_dir.string()), def, cfg,
                                           course, level_source);
         } catch (const RacingLineError& e) {
