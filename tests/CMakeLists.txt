@@ -7,6 +7,7 @@ add_executable(physics_tests
   physics/assists_test.cpp
   physics/portable_math_test.cpp
   physics/braking_test.cpp
+  physics/aligning_moment_test.cpp
   physics/drag_and_resistance_test.cpp
   physics/differential_test.cpp
   physics/drivetrain_test.cpp

@@ -39,6 +39,12 @@ struct TyreState {
     /// control).
     double drive_torque_nm = 0.0;
     double brake_torque_nm = 0.0;
+    /// Self-aligning moment about the tyre's vertical axis, N·m (+ counter-
+    /// clockwise from above): its lateral force at the brush model's
+    /// pneumatic trail (physics/aligning_moment.hpp). A diagnostic (the
+    /// steering is kinematic); what force feedback would play. Not in the
+    /// state bytes (a World restored from them reads 0 until its next tick).
+    double aligning_moment_nm = 0.0;
 };
 
 struct VehicleState {

@@ -205,7 +205,10 @@ void bindCore(py::module_& m) {
         .def_property_readonly("budget_n", [](const OwnedTyre& t) { return t.t.budget_n; }, "Friction-circle radius, N.")
         .def_property_readonly("saturated", [](const OwnedTyre& t) { return t.t.saturated; })
         .def_property_readonly("sliding", [](const OwnedTyre& t) { return t.t.sliding; })
-        .def_property_readonly("slip_speed_mps", [](const OwnedTyre& t) { return t.t.slip_speed_mps; }, "Contact patch sliding speed, m/s.");
+        .def_property_readonly("slip_speed_mps", [](const OwnedTyre& t) { return t.t.slip_speed_mps; }, "Contact patch sliding speed, m/s.")
+        .def_property_readonly("drive_torque_nm", [](const OwnedTyre& t) { return t.t.drive_torque_nm; }, "Through its half-shaft this tick, N·m (+ forward).")
+        .def_property_readonly("brake_torque_nm", [](const OwnedTyre& t) { return t.t.brake_torque_nm; }, "Brakes applied this tick, N·m (≥ 0).")
+        .def_property_readonly("aligning_moment_nm", [](const OwnedTyre& t) { return t.t.aligning_moment_nm; }, "Self-aligning moment, N·m (+ counter-clockwise).");
 
     py::class_<OwnedVehicleState>(m, "VehicleState", "A vehicle after a tick (a copy that owns what it reads: it outlives its World). SI units.")
         .def_property_readonly("position", [](const OwnedVehicleState& v) { return v.s.position; }, "Centre of mass, world, m.")

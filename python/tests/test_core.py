@@ -43,6 +43,11 @@ def test_world_steps_in_si_units():
     assert math.hypot(dx, dy) > 5.0
     assert len(s.tyres) == 4 and s.tyres[0].surface == "asphalt" and s.tyres[0].mu > 0
     assert s.local_velocity[0] > 0  # forwards
+    # The buggy drives its rear wheels: torque through the rear half-shafts
+    # only, no brake, and a car going straight has no aligning moment to speak of.
+    assert s.tyres[2].drive_torque_nm > 50.0 and s.tyres[0].drive_torque_nm == 0.0
+    assert all(t.brake_torque_nm == 0.0 for t in s.tyres)
+    assert all(abs(t.aligning_moment_nm) < 5.0 for t in s.tyres)
     h = world.state_hash()
     assert len(h) == 16 and int(h, 16) == world.state_hash_int()
 

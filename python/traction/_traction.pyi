@@ -75,6 +75,9 @@ class TyreState:
     saturated: bool
     sliding: bool
     slip_speed_mps: float
+    drive_torque_nm: float  # through its half-shaft, + forward
+    brake_torque_nm: float  # >= 0
+    aligning_moment_nm: float  # + counter-clockwise
 
 class VehicleState:
     position: Vec2  # centre of mass, m

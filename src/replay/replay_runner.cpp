@@ -40,6 +40,10 @@ void TelemetryWriter::header() {
     out_ << ",yaw_rate_deg_s,vx_mps,vy_mps,beta_deg,ax_mps2,ay_mps2";
     for (const char* t : {"fl_", "fr_", "rl_", "rr_"}) out_ << ',' << t << "slip_ratio";
     for (const char* t : {"fl_", "fr_", "rl_", "rr_"}) out_ << ',' << t << "slip_speed_mps";
+    // Issue 34: the road-wheel angles, the torques on each wheel, the
+    // aligning moments.
+    for (const char* c : {"steer_deg", "drive_nm", "brake_nm", "aligning_nm"})
+        for (const char* t : {"fl_", "fr_", "rl_", "rr_"}) out_ << ',' << t << c;
     out_ << '\n';
 }
 
@@ -102,6 +106,10 @@ void TelemetryWriter::row(std::uint64_t tick, int car, const VehicleState& s, co
     appendFixed(line_, s.local_accel.y, 3);
     for (const TyreState& t : s.tyres) appendFixed(line_, t.slip_ratio, 4);
     for (const TyreState& t : s.tyres) appendFixed(line_, t.slip_speed_mps, 3);
+    for (const TyreState& t : s.tyres) appendFixed(line_, radToDeg(t.steer_rad), 3);
+    for (const TyreState& t : s.tyres) appendFixed(line_, t.drive_torque_nm, 1);
+    for (const TyreState& t : s.tyres) appendFixed(line_, t.brake_torque_nm, 1);
+    for (const TyreState& t : s.tyres) appendFixed(line_, t.aligning_moment_nm, 2);
     line_.push_back('\n');
     out_.write(line_.data(), static_cast<std::streamsize>(line_.size()));
 }

@@ -9,6 +9,7 @@
 #include "traction/physics/braking.hpp"
 #include "traction/physics/differential.hpp"
 #include "traction/physics/constants.hpp"
+#include "traction/physics/aligning_moment.hpp"
 #include "traction/physics/resistance.hpp"
 #include "traction/physics/turning.hpp"
 #include "traction/physics/tyre_curve.hpp"
@@ -666,6 +667,7 @@ void VehicleRuntime::stageTyreForces(double dt) {
         ts.slip_speed_mps = o.slip_speed_mps;
         ts.drive_torque_nm = o.drive_nm;
         ts.brake_torque_nm = o.brake_nm;
+        ts.aligning_moment_nm = aligningMoment(o.force_n.y, o.normalised_slip);
     }
     // The weight transfer works from the tyres' forces alone (issue 20): slope
     // gravity acts at the centre of mass and drag near its height.

@@ -63,7 +63,9 @@ TEST(ReplayFormat, TelemetryHeaderHasTheDocumentedColumns) {
                           "fl_surface", "fr_load_n", "rl_slip_deg", "rr_saturated",
                           ",rr_spin_rad_s,yaw_rate_deg_s,vx_mps,vy_mps,beta_deg,ax_mps2,ay_mps2,fl_slip_ratio,"
                           "fr_slip_ratio,rl_slip_ratio,rr_slip_ratio,fl_slip_speed_mps,fr_slip_speed_mps,rl_slip_speed_mps,"
-                          "rr_slip_speed_mps\n"})
+                          "rr_slip_speed_mps,fl_steer_deg,fr_steer_deg,rl_steer_deg,rr_steer_deg,fl_drive_nm,fr_drive_nm,"
+                          "rl_drive_nm,rr_drive_nm,fl_brake_nm,fr_brake_nm,rl_brake_nm,rr_brake_nm,fl_aligning_nm,"
+                          "fr_aligning_nm,rl_aligning_nm,rr_aligning_nm\n"})
         EXPECT_NE(h.find(c), std::string::npos) << c;
 }
 
@@ -89,7 +91,10 @@ TEST(ReplayFormat, TelemetryRowsCarryTheDynamicsInTheirColumns) {
         return static_cast<std::size_t>(it - head.begin());
     };
     const std::size_t yaw = col("yaw_rate_deg_s"), beta = col("beta_deg"), ay = col("ay_mps2");
-    double max_yaw = 0.0, max_beta = 0.0, max_ay = 0.0;
+    const std::size_t fl_steer = col("fl_steer_deg"), fr_steer = col("fr_steer_deg"), rl_steer = col("rl_steer_deg");
+    const std::size_t fl_drive = col("fl_drive_nm"), rl_drive = col("rl_drive_nm"), fl_lat = col("fl_force_lat_n");
+    const std::size_t fl_align = col("fl_aligning_nm");
+    double max_yaw = 0.0, max_beta = 0.0, max_ay = 0.0, max_ackermann = 0.0, max_rear_drive = 0.0, max_align = 0.0;
     std::size_t rows = 0;
     while (std::getline(in, line)) {
         const std::vector<std::string> v = split(line);
@@ -97,8 +102,22 @@ TEST(ReplayFormat, TelemetryRowsCarryTheDynamicsInTheirColumns) {
         max_yaw = std::max(max_yaw, std::fabs(std::stod(v[yaw])));
         max_beta = std::max(max_beta, std::fabs(std::stod(v[beta])));
         max_ay = std::max(max_ay, std::fabs(std::stod(v[ay])));
+        // The road wheels: the fronts steer, each at its own angle (Ackermann),
+        // the rears never; the buggy drives its rears only.
+        max_ackermann = std::max(max_ackermann, std::fabs(std::stod(v[fl_steer]) - std::stod(v[fr_steer])));
+        EXPECT_EQ(std::stod(v[rl_steer]), 0.0);
+        EXPECT_EQ(std::stod(v[fl_drive]), 0.0);
+        max_rear_drive = std::max(max_rear_drive, std::stod(v[rl_drive]));
+        // The aligning moment turns the tyre back against its side force.
+        const double m = std::stod(v[fl_align]), f = std::stod(v[fl_lat]);
+        EXPECT_LE(m * f, 0.0) << line;
+        max_align = std::max(max_align, std::fabs(m));
         ++rows;
     }
+    EXPECT_GT(max_ackermann, 0.5) << "deg between the front wheels at lock";
+    EXPECT_GT(max_rear_drive, 100.0) << "N·m through a rear half-shaft";
+    EXPECT_GT(max_align, 10.0) << "N·m";
+    EXPECT_LT(max_align, 400.0) << "N·m: a car tyre's, not a truck's";
     EXPECT_EQ(rows, r.ticks);
     EXPECT_GT(max_yaw, 30.0) << "deg/s: the drift turns";
     EXPECT_GT(max_beta, 20.0) << "deg: and slides";
