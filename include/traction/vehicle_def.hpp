@@ -96,7 +96,9 @@ namespace traction {
     X(rate_deg_per_s, 60.0, kSteerRate, "ramp toward the input and back to 0, °/s")       \
     X(ackermann, 1.0, kShare, "0: both front wheels at one angle, 1: full Ackermann")     \
     X(lock_halved_at_kmh, 0.0, kSpeedKmhOrZero,                                           \
-      "speed-sensitive steering: the lock is max_angle_deg/(1 + v/this); 0: the full lock at every speed")
+      "speed-sensitive steering: the lock is max_angle_deg/(1 + v/this); 0: the full lock at every speed") \
+    X(ratio, 16.0, kSteeringRatio,                                                        \
+      "steering ratio: the steering wheel's angle over the road wheels' (their mean), [1, 40] (a road car's 14-20)")
 
 #define TRACTION_DIFFERENTIAL_NUMBERS(X)                                                  \
     X(locking_ratio, 0.0, kShare, "limited_slip: the share of the torque through it that it can move to the slower wheel") \

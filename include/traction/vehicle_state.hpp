@@ -63,6 +63,10 @@ struct VehicleState {
     int shifts = 0;           ///< gear changes so far
     bool clutch_slipping = false;
     double steer_rad = 0.0;   ///< front wheels' steering angle, rad (+ left)
+    /// The steering wheel's angle, rad (+ left): steer_rad times the
+    /// vehicle's steering ratio (steering.ratio). Not in the state bytes
+    /// (a World restored from them reads 0 until its next tick).
+    double steering_wheel_rad = 0.0;
     std::array<TyreState, 4> tyres{};  ///< indexed by TyreIndex
     /// Off a ramp (docs/physics.md, "Jumps"): flying, its body this high
     /// above the ground, m, rising at vertical_speed_mps (falling: < 0). No

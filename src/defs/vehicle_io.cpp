@@ -51,6 +51,7 @@ constexpr Range kDeceleration = zeroTo(L::kMaxDeceleration);
 constexpr Range kHandbrake = zeroTo(2.0);
 constexpr Range kSteerAngle{0.0, 60.0, true, false};
 constexpr Range kSteerRate = upTo(L::kMaxSteerRate);
+constexpr Range kSteeringRatio{1.0, 40.0, false, false};
 constexpr Range kShare = zeroTo(1.0);
 constexpr Range kFriction = zeroTo(L::kMaxFriction);
 constexpr Range kLanding{0.01, 2.0, false, false};

@@ -44,6 +44,7 @@ void TelemetryWriter::header() {
     // aligning moments.
     for (const char* c : {"steer_deg", "drive_nm", "brake_nm", "aligning_nm"})
         for (const char* t : {"fl_", "fr_", "rl_", "rr_"}) out_ << ',' << t << c;
+    out_ << ",steering_wheel_deg";
     out_ << '\n';
 }
 
@@ -110,6 +111,7 @@ void TelemetryWriter::row(std::uint64_t tick, int car, const VehicleState& s, co
     for (const TyreState& t : s.tyres) appendFixed(line_, t.drive_torque_nm, 1);
     for (const TyreState& t : s.tyres) appendFixed(line_, t.brake_torque_nm, 1);
     for (const TyreState& t : s.tyres) appendFixed(line_, t.aligning_moment_nm, 2);
+    appendFixed(line_, radToDeg(s.steering_wheel_rad), 2);
     line_.push_back('\n');
     out_.write(line_.data(), static_cast<std::streamsize>(line_.size()));
 }

@@ -803,6 +803,7 @@ void VehicleRuntime::readState() {
         state.tyres[i].angle_rad = tyres[i]->GetAngle();
         state.tyres[i].steer_rad = i < 2 ? front_angle_[i] : 0.0;
     }
+    state.steering_wheel_rad = state.steer_rad * def->steering.ratio;
 }
 
 }  // namespace traction::detail

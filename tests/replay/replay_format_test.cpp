@@ -65,7 +65,7 @@ TEST(ReplayFormat, TelemetryHeaderHasTheDocumentedColumns) {
                           "fr_slip_ratio,rl_slip_ratio,rr_slip_ratio,fl_slip_speed_mps,fr_slip_speed_mps,rl_slip_speed_mps,"
                           "rr_slip_speed_mps,fl_steer_deg,fr_steer_deg,rl_steer_deg,rr_steer_deg,fl_drive_nm,fr_drive_nm,"
                           "rl_drive_nm,rr_drive_nm,fl_brake_nm,fr_brake_nm,rl_brake_nm,rr_brake_nm,fl_aligning_nm,"
-                          "fr_aligning_nm,rl_aligning_nm,rr_aligning_nm\n"})
+                          "fr_aligning_nm,rl_aligning_nm,rr_aligning_nm,steering_wheel_deg\n"})
         EXPECT_NE(h.find(c), std::string::npos) << c;
 }
 
@@ -93,7 +93,8 @@ TEST(ReplayFormat, TelemetryRowsCarryTheDynamicsInTheirColumns) {
     const std::size_t yaw = col("yaw_rate_deg_s"), beta = col("beta_deg"), ay = col("ay_mps2");
     const std::size_t fl_steer = col("fl_steer_deg"), fr_steer = col("fr_steer_deg"), rl_steer = col("rl_steer_deg");
     const std::size_t fl_drive = col("fl_drive_nm"), rl_drive = col("rl_drive_nm"), fl_lat = col("fl_force_lat_n");
-    const std::size_t fl_align = col("fl_aligning_nm");
+    const std::size_t fl_align = col("fl_aligning_nm"), wheel = col("steering_wheel_deg");
+    double max_wheel = 0.0;
     double max_yaw = 0.0, max_beta = 0.0, max_ay = 0.0, max_ackermann = 0.0, max_rear_drive = 0.0, max_align = 0.0;
     std::size_t rows = 0;
     while (std::getline(in, line)) {
@@ -105,6 +106,7 @@ TEST(ReplayFormat, TelemetryRowsCarryTheDynamicsInTheirColumns) {
         // The road wheels: the fronts steer, each at its own angle (Ackermann),
         // the rears never; the buggy drives its rears only.
         max_ackermann = std::max(max_ackermann, std::fabs(std::stod(v[fl_steer]) - std::stod(v[fr_steer])));
+        max_wheel = std::max(max_wheel, std::fabs(std::stod(v[wheel])));
         EXPECT_EQ(std::stod(v[rl_steer]), 0.0);
         EXPECT_EQ(std::stod(v[fl_drive]), 0.0);
         max_rear_drive = std::max(max_rear_drive, std::stod(v[rl_drive]));
@@ -115,6 +117,10 @@ TEST(ReplayFormat, TelemetryRowsCarryTheDynamicsInTheirColumns) {
         ++rows;
     }
     EXPECT_GT(max_ackermann, 0.5) << "deg between the front wheels at lock";
+    // The buggy's ratio is the default 16: a drift's counter-steer of 10°
+    // at the road wheels is 160° at the rim, never past 15° lock's 240°.
+    EXPECT_GT(max_wheel, 100.0) << "deg at the steering wheel";
+    EXPECT_LE(max_wheel, 15.0 * 16.0 + 0.01) << "deg";
     EXPECT_GT(max_rear_drive, 100.0) << "N·m through a rear half-shaft";
     EXPECT_GT(max_align, 10.0) << "N·m";
     EXPECT_LT(max_align, 400.0) << "N·m: a car tyre's, not a truck's";

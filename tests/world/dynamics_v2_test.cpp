@@ -312,7 +312,7 @@ double understeerGradientDegPerG(std::shared_ptr<const VehicleDef> def) {
         Drive d(uniform("asphalt"), def);
         d.launchAt(physics::mpsToKmh(target));
         DriverInput in;
-        in.steer = -0.25;  // left, 3.75° at the wheels
+        in.steer = -3.75 / def->steering.max_angle_deg;  // left, 3.75° at the wheels whatever the car's lock
         double delta = 0, r = 0, v = 0;
         int k = 0;
         for (int i = 0; i < 25 * 60; ++i) {

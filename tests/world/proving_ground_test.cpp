@@ -160,8 +160,10 @@ TEST(ProvingGround, BoxsterSteadyStateLimitAt60KmhIsMeasured) {
     EXPECT_LE(best, 1.10);  // the issue's band ends at 1.00: not met
 }
 
-// The issue asks at most 12.5 m; with the 15° lock every car has, it is
-// 18.4 m (steering geometry as data, the issue's item 3, not built).
+// The issue asks at most 12.5 m. The Boxster's lock is its own (30.6°, from
+// its 11 m kerb circle): kinematically the rear axle's centre turns at
+// R = L/tan δ = 4.08 m and the centre of mass behind the front axle at
+// √(R² + b²) = 4.23 m, 8.46 m across; at 3 m/s the tyres slip a little.
 TEST(ProvingGround, BoxsterFullLockCircleIsMeasured) {
     Drive d(uniform("asphalt"), boxsterWithout(true, true), 120.0);
     double min_x = 1e9, max_x = -1e9, min_y = 1e9, max_y = -1e9;
@@ -178,9 +180,9 @@ TEST(ProvingGround, BoxsterFullLockCircleIsMeasured) {
     }
     const double diameter = 0.5 * ((max_x - min_x) + (max_y - min_y));
     std::printf("Boxster S full-lock circle of the centre of mass at 3 m/s: %.2f m across\n", diameter);
-    // R = L / sin δ at 15°: 2 × 2.415 / sin 15° = 18.7 m across, a little
-    // less for the centre of mass behind the front axle.
-    EXPECT_NEAR(diameter, 2.0 * 2.415 / std::sin(physics::degToRad(15.0)), 0.03 * 18.7);  // the issue's 12.5 m: not met
+    const double r_axle = 2.415 / std::tan(physics::degToRad(30.6));
+    EXPECT_NEAR(diameter, 2.0 * std::hypot(r_axle, 1.111), 0.05 * 8.46);
+    EXPECT_LE(diameter, 12.5);  // the issue's band
 }
 
 namespace {

@@ -268,7 +268,7 @@ double understeer(const char* name) {
         Run r("asphalt", def);
         r.launch(mpsToKmh(target));
         DriverInput in;
-        in.steer = -0.25;
+        in.steer = -3.75 / def->steering.max_angle_deg;  // left, 3.75° at the wheels whatever the car's lock
         double delta = 0, w = 0, v = 0;
         int k = 0;
         for (int i = 0; i < 25 * 60; ++i) {
