@@ -33,6 +33,7 @@ traction_layer_library(physics
   physics/flight.cpp
   physics/turning.cpp
   physics/tyre_curve.cpp
+  physics/magic_formula.cpp
   physics/weight_transfer.cpp
   physics/portable_math.cpp)
 target_include_directories(traction_physics PUBLIC

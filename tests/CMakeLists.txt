@@ -18,6 +18,7 @@ add_executable(physics_tests
   physics/traction_budget_test.cpp
   physics/turning_test.cpp
   physics/tyre_curve_test.cpp
+  physics/magic_formula_test.cpp
   physics/vehicle_dynamics_test.cpp
   physics/wheel_dynamics_test.cpp
   physics/weight_transfer_test.cpp)

@@ -79,6 +79,28 @@ namespace traction {
     X(relaxation_length_m, 0.4, kRelaxation, "lateral relaxation length σ_y: the distance rolled to build the steady slip angle's force, m") \
     X(longitudinal_relaxation_m, 0.15, kRelaxation, "longitudinal relaxation length σ_x, m")
 
+// The Magic Formula tyre's numbers (tyres.model "magic_formula", the
+// "magic_formula" object inside "tyres"; physics/magic_formula.hpp and
+// docs/physics.md, "The Magic Formula tyre"). Pacejka 2002's pure-slip
+// coefficients without shifts, given at the nominal load F_z0; dfz =
+// F_z/F_z0 − 1. The defaults: a passenger-car radial of the order of
+// Pacejka's example tyre (Tyre and Vehicle Dynamics, 205/60 R15 at 4 kN).
+#define TRACTION_MAGIC_FORMULA_NUMBERS(X)                                                 \
+    X(nominal_load_n, 4000.0, kNominalLoad, "F_z0, the load the numbers below are given at, N")  \
+    X(peak_mu_x, 0.0, kPeakMuOrZero, "longitudinal peak μ at F_z0 (D_x/F_z on a road of μ_road 1, p_Dx1); 0: tyres.peak_mu") \
+    X(peak_mu_y, 0.0, kPeakMuOrZero, "lateral peak μ at F_z0 (D_y/F_z, p_Dy1); 0: tyres.peak_mu") \
+    X(peak_mu_load_x, -0.1, kMfLoad, "the longitudinal peak μ's change per unit dfz, a share of it (p_Dx2/p_Dx1; < 0: less grip per newton under more load)") \
+    X(peak_mu_load_y, -0.1, kMfLoad, "the lateral peak μ's change per unit dfz, a share of it (p_Dy2/p_Dy1)") \
+    X(shape_x, 1.65, kMfShape, "C_x, the longitudinal curve's shape, [1.05, 1.95] (p_Cx1)")   \
+    X(shape_y, 1.3, kMfShape, "C_y, the lateral curve's shape, [1.05, 1.95] (p_Cy1)")        \
+    X(curvature_x, 0.3, kMfCurvature, "E_x, the longitudinal curve's curvature at and past its peak, [−10, 0.9] (p_Ex1)") \
+    X(curvature_y, -0.5, kMfCurvature, "E_y, the lateral curve's curvature, [−10, 0.9] (p_Ey1)") \
+    X(long_stiffness, 20.0, kMfStiffness, "K_x/F_z at F_z0: the longitudinal slip stiffness per newton of load, N/N per unit slip ratio (p_Kx1)") \
+    X(long_stiffness_load, 0.0, kMfLoad, "K_x/F_z's change per unit dfz, a share of it (p_Kx2/p_Kx1)") \
+    X(front_cornering_stiffness_per_deg, 0.2, kMfCornering, "the front tyres' C_α/F_z at F_z0, 1/deg (a passenger radial 0.15-0.25)") \
+    X(rear_cornering_stiffness_per_deg, 0.2, kMfCornering, "the rear tyres' C_α/F_z at F_z0, 1/deg") \
+    X(cornering_stiffness_peak_load, 2.0, kMfPeakLoad, "p_Ky2: the load, in F_z0, where C_α is the largest; C_α = c·F_z·(p²+1)/(p²+(F_z/F_z0)²)")
+
 #define TRACTION_BRAKE_NUMBERS(X)                                                         \
     X(stopping_distance_m, 42.06, kStoppingDistance,                                      \
       "whole car's stopping distance measured from stopping_speed_mps, m (thesis §4.6)")  \
@@ -139,8 +161,21 @@ struct TransmissionDef {
     bool clutch_shifts = false;
 };
 
+/// The tyres' force model: the thesis's curve (Ming's, in normalised
+/// combined slip, with its friction circle) or the Magic Formula.
+enum class TyreModel { Thesis, MagicFormula };
+
+struct MagicFormulaDef {
+    TRACTION_MAGIC_FORMULA_NUMBERS(TRACTION_DECLARE_NUMBER)
+};
+
 struct TyreDef {
     TRACTION_TYRE_NUMBERS(TRACTION_DECLARE_NUMBER)
+    /// "thesis" (the default: the thesis's buggy keeps it) or
+    /// "magic_formula" (its numbers below; peak_slip_deg, peak_slip_ratio,
+    /// load_sensitivity and the axles' peak slips are then unused).
+    TyreModel model = TyreModel::Thesis;
+    MagicFormulaDef magic_formula;
 };
 
 struct BrakeDef {
@@ -191,6 +226,7 @@ struct VehicleDef {
 
 bool operator==(const EngineDef& a, const EngineDef& b);
 inline bool operator!=(const EngineDef& a, const EngineDef& b) { return !(a == b); }
+bool operator==(const MagicFormulaDef& a, const MagicFormulaDef& b);
 bool operator==(const VehicleDef& a, const VehicleDef& b);
 inline bool operator!=(const VehicleDef& a, const VehicleDef& b) { return !(a == b); }
 
@@ -198,6 +234,8 @@ inline bool operator!=(const VehicleDef& a, const VehicleDef& b) { return !(a ==
 const char* toString(DriveLayout d);
 /// "open", "limited_slip" or "locked".
 const char* toString(DifferentialType d);
+/// "thesis" or "magic_formula".
+const char* toString(TyreModel m);
 
 /// The vehicle's engine, clutch and gearbox as the drivetrain's pure
 /// functions take them (physics/drivetrain.hpp): what the World steps and a

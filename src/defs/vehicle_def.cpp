@@ -28,6 +28,8 @@ const char* toString(DifferentialType d) {
     return "open";
 }
 
+const char* toString(TyreModel m) { return m == TyreModel::MagicFormula ? "magic_formula" : "thesis"; }
+
 physics::DrivetrainParams drivetrainParams(const VehicleDef& d) {
     physics::DrivetrainParams p;
     p.torque_curve = &d.engine.torque_curve;
@@ -63,8 +65,11 @@ bool sameNumbers(const BodyDef& x, const BodyDef& y) {
 bool sameNumbers(const TransmissionDef& x, const TransmissionDef& y) {
     return true TRACTION_TRANSMISSION_NUMBERS(TRACTION_EQUAL_NUMBER);
 }
+bool sameNumbers(const MagicFormulaDef& x, const MagicFormulaDef& y) {
+    return true TRACTION_MAGIC_FORMULA_NUMBERS(TRACTION_EQUAL_NUMBER);
+}
 bool sameNumbers(const TyreDef& x, const TyreDef& y) {
-    return true TRACTION_TYRE_NUMBERS(TRACTION_EQUAL_NUMBER);
+    return x.model == y.model && sameNumbers(x.magic_formula, y.magic_formula) TRACTION_TYRE_NUMBERS(TRACTION_EQUAL_NUMBER);
 }
 bool sameNumbers(const BrakeDef& x, const BrakeDef& y) {
     return true TRACTION_BRAKE_NUMBERS(TRACTION_EQUAL_NUMBER);
@@ -86,6 +91,8 @@ bool sameNumbers(const AssistsDef& x, const AssistsDef& y) {
 bool operator==(const EngineDef& a, const EngineDef& b) {
     return a.name == b.name && a.torque_curve == b.torque_curve && sameNumbers(a, b);
 }
+
+bool operator==(const MagicFormulaDef& a, const MagicFormulaDef& b) { return sameNumbers(a, b); }
 
 bool operator==(const VehicleDef& a, const VehicleDef& b) {
     return a.name == b.name && a.engine == b.engine && sameNumbers(a.body, b.body) &&

@@ -65,6 +65,18 @@ constexpr Range kGripScale = upTo(10.0);
 constexpr Range kRelaxation{0.01, 5.0, false, false};
 constexpr Range kViscous = zeroTo(1.0e5);
 constexpr Range kSpeedKmhOrZero = zeroTo(L::kMaxSpeed * 3.6);
+// The Magic Formula's (vehicle_def.hpp): a nominal load within a tyre's
+// reach; a peak μ as peak_mu's (0: tyres.peak_mu); shapes with a peak and a
+// fall that stays positive (C in (1, 2)), curvatures below 1 (Pacejka: E ≤ 1;
+// at 0.9 the peak is still found); slip stiffnesses of real tyres with room.
+constexpr Range kNominalLoad{100.0, 1.0e5, false, false};
+constexpr Range kPeakMuOrZero = zeroTo(L::kMaxPeakMu);
+constexpr Range kMfLoad{-1.0, 1.0, false, false};
+constexpr Range kMfShape{1.05, 1.95, false, false};
+constexpr Range kMfCurvature{-10.0, 0.9, false, false};
+constexpr Range kMfStiffness{1.0, 200.0, false, false};
+constexpr Range kMfCornering{0.02, 2.0, false, false};
+constexpr Range kMfPeakLoad{0.2, 20.0, false, false};
 
 // The chassis is the body less its tyres, centred so the whole car's centre
 // of mass is the body's origin; Box2D subtracts m·|c|² from its inertia in
@@ -127,6 +139,7 @@ std::string runningRangeProblem(const VehicleDef& v, const char*& key) {
 #define READ_NUMBER_OF_e(name, d, range, doc) o.number(#name, e.name, range);
 #define READ_NUMBER_OF_b(name, d, range, doc) o.number(#name, b.name, range);
 #define READ_NUMBER_OF_t(name, d, range, doc) o.number(#name, t.name, range);
+#define READ_NUMBER_OF_m(name, d, range, doc) o.number(#name, m.name, range);
 #define READ_NUMBER_OF_s(name, d, range, doc) o.number(#name, s.name, range);
 #define READ_NUMBER_OF_a(name, d, range, doc) o.number(#name, a.name, range);
 #define READ_NUMBER_OF_f(name, d, range, doc) o.number(#name, f.name, range);
@@ -218,8 +231,16 @@ void readTransmission(JsonObject o, TransmissionDef& t) {
     o.finish();
 }
 
+void readMagicFormula(JsonObject o, MagicFormulaDef& m) {
+    TRACTION_MAGIC_FORMULA_NUMBERS(READ_NUMBER(m))
+    o.finish();
+}
+
 void readTyres(JsonObject o, TyreDef& t) {
     TRACTION_TYRE_NUMBERS(READ_NUMBER(t))
+    const int model = o.choice("model", {"thesis", "magic_formula"});
+    if (model >= 0) t.model = static_cast<TyreModel>(model);
+    if (o.has("magic_formula")) readMagicFormula(o.object("magic_formula"), t.magic_formula);
     o.finish();
 }
 
@@ -382,6 +403,11 @@ void validateVehicle(const VehicleDef& v, const std::string& label) {
         const std::string prefix = "/tyres/";
         TRACTION_TYRE_NUMBERS(CHECK_NUMBER_ONE)
     }
+    {
+        const auto& sec = v.tyres.magic_formula;
+        const std::string prefix = "/tyres/magic_formula/";
+        TRACTION_MAGIC_FORMULA_NUMBERS(CHECK_NUMBER_ONE)
+    }
     need(4.0 * y.mass_kg < kMaxTyreShare * b.mass_kg, "/tyres/mass_kg",
          "four tyres must weigh less than half of body/mass_kg");
     {
@@ -473,6 +499,17 @@ std::string saveVehicle(const VehicleDef& v) {
          section(v.steering, [](ojson& o, const SteeringDef& sec) { TRACTION_STEERING_NUMBERS(SAVE_NUMBER) })},
         {"drive", toString(v.drive)},
     };
+    // The tyre model and the Magic Formula's numbers only where they say
+    // something (a thesis car with the default numbers is written as before
+    // they existed, so its saved text, and the state bytes that hold it, do
+    // not change).
+    if (v.tyres.model != TyreModel::Thesis || !(v.tyres.magic_formula == MagicFormulaDef{})) {
+        ojson& t = j["tyres"];
+        t["model"] = toString(v.tyres.model);
+        t["magic_formula"] = section(v.tyres.magic_formula, [](ojson& o, const MagicFormulaDef& sec) {
+            TRACTION_MAGIC_FORMULA_NUMBERS(SAVE_NUMBER)
+        });
+    }
     ojson differential = {{"type", toString(v.differential.type)}};
     j["differential"] = section(v.differential, [](ojson& o, const DifferentialDef& sec) {
         TRACTION_DIFFERENTIAL_NUMBERS(SAVE_NUMBER)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "traction/physics/magic_formula.hpp"
 #include "traction/physics/turning.hpp"
 #include "traction/physics/tyre_model.hpp"
 
@@ -34,7 +35,9 @@ constexpr double kAtPeak = 1.0 - 1e-9;
 struct Pre {
     double lx, ly;             // the patch's speed along and across the tyre per rad/s of yaw
     double ox, oy, cs, sn;     // offset and road-wheel angle
-    double budget;             // μ_max·μ_road·F_z, N
+    double budget;             // μ_max·μ_road·F_z, N (the Magic Formula's: lateral, D_y)
+    double budget_x;           // the longitudinal peak force, N (the thesis's: budget; the Magic Formula's D_x)
+    double k0x, k0y;           // the force per unit normalised deflection at none, N (the thesis's 2·budget)
     double inv_x, inv_y;       // 1/(σ_x·κ_max), 1/(σ_y·tan α_max), 1/m
     double cap_x, cap_y;       // the deflections at the peak, σ·κ_max and σ·tan α_max, m
     double hs_x, hs_y;         // h/σ_x, h/σ_y
@@ -183,6 +186,8 @@ TickResult integrateTick(const CarSetup& car, ChassisMotion motion, std::array<W
 
     std::array<Pre, 4> pre;
     std::array<double, 4> friction0;  // brakes and rolling resistance without ABS, N·m
+    // The tyre's curve: the thesis's (null) or the Magic Formula's tables.
+    const MagicFormulaTables* const mf = car.magic_formula;
     int driven_count = 0;
     bool any_abs = false;
     Vec2 slope_sum;                // Σ m·g_slope, F0, N
@@ -197,6 +202,17 @@ TickResult integrateTick(const CarSetup& car, ChassisMotion motion, std::array<W
         // finite, where std::max would have read it as no grip.)
         const double budget = w.peak_mu * w.mu_road * w.load_n;
         p.budget = budget < 0.0 ? 0.0 : budget;
+        if (mf) {
+            // The Magic Formula's longitudinal peak D_x and both slopes at
+            // no slip (a share of D: C·z, magic_formula.hpp).
+            const double bx = w.peak_mu_long * w.mu_road * w.load_n;
+            p.budget_x = bx < 0.0 ? 0.0 : bx;
+            p.k0x = mf->rise_at_zero[0] * p.budget_x;
+            p.k0y = mf->rise_at_zero[1] * p.budget;
+        } else {
+            p.budget_x = p.budget;
+            p.k0x = p.k0y = 2.0 * p.budget;  // Ming's curve: slope 2 in normalised slip
+        }
         p.cap_x = w.relax_long_m * w.peak_slip_ratio;
         p.cap_y = w.relax_lat_m * w.tan_peak_slip;
         p.inv_x = 1.0 / p.cap_x;
@@ -253,7 +269,7 @@ TickResult integrateTick(const CarSetup& car, ChassisMotion motion, std::array<W
         // start, its lateral deflection (implicit relaxation) and the
         // response of its wheel and longitudinal deflection.
         std::array<WheelResponse, 4> resp;
-        std::array<double, 4> fy, gain;
+        std::array<double, 4> fy, gain, gain_x;  // the force per unit normalised deflection, N: across, along
         for (std::size_t i = 0; i < 4; ++i) {
             Pre& p = pre[i];
             const double vl = p.cs * vbx + p.sn * vby + yaw * p.lx;
@@ -268,7 +284,17 @@ TickResult integrateTick(const CarSetup& car, ChassisMotion motion, std::array<W
             // The force per unit normalised deflection: the curve's rising
             // side, and past the peak (the deflection held there) its fall
             // with the steady slip.
-            double g = p.budget * thesisRisingGain(q2);
+            // (The Magic Formula's: each direction's curve at the
+            // combined normalised slip, its ellipse; the thesis's one
+            // curve for both, its circle.)
+            double g, gx;
+            if (mf) {
+                const double sq = std::sqrt(q2);
+                g = p.budget * mf->riseGain(1, sq);
+                gx = p.budget_x * mf->riseGain(0, sq);
+            } else {
+                g = gx = p.budget * thesisRisingGain(q2);
+            }
             double uy, f_y, ke = 0.0, f0;
             if (q2 >= kAtPeak) {
                 // At the peak. Sliding (the steady slip past it): the force
@@ -283,7 +309,17 @@ TickResult integrateTick(const CarSetup& car, ChassisMotion motion, std::array<W
                 const double px = spin_slip * inv_speed * p.inv_kx, py = vt * inv_speed * p.inv_ty;
                 const double p2 = px * px + py * py;
                 if (p2 > 1.0) {
-                    g *= thesisSlidingFactor(p2, p.slide);
+                    if (mf) {
+                        // The Magic Formula's own fall past the peak (its
+                        // C and E; the ground's sliding adhesion is the
+                        // thesis curve's).
+                        const double inv_p = 1.0 / std::sqrt(p2);
+                        g *= mf->slideFactor(1, inv_p);
+                        gx *= mf->slideFactor(0, inv_p);
+                    } else {
+                        g *= thesisSlidingFactor(p2, p.slide);
+                        gx = g;
+                    }
                     const double slip = std::sqrt(spin_slip * spin_slip + vt * vt);
                     if (slip > 0.0) qx = spin_slip / slip, qy = -vt / slip;
                     ux = qx * p.cap_x;
@@ -293,7 +329,7 @@ TickResult integrateTick(const CarSetup& car, ChassisMotion motion, std::array<W
                     uy = (uy0 - h * vt) / (1.0 + p.hs_y * speed);
                     f_y = g * p.inv_y * uy;
                 }
-                f0 = g * qx;
+                f0 = gx * qx;
             } else {
                 // Within the peak the wheel and its deflection are solved
                 // together with the curve's secant stiffness at the
@@ -303,7 +339,7 @@ TickResult integrateTick(const CarSetup& car, ChassisMotion motion, std::array<W
                 // after the solve).
                 uy = (uy0 - h * vt) / (1.0 + p.hs_y * speed);
                 f_y = g * p.inv_y * uy;
-                ke = g * p.inv_x, f0 = 0.0;
+                ke = gx * p.inv_x, f0 = 0.0;
                 if (speed < kDampingFadeSpeed) {
                     // Low-speed damping of the deflection springs: this share
                     // of their critical damping with the tyre's mass share,
@@ -314,8 +350,8 @@ TickResult integrateTick(const CarSetup& car, ChassisMotion motion, std::array<W
                     // like a brake).
                     if (p.damp_x < 0.0) {
                         const double m = std::max(car.wheels[i].mass_share_kg, 0.0);
-                        p.damp_x = p.pedal + p.fixed > 0.0 ? 2.0 * kDampingRatio * std::sqrt(2.0 * p.budget * p.inv_x * m) : 0.0;
-                        p.damp_y = 2.0 * kDampingRatio * std::sqrt(2.0 * p.budget * p.inv_y * m);
+                        p.damp_x = p.pedal + p.fixed > 0.0 ? 2.0 * kDampingRatio * std::sqrt(p.k0x * p.inv_x * m) : 0.0;
+                        p.damp_y = 2.0 * kDampingRatio * std::sqrt(p.k0y * p.inv_y * m);
                     }
                     const double fade = (1.0 - speed / kDampingFadeSpeed) * inv_h;
                     f_y += p.damp_y * fade * (uy - uy0);
@@ -324,6 +360,7 @@ TickResult integrateTick(const CarSetup& car, ChassisMotion motion, std::array<W
                 }
             }
             gain[i] = g;
+            gain_x[i] = gx;
             fy[i] = f_y;
             wl[i].deflection_m.y = uy;
             resp[i] = wheelResponse(wl[i].spin_rad_s, ux, vl, ke, f0, p.hs_x, p.r, p.g, h);
@@ -395,7 +432,7 @@ TickResult integrateTick(const CarSetup& car, ChassisMotion motion, std::array<W
             if (s2 <= 1.0) continue;
             const double back = 1.0 / std::sqrt(s2);
             fy[i] = gain[i] * qy * back;
-            resp[i] = wheelResponse(wl[i].spin_rad_s, wl[i].deflection_m.x, v_long[i], 0.0, gain[i] * qx * back, p.hs_x,
+            resp[i] = wheelResponse(wl[i].spin_rad_s, wl[i].deflection_m.x, v_long[i], 0.0, gain_x[i] * qx * back, p.hs_x,
                                     p.r, p.g, h);
             if (car.wheels[i].driven) resolve = true;
             else settle(i);
@@ -423,7 +460,7 @@ TickResult integrateTick(const CarSetup& car, ChassisMotion motion, std::array<W
                 wl[i].deflection_m.y = uy;
                 if (r.ke > 0.0) {
                     f_y = gain[i] * qy * back;
-                    fx = gain[i] * qx * back;
+                    fx = gain_x[i] * qx * back;
                     const double turned = wl[i].spin_rad_s + p.g * (drive[i] - p.r * fx);
                     spin = std::fabs(turned) <= p.g * friction[i] ? 0.0 : turned - p.g * friction[i] * signOf(turned);
                 }
@@ -431,9 +468,17 @@ TickResult integrateTick(const CarSetup& car, ChassisMotion motion, std::array<W
             // Never past the friction circle (the low-speed damping could
             // ask for more): what is cut from the longitudinal force goes
             // back into the wheel's spin.
+            // (The Magic Formula's: its friction ellipse, D_x along, D_y across.)
             const double f2 = fx * fx + f_y * f_y;
-            if (f2 > p.budget * p.budget && f2 > 0.0) {
-                const double cut = p.budget / std::sqrt(f2);
+            double cut = 1.0;
+            if (mf) {
+                const double ex = p.budget_x > 0.0 ? fx / p.budget_x : 0.0, ey = p.budget > 0.0 ? f_y / p.budget : 0.0;
+                const double e2 = ex * ex + ey * ey;
+                if (e2 > 1.0) cut = 1.0 / std::sqrt(e2);
+            } else if (f2 > p.budget * p.budget && f2 > 0.0) {
+                cut = p.budget / std::sqrt(f2);
+            }
+            if (cut < 1.0) {
                 spin += p.g * p.r * fx * (1.0 - cut);
                 fx *= cut, f_y *= cut;
             }

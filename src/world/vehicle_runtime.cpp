@@ -117,6 +117,24 @@ VehicleModel::VehicleModel(const VehicleDef& d) {
     // Equal overhangs front and rear.
     box_center = {0.5 * (b.cg_to_front_axle_m - b.cg_to_rear_axle_m), 0.0};
 
+    if (d.tyres.model == TyreModel::MagicFormula) {
+        const MagicFormulaDef& m = d.tyres.magic_formula;
+        mf_tables = std::make_shared<const MagicFormulaTables>(
+            magicFormulaTables(m.shape_x, m.curvature_x, m.shape_y, m.curvature_y));
+        for (std::size_t a = 0; a < 2; ++a) {
+            MagicFormulaAxle& x = mf_axle[a];
+            x.nominal_load_n = m.nominal_load_n;
+            x.mu_x = m.peak_mu_x > 0.0 ? m.peak_mu_x : d.tyres.peak_mu;
+            x.mu_y = m.peak_mu_y > 0.0 ? m.peak_mu_y : d.tyres.peak_mu;
+            x.mu_load_x = m.peak_mu_load_x, x.mu_load_y = m.peak_mu_load_y;
+            x.k_x = m.long_stiffness, x.k_x_load = m.long_stiffness_load;
+            // C_α/F_z per degree in the file, per radian here.
+            x.c_y = (a == 0 ? m.front_cornering_stiffness_per_deg : m.rear_cornering_stiffness_per_deg) * 180.0 / kPi;
+            x.c_y_peak_load = m.cornering_stiffness_peak_load;
+            x.cz_x = mf_tables->rise_at_zero[0], x.cz_y = mf_tables->rise_at_zero[1];
+        }
+    }
+
     setup.mass_kg = mass_kg;
     setup.yaw_inertia_kgm2 = rigid_yaw_inertia;
     setup.drag_constant = drag_constant;
@@ -535,6 +553,7 @@ void VehicleRuntime::stageTyreForces(double dt) {
 
     CarSetup car = model.setup;
     car.dt_s = dt;
+    car.magic_formula = model.mf_tables.get();
     car.drag_constant.x *= drag_scale;  // in another car's wake (the slipstream stage)
     for (std::size_t i = 0; i < 4; ++i) {
         WheelSetup& w = car.wheels[i];
@@ -549,8 +568,15 @@ void VehicleRuntime::stageTyreForces(double dt) {
         if (g.grade_rad != 0.0) w.slope_accel = toLocal(cq, g.downhill * (kGravity * std::sin(g.grade_rad)));
         w.mu_road = sf.adhesion * grip_scale_[i] * d.tyres.grip_scale;
         w.slide_fraction = sf.slideFraction();
-        // Load sensitivity: μ_max falls as the load rises past the static one.
-        w.peak_mu = loadSensitiveMu(d.tyres.peak_mu, load, model.static_load_n[i], d.tyres.load_sensitivity);
+        if (model.mf_tables) {
+            // The Magic Formula: each direction's peak μ and peak slip at this load.
+            const MagicFormulaAtLoad m = magicFormulaAtLoad(model.mf_axle[i < 2 ? 0 : 1], load);
+            w.peak_mu = m.mu_y, w.peak_mu_long = m.mu_x;
+            w.peak_slip_ratio = m.peak_slip_ratio, w.tan_peak_slip = m.tan_peak_slip;
+        } else {
+            // Load sensitivity: μ_max falls as the load rises past the static one.
+            w.peak_mu = loadSensitiveMu(d.tyres.peak_mu, load, model.static_load_n[i], d.tyres.load_sensitivity);
+        }
         const double pos_load = std::max(load, 0.0);
         w.sink_drag_n_per_mps = sf.sink_drag_per_mps * pos_load;
         w.rolling_nm = sf.rolling_resistance * pos_load * r;

@@ -9,6 +9,7 @@
 #include "traction/driver_input.hpp"
 #include "traction/ground.hpp"
 #include "traction/physics/drivetrain.hpp"
+#include "traction/physics/magic_formula.hpp"
 #include "traction/physics/vehicle_dynamics.hpp"
 #include "traction/vehicle_def.hpp"
 #include "traction/vehicle_state.hpp"
@@ -52,6 +53,11 @@ struct VehicleModel {
     double rigid_yaw_inertia = 0.0;
     double yaw_inertia = 0.0;     ///< the whole car's, about its centre of mass, kg·m²
     Vec2 box_center;              ///< chassis collision box centre, vehicle frame, m
+    /// The Magic Formula tyre (tyres.model "magic_formula"): each axle's
+    /// numbers (front, rear) and the curves' tables, shared by the model's
+    /// copies; null for the thesis's curve.
+    std::array<physics::MagicFormulaAxle, 2> mf_axle{};
+    std::shared_ptr<const physics::MagicFormulaTables> mf_tables;
 };
 
 /// A Box2D body's motion, bit for bit: what a snapshot gives back. The

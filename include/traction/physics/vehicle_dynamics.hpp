@@ -19,6 +19,8 @@
 
 namespace traction::physics {
 
+struct MagicFormulaTables;  // magic_formula.hpp
+
 /// The sub-steps' rate: a tick of dt s takes ceil(dt·kSubstepHz) of them
 /// (30 Hz: 4, 60 Hz: 2, 120 Hz and faster: 1). The stiff parts (a wheel
 /// against its tyre, the deflections' relaxation) are implicit, so the
@@ -39,9 +41,10 @@ struct WheelSetup {
     // Tyre and ground.
     double mu_road = 0.85;         ///< the ground's μ_road (grip scales in)
     double slide_fraction = 1.0;   ///< μ_sliding/μ_road of the ground
-    double peak_mu = 1.2;          ///< μ_max at this load
-    double peak_slip_ratio = 0.1;  ///< κ_max
-    double tan_peak_slip = 0.0875; ///< tan α_max
+    double peak_mu = 1.2;          ///< μ_max at this load (the Magic Formula's: lateral, D_y/(μ_road·F_z))
+    double peak_mu_long = 1.2;     ///< the Magic Formula's longitudinal peak μ at this load (the thesis's curve: unused)
+    double peak_slip_ratio = 0.1;  ///< κ_max (the Magic Formula's: at this load)
+    double tan_peak_slip = 0.0875; ///< tan α_max (the Magic Formula's: at this load)
     double relax_long_m = 0.15;    ///< σ_x, m
     double relax_lat_m = 0.4;      ///< σ_y, m
     double radius_m = 0.38;
@@ -98,6 +101,12 @@ struct CarSetup {
     /// the pedal torque the one with less grip takes.
     bool rear_select_low = false;
     double dt_s = 1.0 / 60.0;
+    /// The tyres' curve: null, the thesis's (Ming's curve in normalised
+    /// combined slip, its friction circle); else the Magic Formula's
+    /// normalised curves (magic_formula.hpp: each direction its own, the
+    /// friction ellipse of D_x = peak_mu_long·μ_road·F_z and D_y =
+    /// peak_mu·μ_road·F_z). Not owned.
+    const MagicFormulaTables* magic_formula = nullptr;
 };
 
 /// What carries from tick to tick for each wheel.
