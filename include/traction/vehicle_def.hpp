@@ -8,6 +8,7 @@
 
 #include "traction/physics/differential.hpp"
 #include "traction/physics/drivetrain.hpp"
+#include "traction/physics/magic_formula.hpp"
 #include "traction/physics/torque_curve.hpp"
 
 namespace traction {
@@ -236,6 +237,16 @@ const char* toString(DriveLayout d);
 const char* toString(DifferentialType d);
 /// "thesis" or "magic_formula".
 const char* toString(TyreModel m);
+
+/// The Magic Formula's numbers of the front and the rear tyres in SI
+/// (physics/magic_formula.hpp), what the World steps with: μ 0 taken from
+/// tyres.peak_mu, C_α/F_z per radian.
+std::array<physics::MagicFormulaAxle, 2> magicFormulaAxles(const VehicleDef& d);
+
+/// The Magic Formula car's linear understeer gradient on a road of
+/// `mu_road`, degrees per g: the bicycle model of its axles' cornering
+/// stiffnesses at their static loads (physics::understeerGradient).
+double magicFormulaUndersteerDegPerG(const VehicleDef& d, double mu_road);
 
 /// The vehicle's engine, clutch and gearbox as the drivetrain's pure
 /// functions take them (physics/drivetrain.hpp): what the World steps and a

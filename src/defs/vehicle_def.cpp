@@ -1,6 +1,7 @@
 #include "traction/vehicle_def.hpp"
 
 #include "traction/physics/braking.hpp"
+#include "traction/physics/constants.hpp"
 
 namespace traction {
 
@@ -29,6 +30,36 @@ const char* toString(DifferentialType d) {
 }
 
 const char* toString(TyreModel m) { return m == TyreModel::MagicFormula ? "magic_formula" : "thesis"; }
+
+std::array<physics::MagicFormulaAxle, 2> magicFormulaAxles(const VehicleDef& d) {
+    const MagicFormulaDef& m = d.tyres.magic_formula;
+    std::array<physics::MagicFormulaAxle, 2> out{};
+    for (std::size_t a = 0; a < 2; ++a) {
+        physics::MagicFormulaAxle& x = out[a];
+        x.nominal_load_n = m.nominal_load_n;
+        x.mu_x = m.peak_mu_x > 0.0 ? m.peak_mu_x : d.tyres.peak_mu;
+        x.mu_y = m.peak_mu_y > 0.0 ? m.peak_mu_y : d.tyres.peak_mu;
+        x.mu_load_x = m.peak_mu_load_x, x.mu_load_y = m.peak_mu_load_y;
+        x.k_x = m.long_stiffness, x.k_x_load = m.long_stiffness_load;
+        x.c_y = physics::radToDeg(a == 0 ? m.front_cornering_stiffness_per_deg : m.rear_cornering_stiffness_per_deg);
+        x.c_y_peak_load = m.cornering_stiffness_peak_load;
+        x.cz_x = m.shape_x * physics::magicFormulaPeakInput(m.shape_x, m.curvature_x);
+        x.cz_y = m.shape_y * physics::magicFormulaPeakInput(m.shape_y, m.curvature_y);
+    }
+    return out;
+}
+
+double magicFormulaUndersteerDegPerG(const VehicleDef& d, double mu_road) {
+    const auto axles = magicFormulaAxles(d);
+    const BodyDef& b = d.body;
+    const double weight = b.mass_kg * physics::kGravity;
+    const double front = 0.5 * weight * b.cg_to_rear_axle_m / b.wheelbase();
+    const double rear = 0.5 * weight * b.cg_to_front_axle_m / b.wheelbase();
+    const auto c = [&](const physics::MagicFormulaAxle& x, double load) {
+        return mu_road * physics::corneringStiffnessPerLoad(x.c_y, x.c_y_peak_load, load, x.nominal_load_n);
+    };
+    return physics::radToDeg(physics::understeerGradient(c(axles[0], front), c(axles[1], rear)));
+}
 
 physics::DrivetrainParams drivetrainParams(const VehicleDef& d) {
     physics::DrivetrainParams p;

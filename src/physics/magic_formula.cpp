@@ -77,6 +77,10 @@ MagicFormulaAtLoad magicFormulaAtLoad(const MagicFormulaAxle& a, double load_n) 
     return r;
 }
 
+double understeerGradient(double front_per_load, double rear_per_load) {
+    return 1.0 / front_per_load - 1.0 / rear_per_load;
+}
+
 MagicFormulaTables magicFormulaTables(double C_x, double E_x, double C_y, double E_y) {
     MagicFormulaTables t;
     const double C[2] = {C_x, C_y}, E[2] = {E_x, E_y};

@@ -29,6 +29,10 @@ constexpr double kAssistSlip = 0.72;
 constexpr double kAbsMinSpeed = 1.5;
 // A deflection this close to the peak (|q|² ≥ this) is held there: the tyre slides.
 constexpr double kAtPeak = 1.0 - 1e-9;
+// The Magic Formula's: a deflection this near its peak (|q|) slides when the
+// steady slip is past the peak (the peak moves with the load: a load change
+// of a tick moves it a few per cent at the most).
+constexpr double kMfNearPeak = 0.95;
 
 // What a wheel keeps for the whole tick (its setup turned into the
 // sub-steps' factors).
@@ -296,7 +300,19 @@ TickResult integrateTick(const CarSetup& car, ChassisMotion motion, std::array<W
                 g = gx = p.budget * thesisRisingGain(q2);
             }
             double uy, f_y, ke = 0.0, f0;
-            if (q2 >= kAtPeak) {
+            // The Magic Formula's peak slips follow the load from tick to
+            // tick, so a deflection held at last tick's peak may sit just
+            // inside this tick's: near it (|q| ≥ kMfNearPeak) with the
+            // steady slip past the peak, the patch is still sliding.
+            const bool near_peak = q2 >= kAtPeak || (mf && q2 >= kMfNearPeak * kMfNearPeak);
+            double spin_slip = 0.0, inv_speed = 0.0, p2 = 0.0;
+            if (near_peak) {
+                spin_slip = wl[i].spin_rad_s * p.r - vl;
+                inv_speed = 1.0 / std::max(speed, kSlipSpeedFloor);
+                const double px = spin_slip * inv_speed * p.inv_kx, py = vt * inv_speed * p.inv_ty;
+                p2 = px * px + py * py;
+            }
+            if (q2 >= kAtPeak || (near_peak && p2 > 1.0)) {
                 // At the peak. Sliding (the steady slip past it): the force
                 // falls with the steady slip and acts against the patch's
                 // slip velocity (a sliding tyre's friction opposes its
@@ -304,18 +320,14 @@ TickResult integrateTick(const CarSetup& car, ChassisMotion motion, std::array<W
                 // held at the peak along it; else the deflection relaxes
                 // back. The wheel turns against that force (explicit: it no
                 // longer grows with the slip).
-                const double spin_slip = wl[i].spin_rad_s * p.r - vl;
-                const double inv_speed = 1.0 / std::max(speed, kSlipSpeedFloor);
-                const double px = spin_slip * inv_speed * p.inv_kx, py = vt * inv_speed * p.inv_ty;
-                const double p2 = px * px + py * py;
                 if (p2 > 1.0) {
                     if (mf) {
                         // The Magic Formula's own fall past the peak (its
                         // C and E; the ground's sliding adhesion is the
-                        // thesis curve's).
+                        // thesis curve's), from the peak's force.
                         const double inv_p = 1.0 / std::sqrt(p2);
-                        g *= mf->slideFactor(1, inv_p);
-                        gx *= mf->slideFactor(0, inv_p);
+                        g = p.budget * mf->slideFactor(1, inv_p);
+                        gx = p.budget_x * mf->slideFactor(0, inv_p);
                     } else {
                         g *= thesisSlidingFactor(p2, p.slide);
                         gx = g;

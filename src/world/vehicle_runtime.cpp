@@ -121,18 +121,7 @@ VehicleModel::VehicleModel(const VehicleDef& d) {
         const MagicFormulaDef& m = d.tyres.magic_formula;
         mf_tables = std::make_shared<const MagicFormulaTables>(
             magicFormulaTables(m.shape_x, m.curvature_x, m.shape_y, m.curvature_y));
-        for (std::size_t a = 0; a < 2; ++a) {
-            MagicFormulaAxle& x = mf_axle[a];
-            x.nominal_load_n = m.nominal_load_n;
-            x.mu_x = m.peak_mu_x > 0.0 ? m.peak_mu_x : d.tyres.peak_mu;
-            x.mu_y = m.peak_mu_y > 0.0 ? m.peak_mu_y : d.tyres.peak_mu;
-            x.mu_load_x = m.peak_mu_load_x, x.mu_load_y = m.peak_mu_load_y;
-            x.k_x = m.long_stiffness, x.k_x_load = m.long_stiffness_load;
-            // C_α/F_z per degree in the file, per radian here.
-            x.c_y = (a == 0 ? m.front_cornering_stiffness_per_deg : m.rear_cornering_stiffness_per_deg) * 180.0 / kPi;
-            x.c_y_peak_load = m.cornering_stiffness_peak_load;
-            x.cz_x = mf_tables->rise_at_zero[0], x.cz_y = mf_tables->rise_at_zero[1];
-        }
+        mf_axle = magicFormulaAxles(d);
     }
 
     setup.mass_kg = mass_kg;

@@ -112,6 +112,8 @@ TEST(VehicleFields, EveryTableNumberRoundTripsAndCompares) {
 #define CHECK_TYRES(name, d, r, doc) CHECK_FIELD(tyres, name)
 #define CHECK_BRAKES(name, d, r, doc) CHECK_FIELD(brakes, name)
 #define CHECK_STEERING(name, d, r, doc) CHECK_FIELD(steering, name)
+#define CHECK_MAGIC_FORMULA(name, d, r, doc) CHECK_FIELD(tyres.magic_formula, name)
+    TRACTION_MAGIC_FORMULA_NUMBERS(CHECK_MAGIC_FORMULA)
     TRACTION_ENGINE_NUMBERS(CHECK_ENGINE)
     TRACTION_BODY_NUMBERS(CHECK_BODY)
     TRACTION_TRANSMISSION_NUMBERS(CHECK_TRANSMISSION)
@@ -140,5 +142,52 @@ TEST(VehicleFields, NewFieldsAreRangeChecked) {
         ADD_FAILURE();
     } catch (const LoadError& e) {
         EXPECT_EQ(std::string(e.what()), "bad.json: /transmission/efficiency: must be within (0, 1], got 1.5");
+    }
+}
+
+// The tyre model (issue 34): "thesis" by default, "magic_formula" with its
+// own numbers; a thesis car is saved as before (no model key, no numbers),
+// so its saved text and the state bytes holding it do not move.
+TEST(VehicleFields, TheTyreModelIsReadCheckedAndSaved) {
+    const VehicleDef buggy = loadVehicle("buggy");
+    EXPECT_EQ(buggy.tyres.model, TyreModel::Thesis);
+    const std::string saved = saveVehicle(buggy);
+    EXPECT_EQ(saved.find("magic_formula"), std::string::npos);
+    EXPECT_EQ(saved.find("\"model\""), std::string::npos);
+
+    const VehicleDef mf = loadVehicleText(R"({"format": "traction-vehicle", "version": 1,
+        "tyres": {"model": "magic_formula", "magic_formula": {"shape_y": 1.4, "front_cornering_stiffness_per_deg": 0.18,
+        "_source": "a note"}}})", "mf.json");
+    EXPECT_EQ(mf.tyres.model, TyreModel::MagicFormula);
+    EXPECT_EQ(mf.tyres.magic_formula.shape_y, 1.4);
+    EXPECT_EQ(mf.tyres.magic_formula.front_cornering_stiffness_per_deg, 0.18);
+    EXPECT_EQ(mf.tyres.magic_formula.shape_x, MagicFormulaDef{}.shape_x);  // the default
+    const VehicleDef again = loadVehicleText(saveVehicle(mf), "again.json");
+    EXPECT_EQ(again, mf);
+    EXPECT_NE(again, buggy);
+
+    const auto error = [](const std::string& tyres) {
+        try {
+            loadVehicleText(R"({"format": "traction-vehicle", "version": 1, "tyres": )" + tyres + "}", "bad.json");
+        } catch (const LoadError& e) {
+            return std::string(e.what());
+        }
+        return std::string("loaded");
+    };
+    EXPECT_EQ(error(R"({"model": "pacejka"})"),
+              "bad.json: /tyres/model: must be one of \"thesis\", \"magic_formula\", got \"pacejka\"");
+    EXPECT_EQ(error(R"({"magic_formula": {"shape_x": 2.5}})"),
+              "bad.json: /tyres/magic_formula/shape_x: must be within [1.05, 1.95], got 2.5");
+    EXPECT_EQ(error(R"({"magic_formula": {"curvature_y": 1}})"),
+              "bad.json: /tyres/magic_formula/curvature_y: must be within [-10, 0.9], got 1");
+    EXPECT_EQ(error(R"({"magic_formula": {"peak_load": 1}})").rfind("bad.json: /tyres/magic_formula/peak_load: ", 0), 0u);
+    // A definition built in code gets the same check.
+    VehicleDef v = buggy;
+    v.tyres.magic_formula.nominal_load_n = 1e9;
+    try {
+        validateVehicle(v, "code");
+        ADD_FAILURE();
+    } catch (const LoadError& e) {
+        EXPECT_EQ(std::string(e.what()), "code: /tyres/magic_formula/nominal_load_n: must be within [100, 100000], got 1000000000");
     }
 }

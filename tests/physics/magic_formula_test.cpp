@@ -131,6 +131,12 @@ TEST(MagicFormula, TablesFollowTheCurve) {
     EXPECT_NEAR(t.riseGain(0, 0.5) * 0.5, std::sin(1.5 * std::atan(0.5 * std::sqrt(3.0))), 1e-4);
 }
 
+TEST(MagicFormula, UndersteerGradientOfTheBicycleModel) {
+    // c_f 10/rad, c_r 20/rad: 1/10 − 1/20 = 0.05 rad per g (2.86°/g).
+    EXPECT_NEAR(understeerGradient(10.0, 20.0), 0.05, 1e-15);
+    EXPECT_NEAR(understeerGradient(15.0, 15.0), 0.0, 1e-15);
+}
+
 TEST(MagicFormula, AtALoadThePeakSlipIsCzMuOverTheStiffness) {
     // The nominal load: μ as given, κ_pk = C·z·μ/k_x = 2.6·1.4/20 = 0.182,
     // tan α_pk = C·z·μ/c = 2.8·1.2/11.46.

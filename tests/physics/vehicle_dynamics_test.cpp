@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "traction/physics/constants.hpp"
+#include "traction/physics/magic_formula.hpp"
 
 using namespace traction;
 using namespace traction::physics;
@@ -129,4 +130,70 @@ TEST(VehicleDynamics, ATickIsItsSubsteps) {
     EXPECT_NEAR(mb.velocity.x, ma.velocity.x, 1e-4);
     EXPECT_NEAR(mb.velocity.y, ma.velocity.y, 1e-4);
     for (int i = 0; i < 4; ++i) EXPECT_NEAR(wa[i].spin_rad_s, wb[i].spin_rad_s, 1e-3);
+}
+
+// ---- the Magic Formula tyre (CarSetup::magic_formula) ----------------------
+namespace {
+// The car above on Magic Formula tyres: C_x 1.65, E_x 0.3, C_y 1.3, E_y −1,
+// μ 1.4 along, 1.1 across, K_x/F_z 30, C_α/F_z 0.2 /deg at its own load.
+struct MfCar {
+    MagicFormulaTables tables = magicFormulaTables(1.65, 0.3, 1.3, -1.0);
+    MagicFormulaAxle axle;
+    CarSetup c = car();
+    MfCar() {
+        axle.nominal_load_n = 1500.0 * kGravity / 4.0;
+        axle.mu_x = 1.4, axle.mu_y = 1.1;
+        axle.k_x = 30.0, axle.c_y = radToDeg(0.2);
+        axle.cz_x = tables.rise_at_zero[0], axle.cz_y = tables.rise_at_zero[1];
+        c.magic_formula = &tables;
+        for (auto& w : c.wheels) {
+            const MagicFormulaAtLoad m = magicFormulaAtLoad(axle, w.load_n);
+            w.peak_mu = m.mu_y, w.peak_mu_long = m.mu_x;
+            w.peak_slip_ratio = m.peak_slip_ratio, w.tan_peak_slip = m.tan_peak_slip;
+        }
+    }
+};
+}  // namespace
+
+// Locked, the Magic Formula tyre slides at its own curve's fall: at κ = −1,
+// p = 1/κ_pk (κ_pk = C·z·μ/k = 2.60·1.4/30 = 0.121), f(p) of the peak.
+TEST(VehicleDynamics, MagicFormulaLockedWheelsSlideOnTheCurvesFall) {
+    MfCar mf;
+    for (auto& w : mf.c.wheels) w.fixed_brake_nm = 1.0e5;
+    ChassisMotion m{{20.0, 0.0}, 0.0};
+    auto wheels = rolling(20.0);
+    for (int i = 0; i < 30; ++i) m = integrateTick(mf.c, m, wheels).end;
+    const double v0 = m.velocity.x;
+    for (int i = 0; i < 30; ++i) m = integrateTick(mf.c, m, wheels).end;
+    const double decel = (v0 - m.velocity.x) / 0.5;
+    const double k_pk = mf.c.wheels[0].peak_slip_ratio;
+    EXPECT_NEAR(k_pk, mf.tables.rise_at_zero[0] * 1.4 / 30.0, 1e-12);
+    const double fall = normalisedMagicFormula(1.0 / k_pk, 1.65, 0.3, magicFormulaPeakInput(1.65, 0.3));
+    EXPECT_GT(fall, 0.6);
+    EXPECT_LT(fall, 0.75);
+    EXPECT_NEAR(decel, 1.4 * 0.85 * fall * kGravity, 0.01 * decel);
+}
+
+// Held at a slip angle, the lateral force relaxes (σ_y 0.4 m at 20 m/s:
+// 0.02 s) to the pure Magic Formula at that angle, the peak D_y = μ·μ_road·F_z
+// times f(tan α / tan α_pk), against the slip; after one tick it has not.
+TEST(VehicleDynamics, MagicFormulaCorneringForceRelaxesToTheCurve) {
+    for (double deg : {2.0, 6.0, 20.0}) {
+        MfCar mf;
+        mf.c.dt_s = 1.0 / 120.0;  // one sub-step: the force of the motion given (the chassis moves within a tick)
+        const double ta = std::tan(degToRad(deg));
+        const ChassisMotion m{{20.0, -20.0 * ta}, 0.0};  // sliding right: the force to the left
+        auto wheels = rolling(20.0);
+        const double first = integrateTick(mf.c, m, wheels).wheels[2].force_n.y;
+        TickResult r;
+        for (int i = 0; i < 60; ++i) r = integrateTick(mf.c, m, wheels);  // the same motion each tick
+        const WheelSetup& w = mf.c.wheels[2];
+        const MagicFormulaCurve y{w.peak_mu * w.mu_road * w.load_n, 1.3, -1.0,
+                                  0.85 * mf.axle.c_y * w.load_n};  // the stiffness scales with μ_road
+        const double want = -combinedMagicFormula(0.0, -ta, MagicFormulaCurve{1.0, 1.65, 0.3, 1.0}, y).y;
+        EXPECT_NEAR(y.peakSlip(), w.tan_peak_slip, 1e-9);
+        EXPECT_NEAR(r.wheels[2].force_n.y, want, 0.005 * std::fabs(want) + 1.0) << deg;
+        EXPECT_GT(want, 0.0);
+        if (deg < 10.0) EXPECT_LT(first, 0.7 * want) << deg;  // (past the peak the patch slides at once)
+    }
 }

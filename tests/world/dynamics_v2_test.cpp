@@ -339,14 +339,21 @@ double understeerGradientDegPerG(std::shared_ptr<const VehicleDef> def) {
 // parameter. Ming's curve has a cornering stiffness of 2·μ·μ_road/α_max per
 // unit load, so per-axle peak slip angles give K ≈ (α_f − α_r)/(2·μ·μ_road).
 // The buggy keeps one α_max for both axles (near neutral, as the thesis's
-// buggy was: its replays and figures stand); the Boxster S, a road car, has
-// 6.6° front and 3.4° rear and understeers mildly, as road cars do (+1 to
-// +4 °/g); a buggy tuned 7° front, 3° rear understeers as predicted.
+// buggy was: its replays and figures stand); the Boxster S, a road car on
+// the Magic Formula tyre, has a stiffer rear (C_α/F_z 0.33 against 0.20 /deg
+// at μ_road 1) and understeers mildly, as road cars do (+1 to +4 °/g), near
+// the bicycle model of those stiffnesses at its static loads (+1.97 °/g on
+// asphalt; measured a little more: the load transfer); a buggy tuned 7°
+// front, 3° rear understeers as predicted.
 TEST(DynamicsV2, UndersteerGradientIsMeasuredAndFollowsTheAxleBalance) {
     const double buggy = understeerGradientDegPerG(bundled("buggy"));
-    const double boxster = understeerGradientDegPerG(bundled("boxster_s"));
+    const auto box = bundled("boxster_s");
+    const double boxster = understeerGradientDegPerG(box);
     EXPECT_NEAR(buggy, 0.0, 0.5);
-    EXPECT_NEAR(boxster, (6.6 - 3.4) / (2.0 * 1.3 * 0.85), 0.5);
+    ASSERT_EQ(box->tyres.model, TyreModel::MagicFormula);
+    const double box_predicted = magicFormulaUndersteerDegPerG(*box, builtinSurface("asphalt").adhesion);
+    EXPECT_NEAR(box_predicted, 1.97, 0.01);
+    EXPECT_NEAR(boxster, box_predicted, 0.5);
     EXPECT_GT(boxster, 1.0);
     auto tuned = std::make_shared<VehicleDef>(loadVehicle("buggy"));
     tuned->tyres.front_peak_slip_deg = 7.0;

@@ -132,10 +132,10 @@ TEST(ProvingGround, SplitMuAbsStopAt60HzWithinFivePercentOf480Hz) {
     }
 }
 
-// The issue asks 0.85-1.00 g; the tyre's μ 1.4 (raised so that the car
-// meets its ABS stop of 34 m from 26.8 m/s) gives 1.07 g: not met until
-// the lateral peak is a knob of its own (the Magic Formula option, not
-// built). Checked here as measured, so that the figure stays in sight.
+// The issue asks 0.85-1.00 g. On the thesis's curve one μ served both
+// ways, and the 1.4 its ABS stop of 34 m from 26.8 m/s needs held 1.07 g;
+// on the Magic Formula tyre the lateral peak is a knob of its own (μ_y 1.17,
+// μ_x 1.4): 0.905 g, the stop kept (DynamicsV2, traction validate).
 TEST(ProvingGround, BoxsterSteadyStateLimitAt60KmhIsMeasured) {
     Drive d(uniform("asphalt"), boxsterWithout(true, true), 120.0);
     d.launchAt(60.0);
@@ -157,7 +157,7 @@ TEST(ProvingGround, BoxsterSteadyStateLimitAt60KmhIsMeasured) {
     }
     std::printf("Boxster S steady-state limit at 60 km/h: %.3f g\n", best);
     EXPECT_GE(best, 0.85);
-    EXPECT_LE(best, 1.10);  // the issue's band ends at 1.00: not met
+    EXPECT_LE(best, 1.00);
 }
 
 // The issue asks at most 12.5 m; with the 15° lock every car has, it is

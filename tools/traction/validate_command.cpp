@@ -758,13 +758,20 @@ void verificationRows(Report& rep) {
                       ", §2.2.2; the buggy has one α_max for both axles)",
                   fmt("%+.2f °/g", k), fmt("%+.2f °/g", k), std::fabs(k) <= 0.5);
         const VehicleDef bx = loadVehicle("boxster_s");
-        const double pred = (bx.tyres.front_peak_slip_deg - bx.tyres.rear_peak_slip_deg) /
-                            (2.0 * bx.tyres.peak_mu * builtinSurface("asphalt").adhesion);
+        const double mu_asphalt = builtinSurface("asphalt").adhesion;
+        const bool mf = bx.tyres.model == TyreModel::MagicFormula;
+        const double pred = mf ? magicFormulaUndersteerDegPerG(bx, mu_asphalt)
+                               : (bx.tyres.front_peak_slip_deg - bx.tyres.rear_peak_slip_deg) /
+                                     (2.0 * bx.tyres.peak_mu * mu_asphalt);
         const double kb = understeer("boxster_s");
         rep.check(kVer, "Boxster S understeer gradient (SAE J266 constant steer, ≤ 0.45 g)", fmt("%+.2f °/g", pred),
                   "±0.5 °/g",
-                  "K = (α_f,max − α_r,max)/(2·μ_max·μ_road) from the vehicle file's 6.6°/3.4° (Ming's curve, " +
-                      std::string(kThesis) + ", §2.2.2)",
+                  mf ? "K = 1/c_f − 1/c_r, the bicycle model of the vehicle file's Magic Formula tyres (C_α/F_z " +
+                           fmt("%.2f", bx.tyres.magic_formula.front_cornering_stiffness_per_deg) +
+                           fmt("/%.2f per degree at μ_road 1, at the axles' static loads on asphalt)",
+                               bx.tyres.magic_formula.rear_cornering_stiffness_per_deg)
+                     : "K = (α_f,max − α_r,max)/(2·μ_max·μ_road) from the vehicle file's 6.6°/3.4° (Ming's curve, " +
+                           std::string(kThesis) + ", §2.2.2)",
                   fmt("%+.2f °/g", kb), fmt("%+.2f °/g", kb - pred), std::fabs(kb - pred) <= 0.5);
     }
     // -- Contracts a race relies on. --

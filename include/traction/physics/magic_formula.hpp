@@ -126,6 +126,12 @@ struct MagicFormulaAtLoad {
 };
 MagicFormulaAtLoad magicFormulaAtLoad(const MagicFormulaAxle& a, double load_n);
 
+/// The linear range's understeer gradient (the bicycle model: each axle's
+/// load over its cornering stiffness) of tyres whose cornering stiffness per
+/// newton of load is `front` and `rear` (1/rad, at their static loads, on
+/// the road: the Magic Formula's scales with μ_road): 1/c_f − 1/c_r, rad per g.
+double understeerGradient(double front_per_load, double rear_per_load);
+
 /// The tables of the curves with shapes C_x, C_y and curvatures E_x, E_y.
 /// From portableSin and portableAtan, so that every machine samples the same bits.
 MagicFormulaTables magicFormulaTables(double C_x, double E_x, double C_y, double E_y);
