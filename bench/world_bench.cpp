@@ -28,20 +28,33 @@ Pose gridPose(int i) {
     return Pose{{40.0 * (i % side), 40.0 * (i / side)}, 0.3 * i};
 }
 
-void BM_WorldStep(benchmark::State& state) {
-    const int n = static_cast<int>(state.range(0));
+// N cars of `def` circling on open asphalt at half steer, stepped.
+void stepCircling(benchmark::State& state, const std::shared_ptr<const VehicleDef>& def, int n, double throttle) {
     World world(std::make_shared<UniformGround>(builtinSurface("asphalt")));
     std::vector<VehicleId> ids;
-    for (int i = 0; i < n; ++i) ids.push_back(world.addVehicle(buggy(), gridPose(i)));
+    for (int i = 0; i < n; ++i) ids.push_back(world.addVehicle(def, gridPose(i)));
     DriverInput in;
-    in.throttle = 0.4;
+    in.throttle = throttle;
     in.steer = 0.5;
     for (VehicleId id : ids) world.setInput(id, in);
     for (int i = 0; i < 120; ++i) world.step();  // get them moving
     for (auto _ : state) world.step();
     state.counters["vehicles"] = n;
 }
+
+void BM_WorldStep(benchmark::State& state) { stepCircling(state, buggy(), static_cast<int>(state.range(0)), 0.4); }
 BENCHMARK(BM_WorldStep)->Arg(1)->Arg(100)->Arg(1000)->Unit(benchmark::kMicrosecond);
+
+// 100 Boxster S circling on their Magic Formula tyres (argument 1) against
+// the same cars on the thesis's curve (argument 0): what the tyre model
+// costs a car and tick (docs/performance.md, by callgrind's instruction
+// counts of World::step less its b2World::Step).
+void BM_WorldStepTyreModel(benchmark::State& state) {
+    auto def = std::make_shared<VehicleDef>(loadVehicle("boxster_s"));
+    if (state.range(0) == 0) def->tyres.model = TyreModel::Thesis;
+    stepCircling(state, def, 100, 0.3);
+}
+BENCHMARK(BM_WorldStepTyreModel)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 void BM_BareBox2DStep(benchmark::State& state) {
     const int n = static_cast<int>(state.range(0));

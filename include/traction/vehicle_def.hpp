@@ -95,11 +95,11 @@ namespace traction {
     X(shape_x, 1.65, kMfShape, "C_x, the longitudinal curve's shape, [1.05, 1.95] (p_Cx1)")   \
     X(shape_y, 1.3, kMfShape, "C_y, the lateral curve's shape, [1.05, 1.95] (p_Cy1)")        \
     X(curvature_x, 0.3, kMfCurvature, "E_x, the longitudinal curve's curvature at and past its peak, [−10, 0.9] (p_Ex1)") \
-    X(curvature_y, -0.5, kMfCurvature, "E_y, the lateral curve's curvature, [−10, 0.9] (p_Ey1)") \
-    X(long_stiffness, 20.0, kMfStiffness, "K_x/F_z at F_z0: the longitudinal slip stiffness per newton of load, N/N per unit slip ratio (p_Kx1)") \
+    X(curvature_y, -1.0, kMfCurvature, "E_y, the lateral curve's curvature, [−10, 0.9] (p_Ey1)") \
+    X(long_stiffness, 20.0, kMfStiffness, "K_x/F_z at F_z0 on a road of μ_road 1: the longitudinal slip stiffness per newton of load, N/N per unit slip ratio (p_Kx1)") \
     X(long_stiffness_load, 0.0, kMfLoad, "K_x/F_z's change per unit dfz, a share of it (p_Kx2/p_Kx1)") \
-    X(front_cornering_stiffness_per_deg, 0.2, kMfCornering, "the front tyres' C_α/F_z at F_z0, 1/deg (a passenger radial 0.15-0.25)") \
-    X(rear_cornering_stiffness_per_deg, 0.2, kMfCornering, "the rear tyres' C_α/F_z at F_z0, 1/deg") \
+    X(front_cornering_stiffness_per_deg, 0.2, kMfCornering, "the front tyres' C_α/F_z at F_z0 on a road of μ_road 1, 1/deg (passenger radials 0.15-0.25 on the road; the ground's μ scales it)") \
+    X(rear_cornering_stiffness_per_deg, 0.2, kMfCornering, "the rear tyres' C_α/F_z at F_z0 on a road of μ_road 1, 1/deg") \
     X(cornering_stiffness_peak_load, 2.0, kMfPeakLoad, "p_Ky2: the load, in F_z0, where C_α is the largest; C_α = c·F_z·(p²+1)/(p²+(F_z/F_z0)²)")
 
 #define TRACTION_BRAKE_NUMBERS(X)                                                         \

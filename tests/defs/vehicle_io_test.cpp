@@ -1,5 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <iterator>
+#include <sstream>
+
 #include "traction/data_paths.hpp"
 #include "traction/vehicle_io.hpp"
 
@@ -190,4 +194,27 @@ TEST(VehicleFields, TheTyreModelIsReadCheckedAndSaved) {
     } catch (const LoadError& e) {
         EXPECT_EQ(std::string(e.what()), "code: /tyres/magic_formula/nominal_load_n: must be within [100, 100000], got 1000000000");
     }
+}
+
+// docs/vehicle-format.md's table of the Magic Formula's numbers is the field
+// table's: one row a field, in its order, with its default and doc string.
+// On a mismatch the test prints the rows to paste between the markers.
+TEST(VehicleFields, TheMagicFormulaTableIsDocumented) {
+    std::ostringstream rows;
+    const auto number = [](double v) {
+        std::ostringstream o;
+        o << v;
+        return o.str();
+    };
+#define DOC_ROW(name, d, range, doc) rows << "| `" #name "` | " << number(d) << " | " << doc << " |\n";
+    TRACTION_MAGIC_FORMULA_NUMBERS(DOC_ROW)
+#undef DOC_ROW
+    std::ifstream in(std::string(TRACTION_TEST_DATA_DIR) + "/../../docs/vehicle-format.md");
+    ASSERT_TRUE(in) << "docs/vehicle-format.md";
+    const std::string doc((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string begin = "<!-- magic_formula fields: begin -->\n| key | default | meaning |\n| --- | --- | --- |\n";
+    const auto b = doc.find(begin), e = doc.find("<!-- magic_formula fields: end -->");
+    ASSERT_NE(b, std::string::npos);
+    ASSERT_NE(e, std::string::npos);
+    EXPECT_EQ(doc.substr(b + begin.size(), e - b - begin.size()), rows.str()) << "the rows:\n" << rows.str();
 }

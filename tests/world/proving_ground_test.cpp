@@ -108,13 +108,12 @@ TEST(ProvingGround, SineWithDwellTheSameVerdictAtEveryTickRate) {
             passes += r.pass() ? 1 : 0;
         }
         std::printf("sine with dwell %.1fx: spread %.1f points\n", k, hi - lo);
-        // The verdict is one at every rate (the first half); the
-        // spread of the ratio within 15 points is met at 7.0x, not yet at
-        // 6.5x, where the car is at the edge of a spin (docs/validation.md).
+        // The verdict is one at every rate, and the ratio's spread within 15
+        // points at both amplitudes (on the thesis curve the Boxster was at
+        // the edge of a spin at 6.5x: 43 points; on its Magic Formula tyre
+        // 0.7, docs/physics.md).
         EXPECT_TRUE(passes == 0 || passes == 4) << k;
-        if (k == 7.0) {
-            EXPECT_LE(hi - lo, 15.0) << k;
-        }
+        EXPECT_LE(hi - lo, 15.0) << k;
     }
 }
 
