@@ -34,6 +34,7 @@ traction_layer_library(physics
   physics/turning.cpp
   physics/tyre_curve.cpp
   physics/aligning_moment.cpp
+  physics/magic_formula.cpp
   physics/weight_transfer.cpp
   physics/portable_math.cpp)
 target_include_directories(traction_physics PUBLIC

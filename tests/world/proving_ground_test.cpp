@@ -108,13 +108,12 @@ TEST(ProvingGround, SineWithDwellTheSameVerdictAtEveryTickRate) {
             passes += r.pass() ? 1 : 0;
         }
         std::printf("sine with dwell %.1fx: spread %.1f points\n", k, hi - lo);
-        // The verdict is one at every rate (the issue's first half); the
-        // spread of the ratio within 15 points is met at 7.0x, not yet at
-        // 6.5x, where the car is at the edge of a spin (docs/validation.md).
+        // The verdict is one at every rate, and the ratio's spread within 15
+        // points at both amplitudes (on the thesis curve the Boxster was at
+        // the edge of a spin at 6.5x: 43 points; on its Magic Formula tyre
+        // 0.7, docs/physics.md).
         EXPECT_TRUE(passes == 0 || passes == 4) << k;
-        if (k == 7.0) {
-            EXPECT_LE(hi - lo, 15.0) << k;
-        }
+        EXPECT_LE(hi - lo, 15.0) << k;
     }
 }
 
@@ -132,10 +131,10 @@ TEST(ProvingGround, SplitMuAbsStopAt60HzWithinFivePercentOf480Hz) {
     }
 }
 
-// The issue asks 0.85-1.00 g; the tyre's μ 1.4 (raised so that the car
-// meets its ABS stop of 34 m from 26.8 m/s) gives 1.07 g: not met until
-// the lateral peak is a knob of its own (the Magic Formula option, not
-// built). Checked here as measured, so that the figure stays in sight.
+// The issue asks 0.85-1.00 g. On the thesis's curve one μ served both
+// ways, and the 1.4 its ABS stop of 34 m from 26.8 m/s needs held 1.07 g;
+// on the Magic Formula tyre the lateral peak is a knob of its own (μ_y 1.17,
+// μ_x 1.4): 0.905 g, the stop kept (DynamicsV2, traction validate).
 TEST(ProvingGround, BoxsterSteadyStateLimitAt60KmhIsMeasured) {
     Drive d(uniform("asphalt"), boxsterWithout(true, true), 120.0);
     d.launchAt(60.0);
@@ -157,7 +156,7 @@ TEST(ProvingGround, BoxsterSteadyStateLimitAt60KmhIsMeasured) {
     }
     std::printf("Boxster S steady-state limit at 60 km/h: %.3f g\n", best);
     EXPECT_GE(best, 0.85);
-    EXPECT_LE(best, 1.10);  // the issue's band ends at 1.00: not met
+    EXPECT_LE(best, 1.00);
 }
 
 // The issue asks at most 12.5 m. The Boxster's lock is its own (30.6°, from
