@@ -289,11 +289,42 @@ public:
     World(const World&) = delete;
     World& operator=(const World&) = delete;
 
+    /// How addVehicle puts down a car that does not fit where it is asked
+    /// to go: its body overlapping or touching a wall, an obstacle, a prop or
+    /// another car it collides with (Box2D pushes such a car out over the
+    /// first steps, and out through a wall if that is nearest: 57 of 256 cars
+    /// on one spawn ended outside the city, issue 37).
+    enum class Placement : std::uint8_t {
+        Exact,    ///< refused: std::invalid_argument naming what is in the way
+        Nearest,  ///< moved to nearestFreePose (refused when there is none)
+        Overlap,  ///< put down as asked (a car made a ghost next by setCollisionFilter; a World never stepped)
+    };
+    /// How far Placement::Nearest looks for a free place, m.
+    static constexpr double kPlacementSearch_m = 50.0;
     /// Adds a vehicle at rest. The definition is kept (shared, const) and
     /// checked by validateVehicle (throws LoadError naming the field); a pose
     /// outside ±limits::kWorldExtent or a heading that is not finite or beyond
-    /// ±1e4 rad throws std::invalid_argument.
-    VehicleId addVehicle(std::shared_ptr<const VehicleDef> def, Pose spawn);
+    /// ±1e4 rad throws std::invalid_argument, and so does a pose where the car
+    /// does not fit (overlapsAt), unless `placement` says otherwise. The
+    /// command log (and a replay recorded from it) has the pose it was put at.
+    VehicleId addVehicle(std::shared_ptr<const VehicleDef> def, Pose spawn, Placement placement = Placement::Exact);
+    /// What a car of `def` put at `pose` now would sink into (its chassis
+    /// box, the default collision filter): the walls, obstacles, props and
+    /// cars in the way, in BodyKind then id order; empty where it fits. A
+    /// shape it only touches is not in the way: Box2D's shapes have a 1 cm
+    /// skin, and one sunk up to 1 cm into another's (a car resting against a
+    /// wall sinks 5 mm) is not pushed out. Cars held (non-finite) and ghosts
+    /// that touch no car are not in the way either.
+    std::vector<BodyRef> overlapsAt(const VehicleDef& def, Pose pose) const;
+    /// The nearest pose to `pose`, its heading kept, where a car of `def`
+    /// fits: centres tried on rings out to `max_distance_m` (at most 200 m),
+    /// nearest first, 0.25 m apart and then a tenth of their radius apart
+    /// (as far apart along a ring), on a ring from straight behind the car
+    /// round both ways; a centre the straight line to which from
+    /// `pose` crosses a wall or static obstacle is never taken (a car is not
+    /// moved through a wall). nullopt when there is none.
+    std::optional<Pose> nearestFreePose(const VehicleDef& def, Pose pose,
+                                        double max_distance_m = kPlacementSearch_m) const;
     /// The pose of the level's spawn `index` (throws std::out_of_range).
     Pose spawnPose(int index) const;
     /// The level this world was built from, or nullptr.

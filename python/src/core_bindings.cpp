@@ -283,8 +283,13 @@ void bindCore(py::module_& m) {
              "A world built from a level (its ground, walls, obstacles, props, checkpoints); tick_hz in Hz (30..2000).")
         .def_property_readonly("level", [](const PyWorld& w) { ThreadGuard::Hold hold(*w.guard, "World"); return w.level; })
         .def("add_vehicle",
-             [](PyWorld& w, const py::object& vehicle, int spawn, const py::object& pose) { ThreadGuard::Hold hold(*w.guard, "World");
+             [](PyWorld& w, const py::object& vehicle, int spawn, const py::object& pose, const std::string& place) { ThreadGuard::Hold hold(*w.guard, "World");
                  const Vehicle v = vehicleOf(vehicle);
+                 World::Placement placement = World::Placement::Exact;
+                 if (place == "nearest") placement = World::Placement::Nearest;
+                 else if (place == "overlap") placement = World::Placement::Overlap;
+                 else if (place != "exact")
+                     throw py::value_error("place: \"exact\", \"nearest\" or \"overlap\", got " + py::repr(py::str(place)).cast<std::string>());
                  Pose p;
                  if (pose.is_none()) {
                      p = w.world->spawnPose(spawn);
@@ -293,11 +298,25 @@ void bindCore(py::module_& m) {
                      if (t.size() != 3) throw py::value_error("pose: (x m, y m, heading rad)");
                      p = Pose{{t[0], t[1]}, t[2]};
                  }
-                 return w.world->addVehicle(v.def, p);
+                 return w.world->addVehicle(v.def, p, placement);
              },
-             py::arg("vehicle"), py::arg("spawn") = 0, py::arg("pose") = py::none(),
+             py::arg("vehicle"), py::arg("spawn") = 0, py::arg("pose") = py::none(), py::arg("place") = "exact",
              "Adds a vehicle (a Vehicle, or a name or path) at rest at the level's spawn `spawn`, or at pose "
-             "(x m, y m, heading rad); returns its id.")
+             "(x m, y m, heading rad); returns its id. Where the car does not fit (it overlaps a wall, an obstacle, "
+             "a prop or another car), place=\"exact\" raises ValueError naming what is in the way, \"nearest\" "
+             "moves it to the nearest free place this side of the walls (ValueError when there is none within 50 m), "
+             "\"overlap\" puts it down anyway.")
+        .def("overlaps_at",
+             [](const PyWorld& w, const py::object& vehicle, const std::vector<double>& pose) { ThreadGuard::Hold hold(*w.guard, "World");
+                 if (pose.size() != 3) throw py::value_error("pose: (x m, y m, heading rad)");
+                 const Vehicle v = vehicleOf(vehicle);
+                 py::list out;
+                 for (const BodyRef& b : w.world->overlapsAt(*v.def, Pose{{pose[0], pose[1]}, pose[2]})) out.append(bodyRef(b));
+                 return out;
+             },
+             py::arg("vehicle"), py::arg("pose"),
+             "What a car of `vehicle` at pose (x m, y m, heading rad) would overlap or touch now, as (kind, id) "
+             "pairs: empty where it fits.")
         .def("remove_vehicle", [](PyWorld& w, VehicleId id) { ThreadGuard::Hold hold(*w.guard, "World"); return w.world->removeVehicle(id); }, py::arg("id"))
         .def("vehicles", [](const PyWorld& w) { ThreadGuard::Hold hold(*w.guard, "World"); return w.world->vehicles(); }, "Ids, in the order added.")
         .def("spawn_pose",

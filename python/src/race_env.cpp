@@ -327,13 +327,26 @@ void RaceEnvCore::reset(const ResetRequest& request, void* obs) {
         const double side = symmetric(rng_) * config_.start_jitter_m;
         start.position = start.position + fwd * along + left * side;
         start.heading_rad += symmetric(rng_) * config_.start_jitter_rad;
+        // A jitter of up to 50 m can cross a wall (the city's outer wall is
+        // 8 m from spawn 0): the start stays this side of it, its half
+        // diagonal short of the first wall the way there meets.
+        const Vec2 spawn = world_->spawnPose(0).position, way = start.position - spawn;
+        const QueryFilter statics{kMaskAll, kCategoryStatic, 0};
+        if (const std::optional<RayHit> hit = world_->rayCast(spawn, start.position, statics)) {
+            const double room = hit->fraction * way.length() - 0.5 * std::hypot(vehicle_->body.length_m, vehicle_->body.width_m);
+            start.position = spawn + way * (std::max(0.0, room) / way.length());
+        }
     }
-    agent_ = world_->addVehicle(vehicle_, start);
+    // A start the jitter put into a wall, and a rival's spawn the agent's
+    // jittered car stands on, move to the nearest place the car fits (this
+    // side of the walls: World::Placement::Nearest); a car that fits nowhere
+    // within 50 m raises ValueError naming what is in the way.
+    agent_ = world_->addVehicle(vehicle_, start, World::Placement::Nearest);
     rivals_.clear();
     drivers_.clear();
     if (config_.opponents > 0 && !course_) course_ = random_ ? computeCourse(*level_, *config_.vehicle) : courseFor(level_, config_.vehicle);
     for (int i = 0; i < config_.opponents; ++i) {
-        rivals_.push_back(world_->addVehicle(config_.vehicle, world_->spawnPose(i + 1)));
+        rivals_.push_back(world_->addVehicle(config_.vehicle, world_->spawnPose(i + 1), World::Placement::Nearest));
         RaceDriverConfig dc;
         dc.seed = nextRandom(rng_);
         dc.skill = config_.opponent_skill_lo + (config_.opponent_skill_hi - config_.opponent_skill_lo) * unit(rng_);

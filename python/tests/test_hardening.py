@@ -224,3 +224,50 @@ def test_indices_seeds_and_closed_envs():
     vec.close()
     with pytest.raises(RuntimeError, match="after close"):
         vec.reset(seed=0)
+
+
+# Issue 37, point 2: a car put where it does not fit is refused by name, or
+# moved to the nearest free place this side of the walls; never pushed out
+# through a wall.
+def test_add_vehicle_refuses_a_car_on_another_and_nearest_moves_it():
+    w = traction.World(traction.load_level("city"))
+    buggy = traction.load_vehicle("buggy")
+    first = w.add_vehicle(buggy, spawn=0)
+    with pytest.raises(ValueError) as e:
+        w.add_vehicle(buggy, spawn=0)
+    assert str(e.value) == ('World::addVehicle: a "buggy" (4.8 x 2.1 m) does not fit at (70, 8): '
+                            'it overlaps vehicle id %d' % first)
+    assert w.overlaps_at(buggy, w.spawn_pose(0)) == [("vehicle", first)]
+    with pytest.raises(ValueError, match="place: "):
+        w.add_vehicle(buggy, spawn=0, place="somewhere")
+    cars = [w.add_vehicle(buggy, spawn=0, place="nearest") for _ in range(30)]
+    assert len(set(cars)) == 30
+    w.step(60)
+    for car in [first] + cars:  # the city's outer wall is the box (0, 0)-(328, 228)
+        x, y = w.state(car).position
+        assert 0 < x < 328 and 0 < y < 228, (car, x, y)
+
+
+def test_a_car_larger_than_the_street_is_refused_by_world_and_env():
+    huge = os.path.join(os.path.dirname(__file__), "..", "..", "tests", "hardening", "repros_v3", "spawns",
+                        "mass_1_huge.vehicle.json")
+    w = traction.World(traction.load_level("city"))
+    for place in ("exact", "nearest"):
+        with pytest.raises(ValueError, match=r'a "buggy" \(100 x 100 m\) does not fit at \(70, 8\): it overlaps wall id 0'):
+            w.add_vehicle(huge, spawn=0, place=place)
+    assert w.vehicles() == []
+    with pytest.raises(ValueError, match="does not fit at"):
+        traction.RaceEnv(level="city", vehicle=huge).reset(seed=1)
+    with pytest.raises(ValueError, match="does not fit at"):
+        traction.VectorRaceEnv(2, level="city", vehicle=huge).reset(seed=1)
+
+
+def test_env_resets_start_every_car_where_it_fits_this_side_of_the_walls():
+    # A 50 m jitter from spawn 0 (8 m from the outer wall) and three rivals
+    # on the spawns the agent may stand on.
+    env = traction.RaceEnv(level="city", opponents=3, start_jitter_m=50.0)
+    for seed in range(40):
+        env.reset(seed=seed)
+        x, y = env.state().position
+        assert 0 < x < 328 and 0 < y < 228, (seed, x, y)
+    env.close()

@@ -111,10 +111,10 @@ struct RaceGame::Impl {
         seats.assign(static_cast<std::size_t>(match.seats()), SeatState{});
     }
 
-    void addCar(int seat, SeatKind kind, const Pose& pose) {
+    void addCar(int seat, SeatKind kind, const Pose& pose, World::Placement placement) {
         SeatState& s = seats[static_cast<std::size_t>(seat)];
         if (s.car != 0) throw std::logic_error("netplay: seat " + std::to_string(seat + 1) + " already has a car");
-        s.car = world->addVehicle(match.vehicle, pose);
+        s.car = world->addVehicle(match.vehicle, pose, placement);
         s.kind = kind;
         if (kind == SeatKind::Bot) makeDriver(seat);
         bots.setRivals(world->vehicles());
@@ -128,8 +128,16 @@ struct RaceGame::Impl {
         const int seat = e.seat;
         if (seat >= static_cast<int>(seats.size())) return;  // checked before it got here
         switch (e.type) {
-            case SeatEvent::Type::AddPlayer: addCar(seat, SeatKind::Player, Pose{{e.x, e.y}, e.heading}); break;
-            case SeatEvent::Type::AddBot: addCar(seat, SeatKind::Bot, Pose{{e.x, e.y}, e.heading}); break;
+            // A joiner's place was clear when the host chose it (placeFor),
+            // a few frames before the car comes in: a car that has driven
+            // onto it since moves the joiner to the nearest free place, the
+            // same on every peer (the same World at the same frame).
+            case SeatEvent::Type::AddPlayer:
+                addCar(seat, SeatKind::Player, Pose{{e.x, e.y}, e.heading}, World::Placement::Nearest);
+                break;
+            case SeatEvent::Type::AddBot:
+                addCar(seat, SeatKind::Bot, Pose{{e.x, e.y}, e.heading}, World::Placement::Nearest);
+                break;
             case SeatEvent::Type::ToBot: {
                 SeatState& s = seats[static_cast<std::size_t>(seat)];
                 if (s.car == 0 || s.kind == SeatKind::Bot) return;
@@ -148,7 +156,9 @@ RaceGame::RaceGame(MatchDef match, const std::vector<bool>& starting, std::size_
     for (int s = 0; s < m.match.seats(); ++s) {
         const bool bot = s >= m.match.players;
         const bool here = bot || (static_cast<std::size_t>(s) < starting.size() && starting[static_cast<std::size_t>(s)]);
-        if (here) m.addCar(s, bot ? SeatKind::Bot : SeatKind::Player, m.grid[static_cast<std::size_t>(s)]);
+        // A grid spot the match's car does not fit is refused by name (World::addVehicle).
+        if (here)
+            m.addCar(s, bot ? SeatKind::Bot : SeatKind::Player, m.grid[static_cast<std::size_t>(s)], World::Placement::Exact);
     }
 }
 
@@ -274,13 +284,14 @@ Pose RaceGame::placeFor(int seat) const {
             const Vec2 d = m.world->state(id).position - p.position;
             if (std::hypot(d.x, d.y) < kClearRadius) return false;
         }
-        return true;
+        return m.world->overlapsAt(*m.match.vehicle, p).empty();
     };
     const Pose own = m.grid[static_cast<std::size_t>(seat)];
     if (clear(own)) return own;
     for (const Pose& p : m.grid)
         if (clear(p)) return p;
-    return m.grid.back();
+    // Every spot taken: the nearest place the car fits (this side of the walls).
+    return m.world->nearestFreePose(*m.match.vehicle, own).value_or(own);
 }
 
 bool RaceGame::allFinished() const {

@@ -351,13 +351,26 @@ Race::Race(const std::string& level_ref, std::shared_ptr<const LevelDef> level, 
         car.spawn = on_spawn ? i : 0;
         Pose pose = poses[static_cast<std::size_t>(i)];
         if (!on_spawn) {
+            // A grid place beyond the spawns is the racing line's, with the
+            // room it has to the walls at one station: on a bend or a narrow
+            // street a car there can touch a wall, and Box2D would push it
+            // out, through the wall if that is nearest. The nearest place it
+            // fits instead (World::nearestFreePose, this side of the walls).
+            if (const std::optional<Pose> free = world.nearestFreePose(*car.def, pose)) pose = *free;
             // Through the replay's own form (degrees), so a playback starts bit for bit here.
             car.start = ReplayStart{pose.position, physics::radToDeg(pose.heading_rad), std::nullopt};
             pose = startPose(*car.start);
         } else {
             pose = world.spawnPose(i);
         }
-        r.ids.push_back(world.addVehicle(car.def, pose));
+        try {
+            r.ids.push_back(world.addVehicle(car.def, pose));
+        } catch (const std::invalid_argument& e) {
+            // A spawn of the level the car is too large for, or no free place near a grid spot.
+            throw std::invalid_argument("race: car " + std::to_string(i + 1) + " (" + car.vehicle + ") at " +
+                                        (on_spawn ? "spawn " + std::to_string(i) : "grid place " + std::to_string(i + 1)) +
+                                        ": " + e.what());
+        }
         r.replay_cars.push_back(std::move(car));
     }
     world.setRecording(true);

@@ -219,7 +219,12 @@ std::string replayEventJson(const ReplayEvent& e) {
     return j.dump();
 }
 
-void applyReplayEvent(World& world, const ReplayDef& r, std::vector<VehicleId>& ids, const ReplayEvent& e) {
+Pose replayCarPose(const World& world, const ReplayCar& car) {
+    return car.start ? startPose(*car.start) : world.spawnPose(car.spawn);
+}
+
+void applyReplayEvent(World& world, const ReplayDef& r, std::vector<VehicleId>& ids, const ReplayEvent& e,
+                      World::Placement joins) {
     const WorldCommand& c = e.command;
     const auto car = static_cast<std::size_t>(e.car);
     auto id = [&] {
@@ -232,7 +237,7 @@ void applyReplayEvent(World& world, const ReplayDef& r, std::vector<VehicleId>& 
         case Kind::AddVehicle: {
             if (ids[car] != 0) throw std::invalid_argument("car " + std::to_string(e.car) + " is in the race already");
             const ReplayCar& rc = r.cars[car];
-            ids[car] = world.addVehicle(rc.def, rc.start ? startPose(*rc.start) : world.spawnPose(rc.spawn));
+            ids[car] = world.addVehicle(rc.def, replayCarPose(world, rc), joins);
             break;
         }
         case Kind::RemoveVehicle:

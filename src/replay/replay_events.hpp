@@ -24,8 +24,13 @@ std::string replayEventJson(const ReplayEvent& e);
 
 /// Applies the event to `world`: `ids[i]` is the World's id of replay car i
 /// (an AddVehicle sets it). Throws what the World throws for a value it
-/// refuses (std::invalid_argument, LoadError for a definition).
-void applyReplayEvent(World& world, const ReplayDef& r, std::vector<VehicleId>& ids, const ReplayEvent& e);
+/// refuses (std::invalid_argument, LoadError for a definition; a car that
+/// joins where it does not fit, unless `joins` says Overlap).
+void applyReplayEvent(World& world, const ReplayDef& r, std::vector<VehicleId>& ids, const ReplayEvent& e,
+                      World::Placement joins = World::Placement::Exact);
+
+/// Where replay car i starts (its start pose, else its spawn's).
+Pose replayCarPose(const World& world, const ReplayCar& car);
 
 /// Which replay cars an AddVehicle event brings in (they do not start the run).
 std::vector<bool> joiningCars(const ReplayDef& r);

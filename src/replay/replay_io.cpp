@@ -1,5 +1,6 @@
 #include "traction/replay.hpp"
 
+#include <algorithm>
 #include <cinttypes>
 #include <cmath>
 #include <cstdio>
@@ -179,11 +180,11 @@ std::uint64_t parseHash(JsonObject& o, const std::string& key) {
 
 // A car put where it does not fit is refused by name (the World pushes it out
 // of what it overlaps in the first steps, and out through a wall): what it
-// overlaps as the level and the replay number it, cars from 1.
-void checkCarFits(const World& world, const ReplayDef& r, const std::vector<VehicleId>& ids, std::size_t i,
-                  const std::string& file_label) {
-    const std::vector<BodyRef> in_the_way = world.overlapsOf(ids[i]);
-    if (in_the_way.empty()) return;
+// overlaps as the level and the replay number it, cars from 1. Empty when
+// nothing is in the way.
+std::string carFitError(const ReplayDef& r, const std::vector<VehicleId>& ids, std::size_t i,
+                        const std::vector<BodyRef>& in_the_way) {
+    if (in_the_way.empty()) return {};
     const BodyRef& b = in_the_way.front();
     const LevelDef& level = *r.level_def;
     std::string what;
@@ -192,8 +193,14 @@ void checkCarFits(const World& world, const ReplayDef& r, const std::vector<Vehi
             for (std::size_t k = 0; k < ids.size(); ++k)
                 if (ids[k] == b.id) what = "car " + std::to_string(k + 1) + " (/cars/" + std::to_string(k) + ")";
             break;
-        case BodyKind::Wall: what = "the level's wall /walls/" + std::to_string(b.id); break;
-        case BodyKind::Obstacle: what = "the level's obstacle /obstacles/" + std::to_string(b.id); break;
+        case BodyKind::Wall:
+            what = b.id < level.walls.size() ? "the level's wall /walls/" + std::to_string(b.id)
+                                             : "wall " + std::to_string(b.id - level.walls.size() + 1) + " added by an event";
+            break;
+        case BodyKind::Obstacle:
+            what = b.id < level.obstacles.size() ? "the level's obstacle /obstacles/" + std::to_string(b.id)
+                                                 : "obstacle " + std::to_string(b.id - level.obstacles.size() + 1) + " added by an event";
+            break;
         case BodyKind::Prop: {
             std::uint32_t prop = 0;
             for (std::size_t k = 0; k < level.obstacles.size(); ++k)
@@ -205,12 +212,10 @@ void checkCarFits(const World& world, const ReplayDef& r, const std::vector<Vehi
     const std::string where = car.start ? "its start (" + jsonio::formatNumber(car.start->position.x) + ", " +
                                               jsonio::formatNumber(car.start->position.y) + ")"
                                         : "spawn " + std::to_string(car.spawn);
-    throw LoadError(file_label, "/cars/" + std::to_string(i) + (car.start ? "/start" : "/spawn"),
-                    "car " + std::to_string(i + 1) + " (" + car.def->name + ", " +
-                        jsonio::formatNumber(car.def->body.length_m) + " x " + jsonio::formatNumber(car.def->body.width_m) +
-                        " m) does not fit at " + where + ": it overlaps " + what +
-                        (in_the_way.size() > 1 ? " and " + std::to_string(in_the_way.size() - 1) + " more" : "") +
-                        "; each car must start clear of the walls, the obstacles and the other cars");
+    return "car " + std::to_string(i + 1) + " (" + car.def->name + ", " + jsonio::formatNumber(car.def->body.length_m) +
+           " x " + jsonio::formatNumber(car.def->body.width_m) + " m) does not fit at " + where + ": it overlaps " + what +
+           (in_the_way.size() > 1 ? " and " + std::to_string(in_the_way.size() - 1) + " more" : "") +
+           "; each car must start clear of the walls, the obstacles and the other cars";
 }
 
 }  // namespace
@@ -329,13 +334,30 @@ ReplayDef readReplay(const std::string& text, const std::string& file_label, con
         std::vector<VehicleId> ids(r.cars.size(), 0);
         for (std::size_t i = 0; i < r.cars.size(); ++i)
             if (!joins[i]) {
-                ids[i] = scratch.addVehicle(r.cars[i].def, r.cars[i].start ? startPose(*r.cars[i].start)
-                                                                           : scratch.spawnPose(r.cars[i].spawn));
-                checkCarFits(scratch, r, ids, i, file_label);
+                const Pose pose = detail::replayCarPose(scratch, r.cars[i]);
+                const std::string misfit = carFitError(r, ids, i, scratch.overlapsAt(*r.cars[i].def, pose));
+                if (!misfit.empty())
+                    throw LoadError(file_label, "/cars/" + std::to_string(i) + (r.cars[i].start ? "/start" : "/spawn"),
+                                    misfit);
+                ids[i] = scratch.addVehicle(r.cars[i].def, pose);
             }
         for (std::size_t i = 0; i < r.events.size(); ++i) {
             try {
-                detail::applyReplayEvent(scratch, r, ids, r.events[i]);
+                // A car that joins: clear of the statics and props where it
+                // comes in (the other cars have moved on in the run, not in
+                // this World: the run refuses one that meets a car there).
+                const ReplayEvent& e = r.events[i];
+                if (e.command.kind == WorldCommand::Kind::AddVehicle && e.car >= 0 &&
+                    static_cast<std::size_t>(e.car) < r.cars.size()) {
+                    const ReplayCar& car = r.cars[static_cast<std::size_t>(e.car)];
+                    std::vector<BodyRef> in_the_way = scratch.overlapsAt(*car.def, detail::replayCarPose(scratch, car));
+                    in_the_way.erase(std::remove_if(in_the_way.begin(), in_the_way.end(),
+                                                    [](const BodyRef& b) { return b.kind == BodyKind::Vehicle; }),
+                                     in_the_way.end());
+                    const std::string misfit = carFitError(r, ids, static_cast<std::size_t>(e.car), in_the_way);
+                    if (!misfit.empty()) throw std::invalid_argument(misfit);
+                }
+                detail::applyReplayEvent(scratch, r, ids, e, World::Placement::Overlap);
             } catch (const std::exception& e) {
                 throw LoadError(file_label, "/events/" + std::to_string(i), e.what());
             }

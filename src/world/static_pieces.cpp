@@ -1,5 +1,7 @@
 #include "static_pieces.hpp"
 
+#include <box2d/b2_distance.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -175,6 +177,47 @@ std::optional<StaticHit> StaticPieces::rayCast(b2Vec2 from, b2Vec2 to, const b2F
     input.maxFraction = 1.0f;
     tree_->RayCast(&nearest, input);
     return nearest.hit;
+}
+
+bool sinksInto(const b2Shape& a, const b2Transform& xa, const b2Shape& b, int32 child, const b2Transform& xb) {
+    b2DistanceInput in;
+    in.proxyA.Set(&a, 0);
+    in.proxyB.Set(&b, child);
+    in.transformA = xa;
+    in.transformB = xb;
+    in.useRadii = false;  // between the cores: the skins sink in by their radii less this
+    b2SimplexCache cache;
+    cache.count = 0;
+    b2DistanceOutput out;
+    b2Distance(&out, &cache, &in);
+    return out.distance < a.m_radius + b.m_radius - kFitTolerance;
+}
+
+std::vector<std::uintptr_t> StaticPieces::overlapping(const b2Shape& shape, const b2Transform& xf,
+                                                      const b2Filter& query, bool touching) const {
+    struct Collect {
+        const b2DynamicTree* tree;
+        std::vector<std::int32_t> found;
+        bool QueryCallback(int32 proxy) {
+            found.push_back(static_cast<std::int32_t>(indexOf(tree->GetUserData(proxy))));
+            return true;
+        }
+    } collect{tree_.get(), {}};
+    b2AABB box;
+    shape.ComputeAABB(&box, xf, 0);
+    tree_->Query(&collect, box);
+    std::sort(collect.found.begin(), collect.found.end());
+    b2Transform identity;
+    identity.SetIdentity();
+    std::vector<std::uintptr_t> out;
+    for (std::int32_t i : collect.found) {
+        const StaticPiece& p = pieces_[static_cast<std::size_t>(i)];
+        const b2FixtureDef& f = fixtures_[p.fixture];
+        if ((f.filter.categoryBits & query.maskBits) == 0 || (f.filter.maskBits & query.categoryBits) == 0) continue;
+        if (touching ? b2TestOverlap(&shape, 0, &shapeOf(p), 0, xf, identity) : sinksInto(shape, xf, shapeOf(p), 0, identity))
+            out.push_back(f.userData.pointer);
+    }
+    return out;
 }
 
 }  // namespace traction::detail

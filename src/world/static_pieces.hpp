@@ -24,6 +24,17 @@ struct StaticPiece {
     std::size_t fixture = 0;               ///< which fixture of the static body it was part of
 };
 
+/// How deep two shapes may sink into each other's skins (their polygon radii,
+/// 1 cm each) and still count as apart, m: two linear slops. Box2D leaves
+/// shapes that sink in by one slop as they are (a car resting against a wall
+/// rests there) and pushes deeper ones apart, gently up to a skin's depth.
+constexpr float kFitTolerance = 2.0f * b2_linearSlop;
+
+/// Whether shape `a` at `xa` and child `child` of `b` at `xb` sink into each
+/// other deeper than kFitTolerance: shapes Box2D would push apart, not two
+/// that touch (a car parked against a wall).
+bool sinksInto(const b2Shape& a, const b2Transform& xa, const b2Shape& b, int32 child, const b2Transform& xb);
+
 /// A ray's nearest hit on the static pieces.
 struct StaticHit {
     b2Vec2 point, normal;
@@ -57,6 +68,13 @@ public:
     /// fixture's category is in the query's mask and whose mask holds its
     /// category.
     std::optional<StaticHit> rayCast(b2Vec2 from, b2Vec2 to, const b2Filter& query = b2Filter()) const;
+
+    /// The tags of the pieces `shape` at `xf` overlaps or touches (Box2D's
+    /// b2TestOverlap, the shapes' skins included; without `touching`, those
+    /// whose skins it sinks into deeper than b2_linearSlop) whose filter and
+    /// `query` collide, each piece once, in piece order.
+    std::vector<std::uintptr_t> overlapping(const b2Shape& shape, const b2Transform& xf, const b2Filter& query,
+                                            bool touching) const;
 
 private:
     const b2Shape& shapeOf(const StaticPiece& p) const;

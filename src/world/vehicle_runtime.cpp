@@ -114,8 +114,7 @@ VehicleModel::VehicleModel(const VehicleDef& d) {
     // What Box2D's five bodies add up to about the car's centre of mass: the
     // sub-steps' rigid car (vehicle_dynamics.hpp) must turn as they do.
     rigid_yaw_inertia = chassis_inertia + tyre_inertia_sum;
-    // Equal overhangs front and rear.
-    box_center = {0.5 * (b.cg_to_front_axle_m - b.cg_to_rear_axle_m), 0.0};
+    box_center = chassisBoxCenter(d);
 
     setup.mass_kg = mass_kg;
     setup.yaw_inertia_kgm2 = rigid_yaw_inertia;

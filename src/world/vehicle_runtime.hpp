@@ -16,6 +16,12 @@
 
 namespace traction::detail {
 
+/// The centre of a car's chassis collision box in the vehicle frame, m
+/// (equal overhangs front and rear).
+inline Vec2 chassisBoxCenter(const VehicleDef& def) {
+    return {0.5 * (def.body.cg_to_front_axle_m - def.body.cg_to_rear_axle_m), 0.0};
+}
+
 /// Constants derived once from a VehicleDef (SI units, radians).
 struct VehicleModel {
     explicit VehicleModel(const VehicleDef& def);

@@ -458,11 +458,37 @@ void checkPose(const std::string& call, Pose p) {
 }
 }  // namespace
 
-VehicleId World::addVehicle(std::shared_ptr<const VehicleDef> def, Pose spawn) {
+namespace {
+// "wall id 3 and 2 more": what is in a car's way, by the ids BodyRef has.
+std::string describeBodies(const std::vector<BodyRef>& bodies) {
+    const BodyRef& b = bodies.front();
+    static const char* const kinds[] = {"vehicle", "wall", "obstacle", "prop"};
+    return std::string(kinds[static_cast<int>(b.kind)]) + " id " + std::to_string(b.id) +
+           (bodies.size() > 1 ? " and " + std::to_string(bodies.size() - 1) + " more" : "");
+}
+}  // namespace
+
+VehicleId World::addVehicle(std::shared_ptr<const VehicleDef> def, Pose spawn, Placement placement) {
     impl_->notInHook("World::addVehicle");
     if (!def) throw std::invalid_argument("World::addVehicle: definition must not be null");
     validateVehicle(*def, "vehicle " + jsonio::quote(def->name));
     checkPose("World::addVehicle", spawn);
+    if (placement != Placement::Overlap) {
+        const std::vector<BodyRef> in_the_way = overlapsAt(*def, spawn);
+        if (!in_the_way.empty()) {
+            const std::optional<Pose> free = placement == Placement::Nearest ? nearestFreePose(*def, spawn) : std::nullopt;
+            if (!free)
+                throw std::invalid_argument(
+                    "World::addVehicle: a " + jsonio::quote(def->name) + " (" + jsonio::formatNumber(def->body.length_m) +
+                    " x " + jsonio::formatNumber(def->body.width_m) + " m) does not fit at (" +
+                    jsonio::formatNumber(spawn.position.x) + ", " + jsonio::formatNumber(spawn.position.y) +
+                    "): it overlaps " + describeBodies(in_the_way) +
+                    (placement == Placement::Nearest ? ", and there is no free place within " +
+                                                           jsonio::formatNumber(kPlacementSearch_m) + " m this side of the walls"
+                                                     : ""));
+            spawn = *free;
+        }
+    }
     // Ids only grow (a removed car's is never given again): the last one
     // would wrap to 0, "no car", and then to ids in use.
     if (impl_->next_id == std::numeric_limits<VehicleId>::max())
@@ -1037,40 +1063,129 @@ std::vector<BodyRef> World::bodiesNear(Vec2 center, double radius_m, const Query
     return impl_->bodiesWhere(filter, [&](Vec2 p) { return (p - center).length() <= radius_m; });
 }
 
-std::vector<BodyRef> World::overlapsOf(VehicleId id) const {
-    const VehicleRuntime& v = impl_->find(id);
+namespace {
+// What `shape` at `xf`, colliding as `filter` does, overlaps or touches now
+// (Box2D's b2TestOverlap: the shapes' skins included), `self`'s own fixtures
+// left out: the Box2D world's bodies, and in neutral mode the static pieces
+// (its static body holds only those near a moving body between steps).
+}  // namespace
+
+std::vector<BodyRef> World::Impl::overlapsWith(const b2Shape& shape, const b2Transform& xf, const b2Filter& filter,
+                                               const b2Body* self, bool touching) const {
+    const Impl& w = *this;
     struct Overlaps : b2QueryCallback {
+        const b2Shape* shape = nullptr;
+        b2Transform xf;
+        b2Filter filter;
         const b2Body* self = nullptr;
+        const b2Body* skip = nullptr;  // the static body in neutral mode: its pieces are asked below
+        bool touching = true;          // touching counts (else only a penetration beyond the slop)
         std::vector<BodyRef> out;
         bool ReportFixture(b2Fixture* other) override {
-            if (other->GetBody() == self || other->IsSensor()) return true;
-            for (const b2Fixture* f = self->GetFixtureList(); f; f = f->GetNext()) {
-                const b2Filter& a = f->GetFilterData();
-                const b2Filter& b = other->GetFilterData();
-                if ((a.categoryBits & b.maskBits) == 0 || (b.categoryBits & a.maskBits) == 0) continue;
-                for (int32 k = 0; k < other->GetShape()->GetChildCount(); ++k)
-                    if (b2TestOverlap(f->GetShape(), 0, other->GetShape(), k, self->GetTransform(),
-                                      other->GetBody()->GetTransform()))
-                        if (const auto ref = detail::untag(other->GetUserData().pointer)) {
-                            out.push_back(*ref);
-                            return true;
-                        }
-            }
+            if (other->GetBody() == self || other->GetBody() == skip || other->IsSensor()) return true;
+            const b2Filter& b = other->GetFilterData();
+            if ((filter.categoryBits & b.maskBits) == 0 || (b.categoryBits & filter.maskBits) == 0) return true;
+            for (int32 k = 0; k < other->GetShape()->GetChildCount(); ++k)
+                if (touching ? b2TestOverlap(shape, 0, other->GetShape(), k, xf, other->GetBody()->GetTransform())
+                             : detail::sinksInto(*shape, xf, *other->GetShape(), k, other->GetBody()->GetTransform())) {
+                    if (const auto ref = detail::untag(other->GetUserData().pointer)) out.push_back(*ref);
+                    return true;
+                }
             return true;
         }
     } overlaps;
-    overlaps.self = v.chassis;
+    overlaps.shape = &shape;
+    overlaps.xf = xf;
+    overlaps.filter = filter;
+    overlaps.self = self;
+    overlaps.touching = touching;
+    if (w.config.neutral_saves) overlaps.skip = w.statics;
     b2AABB box;
-    box.lowerBound = b2Vec2(FLT_MAX, FLT_MAX);
-    box.upperBound = b2Vec2(-FLT_MAX, -FLT_MAX);
-    for (const b2Fixture* f = v.chassis->GetFixtureList(); f; f = f->GetNext()) box.Combine(f->GetAABB(0));
-    impl_->box2d->QueryAABB(&overlaps, box);
+    shape.ComputeAABB(&box, xf, 0);
+    w.box2d->QueryAABB(&overlaps, box);
     std::vector<BodyRef>& out = overlaps.out;
+    if (w.config.neutral_saves)
+        for (std::uintptr_t tag : w.pieces.overlapping(shape, xf, filter, touching))
+            if (const auto ref = detail::untag(tag)) out.push_back(*ref);
     std::sort(out.begin(), out.end(), [](const BodyRef& a, const BodyRef& b) {
         return a.kind != b.kind ? a.kind < b.kind : a.id < b.id;
     });
     out.erase(std::unique(out.begin(), out.end()), out.end());
     return out;
+}
+
+namespace {
+// A car's chassis box as VehicleRuntime makes it, in the car's frame.
+b2PolygonShape chassisBox(const VehicleDef& def) {
+    b2PolygonShape box;
+    box.SetAsBox(static_cast<float>(0.5 * def.body.length_m), static_cast<float>(0.5 * def.body.width_m),
+                 toB2(detail::chassisBoxCenter(def)), 0.0f);
+    return box;
+}
+
+b2Transform transformOf(Pose pose) { return b2Transform(toB2(pose.position), b2Rot(static_cast<float>(pose.heading_rad))); }
+}  // namespace
+
+std::vector<BodyRef> World::overlapsOf(VehicleId id) const {
+    const VehicleRuntime& v = impl_->find(id);
+    std::vector<BodyRef> out;
+    for (const b2Fixture* f = v.chassis->GetFixtureList(); f; f = f->GetNext())
+        for (const BodyRef& r : impl_->overlapsWith(*f->GetShape(), v.chassis->GetTransform(), f->GetFilterData(), v.chassis, true))
+            out.push_back(r);
+    std::sort(out.begin(), out.end(), [](const BodyRef& a, const BodyRef& b) {
+        return a.kind != b.kind ? a.kind < b.kind : a.id < b.id;
+    });
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    return out;
+}
+
+std::vector<BodyRef> World::overlapsAt(const VehicleDef& def, Pose pose) const {
+    checkPose("World::overlapsAt", pose);
+    const b2PolygonShape box = chassisBox(def);
+    return impl_->overlapsWith(box, transformOf(pose), detail::toB2(CollisionFilter{kCategoryVehicle, kMaskAll}), nullptr,
+                                 false);
+}
+
+std::optional<Pose> World::nearestFreePose(const VehicleDef& def, Pose pose, double max_distance_m) const {
+    checkPose("World::nearestFreePose", pose);
+    if (!(max_distance_m >= 0.0 && max_distance_m <= 200.0))
+        throw std::invalid_argument("World::nearestFreePose: max_distance_m must be in [0, 200], got " +
+                                    jsonio::formatNumber(max_distance_m));
+    const b2PolygonShape box = chassisBox(def);
+    const b2Filter filter = detail::toB2(CollisionFilter{kCategoryVehicle, kMaskAll});
+    b2Transform identity;
+    identity.SetIdentity();
+    const auto fits = [&](Vec2 at) {
+        if (std::abs(at.x) > limits::kWorldExtent || std::abs(at.y) > limits::kWorldExtent) return false;
+        if (!impl_->overlapsWith(box, transformOf({at, pose.heading_rad}), filter, nullptr, false).empty()) return false;
+        if (at == pose.position) return true;
+        // Never through a wall or a static obstacle: the straight way there
+        // touches none (from either side of a wall, whichever way it runs).
+        b2EdgeShape way;
+        way.SetTwoSided(toB2(pose.position), toB2(at));
+        for (const BodyRef& r : impl_->overlapsWith(way, identity, filter, nullptr, true))
+            if (r.kind == BodyKind::Wall || r.kind == BodyKind::Obstacle) return false;
+        return true;
+    };
+    if (fits(pose.position)) return pose;
+    // Rings 0.25 m apart near the car (a car that sinks into a wall moves out
+    // by a few centimetres more than it must), then a tenth of their radius
+    // apart, and as far between centres on a ring: about 2,000 centres out to
+    // 50 m, not 126,000 (256 cars searched out to 50 m at a spawn took 66 s).
+    constexpr double kRing = 0.25, kSpread = 0.1;
+    const double behind = pose.heading_rad + physics::kPi;
+    for (double r = kRing; r <= max_distance_m + 1e-9; r += std::max(kRing, kSpread * r)) {
+        const double spacing = std::max(kRing, kSpread * r);
+        const int steps = static_cast<int>(std::ceil(physics::kPi * r / spacing));  // each way round
+        for (int k = 0; k <= steps; ++k)
+            for (double side : {1.0, -1.0}) {
+                if (side < 0.0 && (k == 0 || k == steps)) continue;  // once straight behind and ahead
+                const double a = behind + side * physics::kPi * k / steps;
+                const Vec2 at = pose.position + Vec2{std::cos(a), std::sin(a)} * r;
+                if (fits(at)) return Pose{at, pose.heading_rad};
+            }
+    }
+    return std::nullopt;
 }
 
 GroundSample World::surfaceAt(Vec2 point) const { return impl_->sampling().sample(point); }

@@ -162,6 +162,17 @@ def main(path):
     status = lib.traction_world_car_state(a, 99, ctypes.byref(s))
     assert status == NOT_FOUND and "no car 99" in lib.traction_last_error().decode()
     assert lib.traction_world_step(None, 1) == INVALID_ARGUMENT
+    # A car where another stands is refused by name, never pushed out through a wall (issue 37).
+    c = world_p()
+    check(lib.traction_world_create(b"city", 60.0, ctypes.byref(c)), "create city")
+    first, second = ctypes.c_int(0), ctypes.c_int(0)
+    check(lib.traction_world_add_car(c, b"buggy", 0, ctypes.byref(first)), "first car on spawn 0")
+    status = lib.traction_world_add_car(c, b"buggy", 0, ctypes.byref(second))
+    message = lib.traction_last_error().decode()
+    print("a car on another: status %d: %s" % (status, message))
+    assert status == INVALID_ARGUMENT and message.endswith(
+        'a "buggy" (4.8 x 2.1 m) does not fit at (70, 8): it overlaps vehicle id %d' % first.value), message
+    lib.traction_world_destroy(c)
     lib.traction_world_destroy(a)
     lib.traction_world_destroy(b)
 

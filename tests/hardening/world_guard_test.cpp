@@ -291,8 +291,8 @@ TEST(WorldGuard, GroundGridOnUnvalidatedBounds) {
 TEST(WorldGuard, ACarKnowsWhatItOverlaps) {
     World w(std::make_shared<PoisonedGround>());
     w.addWall({{3, -5}, {3, 5}}, false);  // across the car's nose (the buggy is 4.2 m long)
-    const VehicleId a = w.addVehicle(buggy(), Pose{{1.5, 0}, 0.0});
-    const VehicleId b = w.addVehicle(buggy(), Pose{{1.5, 1.0}, 0.0});  // half on the first
+    const VehicleId a = w.addVehicle(buggy(), Pose{{1.5, 0}, 0.0}, World::Placement::Overlap);
+    const VehicleId b = w.addVehicle(buggy(), Pose{{1.5, 1.0}, 0.0}, World::Placement::Overlap);  // half on the first
     const VehicleId c = w.addVehicle(buggy(), Pose{{-50, 0}, 0.0});
     const std::vector<BodyRef> of_a = w.overlapsOf(a);
     ASSERT_EQ(of_a.size(), 2u);
@@ -328,4 +328,116 @@ TEST(WorldGuard, APileOfStaticBoxesStillStopsACar) {
         EXPECT_LT(w.state(car).position.x, 1.5) << (pile_first ? "pile first" : "car first");
         EXPECT_GT(w.state(car).position.x, 1.0) << (pile_first ? "pile first" : "car first");
     }
+}
+
+// Issue 37, point 2: a car put where it does not fit (into a wall, a prop or
+// another car) is refused by name, or moved to the nearest free place this
+// side of the walls when asked; Box2D would push it out, through a wall if
+// that were nearest (57 of 256 cars on one spawn ended outside the city).
+namespace {
+double noseOf(const VehicleDef& d) {
+    return 0.5 * (d.body.cg_to_front_axle_m - d.body.cg_to_rear_axle_m) + 0.5 * d.body.length_m;
+}
+}  // namespace
+
+TEST(Spawns, ACarInAWallOrOnAnotherIsRefusedByName) {
+    for (const bool neutral : {false, true}) {
+        WorldConfig c;
+        c.neutral_saves = neutral;
+        World w(std::make_shared<PoisonedGround>(), c);
+        const auto def = buggy();
+        w.addWall({{noseOf(*def) - 0.5, -5}, {noseOf(*def) - 0.5, 5}}, false);  // half a metre into the nose
+        EXPECT_EQ(invalidArgument([&] { w.addVehicle(def, Pose{{0, 0}, 0.0}); }),
+                  "World::addVehicle: a \"buggy\" (4.8 x 2.1 m) does not fit at (0, 0): it overlaps wall id 0");
+        EXPECT_TRUE(w.vehicles().empty());
+        const VehicleId a = w.addVehicle(def, Pose{{-20, 0}, 0.0});
+        EXPECT_EQ(invalidArgument([&] { w.addVehicle(def, Pose{{-19, 1}, 0.5}); }),
+                  "World::addVehicle: a \"buggy\" (4.8 x 2.1 m) does not fit at (-19, 1): it overlaps vehicle id " +
+                      std::to_string(a));
+        EXPECT_EQ(w.overlapsAt(*def, Pose{{-19, 1}, 0.5}), (std::vector<BodyRef>{{BodyKind::Vehicle, a}}));
+        EXPECT_EQ(w.vehicles().size(), 1u);
+        // Overlap puts it down as asked (a ghost made next).
+        EXPECT_NO_THROW(w.addVehicle(def, Pose{{-19, 1}, 0.5}, World::Placement::Overlap));
+    }
+}
+
+TEST(Spawns, ACarTouchingAWallFitsOneSunkIntoItsSkinDoesNot) {
+    // Box2D's shapes have a 1 cm skin each: a nose 1.2 cm short of the wall's
+    // line sinks 8 mm into the wall's skin (a car at rest against a wall
+    // sinks 5 mm), one 5 mm short 15 mm.
+    const auto def = buggy();
+    for (const double gap : {0.012, 0.005}) {
+        World w(std::make_shared<PoisonedGround>());
+        w.addWall({{noseOf(*def) + gap, -5}, {noseOf(*def) + gap, 5}}, false);
+        EXPECT_EQ(w.overlapsAt(*def, Pose{{0, 0}, 0.0}).empty(), gap > 0.01) << gap;
+    }
+}
+
+TEST(Spawns, NearestMovesTheCarBackFromTheWallAndNeverThroughIt) {
+    for (const bool neutral : {false, true}) {
+        WorldConfig c;
+        c.neutral_saves = neutral;
+        World w(std::make_shared<PoisonedGround>(), c);
+        const auto def = buggy();
+        w.addWall({{noseOf(*def) - 0.5, -5}, {noseOf(*def) - 0.5, 5}}, false);
+        const VehicleId id = w.addVehicle(def, Pose{{0, 0}, 0.0}, World::Placement::Nearest);
+        // Straight back out of it, to the first ring (0.25 m apart) that
+        // clears it: 0.5 m back the nose is on the wall's line, sunk a skin.
+        EXPECT_DOUBLE_EQ(w.state(id).position.x, -0.75);
+        EXPECT_NEAR(w.state(id).position.y, 0.0, 1e-12);
+        EXPECT_DOUBLE_EQ(w.state(id).heading_rad, 0.0);
+        // In a 3 m pen (the buggy is 4.8 m long) it fits nowhere this side of the walls.
+        w.addWall({{30, -1.5}, {33, -1.5}, {33, 1.5}, {30, 1.5}}, true);
+        EXPECT_FALSE(w.nearestFreePose(*def, Pose{{31.5, 0}, 0.0}));
+        EXPECT_EQ(invalidArgument([&] { w.addVehicle(def, Pose{{31.5, 0}, 0.0}, World::Placement::Nearest); }),
+                  "World::addVehicle: a \"buggy\" (4.8 x 2.1 m) does not fit at (31.5, 0): it overlaps wall id 1, and "
+                  "there is no free place within 50 m this side of the walls");
+        EXPECT_EQ(invalidArgument([&] { w.nearestFreePose(*def, Pose{{0, 0}, 0.0}, 201.0); }),
+                  "World::nearestFreePose: max_distance_m must be in [0, 200], got 201");
+    }
+}
+
+TEST(Spawns, TwoHundredFiftySixCarsOnOneSpawnStartInsideTheCityOrAreRefused) {
+    auto level = std::make_shared<const LevelDef>(loadLevel("city"));
+    World w(level);
+    const auto def = buggy();
+    EXPECT_NO_THROW(w.addVehicle(def, w.spawnPose(0)));
+    EXPECT_EQ(invalidArgument([&] { w.addVehicle(def, w.spawnPose(0)); }),
+              "World::addVehicle: a \"buggy\" (4.8 x 2.1 m) does not fit at (70, 8): it overlaps vehicle id 1");
+    // Moved to the nearest free place in sight of the spawn, until none is
+    // left within 50 m: never one through a wall.
+    std::string refused;
+    for (int i = 1; i < 256 && refused.empty(); ++i) {
+        try {
+            w.addVehicle(def, w.spawnPose(0), World::Placement::Nearest);
+        } catch (const std::invalid_argument& e) {
+            refused = e.what();
+        }
+    }
+    EXPECT_GE(w.vehicles().size(), 40u);
+    if (w.vehicles().size() < 256)
+        EXPECT_EQ(refused, "World::addVehicle: a \"buggy\" (4.8 x 2.1 m) does not fit at (70, 8): it overlaps vehicle "
+                           "id 1, and there is no free place within 50 m this side of the walls");
+    for (VehicleId id : w.vehicles())  // each in the way of itself alone
+        EXPECT_EQ(w.overlapsAt(*def, Pose{w.state(id).position, w.state(id).heading_rad}),
+                  (std::vector<BodyRef>{{BodyKind::Vehicle, id}}));
+    for (int t = 0; t < 60; ++t) w.step();
+    for (VehicleId id : w.vehicles()) {
+        const Vec2 p = w.state(id).position;  // the outer wall is the box (0, 0)-(328, 228)
+        EXPECT_TRUE(p.x > 0 && p.x < 328 && p.y > 0 && p.y < 228) << "car " << id << " at " << p.x << ", " << p.y;
+    }
+}
+
+TEST(Spawns, ACarLargerThanTheStreetIsRefusedNeverStartedThroughTheWall) {
+    auto level = std::make_shared<const LevelDef>(loadLevel("city"));
+    World w(level);
+    auto huge = std::make_shared<VehicleDef>(loadVehicle("buggy"));
+    huge->name = "huge";
+    huge->body.length_m = 100.0;
+    huge->body.width_m = 40.0;
+    for (const World::Placement p : {World::Placement::Exact, World::Placement::Nearest})
+        EXPECT_NE(invalidArgument([&] { w.addVehicle(huge, w.spawnPose(0), p); })
+                      .find("World::addVehicle: a \"huge\" (100 x 40 m) does not fit at (70, 8): it overlaps wall id 0 and "),
+                  std::string::npos);
+    EXPECT_TRUE(w.vehicles().empty());
 }

@@ -293,7 +293,8 @@ TEST(SceneRenderer, NorthIsUpAndEastIsRightOnTheScreen) {
 TEST(SceneRenderer, ACarInTheAirCastsAShadow) {
     const auto level = test::icePad();
     World world(level);
-    world.addVehicle(std::make_shared<const VehicleDef>(loadVehicle("buggy")), Pose{{0.0, 0.0}, 0.0});
+    // On the pad's corner (never stepped: only the picture matters).
+    world.addVehicle(std::make_shared<const VehicleDef>(loadVehicle("buggy")), Pose{{0.0, 0.0}, 0.0}, World::Placement::Overlap);
     SceneOptions o;
     o.width = 320;
     o.height = 180;

@@ -327,3 +327,39 @@ TEST(ReplayStart, ACarsStartPoseRoundTripsAndABadOneIsNamed) {
 
 }  // namespace
 }  // namespace traction
+
+// Issue 37, point 2: every car of a grid longer than the level's spawns
+// starts where it fits (the racing line's rows can touch a wall on a bend or
+// a narrow street: such a car moves to the nearest free place, this side of
+// the walls), and a car larger than a spawn is refused by name.
+TEST(RaceGrid, EveryCarOfALongGridStartsWhereItFitsAndAHugeOneIsRefused) {
+    for (const int cars : {24, 64}) {
+        RaceConfig cfg;
+        cfg.cars = cars;
+        cfg.laps = 1;
+        const Race race("city", setup().level, "buggy", setup().vehicle, cfg, setup().course);
+        const World& w = race.world();
+        ASSERT_EQ(w.vehicles().size(), static_cast<std::size_t>(cars));
+        for (VehicleId id : w.vehicles()) {
+            const VehicleState& s = w.state(id);
+            EXPECT_EQ(w.overlapsAt(*setup().vehicle, Pose{s.position, s.heading_rad}),
+                      (std::vector<BodyRef>{{BodyKind::Vehicle, id}}))
+                << "car " << id << " of " << cars << " at " << s.position.x << ", " << s.position.y;
+        }
+    }
+    auto huge = std::make_shared<VehicleDef>(*setup().vehicle);
+    huge->body.length_m = 60.0;
+    huge->body.width_m = 30.0;
+    RaceConfig cfg;
+    cfg.cars = 2;
+    try {
+        Race("city", setup().level, "huge", huge, cfg, setup().course);
+        ADD_FAILURE() << "no std::invalid_argument";
+    } catch (const std::invalid_argument& e) {
+        EXPECT_EQ(std::string(e.what()).rfind("race: car 1 (huge) at spawn 0: World::addVehicle: a \"buggy\" (60 x 30 m) "
+                                              "does not fit at (70, 8): it overlaps wall id 0",
+                                              0),
+                  0u)
+            << e.what();
+    }
+}

@@ -186,7 +186,8 @@ TEST(ContactHits, AKnockIntoAWallItTouchesIsAHitButNoBegin) {
     World w(box());
     auto def = bundled("buggy");
     const double front = 0.5 * (def->body.cg_to_front_axle_m - def->body.cg_to_rear_axle_m) + 0.5 * def->body.length_m;
-    const VehicleId car = w.addVehicle(def, Pose{{-50.0 + front - 0.003, 0.0}, physics::kPi});
+    // 3 mm into the wall's skin, on purpose: a contact from the first step.
+    const VehicleId car = w.addVehicle(def, Pose{{-50.0 + front - 0.003, 0.0}, physics::kPi}, World::Placement::Overlap);
     for (int i = 0; i < 30; ++i) w.step();
     w.applyImpulse(car, Vec2{-2200.0 * 3.0, 0.0});  // 3 m/s into the wall it rests on
     w.step();

@@ -39,7 +39,8 @@ int nudgedAlongTheWall(bool save) {
     World w(box());
     auto def = bundled("buggy");
     const double front = 0.5 * (def->body.cg_to_front_axle_m - def->body.cg_to_rear_axle_m) + 0.5 * def->body.length_m;
-    const VehicleId car = w.addVehicle(def, Pose{{-50.0 + front - 0.003, 0.0}, physics::kPi});
+    // 3 mm into the wall's skin, on purpose: resting against it from the first step.
+    const VehicleId car = w.addVehicle(def, Pose{{-50.0 + front - 0.003, 0.0}, physics::kPi}, World::Placement::Overlap);
     int seen = 0;
     for (int i = 0; i < 120; ++i) w.step();
     if (save) w.saveState();

@@ -27,7 +27,8 @@ TEST(WorldAllocation, AStepWithImpactsSurfaceChangesAndTriggersAllocatesNothing)
     World w(std::make_shared<const LevelDef>(parseLevelText(text, "pen.json")));
     auto buggy = std::make_shared<const VehicleDef>(loadVehicle("buggy"));
     for (int i = 0; i < 6; ++i) {
-        const VehicleId id = w.addVehicle(buggy, Pose{{-12.0 + 4.0 * i, -8.0 + 3.0 * i}, 0.7 * i});
+        // The fifth on the prop, on purpose: an impact from the first step.
+        const VehicleId id = w.addVehicle(buggy, Pose{{-12.0 + 4.0 * i, -8.0 + 3.0 * i}, 0.7 * i}, World::Placement::Overlap);
         DriverInput in;
         in.throttle = 0.8;
         in.steer = i % 2 ? 0.6 : -0.4;

@@ -107,7 +107,8 @@ public:
     const MatchDef& match() const;
     const std::vector<SeatState>& seats() const;
     /// Where a late joiner's car goes now: its grid spot if no car is within
-    /// 8 m of it, else the first spot of a longer grid that is clear.
+    /// 8 m of it and the car fits there (World::overlapsAt), else the first
+    /// spot of a longer grid that is, else World::nearestFreePose of its own.
     Pose placeFor(int seat) const;
     /// Whether every car has done the match's laps.
     bool allFinished() const;
