@@ -325,9 +325,6 @@ TEST(ReplayStart, ACarsStartPoseRoundTripsAndABadOneIsNamed) {
     }
 }
 
-}  // namespace
-}  // namespace traction
-
 // Issue 37, point 2: every car of a grid longer than the level's spawns
 // starts where it fits (the racing line's rows can touch a wall on a bend or
 // a narrow street: such a car moves to the nearest free place, this side of
@@ -363,3 +360,6 @@ TEST(RaceGrid, EveryCarOfALongGridStartsWhereItFitsAndAHugeOneIsRefused) {
             << e.what();
     }
 }
+
+}  // namespace
+}  // namespace traction
