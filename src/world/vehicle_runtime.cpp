@@ -115,8 +115,7 @@ VehicleModel::VehicleModel(const VehicleDef& d) {
     // What Box2D's five bodies add up to about the car's centre of mass: the
     // sub-steps' rigid car (vehicle_dynamics.hpp) must turn as they do.
     rigid_yaw_inertia = chassis_inertia + tyre_inertia_sum;
-    // Equal overhangs front and rear.
-    box_center = {0.5 * (b.cg_to_front_axle_m - b.cg_to_rear_axle_m), 0.0};
+    box_center = chassisBoxCenter(d);
 
     if (d.tyres.model == TyreModel::MagicFormula) {
         const MagicFormulaDef& m = d.tyres.magic_formula;
