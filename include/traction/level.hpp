@@ -8,6 +8,7 @@
 // Units: metres and degrees, as in the file. World x east, y north, angles
 // counter-clockwise from +x (heading_deg 0 faces +x, 90 faces +y).
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -150,6 +151,73 @@ struct LevelDrivingLine {
     LevelNotes notes = {};
 };
 
+/// A lap's target (medal) times, the optional "target_times" section: what
+/// `traction play` shows beside the lap clock and judges a player's best lap
+/// by. The editor sets them from the lap `traction laptime` predicts
+/// (targetTimesFromLap); a designer may write their own.
+struct LevelTargetTimes {
+    double gold_s = 0.0;           ///< s, > 0
+    double silver_s = 0.0;         ///< s, at least gold_s
+    double bronze_s = 0.0;         ///< s, at least silver_s
+    double predicted_lap_s = 0.0;  ///< the predicted lap they were set from, s; 0: not said
+    std::string vehicle;           ///< the vehicle that lap was predicted for; "": not said
+    LevelNotes notes = {};
+};
+
+/// A medal a lap earns, worst first.
+enum class Medal { None, Bronze, Silver, Gold };
+/// "gold", "silver", "bronze" or "none".
+const char* medalName(Medal m);
+/// The best medal a lap of `lap_s` earns (a time equal to a target earns it;
+/// a lap of 0 or less, none: no lap yet).
+Medal medalFor(const LevelTargetTimes& targets, double lap_s);
+
+/// Ratios of the target times to the predicted lap, and the rounding: the
+/// prediction is the racing AI's flying lap at full skill (an ideal a person
+/// rarely matches), so gold asks a little more than it, silver and bronze
+/// leave room for a player learning the track. The ratios are Trackmania's
+/// medals against its author time (1.06, 1.2, 1.5), rounded up to 0.1 s.
+struct TargetTimeRatios {
+    double gold = 1.06;    ///< × the predicted lap
+    double silver = 1.2;   ///< × the predicted lap
+    double bronze = 1.5;   ///< × the predicted lap
+    double round_s = 0.1;  ///< s, each target rounded up to a multiple of this
+};
+
+/// The targets for a predicted lap of `predicted_lap_s` (> 0), its vehicle
+/// named: gold = ceil(1.06 × lap / 0.1) × 0.1 s, and so on.
+LevelTargetTimes targetTimesFromLap(double predicted_lap_s, const std::string& vehicle,
+                                    const TargetTimeRatios& ratios = {});
+
+/// The kinds of scenery, the bundled library of decorations (docs/level-format.md,
+/// "Scenery"). Appended only: a kind's name is the file's contract.
+enum class SceneryKind { Tree, Stand, TyreStack, Building };
+
+/// One kind of scenery: its name in the file and its footprint at scale 1.
+struct SceneryKindDef {
+    SceneryKind kind;
+    const char* name;  ///< as in the file: "tree", "tyre_stack"
+    double length_m;   ///< along the piece's own x axis (its rotation turns it), m
+    double width_m;    ///< across it, m
+    bool round;        ///< a circle of diameter length_m (a tree's crown, a stack of tyres), else a box
+};
+
+/// Every kind, in enum order.
+const std::vector<SceneryKindDef>& sceneryKinds();
+const SceneryKindDef& sceneryKindDef(SceneryKind kind);
+/// The kind named `name`, or none.
+std::optional<SceneryKind> findSceneryKind(const std::string& name);
+
+/// A decoration: drawn by renderers, never touched by physics (the World
+/// does not read scenery: no body, no contact, no ground).
+struct LevelScenery {
+    SceneryKind kind = SceneryKind::Tree;
+    Vec2 position;             ///< the piece's centre, m
+    double rotation_deg = 0.0; ///< degrees counter-clockwise
+    double scale = 1.0;        ///< × the kind's footprint, (0, 100]
+    LevelNotes notes = {};
+};
+
 /// The notes of one entry of the file's "surfaces" table.
 struct LevelSurfaceNotes {
     std::string surface;  ///< the surface's name
@@ -170,6 +238,8 @@ struct LevelDef {
     std::vector<LevelCheckpoint> checkpoints;  ///< in crossing order
     std::vector<LevelTrigger> triggers;        ///< in file order: a trigger's index is its place here
     LevelDrivingLine driving_line;             ///< empty points when the file has none
+    std::vector<LevelScenery> scenery;         ///< decorations, in drawing order (later on top)
+    std::optional<LevelTargetTimes> target_times;  ///< none when the file has no "target_times"
     LevelNotes notes;                          ///< the file's top-level notes
     std::vector<LevelSurfaceNotes> surface_notes;  ///< notes of "surfaces" entries (and the table's, as "")
 
@@ -189,6 +259,8 @@ bool operator==(const LevelSpawn& a, const LevelSpawn& b);
 bool operator==(const LevelCheckpoint& a, const LevelCheckpoint& b);
 bool operator==(const LevelTrigger& a, const LevelTrigger& b);
 bool operator==(const LevelDrivingLine& a, const LevelDrivingLine& b);
+bool operator==(const LevelScenery& a, const LevelScenery& b);
+bool operator==(const LevelTargetTimes& a, const LevelTargetTimes& b);
 bool operator==(const LevelDef& a, const LevelDef& b);
 inline bool operator!=(const LevelDef& a, const LevelDef& b) { return !(a == b); }
 

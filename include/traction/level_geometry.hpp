@@ -52,6 +52,12 @@ bool pointInShape(const LevelShape& shape, Vec2 p);
 /// The shape's bounding box.
 Aabb shapeBounds(const LevelShape& shape);
 
+/// A scenery piece's footprint as a shape: a circle (a tree's crown, a tyre
+/// stack) or a turned rect (a stand, a building), its kind's size × scale.
+LevelShape sceneryShape(const LevelScenery& piece);
+/// Its footprint's bounds, m.
+Aabb sceneryBounds(const LevelScenery& piece);
+
 /// Area in m²: |shoelace| for polygons (simple ones), π·r², width·height.
 double shapeArea(const LevelShape& shape);
 

@@ -64,6 +64,13 @@ inline constexpr std::size_t kMaxCheckpoints = 1000;
 /// tick (a bounding box first), so 256 cars and 1000 triggers are 256,000
 /// box tests a tick.
 inline constexpr std::size_t kMaxTriggers = 1000;
+/// Scenery pieces: drawn every frame (a box or a circle each, culled by the
+/// view), never simulated; 10,000 trees is a forest.
+inline constexpr std::size_t kMaxScenery = 10000;
+/// A scenery piece's scale, × its kind's footprint: a 100× tree is 600 m.
+inline constexpr double kMaxSceneryScale = 100.0;
+/// A target time, s: a day.
+inline constexpr double kMaxTargetTime = 86400.0;
 /// Points of one region polygon, one wall, or the driving line.
 inline constexpr std::size_t kMaxPolygonPoints = 100000;
 inline constexpr std::size_t kMaxWallPoints = 100000;

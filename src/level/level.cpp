@@ -1,5 +1,7 @@
 #include "traction/level.hpp"
 
+#include <cmath>
+
 namespace traction {
 
 int LevelDef::findSurface(const std::string& surface_name) const {
@@ -66,8 +68,73 @@ bool operator==(const LevelDrivingLine& a, const LevelDrivingLine& b) {
     return a.points == b.points && a.corner_radius == b.corner_radius && a.notes == b.notes;
 }
 
+bool operator==(const LevelScenery& a, const LevelScenery& b) {
+    return a.kind == b.kind && a.position == b.position && a.rotation_deg == b.rotation_deg && a.scale == b.scale &&
+           a.notes == b.notes;
+}
+
+bool operator==(const LevelTargetTimes& a, const LevelTargetTimes& b) {
+    return a.gold_s == b.gold_s && a.silver_s == b.silver_s && a.bronze_s == b.bronze_s &&
+           a.predicted_lap_s == b.predicted_lap_s && a.vehicle == b.vehicle && a.notes == b.notes;
+}
+
+const char* medalName(Medal m) {
+    switch (m) {
+        case Medal::Gold: return "gold";
+        case Medal::Silver: return "silver";
+        case Medal::Bronze: return "bronze";
+        case Medal::None: break;
+    }
+    return "none";
+}
+
+Medal medalFor(const LevelTargetTimes& t, double lap_s) {
+    if (!(lap_s > 0.0)) return Medal::None;
+    if (lap_s <= t.gold_s) return Medal::Gold;
+    if (lap_s <= t.silver_s) return Medal::Silver;
+    if (lap_s <= t.bronze_s) return Medal::Bronze;
+    return Medal::None;
+}
+
+LevelTargetTimes targetTimesFromLap(double predicted_lap_s, const std::string& vehicle, const TargetTimeRatios& r) {
+    // Rounded up in whole steps of round_s; the 1e-9 keeps an exact multiple
+    // (47.7 = 477 × 0.1 in doubles, a hair over) from going up a step.
+    auto target = [&](double ratio) {
+        const double steps = std::ceil(ratio * predicted_lap_s / r.round_s - 1e-9);
+        return std::round(steps * r.round_s * 1000.0) / 1000.0;  // to the millisecond: 47.7, not 47.700000000000003
+    };
+    LevelTargetTimes t;
+    t.gold_s = target(r.gold);
+    t.silver_s = target(r.silver);
+    t.bronze_s = target(r.bronze);
+    t.predicted_lap_s = std::round(predicted_lap_s * 1000.0) / 1000.0;
+    t.vehicle = vehicle;
+    return t;
+}
+
+const std::vector<SceneryKindDef>& sceneryKinds() {
+    // Footprints as a designer would place them: a tree's crown 6 m across,
+    // a grandstand 24 m of seats 8 m deep, a stack of tyres 1.2 m, a
+    // building 14 m by 10 m. A piece's scale sizes it.
+    static const std::vector<SceneryKindDef> kinds = {
+        {SceneryKind::Tree, "tree", 6.0, 6.0, true},
+        {SceneryKind::Stand, "stand", 24.0, 8.0, false},
+        {SceneryKind::TyreStack, "tyre_stack", 1.2, 1.2, true},
+        {SceneryKind::Building, "building", 14.0, 10.0, false},
+    };
+    return kinds;
+}
+
+const SceneryKindDef& sceneryKindDef(SceneryKind kind) { return sceneryKinds()[static_cast<std::size_t>(kind)]; }
+
+std::optional<SceneryKind> findSceneryKind(const std::string& name) {
+    for (const SceneryKindDef& d : sceneryKinds())
+        if (name == d.name) return d.kind;
+    return std::nullopt;
+}
+
 bool operator==(const LevelDef& a, const LevelDef& b) {
-    return a.name == b.name && a.surfaces == b.surfaces && a.default_surface == b.default_surface &&
+    return a.scenery == b.scenery && a.target_times == b.target_times && a.name == b.name && a.surfaces == b.surfaces && a.default_surface == b.default_surface &&
            a.regions == b.regions && a.walls == b.walls && a.obstacles == b.obstacles && a.spawns == b.spawns &&
            a.checkpoints == b.checkpoints && a.triggers == b.triggers && a.driving_line == b.driving_line && a.notes == b.notes &&
            a.surface_notes == b.surface_notes;

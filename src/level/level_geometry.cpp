@@ -108,6 +108,23 @@ Aabb shapeBounds(const LevelShape& s) {
     return box;
 }
 
+LevelShape sceneryShape(const LevelScenery& piece) {
+    const SceneryKindDef& d = sceneryKindDef(piece.kind);
+    LevelShape s;
+    s.center = piece.position;
+    if (d.round) {
+        s.kind = ShapeKind::Circle;
+        s.radius = 0.5 * d.length_m * piece.scale;
+    } else {
+        s.kind = ShapeKind::Rect;
+        s.size = {d.length_m * piece.scale, d.width_m * piece.scale};
+        s.angle_deg = piece.rotation_deg;
+    }
+    return s;
+}
+
+Aabb sceneryBounds(const LevelScenery& piece) { return shapeBounds(sceneryShape(piece)); }
+
 double polygonSignedArea(const std::vector<Vec2>& pts) {
     double twice = 0.0;
     for (std::size_t i = 0, j = pts.size() - 1; i < pts.size(); j = i++) twice += cross(pts[j], pts[i]);

@@ -297,6 +297,37 @@ LevelDef readLevelDocument(const json& doc, const std::string& file) {
         level.driving_line.corner_radius = d.requireNumber("corner_radius");
         d.finish();
     }
+
+    if (o.has("scenery"))
+        readArray(o, "scenery", [&](JsonObject& e, LevelNotes notes) {
+            LevelScenery piece;
+            piece.notes = std::move(notes);
+            const std::string kind = e.requireString("kind");
+            const std::optional<SceneryKind> k = findSceneryKind(kind);
+            if (!k) {
+                std::string names;
+                for (const SceneryKindDef& d : sceneryKinds()) names += std::string(names.empty() ? "" : ", ") + d.name;
+                e.fail("kind", "unknown scenery kind " + jsonio::quote(kind) + " (one of " + names + ")");
+            }
+            piece.kind = *k;
+            piece.position = readXY(e, "position");
+            e.number("rotation_deg", piece.rotation_deg);
+            e.number("scale", piece.scale);
+            level.scenery.push_back(std::move(piece));
+        });
+
+    if (o.has("target_times")) {
+        JsonObject t = o.object("target_times");
+        LevelTargetTimes targets;
+        targets.notes = readNotes(o.raw("target_times"));
+        targets.gold_s = t.requireNumber("gold_s");
+        targets.silver_s = t.requireNumber("silver_s");
+        targets.bronze_s = t.requireNumber("bronze_s");
+        t.number("predicted_lap_s", targets.predicted_lap_s);
+        t.string("vehicle", targets.vehicle);
+        t.finish();
+        level.target_times = std::move(targets);
+    }
     o.finish();
     return level;
 }

@@ -212,6 +212,19 @@ std::string saveLevelText(const LevelDef& level) {
             .number("corner_radius", level.driving_line.corner_radius);
         doc += ",\n  \"driving_line\": " + d.text();
     }
+    section(doc, "scenery", level.scenery, [](Line& l, const LevelScenery& p) {
+        l.notes(p.notes).string("kind", sceneryKindDef(p.kind).name).point("position", p.position);
+        if (p.rotation_deg != 0.0) l.number("rotation_deg", p.rotation_deg);
+        if (p.scale != 1.0) l.number("scale", p.scale);
+    });
+    if (level.target_times) {
+        const LevelTargetTimes& t = *level.target_times;
+        Line l("/target_times");
+        l.notes(t.notes).number("gold_s", t.gold_s).number("silver_s", t.silver_s).number("bronze_s", t.bronze_s);
+        if (t.predicted_lap_s != 0.0) l.number("predicted_lap_s", t.predicted_lap_s);
+        if (!t.vehicle.empty()) l.string("vehicle", t.vehicle);
+        doc += ",\n  \"target_times\": " + l.text();
+    }
     return doc + "\n}\n";
 }
 

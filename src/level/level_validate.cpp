@@ -39,6 +39,8 @@ public:
         checkpoints();
         triggers();
         drivingLine();
+        scenery();
+        targetTimes();
         return std::move(problems_);
     }
 
@@ -103,6 +105,7 @@ private:
         most(level_.spawns.size(), limits::kMaxSpawns, "spawns", "spawns");
         most(level_.checkpoints.size(), limits::kMaxCheckpoints, "checkpoints", "checkpoints");
         most(level_.triggers.size(), limits::kMaxTriggers, "triggers", "triggers");
+        most(level_.scenery.size(), limits::kMaxScenery, "scenery", "scenery pieces");
         std::size_t points = 0;
         for (const LevelRegion& r : level_.regions) points += r.shape.points.size();
         for (const LevelTrigger& t : level_.triggers) points += t.shape.points.size();
@@ -447,6 +450,40 @@ private:
                     // 1-based name beside the path (issue 23: one numbering convention).
                     fail(p, "crosses checkpoint " + std::to_string(k + 1) + " (/checkpoints/" + std::to_string(k) +
                                 "); a car could cross both in one move");
+        });
+    }
+
+    // Scenery: a kind of the library (an enum a coded level could still
+    // push out of range), a place in the world, a turn, a sensible size.
+    void scenery() {
+        for (std::size_t i = 0; i < level_.scenery.size(); ++i) item([&] {
+            const LevelScenery& s = level_.scenery[i];
+            const std::string p = at("scenery", i);
+            if (static_cast<std::size_t>(s.kind) >= sceneryKinds().size())
+                fail(p + "/kind", "scenery kind " + std::to_string(static_cast<int>(s.kind)) + " is out of range");
+            coordinate(s.position, p + "/position");
+            angle(s.rotation_deg, p + "/rotation_deg");
+            number(s.scale, {0.0, limits::kMaxSceneryScale, true, false}, p + "/scale");
+        });
+    }
+
+    // Target times: each a positive time within a day, gold no slower than
+    // silver, silver no slower than bronze (else the medals read backwards).
+    void targetTimes() {
+        if (!level_.target_times) return;
+        item([&] {
+            const LevelTargetTimes& t = *level_.target_times;
+            const Range time{0.0, limits::kMaxTargetTime, true, false};
+            number(t.gold_s, time, "/target_times/gold_s");
+            number(t.silver_s, time, "/target_times/silver_s");
+            number(t.bronze_s, time, "/target_times/bronze_s");
+            if (t.predicted_lap_s != 0.0) number(t.predicted_lap_s, time, "/target_times/predicted_lap_s");
+            if (t.silver_s < t.gold_s)
+                fail("/target_times/silver_s", "must be at least gold_s (" + jsonio::formatNumber(t.gold_s) + " s), got " +
+                                                   jsonio::formatNumber(t.silver_s));
+            if (t.bronze_s < t.silver_s)
+                fail("/target_times/bronze_s", "must be at least silver_s (" + jsonio::formatNumber(t.silver_s) +
+                                                   " s), got " + jsonio::formatNumber(t.bronze_s));
         });
     }
 

@@ -24,6 +24,7 @@ add_library(traction_render STATIC
   labels.cpp
   legend.cpp
   level_art.cpp
+  scenery_art.cpp
   level_picture.cpp
   overview.cpp
   palette.cpp

@@ -2,6 +2,7 @@
 
 #include "game_look.hpp"
 #include "labels.hpp"
+#include "scenery_art.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -173,6 +174,7 @@ Aabb levelBounds(const LevelDef& level) {
     }
     for (const Vec2& p : level.driving_line.points) box.add(p);
     for (const LevelSpawn& s : level.spawns) box.add(s.position);
+    for (const LevelScenery& p : level.scenery) box.add(sceneryBounds(p));
     if (box.empty()) box.add(Vec2{0.0, 0.0});
     // A level of spawns alone still gets some ground to show.
     if (box.max.x - box.min.x < 1.0 || box.max.y - box.min.y < 1.0) {
@@ -503,6 +505,11 @@ void drawLevelArea(Canvas& canvas, const LevelDef& level, const View& view, Rect
         drawObstacle(canvas, o.shape, o.shape.center, physics::degToRad(o.shape.angle_deg), view,
                      dynamic ? kPropColor : kObstacleColor, options.min_line_px);
     }
+
+    // Scenery over the ground, walls and props it stands among (a tree's
+    // crown over the verge's wall), under the spawns and the labels.
+    for (const LevelScenery& piece : level.scenery)
+        if (cull.overlaps(sceneryBounds(piece))) drawScenery(canvas, piece, view, options.game);
 
     const auto near_spawn = [&](std::size_t i) {
         return cull.overlaps(segmentBox(level.spawns[i].position - Vec2{3, 3}, level.spawns[i].position + Vec2{3, 3}));

@@ -1,6 +1,7 @@
 #include "traction/render/play_overlay.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 
@@ -44,6 +45,26 @@ std::string raceClock(double s) {
     if (s >= 60.0) std::snprintf(buf, sizeof buf, "%d:%05.2f", static_cast<int>(s / 60.0), std::fmod(s, 60.0));
     else std::snprintf(buf, sizeof buf, "%.2f", s);
     return buf;
+}
+
+Rgb medalColor(Medal medal) {
+    switch (medal) {
+        case Medal::Gold: return {250, 196, 30};
+        case Medal::Silver: return {196, 202, 214};
+        case Medal::Bronze: return {214, 132, 58};
+        case Medal::None: break;
+    }
+    return {255, 255, 255};
+}
+
+std::vector<TargetLine> targetLines(const LevelTargetTimes& t, double best_lap_s) {
+    const Medal won = medalFor(t, best_lap_s);
+    std::string medal = medalName(won);
+    for (char& ch : medal) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+    return {{"GOLD " + raceClock(t.gold_s), Medal::Gold},
+            {"SILVER " + raceClock(t.silver_s), Medal::Silver},
+            {"BRONZE " + raceClock(t.bronze_s), Medal::Bronze},
+            {won == Medal::None ? std::string("MEDAL -") : "MEDAL " + medal, won}};
 }
 
 struct PlayOverlay::Impl {
@@ -102,6 +123,7 @@ void PlayOverlay::draw(Canvas& c, const PlaySession& session, const View& view, 
     // The race panel, top right.
     char buf[96];
     std::vector<std::string> lines;
+    std::vector<Rgb> colors;  // by line; white where not given
     if (racing) {
         std::snprintf(buf, sizeof buf, "POS %d/%zu", me.position, race.size());
         lines.emplace_back(buf);
@@ -112,6 +134,14 @@ void PlayOverlay::draw(Canvas& c, const PlaySession& session, const View& view, 
         lines.push_back("TIME " + raceClock(me.finished ? me.finish_time_s : me.lap_time_s));
         lines.push_back("LAST " + raceClock(me.last_lap_s));
         lines.push_back("BEST " + raceClock(me.best_lap_s));
+        // The level's medals, each in its colour, and the one the best lap beat.
+        if (level.target_times) {
+            colors.assign(lines.size(), Rgb{255, 255, 255});
+            for (const TargetLine& t : targetLines(*level.target_times, me.best_lap_s)) {
+                lines.push_back(t.text);
+                colors.push_back(medalColor(t.medal));
+            }
+        }
     }
     lines.push_back(std::string("GEAR ") + selectorLabel(session.selector()));
     int w = 0;
@@ -121,7 +151,7 @@ void PlayOverlay::draw(Canvas& c, const PlaySession& session, const View& view, 
     c.fillRect(panel, kPanel);
     for (std::size_t i = 0; i < lines.size(); ++i)
         c.text(panel.x + pad, panel.y + pad + static_cast<int>(i) * line, lines[i],
-               i == 0 ? Rgba{carColor(0)} : kWhite, s);
+               i == 0 ? Rgba{carColor(0)} : i < colors.size() ? Rgba{colors[i]} : kWhite, s);
 
     // The minimap, bottom right: the level, the next checkpoint, every car.
     if (o.minimap) {

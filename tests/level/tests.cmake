@@ -6,6 +6,7 @@ add_executable(level_tests
   ${CMAKE_CURRENT_LIST_DIR}/level_io_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/level_errors_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/level_save_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/level_extras_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/level_drivability_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/checkpoint_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/self_intersection_test.cpp

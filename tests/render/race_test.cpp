@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <set>
+#include <tuple>
 
 #include "render_test_util.hpp"
 #include "traction/autopilot.hpp"
@@ -208,6 +209,61 @@ TEST(Overlay, ShowsTheRacePanelTheMinimapAndTheMessage) {
     const Image again_before = r.frame().image();
     overlay.draw(r.frame(), s, r.view(), PlayOverlayOptions{});
     EXPECT_EQ(r.frame().image().at(255, 56), again_before.at(255, 56));
+}
+
+TEST(Overlay, TargetLinesSayTheMedalsAndWhichTheBestLapBeat) {
+    LevelTargetTimes t;
+    t.gold_s = 44.5;
+    t.silver_s = 50.4;
+    t.bronze_s = 63.0;
+    auto texts = [&](double best) {
+        std::vector<std::string> out;
+        for (const TargetLine& l : targetLines(t, best)) out.push_back(l.text);
+        return out;
+    };
+    EXPECT_EQ(texts(0.0), (std::vector<std::string>{"GOLD 44.50", "SILVER 50.40", "BRONZE 1:03.00", "MEDAL -"}));
+    EXPECT_EQ(texts(47.25).back(), "MEDAL SILVER");
+    EXPECT_EQ(texts(44.5).back(), "MEDAL GOLD");
+    EXPECT_EQ(texts(70.0).back(), "MEDAL -");
+    EXPECT_EQ(targetLines(t, 60.0).back().medal, Medal::Bronze);
+}
+
+TEST(Overlay, TheRacePanelShowsTheLevelsTargetTimesInTheirColours) {
+    // City with target times and without: the panel's text in gold, silver
+    // and bronze only with them, below the lap times (the panel grows down).
+    auto panelColours = [](std::shared_ptr<const LevelDef> level, int& bottom) {
+        PlaySession s(level, buggy(), race(0, 3));
+        SceneOptions so;
+        so.width = 640;
+        so.height = 360;
+        so.hud = false;
+        SceneRenderer r(level, so);
+        r.draw(s.drawScene(), CameraMode::Follow, 0);
+        PlayOverlay overlay(level, 640, 360);
+        overlay.draw(r.frame(), s, r.view(), PlayOverlayOptions{});
+        const Image img = r.frame().image();
+        std::set<std::tuple<int, int, int>> seen;
+        bottom = 0;
+        for (int y = 0; y < 180; ++y)
+            for (int x = 480; x < 640; ++x) {
+                const Rgb c = img.at(x, y);
+                for (Medal m : {Medal::Gold, Medal::Silver, Medal::Bronze})
+                    if (c == medalColor(m)) {
+                        seen.insert({c.r, c.g, c.b});
+                        bottom = std::max(bottom, y);
+                    }
+            }
+        return seen.size();
+    };
+    int bottom_without = 0, bottom_with = 0;
+    EXPECT_EQ(panelColours(city(), bottom_without), 0u);
+    LevelDef with = *city();
+    with.target_times = targetTimesFromLap(52.0, "buggy");
+    EXPECT_EQ(panelColours(std::make_shared<const LevelDef>(with), bottom_with), 3u);
+    // Seven lines of 9 px down from the top (POS, LAP, TIME, LAST, BEST, then
+    // the medals), the bronze line the last coloured one.
+    EXPECT_GT(bottom_with, 4 + 7 * 9);
+    EXPECT_LT(bottom_with, 4 + 8 * 9 + 9);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@ add_executable(world_tests
   world/embedding_test.cpp
   world/jump_test.cpp
   world/level_world_test.cpp
+  world/scenery_test.cpp
   world/low_speed_test.cpp
   world/neutral_statics_test.cpp
   world/proving_ground_test.cpp

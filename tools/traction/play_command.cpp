@@ -17,6 +17,7 @@
 #include "traction/data_paths.hpp"
 #include "traction/level_io.hpp"
 #include "traction/render/canvas.hpp"
+#include "traction/render/play_overlay.hpp"
 #include "traction/render/play_session.hpp"
 #include "traction/render/play_window.hpp"
 #include "traction/replay.hpp"
@@ -157,6 +158,14 @@ int playCommand(const Args& args) {
     }
     std::printf("played %llu ticks (%.1f s), state hash %s\n", static_cast<unsigned long long>(session.ticks()),
                 static_cast<double>(session.ticks()) / cfg.tick_hz, hashToHex(session.stateHash()).c_str());
+    if (level->target_times && !session.standings().empty()) {
+        // The level's medals and the one the best lap beat, as the HUD showed them.
+        const LevelTargetTimes& t = *level->target_times;
+        const double best = session.standings().front().best_lap_s;
+        std::printf("best lap %s: %s (gold %s, silver %s, bronze %s)\n", best > 0.0 ? (render::raceClock(best) + " s").c_str() : "-",
+                    best > 0.0 ? medalName(medalFor(t, best)) : "no lap", render::raceClock(t.gold_s).c_str(),
+                    render::raceClock(t.silver_s).c_str(), render::raceClock(t.bronze_s).c_str());
+    }
     if (record.empty()) return 0;
     if (session.ticks() == 0) {
         std::fprintf(stderr, "traction play: %s: nothing to record (no ticks played)\n", record.c_str());

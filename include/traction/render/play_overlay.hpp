@@ -8,6 +8,7 @@
 // `traction play` and the level editor's test drive both draw it.
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "traction/level.hpp"
 #include "traction/render/canvas.hpp"
@@ -41,6 +42,19 @@ private:
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };
+
+/// The colour a medal's target and name are drawn in (white for none).
+Rgb medalColor(Medal medal);
+
+/// The race panel's target lines for a level with target times, each with
+/// the medal it names: "GOLD 44.50", "SILVER 50.40", "BRONZE 1:03.00", then
+/// what the best lap so far (`best_lap_s`, 0: none yet) beat: "MEDAL GOLD",
+/// or "MEDAL -" (no lap yet, or slower than bronze).
+struct TargetLine {
+    std::string text;
+    Medal medal = Medal::None;
+};
+std::vector<TargetLine> targetLines(const LevelTargetTimes& targets, double best_lap_s);
 
 /// "45.32" under a minute, "1:05.32" from one; "-" for 0 (no time yet).
 std::string raceClock(double seconds);
