@@ -39,6 +39,7 @@ add_library(traction_editor STATIC
   level_raster.cpp
   level_tracks.cpp
   level_transform.cpp
+  level_snap.cpp
   test_drive.cpp
   test_run.cpp
   $<TARGET_OBJECTS:traction_imgui_sdlrenderer>)

@@ -23,6 +23,7 @@
 #include "traction/editor/level_checks.hpp"
 #include "traction/editor/level_edits.hpp"
 #include "traction/editor/level_objects.hpp"
+#include "traction/editor/level_snap.hpp"
 #include "traction/editor/level_tracks.hpp"
 #include "traction/editor/level_transform.hpp"
 #include "traction/speed_plan.hpp"
@@ -35,8 +36,10 @@ constexpr int kMenuHeight = 19;
 constexpr int kToolPanelWidth = 196;
 constexpr int kSidePanelWidth = 340;
 constexpr int kStatusHeight = 24;
+/// How near another object's corner or edge a dragged point snaps to it, px.
+constexpr double kObjectSnapPx = 8.0;
 
-enum class Tool { Select, Polygon, Rect, Circle, Wall, Obstacle, Spawn, Checkpoint, DrivingLine, Track, Ruler };
+enum class Tool { Select, Polygon, Rect, Circle, Wall, Obstacle, Spawn, Checkpoint, DrivingLine, Track, Ruler, Scenery };
 
 struct ToolInfo {
     Tool tool;
@@ -47,7 +50,7 @@ struct ToolInfo {
 const std::vector<ToolInfo>& toolTable();
 const ToolInfo& toolInfo(Tool tool);
 
-enum class DragKind { None, Pan, Move, Handle, Box, Shape, Spawn, Checkpoint, Ruler };
+enum class DragKind { None, Pan, Move, Handle, Box, Shape, Spawn, Checkpoint, Ruler, Scenery };
 
 struct Drag {
     DragKind kind = DragKind::None;
@@ -105,12 +108,16 @@ struct Editor::Impl {
     Tool tool = Tool::Select;
     int paint_surface = 0;           ///< index into the level's surfaces
     bool obstacle_rect = false;      ///< the obstacle tool draws rects (else circles)
+    SceneryKind scenery_kind = SceneryKind::Tree;  ///< what the scenery tool places
+    double scenery_scale = 1.0;      ///< × the kind's footprint, for new pieces
     bool obstacle_dynamic = false;   ///< … of this mass (else static)
     double obstacle_mass = 30.0;     ///< kg
     double track_width = 14.0;       ///< m: the track tool's width at each new point
     TrackSpec track_options;         ///< the track tool's margin and counts (its controls unused)
     double grid = 1.0;               ///< m
     bool snap = true;
+    bool object_snap = false;        ///< Shift+G: points and moves snap to other objects' corners and edges
+    std::optional<ObjectSnap> last_snap;  ///< what the drag snapped to this frame, for the status line and the view
     bool show_grid = true;
     std::vector<ObjectRef> selection;
     int last_pick_x = -1000000, last_pick_y = -1000000;  ///< where the select tool last picked, px
@@ -179,6 +186,12 @@ struct Editor::Impl {
     void centreOn(Vec2 world);
     Vec2 toWorld(int px, int py) const;
     Vec2 snapped(Vec2 p) const;
+    /// `p` snapped to another object's corner or edge when object snap is on
+    /// and one is within a few pixels (not to `exclude`), else to the grid.
+    Vec2 snappedToObjects(Vec2 p, const std::vector<ObjectRef>& exclude = {});
+    /// The objects a move or handle drag of `objects` must not snap to:
+    /// them and, for a track's part, the whole track's.
+    std::vector<ObjectRef> withTracks(const std::vector<ObjectRef>& objects) const;
     double pickTolerance() const;  ///< m: a few pixels at this zoom
     double knobDistance() const;   ///< m
     void drawLevelView();
@@ -236,6 +249,7 @@ struct Editor::Impl {
     void surfacesPanel();
     void levelPanel();
     void backgroundFields();  ///< the Level tab's background image
+    void targetTimeFields();  ///< the Level tab's target (medal) times
     void checkPanel();
     void statusBar();
     void modals();
@@ -275,6 +289,9 @@ struct Editor::Impl {
     void drawRun(double t);
     /// F8: plays the last run's cars on the map from the start, or stops.
     void toggleWatch();
+    /// The level's target times from the lap `traction laptime` predicts for
+    /// the test-drive vehicle (one undo step), or says why not.
+    bool setTargetTimes();
     void saveDriveReplay(const std::string& path);
     void showLap(LapTrace trace, const RaceCourse& course, const std::string& what);
     void drawLap();  ///< editor_view.cpp: the lap over the level

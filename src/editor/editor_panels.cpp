@@ -200,6 +200,7 @@ void Editor::Impl::menuBar() {
     if (view_menu) {
         if (ImGui::MenuItem("Fit level", "F")) fitLevel();
         ImGui::MenuItem("Snap to grid", "G", &snap);
+        ImGui::MenuItem("Snap to objects", "Shift+G", &object_snap);
         ImGui::MenuItem("Show grid", "H", &show_grid);
         ImGui::MenuItem("Frame time", nullptr, &show_frame_time);
         gui->noteItem("Frame time");
@@ -253,6 +254,19 @@ void Editor::Impl::toolPanel() {
             gui->noteItem("kg##obstacle");
             obstacle_mass = std::max(obstacle_mass, 0.1);
         }
+    }
+    if (tool == Tool::Scenery) {
+        ImGui::Separator();
+        ImGui::TextUnformatted("Scenery (drawn, never collides)");
+        for (const SceneryKindDef& d : sceneryKinds()) {
+            const std::string label = std::string(d.name) + "##scenerykind";
+            if (ImGui::RadioButton(label.c_str(), scenery_kind == d.kind)) scenery_kind = d.kind;
+            gui->noteItem(label.c_str());
+        }
+        ImGui::SetNextItemWidth(80.0f);
+        ImGui::InputDouble("scale##scenery", &scenery_scale, 0.0, 0.0, "%.2f");
+        gui->noteItem("scale##scenery");
+        scenery_scale = std::isfinite(scenery_scale) ? std::clamp(scenery_scale, 0.01, 100.0) : 1.0;
     }
     if (tool == Tool::Track) {
         // The next track's; a track made already changes in the Object tab.
@@ -389,9 +403,9 @@ void Editor::Impl::objectPanel() {
     if (selection.empty()) {
         ImGui::TextWrapped("Nothing selected. Click an object in the level (V selects), or pick a tool on the left.");
         ImGui::PushStyleColor(ImGuiCol_Text, kDimText);
-        ImGui::TextWrapped("%zu regions, %zu walls, %zu obstacles, %zu spawns, %zu checkpoints",
+        ImGui::TextWrapped("%zu regions, %zu walls, %zu obstacles, %zu spawns, %zu checkpoints, %zu scenery",
                            level.regions.size(), level.walls.size(), level.obstacles.size(), level.spawns.size(),
-                           level.checkpoints.size());
+                           level.checkpoints.size(), level.scenery.size());
         ImGui::PopStyleColor();
         return;
     }
@@ -573,6 +587,27 @@ void Editor::Impl::objectPanel() {
             pointsList(d.points, [](LevelDef& l) -> std::vector<Vec2>& { return l.driving_line.points; });
             break;
         }
+        case ObjectKind::Scenery: {
+            const LevelScenery& s = level.scenery[i];
+            ImGui::SetNextItemWidth(200.0f);
+            if (ImGui::BeginCombo("Kind", sceneryKindDef(s.kind).name)) {
+                for (const SceneryKindDef& d : sceneryKinds()) {
+                    if (ImGui::Selectable(d.name, d.kind == s.kind))
+                        doc.edit(std::string("make ") + d.name, [&](LevelDef& l) { l.scenery[i].kind = d.kind; });
+                    gui->noteItem((std::string("kind ") + d.name).c_str());
+                }
+                ImGui::EndCombo();
+            }
+            gui->noteItem("Kind");
+            pointField("Position", s.position, [i](LevelDef& l, Vec2 v) { l.scenery[i].position = v; });
+            numberField("Rotation (deg)", s.rotation_deg, [i](LevelDef& l, double v) { l.scenery[i].rotation_deg = v; }, "%.1f");
+            numberField("Scale", s.scale, [i](LevelDef& l, double v) { l.scenery[i].scale = v; }, "%.2f");
+            const SceneryKindDef& d = sceneryKindDef(s.kind);
+            if (d.round) ImGui::TextColored(kDimText, "%.1f m across; drawn only, never collides", d.length_m * s.scale);
+            else ImGui::TextColored(kDimText, "%.1f x %.1f m; drawn only, never collides", d.length_m * s.scale, d.width_m * s.scale);
+            orderButtons("drawing order: piece");
+            break;
+        }
     }
     // Notes ("_comment" …) travel with the object; shown, not edited here.
     const LevelNotes* notes = nullptr;
@@ -583,6 +618,7 @@ void Editor::Impl::objectPanel() {
         case ObjectKind::Spawn: notes = &level.spawns[i].notes; break;
         case ObjectKind::Checkpoint: notes = &level.checkpoints[i].notes; break;
         case ObjectKind::DrivingLine: notes = &level.driving_line.notes; break;
+        case ObjectKind::Scenery: notes = &level.scenery[i].notes; break;
     }
     if (notes)
         for (const LevelNote& n : *notes)
@@ -799,6 +835,36 @@ void Editor::Impl::backgroundFields() {
     ImGui::Separator();
 }
 
+void Editor::Impl::targetTimeFields() {
+    // The medals `traction play` shows and judges a lap by (the level's
+    // "target_times"): set from the predicted lap, or typed.
+    const std::shared_ptr<const LevelDef> frame_level = doc.shared();
+    const LevelDef& level = *frame_level;
+    ImGui::TextUnformatted("Target times (medals in traction play)");
+    if (button("Set target times")) setTargetTimes();
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("From the lap traction laptime predicts for the test-drive vehicle:\n"
+                          "gold 1.06x, silver 1.2x, bronze 1.5x, each up to the next 0.1 s");
+    if (level.target_times) {
+        const LevelTargetTimes& t = *level.target_times;
+        auto setTime = [](double LevelTargetTimes::*field) {
+            return [field](LevelDef& l, double v) {
+                if (l.target_times) (*l.target_times).*field = v;
+            };
+        };
+        numberField("Gold (s)", t.gold_s, setTime(&LevelTargetTimes::gold_s));
+        numberField("Silver (s)", t.silver_s, setTime(&LevelTargetTimes::silver_s));
+        numberField("Bronze (s)", t.bronze_s, setTime(&LevelTargetTimes::bronze_s));
+        if (t.predicted_lap_s > 0.0)
+            ImGui::TextColored(kDimText, "from a predicted lap of %.2f s%s%s", t.predicted_lap_s,
+                               t.vehicle.empty() ? "" : " with ", t.vehicle.c_str());
+        if (button("Remove target times")) doc.edit("remove target times", [](LevelDef& l) { l.target_times.reset(); });
+    } else {
+        ImGui::TextColored(kDimText, "none: play shows no medals");
+    }
+    ImGui::Separator();
+}
+
 void Editor::Impl::levelPanel() {
     // The level as the frame began, kept alive: a field's edit replaces the
     // document's level while this panel still reads it.
@@ -817,6 +883,7 @@ void Editor::Impl::levelPanel() {
     }
     gui->noteItem("Default surface");
     ImGui::Separator();
+    targetTimeFields();
     backgroundFields();
     ImGui::TextWrapped("Surfaces (a built-in's values can be changed for this level)");
     const std::size_t builtins = builtinSurfaces().size();

@@ -3,6 +3,7 @@
 // for a drag), so it is undoable and checked.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "editor_impl.hpp"
 #include "traction/editor/level_transform.hpp"
@@ -55,6 +56,7 @@ const std::vector<ToolInfo>& toolTable() {
         {Tool::Checkpoint, "checkpoint", SDLK_k, "drag across the track from one wall to the other; the last one is the finish"},
         {Tool::DrivingLine, "line", SDLK_l, "click the driving line's corners in driving order; Enter or the first corner closes it"},
         {Tool::Ruler, "ruler", SDLK_m, "drag to measure a distance and its heading; the status bar gives the track's width under the mouse"},
+        {Tool::Scenery, "scenery", SDLK_e, "click to place the tool options' piece (a tree, a stand, tyres, a building), drag to turn it; it never collides"},
         {Tool::Track, "track", SDLK_t, "click the centreline's points in driving order, the first at the finish; Enter or the first point makes the track"},
     };
     return tools;
@@ -203,7 +205,7 @@ void Editor::Impl::mouseDown(Uint8 button, int x, int y, int /*clicks*/) {
         return;
     }
     if (button != SDL_BUTTON_LEFT) return;
-    const Vec2 s = snapped(w);
+    const Vec2 s = tool == Tool::Select ? snapped(w) : snappedToObjects(w);
     drag.start_world = s;
 
     switch (tool) {
@@ -332,6 +334,11 @@ void Editor::Impl::mouseDown(Uint8 button, int x, int y, int /*clicks*/) {
             drag.kind = DragKind::Checkpoint;
             doc.beginGesture("add checkpoint");
             return;
+        case Tool::Scenery:
+            drag.kind = DragKind::Scenery;
+            doc.beginGesture(std::string("add ") + sceneryKindDef(scenery_kind).name);
+            mouseMove(x, y);
+            return;
         case Tool::Ruler:  // measures only: no edit
             drag.kind = DragKind::Ruler;
             ruler = std::make_pair(s, s);
@@ -343,7 +350,13 @@ void Editor::Impl::mouseMove(int x, int y) {
     if (drag.kind == DragKind::None) return;
     const Vec2 w = toWorld(x, y);
     drag.world = w;
-    const Vec2 s = snapped(w);
+    // A handle snaps to other objects (not its own), a drawn shape's point to
+    // any (the level as the drag began holds no part of the new shape).
+    const bool point_drag = drag.kind == DragKind::Handle || drag.kind == DragKind::Shape ||
+                            drag.kind == DragKind::Checkpoint || drag.kind == DragKind::Ruler;
+    const Vec2 s = point_drag ? snappedToObjects(w, drag.kind == DragKind::Handle ? withTracks({drag.handle.object})
+                                                                                  : std::vector<ObjectRef>{})
+                              : snapped(w);
     const double angle_step = snap ? 5.0 : 0.1;
     switch (drag.kind) {
         case DragKind::Pan: {
@@ -354,8 +367,19 @@ void Editor::Impl::mouseMove(int x, int y) {
             break;
         }
         case DragKind::Move: {
-            const Vec2 d = snapped(w - drag.start_view.toWorld(drag.start_x, drag.start_y));
+            Vec2 d = snapped(w - drag.start_view.toWorld(drag.start_x, drag.start_y));
             const std::vector<ObjectRef> objs = selection;
+            last_snap.reset();
+            if (object_snap) {
+                // One of the selection's corners onto another object's corner
+                // or edge, when one comes within a few pixels of it.
+                const Vec2 raw = w - drag.start_view.toWorld(drag.start_x, drag.start_y);
+                ObjectSnap hit;
+                if (auto pulled = snapMove(doc.gestureBase(), withTracks(objs), raw, kObjectSnapPx / view.pixels_per_metre, &hit)) {
+                    d = {std::round(pulled->x * 100.0) / 100.0, std::round(pulled->y * 100.0) / 100.0};
+                    last_snap = hit;
+                }
+            }
             doc.updateGesture([&](LevelDef& l) { translate(l, objs, d); });
             break;
         }
@@ -410,6 +434,20 @@ void Editor::Impl::mouseMove(int x, int y) {
         case DragKind::Ruler:
             ruler = std::make_pair(drag.start_world, s);
             break;
+        case DragKind::Scenery: {
+            // A click places it unturned; a drag points its length the way dragged.
+            LevelScenery piece;
+            piece.kind = scenery_kind;
+            piece.position = drag.start_world;
+            piece.scale = scenery_scale;
+            if (std::hypot(x - drag.start_x, y - drag.start_y) > kClickSlop) {
+                const Vec2 d = w - piece.position;
+                const double a = std::round(physics::radToDeg(std::atan2(d.y, d.x)) / angle_step) * angle_step;
+                piece.rotation_deg = std::round(a * 10.0) / 10.0 + 0.0;
+            }
+            doc.updateGesture([&](LevelDef& l) { l.scenery.push_back(piece); });
+            break;
+        }
         case DragKind::Checkpoint: {
             const Vec2 a = drag.start_world;
             if ((s - a).length() == 0.0) break;
@@ -487,11 +525,13 @@ void Editor::Impl::mouseUp(Uint8 button, int x, int y) {
             break;
         case DragKind::Shape:
         case DragKind::Checkpoint:
+        case DragKind::Scenery:
         case DragKind::Spawn: {
             // What the gesture added is the last of its kind (a click that drew
             // nothing leaves no undo step and selects nothing new).
             const ObjectKind k = d.kind == DragKind::Checkpoint ? ObjectKind::Checkpoint
                                  : d.kind == DragKind::Spawn    ? ObjectKind::Spawn
+                                 : d.kind == DragKind::Scenery  ? ObjectKind::Scenery
                                  : tool == Tool::Obstacle       ? ObjectKind::Obstacle
                                                                 : ObjectKind::Region;
             const std::size_t undo_before = doc.undoDepth();
@@ -501,6 +541,14 @@ void Editor::Impl::mouseUp(Uint8 button, int x, int y) {
         }
         default: break;
     }
+    // What the drag's last point snapped to, where object snap pulled it.
+    if (last_snap && (d.kind == DragKind::Move || d.kind == DragKind::Handle || d.kind == DragKind::Shape ||
+                      d.kind == DragKind::Checkpoint)) {
+        char at[64];
+        std::snprintf(at, sizeof at, " at (%.2f, %.2f)", last_snap->point.x, last_snap->point.y);
+        say("snapped to the " + snapText(*last_snap) + at);
+    }
+    last_snap.reset();
 }
 
 void Editor::Impl::wheel(int dy, int x, int y) {
@@ -623,7 +671,9 @@ void Editor::Impl::distributeSelection(bool up) {
 void Editor::Impl::moveLayer(int delta, bool to_end) {
     if (selection.size() != 1) return;
     const ObjectRef ref = selection[0];
-    if (ref.kind != ObjectKind::Region && ref.kind != ObjectKind::Checkpoint && ref.kind != ObjectKind::Spawn) return;
+    if (ref.kind != ObjectKind::Region && ref.kind != ObjectKind::Checkpoint && ref.kind != ObjectKind::Spawn &&
+        ref.kind != ObjectKind::Scenery)
+        return;
     const int n = countOf(doc.level(), ref.kind);
     const int to = to_end ? (delta > 0 ? n - 1 : 0) : ref.index + delta;
     ObjectRef moved = ref;
@@ -672,7 +722,7 @@ bool Editor::Impl::shortcut(const SDL_Keysym& k) {
             case SDLK_a: {
                 std::vector<ObjectRef> all;
                 for (ObjectKind kind : {ObjectKind::Region, ObjectKind::Wall, ObjectKind::Obstacle, ObjectKind::Spawn,
-                                        ObjectKind::Checkpoint, ObjectKind::DrivingLine})
+                                        ObjectKind::Checkpoint, ObjectKind::DrivingLine, ObjectKind::Scenery})
                     for (int i = 0; i < countOf(doc.level(), kind); ++i)
                         if (kind != ObjectKind::Region || (!regionHidden(doc.level().regions[static_cast<std::size_t>(i)]) &&
                                                            !regionLocked(doc.level().regions[static_cast<std::size_t>(i)])))
@@ -726,7 +776,16 @@ bool Editor::Impl::shortcut(const SDL_Keysym& k) {
         case SDLK_PAGEDOWN: moveLayer(-1, false); return true;
         case SDLK_f:
         case SDLK_HOME: fitLevel(); return true;
-        case SDLK_g: snap = !snap; say(snap ? "snap to the grid: on" : "snap to the grid: off (centimetres)"); return true;
+        case SDLK_g:
+            if (shift(m)) {
+                object_snap = !object_snap;
+                say(object_snap ? "snap to objects: on (corners, edges, the track's edge; Shift+G turns it off)"
+                                : "snap to objects: off");
+            } else {
+                snap = !snap;
+                say(snap ? "snap to the grid: on" : "snap to the grid: off (centimetres)");
+            }
+            return true;
         case SDLK_h: show_grid = !show_grid; return true;
         case SDLK_n:  // as Alt+click: the next object under the mouse
             if (const render::RectI vp = viewport();

@@ -58,6 +58,7 @@ void outline(render::Canvas& c, const render::View& v, const LevelDef& level, Ob
             c.line(v.toScreen(level.checkpoints[i].a), v.toScreen(level.checkpoints[i].b), w + 2.0f, color);
             break;
         case ObjectKind::DrivingLine: c.polyline(screen(v, level.driving_line.points), w, color, true); break;
+        case ObjectKind::Scenery: shape(sceneryShape(level.scenery[i])); break;
     }
 }
 
@@ -68,7 +69,7 @@ void drawHandle(render::Canvas& c, const render::View& v, const Handle& h, bool 
         return;
     }
     if (h.kind == HandleKind::RectRotate || h.kind == HandleKind::SpawnHeading || h.kind == HandleKind::SlopeArrow ||
-        h.kind == HandleKind::CircleRim || h.kind == HandleKind::TrackWidth) {
+        h.kind == HandleKind::CircleRim || h.kind == HandleKind::TrackWidth || h.kind == HandleKind::SceneryTurn) {
         // Knobs that turn (orange) apart from the one that points downhill (blue).
         c.fillCircle(p, 5.5f, kHandleEdge);
         c.fillCircle(p, 4.0f, active ? kDraftColor : h.kind == HandleKind::SlopeArrow ? Rgba{90, 170, 255} : Rgba{255, 200, 60});
@@ -122,6 +123,25 @@ void Editor::Impl::centreOn(Vec2 world) {
 
 Vec2 Editor::Impl::toWorld(int px, int py) const { return view.toWorld(px, py); }
 Vec2 Editor::Impl::snapped(Vec2 p) const { return snapPoint(p, grid, snap); }
+
+Vec2 Editor::Impl::snappedToObjects(Vec2 p, const std::vector<ObjectRef>& exclude) {
+    last_snap.reset();
+    if (object_snap)
+        if (auto s = snapToObjects(doc.gestureBase(), p, kObjectSnapPx / view.pixels_per_metre, exclude)) {
+            last_snap = s;
+            // A corner exactly; a point on an edge to the centimetre, as the panels show it.
+            return s->corner ? s->point : Vec2{std::round(s->point.x * 100.0) / 100.0, std::round(s->point.y * 100.0) / 100.0};
+        }
+    return snapped(p);
+}
+
+std::vector<ObjectRef> Editor::Impl::withTracks(const std::vector<ObjectRef>& objects) const {
+    std::vector<ObjectRef> out = objects;
+    for (const ObjectRef& r : objects)
+        if (const int id = madeBy(doc.gestureBase(), r))
+            for (const ObjectRef& part : trackObjects(doc.gestureBase(), id)) out.push_back(part);
+    return out;
+}
 double Editor::Impl::pickTolerance() const { return 6.0 / view.pixels_per_metre; }
 double Editor::Impl::knobDistance() const { return 24.0 / view.pixels_per_metre; }
 
@@ -254,7 +274,8 @@ void Editor::Impl::drawOverlays() {
         for (const ObjectRef& ref : with_handles) {
             const auto hs = handlesOf(level, ref, knobDistance());
             for (const Handle& h : hs) {
-                if (h.kind == HandleKind::RectRotate || h.kind == HandleKind::SpawnHeading || h.kind == HandleKind::SlopeArrow) {
+                if (h.kind == HandleKind::RectRotate || h.kind == HandleKind::SpawnHeading || h.kind == HandleKind::SlopeArrow ||
+                    h.kind == HandleKind::SceneryTurn) {
                     c.line(view.toScreen(objectCenter(level, ref)), view.toScreen(h.position), 1.5f, kSelectColor);
                 }
                 if (h.kind == HandleKind::TrackWidth)  // from its control point (the one before it in the list)
@@ -292,6 +313,12 @@ void Editor::Impl::drawOverlays() {
             const bool first = i == 0 && draft.size() >= (tool == Tool::Wall ? 2u : 3u);
             c.fillRect({static_cast<int>(p.x) - 3, static_cast<int>(p.y) - 3, 7, 7}, first ? Rgba{0, 255, 120} : kDraftColor);
         }
+    }
+    // Where object snap pulls the dragged point: a ring on the corner or edge.
+    if (last_snap && drag.kind != DragKind::None) {
+        const PointF p = view.toScreen(last_snap->point);
+        c.ring(p, 7.0f, 2.0f, Rgba{255, 60, 220});
+        if (last_snap->corner) c.fillCircle(p, 2.5f, Rgba{255, 60, 220});
     }
     if (tool == Tool::Ruler && ruler) {
         const PointF a = view.toScreen(ruler->first), b = view.toScreen(ruler->second);

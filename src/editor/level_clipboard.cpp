@@ -42,6 +42,7 @@ LevelDef copyObjects(const LevelDef& level, const std::vector<ObjectRef>& object
             case ObjectKind::Obstacle: appendUntagged(out.obstacles, level.obstacles[i]); break;
             case ObjectKind::Spawn: appendUntagged(out.spawns, level.spawns[i]); break;
             case ObjectKind::Checkpoint: appendUntagged(out.checkpoints, level.checkpoints[i]); break;
+            case ObjectKind::Scenery: appendUntagged(out.scenery, level.scenery[i]); break;
             case ObjectKind::DrivingLine:
                 out.driving_line = level.driving_line;
                 untag(out.driving_line.notes);
@@ -85,6 +86,7 @@ std::vector<ObjectRef> pasteObjects(LevelDef& level, const LevelDef& pasted, std
     append(level.obstacles, pasted.obstacles, ObjectKind::Obstacle);
     append(level.spawns, pasted.spawns, ObjectKind::Spawn);
     append(level.checkpoints, pasted.checkpoints, ObjectKind::Checkpoint);
+    append(level.scenery, pasted.scenery, ObjectKind::Scenery);
     if (!pasted.driving_line.points.empty()) {
         if (level.driving_line.points.empty()) {
             level.driving_line = pasted.driving_line;

@@ -132,6 +132,7 @@ void translate(LevelDef& level, const std::vector<ObjectRef>& objects, Vec2 d) {
             case ObjectKind::DrivingLine:
                 for (Vec2& p : level.driving_line.points) p = p + d;
                 break;
+            case ObjectKind::Scenery: level.scenery[i].position = level.scenery[i].position + d; break;
         }
     }
 }
@@ -177,6 +178,19 @@ void dragHandle(LevelDef& level, const Handle& h, Vec2 to, double step) {
             level.spawns[i].heading_deg = headingDeg(level.spawns[i].position, to, step);
             break;
         case HandleKind::CheckpointEnd: (h.index == 0 ? level.checkpoints[i].a : level.checkpoints[i].b) = to; break;
+        case HandleKind::SceneryTurn:
+            // The knob sits across the piece: its heading less a quarter turn.
+            if (h.object.kind == ObjectKind::Scenery)
+                level.scenery[i].rotation_deg = std::remainder(headingDeg(level.scenery[i].position, to, step) - 90.0, 360.0) + 0.0;
+            break;
+        case HandleKind::SceneryScale:
+            if (h.object.kind == ObjectKind::Scenery) {
+                LevelScenery& s = level.scenery[i];
+                const double half = 0.5 * sceneryKindDef(s.kind).length_m;
+                // To the hundredth, within the loader's (0, 100].
+                s.scale = std::clamp(std::round((to - s.position).length() / half * 100.0) / 100.0, 0.01, 100.0);
+            }
+            break;
         default: break;
     }
 }
@@ -209,6 +223,7 @@ std::vector<ObjectRef> duplicate(LevelDef& level, const std::vector<ObjectRef>& 
             case ObjectKind::Obstacle: level.obstacles.push_back(level.obstacles[i]); break;
             case ObjectKind::Spawn: level.spawns.push_back(level.spawns[i]); break;
             case ObjectKind::Checkpoint: level.checkpoints.push_back(level.checkpoints[i]); break;
+            case ObjectKind::Scenery: level.scenery.push_back(level.scenery[i]); break;
             case ObjectKind::DrivingLine: break;
         }
         // A copy is plain: the track it came from makes its own objects.
@@ -225,6 +240,7 @@ std::vector<ObjectRef> duplicate(LevelDef& level, const std::vector<ObjectRef>& 
             case ObjectKind::Obstacle: untag(level.obstacles[c].notes); break;
             case ObjectKind::Spawn: untag(level.spawns[c].notes); break;
             case ObjectKind::Checkpoint: untag(level.checkpoints[c].notes); break;
+            case ObjectKind::Scenery: untag(level.scenery[c].notes); break;
             case ObjectKind::DrivingLine: break;
         }
         translate(level, {copy}, offset);
@@ -286,6 +302,7 @@ void erase(LevelDef& level, std::vector<ObjectRef> objects) {
     eraseIndices(level.obstacles, indicesOf(objects, ObjectKind::Obstacle));
     eraseIndices(level.spawns, indicesOf(objects, ObjectKind::Spawn));
     eraseIndices(level.checkpoints, indicesOf(objects, ObjectKind::Checkpoint));
+    eraseIndices(level.scenery, indicesOf(objects, ObjectKind::Scenery));
     if (!indicesOf(objects, ObjectKind::DrivingLine).empty()) level.driving_line = LevelDrivingLine{};
     for (const LevelTrack& t : gone) detachTrack(level, t.id);  // its definition (its objects are gone)
 }
@@ -294,6 +311,7 @@ ObjectRef reorder(LevelDef& level, ObjectRef ref, int to) {
     if (ref.kind == ObjectKind::Region) return moveItem(level.regions, ref, to);
     if (ref.kind == ObjectKind::Checkpoint) return moveItem(level.checkpoints, ref, to);
     if (ref.kind == ObjectKind::Spawn) return moveItem(level.spawns, ref, to);
+    if (ref.kind == ObjectKind::Scenery) return moveItem(level.scenery, ref, to);
     return ref;
 }
 

@@ -12,7 +12,8 @@ namespace traction::editor {
 namespace {
 
 constexpr ObjectKind kKinds[] = {ObjectKind::Region, ObjectKind::Wall, ObjectKind::Obstacle,
-                                 ObjectKind::Spawn, ObjectKind::Checkpoint, ObjectKind::DrivingLine};
+                                 ObjectKind::Spawn, ObjectKind::Checkpoint, ObjectKind::DrivingLine,
+                                 ObjectKind::Scenery};
 
 // A spawn is drawn as a car-sized arrow (level_art.cpp): 4.8 m long, 3 m wide
 // with its rim; picked within this radius of its centre, m.
@@ -86,6 +87,7 @@ const char* sectionName(ObjectKind kind) {
         case ObjectKind::Spawn: return "spawns";
         case ObjectKind::Checkpoint: return "checkpoints";
         case ObjectKind::DrivingLine: return "driving_line";
+        case ObjectKind::Scenery: return "scenery";
     }
     return "?";
 }
@@ -98,6 +100,7 @@ const char* kindLabel(ObjectKind kind) {
         case ObjectKind::Spawn: return "spawn";
         case ObjectKind::Checkpoint: return "checkpoint";
         case ObjectKind::DrivingLine: return "driving line";
+        case ObjectKind::Scenery: return "scenery";
     }
     return "?";
 }
@@ -138,6 +141,7 @@ int countOf(const LevelDef& level, ObjectKind kind) {
         case ObjectKind::Spawn: return static_cast<int>(level.spawns.size());
         case ObjectKind::Checkpoint: return static_cast<int>(level.checkpoints.size());
         case ObjectKind::DrivingLine: return level.driving_line.points.empty() ? 0 : 1;
+        case ObjectKind::Scenery: return static_cast<int>(level.scenery.size());
     }
     return 0;
 }
@@ -164,6 +168,7 @@ Aabb objectBounds(const LevelDef& level, ObjectRef ref) {
             return b;
         }
         case ObjectKind::DrivingLine: return pointsBounds(level.driving_line.points);
+        case ObjectKind::Scenery: return sceneryBounds(level.scenery[i]);
     }
     return {};
 }
@@ -177,6 +182,7 @@ Vec2 objectCenter(const LevelDef& level, ObjectRef ref) {
         case ObjectKind::Obstacle: return level.obstacles[i].shape.center;
         case ObjectKind::Spawn: return level.spawns[i].position;
         case ObjectKind::Checkpoint: return (level.checkpoints[i].a + level.checkpoints[i].b) * 0.5;
+        case ObjectKind::Scenery: return level.scenery[i].position;
         default: break;
     }
     const Aabb b = objectBounds(level, ref);
@@ -212,6 +218,17 @@ std::vector<Handle> handlesOf(const LevelDef& level, ObjectRef ref, double knob_
             out.push_back({ref, HandleKind::CheckpointEnd, 1, level.checkpoints[i].b});
             break;
         case ObjectKind::DrivingLine: addEdgeHandles(out, ref, level.driving_line.points, true); break;
+        case ObjectKind::Scenery: {
+            // A knob out along its length for the turn, a square at the far
+            // end of it for the size (a round piece: its rim).
+            const LevelScenery& s = level.scenery[i];
+            const double half = 0.5 * sceneryKindDef(s.kind).length_m * s.scale;
+            const Vec2 along = directionFromDegrees(s.rotation_deg), across = directionFromDegrees(s.rotation_deg + 90.0);
+            const double side = sceneryKindDef(s.kind).round ? half : 0.5 * sceneryKindDef(s.kind).width_m * s.scale;
+            out.push_back({ref, HandleKind::SceneryScale, 0, s.position + along * half});
+            out.push_back({ref, HandleKind::SceneryTurn, 0, s.position + across * (side + knob_m)});
+            break;
+        }
     }
     return out;
 }
@@ -227,6 +244,7 @@ bool hits(const LevelDef& level, ObjectRef ref, Vec2 p, double tol) {
         case ObjectKind::Checkpoint:
             return distanceToSegment(p, level.checkpoints[i].a, level.checkpoints[i].b) <= tol;
         case ObjectKind::DrivingLine: return distanceToPolyline(level.driving_line.points, true, p) <= tol;
+        case ObjectKind::Scenery: return distanceToShape(sceneryShape(level.scenery[i]), p) <= tol;
     }
     return false;
 }
@@ -236,7 +254,7 @@ namespace {
 template <typename F>
 void eachAt(const LevelDef& level, Vec2 p, double tol, PickFilter filter, F f) {
     for (ObjectKind k : {ObjectKind::Spawn, ObjectKind::Checkpoint, ObjectKind::Obstacle, ObjectKind::Wall,
-                         ObjectKind::DrivingLine, ObjectKind::Region})
+                         ObjectKind::DrivingLine, ObjectKind::Scenery, ObjectKind::Region})
         for (int i = countOf(level, k) - 1; i >= 0; --i) {
             const ObjectRef ref{k, i};
             if (pickable(level, ref, filter) && hits(level, ref, p, tol) && f(ref)) return;

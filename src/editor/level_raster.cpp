@@ -98,6 +98,7 @@ std::vector<RectI> LevelRaster::changedRects(const LevelDef& before, const Level
     changedItems(before.spawns, after.spawns, spawnBox, true, boxes);
     changedItems(before.checkpoints, after.checkpoints,
                  [](const LevelCheckpoint& c) { return segmentBox(c.a, c.b); }, true, boxes);
+    changedItems(before.scenery, after.scenery, [](const LevelScenery& p) { return sceneryBounds(p); }, false, boxes);
     if (!(before.driving_line == after.driving_line)) {
         boxes.push_back(pointsBox(before.driving_line.points));
         boxes.push_back(pointsBox(after.driving_line.points));

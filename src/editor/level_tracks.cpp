@@ -89,6 +89,7 @@ const LevelNotes* notesOf(const LevelDef& level, ObjectRef ref) {
         case ObjectKind::Spawn: return &level.spawns[i].notes;
         case ObjectKind::Checkpoint: return &level.checkpoints[i].notes;
         case ObjectKind::DrivingLine: return &level.driving_line.notes;
+        case ObjectKind::Scenery: return &level.scenery[i].notes;
     }
     return nullptr;
 }
@@ -258,6 +259,7 @@ void detachTrack(LevelDef& level, int id) {
             case ObjectKind::Spawn: tag(level.spawns[i].notes, 0); break;
             case ObjectKind::Checkpoint: tag(level.checkpoints[i].notes, 0); break;
             case ObjectKind::DrivingLine: tag(level.driving_line.notes, 0); break;
+            case ObjectKind::Scenery: tag(level.scenery[i].notes, 0); break;
         }
     }
     std::vector<LevelTrack> tracks = levelTracks(level);

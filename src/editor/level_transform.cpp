@@ -113,6 +113,7 @@ Vec2 selectionPivot(const LevelDef& level, const std::vector<ObjectRef>& objects
         else if (r.kind == ObjectKind::Wall) c = mean(level.walls[i].points);
         else if (r.kind == ObjectKind::Spawn) c = level.spawns[i].position;
         else if (r.kind == ObjectKind::Checkpoint) c = (level.checkpoints[i].a + level.checkpoints[i].b) * 0.5;
+        else if (r.kind == ObjectKind::Scenery) c = level.scenery[i].position;
         else c = mean(level.driving_line.points);
         sum = sum + c;
         ++n;
@@ -157,6 +158,18 @@ void transform(LevelDef& level, const std::vector<ObjectRef>& objects, const Pla
                 for (Vec2& p : level.driving_line.points) p = cm(m.apply(p));
                 level.driving_line.corner_radius = std::max(0.01, cm(level.driving_line.corner_radius * m.scale));
                 break;
+            case ObjectKind::Scenery: {
+                LevelScenery& s = level.scenery[i];
+                s.position = cm(m.apply(s.position));
+                // A mirror turns the piece's own axes' handedness: half a
+                // turn more keeps a stand facing the way its mirror image does.
+                const bool mirrored = m.x.x * m.y.y - m.x.y * m.y.x < 0.0;
+                double a = m.heading(s.rotation_deg) + (mirrored ? 180.0 : 0.0);
+                if (a > 180.0) a -= 360.0;
+                s.rotation_deg = a + 0.0;
+                s.scale = std::clamp(std::round(s.scale * m.scale * 1000.0) / 1000.0, 0.001, 100.0);
+                break;
+            }
         }
     }
 }

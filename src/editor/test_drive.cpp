@@ -10,6 +10,8 @@
 #include "editor_impl.hpp"
 #include "traction/limits.hpp"
 #include "traction/race.hpp"
+#include "traction/race_driver.hpp"
+#include "traction/render/play_overlay.hpp"
 #include "traction/data_paths.hpp"
 #include "traction/level_io.hpp"
 #include "traction/render/play_window.hpp"
@@ -187,6 +189,39 @@ bool Editor::Impl::startRun(bool lap_only) {
     test_run = std::make_unique<TestRun>(std::move(req));
     say(test_run_what + ": running (Esc cancels)");
     return true;
+}
+
+bool Editor::Impl::setTargetTimes() {
+    const std::string what = "target times";
+    if (!doc.problems().empty()) {
+        say(what + ": the level has " + std::to_string(doc.problems().size()) + " problem(s); see the check list");
+        return false;
+    }
+    try {
+        // The prediction `traction laptime LEVEL --vehicle V` prints: the
+        // racing line's speed plan at full skill (~0.1 s: no worker needed).
+        const VehicleDef vehicle = loadVehicle(opt.vehicle);
+        const std::shared_ptr<const RaceCourse> course = computeCourse(doc.level(), vehicle);
+        if (course->line.gate_misses > 0) {
+            say(what + ": the racing line for " + opt.vehicle + " misses " + std::to_string(course->line.gate_misses) +
+                " checkpoint(s): no lap to predict");
+            return false;
+        }
+        const double predicted = RaceDriver(course, RaceDriverConfig{1.0}).plan().lap_time_s;
+        const LevelTargetTimes t = targetTimesFromLap(predicted, opt.vehicle);
+        doc.edit("set target times", [&](LevelDef& l) { l.target_times = t; });
+        char buf[200];
+        std::snprintf(buf, sizeof buf, "target times from the predicted lap %.2f s with %s: gold %s, silver %s, bronze %s",
+                      predicted, opt.vehicle.c_str(), render::raceClock(t.gold_s).c_str(), render::raceClock(t.silver_s).c_str(),
+                      render::raceClock(t.bronze_s).c_str());
+        say(buf);
+        return true;
+    } catch (const RacingLineError& e) {
+        say(what + ": the level gives no racing line: " + e.what());
+    } catch (const std::exception& e) {
+        say(what + ": " + e.what());
+    }
+    return false;
 }
 
 void Editor::Impl::toggleWatch() {

@@ -24,6 +24,7 @@
 #include "traction/editor/level_measure.hpp"
 #include "traction/editor/level_tracks.hpp"
 #include "traction/editor/level_transform.hpp"
+#include "traction/editor/level_snap.hpp"
 #include "traction/race.hpp"
 #include "traction/race_driver.hpp"
 #include "traction/speed_plan.hpp"
@@ -1709,4 +1710,225 @@ TEST(EditorShapes, AlignAndDistributeASelection) {
     // Two objects: nothing to distribute, said so.
     s.run("key Escape\nclick 30 30\nclick 100 38 shift\npress Up##distribute\nexpect message distribute up: select three "
           "objects or more");
+}
+
+// ---- target times (issue 35 point 5) ----------------------------------------
+
+// A number as the level writer puts it: the shortest text that reads back exact.
+static std::string jsonNumber(double v) {
+    char buf[40];
+    for (int digits = 1; digits <= 17; ++digits) {
+        std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+        if (std::strtod(buf, nullptr) == v) break;
+    }
+    return buf;
+}
+
+TEST(EditorTargets, SetTargetTimesWritesTheMedalsFromThePredictedLap) {
+    // The city, as `traction laptime city` predicts it for the buggy.
+    const LevelDef city = loadLevel("city");
+    const double lap = RaceDriver(computeCourse(city, loadVehicle("buggy")), RaceDriverConfig{1.0}).plan().lap_time_s;
+    const LevelTargetTimes want = targetTimesFromLap(lap, "buggy");
+    Session s(city);
+    s.run("press Level\npress Set target times");
+    ASSERT_TRUE(s.level().target_times);
+    EXPECT_TRUE(*s.level().target_times == want);
+    // The file's section, as the editor saves it: the three medals up to the
+    // next 0.1 s of 1.06, 1.2 and 1.5 times the lap, the lap and the car.
+    const std::string text = s.saved();
+    char line[256];
+    std::snprintf(line, sizeof line,
+                  "\n  \"target_times\": {\"gold_s\": %s, \"silver_s\": %s, \"bronze_s\": %s, \"predicted_lap_s\": %s, "
+                  "\"vehicle\": \"buggy\"}\n}\n",
+                  jsonNumber(want.gold_s).c_str(), jsonNumber(want.silver_s).c_str(), jsonNumber(want.bronze_s).c_str(),
+                  jsonNumber(want.predicted_lap_s).c_str());
+    EXPECT_NE(text.find(line), std::string::npos) << text;
+    EXPECT_NEAR(want.gold_s, 1.06 * lap, 0.1 + 1e-9);
+    EXPECT_GE(want.gold_s, 1.06 * lap);
+    EXPECT_GE(want.bronze_s, 1.5 * lap);
+    // The saved file loads with them (the loader's own check passes).
+    EXPECT_TRUE(loadLevelText(text, "saved.json").target_times == s.level().target_times);
+    // One undo step; Remove takes them out again.
+    s.run("key ctrl+z");
+    EXPECT_FALSE(s.level().target_times);
+    s.run("key ctrl+y\npress Remove target times");
+    EXPECT_FALSE(s.level().target_times);
+    EXPECT_EQ(s.saved().find("target_times"), std::string::npos);
+}
+
+TEST(EditorTargets, ATypedTargetOutOfOrderIsAProblemAtItsPath) {
+    LevelDef l = loadLevel("city");
+    l.target_times = targetTimesFromLap(50.0, "buggy");
+    Session s(l);
+    s.run("press Level\nfield Silver (s) = 40\nexpect problems 1");
+    EXPECT_EQ(s.level().target_times->silver_s, 40.0);
+    const std::vector<LoadError> problems = levelProblems(s.level(), "test.json");
+    ASSERT_EQ(problems.size(), 1u);
+    EXPECT_STREQ(problems[0].what(), "test.json: /target_times/silver_s: must be at least gold_s (53 s), got 40");
+}
+
+TEST(EditorTargets, ALevelWithoutARacingLineSetsNone) {
+    Session s(blank());  // no checkpoints: no lap to predict
+    s.run("press Level\npress Set target times\nexpect message target times: ");
+    EXPECT_FALSE(s.level().target_times);
+}
+
+// ---- scenery (issue 35 point 5) ---------------------------------------------
+
+TEST(EditorScenery, TheSceneryToolPlacesAPieceAndADragTurnsIt) {
+    Session s(blank());
+    s.run("tool scenery\npress tyre_stack##scenerykind\nclick 50 50");
+    ASSERT_EQ(s.level().scenery.size(), 1u);
+    EXPECT_EQ(s.level().scenery[0].kind, SceneryKind::TyreStack);
+    EXPECT_EQ(s.level().scenery[0].position, (Vec2{50, 50}));
+    s.run("press stand##scenerykind\ndrag 70 40 80 50\nexpect selection 1");
+    ASSERT_EQ(s.level().scenery.size(), 2u);
+    EXPECT_EQ(s.level().scenery[1].kind, SceneryKind::Stand);
+    EXPECT_EQ(s.level().scenery[1].rotation_deg, 45.0);
+    // The file: one line a piece, defaults left out.
+    EXPECT_NE(s.saved().find("\n  \"scenery\": [\n"
+                             "    {\"kind\": \"tyre_stack\", \"position\": [50, 50]},\n"
+                             "    {\"kind\": \"stand\", \"position\": [70, 40], \"rotation_deg\": 45}\n"
+                             "  ]\n}\n"),
+              std::string::npos)
+        << s.saved();
+    // Each placement one undo step.
+    s.run("key ctrl+z");
+    EXPECT_EQ(s.level().scenery.size(), 1u);
+}
+
+TEST(EditorScenery, APieceMovesTurnsScalesAndMirrorsLikeAnyShape) {
+    LevelDef l = blank();
+    LevelScenery b;
+    b.kind = SceneryKind::Building;  // 14 m × 10 m
+    b.position = {60, 40};
+    l.scenery.push_back(b);
+    Session s(l);
+    s.run("tool select\nclick 62 41\nexpect selection 1\ndrag 62 41 72 46");
+    EXPECT_EQ(s.level().scenery[0].position, (Vec2{70, 45}));
+    s.run("key ]");  // 15° clockwise
+    EXPECT_EQ(s.level().scenery[0].rotation_deg, -15.0);
+    s.run("key .");
+    EXPECT_EQ(s.level().scenery[0].scale, 1.1);
+    s.run("key ctrl+shift+m");  // up-down: the building's length now points the other way round
+    EXPECT_EQ(s.level().scenery[0].rotation_deg, -165.0);
+    EXPECT_EQ(s.level().scenery[0].position, (Vec2{70, 45}));
+    // The handles: the square at the end of its length sizes it (7 m half
+    // length: 14 m from the centre is scale 2), the knob turns it.
+    s.run("key ctrl+shift+m\nkey [");  // back to 0°
+    ASSERT_EQ(s.level().scenery[0].rotation_deg, 0.0);
+    s.run("drag 77.7 45 84 45");  // the scale handle at 70 + 7 × 1.1
+    EXPECT_EQ(s.level().scenery[0].scale, 2.0);
+    // Duplicate, copy and paste, delete: as other objects.
+    s.run("key ctrl+d");
+    ASSERT_EQ(s.level().scenery.size(), 2u);
+    EXPECT_EQ(s.level().scenery[1].kind, SceneryKind::Building);
+    s.run("key Delete");
+    EXPECT_EQ(s.level().scenery.size(), 1u);
+}
+
+TEST(EditorScenery, ItIsDrawnInTheEditorAndIsNoProblem) {
+    // A tree on the blank level: its crown's colours in the view where it
+    // stands; the level's checks and the World see nothing of it.
+    Session s(blank());
+    const std::string dir = tempDir("scenery");
+    s.run("screenshot " + dir + "/before.png\ntool scenery\npress tree##scenerykind\nclick 100 60\ntool select\nkey Escape\nscreenshot " +
+          dir + "/after.png");
+    const render::Image before = render::loadPng(dir + "/before.png"), after = render::loadPng(dir + "/after.png");
+    // At 4 px/m the crown's middle (4 m across, its own green) is ~200 px.
+    auto crown = [](const render::Image& img) {
+        int n = 0;
+        for (int y = 0; y < img.height; ++y)
+            for (int x = 0; x < img.width; ++x) n += img.at(x, y) == Rgb{56, 118, 50};
+        return n;
+    };
+    EXPECT_EQ(crown(before), 0);
+    EXPECT_GT(crown(after), 120);
+    EXPECT_TRUE(s.editor().document().problems().empty());
+}
+
+// ---- snapping to objects (issue 35 point 4) ---------------------------------
+
+TEST(EditorSnap, ARectDrawnNearACornerStartsOnIt) {
+    // The grass square (20, 20)–(60, 60); object snap on (Shift+G). A rect
+    // dragged from 0.6 m off its corner starts on the corner itself; its far
+    // end, near nothing, keeps to the grid.
+    Session s(withGrassSquare());
+    s.run("key shift+g\nexpect message snap to objects: on\ntool rect\ndrag 60.6 19.5 80.3 40.2");
+    ASSERT_EQ(s.level().regions.size(), 2u);
+    const LevelShape& r = s.level().regions[1].shape;
+    EXPECT_EQ(r.center, (Vec2{70, 30}));
+    EXPECT_EQ(r.size, (Vec2{20, 20}));
+    EXPECT_NE(s.saved().find(R"("rect": {"center": [70, 30], "size": [20, 20]})"), std::string::npos) << s.saved();
+    // Off, the grid has it: the corner 1 m over.
+    Session t(withGrassSquare());
+    t.run("tool rect\ndrag 60.6 19.5 80.3 40.2");
+    EXPECT_EQ(t.level().regions[1].shape.center, (Vec2{70.5, 30}));
+}
+
+TEST(EditorSnap, AMovedSelectionPutsItsCornerOnAnotherObjectsCorner) {
+    // A 10 m rect at (80, 50) moved by about (−14.6, 14.3): its corner
+    // (75, 45) comes 0.7 m from the square's corner (60, 60) and is pulled
+    // onto it, so the move is (−15, 15); the grid alone would give (−15, 14).
+    LevelDef l = withGrassSquare();
+    l.regions.push_back(rectRegion(l, "dirt", {80, 50}, {10, 10}));
+    for (bool on : {true, false}) {
+        SCOPED_TRACE(on);
+        Session s(l);
+        s.run(std::string(on ? "key shift+g\n" : "") + "tool select\nclick 80 50\ndrag 80 50 65.4 64.3");
+        EXPECT_EQ(s.level().regions[1].shape.center, on ? (Vec2{65, 65}) : (Vec2{65, 64}));
+        if (on) s.run("expect message snapped to the corner of region 1 at (60.00, 60.00)");
+    }
+}
+
+TEST(EditorSnap, ADraggedCornerLandsOnAnotherShapesEdgeOrTheTracksEdge) {
+    // A triangle's corner dragged to 0.6 m outside the square's east edge
+    // lands on the edge (x = 60), where along it the pointer is.
+    LevelDef l = withGrassSquare();
+    LevelRegion tri;
+    tri.surface = l.findSurface("mud");
+    tri.shape.kind = ShapeKind::Polygon;
+    tri.shape.points = {{70, 30}, {80, 30}, {75, 38}};
+    l.regions.push_back(tri);
+    Session s(l);
+    // (Script points land on whole pixels: a quarter metre at 4 px/m.)
+    s.run("key shift+g\ntool select\nclick 75 32\ndrag 70 30 60.5 40.25");
+    EXPECT_EQ(s.level().regions[1].shape.points[0], (Vec2{60, 40.25}));
+    s.run("expect message snapped to the edge of region 1");
+    // A track's road is two regions: its edge is an edge to snap to. A wall
+    // point dragged near a track's edge lands on it, 7 m from its centreline.
+    LevelDef big = newLevel("t", {400, 260});
+    LevelTrack track;
+    for (Vec2 p : {Vec2{100, 60}, Vec2{300, 60}, Vec2{300, 200}, Vec2{100, 200}}) track.spec.controls.push_back({p, 14.0});
+    std::string report;
+    ASSERT_GT(addTrack(big, track, report), 0) << report;
+    LevelWall w;
+    w.points = {{200, 20}, {200, 40}};
+    big.walls.push_back(w);
+    const int wall = static_cast<int>(big.walls.size()) - 1;
+    Session t(big);
+    // Where the road's outer edge crosses x = 200 on the south side (the
+    // spline bulges between its points): the wall's end is dragged to 0.5 m
+    // short of it (the track's own wall, 2 m beyond it, is farther).
+    double edge_y = 1e9;
+    for (const ObjectRef& r : trackObjects(big, 1)) {
+        if (r.kind != ObjectKind::Region) continue;
+        const std::vector<Vec2>& pts = big.regions[static_cast<std::size_t>(r.index)].shape.points;
+        for (std::size_t k = 0; k < pts.size(); ++k) {
+            const Vec2 a = pts[k], b = pts[(k + 1) % pts.size()];
+            if ((a.x - 200) * (b.x - 200) <= 0 && a.x != b.x) edge_y = std::min(edge_y, a.y + (b.y - a.y) * (200 - a.x) / (b.x - a.x));
+        }
+    }
+    ASSERT_LT(edge_y, 60.0);
+    const double to_y = std::floor((edge_y - 0.5) * 4.0) / 4.0;
+    char drag[96];
+    std::snprintf(drag, sizeof drag, "drag 200 40 200 %.2f", to_y);
+    t.run(std::string("view 200 40 4\nkey shift+g\ntool select\nclick 200 30\n") + drag);
+    const Vec2 end = t.level().walls[static_cast<std::size_t>(wall)].points[1];
+    const std::optional<ObjectSnap> on = snapToObjects(t.level(), end, 0.01, {{ObjectKind::Wall, wall}});
+    ASSERT_TRUE(on.has_value()) << end.x << ", " << end.y;
+    EXPECT_EQ(on->object.kind, ObjectKind::Region);
+    EXPECT_GT(madeBy(t.level(), on->object), 0) << "a track's road";
+    EXPECT_NEAR(end.y, edge_y, 0.05);
+    EXPECT_NE(end.y, std::round(to_y)) << "not the grid's point";
 }

@@ -48,6 +48,9 @@ public:
     void endGesture();
     void cancelGesture();
     bool inGesture() const { return gesture_ != nullptr; }
+    /// The level as the gesture began (the level itself when there is none):
+    /// what a drag snaps to, without the shape it is drawing.
+    const LevelDef& gestureBase() const { return gesture_ ? *gesture_->level : *level_; }
 
     bool canUndo() const { return !undo_.empty(); }
     bool canRedo() const { return !redo_.empty(); }

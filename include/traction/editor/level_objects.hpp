@@ -14,7 +14,8 @@
 
 namespace traction::editor {
 
-enum class ObjectKind { Region, Wall, Obstacle, Spawn, Checkpoint, DrivingLine };
+/// Scenery last: decorations, added in issue 35 (the order is the file's sections').
+enum class ObjectKind { Region, Wall, Obstacle, Spawn, Checkpoint, DrivingLine, Scenery };
 
 struct ObjectRef {
     ObjectKind kind = ObjectKind::Region;
@@ -67,6 +68,8 @@ enum class HandleKind {
     TrackPoint,    ///< moves a track's control point (index: the point; level_tracks.hpp)
     TrackWidth,    ///< sets the track's width at a control point (index: the point)
     TrackInsert,   ///< half way along a stretch of a track: dragging adds a control point (index: the stretch)
+    SceneryTurn,   ///< turns a scenery piece about its centre
+    SceneryScale,  ///< sizes a scenery piece: its scale is the distance from its centre over its kind's half length
 };
 
 struct Handle {
