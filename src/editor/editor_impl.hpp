@@ -39,7 +39,7 @@ constexpr int kStatusHeight = 24;
 /// How near another object's corner or edge a dragged point snaps to it, px.
 constexpr double kObjectSnapPx = 8.0;
 
-enum class Tool { Select, Polygon, Rect, Circle, Wall, Obstacle, Spawn, Checkpoint, DrivingLine, Track, Ruler, Scenery };
+enum class Tool { Select, Polygon, Rect, Circle, Wall, Obstacle, Spawn, Checkpoint, DrivingLine, Track, Ruler, Scenery, Stamp };
 
 struct ToolInfo {
     Tool tool;
@@ -110,6 +110,9 @@ struct Editor::Impl {
     bool obstacle_rect = false;      ///< the obstacle tool draws rects (else circles)
     SceneryKind scenery_kind = SceneryKind::Tree;  ///< what the scenery tool places
     double scenery_scale = 1.0;      ///< × the kind's footprint, for new pieces
+    std::string piece_name;          ///< the Object tab's name for Save piece
+    std::string stamp_piece;         ///< the piece the stamp tool places
+    std::vector<std::string> piece_names;  ///< the pieces folder's, as last listed
     bool obstacle_dynamic = false;   ///< … of this mass (else static)
     double obstacle_mass = 30.0;     ///< kg
     double track_width = 14.0;       ///< m: the track tool's width at each new point
@@ -250,6 +253,7 @@ struct Editor::Impl {
     void levelPanel();
     void backgroundFields();  ///< the Level tab's background image
     void targetTimeFields();  ///< the Level tab's target (medal) times
+    void pieceFields();       ///< the Object tab's Save piece
     void checkPanel();
     void statusBar();
     void modals();
@@ -292,6 +296,14 @@ struct Editor::Impl {
     /// The level's target times from the lap `traction laptime` predicts for
     /// the test-drive vehicle (one undo step), or says why not.
     bool setTargetTimes();
+    /// The pieces folder (EditorOptions::pieces_dir, else "pieces" beside the level).
+    std::string piecesDir() const;
+    /// Lists the pieces folder's NAME.json files into piece_names, sorted.
+    void listPieces();
+    /// Writes the selection as pieces/NAME.json (atomically), or says why not.
+    bool savePiece(const std::string& name);
+    /// Places stamp_piece with its middle at `at`, one undo step, selecting it.
+    void placePiece(Vec2 at);
     void saveDriveReplay(const std::string& path);
     void showLap(LapTrace trace, const RaceCourse& course, const std::string& what);
     void drawLap();  ///< editor_view.cpp: the lap over the level

@@ -268,6 +268,18 @@ void Editor::Impl::toolPanel() {
         gui->noteItem("scale##scenery");
         scenery_scale = std::isfinite(scenery_scale) ? std::clamp(scenery_scale, 0.01, 100.0) : 1.0;
     }
+    if (tool == Tool::Stamp) {
+        ImGui::Separator();
+        ImGui::TextUnformatted("Pieces");
+        ImGui::TextColored(kDimText, "%s", piecesDir().c_str());
+        if (piece_names.empty()) ImGui::TextWrapped("none yet: select objects, then Save piece in the Object tab");
+        for (const std::string& n : piece_names) {
+            const std::string label = n + "##piece";
+            if (ImGui::RadioButton(label.c_str(), stamp_piece == n)) stamp_piece = n;
+            gui->noteItem(("piece " + n).c_str());
+        }
+        if (smallButton("Refresh##pieces")) listPieces();
+    }
     if (tool == Tool::Track) {
         // The next track's; a track made already changes in the Object tab.
         ImGui::Separator();
@@ -419,6 +431,7 @@ void Editor::Impl::objectPanel() {
         if (button("Duplicate")) duplicateSelection();
         ImGui::SameLine();
         if (button("Delete")) deleteSelection();
+        pieceFields();
         // Line them up on the selection's bounds, a track as one (issue 35, point 4).
         ImGui::TextUnformatted("Align");
         const struct {
@@ -627,6 +640,16 @@ void Editor::Impl::objectPanel() {
     if (button("Duplicate")) duplicateSelection();
     ImGui::SameLine();
     if (button("Delete")) deleteSelection();
+    pieceFields();
+}
+
+void Editor::Impl::pieceFields() {
+    // The selection as a reusable piece (the stamp tool places it again).
+    ImGui::SetNextItemWidth(140.0f);
+    ImGui::InputText("##piecename", &piece_name);
+    gui->noteItem("piece name");
+    ImGui::SameLine();
+    if (button("Save piece")) savePiece(piece_name);
 }
 
 void Editor::Impl::logPanel() {

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 
 #include "editor_impl.hpp"
 #include "traction/editor/level_transform.hpp"
@@ -57,6 +58,7 @@ const std::vector<ToolInfo>& toolTable() {
         {Tool::DrivingLine, "line", SDLK_l, "click the driving line's corners in driving order; Enter or the first corner closes it"},
         {Tool::Ruler, "ruler", SDLK_m, "drag to measure a distance and its heading; the status bar gives the track's width under the mouse"},
         {Tool::Scenery, "scenery", SDLK_e, "click to place the tool options' piece (a tree, a stand, tyres, a building), drag to turn it; it never collides"},
+        {Tool::Stamp, "stamp", SDLK_i, "click to place the chosen saved piece there (its middle at the click); Save piece in the Object tab makes one"},
         {Tool::Track, "track", SDLK_t, "click the centreline's points in driving order, the first at the finish; Enter or the first point makes the track"},
     };
     return tools;
@@ -74,7 +76,79 @@ void Editor::Impl::setTool(Tool t) {
         ruler.reset();
     }
     tool = t;
+    if (t == Tool::Stamp) listPieces();
     say(std::string(toolInfo(t).name) + ": " + toolInfo(t).hint);
+}
+
+std::string Editor::Impl::piecesDir() const {
+    if (!opt.pieces_dir.empty()) return opt.pieces_dir;
+    const std::filesystem::path level_file(doc.path());
+    return (doc.path().empty() ? std::filesystem::path("pieces") : level_file.parent_path() / "pieces").string();
+}
+
+void Editor::Impl::listPieces() {
+    piece_names.clear();
+    std::error_code ec;
+    for (const auto& e : std::filesystem::directory_iterator(piecesDir(), ec)) {
+        const std::filesystem::path p = e.path();
+        if (p.extension() == ".json" && isPieceName(p.stem().string()) && e.is_regular_file(ec)) piece_names.push_back(p.stem().string());
+        if (piece_names.size() >= 1000) break;  // a folder of everything: the first thousand
+    }
+    std::sort(piece_names.begin(), piece_names.end());
+    if (std::find(piece_names.begin(), piece_names.end(), stamp_piece) == piece_names.end())
+        stamp_piece = piece_names.empty() ? std::string() : piece_names.front();
+}
+
+bool Editor::Impl::savePiece(const std::string& name) {
+    if (selection.empty()) {
+        say("save piece: select what the piece holds first");
+        return false;
+    }
+    if (!isPieceName(name)) {
+        say("save piece: a piece's name is 1 to 64 letters, digits, _ and - (got \"" + name + "\")");
+        return false;
+    }
+    const std::filesystem::path dir(piecesDir());
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec) {
+        say("save piece: " + dir.string() + ": cannot make the folder: " + ec.message());
+        return false;
+    }
+    const std::string path = (dir / (name + ".json")).string();
+    std::string error;
+    if (!writeFileAtomically(path, clipboardText(copyObjects(doc.level(), selection)), error)) {
+        say("save piece: " + error);
+        return false;
+    }
+    listPieces();
+    stamp_piece = name;
+    say("saved piece " + name + " (" + std::to_string(selection.size()) + " object(s)) to " + path +
+        "; the stamp tool (I) places it");
+    return true;
+}
+
+void Editor::Impl::placePiece(Vec2 at) {
+    if (stamp_piece.empty()) {
+        say("stamp: no piece in " + piecesDir() + " (select objects, then Save piece in the Object tab)");
+        return;
+    }
+    const std::string path = (std::filesystem::path(piecesDir()) / (stamp_piece + ".json")).string();
+    LevelDef piece;
+    try {
+        piece = parseLevelFile(path);
+    } catch (const std::exception& e) {  // LoadError: gone, not JSON, not a level's structure
+        say(std::string("stamp: ") + e.what());
+        return;
+    }
+    std::vector<ObjectRef> added;
+    std::string note;
+    doc.edit("stamp " + stamp_piece, [&](LevelDef& l) { added = stampPiece(l, piece, at, &note); });
+    select(added);
+    char where[64];
+    std::snprintf(where, sizeof where, " at (%.2f, %.2f)", at.x, at.y);
+    say("placed piece " + stamp_piece + " (" + std::to_string(added.size()) + " object(s))" + where +
+        (note.empty() ? "" : "; " + note));
 }
 
 void Editor::Impl::select(std::vector<ObjectRef> objects) {
@@ -333,6 +407,9 @@ void Editor::Impl::mouseDown(Uint8 button, int x, int y, int /*clicks*/) {
         case Tool::Checkpoint:
             drag.kind = DragKind::Checkpoint;
             doc.beginGesture("add checkpoint");
+            return;
+        case Tool::Stamp:
+            placePiece(s);
             return;
         case Tool::Scenery:
             drag.kind = DragKind::Scenery;

@@ -1,6 +1,8 @@
 #include "traction/editor/level_clipboard.hpp"
 
 #include <algorithm>
+#include <cctype>
+#include <cmath>
 
 #include "editor_note.hpp"
 #include "traction/editor/level_edits.hpp"
@@ -95,6 +97,24 @@ std::vector<ObjectRef> pasteObjects(LevelDef& level, const LevelDef& pasted, std
             *note = "the pasted driving line was left out: the level has one (delete it first to take the pasted one)";
         }
     }
+    return added;
+}
+
+bool isPieceName(const std::string& name) {
+    if (name.empty() || name.size() > 64) return false;
+    for (char c : name)
+        if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-')) return false;
+    return true;
+}
+
+std::vector<ObjectRef> stampPiece(LevelDef& level, const LevelDef& piece, Vec2 at, std::string* note) {
+    std::vector<ObjectRef> added = pasteObjects(level, piece, note);
+    Aabb box;
+    for (const ObjectRef& r : added) box.add(objectBounds(level, r));
+    if (box.empty()) return added;
+    const Vec2 mid = (box.min + box.max) * 0.5;
+    const Vec2 d{std::round((at.x - mid.x) * 100.0) / 100.0, std::round((at.y - mid.y) * 100.0) / 100.0};
+    translate(level, added, d);
     return added;
 }
 

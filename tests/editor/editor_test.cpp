@@ -1932,3 +1932,62 @@ TEST(EditorSnap, ADraggedCornerLandsOnAnotherShapesEdgeOrTheTracksEdge) {
     EXPECT_NEAR(end.y, edge_y, 0.05);
     EXPECT_NE(end.y, std::round(to_y)) << "not the grid's point";
 }
+
+// ---- saved pieces (issue 35 point 5) ----------------------------------------
+
+TEST(EditorPieces, ASelectionSavedAsAPieceIsStampedElsewhere) {
+    // A stand with two tyre stacks, saved as a piece; the stamp tool places
+    // it with its middle where clicked, in another level too.
+    const std::string dir = tempDir("pieces");
+    LevelDef l = blank();
+    for (auto [kind, at] : {std::pair{SceneryKind::Stand, Vec2{50, 50}}, std::pair{SceneryKind::TyreStack, Vec2{36, 46}},
+                            std::pair{SceneryKind::TyreStack, Vec2{64, 46}}}) {
+        LevelScenery p;
+        p.kind = kind;
+        p.position = at;
+        l.scenery.push_back(p);
+    }
+    EditorOptions o = Session::options();
+    o.pieces_dir = dir;
+    {
+        Editor ed(EditorDocument(l, "", "test.json"), o);
+        std::string error;
+        ASSERT_TRUE(ed.start(error)) << error;
+        ASSERT_TRUE(ed.runScript("view 100 60 4\ntool select\ndrag 30 40 70 58\nexpect selection 3\npress Object\n"
+                                 "field piece name = stand-corner\npress Save piece\n"
+                                 "expect message saved piece stand-corner (3 object(s))",
+                                 "script", error))
+            << error;
+    }
+    const std::string file = dir + "/stand-corner.json";
+    ASSERT_TRUE(fs::exists(file));
+    const LevelDef piece = parseLevelFile(file);
+    EXPECT_EQ(piece.scenery.size(), 3u);
+    EXPECT_TRUE(piece.spawns.empty()) << "the piece holds what was selected, no more";
+    // Stamped on a fresh level at (120, 80): the bounds' middle (50, 49.7:
+    // x 35.4..64.6 with the stacks, y 45.4..54) goes there.
+    Editor ed(EditorDocument(blank(), "", "other.json"), o);
+    std::string error;
+    ASSERT_TRUE(ed.start(error)) << error;
+    ASSERT_TRUE(ed.runScript("view 100 60 4\ntool stamp\npress piece stand-corner\nclick 120 80\n"
+                             "expect message placed piece stand-corner (3 object(s)) at (120.00, 80.00)\nexpect selection 3",
+                             "script", error))
+        << error;
+    const LevelDef& got = ed.document().level();
+    ASSERT_EQ(got.scenery.size(), 3u);
+    const Vec2 shift = got.scenery[0].position - Vec2{50, 50};
+    EXPECT_EQ(got.scenery[1].position, (Vec2{36, 46} + shift));
+    EXPECT_EQ(got.scenery[2].position, (Vec2{64, 46} + shift));
+    Aabb box;
+    for (const LevelScenery& p : got.scenery) box.add(sceneryBounds(p));
+    EXPECT_NEAR((box.min.x + box.max.x) / 2, 120.0, 0.006);
+    EXPECT_NEAR((box.min.y + box.max.y) / 2, 80.0, 0.006);
+    // One undo step takes the whole piece back.
+    ASSERT_TRUE(ed.runScript("key ctrl+z", "script", error)) << error;
+    EXPECT_TRUE(ed.document().level().scenery.empty());
+    // A bad name is refused, and says why.
+    ASSERT_TRUE(ed.runScript("key ctrl+y\ntool select\nkey ctrl+a\npress Object\nfield piece name = no/slash\npress Save piece\n"
+                             "expect message save piece: a piece's name is 1 to 64 letters",
+                             "script", error))
+        << error;
+}

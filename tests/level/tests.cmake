@@ -90,3 +90,8 @@ endforeach()
 add_test(NAME cli.generate.needs_a_seed
   COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:traction_cli> "-DARGS=generate|--out|x.json" -DEXPECT_EXIT=2
     "-DEXPECT_OUTPUT=generate needs --seed S" -P ${PROJECT_SOURCE_DIR}/tests/expect_exit.cmake)
+# The optional sections in the summary: scenery by kind, the target times.
+add_test(NAME cli.check.scenery_and_targets
+  COMMAND traction_cli check ${CMAKE_CURRENT_LIST_DIR}/data/scenery_and_targets.json)
+set_tests_properties(cli.check.scenery_and_targets PROPERTIES PASS_REGULAR_EXPRESSION
+  "scenery: 5 \\(no contact\\): 1 tree 1 stand 2 tyre_stack 1 building\n  target times: gold 44.50 s, silver 50.40 s, bronze 63.00 s \\(from a predicted lap of 41.98 s with buggy\\)")

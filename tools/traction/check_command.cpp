@@ -183,6 +183,21 @@ void printSummary(const std::string& file, const LevelDef& level) {
     std::printf("  checkpoints: %zu", level.checkpoints.size());
     if (!level.checkpoints.empty()) std::printf(" (shortest %.1f m)", cp_min);
     std::printf("\n");
+    // The optional sections, only when the level has them (drawn or shown, never simulated).
+    if (!level.scenery.empty()) {
+        std::vector<std::size_t> per_kind(sceneryKinds().size());
+        for (const LevelScenery& p : level.scenery) ++per_kind.at(static_cast<std::size_t>(p.kind));
+        std::printf("  scenery: %zu (no contact):", level.scenery.size());
+        for (const SceneryKindDef& d : sceneryKinds())
+            if (per_kind[static_cast<std::size_t>(d.kind)]) std::printf(" %zu %s", per_kind[static_cast<std::size_t>(d.kind)], d.name);
+        std::printf("\n");
+    }
+    if (level.target_times) {
+        const LevelTargetTimes& t = *level.target_times;
+        std::printf("  target times: gold %.2f s, silver %.2f s, bronze %.2f s", t.gold_s, t.silver_s, t.bronze_s);
+        if (t.predicted_lap_s > 0.0) std::printf(" (from a predicted lap of %.2f s%s%s)", t.predicted_lap_s, t.vehicle.empty() ? "" : " with ", t.vehicle.c_str());
+        std::printf("\n");
+    }
 
     const LevelDrivingLine& line = level.driving_line;
     if (line.points.empty()) {

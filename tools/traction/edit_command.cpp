@@ -50,9 +50,10 @@ const char* const kEditUsage =
     "  --size WxH          window size (default 1280x720)\n"
     "  --level-size WxH    with --new: the walled square's size in metres (default 200x120)\n"
     "  --vehicle NAME      the vehicle for test drives and autopilot laps (default buggy)\n"
+    "  --pieces DIR        the folder of saved pieces (default: pieces/ beside the level)\n"
     "  --show              with --script: run it in a visible window\n"
     "keys: V select, P polygon, R rect, C circle, W wall, O obstacle, S spawn, K checkpoint,\n"
-    "      L driving line; Ctrl+Z/Ctrl+Shift+Z undo/redo, Ctrl+S save, F fit, G snap,\n"
+    "      L driving line, E scenery, I stamp a saved piece; Ctrl+Z/Ctrl+Shift+Z undo/redo, Ctrl+S save, F fit, G snap,\n"
     "      F5 test drive, F6 AI lap, F7 AI race (docs/editor.md has them all)\n";
 
 namespace {
@@ -87,6 +88,7 @@ int editCommand(const Args& args) {
         else if (a == "--out") out = arg.value();
         else if (a == "--screenshot") screenshot = arg.value();
         else if (a == "--vehicle") opt.vehicle = arg.value();
+        else if (a == "--pieces") opt.pieces_dir = arg.value();
         else if (a == "--show") show = true;
         else if (a == "--size") parseSize(a, arg.value(), render::kMaxCanvasSide, opt.width, opt.height);
         else if (a == "--level-size") level_size = parseLevelSize(a, arg.value());

@@ -24,6 +24,9 @@ struct EditorOptions {
     std::string vehicle = "buggy";   ///< test drives: a bundled name or a vehicle file
     int race_cars = 6;               ///< the AI race (F7): cars, 1..limits::kDefaultMaxCars
     int race_laps = 1;               ///< the AI race (F7): laps, 1..100
+    /// Where saved pieces go and the stamp tool finds them; "": a folder
+    /// "pieces" beside the level's file (the working folder's for a new level).
+    std::string pieces_dir;
     /// SDL's dummy video driver and no visible window (scripts, tests, benchmarks).
     bool headless = false;
 };

@@ -27,4 +27,12 @@ std::string clipboardText(const LevelDef& copy);
 /// out and `note` says so). Returns the objects added.
 std::vector<ObjectRef> pasteObjects(LevelDef& level, const LevelDef& pasted, std::string* note = nullptr);
 
+/// Saved pieces (issue 35, point 5): a selection kept as a named file in a
+/// pieces folder (the clipboard's level JSON, `NAME.json`) and placed again
+/// like a stamp. A piece's name is 1 to 64 letters, digits, `_` and `-`.
+bool isPieceName(const std::string& name);
+/// Pastes `piece` with the middle of its bounds at `at` (to the centimetre),
+/// as pasteObjects does; returns the objects added.
+std::vector<ObjectRef> stampPiece(LevelDef& level, const LevelDef& piece, Vec2 at, std::string* note = nullptr);
+
 }  // namespace traction::editor
