@@ -12,11 +12,24 @@ namespace traction::editor {
 
 namespace {
 
+// Whether v is a whole number of centimetres (as the panels, the grid and
+// snapping give them), to within float noise.
+bool onCentimetre(double v) { return std::fabs(v * 100.0 - std::round(v * 100.0)) < 1e-6; }
+
+// p moved by d: where both are in centimetres, so is the result (-10 + 6.86
+// is -3.1399999999999997 in doubles, and the file would say so).
+Vec2 shifted(Vec2 p, Vec2 d) {
+    Vec2 r = p + d;
+    if (onCentimetre(p.x) && onCentimetre(d.x)) r.x = std::round(r.x * 100.0) / 100.0;
+    if (onCentimetre(p.y) && onCentimetre(d.y)) r.y = std::round(r.y * 100.0) / 100.0;
+    return r;
+}
+
 void translateShape(LevelShape& s, Vec2 d) {
     if (s.kind == ShapeKind::Polygon)
-        for (Vec2& p : s.points) p = p + d;
+        for (Vec2& p : s.points) p = shifted(p, d);
     else
-        s.center = s.center + d;
+        s.center = shifted(s.center, d);
 }
 
 double headingDeg(Vec2 from, Vec2 to, double step) {
@@ -112,7 +125,7 @@ void translate(LevelDef& level, const std::vector<ObjectRef>& objects, Vec2 d) {
         if (!madeBy(level, ref)) plain.push_back(ref);
     for (int id : tracks) {
         auto t = findTrack(level, id);
-        for (TrackControl& c : t->spec.controls) c.point = c.point + d;
+        for (TrackControl& c : t->spec.controls) c.point = shifted(c.point, d);
         setTrack(level, *t);
     }
     for (const ObjectRef& ref : plain) {
@@ -122,17 +135,17 @@ void translate(LevelDef& level, const std::vector<ObjectRef>& objects, Vec2 d) {
             case ObjectKind::Region: translateShape(level.regions[i].shape, d); break;
             case ObjectKind::Obstacle: translateShape(level.obstacles[i].shape, d); break;
             case ObjectKind::Wall:
-                for (Vec2& p : level.walls[i].points) p = p + d;
+                for (Vec2& p : level.walls[i].points) p = shifted(p, d);
                 break;
-            case ObjectKind::Spawn: level.spawns[i].position = level.spawns[i].position + d; break;
+            case ObjectKind::Spawn: level.spawns[i].position = shifted(level.spawns[i].position, d); break;
             case ObjectKind::Checkpoint:
-                level.checkpoints[i].a = level.checkpoints[i].a + d;
-                level.checkpoints[i].b = level.checkpoints[i].b + d;
+                level.checkpoints[i].a = shifted(level.checkpoints[i].a, d);
+                level.checkpoints[i].b = shifted(level.checkpoints[i].b, d);
                 break;
             case ObjectKind::DrivingLine:
-                for (Vec2& p : level.driving_line.points) p = p + d;
+                for (Vec2& p : level.driving_line.points) p = shifted(p, d);
                 break;
-            case ObjectKind::Scenery: level.scenery[i].position = level.scenery[i].position + d; break;
+            case ObjectKind::Scenery: level.scenery[i].position = shifted(level.scenery[i].position, d); break;
         }
     }
 }

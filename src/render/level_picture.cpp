@@ -64,7 +64,7 @@ View drawLevelPictureWith(Canvas& canvas, const LevelDef& level, const std::vect
     entries.push_back({LegendEntry::Kind::Line, kDrivingLineColor, "DRIVING LINE"});
     entries.push_back({LegendEntry::Kind::Text, {}, "ARROWS: SPAWNS, SLOPES"});
     // Scenery is only drawn: say so, or a tree reads as a thing to hit.
-    if (!level.scenery.empty()) entries.push_back({LegendEntry::Kind::Text, {}, "TREES, STANDS: SCENERY (NO CONTACT)"});
+    if (!level.scenery.empty()) entries.push_back({LegendEntry::Kind::Text, {}, "SCENERY: NO CONTACT"});
     const int legend_w = std::min(legendWidth(entries, s), w / 2);
 
     const View view = pictureView(level, RectI{0, 0, w - legend_w, h});

@@ -1991,3 +1991,18 @@ TEST(EditorPieces, ASelectionSavedAsAPieceIsStampedElsewhere) {
                              "script", error))
         << error;
 }
+
+TEST(EditorSnap, AMoveInCentimetresLeavesCentimetresInTheFile) {
+    // -10 + 6.86 is -3.1399999999999997 in doubles: a move (a snap's pull, a
+    // drag with the grid off) of a point in centimetres by centimetres gives
+    // centimetres, so the file says -3.14.
+    LevelDef l = blank();
+    LevelScenery p;
+    p.position = {-10, 0.25};
+    l.scenery.push_back(p);
+    l.spawns[0].position = {20.125, 60};  // not in centimetres: moved as it is
+    translate(l, {{ObjectKind::Scenery, 0}, {ObjectKind::Spawn, 0}}, {6.86, 0.01});
+    EXPECT_EQ(l.scenery[0].position, (Vec2{-3.14, 0.26}));
+    EXPECT_NE(saveLevelText(l).find(R"({"kind": "tree", "position": [-3.14, 0.26]})"), std::string::npos);
+    EXPECT_EQ(l.spawns[0].position.x, 20.125 + 6.86);
+}

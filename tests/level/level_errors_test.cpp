@@ -284,3 +284,37 @@ TEST(LevelErrors, DynamicPropsMustStartApart) {
             {"circle": {"center": [40, 40], "radius": 0.5}, "mass": 5}]})",
         "apart.json"));
 }
+
+TEST(LevelErrors, BadSceneryIsRefusedAtItsPath) {
+    EXPECT_EQ(errorOf(level(R"("scenery": [{"kind": "tree", "position": [1, 1]}, {"kind": "palm", "position": [1, 1]}])")),
+              "bad.json: /scenery/1/kind: unknown scenery kind \"palm\" (one of tree, stand, tyre_stack, building)");
+    EXPECT_EQ(errorOf(level(R"("scenery": [{"position": [1, 1]}])")), "bad.json: /scenery/0/kind: required key is missing");
+    EXPECT_EQ(errorOf(level(R"("scenery": [{"kind": "tree", "position": [1, 1], "scale": 0}])")),
+              "bad.json: /scenery/0/scale: must be within (0, 100], got 0");
+    EXPECT_EQ(errorOf(level(R"("scenery": [{"kind": "tree", "position": [1, 1], "scale": 101}])")),
+              "bad.json: /scenery/0/scale: must be within (0, 100], got 101");
+    EXPECT_EQ(errorOf(level(R"("scenery": [{"kind": "tree", "position": [1, 20000]}])")),
+              "bad.json: /scenery/0/position/1: must be within [-10000, 10000], got 20000");
+    EXPECT_EQ(errorOf(level(R"("scenery": [{"kind": "tree", "position": [1, 1], "rotation_deg": 400}])")),
+              "bad.json: /scenery/0/rotation_deg: must be within [-360, 360], got 400");
+    EXPECT_EQ(errorOf(level(R"("scenery": [{"kind": "tree", "position": [1, 1], "colour": 3}])")),
+              "bad.json: /scenery/0/colour: unknown key \"colour\"");
+    EXPECT_EQ(errorOf(level(R"("scenery": {"kind": "tree"})")), "bad.json: /scenery: expected an array, got an object");
+}
+
+TEST(LevelErrors, BadTargetTimesAreRefusedAtTheirPath) {
+    EXPECT_EQ(errorOf(level(R"("target_times": {"gold_s": 40, "silver_s": 45})")),
+              "bad.json: /target_times/bronze_s: required key is missing");
+    EXPECT_EQ(errorOf(level(R"("target_times": {"gold_s": 0, "silver_s": 45, "bronze_s": 50})")),
+              "bad.json: /target_times/gold_s: must be within (0, 86400], got 0");
+    EXPECT_EQ(errorOf(level(R"("target_times": {"gold_s": 40, "silver_s": 39.5, "bronze_s": 50})")),
+              "bad.json: /target_times/silver_s: must be at least gold_s (40 s), got 39.5");
+    EXPECT_EQ(errorOf(level(R"("target_times": {"gold_s": 40, "silver_s": 45, "bronze_s": 44})")),
+              "bad.json: /target_times/bronze_s: must be at least silver_s (45 s), got 44");
+    EXPECT_EQ(errorOf(level(R"("target_times": {"gold_s": "fast", "silver_s": 45, "bronze_s": 50})")),
+              "bad.json: /target_times/gold_s: expected a number, got a string");
+    EXPECT_EQ(errorOf(level(R"("target_times": {"gold_s": 40, "silver_s": 45, "bronze_s": 50, "platinum_s": 30})")),
+              "bad.json: /target_times/platinum_s: unknown key \"platinum_s\"");
+    EXPECT_EQ(errorOf(level(R"("target_times": {"gold_s": 40, "silver_s": 45, "bronze_s": 50, "predicted_lap_s": -1})")),
+              "bad.json: /target_times/predicted_lap_s: must be within (0, 86400], got -1");
+}
