@@ -429,7 +429,12 @@ void Editor::Impl::mouseMove(int x, int y) {
     drag.world = w;
     // A handle snaps to other objects (not its own), a drawn shape's point to
     // any (the level as the drag began holds no part of the new shape).
-    const bool point_drag = drag.kind == DragKind::Handle || drag.kind == DragKind::Shape ||
+    // Knobs that turn, size or point (a rect's turn, a spawn's heading, a
+    // slope, a track's width, a piece of scenery's) do not snap to objects.
+    const HandleKind hk = drag.handle.kind;
+    const bool point_handle = hk == HandleKind::Vertex || hk == HandleKind::RectCorner || hk == HandleKind::CheckpointEnd ||
+                              hk == HandleKind::TrackPoint || hk == HandleKind::CircleRim;
+    const bool point_drag = (drag.kind == DragKind::Handle && point_handle) || drag.kind == DragKind::Shape ||
                             drag.kind == DragKind::Checkpoint || drag.kind == DragKind::Ruler;
     const Vec2 s = point_drag ? snappedToObjects(w, drag.kind == DragKind::Handle ? withTracks({drag.handle.object})
                                                                                   : std::vector<ObjectRef>{})
