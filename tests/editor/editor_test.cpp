@@ -2006,3 +2006,28 @@ TEST(EditorSnap, AMoveInCentimetresLeavesCentimetresInTheFile) {
     EXPECT_NE(saveLevelText(l).find(R"({"kind": "tree", "position": [-3.14, 0.26]})"), std::string::npos);
     EXPECT_EQ(l.spawns[0].position.x, 20.125 + 6.86);
 }
+
+TEST(EditorSnap, AKnobThatTurnsDoesNotSnap) {
+    // A building's turn knob dragged to 1.5 m from the grass square's corner
+    // (60, 60) with object snap on: the building turns to face the pointer
+    // (heading 136.4°, to 135 on the 5° steps: rotation 45°), as with snap
+    // off, rather than to the corner (140°: rotation 50°).
+    LevelDef l = withGrassSquare();
+    LevelScenery b;
+    b.kind = SceneryKind::Building;  // 14 m × 10 m: the knob across it, 5 m + a few px out
+    b.position = {72, 50};
+    l.scenery.push_back(b);
+    Session on(l), off(l);
+    for (Session* s : {&on, &off}) {
+        if (s == &on) s->run("key shift+g");
+        s->run("tool select\nclick 72 50");
+        const auto hs = handlesOf(s->level(), {ObjectKind::Scenery, 0}, 24.0 / 4.0);  // the editor's knob: 24 px out at 4 px/m
+        ASSERT_EQ(hs.size(), 2u);
+        ASSERT_EQ(hs[1].kind, HandleKind::SceneryTurn);
+        char drag[96];
+        std::snprintf(drag, sizeof drag, "drag %.2f %.2f 61.5 60", hs[1].position.x, hs[1].position.y);
+        s->run(drag);
+    }
+    EXPECT_EQ(on.level().scenery[0].rotation_deg, off.level().scenery[0].rotation_deg);
+    EXPECT_EQ(off.level().scenery[0].rotation_deg, 45.0);
+}
