@@ -12,11 +12,24 @@ namespace traction::editor {
 
 namespace {
 
+// Whether v is a whole number of centimetres (as the panels, the grid and
+// snapping give them), to within float noise.
+bool onCentimetre(double v) { return std::fabs(v * 100.0 - std::round(v * 100.0)) < 1e-6; }
+
+// p moved by d: where both are in centimetres, so is the result (-10 + 6.86
+// is -3.1399999999999997 in doubles, and the file would say so).
+Vec2 shifted(Vec2 p, Vec2 d) {
+    Vec2 r = p + d;
+    if (onCentimetre(p.x) && onCentimetre(d.x)) r.x = std::round(r.x * 100.0) / 100.0;
+    if (onCentimetre(p.y) && onCentimetre(d.y)) r.y = std::round(r.y * 100.0) / 100.0;
+    return r;
+}
+
 void translateShape(LevelShape& s, Vec2 d) {
     if (s.kind == ShapeKind::Polygon)
-        for (Vec2& p : s.points) p = p + d;
+        for (Vec2& p : s.points) p = shifted(p, d);
     else
-        s.center = s.center + d;
+        s.center = shifted(s.center, d);
 }
 
 double headingDeg(Vec2 from, Vec2 to, double step) {
@@ -112,7 +125,7 @@ void translate(LevelDef& level, const std::vector<ObjectRef>& objects, Vec2 d) {
         if (!madeBy(level, ref)) plain.push_back(ref);
     for (int id : tracks) {
         auto t = findTrack(level, id);
-        for (TrackControl& c : t->spec.controls) c.point = c.point + d;
+        for (TrackControl& c : t->spec.controls) c.point = shifted(c.point, d);
         setTrack(level, *t);
     }
     for (const ObjectRef& ref : plain) {
@@ -122,16 +135,17 @@ void translate(LevelDef& level, const std::vector<ObjectRef>& objects, Vec2 d) {
             case ObjectKind::Region: translateShape(level.regions[i].shape, d); break;
             case ObjectKind::Obstacle: translateShape(level.obstacles[i].shape, d); break;
             case ObjectKind::Wall:
-                for (Vec2& p : level.walls[i].points) p = p + d;
+                for (Vec2& p : level.walls[i].points) p = shifted(p, d);
                 break;
-            case ObjectKind::Spawn: level.spawns[i].position = level.spawns[i].position + d; break;
+            case ObjectKind::Spawn: level.spawns[i].position = shifted(level.spawns[i].position, d); break;
             case ObjectKind::Checkpoint:
-                level.checkpoints[i].a = level.checkpoints[i].a + d;
-                level.checkpoints[i].b = level.checkpoints[i].b + d;
+                level.checkpoints[i].a = shifted(level.checkpoints[i].a, d);
+                level.checkpoints[i].b = shifted(level.checkpoints[i].b, d);
                 break;
             case ObjectKind::DrivingLine:
-                for (Vec2& p : level.driving_line.points) p = p + d;
+                for (Vec2& p : level.driving_line.points) p = shifted(p, d);
                 break;
+            case ObjectKind::Scenery: level.scenery[i].position = shifted(level.scenery[i].position, d); break;
         }
     }
 }
@@ -177,6 +191,19 @@ void dragHandle(LevelDef& level, const Handle& h, Vec2 to, double step) {
             level.spawns[i].heading_deg = headingDeg(level.spawns[i].position, to, step);
             break;
         case HandleKind::CheckpointEnd: (h.index == 0 ? level.checkpoints[i].a : level.checkpoints[i].b) = to; break;
+        case HandleKind::SceneryTurn:
+            // The knob sits across the piece: its heading less a quarter turn.
+            if (h.object.kind == ObjectKind::Scenery)
+                level.scenery[i].rotation_deg = std::remainder(headingDeg(level.scenery[i].position, to, step) - 90.0, 360.0) + 0.0;
+            break;
+        case HandleKind::SceneryScale:
+            if (h.object.kind == ObjectKind::Scenery) {
+                LevelScenery& s = level.scenery[i];
+                const double half = 0.5 * sceneryKindDef(s.kind).length_m;
+                // To the hundredth, within the loader's (0, 100].
+                s.scale = std::clamp(std::round((to - s.position).length() / half * 100.0) / 100.0, 0.01, 100.0);
+            }
+            break;
         default: break;
     }
 }
@@ -209,6 +236,7 @@ std::vector<ObjectRef> duplicate(LevelDef& level, const std::vector<ObjectRef>& 
             case ObjectKind::Obstacle: level.obstacles.push_back(level.obstacles[i]); break;
             case ObjectKind::Spawn: level.spawns.push_back(level.spawns[i]); break;
             case ObjectKind::Checkpoint: level.checkpoints.push_back(level.checkpoints[i]); break;
+            case ObjectKind::Scenery: level.scenery.push_back(level.scenery[i]); break;
             case ObjectKind::DrivingLine: break;
         }
         // A copy is plain: the track it came from makes its own objects.
@@ -225,6 +253,7 @@ std::vector<ObjectRef> duplicate(LevelDef& level, const std::vector<ObjectRef>& 
             case ObjectKind::Obstacle: untag(level.obstacles[c].notes); break;
             case ObjectKind::Spawn: untag(level.spawns[c].notes); break;
             case ObjectKind::Checkpoint: untag(level.checkpoints[c].notes); break;
+            case ObjectKind::Scenery: untag(level.scenery[c].notes); break;
             case ObjectKind::DrivingLine: break;
         }
         translate(level, {copy}, offset);
@@ -286,6 +315,7 @@ void erase(LevelDef& level, std::vector<ObjectRef> objects) {
     eraseIndices(level.obstacles, indicesOf(objects, ObjectKind::Obstacle));
     eraseIndices(level.spawns, indicesOf(objects, ObjectKind::Spawn));
     eraseIndices(level.checkpoints, indicesOf(objects, ObjectKind::Checkpoint));
+    eraseIndices(level.scenery, indicesOf(objects, ObjectKind::Scenery));
     if (!indicesOf(objects, ObjectKind::DrivingLine).empty()) level.driving_line = LevelDrivingLine{};
     for (const LevelTrack& t : gone) detachTrack(level, t.id);  // its definition (its objects are gone)
 }
@@ -294,6 +324,7 @@ ObjectRef reorder(LevelDef& level, ObjectRef ref, int to) {
     if (ref.kind == ObjectKind::Region) return moveItem(level.regions, ref, to);
     if (ref.kind == ObjectKind::Checkpoint) return moveItem(level.checkpoints, ref, to);
     if (ref.kind == ObjectKind::Spawn) return moveItem(level.spawns, ref, to);
+    if (ref.kind == ObjectKind::Scenery) return moveItem(level.scenery, ref, to);
     return ref;
 }
 
