@@ -101,6 +101,7 @@ target_link_libraries(traction_world
 traction_layer_library(driver
   driver/racing_line.cpp
   driver/race_driver.cpp
+  driver/recovery_path.cpp
   driver/driver_set.cpp
   driver/driver_state_bytes.cpp
   driver/speed_plan.cpp)

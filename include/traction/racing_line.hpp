@@ -59,6 +59,21 @@ struct RacingLineConfig {
     std::vector<double> length_weights = {0.0, 0.01, 0.04, 0.15};
 };
 
+/// The level's free space as the racing line's grid saw it: each cell's
+/// clearance from walls and obstacles, m (from an exact distance transform,
+/// half a cell's diagonal less; 1e6 where the level has none). What a
+/// recovery plans its way back to the line on (docs/ai.md, "Recovery").
+struct FreeSpace {
+    Vec2 origin;          ///< the grid's lower-left corner, m
+    double cell_m = 0.5;  ///< a cell's side, m
+    int w = 0, h = 0;     ///< cells across and up
+    std::vector<float> clearance_m;  ///< by y·w + x
+
+    bool empty() const { return clearance_m.empty(); }
+    /// The clearance of the cell under `p`, m (0 outside the grid).
+    double clearanceAt(Vec2 p) const;
+};
+
 /// A closed line of stations about RacingLineConfig::station_m apart,
 /// starting at checkpoint 0; index i + 1 follows i, the last joins the first.
 struct RacingLine {
@@ -88,6 +103,8 @@ struct RacingLine {
     /// Whether the line kept is the one of the corridor narrowed to the fast
     /// surfaces (true) or of the whole road between the walls.
     bool surface_corridor = true;
+    /// The grid the line was found on (walls' and obstacles' clearance).
+    FreeSpace free_space;
 
     std::size_t size() const { return points.size(); }
 };

@@ -63,9 +63,21 @@ namespace traction::driver_detail {
     X(bool, attacking, false, "closing up behind a slower car to pass it")                            \
     X(bool, conceding, false, "a car beside it on the inside of the next corner: it gives way")
 
+// Since version 2: a recovery that drives a planned way back to the line
+// (recovery_path.hpp). A version-1 driver's bytes read with these as here.
+#define TRACTION_DRIVER_MEMORY_V2(X)                                                               \
+    X(bool, planned, false, "this recovery drives a way planned to the line")                      \
+    X(double, plan_in_s, 0.0, "s before it plans its way again")                                    \
+    X(std::int32_t, plan_dir, 0, "the planned move: +1 forward, -1 in reverse")                     \
+    X(double, plan_steer, 0.0, "the planned move's lock, -1..1, + turning left")                    \
+    X(double, plan_leg_m, 0.0, "how far the planned move's leg goes, m")                            \
+    X(double, planned_s, 0.0, "time in this planned recovery, s")                                   \
+    X(double, facing_away_s, 0.0, "time slow and facing away from its way on, s")
+
 struct DriverMemory {
 #define TRACTION_MEMORY_FIELD(type, name, init, doc) type name = init;
     TRACTION_DRIVER_MEMORY(TRACTION_MEMORY_FIELD)
+    TRACTION_DRIVER_MEMORY_V2(TRACTION_MEMORY_FIELD)
 #undef TRACTION_MEMORY_FIELD
 };
 

@@ -18,8 +18,8 @@ namespace {
 
 constexpr const char* kWho = "RaceDriver::restoreState";
 constexpr char kTag[4] = {'T', 'R', 'D', 'V'};
-/// 1: the first.
-constexpr std::uint32_t kDriverVersion = 1;
+/// 1: the first. 2: the planned recovery's fields (TRACTION_DRIVER_MEMORY_V2).
+constexpr std::uint32_t kDriverVersion = 2;
 /// tag, version, the record's length (these 16 bytes included).
 constexpr std::size_t kDriverHeader = 4 + 4 + 8;
 
@@ -84,6 +84,7 @@ void RaceDriver::saveState(std::vector<std::uint8_t>& out) const {
     configField(w, d.config);
 #define TRACTION_SAVE_FIELD(type, name, init, doc) field(w, d.m.name);
     TRACTION_DRIVER_MEMORY(TRACTION_SAVE_FIELD)
+    TRACTION_DRIVER_MEMORY_V2(TRACTION_SAVE_FIELD)
 #undef TRACTION_SAVE_FIELD
     w.u64(d.rivals.size());
     for (VehicleId id : d.rivals) w.u32(id);
@@ -101,8 +102,9 @@ std::size_t RaceDriver::stateSize(const std::uint8_t* data, std::size_t size) {
     if (std::memcmp(data, kTag, 4) != 0) head.refuse("not a driver's state (the tag \"TRDV\" is missing)");
     head.u32("tag");
     const std::uint32_t version = head.u32("version");
-    if (version != kDriverVersion)
-        head.refuse("version " + std::to_string(version) + ", this build reads version " + std::to_string(kDriverVersion));
+    if (version < 1 || version > kDriverVersion)
+        head.refuse("version " + std::to_string(version) + ", this build reads versions 1 to " +
+                    std::to_string(kDriverVersion));
     const std::uint64_t length = head.u64("length");
     if (length < kDriverHeader || length > size)
         head.refuse("truncated: the header says " + std::to_string(length) + " bytes, " + std::to_string(size) + " are there");
@@ -111,6 +113,8 @@ std::size_t RaceDriver::stateSize(const std::uint8_t* data, std::size_t size) {
 
 void RaceDriver::restoreState(const std::uint8_t* data, std::size_t size) {
     const std::size_t length = stateSize(data, size);
+    const std::uint32_t version = static_cast<std::uint32_t>(data[4]) | static_cast<std::uint32_t>(data[5]) << 8 |
+                                  static_cast<std::uint32_t>(data[6]) << 16 | static_cast<std::uint32_t>(data[7]) << 24;
     Impl& d = *impl_;
     bytes::Reader r(data + kDriverHeader, length - kDriverHeader, kWho);
     std::uint64_t fingerprint = 0;
@@ -122,6 +126,7 @@ void RaceDriver::restoreState(const std::uint8_t* data, std::size_t size) {
     driver_detail::DriverMemory m;
 #define TRACTION_READ_FIELD(type, name, init, doc) field(r, m.name, #name);
     TRACTION_DRIVER_MEMORY(TRACTION_READ_FIELD)
+    if (version >= 2) { TRACTION_DRIVER_MEMORY_V2(TRACTION_READ_FIELD) }
 #undef TRACTION_READ_FIELD
     const std::size_t n = d.course->line.size();
     if (m.station >= n) r.refuse("station " + std::to_string(m.station) + " of " + std::to_string(n));
@@ -130,6 +135,7 @@ void RaceDriver::restoreState(const std::uint8_t* data, std::size_t size) {
     if (!(m.throttle_limit >= 0.0 && m.throttle_limit <= 1.0) || !(m.last_throttle >= 0.0 && m.last_throttle <= 1.0))
         r.refuse("a throttle outside 0..1");
     if (!(std::fabs(m.reverse_steer) <= 1.0)) r.refuse("reverse_steer outside -1..1");
+    if (!(std::fabs(m.plan_steer) <= 1.0) || std::abs(m.plan_dir) > 1) r.refuse("a planned move outside -1..1");
     if (m.recoveries < 0 || m.legs < 0 || m.replans < 0 || m.mistakes < 0) r.refuse("a count below 0");
     if (std::abs(m.pass_side) > 1 || std::abs(m.defend_side) > 1 || std::abs(m.mistake_side) > 1)
         r.refuse("a side other than -1, 0 or 1");

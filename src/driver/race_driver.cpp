@@ -1,6 +1,7 @@
 #include "traction/race_driver.hpp"
 
 #include "race_driver_impl.hpp"
+#include "recovery_path.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -88,6 +89,23 @@ constexpr double kPullAwaySpeed = 2.0;      // m/s: slower, it feels for the gri
 constexpr double kSpinSlipSpeed = 0.5;      // m/s a driven tyre slips at, at least, to count as spinning
 constexpr double kFeelRate = 0.3;           // throttle per s it creeps up past the cap, feeling for grip
 constexpr double kTurnProgress = 0.35;      // rad its heading must come round in a watchdog window to count as progress
+constexpr double kFacingAway = 1.8;         // rad off the line's way, slow, past which it plans its way round
+constexpr double kFacingAwayFor = 0.5;      // s slow and facing away before it does
+constexpr double kPlanEvery = 0.3;          // s between plans of its way back (it drives the first move of each)
+constexpr double kPlannedHandOff = 2.0;     // m off the line, at most, where a planned way hands over to pursuit
+constexpr double kPlannedHandOffHeading = 0.5;  // rad off its way on, at most, there (a buggy turning 50° at full lock runs 4 m wide)
+constexpr double kPlannedGiveUp = 45.0;     // s of a planned recovery before it tries the race again
+constexpr double kPlannedStall = 3.0;       // s not moving on a planned way (a car in it) before it backs out instead
+constexpr double kManoeuvreSpeedMax = 4.0;  // m/s at most on a planned way
+constexpr double kReverseSpeedMax = 3.0;    // m/s at most backing along one
+constexpr double kManoeuvreSpeedMin = 1.0;  // m/s at least (on ice too)
+
+// The way back to the line: one search's storage for every driver of a
+// thread (sized at the first planned recovery, reused after).
+driver_detail::PathScratch& pathScratch() {
+    static thread_local driver_detail::PathScratch scratch;
+    return scratch;
+}
 
 }  // namespace
 
@@ -844,6 +862,58 @@ DriverInput RaceDriver::Impl::drive(const World& world, VehicleId self) {
     // kProgressWindow while it means to go is stuck too.
     // A watchdog window begins here: where along the lap, and how far its
     // heading was off its way on.
+    // How far its heading is off the line's way at its station, rad.
+    const double heading_off =
+        std::fabs(std::atan2(cross(line.tangents[m.station], fwd), dot(line.tangents[m.station], fwd)));
+    // Whether the straight way from its nose to the point it pursues is
+    // clear of walls and obstacles for its width (the level's free space):
+    // a bollard between it and its line is not driven into.
+    auto directWayClear = [&]() {
+        const FreeSpace& fs = line.free_space;
+        if (fs.empty()) return true;
+        const Vec2 from = s.position + fwd * (0.5 * length);
+        const Vec2 d = target - from;
+        const double len = d.length();
+        const int steps = static_cast<int>(std::ceil(len / 0.5));
+        for (int k = 0; k <= steps; ++k)
+            if (fs.clearanceAt(from + d * (steps > 0 ? static_cast<double>(k) / steps : 0.0)) < 0.5 * width + 0.1)
+                return false;
+        return true;
+    };
+    // Plans its way back to the line from here: 1 a move to drive, 2 on the
+    // line already and facing along it (the recovery ends), 0 no way found.
+    auto planMove = [&]() -> int {
+        // (A change of direction costs the time to stop and start again:
+        // on ice seconds, a way with fewer legs is worth a longer one.)
+        const double a_go = std::max(0.2, def.tyres.peak_mu * mu_here_est * course->car.driven_share * kGravity);
+        const double switch_m = std::min(15.0, 3.0 + 2.0 * kManoeuvreSpeedMin * kManoeuvreSpeedMin / a_go * 2.0);
+        const driver_detail::PathCar car{length, width, wheelbase, max_steer, switch_m};
+        const int moving = v_fwd > 0.3 ? 1 : v_fwd < -0.3 ? -1 : 0;
+        const driver_detail::PathMove pm =
+            driver_detail::planRecoveryPath(line, car, s.position, s.heading_rad, moving, pathScratch());
+        m.plan_in_s = kPlanEvery;
+        if (!pm.found || pm.at_line) {
+            if (std::getenv("TRACE_PLAN")) std::fprintf(stderr, "plan t=%.2f found %d at_line %d exp %d\n", m.ticks * dt, pm.found, pm.at_line, pm.expanded);
+            m.plan_dir = 0;
+            m.plan_steer = 0.0;
+            return pm.at_line ? 2 : 0;
+        }
+        // On the road near the line, facing nearly along its way on and
+        // toward the point it pursues, and the way going forward (or a last
+        // leg in reverse onto the line): pure pursuit merges from here.
+        // (Near the line: from further off, pursuit merges slowly, and a
+        // bollard between was driven into.)
+        const bool on_road = std::fabs(line_lateral) < kPlannedHandOff && line_lateral < line.room_left_m[m.station] &&
+                             -line_lateral < line.room_right_m[m.station];
+        if (on_road && heading_off < kPlannedHandOffHeading && std::fabs(alpha) < kPlannedHandOffHeading &&
+            (pm.direction > 0 || pm.legs == 1) && directWayClear())
+            return 2;
+        m.plan_dir = pm.direction;
+        m.plan_steer = pm.steer;
+        m.plan_leg_m = pm.first_leg_m;
+        if (std::getenv("TRACE_PLAN")) std::fprintf(stderr, "plan t=%.2f dir %d steer %.0f legs %d len %.1f first %.1f exp %d\n", m.ticks * dt, pm.direction, pm.steer, pm.legs, pm.length_m, pm.first_leg_m, pm.expanded);
+        return 1;
+    };
     auto restartWatchdog = [&] {
         m.progress_s_m = s_here;
         m.progress_alpha_rad = alpha;
@@ -867,7 +937,60 @@ DriverInput RaceDriver::Impl::drive(const World& world, VehicleId self) {
         m.progress_t_s = 0.0;
         restartWatchdog();
     }
-    if (m.mode == DriverMode::Reversing) {
+    if (m.mode == DriverMode::Reversing && m.planned) {
+        // ---- a planned way back to the line: plan again every kPlanEvery
+        //      from where it is, drive the first move at a walking pace ----
+        m.planned_s += dt;
+        // (Time lost, as backing out is: in reverse or at a crawl; driving
+        // forward on its way at a pace is not stuck.)
+        if (m.plan_dir < 0 || v < kStuckSpeed) m.stuck_total_s += dt;
+        m.plan_in_s -= dt;
+        m.stuck_s = v < 0.3 ? m.stuck_s + dt : std::max(0.0, m.stuck_s - dt);
+        bool done = m.planned_s > kPlannedGiveUp;
+        const int planned_now = !done && m.plan_in_s <= 0.0 ? planMove() : 1;
+        if (planned_now == 2) done = true;
+        if (!done && (planned_now == 0 || m.stuck_s > kPlannedStall)) {
+            // Something the level's grid does not hold is in its way (a
+            // car): it backs out from it instead.
+            m.planned = false;
+            m.creep_forward = m.plan_dir < 0;
+            m.reverse_s = kReverseTime;
+            m.reverse_from = s.position;
+            m.reverse_steer = m.plan_steer > 0.0 ? 1.0 : -1.0;
+            m.stuck_s = 0.0;
+        }
+        if (done) {
+            m.mode = DriverMode::Racing;
+            m.planned = false;
+            m.stuck_s = 0.0;
+            m.facing_away_s = 0.0;
+            m.offset_m = m.offset_goal_m = 0.0;  // (onto the line: it is near it, facing along it)
+            m.progress_t_s = -kProgressWindow;
+            restartWatchdog();
+        } else if (m.planned) {
+            in = DriverInput{};
+            const int dir = m.plan_dir;
+            // As fast as the full-lock circle holds on this ground (a third of
+            // the grip), a walking pace at most.
+            const double kappa_full = std::tan(max_steer) / std::max(0.5, wheelbase);
+            // (And no faster than it can stop in what is left of this leg.)
+            const double a_stop = 0.3 * def.tyres.peak_mu * mu_here * kGravity;
+            // (In reverse slower: a car backing tracks its way less well.)
+            const double v_move = std::clamp(std::min(std::sqrt(a_stop / kappa_full), std::sqrt(a_stop * std::max(0.0, m.plan_leg_m - 0.5))),
+                                             kManoeuvreSpeedMin, dir > 0 ? kManoeuvreSpeedMax : kReverseSpeedMax);
+            const double going = dir * v_fwd;  // m/s the way it means to go
+            in.reverse = dir < 0;
+            in.steer = -m.plan_steer;  // (the input steers right for +1)
+            if (going < -0.3) {
+                in.brake = 1.0;  // still rolling the other way: stop first
+            } else {
+                const double e = v_move - going;
+                if (e < -0.3) in.brake = std::min(0.5, -0.3 * e);
+                else in.throttle = std::clamp(0.2 + 0.4 * e, 0.0, std::min(0.8, m.throttle_limit));
+            }
+        }
+    }
+    if (m.mode == DriverMode::Reversing && !m.planned) {
         m.reverse_s -= dt;
         m.stuck_total_s += dt;  // backing out is time lost stuck too
         in = DriverInput{};
@@ -907,7 +1030,7 @@ DriverInput RaceDriver::Impl::drive(const World& world, VehicleId self) {
                 restartWatchdog();
             }
         }
-    } else {
+    } else if (m.mode != DriverMode::Reversing) {
         // Held up behind a car that does not move either (a pile-up, two
         // cars each waiting for the other) counts too, after a while.
         // (Behind a car that moves, however slowly, it waits: that is a queue.)
@@ -930,7 +1053,13 @@ DriverInput RaceDriver::Impl::drive(const World& world, VehicleId self) {
         } else {
             m.stuck_s = std::max(0.0, m.stuck_s - 2.0 * dt);
         }
-        if (no_progress || m.stuck_s > stuck_after * (soft > kSoftGround ? 2.5 : 1.0)) {  // mud: longer
+        // Slow and facing away from its way on (turned round, started the
+        // wrong way): pure pursuit would follow the road backwards; it plans
+        // its way round instead.
+        const bool facing_away = heading_off > kFacingAway && v < 3.0;
+        m.facing_away_s = facing_away ? m.facing_away_s + dt : std::min(0.0, m.facing_away_s + dt);
+        const bool stuck_now = no_progress || m.stuck_s > stuck_after * (soft > kSoftGround ? 2.5 : 1.0);  // mud: longer
+        if (stuck_now || m.facing_away_s > kFacingAwayFor) {
             m.mode = DriverMode::Reversing;
             m.reverse_s = kReverseTime * (1.0 + 0.5 * (m.recoveries % 3));
             m.reverse_from = s.position;
@@ -955,8 +1084,25 @@ DriverInput RaceDriver::Impl::drive(const World& world, VehicleId self) {
             // The way round: the other side of its line for a while.
             m.offset_goal_m = (m.recoveries % 2 ? 1.0 : -1.0) * (width + kSideRoom);
             m.stuck_s = 0.0;
+            // Its way on out of reach as it faces (facing away from it, nosed
+            // into a wall across the road, in a dead end): a planned way back
+            // to the line, if the search finds one; else the backing out above.
+            if (std::fabs(alpha) > kTurnedRound || heading_off > kTurnedRound || !directWayClear()) {
+                m.planned = true;
+                m.planned_s = 0.0;
+                if (planMove() != 1) {
+                    m.planned = false;
+                    if (!stuck_now) {  // (only facing away: it drives on, and looks again in a while)
+                        m.mode = DriverMode::Racing;
+                        --m.recoveries;
+                        m.facing_away_s = -5.0;
+                    }
+                }
+            }
+            m.facing_away_s = std::min(0.0, m.facing_away_s);
         }
     }
+    if (std::getenv("TRACE_PLAN") && m.ticks % 30 == 0) std::fprintf(stderr, "  mode %d planned %d stuck %.1f thr %.2f br %.2f st %.2f rev %d alpha %.2f hoff %.2f\n", (int)m.mode, m.planned, m.stuck_s, in.throttle, in.brake, in.steer, in.reverse, alpha, heading_off);
     // Small quantisation keeps recorded tapes short.
     in.steer = std::round(in.steer * 100.0) / 100.0;
     // (On ice a twentieth of the throttle already spins the wheels: finer there.)

@@ -181,6 +181,16 @@ Grid buildGrid(const LevelDef& level, const LevelGround& ground, const RacingLin
     return g;
 }
 
+FreeSpace freeSpaceOf(const Grid& g) {
+    FreeSpace f;
+    f.origin = g.origin;
+    f.cell_m = g.cell;
+    f.w = g.w;
+    f.h = g.h;
+    f.clearance_m = g.clearance;
+    return f;
+}
+
 // For every cell, the station of the polyline `c` (closed) nearest to it in
 // a straight line: an exact distance transform that carries its seeds' labels.
 std::vector<int> nearestStation(const Grid& g, const std::vector<Vec2>& c) {
@@ -735,7 +745,10 @@ RacingLine computeRacingLine(const LevelDef& level, double car_width_m, const Ra
                 }
                 if (line.gate_station[gk] < 0) ++line.gate_misses;
             }
-            if (!scorer) return line;
+            if (!scorer) {
+                line.free_space = freeSpaceOf(g);
+                return line;
+            }
             // A line that misses a gate is never kept over one that does not.
             const double score = scorer(line) + 1e6 * line.gate_misses;
             if (score < best_line_score) {
@@ -744,7 +757,15 @@ RacingLine computeRacingLine(const LevelDef& level, double car_width_m, const Ra
             }
         }
     }
+    best_line.free_space = freeSpaceOf(g);
     return best_line;
+}
+
+double FreeSpace::clearanceAt(Vec2 p) const {
+    const int x = static_cast<int>(std::floor((p.x - origin.x) / cell_m));
+    const int y = static_cast<int>(std::floor((p.y - origin.y) / cell_m));
+    if (x < 0 || y < 0 || x >= w || y >= h) return 0.0;
+    return clearance_m[static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x)];
 }
 
 }  // namespace traction

@@ -121,7 +121,7 @@ TEST(DriverState, BadBytesAreRefusedByNameAndChangeNothing) {
     EXPECT_NE(refusal(tag).find("the tag \"TRDV\" is missing"), std::string::npos);
     auto version = good;
     version[4] = 9;
-    EXPECT_NE(refusal(version).find("version 9, this build reads version 1"), std::string::npos);
+    EXPECT_NE(refusal(version).find("version 9, this build reads versions 1 to 2"), std::string::npos);
     auto course = good;
     course[16] ^= 0x40;  // the course's fingerprint
     EXPECT_NE(refusal(course).find("another course"), std::string::npos) << refusal(course);

@@ -7,9 +7,11 @@ add_executable(driver_tests
   ${CMAKE_CURRENT_LIST_DIR}/speed_plan_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/driver_lap_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/recovery_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/recovery_path_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/driver_state_test.cpp)
 target_link_libraries(driver_tests PRIVATE traction::driver GTest::gtest_main
   $<BUILD_INTERFACE:traction_build_flags>)
+target_include_directories(driver_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(driver_tests PRIVATE
   TRACTION_DRIVER_LEVELS_DIR="${CMAKE_CURRENT_LIST_DIR}/levels")
 gtest_discover_tests(driver_tests DISCOVERY_TIMEOUT 60)

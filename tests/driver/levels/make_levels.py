@@ -167,3 +167,16 @@ N = 200
 pts, outer, inner = ring(belt, N, 5.0)
 write("tight_hairpin.json", level("Tight hairpin", "A stadium whose hairpin (10 m radius on the centre, a 10 m road: inner wall 5 m) is tighter than the buggy's 10.7 m turning circle on the inside: the line must use the outside.",
       [outer, inner], gates(pts, [15, 60, 100, 140, 180], 5.0), spawns_behind(pts, 15, 2, 2.0)))
+
+# 6. Dead end: a square circuit with a 14 m road and, off its south straight,
+# a side street 8 m wide and 30 m long that ends at a wall: a car started in
+# it facing the end must back out (a buggy turns no tighter than 10.7 m) to
+# reach the racing line.
+outer = [[20, 40], [100, 40], [100, 10], [108, 10], [108, 40], [220, 40], [220, 160], [20, 160]]
+inner = [[34, 54], [206, 54], [206, 146], [34, 146]]
+def gate(a, b): return {"a": list(a), "b": list(b)}
+write("dead_end.json", level("Dead end", "A square circuit, road 14 m wide, with a dead-end side street (8 m by 30 m) off the south straight: the recovery tests start a car in it facing the end.",
+      [outer, inner],
+      [gate((60, 39.5), (60, 54.5)), gate((160, 39.5), (160, 54.5)), gate((205.5, 100), (220.5, 100)),
+       gate((120, 145.5), (120, 160.5)), gate((19.5, 100), (34.5, 100))],
+      [{"position": [50, 47], "heading_deg": 0.0}, {"position": [44, 47], "heading_deg": 0.0}]))
