@@ -72,7 +72,8 @@ namespace traction::driver_detail {
     X(double, plan_steer, 0.0, "the planned move's lock, -1..1, + turning left")                    \
     X(double, plan_leg_m, 0.0, "how far the planned move's leg goes, m")                            \
     X(double, planned_s, 0.0, "time in this planned recovery, s")                                   \
-    X(double, facing_away_s, 0.0, "time slow and facing away from its way on, s")
+    X(double, facing_away_s, 0.0, "time slow and facing away from its way on, s")                  \
+    X(std::uint64_t, recovery_tick, 0, "the tick its last recovery began")
 
 struct DriverMemory {
 #define TRACTION_MEMORY_FIELD(type, name, init, doc) type name = init;

@@ -94,11 +94,18 @@ constexpr double kFacingAwayFor = 0.5;      // s slow and facing away before it 
 constexpr double kPlanEvery = 0.3;          // s between plans of its way back (it drives the first move of each)
 constexpr double kPlannedHandOff = 2.0;     // m off the line, at most, where a planned way hands over to pursuit
 constexpr double kPlannedHandOffHeading = 0.5;  // rad off its way on, at most, there (a buggy turning 50° at full lock runs 4 m wide)
+constexpr double kPlannedHandOffYaw = 0.3;  // rad/s of yaw, at most, there (a car still sliding round is not handed over)
+constexpr double kRecoveryAgain = 20.0;     // s: a recovery this soon after the last plans its way
 constexpr double kPlannedGiveUp = 45.0;     // s of a planned recovery before it tries the race again
 constexpr double kPlannedStall = 3.0;       // s not moving on a planned way (a car in it) before it backs out instead
 constexpr double kManoeuvreSpeedMax = 4.0;  // m/s at most on a planned way
 constexpr double kReverseSpeedMax = 3.0;    // m/s at most backing along one
-constexpr double kManoeuvreSpeedMin = 1.0;  // m/s at least (on ice too)
+constexpr double kManoeuvreSpeedMin = 1.0;
+constexpr double kSwitchCost = 6.0;         // m of driving a change of direction costs a planned way, at least (fewer legs)
+constexpr double kSlideTurnMu = 0.3;        // adhesion under it below which it plans on sliding round
+constexpr double kSlideTurnThrottle = 0.3;  // the throttle it slides round on
+constexpr double kSlideTurnGain = 3.0;      // how much tighter than full lock it then turns going forward
+constexpr double kManoeuvreGrip = 0.5;      // of the grip a planned way's turns and stops use  // m/s at least (on ice too)
 
 // The way back to the line: one search's storage for every driver of a
 // thread (sized at the first planned recovery, reused after).
@@ -872,11 +879,10 @@ DriverInput RaceDriver::Impl::drive(const World& world, VehicleId self) {
         const FreeSpace& fs = line.free_space;
         if (fs.empty()) return true;
         const Vec2 from = s.position + fwd * (0.5 * length);
-        const Vec2 d = target - from;
-        const double len = d.length();
-        const int steps = static_cast<int>(std::ceil(len / 0.5));
+        const Vec2 way = target - from;
+        const int steps = static_cast<int>(std::ceil(way.length() / 0.5));
         for (int k = 0; k <= steps; ++k)
-            if (fs.clearanceAt(from + d * (steps > 0 ? static_cast<double>(k) / steps : 0.0)) < 0.5 * width + 0.1)
+            if (fs.clearanceAt(from + way * (steps > 0 ? static_cast<double>(k) / steps : 0.0)) < 0.5 * width + 0.1)
                 return false;
         return true;
     };
@@ -886,14 +892,17 @@ DriverInput RaceDriver::Impl::drive(const World& world, VehicleId self) {
         // (A change of direction costs the time to stop and start again:
         // on ice seconds, a way with fewer legs is worth a longer one.)
         const double a_go = std::max(0.2, def.tyres.peak_mu * mu_here_est * course->car.driven_share * kGravity);
-        const double switch_m = std::min(15.0, 3.0 + 2.0 * kManoeuvreSpeedMin * kManoeuvreSpeedMin / a_go * 2.0);
-        const driver_detail::PathCar car{length, width, wheelbase, max_steer, switch_m};
+        const double switch_m = std::min(15.0, kSwitchCost + 4.0 * kManoeuvreSpeedMin * kManoeuvreSpeedMin / a_go);
+        // (On ice a car driven at the rear, at full lock on the throttle,
+        // slides round on a circle a third of full lock's: facing back up
+        // ice_hairpin's hairpin it came round in 8 s within 6 m.)
+        const double turn_gain = mu_here_est < kSlideTurnMu && def.drive != DriveLayout::Front ? kSlideTurnGain : 1.0;
+        const driver_detail::PathCar car{length, width, wheelbase, max_steer, switch_m, turn_gain};
         const int moving = v_fwd > 0.3 ? 1 : v_fwd < -0.3 ? -1 : 0;
         const driver_detail::PathMove pm =
             driver_detail::planRecoveryPath(line, car, s.position, s.heading_rad, moving, pathScratch());
         m.plan_in_s = kPlanEvery;
         if (!pm.found || pm.at_line) {
-            if (std::getenv("TRACE_PLAN")) std::fprintf(stderr, "plan t=%.2f found %d at_line %d exp %d\n", m.ticks * dt, pm.found, pm.at_line, pm.expanded);
             m.plan_dir = 0;
             m.plan_steer = 0.0;
             return pm.at_line ? 2 : 0;
@@ -906,12 +915,12 @@ DriverInput RaceDriver::Impl::drive(const World& world, VehicleId self) {
         const bool on_road = std::fabs(line_lateral) < kPlannedHandOff && line_lateral < line.room_left_m[m.station] &&
                              -line_lateral < line.room_right_m[m.station];
         if (on_road && heading_off < kPlannedHandOffHeading && std::fabs(alpha) < kPlannedHandOffHeading &&
+            std::fabs(s.yaw_rate) < kPlannedHandOffYaw &&
             (pm.direction > 0 || pm.legs == 1) && directWayClear())
             return 2;
         m.plan_dir = pm.direction;
         m.plan_steer = pm.steer;
         m.plan_leg_m = pm.first_leg_m;
-        if (std::getenv("TRACE_PLAN")) std::fprintf(stderr, "plan t=%.2f dir %d steer %.0f legs %d len %.1f first %.1f exp %d\n", m.ticks * dt, pm.direction, pm.steer, pm.legs, pm.length_m, pm.first_leg_m, pm.expanded);
         return 1;
     };
     auto restartWatchdog = [&] {
@@ -970,13 +979,13 @@ DriverInput RaceDriver::Impl::drive(const World& world, VehicleId self) {
         } else if (m.planned) {
             in = DriverInput{};
             const int dir = m.plan_dir;
-            // As fast as the full-lock circle holds on this ground (a third of
-            // the grip), a walking pace at most.
+            // As fast as the full-lock circle holds on this ground (on
+            // kManoeuvreGrip of the grip), a walking pace at most.
             const double kappa_full = std::tan(max_steer) / std::max(0.5, wheelbase);
             // (And no faster than it can stop in what is left of this leg.)
-            const double a_stop = 0.3 * def.tyres.peak_mu * mu_here * kGravity;
+            const double a_stop = kManoeuvreGrip * def.tyres.peak_mu * mu_here * kGravity;
             // (In reverse slower: a car backing tracks its way less well.)
-            const double v_move = std::clamp(std::min(std::sqrt(a_stop / kappa_full), std::sqrt(a_stop * std::max(0.0, m.plan_leg_m - 0.5))),
+            const double v_move = std::clamp(std::min(std::sqrt(a_stop / kappa_full), std::sqrt(2.0 * a_stop * std::max(0.0, m.plan_leg_m - 0.5))),
                                              kManoeuvreSpeedMin, dir > 0 ? kManoeuvreSpeedMax : kReverseSpeedMax);
             const double going = dir * v_fwd;  // m/s the way it means to go
             in.reverse = dir < 0;
@@ -987,6 +996,16 @@ DriverInput RaceDriver::Impl::drive(const World& world, VehicleId self) {
                 const double e = v_move - going;
                 if (e < -0.3) in.brake = std::min(0.5, -0.3 * e);
                 else in.throttle = std::clamp(0.2 + 0.4 * e, 0.0, std::min(0.8, m.throttle_limit));
+                // Sliding round on ice (what the plan counts on there): on
+                // the throttle at full lock, the rear wheels spinning.
+                // (Off it while the heading still to come is less than the
+                // rotation's own second's worth: the slide runs on.)
+                const bool slide_turn = dir > 0 && std::fabs(m.plan_steer) > 0.5 && mu_here < kSlideTurnMu &&
+                                        def.drive != DriveLayout::Front && heading_off > std::fabs(s.yaw_rate) * 1.0 + 0.3;
+                if (slide_turn && e > -0.5) {
+                    in.brake = 0.0;
+                    in.throttle = kSlideTurnThrottle;
+                }
             }
         }
     }
@@ -1087,7 +1106,17 @@ DriverInput RaceDriver::Impl::drive(const World& world, VehicleId self) {
             // Its way on out of reach as it faces (facing away from it, nosed
             // into a wall across the road, in a dead end): a planned way back
             // to the line, if the search finds one; else the backing out above.
-            if (std::fabs(alpha) > kTurnedRound || heading_off > kTurnedRound || !directWayClear()) {
+            // (Backing out first when it is only nosed into something: the
+            // backing and filling above gets a car across a narrow road out
+            // in 3 s, its way planned in 7. A second recovery soon after the
+            // first, facing back the way it came, or off the road, plans.)
+            const bool again = m.recoveries > 1 && static_cast<double>(m.ticks - m.recovery_tick) * dt < kRecoveryAgain;
+            m.recovery_tick = m.ticks;
+            // (Off the road the line runs on, a dead end's street, the far
+            // side of a wall: backing and filling does not get it back.)
+            const bool off_road = line_lateral > line.room_left_m[m.station] + 1.0 ||
+                                  -line_lateral > line.room_right_m[m.station] + 1.0;
+            if (heading_off > kFacingAway || again || off_road) {
                 m.planned = true;
                 m.planned_s = 0.0;
                 if (planMove() != 1) {
@@ -1102,7 +1131,6 @@ DriverInput RaceDriver::Impl::drive(const World& world, VehicleId self) {
             m.facing_away_s = std::min(0.0, m.facing_away_s);
         }
     }
-    if (std::getenv("TRACE_PLAN") && m.ticks % 30 == 0) std::fprintf(stderr, "  mode %d planned %d stuck %.1f thr %.2f br %.2f st %.2f rev %d alpha %.2f hoff %.2f\n", (int)m.mode, m.planned, m.stuck_s, in.throttle, in.brake, in.steer, in.reverse, alpha, heading_off);
     // Small quantisation keeps recorded tapes short.
     in.steer = std::round(in.steer * 100.0) / 100.0;
     // (On ice a twentieth of the throttle already spins the wheels: finer there.)

@@ -15,14 +15,14 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kStep = 1.1;           // m of each move (more than a bin's side: a move leaves its bin)
 constexpr double kBin = 1.0;            // m, a pose bin's side
 constexpr int kHeadings = 72;           // heading bins (5°: a 0.75 m move at full lock turns ~4°)
-constexpr double kTurnSlack = 1.1;      // the search's turning radius over full lock's (the car tracks it)
-constexpr double kReverseCost = 1.3;    // a metre in reverse costs this many forward
+constexpr double kTurnSlack = 1.0;      // the search's turning radius over full lock's (the car tracks it)
+constexpr double kReverseCost = 2.0;    // a metre in reverse costs this many forward
 constexpr double kSteerChangeCost = 0.15;  // m a change of lock costs (a way that does not saw at the wheel)
 constexpr double kMargin = 0.05;        // m of clearance kept beyond the car's outline
 constexpr double kGoalReach = 1.0;      // m from the line that counts as on it
 constexpr double kGoalHeading = 0.4;    // rad off the line's way that counts as along it
-constexpr double kHeuristicWeight = 1.5;  // weighted A*: a little longer at worst, far fewer poses opened
-constexpr int kMaxExpanded = 20000;     // poses opened, at most (~1 ms each thousand)
+constexpr double kHeuristicWeight = 2.0;  // weighted A*: a little longer at worst, far fewer poses opened
+constexpr int kMaxExpanded = 40000;     // poses opened, at most (~1 ms each thousand)
 constexpr std::size_t kBins = 1u << 17;  // the visited table's size (open addressing)
 
 double wrap(double a) {
@@ -230,7 +230,7 @@ PathMove planRecoveryPath(const RacingLine& line, const PathCar& car, Vec2 posit
         for (int dir = 1; dir >= -1; dir -= 2) {
             for (int steer = -1; steer <= 1; ++steer) {
                 const double s = dir * kStep;
-                const double k = steer * kappa;
+                const double k = steer * kappa * (dir > 0 ? car.forward_turn_gain : 1.0);
                 const double th0 = node.heading;
                 const double th1 = th0 + k * s;
                 double x1n, y1n;

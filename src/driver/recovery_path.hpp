@@ -26,6 +26,10 @@ struct PathCar {
     /// What a change of direction costs, m of driving (stopping and starting
     /// again: more on ice, where both take seconds).
     double switch_cost_m = 3.0;
+    /// How many times tighter than full lock's circle it turns going
+    /// forward at full lock (1: as the wheels point; on ice a rear-driven car
+    /// on the throttle slides round much tighter: 3 measured on ice_hairpin).
+    double forward_turn_gain = 1.0;
 };
 
 /// How far either way of the car the search looks, m.

@@ -2,7 +2,6 @@
 // level's free space and racing line, a pose, the first move of the way.
 #include <gtest/gtest.h>
 
-#include <cstdio>
 #include <map>
 
 #include "driver/recovery_path.hpp"
@@ -47,9 +46,7 @@ TEST(RecoveryPath, OutOfADeadEndItBacksOut) {
     // first move is in reverse, and the way has at least two legs.
     const Planned p = planFrom("dead_end", {104.0, 14.0}, -90.0);
     ASSERT_TRUE(p.move.found) << "opened " << p.move.expanded;
-    std::printf("p: legs %d length %.1f opened %d\n", p.move.legs, p.move.length_m, p.move.expanded);
     const Planned wall = planFrom("dead_end", {104.6, 12.4}, -91.0);  // its nose 0.45 m from the end
-    std::printf("wall: found %d legs %d length %.1f opened %d\n", wall.move.found, wall.move.legs, wall.move.length_m, wall.move.expanded);
     EXPECT_TRUE(wall.move.found);
     EXPECT_EQ(wall.move.direction, -1);
     EXPECT_EQ(p.move.direction, -1);
@@ -67,7 +64,6 @@ TEST(RecoveryPath, OnTheLineFacingAlongItThereIsNothingToDo) {
     const double along = std::atan2(line.tangents[i].y, line.tangents[i].x) / physics::degToRad(1.0);
     const Planned p = planFrom("dead_end", line.points[i], along);
     const Planned q = planFrom("dead_end", line.points[i], along + 180.0);
-    std::printf("q: found %d legs %d length %.1f opened %d\n", q.move.found, q.move.legs, q.move.length_m, q.move.expanded);
     EXPECT_TRUE(p.move.at_line);
     EXPECT_FALSE(q.move.at_line);
     EXPECT_TRUE(q.move.found);

@@ -62,12 +62,10 @@ TEST(Recovery, ACarStartedFacingTheEndOfADeadEndStreetGetsOutAndLaps) {
     // buggy's full-lock circle 10.7 m: no turning in it. The car starts 4 m
     // from its end facing it; the racing line is 25 m away round the corner.
     const Pose start{{104.0, 16.0}, physics::degToRad(-90.0)};
-    int wall_contacts = 0;
     const test::SoloRun run = test::driveSolo("dead_end", 1, 60.0, 150.0, &start);
-    wall_contacts = run.wall_contacts;
     ASSERT_EQ(run.laps_s.size(), 1u) << "stuck " << run.stuck_s << " s";
-    EXPECT_LE(run.stuck_s, 20.0);
-    EXPECT_LE(wall_contacts, 2);
+    EXPECT_LE(run.stuck_s, 20.0);  // 16.2 s measured (backing 26 m out of the street counts)
+    EXPECT_LE(run.wall_contacts, 2);
 }
 
 TEST(Recovery, ACarFacingBackwardsOnIceTurnsRoundWithinTwentySeconds) {
@@ -76,21 +74,8 @@ TEST(Recovery, ACarFacingBackwardsOnIceTurnsRoundWithinTwentySeconds) {
     const Pose start{{282.0, 62.0}, physics::degToRad(-90.0)};
     const test::SoloRun run = test::driveSolo("ice_hairpin", 1, 60.0, 150.0, &start);
     ASSERT_EQ(run.laps_s.size(), 1u) << "stuck " << run.stuck_s << " s";
-    EXPECT_LT(run.stuck_s, 20.0);
+    EXPECT_LT(run.stuck_s, 20.0);  // 1.7 s measured: it slides round on the throttle (it took 113-388 s)
 }
 
 }  // namespace
 }  // namespace traction
-// TEMP-TRACE
-#include <cstdio>
-#include <cstdlib>
-namespace traction { namespace {
-TEST(RecoveryTrace, DISABLED_Trace) {
-    const char* lv = std::getenv("TL");
-    const Pose start{{std::atof(std::getenv("TX")), std::atof(std::getenv("TY"))}, physics::degToRad(std::atof(std::getenv("TH")))};
-    const test::SoloRun run = test::driveSolo(lv, 1, 60.0, std::atof(std::getenv("TMAX")), &start, {}, [](World& w, std::uint64_t t) {
-        if (t % 30 == 0) { const VehicleState& s = w.state(1); std::printf("t %.1f pos %.1f %.1f hd %.0f v %.2f gear %d\n", t / 60.0, s.position.x, s.position.y, s.heading_rad * 57.3, s.local_velocity.x, s.gear); }
-    });
-    std::printf("laps %zu stuck %.1f walls %d lap %.1f\n", run.laps_s.size(), run.stuck_s, run.wall_contacts, run.laps_s.empty() ? 0.0 : run.laps_s[0]);
-}
-}}
