@@ -95,6 +95,8 @@ constexpr double kPlanEvery = 0.3;          // s between plans of its way back (
 constexpr double kPlannedHandOff = 2.0;     // m off the line, at most, where a planned way hands over to pursuit
 constexpr double kPlannedHandOffHeading = 0.5;  // rad off its way on, at most, there (a buggy turning 50° at full lock runs 4 m wide)
 constexpr double kPlannedHandOffYaw = 0.3;  // rad/s of yaw, at most, there (a car still sliding round is not handed over)
+constexpr double kSingleFileReach = 30.0;   // m ahead a place too narrow for two abreast makes it single file
+constexpr double kSingleFileSide = 2.5;     // m beyond its width across, within which a car there is met
 constexpr double kRecoveryAgain = 20.0;     // s: a recovery this soon after the last plans its way
 constexpr double kPlannedGiveUp = 45.0;     // s of a planned recovery before it tries the race again
 constexpr double kPlannedStall = 3.0;       // s not moving on a planned way (a car in it) before it backs out instead
@@ -383,6 +385,20 @@ DriverInput RaceDriver::Impl::drive(const World& world, VehicleId self) {
         const bool corner_near = inside != 0 && course->next_corner_m[m.station] < kConcedeReach;
         bool concede = false;
         const double sight2 = config.sight_m * config.sight_m;
+        // Single file ahead: the road beside the line narrows, within
+        // kSingleFileReach, to less than two cars side by side need (a
+        // narrow passage). Two cars meeting at its mouth would each wait for
+        // the other: the one behind along the line gives way, level the one
+        // with the higher number.
+        bool single_file = false;
+        {
+            double d = 0.0;
+            for (std::size_t k = 0, i = m.station; k < n && d <= kSingleFileReach; ++k, i = (i + 1) % n) {
+                if (line.room_left_m[i] + line.room_right_m[i] < width + kSideRoom) single_file = true;
+                d += plan->points[i].ds_m;
+            }
+        }
+        bool giving_way = false;
         for (VehicleId id : rivals) {
             if (id == self || !world.hasVehicle(id)) continue;
             const VehicleState& o = world.state(id);
@@ -411,9 +427,15 @@ DriverInput RaceDriver::Impl::drive(const World& world, VehicleId self) {
             // In its path ahead (its lane: the width of both cars and a margin).
             const bool in_lane = std::fabs(lat) < width + 0.8 ||
                                  (ahead < 25.0 && std::fabs(r_line_lat - m.offset_goal_m) < width + 0.8);
-            if (ahead > 0.5 * length && in_lane) {
+            // (Beside it at a single-file place's mouth, ahead of it along
+            // the line or level with a lower number: that car goes first.)
+            const double along_line = dot(d, line.tangents[m.station]);
+            const bool has_way = single_file && std::fabs(lat) < width + kSingleFileSide && ahead > -length &&
+                                 ahead < length + kGapMin && (along_line > 0.5 || (along_line > -0.5 && id < self));
+            if ((ahead > 0.5 * length && in_lane) || has_way) {
                 const double bumper = ahead - length;
                 if (bumper < gap) {
+                    giving_way = has_way && !(ahead > 0.5 * length && in_lane);
                     gap = bumper;
                     closing = v_fwd - ov;
                     rival_speed = ov;
@@ -563,7 +585,7 @@ DriverInput RaceDriver::Impl::drive(const World& world, VehicleId self) {
             // Half out of its lane already, it may close to a car's length
             // (a touch now is a glance, not a rear-ending); beside it, not held at all.
             const double keep = apart >= 0.5 * width ? kGapMin : m.attacking ? attack : safe;
-            if (apart < width + 0.3) {
+            if (apart < width + 0.3 || giving_way) {
                 const double a_stop = 0.6 * def.tyres.peak_mu * mu_ahead * kGravity;
                 const double rv = std::max(0.0, rival_speed);
                 const double braking = std::sqrt(rv * rv + 2.0 * a_stop * std::max(0.0, gap - keep));

@@ -18,6 +18,11 @@ namespace traction {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// A narrow passage (RacingLineConfig::margin_m cannot be kept): the room its
+// middle leaves either side of the car, m (a passage of 1.3 car widths of a
+// 2.1 m car leaves 0.3 m), and how much a metre through it costs the way.
+constexpr double kNarrowSide = 0.05;
+constexpr double kNarrowCost = 20.0;
 
 // "checkpoint 5 (/checkpoints/4)": the 1-based name beside the JSON path,
 // as every message a designer reads numbers things (issue 23).
@@ -490,14 +495,50 @@ RacingLine computeRacingLine(const LevelDef& level, double car_width_m, const Ra
                                   " m clear of walls and obstacles for a car " + std::to_string(car_width_m) +
                                   " m wide");
     }
+    // A passage narrower than the margin asks for (at least 1.3 car widths:
+    // its middle keeps the car kNarrowSide from either side) is raceable
+    // single file: where no way is found at the margin, cells whose exact
+    // distance to the walls and obstacles leaves that much may be used, at
+    // a high cost (the way keeps to the margin wherever it can). Made only
+    // when a way needs them (the exact distance is a brute-force look).
+    std::vector<char> narrow_cell;
+    std::vector<float> narrow_cost;
+    auto makeNarrow = [&] {
+        if (!narrow_cell.empty()) return;
+        narrow_cell = free_cell;
+        narrow_cost = cost;
+        const double need = half + kNarrowSide;
+        for (std::size_t i = 0; i < n; ++i) {
+            // (The grid's clearance is short of the exact by less than a
+            // cell's diagonal and a half: the exact one is looked at only there.)
+            if (free_cell[i] || g.clearance[i] + 1.5 * 1.42 * g.cell < need) continue;
+            const Vec2 p = g.centre(static_cast<int>(i));
+            double exact = kInf;
+            for (const LevelWall& w : level.walls) {
+                for (std::size_t j = 0; j + 1 < w.points.size(); ++j)
+                    exact = std::min(exact, distanceToSegment(p, w.points[j], w.points[j + 1]));
+                if (w.loop && w.points.size() > 2) exact = std::min(exact, distanceToSegment(p, w.points.back(), w.points.front()));
+            }
+            for (const LevelObstacle& o : level.obstacles) exact = std::min(exact, distanceToShape(o.shape, p));
+            if (exact >= need) {
+                narrow_cell[i] = 1;
+                narrow_cost[i] = static_cast<float>(cost[i] * kNarrowCost);
+            }
+        }
+    };
     // The corridor's centre: gate to gate, closed.
     std::vector<Vec2> raw;
     std::vector<int> marks(gates);
     SearchScratch scratch;
     for (std::size_t k = 0; k < gates; ++k) {
         const std::size_t next = (k + 1) % gates;
-        const std::vector<int> path = findPath(g, free_cell, cost, gate_cell[k], gate_cell[next],
-                                               static_cast<int>(k), static_cast<int>(next), scratch);
+        std::vector<int> path = findPath(g, free_cell, cost, gate_cell[k], gate_cell[next],
+                                         static_cast<int>(k), static_cast<int>(next), scratch);
+        if (path.empty()) {
+            makeNarrow();
+            path = findPath(g, narrow_cell, narrow_cost, gate_cell[k], gate_cell[next], static_cast<int>(k),
+                            static_cast<int>(next), scratch);
+        }
         if (path.empty())
             throw RacingLineError("no way for a car " + std::to_string(car_width_m) + " m wide from " +
                                   checkpointName(k) + " to " + checkpointName(next));

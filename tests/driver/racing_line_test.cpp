@@ -141,6 +141,47 @@ TEST(RacingLine, ALevelThatGivesNoLineSaysWhy) {
     EXPECT_THROW(computeRacingLine(ringRoad(), 19.0), RacingLineError);
 }
 
+// The ring road's south side narrowed to a passage between two blocks, `gap`
+// metres wide from y = 10 − gap/2 to 10 + gap/2, 20 m long (x 50..70).
+LevelDef ringWithPassage(double gap) {
+    LevelDef l = ringRoad();
+    for (int side = -1; side <= 1; side += 2) {
+        LevelObstacle o;
+        o.shape.kind = ShapeKind::Rect;
+        const double inner = 10.0 + side * 0.5 * gap, outer = side < 0 ? -1.0 : 21.0;
+        o.shape.center = {60.0, 0.5 * (inner + outer)};
+        o.shape.size = {20.0, std::fabs(outer - inner)};
+        l.obstacles.push_back(o);
+    }
+    return l;
+}
+
+TEST(RacingLine, APassageOfAtLeastOnePointThreeCarWidthsIsRaceableSingleFile) {
+    // 4.5 m (2.1 widths) and 2.8 m (1.33): the margin cannot be kept there,
+    // the line goes through the middle with no room beside it; 2.5 m (1.19
+    // widths) is refused by name.
+    for (double gap : {4.5, 2.8}) {
+        const LevelDef l = ringWithPassage(gap);
+        const RacingLine line = computeRacingLine(l, kCarWidth);
+        EXPECT_EQ(line.gate_misses, 0) << gap;
+        int inside = 0;
+        for (std::size_t i = 0; i < line.size(); ++i) {
+            const Vec2 p = line.points[i];
+            if (p.x < 52.0 || p.x > 68.0 || p.y > 20.0) continue;
+            ++inside;
+            EXPECT_GE(wallClearance(l, p), 0.5 * kCarWidth) << gap << " m at station " << i;
+            EXPECT_LT(line.room_left_m[i] + line.room_right_m[i], 0.5) << gap << " m at station " << i;
+        }
+        EXPECT_GE(inside, 7) << gap;
+    }
+    try {
+        computeRacingLine(ringWithPassage(2.5), kCarWidth);
+        FAIL() << "a 2.5 m passage accepted";
+    } catch (const RacingLineError& e) {
+        EXPECT_NE(std::string(e.what()).find("no way for a car 2.1"), std::string::npos) << e.what();
+    }
+}
+
 TEST(RacingLine, TheOptimiserLowersTheCurvatureWithinItsBounds) {
     // A square loop of stations 1 m apart round a 40 m square, free 4 m either side.
     std::vector<Vec2> c, n;

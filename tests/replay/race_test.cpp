@@ -119,6 +119,23 @@ INSTANTIATE_TEST_SUITE_P(Levels, PackRace,
                              return std::string(i.param.level) + "_" + std::to_string(i.param.cars) + "_cars";
                          });
 
+// A passage 4.5 m wide (2.1 car widths) for 20 m on a straight (issue 30
+// point 3): six cars, two laps, single file through it, every car home.
+// (Refused as "no way for a car 2.1 m wide" before; side by side at its
+// mouth the car behind along the lap gives way, level the higher number.)
+TEST(NarrowPassage, SixCarsFinishTwoLapsThroughAPassageOf4Point5Metres) {
+    const std::string ref = std::string(TRACTION_DRIVER_LEVELS_DIR) + "/narrow_passage.json";
+    auto level = std::make_shared<const LevelDef>(loadLevel(ref));
+    auto course = computeCourse(*level, *setup().vehicle);
+    RaceConfig cfg;
+    cfg.cars = 6;
+    cfg.laps = 2;
+    const RaceResult r = runRace(ref, level, "buggy", setup().vehicle, cfg, course);
+    EXPECT_TRUE(r.all_finished()) << raceTable(r);
+    for (const RaceCarResult& c : r.cars) EXPECT_LE(c.stuck_s, 10.0) << "car " << c.car << "\n" << raceTable(r);
+    std::printf("%s", raceTable(r).c_str());
+}
+
 // Racing AI v2's first test (issue 30): two cars, a skill-0 driver on the
 // first spawn ahead of a skill-1 driver, 5 laps, on every bundled level and
 // the test levels with room to pass: the faster driver gets by and wins,

@@ -180,3 +180,13 @@ write("dead_end.json", level("Dead end", "A square circuit, road 14 m wide, with
       [gate((60, 39.5), (60, 54.5)), gate((160, 39.5), (160, 54.5)), gate((205.5, 100), (220.5, 100)),
        gate((120, 145.5), (120, 160.5)), gate((19.5, 100), (34.5, 100))],
       [{"position": [50, 47], "heading_deg": 0.0}, {"position": [44, 47], "heading_deg": 0.0}]))
+
+# 7. Narrow passage: the mud band's stadium, 14 m wide, whose north straight
+# narrows to a passage 4.5 m wide (2.1 buggy widths) for 20 m between two
+# blocks: raceable single file (a passage of 1.3 car widths is).
+N = 200
+pts, outer, inner = ring(stadium, N, 7.0)
+write("narrow_passage.json", level("Narrow passage", "A stadium 14 m wide whose north straight narrows to a passage 4.5 m wide for 20 m between two blocks: single file.",
+      [outer, inner], gates(pts, [20, 60, 100, 140, 180, 10], 7.0), spawns_behind(pts, 20, 4, 2.5),
+      obstacles=[{"rect": {"center": [150, 155.125], "size": [20, 5.75]}},
+                 {"rect": {"center": [150, 144.875], "size": [20, 5.75]}}]))
