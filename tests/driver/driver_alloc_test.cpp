@@ -47,5 +47,39 @@ TEST(DriverAllocation, DriveAllocatesNothingPerTick) {
     EXPECT_GE(drivers[0].replans(), 1);
 }
 
+// A whole race tick (every driver, then the World's step), eight cars on
+// city's grid from the start through the pack's first bends: nothing
+// allocated after the first seconds.
+TEST(DriverAllocation, ARaceTickOfEightCarsAllocatesNothing) {
+    auto level = std::make_shared<const LevelDef>(loadLevel("city"));
+    auto def = std::make_shared<const VehicleDef>(loadVehicle("buggy"));
+    World world(level);
+    auto course = computeCourse(*level, *def);
+    std::vector<VehicleId> ids;
+    for (int i = 0; i < 8; ++i) {
+        Pose p = world.spawnPose(i % 4);
+        p.position.x -= 15.0 * (i / 4);  // (a second row behind the spawns)
+        ids.push_back(world.addVehicle(def, p));
+    }
+    std::vector<RaceDriver> drivers;
+    for (std::size_t i = 0; i < ids.size(); ++i) {
+        drivers.emplace_back(course, RaceDriverConfig{0.5 + 0.07 * static_cast<double>(i), i});
+        drivers.back().setRivals(ids);
+    }
+    std::vector<DriverInput> in(ids.size());
+    long allocs = 0;
+    for (int t = 0; t < 1200; ++t) {
+        const long before = test::allocations();
+        for (std::size_t i = 0; i < ids.size(); ++i) in[i] = drivers[i].drive(world, ids[i]);
+        for (std::size_t i = 0; i < ids.size(); ++i) world.setInput(ids[i], in[i]);
+        world.step();
+        if (t >= 180) allocs += test::allocations() - before;  // (the World's own buffers settle first)
+    }
+    EXPECT_EQ(allocs, 0);
+    double moved = 0.0;
+    for (VehicleId id : ids) moved += world.state(id).speed_mps;
+    EXPECT_GT(moved, 8 * 10.0);  // (a race under way, not a parked field)
+}
+
 }  // namespace
 }  // namespace traction
