@@ -96,6 +96,7 @@ constexpr double kPlannedHandOff = 2.0;     // m off the line, at most, where a 
 constexpr double kPlannedHandOffHeading = 0.5;  // rad off its way on, at most, there (a buggy turning 50° at full lock runs 4 m wide)
 constexpr double kPlannedHandOffYaw = 0.3;  // rad/s of yaw, at most, there (a car still sliding round is not handed over)
 constexpr double kSingleFileReach = 30.0;   // m ahead a place too narrow for two abreast makes it single file
+constexpr double kNoPassBefore = 80.0;      // m before such a place it neither pulls out to pass nor goes round a stopped car
 constexpr double kSingleFileSide = 2.5;     // m beyond its width across, within which a car there is met
 constexpr double kRecoveryAgain = 20.0;     // s: a recovery this soon after the last plans its way
 constexpr double kPlannedGiveUp = 45.0;     // s of a planned recovery before it tries the race again
@@ -390,14 +391,22 @@ DriverInput RaceDriver::Impl::drive(const World& world, VehicleId self) {
         // narrow passage). Two cars meeting at its mouth would each wait for
         // the other: the one behind along the line gives way, level the one
         // with the higher number.
-        bool single_file = false;
+        // (And no pulling out to pass or to go round a stopped car within
+        // kNoPassBefore of it: in a queue for a passage, a car that went
+        // round the one ahead arrived beside it at the mouth, nosed into the
+        // wall there, and the queue behind it locked.)
+        double narrow_at = 1e9;  // m along the line to the first place too narrow for two
         {
             double d = 0.0;
-            for (std::size_t k = 0, i = m.station; k < n && d <= kSingleFileReach; ++k, i = (i + 1) % n) {
-                if (line.room_left_m[i] + line.room_right_m[i] < width + kSideRoom) single_file = true;
+            for (std::size_t k = 0, i = m.station; k < n && d <= kNoPassBefore; ++k, i = (i + 1) % n) {
+                if (line.room_left_m[i] + line.room_right_m[i] < width + kSideRoom) {
+                    narrow_at = d;
+                    break;
+                }
                 d += plan->points[i].ds_m;
             }
         }
+        const bool single_file = narrow_at <= kSingleFileReach;
         bool giving_way = false;
         for (VehicleId id : rivals) {
             if (id == self || !world.hasVehicle(id)) continue;
@@ -542,7 +551,7 @@ DriverInput RaceDriver::Impl::drive(const World& world, VehicleId self) {
             const double brake_reach = v * v / (2.0 * std::max(1.0, course->car.brake_decel_mps2)) + kDiveReach;
             const bool to_corner = inside != 0 && course->next_corner_m[m.station] < brake_reach;
             const bool close = gap < attack + (to_corner ? kPassStartGap : kSlingGap);
-            if ((started && faster && grippy && close && m.pass_cool_s <= 0.0) || parked) {
+            if (((started && faster && grippy && close && m.pass_cool_s <= 0.0) || parked) && narrow_at > kNoPassBefore) {
                 // The side: the inside of the next corner when it fits there
                 // (it arrives on the inside, brakes later and has the line),
                 // else the other.
