@@ -48,10 +48,26 @@ struct Field {
 
 void BM_RaceDriverDrive(benchmark::State& state) {
     Field f(static_cast<int>(state.range(0)));
+    // The World is not stepped, so the cars stand where they were: a driver
+    // left to drive on would find it gets nowhere (its watchdog: 2.5 s) and
+    // recover, and since the planned recovery that costs a search every
+    // 0.3 s (22.9 µs a call for 8 cars measured, not a race's cost). Each
+    // driver goes back to its state of the race's tenth second every 30 of
+    // its ticks (0.5 s, outside the timing).
+    const std::vector<RaceDriver> saved = f.drivers;
     std::size_t i = 0;
+    int rounds = 0;
     for (auto _ : state) {
         benchmark::DoNotOptimize(f.drivers[i].drive(*f.world, f.ids[i]));
-        if (++i == f.ids.size()) i = 0;
+        if (++i == f.ids.size()) {
+            i = 0;
+            if (++rounds == 30) {
+                state.PauseTiming();
+                f.drivers = saved;
+                rounds = 0;
+                state.ResumeTiming();
+            }
+        }
     }
     state.SetLabel("ns per car per tick");
 }

@@ -129,6 +129,20 @@ RaceDriver::Impl::Impl(std::shared_ptr<const RaceCourse> c, RaceDriverConfig cfg
     plan = std::move(p);
     rivals.reserve(16);
     m.rng = mistake_seed;
+    // Round the closed line twice from the end: each station's distance to
+    // the next narrow one, no further than kNoPassBefore is looked for.
+    const RacingLine& line = course->line;
+    const std::size_t n = line.size();
+    const double two_abreast = course->vehicle.body.width_m + kSideRoom;
+    const float beyond = static_cast<float>(kNoPassBefore + 1.0);
+    auto narrow = std::make_shared<std::vector<float>>(n, beyond);
+    for (int round = 0; round < 2 && n > 0; ++round)
+        for (std::size_t k = n; k-- > 0;) {
+            (*narrow)[k] = line.room_left_m[k] + line.room_right_m[k] < two_abreast
+                               ? 0.0f
+                               : std::min(beyond, static_cast<float>(course->points[k].ds_m) + (*narrow)[(k + 1) % n]);
+        }
+    narrow_ahead_m = std::move(narrow);
 }
 
 void RaceDriver::Impl::configure() {
@@ -395,17 +409,7 @@ DriverInput RaceDriver::Impl::drive(const World& world, VehicleId self) {
         // kNoPassBefore of it: in a queue for a passage, a car that went
         // round the one ahead arrived beside it at the mouth, nosed into the
         // wall there, and the queue behind it locked.)
-        double narrow_at = 1e9;  // m along the line to the first place too narrow for two
-        {
-            double d = 0.0;
-            for (std::size_t k = 0, i = m.station; k < n && d <= kNoPassBefore; ++k, i = (i + 1) % n) {
-                if (line.room_left_m[i] + line.room_right_m[i] < width + kSideRoom) {
-                    narrow_at = d;
-                    break;
-                }
-                d += plan->points[i].ds_m;
-            }
-        }
+        const double narrow_at = (*narrow_ahead_m)[m.station];  // m along the line to the first place too narrow for two
         const bool single_file = narrow_at <= kSingleFileReach;
         bool giving_way = false;
         for (VehicleId id : rivals) {
@@ -901,8 +905,10 @@ DriverInput RaceDriver::Impl::drive(const World& world, VehicleId self) {
     // A watchdog window begins here: where along the lap, and how far its
     // heading was off its way on.
     // How far its heading is off the line's way at its station, rad.
-    const double heading_off =
-        std::fabs(std::atan2(cross(line.tangents[m.station], fwd), dot(line.tangents[m.station], fwd)));
+    // (Only when it is needed: slow, or recovering.)
+    auto headingOff = [&] {
+        return std::fabs(std::atan2(cross(line.tangents[m.station], fwd), dot(line.tangents[m.station], fwd)));
+    };
     // Whether the straight way from its nose to the point it pursues is
     // clear of walls and obstacles for its width (the level's free space):
     // a bollard between it and its line is not driven into.
@@ -945,6 +951,7 @@ DriverInput RaceDriver::Impl::drive(const World& world, VehicleId self) {
         // bollard between was driven into.)
         const bool on_road = std::fabs(line_lateral) < kPlannedHandOff && line_lateral < line.room_left_m[m.station] &&
                              -line_lateral < line.room_right_m[m.station];
+        const double heading_off = headingOff();
         if (on_road && heading_off < kPlannedHandOffHeading && std::fabs(alpha) < kPlannedHandOffHeading &&
             std::fabs(s.yaw_rate) < kPlannedHandOffYaw &&
             (pm.direction > 0 || pm.legs == 1) && directWayClear())
@@ -1032,7 +1039,7 @@ DriverInput RaceDriver::Impl::drive(const World& world, VehicleId self) {
                 // (Off it while the heading still to come is less than the
                 // rotation's own second's worth: the slide runs on.)
                 const bool slide_turn = dir > 0 && std::fabs(m.plan_steer) > 0.5 && mu_here < kSlideTurnMu &&
-                                        def.drive != DriveLayout::Front && heading_off > std::fabs(s.yaw_rate) * 1.0 + 0.3;
+                                        def.drive != DriveLayout::Front && headingOff() > std::fabs(s.yaw_rate) * 1.0 + 0.3;
                 if (slide_turn && e > -0.5) {
                     in.brake = 0.0;
                     in.throttle = kSlideTurnThrottle;
@@ -1106,7 +1113,7 @@ DriverInput RaceDriver::Impl::drive(const World& world, VehicleId self) {
         // Slow and facing away from its way on (turned round, started the
         // wrong way): pure pursuit would follow the road backwards; it plans
         // its way round instead.
-        const bool facing_away = heading_off > kFacingAway && v < 3.0;
+        const bool facing_away = v < 3.0 && headingOff() > kFacingAway;
         m.facing_away_s = facing_away ? m.facing_away_s + dt : std::min(0.0, m.facing_away_s + dt);
         const bool stuck_now = no_progress || m.stuck_s > stuck_after * (soft > kSoftGround ? 2.5 : 1.0);  // mud: longer
         if (stuck_now || m.facing_away_s > kFacingAwayFor) {
@@ -1147,7 +1154,7 @@ DriverInput RaceDriver::Impl::drive(const World& world, VehicleId self) {
             // side of a wall: backing and filling does not get it back.)
             const bool off_road = line_lateral > line.room_left_m[m.station] + 1.0 ||
                                   -line_lateral > line.room_right_m[m.station] + 1.0;
-            if (heading_off > kFacingAway || again || off_road) {
+            if (headingOff() > kFacingAway || again || off_road) {
                 m.planned = true;
                 m.planned_s = 0.0;
                 if (planMove() != 1) {

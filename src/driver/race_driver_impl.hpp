@@ -53,6 +53,11 @@ struct RaceDriver::Impl {
     std::uint64_t mistake_seed = 0;
 
     std::shared_ptr<Plan> plan;
+    /// From each station, m along the line to the next place too narrow for
+    /// two abreast (room either side less than a car's width and the room
+    /// kept between cars), or more than the farthest the driver looks for one
+    /// (from the course alone: made once, shared by copies).
+    std::shared_ptr<const std::vector<float>> narrow_ahead_m;
     std::vector<VehicleId> rivals;
     std::vector<PlanGrip> read_grip;  ///< replan's scratch: the grip as read from the World
     driver_detail::DriverMemory m;
