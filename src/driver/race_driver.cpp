@@ -1,6 +1,7 @@
 #include "traction/race_driver.hpp"
 
 #include "race_driver_impl.hpp"
+#include "recovery_path.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -88,6 +89,33 @@ constexpr double kPullAwaySpeed = 2.0;      // m/s: slower, it feels for the gri
 constexpr double kSpinSlipSpeed = 0.5;      // m/s a driven tyre slips at, at least, to count as spinning
 constexpr double kFeelRate = 0.3;           // throttle per s it creeps up past the cap, feeling for grip
 constexpr double kTurnProgress = 0.35;      // rad its heading must come round in a watchdog window to count as progress
+constexpr double kFacingAway = 1.8;         // rad off the line's way, slow, past which it plans its way round
+constexpr double kFacingAwayFor = 0.5;      // s slow and facing away before it does
+constexpr double kPlanEvery = 0.3;          // s between plans of its way back (it drives the first move of each)
+constexpr double kPlannedHandOff = 2.0;     // m off the line, at most, where a planned way hands over to pursuit
+constexpr double kPlannedHandOffHeading = 0.5;  // rad off its way on, at most, there (a buggy turning 50° at full lock runs 4 m wide)
+constexpr double kPlannedHandOffYaw = 0.3;  // rad/s of yaw, at most, there (a car still sliding round is not handed over)
+constexpr double kSingleFileReach = 30.0;   // m ahead a place too narrow for two abreast makes it single file
+constexpr double kNoPassBefore = 80.0;      // m before such a place it neither pulls out to pass nor goes round a stopped car
+constexpr double kSingleFileSide = 2.5;     // m beyond its width across, within which a car there is met
+constexpr double kRecoveryAgain = 20.0;     // s: a recovery this soon after the last plans its way
+constexpr double kPlannedGiveUp = 45.0;     // s of a planned recovery before it tries the race again
+constexpr double kPlannedStall = 3.0;       // s not moving on a planned way (a car in it) before it backs out instead
+constexpr double kManoeuvreSpeedMax = 4.0;  // m/s at most on a planned way
+constexpr double kReverseSpeedMax = 3.0;    // m/s at most backing along one
+constexpr double kManoeuvreSpeedMin = 1.0;
+constexpr double kSwitchCost = 6.0;         // m of driving a change of direction costs a planned way, at least (fewer legs)
+constexpr double kSlideTurnMu = 0.3;        // adhesion under it below which it plans on sliding round
+constexpr double kSlideTurnThrottle = 0.3;  // the throttle it slides round on
+constexpr double kSlideTurnGain = 3.0;      // how much tighter than full lock it then turns going forward
+constexpr double kManoeuvreGrip = 0.5;      // of the grip a planned way's turns and stops use  // m/s at least (on ice too)
+
+// The way back to the line: one search's storage for every driver of a
+// thread (sized at the first planned recovery, reused after).
+driver_detail::PathScratch& pathScratch() {
+    static thread_local driver_detail::PathScratch scratch;
+    return scratch;
+}
 
 }  // namespace
 
@@ -101,6 +129,20 @@ RaceDriver::Impl::Impl(std::shared_ptr<const RaceCourse> c, RaceDriverConfig cfg
     plan = std::move(p);
     rivals.reserve(16);
     m.rng = mistake_seed;
+    // Round the closed line twice from the end: each station's distance to
+    // the next narrow one, no further than kNoPassBefore is looked for.
+    const RacingLine& line = course->line;
+    const std::size_t n = line.size();
+    const double two_abreast = course->vehicle.body.width_m + kSideRoom;
+    const float beyond = static_cast<float>(kNoPassBefore + 1.0);
+    auto narrow = std::make_shared<std::vector<float>>(n, beyond);
+    for (int round = 0; round < 2 && n > 0; ++round)
+        for (std::size_t k = n; k-- > 0;) {
+            (*narrow)[k] = line.room_left_m[k] + line.room_right_m[k] < two_abreast
+                               ? 0.0f
+                               : std::min(beyond, static_cast<float>(course->points[k].ds_m) + (*narrow)[(k + 1) % n]);
+        }
+    narrow_ahead_m = std::move(narrow);
 }
 
 void RaceDriver::Impl::configure() {
@@ -358,6 +400,18 @@ DriverInput RaceDriver::Impl::drive(const World& world, VehicleId self) {
         const bool corner_near = inside != 0 && course->next_corner_m[m.station] < kConcedeReach;
         bool concede = false;
         const double sight2 = config.sight_m * config.sight_m;
+        // Single file ahead: the road beside the line narrows, within
+        // kSingleFileReach, to less than two cars side by side need (a
+        // narrow passage). Two cars meeting at its mouth would each wait for
+        // the other: the one behind along the line gives way, level the one
+        // with the higher number.
+        // (And no pulling out to pass or to go round a stopped car within
+        // kNoPassBefore of it: in a queue for a passage, a car that went
+        // round the one ahead arrived beside it at the mouth, nosed into the
+        // wall there, and the queue behind it locked.)
+        const double narrow_at = (*narrow_ahead_m)[m.station];  // m along the line to the first place too narrow for two
+        const bool single_file = narrow_at <= kSingleFileReach;
+        bool giving_way = false;
         for (VehicleId id : rivals) {
             if (id == self || !world.hasVehicle(id)) continue;
             const VehicleState& o = world.state(id);
@@ -386,9 +440,15 @@ DriverInput RaceDriver::Impl::drive(const World& world, VehicleId self) {
             // In its path ahead (its lane: the width of both cars and a margin).
             const bool in_lane = std::fabs(lat) < width + 0.8 ||
                                  (ahead < 25.0 && std::fabs(r_line_lat - m.offset_goal_m) < width + 0.8);
-            if (ahead > 0.5 * length && in_lane) {
+            // (Beside it at a single-file place's mouth, ahead of it along
+            // the line or level with a lower number: that car goes first.)
+            const double along_line = dot(d, line.tangents[m.station]);
+            const bool has_way = single_file && std::fabs(lat) < width + kSingleFileSide && ahead > -length &&
+                                 ahead < length + kGapMin && (along_line > 0.5 || (along_line > -0.5 && id < self));
+            if ((ahead > 0.5 * length && in_lane) || has_way) {
                 const double bumper = ahead - length;
                 if (bumper < gap) {
+                    giving_way = has_way && !(ahead > 0.5 * length && in_lane);
                     gap = bumper;
                     closing = v_fwd - ov;
                     rival_speed = ov;
@@ -495,7 +555,7 @@ DriverInput RaceDriver::Impl::drive(const World& world, VehicleId self) {
             const double brake_reach = v * v / (2.0 * std::max(1.0, course->car.brake_decel_mps2)) + kDiveReach;
             const bool to_corner = inside != 0 && course->next_corner_m[m.station] < brake_reach;
             const bool close = gap < attack + (to_corner ? kPassStartGap : kSlingGap);
-            if ((started && faster && grippy && close && m.pass_cool_s <= 0.0) || parked) {
+            if (((started && faster && grippy && close && m.pass_cool_s <= 0.0) || parked) && narrow_at > kNoPassBefore) {
                 // The side: the inside of the next corner when it fits there
                 // (it arrives on the inside, brakes later and has the line),
                 // else the other.
@@ -538,7 +598,7 @@ DriverInput RaceDriver::Impl::drive(const World& world, VehicleId self) {
             // Half out of its lane already, it may close to a car's length
             // (a touch now is a glance, not a rear-ending); beside it, not held at all.
             const double keep = apart >= 0.5 * width ? kGapMin : m.attacking ? attack : safe;
-            if (apart < width + 0.3) {
+            if (apart < width + 0.3 || giving_way) {
                 const double a_stop = 0.6 * def.tyres.peak_mu * mu_ahead * kGravity;
                 const double rv = std::max(0.0, rival_speed);
                 const double braking = std::sqrt(rv * rv + 2.0 * a_stop * std::max(0.0, gap - keep));
@@ -844,6 +904,63 @@ DriverInput RaceDriver::Impl::drive(const World& world, VehicleId self) {
     // kProgressWindow while it means to go is stuck too.
     // A watchdog window begins here: where along the lap, and how far its
     // heading was off its way on.
+    // How far its heading is off the line's way at its station, rad.
+    // (Only when it is needed: slow, or recovering.)
+    auto headingOff = [&] {
+        return std::fabs(std::atan2(cross(line.tangents[m.station], fwd), dot(line.tangents[m.station], fwd)));
+    };
+    // Whether the straight way from its nose to the point it pursues is
+    // clear of walls and obstacles for its width (the level's free space):
+    // a bollard between it and its line is not driven into.
+    auto directWayClear = [&]() {
+        const FreeSpace& fs = line.free_space;
+        if (fs.empty()) return true;
+        const Vec2 from = s.position + fwd * (0.5 * length);
+        const Vec2 way = target - from;
+        const int steps = static_cast<int>(std::ceil(way.length() / 0.5));
+        for (int k = 0; k <= steps; ++k)
+            if (fs.clearanceAt(from + way * (steps > 0 ? static_cast<double>(k) / steps : 0.0)) < 0.5 * width + 0.1)
+                return false;
+        return true;
+    };
+    // Plans its way back to the line from here: 1 a move to drive, 2 on the
+    // line already and facing along it (the recovery ends), 0 no way found.
+    auto planMove = [&]() -> int {
+        // (A change of direction costs the time to stop and start again:
+        // on ice seconds, a way with fewer legs is worth a longer one.)
+        const double a_go = std::max(0.2, def.tyres.peak_mu * mu_here_est * course->car.driven_share * kGravity);
+        const double switch_m = std::min(15.0, kSwitchCost + 4.0 * kManoeuvreSpeedMin * kManoeuvreSpeedMin / a_go);
+        // (On ice a car driven at the rear, at full lock on the throttle,
+        // slides round on a circle a third of full lock's: facing back up
+        // ice_hairpin's hairpin it came round in 8 s within 6 m.)
+        const double turn_gain = mu_here_est < kSlideTurnMu && def.drive != DriveLayout::Front ? kSlideTurnGain : 1.0;
+        const driver_detail::PathCar car{length, width, wheelbase, max_steer, switch_m, turn_gain};
+        const int moving = v_fwd > 0.3 ? 1 : v_fwd < -0.3 ? -1 : 0;
+        const driver_detail::PathMove pm =
+            driver_detail::planRecoveryPath(line, car, s.position, s.heading_rad, moving, pathScratch());
+        m.plan_in_s = kPlanEvery;
+        if (!pm.found || pm.at_line) {
+            m.plan_dir = 0;
+            m.plan_steer = 0.0;
+            return pm.at_line ? 2 : 0;
+        }
+        // On the road near the line, facing nearly along its way on and
+        // toward the point it pursues, and the way going forward (or a last
+        // leg in reverse onto the line): pure pursuit merges from here.
+        // (Near the line: from further off, pursuit merges slowly, and a
+        // bollard between was driven into.)
+        const bool on_road = std::fabs(line_lateral) < kPlannedHandOff && line_lateral < line.room_left_m[m.station] &&
+                             -line_lateral < line.room_right_m[m.station];
+        const double heading_off = headingOff();
+        if (on_road && heading_off < kPlannedHandOffHeading && std::fabs(alpha) < kPlannedHandOffHeading &&
+            std::fabs(s.yaw_rate) < kPlannedHandOffYaw &&
+            (pm.direction > 0 || pm.legs == 1) && directWayClear())
+            return 2;
+        m.plan_dir = pm.direction;
+        m.plan_steer = pm.steer;
+        m.plan_leg_m = pm.first_leg_m;
+        return 1;
+    };
     auto restartWatchdog = [&] {
         m.progress_s_m = s_here;
         m.progress_alpha_rad = alpha;
@@ -867,7 +984,70 @@ DriverInput RaceDriver::Impl::drive(const World& world, VehicleId self) {
         m.progress_t_s = 0.0;
         restartWatchdog();
     }
-    if (m.mode == DriverMode::Reversing) {
+    if (m.mode == DriverMode::Reversing && m.planned) {
+        // ---- a planned way back to the line: plan again every kPlanEvery
+        //      from where it is, drive the first move at a walking pace ----
+        m.planned_s += dt;
+        // (Time lost, as backing out is: in reverse or at a crawl; driving
+        // forward on its way at a pace is not stuck.)
+        if (m.plan_dir < 0 || v < kStuckSpeed) m.stuck_total_s += dt;
+        m.plan_in_s -= dt;
+        m.stuck_s = v < 0.3 ? m.stuck_s + dt : std::max(0.0, m.stuck_s - dt);
+        bool done = m.planned_s > kPlannedGiveUp;
+        const int planned_now = !done && m.plan_in_s <= 0.0 ? planMove() : 1;
+        if (planned_now == 2) done = true;
+        if (!done && (planned_now == 0 || m.stuck_s > kPlannedStall)) {
+            // Something the level's grid does not hold is in its way (a
+            // car): it backs out from it instead.
+            m.planned = false;
+            m.creep_forward = m.plan_dir < 0;
+            m.reverse_s = kReverseTime;
+            m.reverse_from = s.position;
+            m.reverse_steer = m.plan_steer > 0.0 ? 1.0 : -1.0;
+            m.stuck_s = 0.0;
+        }
+        if (done) {
+            m.mode = DriverMode::Racing;
+            m.planned = false;
+            m.stuck_s = 0.0;
+            m.facing_away_s = 0.0;
+            m.offset_m = m.offset_goal_m = 0.0;  // (onto the line: it is near it, facing along it)
+            m.progress_t_s = -kProgressWindow;
+            restartWatchdog();
+        } else if (m.planned) {
+            in = DriverInput{};
+            const int dir = m.plan_dir;
+            // As fast as the full-lock circle holds on this ground (on
+            // kManoeuvreGrip of the grip), a walking pace at most.
+            const double kappa_full = std::tan(max_steer) / std::max(0.5, wheelbase);
+            // (And no faster than it can stop in what is left of this leg.)
+            const double a_stop = kManoeuvreGrip * def.tyres.peak_mu * mu_here * kGravity;
+            // (In reverse slower: a car backing tracks its way less well.)
+            const double v_move = std::clamp(std::min(std::sqrt(a_stop / kappa_full), std::sqrt(2.0 * a_stop * std::max(0.0, m.plan_leg_m - 0.5))),
+                                             kManoeuvreSpeedMin, dir > 0 ? kManoeuvreSpeedMax : kReverseSpeedMax);
+            const double going = dir * v_fwd;  // m/s the way it means to go
+            in.reverse = dir < 0;
+            in.steer = -m.plan_steer;  // (the input steers right for +1)
+            if (going < -0.3) {
+                in.brake = 1.0;  // still rolling the other way: stop first
+            } else {
+                const double e = v_move - going;
+                if (e < -0.3) in.brake = std::min(0.5, -0.3 * e);
+                else in.throttle = std::clamp(0.2 + 0.4 * e, 0.0, std::min(0.8, m.throttle_limit));
+                // Sliding round on ice (what the plan counts on there): on
+                // the throttle at full lock, the rear wheels spinning.
+                // (Off it while the heading still to come is less than the
+                // rotation's own second's worth: the slide runs on.)
+                const bool slide_turn = dir > 0 && std::fabs(m.plan_steer) > 0.5 && mu_here < kSlideTurnMu &&
+                                        def.drive != DriveLayout::Front && headingOff() > std::fabs(s.yaw_rate) * 1.0 + 0.3;
+                if (slide_turn && e > -0.5) {
+                    in.brake = 0.0;
+                    in.throttle = kSlideTurnThrottle;
+                }
+            }
+        }
+    }
+    if (m.mode == DriverMode::Reversing && !m.planned) {
         m.reverse_s -= dt;
         m.stuck_total_s += dt;  // backing out is time lost stuck too
         in = DriverInput{};
@@ -907,7 +1087,7 @@ DriverInput RaceDriver::Impl::drive(const World& world, VehicleId self) {
                 restartWatchdog();
             }
         }
-    } else {
+    } else if (m.mode != DriverMode::Reversing) {
         // Held up behind a car that does not move either (a pile-up, two
         // cars each waiting for the other) counts too, after a while.
         // (Behind a car that moves, however slowly, it waits: that is a queue.)
@@ -930,7 +1110,13 @@ DriverInput RaceDriver::Impl::drive(const World& world, VehicleId self) {
         } else {
             m.stuck_s = std::max(0.0, m.stuck_s - 2.0 * dt);
         }
-        if (no_progress || m.stuck_s > stuck_after * (soft > kSoftGround ? 2.5 : 1.0)) {  // mud: longer
+        // Slow and facing away from its way on (turned round, started the
+        // wrong way): pure pursuit would follow the road backwards; it plans
+        // its way round instead.
+        const bool facing_away = v < 3.0 && headingOff() > kFacingAway;
+        m.facing_away_s = facing_away ? m.facing_away_s + dt : std::min(0.0, m.facing_away_s + dt);
+        const bool stuck_now = no_progress || m.stuck_s > stuck_after * (soft > kSoftGround ? 2.5 : 1.0);  // mud: longer
+        if (stuck_now || m.facing_away_s > kFacingAwayFor) {
             m.mode = DriverMode::Reversing;
             m.reverse_s = kReverseTime * (1.0 + 0.5 * (m.recoveries % 3));
             m.reverse_from = s.position;
@@ -955,6 +1141,32 @@ DriverInput RaceDriver::Impl::drive(const World& world, VehicleId self) {
             // The way round: the other side of its line for a while.
             m.offset_goal_m = (m.recoveries % 2 ? 1.0 : -1.0) * (width + kSideRoom);
             m.stuck_s = 0.0;
+            // Its way on out of reach as it faces (facing away from it, nosed
+            // into a wall across the road, in a dead end): a planned way back
+            // to the line, if the search finds one; else the backing out above.
+            // (Backing out first when it is only nosed into something: the
+            // backing and filling above gets a car across a narrow road out
+            // in 3 s, its way planned in 7. A second recovery soon after the
+            // first, facing back the way it came, or off the road, plans.)
+            const bool again = m.recoveries > 1 && static_cast<double>(m.ticks - m.recovery_tick) * dt < kRecoveryAgain;
+            m.recovery_tick = m.ticks;
+            // (Off the road the line runs on, a dead end's street, the far
+            // side of a wall: backing and filling does not get it back.)
+            const bool off_road = line_lateral > line.room_left_m[m.station] + 1.0 ||
+                                  -line_lateral > line.room_right_m[m.station] + 1.0;
+            if (headingOff() > kFacingAway || again || off_road) {
+                m.planned = true;
+                m.planned_s = 0.0;
+                if (planMove() != 1) {
+                    m.planned = false;
+                    if (!stuck_now) {  // (only facing away: it drives on, and looks again in a while)
+                        m.mode = DriverMode::Racing;
+                        --m.recoveries;
+                        m.facing_away_s = -5.0;
+                    }
+                }
+            }
+            m.facing_away_s = std::min(0.0, m.facing_away_s);
         }
     }
     // Small quantisation keeps recorded tapes short.

@@ -57,5 +57,25 @@ TEST(Recovery, ACarStartedAcrossTheNarrowRoadTurnsInLegsAndLaps) {
     EXPECT_LE(run.stuck_s, 5.0);  // 3.0 s measured
 }
 
+TEST(Recovery, ACarStartedFacingTheEndOfADeadEndStreetGetsOutAndLaps) {
+    // tests/driver/levels' dead_end: the side street is 8 m wide, the
+    // buggy's full-lock circle 10.7 m: no turning in it. The car starts 4 m
+    // from its end facing it; the racing line is 25 m away round the corner.
+    const Pose start{{104.0, 16.0}, physics::degToRad(-90.0)};
+    const test::SoloRun run = test::driveSolo("dead_end", 1, 60.0, 150.0, &start);
+    ASSERT_EQ(run.laps_s.size(), 1u) << "stuck " << run.stuck_s << " s";
+    EXPECT_LE(run.stuck_s, 20.0);  // 16.2 s measured (backing 26 m out of the street counts)
+    EXPECT_LE(run.wall_contacts, 2);
+}
+
+TEST(Recovery, ACarFacingBackwardsOnIceTurnsRoundWithinTwentySeconds) {
+    // ice_hairpin's hairpin (ice, 16 m wide), the car on its centre facing
+    // back the way the lap comes: it turns round (a many-point turn) and laps.
+    const Pose start{{282.0, 62.0}, physics::degToRad(-90.0)};
+    const test::SoloRun run = test::driveSolo("ice_hairpin", 1, 60.0, 150.0, &start);
+    ASSERT_EQ(run.laps_s.size(), 1u) << "stuck " << run.stuck_s << " s";
+    EXPECT_LT(run.stuck_s, 20.0);  // 1.7 s measured: it slides round on the throttle (it took 113-388 s)
+}
+
 }  // namespace
 }  // namespace traction
