@@ -27,6 +27,7 @@
 #include "traction/atomic_file.hpp"
 #include "traction/autopilot.hpp"
 #include "traction/level_io.hpp"
+#include "traction/physics/tyre_model.hpp"
 #include "traction/physics/braking.hpp"
 #include "traction/physics/constants.hpp"
 #include "traction/physics/resistance.hpp"
@@ -136,22 +137,36 @@ double stopFrom(const char* name, const char* surface, double kmh, int abs = -1,
     return r.stop();
 }
 
-// Full throttle for `seconds` from rest: the top speed reached, km/h.
+// Full throttle for `seconds` from rest: the top speed reached, km/h. The
+// road-test driver holds the heading (gently: the gain falls with speed):
+// hands off, an open differential on soft ground lets one rear wheel spin
+// up past its curve's peak (the one-wheel peel), and the car yaws away.
 double topSpeed(const char* name, const char* surface = "asphalt", double seconds = 120.0) {
     Run r(surface, vehicle(name));
     DriverInput in;
     in.throttle = 1.0;
     double top = 0.0;
-    r.until(in, [&] { top = std::max(top, r.s().speed_mps); return false; }, seconds);
+    r.until(in, [&] {
+        const VehicleState& s = r.s();
+        top = std::max(top, s.speed_mps);
+        const double gain = 1.0 / (1.0 + s.speed_mps / 5.0);  // per rad of heading, falling with m/s
+        in.steer = std::clamp(gain * (2.0 * s.heading_rad + 0.5 * s.yaw_rate), -1.0, 1.0);  // + steers right
+        r.world.setInput(r.id, in);
+        return false;
+    }, seconds);
     return mpsToKmh(top);
 }
 
 // The steady top speed the data predict, m/s: the highest v where the best
-// gear's wheel force, T(rpm)·g_k·G·η/r at rpm(v) ≤ the redline and no more
-// than the driven axle's static grip μ_max·μ_road·W_driven, still meets drag
-// c·v², rolling resistance μ_rr·m·g and soft ground's sinking drag
-// s·m·g·v. At a steady speed there is no longitudinal load transfer, so the
-// static axle loads hold. 0 when the grip cannot even beat the resistance.
+// gear's wheel force T(rpm)·g_k·G·η/r still meets drag c·v², rolling
+// resistance μ_rr·m·g (the tyre's share a torque on each wheel, soft
+// ground's a force on the car) and soft ground's sinking drag s·m·g·v; the
+// driven patches can push no more than the axle's static grip
+// μ_max·μ_road·W_driven, and to push F they slip: on the model's rising
+// curve F/F_max = 2q/(1 + q²), q = κ/κ_max, so the wheels turn at v·(1 + κ)
+// and the rpm is the wheels', not the road's. At a steady speed there is no
+// longitudinal load transfer, so the static axle loads hold. 0 when the grip
+// cannot even beat the resistance.
 double closedFormTopSpeed(const VehicleDef& d, const SurfaceDef& s) {
     const double m = d.body.mass_kg, L = d.body.wheelbase();
     const double share = d.drive == DriveLayout::All     ? 1.0
@@ -161,21 +176,28 @@ double closedFormTopSpeed(const VehicleDef& d, const SurfaceDef& s) {
     // model's own margin, physics.md); load sensitivity is left out (no
     // load transfer at a steady speed).
     const double tc = d.assists.traction_control ? 0.95 : 1.0;
-    const double grip = tc * d.tyres.peak_mu * s.adhesion * d.tyres.grip_scale * share * m * g;
+    const double grip = d.tyres.peak_mu * s.adhesion * d.tyres.grip_scale * share * m * g;
     const double c = dragOf(d), r = d.tyres.radius_m;
+    const double tyre_rr = std::min(s.rolling_resistance, d.tyres.rolling_resistance);
     double best = 0.0;
     for (double v = 0.1; v < 150.0; v += 0.01) {
+        // What the driven patches must push: everything but their own
+        // wheels' rolling torque, which the engine pays before the patch.
+        const double push = c * v * v + tyre_rr * (1.0 - share) * m * g + (s.rolling_resistance - tyre_rr) * m * g +
+                            s.sink_drag_per_mps * m * g * v;
+        const double f = push / grip;
+        if (!(f < tc)) continue;
+        const double kappa = d.tyres.peak_slip_ratio * (1.0 - std::sqrt(1.0 - f * f)) / f;
+        const double wheel_v = v * (1.0 + kappa);
         double drive = 0.0;
         for (const double ratio : d.transmission.gears) {
             const double total = ratio * d.transmission.final_drive;
-            const double rpm = v / r * 60.0 / (2.0 * physics::kPi) * total;
+            const double rpm = wheel_v / r * 60.0 / (2.0 * physics::kPi) * total;
             if (rpm > d.engine.redline_rpm) continue;
             drive = std::max(drive, physics::torqueAt(d.engine.torque_curve, std::max(rpm, d.engine.idle_rpm)) *
                                         total * d.transmission.efficiency / r);
         }
-        drive = std::min(drive, grip);
-        const double resist = c * v * v + s.rolling_resistance * m * g + s.sink_drag_per_mps * m * g * v;
-        if (drive >= resist) best = v;
+        if (drive - tyre_rr * share * m * g >= push) best = v;
     }
     return best;
 }
@@ -593,11 +615,15 @@ void verificationRows(Report& rep) {
     // -- Straight line: the gearbox, the resistances, the top speed. --
     static const double kTable2[] = {65.8, 114.3, 165.4, 206.0};  // gears 5 and 6: drag holds the car below
     for (int gear = 1; gear <= 4; ++gear) {
-        // The soft limiter overruns the redline by up to 1 % and the driven
-        // wheels slip a little: 0 … +2 %.
+        // The soft limiter overruns the redline by up to 1 %, and the driven
+        // wheels slip: to push F of their grip F_max they turn κ =
+        // κ_max·(1 − √(1 − f²))/f faster than the road (f = F/F_max; in
+        // gear 4 at 206 km/h the drag's 1.5 kN is f = 0.17, κ = 0.9 %):
+        // −1 … +2 %.
         rep.rel(kVer, fmt("Boxster S held in gear %.0f at the redline (manual)", gear), speedInGear(gear),
-                kTable2[gear - 1], "%.1f km/h", 0.0, 2.0,
-                std::string(kThesis) + ", tab. 2 (after " + kPalmer + ", p. 219): v = r·2π·7200/(60·g_k·G), no slip");
+                kTable2[gear - 1], "%.1f km/h", -1.0, 2.0,
+                std::string(kThesis) + ", tab. 2 (after " + kPalmer +
+                    ", p. 219): v = r·2π·7200/(60·g_k·G), no slip (the model's wheels slip up to 0.9 %)");
     }
     {
         const auto [coast, ref] = coastDown();
@@ -681,19 +707,26 @@ void verificationRows(Report& rep) {
         const SurfaceDef s = builtinSurface(surface);
         const double mu = buggy.tyres.peak_mu;
         const double locked = stopFrom("buggy", surface, 100.0, 0), abs = stopFrom("buggy", surface, 100.0, 1);
-        // A locked wheel slides at μ_tyre·μ_sliding (its rotating mass is
-        // stopped: m alone decelerates); ABS holds 0.95 of the peak circle.
-        // The model applies rolling resistance to sliding wheels as well
-        // (it is not friction), so both closed forms carry μ_rr.
-        const double ref_locked = stopDistance(v0, (mu * s.sliding_adhesion + s.rolling_resistance) * m * g, c, m);
-        const double ref_abs = stopDistance(v0, (0.95 * mu * s.adhesion + s.rolling_resistance) * m * g, c, me);
+        // A locked wheel slides (its rotating mass is stopped: m alone
+        // decelerates) at the model's curve for a locked wheel's steady slip
+        // κ = −1, p = 1/κ_max: μ_tyre·μ_road·(r + (1 − r)·(2p/(1 + p²))²),
+        // r = μ_sliding/μ_road, a shade above μ_tyre·μ_sliding. ABS holds
+        // 0.95 of the peak circle. The tyre's own rolling resistance is a
+        // torque on the wheel, so it brakes nothing the brake does not
+        // already (a locked wheel does not roll; ABS sets the whole torque);
+        // soft ground's share beyond it is a force on the car and adds.
+        const double soil = std::max(0.0, s.rolling_resistance - buggy.tyres.rolling_resistance);
+        const double p_locked = 1.0 / buggy.tyres.peak_slip_ratio;
+        const double slide = physics::thesisSlidingFactor(p_locked * p_locked, s.slideFraction());
+        const double ref_locked = stopDistance(v0, (mu * s.adhesion * slide + soil) * m * g, c, m);
+        const double ref_abs = stopDistance(v0, (0.95 * mu * s.adhesion + soil) * m * g, c, me);
         rep.rel(kVer, std::string("buggy stop from 100 km/h, ") + surface + ", no ABS (model's μ)", locked, ref_locked,
                 "%.1f m", -3.0, 3.0,
-                fmt("μ_tyre·μ_sliding·g = %.2f·", mu) + fmt("%.2f·g plus drag and rolling resistance: the model's own sliding grip (", s.sliding_adhesion) +
+                fmt("μ_tyre·μ_sliding·g = %.2f·", mu) + fmt("%.2f·g (at a locked wheel's slip on the model's curve) plus drag and soft ground's resistance: the model's own sliding grip (", s.sliding_adhesion) +
                     kWong + "'s sliding value times the buggy's tyre μ)");
         rep.rel(kVer, std::string("buggy stop from 100 km/h, ") + surface + ", ABS (model's μ)", abs, ref_abs, "%.1f m",
                 -5.0, 5.0,
-                fmt("0.95·μ_tyre·μ_road·g = 0.95·%.2f·", mu) + fmt("%.2f·g plus drag and rolling resistance: the model's ABS target "
+                fmt("0.95·μ_tyre·μ_road·g = 0.95·%.2f·", mu) + fmt("%.2f·g plus drag and soft ground's resistance: the model's ABS target "
                                                                    "(0.95 of the friction circle)", s.adhesion));
     }
     {
