@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cfloat>
+#include <cstdlib>
+#include <new>
 #include <array>
 #include <cmath>
 #include <limits>
@@ -23,6 +25,28 @@
 #include "vehicle_runtime.hpp"
 #include "world_checks.hpp"
 #include "world_impl.hpp"
+
+// Box2D 2.4 takes all its memory through b2Alloc_Default (malloc) and never
+// looks at what it gets: out of memory (an address-space limit, a pile of
+// shapes), it wrote through a null pointer and the process died of SIGSEGV
+// (b2BroadPhase::QueryCallback, issue 37). Debian's libbox2d calls it
+// through its procedure linkage table, so this definition, in every program
+// and module the World is linked into, takes the library's place (as a
+// program's malloc takes libc's): a failed allocation throws
+// std::bad_alloc, which the tools report naming their input (exit 2) and
+// Python as MemoryError. (libtraction_c.so exports only the C API, so there
+// the library's own stays.) The World that threw is left half-changed by
+// Box2D: an embedder drops it.
+// Visible by default also where the rest is hidden (the Python module), so
+// the dynamic linker binds libbox2d's calls here.
+#define TRACTION_BOX2D_ALLOCATOR __attribute__((visibility("default")))
+TRACTION_BOX2D_ALLOCATOR void* b2Alloc_Default(int32 size) {
+    void* p = std::malloc(static_cast<std::size_t>(size));
+    if (!p && size != 0) throw std::bad_alloc();
+    return p;
+}
+
+TRACTION_BOX2D_ALLOCATOR void b2Free_Default(void* mem) { std::free(mem); }
 
 namespace traction {
 
@@ -1071,7 +1095,7 @@ namespace {
 }  // namespace
 
 std::vector<BodyRef> World::Impl::overlapsWith(const b2Shape& shape, const b2Transform& xf, const b2Filter& filter,
-                                               const b2Body* self, bool touching) const {
+                                               const b2Body* self, bool count_touching) const {
     const Impl& w = *this;
     struct Overlaps : b2QueryCallback {
         const b2Shape* shape = nullptr;
@@ -1098,14 +1122,14 @@ std::vector<BodyRef> World::Impl::overlapsWith(const b2Shape& shape, const b2Tra
     overlaps.xf = xf;
     overlaps.filter = filter;
     overlaps.self = self;
-    overlaps.touching = touching;
+    overlaps.touching = count_touching;
     if (w.config.neutral_saves) overlaps.skip = w.statics;
     b2AABB box;
     shape.ComputeAABB(&box, xf, 0);
     w.box2d->QueryAABB(&overlaps, box);
     std::vector<BodyRef>& out = overlaps.out;
     if (w.config.neutral_saves)
-        for (std::uintptr_t tag : w.pieces.overlapping(shape, xf, filter, touching))
+        for (std::uintptr_t tag : w.pieces.overlapping(shape, xf, filter, count_touching))
             if (const auto ref = detail::untag(tag)) out.push_back(*ref);
     std::sort(out.begin(), out.end(), [](const BodyRef& a, const BodyRef& b) {
         return a.kind != b.kind ? a.kind < b.kind : a.id < b.id;

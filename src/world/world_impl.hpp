@@ -285,11 +285,11 @@ struct World::Impl : b2ContactListener {
     /// The game's numbers on walls, obstacles and props (a car's is on the car).
     std::vector<std::pair<BodyRef, std::uint64_t>> user_data;
     /// What `shape` at `xf`, colliding as `filter` does, overlaps or
-    /// touches now (`touching`; else sinks into deeper than
+    /// touches now (`count_touching`; else sinks into deeper than
     /// detail::kFitTolerance: what Box2D pushes apart), `self`'s fixtures left out
     /// (World::overlapsOf, overlapsAt).
     std::vector<BodyRef> overlapsWith(const b2Shape& shape, const b2Transform& xf, const b2Filter& filter,
-                                      const b2Body* self, bool touching) const;
+                                      const b2Body* self, bool count_touching) const;
     /// The cars and props whose centre `takes` takes, of those `filter`
     /// reports (World::bodiesIn, bodiesNear).
     template <class Takes>

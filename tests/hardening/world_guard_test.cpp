@@ -5,7 +5,12 @@
 // loudly when its world went non-finite.
 #include <gtest/gtest.h>
 
+#include <box2d/box2d.h>
+#include <sys/resource.h>
+
 #include <cmath>
+#include <cstdlib>
+#include <new>
 #include <limits>
 #include <memory>
 
@@ -415,9 +420,10 @@ TEST(Spawns, TwoHundredFiftySixCarsOnOneSpawnStartInsideTheCityOrAreRefused) {
         }
     }
     EXPECT_GE(w.vehicles().size(), 40u);
-    if (w.vehicles().size() < 256)
+    if (w.vehicles().size() < 256) {
         EXPECT_EQ(refused, "World::addVehicle: a \"buggy\" (4.8 x 2.1 m) does not fit at (70, 8): it overlaps vehicle "
                            "id 1, and there is no free place within 50 m this side of the walls");
+    }
     for (VehicleId id : w.vehicles())  // each in the way of itself alone
         EXPECT_EQ(w.overlapsAt(*def, Pose{w.state(id).position, w.state(id).heading_rad}),
                   (std::vector<BodyRef>{{BodyKind::Vehicle, id}}));
@@ -441,3 +447,40 @@ TEST(Spawns, ACarLargerThanTheStreetIsRefusedNeverStartedThroughTheWall) {
                   std::string::npos);
     EXPECT_TRUE(w.vehicles().empty());
 }
+
+// Issue 37: Box2D 2.4 never looks at what its allocator gives it, and died of
+// SIGSEGV when memory ran out (b2BroadPhase::QueryCallback, b2BlockAllocator
+// under an address-space limit). World's b2Alloc_Default throws
+// std::bad_alloc instead, which a program reports. In a child process under
+// a limit a little above what it holds (not under ASan: its shadow memory
+// cannot fit a limit).
+#if defined(__SANITIZE_ADDRESS__)
+#define TRACTION_NO_RLIMIT 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define TRACTION_NO_RLIMIT 1
+#endif
+#endif
+#ifndef TRACTION_NO_RLIMIT
+TEST(Box2DMemory, AnAllocationBox2DCannotHaveIsBadAllocNotASegfault) {
+    EXPECT_EXIT(
+        {
+            World w(std::make_shared<PoisonedGround>());  // the World's code, and with it its allocator, linked in
+            rlimit limit{};
+            getrlimit(RLIMIT_AS, &limit);
+            limit.rlim_cur = 64u << 20;  // 64 MiB, more than the test holds
+            setrlimit(RLIMIT_AS, &limit);
+            try {
+                b2World box2d(b2Vec2(0.0f, 0.0f));
+                b2BodyDef bd;
+                b2PolygonShape box;
+                box.SetAsBox(0.5f, 0.5f);
+                for (int i = 0; i < 10'000'000; ++i) box2d.CreateBody(&bd)->CreateFixture(&box, 0.0f);
+            } catch (const std::bad_alloc&) {
+                std::_Exit(2);
+            }
+            std::_Exit(0);
+        },
+        ::testing::ExitedWithCode(2), "");
+}
+#endif
