@@ -27,6 +27,7 @@
 #include "traction/atomic_file.hpp"
 #include "traction/autopilot.hpp"
 #include "traction/level_io.hpp"
+#include "traction/physics/magic_formula.hpp"
 #include "traction/physics/tyre_model.hpp"
 #include "traction/physics/braking.hpp"
 #include "traction/physics/constants.hpp"
@@ -116,6 +117,19 @@ double dragOf(const VehicleDef& d) {
                                            d.body.air_density_kg_m3));
 }
 
+// The tyre's peak μ along it (what drives and brakes the car) and the
+// larger of its two peaks (the friction limit a combined manoeuvre may
+// reach): the thesis's tyre has one μ; the Magic Formula's its own μ_x, μ_y.
+double longitudinalPeakMu(const TyreDef& t) {
+    if (t.model == TyreModel::MagicFormula && t.magic_formula.peak_mu_x > 0.0) return t.magic_formula.peak_mu_x;
+    return t.peak_mu;
+}
+double largestPeakMu(const TyreDef& t) {
+    double mu = std::max(t.peak_mu, longitudinalPeakMu(t));
+    if (t.model == TyreModel::MagicFormula && t.magic_formula.peak_mu_y > 0.0) mu = std::max(mu, t.magic_formula.peak_mu_y);
+    return mu;
+}
+
 // Distance to stop from v0 with drag c·v² on top of a constant force F0 on a
 // mass m_e: m_e·v' = −(F0 + c·v²) gives x = m_e·ln(1 + c·v0²/F0)/(2c), m.
 double stopDistance(double v0, double f0, double c, double me) {
@@ -175,8 +189,20 @@ double closedFormTopSpeed(const VehicleDef& d, const SurfaceDef& s) {
     // Traction control keeps the drive within 0.95 of the circle (the
     // model's own margin, physics.md); load sensitivity is left out (no
     // load transfer at a steady speed).
-    const double tc = d.assists.traction_control ? 0.95 : 1.0;
-    const double grip = d.tyres.peak_mu * s.adhesion * d.tyres.grip_scale * share * m * g;
+    double tc = d.assists.traction_control ? 0.95 : 1.0;
+    double mu = longitudinalPeakMu(d.tyres);
+    if (d.tyres.model == TyreModel::MagicFormula) {
+        // The Magic Formula's peak at the driven wheels' static load, and
+        // traction control's hold at 0.72 of the peak slip (the model's
+        // assist slip) on its own curve: 0.98-0.99 of the peak, not the
+        // thesis curve's 0.95.
+        const MagicFormulaDef& f = d.tyres.magic_formula;
+        mu = physics::magicFormulaPeakMu(mu, f.peak_mu_load_x, 0.5 * share * m * g, f.nominal_load_n);
+        if (d.assists.traction_control)
+            tc = physics::normalisedMagicFormula(0.72, f.shape_x, f.curvature_x,
+                                                 physics::magicFormulaPeakInput(f.shape_x, f.curvature_x));
+    }
+    const double grip = mu * s.adhesion * d.tyres.grip_scale * share * m * g;
     const double c = dragOf(d), r = d.tyres.radius_m;
     const double tyre_rr = std::min(s.rolling_resistance, d.tyres.rolling_resistance);
     double best = 0.0;
@@ -187,7 +213,11 @@ double closedFormTopSpeed(const VehicleDef& d, const SurfaceDef& s) {
                             s.sink_drag_per_mps * m * g * v;
         const double f = push / grip;
         if (!(f < tc)) continue;
-        const double kappa = d.tyres.peak_slip_ratio * (1.0 - std::sqrt(1.0 - f * f)) / f;
+        // (The Magic Formula's slip at a small share of its peak: F = K_x·κ,
+        // K_x its slip stiffness per newton of load times the ground's μ.)
+        const double kappa = d.tyres.model == TyreModel::MagicFormula
+                                 ? push / (d.tyres.magic_formula.long_stiffness * s.adhesion * share * m * g)
+                                 : d.tyres.peak_slip_ratio * (1.0 - std::sqrt(1.0 - f * f)) / f;
         const double wheel_v = v * (1.0 + kappa);
         double drive = 0.0;
         for (const double ratio : d.transmission.gears) {
@@ -491,8 +521,11 @@ TrailBrake trailBrake(const char* name, double kmh, double brake) {
     r.launch(kmh);
     DriverInput in;
     in.brake = brake;
-    in.steer = 0.5;
-    const double limit = def->tyres.peak_mu * builtinSurface("asphalt").adhesion * g;
+    // Half the thesis's 15° lock at the road wheels, whatever the car's
+    // lock (the Boxster S's half lock is 15.3°: at 100 km/h 245° at the
+    // rim, no trail-braking input).
+    in.steer = 7.5 / def->steering.max_angle_deg;
+    const double limit = largestPeakMu(def->tyres) * builtinSurface("asphalt").adhesion * g;
     TrailBrake out;
     r.until(in, [&] {
         out.peak_slip_deg = std::max(out.peak_slip_deg, std::fabs(bodySlipDeg(r.s())));
@@ -722,12 +755,11 @@ void verificationRows(Report& rep) {
         const double ref_abs = stopDistance(v0, (0.95 * mu * s.adhesion + soil) * m * g, c, me);
         rep.rel(kVer, std::string("buggy stop from 100 km/h, ") + surface + ", no ABS (model's μ)", locked, ref_locked,
                 "%.1f m", -3.0, 3.0,
-                fmt("μ_tyre·μ_sliding·g = %.2f·", mu) + fmt("%.2f·g (at a locked wheel's slip on the model's curve) plus drag and soft ground's resistance: the model's own sliding grip (", s.sliding_adhesion) +
+                fmt("μ_tyre·μ_sliding·g = %.2f·", mu) + fmt("%.2f·g", s.sliding_adhesion) + " (at a locked wheel's slip on the model's curve) plus drag and soft ground's resistance: the model's own sliding grip (" +
                     kWong + "'s sliding value times the buggy's tyre μ)");
         rep.rel(kVer, std::string("buggy stop from 100 km/h, ") + surface + ", ABS (model's μ)", abs, ref_abs, "%.1f m",
                 -5.0, 5.0,
-                fmt("0.95·μ_tyre·μ_road·g = 0.95·%.2f·", mu) + fmt("%.2f·g plus drag and soft ground's resistance: the model's ABS target "
-                                                                   "(0.95 of the friction circle)", s.adhesion));
+                fmt("0.95·μ_tyre·μ_road·g = 0.95·%.2f·", mu) + fmt("%.2f·g", s.adhesion) + " plus drag and soft ground's resistance: the model's ABS target (0.95 of the friction circle)");
     }
     {
         const double x = stopDownhill("buggy", 10.0), th = degToRad(10.0);
@@ -775,7 +807,7 @@ void verificationRows(Report& rep) {
         const TrailBrake tbb = trailBrake("buggy", 80.0, 0.5);
         for (const auto& [who, t] : {std::pair<const char*, TrailBrake>{"Boxster S, full brake with ABS, from 100 km/h", tb},
                                       {"buggy, half brake, no ABS, from 80 km/h", tbb}}) {
-            rep.check(kVer, std::string("trail braking (brake and half lock right together to rest): ") + who,
+            rep.check(kVer, std::string("trail braking (brake and 7.5° right at the road wheels together to rest): ") + who,
                       "inside the friction circle, turns right, no spin",
                       "combined accel. ≤ 1.05 of μ_max·μ_road·g; heading change < 0; body slip ≤ 15°",
                       std::string("the friction circle (traction budget) of ") + kThesis + ", §2.1.7",
