@@ -27,11 +27,6 @@ constexpr double kAssistSlip = 0.72;
 // ABS works above this speed of the patch, m/s (about 5 km/h, as a road
 // car's: below it the wheels may lock).
 constexpr double kAbsMinSpeed = 1.5;
-// Below this speed of the patch along the tyre soft ground's resistance
-// force falls linearly to 0, m/s (a Coulomb force's sign at rest, smoothed;
-// its viscous slope soil·F_z/kSoilCreep stays far inside the sub-step's
-// stability: mud on a 1.4 t car 2.3 kN/(m/s) against m/h = 168 kN/(m/s)).
-constexpr double kSoilCreep = 0.5;
 // A deflection this close to the peak (|q|² ≥ this) is held there: the tyre slides.
 constexpr double kAtPeak = 1.0 - 1e-9;
 // The Magic Formula's: a deflection this near its peak (|q|) slides when the
@@ -53,7 +48,6 @@ struct Pre {
     double damp_x, damp_y;     // the deflection springs' damping at rest, N·s/m (when slow)
     double r, g, ghr, ghr2;    // radius; h/I; g·h·r; g·h·r²
     double slide, sink, inv_kx, inv_ty;  // slide fraction; sinking drag; 1/κ_max, 1/tan α_max
-    double soil;               // soft ground's resistance force, N
     double pedal, fixed, rolling;  // N·m
 };
 
@@ -236,7 +230,6 @@ TickResult integrateTick(const CarSetup& car, ChassisMotion motion, std::array<W
         p.ghr2 = p.ghr * p.r;
         p.slide = w.slide_fraction;
         p.sink = w.sink_drag_n_per_mps;
-        p.soil = w.soil_resistance_n;
         p.inv_kx = 1.0 / w.peak_slip_ratio, p.inv_ty = 1.0 / w.tan_peak_slip;
         p.pedal = w.pedal_brake_nm, p.fixed = w.fixed_brake_nm, p.rolling = w.rolling_nm;
         friction0[i] = p.pedal + p.fixed + p.rolling;
@@ -504,12 +497,8 @@ TickResult integrateTick(const CarSetup& car, ChassisMotion motion, std::array<W
             wl[i].spin_rad_s = spin;
             wl[i].deflection_m.x = ux;
             drive_prev[i] = drive[i];
-            // Soft ground's sinking drag and soil resistance act on the car,
-            // outside the circle: the soil's a Coulomb force, smoothed below
-            // kSoilCreep so that it never pushes back past rest (and, unlike
-            // a Coulomb torque on the wheel, never holds a car on a slope).
-            const double soil = p.soil * std::clamp(v_long[i] * (1.0 / kSoilCreep), -1.0, 1.0);
-            const double fx_all = fx - p.sink * v_long[i] - soil;
+            // Soft ground's sinking drag acts on the car, outside the circle.
+            const double fx_all = fx - p.sink * v_long[i];
             const double fbx = p.cs * fx_all - p.sn * f_y, fby = p.sn * fx_all + p.cs * f_y;
             fbx_sum += fbx, fby_sum += fby;
             torque += p.ox * fby - p.oy * fbx;

@@ -568,14 +568,7 @@ void VehicleRuntime::stageTyreForces(double dt) {
         }
         const double pos_load = std::max(load, 0.0);
         w.sink_drag_n_per_mps = sf.sink_drag_per_mps * pos_load;
-        // Rolling resistance: up to the tyre's own hard-road μ_rr it is the
-        // tyre's hysteresis, a torque against the wheel's spin; what soft
-        // ground adds beyond it is the soil compacted and pushed, a force on
-        // the car (a driven wheel pays it whether or not its grip holds:
-        // physics.md, "Rolling resistance on soft ground").
-        const double tyre_rr = std::min(sf.rolling_resistance, d.tyres.rolling_resistance);
-        w.rolling_nm = tyre_rr * pos_load * r;
-        w.soil_resistance_n = (sf.rolling_resistance - tyre_rr) * pos_load;
+        w.rolling_nm = sf.rolling_resistance * pos_load * r;
         // The thesis's braking force a·m_wheel (§2.1.5), calibrated, as a
         // torque; a fixed bias gives each axle its share of the whole car's
         // brake force instead. The handbrake on the rear only, a torque that

@@ -173,8 +173,9 @@ double topSpeed(const char* name, const char* surface = "asphalt", double second
 
 // The steady top speed the data predict, m/s: the highest v where the best
 // gear's wheel force T(rpm)·g_k·G·η/r still meets drag c·v², rolling
-// resistance μ_rr·m·g (the tyre's share a torque on each wheel, soft
-// ground's a force on the car) and soft ground's sinking drag s·m·g·v; the
+// resistance μ_rr·m·g (a torque on each wheel: physics v4; a driven wheel's
+// costs drive before the grip caps it, so it costs a grip-limited car
+// nothing) and soft ground's sinking drag s·m·g·v; the
 // driven patches can push no more than the axle's static grip
 // μ_max·μ_road·W_driven, and to push F they slip: on the model's rising
 // curve F/F_max = 2q/(1 + q²), q = κ/κ_max, so the wheels turn at v·(1 + κ)
@@ -204,12 +205,12 @@ double closedFormTopSpeed(const VehicleDef& d, const SurfaceDef& s) {
     }
     const double grip = mu * s.adhesion * d.tyres.grip_scale * share * m * g;
     const double c = dragOf(d), r = d.tyres.radius_m;
-    const double tyre_rr = std::min(s.rolling_resistance, d.tyres.rolling_resistance);
+    const double rr = s.rolling_resistance;
     double best = 0.0;
     for (double v = 0.1; v < 150.0; v += 0.01) {
         // What the driven patches must push: everything but their own
         // wheels' rolling torque, which the engine pays before the patch.
-        const double push = c * v * v + tyre_rr * (1.0 - share) * m * g + (s.rolling_resistance - tyre_rr) * m * g +
+        const double push = c * v * v + rr * (1.0 - share) * m * g +
                             s.sink_drag_per_mps * m * g * v;
         const double f = push / grip;
         if (!(f < tc)) continue;
@@ -227,7 +228,7 @@ double closedFormTopSpeed(const VehicleDef& d, const SurfaceDef& s) {
             drive = std::max(drive, physics::torqueAt(d.engine.torque_curve, std::max(rpm, d.engine.idle_rpm)) *
                                         total * d.transmission.efficiency / r);
         }
-        if (drive - tyre_rr * share * m * g >= push) best = v;
+        if (drive - rr * share * m * g >= push) best = v;
     }
     return best;
 }
@@ -744,22 +745,20 @@ void verificationRows(Report& rep) {
         // decelerates) at the model's curve for a locked wheel's steady slip
         // κ = −1, p = 1/κ_max: μ_tyre·μ_road·(r + (1 − r)·(2p/(1 + p²))²),
         // r = μ_sliding/μ_road, a shade above μ_tyre·μ_sliding. ABS holds
-        // 0.95 of the peak circle. The tyre's own rolling resistance is a
-        // torque on the wheel, so it brakes nothing the brake does not
-        // already (a locked wheel does not roll; ABS sets the whole torque);
-        // soft ground's share beyond it is a force on the car and adds.
-        const double soil = std::max(0.0, s.rolling_resistance - buggy.tyres.rolling_resistance);
+        // 0.95 of the peak circle. Rolling resistance is a torque on the
+        // wheel (physics v4), so it brakes nothing the brake does not
+        // already: a locked wheel does not roll, and ABS sets the whole torque.
         const double p_locked = 1.0 / buggy.tyres.peak_slip_ratio;
         const double slide = physics::thesisSlidingFactor(p_locked * p_locked, s.slideFraction());
-        const double ref_locked = stopDistance(v0, (mu * s.adhesion * slide + soil) * m * g, c, m);
-        const double ref_abs = stopDistance(v0, (0.95 * mu * s.adhesion + soil) * m * g, c, me);
+        const double ref_locked = stopDistance(v0, mu * s.adhesion * slide * m * g, c, m);
+        const double ref_abs = stopDistance(v0, 0.95 * mu * s.adhesion * m * g, c, me);
         rep.rel(kVer, std::string("buggy stop from 100 km/h, ") + surface + ", no ABS (model's μ)", locked, ref_locked,
                 "%.1f m", -3.0, 3.0,
-                fmt("μ_tyre·μ_sliding·g = %.2f·", mu) + fmt("%.2f·g", s.sliding_adhesion) + " (at a locked wheel's slip on the model's curve) plus drag and soft ground's resistance: the model's own sliding grip (" +
+                fmt("μ_tyre·μ_sliding·g = %.2f·", mu) + fmt("%.2f·g", s.sliding_adhesion) +  (at a locked wheel's slip on the model's curve) plus drag: the model's own sliding grip (" +
                     kWong + "'s sliding value times the buggy's tyre μ)");
         rep.rel(kVer, std::string("buggy stop from 100 km/h, ") + surface + ", ABS (model's μ)", abs, ref_abs, "%.1f m",
                 -5.0, 5.0,
-                fmt("0.95·μ_tyre·μ_road·g = 0.95·%.2f·", mu) + fmt("%.2f·g", s.adhesion) + " plus drag and soft ground's resistance: the model's ABS target (0.95 of the friction circle)");
+                fmt("0.95·μ_tyre·μ_road·g = 0.95·%.2f·", mu) + fmt("%.2f·g", s.adhesion) + " plus drag: the model's ABS target (0.95 of the friction circle)");
     }
     {
         const double x = stopDownhill("buggy", 10.0), th = degToRad(10.0);

@@ -50,10 +50,6 @@ struct WheelSetup {
     double radius_m = 0.38;
     double inertia_kgm2 = 1.8;     ///< the wheel's own spin inertia (the engine's is the axle's)
     double sink_drag_n_per_mps = 0.0;  ///< soft ground's sinking drag, N per m/s of the patch
-    /// Soft ground's rolling resistance beyond the tyre's own (the soil the
-    /// tyre compacts and pushes: a force on the car at the patch, against
-    /// its motion along the tyre, not a torque on the wheel), N.
-    double soil_resistance_n = 0.0;
     // Torques, N·m ≥ 0.
     double pedal_brake_nm = 0.0;   ///< the brake pedal's: ABS modulates it
     double fixed_brake_nm = 0.0;   ///< handbrake and stability control: never modulated
