@@ -194,6 +194,8 @@ TEST(VehicleDynamics, MagicFormulaCorneringForceRelaxesToTheCurve) {
         EXPECT_NEAR(y.peakSlip(), w.tan_peak_slip, 1e-9);
         EXPECT_NEAR(r.wheels[2].force_n.y, want, 0.005 * std::fabs(want) + 1.0) << deg;
         EXPECT_GT(want, 0.0);
-        if (deg < 10.0) EXPECT_LT(first, 0.7 * want) << deg;  // (past the peak the patch slides at once)
+        if (deg < 10.0) {
+            EXPECT_LT(first, 0.7 * want) << deg;
+        }  // (past the peak the patch slides at once)
     }
 }

@@ -754,7 +754,7 @@ void verificationRows(Report& rep) {
         const double ref_abs = stopDistance(v0, 0.95 * mu * s.adhesion * m * g, c, me);
         rep.rel(kVer, std::string("buggy stop from 100 km/h, ") + surface + ", no ABS (model's μ)", locked, ref_locked,
                 "%.1f m", -3.0, 3.0,
-                fmt("μ_tyre·μ_sliding·g = %.2f·", mu) + fmt("%.2f·g", s.sliding_adhesion) +  (at a locked wheel's slip on the model's curve) plus drag: the model's own sliding grip (" +
+                fmt("μ_tyre·μ_sliding·g = %.2f·", mu) + fmt("%.2f·g", s.sliding_adhesion) + " (at a locked wheel's slip on the model's curve) plus drag: the model's own sliding grip (" +
                     kWong + "'s sliding value times the buggy's tyre μ)");
         rep.rel(kVer, std::string("buggy stop from 100 km/h, ") + surface + ", ABS (model's μ)", abs, ref_abs, "%.1f m",
                 -5.0, 5.0,
