@@ -61,8 +61,8 @@ TEST(DriverAllocation, ARaceTickOfEightCarsAllocatesNothing) {
     std::vector<VehicleId> ids;
     for (int i = 0; i < 8; ++i) {
         Pose p = world.spawnPose(i % 4);
-        p.position.x -= 15.0 * (i / 4);  // (a second row behind the spawns)
-        ids.push_back(world.addVehicle(def, p));
+        p.position.x -= 15.0 * (i / 4);  // (a second row behind the spawns, where a car fits)
+        ids.push_back(world.addVehicle(def, p, World::Placement::Nearest));
     }
     std::vector<RaceDriver> drivers;
     for (std::size_t i = 0; i < ids.size(); ++i) {
