@@ -64,8 +64,7 @@ struct VehicleState {
     bool clutch_slipping = false;
     double steer_rad = 0.0;   ///< front wheels' steering angle, rad (+ left)
     /// The steering wheel's angle, rad (+ left): steer_rad times the
-    /// vehicle's steering ratio (steering.ratio). Not in the state bytes
-    /// (a World restored from them reads 0 until its next tick).
+    /// vehicle's steering ratio (steering.ratio).
     double steering_wheel_rad = 0.0;
     std::array<TyreState, 4> tyres{};  ///< indexed by TyreIndex
     /// Off a ramp (docs/physics.md, "Jumps"): flying, its body this high

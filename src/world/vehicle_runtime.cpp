@@ -158,6 +158,7 @@ VehicleRuntime::VehicleRuntime(b2World& world, const VehicleSnapshot& s, const V
       input(s.input), state(s.state),
       drivetrain(s.drivetrain), world_(&world), last_velocity_(s.last_velocity), forces_finite_(s.forces_finite) {
     createBodies(&s, Pose{});
+    state.steering_wheel_rad = steeringWheelAngle();  // (not in the state bytes: derived)
 }
 
 void VehicleRuntime::createBodies(const VehicleSnapshot* from, Pose pose) {
@@ -817,7 +818,7 @@ void VehicleRuntime::readState() {
         state.tyres[i].angle_rad = tyres[i]->GetAngle();
         state.tyres[i].steer_rad = i < 2 ? front_angle_[i] : 0.0;
     }
-    state.steering_wheel_rad = state.steer_rad * def->steering.ratio;
+    state.steering_wheel_rad = steeringWheelAngle();
 }
 
 }  // namespace traction::detail

@@ -240,6 +240,8 @@ private:
     std::array<double, 4> grip_scale_{1.0, 1.0, 1.0, 1.0};
     bool controlled_ = false;
 
+    /// The steering wheel's angle from the road wheels' (steer_rad × the steering ratio), rad.
+    double steeringWheelAngle() const { return state.steer_rad * def->steering.ratio; }
     void readState();
     void makeRigid();
     /// Sets every body's velocity to the rigid car's motion (world frame,

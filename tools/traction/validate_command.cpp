@@ -119,15 +119,15 @@ double dragOf(const VehicleDef& d) {
 
 // The tyre's peak μ along it (what drives and brakes the car) and the
 // larger of its two peaks (the friction limit a combined manoeuvre may
-// reach): the thesis's tyre has one μ; the Magic Formula's its own μ_x, μ_y.
-double longitudinalPeakMu(const TyreDef& t) {
-    if (t.model == TyreModel::MagicFormula && t.magic_formula.peak_mu_x > 0.0) return t.magic_formula.peak_mu_x;
-    return t.peak_mu;
+// reach): the thesis's tyre has one μ; the Magic Formula's its own μ_x, μ_y
+// (magicFormulaAxles resolves their defaults).
+double longitudinalPeakMu(const VehicleDef& d) {
+    return d.tyres.model == TyreModel::MagicFormula ? magicFormulaAxles(d)[0].mu_x : d.tyres.peak_mu;
 }
-double largestPeakMu(const TyreDef& t) {
-    double mu = std::max(t.peak_mu, longitudinalPeakMu(t));
-    if (t.model == TyreModel::MagicFormula && t.magic_formula.peak_mu_y > 0.0) mu = std::max(mu, t.magic_formula.peak_mu_y);
-    return mu;
+double largestPeakMu(const VehicleDef& d) {
+    if (d.tyres.model != TyreModel::MagicFormula) return d.tyres.peak_mu;
+    const physics::MagicFormulaAxle a = magicFormulaAxles(d)[0];
+    return std::max(a.mu_x, a.mu_y);
 }
 
 // Distance to stop from v0 with drag c·v² on top of a constant force F0 on a
@@ -191,14 +191,15 @@ double closedFormTopSpeed(const VehicleDef& d, const SurfaceDef& s) {
     // model's own margin, physics.md); load sensitivity is left out (no
     // load transfer at a steady speed).
     double tc = d.assists.traction_control ? 0.95 : 1.0;
-    double mu = longitudinalPeakMu(d.tyres);
+    double mu = longitudinalPeakMu(d);
     if (d.tyres.model == TyreModel::MagicFormula) {
         // The Magic Formula's peak at the driven wheels' static load, and
         // traction control's hold at 0.72 of the peak slip (the model's
         // assist slip) on its own curve: 0.98-0.99 of the peak, not the
         // thesis curve's 0.95.
         const MagicFormulaDef& f = d.tyres.magic_formula;
-        mu = physics::magicFormulaPeakMu(mu, f.peak_mu_load_x, 0.5 * share * m * g, f.nominal_load_n);
+        const physics::MagicFormulaAxle axle = magicFormulaAxles(d)[d.drive == DriveLayout::Front ? 0 : 1];
+        mu = physics::magicFormulaAtLoad(axle, 0.5 * share * m * g).mu_x;
         if (d.assists.traction_control)
             tc = physics::normalisedMagicFormula(0.72, f.shape_x, f.curvature_x,
                                                  physics::magicFormulaPeakInput(f.shape_x, f.curvature_x));
@@ -526,7 +527,7 @@ TrailBrake trailBrake(const char* name, double kmh, double brake) {
     // lock (the Boxster S's half lock is 15.3°: at 100 km/h 245° at the
     // rim, no trail-braking input).
     in.steer = 7.5 / def->steering.max_angle_deg;
-    const double limit = largestPeakMu(def->tyres) * builtinSurface("asphalt").adhesion * g;
+    const double limit = largestPeakMu(*def) * builtinSurface("asphalt").adhesion * g;
     TrailBrake out;
     r.until(in, [&] {
         out.peak_slip_deg = std::max(out.peak_slip_deg, std::fabs(bodySlipDeg(r.s())));
